@@ -1,0 +1,43 @@
+"""photocost: Crossfield's (1985) high-precision photogrammetry cost model and its uncertainty.
+
+The public entry points: load a scenario, run it, read the estimate.
+
+    >>> import photocost
+    >>> est = photocost.run_estimate(photocost.default_scenario())
+    >>> round(est.total)
+    127754
+"""
+
+from .catalogue import INPUTS, OUTPUTS, input_spec
+from .errors import InputError, PhotocostError, Problem, SamplingError, ScenarioFileError
+from .estimate import Estimate, run_estimate
+from .model import evaluate
+from .montecarlo import MonteCarloResult, monte_carlo
+from .scenario import Scenario, default_scenario, load_scenario, parse_scenario
+from .uncertainty import ErrorBudget, error_budget, model_error_budget
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "INPUTS",
+    "OUTPUTS",
+    "ErrorBudget",
+    "Estimate",
+    "InputError",
+    "MonteCarloResult",
+    "PhotocostError",
+    "Problem",
+    "SamplingError",
+    "Scenario",
+    "ScenarioFileError",
+    "__version__",
+    "default_scenario",
+    "error_budget",
+    "evaluate",
+    "input_spec",
+    "load_scenario",
+    "model_error_budget",
+    "monte_carlo",
+    "parse_scenario",
+    "run_estimate",
+]

@@ -1,0 +1,221 @@
+"""The catalogue: every input and every output of the model, with its meaning and unit.
+
+This is the one place that says what an input is called, what it means, in which unit it is
+given, which values are physically meaningful and whether the paper marks such values (R) or (E).
+The CLI, the validation, the workbook generator and the docs all read it; the equations
+themselves are in :mod:`photocost.model` (and, written independently, in the workbook's formula
+table).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+__all__ = [
+    "COMPONENTS",
+    "INPUTS",
+    "INPUT_SYMBOLS",
+    "OUTPUTS",
+    "OUTPUT_SYMBOLS",
+    "TASKS",
+    "InputSpec",
+    "OutputSpec",
+    "input_spec",
+]
+
+
+@dataclass(frozen=True)
+class InputSpec:
+    """One of the model's 37 inputs.
+
+    ``lower``/``upper`` bound the physically meaningful values; ``lower_open`` makes the lower
+    bound strict (a speed or a rate of zero would divide by zero). ``paper_label`` is the paper's
+    (R)/(E) mark for such values where our copy of the paper shows it, else ``None``.
+    ``excel_name`` is the workbook's defined name: the symbol itself, or a documented alias
+    where Excel forbids the symbol (``R``).
+    """
+
+    symbol: str
+    meaning: str
+    unit: str
+    kind: str
+    lower: float = 0.0
+    lower_open: bool = False
+    upper: float | None = None
+    paper_label: str | None = None
+    excel_name: str = ""
+
+    def __post_init__(self) -> None:
+        if not self.excel_name:
+            object.__setattr__(self, "excel_name", self.symbol)
+
+    @property
+    def rule(self) -> str:
+        """The validity rule in words, as error messages and the workbook state it."""
+        if self.upper is not None and self.lower_open:
+            return f"must be > {self.lower:g} and ≤ {self.upper:g}"
+        if self.upper is not None:
+            return f"must be between {self.lower:g} and {self.upper:g}"
+        return f"must be {'>' if self.lower_open else '≥'} {self.lower:g}"
+
+    def admits(self, value: float) -> bool:
+        """Whether ``value`` is physically meaningful for this input."""
+        if not math.isfinite(value):
+            return False
+        if value < self.lower or (self.lower_open and value == self.lower):
+            return False
+        return self.upper is None or value <= self.upper
+
+    @property
+    def must_be_positive(self) -> bool:
+        """Whether zero is excluded (speeds, rates, ratios the model divides by)."""
+        return self.lower_open and self.lower == 0
+
+
+def _cost(symbol: str, meaning: str, unit: str = "$") -> InputSpec:
+    return InputSpec(symbol, meaning, unit, "cost")
+
+
+def _fraction(symbol: str, meaning: str) -> InputSpec:
+    return InputSpec(symbol, meaning, "fraction (0–1)", "fraction", upper=1.0)
+
+
+def _positive(symbol: str, meaning: str, unit: str, kind: str, **kw: object) -> InputSpec:
+    return InputSpec(symbol, meaning, unit, kind, lower_open=True, **kw)  # type: ignore[arg-type]
+
+
+def _nonnegative(symbol: str, meaning: str, unit: str, kind: str) -> InputSpec:
+    return InputSpec(symbol, meaning, unit, kind)
+
+
+INPUTS: tuple[InputSpec, ...] = (
+    _positive("A", "project area (nearly rectangular)", "m²", "area"),
+    _positive(
+        "AE",
+        "allowable horizontal error ratio between adjacent points (1:50,000 → 0.00002)",
+        "ratio",
+        "ratio",
+        upper=1.0,
+        paper_label="R",
+    ),
+    _positive("SD", "spacing between new points", "m", "distance"),
+    _nonnegative("NSI", "existing usable geodetic control points", "points", "count"),
+    _nonnegative("NSJ", "new points to be positioned", "points", "count"),
+    _cost("CCP", "one colour print"),
+    _cost("CBWN", "one black-and-white negative"),
+    _nonnegative("NPM", "copies of target-identification prints", "copies", "count"),
+    _cost("CAH", "aircraft cost per hour", "$/h"),
+    _positive("RA", "aircraft speed", "km/h", "speed"),
+    _nonnegative("DAC", "air distance, airfield to project centroid", "m", "distance"),
+    _cost("FCPG", "vehicle fuel cost per gallon", "$/gal"),
+    _positive("TMPG", "vehicle miles per gallon", "mi/gal", "rate"),
+    _cost("CPKM", "vehicle cost per kilometre", "$/km"),
+    _cost("TRPD", "vehicle rental per day", "$/day"),
+    _positive("R", "vehicle rate of travel", "km/h", "speed", excel_name="RV"),
+    _nonnegative("DGT", "ground distance, office to project area", "km", "distance"),
+    _fraction("PPT", "fraction of stations needing painted targets"),
+    _fraction("PDT", "fraction of stations needing double targets"),
+    _nonnegative("TLM", "hours to locate one station (no effect in this model)", "h", "duration"),
+    _nonnegative("TSPT", "hours to set one painted target", "h", "duration"),
+    _nonnegative("TSLT", "hours to set one paneled target", "h", "duration"),
+    _fraction("PPLD", "fraction of panels lost per day while waiting for the flight"),
+    _nonnegative("DUF", "days from targets set until the flight", "days", "duration"),
+    _nonnegative("PUPT", "hours to pick up one panel", "h", "duration"),
+    _cost("CPT", "one painted target"),
+    _cost("CLT", "one paneled target"),
+    _cost("DCTC", "daily targeting crew cost", "$/day"),
+    _cost("PR", "planning cost per day", "$/day"),
+    _nonnegative(
+        "TSM", "hours to set one monument with accessories (0 = no monumentation)", "h", "duration"
+    ),
+    _cost("CCD", "daily monumentation crew cost", "$/day"),
+    _cost("SMEC", "daily monumentation support equipment cost", "$/day"),
+    _cost("CMM", "materials for one monument with accessories"),
+    _cost("CPOP", "daily photogrammetric office person cost", "$/day"),
+    _positive("ROP", "image pointings per office-person day", "pointings/day", "rate"),
+    _positive("RPP", "points plotted on maps per hour", "points/h", "rate"),
+    _nonnegative(
+        "PFAF",
+        "final adjustment factor: adjustment and data-handling time / measurement time",
+        "ratio",
+        "ratio",
+    ),
+)
+
+INPUT_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in INPUTS)
+_BY_SYMBOL = {spec.symbol: spec for spec in INPUTS}
+
+
+def input_spec(symbol: str) -> InputSpec:
+    """The catalogue entry for ``symbol``; ``KeyError`` for a symbol the model does not have."""
+    return _BY_SYMBOL[symbol]
+
+
+@dataclass(frozen=True)
+class OutputSpec:
+    """One intermediate or total of the model: acronym, the paper's equation number, meaning."""
+
+    symbol: str
+    equation: str
+    meaning: str
+    unit: str
+    excel_name: str = ""
+
+    def __post_init__(self) -> None:
+        if not self.excel_name:
+            object.__setattr__(self, "excel_name", self.symbol)
+
+
+OUTPUTS: tuple[OutputSpec, ...] = (
+    OutputSpec("H", "3", "flying height", "m"),
+    OutputSpec("G", "", "ground side of one photo", "m"),
+    OutputSpec("S", "1", "photo scale", "ratio"),
+    OutputSpec("EE", "2", "expected error between adjacent points", "m"),
+    OutputSpec("NPPC", "4", "photos of primary coverage", "photos"),
+    OutputSpec("TPHC", "5", "photographic materials cost", "$"),
+    OutputSpec("CFT", "6", "flight cost", "$"),
+    OutputSpec("TCHP", "7", "vehicle cost per kilometre, fuel included", "$/km"),
+    OutputSpec("NS", "", "stations to target (existing + new)", "points"),
+    OutputSpec("PPS", "8", "painted targets per station", "targets"),
+    OutputSpec("PDS", "9", "paneled targets per station", "targets"),
+    OutputSpec("TCD", "10", "targeting crew shifts", "shifts"),
+    OutputSpec("TTD", "11", "targeting travel distance", "km"),
+    OutputSpec("TD", "12", "targeting days", "days"),
+    OutputSpec("NCREW", "13", "crews to maintain targets until the flight", "crews"),
+    OutputSpec("TTCD", "14", "target-maintenance travel distance", "km"),
+    OutputSpec("TPUD", "15", "target pick-up days", "days"),
+    OutputSpec("TPTTC", "16", "targeting transportation cost", "$"),
+    OutputSpec("TPTEC", "17", "targeting equipment (target) cost", "$"),
+    OutputSpec("TPTLC", "18", "targeting labour cost", "$"),
+    OutputSpec("PPLC", "19", "planning labour cost", "$"),
+    OutputSpec("MD", "23", "monumentation days", "days"),
+    OutputSpec("N", "21", "stations monumented per day", "stations/day", excel_name="N_MD"),
+    OutputSpec("TMDT", "24", "monumentation travel distance", "km"),
+    OutputSpec("PMLC", "25", "monumentation labour cost", "$"),
+    OutputSpec("PMEC", "26", "monumentation equipment and materials cost", "$"),
+    OutputSpec("PMTC", "27", "monumentation transportation cost", "$"),
+    OutputSpec("PMRAC", "28", "measurement, reduction and adjustment cost", "$"),
+    OutputSpec("TPTC", "", "total transportation cost", "$"),
+    OutputSpec("TPLC", "", "total labour cost", "$"),
+    OutputSpec("TPEC", "", "total equipment cost", "$"),
+    OutputSpec("TPCOST", "", "total project cost", "$"),
+)
+
+OUTPUT_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in OUTPUTS)
+
+#: The three cost components and the output that totals each.
+COMPONENTS: dict[str, str] = {
+    "transportation": "TPTC",
+    "labour": "TPLC",
+    "equipment": "TPEC",
+}
+
+#: Each task's cost outputs by component (the terms of TPTC, TPLC and TPEC, grouped by task).
+TASKS: dict[str, dict[str, str]] = {
+    "photography and flight": {"transportation": "CFT", "equipment": "TPHC"},
+    "targeting": {"transportation": "TPTTC", "labour": "TPTLC", "equipment": "TPTEC"},
+    "planning": {"labour": "PPLC"},
+    "monumentation": {"transportation": "PMTC", "labour": "PMLC", "equipment": "PMEC"},
+    "measurement, reduction and adjustment": {"labour": "PMRAC"},
+}

@@ -1,0 +1,97 @@
+"""The package's exceptions: one base class, each paired with the matching builtin.
+
+Errors carry their data in fields and build their message from them, so a caller can show the
+message as it is or act on the fields (the CLI prints the message; a test checks the fields).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["InputError", "PhotocostError", "Problem", "SamplingError", "ScenarioFileError"]
+
+
+class PhotocostError(Exception):
+    """Base class of every error photocost raises on purpose."""
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One thing wrong with one input: which input, the value found, and the rule it breaks."""
+
+    input: str
+    value: object
+    rule: str
+
+    @property
+    def message(self) -> str:
+        return f"{self.input} = {_show(self.value)}: {self.rule}"
+
+    def __str__(self) -> str:
+        return self.message
+
+
+def _show(value: object) -> str:
+    if value is None:
+        return "(missing)"
+    if isinstance(value, str):
+        return repr(value)
+    if isinstance(value, float):
+        return f"{value:g}"
+    return str(value)
+
+
+class InputError(PhotocostError, ValueError):
+    """Inputs refused: every problem found, not only the first."""
+
+    def __init__(self, problems: list[Problem] | tuple[Problem, ...], origin: str = "") -> None:
+        self.problems = tuple(problems)
+        self.origin = origin
+        super().__init__(self.message)
+
+    @property
+    def message(self) -> str:
+        where = f" in {self.origin}" if self.origin else ""
+        count = len(self.problems)
+        head = f"{count} problem{'s' if count != 1 else ''} with the inputs{where}:"
+        return "\n".join([head, *(f"  - {p.message}" for p in self.problems)])
+
+    def __str__(self) -> str:
+        return self.message
+
+
+class ScenarioFileError(PhotocostError, OSError):
+    """A scenario file that cannot be read or parsed at all."""
+
+    def __init__(self, path: str, reason: str) -> None:
+        self.path = path
+        self.reason = reason
+        super().__init__(self.message)
+
+    @property
+    def message(self) -> str:
+        return f"cannot read scenario {self.path}: {self.reason}"
+
+    def __str__(self) -> str:
+        return self.message
+
+
+class SamplingError(PhotocostError, ValueError):
+    """An input whose normal puts too little probability inside its valid range to sample."""
+
+    def __init__(self, symbol: str, value: float, sigma: float, rule: str) -> None:
+        self.symbol = symbol
+        self.value = value
+        self.sigma = sigma
+        self.rule = rule
+        super().__init__(self.message)
+
+    @property
+    def message(self) -> str:
+        return (
+            f"{self.symbol} = {self.value:g} ± {self.sigma:g}: too little of that normal lies "
+            f"in the input's valid range ({self.rule}) for Monte Carlo to sample it"
+        )
+
+    def __str__(self) -> str:
+        return self.message

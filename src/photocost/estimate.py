@@ -1,0 +1,94 @@
+"""An estimate: a scenario run through the model, the error routine and the validity checks.
+
+This is the "results" step of scenario → inputs → model → results → (workbook | report | bid);
+everything downstream reads an :class:`Estimate` rather than calling the model itself.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from .catalogue import COMPONENTS, INPUT_SYMBOLS, OUTPUT_SYMBOLS, TASKS
+from .checks import ValidityWarning, limit_warnings
+from .model import evaluate
+from .montecarlo import MonteCarloResult, monte_carlo
+from .scenario import Scenario
+from .uncertainty import DEFAULT_DELTA, ErrorBudget, model_error_budget
+
+__all__ = ["Estimate", "run_estimate"]
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """Everything the model says about one scenario."""
+
+    scenario: Scenario
+    outputs: dict[str, float]
+    budget: ErrorBudget
+    warnings: tuple[ValidityWarning, ...]
+    monte_carlo: MonteCarloResult | None = None
+
+    @property
+    def total(self) -> float:
+        return self.outputs["TPCOST"]
+
+    @property
+    def sigma(self) -> float:
+        return self.budget.sigma
+
+    def warning_texts(self) -> list[str]:
+        """Every warning as a sentence: the validity limits, then the Monte Carlo comparison."""
+        texts = [w.message for w in self.warnings]
+        if self.monte_carlo is not None:
+            mc_warning = self.monte_carlo.sigma_warning(self.sigma)
+            if mc_warning:
+                texts.append(mc_warning)
+        return texts
+
+    def task_costs(self) -> dict[str, dict[str, float]]:
+        """Each task's cost by component (transportation, labour, equipment), zero-filled."""
+        return {
+            task: {c: self.outputs[parts[c]] if c in parts else 0.0 for c in COMPONENTS}
+            for task, parts in TASKS.items()
+        }
+
+    def to_json(self) -> dict[str, Any]:
+        """The ``--json`` object: outputs, sigma, contributions, warnings (and monte_carlo)."""
+        data: dict[str, Any] = {
+            "outputs": {k: _json_number(self.outputs[k]) for k in OUTPUT_SYMBOLS},
+            "sigma": _json_number(self.sigma),
+            "contributions": {s: _json_number(self.budget.shares[s]) for s in INPUT_SYMBOLS},
+            "warnings": self.warning_texts(),
+        }
+        if self.monte_carlo is not None:
+            data["monte_carlo"] = {
+                k: _json_number(v) for k, v in self.monte_carlo.summary().items()
+            }
+        return data
+
+
+def _json_number(value: float) -> float | None:
+    """A JSON-safe number: undefined values (NaN, infinities) become ``null``."""
+    value = float(value)
+    return value if math.isfinite(value) else None
+
+
+def run_estimate(
+    scenario: Scenario,
+    delta: float = DEFAULT_DELTA,
+    mc_samples: int | None = None,
+    seed: int | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> Estimate:
+    """Run a validated scenario through the model, the error routine and the checks."""
+    values, sigmas = scenario.values(), scenario.sigmas()
+    outputs = {k: float(v) for k, v in evaluate(values).items()}
+    budget = model_error_budget(values, sigmas, "TPCOST", delta)
+    warnings = tuple(limit_warnings(values, outputs))
+    mc = None
+    if mc_samples:
+        mc = monte_carlo(values, sigmas, mc_samples, seed, "TPCOST", progress)
+    return Estimate(scenario, outputs, budget, warnings, mc)

@@ -1,0 +1,108 @@
+"""The Crossfield (1985) cost model: equations 1-28 and the totals.
+
+This is the reference encoding of ``shared/spec/crossfield-1985.md`` §3 with the reading of §4.
+Each line is one equation of the paper, named by the paper's acronym, so the code can be read
+side by side with the spec. Units live in :mod:`photocost.catalogue`, not here.
+
+The function works element-wise on plain floats and on numpy arrays alike (Monte Carlo evaluates
+a million samples in one call), and on ``uncertainties`` numbers, which is how the test suite
+cross-checks the numerical error routine. Square roots are written ``** 0.5`` for that reason.
+The model does not validate its inputs: :mod:`photocost.scenario` does that before calling it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+__all__ = ["evaluate"]
+
+
+def _where(condition: Any, if_true: Any, if_false: Any) -> Any:
+    """``if_true`` where ``condition`` holds, else ``if_false``; scalars and arrays alike."""
+    if isinstance(condition, np.ndarray):
+        return np.where(condition, if_true, if_false)
+    return if_true if condition else if_false
+
+
+def _monument_days(NSJ: Any, TSM: Any, SD: Any, R: Any, DGT: Any) -> Any:
+    """Equation [23]; TSM = 0 means no monumentation, so MD = 0 (spec §4)."""
+    travel = SD / (1000 * R)
+    day = 8 - 2 * DGT / R + travel  # what is left of the 8-hour day; must be positive (spec §6)
+    if isinstance(TSM, np.ndarray) or isinstance(day, np.ndarray):
+        return np.where(TSM == 0, 0.0, NSJ * (TSM + travel) / day)
+    if TSM == 0:
+        return 0.0
+    return NSJ * (TSM + travel) / day if day != 0 else float("inf")
+
+
+def _stations_per_day(NSJ: Any, MD: Any) -> Any:
+    """Equation [21]; undefined (NaN) without monumentation (MD = 0)."""
+    if isinstance(MD, np.ndarray):
+        return np.where(MD == 0, np.nan, NSJ / np.where(MD == 0, 1.0, MD))
+    return float("nan") if MD == 0 else NSJ / MD
+
+
+def evaluate(x: Mapping[str, Any]) -> dict[str, Any]:
+    """Evaluate every equation for the 37 inputs in ``x`` (keyed by the paper's symbols).
+
+    Returns every intermediate and the total, keyed by acronym, in the paper's order.
+    """
+    A, AE, SD, NSI, NSJ = x["A"], x["AE"], x["SD"], x["NSI"], x["NSJ"]
+    CCP, CBWN, NPM, CAH, RA, DAC = x["CCP"], x["CBWN"], x["NPM"], x["CAH"], x["RA"], x["DAC"]
+    FCPG, TMPG, CPKM, TRPD, R, DGT = x["FCPG"], x["TMPG"], x["CPKM"], x["TRPD"], x["R"], x["DGT"]
+    PPT, PDT, TLM, TSPT, TSLT = x["PPT"], x["PDT"], x["TLM"], x["TSPT"], x["TSLT"]
+    PPLD, DUF, PUPT, CPT, CLT, DCTC = x["PPLD"], x["DUF"], x["PUPT"], x["CPT"], x["CLT"], x["DCTC"]
+    PR, TSM, CCD, SMEC, CMM = x["PR"], x["TSM"], x["CCD"], x["SMEC"], x["CMM"]
+    CPOP, ROP, RPP, PFAF = x["CPOP"], x["ROP"], x["RPP"], x["PFAF"]
+
+    # fmt: off
+    with np.errstate(divide="ignore", invalid="ignore"):
+        H = 75000 * SD * AE  # [3]
+        G = 1.5 * H
+        S = 0.150 / H  # [1]
+        EE = AE * SD  # [2]
+        NPPC = (3 * A**0.5 / G + 1) ** 2  # [4]
+        TPHC = 1.24 * NPPC * NPM * CCP + 1.5 * NPPC * CBWN  # [5]
+        CFT = CAH / (RA * 1000) * (8.03 * A / G + 18.8 * A**0.5 + 478300 * AE * SD + 2 * DAC)  # [6]
+        TCHP = 0.621 * FCPG / TMPG + CPKM  # [7]
+        NS = NSI + NSJ
+        PPS = PPT * (PDT + 1)  # [8]
+        PDS = PDT * (1 - PPT) - PPT + 1  # [9]
+        TCD = DGT / (4 * R) + (NS / 8) * (TLM * S / (1000 * SD) + TSPT * PPS + TSLT * PDS)  # [10]
+        TTD = 2 * DGT * TCD + NS * SD / 1000  # [11]
+        TD = TCD * (1 + 0.25 * DGT / R)  # [12]
+        NCREW = (NS / 8) * (PPLD * TSLT * PDS + 0.001 * SD / R)  # [13]
+        TTCD = DUF * (0.001 * NS * SD + 2 * NCREW * DGT)  # [14]
+        TPUD = 0.25 * DGT / R + 0.125 * NS * (0.001 * (SD / R + PUPT * PDS))  # [15]
+        TPTTC = TRPD * (TD + NCREW * DUF + TPUD) + TCHP * (TTD + TTCD + 2 * DGT + 0.001 * NS * SD)  # [16]
+        TPTEC = (1 + DUF * PPLD) * (NS * CLT * PDS) + CPT * NS * PPS  # [17]
+        TPTLC = DCTC * (TD + NCREW * DUF + TPUD)  # [18]
+        PPLC = PR * (TD + NCREW * DUF + TPUD)  # [19]
+        MD = _monument_days(NSJ, TSM, SD, R, DGT)  # [23]
+        N = _stations_per_day(NSJ, MD)  # [21]
+        TMDT = _where(MD == 0, 0.0, 2 * MD * DGT + 0.001 * SD * (NSJ - MD))  # [24], Table 1 form
+        PMLC = CCD * MD  # [25]
+        PMEC = SMEC * MD + CMM * NSJ  # [26]
+        PMTC = TRPD * MD + TMDT * TCHP  # [27]
+        PMRAC = CPOP * (PFAF + 1) * (
+            30 * NPPC / ROP
+            + (1.5 * NPPC + NS * (1 + PDT)) / (8 * RPP)
+            + 52.5 * NPPC * G**2 * NS * (1 + PDT) / (A * ROP)
+        )  # [28]
+        TPTC = CFT + PMTC + TPTTC  # transportation
+        TPLC = PMRAC + PPLC + PMLC + TPTLC  # labour
+        TPEC = TPHC + PMEC + TPTEC  # equipment
+        TPCOST = TPTC + TPLC + TPEC
+    # fmt: on
+
+    return {
+        "H": H, "G": G, "S": S, "EE": EE, "NPPC": NPPC, "TPHC": TPHC, "CFT": CFT,
+        "TCHP": TCHP, "NS": NS, "PPS": PPS, "PDS": PDS, "TCD": TCD, "TTD": TTD, "TD": TD,
+        "NCREW": NCREW, "TTCD": TTCD, "TPUD": TPUD, "TPTTC": TPTTC, "TPTEC": TPTEC,
+        "TPTLC": TPTLC, "PPLC": PPLC, "MD": MD, "N": N, "TMDT": TMDT, "PMLC": PMLC,
+        "PMEC": PMEC, "PMTC": PMTC, "PMRAC": PMRAC, "TPTC": TPTC, "TPLC": TPLC,
+        "TPEC": TPEC, "TPCOST": TPCOST,
+    }  # fmt: skip

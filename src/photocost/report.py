@@ -1,0 +1,84 @@
+"""The estimate as text for a person: cost breakdown, total ± sigma, contributions, warnings."""
+
+from __future__ import annotations
+
+from .catalogue import COMPONENTS, input_spec
+from .checks import NO_EFFECT_NOTE
+from .estimate import Estimate
+from .fmt import money, number, percent
+
+__all__ = ["estimate_text"]
+
+_TASK_WIDTH = 38
+_COLUMN = 15
+
+
+def _row(label: str, cells: list[str]) -> str:
+    return f"  {label:<{_TASK_WIDTH}}" + "".join(f"{c:>{_COLUMN}}" for c in cells)
+
+
+def estimate_text(est: Estimate) -> str:
+    """The full human-readable report of ``photocost estimate``."""
+    project = est.scenario.project
+    total, sigma = est.total, est.sigma
+    lines: list[str] = [f"photocost estimate: {project.name}"]
+    meta = [f"client {project.client}" if project.client else ""]
+    if project.cost_year:
+        meta.append(f"{project.cost_year} dollars")
+    if est.scenario.origin:
+        meta.append(f"scenario {est.scenario.origin}")
+    if any(meta):
+        lines.append("  " + " · ".join(m for m in meta if m))
+    lines += [
+        "",
+        f"Total project cost (TPCOST): {money(total)} ± {money(sigma)} (1 sigma)",
+        f"  likely range {money(total - sigma)} to {money(total + sigma)}"
+        f" ({percent(100 * sigma / total) if total else '–'} relative)",
+        "",
+        "Cost by task",
+        _row("", [c for c in COMPONENTS] + ["total", "share"]),
+    ]
+    for task, parts in est.task_costs().items():
+        task_total = sum(parts.values())
+        cells = [money(v) if v else "–" for v in parts.values()]
+        lines.append(_row(task, [*cells, money(task_total), percent(100 * task_total / total)]))
+    components = [est.outputs[o] for o in COMPONENTS.values()]
+    lines.append(_row("total", [*map(money, components), money(total), percent(100.0)]))
+    lines.append(_row("share", [*(percent(100 * v / total) for v in components), "", ""]))
+
+    lines += ["", "Contributions to the uncertainty of TPCOST, largest first"]
+    header = f"  {'input':<7}{'value ± sigma':>30}  {'unit':<15}{'∂TPCOST/∂x':>14}{'share':>10}"
+    lines.append(header)
+    for c in est.budget.ranked():
+        spec = input_spec(c.symbol)
+        value = est.scenario.inputs[c.symbol].value
+        shown = f"{number(value)} ± {number(c.sigma)}"
+        lines.append(
+            f"  {c.symbol:<7}{shown:>30}  {spec.unit:<15}{number(c.partial, 4):>14}"
+            f"{percent(c.share, 2):>10}"
+        )
+
+    mc = est.monte_carlo
+    if mc is not None:
+        summary = mc.summary()
+        lines += [
+            "",
+            f"Monte Carlo, {mc.n:,} samples" + (f", seed {mc.seed}" if mc.seed is not None else ""),
+            f"  mean {money(summary['mean'])}, sd {money(summary['sd'])}; "
+            + ", ".join(f"P{p} {money(v)}" for p, v in mc.percentiles.items()),
+        ]
+        if mc.samples_affected:
+            which = ", ".join(f"{k} {v:,}" for k, v in sorted(mc.truncated.items()))
+            share = percent(100 * mc.samples_affected / mc.n, 2)
+            lines.append(
+                f"  {mc.samples_affected:,} samples ({share}) had an input redrawn into its "
+                f"valid range ({which})"
+            )
+        else:
+            lines.append("  no sample needed an input redrawn into its valid range")
+
+    warnings = est.warning_texts()
+    lines += ["", "Warnings" if warnings else "Warnings: none"]
+    lines += [f"  ! {w}" for w in warnings]
+    lines += ["", f"Note: {NO_EFFECT_NOTE}"]
+    return "\n".join(lines)

@@ -1,0 +1,302 @@
+"""Scenario files: one project's metadata and its 37 inputs as value ± 1-sigma.
+
+A scenario is TOML in the shape of ``templates/ada_county_1978.toml``::
+
+    [project]
+    name = "..."
+    client = "..."
+    cost_year = 1978
+    notes = "..."
+
+    [inputs]
+    AE = { value = 0.000031, sigma = 0.000005, source = "R" }   # source and note optional
+
+Loading validates everything at once and refuses the scenario with one message per problem
+(:class:`~photocost.errors.InputError`); a file that is not TOML at all is a
+:class:`~photocost.errors.ScenarioFileError`.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import sys
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from .catalogue import INPUT_SYMBOLS, input_spec
+from .errors import InputError, Problem, ScenarioFileError
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - exercised on Python 3.10 only
+    import tomli as tomllib
+
+__all__ = [
+    "DEFAULT_SCENARIO",
+    "InputValue",
+    "Project",
+    "Scenario",
+    "default_scenario",
+    "load_scenario",
+    "parse_scenario",
+    "scenario_from_mapping",
+    "template_path",
+    "validate_inputs",
+]
+
+#: The embedded default scenario (the paper's first calibration project).
+DEFAULT_SCENARIO = "ada_county_1978.toml"
+
+#: Largest scenario file read, in bytes: a scenario is a few kilobytes.
+MAX_SCENARIO_BYTES = 1_000_000
+
+_SOURCES = ("R", "E")
+_INPUT_KEYS = ("value", "sigma", "source", "note")
+
+
+@dataclass(frozen=True)
+class InputValue:
+    """One input: its value, its 1-sigma uncertainty, and where the number comes from."""
+
+    value: float
+    sigma: float
+    source: str | None = None
+    note: str | None = None
+
+
+@dataclass(frozen=True)
+class Project:
+    """What the estimate is for. ``extra`` keeps any further keys of ``[project]``."""
+
+    name: str = "Unnamed project"
+    client: str = ""
+    cost_year: int | None = None
+    notes: str = ""
+    extra: Mapping[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated project: metadata plus all 37 inputs."""
+
+    project: Project
+    inputs: Mapping[str, InputValue]
+    origin: str = ""
+
+    def values(self) -> dict[str, float]:
+        """The input values by symbol, in catalogue order."""
+        return {s: self.inputs[s].value for s in INPUT_SYMBOLS}
+
+    def sigmas(self) -> dict[str, float]:
+        """The 1-sigma uncertainties by symbol, in catalogue order."""
+        return {s: self.inputs[s].sigma for s in INPUT_SYMBOLS}
+
+
+def template_path(name: str) -> Path:
+    """Path of a shipped scenario template (``ada_county_1978.toml``, ``brown_1976.toml``, ...).
+
+    Installed packages carry the templates inside the package; a source checkout (an editable
+    install) reads them from the repository's ``templates/`` folder.
+    """
+    packaged = resources.files("photocost") / "templates" / name
+    if packaged.is_file():
+        return Path(str(packaged))
+    checkout = Path(__file__).resolve().parents[2] / "templates" / name
+    if checkout.is_file():
+        return checkout
+    raise ScenarioFileError(name, "no such template shipped with photocost")
+
+
+def default_scenario() -> Scenario:
+    """The embedded default scenario: Ada County, Idaho (NOS, 1978)."""
+    return load_scenario(template_path(DEFAULT_SCENARIO))
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read, parse and validate a scenario file."""
+    path = Path(path)
+    try:
+        size = path.stat().st_size
+        if size > MAX_SCENARIO_BYTES:
+            raise ScenarioFileError(str(path), f"{size:,} bytes is more than a scenario can be")
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise ScenarioFileError(str(path), f"not UTF-8 text ({exc.reason})") from exc
+    except OSError as exc:
+        if isinstance(exc, ScenarioFileError):
+            raise
+        raise ScenarioFileError(str(path), exc.strerror or str(exc)) from exc
+    return parse_scenario(text, origin=str(path))
+
+
+def parse_scenario(text: str, origin: str = "<scenario>") -> Scenario:
+    """Parse and validate scenario TOML given as text."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioFileError(origin, f"not valid TOML: {exc}") from exc
+    return scenario_from_mapping(data, origin)
+
+
+def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -> Scenario:
+    """Build a scenario from parsed TOML (or any mapping of the same shape), validating all."""
+    problems: list[Problem] = []
+    project = _read_project(data.get("project", {}), problems)
+    raw_inputs = data.get("inputs")
+    if not isinstance(raw_inputs, Mapping):
+        problems.append(Problem("[inputs]", raw_inputs, "the scenario needs an [inputs] table"))
+        raise InputError(problems, origin)
+
+    inputs: dict[str, InputValue] = {}
+    for symbol, entry in raw_inputs.items():
+        if symbol not in INPUT_SYMBOLS:
+            problems.append(Problem(symbol, _brief(entry), _unknown_rule(symbol)))
+            continue
+        parsed = _read_input(symbol, entry, problems)
+        if parsed is not None:
+            inputs[symbol] = parsed
+    for symbol in INPUT_SYMBOLS:
+        if symbol not in raw_inputs:
+            spec = input_spec(symbol)
+            problems.append(Problem(symbol, None, f"missing: give {spec.meaning} in {spec.unit}"))
+    if problems:
+        raise InputError(problems, origin)
+    return Scenario(project, inputs, origin)
+
+
+def validate_inputs(
+    values: Mapping[str, Any], sigmas: Mapping[str, Any] | None = None
+) -> list[Problem]:
+    """Every problem with a set of input values (and sigmas): missing, unknown, out of range."""
+    problems: list[Problem] = []
+    for symbol in values:
+        if symbol not in INPUT_SYMBOLS:
+            problems.append(Problem(symbol, values[symbol], _unknown_rule(symbol)))
+    for symbol in INPUT_SYMBOLS:
+        if symbol not in values:
+            problems.append(Problem(symbol, None, "missing"))
+            continue
+        _check_value(symbol, values[symbol], problems)
+        if sigmas is not None:
+            _check_sigma(symbol, sigmas.get(symbol), problems)
+    return problems
+
+
+def _read_project(raw: Any, problems: list[Problem]) -> Project:
+    if not isinstance(raw, Mapping):
+        problems.append(Problem("[project]", _brief(raw), "must be a table of name, client, ..."))
+        return Project()
+    known = {"name", "client", "cost_year", "notes"}
+    texts = {}
+    for key in ("name", "client", "notes"):
+        value = raw.get(key, "")
+        if not isinstance(value, str):
+            problems.append(Problem(f"project.{key}", value, "must be text"))
+            value = ""
+        texts[key] = value
+    year = raw.get("cost_year")
+    if year is not None and (isinstance(year, bool) or not isinstance(year, int)):
+        problems.append(Problem("project.cost_year", year, "must be a whole year such as 1978"))
+        year = None
+    return Project(
+        name=texts["name"] or Project.name,
+        client=texts["client"],
+        cost_year=year,
+        notes=texts["notes"],
+        extra={k: v for k, v in raw.items() if k not in known},
+    )
+
+
+def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue | None:
+    if not isinstance(entry, Mapping):
+        problems.append(
+            Problem(symbol, _brief(entry), "must be a table { value = ..., sigma = ... }")
+        )
+        return None
+    for key in entry:
+        if key not in _INPUT_KEYS:
+            problems.append(
+                Problem(
+                    f"{symbol}.{key}",
+                    _brief(entry[key]),
+                    "unknown key: use value, sigma, source or note",
+                )
+            )
+    start = len(problems)
+    value = _check_value(symbol, entry.get("value"), problems)
+    sigma = _check_sigma(symbol, entry.get("sigma"), problems)
+    source = entry.get("source")
+    if source is not None and source not in _SOURCES:
+        problems.append(
+            Problem(
+                f"{symbol}.source", source, 'must be "R" (reference) or "E" (educated estimate)'
+            )
+        )
+    note = entry.get("note")
+    if note is not None and not isinstance(note, str):
+        problems.append(Problem(f"{symbol}.note", note, "must be text"))
+    if len(problems) > start or value is None or sigma is None:
+        return None
+    return InputValue(value, sigma, source, note)
+
+
+def _check_value(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
+    spec = input_spec(symbol)
+    value = _number(raw)
+    if value is None:
+        what = "missing" if raw is None else "not a number"
+        problems.append(
+            Problem(symbol, _brief(raw), f"{what}: {spec.meaning} in {spec.unit}, {spec.rule}")
+        )
+        return None
+    if math.isnan(value):
+        problems.append(
+            Problem(symbol, value, f"to be filled in: {spec.meaning} in {spec.unit}, {spec.rule}")
+        )
+        return None
+    if not spec.admits(value):
+        problems.append(Problem(symbol, value, f"{spec.rule} ({spec.meaning}, {spec.unit})"))
+        return None
+    return value
+
+
+def _check_sigma(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
+    sigma = _number(raw)
+    if sigma is None:
+        what = "missing" if raw is None else "not a number"
+        problems.append(
+            Problem(
+                f"{symbol}.sigma",
+                _brief(raw),
+                f"{what}: the 1-sigma uncertainty, in the input's unit, ≥ 0 (0 = known exactly)",
+            )
+        )
+        return None
+    if not math.isfinite(sigma) or sigma < 0:
+        problems.append(Problem(f"{symbol}.sigma", sigma, "must be a finite number ≥ 0"))
+        return None
+    return sigma
+
+
+def _number(raw: Any) -> float | None:
+    """A float from an int or float (bools are not numbers here), else ``None``."""
+    if isinstance(raw, bool) or not isinstance(raw, (int, float)):
+        return None
+    return float(raw)
+
+
+def _unknown_rule(symbol: str) -> str:
+    close = difflib.get_close_matches(symbol.upper(), INPUT_SYMBOLS, n=1)
+    hint = f" (did you mean {close[0]}?)" if close else ""
+    return f"not an input of the model{hint}"
+
+
+def _brief(raw: Any) -> Any:
+    """What to show of a wrong entry: tables shortened, everything else as it is."""
+    if isinstance(raw, Mapping):
+        return "{...}"
+    return raw

@@ -1,0 +1,104 @@
+"""The paper's error routine (its ERRORS program): first-order propagation by numerical partials.
+
+For each input x with 1-sigma s the function is re-evaluated with x stepped by ``delta * x``; the
+forward difference is the partial, ``(partial * s)**2`` the input's term, the square root of the
+sum of terms the output's sigma, and each term over the sum the input's share of the variance
+(the paper's "% contribution to total error"). The routine is generic over any function of
+named inputs, so it serves the cost model, any of its intermediates and the paper's worked
+example alike.
+
+Inputs equal to zero have no relative step (the paper could not perturb them). Here they are
+stepped by ``delta`` itself, in the input's own unit: a forward difference with an absolute step.
+With a zero sigma, as in both calibration projects, such an input contributes nothing whatever
+its partial. Where the model is discontinuous at zero (TSM = 0 switches monumentation off) that
+partial measures the jump, and a sigma on a zero TSM is better studied with Monte Carlo.
+When every term is zero, every share is zero (not 0/0).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+
+from .model import evaluate
+
+__all__ = ["DEFAULT_DELTA", "Contribution", "ErrorBudget", "error_budget", "model_error_budget"]
+
+#: The paper's relative step.
+DEFAULT_DELTA = 1e-5
+
+
+@dataclass(frozen=True)
+class Contribution:
+    """One input's part in an output's uncertainty."""
+
+    symbol: str
+    partial: float
+    sigma: float
+    term: float
+    share: float  # percent of the output's variance
+
+
+@dataclass(frozen=True)
+class ErrorBudget:
+    """An output's value, its 1-sigma, and every input's contribution, in input order."""
+
+    value: float
+    sigma: float
+    delta: float
+    contributions: tuple[Contribution, ...]
+
+    @property
+    def partials(self) -> dict[str, float]:
+        return {c.symbol: c.partial for c in self.contributions}
+
+    @property
+    def shares(self) -> dict[str, float]:
+        """Percent of the variance by input symbol."""
+        return {c.symbol: c.share for c in self.contributions}
+
+    def ranked(self) -> list[Contribution]:
+        """Contributions sorted by share, largest first (ties keep input order)."""
+        return sorted(self.contributions, key=lambda c: -c.share)
+
+
+def step_for(value: float, delta: float) -> float:
+    """The perturbation of one input: relative ``delta * value``, or ``delta`` at zero."""
+    return delta * value if value != 0 else delta
+
+
+def error_budget(
+    func: Callable[[Mapping[str, float]], float],
+    values: Mapping[str, float],
+    sigmas: Mapping[str, float],
+    delta: float = DEFAULT_DELTA,
+) -> ErrorBudget:
+    """Propagate ``sigmas`` through ``func`` at ``values`` by the paper's routine."""
+    if not delta > 0:
+        raise ValueError(f"delta = {delta!r}: the relative step must be > 0")
+    base = dict(values)
+    f0 = float(func(base))
+    partials: list[tuple[str, float]] = []
+    for symbol, x in base.items():
+        h = step_for(x, delta)
+        stepped = dict(base)
+        stepped[symbol] = x + h
+        partials.append((symbol, (float(func(stepped)) - f0) / h))
+    terms = [(partial * sigmas[symbol]) ** 2 for symbol, partial in partials]
+    total = math.fsum(terms)
+    contributions = tuple(
+        Contribution(symbol, partial, sigmas[symbol], term, 100 * term / total if total else 0.0)
+        for (symbol, partial), term in zip(partials, terms, strict=True)
+    )
+    return ErrorBudget(f0, math.sqrt(total), delta, contributions)
+
+
+def model_error_budget(
+    values: Mapping[str, float],
+    sigmas: Mapping[str, float],
+    output: str = "TPCOST",
+    delta: float = DEFAULT_DELTA,
+) -> ErrorBudget:
+    """The error budget of one model output (TPCOST by default, or any intermediate)."""
+    return error_budget(lambda x: evaluate(x)[output], values, sigmas, delta)

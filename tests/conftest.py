@@ -1,0 +1,40 @@
+"""Shared fixtures: the calibration scenarios and random valid input vectors."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from photocost.catalogue import INPUTS
+from photocost.scenario import Scenario, load_scenario, template_path
+
+
+@pytest.fixture(scope="session")
+def ada() -> Scenario:
+    return load_scenario(template_path("ada_county_1978.toml"))
+
+
+@pytest.fixture(scope="session")
+def brown() -> Scenario:
+    return load_scenario(template_path("brown_1976.toml"))
+
+
+def random_inputs(rng: np.random.Generator, base: dict[str, float]) -> dict[str, float]:
+    """A valid input vector near ``base``: each input scaled by a factor in [0.5, 1.5].
+
+    Fractions stay in 0-1, zero inputs stay zero half the time (so both the monumentation and
+    the no-monumentation branches are drawn), and the 8-hour day stays positive.
+    """
+    while True:
+        x = {}
+        for spec in INPUTS:
+            v = base[spec.symbol]
+            if v == 0:
+                v = rng.choice([0.0, rng.uniform(0.05, 1.0)])
+            else:
+                v *= rng.uniform(0.5, 1.5)
+            if spec.upper is not None:
+                v = min(v, spec.upper)
+            x[spec.symbol] = float(v)
+        if 8 - 2 * x["DGT"] / x["R"] > 1:
+            return x

@@ -1,0 +1,110 @@
+"""The ``photocost`` command line, as a user runs it."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+from click.testing import CliRunner
+
+from photocost.catalogue import INPUT_SYMBOLS, OUTPUT_SYMBOLS
+from photocost.cli import cli
+from photocost.scenario import template_path
+
+
+def run(*args: str):
+    return CliRunner().invoke(cli, list(args), catch_exceptions=False)
+
+
+def test_estimate_default_report():
+    result = run("estimate")
+    assert result.exit_code == 0
+    text = result.output
+    assert "Ada County, Idaho (NOS, 1978)" in text
+    assert "$127,754 ± $16,623" in text  # the spec's independent figure, formatted
+    for task in ("photography and flight", "targeting", "planning", "monumentation",
+                 "measurement, reduction and adjustment"):  # fmt: skip
+        assert task in text
+    for component in ("transportation", "labour", "equipment"):
+        assert component in text
+    assert "TLM" in text and "no effect" in text
+    assert "Warnings: none" in text
+    # the contribution table is sorted by share, largest first
+    table = text.split("largest first")[1].split("Warnings")[0]
+    shares = [float(line.split()[-2]) for line in table.splitlines()[2:] if line.strip()]
+    assert len(shares) == 37 and shares == sorted(shares, reverse=True)
+
+
+def test_estimate_json_shape():
+    result = run("estimate", "--json")
+    assert result.exit_code == 0
+    data = json.loads(result.output)
+    assert set(data) == {"outputs", "sigma", "contributions", "warnings"}
+    assert list(data["outputs"]) == list(OUTPUT_SYMBOLS)
+    assert data["outputs"]["N"] is None  # undefined without monumentation
+    assert round(data["outputs"]["TPCOST"]) == 127_754
+    assert round(data["sigma"]) == 16_623
+    assert list(data["contributions"]) == list(INPUT_SYMBOLS)
+    assert sum(data["contributions"].values()) == pytest.approx(100)
+    assert data["warnings"] == []
+
+
+def test_estimate_monte_carlo_is_reproducible():
+    a = json.loads(run("estimate", "--json", "--mc", "20000", "--seed", "4").output)
+    b = json.loads(run("estimate", "--json", "--mc", "20000", "--seed", "4").output)
+    assert set(a["monte_carlo"]) == {"mean", "sd", "p10", "p50", "p80", "p90"}
+    assert a["monte_carlo"] == b["monte_carlo"]
+    assert a["monte_carlo"]["p10"] < a["monte_carlo"]["p50"] < a["monte_carlo"]["p90"]
+
+
+def test_estimate_report_with_monte_carlo():
+    result = run("estimate", "--mc", "10000", "--seed", "1")
+    assert "Monte Carlo, 10,000 samples, seed 1" in result.output
+    assert "P80 $" in result.output
+
+
+def test_brown_by_path():
+    result = run("estimate", str(template_path("brown_1976.toml")), "--json")
+    assert round(json.loads(result.output)["outputs"]["TPCOST"]) == 403_633
+
+
+def test_refused_scenario_exits_2_naming_every_problem(tmp_path):
+    text = template_path("ada_county_1978.toml").read_text()
+    text = text.replace("RA = { value = 150", "RA = { value = 0")
+    text = text.replace("PPT = { value = 0.25", "PPT = { value = 1.5")
+    bad = tmp_path / "bad.toml"
+    bad.write_text(text)
+    result = run("estimate", str(bad))
+    assert result.exit_code == 2
+    assert "RA = 0: must be > 0" in result.output
+    assert "PPT = 1.5: must be between 0 and 1" in result.output
+    assert "Traceback" not in result.output
+
+
+def test_unreadable_scenario_exits_2(tmp_path):
+    result = run("estimate", str(tmp_path / "nothing.toml"))
+    assert result.exit_code == 2
+    assert "cannot read scenario" in result.output
+
+
+def test_warnings_are_shown(tmp_path):
+    text = template_path("ada_county_1978.toml").read_text()
+    text = text.replace("NSI = { value = 17", "NSI = { value = 2")
+    path = tmp_path / "few.toml"
+    path.write_text(text)
+    report = run("estimate", str(path))
+    assert report.exit_code == 0
+    assert "! too little existing control: NSI = 2" in report.output
+    data = json.loads(run("estimate", str(path), "--json").output)
+    assert len(data["warnings"]) == 1 and "NSI = 2" in data["warnings"][0]
+
+
+def test_console_script_runs():
+    # the installed entry point, as the README's first command uses it
+    done = subprocess.run(
+        [sys.executable, "-m", "photocost", "estimate", "--json"],
+        capture_output=True, text=True, check=True,
+    )  # fmt: skip
+    assert round(json.loads(done.stdout)["outputs"]["TPCOST"]) == 127_754

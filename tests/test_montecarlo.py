@@ -1,0 +1,105 @@
+"""Monte Carlo: reproducible, statistically right where the answer is known, truncating."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from photocost.errors import SamplingError
+from photocost.model import evaluate
+from photocost.montecarlo import monte_carlo, sample_inputs
+from photocost.uncertainty import model_error_budget
+
+# standard normal quantiles, from tables: P10 −1.28155, P80 0.84162, P90 1.28155
+Z = {10: -1.281552, 50: 0.0, 80: 0.841621, 90: 1.281552}
+
+
+def test_same_seed_same_result(ada):
+    a = monte_carlo(ada.values(), ada.sigmas(), 20_000, seed=5)
+    b = monte_carlo(ada.values(), ada.sigmas(), 20_000, seed=5)
+    c = monte_carlo(ada.values(), ada.sigmas(), 20_000, seed=6)
+    assert a.summary() == b.summary()
+    assert a.summary() != c.summary()
+
+
+def test_a_linear_case_has_the_normal_answer(ada):
+    # With only CPOP uncertain, TPCOST is linear in it (through PMRAC), so TPCOST is normal with
+    # sd = PMRAC/CPOP · σ_CPOP; percentiles are mean + z·sd.
+    x = ada.values()
+    sigmas = dict.fromkeys(x, 0.0)
+    sigmas["CPOP"] = 20.0
+    out = evaluate(x)
+    sd = out["PMRAC"] / 180 * 20
+    result = monte_carlo(x, sigmas, 200_000, seed=1)
+    tolerance = 4 * sd / np.sqrt(200_000)  # four standard errors
+    assert result.mean == pytest.approx(out["TPCOST"], abs=tolerance)
+    assert result.sd == pytest.approx(sd, rel=0.01)
+    for p, z in Z.items():
+        assert result.percentiles[p] == pytest.approx(out["TPCOST"] + z * sd, abs=2 * tolerance)
+    assert result.samples_affected == 0
+
+
+def test_ada_county_monte_carlo_near_linear_and_skewed(ada):
+    # PMRAC ∝ 1/ROP and NPPC ∝ 1/AE² are convex, so (Jensen) the mean lies above the cost at the
+    # mean inputs and the spread a little above the linear sigma
+    linear = model_error_budget(ada.values(), ada.sigmas())
+    result = monte_carlo(ada.values(), ada.sigmas(), 100_000, seed=3)
+    assert result.mean > linear.value
+    assert result.sd == pytest.approx(linear.sigma, rel=0.15)
+    assert (
+        result.percentiles[50] - result.percentiles[10]
+        < result.percentiles[90] - result.percentiles[50]
+    )
+    assert result.percentiles[10] < result.percentiles[50] < result.percentiles[80]
+    assert result.percentiles[80] < result.percentiles[90]
+
+
+def test_truncation_keeps_inputs_in_range_and_counts(ada):
+    x, s = ada.values(), ada.sigmas()
+    x["PPT"], s["PPT"] = 0.95, 0.1  # about 31 % of N(0.95, 0.1) lies above 1
+    x["CPT"], s["CPT"] = 1.0, 1.0  # about 16 % lies below 0
+    samples, redrawn, affected = sample_inputs(x, s, 50_000, np.random.default_rng(0))
+    assert samples["PPT"].max() <= 1 and samples["PPT"].min() >= 0
+    assert samples["CPT"].min() >= 0
+    assert redrawn["PPT"] / 50_000 == pytest.approx(0.3085, abs=0.01)
+    assert redrawn["CPT"] / 50_000 == pytest.approx(0.1587, abs=0.01)
+    # a sample is affected when either was redrawn: 1 − (1 − 0.3085)(1 − 0.1587)
+    assert affected.sum() / 50_000 == pytest.approx(1 - 0.6915 * 0.8413, abs=0.01)
+    result = monte_carlo(x, s, 50_000, seed=0)
+    assert result.samples_affected / 50_000 == pytest.approx(affected.sum() / 50_000, abs=0.01)
+    assert set(result.truncated) >= {"PPT", "CPT"}
+
+
+def test_strictly_positive_inputs_never_reach_zero(ada):
+    x, s = ada.values(), ada.sigmas()
+    s["RA"] = 150.0  # N(150, 150): half a sigma from zero
+    samples, redrawn, _ = sample_inputs(x, s, 20_000, np.random.default_rng(1))
+    assert samples["RA"].min() > 0
+    assert redrawn["RA"] > 0
+
+
+def test_a_strongly_nonlinear_case_warns(ada):
+    x, s = ada.values(), ada.sigmas()
+    s["AE"] = 0.000015  # H ∝ AE and NPPC ∝ 1/AE²: far from linear at ±50 %
+    linear = model_error_budget(x, s).sigma
+    result = monte_carlo(x, s, 50_000, seed=2)
+    assert result.sigma_warning(linear) is not None
+    assert "differs from the linear sigma" in result.sigma_warning(linear)
+
+
+def test_impossible_sampling_is_refused(ada):
+    x, s = ada.values(), ada.sigmas()
+    x["PPLD"], s["PPLD"] = 0.0, 1e6  # almost nothing of N(0, 10⁶) lies in 0–1
+    with pytest.raises(SamplingError, match="PPLD"):
+        monte_carlo(x, s, 1_000, seed=0)
+
+
+def test_progress_is_reported_in_chunks(ada):
+    seen = []
+    monte_carlo(ada.values(), ada.sigmas(), 600_000, seed=0, progress=seen.append)
+    assert sum(seen) == 600_000 and len(seen) > 1
+
+
+def test_undefined_output_counts(ada):
+    result = monte_carlo(ada.values(), ada.sigmas(), 1_000, seed=0, output="N")
+    assert result.undefined == 1_000  # N is undefined without monumentation

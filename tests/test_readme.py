@@ -1,0 +1,30 @@
+"""The README's generated parts are what the code produces now, and its commands are real."""
+
+from __future__ import annotations
+
+import importlib.util
+import re
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def load_updater():
+    path = ROOT / "scripts" / "update_readme.py"
+    spec = importlib.util.spec_from_file_location("update_readme", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_generated_blocks_are_fresh():
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert load_updater().render(readme) == readme, "run: python scripts/update_readme.py"
+
+
+def test_ci_runs_the_readme_test_command():
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    match = re.search(r"<!-- test-command -->\n```sh\n(.+?)\n```", readme)
+    assert match, "README lacks the marked test command"
+    ci = (ROOT / ".ci/run").read_text(encoding="utf-8")
+    assert match.group(1) in ci.splitlines()
