@@ -38,3 +38,15 @@ def random_inputs(rng: np.random.Generator, base: dict[str, float]) -> dict[str,
             x[spec.symbol] = float(v)
         if 8 - 2 * x["DGT"] / x["R"] > 1:
             return x
+
+
+@pytest.fixture(scope="session")
+def built(tmp_path_factory, ada, brown):
+    """The workbook built for each calibration scenario, once per session."""
+    from photocost.workbook import write_workbook
+
+    folder = tmp_path_factory.mktemp("built")
+    return {
+        "ada": write_workbook(ada, folder / "ada.xlsx"),
+        "brown": write_workbook(brown, folder / "brown.xlsx"),
+    }

@@ -24,8 +24,13 @@ def test_estimate_default_report():
     text = result.output
     assert "Ada County, Idaho (NOS, 1978)" in text
     assert "$127,754 ± $16,623" in text  # the spec's independent figure, formatted
-    for task in ("photography and flight", "targeting", "planning", "monumentation",
-                 "measurement, reduction and adjustment"):  # fmt: skip
+    for task in (
+        "photography and flight",
+        "targeting",
+        "planning",
+        "monumentation",
+        "measurement, reduction and adjustment",
+    ):
         assert task in text
     for component in ("transportation", "labour", "equipment"):
         assert component in text
@@ -105,6 +110,8 @@ def test_console_script_runs():
     # the installed entry point, as the README's first command uses it
     done = subprocess.run(
         [sys.executable, "-m", "photocost", "estimate", "--json"],
-        capture_output=True, text=True, check=True,
-    )  # fmt: skip
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     assert round(json.loads(done.stdout)["outputs"]["TPCOST"]) == 127_754

@@ -66,8 +66,18 @@ def test_every_problem_at_once():
     )
     error = refused(text)
     by_input = {p.input: p for p in error.problems}
-    assert set(by_input) == {"CCP", "NSJ", "PPT", "RA", "ROP", "CAH", "DGT.sigma", "PFAF",
-                             "XYZ", "TSMM"}  # fmt: skip
+    assert set(by_input) == {
+        "CCP",
+        "NSJ",
+        "PPT",
+        "RA",
+        "ROP",
+        "CAH",
+        "DGT.sigma",
+        "PFAF",
+        "XYZ",
+        "TSMM",
+    }
     assert by_input["CCP"].value == -20 and "≥ 0" in by_input["CCP"].rule
     assert by_input["PPT"].value == 1.25 and "between 0 and 1" in by_input["PPT"].rule
     assert by_input["RA"].value == 0 and "> 0" in by_input["RA"].rule

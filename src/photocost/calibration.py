@@ -28,15 +28,21 @@ class Calibration:
 
 CALIBRATIONS: tuple[Calibration, ...] = (
     Calibration(
-        "ada_county_1978.toml", 126_500, 15_800, True,
+        "ada_county_1978.toml",
+        126_500,
+        15_800,
+        True,
         "published actual costs $125,000 and $132,000; the paper's text says ± $14,800",
     ),
     Calibration(
-        "brown_1976.toml", 513_000, 67_000, False,
+        "brown_1976.toml",
+        513_000,
+        67_000,
+        False,
         "known deviation: Table 4's Brown column is the most damaged in the OCR (spec §7); "
         "Brown's own estimate $488,000",
     ),
-)  # fmt: skip
+)
 
 
 def run_calibration(cal: Calibration) -> Estimate:

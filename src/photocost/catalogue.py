@@ -22,6 +22,7 @@ __all__ = [
     "InputSpec",
     "OutputSpec",
     "input_spec",
+    "output_spec",
 ]
 
 
@@ -203,6 +204,13 @@ OUTPUTS: tuple[OutputSpec, ...] = (
 )
 
 OUTPUT_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in OUTPUTS)
+_OUTPUT_BY_SYMBOL = {spec.symbol: spec for spec in OUTPUTS}
+
+
+def output_spec(symbol: str) -> OutputSpec:
+    """The catalogue entry of output ``symbol``; ``KeyError`` for one the model lacks."""
+    return _OUTPUT_BY_SYMBOL[symbol]
+
 
 #: The three cost components and the output that totals each.
 COMPONENTS: dict[str, str] = {

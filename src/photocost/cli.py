@@ -16,6 +16,7 @@ from .estimate import run_estimate
 from .report import estimate_text
 from .scenario import Scenario, default_scenario, load_scenario
 from .uncertainty import DEFAULT_DELTA
+from .workbook.build import DEFAULT_WORKBOOK, write_workbook
 
 __all__ = ["main"]
 
@@ -77,6 +78,37 @@ def estimate(
         click.echo(json.dumps(result.to_json(), indent=2, allow_nan=False))
     else:
         click.echo(estimate_text(result))
+
+
+@cli.command()
+@click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(path_type=Path, dir_okay=False),
+    default=DEFAULT_WORKBOOK,
+    show_default=True,
+    help="The workbook to write (.xlsx).",
+)
+@click.option("--force", is_flag=True, help="Overwrite an existing file that holds something else.")
+def build(scenario: Path | None, output: Path, force: bool) -> None:
+    """Write the live-formula workbook for a scenario.
+
+    Every equation is a cell formula over named input cells, so editing an input in Excel or
+    LibreOffice updates every cost and the uncertainty. SCENARIO defaults to the embedded one.
+    An existing OUTPUT that holds something else is kept unless --force is given.
+    """
+    if output.suffix.lower() != ".xlsx":
+        raise click.BadParameter(f"{output}: the workbook must be an .xlsx file", param_hint="-o")
+    try:
+        chosen = _scenario(scenario)
+        written = write_workbook(chosen, output, force)
+        warnings = run_estimate(chosen).warning_texts()
+    except PhotocostError as error:
+        _fail(error)
+    click.echo(f"wrote {written} ({chosen.project.name})")
+    for warning in warnings:
+        click.echo(f"  ! {warning}")
 
 
 def main() -> None:

@@ -1,0 +1,158 @@
+"""Recompute a workbook without Excel: with the ``formulas`` package, or with real LibreOffice.
+
+Both engines read the workbook's own formulas, so what they compute is the spreadsheet
+encoding of the model; the harness compares it with the Python reference.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import tempfile
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+from typing import Any
+
+from .errors import PhotocostError
+
+__all__ = [
+    "FormulasEngine",
+    "LibreOfficeError",
+    "find_soffice",
+    "libreoffice_recalculate",
+    "read_values",
+]
+
+Ref = tuple[str, str]  # (sheet, cell), e.g. ("Model", "F36")
+
+
+class LibreOfficeError(PhotocostError, RuntimeError):
+    """LibreOffice is missing, or did not recalculate a file."""
+
+    def __init__(self, reason: str) -> None:
+        self.reason = reason
+        super().__init__(self.message)
+
+    @property
+    def message(self) -> str:
+        return f"LibreOffice: {self.reason}"
+
+    def __str__(self) -> str:
+        return self.message
+
+
+def _plain(value: Any) -> Any:
+    """A cell value as Python: numbers as float, empty text as None, errors as their text."""
+    if hasattr(value, "value"):  # a formulas Ranges object
+        value = value.value
+    if hasattr(value, "ravel"):
+        value = value.ravel()[0]
+    if isinstance(value, bool):
+        return value
+    if isinstance(value, (int, float)):
+        return float(value)
+    if value is None or value == "":
+        return None
+    return value if isinstance(value, str) else str(value)
+
+
+class FormulasEngine:
+    """A workbook compiled once by the ``formulas`` package, then evaluated for many inputs."""
+
+    def __init__(self, path: Path, inputs: Sequence[Ref], outputs: Sequence[Ref]) -> None:
+        import formulas
+
+        self.path = Path(path)
+        self.inputs = list(inputs)
+        self.outputs = list(outputs)
+        book = self.path.name
+        self._key = lambda ref: f"'[{book}]{ref[0].upper()}'!{ref[1].upper()}"
+        self._model = formulas.ExcelModel().loads(str(self.path)).finish()
+        self._func = self._model.compile(
+            inputs=[self._key(r) for r in self.inputs], outputs=[self._key(r) for r in self.outputs]
+        )
+
+    def evaluate(self, values: Sequence[float]) -> dict[Ref, Any]:
+        """The outputs for these input values (in the order of ``inputs``)."""
+        results = self._func(*values)
+        return {ref: _plain(v) for ref, v in zip(self.outputs, results, strict=True)}
+
+    def evaluate_as_saved(self) -> dict[Ref, Any]:
+        """The outputs for the input values stored in the file."""
+        solution = self._model.calculate()
+        values = [_plain(solution[self._key(r)]) for r in self.inputs]
+        return self.evaluate(values)
+
+
+def find_soffice() -> str | None:
+    """The LibreOffice executable, or ``None`` when LibreOffice is not installed."""
+    return shutil.which("soffice") or shutil.which("libreoffice")
+
+
+_RECALC_ALWAYS = """<?xml version="1.0" encoding="UTF-8"?>
+<oor:items xmlns:oor="http://openoffice.org/2001/registry"
+ xmlns:xs="http://www.w3.org/2001/XMLSchema" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance">
+<item oor:path="/org.openoffice.Office.Calc/Formula/Load"><prop oor:name="OOXMLRecalcMode"
+ oor:op="fuse"><value>0</value></prop></item>
+<item oor:path="/org.openoffice.Office.Calc/Formula/Load"><prop oor:name="ODFRecalcMode"
+ oor:op="fuse"><value>0</value></prop></item>
+</oor:items>
+"""
+
+
+def libreoffice_recalculate(
+    paths: Iterable[Path], outdir: Path, timeout: float = 600.0
+) -> list[Path]:
+    """Open each workbook in headless LibreOffice, recalculate everything, save it as xlsx.
+
+    The originals are not touched: the recalculated copies go to ``outdir`` under the same
+    names. A private LibreOffice profile forces recalculation on load (LibreOffice otherwise
+    trusts the values cached in the file).
+    """
+    soffice = find_soffice()
+    if soffice is None:
+        raise LibreOfficeError("soffice was not found; install LibreOffice (libreoffice-calc)")
+    paths = [Path(p).resolve() for p in paths]
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="photocost-lo-") as profile:
+        user = Path(profile) / "user"
+        user.mkdir()
+        (user / "registrymodifications.xcu").write_text(_RECALC_ALWAYS, encoding="utf-8")
+        command = [
+            soffice,
+            f"-env:UserInstallation={Path(profile).as_uri()}",
+            "--headless",
+            "--norestore",
+            "--nologo",
+            "--convert-to",
+            "xlsx:Calc MS Excel 2007 XML",
+            "--outdir",
+            str(outdir.resolve()),
+            *map(str, paths),
+        ]
+        env = dict(os.environ, HOME=profile)
+        try:
+            done = subprocess.run(
+                command, capture_output=True, text=True, timeout=timeout, env=env, check=False
+            )
+        except subprocess.TimeoutExpired as exc:
+            raise LibreOfficeError(f"no answer within {timeout:.0f} s") from exc
+    results = [outdir / p.name for p in paths]
+    missing = [p.name for p in results if not p.exists()]
+    if done.returncode != 0 or missing:
+        detail = (done.stderr or done.stdout).strip()[-500:]
+        raise LibreOfficeError(f"did not convert {', '.join(missing) or 'the files'}: {detail}")
+    return results
+
+
+def read_values(path: Path, refs: Iterable[Ref]) -> dict[Ref, Any]:
+    """The cached values of ``refs`` in a saved workbook (as LibreOffice or Excel computed them)."""
+    import openpyxl
+
+    wb = openpyxl.load_workbook(path, data_only=True, read_only=True)
+    try:
+        return {(sheet, cell): _plain(wb[sheet][cell].value) for sheet, cell in refs}
+    finally:
+        wb.close()

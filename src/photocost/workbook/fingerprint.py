@@ -1,0 +1,44 @@
+"""What a workbook holds, independent of how the file was zipped: sheets, names, cell contents.
+
+Two files with the same fingerprint hold the same model, the same inputs and the same text, so
+replacing one by the other loses nothing. The freshness test compares the committed workbook
+with a fresh build this way (byte comparison would see only zip timestamps).
+"""
+
+from __future__ import annotations
+
+import zipfile
+from pathlib import Path
+from typing import Any
+
+import openpyxl
+from openpyxl.utils.exceptions import InvalidFileException
+
+__all__ = ["fingerprint", "same_workbook"]
+
+
+def fingerprint(path: Path) -> dict[str, Any]:
+    """Sheet names, defined names and every non-empty cell (formulas as written)."""
+    wb = openpyxl.load_workbook(path, data_only=False, read_only=False)
+    try:
+        cells = {}
+        for ws in wb.worksheets:
+            for row in ws.iter_rows():
+                for cell in row:
+                    if cell.value is not None:
+                        cells[(ws.title, cell.coordinate)] = cell.value
+        return {
+            "sheets": wb.sheetnames,
+            "names": {name: dn.attr_text for name, dn in wb.defined_names.items()},
+            "cells": cells,
+        }
+    finally:
+        wb.close()
+
+
+def same_workbook(a: Path, b: Path) -> bool:
+    """Whether two workbook files hold the same sheets, names and cells."""
+    try:
+        return fingerprint(a) == fingerprint(b)
+    except (OSError, zipfile.BadZipFile, KeyError, ValueError, InvalidFileException):
+        return False  # an unreadable file is not the same as a workbook

@@ -1,0 +1,57 @@
+"""The model as spreadsheet formulas: the workbook's own encoding of the paper.
+
+Written by hand, in spreadsheet syntax, over the workbook's defined names, one row per equation
+of ``shared/spec/crossfield-1985.md`` §3 with the reading of §4. It is deliberately *not*
+derived from :mod:`photocost.model` (nor the model from it): the two are independent encodings
+of the same paper, and the test harness recomputes the workbook and compares the two.
+
+Names are the paper's acronyms, except where Excel forbids them: ``RV`` stands for R (vehicle
+rate of travel; ``R`` is R1C1 notation for "this row") and ``N_MD`` for N (stations monumented
+per day; ``N`` is a worksheet function). Only classic worksheet functions appear (``SQRT``,
+``IF``), so every formula works in Excel 2010+, LibreOffice 7+ and the ``formulas`` package.
+"""
+
+from __future__ import annotations
+
+__all__ = ["FORMULAS"]
+
+#: output symbol (the paper's) → formula over defined names, without the leading ``=``
+FORMULAS: dict[str, str] = {
+    "H": "75000*SD*AE",
+    "G": "1.5*H",
+    "S": "0.15/H",
+    "EE": "AE*SD",
+    "NPPC": "(3*SQRT(A)/G+1)^2",
+    "TPHC": "1.24*NPPC*NPM*CCP+1.5*NPPC*CBWN",
+    "CFT": "CAH/(RA*1000)*(8.03*A/G+18.8*SQRT(A)+478300*AE*SD+2*DAC)",
+    "TCHP": "0.621*FCPG/TMPG+CPKM",
+    "NS": "NSI+NSJ",
+    "PPS": "PPT*(PDT+1)",
+    "PDS": "PDT*(1-PPT)-PPT+1",
+    "TCD": "DGT/(4*RV)+(NS/8)*(TLM*S/(1000*SD)+TSPT*PPS+TSLT*PDS)",
+    "TTD": "2*DGT*TCD+NS*SD/1000",
+    "TD": "TCD*(1+0.25*DGT/RV)",
+    "NCREW": "(NS/8)*(PPLD*TSLT*PDS+0.001*SD/RV)",
+    "TTCD": "DUF*(0.001*NS*SD+2*NCREW*DGT)",
+    "TPUD": "0.25*DGT/RV+0.125*NS*(0.001*(SD/RV+PUPT*PDS))",
+    "TPTTC": "TRPD*(TD+NCREW*DUF+TPUD)+TCHP*(TTD+TTCD+2*DGT+0.001*NS*SD)",
+    "TPTEC": "(1+DUF*PPLD)*(NS*CLT*PDS)+CPT*NS*PPS",
+    "TPTLC": "DCTC*(TD+NCREW*DUF+TPUD)",
+    "PPLC": "PR*(TD+NCREW*DUF+TPUD)",
+    # TSM = 0: no monumentation, so no monumentation days (spec §4)
+    "MD": "IF(TSM=0,0,NSJ*(TSM+SD/(1000*RV))/(8-2*DGT/RV+SD/(1000*RV)))",
+    # undefined without monumentation: shown blank
+    "N": 'IF(MD=0,"",NSJ/MD)',
+    # Table 1's form MD*(2*DGT+(N-1)*SD/1000), multiplied out; zero without monumentation
+    "TMDT": "IF(MD=0,0,2*MD*DGT+0.001*SD*(NSJ-MD))",
+    "PMLC": "CCD*MD",
+    "PMEC": "SMEC*MD+CMM*NSJ",
+    "PMTC": "TRPD*MD+TMDT*TCHP",
+    "PMRAC": (
+        "CPOP*(PFAF+1)*(30*NPPC/ROP+(1.5*NPPC+NS*(1+PDT))/(8*RPP)+52.5*NPPC*G^2*NS*(1+PDT)/(A*ROP))"
+    ),
+    "TPTC": "CFT+PMTC+TPTTC",
+    "TPLC": "PMRAC+PPLC+PMLC+TPTLC",
+    "TPEC": "TPHC+PMEC+TPTEC",
+    "TPCOST": "TPTC+TPLC+TPEC",
+}

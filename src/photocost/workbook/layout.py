@@ -1,0 +1,107 @@
+"""Where things are in the generated workbook: sheet names, rows and columns, defined names.
+
+The generator writes to these places and the harness (and ``photocost verify``) reads from
+them, so both agree by construction on *where*; *what* the cells compute is the formula table.
+"""
+
+from __future__ import annotations
+
+from openpyxl.utils import get_column_letter
+
+from ..catalogue import INPUTS, OUTPUTS
+
+__all__ = [
+    "CHECKS",
+    "COSTS",
+    "DELTA_NAME",
+    "INPUTS_SHEET",
+    "INPUT_FIRST_ROW",
+    "MODEL",
+    "MODEL_FIRST_ROW",
+    "SIGMA_NAME",
+    "UNCERTAINTY",
+    "UNC_FIRST_ROW",
+    "WARNINGS_NAME",
+    "input_row",
+    "output_row",
+    "sigma_name",
+]
+
+INPUTS_SHEET = "Inputs"
+COSTS = "Costs"
+MODEL = "Model"
+UNCERTAINTY = "Uncertainty"
+CHECKS = "Checks"
+ABOUT = "About"
+SHEETS = (INPUTS_SHEET, COSTS, MODEL, UNCERTAINTY, CHECKS, ABOUT)
+
+# Inputs: one row per input from INPUT_FIRST_ROW, in catalogue order
+INPUT_FIRST_ROW = 5
+INPUT_COLUMNS = (
+    "symbol",
+    "name in formulas",
+    "meaning",
+    "unit",
+    "value",
+    "sigma (1σ)",
+    "source (R/E)",
+    "valid range",
+    "check",
+    "note",
+)
+VALUE_COL, SIGMA_COL, SOURCE_COL, CHECK_COL, NOTE_COL = "E", "F", "G", "I", "J"
+
+# Model: one row per equation from MODEL_FIRST_ROW, in catalogue order
+MODEL_FIRST_ROW = 5
+MODEL_COLUMNS = ("equation", "symbol", "name in formulas", "meaning", "unit", "value")
+MODEL_VALUE_COL = "F"
+
+# Uncertainty: one row per input from UNC_FIRST_ROW
+UNC_FIRST_ROW = 6
+UNC_COLUMNS = (
+    "input",
+    "value",
+    "sigma",
+    "step",
+    "TPCOST stepped",
+    "partial ∂TPCOST/∂x",
+    "partial × sigma",
+    "(partial × sigma)²",
+    "share %",
+    "rank",
+)
+SHARE_COL, RANK_COL = "I", "J"
+SORTED_COLS = ("L", "M", "N")  # rank, input, share: the chart's data, largest first
+REEVAL_FIRST_COL = 30  # column AD: the re-evaluations' outputs, one row per stepped input
+
+DELTA_NAME = "DELTA_STEP"  # 'DELTA' is a worksheet function
+SIGMA_NAME = "SIGMA_TPCOST"
+WARNINGS_NAME = "WARNINGS_COUNT"
+
+DELTA_CELL = (UNCERTAINTY, "B2")
+SIGMA_CELL = (UNCERTAINTY, "B3")
+
+
+def sigma_name(excel_name: str) -> str:
+    """The defined name of an input's sigma cell."""
+    return f"sigma_{excel_name}"
+
+
+def input_row(index: int) -> int:
+    return INPUT_FIRST_ROW + index
+
+
+def output_row(index: int) -> int:
+    return MODEL_FIRST_ROW + index
+
+
+def unc_row(index: int) -> int:
+    return UNC_FIRST_ROW + index
+
+
+UNC_LAST_ROW = UNC_FIRST_ROW + len(INPUTS) - 1
+
+#: re-evaluation block: output's defined name → its column letter
+REEVAL_COLUMNS: dict[str, str] = {
+    spec.excel_name: get_column_letter(REEVAL_FIRST_COL + i) for i, spec in enumerate(OUTPUTS)
+}

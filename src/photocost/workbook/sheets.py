@@ -1,0 +1,332 @@
+"""The workbook's sheets: Inputs, Costs, Model, Checks, About (Uncertainty is its own module)."""
+
+from __future__ import annotations
+
+from openpyxl.styles import Font
+from openpyxl.workbook.defined_name import DefinedName
+from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.datavalidation import DataValidation
+from openpyxl.worksheet.worksheet import Worksheet
+
+from .. import __version__
+from ..catalogue import COMPONENTS, INPUTS, OUTPUTS, TASKS, InputSpec, output_spec
+from ..checks import NO_EFFECT_NOTE
+from ..scenario import Scenario
+from . import layout as L
+from .formula_table import FORMULAS
+from .style import (
+    MONEY,
+    WRAP,
+    editable,
+    header,
+    number_format,
+    protect,
+    title,
+    widths,
+)
+
+__all__ = ["about_sheet", "checks_sheet", "costs_sheet", "define", "inputs_sheet", "model_sheet"]
+
+CHECK_FLAG_COL = "E"
+
+
+def define(wb: Workbook, name: str, sheet: str, cell: str) -> None:
+    """A workbook-scope defined name for one cell (absolute reference)."""
+    column = "".join(ch for ch in cell if ch.isalpha())
+    row = "".join(ch for ch in cell if ch.isdigit())
+    wb.defined_names[name] = DefinedName(name, attr_text=f"{sheet}!${column}${row}")
+
+
+def _range_condition(spec: InputSpec, cell: str) -> str:
+    """A formula condition that holds when ``cell`` is a valid value of ``spec``."""
+    parts = [f"ISNUMBER({cell})", f"{cell}{'>' if spec.lower_open else '>='}{spec.lower:g}"]
+    if spec.upper is not None:
+        parts.append(f"{cell}<={spec.upper:g}")
+    return f"AND({','.join(parts)})"
+
+
+def _validation(spec: InputSpec, cell: str) -> DataValidation:
+    """Data validation that refuses an out-of-range entry with a message naming the rule."""
+    lower, upper = f"{spec.lower:g}", f"{spec.upper:g}" if spec.upper is not None else ""
+    if spec.upper is not None and spec.lower_open:  # > lower and ≤ upper: no single operator
+        dv = DataValidation(type="custom", formula1=f"AND({cell}>{lower},{cell}<={upper})")
+    elif spec.upper is not None:
+        dv = DataValidation(type="decimal", operator="between", formula1=lower, formula2=upper)
+    else:
+        operator = "greaterThan" if spec.lower_open else "greaterThanOrEqual"
+        dv = DataValidation(type="decimal", operator=operator, formula1=lower)
+    dv.error = f"{spec.symbol} ({spec.meaning}, {spec.unit}) {spec.rule}."
+    dv.errorTitle = f"{spec.symbol}: value outside its valid range"
+    dv.prompt = f"{spec.unit}; {spec.rule}"
+    dv.promptTitle = spec.symbol
+    dv.showErrorMessage = True
+    dv.showInputMessage = True
+    dv.allow_blank = False
+    dv.add(cell)
+    return dv
+
+
+def inputs_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
+    """One row per input; value and sigma are the only editable cells, each with a name."""
+    title(
+        ws,
+        f"Inputs: {scenario.project.name}",
+        "Edit the yellow cells only: each input's value and its 1-sigma. Every other sheet "
+        "follows. Units as given; fractions as decimals.",
+    )
+    header(ws, L.INPUT_FIRST_ROW - 1, L.INPUT_COLUMNS)
+    sigma_dv = DataValidation(type="decimal", operator="greaterThanOrEqual", formula1="0")
+    sigma_dv.error = "A sigma is the input's 1-sigma uncertainty in its own unit: it must be ≥ 0."
+    sigma_dv.errorTitle = "sigma outside its valid range"
+    sigma_dv.showErrorMessage = True
+    ws.add_data_validation(sigma_dv)
+    for i, spec in enumerate(INPUTS):
+        row = L.input_row(i)
+        entry = scenario.inputs[spec.symbol]
+        value_ref = f"{L.VALUE_COL}{row}"
+        sigma_ref = f"{L.SIGMA_COL}{row}"
+        ws[f"A{row}"] = spec.symbol
+        ws[f"B{row}"] = spec.excel_name
+        ws[f"C{row}"] = spec.meaning
+        ws[f"D{row}"] = spec.unit
+        ws[value_ref] = entry.value
+        ws[sigma_ref] = entry.sigma
+        ws[f"{L.SOURCE_COL}{row}"] = entry.source or spec.paper_label or ""
+        ws[f"H{row}"] = spec.rule
+        ws[f"{L.CHECK_COL}{row}"] = (
+            f"=IF(AND({_range_condition(spec, value_ref)},ISNUMBER({sigma_ref}),"
+            f'{sigma_ref}>=0),"OK","outside its valid range: {spec.rule}, sigma ≥ 0")'
+        )
+        ws[f"{L.NOTE_COL}{row}"] = entry.note or ""
+        for ref in (value_ref, sigma_ref, f"{L.SOURCE_COL}{row}", f"{L.NOTE_COL}{row}"):
+            editable(ws[ref])
+        ws.add_data_validation(_validation(spec, value_ref))
+        sigma_dv.add(sigma_ref)
+        define(wb, spec.excel_name, L.INPUTS_SHEET, value_ref)
+        define(wb, L.sigma_name(spec.excel_name), L.INPUTS_SHEET, sigma_ref)
+    widths(ws, A=8, B=10, C=62, D=15, E=14, F=12, G=8, H=26, I=20, J=30)
+    ws.freeze_panes = f"A{L.INPUT_FIRST_ROW}"
+    protect(ws)
+
+
+def model_sheet(wb: Workbook, ws: Worksheet) -> None:
+    """One row per equation, each a live formula over the defined names."""
+    title(
+        ws,
+        "Model: Crossfield (1985), equations 1-28",
+        "Each value is a live formula over the inputs' names, as the paper writes it.",
+    )
+    header(ws, L.MODEL_FIRST_ROW - 1, L.MODEL_COLUMNS)
+    for i, spec in enumerate(OUTPUTS):
+        row = L.output_row(i)
+        ws[f"A{row}"] = f"[{spec.equation}]" if spec.equation else ""
+        ws[f"B{row}"] = spec.symbol
+        ws[f"C{row}"] = spec.excel_name
+        ws[f"D{row}"] = spec.meaning
+        ws[f"E{row}"] = spec.unit
+        cell = ws[f"{L.MODEL_VALUE_COL}{row}"]
+        cell.value = "=" + FORMULAS[spec.symbol]
+        cell.number_format = number_format(spec.unit)
+        define(wb, spec.excel_name, L.MODEL, f"{L.MODEL_VALUE_COL}{row}")
+    widths(ws, A=9, B=9, C=10, D=48, E=13, F=18)
+    ws.freeze_panes = f"A{L.MODEL_FIRST_ROW}"
+    protect(ws)
+
+
+def costs_sheet(ws: Worksheet) -> None:
+    """The breakdown by task and component, the total, its sigma and range, and the checks."""
+    title(ws, "Costs", "Cost by task and component, the total and its 1-sigma uncertainty.")
+    labels = ["task", *COMPONENTS, "total", "share"]
+    header(ws, 4, labels)
+    first = 5
+    for i, (task, parts) in enumerate(TASKS.items()):
+        row = first + i
+        ws[f"A{row}"] = task
+        for j, component in enumerate(COMPONENTS):
+            cell = ws.cell(row=row, column=2 + j)
+            cell.value = f"={output_spec(parts[component]).excel_name}" if component in parts else 0
+            cell.number_format = MONEY
+        ws[f"E{row}"] = f"=SUM(B{row}:D{row})"
+        ws[f"F{row}"] = f"=E{row}/TPCOST"
+        ws[f"E{row}"].number_format = MONEY
+        ws[f"F{row}"].number_format = "0.0%"
+    total = first + len(TASKS)
+    ws[f"A{total}"] = "total"
+    for j, name in enumerate(COMPONENTS.values()):
+        cell = ws.cell(row=total, column=2 + j, value=f"={name}")
+        cell.number_format = MONEY
+        share = ws.cell(row=total + 1, column=2 + j, value=f"={name}/TPCOST")
+        share.number_format = "0.0%"
+    ws[f"E{total}"] = "=TPCOST"
+    ws[f"E{total}"].number_format = MONEY
+    ws[f"F{total}"] = f"=SUM(F{first}:F{total - 1})"
+    ws[f"F{total}"].number_format = "0.0%"
+    ws[f"A{total + 1}"] = "share"
+
+    row = total + 3
+    rows = [
+        ("Total project cost (TPCOST)", "=TPCOST", MONEY),
+        ("1-sigma uncertainty", f"={L.SIGMA_NAME}", MONEY),
+        ("likely range, low (TPCOST − sigma)", f"=TPCOST-{L.SIGMA_NAME}", MONEY),
+        ("likely range, high (TPCOST + sigma)", f"=TPCOST+{L.SIGMA_NAME}", MONEY),
+        ("relative uncertainty", f"={L.SIGMA_NAME}/TPCOST", "0.0%"),
+    ]
+    for k, (label, formula, fmt) in enumerate(rows):
+        ws[f"A{row + k}"] = label
+        ws[f"B{row + k}"] = formula
+        ws[f"B{row + k}"].number_format = fmt
+    ws[f"A{row}"].font = ws[f"B{row}"].font = Font(bold=True, size=12)
+    row += len(rows) + 1
+    ws[f"A{row}"] = "validity checks"
+    ws[f"B{row}"] = (
+        f'=IF({L.WARNINGS_NAME}=0,"all limits of the model hold",'
+        f'{L.WARNINGS_NAME}&" warning(s): see the Checks sheet")'
+    )
+    ws[f"A{row + 1}"] = "note"
+    ws[f"B{row + 1}"] = NO_EFFECT_NOTE
+    widths(ws, A=40, B=16, C=16, D=16, E=16, F=10)
+    protect(ws)
+
+
+#: The limits of validity (spec §6), written as formulas: label, quantity, limit in words,
+#: warning test (1 = warning), the warning sentence (a formula expression).
+CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
+    (
+        "existing control: points needed (one per 5 primary airbases around the perimeter)",
+        "4*SQRT(A)/((1-0.67)*G)/5",
+        "NSI ≥ this",
+        "IF(NSI<B{row},1,0)",
+        '"too little existing control: NSI = "&NSI&", but the model needs "&ROUND(B{row},1)'
+        '&" (one per 5 primary airbases around the perimeter)"',
+    ),
+    (
+        "flying height H, m",
+        "H",
+        "≤ about 10,000 m",
+        "IF(H>10000,1,0)",
+        '"flying height H = "&ROUND(H,0)&" m is over about 10,000 m: the aircraft costs need '
+        're-evaluation"',
+    ),
+    (
+        "primary flight lines (3·√A/G + 1)",
+        "3*SQRT(A)/G+1",
+        "≥ 3",
+        "IF(B{row}<3,1,0)",
+        '"only "&ROUND(B{row},2)&" primary flight lines: PMRAC is reliable only with at least 3"',
+    ),
+    (
+        "hours of the 8-hour day left after monumentation travel (8 − 2·DGT/R + SD/(1000·R))",
+        "8-2*DGT/RV+SD/(1000*RV)",
+        "> 0 when TSM > 0",
+        "IF(AND(TSM>0,B{row}<=0),1,0)",
+        '"monumentation travel does not fit the 8-hour day: equation [23] has no meaning"',
+    ),
+    (
+        "inputs outside their valid range (see the Inputs sheet)",
+        f"SUMPRODUCT(({L.INPUTS_SHEET}!{L.CHECK_COL}{L.INPUT_FIRST_ROW}:{L.CHECK_COL}"
+        f'{L.INPUT_FIRST_ROW + len(INPUTS) - 1}<>"OK")*1)',
+        "0",
+        "IF(B{row}>0,1,0)",
+        'B{row}&" input(s) outside their valid range: the results are not meaningful"',
+    ),
+)
+
+
+def checks_sheet(wb: Workbook, ws: Worksheet) -> None:
+    """The model's limits of validity as live formulas: OK, or a warning in words."""
+    title(
+        ws,
+        "Checks: the model's limits of validity (spec §6)",
+        "Outside these limits the model still computes, but the paper does not vouch for "
+        "the result.",
+    )
+    header(ws, 4, ("check", "value", "limit", "status", "warning"))
+    first = 5
+    for i, (label, quantity, limit, test, sentence) in enumerate(CHECK_ROWS):
+        row = first + i
+        ws[f"A{row}"] = label
+        ws[f"B{row}"] = f"={quantity}"
+        ws[f"C{row}"] = limit
+        ws[f"{CHECK_FLAG_COL}{row}"] = "=" + test.format(row=row)
+        ws[f"D{row}"] = f'=IF({CHECK_FLAG_COL}{row}=1,"Warning: "&{sentence.format(row=row)},"OK")'
+        ws[f"A{row}"].alignment = WRAP
+    last = first + len(CHECK_ROWS) - 1
+    summary = last + 2
+    ws[f"A{summary}"] = "warnings"
+    ws[f"{CHECK_FLAG_COL}{summary}"] = f"=SUM({CHECK_FLAG_COL}{first}:{CHECK_FLAG_COL}{last})"
+    define(wb, L.WARNINGS_NAME, L.CHECKS, f"{CHECK_FLAG_COL}{summary}")
+    ws[f"A{summary + 1}"] = "note"
+    ws[f"D{summary + 1}"] = NO_EFFECT_NOTE
+    ws[f"A{summary + 2}"] = "note"
+    ws[f"D{summary + 2}"] = "The project area should be nearly rectangular (not checked)."
+    widths(ws, A=60, B=14, C=18, D=90, E=9)
+    protect(ws)
+
+
+SPEC_READING = (
+    "How the paper was read (shared/spec/crossfield-1985.md §4): equation [10]'s locate term is "
+    "taken literally, TLM·S/(1000·SD), so TLM has no effect on cost; TSM = 0 means no "
+    "monumentation, so MD and every monumentation cost are zero and N is undefined (blank); "
+    "[24] uses Table 1's form MD·(2·DGT + (N − 1)·SD/1000); in [28] (PFAF + 1) multiplies the "
+    "whole measurement time, at 8 hours a day; fractions are decimals; DAC is in metres. The "
+    "error routine steps each input by delta·value (delta on the Uncertainty sheet), or by "
+    "delta itself when the value is zero."
+)
+
+ADDIN_NOTE = (
+    "The photocost add-in (addin/ folder, xlwings) offers the same error routine, Monte Carlo "
+    "and the warnings as worksheet functions; see the README. Without it this workbook is "
+    "complete: every result here, the uncertainty included, is plain formulas."
+)
+
+
+def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
+    """Scenario metadata (editable), the generator, how the paper was read, how to use it."""
+    project = scenario.project
+    title(ws, "About this workbook")
+    meta = [
+        ("project", project.name, True),
+        ("client", project.client, True),
+        ("cost year", project.cost_year if project.cost_year is not None else "", True),
+        ("notes", project.notes, True),
+        ("scenario file", scenario.origin.rsplit("/", 1)[-1] if scenario.origin else "", False),
+        ("generator", f"photocost {__version__}", False),
+        (
+            "model",
+            "J. K. Crossfield, A High Precision Photogrammetry Geodetic Positioning Cost "
+            "Model, PE&RS 51(12):1953-1962, 1985",
+            False,
+        ),
+    ]
+    for k, (label, value, user) in enumerate(meta):
+        row = 3 + k
+        ws[f"A{row}"] = label
+        ws[f"B{row}"] = value
+        ws[f"B{row}"].alignment = WRAP
+        if user:
+            editable(ws[f"B{row}"])
+    row = 3 + len(meta) + 1
+    texts = [
+        (
+            "how to use",
+            "Edit the yellow cells of the Inputs sheet (value and sigma of each "
+            "input). Costs, Model, Uncertainty and Checks recalculate. The relative "
+            "step delta of the error routine is the yellow cell on Uncertainty.",
+        ),
+        ("reading", SPEC_READING),
+        ("TLM", NO_EFFECT_NOTE),
+        ("add-in", ADDIN_NOTE),
+        (
+            "names",
+            "Each input's value and sigma cell has a defined name: the paper's symbol "
+            "(sigma_SYMBOL for the sigma), except R, which Excel forbids as a name: it "
+            "is RV. The output N is N_MD (N is a worksheet function).",
+        ),
+    ]
+    for k, (label, text) in enumerate(texts):
+        ws[f"A{row + k}"] = label
+        ws[f"B{row + k}"] = text
+        ws[f"B{row + k}"].alignment = WRAP
+        ws.row_dimensions[row + k].height = 15 * max(1, len(text) // 95 + 1)
+    widths(ws, A=16, B=110)
+    protect(ws)

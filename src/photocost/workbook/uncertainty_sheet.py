@@ -1,0 +1,134 @@
+"""The Uncertainty sheet: the paper's error routine in pure formulas.
+
+One row per input. To the right of the contribution table each row holds a complete copy of the
+model: its inputs are the named input cells except the row's own input, which is stepped by
+delta·value (or delta at zero), and each output is read from the same row. The copies are the
+formula table's formulas with names retargeted, so they are the workbook's own encoding, not
+Python's.
+The row's TPCOST gives the partial, the partial times sigma its term, and the term over the sum
+of terms the input's share; sigma of TPCOST is the root of the sum. A native bar chart shows the
+shares, largest first, from a sorted copy of the table.
+"""
+
+from __future__ import annotations
+
+from openpyxl.chart import BarChart, Reference
+from openpyxl.chart.data_source import AxDataSource, StrRef
+from openpyxl.formula import Tokenizer
+from openpyxl.formula.tokenizer import Token
+from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.worksheet import Worksheet
+
+from ..catalogue import INPUTS, OUTPUTS
+from ..uncertainty import DEFAULT_DELTA
+from . import layout as L
+from .formula_table import FORMULAS
+from .sheets import define
+from .style import HEADER_FONT, SHARE, editable, header, protect, title, widths
+
+__all__ = ["retarget", "uncertainty_sheet"]
+
+
+def retarget(formula: str, cells: dict[str, str]) -> str:
+    """``formula`` with every defined name in ``cells`` replaced by its cell reference."""
+    tokens = Tokenizer("=" + formula).items
+    for token in tokens:
+        if token.type == Token.OPERAND and token.subtype == Token.RANGE and token.value in cells:
+            token.value = cells[token.value]
+    return "=" + "".join(token.value for token in tokens)
+
+
+def uncertainty_sheet(wb: Workbook, ws: Worksheet) -> None:
+    first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
+    title(ws, "Uncertainty: the paper's error routine, in formulas")
+    ws["A2"] = "delta (relative step)"
+    ws["B2"] = DEFAULT_DELTA
+    editable(ws["B2"])
+    define(wb, L.DELTA_NAME, L.UNCERTAINTY, "B2")
+    ws["C2"] = "each input is stepped by delta·value (by delta itself where the value is 0)"
+    ws["A3"] = "sigma of TPCOST"
+    ws["B3"] = f"=SQRT(SUM(H{first}:H{last}))"
+    ws["B3"].number_format = '"$"#,##0'
+    ws["B3"].font = HEADER_FONT
+    define(wb, L.SIGMA_NAME, L.UNCERTAINTY, "B3")
+    header(ws, first - 1, L.UNC_COLUMNS)
+
+    terms = f"$H${first}:$H${last}"
+    shares = f"${L.SHARE_COL}${first}:${L.SHARE_COL}${last}"
+    tpcost_col = L.REEVAL_COLUMNS["TPCOST"]
+    for i, spec in enumerate(INPUTS):
+        row = L.unc_row(i)
+        name = spec.excel_name
+        ws[f"A{row}"] = spec.symbol
+        ws[f"B{row}"] = f"={name}"
+        ws[f"C{row}"] = f"={L.sigma_name(name)}"
+        ws[f"D{row}"] = f"=IF(B{row}=0,{L.DELTA_NAME},{L.DELTA_NAME}*B{row})"
+        ws[f"E{row}"] = f"={tpcost_col}{row}"
+        ws[f"F{row}"] = f"=(E{row}-TPCOST)/D{row}"
+        ws[f"G{row}"] = f"=F{row}*C{row}"
+        ws[f"H{row}"] = f"=G{row}^2"
+        ws[f"I{row}"] = f"=IF(SUM({terms})=0,0,100*H{row}/SUM({terms}))"
+        ws[f"I{row}"].number_format = SHARE
+        # a unique rank: larger shares first, ties in input order
+        ws[f"J{row}"] = (
+            f"=SUMPRODUCT(({shares}>I{row})*1)+SUMPRODUCT((${L.SHARE_COL}${first}:I{row}=I{row})*1)"
+        )
+        _reevaluation(ws, row, name)
+
+    # the sorted table behind the chart
+    rank, symbol, share = L.SORTED_COLS
+    ws[f"{rank}{first - 1}"] = "rank"
+    ws[f"{symbol}{first - 1}"] = "input"
+    ws[f"{share}{first - 1}"] = "share %"
+    for col in L.SORTED_COLS:
+        ws[f"{col}{first - 1}"].font = HEADER_FONT
+    ranks = f"${L.RANK_COL}${first}:${L.RANK_COL}${last}"
+    for k in range(len(INPUTS)):
+        row = first + k
+        ws[f"{rank}{row}"] = k + 1
+        ws[f"{symbol}{row}"] = f"=INDEX($A${first}:$A${last},MATCH({rank}{row},{ranks},0))"
+        ws[f"{share}{row}"] = f"=INDEX({shares},MATCH({rank}{row},{ranks},0))"
+        ws[f"{share}{row}"].number_format = SHARE
+    _chart(ws, first, last)
+
+    header(ws, first - 1, list(L.REEVAL_COLUMNS), first_col=L.REEVAL_FIRST_COL)
+    ws.cell(
+        row=first - 2,
+        column=L.REEVAL_FIRST_COL,
+        value="the whole model re-evaluated, one row per stepped input →",
+    ).font = HEADER_FONT
+    widths(ws, A=22, B=14, C=12, D=12, E=14, F=18, G=16, H=18, I=9, J=6, L=6, M=8, N=9)
+    ws.freeze_panes = f"B{first}"
+    protect(ws)
+
+
+def _reevaluation(ws: Worksheet, row: int, stepped: str) -> None:
+    """Row ``row``'s copy of the model: outputs from the same row, ``stepped`` moved by its step.
+
+    The other inputs are read through their names, as on the Model sheet.
+    """
+    cells: dict[str, str] = {name: f"{col}{row}" for name, col in L.REEVAL_COLUMNS.items()}
+    cells[stepped] = f"({stepped}+$D{row})"
+    for spec in OUTPUTS:
+        ws[f"{L.REEVAL_COLUMNS[spec.excel_name]}{row}"] = retarget(FORMULAS[spec.symbol], cells)
+
+
+def _chart(ws: Worksheet, first: int, last: int) -> None:
+    chart = BarChart()
+    chart.type = "bar"
+    chart.title = "Share of the variance of TPCOST, largest first"
+    chart.y_axis.title = "% of variance"
+    chart.legend = None
+    _, symbol, share = L.SORTED_COLS
+    col_of = {letter: i + 1 for i, letter in enumerate("ABCDEFGHIJKLMNOPQRSTUVWXYZ")}
+    data = Reference(ws, min_col=col_of[share], min_row=first, max_row=last)
+    chart.add_data(data, titles_from_data=False)
+    # the categories are text (input symbols): a string reference, or they do not show
+    labels = f"'{ws.title}'!${symbol}${first}:${symbol}${last}"
+    chart.series[0].cat = AxDataSource(strRef=StrRef(f=labels))
+    chart.x_axis.scaling.orientation = "maxMin"  # first (largest) at the top
+    chart.x_axis.delete = False
+    chart.y_axis.delete = False
+    chart.height = 20
+    chart.width = 14
+    ws.add_chart(chart, f"P{first}")

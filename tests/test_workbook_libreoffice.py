@@ -1,0 +1,108 @@
+"""The workbook recalculated by real LibreOffice (headless) agrees with the reference at 1e-9.
+
+LibreOffice opens each file with recalculation forced, saves it as xlsx, and the values it
+computed are read back. In CI these tests must run (``PHOTOCOST_REQUIRE_LIBREOFFICE``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from photocost.recalc import libreoffice_recalculate, read_values
+from photocost.workbook.fingerprint import fingerprint
+
+from .conftest import random_inputs
+from .harness import (
+    OUTPUT_REFS,
+    RESULT_REFS,
+    error_cells,
+    expected,
+    mismatches,
+    require_libreoffice,
+    write_inputs,
+)
+
+RANDOM_VECTORS = 20
+
+pytestmark = pytest.mark.libreoffice
+
+
+def all_values(path):
+    """Every cell value of a saved workbook (for the error-value scan)."""
+    import openpyxl
+
+    wb = openpyxl.load_workbook(path, data_only=True, read_only=True)
+    try:
+        return {
+            (ws.title, cell.coordinate): cell.value
+            for ws in wb.worksheets
+            for row in ws.iter_rows()
+            for cell in row
+            if getattr(cell, "value", None) is not None
+        }
+    finally:
+        wb.close()
+
+
+@pytest.fixture(scope="module")
+def recalculated(tmp_path_factory, built, ada, brown):
+    """Both calibration workbooks and 20 edited copies, recalculated in one LibreOffice run."""
+    require_libreoffice()
+    src = tmp_path_factory.mktemp("lo-in")
+    cases = {"ada": (ada.values(), ada.sigmas()), "brown": (brown.values(), brown.sigmas())}
+    files = {}
+    for name in ("ada", "brown"):
+        files[name] = src / f"{name}.xlsx"
+        files[name].write_bytes(built[name].read_bytes())
+    rng = np.random.default_rng(77)
+    for k in range(RANDOM_VECTORS):
+        values = random_inputs(rng, ada.values())
+        sigmas = {s: abs(v) * rng.uniform(0.0, 0.3) for s, v in values.items()}
+        name = f"random{k:02d}"
+        files[name] = src / f"{name}.xlsx"
+        files[name].write_bytes(built["ada"].read_bytes())
+        write_inputs(files[name], values, sigmas)  # edited as a user would
+        cases[name] = (values, sigmas)
+    before = {name: path.read_bytes() for name, path in files.items()}
+    out = libreoffice_recalculate(files.values(), tmp_path_factory.mktemp("lo-out"))
+    # the originals are never modified
+    assert all(files[name].read_bytes() == data for name, data in before.items())
+    return {name: (path, cases[name]) for name, path in zip(files, out, strict=True)}
+
+
+@pytest.mark.parametrize("name", ["ada", "brown"])
+def test_calibration_workbooks(recalculated, name):
+    path, (values, sigmas) = recalculated[name]
+    actual = read_values(path, RESULT_REFS)
+    assert mismatches(actual, expected(values, sigmas), name) == []
+    assert (actual[OUTPUT_REFS["N"]] is None) == (name == "ada")
+
+
+@pytest.mark.parametrize("name", ["ada", "brown"])
+def test_no_formula_evaluates_to_an_error(recalculated, name):
+    path, _ = recalculated[name]
+    assert error_cells(all_values(path)) == []
+
+
+def test_random_edited_workbooks(recalculated):
+    problems = []
+    for name, (path, (values, sigmas)) in recalculated.items():
+        if name.startswith("random"):
+            problems += mismatches(read_values(path, RESULT_REFS), expected(values, sigmas), name)
+    assert problems == []
+
+
+def test_libreoffice_keeps_every_formula_and_name(recalculated, built):
+    # part by part, as XlsxWriter compares with files Excel saved: LibreOffice parsed every
+    # formula and defined name and wrote them back unchanged, so nothing was "repaired"
+    ours = fingerprint(built["ada"])
+    theirs = fingerprint(recalculated["ada"][0])
+    assert theirs["sheets"] == ours["sheets"]
+    assert theirs["names"] == ours["names"]
+    diff = {
+        k
+        for k in set(ours["cells"]) | set(theirs["cells"])
+        if ours["cells"].get(k) != theirs["cells"].get(k)
+    }
+    assert diff == set()

@@ -1,0 +1,175 @@
+"""The generated workbook's structure: names, formulas, validation, protection, compatibility."""
+
+from __future__ import annotations
+
+import re
+
+import openpyxl
+import pytest
+from openpyxl.formula import Tokenizer
+from openpyxl.formula.tokenizer import Token
+
+from photocost.catalogue import INPUT_SYMBOLS, INPUTS, OUTPUTS
+from photocost.workbook import layout as L
+from photocost.workbook.formula_table import FORMULAS
+from photocost.workbook.names import is_valid_name, name_problems
+
+#: classic worksheet functions, in Excel since 2007 at the latest and in LibreOffice
+CLASSIC = {"SQRT", "IF", "SUM", "SUMPRODUCT", "INDEX", "MATCH", "AND", "ISNUMBER", "ROUND"}
+
+
+@pytest.fixture(scope="module")
+def wb(built):
+    book = openpyxl.load_workbook(built["ada"])
+    yield book
+    book.close()
+
+
+def formula_cells(wb):
+    for ws in wb.worksheets:
+        for row in ws.iter_rows():
+            for cell in row:
+                if isinstance(cell.value, str) and cell.value.startswith("="):
+                    yield ws.title, cell
+
+
+@pytest.mark.parametrize(
+    "name",
+    [
+        "R",
+        "C",
+        "r",
+        "c",
+        "RC",
+        "R1C1",
+        "R2",
+        "C3",
+        "RC4",
+        "AB12",
+        "A1",
+        "XFD1048576",
+        "N",
+        "DELTA",
+        "SUM",
+        "TRUE",
+        "1A",
+        "A B",
+        "",
+        "x" * 256,
+    ],
+)
+def test_validator_refuses_what_excel_refuses(name):
+    assert not is_valid_name(name), name
+
+
+@pytest.mark.parametrize("name", ["A", "AE", "RV", "sigma_AE", "XFE1", "TPCOST", "N_MD", "_x.y"])
+def test_validator_accepts_valid_names(name):
+    assert is_valid_name(name), name_problems(name)
+
+
+def test_every_defined_name_is_valid_in_excel(wb):
+    names = list(wb.defined_names)
+    assert len(names) == 2 * len(INPUTS) + len(OUTPUTS) + 3
+    assert [n for n in names if not is_valid_name(n)] == []
+    assert len({n.upper() for n in names}) == len(names)  # Excel names ignore case
+
+
+def test_r_and_n_use_documented_aliases(wb):
+    ws = wb[L.INPUTS_SHEET]
+    r = next(i for i, s in enumerate(INPUTS) if s.symbol == "R")
+    row = L.input_row(r)
+    assert (ws[f"A{row}"].value, ws[f"B{row}"].value) == ("R", "RV")  # paper's symbol beside it
+    assert wb.defined_names["RV"].attr_text == f"{L.INPUTS_SHEET}!${L.VALUE_COL}${row}"
+    model = wb[L.MODEL]
+    n = next(i for i, s in enumerate(OUTPUTS) if s.symbol == "N")
+    assert (model[f"B{L.output_row(n)}"].value, model[f"C{L.output_row(n)}"].value) == ("N", "N_MD")
+
+
+def test_each_input_value_and_sigma_is_named(wb):
+    for i, spec in enumerate(INPUTS):
+        row = L.input_row(i)
+        assert wb.defined_names[spec.excel_name].attr_text == f"Inputs!${L.VALUE_COL}${row}"
+        sigma = wb.defined_names[L.sigma_name(spec.excel_name)].attr_text
+        assert sigma == f"Inputs!${L.SIGMA_COL}${row}"
+
+
+def test_model_sheet_reads_like_the_paper(wb):
+    ws = wb[L.MODEL]
+    for i, spec in enumerate(OUTPUTS):
+        assert ws[f"{L.MODEL_VALUE_COL}{L.output_row(i)}"].value == "=" + FORMULAS[spec.symbol]
+    assert ws[f"{L.MODEL_VALUE_COL}{L.output_row(0)}"].value == "=75000*SD*AE"
+
+
+def test_formula_table_covers_every_output_and_names_only_what_exists(wb):
+    assert set(FORMULAS) == {s.symbol for s in OUTPUTS}
+    defined = {n.upper() for n in wb.defined_names}
+    for symbol, formula in FORMULAS.items():
+        for token in Tokenizer("=" + formula).items:
+            if token.type == Token.OPERAND and token.subtype == Token.RANGE:
+                assert token.value.upper() in defined, (symbol, token.value)
+
+
+def test_only_classic_functions(wb):
+    used = set()
+    for _, cell in formula_cells(wb):
+        for token in Tokenizer(cell.value).items:
+            if token.type == Token.FUNC and token.subtype == Token.OPEN:
+                used.add(token.value.rstrip("("))
+    assert used <= CLASSIC, used - CLASSIC
+
+
+def test_only_value_and_sigma_cells_are_editable_on_inputs(wb):
+    ws = wb[L.INPUTS_SHEET]
+    assert ws.protection.sheet and not ws.protection.password
+    editable = {c.coordinate for row in ws.iter_rows() for c in row if c.protection.locked is False}
+    expected = set()
+    for i in range(len(INPUTS)):
+        row = L.input_row(i)
+        expected |= {f"{col}{row}" for col in (L.VALUE_COL, L.SIGMA_COL, L.SOURCE_COL, L.NOTE_COL)}
+    assert editable == expected
+    for sheet in wb.worksheets:
+        assert sheet.protection.sheet, sheet.title
+
+
+def test_data_validation_names_the_rule(wb):
+    ws = wb[L.INPUTS_SHEET]
+    by_cell = {}
+    for dv in ws.data_validations.dataValidation:
+        for rng in dv.sqref.ranges:
+            for cell in re.findall(r"[A-Z]+\d+", rng.coord):
+                by_cell[cell] = dv
+    for i, spec in enumerate(INPUTS):
+        dv = by_cell[f"{L.VALUE_COL}{L.input_row(i)}"]
+        assert dv.showErrorMessage and spec.rule in dv.error, spec.symbol
+        assert f"{L.SIGMA_COL}{L.input_row(i)}" in by_cell
+    ppt = by_cell[f"{L.VALUE_COL}{L.input_row(INPUT_SYMBOLS.index('PPT'))}"]
+    assert (ppt.type, ppt.operator, ppt.formula1, ppt.formula2) == ("decimal", "between", "0", "1")
+    ra = by_cell[f"{L.VALUE_COL}{L.input_row(INPUT_SYMBOLS.index('RA'))}"]
+    assert (ra.type, ra.operator, ra.formula1) == ("decimal", "greaterThan", "0")
+
+
+def test_input_cells_hold_the_scenario(wb, ada):
+    ws = wb[L.INPUTS_SHEET]
+    for i, spec in enumerate(INPUTS):
+        assert ws[f"{L.VALUE_COL}{L.input_row(i)}"].value == ada.inputs[spec.symbol].value
+        assert ws[f"{L.SIGMA_COL}{L.input_row(i)}"].value == ada.inputs[spec.symbol].sigma
+
+
+def test_uncertainty_sheet_has_a_sorted_bar_chart(wb):
+    ws = wb[L.UNCERTAINTY]
+    assert len(ws._charts) == 1
+    chart = ws._charts[0]
+    assert chart.type == "bar" and chart.x_axis.scaling.orientation == "maxMin"
+    assert wb.defined_names[L.DELTA_NAME].attr_text == "Uncertainty!$B$2"
+    assert ws["B2"].value == 1e-5 and ws["B2"].protection.locked is False
+
+
+def test_about_sheet_says_tlm_has_no_effect(wb):
+    texts = " ".join(str(c.value) for row in wb["About"].iter_rows() for c in row if c.value)
+    assert "TLM" in texts and "no effect" in texts
+    assert "Ada County" in texts and "photocost" in texts and "add-in" in texts
+
+
+def test_recalculates_on_open(wb):
+    assert wb.calculation.calcMode == "auto"
+    assert wb.calculation.fullCalcOnLoad
