@@ -8,11 +8,29 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["InputError", "PhotocostError", "Problem", "SamplingError", "ScenarioFileError"]
+__all__ = [
+    "InputError",
+    "LibreOfficeError",
+    "OutputExistsError",
+    "PhotocostError",
+    "Problem",
+    "SamplingError",
+    "ScenarioFileError",
+]
 
 
 class PhotocostError(Exception):
-    """Base class of every error photocost raises on purpose."""
+    """Base class of every error photocost raises on purpose.
+
+    A subclass keeps its data in fields and builds :attr:`message` from them.
+    """
+
+    @property
+    def message(self) -> str:
+        return super().__str__()
+
+    def __str__(self) -> str:
+        return self.message
 
 
 @dataclass(frozen=True)
@@ -56,12 +74,11 @@ class InputError(PhotocostError, ValueError):
         head = f"{count} problem{'s' if count != 1 else ''} with the inputs{where}:"
         return "\n".join([head, *(f"  - {p.message}" for p in self.problems)])
 
-    def __str__(self) -> str:
-        return self.message
 
+class _FileError(PhotocostError):
+    """An error about one file: its path, and the reason in words."""
 
-class ScenarioFileError(PhotocostError, OSError):
-    """A scenario file that cannot be read or parsed at all."""
+    template = "{path}: {reason}"
 
     def __init__(self, path: str, reason: str) -> None:
         self.path = path
@@ -70,10 +87,31 @@ class ScenarioFileError(PhotocostError, OSError):
 
     @property
     def message(self) -> str:
-        return f"cannot read scenario {self.path}: {self.reason}"
+        return self.template.format(path=self.path, reason=self.reason)
 
-    def __str__(self) -> str:
-        return self.message
+
+class ScenarioFileError(_FileError, OSError):
+    """A scenario file that cannot be read or parsed at all."""
+
+    template = "cannot read scenario {path}: {reason}"
+
+
+class OutputExistsError(_FileError, FileExistsError):
+    """The output file exists and holds something else: overwriting it needs ``--force``."""
+
+    template = "{path} exists and {reason}; use --force to overwrite it"
+
+
+class LibreOfficeError(PhotocostError, RuntimeError):
+    """LibreOffice is missing, or did not recalculate a file."""
+
+    def __init__(self, reason: str) -> None:
+        self.reason = reason
+        super().__init__(self.message)
+
+    @property
+    def message(self) -> str:
+        return f"LibreOffice: {self.reason}"
 
 
 class SamplingError(PhotocostError, ValueError):
@@ -92,6 +130,3 @@ class SamplingError(PhotocostError, ValueError):
             f"{self.symbol} = {self.value:g} ± {self.sigma:g}: too little of that normal lies "
             f"in the input's valid range ({self.rule}) for Monte Carlo to sample it"
         )
-
-    def __str__(self) -> str:
-        return self.message

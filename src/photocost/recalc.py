@@ -14,7 +14,7 @@ from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
-from .errors import PhotocostError
+from .errors import LibreOfficeError
 
 __all__ = [
     "FormulasEngine",
@@ -25,21 +25,6 @@ __all__ = [
 ]
 
 Ref = tuple[str, str]  # (sheet, cell), e.g. ("Model", "F36")
-
-
-class LibreOfficeError(PhotocostError, RuntimeError):
-    """LibreOffice is missing, or did not recalculate a file."""
-
-    def __init__(self, reason: str) -> None:
-        self.reason = reason
-        super().__init__(self.message)
-
-    @property
-    def message(self) -> str:
-        return f"LibreOffice: {self.reason}"
-
-    def __str__(self) -> str:
-        return self.message
 
 
 def _plain(value: Any) -> Any:

@@ -9,7 +9,7 @@ from pathlib import Path
 from openpyxl import Workbook
 from openpyxl.workbook.properties import CalcProperties
 
-from ..errors import PhotocostError
+from ..errors import OutputExistsError
 from ..scenario import Scenario
 from . import layout as L
 from .sheets import about_sheet, checks_sheet, costs_sheet, inputs_sheet, model_sheet
@@ -25,22 +25,6 @@ __all__ = [
 
 #: Where ``photocost build`` writes without ``-o``.
 DEFAULT_WORKBOOK = Path("workbook") / "photocost.xlsx"
-
-
-class OutputExistsError(PhotocostError, FileExistsError):
-    """The output file exists and holds something else: overwriting it needs ``--force``."""
-
-    def __init__(self, path: str, reason: str) -> None:
-        self.path = path
-        self.reason = reason
-        super().__init__(self.message)
-
-    @property
-    def message(self) -> str:
-        return f"{self.path} exists and {self.reason}; use --force to overwrite it"
-
-    def __str__(self) -> str:
-        return self.message
 
 
 def build_workbook(scenario: Scenario) -> Workbook:
