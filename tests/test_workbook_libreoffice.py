@@ -7,6 +7,9 @@ computed are read back. In CI these tests must run (``PHOTOCOST_REQUIRE_LIBREOFF
 from __future__ import annotations
 
 import numpy as np
+import openpyxl
+import openpyxl.utils
+import openpyxl.worksheet.cell_range
 import pytest
 
 from photocost.recalc import libreoffice_recalculate, read_values
@@ -100,9 +103,24 @@ def test_libreoffice_keeps_every_formula_and_name(recalculated, built):
     theirs = fingerprint(recalculated["ada"][0])
     assert theirs["sheets"] == ours["sheets"]
     assert theirs["names"] == ours["names"]
+
+    # LibreOffice writes functions it does not know (the add-in's) in lower case: compare
+    # formulas without regard to case, as Excel reads them; and it stores the values of an
+    # array formula's other cells, which are results, not content: leave those out
+    def folded(value):
+        if isinstance(value, tuple):
+            return (*value[:2], value[2].upper())
+        return value.upper() if isinstance(value, str) and value.startswith("=") else value
+
+    spilled = set()
+    for (sheet, anchor), value in ours["cells"].items():
+        if isinstance(value, tuple):
+            for row in openpyxl.worksheet.cell_range.CellRange(value[1]).cells:
+                spilled.add((sheet, openpyxl.utils.get_column_letter(row[1]) + str(row[0])))
+            spilled.discard((sheet, anchor))
+    ours_cells = {k: folded(v) for k, v in ours["cells"].items()}
+    theirs_cells = {k: folded(v) for k, v in theirs["cells"].items() if k not in spilled}
     diff = {
-        k
-        for k in set(ours["cells"]) | set(theirs["cells"])
-        if ours["cells"].get(k) != theirs["cells"].get(k)
+        k for k in set(ours_cells) | set(theirs_cells) if ours_cells.get(k) != theirs_cells.get(k)
     }
     assert diff == set()

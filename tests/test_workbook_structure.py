@@ -29,7 +29,8 @@ def formula_cells(wb):
     for ws in wb.worksheets:
         for row in ws.iter_rows():
             for cell in row:
-                if isinstance(cell.value, str) and cell.value.startswith("="):
+                formula = getattr(cell.value, "text", cell.value)  # array formulas too
+                if isinstance(formula, str) and formula.startswith("="):
                     yield ws.title, cell
 
 
@@ -109,13 +110,30 @@ def test_formula_table_covers_every_output_and_names_only_what_exists(wb):
                 assert token.value.upper() in defined, (symbol, token.value)
 
 
-def test_only_classic_functions(wb):
+def functions_used(wb, sheets):
     used = set()
-    for _, cell in formula_cells(wb):
-        for token in Tokenizer(cell.value).items:
-            if token.type == Token.FUNC and token.subtype == Token.OPEN:
-                used.add(token.value.rstrip("("))
-    assert used <= CLASSIC, used - CLASSIC
+    for sheet, cell in formula_cells(wb):
+        text = cell.value.text if hasattr(cell.value, "text") else cell.value
+        if sheet in sheets:
+            for token in Tokenizer(text).items:
+                if token.type == Token.FUNC and token.subtype == Token.OPEN:
+                    used.add(token.value.rstrip("("))
+    return used
+
+
+def test_only_classic_functions(wb):
+    model_sheets = set(wb.sheetnames) - {L.ADDIN}
+    assert functions_used(wb, model_sheets) <= CLASSIC, functions_used(wb, model_sheets) - CLASSIC
+    # the Add-in sheet calls the add-in, each call wrapped so that without it a sentence shows
+    addin = functions_used(wb, {L.ADDIN}) - CLASSIC
+    assert addin == {
+        "IFERROR",
+        "PHOTOCOST_VALUE",
+        "PHOTOCOST_SIGMA",
+        "PHOTOCOST_MONTECARLO",
+        "PHOTOCOST_WARNINGS",
+        "PHOTOCOST_CONTRIBUTIONS",
+    }
 
 
 def test_only_value_and_sigma_cells_are_editable_on_inputs(wb):

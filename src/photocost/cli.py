@@ -13,10 +13,11 @@ import click
 from . import __version__
 from .errors import PhotocostError
 from .estimate import run_estimate
+from .lite import lite_module
 from .report import estimate_text
 from .scenario import Scenario, default_scenario, load_scenario
 from .uncertainty import DEFAULT_DELTA
-from .workbook.build import DEFAULT_WORKBOOK, write_workbook
+from .workbook.build import DEFAULT_WORKBOOK, atomic_write, write_workbook
 
 __all__ = ["main"]
 
@@ -109,6 +110,31 @@ def build(scenario: Path | None, output: Path, force: bool) -> None:
     click.echo(f"wrote {written} ({chosen.project.name})")
     for warning in warnings:
         click.echo(f"  ! {warning}")
+
+
+@cli.command("addin-lite")
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(path_type=Path, dir_okay=False),
+    default=Path("addin") / "lite" / "main.py",
+    show_default=True,
+    help="Where to write the module.",
+)
+@click.option("--force", is_flag=True, help="Overwrite an existing file that holds something else.")
+def addin_lite(output: Path, force: bool) -> None:
+    """Write the self-contained module for xlwings Lite (paste it into the Lite editor)."""
+    text = lite_module()
+    try:
+        written = atomic_write(
+            output,
+            lambda tmp: tmp.write_text(text, encoding="utf-8"),
+            force,
+            lambda old, _new: old.read_text(encoding="utf-8", errors="replace") == text,
+        )
+    except PhotocostError as error:
+        _fail(error)
+    click.echo(f"wrote {written} ({len(text.splitlines()):,} lines)")
 
 
 def main() -> None:

@@ -12,8 +12,10 @@ the samples in which at least one input was redrawn.
 from __future__ import annotations
 
 import os
+import sys
 from collections.abc import Callable, Mapping
 from concurrent.futures import ThreadPoolExecutor
+from contextlib import nullcontext
 from dataclasses import dataclass
 
 import numpy as np
@@ -42,7 +44,7 @@ class MonteCarloResult:
     seed: int | None
     mean: float
     sd: float
-    percentiles: Mapping[int, float]
+    percentiles: Mapping[float, float]
     truncated: Mapping[str, int]  # redrawn draws per input
     samples_affected: int  # samples in which at least one input was redrawn
     undefined: int  # samples where the output is undefined (NaN)
@@ -50,7 +52,7 @@ class MonteCarloResult:
     def summary(self) -> dict[str, float]:
         """``mean``, ``sd``, ``p10``, ``p50``, ``p80``, ``p90``."""
         out = {"mean": self.mean, "sd": self.sd}
-        out.update({f"p{p}": v for p, v in self.percentiles.items()})
+        out.update({f"p{p:g}": v for p, v in self.percentiles.items()})
         return out
 
     def sigma_warning(self, linear_sigma: float) -> str | None:
@@ -125,8 +127,12 @@ def monte_carlo(
     seed: int | None = None,
     output: str = "TPCOST",
     progress: Callable[[int], None] | None = None,
+    percentiles: tuple[float, ...] = PERCENTILES,
 ) -> MonteCarloResult:
-    """Sample the inputs ``n`` times and summarise ``output``; ``progress(k)`` after each chunk."""
+    """Sample the inputs ``n`` times and summarise ``output``; ``progress(k)`` after each chunk.
+
+    ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default.
+    """
     if n < 2:
         raise ValueError(f"n = {n}: Monte Carlo needs at least 2 samples")
     results = np.empty(n)
@@ -145,9 +151,12 @@ def monte_carlo(
         results[start : start + size] = np.broadcast_to(evaluate(samples)[output], (size,))
         return start, size, chunk_redrawn, int(chunk_affected.sum())
 
-    # numpy releases the GIL while it draws and computes, so chunks run in parallel on threads
-    with ThreadPoolExecutor(max_workers=min(len(starts), os.cpu_count() or 1)) as pool:
-        for _, size, chunk_redrawn, chunk_affected in pool.map(run_chunk, range(len(starts))):
+    # numpy releases the GIL while it draws and computes, so chunks run in parallel on threads;
+    # in the browser (Pyodide, xlwings Lite) there are no threads
+    workers = 1 if sys.platform == "emscripten" else min(len(starts), os.cpu_count() or 1)
+    with ThreadPoolExecutor(max_workers=workers) if workers > 1 else nullcontext() as pool:
+        mapped = (pool.map if pool is not None else map)(run_chunk, range(len(starts)))
+        for _, size, chunk_redrawn, chunk_affected in mapped:
             for symbol, count in chunk_redrawn.items():
                 redrawn[symbol] = redrawn.get(symbol, 0) + count
             affected += chunk_affected
@@ -162,7 +171,7 @@ def monte_carlo(
         }
     else:
         mean = sd = float("nan")
-        pct = dict.fromkeys(PERCENTILES, float("nan"))
+        pct = dict.fromkeys(percentiles, float("nan"))
     return MonteCarloResult(
         output=output,
         n=n,

@@ -18,8 +18,6 @@ Loading validates everything at once and refuses the scenario with one message p
 
 from __future__ import annotations
 
-import difflib
-import math
 import sys
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -29,6 +27,7 @@ from typing import Any
 
 from .catalogue import INPUT_SYMBOLS, input_spec
 from .errors import InputError, Problem, ScenarioFileError
+from .validation import brief, check_sigma, check_value, unknown_rule, validate_inputs
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -154,7 +153,7 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
     inputs: dict[str, InputValue] = {}
     for symbol, entry in raw_inputs.items():
         if symbol not in INPUT_SYMBOLS:
-            problems.append(Problem(symbol, _brief(entry), _unknown_rule(symbol)))
+            problems.append(Problem(symbol, brief(entry), unknown_rule(symbol)))
             continue
         parsed = _read_input(symbol, entry, problems)
         if parsed is not None:
@@ -168,27 +167,9 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
     return Scenario(project, inputs, origin)
 
 
-def validate_inputs(
-    values: Mapping[str, Any], sigmas: Mapping[str, Any] | None = None
-) -> list[Problem]:
-    """Every problem with a set of input values (and sigmas): missing, unknown, out of range."""
-    problems: list[Problem] = []
-    for symbol in values:
-        if symbol not in INPUT_SYMBOLS:
-            problems.append(Problem(symbol, values[symbol], _unknown_rule(symbol)))
-    for symbol in INPUT_SYMBOLS:
-        if symbol not in values:
-            problems.append(Problem(symbol, None, "missing"))
-            continue
-        _check_value(symbol, values[symbol], problems)
-        if sigmas is not None:
-            _check_sigma(symbol, sigmas.get(symbol), problems)
-    return problems
-
-
 def _read_project(raw: Any, problems: list[Problem]) -> Project:
     if not isinstance(raw, Mapping):
-        problems.append(Problem("[project]", _brief(raw), "must be a table of name, client, ..."))
+        problems.append(Problem("[project]", brief(raw), "must be a table of name, client, ..."))
         return Project()
     known = {"name", "client", "cost_year", "notes"}
     texts = {}
@@ -214,7 +195,7 @@ def _read_project(raw: Any, problems: list[Problem]) -> Project:
 def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue | None:
     if not isinstance(entry, Mapping):
         problems.append(
-            Problem(symbol, _brief(entry), "must be a table { value = ..., sigma = ... }")
+            Problem(symbol, brief(entry), "must be a table { value = ..., sigma = ... }")
         )
         return None
     for key in entry:
@@ -222,13 +203,13 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
             problems.append(
                 Problem(
                     f"{symbol}.{key}",
-                    _brief(entry[key]),
+                    brief(entry[key]),
                     "unknown key: use value, sigma, source or note",
                 )
             )
     start = len(problems)
-    value = _check_value(symbol, entry.get("value"), problems)
-    sigma = _check_sigma(symbol, entry.get("sigma"), problems)
+    value = check_value(symbol, entry.get("value"), problems)
+    sigma = check_sigma(symbol, entry.get("sigma"), problems)
     source = entry.get("source")
     if source is not None and source not in _SOURCES:
         problems.append(
@@ -242,61 +223,3 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
     if len(problems) > start or value is None or sigma is None:
         return None
     return InputValue(value, sigma, source, note)
-
-
-def _check_value(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
-    spec = input_spec(symbol)
-    value = _number(raw)
-    if value is None:
-        what = "missing" if raw is None else "not a number"
-        problems.append(
-            Problem(symbol, _brief(raw), f"{what}: {spec.meaning} in {spec.unit}, {spec.rule}")
-        )
-        return None
-    if math.isnan(value):
-        problems.append(
-            Problem(symbol, value, f"to be filled in: {spec.meaning} in {spec.unit}, {spec.rule}")
-        )
-        return None
-    if not spec.admits(value):
-        problems.append(Problem(symbol, value, f"{spec.rule} ({spec.meaning}, {spec.unit})"))
-        return None
-    return value
-
-
-def _check_sigma(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
-    sigma = _number(raw)
-    if sigma is None:
-        what = "missing" if raw is None else "not a number"
-        problems.append(
-            Problem(
-                f"{symbol}.sigma",
-                _brief(raw),
-                f"{what}: the 1-sigma uncertainty, in the input's unit, ≥ 0 (0 = known exactly)",
-            )
-        )
-        return None
-    if not math.isfinite(sigma) or sigma < 0:
-        problems.append(Problem(f"{symbol}.sigma", sigma, "must be a finite number ≥ 0"))
-        return None
-    return sigma
-
-
-def _number(raw: Any) -> float | None:
-    """A float from an int or float (bools are not numbers here), else ``None``."""
-    if isinstance(raw, bool) or not isinstance(raw, (int, float)):
-        return None
-    return float(raw)
-
-
-def _unknown_rule(symbol: str) -> str:
-    close = difflib.get_close_matches(symbol.upper(), INPUT_SYMBOLS, n=1)
-    hint = f" (did you mean {close[0]}?)" if close else ""
-    return f"not an input of the model{hint}"
-
-
-def _brief(raw: Any) -> Any:
-    """What to show of a wrong entry: tables shortened, everything else as it is."""
-    if isinstance(raw, Mapping):
-        return "{...}"
-    return raw

@@ -13,8 +13,16 @@ from typing import Any
 
 import openpyxl
 from openpyxl.utils.exceptions import InvalidFileException
+from openpyxl.worksheet.formula import ArrayFormula
 
 __all__ = ["fingerprint", "same_workbook"]
+
+
+def _content(value: Any) -> Any:
+    """A cell's content as a comparable value (array formulas by their range and text)."""
+    if isinstance(value, ArrayFormula):
+        return ("array", value.ref, value.text)
+    return value
 
 
 def fingerprint(path: Path) -> dict[str, Any]:
@@ -26,7 +34,7 @@ def fingerprint(path: Path) -> dict[str, Any]:
             for row in ws.iter_rows():
                 for cell in row:
                     if cell.value is not None:
-                        cells[(ws.title, cell.coordinate)] = cell.value
+                        cells[(ws.title, cell.coordinate)] = _content(cell.value)
         return {
             "sheets": wb.sheetnames,
             "names": {name: dn.attr_text for name, dn in wb.defined_names.items()},

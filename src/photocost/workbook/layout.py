@@ -32,8 +32,9 @@ COSTS = "Costs"
 MODEL = "Model"
 UNCERTAINTY = "Uncertainty"
 CHECKS = "Checks"
+ADDIN = "Add-in"
 ABOUT = "About"
-SHEETS = (INPUTS_SHEET, COSTS, MODEL, UNCERTAINTY, CHECKS, ABOUT)
+SHEETS = (INPUTS_SHEET, COSTS, MODEL, UNCERTAINTY, CHECKS, ADDIN, ABOUT)
 
 # Inputs: one row per input from INPUT_FIRST_ROW, in catalogue order
 INPUT_FIRST_ROW = 5

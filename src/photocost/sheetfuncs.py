@@ -1,0 +1,225 @@
+"""Worksheet functions (UDFs) for the add-in: the model, its error routine and more, in a cell.
+
+Each function takes the workbook's own ranges directly, as xlwings passes them: the symbols
+column and the value (and sigma) columns of the Inputs sheet, as lists of lists or flat lists,
+empty cells as ``None``. A bad argument gives a short error text in the cell ("#PHOTOCOST: RA
+= 0: must be > 0"), never a traceback.
+
+The same source serves both xlwings routes: classic UDFs for Windows Excel (``@xw.func``) and
+xlwings Lite (``from xlwings import func``), which runs a self-contained copy of this module
+made by ``photocost addin-lite``. Without xlwings the functions are plain Python.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from collections.abc import Callable
+from typing import Any
+
+from .catalogue import INPUTS, OUTPUTS
+from .checks import limit_warnings
+from .errors import InputError, PhotocostError
+from .model import evaluate
+from .montecarlo import monte_carlo
+from .uncertainty import DEFAULT_DELTA, model_error_budget
+from .validation import checked_inputs
+
+try:
+    from xlwings import func
+except ImportError:  # pragma: no cover - the functions work as plain Python without xlwings
+
+    def func(f: Any = None, **_: Any) -> Any:  # type: ignore[no-redef]
+        return f if f is not None else (lambda g: g)
+
+
+__all__ = [
+    "ERROR_PREFIX",
+    "photocost_contributions",
+    "photocost_montecarlo",
+    "photocost_sigma",
+    "photocost_value",
+    "photocost_warnings",
+]
+
+ERROR_PREFIX = "#PHOTOCOST: "
+MAX_SAMPLES = 10_000_000
+_ALIASES = {spec.excel_name.upper(): spec.symbol for spec in INPUTS}
+_ALIASES.update({spec.symbol.upper(): spec.symbol for spec in INPUTS})
+_OUTPUT_ALIASES = {spec.excel_name.upper(): spec.symbol for spec in OUTPUTS}
+_OUTPUT_ALIASES.update({spec.symbol.upper(): spec.symbol for spec in OUTPUTS})
+
+
+class ArgumentError(PhotocostError, ValueError):
+    """A worksheet function's argument that cannot be used, and why."""
+
+    def __init__(self, argument: str, reason: str) -> None:
+        self.argument = argument
+        self.reason = reason
+        super().__init__(self.message)
+
+    @property
+    def message(self) -> str:
+        return f"{self.argument}: {self.reason}"
+
+
+def _cell_error(error: PhotocostError) -> str:
+    """A short error text for a cell: the first problem, and how many more there are."""
+    if isinstance(error, InputError):
+        first, rest = error.problems[0].message, len(error.problems) - 1
+        return ERROR_PREFIX + first + (f" (and {rest} more)" if rest else "")
+    return ERROR_PREFIX + error.message
+
+
+def _in_cell(f: Callable[..., Any]) -> Callable[..., Any]:
+    """Turn photocost's own errors into an error text in the cell (other errors stay errors)."""
+
+    @functools.wraps(f)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return f(*args, **kwargs)
+        except PhotocostError as error:
+            return _cell_error(error)
+
+    return wrapper
+
+
+def _column(arg: Any, label: str) -> list[Any]:
+    """A range as a flat list: one column or one row, flat or as a list of lists."""
+    if not isinstance(arg, (list, tuple)):
+        return [arg]
+    if arg and all(isinstance(row, (list, tuple)) for row in arg):
+        rows, cols = len(arg), max(len(row) for row in arg)
+        if rows > 1 and cols > 1:
+            raise ArgumentError(label, f"must be one column or one row, not {rows} × {cols}")
+        return [cell for row in arg for cell in row]
+    return list(arg)
+
+
+def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict]:
+    """The inputs named in ``symbols``, validated: every problem at once."""
+    names = _column(symbols, "symbols")
+    columns = {"values": _column(values, "values")}
+    if sigmas is not None:
+        columns["sigmas"] = _column(sigmas, "sigmas")
+    for label, column in columns.items():
+        if len(column) != len(names):
+            raise ArgumentError(
+                label,
+                f"{len(column)} cells, but symbols has {len(names)}: give ranges of one length",
+            )
+    found: dict[str, dict[str, Any]] = {label: {} for label in columns}
+    for i, name in enumerate(names):
+        if name is None or (isinstance(name, str) and not name.strip()):
+            continue  # a blank row
+        key = str(name).strip()
+        symbol = _ALIASES.get(key.upper(), key)
+        if symbol in found["values"]:
+            raise ArgumentError("symbols", f"{symbol} appears twice")
+        for label, column in columns.items():
+            found[label][symbol] = column[i]
+    return checked_inputs(found["values"], found.get("sigmas"))
+
+
+def _output(name: Any) -> str:
+    key = str(name).strip().upper() if name is not None else "TPCOST"
+    if key not in _OUTPUT_ALIASES:
+        raise ArgumentError(
+            "output", f"{name!r} is not an output of the model (e.g. TPCOST, PMRAC)"
+        )
+    return _OUTPUT_ALIASES[key]
+
+
+def _delta(delta: Any) -> float:
+    if delta is None:
+        return DEFAULT_DELTA
+    if isinstance(delta, bool) or not isinstance(delta, (int, float)) or not 0 < delta <= 0.5:
+        raise ArgumentError("delta", f"{delta!r}: the relative step must be a number > 0 and ≤ 0.5")
+    return float(delta)
+
+
+def _whole(value: Any, label: str, low: int, high: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != int(value):
+        raise ArgumentError(label, f"{value!r}: must be a whole number")
+    if not low <= value <= high:
+        raise ArgumentError(label, f"{int(value):,}: must be between {low:,} and {high:,}")
+    return int(value)
+
+
+def _cell_number(value: float) -> float | str:
+    """A number for a cell; an undefined one (N without monumentation) as a blank."""
+    return float(value) if math.isfinite(value) else ""
+
+
+@func
+@_in_cell
+def photocost_value(symbols: Any, values: Any, output: Any = "TPCOST") -> float | str:
+    """The model's value of ``output`` (TPCOST by default, or any intermediate)."""
+    x, _ = _inputs(symbols, values)
+    return _cell_number(evaluate(x)[_output(output)])
+
+
+@func
+@_in_cell
+def photocost_sigma(
+    symbols: Any, values: Any, sigmas: Any, output: Any = "TPCOST", delta: Any = None
+) -> float | str:
+    """The 1-sigma of ``output`` by the paper's error routine (relative step ``delta``)."""
+    x, s = _inputs(symbols, values, sigmas)
+    return _cell_number(model_error_budget(x, s, _output(output), _delta(delta)).sigma)
+
+
+@func
+@_in_cell
+def photocost_contributions(
+    symbols: Any, values: Any, sigmas: Any, output: Any = "TPCOST", delta: Any = None
+) -> list[list[Any]] | str:
+    """The contribution table, largest share first: input, partial, share (%) under a header."""
+    x, s = _inputs(symbols, values, sigmas)
+    budget = model_error_budget(x, s, _output(output), _delta(delta))
+    rows: list[list[Any]] = [["input", "partial", "share %"]]
+    rows += [[c.symbol, c.partial, c.share] for c in budget.ranked()]
+    return rows
+
+
+@func
+@_in_cell
+def photocost_montecarlo(
+    symbols: Any,
+    values: Any,
+    sigmas: Any,
+    statistic: Any = "P80",
+    samples: Any = 10_000,
+    seed: Any = 1,
+    output: Any = "TPCOST",
+) -> float | str:
+    """A Monte Carlo statistic of ``output``: ``mean``, ``sd`` or a percentile ``P1``..``P99``."""
+    x, s = _inputs(symbols, values, sigmas)
+    n = _whole(samples, "samples", 2, MAX_SAMPLES)
+    chosen_seed = None if seed is None else _whole(seed, "seed", 0, 2**63 - 1)
+    wanted = str(statistic).strip().lower()
+    percentile = None
+    if wanted not in ("mean", "sd"):
+        try:
+            percentile = float(wanted.removeprefix("p"))
+        except ValueError:
+            percentile = None
+        if percentile is None or not wanted.startswith("p") or not 0 < percentile < 100:
+            raise ArgumentError(
+                "statistic", f"{statistic!r}: use mean, sd, or P1 to P99 (e.g. P80)"
+            )
+    result = monte_carlo(x, s, n, chosen_seed, _output(output), percentiles=(percentile or 50.0,))
+    if wanted == "mean":
+        return _cell_number(result.mean)
+    if wanted == "sd":
+        return _cell_number(result.sd)
+    return _cell_number(result.percentiles[percentile])
+
+
+@func
+@_in_cell
+def photocost_warnings(symbols: Any, values: Any) -> str:
+    """The model's limits of validity that these inputs break, as text; "OK" when none."""
+    x, _ = _inputs(symbols, values)
+    warnings = limit_warnings(x, evaluate(x))
+    return "; ".join(w.message for w in warnings) if warnings else "OK"

@@ -1,0 +1,115 @@
+"""Validation of input values: what a physically meaningful input is, in words.
+
+Shared by scenario files, the workbook round trip and the add-in's worksheet functions, which
+all refuse bad inputs with one :class:`~photocost.errors.Problem` per input.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+from collections.abc import Mapping
+from typing import Any
+
+from .catalogue import INPUT_SYMBOLS, input_spec
+from .errors import InputError, Problem
+
+__all__ = [
+    "brief",
+    "check_sigma",
+    "check_value",
+    "checked_inputs",
+    "unknown_rule",
+    "validate_inputs",
+]
+
+
+def validate_inputs(
+    values: Mapping[str, Any], sigmas: Mapping[str, Any] | None = None
+) -> list[Problem]:
+    """Every problem with a set of input values (and sigmas): missing, unknown, out of range."""
+    problems: list[Problem] = []
+    for symbol in values:
+        if symbol not in INPUT_SYMBOLS:
+            problems.append(Problem(symbol, values[symbol], unknown_rule(symbol)))
+    for symbol in INPUT_SYMBOLS:
+        if symbol not in values:
+            problems.append(Problem(symbol, None, "missing"))
+            continue
+        check_value(symbol, values[symbol], problems)
+        if sigmas is not None:
+            check_sigma(symbol, sigmas.get(symbol), problems)
+    return problems
+
+
+def checked_inputs(
+    values: Mapping[str, Any], sigmas: Mapping[str, Any] | None = None, origin: str = ""
+) -> tuple[dict[str, float], dict[str, float]]:
+    """The inputs (and sigmas, zero if not given) as floats in catalogue order.
+
+    Raises :class:`~photocost.errors.InputError` naming every problem at once.
+    """
+    problems = validate_inputs(values, sigmas)
+    if problems:
+        raise InputError(problems, origin)
+    chosen = {s: float(values[s]) for s in INPUT_SYMBOLS}
+    spread = {s: float(sigmas[s]) if sigmas is not None else 0.0 for s in INPUT_SYMBOLS}
+    return chosen, spread
+
+
+def check_value(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
+    spec = input_spec(symbol)
+    value = _number(raw)
+    if value is None:
+        what = "missing" if raw is None else "not a number"
+        problems.append(
+            Problem(symbol, brief(raw), f"{what}: {spec.meaning} in {spec.unit}, {spec.rule}")
+        )
+        return None
+    if math.isnan(value):
+        problems.append(
+            Problem(symbol, value, f"to be filled in: {spec.meaning} in {spec.unit}, {spec.rule}")
+        )
+        return None
+    if not spec.admits(value):
+        problems.append(Problem(symbol, value, f"{spec.rule} ({spec.meaning}, {spec.unit})"))
+        return None
+    return value
+
+
+def check_sigma(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
+    sigma = _number(raw)
+    if sigma is None:
+        what = "missing" if raw is None else "not a number"
+        problems.append(
+            Problem(
+                f"{symbol}.sigma",
+                brief(raw),
+                f"{what}: the 1-sigma uncertainty, in the input's unit, ≥ 0 (0 = known exactly)",
+            )
+        )
+        return None
+    if not math.isfinite(sigma) or sigma < 0:
+        problems.append(Problem(f"{symbol}.sigma", sigma, "must be a finite number ≥ 0"))
+        return None
+    return sigma
+
+
+def _number(raw: Any) -> float | None:
+    """A float from an int or float (bools are not numbers here), else ``None``."""
+    if isinstance(raw, bool) or not isinstance(raw, (int, float)):
+        return None
+    return float(raw)
+
+
+def unknown_rule(symbol: str) -> str:
+    close = difflib.get_close_matches(symbol.upper(), INPUT_SYMBOLS, n=1)
+    hint = f" (did you mean {close[0]}?)" if close else ""
+    return f"not an input of the model{hint}"
+
+
+def brief(raw: Any) -> Any:
+    """What to show of a wrong entry: tables shortened, everything else as it is."""
+    if isinstance(raw, Mapping):
+        return "{...}"
+    return raw
