@@ -13,10 +13,13 @@ import click
 from . import __version__
 from .errors import PhotocostError
 from .estimate import run_estimate
+from .extract import load_untrusted, scenario_from_workbook, scenario_toml
 from .lite import lite_module
 from .report import estimate_text
 from .scenario import Scenario, default_scenario, load_scenario
 from .uncertainty import DEFAULT_DELTA
+from .verify import ENGINES, audit, verify_workbook, workbook_files
+from .verify_report import junit_xml, report_text, summary_table
 from .workbook.build import DEFAULT_WORKBOOK, atomic_write, write_workbook
 
 __all__ = ["main"]
@@ -91,18 +94,30 @@ def estimate(
     show_default=True,
     help="The workbook to write (.xlsx).",
 )
+@click.option(
+    "--from",
+    "from_workbook",
+    type=click.Path(path_type=Path, dir_okay=False, exists=True),
+    help="Take the inputs and metadata from an existing workbook (rebuild it).",
+)
 @click.option("--force", is_flag=True, help="Overwrite an existing file that holds something else.")
-def build(scenario: Path | None, output: Path, force: bool) -> None:
+def build(scenario: Path | None, output: Path, from_workbook: Path | None, force: bool) -> None:
     """Write the live-formula workbook for a scenario.
 
     Every equation is a cell formula over named input cells, so editing an input in Excel or
-    LibreOffice updates every cost and the uncertainty. SCENARIO defaults to the embedded one.
+    LibreOffice updates every cost and the uncertainty. SCENARIO defaults to the embedded one;
+    --from OLD.xlsx keeps an older workbook's inputs and metadata under the current generator.
     An existing OUTPUT that holds something else is kept unless --force is given.
     """
     if output.suffix.lower() != ".xlsx":
         raise click.BadParameter(f"{output}: the workbook must be an .xlsx file", param_hint="-o")
+    if scenario is not None and from_workbook is not None:
+        raise click.UsageError("give a SCENARIO or --from OLD.xlsx, not both")
     try:
-        chosen = _scenario(scenario)
+        if from_workbook is not None:
+            chosen = scenario_from_workbook(load_untrusted(from_workbook), str(from_workbook))
+        else:
+            chosen = _scenario(scenario)
         written = write_workbook(chosen, output, force)
         warnings = run_estimate(chosen).warning_texts()
     except PhotocostError as error:
@@ -110,6 +125,86 @@ def build(scenario: Path | None, output: Path, force: bool) -> None:
     click.echo(f"wrote {written} ({chosen.project.name})")
     for warning in warnings:
         click.echo(f"  ! {warning}")
+
+
+@cli.command()
+@click.argument("paths", nargs=-1, required=True, type=click.Path(path_type=Path, exists=True))
+@click.option(
+    "--engine",
+    type=click.Choice(ENGINES),
+    default="formulas",
+    show_default=True,
+    help="What recomputes the workbook.",
+)
+@click.option("--json", "as_json", is_flag=True, help="Print a machine-readable report.")
+@click.option(
+    "--junit",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="Also write a JUnit XML report (for CI systems).",
+)
+def verify(paths: tuple[Path, ...], engine: str, as_json: bool, junit: Path | None) -> None:
+    """Check that workbooks are still the model and their numbers right; never changes them.
+
+    PATHS are workbooks or folders of them. Exit status: 0 all hold, 1 findings, 2 a file was
+    refused or could not be read.
+    """
+    files = workbook_files(paths)
+    if not files:
+        click.echo("photocost: no .xlsx workbooks found", err=True)
+        sys.exit(EXIT_REFUSED)
+    reports = []
+    with _progress(len(files), "Verifying") as progress:
+        for path in files:
+            reports.append(verify_workbook(path, engine))
+            if progress is not None:
+                progress(1)
+    if as_json:
+        data = [r.to_json() for r in reports]
+        click.echo(json.dumps(data[0] if len(paths) == 1 and len(files) == 1 else data, indent=2))
+    else:
+        for report in reports:
+            click.echo(report_text(report))
+        if len(reports) > 1:
+            click.echo("")
+            click.echo(summary_table(reports))
+    if junit is not None:
+        xml = junit_xml(reports)
+        atomic_write(junit, lambda tmp: tmp.write_bytes(xml), force=True)
+    sys.exit(max(r.status for r in reports))
+
+
+@cli.command()
+@click.argument("workbook", type=click.Path(path_type=Path, dir_okay=False, exists=True))
+@click.option(
+    "-o", "--output", type=click.Path(path_type=Path, dir_okay=False), required=True,
+    help="The scenario file to write (.toml).",
+)  # fmt: skip
+@click.option("--force", is_flag=True, help="Extract despite audit findings; overwrite OUTPUT.")
+def extract(workbook: Path, output: Path, force: bool) -> None:
+    """Write the inputs and metadata of an edited workbook back to a scenario file.
+
+    A workbook whose structure audit fails is refused unless --force is given.
+    """
+    try:
+        found = load_untrusted(workbook)
+        findings = [f for f in audit(found) if f.kind != "input-range"]
+        if findings and not force:
+            for finding in findings:
+                click.echo(f"  - {finding.message}", err=True)
+            click.echo(f"photocost: {workbook} is no longer the model ({len(findings)} "
+                       "findings); use --force to extract its inputs anyway", err=True)  # fmt: skip
+            sys.exit(EXIT_REFUSED)
+        scenario = scenario_from_workbook(found, str(workbook))
+        text = scenario_toml(scenario)
+        atomic_write(
+            output,
+            lambda tmp: tmp.write_text(text, encoding="utf-8"),
+            force,
+            lambda old, _new: old.read_text(encoding="utf-8", errors="replace") == text,
+        )
+    except PhotocostError as error:
+        _fail(error)
+    click.echo(f"wrote {output} ({scenario.project.name})")
 
 
 @cli.command("addin-lite")

@@ -43,9 +43,14 @@ def _plain(value: Any) -> Any:
 
 
 class FormulasEngine:
-    """A workbook compiled once by the ``formulas`` package, then evaluated for many inputs."""
+    """A workbook loaded once by the ``formulas`` package, then evaluated for many inputs.
+
+    :meth:`evaluate_as_saved` calculates the file as it is; :meth:`evaluate` compiles the
+    workbook (once, on first use) into a function of ``inputs`` and calls it.
+    """
 
     def __init__(self, path: Path, inputs: Sequence[Ref], outputs: Sequence[Ref]) -> None:
+        os.environ.setdefault("TQDM_DISABLE", "1")  # formulas draws progress bars while loading
         import formulas
 
         self.path = Path(path)
@@ -54,20 +59,22 @@ class FormulasEngine:
         book = self.path.name
         self._key = lambda ref: f"'[{book}]{ref[0].upper()}'!{ref[1].upper()}"
         self._model = formulas.ExcelModel().loads(str(self.path)).finish()
-        self._func = self._model.compile(
-            inputs=[self._key(r) for r in self.inputs], outputs=[self._key(r) for r in self.outputs]
-        )
+        self._func = None
 
     def evaluate(self, values: Sequence[float]) -> dict[Ref, Any]:
         """The outputs for these input values (in the order of ``inputs``)."""
+        if self._func is None:
+            self._func = self._model.compile(
+                inputs=[self._key(r) for r in self.inputs],
+                outputs=[self._key(r) for r in self.outputs],
+            )
         results = self._func(*values)
         return {ref: _plain(v) for ref, v in zip(self.outputs, results, strict=True)}
 
     def evaluate_as_saved(self) -> dict[Ref, Any]:
         """The outputs for the input values stored in the file."""
         solution = self._model.calculate()
-        values = [_plain(solution[self._key(r)]) for r in self.inputs]
-        return self.evaluate(values)
+        return {ref: _plain(solution.get(self._key(ref))) for ref in self.outputs}
 
 
 def find_soffice() -> str | None:

@@ -80,6 +80,9 @@ SIGMA_NAME = "SIGMA_TPCOST"
 WARNINGS_NAME = "WARNINGS_COUNT"
 
 DELTA_CELL = (UNCERTAINTY, "B2")
+ABOUT_FIRST_ROW = 3  # project, client, cost year, notes, scenario file, generator, model
+ABOUT_PROJECT_CELL = f"B{ABOUT_FIRST_ROW}"
+ABOUT_ORIGIN_CELL = f"B{ABOUT_FIRST_ROW + 4}"  # where the inputs came from: not audited
 SIGMA_CELL = (UNCERTAINTY, "B3")
 
 

@@ -70,7 +70,7 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
     """One row per input; value and sigma are the only editable cells, each with a name."""
     title(
         ws,
-        f"Inputs: {scenario.project.name}",
+        f'="Inputs: "&{L.ABOUT}!$B${L.ABOUT_FIRST_ROW}',  # the project's name, live
         "Edit the yellow cells only: each input's value and its 1-sigma. Every other sheet "
         "follows. Units as given; fractions as decimals.",
     )
@@ -91,13 +91,13 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
         ws[f"D{row}"] = spec.unit
         ws[value_ref] = entry.value
         ws[sigma_ref] = entry.sigma
-        ws[f"{L.SOURCE_COL}{row}"] = entry.source or spec.paper_label or ""
+        ws[f"{L.SOURCE_COL}{row}"] = entry.source or spec.paper_label
         ws[f"H{row}"] = spec.rule
         ws[f"{L.CHECK_COL}{row}"] = (
             f"=IF(AND({_range_condition(spec, value_ref)},ISNUMBER({sigma_ref}),"
             f'{sigma_ref}>=0),"OK","outside its valid range: {spec.rule}, sigma ≥ 0")'
         )
-        ws[f"{L.NOTE_COL}{row}"] = entry.note or ""
+        ws[f"{L.NOTE_COL}{row}"] = entry.note
         for ref in (value_ref, sigma_ref, f"{L.SOURCE_COL}{row}", f"{L.NOTE_COL}{row}"):
             editable(ws[ref])
         ws.add_data_validation(_validation(spec, value_ref))
@@ -119,7 +119,7 @@ def model_sheet(wb: Workbook, ws: Worksheet) -> None:
     header(ws, L.MODEL_FIRST_ROW - 1, L.MODEL_COLUMNS)
     for i, spec in enumerate(OUTPUTS):
         row = L.output_row(i)
-        ws[f"A{row}"] = f"[{spec.equation}]" if spec.equation else ""
+        ws[f"A{row}"] = f"[{spec.equation}]" if spec.equation else None
         ws[f"B{row}"] = spec.symbol
         ws[f"C{row}"] = spec.excel_name
         ws[f"D{row}"] = spec.meaning
@@ -299,13 +299,13 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
         ),
     ]
     for k, (label, value, user) in enumerate(meta):
-        row = 3 + k
+        row = L.ABOUT_FIRST_ROW + k
         ws[f"A{row}"] = label
         ws[f"B{row}"] = value
         ws[f"B{row}"].alignment = WRAP
         if user:
             editable(ws[f"B{row}"])
-    row = 3 + len(meta) + 1
+    row = L.ABOUT_FIRST_ROW + len(meta) + 1
     texts = [
         (
             "how to use",

@@ -1,0 +1,101 @@
+"""Read a scenario back out of a workbook: the inputs a user edited, and the project metadata.
+
+This is the round trip's return leg: ``photocost extract`` writes it as a scenario file, and
+``photocost build --from`` rebuilds a workbook from it with the current generator.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+from pathlib import Path
+from typing import Any
+
+import openpyxl
+from openpyxl.workbook.workbook import Workbook
+
+from .catalogue import INPUTS
+from .safety import read_untrusted
+from .scenario import Scenario, scenario_from_mapping
+from .workbook import layout as L
+
+__all__ = ["load_untrusted", "scenario_from_workbook", "scenario_toml", "workbook_from_bytes"]
+
+#: About-sheet labels of the editable metadata, and their [project] keys
+_META = {"project": "name", "client": "client", "cost year": "cost_year", "notes": "notes"}
+
+
+def workbook_from_bytes(data: bytes, data_only: bool = False) -> Workbook:
+    """Parse workbook bytes that :func:`~photocost.safety.read_untrusted` has checked."""
+    return openpyxl.load_workbook(io.BytesIO(data), data_only=data_only)
+
+
+def load_untrusted(path: Path, data_only: bool = False) -> Workbook:
+    """Open a workbook from elsewhere: checked first, parsed from memory, never written."""
+    return workbook_from_bytes(read_untrusted(Path(path)), data_only)
+
+
+def _cell(ws: Any, ref: str) -> Any:
+    value = ws[ref].value
+    return getattr(value, "text", value)  # an array formula as its text
+
+
+def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
+    """The scenario a built workbook holds now (validated like any scenario file)."""
+    ws = wb[L.INPUTS_SHEET]
+    inputs: dict[str, Any] = {}
+    for i, spec in enumerate(INPUTS):
+        row = L.input_row(i)
+        entry: dict[str, Any] = {
+            "value": _cell(ws, f"{L.VALUE_COL}{row}"),
+            "sigma": _cell(ws, f"{L.SIGMA_COL}{row}"),
+        }
+        source = _cell(ws, f"{L.SOURCE_COL}{row}")
+        note = _cell(ws, f"{L.NOTE_COL}{row}")
+        if source not in (None, ""):
+            entry["source"] = source
+        if note not in (None, ""):
+            entry["note"] = note
+        inputs[spec.symbol] = entry
+    project: dict[str, Any] = {}
+    if L.ABOUT in wb.sheetnames:
+        about = wb[L.ABOUT]
+        for row in about.iter_rows(min_col=1, max_col=2):
+            label, value = row[0].value, row[1].value
+            if label in _META and value not in (None, ""):
+                project[_META[label]] = value
+    if isinstance(project.get("cost_year"), float) and project["cost_year"].is_integer():
+        project["cost_year"] = int(project["cost_year"])
+    return scenario_from_mapping({"project": project, "inputs": inputs}, origin)
+
+
+def _toml_value(value: Any) -> str:
+    if isinstance(value, str):
+        return json.dumps(value, ensure_ascii=False)  # a valid TOML basic string
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)
+
+
+def scenario_toml(scenario: Scenario) -> str:
+    """A scenario as a file in the shape of ``templates/*.toml``."""
+    p = scenario.project
+    lines = ["# photocost scenario, extracted from a workbook", "", "[project]"]
+    lines.append(f"name = {_toml_value(p.name)}")
+    lines.append(f"client = {_toml_value(p.client)}")
+    if p.cost_year is not None:
+        lines.append(f"cost_year = {p.cost_year}")
+    lines.append(f"notes = {_toml_value(p.notes)}")
+    for key, value in p.extra.items():
+        if isinstance(value, (str, int, float)):
+            lines.append(f"{key} = {_toml_value(value)}")
+    lines += ["", "[inputs]"]
+    for spec in INPUTS:
+        entry = scenario.inputs[spec.symbol]
+        parts = [f"value = {_toml_value(entry.value)}", f"sigma = {_toml_value(entry.sigma)}"]
+        if entry.source:
+            parts.append(f"source = {_toml_value(entry.source)}")
+        if entry.note:
+            parts.append(f"note = {_toml_value(entry.note)}")
+        lines.append(f"{spec.symbol} = {{ {', '.join(parts)} }}")
+    return "\n".join(lines) + "\n"

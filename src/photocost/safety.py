@@ -1,0 +1,109 @@
+"""Workbooks from elsewhere are untrusted: look before parsing.
+
+A workbook is a zip of XML parts. Before openpyxl or ``formulas`` parse one, it is read once
+into memory (the file itself is never opened for writing) and checked: its size, that it is a
+zip at all, how many entries it has and how large they claim and turn out to be, that no entry
+expands suspiciously (a zip bomb), that no XML part declares a DTD (entity bombs need one, and
+OOXML never has one), and that it carries no macros. Parsing then goes through defusedxml.
+"""
+
+from __future__ import annotations
+
+import io
+import zipfile
+from pathlib import Path
+from xml.etree.ElementTree import ParseError
+
+from defusedxml import DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden
+from defusedxml.ElementTree import iterparse
+
+from .errors import PhotocostError
+
+__all__ = [
+    "MAX_ENTRIES",
+    "MAX_FILE_BYTES",
+    "MAX_UNPACKED_BYTES",
+    "WorkbookRefused",
+    "read_untrusted",
+]
+
+MAX_FILE_BYTES = 50_000_000  # a photocost workbook is about 60 kB
+MAX_ENTRIES = 2_000
+MAX_UNPACKED_BYTES = 200_000_000
+MAX_RATIO = 200  # uncompressed / compressed, for entries over RATIO_FLOOR bytes
+RATIO_FLOOR = 1_000_000
+_MACRO_PARTS = ("xl/vbaproject.bin", "xl/vbaprojectsignature.bin")
+_MACRO_TYPE = "macroenabled"
+
+
+class WorkbookRefused(PhotocostError, ValueError):
+    """A file that is not read: not a workbook, too large, hostile, or macro-enabled."""
+
+    def __init__(self, path: str, reason: str) -> None:
+        self.path = path
+        self.reason = reason
+        super().__init__(self.message)
+
+    @property
+    def message(self) -> str:
+        return f"{self.path}: refused: {self.reason}"
+
+
+def _check_xml(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: str) -> None:
+    """Parse one XML part as a stream through defusedxml, with DTDs forbidden."""
+    try:
+        with zf.open(info) as stream:
+            for _ in iterparse(stream, forbid_dtd=True, forbid_entities=True):
+                pass
+    except (DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden) as exc:
+        raise WorkbookRefused(
+            path, f"{info.filename} declares XML entities or a DTD (an entity bomb?)"
+        ) from exc
+    except ParseError as exc:
+        raise WorkbookRefused(path, f"{info.filename} is not well-formed XML ({exc})") from exc
+
+
+def read_untrusted(path: Path) -> bytes:
+    """The bytes of a workbook file that passed every check; :class:`WorkbookRefused` if not."""
+    path = Path(path)
+    shown = str(path)
+    try:
+        size = path.stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise WorkbookRefused(shown, f"{size:,} bytes is more than {MAX_FILE_BYTES:,}")
+        data = path.read_bytes()
+    except OSError as exc:
+        raise WorkbookRefused(shown, exc.strerror or str(exc)) from exc
+    if not zipfile.is_zipfile(io.BytesIO(data)):
+        raise WorkbookRefused(shown, "not an .xlsx workbook (not a zip archive)")
+    try:
+        with zipfile.ZipFile(io.BytesIO(data)) as zf:
+            infos = zf.infolist()
+            if len(infos) > MAX_ENTRIES:
+                raise WorkbookRefused(shown, f"{len(infos):,} entries is more than {MAX_ENTRIES:,}")
+            total = sum(info.file_size for info in infos)
+            if total > MAX_UNPACKED_BYTES:
+                raise WorkbookRefused(
+                    shown,
+                    f"it unpacks to {total:,} bytes, more than {MAX_UNPACKED_BYTES:,} "
+                    "(a zip bomb?)",
+                )
+            names = {info.filename.lower() for info in infos}
+            if "[content_types].xml" not in names or "xl/workbook.xml" not in names:
+                raise WorkbookRefused(shown, "not an .xlsx workbook (no xl/workbook.xml)")
+            types = zf.read("[Content_Types].xml").decode("utf-8", "replace").lower()
+            if names & set(_MACRO_PARTS) or _MACRO_TYPE in types:
+                raise WorkbookRefused(
+                    shown, "macro-enabled workbooks are not read (save it as .xlsx, without macros)"
+                )
+            for info in infos:
+                ratio = info.file_size / max(info.compress_size, 1)
+                if info.file_size > RATIO_FLOOR and ratio > MAX_RATIO:
+                    raise WorkbookRefused(
+                        shown, f"{info.filename} expands {ratio:,.0f} times (a zip bomb?)"
+                    )
+                if info.filename.lower().endswith((".xml", ".rels")):
+                    _check_xml(zf, info, shown)
+    except zipfile.BadZipFile as exc:
+        raise WorkbookRefused(shown, f"a damaged zip archive ({exc})") from exc
+    return data

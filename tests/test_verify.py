@@ -1,0 +1,314 @@
+"""``photocost verify``: every tamper kind found at its exact cell; the file never written."""
+
+from __future__ import annotations
+
+import io
+import json
+import re
+import shutil
+import time
+import tracemalloc
+import zipfile
+from pathlib import Path
+
+import openpyxl
+import pytest
+from click.testing import CliRunner
+
+from photocost.catalogue import INPUT_SYMBOLS
+from photocost.cli import cli
+from photocost.recalc import libreoffice_recalculate
+from photocost.safety import WorkbookRefused, read_untrusted
+from photocost.verify import verify_workbook
+from photocost.workbook import layout as L
+
+from .harness import require_libreoffice
+from .lo_edit import libreoffice_edit
+
+
+def run(*args):
+    return CliRunner().invoke(cli, [str(a) for a in args], catch_exceptions=False)
+
+
+@pytest.fixture
+def copy(tmp_path, built):
+    """A fresh copy of the built Ada County workbook."""
+    path = tmp_path / "job.xlsx"
+    shutil.copyfile(built["ada"], path)
+    return path
+
+
+def tamper(path: Path, change) -> Path:
+    wb = openpyxl.load_workbook(path)
+    change(wb)
+    wb.save(path)
+    return path
+
+
+def verified(path: Path, engine: str = "formulas"):
+    """Verify, and check that the file's bytes are exactly what they were."""
+    before = path.read_bytes()
+    report = verify_workbook(path, engine)
+    assert path.read_bytes() == before, "verification changed the file"
+    return report
+
+
+def kinds_at(report) -> set[tuple[str, str, str]]:
+    return {(f.kind, f.sheet, f.cell) for f in report.findings}
+
+
+def row_of(symbol: str) -> int:
+    return L.input_row(INPUT_SYMBOLS.index(symbol))
+
+
+def test_a_fresh_workbook_is_clean(copy):
+    report = verified(copy)
+    assert report.status == 0, [f.message for f in report.findings]
+    assert report.largest_difference <= 1e-9
+    assert set(report.differences) >= {"TPCOST", "sigma of TPCOST", "share of ROP"}
+
+
+@pytest.mark.parametrize(
+    ("change", "kind", "sheet", "cell"),
+    [
+        # TPHC ([5]) replaced by its value
+        (lambda wb: wb["Model"].__setitem__("F10", 13809.37), "formula-constant", "Model", "F10"),
+        # a changed coefficient, and a changed operator, in H ([3])
+        (lambda wb: wb["Model"].__setitem__("F5", "=7500*SD*AE"), "formula-changed", "Model", "F5"),
+        (lambda wb: wb["Model"].__setitem__("F5", "=75000*SD/AE"), "formula-changed", "Model",
+         "F5"),
+        # H pointing at another cell than SD
+        (lambda wb: wb["Model"].__setitem__("F5", "=75000*Inputs!E9*AE"), "formula-retargeted",
+         "Model", "F5"),
+        # a re-evaluation of the error routine changed
+        (lambda wb: wb["Uncertainty"].__setitem__("AD7", "=75000*SD*AE"), "formula-retargeted",
+         "Uncertainty", "AD7"),
+    ],
+)  # fmt: skip
+def test_formula_tampering(copy, change, kind, sheet, cell):
+    report = verified(tamper(copy, change))
+    assert (kind, sheet, cell) in kinds_at(report)
+    assert report.status == 1
+
+
+def test_changed_formula_also_fails_the_numbers(copy):
+    report = verified(tamper(copy, lambda wb: wb["Model"].__setitem__("F5", "=7500*SD*AE")))
+    numbers = {f.cell for f in report.findings if f.kind == "numbers" and f.sheet == "Model"}
+    assert "F5" in numbers and "F36" in numbers  # H and TPCOST recomputed wrong
+    assert report.differences["H"] == pytest.approx(0.9)
+
+
+def test_deleted_and_retargeted_names(copy):
+    def change(wb):
+        del wb.defined_names["SD"]
+        wb.defined_names["AE"].attr_text = "Inputs!$E$9"
+
+    findings = {(f.kind, f.what) for f in verified(tamper(copy, change)).findings}
+    assert ("name-missing", "name SD") in findings
+    assert ("name-retargeted", "name AE") in findings
+
+
+def test_renamed_sheet(copy):
+    report = verified(tamper(copy, lambda wb: setattr(wb["Checks"], "title", "Checks2")))
+    assert ("sheet-missing", "Checks", "") in kinds_at(report)
+    assert "Checks2" in report.findings[0].message
+
+
+def test_inserted_rows(copy):
+    report = verified(tamper(copy, lambda wb: wb["Model"].insert_rows(10)))
+    assert ("cells-moved", "Model", "A10") in kinds_at(report)  # [5] TPHC's row moved down
+    assert "row 11" in report.findings[0].message
+
+
+def test_deleted_rows(copy):
+    report = verified(tamper(copy, lambda wb: wb["Inputs"].delete_rows(7)))
+    assert ("cells-moved", "Inputs", "A7") in kinds_at(report)  # SD's row was deleted
+
+
+@pytest.mark.parametrize(
+    ("content", "kind"),
+    [("big", "input-text"), (None, "input-text"), ("=1+1", "input-formula"), (-5.0, "input-range")],
+)
+def test_input_cells(copy, content, kind):
+    cell = f"{L.VALUE_COL}{row_of('CCP')}"
+    report = verified(tamper(copy, lambda wb: wb["Inputs"].__setitem__(cell, content)))
+    assert (kind, "Inputs", cell) in kinds_at(report)
+
+
+def test_fraction_outside_its_range(copy):
+    cell = f"{L.VALUE_COL}{row_of('PPT')}"
+    report = verified(tamper(copy, lambda wb: wb["Inputs"].__setitem__(cell, 1.5)))
+    assert ("input-range", "Inputs", cell) in kinds_at(report)
+    finding = next(f for f in report.findings if f.kind == "input-range")
+    assert "between 0 and 1" in finding.message and "1.5" in finding.message
+
+
+def test_manual_calculation(copy):
+    report = verified(tamper(copy, lambda wb: setattr(wb.calculation, "calcMode", "manual")))
+    assert ("calc-manual", "", "") in kinds_at(report)
+
+
+@pytest.fixture(scope="module")
+def saved_by_libreoffice(tmp_path_factory, built):
+    """The built workbook recalculated and saved by LibreOffice (values cached in the file)."""
+    require_libreoffice()
+    (path,) = libreoffice_recalculate([built["ada"]], tmp_path_factory.mktemp("lo-saved"))
+    return path
+
+
+@pytest.mark.libreoffice
+def test_a_workbook_saved_by_libreoffice_is_clean(saved_by_libreoffice, tmp_path):
+    path = tmp_path / "saved.xlsx"
+    shutil.copyfile(saved_by_libreoffice, path)
+    report = verified(path)
+    assert report.status == 0, [f.message for f in report.findings]
+    assert not any("no values are saved" in n for n in report.notes)
+
+
+@pytest.mark.libreoffice
+def test_stale_saved_values(saved_by_libreoffice, tmp_path):
+    # the area is changed in the file's XML, as a tool that does not recalculate would do
+    path = tmp_path / "stale.xlsx"
+    with zipfile.ZipFile(saved_by_libreoffice) as src, zipfile.ZipFile(path, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            if item.filename == "xl/worksheets/sheet1.xml":  # the Inputs sheet
+                text = data.decode()
+                text, count = re.subn(r'(<c r="E5"[^>]*><v>)[^<]*(</v>)', r"\g<1>1000000000\2",
+                                      text)  # fmt: skip
+                assert count == 1
+                data = text.encode()
+            dst.writestr(item, data)
+    report = verified(path)
+    assert ("stale-values", "Model", "F36") in kinds_at(report)  # TPCOST as saved is stale
+    assert not [f for f in report.findings if f.kind == "numbers"]  # the formulas are right
+
+
+@pytest.mark.libreoffice
+def test_tampering_done_in_libreoffice_itself(built, tmp_path):
+    require_libreoffice()
+    path = libreoffice_edit(built["ada"], tmp_path / "lo.xlsx", "Model", "F10", "13809")
+    report = verified(path)
+    assert ("formula-constant", "Model", "F10") in kinds_at(report)
+
+
+@pytest.mark.libreoffice
+@pytest.mark.parametrize("engine", ["libreoffice", "both"])
+def test_engines(copy, engine):
+    report = verified(copy, engine)
+    assert report.status == 0, [f.message for f in report.findings]
+    assert report.engines == (("formulas", "libreoffice") if engine == "both" else ("libreoffice",))
+
+
+# ---- hostile files -----------------------------------------------------------------------
+
+
+def minimal_parts(extra: dict[str, bytes]) -> bytes:
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED) as zf:
+        zf.writestr("[Content_Types].xml", '<?xml version="1.0"?><Types/>')
+        zf.writestr("xl/workbook.xml", '<?xml version="1.0"?><workbook/>')
+        for name, data in extra.items():
+            zf.writestr(name, data)
+    return buffer.getvalue()
+
+
+def refused_quickly(path: Path, words: str) -> None:
+    before = path.read_bytes()
+    tracemalloc.start()
+    start = time.perf_counter()
+    report = verify_workbook(path)
+    elapsed = time.perf_counter() - start
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    assert report.status == 2 and words in report.refused, report.refused
+    assert elapsed < 5 and peak < 30_000_000, (elapsed, peak)
+    assert path.read_bytes() == before
+    result = run("verify", path)
+    assert result.exit_code == 2 and words in result.output
+
+
+def test_not_a_workbook(tmp_path):
+    path = tmp_path / "notes.xlsx"
+    path.write_text("just some text")
+    refused_quickly(path, "not an .xlsx workbook")
+
+
+def test_zip_bomb(tmp_path):
+    path = tmp_path / "bomb.xlsx"
+    path.write_bytes(minimal_parts({"xl/media/zeros.bin": bytes(60_000_000)}))
+    assert path.stat().st_size < 200_000
+    refused_quickly(path, "zip bomb")
+
+
+def test_too_many_bytes_unpacked(tmp_path, monkeypatch):
+    import photocost.safety as safety
+
+    monkeypatch.setattr(safety, "MAX_UNPACKED_BYTES", 10_000)
+    path = tmp_path / "large.xlsx"
+    path.write_bytes(minimal_parts({"xl/a.bin": bytes(20_000)}))
+    refused_quickly(path, "unpacks to 20,")
+
+
+def test_entity_bomb(tmp_path, built):
+    entities = "".join(
+        f'<!ENTITY lol{i} "{(f"&lol{i - 1};" if i else "&lol;") * 10}">' for i in range(9)
+    )
+    laughs = f'<?xml version="1.0"?><!DOCTYPE lolz [<!ENTITY lol "lol">{entities}]>'
+    laughs += "<workbook>&lol8;</workbook>"
+    path = tmp_path / "laughs.xlsx"
+    with zipfile.ZipFile(built["ada"]) as src, zipfile.ZipFile(path, "w") as dst:
+        for item in src.infolist():
+            data = laughs.encode() if item.filename == "xl/workbook.xml" else src.read(item)
+            dst.writestr(item, data)
+    refused_quickly(path, "entities or a DTD")
+
+
+def test_macro_enabled(tmp_path, built):
+    path = tmp_path / "macros.xlsm"
+    with zipfile.ZipFile(built["ada"]) as src, zipfile.ZipFile(path, "w") as dst:
+        for item in src.infolist():
+            dst.writestr(item, src.read(item))
+        dst.writestr("xl/vbaProject.bin", b"\xd0\xcf\x11\xe0 not really VBA")
+    refused_quickly(path, "macro-enabled")
+
+
+def test_read_untrusted_raises_a_value_error(tmp_path):
+    path = tmp_path / "x.xlsx"
+    path.write_bytes(b"PK\x03\x04 broken")
+    with pytest.raises(WorkbookRefused) as caught:
+        read_untrusted(path)
+    assert isinstance(caught.value, ValueError)
+
+
+# ---- the command line --------------------------------------------------------------------
+
+
+def test_cli_json_and_exit_status(copy):
+    result = run("verify", copy, "--json")
+    assert result.exit_code == 0
+    data = json.loads(result.output)
+    assert data["status"] == "ok" and data["findings"] == []
+    tamper(copy, lambda wb: wb["Model"].__setitem__("F10", 1.0))
+    result = run("verify", copy, "--json")
+    assert result.exit_code == 1
+    data = json.loads(result.output)
+    first = data["findings"][0]
+    assert (first["kind"], first["sheet"], first["cell"]) == ("formula-constant", "Model", "F10")
+
+
+def test_cli_folder_summary_and_junit(tmp_path, built):
+    folder = tmp_path / "jobs"
+    folder.mkdir()
+    for name in ("a", "b"):
+        shutil.copyfile(built["ada"], folder / f"{name}.xlsx")
+    tamper(folder / "b.xlsx", lambda wb: wb["Model"].__setitem__("F10", 1.0))
+    (folder / "c.xlsx").write_text("not a workbook")
+    before = {p.name: p.read_bytes() for p in folder.iterdir()}
+    junit = tmp_path / "report.xml"
+    result = run("verify", folder, "--junit", junit)
+    assert result.exit_code == 2  # one file refused
+    assert "3 files: 1 OK, 1 with findings, 1 refused" in result.output
+    assert {p.name: p.read_bytes() for p in folder.iterdir()} == before
+    xml = junit.read_text()
+    assert 'tests="3"' in xml and 'failures="1"' in xml and 'errors="1"' in xml
