@@ -34,12 +34,10 @@ def edited(tmp_path, built):
     ws[value_cell("CPOP", L.SIGMA_COL)] = 25.5
     ws[value_cell("TSM")] = 0.75
     ws[value_cell("CCP", L.NOTE_COL)] = 'quote from "Acme Photo", 2026'
-    about = wb[L.ABOUT]
-    for row in about.iter_rows(min_col=1, max_col=2):
-        if row[0].value == "project":
-            row[1].value = "Boise bypass control"
-        if row[0].value == "client":
-            row[1].value = "ITD District 3"
+    bid = wb[L.BID]  # the one editable place of the project's metadata
+    bid[L.bid_meta_cell("project")] = "Boise bypass control"
+    bid[L.bid_meta_cell("client")] = "ITD District 3"
+    bid[L.bid_meta_cell("estimator")] = "R. Surveyor"
     wb.save(path)
     return path
 
@@ -59,6 +57,8 @@ def test_extract_writes_the_edited_inputs(tmp_path, edited):
     assert scenario.inputs["TSM"].value == 0.75
     assert scenario.inputs["CCP"].note == 'quote from "Acme Photo", 2026'
     assert scenario.inputs["AE"].source == "R"
+    assert scenario.bid.estimator == "R. Surveyor"
+    assert (scenario.bid.overhead, scenario.bid.contingency_percentile) == (0.15, 80.0)
 
 
 def test_extract_refuses_a_tampered_workbook_unless_forced(tmp_path, edited):

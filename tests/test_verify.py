@@ -75,16 +75,28 @@ def test_a_fresh_workbook_is_clean(copy):
         (lambda wb: wb["Model"].__setitem__("F10", 13809.37), "formula-constant", "Model", "F10"),
         # a changed coefficient, and a changed operator, in H ([3])
         (lambda wb: wb["Model"].__setitem__("F5", "=7500*SD*AE"), "formula-changed", "Model", "F5"),
-        (lambda wb: wb["Model"].__setitem__("F5", "=75000*SD/AE"), "formula-changed", "Model",
-         "F5"),
+        (
+            lambda wb: wb["Model"].__setitem__("F5", "=75000*SD/AE"),
+            "formula-changed",
+            "Model",
+            "F5",
+        ),
         # H pointing at another cell than SD
-        (lambda wb: wb["Model"].__setitem__("F5", "=75000*Inputs!E9*AE"), "formula-retargeted",
-         "Model", "F5"),
+        (
+            lambda wb: wb["Model"].__setitem__("F5", "=75000*Inputs!E9*AE"),
+            "formula-retargeted",
+            "Model",
+            "F5",
+        ),
         # a re-evaluation of the error routine changed
-        (lambda wb: wb["Uncertainty"].__setitem__("AD7", "=75000*SD*AE"), "formula-retargeted",
-         "Uncertainty", "AD7"),
+        (
+            lambda wb: wb["Uncertainty"].__setitem__("AD7", "=75000*SD*AE"),
+            "formula-retargeted",
+            "Uncertainty",
+            "AD7",
+        ),
     ],
-)  # fmt: skip
+)
 def test_formula_tampering(copy, change, kind, sheet, cell):
     report = verified(tamper(copy, change))
     assert (kind, sheet, cell) in kinds_at(report)
@@ -174,8 +186,9 @@ def test_stale_saved_values(saved_by_libreoffice, tmp_path):
             data = src.read(item.filename)
             if item.filename == "xl/worksheets/sheet1.xml":  # the Inputs sheet
                 text = data.decode()
-                text, count = re.subn(r'(<c r="E5"[^>]*><v>)[^<]*(</v>)', r"\g<1>1000000000\2",
-                                      text)  # fmt: skip
+                text, count = re.subn(
+                    r'(<c r="E5"[^>]*><v>)[^<]*(</v>)', r"\g<1>1000000000\2", text
+                )
                 assert count == 1
                 data = text.encode()
             dst.writestr(item, data)

@@ -15,7 +15,20 @@ from photocost.workbook.formula_table import FORMULAS
 from photocost.workbook.names import is_valid_name, name_problems
 
 #: classic worksheet functions, in Excel since 2007 at the latest and in LibreOffice
-CLASSIC = {"SQRT", "IF", "SUM", "SUMPRODUCT", "INDEX", "MATCH", "AND", "ISNUMBER", "ROUND"}
+CLASSIC = {
+    "SQRT",
+    "IF",
+    "SUM",
+    "SUMPRODUCT",
+    "INDEX",
+    "MATCH",
+    "AND",
+    "ISNUMBER",
+    "ROUND",
+    "NORMSINV",
+    "NORMSDIST",
+    "FIXED",
+}
 
 
 @pytest.fixture(scope="module")
@@ -70,7 +83,7 @@ def test_validator_accepts_valid_names(name):
 
 def test_every_defined_name_is_valid_in_excel(wb):
     names = list(wb.defined_names)
-    assert len(names) == 2 * len(INPUTS) + len(OUTPUTS) + 3
+    assert len(names) == 2 * len(INPUTS) + len(OUTPUTS) + 4  # + delta, sigma, warnings, bid
     assert [n for n in names if not is_valid_name(n)] == []
     assert len({n.upper() for n in names}) == len(names)  # Excel names ignore case
 
@@ -185,7 +198,9 @@ def test_uncertainty_sheet_has_a_sorted_bar_chart(wb):
 def test_about_sheet_says_tlm_has_no_effect(wb):
     texts = " ".join(str(c.value) for row in wb["About"].iter_rows() for c in row if c.value)
     assert "TLM" in texts and "no effect" in texts
-    assert "Ada County" in texts and "photocost" in texts and "add-in" in texts
+    assert "photocost" in texts and "add-in" in texts
+    assert L.bid_meta_ref("project") in texts  # the project's name, from the Bid sheet
+    assert wb[L.BID][L.bid_meta_cell("project")].value == "Ada County, Idaho (NOS, 1978)"
 
 
 def test_recalculates_on_open(wb):

@@ -11,6 +11,7 @@ from pathlib import Path
 import click
 
 from . import __version__
+from .bid_export import write_bid
 from .errors import PhotocostError
 from .estimate import run_estimate
 from .extract import load_untrusted, scenario_from_workbook, scenario_toml
@@ -128,6 +129,30 @@ def build(scenario: Path | None, output: Path, from_workbook: Path | None, force
 
 
 @cli.command()
+@click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(path_type=Path, dir_okay=False),
+    required=True,
+    help="The bid to write: .xlsx (the bid workbook), .pdf (its Bid sheet) or .csv (line items).",
+)
+@click.option("--force", is_flag=True, help="Overwrite an existing file.")
+def bid(scenario: Path | None, output: Path, force: bool) -> None:
+    """Write a bid: line items by task, overhead, profit and contingency, the range in words.
+
+    SCENARIO defaults to the embedded one; its optional [bid] table sets the estimator, date,
+    currency and markups. The format follows the extension of OUTPUT.
+    """
+    try:
+        chosen = _scenario(scenario)
+        written = write_bid(chosen, output, force)
+    except PhotocostError as error:
+        _fail(error)
+    click.echo(f"wrote {written} ({chosen.project.name})")
+
+
+@cli.command()
 @click.argument("paths", nargs=-1, required=True, type=click.Path(path_type=Path, exists=True))
 @click.option(
     "--engine",
@@ -176,9 +201,12 @@ def verify(paths: tuple[Path, ...], engine: str, as_json: bool, junit: Path | No
 @cli.command()
 @click.argument("workbook", type=click.Path(path_type=Path, dir_okay=False, exists=True))
 @click.option(
-    "-o", "--output", type=click.Path(path_type=Path, dir_okay=False), required=True,
+    "-o",
+    "--output",
+    type=click.Path(path_type=Path, dir_okay=False),
+    required=True,
     help="The scenario file to write (.toml).",
-)  # fmt: skip
+)
 @click.option("--force", is_flag=True, help="Extract despite audit findings; overwrite OUTPUT.")
 def extract(workbook: Path, output: Path, force: bool) -> None:
     """Write the inputs and metadata of an edited workbook back to a scenario file.
@@ -191,8 +219,11 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
         if findings and not force:
             for finding in findings:
                 click.echo(f"  - {finding.message}", err=True)
-            click.echo(f"photocost: {workbook} is no longer the model ({len(findings)} "
-                       "findings); use --force to extract its inputs anyway", err=True)  # fmt: skip
+            click.echo(
+                f"photocost: {workbook} is no longer the model ({len(findings)} "
+                "findings); use --force to extract its inputs anyway",
+                err=True,
+            )
             sys.exit(EXIT_REFUSED)
         scenario = scenario_from_workbook(found, str(workbook))
         text = scenario_toml(scenario)

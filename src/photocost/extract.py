@@ -18,10 +18,18 @@ from .catalogue import INPUTS
 from .safety import read_untrusted
 from .scenario import Scenario, scenario_from_mapping
 from .workbook import layout as L
+from .workbook.bid_sheet import (
+    BASIS_ROW,
+    OVERHEAD_ROW,
+    PERCENTILE_ROW,
+    PROFIT_ROW,
+    SETTING_COL,
+    SIGMAS_ROW,
+)
 
 __all__ = ["load_untrusted", "scenario_from_workbook", "scenario_toml", "workbook_from_bytes"]
 
-#: About-sheet labels of the editable metadata, and their [project] keys
+#: Bid-sheet labels of the project's metadata, and their [project] keys
 _META = {"project": "name", "client": "client", "cost year": "cost_year", "notes": "notes"}
 
 
@@ -58,15 +66,28 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
             entry["note"] = note
         inputs[spec.symbol] = entry
     project: dict[str, Any] = {}
-    if L.ABOUT in wb.sheetnames:
-        about = wb[L.ABOUT]
-        for row in about.iter_rows(min_col=1, max_col=2):
-            label, value = row[0].value, row[1].value
-            if label in _META and value not in (None, ""):
-                project[_META[label]] = value
+    bid: dict[str, Any] = {}
+    if L.BID in wb.sheetnames:
+        sheet = wb[L.BID]
+        meta = {label: _cell(sheet, L.bid_meta_cell(label)) for label in L.BID_META}
+        for label, key in _META.items():
+            if meta[label] not in (None, ""):
+                project[key] = meta[label]
+        for key in ("estimator", "date", "currency"):
+            if meta[key] not in (None, ""):
+                bid[key] = str(meta[key])
+        setting = {
+            row: _cell(sheet, f"{SETTING_COL}{row}")
+            for row in (BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW, OVERHEAD_ROW, PROFIT_ROW)
+        }
+        bid["overhead"], bid["profit"] = setting[OVERHEAD_ROW], setting[PROFIT_ROW]
+        if setting[BASIS_ROW] == "sigmas":
+            bid["contingency"] = f"{setting[SIGMAS_ROW]} sigma"
+        else:
+            bid["contingency"] = f"P{setting[PERCENTILE_ROW]}"
     if isinstance(project.get("cost_year"), float) and project["cost_year"].is_integer():
         project["cost_year"] = int(project["cost_year"])
-    return scenario_from_mapping({"project": project, "inputs": inputs}, origin)
+    return scenario_from_mapping({"project": project, "bid": bid, "inputs": inputs}, origin)
 
 
 def _toml_value(value: Any) -> str:
@@ -89,6 +110,19 @@ def scenario_toml(scenario: Scenario) -> str:
     for key, value in p.extra.items():
         if isinstance(value, (str, int, float)):
             lines.append(f"{key} = {_toml_value(value)}")
+    b = scenario.bid
+    lines += ["", "[bid]"]
+    lines.append(f"estimator = {_toml_value(b.estimator)}")
+    lines.append(f"date = {_toml_value(b.date)}")
+    lines.append(f"currency = {_toml_value(b.currency)}")
+    lines.append(f"overhead = {_toml_value(b.overhead)}")
+    lines.append(f"profit = {_toml_value(b.profit)}")
+    contingency = (
+        f"{b.contingency_sigmas:g} sigma"
+        if b.contingency_mode == "sigmas"
+        else f"P{b.contingency_percentile:g}"
+    )
+    lines.append(f"contingency = {_toml_value(contingency)}")
     lines += ["", "[inputs]"]
     for spec in INPUTS:
         entry = scenario.inputs[spec.symbol]

@@ -93,14 +93,18 @@ _RECALC_ALWAYS = """<?xml version="1.0" encoding="UTF-8"?>
 """
 
 
-def libreoffice_recalculate(
-    paths: Iterable[Path], outdir: Path, timeout: float = 600.0
-) -> list[Path]:
-    """Open each workbook in headless LibreOffice, recalculate everything, save it as xlsx.
+_FILTERS = {"xlsx": "xlsx:Calc MS Excel 2007 XML", "pdf": "pdf:calc_pdf_Export"}
 
-    The originals are not touched: the recalculated copies go to ``outdir`` under the same
-    names. A private LibreOffice profile forces recalculation on load (LibreOffice otherwise
-    trusts the values cached in the file).
+
+def libreoffice_recalculate(
+    paths: Iterable[Path], outdir: Path, timeout: float = 600.0, to: str = "xlsx"
+) -> list[Path]:
+    """Open each workbook in headless LibreOffice, recalculate everything, save it as ``to``.
+
+    ``to`` is ``xlsx`` (the recalculated workbook) or ``pdf`` (its visible sheets, printed).
+    The originals are not touched: the results go to ``outdir`` under the same names. A
+    private LibreOffice profile forces recalculation on load (LibreOffice otherwise trusts the
+    values cached in the file).
     """
     soffice = find_soffice()
     if soffice is None:
@@ -119,7 +123,7 @@ def libreoffice_recalculate(
             "--norestore",
             "--nologo",
             "--convert-to",
-            "xlsx:Calc MS Excel 2007 XML",
+            _FILTERS[to],
             "--outdir",
             str(outdir.resolve()),
             *map(str, paths),
@@ -131,7 +135,7 @@ def libreoffice_recalculate(
             )
         except subprocess.TimeoutExpired as exc:
             raise LibreOfficeError(f"no answer within {timeout:.0f} s") from exc
-    results = [outdir / p.name for p in paths]
+    results = [outdir / f"{p.stem}.{to}" for p in paths]
     missing = [p.name for p in results if not p.exists()]
     if done.returncode != 0 or missing:
         detail = (done.stderr or done.stdout).strip()[-500:]

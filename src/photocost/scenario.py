@@ -25,6 +25,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from .bid_terms import BidTerms, bid_terms
 from .catalogue import INPUT_SYMBOLS, input_spec
 from .errors import InputError, Problem, ScenarioFileError
 from .validation import brief, check_sigma, check_value, unknown_rule, validate_inputs
@@ -85,6 +86,7 @@ class Scenario:
     project: Project
     inputs: Mapping[str, InputValue]
     origin: str = ""
+    bid: BidTerms = field(default_factory=BidTerms)
 
     def values(self) -> dict[str, float]:
         """The input values by symbol, in catalogue order."""
@@ -145,6 +147,7 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
     """Build a scenario from parsed TOML (or any mapping of the same shape), validating all."""
     problems: list[Problem] = []
     project = _read_project(data.get("project", {}), problems)
+    bid = bid_terms(data.get("bid"), problems)
     raw_inputs = data.get("inputs")
     if not isinstance(raw_inputs, Mapping):
         problems.append(Problem("[inputs]", raw_inputs, "the scenario needs an [inputs] table"))
@@ -164,7 +167,7 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
             problems.append(Problem(symbol, None, f"missing: give {spec.meaning} in {spec.unit}"))
     if problems:
         raise InputError(problems, origin)
-    return Scenario(project, inputs, origin)
+    return Scenario(project, inputs, origin, bid)
 
 
 def _read_project(raw: Any, problems: list[Problem]) -> Project:

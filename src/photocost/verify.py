@@ -74,8 +74,10 @@ class Finding:
     @property
     def message(self) -> str:
         where = f"{self.sheet}!{self.cell}" if self.cell else self.sheet
-        return (f"{where}: {KINDS[self.kind]} ({self.what}): expected {_show(self.expected)}, "
-                f"found {_show(self.found)}")  # fmt: skip
+        return (
+            f"{where}: {KINDS[self.kind]} ({self.what}): expected {_show(self.expected)}, "
+            f"found {_show(self.found)}"
+        )
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -151,8 +153,11 @@ def _normal(formula: str) -> str:
 
 
 def _tokens(formula: str) -> list[tuple[str, str, str]]:
-    return [(t.type, t.subtype, t.value.upper()) for t in Tokenizer(formula).items
-            if t.type != Token.WSPACE]  # fmt: skip
+    return [
+        (t.type, t.subtype, t.value.upper())
+        for t in Tokenizer(formula).items
+        if t.type != Token.WSPACE
+    ]
 
 
 def _formula_kind(expected: str, found: Any) -> str:
@@ -227,14 +232,25 @@ def audit(found: Workbook) -> list[Finding]:
     for sheet in expected.sheetnames:
         if sheet not in found.sheetnames:
             extra = [s for s in found.sheetnames if s not in expected.sheetnames]
-            findings.append(Finding("sheet-missing", sheet, "", "sheet", sheet,
-                                    f"sheets {extra}" if extra else None))  # fmt: skip
+            findings.append(
+                Finding(
+                    "sheet-missing", sheet, "", "sheet", sheet, f"sheets {extra}" if extra else None
+                )
+            )
     for name, dn in expected.defined_names.items():
         if name not in found.defined_names:
             findings.append(Finding("name-missing", "", "", f"name {name}", dn.attr_text, None))
         elif found.defined_names[name].attr_text != dn.attr_text:
-            findings.append(Finding("name-retargeted", "", "", f"name {name}", dn.attr_text,
-                                    found.defined_names[name].attr_text))  # fmt: skip
+            findings.append(
+                Finding(
+                    "name-retargeted",
+                    "",
+                    "",
+                    f"name {name}",
+                    dn.attr_text,
+                    found.defined_names[name].attr_text,
+                )
+            )
     calc = getattr(found.calculation, "calcMode", None)
     if calc == "manual":
         findings.append(Finding("calc-manual", "", "", "workbook calculation", "auto", calc))
@@ -260,9 +276,16 @@ def audit(found: Workbook) -> list[Finding]:
                 if formula is not None:
                     got_formula = _formula(got)
                     if got_formula is None or _normal(got_formula) != _normal(formula):
-                        findings.append(Finding(_formula_kind(formula, got), sheet,
-                                                want.coordinate, _what(sheet, want.coordinate),
-                                                formula, got_formula or got))  # fmt: skip
+                        findings.append(
+                            Finding(
+                                _formula_kind(formula, got),
+                                sheet,
+                                want.coordinate,
+                                _what(sheet, want.coordinate),
+                                formula,
+                                got_formula or got,
+                            )
+                        )
                 elif got != want.value and not (want.value == "" and got is None):
                     findings.append(
                         Finding(
@@ -287,8 +310,11 @@ def _audit_inputs(ws: Any) -> list[Finding]:
             what = f"{spec.symbol} {label}"
             rule = spec.rule if label == "value" else "must be ≥ 0"
             if _formula(value) is not None:
-                findings.append(Finding("input-formula", L.INPUTS_SHEET, cell, what,
-                                        "a number", _formula(value)))  # fmt: skip
+                findings.append(
+                    Finding(
+                        "input-formula", L.INPUTS_SHEET, cell, what, "a number", _formula(value)
+                    )
+                )
                 continue
             problems: list = []
             checker = check_value if label == "value" else check_sigma
@@ -346,8 +372,9 @@ def _compare(report: Report, actual: dict, want: dict, engine: str, kind: str) -
         if kind == "numbers":
             report.differences[label] = max(report.differences.get(label, 0.0), rel)
         if rel > tolerance:
-            report.findings.append(Finding(kind, ref[0], ref[1], f"{label}, {engine}", value,
-                                           actual.get(ref)))  # fmt: skip
+            report.findings.append(
+                Finding(kind, ref[0], ref[1], f"{label}, {engine}", value, actual.get(ref))
+            )
 
 
 def _recompute(path: Path, engine: str) -> dict:
@@ -404,15 +431,18 @@ def _check_cached(report: Report, cached: Workbook, want: dict, recomputed: dict
         if sheet in cached.sheetnames:
             saved[(sheet, cell)] = cached[sheet][cell].value
     if all(v is None for v in saved.values()):
-        report.notes.append("no values are saved in the file (not yet opened in Excel or "
-                            "LibreOffice): nothing can be stale")  # fmt: skip
+        report.notes.append(
+            "no values are saved in the file (not yet opened in Excel or "
+            "LibreOffice): nothing can be stale"
+        )
         return
     before = len(report.findings)
     _compare(report, saved, now, "saved in the file", "stale-values")
     stale = len(report.findings) - before
     if stale:
-        report.notes.append(f"{stale} saved values are stale: the file was edited without "
-                            "recalculating")  # fmt: skip
+        report.notes.append(
+            f"{stale} saved values are stale: the file was edited without recalculating"
+        )
 
 
 def workbook_files(paths: Iterable[Path]) -> list[Path]:
@@ -421,8 +451,12 @@ def workbook_files(paths: Iterable[Path]) -> list[Path]:
     for path in paths:
         path = Path(path)
         if path.is_dir():
-            files += sorted(p for p in path.rglob("*") if p.suffix.lower() in (".xlsx", ".xlsm")
-                            and not p.name.startswith(("~$", ".~lock")))  # fmt: skip
+            files += sorted(
+                p
+                for p in path.rglob("*")
+                if p.suffix.lower() in (".xlsx", ".xlsm")
+                and not p.name.startswith(("~$", ".~lock"))
+            )
         else:
             files.append(path)
     return files

@@ -35,16 +35,21 @@ def summary_table(reports: list[Report]) -> str:
         diff = f"{r.largest_difference:.1e}" if r.engines else "–"
         lines.append(f"{r.path:<{width}}  {_STATUS[r.status]:<8}  {len(r.findings):>8}  {diff:>12}")
     counts = [sum(r.status == s for r in reports) for s in range(3)]
-    lines.append(f"{len(reports)} files: {counts[0]} OK, {counts[1]} with findings, "
-                 f"{counts[2]} refused")  # fmt: skip
+    lines.append(
+        f"{len(reports)} files: {counts[0]} OK, {counts[1]} with findings, {counts[2]} refused"
+    )
     return "\n".join(lines)
 
 
 def junit_xml(reports: list[Report]) -> bytes:
     """JUnit XML: one test case per workbook, a failure for findings, an error for a refusal."""
-    suite = Element("testsuite", name="photocost verify", tests=str(len(reports)),
-                    failures=str(sum(r.status == 1 for r in reports)),
-                    errors=str(sum(r.status == 2 for r in reports)))  # fmt: skip
+    suite = Element(
+        "testsuite",
+        name="photocost verify",
+        tests=str(len(reports)),
+        failures=str(sum(r.status == 1 for r in reports)),
+        errors=str(sum(r.status == 2 for r in reports)),
+    )
     for r in reports:
         case = SubElement(suite, "testcase", classname="photocost.verify", name=r.path)
         if r.refused:

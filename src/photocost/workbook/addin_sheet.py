@@ -49,16 +49,31 @@ def addin_sheet(ws: Worksheet) -> None:
     header(ws, 4, ("quantity", "add-in", "pure formulas", "difference"))
     rows = [
         ("total project cost TPCOST", f"PHOTOCOST_VALUE({symbols},{values})", "=TPCOST", MONEY),
-        ("1-sigma of TPCOST (paper's routine)",
-         f"PHOTOCOST_SIGMA({both},\"TPCOST\",{L.DELTA_NAME})", f"={L.SIGMA_NAME}", MONEY),
-        (f"Monte Carlo mean ({MC_SAMPLES:,} samples, seed {MC_SEED}) | at the mean inputs",
-         "PHOTOCOST_MONTECARLO(" + mc.format(stat="mean") + ")", "=TPCOST", MONEY),
-        ("Monte Carlo sd | linear sigma",
-         "PHOTOCOST_MONTECARLO(" + mc.format(stat="sd") + ")", f"={L.SIGMA_NAME}", MONEY),
-        ("Monte Carlo P80 | normal approximation TPCOST + 0.8416·sigma",
-         "PHOTOCOST_MONTECARLO(" + mc.format(stat="P80") + ")",
-         f"=TPCOST+{Z80}*{L.SIGMA_NAME}", MONEY),
-    ]  # fmt: skip
+        (
+            "1-sigma of TPCOST (paper's routine)",
+            f'PHOTOCOST_SIGMA({both},"TPCOST",{L.DELTA_NAME})',
+            f"={L.SIGMA_NAME}",
+            MONEY,
+        ),
+        (
+            f"Monte Carlo mean ({MC_SAMPLES:,} samples, seed {MC_SEED}) | at the mean inputs",
+            "PHOTOCOST_MONTECARLO(" + mc.format(stat="mean") + ")",
+            "=TPCOST",
+            MONEY,
+        ),
+        (
+            "Monte Carlo sd | linear sigma",
+            "PHOTOCOST_MONTECARLO(" + mc.format(stat="sd") + ")",
+            f"={L.SIGMA_NAME}",
+            MONEY,
+        ),
+        (
+            "Monte Carlo P80 | normal approximation TPCOST + 0.8416·sigma",
+            "PHOTOCOST_MONTECARLO(" + mc.format(stat="P80") + ")",
+            f"=TPCOST+{Z80}*{L.SIGMA_NAME}",
+            MONEY,
+        ),
+    ]
     for k, (label, call, formula, fmt) in enumerate(rows):
         row = 5 + k
         ws[f"A{row}"] = label

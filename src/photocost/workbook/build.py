@@ -13,6 +13,7 @@ from ..errors import OutputExistsError
 from ..scenario import Scenario
 from . import layout as L
 from .addin_sheet import addin_sheet
+from .bid_sheet import bid_sheet
 from .sheets import about_sheet, checks_sheet, costs_sheet, inputs_sheet, model_sheet
 from .uncertainty_sheet import uncertainty_sheet
 
@@ -39,6 +40,7 @@ def build_workbook(scenario: Scenario) -> Workbook:
     uncertainty_sheet(wb, sheets[L.UNCERTAINTY])
     checks_sheet(wb, sheets[L.CHECKS])
     costs_sheet(sheets[L.COSTS])
+    bid_sheet(wb, sheets[L.BID], scenario)
     addin_sheet(sheets[L.ADDIN])
     about_sheet(sheets[L.ABOUT], scenario)
     # automatic calculation, and a full recalculation on open: openpyxl stores no values

@@ -34,7 +34,8 @@ UNCERTAINTY = "Uncertainty"
 CHECKS = "Checks"
 ADDIN = "Add-in"
 ABOUT = "About"
-SHEETS = (INPUTS_SHEET, COSTS, MODEL, UNCERTAINTY, CHECKS, ADDIN, ABOUT)
+BID = "Bid"
+SHEETS = (INPUTS_SHEET, COSTS, BID, MODEL, UNCERTAINTY, CHECKS, ADDIN, ABOUT)
 
 # Inputs: one row per input from INPUT_FIRST_ROW, in catalogue order
 INPUT_FIRST_ROW = 5
@@ -81,8 +82,25 @@ WARNINGS_NAME = "WARNINGS_COUNT"
 
 DELTA_CELL = (UNCERTAINTY, "B2")
 ABOUT_FIRST_ROW = 3  # project, client, cost year, notes, scenario file, generator, model
-ABOUT_PROJECT_CELL = f"B{ABOUT_FIRST_ROW}"
 ABOUT_ORIGIN_CELL = f"B{ABOUT_FIRST_ROW + 4}"  # where the inputs came from: not audited
+
+# Bid: the project's metadata (editable, the one place it is kept), then the line items
+BID_META_FIRST_ROW = 4
+BID_META = ("project", "client", "estimator", "date", "cost year", "currency", "notes")
+BID_VALUE_COL = "C"
+
+
+def bid_meta_cell(label: str) -> str:
+    """The Bid sheet's cell that holds one metadata item (``project``, ``currency``, ...)."""
+    return f"{BID_VALUE_COL}{BID_META_FIRST_ROW + BID_META.index(label)}"
+
+
+def bid_meta_ref(label: str) -> str:
+    """An absolute reference to it from another sheet."""
+    cell = bid_meta_cell(label)
+    return f"{BID}!${cell[0]}${cell[1:]}"
+
+
 SIGMA_CELL = (UNCERTAINTY, "B3")
 
 

@@ -70,7 +70,7 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
     """One row per input; value and sigma are the only editable cells, each with a name."""
     title(
         ws,
-        f'="Inputs: "&{L.ABOUT}!$B${L.ABOUT_FIRST_ROW}',  # the project's name, live
+        f'="Inputs: "&{L.bid_meta_ref("project")}',  # the project's name, live
         "Edit the yellow cells only: each input's value and its 1-sigma. Every other sheet "
         "follows. Units as given; fractions as decimals.",
     )
@@ -281,37 +281,34 @@ ADDIN_NOTE = (
 
 
 def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
-    """Scenario metadata (editable), the generator, how the paper was read, how to use it."""
-    project = scenario.project
+    """Scenario metadata, the generator, how the paper was read, how to use it."""
     title(ws, "About this workbook")
-    meta = [
-        ("project", project.name, True),
-        ("client", project.client, True),
-        ("cost year", project.cost_year if project.cost_year is not None else "", True),
-        ("notes", project.notes, True),
-        ("scenario file", scenario.origin.rsplit("/", 1)[-1] if scenario.origin else "", False),
-        ("generator", f"photocost {__version__}", False),
+    meta = [  # the project's metadata is kept (and edited) on the Bid sheet
+        ("project", f'=IF({L.bid_meta_ref("project")}="","",{L.bid_meta_ref("project")})'),
+        ("client", f'=IF({L.bid_meta_ref("client")}="","",{L.bid_meta_ref("client")})'),
+        ("cost year", f'=IF({L.bid_meta_ref("cost year")}="","",{L.bid_meta_ref("cost year")})'),
+        ("notes", f'=IF({L.bid_meta_ref("notes")}="","",{L.bid_meta_ref("notes")})'),
+        ("scenario file", scenario.origin.rsplit("/", 1)[-1] if scenario.origin else None),
+        ("generator", f"photocost {__version__}"),
         (
             "model",
             "J. K. Crossfield, A High Precision Photogrammetry Geodetic Positioning Cost "
             "Model, PE&RS 51(12):1953-1962, 1985",
-            False,
         ),
     ]
-    for k, (label, value, user) in enumerate(meta):
+    for k, (label, value) in enumerate(meta):
         row = L.ABOUT_FIRST_ROW + k
         ws[f"A{row}"] = label
         ws[f"B{row}"] = value
         ws[f"B{row}"].alignment = WRAP
-        if user:
-            editable(ws[f"B{row}"])
     row = L.ABOUT_FIRST_ROW + len(meta) + 1
     texts = [
         (
             "how to use",
-            "Edit the yellow cells of the Inputs sheet (value and sigma of each "
-            "input). Costs, Model, Uncertainty and Checks recalculate. The relative "
-            "step delta of the error routine is the yellow cell on Uncertainty.",
+            "Edit the yellow cells of the Inputs sheet (value and sigma of each input): "
+            "Costs, Bid, Model, Uncertainty and Checks recalculate. The project's metadata and "
+            "the bid's markups are the yellow cells of the Bid sheet; the relative step delta "
+            "of the error routine is the yellow cell on Uncertainty.",
         ),
         ("reading", SPEC_READING),
         ("TLM", NO_EFFECT_NOTE),

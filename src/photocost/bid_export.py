@@ -1,0 +1,67 @@
+"""``photocost bid``: the bid as a workbook, a PDF of its Bid sheet, or CSV line items."""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from pathlib import Path
+
+from .bid import bid_csv
+from .errors import PhotocostError
+from .estimate import run_estimate
+from .recalc import libreoffice_recalculate
+from .scenario import Scenario
+from .workbook import layout as L
+from .workbook.build import atomic_write, build_workbook
+from .workbook.fingerprint import same_workbook
+
+__all__ = ["BID_FORMATS", "write_bid"]
+
+BID_FORMATS = (".xlsx", ".pdf", ".csv")
+
+
+class BidFormatError(PhotocostError, ValueError):
+    def __init__(self, path: str) -> None:
+        self.path = path
+        super().__init__(self.message)
+
+    @property
+    def message(self) -> str:
+        return f"{self.path}: the format is chosen by the extension: {', '.join(BID_FORMATS)}"
+
+
+def _bid_workbook(scenario: Scenario, only_bid: bool = False):  # type: ignore[no-untyped-def]
+    wb = build_workbook(scenario)
+    wb.active = wb.sheetnames.index(L.BID)
+    if only_bid:  # what a PDF export prints: the Bid sheet alone
+        for ws in wb.worksheets:
+            ws.sheet_state = "visible" if ws.title == L.BID else "hidden"
+    return wb
+
+
+def _write_pdf(scenario: Scenario, tmp: Path) -> None:
+    with tempfile.TemporaryDirectory(prefix="photocost-bid-") as work:
+        source = Path(work) / f"{tmp.stem}.xlsx"
+        _bid_workbook(scenario, only_bid=True).save(source)
+        (pdf,) = libreoffice_recalculate([source], Path(work) / "out", to="pdf")
+        shutil.copyfile(pdf, tmp)
+
+
+def write_bid(scenario: Scenario, path: Path, force: bool = False) -> Path:
+    """Write the bid in the format of ``path``'s extension, atomically, never clobbering."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix == ".xlsx":
+        wb = _bid_workbook(scenario)
+        return atomic_write(path, lambda tmp: wb.save(tmp), force, same_workbook)
+    if suffix == ".csv":
+        text = bid_csv(run_estimate(scenario), scenario.bid)
+        return atomic_write(
+            path,
+            lambda tmp: tmp.write_text(text, encoding="utf-8", newline=""),
+            force,
+            lambda old, _new: old.read_bytes() == text.encode("utf-8"),
+        )
+    if suffix == ".pdf":
+        return atomic_write(path, lambda tmp: _write_pdf(scenario, tmp), force)
+    raise BidFormatError(str(path))

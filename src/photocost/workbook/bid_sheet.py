@@ -1,0 +1,185 @@
+"""The Bid sheet: the project's metadata, line items by task, markups and the bid in words.
+
+Live formulas over the model, printable on one portrait page. The markups follow
+:mod:`photocost.bid`: contingency z·sigma (z a number of sigmas, or NORMSINV of a percentile),
+overhead on direct cost plus contingency, profit on all of that.
+"""
+
+from __future__ import annotations
+
+from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.datavalidation import DataValidation
+from openpyxl.worksheet.properties import PageSetupProperties
+from openpyxl.worksheet.worksheet import Worksheet
+
+from ..catalogue import COMPONENTS, TASKS, output_spec
+from ..scenario import Scenario
+from . import layout as L
+from .sheets import define
+from .style import HEADER_FONT, TITLE_FONT, WRAP, editable, header, protect, widths
+
+__all__ = ["BID_TOTAL_NAME", "bid_sheet"]
+
+BID_TOTAL_NAME = "BID_TOTAL"
+FIRST_TASK_ROW = 14
+DIRECT_ROW = FIRST_TASK_ROW + len(TASKS)
+BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW = DIRECT_ROW + 3, DIRECT_ROW + 4, DIRECT_ROW + 5
+CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW = SIGMAS_ROW + 1, SIGMAS_ROW + 2, SIGMAS_ROW + 3
+TOTAL_ROW = SIGMAS_ROW + 5
+SETTING_COL = "C"
+
+
+def _money(currency_cell: str) -> str:
+    """A number format with the bid's currency symbol (from the terms at build time)."""
+    return f'"{currency_cell}"#,##0'
+
+
+def _validated(ws: Worksheet, cell: str, dv: DataValidation, message: str) -> None:
+    dv.error = message
+    dv.errorTitle = "value outside its valid range"
+    dv.showErrorMessage = True
+    dv.add(cell)
+    ws.add_data_validation(dv)
+
+
+def bid_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
+    project, terms = scenario.project, scenario.bid
+    money = _money(terms.currency.replace('"', ""))
+    cur = L.bid_meta_cell("currency")
+    ws["A1"] = f'="Bid: "&{L.bid_meta_cell("project")}'
+    ws["A1"].font = TITLE_FONT
+    ws["A2"] = (
+        "Estimated with Crossfield's (1985) photogrammetry cost model and its error "
+        "routine. Yellow cells are editable."
+    )
+    meta = {
+        "project": project.name,
+        "client": project.client or None,
+        "estimator": terms.estimator or None,
+        "date": terms.date or None,
+        "cost year": project.cost_year,
+        "currency": terms.currency,
+        "notes": project.notes or None,
+    }
+    for label in L.BID_META:
+        cell = L.bid_meta_cell(label)
+        ws[f"A{cell[1:]}"] = label
+        ws[cell] = meta[label]
+        editable(ws[cell])
+        ws[cell].alignment = WRAP
+        ws.merge_cells(f"{cell}:F{cell[1:]}")
+    ws.row_dimensions[int(L.bid_meta_cell("notes")[1:])].height = 45
+
+    header(ws, FIRST_TASK_ROW - 1, ["line item", "", *COMPONENTS, "amount"])
+    last_task = DIRECT_ROW - 1
+    for i, (task, parts) in enumerate(TASKS.items()):
+        row = FIRST_TASK_ROW + i
+        ws[f"A{row}"] = task
+        for j, component in enumerate(COMPONENTS):
+            cell = ws.cell(row=row, column=3 + j)
+            cell.value = f"={output_spec(parts[component]).excel_name}" if component in parts else 0
+            cell.number_format = money
+        ws[f"F{row}"] = f"=SUM(C{row}:E{row})"
+        ws[f"F{row}"].number_format = money
+    direct = DIRECT_ROW
+    ws[f"A{direct}"] = "direct cost (TPCOST)"
+    for j in range(len(COMPONENTS) + 1):
+        col = "CDEF"[j]
+        ws[f"{col}{direct}"] = f"=SUM({col}{FIRST_TASK_ROW}:{col}{last_task})"
+        ws[f"{col}{direct}"].number_format = money
+        ws[f"{col}{direct}"].font = HEADER_FONT
+    ws[f"A{direct}"].font = HEADER_FONT
+
+    header(ws, BASIS_ROW - 1, ["markups", "", "setting", "", "", "amount"])
+    basis, percentile, sigmas = BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW
+    rows = {
+        basis: ("contingency basis: percentile or sigmas", terms.contingency_mode),
+        percentile: (
+            "contingency percentile of the normal approximation (P)",
+            terms.contingency_percentile,
+        ),
+        sigmas: ("contingency in sigmas (when the basis is sigmas)", terms.contingency_sigmas),
+    }
+    for row, (label, value) in rows.items():
+        ws[f"A{row}"] = label
+        ws[f"C{row}"] = value
+        editable(ws[f"C{row}"])
+    _validated(
+        ws,
+        f"C{basis}",
+        DataValidation(type="list", formula1='"percentile,sigmas"'),
+        "The basis is percentile or sigmas.",
+    )
+    _validated(
+        ws,
+        f"C{percentile}",
+        DataValidation(type="decimal", operator="between", formula1="50", formula2="99.9"),
+        "The percentile is between 50 and 99.9.",
+    )
+    _validated(
+        ws,
+        f"C{sigmas}",
+        DataValidation(type="decimal", operator="between", formula1="0", formula2="10"),
+        "The sigmas are between 0 and 10.",
+    )
+    z = f'IF(C{basis}="sigmas",C{sigmas},NORMSINV(C{percentile}/100))'
+    cont, over, profit, total = CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW, TOTAL_ROW
+    ws[f"A{cont}"] = "contingency (z · sigma of TPCOST)"
+    ws[f"C{cont}"] = f"={z}"
+    ws[f"C{cont}"].number_format = '0.000" sigma"'
+    ws[f"F{cont}"] = f"=C{cont}*{L.SIGMA_NAME}"
+    ws[f"A{over}"] = "overhead (on direct cost and contingency)"
+    ws[f"C{over}"] = terms.overhead
+    ws[f"F{over}"] = f"=C{over}*(F{direct}+F{cont})"
+    ws[f"A{profit}"] = "profit (on all of the above)"
+    ws[f"C{profit}"] = terms.profit
+    ws[f"F{profit}"] = f"=C{profit}*(F{direct}+F{cont}+F{over})"
+    for row in (over, profit):
+        editable(ws[f"C{row}"])
+        ws[f"C{row}"].number_format = "0.0%"
+        _validated(
+            ws,
+            f"C{row}",
+            DataValidation(type="decimal", operator="between", formula1="0", formula2="1"),
+            "A rate is between 0 % and 100 %.",
+        )
+    for row in (cont, over, profit):
+        ws[f"F{row}"].number_format = money
+    ws[f"A{total}"] = "BID TOTAL"
+    ws[f"F{total}"] = f"=F{direct}+F{cont}+F{over}+F{profit}"
+    ws[f"A{total}"].font = ws[f"F{total}"].font = TITLE_FONT
+    ws[f"F{total}"].number_format = money
+    define(wb, BID_TOTAL_NAME, L.BID, f"F{total}")
+
+    words = total + 2
+    c = f"{cur}"
+    ws[f"A{words}"] = (
+        f'="The bid is "&{c}&FIXED(F{total},0)&". The direct cost is estimated at "&{c}'
+        f'&FIXED(TPCOST,0)&" ± "&{c}&FIXED({L.SIGMA_NAME},0)&" (1 sigma), likely between "'
+        f'&{c}&FIXED(TPCOST-{L.SIGMA_NAME},0)&" and "&{c}&FIXED(TPCOST+{L.SIGMA_NAME},0)'
+        f'&". The contingency of "&{c}&FIXED(F{cont},0)&" covers the direct cost in about "'
+        f'&FIXED(100*NORMSDIST(C{cont}),0)&" % of outcomes (normal approximation)."'
+    )
+    ws[f"A{words + 1}"] = (
+        f'=IF({L.WARNINGS_NAME}=0,"All limits of validity of the model hold.",'
+        f'{L.WARNINGS_NAME}&" limit(s) of validity broken: see the Checks sheet.")'
+    )
+    for row in (words, words + 1):
+        ws.merge_cells(f"A{row}:F{row}")
+        ws[f"A{row}"].alignment = WRAP
+    ws.row_dimensions[words].height = 64
+    ws.row_dimensions[words + 1].height = 30
+
+    widths(ws, A=44, B=2, C=15, D=13, E=13, F=15)
+    ws.print_area = f"A1:F{words + 1}"
+    ws.print_title_rows = "1:2"
+    ws.page_setup.orientation = "portrait"
+    ws.page_setup.paperSize = ws.PAPERSIZE_LETTER
+    ws.page_setup.fitToWidth = 1
+    ws.page_setup.fitToHeight = 1
+    ws.sheet_properties.pageSetUpPr = PageSetupProperties(fitToPage=True)
+    ws.oddHeader.center.text = project.name.replace("&", "&&")
+    ws.oddHeader.right.text = "&D"
+    ws.oddFooter.center.text = "Page &P of &N"
+    ws.oddFooter.right.text = "photocost"
+    protect(ws)

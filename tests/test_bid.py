@@ -1,0 +1,214 @@
+"""Bid sheets: the numbers (recomputed two ways), the printed page, CSV, and nothing lost."""
+
+from __future__ import annotations
+
+import csv
+import io
+import re
+import shutil
+import subprocess
+from statistics import NormalDist
+
+import openpyxl
+import pytest
+from click.testing import CliRunner
+
+from photocost.bid import bid_lines
+from photocost.catalogue import TASKS
+from photocost.cli import cli
+from photocost.errors import InputError
+from photocost.estimate import run_estimate
+from photocost.fmt import money
+from photocost.recalc import FormulasEngine, libreoffice_recalculate, read_values
+from photocost.scenario import parse_scenario, template_path
+from photocost.workbook import layout as L
+from photocost.workbook.bid_sheet import TOTAL_ROW
+
+from .harness import require_libreoffice
+
+TOTAL_REF = (L.BID, f"F{TOTAL_ROW}")
+
+
+def run(*args):
+    return CliRunner().invoke(cli, [str(a) for a in args], catch_exceptions=False)
+
+
+def with_bid(table: str, base: str = "ada_county_1978.toml") -> str:
+    return template_path(base).read_text() + "\n[bid]\n" + table
+
+
+def expected_total(scenario, z: float, overhead: float, profit: float) -> float:
+    """The bid by hand: (TPCOST + z·sigma)(1 + overhead)(1 + profit)."""
+    est = run_estimate(scenario)
+    return (est.total + z * est.sigma) * (1 + overhead) * (1 + profit)
+
+
+@pytest.fixture
+def custom(tmp_path):
+    text = with_bid(
+        'estimator = "R. Surveyor"\ndate = "2026-12-14"\noverhead = 0.2\n'
+        'profit = 0.08\ncontingency = "1.5 sigma"\n'
+    )
+    path = tmp_path / "custom.toml"
+    path.write_text(text)
+    return path
+
+
+def test_default_terms_are_p80_15_and_10_percent(ada):
+    lines = bid_lines(run_estimate(ada), ada.bid)
+    z80 = NormalDist().inv_cdf(0.80)  # 0.8416
+    assert sum(line.amount for line in lines) == pytest.approx(
+        expected_total(ada, z80, 0.15, 0.10), rel=1e-12
+    )
+    assert [line.code for line in lines][-3:] == ["contingency", "overhead", "profit"]
+
+
+def test_bid_terms_from_the_scenario(custom):
+    from photocost.scenario import load_scenario
+
+    scenario = load_scenario(custom)
+    terms = scenario.bid
+    assert (terms.estimator, terms.date, terms.overhead, terms.profit) == (
+        "R. Surveyor",
+        "2026-12-14",
+        0.2,
+        0.08,
+    )
+    assert terms.contingency_mode == "sigmas" and terms.z == 1.5
+
+
+@pytest.mark.parametrize(
+    ("table", "words"),
+    [
+        ("overhead = 1.5\n", "bid.overhead = 1.5: must be a fraction"),
+        ("profit = -0.1\n", "bid.profit = -0.1"),
+        ('contingency = "P30"\n', "bid.contingency = 'P30'"),
+        ('contingency = "lots"\n', "bid.contingency = 'lots'"),
+        ("fee = 3\n", "bid.fee = 3: unknown key"),
+    ],
+)
+def test_bad_bid_terms_are_refused(table, words):
+    with pytest.raises(InputError) as caught:
+        parse_scenario(with_bid(table))
+    assert words in str(caught.value)
+
+
+@pytest.mark.parametrize("name", ["ada", "brown"])
+def test_bid_total_recomputed_with_formulas(built, request, name):
+    scenario = request.getfixturevalue(name)
+    engine = FormulasEngine(built[name], [], [TOTAL_REF])
+    total = engine.evaluate_as_saved()[TOTAL_REF]
+    assert total == pytest.approx(
+        expected_total(scenario, NormalDist().inv_cdf(0.8), 0.15, 0.10), rel=1e-9
+    )
+
+
+@pytest.mark.libreoffice
+def test_bid_total_recomputed_with_libreoffice_after_edits(tmp_path, built, ada):
+    require_libreoffice()
+    path = tmp_path / "edited.xlsx"
+    shutil.copyfile(built["ada"], path)
+    wb = openpyxl.load_workbook(path)
+    from photocost.workbook.bid_sheet import BASIS_ROW, OVERHEAD_ROW, PROFIT_ROW, SIGMAS_ROW
+
+    ws = wb[L.BID]
+    ws[f"C{BASIS_ROW}"], ws[f"C{SIGMAS_ROW}"] = "sigmas", 2.0
+    ws[f"C{OVERHEAD_ROW}"], ws[f"C{PROFIT_ROW}"] = 0.12, 0.05
+    wb.save(path)
+    (out,) = libreoffice_recalculate([path], tmp_path / "out")
+    total = read_values(out, [TOTAL_REF])[TOTAL_REF]
+    assert total == pytest.approx(expected_total(ada, 2.0, 0.12, 0.05), rel=1e-9)
+
+
+def test_csv_line_items_sum_to_the_bid(tmp_path, custom):
+    out = tmp_path / "bid.csv"
+    assert run("bid", custom, "-o", out).exit_code == 0
+    rows = list(csv.DictReader(io.StringIO(out.read_text())))
+    assert list(rows[0]) == [
+        "project",
+        "code",
+        "description",
+        "transportation",
+        "labour",
+        "equipment",
+        "amount",
+        "currency",
+    ]
+    assert [r["description"] for r in rows[: len(TASKS)]] == list(TASKS)
+    from photocost.scenario import load_scenario
+
+    want = expected_total(load_scenario(custom), 1.5, 0.2, 0.08)
+    assert sum(float(r["amount"]) for r in rows) == pytest.approx(want, abs=0.005 * len(rows))
+    for r in rows[: len(TASKS)]:  # each task's components add up to its amount
+        parts = float(r["transportation"]) + float(r["labour"]) + float(r["equipment"])
+        assert parts == pytest.approx(float(r["amount"]), abs=0.015)
+
+
+def test_csv_cannot_inject_formulas(tmp_path):
+    text = (
+        template_path("ada_county_1978.toml")
+        .read_text()
+        .replace(
+            'name = "Ada County, Idaho (NOS, 1978)"',
+            'name = "=HYPERLINK(\\"http://x\\",\\"click\\")"',
+        )
+        + '\n[bid]\ncurrency = "@SUM(A1)"\n'
+    )
+    scenario = tmp_path / "evil.toml"
+    scenario.write_text(text)
+    out = tmp_path / "evil.csv"
+    assert run("bid", scenario, "-o", out).exit_code == 0
+    rows = list(csv.reader(io.StringIO(out.read_text())))[1:]
+    assert all(r[0].startswith("'=HYPERLINK") for r in rows)
+    assert all(r[-1] == "'@SUM(A1)" for r in rows)
+    for cell in (c for r in rows for c in r):
+        assert not cell.startswith(("=", "+", "-", "@", "\t", "\r")), cell
+
+
+@pytest.mark.libreoffice
+def test_pdf_is_one_page_with_the_project_tasks_and_total(tmp_path, ada):
+    require_libreoffice()
+    out = tmp_path / "bid.pdf"
+    assert run("bid", "-o", out).exit_code == 0
+    info = subprocess.run(["pdfinfo", out], capture_output=True, text=True, check=True).stdout
+    assert re.search(r"^Pages:\s+1$", info, re.M), info
+    text = subprocess.run(
+        ["pdftotext", "-layout", out, "-"], capture_output=True, text=True, check=True
+    ).stdout
+    assert "Ada County, Idaho (NOS, 1978)" in text
+    for task in TASKS:
+        assert task in text, task
+    total = expected_total(ada, NormalDist().inv_cdf(0.8), 0.15, 0.10)
+    assert money(total) in text  # e.g. $179,307
+    assert "80 % of outcomes" in text
+
+
+def test_print_setup(built):
+    ws = openpyxl.load_workbook(built["ada"])[L.BID]
+    assert ws.page_setup.orientation == "portrait"
+    assert ws.page_setup.fitToWidth == 1 and ws.sheet_properties.pageSetUpPr.fitToPage
+    assert ws.print_area == "'Bid'!$A$1:$F$32" and ws.print_title_rows == "$1:$2"
+    assert "Ada County" in ws.oddHeader.center.text and "&D" in ws.oddHeader.right.text
+    assert "&P" in ws.oddFooter.center.text
+
+
+@pytest.mark.parametrize("suffix", [".xlsx", ".csv", ".pdf"])
+def test_never_overwrites_without_force(tmp_path, suffix):
+    out = tmp_path / f"bid{suffix}"
+    out.write_bytes(b"somebody's file")
+    result = run("bid", "-o", out)
+    assert result.exit_code == 2 and "--force" in result.output
+    assert out.read_bytes() == b"somebody's file"
+
+
+def test_failed_export_leaves_no_file(tmp_path, monkeypatch):
+    monkeypatch.setenv("PATH", str(tmp_path / "nothing-here"))  # no LibreOffice to be found
+    out = tmp_path / "bid.pdf"
+    result = run("bid", "-o", out)
+    assert result.exit_code == 2 and "LibreOffice" in result.output
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_unknown_format(tmp_path):
+    result = run("bid", "-o", tmp_path / "bid.docx")
+    assert result.exit_code == 2 and ".xlsx, .pdf, .csv" in result.output
