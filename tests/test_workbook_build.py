@@ -33,6 +33,13 @@ def test_committed_workbook_is_what_the_generator_builds(tmp_path):
     assert stale == [], f"stale workbook/ (run photocost build --force): {stale[:10]}"
 
 
+def test_committed_camera_workbook_is_current(tmp_path):
+    fresh = tmp_path / "camera.xlsx"
+    assert run("camera-workbook", "-o", str(fresh)).exit_code == 0
+    committed = fingerprint(ROOT / "workbook" / "camera.xlsx")
+    assert committed == fingerprint(fresh), "stale: run photocost camera-workbook --force"
+
+
 def test_default_output_path(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     result = run("build")

@@ -28,6 +28,10 @@ CLASSIC = {
     "NORMSINV",
     "NORMSDIST",
     "FIXED",
+    "MAX",
+    "ROUNDUP",
+    "INT",
+    "PI",
 }
 
 
@@ -83,7 +87,9 @@ def test_validator_accepts_valid_names(name):
 
 def test_every_defined_name_is_valid_in_excel(wb):
     names = list(wb.defined_names)
-    assert len(names) == 2 * len(INPUTS) + len(OUTPUTS) + 4  # + delta, sigma, warnings, bid
+    # the inputs' values and sigmas, the outputs, delta, sigma, warnings, the bid total, and
+    # the flight plan's seven inputs
+    assert len(names) == 2 * len(INPUTS) + len(OUTPUTS) + 4 + 7
     assert [n for n in names if not is_valid_name(n)] == []
     assert len({n.upper() for n in names}) == len(names)  # Excel names ignore case
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import sys
 from collections.abc import Callable, Iterator
@@ -12,16 +13,21 @@ import click
 
 from . import __version__
 from .bid_export import write_bid
+from .camera import METHODS, camera_positions, read_exposures, read_trajectory
 from .errors import PhotocostError
 from .estimate import run_estimate
 from .extract import load_untrusted, scenario_from_workbook, scenario_toml
+from .flightplan import antenna_separation, control_plan, crossfield_geometry, flight_plan
+from .gps_report import flightplan_text, positions_csv, savings_text
+from .gps_savings import SavingsRates, baseline_from_model, gps_savings
 from .lite import lite_module
 from .report import estimate_text
 from .scenario import Scenario, default_scenario, load_scenario
 from .uncertainty import DEFAULT_DELTA
 from .verify import ENGINES, audit, verify_workbook, workbook_files
 from .verify_report import junit_xml, report_text, summary_table
-from .workbook.build import DEFAULT_WORKBOOK, atomic_write, write_workbook
+from .workbook.build import DEFAULT_WORKBOOK, atomic_write, build_camera_workbook, write_workbook
+from .workbook.fingerprint import same_workbook
 
 __all__ = ["main"]
 
@@ -236,6 +242,205 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
     except PhotocostError as error:
         _fail(error)
     click.echo(f"wrote {output} ({scenario.project.name})")
+
+
+@cli.command()
+@click.option(
+    "--length",
+    "L",
+    type=float,
+    default=5000.0,
+    show_default=True,
+    help="Project length along the flight lines, m.",
+)
+@click.option(
+    "--width", "W", type=float, default=3000.0, show_default=True, help="Project width, m."
+)
+@click.option(
+    "--height",
+    "H",
+    type=float,
+    default=914.4,
+    show_default=True,
+    help="Flying height above ground, m.",
+)
+@click.option("--focal", "f", type=float, default=0.152, show_default=True, help="Focal length, m.")
+@click.option(
+    "--format",
+    "D",
+    type=float,
+    default=0.2286,
+    show_default=True,
+    help="Photo format side, m (9 in = 0.2286 m).",
+)
+@click.option(
+    "--forward",
+    "FO",
+    type=float,
+    default=0.6,
+    show_default=True,
+    help="Forward overlap (fraction).",
+)
+@click.option(
+    "--lateral",
+    "LO",
+    type=float,
+    default=0.3,
+    show_default=True,
+    help="Lateral overlap (fraction).",
+)
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+@click.option(
+    "--crossfield",
+    is_flag=True,
+    help="Also lay the cost model's geometry (67 %/67 %) beside its NPPC, for --scenario.",
+)
+@click.option(
+    "--scenario",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="The scenario for --crossfield (default: the embedded one).",
+)
+def flightplan(as_json: bool, crossfield: bool, scenario: Path | None, **values: float) -> None:
+    """Plan the flight and the control for a rectangular project (Iowa DOT HR-342 §4.5)."""
+    try:
+        plan = flight_plan(values)
+        comparison = None
+        if crossfield:
+            chosen = _scenario(scenario)
+            comparison = crossfield_geometry(
+                chosen.values()["A"], run_estimate(chosen).outputs["G"]
+            )
+    except PhotocostError as error:
+        _fail(error)
+    control = control_plan(plan.strips, plan.photos_per_strip, values["FO"], values["LO"])
+    if as_json:
+        data = {
+            "flight_plan": dataclasses.asdict(plan),
+            "control_plan": {
+                k: [dataclasses.asdict(r) for r in rows] for k, rows in control.items()
+            },
+        }
+        if comparison is not None:
+            data["crossfield"] = comparison
+        click.echo(json.dumps(data, indent=2))
+        return
+    click.echo(flightplan_text(plan, control, values))
+    if comparison is not None:
+        c = comparison
+        click.echo(
+            f"\nThe cost model's geometry (67 %/67 %, square area of side {c['side']:,.0f} m, "
+            f"F = G = {c['F']:,.1f} m):\n  {c['strips_exact']:.3f} strips × "
+            f"{c['photos_per_strip_exact']:.3f} photos → {c['photos']:,.0f} photos as flown; "
+            f"the model's NPPC = {c['NPPC']:,.1f} ({c['photos'] / c['NPPC']:.1%})"
+        )
+
+
+@cli.command()
+@click.argument("trajectory", type=click.Path(path_type=Path, dir_okay=False, exists=True))
+@click.argument("exposures", type=click.Path(path_type=Path, dir_okay=False, exists=True))
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="Write the positions as CSV here (default: print them).",
+)
+@click.option(
+    "--method",
+    type=click.Choice(METHODS),
+    default="exact",
+    show_default=True,
+    help="exact: the parabola through three epochs; report: HR-342's variant.",
+)
+@click.option(
+    "--offset",
+    type=(float, float, float),
+    default=(0.0, 0.0, 0.0),
+    show_default=True,
+    help="Antenna-to-camera offset dx dy dz, m.",
+)
+@click.option("--force", is_flag=True, help="Overwrite an existing OUTPUT.")
+def camera(
+    trajectory: Path,
+    exposures: Path,
+    output: Path | None,
+    method: str,
+    offset: tuple[float, float, float],
+    force: bool,
+) -> None:
+    """Camera positions at exposure from an airborne-GPS trajectory (HR-342 §5.3).
+
+    TRAJECTORY is a CSV of time, x, y, z (0.5 s or 1 s epochs); EXPOSURES a CSV of times.
+    """
+    try:
+        positions = camera_positions(
+            read_trajectory(trajectory), read_exposures(exposures), offset, method, str(trajectory)
+        )
+        text = positions_csv(positions, method)
+        if output is None:
+            click.echo(text, nl=False)
+            return
+        atomic_write(output, lambda tmp: tmp.write_text(text, encoding="utf-8"), force)
+    except PhotocostError as error:
+        _fail(error)
+    click.echo(f"wrote {output} ({len(positions):,} exposures, {method} interpolation)")
+
+
+@cli.command("camera-workbook")
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(path_type=Path, dir_okay=False),
+    default=Path("workbook") / "camera.xlsx",
+    show_default=True,
+)
+@click.option("--force", is_flag=True, help="Overwrite an existing file that holds something else.")
+def camera_workbook(output: Path, force: bool) -> None:
+    """Write the workbook where a trajectory and exposure times give camera positions."""
+    wb = build_camera_workbook()
+    try:
+        atomic_write(output, lambda tmp: wb.save(tmp), force, same_workbook)
+    except PhotocostError as error:
+        _fail(error)
+    click.echo(f"wrote {output}")
+
+
+@cli.command()
+@click.option(
+    "--relative",
+    type=float,
+    default=0.005,
+    show_default=True,
+    help="Relative accuracy of the antenna positions, m.",
+)
+@click.option(
+    "--angular",
+    type=float,
+    default=0.0001,
+    show_default=True,
+    help="Angular accuracy wanted, radians.",
+)
+def antenna(relative: float, angular: float) -> None:
+    """The antenna separation that resolves camera attitude: L = s_rel / s_ang (HR-342 §6.6)."""
+    try:
+        separation = antenna_separation(relative, angular)
+    except PhotocostError as error:
+        _fail(error)
+    click.echo(
+        f"antennas {separation:,.3g} m apart resolve {angular:g} rad from positions "
+        f"good to {relative:g} m"
+    )
+
+
+@cli.command("gps-savings")
+@click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
+def gps_savings_command(scenario: Path | None) -> None:
+    """The report's GPS savings applied to a scenario's photography, control and triangulation."""
+    try:
+        est = run_estimate(_scenario(scenario))
+    except PhotocostError as error:
+        _fail(error)
+    table = gps_savings(baseline_from_model(est.outputs), SavingsRates())
+    click.echo(savings_text(table))
 
 
 @cli.command("addin-lite")

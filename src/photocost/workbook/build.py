@@ -14,6 +14,13 @@ from ..scenario import Scenario
 from . import layout as L
 from .addin_sheet import addin_sheet
 from .bid_sheet import bid_sheet
+from .gps_sheets import (
+    CAMERA_EXPOSURES,
+    CAMERA_TRAJECTORY_ROWS,
+    camera_sheet,
+    flight_sheet,
+    savings_sheet,
+)
 from .sheets import about_sheet, checks_sheet, costs_sheet, inputs_sheet, model_sheet
 from .uncertainty_sheet import uncertainty_sheet
 
@@ -21,6 +28,7 @@ __all__ = [
     "DEFAULT_WORKBOOK",
     "OutputExistsError",
     "atomic_write",
+    "build_camera_workbook",
     "build_workbook",
     "write_workbook",
 ]
@@ -41,11 +49,26 @@ def build_workbook(scenario: Scenario) -> Workbook:
     checks_sheet(wb, sheets[L.CHECKS])
     costs_sheet(sheets[L.COSTS])
     bid_sheet(wb, sheets[L.BID], scenario)
+    flight_sheet(wb, sheets[L.FLIGHT])
+    savings_sheet(sheets[L.SAVINGS])
     addin_sheet(sheets[L.ADDIN])
     about_sheet(sheets[L.ABOUT], scenario)
     # automatic calculation, and a full recalculation on open: openpyxl stores no values
     wb.calculation = CalcProperties(calcMode="auto", fullCalcOnLoad=True)
     wb.properties.title = f"photocost: {scenario.project.name}"
+    wb.properties.creator = "photocost"
+    return wb
+
+
+def build_camera_workbook(
+    epochs: int = CAMERA_TRAJECTORY_ROWS, exposures: int = CAMERA_EXPOSURES
+) -> Workbook:
+    """The camera-position workbook: paste a trajectory and exposure times, read positions."""
+    wb = Workbook()
+    wb.active.title = L.CAMERA
+    camera_sheet(wb.active, epochs, exposures)
+    wb.calculation = CalcProperties(calcMode="auto", fullCalcOnLoad=True)
+    wb.properties.title = "photocost: camera positions from airborne GPS"
     wb.properties.creator = "photocost"
     return wb
 

@@ -35,7 +35,21 @@ CHECKS = "Checks"
 ADDIN = "Add-in"
 ABOUT = "About"
 BID = "Bid"
-SHEETS = (INPUTS_SHEET, COSTS, BID, MODEL, UNCERTAINTY, CHECKS, ADDIN, ABOUT)
+FLIGHT, CAMERA, SAVINGS = "Flight plan", "Camera", "GPS savings"
+SHEETS = (
+    INPUTS_SHEET,
+    COSTS,
+    BID,
+    MODEL,
+    UNCERTAINTY,
+    CHECKS,
+    FLIGHT,
+    SAVINGS,
+    ADDIN,
+    ABOUT,
+)
+#: the camera-position sheet is a workbook of its own (``photocost camera-workbook``): its
+#: formulas over long pasted ranges would slow every recalculation of the cost model
 
 # Inputs: one row per input from INPUT_FIRST_ROW, in catalogue order
 INPUT_FIRST_ROW = 5

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from openpyxl.styles import Font
+from openpyxl.utils import quote_sheetname
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
@@ -34,7 +35,8 @@ def define(wb: Workbook, name: str, sheet: str, cell: str) -> None:
     """A workbook-scope defined name for one cell (absolute reference)."""
     column = "".join(ch for ch in cell if ch.isalpha())
     row = "".join(ch for ch in cell if ch.isdigit())
-    wb.defined_names[name] = DefinedName(name, attr_text=f"{sheet}!${column}${row}")
+    quoted = sheet if sheet.replace("_", "").isalnum() else quote_sheetname(sheet)
+    wb.defined_names[name] = DefinedName(name, attr_text=f"{quoted}!${column}${row}")
 
 
 def _range_condition(spec: InputSpec, cell: str) -> str:

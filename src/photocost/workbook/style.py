@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from openpyxl.chart.data_source import AxDataSource, StrRef
 from openpyxl.styles import Alignment, Font, PatternFill, Protection
 from openpyxl.worksheet.worksheet import Worksheet
 
@@ -56,3 +57,10 @@ def protect(ws: Worksheet) -> None:
     ws.protection.sheet = True
     ws.protection.formatColumns = False
     ws.protection.formatRows = False
+
+
+def text_categories(chart, ws: Worksheet, column: str, first: int, last: int) -> None:  # type: ignore[no-untyped-def]
+    """Give every series of ``chart`` text categories (a string reference, or they do not show)."""
+    ref = f"'{ws.title}'!${column}${first}:${column}${last}"
+    for series in chart.series:
+        series.cat = AxDataSource(strRef=StrRef(f=ref))

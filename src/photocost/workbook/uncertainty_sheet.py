@@ -13,7 +13,6 @@ shares, largest first, from a sorted copy of the table.
 from __future__ import annotations
 
 from openpyxl.chart import BarChart, Reference
-from openpyxl.chart.data_source import AxDataSource, StrRef
 from openpyxl.formula import Tokenizer
 from openpyxl.formula.tokenizer import Token
 from openpyxl.workbook.workbook import Workbook
@@ -24,7 +23,7 @@ from ..uncertainty import DEFAULT_DELTA
 from . import layout as L
 from .formula_table import FORMULAS
 from .sheets import define
-from .style import HEADER_FONT, SHARE, editable, header, protect, title, widths
+from .style import HEADER_FONT, SHARE, editable, header, protect, text_categories, title, widths
 
 __all__ = ["retarget", "uncertainty_sheet"]
 
@@ -123,9 +122,7 @@ def _chart(ws: Worksheet, first: int, last: int) -> None:
     col_of = {letter: i + 1 for i, letter in enumerate("ABCDEFGHIJKLMNOPQRSTUVWXYZ")}
     data = Reference(ws, min_col=col_of[share], min_row=first, max_row=last)
     chart.add_data(data, titles_from_data=False)
-    # the categories are text (input symbols): a string reference, or they do not show
-    labels = f"'{ws.title}'!${symbol}${first}:${symbol}${last}"
-    chart.series[0].cat = AxDataSource(strRef=StrRef(f=labels))
+    text_categories(chart, ws, symbol, first, last)
     chart.x_axis.scaling.orientation = "maxMin"  # first (largest) at the top
     chart.x_axis.delete = False
     chart.y_axis.delete = False

@@ -1,0 +1,190 @@
+"""Flight and control planning (Iowa DOT HR-342, 1993: ``shared/spec/gps-photogrammetry.md`` §1-2).
+
+The flight plan covers a rectangular project of length L (along the flight lines) and width W
+with photos of ground side F = H/f·D; the control plan counts the ground control, pass and tie
+points that the report's practical rules ask for, conventionally and with GPS.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .errors import InputError, Problem
+
+__all__ = [
+    "FLIGHT_INPUTS",
+    "ControlRow",
+    "FlightPlan",
+    "antenna_separation",
+    "control_plan",
+    "crossfield_geometry",
+    "flight_plan",
+    "relative_accuracy",
+]
+
+#: input → (meaning, unit, default, rule): the flight plan's inputs
+FLIGHT_INPUTS: dict[str, tuple[str, str, float, str]] = {
+    "L": ("project length, along the flight lines", "m", 5000.0, "> 0"),
+    "W": ("project width", "m", 3000.0, "> 0"),
+    "H": ("flying height above ground", "m", 914.4, "> 0"),
+    "f": ("camera focal length", "m", 0.152, "> 0"),
+    "D": ("photo format side (9 in = 0.2286 m)", "m", 0.2286, "> 0"),
+    "FO": ("forward overlap", "fraction", 0.6, "0 to < 1"),
+    "LO": ("lateral overlap", "fraction", 0.3, "0 to < 1"),
+}
+
+
+@dataclass(frozen=True)
+class FlightPlan:
+    """A flight plan: the photo's ground side, the scale, strips and photos (exact and whole)."""
+
+    F: float  # ground side of one photo, m
+    scale: float  # f / H
+    strips_exact: float
+    strips: int
+    photos_per_strip_exact: float
+    photos_per_strip: int
+    photos: int
+    line_length: float  # total flight-line length, m (strips · L)
+
+
+def _checked(values: dict[str, float]) -> dict[str, float]:
+    problems = []
+    for key, (meaning, unit, _, rule) in FLIGHT_INPUTS.items():
+        v = values.get(key)
+        ok = isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+        if ok and rule == "> 0":
+            ok = v > 0
+        elif ok:
+            ok = 0 <= v < 1
+        if not ok:
+            problems.append(Problem(key, v, f"must be {rule} ({meaning}, {unit})"))
+    if problems:
+        raise InputError(problems, "the flight plan")
+    return {k: float(values[k]) for k in FLIGHT_INPUTS}
+
+
+def flight_plan(values: dict[str, float]) -> FlightPlan:
+    """The flight plan for L, W, H, f, D, FO and LO (spec §1); whole counts are rounded up."""
+    x = _checked(values)
+    F = x["H"] / x["f"] * x["D"]
+    NS = (x["W"] - F) / ((1 - x["LO"]) * F) + 1
+    NP = x["L"] / ((1 - x["FO"]) * F) + 1
+    strips, photos = max(1, math.ceil(round(NS, 9))), math.ceil(round(NP, 9))
+    return FlightPlan(F, x["f"] / x["H"], NS, strips, NP, photos, strips * photos, strips * x["L"])
+
+
+@dataclass(frozen=True)
+class ControlRow:
+    """One count of the control plan: what, how many conventionally and with GPS, and why."""
+
+    item: str
+    conventional: int
+    gps: int
+    rule: str
+
+
+def control_plan(strips: int, photos: int, forward: float, lateral: float) -> dict[str, list]:
+    """The report's control rules (spec §2) for one strip and for the block, as counted rows."""
+    pairs, triples = max(photos - 1, 0), max(photos - 2, 0)
+    strip = [
+        ControlRow(
+            "pass points common to 2 adjacent photos",
+            6 * pairs,
+            6 * pairs,
+            "6 per pair of adjacent photos",
+        ),
+        ControlRow(
+            "pass points common to 3 adjacent photos",
+            3 * triples,
+            3 * triples,
+            "3 per 3 adjacent photos",
+        ),
+        ControlRow(
+            "horizontal ground control",
+            4 + 2 * (photos // 5),
+            0,
+            "2 at the start, 2 at the end, 2 in every 5th photo; with GPS camera positions none",
+        ),
+        ControlRow(
+            "vertical (height) ground control",
+            math.ceil(photos / 2),
+            1,
+            "along the centre line in every other photo; with GPS camera positions at "
+            "least 1 (the report adds centre-line elevation control)",
+        ),
+    ]
+    no_ground = forward >= 0.6 and lateral >= 0.6
+    block = [
+        ControlRow(
+            "pass points (the strip rules, every strip)",
+            strips * (strip[0].conventional + strip[1].conventional),
+            strips * (strip[0].gps + strip[1].gps),
+            "as in each strip",
+        ),
+        ControlRow(
+            "tie points between adjacent strips",
+            3 * pairs * max(strips - 1, 0),
+            3 * pairs * max(strips - 1, 0),
+            "3 per 2 adjacent models in 2 adjacent strips",
+        ),
+        ControlRow(
+            "ground control (horizontal and vertical)",
+            4,
+            0 if no_ground else 6,
+            "4 at the corners; with GPS 6 GPS ground control points, none with GPS "
+            "camera positions at 60 % forward and lateral overlap",
+        ),
+    ]
+    return {"strip": strip, "block": block}
+
+
+def crossfield_geometry(A: float, G: float) -> dict[str, float]:
+    """The cost model's geometry (67 % endlap and sidelap, photo side G) as a flight plan.
+
+    For the square area A the flight plan counts whole strips of whole photos; the cost model's
+    NPPC = (3·√A/G + 1)² counts the same coverage with 1/3 for 1 − 0.67 and the whole side.
+    """
+    side = A**0.5
+    strips = (side - G) / (0.33 * G) + 1
+    photos = side / (0.33 * G) + 1
+    whole = max(1, math.ceil(round(strips, 9))) * math.ceil(round(photos, 9))
+    return {
+        "side": side,
+        "F": G,
+        "strips_exact": strips,
+        "photos_per_strip_exact": photos,
+        "photos": whole,
+        "NPPC": (3 * side / G + 1) ** 2,
+    }
+
+
+def antenna_separation(relative_accuracy: float, angular_accuracy: float) -> float:
+    """Antenna separation L = s_rel / s_ang (spec §4), metres, for attitude from GPS antennas."""
+    if not relative_accuracy > 0 or not angular_accuracy > 0:
+        raise InputError(
+            [
+                Problem(
+                    "relative/angular accuracy",
+                    (relative_accuracy, angular_accuracy),
+                    "both must be > 0",
+                )
+            ]
+        )
+    return relative_accuracy / angular_accuracy
+
+
+def relative_accuracy(separation: float, angular_accuracy: float) -> float:
+    """The converse: s_rel = L · s_ang (metres from metres and radians)."""
+    if not separation > 0 or not angular_accuracy > 0:
+        raise InputError(
+            [
+                Problem(
+                    "separation/angular accuracy",
+                    (separation, angular_accuracy),
+                    "both must be > 0",
+                )
+            ]
+        )
+    return separation * angular_accuracy
