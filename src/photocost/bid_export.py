@@ -7,12 +7,13 @@ import tempfile
 from pathlib import Path
 
 from .bid import bid_csv
-from .errors import PhotocostError
+from .errors import LocatedError
 from .estimate import run_estimate
+from .files import atomic_write, write_text
 from .recalc import libreoffice_recalculate
 from .scenario import Scenario
 from .workbook import layout as L
-from .workbook.build import atomic_write, build_workbook
+from .workbook.build import build_workbook
 from .workbook.fingerprint import same_workbook
 
 __all__ = ["BID_FORMATS", "write_bid"]
@@ -20,14 +21,8 @@ __all__ = ["BID_FORMATS", "write_bid"]
 BID_FORMATS = (".xlsx", ".pdf", ".csv")
 
 
-class BidFormatError(PhotocostError, ValueError):
-    def __init__(self, path: str) -> None:
-        self.path = path
-        super().__init__(self.message)
-
-    @property
-    def message(self) -> str:
-        return f"{self.path}: the format is chosen by the extension: {', '.join(BID_FORMATS)}"
+class BidFormatError(LocatedError, ValueError):
+    """An output whose extension names no format a bid is written in."""
 
 
 def _bid_workbook(scenario: Scenario, only_bid: bool = False):  # type: ignore[no-untyped-def]
@@ -56,12 +51,9 @@ def write_bid(scenario: Scenario, path: Path, force: bool = False) -> Path:
         return atomic_write(path, lambda tmp: wb.save(tmp), force, same_workbook)
     if suffix == ".csv":
         text = bid_csv(run_estimate(scenario), scenario.bid)
-        return atomic_write(
-            path,
-            lambda tmp: tmp.write_text(text, encoding="utf-8", newline=""),
-            force,
-            lambda old, _new: old.read_bytes() == text.encode("utf-8"),
-        )
+        return write_text(path, text, force)
     if suffix == ".pdf":
         return atomic_write(path, lambda tmp: _write_pdf(scenario, tmp), force)
-    raise BidFormatError(str(path))
+    raise BidFormatError(
+        str(path), f"the format is chosen by the extension: {', '.join(BID_FORMATS)}"
+    )

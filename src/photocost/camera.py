@@ -21,7 +21,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import PhotocostError
+from .errors import LocatedError
 
 __all__ = [
     "METHODS",
@@ -38,17 +38,8 @@ METHODS = ("exact", "report")
 GAP_FACTOR = 1.5
 
 
-class TrajectoryError(PhotocostError, ValueError):
+class TrajectoryError(LocatedError, ValueError):
     """A trajectory or exposure list that cannot be interpolated, and where."""
-
-    def __init__(self, where: str, reason: str) -> None:
-        self.where = where
-        self.reason = reason
-        super().__init__(self.message)
-
-    @property
-    def message(self) -> str:
-        return f"{self.where}: {self.reason}"
 
 
 def interpolate(m: float, b: float, c: float, h: float, dt: float, method: str = "exact") -> float:

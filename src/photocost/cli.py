@@ -17,6 +17,7 @@ from .camera import METHODS, camera_positions, read_exposures, read_trajectory
 from .errors import PhotocostError
 from .estimate import run_estimate
 from .extract import load_untrusted, scenario_from_workbook, scenario_toml
+from .files import atomic_write, write_text
 from .flightplan import antenna_separation, control_plan, crossfield_geometry, flight_plan
 from .gps_report import flightplan_text, positions_csv, savings_text
 from .gps_savings import SavingsRates, baseline_from_model, gps_savings
@@ -26,7 +27,7 @@ from .scenario import Scenario, default_scenario, load_scenario
 from .uncertainty import DEFAULT_DELTA
 from .verify import ENGINES, audit, verify_workbook, workbook_files
 from .verify_report import junit_xml, report_text, summary_table
-from .workbook.build import DEFAULT_WORKBOOK, atomic_write, build_camera_workbook, write_workbook
+from .workbook.build import DEFAULT_WORKBOOK, build_camera_workbook, write_workbook
 from .workbook.fingerprint import same_workbook
 
 __all__ = ["main"]
@@ -233,12 +234,7 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
             sys.exit(EXIT_REFUSED)
         scenario = scenario_from_workbook(found, str(workbook))
         text = scenario_toml(scenario)
-        atomic_write(
-            output,
-            lambda tmp: tmp.write_text(text, encoding="utf-8"),
-            force,
-            lambda old, _new: old.read_text(encoding="utf-8", errors="replace") == text,
-        )
+        write_text(output, text, force)
     except PhotocostError as error:
         _fail(error)
     click.echo(f"wrote {output} ({scenario.project.name})")
@@ -379,7 +375,7 @@ def camera(
         if output is None:
             click.echo(text, nl=False)
             return
-        atomic_write(output, lambda tmp: tmp.write_text(text, encoding="utf-8"), force)
+        write_text(output, text, force)
     except PhotocostError as error:
         _fail(error)
     click.echo(f"wrote {output} ({len(positions):,} exposures, {method} interpolation)")
@@ -457,12 +453,7 @@ def addin_lite(output: Path, force: bool) -> None:
     """Write the self-contained module for xlwings Lite (paste it into the Lite editor)."""
     text = lite_module()
     try:
-        written = atomic_write(
-            output,
-            lambda tmp: tmp.write_text(text, encoding="utf-8"),
-            force,
-            lambda old, _new: old.read_text(encoding="utf-8", errors="replace") == text,
-        )
+        written = write_text(output, text, force)
     except PhotocostError as error:
         _fail(error)
     click.echo(f"wrote {written} ({len(text.splitlines()):,} lines)")

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 __all__ = [
     "InputError",
     "LibreOfficeError",
+    "LocatedError",
     "OutputExistsError",
     "PhotocostError",
     "Problem",
@@ -75,31 +76,36 @@ class InputError(PhotocostError, ValueError):
         return "\n".join([head, *(f"  - {p.message}" for p in self.problems)])
 
 
-class _FileError(PhotocostError):
-    """An error about one file: its path, and the reason in words."""
+class LocatedError(PhotocostError):
+    """An error about one thing (a file, an argument, an exposure): where, and the reason."""
 
-    template = "{path}: {reason}"
+    template = "{where}: {reason}"
 
-    def __init__(self, path: str, reason: str) -> None:
-        self.path = path
+    def __init__(self, where: str, reason: str) -> None:
+        self.where = where
         self.reason = reason
         super().__init__(self.message)
 
     @property
+    def path(self) -> str:
+        """For errors about a file: its path."""
+        return self.where
+
+    @property
     def message(self) -> str:
-        return self.template.format(path=self.path, reason=self.reason)
+        return self.template.format(where=self.where, reason=self.reason)
 
 
-class ScenarioFileError(_FileError, OSError):
+class ScenarioFileError(LocatedError, OSError):
     """A scenario file that cannot be read or parsed at all."""
 
-    template = "cannot read scenario {path}: {reason}"
+    template = "cannot read scenario {where}: {reason}"
 
 
-class OutputExistsError(_FileError, FileExistsError):
+class OutputExistsError(LocatedError, FileExistsError):
     """The output file exists and holds something else: overwriting it needs ``--force``."""
 
-    template = "{path} exists and {reason}; use --force to overwrite it"
+    template = "{where} exists and {reason}; use --force to overwrite it"
 
 
 class LibreOfficeError(PhotocostError, RuntimeError):

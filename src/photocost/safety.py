@@ -17,7 +17,7 @@ from xml.etree.ElementTree import ParseError
 from defusedxml import DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden
 from defusedxml.ElementTree import iterparse
 
-from .errors import PhotocostError
+from .errors import LocatedError
 
 __all__ = [
     "MAX_ENTRIES",
@@ -36,17 +36,10 @@ _MACRO_PARTS = ("xl/vbaproject.bin", "xl/vbaprojectsignature.bin")
 _MACRO_TYPE = "macroenabled"
 
 
-class WorkbookRefused(PhotocostError, ValueError):
+class WorkbookRefused(LocatedError, ValueError):
     """A file that is not read: not a workbook, too large, hostile, or macro-enabled."""
 
-    def __init__(self, path: str, reason: str) -> None:
-        self.path = path
-        self.reason = reason
-        super().__init__(self.message)
-
-    @property
-    def message(self) -> str:
-        return f"{self.path}: refused: {self.reason}"
+    template = "{where}: refused: {reason}"
 
 
 def _check_xml(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: str) -> None:

@@ -19,7 +19,7 @@ from typing import Any
 
 from .catalogue import INPUTS, OUTPUTS
 from .checks import limit_warnings
-from .errors import InputError, PhotocostError
+from .errors import InputError, LocatedError, PhotocostError
 from .model import evaluate
 from .montecarlo import monte_carlo
 from .uncertainty import DEFAULT_DELTA, model_error_budget
@@ -50,17 +50,8 @@ _OUTPUT_ALIASES = {spec.excel_name.upper(): spec.symbol for spec in OUTPUTS}
 _OUTPUT_ALIASES.update({spec.symbol.upper(): spec.symbol for spec in OUTPUTS})
 
 
-class ArgumentError(PhotocostError, ValueError):
+class ArgumentError(LocatedError, ValueError):
     """A worksheet function's argument that cannot be used, and why."""
-
-    def __init__(self, argument: str, reason: str) -> None:
-        self.argument = argument
-        self.reason = reason
-        super().__init__(self.message)
-
-    @property
-    def message(self) -> str:
-        return f"{self.argument}: {self.reason}"
 
 
 def _cell_error(error: PhotocostError) -> str:

@@ -12,10 +12,10 @@ from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..catalogue import COMPONENTS, TASKS, output_spec
+from ..catalogue import COMPONENTS, TASKS
 from ..scenario import Scenario
 from . import layout as L
-from .sheets import define
+from .sheets import define, task_rows
 from .style import HEADER_FONT, TITLE_FONT, WRAP, editable, header, protect, widths
 
 __all__ = ["BID_TOTAL_NAME", "bid_sheet"]
@@ -72,15 +72,7 @@ def bid_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
 
     header(ws, FIRST_TASK_ROW - 1, ["line item", "", *COMPONENTS, "amount"])
     last_task = DIRECT_ROW - 1
-    for i, (task, parts) in enumerate(TASKS.items()):
-        row = FIRST_TASK_ROW + i
-        ws[f"A{row}"] = task
-        for j, component in enumerate(COMPONENTS):
-            cell = ws.cell(row=row, column=3 + j)
-            cell.value = f"={output_spec(parts[component]).excel_name}" if component in parts else 0
-            cell.number_format = money
-        ws[f"F{row}"] = f"=SUM(C{row}:E{row})"
-        ws[f"F{row}"].number_format = money
+    task_rows(ws, FIRST_TASK_ROW, 3, money)
     direct = DIRECT_ROW
     ws[f"A{direct}"] = "direct cost (TPCOST)"
     for j in range(len(COMPONENTS) + 1):

@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 from openpyxl import Workbook
 from openpyxl.workbook.properties import CalcProperties
 
-from ..errors import OutputExistsError
+from ..files import atomic_write
 from ..scenario import Scenario
 from . import layout as L
 from .addin_sheet import addin_sheet
@@ -26,8 +24,6 @@ from .uncertainty_sheet import uncertainty_sheet
 
 __all__ = [
     "DEFAULT_WORKBOOK",
-    "OutputExistsError",
-    "atomic_write",
     "build_camera_workbook",
     "build_workbook",
     "write_workbook",
@@ -71,38 +67,6 @@ def build_camera_workbook(
     wb.properties.title = "photocost: camera positions from airborne GPS"
     wb.properties.creator = "photocost"
     return wb
-
-
-def atomic_write(path: Path, write, force: bool = False, same=None) -> Path:  # type: ignore[no-untyped-def]
-    """Write ``path`` through a temporary file in the same folder and an atomic rename.
-
-    ``write(tmp_path)`` produces the file. An existing ``path`` is replaced only with ``force``,
-    or when ``same(existing, new)`` says the two hold the same content (nothing is lost).
-    A failure leaves no partial file behind.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    # the temporary name keeps the extension: readers such as openpyxl go by it
-    fd, tmp_name = tempfile.mkstemp(
-        prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}", dir=path.parent
-    )
-    os.close(fd)
-    tmp = Path(tmp_name)
-    try:
-        write(tmp)
-        os.chmod(tmp, 0o666 & ~_umask())
-        if path.exists() and not force and not (same is not None and same(path, tmp)):
-            raise OutputExistsError(str(path), "differs from what would be written")
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-    return path
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 def write_workbook(scenario: Scenario, path: Path = DEFAULT_WORKBOOK, force: bool = False) -> Path:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from openpyxl.styles import Font
-from openpyxl.utils import quote_sheetname
+from openpyxl.utils import get_column_letter, quote_sheetname
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
@@ -26,7 +26,15 @@ from .style import (
     widths,
 )
 
-__all__ = ["about_sheet", "checks_sheet", "costs_sheet", "define", "inputs_sheet", "model_sheet"]
+__all__ = [
+    "about_sheet",
+    "checks_sheet",
+    "costs_sheet",
+    "define",
+    "inputs_sheet",
+    "model_sheet",
+    "task_rows",
+]
 
 CHECK_FLAG_COL = "E"
 
@@ -37,6 +45,23 @@ def define(wb: Workbook, name: str, sheet: str, cell: str) -> None:
     row = "".join(ch for ch in cell if ch.isdigit())
     quoted = sheet if sheet.replace("_", "").isalnum() else quote_sheetname(sheet)
     wb.defined_names[name] = DefinedName(name, attr_text=f"{quoted}!${column}${row}")
+
+
+def task_rows(ws: Worksheet, first_row: int, first_col: int, number_format: str) -> int:
+    """One row per task: its name in column A, a live cell per component from ``first_col``
+    on, and their sum in the next column. Returns the column of the sums."""
+    total_col = first_col + len(COMPONENTS)
+    for i, (task, parts) in enumerate(TASKS.items()):
+        row = first_row + i
+        ws[f"A{row}"] = task
+        for j, component in enumerate(COMPONENTS):
+            cell = ws.cell(row=row, column=first_col + j)
+            cell.value = f"={output_spec(parts[component]).excel_name}" if component in parts else 0
+            cell.number_format = number_format
+        span = f"{get_column_letter(first_col)}{row}:{get_column_letter(total_col - 1)}{row}"
+        total = ws.cell(row=row, column=total_col, value=f"=SUM({span})")
+        total.number_format = number_format
+    return total_col
 
 
 def _range_condition(spec: InputSpec, cell: str) -> str:
@@ -141,17 +166,10 @@ def costs_sheet(ws: Worksheet) -> None:
     labels = ["task", *COMPONENTS, "total", "share"]
     header(ws, 4, labels)
     first = 5
-    for i, (task, parts) in enumerate(TASKS.items()):
-        row = first + i
-        ws[f"A{row}"] = task
-        for j, component in enumerate(COMPONENTS):
-            cell = ws.cell(row=row, column=2 + j)
-            cell.value = f"={output_spec(parts[component]).excel_name}" if component in parts else 0
-            cell.number_format = MONEY
-        ws[f"E{row}"] = f"=SUM(B{row}:D{row})"
-        ws[f"F{row}"] = f"=E{row}/TPCOST"
-        ws[f"E{row}"].number_format = MONEY
-        ws[f"F{row}"].number_format = "0.0%"
+    task_rows(ws, first, 2, MONEY)
+    for i in range(len(TASKS)):
+        ws[f"F{first + i}"] = f"=E{first + i}/TPCOST"
+        ws[f"F{first + i}"].number_format = "0.0%"
     total = first + len(TASKS)
     ws[f"A{total}"] = "total"
     for j, name in enumerate(COMPONENTS.values()):
