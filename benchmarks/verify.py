@@ -16,7 +16,7 @@ from pathlib import Path
 
 from photocost import default_scenario
 from photocost.recalc import find_soffice, libreoffice_recalculate
-from photocost.verify import verify_workbook
+from photocost.verify import Verifier, verify_workbook
 from photocost.workbook import write_workbook
 
 
@@ -31,7 +31,8 @@ def main() -> None:
         assert verify_workbook(one).status == 0
         single = time.perf_counter() - start
         start = time.perf_counter()
-        reports = [verify_workbook(p) for p in sorted(folder.iterdir())]
+        verifier = Verifier()  # as `photocost verify FOLDER` does
+        reports = [verifier.verify(p) for p in sorted(folder.iterdir())]
         many = time.perf_counter() - start
         assert all(r.status == 0 for r in reports)
         print(f"verify the default workbook (formulas):   {single:6.2f} s")

@@ -293,6 +293,22 @@ def test_flight_and_savings_sheets_with_formulas(built, ada):
     assert problems == []
 
 
+def test_savings_sheet_with_an_entered_baseline(tmp_path, built):
+    path = tmp_path / "entered.xlsx"
+    wb = openpyxl.load_workbook(built["ada"])
+    ws = wb[L.SAVINGS]
+    ws["B4"] = "entered"
+    ws["C6"], ws["C7"], ws["C8"] = 100_000, 70_000, 20_000  # the report's Iowa DOT figures
+    ws["B15"] = 0.5  # multi-antenna at the report's upper 50 %
+    wb.save(path)
+    got = FormulasEngine(path, [], list(SAVINGS.values())).evaluate_as_saved()
+    base = {"photography": 100_000, "ground control": 70_000, "aerial triangulation": 20_000}
+    table = gps_savings(base, SavingsRates(multi_antenna=0.5))
+    assert agree(got, {ref: table[s][c] for (s, c), ref in SAVINGS.items()}) == []
+    # GPS ground control cuts $70,000 of control by 25 % to $52,500
+    assert got[SAVINGS[("GPS ground control", "ground control")]] == pytest.approx(52_500)
+
+
 def fill_camera(path, trajectory, exposures, method="exact", offset=(0.0, 0.0, 0.0)):
     wb = build_camera_workbook(epochs=len(trajectory) + 3, exposures=len(exposures) + 1)
     ws = wb.active
@@ -366,8 +382,10 @@ def test_gps_sheets_with_libreoffice(tmp_path, built, ada):
     cam_refs = fill_camera(tmp_path / "cam.xlsx", trajectory, exposures, "report")
     files.append(tmp_path / "cam.xlsx")
     out = libreoffice_recalculate(files, tmp_path / "out")
+    table = gps_savings(baseline_from_model(evaluate(ada.values())), SavingsRates())
+    savings = {ref: table[s][comp] for (s, comp), ref in SAVINGS.items()}
     for path, x in zip(out[:-1], cases, strict=True):
-        want = expected_flight(x)
+        want = {**expected_flight(x), **savings}
         assert agree(read_values(path, list(want)), want) == []
     got = read_values(out[-1], cam_refs)
     for ref, w in zip(

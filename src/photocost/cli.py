@@ -25,7 +25,7 @@ from .lite import lite_module
 from .report import estimate_text
 from .scenario import Scenario, default_scenario, load_scenario
 from .uncertainty import DEFAULT_DELTA
-from .verify import ENGINES, audit, verify_workbook, workbook_files
+from .verify import ENGINES, Verifier, audit, workbook_files
 from .verify_report import junit_xml, report_text, summary_table
 from .workbook.build import DEFAULT_WORKBOOK, build_camera_workbook, write_workbook
 from .workbook.fingerprint import same_workbook
@@ -185,9 +185,10 @@ def verify(paths: tuple[Path, ...], engine: str, as_json: bool, junit: Path | No
         click.echo("photocost: no .xlsx workbooks found", err=True)
         sys.exit(EXIT_REFUSED)
     reports = []
+    verifier = Verifier(engine)
     with _progress(len(files), "Verifying") as progress:
         for path in files:
-            reports.append(verify_workbook(path, engine))
+            reports.append(verifier.verify(path))
             if progress is not None:
                 progress(1)
     if as_json:

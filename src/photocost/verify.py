@@ -29,12 +29,12 @@ from .model import evaluate
 from .recalc import FormulasEngine, libreoffice_recalculate, read_values
 from .safety import read_untrusted
 from .scenario import default_scenario
-from .uncertainty import model_error_budget
+from .uncertainty import DEFAULT_DELTA, model_error_budget
 from .validation import check_sigma, check_value
 from .workbook import layout as L
 from .workbook.build import build_workbook
 
-__all__ = ["ENGINES", "RTOL", "Finding", "Report", "verify_workbook"]
+__all__ = ["ENGINES", "RTOL", "Finding", "Report", "Verifier", "verify_workbook"]
 
 RTOL = 1e-9
 #: saved values count as stale beyond this: engines agree far better, and an edit moves far more
@@ -225,10 +225,10 @@ def _editable(cell: Any) -> bool:
     return cell.protection is not None and cell.protection.locked is False
 
 
-def audit(found: Workbook) -> list[Finding]:
-    """The structure audit of a workbook against what the generator builds now."""
+def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
+    """The structure audit of a workbook against what the generator builds now (``expected``)."""
     findings: list[Finding] = []
-    expected = build_workbook(default_scenario())
+    expected = expected if expected is not None else build_workbook(default_scenario())
     for sheet in expected.sheetnames:
         if sheet not in found.sheetnames:
             extra = [s for s in found.sheetnames if s not in expected.sheetnames]
@@ -339,10 +339,12 @@ SIGMA_REF = L.SIGMA_CELL
 RESULT_REFS = [*OUTPUT_REFS.values(), SIGMA_REF, *SHARE_REFS.values()]
 
 
-def reference(values: dict[str, float], sigmas: dict[str, float]) -> dict[tuple, tuple]:
+def reference(
+    values: dict[str, float], sigmas: dict[str, float], delta: float = DEFAULT_DELTA
+) -> dict[tuple, tuple]:
     """Cell → (label, value the reference model gives, scale of its tolerance)."""
     out = evaluate(values)
-    budget = model_error_budget(values, sigmas)
+    budget = model_error_budget(values, sigmas, "TPCOST", delta)
     want: dict[tuple, tuple] = {}
     for symbol, ref in OUTPUT_REFS.items():
         v = float(out[symbol])
@@ -388,39 +390,99 @@ def _recompute(path: Path, engine: str) -> dict:
         return read_values(out, RESULT_REFS)
 
 
-def verify_workbook(path: Path, engine: str = "formulas") -> Report:
-    """Verify one workbook; the file is only ever read."""
-    path = Path(path)
-    report = Report(str(path))
-    try:
-        data = read_untrusted(path)
-        found = workbook_from_bytes(data)
-        cached = workbook_from_bytes(data, data_only=True)
-    except PhotocostError as error:
-        report.refused = error.message
-        return report
-    except (OSError, ValueError, KeyError) as error:  # openpyxl on a damaged part
-        report.refused = f"{path}: cannot be read as a workbook ({error})"
+#: the cells a recomputation of the outputs depends on: every input's value and sigma, and delta
+INPUT_CELLS = [
+    (L.INPUTS_SHEET, f"{col}{L.input_row(i)}")
+    for col in (L.VALUE_COL, L.SIGMA_COL)
+    for i in range(len(INPUTS))
+] + [L.DELTA_CELL]
+
+
+class Verifier:
+    """Verifies workbooks one after another, reusing what stays the same between them.
+
+    That is the generator's own workbook, which every file is audited against, and its model
+    compiled by ``formulas``: a file whose audit finds nothing holds exactly the generator's
+    formulas and names, so recomputing it is evaluating that compiled model at the file's
+    inputs (loading each file's 3,000 formulas again would give the same numbers, slowly).
+    A file with any finding is recomputed from its own formulas.
+    """
+
+    def __init__(self, engine: str = "formulas") -> None:
+        if engine not in ENGINES:
+            raise ValueError(f"engine {engine!r}: use one of {', '.join(ENGINES)}")
+        self.engine = engine
+        self.expected = build_workbook(default_scenario())
+        self._compiled: FormulasEngine | None = None
+
+    def _generator_model(self) -> FormulasEngine:
+        if self._compiled is None:
+            with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
+                path = Path(tmp) / "generator.xlsx"
+                self.expected.save(path)
+                self._compiled = FormulasEngine(path, INPUT_CELLS, RESULT_REFS)
+        return self._compiled
+
+    def _formulas(self, path: Path, found: Workbook, clean: bool, report: Report) -> dict:
+        if not clean:
+            return _recompute(path, "formulas")
+        values = [found[sheet][cell].value for sheet, cell in INPUT_CELLS]
+        report.notes.append(
+            "its formulas are the generator's: recomputed with the generator's "
+            "model compiled by formulas, at the file's inputs"
+        )
+        return self._generator_model().evaluate(values)
+
+    def verify(self, path: Path) -> Report:
+        """Verify one workbook; the file is only ever read."""
+        path = Path(path)
+        report = Report(str(path))
+        try:
+            data = read_untrusted(path)
+            found = workbook_from_bytes(data)
+            cached = workbook_from_bytes(data, data_only=True)
+        except PhotocostError as error:
+            report.refused = error.message
+            return report
+        except (OSError, ValueError, KeyError) as error:  # openpyxl on a damaged part
+            report.refused = f"{path}: cannot be read as a workbook ({error})"
+            return report
+
+        report.findings += audit(found, self.expected)
+        clean = not report.findings
+        if {f.kind for f in report.findings} & {"sheet-missing", "cells-moved"}:
+            report.notes.append("numbers not checked: the workbook's layout has changed")
+            return report
+        try:
+            scenario = scenario_from_workbook(found, str(path))
+        except InputError:
+            report.notes.append("numbers not checked: the inputs are not all valid numbers")
+            return report
+        want = reference(scenario.values(), scenario.sigmas(), _delta(found))
+        engines = ("formulas", "libreoffice") if self.engine == "both" else (self.engine,)
+        report.engines = engines
+        recomputed: dict = {}
+        for name in engines:
+            if name == "formulas":
+                recomputed = self._formulas(path, found, clean, report)
+            else:
+                recomputed = _recompute(path, name)
+            _compare(report, recomputed, want, name, "numbers")
+        _check_cached(report, cached, want, recomputed)
         return report
 
-    report.findings += audit(found)
-    if {f.kind for f in report.findings} & {"sheet-missing", "cells-moved"}:
-        report.notes.append("numbers not checked: the workbook's layout has changed")
-        return report
-    try:
-        scenario = scenario_from_workbook(found, str(path))
-    except InputError:
-        report.notes.append("numbers not checked: the inputs are not all valid numbers")
-        return report
-    want = reference(scenario.values(), scenario.sigmas())
-    engines = ("formulas", "libreoffice") if engine == "both" else (engine,)
-    report.engines = engines
-    recomputed: dict = {}
-    for name in engines:
-        recomputed = _recompute(path, name)
-        _compare(report, recomputed, want, name, "numbers")
-    _check_cached(report, cached, want, recomputed)
-    return report
+
+def _delta(found: Workbook) -> float:
+    """The workbook's own relative step of the error routine (an editable cell)."""
+    sheet, cell = L.DELTA_CELL
+    value = found[sheet][cell].value if sheet in found.sheetnames else None
+    ok = isinstance(value, (int, float)) and not isinstance(value, bool) and value > 0
+    return float(value) if ok else DEFAULT_DELTA
+
+
+def verify_workbook(path: Path, engine: str = "formulas") -> Report:
+    """Verify one workbook (see :class:`Verifier` to verify many); the file is only read."""
+    return Verifier(engine).verify(path)
 
 
 def _check_cached(report: Report, cached: Workbook, want: dict, recomputed: dict) -> None:
