@@ -55,6 +55,11 @@ def _progress(total: int, label: str) -> Iterator[Callable[[int], None] | None]:
         yield bar.update
 
 
+def _output_option(**kwargs: object):  # type: ignore[no-untyped-def]
+    """The ``-o/--output FILE`` option the writing commands share."""
+    return click.option("-o", "--output", type=click.Path(path_type=Path, dir_okay=False), **kwargs)
+
+
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, prog_name="photocost")
 def cli() -> None:
@@ -94,10 +99,7 @@ def estimate(
 
 @cli.command()
 @click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
-@click.option(
-    "-o",
-    "--output",
-    type=click.Path(path_type=Path, dir_okay=False),
+@_output_option(
     default=DEFAULT_WORKBOOK,
     show_default=True,
     help="The workbook to write (.xlsx).",
@@ -137,10 +139,7 @@ def build(scenario: Path | None, output: Path, from_workbook: Path | None, force
 
 @cli.command()
 @click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
-@click.option(
-    "-o",
-    "--output",
-    type=click.Path(path_type=Path, dir_okay=False),
+@_output_option(
     required=True,
     help="The bid to write: .xlsx (the bid workbook), .pdf (its Bid sheet) or .csv (line items).",
 )
@@ -208,10 +207,7 @@ def verify(paths: tuple[Path, ...], engine: str, as_json: bool, junit: Path | No
 
 @cli.command()
 @click.argument("workbook", type=click.Path(path_type=Path, dir_okay=False, exists=True))
-@click.option(
-    "-o",
-    "--output",
-    type=click.Path(path_type=Path, dir_okay=False),
+@_output_option(
     required=True,
     help="The scenario file to write (.toml).",
 )
@@ -335,10 +331,7 @@ def flightplan(as_json: bool, crossfield: bool, scenario: Path | None, **values:
 @cli.command()
 @click.argument("trajectory", type=click.Path(path_type=Path, dir_okay=False, exists=True))
 @click.argument("exposures", type=click.Path(path_type=Path, dir_okay=False, exists=True))
-@click.option(
-    "-o",
-    "--output",
-    type=click.Path(path_type=Path, dir_okay=False),
+@_output_option(
     help="Write the positions as CSV here (default: print them).",
 )
 @click.option(
@@ -383,10 +376,7 @@ def camera(
 
 
 @cli.command("camera-workbook")
-@click.option(
-    "-o",
-    "--output",
-    type=click.Path(path_type=Path, dir_okay=False),
+@_output_option(
     default=Path("workbook") / "camera.xlsx",
     show_default=True,
 )
@@ -441,10 +431,7 @@ def gps_savings_command(scenario: Path | None) -> None:
 
 
 @cli.command("addin-lite")
-@click.option(
-    "-o",
-    "--output",
-    type=click.Path(path_type=Path, dir_okay=False),
+@_output_option(
     default=Path("addin") / "lite" / "main.py",
     show_default=True,
     help="Where to write the module.",
