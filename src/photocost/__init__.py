@@ -8,6 +8,7 @@ The public entry points: load a scenario, run it, read the estimate.
     127754
 """
 
+from ._version import __version__
 from .catalogue import INPUTS, OUTPUTS, input_spec
 from .errors import InputError, PhotocostError, Problem, SamplingError, ScenarioFileError
 from .estimate import Estimate, run_estimate
@@ -15,8 +16,8 @@ from .model import evaluate
 from .montecarlo import MonteCarloResult, monte_carlo
 from .scenario import Scenario, default_scenario, load_scenario, parse_scenario
 from .uncertainty import ErrorBudget, error_budget, model_error_budget
-
-__version__ = "0.1.0"
+from .verify import Verifier, verify_workbook
+from .workbook import build_workbook, write_workbook
 
 __all__ = [
     "INPUTS",
@@ -30,7 +31,9 @@ __all__ = [
     "SamplingError",
     "Scenario",
     "ScenarioFileError",
+    "Verifier",
     "__version__",
+    "build_workbook",
     "default_scenario",
     "error_budget",
     "evaluate",
@@ -40,4 +43,6 @@ __all__ = [
     "monte_carlo",
     "parse_scenario",
     "run_estimate",
+    "verify_workbook",
+    "write_workbook",
 ]

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import click
 
-from . import __version__
+from ._version import __version__
 from .bid_export import write_bid
 from .camera import METHODS, camera_positions, read_exposures, read_trajectory
 from .errors import PhotocostError

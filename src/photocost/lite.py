@@ -13,7 +13,7 @@ from __future__ import annotations
 import ast
 from importlib import resources
 
-from . import __version__
+from ._version import __version__
 
 __all__ = ["LITE_MODULES", "lite_module"]
 

@@ -9,7 +9,7 @@ from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
-from .. import __version__
+from .._version import __version__
 from ..catalogue import COMPONENTS, INPUTS, OUTPUTS, TASKS, InputSpec, output_spec
 from ..checks import NO_EFFECT_NOTE
 from ..scenario import Scenario
