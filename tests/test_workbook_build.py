@@ -73,10 +73,13 @@ def test_an_edited_workbook_is_kept(tmp_path):
     assert target.read_bytes() == edited
 
 
-def test_rebuilding_the_same_content_is_allowed(tmp_path):
+def test_rebuilding_the_same_content_is_allowed_and_leaves_the_file(tmp_path):
     target = tmp_path / "same.xlsx"
     assert run("build", "-o", str(target)).exit_code == 0
+    before = target.read_bytes()
     assert run("build", "-o", str(target)).exit_code == 0
+    assert target.read_bytes() == before  # not even rewritten
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["same.xlsx"]
 
 
 def test_scenario_argument_and_warnings(tmp_path):

@@ -20,8 +20,8 @@ def atomic_write(
 ) -> Path:
     """Write ``path`` through a temporary file in the same folder and an atomic rename.
 
-    ``write(tmp_path)`` produces the file. An existing ``path`` is replaced only with ``force``,
-    or when ``same(existing, new)`` says the two hold the same content (nothing is lost).
+    ``write(tmp_path)`` produces the file. An existing ``path`` is replaced only with ``force``;
+    when ``same(existing, new)`` says it already holds the same content it is left untouched.
     A failure leaves no partial file behind.
     """
     path = Path(path)
@@ -35,8 +35,10 @@ def atomic_write(
     try:
         write(tmp)
         os.chmod(tmp, 0o666 & ~_umask())
-        if path.exists() and not force and not (same is not None and same(path, tmp)):
-            raise OutputExistsError(str(path), "differs from what would be written")
+        if path.exists() and not force:
+            if same is None or not same(path, tmp):
+                raise OutputExistsError(str(path), "differs from what would be written")
+            return path  # it already holds exactly this: leave the file as it is
         os.replace(tmp, path)
     finally:
         tmp.unlink(missing_ok=True)
