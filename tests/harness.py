@@ -14,7 +14,7 @@ import shutil
 import openpyxl
 import pytest
 
-from photocost.catalogue import INPUTS, OUTPUTS
+from photocost.catalogue import INPUTS
 from photocost.checks import limit_warnings
 from photocost.model import evaluate
 from photocost.uncertainty import model_error_budget
@@ -27,17 +27,9 @@ RTOL = 1e-9
 #: share of 1e-20 % (noise on both sides) does not fail
 SHARE_SCALE = 100.0
 
-VALUE_REFS = [(L.INPUTS_SHEET, f"{L.VALUE_COL}{L.input_row(i)}") for i in range(len(INPUTS))]
-SIGMA_REFS = [(L.INPUTS_SHEET, f"{L.SIGMA_COL}{L.input_row(i)}") for i in range(len(INPUTS))]
+VALUE_REFS, SIGMA_REFS = L.VALUE_REFS, L.SIGMA_REFS
 INPUT_REFS = VALUE_REFS + SIGMA_REFS
-OUTPUT_REFS = {
-    spec.symbol: (L.MODEL, f"{L.MODEL_VALUE_COL}{L.output_row(i)}")
-    for i, spec in enumerate(OUTPUTS)
-}
-SIGMA_REF = L.SIGMA_CELL
-SHARE_REFS = {
-    spec.symbol: (L.UNCERTAINTY, f"{L.SHARE_COL}{L.unc_row(i)}") for i, spec in enumerate(INPUTS)
-}
+OUTPUT_REFS, SHARE_REFS, SIGMA_REF = L.OUTPUT_REFS, L.SHARE_REFS, L.SIGMA_CELL
 CHECK_CODES = ("control", "height", "flight_lines", "monument_day", "inputs")
 FLAG_REFS = {code: (L.CHECKS, f"{CHECK_FLAG_COL}{5 + i}") for i, code in enumerate(CHECK_CODES)}
 RESULT_REFS = [*OUTPUT_REFS.values(), SIGMA_REF, *SHARE_REFS.values(), *FLAG_REFS.values()]

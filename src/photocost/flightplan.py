@@ -160,31 +160,20 @@ def crossfield_geometry(A: float, G: float) -> dict[str, float]:
     }
 
 
+def _positive(**values: float) -> None:
+    """Refuse, naming each, the values that are not > 0."""
+    problems = [Problem(k, v, "must be > 0") for k, v in values.items() if not v > 0]
+    if problems:
+        raise InputError(problems)
+
+
 def antenna_separation(relative_accuracy: float, angular_accuracy: float) -> float:
     """Antenna separation L = s_rel / s_ang (spec §4), metres, for attitude from GPS antennas."""
-    if not relative_accuracy > 0 or not angular_accuracy > 0:
-        raise InputError(
-            [
-                Problem(
-                    "relative/angular accuracy",
-                    (relative_accuracy, angular_accuracy),
-                    "both must be > 0",
-                )
-            ]
-        )
+    _positive(relative_accuracy=relative_accuracy, angular_accuracy=angular_accuracy)
     return relative_accuracy / angular_accuracy
 
 
 def relative_accuracy(separation: float, angular_accuracy: float) -> float:
     """The converse: s_rel = L · s_ang (metres from metres and radians)."""
-    if not separation > 0 or not angular_accuracy > 0:
-        raise InputError(
-            [
-                Problem(
-                    "separation/angular accuracy",
-                    (separation, angular_accuracy),
-                    "both must be > 0",
-                )
-            ]
-        )
+    _positive(separation=separation, angular_accuracy=angular_accuracy)
     return separation * angular_accuracy

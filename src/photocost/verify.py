@@ -328,14 +328,7 @@ def _audit_inputs(ws: Any) -> list[Finding]:
 
 # ---- the numbers -----------------------------------------------------------------------
 
-OUTPUT_REFS = {
-    spec.symbol: (L.MODEL, f"{L.MODEL_VALUE_COL}{L.output_row(i)}")
-    for i, spec in enumerate(OUTPUTS)
-}
-SHARE_REFS = {
-    spec.symbol: (L.UNCERTAINTY, f"{L.SHARE_COL}{L.unc_row(i)}") for i, spec in enumerate(INPUTS)
-}
-SIGMA_REF = L.SIGMA_CELL
+OUTPUT_REFS, SHARE_REFS, SIGMA_REF = L.OUTPUT_REFS, L.SHARE_REFS, L.SIGMA_CELL
 RESULT_REFS = [*OUTPUT_REFS.values(), SIGMA_REF, *SHARE_REFS.values()]
 
 
@@ -391,11 +384,7 @@ def _recompute(path: Path, engine: str) -> dict:
 
 
 #: the cells a recomputation of the outputs depends on: every input's value and sigma, and delta
-INPUT_CELLS = [
-    (L.INPUTS_SHEET, f"{col}{L.input_row(i)}")
-    for col in (L.VALUE_COL, L.SIGMA_COL)
-    for i in range(len(INPUTS))
-] + [L.DELTA_CELL]
+INPUT_CELLS = [*L.VALUE_REFS, *L.SIGMA_REFS, L.DELTA_CELL]
 
 
 class Verifier:

@@ -141,3 +141,15 @@ UNC_LAST_ROW = UNC_FIRST_ROW + len(INPUTS) - 1
 REEVAL_COLUMNS: dict[str, str] = {
     spec.excel_name: get_column_letter(REEVAL_FIRST_COL + i) for i, spec in enumerate(OUTPUTS)
 }
+
+
+#: where the workbook keeps each input's value and sigma, each output, sigma and each share:
+#: the generator writes there, and verification and the tests read from there
+VALUE_REFS = [(INPUTS_SHEET, f"{VALUE_COL}{input_row(i)}") for i in range(len(INPUTS))]
+SIGMA_REFS = [(INPUTS_SHEET, f"{SIGMA_COL}{input_row(i)}") for i in range(len(INPUTS))]
+OUTPUT_REFS = {
+    spec.symbol: (MODEL, f"{MODEL_VALUE_COL}{output_row(i)}") for i, spec in enumerate(OUTPUTS)
+}
+SHARE_REFS = {
+    spec.symbol: (UNCERTAINTY, f"{SHARE_COL}{unc_row(i)}") for i, spec in enumerate(INPUTS)
+}
