@@ -9,11 +9,11 @@ Set this module as the xlwings add-in's "UDF Modules" (photocost_udfs) with this
     =PHOTOCOST_MONTECARLO(Inputs!A5:A41, Inputs!E5:E41, Inputs!F5:F41, "P80", 10000, 1)
     =PHOTOCOST_WARNINGS(Inputs!A5:A41, Inputs!E5:E41)
 
-The functions live in the photocost package (photocost.sheetfuncs), already decorated with
+The functions live in the photocost package (photocost.addin.udfs), already decorated with
 xlwings' ``func``; this module only puts them where the add-in looks.
 """
 
-from photocost.sheetfuncs import (  # noqa: F401 - xlwings registers what this module holds
+from photocost.addin.udfs import (  # noqa: F401 - xlwings registers what this module holds
     photocost_contributions,
     photocost_montecarlo,
     photocost_sigma,

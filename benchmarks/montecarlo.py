@@ -11,7 +11,7 @@ import os
 import time
 
 from photocost import default_scenario
-from photocost.montecarlo import monte_carlo
+from photocost.core.montecarlo import monte_carlo
 
 
 def main() -> None:

@@ -15,8 +15,8 @@ import time
 from pathlib import Path
 
 from photocost import default_scenario
-from photocost.recalc import find_soffice, libreoffice_recalculate
-from photocost.verify import Verifier, verify_workbook
+from photocost.io.recalc import find_soffice, libreoffice_recalculate
+from photocost.verify.verifier import Verifier, verify_workbook
 from photocost.workbook import write_workbook
 
 

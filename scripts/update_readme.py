@@ -12,7 +12,7 @@ import re
 import sys
 from pathlib import Path
 
-from photocost.calibration import calibration_table
+from photocost.project.calibration import calibration_table
 
 README = Path(__file__).resolve().parents[1] / "README.md"
 

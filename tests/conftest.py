@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from photocost.catalogue import INPUTS
-from photocost.scenario import Scenario, load_scenario, template_path
+from photocost.core.catalogue import INPUTS
+from photocost.project.scenario import Scenario, load_scenario, template_path
 
 
 @pytest.fixture(scope="session")

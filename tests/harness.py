@@ -14,10 +14,10 @@ import shutil
 import openpyxl
 import pytest
 
-from photocost.catalogue import INPUTS
-from photocost.checks import limit_warnings
-from photocost.model import evaluate
-from photocost.uncertainty import model_error_budget
+from photocost.core.catalogue import INPUTS
+from photocost.core.limits import limit_warnings
+from photocost.core.model import evaluate
+from photocost.core.uncertainty import model_error_budget
 from photocost.workbook import layout as L
 from photocost.workbook.sheets import CHECK_FLAG_COL
 

@@ -10,13 +10,13 @@ import numpy as np
 import openpyxl
 import pytest
 
-from photocost import sheetfuncs as sf
-from photocost.catalogue import INPUTS, OUTPUTS
-from photocost.lite import lite_module
-from photocost.model import evaluate
-from photocost.montecarlo import monte_carlo
-from photocost.recalc import FormulasEngine
-from photocost.uncertainty import model_error_budget
+from photocost.addin import udfs as sf
+from photocost.addin.lite import lite_module
+from photocost.core.catalogue import INPUTS, OUTPUTS
+from photocost.core.model import evaluate
+from photocost.core.montecarlo import monte_carlo
+from photocost.core.uncertainty import model_error_budget
+from photocost.io.recalc import FormulasEngine
 from photocost.workbook import layout as L
 
 from .conftest import random_inputs

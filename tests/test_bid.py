@@ -13,14 +13,14 @@ import openpyxl
 import pytest
 from click.testing import CliRunner
 
-from photocost.bid import bid_lines
-from photocost.catalogue import TASKS
+from photocost.bid.lines import bid_lines
 from photocost.cli import cli
-from photocost.errors import InputError
-from photocost.estimate import run_estimate
-from photocost.fmt import money
-from photocost.recalc import FormulasEngine, libreoffice_recalculate, read_values
-from photocost.scenario import parse_scenario, template_path
+from photocost.core.catalogue import TASKS
+from photocost.core.errors import InputError
+from photocost.io.recalc import FormulasEngine, libreoffice_recalculate, read_values
+from photocost.project.estimate import run_estimate
+from photocost.project.numbers import money
+from photocost.project.scenario import parse_scenario, template_path
 from photocost.workbook import layout as L
 from photocost.workbook.bid_sheet import TOTAL_ROW
 
@@ -64,7 +64,7 @@ def test_default_terms_are_p80_15_and_10_percent(ada):
 
 
 def test_bid_terms_from_the_scenario(custom):
-    from photocost.scenario import load_scenario
+    from photocost.project.scenario import load_scenario
 
     scenario = load_scenario(custom)
     terms = scenario.bid
@@ -135,7 +135,7 @@ def test_csv_line_items_sum_to_the_bid(tmp_path, custom):
         "currency",
     ]
     assert [r["description"] for r in rows[: len(TASKS)]] == list(TASKS)
-    from photocost.scenario import load_scenario
+    from photocost.project.scenario import load_scenario
 
     want = expected_total(load_scenario(custom), 1.5, 0.2, 0.08)
     assert sum(float(r["amount"]) for r in rows) == pytest.approx(want, abs=0.005 * len(rows))

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from photocost.checks import limit_warnings
-from photocost.model import evaluate
+from photocost.core.limits import limit_warnings
+from photocost.core.model import evaluate
 
 
 def codes(x):

@@ -9,9 +9,9 @@ import sys
 import pytest
 from click.testing import CliRunner
 
-from photocost.catalogue import INPUT_SYMBOLS, OUTPUT_SYMBOLS
 from photocost.cli import cli
-from photocost.scenario import template_path
+from photocost.core.catalogue import INPUT_SYMBOLS, OUTPUT_SYMBOLS
+from photocost.project.scenario import template_path
 
 
 def run(*args: str):

@@ -10,10 +10,11 @@ import openpyxl
 import pytest
 from click.testing import CliRunner
 
-from photocost.camera import TrajectoryError, camera_positions, interpolate
 from photocost.cli import cli
-from photocost.errors import InputError
-from photocost.flightplan import (
+from photocost.core.errors import InputError
+from photocost.core.model import evaluate
+from photocost.gps.camera import TrajectoryError, camera_positions, interpolate
+from photocost.gps.flightplan import (
     FLIGHT_INPUTS,
     antenna_separation,
     control_plan,
@@ -21,9 +22,8 @@ from photocost.flightplan import (
     flight_plan,
     relative_accuracy,
 )
-from photocost.gps_savings import SavingsRates, baseline_from_model, gps_savings
-from photocost.model import evaluate
-from photocost.recalc import FormulasEngine, libreoffice_recalculate, read_values
+from photocost.gps.savings import SavingsRates, baseline_from_model, gps_savings
+from photocost.io.recalc import FormulasEngine, libreoffice_recalculate, read_values
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_camera_workbook
 from photocost.workbook.gps_sheets import (

@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from photocost.catalogue import INPUT_SYMBOLS, OUTPUT_SYMBOLS
-from photocost.model import evaluate
-from photocost.uncertainty import model_error_budget
+from photocost.core.catalogue import INPUT_SYMBOLS, OUTPUT_SYMBOLS
+from photocost.core.model import evaluate
+from photocost.core.uncertainty import model_error_budget
 
 from .conftest import random_inputs
 

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from photocost.errors import SamplingError
-from photocost.model import evaluate
-from photocost.montecarlo import monte_carlo, sample_inputs
-from photocost.uncertainty import model_error_budget
+from photocost.core.errors import SamplingError
+from photocost.core.model import evaluate
+from photocost.core.montecarlo import monte_carlo, sample_inputs
+from photocost.core.uncertainty import model_error_budget
 
 # standard normal quantiles, from tables: P10 −1.28155, P80 0.84162, P90 1.28155
 Z = {10: -1.281552, 50: 0.0, 80: 0.841621, 90: 1.281552}

@@ -8,9 +8,9 @@ import openpyxl
 import pytest
 from click.testing import CliRunner
 
-from photocost.catalogue import INPUT_SYMBOLS
 from photocost.cli import cli
-from photocost.scenario import load_scenario
+from photocost.core.catalogue import INPUT_SYMBOLS
+from photocost.project.scenario import load_scenario
 from photocost.workbook import layout as L
 from photocost.workbook.fingerprint import fingerprint
 

@@ -4,9 +4,14 @@ from __future__ import annotations
 
 import pytest
 
-from photocost.catalogue import INPUT_SYMBOLS, INPUTS
-from photocost.errors import InputError, ScenarioFileError
-from photocost.scenario import default_scenario, load_scenario, parse_scenario, template_path
+from photocost.core.catalogue import INPUT_SYMBOLS, INPUTS
+from photocost.core.errors import InputError, ScenarioFileError
+from photocost.project.scenario import (
+    default_scenario,
+    load_scenario,
+    parse_scenario,
+    template_path,
+)
 
 
 def scenario_text(overrides: dict[str, str] | None = None, drop=(), extra: str = "") -> str:

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 from uncertainties import ufloat
 
-from photocost.model import evaluate
-from photocost.uncertainty import model_error_budget
+from photocost.core.model import evaluate
+from photocost.core.uncertainty import model_error_budget
 
 from .conftest import random_inputs
 

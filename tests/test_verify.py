@@ -15,11 +15,11 @@ import openpyxl
 import pytest
 from click.testing import CliRunner
 
-from photocost.catalogue import INPUT_SYMBOLS
 from photocost.cli import cli
-from photocost.recalc import libreoffice_recalculate
-from photocost.safety import WorkbookRefused, read_untrusted
-from photocost.verify import verify_workbook
+from photocost.core.catalogue import INPUT_SYMBOLS
+from photocost.io.recalc import libreoffice_recalculate
+from photocost.io.untrusted import WorkbookRefused, read_untrusted
+from photocost.verify.verifier import verify_workbook
 from photocost.workbook import layout as L
 
 from .harness import require_libreoffice
@@ -255,7 +255,7 @@ def test_zip_bomb(tmp_path):
 
 
 def test_too_many_bytes_unpacked(tmp_path, monkeypatch):
-    import photocost.safety as safety
+    import photocost.io.untrusted as safety
 
     monkeypatch.setattr(safety, "MAX_UNPACKED_BYTES", 10_000)
     path = tmp_path / "large.xlsx"

@@ -7,7 +7,7 @@ from pathlib import Path
 from click.testing import CliRunner
 
 from photocost.cli import cli
-from photocost.scenario import template_path
+from photocost.project.scenario import template_path
 from photocost.workbook.fingerprint import fingerprint
 
 ROOT = Path(__file__).resolve().parents[1]

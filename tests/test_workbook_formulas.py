@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from photocost.recalc import FormulasEngine
+from photocost.io.recalc import FormulasEngine
 
 from .conftest import random_inputs
 from .harness import (

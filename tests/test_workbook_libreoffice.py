@@ -12,7 +12,7 @@ import openpyxl.utils
 import openpyxl.worksheet.cell_range
 import pytest
 
-from photocost.recalc import libreoffice_recalculate, read_values
+from photocost.io.recalc import libreoffice_recalculate, read_values
 from photocost.workbook.fingerprint import fingerprint
 
 from .conftest import random_inputs

@@ -9,7 +9,7 @@ import pytest
 from openpyxl.formula import Tokenizer
 from openpyxl.formula.tokenizer import Token
 
-from photocost.catalogue import INPUT_SYMBOLS, INPUTS, OUTPUTS
+from photocost.core.catalogue import INPUT_SYMBOLS, INPUTS, OUTPUTS
 from photocost.workbook import layout as L
 from photocost.workbook.formula_table import FORMULAS
 from photocost.workbook.names import is_valid_name, name_problems

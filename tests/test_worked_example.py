@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from photocost.uncertainty import error_budget
+from photocost.core.uncertainty import error_budget
 
 
 def f(v):

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 
 
-# ---- photocost/errors.py ----
+# ---- photocost/core/errors.py ----
 
 """The package's exceptions: one base class, each paired with the matching builtin.
 
@@ -112,6 +112,24 @@ class OutputExistsError(LocatedError, FileExistsError):
     template = "{where} exists and {reason}; use --force to overwrite it"
 
 
+class TrajectoryError(LocatedError, ValueError):
+    """A trajectory or exposure list that cannot be interpolated, and where."""
+
+
+class BidFormatError(LocatedError, ValueError):
+    """An output whose extension names no format a bid is written in."""
+
+
+class ArgumentError(LocatedError, ValueError):
+    """A worksheet function's argument that cannot be used, and why."""
+
+
+class WorkbookRefused(LocatedError, ValueError):
+    """A file that is not read: not a workbook, too large, hostile, or macro-enabled."""
+
+    template = "{where}: refused: {reason}"
+
+
 class LibreOfficeError(PhotocostError, RuntimeError):
     """LibreOffice is missing, or did not recalculate a file."""
 
@@ -142,14 +160,14 @@ class SamplingError(PhotocostError, ValueError):
         )
 
 
-# ---- photocost/catalogue.py ----
+# ---- photocost/core/catalogue.py ----
 
 """The catalogue: every input and every output of the model, with its meaning and unit.
 
 This is the one place that says what an input is called, what it means, in which unit it is
 given, which values are physically meaningful and whether the paper marks such values (R) or (E).
 The CLI, the validation, the workbook generator and the docs all read it; the equations
-themselves are in :mod:`photocost.model` (and, written independently, in the workbook's formula
+themselves are in :mod:`photocost.core.model` (and, written independently, in the workbook's formula
 table).
 """
 
@@ -362,12 +380,12 @@ TASKS: dict[str, dict[str, str]] = {
 }
 
 
-# ---- photocost/validation.py ----
+# ---- photocost/core/validation.py ----
 
 """Validation of input values: what a physically meaningful input is, in words.
 
 Shared by scenario files, the workbook round trip and the add-in's worksheet functions, which
-all refuse bad inputs with one :class:`~photocost.errors.Problem` per input.
+all refuse bad inputs with one :class:`~photocost.core.errors.Problem` per input.
 """
 
 
@@ -402,7 +420,7 @@ def checked_inputs(
 ) -> tuple[dict[str, float], dict[str, float]]:
     """The inputs (and sigmas, zero if not given) as floats in catalogue order.
 
-    Raises :class:`~photocost.errors.InputError` naming every problem at once.
+    Raises :class:`~photocost.core.errors.InputError` naming every problem at once.
     """
     problems = validate_inputs(values, sigmas)
     if problems:
@@ -470,18 +488,18 @@ def brief(raw: Any) -> Any:
     return raw
 
 
-# ---- photocost/model.py ----
+# ---- photocost/core/model.py ----
 
 """The Crossfield (1985) cost model: equations 1-28 and the totals.
 
 This is the reference encoding of ``shared/spec/crossfield-1985.md`` §3 with the reading of §4.
 Each line is one equation of the paper, named by the paper's acronym, so the code can be read
-side by side with the spec. Units live in :mod:`photocost.catalogue`, not here.
+side by side with the spec. Units live in :mod:`photocost.core.catalogue`, not here.
 
 The function works element-wise on plain floats and on numpy arrays alike (Monte Carlo evaluates
 a million samples in one call), and on ``uncertainties`` numbers, which is how the test suite
 cross-checks the numerical error routine. Square roots are written ``** 0.5`` for that reason.
-The model does not validate its inputs: :mod:`photocost.scenario` does that before calling it.
+The model does not validate its inputs: :mod:`photocost.project.scenario` does that before calling it.
 """
 
 
@@ -580,7 +598,7 @@ def evaluate(x: Mapping[str, Any]) -> dict[str, Any]:
     }  # fmt: skip
 
 
-# ---- photocost/uncertainty.py ----
+# ---- photocost/core/uncertainty.py ----
 
 """The paper's error routine (its ERRORS program): first-order propagation by numerical partials.
 
@@ -685,7 +703,7 @@ def model_error_budget(
     return error_budget(lambda x: evaluate(x)[output], values, sigmas, delta)
 
 
-# ---- photocost/checks.py ----
+# ---- photocost/core/limits.py ----
 
 """The model's limits of validity (spec §6) as warnings.
 
@@ -768,11 +786,11 @@ def limit_warnings(x: Mapping[str, float], out: Mapping[str, float]) -> list[Val
     return warnings
 
 
-# ---- photocost/montecarlo.py ----
+# ---- photocost/core/montecarlo.py ----
 
 """Monte Carlo: the distribution of a model output when the inputs are independent normals.
 
-The linear sigma of :mod:`photocost.uncertainty` is exact only for a model that is linear over
+The linear sigma of :mod:`photocost.core.uncertainty` is exact only for a model that is linear over
 the inputs' spread; Monte Carlo shows what the non-linear model does with the same inputs, and
 the two are compared (a difference over 10 % is worth a warning).
 
@@ -952,7 +970,7 @@ def monte_carlo(
     )
 
 
-# ---- photocost/sheetfuncs.py ----
+# ---- photocost/addin/udfs.py ----
 
 """Worksheet functions (UDFs) for the add-in: the model, its error routine and more, in a cell.
 
@@ -988,10 +1006,6 @@ _ALIASES = {spec.excel_name.upper(): spec.symbol for spec in INPUTS}
 _ALIASES.update({spec.symbol.upper(): spec.symbol for spec in INPUTS})
 _OUTPUT_ALIASES = {spec.excel_name.upper(): spec.symbol for spec in OUTPUTS}
 _OUTPUT_ALIASES.update({spec.symbol.upper(): spec.symbol for spec in OUTPUTS})
-
-
-class ArgumentError(LocatedError, ValueError):
-    """A worksheet function's argument that cannot be used, and why."""
 
 
 def _cell_error(error: PhotocostError) -> str:

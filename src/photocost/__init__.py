@@ -9,14 +9,14 @@ The public entry points: load a scenario, run it, read the estimate.
 """
 
 from ._version import __version__
-from .catalogue import INPUTS, OUTPUTS, input_spec
-from .errors import InputError, PhotocostError, Problem, SamplingError, ScenarioFileError
-from .estimate import Estimate, run_estimate
-from .model import evaluate
-from .montecarlo import MonteCarloResult, monte_carlo
-from .scenario import Scenario, default_scenario, load_scenario, parse_scenario
-from .uncertainty import ErrorBudget, error_budget, model_error_budget
-from .verify import Verifier, verify_workbook
+from .core.catalogue import INPUTS, OUTPUTS, input_spec
+from .core.errors import InputError, PhotocostError, Problem, SamplingError, ScenarioFileError
+from .core.model import evaluate
+from .core.montecarlo import MonteCarloResult, monte_carlo
+from .core.uncertainty import ErrorBudget, error_budget, model_error_budget
+from .project.estimate import Estimate, run_estimate
+from .project.scenario import Scenario, default_scenario, load_scenario, parse_scenario
+from .verify.verifier import Verifier, verify_workbook
 from .workbook import build_workbook, write_workbook
 
 __all__ = [

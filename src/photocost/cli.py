@@ -12,21 +12,21 @@ from pathlib import Path
 import click
 
 from ._version import __version__
-from .bid_export import write_bid
-from .camera import METHODS, camera_positions, read_exposures, read_trajectory
-from .errors import PhotocostError
-from .estimate import run_estimate
-from .extract import load_untrusted, scenario_from_workbook, scenario_toml
-from .files import atomic_write, write_text
-from .flightplan import antenna_separation, control_plan, crossfield_geometry, flight_plan
-from .gps_report import flightplan_text, positions_csv, savings_text
-from .gps_savings import SavingsRates, baseline_from_model, gps_savings
-from .lite import lite_module
-from .report import estimate_text
-from .scenario import Scenario, default_scenario, load_scenario
-from .uncertainty import DEFAULT_DELTA
-from .verify import ENGINES, Verifier, audit, workbook_files
-from .verify_report import junit_xml, report_text, summary_table
+from .addin.lite import lite_module
+from .bid.export import write_bid
+from .core.errors import PhotocostError
+from .core.uncertainty import DEFAULT_DELTA
+from .gps.camera import METHODS, camera_positions, read_exposures, read_trajectory
+from .gps.flightplan import antenna_separation, control_plan, crossfield_geometry, flight_plan
+from .gps.report import flightplan_text, positions_csv, savings_text
+from .gps.savings import SavingsRates, baseline_from_model, gps_savings
+from .io.atomic_write import atomic_write, write_text
+from .project.estimate import run_estimate
+from .project.estimate_text import estimate_text
+from .project.scenario import Scenario, default_scenario, load_scenario
+from .verify.extract import load_untrusted, scenario_from_workbook, scenario_toml
+from .verify.report import junit_xml, report_text, summary_table
+from .verify.verifier import ENGINES, Verifier, audit, workbook_files
 from .workbook.build import DEFAULT_WORKBOOK, build_camera_workbook, write_workbook
 from .workbook.fingerprint import same_workbook
 

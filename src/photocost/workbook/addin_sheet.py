@@ -9,7 +9,7 @@ from __future__ import annotations
 from openpyxl.worksheet.formula import ArrayFormula
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..catalogue import INPUTS
+from ..core.catalogue import INPUTS
 from . import layout as L
 from .style import HEADER_FONT, MONEY, SHARE, WRAP, header, protect, title, widths
 

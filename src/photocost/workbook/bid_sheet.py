@@ -1,7 +1,7 @@
 """The Bid sheet: the project's metadata, line items by task, markups and the bid in words.
 
 Live formulas over the model, printable on one portrait page. The markups follow
-:mod:`photocost.bid`: contingency z·sigma (z a number of sigmas, or NORMSINV of a percentile),
+:mod:`photocost.bid.lines`: contingency z·sigma (z a number of sigmas, or NORMSINV of a percentile),
 overhead on direct cost plus contingency, profit on all of that.
 """
 
@@ -12,8 +12,8 @@ from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..catalogue import COMPONENTS, TASKS
-from ..scenario import Scenario
+from ..core.catalogue import COMPONENTS, TASKS
+from ..project.scenario import Scenario
 from . import layout as L
 from .sheets import define, task_rows
 from .style import HEADER_FONT, TITLE_FONT, WRAP, editable, header, protect, widths

@@ -7,8 +7,8 @@ from pathlib import Path
 from openpyxl import Workbook
 from openpyxl.workbook.properties import CalcProperties
 
-from ..files import atomic_write
-from ..scenario import Scenario
+from ..io.atomic_write import atomic_write
+from ..project.scenario import Scenario
 from . import layout as L
 from .addin_sheet import addin_sheet
 from .bid_sheet import bid_sheet

@@ -2,7 +2,7 @@
 
 Written by hand, in spreadsheet syntax, over the workbook's defined names, one row per equation
 of ``shared/spec/crossfield-1985.md`` §3 with the reading of §4. It is deliberately *not*
-derived from :mod:`photocost.model` (nor the model from it): the two are independent encodings
+derived from :mod:`photocost.core.model` (nor the model from it): the two are independent encodings
 of the same paper, and the test harness recomputes the workbook and compares the two.
 
 Names are the paper's acronyms, except where Excel forbids them: ``RV`` stands for R (vehicle

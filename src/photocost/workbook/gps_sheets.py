@@ -4,8 +4,8 @@
 beside the cost model's NPPC, the report's control plan, and the antenna-separation calculator.
 *Camera*: paste a trajectory and exposure times, get camera positions by formulas.
 *GPS savings*: the report's percentages applied to a baseline, with a native chart.
-The formulas are written here by hand; :mod:`photocost.flightplan`, :mod:`photocost.camera`
-and :mod:`photocost.gps_savings` are the Python encodings they are tested against.
+The formulas are written here by hand; :mod:`photocost.gps.flightplan`, :mod:`photocost.gps.camera`
+and :mod:`photocost.gps.savings` are the Python encodings they are tested against.
 """
 
 from __future__ import annotations
@@ -15,8 +15,8 @@ from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..flightplan import FLIGHT_INPUTS
-from ..gps_savings import COMPONENTS, SCENARIOS, SavingsRates
+from ..gps.flightplan import FLIGHT_INPUTS
+from ..gps.savings import BASELINE_PARTS, SCENARIOS, SavingsRates
 from .layout import CAMERA, FLIGHT, SAVINGS
 from .sheets import define
 from .style import (
@@ -303,7 +303,7 @@ def savings_sheet(ws: Worksheet) -> None:
         "aerial triangulation": "=PMRAC",
     }
     entered = {"photography": 100000, "ground control": 70000, "aerial triangulation": 20000}
-    for k, comp in enumerate(COMPONENTS):
+    for k, comp in enumerate(BASELINE_PARTS):
         row = 6 + k
         ws[f"A{row}"], ws[f"B{row}"], ws[f"C{row}"] = comp, model[comp], entered[comp]
         ws[f"D{row}"] = f'=IF($B$4="entered",C{row},B{row})'
@@ -330,7 +330,7 @@ def savings_sheet(ws: Worksheet) -> None:
         ws[f"A{row}"], ws[f"B{row}"] = label, value
         ws[f"B{row}"].number_format = "0%"
         editable(ws[f"B{row}"])
-    header(ws, 17, ("scenario", *COMPONENTS, "total", "saving"))
+    header(ws, 17, ("scenario", *BASELINE_PARTS, "total", "saving"))
     d6, d7, d8 = "$D$6", "$D$7", "$D$8"
     control = {
         SCENARIOS[0]: f"={d7}",

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from openpyxl.utils import get_column_letter
 
-from ..catalogue import INPUTS, OUTPUTS
+from ..core.catalogue import INPUTS, OUTPUTS
 
 __all__ = [
     "CHECKS",

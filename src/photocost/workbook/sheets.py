@@ -10,9 +10,9 @@ from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
 from .._version import __version__
-from ..catalogue import COMPONENTS, INPUTS, OUTPUTS, TASKS, InputSpec, output_spec
-from ..checks import NO_EFFECT_NOTE
-from ..scenario import Scenario
+from ..core.catalogue import COMPONENTS, INPUTS, OUTPUTS, TASKS, InputSpec, output_spec
+from ..core.limits import NO_EFFECT_NOTE
+from ..project.scenario import Scenario
 from . import layout as L
 from .formula_table import FORMULAS
 from .style import (

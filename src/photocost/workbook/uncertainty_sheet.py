@@ -18,8 +18,8 @@ from openpyxl.formula.tokenizer import Token
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..catalogue import INPUTS, OUTPUTS
-from ..uncertainty import DEFAULT_DELTA
+from ..core.catalogue import INPUTS, OUTPUTS
+from ..core.uncertainty import DEFAULT_DELTA
 from . import layout as L
 from .formula_table import FORMULAS
 from .sheets import define

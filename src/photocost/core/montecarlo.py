@@ -1,6 +1,6 @@
 """Monte Carlo: the distribution of a model output when the inputs are independent normals.
 
-The linear sigma of :mod:`photocost.uncertainty` is exact only for a model that is linear over
+The linear sigma of :mod:`photocost.core.uncertainty` is exact only for a model that is linear over
 the inputs' spread; Monte Carlo shows what the non-linear model does with the same inputs, and
 the two are compared (a difference over 10 % is worth a warning).
 

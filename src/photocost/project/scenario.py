@@ -12,8 +12,8 @@ A scenario is TOML in the shape of ``templates/ada_county_1978.toml``::
     AE = { value = 0.000031, sigma = 0.000005, source = "R" }   # source and note optional
 
 Loading validates everything at once and refuses the scenario with one message per problem
-(:class:`~photocost.errors.InputError`); a file that is not TOML at all is a
-:class:`~photocost.errors.ScenarioFileError`.
+(:class:`~photocost.core.errors.InputError`); a file that is not TOML at all is a
+:class:`~photocost.core.errors.ScenarioFileError`.
 """
 
 from __future__ import annotations
@@ -25,10 +25,10 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from ..core.catalogue import INPUT_SYMBOLS, input_spec
+from ..core.errors import InputError, Problem, ScenarioFileError
+from ..core.validation import brief, check_sigma, check_value, unknown_rule, validate_inputs
 from .bid_terms import BidTerms, bid_terms
-from .catalogue import INPUT_SYMBOLS, input_spec
-from .errors import InputError, Problem, ScenarioFileError
-from .validation import brief, check_sigma, check_value, unknown_rule, validate_inputs
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -106,7 +106,7 @@ def template_path(name: str) -> Path:
     packaged = resources.files("photocost") / "templates" / name
     if packaged.is_file():
         return Path(str(packaged))
-    checkout = Path(__file__).resolve().parents[2] / "templates" / name
+    checkout = Path(__file__).resolve().parents[3] / "templates" / name
     if checkout.is_file():
         return checkout
     raise ScenarioFileError(name, "no such template shipped with photocost")

@@ -3,7 +3,7 @@
 This is the one place that says what an input is called, what it means, in which unit it is
 given, which values are physically meaningful and whether the paper marks such values (R) or (E).
 The CLI, the validation, the workbook generator and the docs all read it; the equations
-themselves are in :mod:`photocost.model` (and, written independently, in the workbook's formula
+themselves are in :mod:`photocost.core.model` (and, written independently, in the workbook's formula
 table).
 """
 

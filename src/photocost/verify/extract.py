@@ -14,11 +14,11 @@ from typing import Any
 import openpyxl
 from openpyxl.workbook.workbook import Workbook
 
-from .catalogue import INPUTS
-from .safety import read_untrusted
-from .scenario import Scenario, scenario_from_mapping
-from .workbook import layout as L
-from .workbook.bid_sheet import (
+from ..core.catalogue import INPUTS
+from ..io.untrusted import read_untrusted
+from ..project.scenario import Scenario, scenario_from_mapping
+from ..workbook import layout as L
+from ..workbook.bid_sheet import (
     BASIS_ROW,
     OVERHEAD_ROW,
     PERCENTILE_ROW,
@@ -34,7 +34,7 @@ _META = {"project": "name", "client": "client", "cost year": "cost_year", "notes
 
 
 def workbook_from_bytes(data: bytes, data_only: bool = False) -> Workbook:
-    """Parse workbook bytes that :func:`~photocost.safety.read_untrusted` has checked."""
+    """Parse workbook bytes that :func:`~photocost.io.untrusted.read_untrusted` has checked."""
     return openpyxl.load_workbook(io.BytesIO(data), data_only=data_only)
 
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .estimate import Estimate, run_estimate
-from .fmt import money, percent
+from .numbers import money, percent
 from .scenario import load_scenario, template_path
 
 __all__ = ["CALIBRATIONS", "Calibration", "calibration_table", "run_calibration"]

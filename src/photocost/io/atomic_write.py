@@ -7,7 +7,7 @@ import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
-from .errors import OutputExistsError
+from ..core.errors import OutputExistsError
 
 __all__ = ["atomic_write", "write_text"]
 

@@ -14,7 +14,7 @@ from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
-from .errors import LibreOfficeError
+from ..core.errors import LibreOfficeError
 
 __all__ = [
     "FormulasEngine",

@@ -5,10 +5,10 @@ from __future__ import annotations
 import csv
 import io
 
+from ..project.numbers import money, number, percent
 from .camera import CameraPosition
 from .flightplan import FLIGHT_INPUTS, ControlRow, FlightPlan
-from .fmt import money, number, percent
-from .gps_savings import COMPONENTS
+from .savings import BASELINE_PARTS
 
 __all__ = ["flightplan_text", "positions_csv", "savings_text"]
 
@@ -51,7 +51,7 @@ def savings_text(table: dict[str, dict[str, float]]) -> str:
     base = sum(table["conventional"].values())
     head = (
         f"  {'scenario':<28}"
-        + "".join(f"{c:>22}" for c in COMPONENTS)
+        + "".join(f"{c:>22}" for c in BASELINE_PARTS)
         + f"{'total':>12}{'saving':>9}"
     )
     lines = ["What GPS saves (Iowa DOT HR-342's estimates; planning percentages)", head]
@@ -59,7 +59,7 @@ def savings_text(table: dict[str, dict[str, float]]) -> str:
         total = sum(parts.values())
         lines.append(
             f"  {name:<28}"
-            + "".join(f"{money(parts[c]):>22}" for c in COMPONENTS)
+            + "".join(f"{money(parts[c]):>22}" for c in BASELINE_PARTS)
             + f"{money(total):>12}{percent(100 * (1 - total / base)):>9}"
         )
     return "\n".join(lines)

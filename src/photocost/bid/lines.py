@@ -18,9 +18,9 @@ import io
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-from .bid_terms import BidTerms
-from .catalogue import COMPONENTS
-from .estimate import Estimate
+from ..core.catalogue import COMPONENTS
+from ..project.bid_terms import BidTerms
+from ..project.estimate import Estimate
 
 __all__ = ["CSV_COLUMNS", "BidLine", "bid_csv", "bid_lines"]
 

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-from .catalogue import COMPONENTS, input_spec
-from .checks import NO_EFFECT_NOTE
+from ..core.catalogue import COMPONENTS, input_spec
+from ..core.limits import NO_EFFECT_NOTE
 from .estimate import Estimate
-from .fmt import money, number, percent
+from .numbers import money, number, percent
 
 __all__ = ["estimate_text"]
 

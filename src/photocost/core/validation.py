@@ -1,7 +1,7 @@
 """Validation of input values: what a physically meaningful input is, in words.
 
 Shared by scenario files, the workbook round trip and the add-in's worksheet functions, which
-all refuse bad inputs with one :class:`~photocost.errors.Problem` per input.
+all refuse bad inputs with one :class:`~photocost.core.errors.Problem` per input.
 """
 
 from __future__ import annotations
@@ -47,7 +47,7 @@ def checked_inputs(
 ) -> tuple[dict[str, float], dict[str, float]]:
     """The inputs (and sigmas, zero if not given) as floats in catalogue order.
 
-    Raises :class:`~photocost.errors.InputError` naming every problem at once.
+    Raises :class:`~photocost.core.errors.InputError` naming every problem at once.
     """
     problems = validate_inputs(values, sigmas)
     if problems:

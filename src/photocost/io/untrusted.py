@@ -17,7 +17,7 @@ from xml.etree.ElementTree import ParseError
 from defusedxml import DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden
 from defusedxml.ElementTree import iterparse
 
-from .errors import LocatedError
+from ..core.errors import WorkbookRefused
 
 __all__ = [
     "MAX_ENTRIES",
@@ -34,12 +34,6 @@ MAX_RATIO = 200  # uncompressed / compressed, for entries over RATIO_FLOOR bytes
 RATIO_FLOOR = 1_000_000
 _MACRO_PARTS = ("xl/vbaproject.bin", "xl/vbaprojectsignature.bin")
 _MACRO_TYPE = "macroenabled"
-
-
-class WorkbookRefused(LocatedError, ValueError):
-    """A file that is not read: not a workbook, too large, hostile, or macro-enabled."""
-
-    template = "{where}: refused: {reason}"
 
 
 def _check_xml(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: str) -> None:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .errors import InputError, Problem
+from ..core.errors import InputError, Problem
 
 __all__ = [
     "FLIGHT_INPUTS",

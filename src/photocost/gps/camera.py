@@ -21,7 +21,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import LocatedError
+from ..core.errors import TrajectoryError
 
 __all__ = [
     "METHODS",
@@ -36,10 +36,6 @@ __all__ = [
 METHODS = ("exact", "report")
 #: a step this much longer than the trajectory's usual step is a gap
 GAP_FACTOR = 1.5
-
-
-class TrajectoryError(LocatedError, ValueError):
-    """A trajectory or exposure list that cannot be interpolated, and where."""
 
 
 def interpolate(m: float, b: float, c: float, h: float, dt: float, method: str = "exact") -> float:

@@ -13,20 +13,20 @@ from __future__ import annotations
 import ast
 from importlib import resources
 
-from ._version import __version__
+from .._version import __version__
 
 __all__ = ["LITE_MODULES", "lite_module"]
 
 #: Package modules in dependency order: each uses only those before it.
 LITE_MODULES = (
-    "errors",
-    "catalogue",
-    "validation",
-    "model",
-    "uncertainty",
-    "checks",
-    "montecarlo",
-    "sheetfuncs",
+    "core/errors",
+    "core/catalogue",
+    "core/validation",
+    "core/model",
+    "core/uncertainty",
+    "core/limits",
+    "core/montecarlo",
+    "addin/udfs",
 )
 
 _HEADER = '''"""photocost {version} for xlwings Lite: paste this file into the Lite editor.
@@ -77,7 +77,11 @@ def lite_module() -> str:
     parts = [_HEADER.format(version=__version__)]
     seen: dict[str, str] = {}
     for module in LITE_MODULES:
-        source = (resources.files("photocost") / f"{module}.py").read_text(encoding="utf-8")
+        source = (
+            resources.files("photocost")
+            .joinpath(*f"{module}.py".split("/"))
+            .read_text(encoding="utf-8")
+        )
         text, names = _strip(source, module)
         for name in names:
             if name in seen and not name.startswith("__"):

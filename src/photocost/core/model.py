@@ -2,12 +2,12 @@
 
 This is the reference encoding of ``shared/spec/crossfield-1985.md`` §3 with the reading of §4.
 Each line is one equation of the paper, named by the paper's acronym, so the code can be read
-side by side with the spec. Units live in :mod:`photocost.catalogue`, not here.
+side by side with the spec. Units live in :mod:`photocost.core.catalogue`, not here.
 
 The function works element-wise on plain floats and on numpy arrays alike (Monte Carlo evaluates
 a million samples in one call), and on ``uncertainties`` numbers, which is how the test suite
 cross-checks the numerical error routine. Square roots are written ``** 0.5`` for that reason.
-The model does not validate its inputs: :mod:`photocost.scenario` does that before calling it.
+The model does not validate its inputs: :mod:`photocost.project.scenario` does that before calling it.
 """
 
 from __future__ import annotations

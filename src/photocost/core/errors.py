@@ -9,6 +9,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 __all__ = [
+    "ArgumentError",
+    "BidFormatError",
     "InputError",
     "LibreOfficeError",
     "LocatedError",
@@ -17,6 +19,8 @@ __all__ = [
     "Problem",
     "SamplingError",
     "ScenarioFileError",
+    "TrajectoryError",
+    "WorkbookRefused",
 ]
 
 
@@ -106,6 +110,24 @@ class OutputExistsError(LocatedError, FileExistsError):
     """The output file exists and holds something else: overwriting it needs ``--force``."""
 
     template = "{where} exists and {reason}; use --force to overwrite it"
+
+
+class TrajectoryError(LocatedError, ValueError):
+    """A trajectory or exposure list that cannot be interpolated, and where."""
+
+
+class BidFormatError(LocatedError, ValueError):
+    """An output whose extension names no format a bid is written in."""
+
+
+class ArgumentError(LocatedError, ValueError):
+    """A worksheet function's argument that cannot be used, and why."""
+
+
+class WorkbookRefused(LocatedError, ValueError):
+    """A file that is not read: not a workbook, too large, hostile, or macro-enabled."""
+
+    template = "{where}: refused: {reason}"
 
 
 class LibreOfficeError(PhotocostError, RuntimeError):

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from statistics import NormalDist
 from typing import Any
 
-from .errors import Problem
+from ..core.errors import Problem
 
 __all__ = ["BidTerms", "bid_terms"]
 

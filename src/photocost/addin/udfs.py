@@ -17,13 +17,13 @@ import math
 from collections.abc import Callable
 from typing import Any
 
-from .catalogue import INPUTS, OUTPUTS
-from .checks import limit_warnings
-from .errors import InputError, LocatedError, PhotocostError
-from .model import evaluate
-from .montecarlo import monte_carlo
-from .uncertainty import DEFAULT_DELTA, model_error_budget
-from .validation import checked_inputs
+from ..core.catalogue import INPUTS, OUTPUTS
+from ..core.errors import ArgumentError, InputError, PhotocostError
+from ..core.limits import limit_warnings
+from ..core.model import evaluate
+from ..core.montecarlo import monte_carlo
+from ..core.uncertainty import DEFAULT_DELTA, model_error_budget
+from ..core.validation import checked_inputs
 
 try:
     from xlwings import func
@@ -48,10 +48,6 @@ _ALIASES = {spec.excel_name.upper(): spec.symbol for spec in INPUTS}
 _ALIASES.update({spec.symbol.upper(): spec.symbol for spec in INPUTS})
 _OUTPUT_ALIASES = {spec.excel_name.upper(): spec.symbol for spec in OUTPUTS}
 _OUTPUT_ALIASES.update({spec.symbol.upper(): spec.symbol for spec in OUTPUTS})
-
-
-class ArgumentError(LocatedError, ValueError):
-    """A worksheet function's argument that cannot be used, and why."""
 
 
 def _cell_error(error: PhotocostError) -> str:

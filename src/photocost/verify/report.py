@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from xml.etree.ElementTree import Element, SubElement, tostring
 
-from .verify import Report
+from .verifier import Report
 
 __all__ = ["junit_xml", "report_text", "summary_table"]
 
@@ -51,7 +51,7 @@ def junit_xml(reports: list[Report]) -> bytes:
         errors=str(sum(r.status == 2 for r in reports)),
     )
     for r in reports:
-        case = SubElement(suite, "testcase", classname="photocost.verify", name=r.path)
+        case = SubElement(suite, "testcase", classname="photocost.verify.verifier", name=r.path)
         if r.refused:
             SubElement(case, "error", message=r.refused).text = r.refused
         elif r.findings:

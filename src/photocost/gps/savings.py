@@ -11,9 +11,10 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-__all__ = ["COMPONENTS", "SCENARIOS", "SavingsRates", "baseline_from_model", "gps_savings"]
+__all__ = ["BASELINE_PARTS", "SCENARIOS", "SavingsRates", "baseline_from_model", "gps_savings"]
 
-COMPONENTS = ("photography", "ground control", "aerial triangulation")
+#: the three parts of the baseline that GPS changes (not the cost model's components)
+BASELINE_PARTS = ("photography", "ground control", "aerial triangulation")
 SCENARIOS = ("conventional", "GPS ground control", "airborne GPS", "multi-antenna airborne GPS")
 
 
@@ -44,7 +45,7 @@ def baseline_from_model(outputs: Mapping[str, float]) -> dict[str, float]:
 
 def gps_savings(baseline: Mapping[str, float], rates: SavingsRates) -> dict[str, dict[str, float]]:
     """Each scenario's cost by component: the baseline with the report's cuts applied in turn."""
-    photo, control, triangulation = (baseline[c] for c in COMPONENTS)
+    photo, control, triangulation = (baseline[c] for c in BASELINE_PARTS)
     gps_control = control * (1 - rates.gps_control)
     airborne_control = gps_control * (1 - rates.airborne_control)
     airborne_tri = triangulation * (1 - rates.airborne_triangulation)
@@ -58,4 +59,4 @@ def gps_savings(baseline: Mapping[str, float], rates: SavingsRates) -> dict[str,
             airborne_tri * (1 - rates.multi_antenna),
         ),
     }
-    return {name: dict(zip(COMPONENTS, values, strict=True)) for name, values in rows.items()}
+    return {name: dict(zip(BASELINE_PARTS, values, strict=True)) for name, values in rows.items()}

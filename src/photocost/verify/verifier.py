@@ -22,17 +22,17 @@ from openpyxl.formula import Tokenizer
 from openpyxl.formula.tokenizer import Token, TokenizerError
 from openpyxl.workbook.workbook import Workbook
 
-from .catalogue import INPUTS, OUTPUTS
-from .errors import InputError, PhotocostError
+from ..core.catalogue import INPUTS, OUTPUTS
+from ..core.errors import InputError, PhotocostError
+from ..core.model import evaluate
+from ..core.uncertainty import DEFAULT_DELTA, model_error_budget
+from ..core.validation import check_sigma, check_value
+from ..io.recalc import FormulasEngine, libreoffice_recalculate, read_values
+from ..io.untrusted import read_untrusted
+from ..project.scenario import default_scenario
+from ..workbook import layout as L
+from ..workbook.build import build_workbook
 from .extract import scenario_from_workbook, workbook_from_bytes
-from .model import evaluate
-from .recalc import FormulasEngine, libreoffice_recalculate, read_values
-from .safety import read_untrusted
-from .scenario import default_scenario
-from .uncertainty import DEFAULT_DELTA, model_error_budget
-from .validation import check_sigma, check_value
-from .workbook import layout as L
-from .workbook.build import build_workbook
 
 __all__ = ["ENGINES", "RTOL", "Finding", "Report", "Verifier", "verify_workbook"]
 

@@ -6,23 +6,19 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from .bid import bid_csv
-from .errors import LocatedError
-from .estimate import run_estimate
-from .files import atomic_write, write_text
-from .recalc import libreoffice_recalculate
-from .scenario import Scenario
-from .workbook import layout as L
-from .workbook.build import build_workbook
-from .workbook.fingerprint import same_workbook
+from ..core.errors import BidFormatError
+from ..io.atomic_write import atomic_write, write_text
+from ..io.recalc import libreoffice_recalculate
+from ..project.estimate import run_estimate
+from ..project.scenario import Scenario
+from ..workbook import layout as L
+from ..workbook.build import build_workbook
+from ..workbook.fingerprint import same_workbook
+from .lines import bid_csv
 
 __all__ = ["BID_FORMATS", "write_bid"]
 
 BID_FORMATS = (".xlsx", ".pdf", ".csv")
-
-
-class BidFormatError(LocatedError, ValueError):
-    """An output whose extension names no format a bid is written in."""
 
 
 def _bid_workbook(scenario: Scenario, only_bid: bool = False):  # type: ignore[no-untyped-def]

@@ -11,12 +11,12 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from .catalogue import COMPONENTS, INPUT_SYMBOLS, OUTPUT_SYMBOLS, TASKS
-from .checks import ValidityWarning, limit_warnings
-from .model import evaluate
-from .montecarlo import MonteCarloResult, monte_carlo
+from ..core.catalogue import COMPONENTS, INPUT_SYMBOLS, OUTPUT_SYMBOLS, TASKS
+from ..core.limits import ValidityWarning, limit_warnings
+from ..core.model import evaluate
+from ..core.montecarlo import MonteCarloResult, monte_carlo
+from ..core.uncertainty import DEFAULT_DELTA, ErrorBudget, model_error_budget
 from .scenario import Scenario
-from .uncertainty import DEFAULT_DELTA, ErrorBudget, model_error_budget
 
 __all__ = ["Estimate", "run_estimate"]
 

@@ -1,0 +1,1 @@
+"""Bids: line items and markups, and the exports (xlsx, pdf, csv)."""

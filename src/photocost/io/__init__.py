@@ -1,0 +1,1 @@
+"""Files at the boundary: untrusted workbook reads, atomic writes, recalculation engines."""

@@ -1,0 +1,1 @@
+"""A project: the scenario file, bid terms, the estimate and its text, calibration."""

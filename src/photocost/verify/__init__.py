@@ -1,0 +1,1 @@
+"""Verification of workbooks that come back: findings, audit, recomputation, reports."""
