@@ -7,32 +7,27 @@ the reference says they must be; each engine test recomputes the workbook its ow
 
 from __future__ import annotations
 
-import math
 import os
 import shutil
 
 import openpyxl
 import pytest
 
-from photocost.core.catalogue import INPUTS
-from photocost.core.limits import limit_warnings
-from photocost.core.model import evaluate
-from photocost.core.uncertainty import model_error_budget
+from photocost.core.catalogue import INPUT_SYMBOLS, INPUTS
+from photocost.project.estimate import run_estimate
+from photocost.project.scenario import InputValue, Project, Scenario
+from photocost.verify.compare import RESULT_REFS, RTOL, Expected, differences, reference_cells
 from photocost.workbook import layout as L
-from photocost.workbook.sheets import CHECK_FLAG_COL
-
-#: relative tolerance of every comparison
-RTOL = 1e-9
-#: a share is a part of 100 %: its tolerance is relative to the whole, not to itself, so that a
-#: share of 1e-20 % (noise on both sides) does not fail
-SHARE_SCALE = 100.0
 
 VALUE_REFS, SIGMA_REFS = L.VALUE_REFS, L.SIGMA_REFS
 INPUT_REFS = VALUE_REFS + SIGMA_REFS
-OUTPUT_REFS, SHARE_REFS, SIGMA_REF = L.OUTPUT_REFS, L.SHARE_REFS, L.SIGMA_CELL
-CHECK_CODES = ("control", "height", "flight_lines", "monument_day", "inputs")
-FLAG_REFS = {code: (L.CHECKS, f"{CHECK_FLAG_COL}{5 + i}") for i, code in enumerate(CHECK_CODES)}
-RESULT_REFS = [*OUTPUT_REFS.values(), SIGMA_REF, *SHARE_REFS.values(), *FLAG_REFS.values()]
+OUTPUT_REFS, SHARE_REFS, SIGMA_REF, FLAG_REFS = (
+    L.OUTPUT_REFS,
+    L.SHARE_REFS,
+    L.SIGMA_CELL,
+    L.FLAG_REFS,
+)
+__all__ = ["RESULT_REFS", "expected", "mismatches"]
 
 
 def input_vector(values: dict[str, float], sigmas: dict[str, float]) -> list[float]:
@@ -40,38 +35,20 @@ def input_vector(values: dict[str, float], sigmas: dict[str, float]) -> list[flo
     return [values[s.symbol] for s in INPUTS] + [sigmas[s.symbol] for s in INPUTS]
 
 
-def expected(values: dict[str, float], sigmas: dict[str, float]) -> dict[tuple, float | None]:
-    """What the reference says every compared cell must hold (None for a blank cell)."""
-    out = evaluate(values)
-    budget = model_error_budget(values, sigmas)
-    codes = {w.code for w in limit_warnings(values, out)}
-    want: dict[tuple, float | None] = {}
-    for symbol, ref in OUTPUT_REFS.items():
-        value = float(out[symbol])
-        want[ref] = None if math.isnan(value) else value
-    want[SIGMA_REF] = budget.sigma
-    for symbol, ref in SHARE_REFS.items():
-        want[ref] = budget.shares[symbol]
-    for code, ref in FLAG_REFS.items():
-        want[ref] = 1.0 if code in codes else 0.0
-    return want
+def expected(values: dict[str, float], sigmas: dict[str, float]) -> dict[tuple, Expected]:
+    """What the reference says every compared cell must hold (value None for a blank cell)."""
+    inputs = {s: InputValue(values[s], sigmas[s]) for s in INPUT_SYMBOLS}
+    return reference_cells(run_estimate(Scenario(Project(), inputs)))
 
 
-def mismatches(actual: dict, want: dict, label: str = "") -> list[str]:
+def mismatches(actual: dict, want: dict[tuple, Expected], label: str = "") -> list[str]:
     """Every compared cell whose value disagrees with the reference beyond the tolerance."""
-    shares = set(SHARE_REFS.values())
-    problems = []
-    for ref, w in want.items():
-        a = actual.get(ref)
-        if w is None or a is None or isinstance(a, str):
-            if a != w:
-                problems.append(f"{label} {ref}: workbook {a!r}, reference {w!r}")
-            continue
-        scale = max(abs(w), SHARE_SCALE) if ref in shares else abs(w)
-        if not abs(a - w) <= RTOL * scale:
-            rel = abs(a - w) / scale if scale else math.inf
-            problems.append(f"{label} {ref}: workbook {a!r}, reference {w!r} (rel {rel:.2e})")
-    return problems
+    return [
+        f"{label} {ref}: workbook {actual.get(ref)!r}, reference {want[ref].value!r} "
+        f"(rel {rel:.2e})"
+        for ref, rel in differences(actual, want).items()
+        if not rel <= RTOL
+    ]
 
 
 def write_inputs(path, values: dict[str, float], sigmas: dict[str, float]) -> None:

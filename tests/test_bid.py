@@ -22,11 +22,10 @@ from photocost.project.estimate import run_estimate
 from photocost.project.numbers import money
 from photocost.project.scenario import parse_scenario, template_path
 from photocost.workbook import layout as L
-from photocost.workbook.bid_sheet import TOTAL_ROW
 
 from .harness import require_libreoffice
 
-TOTAL_REF = (L.BID, f"F{TOTAL_ROW}")
+TOTAL_REF = L.BID_TOTAL_REF
 
 
 def run(*args):
@@ -109,7 +108,7 @@ def test_bid_total_recomputed_with_libreoffice_after_edits(tmp_path, built, ada)
     path = tmp_path / "edited.xlsx"
     shutil.copyfile(built["ada"], path)
     wb = openpyxl.load_workbook(path)
-    from photocost.workbook.bid_sheet import BASIS_ROW, OVERHEAD_ROW, PROFIT_ROW, SIGMAS_ROW
+    from photocost.workbook.layout import BASIS_ROW, OVERHEAD_ROW, PROFIT_ROW, SIGMAS_ROW
 
     ws = wb[L.BID]
     ws[f"C{BASIS_ROW}"], ws[f"C{SIGMAS_ROW}"] = "sigmas", 2.0

@@ -26,12 +26,8 @@ from photocost.gps.savings import SavingsRates, baseline_from_model, gps_savings
 from photocost.io.recalc import FormulasEngine, libreoffice_recalculate, read_values
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_camera_workbook
-from photocost.workbook.gps_sheets import (
-    CAMERA_FIRST_ROW,
-    CONTROL_FIRST_ROW,
-    CROSSFIELD_ROWS,
-    FLIGHT_ROWS,
-)
+from photocost.workbook.gps_sheets import CROSSFIELD_ROWS, FLIGHT_ROWS
+from photocost.workbook.layout import CAMERA_FIRST_ROW, CONTROL_FIRST_ROW
 
 from .harness import require_libreoffice
 
@@ -224,7 +220,7 @@ def test_gps_savings_by_hand(ada):
 
 # ---- the workbook against the reference --------------------------------------------------
 
-FP_INPUTS = [(L.FLIGHT, f"B{5 + k}") for k in range(len(FLIGHT_INPUTS))]
+FP_INPUTS = [(L.FLIGHT, f"B{L.FLIGHT_INPUT_FIRST_ROW + k}") for k in range(len(FLIGHT_INPUTS))]
 FP_OUTPUTS = {key: (L.FLIGHT, f"B{row}") for key, (row, _, _) in FLIGHT_ROWS.items()}
 CF_OUTPUTS = {key: (L.FLIGHT, f"B{row}") for key, (row, _, _) in CROSSFIELD_ROWS.items()}
 CONTROL = [(L.FLIGHT, f"{col}{CONTROL_FIRST_ROW + k}") for k in range(7) for col in "BC"]

@@ -9,6 +9,7 @@ from photocost.io.recalc import FormulasEngine
 
 from .conftest import random_inputs
 from .harness import (
+    FLAG_REFS,
     INPUT_REFS,
     OUTPUT_REFS,
     RESULT_REFS,
@@ -72,7 +73,7 @@ def test_warning_cases_agree(engine, ada, brown):
     for values, sigmas in cases:
         actual = engine.evaluate(input_vector(values, sigmas))
         want = expected(values, sigmas)
-        assert sum(v for r, v in want.items() if r in engine.outputs[-5:]) == 1
+        assert sum(want[r].value for r in FLAG_REFS.values()) == 1
         assert mismatches(actual, want) == []
 
 

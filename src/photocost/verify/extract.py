@@ -18,14 +18,6 @@ from ..core.catalogue import INPUTS
 from ..io.untrusted import read_untrusted
 from ..project.scenario import Scenario, scenario_from_mapping
 from ..workbook import layout as L
-from ..workbook.bid_sheet import (
-    BASIS_ROW,
-    OVERHEAD_ROW,
-    PERCENTILE_ROW,
-    PROFIT_ROW,
-    SETTING_COL,
-    SIGMAS_ROW,
-)
 
 __all__ = ["load_untrusted", "scenario_from_workbook", "scenario_toml", "workbook_from_bytes"]
 
@@ -77,14 +69,14 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
             if meta[key] not in (None, ""):
                 bid[key] = str(meta[key])
         setting = {
-            row: _cell(sheet, f"{SETTING_COL}{row}")
-            for row in (BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW, OVERHEAD_ROW, PROFIT_ROW)
+            row: _cell(sheet, f"{L.SETTING_COL}{row}")
+            for row in (L.BASIS_ROW, L.PERCENTILE_ROW, L.SIGMAS_ROW, L.OVERHEAD_ROW, L.PROFIT_ROW)
         }
-        bid["overhead"], bid["profit"] = setting[OVERHEAD_ROW], setting[PROFIT_ROW]
-        if setting[BASIS_ROW] == "sigmas":
-            bid["contingency"] = f"{setting[SIGMAS_ROW]} sigma"
+        bid["overhead"], bid["profit"] = setting[L.OVERHEAD_ROW], setting[L.PROFIT_ROW]
+        if setting[L.BASIS_ROW] == "sigmas":
+            bid["contingency"] = f"{setting[L.SIGMAS_ROW]} sigma"
         else:
-            bid["contingency"] = f"P{setting[PERCENTILE_ROW]}"
+            bid["contingency"] = f"P{setting[L.PERCENTILE_ROW]}"
     if isinstance(project.get("cost_year"), float) and project["cost_year"].is_integer():
         project["cost_year"] = int(project["cost_year"])
     return scenario_from_mapping({"project": project, "bid": bid, "inputs": inputs}, origin)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from xml.etree.ElementTree import Element, SubElement, tostring
 
-from .verifier import Report
+from .findings import Report
 
 __all__ = ["junit_xml", "report_text", "summary_table"]
 

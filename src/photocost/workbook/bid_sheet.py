@@ -12,21 +12,25 @@ from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import COMPONENTS, TASKS
+from ..core.catalogue import COMPONENTS
 from ..project.scenario import Scenario
 from . import layout as L
+from .layout import (
+    BASIS_ROW,
+    BID_TOTAL_NAME,
+    CONTINGENCY_ROW,
+    DIRECT_ROW,
+    FIRST_TASK_ROW,
+    OVERHEAD_ROW,
+    PERCENTILE_ROW,
+    PROFIT_ROW,
+    SIGMAS_ROW,
+    TOTAL_ROW,
+)
 from .sheets import define, task_rows
 from .style import HEADER_FONT, TITLE_FONT, WRAP, editable, header, protect, widths
 
-__all__ = ["BID_TOTAL_NAME", "bid_sheet"]
-
-BID_TOTAL_NAME = "BID_TOTAL"
-FIRST_TASK_ROW = 14
-DIRECT_ROW = FIRST_TASK_ROW + len(TASKS)
-BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW = DIRECT_ROW + 3, DIRECT_ROW + 4, DIRECT_ROW + 5
-CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW = SIGMAS_ROW + 1, SIGMAS_ROW + 2, SIGMAS_ROW + 3
-TOTAL_ROW = SIGMAS_ROW + 5
-SETTING_COL = "C"
+__all__ = ["bid_sheet"]
 
 
 def _money(currency_cell: str) -> str:

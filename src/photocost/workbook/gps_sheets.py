@@ -17,7 +17,15 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..gps.flightplan import FLIGHT_INPUTS
 from ..gps.savings import BASELINE_PARTS, SCENARIOS, SavingsRates
-from .layout import CAMERA, FLIGHT, SAVINGS
+from .layout import (
+    ANTENNA_ROW,
+    CAMERA,
+    CAMERA_FIRST_ROW,
+    CONTROL_FIRST_ROW,
+    FLIGHT,
+    FLIGHT_INPUT_FIRST_ROW,
+    SAVINGS,
+)
 from .sheets import define
 from .style import (
     MONEY,
@@ -33,7 +41,6 @@ from .style import (
 __all__ = [
     "CAMERA",
     "CAMERA_EXPOSURES",
-    "CAMERA_FIRST_ROW",
     "CAMERA_TRAJECTORY_ROWS",
     "FLIGHT",
     "FLIGHT_NAMES",
@@ -88,18 +95,14 @@ CROSSFIELD_ROWS = {
     "NPPC": (31, "the cost model's primary-coverage photos NPPC [4]", "=NPPC"),
     "ratio": (32, "flight plan photos / NPPC", "=B30/B31"),
 }
-CONTROL_FIRST_ROW = 36
-ANTENNA_ROW = 48
-
-CAMERA_FIRST_ROW = 9
 CAMERA_TRAJECTORY_ROWS = 2000
 CAMERA_EXPOSURES = 100
 
 
 def _inputs(ws: Worksheet, wb: Workbook) -> None:
-    header(ws, 4, ("input", "value", "unit", "meaning"))
+    header(ws, FLIGHT_INPUT_FIRST_ROW - 1, ("input", "value", "unit", "meaning"))
     for k, (key, (meaning, unit, default, rule)) in enumerate(FLIGHT_INPUTS.items()):
-        row = 5 + k
+        row = FLIGHT_INPUT_FIRST_ROW + k
         ws[f"A{row}"] = key
         ws[f"B{row}"] = default
         ws[f"C{row}"] = unit

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from openpyxl.utils import get_column_letter
 
-from ..core.catalogue import INPUTS, OUTPUTS
+from ..core.catalogue import INPUTS, OUTPUTS, TASKS
 
 __all__ = [
     "CHECKS",
@@ -153,3 +153,33 @@ OUTPUT_REFS = {
 SHARE_REFS = {
     spec.symbol: (UNCERTAINTY, f"{SHARE_COL}{unc_row(i)}") for i, spec in enumerate(INPUTS)
 }
+
+
+# Checks: one row per limit of validity from CHECKS_FIRST_ROW, in this order; the flag column
+# holds 1 where the limit is broken
+CHECKS_FIRST_ROW = 5
+CHECK_FLAG_COL = "E"
+CHECK_CODES = ("control", "height", "flight_lines", "monument_day", "inputs")
+FLAG_REFS = {
+    code: (CHECKS, f"{CHECK_FLAG_COL}{CHECKS_FIRST_ROW + i}") for i, code in enumerate(CHECK_CODES)
+}
+
+# Bid: line items from FIRST_TASK_ROW, one per task, then the direct cost and the markups;
+# settings in SETTING_COL, amounts in AMOUNT_COL
+BID_TOTAL_NAME = "BID_TOTAL"
+FIRST_TASK_ROW = 14
+DIRECT_ROW = FIRST_TASK_ROW + len(TASKS)
+BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW = DIRECT_ROW + 3, DIRECT_ROW + 4, DIRECT_ROW + 5
+CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW = SIGMAS_ROW + 1, SIGMAS_ROW + 2, SIGMAS_ROW + 3
+TOTAL_ROW = SIGMAS_ROW + 5
+SETTING_COL, AMOUNT_COL = "C", "F"
+BID_TOTAL_REF = (BID, f"{AMOUNT_COL}{TOTAL_ROW}")
+
+# Flight plan: its inputs from FLIGHT_INPUT_FIRST_ROW (values in column B), the control plan
+# from CONTROL_FIRST_ROW, the antenna calculator at ANTENNA_ROW
+FLIGHT_INPUT_FIRST_ROW = 5
+CONTROL_FIRST_ROW = 36
+ANTENNA_ROW = 48
+
+# Camera (a workbook of its own): the pasted trajectory and exposures from CAMERA_FIRST_ROW
+CAMERA_FIRST_ROW = 9

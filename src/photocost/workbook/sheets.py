@@ -36,7 +36,7 @@ __all__ = [
     "task_rows",
 ]
 
-CHECK_FLAG_COL = "E"
+CHECK_FLAG_COL = L.CHECK_FLAG_COL
 
 
 def define(wb: Workbook, name: str, sheet: str, cell: str) -> None:
@@ -260,8 +260,8 @@ def checks_sheet(wb: Workbook, ws: Worksheet) -> None:
         "Outside these limits the model still computes, but the paper does not vouch for "
         "the result.",
     )
-    header(ws, 4, ("check", "value", "limit", "status", "warning"))
-    first = 5
+    header(ws, L.CHECKS_FIRST_ROW - 1, ("check", "value", "limit", "status", "warning"))
+    first = L.CHECKS_FIRST_ROW
     for i, (label, quantity, limit, test, sentence) in enumerate(CHECK_ROWS):
         row = first + i
         ws[f"A{row}"] = label

@@ -1,0 +1,73 @@
+"""The one comparison of workbook cells with the Python reference, for verify and the harness.
+
+Where the workbook keeps its results comes from the layout; what they must be comes from an
+:class:`~photocost.project.estimate.Estimate` of the same inputs. Each expected cell carries
+the scale of its tolerance: its own size, except for shares, which are parts of 100 %.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any, NamedTuple
+
+from ..project.estimate import Estimate
+from ..workbook import layout as L
+
+__all__ = ["RESULT_REFS", "RTOL", "Expected", "differences", "reference_cells", "relative"]
+
+#: relative tolerance of a recomputed result against the reference
+RTOL = 1e-9
+#: a share's tolerance is relative to the whole (100 %), so noise on a share of 1e-20 % passes
+SHARE_SCALE = 100.0
+
+Ref = tuple[str, str]
+#: every result cell compared: the outputs, sigma, each input's share, each validity flag
+RESULT_REFS: list[Ref] = [
+    *L.OUTPUT_REFS.values(),
+    L.SIGMA_CELL,
+    *L.SHARE_REFS.values(),
+    *L.FLAG_REFS.values(),
+]
+
+
+class Expected(NamedTuple):
+    """What the reference says one cell must hold: a label, the value, its tolerance's scale."""
+
+    label: str
+    value: float | None  # None: the cell is blank (an undefined output)
+    scale: float
+
+
+def reference_cells(estimate: Estimate) -> dict[Ref, Expected]:
+    """Every result cell of the workbook and what the reference gives for it."""
+    want: dict[Ref, Expected] = {}
+    for symbol, ref in L.OUTPUT_REFS.items():
+        v = float(estimate.outputs[symbol])
+        want[ref] = Expected(
+            symbol, None if math.isnan(v) else v, abs(v) if math.isfinite(v) else 0.0
+        )
+    want[L.SIGMA_CELL] = Expected("sigma of TPCOST", estimate.sigma, abs(estimate.sigma))
+    for symbol, ref in L.SHARE_REFS.items():
+        share = estimate.budget.shares[symbol]
+        want[ref] = Expected(f"share of {symbol}", share, max(abs(share), SHARE_SCALE))
+    codes = {w.code for w in estimate.warnings}
+    for code, ref in L.FLAG_REFS.items():
+        want[ref] = Expected(f"validity check {code}", 1.0 if code in codes else 0.0, 1.0)
+    return want
+
+
+def relative(got: Any, want: float | None, scale: float) -> float:
+    """The relative difference of a cell from the reference (inf when one is not a number)."""
+    if want is None or got is None or isinstance(got, str):
+        return 0.0 if got == want or (want is None and got in (None, "")) else math.inf
+    if isinstance(got, bool) or not isinstance(got, (int, float)):
+        return math.inf
+    if scale == 0:
+        return 0.0 if got == want else math.inf
+    return abs(got - want) / scale
+
+
+def differences(actual: Mapping[Ref, Any], want: Mapping[Ref, Expected]) -> dict[Ref, float]:
+    """Each compared cell's relative difference from the reference."""
+    return {ref: relative(actual.get(ref), e.value, e.scale) for ref, e in want.items()}

@@ -1,0 +1,25 @@
+"""Which files a ``verify`` of some paths means: files as given, folders searched."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from pathlib import Path
+
+__all__ = ["workbook_files"]
+
+
+def workbook_files(paths: Iterable[Path]) -> list[Path]:
+    """The workbooks to verify: files as given, folders searched for .xlsx and .xlsm."""
+    files: list[Path] = []
+    for path in paths:
+        path = Path(path)
+        if path.is_dir():
+            files += sorted(
+                p
+                for p in path.rglob("*")
+                if p.suffix.lower() in (".xlsx", ".xlsm")
+                and not p.name.startswith(("~$", ".~lock"))
+            )
+        else:
+            files.append(path)
+    return files

@@ -1,0 +1,104 @@
+"""What verification reports: findings (one thing wrong, at its cell) and a file's report."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+__all__ = ["KINDS", "Finding", "Report"]
+
+#: finding kinds, and what each says in words
+KINDS = {
+    "sheet-missing": "a sheet is renamed or missing",
+    "name-missing": "a defined name is deleted",
+    "name-retargeted": "a defined name points at another cell",
+    "cells-moved": "rows were inserted or deleted, so cells moved",
+    "formula-constant": "a formula was replaced by a constant",
+    "formula-changed": "a formula's coefficient or operator changed",
+    "formula-retargeted": "a formula points at other cells",
+    "label-changed": "a label or fixed value changed",
+    "input-text": "an input cell holds text or is empty",
+    "input-formula": "an input cell holds a formula",
+    "input-range": "an input is outside its valid range",
+    "calc-manual": "calculation is set to manual",
+    "stale-values": "values saved in the file disagree with a recomputation",
+    "numbers": "a recomputed output disagrees with the reference model",
+}
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One thing wrong: its kind, where, which equation or input, what was expected and found."""
+
+    kind: str
+    sheet: str
+    cell: str
+    what: str
+    expected: Any
+    found: Any
+
+    @property
+    def message(self) -> str:
+        where = f"{self.sheet}!{self.cell}" if self.cell else self.sheet
+        return (
+            f"{where}: {KINDS[self.kind]} ({self.what}): expected {_show(self.expected)}, "
+            f"found {_show(self.found)}"
+        )
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "kind": self.kind,
+            "sheet": self.sheet,
+            "cell": self.cell,
+            "what": self.what,
+            "expected": _jsonable(self.expected),
+            "found": _jsonable(self.found),
+            "message": self.message,
+        }
+
+
+def _show(value: Any) -> str:
+    if value is None:
+        return "(empty)"
+    if isinstance(value, float):
+        return f"{value:.10g}"
+    return repr(value) if isinstance(value, str) else str(value)
+
+
+def _jsonable(value: Any) -> Any:
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value if isinstance(value, (str, int, float, bool, type(None))) else str(value)
+
+
+@dataclass
+class Report:
+    """What verifying one file found."""
+
+    path: str
+    findings: list[Finding] = field(default_factory=list)
+    differences: dict[str, float] = field(default_factory=dict)  # output → largest rel diff
+    engines: tuple[str, ...] = ()
+    refused: str | None = None  # why the file was not read at all
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def status(self) -> int:
+        """0 all holds, 1 findings, 2 the file was refused or unreadable."""
+        return 2 if self.refused else (1 if self.findings else 0)
+
+    @property
+    def largest_difference(self) -> float:
+        return max(self.differences.values(), default=0.0)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "file": self.path,
+            "status": ("ok", "findings", "refused")[self.status],
+            "refused": self.refused,
+            "engines": list(self.engines),
+            "findings": [f.to_json() for f in self.findings],
+            "largest_relative_difference": {k: _jsonable(v) for k, v in self.differences.items()},
+            "notes": self.notes,
+        }

@@ -1,0 +1,25 @@
+"""Recompute a workbook's own formulas, never touching the file: ``formulas`` or LibreOffice."""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from ..io.recalc import FormulasEngine, libreoffice_recalculate, read_values
+from .compare import RESULT_REFS
+
+__all__ = ["recompute"]
+
+
+def recompute(path: Path, engine: str) -> dict[tuple[str, str], Any]:
+    """The result cells as ``engine`` computes them from the file's own formulas."""
+    if engine == "formulas":
+        return FormulasEngine(path, [], RESULT_REFS).evaluate_as_saved()
+    with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
+        copy = Path(tmp) / "in" / path.name  # LibreOffice works on a copy, never the file
+        copy.parent.mkdir()
+        shutil.copyfile(path, copy)
+        (out,) = libreoffice_recalculate([copy], Path(tmp) / "out")
+        return read_values(out, RESULT_REFS)
