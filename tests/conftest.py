@@ -50,3 +50,24 @@ def built(tmp_path_factory, ada, brown):
         "ada": write_workbook(ada, folder / "ada.xlsx"),
         "brown": write_workbook(brown, folder / "brown.xlsx"),
     }
+
+
+#: tests that read the calibration workbooks through ``formulas`` share one loaded engine per
+#: workbook: they are marked with this group, so pytest-xdist (``--dist loadgroup``) runs them
+#: on one worker, which loads each workbook once (a load is ~5 s, an evaluation ~0.05-0.7 s)
+FORMULAS_GROUP = pytest.mark.xdist_group("formulas")
+
+
+@pytest.fixture(scope="session")
+def engines(built):
+    """The calibration workbooks loaded by ``formulas``, each once: name → FormulasEngine."""
+    from photocost.io.recalc import FormulasEngine
+
+    loaded: dict = {}
+
+    def engine(name: str):
+        if name not in loaded:
+            loaded[name] = FormulasEngine(built[name])
+        return loaded[name]
+
+    return engine

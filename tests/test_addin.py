@@ -16,11 +16,10 @@ from photocost.core.catalogue import INPUTS, OUTPUTS
 from photocost.core.model import evaluate
 from photocost.core.montecarlo import monte_carlo
 from photocost.core.uncertainty import model_error_budget
-from photocost.io.recalc import FormulasEngine
 from photocost.workbook import layout as L
 
-from .conftest import random_inputs
-from .harness import INPUT_REFS, OUTPUT_REFS, RESULT_REFS, SHARE_REFS, SIGMA_REF
+from .conftest import FORMULAS_GROUP, random_inputs
+from .harness import OUTPUT_REFS, RESULT_REFS, SHARE_REFS, SIGMA_REF
 
 ROOT = Path(__file__).resolve().parents[1]
 RTOL = 1e-12
@@ -141,12 +140,13 @@ def test_bad_options_give_an_error_text(ada, call, words):
     assert words in result
 
 
+@FORMULAS_GROUP
 @pytest.mark.parametrize("name", ["ada", "brown"])
-def test_addin_equals_the_workbooks_own_formulas(built, name):
+def test_addin_equals_the_workbooks_own_formulas(built, engines, name):
     # the add-in fed the workbook's own cells gives the sigma and shares that the workbook's
     # pure formulas compute (recomputed with the formulas package)
     symbols, values, sigmas = workbook_ranges(built[name])
-    sheet = FormulasEngine(built[name], INPUT_REFS, RESULT_REFS).evaluate_as_saved()
+    sheet = engines(name).evaluate_as_saved(RESULT_REFS)
     assert close(sf.photocost_sigma(symbols, values, sigmas), sheet[SIGMA_REF], 1e-9)
     assert close(sf.photocost_value(symbols, values), sheet[OUTPUT_REFS["TPCOST"]], 1e-9)
     table = sf.photocost_contributions(symbols, values, sigmas)

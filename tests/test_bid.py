@@ -17,12 +17,13 @@ from photocost.bid.lines import bid_lines
 from photocost.cli import cli
 from photocost.core.catalogue import TASKS
 from photocost.core.errors import InputError
-from photocost.io.recalc import FormulasEngine, libreoffice_recalculate, read_values
+from photocost.io.recalc import libreoffice_recalculate, read_values
 from photocost.project.estimate import run_estimate
 from photocost.project.numbers import money
 from photocost.project.scenario import parse_scenario, template_path
 from photocost.workbook import layout as L
 
+from .conftest import FORMULAS_GROUP
 from .harness import require_libreoffice
 
 TOTAL_REF = L.BID_TOTAL_REF
@@ -92,11 +93,11 @@ def test_bad_bid_terms_are_refused(table, words):
     assert words in str(caught.value)
 
 
+@FORMULAS_GROUP
 @pytest.mark.parametrize("name", ["ada", "brown"])
-def test_bid_total_recomputed_with_formulas(built, request, name):
+def test_bid_total_recomputed_with_formulas(engines, request, name):
     scenario = request.getfixturevalue(name)
-    engine = FormulasEngine(built[name], [], [TOTAL_REF])
-    total = engine.evaluate_as_saved()[TOTAL_REF]
+    total = engines(name).evaluate_as_saved([TOTAL_REF])[TOTAL_REF]
     assert total == pytest.approx(
         expected_total(scenario, NormalDist().inv_cdf(0.8), 0.15, 0.10), rel=1e-9
     )
@@ -191,8 +192,12 @@ def test_print_setup(built):
     assert "&P" in ws.oddFooter.center.text
 
 
-@pytest.mark.parametrize("suffix", [".xlsx", ".csv", ".pdf"])
+@pytest.mark.parametrize(
+    "suffix", [".xlsx", ".csv", pytest.param(".pdf", marks=pytest.mark.libreoffice)]
+)
 def test_never_overwrites_without_force(tmp_path, suffix):
+    if suffix == ".pdf":
+        require_libreoffice()  # the PDF is printed by LibreOffice before the write is refused
     out = tmp_path / f"bid{suffix}"
     out.write_bytes(b"somebody's file")
     result = run("bid", "-o", out)

@@ -29,6 +29,7 @@ from photocost.workbook.build import build_camera_workbook
 from photocost.workbook.gps_sheets import CROSSFIELD_ROWS, FLIGHT_ROWS
 from photocost.workbook.layout import CAMERA_FIRST_ROW, CONTROL_FIRST_ROW
 
+from .conftest import FORMULAS_GROUP
 from .harness import require_libreoffice
 
 # spec §3: m, b, c at t-0.5, t, t+0.5; t; T; V1; V2; a; u as the report prints them
@@ -268,9 +269,10 @@ def agree(actual, want, rtol=1e-9):
     ]
 
 
-def test_flight_and_savings_sheets_with_formulas(built, ada):
-    engine = FormulasEngine(built["ada"], FP_INPUTS, ALL)
-    saved = engine.evaluate_as_saved()
+@FORMULAS_GROUP
+def test_flight_and_savings_sheets_with_formulas(engines, ada):
+    engine = engines("ada")
+    saved = engine.evaluate_as_saved(ALL)
     out = evaluate(ada.values())
     c = crossfield_geometry(ada.values()["A"], out["G"])
     want = {
@@ -282,22 +284,21 @@ def test_flight_and_savings_sheets_with_formulas(built, ada):
     assert agree(saved, want) == []
     rng = np.random.default_rng(5)
     problems = []
+    plan = engine.function(FP_INPUTS, ALL)
     for _ in range(30):
         x = random_flight(rng)
-        got = engine.evaluate([x[k] for k in FLIGHT_INPUTS])
+        got = plan(*(x[k] for k in FLIGHT_INPUTS))
         problems += agree(got, expected_flight(x))
     assert problems == []
 
 
-def test_savings_sheet_with_an_entered_baseline(tmp_path, built):
-    path = tmp_path / "entered.xlsx"
-    wb = openpyxl.load_workbook(built["ada"])
-    ws = wb[L.SAVINGS]
-    ws["B4"] = "entered"
-    ws["C6"], ws["C7"], ws["C8"] = 100_000, 70_000, 20_000  # the report's Iowa DOT figures
-    ws["B15"] = 0.5  # multi-antenna at the report's upper 50 %
-    wb.save(path)
-    got = FormulasEngine(path, [], list(SAVINGS.values())).evaluate_as_saved()
+@FORMULAS_GROUP
+def test_savings_sheet_with_an_entered_baseline(engines):
+    # the baseline switched to "entered", the report's Iowa DOT figures typed in, and
+    # multi-antenna at the report's upper 50 %
+    edits = {"B4": "entered", "C6": 100_000, "C7": 70_000, "C8": 20_000, "B15": 0.5}
+    cells = [(L.SAVINGS, cell) for cell in edits]
+    got = engines("ada").function(cells, list(SAVINGS.values()))(*edits.values())
     base = {"photography": 100_000, "ground control": 70_000, "aerial triangulation": 20_000}
     table = gps_savings(base, SavingsRates(multi_antenna=0.5))
     assert agree(got, {ref: table[s][c] for (s, c), ref in SAVINGS.items()}) == []

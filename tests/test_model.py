@@ -54,7 +54,7 @@ def test_ada_county_intermediates_by_hand(ada):
     assert out["G"] == pytest.approx(5614.875, rel=1e-12)
     # [4] NPPC = (3·√A/G + 1)²; √906,500,000 = 30,108.138... ; 3·30,108.138/5614.875 = 16.0866
     #     → (17.0866)² = 291.95
-    assert math.sqrt(906_500_000) == pytest.approx(30_108.138, abs=1e-3)
+    assert out["NPPC"] == pytest.approx((3 * 30_108.138 / 5614.875 + 1) ** 2, rel=1e-7)
     assert out["NPPC"] == pytest.approx(291.953, abs=1e-3)
     # [7] TCHP = 0.621 · FCPG/TMPG + CPKM = 0.621 · 1.10/8 + 0.15 = 0.0853875 + 0.15
     assert out["TCHP"] == pytest.approx(0.2353875, rel=1e-12)

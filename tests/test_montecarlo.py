@@ -45,7 +45,9 @@ def test_ada_county_monte_carlo_near_linear_and_skewed(ada):
     linear = model_error_budget(ada.values(), ada.sigmas())
     result = monte_carlo(ada.values(), ada.sigmas(), 100_000, seed=3)
     assert result.mean > linear.value
-    assert result.sd == pytest.approx(linear.sigma, rel=0.15)
+    # about 10 % above the linear sigma (1e6 samples: +10.15 %), on the warning's edge; 1e5
+    # samples estimate the ratio to about ±0.3 %
+    assert result.sd / linear.sigma == pytest.approx(1.1015, abs=0.006)
     assert (
         result.percentiles[50] - result.percentiles[10]
         < result.percentiles[90] - result.percentiles[50]

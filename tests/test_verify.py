@@ -19,7 +19,9 @@ from photocost.cli import cli
 from photocost.core.catalogue import INPUT_SYMBOLS
 from photocost.io.recalc import libreoffice_recalculate
 from photocost.io.untrusted import WorkbookRefused, read_untrusted
-from photocost.verify.verifier import verify_workbook
+from photocost.verify.audit import audit
+from photocost.verify.extract import load_untrusted, workbook_from_bytes
+from photocost.verify.verifier import Verifier, verify_workbook
 from photocost.workbook import layout as L
 
 from .harness import require_libreoffice
@@ -45,12 +47,36 @@ def tamper(path: Path, change) -> Path:
     return path
 
 
-def verified(path: Path, engine: str = "formulas"):
+@pytest.fixture(scope="session")
+def verifier():
+    """One verifier per worker: the generator's workbook is built and compiled once."""
+    return Verifier("formulas")
+
+
+@pytest.fixture
+def verified(verifier):
     """Verify, and check that the file's bytes are exactly what they were."""
-    before = path.read_bytes()
-    report = verify_workbook(path, engine)
-    assert path.read_bytes() == before, "verification changed the file"
-    return report
+
+    def verify(path: Path, engine: str = "formulas"):
+        before = path.read_bytes()
+        report = verifier.verify(path) if engine == "formulas" else verify_workbook(path, engine)
+        assert path.read_bytes() == before, "verification changed the file"
+        return report
+
+    return verify
+
+
+@pytest.fixture
+def audited(verifier):
+    """The structure audit alone (no recomputation), for tests about what the audit finds."""
+
+    def audit_only(path: Path) -> set[tuple[str, str, str]]:
+        before = path.read_bytes()
+        findings = audit(workbook_from_bytes(before), verifier.expected)
+        assert path.read_bytes() == before
+        return {(f.kind, f.sheet, f.cell) for f in findings}
+
+    return audit_only
 
 
 def kinds_at(report) -> set[tuple[str, str, str]]:
@@ -61,7 +87,7 @@ def row_of(symbol: str) -> int:
     return L.input_row(INPUT_SYMBOLS.index(symbol))
 
 
-def test_a_fresh_workbook_is_clean(copy):
+def test_a_fresh_workbook_is_clean(copy, verified):
     report = verified(copy)
     assert report.status == 0, [f.message for f in report.findings]
     assert report.largest_difference <= 1e-9
@@ -97,13 +123,11 @@ def test_a_fresh_workbook_is_clean(copy):
         ),
     ],
 )
-def test_formula_tampering(copy, change, kind, sheet, cell):
-    report = verified(tamper(copy, change))
-    assert (kind, sheet, cell) in kinds_at(report)
-    assert report.status == 1
+def test_formula_tampering(copy, audited, change, kind, sheet, cell):
+    assert (kind, sheet, cell) in audited(tamper(copy, change))
 
 
-def test_changed_formula_also_fails_the_numbers(copy):
+def test_changed_formula_also_fails_the_numbers(copy, verified):
     report = verified(tamper(copy, lambda wb: wb["Model"].__setitem__("F5", "=7500*SD*AE")))
     numbers = {f.cell for f in report.findings if f.kind == "numbers" and f.sheet == "Model"}
     assert "F5" in numbers and "F36" in numbers  # H and TPCOST recomputed wrong
@@ -115,24 +139,24 @@ def test_deleted_and_retargeted_names(copy):
         del wb.defined_names["SD"]
         wb.defined_names["AE"].attr_text = "Inputs!$E$9"
 
-    findings = {(f.kind, f.what) for f in verified(tamper(copy, change)).findings}
+    findings = {(f.kind, f.what) for f in audit(load_untrusted(tamper(copy, change)))}
     assert ("name-missing", "name SD") in findings
     assert ("name-retargeted", "name AE") in findings
 
 
-def test_renamed_sheet(copy):
+def test_renamed_sheet(copy, verified):
     report = verified(tamper(copy, lambda wb: setattr(wb["Checks"], "title", "Checks2")))
     assert ("sheet-missing", "Checks", "") in kinds_at(report)
     assert "Checks2" in report.findings[0].message
 
 
-def test_inserted_rows(copy):
+def test_inserted_rows(copy, verified):
     report = verified(tamper(copy, lambda wb: wb["Model"].insert_rows(10)))
     assert ("cells-moved", "Model", "A10") in kinds_at(report)  # [5] TPHC's row moved down
     assert "row 11" in report.findings[0].message
 
 
-def test_deleted_rows(copy):
+def test_deleted_rows(copy, verified):
     report = verified(tamper(copy, lambda wb: wb["Inputs"].delete_rows(7)))
     assert ("cells-moved", "Inputs", "A7") in kinds_at(report)  # SD's row was deleted
 
@@ -141,13 +165,13 @@ def test_deleted_rows(copy):
     ("content", "kind"),
     [("big", "input-text"), (None, "input-text"), ("=1+1", "input-formula"), (-5.0, "input-range")],
 )
-def test_input_cells(copy, content, kind):
+def test_input_cells(copy, content, kind, verified):
     cell = f"{L.VALUE_COL}{row_of('CCP')}"
     report = verified(tamper(copy, lambda wb: wb["Inputs"].__setitem__(cell, content)))
     assert (kind, "Inputs", cell) in kinds_at(report)
 
 
-def test_fraction_outside_its_range(copy):
+def test_fraction_outside_its_range(copy, verified):
     cell = f"{L.VALUE_COL}{row_of('PPT')}"
     report = verified(tamper(copy, lambda wb: wb["Inputs"].__setitem__(cell, 1.5)))
     assert ("input-range", "Inputs", cell) in kinds_at(report)
@@ -155,9 +179,9 @@ def test_fraction_outside_its_range(copy):
     assert "between 0 and 1" in finding.message and "1.5" in finding.message
 
 
-def test_manual_calculation(copy):
-    report = verified(tamper(copy, lambda wb: setattr(wb.calculation, "calcMode", "manual")))
-    assert ("calc-manual", "", "") in kinds_at(report)
+def test_manual_calculation(copy, audited):
+    change = lambda wb: setattr(wb.calculation, "calcMode", "manual")  # noqa: E731
+    assert ("calc-manual", "", "") in audited(tamper(copy, change))
 
 
 @pytest.fixture(scope="module")
@@ -169,7 +193,7 @@ def saved_by_libreoffice(tmp_path_factory, built):
 
 
 @pytest.mark.libreoffice
-def test_a_workbook_saved_by_libreoffice_is_clean(saved_by_libreoffice, tmp_path):
+def test_a_workbook_saved_by_libreoffice_is_clean(saved_by_libreoffice, tmp_path, verified):
     path = tmp_path / "saved.xlsx"
     shutil.copyfile(saved_by_libreoffice, path)
     report = verified(path)
@@ -178,7 +202,7 @@ def test_a_workbook_saved_by_libreoffice_is_clean(saved_by_libreoffice, tmp_path
 
 
 @pytest.mark.libreoffice
-def test_stale_saved_values(saved_by_libreoffice, tmp_path):
+def test_stale_saved_values(saved_by_libreoffice, tmp_path, verified):
     # the area is changed in the file's XML, as a tool that does not recalculate would do
     path = tmp_path / "stale.xlsx"
     with zipfile.ZipFile(saved_by_libreoffice) as src, zipfile.ZipFile(path, "w") as dst:
@@ -198,16 +222,15 @@ def test_stale_saved_values(saved_by_libreoffice, tmp_path):
 
 
 @pytest.mark.libreoffice
-def test_tampering_done_in_libreoffice_itself(built, tmp_path):
+def test_tampering_done_in_libreoffice_itself(built, tmp_path, audited):
     require_libreoffice()
     path = libreoffice_edit(built["ada"], tmp_path / "lo.xlsx", "Model", "F10", "13809")
-    report = verified(path)
-    assert ("formula-constant", "Model", "F10") in kinds_at(report)
+    assert ("formula-constant", "Model", "F10") in audited(path)
 
 
 @pytest.mark.libreoffice
 @pytest.mark.parametrize("engine", ["libreoffice", "both"])
-def test_engines(copy, engine):
+def test_engines(copy, engine, verified):
     report = verified(copy, engine)
     assert report.status == 0, [f.message for f in report.findings]
     assert report.engines == (("formulas", "libreoffice") if engine == "both" else ("libreoffice",))
@@ -302,12 +325,13 @@ def test_cli_json_and_exit_status(copy):
     assert result.exit_code == 0
     data = json.loads(result.output)
     assert data["status"] == "ok" and data["findings"] == []
-    tamper(copy, lambda wb: wb["Model"].__setitem__("F10", 1.0))
+    cell = f"{L.VALUE_COL}{row_of('PPT')}"
+    tamper(copy, lambda wb: wb["Inputs"].__setitem__(cell, 1.5))
     result = run("verify", copy, "--json")
     assert result.exit_code == 1
     data = json.loads(result.output)
     first = data["findings"][0]
-    assert (first["kind"], first["sheet"], first["cell"]) == ("formula-constant", "Model", "F10")
+    assert (first["kind"], first["sheet"], first["cell"]) == ("input-range", "Inputs", cell)
 
 
 def test_cli_folder_summary_and_junit(tmp_path, built):
@@ -315,7 +339,7 @@ def test_cli_folder_summary_and_junit(tmp_path, built):
     folder.mkdir()
     for name in ("a", "b"):
         shutil.copyfile(built["ada"], folder / f"{name}.xlsx")
-    tamper(folder / "b.xlsx", lambda wb: wb["Model"].__setitem__("F10", 1.0))
+    tamper(folder / "b.xlsx", lambda wb: wb["Inputs"].__setitem__("E5", -1.0))
     (folder / "c.xlsx").write_text("not a workbook")
     before = {p.name: p.read_bytes() for p in folder.iterdir()}
     junit = tmp_path / "report.xml"

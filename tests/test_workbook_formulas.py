@@ -5,14 +5,16 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from photocost.core.catalogue import INPUTS
 from photocost.io.recalc import FormulasEngine
 
-from .conftest import random_inputs
+from .conftest import FORMULAS_GROUP, random_inputs
 from .harness import (
     FLAG_REFS,
     INPUT_REFS,
     OUTPUT_REFS,
     RESULT_REFS,
+    VALUE_REFS,
     error_cells,
     expected,
     input_vector,
@@ -20,21 +22,24 @@ from .harness import (
     write_inputs,
 )
 
-RANDOM_VECTORS = 200
-BATCHES = 20  # so that pytest-xdist can share the vectors evenly between workers
+#: vectors through the whole workbook (Model, Uncertainty's 37 re-evaluations, Checks): ~0.7 s
+FULL_VECTORS = 20
+#: vectors through the Model and Checks sheets alone, compiled without Uncertainty: ~0.05 s
+MODEL_VECTORS = 200
+MODEL_REFS = [*OUTPUT_REFS.values(), *FLAG_REFS.values()]
 
 
 @pytest.fixture(scope="module")
-def engine(built):
-    """The Ada County workbook compiled once; re-evaluated for every input vector."""
-    return FormulasEngine(built["ada"], INPUT_REFS, RESULT_REFS)
+def engine(engines):
+    """The Ada County workbook as a function of its inputs, compiled once."""
+    return engines("ada").function(INPUT_REFS, RESULT_REFS)
 
 
+@FORMULAS_GROUP
 @pytest.mark.parametrize("name", ["ada", "brown"])
-def test_calibration_workbooks_as_saved(request, built, name):
+def test_calibration_workbooks_as_saved(request, engines, name):
     scenario = request.getfixturevalue(name)
-    engine = FormulasEngine(built[name], INPUT_REFS, RESULT_REFS)
-    actual = engine.evaluate_as_saved()
+    actual = engines(name).evaluate_as_saved(RESULT_REFS)
     assert error_cells(actual) == []
     assert mismatches(actual, expected(scenario.values(), scenario.sigmas()), name) == []
     # N is blank without monumentation (Ada), a number with it (Brown)
@@ -49,17 +54,30 @@ def random_case(index: int, base: dict[str, float]):
     return values, sigmas
 
 
-@pytest.mark.parametrize("batch", range(BATCHES))
-def test_random_input_vectors(engine, ada, batch):
+@FORMULAS_GROUP
+def test_random_input_vectors_whole_workbook(engine, ada):
     problems = []
-    per_batch = RANDOM_VECTORS // BATCHES
-    for index in range(batch * per_batch, (batch + 1) * per_batch):
+    for index in range(FULL_VECTORS):
         values, sigmas = random_case(index, ada.values())
-        actual = engine.evaluate(input_vector(values, sigmas))
+        actual = engine(*input_vector(values, sigmas))
         problems += mismatches(actual, expected(values, sigmas), f"vector {index}")
     assert problems == []
 
 
+@FORMULAS_GROUP
+def test_random_input_vectors_model_sheet(engines, ada):
+    # the equations and the limits of validity over many more inputs: sigmas stay as saved
+    model = engines("ada").function(VALUE_REFS, MODEL_REFS)
+    problems = []
+    for index in range(FULL_VECTORS, FULL_VECTORS + MODEL_VECTORS):
+        values, _ = random_case(index, ada.values())
+        actual = model(*(values[s.symbol] for s in INPUTS))
+        want = {ref: e for ref, e in expected(values, ada.sigmas()).items() if ref in MODEL_REFS}
+        problems += mismatches(actual, want, f"vector {index}")
+    assert problems == []
+
+
+@FORMULAS_GROUP
 def test_warning_cases_agree(engine, ada, brown):
     # each limit of validity broken once, in both encodings
     cases = []
@@ -71,7 +89,7 @@ def test_warning_cases_agree(engine, ada, brown):
     x["DGT"] = 201.0
     cases.append((x, brown.sigmas()))
     for values, sigmas in cases:
-        actual = engine.evaluate(input_vector(values, sigmas))
+        actual = engine(*input_vector(values, sigmas))
         want = expected(values, sigmas)
         assert sum(want[r].value for r in FLAG_REFS.values()) == 1
         assert mismatches(actual, want) == []

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import math
-
 import pytest
 
 from photocost.core.uncertainty import error_budget
@@ -18,9 +16,12 @@ SIGMAS = {"x": 2.0, "y": 5.0, "z": 1.0}
 
 
 def test_value_and_exact_sigma():
-    # f = 3·10² + 2·20 + 50 = 390; exact ∂f/∂x = 6x = 60, so σ = √(120² + 10² + 1²) = 120.42
-    assert f(VALUES) == 390
-    assert math.sqrt((60 * 2) ** 2 + (2 * 5) ** 2 + (1 * 1) ** 2) == pytest.approx(120.42, abs=5e-3)
+    # f = 3·10² + 2·20 + 50 = 390; exact ∂f/∂x = 6x = 60, so σ = √(120² + 10² + 1²) = 120.42:
+    # the routine converges to it as delta shrinks
+    budget = error_budget(f, VALUES, SIGMAS, 1e-7)
+    assert budget.value == 390
+    assert budget.partials["x"] == pytest.approx(60.0, abs=1e-4)
+    assert budget.sigma == pytest.approx(120.42, abs=5e-3)
 
 
 @pytest.mark.parametrize(

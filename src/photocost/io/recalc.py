@@ -10,7 +10,7 @@ import os
 import shutil
 import subprocess
 import tempfile
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -45,11 +45,13 @@ def _plain(value: Any) -> Any:
 class FormulasEngine:
     """A workbook loaded once by the ``formulas`` package, then evaluated for many inputs.
 
-    :meth:`evaluate_as_saved` calculates the file as it is; :meth:`evaluate` compiles the
-    workbook (once, on first use) into a function of ``inputs`` and calls it.
+    :meth:`evaluate_as_saved` calculates the file as it is (once; later calls read the same
+    solution); :meth:`evaluate` calls the workbook compiled into a function of ``inputs``, and
+    :meth:`function` compiles it for other inputs and outputs. Loading is what costs (seconds
+    for the cost model's 3,000 formulas), so one engine serves every question about one file.
     """
 
-    def __init__(self, path: Path, inputs: Sequence[Ref], outputs: Sequence[Ref]) -> None:
+    def __init__(self, path: Path, inputs: Sequence[Ref] = (), outputs: Sequence[Ref] = ()) -> None:
         os.environ.setdefault("TQDM_DISABLE", "1")  # formulas draws progress bars while loading
         import formulas
 
@@ -59,22 +61,38 @@ class FormulasEngine:
         book = self.path.name
         self._key = lambda ref: f"'[{book}]{ref[0].upper()}'!{ref[1].upper()}"
         self._model = formulas.ExcelModel().loads(str(self.path)).finish()
-        self._func = None
+        self._compiled: dict[tuple, Any] = {}
+        self._solution: Any = None
+
+    def function(
+        self, inputs: Sequence[Ref], outputs: Sequence[Ref]
+    ) -> Callable[..., dict[Ref, Any]]:
+        """The workbook as a function of the ``inputs`` cells' values, giving ``outputs``."""
+        key = (tuple(inputs), tuple(outputs))
+        if key not in self._compiled:
+            self._compiled[key] = self._model.compile(
+                inputs=[self._key(r) for r in inputs], outputs=[self._key(r) for r in outputs]
+            )
+        compiled = self._compiled[key]
+
+        def call(*values: float) -> dict[Ref, Any]:
+            results = compiled(*values)
+            return {ref: _plain(v) for ref, v in zip(outputs, results, strict=True)}
+
+        return call
 
     def evaluate(self, values: Sequence[float]) -> dict[Ref, Any]:
         """The outputs for these input values (in the order of ``inputs``)."""
-        if self._func is None:
-            self._func = self._model.compile(
-                inputs=[self._key(r) for r in self.inputs],
-                outputs=[self._key(r) for r in self.outputs],
-            )
-        results = self._func(*values)
-        return {ref: _plain(v) for ref, v in zip(self.outputs, results, strict=True)}
+        return self.function(self.inputs, self.outputs)(*values)
 
-    def evaluate_as_saved(self) -> dict[Ref, Any]:
-        """The outputs for the input values stored in the file."""
-        solution = self._model.calculate()
-        return {ref: _plain(solution.get(self._key(ref))) for ref in self.outputs}
+    def evaluate_as_saved(self, refs: Sequence[Ref] | None = None) -> dict[Ref, Any]:
+        """The cells ``refs`` (the outputs by default) for the input values stored in the file."""
+        if self._solution is None:
+            self._solution = self._model.calculate()
+        return {
+            ref: _plain(self._solution.get(self._key(ref)))
+            for ref in (self.outputs if refs is None else refs)
+        }
 
 
 def find_soffice() -> str | None:
