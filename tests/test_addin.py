@@ -200,3 +200,14 @@ def test_classic_module_exposes_the_functions():
         "photocost_warnings",
     }
     assert classic.photocost_sigma is sf.photocost_sigma
+
+
+@pytest.mark.parametrize("statistic", ["P1", "P5", "P95", "P99", "p37.5"])
+def test_every_percentile_from_1_to_99_is_a_number(ada, statistic):
+    # P95 raised KeyError before: the Monte Carlo ignored the percentile it was asked for
+    x, s = ada.values(), ada.sigmas()
+    got = sf.photocost_montecarlo(*ranges(x, s), statistic, 5_000, 3)
+    p = float(statistic[1:])
+    assert got == monte_carlo(x, s, 5_000, 3, percentiles=(p,)).percentiles[p]
+    median = sf.photocost_montecarlo(*ranges(x, s), "P50", 5_000, 3)
+    assert (got < median) == (p < 50)

@@ -43,9 +43,13 @@ def test_fewer_than_three_flight_lines(ada):
 
 
 def test_monumentation_travel_that_does_not_fit_the_day(brown):
-    # the day left is 8 − 2·DGT/R + SD/(1000R) = 8 − 2·DGT/50 + 0.016 ≤ 0 once DGT ≥ 200.4 km
+    # one monument (TSM = 1 h) fits while the day left after driving, 8 − 2·DGT/50, is ≥ 1 h:
+    # up to DGT = 175 km (N = 1 station a day there); beyond, fewer than one
     x = brown.values()
-    x["DGT"] = 201
+    x["DGT"] = 174
+    assert "monument_day" not in codes(x)
+    x["DGT"] = 176
+    assert evaluate(x)["N"] < 1 < evaluate({**x, "DGT": 174})["N"]
     warnings = limit_warnings(x, evaluate(x))
     assert [w.code for w in warnings] == ["monument_day"]
     assert "8-hour day" in warnings[0].message

@@ -115,3 +115,32 @@ def test_console_script_runs():
         check=True,
     )
     assert round(json.loads(done.stdout)["outputs"]["TPCOST"]) == 127_754
+
+
+def test_estimate_reports_the_percentiles_asked_for():
+    data = json.loads(
+        run("estimate", "--json", "--mc", "5000", "--seed", "1", "--percentiles", "5,95,99").output
+    )
+    assert set(data["monte_carlo"]) == {"mean", "sd", "p5", "p95", "p99"}
+    assert data["monte_carlo"]["p5"] < data["monte_carlo"]["p95"] < data["monte_carlo"]["p99"]
+    assert data["monte_carlo_samples"]["excluded"] == 0  # Ada County: no monumentation
+    text = run("estimate", "--mc", "5000", "--seed", "1", "--percentiles", "P1,P99").output
+    assert "P1 $" in text and "P99 $" in text
+    refused = run("estimate", "--mc", "100", "--percentiles", "99.5")
+    assert refused.exit_code == 2 and "between 1 and 99" in refused.output
+
+
+def test_estimate_counts_and_explains_excluded_samples(tmp_path):
+    text = template_path("brown_1976.toml").read_text(encoding="utf-8")
+    far = text.replace("DGT = { value = 10,", "DGT = { value = 100,")
+    assert far != text
+    scenario = tmp_path / "far.toml"
+    scenario.write_text(far, encoding="utf-8")
+    data = json.loads(
+        run("estimate", str(scenario), "--json", "--mc", "20000", "--seed", "1").output
+    )
+    samples = data["monte_carlo_samples"]
+    assert 200 < samples["excluded"] < 500  # about 1.65 % of 20,000 (test_montecarlo)
+    assert "fewer than one monument" in samples["exclusion_rule"]
+    report = run("estimate", str(scenario), "--mc", "20000", "--seed", "1").output
+    assert "excluded from these figures" in report

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from statistics import NormalDist
+
 import numpy as np
 import pytest
 
@@ -105,3 +107,69 @@ def test_progress_is_reported_in_chunks(ada):
 def test_undefined_output_counts(ada):
     result = monte_carlo(ada.values(), ada.sigmas(), 1_000, seed=0, output="N")
     assert result.undefined == 1_000  # N is undefined without monumentation
+
+
+def linear_case(ada):
+    """Only CPOP uncertain: TPCOST is normal, with sd = PMRAC/CPOP · σ_CPOP."""
+    x = ada.values()
+    sigmas = dict.fromkeys(x, 0.0)
+    sigmas["CPOP"] = 20.0
+    out = evaluate(x)
+    return x, sigmas, out["TPCOST"], out["PMRAC"] / 180 * 20
+
+
+@pytest.mark.parametrize("p", [1, 5, 37.5, 95, 99])
+def test_every_percentile_asked_for_is_reported(ada, p):
+    # the percentiles argument was ignored (P95 raised KeyError in the add-in); now each one
+    # asked for is reported and, in the normal case, lies at mean + z·sd
+    x, sigmas, mean, sd = linear_case(ada)
+    result = monte_carlo(x, sigmas, 200_000, seed=1, percentiles=(p,))
+    assert list(result.percentiles) == [p]
+    z = NormalDist().inv_cdf(p / 100)
+    assert result.percentiles[p] == pytest.approx(mean + z * sd, abs=0.02 * sd)
+    assert f"p{p:g}" in result.summary()
+
+
+def test_a_percentile_outside_0_100_is_refused(ada):
+    with pytest.raises(ValueError, match="between 0 and 100"):
+        monte_carlo(ada.values(), ada.sigmas(), 100, seed=1, percentiles=(100,))
+
+
+def brown_far_from_the_office(brown):
+    """Brown's project 100 km from the office: R = 50 ± 10 km/h leaves a day of 8 − 200/R h."""
+    x = brown.values()
+    x["DGT"] = 100.0
+    return x, brown.sigmas()
+
+
+def excluded_share_by_hand(brown) -> float:
+    # a sample breaks the limit when 8 − 2·DGT/R < TSM, i.e. R < 2·DGT/(8 − TSM): integrate
+    # P(R below that) over DGT ~ N(100, 2) and TSM ~ N(1, 0.2) on a grid (R ~ N(50, 10))
+    s = brown.sigmas()
+    dgt, tsm, r = NormalDist(100, s["DGT"]), NormalDist(1, s["TSM"]), NormalDist(50, s["R"])
+    total = 0.0
+    grid = np.linspace(-5, 5, 201)
+    weights = np.exp(-(grid**2) / 2)
+    weights /= weights.sum()
+    for gd, wd in zip(grid, weights, strict=True):
+        for gt, wt in zip(grid, weights, strict=True):
+            d = dgt.mean + gd * dgt.stdev
+            t = tsm.mean + gt * tsm.stdev
+            total += wd * wt * (r.cdf(2 * d / (8 - t)) - r.cdf(0)) / (1 - r.cdf(0))
+    return total
+
+
+def test_infeasible_samples_are_counted_and_excluded(brown):
+    x, s = brown_far_from_the_office(brown)
+    results = [monte_carlo(x, s, 100_000, seed=seed) for seed in (1, 2, 3)]
+    want = excluded_share_by_hand(brown)
+    for result in results:
+        assert result.excluded / result.n == pytest.approx(want, abs=0.002)
+        assert "fewer than one monument" in result.exclusion_rule
+    # without them the spread no longer depends on the seed (it varied by a factor of 60)
+    sds = [r.sd for r in results]
+    assert max(sds) / min(sds) < 1.02
+
+
+def test_no_sample_is_excluded_without_monumentation(ada):
+    assert monte_carlo(ada.values(), ada.sigmas(), 20_000, seed=1).excluded == 0

@@ -714,6 +714,7 @@ not vouch for it, and the user must be told so, in the CLI and in the workbook.
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 
 #: One good existing horizontal control point is needed per this many primary airbases.
@@ -737,6 +738,21 @@ class ValidityWarning:
 
     def __str__(self) -> str:
         return self.message
+
+
+def monument_day_broken(x: Mapping[str, Any]) -> Any:
+    """Where fewer than one monument fits the 8-hour day: [23] is then meaningless.
+
+    Table 1 of the paper derives [23] from N = (8 − 2·DGT/R + SD/(1000·R)) / (TSM + SD/(1000·R))
+    stations a day; N < 1 is the day left after driving there and back (8 − 2·DGT/R) shorter
+    than one monument (TSM), which also covers the spec's "travel must fit in the day". Works
+    on scalars and on arrays of samples alike.
+    """
+    return (x["TSM"] > 0) & (8 - 2 * x["DGT"] / x["R"] < x["TSM"])
+
+
+#: the rule of :func:`monument_day_broken`, in words
+MONUMENT_DAY_RULE = "fewer than one monument fits the 8-hour day (8 − 2·DGT/R < TSM)"
 
 
 def limit_warnings(x: Mapping[str, float], out: Mapping[str, float]) -> list[ValidityWarning]:
@@ -773,14 +789,15 @@ def limit_warnings(x: Mapping[str, float], out: Mapping[str, float]) -> list[Val
                 f"and adjustment cost PMRAC is reliable only with at least {MIN_FLIGHT_LINES:g}",
             )
         )
-    day = 8 - 2 * x["DGT"] / x["R"] + x["SD"] / (1000 * x["R"])
-    if x["TSM"] > 0 and day <= 0:
+    left = 8 - 2 * x["DGT"] / x["R"]
+    if monument_day_broken(x):
         warnings.append(
             ValidityWarning(
                 "monument_day",
-                f"monumentation travel does not fit the 8-hour day: 2·DGT/R = "
-                f"{2 * x['DGT'] / x['R']:.1f} h of driving leaves {day:.2f} h, so equation [23] "
-                "(monumentation days MD) has no meaning",
+                f"monumentation does not fit the 8-hour day: 2·DGT/R = "
+                f"{2 * x['DGT'] / x['R']:.1f} h of driving leaves {left:.2f} h, less than one "
+                f"monument (TSM = {x['TSM']:g} h), so equation [23] (monumentation days MD) has "
+                "no meaning",
             )
         )
     return warnings
@@ -793,6 +810,10 @@ def limit_warnings(x: Mapping[str, float], out: Mapping[str, float]) -> list[Val
 The linear sigma of :mod:`photocost.core.uncertainty` is exact only for a model that is linear over
 the inputs' spread; Monte Carlo shows what the non-linear model does with the same inputs, and
 the two are compared (a difference over 10 % is worth a warning).
+
+Samples that break a limit of validity the model's equations cannot survive (fewer than one
+monument fitting the 8-hour day, where [23] gives negative or runaway monumentation days) are
+counted and excluded from the statistics, with the rule that excluded them.
 
 Inputs whose physical range is bounded (costs and counts ≥ 0, speeds > 0, fractions 0–1) are
 drawn from the normal truncated to that range: a draw outside it is redrawn. The result counts
@@ -833,9 +854,11 @@ class MonteCarloResult:
     truncated: Mapping[str, int]  # redrawn draws per input
     samples_affected: int  # samples in which at least one input was redrawn
     undefined: int  # samples where the output is undefined (NaN)
+    excluded: int = 0  # samples that broke a limit of validity, left out of the statistics
+    exclusion_rule: str = MONUMENT_DAY_RULE
 
     def summary(self) -> dict[str, float]:
-        """``mean``, ``sd``, ``p10``, ``p50``, ``p80``, ``p90``."""
+        """``mean``, ``sd`` and each percentile as ``p10``, ``p50``, ... (those asked for)."""
         out = {"mean": self.mean, "sd": self.sd}
         out.update({f"p{p:g}": v for p, v in self.percentiles.items()})
         return out
@@ -920,7 +943,11 @@ def monte_carlo(
     """
     if n < 2:
         raise ValueError(f"n = {n}: Monte Carlo needs at least 2 samples")
+    bad = [p for p in percentiles if not 0 < p < 100]
+    if bad:
+        raise ValueError(f"percentile {bad[0]:g}: a percentile must be between 0 and 100")
     results = np.empty(n)
+    broken = np.zeros(n, dtype=bool)
     redrawn: dict[str, int] = {}
     affected = 0
     starts = range(0, n, CHUNK)
@@ -934,6 +961,7 @@ def monte_carlo(
         rng = np.random.Generator(np.random.PCG64DXSM(streams[k]))
         samples, chunk_redrawn, chunk_affected = sample_inputs(values, sigmas, size, rng)
         results[start : start + size] = np.broadcast_to(evaluate(samples)[output], (size,))
+        broken[start : start + size] = np.broadcast_to(monument_day_broken(samples), (size,))
         return start, size, chunk_redrawn, int(chunk_affected.sum())
 
     # numpy releases the GIL while it draws and computes, so chunks run in parallel on threads;
@@ -947,12 +975,13 @@ def monte_carlo(
             affected += chunk_affected
             if progress is not None:
                 progress(size)
-    defined = results[~np.isnan(results)]
+    undefined = np.isnan(results)
+    defined = results[~undefined & ~broken]
     if defined.size >= 2:
         mean, sd = float(defined.mean()), float(defined.std(ddof=1))
         pct = {
             p: float(v)
-            for p, v in zip(PERCENTILES, np.percentile(defined, PERCENTILES), strict=True)
+            for p, v in zip(percentiles, np.percentile(defined, percentiles), strict=True)
         }
     else:
         mean = sd = float("nan")
@@ -966,7 +995,8 @@ def monte_carlo(
         percentiles=pct,
         truncated={k: v for k, v in redrawn.items() if v},
         samples_affected=affected,
-        undefined=int(n - defined.size),
+        undefined=int(undefined.sum()),
+        excluded=int((broken & ~undefined).sum()),
     )
 
 

@@ -60,6 +60,26 @@ def _output_option(**kwargs: object):  # type: ignore[no-untyped-def]
     return click.option("-o", "--output", type=click.Path(path_type=Path, dir_okay=False), **kwargs)
 
 
+class _PercentileList(click.ParamType):
+    """A comma-separated list of percentiles, each from 1 to 99 (decimals allowed)."""
+
+    name = "P,P,..."
+
+    def convert(self, value: object, param: object, ctx: object) -> tuple[float, ...]:
+        if isinstance(value, tuple):
+            return value
+        try:
+            numbers = tuple(
+                float(part.strip().upper().removeprefix("P")) for part in str(value).split(",")
+            )
+        except ValueError:
+            self.fail(f"{value!r}: give percentiles as numbers, e.g. 10,50,80,90", param, ctx)
+        for p in numbers:
+            if not 1 <= p <= 99:
+                self.fail(f"{p:g}: a percentile must be between 1 and 99", param, ctx)
+        return numbers
+
+
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, prog_name="photocost")
 def cli() -> None:
@@ -70,7 +90,16 @@ def cli() -> None:
 @click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of a report.")
 @click.option("--mc", "mc_samples", type=click.IntRange(min=2), help="Add N Monte Carlo samples.")
-@click.option("--seed", type=int, help="Seed for Monte Carlo (reproducible samples).")
+@click.option(
+    "--seed", type=click.IntRange(min=0), help="Seed for Monte Carlo (reproducible samples)."
+)
+@click.option(
+    "--percentiles",
+    type=_PercentileList(),
+    default="10,50,80,90",
+    show_default=True,
+    help="The Monte Carlo percentiles to report, each between 1 and 99 (e.g. 5,50,95).",
+)
 @click.option(
     "--delta",
     type=click.FloatRange(min=0, min_open=True, max=0.5),
@@ -79,7 +108,12 @@ def cli() -> None:
     help="Relative step of the error routine.",
 )
 def estimate(
-    scenario: Path | None, as_json: bool, mc_samples: int | None, seed: int | None, delta: float
+    scenario: Path | None,
+    as_json: bool,
+    mc_samples: int | None,
+    seed: int | None,
+    percentiles: tuple[float, ...],
+    delta: float,
 ) -> None:
     """Estimate a project's cost and its uncertainty.
 
@@ -88,7 +122,7 @@ def estimate(
     try:
         chosen = _scenario(scenario)
         with _progress(mc_samples or 0, "Monte Carlo") as progress:
-            result = run_estimate(chosen, delta, mc_samples, seed, progress)
+            result = run_estimate(chosen, delta, mc_samples, seed, progress, percentiles)
     except PhotocostError as error:
         _fail(error)
     if as_json:

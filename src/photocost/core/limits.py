@@ -8,14 +8,17 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 __all__ = [
     "AIRBASES_PER_CONTROL_POINT",
     "MAX_FLYING_HEIGHT",
     "MIN_FLIGHT_LINES",
+    "MONUMENT_DAY_RULE",
     "NO_EFFECT_NOTE",
     "ValidityWarning",
     "limit_warnings",
+    "monument_day_broken",
 ]
 
 #: One good existing horizontal control point is needed per this many primary airbases.
@@ -39,6 +42,21 @@ class ValidityWarning:
 
     def __str__(self) -> str:
         return self.message
+
+
+def monument_day_broken(x: Mapping[str, Any]) -> Any:
+    """Where fewer than one monument fits the 8-hour day: [23] is then meaningless.
+
+    Table 1 of the paper derives [23] from N = (8 − 2·DGT/R + SD/(1000·R)) / (TSM + SD/(1000·R))
+    stations a day; N < 1 is the day left after driving there and back (8 − 2·DGT/R) shorter
+    than one monument (TSM), which also covers the spec's "travel must fit in the day". Works
+    on scalars and on arrays of samples alike.
+    """
+    return (x["TSM"] > 0) & (8 - 2 * x["DGT"] / x["R"] < x["TSM"])
+
+
+#: the rule of :func:`monument_day_broken`, in words
+MONUMENT_DAY_RULE = "fewer than one monument fits the 8-hour day (8 − 2·DGT/R < TSM)"
 
 
 def limit_warnings(x: Mapping[str, float], out: Mapping[str, float]) -> list[ValidityWarning]:
@@ -75,14 +93,15 @@ def limit_warnings(x: Mapping[str, float], out: Mapping[str, float]) -> list[Val
                 f"and adjustment cost PMRAC is reliable only with at least {MIN_FLIGHT_LINES:g}",
             )
         )
-    day = 8 - 2 * x["DGT"] / x["R"] + x["SD"] / (1000 * x["R"])
-    if x["TSM"] > 0 and day <= 0:
+    left = 8 - 2 * x["DGT"] / x["R"]
+    if monument_day_broken(x):
         warnings.append(
             ValidityWarning(
                 "monument_day",
-                f"monumentation travel does not fit the 8-hour day: 2·DGT/R = "
-                f"{2 * x['DGT'] / x['R']:.1f} h of driving leaves {day:.2f} h, so equation [23] "
-                "(monumentation days MD) has no meaning",
+                f"monumentation does not fit the 8-hour day: 2·DGT/R = "
+                f"{2 * x['DGT'] / x['R']:.1f} h of driving leaves {left:.2f} h, less than one "
+                f"monument (TSM = {x['TSM']:g} h), so equation [23] (monumentation days MD) has "
+                "no meaning",
             )
         )
     return warnings

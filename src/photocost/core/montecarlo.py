@@ -4,6 +4,10 @@ The linear sigma of :mod:`photocost.core.uncertainty` is exact only for a model 
 the inputs' spread; Monte Carlo shows what the non-linear model does with the same inputs, and
 the two are compared (a difference over 10 % is worth a warning).
 
+Samples that break a limit of validity the model's equations cannot survive (fewer than one
+monument fitting the 8-hour day, where [23] gives negative or runaway monumentation days) are
+counted and excluded from the statistics, with the rule that excluded them.
+
 Inputs whose physical range is bounded (costs and counts ≥ 0, speeds > 0, fractions 0–1) are
 drawn from the normal truncated to that range: a draw outside it is redrawn. The result counts
 the samples in which at least one input was redrawn.
@@ -22,6 +26,7 @@ import numpy as np
 
 from .catalogue import input_spec
 from .errors import SamplingError
+from .limits import MONUMENT_DAY_RULE, monument_day_broken
 from .model import evaluate
 
 __all__ = ["PERCENTILES", "MonteCarloResult", "monte_carlo", "sample_inputs"]
@@ -48,9 +53,11 @@ class MonteCarloResult:
     truncated: Mapping[str, int]  # redrawn draws per input
     samples_affected: int  # samples in which at least one input was redrawn
     undefined: int  # samples where the output is undefined (NaN)
+    excluded: int = 0  # samples that broke a limit of validity, left out of the statistics
+    exclusion_rule: str = MONUMENT_DAY_RULE
 
     def summary(self) -> dict[str, float]:
-        """``mean``, ``sd``, ``p10``, ``p50``, ``p80``, ``p90``."""
+        """``mean``, ``sd`` and each percentile as ``p10``, ``p50``, ... (those asked for)."""
         out = {"mean": self.mean, "sd": self.sd}
         out.update({f"p{p:g}": v for p, v in self.percentiles.items()})
         return out
@@ -135,7 +142,11 @@ def monte_carlo(
     """
     if n < 2:
         raise ValueError(f"n = {n}: Monte Carlo needs at least 2 samples")
+    bad = [p for p in percentiles if not 0 < p < 100]
+    if bad:
+        raise ValueError(f"percentile {bad[0]:g}: a percentile must be between 0 and 100")
     results = np.empty(n)
+    broken = np.zeros(n, dtype=bool)
     redrawn: dict[str, int] = {}
     affected = 0
     starts = range(0, n, CHUNK)
@@ -149,6 +160,7 @@ def monte_carlo(
         rng = np.random.Generator(np.random.PCG64DXSM(streams[k]))
         samples, chunk_redrawn, chunk_affected = sample_inputs(values, sigmas, size, rng)
         results[start : start + size] = np.broadcast_to(evaluate(samples)[output], (size,))
+        broken[start : start + size] = np.broadcast_to(monument_day_broken(samples), (size,))
         return start, size, chunk_redrawn, int(chunk_affected.sum())
 
     # numpy releases the GIL while it draws and computes, so chunks run in parallel on threads;
@@ -162,12 +174,13 @@ def monte_carlo(
             affected += chunk_affected
             if progress is not None:
                 progress(size)
-    defined = results[~np.isnan(results)]
+    undefined = np.isnan(results)
+    defined = results[~undefined & ~broken]
     if defined.size >= 2:
         mean, sd = float(defined.mean()), float(defined.std(ddof=1))
         pct = {
             p: float(v)
-            for p, v in zip(PERCENTILES, np.percentile(defined, PERCENTILES), strict=True)
+            for p, v in zip(percentiles, np.percentile(defined, percentiles), strict=True)
         }
     else:
         mean = sd = float("nan")
@@ -181,5 +194,6 @@ def monte_carlo(
         percentiles=pct,
         truncated={k: v for k, v in redrawn.items() if v},
         samples_affected=affected,
-        undefined=int(n - defined.size),
+        undefined=int(undefined.sum()),
+        excluded=int((broken & ~undefined).sum()),
     )

@@ -14,7 +14,7 @@ from typing import Any
 from ..core.catalogue import COMPONENTS, INPUT_SYMBOLS, OUTPUT_SYMBOLS, TASKS
 from ..core.limits import ValidityWarning, limit_warnings
 from ..core.model import evaluate
-from ..core.montecarlo import MonteCarloResult, monte_carlo
+from ..core.montecarlo import PERCENTILES, MonteCarloResult, monte_carlo
 from ..core.uncertainty import DEFAULT_DELTA, ErrorBudget, model_error_budget
 from .scenario import Scenario
 
@@ -64,8 +64,13 @@ class Estimate:
             "warnings": self.warning_texts(),
         }
         if self.monte_carlo is not None:
-            data["monte_carlo"] = {
-                k: _json_number(v) for k, v in self.monte_carlo.summary().items()
+            mc = self.monte_carlo
+            data["monte_carlo"] = {k: _json_number(v) for k, v in mc.summary().items()}
+            data["monte_carlo_samples"] = {
+                "n": mc.n,
+                "seed": mc.seed,
+                "excluded": mc.excluded,
+                "exclusion_rule": mc.exclusion_rule,
             }
         return data
 
@@ -82,6 +87,7 @@ def run_estimate(
     mc_samples: int | None = None,
     seed: int | None = None,
     progress: Callable[[int], None] | None = None,
+    percentiles: tuple[float, ...] = PERCENTILES,
 ) -> Estimate:
     """Run a validated scenario through the model, the error routine and the checks."""
     values, sigmas = scenario.values(), scenario.sigmas()
@@ -90,5 +96,5 @@ def run_estimate(
     warnings = tuple(limit_warnings(values, outputs))
     mc = None
     if mc_samples:
-        mc = monte_carlo(values, sigmas, mc_samples, seed, "TPCOST", progress)
+        mc = monte_carlo(values, sigmas, mc_samples, seed, "TPCOST", progress, percentiles)
     return Estimate(scenario, outputs, budget, warnings, mc)

@@ -65,7 +65,7 @@ def estimate_text(est: Estimate) -> str:
             "",
             f"Monte Carlo, {mc.n:,} samples" + (f", seed {mc.seed}" if mc.seed is not None else ""),
             f"  mean {money(summary['mean'])}, sd {money(summary['sd'])}; "
-            + ", ".join(f"P{p} {money(v)}" for p, v in mc.percentiles.items()),
+            + ", ".join(f"P{p:g} {money(v)}" for p, v in mc.percentiles.items()),
         ]
         if mc.samples_affected:
             which = ", ".join(f"{k} {v:,}" for k, v in sorted(mc.truncated.items()))
@@ -76,6 +76,12 @@ def estimate_text(est: Estimate) -> str:
             )
         else:
             lines.append("  no sample needed an input redrawn into its valid range")
+        if mc.excluded:
+            share = percent(100 * mc.excluded / mc.n, 2)
+            lines.append(
+                f"  {mc.excluded:,} samples ({share}) excluded from these figures: "
+                f"{mc.exclusion_rule}"
+            )
 
     warnings = est.warning_texts()
     lines += ["", "Warnings" if warnings else "Warnings: none"]

@@ -235,11 +235,12 @@ CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
         '"only "&ROUND(B{row},2)&" primary flight lines: PMRAC is reliable only with at least 3"',
     ),
     (
-        "hours of the 8-hour day left after monumentation travel (8 − 2·DGT/R + SD/(1000·R))",
-        "8-2*DGT/RV+SD/(1000*RV)",
-        "> 0 when TSM > 0",
-        "IF(AND(TSM>0,B{row}<=0),1,0)",
-        '"monumentation travel does not fit the 8-hour day: equation [23] has no meaning"',
+        "hours of the 8-hour day left after driving there and back (8 − 2·DGT/R)",
+        "8-2*DGT/RV",
+        "≥ TSM (one monument) when TSM > 0",
+        "IF(AND(TSM>0,B{row}<TSM),1,0)",
+        '"monumentation does not fit the 8-hour day (less than one monument a day): '
+        'equation [23] has no meaning"',
     ),
     (
         "inputs outside their valid range (see the Inputs sheet)",
