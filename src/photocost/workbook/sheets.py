@@ -83,7 +83,7 @@ def _validation(spec: InputSpec, cell: str) -> DataValidation:
         operator = "greaterThan" if spec.lower_open else "greaterThanOrEqual"
         dv = DataValidation(type="decimal", operator=operator, formula1=lower)
     dv.error = f"{spec.symbol} ({spec.meaning}, {spec.unit}) {spec.rule}."
-    dv.errorTitle = f"{spec.symbol}: value outside its valid range"
+    dv.errorTitle = f"{spec.symbol}: outside its valid range"  # Office: at most 32
     dv.prompt = f"{spec.unit}; {spec.rule}"
     dv.promptTitle = spec.symbol
     dv.showErrorMessage = True
