@@ -349,3 +349,17 @@ def test_cli_folder_summary_and_junit(tmp_path, built):
     assert {p.name: p.read_bytes() for p in folder.iterdir()} == before
     xml = junit.read_text()
     assert 'tests="3"' in xml and 'failures="1"' in xml and 'errors="1"' in xml
+
+
+def test_junit_never_replaces_the_workbook_or_a_file_without_force(copy, tmp_path):
+    before = copy.read_bytes()
+    result = run("verify", copy, "--junit", copy)
+    assert result.exit_code == 2 and "is a workbook being verified" in result.output
+    assert copy.read_bytes() == before
+    result = run("verify", copy, "--junit", copy, "--force")  # not even with --force
+    assert result.exit_code == 2 and copy.read_bytes() == before
+    other = tmp_path / "notes.xml"
+    other.write_text("somebody's file")
+    result = run("verify", copy, "--junit", other)
+    assert result.exit_code == 2 and "--force" in result.output
+    assert other.read_text() == "somebody's file"

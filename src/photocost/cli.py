@@ -14,7 +14,7 @@ import click
 from ._version import __version__
 from .addin.lite import lite_module
 from .bid.export import write_bid
-from .core.errors import PhotocostError
+from .core.errors import LocatedError, OutputExistsError, PhotocostError
 from .core.uncertainty import DEFAULT_DELTA
 from .gps.camera import METHODS, camera_positions, read_exposures, read_trajectory
 from .gps.flightplan import antenna_separation, control_plan, crossfield_geometry, flight_plan
@@ -207,7 +207,10 @@ def bid(scenario: Path | None, output: Path, force: bool) -> None:
     type=click.Path(path_type=Path, dir_okay=False),
     help="Also write a JUnit XML report (for CI systems).",
 )
-def verify(paths: tuple[Path, ...], engine: str, as_json: bool, junit: Path | None) -> None:
+@click.option("--force", is_flag=True, help="Replace an existing --junit report.")
+def verify(
+    paths: tuple[Path, ...], engine: str, as_json: bool, junit: Path | None, force: bool
+) -> None:
     """Check that workbooks are still the model and their numbers right; never changes them.
 
     PATHS are workbooks or folders of them. Exit status: 0 all hold, 1 findings, 2 a file was
@@ -217,6 +220,8 @@ def verify(paths: tuple[Path, ...], engine: str, as_json: bool, junit: Path | No
     if not files:
         click.echo("photocost: no .xlsx workbooks found", err=True)
         sys.exit(EXIT_REFUSED)
+    if junit is not None:
+        _check_report_target(junit, files, force)
     reports = []
     verifier = Verifier(engine)
     with _progress(len(files), "Verifying") as progress:
@@ -235,8 +240,20 @@ def verify(paths: tuple[Path, ...], engine: str, as_json: bool, junit: Path | No
             click.echo(summary_table(reports))
     if junit is not None:
         xml = junit_xml(reports)
-        atomic_write(junit, lambda tmp: tmp.write_bytes(xml), force=True)
+        try:
+            atomic_write(junit, lambda tmp: tmp.write_bytes(xml), force=force)
+        except PhotocostError as error:
+            _fail(error)
     sys.exit(max(r.status for r in reports))
+
+
+def _check_report_target(report: Path, inputs: list[Path], force: bool) -> None:
+    """Refuse, before any work, a report that would replace an input or, without --force, a file."""
+    target = report.resolve()
+    if any(target == p.resolve() for p in inputs):
+        _fail(LocatedError(str(report), "is a workbook being verified: write the report elsewhere"))
+    if report.exists() and not force:
+        _fail(OutputExistsError(str(report), "holds something else"))
 
 
 @cli.command()
