@@ -354,7 +354,7 @@ def test_cli_folder_summary_and_junit(tmp_path, built):
 def test_junit_never_replaces_the_workbook_or_a_file_without_force(copy, tmp_path):
     before = copy.read_bytes()
     result = run("verify", copy, "--junit", copy)
-    assert result.exit_code == 2 and "is a workbook being verified" in result.output
+    assert result.exit_code == 2 and "is an input of this run" in result.output
     assert copy.read_bytes() == before
     result = run("verify", copy, "--junit", copy, "--force")  # not even with --force
     assert result.exit_code == 2 and copy.read_bytes() == before

@@ -14,19 +14,21 @@ import click
 from ._version import __version__
 from .addin.lite import lite_module
 from .bid.export import write_bid
-from .core.errors import LocatedError, OutputExistsError, PhotocostError
+from .core.errors import PhotocostError
 from .core.uncertainty import DEFAULT_DELTA
 from .gps.camera import METHODS, camera_positions, read_exposures, read_trajectory
 from .gps.flightplan import antenna_separation, control_plan, crossfield_geometry, flight_plan
 from .gps.report import flightplan_text, positions_csv, savings_text
 from .gps.savings import SavingsRates, baseline_from_model, gps_savings
-from .io.atomic_write import atomic_write, write_text
+from .io.atomic_write import atomic_write, check_target, write_text
 from .project.estimate import run_estimate
 from .project.estimate_text import estimate_text
 from .project.scenario import Scenario, default_scenario, load_scenario
+from .verify.audit import audit
+from .verify.discovery import workbook_files
 from .verify.extract import load_untrusted, scenario_from_workbook, scenario_toml
 from .verify.report import junit_xml, report_text, summary_table
-from .verify.verifier import ENGINES, Verifier, audit, workbook_files
+from .verify.verifier import ENGINES, Verifier
 from .workbook.build import DEFAULT_WORKBOOK, build_camera_workbook, write_workbook
 from .workbook.fingerprint import same_workbook
 
@@ -221,7 +223,10 @@ def verify(
         click.echo("photocost: no .xlsx workbooks found", err=True)
         sys.exit(EXIT_REFUSED)
     if junit is not None:
-        _check_report_target(junit, files, force)
+        try:
+            check_target(junit, force, files)
+        except PhotocostError as error:
+            _fail(error)
     reports = []
     verifier = Verifier(engine)
     with _progress(len(files), "Verifying") as progress:
@@ -245,15 +250,6 @@ def verify(
         except PhotocostError as error:
             _fail(error)
     sys.exit(max(r.status for r in reports))
-
-
-def _check_report_target(report: Path, inputs: list[Path], force: bool) -> None:
-    """Refuse, before any work, a report that would replace an input or, without --force, a file."""
-    target = report.resolve()
-    if any(target == p.resolve() for p in inputs):
-        _fail(LocatedError(str(report), "is a workbook being verified: write the report elsewhere"))
-    if report.exists() and not force:
-        _fail(OutputExistsError(str(report), "holds something else"))
 
 
 @cli.command()

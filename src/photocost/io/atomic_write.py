@@ -4,12 +4,22 @@ from __future__ import annotations
 
 import os
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 
-from ..core.errors import OutputExistsError
+from ..core.errors import LocatedError, OutputExistsError
 
-__all__ = ["atomic_write", "write_text"]
+__all__ = ["atomic_write", "check_target", "write_text"]
+
+
+def check_target(path: Path, force: bool = False, inputs: Iterable[Path] = ()) -> None:
+    """Refuse an output before any work: one of the run's ``inputs`` always, and an existing
+    file without ``force`` (which :func:`atomic_write` would refuse at the end anyway)."""
+    target = Path(path).resolve()
+    if any(target == Path(p).resolve() for p in inputs):
+        raise LocatedError(str(path), "is an input of this run: write the output elsewhere")
+    if Path(path).exists() and not force:
+        raise OutputExistsError(str(path), "holds something else")
 
 
 def atomic_write(

@@ -23,7 +23,6 @@ from ..workbook import layout as L
 from ..workbook.build import build_workbook
 from .audit import audit
 from .compare import RESULT_REFS, RTOL, Expected, differences, reference_cells
-from .discovery import workbook_files
 from .extract import scenario_from_workbook, workbook_from_bytes
 from .findings import Finding, Report
 from .recompute import recompute
@@ -34,9 +33,7 @@ __all__ = [
     "Finding",
     "Report",
     "Verifier",
-    "audit",
     "verify_workbook",
-    "workbook_files",
 ]
 
 #: saved values count as stale beyond this: engines agree far better, and an edit moves far more
