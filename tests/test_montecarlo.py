@@ -38,7 +38,7 @@ def test_a_linear_case_has_the_normal_answer(ada):
     assert result.sd == pytest.approx(sd, rel=0.01)
     for p, z in Z.items():
         assert result.percentiles[p] == pytest.approx(out["TPCOST"] + z * sd, abs=2 * tolerance)
-    assert result.samples_affected == 0
+    assert result.truncated == {}  # N(180, 20) lies above 0 to 1e-19
 
 
 def test_ada_county_monte_carlo_near_linear_and_skewed(ada):
@@ -58,28 +58,28 @@ def test_ada_county_monte_carlo_near_linear_and_skewed(ada):
     assert result.percentiles[80] < result.percentiles[90]
 
 
-def test_truncation_keeps_inputs_in_range_and_counts(ada):
+def test_truncation_keeps_inputs_in_range_with_the_truncated_normal(ada):
     x, s = ada.values(), ada.sigmas()
-    x["PPT"], s["PPT"] = 0.95, 0.1  # about 31 % of N(0.95, 0.1) lies above 1
-    x["CPT"], s["CPT"] = 1.0, 1.0  # about 16 % lies below 0
-    samples, redrawn, affected = sample_inputs(x, s, 50_000, np.random.default_rng(0))
+    x["PPT"], s["PPT"] = 0.95, 0.1  # 30.85 % of N(0.95, 0.1) lies above 1 (tables: z = 0.5)
+    x["CPT"], s["CPT"] = 1.0, 1.0  # 15.87 % lies below 0 (z = -1)
+    samples = sample_inputs(x, s, np.arange(1, 50_001))
     assert samples["PPT"].max() <= 1 and samples["PPT"].min() >= 0
     assert samples["CPT"].min() >= 0
-    assert redrawn["PPT"] / 50_000 == pytest.approx(0.3085, abs=0.01)
-    assert redrawn["CPT"] / 50_000 == pytest.approx(0.1587, abs=0.01)
-    # a sample is affected when either was redrawn: 1 − (1 − 0.3085)(1 − 0.1587)
-    assert affected.sum() / 50_000 == pytest.approx(1 - 0.6915 * 0.8413, abs=0.01)
+    # the normal truncated at 1 keeps its shape below: P(PPT ≤ 0.85) = Φ(−1)/Φ(0.5)
+    assert np.mean(samples["PPT"] <= 0.85) == pytest.approx(0.158655 / 0.691462, abs=0.01)
+    # truncated below at 0: the mean of N(1, 1) | > 0 is 1 + φ(1)/Φ(1) = 1.28760
+    assert samples["CPT"].mean() == pytest.approx(1 + 0.241971 / 0.841345, abs=0.01)
     result = monte_carlo(x, s, 50_000, seed=0)
-    assert result.samples_affected / 50_000 == pytest.approx(affected.sum() / 50_000, abs=0.01)
-    assert set(result.truncated) >= {"PPT", "CPT"}
+    assert result.truncated["PPT"] == pytest.approx(0.308538, abs=1e-6)
+    assert result.truncated["CPT"] == pytest.approx(0.158655, abs=1e-6)
 
 
 def test_strictly_positive_inputs_never_reach_zero(ada):
     x, s = ada.values(), ada.sigmas()
     s["RA"] = 150.0  # N(150, 150): half a sigma from zero
-    samples, redrawn, _ = sample_inputs(x, s, 20_000, np.random.default_rng(1))
+    samples = sample_inputs(x, s, np.arange(1, 20_001), seed=1)
     assert samples["RA"].min() > 0
-    assert redrawn["RA"] > 0
+    assert sum(samples["RA"] < 1) > 0  # it does come close
 
 
 def test_a_strongly_nonlinear_case_warns(ada):

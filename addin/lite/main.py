@@ -803,6 +803,201 @@ def limit_warnings(x: Mapping[str, float], out: Mapping[str, float]) -> list[Val
     return warnings
 
 
+# ---- photocost/core/hdr.py ----
+
+"""The HDR generator: a uniform as a pure function of trial, variable and seed.
+
+Hubbard Decision Research's counter-based pseudo-random generator (HDR 2.0, the generator of
+the SIPmath 3.0 standard). A draw depends on its indices alone, not on a state carried from
+draw to draw, so the workbook computes it in one formula per cell (no stored random numbers,
+no RAND(), nothing that changes on recalculation), and this module gives the same uniforms,
+bit for bit, to the Python Monte Carlo, the add-in and ``photocost verify``.
+
+Every intermediate is an integer below 2**53, so doubles hold it exactly and
+``a - floor(a / d) * d`` is the exact remainder (the quotient cannot round across an integer);
+every quotient stays below 2**27, the limit of old Excel's ``MOD``. That is what bounds the
+indices (:data:`MAX_TRIAL`, :data:`MAX_SEED`). photocost calls it with the trial number, the
+input's number in the catalogue (1-37) and the seed as the "entity"; time and agent are 0.
+"""
+
+
+from typing import Any
+
+import numpy as np
+
+
+#: the largest trial number and seed for which every intermediate stays exact (see above)
+MAX_TRIAL = 1_000_000
+MAX_SEED = 99_999_999
+
+_BIG = 999_999_999_999_989.0
+_TWO32 = 4_294_967_296.0
+
+
+def _mod(a: Any, d: Any) -> Any:
+    """``MOD(a, d)`` of the spreadsheets, exact for integers a < 2**53 held as doubles."""
+    return a - np.floor(a / d) * d
+
+
+def hdr_uniform(trial: Any, variable: Any, entity: Any = 0, time: Any = 0, agent: Any = 0) -> Any:
+    """The HDR uniform in (0, 1) for these indices (numbers, or arrays of whole numbers)."""
+    trial = np.asarray(trial, dtype=float)
+    a = trial * 2499997 + (variable * 1800451 + entity * 2000371 + time * 1796777 + agent * 2299603)
+    a = _mod(_mod(_BIG, _mod(a, 7450589) * 4658 + 7450581) * 383, 99991)
+    b = trial * 2246527 + (variable * 2399993 + entity * 2100869 + time * 1918303 + agent * 1624729)
+    b = _mod(_mod(_BIG, _mod(b, 7450987) * 7580 + 7560584) * 17669, 7440893)
+    return (_mod((a * 7440893 + b) * 1343, _TWO32) + 0.5) / _TWO32
+
+
+class TrialBlock:
+    """A block of trials, for drawing many variables' uniforms fast (Monte Carlo's inner loop).
+
+    The same arithmetic as :func:`hdr_uniform`, operation for operation (so the same doubles),
+    with the trial terms computed once per block and the rest in place in scratch arrays.
+    """
+
+    def __init__(self, trials: np.ndarray) -> None:
+        t = np.asarray(trials, dtype=float)
+        self.size = t.size
+        self._ta, self._tb = t * 2499997, t * 2246527
+        self._q, self._b = np.empty_like(t), np.empty_like(t)
+
+    def _mod(self, x: np.ndarray, d: float) -> None:
+        q = self._q
+        np.divide(x, d, out=q)
+        np.floor(q, out=q)
+        q *= d
+        x -= q
+
+    def _big_mod(self, m: np.ndarray) -> None:
+        q = self._q
+        np.divide(_BIG, m, out=q)
+        np.floor(q, out=q)
+        q *= m
+        np.subtract(_BIG, q, out=m)
+
+    def uniforms(self, variable: int, entity: int, out: np.ndarray) -> np.ndarray:
+        """``hdr_uniform(trials, variable, entity)`` written into ``out``."""
+        a, b = out, self._b
+        np.add(self._ta, float(variable * 1800451 + entity * 2000371), out=a)
+        self._mod(a, 7450589)
+        a *= 4658
+        a += 7450581
+        self._big_mod(a)
+        a *= 383
+        self._mod(a, 99991)
+        np.add(self._tb, float(variable * 2399993 + entity * 2100869), out=b)
+        self._mod(b, 7450987)
+        b *= 7580
+        b += 7560584
+        self._big_mod(b)
+        b *= 17669
+        self._mod(b, 7440893)
+        a *= 7440893
+        a += b
+        a *= 1343
+        self._mod(a, _TWO32)
+        a += 0.5
+        a /= _TWO32
+        return a
+
+
+# ---- photocost/core/normal.py ----
+
+"""The standard normal distribution: its CDF, and its inverse for arrays.
+
+The inverse is Wichura's algorithm AS241 (PPND16, Applied Statistics 37(3), 1988), accurate to
+about 1e-16: the algorithm behind Python's ``statistics.NormalDist.inv_cdf`` (which the
+``formulas`` package uses for NORMSINV), LibreOffice's and Gnumeric's, so the Python Monte
+Carlo and the workbook's NORMSINV agree to the last digits. numpy has no erf and the core does
+not depend on scipy (it runs in the browser, in xlwings Lite).
+"""
+
+
+from statistics import NormalDist
+
+import numpy as np
+
+
+_STANDARD = NormalDist()
+
+# AS241's coefficients, highest power first (Horner's rule)
+_CENTRAL_NUM = (
+    2509.0809287301226727, 33430.575583588128105, 67265.770927008700853,
+    45921.953931549871457, 13731.693765509461125, 1971.5909503065514427,
+    133.14166789178437745, 3.387132872796366608,
+)  # fmt: skip
+_CENTRAL_DEN = (
+    5226.495278852854561, 28729.085735721942674, 39307.89580009271061,
+    21213.794301586595867, 5394.1960214247511077, 687.1870074920579083,
+    42.313330701600911252, 1.0,
+)  # fmt: skip
+_NEAR_NUM = (
+    7.7454501427834140764e-4, 0.0227238449892691845833, 0.24178072517745061177,
+    1.27045825245236838258, 3.64784832476320460504, 5.7694972214606914055,
+    4.6303378461565452959, 1.42343711074968357734,
+)  # fmt: skip
+_NEAR_DEN = (
+    1.05075007164441684324e-9, 5.475938084995344946e-4, 0.0151986665636164571966,
+    0.14810397642748007459, 0.68976733498510000455, 1.6763848301838038494,
+    2.05319162663775882187, 1.0,
+)  # fmt: skip
+_FAR_NUM = (
+    2.01033439929228813265e-7, 2.71155556874348757815e-5, 0.0012426609473880784386,
+    0.026532189526576123093, 0.29656057182850489123, 1.7848265399172913358,
+    5.4637849111641143699, 6.6579046435011037772,
+)  # fmt: skip
+_FAR_DEN = (
+    2.04426310338993978564e-15, 1.4215117583164458887e-7, 1.8463183175100546818e-5,
+    7.868691311456132591e-4, 0.0148753612908506148525, 0.13692988092273580531,
+    0.59983220655588793769, 1.0,
+)  # fmt: skip
+
+
+def _horner(coefficients: tuple[float, ...], r: np.ndarray, out: np.ndarray) -> np.ndarray:
+    out.fill(coefficients[0])
+    for c in coefficients[1:]:
+        out *= r
+        out += c
+    return out
+
+
+def cdf(x: float) -> float:
+    """P(Z ≤ x) for the standard normal Z (NORMSDIST)."""
+    return _STANDARD.cdf(x)
+
+
+def inv_cdf(p: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """The z with P(Z ≤ z) = p, element-wise for 0 < p < 1 (NORMSINV); NaN outside.
+
+    ``out`` (which may be ``p`` itself) receives the result. The central branch, which holds
+    85 % of the draws, runs over the whole array; the tails over their own elements only.
+    """
+    p = np.asarray(p, dtype=float)
+    q = p - 0.5
+    r = np.abs(q)
+    tail = np.flatnonzero(~(r <= 0.425))
+    pt, qt = p[tail], q[tail]
+    np.multiply(q, q, out=r)
+    np.subtract(0.180625, r, out=r)
+    z = _horner(_CENTRAL_NUM, r, np.empty_like(q) if out is None else out)
+    z *= q
+    z /= _horner(_CENTRAL_DEN, r, q)
+    if tail.size:
+        with np.errstate(divide="ignore", invalid="ignore"):  # p outside (0, 1): NaN
+            r = np.sqrt(-np.log(np.where(qt <= 0.0, pt, 1.0 - pt)))
+        x = np.full_like(r, np.nan)
+        r[~np.isfinite(r)] = np.nan  # p = 0 or 1: neither branch, z stays NaN
+        for part, shift, num, den in (
+            (r <= 5.0, 1.6, _NEAR_NUM, _NEAR_DEN),
+            (r > 5.0, 5.0, _FAR_NUM, _FAR_DEN),
+        ):
+            rs = r[part] - shift
+            x[part] = _horner(num, rs, np.empty_like(rs)) / _horner(den, rs, np.empty_like(rs))
+        z[tail] = np.where(qt < 0.0, -x, x)
+    return z
+
+
 # ---- photocost/core/montecarlo.py ----
 
 """Monte Carlo: the distribution of a model output when the inputs are independent normals.
@@ -811,13 +1006,18 @@ The linear sigma of :mod:`photocost.core.uncertainty` is exact only for a model 
 the inputs' spread; Monte Carlo shows what the non-linear model does with the same inputs, and
 the two are compared (a difference over 10 % is worth a warning).
 
-Samples that break a limit of validity the model's equations cannot survive (fewer than one
+Trial ``t`` draws input number ``k`` (its place in the catalogue, 1-37) from the uniform
+``hdr_uniform(t, k, seed)`` of :mod:`photocost.core.hdr`, through the inverse CDF of the input's
+normal truncated to its physical range (costs and counts ≥ 0, speeds > 0, fractions 0-1):
+
+    x = value + sigma · NORMSINV(lo + u · (hi − lo)),   lo, hi = NORMSDIST((bound − value) / sigma)
+
+The workbook's Risk sheet writes the same in formulas, so the same trials and seed give the same
+draws in Python, in the add-in and in Excel or LibreOffice.
+
+Trials that break a limit of validity the model's equations cannot survive (fewer than one
 monument fitting the 8-hour day, where [23] gives negative or runaway monumentation days) are
 counted and excluded from the statistics, with the rule that excluded them.
-
-Inputs whose physical range is bounded (costs and counts ≥ 0, speeds > 0, fractions 0–1) are
-drawn from the normal truncated to that range: a draw outside it is redrawn. The result counts
-the samples in which at least one input was redrawn.
 """
 
 
@@ -826,42 +1026,63 @@ import sys
 from collections.abc import Callable, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import nullcontext
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 
 
 PERCENTILES = (10, 50, 80, 90)
-#: Samples evaluated in one call; bounds memory, and fixes how a seed maps to samples.
-CHUNK = 125_000
-#: Redraw rounds before an input is declared impossible to sample within its range.
-MAX_REDRAWS = 200
-#: The relative difference of Monte Carlo and linear sigma above which the result warns.
+#: the seed when none is given: the workbook's Risk sheet starts with it too
+DEFAULT_SEED = 1
+#: the trials of the workbook's Risk sheet and of the bid's Monte Carlo contingency
+DEFAULT_TRIALS = 1_000
+#: trials evaluated in one block: large enough that two threads run numpy without waiting on the GIL
+CHUNK = 65_536
+#: a normal with less than this share inside the input's valid range cannot be sampled
+MIN_MASS = 1e-6
+#: the relative difference of Monte Carlo and linear sigma above which the result warns
 SIGMA_TOLERANCE = 0.10
 
 
 @dataclass(frozen=True)
 class MonteCarloResult:
-    """Summary of ``n`` samples of one output."""
+    """Summary of ``n`` trials of one output, and the outcomes kept (sorted)."""
 
     output: str
     n: int
-    seed: int | None
+    seed: int
     mean: float
     sd: float
     percentiles: Mapping[float, float]
-    truncated: Mapping[str, int]  # redrawn draws per input
-    samples_affected: int  # samples in which at least one input was redrawn
-    undefined: int  # samples where the output is undefined (NaN)
-    excluded: int = 0  # samples that broke a limit of validity, left out of the statistics
+    truncated: Mapping[str, float]  # share of each input's normal outside its valid range
+    undefined: int  # trials where the output is undefined (NaN)
+    excluded: int = 0  # trials that broke a limit of validity, left out of the statistics
     exclusion_rule: str = MONUMENT_DAY_RULE
+    outcomes: np.ndarray = field(default_factory=lambda: np.empty(0), repr=False, compare=False)
 
     def summary(self) -> dict[str, float]:
         """``mean``, ``sd`` and each percentile as ``p10``, ``p50``, ... (those asked for)."""
         out = {"mean": self.mean, "sd": self.sd}
         out.update({f"p{p:g}": v for p, v in self.percentiles.items()})
         return out
+
+    @property
+    def kept(self) -> int:
+        """The trials the statistics are over: neither undefined nor excluded."""
+        return int(self.outcomes.size)
+
+    def percentile(self, p: float) -> float:
+        """Percentile ``p`` (0-100) of the kept outcomes, interpolated as PERCENTILE does."""
+        if not 0 <= p <= 100:
+            raise ValueError(f"percentile {p:g}: a percentile must be between 0 and 100")
+        return float(np.percentile(self.outcomes, p)) if self.kept else float("nan")
+
+    def share_at_most(self, amount: float) -> float:
+        """The share of the kept outcomes at or below ``amount`` (a bid's real coverage)."""
+        if not self.kept:
+            return float("nan")
+        return int(np.searchsorted(self.outcomes, amount, side="right")) / self.kept
 
     def sigma_warning(self, linear_sigma: float) -> str | None:
         """A sentence when Monte Carlo and linear sigma differ by more than 10 %."""
@@ -878,54 +1099,60 @@ class MonteCarloResult:
         )
 
 
-def _bounds(symbol: str) -> tuple[float, bool, float | None]:
+def _range_mass(symbol: str, value: float, sigma: float) -> tuple[float, float]:
+    """``lo, hi``: the normal's CDF at the input's lower and upper bound (1 without one)."""
     spec = input_spec(symbol)
-    return spec.lower, spec.lower_open, spec.upper
+    lo = cdf((spec.lower - value) / sigma)
+    hi = 1.0 if spec.upper is None else cdf((spec.upper - value) / sigma)
+    if hi - lo < MIN_MASS:
+        raise SamplingError(symbol, value, sigma, spec.rule)
+    return lo, hi
 
 
-def _outside(draw: np.ndarray, lower: float, lower_open: bool, upper: float | None) -> np.ndarray:
-    bad = draw <= lower if lower_open else draw < lower
-    if upper is not None:
-        bad |= draw > upper
-    return bad
+def truncation(values: Mapping[str, float], sigmas: Mapping[str, float]) -> dict[str, float]:
+    """The share of each uncertain input's normal outside its valid range (those above 0)."""
+    cut = {}
+    for symbol, value in values.items():
+        if sigmas[symbol]:
+            lo, hi = _range_mass(symbol, value, sigmas[symbol])
+            if hi - lo < 1.0:
+                cut[symbol] = 1.0 - (hi - lo)
+    return cut
+
+
+def _check_stream(first: int, n: int, seed: int) -> None:
+    if not 0 <= seed <= MAX_SEED or int(seed) != seed:
+        raise ValueError(f"seed {seed}: a seed is a whole number from 0 to {MAX_SEED:,}")
+    if first < 1 or first + n - 1 > MAX_TRIAL:
+        raise ValueError(f"{n:,} trials: at most {MAX_TRIAL:,} (the generator's exact range)")
 
 
 def sample_inputs(
     values: Mapping[str, float],
     sigmas: Mapping[str, float],
-    n: int,
-    rng: np.random.Generator,
-) -> tuple[dict[str, float | np.ndarray], dict[str, int], np.ndarray]:
-    """Draw ``n`` samples: inputs with a sigma become arrays, the others stay scalars.
-
-    Returns the samples, the number of redrawn draws per input, and a boolean mask of the
-    samples in which something was redrawn.
-    """
+    trials: np.ndarray,
+    seed: int = DEFAULT_SEED,
+) -> dict[str, float | np.ndarray]:
+    """The inputs of these trial numbers: uncertain ones as arrays, the others as scalars."""
+    trials = np.asarray(trials)
+    if trials.size:
+        _check_stream(int(trials.min()), int(trials.max() - trials.min() + 1), seed)
+    block = TrialBlock(trials)
     samples: dict[str, float | np.ndarray] = {}
-    redrawn: dict[str, int] = {}
-    affected = np.zeros(n, dtype=bool)
-    for symbol, mean in values.items():
+    for symbol, value in values.items():
         sigma = sigmas[symbol]
         if sigma == 0:
-            samples[symbol] = mean
+            samples[symbol] = value
             continue
-        draw = mean + sigma * rng.standard_normal(n)
-        lower, lower_open, upper = _bounds(symbol)
-        bad = _outside(draw, lower, lower_open, upper)
-        count = int(bad.sum())
-        if count:
-            affected |= bad
-            for _ in range(MAX_REDRAWS):
-                idx = np.flatnonzero(bad)
-                if idx.size == 0:
-                    break
-                draw[idx] = mean + sigma * rng.standard_normal(idx.size)
-                bad[idx] = _outside(draw[idx], lower, lower_open, upper)
-            else:
-                raise SamplingError(symbol, mean, sigma, input_spec(symbol).rule)
-        redrawn[symbol] = count
+        lo, hi = _range_mass(symbol, value, sigma)
+        draw = block.uniforms(INPUT_SYMBOLS.index(symbol) + 1, seed, np.empty(block.size))
+        draw *= hi - lo
+        draw += lo
+        inv_cdf(draw, out=draw)
+        draw *= sigma
+        draw += value
         samples[symbol] = draw
-    return samples, redrawn, affected
+    return samples
 
 
 def monte_carlo(
@@ -937,7 +1164,8 @@ def monte_carlo(
     progress: Callable[[int], None] | None = None,
     percentiles: tuple[float, ...] = PERCENTILES,
 ) -> MonteCarloResult:
-    """Sample the inputs ``n`` times and summarise ``output``; ``progress(k)`` after each chunk.
+    """Trials 1 to ``n`` with ``seed`` (:data:`DEFAULT_SEED` if ``None``), summarised for
+    ``output``; ``progress(k)`` after each block of trials.
 
     ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default.
     """
@@ -946,42 +1174,34 @@ def monte_carlo(
     bad = [p for p in percentiles if not 0 < p < 100]
     if bad:
         raise ValueError(f"percentile {bad[0]:g}: a percentile must be between 0 and 100")
+    seed = DEFAULT_SEED if seed is None else seed
+    _check_stream(1, n, seed)
+    cut = truncation(values, sigmas)  # refuses an input it cannot sample, before any work
     results = np.empty(n)
     broken = np.zeros(n, dtype=bool)
-    redrawn: dict[str, int] = {}
-    affected = 0
     starts = range(0, n, CHUNK)
-    # one generator per chunk, spawned from the seed: the samples do not depend on how many
-    # threads run the chunks or in which order they finish
-    streams = np.random.SeedSequence(seed).spawn(len(starts))
 
-    def run_chunk(k: int) -> tuple[int, int, dict[str, int], int]:
-        start = starts[k]
+    def run_chunk(start: int) -> int:
         size = min(CHUNK, n - start)
-        rng = np.random.Generator(np.random.PCG64DXSM(streams[k]))
-        samples, chunk_redrawn, chunk_affected = sample_inputs(values, sigmas, size, rng)
+        samples = sample_inputs(values, sigmas, np.arange(start + 1, start + size + 1), seed)
         results[start : start + size] = np.broadcast_to(evaluate(samples)[output], (size,))
         broken[start : start + size] = np.broadcast_to(monument_day_broken(samples), (size,))
-        return start, size, chunk_redrawn, int(chunk_affected.sum())
+        return size
 
-    # numpy releases the GIL while it draws and computes, so chunks run in parallel on threads;
-    # in the browser (Pyodide, xlwings Lite) there are no threads
+    # numpy releases the GIL while it computes, so blocks run in parallel on threads (the
+    # draws depend on the trial numbers alone, not on the order blocks finish); in the browser
+    # (Pyodide, xlwings Lite) there are no threads
     workers = 1 if sys.platform == "emscripten" else min(len(starts), os.cpu_count() or 1)
     with ThreadPoolExecutor(max_workers=workers) if workers > 1 else nullcontext() as pool:
-        mapped = (pool.map if pool is not None else map)(run_chunk, range(len(starts)))
-        for _, size, chunk_redrawn, chunk_affected in mapped:
-            for symbol, count in chunk_redrawn.items():
-                redrawn[symbol] = redrawn.get(symbol, 0) + count
-            affected += chunk_affected
+        for size in (pool.map if pool is not None else map)(run_chunk, starts):
             if progress is not None:
                 progress(size)
     undefined = np.isnan(results)
-    defined = results[~undefined & ~broken]
-    if defined.size >= 2:
-        mean, sd = float(defined.mean()), float(defined.std(ddof=1))
+    kept = np.sort(results[~undefined & ~broken])
+    if kept.size >= 2:
+        mean, sd = float(kept.mean()), float(kept.std(ddof=1))
         pct = {
-            p: float(v)
-            for p, v in zip(percentiles, np.percentile(defined, percentiles), strict=True)
+            p: float(v) for p, v in zip(percentiles, np.percentile(kept, percentiles), strict=True)
         }
     else:
         mean = sd = float("nan")
@@ -993,10 +1213,10 @@ def monte_carlo(
         mean=mean,
         sd=sd,
         percentiles=pct,
-        truncated={k: v for k, v in redrawn.items() if v},
-        samples_affected=affected,
+        truncated=cut,
         undefined=int(undefined.sum()),
         excluded=int((broken & ~undefined).sum()),
+        outcomes=kept,
     )
 
 
@@ -1031,7 +1251,7 @@ except ImportError:  # pragma: no cover - the functions work as plain Python wit
 
 
 ERROR_PREFIX = "#PHOTOCOST: "
-MAX_SAMPLES = 10_000_000
+MAX_SAMPLES = MAX_TRIAL
 _ALIASES = {spec.excel_name.upper(): spec.symbol for spec in INPUTS}
 _ALIASES.update({spec.symbol.upper(): spec.symbol for spec in INPUTS})
 _OUTPUT_ALIASES = {spec.excel_name.upper(): spec.symbol for spec in OUTPUTS}
@@ -1165,13 +1385,16 @@ def photocost_montecarlo(
     sigmas: Any,
     statistic: Any = "P80",
     samples: Any = 10_000,
-    seed: Any = 1,
+    seed: Any = DEFAULT_SEED,
     output: Any = "TPCOST",
 ) -> float | str:
-    """A Monte Carlo statistic of ``output``: ``mean``, ``sd`` or a percentile ``P1``..``P99``."""
+    """A Monte Carlo statistic of ``output``: ``mean``, ``sd`` or a percentile ``P1``..``P99``.
+
+    The trials are the Risk sheet's: the same ``samples`` and ``seed`` give the same numbers.
+    """
     x, s = _inputs(symbols, values, sigmas)
     n = _whole(samples, "samples", 2, MAX_SAMPLES)
-    chosen_seed = None if seed is None else _whole(seed, "seed", 0, 2**63 - 1)
+    chosen_seed = None if seed is None else _whole(seed, "seed", 0, MAX_SEED)
     wanted = str(statistic).strip().lower()
     percentile = None
     if wanted not in ("mean", "sd"):

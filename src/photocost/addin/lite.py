@@ -25,6 +25,8 @@ LITE_MODULES = (
     "core/model",
     "core/uncertainty",
     "core/limits",
+    "core/hdr",
+    "core/normal",
     "core/montecarlo",
     "addin/udfs",
 )

@@ -19,9 +19,10 @@ from typing import Any
 
 from ..core.catalogue import INPUTS, OUTPUTS
 from ..core.errors import ArgumentError, InputError, PhotocostError
+from ..core.hdr import MAX_SEED, MAX_TRIAL
 from ..core.limits import limit_warnings
 from ..core.model import evaluate
-from ..core.montecarlo import monte_carlo
+from ..core.montecarlo import DEFAULT_SEED, monte_carlo
 from ..core.uncertainty import DEFAULT_DELTA, model_error_budget
 from ..core.validation import checked_inputs
 
@@ -43,7 +44,7 @@ __all__ = [
 ]
 
 ERROR_PREFIX = "#PHOTOCOST: "
-MAX_SAMPLES = 10_000_000
+MAX_SAMPLES = MAX_TRIAL
 _ALIASES = {spec.excel_name.upper(): spec.symbol for spec in INPUTS}
 _ALIASES.update({spec.symbol.upper(): spec.symbol for spec in INPUTS})
 _OUTPUT_ALIASES = {spec.excel_name.upper(): spec.symbol for spec in OUTPUTS}
@@ -177,13 +178,16 @@ def photocost_montecarlo(
     sigmas: Any,
     statistic: Any = "P80",
     samples: Any = 10_000,
-    seed: Any = 1,
+    seed: Any = DEFAULT_SEED,
     output: Any = "TPCOST",
 ) -> float | str:
-    """A Monte Carlo statistic of ``output``: ``mean``, ``sd`` or a percentile ``P1``..``P99``."""
+    """A Monte Carlo statistic of ``output``: ``mean``, ``sd`` or a percentile ``P1``..``P99``.
+
+    The trials are the Risk sheet's: the same ``samples`` and ``seed`` give the same numbers.
+    """
     x, s = _inputs(symbols, values, sigmas)
     n = _whole(samples, "samples", 2, MAX_SAMPLES)
-    chosen_seed = None if seed is None else _whole(seed, "seed", 0, 2**63 - 1)
+    chosen_seed = None if seed is None else _whole(seed, "seed", 0, MAX_SEED)
     wanted = str(statistic).strip().lower()
     percentile = None
     if wanted not in ("mean", "sd"):

@@ -4,13 +4,18 @@ The linear sigma of :mod:`photocost.core.uncertainty` is exact only for a model 
 the inputs' spread; Monte Carlo shows what the non-linear model does with the same inputs, and
 the two are compared (a difference over 10 % is worth a warning).
 
-Samples that break a limit of validity the model's equations cannot survive (fewer than one
+Trial ``t`` draws input number ``k`` (its place in the catalogue, 1-37) from the uniform
+``hdr_uniform(t, k, seed)`` of :mod:`photocost.core.hdr`, through the inverse CDF of the input's
+normal truncated to its physical range (costs and counts ≥ 0, speeds > 0, fractions 0-1):
+
+    x = value + sigma · NORMSINV(lo + u · (hi − lo)),   lo, hi = NORMSDIST((bound − value) / sigma)
+
+The workbook's Risk sheet writes the same in formulas, so the same trials and seed give the same
+draws in Python, in the add-in and in Excel or LibreOffice.
+
+Trials that break a limit of validity the model's equations cannot survive (fewer than one
 monument fitting the 8-hour day, where [23] gives negative or runaway monumentation days) are
 counted and excluded from the statistics, with the rule that excluded them.
-
-Inputs whose physical range is bounded (costs and counts ≥ 0, speeds > 0, fractions 0–1) are
-drawn from the normal truncated to that range: a draw outside it is redrawn. The result counts
-the samples in which at least one input was redrawn.
 """
 
 from __future__ import annotations
@@ -20,47 +25,78 @@ import sys
 from collections.abc import Callable, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import nullcontext
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from .catalogue import input_spec
+from .catalogue import INPUT_SYMBOLS, input_spec
 from .errors import SamplingError
+from .hdr import MAX_SEED, MAX_TRIAL, TrialBlock
 from .limits import MONUMENT_DAY_RULE, monument_day_broken
 from .model import evaluate
+from .normal import cdf, inv_cdf
 
-__all__ = ["PERCENTILES", "MonteCarloResult", "monte_carlo", "sample_inputs"]
+__all__ = [
+    "DEFAULT_SEED",
+    "DEFAULT_TRIALS",
+    "PERCENTILES",
+    "MonteCarloResult",
+    "monte_carlo",
+    "sample_inputs",
+    "truncation",
+]
 
 PERCENTILES = (10, 50, 80, 90)
-#: Samples evaluated in one call; bounds memory, and fixes how a seed maps to samples.
-CHUNK = 125_000
-#: Redraw rounds before an input is declared impossible to sample within its range.
-MAX_REDRAWS = 200
-#: The relative difference of Monte Carlo and linear sigma above which the result warns.
+#: the seed when none is given: the workbook's Risk sheet starts with it too
+DEFAULT_SEED = 1
+#: the trials of the workbook's Risk sheet and of the bid's Monte Carlo contingency
+DEFAULT_TRIALS = 1_000
+#: trials evaluated in one block: large enough that two threads run numpy without waiting on the GIL
+CHUNK = 65_536
+#: a normal with less than this share inside the input's valid range cannot be sampled
+MIN_MASS = 1e-6
+#: the relative difference of Monte Carlo and linear sigma above which the result warns
 SIGMA_TOLERANCE = 0.10
 
 
 @dataclass(frozen=True)
 class MonteCarloResult:
-    """Summary of ``n`` samples of one output."""
+    """Summary of ``n`` trials of one output, and the outcomes kept (sorted)."""
 
     output: str
     n: int
-    seed: int | None
+    seed: int
     mean: float
     sd: float
     percentiles: Mapping[float, float]
-    truncated: Mapping[str, int]  # redrawn draws per input
-    samples_affected: int  # samples in which at least one input was redrawn
-    undefined: int  # samples where the output is undefined (NaN)
-    excluded: int = 0  # samples that broke a limit of validity, left out of the statistics
+    truncated: Mapping[str, float]  # share of each input's normal outside its valid range
+    undefined: int  # trials where the output is undefined (NaN)
+    excluded: int = 0  # trials that broke a limit of validity, left out of the statistics
     exclusion_rule: str = MONUMENT_DAY_RULE
+    outcomes: np.ndarray = field(default_factory=lambda: np.empty(0), repr=False, compare=False)
 
     def summary(self) -> dict[str, float]:
         """``mean``, ``sd`` and each percentile as ``p10``, ``p50``, ... (those asked for)."""
         out = {"mean": self.mean, "sd": self.sd}
         out.update({f"p{p:g}": v for p, v in self.percentiles.items()})
         return out
+
+    @property
+    def kept(self) -> int:
+        """The trials the statistics are over: neither undefined nor excluded."""
+        return int(self.outcomes.size)
+
+    def percentile(self, p: float) -> float:
+        """Percentile ``p`` (0-100) of the kept outcomes, interpolated as PERCENTILE does."""
+        if not 0 <= p <= 100:
+            raise ValueError(f"percentile {p:g}: a percentile must be between 0 and 100")
+        return float(np.percentile(self.outcomes, p)) if self.kept else float("nan")
+
+    def share_at_most(self, amount: float) -> float:
+        """The share of the kept outcomes at or below ``amount`` (a bid's real coverage)."""
+        if not self.kept:
+            return float("nan")
+        return int(np.searchsorted(self.outcomes, amount, side="right")) / self.kept
 
     def sigma_warning(self, linear_sigma: float) -> str | None:
         """A sentence when Monte Carlo and linear sigma differ by more than 10 %."""
@@ -77,54 +113,60 @@ class MonteCarloResult:
         )
 
 
-def _bounds(symbol: str) -> tuple[float, bool, float | None]:
+def _range_mass(symbol: str, value: float, sigma: float) -> tuple[float, float]:
+    """``lo, hi``: the normal's CDF at the input's lower and upper bound (1 without one)."""
     spec = input_spec(symbol)
-    return spec.lower, spec.lower_open, spec.upper
+    lo = cdf((spec.lower - value) / sigma)
+    hi = 1.0 if spec.upper is None else cdf((spec.upper - value) / sigma)
+    if hi - lo < MIN_MASS:
+        raise SamplingError(symbol, value, sigma, spec.rule)
+    return lo, hi
 
 
-def _outside(draw: np.ndarray, lower: float, lower_open: bool, upper: float | None) -> np.ndarray:
-    bad = draw <= lower if lower_open else draw < lower
-    if upper is not None:
-        bad |= draw > upper
-    return bad
+def truncation(values: Mapping[str, float], sigmas: Mapping[str, float]) -> dict[str, float]:
+    """The share of each uncertain input's normal outside its valid range (those above 0)."""
+    cut = {}
+    for symbol, value in values.items():
+        if sigmas[symbol]:
+            lo, hi = _range_mass(symbol, value, sigmas[symbol])
+            if hi - lo < 1.0:
+                cut[symbol] = 1.0 - (hi - lo)
+    return cut
+
+
+def _check_stream(first: int, n: int, seed: int) -> None:
+    if not 0 <= seed <= MAX_SEED or int(seed) != seed:
+        raise ValueError(f"seed {seed}: a seed is a whole number from 0 to {MAX_SEED:,}")
+    if first < 1 or first + n - 1 > MAX_TRIAL:
+        raise ValueError(f"{n:,} trials: at most {MAX_TRIAL:,} (the generator's exact range)")
 
 
 def sample_inputs(
     values: Mapping[str, float],
     sigmas: Mapping[str, float],
-    n: int,
-    rng: np.random.Generator,
-) -> tuple[dict[str, float | np.ndarray], dict[str, int], np.ndarray]:
-    """Draw ``n`` samples: inputs with a sigma become arrays, the others stay scalars.
-
-    Returns the samples, the number of redrawn draws per input, and a boolean mask of the
-    samples in which something was redrawn.
-    """
+    trials: np.ndarray,
+    seed: int = DEFAULT_SEED,
+) -> dict[str, float | np.ndarray]:
+    """The inputs of these trial numbers: uncertain ones as arrays, the others as scalars."""
+    trials = np.asarray(trials)
+    if trials.size:
+        _check_stream(int(trials.min()), int(trials.max() - trials.min() + 1), seed)
+    block = TrialBlock(trials)
     samples: dict[str, float | np.ndarray] = {}
-    redrawn: dict[str, int] = {}
-    affected = np.zeros(n, dtype=bool)
-    for symbol, mean in values.items():
+    for symbol, value in values.items():
         sigma = sigmas[symbol]
         if sigma == 0:
-            samples[symbol] = mean
+            samples[symbol] = value
             continue
-        draw = mean + sigma * rng.standard_normal(n)
-        lower, lower_open, upper = _bounds(symbol)
-        bad = _outside(draw, lower, lower_open, upper)
-        count = int(bad.sum())
-        if count:
-            affected |= bad
-            for _ in range(MAX_REDRAWS):
-                idx = np.flatnonzero(bad)
-                if idx.size == 0:
-                    break
-                draw[idx] = mean + sigma * rng.standard_normal(idx.size)
-                bad[idx] = _outside(draw[idx], lower, lower_open, upper)
-            else:
-                raise SamplingError(symbol, mean, sigma, input_spec(symbol).rule)
-        redrawn[symbol] = count
+        lo, hi = _range_mass(symbol, value, sigma)
+        draw = block.uniforms(INPUT_SYMBOLS.index(symbol) + 1, seed, np.empty(block.size))
+        draw *= hi - lo
+        draw += lo
+        inv_cdf(draw, out=draw)
+        draw *= sigma
+        draw += value
         samples[symbol] = draw
-    return samples, redrawn, affected
+    return samples
 
 
 def monte_carlo(
@@ -136,7 +178,8 @@ def monte_carlo(
     progress: Callable[[int], None] | None = None,
     percentiles: tuple[float, ...] = PERCENTILES,
 ) -> MonteCarloResult:
-    """Sample the inputs ``n`` times and summarise ``output``; ``progress(k)`` after each chunk.
+    """Trials 1 to ``n`` with ``seed`` (:data:`DEFAULT_SEED` if ``None``), summarised for
+    ``output``; ``progress(k)`` after each block of trials.
 
     ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default.
     """
@@ -145,42 +188,34 @@ def monte_carlo(
     bad = [p for p in percentiles if not 0 < p < 100]
     if bad:
         raise ValueError(f"percentile {bad[0]:g}: a percentile must be between 0 and 100")
+    seed = DEFAULT_SEED if seed is None else seed
+    _check_stream(1, n, seed)
+    cut = truncation(values, sigmas)  # refuses an input it cannot sample, before any work
     results = np.empty(n)
     broken = np.zeros(n, dtype=bool)
-    redrawn: dict[str, int] = {}
-    affected = 0
     starts = range(0, n, CHUNK)
-    # one generator per chunk, spawned from the seed: the samples do not depend on how many
-    # threads run the chunks or in which order they finish
-    streams = np.random.SeedSequence(seed).spawn(len(starts))
 
-    def run_chunk(k: int) -> tuple[int, int, dict[str, int], int]:
-        start = starts[k]
+    def run_chunk(start: int) -> int:
         size = min(CHUNK, n - start)
-        rng = np.random.Generator(np.random.PCG64DXSM(streams[k]))
-        samples, chunk_redrawn, chunk_affected = sample_inputs(values, sigmas, size, rng)
+        samples = sample_inputs(values, sigmas, np.arange(start + 1, start + size + 1), seed)
         results[start : start + size] = np.broadcast_to(evaluate(samples)[output], (size,))
         broken[start : start + size] = np.broadcast_to(monument_day_broken(samples), (size,))
-        return start, size, chunk_redrawn, int(chunk_affected.sum())
+        return size
 
-    # numpy releases the GIL while it draws and computes, so chunks run in parallel on threads;
-    # in the browser (Pyodide, xlwings Lite) there are no threads
+    # numpy releases the GIL while it computes, so blocks run in parallel on threads (the
+    # draws depend on the trial numbers alone, not on the order blocks finish); in the browser
+    # (Pyodide, xlwings Lite) there are no threads
     workers = 1 if sys.platform == "emscripten" else min(len(starts), os.cpu_count() or 1)
     with ThreadPoolExecutor(max_workers=workers) if workers > 1 else nullcontext() as pool:
-        mapped = (pool.map if pool is not None else map)(run_chunk, range(len(starts)))
-        for _, size, chunk_redrawn, chunk_affected in mapped:
-            for symbol, count in chunk_redrawn.items():
-                redrawn[symbol] = redrawn.get(symbol, 0) + count
-            affected += chunk_affected
+        for size in (pool.map if pool is not None else map)(run_chunk, starts):
             if progress is not None:
                 progress(size)
     undefined = np.isnan(results)
-    defined = results[~undefined & ~broken]
-    if defined.size >= 2:
-        mean, sd = float(defined.mean()), float(defined.std(ddof=1))
+    kept = np.sort(results[~undefined & ~broken])
+    if kept.size >= 2:
+        mean, sd = float(kept.mean()), float(kept.std(ddof=1))
         pct = {
-            p: float(v)
-            for p, v in zip(percentiles, np.percentile(defined, percentiles), strict=True)
+            p: float(v) for p, v in zip(percentiles, np.percentile(kept, percentiles), strict=True)
         }
     else:
         mean = sd = float("nan")
@@ -192,8 +227,8 @@ def monte_carlo(
         mean=mean,
         sd=sd,
         percentiles=pct,
-        truncated={k: v for k, v in redrawn.items() if v},
-        samples_affected=affected,
+        truncated=cut,
         undefined=int(undefined.sum()),
         excluded=int((broken & ~undefined).sum()),
+        outcomes=kept,
     )

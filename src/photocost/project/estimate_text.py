@@ -11,6 +11,8 @@ __all__ = ["estimate_text"]
 
 _TASK_WIDTH = 38
 _COLUMN = 15
+#: a truncation is reported when it cuts off at least this share of an input's normal
+TRUNCATION_SHOWN = 1e-4
 
 
 def _row(label: str, cells: list[str]) -> str:
@@ -63,19 +65,18 @@ def estimate_text(est: Estimate) -> str:
         summary = mc.summary()
         lines += [
             "",
-            f"Monte Carlo, {mc.n:,} samples" + (f", seed {mc.seed}" if mc.seed is not None else ""),
+            f"Monte Carlo, {mc.n:,} samples, seed {mc.seed}",
             f"  mean {money(summary['mean'])}, sd {money(summary['sd'])}; "
             + ", ".join(f"P{p:g} {money(v)}" for p, v in mc.percentiles.items()),
         ]
-        if mc.samples_affected:
-            which = ", ".join(f"{k} {v:,}" for k, v in sorted(mc.truncated.items()))
-            share = percent(100 * mc.samples_affected / mc.n, 2)
+        visible = {k: v for k, v in sorted(mc.truncated.items()) if v >= TRUNCATION_SHOWN}
+        if visible:
+            which = ", ".join(f"{k} {percent(100 * v, 2)}" for k, v in visible.items())
             lines.append(
-                f"  {mc.samples_affected:,} samples ({share}) had an input redrawn into its "
-                f"valid range ({which})"
+                f"  drawn from normals truncated to their valid range; the share cut off: {which}"
             )
         else:
-            lines.append("  no sample needed an input redrawn into its valid range")
+            lines.append("  every input's normal lies inside its valid range (to 0.01 %)")
         if mc.excluded:
             share = percent(100 * mc.excluded / mc.n, 2)
             lines.append(
