@@ -16,7 +16,15 @@ import pytest
 from photocost.core.catalogue import INPUT_SYMBOLS, INPUTS
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import InputValue, Project, Scenario
-from photocost.verify.compare import RESULT_REFS, RTOL, Expected, differences, reference_cells
+from photocost.verify.compare import (
+    RESULT_REFS,
+    RISK_RESULT_REFS,
+    RTOL,
+    Expected,
+    differences,
+    reference_cells,
+    risk_cells,
+)
 from photocost.workbook import layout as L
 
 VALUE_REFS, SIGMA_REFS = L.VALUE_REFS, L.SIGMA_REFS
@@ -27,7 +35,7 @@ OUTPUT_REFS, SHARE_REFS, SIGMA_REF, FLAG_REFS = (
     L.SIGMA_CELL,
     L.FLAG_REFS,
 )
-__all__ = ["RESULT_REFS", "expected", "mismatches"]
+__all__ = ["RESULT_REFS", "RISK_RESULT_REFS", "expected", "expected_risk", "mismatches"]
 
 
 def input_vector(values: dict[str, float], sigmas: dict[str, float]) -> list[float]:
@@ -39,6 +47,19 @@ def expected(values: dict[str, float], sigmas: dict[str, float]) -> dict[tuple, 
     """What the reference says every compared cell must hold (value None for a blank cell)."""
     inputs = {s: InputValue(values[s], sigmas[s]) for s in INPUT_SYMBOLS}
     return reference_cells(run_estimate(Scenario(Project(), inputs)))
+
+
+def expected_risk(
+    values: dict[str, float],
+    sigmas: dict[str, float],
+    trials: int = 1_000,
+    seed: int = 1,
+    chosen: float = 95.0,
+) -> dict[tuple, Expected]:
+    """What the reference says the Risk sheet and the bid must hold on these trials."""
+    inputs = {s: InputValue(values[s], sigmas[s]) for s in INPUT_SYMBOLS}
+    est = run_estimate(Scenario(Project(), inputs), mc_samples=trials, seed=seed)
+    return risk_cells(est, chosen)
 
 
 def mismatches(actual: dict, want: dict[tuple, Expected], label: str = "") -> list[str]:

@@ -13,7 +13,7 @@ import openpyxl
 import pytest
 from click.testing import CliRunner
 
-from photocost.bid.lines import bid_lines
+from photocost.bid.lines import bid_lines, coverage
 from photocost.cli import cli
 from photocost.core.catalogue import TASKS
 from photocost.core.errors import InputError
@@ -43,6 +43,19 @@ def expected_total(scenario, z: float, overhead: float, profit: float) -> float:
     return (est.total + z * est.sigma) * (1 + overhead) * (1 + profit)
 
 
+def trials_percentile(scenario, p: float) -> float:
+    """Percentile p of the reference's 1,000 trials, interpolated by hand as PERCENTILE does."""
+    outcomes = sorted(run_estimate(scenario, mc_samples=1_000).monte_carlo.outcomes)
+    rank = p / 100 * (len(outcomes) - 1)
+    k = int(rank)
+    return outcomes[k] + (rank - k) * (outcomes[k + 1] - outcomes[k])
+
+
+def expected_mc_total(scenario, p: float, overhead: float, profit: float) -> float:
+    """The Monte Carlo bid by hand: TPCOST + (P − TPCOST) is the trials' percentile P."""
+    return trials_percentile(scenario, p) * (1 + overhead) * (1 + profit)
+
+
 @pytest.fixture
 def custom(tmp_path):
     text = with_bid(
@@ -54,13 +67,36 @@ def custom(tmp_path):
     return path
 
 
-def test_default_terms_are_p80_15_and_10_percent(ada):
-    lines = bid_lines(run_estimate(ada), ada.bid)
-    z80 = NormalDist().inv_cdf(0.80)  # 0.8416
+def test_default_terms_are_monte_carlo_p80_15_and_10_percent(ada):
+    est = run_estimate(ada, mc_samples=1_000)
+    lines = bid_lines(est, ada.bid)
     assert sum(line.amount for line in lines) == pytest.approx(
-        expected_total(ada, z80, 0.15, 0.10), rel=1e-12
+        expected_mc_total(ada, 80, 0.15, 0.10), rel=1e-12
     )
     assert [line.code for line in lines][-3:] == ["contingency", "overhead", "profit"]
+    assert "Monte Carlo P80 of 1,000 trials" in lines[-3].description
+    # the contingency covers 80 % of the trials: 800 of 1,000 lie at or below P80
+    assert coverage(est, ada.bid) == pytest.approx(0.80, abs=0.001)
+
+
+def test_a_monte_carlo_bid_needs_the_trials(ada):
+    with pytest.raises(ValueError, match="Monte Carlo"):
+        bid_lines(run_estimate(ada), ada.bid)
+
+
+def test_the_normal_p80_covers_less_than_it_claims(ada):
+    # Ada County's cost has a long right tail: the normal P80 covers about 74 % of the trials
+    terms = parse_scenario(with_bid('contingency = "P80 normal"\n')).bid
+    est = run_estimate(ada, mc_samples=1_000)
+    lines = bid_lines(est, terms)
+    assert sum(line.amount for line in lines) == pytest.approx(
+        expected_total(ada, NormalDist().inv_cdf(0.8), 0.15, 0.10), rel=1e-12
+    )
+    share = coverage(est, terms)
+    outcomes = est.monte_carlo.outcomes
+    by_hand = sum(o <= est.total + NormalDist().inv_cdf(0.8) * est.sigma for o in outcomes)
+    assert share == by_hand / len(outcomes)
+    assert 0.70 < share < 0.78
 
 
 def test_bid_terms_from_the_scenario(custom):
@@ -98,9 +134,7 @@ def test_bad_bid_terms_are_refused(table, words):
 def test_bid_total_recomputed_with_formulas(engines, request, name):
     scenario = request.getfixturevalue(name)
     total = engines(name).evaluate_as_saved([TOTAL_REF])[TOTAL_REF]
-    assert total == pytest.approx(
-        expected_total(scenario, NormalDist().inv_cdf(0.8), 0.15, 0.10), rel=1e-9
-    )
+    assert total == pytest.approx(expected_mc_total(scenario, 80, 0.15, 0.10), rel=1e-9)
 
 
 @pytest.mark.libreoffice
@@ -116,8 +150,14 @@ def test_bid_total_recomputed_with_libreoffice_after_edits(tmp_path, built, ada)
     ws[f"C{OVERHEAD_ROW}"], ws[f"C{PROFIT_ROW}"] = 0.12, 0.05
     wb.save(path)
     (out,) = libreoffice_recalculate([path], tmp_path / "out")
-    total = read_values(out, [TOTAL_REF])[TOTAL_REF]
-    assert total == pytest.approx(expected_total(ada, 2.0, 0.12, 0.05), rel=1e-9)
+    cover_ref = (L.BID, f"{L.SETTING_COL}{L.CONTINGENCY_ROW}")
+    got = read_values(out, [TOTAL_REF, cover_ref])
+    assert got[TOTAL_REF] == pytest.approx(expected_total(ada, 2.0, 0.12, 0.05), rel=1e-9)
+    # the sheet says what share of the 1,000 trials two sigmas really cover
+    est = run_estimate(ada, mc_samples=1_000)
+    outcomes = est.monte_carlo.outcomes
+    by_hand = sum(o <= est.total + 2.0 * est.sigma for o in outcomes) / len(outcomes)
+    assert got[cover_ref] == by_hand
 
 
 def test_csv_line_items_sum_to_the_bid(tmp_path, custom):
@@ -178,9 +218,9 @@ def test_pdf_is_one_page_with_the_project_tasks_and_total(tmp_path, ada):
     assert "Ada County, Idaho (NOS, 1978)" in text
     for task in TASKS:
         assert task in text, task
-    total = expected_total(ada, NormalDist().inv_cdf(0.8), 0.15, 0.10)
-    assert money(total) in text  # e.g. $179,307
-    assert "80 % of outcomes" in text
+    total = expected_mc_total(ada, 80, 0.15, 0.10)
+    assert money(total) in text  # e.g. $183,815
+    assert "80.0 % of 1,000 simulated outcomes" in text
 
 
 def test_print_setup(built):

@@ -19,8 +19,10 @@ from .conftest import random_inputs
 from .harness import (
     OUTPUT_REFS,
     RESULT_REFS,
+    RISK_RESULT_REFS,
     error_cells,
     expected,
+    expected_risk,
     mismatches,
     require_libreoffice,
     write_inputs,
@@ -124,3 +126,19 @@ def test_libreoffice_keeps_every_formula_and_name(recalculated, built):
         k for k in set(ours_cells) | set(theirs_cells) if ours_cells.get(k) != theirs_cells.get(k)
     }
     assert diff == set()
+
+
+@pytest.mark.parametrize("name", ["ada", "brown"])
+def test_calibration_risk_sheets(recalculated, name):
+    path, (values, sigmas) = recalculated[name]
+    actual = read_values(path, RISK_RESULT_REFS)
+    assert mismatches(actual, expected_risk(values, sigmas), name) == []
+
+
+def test_random_edited_risk_sheets(recalculated):
+    problems = []
+    for name, (path, (values, sigmas)) in recalculated.items():
+        if name.startswith("random"):
+            actual = read_values(path, RISK_RESULT_REFS)
+            problems += mismatches(actual, expected_risk(values, sigmas), name)
+    assert problems == []

@@ -19,6 +19,14 @@ CLASSIC = {
     "SQRT",
     "IF",
     "SUM",
+    "MOD",
+    "AVERAGE",
+    "STDEV",
+    "PERCENTILE",
+    "COUNT",
+    "COUNTIF",
+    "NORMINV",
+    "TEXT",
     "SUMPRODUCT",
     "INDEX",
     "MATCH",
@@ -87,9 +95,9 @@ def test_validator_accepts_valid_names(name):
 
 def test_every_defined_name_is_valid_in_excel(wb):
     names = list(wb.defined_names)
-    # the inputs' values and sigmas, the outputs, delta, sigma, warnings, the bid total, and
-    # the flight plan's seven inputs
-    assert len(names) == 2 * len(INPUTS) + len(OUTPUTS) + 4 + 7
+    # the inputs' values and sigmas, the outputs, delta, sigma, warnings, the bid total, the
+    # flight plan's seven inputs, the Risk sheet's seed and the trials' kept costs
+    assert len(names) == 2 * len(INPUTS) + len(OUTPUTS) + 4 + 7 + 2
     assert [n for n in names if not is_valid_name(n)] == []
     assert len({n.upper() for n in names}) == len(names)  # Excel names ignore case
 

@@ -15,6 +15,8 @@ from ._version import __version__
 from .addin.lite import lite_module
 from .bid.export import write_bid
 from .core.errors import PhotocostError
+from .core.hdr import MAX_SEED, MAX_TRIAL
+from .core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
 from .core.uncertainty import DEFAULT_DELTA
 from .gps.camera import METHODS, camera_positions, read_exposures, read_trajectory
 from .gps.flightplan import antenna_separation, control_plan, crossfield_geometry, flight_plan
@@ -31,6 +33,7 @@ from .verify.report import junit_xml, report_text, summary_table
 from .verify.verifier import ENGINES, Verifier
 from .workbook.build import DEFAULT_WORKBOOK, build_camera_workbook, write_workbook
 from .workbook.fingerprint import same_workbook
+from .workbook.layout import MAX_TRIALS, MIN_TRIALS
 
 __all__ = ["main"]
 
@@ -91,9 +94,16 @@ def cli() -> None:
 @cli.command()
 @click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of a report.")
-@click.option("--mc", "mc_samples", type=click.IntRange(min=2), help="Add N Monte Carlo samples.")
 @click.option(
-    "--seed", type=click.IntRange(min=0), help="Seed for Monte Carlo (reproducible samples)."
+    "--mc",
+    "mc_samples",
+    type=click.IntRange(min=2, max=MAX_TRIAL),
+    help="Add N Monte Carlo trials (the Risk sheet's first N trials, for the same seed).",
+)
+@click.option(
+    "--seed",
+    type=click.IntRange(min=0, max=MAX_SEED),
+    help=f"Seed of the Monte Carlo trials (default {DEFAULT_SEED}, as on the Risk sheet).",
 )
 @click.option(
     "--percentiles",
@@ -146,8 +156,18 @@ def estimate(
     type=click.Path(path_type=Path, dir_okay=False, exists=True),
     help="Take the inputs and metadata from an existing workbook (rebuild it).",
 )
+@click.option(
+    "--trials",
+    type=click.IntRange(min=0, max=MAX_TRIALS),
+    default=DEFAULT_TRIALS,
+    show_default=True,
+    help=f"Monte Carlo trials of the Risk sheet, {MIN_TRIALS} to {MAX_TRIALS:,}; 0 leaves the "
+    "Risk and Trials sheets out (a lighter workbook whose bid uses the normal approximation).",
+)
 @click.option("--force", is_flag=True, help="Overwrite an existing file that holds something else.")
-def build(scenario: Path | None, output: Path, from_workbook: Path | None, force: bool) -> None:
+def build(
+    scenario: Path | None, output: Path, from_workbook: Path | None, trials: int, force: bool
+) -> None:
     """Write the live-formula workbook for a scenario.
 
     Every equation is a cell formula over named input cells, so editing an input in Excel or
@@ -157,6 +177,11 @@ def build(scenario: Path | None, output: Path, from_workbook: Path | None, force
     """
     if output.suffix.lower() != ".xlsx":
         raise click.BadParameter(f"{output}: the workbook must be an .xlsx file", param_hint="-o")
+    if 0 < trials < MIN_TRIALS:
+        raise click.BadParameter(
+            f"{trials}: give 0 (no Risk sheet) or {MIN_TRIALS} to {MAX_TRIALS:,} trials",
+            param_hint="--trials",
+        )
     if scenario is not None and from_workbook is not None:
         raise click.UsageError("give a SCENARIO or --from OLD.xlsx, not both")
     try:
@@ -164,7 +189,7 @@ def build(scenario: Path | None, output: Path, from_workbook: Path | None, force
             chosen = scenario_from_workbook(load_untrusted(from_workbook), str(from_workbook))
         else:
             chosen = _scenario(scenario)
-        written = write_workbook(chosen, output, force)
+        written = write_workbook(chosen, output, force, trials)
         warnings = run_estimate(chosen).warning_texts()
     except PhotocostError as error:
         _fail(error)

@@ -7,6 +7,7 @@ import tempfile
 from pathlib import Path
 
 from ..core.errors import BidFormatError
+from ..core.montecarlo import DEFAULT_TRIALS
 from ..io.atomic_write import atomic_write, write_text
 from ..io.recalc import libreoffice_recalculate
 from ..project.estimate import run_estimate
@@ -27,6 +28,8 @@ def _bid_workbook(scenario: Scenario, only_bid: bool = False):  # type: ignore[n
     if only_bid:  # what a PDF export prints: the Bid sheet alone
         for ws in wb.worksheets:
             ws.sheet_state = "visible" if ws.title == L.BID else "hidden"
+            if ws.title != L.BID:
+                ws.print_area = None  # LibreOffice prints a hidden sheet's print area
     return wb
 
 
@@ -46,7 +49,7 @@ def write_bid(scenario: Scenario, path: Path, force: bool = False) -> Path:
         wb = _bid_workbook(scenario)
         return atomic_write(path, lambda tmp: wb.save(tmp), force, same_workbook)
     if suffix == ".csv":
-        text = bid_csv(run_estimate(scenario), scenario.bid)
+        text = bid_csv(run_estimate(scenario, mc_samples=DEFAULT_TRIALS), scenario.bid)
         return write_text(path, text, force)
     if suffix == ".pdf":
         return atomic_write(path, lambda tmp: _write_pdf(scenario, tmp), force)

@@ -1,14 +1,9 @@
 """A bid from an estimate: line items by task, and the markups a firm adds.
 
-The direct cost is the model's TPCOST. On it come, in this order:
-
-- a contingency of z·sigma, where z is a number of sigmas or the z of a percentile of the normal
-  approximation (P80: z = 0.8416, so the direct cost stays under D + contingency in about 80 %
-  of outcomes);
-- overhead, a rate on direct cost plus contingency;
-- profit, a rate on all of the above.
-
-    bid = (TPCOST + z·sigma) · (1 + overhead) · (1 + profit)
+The direct cost is the model's TPCOST; the markups (contingency, overhead, profit) are those of
+:mod:`photocost.project.contingency`. By default the contingency is the Monte Carlo P80 less
+TPCOST, so the direct cost stays under direct cost + contingency in 80 % of the simulated
+outcomes (the Risk sheet's trials).
 """
 
 from __future__ import annotations
@@ -20,9 +15,10 @@ from dataclasses import dataclass
 
 from ..core.catalogue import COMPONENTS
 from ..project.bid_terms import BidTerms
+from ..project.contingency import contingency, coverage, markups
 from ..project.estimate import Estimate
 
-__all__ = ["CSV_COLUMNS", "BidLine", "bid_csv", "bid_lines"]
+__all__ = ["CSV_COLUMNS", "BidLine", "bid_csv", "bid_lines", "contingency", "coverage"]
 
 #: the CSV's columns, in order (documented in the README)
 CSV_COLUMNS = (
@@ -48,20 +44,22 @@ class BidLine:
     amount: float
 
 
+def _basis(est: Estimate, terms: BidTerms) -> str:
+    words = terms.contingency_words
+    if terms.contingency_mode == "montecarlo" and est.monte_carlo is not None:
+        words += f" of {est.monte_carlo.n:,} trials"
+    return words
+
+
 def bid_lines(est: Estimate, terms: BidTerms) -> list[BidLine]:
     """The bid's lines: one per task, then contingency, overhead and profit. They sum to the bid."""
     lines = []
     for task, parts in est.task_costs().items():
         code = "task:" + task.split(",")[0].split(" ")[0]
         lines.append(BidLine(code, task, parts, sum(parts.values())))
-    direct = est.total
-    contingency = terms.z * est.sigma
-    overhead = terms.overhead * (direct + contingency)
-    profit = terms.profit * (direct + contingency + overhead)
+    reserve, overhead, profit = markups(est, terms)
     none = dict.fromkeys(COMPONENTS, 0.0)
-    lines.append(
-        BidLine("contingency", f"contingency ({terms.contingency_words})", none, contingency)
-    )
+    lines.append(BidLine("contingency", f"contingency ({_basis(est, terms)})", none, reserve))
     lines.append(BidLine("overhead", f"overhead ({terms.overhead:.1%})", none, overhead))
     lines.append(BidLine("profit", f"profit ({terms.profit:.1%})", none, profit))
     return lines

@@ -10,25 +10,33 @@ from typing import Any
 
 from ..core.errors import Problem
 
-__all__ = ["BidTerms", "bid_terms"]
+__all__ = ["BASIS_LABELS", "BidTerms", "bid_terms"]
+
+#: each contingency basis and its name on the Bid sheet (the list the user picks from)
+BASIS_LABELS = {"montecarlo": "Monte Carlo", "normal": "normal", "sigmas": "sigmas"}
 
 
 @dataclass(frozen=True)
 class BidTerms:
-    """Who bids, and the markups: overhead and profit as fractions, the contingency."""
+    """Who bids, and the markups: overhead and profit as fractions, the contingency.
+
+    The contingency is the Monte Carlo percentile of TPCOST less TPCOST (``montecarlo``, the
+    default: ``"P80"``), the normal approximation's z·sigma at that percentile (``normal``:
+    ``"P80 normal"``), or a number of sigmas (``sigmas``: ``"1.5 sigma"``).
+    """
 
     estimator: str = ""
     date: str = ""
     currency: str = "$"
     overhead: float = 0.15
     profit: float = 0.10
-    contingency_mode: str = "percentile"  # or "sigmas"
+    contingency_mode: str = "montecarlo"  # or "normal" or "sigmas"
     contingency_sigmas: float = 1.0
     contingency_percentile: float = 80.0
 
     @property
     def z(self) -> float:
-        """The number of sigmas the contingency adds."""
+        """The number of sigmas the contingency adds (on the normal and sigmas bases)."""
         if self.contingency_mode == "sigmas":
             return self.contingency_sigmas
         return NormalDist().inv_cdf(self.contingency_percentile / 100)
@@ -37,7 +45,17 @@ class BidTerms:
     def contingency_words(self) -> str:
         if self.contingency_mode == "sigmas":
             return f"{self.contingency_sigmas:g} sigma"
-        return f"P{self.contingency_percentile:g} of the normal approximation"
+        if self.contingency_mode == "normal":
+            return f"P{self.contingency_percentile:g} of the normal approximation"
+        return f"Monte Carlo P{self.contingency_percentile:g}"
+
+    @property
+    def contingency_text(self) -> str:
+        """The contingency as a scenario file writes it: ``P80``, ``P80 normal``, ``1 sigma``."""
+        if self.contingency_mode == "sigmas":
+            return f"{self.contingency_sigmas:g} sigma"
+        suffix = " normal" if self.contingency_mode == "normal" else ""
+        return f"P{self.contingency_percentile:g}{suffix}"
 
 
 def bid_terms(raw: Mapping[str, Any] | None, problems: list[Problem]) -> BidTerms:
@@ -69,11 +87,13 @@ def bid_terms(raw: Mapping[str, Any] | None, problems: list[Problem]) -> BidTerm
             )
             value = getattr(BidTerms, key)
         rates[key] = float(value)
-    mode, sigmas, percentile = "percentile", BidTerms.contingency_sigmas, 80.0
+    mode, sigmas, percentile = "montecarlo", BidTerms.contingency_sigmas, 80.0
     contingency = raw.get("contingency", "P80")
     text = str(contingency).strip().lower().replace(" ", "")
     try:
         if text.startswith("p"):
+            if text.endswith("normal"):
+                mode, text = "normal", text.removesuffix("normal")
             percentile = float(text[1:])
             if not 50 <= percentile < 100:
                 raise ValueError

@@ -9,12 +9,23 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from statistics import NormalDist
 from typing import Any, NamedTuple
 
+from ..project.contingency import coverage, markups
 from ..project.estimate import Estimate
 from ..workbook import layout as L
 
-__all__ = ["RESULT_REFS", "RTOL", "Expected", "differences", "reference_cells", "relative"]
+__all__ = [
+    "RESULT_REFS",
+    "RISK_RESULT_REFS",
+    "RTOL",
+    "Expected",
+    "differences",
+    "reference_cells",
+    "relative",
+    "risk_cells",
+]
 
 #: relative tolerance of a recomputed result against the reference
 RTOL = 1e-9
@@ -29,6 +40,18 @@ RESULT_REFS: list[Ref] = [
     *L.SHARE_REFS.values(),
     *L.FLAG_REFS.values(),
 ]
+
+
+#: the cells that depend on the Monte Carlo trials: the Risk sheet's statistics and the bid
+BID_REFS = {
+    "bid contingency": (L.BID, f"{L.AMOUNT_COL}{L.CONTINGENCY_ROW}"),
+    "share of the trials the bid's contingency covers": (
+        L.BID,
+        f"{L.SETTING_COL}{L.CONTINGENCY_ROW}",
+    ),
+    "bid total": L.BID_TOTAL_REF,
+}
+RISK_RESULT_REFS: list[Ref] = [*L.RISK_REFS.values(), *BID_REFS.values()]
 
 
 class Expected(NamedTuple):
@@ -71,3 +94,34 @@ def relative(got: Any, want: float | None, scale: float) -> float:
 def differences(actual: Mapping[Ref, Any], want: Mapping[Ref, Expected]) -> dict[Ref, float]:
     """Each compared cell's relative difference from the reference."""
     return {ref: relative(actual.get(ref), e.value, e.scale) for ref, e in want.items()}
+
+
+def risk_cells(estimate: Estimate, chosen_percentile: float) -> dict[Ref, Expected]:
+    """The Risk sheet's statistics and the bid's cells, from the estimate's Monte Carlo.
+
+    ``chosen_percentile`` is the Risk sheet's percentile of the user's choice.
+    """
+    mc = estimate.monte_carlo
+    if mc is None:
+        raise ValueError("the Risk sheet's reference needs an estimate with Monte Carlo trials")
+    normal_p80 = estimate.total + NormalDist().inv_cdf(0.8) * estimate.sigma
+    values = {
+        "excluded trials": (float(mc.excluded), 1.0),
+        "trials kept": (float(mc.kept), 1.0),
+        "Monte Carlo mean": (mc.mean, abs(mc.mean)),
+        "Monte Carlo sd": (mc.sd, abs(mc.sd)),
+        **{
+            f"Monte Carlo {s}": (mc.percentile(float(s[1:])), abs(mc.mean))
+            for s in L.RISK_STATS[2:]
+        },
+        "Monte Carlo at the chosen percentile": (mc.percentile(chosen_percentile), abs(mc.mean)),
+        "share covered by the normal P80": (mc.share_at_most(normal_p80), 1.0),
+    }
+    terms = estimate.scenario.bid
+    reserve, overhead, profit = markups(estimate, terms)
+    total = estimate.total + reserve + overhead + profit
+    values["bid contingency"] = (reserve, abs(estimate.total))
+    values["share of the trials the bid's contingency covers"] = (coverage(estimate, terms), 1.0)
+    values["bid total"] = (total, abs(total))
+    refs = {**L.RISK_REFS, **BID_REFS}
+    return {refs[label]: Expected(label, v, scale) for label, (v, scale) in values.items()}

@@ -16,6 +16,7 @@ from openpyxl.workbook.workbook import Workbook
 
 from ..core.catalogue import INPUTS
 from ..io.untrusted import read_untrusted
+from ..project.bid_terms import BASIS_LABELS
 from ..project.scenario import Scenario, scenario_from_mapping
 from ..workbook import layout as L
 
@@ -73,8 +74,10 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
             for row in (L.BASIS_ROW, L.PERCENTILE_ROW, L.SIGMAS_ROW, L.OVERHEAD_ROW, L.PROFIT_ROW)
         }
         bid["overhead"], bid["profit"] = setting[L.OVERHEAD_ROW], setting[L.PROFIT_ROW]
-        if setting[L.BASIS_ROW] == "sigmas":
+        if setting[L.BASIS_ROW] == BASIS_LABELS["sigmas"]:
             bid["contingency"] = f"{setting[L.SIGMAS_ROW]} sigma"
+        elif setting[L.BASIS_ROW] == BASIS_LABELS["normal"]:
+            bid["contingency"] = f"P{setting[L.PERCENTILE_ROW]} normal"
         else:
             bid["contingency"] = f"P{setting[L.PERCENTILE_ROW]}"
     if isinstance(project.get("cost_year"), float) and project["cost_year"].is_integer():
@@ -109,12 +112,7 @@ def scenario_toml(scenario: Scenario) -> str:
     lines.append(f"currency = {_toml_value(b.currency)}")
     lines.append(f"overhead = {_toml_value(b.overhead)}")
     lines.append(f"profit = {_toml_value(b.profit)}")
-    contingency = (
-        f"{b.contingency_sigmas:g} sigma"
-        if b.contingency_mode == "sigmas"
-        else f"P{b.contingency_percentile:g}"
-    )
-    lines.append(f"contingency = {_toml_value(contingency)}")
+    lines.append(f"contingency = {_toml_value(b.contingency_text)}")
     lines += ["", "[inputs]"]
     for spec in INPUTS:
         entry = scenario.inputs[spec.symbol]

@@ -1,8 +1,10 @@
 """The Bid sheet: the project's metadata, line items by task, markups and the bid in words.
 
 Live formulas over the model, printable on one portrait page. The markups follow
-:mod:`photocost.bid.lines`: contingency z·sigma (z a number of sigmas, or NORMSINV of a percentile),
-overhead on direct cost plus contingency, profit on all of that.
+:mod:`photocost.bid.lines`: the contingency (by default the Trials sheet's Monte Carlo
+percentile less TPCOST; or z·sigma, z a number of sigmas or NORMSINV of a percentile), overhead
+on direct cost plus contingency, profit on all of that. Whatever the basis, the sheet states
+the share of the simulated outcomes the contingency covers.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import COMPONENTS
+from ..project.bid_terms import BASIS_LABELS
 from ..project.scenario import Scenario
 from . import layout as L
 from .layout import (
@@ -46,7 +49,8 @@ def _validated(ws: Worksheet, cell: str, dv: DataValidation, message: str) -> No
     ws.add_data_validation(dv)
 
 
-def bid_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
+def bid_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario, trials: int) -> None:
+    """The Bid sheet; with ``trials`` 0 (no Risk sheet) the contingency is the normal's."""
     project, terms = scenario.project, scenario.bid
     money = _money(terms.currency.replace('"', ""))
     cur = L.bid_meta_cell("currency")
@@ -88,10 +92,14 @@ def bid_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
 
     header(ws, BASIS_ROW - 1, ["markups", "", "setting", "", "", "amount"])
     basis, percentile, sigmas = BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW
+    labels = {k: v for k, v in BASIS_LABELS.items() if trials or k != "montecarlo"}
     rows = {
-        basis: ("contingency basis: percentile or sigmas", terms.contingency_mode),
+        basis: (
+            f"contingency basis: {', '.join(labels.values())}".replace(", sigmas", " or sigmas"),
+            labels.get(terms.contingency_mode, labels["normal"]),
+        ),
         percentile: (
-            "contingency percentile of the normal approximation (P)",
+            "contingency percentile P (Monte Carlo, or of the normal)",
             terms.contingency_percentile,
         ),
         sigmas: ("contingency in sigmas (when the basis is sigmas)", terms.contingency_sigmas),
@@ -103,8 +111,8 @@ def bid_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
     _validated(
         ws,
         f"C{basis}",
-        DataValidation(type="list", formula1='"percentile,sigmas"'),
-        "The basis is percentile or sigmas.",
+        DataValidation(type="list", formula1='"' + ",".join(labels.values()) + '"'),
+        "The basis is " + ", ".join(labels.values()) + ".",
     )
     _validated(
         ws,
@@ -118,12 +126,30 @@ def bid_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
         DataValidation(type="decimal", operator="between", formula1="0", formula2="10"),
         "The sigmas are between 0 and 10.",
     )
-    z = f'IF(C{basis}="sigmas",C{sigmas},NORMSINV(C{percentile}/100))'
+    z = f'IF(C{basis}="{labels["sigmas"]}",C{sigmas},NORMSINV(C{percentile}/100))'
+    kept = L.TRIAL_COST_NAME
     cont, over, profit, total = CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW, TOTAL_ROW
-    ws[f"A{cont}"] = "contingency (z · sigma of TPCOST)"
-    ws[f"C{cont}"] = f"={z}"
-    ws[f"C{cont}"].number_format = '0.000" sigma"'
-    ws[f"F{cont}"] = f"=C{cont}*{L.SIGMA_NAME}"
+    if trials:
+        ws[f"A{cont}"] = "contingency (setting: the share of trials it covers)"
+        ws[f"F{cont}"] = (
+            f'=IF(C{basis}="{labels["montecarlo"]}",PERCENTILE({kept},C{percentile}/100)-TPCOST,'
+            f"{z}*{L.SIGMA_NAME})"
+        )
+        ws[f"C{cont}"] = f'=COUNTIF({kept},"<="&(TPCOST+F{cont}))/COUNT({kept})'
+        covers = (
+            f'" covers the direct cost in "&FIXED(100*C{cont},1)&" % of "&FIXED(COUNT({kept}),0)'
+            f'&" simulated outcomes"&IF(C{basis}="{labels["normal"]}"," (the normal '
+            f'approximation claims "&C{percentile}&" %)","")&"."'
+        )
+    else:
+        ws[f"A{cont}"] = "contingency (setting: the share it covers, normal approximation)"
+        ws[f"F{cont}"] = f"={z}*{L.SIGMA_NAME}"
+        ws[f"C{cont}"] = f"=NORMSDIST({z})"
+        covers = (
+            f'" covers the direct cost in about "&FIXED(100*C{cont},0)&" % of outcomes '
+            '(normal approximation)."'
+        )
+    ws[f"C{cont}"].number_format = "0.0%"
     ws[f"A{over}"] = "overhead (on direct cost and contingency)"
     ws[f"C{over}"] = terms.overhead
     ws[f"F{over}"] = f"=C{over}*(F{direct}+F{cont})"
@@ -153,8 +179,7 @@ def bid_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
         f'="The bid is "&{c}&FIXED(F{total},0)&". The direct cost is estimated at "&{c}'
         f'&FIXED(TPCOST,0)&" ± "&{c}&FIXED({L.SIGMA_NAME},0)&" (1 sigma), likely between "'
         f'&{c}&FIXED(TPCOST-{L.SIGMA_NAME},0)&" and "&{c}&FIXED(TPCOST+{L.SIGMA_NAME},0)'
-        f'&". The contingency of "&{c}&FIXED(F{cont},0)&" covers the direct cost in about "'
-        f'&FIXED(100*NORMSDIST(C{cont}),0)&" % of outcomes (normal approximation)."'
+        f'&". The contingency of "&{c}&FIXED(F{cont},0)&{covers}'
     )
     ws[f"A{words + 1}"] = (
         f'=IF({L.WARNINGS_NAME}=0,"All limits of validity of the model hold.",'

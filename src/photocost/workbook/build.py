@@ -7,6 +7,7 @@ from pathlib import Path
 from openpyxl import Workbook
 from openpyxl.workbook.properties import CalcProperties
 
+from ..core.montecarlo import DEFAULT_TRIALS
 from ..io.atomic_write import atomic_write
 from ..project.scenario import Scenario
 from . import layout as L
@@ -19,7 +20,9 @@ from .gps_sheets import (
     flight_sheet,
     savings_sheet,
 )
+from .risk_sheet import risk_sheet
 from .sheets import about_sheet, checks_sheet, costs_sheet, inputs_sheet, model_sheet
+from .trials_sheet import trials_sheet
 from .uncertainty_sheet import uncertainty_sheet
 
 __all__ = [
@@ -33,10 +36,12 @@ __all__ = [
 DEFAULT_WORKBOOK = Path("workbook") / "photocost.xlsx"
 
 
-def build_workbook(scenario: Scenario) -> Workbook:
-    """The workbook for ``scenario``: every equation a live formula over named input cells."""
+def build_workbook(scenario: Scenario, trials: int = DEFAULT_TRIALS) -> Workbook:
+    """The workbook for ``scenario``: every equation a live formula over named input cells,
+    and the whole model over ``trials`` Monte Carlo trials (0: no Risk and Trials sheets)."""
     wb = Workbook()
-    sheets = {name: (wb.active if i == 0 else wb.create_sheet()) for i, name in enumerate(L.SHEETS)}
+    names = [s for s in L.SHEETS if trials or s not in (L.RISK, L.TRIALS)]
+    sheets = {name: (wb.active if i == 0 else wb.create_sheet()) for i, name in enumerate(names)}
     for name, ws in sheets.items():
         ws.title = name
     inputs_sheet(wb, sheets[L.INPUTS_SHEET], scenario)
@@ -44,7 +49,10 @@ def build_workbook(scenario: Scenario) -> Workbook:
     uncertainty_sheet(wb, sheets[L.UNCERTAINTY])
     checks_sheet(wb, sheets[L.CHECKS])
     costs_sheet(sheets[L.COSTS])
-    bid_sheet(wb, sheets[L.BID], scenario)
+    bid_sheet(wb, sheets[L.BID], scenario, trials)
+    if trials:
+        risk_sheet(wb, sheets[L.RISK], trials)
+        trials_sheet(wb, sheets[L.TRIALS], trials)
     flight_sheet(wb, sheets[L.FLIGHT])
     savings_sheet(sheets[L.SAVINGS])
     addin_sheet(sheets[L.ADDIN])
@@ -69,9 +77,14 @@ def build_camera_workbook(
     return wb
 
 
-def write_workbook(scenario: Scenario, path: Path = DEFAULT_WORKBOOK, force: bool = False) -> Path:
+def write_workbook(
+    scenario: Scenario,
+    path: Path = DEFAULT_WORKBOOK,
+    force: bool = False,
+    trials: int = DEFAULT_TRIALS,
+) -> Path:
     """Build and save the workbook for ``scenario`` at ``path`` (atomically, never clobbering)."""
     from .fingerprint import same_workbook
 
-    wb = build_workbook(scenario)
+    wb = build_workbook(scenario, trials)
     return atomic_write(Path(path), lambda tmp: wb.save(tmp), force, same_workbook)

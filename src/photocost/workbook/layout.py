@@ -36,13 +36,16 @@ ADDIN = "Add-in"
 ABOUT = "About"
 BID = "Bid"
 FLIGHT, CAMERA, SAVINGS = "Flight plan", "Camera", "GPS savings"
+RISK, TRIALS = "Risk", "Trials"
 SHEETS = (
     INPUTS_SHEET,
     COSTS,
     BID,
+    RISK,
     MODEL,
     UNCERTAINTY,
     CHECKS,
+    TRIALS,
     FLIGHT,
     SAVINGS,
     ADDIN,
@@ -183,3 +186,58 @@ ANTENNA_ROW = 48
 
 # Camera (a workbook of its own): the pasted trajectory and exposures from CAMERA_FIRST_ROW
 CAMERA_FIRST_ROW = 9
+
+# Trials: per input, its draw's parameters in rows TRIAL_PARAM_ROWS (over its sampled column);
+# one row per trial from TRIAL_FIRST_ROW: the trial number, a uniform per input, the sampled
+# inputs, the model's outputs, the exclusion flag and the cost kept
+TRIAL_PARAM_ROWS = {
+    "input number": 4,
+    "value": 5,
+    "sigma": 6,
+    "P(below range)": 7,
+    "P(up to range top)": 8,
+}
+TRIAL_HEADER_ROW = 10
+TRIAL_FIRST_ROW = 11
+UNIFORM_FIRST_COL = 2
+SAMPLE_FIRST_COL = UNIFORM_FIRST_COL + len(INPUTS)
+TRIAL_OUTPUT_FIRST_COL = SAMPLE_FIRST_COL + len(INPUTS)
+EXCLUDED_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS))
+KEPT_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 1)
+MIN_TRIALS, MAX_TRIALS = 10, 100_000  # what ``photocost build --trials`` accepts (or 0: none)
+TRIAL_COST_NAME = "TRIAL_COST"  # the kept trials' TPCOST ("" for an excluded trial)
+SEED_NAME = "RISK_SEED"
+
+
+def trial_range(column: str, trials: int) -> str:
+    """The absolute reference of one column of the trial table."""
+    return f"${column}${TRIAL_FIRST_ROW}:${column}${TRIAL_FIRST_ROW + trials - 1}"
+
+
+# Risk: the settings, then TPCOST's statistics (Monte Carlo in column B, the normal
+# approximation in C), then the chart data to the right
+RISK_SEED_CELL, RISK_TRIALS_CELL, RISK_EXCLUDED_CELL, RISK_KEPT_CELL = "B4", "B5", "B6", "B7"
+RISK_STATS_FIRST_ROW = 10
+RISK_STATS = ("mean", "sd", "P10", "P50", "P80", "P90")
+RISK_CHOSEN_P_CELL = "B17"  # a percentile of the user's choice (editable), its values in row 18
+RISK_CHOSEN_DEFAULT = 95
+RISK_CHOSEN_ROW = 18
+RISK_COVERAGE_CELL = "B20"  # the share of the kept trials the normal P80 covers
+RISK_CURVE_FIRST_ROW = 5  # chart data from here: columns I (p), J (Monte Carlo), K (normal)
+RISK_CURVE_PERCENTILES = (1, 2, *range(5, 96, 5), 98, 99)
+RISK_BINS = 20
+RISK_BIN_FIRST_ROW = 5  # histogram bins, in columns M (from), N (to), O (trials), P (normal)
+
+
+def risk_stat_cell(stat: str, column: str = "B") -> str:
+    """The Risk sheet's cell of one statistic: Monte Carlo in B, normal approximation in C."""
+    return f"{column}{RISK_STATS_FIRST_ROW + RISK_STATS.index(stat)}"
+
+
+RISK_REFS = {
+    "excluded trials": (RISK, RISK_EXCLUDED_CELL),
+    "trials kept": (RISK, RISK_KEPT_CELL),
+    **{f"Monte Carlo {stat}": (RISK, risk_stat_cell(stat)) for stat in RISK_STATS},
+    "Monte Carlo at the chosen percentile": (RISK, f"B{RISK_CHOSEN_ROW}"),
+    "share covered by the normal P80": (RISK, RISK_COVERAGE_CELL),
+}

@@ -1,0 +1,200 @@
+"""The Risk sheet: what the trials say about TPCOST, beside the normal approximation.
+
+The seed (editable) and the trial count; the trials excluded for a broken limit of validity,
+with the rule; TPCOST's mean, sd and P10/P50/P80/P90 over the kept trials (AVERAGE, STDEV,
+PERCENTILE: the classic functions) next to the normal approximation's (TPCOST ± z·sigma); a
+percentile of the user's choice; the share of the trials the normal P80 really covers. Two
+native charts draw the difference: the S-curve (cumulative probability against cost) and a
+histogram, each with the normal approximation drawn beside it.
+"""
+
+from __future__ import annotations
+
+from openpyxl.chart import BarChart, LineChart, Reference, ScatterChart, Series
+from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.datavalidation import DataValidation
+from openpyxl.worksheet.properties import PageSetupProperties
+from openpyxl.worksheet.worksheet import Worksheet
+
+from ..core.hdr import MAX_SEED
+from ..core.limits import MONUMENT_DAY_RULE
+from ..core.montecarlo import DEFAULT_SEED
+from . import layout as L
+from .sheets import define
+from .style import HEADER_FONT, MONEY, WRAP, editable, header, protect, title, widths
+
+__all__ = ["risk_sheet"]
+
+MC_COLOUR, NORMAL_COLOUR = "1F4E79", "ED7D31"
+_Z = {"P10": "NORMSINV(0.1)", "P50": "0", "P80": "NORMSINV(0.8)", "P90": "NORMSINV(0.9)"}
+
+
+def _statistics(ws: Worksheet) -> None:
+    kept = L.TRIAL_COST_NAME
+    header(ws, L.RISK_STATS_FIRST_ROW - 1, ("TPCOST", "Monte Carlo", "normal approximation"))
+    for stat in L.RISK_STATS:
+        row = int(L.risk_stat_cell(stat)[1:])
+        ws[f"A{row}"] = stat
+        if stat == "mean":
+            ws[f"B{row}"], ws[f"C{row}"] = f"=AVERAGE({kept})", "=TPCOST"
+        elif stat == "sd":
+            ws[f"B{row}"], ws[f"C{row}"] = f"=STDEV({kept})", f"={L.SIGMA_NAME}"
+        else:
+            p = int(stat[1:]) / 100
+            ws[f"B{row}"] = f"=PERCENTILE({kept},{p:g})"
+            ws[f"C{row}"] = f"=TPCOST+{_Z[stat]}*{L.SIGMA_NAME}"
+        ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = MONEY
+    chosen, row = L.RISK_CHOSEN_P_CELL, L.RISK_CHOSEN_ROW
+    ws[f"A{int(chosen[1:])}"] = "a percentile of your choice (1 to 99)"
+    ws[chosen] = L.RISK_CHOSEN_DEFAULT
+    editable(ws[chosen])
+    dv = DataValidation(type="decimal", operator="between", formula1="1", formula2="99")
+    dv.error, dv.errorTitle, dv.showErrorMessage = "A percentile is 1 to 99.", "percentile", True
+    dv.add(chosen)
+    ws.add_data_validation(dv)
+    ws[f"A{row}"] = "TPCOST at that percentile"
+    ws[f"B{row}"] = f"=PERCENTILE({kept},{chosen}/100)"
+    ws[f"C{row}"] = f"=TPCOST+NORMSINV({chosen}/100)*{L.SIGMA_NAME}"
+    ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = MONEY
+    cover = L.RISK_COVERAGE_CELL
+    p80 = L.risk_stat_cell("P80", "C")
+    ws[f"A{cover[1:]}"] = "share of the trials the normal P80 covers"
+    ws[cover] = f'=COUNTIF({kept},"<="&{p80})/{L.RISK_KEPT_CELL}'
+    ws[cover].number_format = "0.0%"
+    ws[f"A{int(cover[1:]) + 1}"] = (
+        f'="The normal approximation\'s P80 of "&TEXT({p80},"$#,##0")&" covers "'
+        f'&FIXED(100*{cover},1)&" % of the "&FIXED({L.RISK_KEPT_CELL},0)&" trials; the trials\' '
+        f'P80 is "&TEXT({L.risk_stat_cell("P80")},"$#,##0")&"."'
+    )
+    ws[f"A{int(cover[1:]) + 1}"].alignment = WRAP
+    ws.merge_cells(f"A{int(cover[1:]) + 1}:G{int(cover[1:]) + 1}")
+    ws.row_dimensions[int(cover[1:]) + 1].height = 30
+
+
+def _curve_data(ws: Worksheet) -> tuple[int, int]:
+    """Percentiles of the trials and of the normal approximation (the S-curve's data)."""
+    first = L.RISK_CURVE_FIRST_ROW
+    header(ws, first - 1, ("probability", "Monte Carlo", "normal"), first_col=9)
+    for k, p in enumerate(L.RISK_CURVE_PERCENTILES):
+        row = first + k
+        ws[f"I{row}"] = p / 100
+        ws[f"J{row}"] = f"=PERCENTILE({L.TRIAL_COST_NAME},I{row})"
+        ws[f"K{row}"] = f"=NORMINV(I{row},TPCOST,{L.SIGMA_NAME})"
+        ws[f"I{row}"].number_format = "0%"
+        ws[f"J{row}"].number_format = ws[f"K{row}"].number_format = MONEY
+    return first, first + len(L.RISK_CURVE_PERCENTILES) - 1
+
+
+def _histogram_data(ws: Worksheet, curve_first: int, curve_last: int) -> tuple[int, int]:
+    """Bins between the trials' first and last curve percentile (P1, P99): the trials in each,
+    and what the normal approximation expects there."""
+    first = L.RISK_BIN_FIRST_ROW
+    last = first + L.RISK_BINS - 1
+    header(ws, first - 1, ("from", "to", "trials", "normal"), first_col=13)
+    width = f"(J${curve_last}-J${curve_first})/{L.RISK_BINS}"
+    kept, n = L.TRIAL_COST_NAME, f"${L.RISK_KEPT_CELL[0]}${L.RISK_KEPT_CELL[1:]}"
+    sigma = L.SIGMA_NAME
+    for i in range(L.RISK_BINS):
+        row = first + i
+        ws[f"M{row}"] = f"=J${curve_first}+{i}*{width}"
+        ws[f"N{row}"] = f"=M{row}+{width}"
+        ws[f"O{row}"] = f'=COUNTIF({kept},">="&M{row})-COUNTIF({kept},">="&N{row})'
+        ws[f"P{row}"] = (
+            f"={n}*(NORMSDIST((N{row}-TPCOST)/{sigma})-NORMSDIST((M{row}-TPCOST)/{sigma}))"
+        )
+        ws[f"M{row}"].number_format = ws[f"N{row}"].number_format = MONEY
+        ws[f"P{row}"].number_format = "0.0"
+    return first, last
+
+
+def _s_curve(ws: Worksheet, first: int, last: int) -> None:
+    chart = ScatterChart()
+    chart.title = "S-curve of TPCOST"
+    chart.x_axis.title = "TPCOST ($)"
+    chart.y_axis.title = "cumulative probability"
+    probability = Reference(ws, min_col=9, min_row=first, max_row=last)
+    for col, name, colour, dash in (
+        (10, "trials", MC_COLOUR, "solid"),
+        (11, "normal", NORMAL_COLOUR, "dash"),
+    ):
+        cost = Reference(ws, min_col=col, min_row=first, max_row=last)
+        series = Series(probability, cost, title=name)  # cost across, probability up
+        series.marker.symbol = "none"
+        series.smooth = False
+        series.graphicalProperties.line.solidFill = colour
+        series.graphicalProperties.line.prstDash = dash
+        series.graphicalProperties.line.width = 28575  # 2.25 pt
+        chart.series.append(series)
+    chart.legend.position = "b"
+    chart.x_axis.number_format = "$#,##0"
+    chart.y_axis.number_format = "0%"
+    chart.y_axis.scaling.min, chart.y_axis.scaling.max = 0, 1
+    chart.x_axis.delete = chart.y_axis.delete = False
+    chart.height, chart.width = 9, 16
+    ws.add_chart(chart, "A24")
+
+
+def _histogram(ws: Worksheet, first: int, last: int) -> None:
+    bars = BarChart()
+    bars.title = "Histogram of TPCOST: trials and the normal"
+    bars.add_data(Reference(ws, min_col=15, min_row=first - 1, max_row=last), titles_from_data=True)
+    bars.set_categories(Reference(ws, min_col=13, min_row=first, max_row=last))
+    bars.gapWidth = 10
+    bars.series[0].graphicalProperties.solidFill = MC_COLOUR
+    line = LineChart()
+    line.add_data(Reference(ws, min_col=16, min_row=first - 1, max_row=last), titles_from_data=True)
+    line.series[0].graphicalProperties.line.solidFill = NORMAL_COLOUR
+    line.series[0].graphicalProperties.line.width = 28575
+    line.series[0].smooth = False
+    bars.legend.position = "b"
+    bars.x_axis.number_format = "$#,##0"
+    bars.x_axis.title = "TPCOST from ($)"
+    bars.y_axis.title = "trials"
+    bars.x_axis.delete = bars.y_axis.delete = False
+    bars += line
+    bars.height, bars.width = 9, 16
+    ws.add_chart(bars, "A43")
+
+
+def risk_sheet(wb: Workbook, ws: Worksheet, trials: int) -> None:
+    """The Risk sheet over the Trials sheet's ``trials`` trials."""
+    title(
+        ws,
+        "Risk: TPCOST over the Monte Carlo trials, and the normal approximation",
+        "The model is convex (photos go as 1/AE², measurement as 1/ROP), so the cost has a "
+        "long right tail: the trials' P80 lies above TPCOST + 0.84·sigma. Edit the seed for "
+        "another set of trials.",
+    )
+    ws["A4"], ws[L.RISK_SEED_CELL] = "seed (0 to 99,999,999)", DEFAULT_SEED
+    editable(ws[L.RISK_SEED_CELL])
+    dv = DataValidation(type="whole", operator="between", formula1="0", formula2=str(MAX_SEED))
+    dv.error, dv.errorTitle, dv.showErrorMessage = (
+        f"The seed is a whole number from 0 to {MAX_SEED:,}.",
+        "seed",
+        True,
+    )
+    dv.add(L.RISK_SEED_CELL)
+    ws.add_data_validation(dv)
+    define(wb, L.SEED_NAME, L.RISK, L.RISK_SEED_CELL)
+    ws["A5"], ws[L.RISK_TRIALS_CELL] = "trials (photocost build --trials N)", trials
+    excluded = L.trial_range(L.EXCLUDED_COL, trials)
+    ws["A6"], ws[L.RISK_EXCLUDED_CELL] = "trials excluded", f"=SUM({L.TRIALS}!{excluded})"
+    ws["C6"] = f"excluded where {MONUMENT_DAY_RULE}"
+    for cell, span in (("A2", "A2:G2"), ("C6", "C6:G6")):
+        ws[cell].alignment = WRAP
+        ws.merge_cells(span)
+        ws.row_dimensions[int(cell[1:])].height = 30
+    ws["A7"], ws[L.RISK_KEPT_CELL] = "trials kept", f"=COUNT({L.TRIAL_COST_NAME})"
+    for cell in (L.RISK_TRIALS_CELL, L.RISK_EXCLUDED_CELL, L.RISK_KEPT_CELL):
+        ws[cell].number_format = "#,##0"
+        ws[cell].font = HEADER_FONT
+    _statistics(ws)
+    curve = _curve_data(ws)
+    _s_curve(ws, *curve)
+    _histogram(ws, *_histogram_data(ws, *curve))
+    widths(ws, A=42, B=15, C=22, I=12, J=14, K=14, M=12, N=12, O=8, P=8)
+    ws.print_area = "A1:G61"
+    ws.page_setup.orientation = "portrait"
+    ws.page_setup.fitToWidth, ws.page_setup.fitToHeight = 1, 1
+    ws.sheet_properties.pageSetUpPr = PageSetupProperties(fitToPage=True)
+    protect(ws)

@@ -1,0 +1,125 @@
+"""The Trials sheet: the whole model over N Monte Carlo trials, in live array formulas.
+
+Row per trial, column per quantity, one classic (CSE) array formula per column:
+
+- the trial number (1 to N, constants: the generator's counter, not random numbers);
+- a uniform per input from the HDR generator, a formula of the trial number, the input's
+  number in the catalogue and the seed cell (no RAND(), so nothing changes on recalculation);
+- the input drawn from its normal truncated to its valid range, by the inverse CDF:
+  value + sigma·NORMSINV(lo + u·(hi − lo)), over the value and sigma cells of the Inputs sheet,
+  so editing a value or a sigma re-samples at once (with sigma 0, lo = 0 and hi = 1, and the
+  draw is the value itself);
+- every equation of the formula table over the trial columns;
+- the trial's exclusion flag (a limit of validity broken) and the cost kept.
+
+This is the workbook's own encoding of :mod:`photocost.core.hdr` and
+:mod:`photocost.core.montecarlo`; the harness compares the two on the same trials.
+"""
+
+from __future__ import annotations
+
+from openpyxl.utils import get_column_letter
+from openpyxl.workbook.defined_name import DefinedName
+from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.formula import ArrayFormula
+from openpyxl.worksheet.properties import PageSetupProperties
+from openpyxl.worksheet.worksheet import Worksheet
+
+from ..core.catalogue import INPUTS, OUTPUTS
+from . import layout as L
+from .formula_table import FORMULAS
+from .style import HEADER_FONT, header, protect, title
+from .uncertainty_sheet import retarget
+
+__all__ = ["hdr_formula", "trials_sheet"]
+
+#: the HDR generator (SIPmath 3.0) as a formula: {t} trial, {v} variable, {e} entity (the seed)
+HDR = (
+    "(MOD((MOD(MOD(999999999999989,MOD({t}*2499997+{v}*1800451+{e}*2000371,7450589)*4658"
+    "+7450581)*383,99991)*7440893+MOD(MOD(999999999999989,MOD({t}*2246527+{v}*2399993"
+    "+{e}*2100869,7450987)*7580+7560584)*17669,7440893))*1343,4294967296)+0.5)/4294967296"
+)
+
+
+def hdr_formula(trial: str, variable: int, seed: str) -> str:
+    """The HDR uniform of ``trial`` (a cell or range), input ``variable``, entity ``seed``."""
+    return HDR.format(t=trial, v=variable, e=seed)
+
+
+def _column(first: int, index: int) -> str:
+    return get_column_letter(first + index)
+
+
+def _array(ws: Worksheet, column: str, trials: int, formula: str) -> None:
+    first, last = L.TRIAL_FIRST_ROW, L.TRIAL_FIRST_ROW + trials - 1
+    ws[f"{column}{first}"] = ArrayFormula(f"{column}{first}:{column}{last}", formula)
+
+
+def _bound_probability(bound: float | None, value: str, sigma: str, default: int) -> str | int:
+    """The normal's CDF at a bound of the input's range (``default`` without the bound)."""
+    if bound is None:
+        return default
+    return f"=IF({sigma}=0,{default},NORMSDIST(({bound:g}-{value})/{sigma}))"
+
+
+def trials_sheet(wb: Workbook, ws: Worksheet, trials: int) -> None:
+    """The trial table for ``trials`` trials (see the module's description)."""
+    title(
+        ws,
+        f"Trials: the whole model over {trials:,} Monte Carlo trials",
+        "Each input of each trial is drawn from its normal (value and sigma on the Inputs "
+        "sheet) truncated to its valid range; the uniforms come from the HDR generator "
+        "(SIPmath 3.0) of the trial, the input's number and the seed on the Risk sheet.",
+    )
+    rows = L.TRIAL_PARAM_ROWS
+    for label, row in rows.items():
+        ws.cell(row=row, column=L.SAMPLE_FIRST_COL - 1, value=label).font = HEADER_FONT
+    trial_col = "A"
+    for k in range(trials):
+        ws[f"{trial_col}{L.TRIAL_FIRST_ROW + k}"] = k + 1
+    labels = ["trial"]
+    trial_range = L.trial_range(trial_col, trials)
+    ranges: dict[str, str] = {}
+    for i, spec in enumerate(INPUTS):
+        u_col, x_col = _column(L.UNIFORM_FIRST_COL, i), _column(L.SAMPLE_FIRST_COL, i)
+        _array(ws, u_col, trials, "=" + hdr_formula(trial_range, i + 1, L.SEED_NAME))
+        value, sigma = f"{x_col}${rows['value']}", f"{x_col}${rows['sigma']}"
+        lo, hi = f"{x_col}${rows['P(below range)']}", f"{x_col}${rows['P(up to range top)']}"
+        ws[f"{x_col}{rows['input number']}"] = i + 1
+        ws[f"{x_col}{rows['value']}"] = f"={spec.excel_name}"
+        ws[f"{x_col}{rows['sigma']}"] = f"={L.sigma_name(spec.excel_name)}"
+        ws[f"{x_col}{rows['P(below range)']}"] = _bound_probability(spec.lower, value, sigma, 0)
+        ws[f"{x_col}{rows['P(up to range top)']}"] = _bound_probability(spec.upper, value, sigma, 1)
+        uniforms = L.trial_range(u_col, trials)
+        _array(
+            ws,
+            x_col,
+            trials,
+            f"={value}+{sigma}*NORMSINV({lo}+{uniforms}*({hi}-{lo}))",  # sigma 0: the value
+        )
+        ranges[spec.excel_name] = L.trial_range(x_col, trials)
+    for i, spec in enumerate(OUTPUTS):
+        ranges[spec.excel_name] = L.trial_range(_column(L.TRIAL_OUTPUT_FIRST_COL, i), trials)
+    for i, spec in enumerate(OUTPUTS):
+        column = _column(L.TRIAL_OUTPUT_FIRST_COL, i)
+        _array(ws, column, trials, retarget(FORMULAS[spec.symbol], ranges))
+    # the monumentation day of Checks, trial by trial (AND would fold the whole column)
+    broken = retarget("IF((TSM>0)*(8-2*DGT/RV<TSM),1,0)", ranges)
+    _array(ws, L.EXCLUDED_COL, trials, broken)
+    kept = L.trial_range(L.EXCLUDED_COL, trials)
+    _array(ws, L.KEPT_COL, trials, f'=IF({kept}=1,"",{ranges["TPCOST"]})')
+    labels += [f"u {spec.symbol}" for spec in INPUTS]
+    labels += [spec.symbol for spec in INPUTS]
+    labels += [spec.symbol for spec in OUTPUTS]
+    labels += ["excluded", "TPCOST kept"]
+    header(ws, L.TRIAL_HEADER_ROW, labels)
+    wb.defined_names[L.TRIAL_COST_NAME] = DefinedName(
+        L.TRIAL_COST_NAME, attr_text=f"{L.TRIALS}!{L.trial_range(L.KEPT_COL, trials)}"
+    )
+    ws.freeze_panes = f"B{L.TRIAL_FIRST_ROW}"
+    # printed, the parameters and the first trials fit one landscape page (not 300 pages)
+    ws.print_area = f"A1:{L.KEPT_COL}{L.TRIAL_FIRST_ROW + min(trials, 30) - 1}"
+    ws.page_setup.orientation = "landscape"
+    ws.page_setup.fitToWidth, ws.page_setup.fitToHeight = 1, 1
+    ws.sheet_properties.pageSetUpPr = PageSetupProperties(fitToPage=True)
+    protect(ws)

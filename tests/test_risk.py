@@ -1,0 +1,137 @@
+"""The Risk sheet: live Monte Carlo in formulas, equal to the Python reference on the same trials.
+
+The reference (``photocost.core.montecarlo``) and the Trials sheet's array formulas are two
+encodings of one stream of trials; here ``formulas`` recomputes the sheet (LibreOffice does in
+``test_workbook_libreoffice``), and every statistic must agree at 1e-9.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import openpyxl
+import pytest
+from click.testing import CliRunner
+
+from photocost.addin import udfs
+from photocost.cli import cli
+from photocost.core.catalogue import INPUT_SYMBOLS
+from photocost.core.montecarlo import monte_carlo
+from photocost.io.recalc import FormulasEngine
+from photocost.verify.compare import RISK_RESULT_REFS
+from photocost.workbook import layout as L
+from photocost.workbook.build import build_workbook
+
+from .conftest import FORMULAS_GROUP, random_inputs
+from .harness import INPUT_REFS, expected_risk, input_vector, mismatches
+
+SEED_REF = (L.RISK, L.RISK_SEED_CELL)
+SMALL_TRIALS = 25  # the edited vectors' workbook: formulas computes 25 trials in half a second
+
+
+@FORMULAS_GROUP
+@pytest.mark.parametrize("name", ["ada", "brown"])
+def test_calibration_risk_sheets_recomputed_with_formulas(engines, request, name):
+    scenario = request.getfixturevalue(name)
+    actual = engines(name).evaluate_as_saved(RISK_RESULT_REFS)
+    want = expected_risk(scenario.values(), scenario.sigmas())
+    assert mismatches(actual, want, name) == []
+
+
+@FORMULAS_GROUP
+def test_every_risk_and_trials_cell_is_computed(engines, built):
+    # formulas once dropped a whole sheet of array formulas without a word: count every cell
+    engine = engines("ada")
+    wb = openpyxl.load_workbook(built["ada"])
+    refs = []
+    for sheet in (L.RISK, L.TRIALS, L.BID):
+        for row in wb[sheet].iter_rows():
+            for cell in row:
+                text = getattr(cell.value, "text", cell.value)
+                if isinstance(text, str) and text.startswith("="):
+                    ref = getattr(cell.value, "ref", None) or cell.coordinate
+                    refs.append((sheet, ref))
+    assert len(refs) > 2 * len(INPUT_SYMBOLS) + 100
+    solution = engine._model.calculate() if engine._solution is None else engine._solution
+    missing, errors = [], []
+    for sheet, ref in refs:
+        key = f"'[{built['ada'].name}]{sheet.upper()}'!{ref}"
+        if key not in solution:
+            missing.append(ref)
+            continue
+        values = np.asarray(getattr(solution[key], "value", solution[key]), dtype=object).ravel()
+        errors += [(sheet, ref) for v in values if type(v).__name__ == "XlError"]
+    assert missing == [] and errors == []
+
+
+@pytest.fixture(scope="module")
+def small_engine(tmp_path_factory, ada):
+    """A workbook of SMALL_TRIALS trials, compiled by formulas with the inputs and the seed."""
+    path = tmp_path_factory.mktemp("risk") / "small.xlsx"
+    build_workbook(ada, SMALL_TRIALS).save(path)
+    return FormulasEngine(path).function([*INPUT_REFS, SEED_REF], RISK_RESULT_REFS)
+
+
+def edited_cases(ada, brown):
+    rng = np.random.default_rng(2026)
+    far = brown.values() | {"DGT": 130.0}  # the monumentation day often breaks: trials excluded
+    cases = [(far, brown.sigmas(), 3)]
+    for k in range(19):
+        values = random_inputs(rng, ada.values())
+        sigmas = {s: abs(v) * rng.uniform(0.0, 0.3) for s, v in values.items()}
+        cases.append((values, sigmas, int(rng.integers(0, 99_999_999)) if k % 2 else 1))
+    return cases
+
+
+@FORMULAS_GROUP
+def test_twenty_edited_input_vectors_and_seeds(small_engine, ada, brown):
+    problems, excluded = [], []
+    for k, (values, sigmas, seed) in enumerate(edited_cases(ada, brown)):
+        actual = small_engine(*input_vector(values, sigmas), seed)
+        want = expected_risk(values, sigmas, SMALL_TRIALS, seed)
+        problems += mismatches(actual, want, f"case {k}")
+        excluded.append(actual[L.RISK_REFS["excluded trials"]])
+    assert problems == []
+    assert excluded[0] > 0  # the far project's broken days were counted, and excluded
+
+
+@FORMULAS_GROUP
+def test_a_thousand_trials_give_the_p80_of_a_million(engines, ada):
+    workbook_p80 = engines("ada").evaluate_as_saved([L.RISK_REFS["Monte Carlo P80"]])
+    million = monte_carlo(ada.values(), ada.sigmas(), 1_000_000, seed=1).percentiles[80]
+    assert next(iter(workbook_p80.values())) == pytest.approx(million, rel=0.015)
+
+
+def test_one_stream_cli_addin_and_expected_risk(ada):
+    # the Risk sheet's default (1,000 trials, seed 1) through each route gives the same P80
+    want = expected_risk(ada.values(), ada.sigmas())[L.RISK_REFS["Monte Carlo P80"]].value
+    out = CliRunner().invoke(cli, ["estimate", "--json", "--mc", "1000", "--percentiles", "80"])
+    assert json.loads(out.output)["monte_carlo"]["p80"] == want
+    symbols = [[s] for s in INPUT_SYMBOLS]
+    values = [[ada.values()[s]] for s in INPUT_SYMBOLS]
+    sigmas = [[ada.sigmas()[s]] for s in INPUT_SYMBOLS]
+    assert udfs.photocost_montecarlo(symbols, values, sigmas, "P80", 1000, 1) == want
+    # the first N trials of a longer run are the same trials
+    longer = monte_carlo(ada.values(), ada.sigmas(), 3_000, seed=1)
+    first = monte_carlo(ada.values(), ada.sigmas(), 1_000, seed=1)
+    assert set(first.outcomes) <= set(longer.outcomes)
+
+
+def test_a_workbook_without_trials_has_no_risk_sheet_and_a_normal_bid(ada):
+    wb = build_workbook(ada, 0)
+    assert L.RISK not in wb.sheetnames and L.TRIALS not in wb.sheetnames
+    assert wb[L.BID][f"C{L.BASIS_ROW}"].value == "normal"
+    assert L.TRIAL_COST_NAME not in wb.defined_names
+
+
+def test_build_trials_option(tmp_path):
+    out = tmp_path / "t.xlsx"
+    result = CliRunner().invoke(cli, ["build", "-o", str(out), "--trials", "50"])
+    assert result.exit_code == 0, result.output
+    wb = openpyxl.load_workbook(out)
+    assert wb[L.RISK][L.RISK_TRIALS_CELL].value == 50
+    assert wb[L.TRIALS][f"A{L.TRIAL_FIRST_ROW + 49}"].value == 50
+    assert wb[L.TRIALS][f"A{L.TRIAL_FIRST_ROW + 50}"].value is None
+    bad = CliRunner().invoke(cli, ["build", "-o", str(tmp_path / "u.xlsx"), "--trials", "5"])
+    assert bad.exit_code != 0 and "give 0 (no Risk sheet) or 10 to 100,000" in bad.output
