@@ -16,7 +16,7 @@ import pytest
 from click.testing import CliRunner
 
 from photocost.cli import cli
-from photocost.core.catalogue import INPUT_SYMBOLS
+from photocost.core.catalogue import INPUT_SYMBOLS, OUTPUTS
 from photocost.io.recalc import libreoffice_recalculate
 from photocost.io.untrusted import WorkbookRefused, read_untrusted
 from photocost.verify.audit import audit
@@ -37,6 +37,16 @@ def copy(tmp_path, built):
     """A fresh copy of the built Ada County workbook."""
     path = tmp_path / "job.xlsx"
     shutil.copyfile(built["ada"], path)
+    return path
+
+
+@pytest.fixture(scope="module")
+def small_risk(tmp_path_factory, ada):
+    """A workbook of 25 trials: verify recomputes a tampered one from its own formulas fast."""
+    from photocost.workbook.build import build_workbook
+
+    path = tmp_path_factory.mktemp("small") / "small.xlsx"
+    build_workbook(ada, 25).save(path)
     return path
 
 
@@ -127,7 +137,9 @@ def test_formula_tampering(copy, audited, change, kind, sheet, cell):
     assert (kind, sheet, cell) in audited(tamper(copy, change))
 
 
-def test_changed_formula_also_fails_the_numbers(copy, verified):
+def test_changed_formula_also_fails_the_numbers(tmp_path, small_risk, verified):
+    copy = tmp_path / "small.xlsx"
+    shutil.copyfile(small_risk, copy)  # 25 trials: recomputed from its own formulas in seconds
     report = verified(tamper(copy, lambda wb: wb["Model"].__setitem__("F5", "=7500*SD*AE")))
     numbers = {f.cell for f in report.findings if f.kind == "numbers" and f.sheet == "Model"}
     assert "F5" in numbers and "F36" in numbers  # H and TPCOST recomputed wrong
@@ -363,3 +375,67 @@ def test_junit_never_replaces_the_workbook_or_a_file_without_force(copy, tmp_pat
     result = run("verify", copy, "--junit", other)
     assert result.exit_code == 2 and "--force" in result.output
     assert other.read_text() == "somebody's file"
+
+
+def _array_edit(sheet: str, cell: str, old: str, new: str):
+    """A change to one array formula's text (its range kept), as a careful tamperer would."""
+    from openpyxl.worksheet.formula import ArrayFormula
+
+    def change(wb):
+        formula = wb[sheet][cell].value
+        assert old in formula.text
+        wb[sheet][cell] = ArrayFormula(formula.ref, formula.text.replace(old, new, 1))
+
+    return change
+
+
+U_A = f"{openpyxl.utils.get_column_letter(L.UNIFORM_FIRST_COL)}{L.TRIAL_FIRST_ROW}"
+NPPC_COL = openpyxl.utils.get_column_letter(
+    L.TRIAL_OUTPUT_FIRST_COL + [s.symbol for s in OUTPUTS].index("NPPC")
+)
+
+
+@pytest.mark.parametrize(
+    ("change", "kind", "sheet", "cell"),
+    [
+        # a generator constant, and a trial's equation [4]
+        (_array_edit(L.TRIALS, U_A, "2499997", "2499996"), "formula-changed", L.TRIALS, U_A),
+        (
+            _array_edit(L.TRIALS, f"{NPPC_COL}{L.TRIAL_FIRST_ROW}", "3*", "2*"),
+            "formula-changed",
+            L.TRIALS,
+            f"{NPPC_COL}{L.TRIAL_FIRST_ROW}",
+        ),
+        # the seed as text, a seed out of range, a trial count that is not the trials'
+        (lambda wb: wb[L.RISK].__setitem__("B4", "seven"), "input-text", L.RISK, "B4"),
+        (lambda wb: wb[L.RISK].__setitem__("B4", -3), "input-range", L.RISK, "B4"),
+        (lambda wb: wb[L.RISK].__setitem__("B5", 5000), "trials-changed", L.RISK, "B5"),
+        # the P80 of the trials, and the bid's Monte Carlo contingency
+        (
+            lambda wb: wb[L.RISK].__setitem__("B14", f"=PERCENTILE({L.TRIAL_COST_NAME},0.7)"),
+            "formula-changed",
+            L.RISK,
+            "B14",
+        ),
+        (
+            lambda wb: wb[L.BID].__setitem__(f"F{L.CONTINGENCY_ROW}", 17554),
+            "formula-constant",
+            L.BID,
+            f"F{L.CONTINGENCY_ROW}",
+        ),
+    ],
+)
+def test_risk_tampering_is_found_at_its_cell(copy, audited, change, kind, sheet, cell):
+    assert (kind, sheet, cell) in audited(tamper(copy, change))
+
+
+def test_a_tampered_trial_formula_also_fails_the_risk_numbers(tmp_path, small_risk, verified):
+    path = tmp_path / "small.xlsx"
+    shutil.copyfile(small_risk, path)
+    clean = verified(path)
+    assert clean.status == 0, [f.message for f in clean.findings]
+    tamper(path, _array_edit(L.TRIALS, f"{NPPC_COL}{L.TRIAL_FIRST_ROW}", "3*", "2*"))
+    report = verified(path)
+    numbers = {(f.sheet, f.cell) for f in report.findings if f.kind == "numbers"}
+    assert (L.RISK, L.risk_stat_cell("P80")) in numbers
+    assert L.BID_TOTAL_REF in numbers

@@ -16,13 +16,75 @@ from openpyxl.formula.tokenizer import Token, TokenizerError
 from openpyxl.workbook.workbook import Workbook
 
 from ..core.catalogue import INPUTS, OUTPUTS
+from ..core.hdr import MAX_SEED
+from ..core.montecarlo import DEFAULT_SEED
 from ..core.validation import check_sigma, check_value
 from ..project.scenario import default_scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook
 from .findings import Finding
 
-__all__ = ["audit"]
+__all__ = ["audit", "risk_settings", "trials_of"]
+
+
+def trials_of(found: Workbook) -> int:
+    """How many trials the file's Trials sheet holds: its run of trial numbers 1, 2, 3 ...
+
+    0 for a workbook without Risk and Trials sheets (``photocost build --trials 0``).
+    """
+    if L.TRIALS not in found.sheetnames:
+        return 0
+    ws = found[L.TRIALS]
+    count = 0
+    for (value,) in ws.iter_rows(min_row=L.TRIAL_FIRST_ROW, max_col=1, values_only=True):
+        if value != count + 1 or count == L.MAX_TRIALS:
+            break
+        count += 1
+    return count
+
+
+def risk_settings(found: Workbook) -> tuple[int, float]:
+    """The Risk sheet's seed and chosen percentile (the defaults where they are not valid)."""
+    ws = found[L.RISK] if L.RISK in found.sheetnames else None
+    seed = ws[L.RISK_SEED_CELL].value if ws is not None else None
+    chosen = ws[L.RISK_CHOSEN_P_CELL].value if ws is not None else None
+    return (
+        int(seed) if _valid_seed(seed) else DEFAULT_SEED,
+        float(chosen) if _valid_percentile(chosen) else float(L.RISK_CHOSEN_DEFAULT),
+    )
+
+
+def _number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _valid_seed(value: Any) -> bool:
+    return _number(value) and float(value).is_integer() and 0 <= value <= MAX_SEED
+
+
+def _valid_percentile(value: Any) -> bool:
+    return _number(value) and 1 <= value <= 99
+
+
+def _audit_risk(found: Workbook, trials: int) -> list[Finding]:
+    """The Risk sheet's seed and percentile are valid; its trial count is the Trials sheet's."""
+    if L.RISK not in found.sheetnames:
+        return []
+    ws, findings = found[L.RISK], []
+    count = ws[L.RISK_TRIALS_CELL].value
+    if count != trials:
+        findings.append(
+            Finding("trials-changed", L.RISK, L.RISK_TRIALS_CELL, "trial count", trials, count)
+        )
+    for cell, what, valid, rule in (
+        (L.RISK_SEED_CELL, "seed", _valid_seed, f"a whole number from 0 to {MAX_SEED:,}"),
+        (L.RISK_CHOSEN_P_CELL, "chosen percentile", _valid_percentile, "1 to 99"),
+    ):
+        value = ws[cell].value
+        if not valid(value):
+            kind = "input-range" if _number(value) else "input-text"
+            findings.append(Finding(kind, L.RISK, cell, what, rule, value))
+    return findings
 
 
 def _formula(value: Any) -> str | None:
@@ -113,7 +175,10 @@ def _editable(cell: Any) -> bool:
 def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
     """The structure audit of a workbook against what the generator builds now (``expected``)."""
     findings: list[Finding] = []
-    expected = expected if expected is not None else build_workbook(default_scenario())
+    trials = trials_of(found)
+    if expected is None:
+        expected = build_workbook(default_scenario(), trials)
+    findings += _audit_risk(found, trials)
     for sheet in expected.sheetnames:
         if sheet not in found.sheetnames:
             extra = [s for s in found.sheetnames if s not in expected.sheetnames]
@@ -156,6 +221,8 @@ def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
                     continue
                 if (sheet, want.coordinate) == (L.ABOUT, L.ABOUT_ORIGIN_CELL):
                     continue  # where the inputs came from, not part of the model
+                if (sheet, want.coordinate) == (L.RISK, L.RISK_TRIALS_CELL):
+                    continue  # the trial count: _audit_risk compares it with the trials
                 got = got_ws[want.coordinate].value
                 formula = _formula(want.value)
                 if formula is not None:

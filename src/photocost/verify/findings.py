@@ -21,6 +21,7 @@ KINDS = {
     "input-text": "an input cell holds text or is empty",
     "input-formula": "an input cell holds a formula",
     "input-range": "an input is outside its valid range",
+    "trials-changed": "the trial count disagrees with the Trials sheet's rows",
     "calc-manual": "calculation is set to manual",
     "stale-values": "values saved in the file disagree with a recomputation",
     "numbers": "a recomputed output disagrees with the reference model",

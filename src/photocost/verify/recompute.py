@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import shutil
 import tempfile
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -13,13 +14,17 @@ from .compare import RESULT_REFS
 __all__ = ["recompute"]
 
 
-def recompute(path: Path, engine: str) -> dict[tuple[str, str], Any]:
-    """The result cells as ``engine`` computes them from the file's own formulas."""
+def recompute(
+    path: Path, engine: str, refs: Sequence[tuple[str, str]] = tuple(RESULT_REFS)
+) -> dict[tuple[str, str], Any]:
+    """The cells ``refs`` (the model's results) as ``engine`` computes them from the file's own
+    formulas."""
+    refs = list(refs)
     if engine == "formulas":
-        return FormulasEngine(path, [], RESULT_REFS).evaluate_as_saved()
+        return FormulasEngine(path, [], refs).evaluate_as_saved()
     with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
         copy = Path(tmp) / "in" / path.name  # LibreOffice works on a copy, never the file
         copy.parent.mkdir()
         shutil.copyfile(path, copy)
         (out,) = libreoffice_recalculate([copy], Path(tmp) / "out")
-        return read_values(out, RESULT_REFS)
+        return read_values(out, refs)

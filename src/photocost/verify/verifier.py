@@ -14,6 +14,7 @@ from pathlib import Path
 from openpyxl.workbook.workbook import Workbook
 
 from ..core.errors import InputError, PhotocostError
+from ..core.montecarlo import DEFAULT_TRIALS
 from ..core.uncertainty import DEFAULT_DELTA
 from ..io.recalc import FormulasEngine
 from ..io.untrusted import read_untrusted
@@ -21,8 +22,16 @@ from ..project.estimate import run_estimate
 from ..project.scenario import default_scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook
-from .audit import audit
-from .compare import RESULT_REFS, RTOL, Expected, differences, reference_cells
+from .audit import audit, risk_settings, trials_of
+from .compare import (
+    RESULT_REFS,
+    RISK_RESULT_REFS,
+    RTOL,
+    Expected,
+    differences,
+    reference_cells,
+    risk_cells,
+)
 from .extract import scenario_from_workbook, workbook_from_bytes
 from .findings import Finding, Report
 from .recompute import recompute
@@ -47,31 +56,49 @@ INPUT_CELLS = [*L.VALUE_REFS, *L.SIGMA_REFS, L.DELTA_CELL]
 class Verifier:
     """Verifies workbooks one after another, reusing what stays the same between them.
 
-    That is the generator's own workbook, which every file is audited against, and its model
-    compiled by ``formulas``: a file whose audit finds nothing holds exactly the generator's
-    formulas and names, so recomputing it is evaluating that compiled model at the file's
-    inputs (loading each file's 3,000 formulas again would give the same numbers, slowly).
-    A file with any finding is recomputed from its own formulas.
+    That is the generator's own workbook, which every file is audited against (one per trial
+    count), and its model compiled by ``formulas``: a file whose audit finds nothing holds
+    exactly the generator's formulas and names, so recomputing it is evaluating that compiled
+    model at the file's inputs (loading each file's formulas again would give the same numbers,
+    slowly). A file with any finding is recomputed from its own formulas.
+
+    The Risk sheet's statistics and the bid are compared with the reference on the file's own
+    trials and seed. ``formulas`` recomputes them only for a file with findings (the trials'
+    100,000 cells take it seconds); for a clean file their formulas are the generator's, and
+    the values saved in the file are compared with the reference. LibreOffice recomputes them
+    always.
     """
 
     def __init__(self, engine: str = "formulas") -> None:
         if engine not in ENGINES:
             raise ValueError(f"engine {engine!r}: use one of {', '.join(ENGINES)}")
         self.engine = engine
-        self.expected = build_workbook(default_scenario())
+        self._expected: dict[int, Workbook] = {}
         self._compiled: FormulasEngine | None = None
+
+    @property
+    def expected(self) -> Workbook:
+        """The generator's workbook with the default trials (what ``photocost build`` writes)."""
+        return self.expected_for(DEFAULT_TRIALS)
+
+    def expected_for(self, trials: int) -> Workbook:
+        """The generator's workbook with ``trials`` trials, built once."""
+        if trials not in self._expected:
+            self._expected[trials] = build_workbook(default_scenario(), trials)
+        return self._expected[trials]
 
     def _generator_model(self) -> FormulasEngine:
         if self._compiled is None:
             with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
                 path = Path(tmp) / "generator.xlsx"
-                self.expected.save(path)
+                # without the trials: the model's results do not depend on them
+                self.expected_for(0).save(path)
                 self._compiled = FormulasEngine(path, INPUT_CELLS, RESULT_REFS)
         return self._compiled
 
     def _formulas(self, path: Path, found: Workbook, clean: bool, report: Report) -> dict:
         if not clean:
-            return recompute(path, "formulas")
+            return recompute(path, "formulas", [*RESULT_REFS, *RISK_RESULT_REFS])
         values = [found[sheet][cell].value for sheet, cell in INPUT_CELLS]
         report.notes.append(
             "its formulas are the generator's: recomputed with the generator's "
@@ -94,7 +121,8 @@ class Verifier:
             report.refused = f"{path}: cannot be read as a workbook ({error})"
             return report
 
-        report.findings += audit(found, self.expected)
+        trials = trials_of(found)
+        report.findings += audit(found, self.expected_for(trials))
         clean = not report.findings
         if {f.kind for f in report.findings} & {"sheet-missing", "cells-moved"}:
             report.notes.append("numbers not checked: the workbook's layout has changed")
@@ -104,7 +132,10 @@ class Verifier:
         except InputError:
             report.notes.append("numbers not checked: the inputs are not all valid numbers")
             return report
-        want = reference_cells(run_estimate(scenario, _delta(found)))
+        seed, chosen = risk_settings(found)
+        estimate = run_estimate(scenario, _delta(found), trials or None, seed)
+        want = reference_cells(estimate)
+        risk = risk_cells(estimate, chosen) if trials else {}
         engines = ("formulas", "libreoffice") if self.engine == "both" else (self.engine,)
         report.engines = engines
         recomputed: dict = {}
@@ -112,9 +143,18 @@ class Verifier:
             if name == "formulas":
                 recomputed = self._formulas(path, found, clean, report)
             else:
-                recomputed = recompute(path, name)
-            _record(report, recomputed, want, name, "numbers", RTOL)
+                recomputed = recompute(path, name, [*RESULT_REFS, *RISK_RESULT_REFS])
+            checked = {**want, **risk} if not clean or name != "formulas" else want
+            if risk and clean and name == "formulas":
+                report.notes.append(
+                    f"the Risk sheet's and the bid's formulas over its {trials:,} trials are the "
+                    "generator's: their saved values are checked against the reference on the "
+                    "file's trials and seed (--engine libreoffice recomputes them)"
+                )
+            _record(report, recomputed, checked, name, "numbers", RTOL)
         _check_cached(report, cached, want, recomputed)
+        if risk:
+            _check_risk_saved(report, cached, risk)
         return report
 
 
@@ -168,4 +208,18 @@ def _check_cached(
     if stale:
         report.notes.append(
             f"{stale} saved values are stale: the file was edited without recalculating"
+        )
+
+
+def _check_risk_saved(report: Report, cached: Workbook, risk: dict[tuple, Expected]) -> None:
+    """The Risk sheet's and the bid's saved values must be the reference's on the same trials."""
+    saved = {ref: cached[ref[0]][ref[1]].value for ref in risk if ref[0] in cached.sheetnames}
+    if all(v is None for v in saved.values()):
+        return
+    before = len(report.findings)
+    _record(report, saved, risk, "saved in the file", "stale-values", STALE_RTOL)
+    if len(report.findings) > before:
+        report.notes.append(
+            f"{len(report.findings) - before} saved Monte Carlo values disagree with the "
+            "reference on the file's own trials and seed"
         )
