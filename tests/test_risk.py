@@ -8,6 +8,7 @@ encodings of one stream of trials; here ``formulas`` recomputes the sheet (Libre
 from __future__ import annotations
 
 import json
+from statistics import NormalDist
 
 import numpy as np
 import openpyxl
@@ -135,3 +136,26 @@ def test_build_trials_option(tmp_path):
     assert wb[L.TRIALS][f"A{L.TRIAL_FIRST_ROW + 50}"].value is None
     bad = CliRunner().invoke(cli, ["build", "-o", str(tmp_path / "u.xlsx"), "--trials", "5"])
     assert bad.exit_code != 0 and "give 0 (no Risk sheet) or 10 to 100,000" in bad.output
+
+
+def test_the_readme_risk_table_is_the_reference(ada):
+    from pathlib import Path
+
+    from photocost.project.numbers import money
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    section = readme.split("## Risk: what P80 means for a bid")[1].split("\n## ")[0]
+    want = expected_risk(ada.values(), ada.sigmas())
+    from photocost.project.estimate import run_estimate
+
+    est = run_estimate(ada)
+    p80 = want[L.RISK_REFS["Monte Carlo P80"]].value
+    covered = want[L.RISK_REFS["share covered by the normal P80"]].value
+    for text in (
+        money(p80),
+        money(want[(L.BID, f"{L.AMOUNT_COL}{L.CONTINGENCY_ROW}")].value),
+        f"{100 * covered:.1f} %",
+        money(est.total),
+        money(est.total + NormalDist().inv_cdf(0.8) * est.sigma),
+    ):
+        assert text in section, text

@@ -161,9 +161,9 @@ def risk_sheet(wb: Workbook, ws: Worksheet, trials: int) -> None:
     title(
         ws,
         "Risk: TPCOST over the Monte Carlo trials, and the normal approximation",
-        "The model is convex (photos go as 1/AE², measurement as 1/ROP), so the cost has a "
-        "long right tail: the trials' P80 lies above TPCOST + 0.84·sigma. Edit the seed for "
-        "another set of trials.",
+        "The model is convex (photos go as 1/AE², measurement as 1/ROP), so the cost can "
+        "have a long right tail that the normal approximation misses: compare the columns "
+        "below. Edit the seed for another set of trials.",
     )
     ws["A4"], ws[L.RISK_SEED_CELL] = "seed (0 to 99,999,999)", DEFAULT_SEED
     editable(ws[L.RISK_SEED_CELL])

@@ -329,7 +329,8 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
             "Edit the yellow cells of the Inputs sheet (value and sigma of each input): "
             "Costs, Bid, Model, Uncertainty and Checks recalculate. The project's metadata and "
             "the bid's markups are the yellow cells of the Bid sheet; the relative step delta "
-            "of the error routine is the yellow cell on Uncertainty.",
+            "of the error routine is the yellow cell on Uncertainty; the Risk sheet's seed "
+            "chooses another set of Monte Carlo trials (the Trials sheet).",
         ),
         ("reading", SPEC_READING),
         ("TLM", NO_EFFECT_NOTE),
