@@ -91,6 +91,16 @@ def require_libreoffice() -> str:
     return soffice
 
 
+def require_gnumeric() -> str:
+    """The ssconvert path; skip without it, except where CI requires Gnumeric."""
+    ssconvert = shutil.which("ssconvert")
+    if ssconvert is None:
+        if os.environ.get("PHOTOCOST_REQUIRE_GNUMERIC"):
+            pytest.fail("Gnumeric (ssconvert) is required here but not installed")
+        pytest.skip("Gnumeric (ssconvert) is not installed")
+    return ssconvert
+
+
 ERROR_VALUES = ("#DIV/0!", "#VALUE!", "#NAME?", "#REF!", "#N/A", "#NUM!", "#NULL!", "Err:")
 
 

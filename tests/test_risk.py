@@ -19,13 +19,20 @@ from photocost.addin import udfs
 from photocost.cli import cli
 from photocost.core.catalogue import INPUT_SYMBOLS
 from photocost.core.montecarlo import monte_carlo
-from photocost.io.recalc import FormulasEngine
-from photocost.verify.compare import RISK_RESULT_REFS
+from photocost.io.recalc import FormulasEngine, gnumeric_recalculate, read_values
+from photocost.verify.compare import RESULT_REFS, RISK_RESULT_REFS
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 
 from .conftest import FORMULAS_GROUP, random_inputs
-from .harness import INPUT_REFS, expected_risk, input_vector, mismatches
+from .harness import (
+    INPUT_REFS,
+    expected,
+    expected_risk,
+    input_vector,
+    mismatches,
+    require_gnumeric,
+)
 
 SEED_REF = (L.RISK, L.RISK_SEED_CELL)
 SMALL_TRIALS = 25  # the edited vectors' workbook: formulas computes 25 trials in half a second
@@ -159,3 +166,30 @@ def test_the_readme_risk_table_is_the_reference(ada):
         money(est.total + NormalDist().inv_cdf(0.8) * est.sigma),
     ):
         assert text in section, text
+
+
+@pytest.mark.gnumeric
+@pytest.mark.parametrize("name", ["ada", "brown"])
+def test_gnumeric_recomputes_the_model_and_the_risk_sheet(tmp_path, built, request, name):
+    # a third engine: Gnumeric's ssconvert --recalc, on the workbook as photocost writes it
+    require_gnumeric()
+    scenario = request.getfixturevalue(name)
+    out = gnumeric_recalculate(built[name], tmp_path)
+    values, sigmas = scenario.values(), scenario.sigmas()
+    assert mismatches(read_values(out, RESULT_REFS), expected(values, sigmas), name) == []
+    actual = read_values(out, RISK_RESULT_REFS)
+    assert mismatches(actual, expected_risk(values, sigmas), name) == []
+
+
+@FORMULAS_GROUP
+@pytest.mark.parametrize("p", [1, 37.5, 99])
+def test_the_risk_sheets_percentile_of_your_choice(tmp_path_factory, ada, p):
+    # every percentile 1-99 on the sheet, as in the CLI and the add-in
+    path = tmp_path_factory.mktemp("chosen") / "chosen.xlsx"
+    wb = build_workbook(ada, SMALL_TRIALS)
+    wb[L.RISK][L.RISK_CHOSEN_P_CELL] = p
+    wb.save(path)
+    ref = L.RISK_REFS["Monte Carlo at the chosen percentile"]
+    got = FormulasEngine(path).evaluate_as_saved([ref])[ref]
+    want = expected_risk(ada.values(), ada.sigmas(), SMALL_TRIALS, chosen=p)[ref].value
+    assert got == pytest.approx(want, rel=1e-9)

@@ -12,7 +12,9 @@ import openpyxl.utils
 import openpyxl.worksheet.cell_range
 import pytest
 
+from photocost.core.catalogue import OUTPUTS
 from photocost.io.recalc import libreoffice_recalculate, read_values
+from photocost.workbook import layout as L
 from photocost.workbook.fingerprint import fingerprint
 
 from .conftest import random_inputs
@@ -142,3 +144,21 @@ def test_random_edited_risk_sheets(recalculated):
             actual = read_values(path, RISK_RESULT_REFS)
             problems += mismatches(actual, expected_risk(values, sigmas), name)
     assert problems == []
+
+
+def test_libreoffice_computes_every_trial_cell(recalculated):
+    # every cell of every trial column holds a number (none dropped, none an error); only an
+    # excluded trial's kept cost is blank
+    path, _ = recalculated["ada"]
+    wb = openpyxl.load_workbook(path, data_only=True, read_only=True)
+    first = L.TRIAL_FIRST_ROW
+    rows = list(wb[L.TRIALS].iter_rows(min_row=first, max_row=first + 999, values_only=True))
+    wb.close()
+    columns = openpyxl.utils.column_index_from_string(L.EXCLUDED_COL)
+    numbers = sum(
+        isinstance(v, (int, float)) for row in rows for v in row[:columns] if v is not None
+    )
+    n_column = L.TRIAL_OUTPUT_FIRST_COL + [s.symbol for s in OUTPUTS].index("N") - 1
+    # N is blank without monumentation (Ada County has none): every other cell is a number
+    assert numbers == 1000 * (columns - 1)
+    assert all(row[n_column] is None for row in rows)

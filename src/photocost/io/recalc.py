@@ -14,12 +14,13 @@ from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
-from ..core.errors import LibreOfficeError
+from ..core.errors import GnumericError, LibreOfficeError
 
 __all__ = [
     "FormulasEngine",
     "LibreOfficeError",
     "find_soffice",
+    "gnumeric_recalculate",
     "libreoffice_recalculate",
     "read_values",
 ]
@@ -161,11 +162,42 @@ def libreoffice_recalculate(
     return results
 
 
+def gnumeric_recalculate(path: Path, outdir: Path, timeout: float = 600.0) -> Path:
+    """Recalculate a workbook with Gnumeric (``ssconvert --recalc``) into ``outdir``.
+
+    A third, independent engine beside ``formulas`` and LibreOffice; the original is not
+    touched.
+    """
+    ssconvert = shutil.which("ssconvert")
+    if ssconvert is None:
+        raise GnumericError("ssconvert was not found; install Gnumeric (gnumeric)")
+    path, outdir = Path(path), Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    out = outdir / path.name
+    try:
+        done = subprocess.run(
+            [ssconvert, "--recalc", str(path), str(out)],
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+            check=False,
+        )
+    except subprocess.TimeoutExpired as exc:
+        raise GnumericError(f"no answer within {timeout:.0f} s") from exc
+    if done.returncode != 0 or not out.exists():
+        raise GnumericError(f"did not convert {path.name}: {done.stderr.strip()[-500:]}")
+    return out
+
+
 def read_values(path: Path, refs: Iterable[Ref]) -> dict[Ref, Any]:
     """The cached values of ``refs`` in a saved workbook (as LibreOffice or Excel computed them)."""
+    import warnings
+
     import openpyxl
 
-    wb = openpyxl.load_workbook(path, data_only=True, read_only=True)
+    with warnings.catch_warnings():  # Gnumeric's files have no default style: harmless
+        warnings.filterwarnings("ignore", "Workbook contains no default style")
+        wb = openpyxl.load_workbook(path, data_only=True, read_only=True)
     try:
         return {(sheet, cell): _plain(wb[sheet][cell].value) for sheet, cell in refs}
     finally:
