@@ -133,13 +133,21 @@ class WorkbookRefused(LocatedError, ValueError):
 class LibreOfficeError(PhotocostError, RuntimeError):
     """LibreOffice is missing, or did not recalculate a file."""
 
+    engine = "LibreOffice"
+
     def __init__(self, reason: str) -> None:
         self.reason = reason
         super().__init__(self.message)
 
     @property
     def message(self) -> str:
-        return f"LibreOffice: {self.reason}"
+        return f"{self.engine}: {self.reason}"
+
+
+class GnumericError(LibreOfficeError):
+    """Gnumeric's ssconvert is missing, or did not recalculate a file."""
+
+    engine = "Gnumeric"
 
 
 class SamplingError(PhotocostError, ValueError):

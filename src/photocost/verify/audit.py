@@ -9,22 +9,22 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
 from typing import Any
 
-from openpyxl.formula import Tokenizer
-from openpyxl.formula.tokenizer import Token, TokenizerError
 from openpyxl.workbook.workbook import Workbook
 
 from ..core.catalogue import INPUTS, OUTPUTS
 from ..core.hdr import MAX_SEED
 from ..core.montecarlo import DEFAULT_SEED
-from ..core.validation import check_sigma, check_value
 from ..project.scenario import default_scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook
+from .cell_audit import audit_cells
+from .editable_audit import audit_editable, audit_inputs
 from .findings import Finding
 
-__all__ = ["audit", "risk_settings", "trials_of"]
+__all__ = ["OUTSIDE_PARTS", "audit", "audit_parts", "risk_settings", "trials_of"]
 
 
 def trials_of(found: Workbook) -> int:
@@ -67,60 +67,13 @@ def _valid_percentile(value: Any) -> bool:
 
 
 def _audit_risk(found: Workbook, trials: int) -> list[Finding]:
-    """The Risk sheet's seed and percentile are valid; its trial count is the Trials sheet's."""
+    """The Risk sheet's trial count is the Trials sheet's (seed and percentile: validations)."""
     if L.RISK not in found.sheetnames:
         return []
-    ws, findings = found[L.RISK], []
-    count = ws[L.RISK_TRIALS_CELL].value
-    if count != trials:
-        findings.append(
-            Finding("trials-changed", L.RISK, L.RISK_TRIALS_CELL, "trial count", trials, count)
-        )
-    for cell, what, valid, rule in (
-        (L.RISK_SEED_CELL, "seed", _valid_seed, f"a whole number from 0 to {MAX_SEED:,}"),
-        (L.RISK_CHOSEN_P_CELL, "chosen percentile", _valid_percentile, "1 to 99"),
-    ):
-        value = ws[cell].value
-        if not valid(value):
-            kind = "input-range" if _number(value) else "input-text"
-            findings.append(Finding(kind, L.RISK, cell, what, rule, value))
-    return findings
-
-
-def _formula(value: Any) -> str | None:
-    text = getattr(value, "text", value)  # array formulas by their text
-    if isinstance(text, str) and text.startswith("="):
-        return text
-    return None
-
-
-def _normal(formula: str) -> str:
-    """A formula up to whitespace and case."""
-    return re.sub(r"\s+", "", formula).upper()
-
-
-def _tokens(formula: str) -> list[tuple[str, str, str]]:
-    return [
-        (t.type, t.subtype, t.value.upper())
-        for t in Tokenizer(formula).items
-        if t.type != Token.WSPACE
-    ]
-
-
-def _formula_kind(expected: str, found: Any) -> str:
-    """How a found cell differs from the formula it should hold."""
-    found_formula = _formula(found)
-    if found_formula is None:
-        return "formula-constant"
-    try:
-        want, got = _tokens(expected), _tokens(found_formula)
-    except TokenizerError:
-        return "formula-changed"
-    refs = [v for t, s, v in want if t == Token.OPERAND and s == Token.RANGE]
-    found_refs = [v for t, s, v in got if t == Token.OPERAND and s == Token.RANGE]
-    if refs != found_refs:
-        return "formula-retargeted"
-    return "formula-changed"
+    count = found[L.RISK][L.RISK_TRIALS_CELL].value
+    if count == trials:
+        return []
+    return [Finding("trials-changed", L.RISK, L.RISK_TRIALS_CELL, "trial count", trials, count)]
 
 
 def _labels(ws: Any) -> dict[str, tuple[int, str]]:
@@ -168,8 +121,49 @@ def _what(sheet: str, cell: str) -> str:
     return f"{sheet} {cell}"
 
 
-def _editable(cell: Any) -> bool:
-    return cell.protection is not None and cell.protection.locked is False
+def _names(found: Workbook, expected: Workbook) -> list[Finding]:
+    """Every defined name where the generator puts it, and no other, at either scope."""
+    findings = []
+    for name, dn in expected.defined_names.items():
+        if name not in found.defined_names:
+            findings.append(Finding("name-missing", "", "", f"name {name}", dn.attr_text, None))
+        elif found.defined_names[name].attr_text != dn.attr_text:
+            got = found.defined_names[name].attr_text
+            findings.append(Finding("name-retargeted", "", "", f"name {name}", dn.attr_text, got))
+    for name, dn in found.defined_names.items():
+        if name not in expected.defined_names:
+            findings.append(Finding("name-added", "", "", f"name {name}", None, dn.attr_text))
+    for ws in found.worksheets:
+        for name, dn in ws.defined_names.items():
+            if name.upper() in _PRINT_NAMES:
+                continue  # print titles and areas, as some programs save them
+            findings.append(
+                Finding(
+                    "name-added", ws.title, "", f"name {name} (sheet scope)", None, dn.attr_text
+                )
+            )
+    return findings
+
+
+#: names of print settings, which Gnumeric saves as sheet-scope names
+_PRINT_NAMES = {"PRINT_TITLES", "PRINT_AREA", "_XLNM.PRINT_TITLES", "_XLNM.PRINT_AREA"}
+#: parts of a workbook file that fetch data from elsewhere
+OUTSIDE_PARTS = ("xl/externalLinks/", "xl/connections.xml", "xl/queryTables/", "customXml/")
+
+
+def audit_parts(part_names: list[str]) -> list[Finding]:
+    """The file's parts: none that links to or fetches from outside the workbook."""
+    return [
+        Finding("external-link", "", "", "part of the file", "none", name)
+        for name in part_names
+        if name.startswith(OUTSIDE_PARTS[:3])
+    ]
+
+
+def _skip(sheet: str) -> Callable[[str], bool]:
+    """Cells audited elsewhere: where the inputs came from, and the trial count."""
+    skipped = {(L.ABOUT, L.ABOUT_ORIGIN_CELL), (L.RISK, L.RISK_TRIALS_CELL)}
+    return lambda cell: (sheet, cell) in skipped
 
 
 def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
@@ -179,28 +173,16 @@ def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
     if expected is None:
         expected = build_workbook(default_scenario(), trials)
     findings += _audit_risk(found, trials)
+    extra = [s for s in found.sheetnames if s not in expected.sheetnames]
     for sheet in expected.sheetnames:
         if sheet not in found.sheetnames:
-            extra = [s for s in found.sheetnames if s not in expected.sheetnames]
-            findings.append(
-                Finding(
-                    "sheet-missing", sheet, "", "sheet", sheet, f"sheets {extra}" if extra else None
-                )
-            )
-    for name, dn in expected.defined_names.items():
-        if name not in found.defined_names:
-            findings.append(Finding("name-missing", "", "", f"name {name}", dn.attr_text, None))
-        elif found.defined_names[name].attr_text != dn.attr_text:
-            findings.append(
-                Finding(
-                    "name-retargeted",
-                    "",
-                    "",
-                    f"name {name}",
-                    dn.attr_text,
-                    found.defined_names[name].attr_text,
-                )
-            )
+            where = f"sheets {extra}" if extra else None
+            findings.append(Finding("sheet-missing", sheet, "", "sheet", sheet, where))
+    for sheet in extra:
+        findings.append(Finding("sheet-added", sheet, "", "sheet", None, sheet))
+    findings += _names(found, expected)
+    if getattr(found, "_external_links", None):
+        findings.append(Finding("external-link", "", "", "external link", "none", "a link"))
     calc = getattr(found.calculation, "calcMode", None)
     if calc == "manual":
         findings.append(Finding("calc-manual", "", "", "workbook calculation", "auto", calc))
@@ -214,65 +196,7 @@ def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
             findings.append(moved)
             continue  # every cell below the move would differ: the move is the finding
         if sheet == L.INPUTS_SHEET:
-            findings += _audit_inputs(got_ws)
-        for row in want_ws.iter_rows():
-            for want in row:
-                if want.value is None or _editable(want):
-                    continue
-                if (sheet, want.coordinate) == (L.ABOUT, L.ABOUT_ORIGIN_CELL):
-                    continue  # where the inputs came from, not part of the model
-                if (sheet, want.coordinate) == (L.RISK, L.RISK_TRIALS_CELL):
-                    continue  # the trial count: _audit_risk compares it with the trials
-                got = got_ws[want.coordinate].value
-                formula = _formula(want.value)
-                if formula is not None:
-                    got_formula = _formula(got)
-                    if got_formula is None or _normal(got_formula) != _normal(formula):
-                        findings.append(
-                            Finding(
-                                _formula_kind(formula, got),
-                                sheet,
-                                want.coordinate,
-                                _what(sheet, want.coordinate),
-                                formula,
-                                got_formula or got,
-                            )
-                        )
-                elif got != want.value and not (want.value == "" and got is None):
-                    findings.append(
-                        Finding(
-                            "label-changed",
-                            sheet,
-                            want.coordinate,
-                            _what(sheet, want.coordinate),
-                            want.value,
-                            got,
-                        )
-                    )
-    return findings
-
-
-def _audit_inputs(ws: Any) -> list[Finding]:
-    findings = []
-    for i, spec in enumerate(INPUTS):
-        row = L.input_row(i)
-        for col, label in ((L.VALUE_COL, "value"), (L.SIGMA_COL, "sigma")):
-            cell = f"{col}{row}"
-            value = ws[cell].value
-            what = f"{spec.symbol} {label}"
-            rule = spec.rule if label == "value" else "must be ≥ 0"
-            if _formula(value) is not None:
-                findings.append(
-                    Finding(
-                        "input-formula", L.INPUTS_SHEET, cell, what, "a number", _formula(value)
-                    )
-                )
-                continue
-            problems: list = []
-            checker = check_value if label == "value" else check_sigma
-            checker(spec.symbol, value, problems)
-            if problems:
-                is_number = isinstance(value, (int, float)) and not isinstance(value, bool)
-                kind = "input-range" if is_number and math.isfinite(value) else "input-text"
-                findings.append(Finding(kind, L.INPUTS_SHEET, cell, what, rule, value))
+            findings += audit_inputs(got_ws)
+        findings += audit_editable(sheet, want_ws, got_ws)
+        findings += audit_cells(sheet, want_ws, got_ws, _what, _skip(sheet))
     return findings

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import io
 import json
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -28,7 +29,9 @@ _META = {"project": "name", "client": "client", "cost year": "cost_year", "notes
 
 def workbook_from_bytes(data: bytes, data_only: bool = False) -> Workbook:
     """Parse workbook bytes that :func:`~photocost.io.untrusted.read_untrusted` has checked."""
-    return openpyxl.load_workbook(io.BytesIO(data), data_only=data_only)
+    with warnings.catch_warnings():  # a file saved by Gnumeric has no default style: harmless
+        warnings.filterwarnings("ignore", "Workbook contains no default style")
+        return openpyxl.load_workbook(io.BytesIO(data), data_only=data_only)
 
 
 def load_untrusted(path: Path, data_only: bool = False) -> Workbook:

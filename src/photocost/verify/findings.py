@@ -11,12 +11,18 @@ __all__ = ["KINDS", "Finding", "Report"]
 #: finding kinds, and what each says in words
 KINDS = {
     "sheet-missing": "a sheet is renamed or missing",
+    "sheet-added": "a sheet was added",
     "name-missing": "a defined name is deleted",
     "name-retargeted": "a defined name points at another cell",
+    "name-added": "a defined name was added (at workbook or sheet scope)",
+    "external-link": "the file links to or fetches from outside the workbook",
     "cells-moved": "rows were inserted or deleted, so cells moved",
     "formula-constant": "a formula was replaced by a constant",
     "formula-changed": "a formula's coefficient or operator changed",
     "formula-retargeted": "a formula points at other cells",
+    "formula-as-text": "a formula was replaced by text that reads like it",
+    "formula-forbidden": "a formula reaches outside the workbook or builds references",
+    "cell-added": "a cell the generator leaves empty holds something",
     "label-changed": "a label or fixed value changed",
     "input-text": "an input cell holds text or is empty",
     "input-formula": "an input cell holds a formula",

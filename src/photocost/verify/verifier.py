@@ -8,7 +8,9 @@ the file (as Excel or LibreOffice left them) must agree with the recomputation.
 
 from __future__ import annotations
 
+import io
 import tempfile
+import zipfile
 from pathlib import Path
 
 from openpyxl.workbook.workbook import Workbook
@@ -22,7 +24,7 @@ from ..project.estimate import run_estimate
 from ..project.scenario import default_scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook
-from .audit import audit, risk_settings, trials_of
+from .audit import audit, audit_parts, risk_settings, trials_of
 from .compare import (
     RESULT_REFS,
     RISK_RESULT_REFS,
@@ -122,6 +124,7 @@ class Verifier:
             return report
 
         trials = trials_of(found)
+        report.findings += audit_parts(zipfile.ZipFile(io.BytesIO(data)).namelist())
         report.findings += audit(found, self.expected_for(trials))
         clean = not report.findings
         if {f.kind for f in report.findings} & {"sheet-missing", "cells-moved"}:

@@ -31,7 +31,7 @@ from .layout import (
     TOTAL_ROW,
 )
 from .sheets import define, task_rows
-from .style import HEADER_FONT, TITLE_FONT, WRAP, editable, header, protect, widths
+from .style import HEADER_FONT, TITLE_FONT, WRAP, editable, header, protect, text, widths
 
 __all__ = ["bid_sheet"]
 
@@ -72,7 +72,10 @@ def bid_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario, trials: int) -> N
     for label in L.BID_META:
         cell = L.bid_meta_cell(label)
         ws[f"A{cell[1:]}"] = label
-        ws[cell] = meta[label]
+        if isinstance(meta[label], str):
+            text(ws[cell], meta[label])  # a client's name is text, even one that starts with =
+        else:
+            ws[cell] = meta[label]
         editable(ws[cell])
         ws[cell].alignment = WRAP
         ws.merge_cells(f"{cell}:F{cell[1:]}")

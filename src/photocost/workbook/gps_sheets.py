@@ -35,6 +35,7 @@ from .style import (
     protect,
     text_categories,
     title,
+    validate,
     widths,
 )
 
@@ -210,6 +211,7 @@ def flight_sheet(wb: Workbook, ws: Worksheet) -> None:
         ws[f"A{a + k}"], ws[f"B{a + k}"], ws[f"C{a + k}"] = label, value, unit
         if user:
             editable(ws[f"B{a + k}"])
+            validate(ws, f"B{a + k}", 0, None, label.split(" L")[0].split(" s_")[0])
     widths(ws, A=62, B=16, C=14, D=70)
     protect(ws)
 
@@ -311,6 +313,7 @@ def savings_sheet(ws: Worksheet) -> None:
         ws[f"A{row}"], ws[f"B{row}"], ws[f"C{row}"] = comp, model[comp], entered[comp]
         ws[f"D{row}"] = f'=IF($B$4="entered",C{row},B{row})'
         editable(ws[f"C{row}"])
+        validate(ws, f"C{row}", 0, 1e12, f"the {comp} baseline")
         for col in "BCD":
             ws[f"{col}{row}"].number_format = MONEY
     ws["A9"] = (
@@ -333,6 +336,7 @@ def savings_sheet(ws: Worksheet) -> None:
         ws[f"A{row}"], ws[f"B{row}"] = label, value
         ws[f"B{row}"].number_format = "0%"
         editable(ws[f"B{row}"])
+        validate(ws, f"B{row}", 0, 1, "a rate")
     header(ws, 17, ("scenario", *BASELINE_PARTS, "total", "saving"))
     d6, d7, d8 = "$D$6", "$D$7", "$D$8"
     control = {

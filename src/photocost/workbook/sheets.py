@@ -22,6 +22,7 @@ from .style import (
     header,
     number_format,
     protect,
+    text,
     title,
     widths,
 )
@@ -118,13 +119,13 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
         ws[f"D{row}"] = spec.unit
         ws[value_ref] = entry.value
         ws[sigma_ref] = entry.sigma
-        ws[f"{L.SOURCE_COL}{row}"] = entry.source or spec.paper_label
+        text(ws[f"{L.SOURCE_COL}{row}"], entry.source or spec.paper_label)
         ws[f"H{row}"] = spec.rule
         ws[f"{L.CHECK_COL}{row}"] = (
             f"=IF(AND({_range_condition(spec, value_ref)},ISNUMBER({sigma_ref}),"
             f'{sigma_ref}>=0),"OK","outside its valid range: {spec.rule}, sigma ≥ 0")'
         )
-        ws[f"{L.NOTE_COL}{row}"] = entry.note
+        text(ws[f"{L.NOTE_COL}{row}"], entry.note)
         for ref in (value_ref, sigma_ref, f"{L.SOURCE_COL}{row}", f"{L.NOTE_COL}{row}"):
             editable(ws[ref])
         ws.add_data_validation(_validation(spec, value_ref))
@@ -321,6 +322,8 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
         row = L.ABOUT_FIRST_ROW + k
         ws[f"A{row}"] = label
         ws[f"B{row}"] = value
+        if label == "scenario file":
+            text(ws[f"B{row}"], value)  # a file name, never a formula
         ws[f"B{row}"].alignment = WRAP
     row = L.ABOUT_FIRST_ROW + len(meta) + 1
     texts = [
@@ -342,10 +345,10 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
             "is RV. The output N is N_MD (N is a worksheet function).",
         ),
     ]
-    for k, (label, text) in enumerate(texts):
+    for k, (label, words) in enumerate(texts):
         ws[f"A{row + k}"] = label
-        ws[f"B{row + k}"] = text
+        ws[f"B{row + k}"] = words
         ws[f"B{row + k}"].alignment = WRAP
-        ws.row_dimensions[row + k].height = 15 * max(1, len(text) // 95 + 1)
+        ws.row_dimensions[row + k].height = 15 * max(1, len(words) // 95 + 1)
     widths(ws, A=16, B=110)
     protect(ws)

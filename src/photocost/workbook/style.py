@@ -47,6 +47,30 @@ def editable(cell) -> None:  # type: ignore[no-untyped-def]
     cell.fill = INPUT_FILL
 
 
+def text(cell, value: str | None) -> None:  # type: ignore[no-untyped-def]
+    """Write ``value`` as text, never as a formula, whatever it starts with (``=cmd|...``)."""
+    cell.value = value
+    if isinstance(value, str):
+        cell.data_type = "s"
+
+
+def validate(ws: Worksheet, cell: str, low: float, high: float | None, what: str) -> None:
+    """Data validation: a decimal from ``low`` (exclusive when ``high`` is None) to ``high``."""
+    from openpyxl.worksheet.datavalidation import DataValidation
+
+    if high is None:
+        dv = DataValidation(type="decimal", operator="greaterThan", formula1=f"{low:g}")
+        dv.error = f"{what} must be greater than {low:g}."
+    else:
+        dv = DataValidation(
+            type="decimal", operator="between", formula1=f"{low:g}", formula2=f"{high:g}"
+        )
+        dv.error = f"{what} must be between {low:g} and {high:g}."
+    dv.errorTitle, dv.showErrorMessage = "value outside its valid range", True
+    dv.add(cell)
+    ws.add_data_validation(dv)
+
+
 def widths(ws: Worksheet, **columns: float) -> None:
     for letter, width in columns.items():
         ws.column_dimensions[letter].width = width

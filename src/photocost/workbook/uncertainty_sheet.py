@@ -23,7 +23,17 @@ from ..core.uncertainty import DEFAULT_DELTA
 from . import layout as L
 from .formula_table import FORMULAS
 from .sheets import define
-from .style import HEADER_FONT, SHARE, editable, header, protect, text_categories, title, widths
+from .style import (
+    HEADER_FONT,
+    SHARE,
+    editable,
+    header,
+    protect,
+    text_categories,
+    title,
+    validate,
+    widths,
+)
 
 __all__ = ["retarget", "uncertainty_sheet"]
 
@@ -43,6 +53,7 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet) -> None:
     ws["A2"] = "delta (relative step)"
     ws["B2"] = DEFAULT_DELTA
     editable(ws["B2"])
+    validate(ws, "B2", 0, 0.5, "delta")
     define(wb, L.DELTA_NAME, L.UNCERTAINTY, "B2")
     ws["C2"] = "each input is stepped by delta·value (by delta itself where the value is 0)"
     ws["A3"] = "sigma of TPCOST"

@@ -1,0 +1,150 @@
+"""One sheet's cells against the generator's, by allow-list: anything not identical is a finding.
+
+Every cell the generator writes must hold what it writes: a formula that computes the same
+thing (:mod:`.formula_tree`: numbers at 1e-15, function aliases, parentheses), of the formula
+type (text that reads like the formula is a finding), or the same label or number. A cell the
+generator leaves empty must stay empty. A formula that reaches outside the workbook or builds
+references at run time (WEBSERVICE, INDIRECT, HYPERLINK, an external or DDE reference) is a
+finding of its own. Editable cells are :mod:`.editable_audit`'s.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from typing import Any
+
+from openpyxl.formula import Tokenizer
+from openpyxl.formula.tokenizer import Token, TokenizerError
+from openpyxl.worksheet.formula import ArrayFormula
+
+from .findings import Finding
+from .formula_tree import FormulaSyntaxError, functions, parse, same_formula
+
+__all__ = ["FORBIDDEN_FUNCTIONS", "audit_cells", "cell_formula", "editable"]
+
+#: functions a cost model never needs and a tamperer might: they reach outside the workbook,
+#: run code or build references at run time
+FORBIDDEN_FUNCTIONS = frozenset(
+    {"WEBSERVICE", "FILTERXML", "INDIRECT", "HYPERLINK", "CALL", "REGISTER.ID", "RTD", "INFO"}
+)
+_OUTSIDE = re.compile(r"\[[^\]]*\]|\|")  # [1]Sheet!A1 or [book.xlsx]..., and DDE's app|topic
+
+
+def editable(cell: Any) -> bool:
+    """Whether the generator left the cell unlocked for the user."""
+    return cell.protection is not None and cell.protection.locked is False
+
+
+def cell_formula(cell: Any) -> str | None:
+    """The cell's formula, if the cell *is* a formula (text that starts with = is not)."""
+    value = getattr(cell, "value", None)
+    if isinstance(value, ArrayFormula):
+        return value.text
+    if getattr(cell, "data_type", None) == "f" and isinstance(value, str):
+        return value
+    return None
+
+
+def _refs(formula: str) -> list[str]:
+    try:
+        items = Tokenizer(formula).items
+    except TokenizerError:
+        return []
+    return [t.value.upper() for t in items if t.type == Token.OPERAND and t.subtype == Token.RANGE]
+
+
+def forbidden(formula: str) -> str | None:
+    """What makes a formula one photocost never writes: a function or an outside reference."""
+    outside = [ref for ref in _refs(formula) if _OUTSIDE.search(ref)]
+    if outside:
+        return f"a reference outside the workbook ({outside[0]})"
+    try:
+        called = functions(parse(formula)) & FORBIDDEN_FUNCTIONS
+    except FormulaSyntaxError:
+        return None
+    return f"{sorted(called)[0]}()" if called else None
+
+
+def _array_cells(ws: Any) -> set[str]:
+    """The cells an array formula covers besides its anchor (their values are the array's)."""
+    covered: set[str] = set()
+    for anchor, ref in getattr(ws, "array_formulae", {}).items():
+        for row in ws[ref] if ":" in ref else ((ws[ref],),):
+            covered.update(c.coordinate for c in row if c.coordinate != anchor)
+    return covered
+
+
+def _show(cell: Any) -> Any:
+    formula = cell_formula(cell)
+    return formula if formula is not None else cell.value
+
+
+def _formula_finding(want: Any, got: Any) -> str | None:
+    """The kind of difference of a found cell from the formula it should hold, or None."""
+    expected = cell_formula(want)
+    found = cell_formula(got) if got is not None else None
+    if found is None:
+        value = getattr(got, "value", None)
+        if isinstance(value, str) and value.lstrip().startswith("="):
+            return "formula-as-text"
+        return "formula-constant"
+    if isinstance(want.value, ArrayFormula) and (
+        not isinstance(got.value, ArrayFormula) or got.value.ref != want.value.ref
+    ):
+        return "formula-changed"  # no longer the same array over the same trials
+    if same_formula(expected, found):
+        return None
+    if [r.replace("$", "") for r in _refs(expected)] != [r.replace("$", "") for r in _refs(found)]:
+        return "formula-retargeted"
+    return "formula-changed"
+
+
+def _label_differs(want: Any, got: Any) -> bool:
+    if got is None or got.value is None:
+        return want.value != ""
+    return got.value != want.value or cell_formula(got) is not None
+
+
+def audit_cells(
+    sheet: str,
+    want_ws: Any,
+    got_ws: Any,
+    what: Callable[[str, str], str],
+    skip: Callable[[str], bool] = lambda cell: False,
+) -> list[Finding]:
+    """Every non-editable cell of ``want_ws`` held by ``got_ws``, and nothing more."""
+    findings: list[Finding] = []
+    want_cells, got_cells = want_ws._cells, got_ws._cells
+    in_arrays = _array_cells(got_ws) | _array_cells(want_ws)
+    for key, want in want_cells.items():
+        coord = want.coordinate
+        if editable(want) or want.value is None or skip(coord):
+            continue
+        got = got_cells.get(key)
+        if cell_formula(want) is not None:
+            kind = _formula_finding(want, got)
+            if kind is not None:
+                findings.append(
+                    Finding(kind, sheet, coord, what(sheet, coord), cell_formula(want), _show(got))
+                )
+        elif _label_differs(want, got):
+            found = _show(got) if got is not None else None
+            findings.append(
+                Finding("label-changed", sheet, coord, what(sheet, coord), want.value, found)
+            )
+    for key, got in got_cells.items():
+        coord = got.coordinate
+        formula = cell_formula(got)
+        if formula is not None and (reason := forbidden(formula)) is not None:
+            findings.append(
+                Finding("formula-forbidden", sheet, coord, what(sheet, coord), "none", reason)
+            )
+        if got.value is None or coord in in_arrays:
+            continue
+        want = want_cells.get(key)
+        if want is None or (want.value is None and not editable(want)):
+            findings.append(
+                Finding("cell-added", sheet, coord, what(sheet, coord), "an empty cell", _show(got))
+            )
+    return findings

@@ -1,0 +1,117 @@
+"""The cells a user may edit: a valid value, never a formula.
+
+The 74 input cells must hold a number in the input's valid range (the catalogue's rule); every
+other editable cell (delta, the bid's markups and basis, the flight-plan and GPS-savings
+inputs, the Risk sheet's seed and percentile) must satisfy the data validation the generator
+put on it; a text cell (a note, the client's name) may hold any text but not a formula.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from ..core.catalogue import INPUTS
+from ..core.validation import check_sigma, check_value
+from ..workbook import layout as L
+from .cell_audit import cell_formula, editable
+from .findings import Finding
+
+__all__ = ["audit_editable", "audit_inputs", "is_number"]
+
+_BOUNDS = {
+    "between": lambda v, a, b: a <= v <= b,
+    "notBetween": lambda v, a, b: not a <= v <= b,
+    "equal": lambda v, a, b: v == a,
+    "notEqual": lambda v, a, b: v != a,
+    "greaterThan": lambda v, a, b: v > a,
+    "greaterThanOrEqual": lambda v, a, b: v >= a,
+    "lessThan": lambda v, a, b: v < a,
+    "lessThanOrEqual": lambda v, a, b: v <= a,
+}
+
+
+def is_number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _validations(ws: Any) -> dict[str, Any]:
+    """Each validated cell of the generator's sheet → its data validation."""
+    found = {}
+    for dv in ws.data_validations.dataValidation:
+        for cell_range in dv.sqref.ranges:
+            for row in ws.iter_rows(
+                min_row=cell_range.min_row,
+                max_row=cell_range.max_row,
+                min_col=cell_range.min_col,
+                max_col=cell_range.max_col,
+            ):
+                for cell in row:
+                    found[cell.coordinate] = dv
+    return found
+
+
+def _rule(dv: Any) -> str:
+    if dv.type == "list":
+        return f"one of {dv.formula1.strip(chr(34))}"
+    bounds = dv.formula1 if dv.formula2 is None else f"{dv.formula1} and {dv.formula2}"
+    return f"{'a whole number' if dv.type == 'whole' else 'a number'} {dv.operator} {bounds}"
+
+
+def _admits(dv: Any, value: Any) -> bool | None:
+    """Whether the validation admits ``value``; None for a kind this audit does not read."""
+    if dv.type == "list":
+        return isinstance(value, str) and value in dv.formula1.strip('"').split(",")
+    if dv.type not in ("decimal", "whole"):
+        return None
+    if not is_number(value) or (dv.type == "whole" and not float(value).is_integer()):
+        return False
+    low = float(dv.formula1)
+    high = float(dv.formula2) if dv.formula2 is not None else math.nan
+    return _BOUNDS[dv.operator or "between"](value, low, high)
+
+
+def audit_editable(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
+    """Every editable cell of the generator's sheet, as the file holds it."""
+    findings = []
+    rules = _validations(want_ws)
+    for key, want in want_ws._cells.items():
+        if not editable(want):
+            continue
+        coord = want.coordinate
+        got = got_ws._cells.get(key)
+        value = got.value if got is not None else None
+        formula = cell_formula(got) if got is not None else None
+        what = f"{sheet} {coord} (editable)"
+        if formula is not None:
+            findings.append(Finding("input-formula", sheet, coord, what, "a value", formula))
+            continue
+        if sheet == L.INPUTS_SHEET and coord[0] in (L.VALUE_COL, L.SIGMA_COL):
+            continue  # the inputs: audit_inputs, by the catalogue's rules
+        dv = rules.get(coord)
+        if dv is None or _admits(dv, value) in (True, None):
+            continue
+        kind = "input-range" if is_number(value) or dv.type == "list" else "input-text"
+        findings.append(Finding(kind, sheet, coord, what, _rule(dv), value))
+    return findings
+
+
+def audit_inputs(ws: Any) -> list[Finding]:
+    """Each input's value and sigma: a number in the input's valid range."""
+    findings = []
+    for i, spec in enumerate(INPUTS):
+        row = L.input_row(i)
+        for col, label in ((L.VALUE_COL, "value"), (L.SIGMA_COL, "sigma")):
+            cell = f"{col}{row}"
+            value = ws[cell].value
+            if cell_formula(ws[cell]) is not None:
+                continue  # audit_editable reports it
+            what = f"{spec.symbol} {label}"
+            rule = spec.rule if label == "value" else "must be ≥ 0"
+            problems: list = []
+            checker = check_value if label == "value" else check_sigma
+            checker(spec.symbol, value, problems)
+            if problems:
+                kind = "input-range" if is_number(value) else "input-text"
+                findings.append(Finding(kind, L.INPUTS_SHEET, cell, what, rule, value))
+    return findings

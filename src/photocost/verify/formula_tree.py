@@ -1,0 +1,206 @@
+"""Formulas as expressions: what a formula computes, not how a spreadsheet program spelled it.
+
+Excel, LibreOffice and Gnumeric save one formula in different spellings: a number with more
+digits (``0.150000000000000000005``), a function under its new name (``_xlfn.NORM.S.INV`` for
+``NORMSINV``), parentheses the precedence already implies. :func:`parse` reads a formula into a
+tree, canonical in all of these; :func:`same_formula` compares two trees with numbers equal at
+1e-15 relative. Text literals are compared exactly (``"sig mas"`` is not ``"sigmas"``), and
+references and names up to case and the quoting of sheet names.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from openpyxl.formula import Tokenizer
+from openpyxl.formula.tokenizer import Token, TokenizerError
+
+__all__ = ["FormulaSyntaxError", "functions", "parse", "same_formula"]
+
+#: numbers in two spellings of one formula agree to this (Gnumeric writes 21 digits)
+NUMBER_RTOL = 1e-15
+
+#: newer names of the classic functions the generator writes (after any _xlfn./_xlws. prefix)
+ALIASES = {
+    "NORM.S.INV": "NORMSINV",
+    "NORM.INV": "NORMINV",
+    "NORM.DIST": "NORMDIST",
+    "PERCENTILE.INC": "PERCENTILE",
+    "STDEV.S": "STDEV",
+}
+_PREFIXES = ("_XLFN._XLWS.", "_XLFN.", "_XLWS.")
+
+# binary operators by precedence, lowest first (Excel's order; ^ is left-associative)
+_BINARY = (("=", "<>", "<", ">", "<=", ">="), ("&",), ("+", "-"), ("*", "/"), ("^",))
+
+
+class FormulaSyntaxError(ValueError):
+    """A formula that cannot be read as an expression."""
+
+
+def _function_name(raw: str) -> str:
+    name = raw.rstrip("(").upper()
+    for prefix in _PREFIXES:
+        name = name.removeprefix(prefix)
+    return ALIASES.get(name, name)
+
+
+def _reference(text: str) -> str:
+    """A reference or name up to case and the quoting of its sheet name."""
+    if "!" in text:
+        sheet, _, cell = text.rpartition("!")
+        if sheet.startswith("'") and sheet.endswith("'"):
+            sheet = sheet[1:-1].replace("''", "'")
+        return f"{sheet.upper()}!{cell.upper()}"
+    return text.upper()
+
+
+class _Parser:
+    def __init__(self, tokens: list[Token]) -> None:
+        self.tokens = tokens
+        self.at = 0
+
+    def peek(self) -> Token | None:
+        return self.tokens[self.at] if self.at < len(self.tokens) else None
+
+    def take(self) -> Token:
+        token = self.peek()
+        if token is None:
+            raise FormulaSyntaxError("the formula ends too early")
+        self.at += 1
+        return token
+
+    def expression(self, level: int = 0) -> Any:
+        if level == len(_BINARY):
+            return self.unary()
+        left = self.expression(level + 1)
+        while True:
+            token = self.peek()
+            if not (
+                token is not None and token.type == Token.OP_IN and token.value in _BINARY[level]
+            ):
+                return left
+            self.take()
+            left = ("op", token.value, left, self.expression(level + 1))
+
+    def unary(self) -> Any:
+        token = self.peek()
+        if token is not None and token.type == Token.OP_PRE:
+            self.take()
+            operand = self.unary()
+            return operand if token.value == "+" else ("neg", operand)
+        node = self.primary()
+        while (token := self.peek()) is not None and token.type == Token.OP_POST:
+            self.take()
+            node = ("percent", node)
+        return node
+
+    def primary(self) -> Any:
+        token = self.take()
+        if token.type == Token.PAREN and token.subtype == Token.OPEN:
+            inner = self.expression()
+            self.closing(Token.PAREN)
+            return inner  # parentheses only group: the tree holds the grouping
+        if token.type == Token.FUNC and token.subtype == Token.OPEN:
+            return self.call(_function_name(token.value))
+        if token.type == Token.OPERAND:
+            if token.subtype == Token.NUMBER:
+                return ("number", float(token.value))
+            if token.subtype == Token.TEXT:
+                return ("text", token.value[1:-1].replace('""', '"'))
+            if token.subtype == Token.LOGICAL:
+                return ("logical", token.value.upper())
+            if token.subtype == Token.ERROR:
+                return ("error", token.value.upper())
+            return ("ref", _reference(token.value))
+        raise FormulaSyntaxError(f"unexpected {token.value!r}")
+
+    def call(self, name: str) -> Any:
+        args: list[Any] = []
+        token = self.peek()
+        if token is not None and token.type == Token.FUNC and token.subtype == Token.CLOSE:
+            self.take()
+            return ("call", name, tuple(args))
+        while True:
+            token = self.peek()
+            empty = token is not None and (
+                token.type == Token.SEP
+                or (token.type == Token.FUNC and token.subtype == Token.CLOSE)
+            )
+            args.append(("missing",) if empty else self.expression())
+            token = self.take()
+            if token.type == Token.SEP and token.subtype == Token.ARG:
+                continue
+            if token.type == Token.FUNC and token.subtype == Token.CLOSE:
+                return _canonical_call(name, tuple(args))
+            raise FormulaSyntaxError(f"unexpected {token.value!r} in {name}()")
+
+    def closing(self, kind: str) -> None:
+        token = self.take()
+        if token.type != kind or token.subtype != Token.CLOSE:
+            raise FormulaSyntaxError(f"expected a closing parenthesis, found {token.value!r}")
+
+
+def _canonical_call(name: str, args: tuple) -> Any:
+    """NORM.S.DIST(x, TRUE) is NORMSDIST(x): the one alias that changes the arguments."""
+    if (
+        name == "NORM.S.DIST"
+        and len(args) == 2
+        and args[1]
+        in (
+            ("logical", "TRUE"),
+            ("number", 1.0),
+        )
+    ):
+        return ("call", "NORMSDIST", args[:1])
+    return ("call", name, args)
+
+
+def parse(formula: str) -> Any:
+    """The expression tree of ``formula`` (with or without its leading ``=``)."""
+    text = formula if formula.startswith("=") else "=" + formula
+    try:
+        tokens = [t for t in Tokenizer(text).items if t.type != Token.WSPACE]
+    except TokenizerError as error:
+        raise FormulaSyntaxError(str(error)) from error
+    parser = _Parser(tokens)
+    tree = parser.expression()
+    if parser.peek() is not None:
+        raise FormulaSyntaxError(f"unexpected {parser.peek().value!r}")
+    return tree
+
+
+def _same(a: Any, b: Any) -> bool:
+    if a[0] != b[0] or len(a) != len(b):
+        return False
+    if a[0] == "number":
+        x, y = a[1], b[1]
+        return x == y or math.isclose(x, y, rel_tol=NUMBER_RTOL, abs_tol=0.0)
+    if a[0] == "call":
+        return a[1] == b[1] and len(a[2]) == len(b[2]) and all(map(_same, a[2], b[2]))
+    return all(
+        _same(x, y) if isinstance(x, tuple) else x == y for x, y in zip(a[1:], b[1:], strict=True)
+    )
+
+
+def same_formula(expected: str, found: str) -> bool:
+    """Whether two formulas compute the same thing (see the module's description)."""
+    try:
+        return _same(parse(expected), parse(found))
+    except FormulaSyntaxError:
+        return False
+
+
+def functions(tree: Any) -> set[str]:
+    """Every function a formula's tree calls (canonical names)."""
+    found: set[str] = set()
+    stack = [tree]
+    while stack:
+        node = stack.pop()
+        if node[0] == "call":
+            found.add(node[1])
+            stack.extend(node[2])
+        else:
+            stack.extend(x for x in node[1:] if isinstance(x, tuple))
+    return found
