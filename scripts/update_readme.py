@@ -14,12 +14,16 @@ from pathlib import Path
 
 from photocost.project.calibration import calibration_table
 
-README = Path(__file__).resolve().parents[1] / "README.md"
+ROOT = Path(__file__).resolve().parents[1]
+README = ROOT / "README.md"
 
 
 def blocks() -> dict[str, str]:
     """Generated block name → its Markdown."""
-    return {"calibration": calibration_table()}
+    sys.path.insert(0, str(ROOT))  # the tamper catalogue lives with the tests that prove it
+    from tests.tamper_catalogue import table
+
+    return {"calibration": calibration_table(), "tampers": table()}
 
 
 def render(text: str) -> str:

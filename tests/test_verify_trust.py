@@ -10,7 +10,6 @@ from pathlib import Path
 
 import openpyxl
 import pytest
-from openpyxl.workbook.defined_name import DefinedName
 
 from photocost.io.recalc import gnumeric_recalculate, libreoffice_recalculate
 from photocost.verify.audit import audit, audit_parts
@@ -19,9 +18,7 @@ from photocost.verify.verifier import Verifier
 from photocost.workbook import layout as L
 
 from .harness import require_gnumeric, require_libreoffice
-
-BASIS = f"C{L.BASIS_ROW}"
-CONT = f"F{L.CONTINGENCY_ROW}"
+from .tamper_catalogue import CATALOGUE, FILE_LEVEL
 
 
 @pytest.fixture
@@ -50,82 +47,14 @@ def found_at(path: Path, expected) -> set[tuple[str, str, str]]:
     return {(f.kind, f.sheet, f.cell) for f in findings}
 
 
-def local_name(sheet: str, name: str, target: str):
-    def change(wb):
-        wb[sheet].defined_names[name] = DefinedName(name, attr_text=target)
-
-    return change
+@pytest.mark.parametrize("case", CATALOGUE, ids=[t.what for t in CATALOGUE])
+def test_every_tamper_of_the_catalogue_is_found_at_its_cell(copy, expected, case):
+    assert (case.kind, case.sheet, case.cell) in found_at(tamper(copy, case.change), expected)
 
 
-def as_text(sheet: str, cell: str):
-    """The cell's formula replaced by a text cell holding the same characters."""
-
-    def change(wb):
-        ws = wb[sheet]
-        formula = ws[cell].value
-        ws[cell].value = formula
-        ws[cell].data_type = "s"
-
-    return change
-
-
-def setter(sheet: str, cell: str, value):
-    return lambda wb: wb[sheet].__setitem__(cell, value)
-
-
-def literal(sheet: str, cell: str, old: str, new: str):
-    def change(wb):
-        ws = wb[sheet]
-        assert old in ws[cell].value
-        ws[cell] = ws[cell].value.replace(old, new)
-
-    return change
-
-
-CASES = [
-    # names at sheet scope shadow the workbook's: a Bid-local sigma of 0, a Model-local AE
-    (local_name(L.BID, "SIGMA_TPCOST", "0"), ("name-added", L.BID, "")),
-    (local_name(L.MODEL, "AE", "Inputs!$E$9"), ("name-added", L.MODEL, "")),
-    # a formula replaced by text that reads the same hides a validity warning
-    (as_text(L.CHECKS, "E5"), ("formula-as-text", L.CHECKS, "E5")),
-    # whitespace inside a string literal changes which basis the bid takes
-    (literal(L.BID, CONT, '"Monte Carlo"', '"Monte  Carlo"'), ("formula-changed", L.BID, CONT)),
-    # editable cells that are not inputs, out of their range
-    (setter(L.UNCERTAINTY, "B2", 100), ("input-range", L.UNCERTAINTY, "B2")),
-    (setter(L.BID, f"C{L.OVERHEAD_ROW}", -0.9), ("input-range", L.BID, f"C{L.OVERHEAD_ROW}")),
-    (setter(L.BID, f"C{L.PERCENTILE_ROW}", 5), ("input-range", L.BID, f"C{L.PERCENTILE_ROW}")),
-    (setter(L.BID, BASIS, "lots"), ("input-range", L.BID, BASIS)),
-    (setter(L.FLIGHT, "B5", -2), ("input-range", L.FLIGHT, "B5")),
-    (setter(L.SAVINGS, "B12", 1.5), ("input-range", L.SAVINGS, "B12")),
-    (setter(L.RISK, L.RISK_SEED_CELL, 2.5), ("input-range", L.RISK, L.RISK_SEED_CELL)),
-    # a formula where a value belongs, and one that reaches outside
-    (
-        setter(L.FLIGHT, "B5", '=WEBSERVICE("http://example.invalid/x")'),
-        ("formula-forbidden", L.FLIGHT, "B5"),
-    ),
-    (
-        setter(L.FLIGHT, "B5", '=WEBSERVICE("http://example.invalid/x")'),
-        ("input-formula", L.FLIGHT, "B5"),
-    ),
-    (
-        setter(L.BID, "C4", '=HYPERLINK("http://example.invalid/"&Inputs!E5,"x")'),
-        ("input-formula", L.BID, "C4"),
-    ),
-    # a cell the generator leaves empty, an extra sheet
-    (setter(L.MODEL, "H40", "=TPCOST*0"), ("cell-added", L.MODEL, "H40")),
-    (setter(L.COSTS, "G3", "not part of the model"), ("cell-added", L.COSTS, "G3")),
-    (lambda wb: wb.create_sheet("Notes"), ("sheet-added", "Notes", "")),
-    # an INDIRECT reference built at run time in a formula of the model
-    (
-        setter(L.MODEL, "F5", '=INDIRECT("Inputs!E7")*75000*AE'),
-        ("formula-forbidden", L.MODEL, "F5"),
-    ),
-]
-
-
-@pytest.mark.parametrize(("change", "want"), CASES)
-def test_what_slipped_through_is_found_at_its_cell(copy, expected, change, want):
-    assert want in found_at(tamper(copy, change), expected)
+def test_the_catalogue_is_the_issue_s_adversarial_set():
+    assert len(CATALOGUE) + len(FILE_LEVEL) >= 40
+    assert len({t.what for t in CATALOGUE}) == len(CATALOGUE)
 
 
 def test_an_external_link_part_is_a_finding(copy):
@@ -180,3 +109,13 @@ def test_a_forged_saved_bid_total_is_stale(tmp_path, copy):
             out.writestr(item, data)
     report = Verifier("formulas").verify(forged)
     assert ("stale-values", L.BID, total) in {(f.kind, f.sheet, f.cell) for f in report.findings}
+
+
+def test_presentation_warnings_fail_unless_allowed(copy):
+    hide_row = next(t for t in CATALOGUE if t.what.startswith("a row of the Costs")).change
+    tamper(copy, hide_row)
+    strict, lenient = Verifier("formulas").verify(copy), Verifier("formulas", True).verify(copy)
+    assert (
+        {f.kind for f in strict.findings} == {"presentation"} == {f.kind for f in lenient.findings}
+    )
+    assert (strict.status, lenient.status) == (1, 0)

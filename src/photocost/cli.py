@@ -235,13 +235,23 @@ def bid(scenario: Path | None, output: Path, force: bool) -> None:
     help="Also write a JUnit XML report (for CI systems).",
 )
 @click.option("--force", is_flag=True, help="Replace an existing --junit report.")
+@click.option(
+    "--allow-cosmetic",
+    is_flag=True,
+    help="Report presentation changes (hidden rows, formats, ...) without failing on them.",
+)
 def verify(
-    paths: tuple[Path, ...], engine: str, as_json: bool, junit: Path | None, force: bool
+    paths: tuple[Path, ...],
+    engine: str,
+    as_json: bool,
+    junit: Path | None,
+    force: bool,
+    allow_cosmetic: bool,
 ) -> None:
     """Check that workbooks are still the model and their numbers right; never changes them.
 
-    PATHS are workbooks or folders of them. Exit status: 0 all hold, 1 findings, 2 a file was
-    refused or could not be read.
+    PATHS are workbooks or folders of them. Exit status: 0 all hold, 1 findings (presentation
+    changes included, unless --allow-cosmetic), 2 a file was refused or could not be read.
     """
     files = workbook_files(paths)
     if not files:
@@ -253,7 +263,7 @@ def verify(
         except PhotocostError as error:
             _fail(error)
     reports = []
-    verifier = Verifier(engine)
+    verifier = Verifier(engine, allow_cosmetic)
     with _progress(len(files), "Verifying") as progress:
         for path in files:
             reports.append(verifier.verify(path))

@@ -23,6 +23,7 @@ from ..workbook.build import build_workbook
 from .cell_audit import audit_cells
 from .editable_audit import audit_editable, audit_inputs
 from .findings import Finding
+from .presentation_audit import audit_presentation
 
 __all__ = ["OUTSIDE_PARTS", "audit", "audit_parts", "risk_settings", "trials_of"]
 
@@ -198,5 +199,6 @@ def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
         if sheet == L.INPUTS_SHEET:
             findings += audit_inputs(got_ws)
         findings += audit_editable(sheet, want_ws, got_ws)
+        findings += audit_presentation(sheet, want_ws, got_ws)
         findings += audit_cells(sheet, want_ws, got_ws, _what, _skip(sheet))
     return findings

@@ -17,7 +17,7 @@ from ..workbook import layout as L
 from .cell_audit import cell_formula, editable
 from .findings import Finding
 
-__all__ = ["audit_editable", "audit_inputs", "is_number"]
+__all__ = ["audit_editable", "audit_inputs", "is_number", "validation_map"]
 
 _BOUNDS = {
     "between": lambda v, a, b: a <= v <= b,
@@ -35,7 +35,7 @@ def is_number(value: Any) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
 
-def _validations(ws: Any) -> dict[str, Any]:
+def validation_map(ws: Any) -> dict[str, Any]:
     """Each validated cell of the generator's sheet → its data validation."""
     found = {}
     for dv in ws.data_validations.dataValidation:
@@ -74,7 +74,7 @@ def _admits(dv: Any, value: Any) -> bool | None:
 def audit_editable(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
     """Every editable cell of the generator's sheet, as the file holds it."""
     findings = []
-    rules = _validations(want_ws)
+    rules = validation_map(want_ws)
     for key, want in want_ws._cells.items():
         if not editable(want):
             continue

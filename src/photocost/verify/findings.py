@@ -6,7 +6,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-__all__ = ["KINDS", "Finding", "Report"]
+__all__ = ["COSMETIC", "KINDS", "Finding", "Report"]
 
 #: finding kinds, and what each says in words
 KINDS = {
@@ -29,9 +29,14 @@ KINDS = {
     "input-range": "an input is outside its valid range",
     "trials-changed": "the trial count disagrees with the Trials sheet's rows",
     "calc-manual": "calculation is set to manual",
+    "presentation": "a presentation change that can hide a result",
     "stale-values": "values saved in the file disagree with a recomputation",
     "numbers": "a recomputed output disagrees with the reference model",
 }
+
+
+#: the kinds that are warnings: the numbers hold, but something can hide them
+COSMETIC = frozenset({"presentation"})
 
 
 @dataclass(frozen=True)
@@ -89,11 +94,15 @@ class Report:
     engines: tuple[str, ...] = ()
     refused: str | None = None  # why the file was not read at all
     notes: list[str] = field(default_factory=list)
+    allow_cosmetic: bool = False  # presentation findings are reported but do not fail
 
     @property
     def status(self) -> int:
         """0 all holds, 1 findings, 2 the file was refused or unreadable."""
-        return 2 if self.refused else (1 if self.findings else 0)
+        if self.refused:
+            return 2
+        failing = [f for f in self.findings if not (self.allow_cosmetic and f.kind in COSMETIC)]
+        return 1 if failing else 0
 
     @property
     def largest_difference(self) -> float:

@@ -35,7 +35,7 @@ from .compare import (
     risk_cells,
 )
 from .extract import scenario_from_workbook, workbook_from_bytes
-from .findings import Finding, Report
+from .findings import COSMETIC, Finding, Report
 from .recompute import recompute
 
 __all__ = [
@@ -71,10 +71,11 @@ class Verifier:
     always.
     """
 
-    def __init__(self, engine: str = "formulas") -> None:
+    def __init__(self, engine: str = "formulas", allow_cosmetic: bool = False) -> None:
         if engine not in ENGINES:
             raise ValueError(f"engine {engine!r}: use one of {', '.join(ENGINES)}")
         self.engine = engine
+        self.allow_cosmetic = allow_cosmetic
         self._expected: dict[int, Workbook] = {}
         self._compiled: FormulasEngine | None = None
 
@@ -111,7 +112,7 @@ class Verifier:
     def verify(self, path: Path) -> Report:
         """Verify one workbook; the file is only ever read."""
         path = Path(path)
-        report = Report(str(path))
+        report = Report(str(path), allow_cosmetic=self.allow_cosmetic)
         try:
             data = read_untrusted(path)
             found = workbook_from_bytes(data)
@@ -126,7 +127,7 @@ class Verifier:
         trials = trials_of(found)
         report.findings += audit_parts(zipfile.ZipFile(io.BytesIO(data)).namelist())
         report.findings += audit(found, self.expected_for(trials))
-        clean = not report.findings
+        clean = all(f.kind in COSMETIC for f in report.findings)  # the formulas are intact
         if {f.kind for f in report.findings} & {"sheet-missing", "cells-moved"}:
             report.notes.append("numbers not checked: the workbook's layout has changed")
             return report

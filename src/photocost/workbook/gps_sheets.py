@@ -231,7 +231,8 @@ def camera_sheet(
     )
     ws["A3"], ws["B3"] = "interpolation: exact (the parabola through 3 epochs) or report", "exact"
     editable(ws["B3"])
-    dv = DataValidation(type="list", formula1='"exact,report"')
+    dv = DataValidation(type="list", formula1='"exact,report"', showErrorMessage=True)
+    dv.error, dv.errorTitle = "The interpolation is exact or report.", "interpolation"
     dv.add("B3")
     ws.add_data_validation(dv)
     ws["A4"] = "antenna-to-camera offset dx, dy, dz (m)"
@@ -298,7 +299,8 @@ def savings_sheet(ws: Worksheet) -> None:
     )
     ws["A4"], ws["B4"] = "baseline: model (this workbook's estimate) or entered", "model"
     editable(ws["B4"])
-    dv = DataValidation(type="list", formula1='"model,entered"')
+    dv = DataValidation(type="list", formula1='"model,entered"', showErrorMessage=True)
+    dv.error, dv.errorTitle = "The baseline is model or entered.", "baseline"
     dv.add("B4")
     ws.add_data_validation(dv)
     header(ws, 5, ("baseline", "from the model", "entered", "used"))

@@ -1,0 +1,179 @@
+# ruff: noqa: E501  (a table: one tamper a line)
+"""The adversarial set: each way to tamper with a workbook, and the finding that catches it.
+
+``tests/test_verify_trust.py`` applies every entry to a fresh build and asserts its finding's
+kind and cell; ``scripts/update_readme.py`` renders the README's table from this list, so the
+table says "caught" only for what a test proves.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any, NamedTuple
+
+from openpyxl.formatting.rule import CellIsRule
+from openpyxl.styles import Font
+from openpyxl.utils import get_column_letter
+from openpyxl.workbook.defined_name import DefinedName
+from openpyxl.worksheet.formula import ArrayFormula
+
+from photocost.core.catalogue import OUTPUTS
+from photocost.workbook import layout as L
+
+BASIS = f"C{L.BASIS_ROW}"
+CONT = f"F{L.CONTINGENCY_ROW}"
+U_A = f"{get_column_letter(L.UNIFORM_FIRST_COL)}{L.TRIAL_FIRST_ROW}"
+NPPC = (
+    f"{get_column_letter(L.TRIAL_OUTPUT_FIRST_COL + [s.symbol for s in OUTPUTS].index('NPPC'))}"
+    f"{L.TRIAL_FIRST_ROW}"
+)
+
+
+class Tamper(NamedTuple):
+    what: str  # the tampering, in words (the README's table)
+    change: Callable[[Any], None]  # applied to the loaded workbook, which is then saved
+    kind: str  # the finding that catches it ...
+    sheet: str  # ... at this sheet
+    cell: str  # ... and cell ("" for a sheet or a name)
+
+
+def setter(sheet: str, cell: str, value: Any) -> Callable[[Any], None]:
+    return lambda wb: wb[sheet].__setitem__(cell, value)
+
+
+def local_name(sheet: str, name: str, target: str) -> Callable[[Any], None]:
+    def change(wb: Any) -> None:
+        wb[sheet].defined_names[name] = DefinedName(name, attr_text=target)
+
+    return change
+
+
+def as_text(sheet: str, cell: str) -> Callable[[Any], None]:
+    def change(wb: Any) -> None:
+        ws = wb[sheet]
+        ws[cell].value, ws[cell].data_type = ws[cell].value, "s"
+
+    return change
+
+
+def replace(sheet: str, cell: str, old: str, new: str) -> Callable[[Any], None]:
+    """One piece of a formula replaced (an array formula keeps its range)."""
+
+    def change(wb: Any) -> None:
+        value = wb[sheet][cell].value
+        text = getattr(value, "text", value)
+        assert old in text, (cell, old)
+        text = text.replace(old, new, 1)
+        wb[sheet][cell] = ArrayFormula(value.ref, text) if hasattr(value, "ref") else text
+
+    return change
+
+
+def apply(action: Callable[[Any], Any]) -> Callable[[Any], None]:
+    return lambda wb: action(wb) and None
+
+
+def _conditional(wb: Any) -> None:
+    rule = CellIsRule(operator="greaterThan", formula=["0"], font=Font(color="FFFFFF"))
+    wb[L.CHECKS].conditional_formatting.add("E5:E9", rule)
+
+
+def _rename_name(wb: Any) -> None:
+    wb.defined_names["AE"].attr_text = "Inputs!$E$9"
+
+
+def _delete_name(wb: Any) -> None:
+    del wb.defined_names["SD"]
+
+
+def _white(wb: Any) -> None:
+    wb[L.BID][CONT].font = Font(color="FFFFFF")
+
+
+def _attr(obj: Callable[[Any], Any], name: str, value: Any) -> Callable[[Any], None]:
+    return lambda wb: setattr(obj(wb), name, value)
+
+
+LO_TOTAL = f"{L.AMOUNT_COL}{L.TOTAL_ROW}"
+
+CATALOGUE: list[Tamper] = [
+    # the model's formulas
+    Tamper("[5] TPHC replaced by its value", setter(L.MODEL, "F10", 13809.37), "formula-constant", L.MODEL, "F10"),
+    Tamper("[3] H's coefficient 75000 → 7500", setter(L.MODEL, "F5", "=7500*SD*AE"), "formula-changed", L.MODEL, "F5"),
+    Tamper("[3] H's operator * → /", setter(L.MODEL, "F5", "=75000*SD/AE"), "formula-changed", L.MODEL, "F5"),
+    Tamper("[3] H pointing at another input's cell", setter(L.MODEL, "F5", "=75000*Inputs!E9*AE"), "formula-retargeted", L.MODEL, "F5"),
+    Tamper("a re-evaluation of the error routine changed", setter(L.UNCERTAINTY, "AD7", "=75000*SD*AE"), "formula-retargeted", L.UNCERTAINTY, "AD7"),
+    Tamper("a validity check replaced by text that reads like it", as_text(L.CHECKS, "E5"), "formula-as-text", L.CHECKS, "E5"),
+    Tamper("a run-time reference (INDIRECT) in [3]", setter(L.MODEL, "F5", '=INDIRECT("Inputs!E7")*75000*AE'), "formula-forbidden", L.MODEL, "F5"),
+    Tamper("a formula in a cell the generator leaves empty", setter(L.MODEL, "H40", "=TPCOST*0"), "cell-added", L.MODEL, "H40"),
+    Tamper("text in a cell the generator leaves empty", setter(L.COSTS, "G3", "not part of the model"), "cell-added", L.COSTS, "G3"),
+    Tamper("a label changed", setter(L.COSTS, "A5", "photos"), "label-changed", L.COSTS, "A5"),
+    # the bid
+    Tamper("whitespace inside a string literal of the contingency", replace(L.BID, CONT, '"Monte Carlo"', '"Monte  Carlo"'), "formula-changed", L.BID, CONT),
+    Tamper("the Monte Carlo contingency replaced by a number", setter(L.BID, CONT, 17554), "formula-constant", L.BID, CONT),
+    Tamper("overhead of −90 %", setter(L.BID, f"C{L.OVERHEAD_ROW}", -0.9), "input-range", L.BID, f"C{L.OVERHEAD_ROW}"),
+    Tamper("a contingency percentile of 5", setter(L.BID, f"C{L.PERCENTILE_ROW}", 5), "input-range", L.BID, f"C{L.PERCENTILE_ROW}"),
+    Tamper("an unknown contingency basis", setter(L.BID, BASIS, "lots"), "input-range", L.BID, BASIS),
+    Tamper("a HYPERLINK formula as the client's name", setter(L.BID, "C4", '=HYPERLINK("http://example.invalid/"&Inputs!E5,"x")'), "input-formula", L.BID, "C4"),
+    # names
+    Tamper("a Bid-scope SIGMA_TPCOST of 0 (shadows the workbook's)", local_name(L.BID, "SIGMA_TPCOST", "0"), "name-added", L.BID, ""),
+    Tamper("a Model-scope AE pointing at another cell", local_name(L.MODEL, "AE", "Inputs!$E$9"), "name-added", L.MODEL, ""),
+    Tamper("the name SD deleted", _delete_name, "name-missing", "", ""),
+    Tamper("the name AE retargeted", _rename_name, "name-retargeted", "", ""),
+    # inputs and the other editable cells
+    Tamper("an input as text", setter(L.INPUTS_SHEET, "E5", "lots"), "input-text", L.INPUTS_SHEET, "E5"),
+    Tamper("an input as a formula", setter(L.INPUTS_SHEET, "E5", "=1+1"), "input-formula", L.INPUTS_SHEET, "E5"),
+    Tamper("a fraction above 1", setter(L.INPUTS_SHEET, "E22", 1.5), "input-range", L.INPUTS_SHEET, "E22"),
+    Tamper("a negative sigma", setter(L.INPUTS_SHEET, "F5", -1), "input-range", L.INPUTS_SHEET, "F5"),
+    Tamper("the error routine's delta of 100", setter(L.UNCERTAINTY, "B2", 100), "input-range", L.UNCERTAINTY, "B2"),
+    Tamper("a negative flight-plan input", setter(L.FLIGHT, "B5", -2), "input-range", L.FLIGHT, "B5"),
+    Tamper("a WEBSERVICE call as a flight-plan input", setter(L.FLIGHT, "B5", '=WEBSERVICE("http://example.invalid/x")'), "formula-forbidden", L.FLIGHT, "B5"),
+    Tamper("a GPS-savings rate of 150 %", setter(L.SAVINGS, "B12", 1.5), "input-range", L.SAVINGS, "B12"),
+    # the Risk sheet and the trials
+    Tamper("a constant of the HDR generator", replace(L.TRIALS, U_A, "2499997", "2499996"), "formula-changed", L.TRIALS, U_A),
+    Tamper("[4] NPPC changed in the trials", replace(L.TRIALS, NPPC, "3*", "2*"), "formula-changed", L.TRIALS, NPPC),
+    Tamper("the seed as text", setter(L.RISK, L.RISK_SEED_CELL, "seven"), "input-text", L.RISK, L.RISK_SEED_CELL),
+    Tamper("a seed that is not a whole number", setter(L.RISK, L.RISK_SEED_CELL, 2.5), "input-range", L.RISK, L.RISK_SEED_CELL),
+    Tamper("a trial count that is not the trials'", setter(L.RISK, L.RISK_TRIALS_CELL, 5000), "trials-changed", L.RISK, L.RISK_TRIALS_CELL),
+    Tamper("the trials' P80 computed as P70", setter(L.RISK, "B14", f"=PERCENTILE({L.TRIAL_COST_NAME},0.7)"), "formula-changed", L.RISK, "B14"),
+    # sheets and settings
+    Tamper("a sheet renamed", _attr(lambda wb: wb[L.CHECKS], "title", "Checks2"), "sheet-missing", L.CHECKS, ""),
+    Tamper("a sheet added", apply(lambda wb: wb.create_sheet("Notes")), "sheet-added", "Notes", ""),
+    Tamper("rows inserted above [5]", apply(lambda wb: wb[L.MODEL].insert_rows(10)), "cells-moved", L.MODEL, "A10"),
+    Tamper("manual calculation", _attr(lambda wb: wb.calculation, "calcMode", "manual"), "calc-manual", "", ""),
+    # presentation that can hide a result
+    Tamper("a row of the Costs sheet hidden", _attr(lambda wb: wb[L.COSTS].row_dimensions[10], "hidden", True), "presentation", L.COSTS, "A10"),
+    Tamper("the Bid's amount column hidden", _attr(lambda wb: wb[L.BID].column_dimensions["F"], "hidden", True), "presentation", L.BID, "F1"),
+    Tamper("the Checks sheet very hidden", _attr(lambda wb: wb[L.CHECKS], "sheet_state", "veryHidden"), "presentation", L.CHECKS, ""),
+    Tamper("a total's number format ;;; (shows nothing)", _attr(lambda wb: wb[L.COSTS]["F10"], "number_format", ";;;"), "presentation", L.COSTS, "F10"),
+    Tamper("the contingency in white text", _white, "presentation", L.BID, CONT),
+    Tamper("a conditional format on the validity flags", _conditional, "presentation", L.CHECKS, ""),
+    Tamper("the Bid's data validations removed", _attr(lambda wb: wb[L.BID].data_validations, "dataValidation", []), "presentation", L.BID, BASIS),
+    Tamper("the Model sheet's protection removed", _attr(lambda wb: wb[L.MODEL].protection, "sheet", False), "presentation", L.MODEL, ""),
+]  # fmt: skip
+
+#: tampering with the file itself rather than a cell, each proved by its own test
+FILE_LEVEL: list[tuple[str, str, str]] = [
+    (
+        "an external-link part in the file",
+        "external-link",
+        "test_an_external_link_part_is_a_finding",
+    ),
+    (
+        "a forged saved BID TOTAL after a LibreOffice save",
+        "stale-values",
+        "test_a_forged_saved_bid_total_is_stale",
+    ),
+    ("a zip bomb, an entity bomb, macros (.xlsm)", "refused", "test_verify.py: hostile files"),
+]
+
+
+def table() -> str:
+    """The README's table of the adversarial set."""
+    rows = ["| tampering | found as | at | caught |", "|---|---|---|---|"]
+    for t in CATALOGUE:
+        where = f"{t.sheet}!{t.cell}" if t.cell else (t.sheet or "the workbook")
+        rows.append(f"| {t.what} | `{t.kind}` | {where} | caught |")
+    for what, kind, _test in FILE_LEVEL:
+        rows.append(f"| {what} | `{kind}` | the file | caught |")
+    return "\n".join(rows)
