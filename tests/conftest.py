@@ -71,3 +71,11 @@ def engines(built):
         return loaded[name]
 
     return engine
+
+
+@pytest.fixture(scope="session")
+def verifier():
+    """One verifier per worker: the generator's workbooks are built and compiled once."""
+    from photocost.verify.verifier import Verifier
+
+    return Verifier("formulas")

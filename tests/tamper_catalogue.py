@@ -160,9 +160,9 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "test_an_external_link_part_is_a_finding",
     ),
     (
-        "a forged saved BID TOTAL after a LibreOffice save",
+        "a forged saved value (the bid total, a task's cost, a share) after a LibreOffice save",
         "stale-values",
-        "test_a_forged_saved_bid_total_is_stale",
+        "test_a_forged_saved_value_is_stale",
     ),
     ("a zip bomb, an entity bomb, macros (.xlsm)", "refused", "test_verify.py: hostile files"),
 ]

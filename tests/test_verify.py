@@ -21,7 +21,7 @@ from photocost.io.recalc import libreoffice_recalculate
 from photocost.io.untrusted import WorkbookRefused, read_untrusted
 from photocost.verify.audit import audit
 from photocost.verify.extract import load_untrusted, workbook_from_bytes
-from photocost.verify.verifier import Verifier, verify_workbook
+from photocost.verify.verifier import verify_workbook
 from photocost.workbook import layout as L
 
 from .harness import require_libreoffice
@@ -55,12 +55,6 @@ def tamper(path: Path, change) -> Path:
     change(wb)
     wb.save(path)
     return path
-
-
-@pytest.fixture(scope="session")
-def verifier():
-    """One verifier per worker: the generator's workbook is built and compiled once."""
-    return Verifier("formulas")
 
 
 @pytest.fixture

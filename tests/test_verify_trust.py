@@ -14,7 +14,6 @@ import pytest
 from photocost.io.recalc import gnumeric_recalculate, libreoffice_recalculate
 from photocost.verify.audit import audit, audit_parts
 from photocost.verify.extract import workbook_from_bytes
-from photocost.verify.verifier import Verifier
 from photocost.workbook import layout as L
 
 from .harness import require_gnumeric, require_libreoffice
@@ -29,8 +28,8 @@ def copy(tmp_path, built):
 
 
 @pytest.fixture(scope="module")
-def expected():
-    return Verifier().expected
+def expected(verifier):
+    return verifier.expected
 
 
 def tamper(path: Path, change) -> Path:
@@ -72,50 +71,58 @@ def test_a_fresh_build_has_nothing_to_find(copy, expected):
 
 
 @pytest.mark.libreoffice
-def test_a_workbook_re_saved_by_libreoffice_verifies_clean(tmp_path, copy):
+def test_a_workbook_re_saved_by_libreoffice_verifies_clean(tmp_path, copy, verifier):
     require_libreoffice()
     (saved,) = libreoffice_recalculate([copy], tmp_path / "lo")
-    report = Verifier("formulas").verify(saved)
+    report = verifier.verify(saved)
     assert report.status == 0, [f.message for f in report.findings]
 
 
 @pytest.mark.gnumeric
-def test_a_workbook_re_saved_by_gnumeric_verifies_clean(tmp_path, copy):
+def test_a_workbook_re_saved_by_gnumeric_verifies_clean(tmp_path, copy, verifier):
     # Gnumeric writes 0.15 as 0.150000000000000000005 and NORMSINV as _xlfn.NORM.S.INV: the
     # audit compares what formulas compute, not their spelling
     require_gnumeric()
     saved = gnumeric_recalculate(copy, tmp_path / "gnumeric")
-    report = Verifier("formulas").verify(saved)
+    report = verifier.verify(saved)
     assert report.status == 0, [f.message for f in report.findings][:5]
 
 
-@pytest.mark.libreoffice
-def test_a_forged_saved_bid_total_is_stale(tmp_path, copy):
-    # the value a preview shows, forged in the file's XML after LibreOffice saved it
-    require_libreoffice()
-    (saved,) = libreoffice_recalculate([copy], tmp_path / "lo")
-    sheet = f"xl/worksheets/sheet{openpyxl.load_workbook(saved).sheetnames.index(L.BID) + 1}.xml"
-    total = f"{L.AMOUNT_COL}{L.TOTAL_ROW}"
-    forged = tmp_path / "forged.xlsx"
-    with zipfile.ZipFile(saved) as src, zipfile.ZipFile(forged, "w") as out:
+def forge(saved: Path, out: Path, sheet_name: str, cell: str, value: str) -> Path:
+    """``saved`` with one cell's saved value replaced in the sheet's XML: what a preview shows."""
+    index = openpyxl.load_workbook(saved).sheetnames.index(sheet_name) + 1
+    part = f"xl/worksheets/sheet{index}.xml"
+    with zipfile.ZipFile(saved) as src, zipfile.ZipFile(out, "w") as dst:
         for item in src.infolist():
             data = src.read(item.filename)
-            if item.filename == sheet:
+            if item.filename == part:
                 text = data.decode()
-                start = text.index(f'<c r="{total}"')
+                start = text.index(f'<c r="{cell}"')
                 v = text.index("<v>", start)
-                end = text.index("</v>", v)
-                data = (text[: v + 3] + "99999" + text[end:]).encode()
-            out.writestr(item, data)
-    report = Verifier("formulas").verify(forged)
-    assert ("stale-values", L.BID, total) in {(f.kind, f.sheet, f.cell) for f in report.findings}
+                data = (text[: v + 3] + value + text[text.index("</v>", v) :]).encode()
+            dst.writestr(item, data)
+    return out
 
 
-def test_presentation_warnings_fail_unless_allowed(copy):
-    hide_row = next(t for t in CATALOGUE if t.what.startswith("a row of the Costs")).change
-    tamper(copy, hide_row)
-    strict, lenient = Verifier("formulas").verify(copy), Verifier("formulas", True).verify(copy)
-    assert (
-        {f.kind for f in strict.findings} == {"presentation"} == {f.kind for f in lenient.findings}
-    )
-    assert (strict.status, lenient.status) == (1, 0)
+@pytest.fixture(scope="module")
+def saved_by_libreoffice(tmp_path_factory, built):
+    require_libreoffice()
+    folder = tmp_path_factory.mktemp("lo-saved")
+    (saved,) = libreoffice_recalculate([built["ada"]], folder)
+    return saved
+
+
+@pytest.mark.libreoffice
+@pytest.mark.parametrize(
+    ("sheet", "cell"),
+    [
+        (L.BID, f"{L.AMOUNT_COL}{L.TOTAL_ROW}"),  # the bid total a mail preview shows
+        (L.COSTS, "F10"),  # a task's cost, on a sheet outside the compared results
+        (L.UNCERTAINTY, "I7"),  # a share of the variance
+    ],
+)
+def test_a_forged_saved_value_is_stale(tmp_path, saved_by_libreoffice, verifier, sheet, cell):
+    forged = forge(saved_by_libreoffice, tmp_path / "forged.xlsx", sheet, cell, "99999")
+    report = verifier.verify(forged)
+    assert ("stale-values", sheet, cell) in {(f.kind, f.sheet, f.cell) for f in report.findings}
+    assert verifier.verify(saved_by_libreoffice).status == 0

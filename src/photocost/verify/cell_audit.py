@@ -16,12 +16,13 @@ from typing import Any
 
 from openpyxl.formula import Tokenizer
 from openpyxl.formula.tokenizer import Token, TokenizerError
+from openpyxl.utils import range_boundaries
 from openpyxl.worksheet.formula import ArrayFormula
 
 from .findings import Finding
 from .formula_tree import FormulaSyntaxError, functions, parse, same_formula
 
-__all__ = ["FORBIDDEN_FUNCTIONS", "audit_cells", "cell_formula", "editable"]
+__all__ = ["FORBIDDEN_FUNCTIONS", "audit_cells", "cell_formula", "editable", "editable_cells"]
 
 #: functions a cost model never needs and a tamperer might: they reach outside the workbook,
 #: run code or build references at run time
@@ -34,6 +35,21 @@ _OUTSIDE = re.compile(r"\[[^\]]*\]|\|")  # [1]Sheet!A1 or [book.xlsx]..., and DD
 def editable(cell: Any) -> bool:
     """Whether the generator left the cell unlocked for the user."""
     return cell.protection is not None and cell.protection.locked is False
+
+
+def editable_cells(ws: Any) -> set[tuple[int, int]]:
+    """The (row, column) of every editable cell of a generated sheet.
+
+    Read from the workbook's protection styles rather than cell by cell: a generated
+    workbook has a handful of styles and 100,000 cells.
+    """
+    styles = ws.parent._protections
+    unlocked = {i for i, p in enumerate(styles) if p.locked is False}
+    return {
+        key
+        for key, cell in ws._cells.items()
+        if getattr(cell._style, "protectionId", 0) in unlocked
+    }
 
 
 def cell_formula(cell: Any) -> str | None:
@@ -66,13 +82,19 @@ def forbidden(formula: str) -> str | None:
     return f"{sorted(called)[0]}()" if called else None
 
 
-def _array_cells(ws: Any) -> set[str]:
-    """The cells an array formula covers besides its anchor (their values are the array's)."""
-    covered: set[str] = set()
-    for anchor, ref in getattr(ws, "array_formulae", {}).items():
-        for row in ws[ref] if ":" in ref else ((ws[ref],),):
-            covered.update(c.coordinate for c in row if c.coordinate != anchor)
-    return covered
+def _array_ranges(ws: Any) -> dict[int, list[tuple[int, int]]]:
+    """Column → the row spans array formulas cover (besides their anchors), without touching
+    the cells (a Trials sheet's arrays span 100,000 of them)."""
+    spans: dict[int, list[tuple[int, int]]] = {}
+    for ref in getattr(ws, "array_formulae", {}).values():
+        min_col, min_row, max_col, max_row = range_boundaries(ref)
+        for col in range(min_col, max_col + 1):
+            spans.setdefault(col, []).append((min_row + (col == min_col), max_row))
+    return spans
+
+
+def _in_array(spans: dict[int, list[tuple[int, int]]], row: int, col: int) -> bool:
+    return any(low <= row <= high for low, high in spans.get(col, ()))
 
 
 def _show(cell: Any) -> Any:
@@ -116,10 +138,15 @@ def audit_cells(
     """Every non-editable cell of ``want_ws`` held by ``got_ws``, and nothing more."""
     findings: list[Finding] = []
     want_cells, got_cells = want_ws._cells, got_ws._cells
-    in_arrays = _array_cells(got_ws) | _array_cells(want_ws)
+    arrays = _array_ranges(got_ws)
+    for col, spans in _array_ranges(want_ws).items():
+        arrays.setdefault(col, []).extend(spans)
+    unlocked = editable_cells(want_ws)
     for key, want in want_cells.items():
+        if want.value is None or key in unlocked:
+            continue
         coord = want.coordinate
-        if editable(want) or want.value is None or skip(coord):
+        if skip(coord):
             continue
         got = got_cells.get(key)
         if cell_formula(want) is not None:
@@ -140,10 +167,10 @@ def audit_cells(
             findings.append(
                 Finding("formula-forbidden", sheet, coord, what(sheet, coord), "none", reason)
             )
-        if got.value is None or coord in in_arrays:
+        if got.value is None or _in_array(arrays, *key):
             continue
         want = want_cells.get(key)
-        if want is None or (want.value is None and not editable(want)):
+        if want is None or (want.value is None and key not in unlocked):
             findings.append(
                 Finding("cell-added", sheet, coord, what(sheet, coord), "an empty cell", _show(got))
             )

@@ -14,7 +14,7 @@ from typing import Any
 from ..core.catalogue import INPUTS
 from ..core.validation import check_sigma, check_value
 from ..workbook import layout as L
-from .cell_audit import cell_formula, editable
+from .cell_audit import cell_formula, editable_cells
 from .findings import Finding
 
 __all__ = ["audit_editable", "audit_inputs", "is_number", "validation_map"]
@@ -75,9 +75,8 @@ def audit_editable(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
     """Every editable cell of the generator's sheet, as the file holds it."""
     findings = []
     rules = validation_map(want_ws)
-    for key, want in want_ws._cells.items():
-        if not editable(want):
-            continue
+    for key in sorted(editable_cells(want_ws)):
+        want = want_ws._cells[key]
         coord = want.coordinate
         got = got_ws._cells.get(key)
         value = got.value if got is not None else None

@@ -11,6 +11,7 @@ references and names up to case and the quoting of sheet names.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from typing import Any
 
 from openpyxl.formula import Tokenizer
@@ -157,8 +158,10 @@ def _canonical_call(name: str, args: tuple) -> Any:
     return ("call", name, args)
 
 
+@lru_cache(maxsize=16_384)
 def parse(formula: str) -> Any:
-    """The expression tree of ``formula`` (with or without its leading ``=``)."""
+    """The expression tree of ``formula`` (with or without its leading ``=``); trees are
+    immutable, so a formula seen in many files is parsed once."""
     text = formula if formula.startswith("=") else "=" + formula
     try:
         tokens = [t for t in Tokenizer(text).items if t.type != Token.WSPACE]

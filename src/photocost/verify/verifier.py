@@ -25,18 +25,18 @@ from ..project.scenario import default_scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook
 from .audit import audit, audit_parts, risk_settings, trials_of
+from .cell_audit import cell_formula, editable_cells
 from .compare import (
     RESULT_REFS,
     RISK_RESULT_REFS,
     RTOL,
-    Expected,
-    differences,
     reference_cells,
     risk_cells,
 )
 from .extract import scenario_from_workbook, workbook_from_bytes
 from .findings import COSMETIC, Finding, Report
 from .recompute import recompute
+from .saved_values import check_cached, check_everywhere, check_risk_saved, record
 
 __all__ = [
     "ENGINES",
@@ -47,8 +47,8 @@ __all__ = [
     "verify_workbook",
 ]
 
-#: saved values count as stale beyond this: engines agree far better, and an edit moves far more
-STALE_RTOL = 1e-6
+Ref = tuple[str, str]
+
 ENGINES = ("formulas", "libreoffice", "both")
 
 #: the cells a recomputation of the results depends on: every input's value and sigma, and delta
@@ -78,6 +78,8 @@ class Verifier:
         self.allow_cosmetic = allow_cosmetic
         self._expected: dict[int, Workbook] = {}
         self._compiled: FormulasEngine | None = None
+        self._everywhere: FormulasEngine | None = None
+        self._everywhere_refs: tuple[list[Ref], list[Ref]] | None = None
 
     @property
     def expected(self) -> Workbook:
@@ -98,6 +100,60 @@ class Verifier:
                 self.expected_for(0).save(path)
                 self._compiled = FormulasEngine(path, INPUT_CELLS, RESULT_REFS)
         return self._compiled
+
+    def _everywhere_cells(self) -> tuple[list[Ref], list[Ref]]:
+        """Every editable cell of the generator's model, and every formula cell the builds with
+        and without trials share (the Bid's markups hang on the trials' contingency)."""
+        if self._everywhere_refs is None:
+            light, full = self.expected_for(0), self.expected
+            inputs, outputs = [], []
+            for ws in light.worksheets:
+                unlocked = editable_cells(ws)
+                for key, cell in ws._cells.items():
+                    ref = (ws.title, cell.coordinate)
+                    if key in unlocked:
+                        inputs.append(ref)
+                    elif (
+                        ws.title != L.BID
+                        and isinstance(cell.value, str)
+                        and cell_formula(cell) is not None
+                        and full[ws.title][cell.coordinate].value == cell.value
+                    ):
+                        outputs.append(ref)
+            self._everywhere_refs = (inputs, outputs)
+        return self._everywhere_refs
+
+    def _everywhere_model(self) -> FormulasEngine:
+        """The generator's model over :meth:`_everywhere_cells` (compiled once, when needed)."""
+        if self._everywhere is None:
+            inputs, outputs = self._everywhere_cells()
+            with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
+                path = Path(tmp) / "generator.xlsx"
+                self.expected_for(0).save(path)
+                self._everywhere = FormulasEngine(path, inputs, outputs)
+        return self._everywhere
+
+    def _check_saved_everywhere(
+        self,
+        report: Report,
+        found: Workbook,
+        cached: Workbook,
+        clean: bool,
+        lo_values: dict | None,
+    ) -> None:
+        """Values saved on every sheet must be what the formulas give now (forged or stale)."""
+        inputs, outputs = self._everywhere_cells()
+        saved = {ref: cached[ref[0]][ref[1]].value for ref in outputs}
+        if all(v is None for v in saved.values()):
+            return  # nothing saved (a fresh build): nothing can be stale
+        if lo_values is not None:
+            recomputed = lo_values
+        elif clean:
+            values = [found[s][c].value for s, c in inputs]
+            recomputed = self._everywhere_model().evaluate(values)
+        else:
+            return  # a file with findings: its own recomputation is what the findings are about
+        check_everywhere(report, saved, recomputed)
 
     def _formulas(self, path: Path, found: Workbook, clean: bool, report: Report) -> dict:
         if not clean:
@@ -143,11 +199,14 @@ class Verifier:
         engines = ("formulas", "libreoffice") if self.engine == "both" else (self.engine,)
         report.engines = engines
         recomputed: dict = {}
+        lo_values: dict | None = None
         for name in engines:
             if name == "formulas":
                 recomputed = self._formulas(path, found, clean, report)
-            else:
-                recomputed = recompute(path, name, [*RESULT_REFS, *RISK_RESULT_REFS])
+            else:  # one LibreOffice run gives every cell: the saved values' check reads it too
+                everywhere = self._everywhere_cells()[1]
+                recomputed = recompute(path, name, [*RESULT_REFS, *RISK_RESULT_REFS, *everywhere])
+                lo_values = recomputed
             checked = {**want, **risk} if not clean or name != "formulas" else want
             if risk and clean and name == "formulas":
                 report.notes.append(
@@ -155,27 +214,12 @@ class Verifier:
                     "generator's: their saved values are checked against the reference on the "
                     "file's trials and seed (--engine libreoffice recomputes them)"
                 )
-            _record(report, recomputed, checked, name, "numbers", RTOL)
-        _check_cached(report, cached, want, recomputed)
+            record(report, recomputed, checked, name, "numbers", RTOL)
+        check_cached(report, cached, want, recomputed)
         if risk:
-            _check_risk_saved(report, cached, risk)
+            check_risk_saved(report, cached, risk)
+        self._check_saved_everywhere(report, found, cached, clean, lo_values)
         return report
-
-
-def _record(
-    report: Report, actual: dict, want: dict[tuple, Expected], engine: str, kind: str, rtol: float
-) -> None:
-    """Findings of ``kind`` for every cell of ``actual`` off the reference by more than ``rtol``."""
-    for ref, rel in differences(actual, want).items():
-        label = want[ref].label
-        if kind == "numbers":
-            report.differences[label] = max(report.differences.get(label, 0.0), rel)
-        if rel > rtol:
-            report.findings.append(
-                Finding(
-                    kind, ref[0], ref[1], f"{label}, {engine}", want[ref].value, actual.get(ref)
-                )
-            )
 
 
 def _delta(found: Workbook) -> float:
@@ -189,41 +233,3 @@ def _delta(found: Workbook) -> float:
 def verify_workbook(path: Path, engine: str = "formulas") -> Report:
     """Verify one workbook (see :class:`Verifier` to verify many); the file is only read."""
     return Verifier(engine).verify(path)
-
-
-def _check_cached(
-    report: Report, cached: Workbook, want: dict[tuple, Expected], recomputed: dict
-) -> None:
-    """Values saved by Excel or LibreOffice must be what the workbook computes now."""
-    now = {ref: e._replace(value=recomputed.get(ref)) for ref, e in want.items()}
-    saved = {}
-    for sheet, cell in want:
-        if sheet in cached.sheetnames:
-            saved[(sheet, cell)] = cached[sheet][cell].value
-    if all(v is None for v in saved.values()):
-        report.notes.append(
-            "no values are saved in the file (not yet opened in Excel or "
-            "LibreOffice): nothing can be stale"
-        )
-        return
-    before = len(report.findings)
-    _record(report, saved, now, "saved in the file", "stale-values", STALE_RTOL)
-    stale = len(report.findings) - before
-    if stale:
-        report.notes.append(
-            f"{stale} saved values are stale: the file was edited without recalculating"
-        )
-
-
-def _check_risk_saved(report: Report, cached: Workbook, risk: dict[tuple, Expected]) -> None:
-    """The Risk sheet's and the bid's saved values must be the reference's on the same trials."""
-    saved = {ref: cached[ref[0]][ref[1]].value for ref in risk if ref[0] in cached.sheetnames}
-    if all(v is None for v in saved.values()):
-        return
-    before = len(report.findings)
-    _record(report, saved, risk, "saved in the file", "stale-values", STALE_RTOL)
-    if len(report.findings) > before:
-        report.notes.append(
-            f"{len(report.findings) - before} saved Monte Carlo values disagree with the "
-            "reference on the file's own trials and seed"
-        )

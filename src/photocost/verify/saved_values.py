@@ -1,0 +1,115 @@
+"""Values saved in a file must be what its formulas give now: stale or forged, they are findings.
+
+Excel and LibreOffice save each formula's value with the formula; a mail or phone preview shows
+the saved value, not a recalculation. Each check compares saved values with a recomputation (or
+with the reference) and records every difference beyond :data:`STALE_RTOL` as a finding.
+"""
+
+from __future__ import annotations
+
+import math
+
+from openpyxl.workbook.workbook import Workbook
+
+from .compare import RESULT_REFS, RISK_RESULT_REFS, Expected, differences
+from .findings import Finding, Report
+
+__all__ = ["STALE_RTOL", "check_cached", "check_everywhere", "check_risk_saved", "record"]
+
+#: saved values count as stale beyond this: engines agree far better, and an edit moves far more
+STALE_RTOL = 1e-6
+
+
+def record(
+    report: Report, actual: dict, want: dict[tuple, Expected], engine: str, kind: str, rtol: float
+) -> None:
+    """Findings of ``kind`` for every cell of ``actual`` off the reference by more than ``rtol``."""
+    for ref, rel in differences(actual, want).items():
+        label = want[ref].label
+        if kind == "numbers":
+            report.differences[label] = max(report.differences.get(label, 0.0), rel)
+        if rel > rtol:
+            report.findings.append(
+                Finding(
+                    kind, ref[0], ref[1], f"{label}, {engine}", want[ref].value, actual.get(ref)
+                )
+            )
+
+
+def _is_number(value: object) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def check_cached(
+    report: Report, cached: Workbook, want: dict[tuple, Expected], recomputed: dict
+) -> None:
+    """Values saved by Excel or LibreOffice must be what the workbook computes now."""
+    now = {ref: e._replace(value=recomputed.get(ref)) for ref, e in want.items()}
+    saved = {}
+    for sheet, cell in want:
+        if sheet in cached.sheetnames:
+            saved[(sheet, cell)] = cached[sheet][cell].value
+    if all(v is None for v in saved.values()):
+        report.notes.append(
+            "no values are saved in the file (not yet opened in Excel or "
+            "LibreOffice): nothing can be stale"
+        )
+        return
+    before = len(report.findings)
+    record(report, saved, now, "saved in the file", "stale-values", STALE_RTOL)
+    stale = len(report.findings) - before
+    if stale:
+        report.notes.append(
+            f"{stale} saved values are stale: the file was edited without recalculating"
+        )
+
+
+def check_risk_saved(report: Report, cached: Workbook, risk: dict[tuple, Expected]) -> None:
+    """The Risk sheet's and the bid's saved values must be the reference's on the same trials."""
+    saved = {ref: cached[ref[0]][ref[1]].value for ref in risk if ref[0] in cached.sheetnames}
+    if all(v is None for v in saved.values()):
+        return
+    before = len(report.findings)
+    record(report, saved, risk, "saved in the file", "stale-values", STALE_RTOL)
+    if len(report.findings) > before:
+        report.notes.append(
+            f"{len(report.findings) - before} saved Monte Carlo values disagree with the "
+            "reference on the file's own trials and seed"
+        )
+
+
+def check_everywhere(report: Report, saved: dict, recomputed: dict) -> None:
+    """Every saved number against its recomputation, each within its column's typical size."""
+    numbers = {
+        ref: v
+        for ref, v in recomputed.items()
+        if isinstance(v, float) and math.isfinite(v) and _is_number(saved.get(ref))
+    }
+    # a column's typical size scales its tolerance: a partial that cancels to 0 in one
+    # engine and to 1e-6 in another is rounding, a forged value is not
+    columns: dict[tuple[str, str], list[float]] = {}
+    for (sheet, cell), v in numbers.items():
+        columns.setdefault((sheet, cell.rstrip("0123456789")), []).append(abs(v))
+    typical = {key: sorted(sizes)[len(sizes) // 2] for key, sizes in columns.items()}
+    skip = set(RESULT_REFS) | set(RISK_RESULT_REFS) | {(f.sheet, f.cell) for f in report.findings}
+    want = {
+        ref: Expected(
+            f"{ref[0]}!{ref[1]}", v, max(abs(v), typical[(ref[0], ref[1].rstrip("0123456789"))])
+        )
+        for ref, v in numbers.items()
+        if ref not in skip
+    }
+    before = len(report.findings)
+    record(
+        report,
+        {r: saved[r] for r in want},
+        want,
+        "saved in the file",
+        "stale-values",
+        STALE_RTOL,
+    )
+    if len(report.findings) > before:
+        report.notes.append(
+            f"{len(report.findings) - before} saved values elsewhere in the workbook disagree "
+            "with its formulas (stale, or forged)"
+        )
