@@ -126,3 +126,34 @@ def test_a_forged_saved_value_is_stale(tmp_path, saved_by_libreoffice, verifier,
     report = verifier.verify(forged)
     assert ("stale-values", sheet, cell) in {(f.kind, f.sheet, f.cell) for f in report.findings}
     assert verifier.verify(saved_by_libreoffice).status == 0
+
+
+@pytest.mark.libreoffice
+def test_an_ods_workbook_is_verified_through_libreoffice(tmp_path, copy, verifier):
+    # LibreOffice's own format: converted back to .xlsx and recomputed by LibreOffice
+    require_libreoffice()
+    (ods,) = libreoffice_recalculate([copy], tmp_path / "ods", to="ods")
+    before = ods.read_bytes()
+    report = verifier.verify(ods)
+    assert ods.read_bytes() == before
+    assert report.status == 0, [f.message for f in report.findings][:5]
+    assert report.engines == ("libreoffice",) and "an .ods workbook" in report.notes[-1]
+    tampered = tmp_path / "tampered.ods"
+    with zipfile.ZipFile(ods) as src, zipfile.ZipFile(tampered, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            if item.filename == "content.xml":
+                data = data.replace(b"75000*", b"7500*", 1)  # [3] H's coefficient
+            dst.writestr(item, data)
+    found = {(f.kind, f.sheet, f.cell) for f in verifier.verify(tampered).findings}
+    assert ("formula-changed", L.MODEL, "F5") in found
+
+
+def test_an_ods_workbook_without_libreoffice_says_what_to_do(tmp_path, verifier, monkeypatch):
+    import photocost.verify.verifier as module
+
+    monkeypatch.setattr(module, "find_soffice", lambda: None)
+    path = tmp_path / "job.ods"
+    path.write_bytes(b"PK")
+    report = verifier.verify(path)
+    assert report.status == 2 and "save the file as .xlsx" in report.refused

@@ -112,7 +112,11 @@ _RECALC_ALWAYS = """<?xml version="1.0" encoding="UTF-8"?>
 """
 
 
-_FILTERS = {"xlsx": "xlsx:Calc MS Excel 2007 XML", "pdf": "pdf:calc_pdf_Export"}
+_FILTERS = {
+    "xlsx": "xlsx:Calc MS Excel 2007 XML",
+    "pdf": "pdf:calc_pdf_Export",
+    "ods": "ods:calc8",
+}
 
 
 def libreoffice_recalculate(
@@ -120,7 +124,8 @@ def libreoffice_recalculate(
 ) -> list[Path]:
     """Open each workbook in headless LibreOffice, recalculate everything, save it as ``to``.
 
-    ``to`` is ``xlsx`` (the recalculated workbook) or ``pdf`` (its visible sheets, printed).
+    ``to`` is ``xlsx`` (the recalculated workbook), ``ods`` (as LibreOffice's own format) or
+    ``pdf`` (its visible sheets, printed).
     The originals are not touched: the results go to ``outdir`` under the same names. A
     private LibreOffice profile forces recalculation on load (LibreOffice otherwise trusts the
     values cached in the file).

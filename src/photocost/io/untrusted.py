@@ -50,8 +50,21 @@ def _check_xml(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: str) -> None:
         raise WorkbookRefused(path, f"{info.filename} is not well-formed XML ({exc})") from exc
 
 
-def read_untrusted(path: Path) -> bytes:
-    """The bytes of a workbook file that passed every check; :class:`WorkbookRefused` if not."""
+#: what each kind of workbook must contain, and the parts that hold macros
+_KINDS = {
+    "xlsx": (("[content_types].xml", "xl/workbook.xml"), "an .xlsx workbook", "xl/workbook.xml"),
+    "ods": (("mimetype", "content.xml"), "an .ods workbook", "content.xml"),
+}
+_ODS_MACROS = ("basic/", "scripts/")
+
+
+def read_untrusted(path: Path, kind: str = "xlsx") -> bytes:
+    """The bytes of a workbook file that passed every check; :class:`WorkbookRefused` if not.
+
+    ``kind`` is ``xlsx`` (Office Open XML) or ``ods`` (OpenDocument, which only LibreOffice
+    reads: checked here before LibreOffice opens it).
+    """
+    required, described, main_part = _KINDS[kind]
     path = Path(path)
     shown = str(path)
     try:
@@ -62,7 +75,7 @@ def read_untrusted(path: Path) -> bytes:
     except OSError as exc:
         raise WorkbookRefused(shown, exc.strerror or str(exc)) from exc
     if not zipfile.is_zipfile(io.BytesIO(data)):
-        raise WorkbookRefused(shown, "not an .xlsx workbook (not a zip archive)")
+        raise WorkbookRefused(shown, f"not {described} (not a zip archive)")
     try:
         with zipfile.ZipFile(io.BytesIO(data)) as zf:
             infos = zf.infolist()
@@ -76,10 +89,14 @@ def read_untrusted(path: Path) -> bytes:
                     "(a zip bomb?)",
                 )
             names = {info.filename.lower() for info in infos}
-            if "[content_types].xml" not in names or "xl/workbook.xml" not in names:
-                raise WorkbookRefused(shown, "not an .xlsx workbook (no xl/workbook.xml)")
-            types = zf.read("[Content_Types].xml").decode("utf-8", "replace").lower()
-            if names & set(_MACRO_PARTS) or _MACRO_TYPE in types:
+            if not all(part in names for part in required):
+                raise WorkbookRefused(shown, f"not {described} (no {main_part})")
+            if kind == "xlsx":
+                types = zf.read("[Content_Types].xml").decode("utf-8", "replace").lower()
+                macros = bool(names & set(_MACRO_PARTS)) or _MACRO_TYPE in types
+            else:
+                macros = any(name.startswith(_ODS_MACROS) for name in names)
+            if macros:
                 raise WorkbookRefused(
                     shown, "macro-enabled workbooks are not read (save it as .xlsx, without macros)"
                 )

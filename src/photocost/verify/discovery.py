@@ -9,7 +9,7 @@ __all__ = ["workbook_files"]
 
 
 def workbook_files(paths: Iterable[Path]) -> list[Path]:
-    """The workbooks to verify: files as given, folders searched for .xlsx and .xlsm."""
+    """The workbooks to verify: files as given, folders searched for .xlsx, .xlsm and .ods."""
     files: list[Path] = []
     for path in paths:
         path = Path(path)
@@ -17,7 +17,7 @@ def workbook_files(paths: Iterable[Path]) -> list[Path]:
             files += sorted(
                 p
                 for p in path.rglob("*")
-                if p.suffix.lower() in (".xlsx", ".xlsm")
+                if p.suffix.lower() in (".xlsx", ".xlsm", ".ods")
                 and not p.name.startswith(("~$", ".~lock"))
             )
         else:

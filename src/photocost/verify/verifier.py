@@ -18,7 +18,7 @@ from openpyxl.workbook.workbook import Workbook
 from ..core.errors import InputError, PhotocostError
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..core.uncertainty import DEFAULT_DELTA
-from ..io.recalc import FormulasEngine
+from ..io.recalc import FormulasEngine, find_soffice, libreoffice_recalculate
 from ..io.untrusted import read_untrusted
 from ..project.estimate import run_estimate
 from ..project.scenario import default_scenario
@@ -166,9 +166,38 @@ class Verifier:
         return self._generator_model().evaluate(values)
 
     def verify(self, path: Path) -> Report:
-        """Verify one workbook; the file is only ever read."""
+        """Verify one workbook; the file is only ever read.
+
+        An OpenDocument file (.ods) is checked, converted to .xlsx by LibreOffice in a private
+        folder and verified with LibreOffice, or refused with what to do when LibreOffice is
+        not installed.
+        """
         path = Path(path)
+        if path.suffix.lower() != ".ods":
+            return self._verify(path, str(path), self.engine)
         report = Report(str(path), allow_cosmetic=self.allow_cosmetic)
+        if find_soffice() is None:
+            report.refused = (
+                f"{path}: an OpenDocument (.ods) workbook is read through LibreOffice, which is "
+                "not installed: install LibreOffice, or save the file as .xlsx"
+            )
+            return report
+        try:
+            read_untrusted(path, "ods")
+            with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
+                copy = Path(tmp) / "in" / path.name
+                copy.parent.mkdir()
+                copy.write_bytes(path.read_bytes())
+                (converted,) = libreoffice_recalculate([copy], Path(tmp) / "out")
+                report = self._verify(converted, str(path), "libreoffice")
+        except PhotocostError as error:
+            report.refused = error.message
+            return report
+        report.notes.append("an .ods workbook: converted to .xlsx and recomputed by LibreOffice")
+        return report
+
+    def _verify(self, path: Path, shown: str, engine: str) -> Report:
+        report = Report(shown, allow_cosmetic=self.allow_cosmetic)
         try:
             data = read_untrusted(path)
             found = workbook_from_bytes(data)
@@ -177,7 +206,7 @@ class Verifier:
             report.refused = error.message
             return report
         except (OSError, ValueError, KeyError) as error:  # openpyxl on a damaged part
-            report.refused = f"{path}: cannot be read as a workbook ({error})"
+            report.refused = f"{shown}: cannot be read as a workbook ({error})"
             return report
 
         trials = trials_of(found)
@@ -188,7 +217,7 @@ class Verifier:
             report.notes.append("numbers not checked: the workbook's layout has changed")
             return report
         try:
-            scenario = scenario_from_workbook(found, str(path))
+            scenario = scenario_from_workbook(found, shown)
         except InputError:
             report.notes.append("numbers not checked: the inputs are not all valid numbers")
             return report
@@ -196,7 +225,7 @@ class Verifier:
         estimate = run_estimate(scenario, _delta(found), trials or None, seed)
         want = reference_cells(estimate)
         risk = risk_cells(estimate, chosen) if trials else {}
-        engines = ("formulas", "libreoffice") if self.engine == "both" else (self.engine,)
+        engines = ("formulas", "libreoffice") if engine == "both" else (engine,)
         report.engines = engines
         recomputed: dict = {}
         lo_values: dict | None = None
