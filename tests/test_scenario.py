@@ -129,11 +129,14 @@ def test_no_inputs_table():
     assert error.problems[0].input == "[inputs]"
 
 
-def test_extra_project_keys_are_kept():
-    scenario = parse_scenario(scenario_text(extra=""), "x").project
-    assert scenario.extra == {}
+def test_unknown_project_keys_are_refused_not_dropped():
+    # a key the model does not read was silently kept (and a typo silently lost a setting)
+    assert parse_scenario(scenario_text(extra=""), "x").project.extra == {}
     text = scenario_text().replace("[project]\n", '[project]\nestimator = "J. Doe"\n')
-    assert parse_scenario(text).project.extra == {"estimator": "J. Doe"}
+    error = refused(text)
+    assert "project.estimator = 'J. Doe': unknown key: use name, client, cost_year, notes" in str(
+        error
+    )
 
 
 def test_errors_are_value_errors_too():

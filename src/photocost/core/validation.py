@@ -57,6 +57,13 @@ def checked_inputs(
     return chosen, spread
 
 
+#: no input of a survey project reaches these, in its own unit (m², $, hours, km ...): a value
+#: beyond them is a typing error, and near them the model's arithmetic loses its digits
+MAX_MAGNITUDE = 1e12
+MIN_POSITIVE = 1e-12
+LIMITS_RULE = f"at most {MAX_MAGNITUDE:g}; a value that must be > 0 at least {MIN_POSITIVE:g}"
+
+
 def check_value(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
     spec = input_spec(symbol)
     value = _number(raw)
@@ -74,6 +81,11 @@ def check_value(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
     if not spec.admits(value):
         problems.append(Problem(symbol, value, f"{spec.rule} ({spec.meaning}, {spec.unit})"))
         return None
+    if abs(value) > MAX_MAGNITUDE or (spec.lower_open and value < MIN_POSITIVE):
+        problems.append(
+            Problem(symbol, value, f"outside the model's physical limits ({LIMITS_RULE})")
+        )
+        return None
     return value
 
 
@@ -89,17 +101,22 @@ def check_sigma(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
             )
         )
         return None
-    if not math.isfinite(sigma) or sigma < 0:
-        problems.append(Problem(f"{symbol}.sigma", sigma, "must be a finite number ≥ 0"))
+    if not math.isfinite(sigma) or sigma < 0 or sigma > MAX_MAGNITUDE:
+        rule = f"must be a finite number ≥ 0 and at most {MAX_MAGNITUDE:g}"
+        problems.append(Problem(f"{symbol}.sigma", sigma, rule))
         return None
     return sigma
 
 
 def _number(raw: Any) -> float | None:
-    """A float from an int or float (bools are not numbers here), else ``None``."""
+    """A float from an int or float (bools are not numbers here), else ``None``; an integer
+    too large for a float is infinite (and then refused as such)."""
     if isinstance(raw, bool) or not isinstance(raw, (int, float)):
         return None
-    return float(raw)
+    try:
+        return float(raw)
+    except OverflowError:
+        return math.inf
 
 
 def unknown_rule(symbol: str) -> str:

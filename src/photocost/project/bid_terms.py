@@ -74,8 +74,8 @@ def bid_terms(raw: Mapping[str, Any] | None, problems: list[Problem]) -> BidTerm
     texts = {}
     for key in ("estimator", "date", "currency"):
         value = raw.get(key, getattr(BidTerms, key))
-        if not isinstance(value, str):
-            problems.append(Problem(f"bid.{key}", value, "must be text"))
+        if not isinstance(value, str) or any(ord(ch) < 32 or ord(ch) == 127 for ch in value):
+            problems.append(Problem(f"bid.{key}", value, "must be plain text"))
             value = getattr(BidTerms, key)
         texts[key] = value
     rates = {}
@@ -95,7 +95,7 @@ def bid_terms(raw: Mapping[str, Any] | None, problems: list[Problem]) -> BidTerm
             if text.endswith("normal"):
                 mode, text = "normal", text.removesuffix("normal")
             percentile = float(text[1:])
-            if not 50 <= percentile < 100:
+            if not 50 <= percentile <= 99.9:
                 raise ValueError
         elif text.endswith(("sigma", "sigmas")):
             mode, sigmas = "sigmas", float(text.removesuffix("s").removesuffix("sigma"))

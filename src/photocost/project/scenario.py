@@ -18,6 +18,7 @@ Loading validates everything at once and refuses the scenario with one message p
 
 from __future__ import annotations
 
+import difflib
 import sys
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -70,7 +71,7 @@ class InputValue:
 
 @dataclass(frozen=True)
 class Project:
-    """What the estimate is for. ``extra`` keeps any further keys of ``[project]``."""
+    """What the estimate is for (``extra`` is kept for compatibility: unknown keys are refused)."""
 
     name: str = "Unnamed project"
     client: str = ""
@@ -136,16 +137,22 @@ def load_scenario(path: str | Path) -> Scenario:
 
 def parse_scenario(text: str, origin: str = "<scenario>") -> Scenario:
     """Parse and validate scenario TOML given as text."""
+    text = text.removeprefix("\ufeff")  # a byte-order mark, as some Windows editors write
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioFileError(origin, f"not valid TOML: {exc}") from exc
+    except RecursionError as exc:
+        raise ScenarioFileError(origin, "not a scenario: tables nested too deeply") from exc
     return scenario_from_mapping(data, origin)
 
 
 def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -> Scenario:
     """Build a scenario from parsed TOML (or any mapping of the same shape), validating all."""
     problems: list[Problem] = []
+    for key in data:
+        if key not in TABLES:
+            problems.append(Problem(f"[{key}]", brief(data[key]), _unknown(key, TABLES, "table")))
     project = _read_project(data.get("project", {}), problems)
     bid = bid_terms(data.get("bid"), problems)
     raw_inputs = data.get("inputs")
@@ -170,20 +177,46 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
     return Scenario(project, inputs, origin, bid)
 
 
+#: the tables a scenario may hold
+TABLES = ("project", "bid", "inputs")
+
+
+def _unknown(key: str, known: tuple[str, ...], what: str) -> str:
+    close = difflib.get_close_matches(key, known, n=1)
+    hint = f" (did you mean {close[0]}?)" if close else ""
+    return f"unknown {what}: use {', '.join(known)}{hint}"
+
+
+def control_character(text: str) -> str | None:
+    """Why ``text`` cannot go into a workbook or a terminal, if it holds a control character."""
+    for ch in text:
+        if (ord(ch) < 32 and ch not in "\t\n\r") or ord(ch) == 127 or ch in "\ufffe\uffff":
+            return f"holds the control character U+{ord(ch):04X}: write plain text"
+    return None
+
+
 def _read_project(raw: Any, problems: list[Problem]) -> Project:
     if not isinstance(raw, Mapping):
         problems.append(Problem("[project]", brief(raw), "must be a table of name, client, ..."))
         return Project()
-    known = {"name", "client", "cost_year", "notes"}
+    known = ("name", "client", "cost_year", "notes")
+    for key in raw:
+        if key not in known:
+            problems.append(Problem(f"project.{key}", brief(raw[key]), _unknown(key, known, "key")))
     texts = {}
     for key in ("name", "client", "notes"):
         value = raw.get(key, "")
         if not isinstance(value, str):
             problems.append(Problem(f"project.{key}", value, "must be text"))
             value = ""
+        elif (bad := control_character(value)) is not None:
+            problems.append(Problem(f"project.{key}", value, bad))
+            value = ""
         texts[key] = value
     year = raw.get("cost_year")
-    if year is not None and (isinstance(year, bool) or not isinstance(year, int)):
+    if year is not None and (
+        isinstance(year, bool) or not isinstance(year, int) or not 1000 <= year <= 3000
+    ):
         problems.append(Problem("project.cost_year", year, "must be a whole year such as 1978"))
         year = None
     return Project(
@@ -191,7 +224,6 @@ def _read_project(raw: Any, problems: list[Problem]) -> Project:
         client=texts["client"],
         cost_year=year,
         notes=texts["notes"],
-        extra={k: v for k, v in raw.items() if k not in known},
     )
 
 
@@ -223,6 +255,8 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
     note = entry.get("note")
     if note is not None and not isinstance(note, str):
         problems.append(Problem(f"{symbol}.note", note, "must be text"))
+    elif note is not None and (bad := control_character(note)) is not None:
+        problems.append(Problem(f"{symbol}.note", note, bad))
     if len(problems) > start or value is None or sigma is None:
         return None
     return InputValue(value, sigma, source, note)
