@@ -20,7 +20,7 @@ LAYERS: dict[str, set[str]] = {
     "io": {"core"},
     "project": {"core", "io"},
     "addin": {"core"},
-    "gps": {"core", "project"},
+    "gps": {"core", "io", "project"},
     "workbook": {"core", "io", "project", "gps"},
     "bid": {"core", "io", "project", "workbook"},
     "verify": {"core", "io", "project", "workbook"},

@@ -433,3 +433,97 @@ def test_a_tampered_trial_formula_also_fails_the_risk_numbers(tmp_path, small_ri
     numbers = {(f.sheet, f.cell) for f in report.findings if f.kind == "numbers"}
     assert (L.RISK, L.risk_stat_cell("P80")) in numbers
     assert L.BID_TOTAL_REF in numbers
+
+
+SHEET = (
+    '<?xml version="1.0"?><worksheet xmlns="http://schemas.openxmlformats.org/spreadsheetml/2006/'
+    'main"><sheetData>{rows}</sheetData></worksheet>'
+)
+
+
+def _deflate_damaged(tmp_path) -> bytes:
+    good = minimal_parts({"xl/worksheets/sheet1.xml": SHEET.format(rows="")})
+    index = good.index(b"xl/worksheets/sheet1.xml") + len("xl/worksheets/sheet1.xml")
+    return good[:index] + bytes(b ^ 0xFF for b in good[index : index + 8]) + good[index + 8 :]
+
+
+def _sheet(rows: str) -> dict[str, str]:
+    return {"xl/worksheets/sheet1.xml": SHEET.format(rows=rows)}
+
+
+def _many_rows() -> str:
+    return "".join(f'<row r="{r}"><c r="A{r}"><v>{r}</v></c></row>' for r in range(1, 120_001))
+
+
+HOSTILE = {
+    # one cell at the sheet's last address: a 1 kB file that made openpyxl build 2 GB
+    "last cell": (
+        _sheet('<row r="1048576"><c r="XFD1048576"/></row>'),
+        "beyond 110,000 rows or 256 columns",
+    ),
+    "120,000 rows": (_sheet(_many_rows()), "beyond 110,000 rows"),
+    "1,500 sheets": (
+        {
+            "xl/sheets.xml": "<workbook><sheets>"
+            + "".join(f'<sheet name="s{i}" sheetId="{i}"/>' for i in range(1_500))
+            + "</sheets></workbook>"
+        },
+        "more than 100 sheets",
+    ),
+    "strings": (
+        {
+            "xl/sharedStrings.xml": "<sst>"
+            + "".join(f"<si><t>{i * 7919}</t></si>" for i in range(200_001))
+            + "</sst>"
+        },
+        "more than 200,000 shared strings",
+    ),
+    "long formula": (
+        _sheet('<row r="1"><c r="A1"><f>' + "+".join(map(str, range(3_000))) + "</f></c></row>"),
+        "longer than 8,192 characters",
+    ),
+    "bad XML": ({"xl/worksheets/sheet1.bin.part": "<not xml"}, "is not well-formed XML"),
+}
+
+
+@pytest.mark.parametrize(("parts", "words"), HOSTILE.values(), ids=HOSTILE)
+def test_files_beyond_the_bounds_are_refused_before_parsing(tmp_path, parts, words):
+    path = tmp_path / "hostile.xlsx"
+    path.write_bytes(minimal_parts(parts))
+    refused_quickly(path, words)
+
+
+def test_damaged_compressed_data_is_refused(tmp_path):
+    path = tmp_path / "damaged.xlsx"
+    path.write_bytes(_deflate_damaged(tmp_path))
+    refused_quickly(path, "damaged")
+
+
+def test_a_bad_style_index_is_refused_not_a_traceback(tmp_path, built):
+    # a well-formed file whose cell names a style that does not exist: openpyxl's IndexError
+    with zipfile.ZipFile(built["ada"]) as src:
+        parts = {name: src.read(name) for name in src.namelist()}
+    sheet = parts["xl/worksheets/sheet1.xml"].decode()
+    parts["xl/worksheets/sheet1.xml"] = sheet.replace(' s="', ' s="9999', 1).encode()
+    path = tmp_path / "styles.xlsx"
+    with zipfile.ZipFile(path, "w") as out:
+        for name, data in parts.items():
+            out.writestr(name, data)
+    refused_quickly(path, "cannot be read as a workbook")
+    result = run("extract", path, "-o", tmp_path / "out.toml")
+    assert result.exit_code == 2 and "Traceback" not in result.output
+
+
+@pytest.mark.parametrize("kind", ["device", "fifo", "symlink to a device"])
+def test_only_regular_files_are_read(tmp_path, kind):
+    import os
+
+    path = tmp_path / "job.xlsx"
+    if kind == "fifo":
+        os.mkfifo(path)  # opening it would wait for a writer forever
+    elif kind == "symlink to a device":
+        path.symlink_to("/dev/zero")
+    else:
+        path = Path("/dev/zero")
+    report = verify_workbook(path)
+    assert report.status == 2 and "not a regular file" in report.refused

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import bisect
 import csv
+import io
 import itertools
 import math
 from collections.abc import Sequence
@@ -22,6 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..core.errors import TrajectoryError
+from ..io.untrusted import read_limited
 
 __all__ = [
     "METHODS",
@@ -109,16 +111,30 @@ def camera_positions(
     return out
 
 
+#: a trajectory of 2,000 epochs is about 100 kB
+MAX_CSV_BYTES = 20_000_000
+
+
 def _read_rows(path: Path, columns: int, what: str) -> list[list[float]]:
     rows = []
     try:
-        with open(path, newline="", encoding="utf-8") as handle:
+        text = read_limited(path, MAX_CSV_BYTES).decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise TrajectoryError(str(path), f"not UTF-8 text ({exc.reason})") from exc
+    except ValueError as exc:
+        raise TrajectoryError(str(path), str(exc)) from exc
+    except OSError as exc:
+        raise TrajectoryError(str(path), exc.strerror or str(exc)) from exc
+    try:
+        with io.StringIO(text, newline="") as handle:
             for number, row in enumerate(csv.reader(handle), start=1):
                 cells = [c.strip() for c in row if c.strip()]
                 if not cells or cells[0].startswith("#"):
                     continue
                 try:
                     values = [float(c) for c in cells[:columns]]
+                    if not all(math.isfinite(v) for v in values):
+                        raise ValueError
                 except ValueError:
                     if not rows and number == 1:
                         continue  # a header line
@@ -128,8 +144,8 @@ def _read_rows(path: Path, columns: int, what: str) -> list[list[float]]:
                 if len(values) < columns:
                     raise TrajectoryError(f"{path}:{number}", f"{what} rows need {columns} numbers")
                 rows.append(values)
-    except OSError as exc:
-        raise TrajectoryError(str(path), exc.strerror or str(exc)) from exc
+    except csv.Error as exc:
+        raise TrajectoryError(str(path), f"not a CSV file ({exc})") from exc
     return rows
 
 

@@ -10,8 +10,12 @@ OOXML never has one), and that it carries no macros. Parsing then goes through d
 from __future__ import annotations
 
 import io
+import re
+import stat
 import zipfile
+import zlib
 from pathlib import Path
+from typing import Any
 from xml.etree.ElementTree import ParseError
 
 from defusedxml import DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden
@@ -24,6 +28,7 @@ __all__ = [
     "MAX_FILE_BYTES",
     "MAX_UNPACKED_BYTES",
     "WorkbookRefused",
+    "read_limited",
     "read_untrusted",
 ]
 
@@ -36,18 +41,78 @@ _MACRO_PARTS = ("xl/vbaproject.bin", "xl/vbaprojectsignature.bin")
 _MACRO_TYPE = "macroenabled"
 
 
+#: bounds no photocost workbook comes near (the Trials sheet at 100,000 trials: 100,011 rows,
+#: 109 columns), checked in the XML before anything builds cells from it
+MAX_ROWS = 110_000
+MAX_COLUMNS = 256
+MAX_SHEETS = 100
+MAX_STRINGS = 200_000
+MAX_FORMULA = 8_192  # Excel's own limit on a formula's length
+_BINARY = (".png", ".jpeg", ".jpg", ".gif", ".emf", ".wmf", ".bin", ".tif", ".tiff", ".bmp")
+_CELL = re.compile(r"\$?([A-Za-z]{1,3})\$?([0-9]{1,7})")
+
+
+def _column(letters: str) -> int:
+    number = 0
+    for ch in letters.upper():
+        number = number * 26 + ord(ch) - 64
+    return number
+
+
+def _beyond(ref: str) -> bool:
+    """Whether a cell reference or range lies outside MAX_ROWS × MAX_COLUMNS."""
+    return any(int(row) > MAX_ROWS or _column(col) > MAX_COLUMNS for col, row in _CELL.findall(ref))
+
+
+def _check_element(tag: str, element: Any, part: str, counts: dict[str, int]) -> str | None:
+    """Why one element makes the file unreadable within bounds, if it does."""
+    if tag in ("c", "dimension"):
+        ref = element.get("r") or element.get("ref") or ""
+        if _beyond(ref):
+            return f"{part} has a cell at {ref}, beyond {MAX_ROWS:,} rows or {MAX_COLUMNS} columns"
+    elif tag == "f" and len(element.text or "") > MAX_FORMULA:
+        return f"{part} has a formula longer than {MAX_FORMULA:,} characters"
+    elif tag in ("si", "sheet"):
+        counts[tag] = counts.get(tag, 0) + 1
+        limit = MAX_STRINGS if tag == "si" else MAX_SHEETS
+        if counts[tag] > limit:
+            what = "shared strings" if tag == "si" else "sheets"
+            return f"{part} has more than {limit:,} {what}"
+    return None
+
+
 def _check_xml(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: str) -> None:
-    """Parse one XML part as a stream through defusedxml, with DTDs forbidden."""
+    """Parse one XML part as a stream through defusedxml (DTDs forbidden), within bounds."""
+    counts: dict[str, int] = {}
     try:
         with zf.open(info) as stream:
-            for _ in iterparse(stream, forbid_dtd=True, forbid_entities=True):
-                pass
+            for _event, element in iterparse(
+                stream, events=("end",), forbid_dtd=True, forbid_entities=True
+            ):
+                tag = element.tag.rpartition("}")[2]
+                reason = _check_element(tag, element, info.filename, counts)
+                if reason is not None:
+                    raise WorkbookRefused(path, reason)
+                if tag in ("row", "si", "c"):
+                    element.clear()  # a large sheet is streamed, not held
     except (DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden) as exc:
         raise WorkbookRefused(
             path, f"{info.filename} declares XML entities or a DTD (an entity bomb?)"
         ) from exc
     except ParseError as exc:
         raise WorkbookRefused(path, f"{info.filename} is not well-formed XML ({exc})") from exc
+    except (zlib.error, zipfile.BadZipFile, EOFError) as exc:
+        raise WorkbookRefused(path, f"{info.filename} is damaged ({exc})") from exc
+
+
+def _check_binary(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: str) -> None:
+    """Read a binary part through, so that damaged compressed data is found now."""
+    try:
+        with zf.open(info) as stream:
+            while stream.read(1 << 20):
+                pass
+    except (zlib.error, zipfile.BadZipFile, EOFError) as exc:
+        raise WorkbookRefused(path, f"{info.filename} is damaged ({exc})") from exc
 
 
 #: what each kind of workbook must contain, and the parts that hold macros
@@ -56,6 +121,27 @@ _KINDS = {
     "ods": (("mimetype", "content.xml"), "an .ods workbook", "content.xml"),
 }
 _ODS_MACROS = ("basic/", "scripts/")
+
+
+def read_limited(path: Path, limit: int) -> bytes:
+    """A regular file's bytes, at most ``limit`` of them; ``ValueError`` (why) otherwise.
+
+    A FIFO or a device (``/dev/zero``, also through a symlink) is refused before it is opened
+    for reading, and the size is checked while reading as well as before.
+    """
+    info = Path(path).stat()
+    if not stat.S_ISREG(info.st_mode):  # a FIFO, a device, a socket: reading has no end
+        raise ValueError("not a regular file")
+    if info.st_size > limit:
+        raise ValueError(f"{info.st_size:,} bytes is more than {limit:,}")
+    chunks, total = [], 0
+    with Path(path).open("rb") as stream:
+        while chunk := stream.read(1 << 20):  # in pieces: no buffer of the limit's size
+            total += len(chunk)
+            if total > limit:
+                raise ValueError(f"more than {limit:,} bytes")
+            chunks.append(chunk)
+    return b"".join(chunks)
 
 
 def read_untrusted(path: Path, kind: str = "xlsx") -> bytes:
@@ -68,10 +154,9 @@ def read_untrusted(path: Path, kind: str = "xlsx") -> bytes:
     path = Path(path)
     shown = str(path)
     try:
-        size = path.stat().st_size
-        if size > MAX_FILE_BYTES:
-            raise WorkbookRefused(shown, f"{size:,} bytes is more than {MAX_FILE_BYTES:,}")
-        data = path.read_bytes()
+        data = read_limited(path, MAX_FILE_BYTES)
+    except ValueError as exc:
+        raise WorkbookRefused(shown, str(exc)) from exc
     except OSError as exc:
         raise WorkbookRefused(shown, exc.strerror or str(exc)) from exc
     if not zipfile.is_zipfile(io.BytesIO(data)):
@@ -106,7 +191,17 @@ def read_untrusted(path: Path, kind: str = "xlsx") -> bytes:
                     raise WorkbookRefused(
                         shown, f"{info.filename} expands {ratio:,.0f} times (a zip bomb?)"
                     )
-                if info.filename.lower().endswith((".xml", ".rels")):
+                if info.filename.endswith("/"):
+                    continue  # a folder entry
+                name = info.filename.lower()
+                # in .xlsx every part but media is XML, whatever its name; an .ods file's XML
+                # parts are named so, its chart replacements and thumbnails are not
+                binary = name.endswith(_BINARY) or (
+                    kind == "ods" and not name.endswith((".xml", ".rdf"))
+                )
+                if binary:
+                    _check_binary(zf, info, shown)
+                else:
                     _check_xml(zf, info, shown)
     except zipfile.BadZipFile as exc:
         raise WorkbookRefused(shown, f"a damaged zip archive ({exc})") from exc

@@ -29,6 +29,7 @@ from typing import Any
 from ..core.catalogue import INPUT_SYMBOLS, input_spec
 from ..core.errors import InputError, Problem, ScenarioFileError
 from ..core.validation import brief, check_sigma, check_value, unknown_rule, validate_inputs
+from ..io.untrusted import read_limited
 from .bid_terms import BidTerms, bid_terms
 
 if sys.version_info >= (3, 11):
@@ -122,10 +123,11 @@ def load_scenario(path: str | Path) -> Scenario:
     """Read, parse and validate a scenario file."""
     path = Path(path)
     try:
-        size = path.stat().st_size
-        if size > MAX_SCENARIO_BYTES:
-            raise ScenarioFileError(str(path), f"{size:,} bytes is more than a scenario can be")
-        text = path.read_text(encoding="utf-8")
+        text = read_limited(path, MAX_SCENARIO_BYTES).decode("utf-8")
+    except ValueError as exc:
+        if isinstance(exc, UnicodeDecodeError):
+            raise ScenarioFileError(str(path), f"not UTF-8 text ({exc.reason})") from exc
+        raise ScenarioFileError(str(path), f"{exc}: not a scenario file") from exc
     except UnicodeDecodeError as exc:
         raise ScenarioFileError(str(path), f"not UTF-8 text ({exc.reason})") from exc
     except OSError as exc:

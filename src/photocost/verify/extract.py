@@ -16,7 +16,7 @@ import openpyxl
 from openpyxl.workbook.workbook import Workbook
 
 from ..core.catalogue import INPUTS
-from ..io.untrusted import read_untrusted
+from ..io.untrusted import WorkbookRefused, read_untrusted
 from ..project.bid_terms import BASIS_LABELS
 from ..project.scenario import Scenario, scenario_from_mapping
 from ..workbook import layout as L
@@ -27,16 +27,28 @@ __all__ = ["load_untrusted", "scenario_from_workbook", "scenario_toml", "workboo
 _META = {"project": "name", "client": "client", "cost year": "cost_year", "notes": "notes"}
 
 
-def workbook_from_bytes(data: bytes, data_only: bool = False) -> Workbook:
-    """Parse workbook bytes that :func:`~photocost.io.untrusted.read_untrusted` has checked."""
+#: what openpyxl raises on a part that passed the checks but does not make a workbook (a bad
+#: style or string index, an attribute of the wrong type, a part it cannot place)
+_PARSE_ERRORS = (ValueError, KeyError, IndexError, TypeError, AttributeError, EOFError)
+
+
+def workbook_from_bytes(data: bytes, data_only: bool = False, shown: str = "workbook") -> Workbook:
+    """Parse workbook bytes that :func:`~photocost.io.untrusted.read_untrusted` has checked;
+    :class:`WorkbookRefused` when they do not make a workbook."""
     with warnings.catch_warnings():  # a file saved by Gnumeric has no default style: harmless
         warnings.filterwarnings("ignore", "Workbook contains no default style")
-        return openpyxl.load_workbook(io.BytesIO(data), data_only=data_only)
+        try:
+            return openpyxl.load_workbook(io.BytesIO(data), data_only=data_only)
+        except _PARSE_ERRORS as error:
+            kind = type(error).__name__
+            raise WorkbookRefused(
+                shown, f"cannot be read as a workbook ({kind}: {error})"
+            ) from error
 
 
 def load_untrusted(path: Path, data_only: bool = False) -> Workbook:
     """Open a workbook from elsewhere: checked first, parsed from memory, never written."""
-    return workbook_from_bytes(read_untrusted(Path(path)), data_only)
+    return workbook_from_bytes(read_untrusted(Path(path)), data_only, str(path))
 
 
 def _cell(ws: Any, ref: str) -> Any:

@@ -200,8 +200,8 @@ class Verifier:
         report = Report(shown, allow_cosmetic=self.allow_cosmetic)
         try:
             data = read_untrusted(path)
-            found = workbook_from_bytes(data)
-            cached = workbook_from_bytes(data, data_only=True)
+            found = workbook_from_bytes(data, shown=shown)
+            cached = workbook_from_bytes(data, data_only=True, shown=shown)
         except PhotocostError as error:
             report.refused = error.message
             return report
