@@ -189,7 +189,8 @@ def build(
             chosen = scenario_from_workbook(load_untrusted(from_workbook), str(from_workbook))
         else:
             chosen = _scenario(scenario)
-        written = write_workbook(chosen, output, force, trials)
+        sources = [p for p in (scenario, from_workbook) if p is not None]
+        written = write_workbook(chosen, output, force, trials, inputs=sources)
         warnings = run_estimate(chosen).warning_texts()
     except PhotocostError as error:
         _fail(error)
@@ -213,7 +214,7 @@ def bid(scenario: Path | None, output: Path, force: bool) -> None:
     """
     try:
         chosen = _scenario(scenario)
-        written = write_bid(chosen, output, force)
+        written = write_bid(chosen, output, force, inputs=[scenario] if scenario else [])
     except PhotocostError as error:
         _fail(error)
     click.echo(f"wrote {written} ({chosen.project.name})")
@@ -313,7 +314,7 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
             sys.exit(EXIT_REFUSED)
         scenario = scenario_from_workbook(found, str(workbook))
         text = scenario_toml(scenario)
-        write_text(output, text, force)
+        write_text(output, text, force, inputs=[workbook])
     except PhotocostError as error:
         _fail(error)
     click.echo(f"wrote {output} ({scenario.project.name})")
@@ -451,7 +452,7 @@ def camera(
         if output is None:
             click.echo(text, nl=False)
             return
-        write_text(output, text, force)
+        write_text(output, text, force, inputs=[trajectory, exposures])
     except PhotocostError as error:
         _fail(error)
     click.echo(f"wrote {output} ({len(positions):,} exposures, {method} interpolation)")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import shutil
 import tempfile
+from collections.abc import Iterable
 from pathlib import Path
 
 from ..core.errors import BidFormatError
@@ -41,18 +42,21 @@ def _write_pdf(scenario: Scenario, tmp: Path) -> None:
         shutil.copyfile(pdf, tmp)
 
 
-def write_bid(scenario: Scenario, path: Path, force: bool = False) -> Path:
-    """Write the bid in the format of ``path``'s extension, atomically, never clobbering."""
+def write_bid(
+    scenario: Scenario, path: Path, force: bool = False, inputs: Iterable[Path] = ()
+) -> Path:
+    """Write the bid in the format of ``path``'s extension, atomically, never clobbering and
+    never over one of the run's ``inputs``."""
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix == ".xlsx":
         wb = _bid_workbook(scenario)
-        return atomic_write(path, lambda tmp: wb.save(tmp), force, same_workbook)
+        return atomic_write(path, lambda tmp: wb.save(tmp), force, same_workbook, inputs)
     if suffix == ".csv":
         text = bid_csv(run_estimate(scenario, mc_samples=DEFAULT_TRIALS), scenario.bid)
-        return write_text(path, text, force)
+        return write_text(path, text, force, inputs)
     if suffix == ".pdf":
-        return atomic_write(path, lambda tmp: _write_pdf(scenario, tmp), force)
+        return atomic_write(path, lambda tmp: _write_pdf(scenario, tmp), force, None, inputs)
     raise BidFormatError(
         str(path), f"the format is chosen by the extension: {', '.join(BID_FORMATS)}"
     )

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from pathlib import Path
 
 from openpyxl import Workbook
@@ -82,9 +83,11 @@ def write_workbook(
     path: Path = DEFAULT_WORKBOOK,
     force: bool = False,
     trials: int = DEFAULT_TRIALS,
+    inputs: Iterable[Path] = (),
 ) -> Path:
-    """Build and save the workbook for ``scenario`` at ``path`` (atomically, never clobbering)."""
+    """Build and save the workbook for ``scenario`` at ``path`` (atomically, never clobbering,
+    never over one of the run's ``inputs``)."""
     from .fingerprint import same_workbook
 
     wb = build_workbook(scenario, trials)
-    return atomic_write(Path(path), lambda tmp: wb.save(tmp), force, same_workbook)
+    return atomic_write(Path(path), lambda tmp: wb.save(tmp), force, same_workbook, inputs)

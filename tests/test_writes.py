@@ -1,0 +1,107 @@
+"""Every output goes through one careful write: no clobbering, no race, no leftovers."""
+
+from __future__ import annotations
+
+import os
+import signal
+import stat
+import subprocess
+import sys
+import textwrap
+import time
+
+import pytest
+from click.testing import CliRunner
+
+from photocost.cli import cli
+from photocost.core.errors import LocatedError, OutputExistsError
+from photocost.io.atomic_write import atomic_write, write_text
+from photocost.project.scenario import template_path
+
+
+def run(*args):
+    return CliRunner().invoke(cli, [str(a) for a in args])
+
+
+def test_a_new_file_is_created_exclusively(tmp_path, monkeypatch):
+    # another run takes the name at the last moment, after every check: it is not replaced
+    import photocost.io.atomic_write as module
+
+    target = tmp_path / "out.txt"
+    chmod = os.chmod
+
+    def race(path, mode):
+        chmod(path, mode)
+        target.write_text("first")
+
+    monkeypatch.setattr(module.os, "chmod", race)
+    with pytest.raises(OutputExistsError, match="appeared while this was being written"):
+        atomic_write(target, lambda tmp: tmp.write_text("second"))
+    assert target.read_text() == "first"
+    assert [p.name for p in tmp_path.iterdir()] == ["out.txt"]  # no temporary file left
+
+
+def test_force_keeps_the_mode_and_refuses_a_symlink(tmp_path):
+    target = tmp_path / "out.txt"
+    target.write_text("old")
+    target.chmod(0o600)
+    write_text(target, "new", force=True)
+    assert target.read_text() == "new" and stat.S_IMODE(target.stat().st_mode) == 0o600
+    link = tmp_path / "link.txt"
+    link.symlink_to(target)
+    with pytest.raises(LocatedError, match="is a symbolic link"):
+        write_text(link, "via the link", force=True)
+    assert link.is_symlink() and target.read_text() == "new"
+
+
+def test_a_folder_nobody_may_write_is_a_clear_error():
+    result = run("build", "-o", "/proc/photocost-job.xlsx")  # not even root writes there
+    assert result.exit_code == 2 and "cannot be written" in result.output
+    assert "Traceback" not in result.output
+
+
+def test_a_parent_that_is_a_file_is_a_clear_error(tmp_path):
+    (tmp_path / "file").write_text("x")
+    result = run("build", "-o", tmp_path / "file" / "job.xlsx")
+    assert result.exit_code == 2 and "cannot be written" in result.output
+    assert "Traceback" not in result.output
+
+
+def test_an_input_of_the_run_is_never_the_output_even_with_force(tmp_path):
+    scenario = tmp_path / "job.toml"
+    scenario.write_text(template_path("ada_county_1978.toml").read_text())
+    before = scenario.read_bytes()
+    result = run("bid", scenario, "-o", scenario.with_suffix(".csv"))
+    assert result.exit_code == 0
+    workbook = tmp_path / "job.xlsx"
+    assert run("build", scenario, "-o", workbook).exit_code == 0
+    for args in (
+        ("extract", workbook, "-o", workbook, "--force"),
+        ("build", "--from", workbook, "-o", workbook, "--force"),
+    ):
+        result = run(*args)
+        assert result.exit_code == 2 and "is an input of this run" in result.output, args
+    assert scenario.read_bytes() == before
+
+
+def test_a_sigterm_while_writing_leaves_no_temporary_file(tmp_path):
+    script = textwrap.dedent(
+        f"""
+        import time
+        from pathlib import Path
+        from photocost.io.atomic_write import atomic_write
+
+        def slow(tmp):
+            tmp.write_text("partial")
+            print("writing", flush=True)
+            time.sleep(30)
+
+        atomic_write(Path({str(tmp_path / "out.txt")!r}), slow)
+        """
+    )
+    child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    assert child.stdout.readline().strip() == "writing"
+    time.sleep(0.2)
+    child.send_signal(signal.SIGTERM)
+    assert child.wait(timeout=20) == 128 + signal.SIGTERM
+    assert list(tmp_path.iterdir()) == []
