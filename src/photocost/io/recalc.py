@@ -6,8 +6,10 @@ encoding of the model; the harness compares it with the Python reference.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
+import signal
 import subprocess
 import tempfile
 from collections.abc import Callable, Iterable, Sequence
@@ -112,6 +114,9 @@ _RECALC_ALWAYS = """<?xml version="1.0" encoding="UTF-8"?>
 """
 
 
+#: seconds LibreOffice or Gnumeric may take over one file (the default workbook: about 2)
+TIMEOUT_PER_FILE = 60.0
+
 _FILTERS = {
     "xlsx": "xlsx:Calc MS Excel 2007 XML",
     "pdf": "pdf:calc_pdf_Export",
@@ -120,12 +125,13 @@ _FILTERS = {
 
 
 def libreoffice_recalculate(
-    paths: Iterable[Path], outdir: Path, timeout: float = 600.0, to: str = "xlsx"
+    paths: Iterable[Path], outdir: Path, timeout: float = TIMEOUT_PER_FILE, to: str = "xlsx"
 ) -> list[Path]:
     """Open each workbook in headless LibreOffice, recalculate everything, save it as ``to``.
 
     ``to`` is ``xlsx`` (the recalculated workbook), ``ods`` (as LibreOffice's own format) or
-    ``pdf`` (its visible sheets, printed).
+    ``pdf`` (its visible sheets, printed). LibreOffice gets ``timeout`` seconds a file; past
+    that it is killed with every process it started (soffice.bin outlived its parent).
     The originals are not touched: the results go to ``outdir`` under the same names. A
     private LibreOffice profile forces recalculation on load (LibreOffice otherwise trusts the
     values cached in the file).
@@ -153,12 +159,7 @@ def libreoffice_recalculate(
             *map(str, paths),
         ]
         env = dict(os.environ, HOME=profile)
-        try:
-            done = subprocess.run(
-                command, capture_output=True, text=True, timeout=timeout, env=env, check=False
-            )
-        except subprocess.TimeoutExpired as exc:
-            raise LibreOfficeError(f"no answer within {timeout:.0f} s") from exc
+        done = _run_killable(command, env, timeout * max(1, len(paths)), LibreOfficeError)
     results = [outdir / f"{p.stem}.{to}" for p in paths]
     missing = [p.name for p in results if not p.exists()]
     if done.returncode != 0 or missing:
@@ -167,7 +168,29 @@ def libreoffice_recalculate(
     return results
 
 
-def gnumeric_recalculate(path: Path, outdir: Path, timeout: float = 600.0) -> Path:
+def _run_killable(
+    command: list[str], env: dict | None, timeout: float, error: type[LibreOfficeError]
+) -> subprocess.CompletedProcess:
+    """Run ``command`` in a session of its own; past ``timeout`` kill the whole session."""
+    with subprocess.Popen(
+        command,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+        start_new_session=True,
+    ) as process:
+        try:
+            stdout, stderr = process.communicate(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(process.pid, signal.SIGKILL)
+            process.communicate()
+            raise error(f"no answer within {timeout:.0f} s; stopped") from None
+    return subprocess.CompletedProcess(command, process.returncode, stdout, stderr)
+
+
+def gnumeric_recalculate(path: Path, outdir: Path, timeout: float = TIMEOUT_PER_FILE) -> Path:
     """Recalculate a workbook with Gnumeric (``ssconvert --recalc``) into ``outdir``.
 
     A third, independent engine beside ``formulas`` and LibreOffice; the original is not
@@ -179,16 +202,7 @@ def gnumeric_recalculate(path: Path, outdir: Path, timeout: float = 600.0) -> Pa
     path, outdir = Path(path), Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     out = outdir / path.name
-    try:
-        done = subprocess.run(
-            [ssconvert, "--recalc", str(path), str(out)],
-            capture_output=True,
-            text=True,
-            timeout=timeout,
-            check=False,
-        )
-    except subprocess.TimeoutExpired as exc:
-        raise GnumericError(f"no answer within {timeout:.0f} s") from exc
+    done = _run_killable([ssconvert, "--recalc", str(path), str(out)], None, timeout, GnumericError)
     if done.returncode != 0 or not out.exists():
         raise GnumericError(f"did not convert {path.name}: {done.stderr.strip()[-500:]}")
     return out

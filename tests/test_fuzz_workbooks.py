@@ -1,0 +1,78 @@
+"""Randomly damaged workbooks: refused or audited, never a traceback."""
+
+from __future__ import annotations
+
+import io
+import zipfile
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from photocost.core.errors import WorkbookRefused
+from photocost.io.untrusted import read_untrusted
+from photocost.project.scenario import default_scenario
+from photocost.verify.audit import audit
+from photocost.verify.extract import workbook_from_bytes
+from photocost.workbook.build import build_workbook
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory):
+    """A 10-trial workbook (its bytes, and the generator's workbook to audit against)."""
+    wb = build_workbook(default_scenario(), 10)
+    buffer = io.BytesIO()
+    wb.save(buffer)
+    return buffer.getvalue(), wb
+
+
+def damaged_part(data: bytes, part_index: int, position: float, junk: bytes) -> bytes:
+    """The workbook with junk written into one of its XML parts (re-zipped: CRCs hold)."""
+    with zipfile.ZipFile(io.BytesIO(data)) as src:
+        names = src.namelist()
+        name = names[part_index % len(names)]
+        out = io.BytesIO()
+        with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst:
+            for item in names:
+                body = src.read(item)
+                if item == name:
+                    at = int(position * len(body))
+                    body = body[:at] + junk + body[at + len(junk) :]
+                dst.writestr(item, body)
+    return out.getvalue()
+
+
+def refused_or_audited(path, data: bytes, expected) -> None:
+    path.write_bytes(data)
+    try:
+        found = workbook_from_bytes(read_untrusted(path), shown=str(path))
+    except WorkbookRefused as error:
+        assert error.message  # refused, and says why
+        return
+    assert isinstance(audit(found, expected), list)
+
+
+@settings(
+    max_examples=120, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(
+    part=st.integers(min_value=0, max_value=60),
+    position=st.floats(min_value=0, max_value=1),
+    junk=st.binary(min_size=1, max_size=40)
+    | st.sampled_from([b'"', b"<", b' r="ZZZ9"', b' s="99"', b' t="e"', b"</c>", b"&amp;"]),
+)
+def test_a_damaged_part_is_refused_or_audited(tmp_path, small, part, position, junk):
+    data, expected = small
+    refused_or_audited(tmp_path / "fuzz.xlsx", damaged_part(data, part, position, junk), expected)
+
+
+@settings(
+    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(cut=st.floats(min_value=0, max_value=1), flip=st.integers(min_value=0, max_value=255))
+def test_truncated_or_flipped_bytes_are_refused(tmp_path, small, cut, flip):
+    data, expected = small
+    at = int(cut * (len(data) - 1))
+    refused_or_audited(tmp_path / "cut.xlsx", data[:at], expected)
+    flipped = data[:at] + bytes([data[at] ^ (flip or 1)]) + data[at + 1 :]
+    refused_or_audited(tmp_path / "flip.xlsx", flipped, expected)
