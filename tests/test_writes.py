@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import json
 import os
+import re
 import signal
 import stat
 import subprocess
@@ -105,3 +107,46 @@ def test_a_sigterm_while_writing_leaves_no_temporary_file(tmp_path):
     child.send_signal(signal.SIGTERM)
     assert child.wait(timeout=20) == 128 + signal.SIGTERM
     assert list(tmp_path.iterdir()) == []
+
+
+def formula_cells(path) -> set[tuple[str, str]]:
+    """Every (sheet part, cell) that holds a formula in the file's XML."""
+    import zipfile
+
+    found = set()
+    with zipfile.ZipFile(path) as z:
+        for name in z.namelist():
+            if name.startswith("xl/worksheets/sheet"):
+                xml = z.read(name).decode()
+                for cell in re.finditer(r'<c r="([A-Z]+[0-9]+)"[^>]*>(?:(?!</c>).)*?<f', xml, re.S):
+                    found.add((name, cell.group(1)))
+    return found
+
+
+def test_metadata_that_looks_like_a_formula_is_written_as_text(tmp_path):
+    from photocost.project.scenario import parse_scenario
+    from photocost.verify.extract import load_untrusted, scenario_from_workbook
+    from photocost.workbook.build import write_workbook
+
+    hostile = {
+        "name": '=HYPERLINK("http://example.invalid/"&Inputs!E5,"open")',
+        "client": "=cmd|' /C calc'!A0",
+        "notes": "+1+1",
+    }
+    text = template_path("ada_county_1978.toml").read_text()
+    for key, value in hostile.items():
+        text = re.sub(rf'^{key} = ".*"$', f"{key} = {json.dumps(value)}", text, count=1, flags=re.M)
+    text = text.replace(
+        "A = { value = 9.065e8, sigma = 1e8 }",
+        'A = { value = 9.065e8, sigma = 1e8, note = "=1+1" }',
+    )
+    scenario = parse_scenario(text)
+    plain = write_workbook(
+        parse_scenario(template_path("ada_county_1978.toml").read_text()), tmp_path / "plain.xlsx"
+    )
+    built = write_workbook(scenario, tmp_path / "hostile.xlsx")
+    assert len(formula_cells(plain)) > 1_000
+    assert formula_cells(built) == formula_cells(plain)  # no <f> beyond the generator's own
+    back = scenario_from_workbook(load_untrusted(built), str(built))
+    assert (back.project.name, back.project.client) == (hostile["name"], hostile["client"])
+    assert back.inputs["A"].note == "=1+1"
