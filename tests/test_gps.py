@@ -180,8 +180,10 @@ def test_flight_plan_refuses_bad_input():
     with pytest.raises(InputError) as caught:
         flight_plan(dict(L=5000, W=3000, H=0, f=0.152, D=0.2286, FO=1.0, LO=0.3))
     assert {p.input for p in caught.value.problems} == {"H", "FO"}
-    result = run("flightplan", "--height", "0")
-    assert result.exit_code == 2 and "H = 0" in result.output
+    result = run("flightplan", "--height", "0")  # refused by the option itself, with its range
+    assert result.exit_code == 2 and "Invalid value for '--height': 0.0 is not in the range" in (
+        result.output
+    )
 
 
 def test_control_plan_by_hand():

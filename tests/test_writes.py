@@ -150,3 +150,29 @@ def test_metadata_that_looks_like_a_formula_is_written_as_text(tmp_path):
     back = scenario_from_workbook(load_untrusted(built), str(built))
     assert (back.project.name, back.project.client) == (hostile["name"], hostile["client"])
     assert back.inputs["A"].note == "=1+1"
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("antenna", "--angular", "inf"),
+        ("antenna", "--relative", "nan"),
+        ("flightplan", "--length", "1e308"),
+        ("flightplan", "--forward", "1"),
+        ("flightplan", "--height", "-5"),
+    ],
+)
+def test_planning_options_refuse_meaningless_numbers(args):
+    result = run(*args)
+    assert result.exit_code == 2 and "Invalid value" in result.output
+
+
+def test_a_folder_s_leftover_temporary_files_are_not_verified(tmp_path, built):
+    import shutil
+
+    from photocost.verify.discovery import workbook_files
+
+    shutil.copyfile(built["ada"], tmp_path / "job.xlsx")
+    (tmp_path / ".job.k2j3.tmp.xlsx").write_bytes(b"half a workbook")
+    (tmp_path / "~$job.xlsx").write_bytes(b"Excel's lock")
+    assert [p.name for p in workbook_files([tmp_path])] == ["job.xlsx"]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -63,6 +64,21 @@ def _progress(total: int, label: str) -> Iterator[Callable[[int], None] | None]:
 def _output_option(**kwargs: object):  # type: ignore[no-untyped-def]
     """The ``-o/--output FILE`` option the writing commands share."""
     return click.option("-o", "--output", type=click.Path(path_type=Path, dir_okay=False), **kwargs)
+
+
+class _Finite(click.FloatRange):
+    """A finite number within a range (click's FloatRange lets NaN through)."""
+
+    def convert(self, value: object, param: object, ctx: object) -> float:
+        number = super().convert(value, param, ctx)
+        if not math.isfinite(number):
+            self.fail(f"{value!r} is not a finite number", param, ctx)
+        return number
+
+
+#: a length, height or accuracy of a real survey (m, rad): positive, and not astronomical
+_SIZE = _Finite(min=0, min_open=True, max=1e7)
+_OVERLAP = _Finite(min=0, max=1, max_open=True)
 
 
 class _PercentileList(click.ParamType):
@@ -324,27 +340,27 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
 @click.option(
     "--length",
     "L",
-    type=float,
+    type=_SIZE,
     default=5000.0,
     show_default=True,
     help="Project length along the flight lines, m.",
 )
 @click.option(
-    "--width", "W", type=float, default=3000.0, show_default=True, help="Project width, m."
+    "--width", "W", type=_SIZE, default=3000.0, show_default=True, help="Project width, m."
 )
 @click.option(
     "--height",
     "H",
-    type=float,
+    type=_SIZE,
     default=914.4,
     show_default=True,
     help="Flying height above ground, m.",
 )
-@click.option("--focal", "f", type=float, default=0.152, show_default=True, help="Focal length, m.")
+@click.option("--focal", "f", type=_SIZE, default=0.152, show_default=True, help="Focal length, m.")
 @click.option(
     "--format",
     "D",
-    type=float,
+    type=_SIZE,
     default=0.2286,
     show_default=True,
     help="Photo format side, m (9 in = 0.2286 m).",
@@ -352,7 +368,7 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
 @click.option(
     "--forward",
     "FO",
-    type=float,
+    type=_OVERLAP,
     default=0.6,
     show_default=True,
     help="Forward overlap (fraction).",
@@ -360,7 +376,7 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
 @click.option(
     "--lateral",
     "LO",
-    type=float,
+    type=_OVERLAP,
     default=0.3,
     show_default=True,
     help="Lateral overlap (fraction).",
@@ -477,14 +493,14 @@ def camera_workbook(output: Path, force: bool) -> None:
 @cli.command()
 @click.option(
     "--relative",
-    type=float,
+    type=_SIZE,
     default=0.005,
     show_default=True,
     help="Relative accuracy of the antenna positions, m.",
 )
 @click.option(
     "--angular",
-    type=float,
+    type=_SIZE,
     default=0.0001,
     show_default=True,
     help="Angular accuracy wanted, radians.",

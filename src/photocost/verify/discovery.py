@@ -18,7 +18,9 @@ def workbook_files(paths: Iterable[Path]) -> list[Path]:
                 p
                 for p in path.rglob("*")
                 if p.suffix.lower() in (".xlsx", ".xlsm", ".ods")
-                and not p.name.startswith(("~$", ".~lock"))
+                # Excel's and LibreOffice's lock files, and hidden files (a build killed
+                # mid-write leaves its .NAME.*.tmp.xlsx, which is nobody's workbook)
+                and not p.name.startswith(("~$", "."))
             )
         else:
             files.append(path)
