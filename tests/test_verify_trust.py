@@ -14,6 +14,7 @@ import pytest
 from photocost.io.recalc import gnumeric_recalculate, libreoffice_recalculate
 from photocost.verify.audit import audit, audit_parts
 from photocost.verify.extract import workbook_from_bytes
+from photocost.verify.verifier import Verifier
 from photocost.workbook import layout as L
 
 from .harness import require_gnumeric, require_libreoffice
@@ -157,3 +158,19 @@ def test_an_ods_workbook_without_libreoffice_says_what_to_do(tmp_path, verifier,
     path.write_bytes(b"PK")
     report = verifier.verify(path)
     assert report.status == 2 and "save the file as .xlsx" in report.refused
+
+
+@pytest.mark.parametrize(
+    "formula",
+    ['=WEBSERVICE("http://example.invalid/x")', "=[1]Sheet1!A1*75000*SD*AE"],
+    ids=["webservice", "external reference"],
+)
+def test_a_formula_reaching_outside_is_never_recomputed(copy, verifier, formula):
+    # neither engine may run it (a request, a file opened); the finding is the answer
+    tamper(copy, lambda wb: wb[L.MODEL].__setitem__("F5", formula))
+    for engine in ("formulas", "libreoffice"):
+        report = Verifier(engine).verify(copy) if engine != "formulas" else verifier.verify(copy)
+        assert ("formula-forbidden", L.MODEL, "F5") in {
+            (f.kind, f.sheet, f.cell) for f in report.findings
+        }
+        assert report.engines == () and "reaches outside the workbook" in report.notes[-1]

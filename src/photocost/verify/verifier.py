@@ -213,8 +213,16 @@ class Verifier:
         report.findings += audit_parts(zipfile.ZipFile(io.BytesIO(data)).namelist())
         report.findings += audit(found, self.expected_for(trials))
         clean = all(f.kind in COSMETIC for f in report.findings)  # the formulas are intact
-        if {f.kind for f in report.findings} & {"sheet-missing", "cells-moved"}:
+        kinds = {f.kind for f in report.findings}
+        if kinds & {"sheet-missing", "cells-moved"}:
             report.notes.append("numbers not checked: the workbook's layout has changed")
+            return report
+        if kinds & {"formula-forbidden", "external-link"}:
+            # recomputing would run them: WEBSERVICE fetches, an external reference opens files
+            report.notes.append(
+                "numbers not checked: a formula or a link reaches outside the workbook, and "
+                "recomputing it would follow it"
+            )
             return report
         try:
             scenario = scenario_from_workbook(found, shown)
