@@ -174,3 +174,9 @@ def test_a_formula_reaching_outside_is_never_recomputed(copy, verifier, formula)
             (f.kind, f.sheet, f.cell) for f in report.findings
         }
         assert report.engines == () and "reaches outside the workbook" in report.notes[-1]
+
+
+def test_an_unbalanced_formula_is_a_finding_not_a_traceback(copy, expected):
+    # openpyxl's tokenizer raises IndexError on '=SUM(A1))': found by the workbook fuzz test
+    tamper(copy, lambda wb: wb[L.MODEL].__setitem__("F5", "=75000*SD*AE)"))
+    assert ("formula-changed", L.MODEL, "F5") in found_at(copy, expected)

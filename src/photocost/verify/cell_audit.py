@@ -62,17 +62,18 @@ def cell_formula(cell: Any) -> str | None:
     return None
 
 
-def _refs(formula: str) -> list[str]:
+def _refs(formula: str) -> list[str] | None:
+    """The references a formula names, or None when it cannot be read at all."""
     try:
         items = Tokenizer(formula).items
-    except TokenizerError:
-        return []
+    except (TokenizerError, IndexError):  # openpyxl's tokenizer on unbalanced input
+        return None
     return [t.value.upper() for t in items if t.type == Token.OPERAND and t.subtype == Token.RANGE]
 
 
 def forbidden(formula: str) -> str | None:
     """What makes a formula one photocost never writes: a function or an outside reference."""
-    outside = [ref for ref in _refs(formula) if _OUTSIDE.search(ref)]
+    outside = [ref for ref in _refs(formula) or () if _OUTSIDE.search(ref)]
     if outside:
         return f"a reference outside the workbook ({outside[0]})"
     try:
@@ -117,7 +118,10 @@ def _formula_finding(want: Any, got: Any) -> str | None:
         return "formula-changed"  # no longer the same array over the same trials
     if same_formula(expected, found):
         return None
-    if [r.replace("$", "") for r in _refs(expected)] != [r.replace("$", "") for r in _refs(found)]:
+    want_refs, found_refs = _refs(expected), _refs(found)
+    if found_refs is None or want_refs is None:
+        return "formula-changed"  # not even a formula any more
+    if [r.replace("$", "") for r in want_refs] != [r.replace("$", "") for r in found_refs]:
         return "formula-retargeted"
     return "formula-changed"
 

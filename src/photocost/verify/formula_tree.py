@@ -165,8 +165,8 @@ def parse(formula: str) -> Any:
     text = formula if formula.startswith("=") else "=" + formula
     try:
         tokens = [t for t in Tokenizer(text).items if t.type != Token.WSPACE]
-    except TokenizerError as error:
-        raise FormulaSyntaxError(str(error)) from error
+    except (TokenizerError, IndexError) as error:  # openpyxl's tokenizer on unbalanced input
+        raise FormulaSyntaxError(f"cannot be read ({error})") from error
     parser = _Parser(tokens)
     tree = parser.expression()
     if parser.peek() is not None:
