@@ -52,9 +52,16 @@ def refused_or_audited(path, data: bytes, expected) -> None:
     assert isinstance(audit(found, expected), list)
 
 
-@settings(
-    max_examples=120, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
-)
+#: the same examples on every run (CI lands or not on the code, not on luck); run with
+#: derandomize=False (locally) to look further
+FUZZ = {
+    "deadline": None,
+    "derandomize": True,
+    "suppress_health_check": [HealthCheck.function_scoped_fixture],
+}
+
+
+@settings(max_examples=300, **FUZZ)
 @given(
     part=st.integers(min_value=0, max_value=60),
     position=st.floats(min_value=0, max_value=1),
@@ -66,9 +73,7 @@ def test_a_damaged_part_is_refused_or_audited(tmp_path, small, part, position, j
     refused_or_audited(tmp_path / "fuzz.xlsx", damaged_part(data, part, position, junk), expected)
 
 
-@settings(
-    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
-)
+@settings(max_examples=100, **FUZZ)
 @given(cut=st.floats(min_value=0, max_value=1), flip=st.integers(min_value=0, max_value=255))
 def test_truncated_or_flipped_bytes_are_refused(tmp_path, small, cut, flip):
     data, expected = small

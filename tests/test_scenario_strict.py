@@ -84,7 +84,9 @@ VALUES = st.one_of(
 )
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(
+    max_examples=300, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
+)
 @given(
     symbol=st.sampled_from(["A", "AE", "SD", "NSJ", "RA", "R", "PPT", "TSM", "ROP", "DGT"]),
     value=VALUES,
@@ -99,7 +101,7 @@ def test_any_value_is_a_problem_or_a_finite_estimate(symbol, value):
     assert math.isfinite(est.total) and math.isfinite(est.sigma)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200, deadline=None, derandomize=True)
 @given(st.text(max_size=300))
 def test_any_text_is_a_scenario_or_a_refusal(text):
     try:

@@ -439,10 +439,11 @@ def checked_inputs(
 
 
 #: no input of a survey project reaches these, in its own unit (m², $, hours, km ...): a value
-#: beyond them is a typing error, and near them the model's arithmetic loses its digits
+#: beyond them is a typing error, and near them the model's arithmetic loses its digits (the
+#: error routine's step, delta times a value of 5e-324, is 0)
 MAX_MAGNITUDE = 1e12
 MIN_POSITIVE = 1e-12
-LIMITS_RULE = f"at most {MAX_MAGNITUDE:g}; a value that must be > 0 at least {MIN_POSITIVE:g}"
+LIMITS_RULE = f"at most {MAX_MAGNITUDE:g}, and 0 or at least {MIN_POSITIVE:g}"
 
 
 def check_value(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
@@ -462,7 +463,7 @@ def check_value(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
     if not spec.admits(value):
         problems.append(Problem(symbol, value, f"{spec.rule} ({spec.meaning}, {spec.unit})"))
         return None
-    if abs(value) > MAX_MAGNITUDE or (spec.lower_open and value < MIN_POSITIVE):
+    if abs(value) > MAX_MAGNITUDE or (value != 0 and abs(value) < MIN_POSITIVE):
         problems.append(
             Problem(symbol, value, f"outside the model's physical limits ({LIMITS_RULE})")
         )

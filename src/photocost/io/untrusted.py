@@ -203,6 +203,6 @@ def read_untrusted(path: Path, kind: str = "xlsx") -> bytes:
                     _check_binary(zf, info, shown)
                 else:
                     _check_xml(zf, info, shown)
-    except zipfile.BadZipFile as exc:
+    except (zipfile.BadZipFile, zlib.error, EOFError) as exc:
         raise WorkbookRefused(shown, f"a damaged zip archive ({exc})") from exc
     return data
