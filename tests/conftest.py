@@ -79,3 +79,13 @@ def verifier():
     from photocost.verify.verifier import Verifier
 
     return Verifier("formulas")
+
+
+@pytest.fixture
+def copy(tmp_path, built):
+    """A fresh copy of the built Ada County workbook, to tamper with."""
+    import shutil
+
+    path = tmp_path / "job.xlsx"
+    shutil.copyfile(built["ada"], path)
+    return path

@@ -107,3 +107,11 @@ ERROR_VALUES = ("#DIV/0!", "#VALUE!", "#NAME?", "#REF!", "#N/A", "#NUM!", "#NULL
 def error_cells(values: dict) -> list:
     """Cells whose value is a spreadsheet error."""
     return [ref for ref, v in values.items() if isinstance(v, str) and v.startswith(ERROR_VALUES)]
+
+
+def tamper(path, change):
+    """Load a workbook, apply ``change`` to it, save it in place: a tamperer's edit."""
+    wb = openpyxl.load_workbook(path)
+    change(wb)
+    wb.save(path)
+    return path

@@ -24,20 +24,12 @@ from photocost.verify.extract import load_untrusted, workbook_from_bytes
 from photocost.verify.verifier import verify_workbook
 from photocost.workbook import layout as L
 
-from .harness import require_libreoffice
+from .harness import require_libreoffice, tamper
 from .lo_edit import libreoffice_edit
 
 
 def run(*args):
     return CliRunner().invoke(cli, [str(a) for a in args], catch_exceptions=False)
-
-
-@pytest.fixture
-def copy(tmp_path, built):
-    """A fresh copy of the built Ada County workbook."""
-    path = tmp_path / "job.xlsx"
-    shutil.copyfile(built["ada"], path)
-    return path
 
 
 @pytest.fixture(scope="module")
@@ -47,13 +39,6 @@ def small_risk(tmp_path_factory, ada):
 
     path = tmp_path_factory.mktemp("small") / "small.xlsx"
     build_workbook(ada, 25).save(path)
-    return path
-
-
-def tamper(path: Path, change) -> Path:
-    wb = openpyxl.load_workbook(path)
-    change(wb)
-    wb.save(path)
     return path
 
 
@@ -451,17 +436,16 @@ def _sheet(rows: str) -> dict[str, str]:
     return {"xl/worksheets/sheet1.xml": SHEET.format(rows=rows)}
 
 
-def _many_rows() -> str:
-    return "".join(f'<row r="{r}"><c r="A{r}"><v>{r}</v></c></row>' for r in range(1, 120_001))
-
-
 HOSTILE = {
     # one cell at the sheet's last address: a 1 kB file that made openpyxl build 2 GB
     "last cell": (
         _sheet('<row r="1048576"><c r="XFD1048576"/></row>'),
         "beyond 110,000 rows or 256 columns",
     ),
-    "120,000 rows": (_sheet(_many_rows()), "beyond 110,000 rows"),
+    "row 110,001": (
+        _sheet('<row r="110001"><c r="A110001"><v>1</v></c></row>'),
+        "beyond 110,000 rows",
+    ),
     "1,500 sheets": (
         {
             "xl/sheets.xml": "<workbook><sheets>"
@@ -469,14 +453,6 @@ HOSTILE = {
             + "</sheets></workbook>"
         },
         "more than 100 sheets",
-    ),
-    "strings": (
-        {
-            "xl/sharedStrings.xml": "<sst>"
-            + "".join(f"<si><t>{i * 7919}</t></si>" for i in range(200_001))
-            + "</sst>"
-        },
-        "more than 200,000 shared strings",
     ),
     "long formula": (
         _sheet('<row r="1"><c r="A1"><f>' + "+".join(map(str, range(3_000))) + "</f></c></row>"),
@@ -491,6 +467,16 @@ def test_files_beyond_the_bounds_are_refused_before_parsing(tmp_path, parts, wor
     path = tmp_path / "hostile.xlsx"
     path.write_bytes(minimal_parts(parts))
     refused_quickly(path, words)
+
+
+def test_too_many_shared_strings(tmp_path, monkeypatch):
+    import photocost.io.untrusted as safety
+
+    monkeypatch.setattr(safety, "MAX_STRINGS", 1_000)  # the mechanism, without 200,000 strings
+    strings = "".join(f"<si><t>{i}</t></si>" for i in range(1_001))
+    path = tmp_path / "strings.xlsx"
+    path.write_bytes(minimal_parts({"xl/sharedStrings.xml": f"<sst>{strings}</sst>"}))
+    refused_quickly(path, "more than 1,000 shared strings")
 
 
 def test_damaged_compressed_data_is_refused(tmp_path):

@@ -4,7 +4,6 @@ by LibreOffice and Gnumeric are clean."""
 from __future__ import annotations
 
 import io
-import shutil
 import zipfile
 from pathlib import Path
 
@@ -17,27 +16,13 @@ from photocost.verify.extract import workbook_from_bytes
 from photocost.verify.verifier import Verifier
 from photocost.workbook import layout as L
 
-from .harness import require_gnumeric, require_libreoffice
+from .harness import require_gnumeric, require_libreoffice, tamper
 from .tamper_catalogue import CATALOGUE, FILE_LEVEL
-
-
-@pytest.fixture
-def copy(tmp_path, built):
-    path = tmp_path / "job.xlsx"
-    shutil.copyfile(built["ada"], path)
-    return path
 
 
 @pytest.fixture(scope="module")
 def expected(verifier):
     return verifier.expected
-
-
-def tamper(path: Path, change) -> Path:
-    wb = openpyxl.load_workbook(path)
-    change(wb)
-    wb.save(path)
-    return path
 
 
 def found_at(path: Path, expected) -> set[tuple[str, str, str]]:
