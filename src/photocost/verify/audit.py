@@ -7,7 +7,6 @@ valid range, and automatic calculation. What it finds says where (sheet and cell
 
 from __future__ import annotations
 
-import math
 import re
 from collections.abc import Callable
 from typing import Any
@@ -21,7 +20,7 @@ from ..project.scenario import default_scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook
 from .cell_audit import audit_cells
-from .editable_audit import audit_editable, audit_inputs
+from .editable_audit import audit_editable, audit_inputs, is_number
 from .findings import Finding
 from .presentation_audit import audit_presentation
 
@@ -55,16 +54,12 @@ def risk_settings(found: Workbook) -> tuple[int, float]:
     )
 
 
-def _number(value: Any) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
-
-
 def _valid_seed(value: Any) -> bool:
-    return _number(value) and float(value).is_integer() and 0 <= value <= MAX_SEED
+    return is_number(value) and float(value).is_integer() and 0 <= value <= MAX_SEED
 
 
 def _valid_percentile(value: Any) -> bool:
-    return _number(value) and 1 <= value <= 99
+    return is_number(value) and 1 <= value <= 99
 
 
 def _audit_risk(found: Workbook, trials: int) -> list[Finding]:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import io
 import tempfile
 import zipfile
+from collections.abc import Callable
 from pathlib import Path
 
 from openpyxl.workbook.workbook import Workbook
@@ -78,7 +79,6 @@ class Verifier:
         self.allow_cosmetic = allow_cosmetic
         self._expected: dict[int, Workbook] = {}
         self._compiled: FormulasEngine | None = None
-        self._everywhere: FormulasEngine | None = None
         self._everywhere_refs: tuple[list[Ref], list[Ref]] | None = None
 
     @property
@@ -123,15 +123,11 @@ class Verifier:
             self._everywhere_refs = (inputs, outputs)
         return self._everywhere_refs
 
-    def _everywhere_model(self) -> FormulasEngine:
-        """The generator's model over :meth:`_everywhere_cells` (compiled once, when needed)."""
-        if self._everywhere is None:
-            inputs, outputs = self._everywhere_cells()
-            with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
-                path = Path(tmp) / "generator.xlsx"
-                self.expected_for(0).save(path)
-                self._everywhere = FormulasEngine(path, inputs, outputs)
-        return self._everywhere
+    def _everywhere_model(self) -> Callable[..., dict]:
+        """The generator's model over :meth:`_everywhere_cells`: compiled (once) from the
+        workbook :meth:`_generator_model` has already loaded."""
+        inputs, outputs = self._everywhere_cells()
+        return self._generator_model().function(inputs, outputs)
 
     def _check_saved_everywhere(
         self,
@@ -150,7 +146,7 @@ class Verifier:
             recomputed = lo_values
         elif clean:
             values = [found[s][c].value for s, c in inputs]
-            recomputed = self._everywhere_model().evaluate(values)
+            recomputed = self._everywhere_model()(*values)
         else:
             return  # a file with findings: its own recomputation is what the findings are about
         check_everywhere(report, saved, recomputed)
