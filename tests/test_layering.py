@@ -21,7 +21,7 @@ LAYERS: dict[str, set[str]] = {
     "project": {"core", "io"},
     "addin": {"core"},
     "gps": {"core", "io", "project"},
-    "workbook": {"core", "io", "project", "gps"},
+    "workbook": {"core", "io", "project", "gps", "addin"},
     "bid": {"core", "io", "project", "workbook"},
     "verify": {"core", "io", "project", "workbook"},
 }

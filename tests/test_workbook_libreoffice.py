@@ -122,7 +122,7 @@ def test_libreoffice_keeps_every_formula_and_name(recalculated, built):
             for row in openpyxl.worksheet.cell_range.CellRange(value[1]).cells:
                 spilled.add((sheet, openpyxl.utils.get_column_letter(row[1]) + str(row[0])))
             spilled.discard((sheet, anchor))
-    ours_cells = {k: folded(v) for k, v in ours["cells"].items()}
+    ours_cells = {k: folded(v) for k, v in ours["cells"].items() if k not in spilled}
     theirs_cells = {k: folded(v) for k, v in theirs["cells"].items() if k not in spilled}
     diff = {
         k for k in set(ours_cells) | set(theirs_cells) if ours_cells.get(k) != theirs_cells.get(k)
@@ -162,3 +162,86 @@ def test_libreoffice_computes_every_trial_cell(recalculated):
     # N is blank without monumentation (Ada County has none): every other cell is a number
     assert numbers == 1000 * (columns - 1)
     assert all(row[n_column] is None for row in rows)
+
+
+#: the Add-in sheet's calls of the add-in: LibreOffice has no add-in, so they are blank there
+#: (IFERROR), while the file carries what the add-in computes
+ADDIN_CALLS = [f"B{r}" for r in range(5, 11)] + [f"D{r}" for r in range(5, 10)]
+
+
+def _saved_values(path):
+    """Every formula cell's saved value: (sheet, cell) → value (None where none is saved)."""
+    formulas = openpyxl.load_workbook(path)
+    cached = openpyxl.load_workbook(path, data_only=True)
+    out = {}
+    for ws in formulas.worksheets:
+        arrays = [openpyxl.worksheet.cell_range.CellRange(r) for r in ws.array_formulae.values()]
+        for row in ws.iter_rows():
+            for cell in row:
+                if (
+                    (isinstance(cell.value, str)
+                    and cell.value.startswith("="))
+                    or any(cell.coordinate in r for r in arrays)
+                ):
+                    out[(ws.title, cell.coordinate)] = cached[ws.title][cell.coordinate].value
+        for r in arrays:  # an array's other cells hold their values only
+            for row_cells in cached[ws.title].iter_rows(
+                min_row=r.min_row, max_row=r.max_row, min_col=r.min_col, max_col=r.max_col
+            ):
+                for cell in row_cells:
+                    out[(ws.title, cell.coordinate)] = cell.value
+    return out
+
+
+def _same(saved, computed) -> bool:
+    if saved == "" or computed == "":
+        return saved in ("", None) and computed in ("", None)
+    if isinstance(saved, bool) or isinstance(computed, bool):
+        return saved == computed
+    if isinstance(saved, (int, float)) and isinstance(computed, (int, float)):
+        return abs(saved - computed) <= 1e-9 * max(abs(saved), abs(computed), 1e-3)
+    return saved == computed
+
+
+@pytest.mark.parametrize("name", ["ada", "brown"])
+def test_every_saved_value_is_what_libreoffice_computes(recalculated, built, name):
+    # a fresh build carries the reference's value in every formula cell (and every cell of a
+    # small array): LibreOffice, recalculating the file from its formulas, gets the same
+    saved = {ref: v for ref, v in _saved_values(built[name]).items() if v is not None}
+    path, _ = recalculated[name]
+    computed = all_values(path)
+    addin = {(L.ADDIN, c) for c in ADDIN_CALLS}
+    first = L.ADDIN_CONTRIBUTIONS_FIRST_ROW
+    addin |= {(L.ADDIN, f"{c}{r}") for c in "ABC" for r in range(first, first + 38)}
+    problems = [
+        f"{ref}: saved {value!r}, LibreOffice {computed.get(ref)!r}"
+        for ref, value in saved.items()
+        if ref not in addin and not _same(value, computed.get(ref))
+    ]
+    assert len(saved) > 2_000
+    assert problems == []
+    # without the add-in its calls are blank in LibreOffice, not an error
+    assert all(computed.get(ref) in (None, "") for ref in addin)
+
+
+def test_libreoffice_recalculates_rather_than_reading_saved_values(tmp_path, ada):
+    # the harness's LibreOffice must compute the formulas, not show the values a file carries:
+    # a file whose saved TPCOST and bid are wrong comes back with the right ones
+    from photocost.workbook.build import build_workbook
+
+    wb = build_workbook(ada)
+    tpcost, bid = L.OUTPUT_REFS["TPCOST"], L.BID_TOTAL_REF
+    wb.cached[tpcost[0]][tpcost[1]] = 1.0
+    wb.cached[bid[0]][bid[1]] = 2.0
+    wb.save(tmp_path / "forged.xlsx")
+    forged = openpyxl.load_workbook(tmp_path / "forged.xlsx", data_only=True)
+    assert forged[tpcost[0]][tpcost[1]].value == 1.0  # the forgery is in the file
+    (out,) = libreoffice_recalculate([tmp_path / "forged.xlsx"], tmp_path / "out")
+    values = read_values(out, [tpcost, bid])
+    assert (
+        mismatches(
+            values, {k: v for k, v in expected(ada.values(), ada.sigmas()).items() if k == tpcost}
+        )
+        == []
+    )
+    assert values[bid] > 100_000

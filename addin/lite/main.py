@@ -693,6 +693,11 @@ def step_for(value: float, delta: float) -> float:
     return delta * value if value != 0 else delta
 
 
+def stepped_inputs(values: Mapping[str, float], delta: float) -> dict[str, dict[str, float]]:
+    """For each input, all of ``values`` with that one input stepped (the routine's points)."""
+    return {symbol: {**values, symbol: x + step_for(x, delta)} for symbol, x in values.items()}
+
+
 def error_budget(
     func: Callable[[Mapping[str, float]], float],
     values: Mapping[str, float],
@@ -705,10 +710,8 @@ def error_budget(
     base = dict(values)
     f0 = float(func(base))
     partials: list[tuple[str, float]] = []
-    for symbol, x in base.items():
-        h = step_for(x, delta)
-        stepped = dict(base)
-        stepped[symbol] = x + h
+    for symbol, stepped in stepped_inputs(base, delta).items():
+        h = step_for(base[symbol], delta)
         partials.append((symbol, (float(func(stepped)) - f0) / h))
     terms = [(partial * sigmas[symbol]) ** 2 for symbol, partial in partials]
     total = math.fsum(terms)
@@ -1053,6 +1056,7 @@ from collections.abc import Callable, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import nullcontext
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -1179,6 +1183,40 @@ def sample_inputs(
         draw += value
         samples[symbol] = draw
     return samples
+
+
+@dataclass(frozen=True)
+class TrialTable:
+    """Trials 1 to n in full, as the workbook's Trials sheet holds them: each input's uniform
+    and draw, every output, and whether the trial broke a limit of validity."""
+
+    uniforms: dict[str, np.ndarray]
+    inputs: dict[str, np.ndarray]
+    outputs: dict[str, np.ndarray]
+    excluded: np.ndarray
+
+
+def trial_table(
+    values: Mapping[str, float], sigmas: Mapping[str, float], n: int, seed: int = DEFAULT_SEED
+) -> TrialTable:
+    """Every quantity of trials 1 to ``n`` (the same trials :func:`monte_carlo` summarises)."""
+    _check_stream(1, n, seed)
+    trials = np.arange(1, n + 1)
+    block = TrialBlock(trials)
+    uniforms = {
+        symbol: block.uniforms(k + 1, seed, np.empty(n)) for k, symbol in enumerate(INPUT_SYMBOLS)
+    }
+    samples = sample_inputs(values, sigmas, trials, seed)
+
+    def full(x: Any) -> np.ndarray:
+        return np.broadcast_to(np.asarray(x, dtype=float), (n,))
+
+    return TrialTable(
+        uniforms,
+        {symbol: full(x) for symbol, x in samples.items()},
+        {symbol: full(x) for symbol, x in evaluate(samples).items()},
+        full(monument_day_broken(samples)).astype(bool),
+    )
 
 
 def monte_carlo(

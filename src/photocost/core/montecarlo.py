@@ -26,6 +26,7 @@ from collections.abc import Callable, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import nullcontext
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -41,8 +42,10 @@ __all__ = [
     "DEFAULT_TRIALS",
     "PERCENTILES",
     "MonteCarloResult",
+    "TrialTable",
     "monte_carlo",
     "sample_inputs",
+    "trial_table",
     "truncation",
 ]
 
@@ -167,6 +170,40 @@ def sample_inputs(
         draw += value
         samples[symbol] = draw
     return samples
+
+
+@dataclass(frozen=True)
+class TrialTable:
+    """Trials 1 to n in full, as the workbook's Trials sheet holds them: each input's uniform
+    and draw, every output, and whether the trial broke a limit of validity."""
+
+    uniforms: dict[str, np.ndarray]
+    inputs: dict[str, np.ndarray]
+    outputs: dict[str, np.ndarray]
+    excluded: np.ndarray
+
+
+def trial_table(
+    values: Mapping[str, float], sigmas: Mapping[str, float], n: int, seed: int = DEFAULT_SEED
+) -> TrialTable:
+    """Every quantity of trials 1 to ``n`` (the same trials :func:`monte_carlo` summarises)."""
+    _check_stream(1, n, seed)
+    trials = np.arange(1, n + 1)
+    block = TrialBlock(trials)
+    uniforms = {
+        symbol: block.uniforms(k + 1, seed, np.empty(n)) for k, symbol in enumerate(INPUT_SYMBOLS)
+    }
+    samples = sample_inputs(values, sigmas, trials, seed)
+
+    def full(x: Any) -> np.ndarray:
+        return np.broadcast_to(np.asarray(x, dtype=float), (n,))
+
+    return TrialTable(
+        uniforms,
+        {symbol: full(x) for symbol, x in samples.items()},
+        {symbol: full(x) for symbol, x in evaluate(samples).items()},
+        full(monument_day_broken(samples)).astype(bool),
+    )
 
 
 def monte_carlo(

@@ -23,7 +23,14 @@ from dataclasses import dataclass
 
 from .model import evaluate
 
-__all__ = ["DEFAULT_DELTA", "Contribution", "ErrorBudget", "error_budget", "model_error_budget"]
+__all__ = [
+    "DEFAULT_DELTA",
+    "Contribution",
+    "ErrorBudget",
+    "error_budget",
+    "model_error_budget",
+    "stepped_inputs",
+]
 
 #: The paper's relative step.
 DEFAULT_DELTA = 1e-5
@@ -68,6 +75,11 @@ def step_for(value: float, delta: float) -> float:
     return delta * value if value != 0 else delta
 
 
+def stepped_inputs(values: Mapping[str, float], delta: float) -> dict[str, dict[str, float]]:
+    """For each input, all of ``values`` with that one input stepped (the routine's points)."""
+    return {symbol: {**values, symbol: x + step_for(x, delta)} for symbol, x in values.items()}
+
+
 def error_budget(
     func: Callable[[Mapping[str, float]], float],
     values: Mapping[str, float],
@@ -80,10 +92,8 @@ def error_budget(
     base = dict(values)
     f0 = float(func(base))
     partials: list[tuple[str, float]] = []
-    for symbol, x in base.items():
-        h = step_for(x, delta)
-        stepped = dict(base)
-        stepped[symbol] = x + h
+    for symbol, stepped in stepped_inputs(base, delta).items():
+        h = step_for(base[symbol], delta)
         partials.append((symbol, (float(func(stepped)) - f0) / h))
     terms = [(partial * sigmas[symbol]) ** 2 for symbol, partial in partials]
     total = math.fsum(terms)

@@ -14,8 +14,8 @@ from typing import Any
 from ..core.catalogue import COMPONENTS, INPUT_SYMBOLS, OUTPUT_SYMBOLS, TASKS
 from ..core.limits import ValidityWarning, limit_warnings
 from ..core.model import evaluate
-from ..core.montecarlo import PERCENTILES, MonteCarloResult, monte_carlo
-from ..core.uncertainty import DEFAULT_DELTA, ErrorBudget, model_error_budget
+from ..core.montecarlo import PERCENTILES, MonteCarloResult, TrialTable, monte_carlo, trial_table
+from ..core.uncertainty import DEFAULT_DELTA, ErrorBudget, model_error_budget, stepped_inputs
 from .scenario import Scenario
 
 __all__ = ["Estimate", "run_estimate"]
@@ -54,6 +54,18 @@ class Estimate:
             task: {c: self.outputs[parts[c]] if c in parts else 0.0 for c in COMPONENTS}
             for task, parts in TASKS.items()
         }
+
+    def stepped_outputs(self) -> dict[str, dict[str, float]]:
+        """For each input, every output with that input stepped (the error routine's points)."""
+        points = stepped_inputs(self.scenario.values(), self.budget.delta)
+        return {s: {k: float(v) for k, v in evaluate(x).items()} for s, x in points.items()}
+
+    def trials(self) -> TrialTable:
+        """The Monte Carlo's trials in full (each input drawn, every output); needs the trials."""
+        if self.monte_carlo is None:
+            raise ValueError("the trials of an estimate run without Monte Carlo")
+        mc = self.monte_carlo
+        return trial_table(self.scenario.values(), self.scenario.sigmas(), mc.n, mc.seed)
 
     def to_json(self) -> dict[str, Any]:
         """The ``--json`` object: outputs, sigma, contributions, warnings (and monte_carlo)."""

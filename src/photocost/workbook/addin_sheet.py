@@ -1,21 +1,32 @@
 """The Add-in sheet: cells that call the photocost add-in, beside the pure-formula results.
 
-Each call is wrapped in IFERROR so that, without the add-in (in LibreOffice, or in Excel before
-the add-in is installed), the cell says so in words instead of showing #NAME?.
+Each call is wrapped in IFERROR so that, without the add-in (in LibreOffice, Gnumeric, or in
+Excel before the add-in is installed), the cell stays blank instead of showing #NAME?; the note
+at the top says once what the cells need and what everyone has without it. Saved with the
+file, each call's value is what the add-in computes (so a preview shows it).
 """
 
 from __future__ import annotations
 
-from openpyxl.worksheet.formula import ArrayFormula
 from openpyxl.worksheet.worksheet import Worksheet
 
+from ..addin import udfs
 from ..core.catalogue import INPUTS
+from ..core.uncertainty import DEFAULT_DELTA
+from ..project.estimate import Estimate
 from . import layout as L
+from .cached_values import live, live_array
 from .style import HEADER_FONT, MONEY, SHARE, WRAP, header, protect, title, widths
 
-__all__ = ["NEEDS_ADDIN", "addin_sheet"]
+__all__ = ["ADDIN_SHEET_NOTE", "addin_sheet"]
 
-NEEDS_ADDIN = "needs the photocost add-in"
+#: what the sheet says once, at the top, instead of a warning in every cell
+ADDIN_SHEET_NOTE = (
+    "Column B and the table below call the photocost add-in (xlwings: the classic add-in in "
+    "Windows Excel, or xlwings Lite; see the README). Without it they stay blank, as in "
+    "LibreOffice, Gnumeric or an Excel without the add-in: nothing is lost, column C and the "
+    "Costs, Uncertainty, Risk and Checks sheets compute the same results in plain formulas."
+)
 #: Monte Carlo samples and seed of the sheet's calls (reproducible)
 MC_SAMPLES, MC_SEED = 10_000, 1
 #: the standard normal's 80th percentile, for the normal approximation of P80
@@ -33,76 +44,111 @@ def _ranges() -> tuple[str, str, str]:
 
 
 def _wrapped(call: str) -> str:
-    return f'=IFERROR({call},"{NEEDS_ADDIN}")'
+    return f'=IFERROR({call},"")'
 
 
-def addin_sheet(ws: Worksheet) -> None:
+def addin_sheet(ws: Worksheet, est: Estimate) -> None:
     symbols, values, sigmas = _ranges()
     both = f"{symbols},{values},{sigmas}"
     mc = f'{both},"{{stat}}",{MC_SAMPLES},{MC_SEED}'
     title(
-        ws,
-        "Add-in: the same routine from Python (xlwings), beside the formulas",
-        "Cells in column B call the photocost add-in (see the README); without it they say "
-        f'"{NEEDS_ADDIN}". Column C holds this workbook\'s own pure-formula results.',
+        ws, "Add-in: the same routine from Python (xlwings), beside the formulas", ADDIN_SHEET_NOTE
     )
+    ws["A2"].alignment = WRAP
+    ws.merge_cells("A2:F2")
+    ws.row_dimensions[2].height = 48
     header(ws, 4, ("quantity", "add-in", "pure formulas", "difference"))
+    # what the add-in computes: its own functions, on this workbook's inputs
+    x = [spec.symbol for spec in INPUTS]
+    v = [est.scenario.inputs[s].value for s in x]
+    sd = [est.scenario.inputs[s].sigma for s in x]
+
+    def carlo(stat: str) -> float | str:
+        return udfs.photocost_montecarlo(x, v, sd, stat, MC_SAMPLES, MC_SEED)
+
+    tpcost, sigma = est.total, est.sigma
     rows = [
-        ("total project cost TPCOST", f"PHOTOCOST_VALUE({symbols},{values})", "=TPCOST", MONEY),
+        (
+            "total project cost TPCOST",
+            f"PHOTOCOST_VALUE({symbols},{values})",
+            udfs.photocost_value(x, v),
+            "=TPCOST",
+            tpcost,
+        ),
         (
             "1-sigma of TPCOST (paper's routine)",
             f'PHOTOCOST_SIGMA({both},"TPCOST",{L.DELTA_NAME})',
+            udfs.photocost_sigma(x, v, sd, "TPCOST", DEFAULT_DELTA),
             f"={L.SIGMA_NAME}",
-            MONEY,
+            sigma,
         ),
         (
             f"Monte Carlo mean ({MC_SAMPLES:,} samples, seed {MC_SEED}) | at the mean inputs",
             "PHOTOCOST_MONTECARLO(" + mc.format(stat="mean") + ")",
+            carlo("mean"),
             "=TPCOST",
-            MONEY,
+            tpcost,
         ),
         (
             "Monte Carlo sd | linear sigma",
             "PHOTOCOST_MONTECARLO(" + mc.format(stat="sd") + ")",
+            carlo("sd"),
             f"={L.SIGMA_NAME}",
-            MONEY,
+            sigma,
         ),
         (
             "Monte Carlo P80 | normal approximation TPCOST + 0.8416·sigma",
             "PHOTOCOST_MONTECARLO(" + mc.format(stat="P80") + ")",
+            carlo("P80"),
             f"=TPCOST+{Z80}*{L.SIGMA_NAME}",
-            MONEY,
+            tpcost + Z80 * sigma,
         ),
     ]
-    for k, (label, call, formula, fmt) in enumerate(rows):
+    for k, (label, call, addin_value, formula, value) in enumerate(rows):
         row = 5 + k
         ws[f"A{row}"] = label
-        ws[f"B{row}"] = _wrapped(call)
-        ws[f"C{row}"] = formula
-        ws[f"D{row}"] = f'=IF(ISNUMBER(B{row}),B{row}-C{row},"")'
+        live(ws, f"B{row}", _wrapped(call), addin_value)
+        live(ws, f"C{row}", formula, value)
+        difference = addin_value - value if isinstance(addin_value, float) else ""
+        live(ws, f"D{row}", f'=IF(ISNUMBER(B{row}),B{row}-C{row},"")', difference)
         for col in "BCD":
-            ws[f"{col}{row}"].number_format = fmt
+            ws[f"{col}{row}"].number_format = MONEY
     row = 5 + len(rows)
     ws[f"A{row}"] = "warnings"
-    ws[f"B{row}"] = _wrapped(f"PHOTOCOST_WARNINGS({symbols},{values})")
-    ws[f"C{row}"] = f'=IF({L.WARNINGS_NAME}=0,"OK",{L.WARNINGS_NAME}&" warning(s): see Checks")'
+    live(
+        ws,
+        f"B{row}",
+        _wrapped(f"PHOTOCOST_WARNINGS({symbols},{values})"),
+        udfs.photocost_warnings(x, v),
+    )
+    count = len(est.warnings)
+    live(
+        ws,
+        f"C{row}",
+        f'=IF({L.WARNINGS_NAME}=0,"OK",{L.WARNINGS_NAME}&" warning(s): see Checks")',
+        f"{count} warning(s): see Checks" if count else "OK",
+    )
     ws[f"B{row}"].alignment = ws[f"C{row}"].alignment = WRAP
 
-    top = row + 2
+    top = L.ADDIN_CONTRIBUTIONS_FIRST_ROW - 1
     ws[f"A{top}"] = "contributions, largest first: add-in (input, partial, share %)"
     ws[f"E{top}"] = "pure formulas (input, share %)"
     ws[f"A{top}"].font = ws[f"E{top}"].font = HEADER_FONT
     first = top + 1
     last = first + len(INPUTS)  # a header row and one row per input
-    ws[f"A{first}"] = ArrayFormula(
-        f"A{first}:C{last}", _wrapped(f'PHOTOCOST_CONTRIBUTIONS({both},"TPCOST",{L.DELTA_NAME})')
+    live_array(
+        ws,
+        f"A{first}:C{last}",
+        _wrapped(f'PHOTOCOST_CONTRIBUTIONS({both},"TPCOST",{L.DELTA_NAME})'),
+        udfs.photocost_contributions(x, v, sd, "TPCOST", DEFAULT_DELTA),
     )
     _, symbol_col, share_col = L.SORTED_COLS
     ws[f"E{first}"] = "input"
     ws[f"F{first}"] = "share %"
-    for k in range(len(INPUTS)):
-        ws[f"E{first + 1 + k}"] = f"={L.UNCERTAINTY}!{symbol_col}{L.UNC_FIRST_ROW + k}"
-        ws[f"F{first + 1 + k}"] = f"={L.UNCERTAINTY}!{share_col}{L.UNC_FIRST_ROW + k}"
+    for k, c in enumerate(est.budget.ranked()):
+        e, f = f"E{first + 1 + k}", f"F{first + 1 + k}"
+        live(ws, e, f"={L.UNCERTAINTY}!{symbol_col}{L.UNC_FIRST_ROW + k}", c.symbol)
+        live(ws, f, f"={L.UNCERTAINTY}!{share_col}{L.UNC_FIRST_ROW + k}", c.share)
         ws[f"C{first + 1 + k}"].number_format = SHARE
         ws[f"F{first + 1 + k}"].number_format = SHARE
     widths(ws, A=58, B=26, C=18, D=14, E=10, F=10)

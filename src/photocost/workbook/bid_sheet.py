@@ -9,6 +9,9 @@ the share of the simulated outcomes the contingency covers.
 
 from __future__ import annotations
 
+from dataclasses import replace
+from statistics import NormalDist
+
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.properties import PageSetupProperties
@@ -16,8 +19,10 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import COMPONENTS
 from ..project.bid_terms import BASIS_LABELS
-from ..project.scenario import Scenario
+from ..project.contingency import coverage, markups
+from ..project.estimate import Estimate
 from . import layout as L
+from .cached_values import fixed, general, live, record
 from .layout import (
     BASIS_ROW,
     BID_TOTAL_NAME,
@@ -49,12 +54,14 @@ def _validated(ws: Worksheet, cell: str, dv: DataValidation, message: str) -> No
     ws.add_data_validation(dv)
 
 
-def bid_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario, trials: int) -> None:
+def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     """The Bid sheet; with ``trials`` 0 (no Risk sheet) the contingency is the normal's."""
-    project, terms = scenario.project, scenario.bid
+    project, terms = est.scenario.project, est.scenario.bid
+    if not trials and terms.contingency_mode == "montecarlo":
+        terms = replace(terms, contingency_mode="normal")
     money = _money(terms.currency.replace('"', ""))
     cur = L.bid_meta_cell("currency")
-    ws["A1"] = f'="Bid: "&{L.bid_meta_cell("project")}'
+    live(ws, "A1", f'="Bid: "&{L.bid_meta_cell("project")}', f"Bid: {project.name}")
     ws["A1"].font = TITLE_FONT
     ws["A2"] = (
         "Estimated with Crossfield's (1985) photogrammetry cost model and its error "
@@ -83,12 +90,14 @@ def bid_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario, trials: int) -> N
 
     header(ws, FIRST_TASK_ROW - 1, ["line item", "", *COMPONENTS, "amount"])
     last_task = DIRECT_ROW - 1
-    task_rows(ws, FIRST_TASK_ROW, 3, money)
+    task_rows(ws, est, FIRST_TASK_ROW, 3, money)
     direct = DIRECT_ROW
     ws[f"A{direct}"] = "direct cost (TPCOST)"
-    for j in range(len(COMPONENTS) + 1):
+    costs = est.task_costs().values()
+    sums = [sum(parts[c] for parts in costs) for c in COMPONENTS]
+    for j, value in enumerate([*sums, sum(sum(parts.values()) for parts in costs)]):
         col = "CDEF"[j]
-        ws[f"{col}{direct}"] = f"=SUM({col}{FIRST_TASK_ROW}:{col}{last_task})"
+        live(ws, f"{col}{direct}", f"=SUM({col}{FIRST_TASK_ROW}:{col}{last_task})", value)
         ws[f"{col}{direct}"].number_format = money
         ws[f"{col}{direct}"].font = HEADER_FONT
     ws[f"A{direct}"].font = HEADER_FONT
@@ -132,33 +141,47 @@ def bid_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario, trials: int) -> N
     z = f'IF(C{basis}="{labels["sigmas"]}",C{sigmas},NORMSINV(C{percentile}/100))'
     kept = L.TRIAL_COST_NAME
     cont, over, profit, total = CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW, TOTAL_ROW
+    reserve, overhead, profit_amount = markups(est, terms)
     if trials:
         ws[f"A{cont}"] = "contingency (setting: the share of trials it covers)"
         ws[f"F{cont}"] = (
             f'=IF(C{basis}="{labels["montecarlo"]}",PERCENTILE({kept},C{percentile}/100)-TPCOST,'
             f"{z}*{L.SIGMA_NAME})"
         )
-        ws[f"C{cont}"] = f'=COUNTIF({kept},"<="&(TPCOST+F{cont}))/COUNT({kept})'
+        covered = coverage(est, terms)
+        live(ws, f"C{cont}", f'=COUNTIF({kept},"<="&(TPCOST+F{cont}))/COUNT({kept})', covered)
         covers = (
             f'" covers the direct cost in "&FIXED(100*C{cont},1)&" % of "&FIXED(COUNT({kept}),0)'
             f'&" simulated outcomes"&IF(C{basis}="{labels["normal"]}"," (the normal '
             f'approximation claims "&C{percentile}&" %)","")&"."'
         )
+        claims = f" (the normal approximation claims {general(terms.contingency_percentile)} %)"
+        covers_words = (
+            f" covers the direct cost in {fixed(100 * covered, 1)} % of "
+            f"{fixed(est.monte_carlo.kept)} simulated outcomes"
+            f"{claims if terms.contingency_mode == 'normal' else ''}."
+        )
     else:
         ws[f"A{cont}"] = "contingency (setting: the share it covers, normal approximation)"
         ws[f"F{cont}"] = f"={z}*{L.SIGMA_NAME}"
-        ws[f"C{cont}"] = f"=NORMSDIST({z})"
+        covered = NormalDist().cdf(terms.z)
+        live(ws, f"C{cont}", f"=NORMSDIST({z})", covered)
         covers = (
             f'" covers the direct cost in about "&FIXED(100*C{cont},0)&" % of outcomes '
             '(normal approximation)."'
         )
+        covers_words = (
+            f" covers the direct cost in about {fixed(100 * covered)} % of outcomes "
+            "(normal approximation)."
+        )
+    record(ws, f"F{cont}", reserve)
     ws[f"C{cont}"].number_format = "0.0%"
     ws[f"A{over}"] = "overhead (on direct cost and contingency)"
     ws[f"C{over}"] = terms.overhead
-    ws[f"F{over}"] = f"=C{over}*(F{direct}+F{cont})"
+    live(ws, f"F{over}", f"=C{over}*(F{direct}+F{cont})", overhead)
     ws[f"A{profit}"] = "profit (on all of the above)"
     ws[f"C{profit}"] = terms.profit
-    ws[f"F{profit}"] = f"=C{profit}*(F{direct}+F{cont}+F{over})"
+    live(ws, f"F{profit}", f"=C{profit}*(F{direct}+F{cont}+F{over})", profit_amount)
     for row in (over, profit):
         editable(ws[f"C{row}"])
         ws[f"C{row}"].number_format = "0.0%"
@@ -171,22 +194,35 @@ def bid_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario, trials: int) -> N
     for row in (cont, over, profit):
         ws[f"F{row}"].number_format = money
     ws[f"A{total}"] = "BID TOTAL"
-    ws[f"F{total}"] = f"=F{direct}+F{cont}+F{over}+F{profit}"
+    bid = est.total + reserve + overhead + profit_amount
+    live(ws, f"F{total}", f"=F{direct}+F{cont}+F{over}+F{profit}", bid)
     ws[f"A{total}"].font = ws[f"F{total}"].font = TITLE_FONT
     ws[f"F{total}"].number_format = money
     define(wb, BID_TOTAL_NAME, L.BID, f"F{total}")
 
     words = total + 2
     c = f"{cur}"
-    ws[f"A{words}"] = (
+    m, t, sd = terms.currency, est.total, est.sigma
+    live(
+        ws,
+        f"A{words}",
         f'="The bid is "&{c}&FIXED(F{total},0)&". The direct cost is estimated at "&{c}'
         f'&FIXED(TPCOST,0)&" ± "&{c}&FIXED({L.SIGMA_NAME},0)&" (1 sigma), likely between "'
         f'&{c}&FIXED(TPCOST-{L.SIGMA_NAME},0)&" and "&{c}&FIXED(TPCOST+{L.SIGMA_NAME},0)'
-        f'&". The contingency of "&{c}&FIXED(F{cont},0)&{covers}'
+        f'&". The contingency of "&{c}&FIXED(F{cont},0)&{covers}',
+        f"The bid is {m}{fixed(bid)}. The direct cost is estimated at {m}{fixed(t)} ± "
+        f"{m}{fixed(sd)} (1 sigma), likely between {m}{fixed(t - sd)} and {m}{fixed(t + sd)}. "
+        f"The contingency of {m}{fixed(reserve)}{covers_words}",
     )
-    ws[f"A{words + 1}"] = (
+    count = len(est.warnings)
+    live(
+        ws,
+        f"A{words + 1}",
         f'=IF({L.WARNINGS_NAME}=0,"All limits of validity of the model hold.",'
-        f'{L.WARNINGS_NAME}&" limit(s) of validity broken: see the Checks sheet.")'
+        f'{L.WARNINGS_NAME}&" limit(s) of validity broken: see the Checks sheet.")',
+        f"{count} limit(s) of validity broken: see the Checks sheet."
+        if count
+        else "All limits of validity of the model hold.",
     )
     for row in (words, words + 1):
         ws.merge_cells(f"A{row}:F{row}")

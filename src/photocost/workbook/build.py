@@ -10,10 +10,12 @@ from openpyxl.workbook.properties import CalcProperties
 
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..io.atomic_write import atomic_write
+from ..project.estimate import run_estimate
 from ..project.scenario import Scenario
 from . import layout as L
 from .addin_sheet import addin_sheet
 from .bid_sheet import bid_sheet
+from .cached_values import CachedWorkbook
 from .gps_sheets import (
     CAMERA_EXPOSURES,
     CAMERA_TRAJECTORY_ROWS,
@@ -39,26 +41,29 @@ DEFAULT_WORKBOOK = Path("workbook") / "photocost.xlsx"
 
 def build_workbook(scenario: Scenario, trials: int = DEFAULT_TRIALS) -> Workbook:
     """The workbook for ``scenario``: every equation a live formula over named input cells,
-    and the whole model over ``trials`` Monte Carlo trials (0: no Risk and Trials sheets)."""
-    wb = Workbook()
+    and the whole model over ``trials`` Monte Carlo trials (0: no Risk and Trials sheets).
+
+    Saved, every formula carries the value the Python reference computes for it."""
+    est = run_estimate(scenario, mc_samples=trials or None)
+    wb = CachedWorkbook()
     names = [s for s in L.SHEETS if trials or s not in (L.RISK, L.TRIALS)]
     sheets = {name: (wb.active if i == 0 else wb.create_sheet()) for i, name in enumerate(names)}
     for name, ws in sheets.items():
         ws.title = name
-    inputs_sheet(wb, sheets[L.INPUTS_SHEET], scenario)
-    model_sheet(wb, sheets[L.MODEL])
-    uncertainty_sheet(wb, sheets[L.UNCERTAINTY])
-    checks_sheet(wb, sheets[L.CHECKS])
-    costs_sheet(sheets[L.COSTS])
-    bid_sheet(wb, sheets[L.BID], scenario, trials)
+    inputs_sheet(wb, sheets[L.INPUTS_SHEET], est)
+    model_sheet(wb, sheets[L.MODEL], est)
+    uncertainty_sheet(wb, sheets[L.UNCERTAINTY], est)
+    checks_sheet(wb, sheets[L.CHECKS], est)
+    costs_sheet(sheets[L.COSTS], est)
+    bid_sheet(wb, sheets[L.BID], est, trials)
     if trials:
-        risk_sheet(wb, sheets[L.RISK], trials)
-        trials_sheet(wb, sheets[L.TRIALS], trials)
-    flight_sheet(wb, sheets[L.FLIGHT])
-    savings_sheet(sheets[L.SAVINGS])
-    addin_sheet(sheets[L.ADDIN])
+        risk_sheet(wb, sheets[L.RISK], est)
+        trials_sheet(wb, sheets[L.TRIALS], est)
+    flight_sheet(wb, sheets[L.FLIGHT], est)
+    savings_sheet(sheets[L.SAVINGS], est)
+    addin_sheet(sheets[L.ADDIN], est)
     about_sheet(sheets[L.ABOUT], scenario)
-    # automatic calculation, and a full recalculation on open: openpyxl stores no values
+    # automatic calculation, and a full recalculation on open (Excel recomputes the saved values)
     wb.calculation = CalcProperties(calcMode="auto", fullCalcOnLoad=True)
     wb.properties.title = f"photocost: {scenario.project.name}"
     wb.properties.creator = "photocost"
@@ -69,7 +74,7 @@ def build_camera_workbook(
     epochs: int = CAMERA_TRAJECTORY_ROWS, exposures: int = CAMERA_EXPOSURES
 ) -> Workbook:
     """The camera-position workbook: paste a trajectory and exposure times, read positions."""
-    wb = Workbook()
+    wb = CachedWorkbook()
     wb.active.title = L.CAMERA
     camera_sheet(wb.active, epochs, exposures)
     wb.calculation = CalcProperties(calcMode="auto", fullCalcOnLoad=True)

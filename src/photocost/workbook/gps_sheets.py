@@ -10,13 +10,17 @@ and :mod:`photocost.gps.savings` are the Python encodings they are tested agains
 
 from __future__ import annotations
 
+import math
+
 from openpyxl.chart import BarChart, Reference
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..gps.flightplan import FLIGHT_INPUTS
-from ..gps.savings import BASELINE_PARTS, SCENARIOS, SavingsRates
+from ..gps.flightplan import FLIGHT_INPUTS, control_plan, crossfield_geometry, flight_plan
+from ..gps.savings import BASELINE_PARTS, SCENARIOS, SavingsRates, baseline_from_model, gps_savings
+from ..project.estimate import Estimate
+from .cached_values import fixed, live
 from .layout import (
     ANTENNA_ROW,
     CAMERA,
@@ -119,19 +123,30 @@ def _inputs(ws: Worksheet, wb: Workbook) -> None:
         ws.add_data_validation(dv)
 
 
-def flight_sheet(wb: Workbook, ws: Worksheet) -> None:
+def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     title(
         ws,
         "Flight plan, control plan and antenna separation (Iowa DOT HR-342, 1993)",
         "Yellow cells are editable. Counts are whole numbers in practice: both are shown.",
     )
     _inputs(ws, wb)
+    defaults = {key: default for key, (_, _, default, _) in FLIGHT_INPUTS.items()}
+    plan = flight_plan(defaults)
+    plan_values = {key: getattr(plan, key, None) for key in FLIGHT_ROWS}
+    plan_values["scale_words"] = f"1 : {fixed(defaults['H'] / defaults['f']).replace(',', '')}"
     header(ws, 13, ("flight plan", "value"))
-    for row, label, formula in FLIGHT_ROWS.values():
-        ws[f"A{row}"], ws[f"B{row}"] = label, formula
+    for key, (row, label, formula) in FLIGHT_ROWS.items():
+        ws[f"A{row}"] = label
+        live(ws, f"B{row}", formula, plan_values[key])
     header(ws, 25, ("the cost model's geometry (Crossfield: 67 % endlap and sidelap)", "value"))
-    for row, label, formula in CROSSFIELD_ROWS.values():
-        ws[f"A{row}"], ws[f"B{row}"] = label, formula
+    geometry = crossfield_geometry(est.scenario.values()["A"], est.outputs["G"])
+    geometry["NPPC"] = est.outputs["NPPC"]
+    geometry["ratio"] = geometry["photos"] / geometry["NPPC"]
+    for key, (row, label, formula) in CROSSFIELD_ROWS.items():
+        ws[f"A{row}"] = label
+        live(ws, f"B{row}", formula, geometry[key])
+    counts = control_plan(plan.strips, plan.photos_per_strip, defaults["FO"], defaults["LO"])
+    control = counts["strip"] + counts["block"]
 
     r = CONTROL_FIRST_ROW
     header(
@@ -187,28 +202,34 @@ def flight_sheet(wb: Workbook, ws: Worksheet) -> None:
     ]
     for k, (label, conventional, gps, rule) in enumerate(rows):
         row = r + k
-        ws[f"A{row}"], ws[f"B{row}"] = label, conventional
-        ws[f"C{row}"] = f"=B{row}" if gps == "same" else gps
+        ws[f"A{row}"] = label
+        live(ws, f"B{row}", conventional, control[k].conventional)
+        live(ws, f"C{row}", f"=B{row}" if gps == "same" else gps, control[k].gps)
         ws[f"D{row}"] = rule
         ws[f"D{row}"].alignment = WRAP
 
     a = ANTENNA_ROW
     header(ws, a - 1, ("antenna separation (spec §4)", "value", "unit"))
     cells = [
-        ("relative accuracy of antenna positions s_rel", 0.005, "m", True),
-        ("angular accuracy wanted s_ang", 0.0001, "rad", True),
-        ("antenna separation L = s_rel / s_ang", f"=B{a}/B{a + 1}", "m", False),
-        ("separation of a given installation L", 2.0, "m", True),
-        ("its angular accuracy", 3.0, "arc-minutes", True),
+        ("relative accuracy of antenna positions s_rel", 0.005, "m", None),
+        ("angular accuracy wanted s_ang", 0.0001, "rad", None),
+        ("antenna separation L = s_rel / s_ang", f"=B{a}/B{a + 1}", "m", 0.005 / 0.0001),
+        ("separation of a given installation L", 2.0, "m", None),
+        ("its angular accuracy", 3.0, "arc-minutes", None),
         (
             "relative accuracy it needs s_rel = L · s_ang",
             f"=B{a + 3}*B{a + 4}/60*PI()/180",
             "m",
-            False,
+            2.0 * 3.0 / 60 * math.pi / 180,
         ),
     ]
-    for k, (label, value, unit, user) in enumerate(cells):
-        ws[f"A{a + k}"], ws[f"B{a + k}"], ws[f"C{a + k}"] = label, value, unit
+    for k, (label, value, unit, result) in enumerate(cells):
+        ws[f"A{a + k}"], ws[f"C{a + k}"] = label, unit
+        user = result is None
+        if user:
+            ws[f"B{a + k}"] = value
+        else:
+            live(ws, f"B{a + k}", value, result)
         if user:
             editable(ws[f"B{a + k}"])
             validate(ws, f"B{a + k}", 0, None, label.split(" L")[0].split(" s_")[0])
@@ -266,8 +287,9 @@ def camera_sheet(
         row = first + k
         editable(ws[f"F{row}"])
         # the epoch at or before the exposure (b), counted from the top
-        ws[f"K{row}"] = f'=IF(F{row}="","",SUMPRODUCT(({t}<=F{row})*({t}<>"")))'
-        ws[f"L{row}"] = f'=IF(K{row}="","",F{row}-INDEX({t},K{row}))'
+        # no exposure time yet: every result of the row is blank
+        live(ws, f"K{row}", f'=IF(F{row}="","",SUMPRODUCT(({t}<=F{row})*({t}<>"")))', "")
+        live(ws, f"L{row}", f'=IF(K{row}="","",F{row}-INDEX({t},K{row}))', "")
         ok = f"AND(ISNUMBER(K{row}),K{row}>=2,ISNUMBER(INDEX({t},K{row}+1)))"
         for coord, src, offset in (("G", "B", "$B$4"), ("H", "C", "$C$4"), ("I", "D", "$D$4")):
             col = f"${src}${first}:${src}${last}"
@@ -275,9 +297,12 @@ def camera_sheet(
             h = f"(INDEX({t},K{row})-INDEX({t},K{row}-1))"
             v = f'IF($B$3="report",({b}-{m})/{h},({c}-{m})/(2*{h}))'
             a = f"(({c}-{b})/{h}-({b}-{m})/{h})/{h}"
-            ws[f"{coord}{row}"] = (
+            live(
+                ws,
+                f"{coord}{row}",
                 f'=IF(F{row}="","",IF({ok},{b}+{v}*L{row}+0.5*{a}*L{row}^2+{offset},'
-                f'"outside the trajectory"))'
+                f'"outside the trajectory"))',
+                "",
             )
         # exact − report is a·h·dt/2 per coordinate
         parts = []
@@ -285,13 +310,13 @@ def camera_sheet(
             col = f"${src}${first}:${src}${last}"
             m, b, c = (f"INDEX({col},K{row}{d})" for d in ("-1", "", "+1"))
             parts.append(f"(({c}-2*{b}+{m})/2*L{row}/(INDEX({t},K{row})-INDEX({t},K{row}-1)))^2")
-        ws[f"J{row}"] = f'=IF(ISNUMBER(G{row}),SQRT({"+".join(parts)}),"")'
+        live(ws, f"J{row}", f'=IF(ISNUMBER(G{row}),SQRT({"+".join(parts)}),"")', "")
     widths(ws, A=14, B=14, C=14, D=12, E=2, F=12, G=14, H=14, I=12, J=16, K=7, L=10)
     ws.freeze_panes = f"A{first}"
     protect(ws)
 
 
-def savings_sheet(ws: Worksheet) -> None:
+def savings_sheet(ws: Worksheet, est: Estimate) -> None:
     title(
         ws,
         "What GPS saves: the report's estimates applied to a baseline (spec §5)",
@@ -310,10 +335,12 @@ def savings_sheet(ws: Worksheet) -> None:
         "aerial triangulation": "=PMRAC",
     }
     entered = {"photography": 100000, "ground control": 70000, "aerial triangulation": 20000}
+    baseline = baseline_from_model(est.outputs)
     for k, comp in enumerate(BASELINE_PARTS):
         row = 6 + k
-        ws[f"A{row}"], ws[f"B{row}"], ws[f"C{row}"] = comp, model[comp], entered[comp]
-        ws[f"D{row}"] = f'=IF($B$4="entered",C{row},B{row})'
+        ws[f"A{row}"], ws[f"C{row}"] = comp, entered[comp]
+        live(ws, f"B{row}", model[comp], baseline[comp])
+        live(ws, f"D{row}", f'=IF($B$4="entered",C{row},B{row})', baseline[comp])
         editable(ws[f"C{row}"])
         validate(ws, f"C{row}", 0, 1e12, f"the {comp} baseline")
         for col in "BCD":
@@ -353,14 +380,17 @@ def savings_sheet(ws: Worksheet) -> None:
         SCENARIOS[2]: f"={d8}*(1-$B$14)",
         SCENARIOS[3]: f"={d8}*(1-$B$14)*(1-$B$15)",
     }
+    costs = gps_savings(baseline, rates)
+    conventional = sum(costs[SCENARIOS[0]].values())
     for k, name in enumerate(SCENARIOS):
         row = 18 + k
         ws[f"A{row}"] = name
-        ws[f"B{row}"] = f"={d6}"
-        ws[f"C{row}"] = control[name]
-        ws[f"D{row}"] = triangulation[name]
-        ws[f"E{row}"] = f"=SUM(B{row}:D{row})"
-        ws[f"F{row}"] = f"=1-E{row}/$E$18"
+        photo, ground, triangle = (costs[name][part] for part in BASELINE_PARTS)
+        live(ws, f"B{row}", f"={d6}", photo)
+        live(ws, f"C{row}", control[name], ground)
+        live(ws, f"D{row}", triangulation[name], triangle)
+        live(ws, f"E{row}", f"=SUM(B{row}:D{row})", photo + ground + triangle)
+        live(ws, f"F{row}", f"=1-E{row}/$E$18", 1 - (photo + ground + triangle) / conventional)
         for col in "BCDE":
             ws[f"{col}{row}"].number_format = MONEY
         ws[f"F{row}"].number_format = "0.0%"

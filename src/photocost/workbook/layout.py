@@ -178,6 +178,10 @@ TOTAL_ROW = SIGMAS_ROW + 5
 SETTING_COL, AMOUNT_COL = "C", "F"
 BID_TOTAL_REF = (BID, f"{AMOUNT_COL}{TOTAL_ROW}")
 
+# Add-in: the add-in's calls in column B from row 5, then its contribution table (an array of
+# a header row and one row per input, columns A-C) from ADDIN_CONTRIBUTIONS_FIRST_ROW
+ADDIN_CONTRIBUTIONS_FIRST_ROW = 13
+
 # Flight plan: its inputs from FLIGHT_INPUT_FIRST_ROW (values in column B), the control plan
 # from CONTROL_FIRST_ROW, the antenna calculator at ANTENNA_ROW
 FLIGHT_INPUT_FIRST_ROW = 5

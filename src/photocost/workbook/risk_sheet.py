@@ -10,6 +10,9 @@ histogram, each with the normal approximation drawn beside it.
 
 from __future__ import annotations
 
+from statistics import NormalDist
+
+import numpy as np
 from openpyxl.chart import BarChart, LineChart, Reference, ScatterChart, Series
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
@@ -18,8 +21,10 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.hdr import MAX_SEED
 from ..core.limits import MONUMENT_DAY_RULE
-from ..core.montecarlo import DEFAULT_SEED
+from ..core.montecarlo import DEFAULT_SEED, MonteCarloResult
+from ..project.estimate import Estimate
 from . import layout as L
+from .cached_values import fixed, live
 from .sheets import define
 from .style import HEADER_FONT, MONEY, WRAP, editable, header, protect, title, widths
 
@@ -27,22 +32,30 @@ __all__ = ["risk_sheet"]
 
 MC_COLOUR, NORMAL_COLOUR = "1F4E79", "ED7D31"
 _Z = {"P10": "NORMSINV(0.1)", "P50": "0", "P80": "NORMSINV(0.8)", "P90": "NORMSINV(0.9)"}
+_NORMAL = NormalDist()
 
 
-def _statistics(ws: Worksheet) -> None:
+def _normal_at(est: Estimate, p: float) -> float:
+    """TPCOST at probability ``p`` by the normal approximation."""
+    return est.total + (_NORMAL.inv_cdf(p) if p != 0.5 else 0.0) * est.sigma
+
+
+def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> None:
     kept = L.TRIAL_COST_NAME
     header(ws, L.RISK_STATS_FIRST_ROW - 1, ("TPCOST", "Monte Carlo", "normal approximation"))
     for stat in L.RISK_STATS:
         row = int(L.risk_stat_cell(stat)[1:])
         ws[f"A{row}"] = stat
         if stat == "mean":
-            ws[f"B{row}"], ws[f"C{row}"] = f"=AVERAGE({kept})", "=TPCOST"
+            live(ws, f"B{row}", f"=AVERAGE({kept})", mc.mean)
+            live(ws, f"C{row}", "=TPCOST", est.total)
         elif stat == "sd":
-            ws[f"B{row}"], ws[f"C{row}"] = f"=STDEV({kept})", f"={L.SIGMA_NAME}"
+            live(ws, f"B{row}", f"=STDEV({kept})", mc.sd)
+            live(ws, f"C{row}", f"={L.SIGMA_NAME}", est.sigma)
         else:
             p = int(stat[1:]) / 100
-            ws[f"B{row}"] = f"=PERCENTILE({kept},{p:g})"
-            ws[f"C{row}"] = f"=TPCOST+{_Z[stat]}*{L.SIGMA_NAME}"
+            live(ws, f"B{row}", f"=PERCENTILE({kept},{p:g})", mc.percentile(100 * p))
+            live(ws, f"C{row}", f"=TPCOST+{_Z[stat]}*{L.SIGMA_NAME}", _normal_at(est, p))
         ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = MONEY
     chosen, row = L.RISK_CHOSEN_P_CELL, L.RISK_CHOSEN_ROW
     ws[f"A{int(chosen[1:])}"] = "a percentile of your choice (1 to 99)"
@@ -53,39 +66,49 @@ def _statistics(ws: Worksheet) -> None:
     dv.add(chosen)
     ws.add_data_validation(dv)
     ws[f"A{row}"] = "TPCOST at that percentile"
-    ws[f"B{row}"] = f"=PERCENTILE({kept},{chosen}/100)"
-    ws[f"C{row}"] = f"=TPCOST+NORMSINV({chosen}/100)*{L.SIGMA_NAME}"
+    p = L.RISK_CHOSEN_DEFAULT / 100
+    live(ws, f"B{row}", f"=PERCENTILE({kept},{chosen}/100)", mc.percentile(100 * p))
+    live(ws, f"C{row}", f"=TPCOST+NORMSINV({chosen}/100)*{L.SIGMA_NAME}", _normal_at(est, p))
     ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = MONEY
     cover = L.RISK_COVERAGE_CELL
     p80 = L.risk_stat_cell("P80", "C")
+    normal_p80 = _normal_at(est, 0.8)
+    covered = mc.share_at_most(normal_p80)
     ws[f"A{cover[1:]}"] = "share of the trials the normal P80 covers"
-    ws[cover] = f'=COUNTIF({kept},"<="&{p80})/{L.RISK_KEPT_CELL}'
+    live(ws, cover, f'=COUNTIF({kept},"<="&{p80})/{L.RISK_KEPT_CELL}', covered)
     ws[cover].number_format = "0.0%"
-    ws[f"A{int(cover[1:]) + 1}"] = (
+    live(
+        ws,
+        f"A{int(cover[1:]) + 1}",
         f'="The normal approximation\'s P80 of "&TEXT({p80},"$#,##0")&" covers "'
         f'&FIXED(100*{cover},1)&" % of the "&FIXED({L.RISK_KEPT_CELL},0)&" trials; the trials\' '
-        f'P80 is "&TEXT({L.risk_stat_cell("P80")},"$#,##0")&"."'
+        f'P80 is "&TEXT({L.risk_stat_cell("P80")},"$#,##0")&"."',
+        f"The normal approximation's P80 of ${fixed(normal_p80)} covers "
+        f"{fixed(100 * covered, 1)} % of the {fixed(mc.kept)} trials; the trials' P80 is "
+        f"${fixed(mc.percentile(80))}.",
     )
     ws[f"A{int(cover[1:]) + 1}"].alignment = WRAP
     ws.merge_cells(f"A{int(cover[1:]) + 1}:G{int(cover[1:]) + 1}")
     ws.row_dimensions[int(cover[1:]) + 1].height = 30
 
 
-def _curve_data(ws: Worksheet) -> tuple[int, int]:
+def _curve_data(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> tuple[int, int]:
     """Percentiles of the trials and of the normal approximation (the S-curve's data)."""
     first = L.RISK_CURVE_FIRST_ROW
     header(ws, first - 1, ("probability", "Monte Carlo", "normal"), first_col=9)
     for k, p in enumerate(L.RISK_CURVE_PERCENTILES):
         row = first + k
         ws[f"I{row}"] = p / 100
-        ws[f"J{row}"] = f"=PERCENTILE({L.TRIAL_COST_NAME},I{row})"
-        ws[f"K{row}"] = f"=NORMINV(I{row},TPCOST,{L.SIGMA_NAME})"
+        live(ws, f"J{row}", f"=PERCENTILE({L.TRIAL_COST_NAME},I{row})", mc.percentile(p))
+        live(ws, f"K{row}", f"=NORMINV(I{row},TPCOST,{L.SIGMA_NAME})", _normal_at(est, p / 100))
         ws[f"I{row}"].number_format = "0%"
         ws[f"J{row}"].number_format = ws[f"K{row}"].number_format = MONEY
     return first, first + len(L.RISK_CURVE_PERCENTILES) - 1
 
 
-def _histogram_data(ws: Worksheet, curve_first: int, curve_last: int) -> tuple[int, int]:
+def _histogram_data(
+    ws: Worksheet, est: Estimate, mc: MonteCarloResult, curve_first: int, curve_last: int
+) -> tuple[int, int]:
     """Bins between the trials' first and last curve percentile (P1, P99): the trials in each,
     and what the normal approximation expects there."""
     first = L.RISK_BIN_FIRST_ROW
@@ -94,13 +117,26 @@ def _histogram_data(ws: Worksheet, curve_first: int, curve_last: int) -> tuple[i
     width = f"(J${curve_last}-J${curve_first})/{L.RISK_BINS}"
     kept, n = L.TRIAL_COST_NAME, f"${L.RISK_KEPT_CELL[0]}${L.RISK_KEPT_CELL[1:]}"
     sigma = L.SIGMA_NAME
+    low = mc.percentile(L.RISK_CURVE_PERCENTILES[0])
+    step = (mc.percentile(L.RISK_CURVE_PERCENTILES[-1]) - low) / L.RISK_BINS
+    outcomes = mc.outcomes
     for i in range(L.RISK_BINS):
         row = first + i
-        ws[f"M{row}"] = f"=J${curve_first}+{i}*{width}"
-        ws[f"N{row}"] = f"=M{row}+{width}"
-        ws[f"O{row}"] = f'=COUNTIF({kept},">="&M{row})-COUNTIF({kept},">="&N{row})'
-        ws[f"P{row}"] = (
-            f"={n}*(NORMSDIST((N{row}-TPCOST)/{sigma})-NORMSDIST((M{row}-TPCOST)/{sigma}))"
+        start = low + i * step
+        end = start + step
+        count = int(np.count_nonzero(outcomes >= start) - np.count_nonzero(outcomes >= end))
+        expected = mc.kept * (
+            _NORMAL.cdf((end - est.total) / est.sigma)
+            - _NORMAL.cdf((start - est.total) / est.sigma)
+        )
+        live(ws, f"M{row}", f"=J${curve_first}+{i}*{width}", start)
+        live(ws, f"N{row}", f"=M{row}+{width}", end)
+        live(ws, f"O{row}", f'=COUNTIF({kept},">="&M{row})-COUNTIF({kept},">="&N{row})', count)
+        live(
+            ws,
+            f"P{row}",
+            f"={n}*(NORMSDIST((N{row}-TPCOST)/{sigma})-NORMSDIST((M{row}-TPCOST)/{sigma}))",
+            expected,
         )
         ws[f"M{row}"].number_format = ws[f"N{row}"].number_format = MONEY
         ws[f"P{row}"].number_format = "0.0"
@@ -156,8 +192,12 @@ def _histogram(ws: Worksheet, first: int, last: int) -> None:
     ws.add_chart(bars, "A43")
 
 
-def risk_sheet(wb: Workbook, ws: Worksheet, trials: int) -> None:
-    """The Risk sheet over the Trials sheet's ``trials`` trials."""
+def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
+    """The Risk sheet over the Trials sheet's trials (the estimate's Monte Carlo)."""
+    mc = est.monte_carlo
+    if mc is None:
+        raise ValueError("the Risk sheet needs an estimate with Monte Carlo trials")
+    trials = mc.n
     title(
         ws,
         "Risk: TPCOST over the Monte Carlo trials, and the normal approximation",
@@ -178,20 +218,22 @@ def risk_sheet(wb: Workbook, ws: Worksheet, trials: int) -> None:
     define(wb, L.SEED_NAME, L.RISK, L.RISK_SEED_CELL)
     ws["A5"], ws[L.RISK_TRIALS_CELL] = "trials (photocost build --trials N)", trials
     excluded = L.trial_range(L.EXCLUDED_COL, trials)
-    ws["A6"], ws[L.RISK_EXCLUDED_CELL] = "trials excluded", f"=SUM({L.TRIALS}!{excluded})"
+    ws["A6"] = "trials excluded"
+    live(ws, L.RISK_EXCLUDED_CELL, f"=SUM({L.TRIALS}!{excluded})", mc.excluded)
     ws["C6"] = f"excluded where {MONUMENT_DAY_RULE}"
     for cell, span in (("A2", "A2:G2"), ("C6", "C6:G6")):
         ws[cell].alignment = WRAP
         ws.merge_cells(span)
         ws.row_dimensions[int(cell[1:])].height = 30
-    ws["A7"], ws[L.RISK_KEPT_CELL] = "trials kept", f"=COUNT({L.TRIAL_COST_NAME})"
+    ws["A7"] = "trials kept"
+    live(ws, L.RISK_KEPT_CELL, f"=COUNT({L.TRIAL_COST_NAME})", mc.kept)
     for cell in (L.RISK_TRIALS_CELL, L.RISK_EXCLUDED_CELL, L.RISK_KEPT_CELL):
         ws[cell].number_format = "#,##0"
         ws[cell].font = HEADER_FONT
-    _statistics(ws)
-    curve = _curve_data(ws)
+    _statistics(ws, est, mc)
+    curve = _curve_data(ws, est, mc)
     _s_curve(ws, *curve)
-    _histogram(ws, *_histogram_data(ws, *curve))
+    _histogram(ws, *_histogram_data(ws, est, mc, *curve))
     widths(ws, A=42, B=15, C=22, I=12, J=14, K=14, M=12, N=12, O=8, P=8)
     ws.print_area = "A1:G61"
     ws.page_setup.orientation = "portrait"

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from openpyxl.styles import Font
 from openpyxl.utils import get_column_letter, quote_sheetname
 from openpyxl.workbook.defined_name import DefinedName
@@ -12,8 +14,10 @@ from openpyxl.worksheet.worksheet import Worksheet
 from .._version import __version__
 from ..core.catalogue import COMPONENTS, INPUTS, OUTPUTS, TASKS, InputSpec, output_spec
 from ..core.limits import NO_EFFECT_NOTE
+from ..project.estimate import Estimate
 from ..project.scenario import Scenario
 from . import layout as L
+from .cached_values import fixed, live, record
 from .formula_table import FORMULAS
 from .style import (
     MONEY,
@@ -48,20 +52,27 @@ def define(wb: Workbook, name: str, sheet: str, cell: str) -> None:
     wb.defined_names[name] = DefinedName(name, attr_text=f"{quoted}!${column}${row}")
 
 
-def task_rows(ws: Worksheet, first_row: int, first_col: int, number_format: str) -> int:
+def task_rows(
+    ws: Worksheet, est: Estimate, first_row: int, first_col: int, number_format: str
+) -> int:
     """One row per task: its name in column A, a live cell per component from ``first_col``
     on, and their sum in the next column. Returns the column of the sums."""
     total_col = first_col + len(COMPONENTS)
+    costs = est.task_costs()
     for i, (task, parts) in enumerate(TASKS.items()):
         row = first_row + i
         ws[f"A{row}"] = task
         for j, component in enumerate(COMPONENTS):
-            cell = ws.cell(row=row, column=first_col + j)
-            cell.value = f"={output_spec(parts[component]).excel_name}" if component in parts else 0
-            cell.number_format = number_format
+            coord = f"{get_column_letter(first_col + j)}{row}"
+            if component in parts:
+                name = output_spec(parts[component]).excel_name
+                live(ws, coord, f"={name}", costs[task][component])
+            else:
+                ws[coord] = 0
+            ws[coord].number_format = number_format
         span = f"{get_column_letter(first_col)}{row}:{get_column_letter(total_col - 1)}{row}"
-        total = ws.cell(row=row, column=total_col, value=f"=SUM({span})")
-        total.number_format = number_format
+        coord = f"{get_column_letter(total_col)}{row}"
+        live(ws, coord, f"=SUM({span})", sum(costs[task].values())).number_format = number_format
     return total_col
 
 
@@ -94,14 +105,16 @@ def _validation(spec: InputSpec, cell: str) -> DataValidation:
     return dv
 
 
-def inputs_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
+def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     """One row per input; value and sigma are the only editable cells, each with a name."""
+    scenario = est.scenario
     title(
         ws,
         f'="Inputs: "&{L.bid_meta_ref("project")}',  # the project's name, live
         "Edit the yellow cells only: each input's value and its 1-sigma. Every other sheet "
         "follows. Units as given; fractions as decimals.",
     )
+    record(ws, "A1", f"Inputs: {scenario.project.name}")
     header(ws, L.INPUT_FIRST_ROW - 1, L.INPUT_COLUMNS)
     sigma_dv = DataValidation(type="decimal", operator="greaterThanOrEqual", formula1="0")
     sigma_dv.error = "A sigma is the input's 1-sigma uncertainty in its own unit: it must be ≥ 0."
@@ -121,9 +134,13 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
         ws[sigma_ref] = entry.sigma
         text(ws[f"{L.SOURCE_COL}{row}"], entry.source or spec.paper_label)
         ws[f"H{row}"] = spec.rule
-        ws[f"{L.CHECK_COL}{row}"] = (
+        outside = f"outside its valid range: {spec.rule}, sigma ≥ 0"
+        live(
+            ws,
+            f"{L.CHECK_COL}{row}",
             f"=IF(AND({_range_condition(spec, value_ref)},ISNUMBER({sigma_ref}),"
-            f'{sigma_ref}>=0),"OK","outside its valid range: {spec.rule}, sigma ≥ 0")'
+            f'{sigma_ref}>=0),"OK","{outside}")',
+            "OK" if spec.admits(entry.value) and entry.sigma >= 0 else outside,
         )
         text(ws[f"{L.NOTE_COL}{row}"], entry.note)
         for ref in (value_ref, sigma_ref, f"{L.SOURCE_COL}{row}", f"{L.NOTE_COL}{row}"):
@@ -137,7 +154,7 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, scenario: Scenario) -> None:
     protect(ws)
 
 
-def model_sheet(wb: Workbook, ws: Worksheet) -> None:
+def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     """One row per equation, each a live formula over the defined names."""
     title(
         ws,
@@ -152,8 +169,9 @@ def model_sheet(wb: Workbook, ws: Worksheet) -> None:
         ws[f"C{row}"] = spec.excel_name
         ws[f"D{row}"] = spec.meaning
         ws[f"E{row}"] = spec.unit
-        cell = ws[f"{L.MODEL_VALUE_COL}{row}"]
-        cell.value = "=" + FORMULAS[spec.symbol]
+        cell = live(
+            ws, f"{L.MODEL_VALUE_COL}{row}", "=" + FORMULAS[spec.symbol], est.outputs[spec.symbol]
+        )
         cell.number_format = number_format(spec.unit)
         define(wb, spec.excel_name, L.MODEL, f"{L.MODEL_VALUE_COL}{row}")
     widths(ws, A=9, B=9, C=10, D=48, E=13, F=18)
@@ -161,47 +179,53 @@ def model_sheet(wb: Workbook, ws: Worksheet) -> None:
     protect(ws)
 
 
-def costs_sheet(ws: Worksheet) -> None:
+def costs_sheet(ws: Worksheet, est: Estimate) -> None:
     """The breakdown by task and component, the total, its sigma and range, and the checks."""
     title(ws, "Costs", "Cost by task and component, the total and its 1-sigma uncertainty.")
     labels = ["task", *COMPONENTS, "total", "share"]
     header(ws, 4, labels)
     first = 5
-    task_rows(ws, first, 2, MONEY)
-    for i in range(len(TASKS)):
-        ws[f"F{first + i}"] = f"=E{first + i}/TPCOST"
-        ws[f"F{first + i}"].number_format = "0.0%"
+    task_rows(ws, est, first, 2, MONEY)
+    tpcost, sigma = est.total, est.sigma
+    for i, parts in enumerate(est.task_costs().values()):
+        share = sum(parts.values()) / tpcost
+        live(ws, f"F{first + i}", f"=E{first + i}/TPCOST", share).number_format = "0.0%"
     total = first + len(TASKS)
     ws[f"A{total}"] = "total"
     for j, name in enumerate(COMPONENTS.values()):
-        cell = ws.cell(row=total, column=2 + j, value=f"={name}")
-        cell.number_format = MONEY
-        share = ws.cell(row=total + 1, column=2 + j, value=f"={name}/TPCOST")
+        column = get_column_letter(2 + j)
+        value = est.outputs[name]
+        live(ws, f"{column}{total}", f"={name}", value).number_format = MONEY
+        share = live(ws, f"{column}{total + 1}", f"={name}/TPCOST", value / tpcost)
         share.number_format = "0.0%"
-    ws[f"E{total}"] = "=TPCOST"
-    ws[f"E{total}"].number_format = MONEY
-    ws[f"F{total}"] = f"=SUM(F{first}:F{total - 1})"
-    ws[f"F{total}"].number_format = "0.0%"
+    live(ws, f"E{total}", "=TPCOST", tpcost).number_format = MONEY
+    shares = sum(sum(parts.values()) / tpcost for parts in est.task_costs().values())
+    live(ws, f"F{total}", f"=SUM(F{first}:F{total - 1})", shares).number_format = "0.0%"
     ws[f"A{total + 1}"] = "share"
 
     row = total + 3
     rows = [
-        ("Total project cost (TPCOST)", "=TPCOST", MONEY),
-        ("1-sigma uncertainty", f"={L.SIGMA_NAME}", MONEY),
-        ("likely range, low (TPCOST − sigma)", f"=TPCOST-{L.SIGMA_NAME}", MONEY),
-        ("likely range, high (TPCOST + sigma)", f"=TPCOST+{L.SIGMA_NAME}", MONEY),
-        ("relative uncertainty", f"={L.SIGMA_NAME}/TPCOST", "0.0%"),
+        ("Total project cost (TPCOST)", "=TPCOST", MONEY, tpcost),
+        ("1-sigma uncertainty", f"={L.SIGMA_NAME}", MONEY, sigma),
+        ("likely range, low (TPCOST − sigma)", f"=TPCOST-{L.SIGMA_NAME}", MONEY, tpcost - sigma),
+        ("likely range, high (TPCOST + sigma)", f"=TPCOST+{L.SIGMA_NAME}", MONEY, tpcost + sigma),
+        ("relative uncertainty", f"={L.SIGMA_NAME}/TPCOST", "0.0%", sigma / tpcost),
     ]
-    for k, (label, formula, fmt) in enumerate(rows):
+    for k, (label, formula, fmt, value) in enumerate(rows):
         ws[f"A{row + k}"] = label
-        ws[f"B{row + k}"] = formula
-        ws[f"B{row + k}"].number_format = fmt
+        live(ws, f"B{row + k}", formula, value).number_format = fmt
     ws[f"A{row}"].font = ws[f"B{row}"].font = Font(bold=True, size=12)
     row += len(rows) + 1
     ws[f"A{row}"] = "validity checks"
-    ws[f"B{row}"] = (
+    count = len(est.warnings)
+    live(
+        ws,
+        f"B{row}",
         f'=IF({L.WARNINGS_NAME}=0,"all limits of the model hold",'
-        f'{L.WARNINGS_NAME}&" warning(s): see the Checks sheet")'
+        f'{L.WARNINGS_NAME}&" warning(s): see the Checks sheet")',
+        "all limits of the model hold"
+        if not count
+        else f"{count} warning(s): see the Checks sheet",
     )
     ws[f"A{row + 1}"] = "note"
     ws[f"B{row + 1}"] = NO_EFFECT_NOTE
@@ -209,23 +233,66 @@ def costs_sheet(ws: Worksheet) -> None:
     protect(ws)
 
 
+def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
+    """The reference's quantity, flag and warning sentence for each of :data:`CHECK_ROWS`."""
+    x, out = est.scenario.values(), est.outputs
+    needed = 4 * math.sqrt(x["A"]) / ((1 - 0.67) * out["G"]) / 5
+    lines = 3 * math.sqrt(x["A"]) / out["G"] + 1
+    left = 8 - 2 * x["DGT"] / x["R"]
+    outside = sum(
+        not (spec.admits(e.value) and e.sigma >= 0)
+        for spec, e in ((spec, est.scenario.inputs[spec.symbol]) for spec in INPUTS)
+    )
+    return [
+        (
+            needed,
+            x["NSI"] < needed,
+            f"too little existing control: NSI = {fixed(x['NSI'])}, but the model needs "
+            f"{fixed(needed, 1)} (one per 5 primary airbases around the perimeter)",
+        ),
+        (
+            out["H"],
+            out["H"] > 10000,
+            f"flying height H = {fixed(out['H'])} m is over about 10,000 m: the aircraft costs "
+            "need re-evaluation",
+        ),
+        (
+            lines,
+            lines < 3,
+            f"only {fixed(lines, 2)} primary flight lines: PMRAC is reliable only with at least 3",
+        ),
+        (
+            left,
+            x["TSM"] > 0 and left < x["TSM"],
+            "monumentation does not fit the 8-hour day (less than one monument a day): "
+            "equation [23] has no meaning",
+        ),
+        (
+            outside,
+            outside > 0,
+            f"{outside} input(s) outside their valid range: the results are not meaningful",
+        ),
+    ]
+
+
 #: The limits of validity (spec §6), written as formulas: label, quantity, limit in words,
-#: warning test (1 = warning), the warning sentence (a formula expression).
+#: warning test (1 = warning), the warning sentence (a formula expression). The reference's
+#: side of each is :func:`_check_values`, in the same order.
 CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
     (
         "existing control: points needed (one per 5 primary airbases around the perimeter)",
         "4*SQRT(A)/((1-0.67)*G)/5",
         "NSI ≥ this",
         "IF(NSI<B{row},1,0)",
-        '"too little existing control: NSI = "&NSI&", but the model needs "&ROUND(B{row},1)'
-        '&" (one per 5 primary airbases around the perimeter)"',
+        '"too little existing control: NSI = "&FIXED(NSI,0)&", but the model needs "'
+        '&FIXED(B{row},1)&" (one per 5 primary airbases around the perimeter)"',
     ),
     (
         "flying height H, m",
         "H",
         "≤ about 10,000 m",
         "IF(H>10000,1,0)",
-        '"flying height H = "&ROUND(H,0)&" m is over about 10,000 m: the aircraft costs need '
+        '"flying height H = "&FIXED(H,0)&" m is over about 10,000 m: the aircraft costs need '
         're-evaluation"',
     ),
     (
@@ -233,7 +300,7 @@ CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
         "3*SQRT(A)/G+1",
         "≥ 3",
         "IF(B{row}<3,1,0)",
-        '"only "&ROUND(B{row},2)&" primary flight lines: PMRAC is reliable only with at least 3"',
+        '"only "&FIXED(B{row},2)&" primary flight lines: PMRAC is reliable only with at least 3"',
     ),
     (
         "hours of the 8-hour day left after driving there and back (8 − 2·DGT/R)",
@@ -254,7 +321,7 @@ CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
 )
 
 
-def checks_sheet(wb: Workbook, ws: Worksheet) -> None:
+def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     """The model's limits of validity as live formulas: OK, or a warning in words."""
     title(
         ws,
@@ -264,18 +331,30 @@ def checks_sheet(wb: Workbook, ws: Worksheet) -> None:
     )
     header(ws, L.CHECKS_FIRST_ROW - 1, ("check", "value", "limit", "status", "warning"))
     first = L.CHECKS_FIRST_ROW
+    values = _check_values(est)
     for i, (label, quantity, limit, test, sentence) in enumerate(CHECK_ROWS):
         row = first + i
+        value, broken, words = values[i]
         ws[f"A{row}"] = label
-        ws[f"B{row}"] = f"={quantity}"
+        live(ws, f"B{row}", f"={quantity}", value)
         ws[f"C{row}"] = limit
-        ws[f"{CHECK_FLAG_COL}{row}"] = "=" + test.format(row=row)
-        ws[f"D{row}"] = f'=IF({CHECK_FLAG_COL}{row}=1,"Warning: "&{sentence.format(row=row)},"OK")'
+        live(ws, f"{CHECK_FLAG_COL}{row}", "=" + test.format(row=row), int(broken))
+        live(
+            ws,
+            f"D{row}",
+            f'=IF({CHECK_FLAG_COL}{row}=1,"Warning: "&{sentence.format(row=row)},"OK")',
+            f"Warning: {words}" if broken else "OK",
+        )
         ws[f"A{row}"].alignment = WRAP
     last = first + len(CHECK_ROWS) - 1
     summary = last + 2
     ws[f"A{summary}"] = "warnings"
-    ws[f"{CHECK_FLAG_COL}{summary}"] = f"=SUM({CHECK_FLAG_COL}{first}:{CHECK_FLAG_COL}{last})"
+    live(
+        ws,
+        f"{CHECK_FLAG_COL}{summary}",
+        f"=SUM({CHECK_FLAG_COL}{first}:{CHECK_FLAG_COL}{last})",
+        sum(broken for _, broken, _ in values),
+    )
     define(wb, L.WARNINGS_NAME, L.CHECKS, f"{CHECK_FLAG_COL}{summary}")
     ws[f"A{summary + 1}"] = "note"
     ws[f"D{summary + 1}"] = NO_EFFECT_NOTE
@@ -305,11 +384,16 @@ ADDIN_NOTE = (
 def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
     """Scenario metadata, the generator, how the paper was read, how to use it."""
     title(ws, "About this workbook")
+    project = scenario.project
+    shown = {  # what the Bid sheet's metadata cells hold
+        "project": project.name,
+        "client": project.client or "",
+        "cost year": project.cost_year,
+        "notes": project.notes or "",
+    }
     meta = [  # the project's metadata is kept (and edited) on the Bid sheet
-        ("project", f'=IF({L.bid_meta_ref("project")}="","",{L.bid_meta_ref("project")})'),
-        ("client", f'=IF({L.bid_meta_ref("client")}="","",{L.bid_meta_ref("client")})'),
-        ("cost year", f'=IF({L.bid_meta_ref("cost year")}="","",{L.bid_meta_ref("cost year")})'),
-        ("notes", f'=IF({L.bid_meta_ref("notes")}="","",{L.bid_meta_ref("notes")})'),
+        (label, f'=IF({L.bid_meta_ref(label)}="","",{L.bid_meta_ref(label)})') for label in shown
+    ] + [
         ("scenario file", scenario.origin.rsplit("/", 1)[-1] if scenario.origin else None),
         ("generator", f"photocost {__version__}"),
         (
@@ -322,6 +406,8 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
         row = L.ABOUT_FIRST_ROW + k
         ws[f"A{row}"] = label
         ws[f"B{row}"] = value
+        if label in shown:
+            record(ws, f"B{row}", shown[label])
         if label == "scenario file":
             text(ws[f"B{row}"], value)  # a file name, never a formula
         ws[f"B{row}"].alignment = WRAP

@@ -18,15 +18,19 @@ This is the workbook's own encoding of :mod:`photocost.core.hdr` and
 
 from __future__ import annotations
 
+from statistics import NormalDist
+from typing import Any
+
 from openpyxl.utils import get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.workbook.workbook import Workbook
-from openpyxl.worksheet.formula import ArrayFormula
 from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, OUTPUTS
+from ..project.estimate import Estimate
 from . import layout as L
+from .cached_values import live, live_array
 from .formula_table import FORMULAS
 from .style import HEADER_FONT, header, protect, title
 from .uncertainty_sheet import retarget
@@ -50,20 +54,33 @@ def _column(first: int, index: int) -> str:
     return get_column_letter(first + index)
 
 
-def _array(ws: Worksheet, column: str, trials: int, formula: str) -> None:
+def _array(ws: Worksheet, column: str, trials: int, formula: str, values: Any) -> None:
     first, last = L.TRIAL_FIRST_ROW, L.TRIAL_FIRST_ROW + trials - 1
-    ws[f"{column}{first}"] = ArrayFormula(f"{column}{first}:{column}{last}", formula)
+    live_array(ws, f"{column}{first}:{column}{last}", formula, values.tolist())
 
 
-def _bound_probability(bound: float | None, value: str, sigma: str, default: int) -> str | int:
+def _bound_probability(
+    ws: Worksheet,
+    coord: str,
+    bound: float | None,
+    cells: tuple[str, str],
+    default: int,
+    numbers: tuple[float, float],
+) -> None:
     """The normal's CDF at a bound of the input's range (``default`` without the bound)."""
     if bound is None:
-        return default
-    return f"=IF({sigma}=0,{default},NORMSDIST(({bound:g}-{value})/{sigma}))"
+        ws[coord] = default
+        return
+    value, sigma = cells
+    mean, sd = numbers
+    probability = default if sd == 0 else NormalDist().cdf((float(f"{bound:g}") - mean) / sd)
+    live(ws, coord, f"=IF({sigma}=0,{default},NORMSDIST(({bound:g}-{value})/{sigma}))", probability)
 
 
-def trials_sheet(wb: Workbook, ws: Worksheet, trials: int) -> None:
-    """The trial table for ``trials`` trials (see the module's description)."""
+def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
+    """The trial table of the estimate's Monte Carlo trials (see the module's description)."""
+    table = est.trials()
+    trials = len(table.excluded)
     title(
         ws,
         f"Trials: the whole model over {trials:,} Monte Carlo trials",
@@ -82,32 +99,49 @@ def trials_sheet(wb: Workbook, ws: Worksheet, trials: int) -> None:
     ranges: dict[str, str] = {}
     for i, spec in enumerate(INPUTS):
         u_col, x_col = _column(L.UNIFORM_FIRST_COL, i), _column(L.SAMPLE_FIRST_COL, i)
-        _array(ws, u_col, trials, "=" + hdr_formula(trial_range, i + 1, L.SEED_NAME))
+        _array(
+            ws,
+            u_col,
+            trials,
+            "=" + hdr_formula(trial_range, i + 1, L.SEED_NAME),
+            table.uniforms[spec.symbol],
+        )
         value, sigma = f"{x_col}${rows['value']}", f"{x_col}${rows['sigma']}"
         lo, hi = f"{x_col}${rows['P(below range)']}", f"{x_col}${rows['P(up to range top)']}"
+        entry = est.scenario.inputs[spec.symbol]
         ws[f"{x_col}{rows['input number']}"] = i + 1
-        ws[f"{x_col}{rows['value']}"] = f"={spec.excel_name}"
-        ws[f"{x_col}{rows['sigma']}"] = f"={L.sigma_name(spec.excel_name)}"
-        ws[f"{x_col}{rows['P(below range)']}"] = _bound_probability(spec.lower, value, sigma, 0)
-        ws[f"{x_col}{rows['P(up to range top)']}"] = _bound_probability(spec.upper, value, sigma, 1)
+        live(ws, f"{x_col}{rows['value']}", f"={spec.excel_name}", entry.value)
+        live(ws, f"{x_col}{rows['sigma']}", f"={L.sigma_name(spec.excel_name)}", entry.sigma)
+        numbers = (entry.value, entry.sigma)
+        for row_label, bound, default in (
+            ("P(below range)", spec.lower, 0),
+            ("P(up to range top)", spec.upper, 1),
+        ):
+            coord = f"{x_col}{rows[row_label]}"
+            _bound_probability(ws, coord, bound, (value, sigma), default, numbers)
         uniforms = L.trial_range(u_col, trials)
         _array(
             ws,
             x_col,
             trials,
             f"={value}+{sigma}*NORMSINV({lo}+{uniforms}*({hi}-{lo}))",  # sigma 0: the value
+            table.inputs[spec.symbol],
         )
         ranges[spec.excel_name] = L.trial_range(x_col, trials)
     for i, spec in enumerate(OUTPUTS):
         ranges[spec.excel_name] = L.trial_range(_column(L.TRIAL_OUTPUT_FIRST_COL, i), trials)
     for i, spec in enumerate(OUTPUTS):
         column = _column(L.TRIAL_OUTPUT_FIRST_COL, i)
-        _array(ws, column, trials, retarget(FORMULAS[spec.symbol], ranges))
+        _array(
+            ws, column, trials, retarget(FORMULAS[spec.symbol], ranges), table.outputs[spec.symbol]
+        )
     # the monumentation day of Checks, trial by trial (AND would fold the whole column)
     broken = retarget("IF((TSM>0)*(8-2*DGT/RV<TSM),1,0)", ranges)
-    _array(ws, L.EXCLUDED_COL, trials, broken)
+    _array(ws, L.EXCLUDED_COL, trials, broken, table.excluded.astype(int))
     kept = L.trial_range(L.EXCLUDED_COL, trials)
-    _array(ws, L.KEPT_COL, trials, f'=IF({kept}=1,"",{ranges["TPCOST"]})')
+    costs = table.outputs["TPCOST"].astype(object)
+    costs[table.excluded] = ""
+    _array(ws, L.KEPT_COL, trials, f'=IF({kept}=1,"",{ranges["TPCOST"]})', costs)
     labels += [f"u {spec.symbol}" for spec in INPUTS]
     labels += [spec.symbol for spec in INPUTS]
     labels += [spec.symbol for spec in OUTPUTS]

@@ -19,8 +19,10 @@ from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, OUTPUTS
-from ..core.uncertainty import DEFAULT_DELTA
+from ..core.uncertainty import DEFAULT_DELTA, step_for
+from ..project.estimate import Estimate
 from . import layout as L
+from .cached_values import live
 from .formula_table import FORMULAS
 from .sheets import define
 from .style import (
@@ -47,8 +49,10 @@ def retarget(formula: str, cells: dict[str, str]) -> str:
     return "=" + "".join(token.value for token in tokens)
 
 
-def uncertainty_sheet(wb: Workbook, ws: Worksheet) -> None:
+def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
+    budget, stepped = est.budget, est.stepped_outputs()
+    ranks = {c.symbol: k + 1 for k, c in enumerate(budget.ranked())}
     title(ws, "Uncertainty: the paper's error routine, in formulas")
     ws["A2"] = "delta (relative step)"
     ws["B2"] = DEFAULT_DELTA
@@ -57,7 +61,7 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet) -> None:
     define(wb, L.DELTA_NAME, L.UNCERTAINTY, "B2")
     ws["C2"] = "each input is stepped by delta·value (by delta itself where the value is 0)"
     ws["A3"] = "sigma of TPCOST"
-    ws["B3"] = f"=SQRT(SUM(H{first}:H{last}))"
+    live(ws, "B3", f"=SQRT(SUM(H{first}:H{last}))", budget.sigma)
     ws["B3"].number_format = '"$"#,##0'
     ws["B3"].font = HEADER_FONT
     define(wb, L.SIGMA_NAME, L.UNCERTAINTY, "B3")
@@ -66,24 +70,29 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet) -> None:
     terms = f"$H${first}:$H${last}"
     shares = f"${L.SHARE_COL}${first}:${L.SHARE_COL}${last}"
     tpcost_col = L.REEVAL_COLUMNS["TPCOST"]
-    for i, spec in enumerate(INPUTS):
+    for i, (spec, c) in enumerate(zip(INPUTS, budget.contributions, strict=True)):
         row = L.unc_row(i)
         name = spec.excel_name
         ws[f"A{row}"] = spec.symbol
-        ws[f"B{row}"] = f"={name}"
-        ws[f"C{row}"] = f"={L.sigma_name(name)}"
-        ws[f"D{row}"] = f"=IF(B{row}=0,{L.DELTA_NAME},{L.DELTA_NAME}*B{row})"
-        ws[f"E{row}"] = f"={tpcost_col}{row}"
-        ws[f"F{row}"] = f"=(E{row}-TPCOST)/D{row}"
-        ws[f"G{row}"] = f"=F{row}*C{row}"
-        ws[f"H{row}"] = f"=G{row}^2"
-        ws[f"I{row}"] = f"=IF(SUM({terms})=0,0,100*H{row}/SUM({terms}))"
+        value = est.scenario.inputs[spec.symbol].value
+        live(ws, f"B{row}", f"={name}", value)
+        live(ws, f"C{row}", f"={L.sigma_name(name)}", c.sigma)
+        step = step_for(value, budget.delta)
+        live(ws, f"D{row}", f"=IF(B{row}=0,{L.DELTA_NAME},{L.DELTA_NAME}*B{row})", step)
+        live(ws, f"E{row}", f"={tpcost_col}{row}", stepped[spec.symbol]["TPCOST"])
+        live(ws, f"F{row}", f"=(E{row}-TPCOST)/D{row}", c.partial)
+        live(ws, f"G{row}", f"=F{row}*C{row}", c.partial * c.sigma)
+        live(ws, f"H{row}", f"=G{row}^2", c.term)
+        live(ws, f"I{row}", f"=IF(SUM({terms})=0,0,100*H{row}/SUM({terms}))", c.share)
         ws[f"I{row}"].number_format = SHARE
         # a unique rank: larger shares first, ties in input order
-        ws[f"J{row}"] = (
-            f"=SUMPRODUCT(({shares}>I{row})*1)+SUMPRODUCT((${L.SHARE_COL}${first}:I{row}=I{row})*1)"
+        live(
+            ws,
+            f"J{row}",
+            f"=SUMPRODUCT(({shares}>I{row})*1)+SUMPRODUCT((${L.SHARE_COL}${first}:I{row}=I{row})*1)",
+            ranks[spec.symbol],
         )
-        _reevaluation(ws, row, name)
+        _reevaluation(ws, row, name, stepped[spec.symbol])
 
     # the sorted table behind the chart
     rank, symbol, share = L.SORTED_COLS
@@ -92,12 +101,13 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet) -> None:
     ws[f"{share}{first - 1}"] = "share %"
     for col in L.SORTED_COLS:
         ws[f"{col}{first - 1}"].font = HEADER_FONT
-    ranks = f"${L.RANK_COL}${first}:${L.RANK_COL}${last}"
-    for k in range(len(INPUTS)):
+    rank_range = f"${L.RANK_COL}${first}:${L.RANK_COL}${last}"
+    for k, c in enumerate(budget.ranked()):
         row = first + k
         ws[f"{rank}{row}"] = k + 1
-        ws[f"{symbol}{row}"] = f"=INDEX($A${first}:$A${last},MATCH({rank}{row},{ranks},0))"
-        ws[f"{share}{row}"] = f"=INDEX({shares},MATCH({rank}{row},{ranks},0))"
+        pick = f"MATCH({rank}{row},{rank_range},0)"
+        live(ws, f"{symbol}{row}", f"=INDEX($A${first}:$A${last},{pick})", c.symbol)
+        live(ws, f"{share}{row}", f"=INDEX({shares},{pick})", c.share)
         ws[f"{share}{row}"].number_format = SHARE
     _chart(ws, first, last)
 
@@ -112,15 +122,17 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet) -> None:
     protect(ws)
 
 
-def _reevaluation(ws: Worksheet, row: int, stepped: str) -> None:
-    """Row ``row``'s copy of the model: outputs from the same row, ``stepped`` moved by its step.
+def _reevaluation(ws: Worksheet, row: int, stepped: str, outputs: dict[str, float]) -> None:
+    """Row ``row``'s copy of the model: outputs from the same row, ``stepped`` moved by its step
+    (``outputs``: the reference's outputs there).
 
     The other inputs are read through their names, as on the Model sheet.
     """
     cells: dict[str, str] = {name: f"{col}{row}" for name, col in L.REEVAL_COLUMNS.items()}
     cells[stepped] = f"({stepped}+$D{row})"
     for spec in OUTPUTS:
-        ws[f"{L.REEVAL_COLUMNS[spec.excel_name]}{row}"] = retarget(FORMULAS[spec.symbol], cells)
+        coord = f"{L.REEVAL_COLUMNS[spec.excel_name]}{row}"
+        live(ws, coord, retarget(FORMULAS[spec.symbol], cells), outputs[spec.symbol])
 
 
 def _chart(ws: Worksheet, first: int, last: int) -> None:

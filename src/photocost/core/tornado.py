@@ -1,0 +1,68 @@
+"""The tornado: an output with each input, alone, at the low and the high end of its 1-sigma band.
+
+Each uncertain input moves to the 15.9th and the 84.1st percentile of its distribution: the
+normal of its value and sigma truncated to its valid range, as Monte Carlo draws it. Where the
+range allows that is value − sigma and value + sigma; near a bound it stays inside the range (a
+cost never goes negative, a speed never to zero). The model is re-evaluated at each point with
+every other input at its value. Unlike the error routine's linear terms the two sides need not
+be equal: the model is convex, so the high side usually swings further.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from statistics import NormalDist
+
+import numpy as np
+
+from .model import evaluate
+from .montecarlo import range_mass
+from .normal import inv_cdf
+
+__all__ = ["BAND_LOW", "Swing", "band", "tornado"]
+
+#: the share of a normal below value − sigma: the band's low end, as a probability
+BAND_LOW = NormalDist().cdf(-1.0)
+
+
+@dataclass(frozen=True)
+class Swing:
+    """One input's band and the output at either end of it."""
+
+    symbol: str
+    low_input: float
+    high_input: float
+    low: float
+    high: float
+
+    @property
+    def swing(self) -> float:
+        return abs(self.high - self.low)
+
+
+def band(symbol: str, value: float, sigma: float) -> tuple[float, float]:
+    """The input's 15.9th and 84.1st percentiles (``value`` itself without a sigma)."""
+    if sigma == 0:
+        return value, value
+    lo, hi = range_mass(symbol, value, sigma)
+    z = inv_cdf(np.array([lo + BAND_LOW * (hi - lo), lo + (1 - BAND_LOW) * (hi - lo)]))
+    return float(value + sigma * z[0]), float(value + sigma * z[1])
+
+
+def tornado(
+    values: Mapping[str, float], sigmas: Mapping[str, float], output: str = "TPCOST"
+) -> tuple[Swing, ...]:
+    """Every input's swing of ``output``, in input order (see :func:`ranked` for the chart)."""
+    swings = []
+    for symbol, value in values.items():
+        low_x, high_x = band(symbol, value, sigmas[symbol])
+        low = float(evaluate({**values, symbol: low_x})[output])
+        high = float(evaluate({**values, symbol: high_x})[output])
+        swings.append(Swing(symbol, low_x, high_x, low, high))
+    return tuple(swings)
+
+
+def ranked(swings: tuple[Swing, ...]) -> list[Swing]:
+    """Largest swing first; equal swings keep input order."""
+    return sorted(swings, key=lambda s: -s.swing)

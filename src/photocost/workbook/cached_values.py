@@ -1,0 +1,243 @@
+"""Every formula cell saved with the value the Python reference computes for it, as Excel does.
+
+openpyxl writes a formula with an empty value. Excel recalculates on open (the file still asks
+for a full calculation on load), but a mail or phone preview, Protected View and any reader that
+does not calculate show blanks. So each sheet module records, beside each formula it writes, the
+reference's value for that cell (:func:`live`, :func:`live_array`), and
+:class:`CachedWorkbook` writes those values into the saved worksheets, in the shape
+XlsxWriter's ``write_formula(..., value)`` gives them: ``<c><f>…</f><v>…</v></c>``, with
+``t="str"`` for text and ``t="b"`` for a truth value. An array formula's other cells are saved
+as plain values, as Excel saves them.
+
+The values are the reference's, not a recalculation of the formulas: the test harness
+recalculates the file with LibreOffice and compares every cell with what is saved here.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import re
+import zipfile
+from collections.abc import Sequence
+from decimal import ROUND_HALF_UP, Decimal
+from pathlib import Path
+from typing import IO, Any
+from xml.sax.saxutils import escape
+
+from openpyxl import Workbook
+from openpyxl.cell.cell import Cell
+from openpyxl.utils import column_index_from_string, get_column_letter
+from openpyxl.utils.cell import range_boundaries
+from openpyxl.worksheet.formula import ArrayFormula
+from openpyxl.worksheet.worksheet import Worksheet
+
+__all__ = [
+    "MAX_ARRAY_CELLS",
+    "CachedWorkbook",
+    "cell_value",
+    "fixed",
+    "general",
+    "live",
+    "live_array",
+    "record",
+]
+
+#: a sheet's array formulas save values in all their cells up to this many cells in all (the
+#: Add-in sheet's table); beyond, only each array's first cell carries one, as on the Trials
+#: sheet, whose 108,000 cells (1,000 trials) would make the file 20 times larger and 12 times
+#: slower to open for a preview of trials nobody reads one by one
+MAX_ARRAY_CELLS = 10_000
+
+_SHEET_REL = "http://schemas.openxmlformats.org/officeDocument/2006/relationships/worksheet"
+_FORMULA_CELL = re.compile(r'<c r="([A-Z]+[0-9]+)"([^>]*)><f([^>]*)>([^<]*)</f><v ?/>')
+_ROW = re.compile(r'<row r="([0-9]+)"([^>]*?)(?:/>|>(.*?)</row>)', re.S)
+_CELL = re.compile(r'<c r="([A-Z]+)[0-9]+"[^>]*?(?:/>|>.*?</c>)', re.S)
+
+
+def cell_value(value: Any) -> Any:
+    """A reference value as a spreadsheet shows it: an undefined number (NaN) is blank text,
+    a division by zero (an infinity) the error ``#DIV/0!``."""
+    if isinstance(value, (bool, str)) or value is None:
+        return value
+    if hasattr(value, "item"):  # a numpy scalar
+        value = value.item()
+    if isinstance(value, bool):
+        return value
+    value = float(value)
+    if math.isnan(value):
+        return ""
+    if math.isinf(value):
+        return _Error("#DIV/0!")
+    return value
+
+
+class _Error(str):
+    """A spreadsheet error value (``#DIV/0!``)."""
+
+
+class CachedWorkbook(Workbook):
+    """A workbook that keeps the reference's value of each formula cell and saves it too."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        #: sheet title → cell → value
+        self.cached: dict[str, dict[str, Any]] = {}
+        #: sheet title → anchor cell → (range, rows of values)
+        self.cached_arrays: dict[str, dict[str, tuple[str, Sequence[Sequence[Any]]]]] = {}
+
+    def save(self, filename: str | Path | IO[bytes]) -> None:  # type: ignore[override]
+        buffer = io.BytesIO()
+        super().save(buffer)
+        data = _with_values(buffer.getvalue(), self)
+        if hasattr(filename, "write"):
+            filename.write(data)  # type: ignore[union-attr]
+        else:
+            Path(filename).write_bytes(data)
+
+
+def record(ws: Worksheet, coord: str, value: Any) -> None:
+    """Record ``value``, the reference's result, for the formula in ``coord``."""
+    ws.parent.cached.setdefault(ws.title, {})[coord] = cell_value(value)
+
+
+def live(ws: Worksheet, coord: str, formula: str, value: Any) -> Cell:
+    """Write ``formula`` into ``coord`` and record ``value``, the reference's result for it."""
+    ws[coord] = formula
+    record(ws, coord, value)
+    return ws[coord]
+
+
+def fixed(value: float, decimals: int = 0) -> str:
+    """``value`` as the spreadsheet function FIXED (and TEXT with ``#,##0``) writes it: rounded
+    half away from zero, with thousands separators."""
+    step = Decimal(1).scaleb(-decimals)
+    rounded = Decimal(repr(float(value))).quantize(step, ROUND_HALF_UP)
+    return f"{rounded.copy_abs() if rounded == 0 else rounded:,}"
+
+
+def general(value: float) -> str:
+    """A number joined to text with ``&``: up to 15 significant digits, no trailing zeros."""
+    return f"{float(value):.15g}"
+
+
+def live_array(ws: Worksheet, ref: str, formula: str, values: Any) -> Cell:
+    """Write the array ``formula`` over ``ref`` and record its values: a column (a sequence
+    of values) or rows of values, top-left first."""
+    anchor = ref.split(":")[0].replace("$", "")
+    ws[anchor] = ArrayFormula(ref.replace("$", ""), formula)
+    rows = [row if isinstance(row, (list, tuple)) else [row] for row in values]
+    ws.parent.cached_arrays.setdefault(ws.title, {})[anchor] = (ref.replace("$", ""), rows)
+    ws.parent.cached.setdefault(ws.title, {})[anchor] = cell_value(rows[0][0])
+    return ws[anchor]
+
+
+def _xml_value(value: Any) -> tuple[str, str]:
+    """The cell's type attribute and its ``<v>`` text."""
+    if isinstance(value, _Error):
+        return ' t="e"', escape(value)
+    if isinstance(value, bool):
+        return ' t="b"', "1" if value else "0"
+    if isinstance(value, str):
+        return ' t="str"', escape(value)
+    return "", repr(float(value))
+
+
+def _sheet_parts(data: bytes, wb: Workbook) -> dict[str, str]:
+    """Sheet title → its part's name in the saved package (from the workbook's relationships)."""
+    with zipfile.ZipFile(io.BytesIO(data)) as zf:
+        rels = zf.read("xl/_rels/workbook.xml.rels").decode()
+        book = zf.read("xl/workbook.xml").decode()
+    targets = {
+        rid: target.lstrip("/")
+        for target, rid in re.findall(r'Target="([^"]+)" Id="(rId[0-9]+)"', rels)
+        if f'Type="{_SHEET_REL}" Target="{target}"' in rels
+    }
+    parts = {}
+    for name, rid in re.findall(
+        r'<sheet name="([^"]+)" sheetId="[0-9]+" [^>]*?r:id="(rId[0-9]+)"', book
+    ):
+        title = name.replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">")
+        target = targets[rid]
+        parts[title] = target if target.startswith("xl/") else f"xl/{target}"
+    missing = set(wb.sheetnames) - set(parts)
+    if missing:  # pragma: no cover - openpyxl always writes every sheet's relationship
+        raise RuntimeError(f"no part found for sheets {sorted(missing)}")
+    return parts
+
+
+def _fill_formulas(xml: str, cells: dict[str, Any]) -> str:
+    def fill(m: re.Match[str]) -> str:
+        coord, attrs, f_attrs, formula = m.groups()
+        if coord not in cells or cells[coord] is None:
+            return m.group(0)
+        kind, text = _xml_value(cells[coord])
+        return f'<c r="{coord}"{attrs}{kind}><f{f_attrs}>{formula}</f><v>{text}</v>'
+
+    return _FORMULA_CELL.sub(fill, xml)
+
+
+def _fill_arrays(xml: str, arrays: dict[str, tuple[str, Sequence[Sequence[Any]]]]) -> str:
+    """Add an array's other cells, as values, to their rows (in column order)."""
+    new: dict[int, list[tuple[int, str]]] = {}
+    bounds = [(range_boundaries(ref), rows) for ref, rows in arrays.values()]
+    size = sum((c2 - c1 + 1) * (r2 - r1 + 1) for (c1, r1, c2, r2), _ in bounds)
+    if size > MAX_ARRAY_CELLS:
+        return xml
+    for (min_col, min_row, max_col, max_row), rows in bounds:
+        for i, row_values in enumerate(rows[: max_row - min_row + 1]):
+            for j, value in enumerate(row_values[: max_col - min_col + 1]):
+                if i == 0 and j == 0:
+                    continue  # the anchor holds the formula
+                value = cell_value(value)
+                if value is None:
+                    continue
+                col = min_col + j
+                kind, text = _xml_value(value)
+                coord = f"{get_column_letter(col)}{min_row + i}"
+                new.setdefault(min_row + i, []).append(
+                    (col, f'<c r="{coord}"{kind}><v>{text}</v></c>')
+                )
+    if not new:
+        return xml
+
+    def merge(m: re.Match[str]) -> str:
+        number = int(m.group(1))
+        if number not in new:
+            return m.group(0)
+        body = m.group(3) or ""
+        cells = [(column_index_from_string(c.group(1)), c.group(0)) for c in _CELL.finditer(body)]
+        cells += new.pop(number)
+        cells.sort(key=lambda cell: cell[0])
+        return f'<row r="{number}"{m.group(2)}>{"".join(c for _, c in cells)}</row>'
+
+    xml = _ROW.sub(merge, xml)
+    if new:  # rows that held nothing before: add them in order
+        rows = [
+            (n, f'<row r="{n}">{"".join(c for _, c in sorted(cells))}</row>')
+            for n, cells in new.items()
+        ]
+        existing = [(int(m.group(1)), m.group(0)) for m in _ROW.finditer(xml)]
+        merged = sorted(existing + rows)
+        start, end = xml.index("<sheetData>") + len("<sheetData>"), xml.index("</sheetData>")
+        xml = xml[:start] + "".join(r for _, r in merged) + xml[end:]
+    return xml
+
+
+def _with_values(data: bytes, wb: CachedWorkbook) -> bytes:
+    """The saved package ``data`` with the recorded values written into its worksheets."""
+    parts = {part: title for title, part in _sheet_parts(data, wb).items()}
+    out = io.BytesIO()
+    with (
+        zipfile.ZipFile(io.BytesIO(data)) as src,
+        zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst,
+    ):
+        for info in src.infolist():
+            content = src.read(info.filename)
+            title = parts.get(info.filename)
+            if title is not None and (title in wb.cached or title in wb.cached_arrays):
+                xml = _fill_formulas(content.decode("utf-8"), wb.cached.get(title, {}))
+                xml = _fill_arrays(xml, wb.cached_arrays.get(title, {}))
+                content = xml.encode("utf-8")
+            dst.writestr(info, content)
+    return out.getvalue()
