@@ -102,7 +102,7 @@ CATALOGUE: list[Tamper] = [
     Tamper("[3] H's coefficient 75000 → 7500", setter(L.MODEL, "F5", "=7500*SD*AE"), "formula-changed", L.MODEL, "F5"),
     Tamper("[3] H's operator * → /", setter(L.MODEL, "F5", "=75000*SD/AE"), "formula-changed", L.MODEL, "F5"),
     Tamper("[3] H pointing at another input's cell", setter(L.MODEL, "F5", "=75000*Inputs!E9*AE"), "formula-retargeted", L.MODEL, "F5"),
-    Tamper("a re-evaluation of the error routine changed", setter(L.UNCERTAINTY, "AD7", "=75000*SD*AE"), "formula-retargeted", L.UNCERTAINTY, "AD7"),
+    Tamper("a re-evaluation of the error routine changed", setter(L.UNCERTAINTY, f"{L.REEVAL_COLUMNS['H']}{L.unc_row(1)}", "=75000*SD*AE"), "formula-retargeted", L.UNCERTAINTY, f"{L.REEVAL_COLUMNS['H']}{L.unc_row(1)}"),
     Tamper("a validity check replaced by text that reads like it", as_text(L.CHECKS, "E5"), "formula-as-text", L.CHECKS, "E5"),
     Tamper("a run-time reference (INDIRECT) in [3]", setter(L.MODEL, "F5", '=INDIRECT("Inputs!E7")*75000*AE'), "formula-forbidden", L.MODEL, "F5"),
     Tamper("a formula in a cell the generator leaves empty", setter(L.MODEL, "H40", "=TPCOST*0"), "cell-added", L.MODEL, "H40"),

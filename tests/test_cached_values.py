@@ -58,7 +58,9 @@ def test_every_formula_cell_has_a_value(built):
         for part in zf.namelist():
             if part.startswith("xl/worksheets/sheet"):
                 xml = zf.read(part).decode()
-                cells = re.findall(r'<c r="([A-Z]+[0-9]+)"[^>]*><f[^>]*>[^<]*</f><v ?/>', xml)
+                # an empty value: <v/>, <v /> or <v></v> (blank text is t="str" and allowed)
+                empty_value = r'<c r="([A-Z]+[0-9]+)"((?! t="str")[^>])*><f[^>]*>[^<]*</f>'
+                cells = re.findall(empty_value + r"(?:<v ?/>|<v></v>|</c>)", xml)
                 empty += [(part, c) for c in cells]
                 assert "<f" in xml
     assert empty == []

@@ -79,7 +79,38 @@ def office_problems(path) -> list[str]:
         for sheet in root.iter(f"{{{NS['m']}}}sheet"):
             if not SHEET_NAME.match(sheet.get("name", "")):
                 problems.append(f"sheet name {sheet.get('name')!r}")
-    return problems
+        for name in root.iter(f"{{{NS['m']}}}definedName"):
+            if not valid_name(name.get("name", "")):
+                problems.append(f"defined name {name.get('name')!r}")
+    return problems + untyped_parts(path)
+
+
+def valid_name(name: str) -> bool:
+    """Excel's rules for a defined name: a letter, _ or \\ first, then letters, digits, _ . \\;
+    at most 255 characters; not a cell reference (A1 or R1C1); Excel's own _xlnm. names."""
+    if name.startswith("_xlnm."):
+        return True
+    return (
+        len(name) <= 255
+        and re.fullmatch(r"[A-Za-z_\\][A-Za-z0-9_.\\]*", name) is not None
+        and re.fullmatch(r"[A-Za-z]{1,3}[0-9]+", name) is None
+        and re.fullmatch(r"[RrCc]|[Rr][0-9]*[Cc][0-9]*|[Rr][0-9]+|[Cc][0-9]+", name) is None
+    )
+
+
+def untyped_parts(path) -> list[str]:
+    """Every part of the package without a content type (by extension or by name)."""
+    with zipfile.ZipFile(path) as zf:
+        types = ElementTree.fromstring(zf.read("[Content_Types].xml"))
+        names = [n for n in zf.namelist() if not n.endswith("/") and n != "[Content_Types].xml"]
+    ct = "{http://schemas.openxmlformats.org/package/2006/content-types}"
+    defaults = {d.get("Extension", "").lower() for d in types.iter(f"{ct}Default")}
+    overrides = {o.get("PartName", "").lstrip("/") for o in types.iter(f"{ct}Override")}
+    return [
+        f"{name} has no content type"
+        for name in names
+        if name not in overrides and name.rsplit(".", 1)[-1].lower() not in defaults
+    ]
 
 
 @pytest.mark.parametrize("name", ["photocost", "brown", "camera", "bid"])
@@ -97,3 +128,35 @@ def test_the_check_sees_a_long_title(workbooks, tmp_path):
     wb.save(tmp_path / "long.xlsx")
     assert any("errorTitle 35 > 32" in p for p in office_problems(tmp_path / "long.xlsx"))
     assert nesting('IF(A1="((",(1),2)') == 2
+    assert not valid_name("R") and not valid_name("AB12") and not valid_name("N D")
+    assert valid_name("RV") and valid_name("sigma_A") and valid_name("N_MD")
+
+
+def schema_errors(path) -> list[str]:
+    """What the Open XML SDK's validation (openxml-audit) finds wrong in the file."""
+    from openxml_audit import FileFormat, OpenXmlValidator, ValidationSeverity
+
+    result = OpenXmlValidator(file_format=FileFormat.OFFICE_2010, max_errors=50).validate(path)
+    return [
+        f"{e.part_uri} {e.path}: {e.description}"
+        for e in result.errors
+        if e.severity != ValidationSeverity.WARNING
+    ]
+
+
+@pytest.mark.parametrize("name", ["photocost", "brown", "camera", "bid"])
+def test_schema_valid_for_excel_2010(workbooks, name):
+    assert schema_errors(workbooks[name]) == []
+
+
+def test_the_schema_check_sees_a_bad_part(workbooks, tmp_path):
+    # the check must be able to fail: the scatter chart without its style (as openpyxl writes
+    # it unless told), which the schema requires
+    bad = tmp_path / "bad.xlsx"
+    with zipfile.ZipFile(workbooks["photocost"]) as src, zipfile.ZipFile(bad, "w") as dst:
+        for info in src.infolist():
+            data = src.read(info.filename)
+            if info.filename.startswith("xl/charts/"):
+                data = re.sub(rb"<(c:)?scatterStyle [^>]*/>", b"", data)
+            dst.writestr(info, data)
+    assert any("scatterStyle" in e for e in schema_errors(bad))

@@ -105,10 +105,12 @@ def test_a_fresh_workbook_is_clean(copy, verified):
         ),
         # a re-evaluation of the error routine changed
         (
-            lambda wb: wb["Uncertainty"].__setitem__("AD7", "=75000*SD*AE"),
+            lambda wb: wb["Uncertainty"].__setitem__(
+                f"{L.REEVAL_COLUMNS['H']}{L.unc_row(1)}", "=75000*SD*AE"
+            ),
             "formula-retargeted",
             "Uncertainty",
-            "AD7",
+            f"{L.REEVAL_COLUMNS['H']}{L.unc_row(1)}",
         ),
     ],
 )

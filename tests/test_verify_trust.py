@@ -104,7 +104,7 @@ def saved_by_libreoffice(tmp_path_factory, built):
     [
         (L.BID, f"{L.AMOUNT_COL}{L.TOTAL_ROW}"),  # the bid total a mail preview shows
         (L.COSTS, "F10"),  # a task's cost, on a sheet outside the compared results
-        (L.UNCERTAINTY, "I7"),  # a share of the variance
+        (L.UNCERTAINTY, f"{L.SHARE_COL}{L.unc_row(1)}"),  # a share of the variance
     ],
 )
 def test_a_forged_saved_value_is_stale(tmp_path, saved_by_libreoffice, verifier, sheet, cell):

@@ -178,10 +178,8 @@ def _saved_values(path):
         arrays = [openpyxl.worksheet.cell_range.CellRange(r) for r in ws.array_formulae.values()]
         for row in ws.iter_rows():
             for cell in row:
-                if (
-                    (isinstance(cell.value, str)
-                    and cell.value.startswith("="))
-                    or any(cell.coordinate in r for r in arrays)
+                if (isinstance(cell.value, str) and cell.value.startswith("=")) or any(
+                    cell.coordinate in r for r in arrays
                 ):
                     out[(ws.title, cell.coordinate)] = cached[ws.title][cell.coordinate].value
         for r in arrays:  # an array's other cells hold their values only

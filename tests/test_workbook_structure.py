@@ -10,12 +10,14 @@ from openpyxl.formula import Tokenizer
 from openpyxl.formula.tokenizer import Token
 
 from photocost.core.catalogue import INPUT_SYMBOLS, INPUTS, OUTPUTS
+from photocost.project.estimate import run_estimate
 from photocost.workbook import layout as L
 from photocost.workbook.formula_table import FORMULAS
 from photocost.workbook.names import is_valid_name, name_problems
 
 #: classic worksheet functions, in Excel since 2007 at the latest and in LibreOffice
 CLASSIC = {
+    "ABS",
     "SQRT",
     "IF",
     "SUM",
@@ -200,11 +202,21 @@ def test_input_cells_hold_the_scenario(wb, ada):
         assert ws[f"{L.SIGMA_COL}{L.input_row(i)}"].value == ada.inputs[spec.symbol].sigma
 
 
-def test_uncertainty_sheet_has_a_sorted_bar_chart(wb):
+def test_uncertainty_sheet_has_the_share_chart_and_the_tornado(wb, ada):
+    # both near the top, bars across, largest first, each input by its label; only inputs
+    # with a share (a swing), at most CHART_INPUTS of them
     ws = wb[L.UNCERTAINTY]
-    assert len(ws._charts) == 1
-    chart = ws._charts[0]
-    assert chart.type == "bar" and chart.x_axis.scaling.orientation == "maxMin"
+    assert len(ws._charts) == 2
+    shares, tornado = ws._charts
+    for chart in (shares, tornado):
+        assert chart.type == "bar" and chart.x_axis.scaling.orientation == "maxMin"
+        assert chart.anchor._from.row + 1 == L.UNC_CHART_ROW < L.UNC_FIRST_ROW
+        categories = chart.series[0].cat.strRef.f
+        assert categories.endswith(f"${L.UNC_FIRST_ROW + L.CHART_INPUTS - 1}")
+    est = run_estimate(ada)
+    nonzero = sorted(est.budget.contributions, key=lambda c: -c.share)[: L.CHART_INPUTS]
+    assert all(c.share > 0 for c in nonzero)  # Ada County: at least 12 inputs with a share
+    assert len(tornado.series) == 2  # TPCOST at −1σ and at +1σ
     assert wb.defined_names[L.DELTA_NAME].attr_text == "Uncertainty!$B$2"
     assert ws["B2"].value == 1e-5 and ws["B2"].protection.locked is False
 

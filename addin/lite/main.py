@@ -181,8 +181,13 @@ table).
 
 
 import math
+import re
 from dataclasses import dataclass
 
+
+
+#: the longest meaning a label shows in full (charts have room for about this many characters)
+LABEL_WORDS = 40
 
 
 @dataclass(frozen=True)
@@ -226,6 +231,15 @@ class InputSpec:
         if value < self.lower or (self.lower_open and value == self.lower):
             return False
         return self.upper is None or value <= self.upper
+
+    @property
+    def label(self) -> str:
+        """A short name a chart or table can show: the meaning's first words, then the symbol
+        in brackets (``image pointings per office-person day (ROP)``)."""
+        words = re.split(r" \(|[,:]", self.meaning)[0]
+        if len(words) > LABEL_WORDS:
+            words = words[: LABEL_WORDS - 1].rsplit(" ", 1)[0] + "…"
+        return f"{words} ({self.symbol})"
 
     @property
     def must_be_positive(self) -> bool:
@@ -1129,7 +1143,7 @@ class MonteCarloResult:
         )
 
 
-def _range_mass(symbol: str, value: float, sigma: float) -> tuple[float, float]:
+def range_mass(symbol: str, value: float, sigma: float) -> tuple[float, float]:
     """``lo, hi``: the normal's CDF at the input's lower and upper bound (1 without one)."""
     spec = input_spec(symbol)
     lo = cdf((spec.lower - value) / sigma)
@@ -1144,7 +1158,7 @@ def truncation(values: Mapping[str, float], sigmas: Mapping[str, float]) -> dict
     cut = {}
     for symbol, value in values.items():
         if sigmas[symbol]:
-            lo, hi = _range_mass(symbol, value, sigmas[symbol])
+            lo, hi = range_mass(symbol, value, sigmas[symbol])
             if hi - lo < 1.0:
                 cut[symbol] = 1.0 - (hi - lo)
     return cut
@@ -1174,7 +1188,7 @@ def sample_inputs(
         if sigma == 0:
             samples[symbol] = value
             continue
-        lo, hi = _range_mass(symbol, value, sigma)
+        lo, hi = range_mass(symbol, value, sigma)
         draw = block.uniforms(INPUT_SYMBOLS.index(symbol) + 1, seed, np.empty(block.size))
         draw *= hi - lo
         draw += lo

@@ -10,6 +10,7 @@ table).
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 
 __all__ = [
@@ -24,6 +25,10 @@ __all__ = [
     "input_spec",
     "output_spec",
 ]
+
+
+#: the longest meaning a label shows in full (charts have room for about this many characters)
+LABEL_WORDS = 40
 
 
 @dataclass(frozen=True)
@@ -67,6 +72,15 @@ class InputSpec:
         if value < self.lower or (self.lower_open and value == self.lower):
             return False
         return self.upper is None or value <= self.upper
+
+    @property
+    def label(self) -> str:
+        """A short name a chart or table can show: the meaning's first words, then the symbol
+        in brackets (``image pointings per office-person day (ROP)``)."""
+        words = re.split(r" \(|[,:]", self.meaning)[0]
+        if len(words) > LABEL_WORDS:
+            words = words[: LABEL_WORDS - 1].rsplit(" ", 1)[0] + "…"
+        return f"{words} ({self.symbol})"
 
     @property
     def must_be_positive(self) -> bool:

@@ -44,6 +44,7 @@ __all__ = [
     "MonteCarloResult",
     "TrialTable",
     "monte_carlo",
+    "range_mass",
     "sample_inputs",
     "trial_table",
     "truncation",
@@ -116,7 +117,7 @@ class MonteCarloResult:
         )
 
 
-def _range_mass(symbol: str, value: float, sigma: float) -> tuple[float, float]:
+def range_mass(symbol: str, value: float, sigma: float) -> tuple[float, float]:
     """``lo, hi``: the normal's CDF at the input's lower and upper bound (1 without one)."""
     spec = input_spec(symbol)
     lo = cdf((spec.lower - value) / sigma)
@@ -131,7 +132,7 @@ def truncation(values: Mapping[str, float], sigmas: Mapping[str, float]) -> dict
     cut = {}
     for symbol, value in values.items():
         if sigmas[symbol]:
-            lo, hi = _range_mass(symbol, value, sigmas[symbol])
+            lo, hi = range_mass(symbol, value, sigmas[symbol])
             if hi - lo < 1.0:
                 cut[symbol] = 1.0 - (hi - lo)
     return cut
@@ -161,7 +162,7 @@ def sample_inputs(
         if sigma == 0:
             samples[symbol] = value
             continue
-        lo, hi = _range_mass(symbol, value, sigma)
+        lo, hi = range_mass(symbol, value, sigma)
         draw = block.uniforms(INPUT_SYMBOLS.index(symbol) + 1, seed, np.empty(block.size))
         draw *= hi - lo
         draw += lo

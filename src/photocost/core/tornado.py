@@ -20,10 +20,10 @@ from .model import evaluate
 from .montecarlo import range_mass
 from .normal import inv_cdf
 
-__all__ = ["BAND_LOW", "Swing", "band", "tornado"]
+__all__ = ["BAND_HIGH", "BAND_LOW", "Swing", "band", "ranked", "tornado"]
 
-#: the share of a normal below value − sigma: the band's low end, as a probability
-BAND_LOW = NormalDist().cdf(-1.0)
+#: the share of a normal below value − sigma and below value + sigma: the band's ends
+BAND_LOW, BAND_HIGH = NormalDist().cdf(-1.0), NormalDist().cdf(1.0)
 
 
 @dataclass(frozen=True)
@@ -46,7 +46,7 @@ def band(symbol: str, value: float, sigma: float) -> tuple[float, float]:
     if sigma == 0:
         return value, value
     lo, hi = range_mass(symbol, value, sigma)
-    z = inv_cdf(np.array([lo + BAND_LOW * (hi - lo), lo + (1 - BAND_LOW) * (hi - lo)]))
+    z = inv_cdf(np.array([lo + BAND_LOW * (hi - lo), lo + BAND_HIGH * (hi - lo)]))
     return float(value + sigma * z[0]), float(value + sigma * z[1])
 
 

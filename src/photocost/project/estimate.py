@@ -15,6 +15,7 @@ from ..core.catalogue import COMPONENTS, INPUT_SYMBOLS, OUTPUT_SYMBOLS, TASKS
 from ..core.limits import ValidityWarning, limit_warnings
 from ..core.model import evaluate
 from ..core.montecarlo import PERCENTILES, MonteCarloResult, TrialTable, monte_carlo, trial_table
+from ..core.tornado import Swing, tornado
 from ..core.uncertainty import DEFAULT_DELTA, ErrorBudget, model_error_budget, stepped_inputs
 from .scenario import Scenario
 
@@ -59,6 +60,15 @@ class Estimate:
         """For each input, every output with that input stepped (the error routine's points)."""
         points = stepped_inputs(self.scenario.values(), self.budget.delta)
         return {s: {k: float(v) for k, v in evaluate(x).items()} for s, x in points.items()}
+
+    def outputs_with(self, symbol: str, value: float) -> dict[str, float]:
+        """Every output with one input moved to ``value`` (the others at theirs)."""
+        x = {**self.scenario.values(), symbol: value}
+        return {k: float(v) for k, v in evaluate(x).items()}
+
+    def tornado(self) -> tuple[Swing, ...]:
+        """TPCOST with each input alone at either end of its 1-sigma band (input order)."""
+        return tornado(self.scenario.values(), self.scenario.sigmas())
 
     def trials(self) -> TrialTable:
         """The Monte Carlo's trials in full (each input drawn, every output); needs the trials."""

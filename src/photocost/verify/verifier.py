@@ -22,7 +22,7 @@ from ..core.uncertainty import DEFAULT_DELTA
 from ..io.recalc import FormulasEngine, find_soffice, libreoffice_recalculate
 from ..io.untrusted import read_untrusted
 from ..project.estimate import run_estimate
-from ..project.scenario import default_scenario
+from ..project.scenario import Scenario, default_scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook
 from .audit import audit, audit_parts, risk_settings, trials_of
@@ -78,8 +78,10 @@ class Verifier:
         self.engine = engine
         self.allow_cosmetic = allow_cosmetic
         self._expected: dict[int, Workbook] = {}
+        self._light: Workbook | None = None
         self._compiled: FormulasEngine | None = None
         self._everywhere_refs: tuple[list[Ref], list[Ref]] | None = None
+        self._tornado_refs: list[Ref] | None = None
 
     @property
     def expected(self) -> Workbook:
@@ -92,20 +94,39 @@ class Verifier:
             self._expected[trials] = build_workbook(default_scenario(), trials)
         return self._expected[trials]
 
+    def _light_workbook(self) -> Workbook:
+        """The generator's workbook without the trials and the tornado: the results do not
+        depend on them (the tornado's saved values are checked against the reference)."""
+        if self._light is None:
+            self._light = build_workbook(default_scenario(), 0, tornado=False)
+        return self._light
+
     def _generator_model(self) -> FormulasEngine:
         if self._compiled is None:
             with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
                 path = Path(tmp) / "generator.xlsx"
-                # without the trials: the model's results do not depend on them
-                self.expected_for(0).save(path)
+                self._light_workbook().save(path)
                 self._compiled = FormulasEngine(path, INPUT_CELLS, RESULT_REFS)
         return self._compiled
+
+    def _tornado_cells(self) -> list[Ref]:
+        """The formula cells of the tornado (the Uncertainty sheet's cells the light workbook
+        leaves out)."""
+        if self._tornado_refs is None:
+            light = self._light_workbook()[L.UNCERTAINTY]
+            full = self.expected[L.UNCERTAINTY]
+            self._tornado_refs = [
+                (L.UNCERTAINTY, cell.coordinate)
+                for key, cell in full._cells.items()
+                if key not in light._cells and cell_formula(cell) is not None
+            ]
+        return self._tornado_refs
 
     def _everywhere_cells(self) -> tuple[list[Ref], list[Ref]]:
         """Every editable cell of the generator's model, and every formula cell the builds with
         and without trials share (the Bid's markups hang on the trials' contingency)."""
         if self._everywhere_refs is None:
-            light, full = self.expected_for(0), self.expected
+            light, full = self._light_workbook(), self.expected
             inputs, outputs = [], []
             for ws in light.worksheets:
                 unlocked = editable_cells(ws)
@@ -136,19 +157,32 @@ class Verifier:
         cached: Workbook,
         clean: bool,
         lo_values: dict | None,
+        scenario: Scenario,
     ) -> None:
-        """Values saved on every sheet must be what the formulas give now (forged or stale)."""
+        """Values saved on every sheet must be what the formulas give now (forged or stale).
+
+        For a clean file whose editable cells are all what the generator writes for its
+        scenario, that is what the generator saves for it (the reference's values, which the
+        harness ties to the formulas); for one edited elsewhere (delta, the flight plan, the
+        savings rates), the generator's model compiled by ``formulas`` at its editable cells.
+        """
         inputs, outputs = self._everywhere_cells()
-        saved = {ref: cached[ref[0]][ref[1]].value for ref in outputs}
+        tornado = self._tornado_cells() if L.UNCERTAINTY in found.sheetnames else []
+        saved = {ref: cached[ref[0]][ref[1]].value for ref in [*outputs, *tornado]}
         if all(v is None for v in saved.values()):
-            return  # nothing saved (a fresh build): nothing can be stale
+            return  # nothing saved (a file from openpyxl): nothing can be stale
         if lo_values is not None:
-            recomputed = lo_values
-        elif clean:
-            values = [found[s][c].value for s, c in inputs]
-            recomputed = self._everywhere_model()(*values)
-        else:
+            check_everywhere(report, saved, lo_values)
+            return
+        if not clean:
             return  # a file with findings: its own recomputation is what the findings are about
+        generator = build_workbook(scenario, 0)
+        own = {ref: generator.cached.get(ref[0], {}).get(ref[1]) for ref in saved}
+        if all(found[s][c].value == generator[s][c].value for s, c in inputs if s != L.BID):
+            recomputed = own
+        else:
+            values = [found[s][c].value for s, c in inputs]
+            recomputed = {**self._everywhere_model()(*values), **{r: own[r] for r in tornado}}
         check_everywhere(report, saved, recomputed)
 
     def _formulas(self, path: Path, found: Workbook, clean: bool, report: Report) -> dict:
@@ -237,7 +271,7 @@ class Verifier:
             if name == "formulas":
                 recomputed = self._formulas(path, found, clean, report)
             else:  # one LibreOffice run gives every cell: the saved values' check reads it too
-                everywhere = self._everywhere_cells()[1]
+                everywhere = [*self._everywhere_cells()[1], *self._tornado_cells()]
                 recomputed = recompute(path, name, [*RESULT_REFS, *RISK_RESULT_REFS, *everywhere])
                 lo_values = recomputed
             checked = {**want, **risk} if not clean or name != "formulas" else want
@@ -251,7 +285,7 @@ class Verifier:
         check_cached(report, cached, want, recomputed)
         if risk:
             check_risk_saved(report, cached, risk)
-        self._check_saved_everywhere(report, found, cached, clean, lo_values)
+        self._check_saved_everywhere(report, found, cached, clean, lo_values, scenario)
         return report
 
 

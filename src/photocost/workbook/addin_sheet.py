@@ -16,7 +16,18 @@ from ..core.uncertainty import DEFAULT_DELTA
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live, live_array
-from .style import HEADER_FONT, MONEY, SHARE, WRAP, header, protect, title, widths
+from .style import (
+    HEADER_FONT,
+    MONEY,
+    SHARE,
+    WRAP,
+    fit_rows,
+    header,
+    printed,
+    protect,
+    title,
+    widths,
+)
 
 __all__ = ["ADDIN_SHEET_NOTE", "addin_sheet"]
 
@@ -132,7 +143,7 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
 
     top = L.ADDIN_CONTRIBUTIONS_FIRST_ROW - 1
     ws[f"A{top}"] = "contributions, largest first: add-in (input, partial, share %)"
-    ws[f"E{top}"] = "pure formulas (input, share %)"
+    ws[f"E{top}"] = "pure formulas"
     ws[f"A{top}"].font = ws[f"E{top}"].font = HEADER_FONT
     first = top + 1
     last = first + len(INPUTS)  # a header row and one row per input
@@ -152,4 +163,6 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
         ws[f"C{first + 1 + k}"].number_format = SHARE
         ws[f"F{first + 1 + k}"].number_format = SHARE
     widths(ws, A=58, B=26, C=18, D=14, E=10, F=10)
+    fit_rows(ws, {"B": 26, "C": 18}, row, row)
+    printed(ws, f"A1:F{last}")
     protect(ws)

@@ -14,7 +14,6 @@ from statistics import NormalDist
 
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
-from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import COMPONENTS
@@ -36,7 +35,7 @@ from .layout import (
     TOTAL_ROW,
 )
 from .sheets import define, task_rows
-from .style import HEADER_FONT, TITLE_FONT, WRAP, editable, header, protect, text, widths
+from .style import HEADER_FONT, TITLE_FONT, WRAP, editable, header, printed, protect, text, widths
 
 __all__ = ["bid_sheet"]
 
@@ -231,15 +230,7 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     ws.row_dimensions[words + 1].height = 30
 
     widths(ws, A=44, B=2, C=15, D=13, E=13, F=15)
-    ws.print_area = f"A1:F{words + 1}"
-    ws.print_title_rows = "1:2"
-    ws.page_setup.orientation = "portrait"
-    ws.page_setup.paperSize = ws.PAPERSIZE_LETTER
-    ws.page_setup.fitToWidth = 1
-    ws.page_setup.fitToHeight = 1
-    ws.sheet_properties.pageSetUpPr = PageSetupProperties(fitToPage=True)
+    printed(ws, f"A1:F{words + 1}", title_rows="1:2", pages_tall=1)
     ws.oddHeader.center.text = project.name.replace("&", "&&")
     ws.oddHeader.right.text = "&D"
-    ws.oddFooter.center.text = "Page &P of &N"
-    ws.oddFooter.right.text = "photocost"
     protect(ws)

@@ -39,11 +39,16 @@ __all__ = [
 DEFAULT_WORKBOOK = Path("workbook") / "photocost.xlsx"
 
 
-def build_workbook(scenario: Scenario, trials: int = DEFAULT_TRIALS) -> Workbook:
+def build_workbook(
+    scenario: Scenario, trials: int = DEFAULT_TRIALS, tornado: bool = True
+) -> CachedWorkbook:
     """The workbook for ``scenario``: every equation a live formula over named input cells,
     and the whole model over ``trials`` Monte Carlo trials (0: no Risk and Trials sheets).
 
-    Saved, every formula carries the value the Python reference computes for it."""
+    Saved, every formula carries the value the Python reference computes for it. Without
+    ``tornado`` the Uncertainty sheet leaves its tornado out (its two copies of the model per
+    input are a third of the workbook's formulas; ``verify`` compiles the model without them).
+    """
     est = run_estimate(scenario, mc_samples=trials or None)
     wb = CachedWorkbook()
     names = [s for s in L.SHEETS if trials or s not in (L.RISK, L.TRIALS)]
@@ -52,7 +57,7 @@ def build_workbook(scenario: Scenario, trials: int = DEFAULT_TRIALS) -> Workbook
         ws.title = name
     inputs_sheet(wb, sheets[L.INPUTS_SHEET], est)
     model_sheet(wb, sheets[L.MODEL], est)
-    uncertainty_sheet(wb, sheets[L.UNCERTAINTY], est)
+    uncertainty_sheet(wb, sheets[L.UNCERTAINTY], est, tornado)
     checks_sheet(wb, sheets[L.CHECKS], est)
     costs_sheet(sheets[L.COSTS], est)
     bid_sheet(wb, sheets[L.BID], est, trials)

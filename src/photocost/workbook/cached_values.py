@@ -23,6 +23,7 @@ from collections.abc import Sequence
 from decimal import ROUND_HALF_UP, Decimal
 from pathlib import Path
 from typing import IO, Any
+from xml.etree import ElementTree
 from xml.sax.saxutils import escape
 
 from openpyxl import Workbook
@@ -49,8 +50,18 @@ __all__ = [
 #: slower to open for a preview of trials nobody reads one by one
 MAX_ARRAY_CELLS = 10_000
 
-_SHEET_REL = "http://schemas.openxmlformats.org/officeDocument/2006/relationships/worksheet"
-_FORMULA_CELL = re.compile(r'<c r="([A-Z]+[0-9]+)"([^>]*)><f([^>]*)>([^<]*)</f><v ?/>')
+_DOC_REL = "http://schemas.openxmlformats.org/officeDocument/2006/relationships"
+_SHEET_REL = f"{_DOC_REL}/worksheet"
+_MAIN = "http://schemas.openxmlformats.org/spreadsheetml/2006/main"
+#: a formula cell as openpyxl writes it, with either of its XML writers (lxml's or the
+#: standard library's): an empty value after the formula
+_FORMULA_CELL = re.compile(r'<c r="([A-Z]+[0-9]+)"([^>]*)><f([^>]*)>([^<]*)</f><v(?: ?/>|></v>)')
+_FONT = re.compile(r"<font>(.*?)</font>", re.S)
+_FONT_CHILD = re.compile(r"(<(\w+)\b[^<>]*?/>)")
+_FONT_ORDER = (
+    "b", "i", "strike", "condense", "extend", "outline", "shadow", "u", "vertAlign", "sz",
+    "color", "name", "family", "charset", "scheme",
+)  # fmt: skip
 _ROW = re.compile(r'<row r="([0-9]+)"([^>]*?)(?:/>|>(.*?)</row>)', re.S)
 _CELL = re.compile(r'<c r="([A-Z]+)[0-9]+"[^>]*?(?:/>|>.*?</c>)', re.S)
 
@@ -146,20 +157,17 @@ def _xml_value(value: Any) -> tuple[str, str]:
 def _sheet_parts(data: bytes, wb: Workbook) -> dict[str, str]:
     """Sheet title → its part's name in the saved package (from the workbook's relationships)."""
     with zipfile.ZipFile(io.BytesIO(data)) as zf:
-        rels = zf.read("xl/_rels/workbook.xml.rels").decode()
-        book = zf.read("xl/workbook.xml").decode()
+        rels = ElementTree.fromstring(zf.read("xl/_rels/workbook.xml.rels"))
+        book = ElementTree.fromstring(zf.read("xl/workbook.xml"))
     targets = {
-        rid: target.lstrip("/")
-        for target, rid in re.findall(r'Target="([^"]+)" Id="(rId[0-9]+)"', rels)
-        if f'Type="{_SHEET_REL}" Target="{target}"' in rels
+        rel.get("Id"): rel.get("Target", "").lstrip("/")
+        for rel in rels
+        if rel.get("Type") == _SHEET_REL
     }
     parts = {}
-    for name, rid in re.findall(
-        r'<sheet name="([^"]+)" sheetId="[0-9]+" [^>]*?r:id="(rId[0-9]+)"', book
-    ):
-        title = name.replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">")
-        target = targets[rid]
-        parts[title] = target if target.startswith("xl/") else f"xl/{target}"
+    for sheet in book.iter(f"{{{_MAIN}}}sheet"):
+        target = targets[sheet.get(f"{{{_DOC_REL}}}id")]
+        parts[sheet.get("name")] = target if target.startswith("xl/") else f"xl/{target}"
     missing = set(wb.sheetnames) - set(parts)
     if missing:  # pragma: no cover - openpyxl always writes every sheet's relationship
         raise RuntimeError(f"no part found for sheets {sorted(missing)}")
@@ -224,6 +232,20 @@ def _fill_arrays(xml: str, arrays: dict[str, tuple[str, Sequence[Sequence[Any]]]
     return xml
 
 
+def _ordered_fonts(xml: str) -> str:
+    """Each font's properties in the order of the Open XML SDK's schema (openpyxl writes its
+    default font's name before its size, which the SDK's validator reports)."""
+
+    def order(m: re.Match[str]) -> str:
+        children = _FONT_CHILD.findall(m.group(1))
+        if "".join(whole for whole, _ in children) != m.group(1).strip():
+            return m.group(0)  # not a run of empty elements: leave it as it is
+        children.sort(key=lambda c: _FONT_ORDER.index(c[1]) if c[1] in _FONT_ORDER else 99)
+        return "<font>" + "".join(whole for whole, _ in children) + "</font>"
+
+    return _FONT.sub(order, xml)
+
+
 def _with_values(data: bytes, wb: CachedWorkbook) -> bytes:
     """The saved package ``data`` with the recorded values written into its worksheets."""
     parts = {part: title for title, part in _sheet_parts(data, wb).items()}
@@ -235,6 +257,8 @@ def _with_values(data: bytes, wb: CachedWorkbook) -> bytes:
         for info in src.infolist():
             content = src.read(info.filename)
             title = parts.get(info.filename)
+            if info.filename == "xl/styles.xml":
+                content = _ordered_fonts(content.decode("utf-8")).encode("utf-8")
             if title is not None and (title in wb.cached or title in wb.cached_arrays):
                 xml = _fill_formulas(content.decode("utf-8"), wb.cached.get(title, {}))
                 xml = _fill_arrays(xml, wb.cached_arrays.get(title, {}))

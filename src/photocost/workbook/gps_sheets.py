@@ -32,10 +32,14 @@ from .layout import (
 )
 from .sheets import define
 from .style import (
+    COUNT,
     MONEY,
     WRAP,
     editable,
+    fit_rows,
     header,
+    magnitude_format,
+    printed,
     protect,
     text_categories,
     title,
@@ -137,14 +141,16 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     header(ws, 13, ("flight plan", "value"))
     for key, (row, label, formula) in FLIGHT_ROWS.items():
         ws[f"A{row}"] = label
-        live(ws, f"B{row}", formula, plan_values[key])
+        cell = live(ws, f"B{row}", formula, plan_values[key])
+        if not isinstance(plan_values[key], str):
+            cell.number_format = magnitude_format(plan_values[key])
     header(ws, 25, ("the cost model's geometry (Crossfield: 67 % endlap and sidelap)", "value"))
     geometry = crossfield_geometry(est.scenario.values()["A"], est.outputs["G"])
     geometry["NPPC"] = est.outputs["NPPC"]
     geometry["ratio"] = geometry["photos"] / geometry["NPPC"]
     for key, (row, label, formula) in CROSSFIELD_ROWS.items():
         ws[f"A{row}"] = label
-        live(ws, f"B{row}", formula, geometry[key])
+        live(ws, f"B{row}", formula, geometry[key]).number_format = magnitude_format(geometry[key])
     counts = control_plan(plan.strips, plan.photos_per_strip, defaults["FO"], defaults["LO"])
     control = counts["strip"] + counts["block"]
 
@@ -203,10 +209,10 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     for k, (label, conventional, gps, rule) in enumerate(rows):
         row = r + k
         ws[f"A{row}"] = label
-        live(ws, f"B{row}", conventional, control[k].conventional)
+        live(ws, f"B{row}", conventional, control[k].conventional).number_format = COUNT
         live(ws, f"C{row}", f"=B{row}" if gps == "same" else gps, control[k].gps)
+        ws[f"C{row}"].number_format = COUNT
         ws[f"D{row}"] = rule
-        ws[f"D{row}"].alignment = WRAP
 
     a = ANTENNA_ROW
     header(ws, a - 1, ("antenna separation (spec §4)", "value", "unit"))
@@ -229,11 +235,13 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         if user:
             ws[f"B{a + k}"] = value
         else:
-            live(ws, f"B{a + k}", value, result)
+            live(ws, f"B{a + k}", value, result).number_format = magnitude_format(result)
         if user:
             editable(ws[f"B{a + k}"])
             validate(ws, f"B{a + k}", 0, None, label.split(" L")[0].split(" s_")[0])
-    widths(ws, A=62, B=16, C=14, D=70)
+    widths(ws, A=58, B=14, C=13)
+    fit_rows(ws, {"D": 50}, FLIGHT_INPUT_FIRST_ROW, a + len(cells) - 1)
+    printed(ws, f"A1:D{a + len(cells) - 1}")
     protect(ws)
 
 
@@ -349,6 +357,7 @@ def savings_sheet(ws: Worksheet, est: Estimate) -> None:
         "(entered: Iowa DOT's yearly spend in the report: photography $100,000, ground "
         "control $70,000, aerial triangulation $20,000)"
     )
+    ws.merge_cells("A9:F9")
     rates = SavingsRates()
     header(ws, 11, ("the report's estimate", "rate"))
     labels = [
@@ -405,6 +414,10 @@ def savings_sheet(ws: Worksheet, est: Estimate) -> None:
     chart.add_data(data, titles_from_data=True)
     text_categories(chart, ws, "A", 18, 21)
     chart.height, chart.width = 9, 16
-    ws.add_chart(chart, "H4")
-    widths(ws, A=62, B=16, C=16, D=18, E=14, F=10)
+    ws.add_chart(chart, "A23")
+    widths(ws, A=52, B=16, C=16, D=18, E=14, F=10)
+    fit_rows(ws, {"A": 52}, 11, 21)
+    ws["A9"].alignment = WRAP
+    ws.row_dimensions[9].height = 30
+    printed(ws, "A1:F41")
     protect(ws)

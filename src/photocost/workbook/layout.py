@@ -51,6 +51,22 @@ SHEETS = (
     ADDIN,
     ABOUT,
 )
+#: the most pages each sheet prints on (US letter, one page wide): documented in the README
+#: and tested by printing with LibreOffice
+PRINTED_PAGES = {
+    INPUTS_SHEET: 2,
+    COSTS: 1,
+    BID: 1,
+    RISK: 1,
+    MODEL: 1,
+    UNCERTAINTY: 2,  # the charts and the table, then the rest of the table
+    CHECKS: 1,
+    TRIALS: 1,  # a note: the trials themselves are read on screen
+    FLIGHT: 1,
+    SAVINGS: 1,
+    ADDIN: 1,
+    ABOUT: 1,
+}
 #: the camera-position sheet is a workbook of its own (``photocost camera-workbook``): its
 #: formulas over long pasted ranges would slow every recalculation of the cost model
 
@@ -75,8 +91,9 @@ MODEL_FIRST_ROW = 5
 MODEL_COLUMNS = ("equation", "symbol", "name in formulas", "meaning", "unit", "value")
 MODEL_VALUE_COL = "F"
 
-# Uncertainty: one row per input from UNC_FIRST_ROW
-UNC_FIRST_ROW = 6
+# Uncertainty: two charts from UNC_CHART_ROW, then one row per input from UNC_FIRST_ROW
+UNC_CHART_ROW = 5
+UNC_FIRST_ROW = 28
 UNC_COLUMNS = (
     "input",
     "value",
@@ -88,10 +105,28 @@ UNC_COLUMNS = (
     "(partial × sigma)²",
     "share %",
     "rank",
+    "label",
 )
-SHARE_COL, RANK_COL = "I", "J"
+SHARE_COL, RANK_COL, LABEL_COL = "I", "J", "K"
 SORTED_COLS = ("L", "M", "N")  # rank, input, share: the chart's data, largest first
+SORTED_LABEL_COL = "O"  # the input's label, beside the sorted share
+#: the tornado, one row per input: the band's low and high input, TPCOST there, the swing
+#: and its rank; then sorted, largest swing first: rank, label, the two changes of TPCOST
+TORNADO_COLUMNS = {
+    "low input": "Q",
+    "high input": "R",
+    "TPCOST low": "S",
+    "TPCOST high": "T",
+    "swing": "U",
+    "rank": "V",
+}
+TORNADO_SORTED_COLS = ("X", "Y", "Z", "AA")
+#: the inputs each chart shows, largest first (at most; those with a share or a swing)
+CHART_INPUTS = 12
 REEVAL_FIRST_COL = 30  # column AD: the re-evaluations' outputs, one row per stepped input
+#: the tornado's re-evaluations: the model at each input's low end, then at its high end
+TORNADO_LOW_FIRST_COL = REEVAL_FIRST_COL + len(OUTPUTS) + 1
+TORNADO_HIGH_FIRST_COL = TORNADO_LOW_FIRST_COL + len(OUTPUTS) + 1
 
 DELTA_NAME = "DELTA_STEP"  # 'DELTA' is a worksheet function
 SIGMA_NAME = "SIGMA_TPCOST"
@@ -140,10 +175,14 @@ def unc_row(index: int) -> int:
 
 UNC_LAST_ROW = UNC_FIRST_ROW + len(INPUTS) - 1
 
-#: re-evaluation block: output's defined name → its column letter
-REEVAL_COLUMNS: dict[str, str] = {
-    spec.excel_name: get_column_letter(REEVAL_FIRST_COL + i) for i, spec in enumerate(OUTPUTS)
-}
+
+def block_columns(first_col: int) -> dict[str, str]:
+    """A re-evaluation block from ``first_col``: output's defined name → its column letter."""
+    return {spec.excel_name: get_column_letter(first_col + i) for i, spec in enumerate(OUTPUTS)}
+
+
+#: the error routine's re-evaluation block: output's defined name → its column letter
+REEVAL_COLUMNS: dict[str, str] = block_columns(REEVAL_FIRST_COL)
 
 
 #: where the workbook keeps each input's value and sigma, each output, sigma and each share:

@@ -16,7 +16,6 @@ import numpy as np
 from openpyxl.chart import BarChart, LineChart, Reference, ScatterChart, Series
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
-from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.hdr import MAX_SEED
@@ -26,7 +25,7 @@ from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import fixed, live
 from .sheets import define
-from .style import HEADER_FONT, MONEY, WRAP, editable, header, protect, title, widths
+from .style import HEADER_FONT, MONEY, WRAP, editable, header, printed, protect, title, widths
 
 __all__ = ["risk_sheet"]
 
@@ -144,7 +143,7 @@ def _histogram_data(
 
 
 def _s_curve(ws: Worksheet, first: int, last: int) -> None:
-    chart = ScatterChart()
+    chart = ScatterChart(scatterStyle="line")
     chart.title = "S-curve of TPCOST"
     chart.x_axis.title = "TPCOST ($)"
     chart.y_axis.title = "cumulative probability"
@@ -235,8 +234,5 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     _s_curve(ws, *curve)
     _histogram(ws, *_histogram_data(ws, est, mc, *curve))
     widths(ws, A=42, B=15, C=22, I=12, J=14, K=14, M=12, N=12, O=8, P=8)
-    ws.print_area = "A1:G61"
-    ws.page_setup.orientation = "portrait"
-    ws.page_setup.fitToWidth, ws.page_setup.fitToHeight = 1, 1
-    ws.sheet_properties.pageSetUpPr = PageSetupProperties(fitToPage=True)
+    printed(ws, "A1:G61", pages_tall=1)
     protect(ws)

@@ -21,10 +21,14 @@ from .cached_values import fixed, live, record
 from .formula_table import FORMULAS
 from .style import (
     MONEY,
-    WRAP,
+    YES_NO,
     editable,
+    fit_rows,
     header,
+    input_format,
+    magnitude_format,
     number_format,
+    printed,
     protect,
     text,
     title,
@@ -132,6 +136,8 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         ws[f"D{row}"] = spec.unit
         ws[value_ref] = entry.value
         ws[sigma_ref] = entry.sigma
+        ws[value_ref].number_format = input_format(spec.unit, entry.value)
+        ws[sigma_ref].number_format = input_format(spec.unit, entry.sigma)
         text(ws[f"{L.SOURCE_COL}{row}"], entry.source or spec.paper_label)
         ws[f"H{row}"] = spec.rule
         outside = f"outside its valid range: {spec.rule}, sigma ≥ 0"
@@ -149,8 +155,17 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         sigma_dv.add(sigma_ref)
         define(wb, spec.excel_name, L.INPUTS_SHEET, value_ref)
         define(wb, L.sigma_name(spec.excel_name), L.INPUTS_SHEET, sigma_ref)
-    widths(ws, A=8, B=10, C=62, D=15, E=14, F=12, G=8, H=26, I=20, J=30)
+    last = L.INPUT_FIRST_ROW + len(INPUTS) - 1
+    widths(ws, A=7, B=10, D=14, E=13, F=14, G=10, H=21)
+    fit_rows(ws, {"C": 46, "I": 12, "J": 30}, L.INPUT_FIRST_ROW, last)
+    ws.row_dimensions[L.INPUT_FIRST_ROW - 1].height = 30
     ws.freeze_panes = f"A{L.INPUT_FIRST_ROW}"
+    printed(
+        ws,
+        f"A1:J{last}",
+        landscape=True,
+        title_rows=f"{L.INPUT_FIRST_ROW - 1}:{L.INPUT_FIRST_ROW - 1}",
+    )
     protect(ws)
 
 
@@ -172,10 +187,12 @@ def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         cell = live(
             ws, f"{L.MODEL_VALUE_COL}{row}", "=" + FORMULAS[spec.symbol], est.outputs[spec.symbol]
         )
-        cell.number_format = number_format(spec.unit)
+        cell.number_format = number_format(spec.unit, est.outputs[spec.symbol])
         define(wb, spec.excel_name, L.MODEL, f"{L.MODEL_VALUE_COL}{row}")
     widths(ws, A=9, B=9, C=10, D=48, E=13, F=18)
     ws.freeze_panes = f"A{L.MODEL_FIRST_ROW}"
+    header_row = f"{L.MODEL_FIRST_ROW - 1}:{L.MODEL_FIRST_ROW - 1}"
+    printed(ws, f"A1:F{L.MODEL_FIRST_ROW + len(OUTPUTS) - 1}", title_rows=header_row)
     protect(ws)
 
 
@@ -227,9 +244,9 @@ def costs_sheet(ws: Worksheet, est: Estimate) -> None:
         if not count
         else f"{count} warning(s): see the Checks sheet",
     )
-    ws[f"A{row + 1}"] = "note"
-    ws[f"B{row + 1}"] = NO_EFFECT_NOTE
+    ws[f"A{row + 1}"] = NO_EFFECT_NOTE
     widths(ws, A=40, B=16, C=16, D=16, E=16, F=10)
+    printed(ws, f"A1:F{row + 1}")
     protect(ws)
 
 
@@ -329,23 +346,23 @@ def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "Outside these limits the model still computes, but the paper does not vouch for "
         "the result.",
     )
-    header(ws, L.CHECKS_FIRST_ROW - 1, ("check", "value", "limit", "status", "warning"))
+    header(ws, L.CHECKS_FIRST_ROW - 1, ("check", "value", "limit", "status", "broken"))
     first = L.CHECKS_FIRST_ROW
     values = _check_values(est)
     for i, (label, quantity, limit, test, sentence) in enumerate(CHECK_ROWS):
         row = first + i
         value, broken, words = values[i]
         ws[f"A{row}"] = label
-        live(ws, f"B{row}", f"={quantity}", value)
+        live(ws, f"B{row}", f"={quantity}", value).number_format = magnitude_format(value)
         ws[f"C{row}"] = limit
-        live(ws, f"{CHECK_FLAG_COL}{row}", "=" + test.format(row=row), int(broken))
+        flag = live(ws, f"{CHECK_FLAG_COL}{row}", "=" + test.format(row=row), int(broken))
+        flag.number_format = YES_NO
         live(
             ws,
             f"D{row}",
             f'=IF({CHECK_FLAG_COL}{row}=1,"Warning: "&{sentence.format(row=row)},"OK")',
             f"Warning: {words}" if broken else "OK",
         )
-        ws[f"A{row}"].alignment = WRAP
     last = first + len(CHECK_ROWS) - 1
     summary = last + 2
     ws[f"A{summary}"] = "warnings"
@@ -360,7 +377,10 @@ def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     ws[f"D{summary + 1}"] = NO_EFFECT_NOTE
     ws[f"A{summary + 2}"] = "note"
     ws[f"D{summary + 2}"] = "The project area should be nearly rectangular (not checked)."
-    widths(ws, A=60, B=14, C=18, D=90, E=9)
+    widths(ws, B=14, E=9)
+    fit_rows(ws, {"A": 46, "C": 20, "D": 64}, first, summary + 2)
+    ws.row_dimensions[L.CHECKS_FIRST_ROW - 1].height = 18
+    printed(ws, f"A1:E{summary + 2}", landscape=True)
     protect(ws)
 
 
@@ -410,7 +430,6 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
             record(ws, f"B{row}", shown[label])
         if label == "scenario file":
             text(ws[f"B{row}"], value)  # a file name, never a formula
-        ws[f"B{row}"].alignment = WRAP
     row = L.ABOUT_FIRST_ROW + len(meta) + 1
     texts = [
         (
@@ -434,7 +453,7 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
     for k, (label, words) in enumerate(texts):
         ws[f"A{row + k}"] = label
         ws[f"B{row + k}"] = words
-        ws[f"B{row + k}"].alignment = WRAP
-        ws.row_dimensions[row + k].height = 15 * max(1, len(words) // 95 + 1)
-    widths(ws, A=16, B=110)
+    ws.column_dimensions["A"].width = 16
+    fit_rows(ws, {"B": 100}, L.ABOUT_FIRST_ROW, row + len(texts) - 1)
+    printed(ws, f"A1:B{row + len(texts) - 1}")
     protect(ws)

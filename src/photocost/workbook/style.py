@@ -2,13 +2,22 @@
 
 from __future__ import annotations
 
+import math
+
 from openpyxl.chart.data_source import AxDataSource, StrRef
 from openpyxl.styles import Alignment, Font, PatternFill, Protection
+from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
 MONEY = '"$"#,##0'
+CENTS = '"$"#,##0.00'
 SHARE = "0.00"
+PERCENT = "0.0%"
+COUNT = "#,##0"
+SCIENTIFIC = "0.000E+00"
 GENERAL = "General"
+#: a 0/1 flag shown in words (the value stays a number for formulas and verification)
+YES_NO = '"yes";"yes";"no"'
 
 TITLE_FONT = Font(bold=True, size=14)
 HEADER_FONT = Font(bold=True)
@@ -17,11 +26,40 @@ INPUT_FONT = Font(color="1F4E79", bold=True)
 INPUT_FILL = PatternFill("solid", fgColor="FFF2CC")
 UNLOCKED = Protection(locked=False)
 WRAP = Alignment(wrap_text=True, vertical="top")
+HEADER_ALIGNMENT = Alignment(wrap_text=True, vertical="bottom")
 
 
-def number_format(unit: str) -> str:
-    """The display format for a quantity in ``unit``."""
-    return MONEY if unit == "$" else GENERAL
+def number_format(unit: str, value: float | None = None) -> str:
+    """The display format for a quantity in ``unit`` of about ``value``: money in whole
+    units; other quantities by magnitude, scientific only for the very small or large."""
+    if unit == "$":
+        return MONEY
+    return magnitude_format(value)
+
+
+def magnitude_format(value: float | None) -> str:
+    """Digits that suit a number of this size: ``906,500,000``, ``291.95``, ``0.0310``,
+    ``4.007E-05``."""
+    if value is None or not math.isfinite(value) or value == 0:
+        return GENERAL
+    size = abs(value)
+    if size >= 1e12 or size < 1e-3:
+        return SCIENTIFIC
+    if size >= 1000:
+        return COUNT if float(value).is_integer() or size >= 1e5 else "#,##0.0"
+    if size >= 1:
+        return "0" if float(value).is_integer() else "#,##0.00"
+    return "0.0000"
+
+
+def input_format(unit: str, value: float) -> str:
+    """An editable value's format: costs to the cent, large whole numbers with separators,
+    anything else as typed (a format must never hide a digit the user enters)."""
+    if unit == "$":
+        return CENTS
+    if float(value).is_integer() and abs(value) >= 1000:
+        return COUNT
+    return GENERAL
 
 
 def title(ws: Worksheet, text: str, subtitle: str = "") -> None:
@@ -34,10 +72,12 @@ def title(ws: Worksheet, text: str, subtitle: str = "") -> None:
 def header(
     ws: Worksheet, row: int, labels: tuple[str, ...] | list[str], first_col: int = 1
 ) -> None:
+    """A header row: bold on a tint, wrapped (a long label takes two lines, never cut off)."""
     for offset, label in enumerate(labels):
         cell = ws.cell(row=row, column=first_col + offset, value=label)
         cell.font = HEADER_FONT
         cell.fill = HEADER_FILL
+        cell.alignment = HEADER_ALIGNMENT
 
 
 def editable(cell) -> None:  # type: ignore[no-untyped-def]
@@ -74,6 +114,49 @@ def validate(ws: Worksheet, cell: str, low: float, high: float | None, what: str
 def widths(ws: Worksheet, **columns: float) -> None:
     for letter, width in columns.items():
         ws.column_dimensions[letter].width = width
+
+
+def printed(
+    ws: Worksheet,
+    area: str,
+    landscape: bool = False,
+    title_rows: str | None = None,
+    pages_tall: int = 0,
+) -> None:
+    """How the sheet prints: ``area`` one page wide (``pages_tall`` pages, 0: as many as it
+    takes), the rows ``title_rows`` repeated on every page, the sheet and page in the footer."""
+    ws.print_area = area
+    if title_rows:
+        ws.print_title_rows = title_rows
+    ws.page_setup.orientation = "landscape" if landscape else "portrait"
+    ws.page_setup.paperSize = ws.PAPERSIZE_LETTER
+    ws.page_setup.fitToWidth, ws.page_setup.fitToHeight = 1, pages_tall
+    ws.sheet_properties.pageSetUpPr = PageSetupProperties(fitToPage=True)
+    ws.print_options.gridLines = False
+    ws.page_margins.left = ws.page_margins.right = 0.5
+    ws.page_margins.top = ws.page_margins.bottom = 0.6
+    ws.oddFooter.left.text = "&A"
+    ws.oddFooter.center.text = "Page &P of &N"
+    ws.oddFooter.right.text = "photocost"
+
+
+def fit_rows(ws: Worksheet, columns: dict[str, float], first: int, last: int) -> None:
+    """Wrap ``columns`` (letter → width) in rows ``first`` to ``last`` and make each row tall
+    enough for its longest text, so wrapped text never prints over the next row. A formula's
+    text is measured by the value saved with it."""
+    saved = getattr(ws.parent, "cached", {}).get(ws.title, {})
+    for letter, width in columns.items():
+        ws.column_dimensions[letter].width = width
+    for row in range(first, last + 1):
+        lines = 1
+        for letter, width in columns.items():
+            cell = ws[f"{letter}{row}"]
+            value = saved.get(cell.coordinate, cell.value)
+            if isinstance(value, str) and value:
+                cell.alignment = WRAP
+                lines = max(lines, math.ceil(len(value) / (width * 1.25)))
+        if lines > 1:
+            ws.row_dimensions[row].height = 15 * lines
 
 
 def protect(ws: Worksheet) -> None:

@@ -24,7 +24,6 @@ from typing import Any
 from openpyxl.utils import get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.workbook.workbook import Workbook
-from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, OUTPUTS
@@ -32,7 +31,7 @@ from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live, live_array
 from .formula_table import FORMULAS
-from .style import HEADER_FONT, header, protect, title
+from .style import HEADER_FONT, header, printed, protect, title
 from .uncertainty_sheet import retarget
 
 __all__ = ["hdr_formula", "trials_sheet"]
@@ -42,6 +41,13 @@ HDR = (
     "(MOD((MOD(MOD(999999999999989,MOD({t}*2499997+{v}*1800451+{e}*2000371,7450589)*4658"
     "+7450581)*383,99991)*7440893+MOD(MOD(999999999999989,MOD({t}*2246527+{v}*2399993"
     "+{e}*2100869,7450987)*7580+7560584)*17669,7440893))*1343,4294967296)+0.5)/4294967296"
+)
+
+
+#: the Trials sheet's printout (the table itself is for reading on screen)
+NOT_PRINTED = (
+    "The {trials:,} trials (one row each, 108 columns) are not printed: the Risk sheet "
+    "summarises them. Open this sheet to read any trial."
 )
 
 
@@ -152,8 +158,7 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     )
     ws.freeze_panes = f"B{L.TRIAL_FIRST_ROW}"
     # printed, the parameters and the first trials fit one landscape page (not 300 pages)
-    ws.print_area = f"A1:{L.KEPT_COL}{L.TRIAL_FIRST_ROW + min(trials, 30) - 1}"
-    ws.page_setup.orientation = "landscape"
-    ws.page_setup.fitToWidth, ws.page_setup.fitToHeight = 1, 1
-    ws.sheet_properties.pageSetUpPr = PageSetupProperties(fitToPage=True)
+    # 108 columns do not print legibly: the printout says so and where the summary is
+    ws["A3"] = NOT_PRINTED.format(trials=trials)
+    printed(ws, "A1:R3", landscape=True, pages_tall=1)
     protect(ws)

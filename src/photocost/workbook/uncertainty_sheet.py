@@ -1,24 +1,32 @@
-"""The Uncertainty sheet: the paper's error routine in pure formulas.
+"""The Uncertainty sheet: the paper's error routine, and a tornado, in pure formulas.
 
-One row per input. To the right of the contribution table each row holds a complete copy of the
-model: its inputs are the named input cells except the row's own input, which is stepped by
-delta·value (or delta at zero), and each output is read from the same row. The copies are the
-formula table's formulas with names retargeted, so they are the workbook's own encoding, not
-Python's.
-The row's TPCOST gives the partial, the partial times sigma its term, and the term over the sum
-of terms the input's share; sigma of TPCOST is the root of the sum. A native bar chart shows the
-shares, largest first, from a sorted copy of the table.
+Two charts at the top: each input's share of the variance of TPCOST, and the tornado (TPCOST
+with each input alone at either end of its 1-sigma band), largest first, each input named by
+its meaning with the symbol in brackets.
+
+Below them, one row per input. To the right of the contribution table each row holds a complete
+copy of the model: its inputs are the named input cells except the row's own input, which is
+stepped by delta·value (or delta at zero), and each output is read from the same row. The copies
+are the formula table's formulas with names retargeted, so they are the workbook's own encoding,
+not Python's. The row's TPCOST gives the partial, the partial times sigma its term, and the term
+over the sum of terms the input's share; sigma of TPCOST is the root of the sum. Two more copies
+per row evaluate the model at the input's band ends for the tornado (see
+:mod:`photocost.core.tornado`).
 """
 
 from __future__ import annotations
 
 from openpyxl.chart import BarChart, Reference
+from openpyxl.chart.text import RichText
+from openpyxl.drawing.text import CharacterProperties, Paragraph, ParagraphProperties
 from openpyxl.formula import Tokenizer
 from openpyxl.formula.tokenizer import Token
+from openpyxl.utils import column_index_from_string
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import INPUTS, OUTPUTS
+from ..core.catalogue import INPUTS, OUTPUTS, InputSpec
+from ..core.tornado import ranked
 from ..core.uncertainty import DEFAULT_DELTA, step_for
 from ..project.estimate import Estimate
 from . import layout as L
@@ -26,10 +34,16 @@ from .cached_values import live
 from .formula_table import FORMULAS
 from .sheets import define
 from .style import (
+    CENTS,
     HEADER_FONT,
+    MONEY,
+    SCIENTIFIC,
     SHARE,
     editable,
     header,
+    input_format,
+    number_format,
+    printed,
     protect,
     text_categories,
     title,
@@ -38,6 +52,8 @@ from .style import (
 )
 
 __all__ = ["retarget", "uncertainty_sheet"]
+
+MC_COLOUR, HIGH_COLOUR = "1F4E79", "ED7D31"
 
 
 def retarget(formula: str, cells: dict[str, str]) -> str:
@@ -49,20 +65,35 @@ def retarget(formula: str, cells: dict[str, str]) -> str:
     return "=" + "".join(token.value for token in tokens)
 
 
-def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
+def _band_end(spec: InputSpec, row: int, probability: str) -> str:
+    """The input's quantile at ``probability`` of its normal truncated to its range."""
+    value, sigma = f"$B{row}", f"$C{row}"
+    lo = f"IF({sigma}=0,0,NORMSDIST(({spec.lower:g}-{value})/{sigma}))"
+    hi = (
+        "1"
+        if spec.upper is None
+        else f"IF({sigma}=0,1,NORMSDIST(({spec.upper:g}-{value})/{sigma}))"
+    )
+    return f"={value}+{sigma}*NORMSINV({lo}+{probability}*({hi}-{lo}))"
+
+
+def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool = True) -> None:
+    """The sheet; without ``tornado`` the tornado (its chart and model copies) is left out."""
     first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
-    budget, stepped = est.budget, est.stepped_outputs()
+    budget, stepped, swings = est.budget, est.stepped_outputs(), est.tornado()
     ranks = {c.symbol: k + 1 for k, c in enumerate(budget.ranked())}
-    title(ws, "Uncertainty: the paper's error routine, in formulas")
+    swing_ranks = {s.symbol: k + 1 for k, s in enumerate(ranked(swings))}
+    title(ws, "Uncertainty: the paper's error routine, and a tornado, in formulas")
     ws["A2"] = "delta (relative step)"
     ws["B2"] = DEFAULT_DELTA
+    ws["B2"].number_format = SCIENTIFIC
     editable(ws["B2"])
     validate(ws, "B2", 0, 0.5, "delta")
     define(wb, L.DELTA_NAME, L.UNCERTAINTY, "B2")
     ws["C2"] = "each input is stepped by delta·value (by delta itself where the value is 0)"
     ws["A3"] = "sigma of TPCOST"
     live(ws, "B3", f"=SQRT(SUM(H{first}:H{last}))", budget.sigma)
-    ws["B3"].number_format = '"$"#,##0'
+    ws["B3"].number_format = MONEY
     ws["B3"].font = HEADER_FONT
     define(wb, L.SIGMA_NAME, L.UNCERTAINTY, "B3")
     header(ws, first - 1, L.UNC_COLUMNS)
@@ -70,6 +101,18 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     terms = f"$H${first}:$H${last}"
     shares = f"${L.SHARE_COL}${first}:${L.SHARE_COL}${last}"
     tpcost_col = L.REEVAL_COLUMNS["TPCOST"]
+    formats = [
+        None,
+        None,
+        None,
+        SCIENTIFIC,
+        CENTS,
+        SCIENTIFIC,
+        MONEY,
+        SCIENTIFIC,
+        SHARE,
+        "0",
+    ]
     for i, (spec, c) in enumerate(zip(INPUTS, budget.contributions, strict=True)):
         row = L.unc_row(i)
         name = spec.excel_name
@@ -84,7 +127,6 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         live(ws, f"G{row}", f"=F{row}*C{row}", c.partial * c.sigma)
         live(ws, f"H{row}", f"=G{row}^2", c.term)
         live(ws, f"I{row}", f"=IF(SUM({terms})=0,0,100*H{row}/SUM({terms}))", c.share)
-        ws[f"I{row}"].number_format = SHARE
         # a unique rank: larger shares first, ties in input order
         live(
             ws,
@@ -92,63 +134,190 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
             f"=SUMPRODUCT(({shares}>I{row})*1)+SUMPRODUCT((${L.SHARE_COL}${first}:I{row}=I{row})*1)",
             ranks[spec.symbol],
         )
-        _reevaluation(ws, row, name, stepped[spec.symbol])
+        ws[f"{L.LABEL_COL}{row}"] = spec.label
+        formats[1] = formats[2] = input_format(spec.unit, value)
+        for col, fmt in zip("ABCDEFGHIJ", formats, strict=True):
+            if fmt:
+                ws[f"{col}{row}"].number_format = fmt
+        cells = {name: f"{col}{row}" for name, col in L.REEVAL_COLUMNS.items()}
+        cells[name] = f"({name}+$D{row})"
+        _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, stepped[spec.symbol])
+        if tornado:
+            _tornado_row(ws, row, spec, swings[i], swing_ranks[spec.symbol], est)
 
-    # the sorted table behind the chart
+    _sorted_shares(ws, est)
+    shown = max(1, min(L.CHART_INPUTS, sum(c.share > 0 for c in budget.contributions)))
+    _share_chart(ws, shown)
+    blocks = [(L.REEVAL_FIRST_COL, "the whole model re-evaluated, one row per stepped input →")]
+    if tornado:
+        _sorted_swings(ws, est)
+        _tornado_chart(ws, max(1, min(L.CHART_INPUTS, sum(s.swing > 0 for s in swings))))
+        blocks += [
+            (L.TORNADO_LOW_FIRST_COL, "the model with the row's input at its band's low end →"),
+            (L.TORNADO_HIGH_FIRST_COL, "the model with the row's input at its band's high end →"),
+        ]
+    for first_col, words in blocks:
+        header(ws, first - 1, list(L.REEVAL_COLUMNS), first_col=first_col)
+        ws.cell(row=first - 2, column=first_col, value=words).font = HEADER_FONT
+    widths(ws, A=15, B=13, C=11, D=11, E=13, F=13, G=13, H=12, I=9, J=6, K=44)
+    widths(ws, L=6, M=8, N=9, O=44, Q=13, R=13, S=13, T=13, U=12, V=6, X=6, Y=44, Z=13)
+    ws.column_dimensions["AA"].width = 13
+    ws.row_dimensions[first - 1].height = 30
+    ws.freeze_panes = f"B{first}"
+    printed(ws, f"A1:K{last}", landscape=True, title_rows=f"{first - 1}:{first - 1}")
+    protect(ws)
+
+
+def _reevaluation(
+    ws: Worksheet, row: int, first_col: int, cells: dict[str, str], outputs: dict[str, float]
+) -> None:
+    """Row ``row``'s copy of the model from column ``first_col``: the formula table with names
+    replaced by ``cells`` (the row's own outputs, and its input moved); ``outputs``: the
+    reference's values there. The other inputs are read through their names."""
+    for spec in OUTPUTS:
+        coord = f"{L.block_columns(first_col)[spec.excel_name]}{row}"
+        cell = live(ws, coord, retarget(FORMULAS[spec.symbol], cells), outputs[spec.symbol])
+        cell.number_format = number_format(spec.unit, outputs[spec.symbol])
+
+
+def _tornado_row(ws: Worksheet, row: int, spec, swing, rank: int, est: Estimate) -> None:  # type: ignore[no-untyped-def]
+    """The input's band ends, TPCOST at each (two more copies of the model), the swing."""
+    col = L.TORNADO_COLUMNS
+    name = spec.excel_name
+    low_x, high_x = f"{col['low input']}{row}", f"{col['high input']}{row}"
+    live(ws, low_x, _band_end(spec, row, "NORMSDIST(-1)"), swing.low_input)
+    live(ws, high_x, _band_end(spec, row, "NORMSDIST(1)"), swing.high_input)
+    for end, first_col, x_cell in (
+        ("low", L.TORNADO_LOW_FIRST_COL, low_x),
+        ("high", L.TORNADO_HIGH_FIRST_COL, high_x),
+    ):
+        cells = L.block_columns(first_col)
+        cells = {k: f"{v}{row}" for k, v in cells.items()}
+        cells[name] = f"${x_cell[0]}{row}"
+        outputs = est.outputs_with(spec.symbol, getattr(swing, f"{end}_input"))
+        _reevaluation(ws, row, first_col, cells, outputs)
+        tpcost = f"{L.block_columns(first_col)['TPCOST']}{row}"
+        live(ws, f"{col[f'TPCOST {end}']}{row}", f"={tpcost}", getattr(swing, end))
+    low, high = f"{col['TPCOST low']}{row}", f"{col['TPCOST high']}{row}"
+    live(ws, f"{col['swing']}{row}", f"=ABS({high}-{low})", swing.swing)
+    swings = f"${col['swing']}${L.UNC_FIRST_ROW}:${col['swing']}${L.UNC_LAST_ROW}"
+    mine = f"{col['swing']}{row}"
+    live(
+        ws,
+        f"{col['rank']}{row}",
+        f"=SUMPRODUCT(({swings}>{mine})*1)"
+        f"+SUMPRODUCT((${col['swing']}${L.UNC_FIRST_ROW}:{mine}={mine})*1)",
+        rank,
+    )
+    fmt = input_format(spec.unit, est.scenario.inputs[spec.symbol].value)
+    ws[low_x].number_format = ws[high_x].number_format = fmt
+    for key in ("TPCOST low", "TPCOST high", "swing"):
+        ws[f"{col[key]}{row}"].number_format = MONEY
+
+
+def _sorted_shares(ws: Worksheet, est: Estimate) -> None:
+    """The contribution table sorted by share, largest first: the share chart's data."""
+    first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
     rank, symbol, share = L.SORTED_COLS
-    ws[f"{rank}{first - 1}"] = "rank"
-    ws[f"{symbol}{first - 1}"] = "input"
-    ws[f"{share}{first - 1}"] = "share %"
-    for col in L.SORTED_COLS:
-        ws[f"{col}{first - 1}"].font = HEADER_FONT
+    header(ws, first - 1, ("rank", "input", "share %"), first_col=column_index_from_string(rank))
+    header(ws, first - 1, ("label",), first_col=column_index_from_string(L.SORTED_LABEL_COL))
+    shares = f"${L.SHARE_COL}${first}:${L.SHARE_COL}${last}"
     rank_range = f"${L.RANK_COL}${first}:${L.RANK_COL}${last}"
-    for k, c in enumerate(budget.ranked()):
+    labels = f"${L.LABEL_COL}${first}:${L.LABEL_COL}${last}"
+    for k, c in enumerate(est.budget.ranked()):
         row = first + k
         ws[f"{rank}{row}"] = k + 1
         pick = f"MATCH({rank}{row},{rank_range},0)"
         live(ws, f"{symbol}{row}", f"=INDEX($A${first}:$A${last},{pick})", c.symbol)
         live(ws, f"{share}{row}", f"=INDEX({shares},{pick})", c.share)
         ws[f"{share}{row}"].number_format = SHARE
-    _chart(ws, first, last)
-
-    header(ws, first - 1, list(L.REEVAL_COLUMNS), first_col=L.REEVAL_FIRST_COL)
-    ws.cell(
-        row=first - 2,
-        column=L.REEVAL_FIRST_COL,
-        value="the whole model re-evaluated, one row per stepped input →",
-    ).font = HEADER_FONT
-    widths(ws, A=22, B=14, C=12, D=12, E=14, F=18, G=16, H=18, I=9, J=6, L=6, M=8, N=9)
-    ws.freeze_panes = f"B{first}"
-    protect(ws)
+        label = next(spec.label for spec in INPUTS if spec.symbol == c.symbol)
+        live(ws, f"{L.SORTED_LABEL_COL}{row}", f"=INDEX({labels},{pick})", label)
 
 
-def _reevaluation(ws: Worksheet, row: int, stepped: str, outputs: dict[str, float]) -> None:
-    """Row ``row``'s copy of the model: outputs from the same row, ``stepped`` moved by its step
-    (``outputs``: the reference's outputs there).
+def _sorted_swings(ws: Worksheet, est: Estimate) -> None:
+    """The tornado sorted by swing, largest first: label, TPCOST's change at either end."""
+    first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
+    rank, label, low, high = L.TORNADO_SORTED_COLS
+    col = L.TORNADO_COLUMNS
+    header(
+        ws,
+        first - 1,
+        ("rank", "input", "TPCOST change at −1σ", "TPCOST change at +1σ"),
+        first_col=column_index_from_string(rank),
+    )
+    ranks = f"${col['rank']}${first}:${col['rank']}${last}"
+    labels = {spec.symbol: spec.label for spec in INPUTS}
 
-    The other inputs are read through their names, as on the Model sheet.
-    """
-    cells: dict[str, str] = {name: f"{col}{row}" for name, col in L.REEVAL_COLUMNS.items()}
-    cells[stepped] = f"({stepped}+$D{row})"
-    for spec in OUTPUTS:
-        coord = f"{L.REEVAL_COLUMNS[spec.excel_name]}{row}"
-        live(ws, coord, retarget(FORMULAS[spec.symbol], cells), outputs[spec.symbol])
+    def column(key: str) -> str:
+        return f"${col[key]}${first}:${col[key]}${last}"
+
+    for k, s in enumerate(ranked(est.tornado())):
+        row = first + k
+        ws[f"{rank}{row}"] = k + 1
+        pick = f"MATCH({rank}{row},{ranks},0)"
+        live(
+            ws,
+            f"{label}{row}",
+            f"=INDEX(${L.LABEL_COL}${first}:${L.LABEL_COL}${last},{pick})",
+            labels[s.symbol],
+        )
+        live(ws, f"{low}{row}", f"=INDEX({column('TPCOST low')},{pick})-TPCOST", s.low - est.total)
+        live(
+            ws, f"{high}{row}", f"=INDEX({column('TPCOST high')},{pick})-TPCOST", s.high - est.total
+        )
+        ws[f"{low}{row}"].number_format = ws[f"{high}{row}"].number_format = MONEY
 
 
-def _chart(ws: Worksheet, first: int, last: int) -> None:
-    chart = BarChart()
+def _horizontal_bars(chart: BarChart, height: float, width: float) -> None:
+    """Bars across, largest at the top, every input's label shown (small enough to fit)."""
     chart.type = "bar"
-    chart.title = "Share of the variance of TPCOST, largest first"
-    chart.y_axis.title = "% of variance"
-    chart.legend = None
-    _, symbol, share = L.SORTED_COLS
-    col_of = {letter: i + 1 for i, letter in enumerate("ABCDEFGHIJKLMNOPQRSTUVWXYZ")}
-    data = Reference(ws, min_col=col_of[share], min_row=first, max_row=last)
-    chart.add_data(data, titles_from_data=False)
-    text_categories(chart, ws, symbol, first, last)
     chart.x_axis.scaling.orientation = "maxMin"  # first (largest) at the top
-    chart.x_axis.delete = False
-    chart.y_axis.delete = False
-    chart.height = 20
-    chart.width = 14
-    ws.add_chart(chart, f"P{first}")
+    chart.x_axis.delete = chart.y_axis.delete = False
+    chart.x_axis.tickLblSkip = 1
+    chart.x_axis.tickLblPos = "low"  # at the left edge, clear of bars either side of zero
+    size = CharacterProperties(sz=800)
+    chart.x_axis.txPr = RichText(
+        p=[Paragraph(pPr=ParagraphProperties(defRPr=size), endParaRPr=size)]
+    )
+    chart.height, chart.width = height, width
+
+
+def _share_chart(ws: Worksheet, shown: int) -> None:
+    first = L.UNC_FIRST_ROW
+    chart = BarChart()
+    chart.title = f"Share of the variance of TPCOST: the {shown} largest"
+    chart.y_axis.title = "% of the variance"
+    chart.legend = None
+    share = column_index_from_string(L.SORTED_COLS[2])
+    chart.add_data(Reference(ws, min_col=share, min_row=first, max_row=first + shown - 1))
+    text_categories(chart, ws, L.SORTED_LABEL_COL, first, first + shown - 1)
+    chart.series[0].graphicalProperties.solidFill = MC_COLOUR
+    chart.gapWidth = 40
+    _horizontal_bars(chart, 10.5, 13.5)
+    ws.add_chart(chart, f"A{L.UNC_CHART_ROW}")
+
+
+def _tornado_chart(ws: Worksheet, shown: int) -> None:
+    first = L.UNC_FIRST_ROW
+    _, label, low, high = L.TORNADO_SORTED_COLS
+    chart = BarChart()
+    chart.title = "Tornado: TPCOST with each input alone at −1σ and +1σ"
+    chart.y_axis.title = "change in TPCOST ($)"
+    chart.y_axis.number_format = '"$"#,##0'
+    for column, colour in ((low, MC_COLOUR), (high, HIGH_COLOUR)):
+        data = Reference(
+            ws,
+            min_col=column_index_from_string(column),
+            min_row=first - 1,
+            max_row=first + shown - 1,
+        )
+        chart.add_data(data, titles_from_data=True)
+        chart.series[-1].graphicalProperties.solidFill = colour
+    text_categories(chart, ws, label, first, first + shown - 1)
+    chart.grouping = "clustered"
+    chart.overlap = 100
+    chart.gapWidth = 40
+    chart.legend.position = "b"
+    _horizontal_bars(chart, 10.5, 16)
+    ws.add_chart(chart, f"G{L.UNC_CHART_ROW}")

@@ -1,0 +1,95 @@
+"""Every sheet prints legibly: LibreOffice prints the calibration workbooks to PDF, and the text
+of each page (pdftotext) shows how many pages each sheet takes, that no header is cut and that
+the numbers a person reads are formatted.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+from collections import Counter
+
+import pytest
+
+from photocost.io.recalc import libreoffice_recalculate
+from photocost.project.estimate import run_estimate
+from photocost.project.numbers import money
+from photocost.workbook import layout as L
+
+from .harness import require_libreoffice
+
+pytestmark = pytest.mark.libreoffice
+
+#: a page's footer: the sheet's name, then "Page n of N"
+FOOTER = re.compile(r"^\s*(\S.*?)\s+Page \d+ of \d+", re.M)
+
+
+@pytest.fixture(scope="module")
+def printed(tmp_path_factory, built):
+    """Each calibration workbook printed: name → the text of each page, in order."""
+    require_libreoffice()
+    if shutil.which("pdftotext") is None:
+        pytest.fail("pdftotext is missing: install poppler-utils")
+    out = tmp_path_factory.mktemp("print")
+    pdfs = libreoffice_recalculate([built["ada"], built["brown"]], out, to="pdf")
+    pages = {}
+    for name, pdf in zip(("ada", "brown"), pdfs, strict=True):
+        text = subprocess.run(
+            ["pdftotext", "-layout", pdf, "-"], capture_output=True, text=True, check=True
+        ).stdout
+        pages[name] = text.split("\f")[:-1]
+    return pages
+
+
+def sheet_of(page: str) -> str:
+    match = FOOTER.search(page)
+    assert match, f"a page without the footer: {page[:200]!r}"
+    return match.group(1)
+
+
+@pytest.mark.parametrize("name", ["ada", "brown"])
+def test_each_sheet_prints_on_its_documented_pages(printed, name):
+    counts = Counter(sheet_of(page) for page in printed[name])
+    assert set(counts) == set(L.SHEETS)
+    assert {s: n for s, n in counts.items() if n > L.PRINTED_PAGES[s]} == {}
+    assert sum(counts.values()) <= sum(L.PRINTED_PAGES.values())
+
+
+def _text(printed, name: str, sheet: str) -> str:
+    """A sheet's printed text, whitespace collapsed (a wrapped header reads as one line)."""
+    pages = [p for p in printed[name] if sheet_of(p) == sheet]
+    return re.sub(r"\s+", " ", " ".join(pages))
+
+
+def test_no_header_is_cut(printed):
+    # each header, wrapped over two lines where it is long, prints whole; pdftotext's layout
+    # puts a wrapped header's lines one above the other, so each word must print
+    inputs = _text(printed, "ada", L.INPUTS_SHEET)
+    for label in L.INPUT_COLUMNS:
+        assert all(word in inputs for word in label.split()), label
+    for sheet, labels in ((L.UNCERTAINTY, L.UNC_COLUMNS), (L.MODEL, L.MODEL_COLUMNS)):
+        text = _text(printed, "ada", sheet)
+        assert all(word in text for label in labels for word in label.split()), sheet
+
+
+def test_numbers_print_formatted(printed, ada):
+    est = run_estimate(ada, mc_samples=1000)
+    inputs = _text(printed, "ada", L.INPUTS_SHEET)
+    assert f"{ada.values()['A']:,.0f}" in inputs  # 906,500,000 m², with separators
+    assert money(est.total) in _text(printed, "ada", L.COSTS)
+    model = _text(printed, "ada", L.MODEL)
+    assert f"{est.outputs['NPPC']:,.2f}" in model  # photos, to 2 decimals
+    assert f"{est.outputs['H']:,.1f}" in model  # metres, to 1 decimal
+    assert money(est.sigma) in _text(printed, "ada", L.UNCERTAINTY)
+    assert money(est.monte_carlo.percentile(80)) in _text(printed, "ada", L.RISK)
+    checks = _text(printed, "ada", L.CHECKS)
+    assert " no " in checks and "broken" in checks  # the warning flags in words
+    for name in ("ada", "brown"):
+        text = " ".join(printed[name])
+        assert re.findall(r"\d\.\d{7,}", text) == []  # no raw 15-digit number anywhere
+        assert "###" not in text  # no number too wide for its column
+
+
+def test_trials_printout_says_where_the_summary_is(printed):
+    assert "the Risk sheet summarises them" in _text(printed, "ada", L.TRIALS)
