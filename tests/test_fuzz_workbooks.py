@@ -81,3 +81,15 @@ def test_truncated_or_flipped_bytes_are_refused(tmp_path, small, cut, flip):
     refused_or_audited(tmp_path / "cut.xlsx", data[:at], expected)
     flipped = data[:at] + bytes([data[at] ^ (flip or 1)]) + data[at + 1 :]
     refused_or_audited(tmp_path / "flip.xlsx", flipped, expected)
+
+
+@pytest.mark.parametrize(("offset", "byte"), [(10, 99), (8, 1)])
+def test_an_unknown_compression_method_or_encryption_is_refused(tmp_path, small, offset, byte):
+    # found by the fuzz test: a flipped byte in the central directory names a compression
+    # method zipfile does not know (NotImplementedError) or marks a member encrypted
+    data = bytearray(small[0])
+    directory = data.find(b"PK\x01\x02")
+    data[directory + offset] = byte
+    (tmp_path / "odd.xlsx").write_bytes(bytes(data))
+    with pytest.raises(WorkbookRefused, match="damaged"):
+        read_untrusted(tmp_path / "odd.xlsx")

@@ -16,6 +16,7 @@ from photocost.io.recalc import libreoffice_recalculate
 from photocost.project.estimate import run_estimate
 from photocost.project.numbers import money
 from photocost.workbook import layout as L
+from photocost.workbook.cached_values import fixed
 
 from .harness import require_libreoffice
 
@@ -79,15 +80,17 @@ def test_numbers_print_formatted(printed, ada):
     assert f"{ada.values()['A']:,.0f}" in inputs  # 906,500,000 m², with separators
     assert money(est.total) in _text(printed, "ada", L.COSTS)
     model = _text(printed, "ada", L.MODEL)
-    assert f"{est.outputs['NPPC']:,.2f}" in model  # photos, to 2 decimals
-    assert f"{est.outputs['H']:,.1f}" in model  # metres, to 1 decimal
+    # rounded as a spreadsheet rounds (half away from zero: H = 3,743.25 m prints 3,743.3)
+    assert fixed(est.outputs["NPPC"], 2) in model  # photos, to 2 decimals
+    assert fixed(est.outputs["H"], 1) in model  # metres, to 1 decimal
     assert money(est.sigma) in _text(printed, "ada", L.UNCERTAINTY)
     assert money(est.monte_carlo.percentile(80)) in _text(printed, "ada", L.RISK)
     checks = _text(printed, "ada", L.CHECKS)
     assert " no " in checks and "broken" in checks  # the warning flags in words
     for name in ("ada", "brown"):
         text = " ".join(printed[name])
-        assert re.findall(r"\d\.\d{7,}", text) == []  # no raw 15-digit number anywhere
+        # no raw 15-digit number anywhere (7 or more significant decimals)
+        assert re.findall(r"\d\.0*[1-9]\d{6,}", text) == []
         assert "###" not in text  # no number too wide for its column
 
 

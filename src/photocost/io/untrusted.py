@@ -101,8 +101,13 @@ def _check_xml(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: str) -> None:
         ) from exc
     except ParseError as exc:
         raise WorkbookRefused(path, f"{info.filename} is not well-formed XML ({exc})") from exc
-    except (zlib.error, zipfile.BadZipFile, EOFError) as exc:
+    except _DAMAGED as exc:
         raise WorkbookRefused(path, f"{info.filename} is damaged ({exc})") from exc
+
+
+#: what reading a damaged archive raises: bad compressed data, a truncated member, and (from
+#: zipfile itself) a compression method it does not know or an encrypted member
+_DAMAGED = (zlib.error, zipfile.BadZipFile, EOFError, NotImplementedError, RuntimeError)
 
 
 def _check_binary(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: str) -> None:
@@ -111,7 +116,7 @@ def _check_binary(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: str) -> None
         with zf.open(info) as stream:
             while stream.read(1 << 20):
                 pass
-    except (zlib.error, zipfile.BadZipFile, EOFError) as exc:
+    except _DAMAGED as exc:
         raise WorkbookRefused(path, f"{info.filename} is damaged ({exc})") from exc
 
 
@@ -203,6 +208,6 @@ def read_untrusted(path: Path, kind: str = "xlsx") -> bytes:
                     _check_binary(zf, info, shown)
                 else:
                     _check_xml(zf, info, shown)
-    except (zipfile.BadZipFile, zlib.error, EOFError) as exc:
+    except _DAMAGED as exc:
         raise WorkbookRefused(shown, f"a damaged zip archive ({exc})") from exc
     return data

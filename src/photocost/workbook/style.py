@@ -157,6 +157,9 @@ def fit_rows(ws: Worksheet, columns: dict[str, float], first: int, last: int) ->
                 lines = max(lines, math.ceil(len(value) / (width * 1.25)))
         if lines > 1:
             ws.row_dimensions[row].height = 15 * lines
+            for cell in ws[row]:  # the row's other cells at the top too, level with the text
+                if not cell.alignment.wrap_text:
+                    cell.alignment = Alignment(vertical="top")
 
 
 def protect(ws: Worksheet) -> None:

@@ -84,13 +84,13 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     ranks = {c.symbol: k + 1 for k, c in enumerate(budget.ranked())}
     swing_ranks = {s.symbol: k + 1 for k, s in enumerate(ranked(swings))}
     title(ws, "Uncertainty: the paper's error routine, and a tornado, in formulas")
-    ws["A2"] = "delta (relative step)"
+    ws["A2"] = "delta"
     ws["B2"] = DEFAULT_DELTA
     ws["B2"].number_format = SCIENTIFIC
     editable(ws["B2"])
     validate(ws, "B2", 0, 0.5, "delta")
     define(wb, L.DELTA_NAME, L.UNCERTAINTY, "B2")
-    ws["C2"] = "each input is stepped by delta·value (by delta itself where the value is 0)"
+    ws["C2"] = "the relative step: each input is stepped by delta·value (by delta where it is 0)"
     ws["A3"] = "sigma of TPCOST"
     live(ws, "B3", f"=SQRT(SUM(H{first}:H{last}))", budget.sigma)
     ws["B3"].number_format = MONEY
