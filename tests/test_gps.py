@@ -398,3 +398,22 @@ def test_flightplan_cli_json():
     assert data["flight_plan"]["photos"] == 120
     assert data["control_plan"]["block"][-1]["gps"] == 6
     assert data["crossfield"]["NPPC"] == pytest.approx(291.95, abs=0.01)
+
+
+@pytest.mark.parametrize(
+    ("content", "words"),
+    [
+        (bytes(range(128, 256)) * 8, "not UTF-8 text"),
+        (b"0,1,2,3\n1,nan,2,3\n2,1,2,3\n", ":2: not a number in ['1', 'nan', '2', '3']"),
+        (b"0,1,2,3\n1,inf,2,3\n2,1,2,3\n", ":2: not a number in ['1', 'inf', '2', '3']"),
+    ],
+    ids=["binary", "NaN", "infinity"],
+)
+def test_camera_refuses_odd_trajectories_in_one_line(tmp_path, content, words):
+    trajectory, exposures = tmp_path / "trajectory.csv", tmp_path / "exposures.csv"
+    trajectory.write_bytes(content)
+    exposures.write_text("1.5\n", encoding="utf-8")
+    result = run("camera", trajectory, exposures)
+    assert result.exit_code == 2
+    assert str(trajectory) in result.output and words in result.output
+    assert "Traceback" not in result.output and len(result.output.strip().splitlines()) == 1

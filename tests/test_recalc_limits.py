@@ -9,6 +9,9 @@ import pytest
 
 import photocost.io.recalc as recalc
 from photocost.core.errors import LibreOfficeError
+from photocost.io.recalc import MEMORY_LIMIT, libreoffice_recalculate
+
+from .harness import require_libreoffice
 
 
 def test_a_hanging_libreoffice_is_killed_with_its_children(tmp_path, monkeypatch):
@@ -36,3 +39,15 @@ def running(pid: int) -> bool:
     except FileNotFoundError:
         return False
     return state not in ("Z", "X")
+
+
+@pytest.mark.libreoffice
+def test_libreoffice_runs_within_a_memory_ceiling(tmp_path, built):
+    # the ceiling is applied: with room for nothing, LibreOffice fails at once (a refusal,
+    # not a machine out of memory); with the default it converts the workbook
+    require_libreoffice()
+    with pytest.raises(LibreOfficeError):
+        libreoffice_recalculate([built["ada"]], tmp_path / "tiny", memory=64 * 2**20, timeout=30)
+    assert MEMORY_LIMIT <= 4 * 2**30
+    (out,) = libreoffice_recalculate([built["ada"]], tmp_path / "ok")
+    assert out.stat().st_size > 10_000

@@ -39,8 +39,10 @@ def with_input(symbol: str, value: str) -> str:
         (with_input("AE", "5e-324"), "outside the model's physical limits"),
         (with_input("CAH", "1e308"), "outside the model's physical limits"),
         (ADA.replace('name = "', 'name = "\\u001b[31m', 1), "control character U+001B"),
+        (ADA + '\n[bid]\ncurrency = "\\ufffe"\n', "bid.currency = '\\ufffe': holds the control character U+FFFE"),  # noqa: E501
+        (ADA + '\n[bid]\nestimator = "A\\tB"\n', "bid.estimator = 'A\\tB': holds the control character U+0009"),  # noqa: E501
     ],
-    ids=["bids", "clinet", "P99.99", "400 digits", "denormal", "1e308", "escape"],
+    ids=["bids", "clinet", "P99.99", "400 digits", "denormal", "1e308", "escape", "U+FFFE", "tab"],
 )  # fmt: skip
 def test_mistakes_are_named(text, words):
     assert words in problems_of(text)

@@ -7,6 +7,7 @@ import pytest
 
 from photocost.core.catalogue import INPUTS
 from photocost.io.recalc import FormulasEngine
+from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 
 from .conftest import FORMULAS_GROUP, random_inputs
@@ -107,3 +108,21 @@ def test_user_edits_recompute(tmp_path, built, ada):
     actual = FormulasEngine(path, INPUT_REFS, RESULT_REFS).evaluate_as_saved()
     assert mismatches(actual, expected(values, sigmas)) == []
     assert actual[OUTPUT_REFS["MD"]] > 0  # monumentation switched on by the edit
+
+
+@FORMULAS_GROUP
+@pytest.mark.parametrize(
+    ("value", "ok"),
+    [(906_500_000.0, True), (2e12, False), (5e-13, False), (-1.0, False)],
+    ids=["Ada", "beyond 1e12", "below 1e-12", "negative"],
+)
+def test_the_inputs_own_check_knows_the_physical_limits(engines, value, ok):
+    # the workbook refuses in its own cells what the scenario reader refuses: the check cell
+    # says why, and the Checks sheet counts it as a broken limit
+    check = (L.INPUTS_SHEET, f"{L.CHECK_COL}{L.INPUT_FIRST_ROW}")
+    function = engines("ada").function([L.VALUE_REFS[0]], [check, L.FLAG_REFS["inputs"]])
+    out = function(value)
+    assert (out[check] == "OK") is ok
+    assert out[L.FLAG_REFS["inputs"]] == (0 if ok else 1)
+    if not ok:
+        assert "at most 1e+12, and 0 or at least 1e-12" in out[check]

@@ -18,6 +18,11 @@ from typing import Any
 
 from ..core.errors import GnumericError, LibreOfficeError
 
+try:
+    import resource  # POSIX: the memory ceiling of the programs run (none on Windows)
+except ImportError:  # pragma: no cover - Windows
+    resource = None  # type: ignore[assignment]
+
 __all__ = [
     "FormulasEngine",
     "LibreOfficeError",
@@ -116,6 +121,9 @@ _RECALC_ALWAYS = """<?xml version="1.0" encoding="UTF-8"?>
 
 #: seconds LibreOffice or Gnumeric may take over one file (the default workbook: about 2)
 TIMEOUT_PER_FILE = 60.0
+#: the address space LibreOffice or Gnumeric may take, in bytes (the default workbook runs
+#: in under 1.5 GB; a hostile file that would take more makes the program fail, not the machine)
+MEMORY_LIMIT = 3 * 2**30
 
 _FILTERS = {
     "xlsx": "xlsx:Calc MS Excel 2007 XML",
@@ -125,13 +133,18 @@ _FILTERS = {
 
 
 def libreoffice_recalculate(
-    paths: Iterable[Path], outdir: Path, timeout: float = TIMEOUT_PER_FILE, to: str = "xlsx"
+    paths: Iterable[Path],
+    outdir: Path,
+    timeout: float = TIMEOUT_PER_FILE,
+    to: str = "xlsx",
+    memory: int = MEMORY_LIMIT,
 ) -> list[Path]:
     """Open each workbook in headless LibreOffice, recalculate everything, save it as ``to``.
 
     ``to`` is ``xlsx`` (the recalculated workbook), ``ods`` (as LibreOffice's own format) or
     ``pdf`` (its visible sheets, printed). LibreOffice gets ``timeout`` seconds a file; past
     that it is killed with every process it started (soffice.bin outlived its parent).
+    It may take ``memory`` bytes of address space at most.
     The originals are not touched: the results go to ``outdir`` under the same names. A
     private LibreOffice profile forces recalculation on load (LibreOffice otherwise trusts the
     values cached in the file).
@@ -159,7 +172,7 @@ def libreoffice_recalculate(
             *map(str, paths),
         ]
         env = dict(os.environ, HOME=profile)
-        done = _run_killable(command, env, timeout * max(1, len(paths)), LibreOfficeError)
+        done = _run_killable(command, env, timeout * max(1, len(paths)), LibreOfficeError, memory)
     results = [outdir / f"{p.stem}.{to}" for p in paths]
     missing = [p.name for p in results if not p.exists()]
     if done.returncode != 0 or missing:
@@ -169,9 +182,18 @@ def libreoffice_recalculate(
 
 
 def _run_killable(
-    command: list[str], env: dict | None, timeout: float, error: type[LibreOfficeError]
+    command: list[str],
+    env: dict | None,
+    timeout: float,
+    error: type[LibreOfficeError],
+    memory: int = MEMORY_LIMIT,
 ) -> subprocess.CompletedProcess:
-    """Run ``command`` in a session of its own; past ``timeout`` kill the whole session."""
+    """Run ``command`` in a session of its own, within ``memory`` bytes of address space;
+    past ``timeout`` kill the whole session."""
+
+    def limit() -> None:  # in the child, before it runs the program
+        resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
+
     with subprocess.Popen(
         command,
         stdout=subprocess.PIPE,
@@ -179,6 +201,7 @@ def _run_killable(
         text=True,
         env=env,
         start_new_session=True,
+        preexec_fn=limit if memory and resource is not None else None,
     ) as process:
         try:
             stdout, stderr = process.communicate(timeout=timeout)

@@ -9,6 +9,7 @@ from statistics import NormalDist
 from typing import Any
 
 from ..core.errors import Problem
+from ..core.validation import control_character
 
 __all__ = ["BASIS_LABELS", "BidTerms", "bid_terms"]
 
@@ -74,8 +75,11 @@ def bid_terms(raw: Mapping[str, Any] | None, problems: list[Problem]) -> BidTerm
     texts = {}
     for key in ("estimator", "date", "currency"):
         value = raw.get(key, getattr(BidTerms, key))
-        if not isinstance(value, str) or any(ord(ch) < 32 or ord(ch) == 127 for ch in value):
-            problems.append(Problem(f"bid.{key}", value, "must be plain text"))
+        if not isinstance(value, str):
+            problems.append(Problem(f"bid.{key}", value, "must be text"))
+            value = getattr(BidTerms, key)
+        elif (bad := control_character(value, one_line=True)) is not None:
+            problems.append(Problem(f"bid.{key}", value, bad))
             value = getattr(BidTerms, key)
         texts[key] = value
     rates = {}

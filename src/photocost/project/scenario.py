@@ -28,7 +28,14 @@ from typing import Any
 
 from ..core.catalogue import INPUT_SYMBOLS, input_spec
 from ..core.errors import InputError, Problem, ScenarioFileError
-from ..core.validation import brief, check_sigma, check_value, unknown_rule, validate_inputs
+from ..core.validation import (
+    brief,
+    check_sigma,
+    check_value,
+    control_character,
+    unknown_rule,
+    validate_inputs,
+)
 from ..io.untrusted import read_limited
 from .bid_terms import BidTerms, bid_terms
 
@@ -187,14 +194,6 @@ def _unknown(key: str, known: tuple[str, ...], what: str) -> str:
     close = difflib.get_close_matches(key, known, n=1)
     hint = f" (did you mean {close[0]}?)" if close else ""
     return f"unknown {what}: use {', '.join(known)}{hint}"
-
-
-def control_character(text: str) -> str | None:
-    """Why ``text`` cannot go into a workbook or a terminal, if it holds a control character."""
-    for ch in text:
-        if (ord(ch) < 32 and ch not in "\t\n\r") or ord(ch) == 127 or ch in "\ufffe\uffff":
-            return f"holds the control character U+{ord(ch):04X}: write plain text"
-    return None
 
 
 def _read_project(raw: Any, problems: list[Problem]) -> Project:

@@ -14,6 +14,7 @@ from openpyxl.worksheet.worksheet import Worksheet
 from .._version import __version__
 from ..core.catalogue import COMPONENTS, INPUTS, OUTPUTS, TASKS, InputSpec, output_spec
 from ..core.limits import NO_EFFECT_NOTE
+from ..core.validation import LIMITS_RULE, MAX_MAGNITUDE, MIN_POSITIVE
 from ..project.estimate import Estimate
 from ..project.scenario import Scenario
 from . import layout as L
@@ -80,25 +81,24 @@ def task_rows(
     return total_col
 
 
+#: the model's physical limits (core.validation) as formula literals
+_MAX, _MIN = f"{MAX_MAGNITUDE:.0E}", f"{MIN_POSITIVE:.0E}"
+
+
 def _range_condition(spec: InputSpec, cell: str) -> str:
-    """A formula condition that holds when ``cell`` is a valid value of ``spec``."""
+    """A formula condition that holds when ``cell`` is a valid value of ``spec``: in its
+    range and within the model's physical limits (at most 1E+12, and 0 or at least 1E-12)."""
     parts = [f"ISNUMBER({cell})", f"{cell}{'>' if spec.lower_open else '>='}{spec.lower:g}"]
     if spec.upper is not None:
         parts.append(f"{cell}<={spec.upper:g}")
+    parts += [f"ABS({cell})<={_MAX}", f"OR({cell}=0,ABS({cell})>={_MIN})"]
     return f"AND({','.join(parts)})"
 
 
 def _validation(spec: InputSpec, cell: str) -> DataValidation:
     """Data validation that refuses an out-of-range entry with a message naming the rule."""
-    lower, upper = f"{spec.lower:g}", f"{spec.upper:g}" if spec.upper is not None else ""
-    if spec.upper is not None and spec.lower_open:  # > lower and ≤ upper: no single operator
-        dv = DataValidation(type="custom", formula1=f"AND({cell}>{lower},{cell}<={upper})")
-    elif spec.upper is not None:
-        dv = DataValidation(type="decimal", operator="between", formula1=lower, formula2=upper)
-    else:
-        operator = "greaterThan" if spec.lower_open else "greaterThanOrEqual"
-        dv = DataValidation(type="decimal", operator=operator, formula1=lower)
-    dv.error = f"{spec.symbol} ({spec.meaning}, {spec.unit}) {spec.rule}."
+    dv = DataValidation(type="custom", formula1=_range_condition(spec, cell))
+    dv.error = f"{spec.symbol} ({spec.meaning}, {spec.unit}) {spec.rule}; {LIMITS_RULE}."
     dv.errorTitle = f"{spec.symbol}: outside its valid range"  # Office: at most 32
     dv.prompt = f"{spec.unit}; {spec.rule}"
     dv.promptTitle = spec.symbol
@@ -120,8 +120,11 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     )
     record(ws, "A1", f"Inputs: {scenario.project.name}")
     header(ws, L.INPUT_FIRST_ROW - 1, L.INPUT_COLUMNS)
-    sigma_dv = DataValidation(type="decimal", operator="greaterThanOrEqual", formula1="0")
-    sigma_dv.error = "A sigma is the input's 1-sigma uncertainty in its own unit: it must be ≥ 0."
+    sigma_dv = DataValidation(type="decimal", operator="between", formula1="0", formula2=_MAX)
+    sigma_dv.error = (
+        "A sigma is the input's 1-sigma uncertainty in its own unit: it must be ≥ 0 and at "
+        f"most {MAX_MAGNITUDE:g}."
+    )
     sigma_dv.errorTitle = "sigma outside its valid range"
     sigma_dv.showErrorMessage = True
     ws.add_data_validation(sigma_dv)
@@ -140,12 +143,12 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         ws[sigma_ref].number_format = input_format(spec.unit, entry.sigma)
         text(ws[f"{L.SOURCE_COL}{row}"], entry.source or spec.paper_label)
         ws[f"H{row}"] = spec.rule
-        outside = f"outside its valid range: {spec.rule}, sigma ≥ 0"
+        outside = f"outside its valid range: {spec.rule}, {LIMITS_RULE}; sigma ≥ 0"
         live(
             ws,
             f"{L.CHECK_COL}{row}",
             f"=IF(AND({_range_condition(spec, value_ref)},ISNUMBER({sigma_ref}),"
-            f'{sigma_ref}>=0),"OK","{outside}")',
+            f'{sigma_ref}>=0,{sigma_ref}<={_MAX}),"OK","{outside}")',
             "OK" if spec.admits(entry.value) and entry.sigma >= 0 else outside,
         )
         text(ws[f"{L.NOTE_COL}{row}"], entry.note)
