@@ -528,6 +528,17 @@ def brief(raw: Any) -> Any:
     return raw
 
 
+def control_character(text: str, one_line: bool = False) -> str | None:
+    """Why ``text`` cannot go into a workbook or a terminal, if it holds a control character
+    (XML 1.0 allows none but tab and line breaks, and ESC would drive the terminal);
+    ``one_line`` text (a currency, a date) may not break lines either."""
+    allowed = "" if one_line else "\t\n\r"
+    for ch in text:
+        if (ord(ch) < 32 and ch not in allowed) or ord(ch) == 127 or ch in "\ufffe\uffff":
+            return f"holds the control character U+{ord(ch):04X}: write plain text"
+    return None
+
+
 # ---- photocost/core/model.py ----
 
 """The Crossfield (1985) cost model: equations 1-28 and the totals.
