@@ -17,7 +17,7 @@ from photocost.verify.verifier import Verifier
 from photocost.workbook import layout as L
 
 from .harness import require_gnumeric, require_libreoffice, tamper
-from .tamper_catalogue import CATALOGUE, FILE_LEVEL
+from .tamper_catalogue import CATALOGUE, FILE_LEVEL, setter
 
 
 @pytest.fixture(scope="module")
@@ -72,6 +72,34 @@ def test_a_workbook_re_saved_by_gnumeric_verifies_clean(tmp_path, copy, verifier
     saved = gnumeric_recalculate(copy, tmp_path / "gnumeric")
     report = verifier.verify(saved)
     assert report.status == 0, [f.message for f in report.findings][:5]
+
+
+FIXTURES = Path(__file__).parent / "fixtures"
+
+
+@pytest.mark.parametrize("name", ["libreoffice-saved.xlsx", "gnumeric-saved.xlsx"])
+def test_committed_files_saved_by_other_programs_verify_clean(verifier, name):
+    # files LibreOffice and Gnumeric really wrote (scripts/make_fixtures.py): their own
+    # spelling of numbers and functions, their styles and saved values, all honest
+    report = verifier.verify(FIXTURES / name)
+    assert report.status == 0, (
+        "if the generator changed, run python scripts/make_fixtures.py",
+        [f.message for f in report.findings][:5],
+    )
+
+
+@pytest.mark.parametrize("name", ["libreoffice-saved.xlsx", "gnumeric-saved.xlsx"])
+def test_a_tampered_fixture_is_caught(tmp_path, verifier, name):
+    # the same files with TPCOST's equation changed: the fixtures' cleanliness means something
+    change = setter(L.MODEL, L.OUTPUT_REFS["TPCOST"][1], "=TPTC+TPLC")
+    report = verifier.verify(tamper(_copy(FIXTURES / name, tmp_path), change))
+    assert (L.MODEL, L.OUTPUT_REFS["TPCOST"][1]) in {(f.sheet, f.cell) for f in report.findings}
+
+
+def _copy(path: Path, folder: Path) -> Path:
+    target = folder / path.name
+    target.write_bytes(path.read_bytes())
+    return target
 
 
 def forge(saved: Path, out: Path, sheet_name: str, cell: str, value: str) -> Path:
