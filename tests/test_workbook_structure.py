@@ -18,6 +18,7 @@ from photocost.workbook.names import is_valid_name, name_problems
 #: classic worksheet functions, in Excel since 2007 at the latest and in LibreOffice
 CLASSIC = {
     "ABS",
+    "OR",
     "SQRT",
     "IF",
     "SUM",
@@ -189,10 +190,15 @@ def test_data_validation_names_the_rule(wb):
         dv = by_cell[f"{L.VALUE_COL}{L.input_row(i)}"]
         assert dv.showErrorMessage and spec.rule in dv.error, spec.symbol
         assert f"{L.SIGMA_COL}{L.input_row(i)}" in by_cell
-    ppt = by_cell[f"{L.VALUE_COL}{L.input_row(INPUT_SYMBOLS.index('PPT'))}"]
-    assert (ppt.type, ppt.operator, ppt.formula1, ppt.formula2) == ("decimal", "between", "0", "1")
-    ra = by_cell[f"{L.VALUE_COL}{L.input_row(INPUT_SYMBOLS.index('RA'))}"]
-    assert (ra.type, ra.operator, ra.formula1) == ("decimal", "greaterThan", "0")
+    # each a formula over its own cell: the range, and the model's physical limits
+    ppt_cell = f"{L.VALUE_COL}{L.input_row(INPUT_SYMBOLS.index('PPT'))}"
+    ppt = by_cell[ppt_cell]
+    assert ppt.type == "custom"
+    assert f"{ppt_cell}>=0" in ppt.formula1 and f"{ppt_cell}<=1," in ppt.formula1
+    ra_cell = f"{L.VALUE_COL}{L.input_row(INPUT_SYMBOLS.index('RA'))}"
+    ra = by_cell[ra_cell]
+    assert f"{ra_cell}>0" in ra.formula1 and f"ABS({ra_cell})<=1000000000000" in ra.formula1
+    assert f"ABS({ra_cell})>=0.000000000001" in ra.formula1 and "at most 1e+12" in ra.error
 
 
 def test_input_cells_hold_the_scenario(wb, ada):

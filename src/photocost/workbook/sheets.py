@@ -82,12 +82,13 @@ def task_rows(
 
 
 #: the model's physical limits (core.validation) as formula literals
-_MAX, _MIN = f"{MAX_MAGNITUDE:.0E}", f"{MIN_POSITIVE:.0E}"
+#: (written out, as LibreOffice writes them back: 1000000000000, 0.000000000001)
+_MAX, _MIN = f"{MAX_MAGNITUDE:.0f}", f"{MIN_POSITIVE:.12f}"
 
 
 def _range_condition(spec: InputSpec, cell: str) -> str:
     """A formula condition that holds when ``cell`` is a valid value of ``spec``: in its
-    range and within the model's physical limits (at most 1E+12, and 0 or at least 1E-12)."""
+    range and within the model's physical limits (at most 1e12, and 0 or at least 1e-12)."""
     parts = [f"ISNUMBER({cell})", f"{cell}{'>' if spec.lower_open else '>='}{spec.lower:g}"]
     if spec.upper is not None:
         parts.append(f"{cell}<={spec.upper:g}")
