@@ -38,6 +38,7 @@ from ..core.validation import (
 )
 from ..io.untrusted import read_limited
 from .bid_terms import BidTerms, bid_terms
+from .toml_errors import explain
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -150,7 +151,7 @@ def parse_scenario(text: str, origin: str = "<scenario>") -> Scenario:
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise ScenarioFileError(origin, f"not valid TOML: {exc}") from exc
+        raise ScenarioFileError(origin, explain(text, str(exc))) from exc
     except RecursionError as exc:
         raise ScenarioFileError(origin, "not a scenario: tables nested too deeply") from exc
     return scenario_from_mapping(data, origin)
