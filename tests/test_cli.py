@@ -144,3 +144,10 @@ def test_estimate_counts_and_explains_excluded_samples(tmp_path):
     assert "fewer than one monument" in samples["exclusion_rule"]
     report = run("estimate", str(scenario), "--mc", "20000", "--seed", "1").output
     assert "excluded from these figures" in report
+
+
+def test_a_report_names_a_shipped_scenario_not_the_installation(tmp_path):
+    # the default comes from inside the package: its report says which template, no path
+    out = run("estimate").output
+    assert "scenario ada_county_1978.toml, shipped with photocost" in out
+    assert "site-packages" not in out and "/templates/" not in out

@@ -75,11 +75,27 @@ def test_an_edited_workbook_is_kept(tmp_path):
 
 def test_rebuilding_the_same_content_is_allowed_and_leaves_the_file(tmp_path):
     target = tmp_path / "same.xlsx"
-    assert run("build", "-o", str(target)).exit_code == 0
+    first = run("build", "-o", str(target))
+    assert first.exit_code == 0 and first.output.startswith(f"wrote {target} (")
     before = target.read_bytes()
-    assert run("build", "-o", str(target)).exit_code == 0
+    again = run("build", "-o", str(target))
+    assert again.exit_code == 0 and again.output.startswith(f"unchanged: {target} already holds")
     assert target.read_bytes() == before  # not even rewritten
     assert sorted(p.name for p in tmp_path.iterdir()) == ["same.xlsx"]
+    assert run("build", "-o", str(target), "--force").output.startswith(f"replaced {target}")
+
+
+def test_a_scenario_is_built_beside_itself_not_over_the_default(tmp_path, monkeypatch):
+    # photocost build my_project.toml writes my_project.xlsx next to it, whatever the
+    # current folder: never the shipped workbook/photocost.xlsx
+    scenario = tmp_path / "jobs" / "my_project.toml"
+    scenario.parent.mkdir()
+    scenario.write_text(template_path("brown_1976.toml").read_text(encoding="utf-8"))
+    monkeypatch.chdir(tmp_path)
+    result = run("build", str(scenario))
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "jobs" / "my_project.xlsx").is_file()
+    assert not (tmp_path / "workbook").exists()
 
 
 def test_scenario_argument_and_warnings(tmp_path):

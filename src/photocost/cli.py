@@ -61,6 +61,14 @@ def _progress(total: int, label: str) -> Iterator[Callable[[int], None] | None]:
         yield bar.update
 
 
+def _written(path: Path, existed: bool, force: bool, name: str) -> str:
+    """What a writing command did: wrote a new file, replaced one (--force), or left alone a
+    file that already held exactly this (an existing file that differs is refused before)."""
+    if existed and not force:
+        return f"unchanged: {path} already holds this ({name})"
+    return f"{'replaced' if existed else 'wrote'} {path} ({name})"
+
+
 def _output_option(**kwargs: object):  # type: ignore[no-untyped-def]
     """The ``-o/--output FILE`` option the writing commands share."""
     return click.option("-o", "--output", type=click.Path(path_type=Path, dir_okay=False), **kwargs)
@@ -162,9 +170,8 @@ def estimate(
 @cli.command()
 @click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
 @_output_option(
-    default=DEFAULT_WORKBOOK,
-    show_default=True,
-    help="The workbook to write (.xlsx).",
+    help="The workbook to write (.xlsx). Default: beside SCENARIO, with its name "
+    f"(my_project.toml → my_project.xlsx); without a SCENARIO, {DEFAULT_WORKBOOK}.",
 )
 @click.option(
     "--from",
@@ -182,7 +189,11 @@ def estimate(
 )
 @click.option("--force", is_flag=True, help="Overwrite an existing file that holds something else.")
 def build(
-    scenario: Path | None, output: Path, from_workbook: Path | None, trials: int, force: bool
+    scenario: Path | None,
+    output: Path | None,
+    from_workbook: Path | None,
+    trials: int,
+    force: bool,
 ) -> None:
     """Write the live-formula workbook for a scenario.
 
@@ -191,6 +202,8 @@ def build(
     --from OLD.xlsx keeps an older workbook's inputs and metadata under the current generator.
     An existing OUTPUT that holds something else is kept unless --force is given.
     """
+    if output is None:  # beside the scenario, never over the shipped default workbook
+        output = scenario.with_suffix(".xlsx") if scenario is not None else DEFAULT_WORKBOOK
     if output.suffix.lower() != ".xlsx":
         raise click.BadParameter(f"{output}: the workbook must be an .xlsx file", param_hint="-o")
     if 0 < trials < MIN_TRIALS:
@@ -206,11 +219,12 @@ def build(
         else:
             chosen = _scenario(scenario)
         sources = [p for p in (scenario, from_workbook) if p is not None]
+        existed = output.exists()
         written = write_workbook(chosen, output, force, trials, inputs=sources)
         warnings = run_estimate(chosen).warning_texts()
     except PhotocostError as error:
         _fail(error)
-    click.echo(f"wrote {written} ({chosen.project.name})")
+    click.echo(_written(written, existed, force, chosen.project.name))
     for warning in warnings:
         click.echo(f"  ! {warning}")
 
@@ -230,10 +244,11 @@ def bid(scenario: Path | None, output: Path, force: bool) -> None:
     """
     try:
         chosen = _scenario(scenario)
+        existed = output.exists()
         written = write_bid(chosen, output, force, inputs=[scenario] if scenario else [])
     except PhotocostError as error:
         _fail(error)
-    click.echo(f"wrote {written} ({chosen.project.name})")
+    click.echo(_written(written, existed, force, chosen.project.name))
 
 
 @cli.command()

@@ -6,6 +6,7 @@ from ..core.catalogue import COMPONENTS, input_spec
 from ..core.limits import NO_EFFECT_NOTE
 from .estimate import Estimate
 from .numbers import money, number, percent
+from .scenario import shown_origin
 
 __all__ = ["estimate_text"]
 
@@ -28,7 +29,7 @@ def estimate_text(est: Estimate) -> str:
     if project.cost_year:
         meta.append(f"{project.cost_year} dollars")
     if est.scenario.origin:
-        meta.append(f"scenario {est.scenario.origin}")
+        meta.append(f"scenario {shown_origin(est.scenario.origin)}")
     if any(meta):
         lines.append("  " + " · ".join(m for m in meta if m))
     lines += [

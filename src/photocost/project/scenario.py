@@ -54,6 +54,7 @@ __all__ = [
     "load_scenario",
     "parse_scenario",
     "scenario_from_mapping",
+    "shown_origin",
     "template_path",
     "validate_inputs",
 ]
@@ -105,6 +106,18 @@ class Scenario:
     def sigmas(self) -> dict[str, float]:
         """The 1-sigma uncertainties by symbol, in catalogue order."""
         return {s: self.inputs[s].sigma for s in INPUT_SYMBOLS}
+
+
+def shown_origin(origin: str) -> str:
+    """Where a scenario came from, as a report shows it: a shipped template by its name, not
+    by the installation's path (``ada_county_1978.toml, shipped with photocost``)."""
+    path = Path(origin)
+    try:
+        shipped = template_path(path.name)
+    except ScenarioFileError:
+        return origin
+    same = path.is_file() and path.resolve() == shipped.resolve()
+    return f"{path.name}, shipped with photocost" if same else origin
 
 
 def template_path(name: str) -> Path:
