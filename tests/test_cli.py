@@ -151,3 +151,12 @@ def test_a_report_names_a_shipped_scenario_not_the_installation(tmp_path):
     out = run("estimate").output
     assert "scenario ada_county_1978.toml, shipped with photocost" in out
     assert "site-packages" not in out and "/templates/" not in out
+
+
+def test_help_lists_the_commands_in_working_order_in_full():
+    out = run("--help").output
+    listed = [
+        line.split()[0] for line in out.split("Commands:")[1].splitlines() if line[2:3].strip()
+    ]
+    assert listed[:5] == ["estimate", "build", "bid", "verify", "extract"]
+    assert "..." not in out.split("Commands:")[1]  # no description cut off

@@ -417,3 +417,12 @@ def test_camera_refuses_odd_trajectories_in_one_line(tmp_path, content, words):
     assert result.exit_code == 2
     assert str(trajectory) in result.output and words in result.output
     assert "Traceback" not in result.output and len(result.output.strip().splitlines()) == 1
+
+
+def test_a_photo_wider_than_the_block_gives_one_strip_never_a_negative_count():
+    # 60 km by 500 m at H = 914.4 m: one photo (F = 1,375 m) covers the width
+    x = dict(L=60000.0, W=500.0, H=914.4, f=0.152, D=0.2286, FO=0.6, LO=0.3)
+    plan = flight_plan(x)
+    assert plan.strips_exact == 1.0 and plan.strips == 1
+    result = run("flightplan", "--length", 60000, "--width", 500)
+    assert result.exit_code == 0 and "-0." not in result.output

@@ -109,7 +109,41 @@ class _PercentileList(click.ParamType):
         return numbers
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+#: the commands in the order a project uses them (``--help`` lists them so)
+COMMAND_ORDER = (
+    "estimate",
+    "build",
+    "bid",
+    "verify",
+    "extract",
+    "flightplan",
+    "antenna",
+    "camera",
+    "camera-workbook",
+    "gps-savings",
+    "addin-lite",
+)
+
+
+class _Commands(click.Group):
+    """The command list in working order, each with its whole first sentence (not cut off)."""
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        rank = {name: i for i, name in enumerate(COMMAND_ORDER)}
+        return sorted(super().list_commands(ctx), key=lambda n: rank.get(n, len(rank)))
+
+    def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        rows = []
+        for name in self.list_commands(ctx):
+            command = self.get_command(ctx, name)
+            if command is not None and not command.hidden:
+                rows.append((name, command.get_short_help_str(limit=1000)))
+        if rows:
+            with formatter.section("Commands"):
+                formatter.write_dl(rows)
+
+
+@click.group(cls=_Commands, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, prog_name="photocost")
 def cli() -> None:
     """Crossfield's (1985) high-precision photogrammetry cost model, with its uncertainty."""

@@ -69,7 +69,7 @@ def flight_plan(values: dict[str, float]) -> FlightPlan:
     """The flight plan for L, W, H, f, D, FO and LO (spec §1); whole counts are rounded up."""
     x = _checked(values)
     F = x["H"] / x["f"] * x["D"]
-    NS = (x["W"] - F) / ((1 - x["LO"]) * F) + 1
+    NS = max(1.0, (x["W"] - F) / ((1 - x["LO"]) * F) + 1)  # a photo wider than W: one strip
     NP = x["L"] / ((1 - x["FO"]) * F) + 1
     strips, photos = max(1, math.ceil(round(NS, 9))), math.ceil(round(NP, 9))
     return FlightPlan(F, x["f"] / x["H"], NS, strips, NP, photos, strips * photos, strips * x["L"])
@@ -147,7 +147,7 @@ def crossfield_geometry(A: float, G: float) -> dict[str, float]:
     NPPC = (3·√A/G + 1)² counts the same coverage with 1/3 for 1 − 0.67 and the whole side.
     """
     side = A**0.5
-    strips = (side - G) / (0.33 * G) + 1
+    strips = max(1.0, (side - G) / (0.33 * G) + 1)  # a photo wider than the area: one strip
     photos = side / (0.33 * G) + 1
     whole = max(1, math.ceil(round(strips, 9))) * math.ceil(round(photos, 9))
     return {

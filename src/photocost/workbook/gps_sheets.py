@@ -75,7 +75,11 @@ FLIGHT_ROWS = {
     "F": (14, "ground side of one photo F = H/f·D, m", "=FP_H/FP_FOCAL*FP_D"),
     "scale": (15, "photo scale f/H", "=FP_FOCAL/FP_H"),
     "scale_words": (16, "photo scale", '="1 : "&ROUND(FP_H/FP_FOCAL,0)'),
-    "strips_exact": (17, "strips (W − F)/((1 − LO)·F) + 1", "=(FP_W-B14)/((1-FP_LO)*B14)+1"),
+    "strips_exact": (
+        17,
+        "strips (W − F)/((1 − LO)·F) + 1, at least 1",
+        "=MAX(1,(FP_W-B14)/((1-FP_LO)*B14)+1)",
+    ),
     "strips": (18, "strips, whole (rounded up)", "=MAX(1,ROUNDUP(ROUND(B17,9),0))"),
     "photos_per_strip_exact": (
         19,
@@ -90,7 +94,11 @@ FLIGHT_ROWS = {
 CROSSFIELD_ROWS = {
     "side": (26, "side of the cost model's (square) area √A, m", "=SQRT(A)"),
     "F": (27, "ground side of one photo G = 1.5·H, m", "=G"),
-    "strips_exact": (28, "strips at 67 % sidelap (√A − G)/(0.33·G) + 1", "=(B26-B27)/(0.33*B27)+1"),
+    "strips_exact": (
+        28,
+        "strips at 67 % sidelap (√A − G)/(0.33·G) + 1, at least 1",
+        "=MAX(1,(B26-B27)/(0.33*B27)+1)",
+    ),
     "photos_per_strip_exact": (
         29,
         "photos per strip at 67 % endlap √A/(0.33·G) + 1",
