@@ -38,7 +38,8 @@ def test_estimate_default_report():
     assert "Warnings: none" in text
     # the contribution table is sorted by share, largest first
     table = text.split("largest first")[1].split("Warnings")[0]
-    shares = [float(line.split()[-2]) for line in table.splitlines()[2:] if line.strip()]
+    rows = [line for line in table.splitlines()[2:] if line.endswith("%")]
+    shares = [float(line.split()[-2]) for line in rows]
     assert len(shares) == 37 and shares == sorted(shares, reverse=True)
 
 
@@ -160,3 +161,12 @@ def test_help_lists_the_commands_in_working_order_in_full():
     ]
     assert listed[:5] == ["estimate", "build", "bid", "verify", "extract"]
     assert "..." not in out.split("Commands:")[1]  # no description cut off
+
+
+def test_the_contribution_table_names_each_input_and_shows_no_step_artefact():
+    out = run("estimate").output
+    table = out.split("largest first")[1].split("Warnings")[0]
+    assert "image pointings per office-person day (ROP)" in table
+    # TSM = 0: the routine's step over the switch to monumentation is no derivative
+    tsm = next(line for line in table.splitlines() if "(TSM)" in line)
+    assert tsm.split()[-3] == "—" and "so none is shown" in table

@@ -50,16 +50,24 @@ def estimate_text(est: Estimate) -> str:
     lines.append(_row("share", [*(percent(100 * v / total) for v in components), "", ""]))
 
     lines += ["", "Contributions to the uncertainty of TPCOST, largest first"]
-    header = f"  {'input':<7}{'value ± sigma':>30}  {'unit':<15}{'∂TPCOST/∂x':>14}{'share':>10}"
+    header = f"  {'input':<48}{'value ± sigma':>30}  {'unit':<15}{'∂TPCOST/∂x':>14}{'share':>10}"
     lines.append(header)
+    at_zero = False
     for c in est.budget.ranked():
         spec = input_spec(c.symbol)
         value = est.scenario.inputs[c.symbol].value
         shown = f"{number(value)} ± {number(c.sigma)}"
+        # at a zero input the routine steps by delta itself: a jump, not a derivative
+        partial = "—" if value == 0 else number(c.partial, 4)
+        at_zero = at_zero or value == 0
         lines.append(
-            f"  {c.symbol:<7}{shown:>30}  {spec.unit:<15}{number(c.partial, 4):>14}"
-            f"{percent(c.share, 2):>10}"
+            f"  {spec.label:<48}{shown:>30}  {spec.unit:<15}{partial:>14}{percent(c.share, 2):>10}"
         )
+    if at_zero:
+        lines += [
+            "  — an input at 0 has no relative step: its partial would be the jump over a step",
+            "    of delta in its own unit (TSM = 0 switches monumentation off), so none is shown",
+        ]
 
     mc = est.monte_carlo
     if mc is not None:
