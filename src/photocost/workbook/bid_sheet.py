@@ -233,4 +233,5 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     printed(ws, f"A1:F{words + 1}", title_rows="1:2", pages_tall=1)
     ws.oddHeader.center.text = project.name.replace("&", "&&")
     ws.oddHeader.right.text = "&D"
+    ws.page_margins.top = 0.9  # room for the page header above the title
     protect(ws)

@@ -134,7 +134,7 @@ def printed(
     ws.sheet_properties.pageSetUpPr = PageSetupProperties(fitToPage=True)
     ws.print_options.gridLines = False
     ws.page_margins.left = ws.page_margins.right = 0.5
-    ws.page_margins.top = ws.page_margins.bottom = 0.6
+    ws.page_margins.top, ws.page_margins.bottom = 0.6, 0.8  # the footer sits in the bottom margin
     ws.oddFooter.left.text = "&A"
     ws.oddFooter.center.text = "Page &P of &N"
     ws.oddFooter.right.text = "photocost"
