@@ -25,8 +25,8 @@ from openpyxl.utils import column_index_from_string
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import INPUTS, OUTPUTS, InputSpec
-from ..core.tornado import ranked
+from ..core.catalogue import INPUTS, OUTPUTS, InputSpec, input_spec
+from ..core.tornado import Swing, ranked
 from ..core.uncertainty import DEFAULT_DELTA, step_for
 from ..project.estimate import Estimate
 from . import layout as L
@@ -150,7 +150,7 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     _share_chart(ws, shown)
     blocks = [(L.REEVAL_FIRST_COL, "the whole model re-evaluated, one row per stepped input →")]
     if tornado:
-        _sorted_swings(ws, est)
+        _sorted_swings(ws, est, swings)
         _tornado_chart(ws, max(1, min(L.CHART_INPUTS, sum(s.swing > 0 for s in swings))))
         blocks += [
             (L.TORNADO_LOW_FIRST_COL, "the model with the row's input at its band's low end →"),
@@ -174,13 +174,16 @@ def _reevaluation(
     """Row ``row``'s copy of the model from column ``first_col``: the formula table with names
     replaced by ``cells`` (the row's own outputs, and its input moved); ``outputs``: the
     reference's values there. The other inputs are read through their names."""
+    columns = L.block_columns(first_col)
     for spec in OUTPUTS:
-        coord = f"{L.block_columns(first_col)[spec.excel_name]}{row}"
+        coord = f"{columns[spec.excel_name]}{row}"
         cell = live(ws, coord, retarget(FORMULAS[spec.symbol], cells), outputs[spec.symbol])
         cell.number_format = number_format(spec.unit, outputs[spec.symbol])
 
 
-def _tornado_row(ws: Worksheet, row: int, spec, swing, rank: int, est: Estimate) -> None:  # type: ignore[no-untyped-def]
+def _tornado_row(
+    ws: Worksheet, row: int, spec: InputSpec, swing: Swing, rank: int, est: Estimate
+) -> None:
     """The input's band ends, TPCOST at each (two more copies of the model), the swing."""
     col = L.TORNADO_COLUMNS
     name = spec.excel_name
@@ -191,12 +194,12 @@ def _tornado_row(ws: Worksheet, row: int, spec, swing, rank: int, est: Estimate)
         ("low", L.TORNADO_LOW_FIRST_COL, low_x),
         ("high", L.TORNADO_HIGH_FIRST_COL, high_x),
     ):
-        cells = L.block_columns(first_col)
-        cells = {k: f"{v}{row}" for k, v in cells.items()}
+        columns = L.block_columns(first_col)
+        cells = {k: f"{v}{row}" for k, v in columns.items()}
         cells[name] = f"${x_cell[0]}{row}"
         outputs = est.outputs_with(spec.symbol, getattr(swing, f"{end}_input"))
         _reevaluation(ws, row, first_col, cells, outputs)
-        tpcost = f"{L.block_columns(first_col)['TPCOST']}{row}"
+        tpcost = f"{columns['TPCOST']}{row}"
         live(ws, f"{col[f'TPCOST {end}']}{row}", f"={tpcost}", getattr(swing, end))
     low, high = f"{col['TPCOST low']}{row}", f"{col['TPCOST high']}{row}"
     live(ws, f"{col['swing']}{row}", f"=ABS({high}-{low})", swing.swing)
@@ -231,11 +234,11 @@ def _sorted_shares(ws: Worksheet, est: Estimate) -> None:
         live(ws, f"{symbol}{row}", f"=INDEX($A${first}:$A${last},{pick})", c.symbol)
         live(ws, f"{share}{row}", f"=INDEX({shares},{pick})", c.share)
         ws[f"{share}{row}"].number_format = SHARE
-        label = next(spec.label for spec in INPUTS if spec.symbol == c.symbol)
+        label = input_spec(c.symbol).label
         live(ws, f"{L.SORTED_LABEL_COL}{row}", f"=INDEX({labels},{pick})", label)
 
 
-def _sorted_swings(ws: Worksheet, est: Estimate) -> None:
+def _sorted_swings(ws: Worksheet, est: Estimate, swings: tuple[Swing, ...]) -> None:
     """The tornado sorted by swing, largest first: label, TPCOST's change at either end."""
     first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
     rank, label, low, high = L.TORNADO_SORTED_COLS
@@ -247,12 +250,11 @@ def _sorted_swings(ws: Worksheet, est: Estimate) -> None:
         first_col=column_index_from_string(rank),
     )
     ranks = f"${col['rank']}${first}:${col['rank']}${last}"
-    labels = {spec.symbol: spec.label for spec in INPUTS}
 
     def column(key: str) -> str:
         return f"${col[key]}${first}:${col[key]}${last}"
 
-    for k, s in enumerate(ranked(est.tornado())):
+    for k, s in enumerate(ranked(swings)):
         row = first + k
         ws[f"{rank}{row}"] = k + 1
         pick = f"MATCH({rank}{row},{ranks},0)"
@@ -260,7 +262,7 @@ def _sorted_swings(ws: Worksheet, est: Estimate) -> None:
             ws,
             f"{label}{row}",
             f"=INDEX(${L.LABEL_COL}${first}:${L.LABEL_COL}${last},{pick})",
-            labels[s.symbol],
+            input_spec(s.symbol).label,
         )
         live(ws, f"{low}{row}", f"=INDEX({column('TPCOST low')},{pick})-TPCOST", s.low - est.total)
         live(
