@@ -93,3 +93,28 @@ def test_an_unknown_compression_method_or_encryption_is_refused(tmp_path, small,
     (tmp_path / "odd.xlsx").write_bytes(bytes(data))
     with pytest.raises(WorkbookRefused, match="damaged"):
         read_untrusted(tmp_path / "odd.xlsx")
+
+
+def test_well_formed_xml_that_lxml_refuses_is_refused_not_raised(tmp_path, small):
+    # found by the fuzz test above: a namespace URI broken by one byte ('http://purl.o%g/...')
+    # is well formed for the checks, but lxml (openpyxl's parser when installed) refuses it
+    data, _ = small
+    with zipfile.ZipFile(io.BytesIO(data)) as src:
+        core = src.read("docProps/core.xml")
+    assert b"http://purl.org/dc/terms/" in core
+    at = core.index(b"http://purl.org/dc/terms/") + len("http://purl.o")
+    damaged = damaged_part(data, sorted_index(data, "docProps/core.xml"), at / len(core), b"%")
+    path = tmp_path / "namespace.xlsx"
+    path.write_bytes(damaged)
+    try:
+        workbook_from_bytes(read_untrusted(path), shown=str(path))
+    except WorkbookRefused as error:
+        assert "cannot be read as a workbook" in error.message
+    else:  # without lxml, the standard library's parser reads it: then it is simply read
+        pytest.importorskip("lxml")
+        pytest.fail("lxml refuses this namespace: the workbook should have been refused")
+
+
+def sorted_index(data: bytes, name: str) -> int:
+    with zipfile.ZipFile(io.BytesIO(data)) as src:
+        return src.namelist().index(name)

@@ -6,6 +6,7 @@ This is the round trip's return leg: ``photocost extract`` writes it as a scenar
 
 from __future__ import annotations
 
+import datetime
 import io
 import json
 import warnings
@@ -17,7 +18,7 @@ from openpyxl.workbook.workbook import Workbook
 
 from ..core.catalogue import INPUTS
 from ..io.untrusted import WorkbookRefused, read_untrusted
-from ..project.bid_terms import BASIS_LABELS
+from ..project.bid_terms import BASIS_LABELS, DATE_FORMATS
 from ..project.scenario import Scenario, scenario_from_mapping
 from ..workbook import layout as L
 
@@ -28,8 +29,11 @@ _META = {"project": "name", "client": "client", "cost year": "cost_year", "notes
 
 
 #: what openpyxl raises on a part that passed the checks but does not make a workbook (a bad
-#: style or string index, an attribute of the wrong type, a part it cannot place)
-_PARSE_ERRORS = (ValueError, KeyError, IndexError, TypeError, AttributeError, EOFError)
+#: style or string index, an attribute of the wrong type, a part it cannot place, XML that
+#: lxml refuses though it is well formed: a namespace that is not a URI)
+_PARSE_ERRORS = (
+    ValueError, KeyError, IndexError, TypeError, AttributeError, EOFError, SyntaxError,
+)  # fmt: skip
 
 
 def workbook_from_bytes(data: bytes, data_only: bool = False, shown: str = "workbook") -> Workbook:
@@ -75,15 +79,18 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
         inputs[spec.symbol] = entry
     project: dict[str, Any] = {}
     bid: dict[str, Any] = {}
-    if L.BID in wb.sheetnames:
-        sheet = wb[L.BID]
+    bidder: dict[str, Any] = {}
+    if L.PRICING in wb.sheetnames:
+        sheet = wb[L.PRICING]
         meta = {label: _cell(sheet, L.bid_meta_cell(label)) for label in L.BID_META}
         for label, key in _META.items():
             if meta[label] not in (None, ""):
                 project[key] = meta[label]
-        for key in ("estimator", "date", "currency"):
+        for key in ("estimator", "currency"):
             if meta[key] not in (None, ""):
                 bid[key] = str(meta[key])
+        bid["date"] = _date(meta["date"])
+        bid["date_format"] = _date_format(sheet[L.bid_meta_cell("date")].number_format)
         setting = {
             row: _cell(sheet, f"{L.SETTING_COL}{row}")
             for row in (L.BASIS_ROW, L.PERCENTILE_ROW, L.SIGMAS_ROW, L.OVERHEAD_ROW, L.PROFIT_ROW)
@@ -95,12 +102,53 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
             bid["contingency"] = f"P{setting[L.PERCENTILE_ROW]} normal"
         else:
             bid["contingency"] = f"P{setting[L.PERCENTILE_ROW]}"
+        _details(sheet, bid, bidder)
     if isinstance(project.get("cost_year"), float) and project["cost_year"].is_integer():
         project["cost_year"] = int(project["cost_year"])
-    return scenario_from_mapping({"project": project, "bid": bid, "inputs": inputs}, origin)
+    tables = {"project": project, "firm": bidder, "bid": bid, "inputs": inputs}
+    return scenario_from_mapping(tables, origin)
+
+
+def _date(value: Any) -> Any:
+    """A date cell as the scenario writes it: ISO text (a typed date), "" when empty."""
+    if isinstance(value, datetime.datetime):
+        return value.date().isoformat()
+    if isinstance(value, datetime.date):
+        return value.isoformat()
+    return "" if value is None else value
+
+
+def _date_format(number_format: str) -> str:
+    """The scenario's name of a date cell's format (ISO for one it does not know)."""
+    for name, (spelled, _) in DATE_FORMATS.items():
+        if number_format.lower() == spelled:
+            return name
+    return "ISO"
+
+
+def _details(sheet: Any, bid: dict[str, Any], bidder: dict[str, Any]) -> None:
+    """The bid's details (Pricing sheet) into the ``[bid]`` and ``[firm]`` tables."""
+    lists: dict[str, list[str]] = {"assumptions": [], "exclusions": []}
+    for label, key in L.BID_DETAILS.items():
+        value = _cell(sheet, L.detail_cell(label))
+        table, name, *slot = key.split(".")
+        if slot:
+            if value not in (None, ""):
+                lists[name].append(str(value))
+        elif name == "show_markups":
+            bid[name] = value == "yes"
+        elif table == "firm":
+            bidder[name] = "" if value is None else value
+        else:
+            bid[name] = "" if value is None else value
+    bid.update(lists)
 
 
 def _toml_value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (tuple, list)):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
     if isinstance(value, str):
         return json.dumps(value, ensure_ascii=False)  # a valid TOML basic string
     if isinstance(value, float):
@@ -120,14 +168,13 @@ def scenario_toml(scenario: Scenario) -> str:
     for key, value in p.extra.items():
         if isinstance(value, (str, int, float)):
             lines.append(f"{key} = {_toml_value(value)}")
+    lines += ["", "[firm]"]
+    lines += [f"{k} = {_toml_value(v)}" for k, v in vars(scenario.firm).items()]
     b = scenario.bid
+    bid = {k: v for k, v in vars(b).items() if not k.startswith("contingency_")}
+    bid["contingency"] = b.contingency_text
     lines += ["", "[bid]"]
-    lines.append(f"estimator = {_toml_value(b.estimator)}")
-    lines.append(f"date = {_toml_value(b.date)}")
-    lines.append(f"currency = {_toml_value(b.currency)}")
-    lines.append(f"overhead = {_toml_value(b.overhead)}")
-    lines.append(f"profit = {_toml_value(b.profit)}")
-    lines.append(f"contingency = {_toml_value(b.contingency_text)}")
+    lines += [f"{k} = {_toml_value(v)}" for k, v in bid.items()]
     lines += ["", "[inputs]"]
     for spec in INPUTS:
         entry = scenario.inputs[spec.symbol]
