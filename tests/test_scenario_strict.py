@@ -32,15 +32,15 @@ def with_input(symbol: str, value: str) -> str:
 @pytest.mark.parametrize(
     ("text", "words"),
     [
-        (ADA + "\n[bids]\noverhead = 0.3\n", "unknown table: use project, bid, inputs (did you mean bid?)"),  # noqa: E501
+        (ADA + "\n[bids]\noverhead = 0.3\n", "unknown table: use project, firm, bid, inputs (did you mean bid?)"),  # noqa: E501
         (ADA.replace("client =", "clinet =", 1), "project.clinet"),
-        (ADA + "\n[bid]\ncontingency = \"P99.99\"\n", "bid.contingency = 'P99.99'"),
+        (ADA.replace("\n[bid]\n", "\n[bid]\ncontingency = \"P99.99\"\n"), "bid.contingency = 'P99.99'"),  # noqa: E501
         (with_input("A", "1" + "0" * 400), "A = inf"),
         (with_input("AE", "5e-324"), "outside the model's physical limits"),
         (with_input("CAH", "1e308"), "outside the model's physical limits"),
         (ADA.replace('name = "', 'name = "\\u001b[31m', 1), "control character U+001B"),
-        (ADA + '\n[bid]\ncurrency = "\\ufffe"\n', "bid.currency = '\\ufffe': holds the control character U+FFFE"),  # noqa: E501
-        (ADA + '\n[bid]\nestimator = "A\\tB"\n', "bid.estimator = 'A\\tB': holds the control character U+0009"),  # noqa: E501
+        (ADA.replace('\n[bid]\n', '\n[bid]\ncurrency = "\\ufffe"\n'), "bid.currency = '\\ufffe': holds the control character U+FFFE"),  # noqa: E501
+        (ADA.replace('estimator = "A. Estimator"', 'estimator = "A\\tB"'), "bid.estimator = 'A\\tB': holds the control character U+0009"),  # noqa: E501
     ],
     ids=["bids", "clinet", "P99.99", "400 digits", "denormal", "1e308", "escape", "U+FFFE", "tab"],
 )  # fmt: skip

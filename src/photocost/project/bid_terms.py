@@ -1,7 +1,9 @@
-"""The terms of a bid: who bids, in which currency, and the markups (a scenario's ``[bid]``)."""
+"""The terms of a bid (a scenario's ``[firm]`` and ``[bid]``): who bids, the markups, and what
+the client reads: number, dates, scope, assumptions, exclusions, schedule, payment and tax."""
 
 from __future__ import annotations
 
+import datetime
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -9,31 +11,106 @@ from statistics import NormalDist
 from typing import Any
 
 from ..core.errors import Problem
-from ..core.validation import control_character
+from ..core.validation import brief
+from .fields import (
+    read_date,
+    read_flag,
+    read_fraction,
+    read_text,
+    read_texts,
+    read_whole,
+    unknown_keys,
+)
 
-__all__ = ["BASIS_LABELS", "BidTerms", "bid_terms"]
+__all__ = [
+    "BASIS_LABELS",
+    "DATE_FORMATS",
+    "LIST_SLOTS",
+    "BidTerms",
+    "Firm",
+    "bid_terms",
+    "firm",
+    "shown_date",
+]
 
-#: each contingency basis and its name on the Bid sheet (the list the user picks from)
+#: each contingency basis and its name on the Pricing sheet (the list the user picks from)
 BASIS_LABELS = {"montecarlo": "Monte Carlo", "normal": "normal", "sigmas": "sigmas"}
+
+#: the dates a bid may print: the scenario's name → (spreadsheet number format, an example)
+DATE_FORMATS = {
+    "ISO": ("yyyy-mm-dd", "2026-12-15"),
+    "DMY": ("dd/mm/yyyy", "15/12/2026"),
+    "MDY": ("mm/dd/yyyy", "12/15/2026"),
+    "long": ("d mmmm yyyy", "15 December 2026"),
+}
+
+#: the workbook keeps this many assumptions and this many exclusions (editable slots)
+LIST_SLOTS = 6
+
+DEFAULT_ASSUMPTIONS = (
+    "The client grants right of entry to every station.",
+    "The stations are reached by road or on foot; no helicopter or boat access is included.",
+)
+DEFAULT_EXCLUSIONS = (
+    "Mapping, orthophotos and topographic compilation.",
+    "Permits, traffic control and compensation of landowners.",
+    "Re-flights and standby caused by events outside our control.",
+)
+DEFAULT_PAYMENT = "Invoiced monthly as the work progresses; payable within 30 days of invoice."
+
+
+def shown_date(iso: str, date_format: str) -> str:
+    """An ISO date as the bid prints it in one of :data:`DATE_FORMATS`."""
+    day = datetime.date.fromisoformat(iso)
+    if date_format == "DMY":
+        return f"{day.day:02d}/{day.month:02d}/{day.year}"
+    if date_format == "MDY":
+        return f"{day.month:02d}/{day.day:02d}/{day.year}"
+    if date_format == "long":
+        return f"{day.day} {day.strftime('%B')} {day.year}"
+    return day.isoformat()
+
+
+@dataclass(frozen=True)
+class Firm:
+    """The firm that bids, as the bid's letterhead shows it."""
+
+    name: str = ""
+    address: str = ""  # may span lines
+    registration: str = ""  # licence or registration number
+    contact: str = ""  # telephone, e-mail
 
 
 @dataclass(frozen=True)
 class BidTerms:
-    """Who bids, and the markups: overhead and profit as fractions, the contingency.
+    """The markups and the bid's own content.
 
-    The contingency is the Monte Carlo percentile of TPCOST less TPCOST (``montecarlo``, the
-    default: ``"P80"``), the normal approximation's z·sigma at that percentile (``normal``:
-    ``"P80 normal"``), or a number of sigmas (``sigmas``: ``"1.5 sigma"``).
+    Overhead, profit and tax are fractions. The contingency is the Monte Carlo percentile of
+    TPCOST less TPCOST (``montecarlo``, the default: ``"P80"``), the normal approximation's
+    z·sigma at that percentile (``normal``: ``"P80 normal"``), or a number of sigmas
+    (``sigmas``: ``"1.5 sigma"``). An empty ``date`` dates the bid the day it is opened or
+    printed. The client sees the markups only with ``show_markups``.
     """
 
     estimator: str = ""
-    date: str = ""
+    date: str = ""  # ISO, or "" for the day it is printed
     currency: str = "$"
     overhead: float = 0.15
     profit: float = 0.10
     contingency_mode: str = "montecarlo"  # or "normal" or "sigmas"
     contingency_sigmas: float = 1.0
     contingency_percentile: float = 80.0
+    number: str = ""
+    valid_days: int = 30
+    date_format: str = "ISO"
+    show_markups: bool = False
+    tax_name: str = "Tax"
+    tax_rate: float = 0.0
+    scope: str = ""
+    schedule: str = ""
+    payment_terms: str = DEFAULT_PAYMENT
+    assumptions: tuple[str, ...] = DEFAULT_ASSUMPTIONS
+    exclusions: tuple[str, ...] = DEFAULT_EXCLUSIONS
 
     @property
     def z(self) -> float:
@@ -58,39 +135,39 @@ class BidTerms:
         suffix = " normal" if self.contingency_mode == "normal" else ""
         return f"P{self.contingency_percentile:g}{suffix}"
 
+    @property
+    def number_format(self) -> str:
+        """The spreadsheet number format of the bid's dates."""
+        return DATE_FORMATS[self.date_format][0]
 
-def bid_terms(raw: Mapping[str, Any] | None, problems: list[Problem]) -> BidTerms:
-    """The ``[bid]`` table of a scenario (every key optional), problems appended."""
+
+_FIRM_KEYS = ("name", "address", "registration", "contact")
+_BID_KEYS = (
+    "estimator", "date", "date_format", "number", "valid_days", "currency", "overhead",
+    "profit", "contingency", "show_markups", "tax_name", "tax_rate", "scope", "schedule",
+    "payment_terms", "assumptions", "exclusions",
+)  # fmt: skip
+
+
+def _table(name: str, raw: Any, problems: list[Problem]) -> Mapping[str, Any]:
     if raw is None:
-        return BidTerms()
+        return {}
     if not isinstance(raw, Mapping):
-        problems.append(Problem("[bid]", raw, "must be a table of estimator, overhead, ..."))
-        return BidTerms()
-    known = {"estimator", "date", "currency", "overhead", "profit", "contingency"}
-    for key in raw:
-        if key not in known:
-            problems.append(
-                Problem(f"bid.{key}", raw[key], f"unknown key: use {', '.join(sorted(known))}")
-            )
-    texts = {}
-    for key in ("estimator", "date", "currency"):
-        value = raw.get(key, getattr(BidTerms, key))
-        if not isinstance(value, str):
-            problems.append(Problem(f"bid.{key}", value, "must be text"))
-            value = getattr(BidTerms, key)
-        elif (bad := control_character(value, one_line=True)) is not None:
-            problems.append(Problem(f"bid.{key}", value, bad))
-            value = getattr(BidTerms, key)
-        texts[key] = value
-    rates = {}
-    for key in ("overhead", "profit"):
-        value = raw.get(key, getattr(BidTerms, key))
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value <= 1:
-            problems.append(
-                Problem(f"bid.{key}", value, "must be a fraction between 0 and 1 (15 % → 0.15)")
-            )
-            value = getattr(BidTerms, key)
-        rates[key] = float(value)
+        problems.append(Problem(f"[{name}]", brief(raw), "must be a table of key = value lines"))
+        return {}
+    return raw
+
+
+def firm(raw: Any, problems: list[Problem]) -> Firm:
+    """The ``[firm]`` table of a scenario (every key optional), problems appended."""
+    raw = _table("firm", raw, problems)
+    unknown_keys("firm", raw, _FIRM_KEYS, problems)
+    return Firm(
+        *(read_text("firm", raw, k, "", problems, one_line=k != "address") for k in _FIRM_KEYS)
+    )
+
+
+def _contingency(raw: Mapping[str, Any], problems: list[Problem]) -> tuple[str, float, float]:
     mode, sigmas, percentile = "montecarlo", BidTerms.contingency_sigmas, 80.0
     contingency = raw.get("contingency", "P80")
     text = str(contingency).strip().lower().replace(" ", "")
@@ -116,13 +193,47 @@ def bid_terms(raw: Mapping[str, Any] | None, problems: list[Problem]) -> BidTerm
                 '"P80" (50 to 99.9) or a number of sigmas such as "1.5 sigma"',
             )
         )
+        return "montecarlo", BidTerms.contingency_sigmas, 80.0
+    return mode, sigmas, percentile
+
+
+def bid_terms(raw: Any, problems: list[Problem]) -> BidTerms:
+    """The ``[bid]`` table of a scenario (every key optional), problems appended."""
+    raw = _table("bid", raw, problems)
+    unknown_keys("bid", raw, _BID_KEYS, problems)
+    d = BidTerms()
+
+    def line(key: str) -> str:
+        return read_text("bid", raw, key, getattr(d, key), problems, one_line=True)
+
+    def lines(key: str) -> str:
+        return read_text("bid", raw, key, getattr(d, key), problems)
+
+    date_format = line("date_format")
+    if date_format not in DATE_FORMATS:
+        problems.append(
+            Problem("bid.date_format", date_format, f"must be one of {', '.join(DATE_FORMATS)}")
+        )
+        date_format = d.date_format
+    mode, sigmas, percentile = _contingency(raw, problems)
     return BidTerms(
-        texts["estimator"],
-        texts["date"],
-        texts["currency"],
-        rates["overhead"],
-        rates["profit"],
-        mode,
-        sigmas,
-        percentile,
+        estimator=line("estimator"),
+        date=read_date("bid", raw, "date", problems),
+        currency=line("currency"),
+        overhead=read_fraction("bid", raw, "overhead", d.overhead, problems),
+        profit=read_fraction("bid", raw, "profit", d.profit, problems),
+        contingency_mode=mode,
+        contingency_sigmas=sigmas,
+        contingency_percentile=percentile,
+        number=line("number"),
+        valid_days=read_whole("bid", raw, "valid_days", d.valid_days, (1, 3650), problems),
+        date_format=date_format,
+        show_markups=read_flag("bid", raw, "show_markups", d.show_markups, problems),
+        tax_name=line("tax_name"),
+        tax_rate=read_fraction("bid", raw, "tax_rate", d.tax_rate, problems),
+        scope=lines("scope"),
+        schedule=lines("schedule"),
+        payment_terms=lines("payment_terms"),
+        assumptions=read_texts("bid", raw, "assumptions", d.assumptions, LIST_SLOTS, problems),
+        exclusions=read_texts("bid", raw, "exclusions", d.exclusions, LIST_SLOTS, problems),
     )

@@ -18,7 +18,6 @@ Loading validates everything at once and refuses the scenario with one message p
 
 from __future__ import annotations
 
-import difflib
 import sys
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -37,7 +36,8 @@ from ..core.validation import (
     validate_inputs,
 )
 from ..io.untrusted import read_limited
-from .bid_terms import BidTerms, bid_terms
+from .bid_terms import BidTerms, Firm, bid_terms, firm
+from .fields import read_text, unknown, unknown_keys
 from .toml_errors import explain
 
 if sys.version_info >= (3, 11):
@@ -98,6 +98,7 @@ class Scenario:
     inputs: Mapping[str, InputValue]
     origin: str = ""
     bid: BidTerms = field(default_factory=BidTerms)
+    firm: Firm = field(default_factory=Firm)
 
     def values(self) -> dict[str, float]:
         """The input values by symbol, in catalogue order."""
@@ -175,9 +176,10 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
     problems: list[Problem] = []
     for key in data:
         if key not in TABLES:
-            problems.append(Problem(f"[{key}]", brief(data[key]), _unknown(key, TABLES, "table")))
+            problems.append(Problem(f"[{key}]", brief(data[key]), unknown(key, TABLES, "table")))
     project = _read_project(data.get("project", {}), problems)
     bid = bid_terms(data.get("bid"), problems)
+    bidder = firm(data.get("firm"), problems)
     raw_inputs = data.get("inputs")
     if not isinstance(raw_inputs, Mapping):
         problems.append(Problem("[inputs]", raw_inputs, "the scenario needs an [inputs] table"))
@@ -197,17 +199,11 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
             problems.append(Problem(symbol, None, f"missing: give {spec.meaning} in {spec.unit}"))
     if problems:
         raise InputError(problems, origin)
-    return Scenario(project, inputs, origin, bid)
+    return Scenario(project, inputs, origin, bid, bidder)
 
 
 #: the tables a scenario may hold
-TABLES = ("project", "bid", "inputs")
-
-
-def _unknown(key: str, known: tuple[str, ...], what: str) -> str:
-    close = difflib.get_close_matches(key, known, n=1)
-    hint = f" (did you mean {close[0]}?)" if close else ""
-    return f"unknown {what}: use {', '.join(known)}{hint}"
+TABLES = ("project", "firm", "bid", "inputs")
 
 
 def _read_project(raw: Any, problems: list[Problem]) -> Project:
@@ -215,19 +211,10 @@ def _read_project(raw: Any, problems: list[Problem]) -> Project:
         problems.append(Problem("[project]", brief(raw), "must be a table of name, client, ..."))
         return Project()
     known = ("name", "client", "cost_year", "notes")
-    for key in raw:
-        if key not in known:
-            problems.append(Problem(f"project.{key}", brief(raw[key]), _unknown(key, known, "key")))
-    texts = {}
-    for key in ("name", "client", "notes"):
-        value = raw.get(key, "")
-        if not isinstance(value, str):
-            problems.append(Problem(f"project.{key}", value, "must be text"))
-            value = ""
-        elif (bad := control_character(value)) is not None:
-            problems.append(Problem(f"project.{key}", value, bad))
-            value = ""
-        texts[key] = value
+    unknown_keys("project", raw, known, problems)
+    texts = {
+        key: read_text("project", raw, key, "", problems) for key in ("name", "client", "notes")
+    }
     year = raw.get("cost_year")
     if year is not None and (
         isinstance(year, bool) or not isinstance(year, int) or not 1000 <= year <= 3000
