@@ -1,9 +1,11 @@
-"""A bid from an estimate: line items by task, and the markups a firm adds.
+"""A bid from an estimate: line items by task, the markups a firm adds, and what the client sees.
 
 The direct cost is the model's TPCOST; the markups (contingency, overhead, profit) are those of
 :mod:`photocost.project.contingency`. By default the contingency is the Monte Carlo P80 less
 TPCOST, so the direct cost stays under direct cost + contingency in 80 % of the simulated
 outcomes (the Risk sheet's trials).
+
+The CSV holds the client's prices (:mod:`photocost.project.client_prices`) and the tax.
 """
 
 from __future__ import annotations
@@ -15,28 +17,29 @@ from dataclasses import dataclass
 
 from ..core.catalogue import COMPONENTS
 from ..project.bid_terms import BidTerms
+from ..project.client_prices import client_bid, task_code
 from ..project.contingency import contingency, coverage, markups
 from ..project.estimate import Estimate
+from ..project.numbers import fixed
 
-__all__ = ["CSV_COLUMNS", "BidLine", "bid_csv", "bid_lines", "contingency", "coverage"]
+__all__ = [
+    "CSV_COLUMNS",
+    "BidLine",
+    "bid_csv",
+    "bid_lines",
+    "client_bid",
+    "contingency",
+    "coverage",
+]
 
 #: the CSV's columns, in order (documented in the README)
-CSV_COLUMNS = (
-    "project",
-    "code",
-    "description",
-    "transportation",
-    "labour",
-    "equipment",
-    "amount",
-    "currency",
-)
+CSV_COLUMNS = ("project", "bid", "code", "description", "amount", "currency")
 _UNSAFE_START = ("=", "+", "-", "@", "\t", "\r")
 
 
 @dataclass(frozen=True)
 class BidLine:
-    """One line of the bid: a task (by component) or a markup."""
+    """One line of the firm's bid: a task (by component) or a markup."""
 
     code: str
     description: str
@@ -55,8 +58,7 @@ def bid_lines(est: Estimate, terms: BidTerms) -> list[BidLine]:
     """The bid's lines: one per task, then contingency, overhead and profit. They sum to the bid."""
     lines = []
     for task, parts in est.task_costs().items():
-        code = "task:" + task.split(",")[0].split(" ")[0]
-        lines.append(BidLine(code, task, parts, sum(parts.values())))
+        lines.append(BidLine(task_code(task), task, parts, sum(parts.values())))
     reserve, overhead, profit = markups(est, terms)
     none = dict.fromkeys(COMPONENTS, 0.0)
     lines.append(BidLine("contingency", f"contingency ({_basis(est, terms)})", none, reserve))
@@ -71,19 +73,21 @@ def _safe(text: str) -> str:
 
 
 def bid_csv(est: Estimate, terms: BidTerms) -> str:
-    """The line items as CSV, one row each, in the columns of :data:`CSV_COLUMNS`."""
+    """The client's line items and the tax as CSV, in the columns of :data:`CSV_COLUMNS`:
+    the amounts add up to the total the bid quotes."""
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow(CSV_COLUMNS)
-    for line in bid_lines(est, terms):
-        parts = [f"{line.by_component[c]:.2f}" for c in COMPONENTS]
+    priced = client_bid(est, terms)
+    tax = ("tax", f"{terms.tax_name} ({fixed(100 * terms.tax_rate, 1)} %)", priced.tax)
+    for code, description, amount in (*priced.lines, tax):
         writer.writerow(
             [
                 _safe(est.scenario.project.name),
-                _safe(line.code),
-                _safe(line.description),
-                *parts,
-                f"{line.amount:.2f}",
+                _safe(terms.number),
+                _safe(code),
+                _safe(description),
+                f"{amount:.2f}",
                 _safe(terms.currency),
             ]
         )

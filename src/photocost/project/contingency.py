@@ -9,12 +9,13 @@ cost plus contingency, profit a rate on all of that:
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import NamedTuple
 
 from .bid_terms import BidTerms
 from .estimate import Estimate
 
-__all__ = ["Markups", "contingency", "coverage", "markups"]
+__all__ = ["Markups", "contingency", "coverage", "markups", "terms_of"]
 
 
 class Markups(NamedTuple):
@@ -49,3 +50,12 @@ def markups(est: Estimate, terms: BidTerms) -> Markups:
     overhead = terms.overhead * (est.total + reserve)
     profit = terms.profit * (est.total + reserve + overhead)
     return Markups(reserve, overhead, profit)
+
+
+def terms_of(est: Estimate) -> BidTerms:
+    """The estimate's bid terms as its bid can apply them: without trials, a Monte Carlo
+    contingency is the normal approximation's at the same percentile."""
+    terms = est.scenario.bid
+    if est.monte_carlo is None and terms.contingency_mode == "montecarlo":
+        return replace(terms, contingency_mode="normal")
+    return terms

@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import math
+from decimal import ROUND_HALF_UP, Decimal
 
-__all__ = ["money", "number", "percent"]
+__all__ = ["fixed", "money", "number", "percent", "rounded"]
 
 
 def money(value: float, currency: str = "$") -> str:
@@ -40,3 +41,21 @@ def percent(value: float, decimals: int = 1) -> str:
     if not math.isfinite(value):
         return "–"
     return f"{value:.{decimals}f} %"
+
+
+def rounded(value: float, decimals: int = 0) -> float:
+    """``value`` rounded as the spreadsheet function ROUND rounds: half away from zero, of the
+    number as a spreadsheet holds it (15 significant digits: 100 × 0.0725 is 7.25, not
+    7.2499999999999991)."""
+    return float(_decimal(value).quantize(Decimal(1).scaleb(-decimals), ROUND_HALF_UP))
+
+
+def fixed(value: float, decimals: int = 0) -> str:
+    """``value`` as the spreadsheet function FIXED (and TEXT with ``#,##0``) writes it: rounded
+    half away from zero, with thousands separators."""
+    exact = _decimal(value).quantize(Decimal(1).scaleb(-decimals), ROUND_HALF_UP)
+    return f"{exact.copy_abs() if exact == 0 else exact:,}"
+
+
+def _decimal(value: float) -> Decimal:
+    return Decimal(f"{float(value):.15g}")

@@ -20,7 +20,6 @@ import math
 import re
 import zipfile
 from collections.abc import Sequence
-from decimal import ROUND_HALF_UP, Decimal
 from pathlib import Path
 from typing import IO, Any
 from xml.etree import ElementTree
@@ -32,6 +31,8 @@ from openpyxl.utils import column_index_from_string, get_column_letter
 from openpyxl.utils.cell import range_boundaries
 from openpyxl.worksheet.formula import ArrayFormula
 from openpyxl.worksheet.worksheet import Worksheet
+
+from ..project.numbers import fixed
 
 __all__ = [
     "MAX_ARRAY_CELLS",
@@ -88,10 +89,12 @@ class _Error(str):
 
 
 class CachedWorkbook(Workbook):
-    """A workbook that keeps the reference's value of each formula cell and saves it too."""
+    """A workbook that keeps the reference's value of each formula cell and saves it too, and
+    knows the currency its money is in."""
 
-    def __init__(self) -> None:
+    def __init__(self, currency: str = "$") -> None:
         super().__init__()
+        self.currency = currency
         #: sheet title → cell → value
         self.cached: dict[str, dict[str, Any]] = {}
         #: sheet title → anchor cell → (range, rows of values)
@@ -117,14 +120,6 @@ def live(ws: Worksheet, coord: str, formula: str, value: Any) -> Cell:
     ws[coord] = formula
     record(ws, coord, value)
     return ws[coord]
-
-
-def fixed(value: float, decimals: int = 0) -> str:
-    """``value`` as the spreadsheet function FIXED (and TEXT with ``#,##0``) writes it: rounded
-    half away from zero, with thousands separators."""
-    step = Decimal(1).scaleb(-decimals)
-    rounded = Decimal(repr(float(value))).quantize(step, ROUND_HALF_UP)
-    return f"{rounded.copy_abs() if rounded == 0 else rounded:,}"
 
 
 def general(value: float) -> str:
