@@ -1,4 +1,5 @@
-"""``photocost bid``: the bid as a workbook, a PDF of its Bid sheet, or CSV line items."""
+"""``photocost bid``: the bid as a workbook (both views), a PDF of the client's Bid sheet, or
+the client's line items and tax as CSV."""
 
 from __future__ import annotations
 
@@ -17,6 +18,7 @@ from ..workbook import layout as L
 from ..workbook.build import build_workbook
 from ..workbook.fingerprint import same_workbook
 from .lines import bid_csv
+from .pdf import same_pdf
 
 __all__ = ["BID_FORMATS", "write_bid"]
 
@@ -56,7 +58,7 @@ def write_bid(
         text = bid_csv(run_estimate(scenario, mc_samples=DEFAULT_TRIALS), scenario.bid)
         return write_text(path, text, force, inputs)
     if suffix == ".pdf":
-        return atomic_write(path, lambda tmp: _write_pdf(scenario, tmp), force, None, inputs)
+        return atomic_write(path, lambda tmp: _write_pdf(scenario, tmp), force, same_pdf, inputs)
     raise BidFormatError(
         str(path), f"the format is chosen by the extension: {', '.join(BID_FORMATS)}"
     )
