@@ -5,7 +5,8 @@ from __future__ import annotations
 from ..core.catalogue import COMPONENTS, input_spec
 from ..core.limits import NO_EFFECT_NOTE
 from .estimate import Estimate
-from .numbers import money, number, percent
+from .numbers import money as in_currency
+from .numbers import number, percent
 from .scenario import shown_origin
 
 __all__ = ["estimate_text"]
@@ -24,10 +25,15 @@ def estimate_text(est: Estimate) -> str:
     """The full human-readable report of ``photocost estimate``."""
     project = est.scenario.project
     total, sigma = est.total, est.sigma
+    currency = est.scenario.bid.currency
+
+    def money(value: float) -> str:
+        return in_currency(value, currency)
+
     lines: list[str] = [f"photocost estimate: {project.name}"]
     meta = [f"client {project.client}" if project.client else ""]
     if project.cost_year:
-        meta.append(f"{project.cost_year} dollars")
+        meta.append(f"costs at {project.cost_year} rates, in {currency}")
     if est.scenario.origin:
         meta.append(f"scenario {shown_origin(est.scenario.origin)}")
     if any(meta):
@@ -60,8 +66,9 @@ def estimate_text(est: Estimate) -> str:
         # at a zero input the routine steps by delta itself: a jump, not a derivative
         partial = "—" if value == 0 else number(c.partial, 4)
         at_zero = at_zero or value == 0
+        unit = spec.unit.replace("$", currency)
         lines.append(
-            f"  {spec.label:<48}{shown:>30}  {spec.unit:<15}{partial:>14}{percent(c.share, 2):>10}"
+            f"  {spec.label:<48}{shown:>30}  {unit:<15}{partial:>14}{percent(c.share, 2):>10}"
         )
     if at_zero:
         lines += [

@@ -18,11 +18,12 @@ from . import layout as L
 from .cached_values import live, live_array
 from .style import (
     HEADER_FONT,
-    MONEY,
     SHARE,
     WRAP,
+    currency_of,
     fit_rows,
     header,
+    money_format,
     printed,
     protect,
     title,
@@ -123,7 +124,7 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
         difference = addin_value - value if isinstance(addin_value, float) else ""
         live(ws, f"D{row}", f'=IF(ISNUMBER(B{row}),B{row}-C{row},"")', difference)
         for col in "BCD":
-            ws[f"{col}{row}"].number_format = MONEY
+            ws[f"{col}{row}"].number_format = money_format(currency_of(ws))
     row = 5 + len(rows)
     ws[f"A{row}"] = "warnings"
     live(

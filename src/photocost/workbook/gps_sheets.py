@@ -33,12 +33,13 @@ from .layout import (
 from .sheets import define
 from .style import (
     COUNT,
-    MONEY,
     WRAP,
+    currency_of,
     editable,
     fit_rows,
     header,
     magnitude_format,
+    money_format,
     printed,
     protect,
     text_categories,
@@ -333,6 +334,7 @@ def camera_sheet(
 
 
 def savings_sheet(ws: Worksheet, est: Estimate) -> None:
+    money = money_format(currency_of(ws))
     title(
         ws,
         "What GPS saves: the report's estimates applied to a baseline (spec §5)",
@@ -360,7 +362,7 @@ def savings_sheet(ws: Worksheet, est: Estimate) -> None:
         editable(ws[f"C{row}"])
         validate(ws, f"C{row}", 0, 1e12, f"the {comp} baseline")
         for col in "BCD":
-            ws[f"{col}{row}"].number_format = MONEY
+            ws[f"{col}{row}"].number_format = money
     ws["A9"] = (
         "(entered: Iowa DOT's yearly spend in the report: photography $100,000, ground "
         "control $70,000, aerial triangulation $20,000)"
@@ -409,7 +411,7 @@ def savings_sheet(ws: Worksheet, est: Estimate) -> None:
         live(ws, f"E{row}", f"=SUM(B{row}:D{row})", photo + ground + triangle)
         live(ws, f"F{row}", f"=1-E{row}/$E$18", 1 - (photo + ground + triangle) / conventional)
         for col in "BCDE":
-            ws[f"{col}{row}"].number_format = MONEY
+            ws[f"{col}{row}"].number_format = money
         ws[f"F{row}"].number_format = "0.0%"
     chart = BarChart()
     chart.type = "col"

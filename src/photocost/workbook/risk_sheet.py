@@ -25,7 +25,18 @@ from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import fixed, live
 from .sheets import define
-from .style import HEADER_FONT, MONEY, WRAP, editable, header, printed, protect, title, widths
+from .style import (
+    HEADER_FONT,
+    WRAP,
+    currency_of,
+    editable,
+    header,
+    money_format,
+    printed,
+    protect,
+    title,
+    widths,
+)
 
 __all__ = ["risk_sheet"]
 
@@ -40,6 +51,7 @@ def _normal_at(est: Estimate, p: float) -> float:
 
 
 def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> None:
+    money = money_format(currency_of(ws))
     kept = L.TRIAL_COST_NAME
     header(ws, L.RISK_STATS_FIRST_ROW - 1, ("TPCOST", "Monte Carlo", "normal approximation"))
     for stat in L.RISK_STATS:
@@ -55,7 +67,7 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> None:
             p = int(stat[1:]) / 100
             live(ws, f"B{row}", f"=PERCENTILE({kept},{p:g})", mc.percentile(100 * p))
             live(ws, f"C{row}", f"=TPCOST+{_Z[stat]}*{L.SIGMA_NAME}", _normal_at(est, p))
-        ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = MONEY
+        ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = money
     chosen, row = L.RISK_CHOSEN_P_CELL, L.RISK_CHOSEN_ROW
     ws[f"A{int(chosen[1:])}"] = "a percentile of your choice (1 to 99)"
     ws[chosen] = L.RISK_CHOSEN_DEFAULT
@@ -68,8 +80,9 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> None:
     p = L.RISK_CHOSEN_DEFAULT / 100
     live(ws, f"B{row}", f"=PERCENTILE({kept},{chosen}/100)", mc.percentile(100 * p))
     live(ws, f"C{row}", f"=TPCOST+NORMSINV({chosen}/100)*{L.SIGMA_NAME}", _normal_at(est, p))
-    ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = MONEY
+    ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = money
     cover = L.RISK_COVERAGE_CELL
+    cur, m = L.bid_meta_ref("currency"), currency_of(ws)
     p80 = L.risk_stat_cell("P80", "C")
     normal_p80 = _normal_at(est, 0.8)
     covered = mc.share_at_most(normal_p80)
@@ -79,12 +92,12 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> None:
     live(
         ws,
         f"A{int(cover[1:]) + 1}",
-        f'="The normal approximation\'s P80 of "&TEXT({p80},"$#,##0")&" covers "'
+        f'="The normal approximation\'s P80 of "&{cur}&FIXED({p80},0)&" covers "'
         f'&FIXED(100*{cover},1)&" % of the "&FIXED({L.RISK_KEPT_CELL},0)&" trials; the trials\' '
-        f'P80 is "&TEXT({L.risk_stat_cell("P80")},"$#,##0")&"."',
-        f"The normal approximation's P80 of ${fixed(normal_p80)} covers "
+        f'P80 is "&{cur}&FIXED({L.risk_stat_cell("P80")},0)&"."',
+        f"The normal approximation's P80 of {m}{fixed(normal_p80)} covers "
         f"{fixed(100 * covered, 1)} % of the {fixed(mc.kept)} trials; the trials' P80 is "
-        f"${fixed(mc.percentile(80))}.",
+        f"{m}{fixed(mc.percentile(80))}.",
     )
     ws[f"A{int(cover[1:]) + 1}"].alignment = WRAP
     ws.merge_cells(f"A{int(cover[1:]) + 1}:G{int(cover[1:]) + 1}")
@@ -101,7 +114,7 @@ def _curve_data(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> tuple[int
         live(ws, f"J{row}", f"=PERCENTILE({L.TRIAL_COST_NAME},I{row})", mc.percentile(p))
         live(ws, f"K{row}", f"=NORMINV(I{row},TPCOST,{L.SIGMA_NAME})", _normal_at(est, p / 100))
         ws[f"I{row}"].number_format = "0%"
-        ws[f"J{row}"].number_format = ws[f"K{row}"].number_format = MONEY
+        ws[f"J{row}"].number_format = ws[f"K{row}"].number_format = money_format(currency_of(ws))
     return first, first + len(L.RISK_CURVE_PERCENTILES) - 1
 
 
@@ -137,7 +150,7 @@ def _histogram_data(
             f"={n}*(NORMSDIST((N{row}-TPCOST)/{sigma})-NORMSDIST((M{row}-TPCOST)/{sigma}))",
             expected,
         )
-        ws[f"M{row}"].number_format = ws[f"N{row}"].number_format = MONEY
+        ws[f"M{row}"].number_format = ws[f"N{row}"].number_format = money_format(currency_of(ws))
         ws[f"P{row}"].number_format = "0.0"
     return first, last
 
@@ -161,7 +174,7 @@ def _s_curve(ws: Worksheet, first: int, last: int) -> None:
         series.graphicalProperties.line.width = 28575  # 2.25 pt
         chart.series.append(series)
     chart.legend.position = "b"
-    chart.x_axis.number_format = "$#,##0"
+    chart.x_axis.number_format = money_format(currency_of(ws))
     chart.y_axis.number_format = "0%"
     chart.y_axis.scaling.min, chart.y_axis.scaling.max = 0, 1
     chart.x_axis.delete = chart.y_axis.delete = False
@@ -182,7 +195,7 @@ def _histogram(ws: Worksheet, first: int, last: int) -> None:
     line.series[0].graphicalProperties.line.width = 28575
     line.series[0].smooth = False
     bars.legend.position = "b"
-    bars.x_axis.number_format = "$#,##0"
+    bars.x_axis.number_format = money_format(currency_of(ws))
     bars.x_axis.title = "TPCOST from ($)"
     bars.y_axis.title = "trials"
     bars.x_axis.delete = bars.y_axis.delete = False

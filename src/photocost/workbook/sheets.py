@@ -21,16 +21,18 @@ from . import layout as L
 from .cached_values import fixed, live, record
 from .formula_table import FORMULAS
 from .style import (
-    MONEY,
     YES_NO,
+    currency_of,
     editable,
     fit_rows,
     header,
     input_format,
     magnitude_format,
+    money_format,
     number_format,
     printed,
     protect,
+    shown_unit,
     text,
     title,
     widths,
@@ -137,11 +139,11 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         ws[f"A{row}"] = spec.symbol
         ws[f"B{row}"] = spec.excel_name
         ws[f"C{row}"] = spec.meaning
-        ws[f"D{row}"] = spec.unit
+        ws[f"D{row}"] = shown_unit(spec.unit, currency_of(ws))
         ws[value_ref] = entry.value
         ws[sigma_ref] = entry.sigma
-        ws[value_ref].number_format = input_format(spec.unit, entry.value)
-        ws[sigma_ref].number_format = input_format(spec.unit, entry.sigma)
+        ws[value_ref].number_format = input_format(spec.unit, entry.value, currency_of(ws))
+        ws[sigma_ref].number_format = input_format(spec.unit, entry.sigma, currency_of(ws))
         text(ws[f"{L.SOURCE_COL}{row}"], entry.source or spec.paper_label)
         ws[f"H{row}"] = spec.rule
         outside = f"outside its valid range: {spec.rule}, {LIMITS_RULE}; sigma ≥ 0"
@@ -187,11 +189,11 @@ def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         ws[f"B{row}"] = spec.symbol
         ws[f"C{row}"] = spec.excel_name
         ws[f"D{row}"] = spec.meaning
-        ws[f"E{row}"] = spec.unit
+        ws[f"E{row}"] = shown_unit(spec.unit, currency_of(ws))
         cell = live(
             ws, f"{L.MODEL_VALUE_COL}{row}", "=" + FORMULAS[spec.symbol], est.outputs[spec.symbol]
         )
-        cell.number_format = number_format(spec.unit, est.outputs[spec.symbol])
+        cell.number_format = number_format(spec.unit, est.outputs[spec.symbol], currency_of(ws))
         define(wb, spec.excel_name, L.MODEL, f"{L.MODEL_VALUE_COL}{row}")
     widths(ws, A=9, B=9, C=10, D=48, E=13, F=18)
     ws.freeze_panes = f"A{L.MODEL_FIRST_ROW}"
@@ -202,11 +204,12 @@ def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
 
 def costs_sheet(ws: Worksheet, est: Estimate) -> None:
     """The breakdown by task and component, the total, its sigma and range, and the checks."""
+    money = money_format(currency_of(ws))
     title(ws, "Costs", "Cost by task and component, the total and its 1-sigma uncertainty.")
     labels = ["task", *COMPONENTS, "total", "share"]
     header(ws, 4, labels)
     first = 5
-    task_rows(ws, est, first, 2, MONEY)
+    task_rows(ws, est, first, 2, money)
     tpcost, sigma = est.total, est.sigma
     for i, parts in enumerate(est.task_costs().values()):
         share = sum(parts.values()) / tpcost
@@ -216,20 +219,32 @@ def costs_sheet(ws: Worksheet, est: Estimate) -> None:
     for j, name in enumerate(COMPONENTS.values()):
         column = get_column_letter(2 + j)
         value = est.outputs[name]
-        live(ws, f"{column}{total}", f"={name}", value).number_format = MONEY
+        live(ws, f"{column}{total}", f"={name}", value).number_format = money_format(
+            currency_of(ws)
+        )
         share = live(ws, f"{column}{total + 1}", f"={name}/TPCOST", value / tpcost)
         share.number_format = "0.0%"
-    live(ws, f"E{total}", "=TPCOST", tpcost).number_format = MONEY
+    live(ws, f"E{total}", "=TPCOST", tpcost).number_format = money
     shares = sum(sum(parts.values()) / tpcost for parts in est.task_costs().values())
     live(ws, f"F{total}", f"=SUM(F{first}:F{total - 1})", shares).number_format = "0.0%"
     ws[f"A{total + 1}"] = "share"
 
     row = total + 3
     rows = [
-        ("Total project cost (TPCOST)", "=TPCOST", MONEY, tpcost),
-        ("1-sigma uncertainty", f"={L.SIGMA_NAME}", MONEY, sigma),
-        ("likely range, low (TPCOST − sigma)", f"=TPCOST-{L.SIGMA_NAME}", MONEY, tpcost - sigma),
-        ("likely range, high (TPCOST + sigma)", f"=TPCOST+{L.SIGMA_NAME}", MONEY, tpcost + sigma),
+        ("Total project cost (TPCOST)", "=TPCOST", money, tpcost),
+        ("1-sigma uncertainty", f"={L.SIGMA_NAME}", money, sigma),
+        (
+            "likely range, low (TPCOST − sigma)",
+            f"=TPCOST-{L.SIGMA_NAME}",
+            money,
+            tpcost - sigma,
+        ),
+        (
+            "likely range, high (TPCOST + sigma)",
+            f"=TPCOST+{L.SIGMA_NAME}",
+            money,
+            tpcost + sigma,
+        ),
         ("relative uncertainty", f"={L.SIGMA_NAME}/TPCOST", "0.0%", sigma / tpcost),
     ]
     for k, (label, formula, fmt, value) in enumerate(rows):

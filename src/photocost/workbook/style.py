@@ -9,8 +9,6 @@ from openpyxl.styles import Alignment, Font, PatternFill, Protection
 from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
-MONEY = '"$"#,##0'
-CENTS = '"$"#,##0.00'
 SHARE = "0.00"
 PERCENT = "0.0%"
 COUNT = "#,##0"
@@ -29,11 +27,26 @@ WRAP = Alignment(wrap_text=True, vertical="top")
 HEADER_ALIGNMENT = Alignment(wrap_text=True, vertical="bottom")
 
 
-def number_format(unit: str, value: float | None = None) -> str:
+def currency_of(ws: Worksheet) -> str:
+    """The currency of the workbook ``ws`` belongs to (the scenario's ``[bid] currency``)."""
+    return getattr(ws.parent, "currency", "$")
+
+
+def money_format(currency: str = "$", cents: bool = False) -> str:
+    """Money in ``currency``: whole units (``"€"#,##0``) or ``cents``."""
+    return f'"{currency.replace(chr(34), "")}"#,##0' + (".00" if cents else "")
+
+
+def shown_unit(unit: str, currency: str) -> str:
+    """A catalogue unit as the workbook shows it: ``$/h`` in the scenario's currency."""
+    return unit.replace("$", currency)
+
+
+def number_format(unit: str, value: float | None = None, currency: str = "$") -> str:
     """The display format for a quantity in ``unit`` of about ``value``: money in whole
     units; other quantities by magnitude, scientific only for the very small or large."""
     if unit == "$":
-        return MONEY
+        return money_format(currency)
     return magnitude_format(value)
 
 
@@ -52,11 +65,11 @@ def magnitude_format(value: float | None) -> str:
     return "0.0000"
 
 
-def input_format(unit: str, value: float) -> str:
+def input_format(unit: str, value: float, currency: str = "$") -> str:
     """An editable value's format: costs to the cent, large whole numbers with separators,
     anything else as typed (a format must never hide a digit the user enters)."""
     if unit == "$":
-        return CENTS
+        return money_format(currency, cents=True)
     if float(value).is_integer() and abs(value) >= 1000:
         return COUNT
     return GENERAL

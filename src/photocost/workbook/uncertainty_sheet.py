@@ -34,14 +34,14 @@ from .cached_values import live
 from .formula_table import FORMULAS
 from .sheets import define
 from .style import (
-    CENTS,
     HEADER_FONT,
-    MONEY,
     SCIENTIFIC,
     SHARE,
+    currency_of,
     editable,
     header,
     input_format,
+    money_format,
     number_format,
     printed,
     protect,
@@ -79,6 +79,7 @@ def _band_end(spec: InputSpec, row: int, probability: str) -> str:
 
 def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool = True) -> None:
     """The sheet; without ``tornado`` the tornado (its chart and model copies) is left out."""
+    money = money_format(currency_of(ws))
     first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
     budget, stepped, swings = est.budget, est.stepped_outputs(), est.tornado()
     ranks = {c.symbol: k + 1 for k, c in enumerate(budget.ranked())}
@@ -93,7 +94,7 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     ws["C2"] = "the relative step: each input is stepped by delta·value (by delta where it is 0)"
     ws["A3"] = "sigma of TPCOST"
     live(ws, "B3", f"=SQRT(SUM(H{first}:H{last}))", budget.sigma)
-    ws["B3"].number_format = MONEY
+    ws["B3"].number_format = money
     ws["B3"].font = HEADER_FONT
     define(wb, L.SIGMA_NAME, L.UNCERTAINTY, "B3")
     header(ws, first - 1, L.UNC_COLUMNS)
@@ -106,9 +107,9 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
         None,
         None,
         SCIENTIFIC,
-        CENTS,
+        money_format(currency_of(ws), cents=True),
         SCIENTIFIC,
-        MONEY,
+        money,
         SCIENTIFIC,
         SHARE,
         "0",
@@ -135,7 +136,7 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
             ranks[spec.symbol],
         )
         ws[f"{L.LABEL_COL}{row}"] = spec.label
-        formats[1] = formats[2] = input_format(spec.unit, value)
+        formats[1] = formats[2] = input_format(spec.unit, value, currency_of(ws))
         for col, fmt in zip("ABCDEFGHIJ", formats, strict=True):
             if fmt:
                 ws[f"{col}{row}"].number_format = fmt
@@ -178,7 +179,7 @@ def _reevaluation(
     for spec in OUTPUTS:
         coord = f"{columns[spec.excel_name]}{row}"
         cell = live(ws, coord, retarget(FORMULAS[spec.symbol], cells), outputs[spec.symbol])
-        cell.number_format = number_format(spec.unit, outputs[spec.symbol])
+        cell.number_format = number_format(spec.unit, outputs[spec.symbol], currency_of(ws))
 
 
 def _tornado_row(
@@ -212,10 +213,10 @@ def _tornado_row(
         f"+SUMPRODUCT((${col['swing']}${L.UNC_FIRST_ROW}:{mine}={mine})*1)",
         rank,
     )
-    fmt = input_format(spec.unit, est.scenario.inputs[spec.symbol].value)
+    fmt = input_format(spec.unit, est.scenario.inputs[spec.symbol].value, currency_of(ws))
     ws[low_x].number_format = ws[high_x].number_format = fmt
     for key in ("TPCOST low", "TPCOST high", "swing"):
-        ws[f"{col[key]}{row}"].number_format = MONEY
+        ws[f"{col[key]}{row}"].number_format = money_format(currency_of(ws))
 
 
 def _sorted_shares(ws: Worksheet, est: Estimate) -> None:
@@ -268,7 +269,9 @@ def _sorted_swings(ws: Worksheet, est: Estimate, swings: tuple[Swing, ...]) -> N
         live(
             ws, f"{high}{row}", f"=INDEX({column('TPCOST high')},{pick})-TPCOST", s.high - est.total
         )
-        ws[f"{low}{row}"].number_format = ws[f"{high}{row}"].number_format = MONEY
+        ws[f"{low}{row}"].number_format = ws[f"{high}{row}"].number_format = money_format(
+            currency_of(ws)
+        )
 
 
 def _horizontal_bars(chart: BarChart, height: float, width: float) -> None:
