@@ -87,7 +87,7 @@ def _delete_name(wb: Any) -> None:
 
 
 def _white(wb: Any) -> None:
-    wb[L.BID][CONT].font = Font(color="FFFFFF")
+    wb[L.PRICING][CONT].font = Font(color="FFFFFF")
 
 
 def _attr(obj: Callable[[Any], Any], name: str, value: Any) -> Callable[[Any], None]:
@@ -109,14 +109,14 @@ CATALOGUE: list[Tamper] = [
     Tamper("text in a cell the generator leaves empty", setter(L.COSTS, "G3", "not part of the model"), "cell-added", L.COSTS, "G3"),
     Tamper("a label changed", setter(L.COSTS, "A5", "photos"), "label-changed", L.COSTS, "A5"),
     # the bid
-    Tamper("whitespace inside a string literal of the contingency", replace(L.BID, CONT, '"Monte Carlo"', '"Monte  Carlo"'), "formula-changed", L.BID, CONT),
-    Tamper("the Monte Carlo contingency replaced by a number", setter(L.BID, CONT, 17554), "formula-constant", L.BID, CONT),
-    Tamper("overhead of −90 %", setter(L.BID, f"C{L.OVERHEAD_ROW}", -0.9), "input-range", L.BID, f"C{L.OVERHEAD_ROW}"),
-    Tamper("a contingency percentile of 5", setter(L.BID, f"C{L.PERCENTILE_ROW}", 5), "input-range", L.BID, f"C{L.PERCENTILE_ROW}"),
-    Tamper("an unknown contingency basis", setter(L.BID, BASIS, "lots"), "input-range", L.BID, BASIS),
-    Tamper("a HYPERLINK formula as the client's name", setter(L.BID, "C4", '=HYPERLINK("http://example.invalid/"&Inputs!E5,"x")'), "input-formula", L.BID, "C4"),
+    Tamper("whitespace inside a string literal of the contingency", replace(L.PRICING, CONT, '"Monte Carlo"', '"Monte  Carlo"'), "formula-changed", L.PRICING, CONT),
+    Tamper("the Monte Carlo contingency replaced by a number", setter(L.PRICING, CONT, 17554), "formula-constant", L.PRICING, CONT),
+    Tamper("overhead of −90 %", setter(L.PRICING, f"C{L.OVERHEAD_ROW}", -0.9), "input-range", L.PRICING, f"C{L.OVERHEAD_ROW}"),
+    Tamper("a contingency percentile of 5", setter(L.PRICING, f"C{L.PERCENTILE_ROW}", 5), "input-range", L.PRICING, f"C{L.PERCENTILE_ROW}"),
+    Tamper("an unknown contingency basis", setter(L.PRICING, BASIS, "lots"), "input-range", L.PRICING, BASIS),
+    Tamper("a HYPERLINK formula as the client's name", setter(L.PRICING, "C4", '=HYPERLINK("http://example.invalid/"&Inputs!E5,"x")'), "input-formula", L.PRICING, "C4"),
     # names
-    Tamper("a Bid-scope SIGMA_TPCOST of 0 (shadows the workbook's)", local_name(L.BID, "SIGMA_TPCOST", "0"), "name-added", L.BID, ""),
+    Tamper("a Bid-scope SIGMA_TPCOST of 0 (shadows the workbook's)", local_name(L.PRICING, "SIGMA_TPCOST", "0"), "name-added", L.PRICING, ""),
     Tamper("a Model-scope AE pointing at another cell", local_name(L.MODEL, "AE", "Inputs!$E$9"), "name-added", L.MODEL, ""),
     Tamper("the name SD deleted", _delete_name, "name-missing", "", ""),
     Tamper("the name AE retargeted", _rename_name, "name-retargeted", "", ""),
@@ -143,12 +143,12 @@ CATALOGUE: list[Tamper] = [
     Tamper("manual calculation", _attr(lambda wb: wb.calculation, "calcMode", "manual"), "calc-manual", "", ""),
     # presentation that can hide a result
     Tamper("a row of the Costs sheet hidden", _attr(lambda wb: wb[L.COSTS].row_dimensions[10], "hidden", True), "presentation", L.COSTS, "A10"),
-    Tamper("the Bid's amount column hidden", _attr(lambda wb: wb[L.BID].column_dimensions["F"], "hidden", True), "presentation", L.BID, "F1"),
+    Tamper("the Bid's amount column hidden", _attr(lambda wb: wb[L.PRICING].column_dimensions["F"], "hidden", True), "presentation", L.PRICING, "F1"),
     Tamper("the Checks sheet very hidden", _attr(lambda wb: wb[L.CHECKS], "sheet_state", "veryHidden"), "presentation", L.CHECKS, ""),
     Tamper("a total's number format ;;; (shows nothing)", _attr(lambda wb: wb[L.COSTS]["F10"], "number_format", ";;;"), "presentation", L.COSTS, "F10"),
-    Tamper("the contingency in white text", _white, "presentation", L.BID, CONT),
+    Tamper("the contingency in white text", _white, "presentation", L.PRICING, CONT),
     Tamper("a conditional format on the validity flags", _conditional, "presentation", L.CHECKS, ""),
-    Tamper("the Bid's data validations removed", _attr(lambda wb: wb[L.BID].data_validations, "dataValidation", []), "presentation", L.BID, BASIS),
+    Tamper("the Bid's data validations removed", _attr(lambda wb: wb[L.PRICING].data_validations, "dataValidation", []), "presentation", L.PRICING, BASIS),
     Tamper("the Model sheet's protection removed", _attr(lambda wb: wb[L.MODEL].protection, "sheet", False), "presentation", L.MODEL, ""),
 ]  # fmt: skip
 

@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import csv
 import io
-import re
+import math
 import shutil
-import subprocess
 from statistics import NormalDist
 
 import openpyxl
@@ -19,7 +18,6 @@ from photocost.core.catalogue import TASKS
 from photocost.core.errors import InputError
 from photocost.io.recalc import libreoffice_recalculate, read_values
 from photocost.project.estimate import run_estimate
-from photocost.project.numbers import money
 from photocost.project.scenario import parse_scenario, template_path
 from photocost.workbook import layout as L
 
@@ -34,7 +32,13 @@ def run(*args):
 
 
 def with_bid(table: str, base: str = "ada_county_1978.toml") -> str:
-    return template_path(base).read_text() + "\n[bid]\n" + table
+    text = template_path(base).read_text()
+    if "\n[bid]\n" not in text:
+        return text + "\n[bid]\n" + table
+    for line in text.split("\n[bid]\n", 1)[1].split("\n\n", 1)[0].splitlines():
+        if line.split("=")[0] in {t.split("=")[0] for t in table.splitlines()}:
+            text = text.replace(line + "\n", "", 1)  # the table's key replaces the template's
+    return text.replace("\n[bid]\n", "\n[bid]\n" + table, 1)  # into the template's [bid]
 
 
 def expected_total(scenario, z: float, overhead: float, profit: float) -> float:
@@ -145,12 +149,12 @@ def test_bid_total_recomputed_with_libreoffice_after_edits(tmp_path, built, ada)
     wb = openpyxl.load_workbook(path)
     from photocost.workbook.layout import BASIS_ROW, OVERHEAD_ROW, PROFIT_ROW, SIGMAS_ROW
 
-    ws = wb[L.BID]
+    ws = wb[L.PRICING]
     ws[f"C{BASIS_ROW}"], ws[f"C{SIGMAS_ROW}"] = "sigmas", 2.0
     ws[f"C{OVERHEAD_ROW}"], ws[f"C{PROFIT_ROW}"] = 0.12, 0.05
     wb.save(path)
     (out,) = libreoffice_recalculate([path], tmp_path / "out")
-    cover_ref = (L.BID, f"{L.SETTING_COL}{L.CONTINGENCY_ROW}")
+    cover_ref = (L.PRICING, f"{L.SETTING_COL}{L.CONTINGENCY_ROW}")
     got = read_values(out, [TOTAL_REF, cover_ref])
     assert got[TOTAL_REF] == pytest.approx(expected_total(ada, 2.0, 0.12, 0.05), rel=1e-9)
     # the sheet says what share of the 1,000 trials two sigmas really cover
@@ -160,28 +164,37 @@ def test_bid_total_recomputed_with_libreoffice_after_edits(tmp_path, built, ada)
     assert got[cover_ref] == by_hand
 
 
-def test_csv_line_items_sum_to_the_bid(tmp_path, custom):
+def test_csv_line_items_and_tax_sum_to_the_total(tmp_path):
+    path = tmp_path / "taxed.toml"
+    path.write_text(
+        with_bid('tax_rate = 0.0725\ntax_name = "Sales tax"\ncontingency = "1.5 sigma"\n')
+    )
     out = tmp_path / "bid.csv"
-    assert run("bid", custom, "-o", out).exit_code == 0
+    assert run("bid", path, "-o", out).exit_code == 0
     rows = list(csv.DictReader(io.StringIO(out.read_text())))
-    assert list(rows[0]) == [
-        "project",
-        "code",
-        "description",
-        "transportation",
-        "labour",
-        "equipment",
-        "amount",
-        "currency",
+    assert list(rows[0]) == ["project", "bid", "code", "description", "amount", "currency"]
+    assert [r["code"] for r in rows] == [
+        *(f"task:{t.split(',')[0].split()[0]}" for t in TASKS),
+        "tax",
     ]
-    assert [r["description"] for r in rows[: len(TASKS)]] == list(TASKS)
+    assert {r["bid"] for r in rows} == {"EX-2026-001"}
+    assert (
+        rows[-1]["description"] == "Sales tax (7.2 %)"
+        or rows[-1]["description"] == "Sales tax (7.3 %)"
+    )
+    # by hand: the bid (TPCOST + 1.5 sigma)(1.15)(1.10) spread over the tasks by their cost,
+    # each line in whole dollars, then 7.25 % tax on their sum, to the cent
     from photocost.project.scenario import load_scenario
 
-    want = expected_total(load_scenario(custom), 1.5, 0.2, 0.08)
-    assert sum(float(r["amount"]) for r in rows) == pytest.approx(want, abs=0.005 * len(rows))
-    for r in rows[: len(TASKS)]:  # each task's components add up to its amount
-        parts = float(r["transportation"]) + float(r["labour"]) + float(r["equipment"])
-        assert parts == pytest.approx(float(r["amount"]), abs=0.015)
+    scenario = load_scenario(path)
+    est = run_estimate(scenario)
+    bid = expected_total(scenario, 1.5, 0.15, 0.10)
+    costs = [sum(parts.values()) for parts in est.task_costs().values()]
+    lines = [math.floor(c * bid / sum(costs) + 0.5) for c in costs]
+    assert [float(r["amount"]) for r in rows[:-1]] == lines
+    tax = math.floor(sum(lines) * 0.0725 * 100 + 0.5) / 100
+    assert float(rows[-1]["amount"]) == pytest.approx(tax, abs=1e-9)
+    assert sum(float(r["amount"]) for r in rows) == pytest.approx(sum(lines) + tax, abs=1e-6)
 
 
 def test_csv_cannot_inject_formulas(tmp_path):
@@ -192,7 +205,7 @@ def test_csv_cannot_inject_formulas(tmp_path):
             'name = "Ada County, Idaho (NOS, 1978)"',
             'name = "=HYPERLINK(\\"http://x\\",\\"click\\")"',
         )
-        + '\n[bid]\ncurrency = "@SUM(A1)"\n'
+        .replace("\n[bid]\n", '\n[bid]\ncurrency = "@SUM(A1)"\n')
     )
     scenario = tmp_path / "evil.toml"
     scenario.write_text(text)
@@ -205,31 +218,17 @@ def test_csv_cannot_inject_formulas(tmp_path):
         assert not cell.startswith(("=", "+", "-", "@", "\t", "\r")), cell
 
 
-@pytest.mark.libreoffice
-def test_pdf_is_one_page_with_the_project_tasks_and_total(tmp_path, ada):
-    require_libreoffice()
-    out = tmp_path / "bid.pdf"
-    assert run("bid", "-o", out).exit_code == 0
-    info = subprocess.run(["pdfinfo", out], capture_output=True, text=True, check=True).stdout
-    assert re.search(r"^Pages:\s+1$", info, re.M), info
-    text = subprocess.run(
-        ["pdftotext", "-layout", out, "-"], capture_output=True, text=True, check=True
-    ).stdout
-    assert "Ada County, Idaho (NOS, 1978)" in text
-    for task in TASKS:
-        assert task in text, task
-    total = expected_mc_total(ada, 80, 0.15, 0.10)
-    assert money(total) in text  # e.g. $183,815
-    assert "80.0 % of 1,000 simulated outcomes" in text
-
-
 def test_print_setup(built):
-    ws = openpyxl.load_workbook(built["ada"])[L.BID]
-    assert ws.page_setup.orientation == "portrait"
-    assert ws.page_setup.fitToWidth == 1 and ws.sheet_properties.pageSetUpPr.fitToPage
-    assert ws.print_area == "'Bid'!$A$1:$F$32" and ws.print_title_rows == "$1:$2"
-    assert "Ada County" in ws.oddHeader.center.text and "&D" in ws.oddHeader.right.text
-    assert "&P" in ws.oddFooter.center.text
+    wb = openpyxl.load_workbook(built["ada"])
+    client, pricing = wb[L.BID], wb[L.PRICING]
+    for ws in (client, pricing):
+        assert ws.page_setup.orientation == "portrait"
+        assert ws.page_setup.fitToWidth == 1 and ws.sheet_properties.pageSetUpPr.fitToPage
+        assert "&D" not in (ws.oddHeader.right.text or "")  # the print date: not the bid's
+    assert client.print_area == f"'Bid'!$A$1:$C${L.CLIENT_ROWS['end']}"
+    assert client.print_title_rows == "$1:$4"  # the firm on every page
+    assert client.page_setup.fitToHeight == 1
+    assert "&P" in client.oddFooter.center.text and "EX-2026-001" in client.oddFooter.right.text
 
 
 @pytest.mark.parametrize(

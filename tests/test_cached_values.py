@@ -73,7 +73,7 @@ def test_saved_text_and_types(saved):
     assert wb[L.INPUTS_SHEET][f"{L.CHECK_COL}{L.INPUT_FIRST_ROW}"].value == "OK"
     assert wb[L.CHECKS][f"D{L.CHECKS_FIRST_ROW}"].value == "OK"
     assert wb[L.RISK][L.RISK_KEPT_CELL].value == 1000
-    bid_words = wb[L.BID][f"A{L.TOTAL_ROW + 2}"].value
+    bid_words = wb[L.PRICING][f"A{L.WORDS_ROW}"].value
     assert bid_words.startswith("The bid is $") and "1,000 simulated outcomes" in bid_words
 
 

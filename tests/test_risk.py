@@ -53,7 +53,7 @@ def test_every_risk_and_trials_cell_is_computed(engines, built):
     engine = engines("ada")
     wb = openpyxl.load_workbook(built["ada"])
     refs = []
-    for sheet in (L.RISK, L.TRIALS, L.BID):
+    for sheet in (L.RISK, L.TRIALS, L.PRICING, L.BID):
         for row in wb[sheet].iter_rows():
             for cell in row:
                 text = getattr(cell.value, "text", cell.value)
@@ -129,7 +129,7 @@ def test_one_stream_cli_addin_and_expected_risk(ada):
 def test_a_workbook_without_trials_has_no_risk_sheet_and_a_normal_bid(ada):
     wb = build_workbook(ada, 0)
     assert L.RISK not in wb.sheetnames and L.TRIALS not in wb.sheetnames
-    assert wb[L.BID][f"C{L.BASIS_ROW}"].value == "normal"
+    assert wb[L.PRICING][f"C{L.BASIS_ROW}"].value == "normal"
     assert L.TRIAL_COST_NAME not in wb.defined_names
 
 
@@ -160,7 +160,7 @@ def test_the_readme_risk_table_is_the_reference(ada):
     covered = want[L.RISK_REFS["share covered by the normal P80"]].value
     for text in (
         money(p80),
-        money(want[(L.BID, f"{L.AMOUNT_COL}{L.CONTINGENCY_ROW}")].value),
+        money(want[(L.PRICING, f"{L.AMOUNT_COL}{L.CONTINGENCY_ROW}")].value),
         f"{100 * covered:.1f} %",
         money(est.total),
         money(est.total + NormalDist().inv_cdf(0.8) * est.sigma),

@@ -34,7 +34,7 @@ def edited(tmp_path, built):
     ws[value_cell("CPOP", L.SIGMA_COL)] = 25.5
     ws[value_cell("TSM")] = 0.75
     ws[value_cell("CCP", L.NOTE_COL)] = 'quote from "Acme Photo", 2026'
-    bid = wb[L.BID]  # the one editable place of the project's metadata
+    bid = wb[L.PRICING]  # the one editable place of the project's metadata
     bid[L.bid_meta_cell("project")] = "Boise bypass control"
     bid[L.bid_meta_cell("client")] = "ITD District 3"
     bid[L.bid_meta_cell("estimator")] = "R. Surveyor"

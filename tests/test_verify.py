@@ -399,9 +399,9 @@ NPPC_COL = openpyxl.utils.get_column_letter(
             "B14",
         ),
         (
-            lambda wb: wb[L.BID].__setitem__(f"F{L.CONTINGENCY_ROW}", 17554),
+            lambda wb: wb[L.PRICING].__setitem__(f"F{L.CONTINGENCY_ROW}", 17554),
             "formula-constant",
-            L.BID,
+            L.PRICING,
             f"F{L.CONTINGENCY_ROW}",
         ),
     ],

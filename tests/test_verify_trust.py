@@ -130,7 +130,7 @@ def saved_by_libreoffice(tmp_path_factory, built):
 @pytest.mark.parametrize(
     ("sheet", "cell"),
     [
-        (L.BID, f"{L.AMOUNT_COL}{L.TOTAL_ROW}"),  # the bid total a mail preview shows
+        (L.PRICING, f"{L.AMOUNT_COL}{L.TOTAL_ROW}"),  # the bid total a mail preview shows
         (L.COSTS, "F10"),  # a task's cost, on a sheet outside the compared results
         (L.UNCERTAINTY, f"{L.SHARE_COL}{L.unc_row(1)}"),  # a share of the variance
     ],

@@ -17,6 +17,9 @@ from photocost.workbook.names import is_valid_name, name_problems
 
 #: classic worksheet functions, in Excel since 2007 at the latest and in LibreOffice
 CLASSIC = {
+    "CHAR",  # the Bid sheet's line breaks, its first one dropped by MID
+    "MID",
+    "TODAY",  # an undated bid is dated the day it is printed
     "ABS",
     "OR",
     "SQRT",
@@ -98,9 +101,9 @@ def test_validator_accepts_valid_names(name):
 
 def test_every_defined_name_is_valid_in_excel(wb):
     names = list(wb.defined_names)
-    # the inputs' values and sigmas, the outputs, delta, sigma, warnings, the bid total, the
-    # flight plan's seven inputs, the Risk sheet's seed and the trials' kept costs
-    assert len(names) == 2 * len(INPUTS) + len(OUTPUTS) + 4 + 7 + 2
+    # the inputs' values and sigmas, the outputs, delta, sigma, warnings, the bid total and
+    # the client's, the flight plan's seven inputs, the Risk sheet's seed and the kept costs
+    assert len(names) == 2 * len(INPUTS) + len(OUTPUTS) + 5 + 7 + 2
     assert [n for n in names if not is_valid_name(n)] == []
     assert len({n.upper() for n in names}) == len(names)  # Excel names ignore case
 
@@ -232,7 +235,7 @@ def test_about_sheet_says_tlm_has_no_effect(wb):
     assert "TLM" in texts and "no effect" in texts
     assert "photocost" in texts and "add-in" in texts
     assert L.bid_meta_ref("project") in texts  # the project's name, from the Bid sheet
-    assert wb[L.BID][L.bid_meta_cell("project")].value == "Ada County, Idaho (NOS, 1978)"
+    assert wb[L.PRICING][L.bid_meta_cell("project")].value == "Ada County, Idaho (NOS, 1978)"
 
 
 def test_recalculates_on_open(wb):

@@ -267,14 +267,16 @@ def build(
 @click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
 @_output_option(
     required=True,
-    help="The bid to write: .xlsx (the bid workbook), .pdf (its Bid sheet) or .csv (line items).",
+    help="The bid to write: .xlsx (the client's Bid and the firm's Pricing), .pdf (the "
+    "client's Bid alone) or .csv (the client's line items and tax).",
 )
 @click.option("--force", is_flag=True, help="Overwrite an existing file.")
 def bid(scenario: Path | None, output: Path, force: bool) -> None:
-    """Write a bid: line items by task, overhead, profit and contingency, the range in words.
+    """Write a bid: the client's prices by task, tax, scope, terms; the firm's pricing apart.
 
-    SCENARIO defaults to the embedded one; its optional [bid] table sets the estimator, date,
-    currency and markups. The format follows the extension of OUTPUT.
+    SCENARIO defaults to the embedded one; its optional [firm] and [bid] tables (documented in
+    templates/blank.toml) give the letterhead, number, dates, markups, tax and terms. The
+    format follows the extension of OUTPUT.
     """
     try:
         chosen = _scenario(scenario)
@@ -283,6 +285,8 @@ def bid(scenario: Path | None, output: Path, force: bool) -> None:
     except PhotocostError as error:
         _fail(error)
     click.echo(_written(written, existed, force, chosen.project.name))
+    if not chosen.bid.date:
+        click.echo("  the bid is dated the day it is printed: give [bid] date to fix its date")
 
 
 @cli.command()

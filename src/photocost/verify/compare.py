@@ -12,6 +12,7 @@ from collections.abc import Mapping
 from statistics import NormalDist
 from typing import Any, NamedTuple
 
+from ..project.client_prices import client_bid
 from ..project.contingency import coverage, markups
 from ..project.estimate import Estimate
 from ..workbook import layout as L
@@ -44,12 +45,13 @@ RESULT_REFS: list[Ref] = [
 
 #: the cells that depend on the Monte Carlo trials: the Risk sheet's statistics and the bid
 BID_REFS = {
-    "bid contingency": (L.BID, f"{L.AMOUNT_COL}{L.CONTINGENCY_ROW}"),
+    "bid contingency": (L.PRICING, f"{L.AMOUNT_COL}{L.CONTINGENCY_ROW}"),
     "share of the trials the bid's contingency covers": (
-        L.BID,
+        L.PRICING,
         f"{L.SETTING_COL}{L.CONTINGENCY_ROW}",
     ),
     "bid total": L.BID_TOTAL_REF,
+    "the client's total with tax": L.BID_PAYABLE_REF,
 }
 RISK_RESULT_REFS: list[Ref] = [*L.RISK_REFS.values(), *BID_REFS.values()]
 
@@ -123,5 +125,7 @@ def risk_cells(estimate: Estimate, chosen_percentile: float) -> dict[Ref, Expect
     values["bid contingency"] = (reserve, abs(estimate.total))
     values["share of the trials the bid's contingency covers"] = (coverage(estimate, terms), 1.0)
     values["bid total"] = (total, abs(total))
+    payable = client_bid(estimate, terms).total
+    values["the client's total with tax"] = (payable, abs(payable))
     refs = {**L.RISK_REFS, **BID_REFS}
     return {refs[label]: Expected(label, v, scale) for label, (v, scale) in values.items()}

@@ -124,7 +124,7 @@ class Verifier:
 
     def _everywhere_cells(self) -> tuple[list[Ref], list[Ref]]:
         """Every editable cell of the generator's model, and every formula cell the builds with
-        and without trials share (the Bid's markups hang on the trials' contingency)."""
+        and without trials share (the Pricing and Bid sheets hang on the trials' contingency)."""
         if self._everywhere_refs is None:
             light, full = self._light_workbook(), self.expected
             inputs, outputs = [], []
@@ -135,7 +135,7 @@ class Verifier:
                     if key in unlocked:
                         inputs.append(ref)
                     elif (
-                        ws.title != L.BID
+                        ws.title not in (L.BID, L.PRICING)
                         and isinstance(cell.value, str)
                         and cell_formula(cell) is not None
                         and full[ws.title][cell.coordinate].value == cell.value
@@ -178,7 +178,11 @@ class Verifier:
             return  # a file with findings: its own recomputation is what the findings are about
         generator = build_workbook(scenario, 0)
         own = {ref: generator.cached.get(ref[0], {}).get(ref[1]) for ref in saved}
-        if all(found[s][c].value == generator[s][c].value for s, c in inputs if s != L.BID):
+        if all(
+            found[s][c].value == generator[s][c].value
+            for s, c in inputs
+            if s not in (L.BID, L.PRICING)
+        ):
             recomputed = own
         else:
             values = [found[s][c].value for s, c in inputs]

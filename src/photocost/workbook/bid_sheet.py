@@ -1,237 +1,415 @@
-"""The Bid sheet: the project's metadata, line items by task, markups and the bid in words.
+"""The Bid sheet, what the client reads: the firm, the bid's number and dates, the scope and
+deliverables generated from the model, prices by task, tax and total, the risk in plain words,
+assumptions, exclusions, schedule, terms and acceptance.
 
-Live formulas over the model, printable on one portrait page. The markups follow
-:mod:`photocost.bid.lines`: the contingency (by default the Trials sheet's Monte Carlo
-percentile less TPCOST; or z·sigma, z a number of sigmas or NORMSINV of a percentile), overhead
-on direct cost plus contingency, profit on all of that. Whatever the basis, the sheet states
-the share of the simulated outcomes the contingency covers.
+Every cell is a formula over the model and over the Pricing sheet, where the firm edits the
+bid's details; nothing here is shaded or says how to edit it, so it prints as it is sent. The
+client reads no rate or markup unless the scenario shows them (``[bid] show_markups``). An
+empty issue date is the day the bid is opened or printed (TODAY()).
 """
 
 from __future__ import annotations
 
-from dataclasses import replace
+import datetime
+import math
+from collections.abc import Sequence
 from statistics import NormalDist
 
+from openpyxl.styles import Alignment, Border, Font, Side
+from openpyxl.utils.datetime import to_excel
 from openpyxl.workbook.workbook import Workbook
-from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import COMPONENTS
-from ..project.bid_terms import BASIS_LABELS
-from ..project.contingency import coverage, markups
+from ..core.catalogue import TASKS
+from ..project.client_prices import CLIENT_MARKUPS, CLIENT_TASKS, client_bid
+from ..project.contingency import coverage, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
-from .cached_values import fixed, general, live, record
-from .layout import (
-    BASIS_ROW,
-    BID_TOTAL_NAME,
-    CONTINGENCY_ROW,
-    DIRECT_ROW,
-    FIRST_TASK_ROW,
-    OVERHEAD_ROW,
-    PERCENTILE_ROW,
-    PROFIT_ROW,
-    SIGMAS_ROW,
-    TOTAL_ROW,
-)
-from .sheets import define, task_rows
-from .style import HEADER_FONT, TITLE_FONT, WRAP, editable, header, printed, protect, text, widths
+from .cached_values import fixed, live
+from .sheets import define
+from .style import HEADER_FONT, TITLE_FONT, WRAP, header, printed, protect, widths
 
 __all__ = ["bid_sheet"]
 
+_A, _C = L.CLIENT_TEXT_COL, L.CLIENT_AMOUNT_COL
+_WIDTHS = {"A": 64.0, "B": 14.0, "C": 18.0}
+_RULE = Border(top=Side(style="thin"))
+_LINE = "_" * 30
 
-def _money(currency_cell: str) -> str:
-    """A number format with the bid's currency symbol (from the terms at build time)."""
-    return f'"{currency_cell}"#,##0'
+
+def _quoted(literal: str) -> str:
+    return '"' + literal.replace('"', '""') + '"'
 
 
-def _validated(ws: Worksheet, cell: str, dv: DataValidation, message: str) -> None:
-    dv.error = message
-    dv.errorTitle = "value outside its valid range"
-    dv.showErrorMessage = True
-    dv.add(cell)
-    ws.add_data_validation(dv)
+class Words:
+    """Text built as a formula and as its value together, piece by piece."""
+
+    def __init__(self, *literals: str) -> None:
+        self.formula: list[str] = []
+        self.value: list[str] = []
+        for literal in literals:
+            self.say(literal)
+
+    def say(self, literal: str) -> Words:
+        self.formula.append(_quoted(literal))
+        self.value.append(literal)
+        return self
+
+    def number(self, expression: str, value: float, decimals: int = 0) -> Words:
+        self.formula.append(f"FIXED({expression},{decimals})")
+        self.value.append(fixed(value, decimals))
+        return self
+
+    def text(self, expression: str, value: str) -> Words:
+        self.formula.append(expression)
+        self.value.append(value)
+        return self
+
+    def when(self, condition: str, holds: bool, words: Words) -> Words:
+        self.formula.append(f'IF({condition},{words.expression},"")')
+        self.value.append(words.shown if holds else "")
+        return self
+
+    @property
+    def expression(self) -> str:
+        return "&".join(self.formula) or '""'
+
+    @property
+    def shown(self) -> str:
+        return "".join(self.value)
+
+
+class Item:
+    """One item of a list: its words, and the condition it is shown on (None: always)."""
+
+    def __init__(self, words: Words, condition: str | None = None, holds: bool = True) -> None:
+        self.words, self.condition, self.holds = words, condition, holds
+
+
+def _listed(items: Sequence[Item], bullet: str = "• ") -> Words:
+    """Items one per line (a line break between them), each shown only when it holds."""
+    out = Words()
+    parts, shown = [], []
+    for item in items:
+        piece = f'CHAR(10)&"{bullet}"&{item.words.expression}'
+        parts.append(piece if item.condition is None else f'IF({item.condition},{piece},"")')
+        if item.holds:
+            shown.append(bullet + item.words.shown)
+    # MID drops the line break before the first item shown
+    out.formula = [f"MID({'&'.join(parts)},2,32767)"] if parts else []
+    out.value = ["\n".join(shown)]
+    return out
+
+
+def _slot(label: str, value: str) -> Item:
+    """One of the bid's details as an item, shown when the firm has written it."""
+    ref = L.detail_ref(label)
+    return Item(Words().text(ref, value), f'{ref}<>""', bool(value))
+
+
+def _lines_of(text: str, width: float = sum(_WIDTHS.values())) -> int:
+    """The lines ``text`` takes in a cell ``width`` characters wide (an estimate that errs long)."""
+    return sum(max(1, math.ceil(len(part) / (width * 1.15))) for part in text.split("\n"))
+
+
+def _write(
+    ws: Worksheet, coord: str, words: Words, font: Font | None = None, span: bool = True
+) -> None:
+    """A text formula with its value; ``span``: across the page (A to C), else its cell only."""
+    cell = live(ws, coord, f"={words.expression}", words.shown)
+    cell.alignment = WRAP
+    if font is not None:
+        cell.font = font
+    row = int(coord[1:])
+    width = sum(_WIDTHS.values()) if span else _WIDTHS[coord[0]]
+    if span:
+        ws.merge_cells(f"A{row}:C{row}")
+    lines = _lines_of(words.shown, width)
+    if lines > 1:
+        ws.row_dimensions[row].height = max(ws.row_dimensions[row].height or 0, 14.5 * lines)
+
+
+def _ref(text: str, value: str) -> Words:
+    """A text of the Pricing sheet as the Bid shows it (empty, not 0, when it is empty)."""
+    return Words().text(f'""&{text}', value)
 
 
 def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
-    """The Bid sheet; with ``trials`` 0 (no Risk sheet) the contingency is the normal's."""
-    project, terms = est.scenario.project, est.scenario.bid
-    if not trials and terms.contingency_mode == "montecarlo":
-        terms = replace(terms, contingency_mode="normal")
-    money = _money(terms.currency.replace('"', ""))
-    cur = L.bid_meta_cell("currency")
-    live(ws, "A1", f'="Bid: "&{L.bid_meta_cell("project")}', f"Bid: {project.name}")
-    ws["A1"].font = TITLE_FONT
-    ws["A2"] = (
-        "Estimated with Crossfield's (1985) photogrammetry cost model and its error "
-        "routine. Yellow cells are editable."
-    )
-    meta = {
-        "project": project.name,
-        "client": project.client or None,
-        "estimator": terms.estimator or None,
-        "date": terms.date or None,
-        "cost year": project.cost_year,
-        "currency": terms.currency,
-        "notes": project.notes or None,
-    }
-    for label in L.BID_META:
-        cell = L.bid_meta_cell(label)
-        ws[f"A{cell[1:]}"] = label
-        if isinstance(meta[label], str):
-            text(ws[cell], meta[label])  # a client's name is text, even one that starts with =
-        else:
-            ws[cell] = meta[label]
-        editable(ws[cell])
-        ws[cell].alignment = WRAP
-        ws.merge_cells(f"{cell}:F{cell[1:]}")
-    ws.row_dimensions[int(L.bid_meta_cell("notes")[1:])].height = 45
+    """The client's Bid sheet (over the Pricing sheet, which ``trials`` also shapes)."""
+    scenario = est.scenario
+    bidder, terms, project = scenario.firm, terms_of(est), scenario.project
+    x, y = scenario.values(), est.outputs
+    money = '"{0}"#,##0.00;-"{0}"#,##0.00;"—"'.format(terms.currency.replace('"', ""))
 
-    header(ws, FIRST_TASK_ROW - 1, ["line item", "", *COMPONENTS, "amount"])
-    last_task = DIRECT_ROW - 1
-    task_rows(ws, est, FIRST_TASK_ROW, 3, money)
-    direct = DIRECT_ROW
-    ws[f"A{direct}"] = "direct cost (TPCOST)"
-    costs = est.task_costs().values()
-    sums = [sum(parts[c] for parts in costs) for c in COMPONENTS]
-    for j, value in enumerate([*sums, sum(sum(parts.values()) for parts in costs)]):
-        col = "CDEF"[j]
-        live(ws, f"{col}{direct}", f"=SUM({col}{FIRST_TASK_ROW}:{col}{last_task})", value)
-        ws[f"{col}{direct}"].number_format = money
-        ws[f"{col}{direct}"].font = HEADER_FONT
-    ws[f"A{direct}"].font = HEADER_FONT
+    # the letterhead: the firm, and the bid's number and dates
+    _write(ws, "A1", _ref(L.detail_ref("firm"), bidder.name), TITLE_FONT, span=False)
+    for coord, label, value in (
+        ("A2", "address", bidder.address),
+        ("A3", "registration", bidder.registration),
+        ("A4", "contact", bidder.contact),
+    ):
+        _write(ws, coord, _ref(L.detail_ref(label), value), span=False)
+    ws["B1"] = "BID"
+    ws["B1"].font = TITLE_FONT
+    number, dated, until = (L.CLIENT_HEAD_CELLS[k] for k in ("number", "date", "valid until"))
+    for coord, label in ((number, "bid no."), (dated, "date"), (until, "valid until")):
+        ws[f"B{coord[1:]}"] = label
+        ws[f"B{coord[1:]}"].font = HEADER_FONT
+        ws[f"B{coord[1:]}"].alignment = Alignment(vertical="top")
+    _write(ws, number, _ref(L.detail_ref("bid number"), terms.number), span=False)
+    date_ref = L.bid_meta_ref("date")
+    day = datetime.date.fromisoformat(terms.date) if terms.date else datetime.date.today()
+    live(ws, dated, f"=IF(ISNUMBER({date_ref}),{date_ref},TODAY())", to_excel(day))
+    valid = datetime.timedelta(days=terms.valid_days)
+    live(ws, until, f"={dated}+{L.detail_ref('valid for (days)')}", to_excel(day + valid))
+    for coord in (dated, until):
+        ws[coord].number_format = terms.number_format
+        ws[coord].alignment = Alignment(horizontal="left", vertical="top")
 
-    header(ws, BASIS_ROW - 1, ["markups", "", "setting", "", "", "amount"])
-    basis, percentile, sigmas = BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW
-    labels = {k: v for k, v in BASIS_LABELS.items() if trials or k != "montecarlo"}
-    rows = {
-        basis: (
-            f"contingency basis: {', '.join(labels.values())}".replace(", sigmas", " or sigmas"),
-            labels.get(terms.contingency_mode, labels["normal"]),
-        ),
-        percentile: (
-            "contingency percentile P (Monte Carlo, or of the normal)",
-            terms.contingency_percentile,
-        ),
-        sigmas: ("contingency in sigmas (when the basis is sigmas)", terms.contingency_sigmas),
-    }
-    for row, (label, value) in rows.items():
-        ws[f"A{row}"] = label
-        ws[f"C{row}"] = value
-        editable(ws[f"C{row}"])
-    _validated(
-        ws,
-        f"C{basis}",
-        DataValidation(type="list", formula1='"' + ",".join(labels.values()) + '"'),
-        "The basis is " + ", ".join(labels.values()) + ".",
+    client = L.bid_meta_ref("client")
+    _write(ws, "A6", Words("To: ").text(client, project.client), HEADER_FONT)
+    _write(ws, "A7", Words("Project: ").text(L.bid_meta_ref("project"), project.name))
+
+    header(ws, 9, ["Scope and deliverables", "", ""])
+    _write(ws, "A10", _scope(est, x, y))
+
+    rows = L.CLIENT_ROWS
+    _prices(wb, ws, est, rows, money)
+    _write(ws, f"A{rows['risk']}", _risk(est, trials))
+
+    header(ws, rows["assumptions"], ["Assumptions", "", ""])
+    _write(ws, f"A{rows['assumptions'] + 1}", _assumptions(est))
+    header(ws, rows["exclusions"], ["Exclusions", "", ""])
+    _write(ws, f"A{rows['exclusions'] + 1}", _exclusions(est))
+    header(ws, rows["schedule"], ["Schedule", "", ""])
+    _write(ws, f"A{rows['schedule'] + 1}", _schedule(est, x, y))
+    header(ws, rows["terms"], ["Terms", "", ""])
+    days = L.detail_ref("valid for (days)")
+    payment = Words().text(L.detail_ref("payment terms"), terms.payment_terms)
+    validity = Words("This bid is valid for ").number(days, terms.valid_days)
+    validity.say(" days from its date.")
+    _write(ws, f"A{rows['terms'] + 1}", _listed([Item(payment), Item(validity)], ""))
+    _acceptance(ws, est, rows["acceptance"])
+
+    widths(ws, **_WIDTHS)
+    long = sum(_lines_of(str(v)) for v in ws.parent.cached.get(ws.title, {}).values()) > 60
+    printed(ws, f"A1:C{rows['end']}", title_rows="1:4", pages_tall=2 if long else 1)
+    number_words = f"bid {terms.number}" if terms.number else ""
+    ws.oddFooter.right.text = " · ".join(t for t in (number_words, bidder.name) if t).replace(
+        "&", "&&"
     )
-    _validated(
-        ws,
-        f"C{percentile}",
-        DataValidation(type="decimal", operator="between", formula1="50", formula2="99.9"),
-        "The percentile is between 50 and 99.9.",
+    protect(ws)
+
+
+def _scope(est: Estimate, x: dict, y: dict) -> Words:
+    """What the work is and delivers, in the model's own numbers."""
+    monumented = x["TSM"] > 0
+    area = Words("Survey area of ").number("A/1000000", x["A"] / 1e6, 1).say(" km².")
+    photos = (
+        Words("Aerial photography at a scale of 1:")
+        .number("1/S", 1 / y["S"])
+        .say(" from a flying height of ")
+        .number("H", y["H"])
+        .say(" m: about ")
+        .number("NPPC", y["NPPC"])
+        .say(" photographs in about ")
+        .number("SQRT(NPPC)", math.sqrt(y["NPPC"]))
+        .say(" strips.")
     )
-    _validated(
-        ws,
-        f"C{sigmas}",
-        DataValidation(type="decimal", operator="between", formula1="0", formula2="10"),
-        "The sigmas are between 0 and 10.",
+    control = (
+        Words("Control: ")
+        .number("NSJ", x["NSJ"])
+        .say(" new points")
+        .when("TSM>0", monumented, Words(", monumented,"))
+        .say(" positioned from ")
+        .number("NSI", x["NSI"])
+        .say(" existing control points, about ")
+        .number("SD", x["SD"])
+        .say(" m apart.")
     )
-    z = f'IF(C{basis}="{labels["sigmas"]}",C{sigmas},NORMSINV(C{percentile}/100))'
-    kept = L.TRIAL_COST_NAME
-    cont, over, profit, total = CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW, TOTAL_ROW
-    reserve, overhead, profit_amount = markups(est, terms)
+    targets = (
+        Words("Targets: ")
+        .number("NS", y["NS"])
+        .say(" stations targeted (about ")
+        .number("NS*PPS", y["NS"] * y["PPS"])
+        .say(" painted and ")
+        .number("NS*PDS", y["NS"] * y["PDS"])
+        .say(" paneled targets), set before the flight and picked up after it.")
+    )
+    accuracy = (
+        Words("Accuracy: 1:")
+        .number("1/AE", 1 / x["AE"])
+        .say(" between adjacent points (an expected error of ")
+        .number("100*EE", 100 * y["EE"], 1)
+        .say(" cm).")
+    )
+    delivered = (
+        Words("Deliverables: the photo measurements and the adjusted coordinates of all ")
+        .number("NS", y["NS"])
+        .say(" points, with the adjustment report.")
+    )
+    items = [Item(w) for w in (area, photos, control, targets, accuracy, delivered)]
+    return _listed([*items, _slot("scope (your own text)", est.scenario.bid.scope)])
+
+
+def _prices(wb: Workbook, ws: Worksheet, est: Estimate, rows: dict, money: str) -> None:
+    """The client's prices: whole units line by line, the subtotal, tax and total."""
+    terms = terms_of(est)
+    priced = client_bid(est, terms)
+    head = L.CLIENT_FIRST_PRICE_ROW - 1
+    header(ws, head, ["Prices", "", f"amount ({terms.currency})"])
+    ws[f"C{head}"].alignment = Alignment(horizontal="right", wrap_text=True)
+    factor = "" if terms.show_markups else f"*{L.BID_TOTAL_NAME}/{_pricing('F', L.DIRECT_ROW)}"
+    sources = [_pricing("F", L.FIRST_TASK_ROW + i) for i in range(len(TASKS))]
+    descriptions = list(CLIENT_TASKS.values())
+    if terms.show_markups:
+        markup_rows = (L.CONTINGENCY_ROW, L.OVERHEAD_ROW, L.PROFIT_ROW)
+        sources += [_pricing("F", row) for row in markup_rows]
+        descriptions += list(CLIENT_MARKUPS.values())
+    first = L.CLIENT_FIRST_PRICE_ROW
+    for row in range(first + len(descriptions), rows["subtotal"]):
+        ws.row_dimensions[row].hidden = True  # the markups' rows, when the client sees none
+    for i, (source, words, line) in enumerate(
+        zip(sources, descriptions, priced.lines, strict=True)
+    ):
+        row = first + i
+        ws[f"A{row}"] = words
+        scale = factor if i < len(TASKS) else ""
+        live(ws, f"C{row}", f"=ROUND({source}{scale},0)", line[2]).number_format = money
+    sub, tax, total = rows["subtotal"], rows["tax"], rows["total"]
+    ws[f"A{sub}"] = "Subtotal"
+    live(ws, f"C{sub}", f"=SUM(C{first}:C{sub - 1})", priced.subtotal)
+    name, rate = L.detail_ref("tax name"), L.detail_ref("tax rate")
+    tax_words = (
+        Words().text(name, terms.tax_name).say(" (").number(f"100*{rate}", 100 * terms.tax_rate, 1)
+    )
+    _write(ws, f"A{tax}", tax_words.say(" %)"), span=False)
+    live(ws, f"C{tax}", f"=ROUND(C{sub}*{rate},2)", priced.tax)
+    ws[f"A{total}"] = "Total"
+    live(ws, f"C{total}", f"=C{sub}+C{tax}", priced.total)
+    for row in (sub, tax, total):
+        ws[f"C{row}"].number_format = money
+    for col in "ABC":
+        ws[f"{col}{sub}"].border = _RULE
+    ws[f"A{total}"].font = ws[f"C{total}"].font = TITLE_FONT
+    define(wb, L.BID_PAYABLE_NAME, L.BID, f"C{total}")
+
+
+def _pricing(col: str, row: int) -> str:
+    return f"{L.PRICING}!${col}${row}"
+
+
+def _risk(est: Estimate, trials: int) -> Words:
+    """The bid's risk in plain words: what the allowance covers, never how it is computed."""
+    terms = terms_of(est)
+    cover = _pricing(L.SETTING_COL, L.CONTINGENCY_ROW)
+    words = Words(
+        "The price includes an allowance for the usual uncertainties of field work (weather, "
+        "access, lost targets), large enough to cover the cost of the work in "
+    )
     if trials:
-        ws[f"A{cont}"] = "contingency (setting: the share of trials it covers)"
-        ws[f"F{cont}"] = (
-            f'=IF(C{basis}="{labels["montecarlo"]}",PERCENTILE({kept},C{percentile}/100)-TPCOST,'
-            f"{z}*{L.SIGMA_NAME})"
-        )
         covered = coverage(est, terms)
-        live(ws, f"C{cont}", f'=COUNTIF({kept},"<="&(TPCOST+F{cont}))/COUNT({kept})', covered)
-        covers = (
-            f'" covers the direct cost in "&FIXED(100*C{cont},1)&" % of "&FIXED(COUNT({kept}),0)'
-            f'&" simulated outcomes"&IF(C{basis}="{labels["normal"]}"," (the normal '
-            f'approximation claims "&C{percentile}&" %)","")&"."'
-        )
-        claims = f" (the normal approximation claims {general(terms.contingency_percentile)} %)"
-        covers_words = (
-            f" covers the direct cost in {fixed(100 * covered, 1)} % of "
-            f"{fixed(est.monte_carlo.kept)} simulated outcomes"
-            f"{claims if terms.contingency_mode == 'normal' else ''}."
+        kept = L.TRIAL_COST_NAME
+        words.number(f"100*{cover}", 100 * covered).say(" % of the ")
+        words.number(f"COUNT({kept})", est.monte_carlo.kept).say(
+            " projects our cost model simulated."
         )
     else:
-        ws[f"A{cont}"] = "contingency (setting: the share it covers, normal approximation)"
-        ws[f"F{cont}"] = f"={z}*{L.SIGMA_NAME}"
         covered = NormalDist().cdf(terms.z)
-        live(ws, f"C{cont}", f"=NORMSDIST({z})", covered)
-        covers = (
-            f'" covers the direct cost in about "&FIXED(100*C{cont},0)&" % of outcomes '
-            '(normal approximation)."'
+        words.say("about ").number(f"100*{cover}", 100 * covered).say(
+            " % of cases, by our cost model."
         )
-        covers_words = (
-            f" covers the direct cost in about {fixed(100 * covered)} % of outcomes "
-            "(normal approximation)."
+    if terms.show_markups:
+        sigma = L.SIGMA_NAME
+        words.say(" Its direct cost is estimated at ").text(
+            L.bid_meta_ref("currency"), terms.currency
         )
-    record(ws, f"F{cont}", reserve)
-    ws[f"C{cont}"].number_format = "0.0%"
-    ws[f"A{over}"] = "overhead (on direct cost and contingency)"
-    ws[f"C{over}"] = terms.overhead
-    live(ws, f"F{over}", f"=C{over}*(F{direct}+F{cont})", overhead)
-    ws[f"A{profit}"] = "profit (on all of the above)"
-    ws[f"C{profit}"] = terms.profit
-    live(ws, f"F{profit}", f"=C{profit}*(F{direct}+F{cont}+F{over})", profit_amount)
-    for row in (over, profit):
-        editable(ws[f"C{row}"])
-        ws[f"C{row}"].number_format = "0.0%"
-        _validated(
-            ws,
-            f"C{row}",
-            DataValidation(type="decimal", operator="between", formula1="0", formula2="1"),
-            "A rate is between 0 % and 100 %.",
+        words.number("TPCOST", est.total).say(" ± ").text(
+            L.bid_meta_ref("currency"), terms.currency
         )
-    for row in (cont, over, profit):
-        ws[f"F{row}"].number_format = money
-    ws[f"A{total}"] = "BID TOTAL"
-    bid = est.total + reserve + overhead + profit_amount
-    live(ws, f"F{total}", f"=F{direct}+F{cont}+F{over}+F{profit}", bid)
-    ws[f"A{total}"].font = ws[f"F{total}"].font = TITLE_FONT
-    ws[f"F{total}"].number_format = money
-    define(wb, BID_TOTAL_NAME, L.BID, f"F{total}")
+        words.number(sigma, est.sigma).say(" (one standard deviation).")
+    return words
 
-    words = total + 2
-    c = f"{cur}"
-    m, t, sd = terms.currency, est.total, est.sigma
-    live(
-        ws,
-        f"A{words}",
-        f'="The bid is "&{c}&FIXED(F{total},0)&". The direct cost is estimated at "&{c}'
-        f'&FIXED(TPCOST,0)&" ± "&{c}&FIXED({L.SIGMA_NAME},0)&" (1 sigma), likely between "'
-        f'&{c}&FIXED(TPCOST-{L.SIGMA_NAME},0)&" and "&{c}&FIXED(TPCOST+{L.SIGMA_NAME},0)'
-        f'&". The contingency of "&{c}&FIXED(F{cont},0)&{covers}',
-        f"The bid is {m}{fixed(bid)}. The direct cost is estimated at {m}{fixed(t)} ± "
-        f"{m}{fixed(sd)} (1 sigma), likely between {m}{fixed(t - sd)} and {m}{fixed(t + sd)}. "
-        f"The contingency of {m}{fixed(reserve)}{covers_words}",
-    )
-    count = len(est.warnings)
-    live(
-        ws,
-        f"A{words + 1}",
-        f'=IF({L.WARNINGS_NAME}=0,"All limits of validity of the model hold.",'
-        f'{L.WARNINGS_NAME}&" limit(s) of validity broken: see the Checks sheet.")',
-        f"{count} limit(s) of validity broken: see the Checks sheet."
-        if count
-        else "All limits of validity of the model hold.",
-    )
-    for row in (words, words + 1):
-        ws.merge_cells(f"A{row}:F{row}")
-        ws[f"A{row}"].alignment = WRAP
-    ws.row_dimensions[words].height = 64
-    ws.row_dimensions[words + 1].height = 30
 
-    widths(ws, A=44, B=2, C=15, D=13, E=13, F=15)
-    printed(ws, f"A1:F{words + 1}", title_rows="1:2", pages_tall=1)
-    ws.oddHeader.center.text = project.name.replace("&", "&&")
-    ws.oddHeader.right.text = "&D"
-    ws.page_margins.top = 0.9  # room for the page header above the title
-    protect(ws)
+def _assumptions(est: Estimate) -> Words:
+    x, year = est.scenario.values(), est.scenario.project.cost_year
+    control = (
+        Words("The ")
+        .number("NSI", x["NSI"])
+        .say(" existing control points are recoverable and of the accuracy required.")
+    )
+    weather = (
+        Words("The weather allows the flight within ")
+        .number("DUF", x["DUF"])
+        .say(" days of the targets being set; further standby days are charged at cost.")
+    )
+    cost_year = L.bid_meta_ref("cost year")
+    rates = Words("The rates are those of ").text(cost_year, str(year or "")).say(".")
+    items = [Item(control), Item(weather), Item(rates, f'{cost_year}<>""', year is not None)]
+    for i in range(L.LIST_SLOTS):
+        items.append(_slot(f"assumption {i + 1}", _nth(est.scenario.bid.assumptions, i)))
+    return _listed(items)
+
+
+def _exclusions(est: Estimate) -> Words:
+    monumented = est.scenario.values()["TSM"] > 0
+    monuments = Words("Monumentation: the new points are marked by targets only.")
+    items = [Item(monuments, "TSM=0", not monumented)]
+    for i in range(L.LIST_SLOTS):
+        items.append(_slot(f"exclusion {i + 1}", _nth(est.scenario.bid.exclusions, i)))
+    return _listed(items)
+
+
+def _nth(items: Sequence[str], i: int) -> str:
+    return items[i] if i < len(items) else ""
+
+
+def _schedule(est: Estimate, x: dict, y: dict) -> Words:
+    """The work's duration in the model's days, then the firm's own schedule."""
+    field = (
+        Words("Field work: about ")
+        .number("TD", y["TD"])
+        .say(" days of targeting before the flight and ")
+        .number("TPUD", y["TPUD"])
+        .say(" days of picking up the targets after it")
+        .when(
+            "MD>0",
+            y["MD"] > 0,
+            Words("; about ").number("MD", y["MD"]).say(" days of monumentation"),
+        )
+        .say(".")
+    )
+    office = (
+        Words("Office work: about ")
+        .number("PMRAC/CPOP", y["PMRAC"] / x["CPOP"])
+        .say(" person-days of photo measurement, reduction and adjustment after the flight.")
+    )
+    own = _slot("schedule (your own text)", est.scenario.bid.schedule)
+    return _listed([Item(field), Item(office), own])
+
+
+def _acceptance(ws: Worksheet, est: Estimate, row: int) -> None:
+    """Signature lines: the client's on the left, the firm's on the right."""
+    project, bidder, terms = est.scenario.project, est.scenario.firm, est.scenario.bid
+    header(ws, row, ["Acceptance", "", ""])
+    client, firm = L.bid_meta_ref("client"), L.detail_ref("firm")
+    who = Words("Accepted for ").text(
+        f'IF({client}="","the client",{client})', project.client or "the client"
+    )
+    _write(ws, f"A{row + 1}", who.say(":"), span=False)
+    ours = Words("For ").text(f'IF({firm}="","the firm",{firm})', bidder.name or "the firm")
+    _write(ws, f"B{row + 1}", ours.say(":"), span=False)
+    ws.merge_cells(f"B{row + 1}:C{row + 1}")
+    estimator = L.bid_meta_ref("estimator")
+    blank = "_" * 18
+    named = Words("Name: ").text(
+        f'IF({estimator}="","{blank}",{estimator})', terms.estimator or blank
+    )
+    for i, label in enumerate(("Signature", "Name and title", "Date")):
+        r = row + 2 + i
+        ws[f"A{r}"] = f"{label}: {_LINE}"
+        ours = named if i == 1 else Words(f"{label}: {blank}")
+        _write(ws, f"B{r}", ours, span=False)
+        ws.merge_cells(f"B{r}:C{r}")
+        ws.row_dimensions[r].height = 24
+        ws[f"A{r}"].alignment = ws[f"B{r}"].alignment = Alignment(vertical="bottom")

@@ -23,6 +23,7 @@ from .gps_sheets import (
     flight_sheet,
     savings_sheet,
 )
+from .pricing_sheet import pricing_sheet
 from .risk_sheet import risk_sheet
 from .sheets import about_sheet, checks_sheet, costs_sheet, inputs_sheet, model_sheet
 from .trials_sheet import trials_sheet
@@ -50,7 +51,7 @@ def build_workbook(
     input are a third of the workbook's formulas; ``verify`` compiles the model without them).
     """
     est = run_estimate(scenario, mc_samples=trials or None)
-    wb = CachedWorkbook()
+    wb = CachedWorkbook(scenario.bid.currency)  # every sheet's money in it (style.currency_of)
     names = [s for s in L.SHEETS if trials or s not in (L.RISK, L.TRIALS)]
     sheets = {name: (wb.active if i == 0 else wb.create_sheet()) for i, name in enumerate(names)}
     for name, ws in sheets.items():
@@ -60,6 +61,7 @@ def build_workbook(
     uncertainty_sheet(wb, sheets[L.UNCERTAINTY], est, tornado)
     checks_sheet(wb, sheets[L.CHECKS], est)
     costs_sheet(sheets[L.COSTS], est)
+    pricing_sheet(wb, sheets[L.PRICING], est, trials)
     bid_sheet(wb, sheets[L.BID], est, trials)
     if trials:
         risk_sheet(wb, sheets[L.RISK], est)

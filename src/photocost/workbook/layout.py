@@ -9,6 +9,7 @@ from __future__ import annotations
 from openpyxl.utils import get_column_letter
 
 from ..core.catalogue import INPUTS, OUTPUTS, TASKS
+from ..project.bid_terms import LIST_SLOTS
 
 __all__ = [
     "CHECKS",
@@ -34,13 +35,14 @@ UNCERTAINTY = "Uncertainty"
 CHECKS = "Checks"
 ADDIN = "Add-in"
 ABOUT = "About"
-BID = "Bid"
+BID, PRICING = "Bid", "Pricing"  # what the client reads; what the firm keeps
 FLIGHT, CAMERA, SAVINGS = "Flight plan", "Camera", "GPS savings"
 RISK, TRIALS = "Risk", "Trials"
 SHEETS = (
     INPUTS_SHEET,
     COSTS,
     BID,
+    PRICING,
     RISK,
     MODEL,
     UNCERTAINTY,
@@ -56,7 +58,8 @@ SHEETS = (
 PRINTED_PAGES = {
     INPUTS_SHEET: 2,
     COSTS: 1,
-    BID: 1,
+    BID: 2,  # one page, two when the firm's own texts are long
+    PRICING: 2,
     RISK: 1,
     MODEL: 1,
     UNCERTAINTY: 2,  # the charts and the table, then the rest of the table
@@ -136,21 +139,21 @@ DELTA_CELL = (UNCERTAINTY, "B2")
 ABOUT_FIRST_ROW = 3  # project, client, cost year, notes, scenario file, generator, model
 ABOUT_ORIGIN_CELL = f"B{ABOUT_FIRST_ROW + 4}"  # where the inputs came from: not audited
 
-# Bid: the project's metadata (editable, the one place it is kept), then the line items
+# Pricing: the project's metadata (editable, the one place it is kept), then the line items
 BID_META_FIRST_ROW = 4
 BID_META = ("project", "client", "estimator", "date", "cost year", "currency", "notes")
 BID_VALUE_COL = "C"
 
 
 def bid_meta_cell(label: str) -> str:
-    """The Bid sheet's cell that holds one metadata item (``project``, ``currency``, ...)."""
+    """The Pricing sheet's cell that holds one metadata item (``project``, ``currency``, ...)."""
     return f"{BID_VALUE_COL}{BID_META_FIRST_ROW + BID_META.index(label)}"
 
 
 def bid_meta_ref(label: str) -> str:
     """An absolute reference to it from another sheet."""
     cell = bid_meta_cell(label)
-    return f"{BID}!${cell[0]}${cell[1:]}"
+    return f"{PRICING}!${cell[0]}${cell[1:]}"
 
 
 SIGMA_CELL = (UNCERTAINTY, "B3")
@@ -206,16 +209,74 @@ FLAG_REFS = {
     code: (CHECKS, f"{CHECK_FLAG_COL}{CHECKS_FIRST_ROW + i}") for i, code in enumerate(CHECK_CODES)
 }
 
-# Bid: line items from FIRST_TASK_ROW, one per task, then the direct cost and the markups;
-# settings in SETTING_COL, amounts in AMOUNT_COL
+# Pricing: line items from FIRST_TASK_ROW, one per task, then the direct cost and the markups;
+# settings in SETTING_COL, amounts in AMOUNT_COL; the bid in words, the Risk figures, then the
+# bid's details (editable, in BID_VALUE_COL) from DETAILS_FIRST_ROW
 BID_TOTAL_NAME = "BID_TOTAL"
 FIRST_TASK_ROW = 14
 DIRECT_ROW = FIRST_TASK_ROW + len(TASKS)
 BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW = DIRECT_ROW + 3, DIRECT_ROW + 4, DIRECT_ROW + 5
 CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW = SIGMAS_ROW + 1, SIGMAS_ROW + 2, SIGMAS_ROW + 3
 TOTAL_ROW = SIGMAS_ROW + 5
+WORDS_ROW, LIMITS_ROW, RISK_WORDS_ROW = TOTAL_ROW + 2, TOTAL_ROW + 3, TOTAL_ROW + 4
 SETTING_COL, AMOUNT_COL = "C", "F"
-BID_TOTAL_REF = (BID, f"{AMOUNT_COL}{TOTAL_ROW}")
+BID_TOTAL_REF = (PRICING, f"{AMOUNT_COL}{TOTAL_ROW}")
+#: the bid's details, each the [firm] or [bid] key it holds (the numbered slots: the lists)
+BID_DETAILS = {
+    "firm": "firm.name",
+    "address": "firm.address",
+    "registration": "firm.registration",
+    "contact": "firm.contact",
+    "bid number": "bid.number",
+    "valid for (days)": "bid.valid_days",
+    "tax name": "bid.tax_name",
+    "tax rate": "bid.tax_rate",
+    "scope (your own text)": "bid.scope",
+    "schedule (your own text)": "bid.schedule",
+    "payment terms": "bid.payment_terms",
+    **{f"assumption {i + 1}": f"bid.assumptions.{i}" for i in range(LIST_SLOTS)},
+    **{f"exclusion {i + 1}": f"bid.exclusions.{i}" for i in range(LIST_SLOTS)},
+    "markups shown to the client": "bid.show_markups",  # set in the scenario: not editable
+}
+DETAILS_FIRST_ROW = RISK_WORDS_ROW + 3
+
+
+def detail_cell(label: str) -> str:
+    """The Pricing sheet's cell that holds one of the bid's details (``firm``, ``tax rate``)."""
+    return f"{BID_VALUE_COL}{DETAILS_FIRST_ROW + list(BID_DETAILS).index(label)}"
+
+
+def detail_ref(label: str) -> str:
+    """An absolute reference to it from the Bid sheet."""
+    cell = detail_cell(label)
+    return f"{PRICING}!${cell[0]}${cell[1:]}"
+
+
+# Bid (the client's): the firm and the bid's number and dates at the top, the scope, the
+# prices (one row per task, then the markups when they are shown), subtotal, tax and total,
+# then the risk in words, assumptions, exclusions, schedule, terms and acceptance
+BID_PAYABLE_NAME = "BID_PAYABLE"
+CLIENT_TEXT_COL, CLIENT_AMOUNT_COL = "A", "C"
+CLIENT_HEAD_CELLS = {"number": "C2", "date": "C3", "valid until": "C4"}
+CLIENT_FIRST_PRICE_ROW = 13
+
+
+def _client_rows() -> dict[str, int]:
+    last = CLIENT_FIRST_PRICE_ROW + len(TASKS) + 3 - 1  # the markups' rows: hidden, or shown
+    parts = ("subtotal", "tax", "total", "", "risk", "")
+    rows = {part: last + 1 + i for i, part in enumerate(parts) if part}
+    for i, part in enumerate(("assumptions", "exclusions", "schedule", "terms", "", "acceptance")):
+        if part:
+            rows[part] = last + 8 + 2 * i  # a header row, then the text
+    rows["end"] = rows["acceptance"] + 4
+    return rows
+
+
+#: where each part of the client's bid sits below its prices (one row per task, then three
+#: for the markups, hidden unless they are shown): a header row or the part's own row
+CLIENT_ROWS = _client_rows()
+BID_PAYABLE_REF = (BID, f"{CLIENT_AMOUNT_COL}{CLIENT_ROWS['total']}")
+
 
 # Add-in: the add-in's calls in column B from row 5, then its contribution table (an array of
 # a header row and one row per input, columns A-C) from ADDIN_CONTRIBUTIONS_FIRST_ROW

@@ -1,0 +1,338 @@
+"""The Pricing sheet, what the firm keeps: the project's metadata, line items at cost by task,
+the markups and their basis, the bid in words, the Risk figures, and the bid's details (the
+firm, number, scope, assumptions, ...) that the client's Bid sheet shows.
+
+Live formulas over the model. The markups follow
+:mod:`photocost.bid.lines`: the contingency (by default the Trials sheet's Monte Carlo
+percentile less TPCOST; or z·sigma, z a number of sigmas or NORMSINV of a percentile), overhead
+on direct cost plus contingency, profit on all of that. Whatever the basis, the sheet states
+the share of the simulated outcomes the contingency covers.
+"""
+
+from __future__ import annotations
+
+import datetime
+import math
+from statistics import NormalDist
+
+from openpyxl.styles import Alignment
+from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.datavalidation import DataValidation
+from openpyxl.worksheet.worksheet import Worksheet
+
+from ..core.catalogue import COMPONENTS
+from ..project.bid_terms import BASIS_LABELS, LIST_SLOTS
+from ..project.contingency import coverage, markups, terms_of
+from ..project.estimate import Estimate
+from . import layout as L
+from .cached_values import fixed, general, live, record
+from .layout import (
+    BASIS_ROW,
+    BID_TOTAL_NAME,
+    CONTINGENCY_ROW,
+    DIRECT_ROW,
+    FIRST_TASK_ROW,
+    OVERHEAD_ROW,
+    PERCENTILE_ROW,
+    PROFIT_ROW,
+    SIGMAS_ROW,
+    TOTAL_ROW,
+)
+from .sheets import define, task_rows
+from .style import HEADER_FONT, TITLE_FONT, WRAP, editable, header, printed, protect, text, widths
+
+__all__ = ["pricing_sheet"]
+
+
+def _money(currency_cell: str) -> str:
+    """A number format with the bid's currency symbol (from the terms at build time)."""
+    return f'"{currency_cell}"#,##0'
+
+
+def _validated(ws: Worksheet, cell: str, dv: DataValidation, message: str) -> None:
+    dv.error = message
+    dv.errorTitle = "value outside its valid range"
+    dv.showErrorMessage = True
+    dv.add(cell)
+    ws.add_data_validation(dv)
+
+
+def pricing_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
+    """The Pricing sheet; with ``trials`` 0 (no Risk sheet) the contingency is the normal's."""
+    project, terms = est.scenario.project, terms_of(est)
+    money = _money(terms.currency.replace('"', ""))
+    cur = L.bid_meta_cell("currency")
+    live(ws, "A1", f'="Pricing: "&{L.bid_meta_cell("project")}', f"Pricing: {project.name}")
+    ws["A1"].font = TITLE_FONT
+    ws["A2"] = (
+        "Internal: the firm's costs, markups and risk (Crossfield's 1985 cost model and its "
+        "error routine). Yellow cells are editable; the Bid sheet is what the client reads."
+    )
+    ws.merge_cells("A2:F2")
+    ws["A2"].alignment = WRAP
+    ws.row_dimensions[2].height = 30
+    meta = {
+        "project": project.name,
+        "client": project.client or None,
+        "estimator": terms.estimator or None,
+        "date": datetime.date.fromisoformat(terms.date) if terms.date else None,
+        "cost year": project.cost_year,
+        "currency": terms.currency,
+        "notes": project.notes or None,
+    }
+    for label in L.BID_META:
+        cell = L.bid_meta_cell(label)
+        ws[f"A{cell[1:]}"] = label
+        ws[f"A{cell[1:]}"].alignment = Alignment(vertical="top")
+        if isinstance(meta[label], str):
+            text(ws[cell], meta[label])  # a client's name is text, even one that starts with =
+        else:
+            ws[cell] = meta[label]
+        editable(ws[cell])
+        ws[cell].alignment = WRAP
+        ws.merge_cells(f"{cell}:F{cell[1:]}")
+    ws[L.bid_meta_cell("date")].number_format = terms.number_format
+    ws[L.bid_meta_cell("date")].alignment = Alignment(horizontal="left", vertical="top")
+    _validated(
+        ws,
+        L.bid_meta_cell("date"),
+        DataValidation(type="date", operator="greaterThan", formula1="1"),
+        "The date is a date (empty: the bid is dated the day it is printed).",
+    )
+    ws.row_dimensions[int(L.bid_meta_cell("notes")[1:])].height = 45
+
+    header(ws, FIRST_TASK_ROW - 1, ["line item", "", *COMPONENTS, "amount"])
+    last_task = DIRECT_ROW - 1
+    task_rows(ws, est, FIRST_TASK_ROW, 3, money)
+    direct = DIRECT_ROW
+    ws[f"A{direct}"] = "direct cost (TPCOST)"
+    costs = est.task_costs().values()
+    sums = [sum(parts[c] for parts in costs) for c in COMPONENTS]
+    for j, value in enumerate([*sums, sum(sum(parts.values()) for parts in costs)]):
+        col = "CDEF"[j]
+        live(ws, f"{col}{direct}", f"=SUM({col}{FIRST_TASK_ROW}:{col}{last_task})", value)
+        ws[f"{col}{direct}"].number_format = money
+        ws[f"{col}{direct}"].font = HEADER_FONT
+    ws[f"A{direct}"].font = HEADER_FONT
+
+    header(ws, BASIS_ROW - 1, ["markups", "", "setting", "", "", "amount"])
+    basis, percentile, sigmas = BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW
+    labels = {k: v for k, v in BASIS_LABELS.items() if trials or k != "montecarlo"}
+    rows = {
+        basis: (
+            f"contingency basis: {', '.join(labels.values())}".replace(", sigmas", " or sigmas"),
+            labels.get(terms.contingency_mode, labels["normal"]),
+        ),
+        percentile: (
+            "contingency percentile P (Monte Carlo, or of the normal)",
+            terms.contingency_percentile,
+        ),
+        sigmas: ("contingency in sigmas (when the basis is sigmas)", terms.contingency_sigmas),
+    }
+    for row, (label, value) in rows.items():
+        ws[f"A{row}"] = label
+        ws[f"C{row}"] = value
+        editable(ws[f"C{row}"])
+    _validated(
+        ws,
+        f"C{basis}",
+        DataValidation(type="list", formula1='"' + ",".join(labels.values()) + '"'),
+        "The basis is " + ", ".join(labels.values()) + ".",
+    )
+    _validated(
+        ws,
+        f"C{percentile}",
+        DataValidation(type="decimal", operator="between", formula1="50", formula2="99.9"),
+        "The percentile is between 50 and 99.9.",
+    )
+    _validated(
+        ws,
+        f"C{sigmas}",
+        DataValidation(type="decimal", operator="between", formula1="0", formula2="10"),
+        "The sigmas are between 0 and 10.",
+    )
+    z = f'IF(C{basis}="{labels["sigmas"]}",C{sigmas},NORMSINV(C{percentile}/100))'
+    kept = L.TRIAL_COST_NAME
+    cont, over, profit, total = CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW, TOTAL_ROW
+    reserve, overhead, profit_amount = markups(est, terms)
+    if trials:
+        ws[f"A{cont}"] = "contingency (setting: the share of trials it covers)"
+        ws[f"F{cont}"] = (
+            f'=IF(C{basis}="{labels["montecarlo"]}",PERCENTILE({kept},C{percentile}/100)-TPCOST,'
+            f"{z}*{L.SIGMA_NAME})"
+        )
+        covered = coverage(est, terms)
+        live(ws, f"C{cont}", f'=COUNTIF({kept},"<="&(TPCOST+F{cont}))/COUNT({kept})', covered)
+        covers = (
+            f'" covers the direct cost in "&FIXED(100*C{cont},1)&" % of "&FIXED(COUNT({kept}),0)'
+            f'&" simulated outcomes"&IF(C{basis}="{labels["normal"]}"," (the normal '
+            f'approximation claims "&C{percentile}&" %)","")&"."'
+        )
+        claims = f" (the normal approximation claims {general(terms.contingency_percentile)} %)"
+        covers_words = (
+            f" covers the direct cost in {fixed(100 * covered, 1)} % of "
+            f"{fixed(est.monte_carlo.kept)} simulated outcomes"
+            f"{claims if terms.contingency_mode == 'normal' else ''}."
+        )
+    else:
+        ws[f"A{cont}"] = "contingency (setting: the share it covers, normal approximation)"
+        ws[f"F{cont}"] = f"={z}*{L.SIGMA_NAME}"
+        covered = NormalDist().cdf(terms.z)
+        live(ws, f"C{cont}", f"=NORMSDIST({z})", covered)
+        covers = (
+            f'" covers the direct cost in about "&FIXED(100*C{cont},0)&" % of outcomes '
+            '(normal approximation)."'
+        )
+        covers_words = (
+            f" covers the direct cost in about {fixed(100 * covered)} % of outcomes "
+            "(normal approximation)."
+        )
+    record(ws, f"F{cont}", reserve)
+    ws[f"C{cont}"].number_format = "0.0%"
+    ws[f"A{over}"] = "overhead (on direct cost and contingency)"
+    ws[f"C{over}"] = terms.overhead
+    live(ws, f"F{over}", f"=C{over}*(F{direct}+F{cont})", overhead)
+    ws[f"A{profit}"] = "profit (on all of the above)"
+    ws[f"C{profit}"] = terms.profit
+    live(ws, f"F{profit}", f"=C{profit}*(F{direct}+F{cont}+F{over})", profit_amount)
+    for row in (over, profit):
+        editable(ws[f"C{row}"])
+        ws[f"C{row}"].number_format = "0.0%"
+        _validated(
+            ws,
+            f"C{row}",
+            DataValidation(type="decimal", operator="between", formula1="0", formula2="1"),
+            "A rate is between 0 % and 100 %.",
+        )
+    for row in (cont, over, profit):
+        ws[f"F{row}"].number_format = money
+    ws[f"A{total}"] = "BID TOTAL"
+    bid = est.total + reserve + overhead + profit_amount
+    live(ws, f"F{total}", f"=F{direct}+F{cont}+F{over}+F{profit}", bid)
+    ws[f"A{total}"].font = ws[f"F{total}"].font = TITLE_FONT
+    ws[f"F{total}"].number_format = money
+    define(wb, BID_TOTAL_NAME, L.PRICING, f"F{total}")
+
+    words = L.WORDS_ROW
+    c = f"{cur}"
+    m, t, sd = terms.currency, est.total, est.sigma
+    live(
+        ws,
+        f"A{words}",
+        f'="The bid is "&{c}&FIXED(F{total},0)&". The direct cost is estimated at "&{c}'
+        f'&FIXED(TPCOST,0)&" ± "&{c}&FIXED({L.SIGMA_NAME},0)&" (1 sigma), likely between "'
+        f'&{c}&FIXED(TPCOST-{L.SIGMA_NAME},0)&" and "&{c}&FIXED(TPCOST+{L.SIGMA_NAME},0)'
+        f'&". The contingency of "&{c}&FIXED(F{cont},0)&{covers}',
+        f"The bid is {m}{fixed(bid)}. The direct cost is estimated at {m}{fixed(t)} ± "
+        f"{m}{fixed(sd)} (1 sigma), likely between {m}{fixed(t - sd)} and {m}{fixed(t + sd)}. "
+        f"The contingency of {m}{fixed(reserve)}{covers_words}",
+    )
+    count = len(est.warnings)
+    live(
+        ws,
+        f"A{words + 1}",
+        f'=IF({L.WARNINGS_NAME}=0,"All limits of validity of the model hold.",'
+        f'{L.WARNINGS_NAME}&" limit(s) of validity broken: see the Checks sheet.")',
+        f"{count} limit(s) of validity broken: see the Checks sheet."
+        if count
+        else "All limits of validity of the model hold.",
+    )
+    if trials:
+        _risk_words(ws, est)
+    for row in (words, words + 1, L.RISK_WORDS_ROW):
+        ws.merge_cells(f"A{row}:F{row}")
+        ws[f"A{row}"].alignment = WRAP
+    ws.row_dimensions[words].height = 64
+    ws.row_dimensions[words + 1].height = 30
+    ws.row_dimensions[L.RISK_WORDS_ROW].height = 30
+    last = _details(ws, est)
+
+    widths(ws, A=44, B=2, C=15, D=13, E=13, F=15)
+    printed(ws, f"A1:F{last}", title_rows="1:2", pages_tall=2)
+    protect(ws)
+
+
+def _risk_words(ws: Worksheet, est: Estimate) -> None:
+    """The Risk sheet's figures in one sentence, for the firm (the client reads none of them)."""
+    mc, m = est.monte_carlo, est.scenario.bid.currency
+    cur = L.bid_meta_cell("currency")
+    stats = ("P50", "P80", "P90")
+    formula = (
+        f'="Risk: over "&FIXED(COUNT({L.TRIAL_COST_NAME}),0)&" simulated outcomes the direct '
+        f'cost averages "&{cur}&FIXED({_risk_ref("mean")},0)'
+        + "".join(f'&", {s} "&{cur}&FIXED({_risk_ref(s)},0)' for s in stats)
+        + '&"."'
+    )
+    value = (
+        f"Risk: over {fixed(mc.kept)} simulated outcomes the direct cost averages {m}"
+        f"{fixed(mc.mean)}"
+        + "".join(f", {s} {m}{fixed(mc.percentile(float(s[1:])))}" for s in stats)
+        + "."
+    )
+    live(ws, f"A{L.RISK_WORDS_ROW}", formula, value)
+
+
+def _risk_ref(stat: str) -> str:
+    cell = L.risk_stat_cell(stat)
+    return f"{L.RISK}!${cell[0]}${cell[1:]}"
+
+
+def _details(ws: Worksheet, est: Estimate) -> int:
+    """The bid's details, editable, from :data:`~L.DETAILS_FIRST_ROW`; the last row."""
+    bidder, terms = est.scenario.firm, est.scenario.bid
+    header(
+        ws, L.DETAILS_FIRST_ROW - 1, ["bid details (the Bid sheet shows them)", "", "", "", "", ""]
+    )
+    values: dict[str, object] = {
+        "firm": bidder.name,
+        "address": bidder.address,
+        "registration": bidder.registration,
+        "contact": bidder.contact,
+        "bid number": terms.number,
+        "valid for (days)": terms.valid_days,
+        "tax name": terms.tax_name,
+        "tax rate": terms.tax_rate,
+        "scope (your own text)": terms.scope,
+        "schedule (your own text)": terms.schedule,
+        "payment terms": terms.payment_terms,
+        "markups shown to the client": "yes" if terms.show_markups else "no",
+    }
+    for kind, items in (("assumption", terms.assumptions), ("exclusion", terms.exclusions)):
+        for i in range(LIST_SLOTS):
+            values[f"{kind} {i + 1}"] = items[i] if i < len(items) else ""
+    for label in L.BID_DETAILS:
+        cell = L.detail_cell(label)
+        row = cell[1:]
+        ws[f"A{row}"] = label
+        ws[f"A{row}"].alignment = Alignment(vertical="top")
+        value = values[label]
+        if isinstance(value, str):
+            text(ws[cell], value or None)
+        else:
+            ws[cell] = value
+        ws.merge_cells(f"{cell}:F{row}")
+        ws[cell].alignment = WRAP
+        if label != "markups shown to the client":
+            editable(ws[cell])
+        lines = sum(max(1, math.ceil(len(part) / 60)) for part in str(value).split("\n"))
+        if lines > 1:
+            ws.row_dimensions[int(row)].height = 15 * lines
+    ws[f"A{int(L.detail_cell('markups shown to the client')[1:])}"] = (
+        "markups shown to the client ([bid] show_markups)"
+    )
+    days, rate = L.detail_cell("valid for (days)"), L.detail_cell("tax rate")
+    _validated(
+        ws,
+        days,
+        DataValidation(type="whole", operator="between", formula1="1", formula2="3650"),
+        "The bid is valid for 1 to 3,650 days.",
+    )
+    _validated(
+        ws,
+        rate,
+        DataValidation(type="decimal", operator="between", formula1="0", formula2="1"),
+        "A rate is between 0 % and 100 %.",
+    )
+    ws[rate].number_format = "0.0%"
+    ws[days].alignment = ws[rate].alignment = Alignment(horizontal="left", vertical="top")
+    return int(L.detail_cell(list(L.BID_DETAILS)[-1])[1:])

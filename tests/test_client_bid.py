@@ -1,0 +1,366 @@
+"""The client's bid: what a client reads (and must not read), its prices and tax by hand, its
+dates, how it prints, and exports that follow it (PDF, CSV, a rerun that changes nothing)."""
+
+from __future__ import annotations
+
+import datetime
+import math
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import openpyxl
+import pytest
+from click.testing import CliRunner
+
+from photocost.bid.pdf import same_pdf
+from photocost.cli import cli
+from photocost.core.catalogue import TASKS
+from photocost.core.errors import InputError
+from photocost.io.recalc import libreoffice_recalculate, read_values
+from photocost.project.bid_terms import BidTerms, Firm, bid_terms, firm
+from photocost.project.client_prices import client_bid
+from photocost.project.estimate import run_estimate
+from photocost.project.scenario import load_scenario, parse_scenario, template_path
+from photocost.workbook import layout as L
+from photocost.workbook.build import build_workbook
+
+from .harness import require_libreoffice
+
+#: a bid with every field of [firm] and [bid] the client reads filled in
+FULL = """
+[firm]
+name = "Snake River Photogrammetry LLC"
+address = "42 Orchard Road\\nNampa, ID 83651"
+registration = "Idaho PLS licence 17-0042"
+contact = "(208) 555-0199 · office@snakeriver.example"
+
+[bid]
+number = "SRP-2026-117"
+estimator = "J. Okafor"
+date = 2026-12-01
+date_format = "DMY"
+valid_days = 45
+tax_name = "Idaho sales tax"
+tax_rate = 0.06
+scope = "Includes a site visit before targeting."
+schedule = "Targeting starts within 10 working days of acceptance."
+payment_terms = "40 % on acceptance, the balance on delivery."
+assumptions = ["Flight window: April to June."]
+exclusions = ["Night work.", "Hazardous-area access."]
+"""
+
+#: words that give away the firm's internal pricing: none may reach the client by default
+INTERNAL = ("overhead", "profit", "contingency", "sigma", "P80", "Monte Carlo", "15.0%", "15.0 %")
+
+
+def run(*args):
+    return CliRunner().invoke(cli, [str(a) for a in args], catch_exceptions=False)
+
+
+def ada_with(extra: str) -> str:
+    """The Ada County scenario with its example [firm] and [bid] replaced by ``extra``."""
+    text = template_path("ada_county_1978.toml").read_text()
+    start, end = text.index("\n[firm]\n") + 1, text.index("\n[inputs]\n") + 1
+    return text[:start] + extra.strip() + "\n\n" + text[end:]
+
+
+def pdf_text(path: Path) -> str:
+    return subprocess.run(
+        ["pdftotext", "-layout", path, "-"], capture_output=True, text=True, check=True
+    ).stdout
+
+
+def pages(path: Path) -> int:
+    info = subprocess.run(["pdfinfo", path], capture_output=True, text=True, check=True).stdout
+    return int(re.search(r"^Pages:\s+(\d+)$", info, re.M).group(1))
+
+
+def by_hand(scenario, show_markups: bool = False) -> tuple[list[float], float, float]:
+    """The client's lines, tax and total from the trials by hand: the Monte Carlo P80 bid
+    (TPCOST + (P80 − TPCOST)) · 1.15 · 1.10 spread over the tasks by cost, each line rounded
+    half up to whole units, tax on their sum to the cent."""
+    est = run_estimate(scenario, mc_samples=1_000)
+    outcomes = sorted(est.monte_carlo.outcomes)
+    rank = 0.8 * (len(outcomes) - 1)
+    k = int(rank)
+    p80 = outcomes[k] + (rank - k) * (outcomes[k + 1] - outcomes[k])
+    overhead = 0.15 * p80
+    profit = 0.10 * (p80 + overhead)
+    bid = p80 + overhead + profit
+    costs = [sum(parts.values()) for parts in est.task_costs().values()]
+    if show_markups:
+        amounts = [*costs, p80 - est.total, overhead, profit]
+    else:
+        amounts = [c * bid / sum(costs) for c in costs]
+    lines = [math.floor(a + 0.5) for a in amounts]
+    tax = math.floor(sum(lines) * scenario.bid.tax_rate * 100 + 0.5) / 100
+    return lines, tax, sum(lines) + tax
+
+
+@pytest.fixture(scope="module")
+def full(tmp_path_factory):
+    path = tmp_path_factory.mktemp("full") / "full.toml"
+    path.write_text(ada_with(FULL))
+    return path
+
+
+@pytest.fixture(scope="module")
+def full_pdf(tmp_path_factory, full):
+    require_libreoffice()
+    out = tmp_path_factory.mktemp("pdf") / "bid.pdf"
+    result = run("bid", full, "-o", out)
+    assert result.exit_code == 0, result.output
+    return out
+
+
+def test_every_field_is_read_from_the_scenario(full):
+    s = load_scenario(full)
+    assert s.firm.name == "Snake River Photogrammetry LLC"
+    assert s.firm.address == "42 Orchard Road\nNampa, ID 83651"
+    b = s.bid
+    assert (b.number, b.date, b.date_format, b.valid_days) == (
+        "SRP-2026-117",
+        "2026-12-01",
+        "DMY",
+        45,
+    )
+    assert (b.tax_name, b.tax_rate, b.show_markups) == ("Idaho sales tax", 0.06, False)
+    assert b.assumptions == ("Flight window: April to June.",)
+    assert b.exclusions == ("Night work.", "Hazardous-area access.")
+
+
+@pytest.mark.parametrize(
+    ("table", "words"),
+    [
+        ("[bid]\nvalid_days = 0\n", "bid.valid_days = 0: must be a whole number from 1 to 3650"),
+        ("[bid]\nvalid_days = 30.5\n", "bid.valid_days = 30.5"),
+        ('[bid]\ndate = "15/12/2026"\n', "bid.date = '15/12/2026': must be a date such as"),
+        (
+            '[bid]\ndate_format = "US"\n',
+            "bid.date_format = 'US': must be one of ISO, DMY, MDY, long",
+        ),
+        ("[bid]\ntax_rate = 6\n", "bid.tax_rate = 6: must be a fraction between 0 and 1"),
+        ('[bid]\nshow_markups = "yes"\n', "bid.show_markups = 'yes': must be true or false"),
+        ('[bid]\nassumptions = "dry weather"\n', "bid.assumptions = 'dry weather': must be a list"),
+        (
+            "[bid]\nexclusions = [" + '"x", ' * 7 + "]\n",
+            "bid.exclusions = '7 items': at most 6",
+        ),
+        ('[bid]\nnumber = "A\\nB"\n', "bid.number = 'A\\nB': holds the control character U+000A"),
+        ('[firm]\nlicence = "17"\n', "firm.licence = '17': unknown key"),
+        ("[firm]\nname = 3\n", "firm.name = 3: must be text"),
+    ],
+)
+def test_bad_bid_content_is_refused_by_name(table, words):
+    with pytest.raises(InputError) as caught:
+        parse_scenario(ada_with(table))
+    assert words in str(caught.value)
+
+
+@pytest.mark.parametrize("show_markups", [False, True])
+def test_prices_tax_and_total_match_a_hand_calculation(full, show_markups):
+    scenario = load_scenario(full)
+    if show_markups:
+        scenario = parse_scenario(
+            full.read_text().replace("[bid]\n", "[bid]\nshow_markups = true\n")
+        )
+    lines, tax, total = by_hand(scenario, show_markups)
+    priced = client_bid(run_estimate(scenario, mc_samples=1_000), scenario.bid)
+    assert [amount for _, _, amount in priced.lines] == lines
+    assert priced.tax == pytest.approx(tax, abs=1e-9) and priced.total == pytest.approx(
+        total, abs=1e-9
+    )
+    assert len(priced.lines) == len(TASKS) + (3 if show_markups else 0)
+
+
+def test_the_workbook_saves_the_clients_prices_and_dates(full):
+    scenario = load_scenario(full)
+    wb = build_workbook(scenario)
+    saved = wb.cached[L.BID]
+    lines, tax, total = by_hand(scenario)
+    first = L.CLIENT_FIRST_PRICE_ROW
+    got = [saved[f"C{first + i}"] for i in range(len(TASKS))]
+    assert got == lines
+    assert saved[f"C{L.CLIENT_ROWS['tax']}"] == pytest.approx(tax, abs=1e-9)
+    assert saved[f"C{L.CLIENT_ROWS['total']}"] == pytest.approx(total, abs=1e-9)
+    # the markups' rows hide: the client reads no line for them
+    for row in range(first + len(TASKS), L.CLIENT_ROWS["subtotal"]):
+        assert wb[L.BID].row_dimensions[row].hidden
+    # the date as typed, valid until 45 days later, both in the scenario's format
+    date, until = (L.CLIENT_HEAD_CELLS[k] for k in ("date", "valid until"))
+    excel_day = (datetime.date(2026, 12, 1) - datetime.date(1899, 12, 30)).days
+    assert saved[date] == excel_day and saved[until] == excel_day + 45
+    assert wb[L.BID][date].number_format == wb[L.BID][until].number_format == "dd/mm/yyyy"
+
+
+def test_nothing_on_the_clients_sheet_is_shaded_editable_or_a_hint(built):
+    ws = openpyxl.load_workbook(built["ada"])[L.BID]
+    assert ws.protection.sheet
+    for row in ws.iter_rows():
+        for cell in row:
+            assert cell.protection.locked, cell.coordinate  # the firm edits the Pricing sheet
+            fill = cell.fill.fgColor.rgb if cell.fill.fill_type else None
+            assert fill in (None, "00D9E1F2"), (cell.coordinate, fill)  # only the header tint
+            if isinstance(cell.value, str):
+                assert not re.search(r"(?i)yellow|editable|edit ", cell.value), cell.coordinate
+
+
+@pytest.mark.libreoffice
+def test_the_pdf_holds_every_field_and_no_internal_rate(full_pdf, full):
+    text = pdf_text(full_pdf)
+    flat = " ".join(text.split())
+    scenario = load_scenario(full)
+    for field in (
+        "Snake River Photogrammetry LLC",
+        "42 Orchard Road",
+        "Nampa, ID 83651",
+        "Idaho PLS licence 17-0042",
+        "(208) 555-0199 · office@snakeriver.example",
+        "SRP-2026-117",
+        "01/12/2026",  # the date, day first
+        "15/01/2027",  # valid until: 45 days later
+        "National Ocean Survey (NOS)",
+        "Ada County, Idaho (NOS, 1978)",
+        "Includes a site visit before targeting.",
+        "Targeting starts within 10 working days of acceptance.",
+        "40 % on acceptance, the balance on delivery.",
+        "Flight window: April to June.",
+        "Night work.",
+        "Hazardous-area access.",
+        "Idaho sales tax (6.0 %)",
+        "J. Okafor",
+        "valid for 45 days",
+    ):
+        assert field in flat, field
+    # the scope from the model: area, scale, photos, points and the accuracy class
+    est = run_estimate(scenario)
+    for fact in (
+        "906.5 km²",
+        f"1:{round(1 / est.outputs['S']):,}",
+        f"about {round(est.outputs['NPPC'])} photographs",
+        "346 new points",
+        "17 existing control points",
+        "1:32,258",
+        "Monumentation: the new points are marked by targets only.",  # TSM = 0
+    ):
+        assert fact in flat, fact
+    lines, tax, total = by_hand(scenario)
+    for amount in [*lines, tax, total]:
+        if amount:
+            assert f"${amount:,.2f}" in flat, amount
+    for word in INTERNAL:
+        assert word not in flat, word
+    assert "2026-12-15" not in flat and "12/15/2026" not in flat  # one date format only
+    assert pages(full_pdf) == 1
+
+
+@pytest.mark.libreoffice
+def test_markups_reach_the_client_only_when_asked(tmp_path, full):
+    require_libreoffice()
+    path = tmp_path / "open.toml"
+    path.write_text(full.read_text().replace("[bid]\n", "[bid]\nshow_markups = true\n"))
+    out = tmp_path / "open.pdf"
+    assert run("bid", path, "-o", out).exit_code == 0
+    flat = " ".join(pdf_text(out).split())
+    lines, _, total = by_hand(load_scenario(path), show_markups=True)
+    for word, amount in zip(("Contingency", "Overhead", "Profit"), lines[-3:], strict=True):
+        assert re.search(rf"{word} \${amount:,.2f}", flat), word
+    assert f"${total:,.2f}" in flat
+    assert "one standard deviation" in flat
+
+
+@pytest.mark.libreoffice
+def test_a_long_firm_text_takes_a_second_page_with_the_firm_on_it(tmp_path, full):
+    require_libreoffice()
+    path = tmp_path / "long.toml"
+    long = " ".join(["Our field crews carry survey-grade GNSS receivers on every site."] * 30)
+    path.write_text(full.read_text().replace('scope = "', f'scope = "{long} ', 1))
+    out = tmp_path / "long.pdf"
+    assert run("bid", path, "-o", out).exit_code == 0
+    assert pages(out) == 2
+    second = subprocess.run(
+        ["pdftotext", "-f", "2", "-l", "2", out, "-"], capture_output=True, text=True, check=True
+    ).stdout
+    assert "Snake River Photogrammetry LLC" in second  # the letterhead repeats
+
+
+@pytest.mark.libreoffice
+def test_a_rerun_with_nothing_changed_is_not_refused(tmp_path, full):
+    require_libreoffice()
+    out = tmp_path / "bid.pdf"
+    assert run("bid", full, "-o", out).exit_code == 0
+    before = out.read_bytes()
+    again = run("bid", full, "-o", out)
+    assert again.exit_code == 0, again.output
+    assert "unchanged" in again.output and out.read_bytes() == before
+    # a change the client would read is refused without --force
+    changed = tmp_path / "changed.toml"
+    changed.write_text(full.read_text().replace("valid_days = 45", "valid_days = 60"))
+    refused = run("bid", changed, "-o", out)
+    assert refused.exit_code == 2 and "--force" in refused.output
+    assert out.read_bytes() == before
+
+
+def test_same_pdf_ignores_only_the_time_stamps_and_the_id(tmp_path):
+    body = b"%PDF-1.7\n1 0 obj<</Title(Bid SRP-2026-117)>>endobj\n"
+    a, b, c = tmp_path / "a.pdf", tmp_path / "b.pdf", tmp_path / "c.pdf"
+    a.write_bytes(body + b"/CreationDate(D:20261215002507Z')/ID [ <AB12> <AB12> ]\n%%EOF\n")
+    b.write_bytes(body + b"/CreationDate(D:20261216104411Z')/ID [ <CD34> <CD34> ]\n%%EOF\n")
+    c.write_bytes(body.replace(b"117", b"118") + b"/CreationDate(D:20261215002507Z')\n%%EOF\n")
+    assert same_pdf(a, b)
+    assert not same_pdf(a, c)
+    (tmp_path / "d.pdf").write_bytes(b"not a pdf")
+    assert not same_pdf(tmp_path / "d.pdf", tmp_path / "d.pdf")
+
+
+@pytest.mark.libreoffice
+def test_editing_the_bid_in_the_workbook_updates_the_client_sheet(tmp_path, built):
+    require_libreoffice()
+    path = tmp_path / "edited.xlsx"
+    shutil.copyfile(built["ada"], path)
+    wb = openpyxl.load_workbook(path)
+    ws = wb[L.PRICING]
+    ws[L.detail_cell("firm")] = "Boise Aerial Control Inc."
+    ws[L.detail_cell("tax rate")] = 0.08
+    ws[L.detail_cell("exclusion 2")] = "Winter access."
+    ws[L.bid_meta_cell("date")] = datetime.date(2027, 3, 1)
+    wb.save(path)
+    (out,) = libreoffice_recalculate([path], tmp_path / "out")
+    date, until = (L.CLIENT_HEAD_CELLS[k] for k in ("date", "valid until"))
+    refs = [
+        (L.BID, "A1"),
+        (L.BID, f"A{L.CLIENT_ROWS['exclusions'] + 1}"),
+        (L.BID, f"C{L.CLIENT_ROWS['subtotal']}"),
+        L.BID_PAYABLE_REF,
+    ]
+    got = read_values(out, refs)
+    assert got[refs[0]] == "Boise Aerial Control Inc."
+    assert "• Winter access." in got[refs[1]]
+    assert "Permits, traffic control" not in got[refs[1]]  # the slot the edit replaced
+    subtotal = got[refs[2]]
+    assert got[L.BID_PAYABLE_REF] == pytest.approx(subtotal + math.floor(subtotal * 8 + 0.5) / 100)
+    dates = openpyxl.load_workbook(out, data_only=True)[L.BID]
+    assert dates[date].value.date() == datetime.date(2027, 3, 1)
+    assert dates[until].value.date() == datetime.date(2027, 3, 31)
+
+
+def test_an_undated_bid_is_dated_the_day_it_is_printed(built):
+    ws = openpyxl.load_workbook(built["ada"])[L.BID]
+    formula = ws[L.CLIENT_HEAD_CELLS["date"]].value
+    assert "TODAY()" in formula and L.bid_meta_ref("date") in formula
+
+
+def test_the_blank_template_documents_every_key_with_its_default():
+    import tomllib
+
+    data = tomllib.loads(template_path("blank.toml").read_text())
+    problems: list = []
+    assert bid_terms(data["bid"], problems) == BidTerms() and problems == []
+    assert firm(data["firm"], problems) == Firm() and problems == []
+    # every key a scenario may give is in the template (the terms' fields, the contingency
+    # as the file spells it)
+    fields = {f for f in vars(BidTerms()) if not f.startswith("contingency_")} | {"contingency"}
+    assert set(data["bid"]) == fields
+    assert set(data["firm"]) == set(vars(Firm()))
