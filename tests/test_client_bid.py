@@ -364,3 +364,31 @@ def test_the_blank_template_documents_every_key_with_its_default():
     fields = {f for f in vars(BidTerms()) if not f.startswith("contingency_")} | {"contingency"}
     assert set(data["bid"]) == fields
     assert set(data["firm"]) == set(vars(Firm()))
+
+
+def test_the_currency_is_applied_everywhere(tmp_path):
+    path = tmp_path / "euro.toml"
+    path.write_text(ada_with('[bid]\ncurrency = "€"\n'))
+    scenario = load_scenario(path)
+    wb = build_workbook(scenario, 20)
+    formats = {
+        (ws.title, cell.coordinate): cell.number_format
+        for ws in wb.worksheets
+        if ws.title in (L.COSTS, L.BID, L.PRICING, L.RISK, L.UNCERTAINTY, L.INPUTS_SHEET)
+        for row in ws.iter_rows()
+        for cell in row
+        if "#,##0" in cell.number_format
+    }
+    money = [f for f in formats.values() if '"' in f]
+    assert money and all('"€"' in f for f in money), {k: f for k, f in formats.items() if "$" in f}
+    units = [wb[L.INPUTS_SHEET][f"D{L.input_row(i)}"].value for i in range(37)]
+    assert "€/h" in units and not any("$" in u for u in units)
+    assert (
+        "€" in wb.cached[L.PRICING][f"A{L.WORDS_ROW}"]
+        and "$" not in wb.cached[L.PRICING][f"A{L.WORDS_ROW}"]
+    )
+    report = run("estimate", path)
+    assert "€127,754 ± €16,623" in report.output and "$" not in report.output
+    out = tmp_path / "euro.csv"
+    assert run("bid", path, "-o", out).exit_code == 0
+    assert all(line.endswith(",€") for line in out.read_text().splitlines()[1:])
