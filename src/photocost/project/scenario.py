@@ -37,8 +37,10 @@ from ..core.validation import (
 )
 from ..io.untrusted import read_limited
 from .bid_terms import BidTerms, Firm, bid_terms, firm
+from .block import Block, read_block
 from .fields import read_text, unknown, unknown_keys
 from .toml_errors import explain
+from .units import UnitError, to_model_unit
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -66,7 +68,7 @@ DEFAULT_SCENARIO = "ada_county_1978.toml"
 MAX_SCENARIO_BYTES = 1_000_000
 
 _SOURCES = ("R", "E")
-_INPUT_KEYS = ("value", "sigma", "source", "note")
+_INPUT_KEYS = ("value", "sigma", "unit", "source", "note")
 
 
 @dataclass(frozen=True)
@@ -99,6 +101,7 @@ class Scenario:
     origin: str = ""
     bid: BidTerms = field(default_factory=BidTerms)
     firm: Firm = field(default_factory=Firm)
+    block: Block = field(default_factory=Block)
 
     def values(self) -> dict[str, float]:
         """The input values by symbol, in catalogue order."""
@@ -197,13 +200,15 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
         if symbol not in raw_inputs:
             spec = input_spec(symbol)
             problems.append(Problem(symbol, None, f"missing: give {spec.meaning} in {spec.unit}"))
+    area = inputs["A"].value if "A" in inputs else None
+    shape = read_block(data.get("block"), area, problems)
     if problems:
         raise InputError(problems, origin)
-    return Scenario(project, inputs, origin, bid, bidder)
+    return Scenario(project, inputs, origin, bid, bidder, shape)
 
 
 #: the tables a scenario may hold
-TABLES = ("project", "firm", "bid", "inputs")
+TABLES = ("project", "firm", "bid", "block", "inputs")
 
 
 def _read_project(raw: Any, problems: list[Problem]) -> Project:
@@ -241,12 +246,25 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
                 Problem(
                     f"{symbol}.{key}",
                     brief(entry[key]),
-                    "unknown key: use value, sigma, source or note",
+                    "unknown key: use value, sigma, unit, source or note",
                 )
             )
     start = len(problems)
-    value = check_value(symbol, entry.get("value"), problems)
-    sigma = check_sigma(symbol, entry.get("sigma"), problems)
+    raw_value, raw_sigma, unit = entry.get("value"), entry.get("sigma"), entry.get("unit")
+    given = ""
+    if unit is not None:
+        if not isinstance(unit, str):
+            problems.append(Problem(f"{symbol}.unit", brief(unit), 'must be text such as "km2"'))
+            return None
+        if _is_number(raw_value) and _is_number(raw_sigma):
+            try:
+                raw_value, raw_sigma = to_model_unit(symbol, raw_value, raw_sigma, unit)
+            except UnitError as exc:
+                problems.append(Problem(f"{symbol}.unit", unit, str(exc)))
+                return None
+            given = f"given as {entry['value']:g} ± {entry['sigma']:g} {unit}"
+    value = check_value(symbol, raw_value, problems)
+    sigma = check_sigma(symbol, raw_sigma, problems)
     source = entry.get("source")
     if source is not None and source not in _SOURCES:
         problems.append(
@@ -261,4 +279,10 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
         problems.append(Problem(f"{symbol}.note", note, bad))
     if len(problems) > start or value is None or sigma is None:
         return None
+    if given:  # the unit the user wrote, kept beside the model's number
+        note = f"{note} ({given})" if note else given
     return InputValue(value, sigma, source, note)
+
+
+def _is_number(raw: Any) -> bool:
+    return isinstance(raw, (int, float)) and not isinstance(raw, bool)

@@ -1,0 +1,99 @@
+"""Inputs in the units a person types, converted to the model's own units through pint.
+
+A scenario may give an input its unit: ``A = { value = 30, sigma = 2, unit = "km2" }`` is
+30 ± 2 km², which the model reads as 3.0e7 ± 2.0e6 m². Anything pint reads works (ha, mi², ft,
+mi, mph, knot, US gallons, %), with a few spellings a person types added: ``km2``, ``sq mi``,
+``US gal``, ``L/100 km`` (a fuel consumption, the inverse of the model's mi/gal: the value is
+inverted and its sigma carried to first order). A currency in a unit (``$/L``, ``€/h``) is a
+count of the scenario's money: no exchange rate is applied. Without a unit the input is in the
+model's unit, as the catalogue gives it.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from typing import Any
+
+from ..core.catalogue import input_spec
+
+__all__ = ["UnitError", "model_units", "to_model_unit"]
+
+#: each catalogue unit as pint reads it (money is a pure number: the scenario has one currency)
+_PINT = {
+    "m²": "m**2",
+    "m": "m",
+    "km": "km",
+    "km/h": "km/h",
+    "h": "hour",
+    "days": "day",
+    "mi/gal": "mile/gallon",
+    "$": "1",
+    "$/h": "1/hour",
+    "$/day": "1/day",
+    "$/km": "1/km",
+    "$/gal": "1/gallon",
+    "points": "1",
+    "copies": "1",
+    "ratio": "1",
+    "fraction (0–1)": "1",
+    "pointings/day": "1/day",
+    "points/h": "1/hour",
+}
+#: spellings a person types that pint does not read, and what they mean
+_SPELLINGS = (
+    (re.compile(r"\bsq\.?\s*(mi|km|m|ft)\b"), r"\1**2"),
+    (re.compile(r"\b(US|U\.S\.)\s*gal(lons?)?\b", re.I), "gallon"),
+    (re.compile(r"\b(L|l)\s*/\s*100\s*km\b"), "L/(100*km)"),
+    (re.compile(r"\b([a-zA-Z]+)([23])\b"), r"\1**\2"),  # km2, mi2, m3
+    (re.compile(r"(\$|€|£|¥|\bUSD\b|\bEUR\b|\bGBP\b|\bCAD\b|\bAUD\b)"), "1"),
+)
+
+
+class UnitError(ValueError):
+    """A unit that does not read, or that measures something else than the input."""
+
+
+@functools.lru_cache(maxsize=1)
+def _registry() -> Any:
+    """pint's unit registry, made once and only when a scenario gives a unit (it takes a
+    fraction of a second)."""
+    import pint
+
+    return pint.UnitRegistry()
+
+
+def _quantity(text: str) -> Any:
+    normalized = text.strip()
+    for pattern, replacement in _SPELLINGS:
+        normalized = pattern.sub(replacement, normalized)
+    import pint
+
+    try:
+        return _registry().parse_expression(normalized)
+    except (pint.errors.PintError, SyntaxError, TypeError, ValueError, AttributeError) as exc:
+        raise UnitError(f"unknown unit {text!r}") from exc
+
+
+def model_units(symbol: str) -> str:
+    """The model's unit of ``symbol`` (what a value without a unit is in)."""
+    return input_spec(symbol).unit
+
+
+def to_model_unit(symbol: str, value: float, sigma: float, unit: str) -> tuple[float, float]:
+    """``value ± sigma`` in ``unit`` as the model's value and sigma of ``symbol``."""
+    spec = input_spec(symbol)
+    target = _quantity(_PINT[spec.unit])
+    given = _quantity(unit)
+    if given.dimensionality == target.dimensionality:
+        factor = float((given / target).to("dimensionless").magnitude)
+        return _tidy(value * factor), _tidy(sigma * factor)
+    if value != 0 and (1 / given).dimensionality == target.dimensionality:
+        model = float((1 / (value * given) / target).to("dimensionless").magnitude)
+        return _tidy(model), _tidy(abs(sigma * model / value))  # first order: d(1/x) = dx/x²
+    raise UnitError(f"{unit!r} does not measure {spec.meaning} (in {spec.unit})")
+
+
+def _tidy(number: float) -> float:
+    """A converted number without the float noise of its factor (1523.9999999999998 → 1524)."""
+    return float(f"{number:.15g}")
