@@ -15,8 +15,10 @@ from ..core.catalogue import COMPONENTS, INPUT_SYMBOLS, OUTPUT_SYMBOLS, TASKS
 from ..core.limits import ValidityWarning, limit_warnings
 from ..core.model import evaluate
 from ..core.montecarlo import PERCENTILES, MonteCarloResult, TrialTable, monte_carlo, trial_table
+from ..core.plausibility import plausibility_warnings
 from ..core.tornado import Swing, tornado
 from ..core.uncertainty import DEFAULT_DELTA, ErrorBudget, model_error_budget, stepped_inputs
+from .block import block_warnings
 from .scenario import Scenario
 
 __all__ = ["Estimate", "run_estimate"]
@@ -115,7 +117,11 @@ def run_estimate(
     values, sigmas = scenario.values(), scenario.sigmas()
     outputs = {k: float(v) for k, v in evaluate(values).items()}
     budget = model_error_budget(values, sigmas, "TPCOST", delta)
-    warnings = tuple(limit_warnings(values, outputs))
+    warnings = (
+        *limit_warnings(values, outputs),
+        *plausibility_warnings(values),
+        *block_warnings(scenario.block),
+    )
     mc = None
     if mc_samples:
         mc = monte_carlo(values, sigmas, mc_samples, seed, "TPCOST", progress, percentiles)

@@ -90,6 +90,8 @@ def audit_editable(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
         dv = rules.get(coord)
         if dv is None or _admits(dv, value) in (True, None):
             continue
+        if value in (None, "") and want.value in (None, ""):
+            continue  # an optional cell (the block's length) left empty, as built
         kind = "input-range" if is_number(value) or dv.type == "list" else "input-text"
         findings.append(Finding(kind, sheet, coord, what, _rule(dv), value))
     return findings

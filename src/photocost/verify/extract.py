@@ -106,6 +106,9 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
     if isinstance(project.get("cost_year"), float) and project["cost_year"].is_integer():
         project["cost_year"] = int(project["cost_year"])
     tables = {"project": project, "firm": bidder, "bid": bid, "inputs": inputs}
+    dimensions = {k: _cell(ws, f"{L.VALUE_COL}{row}") for k, row in L.BLOCK_ROWS.items()}
+    if any(v not in (None, "") for v in dimensions.values()):
+        tables["block"] = dimensions
     return scenario_from_mapping(tables, origin)
 
 
@@ -175,6 +178,9 @@ def scenario_toml(scenario: Scenario) -> str:
     bid["contingency"] = b.contingency_text
     lines += ["", "[bid]"]
     lines += [f"{k} = {_toml_value(v)}" for k, v in bid.items()]
+    if scenario.block.given:
+        lines += ["", "[block]"]
+        lines += [f"{k} = {_toml_value(v)}" for k, v in vars(scenario.block).items()]
     lines += ["", "[inputs]"]
     for spec in INPUTS:
         entry = scenario.inputs[spec.symbol]

@@ -88,6 +88,12 @@ INPUT_COLUMNS = (
     "note",
 )
 VALUE_COL, SIGMA_COL, SOURCE_COL, CHECK_COL, NOTE_COL = "E", "F", "G", "I", "J"
+#: the block's length and width (optional: empty is the model's square), below the inputs
+BLOCK_ROWS = {
+    "length": INPUT_FIRST_ROW + len(INPUTS) + 1,
+    "width": INPUT_FIRST_ROW + len(INPUTS) + 2,
+}
+BLOCK_NAMES = {"length": "BLOCK_LENGTH", "width": "BLOCK_WIDTH"}
 
 # Model: one row per equation from MODEL_FIRST_ROW, in catalogue order
 MODEL_FIRST_ROW = 5
@@ -204,7 +210,7 @@ SHARE_REFS = {
 # holds 1 where the limit is broken
 CHECKS_FIRST_ROW = 5
 CHECK_FLAG_COL = "E"
-CHECK_CODES = ("control", "height", "flight_lines", "monument_day", "inputs")
+CHECK_CODES = ("control", "height", "flight_lines", "monument_day", "inputs", "units", "corridor")
 FLAG_REFS = {
     code: (CHECKS, f"{CHECK_FLAG_COL}{CHECKS_FIRST_ROW + i}") for i, code in enumerate(CHECK_CODES)
 }

@@ -12,15 +12,27 @@ from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
 from .._version import __version__
-from ..core.catalogue import COMPONENTS, INPUTS, OUTPUTS, TASKS, InputSpec, output_spec
+from ..core.catalogue import (
+    COMPONENTS,
+    INPUTS,
+    OUTPUTS,
+    TASKS,
+    InputSpec,
+    input_spec,
+    output_spec,
+)
 from ..core.limits import NO_EFFECT_NOTE
+from ..core.plausibility import HINT, PLAUSIBLE, PREFIX, broken_text
 from ..core.validation import LIMITS_RULE, MAX_MAGNITUDE, MIN_POSITIVE
+from ..project.block import MAX_RATIO, block_warnings
 from ..project.estimate import Estimate
 from ..project.scenario import Scenario
 from . import layout as L
 from .cached_values import fixed, live, record
 from .formula_table import FORMULAS
 from .style import (
+    COUNT,
+    WRAP,
     YES_NO,
     currency_of,
     editable,
@@ -162,17 +174,44 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         define(wb, spec.excel_name, L.INPUTS_SHEET, value_ref)
         define(wb, L.sigma_name(spec.excel_name), L.INPUTS_SHEET, sigma_ref)
     last = L.INPUT_FIRST_ROW + len(INPUTS) - 1
+    _block_rows(wb, ws, est)
     widths(ws, A=7, B=10, D=14, E=13, F=14, G=10, H=21)
     fit_rows(ws, {"C": 46, "I": 12, "J": 30}, L.INPUT_FIRST_ROW, last)
     ws.row_dimensions[L.INPUT_FIRST_ROW - 1].height = 30
     ws.freeze_panes = f"A{L.INPUT_FIRST_ROW}"
     printed(
         ws,
-        f"A1:J{last}",
+        f"A1:J{L.BLOCK_ROWS['width']}",
         landscape=True,
         title_rows=f"{L.INPUT_FIRST_ROW - 1}:{L.INPUT_FIRST_ROW - 1}",
     )
     protect(ws)
+
+
+def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
+    """The block's length and width below the inputs: empty, the model's square of side √A."""
+    block = est.scenario.block
+    meanings = {
+        "length": "block length along the flight lines (optional: empty is a square of side √A)",
+        "width": "block width (optional; length × width must be A within 5 %)",
+    }
+    for key, row in L.BLOCK_ROWS.items():
+        value = getattr(block, key)
+        ws[f"A{row}"] = f"block {key}"
+        ws[f"B{row}"] = L.BLOCK_NAMES[key]
+        ws[f"C{row}"] = meanings[key]
+        ws[f"D{row}"] = "m"
+        ws[f"{L.VALUE_COL}{row}"] = value
+        ws[f"{L.VALUE_COL}{row}"].number_format = COUNT
+        editable(ws[f"{L.VALUE_COL}{row}"])
+        dv = DataValidation(type="decimal", operator="between", formula1=_MIN, formula2=_MAX)
+        dv.error = f"The block's {key} is a length in m, > 0 (or empty: the model's square)."
+        dv.errorTitle, dv.showErrorMessage = "length outside its valid range", True
+        dv.add(f"{L.VALUE_COL}{row}")
+        ws.add_data_validation(dv)
+        define(wb, L.BLOCK_NAMES[key], L.INPUTS_SHEET, f"{L.VALUE_COL}{row}")
+        ws[f"C{row}"].alignment = WRAP
+        ws.row_dimensions[row].height = 30
 
 
 def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
@@ -279,6 +318,8 @@ def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
         not (spec.admits(e.value) and e.sigma >= 0)
         for spec, e in ((spec, est.scenario.inputs[spec.symbol]) for spec in INPUTS)
     )
+    implausible = [t for symbol in PLAUSIBLE if (t := broken_text(symbol, x[symbol]))]
+    corridor = block_warnings(est.scenario.block)
     return [
         (
             needed,
@@ -308,7 +349,32 @@ def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
             outside > 0,
             f"{outside} input(s) outside their valid range: the results are not meaningful",
         ),
+        (len(implausible), bool(implausible), PREFIX + "; ".join(implausible) + HINT),
+        (
+            est.scenario.block.ratio,
+            est.scenario.block.ratio > MAX_RATIO,
+            corridor[0].message if corridor else "",
+        ),
     ]
+
+
+_LEN, _WID = L.BLOCK_NAMES["length"], L.BLOCK_NAMES["width"]
+
+
+def _quoted(literal: str) -> str:
+    return '"' + literal.replace('"', '""') + '"'
+
+
+def _implausible() -> list[tuple[str, str]]:
+    """Each plausibility rule's bound as a formula test, and the words it adds when broken
+    (after "; ", as :func:`~photocost.core.plausibility.broken_text` writes them)."""
+    found = []
+    for symbol, rule in PLAUSIBLE.items():
+        name = input_spec(symbol).excel_name
+        for bound, test, why in rule.limits():
+            words = _quoted(f"; {symbol} = ") + f"&{name}&" + _quoted(f" {rule.shown} is {why}")
+            found.append((f"{name}{test}{bound:.0f}", words))
+    return found
 
 
 #: The limits of validity (spec §6), written as formulas: label, quantity, limit in words,
@@ -353,6 +419,25 @@ CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
         "0",
         "IF(B{row}>0,1,0)",
         'B{row}&" input(s) outside their valid range: the results are not meaningful"',
+    ),
+    (
+        "inputs that look like a unit mistake (A under 1 km², DAC under 100 m, ...)",
+        "+".join(f"({test})*1" for test, _ in _implausible()),
+        "0",
+        "IF(B{row}>0,1,0)",
+        f"{_quoted(PREFIX)}&MID("
+        + "&".join(f'IF({test},{words},"")' for test, words in _implausible())
+        + f",3,2000)&{_quoted(HINT).replace('{', '{{').replace('}', '}}')}",  # .format(row=)
+    ),
+    (
+        "block length ÷ width (1: the model's square)",
+        f"IF(AND(ISNUMBER({_LEN}),ISNUMBER({_WID})),MAX({_LEN},{_WID})/MIN({_LEN},{_WID}),1)",
+        f"≤ {MAX_RATIO:g}",
+        f"IF(B{{row}}>{MAX_RATIO:g},1,0)",
+        f'"the block ("&FIXED({_LEN},0)&" m × "&FIXED({_WID},0)&" m) is "&FIXED(B{{row}},1)&'
+        '" times as long as it is wide: the model lays A out as a square (√A), which does not '
+        "fit a corridor; read the strips and photos on the Flight plan sheet (photocost "
+        'flightplan --scenario)"',
     ),
 )
 
