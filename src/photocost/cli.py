@@ -20,7 +20,14 @@ from .core.hdr import MAX_SEED, MAX_TRIAL
 from .core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
 from .core.uncertainty import DEFAULT_DELTA
 from .gps.camera import METHODS, camera_positions, read_exposures, read_trajectory
-from .gps.flightplan import antenna_separation, control_plan, crossfield_geometry, flight_plan
+from .gps.flightplan import (
+    FLIGHT_INPUTS,
+    antenna_separation,
+    control_plan,
+    crossfield_geometry,
+    flight_plan,
+    inputs_for,
+)
 from .gps.report import flightplan_text, positions_csv, savings_text
 from .gps.savings import SavingsRates, baseline_from_model, gps_savings
 from .io.atomic_write import atomic_write, check_target, write_text
@@ -394,20 +401,14 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
     "--length",
     "L",
     type=_SIZE,
-    default=5000.0,
-    show_default=True,
-    help="Project length along the flight lines, m.",
+    help="Project length along the flight lines, m [the scenario's block, or 5000].",
 )
-@click.option(
-    "--width", "W", type=_SIZE, default=3000.0, show_default=True, help="Project width, m."
-)
+@click.option("--width", "W", type=_SIZE, help="Project width, m [the scenario's, or 3000].")
 @click.option(
     "--height",
     "H",
     type=_SIZE,
-    default=914.4,
-    show_default=True,
-    help="Flying height above ground, m.",
+    help="Flying height above ground, m [the scenario's model H, or 914.4].",
 )
 @click.option("--focal", "f", type=_SIZE, default=0.152, show_default=True, help="Focal length, m.")
 @click.option(
@@ -443,11 +444,19 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
 @click.option(
     "--scenario",
     type=click.Path(path_type=Path, dir_okay=False),
-    help="The scenario for --crossfield (default: the embedded one).",
+    help="Plan this scenario's block: its length and width (or the square of side √A) and "
+    "the model's flying height; also what --crossfield compares (default: the embedded one).",
 )
-def flightplan(as_json: bool, crossfield: bool, scenario: Path | None, **values: float) -> None:
+def flightplan(
+    as_json: bool, crossfield: bool, scenario: Path | None, **given: float | None
+) -> None:
     """Plan the flight and the control for a rectangular project (Iowa DOT HR-342 §4.5)."""
     try:
+        if scenario is not None:
+            values = inputs_for(run_estimate(_scenario(scenario)))
+        else:
+            values = {key: default for key, (_, _, default, _) in FLIGHT_INPUTS.items()}
+        values.update({key: v for key, v in given.items() if v is not None})
         plan = flight_plan(values)
         comparison = None
         if crossfield:

@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass
 
 from ..core.errors import InputError, Problem
+from ..project.estimate import Estimate
 
 __all__ = [
     "FLIGHT_INPUTS",
@@ -20,6 +21,7 @@ __all__ = [
     "control_plan",
     "crossfield_geometry",
     "flight_plan",
+    "inputs_for",
     "relative_accuracy",
 ]
 
@@ -33,6 +35,17 @@ FLIGHT_INPUTS: dict[str, tuple[str, str, float, str]] = {
     "FO": ("forward overlap", "fraction", 0.6, "0 to < 1"),
     "LO": ("lateral overlap", "fraction", 0.3, "0 to < 1"),
 }
+
+
+def inputs_for(est: Estimate) -> dict[str, float]:
+    """The flight plan's inputs for an estimate's project: the block's own length and width
+    (the model's square of side √A when the scenario gives none), the model's flying height H
+    (from the accuracy AE), and the report's camera and overlaps; to the decimetre, as a
+    flight plan states them."""
+    values = {key: default for key, (_, _, default, _) in FLIGHT_INPUTS.items()}
+    length, width = est.scenario.block.dimensions(est.scenario.values()["A"])
+    values.update(L=round(length, 1), W=round(width, 1), H=round(est.outputs["H"], 1))
+    return values
 
 
 @dataclass(frozen=True)

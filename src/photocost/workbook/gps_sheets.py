@@ -17,7 +17,13 @@ from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..gps.flightplan import FLIGHT_INPUTS, control_plan, crossfield_geometry, flight_plan
+from ..gps.flightplan import (
+    FLIGHT_INPUTS,
+    control_plan,
+    crossfield_geometry,
+    flight_plan,
+    inputs_for,
+)
 from ..gps.savings import BASELINE_PARTS, SCENARIOS, SavingsRates, baseline_from_model, gps_savings
 from ..project.estimate import Estimate
 from .cached_values import fixed, live
@@ -117,12 +123,12 @@ CAMERA_TRAJECTORY_ROWS = 2000
 CAMERA_EXPOSURES = 100
 
 
-def _inputs(ws: Worksheet, wb: Workbook) -> None:
+def _inputs(ws: Worksheet, wb: Workbook, values: dict[str, float]) -> None:
     header(ws, FLIGHT_INPUT_FIRST_ROW - 1, ("input", "value", "unit", "meaning"))
-    for k, (key, (meaning, unit, default, rule)) in enumerate(FLIGHT_INPUTS.items()):
+    for k, (key, (meaning, unit, _, rule)) in enumerate(FLIGHT_INPUTS.items()):
         row = FLIGHT_INPUT_FIRST_ROW + k
         ws[f"A{row}"] = key
-        ws[f"B{row}"] = default
+        ws[f"B{row}"] = values[key]
         ws[f"C{row}"] = unit
         ws[f"D{row}"] = f"{meaning}; {rule}"
         editable(ws[f"B{row}"])
@@ -140,10 +146,12 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     title(
         ws,
         "Flight plan, control plan and antenna separation (Iowa DOT HR-342, 1993)",
-        "Yellow cells are editable. Counts are whole numbers in practice: both are shown.",
+        "Yellow cells are editable; they start from the project's block (its length and width, "
+        "or the model's square of side √A) and the model's flying height H. Counts are whole "
+        "numbers in practice: both are shown.",
     )
-    _inputs(ws, wb)
-    defaults = {key: default for key, (_, _, default, _) in FLIGHT_INPUTS.items()}
+    defaults = inputs_for(est)
+    _inputs(ws, wb, defaults)
     plan = flight_plan(defaults)
     plan_values = {key: getattr(plan, key, None) for key in FLIGHT_ROWS}
     plan_values["scale_words"] = f"1 : {fixed(defaults['H'] / defaults['f']).replace(',', '')}"
