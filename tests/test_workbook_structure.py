@@ -20,6 +20,7 @@ CLASSIC = {
     "CHAR",  # the Bid sheet's line breaks, its first one dropped by MID
     "MID",
     "TODAY",  # an undated bid is dated the day it is printed
+    "MIN",  # the block's length over its width
     "ABS",
     "OR",
     "SQRT",
@@ -101,9 +102,10 @@ def test_validator_accepts_valid_names(name):
 
 def test_every_defined_name_is_valid_in_excel(wb):
     names = list(wb.defined_names)
-    # the inputs' values and sigmas, the outputs, delta, sigma, warnings, the bid total and
-    # the client's, the flight plan's seven inputs, the Risk sheet's seed and the kept costs
-    assert len(names) == 2 * len(INPUTS) + len(OUTPUTS) + 5 + 7 + 2
+    # the inputs' values and sigmas, the block's length and width, the outputs, delta, sigma,
+    # warnings, the bid total and the client's, the flight plan's seven inputs, the Risk
+    # sheet's seed and the kept costs
+    assert len(names) == 2 * len(INPUTS) + 2 + len(OUTPUTS) + 5 + 7 + 2
     assert [n for n in names if not is_valid_name(n)] == []
     assert len({n.upper() for n in names}) == len(names)  # Excel names ignore case
 
@@ -177,6 +179,7 @@ def test_only_value_and_sigma_cells_are_editable_on_inputs(wb):
     for i in range(len(INPUTS)):
         row = L.input_row(i)
         expected |= {f"{col}{row}" for col in (L.VALUE_COL, L.SIGMA_COL, L.SOURCE_COL, L.NOTE_COL)}
+    expected |= {f"{L.VALUE_COL}{row}" for row in L.BLOCK_ROWS.values()}  # the block's shape
     assert editable == expected
     for sheet in wb.worksheets:
         assert sheet.protection.sheet, sheet.title

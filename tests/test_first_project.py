@@ -1,0 +1,229 @@
+"""A surveyor's first project: units as typed, unit mistakes caught, a corridor's own geometry."""
+
+from __future__ import annotations
+
+import math
+import shutil
+
+import openpyxl
+import pytest
+from click.testing import CliRunner
+
+from photocost.cli import cli
+from photocost.core.errors import InputError
+from photocost.io.recalc import libreoffice_recalculate, read_values
+from photocost.project.estimate import run_estimate
+from photocost.project.scenario import parse_scenario, template_path
+from photocost.verify.extract import scenario_from_workbook, scenario_toml
+from photocost.workbook import layout as L
+from photocost.workbook.build import build_workbook
+
+from .harness import require_libreoffice
+
+ADA = template_path("ada_county_1978.toml").read_text()
+#: exact definitions (NIST): the international mile and foot, the US gallon
+MILE, FOOT, GALLON_L = 1609.344, 0.3048, 3.785411784
+
+
+def run(*args):
+    return CliRunner().invoke(cli, [str(a) for a in args], catch_exceptions=False)
+
+
+def with_input(symbol: str, entry: str) -> str:
+    """Ada County with one input's table replaced."""
+    lines = ADA.splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith(f"{symbol} = "):
+            lines[i] = f"{symbol} = {entry}"
+    return "\n".join(lines) + "\n"
+
+
+@pytest.mark.parametrize(
+    ("symbol", "entry", "value", "sigma"),
+    [
+        ("A", '{ value = 30, sigma = 2, unit = "km2" }', 30e6, 2e6),
+        ("A", '{ value = 30, sigma = 2, unit = "km²" }', 30e6, 2e6),
+        ("A", '{ value = 3000, sigma = 100, unit = "ha" }', 30e6, 1e6),
+        ("A", '{ value = 10, sigma = 1, unit = "sq mi" }', 10 * MILE**2, MILE**2),
+        ("DAC", '{ value = 40, sigma = 5, unit = "km" }', 40_000, 5000),
+        ("SD", '{ value = 5000, sigma = 100, unit = "ft" }', 5000 * FOOT, 100 * FOOT),
+        ("DGT", '{ value = 30, sigma = 5, unit = "mi" }', 30 * MILE / 1000, 5 * MILE / 1000),
+        ("RA", '{ value = 120, sigma = 10, unit = "mph" }', 120 * MILE / 1000, 10 * MILE / 1000),
+        ("FCPG", '{ value = 1.5, sigma = 0.1, unit = "$/L" }', 1.5 * GALLON_L, 0.1 * GALLON_L),
+        ("TMPG", '{ value = 20, sigma = 1, unit = "mi/US gal" }', 20, 1),
+        ("PPT", '{ value = 25, sigma = 4, unit = "%" }', 0.25, 0.04),
+        ("DUF", '{ value = 48, sigma = 12, unit = "h" }', 2, 0.5),
+        ("CAH", '{ value = 8000, sigma = 240, unit = "$/day" }', 8000 / 24, 10),
+        (
+            "CPKM",
+            '{ value = 0.3, sigma = 0.05, unit = "$/mi" }',
+            0.3 / MILE * 1000,
+            0.05 / MILE * 1000,
+        ),
+    ],
+)
+def test_an_input_in_the_unit_a_person_types(symbol, entry, value, sigma):
+    got = parse_scenario(with_input(symbol, entry)).inputs[symbol]
+    assert got.value == pytest.approx(value, rel=1e-12)
+    assert got.sigma == pytest.approx(sigma, rel=1e-12)
+    assert "given as" in got.note  # the unit as typed stays beside the model's number
+
+
+def test_fuel_consumption_is_inverted_into_miles_per_gallon():
+    # 12 L/100 km: 100/12 km per litre, times the gallon's litres, over the mile's kilometres
+    got = parse_scenario(with_input("TMPG", '{ value = 12, sigma = 1, unit = "L/100 km" }'))
+    mpg = 100 / 12 * GALLON_L / (MILE / 1000)
+    assert got.inputs["TMPG"].value == pytest.approx(mpg, rel=1e-12)
+    assert got.inputs["TMPG"].sigma == pytest.approx(mpg / 12, rel=1e-12)  # first order
+
+
+@pytest.mark.parametrize(
+    ("entry", "words"),
+    [
+        (
+            '{ value = 40, sigma = 5, unit = "kg" }',
+            "DAC.unit = 'kg': 'kg' does not measure air distance",
+        ),
+        ('{ value = 40, sigma = 5, unit = "furlongz" }', "DAC.unit = 'furlongz': unknown unit"),
+        ("{ value = 40, sigma = 5, unit = 3 }", "DAC.unit = 3: must be text"),
+    ],
+)
+def test_a_wrong_unit_is_refused_by_name(entry, words):
+    with pytest.raises(InputError) as caught:
+        parse_scenario(with_input("DAC", entry))
+    assert words in str(caught.value)
+
+
+@pytest.mark.parametrize(
+    ("symbol", "entry", "words"),
+    [
+        ("A", "{ value = 30, sigma = 2 }", "A = 30 m² is under 1 km²: did you mean km² or ha?"),
+        ("DAC", "{ value = 40, sigma = 5 }", "DAC = 40 m is under 100 m: did you mean km?"),
+        ("SD", "{ value = 1.6, sigma = 0.1 }", "SD = 1.6 m is under 10 m: did you mean km?"),
+        (
+            "DGT",
+            "{ value = 50000, sigma = 10 }",
+            "DGT = 50000 km is over 2,000 km: did you mean m?",
+        ),
+        ("DUF", "{ value = 90, sigma = 5 }", "DUF = 90 days is over 60 days: did you mean hours?"),
+        (
+            "TSPT",
+            "{ value = 12, sigma = 1 }",
+            "TSPT = 12 h is over a working day: did you mean minutes?",
+        ),
+    ],
+)
+def test_a_unit_mistake_is_a_warning_that_names_the_likely_unit(symbol, entry, words):
+    warnings = run_estimate(parse_scenario(with_input(symbol, entry))).warning_texts()
+    units = [w for w in warnings if w.startswith("an input looks like a unit mistake")]
+    assert len(units) == 1 and words in units[0], warnings
+
+
+def test_the_calibration_projects_raise_no_unit_warning(ada, brown):
+    for scenario in (ada, brown):
+        assert not any("unit mistake" in w for w in run_estimate(scenario).warning_texts())
+
+
+def test_the_cli_prints_the_unit_warning(tmp_path):
+    path = tmp_path / "km.toml"
+    path.write_text(with_input("A", "{ value = 30, sigma = 2 }"))
+    result = run("estimate", path)
+    assert "! an input looks like a unit mistake: A = 30 m² is under 1 km²" in result.output
+
+
+CORRIDOR = with_input("A", "{ value = 30000000, sigma = 1000000 }") + (
+    '\n[block]\nlength = { value = 60, unit = "km" }\nwidth = 500\n'
+)
+
+
+def test_a_corridor_is_a_warning_with_its_own_shape():
+    scenario = parse_scenario(CORRIDOR)
+    assert (scenario.block.length, scenario.block.width) == (60_000, 500)
+    warnings = run_estimate(scenario).warning_texts()
+    corridor = [w for w in warnings if w.startswith("the block")]
+    assert corridor == [
+        "the block (60,000 m × 500 m) is 120.0 times as long as it is wide: the model lays A "
+        "out as a square (√A), which does not fit a corridor; read the strips and photos on "
+        "the Flight plan sheet (photocost flightplan --scenario)"
+    ]
+
+
+@pytest.mark.parametrize(
+    ("block", "words"),
+    [
+        (
+            "length = 60000\nwidth = 800\n",
+            "[block] = '60,000 m × 800 m': makes 48,000,000 m², but A = 30,000,000",
+        ),
+        ("length = 60000\n", "block.width = (missing): missing: give both length and width"),
+        ("length = -5\nwidth = 500\n", "block.length = -5: must be a length > 0"),
+        ('length = { value = 60, unit = "kg" }\nwidth = 500\n', "block.length.unit = 'kg'"),
+    ],
+)
+def test_a_block_that_does_not_fit_a_is_refused(block, words):
+    text = with_input("A", "{ value = 30000000, sigma = 1000000 }") + "\n[block]\n" + block
+    with pytest.raises(InputError) as caught:
+        parse_scenario(text)
+    assert words in str(caught.value)
+
+
+def test_flightplan_plans_the_scenarios_own_block(tmp_path):
+    path = tmp_path / "corridor.toml"
+    path.write_text(CORRIDOR)
+    H = run_estimate(parse_scenario(CORRIDOR)).outputs["H"]
+    result = run("flightplan", "--scenario", path, "--json")
+    import json
+
+    plan = json.loads(result.output)["flight_plan"]
+    F = round(H, 1) / 0.152 * 0.2286  # the report's camera: 152 mm lens, 9-inch format
+    assert plan["F"] == pytest.approx(F, rel=1e-12)
+    assert plan["strips"] == 1  # 500 m of width in one photo of F m
+    assert plan["photos_per_strip"] == math.ceil(60_000 / (0.4 * F) + 1)
+    # an explicit option still wins over the scenario
+    wide = json.loads(run("flightplan", "--scenario", path, "--width", "9000", "--json").output)
+    assert wide["flight_plan"]["strips"] > 1
+
+
+def test_the_flight_plan_sheet_starts_from_the_scenario(ada):
+    scenario = parse_scenario(CORRIDOR)
+    ws = build_workbook(scenario, 0)[L.FLIGHT]
+    H = run_estimate(scenario).outputs["H"]
+    first = L.FLIGHT_INPUT_FIRST_ROW
+    assert [ws[f"B{first + k}"].value for k in range(3)] == [60_000, 500, round(H, 1)]
+    square = build_workbook(ada, 0)[L.FLIGHT]
+    side = round(math.sqrt(ada.values()["A"]), 1)  # to the decimetre
+    assert [square[f"B{first + k}"].value for k in range(2)] == [side, side]
+
+
+def test_the_block_survives_the_round_trip(tmp_path):
+    wb = build_workbook(parse_scenario(CORRIDOR), 0)
+    path = tmp_path / "corridor.xlsx"
+    wb.save(path)
+    back = scenario_from_workbook(openpyxl.load_workbook(path), str(path))
+    assert back.block == parse_scenario(CORRIDOR).block
+    assert parse_scenario(scenario_toml(back)).block == back.block
+
+
+@pytest.mark.libreoffice
+def test_the_checks_sheet_warns_of_both_in_libreoffice(tmp_path):
+    require_libreoffice()
+    text = CORRIDOR.replace(
+        "DAC = { value = 5000, sigma = 500 }", "DAC = { value = 40, sigma = 5 }"
+    )
+    scenario = parse_scenario(text)
+    path = tmp_path / "both.xlsx"
+    build_workbook(scenario, 0).save(path)
+    (out,) = libreoffice_recalculate([path], tmp_path / "out")
+    rows = {code: L.CHECKS_FIRST_ROW + i for i, code in enumerate(L.CHECK_CODES)}
+    refs = [(L.CHECKS, f"D{rows[c]}") for c in ("units", "corridor")]
+    got = read_values(out, refs)
+    want = {w.code: w.message for w in run_estimate(scenario).warnings}
+    assert got[refs[0]] == "Warning: " + want["units"]
+    assert got[refs[1]] == "Warning: " + want["corridor"]
+    # and the user's fix in the workbook clears the warning: DAC in metres
+    shutil.copyfile(path, tmp_path / "fixed.xlsx")
+    wb = openpyxl.load_workbook(tmp_path / "fixed.xlsx")
+    wb[L.INPUTS_SHEET][f"{L.VALUE_COL}{L.input_row(10)}"] = 40_000  # DAC
+    wb.save(tmp_path / "fixed.xlsx")
+    (fixed_out,) = libreoffice_recalculate([tmp_path / "fixed.xlsx"], tmp_path / "out2")
+    assert read_values(fixed_out, refs[:1])[refs[0]] == "OK"
