@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from photocost.core.catalogue import INPUT_SYMBOLS, INPUTS
@@ -50,8 +52,11 @@ def test_brown_loads():
 
 
 def test_the_blank_template_names_every_input_to_fill_in():
-    error = refused(template_path("blank.toml").read_text())
-    assert [p.input for p in error.problems] == list(INPUT_SYMBOLS)
+    text = template_path("blank.toml").read_text()
+    error = refused(text)
+    # every input the template leaves as nan (the rest carry the paper's generic values)
+    nan = [s for s in INPUT_SYMBOLS if re.search(rf"^{s} = {{ value = nan", text, re.M)]
+    assert len(nan) > 20 and [p.input for p in error.problems] == nan
     assert all("to be filled in" in p.rule for p in error.problems)
 
 

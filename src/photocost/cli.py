@@ -33,6 +33,15 @@ from .gps.savings import SavingsRates, baseline_from_model, gps_savings
 from .io.atomic_write import atomic_write, check_target, write_text
 from .project.estimate import run_estimate
 from .project.estimate_text import estimate_text
+from .project.new_scenario import (
+    QUESTIONS,
+    Answer,
+    Question,
+    answer,
+    default_for,
+    filled_template,
+    still_to_fill,
+)
 from .project.scenario import Scenario, default_scenario, load_scenario
 from .verify.audit import audit
 from .verify.discovery import workbook_files
@@ -118,6 +127,7 @@ class _PercentileList(click.ParamType):
 
 #: the commands in the order a project uses them (``--help`` lists them so)
 COMMAND_ORDER = (
+    "new",
     "estimate",
     "build",
     "bid",
@@ -154,6 +164,59 @@ class _Commands(click.Group):
 @click.version_option(__version__, prog_name="photocost")
 def cli() -> None:
     """Crossfield's (1985) high-precision photogrammetry cost model, with its uncertainty."""
+
+
+@cli.command()
+@click.argument("path", type=click.Path(path_type=Path, dir_okay=False))
+@click.option(
+    "--interview",
+    is_flag=True,
+    help="Ask for the figures that differ most between projects (area, accuracy, points, "
+    "distances, day rates) and fill them in.",
+)
+@click.option("--force", is_flag=True, help="Replace an existing file.")
+def new(path: Path, interview: bool, force: bool) -> None:
+    """Start a project: write the template that explains every input, optionally filled in.
+
+    Each input comes with its meaning, unit, the paper's two calibration projects' values and
+    a suggested value where a generic one exists. Fill in what is still `nan`, then run
+    `photocost estimate PATH`.
+    """
+    answers: dict[str, Answer] = {}
+    project: dict[str, str] = {}
+    try:
+        check_target(path, force)
+        if interview:
+            project["name"] = click.prompt("Project name", default="New project")
+            project["client"] = click.prompt("Client", default="", show_default=False)
+            for question in QUESTIONS:
+                answers[question.symbol] = click.prompt(
+                    question.text,
+                    default=default_for(question, answers) or None,
+                    value_proc=lambda text, q=question: _answered(q, text),
+                )
+        text = filled_template(answers, project)
+        existed = path.exists()
+        write_text(path, text, force)
+    except PhotocostError as error:
+        _fail(error)
+    click.echo(_written(path, existed, force, project.get("name", "the template")))
+    missing = still_to_fill(text)
+    if missing:
+        click.echo(
+            f"  {len(missing)} inputs still to fill (marked nan): {', '.join(missing)}; "
+            f"then: photocost estimate {path}"
+        )
+    else:
+        click.echo(f"  every input has a value; next: photocost estimate {path}")
+
+
+def _answered(question: Question, text: str) -> Answer:
+    """An interview answer, or click's prompt asks again, saying why."""
+    try:
+        return answer(question, text)
+    except ValueError as exc:
+        raise click.BadParameter(str(exc)) from exc
 
 
 @cli.command()

@@ -1,0 +1,157 @@
+"""``photocost new``: the teaching template as a new scenario, with the interview's answers.
+
+The template (``templates/blank.toml``) explains every input; an answer replaces one input's
+line, so the explanation above it stays. Answers carry a sigma of :data:`INTERVIEW_SIGMA` of
+the value unless the question fixes it (an accuracy class is a requirement, known exactly):
+an educated guess, marked "E", that the surveyor should refine.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+from ..core.catalogue import INPUT_SYMBOLS
+from .scenario import template_path
+
+__all__ = [
+    "INTERVIEW_SIGMA",
+    "QUESTIONS",
+    "Answer",
+    "Question",
+    "answer",
+    "blank_template",
+    "default_for",
+    "filled_template",
+    "still_to_fill",
+    "typed",
+]
+
+TEMPLATE = "blank.toml"
+#: the sigma an interview's answer gets, as a share of its value
+INTERVIEW_SIGMA = 0.10
+
+
+@dataclass(frozen=True)
+class Answer:
+    """One input as the interview gave it: value, sigma (None: INTERVIEW_SIGMA of the value)
+    and the unit typed (None: the model's unit)."""
+
+    value: float
+    sigma: float | None = None
+    unit: str | None = None
+
+
+def blank_template() -> str:
+    """The teaching template's text."""
+    return template_path(TEMPLATE).read_text(encoding="utf-8")
+
+
+def _entry(answer: Answer) -> str:
+    sigma = abs(answer.value) * INTERVIEW_SIGMA if answer.sigma is None else answer.sigma
+    parts = [f"value = {answer.value!r}", f"sigma = {float(f'{sigma:.6g}')!r}"]
+    if answer.unit:
+        parts.append(f"unit = {json.dumps(answer.unit)}")
+    how = "0: a requirement" if answer.sigma == 0 else f"{INTERVIEW_SIGMA:.0%} of the value"
+    parts += ['source = "E"', f'note = "photocost new --interview; sigma {how}: refine it"']
+    return "{ " + ", ".join(parts) + " }"
+
+
+def filled_template(answers: Mapping[str, Answer], project: Mapping[str, str] | None = None) -> str:
+    """The template with each answered input's line replaced, and the project's name and
+    client filled in."""
+    text = blank_template()
+    for symbol, answer in answers.items():
+        if symbol not in INPUT_SYMBOLS or not math.isfinite(answer.value):
+            raise ValueError(f"{symbol}: not an input with a finite value")
+        pattern = re.compile(rf"^{symbol} = \{{.*\}}$", re.M)
+        text, count = pattern.subn(lambda m, a=answer, s=symbol: f"{s} = {_entry(a)}", text)
+        if count != 1:
+            raise ValueError(f"{symbol}: the template has no line for it")
+    for key, value in (project or {}).items():
+        line = re.compile(rf'^{key} = ".*"$', re.M)
+        text = line.sub(
+            lambda m, k=key, v=value: f"{k} = {json.dumps(v, ensure_ascii=False)}", text, 1
+        )
+    return text
+
+
+def still_to_fill(text: str) -> list[str]:
+    """The inputs a scenario text still marks ``nan``, in catalogue order."""
+    found = set(re.findall(r"^(\w+) = \{ value = nan\b", text, re.M))
+    return [s for s in INPUT_SYMBOLS if s in found]
+
+
+@dataclass(frozen=True)
+class Question:
+    """One question of the interview: the input it answers, how it is asked, a default as a
+    person types it (a number and maybe a unit)."""
+
+    symbol: str
+    text: str
+    default: str
+
+
+#: the interview: the inputs that differ most from project to project, in a surveyor's order
+QUESTIONS = (
+    Question("A", "Project area (e.g. 30 km2, 3000 ha, 12 sq mi)", "30 km2"),
+    Question("AE", "Accuracy between adjacent points, 1:N; N", "50000"),
+    Question("NSJ", "New points to position", "60"),
+    Question("NSI", "Existing control points you can use", "10"),
+    Question("SD", "Spacing between the new points (e.g. 700 m, 0.7 km)", ""),
+    Question("DGT", "Road distance, office to the project, one way (e.g. 50 km, 30 mi)", "50 km"),
+    Question("DAC", "Air distance, airfield to the project's centre (e.g. 20 km)", "20 km"),
+    Question("CAH", "Aircraft cost per hour", "1000"),
+    Question("DCTC", "Targeting crew cost per day", "450"),
+    Question("CPOP", "Photogrammetric office cost per person-day", "180"),
+)
+
+_TYPED = re.compile(r"^\s*([-+]?(?:\d{1,3}(?:,\d{3})+|\d+)(?:\.\d+)?(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
+
+
+def typed(text: str) -> tuple[float, str | None]:
+    """A number and its unit as a person types them: ``30 km2`` → (30.0, "km2"), ``50000`` →
+    (50000.0, None); thousands separators are commas, the decimal point a point."""
+    match = _TYPED.match(text)
+    if not match:
+        raise ValueError(f"{text!r} is not a number with an optional unit (30 km2, 1.5, 12,000)")
+    number, unit = match.groups()
+    if re.match(r"^,\d", unit):
+        raise ValueError(f"{text!r} is not a number: write the decimal point (0.5), not a comma")
+    return float(number.replace(",", "")), unit or None
+
+
+def answer(question: Question, text: str) -> Answer:
+    """The answer ``text`` gives ``question`` (ValueError with the reason when it gives none)."""
+    from .units import UnitError, to_model_unit
+
+    value, unit = typed(text)
+    if question.symbol == "AE":  # asked as 1:N, an accuracy class: exact
+        if unit is not None or value < 1:
+            raise ValueError(
+                "give N of the accuracy 1:N, a number of at least 1 (1:50,000 → 50000)"
+            )
+        return Answer(1 / value, 0.0)
+    if value <= 0 and question.symbol not in ("NSI",):
+        raise ValueError("must be more than 0")
+    if unit is not None:
+        try:
+            to_model_unit(question.symbol, value, 0.0, unit)
+        except UnitError as exc:
+            raise ValueError(str(exc)) from exc
+    return Answer(value, None, unit)
+
+
+def default_for(question: Question, answers: Mapping[str, Answer]) -> str:
+    """A question's default; the spacing's follows from the area and the points (√(A/n))."""
+    if question.symbol != "SD" or "A" not in answers or "NSJ" not in answers:
+        return question.default
+    from .units import to_model_unit
+
+    area = answers["A"]
+    m2 = to_model_unit("A", area.value, 0.0, area.unit)[0] if area.unit else area.value
+    points = max(answers["NSJ"].value, 1)
+    return f"{math.sqrt(m2 / points):.0f} m"

@@ -1,0 +1,143 @@
+"""photocost new: a template that teaches every input, and an interview that fills the main ones."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+import tomllib
+from click.testing import CliRunner
+
+from photocost.cli import cli
+from photocost.core.catalogue import INPUTS
+from photocost.core.errors import InputError
+from photocost.project.new_scenario import blank_template, still_to_fill, typed
+from photocost.project.scenario import load_scenario, parse_scenario, template_path
+
+ADA = tomllib.loads(template_path("ada_county_1978.toml").read_text())["inputs"]
+BROWN = tomllib.loads(template_path("brown_1976.toml").read_text())["inputs"]
+
+#: the interview's answers, one per line, as a surveyor types them
+ANSWERS = [
+    "Boise bypass",  # project
+    "ITD District 3",  # client
+    "30 km2",  # A
+    "50000",  # accuracy 1:N
+    "60",  # new points
+    "10",  # existing points
+    "",  # spacing: the default √(A/60)
+    "30 mi",  # office to project
+    "20 km",  # airfield to project
+    "1000",  # aircraft per hour
+    "450",  # crew per day
+    "180",  # office person-day
+]
+
+
+def run(*args, input=None):
+    return CliRunner().invoke(cli, [str(a) for a in args], input=input, catch_exceptions=False)
+
+
+def comment_above(text: str, symbol: str) -> str:
+    """The comment lines right above an input's line in the template."""
+    lines = text.splitlines()
+    at = next(i for i, line in enumerate(lines) if line.startswith(f"{symbol} = "))
+    block = []
+    for line in reversed(lines[:at]):
+        if not line.startswith("#"):
+            break
+        block.append(line)
+    return "\n".join(reversed(block))
+
+
+@pytest.mark.parametrize("spec", INPUTS, ids=lambda s: s.symbol)
+def test_the_template_teaches_every_input(spec):
+    words = comment_above(blank_template(), spec.symbol)
+    assert spec.meaning in words and f"in {spec.unit}" in words
+    # the paper's two calibration projects, each by name with its value
+    assert "Ada County 1978" in words and "Brown 1976" in words
+    for value in (ADA[spec.symbol]["value"], BROWN[spec.symbol]["value"]):
+        shown = f"{value:,.0f}" if abs(value) >= 1e5 else f"{value:,.6g}"
+        assert shown in words, (spec.symbol, shown)
+
+
+def test_the_template_is_refused_only_for_what_is_left_to_fill():
+    text = blank_template()
+    with pytest.raises(InputError) as caught:
+        parse_scenario(text)
+    missing = still_to_fill(text)
+    assert [p.input for p in caught.value.problems] == missing
+    # the suggested values are the paper's generic ones, filled in
+    assert {"NPM", "PFAF", "TLM", "ROP", "RPP"}.isdisjoint(missing)
+    filled = text
+    for symbol in missing:  # with every nan given, the template is a valid scenario
+        filled = re.sub(
+            rf"^{symbol} = \{{ value = nan, sigma = 0 \}}$",
+            f"{symbol} = {{ value = {ADA[symbol]['value']}, sigma = {ADA[symbol]['sigma']} }}",
+            filled,
+            flags=re.M,
+        )
+    assert parse_scenario(filled).inputs["A"].value == ADA["A"]["value"]
+
+
+def test_new_writes_the_template_and_never_overwrites(tmp_path):
+    path = tmp_path / "my_project.toml"
+    result = run("new", path)
+    assert result.exit_code == 0 and "inputs still to fill" in result.output
+    assert path.read_text() == blank_template()
+    path.write_text("my own edits")
+    again = run("new", path)
+    assert again.exit_code == 2 and "--force" in again.output
+    assert path.read_text() == "my own edits"
+
+
+def test_the_interview_fills_the_main_inputs_in_the_units_typed(tmp_path):
+    path = tmp_path / "bypass.toml"
+    result = run("new", path, "--interview", input="\n".join(ANSWERS) + "\n")
+    assert result.exit_code == 0, result.output
+    text = path.read_text()
+    data = tomllib.loads(text)
+    assert data["project"]["name"] == "Boise bypass"
+    assert data["project"]["client"] == "ITD District 3"
+    a = data["inputs"]["A"]
+    assert (a["value"], a["sigma"], a["unit"]) == (30.0, 3.0, "km2")  # sigma: 10 %
+    assert (
+        data["inputs"]["AE"]["value"] == pytest.approx(1 / 50000)
+        and data["inputs"]["AE"]["sigma"] == 0
+    )
+    assert data["inputs"]["SD"]["value"] == round((30e6 / 60) ** 0.5)  # the default spacing
+    assert data["inputs"]["DGT"]["unit"] == "mi"
+    asked = {"A", "AE", "NSJ", "NSI", "SD", "DGT", "DAC", "CAH", "DCTC", "CPOP"}
+    assert asked.isdisjoint(still_to_fill(text))
+    assert f"{len(still_to_fill(text))} inputs still to fill" in result.output
+    # filled in, it loads: 30 km² in m², 30 mi in km
+    for symbol in still_to_fill(text):
+        text = text.replace(
+            f"{symbol} = {{ value = nan, sigma = 0 }}",
+            f"{symbol} = {{ value = {ADA[symbol]['value']}, sigma = 0 }}",
+        )
+    path.write_text(text)
+    scenario = load_scenario(path)
+    assert scenario.inputs["A"].value == 30e6
+    assert scenario.inputs["DGT"].value == pytest.approx(30 * 1.609344)
+
+
+def test_a_bad_answer_is_asked_again_with_the_reason(tmp_path):
+    answers = [*ANSWERS[:2], "30 kg", "0,5", "30 km2", *ANSWERS[3:]]
+    result = run("new", tmp_path / "x.toml", "--interview", input="\n".join(answers) + "\n")
+    assert result.exit_code == 0, result.output
+    assert "'kg' does not measure project area" in result.output
+    assert "'0,5' is not a number: write the decimal point (0.5)" in result.output
+
+
+@pytest.mark.parametrize(
+    ("text", "value", "unit"),
+    [
+        ("30 km2", 30.0, "km2"),
+        ("50000", 50000.0, None),
+        ("12,000 ha", 12000.0, "ha"),
+        ("1.5 $/L", 1.5, "$/L"),
+    ],
+)
+def test_typed_reads_a_number_and_its_unit(text, value, unit):
+    assert typed(text) == (value, unit)
