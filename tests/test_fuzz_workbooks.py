@@ -14,6 +14,7 @@ from photocost.io.untrusted import read_untrusted
 from photocost.project.scenario import default_scenario
 from photocost.verify.audit import audit
 from photocost.verify.extract import workbook_from_bytes
+from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 
 
@@ -118,3 +119,16 @@ def test_well_formed_xml_that_lxml_refuses_is_refused_not_raised(tmp_path, small
 def sorted_index(data: bytes, name: str) -> int:
     with zipfile.ZipFile(io.BytesIO(data)) as src:
         return src.namelist().index(name)
+
+
+def test_a_formula_cell_gone_from_the_file_is_a_finding_not_a_traceback(small):
+    # found by the fuzz test: a cell reference damaged to r="ZZZ9" takes a formula cell away
+    data, expected = small
+    found = workbook_from_bytes(data)
+    sheet = found[L.MODEL]
+    coord = L.OUTPUT_REFS["TPCOST"][1]
+    cell = sheet[coord]
+    del sheet._cells[(cell.row, cell.column)]
+    findings = audit(found, expected)
+    gone = [f for f in findings if (f.sheet, f.cell) == (L.MODEL, coord)]
+    assert gone and gone[0].kind == "formula-constant" and gone[0].found is None

@@ -99,6 +99,9 @@ def _in_array(spans: dict[int, list[tuple[int, int]]], row: int, col: int) -> bo
 
 
 def _show(cell: Any) -> Any:
+    """A found cell as a finding shows it: its formula, its value, None where it is missing."""
+    if cell is None:
+        return None
     formula = cell_formula(cell)
     return formula if formula is not None else cell.value
 
