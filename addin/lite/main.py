@@ -543,7 +543,7 @@ def control_character(text: str, one_line: bool = False) -> str | None:
 
 """The Crossfield (1985) cost model: equations 1-28 and the totals.
 
-This is the reference encoding of ``shared/spec/crossfield-1985.md`` §3 with the reading of §4.
+This is the reference encoding of ``docs/spec/crossfield-1985.md`` §3 with the reading of §4.
 Each line is one equation of the paper, named by the paper's acronym, so the code can be read
 side by side with the spec. Units live in :mod:`photocost.core.catalogue`, not here.
 
@@ -759,7 +759,7 @@ def model_error_budget(
 
 # ---- photocost/core/limits.py ----
 
-"""The model's limits of validity (spec §6) as warnings.
+"""The model's limits of validity (docs/spec/crossfield-1985.md §6) as warnings.
 
 Inputs outside these limits are not refused: the model still gives a number, but the paper does
 not vouch for it, and the user must be told so, in the CLI and in the workbook.
@@ -780,7 +780,10 @@ MIN_FLIGHT_LINES = 3.0
 #: Primary coverage overlap (67 % endlap and sidelap).
 PRIMARY_OVERLAP = 0.67
 
-NO_EFFECT_NOTE = "TLM (hours to locate one station) has no effect in this model (spec §4)."
+NO_EFFECT_NOTE = (
+    "TLM (hours to locate one station) has no effect in this model "
+    "(docs/spec/crossfield-1985.md §4)."
+)
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,4 @@
-"""The model's limits of validity (spec §6) as warnings.
+"""The model's limits of validity (docs/spec/crossfield-1985.md §6) as warnings.
 
 Inputs outside these limits are not refused: the model still gives a number, but the paper does
 not vouch for it, and the user must be told so, in the CLI and in the workbook.
@@ -30,7 +30,10 @@ MIN_FLIGHT_LINES = 3.0
 #: Primary coverage overlap (67 % endlap and sidelap).
 PRIMARY_OVERLAP = 0.67
 
-NO_EFFECT_NOTE = "TLM (hours to locate one station) has no effect in this model (spec §4)."
+NO_EFFECT_NOTE = (
+    "TLM (hours to locate one station) has no effect in this model "
+    "(docs/spec/crossfield-1985.md §4)."
+)
 
 
 @dataclass(frozen=True)

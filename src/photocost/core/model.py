@@ -1,6 +1,6 @@
 """The Crossfield (1985) cost model: equations 1-28 and the totals.
 
-This is the reference encoding of ``shared/spec/crossfield-1985.md`` §3 with the reading of §4.
+This is the reference encoding of ``docs/spec/crossfield-1985.md`` §3 with the reading of §4.
 Each line is one equation of the paper, named by the paper's acronym, so the code can be read
 side by side with the spec. Units live in :mod:`photocost.core.catalogue`, not here.
 

@@ -1,4 +1,4 @@
-"""Flight and control planning (Iowa DOT HR-342, 1993: ``shared/spec/gps-photogrammetry.md`` §1-2).
+"""Flight and control planning (Iowa DOT HR-342, 1993: ``docs/spec/gps-photogrammetry.md`` §1-2).
 
 The flight plan covers a rectangular project of length L (along the flight lines) and width W
 with photos of ground side F = H/f·D; the control plan counts the ground control, pass and tie

@@ -1,6 +1,6 @@
 """The paper's calibration projects and what the paper and the spec say they cost.
 
-These figures are the paper's and the spec's, typed from ``shared/spec/crossfield-1985.md`` §7,
+These figures are the paper's and the spec's, typed from ``docs/spec/crossfield-1985.md`` §7,
 never computed here: they are what the model is checked against.
 """
 
@@ -39,7 +39,8 @@ CALIBRATIONS: tuple[Calibration, ...] = (
         513_000,
         67_000,
         False,
-        "known deviation: Table 4's Brown column is the most damaged in the OCR (spec §7); "
+        "known deviation: Table 4's Brown column is the most damaged in the OCR "
+        "(docs/spec/crossfield-1985.md §7); "
         "Brown's own estimate $488,000",
     ),
 )

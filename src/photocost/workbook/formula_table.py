@@ -1,7 +1,7 @@
 """The model as spreadsheet formulas: the workbook's own encoding of the paper.
 
 Written by hand, in spreadsheet syntax, over the workbook's defined names, one row per equation
-of ``shared/spec/crossfield-1985.md`` §3 with the reading of §4. It is deliberately *not*
+of ``docs/spec/crossfield-1985.md`` §3 with the reading of §4. It is deliberately *not*
 derived from :mod:`photocost.core.model` (nor the model from it): the two are independent encodings
 of the same paper, and the test harness recomputes the workbook and compares the two.
 

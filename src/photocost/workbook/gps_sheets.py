@@ -175,7 +175,12 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     header(
         ws,
         r - 1,
-        ("control plan (spec §2), from the flight plan", "conventional", "with GPS", "rule"),
+        (
+            "control plan (docs/spec/gps-photogrammetry.md §2), from the flight plan",
+            "conventional",
+            "with GPS",
+            "rule",
+        ),
     )
     photos, strips = "$B$20", "$B$18"
     rows = [
@@ -232,7 +237,7 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         ws[f"D{row}"] = rule
 
     a = ANTENNA_ROW
-    header(ws, a - 1, ("antenna separation (spec §4)", "value", "unit"))
+    header(ws, a - 1, ("antenna separation (docs/spec/gps-photogrammetry.md §4)", "value", "unit"))
     cells = [
         ("relative accuracy of antenna positions s_rel", 0.005, "m", None),
         ("angular accuracy wanted s_ang", 0.0001, "rad", None),
@@ -270,7 +275,7 @@ def camera_sheet(
     last = first + epochs - 1
     title(
         ws,
-        "Camera positions at exposure from airborne GPS (spec §3)",
+        "Camera positions at exposure from airborne GPS (docs/spec/gps-photogrammetry.md §3)",
         f"Paste the antenna trajectory (time s, x, y, z; up to {CAMERA_TRAJECTORY_ROWS:,} "
         f"epochs, sorted, evenly spaced) in A-D and up to {CAMERA_EXPOSURES} exposure times "
         "in F; positions appear in G-I.",
@@ -345,7 +350,8 @@ def savings_sheet(ws: Worksheet, est: Estimate) -> None:
     money = money_format(currency_of(ws))
     title(
         ws,
-        "What GPS saves: the report's estimates applied to a baseline (spec §5)",
+        "What GPS saves: the report's estimates applied to a baseline "
+        "(docs/spec/gps-photogrammetry.md §5)",
         "Planning percentages from Iowa DOT HR-342, not a cost model: each rate is editable.",
     )
     ws["A4"], ws["B4"] = "baseline: model (this workbook's estimate) or entered", "model"

@@ -446,7 +446,7 @@ def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     """The model's limits of validity as live formulas: OK, or a warning in words."""
     title(
         ws,
-        "Checks: the model's limits of validity (spec §6)",
+        "Checks: the model's limits of validity (docs/spec/crossfield-1985.md §6)",
         "Outside these limits the model still computes, but the paper does not vouch for "
         "the result.",
     )
@@ -489,7 +489,7 @@ def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
 
 
 SPEC_READING = (
-    "How the paper was read (shared/spec/crossfield-1985.md §4): equation [10]'s locate term is "
+    "How the paper was read (docs/spec/crossfield-1985.md §4): equation [10]'s locate term is "
     "taken literally, TLM·S/(1000·SD), so TLM has no effect on cost; TSM = 0 means no "
     "monumentation, so MD and every monumentation cost are zero and N is undefined (blank); "
     "[24] uses Table 1's form MD·(2·DGT + (N − 1)·SD/1000); in [28] (PFAF + 1) multiplies the "
