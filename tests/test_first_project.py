@@ -227,3 +227,23 @@ def test_the_checks_sheet_warns_of_both_in_libreoffice(tmp_path):
     wb.save(tmp_path / "fixed.xlsx")
     (fixed_out,) = libreoffice_recalculate([tmp_path / "fixed.xlsx"], tmp_path / "out2")
     assert read_values(fixed_out, refs[:1])[refs[0]] == "OK"
+
+
+def test_every_acronym_of_the_trials_has_its_meaning_above_it(ada):
+    from photocost.core.catalogue import input_spec, output_spec
+
+    ws = build_workbook(ada, 5)[L.TRIALS]
+    header, above = L.TRIAL_HEADER_ROW, L.TRIAL_HEADER_ROW - 1
+    checked = 0
+    for col in range(2, ws.max_column + 1):
+        label = ws.cell(header, col).value
+        symbol = label.removeprefix("u ") if isinstance(label, str) else None
+        if symbol is None or label in ("excluded", "TPCOST kept"):
+            continue
+        try:
+            meaning = input_spec(symbol).meaning
+        except KeyError:
+            meaning = output_spec(symbol).meaning
+        assert meaning in ws.cell(above, col).value, (label, ws.cell(above, col).value)
+        checked += 1
+    assert checked == 37 + 37 + 32

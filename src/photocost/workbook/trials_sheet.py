@@ -21,6 +21,7 @@ from __future__ import annotations
 from statistics import NormalDist
 from typing import Any
 
+from openpyxl.styles import Font
 from openpyxl.utils import get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.workbook.workbook import Workbook
@@ -31,10 +32,13 @@ from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live, live_array
 from .formula_table import FORMULAS
-from .style import HEADER_FONT, header, printed, protect, title
+from .style import HEADER_FONT, WRAP, header, printed, protect, title
 from .uncertainty_sheet import retarget
 
 __all__ = ["hdr_formula", "trials_sheet"]
+
+#: each column's meaning, above its acronym
+MEANING_FONT = Font(italic=True, size=8)
 
 #: the HDR generator (SIPmath 3.0) as a formula: {t} trial, {v} variable, {e} entity (the seed)
 HDR = (
@@ -153,6 +157,12 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     labels += [spec.symbol for spec in OUTPUTS]
     labels += ["excluded", "TPCOST kept"]
     header(ws, L.TRIAL_HEADER_ROW, labels)
+    meanings = [f"uniform for {spec.meaning}" for spec in INPUTS]
+    meanings += [spec.meaning for spec in (*INPUTS, *OUTPUTS)]
+    for offset, meaning in enumerate(meanings, start=2):  # each acronym's meaning above it
+        cell = ws.cell(row=L.TRIAL_HEADER_ROW - 1, column=offset, value=meaning)
+        cell.font, cell.alignment = MEANING_FONT, WRAP
+    ws.row_dimensions[L.TRIAL_HEADER_ROW - 1].height = 75
     wb.defined_names[L.TRIAL_COST_NAME] = DefinedName(
         L.TRIAL_COST_NAME, attr_text=f"{L.TRIALS}!{L.trial_range(L.KEPT_COL, trials)}"
     )
