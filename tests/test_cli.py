@@ -159,7 +159,7 @@ def test_help_lists_the_commands_in_working_order_in_full():
     listed = [
         line.split()[0] for line in out.split("Commands:")[1].splitlines() if line[2:3].strip()
     ]
-    assert listed[:5] == ["estimate", "build", "bid", "verify", "extract"]
+    assert listed[:6] == ["new", "estimate", "build", "bid", "verify", "extract"]
     assert "..." not in out.split("Commands:")[1]  # no description cut off
 
 
