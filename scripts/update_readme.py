@@ -1,9 +1,9 @@
-"""Regenerate the README's generated blocks (the calibration table) from the code.
+"""Regenerate the generated blocks of the README and docs/ (calibration, tampers) from the code.
 
-    python scripts/update_readme.py          # rewrite README.md in place
-    python scripts/update_readme.py --check  # exit 1 when README.md is stale
+    python scripts/update_readme.py          # rewrite the pages in place
+    python scripts/update_readme.py --check  # exit 1 when a page is stale
 
-tests/test_readme.py fails when the committed README differs from what this produces.
+tests/test_readme.py fails when a committed page differs from what this produces.
 """
 
 from __future__ import annotations
@@ -26,23 +26,28 @@ def blocks() -> dict[str, str]:
     return {"calibration": calibration_table(), "tampers": table()}
 
 
-def render(text: str) -> str:
-    """``text`` with every ``<!-- NAME:start -->…<!-- NAME:end -->`` block regenerated."""
+#: the pages with generated blocks: the README and the docs it points to
+PAGES = (README, ROOT / "docs" / "model.md", ROOT / "docs" / "verify.md")
+
+
+def render_page(text: str) -> str:
+    """``text`` with each of its generated blocks regenerated (a page need not hold all)."""
     for name, body in blocks().items():
         pattern = re.compile(rf"(<!-- {name}:start -->\n).*?(<!-- {name}:end -->)", re.S)
-        if not pattern.search(text):
-            raise SystemExit(f"README.md has no {name} block")
         text = pattern.sub(lambda m, body=body: m.group(1) + body + "\n" + m.group(2), text)
     return text
 
 
 def main() -> int:
-    current = README.read_text(encoding="utf-8")
-    fresh = render(current)
-    if "--check" in sys.argv:
-        return 0 if fresh == current else 1
-    README.write_text(fresh, encoding="utf-8")
-    return 0
+    stale = []
+    for page in PAGES:
+        current = page.read_text(encoding="utf-8")
+        fresh = render_page(current)
+        if fresh != current:
+            stale.append(page)
+            if "--check" not in sys.argv:
+                page.write_text(fresh, encoding="utf-8")
+    return 1 if stale and "--check" in sys.argv else 0
 
 
 if __name__ == "__main__":

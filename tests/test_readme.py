@@ -18,8 +18,15 @@ def load_updater():
 
 
 def test_generated_blocks_are_fresh():
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    assert load_updater().render(readme) == readme, "run: python scripts/update_readme.py"
+    updater = load_updater()
+    names = set()
+    for page in updater.PAGES:
+        text = page.read_text(encoding="utf-8")
+        assert updater.render_page(text) == text, (
+            f"{page.name}: run python scripts/update_readme.py"
+        )
+        names |= set(re.findall(r"<!-- (\w+):start -->", text))
+    assert names == set(updater.blocks()), "every generated block is on some page"
 
 
 def test_ci_runs_the_readme_test_command():

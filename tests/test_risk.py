@@ -151,7 +151,7 @@ def test_the_readme_risk_table_is_the_reference(ada):
     from photocost.project.numbers import money
 
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
-    section = readme.split("## Risk: what P80 means for a bid")[1].split("\n## ")[0]
+    section = readme.split("### What P80 means for a bid")[1].split("\n## ")[0]
     want = expected_risk(ada.values(), ada.sigmas())
     from photocost.project.estimate import run_estimate
 

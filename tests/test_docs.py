@@ -1,0 +1,68 @@
+"""What the README and the outputs cite exists: the spec's sections, the commands and options."""
+
+from __future__ import annotations
+
+import re
+import shlex
+from pathlib import Path
+
+import pytest
+
+from photocost.cli import cli
+
+ROOT = Path(__file__).resolve().parents[1]
+CITE = re.compile(r"(docs/spec/[\w.-]+\.md) §(\d+)")
+DOCS = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+
+
+def cited() -> set[tuple[str, str]]:
+    found = set()
+    for path in [*ROOT.joinpath("src").rglob("*.py"), *DOCS]:
+        found |= set(CITE.findall(path.read_text(encoding="utf-8")))
+    return found
+
+
+def test_the_outputs_cite_the_spec_in_the_repository():
+    assert len(cited()) >= 7
+    for name, section in sorted(cited()):
+        spec = ROOT / name
+        assert spec.is_file(), name
+        headings = re.findall(r"^##+ (\d+)\. ", spec.read_text(encoding="utf-8"), re.M)
+        assert section in headings, f"{name} has no section {section}"
+
+
+def commands() -> list[tuple[str, list[str]]]:
+    """Every ``photocost ...`` line of a shell block in the README and docs/ (comments cut)."""
+    found = []
+    for path in DOCS:
+        text = path.read_text(encoding="utf-8")
+        for block in re.findall(r"```sh\n(.*?)```", text, re.S):
+            for line in block.splitlines():
+                for part in re.split(r"&&|\|", line.split("  #")[0]):
+                    words = shlex.split(part.strip(), comments=True)
+                    if words[:1] == ["photocost"]:
+                        found.append((path.name, words[1:]))
+    return found
+
+
+def test_the_readme_shows_the_first_project_and_every_command():
+    shown = {args[0] for _, args in commands() if args}
+    assert set(cli.commands) <= shown | {"camera-workbook", "addin-lite"}, set(cli.commands) - shown
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    order = [readme.index(f"photocost {c} my_project") for c in ("new", "estimate", "build", "bid")]
+    assert order == sorted(order), "the first project runs new → estimate → build → bid"
+
+
+@pytest.mark.parametrize(
+    ("doc", "args"), commands(), ids=lambda v: " ".join(v) if isinstance(v, list) else v
+)
+def test_every_documented_command_and_option_exists(doc, args):
+    if not args:  # `photocost` alone
+        return
+    command = cli.commands.get(args[0])
+    assert command is not None, f"{doc}: no command {args[0]!r}"
+    options = {opt for p in command.params for opt in (*p.opts, *p.secondary_opts)}
+    options |= {"--help", "-h"}
+    for word in args[1:]:
+        if word.startswith("-") and not re.fullmatch(r"-?\d[\d.]*", word):
+            assert word.split("=")[0] in options, f"{doc}: photocost {args[0]} has no {word}"
