@@ -232,15 +232,37 @@ def gnumeric_recalculate(path: Path, outdir: Path, timeout: float = TIMEOUT_PER_
 
 
 def read_values(path: Path, refs: Iterable[Ref]) -> dict[Ref, Any]:
-    """The cached values of ``refs`` in a saved workbook (as LibreOffice or Excel computed them)."""
+    """The cached values of ``refs`` in a saved workbook (as LibreOffice or Excel computed them).
+
+    Each sheet is read once, row by row (a read-only workbook reads its whole sheet again for
+    every cell asked for by address: thousands of cells would take minutes)."""
     import warnings
 
     import openpyxl
+    from openpyxl.utils.cell import column_index_from_string, coordinate_from_string
 
+    wanted: dict[str, dict[tuple[int, int], str]] = {}
+    for sheet, cell in refs:
+        letters, row = coordinate_from_string(cell)
+        wanted.setdefault(sheet, {})[(row, column_index_from_string(letters))] = cell
     with warnings.catch_warnings():  # Gnumeric's files have no default style: harmless
         warnings.filterwarnings("ignore", "Workbook contains no default style")
         wb = openpyxl.load_workbook(path, data_only=True, read_only=True)
     try:
-        return {(sheet, cell): _plain(wb[sheet][cell].value) for sheet, cell in refs}
+        found: dict[Ref, Any] = {}
+        for sheet, cells in wanted.items():
+            last_row = max(row for row, _ in cells)
+            last_col = max(col for _, col in cells)
+            ws = wb[sheet]
+            for r, row in enumerate(
+                ws.iter_rows(min_row=1, max_row=last_row, max_col=last_col, values_only=True),
+                start=1,
+            ):
+                for c, value in enumerate(row, start=1):
+                    if (r, c) in cells:
+                        found[(sheet, cells[(r, c)])] = _plain(value)
+            for cell in cells.values():  # beyond the sheet's last row: empty
+                found.setdefault((sheet, cell), None)
+        return found
     finally:
         wb.close()
