@@ -119,7 +119,7 @@ def _formula_finding(want: Any, got: Any) -> str | None:
         not isinstance(got.value, ArrayFormula) or got.value.ref != want.value.ref
     ):
         return "formula-changed"  # no longer the same array over the same trials
-    if same_formula(expected, found):
+    if found == expected or same_formula(expected, found):
         return None
     want_refs, found_refs = _refs(expected), _refs(found)
     if found_refs is None or want_refs is None:
@@ -170,7 +170,11 @@ def audit_cells(
     for key, got in got_cells.items():
         coord = got.coordinate
         formula = cell_formula(got)
-        if formula is not None and (reason := forbidden(formula)) is not None:
+        # the generator's own formula never calls what is forbidden: only another is read
+        theirs = formula is not None and not (
+            key in want_cells and cell_formula(want_cells[key]) == formula
+        )
+        if theirs and (reason := forbidden(formula)) is not None:
             findings.append(
                 Finding("formula-forbidden", sheet, coord, what(sheet, coord), "none", reason)
             )
