@@ -4,6 +4,7 @@ by LibreOffice and Gnumeric are clean."""
 from __future__ import annotations
 
 import io
+import shutil
 import zipfile
 from pathlib import Path
 
@@ -193,3 +194,60 @@ def test_an_unbalanced_formula_is_a_finding_not_a_traceback(copy, expected):
     # openpyxl's tokenizer raises IndexError on '=SUM(A1))': found by the workbook fuzz test
     tamper(copy, lambda wb: wb[L.MODEL].__setitem__("F5", "=75000*SD*AE)"))
     assert ("formula-changed", L.MODEL, "F5") in found_at(copy, expected)
+
+
+@pytest.fixture(scope="session")
+def auto_verifier():
+    """The default engine: an audit-clean file is checked against the reference, no formulas."""
+    return Verifier()
+
+
+@pytest.mark.libreoffice
+@pytest.mark.parametrize(
+    ("sheet", "cell"),
+    [
+        L.OUTPUT_REFS["TPCOST"],  # a compared result
+        (L.PRICING, f"{L.AMOUNT_COL}{L.TOTAL_ROW}"),  # the bid total a mail preview shows
+        L.BID_PAYABLE_REF,  # what the client reads
+        (L.COSTS, "F10"),  # a task's cost, on a sheet outside the compared results
+    ],
+)
+def test_the_default_engine_catches_a_forged_value_without_formulas(
+    tmp_path, saved_by_libreoffice, auto_verifier, sheet, cell
+):
+    clean = auto_verifier.verify(saved_by_libreoffice)
+    assert clean.status == 0 and clean.engines == ("auto",)
+    assert any("its numbers are the reference's" in n for n in clean.notes)
+    forged = forge(saved_by_libreoffice, tmp_path / "forged.xlsx", sheet, cell, "99999")
+    report = auto_verifier.verify(forged)
+    assert report.status == 1
+    assert ("stale-values", sheet, cell) in {(f.kind, f.sheet, f.cell) for f in report.findings}
+
+
+@pytest.mark.parametrize("name", ["libreoffice-saved.xlsx", "gnumeric-saved.xlsx"])
+def test_files_saved_by_other_programs_verify_clean_by_default(auto_verifier, name):
+    assert auto_verifier.verify(FIXTURES / name).status == 0
+
+
+@pytest.mark.libreoffice
+def test_a_folder_is_recalculated_by_one_libreoffice_run(tmp_path, copy, monkeypatch):
+    require_libreoffice()
+    import photocost.verify.recompute as recompute_module
+    import photocost.verify.verifier as verifier_module
+
+    runs = []
+    real = verifier_module.libreoffice_recalculate
+
+    def counted(paths, *args, **kwargs):
+        runs.append(len(list(paths)))
+        return real(paths, *args, **kwargs)
+
+    monkeypatch.setattr(verifier_module, "libreoffice_recalculate", counted)
+    monkeypatch.setattr(recompute_module, "libreoffice_recalculate", counted)
+    second = tmp_path / "job2.xlsx"
+    shutil.copyfile(copy, second)
+    hostile = tmp_path / "bomb.xlsx"
+    hostile.write_bytes(b"PK\x05\x06" + b"\x00" * 18)  # an empty zip: refused, never opened
+    reports = Verifier("libreoffice").verify_all([copy, second, hostile])
+    assert [r.status for r in reports] == [0, 0, 2]
+    assert runs == [2]  # one soffice run, for the two files that passed the checks

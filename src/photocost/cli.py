@@ -364,9 +364,10 @@ def bid(scenario: Path | None, output: Path, force: bool) -> None:
 @click.option(
     "--engine",
     type=click.Choice(ENGINES),
-    default="formulas",
+    default="auto",
     show_default=True,
-    help="What recomputes the workbook.",
+    help="What recomputes the workbook: auto (a file the audit finds clean is checked "
+    "against the reference, any other recomputed by formulas), formulas, libreoffice, both.",
 )
 @click.option("--json", "as_json", is_flag=True, help="Print a machine-readable report.")
 @click.option(
@@ -402,13 +403,9 @@ def verify(
             check_target(junit, force, files)
         except PhotocostError as error:
             _fail(error)
-    reports = []
     verifier = Verifier(engine, allow_cosmetic)
     with _progress(len(files), "Verifying") as progress:
-        for path in files:
-            reports.append(verifier.verify(path))
-            if progress is not None:
-                progress(1)
+        reports = verifier.verify_all(files, progress)
     if as_json:
         data = [r.to_json() for r in reports]
         click.echo(json.dumps(data[0] if len(paths) == 1 and len(files) == 1 else data, indent=2))

@@ -3,7 +3,10 @@
 Two parts. The *structure audit* (:mod:`.audit`) compares the file with what the generator
 builds now. The *numbers* recompute the workbook (with ``formulas``, LibreOffice or both) at the
 file's own inputs and compare every result with the reference (:mod:`.compare`); values saved in
-the file (as Excel or LibreOffice left them) must agree with the recomputation.
+the file (as Excel or LibreOffice left them) must agree with the recomputation. The default
+engine, ``auto``, takes a clean file's numbers from the reference (its formulas are the
+generator's, which the test harness ties to the reference) and checks its saved values
+against them; a file with findings is recomputed from its own formulas.
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ from openpyxl.workbook.workbook import Workbook
 from ..core.errors import InputError, PhotocostError
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..core.uncertainty import DEFAULT_DELTA
-from ..io.recalc import FormulasEngine, find_soffice, libreoffice_recalculate
+from ..io.recalc import FormulasEngine, find_soffice, libreoffice_recalculate, read_values
 from ..io.untrusted import read_untrusted
 from ..project.estimate import run_estimate
 from ..project.scenario import Scenario, default_scenario
@@ -50,7 +53,9 @@ __all__ = [
 
 Ref = tuple[str, str]
 
-ENGINES = ("formulas", "libreoffice", "both")
+#: ``auto`` (the default): an audit-clean file's numbers are the reference's at its inputs, a
+#: file with findings is recomputed from its own formulas by ``formulas``
+ENGINES = ("auto", "formulas", "libreoffice", "both")
 
 #: the cells a recomputation of the results depends on: every input's value and sigma, and delta
 INPUT_CELLS = [*L.VALUE_REFS, *L.SIGMA_REFS, L.DELTA_CELL]
@@ -72,7 +77,7 @@ class Verifier:
     always.
     """
 
-    def __init__(self, engine: str = "formulas", allow_cosmetic: bool = False) -> None:
+    def __init__(self, engine: str = "auto", allow_cosmetic: bool = False) -> None:
         if engine not in ENGINES:
             raise ValueError(f"engine {engine!r}: use one of {', '.join(ENGINES)}")
         self.engine = engine
@@ -82,6 +87,55 @@ class Verifier:
         self._compiled: FormulasEngine | None = None
         self._everywhere_refs: tuple[list[Ref], list[Ref]] | None = None
         self._tornado_refs: list[Ref] | None = None
+        #: each file of a folder → LibreOffice's recalculated copy (one soffice run for all)
+        self._recalculated: dict[Path, Path] = {}
+
+    def verify_all(
+        self, paths: list[Path], progress: Callable[[int], None] | None = None
+    ) -> list[Report]:
+        """Verify many workbooks; with LibreOffice, one soffice process recalculates them all
+        (each file checked as untrusted first), not one process a file."""
+        with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
+            if self.engine in ("libreoffice", "both") and len(paths) > 1:
+                self._recalculate_all(paths, Path(tmp))
+            try:
+                reports = []
+                for path in paths:
+                    reports.append(self.verify(path))
+                    if progress is not None:
+                        progress(1)
+                return reports
+            finally:
+                self._recalculated = {}
+
+    def _recalculate_all(self, paths: list[Path], tmp: Path) -> None:
+        copies = {}
+        for i, path in enumerate(paths):
+            if Path(path).suffix.lower() != ".xlsx":
+                continue  # an .ods goes its own way (converted first)
+            try:
+                data = read_untrusted(Path(path))
+            except PhotocostError:
+                continue  # refused: verify says why, and LibreOffice never opens it
+            copy = tmp / "in" / f"{i:05d}-{Path(path).name}"  # two folders may share a name
+            copy.parent.mkdir(exist_ok=True)
+            copy.write_bytes(data)
+            copies[Path(path)] = copy
+        if not copies:
+            return
+        try:
+            outs = libreoffice_recalculate(list(copies.values()), tmp / "out")
+        except PhotocostError:
+            return  # each file is then recalculated on its own, and a failure is its own
+        self._recalculated = dict(zip(copies, outs, strict=True))
+
+    def _libreoffice(self, path: Path, refs: list[Ref]) -> dict:
+        """The cells ``refs`` as LibreOffice recalculates the file: from the folder's one run
+        when there was one, else in a run of its own."""
+        done = self._recalculated.get(Path(path))
+        if done is not None and done.is_file():
+            return read_values(done, refs)
+        return recompute(path, "libreoffice", refs)
 
     @property
     def expected(self) -> Workbook:
@@ -272,14 +326,25 @@ class Verifier:
         recomputed: dict = {}
         lo_values: dict | None = None
         for name in engines:
-            if name == "formulas":
+            if name == "auto" and clean:
+                recomputed = {ref: e.value for ref, e in want.items()}
+                report.notes.append(
+                    "its formulas and names are the generator's (the audit is clean), which the "
+                    "test harness ties to the reference: its numbers are the reference's at the "
+                    "file's inputs, and its saved values are checked against them "
+                    "(--engine formulas or libreoffice recomputes its formulas)"
+                )
+            elif name == "auto":
+                recomputed = recompute(path, "formulas", [*RESULT_REFS, *RISK_RESULT_REFS])
+            elif name == "formulas":
                 recomputed = self._formulas(path, found, clean, report)
             else:  # one LibreOffice run gives every cell: the saved values' check reads it too
                 everywhere = [*self._everywhere_cells()[1], *self._tornado_cells()]
-                recomputed = recompute(path, name, [*RESULT_REFS, *RISK_RESULT_REFS, *everywhere])
+                refs = [*RESULT_REFS, *RISK_RESULT_REFS, *everywhere]
+                recomputed = self._libreoffice(path, refs)
                 lo_values = recomputed
-            checked = {**want, **risk} if not clean or name != "formulas" else want
-            if risk and clean and name == "formulas":
+            checked = {**want, **risk} if not clean or name == "libreoffice" else want
+            if risk and clean and name != "libreoffice":
                 report.notes.append(
                     f"the Risk sheet's and the bid's formulas over its {trials:,} trials are the "
                     "generator's: their saved values are checked against the reference on the "
@@ -301,6 +366,6 @@ def _delta(found: Workbook) -> float:
     return float(value) if ok else DEFAULT_DELTA
 
 
-def verify_workbook(path: Path, engine: str = "formulas") -> Report:
+def verify_workbook(path: Path, engine: str = "auto") -> Report:
     """Verify one workbook (see :class:`Verifier` to verify many); the file is only read."""
     return Verifier(engine).verify(path)
