@@ -75,10 +75,11 @@ def engines(built):
 
 @pytest.fixture(scope="session")
 def verifier():
-    """One verifier per worker: the generator's workbooks are built and compiled once."""
+    """One verifier per worker, with the default engine: the generator's workbooks are built
+    once; a clean file is checked against the reference, a tampered one recomputed by formulas."""
     from photocost.verify.verifier import Verifier
 
-    return Verifier("formulas")
+    return Verifier()
 
 
 @pytest.fixture

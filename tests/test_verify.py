@@ -46,9 +46,9 @@ def small_risk(tmp_path_factory, ada):
 def verified(verifier):
     """Verify, and check that the file's bytes are exactly what they were."""
 
-    def verify(path: Path, engine: str = "formulas"):
+    def verify(path: Path, engine: str = "auto"):
         before = path.read_bytes()
-        report = verifier.verify(path) if engine == "formulas" else verify_workbook(path, engine)
+        report = verifier.verify(path) if engine == "auto" else verify_workbook(path, engine)
         assert path.read_bytes() == before, "verification changed the file"
         return report
 

@@ -251,3 +251,20 @@ def test_a_folder_is_recalculated_by_one_libreoffice_run(tmp_path, copy, monkeyp
     reports = Verifier("libreoffice").verify_all([copy, second, hostile])
     assert [r.status for r in reports] == [0, 0, 2]
     assert runs == [2]  # one soffice run, for the two files that passed the checks
+
+
+def test_engine_formulas_recomputes_the_files_own_formulas_on_request(copy, monkeypatch):
+    import photocost.verify.verifier as verifier_module
+
+    asked = []
+    real = verifier_module.recompute
+
+    def spy(path, engine, refs=()):
+        asked.append((Path(path), engine))
+        return real(path, engine, refs)
+
+    monkeypatch.setattr(verifier_module, "recompute", spy)
+    assert Verifier().verify(copy).status == 0 and asked == []  # auto: clean, no formulas
+    report = Verifier("formulas").verify(copy)
+    assert report.status == 0 and report.engines == ("formulas",)
+    assert asked == [(copy, "formulas")]  # the file itself, by formulas

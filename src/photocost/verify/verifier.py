@@ -65,16 +65,15 @@ class Verifier:
     """Verifies workbooks one after another, reusing what stays the same between them.
 
     That is the generator's own workbook, which every file is audited against (one per trial
-    count), and its model compiled by ``formulas``: a file whose audit finds nothing holds
-    exactly the generator's formulas and names, so recomputing it is evaluating that compiled
-    model at the file's inputs (loading each file's formulas again would give the same numbers,
-    slowly). A file with any finding is recomputed from its own formulas.
+    count), and the generator's model compiled by ``formulas`` when a clean file's saved values
+    must be checked at editable cells its scenario does not hold (delta, the flight plan).
 
-    The Risk sheet's statistics and the bid are compared with the reference on the file's own
-    trials and seed. ``formulas`` recomputes them only for a file with findings (the trials'
-    100,000 cells take it seconds); for a clean file their formulas are the generator's, and
-    the values saved in the file are compared with the reference. LibreOffice recomputes them
-    always.
+    With ``auto`` a clean file's numbers are the reference's (its formulas are the generator's);
+    with ``formulas`` its own formulas are recomputed. The Risk sheet's statistics and the bid
+    are compared with the reference on the file's own trials and seed: ``formulas`` recomputes
+    them for a file with findings (the trials' 100,000 cells take it seconds); for a clean file
+    their formulas are the generator's, and the values saved in the file are compared with the
+    reference. LibreOffice recomputes them always.
     """
 
     def __init__(self, engine: str = "auto", allow_cosmetic: bool = False) -> None:
@@ -243,16 +242,6 @@ class Verifier:
             recomputed = {**self._everywhere_model()(*values), **{r: own[r] for r in tornado}}
         check_everywhere(report, saved, recomputed)
 
-    def _formulas(self, path: Path, found: Workbook, clean: bool, report: Report) -> dict:
-        if not clean:
-            return recompute(path, "formulas", [*RESULT_REFS, *RISK_RESULT_REFS])
-        values = [found[sheet][cell].value for sheet, cell in INPUT_CELLS]
-        report.notes.append(
-            "its formulas are the generator's: recomputed with the generator's "
-            "model compiled by formulas, at the file's inputs"
-        )
-        return self._generator_model().evaluate(values)
-
     def verify(self, path: Path) -> Report:
         """Verify one workbook; the file is only ever read.
 
@@ -334,17 +323,16 @@ class Verifier:
                     "file's inputs, and its saved values are checked against them "
                     "(--engine formulas or libreoffice recomputes its formulas)"
                 )
-            elif name == "auto":
-                recomputed = recompute(path, "formulas", [*RESULT_REFS, *RISK_RESULT_REFS])
-            elif name == "formulas":
-                recomputed = self._formulas(path, found, clean, report)
+            elif name in ("auto", "formulas"):  # the file's own formulas, recomputed
+                refs = RESULT_REFS if clean else [*RESULT_REFS, *RISK_RESULT_REFS]
+                recomputed = recompute(path, "formulas", refs)
             else:  # one LibreOffice run gives every cell: the saved values' check reads it too
                 everywhere = [*self._everywhere_cells()[1], *self._tornado_cells()]
                 refs = [*RESULT_REFS, *RISK_RESULT_REFS, *everywhere]
                 recomputed = self._libreoffice(path, refs)
                 lo_values = recomputed
             checked = {**want, **risk} if not clean or name == "libreoffice" else want
-            if risk and clean and name != "libreoffice":
+            if risk and clean and name != "libreoffice":  # 100,000 trial cells: seconds more
                 report.notes.append(
                     f"the Risk sheet's and the bid's formulas over its {trials:,} trials are the "
                     "generator's: their saved values are checked against the reference on the "
