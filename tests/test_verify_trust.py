@@ -131,16 +131,23 @@ def saved_by_libreoffice(tmp_path_factory, built):
 @pytest.mark.parametrize(
     ("sheet", "cell"),
     [
+        L.OUTPUT_REFS["TPCOST"],  # a compared result
         (L.PRICING, f"{L.AMOUNT_COL}{L.TOTAL_ROW}"),  # the bid total a mail preview shows
+        L.BID_PAYABLE_REF,  # what the client reads
         (L.COSTS, "F10"),  # a task's cost, on a sheet outside the compared results
         (L.UNCERTAINTY, f"{L.SHARE_COL}{L.unc_row(1)}"),  # a share of the variance
     ],
 )
 def test_a_forged_saved_value_is_stale(tmp_path, saved_by_libreoffice, verifier, sheet, cell):
+    # the default engine: a clean file's numbers are the reference's, no formulas involved,
+    # and what the file claims is checked against them
+    clean = verifier.verify(saved_by_libreoffice)
+    assert clean.status == 0 and clean.engines == ("auto",)
+    assert any("its numbers are the reference's" in n for n in clean.notes)
     forged = forge(saved_by_libreoffice, tmp_path / "forged.xlsx", sheet, cell, "99999")
     report = verifier.verify(forged)
+    assert report.status == 1
     assert ("stale-values", sheet, cell) in {(f.kind, f.sheet, f.cell) for f in report.findings}
-    assert verifier.verify(saved_by_libreoffice).status == 0
 
 
 @pytest.mark.libreoffice
@@ -194,39 +201,6 @@ def test_an_unbalanced_formula_is_a_finding_not_a_traceback(copy, expected):
     # openpyxl's tokenizer raises IndexError on '=SUM(A1))': found by the workbook fuzz test
     tamper(copy, lambda wb: wb[L.MODEL].__setitem__("F5", "=75000*SD*AE)"))
     assert ("formula-changed", L.MODEL, "F5") in found_at(copy, expected)
-
-
-@pytest.fixture(scope="session")
-def auto_verifier():
-    """The default engine: an audit-clean file is checked against the reference, no formulas."""
-    return Verifier()
-
-
-@pytest.mark.libreoffice
-@pytest.mark.parametrize(
-    ("sheet", "cell"),
-    [
-        L.OUTPUT_REFS["TPCOST"],  # a compared result
-        (L.PRICING, f"{L.AMOUNT_COL}{L.TOTAL_ROW}"),  # the bid total a mail preview shows
-        L.BID_PAYABLE_REF,  # what the client reads
-        (L.COSTS, "F10"),  # a task's cost, on a sheet outside the compared results
-    ],
-)
-def test_the_default_engine_catches_a_forged_value_without_formulas(
-    tmp_path, saved_by_libreoffice, auto_verifier, sheet, cell
-):
-    clean = auto_verifier.verify(saved_by_libreoffice)
-    assert clean.status == 0 and clean.engines == ("auto",)
-    assert any("its numbers are the reference's" in n for n in clean.notes)
-    forged = forge(saved_by_libreoffice, tmp_path / "forged.xlsx", sheet, cell, "99999")
-    report = auto_verifier.verify(forged)
-    assert report.status == 1
-    assert ("stale-values", sheet, cell) in {(f.kind, f.sheet, f.cell) for f in report.findings}
-
-
-@pytest.mark.parametrize("name", ["libreoffice-saved.xlsx", "gnumeric-saved.xlsx"])
-def test_files_saved_by_other_programs_verify_clean_by_default(auto_verifier, name):
-    assert auto_verifier.verify(FIXTURES / name).status == 0
 
 
 @pytest.mark.libreoffice

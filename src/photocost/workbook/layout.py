@@ -93,7 +93,7 @@ BLOCK_ROWS = {
     "length": INPUT_FIRST_ROW + len(INPUTS) + 1,
     "width": INPUT_FIRST_ROW + len(INPUTS) + 2,
 }
-BLOCK_NAMES = {"length": "BLOCK_LENGTH", "width": "BLOCK_WIDTH"}
+BLOCK_NAMES = {"length": "BLOCK_L", "width": "BLOCK_W"}  # fit the name column
 
 # Model: one row per equation from MODEL_FIRST_ROW, in catalogue order
 MODEL_FIRST_ROW = 5

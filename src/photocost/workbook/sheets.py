@@ -192,12 +192,13 @@ def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     """The block's length and width below the inputs: empty, the model's square of side √A."""
     block = est.scenario.block
     meanings = {
-        "length": "block length along the flight lines (optional: empty is a square of side √A)",
-        "width": "block width (optional; length × width must be A within 5 %)",
+        "length": "the block's length along the flight lines (optional: empty is a square of "
+        "side √A)",
+        "width": "the block's width (optional; length × width must be A within 5 %)",
     }
     for key, row in L.BLOCK_ROWS.items():
         value = getattr(block, key)
-        ws[f"A{row}"] = f"block {key}"
+        ws[f"A{row}"] = key
         ws[f"B{row}"] = L.BLOCK_NAMES[key]
         ws[f"C{row}"] = meanings[key]
         ws[f"D{row}"] = "m"
