@@ -389,6 +389,8 @@ def test_the_currency_is_applied_everywhere(tmp_path):
     )
     report = run("estimate", path)
     assert "€127,754 ± €16,623" in report.output and "$" not in report.output
+    savings = run("gps-savings", path).output
+    assert "€" in savings and "$" not in savings
     out = tmp_path / "euro.csv"
     assert run("bid", path, "-o", out).exit_code == 0
     assert all(line.endswith(",€") for line in out.read_text().splitlines()[1:])

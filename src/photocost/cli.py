@@ -648,7 +648,7 @@ def gps_savings_command(scenario: Path | None) -> None:
     except PhotocostError as error:
         _fail(error)
     table = gps_savings(baseline_from_model(est.outputs), SavingsRates())
-    click.echo(savings_text(table))
+    click.echo(savings_text(table, est.scenario.bid.currency))
 
 
 @cli.command("addin-lite")

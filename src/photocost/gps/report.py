@@ -47,7 +47,8 @@ def positions_csv(positions: list[CameraPosition], method: str) -> str:
     return out.getvalue()
 
 
-def savings_text(table: dict[str, dict[str, float]]) -> str:
+def savings_text(table: dict[str, dict[str, float]], currency: str = "$") -> str:
+    """The savings table, in the scenario's ``currency``."""
     base = sum(table["conventional"].values())
     head = (
         f"  {'scenario':<28}"
@@ -59,7 +60,7 @@ def savings_text(table: dict[str, dict[str, float]]) -> str:
         total = sum(parts.values())
         lines.append(
             f"  {name:<28}"
-            + "".join(f"{money(parts[c]):>22}" for c in BASELINE_PARTS)
-            + f"{money(total):>12}{percent(100 * (1 - total / base)):>9}"
+            + "".join(f"{money(parts[c], currency):>22}" for c in BASELINE_PARTS)
+            + f"{money(total, currency):>12}{percent(100 * (1 - total / base)):>9}"
         )
     return "\n".join(lines)
