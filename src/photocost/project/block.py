@@ -20,7 +20,7 @@ from ..core.limits import ValidityWarning
 from ..core.validation import brief
 from .fields import unknown_keys
 from .numbers import fixed
-from .units import UnitError, to_model_unit
+from .units import UnitError, convert
 
 __all__ = ["MAX_RATIO", "Block", "block_warnings", "read_block"]
 
@@ -76,15 +76,9 @@ def _dimension(key: str, raw: Any, problems: list[Problem]) -> float | None:
         problems.append(Problem(f"block.{key}.unit", brief(unit), 'must be text such as "km"'))
         return None
     try:
-        return to_model_unit("SD", float(raw), 0.0, unit)[0]  # SD: a length in m
+        return convert(float(raw), 0.0, unit, "m", "a length")[0]
     except UnitError as exc:
-        problems.append(
-            Problem(
-                f"block.{key}.unit",
-                unit,
-                str(exc).replace("spacing between new points", "a length"),
-            )
-        )
+        problems.append(Problem(f"block.{key}.unit", unit, str(exc)))
         return None
 
 

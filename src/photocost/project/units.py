@@ -17,7 +17,7 @@ from typing import Any
 
 from ..core.catalogue import input_spec
 
-__all__ = ["UnitError", "model_units", "to_model_unit"]
+__all__ = ["UnitError", "convert", "to_model_unit"]
 
 #: each catalogue unit as pint reads it (money is a pure number: the scenario has one currency)
 _PINT = {
@@ -75,23 +75,24 @@ def _quantity(text: str) -> Any:
         raise UnitError(f"unknown unit {text!r}") from exc
 
 
-def model_units(symbol: str) -> str:
-    """The model's unit of ``symbol`` (what a value without a unit is in)."""
-    return input_spec(symbol).unit
+def convert(value: float, sigma: float, unit: str, target: str, what: str) -> tuple[float, float]:
+    """``value ± sigma`` in ``unit`` as a value and sigma in ``target``, a catalogue unit
+    (``m``, ``mi/gal``...); ``what`` names the quantity when the units do not fit."""
+    wanted = _quantity(_PINT[target])
+    given = _quantity(unit)
+    if given.dimensionality == wanted.dimensionality:
+        factor = float((given / wanted).to("dimensionless").magnitude)
+        return _tidy(value * factor), _tidy(sigma * factor)
+    if value != 0 and (1 / given).dimensionality == wanted.dimensionality:
+        inverse = float((1 / (value * given) / wanted).to("dimensionless").magnitude)
+        return _tidy(inverse), _tidy(abs(sigma * inverse / value))  # first order: d(1/x) = dx/x²
+    raise UnitError(f"{unit!r} does not measure {what} (in {target})")
 
 
 def to_model_unit(symbol: str, value: float, sigma: float, unit: str) -> tuple[float, float]:
     """``value ± sigma`` in ``unit`` as the model's value and sigma of ``symbol``."""
     spec = input_spec(symbol)
-    target = _quantity(_PINT[spec.unit])
-    given = _quantity(unit)
-    if given.dimensionality == target.dimensionality:
-        factor = float((given / target).to("dimensionless").magnitude)
-        return _tidy(value * factor), _tidy(sigma * factor)
-    if value != 0 and (1 / given).dimensionality == target.dimensionality:
-        model = float((1 / (value * given) / target).to("dimensionless").magnitude)
-        return _tidy(model), _tidy(abs(sigma * model / value))  # first order: d(1/x) = dx/x²
-    raise UnitError(f"{unit!r} does not measure {spec.meaning} (in {spec.unit})")
+    return convert(value, sigma, unit, spec.unit, spec.meaning)
 
 
 def _tidy(number: float) -> float:

@@ -26,19 +26,14 @@ from ..project.contingency import coverage, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import fixed, live
-from .sheets import define
+from .sheets import define, quoted
 from .style import HEADER_FONT, TITLE_FONT, WRAP, header, printed, protect, widths
 
 __all__ = ["bid_sheet"]
 
-_A, _C = L.CLIENT_TEXT_COL, L.CLIENT_AMOUNT_COL
 _WIDTHS = {"A": 64.0, "B": 14.0, "C": 18.0}
 _RULE = Border(top=Side(style="thin"))
 _LINE = "_" * 30
-
-
-def _quoted(literal: str) -> str:
-    return '"' + literal.replace('"', '""') + '"'
 
 
 class Words:
@@ -51,7 +46,7 @@ class Words:
             self.say(literal)
 
     def say(self, literal: str) -> Words:
-        self.formula.append(_quoted(literal))
+        self.formula.append(quoted(literal))
         self.value.append(literal)
         return self
 

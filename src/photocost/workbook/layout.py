@@ -262,7 +262,7 @@ def detail_ref(label: str) -> str:
 # prices (one row per task, then the markups when they are shown), subtotal, tax and total,
 # then the risk in words, assumptions, exclusions, schedule, terms and acceptance
 BID_PAYABLE_NAME = "BID_PAYABLE"
-CLIENT_TEXT_COL, CLIENT_AMOUNT_COL = "A", "C"
+CLIENT_AMOUNT_COL = "C"
 CLIENT_HEAD_CELLS = {"number": "C2", "date": "C3", "valid until": "C4"}
 CLIENT_FIRST_PRICE_ROW = 13
 

@@ -39,14 +39,20 @@ from .layout import (
     TOTAL_ROW,
 )
 from .sheets import define, task_rows
-from .style import HEADER_FONT, TITLE_FONT, WRAP, editable, header, printed, protect, text, widths
+from .style import (
+    HEADER_FONT,
+    TITLE_FONT,
+    WRAP,
+    editable,
+    header,
+    money_format,
+    printed,
+    protect,
+    text,
+    widths,
+)
 
 __all__ = ["pricing_sheet"]
-
-
-def _money(currency_cell: str) -> str:
-    """A number format with the bid's currency symbol (from the terms at build time)."""
-    return f'"{currency_cell}"#,##0'
 
 
 def _validated(ws: Worksheet, cell: str, dv: DataValidation, message: str) -> None:
@@ -60,7 +66,7 @@ def _validated(ws: Worksheet, cell: str, dv: DataValidation, message: str) -> No
 def pricing_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     """The Pricing sheet; with ``trials`` 0 (no Risk sheet) the contingency is the normal's."""
     project, terms = est.scenario.project, terms_of(est)
-    money = _money(terms.currency.replace('"', ""))
+    money = money_format(terms.currency)
     cur = L.bid_meta_cell("currency")
     live(ws, "A1", f'="Pricing: "&{L.bid_meta_cell("project")}', f"Pricing: {project.name}")
     ws["A1"].font = TITLE_FONT

@@ -67,8 +67,8 @@ def define(wb: Workbook, name: str, sheet: str, cell: str) -> None:
     """A workbook-scope defined name for one cell (absolute reference)."""
     column = "".join(ch for ch in cell if ch.isalpha())
     row = "".join(ch for ch in cell if ch.isdigit())
-    quoted = sheet if sheet.replace("_", "").isalnum() else quote_sheetname(sheet)
-    wb.defined_names[name] = DefinedName(name, attr_text=f"{quoted}!${column}${row}")
+    where = sheet if sheet.replace("_", "").isalnum() else quote_sheetname(sheet)
+    wb.defined_names[name] = DefinedName(name, attr_text=f"{where}!${column}${row}")
 
 
 def task_rows(
@@ -362,7 +362,8 @@ def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
 _LEN, _WID = L.BLOCK_NAMES["length"], L.BLOCK_NAMES["width"]
 
 
-def _quoted(literal: str) -> str:
+def quoted(literal: str) -> str:
+    """Text as a formula's string literal (its quotes doubled)."""
     return '"' + literal.replace('"', '""') + '"'
 
 
@@ -373,7 +374,7 @@ def _implausible() -> list[tuple[str, str]]:
     for symbol, rule in PLAUSIBLE.items():
         name = input_spec(symbol).excel_name
         for bound, test, why in rule.limits():
-            words = _quoted(f"; {symbol} = ") + f"&{name}&" + _quoted(f" {rule.shown} is {why}")
+            words = quoted(f"; {symbol} = ") + f"&{name}&" + quoted(f" {rule.shown} is {why}")
             found.append((f"{name}{test}{bound:.0f}", words))
     return found
 
@@ -426,9 +427,9 @@ CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
         "+".join(f"({test})*1" for test, _ in _implausible()),
         "0",
         "IF(B{row}>0,1,0)",
-        f"{_quoted(PREFIX)}&MID("
+        f"{quoted(PREFIX)}&MID("
         + "&".join(f'IF({test},{words},"")' for test, words in _implausible())
-        + f",3,2000)&{_quoted(HINT).replace('{', '{{').replace('}', '}}')}",  # .format(row=)
+        + f",3,2000)&{quoted(HINT).replace('{', '{{').replace('}', '}}')}",  # .format(row=)
     ),
     (
         "block length ÷ width (1: the model's square)",
