@@ -73,12 +73,22 @@ def test_every_risk_and_trials_cell_is_computed(engines, built):
     assert missing == [] and errors == []
 
 
+CHOSEN_P_REF = (L.RISK, L.RISK_CHOSEN_P_CELL)
+CHOSEN_REF = L.RISK_REFS["Monte Carlo at the chosen percentile"]
+
+
 @pytest.fixture(scope="module")
-def small_engine(tmp_path_factory, ada):
-    """A workbook of SMALL_TRIALS trials, compiled by formulas with the inputs and the seed."""
+def small_book(tmp_path_factory, ada):
+    """A workbook of SMALL_TRIALS trials loaded by formulas for the Risk sheet's results."""
     path = tmp_path_factory.mktemp("risk") / "small.xlsx"
     build_workbook(ada, SMALL_TRIALS).save(path)
-    return FormulasEngine(path).function([*INPUT_REFS, SEED_REF], RISK_RESULT_REFS)
+    return FormulasEngine(path, [], [*RISK_RESULT_REFS, CHOSEN_REF])
+
+
+@pytest.fixture(scope="module")
+def small_engine(small_book):
+    """The small workbook's Risk sheet as a function of the inputs and the seed."""
+    return small_book.function([*INPUT_REFS, SEED_REF], RISK_RESULT_REFS)
 
 
 def edited_cases(ada, brown):
@@ -183,13 +193,8 @@ def test_gnumeric_recomputes_the_model_and_the_risk_sheet(tmp_path, built, reque
 
 @FORMULAS_GROUP
 @pytest.mark.parametrize("p", [1, 37.5, 99])
-def test_the_risk_sheets_percentile_of_your_choice(tmp_path_factory, ada, p):
-    # every percentile 1-99 on the sheet, as in the CLI and the add-in
-    path = tmp_path_factory.mktemp("chosen") / "chosen.xlsx"
-    wb = build_workbook(ada, SMALL_TRIALS)
-    wb[L.RISK][L.RISK_CHOSEN_P_CELL] = p
-    wb.save(path)
-    ref = L.RISK_REFS["Monte Carlo at the chosen percentile"]
-    got = FormulasEngine(path).evaluate_as_saved([ref])[ref]
-    want = expected_risk(ada.values(), ada.sigmas(), SMALL_TRIALS, chosen=p)[ref].value
+def test_the_risk_sheets_percentile_of_your_choice(small_book, ada, p):
+    # every percentile 1-99 on the sheet, as in the CLI and the add-in: typed into its cell
+    got = small_book.function([CHOSEN_P_REF], [CHOSEN_REF])(p)[CHOSEN_REF]
+    want = expected_risk(ada.values(), ada.sigmas(), SMALL_TRIALS, chosen=p)[CHOSEN_REF].value
     assert got == pytest.approx(want, rel=1e-9)

@@ -15,6 +15,7 @@ import pytest
 from photocost.core.catalogue import OUTPUTS
 from photocost.io.recalc import libreoffice_recalculate, read_values
 from photocost.workbook import layout as L
+from photocost.workbook.build import build_workbook
 from photocost.workbook.fingerprint import fingerprint
 
 from .conftest import random_inputs
@@ -31,8 +32,13 @@ from .harness import (
 )
 
 RANDOM_VECTORS = 20
+#: the edited copies' trials: the 1,000-trial Risk sheet is the calibration files' (a trial is
+#: the same formulas in every row), the edits are about the inputs reaching every statistic
+EDITED_TRIALS = 25
+FORGED_TPCOST, FORGED_BID = L.OUTPUT_REFS["TPCOST"], L.BID_TOTAL_REF
 
-pytestmark = pytest.mark.libreoffice
+#: one worker recalculates every file of this module, in one LibreOffice run
+pytestmark = [pytest.mark.libreoffice, pytest.mark.xdist_group("libreoffice-workbooks")]
 
 
 def all_values(path):
@@ -54,7 +60,8 @@ def all_values(path):
 
 @pytest.fixture(scope="module")
 def recalculated(tmp_path_factory, built, ada, brown):
-    """Both calibration workbooks and 20 edited copies, recalculated in one LibreOffice run."""
+    """Both calibration workbooks and 20 edited copies of an EDITED_TRIALS-trial build,
+    recalculated in one LibreOffice run."""
     require_libreoffice()
     src = tmp_path_factory.mktemp("lo-in")
     cases = {"ada": (ada.values(), ada.sigmas()), "brown": (brown.values(), brown.sigmas())}
@@ -62,15 +69,26 @@ def recalculated(tmp_path_factory, built, ada, brown):
     for name in ("ada", "brown"):
         files[name] = src / f"{name}.xlsx"
         files[name].write_bytes(built[name].read_bytes())
+    base = src / "base.xlsx"
+    build_workbook(ada, EDITED_TRIALS).save(base)
     rng = np.random.default_rng(77)
     for k in range(RANDOM_VECTORS):
         values = random_inputs(rng, ada.values())
         sigmas = {s: abs(v) * rng.uniform(0.0, 0.3) for s, v in values.items()}
         name = f"random{k:02d}"
         files[name] = src / f"{name}.xlsx"
-        files[name].write_bytes(built["ada"].read_bytes())
+        files[name].write_bytes(base.read_bytes())
         write_inputs(files[name], values, sigmas)  # edited as a user would
         cases[name] = (values, sigmas)
+    base.unlink()
+    # the saved TPCOST and bid forged: LibreOffice must compute them, not show the forgery
+    forged = build_workbook(ada)
+    forged.cached[FORGED_TPCOST[0]][FORGED_TPCOST[1]] = 1.0
+    forged.cached[FORGED_BID[0]][FORGED_BID[1]] = 2.0
+    files["forged"] = src / "forged.xlsx"
+    forged.save(files["forged"])
+    assert read_values(files["forged"], [FORGED_TPCOST]) == {FORGED_TPCOST: 1.0}
+    cases["forged"] = cases["ada"]
     before = {name: path.read_bytes() for name, path in files.items()}
     out = libreoffice_recalculate(files.values(), tmp_path_factory.mktemp("lo-out"))
     # the originals are never modified
@@ -142,7 +160,7 @@ def test_random_edited_risk_sheets(recalculated):
     for name, (path, (values, sigmas)) in recalculated.items():
         if name.startswith("random"):
             actual = read_values(path, RISK_RESULT_REFS)
-            problems += mismatches(actual, expected_risk(values, sigmas), name)
+            problems += mismatches(actual, expected_risk(values, sigmas, EDITED_TRIALS), name)
     assert problems == []
 
 
@@ -172,23 +190,17 @@ ADDIN_CALLS = [f"B{r}" for r in range(5, 11)] + [f"D{r}" for r in range(5, 10)]
 def _saved_values(path):
     """Every formula cell's saved value: (sheet, cell) → value (None where none is saved)."""
     formulas = openpyxl.load_workbook(path)
-    cached = openpyxl.load_workbook(path, data_only=True)
-    out = {}
+    cached = all_values(path)
+    refs = set()
     for ws in formulas.worksheets:
-        arrays = [openpyxl.worksheet.cell_range.CellRange(r) for r in ws.array_formulae.values()]
+        for r in ws.array_formulae.values():  # an array's every cell, its anchor's formula
+            for row, column in openpyxl.worksheet.cell_range.CellRange(r).cells:
+                refs.add((ws.title, openpyxl.utils.get_column_letter(column) + str(row)))
         for row in ws.iter_rows():
             for cell in row:
-                if (isinstance(cell.value, str) and cell.value.startswith("=")) or any(
-                    cell.coordinate in r for r in arrays
-                ):
-                    out[(ws.title, cell.coordinate)] = cached[ws.title][cell.coordinate].value
-        for r in arrays:  # an array's other cells hold their values only
-            for row_cells in cached[ws.title].iter_rows(
-                min_row=r.min_row, max_row=r.max_row, min_col=r.min_col, max_col=r.max_col
-            ):
-                for cell in row_cells:
-                    out[(ws.title, cell.coordinate)] = cell.value
-    return out
+                if isinstance(cell.value, str) and cell.value.startswith("="):
+                    refs.add((ws.title, cell.coordinate))
+    return {ref: cached.get(ref) for ref in refs}
 
 
 def _same(saved, computed) -> bool:
@@ -222,24 +234,11 @@ def test_every_saved_value_is_what_libreoffice_computes(recalculated, built, nam
     assert all(computed.get(ref) in (None, "") for ref in addin)
 
 
-def test_libreoffice_recalculates_rather_than_reading_saved_values(tmp_path, ada):
+def test_libreoffice_recalculates_rather_than_reading_saved_values(recalculated, ada):
     # the harness's LibreOffice must compute the formulas, not show the values a file carries:
     # a file whose saved TPCOST and bid are wrong comes back with the right ones
-    from photocost.workbook.build import build_workbook
-
-    wb = build_workbook(ada)
-    tpcost, bid = L.OUTPUT_REFS["TPCOST"], L.BID_TOTAL_REF
-    wb.cached[tpcost[0]][tpcost[1]] = 1.0
-    wb.cached[bid[0]][bid[1]] = 2.0
-    wb.save(tmp_path / "forged.xlsx")
-    forged = openpyxl.load_workbook(tmp_path / "forged.xlsx", data_only=True)
-    assert forged[tpcost[0]][tpcost[1]].value == 1.0  # the forgery is in the file
-    (out,) = libreoffice_recalculate([tmp_path / "forged.xlsx"], tmp_path / "out")
-    values = read_values(out, [tpcost, bid])
-    assert (
-        mismatches(
-            values, {k: v for k, v in expected(ada.values(), ada.sigmas()).items() if k == tpcost}
-        )
-        == []
-    )
-    assert values[bid] > 100_000
+    path, (values, sigmas) = recalculated["forged"]
+    got = read_values(path, [FORGED_TPCOST, FORGED_BID])
+    want = expected(values, sigmas)
+    assert mismatches(got, {FORGED_TPCOST: want[FORGED_TPCOST]}) == []
+    assert got[FORGED_BID] > 100_000

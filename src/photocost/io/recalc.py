@@ -56,7 +56,11 @@ class FormulasEngine:
     :meth:`evaluate_as_saved` calculates the file as it is (once; later calls read the same
     solution); :meth:`evaluate` calls the workbook compiled into a function of ``inputs``, and
     :meth:`function` compiles it for other inputs and outputs. Loading is what costs (seconds
-    for the cost model's 3,000 formulas), so one engine serves every question about one file.
+    for the cost model's 5,000 formulas), so one engine serves every question about one file.
+
+    Given ``outputs``, the engine reads only the cells they depend on (for the model's results:
+    a fifth of the workbook, not the tornado, the trials or the add-in's sheet), and answers
+    questions about those outputs only; without, it reads the whole workbook.
     """
 
     def __init__(self, path: Path, inputs: Sequence[Ref] = (), outputs: Sequence[Ref] = ()) -> None:
@@ -68,14 +72,30 @@ class FormulasEngine:
         self.outputs = list(outputs)
         book = self.path.name
         self._key = lambda ref: f"'[{book}]{ref[0].upper()}'!{ref[1].upper()}"
-        self._model = formulas.ExcelModel().loads(str(self.path)).finish()
+        model = formulas.ExcelModel()
+        if self.outputs:  # the outputs' precedents only, found by following their references
+            model.add_book(str(self.path))
+            model.complete([self._key(r) for r in self.outputs])
+        else:
+            model.loads(str(self.path))
+        self._model = model.finish()
         self._compiled: dict[tuple, Any] = {}
         self._solution: Any = None
+
+    def _answerable(self, outputs: Sequence[Ref]) -> None:
+        """An engine loaded for some outputs knows nothing of other cells: refuse, never guess."""
+        if self.outputs:
+            unknown = [ref for ref in outputs if ref not in set(self.outputs)]
+            if unknown:
+                raise ValueError(
+                    f"{self.path.name}: this engine was loaded for other cells than {unknown[:3]}"
+                )
 
     def function(
         self, inputs: Sequence[Ref], outputs: Sequence[Ref]
     ) -> Callable[..., dict[Ref, Any]]:
         """The workbook as a function of the ``inputs`` cells' values, giving ``outputs``."""
+        self._answerable(outputs)
         key = (tuple(inputs), tuple(outputs))
         if key not in self._compiled:
             self._compiled[key] = self._model.compile(
@@ -85,6 +105,8 @@ class FormulasEngine:
 
         def call(*values: float) -> dict[Ref, Any]:
             results = compiled(*values)
+            if len(outputs) == 1:  # formulas returns a lone output as itself, not in a tuple
+                results = (results,)
             return {ref: _plain(v) for ref, v in zip(outputs, results, strict=True)}
 
         return call
@@ -95,12 +117,11 @@ class FormulasEngine:
 
     def evaluate_as_saved(self, refs: Sequence[Ref] | None = None) -> dict[Ref, Any]:
         """The cells ``refs`` (the outputs by default) for the input values stored in the file."""
+        refs = self.outputs if refs is None else refs
+        self._answerable(refs)
         if self._solution is None:
             self._solution = self._model.calculate()
-        return {
-            ref: _plain(self._solution.get(self._key(ref)))
-            for ref in (self.outputs if refs is None else refs)
-        }
+        return {ref: _plain(self._solution.get(self._key(ref))) for ref in refs}
 
 
 def find_soffice() -> str | None:

@@ -57,9 +57,6 @@ Ref = tuple[str, str]
 #: file with findings is recomputed from its own formulas by ``formulas``
 ENGINES = ("auto", "formulas", "libreoffice", "both")
 
-#: the cells a recomputation of the results depends on: every input's value and sigma, and delta
-INPUT_CELLS = [*L.VALUE_REFS, *L.SIGMA_REFS, L.DELTA_CELL]
-
 
 class Verifier:
     """Verifies workbooks one after another, reusing what stays the same between them.
@@ -155,11 +152,13 @@ class Verifier:
         return self._light
 
     def _generator_model(self) -> FormulasEngine:
+        """The light workbook loaded by ``formulas`` for :meth:`_everywhere_cells`, once."""
         if self._compiled is None:
+            inputs, outputs = self._everywhere_cells()
             with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
                 path = Path(tmp) / "generator.xlsx"
                 self._light_workbook().save(path)
-                self._compiled = FormulasEngine(path, INPUT_CELLS, RESULT_REFS)
+                self._compiled = FormulasEngine(path, inputs, outputs)
         return self._compiled
 
     def _tornado_cells(self) -> list[Ref]:
@@ -198,10 +197,9 @@ class Verifier:
         return self._everywhere_refs
 
     def _everywhere_model(self) -> Callable[..., dict]:
-        """The generator's model over :meth:`_everywhere_cells`: compiled (once) from the
-        workbook :meth:`_generator_model` has already loaded."""
-        inputs, outputs = self._everywhere_cells()
-        return self._generator_model().function(inputs, outputs)
+        """The generator's model as a function of :meth:`_everywhere_cells`' inputs."""
+        engine = self._generator_model()
+        return engine.function(engine.inputs, engine.outputs)
 
     def _check_saved_everywhere(
         self,
