@@ -90,3 +90,29 @@ def copy(tmp_path, built):
     path = tmp_path / "job.xlsx"
     shutil.copyfile(built["ada"], path)
     return path
+
+
+#: the trials of the small workbook: every formula of the full one, over 25 trials (a trial is
+#: the same formulas in every row), for tests about something else than the trials' count
+SMALL_TRIALS = 25
+
+
+@pytest.fixture(scope="session")
+def built_small(tmp_path_factory, ada):
+    """The Ada County workbook with SMALL_TRIALS trials, built once per session."""
+    from photocost.workbook.build import build_workbook
+
+    path = tmp_path_factory.mktemp("built-small") / "small.xlsx"
+    build_workbook(ada, SMALL_TRIALS).save(path)
+    return path
+
+
+@pytest.fixture
+def small_copy(tmp_path, built_small):
+    """A fresh copy of the small workbook: recomputed, re-saved and reread in a fraction of
+    the full one's time."""
+    import shutil
+
+    path = tmp_path / "small.xlsx"
+    shutil.copyfile(built_small, path)
+    return path

@@ -32,16 +32,6 @@ def run(*args):
     return CliRunner().invoke(cli, [str(a) for a in args], catch_exceptions=False)
 
 
-@pytest.fixture(scope="module")
-def small_risk(tmp_path_factory, ada):
-    """A workbook of 25 trials: verify recomputes a tampered one from its own formulas fast."""
-    from photocost.workbook.build import build_workbook
-
-    path = tmp_path_factory.mktemp("small") / "small.xlsx"
-    build_workbook(ada, 25).save(path)
-    return path
-
-
 @pytest.fixture
 def verified(verifier):
     """Verify, and check that the file's bytes are exactly what they were."""
@@ -118,10 +108,9 @@ def test_formula_tampering(copy, audited, change, kind, sheet, cell):
     assert (kind, sheet, cell) in audited(tamper(copy, change))
 
 
-def test_changed_formula_also_fails_the_numbers(tmp_path, small_risk, verified):
-    copy = tmp_path / "small.xlsx"
-    shutil.copyfile(small_risk, copy)  # 25 trials: recomputed from its own formulas in seconds
-    report = verified(tamper(copy, lambda wb: wb["Model"].__setitem__("F5", "=7500*SD*AE")))
+def test_changed_formula_also_fails_the_numbers(small_copy, verified):
+    # 25 trials: recomputed from its own formulas in seconds
+    report = verified(tamper(small_copy, lambda wb: wb["Model"].__setitem__("F5", "=7500*SD*AE")))
     numbers = {f.cell for f in report.findings if f.kind == "numbers" and f.sheet == "Model"}
     assert "F5" in numbers and "F36" in numbers  # H and TPCOST recomputed wrong
     assert report.differences["H"] == pytest.approx(0.9)
@@ -223,8 +212,8 @@ def test_tampering_done_in_libreoffice_itself(built, tmp_path, audited):
 
 @pytest.mark.libreoffice
 @pytest.mark.parametrize("engine", ["libreoffice", "both"])
-def test_engines(copy, engine, verified):
-    report = verified(copy, engine)
+def test_engines(small_copy, engine, verified):
+    report = verified(small_copy, engine)
     assert report.status == 0, [f.message for f in report.findings]
     assert report.engines == (("formulas", "libreoffice") if engine == "both" else ("libreoffice",))
 
@@ -410,9 +399,8 @@ def test_risk_tampering_is_found_at_its_cell(copy, audited, change, kind, sheet,
     assert (kind, sheet, cell) in audited(tamper(copy, change))
 
 
-def test_a_tampered_trial_formula_also_fails_the_risk_numbers(tmp_path, small_risk, verified):
-    path = tmp_path / "small.xlsx"
-    shutil.copyfile(small_risk, path)
+def test_a_tampered_trial_formula_also_fails_the_risk_numbers(small_copy, verified):
+    path = small_copy
     clean = verified(path)
     assert clean.status == 0, [f.message for f in clean.findings]
     tamper(path, _array_edit(L.TRIALS, f"{NPPC_COL}{L.TRIAL_FIRST_ROW}", "3*", "2*"))

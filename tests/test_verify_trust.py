@@ -12,7 +12,7 @@ import openpyxl
 import pytest
 
 from photocost.io.recalc import gnumeric_recalculate, libreoffice_recalculate
-from photocost.verify.audit import audit, audit_parts
+from photocost.verify.audit import audit, audit_parts, trials_of
 from photocost.verify.extract import workbook_from_bytes
 from photocost.verify.verifier import Verifier
 from photocost.workbook import layout as L
@@ -57,20 +57,12 @@ def test_a_fresh_build_has_nothing_to_find(copy, expected):
     assert found_at(copy, expected) == set()
 
 
-@pytest.mark.libreoffice
-def test_a_workbook_re_saved_by_libreoffice_verifies_clean(tmp_path, copy, verifier):
-    require_libreoffice()
-    (saved,) = libreoffice_recalculate([copy], tmp_path / "lo")
-    report = verifier.verify(saved)
-    assert report.status == 0, [f.message for f in report.findings]
-
-
 @pytest.mark.gnumeric
-def test_a_workbook_re_saved_by_gnumeric_verifies_clean(tmp_path, copy, verifier):
+def test_a_workbook_re_saved_by_gnumeric_verifies_clean(tmp_path, small_copy, verifier):
     # Gnumeric writes 0.15 as 0.150000000000000000005 and NORMSINV as _xlfn.NORM.S.INV: the
     # audit compares what formulas compute, not their spelling
     require_gnumeric()
-    saved = gnumeric_recalculate(copy, tmp_path / "gnumeric")
+    saved = gnumeric_recalculate(small_copy, tmp_path / "gnumeric")
     report = verifier.verify(saved)
     assert report.status == 0, [f.message for f in report.findings][:5]
 
@@ -93,8 +85,10 @@ def test_committed_files_saved_by_other_programs_verify_clean(verifier, name):
 def test_a_tampered_fixture_is_caught(tmp_path, verifier, name):
     # the same files with TPCOST's equation changed: the fixtures' cleanliness means something
     change = setter(L.MODEL, L.OUTPUT_REFS["TPCOST"][1], "=TPTC+TPLC")
-    report = verifier.verify(tamper(_copy(FIXTURES / name, tmp_path), change))
-    assert (L.MODEL, L.OUTPUT_REFS["TPCOST"][1]) in {(f.sheet, f.cell) for f in report.findings}
+    path = tamper(_copy(FIXTURES / name, tmp_path), change)
+    trials = trials_of(workbook_from_bytes(path.read_bytes()))
+    found = found_at(path, verifier.expected_for(trials))
+    assert ("formula-retargeted", L.MODEL, L.OUTPUT_REFS["TPCOST"][1]) in found
 
 
 def _copy(path: Path, folder: Path) -> Path:
@@ -120,11 +114,21 @@ def forge(saved: Path, out: Path, sheet_name: str, cell: str, value: str) -> Pat
 
 
 @pytest.fixture(scope="module")
-def saved_by_libreoffice(tmp_path_factory, built):
+def saved_by_libreoffice(tmp_path_factory, built_small):
+    """The small workbook as LibreOffice recalculated and saved it: every value in the file."""
     require_libreoffice()
     folder = tmp_path_factory.mktemp("lo-saved")
-    (saved,) = libreoffice_recalculate([built["ada"]], folder)
+    (saved,) = libreoffice_recalculate([built_small], folder)
     return saved
+
+
+@pytest.mark.libreoffice
+def test_a_clean_file_is_checked_against_the_reference_without_formulas(
+    saved_by_libreoffice, verifier
+):
+    clean = verifier.verify(saved_by_libreoffice)
+    assert clean.status == 0 and clean.engines == ("auto",)
+    assert any("its numbers are the reference's" in n for n in clean.notes)
 
 
 @pytest.mark.libreoffice
@@ -139,11 +143,8 @@ def saved_by_libreoffice(tmp_path_factory, built):
     ],
 )
 def test_a_forged_saved_value_is_stale(tmp_path, saved_by_libreoffice, verifier, sheet, cell):
-    # the default engine: a clean file's numbers are the reference's, no formulas involved,
-    # and what the file claims is checked against them
-    clean = verifier.verify(saved_by_libreoffice)
-    assert clean.status == 0 and clean.engines == ("auto",)
-    assert any("its numbers are the reference's" in n for n in clean.notes)
+    # the default engine: a clean file's numbers are the reference's, no formulas involved
+    # (the test above), and what the file claims is checked against them
     forged = forge(saved_by_libreoffice, tmp_path / "forged.xlsx", sheet, cell, "99999")
     report = verifier.verify(forged)
     assert report.status == 1
@@ -151,10 +152,10 @@ def test_a_forged_saved_value_is_stale(tmp_path, saved_by_libreoffice, verifier,
 
 
 @pytest.mark.libreoffice
-def test_an_ods_workbook_is_verified_through_libreoffice(tmp_path, copy, verifier):
+def test_an_ods_workbook_is_verified_through_libreoffice(tmp_path, small_copy, verifier):
     # LibreOffice's own format: converted back to .xlsx and recomputed by LibreOffice
     require_libreoffice()
-    (ods,) = libreoffice_recalculate([copy], tmp_path / "ods", to="ods")
+    (ods,) = libreoffice_recalculate([small_copy], tmp_path / "ods", to="ods")
     before = ods.read_bytes()
     report = verifier.verify(ods)
     assert ods.read_bytes() == before
@@ -204,7 +205,7 @@ def test_an_unbalanced_formula_is_a_finding_not_a_traceback(copy, expected):
 
 
 @pytest.mark.libreoffice
-def test_a_folder_is_recalculated_by_one_libreoffice_run(tmp_path, copy, monkeypatch):
+def test_a_folder_is_recalculated_by_one_libreoffice_run(tmp_path, small_copy, monkeypatch):
     require_libreoffice()
     import photocost.verify.recompute as recompute_module
     import photocost.verify.verifier as verifier_module
@@ -219,15 +220,16 @@ def test_a_folder_is_recalculated_by_one_libreoffice_run(tmp_path, copy, monkeyp
     monkeypatch.setattr(verifier_module, "libreoffice_recalculate", counted)
     monkeypatch.setattr(recompute_module, "libreoffice_recalculate", counted)
     second = tmp_path / "job2.xlsx"
-    shutil.copyfile(copy, second)
+    shutil.copyfile(small_copy, second)
     hostile = tmp_path / "bomb.xlsx"
     hostile.write_bytes(b"PK\x05\x06" + b"\x00" * 18)  # an empty zip: refused, never opened
-    reports = Verifier("libreoffice").verify_all([copy, second, hostile])
+    reports = Verifier("libreoffice").verify_all([small_copy, second, hostile])
     assert [r.status for r in reports] == [0, 0, 2]
     assert runs == [2]  # one soffice run, for the two files that passed the checks
 
 
-def test_engine_formulas_recomputes_the_files_own_formulas_on_request(copy, monkeypatch):
+def test_engine_formulas_recomputes_the_files_own_formulas_on_request(small_copy, monkeypatch):
+    copy = small_copy
     import photocost.verify.verifier as verifier_module
 
     asked = []

@@ -264,7 +264,12 @@ class Verifier:
                 copy.parent.mkdir()
                 copy.write_bytes(path.read_bytes())
                 (converted,) = libreoffice_recalculate([copy], Path(tmp) / "out")
-                report = self._verify(converted, str(path), "libreoffice")
+                # the conversion is LibreOffice's recalculation: its values, not a second run
+                self._recalculated[converted] = converted
+                try:
+                    report = self._verify(converted, str(path), "libreoffice")
+                finally:
+                    del self._recalculated[converted]
         except PhotocostError as error:
             report.refused = error.message
             return report
