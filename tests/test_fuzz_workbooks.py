@@ -20,8 +20,9 @@ from photocost.workbook.build import build_workbook
 
 @pytest.fixture(scope="module")
 def small(tmp_path_factory):
-    """A 10-trial workbook (its bytes, and the generator's workbook to audit against)."""
-    wb = build_workbook(default_scenario(), 10)
+    """A 10-trial workbook without the tornado (its bytes, and the generator's workbook to
+    audit against): every kind of part and cell of the full one, read in two thirds the time."""
+    wb = build_workbook(default_scenario(), 10, tornado=False)
     buffer = io.BytesIO()
     wb.save(buffer)
     return buffer.getvalue(), wb
