@@ -19,18 +19,22 @@ def brown() -> Scenario:
     return load_scenario(template_path("brown_1976.toml"))
 
 
-def random_inputs(rng: np.random.Generator, base: dict[str, float]) -> dict[str, float]:
+def random_inputs(
+    rng: np.random.Generator, base: dict[str, float], zeros: bool | None = None
+) -> dict[str, float]:
     """A valid input vector near ``base``: each input scaled by a factor in [0.5, 1.5].
 
-    Fractions stay in 0-1, zero inputs stay zero half the time (so both the monumentation and
-    the no-monumentation branches are drawn), and the 8-hour day stays positive.
+    Fractions stay in 0-1, and the 8-hour day stays positive. Zero inputs stay zero half the
+    time (so both the monumentation and the no-monumentation branches are drawn); ``zeros``
+    True keeps them all zero, False makes them all positive (one stratum or the other).
     """
     while True:
         x = {}
         for spec in INPUTS:
             v = base[spec.symbol]
             if v == 0:
-                v = rng.choice([0.0, rng.uniform(0.05, 1.0)])
+                keep = rng.random() < 0.5 if zeros is None else zeros
+                v = 0.0 if keep else rng.uniform(0.05, 1.0)
             else:
                 v *= rng.uniform(0.5, 1.5)
             if spec.upper is not None:
@@ -58,16 +62,53 @@ def built(tmp_path_factory, ada, brown):
 FORMULAS_GROUP = pytest.mark.xdist_group("formulas")
 
 
+def harness_cells(path, scenario: Scenario) -> list[tuple[str, str]]:
+    """The formula cells of a built workbook that ``formulas`` recomputes: all but the add-in's
+    calls (no add-in there) and the tornado's two copies of the model per input (three fifths
+    of the workbook's formulas; LibreOffice recomputes them against the reference's values in
+    ``test_workbook_libreoffice``). What a build without the tornado also has, in short."""
+    import openpyxl
+
+    from photocost.core.montecarlo import DEFAULT_TRIALS
+    from photocost.verify.cell_audit import cell_formula
+    from photocost.workbook import layout as L
+    from photocost.workbook.build import build_workbook
+
+    light = build_workbook(scenario, DEFAULT_TRIALS, tornado=False)
+    wb = openpyxl.load_workbook(path)
+    cells = []
+    for ws in wb.worksheets:
+        if ws.title == L.ADDIN:
+            continue
+        for row in ws.iter_rows():
+            for cell in row:
+                if cell_formula(cell) is not None and cell_formula(
+                    light[ws.title][cell.coordinate]
+                ):
+                    cells.append((ws.title, getattr(cell.value, "ref", None) or cell.coordinate))
+    return cells
+
+
 @pytest.fixture(scope="session")
-def engines(built):
-    """The calibration workbooks loaded by ``formulas``, each once: name → FormulasEngine."""
+def engines(built, request):
+    """The calibration workbooks loaded by ``formulas``, each once: name → FormulasEngine.
+
+    Ada County's over :func:`harness_cells` (the tests ask it every sheet's questions); Brown's
+    over the compared results, the Risk sheet's and the bid total, all that is asked of it.
+    """
     from photocost.io.recalc import FormulasEngine
+    from photocost.verify.compare import RESULT_REFS, RISK_RESULT_REFS
+    from photocost.workbook import layout as L
 
     loaded: dict = {}
 
     def engine(name: str):
         if name not in loaded:
-            loaded[name] = FormulasEngine(built[name])
+            if name == "ada":
+                cells = harness_cells(built[name], request.getfixturevalue(name))
+            else:
+                cells = [*RESULT_REFS, *RISK_RESULT_REFS, L.BID_TOTAL_REF]
+            loaded[name] = FormulasEngine(built[name], [], cells)
         return loaded[name]
 
     return engine

@@ -363,14 +363,15 @@ def test_camera_workbook_outside_the_trajectory(tmp_path):
 
 
 @pytest.mark.libreoffice
-def test_gps_sheets_with_libreoffice(tmp_path, built, ada):
+def test_gps_sheets_with_libreoffice(tmp_path, built_small, ada):
+    # the flight plan and the savings do not depend on the trials: a 25-trial build
     require_libreoffice()
     rng = np.random.default_rng(9)
     files, cases = [], []
     for k in range(4):
         x = random_flight(rng)
         path = tmp_path / f"fp{k}.xlsx"
-        wb = openpyxl.load_workbook(built["ada"])
+        wb = openpyxl.load_workbook(built_small)
         for (_, cell), key in zip(FP_INPUTS, FLIGHT_INPUTS, strict=True):
             wb[L.FLIGHT][cell] = x[key]
         wb.save(path)

@@ -73,6 +73,8 @@ def test_every_risk_and_trials_cell_is_computed(engines, built):
     assert missing == [] and errors == []
 
 
+#: the tests of the small workbook share its one load on a worker of their own
+SMALL_GROUP = pytest.mark.xdist_group("formulas-small")
 CHOSEN_P_REF = (L.RISK, L.RISK_CHOSEN_P_CELL)
 CHOSEN_REF = L.RISK_REFS["Monte Carlo at the chosen percentile"]
 
@@ -91,19 +93,24 @@ def small_engine(small_book):
     return small_book.function([*INPUT_REFS, SEED_REF], RISK_RESULT_REFS)
 
 
+#: the edited cases (a compiled evaluation of the small workbook is ~1 s): the far project,
+#: then random inputs with and without monumentation in turn, every other one with a new seed
+EDITED_CASES = 10
+
+
 def edited_cases(ada, brown):
     rng = np.random.default_rng(2026)
     far = brown.values() | {"DGT": 130.0}  # the monumentation day often breaks: trials excluded
     cases = [(far, brown.sigmas(), 3)]
-    for k in range(19):
-        values = random_inputs(rng, ada.values())
+    for k in range(EDITED_CASES - 1):
+        values = random_inputs(rng, ada.values(), zeros=k % 4 < 2)
         sigmas = {s: abs(v) * rng.uniform(0.0, 0.3) for s, v in values.items()}
         cases.append((values, sigmas, int(rng.integers(0, 99_999_999)) if k % 2 else 1))
     return cases
 
 
-@FORMULAS_GROUP
-def test_twenty_edited_input_vectors_and_seeds(small_engine, ada, brown):
+@SMALL_GROUP
+def test_edited_input_vectors_and_seeds(small_engine, ada, brown):
     problems, excluded = [], []
     for k, (values, sigmas, seed) in enumerate(edited_cases(ada, brown)):
         actual = small_engine(*input_vector(values, sigmas), seed)
@@ -191,7 +198,7 @@ def test_gnumeric_recomputes_the_model_and_the_risk_sheet(tmp_path, built, reque
     assert mismatches(actual, expected_risk(values, sigmas), name) == []
 
 
-@FORMULAS_GROUP
+@SMALL_GROUP
 @pytest.mark.parametrize("p", [1, 37.5, 99])
 def test_the_risk_sheets_percentile_of_your_choice(small_book, ada, p):
     # every percentile 1-99 on the sheet, as in the CLI and the add-in: typed into its cell

@@ -24,8 +24,9 @@ from .harness import (
     write_inputs,
 )
 
-#: vectors through the whole workbook (Model, Uncertainty's 37 re-evaluations, Checks): ~0.7 s
-FULL_VECTORS = 20
+#: vectors through the whole workbook (Model, Uncertainty's 37 re-evaluations, Checks): ~1 s
+#: each, so few, half of them with monumentation and half without (the two strata)
+FULL_VECTORS = 10
 #: vectors through the Model and Checks sheets alone, compiled without Uncertainty: ~0.05 s
 MODEL_VECTORS = 200
 MODEL_REFS = [*OUTPUT_REFS.values(), *FLAG_REFS.values()]
@@ -49,9 +50,9 @@ def test_calibration_workbooks_as_saved(request, engines, name):
     assert (n is None) == (name == "ada")
 
 
-def random_case(index: int, base: dict[str, float]):
+def random_case(index: int, base: dict[str, float], zeros: bool | None = None):
     rng = np.random.default_rng(10_000 + index)
-    values = random_inputs(rng, base)
+    values = random_inputs(rng, base, zeros)
     sigmas = {k: abs(v) * rng.uniform(0.0, 0.3) for k, v in values.items()}
     return values, sigmas
 
@@ -59,11 +60,14 @@ def random_case(index: int, base: dict[str, float]):
 @FORMULAS_GROUP
 def test_random_input_vectors_whole_workbook(engine, ada):
     problems = []
+    monumented = []
     for index in range(FULL_VECTORS):
-        values, sigmas = random_case(index, ada.values())
+        values, sigmas = random_case(index, ada.values(), zeros=index % 2 == 0)
         actual = engine(*input_vector(values, sigmas))
         problems += mismatches(actual, expected(values, sigmas), f"vector {index}")
+        monumented.append(actual[OUTPUT_REFS["N"]] is not None)
     assert problems == []
+    assert monumented.count(True) == monumented.count(False)  # both strata, N blank or not
 
 
 @FORMULAS_GROUP
