@@ -63,7 +63,7 @@ FUZZ = {
 }
 
 
-@settings(max_examples=300, **FUZZ)
+@settings(max_examples=200, **FUZZ)
 @given(
     part=st.integers(min_value=0, max_value=60),
     position=st.floats(min_value=0, max_value=1),

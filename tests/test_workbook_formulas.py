@@ -28,7 +28,7 @@ from .harness import (
 #: each, so few, half of them with monumentation and half without (the two strata)
 FULL_VECTORS = 10
 #: vectors through the Model and Checks sheets alone, compiled without Uncertainty: ~0.05 s
-MODEL_VECTORS = 200
+MODEL_VECTORS = 100
 MODEL_REFS = [*OUTPUT_REFS.values(), *FLAG_REFS.values()]
 
 

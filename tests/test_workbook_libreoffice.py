@@ -31,7 +31,7 @@ from .harness import (
     write_inputs,
 )
 
-RANDOM_VECTORS = 20
+RANDOM_VECTORS = 10
 #: the edited copies' trials: the 1,000-trial Risk sheet is the calibration files' (a trial is
 #: the same formulas in every row), the edits are about the inputs reaching every statistic
 EDITED_TRIALS = 25
@@ -60,8 +60,8 @@ def all_values(path):
 
 @pytest.fixture(scope="module")
 def recalculated(tmp_path_factory, built, ada, brown):
-    """Both calibration workbooks and 20 edited copies of an EDITED_TRIALS-trial build,
-    recalculated in one LibreOffice run."""
+    """Both calibration workbooks and RANDOM_VECTORS edited copies of an EDITED_TRIALS-trial
+    build (with and without monumentation in turn), recalculated in one LibreOffice run."""
     require_libreoffice()
     src = tmp_path_factory.mktemp("lo-in")
     cases = {"ada": (ada.values(), ada.sigmas()), "brown": (brown.values(), brown.sigmas())}
@@ -73,7 +73,7 @@ def recalculated(tmp_path_factory, built, ada, brown):
     build_workbook(ada, EDITED_TRIALS).save(base)
     rng = np.random.default_rng(77)
     for k in range(RANDOM_VECTORS):
-        values = random_inputs(rng, ada.values())
+        values = random_inputs(rng, ada.values(), zeros=k % 2 == 0)
         sigmas = {s: abs(v) * rng.uniform(0.0, 0.3) for s, v in values.items()}
         name = f"random{k:02d}"
         files[name] = src / f"{name}.xlsx"

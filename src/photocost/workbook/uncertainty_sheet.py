@@ -16,6 +16,8 @@ per row evaluate the model at the input's band ends for the tornado (see
 
 from __future__ import annotations
 
+import functools
+
 from openpyxl.chart import BarChart, Reference
 from openpyxl.chart.text import RichText
 from openpyxl.drawing.text import CharacterProperties, Paragraph, ParagraphProperties
@@ -58,11 +60,17 @@ MC_COLOUR, HIGH_COLOUR = "1F4E79", "ED7D31"
 
 def retarget(formula: str, cells: dict[str, str]) -> str:
     """``formula`` with every defined name in ``cells`` replaced by its cell reference."""
-    tokens = Tokenizer("=" + formula).items
-    for token in tokens:
-        if token.type == Token.OPERAND and token.subtype == Token.RANGE and token.value in cells:
-            token.value = cells[token.value]
-    return "=" + "".join(token.value for token in tokens)
+    return "=" + "".join(cells.get(text, text) if name else text for text, name in _tokens(formula))
+
+
+@functools.cache
+def _tokens(formula: str) -> tuple[tuple[str, bool], ...]:
+    """The formula's tokens, each with whether it is a reference (a name or a cell): a table
+    formula is read once, not once for each of its 111 copies."""
+    return tuple(
+        (token.value, token.type == Token.OPERAND and token.subtype == Token.RANGE)
+        for token in Tokenizer("=" + formula).items
+    )
 
 
 def _band_end(spec: InputSpec, row: int, probability: str) -> str:
