@@ -157,3 +157,22 @@ def small_copy(tmp_path, built_small):
     path = tmp_path / "small.xlsx"
     shutil.copyfile(built_small, path)
     return path
+
+
+#: the tests of the files LibreOffice saved (:func:`saved_by_libreoffice`) run on one worker,
+#: which recalculates them once
+SAVED_GROUP = pytest.mark.xdist_group("libreoffice-saved")
+
+
+@pytest.fixture(scope="session")
+def saved_by_libreoffice(tmp_path_factory, built, built_small):
+    """The built Ada County workbook and the small one as LibreOffice recalculated and saved
+    them (every value in the file), in one run: "ada" and "small" → path."""
+    from photocost.io.recalc import libreoffice_recalculate
+
+    from .harness import require_libreoffice
+
+    require_libreoffice()
+    folder = tmp_path_factory.mktemp("lo-saved")
+    full, small = libreoffice_recalculate([built["ada"], built_small], folder)
+    return {"ada": full, "small": small}

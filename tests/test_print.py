@@ -20,7 +20,8 @@ from photocost.workbook.cached_values import fixed
 
 from .harness import require_libreoffice
 
-pytestmark = pytest.mark.libreoffice
+#: one worker prints both workbooks, once
+pytestmark = [pytest.mark.libreoffice, pytest.mark.xdist_group("print")]
 
 #: a page's footer: the sheet's name, then "Page n of N"
 FOOTER = re.compile(r"^\s*(\S.*?)\s+Page \d+ of \d+", re.M)

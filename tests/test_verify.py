@@ -17,13 +17,13 @@ from click.testing import CliRunner
 
 from photocost.cli import cli
 from photocost.core.catalogue import INPUT_SYMBOLS, OUTPUTS
-from photocost.io.recalc import libreoffice_recalculate
 from photocost.io.untrusted import WorkbookRefused, read_untrusted
 from photocost.verify.audit import audit
 from photocost.verify.extract import load_untrusted, workbook_from_bytes
 from photocost.verify.verifier import verify_workbook
 from photocost.workbook import layout as L
 
+from .conftest import SAVED_GROUP
 from .harness import require_libreoffice, tamper
 from .lo_edit import libreoffice_edit
 
@@ -166,28 +166,22 @@ def test_manual_calculation(copy, audited):
     assert ("calc-manual", "", "") in audited(tamper(copy, change))
 
 
-@pytest.fixture(scope="module")
-def saved_by_libreoffice(tmp_path_factory, built):
-    """The built workbook recalculated and saved by LibreOffice (values cached in the file)."""
-    require_libreoffice()
-    (path,) = libreoffice_recalculate([built["ada"]], tmp_path_factory.mktemp("lo-saved"))
-    return path
-
-
+@SAVED_GROUP
 @pytest.mark.libreoffice
 def test_a_workbook_saved_by_libreoffice_is_clean(saved_by_libreoffice, tmp_path, verified):
     path = tmp_path / "saved.xlsx"
-    shutil.copyfile(saved_by_libreoffice, path)
+    shutil.copyfile(saved_by_libreoffice["ada"], path)
     report = verified(path)
     assert report.status == 0, [f.message for f in report.findings]
     assert not any("no values are saved" in n for n in report.notes)
 
 
+@SAVED_GROUP
 @pytest.mark.libreoffice
 def test_stale_saved_values(saved_by_libreoffice, tmp_path, verified):
     # the area is changed in the file's XML, as a tool that does not recalculate would do
     path = tmp_path / "stale.xlsx"
-    with zipfile.ZipFile(saved_by_libreoffice) as src, zipfile.ZipFile(path, "w") as dst:
+    with zipfile.ZipFile(saved_by_libreoffice["ada"]) as src, zipfile.ZipFile(path, "w") as dst:
         for item in src.infolist():
             data = src.read(item.filename)
             if item.filename == "xl/worksheets/sheet1.xml":  # the Inputs sheet

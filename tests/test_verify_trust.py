@@ -17,6 +17,7 @@ from photocost.verify.extract import workbook_from_bytes
 from photocost.verify.verifier import Verifier
 from photocost.workbook import layout as L
 
+from .conftest import SAVED_GROUP
 from .harness import require_gnumeric, require_libreoffice, tamper
 from .tamper_catalogue import CATALOGUE, FILE_LEVEL, setter
 
@@ -113,24 +114,21 @@ def forge(saved: Path, out: Path, sheet_name: str, cell: str, value: str) -> Pat
     return out
 
 
-@pytest.fixture(scope="module")
-def saved_by_libreoffice(tmp_path_factory, built_small):
+@pytest.fixture
+def saved_small(saved_by_libreoffice):
     """The small workbook as LibreOffice recalculated and saved it: every value in the file."""
-    require_libreoffice()
-    folder = tmp_path_factory.mktemp("lo-saved")
-    (saved,) = libreoffice_recalculate([built_small], folder)
-    return saved
+    return saved_by_libreoffice["small"]
 
 
+@SAVED_GROUP
 @pytest.mark.libreoffice
-def test_a_clean_file_is_checked_against_the_reference_without_formulas(
-    saved_by_libreoffice, verifier
-):
-    clean = verifier.verify(saved_by_libreoffice)
+def test_a_clean_file_is_checked_against_the_reference_without_formulas(saved_small, verifier):
+    clean = verifier.verify(saved_small)
     assert clean.status == 0 and clean.engines == ("auto",)
     assert any("its numbers are the reference's" in n for n in clean.notes)
 
 
+@SAVED_GROUP
 @pytest.mark.libreoffice
 @pytest.mark.parametrize(
     ("sheet", "cell"),
@@ -142,10 +140,10 @@ def test_a_clean_file_is_checked_against_the_reference_without_formulas(
         (L.UNCERTAINTY, f"{L.SHARE_COL}{L.unc_row(1)}"),  # a share of the variance
     ],
 )
-def test_a_forged_saved_value_is_stale(tmp_path, saved_by_libreoffice, verifier, sheet, cell):
+def test_a_forged_saved_value_is_stale(tmp_path, saved_small, verifier, sheet, cell):
     # the default engine: a clean file's numbers are the reference's, no formulas involved
     # (the test above), and what the file claims is checked against them
-    forged = forge(saved_by_libreoffice, tmp_path / "forged.xlsx", sheet, cell, "99999")
+    forged = forge(saved_small, tmp_path / "forged.xlsx", sheet, cell, "99999")
     report = verifier.verify(forged)
     assert report.status == 1
     assert ("stale-values", sheet, cell) in {(f.kind, f.sheet, f.cell) for f in report.findings}
