@@ -213,19 +213,18 @@ def test_the_checks_sheet_warns_of_both_in_libreoffice(tmp_path):
     scenario = parse_scenario(text)
     path = tmp_path / "both.xlsx"
     build_workbook(scenario, 0).save(path)
-    (out,) = libreoffice_recalculate([path], tmp_path / "out")
+    # and the user's fix in the workbook clears the warning: DAC in metres
+    shutil.copyfile(path, tmp_path / "fixed.xlsx")
+    wb = openpyxl.load_workbook(tmp_path / "fixed.xlsx")
+    wb[L.INPUTS_SHEET][f"{L.VALUE_COL}{L.input_row(10)}"] = 40_000  # DAC
+    wb.save(tmp_path / "fixed.xlsx")
+    out, fixed_out = libreoffice_recalculate([path, tmp_path / "fixed.xlsx"], tmp_path / "out")
     rows = {code: L.CHECKS_FIRST_ROW + i for i, code in enumerate(L.CHECK_CODES)}
     refs = [(L.CHECKS, f"D{rows[c]}") for c in ("units", "corridor")]
     got = read_values(out, refs)
     want = {w.code: w.message for w in run_estimate(scenario).warnings}
     assert got[refs[0]] == "Warning: " + want["units"]
     assert got[refs[1]] == "Warning: " + want["corridor"]
-    # and the user's fix in the workbook clears the warning: DAC in metres
-    shutil.copyfile(path, tmp_path / "fixed.xlsx")
-    wb = openpyxl.load_workbook(tmp_path / "fixed.xlsx")
-    wb[L.INPUTS_SHEET][f"{L.VALUE_COL}{L.input_row(10)}"] = 40_000  # DAC
-    wb.save(tmp_path / "fixed.xlsx")
-    (fixed_out,) = libreoffice_recalculate([tmp_path / "fixed.xlsx"], tmp_path / "out2")
     assert read_values(fixed_out, refs[:1])[refs[0]] == "OK"
 
 

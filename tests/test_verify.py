@@ -18,7 +18,7 @@ from click.testing import CliRunner
 from photocost.cli import cli
 from photocost.core.catalogue import INPUT_SYMBOLS, OUTPUTS
 from photocost.io.untrusted import WorkbookRefused, read_untrusted
-from photocost.verify.audit import audit
+from photocost.verify.audit import audit, trials_of
 from photocost.verify.extract import load_untrusted, workbook_from_bytes
 from photocost.verify.verifier import verify_workbook
 from photocost.workbook import layout as L
@@ -51,7 +51,8 @@ def audited(verifier):
 
     def audit_only(path: Path) -> set[tuple[str, str, str]]:
         before = path.read_bytes()
-        findings = audit(workbook_from_bytes(before), verifier.expected)
+        found = workbook_from_bytes(before)
+        findings = audit(found, verifier.expected_for(trials_of(found)))
         assert path.read_bytes() == before
         return {(f.kind, f.sheet, f.cell) for f in findings}
 
@@ -198,18 +199,18 @@ def test_stale_saved_values(saved_by_libreoffice, tmp_path, verified):
 
 
 @pytest.mark.libreoffice
-def test_tampering_done_in_libreoffice_itself(built, tmp_path, audited):
+def test_tampering_done_in_libreoffice_itself(built_small, tmp_path, audited):
     require_libreoffice()
-    path = libreoffice_edit(built["ada"], tmp_path / "lo.xlsx", "Model", "F10", "13809")
+    path = libreoffice_edit(built_small, tmp_path / "lo.xlsx", "Model", "F10", "13809")
     assert ("formula-constant", "Model", "F10") in audited(path)
 
 
 @pytest.mark.libreoffice
-@pytest.mark.parametrize("engine", ["libreoffice", "both"])
-def test_engines(small_copy, engine, verified):
-    report = verified(small_copy, engine)
+def test_engine_libreoffice(small_copy, verified):
+    # --engine both: test_verify_trust, which sees each engine recompute the file itself
+    report = verified(small_copy, "libreoffice")
     assert report.status == 0, [f.message for f in report.findings]
-    assert report.engines == (("formulas", "libreoffice") if engine == "both" else ("libreoffice",))
+    assert report.engines == ("libreoffice",)
 
 
 # ---- hostile files -----------------------------------------------------------------------

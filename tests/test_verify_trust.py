@@ -226,7 +226,10 @@ def test_a_folder_is_recalculated_by_one_libreoffice_run(tmp_path, small_copy, m
     assert runs == [2]  # one soffice run, for the two files that passed the checks
 
 
-def test_engine_formulas_recomputes_the_files_own_formulas_on_request(small_copy, monkeypatch):
+@pytest.mark.libreoffice
+def test_engine_both_recomputes_the_files_own_formulas_on_request(small_copy, monkeypatch):
+    # --engine both: formulas and LibreOffice each recompute the file itself
+    require_libreoffice()
     copy = small_copy
     import photocost.verify.verifier as verifier_module
 
@@ -239,6 +242,7 @@ def test_engine_formulas_recomputes_the_files_own_formulas_on_request(small_copy
 
     monkeypatch.setattr(verifier_module, "recompute", spy)
     assert Verifier().verify(copy).status == 0 and asked == []  # auto: clean, no formulas
-    report = Verifier("formulas").verify(copy)
-    assert report.status == 0 and report.engines == ("formulas",)
-    assert asked == [(copy, "formulas")]  # the file itself, by formulas
+    report = Verifier("both").verify(copy)
+    assert report.status == 0 and report.engines == ("formulas", "libreoffice")
+    # the file itself, by formulas, then by LibreOffice
+    assert asked == [(copy, "formulas"), (copy, "libreoffice")]

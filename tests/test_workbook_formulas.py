@@ -130,3 +130,28 @@ def test_the_inputs_own_check_knows_the_physical_limits(engines, value, ok):
     assert out[L.FLAG_REFS["inputs"]] == (0 if ok else 1)
     if not ok:
         assert "at most 1e+12, and 0 or at least 1e-12" in out[check]
+
+
+def test_an_engine_loaded_for_some_cells_reads_only_those_and_refuses_others(tmp_path):
+    # given outputs, formulas reads the cells they depend on, not the rest of the workbook;
+    # a question about another cell is refused, never answered with a blank
+    import openpyxl
+
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    ws.title = "S"
+    ws["A1"], ws["B1"], ws["C1"], ws["D1"] = 3, "=A1*2", "=A1+100", "=C1*C1"
+    wb.save(tmp_path / "tiny.xlsx")
+    engine = FormulasEngine(tmp_path / "tiny.xlsx", [("S", "A1")], [("S", "B1")])
+    assert engine.evaluate_as_saved() == {("S", "B1"): 6.0}
+    assert engine.evaluate([5.0]) == {("S", "B1"): 10.0}
+    loaded = {key.split("!")[-1] for key in engine._model.cells}
+    assert {"A1", "B1"} <= loaded and not loaded & {"C1", "D1"}
+    for ask in (
+        lambda: engine.evaluate_as_saved([("S", "D1")]),
+        lambda: engine.function([("S", "A1")], [("S", "C1")]),
+    ):
+        with pytest.raises(ValueError, match="loaded for other cells"):
+            ask()
+    whole = FormulasEngine(tmp_path / "tiny.xlsx")
+    assert whole.evaluate_as_saved([("S", "D1")]) == {("S", "D1"): 103.0**2}
