@@ -60,6 +60,12 @@ def built(tmp_path_factory, ada, brown):
 #: workbook: they are marked with this group, so pytest-xdist (``--dist loadgroup``) runs them
 #: on one worker, which loads each workbook once (a load is ~5 s, an evaluation ~0.05-0.7 s)
 FORMULAS_GROUP = pytest.mark.xdist_group("formulas")
+#: the tests of both calibration workbooks through ``formulas``: Ada County's on the formulas
+#: group's worker, Brown's (another load) in a group of its own, on whichever worker is free
+CALIBRATION = [
+    pytest.param("ada", marks=FORMULAS_GROUP),
+    pytest.param("brown", marks=pytest.mark.xdist_group("formulas-brown")),
+]
 
 
 def harness_cells(path, scenario: Scenario) -> list[tuple[str, str]]:

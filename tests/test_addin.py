@@ -18,7 +18,7 @@ from photocost.core.montecarlo import monte_carlo
 from photocost.core.uncertainty import model_error_budget
 from photocost.workbook import layout as L
 
-from .conftest import FORMULAS_GROUP, random_inputs
+from .conftest import CALIBRATION, random_inputs
 from .harness import OUTPUT_REFS, RESULT_REFS, SHARE_REFS, SIGMA_REF
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -140,8 +140,7 @@ def test_bad_options_give_an_error_text(ada, call, words):
     assert words in result
 
 
-@FORMULAS_GROUP
-@pytest.mark.parametrize("name", ["ada", "brown"])
+@pytest.mark.parametrize("name", CALIBRATION)
 def test_addin_equals_the_workbooks_own_formulas(built, engines, name):
     # the add-in fed the workbook's own cells gives the sigma and shares that the workbook's
     # pure formulas compute (recomputed with the formulas package)

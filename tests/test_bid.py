@@ -21,7 +21,7 @@ from photocost.project.estimate import run_estimate
 from photocost.project.scenario import parse_scenario, template_path
 from photocost.workbook import layout as L
 
-from .conftest import FORMULAS_GROUP
+from .conftest import CALIBRATION
 from .harness import require_libreoffice
 
 TOTAL_REF = L.BID_TOTAL_REF
@@ -133,8 +133,7 @@ def test_bad_bid_terms_are_refused(table, words):
     assert words in str(caught.value)
 
 
-@FORMULAS_GROUP
-@pytest.mark.parametrize("name", ["ada", "brown"])
+@pytest.mark.parametrize("name", CALIBRATION)
 def test_bid_total_recomputed_with_formulas(engines, request, name):
     scenario = request.getfixturevalue(name)
     total = engines(name).evaluate_as_saved([TOTAL_REF])[TOTAL_REF]

@@ -34,7 +34,7 @@ def damaged_part(data: bytes, part_index: int, position: float, junk: bytes) -> 
         names = src.namelist()
         name = names[part_index % len(names)]
         out = io.BytesIO()
-        with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst:
+        with zipfile.ZipFile(out, "w", zipfile.ZIP_STORED) as dst:  # the junk is in the XML
             for item in names:
                 body = src.read(item)
                 if item == name:

@@ -24,7 +24,7 @@ from photocost.verify.compare import RESULT_REFS, RISK_RESULT_REFS
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 
-from .conftest import FORMULAS_GROUP, random_inputs
+from .conftest import CALIBRATION, FORMULAS_GROUP, random_inputs
 from .harness import (
     INPUT_REFS,
     expected,
@@ -38,8 +38,7 @@ SEED_REF = (L.RISK, L.RISK_SEED_CELL)
 SMALL_TRIALS = 25  # the edited vectors' workbook: formulas computes 25 trials in half a second
 
 
-@FORMULAS_GROUP
-@pytest.mark.parametrize("name", ["ada", "brown"])
+@pytest.mark.parametrize("name", CALIBRATION)
 def test_calibration_risk_sheets_recomputed_with_formulas(engines, request, name):
     scenario = request.getfixturevalue(name)
     actual = engines(name).evaluate_as_saved(RISK_RESULT_REFS)

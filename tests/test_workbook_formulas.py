@@ -10,7 +10,7 @@ from photocost.io.recalc import FormulasEngine
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 
-from .conftest import FORMULAS_GROUP, random_inputs
+from .conftest import CALIBRATION, FORMULAS_GROUP, random_inputs
 from .harness import (
     FLAG_REFS,
     INPUT_REFS,
@@ -38,8 +38,7 @@ def engine(engines):
     return engines("ada").function(INPUT_REFS, RESULT_REFS)
 
 
-@FORMULAS_GROUP
-@pytest.mark.parametrize("name", ["ada", "brown"])
+@pytest.mark.parametrize("name", CALIBRATION)
 def test_calibration_workbooks_as_saved(request, engines, name):
     scenario = request.getfixturevalue(name)
     actual = engines(name).evaluate_as_saved(RESULT_REFS)

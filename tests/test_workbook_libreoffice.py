@@ -82,7 +82,7 @@ def recalculated(tmp_path_factory, built, ada, brown):
         cases[name] = (values, sigmas)
     base.unlink()
     # the saved TPCOST and bid forged: LibreOffice must compute them, not show the forgery
-    forged = build_workbook(ada)
+    forged = build_workbook(ada, EDITED_TRIALS)
     forged.cached[FORGED_TPCOST[0]][FORGED_TPCOST[1]] = 1.0
     forged.cached[FORGED_BID[0]][FORGED_BID[1]] = 2.0
     files["forged"] = src / "forged.xlsx"
