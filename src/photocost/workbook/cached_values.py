@@ -132,10 +132,17 @@ def live_array(ws: Worksheet, ref: str, formula: str, values: Any) -> Cell:
     of values) or rows of values, top-left first."""
     anchor = ref.split(":")[0].replace("$", "")
     ws[anchor] = ArrayFormula(ref.replace("$", ""), formula)
-    rows = [row if isinstance(row, (list, tuple)) else [row] for row in values]
-    ws.parent.cached_arrays.setdefault(ws.title, {})[anchor] = (ref.replace("$", ""), rows)
-    ws.parent.cached.setdefault(ws.title, {})[anchor] = cell_value(rows[0][0])
+    ws.parent.cached_arrays.setdefault(ws.title, {})[anchor] = (ref.replace("$", ""), values)
+    first = values[0]
+    ws.parent.cached.setdefault(ws.title, {})[anchor] = cell_value(
+        first[0] if isinstance(first, (list, tuple)) else first
+    )
     return ws[anchor]
+
+
+def _rows(values: Any) -> list[Sequence[Any]]:
+    """An array's values as rows: a column (a sequence of values) becomes one-value rows."""
+    return [row if isinstance(row, (list, tuple)) else [row] for row in values]
 
 
 def _xml_value(value: Any) -> tuple[str, str]:
@@ -187,8 +194,8 @@ def _fill_arrays(xml: str, arrays: dict[str, tuple[str, Sequence[Sequence[Any]]]
     size = sum((c2 - c1 + 1) * (r2 - r1 + 1) for (c1, r1, c2, r2), _ in bounds)
     if size > MAX_ARRAY_CELLS:
         return xml
-    for (min_col, min_row, max_col, max_row), rows in bounds:
-        for i, row_values in enumerate(rows[: max_row - min_row + 1]):
+    for (min_col, min_row, max_col, max_row), values in bounds:
+        for i, row_values in enumerate(_rows(values)[: max_row - min_row + 1]):
             for j, value in enumerate(row_values[: max_col - min_col + 1]):
                 if i == 0 and j == 0:
                     continue  # the anchor holds the formula
