@@ -2,10 +2,11 @@
 
     python benchmarks/workbook.py
 
-Measures, in one run on the same file: the build, a full recompute with the ``formulas``
-package (load, compile and calculate, as a one-off check does), a re-evaluation of the compiled
-model (as the harness does per input vector), and LibreOffice's headless recalculation (start,
-load with recalculation forced, save). The README records the figures for this machine.
+Measures, in one run on the same file: the build, a recompute of sigma and TPCOST with the
+``formulas`` package (load what they depend on, compile and calculate, as a one-off check
+does), a re-evaluation of the compiled model (as the harness does per input vector), and
+LibreOffice's headless recalculation (start, load with recalculation forced, save).
+docs/internals.md records the figures for this machine.
 """
 
 from __future__ import annotations
