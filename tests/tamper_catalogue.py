@@ -18,6 +18,7 @@ from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.formula import ArrayFormula
 
 from photocost.core.catalogue import OUTPUTS
+from photocost.gps.flightplan import FLIGHT_INPUTS
 from photocost.workbook import layout as L
 
 BASIS = f"C{L.BASIS_ROW}"
@@ -27,6 +28,9 @@ NPPC = (
     f"{get_column_letter(L.TRIAL_OUTPUT_FIRST_COL + [s.symbol for s in OUTPUTS].index('NPPC'))}"
     f"{L.TRIAL_FIRST_ROW}"
 )
+
+#: the flight plan's forward and side overlaps (fractions, 0 up to 1)
+FO, LO = (f"B{L.FLIGHT_INPUT_FIRST_ROW + list(FLIGHT_INPUTS).index(k)}" for k in ("FO", "LO"))
 
 
 class Tamper(NamedTuple):
@@ -127,6 +131,8 @@ CATALOGUE: list[Tamper] = [
     Tamper("a negative sigma", setter(L.INPUTS_SHEET, "F5", -1), "input-range", L.INPUTS_SHEET, "F5"),
     Tamper("the error routine's delta of 100", setter(L.UNCERTAINTY, "B2", 100), "input-range", L.UNCERTAINTY, "B2"),
     Tamper("a negative flight-plan input", setter(L.FLIGHT, "B5", -2), "input-range", L.FLIGHT, "B5"),
+    Tamper("a forward overlap as text", setter(L.FLIGHT, FO, "sixty"), "input-text", L.FLIGHT, FO),
+    Tamper("a side overlap of 100 %", setter(L.FLIGHT, LO, 1.0), "input-range", L.FLIGHT, LO),
     Tamper("a WEBSERVICE call as a flight-plan input", setter(L.FLIGHT, "B5", '=WEBSERVICE("http://example.invalid/x")'), "formula-forbidden", L.FLIGHT, "B5"),
     Tamper("a GPS-savings rate of 150 %", setter(L.SAVINGS, "B12", 1.5), "input-range", L.SAVINGS, "B12"),
     # the Risk sheet and the trials

@@ -9,6 +9,7 @@ put on it; a text cell (a note, the client's name) may hold any text but not a f
 from __future__ import annotations
 
 import math
+import re
 from typing import Any
 
 from ..core.catalogue import INPUTS
@@ -54,14 +55,27 @@ def validation_map(ws: Any) -> dict[str, Any]:
 def _rule(dv: Any) -> str:
     if dv.type == "list":
         return f"one of {dv.formula1.strip(chr(34))}"
+    if dv.type == "custom":
+        rule = _FRACTION.fullmatch(dv.formula1 or "")
+        if rule is not None:
+            return f"a number from {rule[2]} up to, not including, {rule[3]}"
     bounds = dv.formula1 if dv.formula2 is None else f"{dv.formula1} and {dv.formula2}"
     return f"{'a whole number' if dv.type == 'whole' else 'a number'} {dv.operator} {bounds}"
+
+
+#: the generator's one custom rule outside the inputs: a fraction, ``AND(B10>=0,B10<1)``
+_FRACTION = re.compile(r"AND\((\$?[A-Z]+\$?\d+)>=(-?[\d.]+),\1<(-?[\d.]+)\)")
 
 
 def _admits(dv: Any, value: Any) -> bool | None:
     """Whether the validation admits ``value``; None for a kind this audit does not read."""
     if dv.type == "list":
         return isinstance(value, str) and value in dv.formula1.strip('"').split(",")
+    if dv.type == "custom":  # the flight plan's overlaps: a number in [low, high)
+        rule = _FRACTION.fullmatch(dv.formula1 or "")
+        if rule is None:
+            return None
+        return is_number(value) and float(rule[2]) <= value < float(rule[3])
     if dv.type not in ("decimal", "whole"):
         return None
     if not is_number(value) or (dv.type == "whole" and not float(value).is_integer()):
