@@ -179,8 +179,13 @@ def test_a_workbook_saved_by_libreoffice_is_clean(saved_by_libreoffice, tmp_path
 
 @SAVED_GROUP
 @pytest.mark.libreoffice
-def test_stale_saved_values(saved_by_libreoffice, tmp_path, verified):
-    # the area is changed in the file's XML, as a tool that does not recalculate would do
+def test_stale_saved_values(saved_by_libreoffice, tmp_path, verified, monkeypatch):
+    # the area is changed in the file's XML, as a tool that does not recalculate would do;
+    # the flight plan still holds the old area's figures (its own editable cells): the
+    # reference gives their values too, without formulas
+    import photocost.verify.verifier as verifier_module
+
+    monkeypatch.setattr(verifier_module, "FormulasEngine", None)  # never called here
     path = tmp_path / "stale.xlsx"
     with zipfile.ZipFile(saved_by_libreoffice["ada"]) as src, zipfile.ZipFile(path, "w") as dst:
         for item in src.infolist():

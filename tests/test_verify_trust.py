@@ -19,7 +19,7 @@ from photocost.workbook import layout as L
 
 from .conftest import SAVED_GROUP
 from .harness import require_gnumeric, require_libreoffice, tamper
-from .tamper_catalogue import CATALOGUE, FILE_LEVEL, setter
+from .tamper_catalogue import CATALOGUE, FILE_LEVEL, LO, setter
 
 
 @pytest.fixture(scope="module")
@@ -246,3 +246,52 @@ def test_engine_both_recomputes_the_files_own_formulas_on_request(small_copy, mo
     assert report.status == 0 and report.engines == ("formulas", "libreoffice")
     # the file itself, by formulas, then by LibreOffice
     assert asked == [(copy, "formulas"), (copy, "libreoffice")]
+
+
+@pytest.mark.libreoffice
+def test_a_file_with_its_own_flight_plan_savings_and_delta_is_checked_without_formulas(
+    tmp_path, small_copy, verifier, monkeypatch
+):
+    # a surveyor's own side overlap, an entered baseline, a rate and delta, recomputed and
+    # saved by LibreOffice: every saved value is the reference's at those cells (no formulas),
+    # and a forged flight-plan or savings result is caught at its cell
+    require_libreoffice()
+    import photocost.verify.verifier as verifier_module
+
+    def edit(wb):
+        wb[L.FLIGHT][LO] = 0.6
+        wb[L.SAVINGS][L.SAVINGS_BASELINE_CELL] = "entered"
+        wb[L.SAVINGS][f"C{L.SAVINGS_ENTERED_FIRST_ROW + 1}"] = 50_000
+        wb[L.SAVINGS][f"B{L.SAVINGS_RATE_FIRST_ROW + 3}"] = 0.4
+        wb[L.DELTA_CELL[0]][L.DELTA_CELL[1]] = 1e-5
+
+    (saved,) = libreoffice_recalculate([tamper(small_copy, edit)], tmp_path / "lo")
+    monkeypatch.setattr(verifier_module, "FormulasEngine", None)  # never called here
+    report = verifier.verify(saved)
+    assert report.status == 0, [f.message for f in report.findings][:5]
+    strips, control = (L.FLIGHT, "B18"), (L.SAVINGS, "C19")  # a count, GPS control's cost
+    forged = forge(saved, tmp_path / "forged.xlsx", *strips, "99")
+    forged = forge(forged, tmp_path / "forged2.xlsx", *control, "1")
+    found = {(f.kind, f.sheet, f.cell) for f in verifier.verify(forged).findings}
+    assert {("stale-values", *strips), ("stale-values", *control)} <= found
+
+
+def test_the_editable_cells_outside_the_scenario_read_back_as_built(ada):
+    # what the generator writes for a sheet's own inputs is what verify reads back
+    from photocost.gps.savings import SavingsRates
+    from photocost.verify.extract import sheet_inputs_from_workbook
+    from photocost.workbook.build import build_workbook
+    from photocost.workbook.sheet_inputs import SheetInputs
+
+    mine = SheetInputs(
+        delta=2e-5,
+        flight={"L": 9000.0, "W": 3000.0, "H": 900.0, "f": 0.15, "D": 0.23, "FO": 0.65, "LO": 0.4},
+        antenna=(0.004, 0.0002, 1.5, 2.5),
+        baseline="entered",
+        entered={"photography": 1.0, "ground control": 2.0, "aerial triangulation": 3.0},
+        rates=SavingsRates(0.1, 0.2, 0.3, 0.4),
+    )
+    wb = build_workbook(ada, 0, tornado=False, sheet=mine)
+    assert sheet_inputs_from_workbook(wb, 2e-5) == mine
+    assert wb[L.DELTA_CELL[0]][L.DELTA_CELL[1]].value == 2e-5
+    assert sheet_inputs_from_workbook(build_workbook(ada, 0), 1e-6).baseline == "model"

@@ -21,8 +21,15 @@ from ..io.untrusted import WorkbookRefused, read_untrusted
 from ..project.bid_terms import BASIS_LABELS, DATE_FORMATS
 from ..project.scenario import Scenario, scenario_from_mapping
 from ..workbook import layout as L
+from ..workbook.sheet_inputs import SheetInputs
 
-__all__ = ["load_untrusted", "scenario_from_workbook", "scenario_toml", "workbook_from_bytes"]
+__all__ = [
+    "load_untrusted",
+    "scenario_from_workbook",
+    "scenario_toml",
+    "sheet_inputs_from_workbook",
+    "workbook_from_bytes",
+]
 
 #: Bid-sheet labels of the project's metadata, and their [project] keys
 _META = {"project": "name", "client": "client", "cost year": "cost_year", "notes": "notes"}
@@ -191,3 +198,26 @@ def scenario_toml(scenario: Scenario) -> str:
             parts.append(f"note = {_toml_value(entry.note)}")
         lines.append(f"{spec.symbol} = {{ {', '.join(parts)} }}")
     return "\n".join(lines) + "\n"
+
+
+def sheet_inputs_from_workbook(wb: Workbook, delta: float) -> SheetInputs | None:
+    """The editable cells outside the scenario as the workbook holds them (the flight plan,
+    the antenna figures, the GPS-savings baseline and rates; ``delta`` read by the caller), or
+    None when one of them is not a number (or the baseline's kind not model or entered)."""
+    flight, savings = wb[L.FLIGHT], wb[L.SAVINGS]
+
+    def numbers(ws: Any, cells: list[str]) -> list[float] | None:
+        values = [ws[cell].value for cell in cells]
+        ok = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values)
+        return [float(v) for v in values] if ok else None
+
+    plan = numbers(flight, [f"B{row}" for row in L.FLIGHT_INPUT_ROWS])
+    antenna = numbers(flight, [f"B{row}" for row in L.ANTENNA_INPUT_ROWS])
+    entered = numbers(savings, [f"C{L.SAVINGS_ENTERED_FIRST_ROW + k}" for k in range(3)])
+    rates = numbers(savings, [f"B{L.SAVINGS_RATE_FIRST_ROW + k}" for k in range(4)])
+    baseline = savings[L.SAVINGS_BASELINE_CELL].value
+    if plan is None or antenna is None or entered is None or rates is None:
+        return None
+    if baseline not in ("model", "entered"):
+        return None
+    return SheetInputs.from_cells(delta, plan, antenna, baseline, entered, rates)

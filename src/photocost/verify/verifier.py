@@ -37,7 +37,7 @@ from .compare import (
     reference_cells,
     risk_cells,
 )
-from .extract import scenario_from_workbook, workbook_from_bytes
+from .extract import scenario_from_workbook, sheet_inputs_from_workbook, workbook_from_bytes
 from .findings import COSMETIC, Finding, Report
 from .recompute import recompute
 from .saved_values import check_cached, check_everywhere, check_risk_saved, record
@@ -212,10 +212,10 @@ class Verifier:
     ) -> None:
         """Values saved on every sheet must be what the formulas give now (forged or stale).
 
-        For a clean file whose editable cells are all what the generator writes for its
-        scenario, that is what the generator saves for it (the reference's values, which the
-        harness ties to the formulas); for one edited elsewhere (delta, the flight plan, the
-        savings rates), the generator's model compiled by ``formulas`` at its editable cells.
+        For a clean file that is what the generator saves for its scenario and its other
+        editable cells (delta, the flight plan, the GPS savings: the reference's values, which
+        the harness ties to the formulas); should an editable cell still differ from the
+        generator's (none is known to), the generator's model compiled by ``formulas`` there.
         """
         inputs, outputs = self._everywhere_cells()
         tornado = self._tornado_cells() if L.UNCERTAINTY in found.sheetnames else []
@@ -227,7 +227,10 @@ class Verifier:
             return
         if not clean:
             return  # a file with findings: its own recomputation is what the findings are about
-        generator = build_workbook(scenario, 0)
+        # the generator's workbook for this file: its scenario, and its other editable cells
+        # (delta, the flight plan, the GPS savings) as the file holds them
+        sheet = sheet_inputs_from_workbook(found, _delta(found))
+        generator = build_workbook(scenario, 0, sheet=sheet)
         own = {ref: generator.cached.get(ref[0], {}).get(ref[1]) for ref in saved}
         if all(
             found[s][c].value == generator[s][c].value

@@ -25,6 +25,7 @@ from .gps_sheets import (
 )
 from .pricing_sheet import pricing_sheet
 from .risk_sheet import risk_sheet
+from .sheet_inputs import SheetInputs
 from .sheets import about_sheet, checks_sheet, costs_sheet, inputs_sheet, model_sheet
 from .trials_sheet import trials_sheet
 from .uncertainty_sheet import uncertainty_sheet
@@ -41,16 +42,22 @@ DEFAULT_WORKBOOK = Path("workbook") / "photocost.xlsx"
 
 
 def build_workbook(
-    scenario: Scenario, trials: int = DEFAULT_TRIALS, tornado: bool = True
+    scenario: Scenario,
+    trials: int = DEFAULT_TRIALS,
+    tornado: bool = True,
+    sheet: SheetInputs | None = None,
 ) -> CachedWorkbook:
     """The workbook for ``scenario``: every equation a live formula over named input cells,
     and the whole model over ``trials`` Monte Carlo trials (0: no Risk and Trials sheets).
 
     Saved, every formula carries the value the Python reference computes for it. Without
     ``tornado`` the Uncertainty sheet leaves its tornado out (its two copies of the model per
-    input are a third of the workbook's formulas; ``verify`` compiles the model without them).
+    input are a third of the workbook's formulas). ``sheet``: the editable cells outside the
+    scenario (delta, the flight plan, the GPS savings) as a user left them; the generator's
+    start by default.
     """
-    est = run_estimate(scenario, mc_samples=trials or None)
+    sheet = sheet or SheetInputs()
+    est = run_estimate(scenario, sheet.delta, mc_samples=trials or None)
     wb = CachedWorkbook(scenario.bid.currency)  # every sheet's money in it (style.currency_of)
     names = [s for s in L.SHEETS if trials or s not in (L.RISK, L.TRIALS)]
     sheets = {name: (wb.active if i == 0 else wb.create_sheet()) for i, name in enumerate(names)}
@@ -66,8 +73,8 @@ def build_workbook(
     if trials:
         risk_sheet(wb, sheets[L.RISK], est)
         trials_sheet(wb, sheets[L.TRIALS], est)
-    flight_sheet(wb, sheets[L.FLIGHT], est)
-    savings_sheet(sheets[L.SAVINGS], est)
+    flight_sheet(wb, sheets[L.FLIGHT], est, sheet)
+    savings_sheet(sheets[L.SAVINGS], est, sheet)
     addin_sheet(sheets[L.ADDIN], est)
     about_sheet(sheets[L.ABOUT], scenario)
     # automatic calculation, and a full recalculation on open (Excel recomputes the saved values)

@@ -24,7 +24,7 @@ from ..gps.flightplan import (
     flight_plan,
     inputs_for,
 )
-from ..gps.savings import BASELINE_PARTS, SCENARIOS, SavingsRates, baseline_from_model, gps_savings
+from ..gps.savings import BASELINE_PARTS, SCENARIOS, baseline_from_model, gps_savings
 from ..project.estimate import Estimate
 from .cached_values import fixed, live
 from .layout import (
@@ -35,7 +35,11 @@ from .layout import (
     FLIGHT,
     FLIGHT_INPUT_FIRST_ROW,
     SAVINGS,
+    SAVINGS_BASELINE_CELL,
+    SAVINGS_ENTERED_FIRST_ROW,
+    SAVINGS_RATE_FIRST_ROW,
 )
+from .sheet_inputs import SheetInputs
 from .sheets import define
 from .style import (
     COUNT,
@@ -142,7 +146,7 @@ def _inputs(ws: Worksheet, wb: Workbook, values: dict[str, float]) -> None:
         ws.add_data_validation(dv)
 
 
-def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
+def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
     title(
         ws,
         "Flight plan, control plan and antenna separation (Iowa DOT HR-342, 1993)",
@@ -150,7 +154,7 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "or the model's square of side √A) and the model's flying height H. Counts are whole "
         "numbers in practice: both are shown.",
     )
-    defaults = inputs_for(est)
+    defaults = dict(sheet.flight) if sheet.flight is not None else inputs_for(est)
     _inputs(ws, wb, defaults)
     plan = flight_plan(defaults)
     plan_values = {key: getattr(plan, key, None) for key in FLIGHT_ROWS}
@@ -238,17 +242,18 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
 
     a = ANTENNA_ROW
     header(ws, a - 1, ("antenna separation (docs/spec/gps-photogrammetry.md §4)", "value", "unit"))
+    s_rel, s_ang, separation, arc_minutes = sheet.antenna
     cells = [
-        ("relative accuracy of antenna positions s_rel", 0.005, "m", None),
-        ("angular accuracy wanted s_ang", 0.0001, "rad", None),
-        ("antenna separation L = s_rel / s_ang", f"=B{a}/B{a + 1}", "m", 0.005 / 0.0001),
-        ("separation of a given installation L", 2.0, "m", None),
-        ("its angular accuracy", 3.0, "arc-minutes", None),
+        ("relative accuracy of antenna positions s_rel", s_rel, "m", None),
+        ("angular accuracy wanted s_ang", s_ang, "rad", None),
+        ("antenna separation L = s_rel / s_ang", f"=B{a}/B{a + 1}", "m", s_rel / s_ang),
+        ("separation of a given installation L", separation, "m", None),
+        ("its angular accuracy", arc_minutes, "arc-minutes", None),
         (
             "relative accuracy it needs s_rel = L · s_ang",
             f"=B{a + 3}*B{a + 4}/60*PI()/180",
             "m",
-            2.0 * 3.0 / 60 * math.pi / 180,
+            separation * arc_minutes / 60 * math.pi / 180,
         ),
     ]
     for k, (label, value, unit, result) in enumerate(cells):
@@ -346,7 +351,7 @@ def camera_sheet(
     protect(ws)
 
 
-def savings_sheet(ws: Worksheet, est: Estimate) -> None:
+def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
     money = money_format(currency_of(ws))
     title(
         ws,
@@ -354,8 +359,9 @@ def savings_sheet(ws: Worksheet, est: Estimate) -> None:
         "(docs/spec/gps-photogrammetry.md §5)",
         "Planning percentages from Iowa DOT HR-342, not a cost model: each rate is editable.",
     )
-    ws["A4"], ws["B4"] = "baseline: model (this workbook's estimate) or entered", "model"
-    editable(ws["B4"])
+    base = SAVINGS_BASELINE_CELL
+    ws["A4"], ws[base] = "baseline: model (this workbook's estimate) or entered", sheet.baseline
+    editable(ws[base])
     dv = DataValidation(type="list", formula1='"model,entered"', showErrorMessage=True)
     dv.error, dv.errorTitle = "The baseline is model or entered.", "baseline"
     dv.add("B4")
@@ -366,12 +372,12 @@ def savings_sheet(ws: Worksheet, est: Estimate) -> None:
         "ground control": "=TPTTC+TPTLC+TPTEC+PPLC+PMLC+PMEC+PMTC",
         "aerial triangulation": "=PMRAC",
     }
-    entered = {"photography": 100000, "ground control": 70000, "aerial triangulation": 20000}
-    baseline = baseline_from_model(est.outputs)
+    from_model = baseline_from_model(est.outputs)
+    baseline = dict(sheet.entered) if sheet.baseline == "entered" else from_model
     for k, comp in enumerate(BASELINE_PARTS):
-        row = 6 + k
-        ws[f"A{row}"], ws[f"C{row}"] = comp, entered[comp]
-        live(ws, f"B{row}", model[comp], baseline[comp])
+        row = SAVINGS_ENTERED_FIRST_ROW + k
+        ws[f"A{row}"], ws[f"C{row}"] = comp, sheet.entered[comp]
+        live(ws, f"B{row}", model[comp], from_model[comp])
         live(ws, f"D{row}", f'=IF($B$4="entered",C{row},B{row})', baseline[comp])
         editable(ws[f"C{row}"])
         validate(ws, f"C{row}", 0, 1e12, f"the {comp} baseline")
@@ -382,7 +388,7 @@ def savings_sheet(ws: Worksheet, est: Estimate) -> None:
         "control $70,000, aerial triangulation $20,000)"
     )
     ws.merge_cells("A9:F9")
-    rates = SavingsRates()
+    rates = sheet.rates
     header(ws, 11, ("the report's estimate", "rate"))
     labels = [
         ("GPS for ground control: cut of establishing control", rates.gps_control),
@@ -394,7 +400,7 @@ def savings_sheet(ws: Worksheet, est: Estimate) -> None:
         ),
     ]
     for k, (label, value) in enumerate(labels):
-        row = 12 + k
+        row = SAVINGS_RATE_FIRST_ROW + k
         ws[f"A{row}"], ws[f"B{row}"] = label, value
         ws[f"B{row}"].number_format = "0%"
         editable(ws[f"B{row}"])

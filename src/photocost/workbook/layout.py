@@ -291,8 +291,18 @@ ADDIN_CONTRIBUTIONS_FIRST_ROW = 13
 # Flight plan: its inputs from FLIGHT_INPUT_FIRST_ROW (values in column B), the control plan
 # from CONTROL_FIRST_ROW, the antenna calculator at ANTENNA_ROW
 FLIGHT_INPUT_FIRST_ROW = 5
+#: the flight plan's seven inputs (L, W, H, f, D, FO, LO), one a row
+FLIGHT_INPUT_ROWS = tuple(range(FLIGHT_INPUT_FIRST_ROW, FLIGHT_INPUT_FIRST_ROW + 7))
 CONTROL_FIRST_ROW = 36
 ANTENNA_ROW = 48
+#: the antenna calculator's user figures (s_rel, s_ang, an installation's L and its accuracy)
+ANTENNA_INPUT_ROWS = (ANTENNA_ROW, ANTENNA_ROW + 1, ANTENNA_ROW + 3, ANTENNA_ROW + 4)
+
+# GPS savings: the baseline's kind (model or entered), the entered baseline in column C from
+# SAVINGS_ENTERED_FIRST_ROW, the report's four rates in column B from SAVINGS_RATE_FIRST_ROW
+SAVINGS_BASELINE_CELL = "B4"
+SAVINGS_ENTERED_FIRST_ROW = 6
+SAVINGS_RATE_FIRST_ROW = 12
 
 # Camera (a workbook of its own): the pasted trajectory and exposures from CAMERA_FIRST_ROW
 CAMERA_FIRST_ROW = 9

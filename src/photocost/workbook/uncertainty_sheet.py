@@ -29,7 +29,7 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, OUTPUTS, InputSpec, input_spec
 from ..core.tornado import Swing, ranked
-from ..core.uncertainty import DEFAULT_DELTA, step_for
+from ..core.uncertainty import step_for
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live
@@ -94,7 +94,7 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     swing_ranks = {s.symbol: k + 1 for k, s in enumerate(ranked(swings))}
     title(ws, "Uncertainty: the paper's error routine, and a tornado, in formulas")
     ws["A2"] = "delta"
-    ws["B2"] = DEFAULT_DELTA
+    ws["B2"] = budget.delta
     ws["B2"].number_format = SCIENTIFIC
     editable(ws["B2"])
     validate(ws, "B2", 0, 0.5, "delta")
