@@ -183,9 +183,9 @@ def test_stale_saved_values(saved_by_libreoffice, tmp_path, verified, monkeypatc
     # the area is changed in the file's XML, as a tool that does not recalculate would do;
     # the flight plan still holds the old area's figures (its own editable cells): the
     # reference gives their values too, without formulas
-    import photocost.verify.verifier as verifier_module
+    import photocost.io.recalc as recalc
 
-    monkeypatch.setattr(verifier_module, "FormulasEngine", None)  # never called here
+    monkeypatch.setattr(recalc.FormulasEngine, "__init__", None)  # never called here
     path = tmp_path / "stale.xlsx"
     with zipfile.ZipFile(saved_by_libreoffice["ada"]) as src, zipfile.ZipFile(path, "w") as dst:
         for item in src.infolist():

@@ -256,7 +256,7 @@ def test_a_file_with_its_own_flight_plan_savings_and_delta_is_checked_without_fo
     # saved by LibreOffice: every saved value is the reference's at those cells (no formulas),
     # and a forged flight-plan or savings result is caught at its cell
     require_libreoffice()
-    import photocost.verify.verifier as verifier_module
+    import photocost.io.recalc as recalc
 
     def edit(wb):
         wb[L.FLIGHT][LO] = 0.6
@@ -266,7 +266,7 @@ def test_a_file_with_its_own_flight_plan_savings_and_delta_is_checked_without_fo
         wb[L.DELTA_CELL[0]][L.DELTA_CELL[1]] = 1e-5
 
     (saved,) = libreoffice_recalculate([tamper(small_copy, edit)], tmp_path / "lo")
-    monkeypatch.setattr(verifier_module, "FormulasEngine", None)  # never called here
+    monkeypatch.setattr(recalc.FormulasEngine, "__init__", None)  # never called here
     report = verifier.verify(saved)
     assert report.status == 0, [f.message for f in report.findings][:5]
     strips, control = (L.FLIGHT, "B18"), (L.SAVINGS, "C19")  # a count, GPS control's cost

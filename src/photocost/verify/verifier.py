@@ -22,7 +22,7 @@ from openpyxl.workbook.workbook import Workbook
 from ..core.errors import InputError, PhotocostError
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..core.uncertainty import DEFAULT_DELTA
-from ..io.recalc import FormulasEngine, find_soffice, libreoffice_recalculate, read_values
+from ..io.recalc import find_soffice, libreoffice_recalculate, read_values
 from ..io.untrusted import read_untrusted
 from ..project.estimate import run_estimate
 from ..project.scenario import Scenario, default_scenario
@@ -62,8 +62,7 @@ class Verifier:
     """Verifies workbooks one after another, reusing what stays the same between them.
 
     That is the generator's own workbook, which every file is audited against (one per trial
-    count), and the generator's model compiled by ``formulas`` when a clean file's saved values
-    must be checked at editable cells its scenario does not hold (delta, the flight plan).
+    count), and the list of the formula cells whose saved values are checked.
 
     With ``auto`` a clean file's numbers are the reference's (its formulas are the generator's);
     with ``formulas`` its own formulas are recomputed. The Risk sheet's statistics and the bid
@@ -80,8 +79,7 @@ class Verifier:
         self.allow_cosmetic = allow_cosmetic
         self._expected: dict[int, Workbook] = {}
         self._light: Workbook | None = None
-        self._compiled: FormulasEngine | None = None
-        self._everywhere_refs: tuple[list[Ref], list[Ref]] | None = None
+        self._everywhere_refs: list[Ref] | None = None
         self._tornado_refs: list[Ref] | None = None
         #: each file of a folder → LibreOffice's recalculated copy (one soffice run for all)
         self._recalculated: dict[Path, Path] = {}
@@ -151,16 +149,6 @@ class Verifier:
             self._light = build_workbook(default_scenario(), 0, tornado=False)
         return self._light
 
-    def _generator_model(self) -> FormulasEngine:
-        """The light workbook loaded by ``formulas`` for :meth:`_everywhere_cells`, once."""
-        if self._compiled is None:
-            inputs, outputs = self._everywhere_cells()
-            with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
-                path = Path(tmp) / "generator.xlsx"
-                self._light_workbook().save(path)
-                self._compiled = FormulasEngine(path, inputs, outputs)
-        return self._compiled
-
     def _tornado_cells(self) -> list[Ref]:
         """The formula cells of the tornado (the Uncertainty sheet's cells the light workbook
         leaves out)."""
@@ -174,32 +162,26 @@ class Verifier:
             ]
         return self._tornado_refs
 
-    def _everywhere_cells(self) -> tuple[list[Ref], list[Ref]]:
-        """Every editable cell of the generator's model, and every formula cell the builds with
-        and without trials share (the Pricing and Bid sheets hang on the trials' contingency)."""
+    def _everywhere_cells(self) -> list[Ref]:
+        """Every formula cell the builds with and without trials share, but the Pricing and
+        Bid sheets' (they hang on the trials' contingency)."""
         if self._everywhere_refs is None:
             light, full = self._light_workbook(), self.expected
-            inputs, outputs = [], []
+            refs = []
             for ws in light.worksheets:
+                if ws.title in (L.BID, L.PRICING):
+                    continue
                 unlocked = editable_cells(ws)
-                for key, cell in ws._cells.items():
-                    ref = (ws.title, cell.coordinate)
-                    if key in unlocked:
-                        inputs.append(ref)
-                    elif (
-                        ws.title not in (L.BID, L.PRICING)
-                        and isinstance(cell.value, str)
-                        and cell_formula(cell) is not None
-                        and full[ws.title][cell.coordinate].value == cell.value
-                    ):
-                        outputs.append(ref)
-            self._everywhere_refs = (inputs, outputs)
+                refs += [
+                    (ws.title, cell.coordinate)
+                    for key, cell in ws._cells.items()
+                    if key not in unlocked
+                    and isinstance(cell.value, str)
+                    and cell_formula(cell) is not None
+                    and full[ws.title][cell.coordinate].value == cell.value
+                ]
+            self._everywhere_refs = refs
         return self._everywhere_refs
-
-    def _everywhere_model(self) -> Callable[..., dict]:
-        """The generator's model as a function of :meth:`_everywhere_cells`' inputs."""
-        engine = self._generator_model()
-        return engine.function(engine.inputs, engine.outputs)
 
     def _check_saved_everywhere(
         self,
@@ -213,11 +195,11 @@ class Verifier:
         """Values saved on every sheet must be what the formulas give now (forged or stale).
 
         For a clean file that is what the generator saves for its scenario and its other
-        editable cells (delta, the flight plan, the GPS savings: the reference's values, which
-        the harness ties to the formulas); should an editable cell still differ from the
-        generator's (none is known to), the generator's model compiled by ``formulas`` there.
+        editable cells as the file holds them (delta, the flight plan, the GPS savings): the
+        reference's values, which the harness ties to the formulas. Every editable cell a
+        formula reads is one of those (the notes are text no formula reads).
         """
-        inputs, outputs = self._everywhere_cells()
+        outputs = self._everywhere_cells()
         tornado = self._tornado_cells() if L.UNCERTAINTY in found.sheetnames else []
         saved = {ref: cached[ref[0]][ref[1]].value for ref in [*outputs, *tornado]}
         if all(v is None for v in saved.values()):
@@ -227,20 +209,12 @@ class Verifier:
             return
         if not clean:
             return  # a file with findings: its own recomputation is what the findings are about
-        # the generator's workbook for this file: its scenario, and its other editable cells
-        # (delta, the flight plan, the GPS savings) as the file holds them
         sheet = sheet_inputs_from_workbook(found, _delta(found))
+        if sheet is None:  # the audit admits only numbers there: not reached for a clean file
+            report.notes.append("saved values beside the flight plan and GPS savings not checked")
+            return
         generator = build_workbook(scenario, 0, sheet=sheet)
-        own = {ref: generator.cached.get(ref[0], {}).get(ref[1]) for ref in saved}
-        if all(
-            found[s][c].value == generator[s][c].value
-            for s, c in inputs
-            if s not in (L.BID, L.PRICING)
-        ):
-            recomputed = own
-        else:
-            values = [found[s][c].value for s, c in inputs]
-            recomputed = {**self._everywhere_model()(*values), **{r: own[r] for r in tornado}}
+        recomputed = {ref: generator.cached.get(ref[0], {}).get(ref[1]) for ref in saved}
         check_everywhere(report, saved, recomputed)
 
     def verify(self, path: Path) -> Report:
@@ -333,7 +307,7 @@ class Verifier:
                 refs = RESULT_REFS if clean else [*RESULT_REFS, *RISK_RESULT_REFS]
                 recomputed = recompute(path, "formulas", refs)
             else:  # one LibreOffice run gives every cell: the saved values' check reads it too
-                everywhere = [*self._everywhere_cells()[1], *self._tornado_cells()]
+                everywhere = [*self._everywhere_cells(), *self._tornado_cells()]
                 refs = [*RESULT_REFS, *RISK_RESULT_REFS, *everywhere]
                 recomputed = self._libreoffice(path, refs)
                 lo_values = recomputed
