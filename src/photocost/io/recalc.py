@@ -59,7 +59,7 @@ class FormulasEngine:
     for the cost model's 5,000 formulas), so one engine serves every question about one file.
 
     Given ``outputs``, the engine reads only the cells they depend on (for the model's results:
-    a fifth of the workbook, not the tornado, the trials or the add-in's sheet), and answers
+    a fifth of the workbook's formulas, not the tornado or the add-in's sheet), and answers
     questions about those outputs only; without, it reads the whole workbook.
     """
 
@@ -85,7 +85,8 @@ class FormulasEngine:
     def _answerable(self, outputs: Sequence[Ref]) -> None:
         """An engine loaded for some outputs knows nothing of other cells: refuse, never guess."""
         if self.outputs:
-            unknown = [ref for ref in outputs if ref not in set(self.outputs)]
+            known = set(self.outputs)
+            unknown = [ref for ref in outputs if ref not in known]
             if unknown:
                 raise ValueError(
                     f"{self.path.name}: this engine was loaded for other cells than {unknown[:3]}"
