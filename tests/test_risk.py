@@ -24,7 +24,7 @@ from photocost.verify.compare import RESULT_REFS, RISK_RESULT_REFS
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 
-from .conftest import CALIBRATION, FORMULAS_GROUP, random_inputs
+from .conftest import CALIBRATION, FORMULAS_GROUP, SMALL_TRIALS, random_inputs
 from .harness import (
     INPUT_REFS,
     expected,
@@ -35,7 +35,6 @@ from .harness import (
 )
 
 SEED_REF = (L.RISK, L.RISK_SEED_CELL)
-SMALL_TRIALS = 25  # the edited vectors' workbook: formulas computes 25 trials in half a second
 
 
 @pytest.mark.parametrize("name", CALIBRATION)
@@ -79,11 +78,9 @@ CHOSEN_REF = L.RISK_REFS["Monte Carlo at the chosen percentile"]
 
 
 @pytest.fixture(scope="module")
-def small_book(tmp_path_factory, ada):
-    """A workbook of SMALL_TRIALS trials loaded by formulas for the Risk sheet's results."""
-    path = tmp_path_factory.mktemp("risk") / "small.xlsx"
-    build_workbook(ada, SMALL_TRIALS).save(path)
-    return FormulasEngine(path, [], [*RISK_RESULT_REFS, CHOSEN_REF])
+def small_book(built_small):
+    """The workbook of SMALL_TRIALS trials loaded by formulas for the Risk sheet's results."""
+    return FormulasEngine(built_small, [], [*RISK_RESULT_REFS, CHOSEN_REF])
 
 
 @pytest.fixture(scope="module")

@@ -8,7 +8,6 @@ import pytest
 from photocost.core.catalogue import INPUTS
 from photocost.io.recalc import FormulasEngine
 from photocost.workbook import layout as L
-from photocost.workbook.build import build_workbook
 
 from .conftest import CALIBRATION, FORMULAS_GROUP, random_inputs
 from .harness import (
@@ -100,10 +99,10 @@ def test_warning_cases_agree(engine, ada, brown):
         assert mismatches(actual, want) == []
 
 
-def test_user_edits_recompute(tmp_path, built, ada):
+def test_user_edits_recompute(small_copy, ada):
     # a user types new inputs into the file; recomputing it gives the reference at those inputs
-    path = tmp_path / "edited.xlsx"
-    build_workbook(ada, 25).save(path)  # 25 trials: the Trials sheet is not what this is about
+    # (a 25-trial build: the Trials sheet is not what this is about)
+    path = small_copy
     values, sigmas = ada.values(), ada.sigmas()
     values.update(NSJ=500.0, CPOP=240.0, TSM=0.5, SMEC=4.0, CMM=15.0)
     sigmas.update(TSM=0.1, CPOP=30.0)

@@ -18,7 +18,7 @@ from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 from photocost.workbook.fingerprint import fingerprint
 
-from .conftest import random_inputs
+from .conftest import SMALL_TRIALS, random_inputs
 from .harness import (
     OUTPUT_REFS,
     RESULT_REFS,
@@ -32,9 +32,6 @@ from .harness import (
 )
 
 RANDOM_VECTORS = 10
-#: the edited copies' trials: the 1,000-trial Risk sheet is the calibration files' (a trial is
-#: the same formulas in every row), the edits are about the inputs reaching every statistic
-EDITED_TRIALS = 25
 FORGED_TPCOST, FORGED_BID = L.OUTPUT_REFS["TPCOST"], L.BID_TOTAL_REF
 
 #: one worker recalculates every file of this module, in one LibreOffice run
@@ -59,9 +56,11 @@ def all_values(path):
 
 
 @pytest.fixture(scope="module")
-def recalculated(tmp_path_factory, built, ada, brown):
-    """Both calibration workbooks and RANDOM_VECTORS edited copies of an EDITED_TRIALS-trial
-    build (with and without monumentation in turn), recalculated in one LibreOffice run."""
+def recalculated(tmp_path_factory, built, built_small, ada, brown):
+    """Both calibration workbooks and RANDOM_VECTORS edited copies of the SMALL_TRIALS-trial
+    build (with and without monumentation in turn), recalculated in one LibreOffice run: the
+    1,000-trial Risk sheet is the calibration files' (a trial is the same formulas in every
+    row), the edits are about the inputs reaching every statistic."""
     require_libreoffice()
     src = tmp_path_factory.mktemp("lo-in")
     cases = {"ada": (ada.values(), ada.sigmas()), "brown": (brown.values(), brown.sigmas())}
@@ -69,20 +68,17 @@ def recalculated(tmp_path_factory, built, ada, brown):
     for name in ("ada", "brown"):
         files[name] = src / f"{name}.xlsx"
         files[name].write_bytes(built[name].read_bytes())
-    base = src / "base.xlsx"
-    build_workbook(ada, EDITED_TRIALS).save(base)
     rng = np.random.default_rng(77)
     for k in range(RANDOM_VECTORS):
         values = random_inputs(rng, ada.values(), zeros=k % 2 == 0)
         sigmas = {s: abs(v) * rng.uniform(0.0, 0.3) for s, v in values.items()}
         name = f"random{k:02d}"
         files[name] = src / f"{name}.xlsx"
-        files[name].write_bytes(base.read_bytes())
+        files[name].write_bytes(built_small.read_bytes())
         write_inputs(files[name], values, sigmas)  # edited as a user would
         cases[name] = (values, sigmas)
-    base.unlink()
     # the saved TPCOST and bid forged: LibreOffice must compute them, not show the forgery
-    forged = build_workbook(ada, EDITED_TRIALS)
+    forged = build_workbook(ada, SMALL_TRIALS)
     forged.cached[FORGED_TPCOST[0]][FORGED_TPCOST[1]] = 1.0
     forged.cached[FORGED_BID[0]][FORGED_BID[1]] = 2.0
     files["forged"] = src / "forged.xlsx"
@@ -160,7 +156,7 @@ def test_random_edited_risk_sheets(recalculated):
     for name, (path, (values, sigmas)) in recalculated.items():
         if name.startswith("random"):
             actual = read_values(path, RISK_RESULT_REFS)
-            problems += mismatches(actual, expected_risk(values, sigmas, EDITED_TRIALS), name)
+            problems += mismatches(actual, expected_risk(values, sigmas, SMALL_TRIALS), name)
     assert problems == []
 
 
