@@ -17,7 +17,7 @@ import time
 from pathlib import Path
 
 from photocost import default_scenario
-from photocost.io.recalc import find_soffice, libreoffice_recalculate
+from photocost.boundary.recalc import find_soffice, libreoffice_recalculate
 from photocost.verify.verifier import Verifier
 from photocost.workbook import write_workbook
 

@@ -17,7 +17,7 @@ import time
 from pathlib import Path
 
 from photocost import default_scenario
-from photocost.io.recalc import FormulasEngine, find_soffice, libreoffice_recalculate
+from photocost.boundary.recalc import FormulasEngine, find_soffice, libreoffice_recalculate
 from photocost.workbook import layout as L
 from photocost.workbook import write_workbook
 

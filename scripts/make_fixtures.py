@@ -16,7 +16,7 @@ import tempfile
 from pathlib import Path
 
 from photocost import default_scenario
-from photocost.io.recalc import gnumeric_recalculate, libreoffice_recalculate
+from photocost.boundary.recalc import gnumeric_recalculate, libreoffice_recalculate
 from photocost.workbook.build import build_workbook
 
 FIXTURES = Path(__file__).resolve().parents[1] / "tests" / "fixtures"

@@ -12,7 +12,7 @@ import tempfile
 from pathlib import Path
 
 from photocost import default_scenario
-from photocost.io.recalc import libreoffice_recalculate
+from photocost.boundary.recalc import libreoffice_recalculate
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 

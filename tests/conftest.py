@@ -102,7 +102,7 @@ def engines(built, request):
     Ada County's over :func:`harness_cells` (the tests ask it every sheet's questions); Brown's
     over the compared results, the Risk sheet's and the bid total, all that is asked of it.
     """
-    from photocost.io.recalc import FormulasEngine
+    from photocost.boundary.recalc import FormulasEngine
     from photocost.verify.compare import RESULT_REFS, RISK_RESULT_REFS
     from photocost.workbook import layout as L
 
@@ -174,7 +174,7 @@ SAVED_GROUP = pytest.mark.xdist_group("libreoffice-saved")
 def saved_by_libreoffice(tmp_path_factory, built, built_small):
     """The built Ada County workbook and the small one as LibreOffice recalculated and saved
     them (every value in the file), in one run: "ada" and "small" → path."""
-    from photocost.io.recalc import libreoffice_recalculate
+    from photocost.boundary.recalc import libreoffice_recalculate
 
     from .harness import require_libreoffice
 

@@ -13,10 +13,10 @@ import pytest
 from click.testing import CliRunner
 
 from photocost.bid.lines import bid_lines, coverage
+from photocost.boundary.recalc import libreoffice_recalculate, read_values
 from photocost.cli import cli
 from photocost.core.catalogue import TASKS
 from photocost.core.errors import InputError
-from photocost.io.recalc import libreoffice_recalculate, read_values
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import parse_scenario, template_path
 from photocost.workbook import layout as L

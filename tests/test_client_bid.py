@@ -15,10 +15,10 @@ import pytest
 from click.testing import CliRunner
 
 from photocost.bid.pdf import same_pdf
+from photocost.boundary.recalc import libreoffice_recalculate, read_values
 from photocost.cli import cli
 from photocost.core.catalogue import TASKS
 from photocost.core.errors import InputError
-from photocost.io.recalc import libreoffice_recalculate, read_values
 from photocost.project.bid_terms import BidTerms, Firm, bid_terms, firm
 from photocost.project.client_prices import client_bid
 from photocost.project.estimate import run_estimate

@@ -9,14 +9,15 @@ import openpyxl
 import pytest
 from click.testing import CliRunner
 
+from photocost.boundary.recalc import libreoffice_recalculate, read_values
 from photocost.cli import cli
 from photocost.core.errors import InputError
-from photocost.io.recalc import libreoffice_recalculate, read_values
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import parse_scenario, template_path
-from photocost.verify.extract import scenario_from_workbook, scenario_toml
+from photocost.project.scenario_toml import scenario_toml
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
+from photocost.workbook.read import scenario_from_workbook
 
 from .harness import require_libreoffice
 

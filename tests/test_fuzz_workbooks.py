@@ -9,11 +9,11 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from photocost.boundary.open_workbook import workbook_from_bytes
+from photocost.boundary.untrusted import read_untrusted
 from photocost.core.errors import WorkbookRefused
-from photocost.io.untrusted import read_untrusted
 from photocost.project.scenario import default_scenario
 from photocost.verify.audit import audit
-from photocost.verify.extract import workbook_from_bytes
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 

@@ -10,6 +10,7 @@ import openpyxl
 import pytest
 from click.testing import CliRunner
 
+from photocost.boundary.recalc import FormulasEngine, libreoffice_recalculate, read_values
 from photocost.cli import cli
 from photocost.core.errors import InputError
 from photocost.core.model import evaluate
@@ -23,7 +24,6 @@ from photocost.gps.flightplan import (
     relative_accuracy,
 )
 from photocost.gps.savings import SavingsRates, baseline_from_model, gps_savings
-from photocost.io.recalc import FormulasEngine, libreoffice_recalculate, read_values
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_camera_workbook
 from photocost.workbook.gps_sheets import CROSSFIELD_ROWS, FLIGHT_ROWS

@@ -17,13 +17,13 @@ PACKAGE = Path(__file__).resolve().parents[1] / "src" / "photocost"
 #: (``__init__``, ``cli``), which may import everything
 LAYERS: dict[str, set[str]] = {
     "core": set(),
-    "io": {"core"},
-    "project": {"core", "io"},
+    "boundary": {"core"},
+    "project": {"core", "boundary"},
     "addin": {"core"},
-    "gps": {"core", "io", "project"},
-    "workbook": {"core", "io", "project", "gps", "addin"},
-    "bid": {"core", "io", "project", "workbook"},
-    "verify": {"core", "io", "project", "workbook"},
+    "gps": {"core", "boundary", "project"},
+    "workbook": {"core", "boundary", "project", "gps", "addin"},
+    "bid": {"core", "boundary", "project", "workbook"},
+    "verify": {"core", "boundary", "project", "workbook"},
 }
 #: third-party packages that the model's core must never need (it is what the Lite module is)
 CORE_FORBIDDEN = {"openpyxl", "formulas", "click", "defusedxml", "xlwings"}
@@ -63,7 +63,9 @@ def _upward(module: str, imports: set[str]) -> set[str]:
         t
         for t in imports
         if (_facet(t) is not None and _facet(t) not in allowed)
-        or t in ("photocost", "photocost.cli")
+        or t == "photocost"
+        or t == "photocost.cli"
+        or t.startswith("photocost.cli.")
     }
 
 
@@ -82,12 +84,16 @@ def _facet(module: str) -> str | None:
 
 
 def test_every_module_lives_in_a_facet():
-    top_level = {m for m in MODULES if _facet(m) is None and m.count(".") >= 1}
+    top_level = {
+        m
+        for m in MODULES
+        if _facet(m) is None and m.count(".") >= 1 and not m.startswith("photocost.cli.")
+    }
     assert top_level <= {
         "photocost.__main__",
         "photocost._version",
         "photocost.cli",
-    }, "a new module belongs in a facet package"
+    }, "a new module belongs in a facet package (or, a command, in photocost.cli)"
 
 
 @pytest.mark.parametrize("module", sorted(m for m in MODULES if _facet(m)))

@@ -12,7 +12,7 @@ from collections import Counter
 
 import pytest
 
-from photocost.io.recalc import libreoffice_recalculate
+from photocost.boundary.recalc import libreoffice_recalculate
 from photocost.project.estimate import run_estimate
 from photocost.project.numbers import money
 from photocost.workbook import layout as L

@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
-import photocost.io.recalc as recalc
+import photocost.boundary.recalc as recalc
+from photocost.boundary.recalc import MEMORY_LIMIT, libreoffice_recalculate
 from photocost.core.errors import LibreOfficeError
-from photocost.io.recalc import MEMORY_LIMIT, libreoffice_recalculate
 
 from .harness import require_libreoffice
 

@@ -16,10 +16,10 @@ import pytest
 from click.testing import CliRunner
 
 from photocost.addin import udfs
+from photocost.boundary.recalc import FormulasEngine, gnumeric_recalculate, read_values
 from photocost.cli import cli
 from photocost.core.catalogue import INPUT_SYMBOLS
 from photocost.core.montecarlo import monte_carlo
-from photocost.io.recalc import FormulasEngine, gnumeric_recalculate, read_values
 from photocost.verify.compare import RESULT_REFS, RISK_RESULT_REFS
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook

@@ -15,11 +15,11 @@ import openpyxl
 import pytest
 from click.testing import CliRunner
 
+from photocost.boundary.open_workbook import load_untrusted, workbook_from_bytes
+from photocost.boundary.untrusted import WorkbookRefused, read_untrusted
 from photocost.cli import cli
 from photocost.core.catalogue import INPUT_SYMBOLS, OUTPUTS
-from photocost.io.untrusted import WorkbookRefused, read_untrusted
 from photocost.verify.audit import audit, trials_of
-from photocost.verify.extract import load_untrusted, workbook_from_bytes
 from photocost.verify.verifier import verify_workbook
 from photocost.workbook import layout as L
 
@@ -183,7 +183,7 @@ def test_stale_saved_values(saved_by_libreoffice, tmp_path, verified, monkeypatc
     # the area is changed in the file's XML, as a tool that does not recalculate would do;
     # the flight plan still holds the old area's figures (its own editable cells): the
     # reference gives their values too, without formulas
-    import photocost.io.recalc as recalc
+    import photocost.boundary.recalc as recalc
 
     monkeypatch.setattr(recalc.FormulasEngine, "__init__", None)  # never called here
     path = tmp_path / "stale.xlsx"
@@ -260,7 +260,7 @@ def test_zip_bomb(tmp_path):
 
 
 def test_too_many_bytes_unpacked(tmp_path, monkeypatch):
-    import photocost.io.untrusted as safety
+    import photocost.boundary.untrusted as safety
 
     monkeypatch.setattr(safety, "MAX_UNPACKED_BYTES", 10_000)
     path = tmp_path / "large.xlsx"
@@ -460,7 +460,7 @@ def test_files_beyond_the_bounds_are_refused_before_parsing(tmp_path, parts, wor
 
 
 def test_too_many_shared_strings(tmp_path, monkeypatch):
-    import photocost.io.untrusted as safety
+    import photocost.boundary.untrusted as safety
 
     monkeypatch.setattr(safety, "MAX_STRINGS", 1_000)  # the mechanism, without 200,000 strings
     strings = "".join(f"<si><t>{i}</t></si>" for i in range(1_001))

@@ -11,9 +11,9 @@ from pathlib import Path
 import openpyxl
 import pytest
 
-from photocost.io.recalc import gnumeric_recalculate, libreoffice_recalculate
+from photocost.boundary.open_workbook import workbook_from_bytes
+from photocost.boundary.recalc import gnumeric_recalculate, libreoffice_recalculate
 from photocost.verify.audit import audit, audit_parts, trials_of
-from photocost.verify.extract import workbook_from_bytes
 from photocost.verify.verifier import Verifier
 from photocost.workbook import layout as L
 
@@ -256,7 +256,7 @@ def test_a_file_with_its_own_flight_plan_savings_and_delta_is_checked_without_fo
     # saved by LibreOffice: every saved value is the reference's at those cells (no formulas),
     # and a forged flight-plan or savings result is caught at its cell
     require_libreoffice()
-    import photocost.io.recalc as recalc
+    import photocost.boundary.recalc as recalc
 
     def edit(wb):
         wb[L.FLIGHT][LO] = 0.6
@@ -279,8 +279,8 @@ def test_a_file_with_its_own_flight_plan_savings_and_delta_is_checked_without_fo
 def test_the_editable_cells_outside_the_scenario_read_back_as_built(ada):
     # what the generator writes for a sheet's own inputs is what verify reads back
     from photocost.gps.savings import SavingsRates
-    from photocost.verify.extract import sheet_inputs_from_workbook
     from photocost.workbook.build import build_workbook
+    from photocost.workbook.read import sheet_inputs_from_workbook
     from photocost.workbook.sheet_inputs import SheetInputs
 
     mine = SheetInputs(

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from photocost.boundary.recalc import FormulasEngine
 from photocost.core.catalogue import INPUTS
-from photocost.io.recalc import FormulasEngine
 from photocost.workbook import layout as L
 
 from .conftest import CALIBRATION, FORMULAS_GROUP, random_inputs

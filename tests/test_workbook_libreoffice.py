@@ -12,8 +12,8 @@ import openpyxl.utils
 import openpyxl.worksheet.cell_range
 import pytest
 
+from photocost.boundary.recalc import libreoffice_recalculate, read_values
 from photocost.core.catalogue import OUTPUTS
-from photocost.io.recalc import libreoffice_recalculate, read_values
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 from photocost.workbook.fingerprint import fingerprint

@@ -15,9 +15,9 @@ import time
 import pytest
 from click.testing import CliRunner
 
+from photocost.boundary.atomic_write import atomic_write, write_text
 from photocost.cli import cli
 from photocost.core.errors import LocatedError, OutputExistsError
-from photocost.io.atomic_write import atomic_write, write_text
 from photocost.project.scenario import template_path
 
 
@@ -27,7 +27,7 @@ def run(*args):
 
 def test_a_new_file_is_created_exclusively(tmp_path, monkeypatch):
     # another run takes the name at the last moment, after every check: it is not replaced
-    import photocost.io.atomic_write as module
+    import photocost.boundary.atomic_write as module
 
     target = tmp_path / "out.txt"
     chmod = os.chmod
@@ -91,7 +91,7 @@ def test_a_sigterm_while_writing_leaves_no_temporary_file(tmp_path):
         f"""
         import time
         from pathlib import Path
-        from photocost.io.atomic_write import atomic_write
+        from photocost.boundary.atomic_write import atomic_write
 
         def slow(tmp):
             tmp.write_text("partial")
@@ -124,9 +124,10 @@ def formula_cells(path) -> set[tuple[str, str]]:
 
 
 def test_metadata_that_looks_like_a_formula_is_written_as_text(tmp_path):
+    from photocost.boundary.open_workbook import load_untrusted
     from photocost.project.scenario import parse_scenario
-    from photocost.verify.extract import load_untrusted, scenario_from_workbook
     from photocost.workbook.build import write_workbook
+    from photocost.workbook.read import scenario_from_workbook
 
     hostile = {
         "name": '=HYPERLINK("http://example.invalid/"&Inputs!E5,"open")',

@@ -8,10 +8,10 @@ import tempfile
 from collections.abc import Iterable
 from pathlib import Path
 
+from ..boundary.atomic_write import atomic_write, write_text
+from ..boundary.recalc import libreoffice_recalculate
 from ..core.errors import BidFormatError
 from ..core.montecarlo import DEFAULT_TRIALS
-from ..io.atomic_write import atomic_write, write_text
-from ..io.recalc import libreoffice_recalculate
 from ..project.estimate import run_estimate
 from ..project.scenario import Scenario
 from ..workbook import layout as L

@@ -22,8 +22,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..boundary.untrusted import read_limited
 from ..core.errors import TrajectoryError
-from ..io.untrusted import read_limited
 
 __all__ = [
     "METHODS",

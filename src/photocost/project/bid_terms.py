@@ -29,6 +29,7 @@ __all__ = [
     "BidTerms",
     "Firm",
     "bid_terms",
+    "contingency_spelled",
     "firm",
     "shown_date",
 ]
@@ -57,6 +58,20 @@ DEFAULT_EXCLUSIONS = (
     "Re-flights and standby caused by events outside our control.",
 )
 DEFAULT_PAYMENT = "Invoiced monthly as the work progresses; payable within 30 days of invoice."
+
+
+def contingency_spelled(mode: str, sigmas: Any, percentile: Any) -> str:
+    """A contingency as a scenario file spells it (``P80``, ``P80 normal``, ``1 sigma``), the
+    syntax :func:`bid_terms` parses. The figures may be what a workbook cell holds: anything
+    but a number is spelled as it is, for the parser to refuse by name."""
+
+    def shown(figure: Any) -> str:
+        number = isinstance(figure, (int, float)) and not isinstance(figure, bool)
+        return f"{figure:g}" if number else str(figure)
+
+    if mode == "sigmas":
+        return f"{shown(sigmas)} sigma"
+    return f"P{shown(percentile)}{' normal' if mode == 'normal' else ''}"
 
 
 def shown_date(iso: str, date_format: str) -> str:
@@ -130,10 +145,9 @@ class BidTerms:
     @property
     def contingency_text(self) -> str:
         """The contingency as a scenario file writes it: ``P80``, ``P80 normal``, ``1 sigma``."""
-        if self.contingency_mode == "sigmas":
-            return f"{self.contingency_sigmas:g} sigma"
-        suffix = " normal" if self.contingency_mode == "normal" else ""
-        return f"P{self.contingency_percentile:g}{suffix}"
+        return contingency_spelled(
+            self.contingency_mode, self.contingency_sigmas, self.contingency_percentile
+        )
 
     @property
     def number_format(self) -> str:

@@ -25,6 +25,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from ..boundary.untrusted import read_limited
 from ..core.catalogue import INPUT_SYMBOLS, input_spec
 from ..core.errors import InputError, Problem, ScenarioFileError
 from ..core.validation import (
@@ -35,7 +36,6 @@ from ..core.validation import (
     unknown_rule,
     validate_inputs,
 )
-from ..io.untrusted import read_limited
 from .bid_terms import BidTerms, Firm, bid_terms, firm
 from .block import Block, read_block
 from .fields import read_text, unknown, unknown_keys

@@ -19,6 +19,7 @@ from ..core.montecarlo import DEFAULT_SEED
 from ..project.scenario import default_scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook
+from ..workbook.defaults import MAX_TRIALS
 from .cell_audit import audit_cells
 from .editable_audit import audit_editable, audit_inputs, is_number
 from .findings import Finding
@@ -37,7 +38,7 @@ def trials_of(found: Workbook) -> int:
     ws = found[L.TRIALS]
     count = 0
     for (value,) in ws.iter_rows(min_row=L.TRIAL_FIRST_ROW, max_col=1, values_only=True):
-        if value != count + 1 or count == L.MAX_TRIALS:
+        if value != count + 1 or count == MAX_TRIALS:
             break
         count += 1
     return count

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from ..io.recalc import FormulasEngine, libreoffice_recalculate, read_values
+from ..boundary.recalc import FormulasEngine, libreoffice_recalculate, read_values
 from .compare import RESULT_REFS
 
 __all__ = ["recompute"]

@@ -19,15 +19,17 @@ from pathlib import Path
 
 from openpyxl.workbook.workbook import Workbook
 
+from ..boundary.open_workbook import workbook_from_bytes
+from ..boundary.recalc import find_soffice, libreoffice_recalculate, read_values
+from ..boundary.untrusted import read_untrusted
 from ..core.errors import InputError, PhotocostError
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..core.uncertainty import DEFAULT_DELTA
-from ..io.recalc import find_soffice, libreoffice_recalculate, read_values
-from ..io.untrusted import read_untrusted
 from ..project.estimate import run_estimate
 from ..project.scenario import Scenario, default_scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook
+from ..workbook.read import scenario_from_workbook, sheet_inputs_from_workbook
 from .audit import audit, audit_parts, risk_settings, trials_of
 from .cell_audit import cell_formula, editable_cells
 from .compare import (
@@ -37,7 +39,7 @@ from .compare import (
     reference_cells,
     risk_cells,
 )
-from .extract import scenario_from_workbook, sheet_inputs_from_workbook, workbook_from_bytes
+from .engines import ENGINES
 from .findings import COSMETIC, Finding, Report
 from .recompute import recompute
 from .saved_values import check_cached, check_everywhere, check_risk_saved, record
@@ -52,10 +54,6 @@ __all__ = [
 ]
 
 Ref = tuple[str, str]
-
-#: ``auto`` (the default): an audit-clean file's numbers are the reference's at its inputs, a
-#: file with findings is recomputed from its own formulas by ``formulas``
-ENGINES = ("auto", "formulas", "libreoffice", "both")
 
 
 class Verifier:

@@ -8,14 +8,15 @@ from pathlib import Path
 from openpyxl import Workbook
 from openpyxl.workbook.properties import CalcProperties
 
-from ..core.montecarlo import DEFAULT_TRIALS
-from ..io.atomic_write import atomic_write
-from ..project.estimate import run_estimate
+from ..boundary.atomic_write import atomic_write
+from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
+from ..project.estimate import Estimate, run_estimate
 from ..project.scenario import Scenario
 from . import layout as L
 from .addin_sheet import addin_sheet
 from .bid_sheet import bid_sheet
 from .cached_values import CachedWorkbook
+from .defaults import DEFAULT_WORKBOOK
 from .gps_sheets import (
     CAMERA_EXPOSURES,
     CAMERA_TRAJECTORY_ROWS,
@@ -37,15 +38,13 @@ __all__ = [
     "write_workbook",
 ]
 
-#: Where ``photocost build`` writes without ``-o``.
-DEFAULT_WORKBOOK = Path("workbook") / "photocost.xlsx"
-
 
 def build_workbook(
     scenario: Scenario,
     trials: int = DEFAULT_TRIALS,
     tornado: bool = True,
     sheet: SheetInputs | None = None,
+    estimate: Estimate | None = None,
 ) -> CachedWorkbook:
     """The workbook for ``scenario``: every equation a live formula over named input cells,
     and the whole model over ``trials`` Monte Carlo trials (0: no Risk and Trials sheets).
@@ -54,10 +53,12 @@ def build_workbook(
     ``tornado`` the Uncertainty sheet leaves its tornado out (its two copies of the model per
     input are a third of the workbook's formulas). ``sheet``: the editable cells outside the
     scenario (delta, the flight plan, the GPS savings) as a user left them; the generator's
-    start by default.
+    start by default. ``estimate``: the scenario's estimate at that delta with ``trials``
+    Monte Carlo trials, when the caller has already run it (it is not run twice).
     """
     sheet = sheet or SheetInputs()
-    est = run_estimate(scenario, sheet.delta, mc_samples=trials or None)
+    est = estimate or run_estimate(scenario, sheet.delta, mc_samples=trials or None)
+    _check_estimate(est, scenario, sheet.delta, trials)
     wb = CachedWorkbook(scenario.bid.currency)  # every sheet's money in it (style.currency_of)
     names = [s for s in L.SHEETS if trials or s not in (L.RISK, L.TRIALS)]
     sheets = {name: (wb.active if i == 0 else wb.create_sheet()) for i, name in enumerate(names)}
@@ -84,6 +85,19 @@ def build_workbook(
     return wb
 
 
+def _check_estimate(est: Estimate, scenario: Scenario, delta: float, trials: int) -> None:
+    """A given estimate must be the one the workbook would run: else its saved values lie."""
+    mc = est.monte_carlo
+    same = (
+        est.scenario is scenario
+        and est.budget.delta == delta
+        and (mc.n if mc is not None else 0) == trials
+        and (mc is None or mc.seed == DEFAULT_SEED)
+    )
+    if not same:
+        raise ValueError("the estimate given is not this workbook's (scenario, delta, trials)")
+
+
 def build_camera_workbook(
     epochs: int = CAMERA_TRAJECTORY_ROWS, exposures: int = CAMERA_EXPOSURES
 ) -> Workbook:
@@ -103,10 +117,11 @@ def write_workbook(
     force: bool = False,
     trials: int = DEFAULT_TRIALS,
     inputs: Iterable[Path] = (),
+    estimate: Estimate | None = None,
 ) -> Path:
     """Build and save the workbook for ``scenario`` at ``path`` (atomically, never clobbering,
-    never over one of the run's ``inputs``)."""
+    never over one of the run's ``inputs``); ``estimate`` as for :func:`build_workbook`."""
     from .fingerprint import same_workbook
 
-    wb = build_workbook(scenario, trials)
+    wb = build_workbook(scenario, trials, estimate=estimate)
     return atomic_write(Path(path), lambda tmp: wb.save(tmp), force, same_workbook, inputs)

@@ -324,7 +324,6 @@ SAMPLE_FIRST_COL = UNIFORM_FIRST_COL + len(INPUTS)
 TRIAL_OUTPUT_FIRST_COL = SAMPLE_FIRST_COL + len(INPUTS)
 EXCLUDED_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS))
 KEPT_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 1)
-MIN_TRIALS, MAX_TRIALS = 10, 100_000  # what ``photocost build --trials`` accepts (or 0: none)
 TRIAL_COST_NAME = "TRIAL_COST"  # the kept trials' TPCOST ("" for an excluded trial)
 SEED_NAME = "RISK_SEED"
 

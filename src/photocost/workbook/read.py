@@ -1,65 +1,31 @@
-"""Read a scenario back out of a workbook: the inputs a user edited, and the project metadata.
+"""Read a built workbook back: the scenario a user edited (inputs, metadata, the bid's
+details) and the editable cells outside it (:class:`~.sheet_inputs.SheetInputs`).
 
-This is the round trip's return leg: ``photocost extract`` writes it as a scenario file, and
-``photocost build --from`` rebuilds a workbook from it with the current generator.
+The reader beside the writer: it reads the cells :mod:`.layout` names, as the sheet writers
+write them. The round trip's return leg: ``photocost extract`` writes the scenario as a file,
+``photocost build --from`` rebuilds a workbook from it, ``photocost verify`` checks a file at
+its own inputs. The workbook comes from elsewhere: open it with
+:func:`~photocost.boundary.open_workbook.load_untrusted`.
 """
 
 from __future__ import annotations
 
 import datetime
-import io
-import json
-import warnings
-from pathlib import Path
 from typing import Any
 
-import openpyxl
 from openpyxl.workbook.workbook import Workbook
 
 from ..core.catalogue import INPUTS
-from ..io.untrusted import WorkbookRefused, read_untrusted
-from ..project.bid_terms import BASIS_LABELS, DATE_FORMATS
+from ..project.bid_terms import BASIS_LABELS, DATE_FORMATS, contingency_spelled
 from ..project.scenario import Scenario, scenario_from_mapping
-from ..workbook import layout as L
-from ..workbook.sheet_inputs import SheetInputs
+from . import layout as L
+from .sheet_inputs import SheetInputs
 
-__all__ = [
-    "load_untrusted",
-    "scenario_from_workbook",
-    "scenario_toml",
-    "sheet_inputs_from_workbook",
-    "workbook_from_bytes",
-]
+__all__ = ["scenario_from_workbook", "sheet_inputs_from_workbook"]
+
 
 #: Bid-sheet labels of the project's metadata, and their [project] keys
 _META = {"project": "name", "client": "client", "cost year": "cost_year", "notes": "notes"}
-
-
-#: what openpyxl raises on a part that passed the checks but does not make a workbook (a bad
-#: style or string index, an attribute of the wrong type, a part it cannot place, XML that
-#: lxml refuses though it is well formed: a namespace that is not a URI)
-_PARSE_ERRORS = (
-    ValueError, KeyError, IndexError, TypeError, AttributeError, EOFError, SyntaxError,
-)  # fmt: skip
-
-
-def workbook_from_bytes(data: bytes, data_only: bool = False, shown: str = "workbook") -> Workbook:
-    """Parse workbook bytes that :func:`~photocost.io.untrusted.read_untrusted` has checked;
-    :class:`WorkbookRefused` when they do not make a workbook."""
-    with warnings.catch_warnings():  # a file saved by Gnumeric has no default style: harmless
-        warnings.filterwarnings("ignore", "Workbook contains no default style")
-        try:
-            return openpyxl.load_workbook(io.BytesIO(data), data_only=data_only)
-        except _PARSE_ERRORS as error:
-            kind = type(error).__name__
-            raise WorkbookRefused(
-                shown, f"cannot be read as a workbook ({kind}: {error})"
-            ) from error
-
-
-def load_untrusted(path: Path, data_only: bool = False) -> Workbook:
-    """Open a workbook from elsewhere: checked first, parsed from memory, never written."""
-    return workbook_from_bytes(read_untrusted(Path(path)), data_only, str(path))
 
 
 def _cell(ws: Any, ref: str) -> Any:
@@ -103,12 +69,12 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
             for row in (L.BASIS_ROW, L.PERCENTILE_ROW, L.SIGMAS_ROW, L.OVERHEAD_ROW, L.PROFIT_ROW)
         }
         bid["overhead"], bid["profit"] = setting[L.OVERHEAD_ROW], setting[L.PROFIT_ROW]
-        if setting[L.BASIS_ROW] == BASIS_LABELS["sigmas"]:
-            bid["contingency"] = f"{setting[L.SIGMAS_ROW]} sigma"
-        elif setting[L.BASIS_ROW] == BASIS_LABELS["normal"]:
-            bid["contingency"] = f"P{setting[L.PERCENTILE_ROW]} normal"
-        else:
-            bid["contingency"] = f"P{setting[L.PERCENTILE_ROW]}"
+        mode = {label: mode for mode, label in BASIS_LABELS.items()}.get(
+            setting[L.BASIS_ROW], "montecarlo"
+        )
+        bid["contingency"] = contingency_spelled(
+            mode, setting[L.SIGMAS_ROW], setting[L.PERCENTILE_ROW]
+        )
         _details(sheet, bid, bidder)
     if isinstance(project.get("cost_year"), float) and project["cost_year"].is_integer():
         project["cost_year"] = int(project["cost_year"])
@@ -152,52 +118,6 @@ def _details(sheet: Any, bid: dict[str, Any], bidder: dict[str, Any]) -> None:
         else:
             bid[name] = "" if value is None else value
     bid.update(lists)
-
-
-def _toml_value(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (tuple, list)):
-        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
-    if isinstance(value, str):
-        return json.dumps(value, ensure_ascii=False)  # a valid TOML basic string
-    if isinstance(value, float):
-        return repr(value)
-    return str(value)
-
-
-def scenario_toml(scenario: Scenario) -> str:
-    """A scenario as a file in the shape of ``templates/*.toml``."""
-    p = scenario.project
-    lines = ["# photocost scenario, extracted from a workbook", "", "[project]"]
-    lines.append(f"name = {_toml_value(p.name)}")
-    lines.append(f"client = {_toml_value(p.client)}")
-    if p.cost_year is not None:
-        lines.append(f"cost_year = {p.cost_year}")
-    lines.append(f"notes = {_toml_value(p.notes)}")
-    for key, value in p.extra.items():
-        if isinstance(value, (str, int, float)):
-            lines.append(f"{key} = {_toml_value(value)}")
-    lines += ["", "[firm]"]
-    lines += [f"{k} = {_toml_value(v)}" for k, v in vars(scenario.firm).items()]
-    b = scenario.bid
-    bid = {k: v for k, v in vars(b).items() if not k.startswith("contingency_")}
-    bid["contingency"] = b.contingency_text
-    lines += ["", "[bid]"]
-    lines += [f"{k} = {_toml_value(v)}" for k, v in bid.items()]
-    if scenario.block.given:
-        lines += ["", "[block]"]
-        lines += [f"{k} = {_toml_value(v)}" for k, v in vars(scenario.block).items()]
-    lines += ["", "[inputs]"]
-    for spec in INPUTS:
-        entry = scenario.inputs[spec.symbol]
-        parts = [f"value = {_toml_value(entry.value)}", f"sigma = {_toml_value(entry.sigma)}"]
-        if entry.source:
-            parts.append(f"source = {_toml_value(entry.source)}")
-        if entry.note:
-            parts.append(f"note = {_toml_value(entry.note)}")
-        lines.append(f"{spec.symbol} = {{ {', '.join(parts)} }}")
-    return "\n".join(lines) + "\n"
 
 
 def sheet_inputs_from_workbook(wb: Workbook, delta: float) -> SheetInputs | None:

@@ -1,0 +1,221 @@
+"""The GPS-era planning of HR-342: ``flightplan``, ``antenna``, ``camera``,
+``camera-workbook`` and ``gps-savings``."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from pathlib import Path
+
+import click
+
+from ..gps.camera import METHODS
+from .common import OVERLAP, SIZE, output_option, scenario_at
+
+__all__ = ["COMMANDS"]
+
+
+@click.command()
+@click.option(
+    "--length",
+    "L",
+    type=SIZE,
+    help="Project length along the flight lines, m [the scenario's block, or 5000].",
+)
+@click.option("--width", "W", type=SIZE, help="Project width, m [the scenario's, or 3000].")
+@click.option(
+    "--height",
+    "H",
+    type=SIZE,
+    help="Flying height above ground, m [the scenario's model H, or 914.4].",
+)
+@click.option("--focal", "f", type=SIZE, default=0.152, show_default=True, help="Focal length, m.")
+@click.option(
+    "--format",
+    "D",
+    type=SIZE,
+    default=0.2286,
+    show_default=True,
+    help="Photo format side, m (9 in = 0.2286 m).",
+)
+@click.option(
+    "--forward",
+    "FO",
+    type=OVERLAP,
+    default=0.6,
+    show_default=True,
+    help="Forward overlap (fraction).",
+)
+@click.option(
+    "--lateral",
+    "LO",
+    type=OVERLAP,
+    default=0.3,
+    show_default=True,
+    help="Lateral overlap (fraction).",
+)
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+@click.option(
+    "--crossfield",
+    is_flag=True,
+    help="Also lay the cost model's geometry (67 %/67 %) beside its NPPC, for --scenario.",
+)
+@click.option(
+    "--scenario",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="Plan this scenario's block: its length and width (or the square of side √A) and "
+    "the model's flying height; also what --crossfield compares (default: the embedded one).",
+)
+def flightplan(
+    as_json: bool, crossfield: bool, scenario: Path | None, **given: float | None
+) -> None:
+    """Plan the flight and the control for a rectangular project (Iowa DOT HR-342 §4.5)."""
+    from ..gps.flightplan import (
+        FLIGHT_INPUTS,
+        control_plan,
+        crossfield_geometry,
+        flight_plan,
+        inputs_for,
+    )
+    from ..gps.report import flightplan_text
+    from ..project.estimate import run_estimate
+
+    est = run_estimate(scenario_at(scenario)) if scenario is not None or crossfield else None
+    if scenario is not None:
+        values = inputs_for(est)
+    else:
+        values = {key: default for key, (_, _, default, _) in FLIGHT_INPUTS.items()}
+    values.update({key: v for key, v in given.items() if v is not None})
+    plan = flight_plan(values)
+    comparison = None
+    if crossfield:
+        comparison = crossfield_geometry(est.scenario.values()["A"], est.outputs["G"])
+    control = control_plan(plan.strips, plan.photos_per_strip, values["FO"], values["LO"])
+    if as_json:
+        data = {
+            "flight_plan": dataclasses.asdict(plan),
+            "control_plan": {
+                k: [dataclasses.asdict(r) for r in rows] for k, rows in control.items()
+            },
+        }
+        if comparison is not None:
+            data["crossfield"] = comparison
+        click.echo(json.dumps(data, indent=2))
+        return
+    click.echo(flightplan_text(plan, control, values))
+    if comparison is not None:
+        c = comparison
+        click.echo(
+            f"\nThe cost model's geometry (67 %/67 %, square area of side {c['side']:,.0f} m, "
+            f"F = G = {c['F']:,.1f} m):\n  {c['strips_exact']:.3f} strips × "
+            f"{c['photos_per_strip_exact']:.3f} photos → {c['photos']:,.0f} photos as flown; "
+            f"the model's NPPC = {c['NPPC']:,.1f} ({c['photos'] / c['NPPC']:.1%})"
+        )
+
+
+@click.command()
+@click.argument("trajectory", type=click.Path(path_type=Path, dir_okay=False, exists=True))
+@click.argument("exposures", type=click.Path(path_type=Path, dir_okay=False, exists=True))
+@output_option(
+    help="Write the positions as CSV here (default: print them).",
+)
+@click.option(
+    "--method",
+    type=click.Choice(METHODS),
+    default="exact",
+    show_default=True,
+    help="exact: the parabola through three epochs; report: HR-342's variant.",
+)
+@click.option(
+    "--offset",
+    type=(float, float, float),
+    default=(0.0, 0.0, 0.0),
+    show_default=True,
+    help="Antenna-to-camera offset dx dy dz, m.",
+)
+@click.option("--force", is_flag=True, help="Overwrite an existing OUTPUT.")
+def camera(
+    trajectory: Path,
+    exposures: Path,
+    output: Path | None,
+    method: str,
+    offset: tuple[float, float, float],
+    force: bool,
+) -> None:
+    """Camera positions at exposure from an airborne-GPS trajectory (HR-342 §5.3).
+
+    TRAJECTORY is a CSV of time, x, y, z (0.5 s or 1 s epochs); EXPOSURES a CSV of times.
+    """
+    from ..boundary.atomic_write import write_text
+    from ..gps.camera import camera_positions, read_exposures, read_trajectory
+    from ..gps.report import positions_csv
+
+    positions = camera_positions(
+        read_trajectory(trajectory), read_exposures(exposures), offset, method, str(trajectory)
+    )
+    text = positions_csv(positions, method)
+    if output is None:
+        click.echo(text, nl=False)
+        return
+    write_text(output, text, force, inputs=[trajectory, exposures])
+    click.echo(f"wrote {output} ({len(positions):,} exposures, {method} interpolation)")
+
+
+@click.command("camera-workbook")
+@output_option(
+    default=Path("workbook") / "camera.xlsx",
+    show_default=True,
+)
+@click.option("--force", is_flag=True, help="Overwrite an existing file that holds something else.")
+def camera_workbook(output: Path, force: bool) -> None:
+    """Write the workbook where a trajectory and exposure times give camera positions."""
+    from ..boundary.atomic_write import atomic_write
+    from ..workbook.build import build_camera_workbook
+    from ..workbook.fingerprint import same_workbook
+
+    wb = build_camera_workbook()
+    atomic_write(output, lambda tmp: wb.save(tmp), force, same_workbook)
+    click.echo(f"wrote {output}")
+
+
+@click.command()
+@click.option(
+    "--relative",
+    type=SIZE,
+    default=0.005,
+    show_default=True,
+    help="Relative accuracy of the antenna positions, m.",
+)
+@click.option(
+    "--angular",
+    type=SIZE,
+    default=0.0001,
+    show_default=True,
+    help="Angular accuracy wanted, radians.",
+)
+def antenna(relative: float, angular: float) -> None:
+    """The antenna separation that resolves camera attitude: L = s_rel / s_ang (HR-342 §6.6)."""
+    from ..gps.flightplan import antenna_separation
+
+    separation = antenna_separation(relative, angular)
+    click.echo(
+        f"antennas {separation:,.3g} m apart resolve {angular:g} rad from positions "
+        f"good to {relative:g} m"
+    )
+
+
+@click.command("gps-savings")
+@click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
+def gps_savings(scenario: Path | None) -> None:
+    """The report's GPS savings applied to a scenario's photography, control and triangulation."""
+    from ..gps.report import savings_text
+    from ..gps.savings import SavingsRates, baseline_from_model
+    from ..gps.savings import gps_savings as savings_table
+    from ..project.estimate import run_estimate
+
+    est = run_estimate(scenario_at(scenario))
+    table = savings_table(baseline_from_model(est.outputs), SavingsRates())
+    click.echo(savings_text(table, est.scenario.bid.currency))
+
+
+COMMANDS = (flightplan, antenna, camera, camera_workbook, gps_savings)

@@ -1,0 +1,115 @@
+"""What comes back: ``verify`` (is it still the model?) and ``extract`` (its inputs)."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import click
+
+from ..verify.engines import ENGINES
+from .common import EXIT_REFUSED, output_option, progress
+
+__all__ = ["COMMANDS"]
+
+
+@click.command()
+@click.argument("paths", nargs=-1, required=True, type=click.Path(path_type=Path, exists=True))
+@click.option(
+    "--engine",
+    type=click.Choice(ENGINES),
+    default="auto",
+    show_default=True,
+    help="What recomputes the workbook: auto (a file the audit finds clean is checked "
+    "against the reference, any other recomputed by formulas), formulas, libreoffice, both.",
+)
+@click.option("--json", "as_json", is_flag=True, help="Print a machine-readable report.")
+@click.option(
+    "--junit",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="Also write a JUnit XML report (for CI systems).",
+)
+@click.option("--force", is_flag=True, help="Replace an existing --junit report.")
+@click.option(
+    "--allow-cosmetic",
+    is_flag=True,
+    help="Report presentation changes (hidden rows, formats, ...) without failing on them.",
+)
+def verify(
+    paths: tuple[Path, ...],
+    engine: str,
+    as_json: bool,
+    junit: Path | None,
+    force: bool,
+    allow_cosmetic: bool,
+) -> None:
+    """Check that workbooks are still the model and their numbers right; never changes them.
+
+    PATHS are workbooks or folders of them. Exit status: 0 all hold, 1 findings (presentation
+    changes included, unless --allow-cosmetic), 2 a file was refused or could not be read.
+    """
+    from ..boundary.atomic_write import atomic_write, check_target
+    from ..verify.discovery import workbook_files
+    from ..verify.report import junit_xml, report_text, summary_table
+    from ..verify.verifier import Verifier
+
+    files = workbook_files(paths)
+    if not files:
+        click.echo("photocost: no .xlsx workbooks found", err=True)
+        sys.exit(EXIT_REFUSED)
+    if junit is not None:
+        check_target(junit, force, files)
+    verifier = Verifier(engine, allow_cosmetic)
+    with progress(len(files), "Verifying") as step:
+        reports = verifier.verify_all(files, step)
+    if as_json:
+        data = [r.to_json() for r in reports]
+        click.echo(json.dumps(data[0] if len(paths) == 1 and len(files) == 1 else data, indent=2))
+    else:
+        for report in reports:
+            click.echo(report_text(report))
+        if len(reports) > 1:
+            click.echo("")
+            click.echo(summary_table(reports))
+    if junit is not None:
+        xml = junit_xml(reports)
+        atomic_write(junit, lambda tmp: tmp.write_bytes(xml), force=force)
+    sys.exit(max(r.status for r in reports))
+
+
+@click.command()
+@click.argument("workbook", type=click.Path(path_type=Path, dir_okay=False, exists=True))
+@output_option(
+    required=True,
+    help="The scenario file to write (.toml).",
+)
+@click.option("--force", is_flag=True, help="Extract despite audit findings; overwrite OUTPUT.")
+def extract(workbook: Path, output: Path, force: bool) -> None:
+    """Write the inputs and metadata of an edited workbook back to a scenario file.
+
+    A workbook whose structure audit fails is refused unless --force is given.
+    """
+    from ..boundary.atomic_write import write_text
+    from ..boundary.open_workbook import load_untrusted
+    from ..project.scenario_toml import scenario_toml
+    from ..verify.audit import audit
+    from ..workbook.read import scenario_from_workbook
+
+    found = load_untrusted(workbook)
+    findings = [f for f in audit(found) if f.kind != "input-range"]
+    if findings and not force:
+        for finding in findings:
+            click.echo(f"  - {finding.message}", err=True)
+        click.echo(
+            f"photocost: {workbook} is no longer the model ({len(findings)} "
+            "findings); use --force to extract its inputs anyway",
+            err=True,
+        )
+        sys.exit(EXIT_REFUSED)
+    scenario = scenario_from_workbook(found, str(workbook))
+    write_text(output, scenario_toml(scenario), force, inputs=[workbook])
+    click.echo(f"wrote {output} ({scenario.project.name})")
+
+
+COMMANDS = (verify, extract)

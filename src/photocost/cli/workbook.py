@@ -1,0 +1,106 @@
+"""The files a project sends out: ``build`` (the live-formula workbook) and ``bid``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from ..core.montecarlo import DEFAULT_TRIALS
+from ..workbook.defaults import DEFAULT_WORKBOOK, MAX_TRIALS, MIN_TRIALS
+from .common import output_option, scenario_at, written
+
+__all__ = ["COMMANDS"]
+
+
+@click.command()
+@click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
+@output_option(
+    help="The workbook to write (.xlsx). Default: beside SCENARIO, with its name "
+    f"(my_project.toml → my_project.xlsx); without a SCENARIO, {DEFAULT_WORKBOOK}.",
+)
+@click.option(
+    "--from",
+    "from_workbook",
+    type=click.Path(path_type=Path, dir_okay=False, exists=True),
+    help="Take the inputs and metadata from an existing workbook (rebuild it).",
+)
+@click.option(
+    "--trials",
+    type=click.IntRange(min=0, max=MAX_TRIALS),
+    default=DEFAULT_TRIALS,
+    show_default=True,
+    help=f"Monte Carlo trials of the Risk sheet, {MIN_TRIALS} to {MAX_TRIALS:,}; 0 leaves the "
+    "Risk and Trials sheets out (a lighter workbook whose bid uses the normal approximation).",
+)
+@click.option("--force", is_flag=True, help="Overwrite an existing file that holds something else.")
+def build(
+    scenario: Path | None,
+    output: Path | None,
+    from_workbook: Path | None,
+    trials: int,
+    force: bool,
+) -> None:
+    """Write the live-formula workbook for a scenario.
+
+    Every equation is a cell formula over named input cells, so editing an input in Excel or
+    LibreOffice updates every cost and the uncertainty. SCENARIO defaults to the embedded one;
+    --from OLD.xlsx keeps an older workbook's inputs and metadata under the current generator.
+    An existing OUTPUT that holds something else is kept unless --force is given.
+    """
+    if output is None:  # beside the scenario, never over the shipped default workbook
+        output = scenario.with_suffix(".xlsx") if scenario is not None else DEFAULT_WORKBOOK
+    if output.suffix.lower() != ".xlsx":
+        raise click.BadParameter(f"{output}: the workbook must be an .xlsx file", param_hint="-o")
+    if 0 < trials < MIN_TRIALS:
+        raise click.BadParameter(
+            f"{trials}: give 0 (no Risk sheet) or {MIN_TRIALS} to {MAX_TRIALS:,} trials",
+            param_hint="--trials",
+        )
+    if scenario is not None and from_workbook is not None:
+        raise click.UsageError("give a SCENARIO or --from OLD.xlsx, not both")
+    from ..project.estimate import run_estimate
+    from ..workbook.build import write_workbook
+
+    if from_workbook is not None:
+        from ..boundary.open_workbook import load_untrusted
+        from ..workbook.read import scenario_from_workbook
+
+        chosen = scenario_from_workbook(load_untrusted(from_workbook), str(from_workbook))
+    else:
+        chosen = scenario_at(scenario)
+    sources = [p for p in (scenario, from_workbook) if p is not None]
+    existed = output.exists()
+    est = run_estimate(chosen, mc_samples=trials or None)  # the workbook's own, run once
+    written_to = write_workbook(chosen, output, force, trials, inputs=sources, estimate=est)
+    click.echo(written(written_to, existed, force, chosen.project.name))
+    for warning in est.warnings:  # the limits of validity (the trials' own note is on Risk)
+        click.echo(f"  ! {warning.message}")
+
+
+@click.command()
+@click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
+@output_option(
+    required=True,
+    help="The bid to write: .xlsx (the client's Bid and the firm's Pricing), .pdf (the "
+    "client's Bid alone) or .csv (the client's line items and tax).",
+)
+@click.option("--force", is_flag=True, help="Overwrite an existing file.")
+def bid(scenario: Path | None, output: Path, force: bool) -> None:
+    """Write a bid: the client's prices by task, tax, scope, terms; the firm's pricing apart.
+
+    SCENARIO defaults to the embedded one; its optional [firm] and [bid] tables (documented in
+    templates/blank.toml) give the letterhead, number, dates, markups, tax and terms. The
+    format follows the extension of OUTPUT.
+    """
+    from ..bid.export import write_bid
+
+    chosen = scenario_at(scenario)
+    existed = output.exists()
+    written_to = write_bid(chosen, output, force, inputs=[scenario] if scenario else [])
+    click.echo(written(written_to, existed, force, chosen.project.name))
+    if not chosen.bid.date:
+        click.echo("  the bid is dated the day it is printed: give [bid] date to fix its date")
+
+
+COMMANDS = (build, bid)
