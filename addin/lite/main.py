@@ -1261,11 +1261,7 @@ def monte_carlo(
 
     ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default.
     """
-    if n < 2:
-        raise ValueError(f"n = {n}: Monte Carlo needs at least 2 samples")
-    bad = [p for p in percentiles if not 0 < p < 100]
-    if bad:
-        raise ValueError(f"percentile {bad[0]:g}: a percentile must be between 0 and 100")
+    _check_percentiles(n, percentiles)
     seed = DEFAULT_SEED if seed is None else seed
     _check_stream(1, n, seed)
     cut = truncation(values, sigmas)  # refuses an input it cannot sample, before any work
@@ -1288,6 +1284,43 @@ def monte_carlo(
         for size in (pool.map if pool is not None else map)(run_chunk, starts):
             if progress is not None:
                 progress(size)
+    return _summary(results, broken, seed, output, percentiles, cut)
+
+
+def monte_carlo_of(
+    table: TrialTable,
+    values: Mapping[str, float],
+    sigmas: Mapping[str, float],
+    seed: int | None = None,
+    output: str = "TPCOST",
+    percentiles: tuple[float, ...] = PERCENTILES,
+) -> MonteCarloResult:
+    """What :func:`monte_carlo` says of the same trials, read from their table (made by
+    :func:`trial_table` with the same ``values``, ``sigmas`` and ``seed``) rather than run
+    again: the workbook needs both."""
+    _check_percentiles(table.excluded.size, percentiles)
+    seed = DEFAULT_SEED if seed is None else seed
+    cut = truncation(values, sigmas)
+    return _summary(table.outputs[output], table.excluded, seed, output, percentiles, cut)
+
+
+def _check_percentiles(n: int, percentiles: tuple[float, ...]) -> None:
+    if n < 2:
+        raise ValueError(f"n = {n}: Monte Carlo needs at least 2 samples")
+    bad = [p for p in percentiles if not 0 < p < 100]
+    if bad:
+        raise ValueError(f"percentile {bad[0]:g}: a percentile must be between 0 and 100")
+
+
+def _summary(
+    results: np.ndarray,
+    broken: np.ndarray,
+    seed: int,
+    output: str,
+    percentiles: tuple[float, ...],
+    cut: dict[str, float],
+) -> MonteCarloResult:
+    """The statistics of one output over trials 1 to n (those undefined or broken left out)."""
     undefined = np.isnan(results)
     kept = np.sort(results[~undefined & ~broken])
     if kept.size >= 2:
@@ -1300,7 +1333,7 @@ def monte_carlo(
         pct = dict.fromkeys(percentiles, float("nan"))
     return MonteCarloResult(
         output=output,
-        n=n,
+        n=int(results.size),
         seed=seed,
         mean=mean,
         sd=sd,

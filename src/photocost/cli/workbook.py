@@ -71,7 +71,8 @@ def build(
         chosen = scenario_at(scenario)
     sources = [p for p in (scenario, from_workbook) if p is not None]
     existed = output.exists()
-    est = run_estimate(chosen, mc_samples=trials or None)  # the workbook's own, run once
+    # the workbook's own estimate, its trials kept for the Trials sheet: run once
+    est = run_estimate(chosen, mc_samples=trials or None, keep_trials=True)
     written_to = write_workbook(chosen, output, force, trials, inputs=sources, estimate=est)
     click.echo(written(written_to, existed, force, chosen.project.name))
     for warning in est.warnings:  # the limits of validity (the trials' own note is on Risk)

@@ -8,13 +8,21 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from ..core.catalogue import COMPONENTS, INPUT_SYMBOLS, OUTPUT_SYMBOLS, TASKS
 from ..core.limits import ValidityWarning, limit_warnings
 from ..core.model import evaluate
-from ..core.montecarlo import PERCENTILES, MonteCarloResult, TrialTable, monte_carlo, trial_table
+from ..core.montecarlo import (
+    DEFAULT_SEED,
+    PERCENTILES,
+    MonteCarloResult,
+    TrialTable,
+    monte_carlo,
+    monte_carlo_of,
+    trial_table,
+)
 from ..core.plausibility import plausibility_warnings
 from ..core.tornado import Swing, tornado
 from ..core.uncertainty import DEFAULT_DELTA, ErrorBudget, model_error_budget, stepped_inputs
@@ -33,6 +41,8 @@ class Estimate:
     budget: ErrorBudget
     warnings: tuple[ValidityWarning, ...]
     monte_carlo: MonteCarloResult | None = None
+    #: the Monte Carlo's trials in full, when the run kept them (a workbook's Trials sheet)
+    trial_table: TrialTable | None = field(default=None, repr=False, compare=False)
 
     @property
     def total(self) -> float:
@@ -76,6 +86,8 @@ class Estimate:
         """The Monte Carlo's trials in full (each input drawn, every output); needs the trials."""
         if self.monte_carlo is None:
             raise ValueError("the trials of an estimate run without Monte Carlo")
+        if self.trial_table is not None:
+            return self.trial_table
         mc = self.monte_carlo
         return trial_table(self.scenario.values(), self.scenario.sigmas(), mc.n, mc.seed)
 
@@ -112,8 +124,13 @@ def run_estimate(
     seed: int | None = None,
     progress: Callable[[int], None] | None = None,
     percentiles: tuple[float, ...] = PERCENTILES,
+    keep_trials: bool = False,
 ) -> Estimate:
-    """Run a validated scenario through the model, the error routine and the checks."""
+    """Run a validated scenario through the model, the error routine and the checks.
+
+    ``keep_trials``: the Monte Carlo's trials are kept in full (:meth:`Estimate.trials`), and
+    the summary read from them: what a workbook's Trials and Risk sheets need, run once.
+    """
     values, sigmas = scenario.values(), scenario.sigmas()
     outputs = {k: float(v) for k, v in evaluate(values).items()}
     budget = model_error_budget(values, sigmas, "TPCOST", delta)
@@ -122,7 +139,11 @@ def run_estimate(
         *plausibility_warnings(values),
         *block_warnings(scenario.block),
     )
-    mc = None
-    if mc_samples:
+    mc = table = None
+    if mc_samples and keep_trials:
+        chosen = DEFAULT_SEED if seed is None else seed
+        table = trial_table(values, sigmas, mc_samples, chosen)
+        mc = monte_carlo_of(table, values, sigmas, chosen, "TPCOST", percentiles)
+    elif mc_samples:
         mc = monte_carlo(values, sigmas, mc_samples, seed, "TPCOST", progress, percentiles)
-    return Estimate(scenario, outputs, budget, warnings, mc)
+    return Estimate(scenario, outputs, budget, warnings, mc, table)

@@ -76,7 +76,6 @@ class Verifier:
         self.engine = engine
         self.allow_cosmetic = allow_cosmetic
         self._expected: dict[int, Workbook] = {}
-        self._light: Workbook | None = None
         self._everywhere_refs: list[Ref] | None = None
         self._tornado_refs: list[Ref] | None = None
         #: each file of a folder → LibreOffice's recalculated copy (one soffice run for all)
@@ -140,46 +139,33 @@ class Verifier:
             self._expected[trials] = build_workbook(default_scenario(), trials)
         return self._expected[trials]
 
-    def _light_workbook(self) -> Workbook:
-        """The generator's workbook without the trials and the tornado: the results do not
-        depend on them (the tornado's saved values are checked against the reference)."""
-        if self._light is None:
-            self._light = build_workbook(default_scenario(), 0, tornado=False)
-        return self._light
-
     def _tornado_cells(self) -> list[Ref]:
-        """The formula cells of the tornado (the Uncertainty sheet's cells the light workbook
-        leaves out)."""
-        if self._tornado_refs is None:
-            light = self._light_workbook()[L.UNCERTAINTY]
-            full = self.expected[L.UNCERTAINTY]
-            self._tornado_refs = [
-                (L.UNCERTAINTY, cell.coordinate)
-                for key, cell in full._cells.items()
-                if key not in light._cells and cell_formula(cell) is not None
-            ]
-        return self._tornado_refs
+        """The formula cells of the tornado (the Uncertainty sheet's columns it fills)."""
+        return self._saved_cells()[1]
 
     def _everywhere_cells(self) -> list[Ref]:
-        """Every formula cell the builds with and without trials share, but the Pricing and
-        Bid sheets' (they hang on the trials' contingency)."""
-        if self._everywhere_refs is None:
-            light, full = self._light_workbook(), self.expected
-            refs = []
-            for ws in light.worksheets:
-                if ws.title in (L.BID, L.PRICING):
+        """Every formula cell but the tornado's and those of the sheets that hang on the
+        trials (Risk, Trials, and the Pricing and Bid sheets' contingency)."""
+        return self._saved_cells()[0]
+
+    def _saved_cells(self) -> tuple[list[Ref], list[Ref]]:
+        """The generator's formula cells whose saved values are checked on every sheet, and
+        the tornado's, read once from the generator's workbook."""
+        if self._everywhere_refs is None or self._tornado_refs is None:
+            everywhere, tornado = [], []
+            for ws in self.expected.worksheets:
+                if ws.title in (L.BID, L.PRICING, L.RISK, L.TRIALS):
                     continue
                 unlocked = editable_cells(ws)
-                refs += [
-                    (ws.title, cell.coordinate)
-                    for key, cell in ws._cells.items()
-                    if key not in unlocked
-                    and isinstance(cell.value, str)
-                    and cell_formula(cell) is not None
-                    and full[ws.title][cell.coordinate].value == cell.value
-                ]
-            self._everywhere_refs = refs
-        return self._everywhere_refs
+                for key, cell in ws._cells.items():
+                    if key in unlocked or not isinstance(cell.value, str):
+                        continue
+                    if cell_formula(cell) is None:
+                        continue
+                    in_tornado = ws.title == L.UNCERTAINTY and L.in_tornado(key[1])
+                    (tornado if in_tornado else everywhere).append((ws.title, cell.coordinate))
+            self._everywhere_refs, self._tornado_refs = everywhere, tornado
+        return self._everywhere_refs, self._tornado_refs
 
     def _check_saved_everywhere(
         self,

@@ -57,7 +57,9 @@ def build_workbook(
     Monte Carlo trials, when the caller has already run it (it is not run twice).
     """
     sheet = sheet or SheetInputs()
-    est = estimate or run_estimate(scenario, sheet.delta, mc_samples=trials or None)
+    est = estimate or run_estimate(
+        scenario, sheet.delta, mc_samples=trials or None, keep_trials=True
+    )
     _check_estimate(est, scenario, sheet.delta, trials)
     wb = CachedWorkbook(scenario.bid.currency)  # every sheet's money in it (style.currency_of)
     names = [s for s in L.SHEETS if trials or s not in (L.RISK, L.TRIALS)]

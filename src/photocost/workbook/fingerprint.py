@@ -44,9 +44,28 @@ def fingerprint(path: Path) -> dict[str, Any]:
         wb.close()
 
 
+#: the part that holds the time of writing, which two writes of the same content never share
+_STAMPED = "docProps/core.xml"
+
+
+def _same_parts(a: Path, b: Path) -> bool:
+    """Whether two zips hold the same parts, byte for byte, but for the time stamp: a build
+    that changed nothing, told apart without parsing either (sizes compared before reading)."""
+    with zipfile.ZipFile(a) as za, zipfile.ZipFile(b) as zb:
+        sizes_a = {i.filename: i.file_size for i in za.infolist()}
+        sizes_b = {i.filename: i.file_size for i in zb.infolist()}
+        if sizes_a.keys() != sizes_b.keys():
+            return False
+        if any(sizes_a[n] != sizes_b[n] for n in sizes_a if n != _STAMPED):
+            return False
+        return all(za.read(n) == zb.read(n) for n in sizes_a if n != _STAMPED)
+
+
 def same_workbook(a: Path, b: Path) -> bool:
-    """Whether two workbook files hold the same sheets, names and cells."""
+    """Whether two workbook files hold the same sheets, names and cells: the same parts but
+    for the time stamp (a rebuild that changed nothing), or else the same fingerprint (a
+    file an office program saved again)."""
     try:
-        return fingerprint(a) == fingerprint(b)
+        return _same_parts(a, b) or fingerprint(a) == fingerprint(b)
     except (OSError, zipfile.BadZipFile, KeyError, ValueError, InvalidFileException):
         return False  # an unreadable file is not the same as a workbook

@@ -136,6 +136,18 @@ REEVAL_FIRST_COL = 30  # column AD: the re-evaluations' outputs, one row per ste
 #: the tornado's re-evaluations: the model at each input's low end, then at its high end
 TORNADO_LOW_FIRST_COL = REEVAL_FIRST_COL + len(OUTPUTS) + 1
 TORNADO_HIGH_FIRST_COL = TORNADO_LOW_FIRST_COL + len(OUTPUTS) + 1
+#: the columns the tornado fills (``build_workbook(tornado=False)`` leaves them out): its table
+#: and sorted copy (Q to AA), and its two copies of the model per input
+TORNADO_COL_SPANS = (
+    (17, 27),  # Q to AA
+    (TORNADO_LOW_FIRST_COL, TORNADO_HIGH_FIRST_COL + len(OUTPUTS) - 1),
+)
+
+
+def in_tornado(column: int) -> bool:
+    """Whether an Uncertainty sheet column (1 = A) is the tornado's."""
+    return any(first <= column <= last for first, last in TORNADO_COL_SPANS)
+
 
 DELTA_NAME = "DELTA_STEP"  # 'DELTA' is a worksheet function
 SIGMA_NAME = "SIGMA_TPCOST"
