@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 
 from photocost.project.calibration import calibration_table
+from photocost.verify.findings import kinds_table
 
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
@@ -23,7 +24,7 @@ def blocks() -> dict[str, str]:
     sys.path.insert(0, str(ROOT))  # the tamper catalogue lives with the tests that prove it
     from tests.tamper_catalogue import table
 
-    return {"calibration": calibration_table(), "tampers": table()}
+    return {"calibration": calibration_table(), "kinds": kinds_table(), "tampers": table()}
 
 
 #: the pages with generated blocks: the README and the docs it points to

@@ -130,7 +130,7 @@ def find_soffice() -> str | None:
     return shutil.which("soffice") or shutil.which("libreoffice")
 
 
-_RECALC_ALWAYS = """<?xml version="1.0" encoding="UTF-8"?>
+RECALC_ALWAYS = """<?xml version="1.0" encoding="UTF-8"?>
 <oor:items xmlns:oor="http://openoffice.org/2001/registry"
  xmlns:xs="http://www.w3.org/2001/XMLSchema" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance">
 <item oor:path="/org.openoffice.Office.Calc/Formula/Load"><prop oor:name="OOXMLRecalcMode"
@@ -180,7 +180,7 @@ def libreoffice_recalculate(
     with tempfile.TemporaryDirectory(prefix="photocost-lo-") as profile:
         user = Path(profile) / "user"
         user.mkdir()
-        (user / "registrymodifications.xcu").write_text(_RECALC_ALWAYS, encoding="utf-8")
+        (user / "registrymodifications.xcu").write_text(RECALC_ALWAYS, encoding="utf-8")
         command = [
             soffice,
             f"-env:UserInstallation={Path(profile).as_uri()}",

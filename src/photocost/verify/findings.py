@@ -6,61 +6,150 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-__all__ = ["COSMETIC", "KINDS", "Finding", "Report"]
+__all__ = ["COSMETIC", "KINDS", "Finding", "FindingKind", "Report", "kinds_table"]
 
-#: finding kinds, and what each says in words
-KINDS = {
-    "sheet-missing": "a sheet is renamed or missing",
-    "sheet-added": "a sheet was added",
-    "name-missing": "a defined name is deleted",
-    "name-retargeted": "a defined name points at another cell",
-    "name-added": "a defined name was added (at workbook or sheet scope)",
-    "external-link": "the file links to or fetches from outside the workbook",
-    "cells-moved": "rows were inserted or deleted, so cells moved",
-    "formula-constant": "a formula was replaced by a constant",
-    "formula-changed": "a formula's coefficient or operator changed",
-    "formula-retargeted": "a formula points at other cells",
-    "formula-as-text": "a formula was replaced by text that reads like it",
-    "formula-forbidden": "a formula reaches outside the workbook or builds references",
-    "cell-added": "a cell the generator leaves empty holds something",
-    "label-changed": "a label or fixed value changed",
-    "input-text": "an input cell holds text or is empty",
-    "input-formula": "an input cell holds a formula",
-    "input-range": "an input is outside its valid range",
-    "trials-changed": "the trial count disagrees with the Trials sheet's rows",
-    "calc-manual": "calculation is set to manual",
-    "presentation": "a presentation change that can hide a result",
-    "stale-values": "values saved in the file disagree with a recomputation",
-    "numbers": "a recomputed output disagrees with the reference model",
-}
 
+class FindingKind(str):
+    """A kind of finding: its name (the string itself, as JSON and reports spell it), the words
+    a finding's message uses, the longer words of the docs' table, whether it is cosmetic (the
+    numbers hold, but something can hide them), and, when it stops the numbers check, why."""
+
+    words: str
+    doc: str
+    cosmetic: bool
+    stops: str | None
+
+    def __new__(
+        cls,
+        name: str,
+        words: str,
+        doc: str | None = None,
+        cosmetic: bool = False,
+        stops: str | None = None,
+    ) -> FindingKind:
+        kind = super().__new__(cls, name)
+        kind.words, kind.doc, kind.cosmetic, kind.stops = words, doc or words, cosmetic, stops
+        return kind
+
+
+_LAYOUT = "the workbook's layout has changed"
+_OUTSIDE = "a formula or a link reaches outside the workbook, and recomputing it would follow it"
+
+#: every kind, in the order of the docs' table; a kind that stops the numbers check says why
+#: (the first such kind a file has is the reason given)
+_ALL = (
+    FindingKind(
+        "sheet-missing",
+        "a sheet is renamed or missing",
+        "a sheet was renamed or deleted",
+        stops=_LAYOUT,
+    ),
+    FindingKind("cells-moved", "rows were inserted or deleted, so cells moved", stops=_LAYOUT),
+    FindingKind("sheet-added", "a sheet was added"),
+    FindingKind("formula-constant", "a formula was replaced by a constant"),
+    FindingKind(
+        "formula-changed",
+        "a formula's coefficient or operator changed",
+        "a coefficient or operator changed (`=7500*SD*AE`)",
+    ),
+    FindingKind(
+        "formula-retargeted",
+        "a formula points at other cells",
+        "a formula points at other cells or names",
+    ),
+    FindingKind("formula-as-text", "a formula was replaced by text that reads like it"),
+    FindingKind(
+        "formula-forbidden",
+        "a formula reaches outside the workbook or builds references",
+        "a formula calls WEBSERVICE, INDIRECT, HYPERLINK, ... or reaches another file (`[1]`, DDE)",
+        stops=_OUTSIDE,
+    ),
+    FindingKind(
+        "external-link",
+        "the file links to or fetches from outside the workbook",
+        "the file holds links to other workbooks or data connections",
+        stops=_OUTSIDE,
+    ),
+    FindingKind("cell-added", "a cell the generator leaves empty holds something"),
+    FindingKind("name-missing", "a defined name is deleted"),
+    FindingKind("name-retargeted", "a defined name points at another cell"),
+    FindingKind(
+        "name-added",
+        "a defined name was added (at workbook or sheet scope)",
+        "a defined name was added (a sheet-scope name shadows the workbook's)",
+    ),
+    FindingKind("label-changed", "a label or fixed value changed"),
+    FindingKind("input-text", "an input cell holds text or is empty"),
+    FindingKind("input-formula", "an input cell holds a formula"),
+    FindingKind("input-range", "an input is outside its valid range"),
+    FindingKind("calc-manual", "calculation is set to manual"),
+    FindingKind(
+        "trials-changed",
+        "the trial count disagrees with the Trials sheet's rows",
+        "the Risk sheet's trial count is not the Trials sheet's",
+    ),
+    FindingKind(
+        "presentation",
+        "a presentation change that can hide a result",
+        "a presentation change that can hide a result (hidden rows or columns, a number "
+        "format or colour that hides a value): a warning, which fails verification unless "
+        "`--allow-cosmetic` is given",
+        cosmetic=True,
+    ),
+    FindingKind(
+        "stale-values",
+        "values saved in the file disagree with a recomputation",
+        "values saved by Excel or LibreOffice (what a preview shows) disagree with a "
+        "recomputation, on any sheet: stale, or forged",
+    ),
+    FindingKind(
+        "numbers",
+        "a recomputed output disagrees with the reference model",
+        "a recomputed output differs from the reference model by more than 1e-9",
+    ),
+)
+
+#: each kind by its name
+KINDS: dict[str, FindingKind] = {kind: kind for kind in _ALL}
 
 #: the kinds that are warnings: the numbers hold, but something can hide them
-COSMETIC = frozenset({"presentation"})
+COSMETIC = frozenset(kind for kind in _ALL if kind.cosmetic)
+
+
+def kinds_table() -> str:
+    """The docs' table of the finding kinds (docs/verify.md), made from the registry."""
+    rows = ["| kind | what it means |", "|---|---|"]
+    rows += [f"| `{kind}` | {kind.doc} |" for kind in _ALL]
+    return "\n".join(rows)
 
 
 @dataclass(frozen=True)
 class Finding:
     """One thing wrong: its kind, where, which equation or input, what was expected and found."""
 
-    kind: str
+    kind: FindingKind
     sheet: str
     cell: str
     what: str
     expected: Any
     found: Any
 
+    def __post_init__(self) -> None:
+        if self.kind not in KINDS:  # a name no kind has: a bug at the emit site, said at once
+            raise ValueError(f"{self.kind!r} is not a finding kind")
+        object.__setattr__(self, "kind", KINDS[self.kind])  # its object, given by name
+
     @property
     def message(self) -> str:
         where = f"{self.sheet}!{self.cell}" if self.cell else self.sheet
         return (
-            f"{where}: {KINDS[self.kind]} ({self.what}): expected {_show(self.expected)}, "
+            f"{where}: {self.kind.words} ({self.what}): expected {_show(self.expected)}, "
             f"found {_show(self.found)}"
         )
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "kind": self.kind,
+            "kind": str(self.kind),
             "sheet": self.sheet,
             "cell": self.cell,
             "what": self.what,
@@ -101,7 +190,7 @@ class Report:
         """0 all holds, 1 findings, 2 the file was refused or unreadable."""
         if self.refused:
             return 2
-        failing = [f for f in self.findings if not (self.allow_cosmetic and f.kind in COSMETIC)]
+        failing = [f for f in self.findings if not (self.allow_cosmetic and f.kind.cosmetic)]
         return 1 if failing else 0
 
     @property

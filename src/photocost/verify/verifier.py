@@ -15,6 +15,7 @@ import io
 import tempfile
 import zipfile
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 
 from openpyxl.workbook.workbook import Workbook
@@ -23,13 +24,14 @@ from ..boundary.open_workbook import workbook_from_bytes
 from ..boundary.recalc import find_soffice, libreoffice_recalculate, read_values
 from ..boundary.untrusted import read_untrusted
 from ..core.errors import InputError, PhotocostError
-from ..core.montecarlo import DEFAULT_TRIALS
+from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
 from ..core.uncertainty import DEFAULT_DELTA
-from ..project.estimate import run_estimate
+from ..project.estimate import Estimate, run_estimate
 from ..project.scenario import Scenario, default_scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook
 from ..workbook.read import scenario_from_workbook, sheet_inputs_from_workbook
+from ..workbook.sheet_inputs import SheetInputs
 from .audit import audit, audit_parts, risk_settings, trials_of
 from .cell_audit import cell_formula, editable_cells
 from .compare import (
@@ -40,7 +42,7 @@ from .compare import (
     risk_cells,
 )
 from .engines import ENGINES
-from .findings import COSMETIC, Finding, Report
+from .findings import KINDS, Finding, Report
 from .recompute import recompute
 from .saved_values import check_cached, check_everywhere, check_risk_saved, record
 
@@ -76,8 +78,8 @@ class Verifier:
         self.engine = engine
         self.allow_cosmetic = allow_cosmetic
         self._expected: dict[int, Workbook] = {}
-        self._everywhere_refs: list[Ref] | None = None
-        self._tornado_refs: list[Ref] | None = None
+        #: the default scenario, as a file's own compares with it (wherever it came from)
+        self._default = replace(default_scenario(), origin="")
         #: each file of a folder → LibreOffice's recalculated copy (one soffice run for all)
         self._recalculated: dict[Path, Path] = {}
 
@@ -139,34 +141,6 @@ class Verifier:
             self._expected[trials] = build_workbook(default_scenario(), trials)
         return self._expected[trials]
 
-    def _tornado_cells(self) -> list[Ref]:
-        """The formula cells of the tornado (the Uncertainty sheet's columns it fills)."""
-        return self._saved_cells()[1]
-
-    def _everywhere_cells(self) -> list[Ref]:
-        """Every formula cell but the tornado's and those of the sheets that hang on the
-        trials (Risk, Trials, and the Pricing and Bid sheets' contingency)."""
-        return self._saved_cells()[0]
-
-    def _saved_cells(self) -> tuple[list[Ref], list[Ref]]:
-        """The generator's formula cells whose saved values are checked on every sheet, and
-        the tornado's, read once from the generator's workbook."""
-        if self._everywhere_refs is None or self._tornado_refs is None:
-            everywhere, tornado = [], []
-            for ws in self.expected.worksheets:
-                if ws.title in (L.BID, L.PRICING, L.RISK, L.TRIALS):
-                    continue
-                unlocked = editable_cells(ws)
-                for key, cell in ws._cells.items():
-                    if key in unlocked or not isinstance(cell.value, str):
-                        continue
-                    if cell_formula(cell) is None:
-                        continue
-                    in_tornado = ws.title == L.UNCERTAINTY and L.in_tornado(key[1])
-                    (tornado if in_tornado else everywhere).append((ws.title, cell.coordinate))
-            self._everywhere_refs, self._tornado_refs = everywhere, tornado
-        return self._everywhere_refs, self._tornado_refs
-
     def _check_saved_everywhere(
         self,
         report: Report,
@@ -174,7 +148,8 @@ class Verifier:
         cached: Workbook,
         clean: bool,
         lo_values: dict | None,
-        scenario: Scenario,
+        generator: Workbook,
+        sheet: SheetInputs | None,
     ) -> None:
         """Values saved on every sheet must be what the formulas give now (forged or stale).
 
@@ -183,8 +158,9 @@ class Verifier:
         reference's values, which the harness ties to the formulas. Every editable cell a
         formula reads is one of those (the notes are text no formula reads).
         """
-        outputs = self._everywhere_cells()
-        tornado = self._tornado_cells() if L.UNCERTAINTY in found.sheetnames else []
+        outputs, tornado = _saved_cells(generator)
+        if L.UNCERTAINTY not in found.sheetnames:
+            tornado = []
         saved = {ref: cached[ref[0]][ref[1]].value for ref in [*outputs, *tornado]}
         if all(v is None for v in saved.values()):
             return  # nothing saved (a file from openpyxl): nothing can be stale
@@ -193,13 +169,41 @@ class Verifier:
             return
         if not clean:
             return  # a file with findings: its own recomputation is what the findings are about
-        sheet = sheet_inputs_from_workbook(found, _delta(found))
         if sheet is None:  # the audit admits only numbers there: not reached for a clean file
             report.notes.append("saved values beside the flight plan and GPS savings not checked")
             return
-        generator = build_workbook(scenario, 0, sheet=sheet)
         recomputed = {ref: generator.cached.get(ref[0], {}).get(ref[1]) for ref in saved}
         check_everywhere(report, saved, recomputed)
+
+    def _scenario_of(self, found: Workbook, shown: str) -> Scenario | None:
+        """The scenario the file's editable cells hold, or None when they hold no valid one."""
+        if L.INPUTS_SHEET not in found.sheetnames:
+            return None  # a sheet missing: the audit says so
+        try:
+            return scenario_from_workbook(found, shown)
+        except InputError:
+            return None
+
+    def _generator(
+        self,
+        scenario: Scenario | None,
+        trials: int,
+        sheet: SheetInputs,
+        estimate: Estimate | None,
+    ) -> Workbook:
+        """What the generator writes for the file's own inputs (its scenario, trials and other
+        editable cells), built once: the audit compares the file with it, and the saved values
+        are its values. The default scenario's workbook, kept for the folder, when the file
+        holds that, or holds no valid scenario."""
+        if scenario is None:
+            return self.expected_for(trials)
+        plain = sheet.plain(estimate) if estimate is not None else sheet
+        if plain == SheetInputs() and replace(scenario, origin="") == self._default:
+            return self.expected_for(trials)
+        same_run = (estimate is not None and estimate.trial_table is not None) or not trials
+        return build_workbook(
+            scenario, trials, sheet=sheet, estimate=estimate if same_run else None
+        )
 
     def verify(self, path: Path) -> Report:
         """Verify one workbook; the file is only ever read.
@@ -251,27 +255,27 @@ class Verifier:
             return report
 
         trials = trials_of(found)
+        scenario = self._scenario_of(found, shown)
+        seed, chosen = risk_settings(found)
+        delta = _delta(found)
+        sheet = sheet_inputs_from_workbook(found, delta) if _has_sheet_inputs(found) else None
+        estimate = None
+        if scenario is not None:
+            # the keeping of the trials lets the generator's workbook reuse this estimate
+            kept = seed == DEFAULT_SEED
+            estimate = run_estimate(scenario, delta, trials or None, seed, keep_trials=kept)
+        generator = self._generator(scenario, trials, sheet or SheetInputs(delta), estimate)
         report.findings += audit_parts(zipfile.ZipFile(io.BytesIO(data)).namelist())
-        report.findings += audit(found, self.expected_for(trials))
-        clean = all(f.kind in COSMETIC for f in report.findings)  # the formulas are intact
-        kinds = {f.kind for f in report.findings}
-        if kinds & {"sheet-missing", "cells-moved"}:
-            report.notes.append("numbers not checked: the workbook's layout has changed")
+        report.findings += audit(found, generator)
+        clean = all(f.kind.cosmetic for f in report.findings)  # the formulas are intact
+        found_kinds = {f.kind for f in report.findings}
+        stop = next((k.stops for k in KINDS.values() if k.stops and k in found_kinds), None)
+        if stop is not None:  # e.g. recomputing would follow a link or a WEBSERVICE call
+            report.notes.append(f"numbers not checked: {stop}")
             return report
-        if kinds & {"formula-forbidden", "external-link"}:
-            # recomputing would run them: WEBSERVICE fetches, an external reference opens files
-            report.notes.append(
-                "numbers not checked: a formula or a link reaches outside the workbook, and "
-                "recomputing it would follow it"
-            )
-            return report
-        try:
-            scenario = scenario_from_workbook(found, shown)
-        except InputError:
+        if scenario is None or estimate is None:
             report.notes.append("numbers not checked: the inputs are not all valid numbers")
             return report
-        seed, chosen = risk_settings(found)
-        estimate = run_estimate(scenario, _delta(found), trials or None, seed)
         want = reference_cells(estimate)
         risk = risk_cells(estimate, chosen) if trials else {}
         engines = ("formulas", "libreoffice") if engine == "both" else (engine,)
@@ -291,7 +295,7 @@ class Verifier:
                 refs = RESULT_REFS if clean else [*RESULT_REFS, *RISK_RESULT_REFS]
                 recomputed = recompute(path, "formulas", refs)
             else:  # one LibreOffice run gives every cell: the saved values' check reads it too
-                everywhere = [*self._everywhere_cells(), *self._tornado_cells()]
+                everywhere = [ref for refs in _saved_cells(generator) for ref in refs]
                 refs = [*RESULT_REFS, *RISK_RESULT_REFS, *everywhere]
                 recomputed = self._libreoffice(path, refs)
                 lo_values = recomputed
@@ -306,8 +310,30 @@ class Verifier:
         check_cached(report, cached, want, recomputed)
         if risk:
             check_risk_saved(report, cached, risk)
-        self._check_saved_everywhere(report, found, cached, clean, lo_values, scenario)
+        self._check_saved_everywhere(report, found, cached, clean, lo_values, generator, sheet)
         return report
+
+
+def _saved_cells(generator: Workbook) -> tuple[list[Ref], list[Ref]]:
+    """The generator's formula cells whose saved values are checked on every sheet but those
+    that hang on the trials (Risk, Trials, and the Pricing and Bid sheets' contingency), and
+    the tornado's (the Uncertainty sheet's columns it fills)."""
+    everywhere, tornado = [], []
+    for ws in generator.worksheets:
+        if ws.title in (L.BID, L.PRICING, L.RISK, L.TRIALS):
+            continue
+        unlocked = editable_cells(ws)
+        for key, cell in ws._cells.items():
+            if key in unlocked or not isinstance(cell.value, str) or cell_formula(cell) is None:
+                continue
+            in_tornado = ws.title == L.UNCERTAINTY and L.in_tornado(key[1])
+            (tornado if in_tornado else everywhere).append((ws.title, cell.coordinate))
+    return everywhere, tornado
+
+
+def _has_sheet_inputs(found: Workbook) -> bool:
+    """Whether the file has the sheets of the editable cells outside the scenario."""
+    return L.FLIGHT in found.sheetnames and L.SAVINGS in found.sheetnames
 
 
 def _delta(found: Workbook) -> float:

@@ -9,11 +9,15 @@ checks the values saved beside them without recomputing the file.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
 from ..core.uncertainty import DEFAULT_DELTA
-from ..gps.flightplan import FLIGHT_INPUTS
+from ..gps.flightplan import FLIGHT_INPUTS, inputs_for
 from ..gps.savings import BASELINE_PARTS, SavingsRates
+
+if TYPE_CHECKING:
+    from ..project.estimate import Estimate
 
 __all__ = ["ANTENNA_INPUTS", "ENTERED_BASELINE", "SheetInputs"]
 
@@ -57,3 +61,10 @@ class SheetInputs:
             entered=dict(zip(BASELINE_PARTS, entered, strict=True)),
             rates=SavingsRates(*rates),
         )
+
+    def plain(self, est: Estimate) -> SheetInputs:
+        """The same cells, the flight plan as None when it is the one the generator starts
+        from for ``est`` (so a file left as built compares equal to ``SheetInputs()``)."""
+        if self.flight is not None and dict(self.flight) == inputs_for(est):
+            return replace(self, flight=None)
+        return self

@@ -1,0 +1,91 @@
+"""Benchmark (not a test): the commands as a user runs them, whole processes, side by side.
+
+    python benchmarks/commands.py [REPEAT]
+
+Each command is started as a new process (``photocost ...`` on the PATH, as installed) and
+timed from start to exit, in REPEAT (9) rounds in which the commands take turns; the median
+is reported. In the same run, on the same file, LibreOffice recalculates the workbook as its
+own whole process (headless, with a profile that forces recalculation on load, warmed once
+as an installed LibreOffice is), so ``verify``'s ratio compares like with like. The README
+and docs/verify.md record the figures.
+"""
+
+from __future__ import annotations
+
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+from photocost.boundary.recalc import RECALC_ALWAYS, find_soffice
+
+
+def medians(
+    commands: dict[str, tuple[list[str], Callable[[], None] | None]], repeat: int
+) -> dict[str, float]:
+    """The median wall time of each command over ``repeat`` rounds; the commands take turns
+    in each round, so a slower minute of the machine falls on all of them alike. The callable
+    beside a command runs before it, untimed."""
+    times: dict[str, list[float]] = {label: [] for label in commands}
+    for _ in range(repeat):
+        for label, (command, before) in commands.items():
+            if before is not None:
+                before()
+            start = time.perf_counter()
+            subprocess.run(command, check=False, capture_output=True)
+            times[label].append(time.perf_counter() - start)
+    return {label: statistics.median(t) for label, t in times.items()}
+
+
+def main(repeat: int = 9) -> None:
+    soffice = find_soffice()
+    photocost = shutil.which("photocost")
+    if soffice is None or photocost is None:
+        raise SystemExit("needs photocost installed (pip install .) and LibreOffice to compare")
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        job = work / "job.xlsx"
+        subprocess.run([photocost, "build", "-o", str(job)], check=True, capture_output=True)
+        profile = work / "profile"
+        (profile / "user").mkdir(parents=True)
+        (profile / "user" / "registrymodifications.xcu").write_text(RECALC_ALWAYS)
+        lo = [
+            soffice,
+            f"-env:UserInstallation={profile.as_uri()}",
+            "--headless",
+            "--norestore",
+            "--convert-to",
+            "xlsx",
+            "--outdir",
+            str(work / "lo"),
+            str(job),
+        ]
+        subprocess.run(lo, check=True, capture_output=True)  # the profile made once
+        new = work / "new.xlsx"
+        rows = medians(
+            {
+                "photocost estimate": ([photocost, "estimate"], None),
+                "photocost build (a new file)": (
+                    [photocost, "build", "-o", str(new)],
+                    lambda: new.unlink(missing_ok=True),
+                ),
+                "photocost build (unchanged)": ([photocost, "build", "-o", str(job)], None),
+                "photocost verify job.xlsx": ([photocost, "verify", str(job)], None),
+                "LibreOffice recalculates job.xlsx": (lo, None),
+            },
+            repeat,
+        )
+    ratio = rows["photocost verify job.xlsx"] / rows["LibreOffice recalculates job.xlsx"]
+    print(f"whole processes, median of {repeat} (the default scenario, 1,000 trials)\n")
+    print("| command | time |\n|---|---|")
+    for label, value in rows.items():
+        print(f"| `{label}` | {value:.2f} s |")
+    print(f"| verify ÷ LibreOffice | {ratio:.2f} |")
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 9)
