@@ -6,16 +6,19 @@ not vouch for it, and the user must be told so, in the CLI and in the workbook.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import math
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
 __all__ = [
     "AIRBASES_PER_CONTROL_POINT",
+    "LIMITS",
     "MAX_FLYING_HEIGHT",
     "MIN_FLIGHT_LINES",
     "MONUMENT_DAY_RULE",
     "NO_EFFECT_NOTE",
+    "Limit",
     "ValidityWarning",
     "limit_warnings",
     "monument_day_broken",
@@ -62,49 +65,92 @@ def monument_day_broken(x: Mapping[str, Any]) -> Any:
 MONUMENT_DAY_RULE = "fewer than one monument fits the 8-hour day (8 − 2·DGT/R < TSM)"
 
 
+def _control_needed(x: Mapping[str, float], out: Mapping[str, float]) -> float:
+    """Existing control points the model needs: one per 5 primary airbases of (1 − 0.67)·G
+    around the perimeter (4·√A)."""
+    airbase = (1 - PRIMARY_OVERLAP) * out["G"]
+    return 4 * math.sqrt(x["A"]) / airbase / AIRBASES_PER_CONTROL_POINT
+
+
+def _control_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
+    airbase = (1 - PRIMARY_OVERLAP) * out["G"]
+    needed = _control_needed(x, out)
+    return (
+        f"too little existing control: NSI = {x['NSI']:g} points, but the model needs "
+        f"one per {AIRBASES_PER_CONTROL_POINT} primary airbases around the perimeter "
+        f"({needed * AIRBASES_PER_CONTROL_POINT:,.1f} airbases of {airbase:,.0f} m → "
+        f"{needed:,.1f} points)"
+    )
+
+
+def _flight_lines(x: Mapping[str, float], out: Mapping[str, float]) -> float:
+    return 3 * math.sqrt(x["A"]) / out["G"] + 1
+
+
+def _day_left(x: Mapping[str, float], out: Mapping[str, float]) -> float:
+    """Hours of the 8-hour day left after driving there and back."""
+    return 8 - 2 * x["DGT"] / x["R"]
+
+
+def _monument_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
+    return (
+        f"monumentation does not fit the 8-hour day: 2·DGT/R = "
+        f"{2 * x['DGT'] / x['R']:.1f} h of driving leaves {_day_left(x, out):.2f} h, less than one "
+        f"monument (TSM = {x['TSM']:g} h), so equation [23] (monumentation days MD) has "
+        "no meaning"
+    )
+
+
+@dataclass(frozen=True)
+class Limit:
+    """One limit of validity: its code, the quantity it checks (what the Checks sheet shows
+    beside it), whether the inputs break it, and the warning's words."""
+
+    code: str
+    quantity: Callable[[Mapping[str, float], Mapping[str, float]], float]
+    broken: Callable[[Mapping[str, float], Mapping[str, float]], bool]
+    words: Callable[[Mapping[str, float], Mapping[str, float]], str]
+
+
+#: The model's limits of validity (spec §6), in the Checks sheet's order: the one table the
+#: estimate's warnings and the Checks sheet's reference values read.
+LIMITS = (
+    Limit(
+        "control",
+        _control_needed,
+        lambda x, out: x["NSI"] < _control_needed(x, out),
+        _control_words,
+    ),
+    Limit(
+        "height",
+        lambda x, out: out["H"],
+        lambda x, out: out["H"] > MAX_FLYING_HEIGHT,
+        lambda x, out: (
+            f"flying height H = {out['H']:,.0f} m is over about {MAX_FLYING_HEIGHT:,.0f} m: "
+            "the aircraft costs need re-evaluation"
+        ),
+    ),
+    Limit(
+        "flight_lines",
+        _flight_lines,
+        lambda x, out: _flight_lines(x, out) < MIN_FLIGHT_LINES,
+        lambda x, out: (
+            f"only {_flight_lines(x, out):.2f} primary flight lines (3·√A/G + 1): the "
+            "measurement, reduction and adjustment cost PMRAC is reliable only with at least "
+            f"{MIN_FLIGHT_LINES:g}"
+        ),
+    ),
+    Limit(
+        "monument_day",
+        _day_left,
+        lambda x, out: bool(monument_day_broken(x)),
+        _monument_words,
+    ),
+)
+
+
 def limit_warnings(x: Mapping[str, float], out: Mapping[str, float]) -> list[ValidityWarning]:
     """The limits of validity that inputs ``x`` with model outputs ``out`` break."""
-    warnings: list[ValidityWarning] = []
-    G, H = out["G"], out["H"]
-
-    airbase = (1 - PRIMARY_OVERLAP) * G
-    airbases = 4 * x["A"] ** 0.5 / airbase
-    needed = airbases / AIRBASES_PER_CONTROL_POINT
-    if x["NSI"] < needed:
-        warnings.append(
-            ValidityWarning(
-                "control",
-                f"too little existing control: NSI = {x['NSI']:g} points, but the model needs "
-                f"one per {AIRBASES_PER_CONTROL_POINT} primary airbases around the perimeter "
-                f"({airbases:,.1f} airbases of {airbase:,.0f} m → {needed:,.1f} points)",
-            )
-        )
-    if H > MAX_FLYING_HEIGHT:
-        warnings.append(
-            ValidityWarning(
-                "height",
-                f"flying height H = {H:,.0f} m is over about {MAX_FLYING_HEIGHT:,.0f} m: "
-                "the aircraft costs need re-evaluation",
-            )
-        )
-    lines = 3 * x["A"] ** 0.5 / G + 1
-    if lines < MIN_FLIGHT_LINES:
-        warnings.append(
-            ValidityWarning(
-                "flight_lines",
-                f"only {lines:.2f} primary flight lines (3·√A/G + 1): the measurement, reduction "
-                f"and adjustment cost PMRAC is reliable only with at least {MIN_FLIGHT_LINES:g}",
-            )
-        )
-    left = 8 - 2 * x["DGT"] / x["R"]
-    if monument_day_broken(x):
-        warnings.append(
-            ValidityWarning(
-                "monument_day",
-                f"monumentation does not fit the 8-hour day: 2·DGT/R = "
-                f"{2 * x['DGT'] / x['R']:.1f} h of driving leaves {left:.2f} h, less than one "
-                f"monument (TSM = {x['TSM']:g} h), so equation [23] (monumentation days MD) has "
-                "no meaning",
-            )
-        )
-    return warnings
+    return [
+        ValidityWarning(limit.code, limit.words(x, out)) for limit in LIMITS if limit.broken(x, out)
+    ]

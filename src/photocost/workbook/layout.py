@@ -9,6 +9,7 @@ from __future__ import annotations
 from openpyxl.utils import get_column_letter
 
 from ..core.catalogue import INPUTS, OUTPUTS, TASKS
+from ..core.limits import LIMITS
 from ..project.bid_terms import LIST_SLOTS
 
 __all__ = [
@@ -222,7 +223,8 @@ SHARE_REFS = {
 # holds 1 where the limit is broken
 CHECKS_FIRST_ROW = 5
 CHECK_FLAG_COL = "E"
-CHECK_CODES = ("control", "height", "flight_lines", "monument_day", "inputs", "units", "corridor")
+#: the limits of validity (their one table), then the inputs' ranges, unit mistakes, a corridor
+CHECK_CODES = (*(limit.code for limit in LIMITS), "inputs", "units", "corridor")
 FLAG_REFS = {
     code: (CHECKS, f"{CHECK_FLAG_COL}{CHECKS_FIRST_ROW + i}") for i, code in enumerate(CHECK_CODES)
 }

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import math
-
 from openpyxl.styles import Font
 from openpyxl.utils import get_column_letter, quote_sheetname
 from openpyxl.workbook.defined_name import DefinedName
@@ -21,7 +19,7 @@ from ..core.catalogue import (
     input_spec,
     output_spec,
 )
-from ..core.limits import NO_EFFECT_NOTE
+from ..core.limits import LIMITS, NO_EFFECT_NOTE
 from ..core.plausibility import HINT, PLAUSIBLE, PREFIX, broken_text
 from ..core.validation import LIMITS_RULE, MAX_MAGNITUDE, MIN_POSITIVE
 from ..project.block import MAX_RATIO, block_warnings
@@ -310,11 +308,12 @@ def costs_sheet(ws: Worksheet, est: Estimate) -> None:
 
 
 def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
-    """The reference's quantity, flag and warning sentence for each of :data:`CHECK_ROWS`."""
+    """The reference's quantity, flag and warning sentence for each of :data:`CHECK_ROWS`:
+    the quantities and flags of the limits of validity from their one table
+    (:data:`~photocost.core.limits.LIMITS`), the sentences as the sheet's formulas word them."""
     x, out = est.scenario.values(), est.outputs
-    needed = 4 * math.sqrt(x["A"]) / ((1 - 0.67) * out["G"]) / 5
-    lines = 3 * math.sqrt(x["A"]) / out["G"] + 1
-    left = 8 - 2 * x["DGT"] / x["R"]
+    quantity = {limit.code: limit.quantity(x, out) for limit in LIMITS}
+    broken = {limit.code: bool(limit.broken(x, out)) for limit in LIMITS}
     outside = sum(
         not (spec.admits(e.value) and e.sigma >= 0)
         for spec, e in ((spec, est.scenario.inputs[spec.symbol]) for spec in INPUTS)
@@ -323,25 +322,26 @@ def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
     corridor = block_warnings(est.scenario.block)
     return [
         (
-            needed,
-            x["NSI"] < needed,
+            quantity["control"],
+            broken["control"],
             f"too little existing control: NSI = {fixed(x['NSI'])}, but the model needs "
-            f"{fixed(needed, 1)} (one per 5 primary airbases around the perimeter)",
+            f"{fixed(quantity['control'], 1)} (one per 5 primary airbases around the perimeter)",
         ),
         (
-            out["H"],
-            out["H"] > 10000,
+            quantity["height"],
+            broken["height"],
             f"flying height H = {fixed(out['H'])} m is over about 10,000 m: the aircraft costs "
             "need re-evaluation",
         ),
         (
-            lines,
-            lines < 3,
-            f"only {fixed(lines, 2)} primary flight lines: PMRAC is reliable only with at least 3",
+            quantity["flight_lines"],
+            broken["flight_lines"],
+            f"only {fixed(quantity['flight_lines'], 2)} primary flight lines: PMRAC is reliable "
+            "only with at least 3",
         ),
         (
-            left,
-            x["TSM"] > 0 and left < x["TSM"],
+            quantity["monument_day"],
+            broken["monument_day"],
             "monumentation does not fit the 8-hour day (less than one monument a day): "
             "equation [23] has no meaning",
         ),
