@@ -25,8 +25,8 @@ from ..project.client_prices import CLIENT_MARKUPS, CLIENT_TASKS, client_bid
 from ..project.contingency import coverage, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
-from .cached_values import fixed, live
-from .sheets import define, quoted
+from .cached_values import live
+from .cells import Words, define
 from .style import HEADER_FONT, TITLE_FONT, WRAP, header, printed, protect, widths
 
 __all__ = ["bid_sheet"]
@@ -34,44 +34,6 @@ __all__ = ["bid_sheet"]
 _WIDTHS = {"A": 64.0, "B": 14.0, "C": 18.0}
 _RULE = Border(top=Side(style="thin"))
 _LINE = "_" * 30
-
-
-class Words:
-    """Text built as a formula and as its value together, piece by piece."""
-
-    def __init__(self, *literals: str) -> None:
-        self.formula: list[str] = []
-        self.value: list[str] = []
-        for literal in literals:
-            self.say(literal)
-
-    def say(self, literal: str) -> Words:
-        self.formula.append(quoted(literal))
-        self.value.append(literal)
-        return self
-
-    def number(self, expression: str, value: float, decimals: int = 0) -> Words:
-        self.formula.append(f"FIXED({expression},{decimals})")
-        self.value.append(fixed(value, decimals))
-        return self
-
-    def text(self, expression: str, value: str) -> Words:
-        self.formula.append(expression)
-        self.value.append(value)
-        return self
-
-    def when(self, condition: str, holds: bool, words: Words) -> Words:
-        self.formula.append(f'IF({condition},{words.expression},"")')
-        self.value.append(words.shown if holds else "")
-        return self
-
-    @property
-    def expression(self) -> str:
-        return "&".join(self.formula) or '""'
-
-    @property
-    def shown(self) -> str:
-        return "".join(self.value)
 
 
 class Item:

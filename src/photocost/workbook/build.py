@@ -13,9 +13,12 @@ from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
 from ..project.estimate import Estimate, run_estimate
 from ..project.scenario import Scenario
 from . import layout as L
+from .about_sheet import about_sheet
 from .addin_sheet import addin_sheet
 from .bid_sheet import bid_sheet
 from .cached_values import CachedWorkbook
+from .checks_sheet import checks_sheet
+from .costs_sheet import costs_sheet
 from .defaults import DEFAULT_WORKBOOK
 from .gps_sheets import (
     CAMERA_EXPOSURES,
@@ -24,10 +27,11 @@ from .gps_sheets import (
     flight_sheet,
     savings_sheet,
 )
+from .inputs_sheet import inputs_sheet
+from .model_sheet import model_sheet
 from .pricing_sheet import pricing_sheet
 from .risk_sheet import risk_sheet
 from .sheet_inputs import SheetInputs
-from .sheets import about_sheet, checks_sheet, costs_sheet, inputs_sheet, model_sheet
 from .trials_sheet import trials_sheet
 from .uncertainty_sheet import uncertainty_sheet
 

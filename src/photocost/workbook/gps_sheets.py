@@ -27,6 +27,7 @@ from ..gps.flightplan import (
 from ..gps.savings import BASELINE_PARTS, SCENARIOS, baseline_from_model, gps_savings
 from ..project.estimate import Estimate
 from .cached_values import fixed, live
+from .cells import define
 from .layout import (
     ANTENNA_ROW,
     CAMERA,
@@ -40,7 +41,6 @@ from .layout import (
     SAVINGS_RATE_FIRST_ROW,
 )
 from .sheet_inputs import SheetInputs
-from .sheets import define
 from .style import (
     COUNT,
     WRAP,

@@ -26,6 +26,7 @@ from ..project.contingency import coverage, markups, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import fixed, general, live, record
+from .cells import define, task_rows
 from .layout import (
     BASIS_ROW,
     BID_TOTAL_NAME,
@@ -38,7 +39,6 @@ from .layout import (
     SIGMAS_ROW,
     TOTAL_ROW,
 )
-from .sheets import define, task_rows
 from .style import (
     HEADER_FONT,
     TITLE_FONT,

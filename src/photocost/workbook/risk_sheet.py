@@ -24,7 +24,7 @@ from ..core.montecarlo import DEFAULT_SEED, MonteCarloResult
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import fixed, live
-from .sheets import define
+from .cells import define
 from .style import (
     HEADER_FONT,
     WRAP,

@@ -33,8 +33,8 @@ from ..core.uncertainty import step_for
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live
+from .cells import define
 from .formula_table import FORMULAS
-from .sheets import define
 from .style import (
     HEADER_FONT,
     SCIENTIFIC,

@@ -1,0 +1,91 @@
+"""The About sheet: the scenario's metadata, the generator, how the paper was read, how to use
+the workbook."""
+
+from __future__ import annotations
+
+from openpyxl.worksheet.worksheet import Worksheet
+
+from .._version import __version__
+from ..core.limits import NO_EFFECT_NOTE
+from ..project.scenario import Scenario
+from . import layout as L
+from .cached_values import record
+from .style import fit_rows, printed, protect, text, title
+
+__all__ = ["ADDIN_NOTE", "SPEC_READING", "about_sheet"]
+
+
+SPEC_READING = (
+    "How the paper was read (docs/spec/crossfield-1985.md §4): equation [10]'s locate term is "
+    "taken literally, TLM·S/(1000·SD), so TLM has no effect on cost; TSM = 0 means no "
+    "monumentation, so MD and every monumentation cost are zero and N is undefined (blank); "
+    "[24] uses Table 1's form MD·(2·DGT + (N − 1)·SD/1000); in [28] (PFAF + 1) multiplies the "
+    "whole measurement time, at 8 hours a day; fractions are decimals; DAC is in metres. The "
+    "error routine steps each input by delta·value (delta on the Uncertainty sheet), or by "
+    "delta itself when the value is zero."
+)
+
+
+ADDIN_NOTE = (
+    "The photocost add-in (addin/ folder, xlwings) offers the same error routine, Monte Carlo "
+    "and the warnings as worksheet functions; see the README. Without it this workbook is "
+    "complete: every result here, the uncertainty included, is plain formulas."
+)
+
+
+def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
+    """Scenario metadata, the generator, how the paper was read, how to use it."""
+    title(ws, "About this workbook")
+    project = scenario.project
+    shown = {  # what the Bid sheet's metadata cells hold
+        "project": project.name,
+        "client": project.client or "",
+        "cost year": project.cost_year,
+        "notes": project.notes or "",
+    }
+    meta = [  # the project's metadata is kept (and edited) on the Bid sheet
+        (label, f'=IF({L.bid_meta_ref(label)}="","",{L.bid_meta_ref(label)})') for label in shown
+    ] + [
+        ("scenario file", scenario.origin.rsplit("/", 1)[-1] if scenario.origin else None),
+        ("generator", f"photocost {__version__}"),
+        (
+            "model",
+            "J. K. Crossfield, A High Precision Photogrammetry Geodetic Positioning Cost "
+            "Model, PE&RS 51(12):1953-1962, 1985",
+        ),
+    ]
+    for k, (label, value) in enumerate(meta):
+        row = L.ABOUT_FIRST_ROW + k
+        ws[f"A{row}"] = label
+        ws[f"B{row}"] = value
+        if label in shown:
+            record(ws, f"B{row}", shown[label])
+        if label == "scenario file":
+            text(ws[f"B{row}"], value)  # a file name, never a formula
+    row = L.ABOUT_FIRST_ROW + len(meta) + 1
+    texts = [
+        (
+            "how to use",
+            "Edit the yellow cells of the Inputs sheet (value and sigma of each input): "
+            "Costs, Bid, Model, Uncertainty and Checks recalculate. The project's metadata and "
+            "the bid's markups are the yellow cells of the Bid sheet; the relative step delta "
+            "of the error routine is the yellow cell on Uncertainty; the Risk sheet's seed "
+            "chooses another set of Monte Carlo trials (the Trials sheet).",
+        ),
+        ("reading", SPEC_READING),
+        ("TLM", NO_EFFECT_NOTE),
+        ("add-in", ADDIN_NOTE),
+        (
+            "names",
+            "Each input's value and sigma cell has a defined name: the paper's symbol "
+            "(sigma_SYMBOL for the sigma), except R, which Excel forbids as a name: it "
+            "is RV. The output N is N_MD (N is a worksheet function).",
+        ),
+    ]
+    for k, (label, words) in enumerate(texts):
+        ws[f"A{row + k}"] = label
+        ws[f"B{row + k}"] = words
+    ws.column_dimensions["A"].width = 16
+    fit_rows(ws, {"B": 100}, L.ABOUT_FIRST_ROW, row + len(texts) - 1)
+    printed(ws, f"A1:B{row + len(texts) - 1}")
+    protect(ws)

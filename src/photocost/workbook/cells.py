@@ -1,0 +1,90 @@
+"""What the sheet writers share beyond style: defined names, formula literals, the task rows,
+and text written as a formula and as its value together (:class:`Words`)."""
+
+from __future__ import annotations
+
+from openpyxl.utils import get_column_letter, quote_sheetname
+from openpyxl.workbook.defined_name import DefinedName
+from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.worksheet import Worksheet
+
+from ..core.catalogue import COMPONENTS, TASKS, output_spec
+from ..project.estimate import Estimate
+from .cached_values import fixed, live
+
+__all__ = ["Words", "define", "quoted", "task_rows"]
+
+
+def define(wb: Workbook, name: str, sheet: str, cell: str) -> None:
+    """A workbook-scope defined name for one cell (absolute reference)."""
+    column = "".join(ch for ch in cell if ch.isalpha())
+    row = "".join(ch for ch in cell if ch.isdigit())
+    where = sheet if sheet.replace("_", "").isalnum() else quote_sheetname(sheet)
+    wb.defined_names[name] = DefinedName(name, attr_text=f"{where}!${column}${row}")
+
+
+def quoted(literal: str) -> str:
+    """Text as a formula's string literal (its quotes doubled)."""
+    return '"' + literal.replace('"', '""') + '"'
+
+
+def task_rows(
+    ws: Worksheet, est: Estimate, first_row: int, first_col: int, number_format: str
+) -> int:
+    """One row per task: its name in column A, a live cell per component from ``first_col``
+    on, and their sum in the next column. Returns the column of the sums."""
+    total_col = first_col + len(COMPONENTS)
+    costs = est.task_costs()
+    for i, (task, parts) in enumerate(TASKS.items()):
+        row = first_row + i
+        ws[f"A{row}"] = task
+        for j, component in enumerate(COMPONENTS):
+            coord = f"{get_column_letter(first_col + j)}{row}"
+            if component in parts:
+                name = output_spec(parts[component]).excel_name
+                live(ws, coord, f"={name}", costs[task][component])
+            else:
+                ws[coord] = 0
+            ws[coord].number_format = number_format
+        span = f"{get_column_letter(first_col)}{row}:{get_column_letter(total_col - 1)}{row}"
+        coord = f"{get_column_letter(total_col)}{row}"
+        live(ws, coord, f"=SUM({span})", sum(costs[task].values())).number_format = number_format
+    return total_col
+
+
+class Words:
+    """Text built as a formula and as its value together, piece by piece."""
+
+    def __init__(self, *literals: str) -> None:
+        self.formula: list[str] = []
+        self.value: list[str] = []
+        for literal in literals:
+            self.say(literal)
+
+    def say(self, literal: str) -> Words:
+        self.formula.append(quoted(literal))
+        self.value.append(literal)
+        return self
+
+    def number(self, expression: str, value: float, decimals: int = 0) -> Words:
+        self.formula.append(f"FIXED({expression},{decimals})")
+        self.value.append(fixed(value, decimals))
+        return self
+
+    def text(self, expression: str, value: str) -> Words:
+        self.formula.append(expression)
+        self.value.append(value)
+        return self
+
+    def when(self, condition: str, holds: bool, words: Words) -> Words:
+        self.formula.append(f'IF({condition},{words.expression},"")')
+        self.value.append(words.shown if holds else "")
+        return self
+
+    @property
+    def expression(self) -> str:
+        return "&".join(self.formula) or '""'
+
+    @property
+    def shown(self) -> str:
+        return "".join(self.value)

@@ -1,0 +1,202 @@
+"""The Checks sheet: the model's limits of validity as live formulas, OK or a warning in words.
+
+The formulas (:data:`CHECK_ROWS`) are written here by hand; the reference's side of each row
+(:func:`_check_values`) reads the limits' one table, :data:`photocost.core.limits.LIMITS`."""
+
+from __future__ import annotations
+
+from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.worksheet import Worksheet
+
+from ..core.catalogue import INPUTS, input_spec
+from ..core.limits import LIMITS, NO_EFFECT_NOTE
+from ..core.plausibility import HINT, PLAUSIBLE, PREFIX, broken_text
+from ..project.block import MAX_RATIO, block_warnings
+from ..project.estimate import Estimate
+from . import layout as L
+from .cached_values import fixed, live
+from .cells import define, quoted
+from .style import YES_NO, fit_rows, header, magnitude_format, printed, protect, title, widths
+
+__all__ = ["CHECK_ROWS", "checks_sheet"]
+
+
+CHECK_FLAG_COL = L.CHECK_FLAG_COL
+
+
+def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
+    """The reference's quantity, flag and warning sentence for each of :data:`CHECK_ROWS`:
+    the quantities and flags of the limits of validity from their one table
+    (:data:`~photocost.core.limits.LIMITS`), the sentences as the sheet's formulas word them."""
+    x, out = est.scenario.values(), est.outputs
+    quantity = {limit.code: limit.quantity(x, out) for limit in LIMITS}
+    broken = {limit.code: bool(limit.broken(x, out)) for limit in LIMITS}
+    outside = sum(
+        not (spec.admits(e.value) and e.sigma >= 0)
+        for spec, e in ((spec, est.scenario.inputs[spec.symbol]) for spec in INPUTS)
+    )
+    implausible = [t for symbol in PLAUSIBLE if (t := broken_text(symbol, x[symbol]))]
+    corridor = block_warnings(est.scenario.block)
+    return [
+        (
+            quantity["control"],
+            broken["control"],
+            f"too little existing control: NSI = {fixed(x['NSI'])}, but the model needs "
+            f"{fixed(quantity['control'], 1)} (one per 5 primary airbases around the perimeter)",
+        ),
+        (
+            quantity["height"],
+            broken["height"],
+            f"flying height H = {fixed(out['H'])} m is over about 10,000 m: the aircraft costs "
+            "need re-evaluation",
+        ),
+        (
+            quantity["flight_lines"],
+            broken["flight_lines"],
+            f"only {fixed(quantity['flight_lines'], 2)} primary flight lines: PMRAC is reliable "
+            "only with at least 3",
+        ),
+        (
+            quantity["monument_day"],
+            broken["monument_day"],
+            "monumentation does not fit the 8-hour day (less than one monument a day): "
+            "equation [23] has no meaning",
+        ),
+        (
+            outside,
+            outside > 0,
+            f"{outside} input(s) outside their valid range: the results are not meaningful",
+        ),
+        (len(implausible), bool(implausible), PREFIX + "; ".join(implausible) + HINT),
+        (
+            est.scenario.block.ratio,
+            est.scenario.block.ratio > MAX_RATIO,
+            corridor[0].message if corridor else "",
+        ),
+    ]
+
+
+_LEN, _WID = L.BLOCK_NAMES["length"], L.BLOCK_NAMES["width"]
+
+
+def _implausible() -> list[tuple[str, str]]:
+    """Each plausibility rule's bound as a formula test, and the words it adds when broken
+    (after "; ", as :func:`~photocost.core.plausibility.broken_text` writes them)."""
+    found = []
+    for symbol, rule in PLAUSIBLE.items():
+        name = input_spec(symbol).excel_name
+        for bound, test, why in rule.limits():
+            words = quoted(f"; {symbol} = ") + f"&{name}&" + quoted(f" {rule.shown} is {why}")
+            found.append((f"{name}{test}{bound:.0f}", words))
+    return found
+
+
+#: The limits of validity (spec §6), written as formulas: label, quantity, limit in words,
+#: warning test (1 = warning), the warning sentence (a formula expression). The reference's
+#: side of each is :func:`_check_values`, in the same order.
+CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
+    (
+        "existing control: points needed (one per 5 primary airbases around the perimeter)",
+        "4*SQRT(A)/((1-0.67)*G)/5",
+        "NSI ≥ this",
+        "IF(NSI<B{row},1,0)",
+        '"too little existing control: NSI = "&FIXED(NSI,0)&", but the model needs "'
+        '&FIXED(B{row},1)&" (one per 5 primary airbases around the perimeter)"',
+    ),
+    (
+        "flying height H, m",
+        "H",
+        "≤ about 10,000 m",
+        "IF(H>10000,1,0)",
+        '"flying height H = "&FIXED(H,0)&" m is over about 10,000 m: the aircraft costs need '
+        're-evaluation"',
+    ),
+    (
+        "primary flight lines (3·√A/G + 1)",
+        "3*SQRT(A)/G+1",
+        "≥ 3",
+        "IF(B{row}<3,1,0)",
+        '"only "&FIXED(B{row},2)&" primary flight lines: PMRAC is reliable only with at least 3"',
+    ),
+    (
+        "hours of the 8-hour day left after driving there and back (8 − 2·DGT/R)",
+        "8-2*DGT/RV",
+        "≥ TSM (one monument) when TSM > 0",
+        "IF(AND(TSM>0,B{row}<TSM),1,0)",
+        '"monumentation does not fit the 8-hour day (less than one monument a day): '
+        'equation [23] has no meaning"',
+    ),
+    (
+        "inputs outside their valid range (see the Inputs sheet)",
+        f"SUMPRODUCT(({L.INPUTS_SHEET}!{L.CHECK_COL}{L.INPUT_FIRST_ROW}:{L.CHECK_COL}"
+        f'{L.INPUT_FIRST_ROW + len(INPUTS) - 1}<>"OK")*1)',
+        "0",
+        "IF(B{row}>0,1,0)",
+        'B{row}&" input(s) outside their valid range: the results are not meaningful"',
+    ),
+    (
+        "inputs that look like a unit mistake (A under 1 km², DAC under 100 m, ...)",
+        "+".join(f"({test})*1" for test, _ in _implausible()),
+        "0",
+        "IF(B{row}>0,1,0)",
+        f"{quoted(PREFIX)}&MID("
+        + "&".join(f'IF({test},{words},"")' for test, words in _implausible())
+        + f",3,2000)&{quoted(HINT).replace('{', '{{').replace('}', '}}')}",  # .format(row=)
+    ),
+    (
+        "block length ÷ width (1: the model's square)",
+        f"IF(AND(ISNUMBER({_LEN}),ISNUMBER({_WID})),MAX({_LEN},{_WID})/MIN({_LEN},{_WID}),1)",
+        f"≤ {MAX_RATIO:g}",
+        f"IF(B{{row}}>{MAX_RATIO:g},1,0)",
+        f'"the block ("&FIXED({_LEN},0)&" m × "&FIXED({_WID},0)&" m) is "&FIXED(B{{row}},1)&'
+        '" times as long as it is wide: the model lays A out as a square (√A), which does not '
+        "fit a corridor; read the strips and photos on the Flight plan sheet (photocost "
+        'flightplan --scenario)"',
+    ),
+)
+
+
+def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
+    """The model's limits of validity as live formulas: OK, or a warning in words."""
+    title(
+        ws,
+        "Checks: the model's limits of validity (docs/spec/crossfield-1985.md §6)",
+        "Outside these limits the model still computes, but the paper does not vouch for "
+        "the result.",
+    )
+    header(ws, L.CHECKS_FIRST_ROW - 1, ("check", "value", "limit", "status", "broken"))
+    first = L.CHECKS_FIRST_ROW
+    values = _check_values(est)
+    for i, (label, quantity, limit, test, sentence) in enumerate(CHECK_ROWS):
+        row = first + i
+        value, broken, words = values[i]
+        ws[f"A{row}"] = label
+        live(ws, f"B{row}", f"={quantity}", value).number_format = magnitude_format(value)
+        ws[f"C{row}"] = limit
+        flag = live(ws, f"{CHECK_FLAG_COL}{row}", "=" + test.format(row=row), int(broken))
+        flag.number_format = YES_NO
+        live(
+            ws,
+            f"D{row}",
+            f'=IF({CHECK_FLAG_COL}{row}=1,"Warning: "&{sentence.format(row=row)},"OK")',
+            f"Warning: {words}" if broken else "OK",
+        )
+    last = first + len(CHECK_ROWS) - 1
+    summary = last + 2
+    ws[f"A{summary}"] = "warnings"
+    live(
+        ws,
+        f"{CHECK_FLAG_COL}{summary}",
+        f"=SUM({CHECK_FLAG_COL}{first}:{CHECK_FLAG_COL}{last})",
+        sum(broken for _, broken, _ in values),
+    )
+    define(wb, L.WARNINGS_NAME, L.CHECKS, f"{CHECK_FLAG_COL}{summary}")
+    ws[f"A{summary + 1}"] = "note"
+    ws[f"D{summary + 1}"] = NO_EFFECT_NOTE
+    ws[f"A{summary + 2}"] = "note"
+    ws[f"D{summary + 2}"] = "The project area should be nearly rectangular (not checked)."
+    widths(ws, B=14, E=9)
+    fit_rows(ws, {"A": 46, "C": 20, "D": 64}, first, summary + 2)
+    ws.row_dimensions[L.CHECKS_FIRST_ROW - 1].height = 18
+    printed(ws, f"A1:E{summary + 2}", landscape=True)
+    protect(ws)

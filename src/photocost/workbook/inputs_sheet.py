@@ -1,0 +1,152 @@
+"""The Inputs sheet: one row per input, its value and sigma the editable cells, each validated
+and named; the block's length and width below them."""
+
+from __future__ import annotations
+
+from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.datavalidation import DataValidation
+from openpyxl.worksheet.worksheet import Worksheet
+
+from ..core.catalogue import INPUTS, InputSpec
+from ..core.validation import LIMITS_RULE, MAX_MAGNITUDE, MIN_POSITIVE
+from ..project.estimate import Estimate
+from . import layout as L
+from .cached_values import live, record
+from .cells import define
+from .style import (
+    COUNT,
+    WRAP,
+    currency_of,
+    editable,
+    fit_rows,
+    header,
+    input_format,
+    printed,
+    protect,
+    shown_unit,
+    text,
+    title,
+    widths,
+)
+
+__all__ = ["inputs_sheet"]
+
+
+#: the model's physical limits (core.validation) as formula literals
+#: (written out, as LibreOffice writes them back: 1000000000000, 0.000000000001)
+_MAX, _MIN = f"{MAX_MAGNITUDE:.0f}", f"{MIN_POSITIVE:.12f}"
+
+
+def _range_condition(spec: InputSpec, cell: str) -> str:
+    """A formula condition that holds when ``cell`` is a valid value of ``spec``: in its
+    range and within the model's physical limits (at most 1e12, and 0 or at least 1e-12)."""
+    parts = [f"ISNUMBER({cell})", f"{cell}{'>' if spec.lower_open else '>='}{spec.lower:g}"]
+    if spec.upper is not None:
+        parts.append(f"{cell}<={spec.upper:g}")
+    parts += [f"ABS({cell})<={_MAX}", f"OR({cell}=0,ABS({cell})>={_MIN})"]
+    return f"AND({','.join(parts)})"
+
+
+def _validation(spec: InputSpec, cell: str) -> DataValidation:
+    """Data validation that refuses an out-of-range entry with a message naming the rule."""
+    dv = DataValidation(type="custom", formula1=_range_condition(spec, cell))
+    dv.error = f"{spec.symbol} ({spec.meaning}, {spec.unit}) {spec.rule}; {LIMITS_RULE}."
+    dv.errorTitle = f"{spec.symbol}: outside its valid range"  # Office: at most 32
+    dv.prompt = f"{spec.unit}; {spec.rule}"
+    dv.promptTitle = spec.symbol
+    dv.showErrorMessage = True
+    dv.showInputMessage = True
+    dv.allow_blank = False
+    dv.add(cell)
+    return dv
+
+
+def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
+    """One row per input; value and sigma are the only editable cells, each with a name."""
+    scenario = est.scenario
+    title(
+        ws,
+        f'="Inputs: "&{L.bid_meta_ref("project")}',  # the project's name, live
+        "Edit the yellow cells only: each input's value and its 1-sigma. Every other sheet "
+        "follows. Units as given; fractions as decimals.",
+    )
+    record(ws, "A1", f"Inputs: {scenario.project.name}")
+    header(ws, L.INPUT_FIRST_ROW - 1, L.INPUT_COLUMNS)
+    sigma_dv = DataValidation(type="decimal", operator="between", formula1="0", formula2=_MAX)
+    sigma_dv.error = (
+        "A sigma is the input's 1-sigma uncertainty in its own unit: it must be ≥ 0 and at "
+        f"most {MAX_MAGNITUDE:g}."
+    )
+    sigma_dv.errorTitle = "sigma outside its valid range"
+    sigma_dv.showErrorMessage = True
+    ws.add_data_validation(sigma_dv)
+    for i, spec in enumerate(INPUTS):
+        row = L.input_row(i)
+        entry = scenario.inputs[spec.symbol]
+        value_ref = f"{L.VALUE_COL}{row}"
+        sigma_ref = f"{L.SIGMA_COL}{row}"
+        ws[f"A{row}"] = spec.symbol
+        ws[f"B{row}"] = spec.excel_name
+        ws[f"C{row}"] = spec.meaning
+        ws[f"D{row}"] = shown_unit(spec.unit, currency_of(ws))
+        ws[value_ref] = entry.value
+        ws[sigma_ref] = entry.sigma
+        ws[value_ref].number_format = input_format(spec.unit, entry.value, currency_of(ws))
+        ws[sigma_ref].number_format = input_format(spec.unit, entry.sigma, currency_of(ws))
+        text(ws[f"{L.SOURCE_COL}{row}"], entry.source or spec.paper_label)
+        ws[f"H{row}"] = spec.rule
+        outside = f"outside its valid range: {spec.rule}, {LIMITS_RULE}; sigma ≥ 0"
+        live(
+            ws,
+            f"{L.CHECK_COL}{row}",
+            f"=IF(AND({_range_condition(spec, value_ref)},ISNUMBER({sigma_ref}),"
+            f'{sigma_ref}>=0,{sigma_ref}<={_MAX}),"OK","{outside}")',
+            "OK" if spec.admits(entry.value) and entry.sigma >= 0 else outside,
+        )
+        text(ws[f"{L.NOTE_COL}{row}"], entry.note)
+        for ref in (value_ref, sigma_ref, f"{L.SOURCE_COL}{row}", f"{L.NOTE_COL}{row}"):
+            editable(ws[ref])
+        ws.add_data_validation(_validation(spec, value_ref))
+        sigma_dv.add(sigma_ref)
+        define(wb, spec.excel_name, L.INPUTS_SHEET, value_ref)
+        define(wb, L.sigma_name(spec.excel_name), L.INPUTS_SHEET, sigma_ref)
+    last = L.INPUT_FIRST_ROW + len(INPUTS) - 1
+    _block_rows(wb, ws, est)
+    widths(ws, A=7, B=10, D=14, E=13, F=14, G=10, H=21)
+    fit_rows(ws, {"C": 46, "I": 12, "J": 30}, L.INPUT_FIRST_ROW, last)
+    ws.row_dimensions[L.INPUT_FIRST_ROW - 1].height = 30
+    ws.freeze_panes = f"A{L.INPUT_FIRST_ROW}"
+    printed(
+        ws,
+        f"A1:J{L.BLOCK_ROWS['width']}",
+        landscape=True,
+        title_rows=f"{L.INPUT_FIRST_ROW - 1}:{L.INPUT_FIRST_ROW - 1}",
+    )
+    protect(ws)
+
+
+def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
+    """The block's length and width below the inputs: empty, the model's square of side √A."""
+    block = est.scenario.block
+    meanings = {
+        "length": "the block's length along the flight lines (optional: empty is a square of "
+        "side √A)",
+        "width": "the block's width (optional; length × width must be A within 5 %)",
+    }
+    for key, row in L.BLOCK_ROWS.items():
+        value = getattr(block, key)
+        ws[f"A{row}"] = key
+        ws[f"B{row}"] = L.BLOCK_NAMES[key]
+        ws[f"C{row}"] = meanings[key]
+        ws[f"D{row}"] = "m"
+        ws[f"{L.VALUE_COL}{row}"] = value
+        ws[f"{L.VALUE_COL}{row}"].number_format = COUNT
+        editable(ws[f"{L.VALUE_COL}{row}"])
+        dv = DataValidation(type="decimal", operator="between", formula1=_MIN, formula2=_MAX)
+        dv.error = f"The block's {key} is a length in m, > 0 (or empty: the model's square)."
+        dv.errorTitle, dv.showErrorMessage = "length outside its valid range", True
+        dv.add(f"{L.VALUE_COL}{row}")
+        ws.add_data_validation(dv)
+        define(wb, L.BLOCK_NAMES[key], L.INPUTS_SHEET, f"{L.VALUE_COL}{row}")
+        ws[f"C{row}"].alignment = WRAP
+        ws.row_dimensions[row].height = 30

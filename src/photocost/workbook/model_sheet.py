@@ -1,0 +1,43 @@
+"""The Model sheet: one row per equation, each a live formula over the defined names."""
+
+from __future__ import annotations
+
+from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.worksheet import Worksheet
+
+from ..core.catalogue import OUTPUTS
+from ..project.estimate import Estimate
+from . import layout as L
+from .cached_values import live
+from .cells import define
+from .formula_table import FORMULAS
+from .style import currency_of, header, number_format, printed, protect, shown_unit, title, widths
+
+__all__ = ["model_sheet"]
+
+
+def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
+    """One row per equation, each a live formula over the defined names."""
+    title(
+        ws,
+        "Model: Crossfield (1985), equations 1-28",
+        "Each value is a live formula over the inputs' names, as the paper writes it.",
+    )
+    header(ws, L.MODEL_FIRST_ROW - 1, L.MODEL_COLUMNS)
+    for i, spec in enumerate(OUTPUTS):
+        row = L.output_row(i)
+        ws[f"A{row}"] = f"[{spec.equation}]" if spec.equation else None
+        ws[f"B{row}"] = spec.symbol
+        ws[f"C{row}"] = spec.excel_name
+        ws[f"D{row}"] = spec.meaning
+        ws[f"E{row}"] = shown_unit(spec.unit, currency_of(ws))
+        cell = live(
+            ws, f"{L.MODEL_VALUE_COL}{row}", "=" + FORMULAS[spec.symbol], est.outputs[spec.symbol]
+        )
+        cell.number_format = number_format(spec.unit, est.outputs[spec.symbol], currency_of(ws))
+        define(wb, spec.excel_name, L.MODEL, f"{L.MODEL_VALUE_COL}{row}")
+    widths(ws, A=9, B=9, C=10, D=48, E=13, F=18)
+    ws.freeze_panes = f"A{L.MODEL_FIRST_ROW}"
+    header_row = f"{L.MODEL_FIRST_ROW - 1}:{L.MODEL_FIRST_ROW - 1}"
+    printed(ws, f"A1:F{L.MODEL_FIRST_ROW + len(OUTPUTS) - 1}", title_rows=header_row)
+    protect(ws)
