@@ -26,7 +26,7 @@ from photocost.gps.flightplan import (
 from photocost.gps.savings import SavingsRates, baseline_from_model, gps_savings
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_camera_workbook
-from photocost.workbook.gps_sheets import CROSSFIELD_ROWS, FLIGHT_ROWS
+from photocost.workbook.flight_sheet import CROSSFIELD_ROWS, FLIGHT_ROWS
 from photocost.workbook.layout import CAMERA_FIRST_ROW, CONTROL_FIRST_ROW
 
 from .conftest import FORMULAS_GROUP

@@ -17,20 +17,16 @@ from .about_sheet import about_sheet
 from .addin_sheet import addin_sheet
 from .bid_sheet import bid_sheet
 from .cached_values import CachedWorkbook
+from .camera_sheet import CAMERA_EXPOSURES, CAMERA_TRAJECTORY_ROWS, camera_sheet
 from .checks_sheet import checks_sheet
 from .costs_sheet import costs_sheet
 from .defaults import DEFAULT_WORKBOOK
-from .gps_sheets import (
-    CAMERA_EXPOSURES,
-    CAMERA_TRAJECTORY_ROWS,
-    camera_sheet,
-    flight_sheet,
-    savings_sheet,
-)
+from .flight_sheet import flight_sheet
 from .inputs_sheet import inputs_sheet
 from .model_sheet import model_sheet
 from .pricing_sheet import pricing_sheet
 from .risk_sheet import risk_sheet
+from .savings_sheet import savings_sheet
 from .sheet_inputs import SheetInputs
 from .trials_sheet import trials_sheet
 from .uncertainty_sheet import uncertainty_sheet

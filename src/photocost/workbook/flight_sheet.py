@@ -1,0 +1,244 @@
+"""The Flight plan sheet (HR-342 §4.5, spec ``gps-photogrammetry.md``), as live formulas: strips,
+photos and flight lines for a rectangular project, the same geometry beside the cost model's
+NPPC, the report's control plan, and the antenna-separation calculator.
+
+The formulas are written here by hand; :mod:`photocost.gps.flightplan` is the Python encoding
+they are tested against."""
+
+from __future__ import annotations
+
+import math
+
+from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.datavalidation import DataValidation
+from openpyxl.worksheet.worksheet import Worksheet
+
+from ..gps.flightplan import (
+    FLIGHT_INPUTS,
+    control_plan,
+    crossfield_geometry,
+    flight_plan,
+    inputs_for,
+)
+from ..project.estimate import Estimate
+from .cached_values import fixed, live
+from .cells import define
+from .layout import ANTENNA_ROW, CONTROL_FIRST_ROW, FLIGHT, FLIGHT_INPUT_FIRST_ROW
+from .sheet_inputs import SheetInputs
+from .style import (
+    COUNT,
+    editable,
+    fit_rows,
+    header,
+    magnitude_format,
+    printed,
+    protect,
+    title,
+    validate,
+    widths,
+)
+
+__all__ = ["CROSSFIELD_ROWS", "FLIGHT_NAMES", "FLIGHT_ROWS", "flight_sheet"]
+
+
+#: flight-plan input → defined name
+FLIGHT_NAMES = {
+    "L": "FP_L",
+    "W": "FP_W",
+    "H": "FP_H",
+    "f": "FP_FOCAL",
+    "D": "FP_D",
+    "FO": "FP_FO",
+    "LO": "FP_LO",
+}
+
+
+#: flight-plan result → (row, label, formula); written by hand, read by the harness
+FLIGHT_ROWS = {
+    "F": (14, "ground side of one photo F = H/f·D, m", "=FP_H/FP_FOCAL*FP_D"),
+    "scale": (15, "photo scale f/H", "=FP_FOCAL/FP_H"),
+    "scale_words": (16, "photo scale", '="1 : "&ROUND(FP_H/FP_FOCAL,0)'),
+    "strips_exact": (
+        17,
+        "strips (W − F)/((1 − LO)·F) + 1, at least 1",
+        "=MAX(1,(FP_W-B14)/((1-FP_LO)*B14)+1)",
+    ),
+    "strips": (18, "strips, whole (rounded up)", "=MAX(1,ROUNDUP(ROUND(B17,9),0))"),
+    "photos_per_strip_exact": (
+        19,
+        "photos per strip L/((1 − FO)·F) + 1",
+        "=FP_L/((1-FP_FO)*B14)+1",
+    ),
+    "photos_per_strip": (20, "photos per strip, whole (rounded up)", "=ROUNDUP(ROUND(B19,9),0)"),
+    "photos": (21, "photos in all", "=B18*B20"),
+    "line_length": (22, "flight-line length (strips · L), m", "=B18*FP_L"),
+}
+
+
+#: the cost model's geometry (67 %/67 %, F = G) beside its NPPC
+CROSSFIELD_ROWS = {
+    "side": (26, "side of the cost model's (square) area √A, m", "=SQRT(A)"),
+    "F": (27, "ground side of one photo G = 1.5·H, m", "=G"),
+    "strips_exact": (
+        28,
+        "strips at 67 % sidelap (√A − G)/(0.33·G) + 1, at least 1",
+        "=MAX(1,(B26-B27)/(0.33*B27)+1)",
+    ),
+    "photos_per_strip_exact": (
+        29,
+        "photos per strip at 67 % endlap √A/(0.33·G) + 1",
+        "=B26/(0.33*B27)+1",
+    ),
+    "photos": (
+        30,
+        "photos, whole strips × whole photos",
+        "=MAX(1,ROUNDUP(ROUND(B28,9),0))*ROUNDUP(ROUND(B29,9),0)",
+    ),
+    "NPPC": (31, "the cost model's primary-coverage photos NPPC [4]", "=NPPC"),
+    "ratio": (32, "flight plan photos / NPPC", "=B30/B31"),
+}
+
+
+def _inputs(ws: Worksheet, wb: Workbook, values: dict[str, float]) -> None:
+    header(ws, FLIGHT_INPUT_FIRST_ROW - 1, ("input", "value", "unit", "meaning"))
+    for k, (key, (meaning, unit, _, rule)) in enumerate(FLIGHT_INPUTS.items()):
+        row = FLIGHT_INPUT_FIRST_ROW + k
+        ws[f"A{row}"] = key
+        ws[f"B{row}"] = values[key]
+        ws[f"C{row}"] = unit
+        ws[f"D{row}"] = f"{meaning}; {rule}"
+        editable(ws[f"B{row}"])
+        define(wb, FLIGHT_NAMES[key], FLIGHT, f"B{row}")
+        if rule == "> 0":
+            dv = DataValidation(type="decimal", operator="greaterThan", formula1="0")
+        else:
+            dv = DataValidation(type="custom", formula1=f"AND(B{row}>=0,B{row}<1)")
+        dv.error, dv.showErrorMessage = f"{key} ({meaning}) must be {rule}.", True
+        dv.add(f"B{row}")
+        ws.add_data_validation(dv)
+
+
+def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
+    title(
+        ws,
+        "Flight plan, control plan and antenna separation (Iowa DOT HR-342, 1993)",
+        "Yellow cells are editable; they start from the project's block (its length and width, "
+        "or the model's square of side √A) and the model's flying height H. Counts are whole "
+        "numbers in practice: both are shown.",
+    )
+    defaults = dict(sheet.flight) if sheet.flight is not None else inputs_for(est)
+    _inputs(ws, wb, defaults)
+    plan = flight_plan(defaults)
+    plan_values = {key: getattr(plan, key, None) for key in FLIGHT_ROWS}
+    plan_values["scale_words"] = f"1 : {fixed(defaults['H'] / defaults['f']).replace(',', '')}"
+    header(ws, 13, ("flight plan", "value"))
+    for key, (row, label, formula) in FLIGHT_ROWS.items():
+        ws[f"A{row}"] = label
+        cell = live(ws, f"B{row}", formula, plan_values[key])
+        if not isinstance(plan_values[key], str):
+            cell.number_format = magnitude_format(plan_values[key])
+    header(ws, 25, ("the cost model's geometry (Crossfield: 67 % endlap and sidelap)", "value"))
+    geometry = crossfield_geometry(est.scenario.values()["A"], est.outputs["G"])
+    geometry["NPPC"] = est.outputs["NPPC"]
+    geometry["ratio"] = geometry["photos"] / geometry["NPPC"]
+    for key, (row, label, formula) in CROSSFIELD_ROWS.items():
+        ws[f"A{row}"] = label
+        live(ws, f"B{row}", formula, geometry[key]).number_format = magnitude_format(geometry[key])
+    counts = control_plan(plan.strips, plan.photos_per_strip, defaults["FO"], defaults["LO"])
+    control = counts["strip"] + counts["block"]
+
+    r = CONTROL_FIRST_ROW
+    header(
+        ws,
+        r - 1,
+        (
+            "control plan (docs/spec/gps-photogrammetry.md §2), from the flight plan",
+            "conventional",
+            "with GPS",
+            "rule",
+        ),
+    )
+    photos, strips = "$B$20", "$B$18"
+    rows = [
+        (
+            "strip: pass points common to 2 adjacent photos",
+            f"=6*MAX({photos}-1,0)",
+            "same",
+            "6 per pair of adjacent photos",
+        ),
+        (
+            "strip: pass points common to 3 adjacent photos",
+            f"=3*MAX({photos}-2,0)",
+            "same",
+            "3 per 3 adjacent photos",
+        ),
+        (
+            "strip: horizontal ground control",
+            f"=4+2*INT({photos}/5)",
+            "=0",
+            "2 at the start, 2 at the end, 2 in every 5th photo; none with GPS camera positions",
+        ),
+        (
+            "strip: vertical (height) ground control",
+            f"=ROUNDUP({photos}/2,0)",
+            "=1",
+            "along the centre line in every other photo; at least 1 with GPS camera positions",
+        ),
+        (
+            "block: pass points (the strip rules, every strip)",
+            f"={strips}*(B{r}+B{r + 1})",
+            "same",
+            "as in each strip",
+        ),
+        (
+            "block: tie points between adjacent strips",
+            f"=3*MAX({photos}-1,0)*MAX({strips}-1,0)",
+            "same",
+            "3 per 2 adjacent models in 2 adjacent strips",
+        ),
+        (
+            "block: ground control (horizontal and vertical)",
+            "=4",
+            "=IF(AND(FP_FO>=0.6,FP_LO>=0.6),0,6)",
+            "4 at the corners; with GPS 6 GPS ground control points, none with GPS camera "
+            "positions at 60 % forward and lateral overlap",
+        ),
+    ]
+    for k, (label, conventional, gps, rule) in enumerate(rows):
+        row = r + k
+        ws[f"A{row}"] = label
+        live(ws, f"B{row}", conventional, control[k].conventional).number_format = COUNT
+        live(ws, f"C{row}", f"=B{row}" if gps == "same" else gps, control[k].gps)
+        ws[f"C{row}"].number_format = COUNT
+        ws[f"D{row}"] = rule
+
+    a = ANTENNA_ROW
+    header(ws, a - 1, ("antenna separation (docs/spec/gps-photogrammetry.md §4)", "value", "unit"))
+    s_rel, s_ang, separation, arc_minutes = sheet.antenna
+    cells = [
+        ("relative accuracy of antenna positions s_rel", s_rel, "m", None),
+        ("angular accuracy wanted s_ang", s_ang, "rad", None),
+        ("antenna separation L = s_rel / s_ang", f"=B{a}/B{a + 1}", "m", s_rel / s_ang),
+        ("separation of a given installation L", separation, "m", None),
+        ("its angular accuracy", arc_minutes, "arc-minutes", None),
+        (
+            "relative accuracy it needs s_rel = L · s_ang",
+            f"=B{a + 3}*B{a + 4}/60*PI()/180",
+            "m",
+            separation * arc_minutes / 60 * math.pi / 180,
+        ),
+    ]
+    for k, (label, value, unit, result) in enumerate(cells):
+        ws[f"A{a + k}"], ws[f"C{a + k}"] = label, unit
+        user = result is None
+        if user:
+            ws[f"B{a + k}"] = value
+        else:
+            live(ws, f"B{a + k}", value, result).number_format = magnitude_format(result)
+        if user:
+            editable(ws[f"B{a + k}"])
+            validate(ws, f"B{a + k}", 0, None, label.split(" L")[0].split(" s_")[0])
+    widths(ws, A=58, B=14, C=13)
+    fit_rows(ws, {"D": 50}, FLIGHT_INPUT_FIRST_ROW, a + len(cells) - 1)
+    printed(ws, f"A1:D{a + len(cells) - 1}")
+    protect(ws)
