@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
 from pathlib import Path
 
 from openpyxl import Workbook
 from openpyxl.workbook.properties import CalcProperties
+from openpyxl.worksheet.worksheet import Worksheet
 
 from ..boundary.atomic_write import atomic_write
 from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
@@ -39,6 +41,36 @@ __all__ = [
 ]
 
 
+@dataclass(frozen=True)
+class _Job:
+    """What every sheet writer may read: the workbook, the estimate and the build's options."""
+
+    wb: CachedWorkbook
+    est: Estimate
+    trials: int
+    tornado: bool
+    sheet: SheetInputs
+
+
+#: each sheet's writer, in the order they run (L.SHEETS is the order of the tabs): the saved
+#: file lists the defined names in the order the writers make them
+WRITERS: tuple[tuple[str, Callable[[Worksheet, _Job], None]], ...] = (
+    (L.INPUTS_SHEET, lambda ws, job: inputs_sheet(job.wb, ws, job.est)),
+    (L.MODEL, lambda ws, job: model_sheet(job.wb, ws, job.est)),
+    (L.UNCERTAINTY, lambda ws, job: uncertainty_sheet(job.wb, ws, job.est, job.tornado)),
+    (L.CHECKS, lambda ws, job: checks_sheet(job.wb, ws, job.est)),
+    (L.COSTS, lambda ws, job: costs_sheet(ws, job.est)),
+    (L.PRICING, lambda ws, job: pricing_sheet(job.wb, ws, job.est, job.trials)),
+    (L.BID, lambda ws, job: bid_sheet(job.wb, ws, job.est, job.trials)),
+    (L.RISK, lambda ws, job: risk_sheet(job.wb, ws, job.est)),
+    (L.TRIALS, lambda ws, job: trials_sheet(job.wb, ws, job.est)),
+    (L.FLIGHT, lambda ws, job: flight_sheet(job.wb, ws, job.est, job.sheet)),
+    (L.SAVINGS, lambda ws, job: savings_sheet(ws, job.est, job.sheet)),
+    (L.ADDIN, lambda ws, job: addin_sheet(ws, job.est)),
+    (L.ABOUT, lambda ws, job: about_sheet(ws, job.est.scenario)),
+)
+
+
 def build_workbook(
     scenario: Scenario,
     trials: int = DEFAULT_TRIALS,
@@ -66,20 +98,10 @@ def build_workbook(
     sheets = {name: (wb.active if i == 0 else wb.create_sheet()) for i, name in enumerate(names)}
     for name, ws in sheets.items():
         ws.title = name
-    inputs_sheet(wb, sheets[L.INPUTS_SHEET], est)
-    model_sheet(wb, sheets[L.MODEL], est)
-    uncertainty_sheet(wb, sheets[L.UNCERTAINTY], est, tornado)
-    checks_sheet(wb, sheets[L.CHECKS], est)
-    costs_sheet(sheets[L.COSTS], est)
-    pricing_sheet(wb, sheets[L.PRICING], est, trials)
-    bid_sheet(wb, sheets[L.BID], est, trials)
-    if trials:
-        risk_sheet(wb, sheets[L.RISK], est)
-        trials_sheet(wb, sheets[L.TRIALS], est)
-    flight_sheet(wb, sheets[L.FLIGHT], est, sheet)
-    savings_sheet(sheets[L.SAVINGS], est, sheet)
-    addin_sheet(sheets[L.ADDIN], est)
-    about_sheet(sheets[L.ABOUT], scenario)
+    job = _Job(wb, est, trials, tornado, sheet)
+    for name, write in WRITERS:
+        if name in sheets:
+            write(sheets[name], job)
     # automatic calculation, and a full recalculation on open (Excel recomputes the saved values)
     wb.calculation = CalcProperties(calcMode="auto", fullCalcOnLoad=True)
     wb.properties.title = f"photocost: {scenario.project.name}"
