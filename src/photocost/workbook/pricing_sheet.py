@@ -16,12 +16,13 @@ import math
 from statistics import NormalDist
 
 from openpyxl.styles import Alignment
+from openpyxl.utils import column_index_from_string, get_column_letter
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import COMPONENTS
-from ..project.bid_terms import BASIS_LABELS, LIST_SLOTS
+from ..project.bid_terms import BASIS_LABELS, LIST_SLOTS, BidTerms
 from ..project.contingency import coverage, markups, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
@@ -54,6 +55,9 @@ from .style import (
 
 __all__ = ["pricing_sheet"]
 
+#: the columns of the settings and of the amounts
+SETTING, AMOUNT = L.SETTING_COL, L.AMOUNT_COL
+
 
 def _validated(ws: Worksheet, cell: str, dv: DataValidation, message: str) -> None:
     dv.error = message
@@ -65,16 +69,37 @@ def _validated(ws: Worksheet, cell: str, dv: DataValidation, message: str) -> No
 
 def pricing_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     """The Pricing sheet; with ``trials`` 0 (no Risk sheet) the contingency is the normal's."""
-    project, terms = est.scenario.project, terms_of(est)
+    terms = terms_of(est)
     money = money_format(terms.currency)
-    cur = L.bid_meta_cell("currency")
+    _metadata(ws, est, terms)
+    _direct_cost(ws, est, money)
+    labels = _contingency_settings(ws, terms, trials)
+    bid, reserve, covers = _markups(wb, ws, est, terms, labels, money)
+    _bid_in_words(ws, est, terms, bid, reserve, covers)
+    if trials:
+        _risk_words(ws, est)
+    for row in (L.WORDS_ROW, L.WORDS_ROW + 1, L.RISK_WORDS_ROW):
+        ws.merge_cells(f"A{row}:{AMOUNT}{row}")
+        ws[f"A{row}"].alignment = WRAP
+    ws.row_dimensions[L.WORDS_ROW].height = 64
+    ws.row_dimensions[L.WORDS_ROW + 1].height = 30
+    ws.row_dimensions[L.RISK_WORDS_ROW].height = 30
+    last = _details(ws, est)
+    widths(ws, A=44, B=2, C=15, D=13, E=13, F=15)
+    printed(ws, f"A1:{AMOUNT}{last}", title_rows="1:2", pages_tall=2)
+    protect(ws)
+
+
+def _metadata(ws: Worksheet, est: Estimate, terms: BidTerms) -> None:
+    """The title, and the project's metadata: editable, the one place the workbook keeps it."""
+    project = est.scenario.project
     live(ws, "A1", f'="Pricing: "&{L.bid_meta_cell("project")}', f"Pricing: {project.name}")
     ws["A1"].font = TITLE_FONT
     ws["A2"] = (
         "Internal: the firm's costs, markups and risk (Crossfield's 1985 cost model and its "
         "error routine). Yellow cells are editable; the Bid sheet is what the client reads."
     )
-    ws.merge_cells("A2:F2")
+    ws.merge_cells(f"A2:{AMOUNT}2")
     ws["A2"].alignment = WRAP
     ws.row_dimensions[2].height = 30
     meta = {
@@ -96,7 +121,7 @@ def pricing_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> No
             ws[cell] = meta[label]
         editable(ws[cell])
         ws[cell].alignment = WRAP
-        ws.merge_cells(f"{cell}:F{cell[1:]}")
+        ws.merge_cells(f"{cell}:{AMOUNT}{cell[1:]}")
     ws[L.bid_meta_cell("date")].number_format = terms.number_format
     ws[L.bid_meta_cell("date")].alignment = Alignment(horizontal="left", vertical="top")
     _validated(
@@ -107,72 +132,96 @@ def pricing_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> No
     )
     ws.row_dimensions[int(L.bid_meta_cell("notes")[1:])].height = 45
 
+
+def _direct_cost(ws: Worksheet, est: Estimate, money: str) -> None:
+    """The line items at cost, one row per task by component, and their sums: TPCOST."""
     header(ws, FIRST_TASK_ROW - 1, ["line item", "", *COMPONENTS, "amount"])
     last_task = DIRECT_ROW - 1
-    task_rows(ws, est, FIRST_TASK_ROW, 3, money)
+    first_col = column_index_from_string(L.SETTING_COL)
+    task_rows(ws, est, FIRST_TASK_ROW, first_col, money)
     direct = DIRECT_ROW
     ws[f"A{direct}"] = "direct cost (TPCOST)"
     costs = est.task_costs().values()
     sums = [sum(parts[c] for parts in costs) for c in COMPONENTS]
     for j, value in enumerate([*sums, sum(sum(parts.values()) for parts in costs)]):
-        col = "CDEF"[j]
+        col = get_column_letter(first_col + j)  # the components, then the amount
         live(ws, f"{col}{direct}", f"=SUM({col}{FIRST_TASK_ROW}:{col}{last_task})", value)
         ws[f"{col}{direct}"].number_format = money
         ws[f"{col}{direct}"].font = HEADER_FONT
     ws[f"A{direct}"].font = HEADER_FONT
 
+
+def _contingency_settings(ws: Worksheet, terms: BidTerms, trials: int) -> dict[str, str]:
+    """The contingency's basis, percentile and sigmas (editable, validated); the bases the
+    list offers (no Monte Carlo without trials)."""
     header(ws, BASIS_ROW - 1, ["markups", "", "setting", "", "", "amount"])
-    basis, percentile, sigmas = BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW
     labels = {k: v for k, v in BASIS_LABELS.items() if trials or k != "montecarlo"}
     rows = {
-        basis: (
+        BASIS_ROW: (
             f"contingency basis: {', '.join(labels.values())}".replace(", sigmas", " or sigmas"),
             labels.get(terms.contingency_mode, labels["normal"]),
         ),
-        percentile: (
+        PERCENTILE_ROW: (
             "contingency percentile P (Monte Carlo, or of the normal)",
             terms.contingency_percentile,
         ),
-        sigmas: ("contingency in sigmas (when the basis is sigmas)", terms.contingency_sigmas),
+        SIGMAS_ROW: ("contingency in sigmas (when the basis is sigmas)", terms.contingency_sigmas),
     }
     for row, (label, value) in rows.items():
         ws[f"A{row}"] = label
-        ws[f"C{row}"] = value
-        editable(ws[f"C{row}"])
+        ws[f"{SETTING}{row}"] = value
+        editable(ws[f"{SETTING}{row}"])
     _validated(
         ws,
-        f"C{basis}",
+        f"{SETTING}{BASIS_ROW}",
         DataValidation(type="list", formula1='"' + ",".join(labels.values()) + '"'),
         "The basis is " + ", ".join(labels.values()) + ".",
     )
     _validated(
         ws,
-        f"C{percentile}",
+        f"{SETTING}{PERCENTILE_ROW}",
         DataValidation(type="decimal", operator="between", formula1="50", formula2="99.9"),
         "The percentile is between 50 and 99.9.",
     )
     _validated(
         ws,
-        f"C{sigmas}",
+        f"{SETTING}{SIGMAS_ROW}",
         DataValidation(type="decimal", operator="between", formula1="0", formula2="10"),
         "The sigmas are between 0 and 10.",
     )
-    z = f'IF(C{basis}="{labels["sigmas"]}",C{sigmas},NORMSINV(C{percentile}/100))'
+    return labels
+
+
+def _markups(
+    wb: Workbook,
+    ws: Worksheet,
+    est: Estimate,
+    terms: BidTerms,
+    labels: dict[str, str],
+    money: str,
+) -> tuple[float, float, tuple[str, str]]:
+    """The contingency (with the share it covers), overhead, profit and the BID TOTAL; the
+    bid, the contingency, and the coverage's words (formula, value)."""
+    basis, percentile, sigmas = (f"{SETTING}{r}" for r in (BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW))
+    direct, cont, over, profit, total = (
+        f"{AMOUNT}{r}" for r in (DIRECT_ROW, CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW, TOTAL_ROW)
+    )
+    covered_cell = f"{SETTING}{CONTINGENCY_ROW}"
+    z = f'IF({basis}="{labels["sigmas"]}",{sigmas},NORMSINV({percentile}/100))'
     kept = L.TRIAL_COST_NAME
-    cont, over, profit, total = CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW, TOTAL_ROW
     reserve, overhead, profit_amount = markups(est, terms)
-    if trials:
-        ws[f"A{cont}"] = "contingency (setting: the share of trials it covers)"
-        ws[f"F{cont}"] = (
-            f'=IF(C{basis}="{labels["montecarlo"]}",PERCENTILE({kept},C{percentile}/100)-TPCOST,'
+    if "montecarlo" in labels:
+        ws[f"A{CONTINGENCY_ROW}"] = "contingency (setting: the share of trials it covers)"
+        ws[cont] = (
+            f'=IF({basis}="{labels["montecarlo"]}",PERCENTILE({kept},{percentile}/100)-TPCOST,'
             f"{z}*{L.SIGMA_NAME})"
         )
         covered = coverage(est, terms)
-        live(ws, f"C{cont}", f'=COUNTIF({kept},"<="&(TPCOST+F{cont}))/COUNT({kept})', covered)
+        live(ws, covered_cell, f'=COUNTIF({kept},"<="&(TPCOST+{cont}))/COUNT({kept})', covered)
         covers = (
-            f'" covers the direct cost in "&FIXED(100*C{cont},1)&" % of "&FIXED(COUNT({kept}),0)'
-            f'&" simulated outcomes"&IF(C{basis}="{labels["normal"]}"," (the normal '
-            f'approximation claims "&C{percentile}&" %)","")&"."'
+            f'" covers the direct cost in "&FIXED(100*{covered_cell},1)&" % of "&FIXED(COUNT('
+            f'{kept}),0)&" simulated outcomes"&IF({basis}="{labels["normal"]}"," (the normal '
+            f'approximation claims "&{percentile}&" %)","")&"."'
         )
         claims = f" (the normal approximation claims {general(terms.contingency_percentile)} %)"
         covers_words = (
@@ -181,81 +230,83 @@ def pricing_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> No
             f"{claims if terms.contingency_mode == 'normal' else ''}."
         )
     else:
-        ws[f"A{cont}"] = "contingency (setting: the share it covers, normal approximation)"
-        ws[f"F{cont}"] = f"={z}*{L.SIGMA_NAME}"
+        ws[f"A{CONTINGENCY_ROW}"] = (
+            "contingency (setting: the share it covers, normal approximation)"
+        )
+        ws[cont] = f"={z}*{L.SIGMA_NAME}"
         covered = NormalDist().cdf(terms.z)
-        live(ws, f"C{cont}", f"=NORMSDIST({z})", covered)
+        live(ws, covered_cell, f"=NORMSDIST({z})", covered)
         covers = (
-            f'" covers the direct cost in about "&FIXED(100*C{cont},0)&" % of outcomes '
+            f'" covers the direct cost in about "&FIXED(100*{covered_cell},0)&" % of outcomes '
             '(normal approximation)."'
         )
         covers_words = (
             f" covers the direct cost in about {fixed(100 * covered)} % of outcomes "
             "(normal approximation)."
         )
-    record(ws, f"F{cont}", reserve)
-    ws[f"C{cont}"].number_format = "0.0%"
-    ws[f"A{over}"] = "overhead (on direct cost and contingency)"
-    ws[f"C{over}"] = terms.overhead
-    live(ws, f"F{over}", f"=C{over}*(F{direct}+F{cont})", overhead)
-    ws[f"A{profit}"] = "profit (on all of the above)"
-    ws[f"C{profit}"] = terms.profit
-    live(ws, f"F{profit}", f"=C{profit}*(F{direct}+F{cont}+F{over})", profit_amount)
-    for row in (over, profit):
-        editable(ws[f"C{row}"])
-        ws[f"C{row}"].number_format = "0.0%"
+    record(ws, cont, reserve)
+    ws[covered_cell].number_format = "0.0%"
+    rates = {OVERHEAD_ROW: terms.overhead, PROFIT_ROW: terms.profit}
+    ws[f"A{OVERHEAD_ROW}"] = "overhead (on direct cost and contingency)"
+    ws[f"{SETTING}{OVERHEAD_ROW}"] = rates[OVERHEAD_ROW]
+    live(ws, over, f"={SETTING}{OVERHEAD_ROW}*({direct}+{cont})", overhead)
+    ws[f"A{PROFIT_ROW}"] = "profit (on all of the above)"
+    ws[f"{SETTING}{PROFIT_ROW}"] = rates[PROFIT_ROW]
+    live(ws, profit, f"={SETTING}{PROFIT_ROW}*({direct}+{cont}+{over})", profit_amount)
+    for row in rates:
+        editable(ws[f"{SETTING}{row}"])
+        ws[f"{SETTING}{row}"].number_format = "0.0%"
         _validated(
             ws,
-            f"C{row}",
+            f"{SETTING}{row}",
             DataValidation(type="decimal", operator="between", formula1="0", formula2="1"),
             "A rate is between 0 % and 100 %.",
         )
-    for row in (cont, over, profit):
-        ws[f"F{row}"].number_format = money
-    ws[f"A{total}"] = "BID TOTAL"
+    for cell in (cont, over, profit):
+        ws[cell].number_format = money
+    ws[f"A{TOTAL_ROW}"] = "BID TOTAL"
     bid = est.total + reserve + overhead + profit_amount
-    live(ws, f"F{total}", f"=F{direct}+F{cont}+F{over}+F{profit}", bid)
-    ws[f"A{total}"].font = ws[f"F{total}"].font = TITLE_FONT
-    ws[f"F{total}"].number_format = money
-    define(wb, BID_TOTAL_NAME, L.PRICING, f"F{total}")
+    live(ws, total, f"={direct}+{cont}+{over}+{profit}", bid)
+    ws[f"A{TOTAL_ROW}"].font = ws[total].font = TITLE_FONT
+    ws[total].number_format = money
+    define(wb, BID_TOTAL_NAME, L.PRICING, total)
+    return bid, reserve, (covers, covers_words)
 
-    words = L.WORDS_ROW
-    c = f"{cur}"
+
+def _bid_in_words(
+    ws: Worksheet,
+    est: Estimate,
+    terms: BidTerms,
+    bid: float,
+    reserve: float,
+    covers: tuple[str, str],
+) -> None:
+    """The bid, the direct cost's estimate and the contingency in a sentence; the limits of
+    validity in another."""
+    c = L.bid_meta_cell("currency")
     m, t, sd = terms.currency, est.total, est.sigma
+    total, cont = f"{AMOUNT}{TOTAL_ROW}", f"{AMOUNT}{CONTINGENCY_ROW}"
     live(
         ws,
-        f"A{words}",
-        f'="The bid is "&{c}&FIXED(F{total},0)&". The direct cost is estimated at "&{c}'
+        f"A{L.WORDS_ROW}",
+        f'="The bid is "&{c}&FIXED({total},0)&". The direct cost is estimated at "&{c}'
         f'&FIXED(TPCOST,0)&" ± "&{c}&FIXED({L.SIGMA_NAME},0)&" (1 sigma), likely between "'
         f'&{c}&FIXED(TPCOST-{L.SIGMA_NAME},0)&" and "&{c}&FIXED(TPCOST+{L.SIGMA_NAME},0)'
-        f'&". The contingency of "&{c}&FIXED(F{cont},0)&{covers}',
+        f'&". The contingency of "&{c}&FIXED({cont},0)&{covers[0]}',
         f"The bid is {m}{fixed(bid)}. The direct cost is estimated at {m}{fixed(t)} ± "
         f"{m}{fixed(sd)} (1 sigma), likely between {m}{fixed(t - sd)} and {m}{fixed(t + sd)}. "
-        f"The contingency of {m}{fixed(reserve)}{covers_words}",
+        f"The contingency of {m}{fixed(reserve)}{covers[1]}",
     )
     count = len(est.warnings)
     live(
         ws,
-        f"A{words + 1}",
+        f"A{L.WORDS_ROW + 1}",
         f'=IF({L.WARNINGS_NAME}=0,"All limits of validity of the model hold.",'
         f'{L.WARNINGS_NAME}&" limit(s) of validity broken: see the Checks sheet.")',
         f"{count} limit(s) of validity broken: see the Checks sheet."
         if count
         else "All limits of validity of the model hold.",
     )
-    if trials:
-        _risk_words(ws, est)
-    for row in (words, words + 1, L.RISK_WORDS_ROW):
-        ws.merge_cells(f"A{row}:F{row}")
-        ws[f"A{row}"].alignment = WRAP
-    ws.row_dimensions[words].height = 64
-    ws.row_dimensions[words + 1].height = 30
-    ws.row_dimensions[L.RISK_WORDS_ROW].height = 30
-    last = _details(ws, est)
-
-    widths(ws, A=44, B=2, C=15, D=13, E=13, F=15)
-    printed(ws, f"A1:F{last}", title_rows="1:2", pages_tall=2)
-    protect(ws)
 
 
 def _risk_words(ws: Worksheet, est: Estimate) -> None:
@@ -316,7 +367,7 @@ def _details(ws: Worksheet, est: Estimate) -> int:
             text(ws[cell], value or None)
         else:
             ws[cell] = value
-        ws.merge_cells(f"{cell}:F{row}")
+        ws.merge_cells(f"{cell}:{AMOUNT}{row}")
         ws[cell].alignment = WRAP
         if label != "markups shown to the client":
             editable(ws[cell])
