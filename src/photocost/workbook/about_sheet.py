@@ -87,5 +87,5 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
         ws[f"B{row + k}"] = words
     ws.column_dimensions["A"].width = 16
     fit_rows(ws, {"B": 100}, L.ABOUT_FIRST_ROW, row + len(texts) - 1)
-    printed(ws, f"A1:B{row + len(texts) - 1}")
+    printed(ws, f"B{row + len(texts) - 1}")
     protect(ws)

@@ -28,6 +28,7 @@ from .style import (
     protect,
     title,
     widths,
+    wrapped,
 )
 
 __all__ = ["ADDIN_SHEET_NOTE", "addin_sheet"]
@@ -66,9 +67,7 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
     title(
         ws, "Add-in: the same routine from Python (xlwings), beside the formulas", ADDIN_SHEET_NOTE
     )
-    ws["A2"].alignment = WRAP
-    ws.merge_cells("A2:F2")
-    ws.row_dimensions[2].height = 48
+    wrapped(ws, L.SUBTITLE_CELL, "F", 48)
     header(ws, 4, ("quantity", "add-in", "pure formulas", "difference"))
     # what the add-in computes: its own functions, on this workbook's inputs
     x = [spec.symbol for spec in INPUTS]
@@ -165,5 +164,5 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
         ws[f"F{first + 1 + k}"].number_format = SHARE
     widths(ws, A=58, B=26, C=18, D=14, E=10, F=10)
     fit_rows(ws, {"B": 26, "C": 18}, row, row)
-    printed(ws, f"A1:F{last}")
+    printed(ws, f"F{last}")
     protect(ws)

@@ -150,7 +150,7 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
 
     widths(ws, **_WIDTHS)
     long = sum(_lines_of(str(v)) for v in ws.parent.cached.get(ws.title, {}).values()) > 60
-    printed(ws, f"A1:C{rows['end']}", title_rows="1:4", pages_tall=2 if long else 1)
+    printed(ws, f"C{rows['end']}", title_rows="1:4", pages_tall=2 if long else 1)
     number_words = f"bid {terms.number}" if terms.number else ""
     ws.oddFooter.right.text = " · ".join(t for t in (number_words, bidder.name) if t).replace(
         "&", "&&"

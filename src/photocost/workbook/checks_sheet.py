@@ -198,5 +198,5 @@ def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     widths(ws, B=14, E=9)
     fit_rows(ws, {"A": 46, "C": 20, "D": 64}, first, summary + 2)
     ws.row_dimensions[L.CHECKS_FIRST_ROW - 1].height = 18
-    printed(ws, f"A1:E{summary + 2}", landscape=True)
+    printed(ws, f"E{summary + 2}", landscape=True)
     protect(ws)

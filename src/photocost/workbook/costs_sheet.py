@@ -80,5 +80,5 @@ def costs_sheet(ws: Worksheet, est: Estimate) -> None:
     )
     ws[f"A{row + 1}"] = NO_EFFECT_NOTE
     widths(ws, A=40, B=16, C=16, D=16, E=16, F=10)
-    printed(ws, f"A1:F{row + 1}")
+    printed(ws, f"F{row + 1}")
     protect(ws)

@@ -70,7 +70,7 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "Edit the yellow cells only: each input's value and its 1-sigma. Every other sheet "
         "follows. Units as given; fractions as decimals.",
     )
-    record(ws, "A1", f"Inputs: {scenario.project.name}")
+    record(ws, L.TITLE_CELL, f"Inputs: {scenario.project.name}")
     header(ws, L.INPUT_FIRST_ROW - 1, L.INPUT_COLUMNS)
     sigma_dv = DataValidation(type="decimal", operator="between", formula1="0", formula2=_MAX)
     sigma_dv.error = (
@@ -118,7 +118,7 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     ws.freeze_panes = f"A{L.INPUT_FIRST_ROW}"
     printed(
         ws,
-        f"A1:J{L.BLOCK_ROWS['width']}",
+        f"J{L.BLOCK_ROWS['width']}",
         landscape=True,
         title_rows=f"{L.INPUT_FIRST_ROW - 1}:{L.INPUT_FIRST_ROW - 1}",
     )

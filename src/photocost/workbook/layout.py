@@ -54,6 +54,29 @@ SHEETS = (
     ADDIN,
     ABOUT,
 )
+#: every sheet's title and its subtitle (``style.title`` writes them); a print area starts at
+#: the title
+TITLE_CELL, SUBTITLE_CELL = "A1", "A2"
+#: the column of the labels beside a sheet's settings (seed, delta, baseline, ...)
+SETTING_LABEL_COL = "A"
+
+
+def beside(cell: str) -> str:
+    """The label cell of a setting: column :data:`SETTING_LABEL_COL` of the setting's row."""
+    return f"{SETTING_LABEL_COL}{row_of(cell)}"
+
+
+def row_of(cell: str) -> int:
+    """The row of a cell address (``"B12"`` → 12, ``"$B$12"`` → 12)."""
+    return int(cell.lstrip("$").lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ").lstrip("$"))
+
+
+def absolute(cell: str) -> str:
+    """A cell address as an absolute reference (``"B12"`` → ``"$B$12"``)."""
+    column = cell.rstrip("0123456789")
+    return f"${column}${cell[len(column) :]}"
+
+
 #: the most pages each sheet prints on (US letter, one page wide): documented in the README
 #: and tested by printing with LibreOffice
 PRINTED_PAGES = {
@@ -317,6 +340,9 @@ ANTENNA_INPUT_ROWS = (ANTENNA_ROW, ANTENNA_ROW + 1, ANTENNA_ROW + 3, ANTENNA_ROW
 SAVINGS_BASELINE_CELL = "B4"
 SAVINGS_ENTERED_FIRST_ROW = 6
 SAVINGS_RATE_FIRST_ROW = 12
+SAVINGS_NOTE_ROW = 9  # where the entered baseline comes from
+SAVINGS_SCENARIO_FIRST_ROW = 18  # the report's scenarios, one a row; the chart below them
+SAVINGS_CHART_CELL = "A23"
 
 # Camera (a workbook of its own): the pasted trajectory and exposures from CAMERA_FIRST_ROW
 CAMERA_FIRST_ROW = 9
@@ -350,6 +376,9 @@ def trial_range(column: str, trials: int) -> str:
 # Risk: the settings, then TPCOST's statistics (Monte Carlo in column B, the normal
 # approximation in C), then the chart data to the right
 RISK_SEED_CELL, RISK_TRIALS_CELL, RISK_EXCLUDED_CELL, RISK_KEPT_CELL = "B4", "B5", "B6", "B7"
+RISK_EXCLUDED_NOTE_CELL = "C6"  # the rule of the exclusion, beside the count
+RISK_LAST_COL = "G"  # the settings' notes and the printed page end here
+RISK_CURVE_CHART_CELL, RISK_HISTOGRAM_CELL = "A24", "A43"  # the charts' top-left corners
 RISK_STATS_FIRST_ROW = 10
 RISK_STATS = ("mean", "sd", "P10", "P50", "P80", "P90")
 RISK_CHOSEN_P_CELL = "B17"  # a percentile of the user's choice (editable), its values in row 18
@@ -374,3 +403,6 @@ RISK_REFS = {
     "Monte Carlo at the chosen percentile": (RISK, f"B{RISK_CHOSEN_ROW}"),
     "share covered by the normal P80": (RISK, RISK_COVERAGE_CELL),
 }
+
+#: where the sheets of a fixed size stop printing (the others end at their last row)
+PRINTED_THROUGH = {RISK: f"{RISK_LAST_COL}61", SAVINGS: "F41", TRIALS: "R3"}

@@ -39,5 +39,5 @@ def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     widths(ws, A=9, B=9, C=10, D=48, E=13, F=18)
     ws.freeze_panes = f"A{L.MODEL_FIRST_ROW}"
     header_row = f"{L.MODEL_FIRST_ROW - 1}:{L.MODEL_FIRST_ROW - 1}"
-    printed(ws, f"A1:F{L.MODEL_FIRST_ROW + len(OUTPUTS) - 1}", title_rows=header_row)
+    printed(ws, f"F{L.MODEL_FIRST_ROW + len(OUTPUTS) - 1}", title_rows=header_row)
     protect(ws)

@@ -51,6 +51,7 @@ from .style import (
     protect,
     text,
     widths,
+    wrapped,
 )
 
 __all__ = ["pricing_sheet"]
@@ -86,22 +87,20 @@ def pricing_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> No
     ws.row_dimensions[L.RISK_WORDS_ROW].height = 30
     last = _details(ws, est)
     widths(ws, A=44, B=2, C=15, D=13, E=13, F=15)
-    printed(ws, f"A1:{AMOUNT}{last}", title_rows="1:2", pages_tall=2)
+    printed(ws, f"{AMOUNT}{last}", title_rows="1:2", pages_tall=2)
     protect(ws)
 
 
 def _metadata(ws: Worksheet, est: Estimate, terms: BidTerms) -> None:
     """The title, and the project's metadata: editable, the one place the workbook keeps it."""
     project = est.scenario.project
-    live(ws, "A1", f'="Pricing: "&{L.bid_meta_cell("project")}', f"Pricing: {project.name}")
-    ws["A1"].font = TITLE_FONT
-    ws["A2"] = (
+    live(ws, L.TITLE_CELL, f'="Pricing: "&{L.bid_meta_cell("project")}', f"Pricing: {project.name}")
+    ws[L.TITLE_CELL].font = TITLE_FONT
+    ws[L.SUBTITLE_CELL] = (
         "Internal: the firm's costs, markups and risk (Crossfield's 1985 cost model and its "
         "error routine). Yellow cells are editable; the Bid sheet is what the client reads."
     )
-    ws.merge_cells(f"A2:{AMOUNT}2")
-    ws["A2"].alignment = WRAP
-    ws.row_dimensions[2].height = 30
+    wrapped(ws, L.SUBTITLE_CELL, AMOUNT, 30)
     meta = {
         "project": project.name,
         "client": project.client or None,

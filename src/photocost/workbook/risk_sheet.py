@@ -36,6 +36,7 @@ from .style import (
     protect,
     title,
     widths,
+    wrapped,
 )
 
 __all__ = ["risk_sheet"]
@@ -179,7 +180,7 @@ def _s_curve(ws: Worksheet, first: int, last: int) -> None:
     chart.y_axis.scaling.min, chart.y_axis.scaling.max = 0, 1
     chart.x_axis.delete = chart.y_axis.delete = False
     chart.height, chart.width = 9, 16
-    ws.add_chart(chart, "A24")
+    ws.add_chart(chart, L.RISK_CURVE_CHART_CELL)
 
 
 def _histogram(ws: Worksheet, first: int, last: int) -> None:
@@ -201,7 +202,7 @@ def _histogram(ws: Worksheet, first: int, last: int) -> None:
     bars.x_axis.delete = bars.y_axis.delete = False
     bars += line
     bars.height, bars.width = 9, 16
-    ws.add_chart(bars, "A43")
+    ws.add_chart(bars, L.RISK_HISTOGRAM_CELL)
 
 
 def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
@@ -217,7 +218,8 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "have a long right tail that the normal approximation misses: compare the columns "
         "below. Edit the seed for another set of trials.",
     )
-    ws["A4"], ws[L.RISK_SEED_CELL] = "seed (0 to 99,999,999)", DEFAULT_SEED
+    ws[L.beside(L.RISK_SEED_CELL)] = "seed (0 to 99,999,999)"
+    ws[L.RISK_SEED_CELL] = DEFAULT_SEED
     editable(ws[L.RISK_SEED_CELL])
     dv = DataValidation(type="whole", operator="between", formula1="0", formula2=str(MAX_SEED))
     dv.error, dv.errorTitle, dv.showErrorMessage = (
@@ -228,16 +230,15 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     dv.add(L.RISK_SEED_CELL)
     ws.add_data_validation(dv)
     define(wb, L.SEED_NAME, L.RISK, L.RISK_SEED_CELL)
-    ws["A5"], ws[L.RISK_TRIALS_CELL] = "trials (photocost build --trials N)", trials
+    ws[L.beside(L.RISK_TRIALS_CELL)] = "trials (photocost build --trials N)"
+    ws[L.RISK_TRIALS_CELL] = trials
     excluded = L.trial_range(L.EXCLUDED_COL, trials)
-    ws["A6"] = "trials excluded"
+    ws[L.beside(L.RISK_EXCLUDED_CELL)] = "trials excluded"
     live(ws, L.RISK_EXCLUDED_CELL, f"=SUM({L.TRIALS}!{excluded})", mc.excluded)
-    ws["C6"] = f"excluded where {MONUMENT_DAY_RULE}"
-    for cell, span in (("A2", "A2:G2"), ("C6", "C6:G6")):
-        ws[cell].alignment = WRAP
-        ws.merge_cells(span)
-        ws.row_dimensions[int(cell[1:])].height = 30
-    ws["A7"] = "trials kept"
+    ws[L.RISK_EXCLUDED_NOTE_CELL] = f"excluded where {MONUMENT_DAY_RULE}"
+    for cell in (L.SUBTITLE_CELL, L.RISK_EXCLUDED_NOTE_CELL):
+        wrapped(ws, cell, L.RISK_LAST_COL, 30)
+    ws[L.beside(L.RISK_KEPT_CELL)] = "trials kept"
     live(ws, L.RISK_KEPT_CELL, f"=COUNT({L.TRIAL_COST_NAME})", mc.kept)
     for cell in (L.RISK_TRIALS_CELL, L.RISK_EXCLUDED_CELL, L.RISK_KEPT_CELL):
         ws[cell].number_format = "#,##0"
@@ -247,5 +248,5 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     _s_curve(ws, *curve)
     _histogram(ws, *_histogram_data(ws, est, mc, *curve))
     widths(ws, A=42, B=15, C=22, I=12, J=14, K=14, M=12, N=12, O=8, P=8)
-    printed(ws, "A1:G61", pages_tall=1)
+    printed(ws, L.PRINTED_THROUGH[L.RISK], pages_tall=1)
     protect(ws)

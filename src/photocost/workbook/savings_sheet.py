@@ -12,8 +12,8 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..gps.savings import BASELINE_PARTS, SCENARIOS, baseline_from_model, gps_savings
 from ..project.estimate import Estimate
+from . import layout as L
 from .cached_values import live
-from .layout import SAVINGS_BASELINE_CELL, SAVINGS_ENTERED_FIRST_ROW, SAVINGS_RATE_FIRST_ROW
 from .sheet_inputs import SheetInputs
 from .style import (
     WRAP,
@@ -32,6 +32,10 @@ from .style import (
 
 __all__ = ["savings_sheet"]
 
+#: the rows of the entered baseline, of the report's rates, of the first scenario; the note
+ENTERED_ROW, RATE_ROW = L.SAVINGS_ENTERED_FIRST_ROW, L.SAVINGS_RATE_FIRST_ROW
+SCENARIO_ROW, NOTE_ROW = L.SAVINGS_SCENARIO_FIRST_ROW, L.SAVINGS_NOTE_ROW
+
 
 def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
     money = money_format(currency_of(ws))
@@ -41,14 +45,30 @@ def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
         "(docs/spec/gps-photogrammetry.md §5)",
         "Planning percentages from Iowa DOT HR-342, not a cost model: each rate is editable.",
     )
-    base = SAVINGS_BASELINE_CELL
-    ws["A4"], ws[base] = "baseline: model (this workbook's estimate) or entered", sheet.baseline
+    baseline = _baseline(ws, est, sheet, money)
+    _rates(ws, sheet)
+    _scenarios(ws, baseline, sheet, money)
+    _chart(ws)
+    widths(ws, A=52, B=16, C=16, D=18, E=14, F=10)
+    fit_rows(ws, {"A": 52}, RATE_ROW - 1, SCENARIO_ROW + len(SCENARIOS) - 1)
+    ws[f"A{NOTE_ROW}"].alignment = WRAP
+    ws.row_dimensions[NOTE_ROW].height = 30
+    printed(ws, L.PRINTED_THROUGH[L.SAVINGS])
+    protect(ws)
+
+
+def _baseline(ws: Worksheet, est: Estimate, sheet: SheetInputs, money: str) -> dict[str, float]:
+    """The baseline's kind (editable: model or entered), the model's and the entered figures
+    (editable) and the one used, by part; returns the one used."""
+    base = L.SAVINGS_BASELINE_CELL
+    ws[L.beside(base)] = "baseline: model (this workbook's estimate) or entered"
+    ws[base] = sheet.baseline
     editable(ws[base])
     dv = DataValidation(type="list", formula1='"model,entered"', showErrorMessage=True)
     dv.error, dv.errorTitle = "The baseline is model or entered.", "baseline"
-    dv.add("B4")
+    dv.add(base)
     ws.add_data_validation(dv)
-    header(ws, 5, ("baseline", "from the model", "entered", "used"))
+    header(ws, ENTERED_ROW - 1, ("baseline", "from the model", "entered", "used"))
     model = {
         "photography": "=CFT+TPHC",
         "ground control": "=TPTTC+TPTLC+TPTEC+PPLC+PMLC+PMEC+PMTC",
@@ -57,21 +77,26 @@ def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
     from_model = baseline_from_model(est.outputs)
     baseline = dict(sheet.entered) if sheet.baseline == "entered" else from_model
     for k, comp in enumerate(BASELINE_PARTS):
-        row = SAVINGS_ENTERED_FIRST_ROW + k
+        row = ENTERED_ROW + k
         ws[f"A{row}"], ws[f"C{row}"] = comp, sheet.entered[comp]
         live(ws, f"B{row}", model[comp], from_model[comp])
-        live(ws, f"D{row}", f'=IF($B$4="entered",C{row},B{row})', baseline[comp])
+        live(ws, f"D{row}", f'=IF({L.absolute(base)}="entered",C{row},B{row})', baseline[comp])
         editable(ws[f"C{row}"])
         validate(ws, f"C{row}", 0, 1e12, f"the {comp} baseline")
         for col in "BCD":
             ws[f"{col}{row}"].number_format = money
-    ws["A9"] = (
+    ws[f"A{NOTE_ROW}"] = (
         "(entered: Iowa DOT's yearly spend in the report: photography $100,000, ground "
         "control $70,000, aerial triangulation $20,000)"
     )
-    ws.merge_cells("A9:F9")
+    ws.merge_cells(f"A{NOTE_ROW}:F{NOTE_ROW}")
+    return baseline
+
+
+def _rates(ws: Worksheet, sheet: SheetInputs) -> None:
+    """The report's four rates, editable."""
     rates = sheet.rates
-    header(ws, 11, ("the report's estimate", "rate"))
+    header(ws, RATE_ROW - 1, ("the report's estimate", "rate"))
     labels = [
         ("GPS for ground control: cut of establishing control", rates.gps_control),
         ("airborne GPS: a further cut of ground control", rates.airborne_control),
@@ -82,39 +107,55 @@ def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
         ),
     ]
     for k, (label, value) in enumerate(labels):
-        row = SAVINGS_RATE_FIRST_ROW + k
+        row = RATE_ROW + k
         ws[f"A{row}"], ws[f"B{row}"] = label, value
         ws[f"B{row}"].number_format = "0%"
         editable(ws[f"B{row}"])
         validate(ws, f"B{row}", 0, 1, "a rate")
-    header(ws, 17, ("scenario", *BASELINE_PARTS, "total", "saving"))
-    d6, d7, d8 = "$D$6", "$D$7", "$D$8"
+
+
+def _scenarios(ws: Worksheet, baseline: dict[str, float], sheet: SheetInputs, money: str) -> None:
+    """Each of the report's scenarios: the baseline less its cuts, by part, its total and
+    saving."""
+    header(ws, SCENARIO_ROW - 1, ("scenario", *BASELINE_PARTS, "total", "saving"))
+    d6, d7, d8 = (L.absolute(f"D{ENTERED_ROW + k}") for k in range(3))
+    gps, airborne, triangle_cut, multi = (L.absolute(f"B{RATE_ROW + k}") for k in range(4))
     control = {
         SCENARIOS[0]: f"={d7}",
-        SCENARIOS[1]: f"={d7}*(1-$B$12)",
-        SCENARIOS[2]: f"={d7}*(1-$B$12)*(1-$B$13)",
-        SCENARIOS[3]: f"={d7}*(1-$B$12)*(1-$B$13)*(1-$B$15)",
+        SCENARIOS[1]: f"={d7}*(1-{gps})",
+        SCENARIOS[2]: f"={d7}*(1-{gps})*(1-{airborne})",
+        SCENARIOS[3]: f"={d7}*(1-{gps})*(1-{airborne})*(1-{multi})",
     }
     triangulation = {
         SCENARIOS[0]: f"={d8}",
         SCENARIOS[1]: f"={d8}",
-        SCENARIOS[2]: f"={d8}*(1-$B$14)",
-        SCENARIOS[3]: f"={d8}*(1-$B$14)*(1-$B$15)",
+        SCENARIOS[2]: f"={d8}*(1-{triangle_cut})",
+        SCENARIOS[3]: f"={d8}*(1-{triangle_cut})*(1-{multi})",
     }
-    costs = gps_savings(baseline, rates)
+    costs = gps_savings(baseline, sheet.rates)
     conventional = sum(costs[SCENARIOS[0]].values())
+    first_total = L.absolute(f"E{SCENARIO_ROW}")
     for k, name in enumerate(SCENARIOS):
-        row = 18 + k
+        row = SCENARIO_ROW + k
         ws[f"A{row}"] = name
         photo, ground, triangle = (costs[name][part] for part in BASELINE_PARTS)
         live(ws, f"B{row}", f"={d6}", photo)
         live(ws, f"C{row}", control[name], ground)
         live(ws, f"D{row}", triangulation[name], triangle)
         live(ws, f"E{row}", f"=SUM(B{row}:D{row})", photo + ground + triangle)
-        live(ws, f"F{row}", f"=1-E{row}/$E$18", 1 - (photo + ground + triangle) / conventional)
+        live(
+            ws,
+            f"F{row}",
+            f"=1-E{row}/{first_total}",
+            1 - (photo + ground + triangle) / conventional,
+        )
         for col in "BCDE":
             ws[f"{col}{row}"].number_format = money
         ws[f"F{row}"].number_format = "0.0%"
+
+
+def _chart(ws: Worksheet) -> None:
+    """The scenarios' costs by part, stacked."""
     chart = BarChart()
     chart.type = "col"
     chart.grouping = "stacked"
@@ -122,14 +163,9 @@ def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
     chart.title = "Cost by scenario"
     chart.y_axis.title = "cost"
     chart.x_axis.delete = chart.y_axis.delete = False
-    data = Reference(ws, min_col=2, max_col=4, min_row=17, max_row=21)
+    last = SCENARIO_ROW + len(SCENARIOS) - 1
+    data = Reference(ws, min_col=2, max_col=4, min_row=SCENARIO_ROW - 1, max_row=last)
     chart.add_data(data, titles_from_data=True)
-    text_categories(chart, ws, "A", 18, 21)
+    text_categories(chart, ws, "A", SCENARIO_ROW, last)
     chart.height, chart.width = 9, 16
-    ws.add_chart(chart, "A23")
-    widths(ws, A=52, B=16, C=16, D=18, E=14, F=10)
-    fit_rows(ws, {"A": 52}, 11, 21)
-    ws["A9"].alignment = WRAP
-    ws.row_dimensions[9].height = 30
-    printed(ws, "A1:F41")
-    protect(ws)
+    ws.add_chart(chart, L.SAVINGS_CHART_CELL)

@@ -9,6 +9,8 @@ from openpyxl.styles import Alignment, Font, PatternFill, Protection
 from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
+from .layout import SUBTITLE_CELL, TITLE_CELL
+
 SHARE = "0.00"
 PERCENT = "0.0%"
 COUNT = "#,##0"
@@ -76,10 +78,20 @@ def input_format(unit: str, value: float, currency: str = "$") -> str:
 
 
 def title(ws: Worksheet, text: str, subtitle: str = "") -> None:
-    ws["A1"] = text
-    ws["A1"].font = TITLE_FONT
+    """The sheet's title, and a subtitle below it."""
+    ws[TITLE_CELL] = text
+    ws[TITLE_CELL].font = TITLE_FONT
     if subtitle:
-        ws["A2"] = subtitle
+        ws[SUBTITLE_CELL] = subtitle
+
+
+def wrapped(ws: Worksheet, cell: str, through_col: str, height: float) -> None:
+    """Text in ``cell`` wrapped across its row up to column ``through_col``, the row
+    ``height`` points tall (a subtitle, a note)."""
+    ws[cell].alignment = WRAP
+    row = cell.lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ")
+    ws.merge_cells(f"{cell}:{through_col}{row}")
+    ws.row_dimensions[int(row)].height = height
 
 
 def header(
@@ -131,14 +143,15 @@ def widths(ws: Worksheet, **columns: float) -> None:
 
 def printed(
     ws: Worksheet,
-    area: str,
+    through: str,
     landscape: bool = False,
     title_rows: str | None = None,
     pages_tall: int = 0,
 ) -> None:
-    """How the sheet prints: ``area`` one page wide (``pages_tall`` pages, 0: as many as it
-    takes), the rows ``title_rows`` repeated on every page, the sheet and page in the footer."""
-    ws.print_area = area
+    """How the sheet prints: from its title through the cell ``through``, one page wide
+    (``pages_tall`` pages, 0: as many as it takes), the rows ``title_rows`` repeated on every
+    page, the sheet and page in the footer."""
+    ws.print_area = f"{TITLE_CELL}:{through}"
     if title_rows:
         ws.print_title_rows = title_rows
     ws.page_setup.orientation = "landscape" if landscape else "portrait"

@@ -170,5 +170,5 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     # printed, the parameters and the first trials fit one landscape page (not 300 pages)
     # 108 columns do not print legibly: the printout says so and where the summary is
     ws["A3"] = NOT_PRINTED.format(trials=trials)
-    printed(ws, "A1:R3", landscape=True, pages_tall=1)
+    printed(ws, "R3", landscape=True, pages_tall=1)
     protect(ws)

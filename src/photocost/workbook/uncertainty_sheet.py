@@ -173,7 +173,7 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     ws.column_dimensions["AA"].width = 13
     ws.row_dimensions[first - 1].height = 30
     ws.freeze_panes = f"B{first}"
-    printed(ws, f"A1:K{last}", landscape=True, title_rows=f"{first - 1}:{first - 1}")
+    printed(ws, f"K{last}", landscape=True, title_rows=f"{first - 1}:{first - 1}")
     protect(ws)
 
 
