@@ -178,6 +178,7 @@ SIGMA_NAME = "SIGMA_TPCOST"
 WARNINGS_NAME = "WARNINGS_COUNT"
 
 DELTA_CELL = (UNCERTAINTY, "B2")
+DELTA_NOTE_CELL = "C2"  # what delta means, beside it
 ABOUT_FIRST_ROW = 3  # project, client, cost year, notes, scenario file, generator, model
 ABOUT_ORIGIN_CELL = f"B{ABOUT_FIRST_ROW + 4}"  # where the inputs came from: not audited
 

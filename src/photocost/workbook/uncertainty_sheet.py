@@ -87,73 +87,19 @@ def _band_end(spec: InputSpec, row: int, probability: str) -> str:
 
 def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool = True) -> None:
     """The sheet; without ``tornado`` the tornado (its chart and model copies) is left out."""
-    money = money_format(currency_of(ws))
     first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
-    budget, stepped, swings = est.budget, est.stepped_outputs(), est.tornado()
+    budget, swings = est.budget, est.tornado()
+    title(ws, "Uncertainty: the paper's error routine, and a tornado, in formulas")
+    _settings(wb, ws, est)
+    header(ws, first - 1, L.UNC_COLUMNS)
+    stepped = est.stepped_outputs()
     ranks = {c.symbol: k + 1 for k, c in enumerate(budget.ranked())}
     swing_ranks = {s.symbol: k + 1 for k, s in enumerate(ranked(swings))}
-    title(ws, "Uncertainty: the paper's error routine, and a tornado, in formulas")
-    ws["A2"] = "delta"
-    ws["B2"] = budget.delta
-    ws["B2"].number_format = SCIENTIFIC
-    editable(ws["B2"])
-    validate(ws, "B2", 0, 0.5, "delta")
-    define(wb, L.DELTA_NAME, L.UNCERTAINTY, "B2")
-    ws["C2"] = "the relative step: each input is stepped by delta·value (by delta where it is 0)"
-    ws["A3"] = "sigma of TPCOST"
-    live(ws, "B3", f"=SQRT(SUM(H{first}:H{last}))", budget.sigma)
-    ws["B3"].number_format = money
-    ws["B3"].font = HEADER_FONT
-    define(wb, L.SIGMA_NAME, L.UNCERTAINTY, "B3")
-    header(ws, first - 1, L.UNC_COLUMNS)
-
-    terms = f"$H${first}:$H${last}"
-    shares = f"${L.SHARE_COL}${first}:${L.SHARE_COL}${last}"
-    tpcost_col = L.REEVAL_COLUMNS["TPCOST"]
-    formats = [
-        None,
-        None,
-        None,
-        SCIENTIFIC,
-        money_format(currency_of(ws), cents=True),
-        SCIENTIFIC,
-        money,
-        SCIENTIFIC,
-        SHARE,
-        "0",
-    ]
-    for i, (spec, c) in enumerate(zip(INPUTS, budget.contributions, strict=True)):
+    for i, spec in enumerate(INPUTS):
         row = L.unc_row(i)
-        name = spec.excel_name
-        ws[f"A{row}"] = spec.symbol
-        value = est.scenario.inputs[spec.symbol].value
-        live(ws, f"B{row}", f"={name}", value)
-        live(ws, f"C{row}", f"={L.sigma_name(name)}", c.sigma)
-        step = step_for(value, budget.delta)
-        live(ws, f"D{row}", f"=IF(B{row}=0,{L.DELTA_NAME},{L.DELTA_NAME}*B{row})", step)
-        live(ws, f"E{row}", f"={tpcost_col}{row}", stepped[spec.symbol]["TPCOST"])
-        live(ws, f"F{row}", f"=(E{row}-TPCOST)/D{row}", c.partial)
-        live(ws, f"G{row}", f"=F{row}*C{row}", c.partial * c.sigma)
-        live(ws, f"H{row}", f"=G{row}^2", c.term)
-        live(ws, f"I{row}", f"=IF(SUM({terms})=0,0,100*H{row}/SUM({terms}))", c.share)
-        # a unique rank: larger shares first, ties in input order
-        live(
-            ws,
-            f"J{row}",
-            f"=SUMPRODUCT(({shares}>I{row})*1)+SUMPRODUCT((${L.SHARE_COL}${first}:I{row}=I{row})*1)",
-            ranks[spec.symbol],
-        )
-        ws[f"{L.LABEL_COL}{row}"] = spec.label
-        formats[1] = formats[2] = input_format(spec.unit, value, currency_of(ws))
-        for col, fmt in zip("ABCDEFGHIJ", formats, strict=True):
-            if fmt:
-                ws[f"{col}{row}"].number_format = fmt
-        cells = {name: f"{col}{row}" for name, col in L.REEVAL_COLUMNS.items()}
-        cells[name] = f"({name}+$D{row})"
-        _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, stepped[spec.symbol])
+        _input_row(ws, row, i, est, stepped[spec.symbol], ranks[spec.symbol])
         if tornado:
             _tornado_row(ws, row, spec, swings[i], swing_ranks[spec.symbol], est)
-
     _sorted_shares(ws, est)
     shown = max(1, min(L.CHART_INPUTS, sum(c.share > 0 for c in budget.contributions)))
     _share_chart(ws, shown)
@@ -175,6 +121,68 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     ws.freeze_panes = f"B{first}"
     printed(ws, f"K{last}", landscape=True, title_rows=f"{first - 1}:{first - 1}")
     protect(ws)
+
+
+def _settings(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
+    """The relative step delta (editable) and the sigma of TPCOST, each named."""
+    first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
+    delta, sigma = L.DELTA_CELL[1], L.SIGMA_CELL[1]
+    ws[L.beside(delta)] = "delta"
+    ws[delta] = est.budget.delta
+    ws[delta].number_format = SCIENTIFIC
+    editable(ws[delta])
+    validate(ws, delta, 0, 0.5, "delta")
+    define(wb, L.DELTA_NAME, L.UNCERTAINTY, delta)
+    ws[L.DELTA_NOTE_CELL] = (
+        "the relative step: each input is stepped by delta·value (by delta where it is 0)"
+    )
+    ws[L.beside(sigma)] = "sigma of TPCOST"
+    live(ws, sigma, f"=SQRT(SUM(H{first}:H{last}))", est.budget.sigma)
+    ws[sigma].number_format = money_format(currency_of(ws))
+    ws[sigma].font = HEADER_FONT
+    define(wb, L.SIGMA_NAME, L.UNCERTAINTY, sigma)
+
+
+def _input_row(
+    ws: Worksheet, row: int, i: int, est: Estimate, stepped: dict[str, float], rank: int
+) -> None:
+    """Input ``i``'s row of the error routine: its value and sigma, the step, TPCOST stepped
+    (the row's copy of the model, to the right), the partial, its term and share, and rank."""
+    first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
+    budget, spec = est.budget, INPUTS[i]
+    c = budget.contributions[i]
+    terms = f"$H${first}:$H${last}"
+    shares = f"${L.SHARE_COL}${first}:${L.SHARE_COL}${last}"
+    money = money_format(currency_of(ws))
+    name = spec.excel_name
+    ws[f"A{row}"] = spec.symbol
+    value = est.scenario.inputs[spec.symbol].value
+    live(ws, f"B{row}", f"={name}", value)
+    live(ws, f"C{row}", f"={L.sigma_name(name)}", c.sigma)
+    step = step_for(value, budget.delta)
+    live(ws, f"D{row}", f"=IF(B{row}=0,{L.DELTA_NAME},{L.DELTA_NAME}*B{row})", step)
+    live(ws, f"E{row}", f"={L.REEVAL_COLUMNS['TPCOST']}{row}", stepped["TPCOST"])
+    live(ws, f"F{row}", f"=(E{row}-TPCOST)/D{row}", c.partial)
+    live(ws, f"G{row}", f"=F{row}*C{row}", c.partial * c.sigma)
+    live(ws, f"H{row}", f"=G{row}^2", c.term)
+    live(ws, f"I{row}", f"=IF(SUM({terms})=0,0,100*H{row}/SUM({terms}))", c.share)
+    # a unique rank: larger shares first, ties in input order
+    live(
+        ws,
+        f"J{row}",
+        f"=SUMPRODUCT(({shares}>I{row})*1)+SUMPRODUCT((${L.SHARE_COL}${first}:I{row}=I{row})*1)",
+        rank,
+    )
+    ws[f"{L.LABEL_COL}{row}"] = spec.label
+    shown = input_format(spec.unit, value, currency_of(ws))
+    cents = money_format(currency_of(ws), cents=True)
+    formats = (None, shown, shown, SCIENTIFIC, cents, SCIENTIFIC, money, SCIENTIFIC, SHARE, "0")
+    for col, fmt in zip("ABCDEFGHIJ", formats, strict=True):
+        if fmt:
+            ws[f"{col}{row}"].number_format = fmt
+    cells = {out: f"{col}{row}" for out, col in L.REEVAL_COLUMNS.items()}
+    cells[name] = f"({name}+$D{row})"
+    _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, stepped)
 
 
 def _reevaluation(
