@@ -359,6 +359,7 @@ TRIAL_PARAM_ROWS = {
     "P(up to range top)": 8,
 }
 TRIAL_HEADER_ROW = 10
+TRIALS_NOTE_CELL = "A3"  # the printout's note: the trials are read on screen
 TRIAL_FIRST_ROW = 11
 UNIFORM_FIRST_COL = 2
 SAMPLE_FIRST_COL = UNIFORM_FIRST_COL + len(INPUTS)
@@ -406,4 +407,8 @@ RISK_REFS = {
 }
 
 #: where the sheets of a fixed size stop printing (the others end at their last row)
-PRINTED_THROUGH = {RISK: f"{RISK_LAST_COL}61", SAVINGS: "F41", TRIALS: "R3"}
+PRINTED_THROUGH = {
+    RISK: f"{RISK_LAST_COL}61",
+    SAVINGS: "F41",
+    TRIALS: f"R{row_of(TRIALS_NOTE_CELL)}",
+}

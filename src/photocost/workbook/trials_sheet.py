@@ -28,6 +28,7 @@ from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, OUTPUTS
+from ..core.montecarlo import TrialTable
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live, live_array
@@ -98,14 +99,31 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "sheet) truncated to its valid range; the uniforms come from the HDR generator "
         "(SIPmath 3.0) of the trial, the input's number and the seed on the Risk sheet.",
     )
-    rows = L.TRIAL_PARAM_ROWS
-    for label, row in rows.items():
+    for label, row in L.TRIAL_PARAM_ROWS.items():
         ws.cell(row=row, column=L.SAMPLE_FIRST_COL - 1, value=label).font = HEADER_FONT
     trial_col = "A"
     for k in range(trials):
         ws[f"{trial_col}{L.TRIAL_FIRST_ROW + k}"] = k + 1
-    labels = ["trial"]
-    trial_range = L.trial_range(trial_col, trials)
+    ranges = _input_columns(ws, est, table, L.trial_range(trial_col, trials))
+    _output_columns(ws, table, ranges)
+    _headers(ws)
+    wb.defined_names[L.TRIAL_COST_NAME] = DefinedName(
+        L.TRIAL_COST_NAME, attr_text=f"{L.TRIALS}!{L.trial_range(L.KEPT_COL, trials)}"
+    )
+    ws.freeze_panes = f"B{L.TRIAL_FIRST_ROW}"
+    # printed, the parameters and the first trials fit one landscape page (not 300 pages)
+    # 108 columns do not print legibly: the printout says so and where the summary is
+    ws[L.TRIALS_NOTE_CELL] = NOT_PRINTED.format(trials=trials)
+    printed(ws, L.PRINTED_THROUGH[L.TRIALS], landscape=True, pages_tall=1)
+    protect(ws)
+
+
+def _input_columns(
+    ws: Worksheet, est: Estimate, table: TrialTable, trial_range: str
+) -> dict[str, str]:
+    """Per input, its uniform's column and its draw's (with the draw's parameters above it);
+    returns each input's defined name → the range of its draws."""
+    rows, trials = L.TRIAL_PARAM_ROWS, len(table.excluded)
     ranges: dict[str, str] = {}
     for i, spec in enumerate(INPUTS):
         u_col, x_col = _column(L.UNIFORM_FIRST_COL, i), _column(L.SAMPLE_FIRST_COL, i)
@@ -138,6 +156,14 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
             table.inputs[spec.symbol],
         )
         ranges[spec.excel_name] = L.trial_range(x_col, trials)
+    return ranges
+
+
+def _output_columns(ws: Worksheet, table: TrialTable, draws: dict[str, str]) -> None:
+    """Every output over the trials (the formula table on the draws' ranges, and on the
+    outputs' own), the exclusion flag and the kept TPCOST."""
+    trials = len(table.excluded)
+    ranges = dict(draws)
     for i, spec in enumerate(OUTPUTS):
         ranges[spec.excel_name] = L.trial_range(_column(L.TRIAL_OUTPUT_FIRST_COL, i), trials)
     for i, spec in enumerate(OUTPUTS):
@@ -152,6 +178,11 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     costs = table.outputs["TPCOST"].astype(object)
     costs[table.excluded] = ""
     _array(ws, L.KEPT_COL, trials, f'=IF({kept}=1,"",{ranges["TPCOST"]})', costs)
+
+
+def _headers(ws: Worksheet) -> None:
+    """The table's header row, and each acronym's meaning above it."""
+    labels = ["trial"]
     labels += [f"u {spec.symbol}" for spec in INPUTS]
     labels += [spec.symbol for spec in INPUTS]
     labels += [spec.symbol for spec in OUTPUTS]
@@ -163,12 +194,3 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         cell = ws.cell(row=L.TRIAL_HEADER_ROW - 1, column=offset, value=meaning)
         cell.font, cell.alignment = MEANING_FONT, WRAP
     ws.row_dimensions[L.TRIAL_HEADER_ROW - 1].height = 75
-    wb.defined_names[L.TRIAL_COST_NAME] = DefinedName(
-        L.TRIAL_COST_NAME, attr_text=f"{L.TRIALS}!{L.trial_range(L.KEPT_COL, trials)}"
-    )
-    ws.freeze_panes = f"B{L.TRIAL_FIRST_ROW}"
-    # printed, the parameters and the first trials fit one landscape page (not 300 pages)
-    # 108 columns do not print legibly: the printout says so and where the summary is
-    ws["A3"] = NOT_PRINTED.format(trials=trials)
-    printed(ws, "R3", landscape=True, pages_tall=1)
-    protect(ws)
