@@ -61,18 +61,33 @@ def _wrapped(call: str) -> str:
 
 
 def addin_sheet(ws: Worksheet, est: Estimate) -> None:
-    symbols, values, sigmas = _ranges()
-    both = f"{symbols},{values},{sigmas}"
-    mc = f'{both},"{{stat}}",{MC_SAMPLES},{MC_SEED}'
     title(
         ws, "Add-in: the same routine from Python (xlwings), beside the formulas", ADDIN_SHEET_NOTE
     )
     wrapped(ws, L.SUBTITLE_CELL, "F", 48)
-    header(ws, 4, ("quantity", "add-in", "pure formulas", "difference"))
-    # what the add-in computes: its own functions, on this workbook's inputs
+    header(ws, L.ADDIN_CALLS_FIRST_ROW - 1, ("quantity", "add-in", "pure formulas", "difference"))
+    row = _calls(ws, est)
+    last = _contributions(ws, est)
+    widths(ws, A=58, B=26, C=18, D=14, E=10, F=10)
+    fit_rows(ws, {"B": 26, "C": 18}, row, row)
+    printed(ws, f"F{last}")
+    protect(ws)
+
+
+def _inputs_of(est: Estimate) -> tuple[list[str], list[float], list[float]]:
+    """The estimate's symbols, values and sigmas, as the add-in's functions take them."""
     x = [spec.symbol for spec in INPUTS]
-    v = [est.scenario.inputs[s].value for s in x]
-    sd = [est.scenario.inputs[s].sigma for s in x]
+    return x, [est.scenario.inputs[s].value for s in x], [est.scenario.inputs[s].sigma for s in x]
+
+
+def _calls(ws: Worksheet, est: Estimate) -> int:
+    """Each add-in function beside the pure formula it should equal, and the warnings; the
+    warnings' row."""
+    symbols, values, sigmas = _ranges()
+    both = f"{symbols},{values},{sigmas}"
+    mc = f'{both},"{{stat}}",{MC_SAMPLES},{MC_SEED}'
+    # what the add-in computes: its own functions, on this workbook's inputs
+    x, v, sd = _inputs_of(est)
 
     def carlo(stat: str) -> float | str:
         return udfs.photocost_montecarlo(x, v, sd, stat, MC_SAMPLES, MC_SEED)
@@ -116,7 +131,7 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
         ),
     ]
     for k, (label, call, addin_value, formula, value) in enumerate(rows):
-        row = 5 + k
+        row = L.ADDIN_CALLS_FIRST_ROW + k
         ws[f"A{row}"] = label
         live(ws, f"B{row}", _wrapped(call), addin_value)
         live(ws, f"C{row}", formula, value)
@@ -124,7 +139,7 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
         live(ws, f"D{row}", f'=IF(ISNUMBER(B{row}),B{row}-C{row},"")', difference)
         for col in "BCD":
             ws[f"{col}{row}"].number_format = money_format(currency_of(ws))
-    row = 5 + len(rows)
+    row = L.ADDIN_CALLS_FIRST_ROW + len(rows)
     ws[f"A{row}"] = "warnings"
     live(
         ws,
@@ -140,7 +155,14 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
         f"{count} warning(s): see Checks" if count else "OK",
     )
     ws[f"B{row}"].alignment = ws[f"C{row}"].alignment = WRAP
+    return row
 
+
+def _contributions(ws: Worksheet, est: Estimate) -> int:
+    """The add-in's contribution table (an array) beside the Uncertainty sheet's sorted shares;
+    the last row."""
+    symbols, values, sigmas = _ranges()
+    x, v, sd = _inputs_of(est)
     top = L.ADDIN_CONTRIBUTIONS_FIRST_ROW - 1
     ws[f"A{top}"] = "contributions, largest first: add-in (input, partial, share %)"
     ws[f"E{top}"] = "pure formulas"
@@ -150,7 +172,7 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
     live_array(
         ws,
         f"A{first}:C{last}",
-        _wrapped(f'PHOTOCOST_CONTRIBUTIONS({both},"TPCOST",{L.DELTA_NAME})'),
+        _wrapped(f'PHOTOCOST_CONTRIBUTIONS({symbols},{values},{sigmas},"TPCOST",{L.DELTA_NAME})'),
         udfs.photocost_contributions(x, v, sd, "TPCOST", DEFAULT_DELTA),
     )
     _, symbol_col, share_col = L.SORTED_COLS
@@ -162,7 +184,4 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
         live(ws, f, f"={L.UNCERTAINTY}!{share_col}{L.UNC_FIRST_ROW + k}", c.share)
         ws[f"C{first + 1 + k}"].number_format = SHARE
         ws[f"F{first + 1 + k}"].number_format = SHARE
-    widths(ws, A=58, B=26, C=18, D=14, E=10, F=10)
-    fit_rows(ws, {"B": 26, "C": 18}, row, row)
-    printed(ws, f"F{last}")
-    protect(ws)
+    return last

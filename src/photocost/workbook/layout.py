@@ -324,6 +324,7 @@ BID_PAYABLE_REF = (BID, f"{CLIENT_AMOUNT_COL}{CLIENT_ROWS['total']}")
 
 # Add-in: the add-in's calls in column B from row 5, then its contribution table (an array of
 # a header row and one row per input, columns A-C) from ADDIN_CONTRIBUTIONS_FIRST_ROW
+ADDIN_CALLS_FIRST_ROW = 5
 ADDIN_CONTRIBUTIONS_FIRST_ROW = 13
 
 # Flight plan: its inputs from FLIGHT_INPUT_FIRST_ROW (values in column B), the control plan
