@@ -15,12 +15,14 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..gps.flightplan import (
     FLIGHT_INPUTS,
+    FlightPlan,
     control_plan,
     crossfield_geometry,
     flight_plan,
     inputs_for,
 )
 from ..project.estimate import Estimate
+from . import layout as L
 from .cached_values import fixed, live
 from .cells import define
 from .layout import ANTENNA_ROW, CONTROL_FIRST_ROW, FLIGHT, FLIGHT_INPUT_FIRST_ROW
@@ -40,6 +42,9 @@ from .style import (
 
 __all__ = ["CROSSFIELD_ROWS", "FLIGHT_NAMES", "FLIGHT_ROWS", "flight_sheet"]
 
+#: the column of the flight plan's values (its inputs and its results)
+VALUE = "B"
+
 
 #: flight-plan input → defined name
 FLIGHT_NAMES = {
@@ -53,50 +58,61 @@ FLIGHT_NAMES = {
 }
 
 
-#: flight-plan result → (row, label, formula); written by hand, read by the harness
-FLIGHT_ROWS = {
-    "F": (14, "ground side of one photo F = H/f·D, m", "=FP_H/FP_FOCAL*FP_D"),
-    "scale": (15, "photo scale f/H", "=FP_FOCAL/FP_H"),
-    "scale_words": (16, "photo scale", '="1 : "&ROUND(FP_H/FP_FOCAL,0)'),
+#: flight-plan result → (label, formula); ``{key}`` in a formula is that result's cell
+_PLAN = {
+    "F": ("ground side of one photo F = H/f·D, m", "=FP_H/FP_FOCAL*FP_D"),
+    "scale": ("photo scale f/H", "=FP_FOCAL/FP_H"),
+    "scale_words": ("photo scale", '="1 : "&ROUND(FP_H/FP_FOCAL,0)'),
     "strips_exact": (
-        17,
         "strips (W − F)/((1 − LO)·F) + 1, at least 1",
-        "=MAX(1,(FP_W-B14)/((1-FP_LO)*B14)+1)",
+        "=MAX(1,(FP_W-{F})/((1-FP_LO)*{F})+1)",
     ),
-    "strips": (18, "strips, whole (rounded up)", "=MAX(1,ROUNDUP(ROUND(B17,9),0))"),
-    "photos_per_strip_exact": (
-        19,
-        "photos per strip L/((1 − FO)·F) + 1",
-        "=FP_L/((1-FP_FO)*B14)+1",
+    "strips": ("strips, whole (rounded up)", "=MAX(1,ROUNDUP(ROUND({strips_exact},9),0))"),
+    "photos_per_strip_exact": ("photos per strip L/((1 − FO)·F) + 1", "=FP_L/((1-FP_FO)*{F})+1"),
+    "photos_per_strip": (
+        "photos per strip, whole (rounded up)",
+        "=ROUNDUP(ROUND({photos_per_strip_exact},9),0)",
     ),
-    "photos_per_strip": (20, "photos per strip, whole (rounded up)", "=ROUNDUP(ROUND(B19,9),0)"),
-    "photos": (21, "photos in all", "=B18*B20"),
-    "line_length": (22, "flight-line length (strips · L), m", "=B18*FP_L"),
+    "photos": ("photos in all", "={strips}*{photos_per_strip}"),
+    "line_length": ("flight-line length (strips · L), m", "={strips}*FP_L"),
 }
 
-
-#: the cost model's geometry (67 %/67 %, F = G) beside its NPPC
-CROSSFIELD_ROWS = {
-    "side": (26, "side of the cost model's (square) area √A, m", "=SQRT(A)"),
-    "F": (27, "ground side of one photo G = 1.5·H, m", "=G"),
+#: the cost model's geometry (67 %/67 %, F = G) beside its NPPC, likewise
+_CROSSFIELD = {
+    "side": ("side of the cost model's (square) area √A, m", "=SQRT(A)"),
+    "F": ("ground side of one photo G = 1.5·H, m", "=G"),
     "strips_exact": (
-        28,
         "strips at 67 % sidelap (√A − G)/(0.33·G) + 1, at least 1",
-        "=MAX(1,(B26-B27)/(0.33*B27)+1)",
+        "=MAX(1,({side}-{F})/(0.33*{F})+1)",
     ),
     "photos_per_strip_exact": (
-        29,
         "photos per strip at 67 % endlap √A/(0.33·G) + 1",
-        "=B26/(0.33*B27)+1",
+        "={side}/(0.33*{F})+1",
     ),
     "photos": (
-        30,
         "photos, whole strips × whole photos",
-        "=MAX(1,ROUNDUP(ROUND(B28,9),0))*ROUNDUP(ROUND(B29,9),0)",
+        "=MAX(1,ROUNDUP(ROUND({strips_exact},9),0))*ROUNDUP(ROUND({photos_per_strip_exact},9),0)",
     ),
-    "NPPC": (31, "the cost model's primary-coverage photos NPPC [4]", "=NPPC"),
-    "ratio": (32, "flight plan photos / NPPC", "=B30/B31"),
+    "NPPC": ("the cost model's primary-coverage photos NPPC [4]", "=NPPC"),
+    "ratio": ("flight plan photos / NPPC", "={photos}/{NPPC}"),
 }
+
+
+def _rows(
+    rows: dict[str, int], table: dict[str, tuple[str, str]]
+) -> dict[str, tuple[int, str, str]]:
+    """Each result's row (the layout's), label and formula, its references to the others
+    made cells of the value column."""
+    cells = {key: f"{VALUE}{row}" for key, row in rows.items()}
+    return {
+        key: (rows[key], label, formula.format(**cells)) for key, (label, formula) in table.items()
+    }
+
+
+#: flight-plan result → (row, label, formula); written by hand, read by the harness
+FLIGHT_ROWS = _rows(L.FLIGHT_PLAN_ROWS, _PLAN)
+#: the cost model's geometry → (row, label, formula)
+CROSSFIELD_ROWS = _rows(L.CROSSFIELD_ROWS, _CROSSFIELD)
 
 
 def _inputs(ws: Worksheet, wb: Workbook, values: dict[str, float]) -> None:
@@ -126,27 +142,53 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate, sheet: SheetInputs)
         "or the model's square of side √A) and the model's flying height H. Counts are whole "
         "numbers in practice: both are shown.",
     )
-    defaults = dict(sheet.flight) if sheet.flight is not None else inputs_for(est)
-    _inputs(ws, wb, defaults)
-    plan = flight_plan(defaults)
-    plan_values = {key: getattr(plan, key, None) for key in FLIGHT_ROWS}
-    plan_values["scale_words"] = f"1 : {fixed(defaults['H'] / defaults['f']).replace(',', '')}"
-    header(ws, 13, ("flight plan", "value"))
-    for key, (row, label, formula) in FLIGHT_ROWS.items():
+    values = dict(sheet.flight) if sheet.flight is not None else inputs_for(est)
+    _inputs(ws, wb, values)
+    plan = _plan(ws, values)
+    _crossfield(ws, est)
+    _control(ws, plan, values)
+    last = _antenna(ws, sheet)
+    widths(ws, A=58, B=14, C=13)
+    fit_rows(ws, {"D": 50}, FLIGHT_INPUT_FIRST_ROW, last)
+    printed(ws, f"D{last}")
+    protect(ws)
+
+
+def _results(ws: Worksheet, rows: dict[str, tuple[int, str, str]], values: dict) -> None:
+    """Results one a row: label, formula and the reference's value."""
+    for key, (row, label, formula) in rows.items():
         ws[f"A{row}"] = label
-        cell = live(ws, f"B{row}", formula, plan_values[key])
-        if not isinstance(plan_values[key], str):
-            cell.number_format = magnitude_format(plan_values[key])
-    header(ws, 25, ("the cost model's geometry (Crossfield: 67 % endlap and sidelap)", "value"))
+        cell = live(ws, f"{VALUE}{row}", formula, values[key])
+        if not isinstance(values[key], str):
+            cell.number_format = magnitude_format(values[key])
+
+
+def _plan(ws: Worksheet, values: dict[str, float]) -> FlightPlan:
+    """The flight plan of the inputs: photo side and scale, strips, photos, line length."""
+    plan = flight_plan(values)
+    plan_values = {key: getattr(plan, key, None) for key in FLIGHT_ROWS}
+    plan_values["scale_words"] = f"1 : {fixed(values['H'] / values['f']).replace(',', '')}"
+    header(ws, min(L.FLIGHT_PLAN_ROWS.values()) - 1, ("flight plan", "value"))
+    _results(ws, FLIGHT_ROWS, plan_values)
+    return plan
+
+
+def _crossfield(ws: Worksheet, est: Estimate) -> None:
+    """The same geometry as the cost model lays it (its square, 67 % overlaps), beside NPPC."""
+    first = min(L.CROSSFIELD_ROWS.values())
+    header(
+        ws, first - 1, ("the cost model's geometry (Crossfield: 67 % endlap and sidelap)", "value")
+    )
     geometry = crossfield_geometry(est.scenario.values()["A"], est.outputs["G"])
     geometry["NPPC"] = est.outputs["NPPC"]
     geometry["ratio"] = geometry["photos"] / geometry["NPPC"]
-    for key, (row, label, formula) in CROSSFIELD_ROWS.items():
-        ws[f"A{row}"] = label
-        live(ws, f"B{row}", formula, geometry[key]).number_format = magnitude_format(geometry[key])
-    counts = control_plan(plan.strips, plan.photos_per_strip, defaults["FO"], defaults["LO"])
-    control = counts["strip"] + counts["block"]
+    _results(ws, CROSSFIELD_ROWS, geometry)
 
+
+def _control(ws: Worksheet, plan: FlightPlan, values: dict[str, float]) -> None:
+    """The report's control plan (HR-342 §2) of the flight plan, conventional and with GPS."""
+    counts = control_plan(plan.strips, plan.photos_per_strip, values["FO"], values["LO"])
+    control = counts["strip"] + counts["block"]
     r = CONTROL_FIRST_ROW
     header(
         ws,
@@ -158,7 +200,8 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate, sheet: SheetInputs)
             "rule",
         ),
     )
-    photos, strips = "$B$20", "$B$18"
+    photos = L.absolute(f"{VALUE}{L.FLIGHT_PLAN_ROWS['photos_per_strip']}")
+    strips = L.absolute(f"{VALUE}{L.FLIGHT_PLAN_ROWS['strips']}")
     rows = [
         (
             "strip: pass points common to 2 adjacent photos",
@@ -212,6 +255,9 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate, sheet: SheetInputs)
         ws[f"C{row}"].number_format = COUNT
         ws[f"D{row}"] = rule
 
+
+def _antenna(ws: Worksheet, sheet: SheetInputs) -> int:
+    """The antenna-separation calculator (HR-342 §4): its four figures editable; the last row."""
     a = ANTENNA_ROW
     header(ws, a - 1, ("antenna separation (docs/spec/gps-photogrammetry.md §4)", "value", "unit"))
     s_rel, s_ang, separation, arc_minutes = sheet.antenna
@@ -238,7 +284,4 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate, sheet: SheetInputs)
         if user:
             editable(ws[f"B{a + k}"])
             validate(ws, f"B{a + k}", 0, None, label.split(" L")[0].split(" s_")[0])
-    widths(ws, A=58, B=14, C=13)
-    fit_rows(ws, {"D": 50}, FLIGHT_INPUT_FIRST_ROW, a + len(cells) - 1)
-    printed(ws, f"D{a + len(cells) - 1}")
-    protect(ws)
+    return a + len(cells) - 1

@@ -332,6 +332,24 @@ ADDIN_CONTRIBUTIONS_FIRST_ROW = 13
 FLIGHT_INPUT_FIRST_ROW = 5
 #: the flight plan's seven inputs (L, W, H, f, D, FO, LO), one a row
 FLIGHT_INPUT_ROWS = tuple(range(FLIGHT_INPUT_FIRST_ROW, FLIGHT_INPUT_FIRST_ROW + 7))
+#: the flight plan's results, one a row, and the cost model's geometry beside NPPC
+FLIGHT_PLAN_ROWS = dict(
+    zip(
+        (
+            "F", "scale", "scale_words", "strips_exact", "strips", "photos_per_strip_exact",
+            "photos_per_strip", "photos", "line_length",
+        ),
+        range(14, 23),
+        strict=True,
+    )
+)  # fmt: skip
+CROSSFIELD_ROWS = dict(
+    zip(
+        ("side", "F", "strips_exact", "photos_per_strip_exact", "photos", "NPPC", "ratio"),
+        range(26, 33),
+        strict=True,
+    )
+)
 CONTROL_FIRST_ROW = 36
 ANTENNA_ROW = 48
 #: the antenna calculator's user figures (s_rel, s_ang, an installation's L and its accuracy)
