@@ -99,15 +99,16 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     money = '"{0}"#,##0.00;-"{0}"#,##0.00;"—"'.format(terms.currency.replace('"', ""))
 
     # the letterhead: the firm, and the bid's number and dates
-    _write(ws, "A1", _ref(L.detail_ref("firm"), bidder.name), TITLE_FONT, span=False)
-    for coord, label, value in (
-        ("A2", "address", bidder.address),
-        ("A3", "registration", bidder.registration),
-        ("A4", "contact", bidder.contact),
+    head = L.CLIENT_LETTERHEAD
+    _write(ws, head["firm"], _ref(L.detail_ref("firm"), bidder.name), TITLE_FONT, span=False)
+    for label, value in (
+        ("address", bidder.address),
+        ("registration", bidder.registration),
+        ("contact", bidder.contact),
     ):
-        _write(ws, coord, _ref(L.detail_ref(label), value), span=False)
-    ws["B1"] = "BID"
-    ws["B1"].font = TITLE_FONT
+        _write(ws, head[label], _ref(L.detail_ref(label), value), span=False)
+    ws[L.CLIENT_BID_WORD_CELL] = "BID"
+    ws[L.CLIENT_BID_WORD_CELL].font = TITLE_FONT
     number, dated, until = (L.CLIENT_HEAD_CELLS[k] for k in ("number", "date", "valid until"))
     for coord, label in ((number, "bid no."), (dated, "date"), (until, "valid until")):
         ws[f"B{coord[1:]}"] = label
@@ -124,11 +125,12 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
         ws[coord].alignment = Alignment(horizontal="left", vertical="top")
 
     client = L.bid_meta_ref("client")
-    _write(ws, "A6", Words("To: ").text(client, project.client), HEADER_FONT)
-    _write(ws, "A7", Words("Project: ").text(L.bid_meta_ref("project"), project.name))
+    _write(ws, L.CLIENT_TO_CELL, Words("To: ").text(client, project.client), HEADER_FONT)
+    project_words = Words("Project: ").text(L.bid_meta_ref("project"), project.name)
+    _write(ws, L.CLIENT_PROJECT_CELL, project_words)
 
-    header(ws, 9, ["Scope and deliverables", "", ""])
-    _write(ws, "A10", _scope(est, x, y))
+    header(ws, L.row_of(L.CLIENT_SCOPE_CELL) - 1, ["Scope and deliverables", "", ""])
+    _write(ws, L.CLIENT_SCOPE_CELL, _scope(est, x, y))
 
     rows = L.CLIENT_ROWS
     _prices(wb, ws, est, rows, money)
@@ -150,7 +152,8 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
 
     widths(ws, **_WIDTHS)
     long = sum(_lines_of(str(v)) for v in ws.parent.cached.get(ws.title, {}).values()) > 60
-    printed(ws, f"C{rows['end']}", title_rows="1:4", pages_tall=2 if long else 1)
+    letterhead = f"1:{max(L.row_of(cell) for cell in head.values())}"
+    printed(ws, f"C{rows['end']}", title_rows=letterhead, pages_tall=2 if long else 1)
     number_words = f"bid {terms.number}" if terms.number else ""
     ws.oddFooter.right.text = " · ".join(t for t in (number_words, bidder.name) if t).replace(
         "&", "&&"

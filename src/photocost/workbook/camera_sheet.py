@@ -9,6 +9,7 @@ from __future__ import annotations
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
+from . import layout as L
 from .cached_values import live
 from .layout import CAMERA_FIRST_ROW
 from .style import editable, header, protect, title, widths
@@ -35,17 +36,19 @@ def camera_sheet(
         f"epochs, sorted, evenly spaced) in A-D and up to {CAMERA_EXPOSURES} exposure times "
         "in F; positions appear in G-I.",
     )
-    ws["A3"], ws["B3"] = "interpolation: exact (the parabola through 3 epochs) or report", "exact"
-    editable(ws["B3"])
+    method = L.CAMERA_METHOD_CELL
+    ws[L.beside(method)] = "interpolation: exact (the parabola through 3 epochs) or report"
+    ws[method] = "exact"
+    editable(ws[method])
     dv = DataValidation(type="list", formula1='"exact,report"', showErrorMessage=True)
     dv.error, dv.errorTitle = "The interpolation is exact or report.", "interpolation"
-    dv.add("B3")
+    dv.add(method)
     ws.add_data_validation(dv)
-    ws["A4"] = "antenna-to-camera offset dx, dy, dz (m)"
-    for col in "BCD":
-        ws[f"{col}4"] = 0.0
-        editable(ws[f"{col}4"])
-    ws["A5"] = "the report's variant takes V1 = (b − m)/h; the exact one (V1 + V2)/2"
+    ws[L.beside(L.CAMERA_OFFSET_CELLS[0])] = "antenna-to-camera offset dx, dy, dz (m)"
+    for cell in L.CAMERA_OFFSET_CELLS:
+        ws[cell] = 0.0
+        editable(ws[cell])
+    ws[L.CAMERA_NOTE_CELL] = "the report's variant takes V1 = (b − m)/h; the exact one (V1 + V2)/2"
     header(
         ws,
         first - 1,
@@ -76,11 +79,12 @@ def camera_sheet(
         live(ws, f"K{row}", f'=IF(F{row}="","",SUMPRODUCT(({t}<=F{row})*({t}<>"")))', "")
         live(ws, f"L{row}", f'=IF(K{row}="","",F{row}-INDEX({t},K{row}))', "")
         ok = f"AND(ISNUMBER(K{row}),K{row}>=2,ISNUMBER(INDEX({t},K{row}+1)))"
-        for coord, src, offset in (("G", "B", "$B$4"), ("H", "C", "$C$4"), ("I", "D", "$D$4")):
+        offsets = (L.absolute(cell) for cell in L.CAMERA_OFFSET_CELLS)
+        for coord, src, offset in zip("GHI", "BCD", offsets, strict=True):
             col = f"${src}${first}:${src}${last}"
             m, b, c = (f"INDEX({col},K{row}{d})" for d in ("-1", "", "+1"))
             h = f"(INDEX({t},K{row})-INDEX({t},K{row}-1))"
-            v = f'IF($B$3="report",({b}-{m})/{h},({c}-{m})/(2*{h}))'
+            v = f'IF({L.absolute(method)}="report",({b}-{m})/{h},({c}-{m})/(2*{h}))'
             a = f"(({c}-{b})/{h}-({b}-{m})/{h})/{h}"
             live(
                 ws,

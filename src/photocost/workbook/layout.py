@@ -302,6 +302,11 @@ def detail_ref(label: str) -> str:
 BID_PAYABLE_NAME = "BID_PAYABLE"
 CLIENT_AMOUNT_COL = "C"
 CLIENT_HEAD_CELLS = {"number": "C2", "date": "C3", "valid until": "C4"}
+#: the letterhead: the firm and its details (the rows printed on every page), "BID" beside it
+CLIENT_LETTERHEAD = {"firm": "A1", "address": "A2", "registration": "A3", "contact": "A4"}
+CLIENT_BID_WORD_CELL = "B1"
+#: to whom, for what, and the scope (its header in the row above)
+CLIENT_TO_CELL, CLIENT_PROJECT_CELL, CLIENT_SCOPE_CELL = "A6", "A7", "A10"
 CLIENT_FIRST_PRICE_ROW = 13
 
 
@@ -366,6 +371,9 @@ SAVINGS_CHART_CELL = "A23"
 
 # Camera (a workbook of its own): the pasted trajectory and exposures from CAMERA_FIRST_ROW
 CAMERA_FIRST_ROW = 9
+CAMERA_METHOD_CELL = "B3"  # exact or report
+CAMERA_OFFSET_CELLS = ("B4", "C4", "D4")  # the antenna-to-camera offset dx, dy, dz
+CAMERA_NOTE_CELL = "A5"
 
 # Trials: per input, its draw's parameters in rows TRIAL_PARAM_ROWS (over its sampled column);
 # one row per trial from TRIAL_FIRST_ROW: the trial number, a uniform per input, the sampled
