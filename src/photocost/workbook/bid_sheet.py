@@ -219,12 +219,14 @@ def _prices(wb: Workbook, ws: Worksheet, est: Estimate, rows: dict, money: str) 
     head = L.CLIENT_FIRST_PRICE_ROW - 1
     header(ws, head, ["Prices", "", f"amount ({terms.currency})"])
     ws[f"C{head}"].alignment = Alignment(horizontal="right", wrap_text=True)
-    factor = "" if terms.show_markups else f"*{L.BID_TOTAL_NAME}/{_pricing('F', L.DIRECT_ROW)}"
-    sources = [_pricing("F", L.FIRST_TASK_ROW + i) for i in range(len(TASKS))]
+    factor = (
+        "" if terms.show_markups else f"*{L.BID_TOTAL_NAME}/{_pricing(L.AMOUNT_COL, L.DIRECT_ROW)}"
+    )
+    sources = [_pricing(L.AMOUNT_COL, L.FIRST_TASK_ROW + i) for i in range(len(TASKS))]
     descriptions = list(CLIENT_TASKS.values())
     if terms.show_markups:
         markup_rows = (L.CONTINGENCY_ROW, L.OVERHEAD_ROW, L.PROFIT_ROW)
-        sources += [_pricing("F", row) for row in markup_rows]
+        sources += [_pricing(L.AMOUNT_COL, row) for row in markup_rows]
         descriptions += list(CLIENT_MARKUPS.values())
     first = L.CLIENT_FIRST_PRICE_ROW
     for row in range(first + len(descriptions), rows["subtotal"]):

@@ -43,7 +43,7 @@ from .style import (
 __all__ = ["CROSSFIELD_ROWS", "FLIGHT_NAMES", "FLIGHT_ROWS", "flight_sheet"]
 
 #: the column of the flight plan's values (its inputs and its results)
-VALUE = "B"
+VALUE = L.FLIGHT_VALUE_COL
 
 
 #: flight-plan input → defined name
@@ -120,17 +120,17 @@ def _inputs(ws: Worksheet, wb: Workbook, values: dict[str, float]) -> None:
     for k, (key, (meaning, unit, _, rule)) in enumerate(FLIGHT_INPUTS.items()):
         row = FLIGHT_INPUT_FIRST_ROW + k
         ws[f"A{row}"] = key
-        ws[f"B{row}"] = values[key]
+        ws[f"{VALUE}{row}"] = values[key]
         ws[f"C{row}"] = unit
         ws[f"D{row}"] = f"{meaning}; {rule}"
-        editable(ws[f"B{row}"])
-        define(wb, FLIGHT_NAMES[key], FLIGHT, f"B{row}")
+        editable(ws[f"{VALUE}{row}"])
+        define(wb, FLIGHT_NAMES[key], FLIGHT, f"{VALUE}{row}")
         if rule == "> 0":
             dv = DataValidation(type="decimal", operator="greaterThan", formula1="0")
         else:
-            dv = DataValidation(type="custom", formula1=f"AND(B{row}>=0,B{row}<1)")
+            dv = DataValidation(type="custom", formula1=f"AND({VALUE}{row}>=0,{VALUE}{row}<1)")
         dv.error, dv.showErrorMessage = f"{key} ({meaning}) must be {rule}.", True
-        dv.add(f"B{row}")
+        dv.add(f"{VALUE}{row}")
         ws.add_data_validation(dv)
 
 

@@ -335,6 +335,7 @@ ADDIN_CONTRIBUTIONS_FIRST_ROW = 13
 # Flight plan: its inputs from FLIGHT_INPUT_FIRST_ROW (values in column B), the control plan
 # from CONTROL_FIRST_ROW, the antenna calculator at ANTENNA_ROW
 FLIGHT_INPUT_FIRST_ROW = 5
+FLIGHT_VALUE_COL = "B"  # the flight plan's inputs, its results and the antenna's figures
 #: the flight plan's seven inputs (L, W, H, f, D, FO, LO), one a row
 FLIGHT_INPUT_ROWS = tuple(range(FLIGHT_INPUT_FIRST_ROW, FLIGHT_INPUT_FIRST_ROW + 7))
 #: the flight plan's results, one a row, and the cost model's geometry beside NPPC
@@ -365,6 +366,7 @@ ANTENNA_INPUT_ROWS = (ANTENNA_ROW, ANTENNA_ROW + 1, ANTENNA_ROW + 3, ANTENNA_ROW
 SAVINGS_BASELINE_CELL = "B4"
 SAVINGS_ENTERED_FIRST_ROW = 6
 SAVINGS_RATE_FIRST_ROW = 12
+SAVINGS_ENTERED_COL, SAVINGS_RATE_COL = "C", "B"
 SAVINGS_NOTE_ROW = 9  # where the entered baseline comes from
 SAVINGS_SCENARIO_FIRST_ROW = 18  # the report's scenarios, one a row; the chart below them
 SAVINGS_CHART_CELL = "A23"

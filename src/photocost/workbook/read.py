@@ -131,10 +131,12 @@ def sheet_inputs_from_workbook(wb: Workbook, delta: float) -> SheetInputs | None
         ok = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values)
         return [float(v) for v in values] if ok else None
 
-    plan = numbers(flight, [f"B{row}" for row in L.FLIGHT_INPUT_ROWS])
-    antenna = numbers(flight, [f"B{row}" for row in L.ANTENNA_INPUT_ROWS])
-    entered = numbers(savings, [f"C{L.SAVINGS_ENTERED_FIRST_ROW + k}" for k in range(3)])
-    rates = numbers(savings, [f"B{L.SAVINGS_RATE_FIRST_ROW + k}" for k in range(4)])
+    value, entered_col, rate = L.FLIGHT_VALUE_COL, L.SAVINGS_ENTERED_COL, L.SAVINGS_RATE_COL
+    plan = numbers(flight, [f"{value}{row}" for row in L.FLIGHT_INPUT_ROWS])
+    antenna = numbers(flight, [f"{value}{row}" for row in L.ANTENNA_INPUT_ROWS])
+    entered_rows = range(L.SAVINGS_ENTERED_FIRST_ROW, L.SAVINGS_ENTERED_FIRST_ROW + 3)
+    entered = numbers(savings, [f"{entered_col}{row}" for row in entered_rows])
+    rates = numbers(savings, [f"{rate}{L.SAVINGS_RATE_FIRST_ROW + k}" for k in range(4)])
     baseline = savings[L.SAVINGS_BASELINE_CELL].value
     if plan is None or antenna is None or entered is None or rates is None:
         return None

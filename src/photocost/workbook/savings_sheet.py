@@ -35,6 +35,8 @@ __all__ = ["savings_sheet"]
 #: the rows of the entered baseline, of the report's rates, of the first scenario; the note
 ENTERED_ROW, RATE_ROW = L.SAVINGS_ENTERED_FIRST_ROW, L.SAVINGS_RATE_FIRST_ROW
 SCENARIO_ROW, NOTE_ROW = L.SAVINGS_SCENARIO_FIRST_ROW, L.SAVINGS_NOTE_ROW
+#: the columns of the entered baseline and of the rates
+ENTERED, RATE = L.SAVINGS_ENTERED_COL, L.SAVINGS_RATE_COL
 
 
 def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
@@ -78,11 +80,11 @@ def _baseline(ws: Worksheet, est: Estimate, sheet: SheetInputs, money: str) -> d
     baseline = dict(sheet.entered) if sheet.baseline == "entered" else from_model
     for k, comp in enumerate(BASELINE_PARTS):
         row = ENTERED_ROW + k
-        ws[f"A{row}"], ws[f"C{row}"] = comp, sheet.entered[comp]
+        ws[f"A{row}"], ws[f"{ENTERED}{row}"] = comp, sheet.entered[comp]
         live(ws, f"B{row}", model[comp], from_model[comp])
         live(ws, f"D{row}", f'=IF({L.absolute(base)}="entered",C{row},B{row})', baseline[comp])
-        editable(ws[f"C{row}"])
-        validate(ws, f"C{row}", 0, 1e12, f"the {comp} baseline")
+        editable(ws[f"{ENTERED}{row}"])
+        validate(ws, f"{ENTERED}{row}", 0, 1e12, f"the {comp} baseline")
         for col in "BCD":
             ws[f"{col}{row}"].number_format = money
     ws[f"A{NOTE_ROW}"] = (
@@ -108,10 +110,10 @@ def _rates(ws: Worksheet, sheet: SheetInputs) -> None:
     ]
     for k, (label, value) in enumerate(labels):
         row = RATE_ROW + k
-        ws[f"A{row}"], ws[f"B{row}"] = label, value
-        ws[f"B{row}"].number_format = "0%"
-        editable(ws[f"B{row}"])
-        validate(ws, f"B{row}", 0, 1, "a rate")
+        ws[f"A{row}"], ws[f"{RATE}{row}"] = label, value
+        ws[f"{RATE}{row}"].number_format = "0%"
+        editable(ws[f"{RATE}{row}"])
+        validate(ws, f"{RATE}{row}", 0, 1, "a rate")
 
 
 def _scenarios(ws: Worksheet, baseline: dict[str, float], sheet: SheetInputs, money: str) -> None:
@@ -119,7 +121,7 @@ def _scenarios(ws: Worksheet, baseline: dict[str, float], sheet: SheetInputs, mo
     saving."""
     header(ws, SCENARIO_ROW - 1, ("scenario", *BASELINE_PARTS, "total", "saving"))
     d6, d7, d8 = (L.absolute(f"D{ENTERED_ROW + k}") for k in range(3))
-    gps, airborne, triangle_cut, multi = (L.absolute(f"B{RATE_ROW + k}") for k in range(4))
+    gps, airborne, triangle_cut, multi = (L.absolute(f"{RATE}{RATE_ROW + k}") for k in range(4))
     control = {
         SCENARIOS[0]: f"={d7}",
         SCENARIOS[1]: f"={d7}*(1-{gps})",
