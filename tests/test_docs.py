@@ -7,6 +7,7 @@ import shlex
 from pathlib import Path
 
 import pytest
+from click.testing import CliRunner
 
 from photocost.cli import cli
 
@@ -57,7 +58,9 @@ def test_the_readme_shows_the_first_project_and_every_command():
     ("doc", "args"), commands(), ids=lambda v: " ".join(v) if isinstance(v, list) else v
 )
 def test_every_documented_command_and_option_exists(doc, args):
-    if not args:  # `photocost` alone
+    if not args:  # `photocost` alone: it lists the commands
+        shown = CliRunner().invoke(cli, []).output
+        assert "Commands:" in shown and all(name in shown for name in cli.commands), shown
         return
     command = cli.commands.get(args[0])
     assert command is not None, f"{doc}: no command {args[0]!r}"

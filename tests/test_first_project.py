@@ -121,8 +121,11 @@ def test_a_unit_mistake_is_a_warning_that_names_the_likely_unit(symbol, entry, w
 
 
 def test_the_calibration_projects_raise_no_unit_warning(ada, brown):
+    # by the warning's code, not its words: a reworded message cannot make this pass
+    mistaken = parse_scenario(with_input("A", "{ value = 30, sigma = 2 }"))
+    assert "units" in {w.code for w in run_estimate(mistaken).warnings}  # the check can fail
     for scenario in (ada, brown):
-        assert not any("unit mistake" in w for w in run_estimate(scenario).warning_texts())
+        assert "units" not in {w.code for w in run_estimate(scenario).warnings}
 
 
 def test_the_cli_prints_the_unit_warning(tmp_path):
