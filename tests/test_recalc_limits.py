@@ -8,8 +8,7 @@ from pathlib import Path
 import pytest
 
 import photocost.boundary.recalc as recalc
-from photocost.boundary.recalc import MEMORY_LIMIT, libreoffice_recalculate
-from photocost.core.errors import LibreOfficeError
+from photocost.boundary.recalc import MEMORY_LIMIT, LibreOfficeError, libreoffice_recalculate
 
 from .harness import require_libreoffice
 

@@ -15,9 +15,9 @@ import time
 import pytest
 from click.testing import CliRunner
 
-from photocost.boundary.atomic_write import atomic_write, write_text
+from photocost.boundary.atomic_write import OutputExistsError, atomic_write, write_text
 from photocost.cli import cli
-from photocost.core.errors import LocatedError, OutputExistsError
+from photocost.core.errors import LocatedError
 from photocost.project.scenario import template_path
 
 

@@ -18,7 +18,7 @@ from collections.abc import Callable
 from typing import Any
 
 from ..core.catalogue import INPUTS, OUTPUTS
-from ..core.errors import ArgumentError, InputError, PhotocostError
+from ..core.errors import InputError, LocatedError, PhotocostError
 from ..core.hdr import MAX_SEED, MAX_TRIAL
 from ..core.limits import limit_warnings
 from ..core.model import evaluate
@@ -36,12 +36,18 @@ except ImportError:  # pragma: no cover - the functions work as plain Python wit
 
 __all__ = [
     "ERROR_PREFIX",
+    "ArgumentError",
     "photocost_contributions",
     "photocost_montecarlo",
     "photocost_sigma",
     "photocost_value",
     "photocost_warnings",
 ]
+
+
+class ArgumentError(LocatedError, ValueError):
+    """A worksheet function's argument that cannot be used, and why."""
+
 
 ERROR_PREFIX = "#PHOTOCOST: "
 MAX_SAMPLES = MAX_TRIAL

@@ -10,7 +10,7 @@ from pathlib import Path
 
 from ..boundary.atomic_write import atomic_write, write_text
 from ..boundary.recalc import libreoffice_recalculate
-from ..core.errors import BidFormatError
+from ..core.errors import LocatedError
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..project.estimate import run_estimate
 from ..project.scenario import Scenario
@@ -20,7 +20,16 @@ from ..workbook.fingerprint import same_workbook
 from .lines import bid_csv
 from .pdf import same_pdf
 
-__all__ = ["BID_FORMATS", "write_bid"]
+__all__ = [
+    "BID_FORMATS",
+    "BidFormatError",
+    "write_bid",
+]
+
+
+class BidFormatError(LocatedError, ValueError):
+    """An output whose extension names no format a bid is written in."""
+
 
 BID_FORMATS = (".xlsx", ".pdf", ".csv")
 

@@ -10,9 +10,20 @@ from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from ..core.errors import LocatedError, OutputExistsError
+from ..core.errors import LocatedError
 
-__all__ = ["atomic_write", "check_target", "write_text"]
+__all__ = [
+    "OutputExistsError",
+    "atomic_write",
+    "check_target",
+    "write_text",
+]
+
+
+class OutputExistsError(LocatedError, FileExistsError):
+    """The output file exists and holds something else: overwriting it needs ``--force``."""
+
+    template = "{where} exists and {reason}; use --force to overwrite it"
 
 
 def check_target(path: Path, force: bool = False, inputs: Iterable[Path] = ()) -> None:

@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
-from ..core.errors import GnumericError, LibreOfficeError
+from ..core.errors import PhotocostError
 
 try:
     import resource  # POSIX: the memory ceiling of the programs run (none on Windows)
@@ -25,12 +25,34 @@ except ImportError:  # pragma: no cover - Windows
 
 __all__ = [
     "FormulasEngine",
+    "GnumericError",
     "LibreOfficeError",
     "find_soffice",
     "gnumeric_recalculate",
     "libreoffice_recalculate",
     "read_values",
 ]
+
+
+class LibreOfficeError(PhotocostError, RuntimeError):
+    """LibreOffice is missing, or did not recalculate a file."""
+
+    engine = "LibreOffice"
+
+    def __init__(self, reason: str) -> None:
+        self.reason = reason
+        super().__init__(self.message)
+
+    @property
+    def message(self) -> str:
+        return f"{self.engine}: {self.reason}"
+
+
+class GnumericError(LibreOfficeError):
+    """Gnumeric's ssconvert is missing, or did not recalculate a file."""
+
+    engine = "Gnumeric"
+
 
 Ref = tuple[str, str]  # (sheet, cell), e.g. ("Model", "F36")
 

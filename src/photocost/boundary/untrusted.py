@@ -21,7 +21,7 @@ from xml.etree.ElementTree import ParseError
 from defusedxml import DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden
 from defusedxml.ElementTree import iterparse
 
-from ..core.errors import WorkbookRefused
+from ..core.errors import LocatedError
 
 __all__ = [
     "MAX_ENTRIES",
@@ -31,6 +31,13 @@ __all__ = [
     "read_limited",
     "read_untrusted",
 ]
+
+
+class WorkbookRefused(LocatedError, ValueError):
+    """A file that is not read: not a workbook, too large, hostile, or macro-enabled."""
+
+    template = "{where}: refused: {reason}"
+
 
 MAX_FILE_BYTES = 50_000_000  # a photocost workbook is about 60 kB
 MAX_ENTRIES = 2_000

@@ -1,4 +1,7 @@
-"""The package's exceptions: one base class, each paired with the matching builtin.
+"""The model's exceptions: the one base class, the inputs' and the scenario file's.
+
+The errors of the other facets (files at the boundary, the GPS planning, bids, the add-in)
+are declared where they are raised, each a :class:`PhotocostError` paired with a builtin.
 
 Errors carry their data in fields and build their message from them, so a caller can show the
 message as it is or act on the fields (the CLI prints the message; a test checks the fields).
@@ -9,19 +12,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 __all__ = [
-    "ArgumentError",
-    "BidFormatError",
-    "GnumericError",
     "InputError",
-    "LibreOfficeError",
     "LocatedError",
-    "OutputExistsError",
     "PhotocostError",
     "Problem",
     "SamplingError",
     "ScenarioFileError",
-    "TrajectoryError",
-    "WorkbookRefused",
 ]
 
 
@@ -105,50 +101,6 @@ class ScenarioFileError(LocatedError, OSError):
     """A scenario file that cannot be read or parsed at all."""
 
     template = "cannot read scenario {where}: {reason}"
-
-
-class OutputExistsError(LocatedError, FileExistsError):
-    """The output file exists and holds something else: overwriting it needs ``--force``."""
-
-    template = "{where} exists and {reason}; use --force to overwrite it"
-
-
-class TrajectoryError(LocatedError, ValueError):
-    """A trajectory or exposure list that cannot be interpolated, and where."""
-
-
-class BidFormatError(LocatedError, ValueError):
-    """An output whose extension names no format a bid is written in."""
-
-
-class ArgumentError(LocatedError, ValueError):
-    """A worksheet function's argument that cannot be used, and why."""
-
-
-class WorkbookRefused(LocatedError, ValueError):
-    """A file that is not read: not a workbook, too large, hostile, or macro-enabled."""
-
-    template = "{where}: refused: {reason}"
-
-
-class LibreOfficeError(PhotocostError, RuntimeError):
-    """LibreOffice is missing, or did not recalculate a file."""
-
-    engine = "LibreOffice"
-
-    def __init__(self, reason: str) -> None:
-        self.reason = reason
-        super().__init__(self.message)
-
-    @property
-    def message(self) -> str:
-        return f"{self.engine}: {self.reason}"
-
-
-class GnumericError(LibreOfficeError):
-    """Gnumeric's ssconvert is missing, or did not recalculate a file."""
-
-    engine = "Gnumeric"
 
 
 class SamplingError(PhotocostError, ValueError):

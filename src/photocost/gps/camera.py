@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..boundary.untrusted import read_limited
-from ..core.errors import TrajectoryError
+from ..core.errors import LocatedError
 
 __all__ = [
     "METHODS",
@@ -34,6 +34,11 @@ __all__ = [
     "read_exposures",
     "read_trajectory",
 ]
+
+
+class TrajectoryError(LocatedError, ValueError):
+    """A trajectory or exposure list that cannot be interpolated, and where."""
+
 
 METHODS = ("exact", "report")
 #: a step this much longer than the trajectory's usual step is a gap
