@@ -4,7 +4,8 @@
 
 Each command is started as a new process (``photocost ...`` on the PATH, as installed) and
 timed from start to exit, in REPEAT (9) rounds in which the commands take turns; the median
-is reported. In the same run, on the same file, LibreOffice recalculates the workbook as its
+is reported; a folder of 20 copies is verified in one process, beside LibreOffice's one run over
+the same files. In the same run, on the same file, LibreOffice recalculates the workbook as its
 own whole process (headless, with a profile that forces recalculation on load, warmed once
 as an installed LibreOffice is), so ``verify``'s ratio compares like with like. The README
 and docs/verify.md record the figures.
@@ -22,6 +23,9 @@ from collections.abc import Callable
 from pathlib import Path
 
 from photocost.boundary.recalc import RECALC_ALWAYS, find_soffice
+
+#: the folder verified in one process, and in how many rounds (it takes half a minute a round)
+FOLDER, FOLDER_REPEAT = 20, 3
 
 
 def medians(
@@ -66,6 +70,15 @@ def main(repeat: int = 9) -> None:
         ]
         subprocess.run(lo, check=True, capture_output=True)  # the profile made once
         new = work / "new.xlsx"
+        jobs = work / "jobs"
+        jobs.mkdir()
+        for k in range(FOLDER):
+            shutil.copyfile(job, jobs / f"job{k:02d}.xlsx")
+        many = [*lo[:-3], "--outdir", str(work / "lo-many"), *map(str, sorted(jobs.iterdir()))]
+        folder_times = medians(
+            {"verify": ([photocost, "verify", str(jobs)], None), "lo": (many, None)}, FOLDER_REPEAT
+        )
+        folder = (folder_times["verify"], folder_times["lo"])
         rows = medians(
             {
                 "photocost estimate": ([photocost, "estimate"], None),
@@ -79,12 +92,18 @@ def main(repeat: int = 9) -> None:
             },
             repeat,
         )
-    ratio = rows["photocost verify job.xlsx"] / rows["LibreOffice recalculates job.xlsx"]
+    one = rows["photocost verify job.xlsx"] / rows["LibreOffice recalculates job.xlsx"]
     print(f"whole processes, median of {repeat} (the default scenario, 1,000 trials)\n")
     print("| command | time |\n|---|---|")
     for label, value in rows.items():
         print(f"| `{label}` | {value:.2f} s |")
-    print(f"| verify ÷ LibreOffice | {ratio:.2f} |")
+    print(f"| verify ÷ LibreOffice, one file | {one:.2f} |")
+    for label, value in (
+        (f"`photocost verify` of a folder of {FOLDER}", folder[0]),
+        (f"LibreOffice recalculates the {FOLDER} in one run", folder[1]),
+    ):
+        print(f"| {label} | {value:.1f} s ({value / FOLDER:.2f} s a file) |")
+    print(f"| verify ÷ LibreOffice, a folder | {folder[0] / folder[1]:.2f} |")
 
 
 if __name__ == "__main__":

@@ -15,8 +15,7 @@ from ..core.montecarlo import DEFAULT_TRIALS
 from ..project.estimate import run_estimate
 from ..project.scenario import Scenario
 from ..workbook import layout as L
-from ..workbook.build import build_workbook
-from ..workbook.fingerprint import same_workbook
+from ..workbook.build import build_workbook, save_workbook
 from .lines import bid_csv
 from .pdf import same_pdf
 
@@ -62,7 +61,7 @@ def write_bid(
     suffix = path.suffix.lower()
     if suffix == ".xlsx":
         wb = _bid_workbook(scenario)
-        return atomic_write(path, lambda tmp: wb.save(tmp), force, same_workbook, inputs)
+        return save_workbook(wb, path, force, inputs)
     if suffix == ".csv":
         text = bid_csv(run_estimate(scenario, mc_samples=DEFAULT_TRIALS), scenario.bid)
         return write_text(path, text, force, inputs)

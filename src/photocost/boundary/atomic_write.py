@@ -16,6 +16,7 @@ __all__ = [
     "OutputExistsError",
     "atomic_write",
     "check_target",
+    "write_bytes",
     "write_text",
 ]
 
@@ -123,12 +124,26 @@ def _umask() -> int:
     return mask
 
 
-def write_text(path: Path, text: str, force: bool = False, inputs: Iterable[Path] = ()) -> Path:
-    """Write ``text`` atomically; an existing file with the very same text may be replaced."""
+def write_bytes(
+    path: Path,
+    data: bytes,
+    force: bool = False,
+    same: Callable[[Path, bytes], bool] | None = None,
+    inputs: Iterable[Path] = (),
+) -> Path:
+    """Write ``data`` as :func:`atomic_write` does; an existing file that ``same(path, data)``
+    says already holds it is left untouched before anything is written (byte equality when
+    ``same`` is not given)."""
+    path = Path(path)
+    holds = same or (lambda old, new: old.read_bytes() == new)
+    check_target(path, True, inputs)
+    if not force and path.is_file() and not path.is_symlink() and holds(path, data):
+        return path  # it already holds exactly this: nothing is written
     return atomic_write(
-        path,
-        lambda tmp: tmp.write_text(text, encoding="utf-8", newline=""),
-        force,
-        lambda old, _new: old.read_bytes() == text.encode("utf-8"),
-        inputs,
+        path, lambda tmp: tmp.write_bytes(data), force, lambda old, _new: holds(old, data), inputs
     )
+
+
+def write_text(path: Path, text: str, force: bool = False, inputs: Iterable[Path] = ()) -> Path:
+    """Write ``text`` atomically; an existing file with the very same text is left as it is."""
+    return write_bytes(path, text.encode("utf-8"), force, inputs=inputs)

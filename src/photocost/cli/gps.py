@@ -169,12 +169,9 @@ def camera(
 @click.option("--force", is_flag=True, help="Overwrite an existing file that holds something else.")
 def camera_workbook(output: Path, force: bool) -> None:
     """Write the workbook where a trajectory and exposure times give camera positions."""
-    from ..boundary.atomic_write import atomic_write
-    from ..workbook.build import build_camera_workbook
-    from ..workbook.fingerprint import same_workbook
+    from ..workbook.build import build_camera_workbook, save_workbook
 
-    wb = build_camera_workbook()
-    atomic_write(output, lambda tmp: wb.save(tmp), force, same_workbook)
+    save_workbook(build_camera_workbook(), output, force)
     click.echo(f"wrote {output}")
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
@@ -10,7 +11,7 @@ from openpyxl import Workbook
 from openpyxl.workbook.properties import CalcProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..boundary.atomic_write import atomic_write
+from ..boundary.atomic_write import write_bytes
 from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
 from ..project.estimate import Estimate, run_estimate
 from ..project.scenario import Scenario
@@ -37,6 +38,7 @@ __all__ = [
     "DEFAULT_WORKBOOK",
     "build_camera_workbook",
     "build_workbook",
+    "save_workbook",
     "write_workbook",
 ]
 
@@ -144,8 +146,19 @@ def write_workbook(
     estimate: Estimate | None = None,
 ) -> Path:
     """Build and save the workbook for ``scenario`` at ``path`` (atomically, never clobbering,
-    never over one of the run's ``inputs``); ``estimate`` as for :func:`build_workbook`."""
+    never over one of the run's ``inputs``); ``estimate`` as for :func:`build_workbook`. A file
+    that already holds this workbook is left as it is, and nothing is written."""
+    return save_workbook(build_workbook(scenario, trials, estimate=estimate), path, force, inputs)
+
+
+def save_workbook(
+    wb: Workbook, path: Path, force: bool = False, inputs: Iterable[Path] = ()
+) -> Path:
+    """Save a built workbook at ``path`` atomically, never clobbering a file that holds
+    something else (without ``force``) nor one of the run's ``inputs``; a file that already
+    holds the same workbook (:func:`~.fingerprint.same_workbook`) is left untouched."""
     from .fingerprint import same_workbook
 
-    wb = build_workbook(scenario, trials, estimate=estimate)
-    return atomic_write(Path(path), lambda tmp: wb.save(tmp), force, same_workbook, inputs)
+    buffer = io.BytesIO()
+    wb.save(buffer)
+    return write_bytes(Path(path), buffer.getvalue(), force, same_workbook, inputs)

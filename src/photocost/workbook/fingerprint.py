@@ -7,6 +7,7 @@ with a fresh build this way (byte comparison would see only zip timestamps).
 
 from __future__ import annotations
 
+import io
 import zipfile
 from pathlib import Path
 from typing import Any
@@ -25,9 +26,17 @@ def _content(value: Any) -> Any:
     return value
 
 
-def fingerprint(path: Path) -> dict[str, Any]:
+#: a workbook file, or a workbook's bytes (one built and not yet written)
+Source = Path | bytes
+
+
+def _opened(source: Source) -> Path | io.BytesIO:
+    return io.BytesIO(source) if isinstance(source, bytes) else source
+
+
+def fingerprint(source: Source) -> dict[str, Any]:
     """Sheet names, defined names and every non-empty cell (formulas as written)."""
-    wb = openpyxl.load_workbook(path, data_only=False, read_only=False)
+    wb = openpyxl.load_workbook(_opened(source), data_only=False, read_only=False)
     try:
         cells = {}
         for ws in wb.worksheets:
@@ -48,10 +57,10 @@ def fingerprint(path: Path) -> dict[str, Any]:
 _STAMPED = "docProps/core.xml"
 
 
-def _same_parts(a: Path, b: Path) -> bool:
+def _same_parts(a: Source, b: Source) -> bool:
     """Whether two zips hold the same parts, byte for byte, but for the time stamp: a build
     that changed nothing, told apart without parsing either (sizes compared before reading)."""
-    with zipfile.ZipFile(a) as za, zipfile.ZipFile(b) as zb:
+    with zipfile.ZipFile(_opened(a)) as za, zipfile.ZipFile(_opened(b)) as zb:
         sizes_a = {i.filename: i.file_size for i in za.infolist()}
         sizes_b = {i.filename: i.file_size for i in zb.infolist()}
         if sizes_a.keys() != sizes_b.keys():
@@ -61,7 +70,7 @@ def _same_parts(a: Path, b: Path) -> bool:
         return all(za.read(n) == zb.read(n) for n in sizes_a if n != _STAMPED)
 
 
-def same_workbook(a: Path, b: Path) -> bool:
+def same_workbook(a: Source, b: Source) -> bool:
     """Whether two workbook files hold the same sheets, names and cells: the same parts but
     for the time stamp (a rebuild that changed nothing), or else the same fingerprint (a
     file an office program saved again)."""
