@@ -58,16 +58,15 @@ _STAMPED = "docProps/core.xml"
 
 
 def _same_parts(a: Source, b: Source) -> bool:
-    """Whether two zips hold the same parts, byte for byte, but for the time stamp: a build
-    that changed nothing, told apart without parsing either (sizes compared before reading)."""
+    """Whether two zips hold the same parts but for the time stamp, by each part's size and
+    CRC-32 as their directories record them: a build that changed nothing, told apart
+    without parsing or even inflating either (an edited part has another CRC-32 but once in
+    four billion times, and then the file is kept, not lost)."""
     with zipfile.ZipFile(_opened(a)) as za, zipfile.ZipFile(_opened(b)) as zb:
-        sizes_a = {i.filename: i.file_size for i in za.infolist()}
-        sizes_b = {i.filename: i.file_size for i in zb.infolist()}
-        if sizes_a.keys() != sizes_b.keys():
-            return False
-        if any(sizes_a[n] != sizes_b[n] for n in sizes_a if n != _STAMPED):
-            return False
-        return all(za.read(n) == zb.read(n) for n in sizes_a if n != _STAMPED)
+        parts_a = {i.filename: (i.file_size, i.CRC) for i in za.infolist()}
+        parts_b = {i.filename: (i.file_size, i.CRC) for i in zb.infolist()}
+    parts_a.pop(_STAMPED, None)
+    return parts_b.pop(_STAMPED, None) is not None and parts_a == parts_b
 
 
 def same_workbook(a: Source, b: Source) -> bool:
