@@ -19,7 +19,7 @@ from pathlib import Path
 from photocost import default_scenario
 from photocost.boundary.recalc import FormulasEngine, find_soffice, libreoffice_recalculate
 from photocost.workbook import layout as L
-from photocost.workbook import write_workbook
+from photocost.workbook.build import write_workbook
 
 
 def timed(fn, repeat: int = 3) -> float:

@@ -47,7 +47,7 @@ def random_inputs(
 @pytest.fixture(scope="session")
 def built(tmp_path_factory, ada, brown):
     """The workbook built for each calibration scenario, once per session."""
-    from photocost.workbook import write_workbook
+    from photocost.workbook.build import write_workbook
 
     folder = tmp_path_factory.mktemp("built")
     return {
