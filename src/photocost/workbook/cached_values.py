@@ -204,10 +204,7 @@ def _fill_arrays(xml: str, arrays: dict[str, tuple[str, Sequence[Sequence[Any]]]
                     continue
                 col = min_col + j
                 kind, text = _xml_value(value)
-                coord = f"{get_column_letter(col)}{min_row + i}"
-                new.setdefault(min_row + i, []).append(
-                    (col, f'<c r="{coord}"{kind}><v>{text}</v></c>')
-                )
+                new.setdefault(min_row + i, []).append((col, f"{kind}><v>{text}</v></c>"))
     if not new:
         return xml
 
@@ -216,15 +213,24 @@ def _fill_arrays(xml: str, arrays: dict[str, tuple[str, Sequence[Sequence[Any]]]
         if number not in new:
             return m.group(0)
         body = m.group(3) or ""
-        cells = [(column_index_from_string(c.group(1)), c.group(0)) for c in _CELL.finditer(body)]
-        cells += new.pop(number)
-        cells.sort(key=lambda cell: cell[0])
-        return f'<row r="{number}"{m.group(2)}>{"".join(c for _, c in cells)}</row>'
+        cells = {column_index_from_string(c.group(1)): c for c in _CELL.finditer(body)}
+        for col, value in new.pop(number):
+            cells[col] = _with_value(cells.get(col), f"{get_column_letter(col)}{number}", value)
+        ordered = (c if isinstance(c, str) else c.group(0) for _, c in sorted(cells.items()))
+        return f'<row r="{number}"{m.group(2)}>{"".join(ordered)}</row>'
 
     xml = _ROW.sub(merge, xml)
     if new:  # rows that held nothing before: add them in order
         rows = [
-            (n, f'<row r="{n}">{"".join(c for _, c in sorted(cells))}</row>')
+            (
+                n,
+                f'<row r="{n}">'
+                + "".join(
+                    _with_value(None, f"{get_column_letter(col)}{n}", value)
+                    for col, value in sorted(cells)
+                )
+                + "</row>",
+            )
             for n, cells in new.items()
         ]
         existing = [(int(m.group(1)), m.group(0)) for m in _ROW.finditer(xml)]
@@ -232,6 +238,19 @@ def _fill_arrays(xml: str, arrays: dict[str, tuple[str, Sequence[Sequence[Any]]]
         start, end = xml.index("<sheetData>") + len("<sheetData>"), xml.index("</sheetData>")
         xml = xml[:start] + "".join(r for _, r in merged) + xml[end:]
     return xml
+
+
+def _with_value(existing: re.Match[str] | None, coord: str, value: str) -> str:
+    """An array's value cell at ``coord`` (``value``: its type attribute and ``<v>``): in
+    place of the cell openpyxl wrote there for its style alone, keeping the style, so a row
+    holds each cell once (Excel repairs a file whose cells repeat or go out of order)."""
+    style = ""
+    if existing is not None:
+        if re.search(r"<(?:v|f|is)\b", existing.group(0)):
+            raise ValueError(f"{coord} holds content inside an array's range")
+        found = re.search(r'\ss="([0-9]+)"', existing.group(0))
+        style = f' s="{found.group(1)}"' if found else ""
+    return f'<c r="{coord}"{style}{value}'
 
 
 def _ordered_fonts(xml: str) -> str:
