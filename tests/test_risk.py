@@ -19,6 +19,7 @@ from photocost.addin import udfs
 from photocost.boundary.recalc import FormulasEngine, gnumeric_recalculate, read_values
 from photocost.cli import cli
 from photocost.core.catalogue import INPUT_SYMBOLS
+from photocost.core.hdr import MAX_SEED
 from photocost.core.montecarlo import monte_carlo
 from photocost.verify.compare import RESULT_REFS, RISK_RESULT_REFS
 from photocost.workbook import layout as L
@@ -106,6 +107,20 @@ def edited_cases(ada, brown):
 
 
 @SMALL_GROUP
+def test_a_seed_beyond_the_generators_exact_range_is_refused_by_the_formulas(small_engine, ada):
+    # a pasted seed bypasses the cell's validation: past 99,999,999 the HDR arithmetic is no
+    # longer exact, so the trials give #N/A rather than other numbers
+    inputs = input_vector(ada.values(), ada.sigmas())
+    p80 = L.RISK_REFS["Monte Carlo P80"]
+    edge = small_engine(*inputs, MAX_SEED)
+    assert edge[p80] == pytest.approx(
+        expected_risk(ada.values(), ada.sigmas(), SMALL_TRIALS, MAX_SEED)[p80].value, rel=1e-9
+    )
+    for seed in (MAX_SEED + 1, 2.5, -1):
+        beyond = small_engine(*inputs, seed)
+        assert not isinstance(beyond[p80], (int, float)), (seed, beyond[p80])
+
+
 def test_edited_input_vectors_and_seeds(small_engine, ada, brown):
     problems, excluded = [], []
     for k, (values, sigmas, seed) in enumerate(edited_cases(ada, brown)):

@@ -407,7 +407,13 @@ def trial_range(column: str, trials: int) -> str:
 # Risk: the settings, then TPCOST's statistics (Monte Carlo in column B, the normal
 # approximation in C), then the chart data to the right
 RISK_SEED_CELL, RISK_TRIALS_CELL, RISK_EXCLUDED_CELL, RISK_KEPT_CELL = "B4", "B5", "B6", "B7"
-RISK_EXCLUDED_NOTE_CELL = "C6"  # the rule of the exclusion, beside the count
+RISK_EXCLUDED_NOTE_CELL = "C6"
+#: the seed the trials use: the seed cell's when it is in the generator's exact range, else
+#: #N/A (a pasted seed bypasses the cell's validation; the trials refuse it themselves)
+RISK_SEED_USED_CELL, SEED_USED_NAME = (
+    "C4",
+    "RISK_SEED_USED",
+)  # the rule of the exclusion, beside the count
 RISK_LAST_COL = "G"  # the settings' notes and the printed page end here
 RISK_CURVE_CHART_CELL, RISK_HISTOGRAM_CELL = "A24", "A43"  # the charts' top-left corners
 RISK_STATS_FIRST_ROW = 10

@@ -14,6 +14,7 @@ from statistics import NormalDist
 
 import numpy as np
 from openpyxl.chart import BarChart, LineChart, Reference, ScatterChart, Series
+from openpyxl.styles import Alignment
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
@@ -230,6 +231,15 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     dv.add(L.RISK_SEED_CELL)
     ws.add_data_validation(dv)
     define(wb, L.SEED_NAME, L.RISK, L.RISK_SEED_CELL)
+    seed = L.SEED_NAME
+    live(
+        ws,
+        L.RISK_SEED_USED_CELL,
+        f"=IF(AND(ISNUMBER({seed}),{seed}>=0,{seed}<={MAX_SEED},{seed}=INT({seed})),{seed},NA())",
+        DEFAULT_SEED,
+    ).number_format = '"seed used: "0'
+    ws[L.RISK_SEED_USED_CELL].alignment = Alignment(horizontal="left")
+    define(wb, L.SEED_USED_NAME, L.RISK, L.RISK_SEED_USED_CELL)
     ws[L.beside(L.RISK_TRIALS_CELL)] = "trials (photocost build --trials N)"
     ws[L.RISK_TRIALS_CELL] = trials
     excluded = L.trial_range(L.EXCLUDED_COL, trials)

@@ -131,7 +131,7 @@ def _input_columns(
             ws,
             u_col,
             trials,
-            "=" + hdr_formula(trial_range, i + 1, L.SEED_NAME),
+            "=" + hdr_formula(trial_range, i + 1, L.SEED_USED_NAME),
             table.uniforms[spec.symbol],
         )
         value, sigma = f"{x_col}${rows['value']}", f"{x_col}${rows['sigma']}"
