@@ -21,6 +21,7 @@ CLASSIC = {
     "MID",
     "TODAY",  # an undated bid is dated the day it is printed
     "MIN",  # the block's length over its width
+    "NA",  # a seed beyond the generator's exact range: the trials refuse it
     "ABS",
     "OR",
     "SQRT",
@@ -104,8 +105,8 @@ def test_every_defined_name_is_valid_in_excel(wb):
     names = list(wb.defined_names)
     # the inputs' values and sigmas, the block's length and width, the outputs, delta, sigma,
     # warnings, the bid total and the client's, the flight plan's seven inputs, the Risk
-    # sheet's seed and the kept costs
-    assert len(names) == 2 * len(INPUTS) + 2 + len(OUTPUTS) + 5 + 7 + 2
+    # sheet's seed, the seed the trials use, and the kept costs
+    assert len(names) == 2 * len(INPUTS) + 2 + len(OUTPUTS) + 5 + 7 + 3
     assert [n for n in names if not is_valid_name(n)] == []
     assert len({n.upper() for n in names}) == len(names)  # Excel names ignore case
 
