@@ -8,11 +8,13 @@ import math
 import re
 import shutil
 import subprocess
+import zipfile
 from pathlib import Path
 
 import openpyxl
 import pytest
 from click.testing import CliRunner
+from openpyxl.utils.datetime import to_excel
 
 from photocost.bid.pdf import same_pdf
 from photocost.boundary.recalc import libreoffice_recalculate, read_values
@@ -193,6 +195,50 @@ def test_the_workbook_saves_the_clients_prices_and_dates(full):
     excel_day = (datetime.date(2026, 12, 1) - datetime.date(1899, 12, 30)).days
     assert saved[date] == excel_day and saved[until] == excel_day + 45
     assert wb[L.BID][date].number_format == wb[L.BID][until].number_format == "dd/mm/yyyy"
+
+
+def _text_of_every_part(path: Path) -> str:
+    with zipfile.ZipFile(path) as zf:
+        return "\n".join(zf.read(n).decode("utf-8", "replace") for n in zf.namelist())
+
+
+def test_the_clients_workbook_is_the_bid_alone_as_values(tmp_path, full):
+    out = tmp_path / "bid.xlsx"
+    assert run("bid", full, "-o", out).exit_code == 0
+    wb = openpyxl.load_workbook(out)
+    assert wb.sheetnames == [L.BID] and list(wb.defined_names) == []
+    ws = wb[L.BID]
+    # what the client reads is what the firm's workbook shows, cell by cell, as values
+    scenario = load_scenario(full)
+    firm = build_workbook(scenario)
+    shown = firm.cached[L.BID]
+    lines, tax, total = by_hand(scenario)
+    first = L.CLIENT_FIRST_PRICE_ROW
+    assert [ws[f"C{first + i}"].value for i in range(len(TASKS))] == lines
+    assert ws[f"C{L.CLIENT_ROWS['total']}"].value == pytest.approx(total, abs=1e-9)
+    assert ws[f"C{L.CLIENT_ROWS['tax']}"].value == pytest.approx(tax, abs=1e-9)
+    for row in ws.iter_rows():
+        for cell in row:
+            assert not (isinstance(cell.value, str) and cell.value.startswith("=")), cell
+            if cell.coordinate in shown and not ws.row_dimensions[cell.row].hidden:
+                value = cell.value  # a date reads back as a date, saved as its serial
+                value = to_excel(value) if isinstance(value, datetime.datetime) else value
+                assert value == shown[cell.coordinate], cell.coordinate
+    # nothing of the firm's pricing anywhere in the package: hidden rows, names, strings
+    everything = _text_of_every_part(out)
+    for word in (*INTERNAL, L.PRICING, L.TRIALS, L.RISK, "TPCOST", "<f>"):
+        assert word not in everything, word
+    assert not re.search(r'<definedName name="(?!_xlnm\.Print_)', everything)  # print setup only
+    assert "Subtotal" in everything and scenario.firm.name in everything  # it did look
+
+
+def test_the_firms_workbook_is_asked_for_by_name(tmp_path, full):
+    out = tmp_path / "firm.xlsx"
+    result = run("bid", full, "-o", out, "--internal")
+    assert result.exit_code == 0 and "not for the client" in result.output
+    wb = openpyxl.load_workbook(out)
+    assert L.PRICING in wb.sheetnames and L.TRIALS in wb.sheetnames
+    assert "overhead" in _text_of_every_part(out)  # the check above can see the firm's words
 
 
 def test_nothing_on_the_clients_sheet_is_shaded_editable_or_a_hint(built):

@@ -16,6 +16,7 @@ from ..project.estimate import run_estimate
 from ..project.scenario import Scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook, save_workbook
+from ..workbook.style import text
 from .lines import bid_csv
 from .pdf import same_pdf
 
@@ -44,6 +45,32 @@ def _bid_workbook(scenario: Scenario, only_bid: bool = False):  # type: ignore[n
     return wb
 
 
+def _client_workbook(scenario: Scenario):  # type: ignore[no-untyped-def]
+    """The client's Bid sheet alone, as values: no formula, no other sheet, no defined name
+    and nothing of a hidden row (the markups' rows when the client sees none), so nothing of
+    the firm's pricing, trials or markups is in the file, hidden or cached."""
+    wb = _bid_workbook(scenario)
+    ws = wb[L.BID]
+    saved = wb.cached.get(L.BID, {})
+    for row in ws.iter_rows():
+        for cell in row:
+            if ws.row_dimensions[cell.row].hidden:
+                cell.value = None
+            elif cell.coordinate in saved:  # a formula: the value it gives, as it is shown
+                value = saved[cell.coordinate]
+                if isinstance(value, str):
+                    text(cell, value)
+                else:
+                    cell.value = value
+    for other in [sheet for sheet in wb.worksheets if sheet is not ws]:
+        wb.remove(other)
+    for name in list(wb.defined_names):
+        del wb.defined_names[name]
+    wb.cached, wb.cached_arrays = {}, {}
+    wb.active = 0
+    return wb
+
+
 def _write_pdf(scenario: Scenario, tmp: Path) -> None:
     with tempfile.TemporaryDirectory(prefix="photocost-bid-") as work:
         source = Path(work) / f"{tmp.stem}.xlsx"
@@ -53,14 +80,20 @@ def _write_pdf(scenario: Scenario, tmp: Path) -> None:
 
 
 def write_bid(
-    scenario: Scenario, path: Path, force: bool = False, inputs: Iterable[Path] = ()
+    scenario: Scenario,
+    path: Path,
+    force: bool = False,
+    inputs: Iterable[Path] = (),
+    internal: bool = False,
 ) -> Path:
     """Write the bid in the format of ``path``'s extension, atomically, never clobbering and
-    never over one of the run's ``inputs``."""
+    never over one of the run's ``inputs``. An ``.xlsx`` is the client's Bid sheet alone, as
+    values; ``internal``: the firm's whole workbook, the client's Bid with the Pricing and the
+    Risk sheets behind it (never for the client)."""
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix == ".xlsx":
-        wb = _bid_workbook(scenario)
+        wb = _bid_workbook(scenario) if internal else _client_workbook(scenario)
         return save_workbook(wb, path, force, inputs)
     if suffix == ".csv":
         text = bid_csv(run_estimate(scenario, mc_samples=DEFAULT_TRIALS), scenario.bid)

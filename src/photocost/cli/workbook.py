@@ -83,11 +83,17 @@ def build(
 @click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
 @output_option(
     required=True,
-    help="The bid to write: .xlsx (the client's Bid and the firm's Pricing), .pdf (the "
-    "client's Bid alone) or .csv (the client's line items and tax).",
+    help="The bid to write: .xlsx or .pdf (the client's Bid) or .csv (the client's line "
+    "items and tax).",
+)
+@click.option(
+    "--internal",
+    is_flag=True,
+    help="With .xlsx: the firm's workbook instead, the client's Bid with the Pricing, Risk and "
+    "every other sheet behind it (markups, contingency, trials): never for the client.",
 )
 @click.option("--force", is_flag=True, help="Overwrite an existing file.")
-def bid(scenario: Path | None, output: Path, force: bool) -> None:
+def bid(scenario: Path | None, output: Path, internal: bool, force: bool) -> None:
     """Write a bid: the client's prices by task, tax, scope, terms; the firm's pricing apart.
 
     SCENARIO defaults to the embedded one; its optional [firm] and [bid] tables (documented in
@@ -98,10 +104,15 @@ def bid(scenario: Path | None, output: Path, force: bool) -> None:
 
     chosen = scenario_at(scenario)
     existed = output.exists()
-    written_to = write_bid(chosen, output, force, inputs=[scenario] if scenario else [])
+    sources = [scenario] if scenario else []
+    written_to = write_bid(chosen, output, force, inputs=sources, internal=internal)
     click.echo(written(written_to, existed, force, chosen.project.name))
+    if internal and output.suffix.lower() == ".xlsx":
+        click.echo("  the firm's workbook (Pricing, markups, trials): not for the client")
     if not chosen.bid.date:
-        click.echo("  the bid is dated the day it is printed: give [bid] date to fix its date")
+        as_values = output.suffix.lower() == ".xlsx" and not internal
+        when = "today, the day it was written" if as_values else "the day it is printed"
+        click.echo(f"  the bid is dated {when}: give [bid] date to fix its date")
 
 
 COMMANDS = (build, bid)
