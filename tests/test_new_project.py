@@ -21,8 +21,10 @@ BROWN = tomllib.loads(template_path("brown_1976.toml").read_text())["inputs"]
 ANSWERS = [
     "Boise bypass",  # project
     "ITD District 3",  # client
+    "2026",  # the cost year
+    "€",  # the currency
     "30 km2",  # A
-    "50000",  # accuracy 1:N
+    "1:50,000",  # accuracy 1:N
     "60",  # new points
     "10",  # existing points
     "",  # spacing: the default √(A/60)
@@ -99,6 +101,7 @@ def test_the_interview_fills_the_main_inputs_in_the_units_typed(tmp_path):
     data = tomllib.loads(text)
     assert data["project"]["name"] == "Boise bypass"
     assert data["project"]["client"] == "ITD District 3"
+    assert data["project"]["cost_year"] == 2026 and data["bid"]["currency"] == "€"
     a = data["inputs"]["A"]
     assert (a["value"], a["sigma"], a["unit"]) == (30.0, 3.0, "km2")  # sigma: 10 %
     assert (
@@ -123,7 +126,7 @@ def test_the_interview_fills_the_main_inputs_in_the_units_typed(tmp_path):
 
 
 def test_a_bad_answer_is_asked_again_with_the_reason(tmp_path):
-    answers = [*ANSWERS[:2], "30 kg", "0,5", "30 km2", *ANSWERS[3:]]
+    answers = [*ANSWERS[:4], "30 kg", "0,5", "30 km2", *ANSWERS[5:]]
     result = run("new", tmp_path / "x.toml", "--interview", input="\n".join(answers) + "\n")
     assert result.exit_code == 0, result.output
     assert "'kg' does not measure project area" in result.output
@@ -141,3 +144,56 @@ def test_a_bad_answer_is_asked_again_with_the_reason(tmp_path):
 )
 def test_typed_reads_a_number_and_its_unit(text, value, unit):
     assert typed(text) == (value, unit)
+
+
+def test_the_interview_keeps_the_scenarios_rules(tmp_path):
+    # the answers the issue found accepted: -3 existing points, a spacing of 0.5 m; a year
+    # that is no year; each is asked again with the scenario's own rule
+    answers = [*ANSWERS[:2], "19x", *ANSWERS[2:7], "-3", *ANSWERS[7:8], "0.5 m", *ANSWERS[8:]]
+    result = run("new", tmp_path / "x.toml", "--interview", input="\n".join(answers) + "\n")
+    assert result.exit_code == 0, result.output
+    assert "must be a whole year such as 1978" in result.output
+    assert "must be ≥ 0 (existing usable geodetic control points, points)" in result.output
+    assert "SD = 0.5 m is under 10 m: did you mean km?" in result.output
+    data = tomllib.loads((tmp_path / "x.toml").read_text())
+    assert data["inputs"]["NSI"]["value"] == 10 and data["project"]["cost_year"] == 2026
+
+
+def with_input(symbol: str, entry: str) -> str:
+    """Ada County's scenario with one input's table replaced."""
+    text = template_path("ada_county_1978.toml").read_text()
+    return re.sub(rf"^{symbol} = .*$", f"{symbol} = {entry}", text, count=1, flags=re.M)
+
+
+@pytest.mark.parametrize(
+    ("symbol", "text", "refused"),
+    [("NSI", "-3", True), ("NSI", "0", False), ("SD", "0.5 m", True), ("SD", "0.5 km", False),
+     ("A", "0", True), ("AE", "1:50,000", False), ("AE", "1 : 50000", False),
+     ("AE", "50000", False), ("AE", "1:0.5", True), ("CAH", "-1", True)],
+)  # fmt: skip
+def test_an_answer_is_refused_when_the_scenario_or_its_warnings_would(symbol, text, refused):
+    from photocost.project.estimate import run_estimate
+    from photocost.project.new_scenario import QUESTIONS, answer
+
+    question = next(q for q in QUESTIONS if q.symbol == symbol)
+    try:
+        given = answer(question, text)
+    except ValueError:
+        given = None
+    assert (given is None) == refused
+    if given is not None:  # the scenario takes it, and warns of no unit mistake for it
+        entry = f"{{ value = {given.value!r}, sigma = 0" + (
+            f', unit = "{given.unit}" }}' if given.unit else " }"
+        )
+        scenario = parse_scenario(with_input(symbol, entry))
+        codes = {w.code for w in run_estimate(scenario).warnings}
+        assert "units" not in codes
+
+
+def test_each_prompt_shows_the_unit_a_bare_number_is_read_in():
+    from photocost.core.catalogue import input_spec
+    from photocost.project.new_scenario import QUESTIONS
+
+    for question in QUESTIONS:
+        unit = "1:N" if question.symbol == "AE" else input_spec(question.symbol).unit
+        assert question.prompt.endswith(unit), question.prompt

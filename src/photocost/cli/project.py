@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from datetime import date
 from pathlib import Path
 
 import click
@@ -32,17 +33,30 @@ def new(path: Path, interview: bool, force: bool) -> None:
     `photocost estimate PATH`.
     """
     from ..boundary.atomic_write import check_target, write_text
-    from ..project.new_scenario import QUESTIONS, default_for, filled_template, still_to_fill
+    from ..project.new_scenario import (
+        QUESTIONS,
+        default_for,
+        filled_template,
+        project_answer,
+        still_to_fill,
+    )
 
     answers: dict = {}
-    project: dict[str, str] = {}
+    project: dict[str, str | int] = {}
     check_target(path, force)
     if interview:
         project["name"] = click.prompt("Project name", default="New project")
         project["client"] = click.prompt("Client", default="", show_default=False)
+        for key, words, default in (
+            ("cost_year", "Year of the rates you will give (the cost year)", date.today().year),
+            ("currency", "Currency, as printed before every amount", "$"),
+        ):
+            project[key] = click.prompt(
+                words, default=default, value_proc=lambda t, k=key: _checked(project_answer, k, t)
+            )
         for question in QUESTIONS:
             answers[question.symbol] = click.prompt(
-                question.text,
+                question.prompt,
                 default=default_for(question, answers) or None,
                 value_proc=lambda text, q=question: _answered(q, text),
             )
@@ -64,8 +78,13 @@ def _answered(question, text: str):  # type: ignore[no-untyped-def]
     """An interview answer, or click's prompt asks again, saying why."""
     from ..project.new_scenario import answer
 
+    return _checked(answer, question, text)
+
+
+def _checked(read, what, text: str):  # type: ignore[no-untyped-def]
+    """``read(what, text)``, or click's prompt asks again, saying why."""
     try:
-        return answer(question, text)
+        return read(what, text)
     except ValueError as exc:
         raise click.BadParameter(str(exc)) from exc
 

@@ -14,8 +14,12 @@ import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-from ..core.catalogue import INPUT_SYMBOLS
-from .scenario import template_path
+from ..core.catalogue import INPUT_SYMBOLS, input_spec
+from ..core.errors import Problem
+from ..core.plausibility import PLAUSIBLE, broken_text
+from ..core.validation import check_value
+from .bid_terms import bid_terms
+from .scenario import read_project, template_path
 
 __all__ = [
     "INTERVIEW_SIGMA",
@@ -26,6 +30,7 @@ __all__ = [
     "blank_template",
     "default_for",
     "filled_template",
+    "project_answer",
     "still_to_fill",
     "typed",
 ]
@@ -60,9 +65,11 @@ def _entry(answer: Answer) -> str:
     return "{ " + ", ".join(parts) + " }"
 
 
-def filled_template(answers: Mapping[str, Answer], project: Mapping[str, str] | None = None) -> str:
-    """The template with each answered input's line replaced, and the project's name and
-    client filled in."""
+def filled_template(
+    answers: Mapping[str, Answer], project: Mapping[str, str | int] | None = None
+) -> str:
+    """The template with each answered input's line replaced, and the project's name, client
+    and cost year and the bid's currency filled in."""
     text = blank_template()
     for symbol, answer in answers.items():
         if symbol not in INPUT_SYMBOLS or not math.isfinite(answer.value):
@@ -72,10 +79,14 @@ def filled_template(answers: Mapping[str, Answer], project: Mapping[str, str] | 
         if count != 1:
             raise ValueError(f"{symbol}: the template has no line for it")
     for key, value in (project or {}).items():
-        line = re.compile(rf'^{key} = ".*"$', re.M)
-        text = line.sub(
+        # the first line of the key (the [project] table's; currency is the [bid] table's), a
+        # comment after it kept
+        line = re.compile(rf'^{key} = (?:"[^"\n]*"|\d+)', re.M)
+        text, count = line.subn(
             lambda m, k=key, v=value: f"{k} = {json.dumps(v, ensure_ascii=False)}", text, 1
         )
+        if count != 1:
+            raise ValueError(f"{key}: the template has no line for it")
     return text
 
 
@@ -94,11 +105,18 @@ class Question:
     text: str
     default: str
 
+    @property
+    def prompt(self) -> str:
+        """The question with the unit its bare number is read in (the model's, from the
+        catalogue; the accuracy as 1:N)."""
+        unit = "as 1:N" if self.symbol == "AE" else input_spec(self.symbol).unit
+        return f"{self.text}, {unit}"
+
 
 #: the interview: the inputs that differ most from project to project, in a surveyor's order
 QUESTIONS = (
     Question("A", "Project area (e.g. 30 km2, 3000 ha, 12 sq mi)", "30 km2"),
-    Question("AE", "Accuracy between adjacent points, 1:N; N", "50000"),
+    Question("AE", "Accuracy between adjacent points (e.g. 1:50,000)", "1:50,000"),
     Question("NSJ", "New points to position", "60"),
     Question("NSI", "Existing control points you can use", "10"),
     Question("SD", "Spacing between the new points (e.g. 700 m, 0.7 km)", ""),
@@ -124,25 +142,54 @@ def typed(text: str) -> tuple[float, str | None]:
     return float(number.replace(",", "")), unit or None
 
 
+_ONE_IN = re.compile(r"^\s*1\s*:\s*")
+
+
 def answer(question: Question, text: str) -> Answer:
-    """The answer ``text`` gives ``question`` (ValueError with the reason when it gives none)."""
+    """The answer ``text`` gives ``question`` (ValueError with the reason when it gives none).
+
+    The rules are the scenario's own (:func:`~photocost.core.validation.check_value`, on the
+    value in the model's unit), and a value that looks like a unit mistake (the estimate's
+    plausibility warning) is asked again too: the interview is where it is cheapest to fix.
+    """
     from .units import UnitError, to_model_unit
 
-    value, unit = typed(text)
-    if question.symbol == "AE":  # asked as 1:N, an accuracy class: exact
-        if unit is not None or value < 1:
-            raise ValueError(
-                "give N of the accuracy 1:N, a number of at least 1 (1:50,000 → 50000)"
-            )
-        return Answer(1 / value, 0.0)
-    if value <= 0 and question.symbol not in ("NSI",):
-        raise ValueError("must be more than 0")
-    if unit is not None:
-        try:
-            to_model_unit(question.symbol, value, 0.0, unit)
-        except UnitError as exc:
-            raise ValueError(str(exc)) from exc
-    return Answer(value, None, unit)
+    symbol = question.symbol
+    if symbol == "AE":  # asked as 1:N, an accuracy class: exact
+        n, unit = typed(_ONE_IN.sub("", text, count=1))
+        if unit is not None or n < 1:
+            raise ValueError("give the accuracy as 1:N, N a number of at least 1 (1:50,000)")
+        value, unit, model_value, sigma = 1 / n, None, 1 / n, 0.0
+    else:
+        value, unit = typed(text)
+        model_value, sigma = value, None
+        if unit is not None:
+            try:
+                model_value = to_model_unit(symbol, value, 0.0, unit)[0]
+            except UnitError as exc:
+                raise ValueError(str(exc)) from exc
+    problems: list[Problem] = []
+    check_value(symbol, model_value, problems)
+    if problems:
+        raise ValueError(f"{problems[0].rule}: {text!r} is not one")
+    if symbol in PLAUSIBLE and (mistake := broken_text(symbol, model_value)):
+        raise ValueError(f"{mistake}: type it again, with its unit")
+    return Answer(value, sigma, unit)
+
+
+def project_answer(key: str, text: str) -> str | int:
+    """An answer about the project (``cost_year``) or the bid (``currency``), checked by the
+    scenario's own readers (ValueError with their rule)."""
+    problems: list[Problem] = []
+    if key == "cost_year":
+        value: str | int = int(text) if re.fullmatch(r"\s*\d+\s*", text) else text
+        read_project({"cost_year": value}, problems)
+    else:
+        value = text.strip()
+        bid_terms({key: value}, problems)
+    if problems:
+        raise ValueError(f"{problems[0].rule}: {text!r} is not one")
+    return value
 
 
 def default_for(question: Question, answers: Mapping[str, Answer]) -> str:

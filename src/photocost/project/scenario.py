@@ -55,6 +55,7 @@ __all__ = [
     "default_scenario",
     "load_scenario",
     "parse_scenario",
+    "read_project",
     "scenario_from_mapping",
     "shown_origin",
     "template_path",
@@ -180,7 +181,7 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
     for key in data:
         if key not in TABLES:
             problems.append(Problem(f"[{key}]", brief(data[key]), unknown(key, TABLES, "table")))
-    project = _read_project(data.get("project", {}), problems)
+    project = read_project(data.get("project", {}), problems)
     bid = bid_terms(data.get("bid"), problems)
     bidder = firm(data.get("firm"), problems)
     raw_inputs = data.get("inputs")
@@ -211,7 +212,8 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
 TABLES = ("project", "firm", "bid", "block", "inputs")
 
 
-def _read_project(raw: Any, problems: list[Problem]) -> Project:
+def read_project(raw: Any, problems: list[Problem]) -> Project:
+    """The ``[project]`` table of a scenario, problems appended."""
     if not isinstance(raw, Mapping):
         problems.append(Problem("[project]", brief(raw), "must be a table of name, client, ..."))
         return Project()
