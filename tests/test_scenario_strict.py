@@ -112,3 +112,11 @@ def test_any_text_is_a_scenario_or_a_refusal(text):
         assert error.message  # a refusal that says why, never another exception
     else:
         assert len(scenario.inputs) == 37
+
+
+def test_an_input_typed_as_a_percentage_is_told_how_to_write_it():
+    text = template_path("ada_county_1978.toml").read_text()
+    text = re.sub(r"^PPT = .*$", 'PPT = { value = "25 %", sigma = 0 }', text, count=1, flags=re.M)
+    with pytest.raises(InputError) as refused:
+        parse_scenario(text)
+    assert '25 % → 0.25, or { value = 25, unit = "%" }' in refused.value.message

@@ -10,7 +10,7 @@ from pathlib import Path
 import click
 
 from ..gps.camera import METHODS
-from .common import OVERLAP, SIZE, output_option, scenario_at
+from .common import OVERLAP, SIZE, output_option, scenario_at, written
 
 __all__ = ["COMMANDS"]
 
@@ -171,8 +171,9 @@ def camera_workbook(output: Path, force: bool) -> None:
     """Write the workbook where a trajectory and exposure times give camera positions."""
     from ..workbook.build import build_camera_workbook, save_workbook
 
+    existed = output.exists()
     save_workbook(build_camera_workbook(), output, force)
-    click.echo(f"wrote {output}")
+    click.echo(written(output, existed, force, "camera positions"))
 
 
 @click.command()

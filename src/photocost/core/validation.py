@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 from collections.abc import Mapping
 from typing import Any
 
@@ -72,7 +73,11 @@ def check_value(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
     if value is None:
         what = "missing" if raw is None else "not a number"
         problems.append(
-            Problem(symbol, brief(raw), f"{what}: {spec.meaning} in {spec.unit}, {spec.rule}")
+            Problem(
+                symbol,
+                brief(raw),
+                f"{what}: {spec.meaning} in {spec.unit}, {spec.rule}{_percent_hint(raw)}",
+            )
         )
         return None
     if math.isnan(value):
@@ -89,6 +94,18 @@ def check_value(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
         )
         return None
     return value
+
+
+_PERCENT = re.compile(r"^\s*([-+]?[0-9]+(?:\.[0-9]+)?)\s*%\s*$")
+
+
+def _percent_hint(raw: Any) -> str:
+    """For a value typed as a percentage ("25 %"): how to write it (15 % → 0.15)."""
+    found = _PERCENT.match(raw) if isinstance(raw, str) else None
+    if found is None:
+        return ""
+    number = float(found.group(1))
+    return f' ({number:g} % → {number / 100:g}, or {{ value = {number:g}, unit = "%" }})'
 
 
 def check_sigma(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
