@@ -68,3 +68,14 @@ def test_ada_shares_by_hand(ada):
     assert sum(budget.shares.values()) == pytest.approx(100, rel=1e-12)
     ranked = budget.ranked()
     assert all(a.share >= b.share for a, b in itertools.pairwise(ranked))
+
+
+def test_ranks_are_stable_under_last_bit_differences():
+    # the false alarm: two shares equal but for the last bit were ranked one way by Python and
+    # the other by LibreOffice; within the tolerance they are a tie, in input order
+    from photocost.core.uncertainty import RANK_TOLERANCE, tolerant_ranks
+
+    assert tolerant_ranks([1.0, 1.0 + 1e-13, 0.5], RANK_TOLERANCE) == [1, 2, 3]
+    assert tolerant_ranks([1.0 + 1e-13, 1.0, 0.5], RANK_TOLERANCE) == [1, 2, 3]
+    assert tolerant_ranks([1.0, 2.0, 0.0, 0.0], RANK_TOLERANCE) == [2, 1, 3, 4]
+    assert tolerant_ranks([1.0, 1.0 + 1e-6], RANK_TOLERANCE) == [2, 1]  # beyond it: by size

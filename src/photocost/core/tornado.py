@@ -19,6 +19,7 @@ import numpy as np
 from .model import evaluate
 from .montecarlo import range_mass
 from .normal import inv_cdf
+from .uncertainty import tolerant_ranks
 
 __all__ = ["BAND_HIGH", "BAND_LOW", "Swing", "band", "ranked", "tornado"]
 
@@ -63,6 +64,11 @@ def tornado(
     return tuple(swings)
 
 
+#: swings (in the currency) closer than this are a tie in the ranking, kept in input order
+SWING_TOLERANCE = 1e-6
+
+
 def ranked(swings: tuple[Swing, ...]) -> list[Swing]:
-    """Largest swing first; equal swings keep input order."""
-    return sorted(swings, key=lambda s: -s.swing)
+    """Largest swing first; swings within :data:`SWING_TOLERANCE` keep input order."""
+    ranks = tolerant_ranks([s.swing for s in swings], SWING_TOLERANCE)
+    return [s for _, s in sorted(zip(ranks, swings, strict=True), key=lambda pair: pair[0])]

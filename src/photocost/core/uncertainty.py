@@ -66,8 +66,30 @@ class ErrorBudget:
         return {c.symbol: c.share for c in self.contributions}
 
     def ranked(self) -> list[Contribution]:
-        """Contributions sorted by share, largest first (ties keep input order)."""
-        return sorted(self.contributions, key=lambda c: -c.share)
+        """Contributions sorted by share, largest first; shares within :data:`RANK_TOLERANCE`
+        of each other are a tie, kept in input order (:func:`tolerant_ranks`)."""
+        ranks = tolerant_ranks([c.share for c in self.contributions], RANK_TOLERANCE)
+        return [c for _, c in sorted(zip(ranks, self.contributions, strict=True), key=_first)]
+
+
+#: shares (in %) closer than this are a tie in the ranking, kept in input order, so engines
+#: whose arithmetic differs in the last bit rank them alike
+RANK_TOLERANCE = 1e-9
+
+
+def tolerant_ranks(values: list[float], tolerance: float) -> list[int]:
+    """Each value's rank, largest first, as the workbook's rank formula counts it: the values
+    more than ``tolerance`` larger, plus those within ``tolerance`` up to and including it (so
+    a tie goes in input order)."""
+    return [
+        sum(other - value > tolerance for other in values)
+        + sum(abs(other - value) <= tolerance for other in values[: i + 1])
+        for i, value in enumerate(values)
+    ]
+
+
+def _first(pair: tuple[int, Contribution]) -> int:
+    return pair[0]
 
 
 def step_for(value: float, delta: float) -> float:

@@ -28,8 +28,8 @@ from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, OUTPUTS, InputSpec, input_spec
-from ..core.tornado import Swing, ranked
-from ..core.uncertainty import step_for
+from ..core.tornado import SWING_TOLERANCE, Swing, ranked
+from ..core.uncertainty import RANK_TOLERANCE, step_for
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live
@@ -166,13 +166,8 @@ def _input_row(
     live(ws, f"G{row}", f"=F{row}*C{row}", c.partial * c.sigma)
     live(ws, f"H{row}", f"=G{row}^2", c.term)
     live(ws, f"I{row}", f"=IF(SUM({terms})=0,0,100*H{row}/SUM({terms}))", c.share)
-    # a unique rank: larger shares first, ties in input order
-    live(
-        ws,
-        f"J{row}",
-        f"=SUMPRODUCT(({shares}>I{row})*1)+SUMPRODUCT((${L.SHARE_COL}${first}:I{row}=I{row})*1)",
-        rank,
-    )
+    # a unique rank: larger shares first, shares within RANK_TOLERANCE a tie in input order
+    live(ws, f"J{row}", _rank(shares, f"${L.SHARE_COL}${first}", f"I{row}", RANK_TOLERANCE), rank)
     ws[f"{L.LABEL_COL}{row}"] = spec.label
     shown = input_format(spec.unit, value, currency_of(ws))
     cents = money_format(currency_of(ws), cents=True)
@@ -183,6 +178,19 @@ def _input_row(
     cells = {out: f"{col}{row}" for out, col in L.REEVAL_COLUMNS.items()}
     cells[name] = f"({name}+$D{row})"
     _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, stepped)
+
+
+def _rank(values: str, first: str, mine: str, tolerance: float) -> str:
+    """The rank formula of the cell ``mine`` among ``values`` (from ``first``), largest first:
+    the values more than ``tolerance`` larger, plus those within it from ``first`` down to
+    ``mine`` (a tie goes in input order, whatever the last bit of each engine's arithmetic).
+    Differences, not ROUND or ABS of a range: every engine evaluates them element by element
+    inside SUMPRODUCT (Gnumeric does not for a function of a range)."""
+    near, tol = f"{first}:{mine}", f"{tolerance:.15f}".rstrip("0")  # written out, as Excel does
+    return (
+        f"=SUMPRODUCT(({values}-{mine}>{tol})*1)"
+        f"+SUMPRODUCT(({near}-{mine}<={tol})*({mine}-{near}<={tol}))"
+    )
 
 
 def _reevaluation(
@@ -221,14 +229,8 @@ def _tornado_row(
     low, high = f"{col['TPCOST low']}{row}", f"{col['TPCOST high']}{row}"
     live(ws, f"{col['swing']}{row}", f"=ABS({high}-{low})", swing.swing)
     swings = f"${col['swing']}${L.UNC_FIRST_ROW}:${col['swing']}${L.UNC_LAST_ROW}"
-    mine = f"{col['swing']}{row}"
-    live(
-        ws,
-        f"{col['rank']}{row}",
-        f"=SUMPRODUCT(({swings}>{mine})*1)"
-        f"+SUMPRODUCT((${col['swing']}${L.UNC_FIRST_ROW}:{mine}={mine})*1)",
-        rank,
-    )
+    first, mine = f"${col['swing']}${L.UNC_FIRST_ROW}", f"{col['swing']}{row}"
+    live(ws, f"{col['rank']}{row}", _rank(swings, first, mine, SWING_TOLERANCE), rank)
     fmt = input_format(spec.unit, est.scenario.inputs[spec.symbol].value, currency_of(ws))
     ws[low_x].number_format = ws[high_x].number_format = fmt
     for key in ("TPCOST low", "TPCOST high", "swing"):
