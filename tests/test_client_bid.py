@@ -82,7 +82,8 @@ def pages(path: Path) -> int:
 def by_hand(scenario, show_markups: bool = False) -> tuple[list[float], float, float]:
     """The client's lines, tax and total from the trials by hand: the Monte Carlo P80 bid
     (TPCOST + (P80 − TPCOST)) · 1.15 · 1.10 spread over the tasks by cost, each line rounded
-    half up to whole units, tax on their sum to the cent."""
+    half up to whole units but the first, which takes the bid rounded less the others, tax on
+    their sum to the cent."""
     est = run_estimate(scenario, mc_samples=1_000)
     outcomes = sorted(est.monte_carlo.outcomes)
     rank = 0.8 * (len(outcomes) - 1)
@@ -97,6 +98,7 @@ def by_hand(scenario, show_markups: bool = False) -> tuple[list[float], float, f
     else:
         amounts = [c * bid / sum(costs) for c in costs]
     lines = [math.floor(a + 0.5) for a in amounts]
+    lines[0] = math.floor(bid + 0.5) - sum(lines[1:])  # the stated rule: the residue on line 1
     tax = math.floor(sum(lines) * scenario.bid.tax_rate * 100 + 0.5) / 100
     return lines, tax, sum(lines) + tax
 
@@ -440,3 +442,22 @@ def test_the_currency_is_applied_everywhere(tmp_path):
     out = tmp_path / "euro.csv"
     assert run("bid", path, "-o", out).exit_code == 0
     assert all(line.endswith(",€") for line in out.read_text().splitlines()[1:])
+
+
+@pytest.mark.parametrize("show_markups", [False, True])
+def test_the_clients_lines_add_up_to_the_bid_in_whole_units(ada, brown, show_markups):
+    # the stated rule: each line rounded, the residue on the first; so the client's subtotal is
+    # the Pricing sheet's BID TOTAL as it shows (whole units), for any project
+    from dataclasses import replace
+
+    from photocost.project.client_prices import client_bid
+    from photocost.project.contingency import markups, terms_of
+
+    for scenario in (ada, brown, replace(ada, bid=replace(ada.bid, overhead=0.1234567))):
+        est = run_estimate(scenario, mc_samples=1_000)
+        terms = replace(terms_of(est), show_markups=show_markups)
+        priced = client_bid(est, terms)
+        bid = est.total + sum(markups(est, terms))
+        assert sum(amount for _, _, amount in priced.lines) == priced.subtotal
+        assert priced.subtotal == math.floor(bid + 0.5)
+        assert all(float(amount).is_integer() for _, _, amount in priced.lines)

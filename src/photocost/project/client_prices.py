@@ -3,7 +3,9 @@
 Each task's price carries its share of the markups (its direct cost × bid ÷ direct cost),
 unless the terms show the markups, when the tasks are at cost and contingency, overhead and
 profit are lines of their own. Every line is rounded to whole units as a spreadsheet's ROUND
-rounds, so the lines add up to the subtotal exactly; tax is on the subtotal, to the cent.
+rounds, and the rounding's residue (a few units at most) is carried on the first line, so the
+lines add up exactly to the bid rounded to whole units, the Pricing sheet's BID TOTAL as it
+shows; tax is on that subtotal, to the cent.
 """
 
 from __future__ import annotations
@@ -55,6 +57,8 @@ def client_bid(est: Estimate, terms: BidTerms) -> ClientBid:
     lines = [(task_code(t), CLIENT_TASKS[t], rounded(c * factor)) for t, c in costs.items()]
     if terms.show_markups:
         lines += [(code, CLIENT_MARKUPS[code], rounded(v)) for code, v in marks.items()]
-    subtotal = sum(amount for _, _, amount in lines)
+    subtotal = rounded(bid)
+    code, words, _ = lines[0]  # the residue of the rounding, on the first line
+    lines[0] = (code, words, subtotal - sum(amount for _, _, amount in lines[1:]))
     tax = rounded(subtotal * terms.tax_rate, 2)
     return ClientBid(tuple(lines), subtotal, tax, subtotal + tax)

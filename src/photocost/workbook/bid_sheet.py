@@ -231,13 +231,17 @@ def _prices(wb: Workbook, ws: Worksheet, est: Estimate, rows: dict, money: str) 
     first = L.CLIENT_FIRST_PRICE_ROW
     for row in range(first + len(descriptions), rows["subtotal"]):
         ws.row_dimensions[row].hidden = True  # the markups' rows, when the client sees none
+    last = first + len(descriptions) - 1
     for i, (source, words, line) in enumerate(
         zip(sources, descriptions, priced.lines, strict=True)
     ):
         row = first + i
         ws[f"A{row}"] = words
         scale = factor if i < len(TASKS) else ""
-        live(ws, f"C{row}", f"=ROUND({source}{scale},0)", line[2]).number_format = money
+        formula = f"=ROUND({source}{scale},0)"
+        if i == 0:  # the rounding's residue: the lines add up to the bid in whole units
+            formula = f"=ROUND({L.BID_TOTAL_NAME},0)-SUM(C{first + 1}:C{last})"
+        live(ws, f"C{row}", formula, line[2]).number_format = money
     sub, tax, total = rows["subtotal"], rows["tax"], rows["total"]
     ws[f"A{sub}"] = "Subtotal"
     live(ws, f"C{sub}", f"=SUM(C{first}:C{sub - 1})", priced.subtotal)
