@@ -461,3 +461,29 @@ def test_the_clients_lines_add_up_to_the_bid_in_whole_units(ada, brown, show_mar
         assert sum(amount for _, _, amount in priced.lines) == priced.subtotal
         assert priced.subtotal == math.floor(bid + 0.5)
         assert all(float(amount).is_integer() for _, _, amount in priced.lines)
+
+
+def _schedule_and_tax(scenario) -> tuple[str, str, str]:
+    wb = build_workbook(scenario, 25)
+    saved, ws = wb.cached[L.BID], wb[L.BID]
+    schedule = str(saved[f"A{L.CLIENT_ROWS['schedule'] + 1}"])
+    tax_row = L.CLIENT_ROWS["tax"]
+    return schedule, str(saved[f"A{tax_row}"]), ws[f"C{tax_row}"].number_format
+
+
+def test_no_zero_tax_line_and_no_zero_days(ada):
+    from dataclasses import replace
+
+    schedule, tax_words, tax_format = _schedule_and_tax(ada)  # no tax: the line is empty
+    assert tax_words == "" and tax_format.endswith(";")  # its zero amount shows nothing
+    assert "3 days of picking up the targets" in schedule
+    taxed = replace(ada, bid=replace(ada.bid, tax_rate=0.06, tax_name="Sales tax"))
+    assert _schedule_and_tax(taxed)[1] == "Sales tax (6.0 %)"
+    near = dict(ada.inputs)
+    near["DGT"] = replace(ada.inputs["DGT"], value=1.0)  # the office beside the project
+    near["NSJ"] = replace(ada.inputs["NSJ"], value=2.0)
+    close = replace(ada, inputs=near)
+    tpud = run_estimate(close).outputs["TPUD"]
+    assert tpud < 0.5  # it would read "0 days of picking up the targets"
+    schedule = _schedule_and_tax(close)[0]
+    assert "picking up" not in schedule and "days of targeting before the flight." in schedule

@@ -249,12 +249,15 @@ def _prices(wb: Workbook, ws: Worksheet, est: Estimate, rows: dict, money: str) 
     tax_words = (
         Words().text(name, terms.tax_name).say(" (").number(f"100*{rate}", 100 * terms.tax_rate, 1)
     )
-    _write(ws, f"A{tax}", tax_words.say(" %)"), span=False)
+    # no tax line at a rate of 0: its words empty, its amount shown as nothing
+    no_tax = Words().when(f"{rate}<>0", terms.tax_rate != 0, tax_words.say(" %)"))
+    _write(ws, f"A{tax}", no_tax, span=False)
     live(ws, f"C{tax}", f"=ROUND(C{sub}*{rate},2)", priced.tax)
     ws[f"A{total}"] = "Total"
     live(ws, f"C{total}", f"=C{sub}+C{tax}", priced.total)
     for row in (sub, tax, total):
         ws[f"C{row}"].number_format = money
+    ws[f"C{tax}"].number_format = money.rsplit(";", 1)[0] + ";"  # zero: nothing
     for col in "ABC":
         ws[f"{col}{sub}"].border = _RULE
     ws[f"A{total}"].font = ws[f"C{total}"].font = TITLE_FONT
@@ -332,12 +335,14 @@ def _nth(items: Sequence[str], i: int) -> str:
 
 def _schedule(est: Estimate, x: dict, y: dict) -> Words:
     """The work's duration in the model's days, then the firm's own schedule."""
+    pick_up = (
+        Words(" and ").number("TPUD", y["TPUD"]).say(" days of picking up the targets after it")
+    )
     field = (
         Words("Field work: about ")
         .number("TD", y["TD"])
-        .say(" days of targeting before the flight and ")
-        .number("TPUD", y["TPUD"])
-        .say(" days of picking up the targets after it")
+        .say(" days of targeting before the flight")
+        .when("TPUD>=0.5", y["TPUD"] >= 0.5, pick_up)  # never "0 days of picking up"
         .when(
             "MD>0",
             y["MD"] > 0,
