@@ -23,7 +23,7 @@ from .harness import require_libreoffice
 #: one worker prints both workbooks, once
 pytestmark = [pytest.mark.libreoffice, pytest.mark.xdist_group("print")]
 
-#: a page's footer: the sheet's name, then "Page n of N"
+#: a page's footer: the sheet's name (the client's Bid: the project's), then "Page n of N"
 FOOTER = re.compile(r"^\s*(\S.*?)\s+Page \d+ of \d+", re.M)
 
 
@@ -44,15 +44,16 @@ def printed(tmp_path_factory, built):
     return pages
 
 
-def sheet_of(page: str) -> str:
+def sheet_of(page: str, project: str = "") -> str:
     match = FOOTER.search(page)
     assert match, f"a page without the footer: {page[:200]!r}"
-    return match.group(1)
+    return L.BID if project and match.group(1) == project else match.group(1)
 
 
 @pytest.mark.parametrize("name", ["ada", "brown"])
-def test_each_sheet_prints_on_its_documented_pages(printed, name):
-    counts = Counter(sheet_of(page) for page in printed[name])
+def test_each_sheet_prints_on_its_documented_pages(printed, name, request):
+    project = request.getfixturevalue(name).project.name
+    counts = Counter(sheet_of(page, project) for page in printed[name])
     assert set(counts) == set(L.SHEETS)
     assert {s: n for s, n in counts.items() if n > L.PRINTED_PAGES[s]} == {}
     assert sum(counts.values()) <= sum(L.PRINTED_PAGES.values())

@@ -33,7 +33,7 @@ __all__ = ["bid_sheet"]
 
 _WIDTHS = {"A": 64.0, "B": 14.0, "C": 18.0}
 _RULE = Border(top=Side(style="thin"))
-_LINE = "_" * 30
+_LINE = "_" * 16  # a signature's line, the same length on both sides
 
 
 class Item:
@@ -158,6 +158,8 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     ws.oddFooter.right.text = " · ".join(t for t in (number_words, bidder.name) if t).replace(
         "&", "&&"
     )
+    ws.print_options.horizontalCentered = True  # the margins balanced on the page
+    ws.oddFooter.left.text = project.name.replace("&", "&&")  # the project, not the sheet's name
     protect(ws)
 
 
@@ -372,14 +374,13 @@ def _acceptance(ws: Worksheet, est: Estimate, row: int) -> None:
     _write(ws, f"B{row + 1}", ours.say(":"), span=False)
     ws.merge_cells(f"B{row + 1}:C{row + 1}")
     estimator = L.bid_meta_ref("estimator")
-    blank = "_" * 18
-    named = Words("Name: ").text(
-        f'IF({estimator}="","{blank}",{estimator})', terms.estimator or blank
+    named = Words("Name and title: ").text(
+        f'IF({estimator}="","{_LINE}",{estimator})', terms.estimator or _LINE
     )
-    for i, label in enumerate(("Signature", "Name and title", "Date")):
+    for i, label in enumerate(("Signature", "Name and title", "Date")):  # the same both sides
         r = row + 2 + i
         ws[f"A{r}"] = f"{label}: {_LINE}"
-        ours = named if i == 1 else Words(f"{label}: {blank}")
+        ours = named if i == 1 else Words(f"{label}: {_LINE}")
         _write(ws, f"B{r}", ours, span=False)
         ws.merge_cells(f"B{r}:C{r}")
         ws.row_dimensions[r].height = 24
