@@ -487,3 +487,27 @@ def test_no_zero_tax_line_and_no_zero_days(ada):
     assert tpud < 0.5  # it would read "0 days of picking up the targets"
     schedule = _schedule_and_tax(close)[0]
     assert "picking up" not in schedule and "days of targeting before the flight." in schedule
+
+
+@pytest.mark.parametrize(
+    ("chosen", "shown"),
+    [
+        ("plain", "large enough to cover the cost of the work in"),
+        ("none", ""),
+        ("Our price is fixed: the risk of the weather is ours.", "Our price is fixed"),
+    ],
+)
+def test_the_risk_statement_is_the_firms_choice(ada, chosen, shown, tmp_path):
+    from dataclasses import replace
+
+    from photocost.boundary.open_workbook import load_untrusted
+    from photocost.workbook.read import scenario_from_workbook
+
+    scenario = replace(ada, bid=replace(ada.bid, risk_statement=chosen))
+    wb = build_workbook(scenario, 25)
+    saved = wb.cached[L.BID][f"A{L.CLIENT_ROWS['risk']}"]
+    assert (saved == "") if not shown else shown in saved
+    assert not any(word in saved for word in INTERNAL)
+    wb.save(tmp_path / "bid.xlsx")  # the choice is a detail on the Pricing sheet, read back
+    back = scenario_from_workbook(load_untrusted(tmp_path / "bid.xlsx"), "bid.xlsx")
+    assert back.bid.risk_statement == chosen

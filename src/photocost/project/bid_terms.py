@@ -123,6 +123,9 @@ class BidTerms:
     tax_rate: float = 0.0
     scope: str = ""
     schedule: str = ""
+    #: the risk as the client reads it: "plain" (the sentence from the trials), "none", or the
+    #: firm's own words
+    risk_statement: str = "plain"
     payment_terms: str = DEFAULT_PAYMENT
     assumptions: tuple[str, ...] = DEFAULT_ASSUMPTIONS
     exclusions: tuple[str, ...] = DEFAULT_EXCLUSIONS
@@ -159,7 +162,7 @@ _FIRM_KEYS = ("name", "address", "registration", "contact")
 _BID_KEYS = (
     "estimator", "date", "date_format", "number", "valid_days", "currency", "overhead",
     "profit", "contingency", "show_markups", "tax_name", "tax_rate", "scope", "schedule",
-    "payment_terms", "assumptions", "exclusions",
+    "payment_terms", "assumptions", "exclusions", "risk_statement",
 )  # fmt: skip
 
 
@@ -250,4 +253,5 @@ def bid_terms(raw: Any, problems: list[Problem]) -> BidTerms:
         payment_terms=lines("payment_terms"),
         assumptions=read_texts("bid", raw, "assumptions", d.assumptions, LIST_SLOTS, problems),
         exclusions=read_texts("bid", raw, "exclusions", d.exclusions, LIST_SLOTS, problems),
+        risk_statement=lines("risk_statement") or d.risk_statement,
     )

@@ -134,7 +134,7 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
 
     rows = L.CLIENT_ROWS
     _prices(wb, ws, est, rows, money)
-    _write(ws, f"A{rows['risk']}", _risk(est, trials))
+    _write(ws, f"A{rows['risk']}", _risk_as_chosen(est, trials))
 
     header(ws, rows["assumptions"], ["Assumptions", "", ""])
     _write(ws, f"A{rows['assumptions'] + 1}", _assumptions(est))
@@ -300,6 +300,18 @@ def _risk(est: Estimate, trials: int) -> Words:
         )
         words.number(sigma, est.sigma).say(" (one standard deviation).")
     return words
+
+
+def _risk_as_chosen(est: Estimate, trials: int) -> Words:
+    """The risk as the firm chose to state it (``[bid] risk_statement``, editable on the
+    Pricing sheet): the plain sentence, nothing, or the firm's own words."""
+    plain, chosen = _risk(est, trials), est.scenario.bid.risk_statement
+    choice = L.detail_ref("risk statement (plain, none or your own words)")
+    shown = "" if chosen == "none" else plain.shown if chosen == "plain" else chosen
+    return Words().text(
+        f'IF({choice}="none","",IF(OR({choice}="plain",{choice}=""),{plain.expression},""&{choice}))',
+        shown,
+    )
 
 
 def _assumptions(est: Estimate) -> Words:

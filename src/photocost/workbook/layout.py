@@ -280,6 +280,7 @@ BID_DETAILS = {
     "payment terms": "bid.payment_terms",
     **{f"assumption {i + 1}": f"bid.assumptions.{i}" for i in range(LIST_SLOTS)},
     **{f"exclusion {i + 1}": f"bid.exclusions.{i}" for i in range(LIST_SLOTS)},
+    "risk statement (plain, none or your own words)": "bid.risk_statement",
     "markups shown to the client": "bid.show_markups",  # set in the scenario: not editable
 }
 DETAILS_FIRST_ROW = RISK_WORDS_ROW + 3

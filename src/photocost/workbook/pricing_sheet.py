@@ -351,6 +351,7 @@ def _details(ws: Worksheet, est: Estimate) -> int:
         "scope (your own text)": terms.scope,
         "schedule (your own text)": terms.schedule,
         "payment terms": terms.payment_terms,
+        "risk statement (plain, none or your own words)": terms.risk_statement,
         "markups shown to the client": "yes" if terms.show_markups else "no",
     }
     for kind, items in (("assumption", terms.assumptions), ("exclusion", terms.exclusions)):
