@@ -511,3 +511,27 @@ def test_the_risk_statement_is_the_firms_choice(ada, chosen, shown, tmp_path):
     wb.save(tmp_path / "bid.xlsx")  # the choice is a detail on the Pricing sheet, read back
     back = scenario_from_workbook(load_untrusted(tmp_path / "bid.xlsx"), "bid.xlsx")
     assert back.bid.risk_statement == chosen
+
+
+def test_the_clients_address_and_attention_line(ada, tmp_path):
+    from dataclasses import replace
+
+    from photocost.boundary.open_workbook import load_untrusted
+    from photocost.workbook.read import scenario_from_workbook
+
+    plain = build_workbook(ada, 25).cached[L.BID][L.CLIENT_TO_CELL]
+    assert plain == "To: National Ocean Survey (NOS)"  # nothing more when neither is given
+    project = replace(
+        ada.project,
+        attention="J. Smith, Chief Geodesist",
+        client_address="1315 East-West Hwy\nSilver Spring, MD",
+    )
+    scenario = replace(ada, project=project)
+    wb = build_workbook(scenario, 25)
+    assert wb.cached[L.BID][L.CLIENT_TO_CELL] == (
+        "To: National Ocean Survey (NOS)\nAttention: J. Smith, Chief Geodesist\n"
+        "1315 East-West Hwy\nSilver Spring, MD"
+    )
+    wb.save(tmp_path / "bid.xlsx")  # kept on the Pricing sheet, read back
+    back = scenario_from_workbook(load_untrusted(tmp_path / "bid.xlsx"), "bid.xlsx").project
+    assert (back.attention, back.client_address) == (project.attention, project.client_address)

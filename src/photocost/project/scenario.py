@@ -90,6 +90,8 @@ class Project:
     client: str = ""
     cost_year: int | None = None
     notes: str = ""
+    client_address: str = ""  # printed under the client's name on the bid
+    attention: str = ""  # the person the bid is for
     extra: Mapping[str, Any] = field(default_factory=dict)
 
 
@@ -217,10 +219,11 @@ def read_project(raw: Any, problems: list[Problem]) -> Project:
     if not isinstance(raw, Mapping):
         problems.append(Problem("[project]", brief(raw), "must be a table of name, client, ..."))
         return Project()
-    known = ("name", "client", "cost_year", "notes")
+    known = ("name", "client", "cost_year", "notes", "client_address", "attention")
     unknown_keys("project", raw, known, problems)
     texts = {
-        key: read_text("project", raw, key, "", problems) for key in ("name", "client", "notes")
+        key: read_text("project", raw, key, "", problems, one_line=key == "attention")
+        for key in ("name", "client", "notes", "client_address", "attention")
     }
     year = raw.get("cost_year")
     if year is not None and (
@@ -233,6 +236,8 @@ def read_project(raw: Any, problems: list[Problem]) -> Project:
         client=texts["client"],
         cost_year=year,
         notes=texts["notes"],
+        client_address=texts["client_address"],
+        attention=texts["attention"],
     )
 
 

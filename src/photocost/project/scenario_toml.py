@@ -33,6 +33,8 @@ def scenario_toml(scenario: Scenario) -> str:
     if p.cost_year is not None:
         lines.append(f"cost_year = {p.cost_year}")
     lines.append(f"notes = {_toml_value(p.notes)}")
+    lines.append(f"client_address = {_toml_value(p.client_address)}")
+    lines.append(f"attention = {_toml_value(p.attention)}")
     for key, value in p.extra.items():
         if isinstance(value, (str, int, float)):
             lines.append(f"{key} = {_toml_value(value)}")

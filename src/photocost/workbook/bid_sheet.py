@@ -98,7 +98,46 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     x, y = scenario.values(), est.outputs
     money = '"{0}"#,##0.00;-"{0}"#,##0.00;"—"'.format(terms.currency.replace('"', ""))
 
-    # the letterhead: the firm, and the bid's number and dates
+    _letterhead(ws, est)
+    _addressee(ws, est)
+
+    header(ws, L.row_of(L.CLIENT_SCOPE_CELL) - 1, ["Scope and deliverables", "", ""])
+    _write(ws, L.CLIENT_SCOPE_CELL, _scope(est, x, y))
+
+    rows = L.CLIENT_ROWS
+    _prices(wb, ws, est, rows, money)
+    _write(ws, f"A{rows['risk']}", _risk_as_chosen(est, trials))
+
+    header(ws, rows["assumptions"], ["Assumptions", "", ""])
+    _write(ws, f"A{rows['assumptions'] + 1}", _assumptions(est))
+    header(ws, rows["exclusions"], ["Exclusions", "", ""])
+    _write(ws, f"A{rows['exclusions'] + 1}", _exclusions(est))
+    header(ws, rows["schedule"], ["Schedule", "", ""])
+    _write(ws, f"A{rows['schedule'] + 1}", _schedule(est, x, y))
+    header(ws, rows["terms"], ["Terms", "", ""])
+    days = L.detail_ref("valid for (days)")
+    payment = Words().text(L.detail_ref("payment terms"), terms.payment_terms)
+    validity = Words("This bid is valid for ").number(days, terms.valid_days)
+    validity.say(" days from its date.")
+    _write(ws, f"A{rows['terms'] + 1}", _listed([Item(payment), Item(validity)], ""))
+    _acceptance(ws, est, rows["acceptance"])
+
+    widths(ws, **_WIDTHS)
+    long = sum(_lines_of(str(v)) for v in ws.parent.cached.get(ws.title, {}).values()) > 60
+    letterhead = f"1:{max(L.row_of(cell) for cell in L.CLIENT_LETTERHEAD.values())}"
+    printed(ws, f"C{rows['end']}", title_rows=letterhead, pages_tall=2 if long else 1)
+    number_words = f"bid {terms.number}" if terms.number else ""
+    ws.oddFooter.right.text = " · ".join(t for t in (number_words, bidder.name) if t).replace(
+        "&", "&&"
+    )
+    ws.print_options.horizontalCentered = True  # the margins balanced on the page
+    ws.oddFooter.left.text = project.name.replace("&", "&&")  # the project, not the sheet's name
+    protect(ws)
+
+
+def _letterhead(ws: Worksheet, est: Estimate) -> None:
+    """The firm, and the bid's number and dates (the rows printed on every page)."""
+    bidder, terms = est.scenario.firm, terms_of(est)
     head = L.CLIENT_LETTERHEAD
     _write(ws, head["firm"], _ref(L.detail_ref("firm"), bidder.name), TITLE_FONT, span=False)
     for label, value in (
@@ -124,43 +163,28 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
         ws[coord].number_format = terms.number_format
         ws[coord].alignment = Alignment(horizontal="left", vertical="top")
 
+
+def _addressee(ws: Worksheet, est: Estimate) -> None:
+    """To whom (the client, an attention line, the address) and for what (the project)."""
+    project = est.scenario.project
     client = L.bid_meta_ref("client")
-    _write(ws, L.CLIENT_TO_CELL, Words("To: ").text(client, project.client), HEADER_FONT)
+    attention, address = L.bid_meta_ref("attention"), L.bid_meta_ref("client address")
+    to = [  # the client, then the attention line and the address when they are given
+        Item(Words("To: ").text(client, project.client)),
+        Item(
+            Words("Attention: ").text(attention, project.attention),
+            f'{attention}<>""',
+            bool(project.attention),
+        ),
+        Item(
+            Words().text(f'""&{address}', project.client_address),
+            f'{address}<>""',
+            bool(project.client_address),
+        ),
+    ]
+    _write(ws, L.CLIENT_TO_CELL, _listed(to, ""), HEADER_FONT)
     project_words = Words("Project: ").text(L.bid_meta_ref("project"), project.name)
     _write(ws, L.CLIENT_PROJECT_CELL, project_words)
-
-    header(ws, L.row_of(L.CLIENT_SCOPE_CELL) - 1, ["Scope and deliverables", "", ""])
-    _write(ws, L.CLIENT_SCOPE_CELL, _scope(est, x, y))
-
-    rows = L.CLIENT_ROWS
-    _prices(wb, ws, est, rows, money)
-    _write(ws, f"A{rows['risk']}", _risk_as_chosen(est, trials))
-
-    header(ws, rows["assumptions"], ["Assumptions", "", ""])
-    _write(ws, f"A{rows['assumptions'] + 1}", _assumptions(est))
-    header(ws, rows["exclusions"], ["Exclusions", "", ""])
-    _write(ws, f"A{rows['exclusions'] + 1}", _exclusions(est))
-    header(ws, rows["schedule"], ["Schedule", "", ""])
-    _write(ws, f"A{rows['schedule'] + 1}", _schedule(est, x, y))
-    header(ws, rows["terms"], ["Terms", "", ""])
-    days = L.detail_ref("valid for (days)")
-    payment = Words().text(L.detail_ref("payment terms"), terms.payment_terms)
-    validity = Words("This bid is valid for ").number(days, terms.valid_days)
-    validity.say(" days from its date.")
-    _write(ws, f"A{rows['terms'] + 1}", _listed([Item(payment), Item(validity)], ""))
-    _acceptance(ws, est, rows["acceptance"])
-
-    widths(ws, **_WIDTHS)
-    long = sum(_lines_of(str(v)) for v in ws.parent.cached.get(ws.title, {}).values()) > 60
-    letterhead = f"1:{max(L.row_of(cell) for cell in head.values())}"
-    printed(ws, f"C{rows['end']}", title_rows=letterhead, pages_tall=2 if long else 1)
-    number_words = f"bid {terms.number}" if terms.number else ""
-    ws.oddFooter.right.text = " · ".join(t for t in (number_words, bidder.name) if t).replace(
-        "&", "&&"
-    )
-    ws.print_options.horizontalCentered = True  # the margins balanced on the page
-    ws.oddFooter.left.text = project.name.replace("&", "&&")  # the project, not the sheet's name
-    protect(ws)
 
 
 def _scope(est: Estimate, x: dict, y: dict) -> Words:

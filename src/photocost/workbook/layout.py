@@ -184,7 +184,10 @@ ABOUT_ORIGIN_CELL = f"B{ABOUT_FIRST_ROW + 4}"  # where the inputs came from: not
 
 # Pricing: the project's metadata (editable, the one place it is kept), then the line items
 BID_META_FIRST_ROW = 4
-BID_META = ("project", "client", "estimator", "date", "cost year", "currency", "notes")
+BID_META = (
+    "project", "client", "client address", "attention", "estimator", "date", "cost year",
+    "currency", "notes",
+)  # fmt: skip
 BID_VALUE_COL = "C"
 
 

@@ -104,6 +104,8 @@ def _metadata(ws: Worksheet, est: Estimate, terms: BidTerms) -> None:
     meta = {
         "project": project.name,
         "client": project.client or None,
+        "client address": project.client_address or None,
+        "attention": project.attention or None,
         "estimator": terms.estimator or None,
         "date": datetime.date.fromisoformat(terms.date) if terms.date else None,
         "cost year": project.cost_year,

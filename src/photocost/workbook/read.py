@@ -25,7 +25,14 @@ __all__ = ["scenario_from_workbook", "sheet_inputs_from_workbook"]
 
 
 #: Bid-sheet labels of the project's metadata, and their [project] keys
-_META = {"project": "name", "client": "client", "cost year": "cost_year", "notes": "notes"}
+_META = {
+    "project": "name",
+    "client": "client",
+    "client address": "client_address",
+    "attention": "attention",
+    "cost year": "cost_year",
+    "notes": "notes",
+}
 
 
 def _cell(ws: Any, ref: str) -> Any:
