@@ -23,7 +23,8 @@ from .harness import require_libreoffice
 #: one worker prints both workbooks, once
 pytestmark = [pytest.mark.libreoffice, pytest.mark.xdist_group("print")]
 
-#: a page's footer: the sheet's name (the client's Bid: the project's), then "Page n of N"
+#: a page's footer: the project and the sheet's name (the client's Bid: the project alone), then
+#: "Page n of N"
 FOOTER = re.compile(r"^\s*(\S.*?)\s+Page \d+ of \d+", re.M)
 
 
@@ -47,7 +48,8 @@ def printed(tmp_path_factory, built):
 def sheet_of(page: str, project: str = "") -> str:
     match = FOOTER.search(page)
     assert match, f"a page without the footer: {page[:200]!r}"
-    return L.BID if project and match.group(1) == project else match.group(1)
+    found = match.group(1)  # "project · sheet"; the client's Bid: the project alone
+    return L.BID if project and found == project else found.rsplit(" · ", 1)[-1]
 
 
 @pytest.mark.parametrize("name", ["ada", "brown"])

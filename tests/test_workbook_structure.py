@@ -245,3 +245,12 @@ def test_about_sheet_says_tlm_has_no_effect(wb):
 def test_recalculates_on_open(wb):
     assert wb.calculation.calcMode == "auto"
     assert wb.calculation.fullCalcOnLoad
+
+
+def test_every_printed_page_names_the_project_and_the_firm(built, ada):
+    wb = openpyxl.load_workbook(built["ada"])
+    for ws in wb.worksheets:
+        left, right = ws.oddFooter.left.text or "", ws.oddFooter.right.text or ""
+        assert left.startswith(ada.project.name), (ws.title, left)
+        assert ada.firm.name in right and "photocost" not in right, (ws.title, right)
+        assert "&P" in (ws.oddFooter.center.text or ""), ws.title

@@ -95,7 +95,9 @@ def build_workbook(
         scenario, sheet.delta, mc_samples=trials or None, keep_trials=True
     )
     _check_estimate(est, scenario, sheet.delta, trials)
-    wb = CachedWorkbook(scenario.bid.currency)  # every sheet's money in it (style.currency_of)
+    # every sheet's money in its currency (style.currency_of); its pages name the project and
+    # the firm (style.printed)
+    wb = CachedWorkbook(scenario.bid.currency, scenario.project.name, scenario.firm.name)
     names = [s for s in L.SHEETS if trials or s not in (L.RISK, L.TRIALS)]
     sheets = {name: (wb.active if i == 0 else wb.create_sheet()) for i, name in enumerate(names)}
     for name, ws in sheets.items():

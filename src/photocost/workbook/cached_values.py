@@ -90,11 +90,13 @@ class _Error(str):
 
 class CachedWorkbook(Workbook):
     """A workbook that keeps the reference's value of each formula cell and saves it too, and
-    knows the currency its money is in."""
+    knows the currency its money is in, and whose it is (the project and the firm its printed
+    pages name)."""
 
-    def __init__(self, currency: str = "$") -> None:
+    def __init__(self, currency: str = "$", project: str = "", firm: str = "") -> None:
         super().__init__()
         self.currency = currency
+        self.project, self.firm = project, firm
         #: sheet title → cell → value
         self.cached: dict[str, dict[str, Any]] = {}
         #: sheet title → anchor cell → (range, rows of values)

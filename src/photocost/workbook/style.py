@@ -150,7 +150,7 @@ def printed(
 ) -> None:
     """How the sheet prints: from its title through the cell ``through``, one page wide
     (``pages_tall`` pages, 0: as many as it takes), the rows ``title_rows`` repeated on every
-    page, the sheet and page in the footer."""
+    page, the project, the sheet, the page and the firm in the footer."""
     ws.print_area = f"{TITLE_CELL}:{through}"
     if title_rows:
         ws.print_title_rows = title_rows
@@ -161,9 +161,11 @@ def printed(
     ws.print_options.gridLines = False
     ws.page_margins.left = ws.page_margins.right = 0.5
     ws.page_margins.top, ws.page_margins.bottom = 0.6, 0.8  # the footer sits in the bottom margin
-    ws.oddFooter.left.text = "&A"
+    # Office's header and footer hold 255 characters: the names are cut well short of that
+    project, firm = (getattr(ws.parent, k, "")[:90].replace("&", "&&") for k in ("project", "firm"))
+    ws.oddFooter.left.text = f"{project} · &A" if project else "&A"  # whose, and which sheet
     ws.oddFooter.center.text = "Page &P of &N"
-    ws.oddFooter.right.text = "photocost"
+    ws.oddFooter.right.text = firm  # the firm's, not the tool's
 
 
 def fit_rows(ws: Worksheet, columns: dict[str, float], first: int, last: int) -> None:
