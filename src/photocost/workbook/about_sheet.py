@@ -68,7 +68,8 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
             "how to use",
             "Edit the yellow cells of the Inputs sheet (value and sigma of each input): "
             "Costs, Bid, Model, Uncertainty and Checks recalculate. The project's metadata and "
-            "the bid's markups are the yellow cells of the Bid sheet; the relative step delta "
+            "the bid's markups and details are the yellow cells of the Pricing sheet (the Bid "
+            "sheet, what the client reads, shows them); the relative step delta "
             "of the error routine is the yellow cell on Uncertainty; the Risk sheet's seed "
             "chooses another set of Monte Carlo trials (the Trials sheet).",
         ),
