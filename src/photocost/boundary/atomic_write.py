@@ -137,11 +137,12 @@ def write_bytes(
     path = Path(path)
     holds = same or (lambda old, new: old.read_bytes() == new)
     check_target(path, True, inputs)
-    if not force and path.is_file() and not path.is_symlink() and holds(path, data):
-        return path  # it already holds exactly this: nothing is written
-    return atomic_write(
-        path, lambda tmp: tmp.write_bytes(data), force, lambda old, _new: holds(old, data), inputs
-    )
+    if not force and path.is_file() and not path.is_symlink():
+        if holds(path, data):  # compared once, before anything is written
+            return path  # it already holds exactly this: nothing is written
+        raise OutputExistsError(str(path), "differs from what would be written")
+    # a new file (or --force): one that appears meanwhile is refused by atomic_write
+    return atomic_write(path, lambda tmp: tmp.write_bytes(data), force, None, inputs)
 
 
 def write_text(path: Path, text: str, force: bool = False, inputs: Iterable[Path] = ()) -> Path:
