@@ -646,8 +646,9 @@ When every term is zero, every share is zero (not 0/0).
 
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import TypeVar
 
 
 
@@ -687,8 +688,7 @@ class ErrorBudget:
     def ranked(self) -> list[Contribution]:
         """Contributions sorted by share, largest first; shares within :data:`RANK_TOLERANCE`
         of each other are a tie, kept in input order (:func:`tolerant_ranks`)."""
-        ranks = tolerant_ranks([c.share for c in self.contributions], RANK_TOLERANCE)
-        return [c for _, c in sorted(zip(ranks, self.contributions, strict=True), key=_first)]
+        return ranked_by(self.contributions, [c.share for c in self.contributions], RANK_TOLERANCE)
 
 
 #: shares (in %) closer than this are a tie in the ranking, kept in input order, so engines
@@ -707,8 +707,14 @@ def tolerant_ranks(values: list[float], tolerance: float) -> list[int]:
     ]
 
 
-def _first(pair: tuple[int, Contribution]) -> int:
-    return pair[0]
+#: anything ranked by a value
+T = TypeVar("T")
+
+
+def ranked_by(items: Sequence[T], values: list[float], tolerance: float) -> list[T]:
+    """``items`` in the order of their ``values``' :func:`tolerant_ranks`, largest first."""
+    ranks = tolerant_ranks(values, tolerance)
+    return [item for _, item in sorted(zip(ranks, items, strict=True), key=lambda p: p[0])]
 
 
 def step_for(value: float, delta: float) -> float:

@@ -35,6 +35,7 @@ def new(path: Path, interview: bool, force: bool) -> None:
     from ..boundary.atomic_write import check_target, write_text
     from ..project.new_scenario import (
         QUESTIONS,
+        answer,
         default_for,
         filled_template,
         project_answer,
@@ -58,7 +59,7 @@ def new(path: Path, interview: bool, force: bool) -> None:
             answers[question.symbol] = click.prompt(
                 question.prompt,
                 default=default_for(question, answers) or None,
-                value_proc=lambda text, q=question: _answered(q, text),
+                value_proc=lambda text, q=question: _checked(answer, q, text),
             )
     text = filled_template(answers, project)
     existed = path.exists()
@@ -72,13 +73,6 @@ def new(path: Path, interview: bool, force: bool) -> None:
         )
     else:
         click.echo(f"  every input has a value; next: photocost estimate {path}")
-
-
-def _answered(question, text: str):  # type: ignore[no-untyped-def]
-    """An interview answer, or click's prompt asks again, saying why."""
-    from ..project.new_scenario import answer
-
-    return _checked(answer, question, text)
 
 
 def _checked(read, what, text: str):  # type: ignore[no-untyped-def]

@@ -19,7 +19,7 @@ import numpy as np
 from .model import evaluate
 from .montecarlo import range_mass
 from .normal import inv_cdf
-from .uncertainty import tolerant_ranks
+from .uncertainty import ranked_by
 
 __all__ = ["BAND_HIGH", "BAND_LOW", "Swing", "band", "ranked", "tornado"]
 
@@ -70,5 +70,4 @@ SWING_TOLERANCE = 1e-6
 
 def ranked(swings: tuple[Swing, ...]) -> list[Swing]:
     """Largest swing first; swings within :data:`SWING_TOLERANCE` keep input order."""
-    ranks = tolerant_ranks([s.swing for s in swings], SWING_TOLERANCE)
-    return [s for _, s in sorted(zip(ranks, swings, strict=True), key=lambda pair: pair[0])]
+    return ranked_by(swings, [s.swing for s in swings], SWING_TOLERANCE)
