@@ -19,12 +19,55 @@ ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
 
 
+#: Ada County's 906.5 km² laid out as the paper's square, a block and a corridor (length, width
+#: in m, strip rule); None: no [block]
+SHAPES = (
+    ("the paper's square (no `[block]`)", None),
+    ("40 km × 22.7 km block", (40_000, 22_662.5, "whole")),
+    ("151 km × 6 km corridor", (151_083.3, 6_000, "whole")),
+    ("the corridor flown across (6 km × 151 km)", (6_000, 151_083.3, "whole")),
+    ('the corridor, `strips = "paper"`', (151_083.3, 6_000, "paper")),
+)
+
+
+def shapes_table() -> str:
+    """The same job (Ada County's inputs and area) priced on each of :data:`SHAPES`."""
+    from dataclasses import replace
+
+    from photocost.project.block import Block
+    from photocost.project.estimate import run_estimate
+    from photocost.project.numbers import money, number
+    from photocost.project.scenario import load_scenario, template_path
+
+    ada = load_scenario(template_path("ada_county_1978.toml"))
+    rows = [
+        "| block | strips × photos = NPPC | flight CFT | measurement PMRAC | TPCOST ± sigma | "
+        "warnings |",
+        "|---|---|---|---|---|---|",
+    ]
+    for label, dims in SHAPES:
+        est = run_estimate(ada if dims is None else replace(ada, block=Block(*dims)))
+        y = est.outputs
+        counts = f"{number(y['NST'], 4)} × {number(y['NPS'], 4)} = {number(y['NPPC'], 4)}"
+        warned = "; ".join(w.code for w in est.warnings) or "–"
+        rows.append(
+            f"| {label} | {counts} | {money(y['CFT'])} | {money(y['PMRAC'])} | "
+            f"{money(est.total)} ± {money(est.sigma)} | {warned} |"
+        )
+    return "\n".join(rows)
+
+
 def blocks() -> dict[str, str]:
     """Generated block name → its Markdown."""
     sys.path.insert(0, str(ROOT))  # the tamper catalogue lives with the tests that prove it
     from tests.tamper_catalogue import table
 
-    return {"calibration": calibration_table(), "kinds": kinds_table(), "tampers": table()}
+    return {
+        "calibration": calibration_table(),
+        "kinds": kinds_table(),
+        "tampers": table(),
+        "shapes": shapes_table(),
+    }
 
 
 #: the pages with generated blocks: the README and the docs it points to

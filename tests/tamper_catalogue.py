@@ -29,6 +29,9 @@ NPPC = (
     f"{L.TRIAL_FIRST_ROW}"
 )
 
+#: the Model sheet's row of equation [5] TPHC (the first after the block's rows and [4])
+TPHC_ROW = L.output_row([s.symbol for s in OUTPUTS].index("TPHC"))
+
 #: the flight plan's forward and side overlaps (fractions, 0 up to 1)
 FO, LO = (f"B{L.FLIGHT_INPUT_FIRST_ROW + list(FLIGHT_INPUTS).index(k)}" for k in ("FO", "LO"))
 
@@ -145,7 +148,7 @@ CATALOGUE: list[Tamper] = [
     # sheets and settings
     Tamper("a sheet renamed", _attr(lambda wb: wb[L.CHECKS], "title", "Checks2"), "sheet-missing", L.CHECKS, ""),
     Tamper("a sheet added", apply(lambda wb: wb.create_sheet("Notes")), "sheet-added", "Notes", ""),
-    Tamper("rows inserted above [5]", apply(lambda wb: wb[L.MODEL].insert_rows(10)), "cells-moved", L.MODEL, "A10"),
+    Tamper("rows inserted above [5]", apply(lambda wb: wb[L.MODEL].insert_rows(TPHC_ROW)), "cells-moved", L.MODEL, f"A{TPHC_ROW}"),
     Tamper("manual calculation", _attr(lambda wb: wb.calculation, "calcMode", "manual"), "calc-manual", "", ""),
     # presentation that can hide a result
     Tamper("a row of the Costs sheet hidden", _attr(lambda wb: wb[L.COSTS].row_dimensions[10], "hidden", True), "presentation", L.COSTS, "A10"),

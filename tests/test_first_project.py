@@ -140,16 +140,20 @@ CORRIDOR = with_input("A", "{ value = 30000000, sigma = 1000000 }") + (
 )
 
 
-def test_a_corridor_is_a_warning_with_its_own_shape():
+def test_a_corridor_is_priced_as_a_corridor():
     scenario = parse_scenario(CORRIDOR)
     assert (scenario.block.length, scenario.block.width) == (60_000, 500)
-    warnings = run_estimate(scenario).warning_texts()
-    corridor = [w for w in warnings if w.startswith("the block")]
-    assert corridor == [
-        "the block (60,000 m × 500 m) is 120.0 times as long as it is wide: the model lays A "
-        "out as a square (√A), which does not fit a corridor; read the strips and photos on "
-        "the Flight plan sheet (photocost flightplan --scenario)"
-    ]
+    est = run_estimate(scenario)
+    # by hand: G = 1.5 · 75,000 · SD · AE = 5,614.875 m, photos G/3 apart along 60 km
+    # (32.06 bases: 33, so 34 photos) and strips G/3 apart across 500 m (0.27: 1, so 2 strips)
+    assert est.outputs["G"] == pytest.approx(5614.875, rel=1e-12)
+    assert (est.outputs["NPS"], est.outputs["NST"], est.outputs["NPPC"]) == (34, 2, 68)
+    square = run_estimate(parse_scenario(with_input("A", "{ value = 30000000, sigma = 1000000 }")))
+    assert est.total != square.total
+    # two strips: the paper's limit of three primary flight lines is broken, in whole strips
+    assert "only 2 primary flight lines (strips NST): the measurement" in "".join(
+        est.warning_texts()
+    )
 
 
 @pytest.mark.parametrize(
@@ -224,11 +228,11 @@ def test_the_checks_sheet_warns_of_both_in_libreoffice(tmp_path):
     wb.save(tmp_path / "fixed.xlsx")
     out, fixed_out = libreoffice_recalculate([path, tmp_path / "fixed.xlsx"], tmp_path / "out")
     rows = {code: L.CHECKS_FIRST_ROW + i for i, code in enumerate(L.CHECK_CODES)}
-    refs = [(L.CHECKS, f"D{rows[c]}") for c in ("units", "corridor")]
+    refs = [(L.CHECKS, f"D{rows[c]}") for c in ("units", "flight_lines")]
     got = read_values(out, refs)
     want = {w.code: w.message for w in run_estimate(scenario).warnings}
     assert got[refs[0]] == "Warning: " + want["units"]
-    assert got[refs[1]] == "Warning: " + want["corridor"]
+    assert got[refs[1]].startswith("Warning: only 2 primary flight lines: PMRAC")
     assert read_values(fixed_out, refs[:1])[refs[0]] == "OK"
 
 
@@ -249,4 +253,4 @@ def test_every_acronym_of_the_trials_has_its_meaning_above_it(ada):
             meaning = output_spec(symbol).meaning
         assert meaning in ws.cell(above, col).value, (label, ws.cell(above, col).value)
         checked += 1
-    assert checked == 37 + 37 + 32
+    assert checked == 37 + 37 + 32 + 4  # inputs, uniforms, the paper's outputs, the block's

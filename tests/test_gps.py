@@ -200,11 +200,15 @@ def test_control_plan_by_hand():
     assert no_ground.gps == 0  # GPS camera positions only, at 60 %/60 %
 
 
-def test_crossfield_geometry_beside_nppc(ada):
+def test_crossfield_geometry_is_the_models_one_count(ada):
     out = evaluate(ada.values())
-    c = crossfield_geometry(ada.values()["A"], out["G"])
-    assert c["NPPC"] == pytest.approx(out["NPPC"], rel=1e-12)
-    assert 0.8 < c["photos"] / c["NPPC"] < 1.1  # the same coverage, counted two ways
+    c = crossfield_geometry(out)
+    side = ada.values()["A"] ** 0.5  # the paper's square
+    assert (c["length"], c["width"]) == (side, side)
+    # the paper's [4]: (3·√A/G + 1)² photos, its strips and photos per strip 3·√A/G + 1 each
+    assert c["strips"] == c["photos_per_strip"] == 3 * side / out["G"] + 1
+    assert c["strips"] * c["photos_per_strip"] == pytest.approx(c["NPPC"], rel=1e-15)
+    assert c["line_length"] == pytest.approx(c["strips"] * side, rel=1e-15)
 
 
 def test_gps_savings_by_hand(ada):
@@ -276,11 +280,8 @@ def test_flight_and_savings_sheets_with_formulas(engines, ada):
     engine = engines("ada")
     saved = engine.evaluate_as_saved(ALL)
     out = evaluate(ada.values())
-    c = crossfield_geometry(ada.values()["A"], out["G"])
-    want = {
-        CF_OUTPUTS[k]: c[k]
-        for k in ("side", "F", "strips_exact", "photos_per_strip_exact", "photos", "NPPC")
-    }
+    c = crossfield_geometry(out)
+    want = {CF_OUTPUTS[k]: c[k] for k in CF_OUTPUTS}
     table = gps_savings(baseline_from_model(out), SavingsRates())
     want.update({ref: table[s][comp] for (s, comp), ref in SAVINGS.items()})
     assert agree(saved, want) == []

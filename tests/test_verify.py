@@ -26,6 +26,7 @@ from photocost.workbook import layout as L
 from .conftest import SAVED_GROUP
 from .harness import require_libreoffice, tamper
 from .lo_edit import libreoffice_edit
+from .tamper_catalogue import TPHC_ROW
 
 
 def run(*args):
@@ -134,9 +135,10 @@ def test_renamed_sheet(copy, verified):
 
 
 def test_inserted_rows(copy, verified):
-    report = verified(tamper(copy, lambda wb: wb["Model"].insert_rows(10)))
-    assert ("cells-moved", "Model", "A10") in kinds_at(report)  # [5] TPHC's row moved down
-    assert "row 11" in report.findings[0].message
+    report = verified(tamper(copy, lambda wb: wb["Model"].insert_rows(TPHC_ROW)))
+    # [5] TPHC's row moved down
+    assert ("cells-moved", "Model", f"A{TPHC_ROW}") in kinds_at(report)
+    assert f"row {TPHC_ROW + 1}" in report.findings[0].message
 
 
 def test_deleted_rows(copy, verified):

@@ -103,10 +103,10 @@ def test_validator_accepts_valid_names(name):
 
 def test_every_defined_name_is_valid_in_excel(wb):
     names = list(wb.defined_names)
-    # the inputs' values and sigmas, the block's length and width, the outputs, delta, sigma,
-    # warnings, the bid total and the client's, the flight plan's seven inputs, the Risk
-    # sheet's seed, the seed the trials use, and the kept costs
-    assert len(names) == 2 * len(INPUTS) + 2 + len(OUTPUTS) + 5 + 7 + 3
+    # the inputs' values and sigmas, the block's length, width and strip rule, the outputs,
+    # delta, sigma, warnings, the bid total and the client's, the flight plan's seven inputs,
+    # the Risk sheet's seed, the seed the trials use, and the kept costs
+    assert len(names) == 2 * len(INPUTS) + 3 + len(OUTPUTS) + 5 + 7 + 3
     assert [n for n in names if not is_valid_name(n)] == []
     assert len({n.upper() for n in names}) == len(names)  # Excel names ignore case
 

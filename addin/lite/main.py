@@ -305,6 +305,10 @@ OUTPUTS: tuple[OutputSpec, ...] = (
     OutputSpec("G", "", "ground side of one photo", "m"),
     OutputSpec("S", "1", "photo scale", "ratio"),
     OutputSpec("EE", "2", "expected error between adjacent points", "m"),
+    OutputSpec("NPS", "4", "photos per strip of primary coverage", "photos"),
+    OutputSpec("NST", "4", "strips (primary flight lines)", "strips"),
+    OutputSpec("LF", "4", "length flown along the flight lines", "m"),
+    OutputSpec("WF", "4", "width flown across the flight lines", "m"),
     OutputSpec("NPPC", "4", "photos of primary coverage", "photos"),
     OutputSpec("TPHC", "5", "photographic materials cost", "$"),
     OutputSpec("CFT", "6", "flight cost", "$"),
@@ -530,11 +534,40 @@ The model does not validate its inputs: :mod:`photocost.project.scenario` does t
 """
 
 
+import math
 from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+
+#: a count of photo bases or strip spacings is rounded to this many decimals, then up: 3.0000000001
+#: spacings (floating-point noise in 3·L/G) are 3, not 4 (the flight plan's rule, HR-342)
+COUNT_DECIMALS = 9
+
+
+@dataclass(frozen=True)
+class Shape:
+    """A block laid out as a rectangle, not the paper's square (docs/model.md, "Blocks").
+
+    ``aspect`` is the block's length along the flight lines over its width; the model lays the
+    area A out with that aspect (length √(A·aspect), width √(A/aspect)). ``whole``: strips and
+    photos per strip are whole numbers (the spacings rounded up), as a flight has them; else
+    the paper's continuous counts on the rectangle.
+    """
+
+    aspect: float = 1.0
+    whole: bool = True
+
+
+def _spacings(extent_over_spacing: Any, whole: bool) -> Any:
+    """How many photo bases (or strip spacings) cover the extent: whole ones rounded up."""
+    if not whole:
+        return extent_over_spacing
+    if isinstance(extent_over_spacing, np.ndarray):
+        return np.ceil(np.round(extent_over_spacing, COUNT_DECIMALS))
+    return float(math.ceil(round(extent_over_spacing, COUNT_DECIMALS)))
 
 
 def _where(condition: Any, if_true: Any, if_false: Any) -> Any:
@@ -562,10 +595,35 @@ def _stations_per_day(NSJ: Any, MD: Any) -> Any:
     return float("nan") if MD == 0 else NSJ / MD
 
 
-def evaluate(x: Mapping[str, Any]) -> dict[str, Any]:
+def _block(A: Any, G: Any, shape: Shape | None) -> tuple[Any, ...]:
+    """The block as flown: photos per strip, strips, length and width flown, NPPC [4], the
+    distance flown over the block in [6] (flight lines, runs and ferries across it) and the
+    area the photos cover in [28].
+
+    ``None`` is the paper's square of side √A, written as the paper prints [4] and [6]; a
+    :class:`Shape` is the rectangle of docs/model.md, the same on the square but in the order
+    of its operations.
+    """
+    if shape is None:
+        side = A**0.5
+        count = 3 * side / G + 1
+        over = 8.03 * A / G + 18.8 * A**0.5
+        return count, count, side, side, (3 * A**0.5 / G + 1) ** 2, over, A
+    NPS = _spacings(3 * (A * shape.aspect) ** 0.5 / G, shape.whole) + 1  # photos per strip
+    NST = _spacings(3 * (A / shape.aspect) ** 0.5 / G, shape.whole) + 1  # strips
+    LF = (NPS - 1) * G / 3  # length flown: the photo bases' extent
+    WF = (NST - 1) * G / 3  # width flown: the strip spacings' extent
+    NPPC = NPS * NST  # [4] on the rectangle
+    over = 8.03 * LF * WF / G + 9.4 * (LF + WF)  # [6]'s terms in A and √A on the rectangle
+    return NPS, NST, LF, WF, NPPC, over, LF * WF  # the area flown stands for A in [28]
+
+
+def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]:
     """Evaluate every equation for the 37 inputs in ``x`` (keyed by the paper's symbols).
 
-    Returns every intermediate and the total, keyed by acronym, in the paper's order.
+    ``shape``: the block laid out as a rectangle (:class:`Shape`); ``None``, the paper's
+    square, gives the paper's equations as printed. Returns every intermediate and the total,
+    keyed by acronym, in the paper's order.
     """
     A, AE, SD, NSI, NSJ = x["A"], x["AE"], x["SD"], x["NSI"], x["NSJ"]
     CCP, CBWN, NPM, CAH, RA, DAC = x["CCP"], x["CBWN"], x["NPM"], x["CAH"], x["RA"], x["DAC"]
@@ -581,9 +639,9 @@ def evaluate(x: Mapping[str, Any]) -> dict[str, Any]:
         G = 1.5 * H
         S = 0.150 / H  # [1]
         EE = AE * SD  # [2]
-        NPPC = (3 * A**0.5 / G + 1) ** 2  # [4]
+        NPS, NST, LF, WF, NPPC, OVER, AF = _block(A, G, shape)  # [4]; [6]'s and [28]'s block
         TPHC = 1.24 * NPPC * NPM * CCP + 1.5 * NPPC * CBWN  # [5]
-        CFT = CAH / (RA * 1000) * (8.03 * A / G + 18.8 * A**0.5 + 478300 * AE * SD + 2 * DAC)  # [6]
+        CFT = CAH / (RA * 1000) * (OVER + 478300 * AE * SD + 2 * DAC)  # [6]
         TCHP = 0.621 * FCPG / TMPG + CPKM  # [7]
         NS = NSI + NSJ
         PPS = PPT * (PDT + 1)  # [8]
@@ -607,7 +665,7 @@ def evaluate(x: Mapping[str, Any]) -> dict[str, Any]:
         PMRAC = CPOP * (PFAF + 1) * (
             30 * NPPC / ROP
             + (1.5 * NPPC + NS * (1 + PDT)) / (8 * RPP)
-            + 52.5 * NPPC * G**2 * NS * (1 + PDT) / (A * ROP)
+            + 52.5 * NPPC * G**2 * NS * (1 + PDT) / (AF * ROP)
         )  # [28]
         TPTC = CFT + PMTC + TPTTC  # transportation
         TPLC = PMRAC + PPLC + PMLC + TPTLC  # labour
@@ -616,7 +674,8 @@ def evaluate(x: Mapping[str, Any]) -> dict[str, Any]:
     # fmt: on
 
     return {
-        "H": H, "G": G, "S": S, "EE": EE, "NPPC": NPPC, "TPHC": TPHC, "CFT": CFT,
+        "H": H, "G": G, "S": S, "EE": EE, "NPS": NPS, "NST": NST,
+        "LF": LF, "WF": WF, "NPPC": NPPC, "TPHC": TPHC, "CFT": CFT,
         "TCHP": TCHP, "NS": NS, "PPS": PPS, "PDS": PDS, "TCD": TCD, "TTD": TTD, "TD": TD,
         "NCREW": NCREW, "TTCD": TTCD, "TPUD": TPUD, "TPTTC": TPTTC, "TPTEC": TPTEC,
         "TPTLC": TPTLC, "PPLC": PPLC, "MD": MD, "N": N, "TMDT": TMDT, "PMLC": PMLC,
@@ -756,9 +815,11 @@ def model_error_budget(
     sigmas: Mapping[str, float],
     output: str = "TPCOST",
     delta: float = DEFAULT_DELTA,
+    shape: Shape | None = None,
 ) -> ErrorBudget:
-    """The error budget of one model output (TPCOST by default, or any intermediate)."""
-    return error_budget(lambda x: evaluate(x)[output], values, sigmas, delta)
+    """The error budget of one model output (TPCOST by default, or any intermediate), on the
+    block ``shape`` (the paper's square when ``None``)."""
+    return error_budget(lambda x: evaluate(x, shape)[output], values, sigmas, delta)
 
 
 # ---- photocost/core/limits.py ----
@@ -770,7 +831,6 @@ not vouch for it, and the user must be told so, in the CLI and in the workbook.
 """
 
 
-import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -819,9 +879,9 @@ MONUMENT_DAY_RULE = "fewer than one monument fits the 8-hour day (8 − 2·DGT/R
 
 def _control_needed(x: Mapping[str, float], out: Mapping[str, float]) -> float:
     """Existing control points the model needs: one per 5 primary airbases of (1 − 0.67)·G
-    around the perimeter (4·√A)."""
+    around the perimeter of the block flown (2·(LF + WF); 4·√A on the paper's square)."""
     airbase = (1 - PRIMARY_OVERLAP) * out["G"]
-    return 4 * math.sqrt(x["A"]) / airbase / AIRBASES_PER_CONTROL_POINT
+    return 2 * (out["LF"] + out["WF"]) / airbase / AIRBASES_PER_CONTROL_POINT
 
 
 def _control_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
@@ -836,7 +896,13 @@ def _control_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
 
 
 def _flight_lines(x: Mapping[str, float], out: Mapping[str, float]) -> float:
-    return 3 * math.sqrt(x["A"]) / out["G"] + 1
+    """The primary flight lines: the model's strips NST (3·√A/G + 1 on the paper's square)."""
+    return out["NST"]
+
+
+def _count(value: float) -> str:
+    """A count as the Checks sheet shows it: whole strips whole, the paper's to 2 decimals."""
+    return f"{value:.0f}" if float(value).is_integer() else f"{value:.2f}"
 
 
 def _day_left(x: Mapping[str, float], out: Mapping[str, float]) -> float:
@@ -887,7 +953,7 @@ LIMITS = (
         _flight_lines,
         lambda x, out: _flight_lines(x, out) < MIN_FLIGHT_LINES,
         lambda x, out: (
-            f"only {_flight_lines(x, out):.2f} primary flight lines (3·√A/G + 1): the "
+            f"only {_count(_flight_lines(x, out))} primary flight lines (strips NST): the "
             "measurement, reduction and adjustment cost PMRAC is reliable only with at least "
             f"{MIN_FLIGHT_LINES:g}"
         ),
@@ -1273,7 +1339,11 @@ class TrialTable:
 
 
 def trial_table(
-    values: Mapping[str, float], sigmas: Mapping[str, float], n: int, seed: int = DEFAULT_SEED
+    values: Mapping[str, float],
+    sigmas: Mapping[str, float],
+    n: int,
+    seed: int = DEFAULT_SEED,
+    shape: Shape | None = None,
 ) -> TrialTable:
     """Every quantity of trials 1 to ``n`` (the same trials :func:`monte_carlo` summarises)."""
     _check_stream(1, n, seed)
@@ -1290,7 +1360,7 @@ def trial_table(
     return TrialTable(
         uniforms,
         {symbol: full(x) for symbol, x in samples.items()},
-        {symbol: full(x) for symbol, x in evaluate(samples).items()},
+        {symbol: full(x) for symbol, x in evaluate(samples, shape).items()},
         full(monument_day_broken(samples)).astype(bool),
     )
 
@@ -1303,9 +1373,11 @@ def monte_carlo(
     output: str = "TPCOST",
     progress: Callable[[int], None] | None = None,
     percentiles: tuple[float, ...] = PERCENTILES,
+    shape: Shape | None = None,
 ) -> MonteCarloResult:
     """Trials 1 to ``n`` with ``seed`` (:data:`DEFAULT_SEED` if ``None``), summarised for
-    ``output``; ``progress(k)`` after each block of trials.
+    ``output``, on the block ``shape`` (the paper's square when ``None``); ``progress(k)``
+    after each block of trials.
 
     ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default.
     """
@@ -1320,7 +1392,7 @@ def monte_carlo(
     def run_chunk(start: int) -> int:
         size = min(CHUNK, n - start)
         samples = sample_inputs(values, sigmas, np.arange(start + 1, start + size + 1), seed)
-        results[start : start + size] = np.broadcast_to(evaluate(samples)[output], (size,))
+        results[start : start + size] = np.broadcast_to(evaluate(samples, shape)[output], (size,))
         broken[start : start + size] = np.broadcast_to(monument_day_broken(samples), (size,))
         return size
 
@@ -1469,8 +1541,29 @@ def _column(arg: Any, label: str) -> list[Any]:
     return list(arg)
 
 
-def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict]:
-    """The inputs named in ``symbols``, validated: every problem at once."""
+#: the block's rows (the Inputs sheet's length, width and strips below the 37 inputs)
+BLOCK_KEYS = ("length", "width", "strips")
+
+
+def _shape(block: dict[str, Any]) -> Shape | None:
+    """The rectangle the block's rows give (both a length and a width), else the square."""
+    given = {k: block.get(k) for k in ("length", "width") if block.get(k) not in (None, "")}
+    if not given:
+        return None
+    for key in ("length", "width"):
+        v = given.get(key)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 < v < math.inf:
+            raise ArgumentError(key, f"{v!r}: the block's {key} must be a length > 0 in m")
+    rule = block.get("strips") or "whole"
+    if rule not in ("whole", "paper"):
+        raise ArgumentError("strips", f'{rule!r}: must be "whole" or "paper"')
+    return Shape(float(given["length"]) / float(given["width"]), rule == "whole")
+
+
+def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict, Shape | None]:
+    """The inputs named in ``symbols``, validated (every problem at once), and the block's
+    rows among them (named length, width and strips): the rectangle they give, or None for the
+    paper's square."""
     names = _column(symbols, "symbols")
     columns = {"values": _column(values, "values")}
     if sigmas is not None:
@@ -1482,16 +1575,21 @@ def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict]:
                 f"{len(column)} cells, but symbols has {len(names)}: give ranges of one length",
             )
     found: dict[str, dict[str, Any]] = {label: {} for label in columns}
+    block: dict[str, Any] = {}
     for i, name in enumerate(names):
         if name is None or (isinstance(name, str) and not name.strip()):
             continue  # a blank row
         key = str(name).strip()
+        if key.lower() in BLOCK_KEYS:
+            block[key.lower()] = columns["values"][i]
+            continue
         symbol = _ALIASES.get(key.upper(), key)
         if symbol in found["values"]:
             raise ArgumentError("symbols", f"{symbol} appears twice")
         for label, column in columns.items():
             found[label][symbol] = column[i]
-    return checked_inputs(found["values"], found.get("sigmas"))
+    x, s = checked_inputs(found["values"], found.get("sigmas"))
+    return x, s, _shape(block)
 
 
 def _output(name: Any) -> str:
@@ -1528,8 +1626,8 @@ def _cell_number(value: float) -> float | str:
 @_in_cell
 def photocost_value(symbols: Any, values: Any, output: Any = "TPCOST") -> float | str:
     """The model's value of ``output`` (TPCOST by default, or any intermediate)."""
-    x, _ = _inputs(symbols, values)
-    return _cell_number(evaluate(x)[_output(output)])
+    x, _, shape = _inputs(symbols, values)
+    return _cell_number(evaluate(x, shape)[_output(output)])
 
 
 @func
@@ -1538,8 +1636,8 @@ def photocost_sigma(
     symbols: Any, values: Any, sigmas: Any, output: Any = "TPCOST", delta: Any = None
 ) -> float | str:
     """The 1-sigma of ``output`` by the paper's error routine (relative step ``delta``)."""
-    x, s = _inputs(symbols, values, sigmas)
-    return _cell_number(model_error_budget(x, s, _output(output), _delta(delta)).sigma)
+    x, s, shape = _inputs(symbols, values, sigmas)
+    return _cell_number(model_error_budget(x, s, _output(output), _delta(delta), shape).sigma)
 
 
 @func
@@ -1548,8 +1646,8 @@ def photocost_contributions(
     symbols: Any, values: Any, sigmas: Any, output: Any = "TPCOST", delta: Any = None
 ) -> list[list[Any]] | str:
     """The contribution table, largest share first: input, partial, share (%) under a header."""
-    x, s = _inputs(symbols, values, sigmas)
-    budget = model_error_budget(x, s, _output(output), _delta(delta))
+    x, s, shape = _inputs(symbols, values, sigmas)
+    budget = model_error_budget(x, s, _output(output), _delta(delta), shape)
     rows: list[list[Any]] = [["input", "partial", "share %"]]
     rows += [[c.symbol, c.partial, c.share] for c in budget.ranked()]
     return rows
@@ -1570,7 +1668,7 @@ def photocost_montecarlo(
 
     The trials are the Risk sheet's: the same ``samples`` and ``seed`` give the same numbers.
     """
-    x, s = _inputs(symbols, values, sigmas)
+    x, s, shape = _inputs(symbols, values, sigmas)
     n = _whole(samples, "samples", 2, MAX_SAMPLES)
     chosen_seed = None if seed is None else _whole(seed, "seed", 0, MAX_SEED)
     wanted = str(statistic).strip().lower()
@@ -1584,7 +1682,9 @@ def photocost_montecarlo(
             raise ArgumentError(
                 "statistic", f"{statistic!r}: use mean, sd, or P1 to P99 (e.g. P80)"
             )
-    result = monte_carlo(x, s, n, chosen_seed, _output(output), percentiles=(percentile or 50.0,))
+    result = monte_carlo(
+        x, s, n, chosen_seed, _output(output), percentiles=(percentile or 50.0,), shape=shape
+    )
     if wanted == "mean":
         return _cell_number(result.mean)
     if wanted == "sd":
@@ -1596,6 +1696,6 @@ def photocost_montecarlo(
 @_in_cell
 def photocost_warnings(symbols: Any, values: Any) -> str:
     """The model's limits of validity that these inputs break, as text; "OK" when none."""
-    x, _ = _inputs(symbols, values)
-    warnings = limit_warnings(x, evaluate(x))
+    x, _, shape = _inputs(symbols, values)
+    warnings = limit_warnings(x, evaluate(x, shape))
     return "; ".join(w.message for w in warnings) if warnings else "OK"

@@ -21,7 +21,7 @@ from ..core.catalogue import INPUTS, OUTPUTS
 from ..core.errors import InputError, LocatedError, PhotocostError
 from ..core.hdr import MAX_SEED, MAX_TRIAL
 from ..core.limits import limit_warnings
-from ..core.model import evaluate
+from ..core.model import Shape, evaluate
 from ..core.montecarlo import DEFAULT_SEED, monte_carlo
 from ..core.uncertainty import DEFAULT_DELTA, model_error_budget
 from ..core.validation import checked_inputs
@@ -90,8 +90,29 @@ def _column(arg: Any, label: str) -> list[Any]:
     return list(arg)
 
 
-def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict]:
-    """The inputs named in ``symbols``, validated: every problem at once."""
+#: the block's rows (the Inputs sheet's length, width and strips below the 37 inputs)
+BLOCK_KEYS = ("length", "width", "strips")
+
+
+def _shape(block: dict[str, Any]) -> Shape | None:
+    """The rectangle the block's rows give (both a length and a width), else the square."""
+    given = {k: block.get(k) for k in ("length", "width") if block.get(k) not in (None, "")}
+    if not given:
+        return None
+    for key in ("length", "width"):
+        v = given.get(key)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 < v < math.inf:
+            raise ArgumentError(key, f"{v!r}: the block's {key} must be a length > 0 in m")
+    rule = block.get("strips") or "whole"
+    if rule not in ("whole", "paper"):
+        raise ArgumentError("strips", f'{rule!r}: must be "whole" or "paper"')
+    return Shape(float(given["length"]) / float(given["width"]), rule == "whole")
+
+
+def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict, Shape | None]:
+    """The inputs named in ``symbols``, validated (every problem at once), and the block's
+    rows among them (named length, width and strips): the rectangle they give, or None for the
+    paper's square."""
     names = _column(symbols, "symbols")
     columns = {"values": _column(values, "values")}
     if sigmas is not None:
@@ -103,16 +124,21 @@ def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict]:
                 f"{len(column)} cells, but symbols has {len(names)}: give ranges of one length",
             )
     found: dict[str, dict[str, Any]] = {label: {} for label in columns}
+    block: dict[str, Any] = {}
     for i, name in enumerate(names):
         if name is None or (isinstance(name, str) and not name.strip()):
             continue  # a blank row
         key = str(name).strip()
+        if key.lower() in BLOCK_KEYS:
+            block[key.lower()] = columns["values"][i]
+            continue
         symbol = _ALIASES.get(key.upper(), key)
         if symbol in found["values"]:
             raise ArgumentError("symbols", f"{symbol} appears twice")
         for label, column in columns.items():
             found[label][symbol] = column[i]
-    return checked_inputs(found["values"], found.get("sigmas"))
+    x, s = checked_inputs(found["values"], found.get("sigmas"))
+    return x, s, _shape(block)
 
 
 def _output(name: Any) -> str:
@@ -149,8 +175,8 @@ def _cell_number(value: float) -> float | str:
 @_in_cell
 def photocost_value(symbols: Any, values: Any, output: Any = "TPCOST") -> float | str:
     """The model's value of ``output`` (TPCOST by default, or any intermediate)."""
-    x, _ = _inputs(symbols, values)
-    return _cell_number(evaluate(x)[_output(output)])
+    x, _, shape = _inputs(symbols, values)
+    return _cell_number(evaluate(x, shape)[_output(output)])
 
 
 @func
@@ -159,8 +185,8 @@ def photocost_sigma(
     symbols: Any, values: Any, sigmas: Any, output: Any = "TPCOST", delta: Any = None
 ) -> float | str:
     """The 1-sigma of ``output`` by the paper's error routine (relative step ``delta``)."""
-    x, s = _inputs(symbols, values, sigmas)
-    return _cell_number(model_error_budget(x, s, _output(output), _delta(delta)).sigma)
+    x, s, shape = _inputs(symbols, values, sigmas)
+    return _cell_number(model_error_budget(x, s, _output(output), _delta(delta), shape).sigma)
 
 
 @func
@@ -169,8 +195,8 @@ def photocost_contributions(
     symbols: Any, values: Any, sigmas: Any, output: Any = "TPCOST", delta: Any = None
 ) -> list[list[Any]] | str:
     """The contribution table, largest share first: input, partial, share (%) under a header."""
-    x, s = _inputs(symbols, values, sigmas)
-    budget = model_error_budget(x, s, _output(output), _delta(delta))
+    x, s, shape = _inputs(symbols, values, sigmas)
+    budget = model_error_budget(x, s, _output(output), _delta(delta), shape)
     rows: list[list[Any]] = [["input", "partial", "share %"]]
     rows += [[c.symbol, c.partial, c.share] for c in budget.ranked()]
     return rows
@@ -191,7 +217,7 @@ def photocost_montecarlo(
 
     The trials are the Risk sheet's: the same ``samples`` and ``seed`` give the same numbers.
     """
-    x, s = _inputs(symbols, values, sigmas)
+    x, s, shape = _inputs(symbols, values, sigmas)
     n = _whole(samples, "samples", 2, MAX_SAMPLES)
     chosen_seed = None if seed is None else _whole(seed, "seed", 0, MAX_SEED)
     wanted = str(statistic).strip().lower()
@@ -205,7 +231,9 @@ def photocost_montecarlo(
             raise ArgumentError(
                 "statistic", f"{statistic!r}: use mean, sd, or P1 to P99 (e.g. P80)"
             )
-    result = monte_carlo(x, s, n, chosen_seed, _output(output), percentiles=(percentile or 50.0,))
+    result = monte_carlo(
+        x, s, n, chosen_seed, _output(output), percentiles=(percentile or 50.0,), shape=shape
+    )
     if wanted == "mean":
         return _cell_number(result.mean)
     if wanted == "sd":
@@ -217,6 +245,6 @@ def photocost_montecarlo(
 @_in_cell
 def photocost_warnings(symbols: Any, values: Any) -> str:
     """The model's limits of validity that these inputs break, as text; "OK" when none."""
-    x, _ = _inputs(symbols, values)
-    warnings = limit_warnings(x, evaluate(x))
+    x, _, shape = _inputs(symbols, values)
+    warnings = limit_warnings(x, evaluate(x, shape))
     return "; ".join(w.message for w in warnings) if warnings else "OK"

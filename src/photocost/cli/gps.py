@@ -79,6 +79,7 @@ def flightplan(
     )
     from ..gps.report import flightplan_text
     from ..project.estimate import run_estimate
+    from ..project.numbers import number
 
     est = run_estimate(scenario_at(scenario)) if scenario is not None or crossfield else None
     if scenario is not None:
@@ -89,7 +90,7 @@ def flightplan(
     plan = flight_plan(values)
     comparison = None
     if crossfield:
-        comparison = crossfield_geometry(est.scenario.values()["A"], est.outputs["G"])
+        comparison = crossfield_geometry(est.outputs)
     control = control_plan(plan.strips, plan.photos_per_strip, values["FO"], values["LO"])
     if as_json:
         data = {
@@ -106,10 +107,10 @@ def flightplan(
     if comparison is not None:
         c = comparison
         click.echo(
-            f"\nThe cost model's geometry (67 %/67 %, square area of side {c['side']:,.0f} m, "
-            f"F = G = {c['F']:,.1f} m):\n  {c['strips_exact']:.3f} strips × "
-            f"{c['photos_per_strip_exact']:.3f} photos → {c['photos']:,.0f} photos as flown; "
-            f"the model's NPPC = {c['NPPC']:,.1f} ({c['photos'] / c['NPPC']:.1%})"
+            f"\nThe cost model's own flight (67 %/67 %, {c['length']:,.0f} m × "
+            f"{c['width']:,.0f} m flown, G = {c['F']:,.1f} m):\n  {number(c['strips'], 4)} "
+            f"strips × {number(c['photos_per_strip'], 4)} photos = NPPC "
+            f"{number(c['NPPC'], 4)} photos; {c['line_length']:,.0f} m of flight lines"
         )
 
 

@@ -6,7 +6,6 @@ not vouch for it, and the user must be told so, in the CLI and in the workbook.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -67,9 +66,9 @@ MONUMENT_DAY_RULE = "fewer than one monument fits the 8-hour day (8 − 2·DGT/R
 
 def _control_needed(x: Mapping[str, float], out: Mapping[str, float]) -> float:
     """Existing control points the model needs: one per 5 primary airbases of (1 − 0.67)·G
-    around the perimeter (4·√A)."""
+    around the perimeter of the block flown (2·(LF + WF); 4·√A on the paper's square)."""
     airbase = (1 - PRIMARY_OVERLAP) * out["G"]
-    return 4 * math.sqrt(x["A"]) / airbase / AIRBASES_PER_CONTROL_POINT
+    return 2 * (out["LF"] + out["WF"]) / airbase / AIRBASES_PER_CONTROL_POINT
 
 
 def _control_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
@@ -84,7 +83,13 @@ def _control_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
 
 
 def _flight_lines(x: Mapping[str, float], out: Mapping[str, float]) -> float:
-    return 3 * math.sqrt(x["A"]) / out["G"] + 1
+    """The primary flight lines: the model's strips NST (3·√A/G + 1 on the paper's square)."""
+    return out["NST"]
+
+
+def _count(value: float) -> str:
+    """A count as the Checks sheet shows it: whole strips whole, the paper's to 2 decimals."""
+    return f"{value:.0f}" if float(value).is_integer() else f"{value:.2f}"
 
 
 def _day_left(x: Mapping[str, float], out: Mapping[str, float]) -> float:
@@ -135,7 +140,7 @@ LIMITS = (
         _flight_lines,
         lambda x, out: _flight_lines(x, out) < MIN_FLIGHT_LINES,
         lambda x, out: (
-            f"only {_flight_lines(x, out):.2f} primary flight lines (3·√A/G + 1): the "
+            f"only {_count(_flight_lines(x, out))} primary flight lines (strips NST): the "
             "measurement, reduction and adjustment cost PMRAC is reliable only with at least "
             f"{MIN_FLIGHT_LINES:g}"
         ),

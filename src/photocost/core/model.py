@@ -12,12 +12,41 @@ The model does not validate its inputs: :mod:`photocost.project.scenario` does t
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-__all__ = ["evaluate"]
+__all__ = ["COUNT_DECIMALS", "Shape", "evaluate"]
+
+#: a count of photo bases or strip spacings is rounded to this many decimals, then up: 3.0000000001
+#: spacings (floating-point noise in 3·L/G) are 3, not 4 (the flight plan's rule, HR-342)
+COUNT_DECIMALS = 9
+
+
+@dataclass(frozen=True)
+class Shape:
+    """A block laid out as a rectangle, not the paper's square (docs/model.md, "Blocks").
+
+    ``aspect`` is the block's length along the flight lines over its width; the model lays the
+    area A out with that aspect (length √(A·aspect), width √(A/aspect)). ``whole``: strips and
+    photos per strip are whole numbers (the spacings rounded up), as a flight has them; else
+    the paper's continuous counts on the rectangle.
+    """
+
+    aspect: float = 1.0
+    whole: bool = True
+
+
+def _spacings(extent_over_spacing: Any, whole: bool) -> Any:
+    """How many photo bases (or strip spacings) cover the extent: whole ones rounded up."""
+    if not whole:
+        return extent_over_spacing
+    if isinstance(extent_over_spacing, np.ndarray):
+        return np.ceil(np.round(extent_over_spacing, COUNT_DECIMALS))
+    return float(math.ceil(round(extent_over_spacing, COUNT_DECIMALS)))
 
 
 def _where(condition: Any, if_true: Any, if_false: Any) -> Any:
@@ -45,10 +74,35 @@ def _stations_per_day(NSJ: Any, MD: Any) -> Any:
     return float("nan") if MD == 0 else NSJ / MD
 
 
-def evaluate(x: Mapping[str, Any]) -> dict[str, Any]:
+def _block(A: Any, G: Any, shape: Shape | None) -> tuple[Any, ...]:
+    """The block as flown: photos per strip, strips, length and width flown, NPPC [4], the
+    distance flown over the block in [6] (flight lines, runs and ferries across it) and the
+    area the photos cover in [28].
+
+    ``None`` is the paper's square of side √A, written as the paper prints [4] and [6]; a
+    :class:`Shape` is the rectangle of docs/model.md, the same on the square but in the order
+    of its operations.
+    """
+    if shape is None:
+        side = A**0.5
+        count = 3 * side / G + 1
+        over = 8.03 * A / G + 18.8 * A**0.5
+        return count, count, side, side, (3 * A**0.5 / G + 1) ** 2, over, A
+    NPS = _spacings(3 * (A * shape.aspect) ** 0.5 / G, shape.whole) + 1  # photos per strip
+    NST = _spacings(3 * (A / shape.aspect) ** 0.5 / G, shape.whole) + 1  # strips
+    LF = (NPS - 1) * G / 3  # length flown: the photo bases' extent
+    WF = (NST - 1) * G / 3  # width flown: the strip spacings' extent
+    NPPC = NPS * NST  # [4] on the rectangle
+    over = 8.03 * LF * WF / G + 9.4 * (LF + WF)  # [6]'s terms in A and √A on the rectangle
+    return NPS, NST, LF, WF, NPPC, over, LF * WF  # the area flown stands for A in [28]
+
+
+def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]:
     """Evaluate every equation for the 37 inputs in ``x`` (keyed by the paper's symbols).
 
-    Returns every intermediate and the total, keyed by acronym, in the paper's order.
+    ``shape``: the block laid out as a rectangle (:class:`Shape`); ``None``, the paper's
+    square, gives the paper's equations as printed. Returns every intermediate and the total,
+    keyed by acronym, in the paper's order.
     """
     A, AE, SD, NSI, NSJ = x["A"], x["AE"], x["SD"], x["NSI"], x["NSJ"]
     CCP, CBWN, NPM, CAH, RA, DAC = x["CCP"], x["CBWN"], x["NPM"], x["CAH"], x["RA"], x["DAC"]
@@ -64,9 +118,9 @@ def evaluate(x: Mapping[str, Any]) -> dict[str, Any]:
         G = 1.5 * H
         S = 0.150 / H  # [1]
         EE = AE * SD  # [2]
-        NPPC = (3 * A**0.5 / G + 1) ** 2  # [4]
+        NPS, NST, LF, WF, NPPC, OVER, AF = _block(A, G, shape)  # [4]; [6]'s and [28]'s block
         TPHC = 1.24 * NPPC * NPM * CCP + 1.5 * NPPC * CBWN  # [5]
-        CFT = CAH / (RA * 1000) * (8.03 * A / G + 18.8 * A**0.5 + 478300 * AE * SD + 2 * DAC)  # [6]
+        CFT = CAH / (RA * 1000) * (OVER + 478300 * AE * SD + 2 * DAC)  # [6]
         TCHP = 0.621 * FCPG / TMPG + CPKM  # [7]
         NS = NSI + NSJ
         PPS = PPT * (PDT + 1)  # [8]
@@ -90,7 +144,7 @@ def evaluate(x: Mapping[str, Any]) -> dict[str, Any]:
         PMRAC = CPOP * (PFAF + 1) * (
             30 * NPPC / ROP
             + (1.5 * NPPC + NS * (1 + PDT)) / (8 * RPP)
-            + 52.5 * NPPC * G**2 * NS * (1 + PDT) / (A * ROP)
+            + 52.5 * NPPC * G**2 * NS * (1 + PDT) / (AF * ROP)
         )  # [28]
         TPTC = CFT + PMTC + TPTTC  # transportation
         TPLC = PMRAC + PPLC + PMLC + TPTLC  # labour
@@ -99,7 +153,8 @@ def evaluate(x: Mapping[str, Any]) -> dict[str, Any]:
     # fmt: on
 
     return {
-        "H": H, "G": G, "S": S, "EE": EE, "NPPC": NPPC, "TPHC": TPHC, "CFT": CFT,
+        "H": H, "G": G, "S": S, "EE": EE, "NPS": NPS, "NST": NST,
+        "LF": LF, "WF": WF, "NPPC": NPPC, "TPHC": TPHC, "CFT": CFT,
         "TCHP": TCHP, "NS": NS, "PPS": PPS, "PDS": PDS, "TCD": TCD, "TTD": TTD, "TD": TD,
         "NCREW": NCREW, "TTCD": TTCD, "TPUD": TPUD, "TPTTC": TPTTC, "TPTEC": TPTEC,
         "TPTLC": TPTLC, "PPLC": PPLC, "MD": MD, "N": N, "TMDT": TMDT, "PMLC": PMLC,

@@ -34,7 +34,7 @@ from .catalogue import INPUT_SYMBOLS, input_spec
 from .errors import SamplingError
 from .hdr import MAX_SEED, MAX_TRIAL, TrialBlock
 from .limits import MONUMENT_DAY_RULE, monument_day_broken
-from .model import evaluate
+from .model import Shape, evaluate
 from .normal import cdf, inv_cdf
 
 __all__ = [
@@ -186,7 +186,11 @@ class TrialTable:
 
 
 def trial_table(
-    values: Mapping[str, float], sigmas: Mapping[str, float], n: int, seed: int = DEFAULT_SEED
+    values: Mapping[str, float],
+    sigmas: Mapping[str, float],
+    n: int,
+    seed: int = DEFAULT_SEED,
+    shape: Shape | None = None,
 ) -> TrialTable:
     """Every quantity of trials 1 to ``n`` (the same trials :func:`monte_carlo` summarises)."""
     _check_stream(1, n, seed)
@@ -203,7 +207,7 @@ def trial_table(
     return TrialTable(
         uniforms,
         {symbol: full(x) for symbol, x in samples.items()},
-        {symbol: full(x) for symbol, x in evaluate(samples).items()},
+        {symbol: full(x) for symbol, x in evaluate(samples, shape).items()},
         full(monument_day_broken(samples)).astype(bool),
     )
 
@@ -216,9 +220,11 @@ def monte_carlo(
     output: str = "TPCOST",
     progress: Callable[[int], None] | None = None,
     percentiles: tuple[float, ...] = PERCENTILES,
+    shape: Shape | None = None,
 ) -> MonteCarloResult:
     """Trials 1 to ``n`` with ``seed`` (:data:`DEFAULT_SEED` if ``None``), summarised for
-    ``output``; ``progress(k)`` after each block of trials.
+    ``output``, on the block ``shape`` (the paper's square when ``None``); ``progress(k)``
+    after each block of trials.
 
     ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default.
     """
@@ -233,7 +239,7 @@ def monte_carlo(
     def run_chunk(start: int) -> int:
         size = min(CHUNK, n - start)
         samples = sample_inputs(values, sigmas, np.arange(start + 1, start + size + 1), seed)
-        results[start : start + size] = np.broadcast_to(evaluate(samples)[output], (size,))
+        results[start : start + size] = np.broadcast_to(evaluate(samples, shape)[output], (size,))
         broken[start : start + size] = np.broadcast_to(monument_day_broken(samples), (size,))
         return size
 

@@ -16,7 +16,7 @@ from statistics import NormalDist
 
 import numpy as np
 
-from .model import evaluate
+from .model import Shape, evaluate
 from .montecarlo import range_mass
 from .normal import inv_cdf
 from .uncertainty import ranked_by
@@ -52,14 +52,18 @@ def band(symbol: str, value: float, sigma: float) -> tuple[float, float]:
 
 
 def tornado(
-    values: Mapping[str, float], sigmas: Mapping[str, float], output: str = "TPCOST"
+    values: Mapping[str, float],
+    sigmas: Mapping[str, float],
+    output: str = "TPCOST",
+    shape: Shape | None = None,
 ) -> tuple[Swing, ...]:
-    """Every input's swing of ``output``, in input order (see :func:`ranked` for the chart)."""
+    """Every input's swing of ``output``, in input order (see :func:`ranked` for the chart),
+    on the block ``shape`` (the paper's square when ``None``)."""
     swings = []
     for symbol, value in values.items():
         low_x, high_x = band(symbol, value, sigmas[symbol])
-        low = float(evaluate({**values, symbol: low_x})[output])
-        high = float(evaluate({**values, symbol: high_x})[output])
+        low = float(evaluate({**values, symbol: low_x}, shape)[output])
+        high = float(evaluate({**values, symbol: high_x}, shape)[output])
         swings.append(Swing(symbol, low_x, high_x, low, high))
     return tuple(swings)
 

@@ -22,7 +22,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import TypeVar
 
-from .model import evaluate
+from .model import Shape, evaluate
 
 __all__ = [
     "DEFAULT_DELTA",
@@ -140,6 +140,8 @@ def model_error_budget(
     sigmas: Mapping[str, float],
     output: str = "TPCOST",
     delta: float = DEFAULT_DELTA,
+    shape: Shape | None = None,
 ) -> ErrorBudget:
-    """The error budget of one model output (TPCOST by default, or any intermediate)."""
-    return error_budget(lambda x: evaluate(x)[output], values, sigmas, delta)
+    """The error budget of one model output (TPCOST by default, or any intermediate), on the
+    block ``shape`` (the paper's square when ``None``)."""
+    return error_budget(lambda x: evaluate(x, shape)[output], values, sigmas, delta)

@@ -8,6 +8,7 @@ points that the report's practical rules ask for, conventionally and with GPS.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 from ..core.errors import InputError, Problem
@@ -153,23 +154,18 @@ def control_plan(strips: int, photos: int, forward: float, lateral: float) -> di
     return {"strip": strip, "block": block}
 
 
-def crossfield_geometry(A: float, G: float) -> dict[str, float]:
-    """The cost model's geometry (67 % endlap and sidelap, photo side G) as a flight plan.
-
-    For the square area A the flight plan counts whole strips of whole photos; the cost model's
-    NPPC = (3·√A/G + 1)² counts the same coverage with 1/3 for 1 − 0.67 and the whole side.
-    """
-    side = A**0.5
-    strips = max(1.0, (side - G) / (0.33 * G) + 1)  # a photo wider than the area: one strip
-    photos = side / (0.33 * G) + 1
-    whole = max(1, math.ceil(round(strips, 9))) * math.ceil(round(photos, 9))
+def crossfield_geometry(outputs: Mapping[str, float]) -> dict[str, float]:
+    """The cost model's own flight (67 % endlap and sidelap, photo side G): the block it
+    flies, its strips, photos per strip and photos NPPC = NPS · NST, and its flight-line length
+    NST · LF. These are the model's outputs, not a second count (docs/model.md, "Blocks")."""
     return {
-        "side": side,
-        "F": G,
-        "strips_exact": strips,
-        "photos_per_strip_exact": photos,
-        "photos": whole,
-        "NPPC": (3 * side / G + 1) ** 2,
+        "length": outputs["LF"],
+        "width": outputs["WF"],
+        "F": outputs["G"],
+        "strips": outputs["NST"],
+        "photos_per_strip": outputs["NPS"],
+        "NPPC": outputs["NPPC"],
+        "line_length": outputs["NST"] * outputs["LF"],
     }
 
 

@@ -1,41 +1,44 @@
-"""The block's shape: a scenario's optional ``[block]`` length and width.
+"""The block's shape: a scenario's optional ``[block]`` length, width and strip rule.
 
 The paper's equations see only the area A and lay it out as a square of side √A: NPPC =
 (3·√A/G + 1)² photos. A highway corridor of 60 km × 0.5 km has the area of a 5.5 km square
-but is flown as one or two long strips, so the square's photo count and its control around the
-perimeter do not fit it. The model keeps √A (it is the paper's), the flight plan uses the
-block's own length and width, and a block far from square (length/width over
-:data:`MAX_RATIO`) is a warning, in the CLI and on the workbook's Checks sheet.
+but is flown as a few long strips. Given a length and a width, the model lays A out as that
+rectangle (:class:`~photocost.core.model.Shape`, docs/model.md "Blocks"): its photos per strip,
+strips, flight lines and control around the perimeter, in whole strips unless
+``strips = "paper"`` asks for the paper's continuous counts. Without them it is the paper's
+square, exactly as printed.
 """
 
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from ..core.errors import Problem
-from ..core.limits import ValidityWarning
+from ..core.model import Shape
 from ..core.validation import brief
 from .fields import unknown_keys
-from .numbers import fixed
 from .units import UnitError, convert
 
-__all__ = ["MAX_RATIO", "Block", "block_warnings", "read_block"]
+__all__ = ["AREA_TOLERANCE", "STRIP_RULES", "Block", "read_block"]
 
-#: a block longer than this many times its width is a corridor, not the model's square
-MAX_RATIO = 3.0
 #: length × width may differ from A by this share (rounding of the dimensions)
 AREA_TOLERANCE = 0.05
+#: how strips and photos per strip are counted: whole (as flown, the default) or the paper's
+STRIP_RULES = ("whole", "paper")
 
 
 @dataclass(frozen=True)
 class Block:
-    """The block's length (along the flight lines) and width, in m; None: the model's square."""
+    """The block's length (along the flight lines) and width, in m (None: the paper's
+    square), and how its strips are counted (:data:`STRIP_RULES`)."""
 
     length: float | None = None
     width: float | None = None
+    strips: str = "whole"
 
     @property
     def given(self) -> bool:
@@ -48,6 +51,13 @@ class Block:
             return 1.0
         return max(self.length, self.width) / min(self.length, self.width)  # type: ignore[type-var,operator]
 
+    @property
+    def shape(self) -> Shape | None:
+        """What the model lays A out as: the block's rectangle, or None for the paper's square."""
+        if not self.given:
+            return None
+        return Shape(float(self.length) / float(self.width), self.strips == "whole")  # type: ignore[arg-type]
+
     def dimensions(self, area: float) -> tuple[float, float]:
         """Length and width: the block's, or the side √A of the model's square twice."""
         if self.given:
@@ -56,17 +66,23 @@ class Block:
         return side, side
 
 
+#: a length typed as text: a number, then its unit ("20 km", "600 m", "1,200 ft")
+_TYPED = re.compile(r"^\s*(\d[\d,]*(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*(\S.*?)?\s*$")
+
+
 def _dimension(key: str, raw: Any, problems: list[Problem]) -> float | None:
     unit = None
     if isinstance(raw, Mapping):
         raw, unit = raw.get("value"), raw.get("unit")
+    elif isinstance(raw, str) and (typed := _TYPED.match(raw)):
+        raw, unit = float(typed.group(1).replace(",", "")), typed.group(2)
     ok = isinstance(raw, (int, float)) and not isinstance(raw, bool) and math.isfinite(raw)
     if not ok or raw <= 0:
         problems.append(
             Problem(
                 f"block.{key}",
                 brief(raw),
-                'must be a length > 0 in m, or { value = 60, unit = "km" }',
+                'must be a length > 0 in m, "60 km" or { value = 60, unit = "km" }',
             )
         )
         return None
@@ -91,12 +107,26 @@ def read_block(raw: Any, area: float | None, problems: list[Problem]) -> Block:
             Problem("[block]", brief(raw), "must be a table: length = ..., width = ...")
         )
         return Block()
-    unknown_keys("block", raw, ("length", "width"), problems)
+    unknown_keys("block", raw, ("length", "width", "strips"), problems)
+    strips = raw.get("strips", "whole")
+    if strips not in STRIP_RULES:
+        problems.append(
+            Problem(
+                "block.strips",
+                brief(strips),
+                'must be "whole" (strips as flown) or "paper" (the paper\'s continuous count)',
+            )
+        )
+        strips = "whole"
     if ("length" in raw) != ("width" in raw):
         missing = "width" if "length" in raw else "length"
         problems.append(Problem(f"block.{missing}", None, "missing: give both length and width"))
         return Block()
     if "length" not in raw:
+        if "strips" in raw:
+            problems.append(
+                Problem("block.strips", brief(raw["strips"]), "needs a length and a width")
+            )
         return Block()
     length = _dimension("length", raw["length"], problems)
     width = _dimension("width", raw["width"], problems)
@@ -111,20 +141,4 @@ def read_block(raw: Any, area: float | None, problems: list[Problem]) -> Block:
                 "width, or correct the block",
             )
         )
-    return Block(length, width)
-
-
-def block_warnings(block: Block) -> list[ValidityWarning]:
-    """The corridor warning, when the block is far from the model's square."""
-    if block.ratio <= MAX_RATIO:
-        return []
-    length, width = block.length, block.width
-    return [
-        ValidityWarning(
-            "corridor",
-            f"the block ({fixed(length)} m × {fixed(width)} m) is {fixed(block.ratio, 1)} times "
-            "as long as it is wide: the model lays A out as a square (√A), which does not fit a "
-            "corridor; "
-            "read the strips and photos on the Flight plan sheet (photocost flightplan --scenario)",
-        )
-    ]
+    return Block(length, width, strips)

@@ -26,7 +26,6 @@ from ..core.montecarlo import (
 from ..core.plausibility import plausibility_warnings
 from ..core.tornado import Swing, tornado
 from ..core.uncertainty import DEFAULT_DELTA, ErrorBudget, model_error_budget, stepped_inputs
-from .block import block_warnings
 from .scenario import Scenario
 
 __all__ = ["Estimate", "run_estimate"]
@@ -71,16 +70,18 @@ class Estimate:
     def stepped_outputs(self) -> dict[str, dict[str, float]]:
         """For each input, every output with that input stepped (the error routine's points)."""
         points = stepped_inputs(self.scenario.values(), self.budget.delta)
-        return {s: {k: float(v) for k, v in evaluate(x).items()} for s, x in points.items()}
+        shape = self.scenario.block.shape
+        return {s: {k: float(v) for k, v in evaluate(x, shape).items()} for s, x in points.items()}
 
     def outputs_with(self, symbol: str, value: float) -> dict[str, float]:
         """Every output with one input moved to ``value`` (the others at theirs)."""
         x = {**self.scenario.values(), symbol: value}
-        return {k: float(v) for k, v in evaluate(x).items()}
+        return {k: float(v) for k, v in evaluate(x, self.scenario.block.shape).items()}
 
     def tornado(self) -> tuple[Swing, ...]:
         """TPCOST with each input alone at either end of its 1-sigma band (input order)."""
-        return tornado(self.scenario.values(), self.scenario.sigmas())
+        scenario = self.scenario
+        return tornado(scenario.values(), scenario.sigmas(), shape=scenario.block.shape)
 
     def trials(self) -> TrialTable:
         """The Monte Carlo's trials in full (each input drawn, every output); needs the trials."""
@@ -89,7 +90,10 @@ class Estimate:
         if self.trial_table is not None:
             return self.trial_table
         mc = self.monte_carlo
-        return trial_table(self.scenario.values(), self.scenario.sigmas(), mc.n, mc.seed)
+        scenario = self.scenario
+        return trial_table(
+            scenario.values(), scenario.sigmas(), mc.n, mc.seed, scenario.block.shape
+        )
 
     def to_json(self) -> dict[str, Any]:
         """The ``--json`` object: outputs, sigma, contributions, warnings (and monte_carlo)."""
@@ -132,18 +136,15 @@ def run_estimate(
     the summary read from them: what a workbook's Trials and Risk sheets need, run once.
     """
     values, sigmas = scenario.values(), scenario.sigmas()
-    outputs = {k: float(v) for k, v in evaluate(values).items()}
-    budget = model_error_budget(values, sigmas, "TPCOST", delta)
-    warnings = (
-        *limit_warnings(values, outputs),
-        *plausibility_warnings(values),
-        *block_warnings(scenario.block),
-    )
+    shape = scenario.block.shape
+    outputs = {k: float(v) for k, v in evaluate(values, shape).items()}
+    budget = model_error_budget(values, sigmas, "TPCOST", delta, shape)
+    warnings = (*limit_warnings(values, outputs), *plausibility_warnings(values))
     mc = table = None
     if mc_samples and keep_trials:
         chosen = DEFAULT_SEED if seed is None else seed
-        table = trial_table(values, sigmas, mc_samples, chosen)
+        table = trial_table(values, sigmas, mc_samples, chosen, shape)
         mc = monte_carlo_of(table, values, sigmas, chosen, "TPCOST", percentiles)
     elif mc_samples:
-        mc = monte_carlo(values, sigmas, mc_samples, seed, "TPCOST", progress, percentiles)
+        mc = monte_carlo(values, sigmas, mc_samples, seed, "TPCOST", progress, percentiles, shape)
     return Estimate(scenario, outputs, budget, warnings, mc, table)

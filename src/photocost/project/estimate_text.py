@@ -9,7 +9,7 @@ from .numbers import money as in_currency
 from .numbers import number, percent
 from .scenario import shown_origin
 
-__all__ = ["estimate_text"]
+__all__ = ["block_words", "estimate_text"]
 
 _TASK_WIDTH = 38
 _COLUMN = 15
@@ -19,6 +19,22 @@ TRUNCATION_SHOWN = 1e-4
 
 def _row(label: str, cells: list[str]) -> str:
     return f"  {label:<{_TASK_WIDTH}}" + "".join(f"{c:>{_COLUMN}}" for c in cells)
+
+
+def block_words(est: Estimate) -> str:
+    """The block the model prices and how it is flown: one count of strips and photos, the
+    model's own (NST, NPS, NPPC), as the workbook and the bid's scope state it."""
+    y, block = est.outputs, est.scenario.block
+    if block.given:
+        rule = "whole strips" if block.strips == "whole" else "the paper's continuous count"
+        given = f"{number(block.length)} m × {number(block.width)} m ({rule})"
+    else:
+        given = f"the paper's square of side {number(y['LF'])} m"
+    return (
+        f"  block {given}: flown {number(y['LF'])} m × {number(y['WF'])} m, "
+        f"{number(y['NST'], 4)} strips of {number(y['NPS'], 4)} photos = "
+        f"{number(y['NPPC'], 4)} photos of primary coverage (NPPC)"
+    )
 
 
 def estimate_text(est: Estimate) -> str:
@@ -43,6 +59,7 @@ def estimate_text(est: Estimate) -> str:
         f"Total project cost (TPCOST): {money(total)} ± {money(sigma)} (1 sigma)",
         f"  likely range {money(total - sigma)} to {money(total + sigma)}"
         f" ({percent(100 * sigma / total) if total else '–'} relative)",
+        block_words(est),
         "",
         "Cost by task",
         _row("", [c for c in COMPONENTS] + ["total", "share"]),

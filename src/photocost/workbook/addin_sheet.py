@@ -8,6 +8,8 @@ file, each call's value is what the add-in computes (so a preview shows it).
 
 from __future__ import annotations
 
+from typing import Any
+
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..addin import udfs
@@ -47,7 +49,7 @@ Z80 = 0.841621233572914  # 15 digits: what a spreadsheet keeps of a literal
 
 
 def _ranges() -> tuple[str, str, str]:
-    first, last = L.INPUT_FIRST_ROW, L.INPUT_FIRST_ROW + len(INPUTS) - 1
+    first, last = L.INPUT_FIRST_ROW, max(L.BLOCK_ROWS.values())  # the block's rows too
     sheet = L.INPUTS_SHEET
     return (
         f"{sheet}!$A${first}:$A${last}",
@@ -74,10 +76,18 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
     protect(ws)
 
 
-def _inputs_of(est: Estimate) -> tuple[list[str], list[float], list[float]]:
-    """The estimate's symbols, values and sigmas, as the add-in's functions take them."""
+def _inputs_of(est: Estimate) -> tuple[list[str], list[Any], list[Any]]:
+    """The estimate's symbols, values and sigmas, and its block's rows, as the add-in's
+    functions take them from the Inputs sheet."""
     x = [spec.symbol for spec in INPUTS]
-    return x, [est.scenario.inputs[s].value for s in x], [est.scenario.inputs[s].sigma for s in x]
+    values: list[Any] = [est.scenario.inputs[s].value for s in x]
+    sigmas: list[Any] = [est.scenario.inputs[s].sigma for s in x]
+    block = est.scenario.block
+    return (
+        [*x, *L.BLOCK_ROWS],
+        [*values, block.length, block.width, block.strips],
+        [*sigmas, None, None, None],
+    )
 
 
 def _calls(ws: Worksheet, est: Estimate) -> int:

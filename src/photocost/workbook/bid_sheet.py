@@ -187,10 +187,27 @@ def _addressee(ws: Worksheet, est: Estimate) -> None:
     _write(ws, L.CLIENT_PROJECT_CELL, project_words)
 
 
+_LEN, _WID = L.BLOCK_NAMES["length"], L.BLOCK_NAMES["width"]
+
+
 def _scope(est: Estimate, x: dict, y: dict) -> Words:
     """What the work is and delivers, in the model's own numbers."""
     monumented = x["TSM"] > 0
-    area = Words("Survey area of ").number("A/1000000", x["A"] / 1e6, 1).say(" km².")
+    block = est.scenario.block
+    sides = (
+        Words(" (")
+        .number(f"{_LEN}/1000", (block.length or 0) / 1000, 1)
+        .say(" km × ")
+        .number(f"{_WID}/1000", (block.width or 0) / 1000, 1)
+        .say(" km)")
+    )
+    area = (
+        Words("Survey area of ")
+        .number("A/1000000", x["A"] / 1e6, 1)
+        .say(" km²")
+        .when(f"ISNUMBER({_LEN})", block.given, sides)
+        .say(".")
+    )
     photos = (
         Words("Aerial photography at a scale of 1:")
         .number("1/S", 1 / y["S"])
@@ -199,7 +216,7 @@ def _scope(est: Estimate, x: dict, y: dict) -> Words:
         .say(" m: about ")
         .number("NPPC", y["NPPC"])
         .say(" photographs in about ")
-        .number("SQRT(NPPC)", math.sqrt(y["NPPC"]))
+        .number("NST", y["NST"])
         .say(" strips.")
     )
     control = (

@@ -11,7 +11,7 @@ from openpyxl.worksheet.worksheet import Worksheet
 from ..core.catalogue import INPUTS, input_spec
 from ..core.limits import LIMITS, NO_EFFECT_NOTE
 from ..core.plausibility import HINT, PLAUSIBLE, PREFIX, broken_text
-from ..project.block import MAX_RATIO, block_warnings
+from ..project.block import AREA_TOLERANCE
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import fixed, live
@@ -35,8 +35,8 @@ def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
         not (spec.admits(e.value) and e.sigma >= 0)
         for spec, e in ((spec, est.scenario.inputs[spec.symbol]) for spec in INPUTS)
     )
+    lines = float(quantity["flight_lines"])
     implausible = [t for symbol in PLAUSIBLE if (t := broken_text(symbol, x[symbol]))]
-    corridor = block_warnings(est.scenario.block)
     return [
         (
             quantity["control"],
@@ -53,8 +53,8 @@ def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
         (
             quantity["flight_lines"],
             broken["flight_lines"],
-            f"only {fixed(quantity['flight_lines'], 2)} primary flight lines: PMRAC is reliable "
-            "only with at least 3",
+            f"only {fixed(lines, 0 if lines.is_integer() else 2)} primary flight lines: PMRAC "
+            "is reliable only with at least 3",
         ),
         (
             quantity["monument_day"],
@@ -68,11 +68,7 @@ def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
             f"{outside} input(s) outside their valid range: the results are not meaningful",
         ),
         (len(implausible), bool(implausible), PREFIX + "; ".join(implausible) + HINT),
-        (
-            est.scenario.block.ratio,
-            est.scenario.block.ratio > MAX_RATIO,
-            corridor[0].message if corridor else "",
-        ),
+        _block_value(est),
     ]
 
 
@@ -97,7 +93,7 @@ def _implausible() -> list[tuple[str, str]]:
 CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
     (
         "existing control: points needed (one per 5 primary airbases around the perimeter)",
-        "4*SQRT(A)/((1-0.67)*G)/5",
+        "2*(LF+WF)/((1-0.67)*G)/5",
         "NSI ≥ this",
         "IF(NSI<B{row},1,0)",
         '"too little existing control: NSI = "&FIXED(NSI,0)&", but the model needs "'
@@ -112,11 +108,12 @@ CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
         're-evaluation"',
     ),
     (
-        "primary flight lines (3·√A/G + 1)",
-        "3*SQRT(A)/G+1",
+        "primary flight lines (strips NST)",
+        "NST",
         "≥ 3",
         "IF(B{row}<3,1,0)",
-        '"only "&FIXED(B{row},2)&" primary flight lines: PMRAC is reliable only with at least 3"',
+        '"only "&FIXED(B{row},IF(B{row}=INT(B{row}),0,2))&" primary flight lines: PMRAC is '
+        'reliable only with at least 3"',
     ),
     (
         "hours of the 8-hour day left after driving there and back (8 − 2·DGT/R)",
@@ -144,16 +141,30 @@ CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
         + f",3,2000)&{quoted(HINT).replace('{', '{{').replace('}', '}}')}",  # .format(row=)
     ),
     (
-        "block length ÷ width (1: the model's square)",
-        f"IF(AND(ISNUMBER({_LEN}),ISNUMBER({_WID})),MAX({_LEN},{_WID})/MIN({_LEN},{_WID}),1)",
-        f"≤ {MAX_RATIO:g}",
-        f"IF(B{{row}}>{MAX_RATIO:g},1,0)",
-        f'"the block ("&FIXED({_LEN},0)&" m × "&FIXED({_WID},0)&" m) is "&FIXED(B{{row}},1)&'
-        '" times as long as it is wide: the model lays A out as a square (√A), which does not '
-        "fit a corridor; read the strips and photos on the Flight plan sheet (photocost "
-        'flightplan --scenario)"',
+        "block length × width ÷ A (1 without a block: the paper's square)",
+        f"IF(ISNUMBER({_LEN}),{_LEN}*{_WID}/A,1)",
+        f"within {AREA_TOLERANCE * 100:g} % of 1",
+        f"IF(ABS(B{{row}}-1)>{AREA_TOLERANCE:g},1,0)",
+        f'"the block ("&FIXED({_LEN},0)&" m × "&FIXED({_WID},0)&" m) makes "&FIXED(B{{row}},2)&'
+        "\" times A: the model lays A out with the block's shape; give A = length × width, or "
+        'correct the block"',
     ),
 )
+
+
+def _block_value(est: Estimate) -> tuple[float, bool, str]:
+    """The reference's side of the block's row: length × width over A (a valid scenario's is
+    within the tolerance; an edited workbook's may not be)."""
+    block, area = est.scenario.block, est.scenario.values()["A"]
+    if not block.given:
+        return 1.0, False, ""
+    ratio = block.length * block.width / area  # type: ignore[operator]
+    words = (
+        f"the block ({fixed(block.length)} m × {fixed(block.width)} m) makes {fixed(ratio, 2)} "
+        "times A: the model lays A out with the block's shape; give A = length × width, or "
+        "correct the block"
+    )
+    return ratio, abs(ratio - 1) > AREA_TOLERANCE, words
 
 
 def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:

@@ -38,6 +38,7 @@ from .style import (
     title,
     validate,
     widths,
+    wrapped,
 )
 
 __all__ = ["CROSSFIELD_ROWS", "FLIGHT_NAMES", "FLIGHT_ROWS", "flight_sheet"]
@@ -77,24 +78,16 @@ _PLAN = {
     "line_length": ("flight-line length (strips · L), m", "={strips}*FP_L"),
 }
 
-#: the cost model's geometry (67 %/67 %, F = G) beside its NPPC, likewise
+#: the cost model's own flight (67 %/67 %, photo side G): its outputs, the one count the
+#: estimate, the Costs sheet and the bid's scope use
 _CROSSFIELD = {
-    "side": ("side of the cost model's (square) area √A, m", "=SQRT(A)"),
+    "length": ("length flown along the flight lines LF, m", "=LF"),
+    "width": ("width flown across them WF, m", "=WF"),
     "F": ("ground side of one photo G = 1.5·H, m", "=G"),
-    "strips_exact": (
-        "strips at 67 % sidelap (√A − G)/(0.33·G) + 1, at least 1",
-        "=MAX(1,({side}-{F})/(0.33*{F})+1)",
-    ),
-    "photos_per_strip_exact": (
-        "photos per strip at 67 % endlap √A/(0.33·G) + 1",
-        "={side}/(0.33*{F})+1",
-    ),
-    "photos": (
-        "photos, whole strips × whole photos",
-        "=MAX(1,ROUNDUP(ROUND({strips_exact},9),0))*ROUNDUP(ROUND({photos_per_strip_exact},9),0)",
-    ),
-    "NPPC": ("the cost model's primary-coverage photos NPPC [4]", "=NPPC"),
-    "ratio": ("flight plan photos / NPPC", "={photos}/{NPPC}"),
+    "strips": ("strips (primary flight lines) NST", "=NST"),
+    "photos_per_strip": ("photos per strip NPS", "=NPS"),
+    "NPPC": ("photos of primary coverage NPPC = NPS · NST [4]", "=NPPC"),
+    "line_length": ("flight-line length NST · LF, m", "={strips}*{length}"),
 }
 
 
@@ -139,9 +132,11 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate, sheet: SheetInputs)
         ws,
         "Flight plan, control plan and antenna separation (Iowa DOT HR-342, 1993)",
         "Yellow cells are editable; they start from the project's block (its length and width, "
-        "or the model's square of side √A) and the model's flying height H. Counts are whole "
-        "numbers in practice: both are shown.",
+        "or the paper's square of side √A) and the model's flying height H, for a flight planned "
+        "the report's way (its camera, 60 %/30 % overlaps); the cost model's own flight, the "
+        "one the estimate prices, is below it.",
     )
+    wrapped(ws, L.SUBTITLE_CELL, "D", 30)
     values = dict(sheet.flight) if sheet.flight is not None else inputs_for(est)
     _inputs(ws, wb, values)
     plan = _plan(ws, values)
@@ -168,21 +163,18 @@ def _plan(ws: Worksheet, values: dict[str, float]) -> FlightPlan:
     plan = flight_plan(values)
     plan_values = {key: getattr(plan, key, None) for key in FLIGHT_ROWS}
     plan_values["scale_words"] = f"1 : {fixed(values['H'] / values['f']).replace(',', '')}"
-    header(ws, min(L.FLIGHT_PLAN_ROWS.values()) - 1, ("flight plan", "value"))
+    header(ws, min(L.FLIGHT_PLAN_ROWS.values()) - 1, ("the report's flight plan", "value"))
     _results(ws, FLIGHT_ROWS, plan_values)
     return plan
 
 
 def _crossfield(ws: Worksheet, est: Estimate) -> None:
-    """The same geometry as the cost model lays it (its square, 67 % overlaps), beside NPPC."""
+    """The cost model's own flight (its block, 67 % overlaps): the model's counts."""
     first = min(L.CROSSFIELD_ROWS.values())
     header(
-        ws, first - 1, ("the cost model's geometry (Crossfield: 67 % endlap and sidelap)", "value")
+        ws, first - 1, ("the cost model's flight (Crossfield: 67 % endlap and sidelap)", "value")
     )
-    geometry = crossfield_geometry(est.scenario.values()["A"], est.outputs["G"])
-    geometry["NPPC"] = est.outputs["NPPC"]
-    geometry["ratio"] = geometry["photos"] / geometry["NPPC"]
-    _results(ws, CROSSFIELD_ROWS, geometry)
+    _results(ws, CROSSFIELD_ROWS, crossfield_geometry(est.outputs))
 
 
 def _control(ws: Worksheet, plan: FlightPlan, values: dict[str, float]) -> None:

@@ -15,15 +15,30 @@ from __future__ import annotations
 
 __all__ = ["FORMULAS"]
 
+#: the block's cells on the Inputs sheet: a length means a rectangle (docs/model.md, "Blocks")
+_RECT = "ISNUMBER(BLOCK_L)"
+#: strip spacings (and photo bases) over an extent: whole ones unless the rule is the paper's
+#: the area the photos cover in [28]: A on the paper's square, the area flown on a rectangle
+_AREA = f"IF({_RECT},LF*WF,A)"
+_SPACINGS = 'IF(STRIPS="paper",{x},ROUNDUP(ROUND({x},9),0))'
+
 #: output symbol (the paper's) → formula over defined names, without the leading ``=``
 FORMULAS: dict[str, str] = {
     "H": "75000*SD*AE",
     "G": "1.5*H",
     "S": "0.15/H",
     "EE": "AE*SD",
-    "NPPC": "(3*SQRT(A)/G+1)^2",
+    # the paper's square of side SQRT(A), or the block's rectangle of the same area
+    "NPS": f"IF({_RECT},{_SPACINGS.format(x='3*SQRT(A*(BLOCK_L/BLOCK_W))/G')}+1,3*SQRT(A)/G+1)",
+    "NST": f"IF({_RECT},{_SPACINGS.format(x='3*SQRT(A/(BLOCK_L/BLOCK_W))/G')}+1,3*SQRT(A)/G+1)",
+    "LF": f"IF({_RECT},(NPS-1)*G/3,SQRT(A))",
+    "WF": f"IF({_RECT},(NST-1)*G/3,SQRT(A))",
+    "NPPC": f"IF({_RECT},NPS*NST,(3*SQRT(A)/G+1)^2)",
     "TPHC": "1.24*NPPC*NPM*CCP+1.5*NPPC*CBWN",
-    "CFT": "CAH/(RA*1000)*(8.03*A/G+18.8*SQRT(A)+478300*AE*SD+2*DAC)",
+    "CFT": (
+        f"CAH/(RA*1000)*(IF({_RECT},8.03*LF*WF/G+9.4*(LF+WF),8.03*A/G+18.8*SQRT(A))"
+        "+478300*AE*SD+2*DAC)"
+    ),
     "TCHP": "0.621*FCPG/TMPG+CPKM",
     "NS": "NSI+NSJ",
     "PPS": "PPT*(PDT+1)",
@@ -48,7 +63,7 @@ FORMULAS: dict[str, str] = {
     "PMEC": "SMEC*MD+CMM*NSJ",
     "PMTC": "TRPD*MD+TMDT*TCHP",
     "PMRAC": (
-        "CPOP*(PFAF+1)*(30*NPPC/ROP+(1.5*NPPC+NS*(1+PDT))/(8*RPP)+52.5*NPPC*G^2*NS*(1+PDT)/(A*ROP))"
+        f"CPOP*(PFAF+1)*(30*NPPC/ROP+(1.5*NPPC+NS*(1+PDT))/(8*RPP)+52.5*NPPC*G^2*NS*(1+PDT)/({_AREA}*ROP))"
     ),
     "TPTC": "CFT+PMTC+TPTTC",
     "TPLC": "PMRAC+PPLC+PMLC+TPTLC",

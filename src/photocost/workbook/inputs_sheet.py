@@ -9,6 +9,7 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, InputSpec
 from ..core.validation import LIMITS_RULE, MAX_MAGNITUDE, MIN_POSITIVE
+from ..project.block import STRIP_RULES
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live, record
@@ -118,7 +119,7 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     ws.freeze_panes = f"A{L.INPUT_FIRST_ROW}"
     printed(
         ws,
-        f"J{L.BLOCK_ROWS['width']}",
+        f"J{L.BLOCK_ROWS['strips']}",
         landscape=True,
         title_rows=f"{L.INPUT_FIRST_ROW - 1}:{L.INPUT_FIRST_ROW - 1}",
     )
@@ -126,27 +127,37 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
 
 
 def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
-    """The block's length and width below the inputs: empty, the model's square of side √A."""
+    """The block's length, width and strip rule below the inputs: empty, the paper's square of
+    side √A; given, the rectangle the model lays A out as (docs/model.md, "Blocks")."""
     block = est.scenario.block
     meanings = {
-        "length": "the block's length along the flight lines (optional: empty is a square of "
-        "side √A)",
+        "length": "the block's length along the flight lines (optional: empty is the paper's "
+        "square of side √A)",
         "width": "the block's width (optional; length × width must be A within 5 %)",
+        "strips": 'how strips and photos per strip are counted: "whole" (as flown) or "paper" '
+        "(the paper's continuous count)",
     }
     for key, row in L.BLOCK_ROWS.items():
-        value = getattr(block, key)
+        cell = ws[f"{L.VALUE_COL}{row}"]
         ws[f"A{row}"] = key
         ws[f"B{row}"] = L.BLOCK_NAMES[key]
         ws[f"C{row}"] = meanings[key]
-        ws[f"D{row}"] = "m"
-        ws[f"{L.VALUE_COL}{row}"] = value
-        ws[f"{L.VALUE_COL}{row}"].number_format = COUNT
-        editable(ws[f"{L.VALUE_COL}{row}"])
-        dv = DataValidation(type="decimal", operator="between", formula1=_MIN, formula2=_MAX)
-        dv.error = f"The block's {key} is a length in m, > 0 (or empty: the model's square)."
-        dv.errorTitle, dv.showErrorMessage = "length outside its valid range", True
-        dv.add(f"{L.VALUE_COL}{row}")
+        editable(cell)
+        if key == "strips":
+            cell.value = block.strips
+            dv = DataValidation(type="list", formula1=f'"{",".join(STRIP_RULES)}"')
+            dv.error = 'The strip rule is "whole" (strips as flown) or "paper".'
+            dv.errorTitle = "strip rule"
+        else:
+            ws[f"D{row}"] = "m"
+            cell.value = getattr(block, key)
+            cell.number_format = COUNT
+            dv = DataValidation(type="decimal", operator="between", formula1=_MIN, formula2=_MAX)
+            dv.error = f"The block's {key} is a length in m, > 0 (or empty: the paper's square)."
+            dv.errorTitle = "length outside its valid range"
+        dv.showErrorMessage = True
+        dv.add(cell.coordinate)
         ws.add_data_validation(dv)
-        define(wb, L.BLOCK_NAMES[key], L.INPUTS_SHEET, f"{L.VALUE_COL}{row}")
+        define(wb, L.BLOCK_NAMES[key], L.INPUTS_SHEET, cell.coordinate)
         ws[f"C{row}"].alignment = WRAP
         ws.row_dimensions[row].height = 30

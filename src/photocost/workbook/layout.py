@@ -116,8 +116,9 @@ VALUE_COL, SIGMA_COL, SOURCE_COL, CHECK_COL, NOTE_COL = "E", "F", "G", "I", "J"
 BLOCK_ROWS = {
     "length": INPUT_FIRST_ROW + len(INPUTS) + 1,
     "width": INPUT_FIRST_ROW + len(INPUTS) + 2,
+    "strips": INPUT_FIRST_ROW + len(INPUTS) + 3,
 }
-BLOCK_NAMES = {"length": "BLOCK_L", "width": "BLOCK_W"}  # fit the name column
+BLOCK_NAMES = {"length": "BLOCK_L", "width": "BLOCK_W", "strips": "STRIPS"}  # fit the column
 
 # Model: one row per equation from MODEL_FIRST_ROW, in catalogue order
 MODEL_FIRST_ROW = 5
@@ -250,8 +251,8 @@ SHARE_REFS = {
 # holds 1 where the limit is broken
 CHECKS_FIRST_ROW = 5
 CHECK_FLAG_COL = "E"
-#: the limits of validity (their one table), then the inputs' ranges, unit mistakes, a corridor
-CHECK_CODES = (*(limit.code for limit in LIMITS), "inputs", "units", "corridor")
+#: the limits of validity (their one table), then the inputs' ranges, unit mistakes, the block
+CHECK_CODES = (*(limit.code for limit in LIMITS), "inputs", "units", "block")
 FLAG_REFS = {
     code: (CHECKS, f"{CHECK_FLAG_COL}{CHECKS_FIRST_ROW + i}") for i, code in enumerate(CHECK_CODES)
 }
@@ -355,7 +356,7 @@ FLIGHT_PLAN_ROWS = dict(
 )  # fmt: skip
 CROSSFIELD_ROWS = dict(
     zip(
-        ("side", "F", "strips_exact", "photos_per_strip_exact", "photos", "NPPC", "ratio"),
+        ("length", "width", "F", "strips", "photos_per_strip", "NPPC", "line_length"),
         range(26, 33),
         strict=True,
     )

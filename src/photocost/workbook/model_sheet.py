@@ -11,7 +11,17 @@ from . import layout as L
 from .cached_values import live
 from .cells import define
 from .formula_table import FORMULAS
-from .style import currency_of, header, number_format, printed, protect, shown_unit, title, widths
+from .style import (
+    currency_of,
+    header,
+    number_format,
+    printed,
+    protect,
+    shown_unit,
+    title,
+    widths,
+    wrapped,
+)
 
 __all__ = ["model_sheet"]
 
@@ -21,8 +31,11 @@ def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     title(
         ws,
         "Model: Crossfield (1985), equations 1-28",
-        "Each value is a live formula over the inputs' names, as the paper writes it.",
+        "Each value is a live formula over the inputs' names, as the paper writes it; the [4] "
+        "rows lay the area out as the block's rectangle when the Inputs sheet gives its length "
+        "and width (the paper's square without).",
     )
+    wrapped(ws, L.SUBTITLE_CELL, "F", 30)
     header(ws, L.MODEL_FIRST_ROW - 1, L.MODEL_COLUMNS)
     for i, spec in enumerate(OUTPUTS):
         row = L.output_row(i)

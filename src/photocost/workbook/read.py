@@ -86,9 +86,12 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
     if isinstance(project.get("cost_year"), float) and project["cost_year"].is_integer():
         project["cost_year"] = int(project["cost_year"])
     tables = {"project": project, "firm": bidder, "bid": bid, "inputs": inputs}
-    dimensions = {k: _cell(ws, f"{L.VALUE_COL}{row}") for k, row in L.BLOCK_ROWS.items()}
-    if any(v not in (None, "") for v in dimensions.values()):
-        tables["block"] = dimensions
+    block = {k: _cell(ws, f"{L.VALUE_COL}{row}") for k, row in L.BLOCK_ROWS.items()}
+    strips = block.pop("strips")  # the rule counts a block's strips; the square has none
+    if any(v not in (None, "") for v in block.values()):
+        tables["block"] = {k: v for k, v in block.items() if v not in (None, "")}
+        if strips not in (None, ""):
+            tables["block"]["strips"] = strips
     return scenario_from_mapping(tables, origin)
 
 
