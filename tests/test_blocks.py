@@ -264,3 +264,13 @@ def test_the_readmes_block_and_its_scope(tmp_path, ada):
     quoted = re.search(r'scope \("(about \d+ photographs in about \d+ strips)"\)', section)
     assert quoted.group(1) in scope
 
+
+def test_the_bid_warns_of_what_the_estimate_warns_of(tmp_path, ada):
+    corridor = replace(ada, block=Block(ada.values()["A"] / 6_000, 6_000))
+    path = tmp_path / "corridor.toml"
+    path.write_text(scenario_toml(corridor), encoding="utf-8")
+    warned = [w.message for w in run_estimate(corridor).warnings]
+    assert any(w.startswith("too little existing control") for w in warned)  # the perimeter's
+    result = CliRunner().invoke(cli, ["bid", str(path), "-o", str(tmp_path / "bid.csv")])
+    assert result.exit_code == 0, result.output
+    assert [line[4:] for line in result.output.splitlines() if line.startswith("  ! ")] == warned

@@ -12,7 +12,7 @@ from ..boundary.atomic_write import atomic_write, write_text
 from ..boundary.recalc import libreoffice_recalculate
 from ..core.errors import LocatedError
 from ..core.montecarlo import DEFAULT_TRIALS
-from ..project.estimate import run_estimate
+from ..project.estimate import Estimate, run_estimate
 from ..project.scenario import Scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook, save_workbook
@@ -34,8 +34,16 @@ class BidFormatError(LocatedError, ValueError):
 BID_FORMATS = (".xlsx", ".pdf", ".csv")
 
 
-def _bid_workbook(scenario: Scenario, only_bid: bool = False):  # type: ignore[no-untyped-def]
-    wb = build_workbook(scenario)
+def bid_estimate(scenario: Scenario) -> Estimate:
+    """The estimate a bid prices: the scenario's, over the workbook's default trials (kept, so
+    the bid's workbook reuses them)."""
+    return run_estimate(scenario, mc_samples=DEFAULT_TRIALS, keep_trials=True)
+
+
+def _bid_workbook(  # type: ignore[no-untyped-def]
+    scenario: Scenario, only_bid: bool = False, estimate: Estimate | None = None
+):
+    wb = build_workbook(scenario, estimate=estimate)
     wb.active = wb.sheetnames.index(L.BID)
     if only_bid:  # what a PDF export prints: the Bid sheet alone
         for ws in wb.worksheets:
@@ -45,11 +53,11 @@ def _bid_workbook(scenario: Scenario, only_bid: bool = False):  # type: ignore[n
     return wb
 
 
-def _client_workbook(scenario: Scenario):  # type: ignore[no-untyped-def]
+def _client_workbook(scenario: Scenario, estimate: Estimate | None = None):  # type: ignore[no-untyped-def]
     """The client's Bid sheet alone, as values: no formula, no other sheet, no defined name
     and nothing of a hidden row (the markups' rows when the client sees none), so nothing of
     the firm's pricing, trials or markups is in the file, hidden or cached."""
-    wb = _bid_workbook(scenario)
+    wb = _bid_workbook(scenario, estimate=estimate)
     ws = wb[L.BID]
     saved = wb.cached.get(L.BID, {})
     for row in ws.iter_rows():
@@ -71,10 +79,10 @@ def _client_workbook(scenario: Scenario):  # type: ignore[no-untyped-def]
     return wb
 
 
-def _write_pdf(scenario: Scenario, tmp: Path) -> None:
+def _write_pdf(scenario: Scenario, tmp: Path, estimate: Estimate | None = None) -> None:
     with tempfile.TemporaryDirectory(prefix="photocost-bid-") as work:
         source = Path(work) / f"{tmp.stem}.xlsx"
-        _bid_workbook(scenario, only_bid=True).save(source)
+        _bid_workbook(scenario, only_bid=True, estimate=estimate).save(source)
         (pdf,) = libreoffice_recalculate([source], Path(work) / "out", to="pdf")
         shutil.copyfile(pdf, tmp)
 
@@ -85,21 +93,28 @@ def write_bid(
     force: bool = False,
     inputs: Iterable[Path] = (),
     internal: bool = False,
+    estimate: Estimate | None = None,
 ) -> Path:
     """Write the bid in the format of ``path``'s extension, atomically, never clobbering and
     never over one of the run's ``inputs``. An ``.xlsx`` is the client's Bid sheet alone, as
     values; ``internal``: the firm's whole workbook, the client's Bid with the Pricing and the
-    Risk sheets behind it (never for the client)."""
+    Risk sheets behind it (never for the client). ``estimate``: the scenario's, with
+    :data:`DEFAULT_TRIALS` trials kept (:func:`bid_estimate`), when the caller has run it."""
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix == ".xlsx":
-        wb = _bid_workbook(scenario) if internal else _client_workbook(scenario)
+        if internal:
+            wb = _bid_workbook(scenario, estimate=estimate)
+        else:
+            wb = _client_workbook(scenario, estimate)
         return save_workbook(wb, path, force, inputs)
     if suffix == ".csv":
-        text = bid_csv(run_estimate(scenario, mc_samples=DEFAULT_TRIALS), scenario.bid)
+        text = bid_csv(estimate or bid_estimate(scenario), scenario.bid)
         return write_text(path, text, force, inputs)
     if suffix == ".pdf":
-        return atomic_write(path, lambda tmp: _write_pdf(scenario, tmp), force, same_pdf, inputs)
+        return atomic_write(
+            path, lambda tmp: _write_pdf(scenario, tmp, estimate), force, same_pdf, inputs
+        )
     raise BidFormatError(
         str(path), f"the format is chosen by the extension: {', '.join(BID_FORMATS)}"
     )

@@ -100,13 +100,16 @@ def bid(scenario: Path | None, output: Path, internal: bool, force: bool) -> Non
     templates/blank.toml) give the letterhead, number, dates, markups, tax and terms. The
     format follows the extension of OUTPUT.
     """
-    from ..bid.export import write_bid
+    from ..bid.export import bid_estimate, write_bid
 
     chosen = scenario_at(scenario)
     existed = output.exists()
     sources = [scenario] if scenario else []
-    written_to = write_bid(chosen, output, force, inputs=sources, internal=internal)
+    est = bid_estimate(chosen)  # run once: the bid's numbers and the warnings it prints
+    written_to = write_bid(chosen, output, force, inputs=sources, internal=internal, estimate=est)
     click.echo(written(written_to, existed, force, chosen.project.name))
+    for warning in est.warnings:  # what estimate and build warn of, the bid warns of too
+        click.echo(f"  ! {warning.message}")
     if internal and output.suffix.lower() == ".xlsx":
         click.echo("  the firm's workbook (Pricing, markups, trials): not for the client")
     if not chosen.bid.date:
