@@ -184,6 +184,7 @@ def _cases(tmp_path, ada):
         "rectangle": with_block(ada, 40_000, 22_662.5),
         "corridor": with_block(ada, 60_000, 500),
         "paper": with_block(ada, 60_000, 500, "paper"),
+        "little control": with_control(with_block(ada, 60_000, 500), 3),
     }
     paths = {}
     for name, scenario in cases.items():
@@ -191,6 +192,13 @@ def _cases(tmp_path, ada):
         build_workbook(scenario, 200).save(paths[name])
     paths["edited"], cases["edited"] = _edited(tmp_path, ada)
     return paths, cases
+
+
+def with_control(scenario, points):
+    """The scenario with ``points`` existing control points (NSI)."""
+    inputs = dict(scenario.inputs)
+    inputs["NSI"] = replace(inputs["NSI"], value=points)
+    return replace(scenario, inputs=inputs)
 
 
 def _want(scenario):
@@ -274,3 +282,20 @@ def test_the_bid_warns_of_what_the_estimate_warns_of(tmp_path, ada):
     result = CliRunner().invoke(cli, ["bid", str(path), "-o", str(tmp_path / "bid.csv")])
     assert result.exit_code == 0, result.output
     assert [line[4:] for line in result.output.splitlines() if line.startswith("  ! ")] == warned
+
+
+def test_the_control_plan_of_the_flight_against_the_existing_control(ada):
+    # the report's rules (HR-342 §2): a block of two strips or more needs its 4 corners
+    corridor = with_block(ada, 60_000, 500)  # 2 strips of 34 photos (worked by hand above)
+    assert not [w for w in run_estimate(corridor).warnings if w.code == "ground_control"]
+    short = run_estimate(with_control(corridor, 3))
+    (warning,) = [w for w in short.warnings if w.code == "ground_control"]
+    assert warning.message == (
+        "too little ground control for the flight: the report's control plan (HR-342 §2) needs "
+        "4 points for 2 strip(s) of 34 photos, but NSI = 3 existing control points"
+    )
+    # a single strip (the paper's count on a block narrower than a hair) needs the strip's own:
+    # 2 + 2 at its ends and 2 in every 5th photo, and height control in every other photo
+    from photocost.core.control import ground_control_needed
+
+    assert ground_control_needed(1, 34) == 4 + 2 * 6 + 17

@@ -104,7 +104,8 @@ def test_warnings_are_shown(tmp_path):
     assert report.exit_code == 0
     assert "! too little existing control: NSI = 2" in report.output
     data = json.loads(run("estimate", str(path), "--json").output)
-    assert len(data["warnings"]) == 1 and "NSI = 2" in data["warnings"][0]
+    # the perimeter's rule (13 points) and the report's control plan (a block's 4 corners)
+    assert len(data["warnings"]) == 2 and all("NSI = 2" in w for w in data["warnings"])
 
 
 def test_console_script_runs():

@@ -183,13 +183,16 @@ def test_flightplan_plans_the_scenarios_own_block(tmp_path):
     import json
 
     plan = json.loads(result.output)["flight_plan"]
-    F = round(H, 1) / 0.152 * 0.2286  # the report's camera: 152 mm lens, 9-inch format
-    assert plan["F"] == pytest.approx(F, rel=1e-12)
-    assert plan["strips"] == 1  # 500 m of width in one photo of F m
-    assert plan["photos_per_strip"] == math.ceil(60_000 / (0.4 * F) + 1)
-    # an explicit option still wins over the scenario
+    # the flight the estimate prices (the model's G = 1.5·H, a third of a photo apart): the
+    # counts of test_a_corridor_is_priced_as_a_corridor, worked by hand there
+    assert plan["F"] == pytest.approx(1.5 * H, rel=1e-12)
+    assert (plan["strips"], plan["photos_per_strip"], plan["photos"]) == (2, 34, 68)
+    # an explicit option plans the report's way (its camera, 60 %/30 %) from the scenario
     wide = json.loads(run("flightplan", "--scenario", path, "--width", "9000", "--json").output)
-    assert wide["flight_plan"]["strips"] > 1
+    F = round(H, 1) / 0.152 * 0.2286  # the report's camera: 152 mm lens, 9-inch format
+    assert wide["flight_plan"]["F"] == pytest.approx(F, rel=1e-12)
+    assert wide["flight_plan"]["photos_per_strip"] == math.ceil(60_000 / (0.4 * F) + 1)
+    assert wide["flight_plan"]["strips"] == math.ceil((9000 - F) / (0.7 * F) + 1)
 
 
 def test_the_flight_plan_sheet_starts_from_the_scenario(ada):

@@ -280,7 +280,8 @@ def test_flight_and_savings_sheets_with_formulas(engines, ada):
     engine = engines("ada")
     saved = engine.evaluate_as_saved(ALL)
     out = evaluate(ada.values())
-    c = crossfield_geometry(out)
+    # the report's control plan of Ada County's flight (18 whole strips): a block's 4 corners
+    c = {**crossfield_geometry(out), "control_needed": 4, "NSI": 17, "NSJ": 346}
     want = {CF_OUTPUTS[k]: c[k] for k in CF_OUTPUTS}
     table = gps_savings(baseline_from_model(out), SavingsRates())
     want.update({ref: table[s][comp] for (s, comp), ref in SAVINGS.items()})

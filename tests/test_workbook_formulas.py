@@ -85,10 +85,11 @@ def test_random_input_vectors_model_sheet(engines, ada):
 def test_warning_cases_agree(engine, ada, brown):
     # each limit of validity broken once, in both encodings
     cases = []
-    for symbol, value in (("NSI", 3.0), ("AE", 0.0001), ("A", 1.0e7)):
-        x = ada.values()
-        x[symbol] = value
-        cases.append((x, ada.sigmas()))
+    # NSI = 5: below the perimeter's 13 but above the report's 4 corners; a 4 km square with
+    # 2 points: above its perimeter's 1.7, below the 4 corners of its 3.1 strips
+    changes = ({"NSI": 5.0}, {"AE": 0.0001}, {"A": 1.0e7}, {"A": 1.6e7, "NSI": 2.0})
+    for change in changes:
+        cases.append(({**ada.values(), **change}, ada.sigmas()))
     x = brown.values()
     x["DGT"] = 201.0
     cases.append((x, brown.sigmas()))

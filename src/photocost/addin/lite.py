@@ -24,6 +24,7 @@ LITE_MODULES = (
     "core/validation",
     "core/model",
     "core/uncertainty",
+    "core/control",
     "core/limits",
     "core/hdr",
     "core/normal",

@@ -8,6 +8,7 @@ import json
 from pathlib import Path
 
 import click
+from click.core import ParameterSource
 
 from ..gps.camera import METHODS
 from .common import OVERLAP, SIZE, output_option, scenario_at, written
@@ -63,8 +64,9 @@ __all__ = ["COMMANDS"]
 @click.option(
     "--scenario",
     type=click.Path(path_type=Path, dir_okay=False),
-    help="Plan this scenario's block: its length and width (or the square of side √A) and "
-    "the model's flying height; also what --crossfield compares (default: the embedded one).",
+    help="The flight this scenario's estimate prices (its block as the model flies it, 67 % "
+    "endlap and sidelap); with a plan option (--length, --forward...), a plan the report's way "
+    "from its block and flying height; also what --crossfield compares.",
 )
 def flightplan(
     as_json: bool, crossfield: bool, scenario: Path | None, **given: float | None
@@ -76,18 +78,30 @@ def flightplan(
         crossfield_geometry,
         flight_plan,
         inputs_for,
+        model_flight,
     )
     from ..gps.report import flightplan_text
     from ..project.estimate import run_estimate
     from ..project.numbers import number
 
     est = run_estimate(scenario_at(scenario)) if scenario is not None or crossfield else None
-    if scenario is not None:
-        values = inputs_for(est)
+    context = click.get_current_context()
+    typed = [k for k in given if context.get_parameter_source(k) is ParameterSource.COMMANDLINE]
+    title = "Flight plan (Iowa DOT HR-342 §4.5)"
+    if scenario is not None and not typed:  # the flight the estimate prices: one count
+        plan, values = model_flight(est)
+        title = (
+            "The cost model's flight of the scenario's block, the one its estimate prices\n"
+            "(Crossfield: 67 % endlap and sidelap, G = 1.5·H; with --length, --forward... the "
+            "report's way)"
+        )
     else:
-        values = {key: default for key, (_, _, default, _) in FLIGHT_INPUTS.items()}
-    values.update({key: v for key, v in given.items() if v is not None})
-    plan = flight_plan(values)
+        if scenario is not None:
+            values = inputs_for(est)
+        else:
+            values = {key: default for key, (_, _, default, _) in FLIGHT_INPUTS.items()}
+        values.update({key: v for key, v in given.items() if v is not None})
+        plan = flight_plan(values)
     comparison = None
     if crossfield:
         comparison = crossfield_geometry(est.outputs)
@@ -103,7 +117,7 @@ def flightplan(
             data["crossfield"] = comparison
         click.echo(json.dumps(data, indent=2))
         return
-    click.echo(flightplan_text(plan, control, values))
+    click.echo(flightplan_text(plan, control, values, title))
     if comparison is not None:
         c = comparison
         click.echo(

@@ -6,9 +6,12 @@ not vouch for it, and the user must be told so, in the CLI and in the workbook.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
+
+from .control import ground_control_needed
 
 __all__ = [
     "AIRBASES_PER_CONTROL_POINT",
@@ -106,6 +109,25 @@ def _monument_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
     )
 
 
+def _flown(out: Mapping[str, float]) -> tuple[int, int]:
+    """The flight's whole strips and photos per strip (the paper's count rounded up)."""
+    return math.ceil(round(out["NST"], 9)), math.ceil(round(out["NPS"], 9))
+
+
+def _ground_control(x: Mapping[str, float], out: Mapping[str, float]) -> float:
+    """The ground control the report's control plan (HR-342 §2) needs for the flight priced."""
+    return ground_control_needed(*_flown(out))
+
+
+def _ground_control_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
+    strips, photos = _flown(out)
+    return (
+        f"too little ground control for the flight: the report's control plan (HR-342 §2) "
+        f"needs {_ground_control(x, out):.0f} points for {strips} strip(s) of {photos} photos, "
+        f"but NSI = {x['NSI']:g} existing control points"
+    )
+
+
 @dataclass(frozen=True)
 class Limit:
     """One limit of validity: its code, the quantity it checks (what the Checks sheet shows
@@ -150,6 +172,12 @@ LIMITS = (
         _day_left,
         lambda x, out: bool(monument_day_broken(x)),
         _monument_words,
+    ),
+    Limit(
+        "ground_control",
+        _ground_control,
+        lambda x, out: x["NSI"] < _ground_control(x, out),
+        _ground_control_words,
     ),
 )
 

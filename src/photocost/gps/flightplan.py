@@ -11,6 +11,7 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
+from ..core.control import ControlRow, control_plan
 from ..core.errors import InputError, Problem
 from ..project.estimate import Estimate
 
@@ -23,6 +24,7 @@ __all__ = [
     "crossfield_geometry",
     "flight_plan",
     "inputs_for",
+    "model_flight",
     "relative_accuracy",
 ]
 
@@ -89,71 +91,6 @@ def flight_plan(values: dict[str, float]) -> FlightPlan:
     return FlightPlan(F, x["f"] / x["H"], NS, strips, NP, photos, strips * photos, strips * x["L"])
 
 
-@dataclass(frozen=True)
-class ControlRow:
-    """One count of the control plan: what, how many conventionally and with GPS, and why."""
-
-    item: str
-    conventional: int
-    gps: int
-    rule: str
-
-
-def control_plan(strips: int, photos: int, forward: float, lateral: float) -> dict[str, list]:
-    """The report's control rules (spec §2) for one strip and for the block, as counted rows."""
-    pairs, triples = max(photos - 1, 0), max(photos - 2, 0)
-    strip = [
-        ControlRow(
-            "pass points common to 2 adjacent photos",
-            6 * pairs,
-            6 * pairs,
-            "6 per pair of adjacent photos",
-        ),
-        ControlRow(
-            "pass points common to 3 adjacent photos",
-            3 * triples,
-            3 * triples,
-            "3 per 3 adjacent photos",
-        ),
-        ControlRow(
-            "horizontal ground control",
-            4 + 2 * (photos // 5),
-            0,
-            "2 at the start, 2 at the end, 2 in every 5th photo; with GPS camera positions none",
-        ),
-        ControlRow(
-            "vertical (height) ground control",
-            math.ceil(photos / 2),
-            1,
-            "along the centre line in every other photo; with GPS camera positions at "
-            "least 1 (the report adds centre-line elevation control)",
-        ),
-    ]
-    no_ground = forward >= 0.6 and lateral >= 0.6
-    block = [
-        ControlRow(
-            "pass points (the strip rules, every strip)",
-            strips * (strip[0].conventional + strip[1].conventional),
-            strips * (strip[0].gps + strip[1].gps),
-            "as in each strip",
-        ),
-        ControlRow(
-            "tie points between adjacent strips",
-            3 * pairs * max(strips - 1, 0),
-            3 * pairs * max(strips - 1, 0),
-            "3 per 2 adjacent models in 2 adjacent strips",
-        ),
-        ControlRow(
-            "ground control (horizontal and vertical)",
-            4,
-            0 if no_ground else 6,
-            "4 at the corners; with GPS 6 GPS ground control points, none with GPS "
-            "camera positions at 60 % forward and lateral overlap",
-        ),
-    ]
-    return {"strip": strip, "block": block}
-
-
 def crossfield_geometry(outputs: Mapping[str, float]) -> dict[str, float]:
     """The cost model's own flight (67 % endlap and sidelap, photo side G): the block it
     flies, its strips, photos per strip and photos NPPC = NPS · NST, and its flight-line length
@@ -167,6 +104,25 @@ def crossfield_geometry(outputs: Mapping[str, float]) -> dict[str, float]:
         "NPPC": outputs["NPPC"],
         "line_length": outputs["NST"] * outputs["LF"],
     }
+
+
+#: the cost model's camera and overlaps (spec §1 of the paper, docs/model.md "Blocks"): a
+#: 0.150 m lens, a photo side G = 1.5·H (a 0.225 m format), photos and strips a third apart
+MODEL_CAMERA = {"f": 0.150, "D": 0.225, "FO": 2 / 3, "LO": 2 / 3}
+
+
+def model_flight(est: Estimate) -> tuple[FlightPlan, dict[str, float]]:
+    """The flight the estimate prices, as a flight plan, and its inputs: the model's block
+    flown (LF × WF), flying height, camera and overlaps, and its own counts (NST strips of NPS
+    photos; whole numbers rounded up where the scenario keeps the paper's continuous count)."""
+    y = crossfield_geometry(est.outputs)
+    strips, photos = (math.ceil(round(y[k], 9)) for k in ("strips", "photos_per_strip"))
+    plan = FlightPlan(
+        y["F"], est.outputs["S"], y["strips"], strips, y["photos_per_strip"], photos,
+        strips * photos, y["line_length"],
+    )  # fmt: skip
+    values = {"L": y["length"], "W": y["width"], "H": est.outputs["H"], **MODEL_CAMERA}
+    return plan, values
 
 
 def _positive(**values: float) -> None:

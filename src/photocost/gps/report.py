@@ -13,8 +13,14 @@ from .savings import BASELINE_PARTS
 __all__ = ["flightplan_text", "positions_csv", "savings_text"]
 
 
-def flightplan_text(plan: FlightPlan, control: dict[str, list[ControlRow]], values: dict) -> str:
-    lines = ["Flight plan (Iowa DOT HR-342 §4.5)"]
+def flightplan_text(
+    plan: FlightPlan,
+    control: dict[str, list[ControlRow]],
+    values: dict,
+    title: str = "Flight plan (Iowa DOT HR-342 §4.5)",
+) -> str:
+    """The plan, its inputs and its control plan, under ``title``."""
+    lines = [title]
     lines += [
         f"  {k:>3} = {number(values[k])} {FLIGHT_INPUTS[k][1]}: {FLIGHT_INPUTS[k][0]}"
         for k in FLIGHT_INPUTS

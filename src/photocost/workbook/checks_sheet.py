@@ -63,6 +63,13 @@ def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
             "equation [23] has no meaning",
         ),
         (
+            quantity["ground_control"],
+            broken["ground_control"],
+            f"too little ground control: the report's control plan needs "
+            f"{fixed(quantity['ground_control'])} points for the flight, but NSI = "
+            f"{fixed(x['NSI'])}",
+        ),
+        (
             outside,
             outside > 0,
             f"{outside} input(s) outside their valid range: the results are not meaningful",
@@ -86,6 +93,11 @@ def _implausible() -> list[tuple[str, str]]:
             found.append((f"{name}{test}{bound:.0f}", words))
     return found
 
+
+#: the flight's whole strips and photos per strip, and the ground control the report's rules
+#: (HR-342 §2) need for them: a block's 4 corners; a strip's horizontal and vertical control
+_STRIPS, _PHOTOS = "ROUNDUP(ROUND(NST,9),0)", "ROUNDUP(ROUND(NPS,9),0)"
+GROUND_CONTROL = f"IF({_STRIPS}>=2,4,4+2*INT({_PHOTOS}/5)+ROUNDUP({_PHOTOS}/2,0))"
 
 #: The limits of validity (spec §6), written as formulas: label, quantity, limit in words,
 #: warning test (1 = warning), the warning sentence (a formula expression). The reference's
@@ -122,6 +134,14 @@ CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
         "IF(AND(TSM>0,B{row}<TSM),1,0)",
         '"monumentation does not fit the 8-hour day (less than one monument a day): '
         'equation [23] has no meaning"',
+    ),
+    (
+        "ground control the report's control plan needs for the flight (HR-342 §2)",
+        GROUND_CONTROL,
+        "NSI ≥ this",
+        "IF(NSI<B{row},1,0)",
+        '"too little ground control: the report\'s control plan needs "&FIXED(B{row},0)&'
+        '" points for the flight, but NSI = "&FIXED(NSI,0)',
     ),
     (
         "inputs outside their valid range (see the Inputs sheet)",

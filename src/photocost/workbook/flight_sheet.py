@@ -13,6 +13,7 @@ from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
+from ..core.limits import LIMITS
 from ..gps.flightplan import (
     FLIGHT_INPUTS,
     FlightPlan,
@@ -88,6 +89,12 @@ _CROSSFIELD = {
     "photos_per_strip": ("photos per strip NPS", "=NPS"),
     "NPPC": ("photos of primary coverage NPPC = NPS · NST [4]", "=NPPC"),
     "line_length": ("flight-line length NST · LF, m", "={strips}*{length}"),
+    "control_needed": (
+        "ground control the report's control plan needs for it (HR-342 §2; Checks)",
+        "={}!{}".format(*L.QUANTITY_REFS["ground_control"]),
+    ),
+    "NSI": ("the scenario's existing control points NSI", "=NSI"),
+    "NSJ": ("the scenario's new points NSJ", "=NSJ"),
 }
 
 
@@ -174,7 +181,11 @@ def _crossfield(ws: Worksheet, est: Estimate) -> None:
     header(
         ws, first - 1, ("the cost model's flight (Crossfield: 67 % endlap and sidelap)", "value")
     )
-    _results(ws, CROSSFIELD_ROWS, crossfield_geometry(est.outputs))
+    x = est.scenario.values()
+    needed = next(limit for limit in LIMITS if limit.code == "ground_control")
+    geometry = crossfield_geometry(est.outputs)
+    geometry.update(control_needed=needed.quantity(x, est.outputs), NSI=x["NSI"], NSJ=x["NSJ"])
+    _results(ws, CROSSFIELD_ROWS, geometry)
 
 
 def _control(ws: Worksheet, plan: FlightPlan, values: dict[str, float]) -> None:
@@ -186,7 +197,7 @@ def _control(ws: Worksheet, plan: FlightPlan, values: dict[str, float]) -> None:
         ws,
         r - 1,
         (
-            "control plan (docs/spec/gps-photogrammetry.md §2), from the flight plan",
+            "control plan (docs/spec/gps-photogrammetry.md §2) of the report's flight plan",
             "conventional",
             "with GPS",
             "rule",

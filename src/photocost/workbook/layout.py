@@ -256,6 +256,11 @@ CHECK_CODES = (*(limit.code for limit in LIMITS), "inputs", "units", "block")
 FLAG_REFS = {
     code: (CHECKS, f"{CHECK_FLAG_COL}{CHECKS_FIRST_ROW + i}") for i, code in enumerate(CHECK_CODES)
 }
+CHECK_QUANTITY_COL = "B"  # what each check measures, beside its limit
+QUANTITY_REFS = {
+    code: (CHECKS, f"{CHECK_QUANTITY_COL}{CHECKS_FIRST_ROW + i}")
+    for i, code in enumerate(CHECK_CODES)
+}
 
 # Pricing: line items from FIRST_TASK_ROW, one per task, then the direct cost and the markups;
 # settings in SETTING_COL, amounts in AMOUNT_COL; the bid in words, the Risk figures, then the
@@ -356,13 +361,24 @@ FLIGHT_PLAN_ROWS = dict(
 )  # fmt: skip
 CROSSFIELD_ROWS = dict(
     zip(
-        ("length", "width", "F", "strips", "photos_per_strip", "NPPC", "line_length"),
-        range(26, 33),
+        (
+            "length",
+            "width",
+            "F",
+            "strips",
+            "photos_per_strip",
+            "NPPC",
+            "line_length",
+            "control_needed",
+            "NSI",
+            "NSJ",
+        ),
+        range(26, 36),
         strict=True,
     )
 )
-CONTROL_FIRST_ROW = 36
-ANTENNA_ROW = 48
+CONTROL_FIRST_ROW = 39
+ANTENNA_ROW = 51
 #: the antenna calculator's user figures (s_rel, s_ang, an installation's L and its accuracy)
 ANTENNA_INPUT_ROWS = (ANTENNA_ROW, ANTENNA_ROW + 1, ANTENNA_ROW + 3, ANTENNA_ROW + 4)
 
