@@ -155,6 +155,11 @@ def test_one_count_in_every_place_of_python(tmp_path, ada):
     path.write_text(scenario_toml(scenario), encoding="utf-8")
     data = json.loads(CliRunner().invoke(cli, ["estimate", str(path), "--json"]).output)
     assert (data["outputs"]["NST"], data["outputs"]["NPPC"]) == (2, 24)
+    plan = json.loads(
+        CliRunner().invoke(cli, ["flightplan", "--scenario", str(path), "--json"]).output
+    )["flight_plan"]
+    assert (plan["strips"], plan["photos_per_strip"], plan["photos"]) == (2, 12, 24)
+    assert plan["line_length"] == pytest.approx(2 * y["LF"], rel=1e-15)
     book = tmp_path / "corridor.xlsx"
     build_workbook(scenario, 0).save(book)
     rows = {key: (L.FLIGHT, f"B{row}") for key, (row, _, _) in CROSSFIELD_ROWS.items()}
@@ -252,6 +257,15 @@ def test_the_block_is_carried_by_the_workbook(tmp_path, ada):
     runner = CliRunner()
     result = runner.invoke(cli, ["verify", str(path)])
     assert result.exit_code == 0, result.output
+    extracted = tmp_path / "back.toml"
+    result = runner.invoke(cli, ["extract", str(path), "-o", str(extracted)])
+    assert result.exit_code == 0, result.output
+    assert parse_scenario(extracted.read_text(encoding="utf-8")).block == back.block
+    rebuilt = tmp_path / "rebuilt.xlsx"
+    result = runner.invoke(cli, ["build", "--from", str(path), "-o", str(rebuilt)])
+    assert result.exit_code == 0, result.output
+    again = scenario_from_workbook(openpyxl.load_workbook(rebuilt), str(rebuilt))
+    assert again.block == back.block
 
 
 def test_the_readmes_block_and_its_scope(tmp_path, ada):
