@@ -535,3 +535,57 @@ def test_the_clients_address_and_attention_line(ada, tmp_path):
     wb.save(tmp_path / "bid.xlsx")  # kept on the Pricing sheet, read back
     back = scenario_from_workbook(load_untrusted(tmp_path / "bid.xlsx"), "bid.xlsx").project
     assert (back.attention, back.client_address) == (project.attention, project.client_address)
+
+
+# ---- the client's text in US units ----------------------------------------------------------
+
+#: Ada County's scope in US units, by hand: 906,500,000 m² / 4,046.8564224 m² an acre; H =
+#: 75,000 · 1,610 · 0.000031 = 3,743.25 m / 0.3048 m a foot; SD = 1,610 m; EE = 0.04991 m /
+#: 0.0254 m an inch
+US_WORDS = (
+    "Survey area of 224,001 acres.",
+    "from a flying height of 12,281 ft:",
+    "about 5,282 ft apart.",
+    "(an expected error of 2.0 in).",
+)
+METRIC_WORDS = ("Survey area of 906.5 km².", "flying height of 3,743 m:", "about 1,610 m apart.")
+
+
+def _us(ada):
+    from dataclasses import replace
+
+    return replace(ada, bid=replace(ada.bid, units="US"))
+
+
+def test_units_are_read_and_refused():
+    assert bid_terms({"units": "us"}, []).units == "US"
+    problems = []
+    bid_terms({"units": "imperial"}, problems)
+    assert [str(p) for p in problems] == ['bid.units = \'imperial\': must be "metric" or "US"']
+
+
+def test_the_scope_in_us_units(tmp_path, ada):
+    path = tmp_path / "us.xlsx"
+    build_workbook(_us(ada), 0).save(path)
+    scope = read_values(path, [(L.BID, L.CLIENT_SCOPE_CELL)])[(L.BID, L.CLIENT_SCOPE_CELL)]
+    assert all(words in scope for words in US_WORDS), scope
+    assert " m " not in scope and "km" not in scope
+    from photocost.workbook.read import scenario_from_workbook
+
+    back = scenario_from_workbook(openpyxl.load_workbook(path), str(path))
+    assert back.bid.units == "US"  # extract and build --from keep the choice
+
+
+@pytest.mark.libreoffice
+def test_the_units_switch_live_in_libreoffice(tmp_path, ada):
+    require_libreoffice()
+    path, metric = tmp_path / "us.xlsx", tmp_path / "metric.xlsx"
+    build_workbook(_us(ada), 0).save(path)
+    wb = openpyxl.load_workbook(path)
+    wb[L.PRICING][L.detail_cell(L.UNITS_DETAIL)] = "metric"  # the estimator's choice, edited
+    wb.save(metric)
+    us_out, metric_out = libreoffice_recalculate([path, metric], tmp_path / "out")
+    ref = (L.BID, L.CLIENT_SCOPE_CELL)
+    us_scope, metric_scope = read_values(us_out, [ref])[ref], read_values(metric_out, [ref])[ref]
+    assert all(words in us_scope for words in US_WORDS), us_scope
+    assert all(words in metric_scope for words in METRIC_WORDS), metric_scope

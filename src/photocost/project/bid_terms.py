@@ -126,6 +126,8 @@ class BidTerms:
     #: the risk as the client reads it: "plain" (the sentence from the trials), "none", or the
     #: firm's own words
     risk_statement: str = "plain"
+    #: the units of the client's text: "metric" (m, km², cm) or "US" (ft, acres, mi, in)
+    units: str = "metric"
     payment_terms: str = DEFAULT_PAYMENT
     assumptions: tuple[str, ...] = DEFAULT_ASSUMPTIONS
     exclusions: tuple[str, ...] = DEFAULT_EXCLUSIONS
@@ -162,8 +164,10 @@ _FIRM_KEYS = ("name", "address", "registration", "contact")
 _BID_KEYS = (
     "estimator", "date", "date_format", "number", "valid_days", "currency", "overhead",
     "profit", "contingency", "show_markups", "tax_name", "tax_rate", "scope", "schedule",
-    "payment_terms", "assumptions", "exclusions", "risk_statement",
+    "payment_terms", "assumptions", "exclusions", "risk_statement", "units",
 )  # fmt: skip
+#: the units the client's text may be in (``[bid] units``)
+UNIT_SYSTEMS = ("metric", "US")
 
 
 def _table(name: str, raw: Any, problems: list[Problem]) -> Mapping[str, Any]:
@@ -254,4 +258,14 @@ def bid_terms(raw: Any, problems: list[Problem]) -> BidTerms:
         assumptions=read_texts("bid", raw, "assumptions", d.assumptions, LIST_SLOTS, problems),
         exclusions=read_texts("bid", raw, "exclusions", d.exclusions, LIST_SLOTS, problems),
         risk_statement=lines("risk_statement") or d.risk_statement,
+        units=_units(line("units") or d.units, problems),
     )
+
+
+def _units(text: str, problems: list[Problem]) -> str:
+    """``metric`` or ``US`` (in any case), else a problem."""
+    for system in UNIT_SYSTEMS:
+        if text.strip().lower() == system.lower():
+            return system
+    problems.append(Problem("bid.units", text, 'must be "metric" or "US"'))
+    return BidTerms.units

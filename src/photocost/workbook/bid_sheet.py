@@ -21,6 +21,7 @@ from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import TASKS
+from ..project.block import Block
 from ..project.client_prices import CLIENT_MARKUPS, CLIENT_TASKS, client_bid
 from ..project.contingency import coverage, terms_of
 from ..project.estimate import Estimate
@@ -188,32 +189,53 @@ def _addressee(ws: Worksheet, est: Estimate) -> None:
 
 
 _LEN, _WID = L.BLOCK_NAMES["length"], L.BLOCK_NAMES["width"]
+#: the client's text in US units ([bid] units, the Pricing sheet's choice), or metric
+_US = f'{L.detail_ref(L.UNITS_DETAIL)}="US"'
+_METRIC = f'{L.detail_ref(L.UNITS_DETAIL)}<>"US"'
+#: exact definitions (NIST): the international foot, inch, mile and acre in metres
+FOOT, INCH, MILE, ACRE = 0.3048, 0.0254, 1609.344, 4046.8564224
+
+
+def _block_words(
+    expression: str,
+    value: float,
+    decimals: int,
+    unit: str,
+    block: Block,
+    length: float,
+    long_unit: str,
+) -> Words:
+    """The area in ``unit`` and, for a block, its sides in ``long_unit`` (``length`` m each)."""
+    sides = (
+        Words(" (")
+        .number(f"{_LEN}/{length:g}", (block.length or 0) / length, 1)
+        .say(long_unit + " × ")
+        .number(f"{_WID}/{length:g}", (block.width or 0) / length, 1)
+        .say(long_unit + ")")
+    )
+    area = Words().number(expression, value, decimals).say(unit)
+    return area.when(f"ISNUMBER({_LEN})", block.given, sides)
 
 
 def _scope(est: Estimate, x: dict, y: dict) -> Words:
     """What the work is and delivers, in the model's own numbers."""
     monumented = x["TSM"] > 0
-    block = est.scenario.block
-    sides = (
-        Words(" (")
-        .number(f"{_LEN}/1000", (block.length or 0) / 1000, 1)
-        .say(" km × ")
-        .number(f"{_WID}/1000", (block.width or 0) / 1000, 1)
-        .say(" km)")
-    )
+    block, us = est.scenario.block, est.scenario.bid.units == "US"
     area = (
         Words("Survey area of ")
-        .number("A/1000000", x["A"] / 1e6, 1)
-        .say(" km²")
-        .when(f"ISNUMBER({_LEN})", block.given, sides)
+        .when(_US, us, _block_words(f"A/{ACRE}", x["A"] / ACRE, 0, " acres", block, MILE, " mi"))
+        .when(
+            _METRIC, not us, _block_words("A/1000000", x["A"] / 1e6, 1, " km²", block, 1000, " km")
+        )
         .say(".")
     )
     photos = (
         Words("Aerial photography at a scale of 1:")
         .number("1/S", 1 / y["S"])
         .say(" from a flying height of ")
-        .number("H", y["H"])
-        .say(" m: about ")
+        .when(_US, us, Words().number(f"H/{FOOT}", y["H"] / FOOT).say(" ft"))
+        .when(_METRIC, not us, Words().number("H", y["H"]).say(" m"))
+        .say(": about ")
         .number("NPPC", y["NPPC"])
         .say(" photographs in about ")
         .number("NST", y["NST"])
@@ -227,8 +249,9 @@ def _scope(est: Estimate, x: dict, y: dict) -> Words:
         .say(" positioned from ")
         .number("NSI", x["NSI"])
         .say(" existing control points, about ")
-        .number("SD", x["SD"])
-        .say(" m apart.")
+        .when(_US, us, Words().number(f"SD/{FOOT}", x["SD"] / FOOT).say(" ft"))
+        .when(_METRIC, not us, Words().number("SD", x["SD"]).say(" m"))
+        .say(" apart.")
     )
     targets = (
         Words("Targets: ")
@@ -243,8 +266,9 @@ def _scope(est: Estimate, x: dict, y: dict) -> Words:
         Words("Accuracy: 1:")
         .number("1/AE", 1 / x["AE"])
         .say(" between adjacent points (an expected error of ")
-        .number("100*EE", 100 * y["EE"], 1)
-        .say(" cm).")
+        .when(_US, us, Words().number(f"EE/{INCH}", y["EE"] / INCH, 1).say(" in"))
+        .when(_METRIC, not us, Words().number("100*EE", 100 * y["EE"], 1).say(" cm"))
+        .say(").")
     )
     delivered = (
         Words("Deliverables: the photo measurements and the adjusted coordinates of all ")

@@ -274,6 +274,8 @@ TOTAL_ROW = SIGMAS_ROW + 5
 WORDS_ROW, LIMITS_ROW, RISK_WORDS_ROW = TOTAL_ROW + 2, TOTAL_ROW + 3, TOTAL_ROW + 4
 SETTING_COL, AMOUNT_COL = "C", "F"
 BID_TOTAL_REF = (PRICING, f"{AMOUNT_COL}{TOTAL_ROW}")
+#: the bid's detail that chooses the units of the client's text
+UNITS_DETAIL = "units of the client's text (metric or US)"
 #: the bid's details, each the [firm] or [bid] key it holds (the numbered slots: the lists)
 BID_DETAILS = {
     "firm": "firm.name",
@@ -290,6 +292,7 @@ BID_DETAILS = {
     **{f"assumption {i + 1}": f"bid.assumptions.{i}" for i in range(LIST_SLOTS)},
     **{f"exclusion {i + 1}": f"bid.exclusions.{i}" for i in range(LIST_SLOTS)},
     "risk statement (plain, none or your own words)": "bid.risk_statement",
+    UNITS_DETAIL: "bid.units",
     "markups shown to the client": "bid.show_markups",  # set in the scenario: not editable
 }
 DETAILS_FIRST_ROW = RISK_WORDS_ROW + 3

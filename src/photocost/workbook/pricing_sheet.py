@@ -22,7 +22,7 @@ from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import COMPONENTS
-from ..project.bid_terms import BASIS_LABELS, LIST_SLOTS, BidTerms
+from ..project.bid_terms import BASIS_LABELS, LIST_SLOTS, UNIT_SYSTEMS, BidTerms
 from ..project.contingency import coverage, markups, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
@@ -39,6 +39,7 @@ from .layout import (
     PROFIT_ROW,
     SIGMAS_ROW,
     TOTAL_ROW,
+    UNITS_DETAIL,
 )
 from .style import (
     HEADER_FONT,
@@ -354,6 +355,7 @@ def _details(ws: Worksheet, est: Estimate) -> int:
         "schedule (your own text)": terms.schedule,
         "payment terms": terms.payment_terms,
         "risk statement (plain, none or your own words)": terms.risk_statement,
+        UNITS_DETAIL: terms.units,
         "markups shown to the client": "yes" if terms.show_markups else "no",
     }
     for kind, items in (("assumption", terms.assumptions), ("exclusion", terms.exclusions)):
@@ -391,6 +393,12 @@ def _details(ws: Worksheet, est: Estimate) -> int:
         rate,
         DataValidation(type="decimal", operator="between", formula1="0", formula2="1"),
         "A rate is between 0 % and 100 %.",
+    )
+    _validated(
+        ws,
+        L.detail_cell(UNITS_DETAIL),
+        DataValidation(type="list", formula1=f'"{",".join(UNIT_SYSTEMS)}"'),
+        'The client\'s text is in "metric" or "US" units.',
     )
     ws[rate].number_format = "0.0%"
     ws[days].alignment = ws[rate].alignment = Alignment(horizontal="left", vertical="top")
