@@ -171,7 +171,11 @@ def test_csv_line_items_and_tax_sum_to_the_total(tmp_path):
     out = tmp_path / "bid.csv"
     assert run("bid", path, "-o", out).exit_code == 0
     rows = list(csv.DictReader(io.StringIO(out.read_text())))
-    assert list(rows[0]) == ["project", "bid", "code", "description", "amount", "currency"]
+    assert list(rows[0]) == [
+        "project", "bid", "code", "description", "quantity", "unit", "unit_price", "amount",
+        "currency",
+    ]  # fmt: skip
+    assert {r["quantity"] + r["unit"] + r["unit_price"] for r in rows} == {""}  # no schedule
     assert [r["code"] for r in rows] == [
         *(f"task:{t.split(',')[0].split()[0]}" for t in TASKS),
         "tax",

@@ -589,3 +589,85 @@ def test_the_units_switch_live_in_libreoffice(tmp_path, ada):
     us_scope, metric_scope = read_values(us_out, [ref])[ref], read_values(metric_out, [ref])[ref]
     assert all(words in us_scope for words in US_WORDS), us_scope
     assert all(words in metric_scope for words in METRIC_WORDS), metric_scope
+
+
+# ---- the schedule of quantities (quantity × unit price) -------------------------------------
+
+
+def _scheduled(scenario):
+    from dataclasses import replace
+
+    return replace(scenario, bid=replace(scenario.bid, unit_prices=True))
+
+
+def test_unit_prices_multiply_out_and_add_up(ada):
+    scenario = _scheduled(ada)
+    est = run_estimate(scenario, mc_samples=1_000)
+    priced = client_bid(est, scenario.bid)
+    whole = client_bid(est, ada.bid)  # the same bid without the schedule
+    assert priced.subtotal == whole.subtotal and priced.total == whole.total
+    assert sum(amount for _, _, amount in priced.lines) == pytest.approx(priced.subtotal, abs=1e-9)
+    # by hand: NPPC = 291.95 → 292 photos; NS = 17 + 346 = 363 stations and points
+    photos, targeting, planning, monuments, measurement = priced.schedule
+    assert (photos[:2], targeting[:2], measurement[:2]) == (
+        (292, "photos"),
+        (363, "stations"),
+        (363, "points"),
+    )
+    assert planning is None and monuments is None  # a lump sum; no monumentation (TSM = 0)
+    bid = whole.subtotal / est.total  # each task's price: its cost × bid ÷ direct cost
+    costs = [sum(parts.values()) for parts in est.task_costs().values()]
+    lines = [priced.lines[i] for i in (0, 1, 4)]
+    for (q, _, unit), cost, (_, _, amount) in zip(
+        (photos, targeting, measurement), (costs[0], costs[1], costs[4]), lines, strict=True
+    ):
+        assert abs(unit - cost * bid / q) <= 0.005 + 1e-6  # to the cent (bid: to the unit)
+        assert amount == pytest.approx(round(q * unit, 2), abs=1e-9)
+    # the residue of the cents on the lump sum, within a cent a unit of each quantity
+    assert abs(priced.lines[2][2] - costs[2] * bid) <= 0.005 * (292 + 363 + 363) + 0.5
+
+
+def test_the_csv_carries_the_schedule(tmp_path, ada):
+    from photocost.bid.lines import bid_csv
+
+    scenario = _scheduled(ada)
+    est = run_estimate(scenario, mc_samples=1_000)
+    rows = list(csv_rows(bid_csv(est, scenario.bid)))
+    header, photos, planning = rows[0], rows[1], rows[3]
+    assert header[4:7] == ["quantity", "unit", "unit_price"]
+    assert photos[4:6] == ["292", "photos"] and planning[4:7] == ["", "", ""]
+    assert float(photos[7]) == pytest.approx(292 * float(photos[6]), abs=0.005)
+
+
+def csv_rows(text):
+    import csv
+    import io
+
+    return csv.reader(io.StringIO(text))
+
+
+@pytest.mark.libreoffice
+def test_the_schedule_recomputed_by_libreoffice_after_an_edit(tmp_path, ada):
+    require_libreoffice()
+    from dataclasses import replace
+
+    path, edited = tmp_path / "schedule.xlsx", tmp_path / "edited.xlsx"
+    build_workbook(_scheduled(ada)).save(path)
+    wb = openpyxl.load_workbook(path)
+    wb[L.INPUTS_SHEET][f"{L.VALUE_COL}{L.input_row(3)}"] = 20  # NSI: 3 more stations
+    wb.save(edited)
+    outs = libreoffice_recalculate([path, edited], tmp_path / "out")
+    first = L.CLIENT_FIRST_PRICE_ROW
+    refs = [(L.BID, f"{c}{first + i}") for i in range(len(TASKS)) for c in "BC"]
+    inputs = dict(ada.inputs)
+    inputs["NSI"] = replace(inputs["NSI"], value=20.0)
+    for out, scenario in zip(outs, (ada, replace(ada, inputs=inputs)), strict=True):
+        scenario = _scheduled(scenario)
+        priced = client_bid(run_estimate(scenario, mc_samples=1_000), scenario.bid)
+        got = read_values(out, refs)
+        for i, ((_, _, amount), each) in enumerate(zip(priced.lines, priced.schedule, strict=True)):
+            assert got[(L.BID, f"C{first + i}")] == pytest.approx(amount, abs=1e-6)
+            if each is not None:
+                q, unit, price = each
+                assert got[(L.BID, f"B{first + i}")] == f"{q:,.0f} {unit} at ${price:,.2f}"
+    assert read_values(outs[1], refs)[(L.BID, f"B{first + 1}")].startswith("366 stations")

@@ -33,7 +33,10 @@ __all__ = [
 ]
 
 #: the CSV's columns, in order (documented in the README)
-CSV_COLUMNS = ("project", "bid", "code", "description", "amount", "currency")
+CSV_COLUMNS = (
+    "project", "bid", "code", "description", "quantity", "unit", "unit_price", "amount",
+    "currency",
+)  # fmt: skip
 _UNSAFE_START = ("=", "+", "-", "@", "\t", "\r")
 
 
@@ -80,13 +83,18 @@ def bid_csv(est: Estimate, terms: BidTerms) -> str:
     writer.writerow(CSV_COLUMNS)
     priced = client_bid(est, terms)
     tax = ("tax", f"{terms.tax_name} ({fixed(100 * terms.tax_rate, 1)} %)", priced.tax)
-    for code, description, amount in (*priced.lines, tax):
+    schedule = priced.schedule or (None,) * len(priced.lines)
+    for (code, description, amount), each in zip(
+        (*priced.lines, tax), (*schedule, None), strict=True
+    ):
+        quantities = ["", "", ""] if each is None else [f"{each[0]:g}", each[1], f"{each[2]:.2f}"]
         writer.writerow(
             [
                 _safe(est.scenario.project.name),
                 _safe(terms.number),
                 _safe(code),
                 _safe(description),
+                *quantities,
                 f"{amount:.2f}",
                 _safe(terms.currency),
             ]

@@ -128,6 +128,8 @@ class BidTerms:
     risk_statement: str = "plain"
     #: the units of the client's text: "metric" (m, km², cm) or "US" (ft, acres, mi, in)
     units: str = "metric"
+    #: the tasks as a schedule of quantity × unit price (photos, stations, monuments, points)
+    unit_prices: bool = False
     payment_terms: str = DEFAULT_PAYMENT
     assumptions: tuple[str, ...] = DEFAULT_ASSUMPTIONS
     exclusions: tuple[str, ...] = DEFAULT_EXCLUSIONS
@@ -164,7 +166,7 @@ _FIRM_KEYS = ("name", "address", "registration", "contact")
 _BID_KEYS = (
     "estimator", "date", "date_format", "number", "valid_days", "currency", "overhead",
     "profit", "contingency", "show_markups", "tax_name", "tax_rate", "scope", "schedule",
-    "payment_terms", "assumptions", "exclusions", "risk_statement", "units",
+    "payment_terms", "assumptions", "exclusions", "risk_statement", "units", "unit_prices",
 )  # fmt: skip
 #: the units the client's text may be in (``[bid] units``)
 UNIT_SYSTEMS = ("metric", "US")
@@ -250,6 +252,7 @@ def bid_terms(raw: Any, problems: list[Problem]) -> BidTerms:
         valid_days=read_whole("bid", raw, "valid_days", d.valid_days, (1, 3650), problems),
         date_format=date_format,
         show_markups=read_flag("bid", raw, "show_markups", d.show_markups, problems),
+        unit_prices=read_flag("bid", raw, "unit_prices", d.unit_prices, problems),
         tax_name=line("tax_name"),
         tax_rate=read_fraction("bid", raw, "tax_rate", d.tax_rate, problems),
         scope=lines("scope"),

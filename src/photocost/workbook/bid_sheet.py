@@ -22,7 +22,15 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import TASKS
 from ..project.block import Block
-from ..project.client_prices import CLIENT_MARKUPS, CLIENT_TASKS, client_bid
+from ..project.client_prices import (
+    CLIENT_MARKUPS,
+    CLIENT_TASKS,
+    LUMP_SUM_TASK,
+    QUANTITIES,
+    ClientBid,
+    client_bid,
+    quantity,
+)
 from ..project.contingency import coverage, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
@@ -33,6 +41,8 @@ from .style import HEADER_FONT, TITLE_FONT, WRAP, header, printed, protect, widt
 __all__ = ["bid_sheet"]
 
 _WIDTHS = {"A": 64.0, "B": 14.0, "C": 18.0}
+#: with unit prices, column B holds "292 photos at $130.34": wider, the page as wide
+_SCHEDULE_WIDTHS = {"A": 48.0, "B": 30.0, "C": 18.0}
 _RULE = Border(top=Side(style="thin"))
 _LINE = "_" * 16  # a signature's line, the same length on both sides
 
@@ -123,7 +133,7 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     _write(ws, f"A{rows['terms'] + 1}", _listed([Item(payment), Item(validity)], ""))
     _acceptance(ws, est, rows["acceptance"])
 
-    widths(ws, **_WIDTHS)
+    widths(ws, **(_SCHEDULE_WIDTHS if terms.unit_prices else _WIDTHS))
     long = sum(_lines_of(str(v)) for v in ws.parent.cached.get(ws.title, {}).values()) > 60
     letterhead = f"1:{max(L.row_of(cell) for cell in L.CLIENT_LETTERHEAD.values())}"
     printed(ws, f"C{rows['end']}", title_rows=letterhead, pages_tall=2 if long else 1)
@@ -279,6 +289,27 @@ def _scope(est: Estimate, x: dict, y: dict) -> Words:
     return _listed([*items, _slot("scope (your own text)", est.scenario.bid.scope)])
 
 
+def _scheduled(
+    ws: Worksheet, row: int, task: str, price: str, est: Estimate, priced: ClientBid, i: int
+) -> str:
+    """A task as quantity × unit price (both to the cent): the words in column B, and the
+    line's formula; without a quantity (no monuments), the task's price as it is."""
+    unit, count = QUANTITIES[task]
+    each = f"ROUND({price}/({count}),2)"
+    schedule, currency = priced.schedule[i], est.scenario.bid.currency
+    shown = (
+        Words()
+        .number(count, quantity(est, task))
+        .say(f" {unit} at {currency}")
+        .number(each, schedule[2] if schedule else 0.0, 2)
+    )
+    words = Words().when(f"({count})>0", schedule is not None, shown)
+    live(ws, f"B{row}", "=" + words.expression, words.shown).alignment = Alignment(
+        horizontal="right"
+    )
+    return f"=IF(({count})>0,ROUND(({count})*{each},2),ROUND({price},0))"
+
+
 def _prices(wb: Workbook, ws: Worksheet, est: Estimate, rows: dict, money: str) -> None:
     """The client's prices: whole units line by line, the subtotal, tax and total."""
     terms = terms_of(est)
@@ -299,15 +330,25 @@ def _prices(wb: Workbook, ws: Worksheet, est: Estimate, rows: dict, money: str) 
     for row in range(first + len(descriptions), rows["subtotal"]):
         ws.row_dimensions[row].hidden = True  # the markups' rows, when the client sees none
     last = first + len(descriptions) - 1
+    # the rounding's residue: the lines add up to the bid in whole units
+    residue = list(TASKS).index(LUMP_SUM_TASK) if terms.unit_prices else 0
+    if terms.unit_prices:
+        ws[f"B{head}"] = "quantity × unit price"
+        ws[f"B{head}"].alignment = Alignment(horizontal="right")
     for i, (source, words, line) in enumerate(
         zip(sources, descriptions, priced.lines, strict=True)
     ):
         row = first + i
         ws[f"A{row}"] = words
-        scale = factor if i < len(TASKS) else ""
-        formula = f"=ROUND({source}{scale},0)"
-        if i == 0:  # the rounding's residue: the lines add up to the bid in whole units
-            formula = f"=ROUND({L.BID_TOTAL_NAME},0)-SUM(C{first + 1}:C{last})"
+        formula = f"=ROUND({source}{factor if i < len(TASKS) else ''},0)"
+        if i == residue:
+            if terms.unit_prices:
+                ws[f"B{row}"] = "lump sum"
+                ws[f"B{row}"].alignment = Alignment(horizontal="right")
+            others = [f"C{r}" for r in range(first, last + 1) if r != row]
+            formula = f"=ROUND({L.BID_TOTAL_NAME},0)-SUM({','.join(others)})"
+        elif terms.unit_prices and i < len(TASKS) and list(TASKS)[i] in QUANTITIES:
+            formula = _scheduled(ws, row, list(TASKS)[i], f"{source}{factor}", est, priced, i)
         live(ws, f"C{row}", formula, line[2]).number_format = money
     sub, tax, total = rows["subtotal"], rows["tax"], rows["total"]
     ws[f"A{sub}"] = "Subtotal"

@@ -294,7 +294,10 @@ BID_DETAILS = {
     "risk statement (plain, none or your own words)": "bid.risk_statement",
     UNITS_DETAIL: "bid.units",
     "markups shown to the client": "bid.show_markups",  # set in the scenario: not editable
+    "unit prices shown to the client": "bid.unit_prices",  # likewise
 }
+#: the details that say how the Bid sheet is laid out: yes or no, set in the scenario
+LAYOUT_DETAILS = ("markups shown to the client", "unit prices shown to the client")
 DETAILS_FIRST_ROW = RISK_WORDS_ROW + 3
 
 

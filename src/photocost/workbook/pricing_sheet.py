@@ -357,6 +357,7 @@ def _details(ws: Worksheet, est: Estimate) -> int:
         "risk statement (plain, none or your own words)": terms.risk_statement,
         UNITS_DETAIL: terms.units,
         "markups shown to the client": "yes" if terms.show_markups else "no",
+        "unit prices shown to the client": "yes" if terms.unit_prices else "no",
     }
     for kind, items in (("assumption", terms.assumptions), ("exclusion", terms.exclusions)):
         for i in range(LIST_SLOTS):
@@ -373,14 +374,13 @@ def _details(ws: Worksheet, est: Estimate) -> int:
             ws[cell] = value
         ws.merge_cells(f"{cell}:{AMOUNT}{row}")
         ws[cell].alignment = WRAP
-        if label != "markups shown to the client":
+        if label not in L.LAYOUT_DETAILS:
             editable(ws[cell])
         lines = sum(max(1, math.ceil(len(part) / 60)) for part in str(value).split("\n"))
         if lines > 1:
             ws.row_dimensions[int(row)].height = 15 * lines
-    ws[f"A{int(L.detail_cell('markups shown to the client')[1:])}"] = (
-        "markups shown to the client ([bid] show_markups)"
-    )
+    for label, key in zip(L.LAYOUT_DETAILS, ("show_markups", "unit_prices"), strict=True):
+        ws[f"A{int(L.detail_cell(label)[1:])}"] = f"{label} ([bid] {key})"
     days, rate = L.detail_cell("valid for (days)"), L.detail_cell("tax rate")
     _validated(
         ws,

@@ -121,7 +121,7 @@ def _details(sheet: Any, bid: dict[str, Any], bidder: dict[str, Any]) -> None:
         if slot:
             if value not in (None, ""):
                 lists[name].append(str(value))
-        elif name == "show_markups":
+        elif label in L.LAYOUT_DETAILS:
             bid[name] = value == "yes"
         elif table == "firm":
             bidder[name] = "" if value is None else value
