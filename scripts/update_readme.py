@@ -57,6 +57,34 @@ def shapes_table() -> str:
     return "\n".join(rows)
 
 
+def price_table() -> str:
+    """The Risk sheet's answers at the default bid's price, on its 1,000 trials."""
+    from photocost.core.montecarlo import DEFAULT_TRIALS
+    from photocost.project.contingency import risk_answers
+    from photocost.project.estimate import run_estimate
+    from photocost.project.numbers import money, percent
+    from photocost.project.scenario import load_scenario, template_path
+
+    ada = load_scenario(template_path("ada_county_1978.toml"))
+    a = risk_answers(run_estimate(ada, mc_samples=DEFAULT_TRIALS), ada.bid)
+    rows = [
+        ("the direct cost the bid prices (TPCOST + contingency)", money(a.priced)),
+        ("chance the direct cost exceeds it", percent(100 * a.exceeds)),
+        ("the bid's price before tax (+ 15 % overhead, + 10 % profit)", money(a.price)),
+        ("break-even direct cost: price ÷ (1 + overhead)", money(a.break_even)),
+        ("chance the job loses money (direct cost + overhead above the price)",
+         percent(100 * a.loses)),
+        ("expected margin: price − (1 + overhead) × the trials' mean direct cost",
+         money(a.margin)),
+        ("95 % interval of the trials' P80 (order statistics, any distribution)",
+         f"{money(a.low)} to {money(a.high)}"),
+        ("trials for an interval of about P79 to P81", f"{a.trials_needed:,}"),
+    ]  # fmt: skip
+    return "\n".join(["| at the bid's price | Ada County |", "|---|---|"] + [
+        f"| {label} | {value} |" for label, value in rows
+    ])  # fmt: skip
+
+
 def blocks() -> dict[str, str]:
     """Generated block name → its Markdown."""
     sys.path.insert(0, str(ROOT))  # the tamper catalogue lives with the tests that prove it
@@ -67,6 +95,7 @@ def blocks() -> dict[str, str]:
         "kinds": kinds_table(),
         "tampers": table(),
         "shapes": shapes_table(),
+        "price": price_table(),
     }
 
 

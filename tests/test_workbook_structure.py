@@ -22,6 +22,10 @@ CLASSIC = {
     "TODAY",  # an undated bid is dated the day it is printed
     "MIN",  # the block's length over its width
     "NA",  # a seed beyond the generator's exact range: the trials refuse it
+    "CRITBINOM",  # the trials' percentile interval (BINOM.INV is its Excel 2010 name)
+    "SMALL",  # the interval's ends: the trials of its ranks
+    "FLOOR",  # the histogram's first bin on a round amount
+    "LOG10",  # its round width's power of ten
     "ABS",
     "OR",
     "SQRT",

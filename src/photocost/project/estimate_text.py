@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from ..core.catalogue import COMPONENTS, input_spec
 from ..core.limits import NO_EFFECT_NOTE
+from .contingency import risk_answers
 from .estimate import Estimate
 from .numbers import money as in_currency
 from .numbers import number, percent
@@ -35,6 +38,23 @@ def block_words(est: Estimate) -> str:
         f"{number(y['NST'], 4)} strips of {number(y['NPS'], 4)} photos = "
         f"{number(y['NPPC'], 4)} photos of primary coverage (NPPC)"
     )
+
+
+def price_lines(est: Estimate, money: Callable[[float], str]) -> list[str]:
+    """The estimator's answers at the bid's price, from the trials (the Risk sheet's)."""
+    terms = est.scenario.bid
+    a = risk_answers(est, terms)
+    p = f"P{terms.contingency_percentile:g}"
+    return [
+        f"  at the bid's price of {money(a.price)} before tax ({terms.contingency_words}, "
+        f"overhead {percent(100 * terms.overhead)}, profit {percent(100 * terms.profit)}):",
+        f"    the direct cost exceeds the priced {money(a.priced)} in {percent(100 * a.exceeds)} "
+        "of the trials;",
+        f"    the job loses money (direct cost + overhead above the price) in "
+        f"{percent(100 * a.loses)}; expected margin {money(a.margin)}",
+        f"  the trials' {p} is {money(a.low)} to {money(a.high)} (95 %, from their order "
+        f"statistics); about {a.trials_needed:,} trials would pin it to ± 1 point",
+    ]
 
 
 def estimate_text(est: Estimate) -> str:
@@ -116,6 +136,7 @@ def estimate_text(est: Estimate) -> str:
                 f"  {mc.excluded:,} samples ({share}) excluded from these figures: "
                 f"{mc.exclusion_rule}"
             )
+        lines += price_lines(est, money)
 
     warnings = est.warning_texts()
     lines += ["", "Warnings" if warnings else "Warnings: none"]

@@ -13,7 +13,7 @@ from statistics import NormalDist
 from typing import Any, NamedTuple
 
 from ..project.client_prices import client_bid
-from ..project.contingency import coverage, markups
+from ..project.contingency import coverage, markups, risk_answers
 from ..project.estimate import Estimate
 from ..workbook import layout as L
 
@@ -127,5 +127,8 @@ def risk_cells(estimate: Estimate, chosen_percentile: float) -> dict[Ref, Expect
     values["bid total"] = (total, abs(total))
     payable = client_bid(estimate, terms).total
     values["the client's total with tax"] = (payable, abs(payable))
+    for key, value in risk_answers(estimate, terms)._asdict().items():
+        share = key in ("exceeds", "loses")
+        values[f"at the bid's price: {key}"] = (float(value), 1.0 if share else abs(total))
     refs = {**L.RISK_REFS, **BID_REFS}
     return {refs[label]: Expected(label, v, scale) for label, (v, scale) in values.items()}

@@ -442,17 +442,37 @@ RISK_SEED_USED_CELL, SEED_USED_NAME = (
     "RISK_SEED_USED",
 )  # the rule of the exclusion, beside the count
 RISK_LAST_COL = "G"  # the settings' notes and the printed page end here
-RISK_CURVE_CHART_CELL, RISK_HISTOGRAM_CELL = "A24", "A43"  # the charts' top-left corners
+RISK_CURVE_CHART_CELL, RISK_HISTOGRAM_CELL = "A33", "A52"  # the charts' top-left corners
 RISK_STATS_FIRST_ROW = 10
 RISK_STATS = ("mean", "sd", "P10", "P50", "P80", "P90")
 RISK_CHOSEN_P_CELL = "B17"  # a percentile of the user's choice (editable), its values in row 18
 RISK_CHOSEN_DEFAULT = 95
 RISK_CHOSEN_ROW = 18
 RISK_COVERAGE_CELL = "B20"  # the share of the kept trials the normal P80 covers
+#: the estimator's answers at the bid's price (:class:`~photocost.project.contingency.
+#: RiskAnswers`), one a row under a header; the interval's top ("high") beside its low end
+RISK_ANSWER_FIRST_ROW = 24
+RISK_ANSWERS = (
+    "priced", "exceeds", "price", "break_even", "loses", "margin", "low", "trials_needed",
+)  # fmt: skip
+
+
+def risk_answer_cell(answer: str, column: str = "B") -> str:
+    """The Risk sheet's cell of one of :data:`RISK_ANSWERS`."""
+    return f"{column}{RISK_ANSWER_FIRST_ROW + RISK_ANSWERS.index(answer)}"
+
+
 RISK_CURVE_FIRST_ROW = 5  # chart data from here: columns I (p), J (Monte Carlo), K (normal)
 RISK_CURVE_PERCENTILES = (1, 2, *range(5, 96, 5), 98, 99)
+#: the S-curve's marks (the priced direct cost and the break-even at the bid's price), each two
+#: points (probability 0 and 1 in column I, the amount in J) from this row, below the curve
+RISK_MARK_FIRST_ROW = RISK_CURVE_FIRST_ROW + len(RISK_CURVE_PERCENTILES) + 1
+RISK_MARKS = ("priced", "break_even")
 RISK_BINS = 20
 RISK_BIN_FIRST_ROW = 5  # histogram bins, in columns M (from), N (to), O (trials), P (normal)
+#: the bins' width: a round amount (1, 2, 2.5 or 5 times a power of ten), below the bins
+RISK_BIN_WIDTH_CELL = f"N{RISK_BIN_FIRST_ROW + RISK_BINS + 1}"
+RISK_BIN_WIDTH_LABEL_CELL = f"M{RISK_BIN_FIRST_ROW + RISK_BINS + 1}"
 
 
 def risk_stat_cell(stat: str, column: str = "B") -> str:
@@ -466,11 +486,13 @@ RISK_REFS = {
     **{f"Monte Carlo {stat}": (RISK, risk_stat_cell(stat)) for stat in RISK_STATS},
     "Monte Carlo at the chosen percentile": (RISK, f"B{RISK_CHOSEN_ROW}"),
     "share covered by the normal P80": (RISK, RISK_COVERAGE_CELL),
+    **{f"at the bid's price: {a}": (RISK, risk_answer_cell(a)) for a in RISK_ANSWERS},
+    "at the bid's price: high": (RISK, risk_answer_cell("low", "C")),
 }
 
 #: where the sheets of a fixed size stop printing (the others end at their last row)
 PRINTED_THROUGH = {
-    RISK: f"{RISK_LAST_COL}61",
+    RISK: f"{RISK_LAST_COL}70",
     SAVINGS: "F41",
     TRIALS: f"R{row_of(TRIALS_NOTE_CELL)}",
 }

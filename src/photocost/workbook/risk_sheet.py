@@ -10,6 +10,7 @@ histogram, each with the normal approximation drawn beside it.
 
 from __future__ import annotations
 
+import math
 from statistics import NormalDist
 
 import numpy as np
@@ -22,10 +23,12 @@ from openpyxl.worksheet.worksheet import Worksheet
 from ..core.hdr import MAX_SEED
 from ..core.limits import MONUMENT_DAY_RULE
 from ..core.montecarlo import DEFAULT_SEED, MonteCarloResult
+from ..project.contingency import risk_answers, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import fixed, live
 from .cells import define
+from .risk_price import price_answers
 from .style import (
     HEADER_FONT,
     WRAP,
@@ -120,6 +123,16 @@ def _curve_data(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> tuple[int
     return first, first + len(L.RISK_CURVE_PERCENTILES) - 1
 
 
+#: a round bin width is one of these times a power of ten (10 rounds up to the next power)
+_ROUND_STEPS = (1, 2, 2.5, 5)
+
+
+def round_step(raw: float) -> float:
+    """The round amount at or above ``raw``: 1, 2, 2.5 or 5 times a power of ten."""
+    power = 10.0 ** math.floor(math.log10(raw))
+    return power * next((m for m in _ROUND_STEPS if raw / power <= m), 10)
+
+
 def _histogram_data(
     ws: Worksheet, est: Estimate, mc: MonteCarloResult, curve_first: int, curve_last: int
 ) -> tuple[int, int]:
@@ -128,11 +141,21 @@ def _histogram_data(
     first = L.RISK_BIN_FIRST_ROW
     last = first + L.RISK_BINS - 1
     header(ws, first - 1, ("from", "to", "trials", "normal"), first_col=13)
-    width = f"(J${curve_last}-J${curve_first})/{L.RISK_BINS}"
+    raw = f"(J${curve_last}-J${curve_first})/{L.RISK_BINS}"
+    power = f"10^INT(LOG10({raw}))"
+    width = L.absolute(L.RISK_BIN_WIDTH_CELL)
+    p1, p99 = (
+        mc.percentile(p) for p in (L.RISK_CURVE_PERCENTILES[0], L.RISK_CURVE_PERCENTILES[-1])
+    )
+    step = round_step((p99 - p1) / L.RISK_BINS)
+    ws[L.RISK_BIN_WIDTH_LABEL_CELL] = "bin width"
+    nice = "".join(f"IF({raw}/{power}<={m:g},{m:g}," for m in _ROUND_STEPS) + "10" + ")" * 4
+    live(ws, L.RISK_BIN_WIDTH_CELL, f"={power}*{nice}", step).number_format = money_format(
+        currency_of(ws)
+    )
     kept, n = L.TRIAL_COST_NAME, f"${L.RISK_KEPT_CELL[0]}${L.RISK_KEPT_CELL[1:]}"
     sigma = L.SIGMA_NAME
-    low = mc.percentile(L.RISK_CURVE_PERCENTILES[0])
-    step = (mc.percentile(L.RISK_CURVE_PERCENTILES[-1]) - low) / L.RISK_BINS
+    low = math.floor(p1 / step) * step  # the first bin starts on a round amount
     outcomes = mc.outcomes
     for i in range(L.RISK_BINS):
         row = first + i
@@ -143,7 +166,7 @@ def _histogram_data(
             _NORMAL.cdf((end - est.total) / est.sigma)
             - _NORMAL.cdf((start - est.total) / est.sigma)
         )
-        live(ws, f"M{row}", f"=J${curve_first}+{i}*{width}", start)
+        live(ws, f"M{row}", f"=FLOOR(J${curve_first},{width})+{i}*{width}", start)
         live(ws, f"N{row}", f"=M{row}+{width}", end)
         live(ws, f"O{row}", f'=COUNTIF({kept},">="&M{row})-COUNTIF({kept},">="&N{row})', count)
         live(
@@ -155,6 +178,26 @@ def _histogram_data(
         ws[f"M{row}"].number_format = ws[f"N{row}"].number_format = money_format(currency_of(ws))
         ws[f"P{row}"].number_format = "0.0"
     return first, last
+
+
+#: the S-curve's marks: what they are called in its legend, and their colours
+_MARK_NAMES = ("priced direct cost (TPCOST + contingency)", "break-even at the bid's price")
+_MARK_COLOURS = ("C00000", "7030A0")
+
+
+def _marks(ws: Worksheet, est: Estimate) -> None:
+    """The marks' points: probability 0 and 1 at each amount (the answers' cells)."""
+    answers = risk_answers(est, terms_of(est))
+    money = money_format(currency_of(ws))
+    for k, answer in enumerate(L.RISK_MARKS):
+        row = L.RISK_MARK_FIRST_ROW + 2 * k
+        ws[f"K{row}"] = _MARK_NAMES[k]
+        for dy in (0, 1):
+            ws[f"I{row + dy}"] = dy
+            amount = live(
+                ws, f"J{row + dy}", f"={L.risk_answer_cell(answer)}", getattr(answers, answer)
+            )
+            amount.number_format = money
 
 
 def _s_curve(ws: Worksheet, first: int, last: int) -> None:
@@ -175,6 +218,18 @@ def _s_curve(ws: Worksheet, first: int, last: int) -> None:
         series.graphicalProperties.line.prstDash = dash
         series.graphicalProperties.line.width = 28575  # 2.25 pt
         chart.series.append(series)
+    for k, (name, colour) in enumerate(zip(_MARK_NAMES, _MARK_COLOURS, strict=True)):
+        row = L.RISK_MARK_FIRST_ROW + 2 * k
+        mark = Series(
+            Reference(ws, min_col=9, min_row=row, max_row=row + 1),
+            Reference(ws, min_col=10, min_row=row, max_row=row + 1),
+            title=name,
+        )
+        mark.marker.symbol = "none"
+        mark.graphicalProperties.line.solidFill = colour
+        mark.graphicalProperties.line.prstDash = "sysDot"
+        mark.graphicalProperties.line.width = 19050  # 1.5 pt
+        chart.series.append(mark)
     chart.legend.position = "b"
     chart.x_axis.number_format = money_format(currency_of(ws))
     chart.y_axis.number_format = "0%"
@@ -254,7 +309,9 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         ws[cell].number_format = "#,##0"
         ws[cell].font = HEADER_FONT
     _statistics(ws, est, mc)
+    price_answers(ws, est)
     curve = _curve_data(ws, est, mc)
+    _marks(ws, est)
     _s_curve(ws, *curve)
     _histogram(ws, *_histogram_data(ws, est, mc, *curve))
     widths(ws, A=42, B=15, C=22, I=12, J=14, K=14, M=12, N=12, O=8, P=8)
