@@ -67,7 +67,7 @@ def test_an_input_in_the_unit_a_person_types(symbol, entry, value, sigma):
     got = parse_scenario(with_input(symbol, entry)).inputs[symbol]
     assert got.value == pytest.approx(value, rel=1e-12)
     assert got.sigma == pytest.approx(sigma, rel=1e-12)
-    assert "given as" in got.note  # the unit as typed stays beside the model's number
+    assert got.unit == entry.split('unit = "')[1].rstrip('" }')  # kept beside the model's
 
 
 def test_fuel_consumption_is_inverted_into_miles_per_gallon():

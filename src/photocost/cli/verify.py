@@ -93,11 +93,15 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
     from ..boundary.atomic_write import write_text
     from ..boundary.open_workbook import load_untrusted
     from ..project.scenario_toml import scenario_toml
-    from ..verify.audit import audit
+    from ..verify.audit import audit, trials_of
+    from ..workbook.build import build_workbook
     from ..workbook.read import scenario_from_workbook
 
     found = load_untrusted(workbook)
-    findings = [f for f in audit(found) if f.kind != "input-range"]
+    scenario = scenario_from_workbook(found, str(workbook))
+    # what the generator writes for this scenario (its block, the units its inputs were typed in)
+    expected = build_workbook(scenario, trials_of(found))
+    findings = [f for f in audit(found, expected) if f.kind != "input-range"]
     if findings and not force:
         for finding in findings:
             click.echo(f"  - {finding.message}", err=True)
@@ -107,7 +111,6 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
             err=True,
         )
         sys.exit(EXIT_REFUSED)
-    scenario = scenario_from_workbook(found, str(workbook))
     write_text(output, scenario_toml(scenario), force, inputs=[workbook])
     click.echo(f"wrote {output} ({scenario.project.name})")
 

@@ -11,6 +11,7 @@ from .estimate import Estimate
 from .numbers import money as in_currency
 from .numbers import number, percent
 from .scenario import shown_origin
+from .units import from_model_unit
 
 __all__ = ["block_words", "estimate_text"]
 
@@ -112,6 +113,17 @@ def estimate_text(est: Estimate) -> str:
             "  — an input at 0 has no relative step: its partial would be the jump over a step",
             "    of delta in its own unit (TSM = 0 switches monumentation off), so none is shown",
         ]
+
+    typed = [
+        f"{s} = {number(v)} ± {number(sg)} {e.unit}"
+        for s, e in est.scenario.inputs.items()
+        if e.unit is not None
+        for v, sg in [from_model_unit(s, e.value, e.sigma, e.unit)]
+    ]
+    if typed:
+        lines.append(
+            "  typed in other units: " + ", ".join(typed) + " (above in the model's units)"
+        )
 
     mc = est.monte_carlo
     if mc is not None:

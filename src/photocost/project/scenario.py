@@ -80,6 +80,9 @@ class InputValue:
     sigma: float
     source: str | None = None
     note: str | None = None
+    #: the unit the value was typed in (``km2``), the model's numbers above converted from it;
+    #: None: the model's own unit
+    unit: str | None = None
 
 
 @dataclass(frozen=True)
@@ -258,7 +261,6 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
             )
     start = len(problems)
     raw_value, raw_sigma, unit = entry.get("value"), entry.get("sigma"), entry.get("unit")
-    given = ""
     if unit is not None:
         if not isinstance(unit, str):
             problems.append(Problem(f"{symbol}.unit", brief(unit), 'must be text such as "km2"'))
@@ -269,7 +271,6 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
             except UnitError as exc:
                 problems.append(Problem(f"{symbol}.unit", unit, str(exc)))
                 return None
-            given = f"given as {entry['value']:g} ± {entry['sigma']:g} {unit}"
     value = check_value(symbol, raw_value, problems)
     sigma = check_sigma(symbol, raw_sigma, problems)
     source = entry.get("source")
@@ -286,9 +287,7 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
         problems.append(Problem(f"{symbol}.note", note, bad))
     if len(problems) > start or value is None or sigma is None:
         return None
-    if given:  # the unit the user wrote, kept beside the model's number
-        note = f"{note} ({given})" if note else given
-    return InputValue(value, sigma, source, note)
+    return InputValue(value, sigma, source, note, unit)
 
 
 def _is_number(raw: Any) -> bool:

@@ -8,6 +8,7 @@ from typing import Any
 
 from ..core.catalogue import INPUTS
 from .scenario import Scenario
+from .units import from_model_unit
 
 __all__ = ["scenario_toml"]
 
@@ -51,7 +52,12 @@ def scenario_toml(scenario: Scenario) -> str:
     lines += ["", "[inputs]"]
     for spec in INPUTS:
         entry = scenario.inputs[spec.symbol]
-        parts = [f"value = {_toml_value(entry.value)}", f"sigma = {_toml_value(entry.sigma)}"]
+        value, sigma = entry.value, entry.sigma
+        if entry.unit is not None:  # back in the unit it was typed in
+            value, sigma = from_model_unit(spec.symbol, value, sigma, entry.unit)
+        parts = [f"value = {_toml_value(value)}", f"sigma = {_toml_value(sigma)}"]
+        if entry.unit is not None:
+            parts.append(f"unit = {_toml_value(entry.unit)}")
         if entry.source:
             parts.append(f"source = {_toml_value(entry.source)}")
         if entry.note:

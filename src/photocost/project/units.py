@@ -13,11 +13,12 @@ from __future__ import annotations
 
 import functools
 import re
+from dataclasses import dataclass
 from typing import Any
 
 from ..core.catalogue import input_spec
 
-__all__ = ["UnitError", "convert", "to_model_unit"]
+__all__ = ["Conversion", "UnitError", "conversion", "convert", "from_model_unit", "to_model_unit"]
 
 #: each catalogue unit as pint reads it (money is a pure number: the scenario has one currency)
 _PINT = {
@@ -75,18 +76,45 @@ def _quantity(text: str) -> Any:
         raise UnitError(f"unknown unit {text!r}") from exc
 
 
-def convert(value: float, sigma: float, unit: str, target: str, what: str) -> tuple[float, float]:
-    """``value ± sigma`` in ``unit`` as a value and sigma in ``target``, a catalogue unit
-    (``m``, ``mi/gal``...); ``what`` names the quantity when the units do not fit."""
-    wanted = _quantity(_PINT[target])
-    given = _quantity(unit)
+@dataclass(frozen=True)
+class Conversion:
+    """From one unit to another: ``x · factor``, or ``factor / x`` for an inverse (a fuel
+    consumption for a fuel economy), its sigma carried to first order."""
+
+    factor: float
+    inverse: bool = False
+
+    def __call__(self, value: float, sigma: float) -> tuple[float, float]:
+        if not self.inverse:
+            return _tidy(value * self.factor), _tidy(sigma * self.factor)
+        if value == 0:
+            raise UnitError("a zero cannot be inverted into the other unit")
+        inverted = self.factor / value
+        return _tidy(inverted), _tidy(abs(sigma * inverted / value))  # d(k/x) = k dx / x²
+
+
+def conversion(unit: str, target: str, what: str) -> Conversion:
+    """How a value in ``unit`` becomes one in ``target``, a catalogue unit (``m``,
+    ``mi/gal``...); ``what`` names the quantity when the units do not fit."""
+    wanted, given = _quantity(_PINT[target]), _quantity(unit)
     if given.dimensionality == wanted.dimensionality:
-        factor = float((given / wanted).to("dimensionless").magnitude)
-        return _tidy(value * factor), _tidy(sigma * factor)
-    if value != 0 and (1 / given).dimensionality == wanted.dimensionality:
-        inverse = float((1 / (value * given) / wanted).to("dimensionless").magnitude)
-        return _tidy(inverse), _tidy(abs(sigma * inverse / value))  # first order: d(1/x) = dx/x²
+        return Conversion(float((given / wanted).to("dimensionless").magnitude))
+    if (1 / given).dimensionality == wanted.dimensionality:
+        return Conversion(float((1 / given / wanted).to("dimensionless").magnitude), True)
     raise UnitError(f"{unit!r} does not measure {what} (in {target})")
+
+
+def convert(value: float, sigma: float, unit: str, target: str, what: str) -> tuple[float, float]:
+    """``value ± sigma`` in ``unit`` as a value and sigma in ``target``, a catalogue unit."""
+    return conversion(unit, target, what)(value, sigma)
+
+
+def from_model_unit(symbol: str, value: float, sigma: float, unit: str) -> tuple[float, float]:
+    """The model's ``value ± sigma`` of ``symbol`` back in ``unit``, the one a person typed."""
+    spec = input_spec(symbol)
+    there = conversion(unit, spec.unit, spec.meaning)
+    back = Conversion(1 / there.factor) if not there.inverse else there  # k/x undoes itself
+    return tuple(float(f"{x:.12g}") for x in back(value, sigma))  # type: ignore[return-value]
 
 
 def to_model_unit(symbol: str, value: float, sigma: float, unit: str) -> tuple[float, float]:

@@ -14,6 +14,7 @@ from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live, record
 from .cells import define
+from .entered import entered_cell
 from .style import (
     COUNT,
     WRAP,
@@ -22,6 +23,7 @@ from .style import (
     fit_rows,
     header,
     input_format,
+    magnitude_format,
     printed,
     protect,
     shown_unit,
@@ -92,8 +94,13 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         ws[f"D{row}"] = shown_unit(spec.unit, currency_of(ws))
         ws[value_ref] = entry.value
         ws[sigma_ref] = entry.sigma
-        ws[value_ref].number_format = input_format(spec.unit, entry.value, currency_of(ws))
-        ws[sigma_ref].number_format = input_format(spec.unit, entry.sigma, currency_of(ws))
+        for ref, number in ((value_ref, entry.value), (sigma_ref, entry.sigma)):
+            # typed in another unit: the model's number rounded for people (as typed in K)
+            ws[ref].number_format = (
+                input_format(spec.unit, number, currency_of(ws))
+                if entry.unit is None
+                else magnitude_format(number)
+            )
         text(ws[f"{L.SOURCE_COL}{row}"], entry.source or spec.paper_label)
         ws[f"H{row}"] = spec.rule
         outside = f"outside its valid range: {spec.rule}, {LIMITS_RULE}; sigma ≥ 0"
@@ -105,6 +112,7 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
             "OK" if spec.admits(entry.value) and entry.sigma >= 0 else outside,
         )
         text(ws[f"{L.NOTE_COL}{row}"], entry.note)
+        entered_cell(ws, row, spec.symbol, entry)
         for ref in (value_ref, sigma_ref, f"{L.SOURCE_COL}{row}", f"{L.NOTE_COL}{row}"):
             editable(ws[ref])
         ws.add_data_validation(_validation(spec, value_ref))
@@ -113,13 +121,13 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         define(wb, L.sigma_name(spec.excel_name), L.INPUTS_SHEET, sigma_ref)
     last = L.INPUT_FIRST_ROW + len(INPUTS) - 1
     _block_rows(wb, ws, est)
-    widths(ws, A=7, B=10, D=14, E=13, F=14, G=10, H=21)
+    widths(ws, A=7, B=10, D=14, E=13, F=14, G=10, H=21, K=20)
     fit_rows(ws, {"C": 46, "I": 12, "J": 30}, L.INPUT_FIRST_ROW, last)
     ws.row_dimensions[L.INPUT_FIRST_ROW - 1].height = 30
     ws.freeze_panes = f"A{L.INPUT_FIRST_ROW}"
     printed(
         ws,
-        f"J{L.BLOCK_ROWS['strips']}",
+        f"{L.ENTERED_COL}{L.BLOCK_ROWS['strips']}",
         landscape=True,
         title_rows=f"{L.INPUT_FIRST_ROW - 1}:{L.INPUT_FIRST_ROW - 1}",
     )

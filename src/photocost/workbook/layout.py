@@ -110,8 +110,11 @@ INPUT_COLUMNS = (
     "valid range",
     "check",
     "note",
+    "as entered",
 )
 VALUE_COL, SIGMA_COL, SOURCE_COL, CHECK_COL, NOTE_COL = "E", "F", "G", "I", "J"
+#: an input typed in another unit: its value and sigma in that unit, live (the unit last)
+ENTERED_COL = "K"
 #: the block's length and width (optional: empty is the model's square), below the inputs
 BLOCK_ROWS = {
     "length": INPUT_FIRST_ROW + len(INPUTS) + 1,

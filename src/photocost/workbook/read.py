@@ -18,7 +18,9 @@ from openpyxl.workbook.workbook import Workbook
 from ..core.catalogue import INPUTS
 from ..project.bid_terms import BASIS_LABELS, DATE_FORMATS, contingency_spelled
 from ..project.scenario import Scenario, scenario_from_mapping
+from ..project.units import UnitError, from_model_unit
 from . import layout as L
+from .entered import entered_unit
 from .sheet_inputs import SheetInputs
 
 __all__ = ["scenario_from_workbook", "sheet_inputs_from_workbook"]
@@ -40,6 +42,10 @@ def _cell(ws: Any, ref: str) -> Any:
     return getattr(value, "text", value)  # an array formula as its text
 
 
+def _is_number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
 def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
     """The scenario a built workbook holds now (validated like any scenario file)."""
     ws = wb[L.INPUTS_SHEET]
@@ -56,6 +62,16 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
             entry["source"] = source
         if note not in (None, ""):
             entry["note"] = note
+        unit = entered_unit(ws[f"{L.ENTERED_COL}{row}"].value)
+        if unit is not None and all(_is_number(entry[k]) for k in ("value", "sigma")):
+            try:  # back in the unit it was typed in, which the scenario converts again
+                entry["value"], entry["sigma"] = from_model_unit(
+                    spec.symbol, entry["value"], entry["sigma"], unit
+                )
+                entry["unit"] = unit
+            except UnitError:  # a zero has no inverse: the model's own number; else refused
+                if entry["value"] != 0:
+                    entry["unit"] = unit
         inputs[spec.symbol] = entry
     project: dict[str, Any] = {}
     bid: dict[str, Any] = {}

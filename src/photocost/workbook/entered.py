@@ -1,0 +1,57 @@
+"""An input typed in another unit than the model's, shown in that unit beside the model's.
+
+The Inputs sheet's value and sigma are the model's (every formula reads them); the "as entered"
+column shows them back in the unit the person typed (``30 ± 2 km2``), live: a formula over the
+two cells, the unit its last literal, which is what the reader takes the unit from.
+"""
+
+from __future__ import annotations
+
+import re
+
+from openpyxl.worksheet.worksheet import Worksheet
+
+from ..core.catalogue import input_spec
+from ..project.numbers import fixed
+from ..project.scenario import InputValue
+from ..project.units import conversion, from_model_unit
+from . import layout as L
+from .cached_values import live
+from .cells import quoted
+
+__all__ = ["entered_cell", "entered_unit"]
+
+#: the unit at the end of an "as entered" formula: its last string literal
+_UNIT = re.compile(r'&"((?:[^"]|"")*)"$')
+
+
+def _decimals(*numbers: float) -> int:
+    """The decimals that show these numbers as a person typed them (at most 6)."""
+    return min(6, max(len(f"{x:.12g}".partition(".")[2]) for x in numbers))
+
+
+def entered_cell(ws: Worksheet, row: int, symbol: str, entry: InputValue) -> None:
+    """The "as entered" cell of an input typed in ``entry.unit`` (nothing without one)."""
+    if entry.unit is None:
+        return
+    spec = input_spec(symbol)
+    there = conversion(entry.unit, spec.unit, spec.meaning)
+    value, sigma = from_model_unit(symbol, entry.value, entry.sigma, entry.unit)
+    dv, ds = _decimals(value), _decimals(sigma)
+    v, s = f"{L.VALUE_COL}{row}", f"{L.SIGMA_COL}{row}"
+    k = f"{there.factor:.15g}"  # the digits a spreadsheet keeps of a literal
+    if there.inverse:  # k/x and its first-order sigma k·dx/x²
+        shown, spread = f"{k}/{v}", f"{k}*{s}/{v}^2"
+    else:
+        shown, spread = f"{v}/{k}", f"{s}/{k}"
+    formula = f'=FIXED({shown},{dv})&" ± "&FIXED({spread},{ds})&{quoted(" " + entry.unit)}'
+    words = f"{fixed(value, dv)} ± {fixed(sigma, ds)} {entry.unit}"
+    live(ws, f"{L.ENTERED_COL}{row}", formula, words)
+
+
+def entered_unit(formula: object) -> str | None:
+    """The unit an "as entered" cell's formula shows its numbers in (None: no such formula)."""
+    if not isinstance(formula, str):
+        return None
+    found = _UNIT.search(formula)
+    return found.group(1).replace('""', '"').removeprefix(" ") if found else None

@@ -1,0 +1,65 @@
+"""Units end to end: an input typed in a unit stays in that unit beside the model's number, on
+the Inputs sheet (live), in the report, and in what extract writes back."""
+
+from __future__ import annotations
+
+import openpyxl
+import pytest
+from click.testing import CliRunner
+
+from photocost.boundary.recalc import libreoffice_recalculate, read_values
+from photocost.cli import cli
+from photocost.project.scenario import parse_scenario
+from photocost.workbook import layout as L
+from photocost.workbook.build import build_workbook
+from photocost.workbook.read import scenario_from_workbook
+
+from .harness import require_libreoffice
+from .test_first_project import with_input
+
+#: Ada County with its area in km² and its fuel economy as a consumption (L/100 km)
+TYPED = with_input("A", '{ value = 906.5, sigma = 100, unit = "km2" }').replace(
+    "TMPG = { value = 8, sigma = 1", 'TMPG = { value = 29.4, sigma = 3.7, unit = "L/100 km"'
+)
+A_ROW, TMPG_ROW = L.input_row(0), L.input_row(12)
+
+
+def test_the_inputs_sheet_and_extract_keep_the_typed_units(tmp_path):
+    scenario = parse_scenario(TYPED)
+    assert scenario.inputs["A"].value == 906.5e6  # the model's m², by hand
+    path = tmp_path / "typed.xlsx"
+    build_workbook(scenario, 0).save(path)
+    shown = read_values(path, [(L.INPUTS_SHEET, f"{L.ENTERED_COL}{r}") for r in (A_ROW, TMPG_ROW)])
+    assert list(shown.values()) == ["906.5 ± 100 km2", "29.4 ± 3.7 L/100 km"]
+    back = scenario_from_workbook(openpyxl.load_workbook(path), str(path))
+    assert back.inputs["A"] == scenario.inputs["A"]
+    assert back.inputs["TMPG"].unit == "L/100 km"
+    assert back.inputs["TMPG"].value == pytest.approx(scenario.inputs["TMPG"].value, rel=1e-11)
+    out = tmp_path / "back.toml"
+    result = CliRunner().invoke(cli, ["extract", str(path), "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    text = out.read_text(encoding="utf-8")
+    assert 'A = { value = 906.5, sigma = 100.0, unit = "km2" }' in text
+    assert 'TMPG = { value = 29.4, sigma = 3.7, unit = "L/100 km" }' in text
+
+
+def test_the_report_shows_the_typed_units(tmp_path):
+    path = tmp_path / "typed.toml"
+    path.write_text(TYPED, encoding="utf-8")
+    output = CliRunner().invoke(cli, ["estimate", str(path)]).output
+    assert "typed in other units: A = 906.5 ± 100 km2, TMPG = 29.4 ± 3.7 L/100 km" in output
+
+
+@pytest.mark.libreoffice
+def test_an_edited_value_shows_in_its_typed_unit_after_libreoffice(tmp_path):
+    require_libreoffice()
+    path = tmp_path / "typed.xlsx"
+    build_workbook(parse_scenario(TYPED), 0).save(path)
+    wb = openpyxl.load_workbook(path)
+    wb[L.INPUTS_SHEET][f"{L.VALUE_COL}{A_ROW}"] = 1.2e9  # the model's m², typed over
+    wb.save(path)
+    (out,) = libreoffice_recalculate([path], tmp_path / "out")
+    ref = (L.INPUTS_SHEET, f"{L.ENTERED_COL}{A_ROW}")
+    assert read_values(out, [ref])[ref] == "1,200.0 ± 100 km2"
+    back = scenario_from_workbook(openpyxl.load_workbook(out), str(out))
+    assert (back.inputs["A"].value, back.inputs["A"].unit) == (1.2e9, "km2")
