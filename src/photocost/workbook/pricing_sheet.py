@@ -23,7 +23,7 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import COMPONENTS
 from ..project.bid_terms import BASIS_LABELS, LIST_SLOTS, UNIT_SYSTEMS, BidTerms
-from ..project.contingency import coverage, markups, terms_of
+from ..project.contingency import coverage, markups, risk_answers, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import fixed, general, live, record
@@ -85,7 +85,7 @@ def pricing_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> No
         ws[f"A{row}"].alignment = WRAP
     ws.row_dimensions[L.WORDS_ROW].height = 64
     ws.row_dimensions[L.WORDS_ROW + 1].height = 30
-    ws.row_dimensions[L.RISK_WORDS_ROW].height = 30
+    ws.row_dimensions[L.RISK_WORDS_ROW].height = 45
     last = _details(ws, est)
     widths(ws, A=44, B=2, C=15, D=13, E=13, F=15)
     printed(ws, f"{AMOUNT}{last}", title_rows="1:2", pages_tall=2)
@@ -316,17 +316,26 @@ def _risk_words(ws: Worksheet, est: Estimate) -> None:
     mc, m = est.monte_carlo, est.scenario.bid.currency
     cur = L.bid_meta_cell("currency")
     stats = ("P50", "P80", "P90")
+    low, high, loses = (
+        f"{L.RISK}!{L.absolute(L.risk_answer_cell(a, c))}"
+        for a, c in (("low", "B"), ("low", "C"), ("loses", "B"))
+    )
     formula = (
         f'="Risk: over "&FIXED(COUNT({L.TRIAL_COST_NAME}),0)&" simulated outcomes the direct '
         f'cost averages "&{cur}&FIXED({_risk_ref("mean")},0)'
         + "".join(f'&", {s} "&{cur}&FIXED({_risk_ref(s)},0)' for s in stats)
-        + '&"."'
+        + f'&". The bid\'s P"&{L.SETTING_COL}{L.PERCENTILE_ROW}&" is "&{cur}&FIXED({low},0)&'
+        f'" to "&{cur}&FIXED({high},0)&" (95 %, from these trials); the job loses money at '
+        f'the price in "&FIXED(100*{loses},1)&" % of them."'
     )
+    answers = risk_answers(est, terms_of(est))
     value = (
         f"Risk: over {fixed(mc.kept)} simulated outcomes the direct cost averages {m}"
         f"{fixed(mc.mean)}"
         + "".join(f", {s} {m}{fixed(mc.percentile(float(s[1:])))}" for s in stats)
-        + "."
+        + f". The bid's P{est.scenario.bid.contingency_percentile:g} is {m}"
+        f"{fixed(answers.low)} to {m}{fixed(answers.high)} (95 %, from these trials); the job "
+        f"loses money at the price in {fixed(100 * answers.loses, 1)} % of them."
     )
     live(ws, f"A{L.RISK_WORDS_ROW}", formula, value)
 
