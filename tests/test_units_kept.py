@@ -39,8 +39,11 @@ def test_the_inputs_sheet_and_extract_keep_the_typed_units(tmp_path):
     result = CliRunner().invoke(cli, ["extract", str(path), "-o", str(out)])
     assert result.exit_code == 0, result.output
     text = out.read_text(encoding="utf-8")
-    assert 'A = { value = 906.5, sigma = 100.0, unit = "km2" }' in text
-    assert 'TMPG = { value = 29.4, sigma = 3.7, unit = "L/100 km" }' in text
+    assert 'A = {value = 906.5, sigma = 100.0, unit = "km2"}' in text
+    assert 'TMPG = {value = 29.4, sigma = 3.7, unit = "L/100 km"}' in text
+    # in the blank template: its explanation of each input kept above it
+    assert "# A: project area (nearly rectangular), in m² (> 0)\n" in text
+    assert parse_scenario(text).inputs == scenario.inputs
 
 
 def test_the_report_shows_the_typed_units(tmp_path):

@@ -92,7 +92,8 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
     """
     from ..boundary.atomic_write import write_text
     from ..boundary.open_workbook import load_untrusted
-    from ..project.scenario_toml import scenario_toml
+    from ..project.scenario import template_path
+    from ..project.scenario_toml import scenario_document
     from ..verify.audit import audit, trials_of
     from ..workbook.build import build_workbook
     from ..workbook.read import scenario_from_workbook
@@ -111,7 +112,12 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
             err=True,
         )
         sys.exit(EXIT_REFUSED)
-    write_text(output, scenario_toml(scenario), force, inputs=[workbook])
+    # in the blank template: each input's explanation kept above its value
+    template = template_path("blank.toml").read_text(encoding="utf-8")
+    text = f"# extracted from {workbook.name} by photocost extract\n" + scenario_document(
+        scenario, template
+    )
+    write_text(output, text, force, inputs=[workbook])
     click.echo(f"wrote {output} ({scenario.project.name})")
 
 

@@ -10,7 +10,7 @@ from ..core.catalogue import INPUTS
 from .scenario import Scenario
 from .units import from_model_unit
 
-__all__ = ["scenario_toml"]
+__all__ = ["scenario_document", "scenario_toml"]
 
 
 def _toml_value(value: Any) -> str:
@@ -64,3 +64,22 @@ def scenario_toml(scenario: Scenario) -> str:
             parts.append(f"note = {_toml_value(entry.note)}")
         lines.append(f"{spec.symbol} = {{ {', '.join(parts)} }}")
     return "\n".join(lines) + "\n"
+
+
+def scenario_document(scenario: Scenario, template: str) -> str:
+    """The scenario written into ``template`` (a scenario file's text, such as
+    ``templates/blank.toml``): each value of :func:`scenario_toml` in its place, the template's
+    comments and layout kept, a table the template lacks (``[block]``) added at its end."""
+    import tomlkit
+
+    doc = tomlkit.parse(template)
+    for name, table in tomlkit.parse(scenario_toml(scenario)).unwrap().items():
+        if name not in doc:
+            doc[name] = tomlkit.table()
+        for key, value in table.items():
+            if isinstance(value, dict):
+                entry = tomlkit.inline_table()
+                entry.update(value)
+                value = entry
+            doc[name][key] = value  # type: ignore[index]
+    return tomlkit.dumps(doc)
