@@ -3,6 +3,7 @@ the workbook."""
 
 from __future__ import annotations
 
+from openpyxl.styles import Alignment
 from openpyxl.worksheet.worksheet import Worksheet
 
 from .._version import __version__
@@ -58,6 +59,7 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
         row = L.ABOUT_FIRST_ROW + k
         ws[f"A{row}"] = label
         ws[f"B{row}"] = value
+        ws[f"B{row}"].alignment = Alignment(horizontal="left")  # a year reads as a text does
         if label in shown:
             record(ws, f"B{row}", shown[label])
         if label == "scenario file":

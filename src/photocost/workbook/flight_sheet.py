@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 
+from openpyxl.styles import Alignment
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
@@ -122,6 +123,7 @@ def _inputs(ws: Worksheet, wb: Workbook, values: dict[str, float]) -> None:
         ws[f"A{row}"] = key
         ws[f"{VALUE}{row}"] = values[key]
         ws[f"C{row}"] = unit
+        ws[f"C{row}"].alignment = Alignment(indent=1)  # clear of the number before it
         ws[f"D{row}"] = f"{meaning}; {rule}"
         editable(ws[f"{VALUE}{row}"])
         define(wb, FLIGHT_NAMES[key], FLIGHT, f"{VALUE}{row}")

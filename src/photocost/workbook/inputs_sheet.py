@@ -3,6 +3,7 @@ and named; the block's length and width below them."""
 
 from __future__ import annotations
 
+from openpyxl.styles import Alignment
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
@@ -75,6 +76,13 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     )
     record(ws, L.TITLE_CELL, f"Inputs: {scenario.project.name}")
     header(ws, L.INPUT_FIRST_ROW - 1, L.INPUT_COLUMNS)
+    for col in (L.VALUE_COL, L.SIGMA_COL):  # over the numbers, as they align
+        ws[f"{col}{L.INPUT_FIRST_ROW - 1}"].alignment = Alignment(
+            horizontal="right", wrap_text=True
+        )
+    ws[f"{L.SOURCE_COL}{L.INPUT_FIRST_ROW - 1}"].alignment = Alignment(
+        horizontal="center", wrap_text=True
+    )
     sigma_dv = DataValidation(type="decimal", operator="between", formula1="0", formula2=_MAX)
     sigma_dv.error = (
         "A sigma is the input's 1-sigma uncertainty in its own unit: it must be ≥ 0 and at "
@@ -102,6 +110,7 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
                 else magnitude_format(number)
             )
         text(ws[f"{L.SOURCE_COL}{row}"], entry.source or spec.paper_label)
+        ws[f"{L.SOURCE_COL}{row}"].alignment = Alignment(horizontal="center")
         ws[f"H{row}"] = spec.rule
         outside = f"outside its valid range: {spec.rule}, {LIMITS_RULE}; sigma ≥ 0"
         live(

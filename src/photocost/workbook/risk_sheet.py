@@ -303,6 +303,7 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     ws[L.RISK_EXCLUDED_NOTE_CELL] = f"excluded where {MONUMENT_DAY_RULE}"
     for cell in (L.SUBTITLE_CELL, L.RISK_EXCLUDED_NOTE_CELL):
         wrapped(ws, cell, L.RISK_LAST_COL, 30)
+    ws[L.RISK_EXCLUDED_NOTE_CELL].alignment = Alignment(wrap_text=True, indent=1)
     ws[L.beside(L.RISK_KEPT_CELL)] = "trials kept"
     live(ws, L.RISK_KEPT_CELL, f"=COUNT({L.TRIAL_COST_NAME})", mc.kept)
     for cell in (L.RISK_TRIALS_CELL, L.RISK_EXCLUDED_CELL, L.RISK_KEPT_CELL):

@@ -53,13 +53,15 @@ def number_format(unit: str, value: float | None = None, currency: str = "$") ->
 
 
 def magnitude_format(value: float | None) -> str:
-    """Digits that suit a number of this size: ``906,500,000``, ``291.95``, ``0.0310``,
-    ``4.007E-05``."""
+    """Digits that suit a number of this size, for people (never scientific: that is for the
+    error routine's step alone): ``906,500,000``, ``291.95``, ``0.0310``, ``0.00004007``."""
     if value is None or not math.isfinite(value) or value == 0:
         return GENERAL
     size = abs(value)
-    if size >= 1e12 or size < 1e-3:
-        return SCIENTIFIC
+    if size >= 1e12:
+        return COUNT
+    if size < 1e-3:  # four significant digits, written out
+        return "0." + "0" * min(15, 3 - math.floor(math.log10(size)))
     if size >= 1000:
         return COUNT if float(value).is_integer() or size >= 1e5 else "#,##0.0"
     if size >= 1:
@@ -182,7 +184,8 @@ def fit_rows(ws: Worksheet, columns: dict[str, float], first: int, last: int) ->
             value = saved.get(cell.coordinate, cell.value)
             if isinstance(value, str) and value:
                 cell.alignment = WRAP
-                lines = max(lines, math.ceil(len(value) / (width * 1.25)))
+                # about 1.1 characters a unit of width: an estimate that errs long
+                lines = max(lines, math.ceil(len(value) / (width * 1.1)))
         if lines > 1:
             ws.row_dimensions[row].height = 15 * lines
             for cell in ws[row]:  # the row's other cells at the top too, level with the text

@@ -33,7 +33,7 @@ from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live, live_array
 from .formula_table import FORMULAS
-from .style import HEADER_FONT, WRAP, header, printed, protect, title
+from .style import HEADER_FONT, WRAP, header, printed, protect, title, wrapped
 from .uncertainty_sheet import retarget
 
 __all__ = ["hdr_formula", "trials_sheet"]
@@ -99,6 +99,7 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "sheet) truncated to its valid range; the uniforms come from the HDR generator "
         "(SIPmath 3.0) of the trial, the input's number and the seed on the Risk sheet.",
     )
+    wrapped(ws, L.SUBTITLE_CELL, "R", 30)
     for label, row in L.TRIAL_PARAM_ROWS.items():
         ws.cell(row=row, column=L.SAMPLE_FIRST_COL - 1, value=label).font = HEADER_FONT
     trial_col = "A"

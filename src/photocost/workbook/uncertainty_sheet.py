@@ -23,6 +23,7 @@ from openpyxl.chart.text import RichText
 from openpyxl.drawing.text import CharacterProperties, Paragraph, ParagraphProperties
 from openpyxl.formula import Tokenizer
 from openpyxl.formula.tokenizer import Token
+from openpyxl.styles import Alignment
 from openpyxl.utils import column_index_from_string
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
@@ -43,6 +44,7 @@ from .style import (
     editable,
     header,
     input_format,
+    magnitude_format,
     money_format,
     number_format,
     printed,
@@ -92,6 +94,9 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     title(ws, "Uncertainty: the paper's error routine, and a tornado, in formulas")
     _settings(wb, ws, est)
     header(ws, first - 1, L.UNC_COLUMNS)
+    for col in "BCDEFGHIJ":  # the numbers' headers over them, as the numbers align
+        ws[f"{col}{first - 1}"].alignment = Alignment(horizontal="right", wrap_text=True)
+    ws[f"{L.LABEL_COL}{first - 1}"].alignment = Alignment(indent=1, wrap_text=True)
     stepped = est.stepped_outputs()
     ranks = {c.symbol: k + 1 for k, c in enumerate(budget.ranked())}
     swing_ranks = {s.symbol: k + 1 for k, s in enumerate(ranked(swings))}
@@ -114,7 +119,7 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     for first_col, words in blocks:
         header(ws, first - 1, list(L.REEVAL_COLUMNS), first_col=first_col)
         ws.cell(row=first - 2, column=first_col, value=words).font = HEADER_FONT
-    widths(ws, A=15, B=13, C=11, D=11, E=13, F=13, G=13, H=12, I=9, J=6, K=44)
+    widths(ws, A=15, B=13, C=11, D=11, E=13, F=15, G=13, H=12, I=9, J=6, K=44)
     widths(ws, L=6, M=8, N=9, O=44, Q=13, R=13, S=13, T=13, U=12, V=6, X=6, Y=44, Z=13)
     ws.column_dimensions["AA"].width = 13
     ws.row_dimensions[first - 1].height = 30
@@ -169,9 +174,11 @@ def _input_row(
     # a unique rank: larger shares first, shares within RANK_TOLERANCE a tie in input order
     live(ws, f"J{row}", _rank(shares, f"${L.SHARE_COL}${first}", f"I{row}", RANK_TOLERANCE), rank)
     ws[f"{L.LABEL_COL}{row}"] = spec.label
+    ws[f"{L.LABEL_COL}{row}"].alignment = Alignment(indent=1)  # clear of the rank beside it
     shown = input_format(spec.unit, value, currency_of(ws))
     cents = money_format(currency_of(ws), cents=True)
-    formats = (None, shown, shown, SCIENTIFIC, cents, SCIENTIFIC, money, SCIENTIFIC, SHARE, "0")
+    partial, term = magnitude_format(c.partial), magnitude_format(c.term)
+    formats = (None, shown, shown, SCIENTIFIC, cents, partial, money, term, SHARE, "0")
     for col, fmt in zip("ABCDEFGHIJ", formats, strict=True):
         if fmt:
             ws[f"{col}{row}"].number_format = fmt
