@@ -29,20 +29,60 @@ FOOTER = re.compile(r"^\s*(\S.*?)\s+Page \d+ of \d+", re.M)
 
 
 @pytest.fixture(scope="module")
-def printed(tmp_path_factory, built):
-    """Each calibration workbook printed: name → the text of each page, in order."""
+def pdfs(tmp_path_factory, built):
+    """Each calibration workbook printed by LibreOffice: name → its PDF."""
     require_libreoffice()
     if shutil.which("pdftotext") is None:
         pytest.fail("pdftotext is missing: install poppler-utils")
     out = tmp_path_factory.mktemp("print")
-    pdfs = libreoffice_recalculate([built["ada"], built["brown"]], out, to="pdf")
+    printed = libreoffice_recalculate([built["ada"], built["brown"]], out, to="pdf")
+    return dict(zip(("ada", "brown"), printed, strict=True))
+
+
+@pytest.fixture(scope="module")
+def printed(pdfs):
+    """Each calibration workbook printed: name → the text of each page, in order."""
     pages = {}
-    for name, pdf in zip(("ada", "brown"), pdfs, strict=True):
+    for name, pdf in pdfs.items():
         text = subprocess.run(
             ["pdftotext", "-layout", pdf, "-"], capture_output=True, text=True, check=True
         ).stdout
         pages[name] = text.split("\f")[:-1]
     return pages
+
+
+#: a word of ``pdftotext -bbox``: its box and text
+WORD = re.compile(
+    r'<word xMin="([\d.]+)" yMin="([\d.]+)" xMax="([\d.]+)" yMax="([\d.]+)">(.*?)</word>'
+)
+
+
+def words_of(bbox_html: str) -> list[list[tuple[float, float, float, float, str]]]:
+    """Each page's words with their boxes (points), from ``pdftotext -bbox``'s output."""
+    import html
+
+    pages = re.findall(r"<page[^>]*>(.*?)</page>", bbox_html, re.S)
+    return [
+        [(*map(float, w[:4]), html.unescape(w[4])) for w in WORD.findall(page)] for page in pages
+    ]
+
+
+def overprinted(words: list[tuple[float, float, float, float, str]]) -> list[tuple[str, str]]:
+    """Pairs of words that print over each other: boxes that overlap across more than half a
+    line's height (the lines of a wrapped text touch; text run into the next cell's overlaps)."""
+    found = []
+    for i, (x0, y0, x1, y1, word) in enumerate(words):
+        for a0, b0, a1, b1, other in words[i + 1 :]:
+            height = min(y1 - y0, b1 - b0)
+            if min(x1, a1) - max(x0, a0) > 0.5 and min(y1, b1) - max(y0, b0) > height / 2:
+                found.append((word, other))
+    return found
+
+
+#: a number printed straight into a word ("30108.1m", "6project"): a value run into its unit or
+#: its label; the error routine's step column (scientific) is the one place E-notation prints
+GLUED = re.compile(r"^[-−$]?\d[\d,.]*(?!(st|nd|rd|th)\b)[A-DF-Za-z]")
+SCIENTIFIC = re.compile(r"^-?\d\.\d+E[-+]\d+$")
 
 
 def sheet_of(page: str, project: str = "") -> str:
@@ -100,3 +140,38 @@ def test_numbers_print_formatted(printed, ada):
 
 def test_trials_printout_says_where_the_summary_is(printed):
     assert "the Risk sheet summarises them" in _text(printed, "ada", L.TRIALS)
+
+
+@pytest.fixture(scope="module")
+def boxes(pdfs):
+    """Each workbook's pages as words with their boxes."""
+    return {
+        name: words_of(
+            subprocess.run(
+                ["pdftotext", "-bbox", pdf, "-"], capture_output=True, text=True, check=True
+            ).stdout
+        )
+        for name, pdf in pdfs.items()
+    }
+
+
+def test_the_overprint_check_sees_text_over_text():
+    # two words in one place, and a number run into its unit: each is found
+    page = [(10.0, 10.0, 40.0, 20.0, "1,610"), (35.0, 11.0, 60.0, 21.0, "spacing")]
+    assert overprinted(page) == [("1,610", "spacing")]
+    assert overprinted([(10.0, 10.0, 40.0, 20.0, "a"), (10.0, 19.0, 40.0, 29.0, "b")]) == []
+    assert GLUED.match("30108.1m") and GLUED.match("6project") and not GLUED.match("$1,610")
+    assert SCIENTIFIC.match("1.000E-05") and not GLUED.match("1.000E-05")
+
+
+@pytest.mark.parametrize("name", ["ada", "brown"])
+def test_no_text_prints_over_other_text(boxes, printed, name, request):
+    project = request.getfixturevalue(name).project.name
+    problems = {}
+    for page, (words, text) in enumerate(zip(boxes[name], printed[name], strict=True), 1):
+        sheet = sheet_of(text, project)
+        glued = [w[4] for w in words if GLUED.match(w[4])]
+        scientific = [w[4] for w in words if SCIENTIFIC.match(w[4]) and sheet != L.UNCERTAINTY]
+        if overprinted(words) or glued or scientific:
+            problems[f"{sheet} (page {page})"] = (overprinted(words)[:5], glued[:5], scientific[:5])
+    assert problems == {}

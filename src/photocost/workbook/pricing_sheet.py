@@ -132,7 +132,9 @@ def _metadata(ws: Worksheet, est: Estimate, terms: BidTerms) -> None:
         DataValidation(type="date", operator="greaterThan", formula1="1"),
         "The date is a date (empty: the bid is dated the day it is printed).",
     )
-    ws.row_dimensions[int(L.bid_meta_cell("notes")[1:])].height = 45
+    # the notes wrap across the merged cells: about 55 characters a line, at least 3 lines
+    lines = max(3, math.ceil(len(project.notes or "") / 55))
+    ws.row_dimensions[int(L.bid_meta_cell("notes")[1:])].height = 15 * lines
 
 
 def _direct_cost(ws: Worksheet, est: Estimate, money: str) -> None:
