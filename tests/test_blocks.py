@@ -299,13 +299,13 @@ def test_the_bid_warns_of_what_the_estimate_warns_of(tmp_path, ada):
 
 
 def test_the_control_plan_of_the_flight_against_the_existing_control(ada):
-    # the report's rules (HR-342 §2): a block of two strips or more needs its 4 corners
+    # the report's rules (HR-342 §4.6): a block of two strips or more needs its 4 corners
     corridor = with_block(ada, 60_000, 500)  # 2 strips of 34 photos (worked by hand above)
     assert not [w for w in run_estimate(corridor).warnings if w.code == "ground_control"]
     short = run_estimate(with_control(corridor, 3))
     (warning,) = [w for w in short.warnings if w.code == "ground_control"]
     assert warning.message == (
-        "too little ground control for the flight: the report's control plan (HR-342 §2) needs "
+        "too little ground control for the flight: the report's control plan (HR-342 §4.6) needs "
         "4 points for 2 strip(s) of 34 photos, but NSI = 3 existing control points"
     )
     # a single strip (the paper's count on a block narrower than a hair) needs the strip's own:

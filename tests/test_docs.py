@@ -23,13 +23,33 @@ def cited() -> set[tuple[str, str]]:
     return found
 
 
-def test_the_outputs_cite_the_spec_in_the_repository():
-    assert len(cited()) >= 7
+def test_the_docs_cite_the_spec_in_the_repository():
+    assert len(cited()) >= 2
     for name, section in sorted(cited()):
         spec = ROOT / name
         assert spec.is_file(), name
         headings = re.findall(r"^##+ (\d+)\. ", spec.read_text(encoding="utf-8"), re.M)
         assert section in headings, f"{name} has no section {section}"
+
+
+#: what the printed pages and the CLI cite, by name: the report's own sections, and the
+#: sections of the paper's transcription
+REPORT_CITE = re.compile(r"HR-342 §(\d+(?:\.\d+)?)")
+READING_CITE = re.compile(r"transcription(?:'s| of Crossfield 1985,) §(\d+)")
+
+
+def test_the_outputs_cite_the_sources_by_name_and_a_section_they_have():
+    sources = [*ROOT.joinpath("src").rglob("*.py"), *DOCS]
+    texts = [path.read_text(encoding="utf-8") for path in sources]
+    report = (ROOT / "docs" / "spec" / "gps-photogrammetry.md").read_text(encoding="utf-8")
+    # the report's sections, as the transcription's headings name them: "(§4, §4.6, §7)"
+    sections = set(re.findall(r"§(\d+(?:\.\d+)?)", "\n".join(re.findall(r"^## .*$", report, re.M))))
+    cited_report = {s for text in texts for s in REPORT_CITE.findall(text)}
+    assert len(cited_report) >= 4 and cited_report <= sections, cited_report - sections
+    paper = (ROOT / "docs" / "spec" / "crossfield-1985.md").read_text(encoding="utf-8")
+    headings = set(re.findall(r"^##+ (\d+)\. ", paper, re.M))
+    readings = {s for text in texts for s in READING_CITE.findall(text)}
+    assert readings and readings <= headings, readings - headings
 
 
 def commands() -> list[tuple[str, list[str]]]:

@@ -1,4 +1,4 @@
-"""The report's control rules (Iowa DOT HR-342 §2, ``docs/spec/gps-photogrammetry.md`` §2).
+"""The report's control rules (Iowa DOT HR-342 §4.6, ``docs/spec/gps-photogrammetry.md`` §2).
 
 The pass, tie and ground control points a strip and a block of photos need, conventionally and
 with GPS, as counted rows; and the ground control alone, which the limits of validity compare

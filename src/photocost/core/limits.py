@@ -36,8 +36,8 @@ MIN_FLIGHT_LINES = 3.0
 PRIMARY_OVERLAP = 0.67
 
 NO_EFFECT_NOTE = (
-    "TLM (hours to locate one station) has no effect in this model "
-    "(docs/spec/crossfield-1985.md §4)."
+    "TLM (hours to locate one station) has no effect in this model: equation [10] as printed "
+    "(Crossfield 1985; the reading is in the transcription's §4)."
 )
 
 
@@ -115,14 +115,14 @@ def _flown(out: Mapping[str, float]) -> tuple[int, int]:
 
 
 def _ground_control(x: Mapping[str, float], out: Mapping[str, float]) -> float:
-    """The ground control the report's control plan (HR-342 §2) needs for the flight priced."""
+    """The ground control the report's control plan (HR-342 §4.6) needs for the flight priced."""
     return ground_control_needed(*_flown(out))
 
 
 def _ground_control_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
     strips, photos = _flown(out)
     return (
-        f"too little ground control for the flight: the report's control plan (HR-342 §2) "
+        f"too little ground control for the flight: the report's control plan (HR-342 §4.6) "
         f"needs {_ground_control(x, out):.0f} points for {strips} strip(s) of {photos} photos, "
         f"but NSI = {x['NSI']:g} existing control points"
     )

@@ -17,8 +17,8 @@ __all__ = ["ADDIN_NOTE", "SPEC_READING", "about_sheet"]
 
 
 SPEC_READING = (
-    "How the paper was read (docs/spec/crossfield-1985.md §4): equation [10]'s locate term is "
-    "taken literally, TLM·S/(1000·SD), so TLM has no effect on cost; TSM = 0 means no "
+    "How the paper was read (the transcription of Crossfield 1985, §4): equation [10]'s locate "
+    "term is taken literally, TLM·S/(1000·SD), so TLM has no effect on cost; TSM = 0 means no "
     "monumentation, so MD and every monumentation cost are zero and N is undefined (blank); "
     "[24] uses Table 1's form MD·(2·DGT + (N − 1)·SD/1000); in [28] (PFAF + 1) multiplies the "
     "whole measurement time, at 8 hours a day; fractions are decimals; DAC is in metres. The "

@@ -31,7 +31,7 @@ def camera_sheet(
     last = first + epochs - 1
     title(
         ws,
-        "Camera positions at exposure from airborne GPS (docs/spec/gps-photogrammetry.md §3)",
+        "Camera positions at exposure from airborne GPS (Iowa DOT HR-342 §5.3)",
         f"Paste the antenna trajectory (time s, x, y, z; up to {CAMERA_TRAJECTORY_ROWS:,} "
         f"epochs, sorted, evenly spaced) in A-D and up to {CAMERA_EXPOSURES} exposure times "
         "in F; positions appear in G-I.",

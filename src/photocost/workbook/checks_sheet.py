@@ -95,7 +95,7 @@ def _implausible() -> list[tuple[str, str]]:
 
 
 #: the flight's whole strips and photos per strip, and the ground control the report's rules
-#: (HR-342 §2) need for them: a block's 4 corners; a strip's horizontal and vertical control
+#: (HR-342 §4.6) need for them: a block's 4 corners; a strip's horizontal and vertical control
 _STRIPS, _PHOTOS = "ROUNDUP(ROUND(NST,9),0)", "ROUNDUP(ROUND(NPS,9),0)"
 GROUND_CONTROL = f"IF({_STRIPS}>=2,4,4+2*INT({_PHOTOS}/5)+ROUNDUP({_PHOTOS}/2,0))"
 
@@ -136,7 +136,7 @@ CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
         'equation [23] has no meaning"',
     ),
     (
-        "ground control the report's control plan needs for the flight (HR-342 §2)",
+        "ground control the report's control plan needs for the flight (HR-342 §4.6)",
         GROUND_CONTROL,
         "NSI ≥ this",
         "IF(NSI<B{row},1,0)",
@@ -191,7 +191,7 @@ def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     """The model's limits of validity as live formulas: OK, or a warning in words."""
     title(
         ws,
-        "Checks: the model's limits of validity (docs/spec/crossfield-1985.md §6)",
+        "Checks: the model's limits of validity (Crossfield 1985)",
         "Outside these limits the model still computes, but the paper does not vouch for "
         "the result.",
     )

@@ -22,7 +22,7 @@ def costs_sheet(ws: Worksheet, est: Estimate) -> None:
     money = money_format(currency_of(ws))
     title(ws, "Costs", "Cost by task and component, the total and its 1-sigma uncertainty.")
     labels = ["task", *COMPONENTS, "total", "share"]
-    header(ws, 4, labels)
+    header(ws, 4, labels, numbers_from=1)
     first = 5
     task_rows(ws, est, first, 2, money)
     tpcost, sigma = est.total, est.sigma

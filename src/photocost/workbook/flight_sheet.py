@@ -91,7 +91,7 @@ _CROSSFIELD = {
     "NPPC": ("photos of primary coverage NPPC = NPS · NST [4]", "=NPPC"),
     "line_length": ("flight-line length NST · LF, m", "={strips}*{length}"),
     "control_needed": (
-        "ground control the report's control plan needs for it (HR-342 §2; Checks)",
+        "ground control the report's control plan needs for it (HR-342 §4.6; Checks)",
         "={}!{}".format(*L.QUANTITY_REFS["ground_control"]),
     ),
     "NSI": ("the scenario's existing control points NSI", "=NSI"),
@@ -191,7 +191,7 @@ def _crossfield(ws: Worksheet, est: Estimate) -> None:
 
 
 def _control(ws: Worksheet, plan: FlightPlan, values: dict[str, float]) -> None:
-    """The report's control plan (HR-342 §2) of the flight plan, conventional and with GPS."""
+    """The report's control plan (HR-342 §4.6) of the flight plan, conventional and with GPS."""
     counts = control_plan(plan.strips, plan.photos_per_strip, values["FO"], values["LO"])
     control = counts["strip"] + counts["block"]
     r = CONTROL_FIRST_ROW
@@ -199,7 +199,7 @@ def _control(ws: Worksheet, plan: FlightPlan, values: dict[str, float]) -> None:
         ws,
         r - 1,
         (
-            "control plan (docs/spec/gps-photogrammetry.md §2) of the report's flight plan",
+            "control plan (HR-342 §4.6) of the report's flight plan",
             "conventional",
             "with GPS",
             "rule",
@@ -264,7 +264,7 @@ def _control(ws: Worksheet, plan: FlightPlan, values: dict[str, float]) -> None:
 def _antenna(ws: Worksheet, sheet: SheetInputs) -> int:
     """The antenna-separation calculator (HR-342 §4): its four figures editable; the last row."""
     a = ANTENNA_ROW
-    header(ws, a - 1, ("antenna separation (docs/spec/gps-photogrammetry.md §4)", "value", "unit"))
+    header(ws, a - 1, ("antenna separation (HR-342 §6.6)", "value", "unit"))
     s_rel, s_ang, separation, arc_minutes = sheet.antenna
     cells = [
         ("relative accuracy of antenna positions s_rel", s_rel, "m", None),

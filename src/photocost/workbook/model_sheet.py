@@ -36,7 +36,7 @@ def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "and width (the paper's square without).",
     )
     wrapped(ws, L.SUBTITLE_CELL, "F", 30)
-    header(ws, L.MODEL_FIRST_ROW - 1, L.MODEL_COLUMNS)
+    header(ws, L.MODEL_FIRST_ROW - 1, L.MODEL_COLUMNS, numbers_from=len(L.MODEL_COLUMNS) - 1)
     for i, spec in enumerate(OUTPUTS):
         row = L.output_row(i)
         ws[f"A{row}"] = f"[{spec.equation}]" if spec.equation else None

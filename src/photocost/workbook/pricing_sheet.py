@@ -139,7 +139,7 @@ def _metadata(ws: Worksheet, est: Estimate, terms: BidTerms) -> None:
 
 def _direct_cost(ws: Worksheet, est: Estimate, money: str) -> None:
     """The line items at cost, one row per task by component, and their sums: TPCOST."""
-    header(ws, FIRST_TASK_ROW - 1, ["line item", "", *COMPONENTS, "amount"])
+    header(ws, FIRST_TASK_ROW - 1, ["line item", "", *COMPONENTS, "amount"], numbers_from=2)
     last_task = DIRECT_ROW - 1
     first_col = column_index_from_string(L.SETTING_COL)
     task_rows(ws, est, FIRST_TASK_ROW, first_col, money)

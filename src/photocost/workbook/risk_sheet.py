@@ -58,7 +58,12 @@ def _normal_at(est: Estimate, p: float) -> float:
 def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> None:
     money = money_format(currency_of(ws))
     kept = L.TRIAL_COST_NAME
-    header(ws, L.RISK_STATS_FIRST_ROW - 1, ("TPCOST", "Monte Carlo", "normal approximation"))
+    header(
+        ws,
+        L.RISK_STATS_FIRST_ROW - 1,
+        ("TPCOST", "Monte Carlo", "normal approximation"),
+        numbers_from=1,
+    )
     for stat in L.RISK_STATS:
         row = int(L.risk_stat_cell(stat)[1:])
         ws[f"A{row}"] = stat
@@ -112,7 +117,7 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> None:
 def _curve_data(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> tuple[int, int]:
     """Percentiles of the trials and of the normal approximation (the S-curve's data)."""
     first = L.RISK_CURVE_FIRST_ROW
-    header(ws, first - 1, ("probability", "Monte Carlo", "normal"), first_col=9)
+    header(ws, first - 1, ("probability", "Monte Carlo", "normal"), first_col=9, numbers_from=0)
     for k, p in enumerate(L.RISK_CURVE_PERCENTILES):
         row = first + k
         ws[f"I{row}"] = p / 100
@@ -140,7 +145,7 @@ def _histogram_data(
     and what the normal approximation expects there."""
     first = L.RISK_BIN_FIRST_ROW
     last = first + L.RISK_BINS - 1
-    header(ws, first - 1, ("from", "to", "trials", "normal"), first_col=13)
+    header(ws, first - 1, ("from", "to", "trials", "normal"), first_col=13, numbers_from=0)
     raw = f"(J${curve_last}-J${curve_first})/{L.RISK_BINS}"
     power = f"10^INT(LOG10({raw}))"
     width = L.absolute(L.RISK_BIN_WIDTH_CELL)

@@ -44,7 +44,7 @@ def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
     title(
         ws,
         "What GPS saves: the report's estimates applied to a baseline "
-        "(docs/spec/gps-photogrammetry.md §5)",
+        "(Iowa DOT HR-342, its summary, §1 and §6.3)",
         "Planning percentages from Iowa DOT HR-342, not a cost model: each rate is editable.",
     )
     baseline = _baseline(ws, est, sheet, money)
@@ -70,7 +70,7 @@ def _baseline(ws: Worksheet, est: Estimate, sheet: SheetInputs, money: str) -> d
     dv.error, dv.errorTitle = "The baseline is model or entered.", "baseline"
     dv.add(base)
     ws.add_data_validation(dv)
-    header(ws, ENTERED_ROW - 1, ("baseline", "from the model", "entered", "used"))
+    header(ws, ENTERED_ROW - 1, ("baseline", "from the model", "entered", "used"), numbers_from=1)
     model = {
         "photography": "=CFT+TPHC",
         "ground control": "=TPTTC+TPTLC+TPTEC+PPLC+PMLC+PMEC+PMTC",
@@ -119,7 +119,7 @@ def _rates(ws: Worksheet, sheet: SheetInputs) -> None:
 def _scenarios(ws: Worksheet, baseline: dict[str, float], sheet: SheetInputs, money: str) -> None:
     """Each of the report's scenarios: the baseline less its cuts, by part, its total and
     saving."""
-    header(ws, SCENARIO_ROW - 1, ("scenario", *BASELINE_PARTS, "total", "saving"))
+    header(ws, SCENARIO_ROW - 1, ("scenario", *BASELINE_PARTS, "total", "saving"), numbers_from=1)
     d6, d7, d8 = (L.absolute(f"D{ENTERED_ROW + k}") for k in range(3))
     gps, airborne, triangle_cut, multi = (L.absolute(f"{RATE}{RATE_ROW + k}") for k in range(4))
     control = {

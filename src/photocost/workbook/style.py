@@ -27,6 +27,7 @@ INPUT_FILL = PatternFill("solid", fgColor="FFF2CC")
 UNLOCKED = Protection(locked=False)
 WRAP = Alignment(wrap_text=True, vertical="top")
 HEADER_ALIGNMENT = Alignment(wrap_text=True, vertical="bottom")
+NUMBER_HEADER_ALIGNMENT = Alignment(wrap_text=True, vertical="bottom", horizontal="right")
 
 
 def currency_of(ws: Worksheet) -> str:
@@ -97,14 +98,20 @@ def wrapped(ws: Worksheet, cell: str, through_col: str, height: float) -> None:
 
 
 def header(
-    ws: Worksheet, row: int, labels: tuple[str, ...] | list[str], first_col: int = 1
+    ws: Worksheet,
+    row: int,
+    labels: tuple[str, ...] | list[str],
+    first_col: int = 1,
+    numbers_from: int | None = None,
 ) -> None:
-    """A header row: bold on a tint, wrapped (a long label takes two lines, never cut off)."""
+    """A header row: bold on a tint, wrapped (a long label takes two lines, never cut off);
+    the labels from ``numbers_from`` (an offset) on right-aligned, over the numbers they head."""
     for offset, label in enumerate(labels):
         cell = ws.cell(row=row, column=first_col + offset, value=label)
         cell.font = HEADER_FONT
         cell.fill = HEADER_FILL
-        cell.alignment = HEADER_ALIGNMENT
+        numeric = numbers_from is not None and offset >= numbers_from
+        cell.alignment = NUMBER_HEADER_ALIGNMENT if numeric else HEADER_ALIGNMENT
 
 
 def editable(cell) -> None:  # type: ignore[no-untyped-def]

@@ -93,9 +93,7 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     budget, swings = est.budget, est.tornado()
     title(ws, "Uncertainty: the paper's error routine, and a tornado, in formulas")
     _settings(wb, ws, est)
-    header(ws, first - 1, L.UNC_COLUMNS)
-    for col in "BCDEFGHIJ":  # the numbers' headers over them, as the numbers align
-        ws[f"{col}{first - 1}"].alignment = Alignment(horizontal="right", wrap_text=True)
+    header(ws, first - 1, L.UNC_COLUMNS, numbers_from=1)  # from value to rank
     ws[f"{L.LABEL_COL}{first - 1}"].alignment = Alignment(indent=1, wrap_text=True)
     stepped = est.stepped_outputs()
     ranks = {c.symbol: k + 1 for k, c in enumerate(budget.ranked())}
