@@ -175,3 +175,44 @@ def test_no_text_prints_over_other_text(boxes, printed, name, request):
         if overprinted(words) or glued or scientific:
             problems[f"{sheet} (page {page})"] = (overprinted(words)[:5], glued[:5], scientific[:5])
     assert problems == {}
+
+
+def cut_off(path, pages: list[str], project: str) -> dict:
+    """The titles and subtitles of the workbook at ``path`` that its printed ``pages`` do not
+    hold whole (whitespace aside): a clipped cell loses its end on paper."""
+    from photocost.boundary.recalc import read_values
+
+    wanted = [(sheet, cell) for sheet in L.SHEETS for cell in (L.TITLE_CELL, L.SUBTITLE_CELL)]
+    texts = read_values(path, wanted)
+    printed_text: dict[str, str] = {}
+    for page in pages:
+        printed_text.setdefault(sheet_of(page, project), "".join(page.split()))
+    return {
+        ref: text
+        for ref, text in texts.items()
+        if isinstance(text, str) and text and "".join(text.split()) not in printed_text[ref[0]]
+    }
+
+
+@pytest.mark.parametrize("name", ["ada", "brown"])
+def test_no_subtitle_or_title_is_cut_off(built, printed, name, request):
+    assert cut_off(built[name], printed[name], request.getfixturevalue(name).project.name) == {}
+
+
+def test_the_cut_off_check_sees_a_clipped_subtitle(tmp_path, built, ada):
+    # the Trials subtitle as it was: one unwrapped line, wider than the page
+    import openpyxl
+
+    path = tmp_path / "clipped.xlsx"
+    wb = openpyxl.load_workbook(built["ada"])
+    ws = wb[L.TRIALS]
+    ws.unmerge_cells(f"{L.SUBTITLE_CELL}:R{L.SUBTITLE_CELL[1:]}")
+    ws[L.SUBTITLE_CELL].alignment = openpyxl.styles.Alignment(wrap_text=False)
+    wb.save(path)
+    (pdf,) = libreoffice_recalculate([path], tmp_path / "out", to="pdf")
+    text = subprocess.run(
+        ["pdftotext", "-layout", pdf, "-"], capture_output=True, text=True, check=True
+    ).stdout
+    assert list(cut_off(path, text.split("\f")[:-1], ada.project.name)) == [
+        (L.TRIALS, L.SUBTITLE_CELL)
+    ]
