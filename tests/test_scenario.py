@@ -109,7 +109,7 @@ def test_every_problem_at_once():
         ("0.000031", "must be a table"),
         ("{ value = 0.000031 }", "AE.sigma"),
         ("{ value = true, sigma = 0 }", "not a number"),
-        ("{ value = inf, sigma = 0 }", "must be > 0"),
+        ("{ value = inf, sigma = 0 }", "AE = inf: outside the model's physical limits"),
         ('{ value = 0.000031, sigma = 0, source = "X" }', '"R" (reference) or "E"'),
         ("{ value = 0.000031, sigma = 0, sigm = 1 }", "unknown key"),
     ],

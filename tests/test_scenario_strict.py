@@ -35,7 +35,7 @@ def with_input(symbol: str, value: str) -> str:
         (ADA + "\n[bids]\noverhead = 0.3\n", "unknown table: use project, firm, bid, block, inputs (did you mean bid?)"),  # noqa: E501
         (ADA.replace("client =", "clinet =", 1), "project.clinet"),
         (ADA.replace("\n[bid]\n", "\n[bid]\ncontingency = \"P99.99\"\n"), "bid.contingency = 'P99.99'"),  # noqa: E501
-        (with_input("A", "1" + "0" * 400), "A = inf"),
+        (with_input("A", "1" + "0" * 400), "A = 'an integer of 401 digits': outside"),
         (with_input("AE", "5e-324"), "outside the model's physical limits"),
         (with_input("CAH", "1e308"), "outside the model's physical limits"),
         (ADA.replace('name = "', 'name = "\\u001b[31m', 1), "control character U+001B"),

@@ -79,3 +79,24 @@ def test_a_byte_order_mark_is_no_mistake():
 def test_other_mistakes_keep_the_reader_s_own_words():
     message = refusal(ADA + "\n[project\n")
     assert message.count("line") >= 1 and "not valid TOML" in message
+
+
+@pytest.mark.parametrize(
+    ("digits", "words"),
+    [
+        (5_000, "not a scenario: a number too long to read (more than 4,300 digits)"),
+        (400, "NSJ = 'an integer of 400 digits': outside the model's physical limits"),
+    ],
+)
+def test_a_huge_integer_is_a_one_line_refusal(tmp_path, digits, words):
+    from click.testing import CliRunner
+
+    from photocost.cli import cli
+
+    from .test_first_project import with_input
+
+    path = tmp_path / "huge.toml"
+    path.write_text(with_input("NSJ", "{ value = " + "9" * digits + ", sigma = 5 }"))
+    result = CliRunner().invoke(cli, ["estimate", str(path)])
+    assert result.exit_code != 0 and "Traceback" not in result.output
+    assert words in result.output and len(result.output) < 400

@@ -442,6 +442,11 @@ def check_value(symbol: str, raw: Any, problems: list[Problem]) -> float | None:
             Problem(symbol, value, f"to be filled in: {spec.meaning} in {spec.unit}, {spec.rule}")
         )
         return None
+    if math.isinf(value):  # a number too large for a float (a 400-digit integer), or inf
+        problems.append(
+            Problem(symbol, brief(raw), f"outside the model's physical limits ({LIMITS_RULE})")
+        )
+        return None
     if not spec.admits(value):
         problems.append(Problem(symbol, value, f"{spec.rule} ({spec.meaning}, {spec.unit})"))
         return None
@@ -505,6 +510,12 @@ def brief(raw: Any) -> Any:
     """What to show of a wrong entry: tables shortened, everything else as it is."""
     if isinstance(raw, Mapping):
         return "{...}"
+    if isinstance(raw, int) and not isinstance(raw, bool) and abs(raw) >= 10**16:
+        try:
+            digits = len(str(abs(raw)))
+        except ValueError:  # more digits than Python converts: about as many as its bits say
+            digits = int(abs(raw).bit_length() * math.log10(2)) + 1
+        return f"an integer of {digits:,} digits"
     return raw
 
 

@@ -177,6 +177,10 @@ def parse_scenario(text: str, origin: str = "<scenario>") -> Scenario:
         raise ScenarioFileError(origin, explain(text, str(exc))) from exc
     except RecursionError as exc:
         raise ScenarioFileError(origin, "not a scenario: tables nested too deeply") from exc
+    except ValueError as exc:  # an integer longer than Python converts (4,300 digits)
+        raise ScenarioFileError(
+            origin, "not a scenario: a number too long to read (more than 4,300 digits)"
+        ) from exc
     return scenario_from_mapping(data, origin)
 
 
