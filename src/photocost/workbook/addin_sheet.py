@@ -67,7 +67,8 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
         ws, "Add-in: the same routine from Python (xlwings), beside the formulas", ADDIN_SHEET_NOTE
     )
     wrapped(ws, L.SUBTITLE_CELL, "F", 48)
-    header(ws, L.ADDIN_CALLS_FIRST_ROW - 1, ("quantity", "add-in", "pure formulas", "difference"))
+    labels = ("quantity", "add-in", "pure formulas", "difference")
+    header(ws, L.ADDIN_CALLS_FIRST_ROW - 1, labels, numbers_from=1)
     row = _calls(ws, est)
     last = _contributions(ws, est)
     widths(ws, A=58, B=26, C=18, D=14, E=10, F=10)
