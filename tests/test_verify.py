@@ -438,6 +438,15 @@ HOSTILE = {
         _sheet('<row r="110001"><c r="A110001"><v>1</v></c></row>'),
         "beyond 110,000 rows",
     ),
+    # rows and cells without an r attribute go one after the one before, as readers place them
+    "rows without r past the limit": (
+        _sheet('<row r="109999"><c><v>1</v></c></row>' + "<row><c><v>1</v></c></row>" * 2),
+        "has a cell at row 110,001 (where its position puts it)",
+    ),
+    "cells without r past the last column": (
+        _sheet('<row r="1">' + "<c><v>1</v></c>" * 257 + "</row>"),
+        "has a cell at row 1, column 257 (where its position puts it)",
+    ),
     "1,500 sheets": (
         {
             "xl/sheets.xml": "<workbook><sheets>"

@@ -88,15 +88,52 @@ def _check_element(tag: str, element: Any, part: str, counts: dict[str, int]) ->
     return None
 
 
+class _Position:
+    """Where a reader puts the row or cell that follows: a ``<row>`` or ``<c>`` without an
+    ``r`` attribute goes one after the one before it (openpyxl and Excel both read them so),
+    so the limits hold for the positions a reader materialises, not only the written ones."""
+
+    def __init__(self) -> None:
+        self.row = self.column = 0
+
+    def start(self, tag: str, element: Any) -> str | None:
+        """The position the element takes, as a reference, when it is beyond the limits."""
+        if tag == "row":
+            given = element.get("r")
+            self.row = int(given) if given and given.isdigit() else self.row + 1
+            self.column = 0
+            return f"row {self.row:,}" if self.row > MAX_ROWS else None
+        if tag == "c":
+            ref = element.get("r") or ""
+            found = _CELL.fullmatch(ref)
+            if found:
+                self.column, self.row = _column(found.group(1)), int(found.group(2))
+            else:
+                self.column += 1
+            if self.row > MAX_ROWS or self.column > MAX_COLUMNS:
+                return f"row {self.row:,}, column {self.column:,}"
+        return None
+
+
 def _check_xml(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: str) -> None:
     """Parse one XML part as a stream through defusedxml (DTDs forbidden), within bounds."""
     counts: dict[str, int] = {}
+    position = _Position()
     try:
         with zf.open(info) as stream:
-            for _event, element in iterparse(
-                stream, events=("end",), forbid_dtd=True, forbid_entities=True
+            for event, element in iterparse(
+                stream, events=("start", "end"), forbid_dtd=True, forbid_entities=True
             ):
                 tag = element.tag.rpartition("}")[2]
+                if event == "start":
+                    beyond = position.start(tag, element)
+                    if beyond is not None:
+                        raise WorkbookRefused(
+                            path,
+                            f"{info.filename} has a cell at {beyond} (where its position puts "
+                            f"it), beyond {MAX_ROWS:,} rows or {MAX_COLUMNS} columns",
+                        )
+                    continue
                 reason = _check_element(tag, element, info.filename, counts)
                 if reason is not None:
                     raise WorkbookRefused(path, reason)
