@@ -13,7 +13,7 @@ from __future__ import annotations
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.precision import CONFIDENCE
-from ..project.contingency import risk_answers, terms_of
+from ..project.contingency import RiskAnswers, risk_answers, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live
@@ -26,8 +26,9 @@ def _pricing(col: str, row: int) -> str:
     return f"{L.PRICING}!${col}${row}"
 
 
-def price_answers(ws: Worksheet, est: Estimate) -> None:
-    """The answers, one a row from :data:`~L.RISK_ANSWER_FIRST_ROW`: label, value(s)."""
+def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
+    """The answers, one a row from :data:`~L.RISK_ANSWER_FIRST_ROW`: label, value(s); returned
+    for the S-curve's marks."""
     answers = risk_answers(est, terms_of(est))
     cell = {a: L.risk_answer_cell(a) for a in L.RISK_ANSWERS}
     kept, n = L.TRIAL_COST_NAME, L.RISK_KEPT_CELL
@@ -88,3 +89,4 @@ def price_answers(ws: Worksheet, est: Estimate) -> None:
     top = L.risk_answer_cell("low", "C")
     live(ws, top, f"=SMALL({kept},MIN({n},CRITBINOM({n},{p},{1 - tail:g})+1))", answers.high)
     ws[top].number_format = money
+    return answers

@@ -23,7 +23,7 @@ from openpyxl.worksheet.worksheet import Worksheet
 from ..core.hdr import MAX_SEED
 from ..core.limits import MONUMENT_DAY_RULE
 from ..core.montecarlo import DEFAULT_SEED, MonteCarloResult
-from ..project.contingency import risk_answers, terms_of
+from ..project.contingency import RiskAnswers
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import fixed, live
@@ -190,9 +190,8 @@ _MARK_NAMES = ("priced direct cost (TPCOST + contingency)", "break-even at the b
 _MARK_COLOURS = ("C00000", "7030A0")
 
 
-def _marks(ws: Worksheet, est: Estimate) -> None:
+def _marks(ws: Worksheet, answers: RiskAnswers) -> None:
     """The marks' points: probability 0 and 1 at each amount (the answers' cells)."""
-    answers = risk_answers(est, terms_of(est))
     money = money_format(currency_of(ws))
     for k, answer in enumerate(L.RISK_MARKS):
         row = L.RISK_MARK_FIRST_ROW + 2 * k
@@ -315,9 +314,9 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         ws[cell].number_format = "#,##0"
         ws[cell].font = HEADER_FONT
     _statistics(ws, est, mc)
-    price_answers(ws, est)
+    answers = price_answers(ws, est)
     curve = _curve_data(ws, est, mc)
-    _marks(ws, est)
+    _marks(ws, answers)
     _s_curve(ws, *curve)
     _histogram(ws, *_histogram_data(ws, est, mc, *curve))
     widths(ws, A=42, B=15, C=22, I=12, J=14, K=14, M=12, N=12, O=8, P=8)
