@@ -572,13 +572,19 @@ class Shape:
     whole: bool = True
 
 
+def whole_count(count: float) -> int:
+    """A count rounded up to a whole number, floating-point noise aside (:data:`COUNT_DECIMALS`):
+    the rule of the model's whole strips, the flight plan's counts and the bid's photos."""
+    return math.ceil(round(count, COUNT_DECIMALS))
+
+
 def _spacings(extent_over_spacing: Any, whole: bool) -> Any:
     """How many photo bases (or strip spacings) cover the extent: whole ones rounded up."""
     if not whole:
         return extent_over_spacing
     if isinstance(extent_over_spacing, np.ndarray):
         return np.ceil(np.round(extent_over_spacing, COUNT_DECIMALS))
-    return float(math.ceil(round(extent_over_spacing, COUNT_DECIMALS)))
+    return float(whole_count(extent_over_spacing))
 
 
 def _where(condition: Any, if_true: Any, if_false: Any) -> Any:
@@ -931,7 +937,6 @@ not vouch for it, and the user must be told so, in the CLI and in the workbook.
 """
 
 
-import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -1023,7 +1028,7 @@ def _monument_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
 
 def _flown(out: Mapping[str, float]) -> tuple[int, int]:
     """The flight's whole strips and photos per strip (the paper's count rounded up)."""
-    return math.ceil(round(out["NST"], 9)), math.ceil(round(out["NPS"], 9))
+    return whole_count(out["NST"]), whole_count(out["NPS"])
 
 
 def _ground_control(x: Mapping[str, float], out: Mapping[str, float]) -> float:

@@ -6,12 +6,12 @@ not vouch for it, and the user must be told so, in the CLI and in the workbook.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from .control import ground_control_needed
+from .model import whole_count
 
 __all__ = [
     "AIRBASES_PER_CONTROL_POINT",
@@ -111,7 +111,7 @@ def _monument_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
 
 def _flown(out: Mapping[str, float]) -> tuple[int, int]:
     """The flight's whole strips and photos per strip (the paper's count rounded up)."""
-    return math.ceil(round(out["NST"], 9)), math.ceil(round(out["NPS"], 9))
+    return whole_count(out["NST"]), whole_count(out["NPS"])
 
 
 def _ground_control(x: Mapping[str, float], out: Mapping[str, float]) -> float:

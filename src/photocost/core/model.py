@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["COUNT_DECIMALS", "Shape", "evaluate"]
+__all__ = ["COUNT_DECIMALS", "Shape", "evaluate", "whole_count"]
 
 #: a count of photo bases or strip spacings is rounded to this many decimals, then up: 3.0000000001
 #: spacings (floating-point noise in 3·L/G) are 3, not 4 (the flight plan's rule, HR-342)
@@ -40,13 +40,19 @@ class Shape:
     whole: bool = True
 
 
+def whole_count(count: float) -> int:
+    """A count rounded up to a whole number, floating-point noise aside (:data:`COUNT_DECIMALS`):
+    the rule of the model's whole strips, the flight plan's counts and the bid's photos."""
+    return math.ceil(round(count, COUNT_DECIMALS))
+
+
 def _spacings(extent_over_spacing: Any, whole: bool) -> Any:
     """How many photo bases (or strip spacings) cover the extent: whole ones rounded up."""
     if not whole:
         return extent_over_spacing
     if isinstance(extent_over_spacing, np.ndarray):
         return np.ceil(np.round(extent_over_spacing, COUNT_DECIMALS))
-    return float(math.ceil(round(extent_over_spacing, COUNT_DECIMALS)))
+    return float(whole_count(extent_over_spacing))
 
 
 def _where(condition: Any, if_true: Any, if_false: Any) -> Any:

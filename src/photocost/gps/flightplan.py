@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 from ..core.control import ControlRow, control_plan
 from ..core.errors import InputError, Problem
+from ..core.model import whole_count
 from ..project.estimate import Estimate
 
 __all__ = [
@@ -87,7 +88,7 @@ def flight_plan(values: dict[str, float]) -> FlightPlan:
     F = x["H"] / x["f"] * x["D"]
     NS = max(1.0, (x["W"] - F) / ((1 - x["LO"]) * F) + 1)  # a photo wider than W: one strip
     NP = x["L"] / ((1 - x["FO"]) * F) + 1
-    strips, photos = max(1, math.ceil(round(NS, 9))), math.ceil(round(NP, 9))
+    strips, photos = max(1, whole_count(NS)), whole_count(NP)
     return FlightPlan(F, x["f"] / x["H"], NS, strips, NP, photos, strips * photos, strips * x["L"])
 
 
@@ -116,7 +117,7 @@ def model_flight(est: Estimate) -> tuple[FlightPlan, dict[str, float]]:
     flown (LF × WF), flying height, camera and overlaps, and its own counts (NST strips of NPS
     photos; whole numbers rounded up where the scenario keeps the paper's continuous count)."""
     y = crossfield_geometry(est.outputs)
-    strips, photos = (math.ceil(round(y[k], 9)) for k in ("strips", "photos_per_strip"))
+    strips, photos = (whole_count(y[k]) for k in ("strips", "photos_per_strip"))
     plan = FlightPlan(
         y["F"], est.outputs["S"], y["strips"], strips, y["photos_per_strip"], photos,
         strips * photos, y["line_length"],

@@ -15,10 +15,10 @@ lump sum, carries the residue instead of the first line, so the total is still t
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from ..core.catalogue import TASKS
+from ..core.model import whole_count
 from .bid_terms import BidTerms
 from .contingency import markups
 from .estimate import Estimate
@@ -80,7 +80,7 @@ def quantity(est: Estimate, task: str) -> float:
     """The task's quantity in the model, as :data:`QUANTITIES` counts it (0: none)."""
     x, y = est.scenario.values(), est.outputs
     counts = {
-        "photography and flight": math.ceil(round(y["NPPC"], 9)),
+        "photography and flight": whole_count(y["NPPC"]),
         "targeting": y["NS"],
         "monumentation": x["NSJ"] if x["TSM"] > 0 else 0.0,
         "measurement, reduction and adjustment": y["NS"],
