@@ -1301,9 +1301,491 @@ def inv_cdf(p: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
     return z
 
 
+# ---- photocost/core/distributions.py ----
+
+"""How an input's uncertainty is distributed: the paper's normal, or one an estimator states.
+
+Every distribution is drawn by its inverse CDF (quantile function) from the trial's uniform, in
+closed form where one exists, so the workbook's Trials sheet writes the same draws as formulas:
+
+- ``normal`` (the paper's, the default): value + sigma·Φ⁻¹(p), truncated to the input's range;
+- ``lognormal``: mean ``value`` and standard deviation ``sigma`` (as @RISK's RiskLognorm), that
+  is exp(μ + s·Φ⁻¹(p)) with s² = ln(1 + sigma²/value²) and μ = ln(value) − s²/2, truncated to
+  the input's range (only a fraction's top cuts it: a lognormal is above 0);
+- ``triangular``: ``min``, most likely ``value``, ``max``;
+- ``pert``: ``min``, most likely ``value``, ``max``: a beta on (min, max) with
+  α = 1 + 4·(value − min)/(max − min), β = 1 + 4·(max − value)/(max − min) (BETAINV);
+- ``quantiles``: the estimator's ``p10``, P50 = ``value`` and ``p90``, drawn from the three-term
+  metalog that passes through them (Keelin 2016, "The Metalog Distributions", Decision Analysis
+  13(4); its symmetric-percentile-triplet form). The metalog is chosen because its quantile
+  function is closed-form (a spreadsheet formula) and fits the three percentiles exactly, where a
+  beta or a lognormal needs a solver. It is bounded below by ``min`` (default: the input's lower
+  bound) and above by ``max`` (default: the input's upper bound, if any): the log or logit
+  metalog, so every draw is a valid input.
+
+The paper's error routine uses each distribution's own standard deviation as the input's sigma
+(:func:`standard_deviation`); for ``normal`` and ``lognormal`` that is the sigma typed.
+
+The core runs where scipy does not (xlwings Lite), so the beta's inverse is computed here
+(:func:`beta_quantile`); the tests compare every quantile function with scipy's.
+"""
+
+
+import itertools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+
+#: the distributions an input may have, in the order the workbook's list shows them
+KINDS = ("normal", "lognormal", "triangular", "pert", "quantiles")
+#: the kinds whose spread is stated by numbers other than sigma (their sigma is computed)
+STATED = ("triangular", "pert", "quantiles")
+#: a three-term metalog is a distribution (its quantile function increasing) exactly when
+#: a2 > 0 and |a3| / a2 < 1 / max |y(1 − y)·ln(y / (1 − y)) + y − 1/2| = 1.66711... (Keelin 2016)
+METALOG_FEASIBLE = 1.6671131192
+#: a metalog bounded below only has a finite standard deviation when its upper tail's weight
+#: falls off as e^(−k·s) with k > 0; below this k it is refused (its sigma would be dominated
+#: by trials beyond any job's reach)
+MIN_TAIL_DECAY = 0.05
+#: ln 9: the logit of P90 (of P10, negated)
+_LN9 = math.log(9.0)
+
+
+@dataclass(frozen=True)
+class Spread:
+    """How one input's uncertainty is distributed beyond value ± sigma (``normal``: not)."""
+
+    kind: str = "normal"
+    min: float | None = None
+    max: float | None = None
+    p10: float | None = None
+    p90: float | None = None
+
+    @property
+    def is_normal(self) -> bool:
+        return self.kind == "normal"
+
+
+NORMAL = Spread()
+
+
+def lognormal_parameters(value: float, sigma: float) -> tuple[float, float]:
+    """``μ, s``: the mean and standard deviation of ln x for a lognormal of this mean and sd."""
+    s = math.sqrt(math.log(1.0 + (sigma / value) ** 2))
+    return math.log(value) - s * s / 2.0, s
+
+
+def pert_shape(low: float, mode: float, high: float) -> tuple[float, float]:
+    """``α, β`` of the PERT beta on (low, high) with this mode (α + β = 6)."""
+    return 1.0 + 4.0 * (mode - low) / (high - low), 1.0 + 4.0 * (high - mode) / (high - low)
+
+
+def metalog_bounds(spec: InputSpec, spread: Spread) -> tuple[float, float | None]:
+    """The quantile-given input's bounds: its own ``min``/``max``, else the input's range."""
+    low = spec.lower if spread.min is None else spread.min
+    return low, spec.upper if spread.max is None else spread.max
+
+
+def _metalog_z(x: float, low: float, high: float | None) -> float:
+    """The metalog's variable for ``x``: ln(x − low), or ln((x − low)/(high − x)) if bounded."""
+    return math.log(x - low) if high is None else math.log((x - low) / (high - x))
+
+
+def metalog_coefficients(
+    p10: float, p50: float, p90: float, low: float, high: float | None
+) -> tuple[float, float, float]:
+    """``a1, a2, a3`` of the three-term metalog through P10, P50 and P90 (in its z)."""
+    z10, z50, z90 = (_metalog_z(x, low, high) for x in (p10, p50, p90))
+    return z50, (z90 - z10) / (2.0 * _LN9), (z90 + z10 - 2.0 * z50) / (0.8 * _LN9)
+
+
+def metalog_quantile(
+    p: np.ndarray,
+    coefficients: tuple[float, float, float],
+    low: float,
+    high: float | None,
+    logit: np.ndarray | None = None,
+) -> np.ndarray:
+    """The metalog's quantile at ``p``: M = a1 + a2·L + a3·(p − ½)·L with L = ln(p/(1 − p))
+    (``logit``, when the caller has it exactly), then x = low + e^M, or
+    (low + high·e^M)/(1 + e^M) when bounded above."""
+    a1, a2, a3 = coefficients
+    if logit is None:
+        logit = np.log(p / (1.0 - p))
+    e = np.exp(a1 + a2 * logit + a3 * (p - 0.5) * logit)
+    return low + e if high is None else (low + high * e) / (1.0 + e)
+
+
+def _betacf(a: float, b: float, x: np.ndarray) -> np.ndarray:
+    """The continued fraction of the regularized incomplete beta (modified Lentz)."""
+    tiny = 1e-300
+    c = np.ones_like(x)
+    d = 1.0 - (a + b) * x / (a + 1.0)
+    d = 1.0 / np.where(np.abs(d) < tiny, tiny, d)
+    h = d.copy()
+    for m in range(1, 301):
+        for numerator in (
+            m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m)),
+            -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1)),
+        ):
+            d = 1.0 + numerator * d
+            d = 1.0 / np.where(np.abs(d) < tiny, tiny, d)
+            c = 1.0 + numerator / c
+            c = np.where(np.abs(c) < tiny, tiny, c)
+            step = d * c
+            h *= step
+        if np.all(np.abs(step - 1.0) < 1e-15):
+            break
+    return h
+
+
+def beta_cdf(x: np.ndarray, a: float, b: float) -> np.ndarray:
+    """The regularized incomplete beta I_x(a, b) for 0 ≤ x ≤ 1."""
+    x = np.clip(np.asarray(x, dtype=float), 0.0, 1.0)
+    log_front = math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b)
+    with np.errstate(divide="ignore"):
+        front = np.exp(log_front + a * np.log(x) + b * np.log1p(-x))
+    direct = x < (a + 1.0) / (a + b + 2.0)
+    out = np.empty_like(x)
+    out[direct] = front[direct] * _betacf(a, b, x[direct]) / a
+    flip = ~direct
+    out[flip] = 1.0 - front[flip] * _betacf(b, a, 1.0 - x[flip]) / b
+    return out
+
+
+def beta_quantile(p: np.ndarray, a: float, b: float) -> np.ndarray:
+    """The x in (0, 1) with I_x(a, b) = p (BETAINV), to the last digits.
+
+    Above the median it solves I_(1−x)(b, a) = 1 − p instead (1 − p is exact there), where the
+    CDF's slope keeps its digits; each solve is Newton's steps on the CDF kept inside a bracket
+    that bisection narrows whenever a step would leave it, each element until its step is
+    below a few units in its last place.
+    """
+    p = np.asarray(p, dtype=float)
+    upper = p > 0.5
+    if upper.any():
+        x = np.empty_like(p)
+        x[~upper] = _beta_solve(p[~upper], a, b)
+        x[upper] = 1.0 - _beta_solve(1.0 - p[upper], b, a)
+        return x
+    return _beta_solve(p, a, b)
+
+
+def _beta_solve(p: np.ndarray, a: float, b: float) -> np.ndarray:
+    x = np.full_like(p, a / (a + b))
+    low, high = np.zeros_like(p), np.ones_like(p)
+    log_front = math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b)
+    active = np.arange(p.size)
+    for _ in range(100):
+        if not active.size:
+            break
+        xa = x[active]
+        error = beta_cdf(xa, a, b) - p[active]
+        low[active] = np.where(error < 0, xa, low[active])
+        high[active] = np.where(error > 0, xa, high[active])
+        density = np.exp(log_front + (a - 1) * np.log(xa) + (b - 1) * np.log1p(-xa))
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            step = xa - error / density
+        la, ha = low[active], high[active]
+        new = np.where((step > la) & (step < ha), step, (la + ha) / 2.0)
+        x[active] = new
+        settled = (np.abs(new - xa) <= 2e-15 * new) | (error == 0)
+        active = active[~settled]
+    return x
+
+
+def quantile(
+    spec: InputSpec, value: float, sigma: float, spread: Spread, p: np.ndarray
+) -> np.ndarray:
+    """The input's draw at uniform ``p`` (already mapped into :func:`spread_mass`'s band)."""
+    kind = spread.kind
+    if kind == "normal":
+        z = inv_cdf(p)
+        return value + sigma * z
+    if kind == "lognormal":
+        mu, s = lognormal_parameters(value, sigma)
+        return np.exp(mu + s * inv_cdf(p))
+    if kind == "triangular":
+        a, c, b = spread.min, value, spread.max
+        assert a is not None and b is not None
+        rising = np.sqrt(p * (b - a) * (c - a))
+        falling = np.sqrt((1.0 - p) * (b - a) * (b - c))
+        return np.where(p < (c - a) / (b - a), a + rising, b - falling)
+    if kind == "pert":
+        a, b = spread.min, spread.max
+        assert a is not None and b is not None
+        alpha, beta = pert_shape(a, value, b)
+        return a + (b - a) * beta_quantile(p, alpha, beta)
+    low, high = metalog_bounds(spec, spread)
+    assert spread.p10 is not None and spread.p90 is not None
+    coefficients = metalog_coefficients(spread.p10, value, spread.p90, low, high)
+    return metalog_quantile(p, coefficients, low, high)
+
+
+def spread_mass(spec: InputSpec, value: float, sigma: float, spread: Spread) -> tuple[float, float]:
+    """``lo, hi``: the distribution's CDF at the input's lower and upper bound, so that a draw
+    at ``lo + u·(hi − lo)`` is the distribution truncated to the input's valid range. Only the
+    normal and the lognormal reach past it; the others are validated to lie inside."""
+    if spread.kind == "normal":
+        lo = cdf((spec.lower - value) / sigma)
+        return lo, 1.0 if spec.upper is None else cdf((spec.upper - value) / sigma)
+    if spread.kind == "lognormal":
+        mu, s = lognormal_parameters(value, sigma)
+        lo = 0.0 if spec.lower <= 0 else cdf((math.log(spec.lower) - mu) / s)
+        return lo, 1.0 if spec.upper is None else cdf((math.log(spec.upper) - mu) / s)
+    return 0.0, 1.0
+
+
+def _metalog_moments(spec: InputSpec, value: float, spread: Spread) -> tuple[float, float] | None:
+    """The metalog's mean and standard deviation, by the trapezoid rule over the logit s
+    (dp = p(1 − p) ds: exponentially accurate for these smooth, fast-decaying integrands);
+    ``None`` if its upper tail is too heavy for a finite standard deviation.
+
+    Bounded metalogs have short tails. Bounded below only, x − low grows as e^(c·s) with
+    c = a2 + a3/2 while the weight falls as e^(−s): the variance is finite for 2c < 1, and the
+    grid reaches where e^((2c − 1)·s) is below 1e-17 of its start."""
+    low, high = metalog_bounds(spec, spread)
+    assert spread.p10 is not None and spread.p90 is not None
+    coefficients = metalog_coefficients(spread.p10, value, spread.p90, low, high)
+    top = 80.0
+    if high is None:
+        decay = 1.0 - 2.0 * (coefficients[1] + coefficients[2] / 2.0)
+        if decay < MIN_TAIL_DECAY:
+            return None
+        top = max(top, 40.0 / decay)
+    s = np.linspace(-80.0, 80.0, 32_001)
+    if top > 80.0:
+        s = np.concatenate([s, np.linspace(80.0, top, 20_001)[1:]])
+    p = 1.0 / (1.0 + np.exp(-s))
+    far = np.exp(-np.abs(s))
+    weight = far / (1.0 + far) ** 2  # p(1 − p), without 1 − p's cancellation in the tail
+    x = metalog_quantile(p, coefficients, low, high, logit=s)
+    mean = float(np.trapezoid(x * weight, s))
+    return mean, math.sqrt(float(np.trapezoid((x - mean) ** 2 * weight, s)))
+
+
+def standard_deviation(spec: InputSpec, value: float, sigma: float, spread: Spread) -> float:
+    """The distribution's own standard deviation (before truncation to the input's range, as
+    the paper's sigma is): the sigma the error routine propagates."""
+    if spread.kind in ("normal", "lognormal"):
+        return sigma
+    a, b = spread.min, spread.max
+    if spread.kind == "triangular":
+        assert a is not None and b is not None
+        c = value
+        return math.sqrt((a * a + b * b + c * c - a * b - a * c - b * c) / 18.0)
+    if spread.kind == "pert":
+        assert a is not None and b is not None
+        alpha, beta = pert_shape(a, value, b)
+        return (b - a) * math.sqrt(alpha * beta / ((alpha + beta) ** 2 * (alpha + beta + 1.0)))
+    moments = _metalog_moments(spec, value, spread)
+    return math.nan if moments is None else moments[1]
+
+
+def check_spread(
+    spec: InputSpec, value: float, sigma: float | None, spread: Spread, problems: list[Problem]
+) -> None:
+    """Every problem with one input's distribution, appended as the scenario's are: each names
+    the key, the number and the rule."""
+    symbol, kind = spec.symbol, spread.kind
+    needs = {
+        "normal": (),
+        "lognormal": (),
+        "triangular": ("min", "max"),
+        "pert": ("min", "max"),
+        "quantiles": ("p10", "p90"),
+    }[kind]
+    allowed = {"triangular": ("min", "max"), "pert": ("min", "max")}.get(
+        kind, ("p10", "p90", "min", "max") if kind == "quantiles" else ()
+    )
+    start = len(problems)
+    for key in ("min", "max", "p10", "p90"):
+        number = getattr(spread, key)
+        if number is None and key in needs:
+            problems.append(
+                Problem(f"{symbol}.{key}", None, f"missing: a {kind} input needs {_and(needs)}")
+            )
+        elif number is not None and key not in allowed:
+            problems.append(
+                Problem(f"{symbol}.{key}", number, f"not a parameter of a {kind} input")
+            )
+        elif number is not None and not spec.admits(number) and key in ("p10", "p90"):
+            problems.append(Problem(f"{symbol}.{key}", number, f"{spec.rule}, as the input"))
+        elif number is not None and not _inside_range(spec, number):
+            problems.append(
+                Problem(f"{symbol}.{key}", number, f"{_range_words(spec)}, as the input's range")
+            )
+    if kind in STATED and sigma is not None:
+        problems.append(
+            Problem(
+                f"{symbol}.sigma",
+                sigma,
+                f"a {kind} input's spread is its {_and(needs)}: its standard deviation is "
+                "computed from them, leave sigma out",
+            )
+        )
+    if len(problems) > start:
+        return
+    if kind == "lognormal" and sigma and value <= 0:
+        problems.append(
+            Problem(symbol, value, "a lognormal input's value (its mean) must be above 0")
+        )
+    elif kind in ("triangular", "pert"):
+        assert spread.min is not None and spread.max is not None
+        if not spread.min <= value <= spread.max or spread.min == spread.max:
+            problems.append(
+                Problem(
+                    f"{symbol}.min",
+                    spread.min,
+                    f"min ≤ value ≤ max with min < max (value {value:g}, max {spread.max:g})",
+                )
+            )
+    elif kind == "quantiles":
+        _check_quantiles(spec, value, spread, problems)
+
+
+def _check_quantiles(
+    spec: InputSpec, value: float, spread: Spread, problems: list[Problem]
+) -> None:
+    symbol = spec.symbol
+    assert spread.p10 is not None and spread.p90 is not None
+    low, high = metalog_bounds(spec, spread)
+    order = [low, spread.p10, value, spread.p90] + ([] if high is None else [high])
+    if not all(a < b for a, b in itertools.pairwise(order)):
+        top = "" if high is None else f" < max {high:g}"
+        problems.append(
+            Problem(
+                f"{symbol}.p10",
+                spread.p10,
+                f"min {low:g} < p10 < value (the P50, {value:g}) < p90 {spread.p90:g}{top}",
+            )
+        )
+        return
+    _, a2, a3 = metalog_coefficients(spread.p10, value, spread.p90, low, high)
+    if abs(a3) / a2 >= METALOG_FEASIBLE:
+        problems.append(
+            Problem(
+                f"{symbol}.p10",
+                spread.p10,
+                f"P10 {spread.p10:g}, P50 {value:g} and P90 {spread.p90:g} are too lopsided for "
+                "one distribution through all three (the metalog's |a3|/a2 must stay below "
+                f"{METALOG_FEASIBLE:.5f}; it is {abs(a3) / a2:.3g}): move the P50 toward the "
+                "middle, or widen the narrower side",
+            )
+        )
+    elif _metalog_moments(spec, value, spread) is None:
+        problems.append(
+            Problem(
+                f"{symbol}.p90",
+                spread.p90,
+                "so long a tail above P90 has no finite standard deviation for the error "
+                "routine: give a max, or bring P90 closer to the P50",
+            )
+        )
+
+
+def _inside_range(spec: InputSpec, number: float) -> bool:
+    """A bound of a distribution may sit on the input's open lower bound, unlike a value."""
+    if not math.isfinite(number) or number < spec.lower:
+        return False
+    return spec.upper is None or number <= spec.upper
+
+
+def _range_words(spec: InputSpec) -> str:
+    top = "" if spec.upper is None else f" and at most {spec.upper:g}"
+    return f"must be at least {spec.lower:g}{top}"
+
+
+def _and(words: tuple[str, ...]) -> str:
+    return " and ".join(words)
+
+
+# ---- photocost/core/draws.py ----
+
+"""How the Monte Carlo draws the inputs: each input's distribution, and the groups that move
+together.
+
+A group (say "day rates": aircraft, crew and office days) is a one-factor Gaussian copula: each
+member's uniform u becomes Φ(√ρ·Z + √(1 − ρ)·Φ⁻¹(u)), where Z = Φ⁻¹ of the group's own HDR
+uniform (variable :data:`FACTOR_VARIABLE` + the group's number) is the market or the crew
+everyone in the group shares. Any two members' normal scores then have correlation ρ, whatever
+the group's size, and a matrix of that form is always a valid correlation matrix (no repair
+needed). The estimator states the **rank** (Spearman) correlation r, as @RISK and Crystal Ball
+ask for it; ρ = 2·sin(π·r/6) is the normal correlation with that rank correlation (Pearson
+1907), and ranks survive every input's inverse CDF and truncation, so the draws' rank
+correlation is r. A group's members all rise together (0 ≤ r ≤ 1); independence, the paper's
+assumption, is r = 0 and the default.
+"""
+
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+
+#: the HDR variable of group g's common factor is FACTOR_VARIABLE + g (inputs are 1-37)
+FACTOR_VARIABLE = 100
+
+_ERFC = np.frompyfunc(math.erfc, 1, 1)
+
+
+@dataclass(frozen=True)
+class Group:
+    """Inputs that move together, with the rank correlation of any two of them."""
+
+    name: str
+    inputs: tuple[str, ...]
+    rank: float
+
+    @property
+    def normal(self) -> float:
+        """ρ: the correlation of the members' normal scores that gives rank correlation r."""
+        return 2.0 * math.sin(math.pi * self.rank / 6.0)
+
+
+@dataclass(frozen=True)
+class Draws:
+    """Each input's distribution (normal unless named) and the groups of inputs that move
+    together; ``Draws()`` is the paper's independent normals."""
+
+    spreads: Mapping[str, Spread] = field(default_factory=dict)
+    groups: tuple[Group, ...] = ()
+
+    def spread(self, symbol: str) -> Spread:
+        return self.spreads.get(symbol, NORMAL)
+
+    def group_of(self, symbol: str) -> tuple[int, Group] | None:
+        """The input's group and its number (1, 2, ...), if it is in one."""
+        for number, group in enumerate(self.groups, start=1):
+            if symbol in group.inputs:
+                return number, group
+        return None
+
+    @property
+    def is_paper(self) -> bool:
+        """Whether every input is an independent normal, as in the paper."""
+        return not self.groups and all(s.is_normal for s in self.spreads.values())
+
+
+def normal_cdf(z: np.ndarray) -> np.ndarray:
+    """Φ(z) element-wise (NORMSDIST), from the C library's erfc as ``statistics`` uses it."""
+    return (0.5 * _ERFC(-np.asarray(z, dtype=float) / math.sqrt(2.0))).astype(float)
+
+
+def copula(u: np.ndarray, factor: np.ndarray, rho: float) -> np.ndarray:
+    """The member's uniform moved with its group: Φ(√ρ·Φ⁻¹(factor) + √(1 − ρ)·Φ⁻¹(u))."""
+    return normal_cdf(math.sqrt(rho) * inv_cdf(factor) + math.sqrt(1.0 - rho) * inv_cdf(u))
+
+
 # ---- photocost/core/montecarlo.py ----
 
-"""Monte Carlo: the distribution of a model output when the inputs are independent normals.
+"""Monte Carlo: the distribution of a model output over the inputs' distributions.
 
 The linear sigma of :mod:`photocost.core.uncertainty` is exact only for a model that is linear over
 the inputs' spread; Monte Carlo shows what the non-linear model does with the same inputs, and
@@ -1321,6 +1803,10 @@ draws in Python, in the add-in and in Excel or LibreOffice.
 Trials that break a limit of validity the model's equations cannot survive (fewer than one
 monument fitting the 8-hour day, where [23] gives negative or runaway monumentation days) are
 counted and excluded from the statistics, with the rule that excluded them.
+
+An input may instead have a distribution an estimator states, and inputs may move together in
+groups (:mod:`photocost.core.draws`): drawn from the same uniforms by their own inverse CDFs.
+Without them (``draws=None``) every draw is the paper's independent normal, bit for bit.
 """
 
 
@@ -1403,22 +1889,28 @@ class MonteCarloResult:
         )
 
 
-def range_mass(symbol: str, value: float, sigma: float) -> tuple[float, float]:
-    """``lo, hi``: the normal's CDF at the input's lower and upper bound (1 without one)."""
+def range_mass(
+    symbol: str, value: float, sigma: float, spread: Spread = NORMAL
+) -> tuple[float, float]:
+    """``lo, hi``: the distribution's CDF at the input's lower and upper bound (1 without one;
+    0 and 1 for the distributions that lie inside the range)."""
     spec = input_spec(symbol)
-    lo = cdf((spec.lower - value) / sigma)
-    hi = 1.0 if spec.upper is None else cdf((spec.upper - value) / sigma)
+    lo, hi = spread_mass(spec, value, sigma, spread)
     if hi - lo < MIN_MASS:
         raise SamplingError(symbol, value, sigma, spec.rule)
     return lo, hi
 
 
-def truncation(values: Mapping[str, float], sigmas: Mapping[str, float]) -> dict[str, float]:
-    """The share of each uncertain input's normal outside its valid range (those above 0)."""
+def truncation(
+    values: Mapping[str, float], sigmas: Mapping[str, float], draws: Draws | None = None
+) -> dict[str, float]:
+    """The share of each uncertain input's distribution outside its valid range (those above
+    0)."""
+    draws = draws or Draws()
     cut = {}
     for symbol, value in values.items():
         if sigmas[symbol]:
-            lo, hi = range_mass(symbol, value, sigmas[symbol])
+            lo, hi = range_mass(symbol, value, sigmas[symbol], draws.spread(symbol))
             if hi - lo < 1.0:
                 cut[symbol] = 1.0 - (hi - lo)
     return cut
@@ -1436,25 +1928,38 @@ def sample_inputs(
     sigmas: Mapping[str, float],
     trials: np.ndarray,
     seed: int = DEFAULT_SEED,
+    draws: Draws | None = None,
 ) -> dict[str, float | np.ndarray]:
-    """The inputs of these trial numbers: uncertain ones as arrays, the others as scalars."""
+    """The inputs of these trial numbers: uncertain ones as arrays, the others as scalars;
+    each drawn from its distribution in ``draws`` (independent normals if ``None``)."""
+    draws = draws or Draws()
     trials = np.asarray(trials)
     if trials.size:
         _check_stream(int(trials.min()), int(trials.max() - trials.min() + 1), seed)
     block = TrialBlock(trials)
+    factors = [
+        block.uniforms(FACTOR_VARIABLE + g, seed, np.empty(block.size))
+        for g in range(1, len(draws.groups) + 1)
+    ]
     samples: dict[str, float | np.ndarray] = {}
     for symbol, value in values.items():
-        sigma = sigmas[symbol]
+        sigma, spread = sigmas[symbol], draws.spread(symbol)
         if sigma == 0:
             samples[symbol] = value
             continue
-        lo, hi = range_mass(symbol, value, sigma)
+        lo, hi = range_mass(symbol, value, sigma, spread)
         draw = block.uniforms(INPUT_SYMBOLS.index(symbol) + 1, seed, np.empty(block.size))
+        grouped = draws.group_of(symbol)
+        if grouped is not None:
+            draw = copula(draw, factors[grouped[0] - 1], grouped[1].normal)
         draw *= hi - lo
         draw += lo
-        inv_cdf(draw, out=draw)
-        draw *= sigma
-        draw += value
+        if spread.is_normal:  # the paper's normal, operation for operation as it always was
+            inv_cdf(draw, out=draw)
+            draw *= sigma
+            draw += value
+        else:
+            draw = quantile(input_spec(symbol), value, sigma, spread, draw)
         samples[symbol] = draw
     return samples
 
@@ -1468,6 +1973,8 @@ class TrialTable:
     inputs: dict[str, np.ndarray]
     outputs: dict[str, np.ndarray]
     excluded: np.ndarray
+    #: each group's common factor's uniform, by the group's name (none without groups)
+    factors: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 def trial_table(
@@ -1476,15 +1983,21 @@ def trial_table(
     n: int,
     seed: int = DEFAULT_SEED,
     shape: Shape | None = None,
+    draws: Draws | None = None,
 ) -> TrialTable:
     """Every quantity of trials 1 to ``n`` (the same trials :func:`monte_carlo` summarises)."""
+    draws = draws or Draws()
     _check_stream(1, n, seed)
     trials = np.arange(1, n + 1)
     block = TrialBlock(trials)
     uniforms = {
         symbol: block.uniforms(k + 1, seed, np.empty(n)) for k, symbol in enumerate(INPUT_SYMBOLS)
     }
-    samples = sample_inputs(values, sigmas, trials, seed)
+    factors = {
+        group.name: block.uniforms(FACTOR_VARIABLE + g, seed, np.empty(n))
+        for g, group in enumerate(draws.groups, start=1)
+    }
+    samples = sample_inputs(values, sigmas, trials, seed, draws)
 
     def full(x: Any) -> np.ndarray:
         return np.broadcast_to(np.asarray(x, dtype=float), (n,))
@@ -1494,6 +2007,7 @@ def trial_table(
         {symbol: full(x) for symbol, x in samples.items()},
         {symbol: full(x) for symbol, x in evaluate(samples, shape).items()},
         full(monument_day_broken(samples)).astype(bool),
+        factors,
     )
 
 
@@ -1506,24 +2020,27 @@ def monte_carlo(
     progress: Callable[[int], None] | None = None,
     percentiles: tuple[float, ...] = PERCENTILES,
     shape: Shape | None = None,
+    draws: Draws | None = None,
 ) -> MonteCarloResult:
     """Trials 1 to ``n`` with ``seed`` (:data:`DEFAULT_SEED` if ``None``), summarised for
     ``output``, on the block ``shape`` (the paper's square when ``None``); ``progress(k)``
     after each block of trials.
 
-    ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default.
+    ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default;
+    ``draws`` the inputs' distributions and groups (independent normals if ``None``).
     """
     _check_percentiles(n, percentiles)
     seed = DEFAULT_SEED if seed is None else seed
     _check_stream(1, n, seed)
-    cut = truncation(values, sigmas)  # refuses an input it cannot sample, before any work
+    cut = truncation(values, sigmas, draws)  # refuses an input it cannot sample, before any work
     results = np.empty(n)
     broken = np.zeros(n, dtype=bool)
     starts = range(0, n, CHUNK)
 
     def run_chunk(start: int) -> int:
         size = min(CHUNK, n - start)
-        samples = sample_inputs(values, sigmas, np.arange(start + 1, start + size + 1), seed)
+        trials = np.arange(start + 1, start + size + 1)
+        samples = sample_inputs(values, sigmas, trials, seed, draws)
         results[start : start + size] = np.broadcast_to(evaluate(samples, shape)[output], (size,))
         broken[start : start + size] = np.broadcast_to(monument_day_broken(samples), (size,))
         return size
@@ -1546,13 +2063,14 @@ def monte_carlo_of(
     seed: int | None = None,
     output: str = "TPCOST",
     percentiles: tuple[float, ...] = PERCENTILES,
+    draws: Draws | None = None,
 ) -> MonteCarloResult:
     """What :func:`monte_carlo` says of the same trials, read from their table (made by
     :func:`trial_table` with the same ``values``, ``sigmas`` and ``seed``) rather than run
     again: the workbook needs both."""
     _check_percentiles(table.excluded.size, percentiles)
     seed = DEFAULT_SEED if seed is None else seed
-    cut = truncation(values, sigmas)
+    cut = truncation(values, sigmas, draws)
     return _summary(table.outputs[output], table.excluded, seed, output, percentiles, cut)
 
 

@@ -28,6 +28,8 @@ LITE_MODULES = (
     "core/limits",
     "core/hdr",
     "core/normal",
+    "core/distributions",
+    "core/draws",
     "core/montecarlo",
     "addin/udfs",
 )

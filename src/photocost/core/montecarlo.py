@@ -1,4 +1,4 @@
-"""Monte Carlo: the distribution of a model output when the inputs are independent normals.
+"""Monte Carlo: the distribution of a model output over the inputs' distributions.
 
 The linear sigma of :mod:`photocost.core.uncertainty` is exact only for a model that is linear over
 the inputs' spread; Monte Carlo shows what the non-linear model does with the same inputs, and
@@ -16,6 +16,10 @@ draws in Python, in the add-in and in Excel or LibreOffice.
 Trials that break a limit of validity the model's equations cannot survive (fewer than one
 monument fitting the 8-hour day, where [23] gives negative or runaway monumentation days) are
 counted and excluded from the statistics, with the rule that excluded them.
+
+An input may instead have a distribution an estimator states, and inputs may move together in
+groups (:mod:`photocost.core.draws`): drawn from the same uniforms by their own inverse CDFs.
+Without them (``draws=None``) every draw is the paper's independent normal, bit for bit.
 """
 
 from __future__ import annotations
@@ -31,11 +35,13 @@ from typing import Any
 import numpy as np
 
 from .catalogue import INPUT_SYMBOLS, input_spec
+from .distributions import NORMAL, Spread, quantile, spread_mass
+from .draws import FACTOR_VARIABLE, Draws, copula
 from .errors import SamplingError
 from .hdr import MAX_SEED, MAX_TRIAL, TrialBlock
 from .limits import MONUMENT_DAY_RULE, monument_day_broken
 from .model import Shape, evaluate
-from .normal import cdf, inv_cdf
+from .normal import inv_cdf
 
 __all__ = [
     "DEFAULT_SEED",
@@ -118,22 +124,28 @@ class MonteCarloResult:
         )
 
 
-def range_mass(symbol: str, value: float, sigma: float) -> tuple[float, float]:
-    """``lo, hi``: the normal's CDF at the input's lower and upper bound (1 without one)."""
+def range_mass(
+    symbol: str, value: float, sigma: float, spread: Spread = NORMAL
+) -> tuple[float, float]:
+    """``lo, hi``: the distribution's CDF at the input's lower and upper bound (1 without one;
+    0 and 1 for the distributions that lie inside the range)."""
     spec = input_spec(symbol)
-    lo = cdf((spec.lower - value) / sigma)
-    hi = 1.0 if spec.upper is None else cdf((spec.upper - value) / sigma)
+    lo, hi = spread_mass(spec, value, sigma, spread)
     if hi - lo < MIN_MASS:
         raise SamplingError(symbol, value, sigma, spec.rule)
     return lo, hi
 
 
-def truncation(values: Mapping[str, float], sigmas: Mapping[str, float]) -> dict[str, float]:
-    """The share of each uncertain input's normal outside its valid range (those above 0)."""
+def truncation(
+    values: Mapping[str, float], sigmas: Mapping[str, float], draws: Draws | None = None
+) -> dict[str, float]:
+    """The share of each uncertain input's distribution outside its valid range (those above
+    0)."""
+    draws = draws or Draws()
     cut = {}
     for symbol, value in values.items():
         if sigmas[symbol]:
-            lo, hi = range_mass(symbol, value, sigmas[symbol])
+            lo, hi = range_mass(symbol, value, sigmas[symbol], draws.spread(symbol))
             if hi - lo < 1.0:
                 cut[symbol] = 1.0 - (hi - lo)
     return cut
@@ -151,25 +163,38 @@ def sample_inputs(
     sigmas: Mapping[str, float],
     trials: np.ndarray,
     seed: int = DEFAULT_SEED,
+    draws: Draws | None = None,
 ) -> dict[str, float | np.ndarray]:
-    """The inputs of these trial numbers: uncertain ones as arrays, the others as scalars."""
+    """The inputs of these trial numbers: uncertain ones as arrays, the others as scalars;
+    each drawn from its distribution in ``draws`` (independent normals if ``None``)."""
+    draws = draws or Draws()
     trials = np.asarray(trials)
     if trials.size:
         _check_stream(int(trials.min()), int(trials.max() - trials.min() + 1), seed)
     block = TrialBlock(trials)
+    factors = [
+        block.uniforms(FACTOR_VARIABLE + g, seed, np.empty(block.size))
+        for g in range(1, len(draws.groups) + 1)
+    ]
     samples: dict[str, float | np.ndarray] = {}
     for symbol, value in values.items():
-        sigma = sigmas[symbol]
+        sigma, spread = sigmas[symbol], draws.spread(symbol)
         if sigma == 0:
             samples[symbol] = value
             continue
-        lo, hi = range_mass(symbol, value, sigma)
+        lo, hi = range_mass(symbol, value, sigma, spread)
         draw = block.uniforms(INPUT_SYMBOLS.index(symbol) + 1, seed, np.empty(block.size))
+        grouped = draws.group_of(symbol)
+        if grouped is not None:
+            draw = copula(draw, factors[grouped[0] - 1], grouped[1].normal)
         draw *= hi - lo
         draw += lo
-        inv_cdf(draw, out=draw)
-        draw *= sigma
-        draw += value
+        if spread.is_normal:  # the paper's normal, operation for operation as it always was
+            inv_cdf(draw, out=draw)
+            draw *= sigma
+            draw += value
+        else:
+            draw = quantile(input_spec(symbol), value, sigma, spread, draw)
         samples[symbol] = draw
     return samples
 
@@ -183,6 +208,8 @@ class TrialTable:
     inputs: dict[str, np.ndarray]
     outputs: dict[str, np.ndarray]
     excluded: np.ndarray
+    #: each group's common factor's uniform, by the group's name (none without groups)
+    factors: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 def trial_table(
@@ -191,15 +218,21 @@ def trial_table(
     n: int,
     seed: int = DEFAULT_SEED,
     shape: Shape | None = None,
+    draws: Draws | None = None,
 ) -> TrialTable:
     """Every quantity of trials 1 to ``n`` (the same trials :func:`monte_carlo` summarises)."""
+    draws = draws or Draws()
     _check_stream(1, n, seed)
     trials = np.arange(1, n + 1)
     block = TrialBlock(trials)
     uniforms = {
         symbol: block.uniforms(k + 1, seed, np.empty(n)) for k, symbol in enumerate(INPUT_SYMBOLS)
     }
-    samples = sample_inputs(values, sigmas, trials, seed)
+    factors = {
+        group.name: block.uniforms(FACTOR_VARIABLE + g, seed, np.empty(n))
+        for g, group in enumerate(draws.groups, start=1)
+    }
+    samples = sample_inputs(values, sigmas, trials, seed, draws)
 
     def full(x: Any) -> np.ndarray:
         return np.broadcast_to(np.asarray(x, dtype=float), (n,))
@@ -209,6 +242,7 @@ def trial_table(
         {symbol: full(x) for symbol, x in samples.items()},
         {symbol: full(x) for symbol, x in evaluate(samples, shape).items()},
         full(monument_day_broken(samples)).astype(bool),
+        factors,
     )
 
 
@@ -221,24 +255,27 @@ def monte_carlo(
     progress: Callable[[int], None] | None = None,
     percentiles: tuple[float, ...] = PERCENTILES,
     shape: Shape | None = None,
+    draws: Draws | None = None,
 ) -> MonteCarloResult:
     """Trials 1 to ``n`` with ``seed`` (:data:`DEFAULT_SEED` if ``None``), summarised for
     ``output``, on the block ``shape`` (the paper's square when ``None``); ``progress(k)``
     after each block of trials.
 
-    ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default.
+    ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default;
+    ``draws`` the inputs' distributions and groups (independent normals if ``None``).
     """
     _check_percentiles(n, percentiles)
     seed = DEFAULT_SEED if seed is None else seed
     _check_stream(1, n, seed)
-    cut = truncation(values, sigmas)  # refuses an input it cannot sample, before any work
+    cut = truncation(values, sigmas, draws)  # refuses an input it cannot sample, before any work
     results = np.empty(n)
     broken = np.zeros(n, dtype=bool)
     starts = range(0, n, CHUNK)
 
     def run_chunk(start: int) -> int:
         size = min(CHUNK, n - start)
-        samples = sample_inputs(values, sigmas, np.arange(start + 1, start + size + 1), seed)
+        trials = np.arange(start + 1, start + size + 1)
+        samples = sample_inputs(values, sigmas, trials, seed, draws)
         results[start : start + size] = np.broadcast_to(evaluate(samples, shape)[output], (size,))
         broken[start : start + size] = np.broadcast_to(monument_day_broken(samples), (size,))
         return size
@@ -261,13 +298,14 @@ def monte_carlo_of(
     seed: int | None = None,
     output: str = "TPCOST",
     percentiles: tuple[float, ...] = PERCENTILES,
+    draws: Draws | None = None,
 ) -> MonteCarloResult:
     """What :func:`monte_carlo` says of the same trials, read from their table (made by
     :func:`trial_table` with the same ``values``, ``sigmas`` and ``seed``) rather than run
     again: the workbook needs both."""
     _check_percentiles(table.excluded.size, percentiles)
     seed = DEFAULT_SEED if seed is None else seed
-    cut = truncation(values, sigmas)
+    cut = truncation(values, sigmas, draws)
     return _summary(table.outputs[output], table.excluded, seed, output, percentiles, cut)
 
 

@@ -1,7 +1,8 @@
 """The tornado: an output with each input, alone, at the low and the high end of its 1-sigma band.
 
 Each uncertain input moves to the 15.9th and the 84.1st percentile of its distribution: the
-normal of its value and sigma truncated to its valid range, as Monte Carlo draws it. Where the
+normal of its value and sigma truncated to its valid range, as Monte Carlo draws it (or the
+distribution the scenario names, :mod:`photocost.core.distributions`). Where the
 range allows that is value − sigma and value + sigma; near a bound it stays inside the range (a
 cost never goes negative, a speed never to zero). The model is re-evaluated at each point with
 every other input at its value. Unlike the error routine's linear terms the two sides need not
@@ -16,6 +17,9 @@ from statistics import NormalDist
 
 import numpy as np
 
+from .catalogue import input_spec
+from .distributions import NORMAL, Spread, quantile
+from .draws import Draws
 from .model import Shape, evaluate
 from .montecarlo import range_mass
 from .normal import inv_cdf
@@ -42,12 +46,16 @@ class Swing:
         return abs(self.high - self.low)
 
 
-def band(symbol: str, value: float, sigma: float) -> tuple[float, float]:
+def band(symbol: str, value: float, sigma: float, spread: Spread = NORMAL) -> tuple[float, float]:
     """The input's 15.9th and 84.1st percentiles (``value`` itself without a sigma)."""
     if sigma == 0:
         return value, value
-    lo, hi = range_mass(symbol, value, sigma)
-    z = inv_cdf(np.array([lo + BAND_LOW * (hi - lo), lo + BAND_HIGH * (hi - lo)]))
+    lo, hi = range_mass(symbol, value, sigma, spread)
+    p = np.array([lo + BAND_LOW * (hi - lo), lo + BAND_HIGH * (hi - lo)])
+    if not spread.is_normal:
+        x = quantile(input_spec(symbol), value, sigma, spread, p)
+        return float(x[0]), float(x[1])
+    z = inv_cdf(p)
     return float(value + sigma * z[0]), float(value + sigma * z[1])
 
 
@@ -56,12 +64,15 @@ def tornado(
     sigmas: Mapping[str, float],
     output: str = "TPCOST",
     shape: Shape | None = None,
+    draws: Draws | None = None,
 ) -> tuple[Swing, ...]:
     """Every input's swing of ``output``, in input order (see :func:`ranked` for the chart),
-    on the block ``shape`` (the paper's square when ``None``)."""
+    on the block ``shape`` (the paper's square when ``None``), each input's band from its
+    distribution in ``draws`` (the normal if ``None``)."""
+    draws = draws or Draws()
     swings = []
     for symbol, value in values.items():
-        low_x, high_x = band(symbol, value, sigmas[symbol])
+        low_x, high_x = band(symbol, value, sigmas[symbol], draws.spread(symbol))
         low = float(evaluate({**values, symbol: low_x}, shape)[output])
         high = float(evaluate({**values, symbol: high_x}, shape)[output])
         swings.append(Swing(symbol, low_x, high_x, low, high))

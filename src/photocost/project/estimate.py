@@ -81,7 +81,9 @@ class Estimate:
     def tornado(self) -> tuple[Swing, ...]:
         """TPCOST with each input alone at either end of its 1-sigma band (input order)."""
         scenario = self.scenario
-        return tornado(scenario.values(), scenario.sigmas(), shape=scenario.block.shape)
+        return tornado(
+            scenario.values(), scenario.sigmas(), shape=scenario.block.shape, draws=scenario.draws
+        )
 
     def trials(self) -> TrialTable:
         """The Monte Carlo's trials in full (each input drawn, every output); needs the trials."""
@@ -92,7 +94,12 @@ class Estimate:
         mc = self.monte_carlo
         scenario = self.scenario
         return trial_table(
-            scenario.values(), scenario.sigmas(), mc.n, mc.seed, scenario.block.shape
+            scenario.values(),
+            scenario.sigmas(),
+            mc.n,
+            mc.seed,
+            scenario.block.shape,
+            scenario.draws,
         )
 
     def to_json(self) -> dict[str, Any]:
@@ -136,15 +143,17 @@ def run_estimate(
     the summary read from them: what a workbook's Trials and Risk sheets need, run once.
     """
     values, sigmas = scenario.values(), scenario.sigmas()
-    shape = scenario.block.shape
+    shape, draws = scenario.block.shape, scenario.draws
     outputs = {k: float(v) for k, v in evaluate(values, shape).items()}
     budget = model_error_budget(values, sigmas, "TPCOST", delta, shape)
     warnings = (*limit_warnings(values, outputs), *plausibility_warnings(values))
     mc = table = None
     if mc_samples and keep_trials:
         chosen = DEFAULT_SEED if seed is None else seed
-        table = trial_table(values, sigmas, mc_samples, chosen, shape)
-        mc = monte_carlo_of(table, values, sigmas, chosen, "TPCOST", percentiles)
+        table = trial_table(values, sigmas, mc_samples, chosen, shape, draws)
+        mc = monte_carlo_of(table, values, sigmas, chosen, "TPCOST", percentiles, draws)
     elif mc_samples:
-        mc = monte_carlo(values, sigmas, mc_samples, seed, "TPCOST", progress, percentiles, shape)
+        mc = monte_carlo(
+            values, sigmas, mc_samples, seed, "TPCOST", progress, percentiles, shape, draws
+        )
     return Estimate(scenario, outputs, budget, warnings, mc, table)

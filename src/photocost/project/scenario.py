@@ -18,6 +18,7 @@ Loading validates everything at once and refuses the scenario with one message p
 
 from __future__ import annotations
 
+import math
 import sys
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -27,6 +28,8 @@ from typing import Any
 
 from ..boundary.untrusted import read_limited
 from ..core.catalogue import INPUT_SYMBOLS, input_spec
+from ..core.distributions import KINDS, NORMAL, STATED, Spread, check_spread, standard_deviation
+from ..core.draws import Draws, Group
 from ..core.errors import InputError, Problem, ScenarioFileError
 from ..core.validation import (
     brief,
@@ -38,6 +41,7 @@ from ..core.validation import (
 )
 from .bid_terms import BidTerms, Firm, bid_terms, firm
 from .block import Block, read_block
+from .correlation_table import read_correlation
 from .fields import read_text, unknown, unknown_keys
 from .toml_errors import explain
 from .units import UnitError, to_model_unit
@@ -69,7 +73,9 @@ DEFAULT_SCENARIO = "ada_county_1978.toml"
 MAX_SCENARIO_BYTES = 1_000_000
 
 _SOURCES = ("R", "E")
-_INPUT_KEYS = ("value", "sigma", "unit", "source", "note")
+#: an input's distribution's own numbers (see :mod:`photocost.core.distributions`)
+_SPREAD_KEYS = ("min", "max", "p10", "p90")
+_INPUT_KEYS = ("value", "sigma", "unit", "source", "note", "distribution", *_SPREAD_KEYS)
 
 
 @dataclass(frozen=True)
@@ -83,6 +89,9 @@ class InputValue:
     #: the unit the value was typed in (``km2``), the model's numbers above converted from it;
     #: None: the model's own unit
     unit: str | None = None
+    #: how the uncertainty is distributed: the paper's normal unless the scenario names one
+    #: (then ``sigma`` is that distribution's own standard deviation)
+    spread: Spread = NORMAL
 
 
 @dataclass(frozen=True)
@@ -108,6 +117,8 @@ class Scenario:
     bid: BidTerms = field(default_factory=BidTerms)
     firm: Firm = field(default_factory=Firm)
     block: Block = field(default_factory=Block)
+    #: the groups of inputs that move together (``[correlation]``): none, as in the paper
+    correlation: tuple[Group, ...] = ()
 
     def values(self) -> dict[str, float]:
         """The input values by symbol, in catalogue order."""
@@ -116,6 +127,12 @@ class Scenario:
     def sigmas(self) -> dict[str, float]:
         """The 1-sigma uncertainties by symbol, in catalogue order."""
         return {s: self.inputs[s].sigma for s in INPUT_SYMBOLS}
+
+    @property
+    def draws(self) -> Draws:
+        """How the Monte Carlo draws the inputs: their distributions and groups."""
+        spreads = {s: v.spread for s, v in self.inputs.items() if not v.spread.is_normal}
+        return Draws(spreads, self.correlation)
 
 
 def shown_origin(origin: str) -> str:
@@ -212,13 +229,14 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
             problems.append(Problem(symbol, None, f"missing: give {spec.meaning} in {spec.unit}"))
     area = inputs["A"].value if "A" in inputs else None
     shape = read_block(data.get("block"), area, problems)
+    groups = read_correlation(data.get("correlation"), problems)
     if problems:
         raise InputError(problems, origin)
-    return Scenario(project, inputs, origin, bid, bidder, shape)
+    return Scenario(project, inputs, origin, bid, bidder, shape, groups)
 
 
 #: the tables a scenario may hold
-TABLES = ("project", "firm", "bid", "block", "inputs")
+TABLES = ("project", "firm", "bid", "block", "inputs", "correlation")
 
 
 def read_project(raw: Any, problems: list[Problem]) -> Project:
@@ -260,11 +278,17 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
                 Problem(
                     f"{symbol}.{key}",
                     brief(entry[key]),
-                    "unknown key: use value, sigma, unit, source or note",
+                    "unknown key: use value, sigma, unit, source, note, distribution, min, max, "
+                    "p10 or p90",
                 )
             )
     start = len(problems)
+    kind = _read_kind(symbol, entry.get("distribution"), problems)
     raw_value, raw_sigma, unit = entry.get("value"), entry.get("sigma"), entry.get("unit")
+    stated = kind in STATED
+    if stated and raw_sigma is None:
+        raw_sigma = 0  # computed from the distribution's own numbers below
+    raw_spread = {key: entry.get(key) for key in _SPREAD_KEYS}
     if unit is not None:
         if not isinstance(unit, str):
             problems.append(Problem(f"{symbol}.unit", brief(unit), 'must be text such as "km2"'))
@@ -272,11 +296,16 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
         if _is_number(raw_value) and _is_number(raw_sigma):
             try:
                 raw_value, raw_sigma = to_model_unit(symbol, raw_value, raw_sigma, unit)
+                raw_spread = {
+                    key: to_model_unit(symbol, x, 0, unit)[0] if _is_number(x) else x
+                    for key, x in raw_spread.items()
+                }
             except UnitError as exc:
                 problems.append(Problem(f"{symbol}.unit", unit, str(exc)))
                 return None
     value = check_value(symbol, raw_value, problems)
     sigma = check_sigma(symbol, raw_sigma, problems)
+    spread = _read_spread(symbol, kind, raw_spread, problems)
     source = entry.get("source")
     if source is not None and source not in _SOURCES:
         problems.append(
@@ -289,9 +318,44 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
         problems.append(Problem(f"{symbol}.note", note, "must be text"))
     elif note is not None and (bad := control_character(note)) is not None:
         problems.append(Problem(f"{symbol}.note", note, bad))
-    if len(problems) > start or value is None or sigma is None:
+    if len(problems) > start or value is None or sigma is None or spread is None:
         return None
-    return InputValue(value, sigma, source, note, unit)
+    spec = input_spec(symbol)
+    typed_sigma = entry.get("sigma") if stated else sigma
+    check_spread(spec, value, typed_sigma, spread, problems)
+    if len(problems) > start:
+        return None
+    if stated:
+        sigma = standard_deviation(spec, value, sigma, spread)
+    return InputValue(value, sigma, source, note, unit, spread)
+
+
+def _read_kind(symbol: str, raw: Any, problems: list[Problem]) -> str:
+    """The input's distribution's name (normal when not given)."""
+    if raw is None:
+        return "normal"
+    if raw not in KINDS:
+        problems.append(
+            Problem(f"{symbol}.distribution", brief(raw), unknown(str(raw), KINDS, "distribution"))
+        )
+        return "normal"
+    return str(raw)
+
+
+def _read_spread(
+    symbol: str, kind: str, raw: Mapping[str, Any], problems: list[Problem]
+) -> Spread | None:
+    """The distribution's numbers, each a finite number if given."""
+    numbers: dict[str, float | None] = {}
+    for key, x in raw.items():
+        if x is None:
+            numbers[key] = None
+        elif not _is_number(x) or not math.isfinite(float(x)):
+            problems.append(Problem(f"{symbol}.{key}", brief(x), "must be a finite number"))
+            return None
+        else:
+            numbers[key] = float(x)
+    return Spread(kind, **numbers)
 
 
 def _is_number(raw: Any) -> bool:
