@@ -122,7 +122,7 @@ def test_quantile_given_inputs_return_their_percentiles(symbol, p10, p50, p90, b
     second = integrate.quad(
         lambda y: (_draw(symbol, p50, 0, spread, np.array([y]))[0] - mean) ** 2, 0, 1
     )[0]
-    assert standard_deviation(spec, p50, 0, spread) == pytest.approx(math.sqrt(second), rel=1e-7)
+    assert standard_deviation(spec, p50, 0, spread) == pytest.approx(math.sqrt(second), rel=1e-9)
 
 
 def test_the_metalog_feasibility_bound_is_keelins():

@@ -45,6 +45,8 @@ __all__ = [
     "check_spread",
     "lognormal_parameters",
     "metalog_coefficients",
+    "metalog_moments",
+    "metalog_nodes",
     "pert_shape",
     "quantile",
     "spread_mass",
@@ -122,13 +124,13 @@ def metalog_quantile(
     logit: np.ndarray | None = None,
 ) -> np.ndarray:
     """The metalog's quantile at ``p``: M = a1 + a2·L + a3·(p − ½)·L with L = ln(p/(1 − p))
-    (``logit``, when the caller has it exactly), then x = low + e^M, or
-    (low + high·e^M)/(1 + e^M) when bounded above."""
+    (``logit``, when the caller has it exactly), then x = low + e^M, or, bounded above,
+    (low + high·e^M)/(1 + e^M) written as high − (high − low)/(1 + e^M) (no ∞/∞ far out)."""
     a1, a2, a3 = coefficients
     if logit is None:
         logit = np.log(p / (1.0 - p))
     e = np.exp(a1 + a2 * logit + a3 * (p - 0.5) * logit)
-    return low + e if high is None else (low + high * e) / (1.0 + e)
+    return low + e if high is None else high - (high - low) / (1.0 + e)
 
 
 def _betacf(a: float, b: float, x: np.ndarray) -> np.ndarray:
@@ -251,32 +253,49 @@ def spread_mass(spec: InputSpec, value: float, sigma: float, spread: Spread) -> 
     return 0.0, 1.0
 
 
-def _metalog_moments(spec: InputSpec, value: float, spread: Spread) -> tuple[float, float] | None:
-    """The metalog's mean and standard deviation, by the trapezoid rule over the logit s
-    (dp = p(1 − p) ds: exponentially accurate for these smooth, fast-decaying integrands);
+#: the double-exponential rule's steps t (written to the workbook as they are: −5, −4.95, ...)
+METALOG_STEPS = np.round(np.linspace(-5.0, 5.0, 201), 2)
+
+
+def metalog_nodes(t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The nodes (the logit s, and p) and weights of the double-exponential rule for ∫₀¹ f dp
+    at steps ``t``: s = 8·sinh(t), weight p(1 − p)·8·cosh(t)·0.05. The integrands here are
+    smooth and fall off exponentially in s, so 201 steps from −5 to 5 give the mean and sd to
+    about 1e-15. The workbook computes the same from the same steps, in formulas (a stored
+    weight of 1e-250 is not kept by every engine)."""
+    s = 8.0 * np.sinh(t)
+    far = np.exp(-np.abs(s))
+    weight = far / (1.0 + far) ** 2 * 8.0 * np.cosh(t) * 0.05  # p(1 − p) without cancelling
+    return s, 1.0 / (1.0 + np.exp(-s)), weight
+
+
+METALOG_NODES, METALOG_P, METALOG_WEIGHTS = metalog_nodes(METALOG_STEPS)
+
+
+def metalog_moments(
+    coefficients: tuple[float, float, float], low: float, high: float | None
+) -> tuple[float, float] | None:
+    """The metalog's mean and standard deviation by the rule of :data:`METALOG_NODES`;
     ``None`` if its upper tail is too heavy for a finite standard deviation.
 
-    Bounded metalogs have short tails. Bounded below only, x − low grows as e^(c·s) with
-    c = a2 + a3/2 while the weight falls as e^(−s): the variance is finite for 2c < 1, and the
-    grid reaches where e^((2c − 1)·s) is below 1e-17 of its start."""
+    Bounded above, its tails are short. Bounded below only, x − low grows as e^(c·s) with
+    c = a2 + a3/2 while the weight falls as e^(−s): the variance is finite for 2c < 1, and
+    refused unless it falls at least as e^(−:data:`MIN_TAIL_DECAY`·s)."""
+    if high is None and 1.0 - 2.0 * (coefficients[1] + coefficients[2] / 2.0) < MIN_TAIL_DECAY:
+        return None
+    with np.errstate(over="ignore"):
+        x = metalog_quantile(METALOG_P, coefficients, low, high, logit=METALOG_NODES)
+    weight = METALOG_WEIGHTS
+    mean = float(np.sum(weight * x))
+    variance = float(np.sum(weight * (x - mean) ** 2))
+    return (mean, math.sqrt(variance)) if math.isfinite(variance) else None
+
+
+def _metalog_moments(spec: InputSpec, value: float, spread: Spread) -> tuple[float, float] | None:
     low, high = metalog_bounds(spec, spread)
     assert spread.p10 is not None and spread.p90 is not None
     coefficients = metalog_coefficients(spread.p10, value, spread.p90, low, high)
-    top = 80.0
-    if high is None:
-        decay = 1.0 - 2.0 * (coefficients[1] + coefficients[2] / 2.0)
-        if decay < MIN_TAIL_DECAY:
-            return None
-        top = max(top, 40.0 / decay)
-    s = np.linspace(-80.0, 80.0, 32_001)
-    if top > 80.0:
-        s = np.concatenate([s, np.linspace(80.0, top, 20_001)[1:]])
-    p = 1.0 / (1.0 + np.exp(-s))
-    far = np.exp(-np.abs(s))
-    weight = far / (1.0 + far) ** 2  # p(1 − p), without 1 − p's cancellation in the tail
-    x = metalog_quantile(p, coefficients, low, high, logit=s)
-    mean = float(np.trapezoid(x * weight, s))
-    return mean, math.sqrt(float(np.trapezoid((x - mean) ** 2 * weight, s)))
+    return metalog_moments(coefficients, low, high)
 
 
 def standard_deviation(spec: InputSpec, value: float, sigma: float, spread: Spread) -> float:

@@ -7,7 +7,8 @@ import json
 from typing import Any
 
 from ..core.catalogue import INPUTS
-from .scenario import Scenario
+from ..core.distributions import STATED
+from .scenario import InputValue, Scenario
 from .units import from_model_unit
 
 __all__ = ["scenario_document", "scenario_toml"]
@@ -23,6 +24,12 @@ def _toml_value(value: Any) -> str:
     if isinstance(value, float):
         return repr(value)
     return str(value)
+
+
+def _typed(symbol: str, entry: InputValue, key: str) -> float:
+    """A distribution's number in the unit the input was typed in."""
+    number = getattr(entry.spread, key)
+    return number if entry.unit is None else from_model_unit(symbol, number, 0, entry.unit)[0]
 
 
 def scenario_toml(scenario: Scenario) -> str:
@@ -52,10 +59,17 @@ def scenario_toml(scenario: Scenario) -> str:
     lines += ["", "[inputs]"]
     for spec in INPUTS:
         entry = scenario.inputs[spec.symbol]
-        value, sigma = entry.value, entry.sigma
-        if entry.unit is not None:  # back in the unit it was typed in
+        value, sigma, spread = entry.value, entry.sigma, entry.spread
+        if entry.unit is not None:
             value, sigma = from_model_unit(spec.symbol, value, sigma, entry.unit)
-        parts = [f"value = {_toml_value(value)}", f"sigma = {_toml_value(sigma)}"]
+        parts = [f"value = {_toml_value(value)}"]
+        if spread.kind not in STATED:  # a stated distribution's sigma is computed
+            parts.append(f"sigma = {_toml_value(sigma)}")
+        if not spread.is_normal:
+            parts.append(f"distribution = {_toml_value(spread.kind)}")
+            for key in ("min", "max", "p10", "p90"):
+                if getattr(spread, key) is not None:
+                    parts.append(f"{key} = {_toml_value(_typed(spec.symbol, entry, key))}")
         if entry.unit is not None:
             parts.append(f"unit = {_toml_value(entry.unit)}")
         if entry.source:
@@ -63,6 +77,12 @@ def scenario_toml(scenario: Scenario) -> str:
         if entry.note:
             parts.append(f"note = {_toml_value(entry.note)}")
         lines.append(f"{spec.symbol} = {{ {', '.join(parts)} }}")
+    if scenario.correlation:
+        lines += ["", "[correlation]"]
+        for group in scenario.correlation:
+            members = _toml_value(list(group.inputs))
+            rank = _toml_value(group.rank)
+            lines.append(f"{_toml_value(group.name)} = {{ inputs = {members}, rank = {rank} }}")
     return "\n".join(lines) + "\n"
 
 

@@ -9,13 +9,17 @@ from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, InputSpec
+from ..core.distributions import STATED
 from ..core.validation import LIMITS_RULE, MAX_MAGNITUDE, MIN_POSITIVE
 from ..project.block import STRIP_RULES
 from ..project.estimate import Estimate
+from ..project.scenario import InputValue
 from . import layout as L
 from .cached_values import live, record
 from .cells import define
 from .entered import entered_cell
+from .spread_cells import correlation_table, spread_columns
+from .spread_formulas import InputCells, check_condition
 from .style import (
     COUNT,
     WRAP,
@@ -71,8 +75,8 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     title(
         ws,
         f'="Inputs: "&{L.bid_meta_ref("project")}',  # the project's name, live
-        "Edit the yellow cells only: each input's value and its 1-sigma. Every other sheet "
-        "follows. Units as given; fractions as decimals.",
+        "Edit the yellow cells only: each input's value and its 1-sigma (or its distribution's "
+        "numbers, right). Every other sheet follows. Units as given; fractions as decimals.",
     )
     record(ws, L.TITLE_CELL, f"Inputs: {scenario.project.name}")
     header(ws, L.INPUT_FIRST_ROW - 1, L.INPUT_COLUMNS)
@@ -112,35 +116,56 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         text(ws[f"{L.SOURCE_COL}{row}"], entry.source or spec.paper_label)
         ws[f"{L.SOURCE_COL}{row}"].alignment = Alignment(horizontal="center")
         ws[f"H{row}"] = spec.rule
-        outside = f"outside its valid range: {spec.rule}, {LIMITS_RULE}; sigma ≥ 0"
-        live(
-            ws,
-            f"{L.CHECK_COL}{row}",
-            f"=IF(AND({_range_condition(spec, value_ref)},ISNUMBER({sigma_ref}),"
-            f'{sigma_ref}>=0,{sigma_ref}<={_MAX}),"OK","{outside}")',
-            "OK" if spec.admits(entry.value) and entry.sigma >= 0 else outside,
-        )
+        _check_cell(ws, row, spec, entry)
         text(ws[f"{L.NOTE_COL}{row}"], entry.note)
         entered_cell(ws, row, spec.symbol, entry)
-        for ref in (value_ref, sigma_ref, f"{L.SOURCE_COL}{row}", f"{L.NOTE_COL}{row}"):
+        stated = entry.spread.kind in STATED  # its sigma is computed (spread_cells)
+        for ref in (value_ref, f"{L.SOURCE_COL}{row}", f"{L.NOTE_COL}{row}"):
             editable(ws[ref])
         ws.add_data_validation(_validation(spec, value_ref))
-        sigma_dv.add(sigma_ref)
+        if not stated:
+            editable(ws[sigma_ref])
+            sigma_dv.add(sigma_ref)
         define(wb, spec.excel_name, L.INPUTS_SHEET, value_ref)
         define(wb, L.sigma_name(spec.excel_name), L.INPUTS_SHEET, sigma_ref)
     last = L.INPUT_FIRST_ROW + len(INPUTS) - 1
     _block_rows(wb, ws, est)
+    spread_columns(wb, ws, est)
+    correlation_table(ws, est)
     widths(ws, A=7, B=10, D=14, E=13, F=14, G=10, H=21, K=20)
     fit_rows(ws, {"C": 46, "I": 12, "J": 30}, L.INPUT_FIRST_ROW, last)
     ws.row_dimensions[L.INPUT_FIRST_ROW - 1].height = 30
     ws.freeze_panes = f"A{L.INPUT_FIRST_ROW}"
+    # the distribution columns print when the scenario uses them (else they read "normal")
+    groups = len(est.scenario.correlation)
+    last_col = L.ENTERED_COL if est.scenario.draws.is_paper else L.SPREAD_COLUMNS["moves with"]
     printed(
         ws,
-        f"{L.ENTERED_COL}{L.BLOCK_ROWS['strips']}",
+        f"{last_col}{L.correlation_row(groups)}",
         landscape=True,
         title_rows=f"{L.INPUT_FIRST_ROW - 1}:{L.INPUT_FIRST_ROW - 1}",
     )
     protect(ws)
+
+
+def _check_cell(ws: Worksheet, row: int, spec: InputSpec, entry: InputValue) -> None:
+    """The row's verdict: OK, or the rule the value, the sigma or the distribution breaks."""
+    value_ref, sigma_ref = f"{L.VALUE_COL}{row}", f"{L.SIGMA_COL}{row}"
+    outside = f"outside its valid range: {spec.rule}, {LIMITS_RULE}; sigma ≥ 0"
+    verdict = (
+        f"IF(AND({_range_condition(spec, value_ref)},ISNUMBER({sigma_ref}),"
+        f'{sigma_ref}>=0,{sigma_ref}<={_MAX}),"OK","{outside}")'
+    )
+    rule = check_condition(spec, InputCells(row), entry.spread)
+    if rule is not None:  # the distribution's own rule first: a bad one breaks its sigma too
+        condition, words = rule
+        verdict = f'IF({condition},{verdict},"{words}")'
+    live(
+        ws,
+        f"{L.CHECK_COL}{row}",
+        "=" + verdict,
+        "OK" if spec.admits(entry.value) and entry.sigma >= 0 else outside,
+    )
 
 
 def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:

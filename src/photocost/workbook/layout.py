@@ -122,6 +122,39 @@ BLOCK_ROWS = {
     "strips": INPUT_FIRST_ROW + len(INPUTS) + 3,
 }
 BLOCK_NAMES = {"length": "BLOCK_L", "width": "BLOCK_W", "strips": "STRIPS"}  # fit the column
+#: each input's distribution (core.distributions), right of "as entered": its name (from the
+#: scenario), its own numbers (editable where the distribution uses them) and its group
+SPREAD_COLUMNS = {
+    "distribution": "L",
+    "min": "M",
+    "max": "N",
+    "P10": "O",
+    "P90": "P",
+    "moves with": "Q",
+}
+#: the distribution's parameters computed from those numbers (beyond the printed columns), for
+#: the draws of the Trials sheet, the tornado and the sigma of a stated distribution
+PARAMETER_COLUMNS = {
+    "parameter 1": "S",  # lognormal μ; PERT α; metalog a1
+    "parameter 2": "T",  # lognormal s; PERT β; metalog a2
+    "parameter 3": "U",  # triangular (value − min)/(max − min); metalog a3
+    "lower bound": "V",  # the metalog's
+    "upper bound": "W",  # the metalog's ("" when bounded below only)
+    "mean": "X",  # the metalog's mean, by the nodes below
+}
+#: the metalog's quadrature (core.distributions.metalog_nodes): step, logit, p and weight per
+#: row from INPUT_FIRST_ROW, written when an input is quantile-given
+NODE_COLUMNS = ("Z", "AA", "AB", "AC")
+#: the groups of inputs that move together: a heading row, then one row per group; the name in
+#: column A, its inputs in C, the rank correlation (editable) in E, the normal scores' in F
+CORRELATION_HEADING_ROW = BLOCK_ROWS["strips"] + 2
+CORRELATION_RANK_COL, CORRELATION_NORMAL_COL = "E", "F"
+
+
+def correlation_row(group: int) -> int:
+    """The Inputs sheet's row of group number ``group`` (1, 2, ...)."""
+    return CORRELATION_HEADING_ROW + group
+
 
 # Model: one row per equation from MODEL_FIRST_ROW, in catalogue order
 MODEL_FIRST_ROW = 5
@@ -416,15 +449,18 @@ TRIAL_PARAM_ROWS = {
     "sigma": 6,
     "P(below range)": 7,
     "P(up to range top)": 8,
+    "ρ with its group": 9,
 }
-TRIAL_HEADER_ROW = 10
+TRIAL_HEADER_ROW = 11
 TRIALS_NOTE_CELL = "A3"  # the printout's note: the trials are read on screen
-TRIAL_FIRST_ROW = 11
+TRIAL_FIRST_ROW = 12
 UNIFORM_FIRST_COL = 2
 SAMPLE_FIRST_COL = UNIFORM_FIRST_COL + len(INPUTS)
 TRIAL_OUTPUT_FIRST_COL = SAMPLE_FIRST_COL + len(INPUTS)
 EXCLUDED_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS))
 KEPT_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 1)
+#: each group's common factor's uniform (core.draws), right of the cost kept
+FACTOR_FIRST_COL = TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 2
 TRIAL_COST_NAME = "TRIAL_COST"  # the kept trials' TPCOST ("" for an excluded trial)
 SEED_NAME = "RISK_SEED"
 

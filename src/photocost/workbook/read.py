@@ -16,7 +16,9 @@ from typing import Any
 from openpyxl.workbook.workbook import Workbook
 
 from ..core.catalogue import INPUTS
+from ..core.distributions import STATED
 from ..project.bid_terms import BASIS_LABELS, DATE_FORMATS, contingency_spelled
+from ..project.correlation_table import MAX_GROUPS
 from ..project.scenario import Scenario, scenario_from_mapping
 from ..project.units import UnitError, from_model_unit
 from . import layout as L
@@ -56,6 +58,7 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
             "value": _cell(ws, f"{L.VALUE_COL}{row}"),
             "sigma": _cell(ws, f"{L.SIGMA_COL}{row}"),
         }
+        numbers = _spread(ws, row, entry)
         source = _cell(ws, f"{L.SOURCE_COL}{row}")
         note = _cell(ws, f"{L.NOTE_COL}{row}")
         if source not in (None, ""):
@@ -63,11 +66,15 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
         if note not in (None, ""):
             entry["note"] = note
         unit = entered_unit(ws[f"{L.ENTERED_COL}{row}"].value)
-        if unit is not None and all(_is_number(entry[k]) for k in ("value", "sigma")):
+        sigma = entry.get("sigma", 0)
+        if unit is not None and all(_is_number(x) for x in (entry["value"], sigma)):
             try:  # back in the unit it was typed in, which the scenario converts again
-                entry["value"], entry["sigma"] = from_model_unit(
-                    spec.symbol, entry["value"], entry["sigma"], unit
-                )
+                entry["value"], sigma = from_model_unit(spec.symbol, entry["value"], sigma, unit)
+                if "sigma" in entry:
+                    entry["sigma"] = sigma
+                for key in numbers:
+                    if _is_number(entry[key]):
+                        entry[key] = from_model_unit(spec.symbol, entry[key], 0, unit)[0]
                 entry["unit"] = unit
             except UnitError:  # a zero has no inverse: the model's own number; else refused
                 if entry["value"] != 0:
@@ -102,6 +109,9 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
     if isinstance(project.get("cost_year"), float) and project["cost_year"].is_integer():
         project["cost_year"] = int(project["cost_year"])
     tables = {"project": project, "firm": bidder, "bid": bid, "inputs": inputs}
+    correlation = _correlation(ws)
+    if correlation:
+        tables["correlation"] = correlation
     block = {k: _cell(ws, f"{L.VALUE_COL}{row}") for k, row in L.BLOCK_ROWS.items()}
     strips = block.pop("strips")  # the rule counts a block's strips; the square has none
     if any(v not in (None, "") for v in block.values()):
@@ -109,6 +119,42 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
         if strips not in (None, ""):
             tables["block"]["strips"] = strips
     return scenario_from_mapping(tables, origin)
+
+
+def _spread(ws: Any, row: int, entry: dict[str, Any]) -> tuple[str, ...]:
+    """The input's distribution into ``entry`` (nothing for the paper's normal); a stated
+    distribution's sigma is its own, computed, so it is left out. Returns the numbers' keys."""
+    kind = _cell(ws, f"{L.SPREAD_COLUMNS['distribution']}{row}")
+    if kind in (None, "", "normal"):
+        return ()
+    entry["distribution"] = kind
+    if kind in STATED:
+        del entry["sigma"]
+    keys = []
+    for label, key in (("min", "min"), ("max", "max"), ("P10", "p10"), ("P90", "p90")):
+        number = _cell(ws, f"{L.SPREAD_COLUMNS[label]}{row}")
+        if number not in (None, ""):
+            entry[key] = number
+            keys.append(key)
+    return tuple(keys)
+
+
+def _correlation(ws: Any) -> dict[str, Any]:
+    """The groups table: each group's name, inputs and rank correlation, as the scenario's
+    ``[correlation]`` holds them (the inputs as the table lists them)."""
+    groups: dict[str, Any] = {}
+    for number in range(1, MAX_GROUPS + 1):
+        row = L.correlation_row(number)
+        name = _cell(ws, f"A{row}")
+        if name in (None, ""):
+            break
+        members = _cell(ws, f"C{row}")
+        inputs = [m.strip() for m in members.split(",")] if isinstance(members, str) else members
+        groups[str(name)] = {
+            "inputs": inputs,
+            "rank": _cell(ws, f"{L.CORRELATION_RANK_COL}{row}"),
+        }
+    return groups
 
 
 def _date(value: Any) -> Any:

@@ -18,7 +18,6 @@ This is the workbook's own encoding of :mod:`photocost.core.hdr` and
 
 from __future__ import annotations
 
-from statistics import NormalDist
 from typing import Any
 
 from openpyxl.styles import Font
@@ -27,12 +26,16 @@ from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import INPUTS, OUTPUTS
+from ..core.catalogue import INPUTS, OUTPUTS, InputSpec
+from ..core.distributions import spread_mass
+from ..core.draws import FACTOR_VARIABLE
 from ..core.montecarlo import TrialTable
 from ..project.estimate import Estimate
+from ..project.scenario import InputValue
 from . import layout as L
 from .cached_values import live, live_array
 from .formula_table import FORMULAS
+from .spread_formulas import InputCells, copula_formula, quantile_formula, range_probability
 from .style import HEADER_FONT, WRAP, header, printed, protect, title, wrapped
 from .uncertainty_sheet import retarget
 
@@ -73,19 +76,20 @@ def _array(ws: Worksheet, column: str, trials: int, formula: str, values: Any) -
 def _bound_probability(
     ws: Worksheet,
     coord: str,
-    bound: float | None,
+    spec: InputSpec,
+    entry: InputValue,
     cells: tuple[str, str],
-    default: int,
-    numbers: tuple[float, float],
+    upper: bool,
 ) -> None:
-    """The normal's CDF at a bound of the input's range (``default`` without the bound)."""
-    if bound is None:
-        ws[coord] = default
-        return
+    """The distribution's CDF at a bound of the input's range (0 or 1 where it has none)."""
     value, sigma = cells
-    mean, sd = numbers
-    probability = default if sd == 0 else NormalDist().cdf((float(f"{bound:g}") - mean) / sd)
-    live(ws, coord, f"=IF({sigma}=0,{default},NORMSDIST(({bound:g}-{value})/{sigma}))", probability)
+    own = InputCells(L.input_row(INPUTS.index(spec)))
+    formula = range_probability(spec, entry.spread, value, sigma, own, upper)
+    if formula is None:
+        ws[coord] = 1 if upper else 0
+        return
+    lo, hi = spread_mass(spec, entry.value, entry.sigma, entry.spread) if entry.sigma else (0, 1)
+    live(ws, coord, "=" + formula, hi if upper else lo)
 
 
 def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
@@ -95,9 +99,10 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     title(
         ws,
         f"Trials: the whole model over {trials:,} Monte Carlo trials",
-        "Each input of each trial is drawn from its normal (value and sigma on the Inputs "
-        "sheet) truncated to its valid range; the uniforms come from the HDR generator "
-        "(SIPmath 3.0) of the trial, the input's number and the seed on the Risk sheet.",
+        "Each input of each trial is drawn by its distribution's inverse CDF (the normal of its "
+        "value and sigma unless the Inputs sheet names another) within its valid range; the "
+        "uniforms come from the HDR generator (SIPmath 3.0) of the trial, the input's number "
+        "and the seed on the Risk sheet, a group's members' moved with its common factor.",
     )
     wrapped(ws, L.SUBTITLE_CELL, "R", 30)
     for label, row in L.TRIAL_PARAM_ROWS.items():
@@ -125,6 +130,7 @@ def _input_columns(
     """Per input, its uniform's column and its draw's (with the draw's parameters above it);
     returns each input's defined name → the range of its draws."""
     rows, trials = L.TRIAL_PARAM_ROWS, len(table.excluded)
+    factors = _factor_columns(ws, est, table, trial_range)
     ranges: dict[str, str] = {}
     for i, spec in enumerate(INPUTS):
         u_col, x_col = _column(L.UNIFORM_FIRST_COL, i), _column(L.SAMPLE_FIRST_COL, i)
@@ -141,22 +147,49 @@ def _input_columns(
         ws[f"{x_col}{rows['input number']}"] = i + 1
         live(ws, f"{x_col}{rows['value']}", f"={spec.excel_name}", entry.value)
         live(ws, f"{x_col}{rows['sigma']}", f"={L.sigma_name(spec.excel_name)}", entry.sigma)
-        numbers = (entry.value, entry.sigma)
-        for row_label, bound, default in (
-            ("P(below range)", spec.lower, 0),
-            ("P(up to range top)", spec.upper, 1),
-        ):
+        for row_label, upper in (("P(below range)", False), ("P(up to range top)", True)):
             coord = f"{x_col}{rows[row_label]}"
-            _bound_probability(ws, coord, bound, (value, sigma), default, numbers)
+            _bound_probability(ws, coord, spec, entry, (value, sigma), upper)
         uniforms = L.trial_range(u_col, trials)
+        grouped = est.scenario.draws.group_of(spec.symbol)
+        if grouped is not None:  # the uniform moved with its group's common factor
+            number, group = grouped
+            rho = f"{x_col}${rows['ρ with its group']}"
+            normal = f"{L.INPUTS_SHEET}!${L.CORRELATION_NORMAL_COL}${L.correlation_row(number)}"
+            live(ws, rho, f"={normal}", group.normal)
+            uniforms = copula_formula(uniforms, factors[number - 1], rho)
+        cells = InputCells(L.input_row(i))
         _array(
             ws,
             x_col,
             trials,
-            f"={value}+{sigma}*NORMSINV({lo}+{uniforms}*({hi}-{lo}))",  # sigma 0: the value
-            table.inputs[spec.symbol],
+            "=" + quantile_formula(entry.spread, cells, uniforms, value, sigma, lo, hi),
+            table.inputs[spec.symbol],  # a normal with sigma 0: lo = 0, hi = 1, the value
         )
         ranges[spec.excel_name] = L.trial_range(x_col, trials)
+    return ranges
+
+
+def _factor_columns(ws: Worksheet, est: Estimate, table: TrialTable, trial_range: str) -> list[str]:
+    """Each group's common factor's uniform (HDR variable FACTOR_VARIABLE + its number),
+    right of the cost kept; returns their ranges."""
+    trials, ranges = len(table.excluded), []
+    for number, group in enumerate(est.scenario.correlation, start=1):
+        column = _column(L.FACTOR_FIRST_COL, number - 1)
+        variable = FACTOR_VARIABLE + number
+        _array(
+            ws,
+            column,
+            trials,
+            "=" + hdr_formula(trial_range, variable, L.SEED_USED_NAME),
+            table.factors[group.name],
+        )
+        ws[f"{column}{L.TRIAL_HEADER_ROW}"] = f"factor {number}"
+        ws[f"{column}{L.TRIAL_HEADER_ROW}"].font = HEADER_FONT
+        cell = ws[f"{column}{L.TRIAL_HEADER_ROW - 1}"]
+        cell.value = f'uniform of what "{group.name}" share (variable {variable})'
+        cell.font, cell.alignment = MEANING_FONT, WRAP
+        ranges.append(L.trial_range(column, trials))
     return ranges
 
 

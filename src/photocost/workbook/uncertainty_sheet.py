@@ -29,6 +29,7 @@ from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, OUTPUTS, InputSpec, input_spec
+from ..core.distributions import Spread
 from ..core.tornado import SWING_TOLERANCE, Swing, ranked
 from ..core.uncertainty import RANK_TOLERANCE, step_for
 from ..project.estimate import Estimate
@@ -36,6 +37,7 @@ from . import layout as L
 from .cached_values import live
 from .cells import define
 from .formula_table import FORMULAS
+from .spread_formulas import InputCells, quantile_formula, range_probability
 from .style import (
     HEADER_FONT,
     SCIENTIFIC,
@@ -75,16 +77,14 @@ def _tokens(formula: str) -> tuple[tuple[str, bool], ...]:
     )
 
 
-def _band_end(spec: InputSpec, row: int, probability: str) -> str:
-    """The input's quantile at ``probability`` of its normal truncated to its range."""
+def _band_end(spec: InputSpec, row: int, probability: str, spread: Spread) -> str:
+    """The input's quantile at ``probability`` of its distribution truncated to its range
+    (over the row's copies of its value and sigma)."""
     value, sigma = f"$B{row}", f"$C{row}"
-    lo = f"IF({sigma}=0,0,NORMSDIST(({spec.lower:g}-{value})/{sigma}))"
-    hi = (
-        "1"
-        if spec.upper is None
-        else f"IF({sigma}=0,1,NORMSDIST(({spec.upper:g}-{value})/{sigma}))"
-    )
-    return f"={value}+{sigma}*NORMSINV({lo}+{probability}*({hi}-{lo}))"
+    cells = InputCells(L.input_row(INPUTS.index(spec)))
+    lo = range_probability(spec, spread, value, sigma, cells, upper=False) or "0"
+    hi = range_probability(spec, spread, value, sigma, cells, upper=True) or "1"
+    return "=" + quantile_formula(spread, cells, probability, value, sigma, lo, hi)
 
 
 def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool = True) -> None:
@@ -218,8 +218,9 @@ def _tornado_row(
     col = L.TORNADO_COLUMNS
     name = spec.excel_name
     low_x, high_x = f"{col['low input']}{row}", f"{col['high input']}{row}"
-    live(ws, low_x, _band_end(spec, row, "NORMSDIST(-1)"), swing.low_input)
-    live(ws, high_x, _band_end(spec, row, "NORMSDIST(1)"), swing.high_input)
+    spread = est.scenario.inputs[spec.symbol].spread
+    live(ws, low_x, _band_end(spec, row, "NORMSDIST(-1)", spread), swing.low_input)
+    live(ws, high_x, _band_end(spec, row, "NORMSDIST(1)", spread), swing.high_input)
     for end, first_col, x_cell in (
         ("low", L.TORNADO_LOW_FIRST_COL, low_x),
         ("high", L.TORNADO_HIGH_FIRST_COL, high_x),
