@@ -9,6 +9,42 @@ from photocost.core.catalogue import INPUTS
 from photocost.project.scenario import Scenario, load_scenario, template_path
 
 
+def ada_text(**changes: str) -> str:
+    """The Ada County scenario's text with some inputs' entries replaced (``DCTC='value =
+    450, ...'``)."""
+    text = template_path("ada_county_1978.toml").read_text(encoding="utf-8")
+    for symbol, entry in changes.items():
+        start = text.index(f"\n{symbol} = {{") + 1
+        end = text.index("}", start) + 1
+        text = text[:start] + f"{symbol} = {{ {entry} }}" + text[end:]
+    return text
+
+
+#: one input of each distribution the scenario may name (issue 27): a lognormal day rate, a
+#: triangular crew cost, a PERT adjustment factor, quantile-given production rates (bounded
+#: below by the input's 0, by a min of the estimator's, and a fraction bounded by 0 and 1)
+SKEWED = {
+    "CAH": 'value = 1000, sigma = 150, distribution = "lognormal"',
+    "DCTC": 'value = 450, distribution = "triangular", min = 400, max = 650',
+    "ROP": 'value = 1500, distribution = "quantiles", p10 = 1100, p90 = 1700',
+    "RA": 'value = 150, distribution = "quantiles", p10 = 130, p90 = 200, min = 100',
+    "PPLD": 'value = 0.05, distribution = "quantiles", p10 = 0.03, p90 = 0.09',
+    "PFAF": 'value = 1.19, distribution = "pert", min = 1.0, max = 1.8',
+}
+#: two groups that move together: day rates (a lognormal, a triangular and two normals) and
+#: the office's production rates (a quantile-given and a normal)
+DAY_RATES = '"day rates" = { inputs = ["CAH", "DCTC", "CPOP", "PR"], rank = 0.6 }\n'
+GROUPS = f'\n[correlation]\n{DAY_RATES}"production" = {{ inputs = ["ROP", "RPP"], rank = 0.3 }}\n'
+
+
+@pytest.fixture(scope="session")
+def skewed() -> Scenario:
+    """Ada County with skewed, quantile-given and correlated inputs."""
+    from photocost.project.scenario import parse_scenario
+
+    return parse_scenario(ada_text(**SKEWED) + GROUPS, "skewed.toml")
+
+
 @pytest.fixture(scope="session")
 def ada() -> Scenario:
     return load_scenario(template_path("ada_county_1978.toml"))

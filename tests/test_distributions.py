@@ -29,6 +29,8 @@ from photocost.core.montecarlo import trial_table
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import load_scenario, parse_scenario, template_path
 
+from .conftest import DAY_RATES, GROUPS, SKEWED, ada_text
+
 #: uniforms from the HDR generator's extremes (0.5/2**32 and its complement) to the middle
 P = np.concatenate([[0.5 / 2**32, 1e-9, 1e-4], np.linspace(0.001, 0.999, 999), [1 - 1e-9]])
 
@@ -132,29 +134,8 @@ def test_the_metalog_feasibility_bound_is_keelins():
     assert round(METALOG_FEASIBLE, 5) == 1.66711  # Keelin (2016), the three-term metalog
 
 
-def _scenario(**changes: str) -> str:
-    text = template_path("ada_county_1978.toml").read_text(encoding="utf-8")
-    for symbol, entry in changes.items():
-        start = text.index(f"\n{symbol} = {{") + 1
-        end = text.index("}", start) + 1
-        text = text[:start] + f"{symbol} = {{ {entry} }}" + text[end:]
-    return text
-
-
-SKEWED = {
-    "CAH": 'value = 1000, sigma = 150, distribution = "lognormal"',
-    "DCTC": 'value = 450, distribution = "triangular", min = 400, max = 650',
-    "ROP": 'value = 1500, distribution = "quantiles", p10 = 1100, p90 = 1700',
-    "PFAF": 'value = 1.19, distribution = "pert", min = 1.0, max = 1.8',
-}
-GROUPS = (
-    '\n[correlation]\n"day rates" = { inputs = ["CAH", "DCTC", "CPOP", "PR"], rank = 0.6 }\n'
-    '"production" = { inputs = ["ROP", "RPP"], rank = 0.3 }\n'
-)
-
-
 def test_a_stated_distributions_sigma_is_its_own_standard_deviation():
-    scenario = parse_scenario(_scenario(**SKEWED))
+    scenario = parse_scenario(ada_text(**SKEWED))
     triangle = stats.triang(50 / 250, loc=400, scale=250)
     assert scenario.inputs["DCTC"].sigma == pytest.approx(triangle.std(), rel=1e-12)
     assert scenario.inputs["CAH"].sigma == 150
@@ -165,7 +146,7 @@ def test_a_stated_distributions_sigma_is_its_own_standard_deviation():
 
 
 def test_rank_correlations_at_ten_thousand_trials_are_the_targets():
-    scenario = parse_scenario(_scenario(**SKEWED) + GROUPS)
+    scenario = parse_scenario(ada_text(**SKEWED) + GROUPS)
     table = trial_table(scenario.values(), scenario.sigmas(), 10_000, 1, None, scenario.draws)
     day = ["CAH", "DCTC", "CPOP", "PR"]
     matrix = stats.spearmanr(np.column_stack([table.inputs[s] for s in day])).statistic
@@ -177,9 +158,12 @@ def test_rank_correlations_at_ten_thousand_trials_are_the_targets():
     assert abs(across) <= 0.03  # different groups stay independent
 
 
-def test_correlation_widens_the_tail():
-    independent = run_estimate(parse_scenario(_scenario(**SKEWED)), mc_samples=20_000)
-    grouped = run_estimate(parse_scenario(_scenario(**SKEWED) + GROUPS), mc_samples=20_000)
+def test_costs_that_move_together_widen_the_tail():
+    # every day rate raises the cost: moving together, their swings add up instead of cancelling
+    independent = run_estimate(parse_scenario(ada_text(**SKEWED)), mc_samples=20_000)
+    grouped = run_estimate(
+        parse_scenario(ada_text(**SKEWED) + "\n[correlation]\n" + DAY_RATES), mc_samples=20_000
+    )
     assert grouped.monte_carlo.sd > independent.monte_carlo.sd
     assert grouped.monte_carlo.percentiles[90] > independent.monte_carlo.percentiles[90]
 
@@ -228,7 +212,7 @@ def test_the_default_trials_are_those_of_the_version_before_bit_for_bit(name):
 )
 def test_a_bad_distribution_is_refused_naming_key_value_and_rule(entry, where, words):
     with pytest.raises(InputError) as caught:
-        parse_scenario(_scenario(DCTC=entry))
+        parse_scenario(ada_text(DCTC=entry))
     message = str(caught.value)
     assert where in message and words in message, message
 
@@ -246,5 +230,5 @@ def test_a_bad_distribution_is_refused_naming_key_value_and_rule(entry, where, w
 )  # fmt: skip
 def test_a_bad_group_is_refused(table, words):
     with pytest.raises(InputError) as caught:
-        parse_scenario(_scenario() + "\n[correlation]\n" + table + "\n")
+        parse_scenario(ada_text() + "\n[correlation]\n" + table + "\n")
     assert words in str(caught.value)

@@ -2259,6 +2259,64 @@ def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict, 
     return x, s, _shape(block)
 
 
+def _rows(arg: Any) -> list[list[Any]]:
+    """A range as its rows (a single row or cell as one row)."""
+    if not isinstance(arg, (list, tuple)):
+        return [[arg]]
+    if arg and all(isinstance(row, (list, tuple)) for row in arg):
+        return [list(row) for row in arg]
+    return [list(arg)]
+
+
+def _draws(
+    symbols: Any, values: dict, sigmas: dict, distributions: Any, groups: Any
+) -> Draws | None:
+    """The inputs' distributions and groups from the Inputs sheet's cells (``sigmas`` takes a
+    stated distribution's own sd), validated as a scenario's are; None without them."""
+    if distributions is None:
+        return None
+    names, rows = _column(symbols, "symbols"), _rows(distributions)
+    if len(rows) != len(names) or any(len(row) != 6 for row in rows):
+        raise ArgumentError(
+            "distributions", "give the 6 distribution columns on the rows of symbols"
+        )
+    problems: list[Problem] = []
+    spreads, members = {}, {}
+    for name, (kind, *numbers, group) in zip(names, rows, strict=True):
+        symbol = _ALIASES.get(str(name).strip().upper(), str(name).strip()) if name else ""
+        if symbol not in values or kind in (None, "", "normal"):
+            continue
+        if kind not in KINDS:
+            raise ArgumentError("distributions", f"{symbol}: {kind!r} is not one of {KINDS}")
+        given = [None if v in (None, "") else v for v in numbers]
+        if not all(v is None or isinstance(v, (int, float)) for v in given):
+            raise ArgumentError("distributions", f"{symbol}: min, max, P10, P90 are numbers")
+        spread = Spread(str(kind), *(None if v is None else float(v) for v in given))
+        spec = input_spec(symbol)
+        typed = None if kind in STATED else sigmas[symbol]
+        check_spread(spec, values[symbol], typed, spread, problems)
+        spreads[symbol] = spread
+        if kind in STATED:
+            sigmas[symbol] = standard_deviation(spec, values[symbol], 0.0, spread)
+        if group not in (None, ""):
+            members.setdefault(str(group), []).append(symbol)
+    for name, (kind, *_, group) in zip(names, rows, strict=True):
+        symbol = _ALIASES.get(str(name).strip().upper(), str(name).strip()) if name else ""
+        if symbol in values and kind in (None, "", "normal") and group not in (None, ""):
+            members.setdefault(str(group), []).append(symbol)
+    if problems:
+        raise InputError(problems)
+    chosen = []
+    for row in _rows(groups) if groups is not None else []:
+        name, rank = row[0], row[-1]
+        if name in (None, ""):
+            continue
+        if isinstance(rank, bool) or not isinstance(rank, (int, float)) or not 0 <= rank <= 1:
+            raise ArgumentError("groups", f"{name}: the rank correlation is from 0 to 1")
+        chosen.append(Group(str(name), tuple(members.get(str(name), ())), float(rank)))
+    return Draws(spreads, tuple(chosen))
+
+
 def _output(name: Any) -> str:
     key = str(name).strip().upper() if name is not None else "TPCOST"
     if key not in _OUTPUT_ALIASES:
@@ -2330,12 +2388,18 @@ def photocost_montecarlo(
     samples: Any = 10_000,
     seed: Any = DEFAULT_SEED,
     output: Any = "TPCOST",
+    distributions: Any = None,
+    groups: Any = None,
 ) -> float | str:
     """A Monte Carlo statistic of ``output``: ``mean``, ``sd`` or a percentile ``P1``..``P99``.
 
     The trials are the Risk sheet's: the same ``samples`` and ``seed`` give the same numbers.
+    ``distributions``: the Inputs sheet's distribution columns beside ``symbols``
+    (distribution, min, max, P10, P90, moves with); ``groups``: the rows of its groups table
+    (the group's name first, its rank correlation last). Without them, independent normals.
     """
     x, s, shape = _inputs(symbols, values, sigmas)
+    draws = _draws(symbols, x, s, distributions, groups)
     n = _whole(samples, "samples", 2, MAX_SAMPLES)
     chosen_seed = None if seed is None else _whole(seed, "seed", 0, MAX_SEED)
     wanted = str(statistic).strip().lower()
@@ -2350,7 +2414,14 @@ def photocost_montecarlo(
                 "statistic", f"{statistic!r}: use mean, sd, or P1 to P99 (e.g. P80)"
             )
     result = monte_carlo(
-        x, s, n, chosen_seed, _output(output), percentiles=(percentile or 50.0,), shape=shape
+        x,
+        s,
+        n,
+        chosen_seed,
+        _output(output),
+        percentiles=(percentile or 50.0,),
+        shape=shape,
+        draws=draws,
     )
     if wanted == "mean":
         return _cell_number(result.mean)

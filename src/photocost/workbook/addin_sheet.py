@@ -58,6 +58,36 @@ def _ranges() -> tuple[str, str, str]:
     )
 
 
+def _spread_ranges(est: Estimate) -> tuple[str, str]:
+    """The Inputs sheet's distribution columns (on the rows of the symbols) and its groups
+    table's rows, as PHOTOCOST_MONTECARLO takes them."""
+    first, last = L.INPUT_FIRST_ROW, max(L.BLOCK_ROWS.values())
+    columns = list(L.SPREAD_COLUMNS.values())
+    groups = max(1, len(est.scenario.correlation))
+    table = (L.correlation_row(1), L.correlation_row(groups))
+    return (
+        f"{L.INPUTS_SHEET}!${columns[0]}${first}:${columns[-1]}${last}",
+        f"{L.INPUTS_SHEET}!$A${table[0]}:${L.CORRELATION_RANK_COL}${table[1]}",
+    )
+
+
+def _spreads_of(est: Estimate) -> tuple[Any, Any]:
+    """What :func:`_spread_ranges` holds, as the add-in's functions receive it (None for the
+    paper's independent normals)."""
+    scenario = est.scenario
+    if scenario.draws.is_paper:
+        return None, None
+    groups = {s: g.name for g in scenario.correlation for s in g.inputs}
+    rows: list[list[Any]] = []
+    for spec in INPUTS:
+        spread = scenario.inputs[spec.symbol].spread
+        numbers = [spread.min, spread.max, spread.p10, spread.p90]
+        rows.append([spread.kind, *numbers, groups.get(spec.symbol)])
+    rows += [[None] * 6 for _ in L.BLOCK_ROWS]  # as _inputs_of gives the block's rows
+    table = [[g.name, None, ", ".join(g.inputs), None, g.rank] for g in scenario.correlation]
+    return rows, table or [[None] * 5]
+
+
 def _wrapped(call: str) -> str:
     return f'=IFERROR({call},"")'
 
@@ -97,11 +127,15 @@ def _calls(ws: Worksheet, est: Estimate) -> int:
     symbols, values, sigmas = _ranges()
     both = f"{symbols},{values},{sigmas}"
     mc = f'{both},"{{stat}}",{MC_SAMPLES},{MC_SEED}'
+    if not est.scenario.draws.is_paper:  # the inputs' distributions and groups too
+        mc += ',"TPCOST",' + ",".join(_spread_ranges(est))
     # what the add-in computes: its own functions, on this workbook's inputs
     x, v, sd = _inputs_of(est)
 
+    spreads = _spreads_of(est)
+
     def carlo(stat: str) -> float | str:
-        return udfs.photocost_montecarlo(x, v, sd, stat, MC_SAMPLES, MC_SEED)
+        return udfs.photocost_montecarlo(x, v, sd, stat, MC_SAMPLES, MC_SEED, "TPCOST", *spreads)
 
     tpcost, sigma = est.total, est.sigma
     rows = [

@@ -1,0 +1,169 @@
+"""Skewed, quantile-given and correlated inputs in the workbook (issue 27, items 1, 2 and 6):
+the Trials sheet's live draws recomputed by LibreOffice, Gnumeric and ``formulas`` equal the
+Python reference's trials at 1e-9; editing a distribution's number or a group's correlation
+re-draws at once; the round trip and the audit carry the new cells.
+"""
+
+from __future__ import annotations
+
+import shutil
+
+import numpy as np
+import openpyxl
+import pytest
+
+from photocost.boundary.open_workbook import load_untrusted
+from photocost.boundary.recalc import (
+    FormulasEngine,
+    gnumeric_recalculate,
+    libreoffice_recalculate,
+    read_values,
+)
+from photocost.core.catalogue import INPUT_SYMBOLS, INPUTS
+from photocost.core.montecarlo import trial_table
+from photocost.project.scenario import parse_scenario
+from photocost.verify.verifier import verify_workbook
+from photocost.workbook import layout as L
+from photocost.workbook.build import write_workbook
+from photocost.workbook.read import scenario_from_workbook
+
+from .conftest import GROUPS, SKEWED, ada_text
+from .harness import require_gnumeric, require_libreoffice
+
+#: the inputs whose draws differ from the paper's: named distributions and group members
+MOVED = ("CAH", "RA", "PPLD", "DCTC", "PR", "CPOP", "ROP", "RPP", "PFAF")
+TRIALS = 200
+
+
+def _draw_refs(trials: int) -> dict[str, list[tuple[str, str]]]:
+    """The Trials sheet's cells of each moved input's draws, and of TPCOST's."""
+    refs = {}
+    for symbol in MOVED:
+        col = openpyxl.utils.get_column_letter(L.SAMPLE_FIRST_COL + INPUT_SYMBOLS.index(symbol))
+        refs[symbol] = [(L.TRIALS, f"{col}{L.TRIAL_FIRST_ROW + k}") for k in range(trials)]
+    tp = openpyxl.utils.get_column_letter(L.TRIAL_OUTPUT_FIRST_COL + _output_index("TPCOST"))
+    refs["TPCOST"] = [(L.TRIALS, f"{tp}{L.TRIAL_FIRST_ROW + k}") for k in range(trials)]
+    return refs
+
+
+def _output_index(symbol: str) -> int:
+    from photocost.core.catalogue import OUTPUTS
+
+    return [s.symbol for s in OUTPUTS].index(symbol)
+
+
+def _sigma_refs() -> list[tuple[str, str]]:
+    return [(L.INPUTS_SHEET, f"{L.SIGMA_COL}{L.input_row(i)}") for i in range(len(INPUTS))]
+
+
+def _reference(scenario, trials: int) -> dict[str, np.ndarray]:
+    table = trial_table(
+        scenario.values(), scenario.sigmas(), trials, 1, scenario.block.shape, scenario.draws
+    )
+    return {**{s: table.inputs[s] for s in MOVED}, "TPCOST": table.outputs["TPCOST"]}
+
+
+def _assert_same(values: dict, scenario, trials: int) -> None:
+    want = _reference(scenario, trials)
+    for symbol, refs in _draw_refs(trials).items():
+        got = np.array([values[r] for r in refs], dtype=float)
+        np.testing.assert_allclose(got, want[symbol], rtol=1e-9, err_msg=symbol)
+    sigmas = [values[r] for r in _sigma_refs()]
+    np.testing.assert_allclose(sigmas, list(scenario.sigmas().values()), rtol=1e-9)
+
+
+@pytest.fixture(scope="module")
+def skewed_book(tmp_path_factory, skewed):
+    path = tmp_path_factory.mktemp("skewed") / "skewed.xlsx"
+    return write_workbook(skewed, path, trials=TRIALS)
+
+
+def _refs() -> list[tuple[str, str]]:
+    return [r for refs in _draw_refs(TRIALS).values() for r in refs] + _sigma_refs()
+
+
+def test_libreoffice_draws_the_references_trials(skewed_book, skewed, tmp_path):
+    require_libreoffice()
+    (saved,) = libreoffice_recalculate([skewed_book], tmp_path)
+    _assert_same(read_values(saved, _refs()), skewed, TRIALS)
+
+
+def test_gnumeric_draws_the_references_trials(skewed_book, skewed, tmp_path):
+    require_gnumeric()
+    saved = gnumeric_recalculate(skewed_book, tmp_path)
+    _assert_same(read_values(saved, _refs()), skewed, TRIALS)
+
+
+def test_formulas_draws_the_references_trials(skewed_book, skewed):
+    # formulas answers an array formula by its whole range: each column's, cell by cell
+    solution = FormulasEngine(skewed_book)._model.calculate()
+    values = {}
+    for refs in _draw_refs(TRIALS).values():
+        column = refs[0][1].rstrip("0123456789")
+        last = L.TRIAL_FIRST_ROW + TRIALS - 1
+        key = f"'[{skewed_book.name}]{L.TRIALS.upper()}'!{refs[0][1]}:{column}{last}"
+        values.update(zip(refs, np.asarray(solution[key].value, dtype=float).ravel(), strict=True))
+    for ref in _sigma_refs():
+        key = f"'[{skewed_book.name}]{ref[0].upper()}'!{ref[1]}"
+        found = solution.get(key) or solution[f"{key}:{ref[1]}"]
+        values[ref] = float(np.asarray(found.value, dtype=float).ravel()[0])
+    _assert_same(values, skewed, TRIALS)
+
+
+def _rank_cell(group: int) -> str:
+    return f"{L.CORRELATION_RANK_COL}{L.correlation_row(group)}"
+
+
+def test_editing_a_correlation_or_a_distributions_number_redraws_at_once(skewed_book, tmp_path):
+    # as a user would: the day rates' rank correlation to 0.9, the crew cost's max to 800,
+    # ROP's P90 to 1800; LibreOffice recomputes, and the trials are the edited scenario's
+    require_libreoffice()
+    edited = tmp_path / "edited.xlsx"
+    shutil.copyfile(skewed_book, edited)
+    wb = openpyxl.load_workbook(edited)
+    ws = wb[L.INPUTS_SHEET]
+    ws[_rank_cell(1)] = 0.9
+    ws[f"{L.SPREAD_COLUMNS['max']}{L.input_row(INPUT_SYMBOLS.index('DCTC'))}"] = 800
+    ws[f"{L.SPREAD_COLUMNS['P90']}{L.input_row(INPUT_SYMBOLS.index('ROP'))}"] = 1800
+    wb.save(edited)
+    (saved,) = libreoffice_recalculate([edited], tmp_path / "lo")
+    changes = dict(SKEWED)
+    changes["DCTC"] = changes["DCTC"].replace("max = 650", "max = 800")
+    changes["ROP"] = changes["ROP"].replace("p90 = 1700", "p90 = 1800")
+    scenario = parse_scenario(ada_text(**changes) + GROUPS.replace("rank = 0.6", "rank = 0.9"))
+    _assert_same(read_values(saved, _refs()), scenario, TRIALS)
+
+
+def test_a_distribution_that_breaks_its_rule_is_named_on_the_inputs_sheet(skewed_book, tmp_path):
+    require_libreoffice()
+    edited = tmp_path / "edited.xlsx"
+    shutil.copyfile(skewed_book, edited)
+    wb = openpyxl.load_workbook(edited)
+    row = L.input_row(INPUT_SYMBOLS.index("DCTC"))
+    wb[L.INPUTS_SHEET][f"{L.SPREAD_COLUMNS['min']}{row}"] = 500  # above the most likely 450
+    wb.save(edited)
+    (saved,) = libreoffice_recalculate([edited], tmp_path / "lo")
+    check = read_values(saved, [(L.INPUTS_SHEET, f"{L.CHECK_COL}{row}")])
+    assert "min ≤ value ≤ max" in next(iter(check.values()))
+
+
+def test_extract_reads_back_the_distributions_and_groups(skewed_book, skewed):
+    back = scenario_from_workbook(load_untrusted(skewed_book), "skewed.xlsx")
+    for symbol in INPUT_SYMBOLS:
+        assert back.inputs[symbol].spread == skewed.inputs[symbol].spread, symbol
+        assert back.inputs[symbol].sigma == pytest.approx(skewed.inputs[symbol].sigma, rel=1e-12)
+    assert back.correlation == skewed.correlation
+
+
+def test_a_skewed_workbook_verifies_clean_and_a_forged_draw_does_not(skewed_book, tmp_path):
+    assert verify_workbook(skewed_book).status == 0
+    forged = tmp_path / "forged.xlsx"
+    shutil.copyfile(skewed_book, forged)
+    wb = openpyxl.load_workbook(forged)
+    ws = wb[L.INPUTS_SHEET]
+    rho = f"{L.CORRELATION_NORMAL_COL}{L.correlation_row(1)}"
+    ws[rho] = "=2*SIN(PI()*E48/3)"  # twice the correlation the table states
+    wb.save(forged)
+    report = verify_workbook(forged)
+    assert report.status == 1
+    assert any(f.cell == rho for f in report.findings), report.findings
