@@ -24,6 +24,7 @@ from ..core.montecarlo import (
     trial_table,
 )
 from ..core.plausibility import plausibility_warnings
+from ..core.sensitivity import rank_correlations
 from ..core.tornado import Swing, tornado
 from ..core.uncertainty import DEFAULT_DELTA, ErrorBudget, model_error_budget, stepped_inputs
 from .scenario import Scenario
@@ -85,22 +86,30 @@ class Estimate:
             scenario.values(), scenario.sigmas(), shape=scenario.block.shape, draws=scenario.draws
         )
 
-    def trials(self) -> TrialTable:
-        """The Monte Carlo's trials in full (each input drawn, every output); needs the trials."""
+    def trials(self, most: int | None = None) -> TrialTable:
+        """The Monte Carlo's trials in full (each input drawn, every output), the first
+        ``most`` of them if given; needs the trials."""
         if self.monte_carlo is None:
             raise ValueError("the trials of an estimate run without Monte Carlo")
-        if self.trial_table is not None:
+        n = self.monte_carlo.n if most is None else min(most, self.monte_carlo.n)
+        if self.trial_table is not None and self.trial_table.excluded.size == n:
             return self.trial_table
-        mc = self.monte_carlo
         scenario = self.scenario
         return trial_table(
             scenario.values(),
             scenario.sigmas(),
-            mc.n,
-            mc.seed,
+            n,
+            self.monte_carlo.seed,
             scenario.block.shape,
             scenario.draws,
         )
+
+    def rank_correlations(self) -> tuple[dict[str, float], int]:
+        """Each input's rank correlation with TPCOST over the trials (core.sensitivity), and
+        the trials it is over: all of them, or the first :data:`RANK_TRIALS` (ranks need every
+        trial's draws in memory at once)."""
+        table = self.trials(RANK_TRIALS)
+        return rank_correlations(table), int(table.excluded.size)
 
     def to_json(self) -> dict[str, Any]:
         """The ``--json`` object: outputs, sigma, contributions, warnings (and monte_carlo)."""
@@ -119,7 +128,14 @@ class Estimate:
                 "excluded": mc.excluded,
                 "exclusion_rule": mc.exclusion_rule,
             }
+            found, over = self.rank_correlations()
+            data["rank_correlations"] = {s: _json_number(r) for s, r in found.items()}
+            data["rank_correlation_trials"] = over
         return data
+
+
+#: the most trials the rank correlations are over (38 columns of doubles: 30 MB at 100,000)
+RANK_TRIALS = 100_000
 
 
 def _json_number(value: float) -> float | None:

@@ -6,11 +6,12 @@ from collections.abc import Callable
 
 from ..core.catalogue import COMPONENTS, input_spec
 from ..core.limits import NO_EFFECT_NOTE
+from ..core.sensitivity import by_size
 from .contingency import risk_answers
 from .estimate import Estimate
 from .numbers import money as in_currency
 from .numbers import number, percent
-from .scenario import shown_origin
+from .scenario import InputValue, shown_origin
 from .units import from_model_unit
 
 __all__ = ["block_words", "estimate_text"]
@@ -56,6 +57,55 @@ def price_lines(est: Estimate, money: Callable[[float], str]) -> list[str]:
         f"  the trials' {p} is {money(a.low)} to {money(a.high)} (95 %, from their order "
         f"statistics); about {a.trials_needed:,} trials would pin it to ± 1 point",
     ]
+
+
+#: the inputs the report lists by their rank correlation with TPCOST
+RANKED_SHOWN = 6
+
+
+def _moving_lines(est: Estimate) -> list[str]:
+    """What moves the cost in the trials: the largest rank correlations with TPCOST, each
+    beside its linear share of the paper's routine."""
+    found, over = est.rank_correlations()
+    n = est.monte_carlo.n if est.monte_carlo else over
+    first = "" if over == n else f"the first {over:,} "
+    share = est.budget.shares
+    shown = [s for s in by_size(found) if found[s] == found[s]][:RANKED_SHOWN]
+    lines = [
+        f"  what moves the cost in {first}the trials: rank correlation with TPCOST",
+        "  (beside it, the input's share of the variance in the paper's linear routine)",
+    ]
+    lines += [
+        f"    {input_spec(s).label:<48}{found[s]:>+7.2f}   {percent(share[s], 2):>8} linear"
+        for s in shown
+    ]
+    return lines
+
+
+def _spread_numbers(entry: InputValue) -> str:
+    """A named distribution's own numbers, as the scenario states them."""
+    spread, value = entry.spread, number(entry.value)
+    if spread.kind == "lognormal":
+        return f"mean {value}, sd {number(entry.sigma)}"
+    if spread.kind in ("triangular", "pert"):
+        return f"min {number(spread.min)}, most likely {value}, max {number(spread.max)}"
+    return f"P10 {number(spread.p10)}, P50 {value}, P90 {number(spread.p90)}"
+
+
+def spread_lines(est: Estimate) -> list[str]:
+    """The inputs whose distribution is not the paper's normal, and the groups that move
+    together (none for the paper's scenario)."""
+    lines = [
+        f"    {symbol}: {entry.spread.kind}, {_spread_numbers(entry)}"
+        + ("" if entry.spread.kind == "lognormal" else f" (sd {number(entry.sigma)})")
+        for symbol, entry in est.scenario.inputs.items()
+        if not entry.spread.is_normal
+    ]
+    lines += [
+        f'    moving together, "{g.name}": {", ".join(g.inputs)}, rank correlation {g.rank:g}'
+        for g in est.scenario.correlation
+    ]
+    return ["  not the paper's independent normals:", *lines] if lines else []
 
 
 def estimate_text(est: Estimate) -> str:
@@ -124,6 +174,7 @@ def estimate_text(est: Estimate) -> str:
         lines.append(
             "  typed in other units: " + ", ".join(typed) + " (above in the model's units)"
         )
+    lines += spread_lines(est)
 
     mc = est.monte_carlo
     if mc is not None:
@@ -135,19 +186,21 @@ def estimate_text(est: Estimate) -> str:
             + ", ".join(f"P{p:g} {money(v)}" for p, v in mc.percentiles.items()),
         ]
         visible = {k: v for k, v in sorted(mc.truncated.items()) if v >= TRUNCATION_SHOWN}
+        drawn = "normals" if est.scenario.draws.is_paper else "their distributions"
         if visible:
             which = ", ".join(f"{k} {percent(100 * v, 2)}" for k, v in visible.items())
             lines.append(
-                f"  drawn from normals truncated to their valid range; the share cut off: {which}"
+                f"  drawn from {drawn} truncated to their valid range; the share cut off: {which}"
             )
         else:
-            lines.append("  every input's normal lies inside its valid range (to 0.01 %)")
+            lines.append(f"  every input's {drawn[:-1]} lies inside its valid range (to 0.01 %)")
         if mc.excluded:
             share = percent(100 * mc.excluded / mc.n, 2)
             lines.append(
                 f"  {mc.excluded:,} samples ({share}) excluded from these figures: "
                 f"{mc.exclusion_rule}"
             )
+        lines += _moving_lines(est)
         lines += price_lines(est, money)
 
     warnings = est.warning_texts()

@@ -84,7 +84,7 @@ PRINTED_PAGES = {
     COSTS: 1,
     BID: 2,  # one page, two when the firm's own texts are long
     PRICING: 2,
-    RISK: 1,
+    RISK: 2,  # the price's risk, then what moves the cost in the trials
     MODEL: 1,
     UNCERTAINTY: 2,  # the charts and the table, then the rest of the table
     CHECKS: 1,
@@ -450,17 +450,23 @@ TRIAL_PARAM_ROWS = {
     "P(below range)": 7,
     "P(up to range top)": 8,
     "ρ with its group": 9,
+    "rank correlation with TPCOST": 10,  # core.sensitivity, over the rank columns
+    "its size (−1: none)": 11,
+    "order by size": 12,  # 1 = the largest, for the Risk sheet's table
 }
-TRIAL_HEADER_ROW = 11
+TRIAL_HEADER_ROW = 14
 TRIALS_NOTE_CELL = "A3"  # the printout's note: the trials are read on screen
-TRIAL_FIRST_ROW = 12
+TRIAL_FIRST_ROW = 15
 UNIFORM_FIRST_COL = 2
 SAMPLE_FIRST_COL = UNIFORM_FIRST_COL + len(INPUTS)
 TRIAL_OUTPUT_FIRST_COL = SAMPLE_FIRST_COL + len(INPUTS)
 EXCLUDED_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS))
 KEPT_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 1)
-#: each group's common factor's uniform (core.draws), right of the cost kept
-FACTOR_FIRST_COL = TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 2
+#: RANK of each input's draws, then of TPCOST (core.sensitivity), right of the cost kept
+RANK_FIRST_COL = TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 2
+TPCOST_RANK_COL = get_column_letter(RANK_FIRST_COL + len(INPUTS))
+#: each group's common factor's uniform (core.draws), right of the ranks
+FACTOR_FIRST_COL = RANK_FIRST_COL + len(INPUTS) + 1
 TRIAL_COST_NAME = "TRIAL_COST"  # the kept trials' TPCOST ("" for an excluded trial)
 SEED_NAME = "RISK_SEED"
 
@@ -482,6 +488,11 @@ RISK_SEED_USED_CELL, SEED_USED_NAME = (
 )  # the rule of the exclusion, beside the count
 RISK_LAST_COL = "G"  # the settings' notes and the printed page end here
 RISK_CURVE_CHART_CELL, RISK_HISTOGRAM_CELL = "A33", "A52"  # the charts' top-left corners
+#: what moves the cost in the trials: a heading, then the inputs of the largest rank
+#: correlations with TPCOST (label, rank correlation, the linear share), and their chart
+RISK_SENSITIVITY_ROW = 72
+RISK_SENSITIVITY_INPUTS = 10
+RISK_SENSITIVITY_CHART_CELL = f"A{RISK_SENSITIVITY_ROW + RISK_SENSITIVITY_INPUTS + 3}"
 RISK_STATS_FIRST_ROW = 10
 RISK_STATS = ("mean", "sd", "P10", "P50", "P80", "P90")
 RISK_CHOSEN_P_CELL = "B17"  # a percentile of the user's choice (editable), its values in row 18
@@ -531,7 +542,7 @@ RISK_REFS = {
 
 #: where the sheets of a fixed size stop printing (the others end at their last row)
 PRINTED_THROUGH = {
-    RISK: f"{RISK_LAST_COL}70",
+    RISK: f"{RISK_LAST_COL}{RISK_SENSITIVITY_ROW + RISK_SENSITIVITY_INPUTS + 22}",
     SAVINGS: "F41",
     TRIALS: f"R{row_of(TRIALS_NOTE_CELL)}",
 }

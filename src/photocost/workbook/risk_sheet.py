@@ -18,6 +18,7 @@ from openpyxl.chart import BarChart, LineChart, Reference, ScatterChart, Series
 from openpyxl.styles import Alignment
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
+from openpyxl.worksheet.pagebreak import Break
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.hdr import MAX_SEED
@@ -29,6 +30,7 @@ from . import layout as L
 from .cached_values import fixed, live
 from .cells import define
 from .risk_price import price_answers
+from .risk_sensitivity import sensitivity_section
 from .style import (
     HEADER_FONT,
     WRAP,
@@ -319,6 +321,9 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     _marks(ws, answers)
     _s_curve(ws, *curve)
     _histogram(ws, *_histogram_data(ws, est, mc, *curve))
+    sensitivity_section(ws, est)
     widths(ws, A=42, B=15, C=22, I=12, J=14, K=14, M=12, N=12, O=8, P=8)
-    printed(ws, L.PRINTED_THROUGH[L.RISK], pages_tall=1)
+    printed(ws, L.PRINTED_THROUGH[L.RISK])
+    # page 1 the price's risk and its S-curve; page 2 the histogram and what moves the cost
+    ws.row_breaks.append(Break(id=L.row_of(L.RISK_HISTOGRAM_CELL) - 1))
     protect(ws)

@@ -30,6 +30,7 @@ from ..core.catalogue import INPUTS, OUTPUTS, InputSpec
 from ..core.distributions import spread_mass
 from ..core.draws import FACTOR_VARIABLE
 from ..core.montecarlo import TrialTable
+from ..core.sensitivity import RANK_TOLERANCE, by_size, rank_correlations, ranks
 from ..project.estimate import Estimate
 from ..project.scenario import InputValue
 from . import layout as L
@@ -37,6 +38,7 @@ from .cached_values import live, live_array
 from .formula_table import FORMULAS
 from .spread_formulas import InputCells, copula_formula, quantile_formula, range_probability
 from .style import HEADER_FONT, WRAP, header, printed, protect, title, wrapped
+from .uncertainty_sheet import rank_formula as _order
 from .uncertainty_sheet import retarget
 
 __all__ = ["hdr_formula", "trials_sheet"]
@@ -212,6 +214,46 @@ def _output_columns(ws: Worksheet, table: TrialTable, draws: dict[str, str]) -> 
     costs = table.outputs["TPCOST"].astype(object)
     costs[table.excluded] = ""
     _array(ws, L.KEPT_COL, trials, f'=IF({kept}=1,"",{ranges["TPCOST"]})', costs)
+    _rank_columns(ws, table, ranges)
+
+
+def _rank_columns(ws: Worksheet, table: TrialTable, ranges: dict[str, str]) -> None:
+    """RANK of each input's draws and of TPCOST, and above each input's draws its rank
+    correlation with TPCOST, its size and its order by size (core.sensitivity)."""
+    trials, rows = len(table.excluded), L.TRIAL_PARAM_ROWS
+    target = L.trial_range(L.TPCOST_RANK_COL, trials)
+    _array(
+        ws,
+        L.TPCOST_RANK_COL,
+        trials,
+        f"=RANK({ranges['TPCOST']},{ranges['TPCOST']},1)",
+        ranks(table.outputs["TPCOST"]),
+    )
+    correlations = rank_correlations(table)
+    order = {s: k + 1 for k, s in enumerate(by_size(correlations))}
+    first_x, last_x = _column(L.SAMPLE_FIRST_COL, 0), _column(L.SAMPLE_FIRST_COL, len(INPUTS) - 1)
+    sizes = f"${first_x}${rows['its size (−1: none)']}:${last_x}${rows['its size (−1: none)']}"
+    for i, spec in enumerate(INPUTS):
+        column, x_col = _column(L.RANK_FIRST_COL, i), _column(L.SAMPLE_FIRST_COL, i)
+        draws = ranges[spec.excel_name]
+        _array(ws, column, trials, f"=RANK({draws},{draws},1)", ranks(table.inputs[spec.symbol]))
+        mine = L.trial_range(column, trials)
+        r = correlations[spec.symbol]
+        here = f"{x_col}{rows['rank correlation with TPCOST']}"
+        live(ws, here, f'=IF(MAX({mine})=MIN({mine}),"",CORREL({mine},{target}))', _blank(r))
+        size = f"{x_col}{rows['its size (−1: none)']}"
+        live(ws, size, f"=IF(ISNUMBER({here}),ABS({here}),-1)", abs(r) if r == r else -1)
+        first = f"${first_x}${rows['its size (−1: none)']}"
+        live(
+            ws,
+            f"{x_col}{rows['order by size']}",
+            _order(sizes, first, size, RANK_TOLERANCE),
+            order[spec.symbol],
+        )
+
+
+def _blank(number: float) -> float | str:
+    return "" if number != number else number
 
 
 def _headers(ws: Worksheet) -> None:
@@ -221,6 +263,7 @@ def _headers(ws: Worksheet) -> None:
     labels += [spec.symbol for spec in INPUTS]
     labels += [spec.symbol for spec in OUTPUTS]
     labels += ["excluded", "TPCOST kept"]
+    labels += [f"rank {spec.symbol}" for spec in INPUTS] + ["rank TPCOST"]
     header(ws, L.TRIAL_HEADER_ROW, labels)
     meanings = [f"uniform for {spec.meaning}" for spec in INPUTS]
     meanings += [spec.meaning for spec in (*INPUTS, *OUTPUTS)]

@@ -170,7 +170,12 @@ def _input_row(
     live(ws, f"H{row}", f"=G{row}^2", c.term)
     live(ws, f"I{row}", f"=IF(SUM({terms})=0,0,100*H{row}/SUM({terms}))", c.share)
     # a unique rank: larger shares first, shares within RANK_TOLERANCE a tie in input order
-    live(ws, f"J{row}", _rank(shares, f"${L.SHARE_COL}${first}", f"I{row}", RANK_TOLERANCE), rank)
+    live(
+        ws,
+        f"J{row}",
+        rank_formula(shares, f"${L.SHARE_COL}${first}", f"I{row}", RANK_TOLERANCE),
+        rank,
+    )
     ws[f"{L.LABEL_COL}{row}"] = spec.label
     ws[f"{L.LABEL_COL}{row}"].alignment = Alignment(indent=1)  # clear of the rank beside it
     shown = input_format(spec.unit, value, currency_of(ws))
@@ -185,7 +190,7 @@ def _input_row(
     _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, stepped)
 
 
-def _rank(values: str, first: str, mine: str, tolerance: float) -> str:
+def rank_formula(values: str, first: str, mine: str, tolerance: float) -> str:
     """The rank formula of the cell ``mine`` among ``values`` (from ``first``), largest first:
     the values more than ``tolerance`` larger, plus those within it from ``first`` down to
     ``mine`` (a tie goes in input order, whatever the last bit of each engine's arithmetic).
@@ -236,7 +241,7 @@ def _tornado_row(
     live(ws, f"{col['swing']}{row}", f"=ABS({high}-{low})", swing.swing)
     swings = f"${col['swing']}${L.UNC_FIRST_ROW}:${col['swing']}${L.UNC_LAST_ROW}"
     first, mine = f"${col['swing']}${L.UNC_FIRST_ROW}", f"{col['swing']}{row}"
-    live(ws, f"{col['rank']}{row}", _rank(swings, first, mine, SWING_TOLERANCE), rank)
+    live(ws, f"{col['rank']}{row}", rank_formula(swings, first, mine, SWING_TOLERANCE), rank)
     fmt = input_format(spec.unit, est.scenario.inputs[spec.symbol].value, currency_of(ws))
     ws[low_x].number_format = ws[high_x].number_format = fmt
     for key in ("TPCOST low", "TPCOST high", "swing"):
@@ -315,7 +320,9 @@ def _horizontal_bars(chart: BarChart, height: float, width: float) -> None:
 def _share_chart(ws: Worksheet, shown: int) -> None:
     first = L.UNC_FIRST_ROW
     chart = BarChart()
-    chart.title = f"Share of the variance of TPCOST: the {shown} largest"
+    chart.title = (
+        f"Share of the variance of TPCOST (linear, the paper's routine): the {shown} largest"
+    )
     chart.y_axis.title = "% of the variance"
     chart.legend = None
     share = column_index_from_string(L.SORTED_COLS[2])
@@ -331,7 +338,7 @@ def _tornado_chart(ws: Worksheet, shown: int) -> None:
     first = L.UNC_FIRST_ROW
     _, label, low, high = L.TORNADO_SORTED_COLS
     chart = BarChart()
-    chart.title = "Tornado: TPCOST with each input alone at −1σ and +1σ"
+    chart.title = "Tornado: TPCOST with each input alone at its distribution's −1σ and +1σ"
     chart.y_axis.title = "change in TPCOST ($)"
     chart.y_axis.number_format = '"$"#,##0'
     for column, colour in ((low, MC_COLOUR), (high, HIGH_COLOUR)):

@@ -1,0 +1,55 @@
+"""Sensitivity from the trials: each input's rank correlation with the cost over the trials.
+
+The paper's shares (:mod:`photocost.core.uncertainty`) are linear: each input's partial times
+its sigma, at the point. Over the trials, a skewed input's long side and inputs that move
+together show their real weight; the rank (Spearman) correlation of an input's draws with
+TPCOST measures it without assuming a line. Ranks are RANK's (ascending: one more than the
+trials below; ties share the lowest), and the coefficient is CORREL's (Pearson's) of the two
+rank columns, as the Trials sheet computes them, over every trial (an excluded trial's cost is
+ranked too: a rank, not an amount, so it cannot dominate). A constant input has none (NaN).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .catalogue import INPUT_SYMBOLS
+from .montecarlo import TrialTable
+
+__all__ = ["RANK_TOLERANCE", "by_size", "rank_correlations", "ranks"]
+
+#: rank correlations closer than this are a tie in the ordering, kept in input order
+RANK_TOLERANCE = 1e-12
+
+
+def ranks(x: np.ndarray) -> np.ndarray:
+    """RANK(x, x, 1) element-wise: 1 + the number of elements below each."""
+    return np.searchsorted(np.sort(x), x, side="left") + 1.0
+
+
+def rank_correlations(table: TrialTable, output: str = "TPCOST") -> dict[str, float]:
+    """Each input's rank correlation with ``output`` over the table's trials, catalogue order."""
+    target = ranks(table.outputs[output])
+    found = {}
+    for symbol in INPUT_SYMBOLS:
+        mine = ranks(table.inputs[symbol])
+        spread = mine.std() * target.std()
+        found[symbol] = (
+            float(np.mean((mine - mine.mean()) * (target - target.mean())) / spread)
+            if spread
+            else float("nan")
+        )
+    return found
+
+
+def by_size(correlations: dict[str, float]) -> list[str]:
+    """The inputs, the largest rank correlation (either sign) first; those within
+    :data:`RANK_TOLERANCE` in input order, those without one (constant inputs) last."""
+    size = {s: abs(r) if r == r else -1.0 for s, r in correlations.items()}
+    symbols = list(correlations)
+    order = {
+        s: sum(size[t] - size[s] > RANK_TOLERANCE for t in symbols)
+        + sum(abs(size[t] - size[s]) <= RANK_TOLERANCE for t in symbols[: k + 1])
+        for k, s in enumerate(symbols)
+    }
+    return sorted(symbols, key=order.__getitem__)

@@ -1,0 +1,85 @@
+"""The Risk sheet's "what moves the cost in the trials": the inputs of the largest rank
+correlations with TPCOST over the trials (core.sensitivity), live from the Trials sheet, beside
+each one's linear share of the paper's routine, and their chart.
+
+The two measure different things, and the sheet says which is which: the share is the
+paper's linear routine at the point (partial × sigma, each input alone), the rank correlation
+is what the trials show (a skewed input's long side, inputs that move together).
+"""
+
+from __future__ import annotations
+
+from openpyxl.chart import BarChart, Reference
+from openpyxl.styles import Alignment
+from openpyxl.utils import get_column_letter
+from openpyxl.worksheet.worksheet import Worksheet
+
+from ..core.catalogue import INPUTS, input_spec
+from ..core.sensitivity import by_size, rank_correlations
+from ..project.estimate import Estimate
+from . import layout as L
+from .cached_values import live
+from .style import HEADER_FONT, SHARE, header, text_categories, wrapped
+
+__all__ = ["sensitivity_section"]
+
+BAR_COLOUR = "1F4E79"
+
+
+def _row_range(row: int) -> str:
+    first = get_column_letter(L.SAMPLE_FIRST_COL)
+    last = get_column_letter(L.SAMPLE_FIRST_COL + len(INPUTS) - 1)
+    return f"{L.TRIALS}!${first}${row}:${last}${row}"
+
+
+def sensitivity_section(ws: Worksheet, est: Estimate) -> None:
+    """The table and its chart, from :data:`~.layout.RISK_SENSITIVITY_ROW`."""
+    heading = L.RISK_SENSITIVITY_ROW
+    trials = est.monte_carlo.n if est.monte_carlo else 0
+    ws[f"A{heading}"] = "What moves the cost in the trials"
+    ws[f"A{heading}"].font = HEADER_FONT
+    ws[f"A{heading + 1}"] = (
+        f"Each input's rank correlation with TPCOST over the {trials:,} trials (−1 to 1): "
+        "what the trials show, skewed distributions and inputs that move together included. "
+        "Beside it, the input's share of the variance in the paper's linear routine (the "
+        "Uncertainty sheet), each input alone at the point."
+    )
+    wrapped(ws, f"A{heading + 1}", L.RISK_LAST_COL, 45)
+    first = heading + 3
+    header(ws, first - 1, ["input", "rank correlation", "linear share %"], numbers_from=1)
+    rows = L.TRIAL_PARAM_ROWS
+    order = _row_range(rows["order by size"])
+    correlation = _row_range(rows["rank correlation with TPCOST"])
+    shares = f"{L.UNCERTAINTY}!${L.SHARE_COL}${L.UNC_FIRST_ROW}:${L.SHARE_COL}${L.UNC_LAST_ROW}"
+    labels = f"{L.UNCERTAINTY}!${L.LABEL_COL}${L.UNC_FIRST_ROW}:${L.LABEL_COL}${L.UNC_LAST_ROW}"
+    found = rank_correlations(est.trials())
+    share = {c.symbol: c.share for c in est.budget.contributions}
+    for k, symbol in enumerate(by_size(found)[: L.RISK_SENSITIVITY_INPUTS]):
+        row = first + k
+        pick = f"MATCH({k + 1},{order},0)"
+        live(ws, f"A{row}", f"=INDEX({labels},{pick})", input_spec(symbol).label)
+        ws[f"A{row}"].alignment = Alignment(indent=1)
+        r = found[symbol]
+        value = "" if r != r else r
+        live(ws, f"B{row}", f"=INDEX({correlation},{pick})", value).number_format = "0.00"
+        live(ws, f"C{row}", f"=INDEX({shares},{pick})", share[symbol]).number_format = SHARE
+    _chart(ws, first, first + L.RISK_SENSITIVITY_INPUTS - 1, trials)
+
+
+def _chart(ws: Worksheet, first: int, last: int, trials: int) -> None:
+    chart = BarChart()
+    chart.type = "bar"
+    chart.title = f"Rank correlation with TPCOST over the {trials:,} trials"
+    chart.y_axis.title = "rank correlation (the trials; the shares above are linear)"
+    chart.legend = None
+    chart.add_data(Reference(ws, min_col=2, min_row=first, max_row=last))
+    text_categories(chart, ws, "A", first, last)
+    chart.series[0].graphicalProperties.solidFill = BAR_COLOUR
+    chart.gapWidth = 40
+    chart.x_axis.scaling.orientation = "maxMin"  # the largest on top, as the table
+    chart.x_axis.tickLblPos = "low"  # the labels at the left edge, clear of negative bars
+    chart.y_axis.scaling.min, chart.y_axis.scaling.max = -1, 1
+    chart.y_axis.number_format = "0.0"
+    chart.x_axis.delete = chart.y_axis.delete = False
+    chart.height, chart.width = 9, 16
+    ws.add_chart(chart, L.RISK_SENSITIVITY_CHART_CELL)
