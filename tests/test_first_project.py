@@ -247,7 +247,7 @@ def test_every_acronym_of_the_trials_has_its_meaning_above_it(ada):
     checked = 0
     for col in range(2, ws.max_column + 1):
         label = ws.cell(header, col).value
-        symbol = label.removeprefix("u ") if isinstance(label, str) else None
+        symbol = label.removeprefix("u ").removeprefix("rank ") if isinstance(label, str) else None
         if symbol is None or label in ("excluded", "TPCOST kept"):
             continue
         try:
@@ -256,4 +256,5 @@ def test_every_acronym_of_the_trials_has_its_meaning_above_it(ada):
             meaning = output_spec(symbol).meaning
         assert meaning in ws.cell(above, col).value, (label, ws.cell(above, col).value)
         checked += 1
-    assert checked == 37 + 37 + 32 + 4  # inputs, uniforms, the paper's outputs, the block's
+    # inputs, uniforms, the paper's outputs, the block's, the ranks of the inputs and TPCOST
+    assert checked == 37 + 37 + 32 + 4 + 37 + 1

@@ -12,6 +12,7 @@ from openpyxl.formula.tokenizer import Token
 from photocost.core.catalogue import INPUT_SYMBOLS, INPUTS, OUTPUTS
 from photocost.project.estimate import run_estimate
 from photocost.workbook import layout as L
+from photocost.workbook.build import build_workbook
 from photocost.workbook.formula_table import FORMULAS
 from photocost.workbook.names import is_valid_name, name_problems
 
@@ -52,6 +53,15 @@ CLASSIC = {
     "ROUNDUP",
     "INT",
     "PI",
+    "RANK",  # the trials' rank correlations (RANK.EQ is its Excel 2010 name)
+    "CORREL",
+    "EXP",  # the lognormal's and the metalog's draws
+    "LN",
+    "BETAINV",  # PERT's draws (BETA.INV is its Excel 2010 name)
+    "SINH",  # the metalog's quadrature nodes
+    "COSH",
+    "NOT",  # a metalog bounded below only
+    "SIN",  # a group's normal scores' correlation from its rank correlation
 }
 
 
@@ -161,9 +171,14 @@ def functions_used(wb, sheets):
     return used
 
 
-def test_only_classic_functions(wb):
+def test_only_classic_functions(wb, tmp_path, skewed):
     model_sheets = set(wb.sheetnames) - {L.ADDIN}
     assert functions_used(wb, model_sheets) <= CLASSIC, functions_used(wb, model_sheets) - CLASSIC
+    # every distribution and a group, too
+    path = tmp_path / "skewed.xlsx"
+    build_workbook(skewed, 20).save(path)
+    skewed_wb = openpyxl.load_workbook(path)
+    assert functions_used(skewed_wb, model_sheets) <= CLASSIC
     # the Add-in sheet calls the add-in, each call wrapped so that without it a sentence shows
     addin = functions_used(wb, {L.ADDIN}) - CLASSIC
     assert addin == {

@@ -29,6 +29,8 @@ ALIASES = {
     "NORM.DIST": "NORMDIST",
     "PERCENTILE.INC": "PERCENTILE",
     "STDEV.S": "STDEV",
+    "RANK.EQ": "RANK",
+    "BETA.INV": "BETAINV",
 }
 _PREFIXES = ("_XLFN._XLWS.", "_XLFN.", "_XLWS.")
 

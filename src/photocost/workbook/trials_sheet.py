@@ -270,4 +270,8 @@ def _headers(ws: Worksheet) -> None:
     for offset, meaning in enumerate(meanings, start=2):  # each acronym's meaning above it
         cell = ws.cell(row=L.TRIAL_HEADER_ROW - 1, column=offset, value=meaning)
         cell.font, cell.alignment = MEANING_FONT, WRAP
+    ranked = [*INPUTS, next(spec for spec in OUTPUTS if spec.symbol == "TPCOST")]
+    for offset, spec in enumerate(ranked, start=L.RANK_FIRST_COL):
+        cell = ws.cell(row=L.TRIAL_HEADER_ROW - 1, column=offset, value=f"rank of {spec.meaning}")
+        cell.font, cell.alignment = MEANING_FONT, WRAP
     ws.row_dimensions[L.TRIAL_HEADER_ROW - 1].height = 75
