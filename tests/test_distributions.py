@@ -26,6 +26,7 @@ from photocost.core.distributions import (
 )
 from photocost.core.errors import InputError
 from photocost.core.montecarlo import trial_table
+from photocost.core.sensitivity import rank_correlations
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import load_scenario, parse_scenario, template_path
 
@@ -232,3 +233,35 @@ def test_a_bad_group_is_refused(table, words):
     with pytest.raises(InputError) as caught:
         parse_scenario(ada_text() + "\n[correlation]\n" + table + "\n")
     assert words in str(caught.value)
+
+
+def test_the_rank_correlation_is_spearmans_with_each_inputs_exact_percentile():
+    scenario = parse_scenario(ada_text(**SKEWED) + GROUPS)
+    table = trial_table(scenario.values(), scenario.sigmas(), 10_000, 1, None, scenario.draws)
+    found = rank_correlations(table, scenario.sigmas())
+    cost = stats.rankdata(table.outputs["TPCOST"], method="min")
+    for symbol, r in found.items():
+        if scenario.sigmas()[symbol] == 0:
+            assert math.isnan(r)
+            continue
+        # an independent encoding: Pearson of the percentile and TPCOST's RANK
+        exact = np.corrcoef(table.percentiles[symbol], cost)[0, 1]
+        assert r == pytest.approx(exact, rel=1e-12, abs=1e-15), symbol
+        # and within sampling noise of the sample Spearman of the draws themselves
+        sample = stats.spearmanr(table.inputs[symbol], table.outputs["TPCOST"]).statistic
+        assert abs(r - sample) < 0.01, symbol
+
+
+def test_an_input_that_moves_with_others_shows_its_real_weight():
+    # the crew's day rate is under 1 % of the linear variance, but moving with the other day
+    # rates its rank correlation with the cost is of the order of theirs
+    alone = parse_scenario(ada_text(**SKEWED))
+    grouped = parse_scenario(ada_text(**SKEWED) + GROUPS)
+    share = {c.symbol: c.share for c in run_estimate(grouped).budget.contributions}
+    assert share["DCTC"] < 1.0
+
+    def correlation(scenario):
+        est = run_estimate(scenario, mc_samples=10_000, keep_trials=True)
+        return est.rank_correlations()[0]["DCTC"]
+
+    assert correlation(alone) < 0.15 < 0.3 < correlation(grouped)

@@ -21,6 +21,7 @@ from photocost.boundary.recalc import (
 )
 from photocost.core.catalogue import INPUT_SYMBOLS, INPUTS
 from photocost.core.montecarlo import trial_table
+from photocost.core.sensitivity import rank_correlations
 from photocost.project.scenario import parse_scenario
 from photocost.verify.verifier import verify_workbook
 from photocost.workbook import layout as L
@@ -52,6 +53,15 @@ def _output_index(symbol: str) -> int:
     return [s.symbol for s in OUTPUTS].index(symbol)
 
 
+def _correlation_refs() -> list[tuple[str, str]]:
+    """The Trials sheet's rank correlation of each input with TPCOST."""
+    row = L.TRIAL_PARAM_ROWS["rank correlation with TPCOST"]
+    return [
+        (L.TRIALS, f"{openpyxl.utils.get_column_letter(L.SAMPLE_FIRST_COL + i)}{row}")
+        for i in range(len(INPUTS))
+    ]
+
+
 def _sigma_refs() -> list[tuple[str, str]]:
     return [(L.INPUTS_SHEET, f"{L.SIGMA_COL}{L.input_row(i)}") for i in range(len(INPUTS))]
 
@@ -70,6 +80,15 @@ def _assert_same(values: dict, scenario, trials: int) -> None:
         np.testing.assert_allclose(got, want[symbol], rtol=1e-9, err_msg=symbol)
     sigmas = [values[r] for r in _sigma_refs()]
     np.testing.assert_allclose(sigmas, list(scenario.sigmas().values()), rtol=1e-9)
+    table = trial_table(
+        scenario.values(), scenario.sigmas(), trials, 1, scenario.block.shape, scenario.draws
+    )
+    found = rank_correlations(table, scenario.sigmas())
+    for ref, symbol in zip(_correlation_refs(), INPUT_SYMBOLS, strict=True):
+        if found[symbol] != found[symbol]:  # no uncertainty: no correlation, an empty cell
+            assert values[ref] in (None, ""), (symbol, values[ref])
+        else:
+            assert values[ref] == pytest.approx(found[symbol], rel=1e-9, abs=1e-12), symbol
 
 
 @pytest.fixture(scope="module")
@@ -79,7 +98,8 @@ def skewed_book(tmp_path_factory, skewed):
 
 
 def _refs() -> list[tuple[str, str]]:
-    return [r for refs in _draw_refs(TRIALS).values() for r in refs] + _sigma_refs()
+    draws = [r for refs in _draw_refs(TRIALS).values() for r in refs]
+    return draws + _sigma_refs() + _correlation_refs()
 
 
 def test_libreoffice_draws_the_references_trials(skewed_book, skewed, tmp_path):
@@ -103,10 +123,11 @@ def test_formulas_draws_the_references_trials(skewed_book, skewed):
         last = L.TRIAL_FIRST_ROW + TRIALS - 1
         key = f"'[{skewed_book.name}]{L.TRIALS.upper()}'!{refs[0][1]}:{column}{last}"
         values.update(zip(refs, np.asarray(solution[key].value, dtype=float).ravel(), strict=True))
-    for ref in _sigma_refs():
+    for ref in _sigma_refs() + _correlation_refs():
         key = f"'[{skewed_book.name}]{ref[0].upper()}'!{ref[1]}"
         found = solution.get(key) or solution[f"{key}:{ref[1]}"]
-        values[ref] = float(np.asarray(found.value, dtype=float).ravel()[0])
+        value = np.asarray(found.value, dtype=object).ravel()[0]
+        values[ref] = value if value == "" else float(value)
     _assert_same(values, skewed, TRIALS)
 
 

@@ -2,14 +2,18 @@
 
 The paper's shares (:mod:`photocost.core.uncertainty`) are linear: each input's partial times
 its sigma, at the point. Over the trials, a skewed input's long side and inputs that move
-together show their real weight; the rank (Spearman) correlation of an input's draws with
-TPCOST measures it without assuming a line. Ranks are RANK's (ascending: one more than the
-trials below; ties share the lowest), and the coefficient is CORREL's (Pearson's) of the two
-rank columns, as the Trials sheet computes them, over every trial (an excluded trial's cost is
-ranked too: a rank, not an amount, so it cannot dominate). A constant input has none (NaN).
+together show their real weight; a rank correlation with TPCOST measures it without assuming
+a line. Here it is Spearman's with each input's exact percentile in its own distribution (the
+uniform that drew it, :attr:`~.montecarlo.TrialTable.percentiles`) in place of its rank among
+the trials: the same in the limit, and one RANK column (TPCOST's) instead of 38 on the Trials
+sheet. TPCOST's ranks are RANK's (ascending: one more than the trials below), the coefficient
+CORREL's (Pearson's), over every trial (an excluded trial's cost is ranked too: a rank, not an
+amount, so it cannot dominate). An input without uncertainty has none (NaN).
 """
 
 from __future__ import annotations
+
+from collections.abc import Mapping
 
 import numpy as np
 
@@ -27,13 +31,16 @@ def ranks(x: np.ndarray) -> np.ndarray:
     return np.searchsorted(np.sort(x), x, side="left") + 1.0
 
 
-def rank_correlations(table: TrialTable, output: str = "TPCOST") -> dict[str, float]:
-    """Each input's rank correlation with ``output`` over the table's trials, catalogue order."""
+def rank_correlations(
+    table: TrialTable, sigmas: Mapping[str, float], output: str = "TPCOST"
+) -> dict[str, float]:
+    """Each input's rank correlation with ``output`` over the table's trials, catalogue order
+    (NaN for an input whose sigma is 0)."""
     target = ranks(table.outputs[output])
     found = {}
     for symbol in INPUT_SYMBOLS:
-        mine = ranks(table.inputs[symbol])
-        spread = mine.std() * target.std()
+        mine = table.percentiles[symbol]
+        spread = mine.std() * target.std() if sigmas[symbol] else 0.0
         found[symbol] = (
             float(np.mean((mine - mine.mean()) * (target - target.mean())) / spread)
             if spread

@@ -109,7 +109,7 @@ class Estimate:
         the trials it is over: all of them, or the first :data:`RANK_TRIALS` (ranks need every
         trial's draws in memory at once)."""
         table = self.trials(RANK_TRIALS)
-        return rank_correlations(table), int(table.excluded.size)
+        return rank_correlations(table, self.scenario.sigmas()), int(table.excluded.size)
 
     def to_json(self) -> dict[str, Any]:
         """The ``--json`` object: outputs, sigma, contributions, warnings (and monte_carlo)."""

@@ -462,11 +462,11 @@ SAMPLE_FIRST_COL = UNIFORM_FIRST_COL + len(INPUTS)
 TRIAL_OUTPUT_FIRST_COL = SAMPLE_FIRST_COL + len(INPUTS)
 EXCLUDED_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS))
 KEPT_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 1)
-#: RANK of each input's draws, then of TPCOST (core.sensitivity), right of the cost kept
-RANK_FIRST_COL = TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 2
-TPCOST_RANK_COL = get_column_letter(RANK_FIRST_COL + len(INPUTS))
-#: each group's common factor's uniform (core.draws), right of the ranks
-FACTOR_FIRST_COL = RANK_FIRST_COL + len(INPUTS) + 1
+#: RANK of TPCOST over the trials (core.sensitivity), right of the cost kept
+TPCOST_RANK_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 2)
+#: each group's common factor's uniform (core.draws), right of the ranks; then each group
+#: member's uniform moved with its factor, in catalogue order
+FACTOR_FIRST_COL = TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 3
 TRIAL_COST_NAME = "TRIAL_COST"  # the kept trials' TPCOST ("" for an excluded trial)
 SEED_NAME = "RISK_SEED"
 

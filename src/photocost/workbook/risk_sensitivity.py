@@ -52,7 +52,7 @@ def sensitivity_section(ws: Worksheet, est: Estimate) -> None:
     correlation = _row_range(rows["rank correlation with TPCOST"])
     shares = f"{L.UNCERTAINTY}!${L.SHARE_COL}${L.UNC_FIRST_ROW}:${L.SHARE_COL}${L.UNC_LAST_ROW}"
     labels = f"{L.UNCERTAINTY}!${L.LABEL_COL}${L.UNC_FIRST_ROW}:${L.LABEL_COL}${L.UNC_LAST_ROW}"
-    found = rank_correlations(est.trials())
+    found = rank_correlations(est.trials(), est.scenario.sigmas())
     share = {c.symbol: c.share for c in est.budget.contributions}
     for k, symbol in enumerate(by_size(found)[: L.RISK_SENSITIVITY_INPUTS]):
         row = first + k
@@ -61,7 +61,7 @@ def sensitivity_section(ws: Worksheet, est: Estimate) -> None:
         ws[f"A{row}"].alignment = Alignment(indent=1)
         r = found[symbol]
         value = "" if r != r else r
-        live(ws, f"B{row}", f"=INDEX({correlation},{pick})", value).number_format = "0.00"
+        live(ws, f"B{row}", f"=INDEX({correlation},1,{pick})", value).number_format = "0.00"
         live(ws, f"C{row}", f"=INDEX({shares},{pick})", share[symbol]).number_format = SHARE
     _chart(ws, first, first + L.RISK_SENSITIVITY_INPUTS - 1, trials)
 

@@ -112,8 +112,9 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     trial_col = "A"
     for k in range(trials):
         ws[f"{trial_col}{L.TRIAL_FIRST_ROW + k}"] = k + 1
-    ranges = _input_columns(ws, est, table, L.trial_range(trial_col, trials))
-    _output_columns(ws, table, ranges)
+    percentiles: dict[str, str] = {}
+    ranges = _input_columns(ws, est, table, L.trial_range(trial_col, trials), percentiles)
+    _output_columns(ws, est, table, ranges, percentiles)
     _headers(ws)
     wb.defined_names[L.TRIAL_COST_NAME] = DefinedName(
         L.TRIAL_COST_NAME, attr_text=f"{L.TRIALS}!{L.trial_range(L.KEPT_COL, trials)}"
@@ -127,12 +128,18 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
 
 
 def _input_columns(
-    ws: Worksheet, est: Estimate, table: TrialTable, trial_range: str
+    ws: Worksheet,
+    est: Estimate,
+    table: TrialTable,
+    trial_range: str,
+    percentiles: dict[str, str],
 ) -> dict[str, str]:
     """Per input, its uniform's column and its draw's (with the draw's parameters above it);
-    returns each input's defined name → the range of its draws."""
+    returns each input's defined name → the range of its draws, and puts in ``percentiles``
+    each input's symbol → the range of the uniforms that drew it (moved, in a group)."""
     rows, trials = L.TRIAL_PARAM_ROWS, len(table.excluded)
     factors = _factor_columns(ws, est, table, trial_range)
+    moved_col = L.FACTOR_FIRST_COL + len(factors)  # the next group member's moved uniform
     ranges: dict[str, str] = {}
     for i, spec in enumerate(INPUTS):
         u_col, x_col = _column(L.UNIFORM_FIRST_COL, i), _column(L.SAMPLE_FIRST_COL, i)
@@ -159,7 +166,11 @@ def _input_columns(
             rho = f"{x_col}${rows['ρ with its group']}"
             normal = f"{L.INPUTS_SHEET}!${L.CORRELATION_NORMAL_COL}${L.correlation_row(number)}"
             live(ws, rho, f"={normal}", group.normal)
-            uniforms = copula_formula(uniforms, factors[number - 1], rho)
+            column = get_column_letter(moved_col)
+            moved = copula_formula(uniforms, factors[number - 1], rho)
+            _array(ws, column, trials, "=" + moved, table.percentiles[spec.symbol])
+            _moved_header(ws, column, spec.symbol, group.name)
+            uniforms, moved_col = L.trial_range(column, trials), moved_col + 1
         cells = InputCells(L.input_row(i))
         _array(
             ws,
@@ -169,7 +180,16 @@ def _input_columns(
             table.inputs[spec.symbol],  # a normal with sigma 0: lo = 0, hi = 1, the value
         )
         ranges[spec.excel_name] = L.trial_range(x_col, trials)
+        percentiles[spec.symbol] = uniforms
     return ranges
+
+
+def _moved_header(ws: Worksheet, column: str, symbol: str, group: str) -> None:
+    ws[f"{column}{L.TRIAL_HEADER_ROW}"] = f"moved u {symbol}"
+    ws[f"{column}{L.TRIAL_HEADER_ROW}"].font = HEADER_FONT
+    cell = ws[f"{column}{L.TRIAL_HEADER_ROW - 1}"]
+    cell.value = f'uniform for {symbol} moved with "{group}"'
+    cell.font, cell.alignment = MEANING_FONT, WRAP
 
 
 def _factor_columns(ws: Worksheet, est: Estimate, table: TrialTable, trial_range: str) -> list[str]:
@@ -195,7 +215,13 @@ def _factor_columns(ws: Worksheet, est: Estimate, table: TrialTable, trial_range
     return ranges
 
 
-def _output_columns(ws: Worksheet, table: TrialTable, draws: dict[str, str]) -> None:
+def _output_columns(
+    ws: Worksheet,
+    est: Estimate,
+    table: TrialTable,
+    draws: dict[str, str],
+    percentiles: dict[str, str],
+) -> None:
     """Every output over the trials (the formula table on the draws' ranges, and on the
     outputs' own), the exclusion flag and the kept TPCOST."""
     trials = len(table.excluded)
@@ -214,12 +240,18 @@ def _output_columns(ws: Worksheet, table: TrialTable, draws: dict[str, str]) -> 
     costs = table.outputs["TPCOST"].astype(object)
     costs[table.excluded] = ""
     _array(ws, L.KEPT_COL, trials, f'=IF({kept}=1,"",{ranges["TPCOST"]})', costs)
-    _rank_columns(ws, table, ranges)
+    _rank_correlations(ws, est, table, ranges, percentiles)
 
 
-def _rank_columns(ws: Worksheet, table: TrialTable, ranges: dict[str, str]) -> None:
-    """RANK of each input's draws and of TPCOST, and above each input's draws its rank
-    correlation with TPCOST, its size and its order by size (core.sensitivity)."""
+def _rank_correlations(
+    ws: Worksheet,
+    est: Estimate,
+    table: TrialTable,
+    ranges: dict[str, str],
+    percentiles: dict[str, str],
+) -> None:
+    """RANK of TPCOST, and above each input's draws its rank correlation with TPCOST (of
+    the uniforms that drew it), its size and its order by size (core.sensitivity)."""
     trials, rows = len(table.excluded), L.TRIAL_PARAM_ROWS
     target = L.trial_range(L.TPCOST_RANK_COL, trials)
     _array(
@@ -229,18 +261,16 @@ def _rank_columns(ws: Worksheet, table: TrialTable, ranges: dict[str, str]) -> N
         f"=RANK({ranges['TPCOST']},{ranges['TPCOST']},1)",
         ranks(table.outputs["TPCOST"]),
     )
-    correlations = rank_correlations(table)
+    correlations = rank_correlations(table, est.scenario.sigmas())
     order = {s: k + 1 for k, s in enumerate(by_size(correlations))}
     first_x, last_x = _column(L.SAMPLE_FIRST_COL, 0), _column(L.SAMPLE_FIRST_COL, len(INPUTS) - 1)
     sizes = f"${first_x}${rows['its size (−1: none)']}:${last_x}${rows['its size (−1: none)']}"
     for i, spec in enumerate(INPUTS):
-        column, x_col = _column(L.RANK_FIRST_COL, i), _column(L.SAMPLE_FIRST_COL, i)
-        draws = ranges[spec.excel_name]
-        _array(ws, column, trials, f"=RANK({draws},{draws},1)", ranks(table.inputs[spec.symbol]))
-        mine = L.trial_range(column, trials)
+        x_col = _column(L.SAMPLE_FIRST_COL, i)
+        mine, sigma = percentiles[spec.symbol], f"{x_col}${rows['sigma']}"
         r = correlations[spec.symbol]
         here = f"{x_col}{rows['rank correlation with TPCOST']}"
-        live(ws, here, f'=IF(MAX({mine})=MIN({mine}),"",CORREL({mine},{target}))', _blank(r))
+        live(ws, here, f'=IF({sigma}=0,"",CORREL({mine},{target}))', _blank(r))
         size = f"{x_col}{rows['its size (−1: none)']}"
         live(ws, size, f"=IF(ISNUMBER({here}),ABS({here}),-1)", abs(r) if r == r else -1)
         first = f"${first_x}${rows['its size (−1: none)']}"
@@ -263,15 +293,15 @@ def _headers(ws: Worksheet) -> None:
     labels += [spec.symbol for spec in INPUTS]
     labels += [spec.symbol for spec in OUTPUTS]
     labels += ["excluded", "TPCOST kept"]
-    labels += [f"rank {spec.symbol}" for spec in INPUTS] + ["rank TPCOST"]
+    labels += ["rank TPCOST"]
     header(ws, L.TRIAL_HEADER_ROW, labels)
     meanings = [f"uniform for {spec.meaning}" for spec in INPUTS]
     meanings += [spec.meaning for spec in (*INPUTS, *OUTPUTS)]
     for offset, meaning in enumerate(meanings, start=2):  # each acronym's meaning above it
         cell = ws.cell(row=L.TRIAL_HEADER_ROW - 1, column=offset, value=meaning)
         cell.font, cell.alignment = MEANING_FONT, WRAP
-    ranked = [*INPUTS, next(spec for spec in OUTPUTS if spec.symbol == "TPCOST")]
-    for offset, spec in enumerate(ranked, start=L.RANK_FIRST_COL):
-        cell = ws.cell(row=L.TRIAL_HEADER_ROW - 1, column=offset, value=f"rank of {spec.meaning}")
-        cell.font, cell.alignment = MEANING_FONT, WRAP
+    tpcost = next(spec for spec in OUTPUTS if spec.symbol == "TPCOST")
+    cell = ws[f"{L.TPCOST_RANK_COL}{L.TRIAL_HEADER_ROW - 1}"]
+    cell.value = f"rank among the trials of {tpcost.meaning}"
+    cell.font, cell.alignment = MEANING_FONT, WRAP
     ws.row_dimensions[L.TRIAL_HEADER_ROW - 1].height = 75
