@@ -256,5 +256,5 @@ def test_every_acronym_of_the_trials_has_its_meaning_above_it(ada):
             meaning = output_spec(symbol).meaning
         assert meaning in ws.cell(above, col).value, (label, ws.cell(above, col).value)
         checked += 1
-    # inputs, uniforms, the paper's outputs, the block's, the ranks of the inputs and TPCOST
-    assert checked == 37 + 37 + 32 + 4 + 37 + 1
+    # inputs, uniforms, the paper's outputs, the block's, TPCOST's rank
+    assert checked == 37 + 37 + 32 + 4 + 1

@@ -97,8 +97,19 @@ def skewed_book(tmp_path_factory, skewed):
     return write_workbook(skewed, path, trials=TRIALS)
 
 
-def _refs() -> list[tuple[str, str]]:
-    draws = [r for refs in _draw_refs(TRIALS).values() for r in refs]
+#: the trials of the workbook ``formulas`` recomputes and ``verify`` audits (every formula of
+#: the full one, in fewer rows: a trial is the same formulas in every row)
+FEW = 30
+
+
+@pytest.fixture(scope="module")
+def few_book(tmp_path_factory, skewed):
+    path = tmp_path_factory.mktemp("skewed-few") / "few.xlsx"
+    return write_workbook(skewed, path, trials=FEW)
+
+
+def _refs(trials: int = TRIALS) -> list[tuple[str, str]]:
+    draws = [r for refs in _draw_refs(trials).values() for r in refs]
     return draws + _sigma_refs() + _correlation_refs()
 
 
@@ -114,21 +125,28 @@ def test_gnumeric_draws_the_references_trials(skewed_book, skewed, tmp_path):
     _assert_same(read_values(saved, _refs()), skewed, TRIALS)
 
 
-def test_formulas_draws_the_references_trials(skewed_book, skewed):
-    # formulas answers an array formula by its whole range: each column's, cell by cell
-    solution = FormulasEngine(skewed_book)._model.calculate()
+def test_formulas_draws_the_references_trials(few_book, skewed):
+    # formulas answers an array formula by its whole range: each column's, cell by cell; it
+    # reads only what these cells depend on
+    last = L.TRIAL_FIRST_ROW + FEW - 1
+    columns = {
+        refs[0]: (L.TRIALS, f"{refs[0][1]}:{refs[0][1].rstrip('0123456789')}{last}")
+        for refs in _draw_refs(FEW).values()
+    }
+    cells = _sigma_refs() + _correlation_refs()
+    engine = FormulasEngine(few_book, [], [*columns.values(), *cells])
+    engine.evaluate_as_saved()
+
+    def found(ref: tuple[str, str]) -> np.ndarray:
+        return np.asarray(engine._solution[engine._key(ref)].value, dtype=object).ravel()
+
     values = {}
-    for refs in _draw_refs(TRIALS).values():
-        column = refs[0][1].rstrip("0123456789")
-        last = L.TRIAL_FIRST_ROW + TRIALS - 1
-        key = f"'[{skewed_book.name}]{L.TRIALS.upper()}'!{refs[0][1]}:{column}{last}"
-        values.update(zip(refs, np.asarray(solution[key].value, dtype=float).ravel(), strict=True))
-    for ref in _sigma_refs() + _correlation_refs():
-        key = f"'[{skewed_book.name}]{ref[0].upper()}'!{ref[1]}"
-        found = solution.get(key) or solution[f"{key}:{ref[1]}"]
-        value = np.asarray(found.value, dtype=object).ravel()[0]
+    for refs in _draw_refs(FEW).values():
+        values.update(zip(refs, found(columns[refs[0]]).astype(float), strict=True))
+    for ref in cells:
+        value = found(ref)[0]
         values[ref] = value if value == "" else float(value)
-    _assert_same(values, skewed, TRIALS)
+    _assert_same(values, skewed, FEW)
 
 
 def _rank_cell(group: int) -> str:
@@ -168,23 +186,23 @@ def test_a_distribution_that_breaks_its_rule_is_named_on_the_inputs_sheet(skewed
     assert "min ≤ value ≤ max" in next(iter(check.values()))
 
 
-def test_extract_reads_back_the_distributions_and_groups(skewed_book, skewed):
-    back = scenario_from_workbook(load_untrusted(skewed_book), "skewed.xlsx")
+def test_extract_reads_back_the_distributions_and_groups(few_book, skewed):
+    back = scenario_from_workbook(load_untrusted(few_book), "few.xlsx")
     for symbol in INPUT_SYMBOLS:
         assert back.inputs[symbol].spread == skewed.inputs[symbol].spread, symbol
         assert back.inputs[symbol].sigma == pytest.approx(skewed.inputs[symbol].sigma, rel=1e-12)
     assert back.correlation == skewed.correlation
 
 
-def test_a_skewed_workbook_verifies_clean_and_a_forged_draw_does_not(skewed_book, tmp_path):
-    assert verify_workbook(skewed_book).status == 0
+def test_a_skewed_workbook_verifies_clean_and_a_forged_draw_does_not(few_book, tmp_path):
+    assert verify_workbook(few_book).status == 0
     forged = tmp_path / "forged.xlsx"
-    shutil.copyfile(skewed_book, forged)
+    shutil.copyfile(few_book, forged)
     wb = openpyxl.load_workbook(forged)
     ws = wb[L.INPUTS_SHEET]
     rho = f"{L.CORRELATION_NORMAL_COL}{L.correlation_row(1)}"
     ws[rho] = "=2*SIN(PI()*E48/3)"  # twice the correlation the table states
     wb.save(forged)
-    report = verify_workbook(forged)
+    report = verify_workbook(forged, engine="libreoffice")  # recomputed in 3 s, not 15
     assert report.status == 1
     assert any(f.cell == rho for f in report.findings), report.findings

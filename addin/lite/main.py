@@ -1992,6 +1992,9 @@ class TrialTable:
     excluded: np.ndarray
     #: each group's common factor's uniform, by the group's name (none without groups)
     factors: dict[str, np.ndarray] = field(default_factory=dict)
+    #: each input's percentile in its own distribution: the uniform that drew it (a group's
+    #: member's moved with its factor), before the truncation's band
+    percentiles: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 def trial_table(
@@ -2015,6 +2018,10 @@ def trial_table(
         for g, group in enumerate(draws.groups, start=1)
     }
     samples = sample_inputs(values, sigmas, trials, seed, draws)
+    percentiles = dict(uniforms)
+    for group in draws.groups:
+        for symbol in group.inputs:
+            percentiles[symbol] = copula(uniforms[symbol], factors[group.name], group.normal)
 
     def full(x: Any) -> np.ndarray:
         return np.broadcast_to(np.asarray(x, dtype=float), (n,))
@@ -2025,6 +2032,7 @@ def trial_table(
         {symbol: full(x) for symbol, x in evaluate(samples, shape).items()},
         full(monument_day_broken(samples)).astype(bool),
         factors,
+        percentiles,
     )
 
 
