@@ -1,7 +1,9 @@
 """Render the README's pictures of the workbook: the default workbook's sheets, printed by
 LibreOffice as a user's printer would print them.
 
-python scripts/render_sheets.py     # writes docs/{inputs,costs,uncertainty,risk}-sheet.png
+python scripts/render_sheets.py     # writes docs/{inputs,costs,uncertainty,risk}-sheet.png,
+                                    # and docs/risk-trials-sheet.png: the Risk sheet's second
+                                    # page for templates/ada_county_risk.toml
                                     # (needs soffice and pdftoppm)
 """
 
@@ -11,26 +13,27 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-from photocost import default_scenario
 from photocost.boundary.recalc import libreoffice_recalculate
+from photocost.project.scenario import load_scenario, template_path
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
-#: sheet → the picture's name in docs/ (each sheet's first printed page)
+#: picture's name in docs/ → the template, the sheet and the printed page it shows
 PICTURES = {
-    L.INPUTS_SHEET: "inputs-sheet",
-    L.COSTS: "costs-sheet",
-    L.UNCERTAINTY: "uncertainty-sheet",
-    L.RISK: "risk-sheet",
+    "inputs-sheet": ("ada_county_1978.toml", L.INPUTS_SHEET, 1),
+    "costs-sheet": ("ada_county_1978.toml", L.COSTS, 1),
+    "uncertainty-sheet": ("ada_county_1978.toml", L.UNCERTAINTY, 1),
+    "risk-sheet": ("ada_county_1978.toml", L.RISK, 1),
+    "risk-trials-sheet": ("ada_county_risk.toml", L.RISK, 2),
 }
 
 
 def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         sources = []
-        for sheet, picture in PICTURES.items():
-            wb = build_workbook(default_scenario())
+        for picture, (template, sheet, _) in PICTURES.items():
+            wb = build_workbook(load_scenario(template_path(template)))
             for ws in wb.worksheets:  # print this sheet alone
                 if ws.title != sheet:
                     ws.sheet_state, ws.print_area = "hidden", None
@@ -39,9 +42,10 @@ def main() -> None:
             wb.save(sources[-1])
         pdfs = libreoffice_recalculate(sources, Path(tmp) / "out", to="pdf")
         for pdf in pdfs:
-            target = DOCS / pdf.stem
+            target, page = DOCS / pdf.stem, str(PICTURES[pdf.stem][2])
             subprocess.run(
-                ["pdftoppm", "-png", "-r", "80", "-singlefile", "-f", "1", pdf, target], check=True
+                ["pdftoppm", "-png", "-r", "80", "-singlefile", "-f", page, pdf, target],
+                check=True,
             )
             print(f"wrote {target}.png")
 

@@ -85,6 +85,65 @@ def price_table() -> str:
     ])  # fmt: skip
 
 
+def risk_table() -> str:
+    """Ada County three ways, on 10,000 trials: the paper's independent normals, the shipped
+    risk template's distributions alone, and with its groups moving together."""
+    from dataclasses import replace
+
+    from photocost.project.contingency import risk_answers
+    from photocost.project.estimate import run_estimate
+    from photocost.project.numbers import money, percent
+    from photocost.project.scenario import load_scenario, template_path
+
+    stated = load_scenario(template_path("ada_county_risk.toml"))
+    ada = load_scenario(template_path("ada_county_1978.toml"))
+    cases = {
+        "the paper's independent normals": replace(stated, inputs=ada.inputs, correlation=()),
+        "six inputs' distributions stated": replace(stated, correlation=()),
+        "and two groups moving together": stated,
+    }
+    columns = []
+    paper_break_even = None  # the direct cost the paper's bid can carry with its overhead
+    for scenario in cases.values():
+        est = run_estimate(scenario, mc_samples=RISK_TRIALS, keep_trials=True)
+        mc, a = est.monte_carlo, risk_answers(est, scenario.bid)
+        paper_break_even = paper_break_even or a.break_even
+        found, _ = est.rank_correlations()
+        share = est.budget.shares["DCTC"]
+        columns.append(
+            [
+                f"{money(est.total)} ± {money(est.sigma)}",
+                money(mc.mean),
+                money(mc.percentiles[80]),
+                money(mc.percentiles[90]),
+                money(a.price),
+                percent(100 * a.loses),
+                percent(100 * (1 - mc.share_at_most(paper_break_even))),
+                f"{percent(share, 1)} / {found['DCTC']:+.2f}",
+            ]
+        )
+    labels = [
+        "TPCOST ± sigma (the paper's routine, each input's own sd)",
+        "mean direct cost over the trials",
+        "P80 (the bid prices it)",
+        "P90",
+        "the bid's price before tax (+ 15 %, + 10 %)",
+        "chance the job loses money at that price",
+        "… at the paper's price (the first column's)",
+        "crew day rate DCTC: linear share / rank correlation",
+    ]
+    rows = ["| Ada County, 10,000 trials | " + " | ".join(cases) + " |", "|---" * 4 + "|"]
+    rows += [
+        f"| {label} | " + " | ".join(c[k] for c in columns) + " |"
+        for k, label in enumerate(labels)
+    ]
+    return "\n".join(rows)
+
+
+#: the trials of the README's risk table
+RISK_TRIALS = 10_000
+
+
 def blocks() -> dict[str, str]:
     """Generated block name → its Markdown."""
     sys.path.insert(0, str(ROOT))  # the tamper catalogue lives with the tests that prove it
@@ -96,6 +155,7 @@ def blocks() -> dict[str, str]:
         "tampers": table(),
         "shapes": shapes_table(),
         "price": price_table(),
+        "risk": risk_table(),
     }
 
 

@@ -206,3 +206,32 @@ def test_a_skewed_workbook_verifies_clean_and_a_forged_draw_does_not(few_book, t
     report = verify_workbook(forged, engine="libreoffice")  # recomputed in 3 s, not 15
     assert report.status == 1
     assert any(f.cell == rho for f in report.findings), report.findings
+
+
+def test_the_addin_draws_the_same_trials_from_the_sheets_cells(few_book, skewed):
+    # what xlwings passes: the cells' values of the ranges the Add-in sheet's formula names
+    from photocost.addin import udfs
+    from photocost.project.estimate import run_estimate
+
+    wb = openpyxl.load_workbook(few_book, data_only=True)
+    ws = wb[L.INPUTS_SHEET]
+    call = openpyxl.load_workbook(few_book)[L.ADDIN][f"B{L.ADDIN_CALLS_FIRST_ROW + 4}"].value
+    ranges = [part.split("!")[1] for part in call.split(",") if "!" in part]
+    symbols, values, sigmas, spreads, groups = (
+        [[c.value for c in row] for row in ws[r.replace("$", "").rstrip(")")]] for r in ranges
+    )
+    p80 = udfs.photocost_montecarlo(
+        symbols, values, sigmas, "P80", 2_000, 1, "TPCOST", spreads, groups
+    )
+    est = run_estimate(skewed, mc_samples=2_000)
+    assert p80 == pytest.approx(est.monte_carlo.percentiles[80], rel=1e-12)
+    # and without the distribution columns, the paper's normals: another number
+    normal = udfs.photocost_montecarlo(symbols, values, sigmas, "P80", 2_000, 1)
+    assert normal != pytest.approx(p80, rel=1e-3)
+
+
+def test_the_shipped_risk_template_is_the_tests_skewed_scenario(skewed):
+    from photocost.project.scenario import load_scenario, template_path
+
+    shipped = load_scenario(template_path("ada_county_risk.toml"))
+    assert shipped.inputs == skewed.inputs and shipped.correlation == skewed.correlation
