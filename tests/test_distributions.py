@@ -265,3 +265,21 @@ def test_an_input_that_moves_with_others_shows_its_real_weight():
         return est.rank_correlations()[0]["DCTC"]
 
     assert correlation(alone) < 0.15 < 0.3 < correlation(grouped)
+
+
+def test_a_quantile_given_input_may_be_given_its_p50_for_its_value():
+    given = parse_scenario(
+        ada_text(ROP='distribution = "quantiles", p10 = 1100, p50 = 1500, p90 = 1700')
+    )
+    same = parse_scenario(
+        ada_text(ROP='value = 1500, distribution = "quantiles", p10 = 1100, p90 = 1700')
+    )
+    assert given.inputs["ROP"] == same.inputs["ROP"]
+    with pytest.raises(
+        InputError, match=r"ROP\.p50 = 1500: a quantile-given input.s P50 is its value"
+    ):
+        parse_scenario(
+            ada_text(
+                ROP='value = 1400, distribution = "quantiles", p10 = 1100, p50 = 1500, p90 = 1700'
+            )
+        )

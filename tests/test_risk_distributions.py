@@ -235,3 +235,27 @@ def test_the_shipped_risk_template_is_the_tests_skewed_scenario(skewed):
 
     shipped = load_scenario(template_path("ada_county_risk.toml"))
     assert shipped.inputs == skewed.inputs and shipped.correlation == skewed.correlation
+
+
+@pytest.mark.parametrize(
+    ("where", "typed", "kind"),
+    [
+        ("DCTC min", -5, "input-range"),
+        ("DCTC min", "abc", "input-text"),
+        ("day rates rank", 1.7, "input-range"),
+    ],
+)
+def test_a_broken_distribution_number_is_a_finding_at_its_cell(
+    few_book, tmp_path, where, typed, kind
+):
+    edited = tmp_path / "edited.xlsx"
+    shutil.copyfile(few_book, edited)
+    wb = openpyxl.load_workbook(edited)
+    if where == "DCTC min":
+        cell = f"{L.SPREAD_COLUMNS['min']}{L.input_row(INPUT_SYMBOLS.index('DCTC'))}"
+    else:
+        cell = _rank_cell(1)
+    wb[L.INPUTS_SHEET][cell] = typed
+    wb.save(edited)
+    first = verify_workbook(edited).findings[0]
+    assert (str(first.kind), first.cell, first.found) == (kind, cell, typed)

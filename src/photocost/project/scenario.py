@@ -75,7 +75,7 @@ MAX_SCENARIO_BYTES = 1_000_000
 _SOURCES = ("R", "E")
 #: an input's distribution's own numbers (see :mod:`photocost.core.distributions`)
 _SPREAD_KEYS = ("min", "max", "p10", "p90")
-_INPUT_KEYS = ("value", "sigma", "unit", "source", "note", "distribution", *_SPREAD_KEYS)
+_INPUT_KEYS = ("value", "sigma", "unit", "source", "note", "distribution", "p50", *_SPREAD_KEYS)
 
 
 @dataclass(frozen=True)
@@ -279,12 +279,13 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
                     f"{symbol}.{key}",
                     brief(entry[key]),
                     "unknown key: use value, sigma, unit, source, note, distribution, min, max, "
-                    "p10 or p90",
+                    "p10, p50 or p90",
                 )
             )
     start = len(problems)
     kind = _read_kind(symbol, entry.get("distribution"), problems)
     raw_value, raw_sigma, unit = entry.get("value"), entry.get("sigma"), entry.get("unit")
+    raw_value = _median(symbol, kind, raw_value, entry.get("p50"), problems)
     stated = kind in STATED
     if stated and raw_sigma is None:
         raw_sigma = 0  # computed from the distribution's own numbers below
@@ -328,6 +329,23 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
     if stated:
         sigma = standard_deviation(spec, value, sigma, spread)
     return InputValue(value, sigma, source, note, unit, spread)
+
+
+def _median(symbol: str, kind: str, value: Any, p50: Any, problems: list[Problem]) -> Any:
+    """A quantile-given input's value is its P50: ``p50`` may stand for it, not contradict it."""
+    if p50 is None:
+        return value
+    if kind != "quantiles":
+        problems.append(Problem(f"{symbol}.p50", brief(p50), f"not a parameter of a {kind} input"))
+    elif value is not None and value != p50:
+        problems.append(
+            Problem(
+                f"{symbol}.p50",
+                brief(p50),
+                f"a quantile-given input's P50 is its value ({brief(value)}): give one of them",
+            )
+        )
+    return p50 if value is None else value
 
 
 def _read_kind(symbol: str, raw: Any, problems: list[Problem]) -> str:

@@ -12,8 +12,9 @@ import math
 import re
 from typing import Any
 
-from ..core.catalogue import INPUTS
+from ..core.catalogue import INPUT_SYMBOLS, INPUTS
 from ..core.validation import check_sigma, check_value
+from ..project.correlation_table import MAX_GROUPS
 from ..workbook import layout as L
 from .cell_audit import cell_formula, editable_cells
 from .findings import Finding
@@ -129,4 +130,35 @@ def audit_inputs(ws: Any) -> list[Finding]:
             if problems:
                 kind = "input-range" if is_number(value) else "input-text"
                 findings.append(Finding(kind, L.INPUTS_SHEET, cell, what, rule, value))
+    return findings
+
+
+#: a distribution's keys in a scenario's problems → their column on the Inputs sheet
+_SPREAD_KEYS = {"min": "min", "max": "max", "p10": "P10", "p90": "P90"}
+
+
+def spread_findings(found: Any, problems: Any) -> list[Finding]:
+    """The problems of the file's scenario that name a distribution's number (``DCTC.min``)
+    or a group's correlation (``correlation.day rates.rank``), each at its cell."""
+    findings = []
+    groups = {
+        found[L.INPUTS_SHEET][f"A{L.correlation_row(k)}"].value: L.correlation_row(k)
+        for k in range(1, MAX_GROUPS + 1)
+    }
+    for problem in problems:
+        where = problem.input
+        if where.startswith("correlation.") and where.endswith(".rank"):
+            row = groups.get(where[len("correlation.") : -len(".rank")])
+            cell = None if row is None else f"{L.CORRELATION_RANK_COL}{row}"
+        else:
+            symbol, _, key = where.partition(".")
+            column = L.SPREAD_COLUMNS.get(_SPREAD_KEYS.get(key, ""))
+            cell = None
+            if symbol in INPUT_SYMBOLS and column is not None:
+                cell = f"{column}{L.input_row(INPUT_SYMBOLS.index(symbol))}"
+        if cell is not None:
+            kind = "input-range" if is_number(problem.value) else "input-text"
+            findings.append(
+                Finding(kind, L.INPUTS_SHEET, cell, where, problem.rule, problem.value)
+            )
     return findings

@@ -41,6 +41,7 @@ from .compare import (
     reference_cells,
     risk_cells,
 )
+from .editable_audit import spread_findings
 from .engines import ENGINES
 from .findings import KINDS, Finding, Report
 from .recompute import recompute
@@ -175,13 +176,16 @@ class Verifier:
         recomputed = {ref: generator.cached.get(ref[0], {}).get(ref[1]) for ref in saved}
         check_everywhere(report, saved, recomputed)
 
-    def _scenario_of(self, found: Workbook, shown: str) -> Scenario | None:
-        """The scenario the file's editable cells hold, or None when they hold no valid one."""
+    def _scenario_of(self, found: Workbook, shown: str, report: Report) -> Scenario | None:
+        """The scenario the file's editable cells hold, or None when they hold no valid one;
+        a distribution's number or a group's correlation that breaks its rule is a finding
+        at its cell (the value and sigma cells have their own audit)."""
         if L.INPUTS_SHEET not in found.sheetnames:
             return None  # a sheet missing: the audit says so
         try:
             return scenario_from_workbook(found, shown)
-        except InputError:
+        except InputError as error:
+            report.findings += spread_findings(found, error.problems)
             return None
 
     def _generator(
@@ -255,7 +259,7 @@ class Verifier:
             return report
 
         trials = trials_of(found)
-        scenario = self._scenario_of(found, shown)
+        scenario = self._scenario_of(found, shown, report)
         seed, chosen = risk_settings(found)
         delta = _delta(found)
         sheet = sheet_inputs_from_workbook(found, delta) if _has_sheet_inputs(found) else None
