@@ -134,8 +134,7 @@ def risk_table() -> str:
     ]
     rows = ["| Ada County, 10,000 trials | " + " | ".join(cases) + " |", "|---" * 4 + "|"]
     rows += [
-        f"| {label} | " + " | ".join(c[k] for c in columns) + " |"
-        for k, label in enumerate(labels)
+        f"| {label} | " + " | ".join(c[k] for c in columns) + " |" for k, label in enumerate(labels)
     ]
     return "\n".join(rows)
 

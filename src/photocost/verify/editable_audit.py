@@ -158,7 +158,5 @@ def spread_findings(found: Any, problems: Any) -> list[Finding]:
                 cell = f"{column}{L.input_row(INPUT_SYMBOLS.index(symbol))}"
         if cell is not None:
             kind = "input-range" if is_number(problem.value) else "input-text"
-            findings.append(
-                Finding(kind, L.INPUTS_SHEET, cell, where, problem.rule, problem.value)
-            )
+            findings.append(Finding(kind, L.INPUTS_SHEET, cell, where, problem.rule, problem.value))
     return findings
