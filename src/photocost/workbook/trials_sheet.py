@@ -114,7 +114,8 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         ws[f"{trial_col}{L.TRIAL_FIRST_ROW + k}"] = k + 1
     percentiles: dict[str, str] = {}
     ranges = _input_columns(ws, est, table, L.trial_range(trial_col, trials), percentiles)
-    _output_columns(ws, est, table, ranges, percentiles)
+    ranges = _output_columns(ws, table, ranges)
+    _rank_correlations(ws, est, table, ranges, percentiles)
     _headers(ws)
     wb.defined_names[L.TRIAL_COST_NAME] = DefinedName(
         L.TRIAL_COST_NAME, attr_text=f"{L.TRIALS}!{L.trial_range(L.KEPT_COL, trials)}"
@@ -215,15 +216,9 @@ def _factor_columns(ws: Worksheet, est: Estimate, table: TrialTable, trial_range
     return ranges
 
 
-def _output_columns(
-    ws: Worksheet,
-    est: Estimate,
-    table: TrialTable,
-    draws: dict[str, str],
-    percentiles: dict[str, str],
-) -> None:
+def _output_columns(ws: Worksheet, table: TrialTable, draws: dict[str, str]) -> dict[str, str]:
     """Every output over the trials (the formula table on the draws' ranges, and on the
-    outputs' own), the exclusion flag and the kept TPCOST."""
+    outputs' own), the exclusion flag and the kept TPCOST; returns every quantity's range."""
     trials = len(table.excluded)
     ranges = dict(draws)
     for i, spec in enumerate(OUTPUTS):
@@ -240,15 +235,11 @@ def _output_columns(
     costs = table.outputs["TPCOST"].astype(object)
     costs[table.excluded] = ""
     _array(ws, L.KEPT_COL, trials, f'=IF({kept}=1,"",{ranges["TPCOST"]})', costs)
-    _rank_correlations(ws, est, table, ranges, percentiles)
+    return ranges
 
 
 def _rank_correlations(
-    ws: Worksheet,
-    est: Estimate,
-    table: TrialTable,
-    ranges: dict[str, str],
-    percentiles: dict[str, str],
+    ws: Worksheet, est: Estimate, table: TrialTable, ranges: dict[str, str], percentiles: dict
 ) -> None:
     """RANK of TPCOST, and above each input's draws its rank correlation with TPCOST (of
     the uniforms that drew it), its size and its order by size (core.sensitivity)."""
