@@ -29,7 +29,7 @@ from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, OUTPUTS, InputSpec, input_spec
-from ..core.distributions import Spread
+from ..core.distributions import STATED, Spread
 from ..core.tornado import SWING_TOLERANCE, Swing, ranked
 from ..core.uncertainty import RANK_TOLERANCE, step_for
 from ..project.estimate import Estimate
@@ -181,7 +181,10 @@ def _input_row(
     shown = input_format(spec.unit, value, currency_of(ws))
     cents = money_format(currency_of(ws), cents=True)
     partial, term = magnitude_format(c.partial), magnitude_format(c.term)
-    formats = (None, shown, shown, SCIENTIFIC, cents, partial, money, term, SHARE, "0")
+    # a stated distribution's sd is computed: shown to its first digits, not the value's
+    spread = shown if est.scenario.inputs[spec.symbol].spread.kind not in STATED else None
+    spread = spread or magnitude_format(c.sigma)
+    formats = (None, shown, spread, SCIENTIFIC, cents, partial, money, term, SHARE, "0")
     for col, fmt in zip("ABCDEFGHIJ", formats, strict=True):
         if fmt:
             ws[f"{col}{row}"].number_format = fmt
@@ -320,9 +323,7 @@ def _horizontal_bars(chart: BarChart, height: float, width: float) -> None:
 def _share_chart(ws: Worksheet, shown: int) -> None:
     first = L.UNC_FIRST_ROW
     chart = BarChart()
-    chart.title = (
-        f"Share of the variance of TPCOST (linear, the paper's routine): the {shown} largest"
-    )
+    chart.title = f"Share of the variance (the linear routine): the {shown} largest"
     chart.y_axis.title = "% of the variance"
     chart.legend = None
     share = column_index_from_string(L.SORTED_COLS[2])
@@ -338,7 +339,7 @@ def _tornado_chart(ws: Worksheet, shown: int) -> None:
     first = L.UNC_FIRST_ROW
     _, label, low, high = L.TORNADO_SORTED_COLS
     chart = BarChart()
-    chart.title = "Tornado: TPCOST with each input alone at its distribution's −1σ and +1σ"
+    chart.title = "Tornado: TPCOST, each input alone at its −1σ and +1σ"
     chart.y_axis.title = "change in TPCOST ($)"
     chart.y_axis.number_format = '"$"#,##0'
     for column, colour in ((low, MC_COLOUR), (high, HIGH_COLOUR)):
