@@ -28,15 +28,29 @@ pytestmark = [pytest.mark.libreoffice, pytest.mark.xdist_group("print")]
 FOOTER = re.compile(r"^\s*(\S.*?)\s+Page \d+ of \d+", re.M)
 
 
+#: the workbooks printed: the two calibration projects, and one with every distribution and
+#: groups (its Inputs sheet prints the distribution columns, its Risk sheet what moves the cost)
+PRINTED = ["ada", "brown", "skewed"]
+
+
 @pytest.fixture(scope="module")
-def pdfs(tmp_path_factory, built):
-    """Each calibration workbook printed by LibreOffice: name → its PDF."""
+def sources(tmp_path_factory, built, skewed):
+    """Each printed workbook: name → its file."""
+    from photocost.workbook.build import write_workbook
+
+    path = tmp_path_factory.mktemp("skewed-print") / "skewed.xlsx"
+    return {**built, "skewed": write_workbook(skewed, path)}
+
+
+@pytest.fixture(scope="module")
+def pdfs(tmp_path_factory, sources):
+    """Each workbook of :data:`PRINTED` printed by LibreOffice: name → its PDF."""
     require_libreoffice()
     if shutil.which("pdftotext") is None:
         pytest.fail("pdftotext is missing: install poppler-utils")
     out = tmp_path_factory.mktemp("print")
-    printed = libreoffice_recalculate([built["ada"], built["brown"]], out, to="pdf")
-    return dict(zip(("ada", "brown"), printed, strict=True))
+    printed = libreoffice_recalculate([sources[name] for name in PRINTED], out, to="pdf")
+    return dict(zip(PRINTED, printed, strict=True))
 
 
 @pytest.fixture(scope="module")
@@ -92,7 +106,7 @@ def sheet_of(page: str, project: str = "") -> str:
     return L.BID if project and found == project else found.rsplit(" · ", 1)[-1]
 
 
-@pytest.mark.parametrize("name", ["ada", "brown"])
+@pytest.mark.parametrize("name", PRINTED)
 def test_each_sheet_prints_on_its_documented_pages(printed, name, request):
     project = request.getfixturevalue(name).project.name
     counts = Counter(sheet_of(page, project) for page in printed[name])
@@ -164,7 +178,7 @@ def test_the_overprint_check_sees_text_over_text():
     assert SCIENTIFIC.match("1.000E-05") and not GLUED.match("1.000E-05")
 
 
-@pytest.mark.parametrize("name", ["ada", "brown"])
+@pytest.mark.parametrize("name", PRINTED)
 def test_no_text_prints_over_other_text(boxes, printed, name, request):
     project = request.getfixturevalue(name).project.name
     problems = {}
@@ -194,9 +208,9 @@ def cut_off(path, pages: list[str], project: str) -> dict:
     }
 
 
-@pytest.mark.parametrize("name", ["ada", "brown"])
-def test_no_subtitle_or_title_is_cut_off(built, printed, name, request):
-    assert cut_off(built[name], printed[name], request.getfixturevalue(name).project.name) == {}
+@pytest.mark.parametrize("name", PRINTED)
+def test_no_subtitle_or_title_is_cut_off(sources, printed, name, request):
+    assert cut_off(sources[name], printed[name], request.getfixturevalue(name).project.name) == {}
 
 
 def test_the_cut_off_check_sees_a_clipped_subtitle(tmp_path, built, ada):

@@ -138,15 +138,20 @@ def correlation_table(ws: Worksheet, est: Estimate) -> None:
     (editable, 0 to 1) and the normal scores' correlation 2·sin(π·r/6) the draws use."""
     groups = est.scenario.correlation
     heading = L.CORRELATION_HEADING_ROW
-    ws[f"A{heading}"] = "inputs that move together"
-    ws[f"A{heading}"].font = HEADER_FONT
-    ws[f"C{heading}"] = (
-        "none: every input is drawn independently, as in the paper"
-        if not groups
-        else "each group's inputs rise and fall together: its rank correlation (any two of "
-        "them, 0 to 1) is editable; the normal scores' correlation is what the draws use"
-    )
-    ws[f"C{heading}"].alignment = Alignment(wrap_text=True, vertical="top")
+    labels = {
+        "A": "group",
+        "C": "inputs that move together (the rank correlation of any two of a group's, from 0 "
+        "to 1, is editable)"
+        if groups
+        else "inputs that move together: none, every input is drawn independently, as in the paper",
+        L.CORRELATION_RANK_COL: "rank correlation" if groups else None,
+        L.CORRELATION_NORMAL_COL: "normal scores' (the draws')" if groups else None,
+    }
+    for column, label in labels.items():
+        if label is not None:
+            cell = ws[f"{column}{heading}"]
+            cell.value, cell.font = label, HEADER_FONT
+            cell.alignment = Alignment(wrap_text=True, vertical="bottom")
     ws.row_dimensions[heading].height = 30
     for number, group in enumerate(groups, start=1):
         row = L.correlation_row(number)
@@ -170,4 +175,3 @@ def correlation_table(ws: Worksheet, est: Estimate) -> None:
         )
         normal.number_format = "0.0000"
         normal.font = COMPUTED_FONT
-        ws[f"G{row}"] = "rank correlation → normal scores' correlation"
