@@ -24,6 +24,7 @@ LAYERS: dict[str, set[str]] = {
     "workbook": {"core", "boundary", "project", "gps", "addin"},
     "bid": {"core", "boundary", "project", "workbook"},
     "verify": {"core", "boundary", "project", "workbook"},
+    "history": {"core", "boundary", "project"},
 }
 #: third-party packages that the model's core must never need (it is what the Lite module is)
 CORE_FORBIDDEN = {"openpyxl", "formulas", "click", "defusedxml", "xlwings"}

@@ -1,0 +1,157 @@
+"""The backtest: each completed job's estimate, at its own inputs, against what it cost.
+
+Per job: TPCOST and its sigma, the Monte Carlo P50 and P80 on the Risk sheet's trials (1,000,
+seed 1), where the actual fell in the trials (the share at or below it: the probability
+integral transform, uniform on 0-1 for a well-calibrated estimate), and the ratio of actual to
+TPCOST. Over the ledger: the shares of jobs under their P50 and their P80, each with its exact
+(Clopper-Pearson) 90 % interval, and the bias, for all the work and per task where the ledger
+gives the tasks: the geometric mean of actual / the estimate's median (the P50; a task's, the
+median of its cost over the same trials) with its 90 % interval (Student's t on the log
+ratios). The median, not TPCOST: the model is convex, so its cost at the inputs' values lies
+below the middle of its own trials, and a well-calibrated estimate's actuals would look biased
+against it. So a firm sees whether its P80 really covered 80 % of its jobs, and which task's
+estimates run high or low.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..core.catalogue import TASKS
+from ..core.distributions import beta_quantile
+from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
+from ..project.estimate import Estimate, run_estimate
+from .ledger import Job, Ledger
+
+__all__ = ["CONFIDENCE", "Backtest", "Bias", "JobScore", "Share", "backtest", "share_interval"]
+
+#: the intervals' confidence
+CONFIDENCE = 0.90
+#: the bias of all the work together, beside the tasks'
+TOTAL = "total"
+
+
+@dataclass(frozen=True)
+class JobScore:
+    """One job's estimate against its actual."""
+
+    job: Job
+    tpcost: float
+    sigma: float
+    p50: float
+    p80: float
+    where: float  # the share of the estimate's trials at or below the actual
+    task_medians: Mapping[str, float]  # each task's median cost over the trials
+
+    @property
+    def ratio(self) -> float:
+        return self.job.actual / self.tpcost
+
+
+@dataclass(frozen=True)
+class Share:
+    """How many of ``n`` jobs something held for, with its exact interval."""
+
+    count: int
+    n: int
+    low: float
+    high: float
+
+    @property
+    def share(self) -> float:
+        return self.count / self.n
+
+
+@dataclass(frozen=True)
+class Bias:
+    """The geometric mean of actual/estimate over ``n`` jobs, with its interval (NaN for one)."""
+
+    factor: float
+    low: float
+    high: float
+    n: int
+
+
+@dataclass(frozen=True)
+class Backtest:
+    scores: tuple[JobScore, ...]
+    under_p50: Share
+    under_p80: Share
+    bias: Mapping[str, Bias]
+
+
+def share_interval(count: int, n: int, confidence: float = CONFIDENCE) -> Share:
+    """``count`` of ``n`` with the Clopper-Pearson interval: the beta quantiles at the tails."""
+    tail = (1 - confidence) / 2
+    low = 0.0 if count == 0 else float(beta_quantile(np.array([tail]), count, n - count + 1)[0])
+    high = (
+        1.0 if count == n else float(beta_quantile(np.array([1 - tail]), count + 1, n - count)[0])
+    )
+    return Share(count, n, low, high)
+
+
+def _t_quantile(p: float, dof: int) -> float:
+    """Student's t quantile for p > 0.5, d degrees of freedom: P(T > t) = I_x(d/2, 1/2)/2
+    with x = d/(d + t²)."""
+    x = float(beta_quantile(np.array([2 * (1 - p)]), dof / 2, 0.5)[0])
+    return math.sqrt(dof * (1 - x) / x)
+
+
+def _bias(ratios: list[float], confidence: float = CONFIDENCE) -> Bias:
+    logs = np.log(np.asarray(ratios, dtype=float))
+    n = logs.size
+    centre = float(logs.mean())
+    if n < 2:
+        return Bias(math.exp(centre), math.nan, math.nan, n)
+    half = _t_quantile(1 - (1 - confidence) / 2, n - 1) * float(logs.std(ddof=1)) / math.sqrt(n)
+    return Bias(math.exp(centre), math.exp(centre - half), math.exp(centre + half), n)
+
+
+def _score(job: Job, est: Estimate) -> JobScore:
+    mc = est.monte_carlo
+    assert mc is not None
+    outputs, kept = est.trials().outputs, ~est.trials().excluded
+    tasks = {
+        task: float(np.median(sum(outputs[symbol][kept] for symbol in parts.values())))
+        for task, parts in TASKS.items()
+    }
+    return JobScore(
+        job,
+        est.total,
+        est.sigma,
+        mc.percentile(50),
+        mc.percentile(80),
+        mc.share_at_most(job.actual),
+        tasks,
+    )
+
+
+def backtest(ledger: Ledger, trials: int = DEFAULT_TRIALS, seed: int = DEFAULT_SEED) -> Backtest:
+    """Every job of the ledger scored (see the module's description); a scenario several jobs
+    share is estimated once."""
+    estimates: dict[object, Estimate] = {}
+    scores = []
+    for job in ledger.jobs:
+        key = job.scenario_path.resolve()
+        if key not in estimates:
+            estimates[key] = run_estimate(
+                job.scenario, mc_samples=trials, seed=seed, keep_trials=True
+            )
+        scores.append(_score(job, estimates[key]))
+    n = len(scores)
+    under50 = sum(s.job.actual <= s.p50 for s in scores)
+    under80 = sum(s.job.actual <= s.p80 for s in scores)
+    bias = {TOTAL: _bias([s.job.actual / s.p50 for s in scores])}
+    for task in TASKS:
+        ratios = [
+            s.job.tasks[task] / s.task_medians[task]
+            for s in scores
+            if task in s.job.tasks and s.task_medians[task] > 0 and s.job.tasks[task] > 0
+        ]
+        if ratios:
+            bias[task] = _bias(ratios)
+    return Backtest(tuple(scores), share_interval(under50, n), share_interval(under80, n), bias)
