@@ -158,3 +158,40 @@ def test_calibrate_prints_the_backtest(folder):
     assert result.exit_code == 0, result.output
     assert "under their P80: 2 of 2 jobs" in result.output
     assert "$125,000" in result.output and "$132,000" in result.output
+
+
+def test_the_profile_recovers_the_bias_and_its_p80_covers_fresh_jobs(folder):
+    from photocost.history.profile import calibrated_costs
+    from photocost.project.estimate import run_estimate
+    from photocost.project.scenario import load_scenario
+
+    result = backtest(_simulated(folder, 40, measurement=1.15))
+    measurement = result.profile["measurement, reduction and adjustment"]
+    low, high = measurement.interval()
+    assert low <= 1.15 <= high and low > 1.0
+    for task in ("photography and flight", "targeting", "planning"):
+        low, high = result.profile[task].interval()
+        assert low <= 1.0 <= high, task
+    # 1,000 fresh jobs from the same truth: the calibrated P80 covers 80 % ± 3 % of them (the
+    # factors learnt from 40 jobs move it by a few points), the estimate's own does not
+    fresh = np.array([job.actual for job in _simulated(folder, 1000, 1.15, seed=107).jobs])
+    est = run_estimate(load_scenario(folder / "ada.toml"), mc_samples=10_000, keep_trials=True)
+    table = est.trials()
+    calibrated = np.percentile(calibrated_costs(table, result.profile, 1)[~table.excluded], 80)
+    assert abs(np.mean(fresh <= calibrated) - 0.8) <= 0.03
+    assert np.mean(fresh <= est.monte_carlo.percentile(80)) < 0.7
+    # and the honest score says so of the ledger itself
+    assert result.loo_before.high < 0.8 <= result.loo_after.high
+
+
+def test_calibrate_writes_the_profile_and_keeps_an_edited_one(folder, tmp_path):
+    import tomllib
+
+    profile = tmp_path / "firm.toml"
+    ledger = str(template_path("ledger.csv"))
+    assert CliRunner().invoke(cli, ["calibrate", ledger, "-o", str(profile)]).exit_code == 0
+    factors = tomllib.loads(profile.read_text())["factors"]
+    assert set(factors) == set(TASKS) and factors["planning"]["jobs"] == 2
+    profile.write_text("# mine\n")
+    again = CliRunner().invoke(cli, ["calibrate", ledger, "-o", str(profile)])
+    assert again.exit_code == 2 and profile.read_text() == "# mine\n"

@@ -7,6 +7,8 @@ from pathlib import Path
 
 import click
 
+from .common import output_option, written
+
 __all__ = ["COMMANDS"]
 
 LEDGER = click.Path(path_type=Path, dir_okay=False)
@@ -32,14 +34,28 @@ def check(ledger: Path) -> None:
 
 @click.command()
 @click.argument("ledger", type=LEDGER)
-def calibrate(ledger: Path) -> None:
+@output_option(help="Write the firm profile (TOML) there.")
+@click.option("--force", is_flag=True, help="Overwrite an existing profile that differs.")
+def calibrate(ledger: Path, output: Path | None, force: bool) -> None:
     """Backtest the ledger's jobs: each estimate against its actual, the shares under P50 and
-    P80, and the bias per task."""
+    P80, the bias per task, the firm profile they give and its leave-one-out score."""
+    from ..boundary.atomic_write import check_target, write_text
     from ..history.backtest import backtest
     from ..history.ledger import read_ledger
+    from ..history.profile import profile_toml
     from ..history.report import backtest_text
 
-    click.echo(backtest_text(backtest(read_ledger(ledger))))
+    if output is not None:
+        check_target(output, True, [ledger])
+    found = read_ledger(ledger)
+    result = backtest(found)
+    click.echo(backtest_text(result))
+    if output is not None:
+        existed = output.exists()
+        years = [job.year for job in found.jobs]
+        text = profile_toml(result.profile, str(ledger), len(found.jobs), years)
+        write_text(output, text, force, inputs=[ledger])
+        click.echo(written(output, existed, force, "the firm profile"))
 
 
 COMMANDS = (history, calibrate)

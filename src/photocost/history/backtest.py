@@ -16,7 +16,7 @@ estimates run high or low.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -26,8 +26,18 @@ from ..core.distributions import beta_quantile
 from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
 from ..project.estimate import Estimate, run_estimate
 from .ledger import Job, Ledger
+from .profile import Factor, calibrated_costs, fit_factor, task_costs
 
-__all__ = ["CONFIDENCE", "Backtest", "Bias", "JobScore", "Share", "backtest", "share_interval"]
+__all__ = [
+    "CONFIDENCE",
+    "Backtest",
+    "Bias",
+    "JobScore",
+    "Share",
+    "backtest",
+    "learn",
+    "share_interval",
+]
 
 #: the intervals' confidence
 CONFIDENCE = 0.90
@@ -46,6 +56,8 @@ class JobScore:
     p80: float
     where: float  # the share of the estimate's trials at or below the actual
     task_medians: Mapping[str, float]  # each task's median cost over the trials
+    #: the model's own variance of each task's log cost over the trials (and of TPCOST's)
+    log_variances: Mapping[str, float]
 
     @property
     def ratio(self) -> float:
@@ -82,6 +94,11 @@ class Backtest:
     under_p50: Share
     under_p80: Share
     bias: Mapping[str, Bias]
+    #: the firm profile the whole ledger gives (history.profile)
+    profile: Mapping[str, Factor]
+    #: the honest score: each job under its P80 calibrated without it, and uncalibrated
+    loo_after: Share
+    loo_before: Share
 
 
 def share_interval(count: int, n: int, confidence: float = CONFIDENCE) -> Share:
@@ -111,14 +128,20 @@ def _bias(ratios: list[float], confidence: float = CONFIDENCE) -> Bias:
     return Bias(math.exp(centre), math.exp(centre - half), math.exp(centre + half), n)
 
 
+def _log_variance(costs: np.ndarray) -> float:
+    positive = costs[costs > 0]
+    return float(np.log(positive).var()) if positive.size > 1 else 0.0
+
+
 def _score(job: Job, est: Estimate) -> JobScore:
     mc = est.monte_carlo
     assert mc is not None
-    outputs, kept = est.trials().outputs, ~est.trials().excluded
-    tasks = {
-        task: float(np.median(sum(outputs[symbol][kept] for symbol in parts.values())))
-        for task, parts in TASKS.items()
-    }
+    table = est.trials()
+    kept = ~table.excluded
+    costs = {task: cost[kept] for task, cost in task_costs(table).items()}
+    tasks = {task: float(np.median(cost)) for task, cost in costs.items()}
+    variances = {task: _log_variance(cost) for task, cost in costs.items()}
+    variances[TOTAL] = _log_variance(np.asarray(table.outputs["TPCOST"])[kept])
     return JobScore(
         job,
         est.total,
@@ -127,12 +150,43 @@ def _score(job: Job, est: Estimate) -> JobScore:
         mc.percentile(80),
         mc.share_at_most(job.actual),
         tasks,
+        variances,
     )
 
 
+def _ratios(score: JobScore) -> dict[str, float]:
+    """The job's log ratio of actual to the estimate's median, per task the ledger gives."""
+    return {
+        task: math.log(score.job.tasks[task] / score.task_medians[task])
+        for task in TASKS
+        if score.job.tasks.get(task, 0) > 0 and score.task_medians[task] > 0
+    }
+
+
+def learn(scores: Sequence[JobScore]) -> dict[str, Factor]:
+    """The firm profile from these jobs: a factor per task with actuals; from the totals, one
+    factor for every task when no job gives its tasks."""
+    ratios = [_ratios(s) for s in scores]
+    if not any(ratios):
+        logs = [math.log(s.job.actual / s.p50) for s in scores]
+        whole = fit_factor(logs, [s.log_variances[TOTAL] for s in scores])
+        return dict.fromkeys(TASKS, whole)
+    factors = {}
+    for task in TASKS:
+        found = [
+            (r[task], s.log_variances[task])
+            for r, s in zip(ratios, scores, strict=True)
+            if task in r
+        ]
+        if found:
+            factors[task] = fit_factor([y for y, _ in found], [v for _, v in found])
+    return factors
+
+
 def backtest(ledger: Ledger, trials: int = DEFAULT_TRIALS, seed: int = DEFAULT_SEED) -> Backtest:
-    """Every job of the ledger scored (see the module's description); a scenario several jobs
-    share is estimated once."""
+    """Every job of the ledger scored (see the module's description), the profile the ledger
+    gives, and each job's P80 calibrated without it; a scenario several jobs share is
+    estimated once."""
     estimates: dict[object, Estimate] = {}
     scores = []
     for job in ledger.jobs:
@@ -154,4 +208,21 @@ def backtest(ledger: Ledger, trials: int = DEFAULT_TRIALS, seed: int = DEFAULT_S
         ]
         if ratios:
             bias[task] = _bias(ratios)
-    return Backtest(tuple(scores), share_interval(under50, n), share_interval(under80, n), bias)
+    covered = 0
+    for j, score in enumerate(scores):
+        others = scores[:j] + scores[j + 1 :]
+        if not others:
+            break
+        table = estimates[score.job.scenario_path.resolve()].trials()
+        costs = calibrated_costs(table, learn(others), seed)[~table.excluded]
+        covered += score.job.actual <= float(np.percentile(costs, 80))
+    loo_n = n if n > 1 else 0
+    return Backtest(
+        tuple(scores),
+        share_interval(under50, n),
+        share_interval(under80, n),
+        bias,
+        learn(scores),
+        share_interval(covered, loo_n) if loo_n else Share(0, 0, math.nan, math.nan),
+        share_interval(under80, n),
+    )

@@ -52,4 +52,23 @@ def backtest_text(result: Backtest) -> str:
             "one job: no interval" if math.isnan(bias.low) else f"{bias.low:.3f} to {bias.high:.3f}"
         )
         lines.append(f"  {label:<40}{bias.factor:>7.3f}   {interval}  ({bias.n} jobs)")
+    lines += [
+        "",
+        "Firm profile: each task's factor for the next job (shrunk toward 1 when the jobs are "
+        "few; docs/history.md)",
+        f"  {'task':<40}{'median':>8}{'bias 90 %':>20}{'log-sd':>9}{'jobs':>6}",
+    ]
+    for task, factor in result.profile.items():
+        low, high = factor.interval()
+        lines.append(
+            f"  {task:<40}{factor.median:>8.3f}{f'{low:.3f} to {high:.3f}':>20}"
+            f"{factor.log_sd:>9.3f}{factor.jobs:>6}"
+        )
+    if result.loo_after.n:
+        lines += [
+            "",
+            "The honest score (leave-one-out: each job's P80 calibrated without that job):",
+            _share("under their calibrated P80", result.loo_after, 0.8),
+            _share("under their P80 as estimated", result.loo_before, 0.8),
+        ]
     return "\n".join(lines)
