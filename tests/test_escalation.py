@@ -1,0 +1,76 @@
+"""Present-day rates by the CPI-U (issue 28, item 4): the index's published values, which
+inputs move and how, and the command's refusals."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from click.testing import CliRunner
+
+from photocost.cli import cli
+from photocost.core.catalogue import INPUTS
+from photocost.core.errors import LocatedError
+from photocost.project.escalation import WIDENING, escalate, index_value
+from photocost.project.scenario import load_scenario, parse_scenario, template_path
+
+from .conftest import ada_text
+
+
+def test_the_index_is_the_bls_published_annual_averages():
+    # CPI-U, U.S. city average, all items, annual averages (BLS, 1982-84 = 100)
+    assert index_value(1976) == 56.9
+    assert index_value(1978) == 65.2
+    assert index_value(2020) == 258.811
+
+
+def test_money_inputs_move_by_the_index_and_the_rest_stay(ada):
+    done_scenario, done = escalate(ada, 2020)
+    factor = 258.811 / 65.2
+    assert done.factor == pytest.approx(factor, rel=1e-15)
+    assert done_scenario.project.cost_year == 2020
+    for spec in INPUTS:
+        before, after = ada.inputs[spec.symbol], done_scenario.inputs[spec.symbol]
+        if spec.kind != "cost":
+            assert after == before, spec.symbol
+            continue
+        assert after.value == pytest.approx(before.value * factor, rel=1e-4)
+        widened = math.hypot(before.sigma * factor, WIDENING * before.value * factor)
+        assert after.sigma == pytest.approx(widened, rel=1e-4)
+        assert after.source == "E" and "CPI-U" in after.note
+
+
+def test_a_stated_distribution_moves_whole():
+    stated = parse_scenario(
+        ada_text(DCTC='value = 450, distribution = "triangular", min = 400, max = 650')
+    )
+    after = escalate(stated, 2020)[0].inputs["DCTC"]
+    factor = 258.811 / 65.2
+    assert after.spread.min == pytest.approx(400 * factor, rel=1e-4)
+    assert after.spread.max == pytest.approx(650 * factor, rel=1e-4)
+    assert after.sigma == pytest.approx(stated.inputs["DCTC"].sigma * factor, rel=1e-4)
+
+
+def test_a_year_the_index_lacks_and_a_scenario_without_a_cost_year_are_refused(ada):
+    with pytest.raises(LocatedError, match="the index holds 1913 to"):
+        escalate(ada, 1900 + 300)
+    undated = parse_scenario(ada_text().replace("cost_year = 1978\n", ""))
+    with pytest.raises(LocatedError, match="no \\[project\\] cost_year"):
+        escalate(undated, 2020)
+
+
+def test_the_command_writes_the_scenario_and_keeps_an_edited_file(tmp_path):
+    out = tmp_path / "ada2020.toml"
+    ada = str(template_path("ada_county_1978.toml"))
+    result = CliRunner().invoke(cli, ["escalate", ada, "--to", "2020", "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    assert "1978 65.2, 2020 258.811" in result.output
+    escalated = load_scenario(out)
+    assert escalated.project.cost_year == 2020 and escalated.inputs["CAH"].value == pytest.approx(
+        1000 * 258.811 / 65.2, rel=1e-4
+    )
+    out.write_text("# mine\n")
+    again = CliRunner().invoke(cli, ["escalate", ada, "--to", "2020", "-o", str(out)])
+    assert again.exit_code == 2 and out.read_text() == "# mine\n"
+    beyond = CliRunner().invoke(cli, ["escalate", ada, "--to", "2099", "-o", str(tmp_path / "x")])
+    assert beyond.exit_code == 2 and "the index holds 1913 to" in beyond.output
