@@ -11,7 +11,7 @@ import click
 from ..core.hdr import MAX_SEED, MAX_TRIAL
 from ..core.montecarlo import DEFAULT_SEED
 from ..core.uncertainty import DEFAULT_DELTA
-from .common import PercentileList, output_option, progress, scenario_at, written
+from .common import PercentileList, progress, scenario_at, written
 
 __all__ = ["COMMANDS"]
 
@@ -135,33 +135,4 @@ def estimate(
         click.echo(estimate_text(result))
 
 
-@click.command()
-@click.argument("scenario", type=click.Path(path_type=Path, dir_okay=False))
-@click.option(
-    "--to", "to_year", type=click.IntRange(min=1913, max=2100), required=True,
-    help="The year whose prices the money inputs are escalated to.",
-)  # fmt: skip
-@output_option(required=True, help="The escalated scenario's file.")
-@click.option("--force", is_flag=True, help="Overwrite an existing file that differs.")
-def escalate(scenario: Path, to_year: int, output: Path, force: bool) -> None:
-    """Escalate a scenario's money inputs from its cost year to another year's prices by the
-    CPI-U (a fallback: a firm's own rates always win)."""
-    from ..boundary.atomic_write import check_target, write_text
-    from ..project.escalation import INDEX_NAME, WIDENING
-    from ..project.escalation import escalate as escalated
-    from ..project.scenario import load_scenario
-    from ..project.scenario_toml import scenario_toml
-
-    check_target(output, True, [scenario])
-    result, done = escalated(load_scenario(scenario), to_year)
-    existed = output.exists()
-    write_text(output, scenario_toml(result), force, inputs=[scenario])
-    click.echo(
-        f"{INDEX_NAME}: {done.from_year} {done.from_index:g}, {done.to_year} {done.to_index:g};"
-        f" money inputs × {done.factor:.4f}, each marked E, a normal's or lognormal's sigma "
-        f"widened by {WIDENING:.0%} of its value"
-    )
-    click.echo(written(output, existed, force, "the escalated scenario"))
-
-
-COMMANDS = (new, estimate, escalate)
+COMMANDS = (new, estimate)
