@@ -74,3 +74,18 @@ def test_the_command_writes_the_scenario_and_keeps_an_edited_file(tmp_path):
     assert again.exit_code == 2 and out.read_text() == "# mine\n"
     beyond = CliRunner().invoke(cli, ["escalate", ada, "--to", "2099", "-o", str(tmp_path / "x")])
     assert beyond.exit_code == 2 and "the index holds 1913 to" in beyond.output
+
+
+def test_the_shipped_escalated_templates_are_what_escalate_gives():
+    import importlib.util
+
+    from .test_readme import ROOT
+
+    path = ROOT / "scripts" / "escalated_templates.py"
+    spec = importlib.util.spec_from_file_location("escalated_templates", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    for source, target in module.ESCALATED.items():
+        committed = (ROOT / "templates" / target).read_text(encoding="utf-8")
+        assert committed == module.text(source), "run python scripts/escalated_templates.py"
+        assert load_scenario(template_path(target)).project.cost_year == module.YEAR
