@@ -195,3 +195,16 @@ def test_calibrate_writes_the_profile_and_keeps_an_edited_one(folder, tmp_path):
     profile.write_text("# mine\n")
     again = CliRunner().invoke(cli, ["calibrate", ledger, "-o", str(profile)])
     assert again.exit_code == 2 and profile.read_text() == "# mine\n"
+
+
+def test_calibrate_draws_its_picture(tmp_path):
+    plot = tmp_path / "backtest.png"
+    ledger = str(template_path("ledger.csv"))
+    result = CliRunner().invoke(cli, ["calibrate", ledger, "--plot", str(plot)])
+    assert result.exit_code == 0, result.output
+    data = plot.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+    assert (width, height) == (1210, 495)  # 11 × 4.5 inches at 110 dpi
+    again = CliRunner().invoke(cli, ["calibrate", ledger, "--plot", str(plot)])
+    assert again.exit_code == 2 and plot.read_bytes() == data  # never over a file unasked

@@ -35,8 +35,13 @@ def check(ledger: Path) -> None:
 @click.command()
 @click.argument("ledger", type=LEDGER)
 @output_option(help="Write the firm profile (TOML) there.")
-@click.option("--force", is_flag=True, help="Overwrite an existing profile that differs.")
-def calibrate(ledger: Path, output: Path | None, force: bool) -> None:
+@click.option(
+    "--plot",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="Draw the jobs against their estimates, and where the actuals fell, as a PNG.",
+)
+@click.option("--force", is_flag=True, help="Overwrite an existing profile or plot that differs.")
+def calibrate(ledger: Path, output: Path | None, plot: Path | None, force: bool) -> None:
     """Backtest the ledger's jobs: each estimate against its actual, the shares under P50 and
     P80, the bias per task, the firm profile they give and its leave-one-out score."""
     from ..boundary.atomic_write import check_target, write_text
@@ -45,8 +50,9 @@ def calibrate(ledger: Path, output: Path | None, force: bool) -> None:
     from ..history.profile import profile_toml
     from ..history.report import backtest_text
 
-    if output is not None:
-        check_target(output, True, [ledger])
+    for target in (output, plot):
+        if target is not None:
+            check_target(target, force, [ledger])
     found = read_ledger(ledger)
     result = backtest(found)
     click.echo(backtest_text(result))
@@ -56,6 +62,12 @@ def calibrate(ledger: Path, output: Path | None, force: bool) -> None:
         text = profile_toml(result.profile, str(ledger), len(found.jobs), years)
         write_text(output, text, force, inputs=[ledger])
         click.echo(written(output, existed, force, "the firm profile"))
+    if plot is not None:
+        from ..boundary.atomic_write import atomic_write
+        from ..history.picture import backtest_png
+
+        atomic_write(plot, lambda tmp: backtest_png(result, tmp), force, inputs=[ledger])
+        click.echo(f"wrote {plot} (the backtest's picture)")
 
 
 @click.command()

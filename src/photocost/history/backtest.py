@@ -54,6 +54,8 @@ class JobScore:
     sigma: float
     p50: float
     p80: float
+    p10: float
+    p90: float
     where: float  # the share of the estimate's trials at or below the actual
     task_medians: Mapping[str, float]  # each task's median cost over the trials
     #: the model's own variance of each task's log cost over the trials (and of TPCOST's)
@@ -148,6 +150,8 @@ def _score(job: Job, est: Estimate) -> JobScore:
         est.sigma,
         mc.percentile(50),
         mc.percentile(80),
+        mc.percentile(10),
+        mc.percentile(90),
         mc.share_at_most(job.actual),
         tasks,
         variances,
