@@ -154,7 +154,7 @@ def _calls(ws: Worksheet, est: Estimate) -> int:
             sigma,
         ),
         (
-            f"Monte Carlo mean ({MC_SAMPLES:,} samples, seed {MC_SEED}) | at the mean inputs",
+            f"Monte Carlo mean ({MC_SAMPLES:,} samples, seed {MC_SEED}) | TPCOST at the values",
             "PHOTOCOST_MONTECARLO(" + mc.format(stat="mean") + ")",
             carlo("mean"),
             "=TPCOST",
