@@ -1,4 +1,5 @@
-"""Write the calibration projects escalated to present-day prices (templates/*_2024.toml).
+"""Write the calibration projects escalated to present-day prices (templates/*_2024.toml),
+and their money inputs at those prices under each in templates/blank.toml.
 
     python scripts/escalated_templates.py
 
@@ -9,6 +10,7 @@ differs from what escalate gives now.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 from photocost.project.escalation import INDEX_NAME, escalate
@@ -33,10 +35,42 @@ def text(source: str) -> str:
     )
 
 
+#: the blank template's line under a money input that gives the projects' present-day values
+PRESENT = "#   at {year} prices (CPI-U): Ada County {ada}; Brown {brown}\n"
+
+
+def blank_text() -> str:
+    """templates/blank.toml with each money input's calibration values at :data:`YEAR`'s
+    prices below the paper's (the line replaced where it is already there)."""
+    from photocost.core.catalogue import INPUTS
+    from photocost.project.numbers import number
+
+    ada, brown = (escalate(load_scenario(template_path(name)), YEAR)[0] for name in ESCALATED)
+    lines = (TEMPLATES / "blank.toml").read_text(encoding="utf-8").splitlines(keepends=True)
+    lines = [line for line in lines if not line.startswith(PRESENT.split("{year}")[0])]
+    out, symbol = [], None
+    for line in lines:
+        out.append(line)
+        if (found := re.match(r"# ([A-Z]+): ", line)) is not None:
+            symbol = found.group(1)
+        spec = next((s for s in INPUTS if s.symbol == symbol), None)
+        if spec is not None and spec.kind == "cost" and line.startswith("#   the paper's projects"):
+            out.append(
+                PRESENT.format(
+                    year=YEAR,
+                    ada=number(ada.inputs[symbol].value),
+                    brown=number(brown.inputs[symbol].value),
+                )
+            )
+    return "".join(out)
+
+
 def main() -> None:
     for source, target in ESCALATED.items():
         (TEMPLATES / target).write_text(text(source), encoding="utf-8")
         print(f"wrote templates/{target}")
+    (TEMPLATES / "blank.toml").write_text(blank_text(), encoding="utf-8")
+    print("wrote templates/blank.toml")
 
 
 if __name__ == "__main__":

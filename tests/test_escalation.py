@@ -89,3 +89,9 @@ def test_the_shipped_escalated_templates_are_what_escalate_gives():
         committed = (ROOT / "templates" / target).read_text(encoding="utf-8")
         assert committed == module.text(source), "run python scripts/escalated_templates.py"
         assert load_scenario(template_path(target)).project.cost_year == module.YEAR
+    # and the blank template gives each money input's calibration values at those prices
+    blank = (ROOT / "templates" / "blank.toml").read_text(encoding="utf-8")
+    assert blank == module.blank_text(), "run python scripts/escalated_templates.py"
+    assert blank.count("at 2024 prices (CPI-U)") == sum(s.kind == "cost" for s in INPUTS)
+    # Ada County's aircraft hour, $1,000 in 1978, at the BLS's 2024 and 1978 averages
+    assert f"Ada County {1000 * 313.689 / 65.2:,.1f}; Brown" in blank
