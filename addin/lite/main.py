@@ -1946,9 +1946,12 @@ def sample_inputs(
     trials: np.ndarray,
     seed: int = DEFAULT_SEED,
     draws: Draws | None = None,
+    percentiles: dict[str, np.ndarray] | None = None,
 ) -> dict[str, float | np.ndarray]:
     """The inputs of these trial numbers: uncertain ones as arrays, the others as scalars;
-    each drawn from its distribution in ``draws`` (independent normals if ``None``)."""
+    each drawn from its distribution in ``draws`` (independent normals if ``None``). Given
+    ``percentiles``, each uncertain input's uniform that drew it (moved, in a group) is kept
+    there."""
     draws = draws or Draws()
     trials = np.asarray(trials)
     if trials.size:
@@ -1969,6 +1972,8 @@ def sample_inputs(
         grouped = draws.group_of(symbol)
         if grouped is not None:
             draw = copula(draw, factors[grouped[0] - 1], grouped[1].normal)
+        if percentiles is not None:
+            percentiles[symbol] = draw.copy()
         draw *= hi - lo
         draw += lo
         if spread.is_normal:  # the paper's normal, operation for operation as it always was
@@ -2017,10 +2022,11 @@ def trial_table(
         group.name: block.uniforms(FACTOR_VARIABLE + g, seed, np.empty(n))
         for g, group in enumerate(draws.groups, start=1)
     }
-    samples = sample_inputs(values, sigmas, trials, seed, draws)
-    percentiles = dict(uniforms)
-    for group in draws.groups:
-        for symbol in group.inputs:
+    moved: dict[str, np.ndarray] = {}
+    samples = sample_inputs(values, sigmas, trials, seed, draws, moved)
+    percentiles = {**uniforms, **moved}
+    for group in draws.groups:  # a member without uncertainty is not drawn, but still moved
+        for symbol in set(group.inputs) - set(moved):
             percentiles[symbol] = copula(uniforms[symbol], factors[group.name], group.normal)
 
     def full(x: Any) -> np.ndarray:
@@ -2292,7 +2298,11 @@ def _draws(
     spreads, members = {}, {}
     for name, (kind, *numbers, group) in zip(names, rows, strict=True):
         symbol = _ALIASES.get(str(name).strip().upper(), str(name).strip()) if name else ""
-        if symbol not in values or kind in (None, "", "normal"):
+        if symbol not in values:
+            continue  # a blank row, or the block's
+        if group not in (None, ""):
+            members.setdefault(str(group), []).append(symbol)
+        if kind in (None, "", "normal"):
             continue
         if kind not in KINDS:
             raise ArgumentError("distributions", f"{symbol}: {kind!r} is not one of {KINDS}")
@@ -2306,12 +2316,6 @@ def _draws(
         spreads[symbol] = spread
         if kind in STATED:
             sigmas[symbol] = standard_deviation(spec, values[symbol], 0.0, spread)
-        if group not in (None, ""):
-            members.setdefault(str(group), []).append(symbol)
-    for name, (kind, *_, group) in zip(names, rows, strict=True):
-        symbol = _ALIASES.get(str(name).strip().upper(), str(name).strip()) if name else ""
-        if symbol in values and kind in (None, "", "normal") and group not in (None, ""):
-            members.setdefault(str(group), []).append(symbol)
     if problems:
         raise InputError(problems)
     chosen = []

@@ -168,7 +168,11 @@ def _draws(
     spreads, members = {}, {}
     for name, (kind, *numbers, group) in zip(names, rows, strict=True):
         symbol = _ALIASES.get(str(name).strip().upper(), str(name).strip()) if name else ""
-        if symbol not in values or kind in (None, "", "normal"):
+        if symbol not in values:
+            continue  # a blank row, or the block's
+        if group not in (None, ""):
+            members.setdefault(str(group), []).append(symbol)
+        if kind in (None, "", "normal"):
             continue
         if kind not in KINDS:
             raise ArgumentError("distributions", f"{symbol}: {kind!r} is not one of {KINDS}")
@@ -182,12 +186,6 @@ def _draws(
         spreads[symbol] = spread
         if kind in STATED:
             sigmas[symbol] = standard_deviation(spec, values[symbol], 0.0, spread)
-        if group not in (None, ""):
-            members.setdefault(str(group), []).append(symbol)
-    for name, (kind, *_, group) in zip(names, rows, strict=True):
-        symbol = _ALIASES.get(str(name).strip().upper(), str(name).strip()) if name else ""
-        if symbol in values and kind in (None, "", "normal") and group not in (None, ""):
-            members.setdefault(str(group), []).append(symbol)
     if problems:
         raise InputError(problems)
     chosen = []

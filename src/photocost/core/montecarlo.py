@@ -164,9 +164,12 @@ def sample_inputs(
     trials: np.ndarray,
     seed: int = DEFAULT_SEED,
     draws: Draws | None = None,
+    percentiles: dict[str, np.ndarray] | None = None,
 ) -> dict[str, float | np.ndarray]:
     """The inputs of these trial numbers: uncertain ones as arrays, the others as scalars;
-    each drawn from its distribution in ``draws`` (independent normals if ``None``)."""
+    each drawn from its distribution in ``draws`` (independent normals if ``None``). Given
+    ``percentiles``, each uncertain input's uniform that drew it (moved, in a group) is kept
+    there."""
     draws = draws or Draws()
     trials = np.asarray(trials)
     if trials.size:
@@ -187,6 +190,8 @@ def sample_inputs(
         grouped = draws.group_of(symbol)
         if grouped is not None:
             draw = copula(draw, factors[grouped[0] - 1], grouped[1].normal)
+        if percentiles is not None:
+            percentiles[symbol] = draw.copy()
         draw *= hi - lo
         draw += lo
         if spread.is_normal:  # the paper's normal, operation for operation as it always was
@@ -235,10 +240,11 @@ def trial_table(
         group.name: block.uniforms(FACTOR_VARIABLE + g, seed, np.empty(n))
         for g, group in enumerate(draws.groups, start=1)
     }
-    samples = sample_inputs(values, sigmas, trials, seed, draws)
-    percentiles = dict(uniforms)
-    for group in draws.groups:
-        for symbol in group.inputs:
+    moved: dict[str, np.ndarray] = {}
+    samples = sample_inputs(values, sigmas, trials, seed, draws, moved)
+    percentiles = {**uniforms, **moved}
+    for group in draws.groups:  # a member without uncertainty is not drawn, but still moved
+        for symbol in set(group.inputs) - set(moved):
             percentiles[symbol] = copula(uniforms[symbol], factors[group.name], group.normal)
 
     def full(x: Any) -> np.ndarray:
