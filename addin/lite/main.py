@@ -1343,6 +1343,15 @@ import numpy as np
 KINDS = ("normal", "lognormal", "triangular", "pert", "quantiles")
 #: the kinds whose spread is stated by numbers other than sigma (their sigma is computed)
 STATED = ("triangular", "pert", "quantiles")
+#: the numbers (a :class:`Spread`'s fields) each kind takes, and those it cannot do without
+PARAMETERS = {
+    "normal": (),
+    "lognormal": (),
+    "triangular": ("min", "max"),
+    "pert": ("min", "max"),
+    "quantiles": ("p10", "p90", "min", "max"),
+}
+REQUIRED = {kind: numbers[:2] for kind, numbers in PARAMETERS.items()}
 #: a three-term metalog is a distribution (its quantile function increasing) exactly when
 #: a2 > 0 and |a3| / a2 < 1 / max |y(1 − y)·ln(y / (1 − y)) + y − 1/2| = 1.66711... (Keelin 2016)
 METALOG_FEASIBLE = 1.6671131192
@@ -1608,16 +1617,7 @@ def check_spread(
     """Every problem with one input's distribution, appended as the scenario's are: each names
     the key, the number and the rule."""
     symbol, kind = spec.symbol, spread.kind
-    needs = {
-        "normal": (),
-        "lognormal": (),
-        "triangular": ("min", "max"),
-        "pert": ("min", "max"),
-        "quantiles": ("p10", "p90"),
-    }[kind]
-    allowed = {"triangular": ("min", "max"), "pert": ("min", "max")}.get(
-        kind, ("p10", "p90", "min", "max") if kind == "quantiles" else ()
-    )
+    needs, allowed = REQUIRED[kind], PARAMETERS[kind]
     start = len(problems)
     for key in ("min", "max", "p10", "p90"):
         number = getattr(spread, key)
@@ -2264,7 +2264,7 @@ def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict, 
         if key.lower() in BLOCK_KEYS:
             block[key.lower()] = columns["values"][i]
             continue
-        symbol = _ALIASES.get(key.upper(), key)
+        symbol = _symbol(key)
         if symbol in found["values"]:
             raise ArgumentError("symbols", f"{symbol} appears twice")
         for label, column in columns.items():
@@ -2297,7 +2297,7 @@ def _draws(
     problems: list[Problem] = []
     spreads, members = {}, {}
     for name, (kind, *numbers, group) in zip(names, rows, strict=True):
-        symbol = _ALIASES.get(str(name).strip().upper(), str(name).strip()) if name else ""
+        symbol = _symbol(str(name).strip()) if name else ""
         if symbol not in values:
             continue  # a blank row, or the block's
         if group not in (None, ""):
@@ -2327,6 +2327,11 @@ def _draws(
             raise ArgumentError("groups", f"{name}: the rank correlation is from 0 to 1")
         chosen.append(Group(str(name), tuple(members.get(str(name), ())), float(rank)))
     return Draws(spreads, tuple(chosen))
+
+
+def _symbol(key: str) -> str:
+    """The input a symbols cell names (an alias such as RV, in any case, as its symbol)."""
+    return _ALIASES.get(key.upper(), key)
 
 
 def _output(name: Any) -> str:

@@ -134,7 +134,7 @@ def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict, 
         if key.lower() in BLOCK_KEYS:
             block[key.lower()] = columns["values"][i]
             continue
-        symbol = _ALIASES.get(key.upper(), key)
+        symbol = _symbol(key)
         if symbol in found["values"]:
             raise ArgumentError("symbols", f"{symbol} appears twice")
         for label, column in columns.items():
@@ -167,7 +167,7 @@ def _draws(
     problems: list[Problem] = []
     spreads, members = {}, {}
     for name, (kind, *numbers, group) in zip(names, rows, strict=True):
-        symbol = _ALIASES.get(str(name).strip().upper(), str(name).strip()) if name else ""
+        symbol = _symbol(str(name).strip()) if name else ""
         if symbol not in values:
             continue  # a blank row, or the block's
         if group not in (None, ""):
@@ -197,6 +197,11 @@ def _draws(
             raise ArgumentError("groups", f"{name}: the rank correlation is from 0 to 1")
         chosen.append(Group(str(name), tuple(members.get(str(name), ())), float(rank)))
     return Draws(spreads, tuple(chosen))
+
+
+def _symbol(key: str) -> str:
+    """The input a symbols cell names (an alias such as RV, in any case, as its symbol)."""
+    return _ALIASES.get(key.upper(), key)
 
 
 def _output(name: Any) -> str:

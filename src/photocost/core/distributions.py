@@ -40,6 +40,8 @@ from .normal import cdf, inv_cdf
 __all__ = [
     "KINDS",
     "METALOG_FEASIBLE",
+    "PARAMETERS",
+    "REQUIRED",
     "Spread",
     "beta_quantile",
     "check_spread",
@@ -57,6 +59,15 @@ __all__ = [
 KINDS = ("normal", "lognormal", "triangular", "pert", "quantiles")
 #: the kinds whose spread is stated by numbers other than sigma (their sigma is computed)
 STATED = ("triangular", "pert", "quantiles")
+#: the numbers (a :class:`Spread`'s fields) each kind takes, and those it cannot do without
+PARAMETERS = {
+    "normal": (),
+    "lognormal": (),
+    "triangular": ("min", "max"),
+    "pert": ("min", "max"),
+    "quantiles": ("p10", "p90", "min", "max"),
+}
+REQUIRED = {kind: numbers[:2] for kind, numbers in PARAMETERS.items()}
 #: a three-term metalog is a distribution (its quantile function increasing) exactly when
 #: a2 > 0 and |a3| / a2 < 1 / max |y(1 − y)·ln(y / (1 − y)) + y − 1/2| = 1.66711... (Keelin 2016)
 METALOG_FEASIBLE = 1.6671131192
@@ -322,16 +333,7 @@ def check_spread(
     """Every problem with one input's distribution, appended as the scenario's are: each names
     the key, the number and the rule."""
     symbol, kind = spec.symbol, spread.kind
-    needs = {
-        "normal": (),
-        "lognormal": (),
-        "triangular": ("min", "max"),
-        "pert": ("min", "max"),
-        "quantiles": ("p10", "p90"),
-    }[kind]
-    allowed = {"triangular": ("min", "max"), "pert": ("min", "max")}.get(
-        kind, ("p10", "p90", "min", "max") if kind == "quantiles" else ()
-    )
+    needs, allowed = REQUIRED[kind], PARAMETERS[kind]
     start = len(problems)
     for key in ("min", "max", "p10", "p90"):
         number = getattr(spread, key)

@@ -133,10 +133,6 @@ def audit_inputs(ws: Any) -> list[Finding]:
     return findings
 
 
-#: a distribution's keys in a scenario's problems → their column on the Inputs sheet
-_SPREAD_KEYS = {"min": "min", "max": "max", "p10": "P10", "p90": "P90"}
-
-
 def spread_findings(found: Any, problems: Any) -> list[Finding]:
     """The problems of the file's scenario that name a distribution's number (``DCTC.min``)
     or a group's correlation (``correlation.day rates.rank``), each at its cell."""
@@ -152,7 +148,7 @@ def spread_findings(found: Any, problems: Any) -> list[Finding]:
             cell = None if row is None else f"{L.CORRELATION_RANK_COL}{row}"
         else:
             symbol, _, key = where.partition(".")
-            column = L.SPREAD_COLUMNS.get(_SPREAD_KEYS.get(key, ""))
+            column = L.SPREAD_COLUMNS.get(L.SPREAD_LABELS.get(key, ""))
             cell = None
             if symbol in INPUT_SYMBOLS and column is not None:
                 cell = f"{column}{L.input_row(INPUT_SYMBOLS.index(symbol))}"

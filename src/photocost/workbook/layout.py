@@ -132,6 +132,8 @@ SPREAD_COLUMNS = {
     "P90": "P",
     "moves with": "Q",
 }
+#: a distribution's numbers (core.distributions.Spread's fields) → their column's label above
+SPREAD_LABELS = {"min": "min", "max": "max", "p10": "P10", "p90": "P90"}
 #: the distribution's parameters computed from those numbers (beyond the printed columns), for
 #: the draws of the Trials sheet, the tornado and the sigma of a stated distribution
 PARAMETER_COLUMNS = {

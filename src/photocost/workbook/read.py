@@ -131,7 +131,7 @@ def _spread(ws: Any, row: int, entry: dict[str, Any]) -> tuple[str, ...]:
     if kind in STATED:
         del entry["sigma"]
     keys = []
-    for label, key in (("min", "min"), ("max", "max"), ("P10", "p10"), ("P90", "p90")):
+    for key, label in L.SPREAD_LABELS.items():
         number = _cell(ws, f"{L.SPREAD_COLUMNS[label]}{row}")
         if number not in (None, ""):
             entry[key] = number

@@ -17,7 +17,14 @@ from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, InputSpec
-from ..core.distributions import METALOG_NODES, METALOG_P, METALOG_STEPS, METALOG_WEIGHTS
+from ..core.distributions import (
+    METALOG_NODES,
+    METALOG_P,
+    METALOG_STEPS,
+    METALOG_WEIGHTS,
+    PARAMETERS,
+    REQUIRED,
+)
 from ..project.estimate import Estimate
 from ..project.scenario import InputValue
 from . import layout as L
@@ -27,13 +34,6 @@ from .style import HEADER_FONT, editable, header, input_format, magnitude_format
 
 __all__ = ["correlation_table", "spread_columns"]
 
-#: the numbers each distribution is given by (its editable cells)
-NUMBERS = {
-    "triangular": ("min", "max"),
-    "pert": ("min", "max"),
-    "quantiles": ("P10", "P90", "min", "max"),
-}
-_KEYS = {"min": "min", "max": "max", "P10": "p10", "P90": "p90"}
 COMPUTED_FONT = Font(italic=True, color="595959")
 
 
@@ -63,12 +63,13 @@ def spread_columns(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         spread, cells = entry.spread, InputCells(row)
         ws[f"{L.SPREAD_COLUMNS['distribution']}{row}"] = spread.kind
         text(ws[f"{L.SPREAD_COLUMNS['moves with']}{row}"], groups.get(spec.symbol))
-        for label in NUMBERS.get(spread.kind, ()):
+        for key in PARAMETERS[spread.kind]:  # its editable cells
+            label = L.SPREAD_LABELS[key]
             cell = ws[f"{L.SPREAD_COLUMNS[label]}{row}"]
-            cell.value = getattr(spread, _KEYS[label])
+            cell.value = getattr(spread, key)
             cell.number_format = input_format(spec.unit, entry.value, "$")
             editable(cell)
-            optional = spread.kind == "quantiles" and label in ("min", "max")
+            optional = key not in REQUIRED[spread.kind]
             dv = _number_validation(spec, label, optional)
             dv.add(cell.coordinate)
             ws.add_data_validation(dv)
