@@ -45,6 +45,23 @@ def skewed() -> Scenario:
     return parse_scenario(ada_text(**SKEWED) + GROUPS, "skewed.toml")
 
 
+#: a firm's factors (issue 28): targeting a little under the model, measurement over it
+FIRM = (
+    '\n[calibration]\nsource = "an example firm, 12 jobs 2015-2024"\n\n[calibration.factors]\n'
+    "targeting = { median = 0.95, log_sd = 0.08, jobs = 12, years = [2015, 2024] }\n"
+    '"measurement, reduction and adjustment" = { median = 1.15, log_sd = 0.1, jobs = 12, '
+    "years = [2015, 2024] }\n"
+)
+
+
+@pytest.fixture(scope="session")
+def calibrated() -> Scenario:
+    """Ada County priced with a firm's factors on two tasks."""
+    from photocost.project.scenario import parse_scenario
+
+    return parse_scenario(ada_text() + FIRM, "calibrated.toml")
+
+
 @pytest.fixture(scope="session")
 def ada() -> Scenario:
     return load_scenario(template_path("ada_county_1978.toml"))

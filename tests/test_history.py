@@ -19,7 +19,7 @@ from photocost.core.catalogue import TASKS
 from photocost.core.montecarlo import monte_carlo, trial_table
 from photocost.history.backtest import TOTAL, backtest, share_interval
 from photocost.history.ledger import TASK_COLUMNS, LedgerError, read_ledger
-from photocost.project.scenario import template_path
+from photocost.project.scenario import load_scenario, template_path
 
 HEADER = "id,year,scenario,actual"
 
@@ -191,7 +191,15 @@ def test_calibrate_writes_the_profile_and_keeps_an_edited_one(folder, tmp_path):
     ledger = str(template_path("ledger.csv"))
     assert CliRunner().invoke(cli, ["calibrate", ledger, "-o", str(profile)]).exit_code == 0
     factors = tomllib.loads(profile.read_text())["factors"]
-    assert set(factors) == set(TASKS) and factors["planning"]["jobs"] == 2
+    # a ledger of totals gives one factor on all the work, which a scenario then names
+    assert set(factors) == {"all the work"} and factors["all the work"]["jobs"] == 2
+    scenario = tmp_path / "next.toml"
+    scenario.write_text(
+        template_path("ada_county_1978.toml").read_text()
+        + '\n[calibration]\nprofile = "firm.toml"\n'
+    )
+    (factor,) = load_scenario(scenario).calibration.factors
+    assert factor.median == factors["all the work"]["median"] and factor.years == (1978, 1978)
     profile.write_text("# mine\n")
     again = CliRunner().invoke(cli, ["calibrate", ledger, "-o", str(profile)])
     assert again.exit_code == 2 and profile.read_text() == "# mine\n"

@@ -28,18 +28,29 @@ pytestmark = [pytest.mark.libreoffice, pytest.mark.xdist_group("print")]
 FOOTER = re.compile(r"^\s*(\S.*?)\s+Page \d+ of \d+", re.M)
 
 
-#: the workbooks printed: the two calibration projects, and one with every distribution and
+#: the workbooks printed: the two calibration projects, one with every distribution and
 #: groups (its Inputs sheet prints the distribution columns, its Risk sheet what moves the cost)
-PRINTED = ["ada", "brown", "skewed"]
+#: and one priced with a firm's factors (its Calibration sheet)
+PRINTED = ["ada", "brown", "skewed", "calibrated"]
 
 
 @pytest.fixture(scope="module")
-def sources(tmp_path_factory, built, skewed):
+def sources(tmp_path_factory, built, skewed, calibrated):
     """Each printed workbook: name → its file."""
     from photocost.workbook.build import write_workbook
 
-    path = tmp_path_factory.mktemp("skewed-print") / "skewed.xlsx"
-    return {**built, "skewed": write_workbook(skewed, path)}
+    folder = tmp_path_factory.mktemp("more-print")
+    return {
+        **built,
+        "skewed": write_workbook(skewed, folder / "skewed.xlsx"),
+        "calibrated": write_workbook(calibrated, folder / "calibrated.xlsx"),
+    }
+
+
+def sheets_of(name: str) -> set[str]:
+    """The sheets the printed workbook ``name`` has: a Calibration sheet only when priced with
+    a firm's factors."""
+    return set(L.SHEETS) - (set() if name == "calibrated" else {L.CALIBRATION})
 
 
 @pytest.fixture(scope="module")
@@ -110,7 +121,7 @@ def sheet_of(page: str, project: str = "") -> str:
 def test_each_sheet_prints_on_its_documented_pages(printed, name, request):
     project = request.getfixturevalue(name).project.name
     counts = Counter(sheet_of(page, project) for page in printed[name])
-    assert set(counts) == set(L.SHEETS)
+    assert set(counts) == sheets_of(name)
     assert {s: n for s, n in counts.items() if n > L.PRINTED_PAGES[s]} == {}
     assert sum(counts.values()) <= sum(L.PRINTED_PAGES.values())
 
@@ -185,18 +196,19 @@ def test_no_text_prints_over_other_text(boxes, printed, name, request):
     for page, (words, text) in enumerate(zip(boxes[name], printed[name], strict=True), 1):
         sheet = sheet_of(text, project)
         glued = [w[4] for w in words if GLUED.match(w[4])]
-        scientific = [w[4] for w in words if SCIENTIFIC.match(w[4]) and sheet != L.UNCERTAINTY]
+        routine = sheet in (L.UNCERTAINTY, L.CALIBRATION)  # the error routine's steps
+        scientific = [w[4] for w in words if SCIENTIFIC.match(w[4]) and not routine]
         if overprinted(words) or glued or scientific:
             problems[f"{sheet} (page {page})"] = (overprinted(words)[:5], glued[:5], scientific[:5])
     assert problems == {}
 
 
-def cut_off(path, pages: list[str], project: str) -> dict:
-    """The titles and subtitles of the workbook at ``path`` that its printed ``pages`` do not
-    hold whole (whitespace aside): a clipped cell loses its end on paper."""
+def cut_off(path, pages: list[str], project: str, sheets: set[str]) -> dict:
+    """The titles and subtitles of the ``sheets`` of the workbook at ``path`` that its printed
+    ``pages`` do not hold whole (whitespace aside): a clipped cell loses its end on paper."""
     from photocost.boundary.recalc import read_values
 
-    wanted = [(sheet, cell) for sheet in L.SHEETS for cell in (L.TITLE_CELL, L.SUBTITLE_CELL)]
+    wanted = [(sheet, cell) for sheet in sheets for cell in (L.TITLE_CELL, L.SUBTITLE_CELL)]
     texts = read_values(path, wanted)
     printed_text: dict[str, str] = {}
     for page in pages:
@@ -210,7 +222,8 @@ def cut_off(path, pages: list[str], project: str) -> dict:
 
 @pytest.mark.parametrize("name", PRINTED)
 def test_no_subtitle_or_title_is_cut_off(sources, printed, name, request):
-    assert cut_off(sources[name], printed[name], request.getfixturevalue(name).project.name) == {}
+    project = request.getfixturevalue(name).project.name
+    assert cut_off(sources[name], printed[name], project, sheets_of(name)) == {}
 
 
 def test_the_cut_off_check_sees_a_clipped_subtitle(tmp_path, built, ada):
@@ -227,6 +240,6 @@ def test_the_cut_off_check_sees_a_clipped_subtitle(tmp_path, built, ada):
     text = subprocess.run(
         ["pdftotext", "-layout", pdf, "-"], capture_output=True, text=True, check=True
     ).stdout
-    assert list(cut_off(path, text.split("\f")[:-1], ada.project.name)) == [
+    assert list(cut_off(path, text.split("\f")[:-1], ada.project.name, sheets_of("ada"))) == [
         (L.TRIALS, L.SUBTITLE_CELL)
     ]

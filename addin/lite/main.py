@@ -1800,6 +1800,145 @@ def copula(u: np.ndarray, factor: np.ndarray, rho: float) -> np.ndarray:
     return normal_cdf(math.sqrt(rho) * inv_cdf(factor) + math.sqrt(1.0 - rho) * inv_cdf(u))
 
 
+# ---- photocost/core/calibration.py ----
+
+"""A firm's cost factors on the model's tasks: what its completed jobs say the model misses.
+
+A :class:`Calibration` is a few lognormal factors (``photocost calibrate`` learns them from a
+ledger of completed jobs; docs/history.md), each on one task of :data:`~.catalogue.TASKS` or on
+all the work at once. With it, the direct cost a bid prices is
+
+    CTPCOST = Σ_k f_k · (task k's cost) = TPCOST + Σ_k (f_k − 1) · (task k's cost)
+
+(a task without a factor counts once; written as the second sum, a factor of exactly 1 leaves
+TPCOST to the last bit)
+
+an input of the error routine like the model's own (value: the factor's median; sigma: its
+lognormal's standard deviation), and a draw of every Monte Carlo trial from the same HDR stream
+as the inputs (variable :data:`FIRM_VARIABLE` + the task's number), so the Risk sheet's P80
+carries the firm's record. Without a calibration nothing here is used: TPCOST is the direct
+cost, as in the paper.
+"""
+
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+
+
+#: what a factor learnt from the jobs' totals alone covers: every task, drawn once
+ALL_WORK = "all the work"
+#: the HDR variable of the factor on task k is FIRM_VARIABLE + k (inputs 1-37, groups 101-108)
+FIRM_VARIABLE = 200
+#: the direct cost with the firm's factors (the output a calibrated estimate prices)
+PRICED = "CTPCOST"
+
+#: each factor's symbol (a defined name in the workbook), by what it covers
+_SYMBOLS = {
+    "photography and flight": "FIRM_PHOTO",
+    "targeting": "FIRM_TARGET",
+    "planning": "FIRM_PLAN",
+    "monumentation": "FIRM_MONUMENT",
+    "measurement, reduction and adjustment": "FIRM_MEASURE",
+    ALL_WORK: "FIRM_ALL",
+}
+assert set(_SYMBOLS) == {*TASKS, ALL_WORK}
+
+
+def factor_symbol(covers: str) -> str:
+    """The symbol of the factor on a task (or on all the work)."""
+    return _SYMBOLS[covers]
+
+
+@dataclass(frozen=True)
+class CostFactor:
+    """One factor: lognormal with this median and log-sd, and what it rests on."""
+
+    covers: str  # a task of TASKS, or ALL_WORK
+    median: float
+    log_sd: float
+    jobs: int = 0  # the completed jobs it was learnt from (0: typed by hand)
+    years: tuple[int, int] | None = None  # the first and last of their years
+
+    @property
+    def symbol(self) -> str:
+        return factor_symbol(self.covers)
+
+    @property
+    def tasks(self) -> tuple[str, ...]:
+        return tuple(TASKS) if self.covers == ALL_WORK else (self.covers,)
+
+    @property
+    def variable(self) -> int:
+        """Its HDR variable: FIRM_VARIABLE + the number of its (first) task."""
+        return FIRM_VARIABLE + list(TASKS).index(self.tasks[0]) + 1
+
+    @property
+    def sd(self) -> float:
+        """The lognormal's standard deviation (the error routine's sigma)."""
+        s2 = self.log_sd**2
+        return self.median * math.exp(s2 / 2) * math.sqrt(math.expm1(s2))
+
+    def draws(self, uniforms: np.ndarray) -> np.ndarray:
+        """The factor at these uniforms: median · e^(log-sd · Φ⁻¹(u))."""
+        return self.median * np.exp(self.log_sd * inv_cdf(uniforms))
+
+
+@dataclass(frozen=True)
+class Calibration:
+    """The firm's factors (none on a task twice) and where they were learnt."""
+
+    factors: tuple[CostFactor, ...]
+    source: str = ""  # the profile or ledger they come from, as the scenario names it
+
+    def values(self) -> dict[str, float]:
+        """Each factor's median by symbol: its value in the error routine."""
+        return {f.symbol: f.median for f in self.factors}
+
+    def sigmas(self) -> dict[str, float]:
+        return {f.symbol: f.sd for f in self.factors}
+
+    def total(self, outputs: Mapping[str, Any], factors: Mapping[str, Any]) -> Any:
+        """CTPCOST: TPCOST (from the model's ``outputs``) plus, for each factor's task, the
+        task's cost times the factor's value in ``factors`` (by symbol) less one; scalars or
+        arrays alike. A factor of exactly 1 leaves TPCOST as it is, to the last bit."""
+        total = outputs["TPCOST"]
+        for f in self.factors:
+            for task in f.tasks:
+                cost = sum(outputs[symbol] for symbol in TASKS[task].values())
+                total = total + (factors[f.symbol] - 1) * cost
+        return total
+
+    def trial_draws(self, block: TrialBlock, seed: int) -> dict[str, np.ndarray]:
+        """Each factor drawn in the block's trials, from its HDR variable."""
+        return {
+            f.symbol: f.draws(block.uniforms(f.variable, seed, np.empty(block.size)))
+            for f in self.factors
+        }
+
+
+def priced_error_budget(
+    values: Mapping[str, float],
+    sigmas: Mapping[str, float],
+    calibration: Calibration,
+    delta: float = DEFAULT_DELTA,
+    shape: Shape | None = None,
+) -> ErrorBudget:
+    """The paper's error routine on CTPCOST: over the 37 inputs and then the factors (each
+    stepped like an input, at its median with its lognormal's sd)."""
+
+    def priced(x: Mapping[str, float]) -> float:
+        outputs = evaluate({s: x[s] for s in values}, shape)
+        return float(calibration.total(outputs, x))
+
+    every = {**values, **calibration.values()}
+    return error_budget(priced, every, {**sigmas, **calibration.sigmas()}, delta)
+
+
 # ---- photocost/core/montecarlo.py ----
 
 """Monte Carlo: the distribution of a model output over the inputs' distributions.
@@ -1824,6 +1963,10 @@ counted and excluded from the statistics, with the rule that excluded them.
 An input may instead have a distribution an estimator states, and inputs may move together in
 groups (:mod:`photocost.core.draws`): drawn from the same uniforms by their own inverse CDFs.
 Without them (``draws=None``) every draw is the paper's independent normal, bit for bit.
+
+A firm's calibration (:mod:`photocost.core.calibration`) adds its factors to each trial, drawn
+from their own variables of the same stream, and the output :data:`~.calibration.PRICED`
+(CTPCOST, the direct cost with them); the inputs' draws do not change.
 """
 
 
@@ -2000,6 +2143,9 @@ class TrialTable:
     #: each input's percentile in its own distribution: the uniform that drew it (a group's
     #: member's moved with its factor), before the truncation's band
     percentiles: dict[str, np.ndarray] = field(default_factory=dict)
+    #: each firm factor's draw, by its symbol (none without a calibration; the outputs then
+    #: hold CTPCOST too)
+    firm: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 def trial_table(
@@ -2009,8 +2155,10 @@ def trial_table(
     seed: int = DEFAULT_SEED,
     shape: Shape | None = None,
     draws: Draws | None = None,
+    calibration: Calibration | None = None,
 ) -> TrialTable:
-    """Every quantity of trials 1 to ``n`` (the same trials :func:`monte_carlo` summarises)."""
+    """Every quantity of trials 1 to ``n`` (the same trials :func:`monte_carlo` summarises),
+    with the firm's factors and CTPCOST when there is a ``calibration``."""
     draws = draws or Draws()
     _check_stream(1, n, seed)
     trials = np.arange(1, n + 1)
@@ -2032,13 +2180,18 @@ def trial_table(
     def full(x: Any) -> np.ndarray:
         return np.broadcast_to(np.asarray(x, dtype=float), (n,))
 
+    outputs = {symbol: full(x) for symbol, x in evaluate(samples, shape).items()}
+    firm = calibration.trial_draws(block, seed) if calibration else {}
+    if calibration:
+        outputs[PRICED] = full(calibration.total(outputs, firm))
     return TrialTable(
         uniforms,
         {symbol: full(x) for symbol, x in samples.items()},
-        {symbol: full(x) for symbol, x in evaluate(samples, shape).items()},
+        outputs,
         full(monument_day_broken(samples)).astype(bool),
         factors,
         percentiles,
+        firm,
     )
 
 
@@ -2052,13 +2205,15 @@ def monte_carlo(
     percentiles: tuple[float, ...] = PERCENTILES,
     shape: Shape | None = None,
     draws: Draws | None = None,
+    calibration: Calibration | None = None,
 ) -> MonteCarloResult:
     """Trials 1 to ``n`` with ``seed`` (:data:`DEFAULT_SEED` if ``None``), summarised for
     ``output``, on the block ``shape`` (the paper's square when ``None``); ``progress(k)``
     after each block of trials.
 
     ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default;
-    ``draws`` the inputs' distributions and groups (independent normals if ``None``).
+    ``draws`` the inputs' distributions and groups (independent normals if ``None``);
+    ``calibration`` the firm's factors (``output`` may then be CTPCOST).
     """
     _check_percentiles(n, percentiles)
     seed = DEFAULT_SEED if seed is None else seed
@@ -2072,7 +2227,11 @@ def monte_carlo(
         size = min(CHUNK, n - start)
         trials = np.arange(start + 1, start + size + 1)
         samples = sample_inputs(values, sigmas, trials, seed, draws)
-        results[start : start + size] = np.broadcast_to(evaluate(samples, shape)[output], (size,))
+        outputs = evaluate(samples, shape)
+        if calibration is not None and output == PRICED:
+            firm = calibration.trial_draws(TrialBlock(trials), seed)
+            outputs = {PRICED: calibration.total(outputs, firm)}
+        results[start : start + size] = np.broadcast_to(outputs[output], (size,))
         broken[start : start + size] = np.broadcast_to(monument_day_broken(samples), (size,))
         return size
 

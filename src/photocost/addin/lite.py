@@ -30,6 +30,7 @@ LITE_MODULES = (
     "core/normal",
     "core/distributions",
     "core/draws",
+    "core/calibration",
     "core/montecarlo",
     "addin/udfs",
 )

@@ -60,7 +60,7 @@ def _basis(est: Estimate, terms: BidTerms) -> str:
 def bid_lines(est: Estimate, terms: BidTerms) -> list[BidLine]:
     """The bid's lines: one per task, then contingency, overhead and profit. They sum to the bid."""
     lines = []
-    for task, parts in est.task_costs().items():
+    for task, parts in est.priced_task_costs().items():
         lines.append(BidLine(task_code(task), task, parts, sum(parts.values())))
     reserve, overhead, profit = markups(est, terms)
     none = dict.fromkeys(COMPONENTS, 0.0)

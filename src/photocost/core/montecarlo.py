@@ -20,6 +20,10 @@ counted and excluded from the statistics, with the rule that excluded them.
 An input may instead have a distribution an estimator states, and inputs may move together in
 groups (:mod:`photocost.core.draws`): drawn from the same uniforms by their own inverse CDFs.
 Without them (``draws=None``) every draw is the paper's independent normal, bit for bit.
+
+A firm's calibration (:mod:`photocost.core.calibration`) adds its factors to each trial, drawn
+from their own variables of the same stream, and the output :data:`~.calibration.PRICED`
+(CTPCOST, the direct cost with them); the inputs' draws do not change.
 """
 
 from __future__ import annotations
@@ -34,6 +38,7 @@ from typing import Any
 
 import numpy as np
 
+from .calibration import PRICED, Calibration
 from .catalogue import INPUT_SYMBOLS, input_spec
 from .distributions import NORMAL, Spread, quantile, spread_mass
 from .draws import FACTOR_VARIABLE, Draws, copula
@@ -218,6 +223,9 @@ class TrialTable:
     #: each input's percentile in its own distribution: the uniform that drew it (a group's
     #: member's moved with its factor), before the truncation's band
     percentiles: dict[str, np.ndarray] = field(default_factory=dict)
+    #: each firm factor's draw, by its symbol (none without a calibration; the outputs then
+    #: hold CTPCOST too)
+    firm: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 def trial_table(
@@ -227,8 +235,10 @@ def trial_table(
     seed: int = DEFAULT_SEED,
     shape: Shape | None = None,
     draws: Draws | None = None,
+    calibration: Calibration | None = None,
 ) -> TrialTable:
-    """Every quantity of trials 1 to ``n`` (the same trials :func:`monte_carlo` summarises)."""
+    """Every quantity of trials 1 to ``n`` (the same trials :func:`monte_carlo` summarises),
+    with the firm's factors and CTPCOST when there is a ``calibration``."""
     draws = draws or Draws()
     _check_stream(1, n, seed)
     trials = np.arange(1, n + 1)
@@ -250,13 +260,18 @@ def trial_table(
     def full(x: Any) -> np.ndarray:
         return np.broadcast_to(np.asarray(x, dtype=float), (n,))
 
+    outputs = {symbol: full(x) for symbol, x in evaluate(samples, shape).items()}
+    firm = calibration.trial_draws(block, seed) if calibration else {}
+    if calibration:
+        outputs[PRICED] = full(calibration.total(outputs, firm))
     return TrialTable(
         uniforms,
         {symbol: full(x) for symbol, x in samples.items()},
-        {symbol: full(x) for symbol, x in evaluate(samples, shape).items()},
+        outputs,
         full(monument_day_broken(samples)).astype(bool),
         factors,
         percentiles,
+        firm,
     )
 
 
@@ -270,13 +285,15 @@ def monte_carlo(
     percentiles: tuple[float, ...] = PERCENTILES,
     shape: Shape | None = None,
     draws: Draws | None = None,
+    calibration: Calibration | None = None,
 ) -> MonteCarloResult:
     """Trials 1 to ``n`` with ``seed`` (:data:`DEFAULT_SEED` if ``None``), summarised for
     ``output``, on the block ``shape`` (the paper's square when ``None``); ``progress(k)``
     after each block of trials.
 
     ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default;
-    ``draws`` the inputs' distributions and groups (independent normals if ``None``).
+    ``draws`` the inputs' distributions and groups (independent normals if ``None``);
+    ``calibration`` the firm's factors (``output`` may then be CTPCOST).
     """
     _check_percentiles(n, percentiles)
     seed = DEFAULT_SEED if seed is None else seed
@@ -290,7 +307,11 @@ def monte_carlo(
         size = min(CHUNK, n - start)
         trials = np.arange(start + 1, start + size + 1)
         samples = sample_inputs(values, sigmas, trials, seed, draws)
-        results[start : start + size] = np.broadcast_to(evaluate(samples, shape)[output], (size,))
+        outputs = evaluate(samples, shape)
+        if calibration is not None and output == PRICED:
+            firm = calibration.trial_draws(TrialBlock(trials), seed)
+            outputs = {PRICED: calibration.total(outputs, firm)}
+        results[start : start + size] = np.broadcast_to(outputs[output], (size,))
         broken[start : start + size] = np.broadcast_to(monument_day_broken(samples), (size,))
         return size
 

@@ -15,8 +15,10 @@ beyond it. The stated rules:
   uncertainty and the job-to-job scatter.
 
 Calibrated, a job's trial costs each task's trial cost times its factor, drawn from the same HDR
-stream (variable :data:`FACTOR_VARIABLE` + the task's number), so its P80 includes the firm's
-record. A task without actuals keeps the factor 1.
+stream (variable :data:`~photocost.core.calibration.FIRM_VARIABLE` + the task's number), so its
+P80 includes the firm's record: the profile becomes a scenario's ``[calibration]``
+(:mod:`photocost.core.calibration`), which is what prices the next bid. A task without actuals
+keeps the factor 1.
 """
 
 from __future__ import annotations
@@ -27,17 +29,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.calibration import ALL_WORK, Calibration, CostFactor
 from ..core.catalogue import TASKS
 from ..core.hdr import TrialBlock
 from ..core.montecarlo import TrialTable
-from ..core.normal import inv_cdf
 
 __all__ = [
-    "FACTOR_VARIABLE",
     "PRIOR_BIAS",
     "PRIOR_SCATTER",
     "Factor",
     "calibrated_costs",
+    "calibration_of",
     "fit_factor",
     "profile_toml",
     "task_costs",
@@ -48,8 +50,6 @@ __all__ = [
 PRIOR_BIAS = 0.2
 #: the job-to-job log scatter assumed from a single job
 PRIOR_SCATTER = 0.1
-#: the HDR variable of task k's factor is FACTOR_VARIABLE + k (inputs 1-37, groups 101-108)
-FACTOR_VARIABLE = 200
 
 
 @dataclass(frozen=True)
@@ -68,9 +68,6 @@ class Factor:
 
         z = NormalDist().inv_cdf(0.5 + confidence / 2)
         return self.median * math.exp(-z * self.bias_sd), self.median * math.exp(z * self.bias_sd)
-
-    def draws(self, uniforms: np.ndarray) -> np.ndarray:
-        return self.median * np.exp(self.log_sd * inv_cdf(uniforms))
 
 
 def task_costs(table: TrialTable) -> dict[str, np.ndarray]:
@@ -98,23 +95,25 @@ def fit_factor(log_ratios: Sequence[float], model_variances: Sequence[float]) ->
     )
 
 
+def calibration_of(
+    factors: Mapping[str, Factor], years: tuple[int, int] | None = None, source: str = ""
+) -> Calibration:
+    """The factors as a scenario's calibration: one factor that every task shares (learnt
+    from the jobs' totals) is one factor on all the work."""
+    shared = len(factors) == len(TASKS) and len({id(f) for f in factors.values()}) == 1
+    pairs = [(ALL_WORK, next(iter(factors.values())))] if shared else list(factors.items())
+    return Calibration(
+        tuple(CostFactor(covers, f.median, f.log_sd, f.jobs, years) for covers, f in pairs),
+        source,
+    )
+
+
 def calibrated_costs(table: TrialTable, factors: Mapping[str, Factor], seed: int) -> np.ndarray:
-    """Every trial's direct cost with each task's cost times its factor's draw (one factor
-    that several tasks share, learnt from the jobs' totals, is one draw for all of them)."""
-    n = table.excluded.size
-    block = TrialBlock(np.arange(1, n + 1))
-    total = np.zeros(n)
-    drawn: dict[int, np.ndarray] = {}
-    for k, (task, cost) in enumerate(task_costs(table).items(), start=1):
-        factor = factors.get(task)
-        if factor is None:
-            total += cost
-            continue
-        if id(factor) not in drawn:
-            u = block.uniforms(FACTOR_VARIABLE + k, seed, np.empty(n))
-            drawn[id(factor)] = factor.draws(u)
-        total += cost * drawn[id(factor)]
-    return total
+    """Every trial's direct cost with each task's cost times its factor's draw (what the
+    scenario's calibration computes: :meth:`~photocost.core.calibration.Calibration.total`)."""
+    calibration = calibration_of(factors)
+    block = TrialBlock(np.arange(1, table.excluded.size + 1))
+    return np.asarray(calibration.total(table.outputs, calibration.trial_draws(block, seed)))
 
 
 def profile_toml(
@@ -133,15 +132,18 @@ def profile_toml(
     head["prior_bias"], head["prior_scatter"] = PRIOR_BIAS, PRIOR_SCATTER
     doc["profile"] = head
     table = tomlkit.table()
-    for task, factor in factors.items():
-        low, high = factor.interval()
+    for factor in calibration_of(factors).factors:
+        task = factor.covers
+        low, high = factors[factor.tasks[0]].interval()
+        scatter = factors[factor.tasks[0]].scatter
         entry = tomlkit.inline_table()
         entry.update(
             {
                 "median": round(factor.median, 6),
                 "log_sd": round(factor.log_sd, 6),
                 "jobs": factor.jobs,
-                "scatter": round(factor.scatter, 6),
+                "years": [min(years), max(years)],
+                "scatter": round(scatter, 6),
                 "bias_low": round(low, 6),
                 "bias_high": round(high, 6),
             }

@@ -90,7 +90,7 @@ def quantity(est: Estimate, task: str) -> float:
 
 def client_bid(est: Estimate, terms: BidTerms) -> ClientBid:
     """The client's prices on ``est`` under ``terms``."""
-    costs = {task: sum(parts.values()) for task, parts in est.task_costs().items()}
+    costs = {task: sum(parts.values()) for task, parts in est.priced_task_costs().items()}
     marks = dict(zip(CLIENT_MARKUPS, markups(est, terms), strict=True))
     bid = est.total + sum(marks.values())
     factor = 1.0 if terms.show_markups else bid / est.total

@@ -11,6 +11,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..core.calibration import PRICED, priced_error_budget
 from ..core.catalogue import COMPONENTS, INPUT_SYMBOLS, OUTPUT_SYMBOLS, TASKS
 from ..core.limits import ValidityWarning, limit_warnings
 from ..core.model import evaluate
@@ -43,14 +44,29 @@ class Estimate:
     monte_carlo: MonteCarloResult | None = None
     #: the Monte Carlo's trials in full, when the run kept them (a workbook's Trials sheet)
     trial_table: TrialTable | None = field(default=None, repr=False, compare=False)
+    #: the error routine on CTPCOST, over the inputs and the firm's factors (a calibrated
+    #: scenario's; None without a calibration)
+    priced_budget: ErrorBudget | None = None
 
     @property
     def total(self) -> float:
-        return self.outputs["TPCOST"]
+        """The direct cost a bid prices: TPCOST, or CTPCOST with the firm's factors."""
+        return self.budget.value if self.priced_budget is None else self.priced_budget.value
 
     @property
     def sigma(self) -> float:
-        return self.budget.sigma
+        """The 1-sigma of :attr:`total` by the paper's routine."""
+        return self.budget.sigma if self.priced_budget is None else self.priced_budget.sigma
+
+    @property
+    def priced(self) -> str:
+        """The output the bid prices and the Monte Carlo summarises: TPCOST or CTPCOST."""
+        return "TPCOST" if self.priced_budget is None else PRICED
+
+    @property
+    def tpcost(self) -> float:
+        """The paper's TPCOST (the direct cost without the firm's factors)."""
+        return self.outputs["TPCOST"]
 
     def warning_texts(self) -> list[str]:
         """Every warning as a sentence: the validity limits, then the Monte Carlo comparison."""
@@ -66,6 +82,19 @@ class Estimate:
         return {
             task: {c: self.outputs[parts[c]] if c in parts else 0.0 for c in COMPONENTS}
             for task, parts in TASKS.items()
+        }
+
+    def priced_task_costs(self) -> dict[str, dict[str, float]]:
+        """Each task's cost by component as the bid prices it: times the firm's factor on the
+        task (its median) when the scenario has a calibration; they sum to :attr:`total`."""
+        costs = self.task_costs()
+        calibration = self.scenario.calibration
+        if calibration is None:
+            return costs
+        on = {task: f.median for f in calibration.factors for task in f.tasks}
+        return {
+            task: {c: v * on[task] if task in on else v for c, v in parts.items()}
+            for task, parts in costs.items()
         }
 
     def stepped_outputs(self) -> dict[str, dict[str, float]]:
@@ -102,6 +131,7 @@ class Estimate:
             self.monte_carlo.seed,
             scenario.block.shape,
             scenario.draws,
+            scenario.calibration,
         )
 
     def rank_correlations(self) -> tuple[dict[str, float], int]:
@@ -119,6 +149,15 @@ class Estimate:
             "contributions": {s: _json_number(self.budget.shares[s]) for s in INPUT_SYMBOLS},
             "warnings": self.warning_texts(),
         }
+        if self.priced_budget is not None:
+            data["calibrated"] = {
+                PRICED: _json_number(self.total),
+                "sigma": _json_number(self.sigma),
+                "contributions": {
+                    c.symbol: _json_number(c.share) for c in self.priced_budget.contributions
+                },
+                "source": self.scenario.calibration.source,  # type: ignore[union-attr]
+            }
         if self.monte_carlo is not None:
             mc = self.monte_carlo
             data["monte_carlo"] = {k: _json_number(v) for k, v in mc.summary().items()}
@@ -159,17 +198,19 @@ def run_estimate(
     the summary read from them: what a workbook's Trials and Risk sheets need, run once.
     """
     values, sigmas = scenario.values(), scenario.sigmas()
-    shape, draws = scenario.block.shape, scenario.draws
+    shape, draws, firm = scenario.block.shape, scenario.draws, scenario.calibration
     outputs = {k: float(v) for k, v in evaluate(values, shape).items()}
     budget = model_error_budget(values, sigmas, "TPCOST", delta, shape)
+    priced = None if firm is None else priced_error_budget(values, sigmas, firm, delta, shape)
+    output = "TPCOST" if firm is None else PRICED
     warnings = (*limit_warnings(values, outputs), *plausibility_warnings(values))
     mc = table = None
     if mc_samples and keep_trials:
         chosen = DEFAULT_SEED if seed is None else seed
-        table = trial_table(values, sigmas, mc_samples, chosen, shape, draws)
-        mc = monte_carlo_of(table, values, sigmas, chosen, "TPCOST", percentiles, draws)
+        table = trial_table(values, sigmas, mc_samples, chosen, shape, draws, firm)
+        mc = monte_carlo_of(table, values, sigmas, chosen, output, percentiles, draws)
     elif mc_samples:
         mc = monte_carlo(
-            values, sigmas, mc_samples, seed, "TPCOST", progress, percentiles, shape, draws
+            values, sigmas, mc_samples, seed, output, progress, percentiles, shape, draws, firm
         )
-    return Estimate(scenario, outputs, budget, warnings, mc, table)
+    return Estimate(scenario, outputs, budget, warnings, mc, table, priced)

@@ -108,10 +108,33 @@ def spread_lines(est: Estimate) -> list[str]:
     return ["  not the paper's independent normals:", *lines] if lines else []
 
 
+def calibration_lines(est: Estimate, money: Callable[[float], str]) -> list[str]:
+    """The firm's factors and the direct cost with them (none without a calibration)."""
+    calibration, budget = est.scenario.calibration, est.priced_budget
+    if calibration is None or budget is None:
+        return []
+    shares = budget.shares
+    lines = [
+        "",
+        f"With the firm's record ({calibration.source or 'factors typed in the scenario'})",
+        f"  direct cost with the firm's factors (CTPCOST): {money(est.total)} ± "
+        f"{money(est.sigma)} (1 sigma), TPCOST {money(est.tpcost)}",
+    ]
+    for f in calibration.factors:
+        rests = f"{f.jobs} job{'s' * (f.jobs != 1)}" if f.jobs else "typed by hand"
+        if f.years:
+            rests += f", {f.years[0]}" + (f"–{f.years[1]}" if f.years[1] != f.years[0] else "")
+        lines.append(
+            f"  {f.covers:<40} × {f.median:.3f} (log-sd {f.log_sd:.3f}; {rests}), "
+            f"{percent(shares[f.symbol], 1)} of the variance"
+        )
+    return lines
+
+
 def estimate_text(est: Estimate) -> str:
     """The full human-readable report of ``photocost estimate``."""
     project = est.scenario.project
-    total, sigma = est.total, est.sigma
+    total, sigma = est.tpcost, est.budget.sigma
     currency = est.scenario.bid.currency
 
     def money(value: float) -> str:
@@ -175,13 +198,15 @@ def estimate_text(est: Estimate) -> str:
             "  typed in other units: " + ", ".join(typed) + " (above in the model's units)"
         )
     lines += spread_lines(est)
+    lines += calibration_lines(est, money)
 
     mc = est.monte_carlo
     if mc is not None:
         summary = mc.summary()
+        of = "" if est.priced == "TPCOST" else " of CTPCOST (with the firm's factors)"
         lines += [
             "",
-            f"Monte Carlo, {mc.n:,} samples, seed {mc.seed}",
+            f"Monte Carlo{of}, {mc.n:,} samples, seed {mc.seed}",
             f"  mean {money(summary['mean'])}, sd {money(summary['sd'])}; "
             + ", ".join(f"P{p:g} {money(v)}" for p, v in mc.percentiles.items()),
         ]

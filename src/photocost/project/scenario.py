@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from ..boundary.untrusted import read_limited
+from ..core.calibration import Calibration
 from ..core.catalogue import INPUT_SYMBOLS, input_spec
 from ..core.distributions import KINDS, NORMAL, STATED, Spread, check_spread, standard_deviation
 from ..core.draws import Draws, Group
@@ -41,6 +42,7 @@ from ..core.validation import (
 )
 from .bid_terms import BidTerms, Firm, bid_terms, firm
 from .block import Block, read_block
+from .calibration_table import read_calibration
 from .correlation_table import read_correlation
 from .fields import read_text, unknown, unknown_keys
 from .toml_errors import explain
@@ -119,6 +121,8 @@ class Scenario:
     block: Block = field(default_factory=Block)
     #: the groups of inputs that move together (``[correlation]``): none, as in the paper
     correlation: tuple[Group, ...] = ()
+    #: the firm's cost factors (``[calibration]``): none, as in the paper
+    calibration: Calibration | None = None
 
     def values(self) -> dict[str, float]:
         """The input values by symbol, in catalogue order."""
@@ -230,13 +234,14 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
     area = inputs["A"].value if "A" in inputs else None
     shape = read_block(data.get("block"), area, problems)
     groups = read_correlation(data.get("correlation"), problems)
+    calibration = read_calibration(data.get("calibration"), origin, problems)
     if problems:
         raise InputError(problems, origin)
-    return Scenario(project, inputs, origin, bid, bidder, shape, groups)
+    return Scenario(project, inputs, origin, bid, bidder, shape, groups, calibration)
 
 
 #: the tables a scenario may hold
-TABLES = ("project", "firm", "bid", "block", "inputs", "correlation")
+TABLES = ("project", "firm", "bid", "block", "inputs", "correlation", "calibration")
 
 
 def read_project(raw: Any, problems: list[Problem]) -> Project:

@@ -83,7 +83,24 @@ def scenario_toml(scenario: Scenario) -> str:
             members = _toml_value(list(group.inputs))
             rank = _toml_value(group.rank)
             lines.append(f"{_toml_value(group.name)} = {{ inputs = {members}, rank = {rank} }}")
+    lines += _calibration_lines(scenario)
     return "\n".join(lines) + "\n"
+
+
+def _calibration_lines(scenario: Scenario) -> list[str]:
+    """``[calibration]`` with the factors inline (a profile's path read into them)."""
+    calibration = scenario.calibration
+    if calibration is None:
+        return []
+    lines = ["", "[calibration]", f"source = {_toml_value(calibration.source)}", ""]
+    lines.append("[calibration.factors]")
+    for f in calibration.factors:
+        parts = [f"median = {_toml_value(f.median)}", f"log_sd = {_toml_value(f.log_sd)}"]
+        parts.append(f"jobs = {f.jobs}")
+        if f.years is not None:
+            parts.append(f"years = {_toml_value(list(f.years))}")
+        lines.append(f"{_toml_value(f.covers)} = {{ {', '.join(parts)} }}")
+    return lines
 
 
 def scenario_document(scenario: Scenario, template: str) -> str:

@@ -72,10 +72,21 @@ def reference_cells(estimate: Estimate) -> dict[Ref, Expected]:
         want[ref] = Expected(
             symbol, None if math.isnan(v) else v, abs(v) if math.isfinite(v) else 0.0
         )
-    want[L.SIGMA_CELL] = Expected("sigma of TPCOST", estimate.sigma, abs(estimate.sigma))
+    sigma = estimate.budget.sigma
+    want[L.SIGMA_CELL] = Expected("sigma of TPCOST", sigma, abs(sigma))
     for symbol, ref in L.SHARE_REFS.items():
         share = estimate.budget.shares[symbol]
         want[ref] = Expected(f"share of {symbol}", share, max(abs(share), SHARE_SCALE))
+    if estimate.priced_budget is not None:  # the Calibration sheet's
+        for key, value in (("CTPCOST", estimate.total), ("sigma", estimate.sigma)):
+            label = "CTPCOST" if key == "CTPCOST" else "sigma of CTPCOST"
+            ref = (L.CALIBRATION, f"C{L.CAL_TOTAL_ROWS[key]}")
+            want[ref] = Expected(label, value, abs(value))
+        shares = estimate.priced_budget.shares
+        for k, factor in enumerate(estimate.scenario.calibration.factors):  # type: ignore[union-attr]
+            ref = (L.CALIBRATION, f"{L.CAL_COLUMNS['share %']}{L.cal_factor_row(k)}")
+            share = shares[factor.symbol]
+            want[ref] = Expected(f"share of {factor.symbol}", share, max(share, SHARE_SCALE))
     codes = {w.code for w in estimate.warnings}
     for code, ref in L.FLAG_REFS.items():
         want[ref] = Expected(f"validity check {code}", 1.0 if code in codes else 0.0, 1.0)

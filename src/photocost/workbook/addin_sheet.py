@@ -137,7 +137,7 @@ def _calls(ws: Worksheet, est: Estimate) -> int:
     def carlo(stat: str) -> float | str:
         return udfs.photocost_montecarlo(x, v, sd, stat, MC_SAMPLES, MC_SEED, "TPCOST", *spreads)
 
-    tpcost, sigma = est.total, est.sigma
+    tpcost, sigma = est.tpcost, est.budget.sigma
     rows = [
         (
             "total project cost TPCOST",

@@ -35,7 +35,7 @@ from ..project.contingency import coverage, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live
-from .cells import Words, define
+from .cells import Words, define, priced_names
 from .style import HEADER_FONT, TITLE_FONT, WRAP, header, printed, protect, widths
 
 __all__ = ["bid_sheet"]
@@ -397,13 +397,11 @@ def _risk(est: Estimate, trials: int) -> Words:
             " % of cases, by our cost model."
         )
     if terms.show_markups:
-        sigma = L.SIGMA_NAME
+        tpcost, sigma = priced_names(est)
         words.say(" Its direct cost is estimated at ").text(
             L.bid_meta_ref("currency"), terms.currency
         )
-        words.number("TPCOST", est.total).say(" ± ").text(
-            L.bid_meta_ref("currency"), terms.currency
-        )
+        words.number(tpcost, est.total).say(" ± ").text(L.bid_meta_ref("currency"), terms.currency)
         words.number(sigma, est.sigma).say(" (one standard deviation).")
     return words
 

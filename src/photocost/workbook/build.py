@@ -20,6 +20,7 @@ from .about_sheet import about_sheet
 from .addin_sheet import addin_sheet
 from .bid_sheet import bid_sheet
 from .cached_values import CachedWorkbook
+from .calibration_sheet import calibration_sheet
 from .camera_sheet import CAMERA_EXPOSURES, CAMERA_TRAJECTORY_ROWS, camera_sheet
 from .checks_sheet import checks_sheet
 from .costs_sheet import costs_sheet
@@ -66,6 +67,7 @@ WRITERS: tuple[tuple[str, Callable[[Worksheet, _Job], None]], ...] = (
     (L.BID, lambda ws, job: bid_sheet(job.wb, ws, job.est, job.trials)),
     (L.RISK, lambda ws, job: risk_sheet(job.wb, ws, job.est)),
     (L.TRIALS, lambda ws, job: trials_sheet(job.wb, ws, job.est)),
+    (L.CALIBRATION, lambda ws, job: calibration_sheet(job.wb, ws, job.est)),
     (L.FLIGHT, lambda ws, job: flight_sheet(job.wb, ws, job.est, job.sheet)),
     (L.SAVINGS, lambda ws, job: savings_sheet(ws, job.est, job.sheet)),
     (L.ADDIN, lambda ws, job: addin_sheet(ws, job.est)),
@@ -99,6 +101,8 @@ def build_workbook(
     # the firm (style.printed)
     wb = CachedWorkbook(scenario.bid.currency, scenario.project.name, scenario.firm.name)
     names = [s for s in L.SHEETS if trials or s not in (L.RISK, L.TRIALS)]
+    if scenario.calibration is None:
+        names.remove(L.CALIBRATION)
     sheets = {name: (wb.active if i == 0 else wb.create_sheet()) for i, name in enumerate(names)}
     for name, ws in sheets.items():
         ws.title = name

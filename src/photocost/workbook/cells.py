@@ -10,9 +10,18 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import COMPONENTS, TASKS, output_spec
 from ..project.estimate import Estimate
+from . import layout as L
 from .cached_values import fixed, live
 
-__all__ = ["Words", "define", "quoted", "task_rows"]
+__all__ = ["Words", "define", "priced_names", "quoted", "task_rows"]
+
+
+def priced_names(est: Estimate) -> tuple[str, str]:
+    """The names of the direct cost the bid prices and of its sigma: TPCOST's, or CTPCOST's
+    (the Calibration sheet) when the scenario has the firm's factors."""
+    if est.priced_budget is None:
+        return "TPCOST", L.SIGMA_NAME
+    return L.PRICED_NAME, L.PRICED_SIGMA_NAME
 
 
 def define(wb: Workbook, name: str, sheet: str, cell: str) -> None:
@@ -29,12 +38,21 @@ def quoted(literal: str) -> str:
 
 
 def task_rows(
-    ws: Worksheet, est: Estimate, first_row: int, first_col: int, number_format: str
+    ws: Worksheet,
+    est: Estimate,
+    first_row: int,
+    first_col: int,
+    number_format: str,
+    priced: bool = False,
 ) -> int:
     """One row per task: its name in column A, a live cell per component from ``first_col``
-    on, and their sum in the next column. Returns the column of the sums."""
+    on, and their sum in the next column. Returns the column of the sums. ``priced``: each
+    cost times the firm's factor on its task (the Calibration sheet's), as the bid prices it."""
     total_col = first_col + len(COMPONENTS)
-    costs = est.task_costs()
+    costs = est.priced_task_costs() if priced else est.task_costs()
+    calibration = est.scenario.calibration if priced else None
+    factors = calibration.factors if calibration else ()
+    times = {task: f"*{f.symbol}" for f in factors for task in f.tasks}
     for i, (task, parts) in enumerate(TASKS.items()):
         row = first_row + i
         ws[f"A{row}"] = task
@@ -42,7 +60,7 @@ def task_rows(
             coord = f"{get_column_letter(first_col + j)}{row}"
             if component in parts:
                 name = output_spec(parts[component]).excel_name
-                live(ws, coord, f"={name}", costs[task][component])
+                live(ws, coord, f"={name}{times.get(task, '')}", costs[task][component])
             else:
                 ws[coord] = 0
             ws[coord].number_format = number_format

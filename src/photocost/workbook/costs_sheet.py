@@ -25,7 +25,7 @@ def costs_sheet(ws: Worksheet, est: Estimate) -> None:
     header(ws, 4, labels, numbers_from=1)
     first = 5
     task_rows(ws, est, first, 2, money)
-    tpcost, sigma = est.total, est.sigma
+    tpcost, sigma = est.tpcost, est.budget.sigma
     for i, parts in enumerate(est.task_costs().values()):
         share = sum(parts.values()) / tpcost
         live(ws, f"F{first + i}", f"=E{first + i}/TPCOST", share).number_format = "0.0%"

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from openpyxl.utils import get_column_letter
 
+from ..core.calibration import PRICED
 from ..core.catalogue import INPUTS, OUTPUTS, TASKS
 from ..core.limits import LIMITS
 from ..project.bid_terms import LIST_SLOTS
@@ -39,12 +40,14 @@ ABOUT = "About"
 BID, PRICING = "Bid", "Pricing"  # what the client reads; what the firm keeps
 FLIGHT, CAMERA, SAVINGS = "Flight plan", "Camera", "GPS savings"
 RISK, TRIALS = "Risk", "Trials"
+CALIBRATION = "Calibration"  # the firm's factors: only in a calibrated scenario's workbook
 SHEETS = (
     INPUTS_SHEET,
     COSTS,
     BID,
     PRICING,
     RISK,
+    CALIBRATION,
     MODEL,
     UNCERTAINTY,
     CHECKS,
@@ -85,6 +88,7 @@ PRINTED_PAGES = {
     BID: 2,  # one page, two when the firm's own texts are long
     PRICING: 2,
     RISK: 2,  # the price's risk, then what moves the cost in the trials
+    CALIBRATION: 1,  # a calibrated scenario's workbook only
     MODEL: 1,
     UNCERTAINTY: 2,  # the charts and the table, then the rest of the table
     CHECKS: 1,
@@ -473,6 +477,11 @@ TRIAL_COST_NAME = "TRIAL_COST"  # the kept trials' TPCOST ("" for an excluded tr
 SEED_NAME = "RISK_SEED"
 
 
+def trial_output_col(index: int) -> str:
+    """The Trials sheet's column of output ``index`` (catalogue order)."""
+    return get_column_letter(TRIAL_OUTPUT_FIRST_COL + index)
+
+
 def trial_range(column: str, trials: int) -> str:
     """The absolute reference of one column of the trial table."""
     return f"${column}${TRIAL_FIRST_ROW}:${column}${TRIAL_FIRST_ROW + trials - 1}"
@@ -548,3 +557,58 @@ PRINTED_THROUGH = {
     SAVINGS: "F41",
     TRIALS: f"R{row_of(TRIALS_NOTE_CELL)}",
 }
+
+
+# Calibration (a calibrated scenario's workbook only): where the factors came from, one row
+# per factor (what it is on, its symbol, median and log-sd editable, the lognormal's sd, the
+# jobs and years it rests on, its HDR variable, its share of CTPCOST's variance); the direct
+# cost with them and its sigma; the error routine on CTPCOST (one row per input, reading the
+# Uncertainty sheet's re-evaluations, then per factor); to the right, each trial's factor
+# draws and CTPCOST, in the Trials sheet's rows
+CAL_SOURCE_CELL = "B3"
+CAL_HEADER_ROW = 5
+CAL_FACTOR_FIRST_ROW = 6
+CAL_MAX_FACTORS = 5  # one per task at most
+CAL_COLUMNS = {
+    "factor on": "A",
+    "symbol": "B",
+    "median": "C",
+    "log-sd": "D",
+    "sd": "E",
+    "jobs": "F",
+    "first year": "G",
+    "last year": "H",
+    "HDR variable": "I",
+    "share %": "J",
+}
+CAL_TOTAL_ROWS = {"TPCOST": 13, "CTPCOST": 14, "sigma": 15}
+CAL_ROUTINE_HEADER_ROW = 18
+CAL_ROUTINE_FIRST_ROW = 19
+CAL_ROUTINE_COLUMNS = {
+    "input": "A",
+    "value": "B",
+    "sigma": "C",
+    "step": "D",
+    "CTPCOST stepped": "E",
+    "partial": "F",
+    "(partial × sigma)²": "G",
+    "share %": "H",
+}
+#: the trial columns start here: per factor its uniform and its draw, then CTPCOST and the
+#: CTPCOST kept (TRIAL_COST names it)
+CAL_TRIAL_FIRST_COL = 12  # column L
+PRICED_NAME, PRICED_SIGMA_NAME = PRICED, f"SIGMA_{PRICED}"
+
+
+def cal_factor_row(index: int) -> int:
+    return CAL_FACTOR_FIRST_ROW + index
+
+
+def cal_routine_row(index: int) -> int:
+    """The error routine's row of input ``index`` (then the factors, after the 37 inputs)."""
+    return CAL_ROUTINE_FIRST_ROW + index
+
+
+def log_sd_name(symbol: str) -> str:
+    """The defined name of a factor's log-sd cell."""
+    return f"{symbol}_LOGSD"

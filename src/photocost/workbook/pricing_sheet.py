@@ -27,7 +27,7 @@ from ..project.contingency import coverage, markups, risk_answers, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import fixed, general, live, record
-from .cells import define, task_rows
+from .cells import define, priced_names, task_rows
 from .layout import (
     BASIS_ROW,
     BID_TOTAL_NAME,
@@ -142,10 +142,10 @@ def _direct_cost(ws: Worksheet, est: Estimate, money: str) -> None:
     header(ws, FIRST_TASK_ROW - 1, ["line item", "", *COMPONENTS, "amount"], numbers_from=2)
     last_task = DIRECT_ROW - 1
     first_col = column_index_from_string(L.SETTING_COL)
-    task_rows(ws, est, FIRST_TASK_ROW, first_col, money)
+    task_rows(ws, est, FIRST_TASK_ROW, first_col, money, priced=True)
     direct = DIRECT_ROW
-    ws[f"A{direct}"] = "direct cost (TPCOST)"
-    costs = est.task_costs().values()
+    ws[f"A{direct}"] = f"direct cost ({priced_names(est)[0]})"
+    costs = est.priced_task_costs().values()
     sums = [sum(parts[c] for parts in costs) for c in COMPONENTS]
     for j, value in enumerate([*sums, sum(sum(parts.values()) for parts in costs)]):
         col = get_column_letter(first_col + j)  # the components, then the amount
@@ -213,15 +213,16 @@ def _markups(
     covered_cell = f"{SETTING}{CONTINGENCY_ROW}"
     z = f'IF({basis}="{labels["sigmas"]}",{sigmas},NORMSINV({percentile}/100))'
     kept = L.TRIAL_COST_NAME
+    tpcost, sigma_name = priced_names(est)
     reserve, overhead, profit_amount = markups(est, terms)
     if "montecarlo" in labels:
         ws[f"A{CONTINGENCY_ROW}"] = "contingency (setting: the share of trials it covers)"
         ws[cont] = (
-            f'=IF({basis}="{labels["montecarlo"]}",PERCENTILE({kept},{percentile}/100)-TPCOST,'
-            f"{z}*{L.SIGMA_NAME})"
+            f'=IF({basis}="{labels["montecarlo"]}",PERCENTILE({kept},{percentile}/100)-{tpcost},'
+            f"{z}*{sigma_name})"
         )
         covered = coverage(est, terms)
-        live(ws, covered_cell, f'=COUNTIF({kept},"<="&(TPCOST+{cont}))/COUNT({kept})', covered)
+        live(ws, covered_cell, f'=COUNTIF({kept},"<="&({tpcost}+{cont}))/COUNT({kept})', covered)
         covers = (
             f'" covers the direct cost in "&FIXED(100*{covered_cell},1)&" % of "&FIXED(COUNT('
             f'{kept}),0)&" simulated outcomes"&IF({basis}="{labels["normal"]}"," (the normal '
@@ -237,7 +238,7 @@ def _markups(
         ws[f"A{CONTINGENCY_ROW}"] = (
             "contingency (setting: the share it covers, normal approximation)"
         )
-        ws[cont] = f"={z}*{L.SIGMA_NAME}"
+        ws[cont] = f"={z}*{sigma_name}"
         covered = NormalDist().cdf(terms.z)
         live(ws, covered_cell, f"=NORMSDIST({z})", covered)
         covers = (
@@ -290,12 +291,13 @@ def _bid_in_words(
     c = L.bid_meta_cell("currency")
     m, t, sd = terms.currency, est.total, est.sigma
     total, cont = f"{AMOUNT}{TOTAL_ROW}", f"{AMOUNT}{CONTINGENCY_ROW}"
+    tpcost, sigma = priced_names(est)
     live(
         ws,
         f"A{L.WORDS_ROW}",
         f'="The bid is "&{c}&FIXED({total},0)&". The direct cost is estimated at "&{c}'
-        f'&FIXED(TPCOST,0)&" ± "&{c}&FIXED({L.SIGMA_NAME},0)&" (1 sigma), likely between "'
-        f'&{c}&FIXED(TPCOST-{L.SIGMA_NAME},0)&" and "&{c}&FIXED(TPCOST+{L.SIGMA_NAME},0)'
+        f'&FIXED({tpcost},0)&" ± "&{c}&FIXED({sigma},0)&" (1 sigma), likely between "'
+        f'&{c}&FIXED({tpcost}-{sigma},0)&" and "&{c}&FIXED({tpcost}+{sigma},0)'
         f'&". The contingency of "&{c}&FIXED({cont},0)&{covers[0]}',
         f"The bid is {m}{fixed(bid)}. The direct cost is estimated at {m}{fixed(t)} ± "
         f"{m}{fixed(sd)} (1 sigma), likely between {m}{fixed(t - sd)} and {m}{fixed(t + sd)}. "

@@ -112,6 +112,8 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
     correlation = _correlation(ws)
     if correlation:
         tables["correlation"] = correlation
+    if L.CALIBRATION in wb.sheetnames:
+        tables["calibration"] = _calibration(wb[L.CALIBRATION])
     block = {k: _cell(ws, f"{L.VALUE_COL}{row}") for k, row in L.BLOCK_ROWS.items()}
     strips = block.pop("strips")  # the rule counts a block's strips; the square has none
     if any(v not in (None, "") for v in block.values()):
@@ -155,6 +157,34 @@ def _correlation(ws: Any) -> dict[str, Any]:
             "rank": _cell(ws, f"{L.CORRELATION_RANK_COL}{row}"),
         }
     return groups
+
+
+def _calibration(ws: Any) -> dict[str, Any]:
+    """The Calibration sheet's factors and their provenance, as ``[calibration]`` holds
+    them inline (a profile's path is not kept: the factors are)."""
+    c = L.CAL_COLUMNS
+    factors: dict[str, Any] = {}
+    for k in range(L.CAL_MAX_FACTORS):
+        row = L.cal_factor_row(k)
+        covers = _cell(ws, f"{c['factor on']}{row}")
+        if covers in (None, ""):
+            break
+        entry = {
+            "median": _cell(ws, f"{c['median']}{row}"),
+            "log_sd": _cell(ws, f"{c['log-sd']}{row}"),
+            "jobs": _whole(_cell(ws, f"{c['jobs']}{row}")),
+        }
+        years = [_whole(_cell(ws, f"{c[key]}{row}")) for key in ("first year", "last year")]
+        if years != [None, None]:
+            entry["years"] = years
+        factors[str(covers)] = entry
+    source = _cell(ws, L.CAL_SOURCE_CELL)
+    return {"source": "" if source is None else source, "factors": factors}
+
+
+def _whole(value: Any) -> Any:
+    """A whole number as the scenario reads it (a spreadsheet may save 3 as 3.0)."""
+    return int(value) if isinstance(value, float) and value.is_integer() else value
 
 
 def _date(value: Any) -> Any:

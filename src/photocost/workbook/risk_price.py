@@ -17,6 +17,7 @@ from ..project.contingency import RiskAnswers, risk_answers, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live
+from .cells import priced_names
 from .style import currency_of, header, money_format
 
 __all__ = ["price_answers"]
@@ -32,13 +33,14 @@ def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
     answers = risk_answers(est, terms_of(est))
     cell = {a: L.risk_answer_cell(a) for a in L.RISK_ANSWERS}
     kept, n = L.TRIAL_COST_NAME, L.RISK_KEPT_CELL
+    tpcost = priced_names(est)[0]
     rate = _pricing(L.SETTING_COL, L.OVERHEAD_ROW)
     p = f"{_pricing(L.SETTING_COL, L.PERCENTILE_ROW)}/100"
     tail = (1 - CONFIDENCE) / 2
     rows = {
         "priced": (
-            "priced direct cost (TPCOST + contingency)",
-            f"=TPCOST+{_pricing(L.AMOUNT_COL, L.CONTINGENCY_ROW)}",
+            f"priced direct cost ({tpcost} + contingency)",
+            f"={tpcost}+{_pricing(L.AMOUNT_COL, L.CONTINGENCY_ROW)}",
         ),
         "exceeds": (
             "chance the direct cost exceeds it",

@@ -28,7 +28,7 @@ from ..project.contingency import RiskAnswers
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import fixed, live
-from .cells import define
+from .cells import define, priced_names
 from .risk_price import price_answers
 from .risk_sensitivity import sensitivity_section
 from .style import (
@@ -60,10 +60,11 @@ def _normal_at(est: Estimate, p: float) -> float:
 def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> None:
     money = money_format(currency_of(ws))
     kept = L.TRIAL_COST_NAME
+    tpcost, sigma = priced_names(est)
     header(
         ws,
         L.RISK_STATS_FIRST_ROW - 1,
-        ("TPCOST", "Monte Carlo", "normal approximation"),
+        (tpcost, "Monte Carlo", "normal approximation"),
         numbers_from=1,
     )
     for stat in L.RISK_STATS:
@@ -71,14 +72,14 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> None:
         ws[f"A{row}"] = stat
         if stat == "mean":
             live(ws, f"B{row}", f"=AVERAGE({kept})", mc.mean)
-            live(ws, f"C{row}", "=TPCOST", est.total)
+            live(ws, f"C{row}", f"={tpcost}", est.total)
         elif stat == "sd":
             live(ws, f"B{row}", f"=STDEV({kept})", mc.sd)
-            live(ws, f"C{row}", f"={L.SIGMA_NAME}", est.sigma)
+            live(ws, f"C{row}", f"={sigma}", est.sigma)
         else:
             p = int(stat[1:]) / 100
             live(ws, f"B{row}", f"=PERCENTILE({kept},{p:g})", mc.percentile(100 * p))
-            live(ws, f"C{row}", f"=TPCOST+{_Z[stat]}*{L.SIGMA_NAME}", _normal_at(est, p))
+            live(ws, f"C{row}", f"={tpcost}+{_Z[stat]}*{sigma}", _normal_at(est, p))
         ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = money
     chosen, row = L.RISK_CHOSEN_P_CELL, L.RISK_CHOSEN_ROW
     ws[f"A{int(chosen[1:])}"] = "a percentile of your choice (1 to 99)"
@@ -88,10 +89,10 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> None:
     dv.error, dv.errorTitle, dv.showErrorMessage = "A percentile is 1 to 99.", "percentile", True
     dv.add(chosen)
     ws.add_data_validation(dv)
-    ws[f"A{row}"] = "TPCOST at that percentile"
+    ws[f"A{row}"] = f"{tpcost} at that percentile"
     p = L.RISK_CHOSEN_DEFAULT / 100
     live(ws, f"B{row}", f"=PERCENTILE({kept},{chosen}/100)", mc.percentile(100 * p))
-    live(ws, f"C{row}", f"=TPCOST+NORMSINV({chosen}/100)*{L.SIGMA_NAME}", _normal_at(est, p))
+    live(ws, f"C{row}", f"={tpcost}+NORMSINV({chosen}/100)*{sigma}", _normal_at(est, p))
     ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = money
     cover = L.RISK_COVERAGE_CELL
     cur, m = L.bid_meta_ref("currency"), currency_of(ws)
@@ -119,12 +120,13 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> None:
 def _curve_data(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> tuple[int, int]:
     """Percentiles of the trials and of the normal approximation (the S-curve's data)."""
     first = L.RISK_CURVE_FIRST_ROW
+    tpcost, sigma = priced_names(est)
     header(ws, first - 1, ("probability", "Monte Carlo", "normal"), first_col=9, numbers_from=0)
     for k, p in enumerate(L.RISK_CURVE_PERCENTILES):
         row = first + k
         ws[f"I{row}"] = p / 100
         live(ws, f"J{row}", f"=PERCENTILE({L.TRIAL_COST_NAME},I{row})", mc.percentile(p))
-        live(ws, f"K{row}", f"=NORMINV(I{row},TPCOST,{L.SIGMA_NAME})", _normal_at(est, p / 100))
+        live(ws, f"K{row}", f"=NORMINV(I{row},{tpcost},{sigma})", _normal_at(est, p / 100))
         ws[f"I{row}"].number_format = "0%"
         ws[f"J{row}"].number_format = ws[f"K{row}"].number_format = money_format(currency_of(ws))
     return first, first + len(L.RISK_CURVE_PERCENTILES) - 1
@@ -161,7 +163,7 @@ def _histogram_data(
         currency_of(ws)
     )
     kept, n = L.TRIAL_COST_NAME, f"${L.RISK_KEPT_CELL[0]}${L.RISK_KEPT_CELL[1:]}"
-    sigma = L.SIGMA_NAME
+    tpcost, sigma = priced_names(est)
     low = math.floor(p1 / step) * step  # the first bin starts on a round amount
     outcomes = mc.outcomes
     for i in range(L.RISK_BINS):
@@ -179,7 +181,7 @@ def _histogram_data(
         live(
             ws,
             f"P{row}",
-            f"={n}*(NORMSDIST((N{row}-TPCOST)/{sigma})-NORMSDIST((M{row}-TPCOST)/{sigma}))",
+            f"={n}*(NORMSDIST((N{row}-{tpcost})/{sigma})-NORMSDIST((M{row}-{tpcost})/{sigma}))",
             expected,
         )
         ws[f"M{row}"].number_format = ws[f"N{row}"].number_format = money_format(currency_of(ws))
@@ -187,17 +189,21 @@ def _histogram_data(
     return first, last
 
 
-#: the S-curve's marks: what they are called in its legend, and their colours
-_MARK_NAMES = ("priced direct cost (TPCOST + contingency)", "break-even at the bid's price")
+#: the S-curve's marks' colours
 _MARK_COLOURS = ("C00000", "7030A0")
 
 
-def _marks(ws: Worksheet, answers: RiskAnswers) -> None:
+def _mark_names(tpcost: str) -> tuple[str, str]:
+    """What the S-curve's marks are called in its legend."""
+    return f"priced direct cost ({tpcost} + contingency)", "break-even at the bid's price"
+
+
+def _marks(ws: Worksheet, answers: RiskAnswers, tpcost: str) -> None:
     """The marks' points: probability 0 and 1 at each amount (the answers' cells)."""
     money = money_format(currency_of(ws))
     for k, answer in enumerate(L.RISK_MARKS):
         row = L.RISK_MARK_FIRST_ROW + 2 * k
-        ws[f"K{row}"] = _MARK_NAMES[k]
+        ws[f"K{row}"] = _mark_names(tpcost)[k]
         for dy in (0, 1):
             ws[f"I{row + dy}"] = dy
             amount = live(
@@ -206,10 +212,10 @@ def _marks(ws: Worksheet, answers: RiskAnswers) -> None:
             amount.number_format = money
 
 
-def _s_curve(ws: Worksheet, first: int, last: int) -> None:
+def _s_curve(ws: Worksheet, first: int, last: int, tpcost: str) -> None:
     chart = ScatterChart(scatterStyle="line")
-    chart.title = "S-curve of TPCOST"
-    chart.x_axis.title = "TPCOST ($)"
+    chart.title = f"S-curve of {tpcost}"
+    chart.x_axis.title = f"{tpcost} ($)"
     chart.y_axis.title = "cumulative probability"
     probability = Reference(ws, min_col=9, min_row=first, max_row=last)
     for col, name, colour, dash in (
@@ -224,7 +230,7 @@ def _s_curve(ws: Worksheet, first: int, last: int) -> None:
         series.graphicalProperties.line.prstDash = dash
         series.graphicalProperties.line.width = 28575  # 2.25 pt
         chart.series.append(series)
-    for k, (name, colour) in enumerate(zip(_MARK_NAMES, _MARK_COLOURS, strict=True)):
+    for k, (name, colour) in enumerate(zip(_mark_names(tpcost), _MARK_COLOURS, strict=True)):
         row = L.RISK_MARK_FIRST_ROW + 2 * k
         mark = Series(
             Reference(ws, min_col=9, min_row=row, max_row=row + 1),
@@ -245,9 +251,9 @@ def _s_curve(ws: Worksheet, first: int, last: int) -> None:
     ws.add_chart(chart, L.RISK_CURVE_CHART_CELL)
 
 
-def _histogram(ws: Worksheet, first: int, last: int) -> None:
+def _histogram(ws: Worksheet, first: int, last: int, tpcost: str) -> None:
     bars = BarChart()
-    bars.title = "Histogram of TPCOST: trials and the normal"
+    bars.title = f"Histogram of {tpcost}: trials and the normal"
     bars.add_data(Reference(ws, min_col=15, min_row=first - 1, max_row=last), titles_from_data=True)
     bars.set_categories(Reference(ws, min_col=13, min_row=first, max_row=last))
     bars.gapWidth = 10
@@ -259,7 +265,7 @@ def _histogram(ws: Worksheet, first: int, last: int) -> None:
     line.series[0].smooth = False
     bars.legend.position = "b"
     bars.x_axis.number_format = money_format(currency_of(ws))
-    bars.x_axis.title = "TPCOST from ($)"
+    bars.x_axis.title = f"{tpcost} from ($)"
     bars.y_axis.title = "trials"
     bars.x_axis.delete = bars.y_axis.delete = False
     bars += line
@@ -273,9 +279,10 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     if mc is None:
         raise ValueError("the Risk sheet needs an estimate with Monte Carlo trials")
     trials = mc.n
+    tpcost = priced_names(est)[0]
     title(
         ws,
-        "Risk: TPCOST over the Monte Carlo trials, and the normal approximation",
+        f"Risk: {tpcost} over the Monte Carlo trials, and the normal approximation",
         "The model is convex (photos go as 1/AE², measurement as 1/ROP), so the cost can "
         "have a long right tail that the normal approximation misses: compare the columns "
         "below. Edit the seed for another set of trials.",
@@ -318,9 +325,9 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     _statistics(ws, est, mc)
     answers = price_answers(ws, est)
     curve = _curve_data(ws, est, mc)
-    _marks(ws, answers)
-    _s_curve(ws, *curve)
-    _histogram(ws, *_histogram_data(ws, est, mc, *curve))
+    _marks(ws, answers, tpcost)
+    _s_curve(ws, *curve, tpcost)
+    _histogram(ws, *_histogram_data(ws, est, mc, *curve), tpcost)
     sensitivity_section(ws, est)
     widths(ws, A=42, B=15, C=22, I=12, J=14, K=14, M=12, N=12, O=8, P=8)
     printed(ws, L.PRINTED_THROUGH[L.RISK])

@@ -117,9 +117,10 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     ranges = _output_columns(ws, table, ranges)
     _rank_correlations(ws, est, table, ranges, percentiles)
     _headers(ws)
-    wb.defined_names[L.TRIAL_COST_NAME] = DefinedName(
-        L.TRIAL_COST_NAME, attr_text=f"{L.TRIALS}!{L.trial_range(L.KEPT_COL, trials)}"
-    )
+    if est.scenario.calibration is None:  # else the Calibration sheet's CTPCOST kept
+        wb.defined_names[L.TRIAL_COST_NAME] = DefinedName(
+            L.TRIAL_COST_NAME, attr_text=f"{L.TRIALS}!{L.trial_range(L.KEPT_COL, trials)}"
+        )
     ws.freeze_panes = f"B{L.TRIAL_FIRST_ROW}"
     # printed, the parameters and the first trials fit one landscape page (not 300 pages)
     # 108 columns do not print legibly: the printout says so and where the summary is

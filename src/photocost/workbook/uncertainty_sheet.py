@@ -297,9 +297,12 @@ def _sorted_swings(ws: Worksheet, est: Estimate, swings: tuple[Swing, ...]) -> N
             f"=INDEX(${L.LABEL_COL}${first}:${L.LABEL_COL}${last},{pick})",
             input_spec(s.symbol).label,
         )
-        live(ws, f"{low}{row}", f"=INDEX({column('TPCOST low')},{pick})-TPCOST", s.low - est.total)
+        live(ws, f"{low}{row}", f"=INDEX({column('TPCOST low')},{pick})-TPCOST", s.low - est.tpcost)
         live(
-            ws, f"{high}{row}", f"=INDEX({column('TPCOST high')},{pick})-TPCOST", s.high - est.total
+            ws,
+            f"{high}{row}",
+            f"=INDEX({column('TPCOST high')},{pick})-TPCOST",
+            s.high - est.tpcost,
         )
         ws[f"{low}{row}"].number_format = ws[f"{high}{row}"].number_format = money_format(
             currency_of(ws)
