@@ -180,7 +180,7 @@ def test_the_report_shows_the_factors_and_what_they_rest_on(est):
     from photocost.project.estimate_text import estimate_text
 
     text = estimate_text(est)
-    assert "With the firm's record (an example firm, 12 jobs 2015-2024)" in text
+    assert "With the firm's record: an example firm, 12 jobs 2015-2024" in text
     assert f"{MEASURE:<40} × 1.150 (log-sd 0.100; 12 jobs, 2015–2024)" in text
     assert "Monte Carlo of CTPCOST (with the firm's factors)" in text
     data = est.to_json()["calibrated"]
@@ -282,3 +282,112 @@ def test_a_calibrated_workbook_verifies_clean_and_a_forged_factor_does_not(book,
 
 def test_a_workbook_without_a_calibration_has_no_calibration_sheet(built):
     assert L.CALIBRATION not in openpyxl.load_workbook(built["ada"], read_only=True).sheetnames
+
+
+# --- the shipped example: a profile learnt from a simulated ledger, and its record --------
+
+
+@pytest.fixture(scope="module")
+def profiled():
+    from photocost.project.scenario import load_scenario, template_path
+
+    return load_scenario(template_path("ada_county_calibrated.toml"))
+
+
+def test_the_shipped_example_is_what_calibrate_learns_now():
+    import importlib.util
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parents[1] / "scripts" / "example_profile.py"
+    spec = importlib.util.spec_from_file_location("example_profile", script)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    for name, text in module.texts().items():
+        committed = (script.parents[1] / "templates" / name).read_text(encoding="utf-8")
+        assert committed == text, f"templates/{name} is stale: python scripts/example_profile.py"
+
+
+def test_a_profile_learnt_from_the_ledger_prices_p80_bids_that_cover_80_percent(tmp_path):
+    # the whole path a firm takes: a ledger (40 jobs simulated with measurement 15 % over the
+    # model), calibrate -o firm.toml, the next scenario names it; that scenario's P80 covers
+    # 80 % ± 3 % of 1,000 fresh jobs from the same truth, the paper's does not
+    from click.testing import CliRunner
+
+    from photocost.cli import cli
+    from photocost.history.simulate import simulated_ledger
+    from photocost.project.scenario import load_scenario, template_path
+
+    ada = template_path("ada_county_1978.toml")
+    shutil.copyfile(ada, tmp_path / "ada.toml")
+    truth = {MEASURE: 1.15}
+    ledger = tmp_path / "jobs.csv"
+    ledger.write_text(simulated_ledger(load_scenario(ada), "ada.toml", 40, truth), "utf-8")
+    result = CliRunner().invoke(cli, ["calibrate", str(ledger), "-o", str(tmp_path / "firm.toml")])
+    assert result.exit_code == 0, result.output
+    nxt = tmp_path / "next.toml"
+    nxt.write_text(ada.read_text() + '\n[calibration]\nprofile = "firm.toml"\n', "utf-8")
+    priced = run_estimate(load_scenario(nxt), mc_samples=10_000)
+    plain = run_estimate(load_scenario(ada), mc_samples=10_000)
+    fresh_text = simulated_ledger(load_scenario(ada), "ada.toml", 1000, truth, seed=107)
+    fresh = np.array([float(line.split(",")[3]) for line in fresh_text.splitlines()[1:]])
+    assert abs(np.mean(fresh <= priced.monte_carlo.percentile(80)) - 0.8) <= 0.03
+    assert np.mean(fresh <= plain.monte_carlo.percentile(80)) < 0.7
+
+
+def test_the_record_is_the_backtests(profiled):
+    from photocost.history.backtest import backtest
+    from photocost.history.ledger import read_ledger
+    from photocost.project.scenario import template_path
+
+    result = backtest(read_ledger(template_path("example_ledger.csv")))
+    assert profiled.calibration.record == tuple(s.past_job() for s in result.scores)
+
+
+def _record_refs(n: int) -> dict[str, tuple[str, str]]:
+    refs = {w: (L.CALIBRATION, L.cal_summary_cell(w)) for w in L.CAL_RECORD_SUMMARY}
+    for k in range(L.CAL_BINS):
+        refs[f"bin {k}"] = (L.CALIBRATION, f"{L.CAL_BIN_COLUMNS[2]}{L.CAL_RECORD_ROW + 2 + k}")
+    return refs
+
+
+def test_libreoffice_recomputes_the_records_scores_as_the_backtest(profiled, tmp_path):
+    # the sheet's formulas over the record against the backtest's own shares and bias, and
+    # numpy's histogram of where the actuals fell
+    require_libreoffice()
+    from photocost.history.backtest import TOTAL, backtest
+    from photocost.history.ledger import read_ledger
+    from photocost.project.scenario import template_path
+
+    book = write_workbook(profiled, tmp_path / "profiled.xlsx", trials=TRIALS)
+    (saved,) = libreoffice_recalculate([book], tmp_path / "lo")
+    refs = _record_refs(len(profiled.calibration.record))
+    got = read_values(saved, list(refs.values()))
+    result = backtest(read_ledger(template_path("example_ledger.csv")))
+    assert got[refs["jobs"]] == 12
+    assert got[refs["under P50"]] == pytest.approx(result.under_p50.share, abs=1e-12)
+    assert got[refs["under P80"]] == pytest.approx(result.under_p80.share, abs=1e-12)
+    # the record keeps the percentiles to the cent: the bias agrees to that
+    assert got[refs["bias"]] == pytest.approx(result.bias[TOTAL].factor, rel=1e-6)
+    counts, _ = np.histogram([s.where for s in result.scores], bins=10, range=(0, 1))
+    assert [got[refs[f"bin {k}"]] for k in range(10)] == counts.tolist()
+    assert verify_workbook(saved).status == 0
+
+
+def test_the_round_trip_keeps_the_record(profiled, tmp_path):
+    book = write_workbook(profiled, tmp_path / "profiled.xlsx", trials=30)
+    back = scenario_from_workbook(load_untrusted(book), "profiled.xlsx")
+    assert back.calibration.record == profiled.calibration.record
+    assert back.calibration.factors == profiled.calibration.factors
+    assert parse_scenario(scenario_toml(back)).calibration == back.calibration
+    assert verify_workbook(book).status == 0
+
+
+def test_a_bad_record_is_refused_naming_the_job_and_rule():
+    record = (
+        '[{ id = "j1", year = 2020, p10 = 5, p50 = 4, p80 = 6, p90 = 7, actual = 5, where = 0.5 }]'
+    )
+    table = f"record = {record}\nfactors = {{ planning = {{ median = 1, log_sd = 0.1 }} }}"
+    with pytest.raises(InputError) as caught:
+        parse_scenario(ada_text() + f"\n[calibration]\n{table}\n")
+    assert "calibration.record[1].p10" in str(caught.value)
+    assert "P10 ≤ P50 ≤ P80 ≤ P90" in str(caught.value)

@@ -15,8 +15,7 @@ from click.testing import CliRunner
 from scipy import stats
 
 from photocost.cli import cli
-from photocost.core.catalogue import TASKS
-from photocost.core.montecarlo import monte_carlo, trial_table
+from photocost.core.montecarlo import monte_carlo
 from photocost.history.backtest import TOTAL, backtest, share_interval
 from photocost.history.ledger import TASK_COLUMNS, LedgerError, read_ledger
 from photocost.project.scenario import load_scenario, template_path
@@ -103,22 +102,13 @@ def _simulated(folder, jobs: int, measurement: float, scatter: float = 0.1, seed
     """A ledger of ``jobs`` simulated from Ada County's own distributions (one trial each, on
     another seed than the estimate's), each task's actual times e^(scatter·z), measurement
     times ``measurement`` besides."""
+    from photocost.history.simulate import simulated_ledger
     from photocost.project.scenario import load_scenario
 
     ada = load_scenario(folder / "ada.toml")
-    table = trial_table(ada.values(), ada.sigmas(), jobs, seed)
-    rng = np.random.default_rng(seed)
-    header = HEADER + "," + ",".join(TASK_COLUMNS)
-    lines = [header]
-    for j in range(jobs):
-        tasks = []
-        for task, parts in TASKS.items():
-            cost = sum(float(table.outputs[symbol][j]) for symbol in parts.values())
-            factor = measurement if task.startswith("measurement") else 1.0
-            tasks.append(cost * factor * math.exp(scatter * rng.standard_normal()))
-        cells = ",".join(f"{c:.6f}" for c in tasks)
-        lines.append(f"job{j},1978,ada.toml,{sum(tasks):.6f},{cells}")
-    return read_ledger(_ledger(folder, "\n".join(lines) + "\n"))
+    bias = {"measurement, reduction and adjustment": measurement}
+    text = simulated_ledger(ada, "ada.toml", jobs, bias, scatter, seed, year=1978)
+    return read_ledger(_ledger(folder, text))
 
 
 def test_an_injected_measurement_bias_is_recovered(folder):

@@ -15,6 +15,7 @@ import pytest
 from photocost.boundary.recalc import libreoffice_recalculate
 from photocost.project.estimate import run_estimate
 from photocost.project.numbers import money
+from photocost.project.scenario import load_scenario, template_path
 from photocost.workbook import layout as L
 from photocost.workbook.cached_values import fixed
 
@@ -43,7 +44,10 @@ def sources(tmp_path_factory, built, skewed, calibrated):
     return {
         **built,
         "skewed": write_workbook(skewed, folder / "skewed.xlsx"),
-        "calibrated": write_workbook(calibrated, folder / "calibrated.xlsx"),
+        # the shipped example: its Calibration sheet prints the factors, then their record
+        "calibrated": write_workbook(
+            load_scenario(template_path("ada_county_calibrated.toml")), folder / "calibrated.xlsx"
+        ),
     }
 
 

@@ -59,7 +59,8 @@ def calibrate(ledger: Path, output: Path | None, plot: Path | None, force: bool)
     if output is not None:
         existed = output.exists()
         years = [job.year for job in found.jobs]
-        text = profile_toml(result.profile, str(ledger), len(found.jobs), years)
+        record = [score.past_job() for score in result.scores]
+        text = profile_toml(result.profile, str(ledger), len(found.jobs), years, record)
         write_text(output, text, force, inputs=[ledger])
         click.echo(written(output, existed, force, "the firm profile"))
     if plot is not None:

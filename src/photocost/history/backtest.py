@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.calibration import PastJob
 from ..core.catalogue import TASKS
 from ..core.distributions import beta_quantile
 from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
@@ -64,6 +65,12 @@ class JobScore:
     @property
     def ratio(self) -> float:
         return self.job.actual / self.tpcost
+
+    def past_job(self) -> PastJob:
+        """The job as the profile's record keeps it (the Calibration sheet shows it): the
+        estimate's percentiles to the cent, as a spreadsheet keeps them whole."""
+        p10, p50, p80, p90 = (round(p, 2) for p in (self.p10, self.p50, self.p80, self.p90))
+        return PastJob(self.job.id, self.job.year, p10, p50, p80, p90, self.job.actual, self.where)
 
 
 @dataclass(frozen=True)

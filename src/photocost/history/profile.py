@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.calibration import ALL_WORK, Calibration, CostFactor
+from ..core.calibration import ALL_WORK, Calibration, CostFactor, PastJob
 from ..core.catalogue import TASKS
 from ..core.hdr import TrialBlock
 from ..core.montecarlo import TrialTable
@@ -117,10 +117,15 @@ def calibrated_costs(table: TrialTable, factors: Mapping[str, Factor], seed: int
 
 
 def profile_toml(
-    factors: Mapping[str, Factor], ledger: str, jobs: int, years: Sequence[int]
+    factors: Mapping[str, Factor],
+    ledger: str,
+    jobs: int,
+    years: Sequence[int],
+    record: Sequence[PastJob] = (),
 ) -> str:
-    """The firm profile as a TOML file: each task's factor and what it rests on, and the
-    rules that made it."""
+    """The firm profile as a TOML file: each task's factor and what it rests on, the rules
+    that made it, and the ``record`` of the backtest (each job's estimate and actual: the
+    Calibration sheet of a workbook priced with the profile shows it)."""
     import tomlkit
 
     doc = tomlkit.document()
@@ -150,4 +155,11 @@ def profile_toml(
         )
         table[task] = entry
     doc["factors"] = table
+    if record:
+        jobs_table = tomlkit.aot()
+        for job in record:
+            entry = tomlkit.table()
+            entry.update({k: getattr(job, k) for k in PastJob.__dataclass_fields__})
+            jobs_table.append(entry)
+        doc["record"] = jobs_table
     return tomlkit.dumps(doc)

@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from ..boundary.untrusted import read_limited
-from ..core.calibration import ALL_WORK, Calibration, CostFactor
+from ..core.calibration import ALL_WORK, Calibration, CostFactor, PastJob
 from ..core.catalogue import TASKS
 from ..core.errors import Problem
 from ..core.validation import brief, control_character
@@ -38,7 +38,7 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover - exercised on Python 3.10 only
     import tomli as tomllib
 
-__all__ = ["MAX_LOG_SD", "MEDIAN_RANGE", "read_calibration"]
+__all__ = ["MAX_LOG_SD", "MAX_RECORD", "MEDIAN_RANGE", "read_calibration"]
 
 #: a factor's median: a firm's task costs within a tenth and ten times the model's
 MEDIAN_RANGE = (0.1, 10.0)
@@ -48,6 +48,12 @@ MAX_LOG_SD = 1.0
 MAX_SOURCE = 200
 #: the largest profile file read, in bytes
 MAX_PROFILE_BYTES = 100_000
+#: the most completed jobs a record holds (the Calibration sheet's table has a row for each)
+MAX_RECORD = 200
+#: the longest job id (as the ledger allows)
+MAX_JOB_ID = 40
+#: a record's job: its keys, the numbers in the order they must rise
+_JOB_KEYS = ("id", "year", "p10", "p50", "p80", "p90", "actual", "where")
 #: what a factor may cover: a task, or all the work at once
 COVERS = (*TASKS, ALL_WORK)
 _FACTOR_KEYS = ("median", "log_sd", "jobs", "years", "scatter", "bias_low", "bias_high")
@@ -64,13 +70,17 @@ def read_calibration(raw: Any, origin: str, problems: list[Problem]) -> Calibrat
             Problem("[calibration]", brief(raw), 'must be a table: profile = "firm.toml"')
         )
         return None
-    unknown_keys("calibration", raw, ("profile", "source", "factors"), problems)
+    unknown_keys("calibration", raw, ("profile", "source", "factors", "record"), problems)
     if "profile" in raw:
         if "factors" in raw:
             problems.append(
                 Problem("calibration.factors", brief(raw["factors"]), "give a profile or factors")
             )
             return None
+        if "record" in raw:
+            problems.append(
+                Problem("calibration.record", "[...]", "the profile's record is read from it")
+            )
         return _profile(raw["profile"], origin, problems)
     source = raw.get("source", "")
     if not isinstance(source, str) or len(source) > MAX_SOURCE or control_character(source, True):
@@ -78,7 +88,9 @@ def read_calibration(raw: Any, origin: str, problems: list[Problem]) -> Calibrat
             Problem("calibration.source", brief(source), f"one line of text, {MAX_SOURCE} at most")
         )
         source = ""
-    return _factors(raw.get("factors"), "calibration.factors", source, None, problems)
+    found = _factors(raw.get("factors"), "calibration.factors", source, None, problems)
+    record = _record(raw.get("record", []), "calibration.record", problems)
+    return None if found is None else Calibration(found.factors, found.source, record)
 
 
 def _profile(path: Any, origin: str, problems: list[Problem]) -> Calibration | None:
@@ -98,7 +110,9 @@ def _profile(path: Any, origin: str, problems: list[Problem]) -> Calibration | N
     ledger = head.get("ledger", "") if isinstance(head, Mapping) else ""
     jobs = head.get("jobs") if isinstance(head, Mapping) else None
     source = f"{path}, learnt from {ledger} ({jobs} jobs)" if ledger else path
-    return _factors(data.get("factors"), f"{path}: factors", source[:MAX_SOURCE], years, problems)
+    found = _factors(data.get("factors"), f"{path}: factors", source[:MAX_SOURCE], years, problems)
+    record = _record(data.get("record", []), f"{path}: record", problems)
+    return None if found is None else Calibration(found.factors, found.source, record)
 
 
 def _factors(
@@ -170,3 +184,48 @@ def _years(raw: Any) -> bool:
         and all(isinstance(y, int) and not isinstance(y, bool) for y in raw)
         and _YEARS[0] <= raw[0] <= raw[1] <= _YEARS[1]
     )
+
+
+def _record(raw: Any, where: str, problems: list[Problem]) -> tuple[PastJob, ...]:
+    """The record of completed jobs (none without one), problems appended."""
+    if not isinstance(raw, (list, tuple)) or len(raw) > MAX_RECORD:
+        problems.append(
+            Problem(where, brief(raw), f"a list of at most {MAX_RECORD} jobs {{ id, year, ... }}")
+        )
+        return ()
+    jobs = []
+    for k, entry in enumerate(raw, start=1):
+        job = _job(f"{where}[{k}]", entry, problems)
+        if job is not None:
+            jobs.append(job)
+    return tuple(jobs)
+
+
+def _job(where: str, entry: Any, problems: list[Problem]) -> PastJob | None:
+    if not isinstance(entry, Mapping):
+        problems.append(Problem(where, brief(entry), "must be a table { id, year, p10, ... }"))
+        return None
+    start = len(problems)
+    unknown_keys(where, entry, _JOB_KEYS, problems)
+    job_id, year = entry.get("id"), entry.get("year")
+    if not isinstance(job_id, str) or not 0 < len(job_id) <= MAX_JOB_ID:
+        problems.append(Problem(f"{where}.id", brief(job_id), f"text, 1 to {MAX_JOB_ID} long"))
+    elif (bad := control_character(job_id, True)) is not None:
+        problems.append(Problem(f"{where}.id", job_id, bad))
+    if isinstance(year, bool) or not isinstance(year, int) or not _YEARS[0] <= year <= _YEARS[1]:
+        problems.append(
+            Problem(f"{where}.year", brief(year), f"a year, {_YEARS[0]} to {_YEARS[1]}")
+        )
+    numbers = [entry.get(k) for k in ("p10", "p50", "p80", "p90")]
+    if not all(_number(x) and x > 0 for x in numbers) or numbers != sorted(numbers):
+        problems.append(
+            Problem(f"{where}.p10", brief(numbers), "the estimate's 0 < P10 ≤ P50 ≤ P80 ≤ P90")
+        )
+    actual, fell = entry.get("actual"), entry.get("where")
+    if not _number(actual) or not actual > 0:
+        problems.append(Problem(f"{where}.actual", brief(actual), "the cost, above 0"))
+    if not _number(fell) or not 0 <= fell <= 1:
+        problems.append(Problem(f"{where}.where", brief(fell), "a share of the trials, 0 to 1"))
+    if len(problems) > start:
+        return None
+    return PastJob(job_id, year, *(float(x) for x in numbers), float(actual), float(fell))

@@ -116,7 +116,7 @@ def calibration_lines(est: Estimate, money: Callable[[float], str]) -> list[str]
     shares = budget.shares
     lines = [
         "",
-        f"With the firm's record ({calibration.source or 'factors typed in the scenario'})",
+        f"With the firm's record: {calibration.source or 'factors typed in the scenario'}",
         f"  direct cost with the firm's factors (CTPCOST): {money(est.total)} ± "
         f"{money(est.sigma)} (1 sigma), TPCOST {money(est.tpcost)}",
     ]

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
+from ..core.calibration import PastJob
 from ..core.catalogue import INPUTS
 from ..core.distributions import STATED
 from .scenario import InputValue, Scenario
@@ -92,8 +93,16 @@ def _calibration_lines(scenario: Scenario) -> list[str]:
     calibration = scenario.calibration
     if calibration is None:
         return []
-    lines = ["", "[calibration]", f"source = {_toml_value(calibration.source)}", ""]
-    lines.append("[calibration.factors]")
+    lines = ["", "[calibration]", f"source = {_toml_value(calibration.source)}"]
+    if calibration.record:
+        lines.append("record = [")
+        for job in calibration.record:
+            keys = PastJob.__dataclass_fields__
+            lines.append(
+                "  { " + ", ".join(f"{k} = {_toml_value(getattr(job, k))}" for k in keys) + " },"
+            )
+        lines.append("]")
+    lines += ["", "[calibration.factors]"]
     for f in calibration.factors:
         parts = [f"median = {_toml_value(f.median)}", f"log_sd = {_toml_value(f.log_sd)}"]
         parts.append(f"jobs = {f.jobs}")

@@ -3,7 +3,8 @@
 Written only for a scenario with a ``[calibration]`` (:mod:`photocost.core.calibration`). At
 the top, where the factors came from and one row per factor: the task it is on, its symbol,
 its median and log-sd (editable, named, validated like the scenario's), the lognormal's sd,
-the jobs and years it rests on, its HDR variable and its share of the variance. Then TPCOST,
+the jobs and years it rests on, its HDR variable and its share of the variance (and on a
+second page the record of completed jobs they rest on: :mod:`.calibration_record`). Then TPCOST,
 CTPCOST = TPCOST + Σ (factor − 1) · its task's cost and CTPCOST's sigma by the paper's
 routine over the inputs and the factors: one row per input reading the task costs of the
 Uncertainty sheet's re-evaluation of its row, one row per factor. To the right, each trial's
@@ -19,6 +20,7 @@ import numpy as np
 from openpyxl.utils import get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.pagebreak import Break
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.calibration import Calibration, CostFactor
@@ -29,6 +31,7 @@ from ..project.calibration_table import MAX_LOG_SD, MEDIAN_RANGE
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live, live_array
+from .calibration_record import record_section
 from .cells import define
 from .style import (
     HEADER_FONT,
@@ -85,7 +88,7 @@ def calibration_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "contingency carry the firm's completed jobs. Edit a median or a log-sd to try another.",
     )
     wrapped(ws, L.SUBTITLE_CELL, "J", 45)
-    ws[L.beside(L.CAL_SOURCE_CELL)] = "learnt from"
+    ws[L.beside(L.CAL_SOURCE_CELL)] = "the factors' source"
     ws[L.CAL_SOURCE_CELL] = calibration.source or "factors typed in the scenario"
     header(ws, L.CAL_HEADER_ROW, list(_C), numbers_from=2)
     for k, factor in enumerate(calibration.factors):
@@ -94,10 +97,13 @@ def calibration_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     _routine(ws, est, calibration)
     if est.monte_carlo is not None:
         _trials(wb, ws, est, calibration)
-    widths(ws, A=40, B=16, C=13, D=11, E=12, F=11, G=12, H=10, I=10, J=9)
+    widths(ws, A=40, B=16, C=13, D=11, E=12, F=11, G=12, H=10, I=10, J=9, K=12, L=12)
     ws.row_dimensions[L.CAL_HEADER_ROW].height = 30
     last = L.cal_routine_row(len(INPUTS) + len(calibration.factors) - 1)
-    printed(ws, f"J{last}", title_rows=f"{L.CAL_ROUTINE_HEADER_ROW}:{L.CAL_ROUTINE_HEADER_ROW}")
+    if calibration.record:  # on a page of its own
+        ws.row_breaks.append(Break(id=L.CAL_RECORD_ROW - 1))
+        last = record_section(ws, calibration.record)
+    printed(ws, f"J{last}")
     protect(ws)
 
 

@@ -88,7 +88,7 @@ PRINTED_PAGES = {
     BID: 2,  # one page, two when the firm's own texts are long
     PRICING: 2,
     RISK: 2,  # the price's risk, then what moves the cost in the trials
-    CALIBRATION: 1,  # a calibrated scenario's workbook only
+    CALIBRATION: 2,  # a calibrated scenario's only: the factors, then the record they rest on
     MODEL: 1,
     UNCERTAINTY: 2,  # the charts and the table, then the rest of the table
     CHECKS: 1,
@@ -596,7 +596,7 @@ CAL_ROUTINE_COLUMNS = {
 }
 #: the trial columns start here: per factor its uniform and its draw, then CTPCOST and the
 #: CTPCOST kept (TRIAL_COST names it)
-CAL_TRIAL_FIRST_COL = 12  # column L
+CAL_TRIAL_FIRST_COL = 15  # column O: right of the record's table and its chart columns
 PRICED_NAME, PRICED_SIGMA_NAME = PRICED, f"SIGMA_{PRICED}"
 
 
@@ -612,3 +612,32 @@ def cal_routine_row(index: int) -> int:
 def log_sd_name(symbol: str) -> str:
     """The defined name of a factor's log-sd cell."""
     return f"{symbol}_LOGSD"
+
+
+#: the record the factors rest on (a profile's backtest), on the Calibration sheet's second
+#: page: a heading, the summary (label A, value C) beside the histogram's bins (from, to,
+#: jobs in F-H), the two charts, then one row per job
+CAL_RECORD_ROW = CAL_ROUTINE_FIRST_ROW + len(INPUTS) + CAL_MAX_FACTORS + 2
+CAL_RECORD_SUMMARY = ("jobs", "under P50", "under P80", "bias")
+CAL_BINS = 10  # where the actuals fell, in tenths
+CAL_BIN_COLUMNS = ("F", "G", "H")
+CAL_RECORD_CHART_ROW = CAL_RECORD_ROW + CAL_BINS + 2
+CAL_RECORD_TABLE_ROW = CAL_RECORD_CHART_ROW + 19  # the table's header
+CAL_RECORD_COLUMNS = {
+    "job": "A",
+    "year": "B",
+    "P10": "C",
+    "P50": "D",
+    "P80": "E",
+    "P90": "F",
+    "actual": "G",
+    "fell at": "H",
+    "actual ÷ P50": "I",
+    "ln(actual ÷ P50)": "J",
+    "bar below": "K",  # the chart's P10-P90 bars: P50 − P10 and P90 − P50 (not printed)
+    "bar above": "L",
+}
+
+
+def cal_summary_cell(what: str) -> str:
+    return f"C{CAL_RECORD_ROW + 1 + CAL_RECORD_SUMMARY.index(what)}"

@@ -18,6 +18,7 @@ from openpyxl.workbook.workbook import Workbook
 from ..core.catalogue import INPUTS
 from ..core.distributions import STATED
 from ..project.bid_terms import BASIS_LABELS, DATE_FORMATS, contingency_spelled
+from ..project.calibration_table import MAX_RECORD
 from ..project.correlation_table import MAX_GROUPS
 from ..project.scenario import Scenario, scenario_from_mapping
 from ..project.units import UnitError, from_model_unit
@@ -179,7 +180,27 @@ def _calibration(ws: Any) -> dict[str, Any]:
             entry["years"] = years
         factors[str(covers)] = entry
     source = _cell(ws, L.CAL_SOURCE_CELL)
-    return {"source": "" if source is None else source, "factors": factors}
+    found = {"source": "" if source is None else source, "factors": factors}
+    record = _record(ws)
+    if record:
+        found["record"] = record
+    return found
+
+
+def _record(ws: Any) -> list[dict[str, Any]]:
+    """The record's table: each job's id, year, percentiles, actual and where it fell."""
+    c = L.CAL_RECORD_COLUMNS
+    keys = {"job": "id", "year": "year", "P10": "p10", "P50": "p50", "P80": "p80"}
+    keys.update({"P90": "p90", "actual": "actual", "fell at": "where"})
+    jobs = []
+    for k in range(MAX_RECORD + 1):  # one more than a record holds: refused if filled
+        row = L.CAL_RECORD_TABLE_ROW + 1 + k
+        if _cell(ws, f"{c['job']}{row}") in (None, ""):
+            break
+        job = {key: _cell(ws, f"{c[label]}{row}") for label, key in keys.items()}
+        job["year"] = _whole(job["year"])
+        jobs.append(job)
+    return jobs
 
 
 def _whole(value: Any) -> Any:
