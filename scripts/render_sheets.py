@@ -3,7 +3,9 @@ LibreOffice as a user's printer would print them.
 
 python scripts/render_sheets.py     # writes docs/{inputs,costs,uncertainty,risk}-sheet.png,
                                     # and docs/risk-trials-sheet.png: the Risk sheet's second
-                                    # page for templates/ada_county_risk.toml
+                                    # page for templates/ada_county_risk.toml, and
+                                    # docs/calibration{,-record}-sheet.png: the Calibration
+                                    # sheet's pages for templates/ada_county_calibrated.toml
                                     # (needs soffice and pdftoppm)
 """
 
@@ -26,6 +28,8 @@ PICTURES = {
     "uncertainty-sheet": ("ada_county_1978.toml", L.UNCERTAINTY, 1),
     "risk-sheet": ("ada_county_1978.toml", L.RISK, 1),
     "risk-trials-sheet": ("ada_county_risk.toml", L.RISK, 2),
+    "calibration-sheet": ("ada_county_calibrated.toml", L.CALIBRATION, 1),
+    "calibration-record-sheet": ("ada_county_calibrated.toml", L.CALIBRATION, 2),
 }
 
 

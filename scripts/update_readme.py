@@ -143,6 +143,56 @@ def risk_table() -> str:
 RISK_TRIALS = 10_000
 
 
+def profile_table() -> str:
+    """Ada County priced without and with the shipped example profile (10,000 trials), and
+    both prices against 1,000 fresh jobs from the example ledger's own truth."""
+    import numpy as np
+
+    from photocost.history.simulate import simulated_ledger
+    from photocost.project.contingency import risk_answers
+    from photocost.project.estimate import run_estimate
+    from photocost.project.numbers import money, percent
+    from photocost.project.scenario import load_scenario, template_path
+
+    sys.path.insert(0, str(ROOT))
+    from scripts.example_profile import BIAS
+
+    ada = load_scenario(template_path("ada_county_1978.toml"))
+    cases = {
+        "as the paper prices it": ada,
+        "with `example_profile.toml`": load_scenario(template_path("ada_county_calibrated.toml")),
+    }
+    truth = simulated_ledger(ada, ada.origin, 1000, BIAS, seed=107)
+    fresh = np.array([float(line.split(",")[3]) for line in truth.splitlines()[1:]])
+    columns = []
+    for scenario in cases.values():
+        est = run_estimate(scenario, mc_samples=RISK_TRIALS, keep_trials=True)
+        mc, a = est.monte_carlo, risk_answers(est, scenario.bid)
+        columns.append(
+            [
+                f"{money(est.total)} ± {money(est.sigma)}",
+                money(mc.percentiles[80]),
+                money(a.price),
+                percent(100 * a.loses),
+                percent(100 * float(np.mean(fresh <= mc.percentiles[80]))),
+                percent(100 * float(np.mean(fresh > a.break_even))),
+            ]
+        )
+    labels = [
+        "direct cost priced (TPCOST; CTPCOST with the factors) ± sigma",
+        "P80 (the bid prices it)",
+        "the bid's price before tax (+ 15 %, + 10 %)",
+        "chance of a loss at that price, by its own trials",
+        "1,000 fresh jobs of the firm's truth: share under the P80",
+        "… share that lose money at that price",
+    ]
+    rows = ["| Ada County, 10,000 trials | " + " | ".join(cases) + " |", "|---" * 3 + "|"]
+    rows += [
+        f"| {label} | " + " | ".join(c[k] for c in columns) + " |" for k, label in enumerate(labels)
+    ]
+    return "\n".join(rows)
+
+
 def blocks() -> dict[str, str]:
     """Generated block name → its Markdown."""
     sys.path.insert(0, str(ROOT))  # the tamper catalogue lives with the tests that prove it
@@ -155,6 +205,7 @@ def blocks() -> dict[str, str]:
         "shapes": shapes_table(),
         "price": price_table(),
         "risk": risk_table(),
+        "profile": profile_table(),
     }
 
 

@@ -144,7 +144,11 @@ def _direct_cost(ws: Worksheet, est: Estimate, money: str) -> None:
     first_col = column_index_from_string(L.SETTING_COL)
     task_rows(ws, est, FIRST_TASK_ROW, first_col, money, priced=True)
     direct = DIRECT_ROW
-    ws[f"A{direct}"] = f"direct cost ({priced_names(est)[0]})"
+    ws[f"A{direct}"] = (
+        "direct cost ("
+        + ("TPCOST" if est.priced == "TPCOST" else "CTPCOST: with the firm's factors")
+        + ")"
+    )
     costs = est.priced_task_costs().values()
     sums = [sum(parts[c] for parts in costs) for c in COMPONENTS]
     for j, value in enumerate([*sums, sum(sum(parts.values()) for parts in costs)]):
