@@ -1889,11 +1889,28 @@ class CostFactor:
 
 
 @dataclass(frozen=True)
+class PastJob:
+    """One completed job of the record a profile was learnt from: its estimate's percentiles
+    (the Monte Carlo's, at its own inputs), what it cost, and where that fell in the trials."""
+
+    id: str
+    year: int
+    p10: float
+    p50: float
+    p80: float
+    p90: float
+    actual: float
+    where: float  # the share of the estimate's trials at or below the actual
+
+
+@dataclass(frozen=True)
 class Calibration:
-    """The firm's factors (none on a task twice) and where they were learnt."""
+    """The firm's factors (none on a task twice), where they were learnt, and the record of
+    completed jobs they rest on (provenance: it does not enter the estimate)."""
 
     factors: tuple[CostFactor, ...]
     source: str = ""  # the profile or ledger they come from, as the scenario names it
+    record: tuple[PastJob, ...] = ()
 
     def values(self) -> dict[str, float]:
         """Each factor's median by symbol: its value in the error routine."""
