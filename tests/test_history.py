@@ -206,3 +206,18 @@ def test_calibrate_draws_its_picture(tmp_path):
     assert (width, height) == (1210, 495)  # 11 × 4.5 inches at 110 dpi
     again = CliRunner().invoke(cli, ["calibrate", ledger, "--plot", str(plot)])
     assert again.exit_code == 2 and plot.read_bytes() == data  # never over a file unasked
+
+
+def test_from_ten_jobs_the_factors_intervals_hold_the_truth_about_nine_times_in_ten(folder):
+    # 20 ledgers of 10 jobs each (measurement +15 %, the other tasks unbiased): of the 80
+    # intervals (4 tasks; Ada County has no monumentation), a 90 % interval misses about 8; 64
+    # or more hold the truth unless the intervals are too narrow (3 sd below the 72 expected)
+    truth = {"photography and flight": 1.0, "targeting": 1.0, "planning": 1.0}
+    truth["measurement, reduction and adjustment"] = 1.15
+    held = 0
+    for seed in range(20):
+        profile = backtest(_simulated(folder, 10, measurement=1.15, seed=1000 + seed)).profile
+        for task, factor in truth.items():
+            low, high = profile[task].interval()
+            held += low <= factor <= high
+    assert held >= 64, held
