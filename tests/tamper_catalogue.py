@@ -103,6 +103,21 @@ def _attr(obj: Callable[[Any], Any], name: str, value: Any) -> Callable[[Any], N
 
 LO_TOTAL = f"{L.AMOUNT_COL}{L.TOTAL_ROW}"
 
+
+def _validation(sheet: str, cell: str, **changes: Any) -> Callable[[Any], None]:
+    """The data validation on ``cell`` changed (its other cells with it)."""
+
+    def change(wb: Any) -> None:
+        for dv in wb[sheet].data_validations.dataValidation:
+            if cell in {str(r) for r in dv.sqref.ranges} or cell in str(dv.sqref).split():
+                for key, value in changes.items():
+                    setattr(dv, key, value(getattr(dv, key)) if callable(value) else value)
+                return
+        raise AssertionError(f"no validation on {sheet}!{cell}")
+
+    return change
+
+
 CATALOGUE: list[Tamper] = [
     # the model's formulas
     Tamper("[5] TPHC replaced by its value", setter(L.MODEL, "F10", 13809.37), "formula-constant", L.MODEL, "F10"),
@@ -157,6 +172,10 @@ CATALOGUE: list[Tamper] = [
     Tamper("a total's number format ;;; (shows nothing)", _attr(lambda wb: wb[L.COSTS]["F10"], "number_format", ";;;"), "presentation", L.COSTS, "F10"),
     Tamper("the contingency in white text", _white, "presentation", L.PRICING, CONT),
     Tamper("a conditional format on the validity flags", _conditional, "presentation", L.CHECKS, ""),
+    Tamper("a validation loosened (the percentile 50-99.9 → 0-100)", _validation(L.PRICING, f"C{L.PERCENTILE_ROW}", formula1="0", formula2="100"), "validation-changed", L.PRICING, f"C{L.PERCENTILE_ROW}"),
+    Tamper("a validation that only informs (the seed)", _validation(L.RISK, L.RISK_SEED_CELL, errorStyle="information"), "validation-changed", L.RISK, L.RISK_SEED_CELL),
+    Tamper("a validation's error message turned off (an input)", _validation(L.INPUTS_SHEET, "E5", showErrorMessage=False), "validation-changed", L.INPUTS_SHEET, "E5"),
+    Tamper("the basis list given another choice", _validation(L.PRICING, BASIS, formula1=lambda f: f[:-1] + ',lots"'), "validation-changed", L.PRICING, BASIS),
     Tamper("the Bid's data validations removed", _attr(lambda wb: wb[L.PRICING].data_validations, "dataValidation", []), "presentation", L.PRICING, BASIS),
     Tamper("the Model sheet's protection removed", _attr(lambda wb: wb[L.MODEL].protection, "sheet", False), "presentation", L.MODEL, ""),
 ]  # fmt: skip

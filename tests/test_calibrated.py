@@ -227,6 +227,7 @@ def test_gnumeric_recomputes_the_references_calibrated_bid(book, calibrated, tmp
     saved = gnumeric_recalculate(book, tmp_path)
     est = run_estimate(calibrated, mc_samples=TRIALS, keep_trials=True)
     _assert_reference(read_values(saved, list(_cells(est))), est)
+    assert verify_workbook(saved).status == 0  # an honest save by Gnumeric verifies clean
 
 
 def test_the_factors_are_editable_cells_with_their_provenance(book):
@@ -391,3 +392,18 @@ def test_a_bad_record_is_refused_naming_the_job_and_rule():
         parse_scenario(ada_text() + f"\n[calibration]\n{table}\n")
     assert "calibration.record[1].p10" in str(caught.value)
     assert "P10 ≤ P50 ≤ P80 ≤ P90" in str(caught.value)
+
+
+def test_a_loosened_factor_validation_is_a_finding(book, tmp_path):
+    forged = tmp_path / "loosened.xlsx"
+    shutil.copyfile(book, forged)
+    wb = openpyxl.load_workbook(forged)
+    ws = wb[L.CALIBRATION]
+    cell = f"{L.CAL_COLUMNS['median']}{L.cal_factor_row(1)}"
+    for dv in ws.data_validations.dataValidation:
+        if cell in {str(r) for r in dv.sqref.ranges}:
+            dv.formula2 = "1000"  # a factor of 1,000 now accepted
+    wb.save(forged)
+    report = verify_workbook(forged)
+    assert report.status == 1
+    assert any(f.cell == cell for f in report.findings), report.findings

@@ -21,7 +21,7 @@ from ..workbook import layout as L
 from ..workbook.build import build_workbook
 from ..workbook.defaults import MAX_TRIALS
 from .cell_audit import audit_cells
-from .editable_audit import audit_editable, audit_inputs, is_number
+from .editable_audit import audit_editable, audit_inputs, audit_validations, is_number
 from .findings import Finding
 from .presentation_audit import audit_presentation
 
@@ -195,6 +195,7 @@ def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
         if sheet == L.INPUTS_SHEET:
             findings += audit_inputs(got_ws)
         findings += audit_editable(sheet, want_ws, got_ws)
+        findings += audit_validations(sheet, want_ws, got_ws)
         findings += audit_presentation(sheet, want_ws, got_ws)
         findings += audit_cells(sheet, want_ws, got_ws, _what, _skip(sheet))
     return findings

@@ -12,6 +12,9 @@ import math
 import re
 from typing import Any
 
+from openpyxl.formula import Tokenizer
+from openpyxl.formula.tokenizer import Token
+
 from ..core.catalogue import INPUT_SYMBOLS, INPUTS
 from ..core.validation import check_sigma, check_value
 from ..project.correlation_table import MAX_GROUPS
@@ -19,7 +22,13 @@ from ..workbook import layout as L
 from .cell_audit import cell_formula, editable_cells
 from .findings import Finding
 
-__all__ = ["audit_editable", "audit_inputs", "is_number", "validation_map"]
+__all__ = [
+    "audit_editable",
+    "audit_inputs",
+    "audit_validations",
+    "is_number",
+    "validation_map",
+]
 
 _BOUNDS = {
     "between": lambda v, a, b: a <= v <= b,
@@ -109,6 +118,64 @@ def audit_editable(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
             continue  # an optional cell (the block's length) left empty, as built
         kind = "input-range" if is_number(value) or dv.type == "list" else "input-text"
         findings.append(Finding(kind, sheet, coord, what, _rule(dv), value))
+    return findings
+
+
+def _bound(formula: Any) -> tuple[Any, ...]:
+    """A validation's formula as compared: its tokens, each number as a number (``1e-12`` and
+    ``0.000000000001`` alike, as Gnumeric and the generator spell it), names and functions in
+    capitals, without the leading ``=`` or spaces."""
+    text = "" if formula is None else str(formula).strip().removeprefix("=")
+    if not text:
+        return ()
+    tokens = []
+    for token in Tokenizer("=" + text).items:
+        if token.type == Token.WSPACE:
+            continue
+        if token.type == Token.OPERAND and token.subtype == Token.NUMBER:
+            tokens.append(float(token.value))
+        elif token.type == Token.OPERAND and token.subtype == Token.TEXT:
+            tokens.append(token.value)  # a list's items, as written
+        else:
+            tokens.append(token.value.upper())
+    return tuple(tokens)
+
+
+def _accepts(dv: Any) -> tuple[Any, ...]:
+    """What decides which values a validation lets in: its type, its rule (operator and
+    bounds; a list's items; a custom formula alone, whatever operator a program writes beside
+    it; a second bound only for between, LibreOffice writing 0 for the others), and whether a
+    wrong entry is refused (error style stop, the error shown)."""
+    kind = dv.type or "any"
+    rule: tuple[Any, ...] = (_bound(dv.formula1),)
+    if kind not in ("custom", "list"):
+        operator = dv.operator or "between"  # a second bound only where it has one
+        second = _bound(dv.formula2) if operator in ("between", "notBetween") else ()
+        rule = (operator, _bound(dv.formula1), second)
+    return (kind, *rule, dv.errorStyle or "stop", bool(dv.showErrorMessage))
+
+
+def audit_validations(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
+    """Each validation the generator writes, as the file holds it on the same cell: the same
+    rule, refused the same way (a removed one: the presentation audit's)."""
+    findings = []
+    found = validation_map(got_ws)
+    reported = set()
+    for cell, dv in validation_map(want_ws).items():
+        got = found.get(cell)
+        if got is None or _accepts(got) == _accepts(dv) or id(got) in reported:
+            continue
+        reported.add(id(got))  # one finding per changed validation, at its first cell
+        findings.append(
+            Finding(
+                "validation-changed",
+                sheet,
+                cell,
+                f"{sheet} {cell} data validation",
+                _rule(dv),
+                _rule(got) if got.type else "any value",
+            )
+        )
     return findings
 
 

@@ -82,6 +82,12 @@ _ALL = (
     FindingKind("input-text", "an input cell holds text or is empty"),
     FindingKind("input-formula", "an input cell holds a formula"),
     FindingKind("input-range", "an input is outside its valid range"),
+    FindingKind(
+        "validation-changed",
+        "a data validation admits other values than the generator's",
+        "a cell's data validation was changed: another type, operator, bound or list, or an "
+        "error that warns or stays silent instead of refusing",
+    ),
     FindingKind("calc-manual", "calculation is set to manual"),
     FindingKind(
         "trials-changed",
