@@ -41,6 +41,7 @@ def _ledger(folder, text: str):
         ("id,year,scenario,actual,colour\nj1,1978,ada.toml,1,red",
          "line 1, header = 'colour': unknown"),
         ("id,year,actual\nj1,1978,1", "line 1, header = 'scenario': missing"),
+        ("id,year,scenario,actual\nj1,1978,ada.toml,1" + "0" * 5000, "(5,001 characters)"),
         (f"{HEADER}\nj1,78.5,ada.toml,125000", "line 2, year = '78.5': a whole year"),
         (f"{HEADER}\nj1,1978,ada.toml,-5", "line 2, actual = '-5': the job's actual direct cost"),
         (f"{HEADER}\nj1,1978,ada.toml,\"125,000\"", "no thousands separators"),

@@ -58,8 +58,15 @@ class LedgerProblem:
 
     @property
     def message(self) -> str:
-        shown = "(empty)" if self.value in (None, "") else repr(self.value)
+        value = self.value
+        if isinstance(value, str) and len(value) > SHOWN:  # a cell of 5,000 digits, cut short
+            value = f"{value[:SHOWN]}… ({len(value):,} characters)"
+        shown = "(empty)" if value in (None, "") else repr(value)
         return f"line {self.line}, {self.column} = {shown}: {self.rule}"
+
+
+#: the most characters of a wrong cell a message shows
+SHOWN = 40
 
 
 class LedgerError(PhotocostError, ValueError):
