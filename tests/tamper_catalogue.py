@@ -192,6 +192,16 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "stale-values",
         "test_a_forged_saved_value_is_stale",
     ),
+    (
+        "a forged saved text (the bid in words, a check's verdict) or the Risk sheet's P80",
+        "stale-values",
+        "test_a_forged_saved_text_is_stale",
+    ),
+    (
+        "a saved text where a number belongs (a task's cost)",
+        "stale-values",
+        "test_a_saved_text_where_a_number_belongs_is_stale",
+    ),
     ("a zip bomb, an entity bomb, macros (.xlsm)", "refused", "test_verify.py: hostile files"),
 ]
 

@@ -4,6 +4,7 @@ by LibreOffice and Gnumeric are clean."""
 from __future__ import annotations
 
 import io
+import re
 import shutil
 import zipfile
 from pathlib import Path
@@ -146,6 +147,48 @@ def test_a_forged_saved_value_is_stale(tmp_path, saved_small, verifier, sheet, c
     forged = forge(saved_small, tmp_path / "forged.xlsx", sheet, cell, "99999")
     report = verifier.verify(forged)
     assert report.status == 1
+    assert ("stale-values", sheet, cell) in {(f.kind, f.sheet, f.cell) for f in report.findings}
+
+
+@SAVED_GROUP
+@pytest.mark.libreoffice
+@pytest.mark.parametrize(
+    ("sheet", "cell", "value"),
+    [
+        (L.PRICING, f"A{L.WORDS_ROW}", "The bid is $1."),  # the bid in words
+        (L.CHECKS, "D6", "fine"),  # a validity check's verdict in words
+        (L.RISK, L.risk_stat_cell("P80"), "99999"),  # the trials' P80, read by previews
+    ],
+)
+def test_a_forged_saved_text_is_stale(tmp_path, saved_small, verifier, sheet, cell, value):
+    forged = forge(saved_small, tmp_path / "forged.xlsx", sheet, cell, value)
+    report = verifier.verify(forged)
+    assert ("stale-values", sheet, cell) in {(f.kind, f.sheet, f.cell) for f in report.findings}
+
+
+@SAVED_GROUP
+@pytest.mark.libreoffice
+def test_a_saved_text_where_a_number_belongs_is_stale(tmp_path, saved_small, verifier):
+    sheet, cell = L.COSTS, "F10"  # a task's cost, saved as the text "0"
+    index = openpyxl.load_workbook(saved_small).sheetnames.index(sheet) + 1
+    part = f"xl/worksheets/sheet{index}.xml"
+    forged = tmp_path / "typed.xlsx"
+    with zipfile.ZipFile(saved_small) as src, zipfile.ZipFile(forged, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            if item.filename == part:
+                text = data.decode()
+                start = text.index(f'<c r="{cell}"')
+                end = text.index("</c>", start)
+                body = text[start:end]
+                head = body[: body.index(">")]
+                head = re.sub(r' t="[^"]*"', "", head) + ' t="str"'
+                body = head + body[body.index(">") :]
+                v = body.index("<v>")
+                body = body[: v + 3] + "0" + body[body.index("</v>") :]
+                data = (text[:start] + body + text[end:]).encode()
+            dst.writestr(item, data)
+    report = verifier.verify(forged)
     assert ("stale-values", sheet, cell) in {(f.kind, f.sheet, f.cell) for f in report.findings}
 
 

@@ -106,7 +106,10 @@ _ALL = (
         "stale-values",
         "values saved in the file disagree with a recomputation",
         "values saved by Excel or LibreOffice (what a preview shows) disagree with a "
-        "recomputation, on any sheet: stale, or forged",
+        "recomputation, on any sheet: numbers, texts (the bid in words, a check's verdict) and "
+        "their type; stale, or forged (the trials' table is checked through the Risk sheet's "
+        "statistics, and the bid's texts and the Risk sheet on another seed by `--engine "
+        "libreoffice`)",
     ),
     FindingKind(
         "numbers",

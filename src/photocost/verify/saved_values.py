@@ -40,6 +40,35 @@ def _is_number(value: object) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool)
 
 
+def _check_other_values(report: Report, saved: dict, recomputed: dict, blank_ok: frozenset) -> None:
+    """Saved text, booleans and errors must be the recomputation's exactly, and a saved value
+    must be of the recomputation's type (a text or a boolean where a number belongs)."""
+    skip = set(RESULT_REFS) | set(RISK_RESULT_REFS) | {(f.sheet, f.cell) for f in report.findings}
+    before = len(report.findings)
+    for ref, now in recomputed.items():
+        got = saved.get(ref)
+        if ref in skip or got is None or now is None:
+            continue
+        if _is_number(now) and _is_number(got):
+            continue  # the numbers' own check, with its tolerance
+        if isinstance(now, float) and not math.isfinite(now):
+            continue  # an undefined number: an engine's error or blank, as it spells it
+        if type(got) is type(now) and got == now:
+            continue
+        if got == "" and ref in blank_ok:
+            continue
+        report.findings.append(
+            Finding(
+                "stale-values", ref[0], ref[1], f"{ref[0]}!{ref[1]}, saved in the file", now, got
+            )
+        )
+    if len(report.findings) > before:
+        report.notes.append(
+            f"{len(report.findings) - before} saved texts or values of another type disagree "
+            "with the workbook's formulas (stale, or forged)"
+        )
+
+
 def check_cached(
     report: Report, cached: Workbook, want: dict[tuple, Expected], recomputed: dict
 ) -> None:
@@ -78,8 +107,14 @@ def check_risk_saved(report: Report, cached: Workbook, risk: dict[tuple, Expecte
         )
 
 
-def check_everywhere(report: Report, saved: dict, recomputed: dict) -> None:
-    """Every saved number against its recomputation, each within its column's typical size."""
+def check_everywhere(
+    report: Report, saved: dict, recomputed: dict, blank_ok: frozenset = frozenset()
+) -> None:
+    """Every saved value against its recomputation: a number within its column's typical
+    size, anything else (text, a boolean, an error) the same type and value exactly, and a
+    saved value of another type than the recomputation's a finding of its own; the cells of
+    ``blank_ok`` may be saved blank (the add-in's, computed by a program without it)."""
+    _check_other_values(report, saved, recomputed, blank_ok)
     numbers = {
         ref: v
         for ref, v in recomputed.items()

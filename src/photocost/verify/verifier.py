@@ -159,14 +159,23 @@ class Verifier:
         reference's values, which the harness ties to the formulas. Every editable cell a
         formula reads is one of those (the notes are text no formula reads).
         """
-        outputs, tornado = _saved_cells(generator)
+        # the bid's and the Risk sheet's cells hang on the trials: the generator's are the
+        # file's only on the generator's seed and chosen percentile (LibreOffice's are the file's)
+        on_trials = lo_values is not None or risk_settings(found) == (
+            DEFAULT_SEED,
+            float(L.RISK_CHOSEN_DEFAULT),
+        )
+        outputs, tornado = _saved_cells(generator, on_trials)
         if L.UNCERTAINTY not in found.sheetnames:
             tornado = []
         saved = {ref: cached[ref[0]][ref[1]].value for ref in [*outputs, *tornado]}
+        # the Add-in sheet's results (the add-in's functions, and what they compare) are blank
+        # where the program has no add-in
+        addin = frozenset(ref for ref in outputs if ref[0] == L.ADDIN)
         if all(v is None for v in saved.values()):
             return  # nothing saved (a file from openpyxl): nothing can be stale
         if lo_values is not None:
-            check_everywhere(report, saved, lo_values)
+            check_everywhere(report, saved, lo_values, addin)
             return
         if not clean:
             return  # a file with findings: its own recomputation is what the findings are about
@@ -174,7 +183,7 @@ class Verifier:
             report.notes.append("saved values beside the flight plan and GPS savings not checked")
             return
         recomputed = {ref: generator.cached.get(ref[0], {}).get(ref[1]) for ref in saved}
-        check_everywhere(report, saved, recomputed)
+        check_everywhere(report, saved, recomputed, addin)
 
     def _scenario_of(self, found: Workbook, shown: str, report: Report) -> Scenario | None:
         """The scenario the file's editable cells hold, or None when they hold no valid one;
@@ -318,17 +327,30 @@ class Verifier:
         return report
 
 
-def _saved_cells(generator: Workbook) -> tuple[list[Ref], list[Ref]]:
-    """The generator's formula cells whose saved values are checked on every sheet but those
-    that hang on the trials (Risk, Trials, and the Pricing and Bid sheets' contingency), and
-    the tornado's (the Uncertainty sheet's columns it fills)."""
+def _saved_cells(generator: Workbook, on_trials: bool = True) -> tuple[list[Ref], list[Ref]]:
+    """The generator's formula cells whose saved values are checked, on every sheet but the
+    Trials sheet's table (the Risk sheet's statistics over it are), the bid's dates when it is
+    dated the day it is opened (TODAY()), and without ``on_trials`` the sheets that hang on
+    the trials (Bid, Pricing and Risk); and apart, the tornado's (the Uncertainty
+    sheet's columns it fills)."""
     everywhere, tornado = [], []
+    volatile = set()
+    if L.PRICING in generator.sheetnames and generator[L.PRICING][
+        L.bid_meta_cell("date")
+    ].value in (
+        None,
+        "",
+    ):
+        volatile = {(L.BID, L.CLIENT_HEAD_CELLS[k]) for k in ("date", "valid until")}
+    skipped = {L.TRIALS} | (set() if on_trials else {L.BID, L.PRICING, L.RISK})
     for ws in generator.worksheets:
-        if ws.title in (L.BID, L.PRICING, L.RISK, L.TRIALS):
+        if ws.title in skipped:
             continue
         unlocked = editable_cells(ws)
         for key, cell in ws._cells.items():
             if key in unlocked or not isinstance(cell.value, str) or cell_formula(cell) is None:
+                continue
+            if (ws.title, cell.coordinate) in volatile:
                 continue
             in_tornado = ws.title == L.UNCERTAINTY and L.in_tornado(key[1])
             (tornado if in_tornado else everywhere).append((ws.title, cell.coordinate))
