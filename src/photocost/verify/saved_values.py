@@ -120,12 +120,14 @@ def check_everywhere(
         for ref, v in recomputed.items()
         if isinstance(v, float) and math.isfinite(v) and _is_number(saved.get(ref))
     }
-    # a column's typical size scales its tolerance: a partial that cancels to 0 in one
-    # engine and to 1e-6 in another is rounding, a forged value is not
+    # a column's largest size scales its tolerance: a partial that cancels to 0 in one engine
+    # and to 1e-6 in another, or a histogram's normal count of 1e-11 in a tail bin beside
+    # counts of 5, is rounding; a forged value is not (1e-6 of a column's largest: 15 cents
+    # of a $150,000 cost, 0.00003 points of a 30 % share)
     columns: dict[tuple[str, str], list[float]] = {}
     for (sheet, cell), v in numbers.items():
         columns.setdefault((sheet, cell.rstrip("0123456789")), []).append(abs(v))
-    typical = {key: sorted(sizes)[len(sizes) // 2] for key, sizes in columns.items()}
+    typical = {key: max(sizes) for key, sizes in columns.items()}
     skip = set(RESULT_REFS) | set(RISK_RESULT_REFS) | {(f.sheet, f.cell) for f in report.findings}
     want = {
         ref: Expected(
