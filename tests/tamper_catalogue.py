@@ -12,7 +12,7 @@ from collections.abc import Callable
 from typing import Any, NamedTuple
 
 from openpyxl.formatting.rule import CellIsRule
-from openpyxl.styles import Font
+from openpyxl.styles import Font, Protection
 from openpyxl.utils import get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.formula import ArrayFormula
@@ -177,6 +177,9 @@ CATALOGUE: list[Tamper] = [
     Tamper("a validation's error message turned off (an input)", _validation(L.INPUTS_SHEET, "E5", showErrorMessage=False), "validation-changed", L.INPUTS_SHEET, "E5"),
     Tamper("the basis list given another choice", _validation(L.PRICING, BASIS, formula1=lambda f: f[:-1] + ',lots"'), "validation-changed", L.PRICING, BASIS),
     Tamper("the Bid's data validations removed", _attr(lambda wb: wb[L.PRICING].data_validations, "dataValidation", []), "presentation", L.PRICING, BASIS),
+    Tamper("a formula cell unlocked under protection ([3] H)", _attr(lambda wb: wb[L.MODEL]["F5"], "protection", Protection(locked=False)), "protection-changed", L.MODEL, "F5"),
+    Tamper("an input's cell locked and hidden", _attr(lambda wb: wb[L.INPUTS_SHEET]["E5"], "protection", Protection(locked=True, hidden=True)), "protection-changed", L.INPUTS_SHEET, "E5"),
+    Tamper("the Costs sheet's rows made deletable", _attr(lambda wb: wb[L.COSTS].protection, "deleteRows", False), "protection-changed", L.COSTS, ""),
     Tamper("the Model sheet's protection removed", _attr(lambda wb: wb[L.MODEL].protection, "sheet", False), "presentation", L.MODEL, ""),
 ]  # fmt: skip
 

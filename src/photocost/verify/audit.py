@@ -24,6 +24,7 @@ from .cell_audit import audit_cells
 from .editable_audit import audit_editable, audit_inputs, audit_validations, is_number
 from .findings import Finding
 from .presentation_audit import audit_presentation
+from .protection_audit import audit_protection
 
 __all__ = ["OUTSIDE_PARTS", "audit", "audit_parts", "risk_settings", "trials_of"]
 
@@ -196,6 +197,7 @@ def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
             findings += audit_inputs(got_ws)
         findings += audit_editable(sheet, want_ws, got_ws)
         findings += audit_validations(sheet, want_ws, got_ws)
+        findings += audit_protection(sheet, want_ws, got_ws)
         findings += audit_presentation(sheet, want_ws, got_ws)
         findings += audit_cells(sheet, want_ws, got_ws, _what, _skip(sheet))
     return findings

@@ -83,6 +83,12 @@ _ALL = (
     FindingKind("input-formula", "an input cell holds a formula"),
     FindingKind("input-range", "an input is outside its valid range"),
     FindingKind(
+        "protection-changed",
+        "a cell's protection or the sheet's differs from the generator's",
+        "a formula cell unlocked or a cell hidden, or a sheet protection flag changed (formatting "
+        "or deleting rows allowed)",
+    ),
+    FindingKind(
         "validation-changed",
         "a data validation admits other values than the generator's",
         "a cell's data validation was changed: another type, operator, bound or list, or an "
