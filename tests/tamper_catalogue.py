@@ -14,6 +14,7 @@ from typing import Any, NamedTuple
 from openpyxl.formatting.rule import CellIsRule
 from openpyxl.styles import Font, Protection
 from openpyxl.utils import get_column_letter
+from openpyxl.utils.datetime import CALENDAR_MAC_1904
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.formula import ArrayFormula
 
@@ -164,6 +165,9 @@ CATALOGUE: list[Tamper] = [
     Tamper("a sheet renamed", _attr(lambda wb: wb[L.CHECKS], "title", "Checks2"), "sheet-missing", L.CHECKS, ""),
     Tamper("a sheet added", apply(lambda wb: wb.create_sheet("Notes")), "sheet-added", "Notes", ""),
     Tamper("rows inserted above [5]", apply(lambda wb: wb[L.MODEL].insert_rows(TPHC_ROW)), "cells-moved", L.MODEL, f"A{TPHC_ROW}"),
+    Tamper("the 1904 date system (a dated bid shows four years on)", _attr(lambda wb: wb, "epoch", CALENDAR_MAC_1904), "workbook-settings", "", ""),
+    Tamper("precision as displayed", _attr(lambda wb: wb.calculation, "fullPrecision", False), "workbook-settings", "", ""),
+    Tamper("[3] H made an array over its neighbours", setter(L.MODEL, "F5", ArrayFormula("F5:F7", "=75000*SD*AE")), "array-changed", L.MODEL, "F5"),
     Tamper("manual calculation", _attr(lambda wb: wb.calculation, "calcMode", "manual"), "calc-manual", "", ""),
     # presentation that can hide a result
     Tamper("a row of the Costs sheet hidden", _attr(lambda wb: wb[L.COSTS].row_dimensions[10], "hidden", True), "presentation", L.COSTS, "A10"),
@@ -194,6 +198,11 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "a forged saved value (the bid total, a task's cost, a share) after a LibreOffice save",
         "stale-values",
         "test_a_forged_saved_value_is_stale",
+    ),
+    (
+        "a defined name defined twice (openpyxl reads the last, LibreOffice the first)",
+        "name-twice",
+        "test_a_name_defined_twice_is_a_finding",
     ),
     (
         "a forged saved text (the bid in words, a check's verdict) or the Risk sheet's P80",

@@ -49,10 +49,28 @@ def test_an_external_link_part_is_a_finding(copy):
     data = io.BytesIO(copy.read_bytes())
     with zipfile.ZipFile(data, "a") as z:
         z.writestr("xl/externalLinks/externalLink1.xml", "<externalLink/>")
-    names = zipfile.ZipFile(io.BytesIO(data.getvalue())).namelist()
-    assert [(f.kind, f.found) for f in audit_parts(names)] == [
+    package = zipfile.ZipFile(io.BytesIO(data.getvalue()))
+    assert [(f.kind, f.found) for f in audit_parts(package)] == [
         ("external-link", "xl/externalLinks/externalLink1.xml")
     ]
+
+
+def test_a_name_defined_twice_is_a_finding(copy, verifier, tmp_path):
+    # openpyxl keeps the last definition, LibreOffice the first: the bid becomes #VALUE!
+    twice = tmp_path / "twice.xlsx"
+    with zipfile.ZipFile(copy) as src, zipfile.ZipFile(twice, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            if item.filename == "xl/workbook.xml":
+                text = data.decode()
+                start = text.index('<definedName name="AE"')
+                end = text.index("</definedName>", start) + len("</definedName>")
+                first = text[start:end].replace("$E$", "$F$", 1)  # another cell, read first
+                data = (text[:start] + first + text[start:]).encode()
+            dst.writestr(item, data)
+    report = verifier.verify(twice)
+    assert report.status == 1
+    assert ("name-twice", "the defined name AE") in {(f.kind, f.what) for f in report.findings}
 
 
 def test_a_fresh_build_has_nothing_to_find(copy, expected):

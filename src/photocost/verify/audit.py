@@ -8,10 +8,12 @@ valid range, and automatic calculation. What it finds says where (sheet and cell
 from __future__ import annotations
 
 import re
+import zipfile
 from collections.abc import Callable
 from typing import Any
 
 from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.formula import ArrayFormula
 
 from ..core.catalogue import INPUTS, OUTPUTS
 from ..core.hdr import MAX_SEED
@@ -149,12 +151,33 @@ _PRINT_NAMES = {"PRINT_TITLES", "PRINT_AREA", "_XLNM.PRINT_TITLES", "_XLNM.PRINT
 OUTSIDE_PARTS = ("xl/externalLinks/", "xl/connections.xml", "xl/queryTables/", "customXml/")
 
 
-def audit_parts(part_names: list[str]) -> list[Finding]:
-    """The file's parts: none that links to or fetches from outside the workbook."""
-    return [
+def audit_parts(package: zipfile.ZipFile) -> list[Finding]:
+    """The file's parts: none that links to or fetches from outside the workbook; and each
+    defined name once (openpyxl reads the last of two, LibreOffice the first)."""
+    findings = [
         Finding("external-link", "", "", "part of the file", "none", name)
-        for name in part_names
+        for name in package.namelist()
         if name.startswith(OUTSIDE_PARTS[:3])
+    ]
+    return findings + _names_twice(package)
+
+
+def _names_twice(package: zipfile.ZipFile) -> list[Finding]:
+    """Each defined name (with its scope) that the workbook part defines more than once."""
+    from defusedxml.ElementTree import fromstring
+
+    if "xl/workbook.xml" not in package.namelist():
+        return []  # the reader refuses a file without it
+    root = fromstring(package.read("xl/workbook.xml"))
+    seen: dict[tuple[str, str | None], int] = {}
+    for element in root.iter():
+        if element.tag.rpartition("}")[2] == "definedName":
+            key = (str(element.get("name", "")).upper(), element.get("localSheetId"))
+            seen[key] = seen.get(key, 0) + 1
+    return [
+        Finding("name-twice", "", "", f"the defined name {name}", "once", f"{count} times")
+        for (name, _), count in seen.items()
+        if count > 1
     ]
 
 
@@ -162,6 +185,54 @@ def _skip(sheet: str) -> Callable[[str], bool]:
     """Cells audited elsewhere: where the inputs came from, and the trial count."""
     skipped = {(L.ABOUT, L.ABOUT_ORIGIN_CELL), (L.RISK, L.RISK_TRIALS_CELL)}
     return lambda cell: (sheet, cell) in skipped
+
+
+def _settings(found: Workbook, expected: Workbook) -> list[Finding]:
+    """The workbook's settings that change what its formulas compute or its dates show: the
+    date system (1904 shows every date four years on) and precision as displayed (every
+    number rounded to its format). Gnumeric turns iteration on when it saves: not compared."""
+    findings = []
+    if found.epoch != expected.epoch:
+        findings.append(
+            Finding("workbook-settings", "", "", "the date system", "1900", "1904 (Mac)")
+        )
+    if getattr(found.calculation, "fullPrecision", None) is False:
+        findings.append(Finding("workbook-settings", "", "", "precision", "full", "as displayed"))
+    return findings
+
+
+def _arrays(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
+    """Each array formula where the generator writes one, over the same range, and none where
+    it writes a plain formula (an array over its neighbours fills them with its values)."""
+    findings = []
+    for key, want in want_ws._cells.items():
+        got = got_ws._cells.get(key)
+        want_ref = (
+            getattr(want.value, "ref", None) if isinstance(want.value, ArrayFormula) else None
+        )
+        got_value = getattr(got, "value", None)
+        got_ref = getattr(got_value, "ref", None) if isinstance(got_value, ArrayFormula) else None
+        if want_ref != got_ref and (want_ref or got_ref) and _span(want_ref) != _span(got_ref):
+            findings.append(
+                Finding(
+                    "array-changed",
+                    sheet,
+                    want.coordinate,
+                    f"{sheet} {want.coordinate} array range",
+                    want_ref or "a plain formula",
+                    got_ref or "a plain formula",
+                )
+            )
+    return findings
+
+
+def _span(ref: str | None) -> str | None:
+    """An array's range without its dollars; a one-cell array is a plain formula's span."""
+    if ref is None:
+        return None
+    text = ref.replace("$", "")
+    first, _, last = text.partition(":")
+    return None if not last or first == last else text
 
 
 def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
@@ -184,6 +255,7 @@ def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
     calc = getattr(found.calculation, "calcMode", None)
     if calc == "manual":
         findings.append(Finding("calc-manual", "", "", "workbook calculation", "auto", calc))
+    findings += _settings(found, expected)
 
     for sheet in expected.sheetnames:
         if sheet not in found.sheetnames:
@@ -199,5 +271,6 @@ def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
         findings += audit_validations(sheet, want_ws, got_ws)
         findings += audit_protection(sheet, want_ws, got_ws)
         findings += audit_presentation(sheet, want_ws, got_ws)
+        findings += _arrays(sheet, want_ws, got_ws)
         findings += audit_cells(sheet, want_ws, got_ws, _what, _skip(sheet))
     return findings

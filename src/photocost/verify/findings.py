@@ -72,6 +72,11 @@ _ALL = (
     ),
     FindingKind("cell-added", "a cell the generator leaves empty holds something"),
     FindingKind("name-missing", "a defined name is deleted"),
+    FindingKind(
+        "name-twice",
+        "a defined name is defined twice",
+        "a defined name is defined twice in one scope (programs read different ones)",
+    ),
     FindingKind("name-retargeted", "a defined name points at another cell"),
     FindingKind(
         "name-added",
@@ -82,6 +87,16 @@ _ALL = (
     FindingKind("input-text", "an input cell holds text or is empty"),
     FindingKind("input-formula", "an input cell holds a formula"),
     FindingKind("input-range", "an input is outside its valid range"),
+    FindingKind(
+        "workbook-settings",
+        "a workbook setting changes what its formulas compute or its dates show",
+        "the 1904 date system (a dated bid shows four years on) or precision as displayed",
+    ),
+    FindingKind(
+        "array-changed",
+        "a formula's array range differs from the generator's",
+        "a plain formula made an array over its neighbours, or an array's range changed",
+    ),
     FindingKind(
         "protection-changed",
         "a cell's protection or the sheet's differs from the generator's",

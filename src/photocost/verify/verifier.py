@@ -278,7 +278,7 @@ class Verifier:
             kept = seed == DEFAULT_SEED
             estimate = run_estimate(scenario, delta, trials or None, seed, keep_trials=kept)
         generator = self._generator(scenario, trials, sheet or SheetInputs(delta), estimate)
-        report.findings += audit_parts(zipfile.ZipFile(io.BytesIO(data)).namelist())
+        report.findings += audit_parts(zipfile.ZipFile(io.BytesIO(data)))
         report.findings += audit(found, generator)
         clean = all(f.kind.cosmetic for f in report.findings)  # the formulas are intact
         found_kinds = {f.kind for f in report.findings}
