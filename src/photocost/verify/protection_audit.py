@@ -16,7 +16,8 @@ from .findings import Finding
 
 __all__ = ["audit_protection"]
 
-#: the sheet protection's flags (``sheet`` itself is the presentation audit's)
+#: the sheet protection's flags, each set where its action is forbidden (``sheet`` itself is
+#: the presentation audit's)
 FLAGS = (
     "objects", "scenarios", "formatCells", "formatColumns", "formatRows", "insertColumns",
     "insertRows", "insertHyperlinks", "deleteColumns", "deleteRows", "selectLockedCells",
@@ -52,7 +53,9 @@ def audit_protection(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
     findings = []
     want_flags, got_flags = _flags(want_ws), _flags(got_ws)
     for flag in FLAGS:
-        if want_ws.protection.sheet and want_flags[flag] != got_flags[flag]:
+        # a flag set forbids its action: the file may forbid more (an .ods round trip
+        # protects the drawings), not less
+        if want_ws.protection.sheet and want_flags[flag] and not got_flags[flag]:
             findings.append(
                 Finding(
                     "protection-changed",
