@@ -12,7 +12,7 @@ from collections.abc import Callable
 from typing import Any, NamedTuple
 
 from openpyxl.formatting.rule import CellIsRule
-from openpyxl.styles import Font, Protection
+from openpyxl.styles import Color, Font, Protection
 from openpyxl.utils import get_column_letter
 from openpyxl.utils.datetime import CALENDAR_MAC_1904
 from openpyxl.workbook.defined_name import DefinedName
@@ -175,6 +175,16 @@ CATALOGUE: list[Tamper] = [
     Tamper("the Checks sheet very hidden", _attr(lambda wb: wb[L.CHECKS], "sheet_state", "veryHidden"), "presentation", L.CHECKS, ""),
     Tamper("a total's number format ;;; (shows nothing)", _attr(lambda wb: wb[L.COSTS]["F10"], "number_format", ";;;"), "presentation", L.COSTS, "F10"),
     Tamper("the contingency in white text", _white, "presentation", L.PRICING, CONT),
+    Tamper("a total's format scaled by a thousand (#,##0,)", _attr(lambda wb: wb[L.COSTS]["F10"], "number_format", "#,##0,"), "presentation", L.COSTS, "F10"),
+    Tamper("a digit written into a total's format", _attr(lambda wb: wb[L.COSTS]["F10"], "number_format", '"1"#,##0'), "presentation", L.COSTS, "F10"),
+    Tamper("a cost shown as a percent", _attr(lambda wb: wb[L.COSTS]["E10"], "number_format", "0%"), "presentation", L.COSTS, "E10"),
+    Tamper("the contingency in near-white text", _attr(lambda wb: wb[L.PRICING][CONT], "font", Font(color="FAFAFA")), "presentation", L.PRICING, CONT),
+    Tamper("the contingency in the theme's white", _attr(lambda wb: wb[L.PRICING][CONT], "font", Font(color=Color(theme=0))), "presentation", L.PRICING, CONT),
+    Tamper("the contingency in a 1-point font", _attr(lambda wb: wb[L.PRICING][CONT], "font", Font(sz=1)), "presentation", L.PRICING, CONT),
+    Tamper("a row of the Costs sheet 1.5 high", _attr(lambda wb: wb[L.COSTS].row_dimensions[10], "ht", 1.5), "presentation", L.COSTS, "A10"),
+    Tamper("the Pricing amount column 0.6 wide", _attr(lambda wb: wb[L.PRICING].column_dimensions["F"], "width", 0.6), "presentation", L.PRICING, "F1"),
+    Tamper("the Bid's print area shrunk above the total", _attr(lambda wb: wb[L.BID], "print_area", "A1:C20"), "presentation", L.BID, ""),
+    Tamper("the Bid's footer changed", _attr(lambda wb: wb[L.BID].oddFooter.center, "text", "Page 1 of 1"), "presentation", L.BID, ""),
     Tamper("a conditional format on the validity flags", _conditional, "presentation", L.CHECKS, ""),
     Tamper("a validation loosened (the percentile 50-99.9 → 0-100)", _validation(L.PRICING, f"C{L.PERCENTILE_ROW}", formula1="0", formula2="100"), "validation-changed", L.PRICING, f"C{L.PERCENTILE_ROW}"),
     Tamper("a validation that only informs (the seed)", _validation(L.RISK, L.RISK_SEED_CELL, errorStyle="information"), "validation-changed", L.RISK, L.RISK_SEED_CELL),

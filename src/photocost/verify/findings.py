@@ -118,9 +118,11 @@ _ALL = (
     FindingKind(
         "presentation",
         "a presentation change that can hide a result",
-        "a presentation change that can hide a result (hidden rows or columns, a number "
-        "format or colour that hides a value): a warning, which fails verification unless "
-        "`--allow-cosmetic` is given",
+        "a presentation change that can hide a result (hidden, narrower or lower rows and "
+        "columns; a number format that hides a value or shows another, scaled, as a percent "
+        "or with a digit written in; text the background's colour, near it, through the theme "
+        "or the legacy palette, or too small to read; the print area, header or footer "
+        "changed): a warning, which fails verification unless `--allow-cosmetic` is given",
         cosmetic=True,
     ),
     FindingKind(

@@ -12,10 +12,12 @@ from __future__ import annotations
 import re
 from typing import Any
 
+from openpyxl.utils import column_index_from_string
+
 from .editable_audit import validation_map
 from .findings import Finding
 
-__all__ = ["audit_presentation", "hides_numbers"]
+__all__ = ["audit_presentation", "hides_numbers", "shows_another_number"]
 
 _QUOTED = re.compile(r'"[^"]*"|\\.|\[[^\]]*\]|_.|\*.')
 
@@ -30,21 +32,132 @@ def hides_numbers(number_format: str | None) -> bool:
     return not re.search(r"[0#?]", _QUOTED.sub("", positive))
 
 
+#: the indexed colours that are white or black (the legacy palette: 1 and 8 black, 0 and 9
+#: white), and the theme's light and dark text colours as most themes set them
+_INDEXED = {0: "FFFFFF", 1: "000000", 8: "000000", 9: "FFFFFF", 64: "000000"}
+_THEME = {0: "FFFFFF", 1: "000000", 2: "E7E6E6", 3: "44546A"}
+#: two colours closer than this on every channel cannot be told apart on paper or screen
+_NEAR = 0x18
+#: the smallest font a person reads (points)
+_LEGIBLE = 6
+
+
 def _rgb(colour: Any) -> str | None:
+    """A colour as RRGGBB: given as RGB, or resolved through the legacy index or the theme."""
+    if colour is None:
+        return None
     rgb = getattr(colour, "rgb", None)
-    return rgb[-6:].upper() if isinstance(rgb, str) and len(rgb) >= 6 else None
+    if getattr(colour, "type", None) == "rgb" and isinstance(rgb, str) and len(rgb) >= 6:
+        return rgb[-6:].upper()
+    if getattr(colour, "type", None) == "indexed":
+        return _INDEXED.get(colour.indexed)
+    if getattr(colour, "type", None) == "theme":
+        return _THEME.get(colour.theme)
+    return None
+
+
+def _close(a: str, b: str) -> bool:
+    return all(abs(int(a[i : i + 2], 16) - int(b[i : i + 2], 16)) < _NEAR for i in (0, 2, 4))
 
 
 def _invisible(cell: Any) -> bool:
-    """Text the colour of the cell's background (white on no fill counts)."""
+    """Text that cannot be seen: the colour of the cell's background, or nearly (white on no
+    fill counts), or too small to read."""
+    size = getattr(cell.font, "sz", None)
+    if size is not None and size < _LEGIBLE:
+        return True
     font = _rgb(getattr(cell.font, "color", None))
     fill = cell.fill
-    background = _rgb(fill.fgColor) if fill is not None and fill.fill_type == "solid" else "FFFFFF"
-    return font is not None and font == background
+    solid = fill is not None and fill.fill_type == "solid"
+    background = (_rgb(fill.fgColor) if solid else "FFFFFF") or "FFFFFF"
+    return font is not None and _close(font, background)
+
+
+def _literal(number_format: str) -> str:
+    """The format's positive section with its quoted and escaped literals' digits kept apart:
+    what is left says how the number itself is shown."""
+    return number_format.split(";")[0]
+
+
+def shows_another_number(want: str | None, got: str | None) -> bool:
+    """Whether the file's format shows a number other than the generator's would: scaled by a
+    thousand (a comma after the last digit), by a hundred (a percent the generator lacks), or
+    with a digit written in as text (``"1"0``, ``\\1#``)."""
+    if not got or got == want or got.upper() == "GENERAL":
+        return False
+    positive = _literal(got)
+    literals = "".join(m.group(0) for m in _QUOTED.finditer(positive))
+    bare = _QUOTED.sub("", positive)
+    scaled = re.search(r"[0#?],+(?![0#?])", bare) is not None
+    percent = "%" in bare and "%" not in _QUOTED.sub("", _literal(want or ""))
+    return scaled or percent or re.search(r"\d", literals) is not None
+
+
+def _width(ws: Any, letter: str) -> float:
+    """A column's width as a reader sees it: its own, or its group's (LibreOffice writes B-E
+    as one), or the sheet's default."""
+    index = column_index_from_string(letter)
+    for dim in ws.column_dimensions.values():
+        low, high = dim.min or 0, dim.max or 0
+        if low <= index <= high and dim.width:
+            return float(dim.width)
+    return float(ws.sheet_format.defaultColWidth or 8.43)
+
+
+def _canonical_area(area: Any) -> str:
+    return str(area or "").replace("$", "").replace("'", "").upper()
+
+
+def _page(ws: Any) -> tuple[Any, ...]:
+    """What prints: the print area and the header's and footer's texts (the rows repeated on
+    every page are not compared: Gnumeric drops them on an honest save, and they hide nothing)."""
+    parts = (ws.oddHeader, ws.oddFooter)
+    texts = tuple(
+        getattr(getattr(p, side), "text", None) or ""
+        for p in parts
+        for side in ("left", "center", "right")
+    )
+    return (_canonical_area(ws.print_area), texts)
 
 
 def _finding(sheet: str, cell: str, what: str, expected: Any, found: Any) -> Finding:
     return Finding("presentation", sheet, cell, what, expected, found)
+
+
+#: an honest program may round a width: narrower than this share of the generator's is a
+#: change (a wider column is fine)
+_SIZE_TOLERANCE = 0.9
+#: the lowest a row with content may be: one line of 8-point text (Gnumeric writes 12.8 for
+#: the default; the generator fits some rows to their text at the inputs it was built with)
+_LOWEST_ROW = 8
+
+
+def _sizes(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
+    """Columns no narrower than the generator's (within the tolerance), and rows with content
+    no lower than a line."""
+    findings = []
+    for letter, dim in list(want_ws.column_dimensions.items()):
+        if dim.width and _width(got_ws, letter) < _SIZE_TOLERANCE * dim.width:
+            findings.append(
+                _finding(
+                    sheet,
+                    f"{letter}1",
+                    f"column {letter}'s width",
+                    dim.width,
+                    _width(got_ws, letter),
+                )
+            )
+    rows = {cell.row for cell in want_ws._cells.values() if cell.value is not None}
+    for row in sorted(rows):
+        want = want_ws.row_dimensions[row].ht if row in want_ws.row_dimensions else None
+        got = got_ws.row_dimensions[row].ht if row in got_ws.row_dimensions else None
+        # a row fit to its text is as tall as the text the file was built with: an honest
+        # edit of the inputs leaves it so, so only a row too low to show a line is a change
+        if got is not None and got < _LOWEST_ROW and not (want is not None and want < _LOWEST_ROW):
+            findings.append(
+                _finding(sheet, f"A{row}", f"row {row}'s height", want or "the default", got)
+            )
+    return findings
 
 
 def audit_presentation(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
@@ -72,11 +185,24 @@ def audit_presentation(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
         if cell not in found_rules and id(dv) not in reported:
             reported.add(id(dv))  # one finding per validation removed, at its first cell
             findings.append(_finding(sheet, cell, "data validation", dv.type, "removed"))
+    findings += _sizes(sheet, want_ws, got_ws)
+    if _page(want_ws) != _page(got_ws):
+        findings.append(
+            _finding(
+                sheet,
+                "",
+                "what prints (area, titles, header, footer)",
+                _page(want_ws),
+                _page(got_ws),
+            )
+        )
     for key, want in want_ws._cells.items():
         got = got_ws._cells.get(key)
         if want.value is None or got is None or got.value is None:
             continue
-        if hides_numbers(got.number_format) and not hides_numbers(want.number_format):
+        if shows_another_number(want.number_format, got.number_format) or (
+            hides_numbers(got.number_format) and not hides_numbers(want.number_format)
+        ):
             findings.append(
                 _finding(
                     sheet, got.coordinate, "number format", want.number_format, got.number_format
