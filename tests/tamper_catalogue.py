@@ -210,6 +210,26 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "test_a_forged_saved_value_is_stale",
     ),
     (
+        "a part no workbook of ours holds (customXml, an unknown part)",
+        "unknown-content",
+        "test_a_part_no_workbook_of_ours_holds_is_a_finding",
+    ),
+    (
+        "OLE bytes under a picture's or a printer's name (a VBA project renamed)",
+        "macro-content",
+        "test_a_part_no_workbook_of_ours_holds_is_a_finding",
+    ),
+    (
+        "a macro content type declared",
+        "macro-content",
+        "test_a_macro_content_type_and_an_outside_relationship_are_findings",
+    ),
+    (
+        "a relationship outside the package (an attached template)",
+        "external-link",
+        "test_a_macro_content_type_and_an_outside_relationship_are_findings",
+    ),
+    (
         "a defined name defined twice (openpyxl reads the last, LibreOffice the first)",
         "name-twice",
         "test_a_name_defined_twice_is_a_finding",

@@ -14,7 +14,8 @@ import pytest
 
 from photocost.boundary.open_workbook import workbook_from_bytes
 from photocost.boundary.recalc import gnumeric_recalculate, libreoffice_recalculate
-from photocost.verify.audit import audit, audit_parts, trials_of
+from photocost.verify.audit import audit, trials_of
+from photocost.verify.package_audit import audit_parts
 from photocost.verify.verifier import Verifier
 from photocost.workbook import layout as L
 
@@ -53,6 +54,72 @@ def test_an_external_link_part_is_a_finding(copy):
     assert [(f.kind, f.found) for f in audit_parts(package)] == [
         ("external-link", "xl/externalLinks/externalLink1.xml")
     ]
+
+
+def _with_parts(source, target, parts: dict[str, bytes], edit=None):
+    """``source`` with ``parts`` added (or replaced) and ``edit(name, data)`` applied to each."""
+    with zipfile.ZipFile(source) as src, zipfile.ZipFile(target, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            if item.filename in parts:
+                continue
+            dst.writestr(item, edit(item.filename, data) if edit else data)
+        for name, data in parts.items():
+            dst.writestr(name, data)
+    return target
+
+
+OLE = bytes.fromhex("D0CF11E0A1B11AE1") + bytes(504)
+
+
+@pytest.mark.parametrize(
+    ("parts", "kind", "found"),
+    [
+        ({"customXml/item1.xml": b"<a/>"}, "unknown-content", "customXml/item1.xml"),
+        ({"xl/notes.xml": b"<a/>"}, "unknown-content", "xl/notes.xml"),
+        ({"xl/media/image1.png": OLE}, "macro-content", "xl/media/image1.png"),  # VBA renamed
+        ({"xl/printerSettings/printerSettings1.bin": OLE}, "macro-content", None),
+    ],
+)
+def test_a_part_no_workbook_of_ours_holds_is_a_finding(copy, tmp_path, parts, kind, found):
+    package = zipfile.ZipFile(_with_parts(copy, tmp_path / "parts.xlsx", parts))
+    assert (kind, found or next(iter(parts))) in {(f.kind, f.found) for f in audit_parts(package)}
+
+
+def test_what_an_honest_save_adds_is_harmless(copy, tmp_path):
+    # Excel's calculation chain, chart styles and colours, a printer's settings, a thumbnail
+    parts = {
+        "xl/calcChain.xml": b"<calcChain/>",
+        "xl/charts/style1.xml": b"<cs/>",
+        "xl/charts/colors1.xml": b"<cs/>",
+        "xl/printerSettings/printerSettings1.bin": bytes(64),
+        "docProps/thumbnail.jpeg": b"\xff\xd8\xff",
+    }
+    package = zipfile.ZipFile(_with_parts(copy, tmp_path / "honest.xlsx", parts))
+    assert audit_parts(package) == []
+
+
+def test_a_macro_content_type_and_an_outside_relationship_are_findings(copy, tmp_path):
+    def edit(name: str, data: bytes) -> bytes:
+        if name == "[Content_Types].xml":
+            return data.replace(
+                b"</Types>",
+                b'<Override PartName="/xl/styles2.xml" ContentType="application/vnd.ms-office.'
+                b'vbaProject"/></Types>',
+            )
+        if name == "xl/_rels/workbook.xml.rels":
+            return data.replace(
+                b"</Relationships>",
+                b'<Relationship Id="rIdX" Type="http://schemas.openxmlformats.org/'
+                b'officeDocument/2006/relationships/attachedTemplate" '
+                b'Target="http://example.invalid/t.dotm" TargetMode="External"/></Relationships>',
+            )
+        return data
+
+    package = zipfile.ZipFile(_with_parts(copy, tmp_path / "code.xlsx", {}, edit))
+    found = {(f.kind, f.found) for f in audit_parts(package)}
+    assert ("macro-content", "vbaProject") in found
+    assert ("external-link", "http://example.invalid/t.dotm") in found
 
 
 def test_a_name_defined_twice_is_a_finding(copy, verifier, tmp_path):

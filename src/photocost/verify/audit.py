@@ -8,7 +8,6 @@ valid range, and automatic calculation. What it finds says where (sheet and cell
 from __future__ import annotations
 
 import re
-import zipfile
 from collections.abc import Callable
 from typing import Any
 
@@ -28,7 +27,7 @@ from .findings import Finding
 from .presentation_audit import audit_presentation
 from .protection_audit import audit_protection
 
-__all__ = ["OUTSIDE_PARTS", "audit", "audit_parts", "risk_settings", "trials_of"]
+__all__ = ["audit", "risk_settings", "trials_of"]
 
 
 def trials_of(found: Workbook) -> int:
@@ -147,38 +146,6 @@ def _names(found: Workbook, expected: Workbook) -> list[Finding]:
 
 #: names of print settings, which Gnumeric saves as sheet-scope names
 _PRINT_NAMES = {"PRINT_TITLES", "PRINT_AREA", "_XLNM.PRINT_TITLES", "_XLNM.PRINT_AREA"}
-#: parts of a workbook file that fetch data from elsewhere
-OUTSIDE_PARTS = ("xl/externalLinks/", "xl/connections.xml", "xl/queryTables/", "customXml/")
-
-
-def audit_parts(package: zipfile.ZipFile) -> list[Finding]:
-    """The file's parts: none that links to or fetches from outside the workbook; and each
-    defined name once (openpyxl reads the last of two, LibreOffice the first)."""
-    findings = [
-        Finding("external-link", "", "", "part of the file", "none", name)
-        for name in package.namelist()
-        if name.startswith(OUTSIDE_PARTS[:3])
-    ]
-    return findings + _names_twice(package)
-
-
-def _names_twice(package: zipfile.ZipFile) -> list[Finding]:
-    """Each defined name (with its scope) that the workbook part defines more than once."""
-    from defusedxml.ElementTree import fromstring
-
-    if "xl/workbook.xml" not in package.namelist():
-        return []  # the reader refuses a file without it
-    root = fromstring(package.read("xl/workbook.xml"))
-    seen: dict[tuple[str, str | None], int] = {}
-    for element in root.iter():
-        if element.tag.rpartition("}")[2] == "definedName":
-            key = (str(element.get("name", "")).upper(), element.get("localSheetId"))
-            seen[key] = seen.get(key, 0) + 1
-    return [
-        Finding("name-twice", "", "", f"the defined name {name}", "once", f"{count} times")
-        for (name, _), count in seen.items()
-        if count > 1
-    ]
 
 
 def _skip(sheet: str) -> Callable[[str], bool]:

@@ -70,6 +70,17 @@ _ALL = (
         "the file holds links to other workbooks or data connections",
         stops=_OUTSIDE,
     ),
+    FindingKind(
+        "unknown-content",
+        "the file holds a part no workbook of ours holds",
+        "a part of the file neither the generator nor an honest save writes (named)",
+    ),
+    FindingKind(
+        "macro-content",
+        "the file holds macro, ActiveX or OLE content",
+        "macro, ActiveX or embedded OLE content, found by content type or by its bytes",
+        stops="the file holds code, and recomputing it is not safe",
+    ),
     FindingKind("cell-added", "a cell the generator leaves empty holds something"),
     FindingKind("name-missing", "a defined name is deleted"),
     FindingKind(

@@ -32,7 +32,7 @@ from ..workbook import layout as L
 from ..workbook.build import build_workbook
 from ..workbook.read import scenario_from_workbook, sheet_inputs_from_workbook
 from ..workbook.sheet_inputs import SheetInputs
-from .audit import audit, audit_parts, risk_settings, trials_of
+from .audit import audit, risk_settings, trials_of
 from .cell_audit import cell_formula, editable_cells
 from .compare import (
     RESULT_REFS,
@@ -44,6 +44,7 @@ from .compare import (
 from .editable_audit import spread_findings
 from .engines import ENGINES
 from .findings import KINDS, Finding, Report
+from .package_audit import audit_parts
 from .recompute import recompute
 from .saved_values import check_cached, check_everywhere, check_risk_saved, record
 
