@@ -85,6 +85,17 @@ def price_table() -> str:
     ])  # fmt: skip
 
 
+def markdown_table(
+    corner: str, heads: list[str], labels: list[str], columns: list[list[str]]
+) -> str:
+    """A table of one column per case (``heads``), one row per label."""
+    rows = [f"| {corner} | " + " | ".join(heads) + " |", "|---" * (len(heads) + 1) + "|"]
+    rows += [
+        f"| {label} | " + " | ".join(c[k] for c in columns) + " |" for k, label in enumerate(labels)
+    ]
+    return "\n".join(rows)
+
+
 def risk_table() -> str:
     """Ada County three ways, on 10,000 trials: the paper's independent normals, the shipped
     risk template's distributions alone, and with its groups moving together."""
@@ -132,11 +143,7 @@ def risk_table() -> str:
         "… at the paper's price (the first column's)",
         "crew day rate DCTC: linear share / rank correlation",
     ]
-    rows = ["| Ada County, 10,000 trials | " + " | ".join(cases) + " |", "|---" * 4 + "|"]
-    rows += [
-        f"| {label} | " + " | ".join(c[k] for c in columns) + " |" for k, label in enumerate(labels)
-    ]
-    return "\n".join(rows)
+    return markdown_table("Ada County, 10,000 trials", list(cases), labels, columns)
 
 
 #: the trials of the README's risk table
@@ -186,11 +193,7 @@ def profile_table() -> str:
         "1,000 fresh jobs of the firm's truth: share under the P80",
         "… share that lose money at that price",
     ]
-    rows = ["| Ada County, 10,000 trials | " + " | ".join(cases) + " |", "|---" * 3 + "|"]
-    rows += [
-        f"| {label} | " + " | ".join(c[k] for c in columns) + " |" for k, label in enumerate(labels)
-    ]
-    return "\n".join(rows)
+    return markdown_table("Ada County, 10,000 trials", list(cases), labels, columns)
 
 
 def blocks() -> dict[str, str]:

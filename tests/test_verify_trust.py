@@ -56,19 +56,6 @@ def test_an_external_link_part_is_a_finding(copy):
     ]
 
 
-def _with_parts(source, target, parts: dict[str, bytes], edit=None):
-    """``source`` with ``parts`` added (or replaced) and ``edit(name, data)`` applied to each."""
-    with zipfile.ZipFile(source) as src, zipfile.ZipFile(target, "w") as dst:
-        for item in src.infolist():
-            data = src.read(item.filename)
-            if item.filename in parts:
-                continue
-            dst.writestr(item, edit(item.filename, data) if edit else data)
-        for name, data in parts.items():
-            dst.writestr(name, data)
-    return target
-
-
 OLE = bytes.fromhex("D0CF11E0A1B11AE1") + bytes(504)
 
 
@@ -184,20 +171,40 @@ def _copy(path: Path, folder: Path) -> Path:
     return target
 
 
-def forge(saved: Path, out: Path, sheet_name: str, cell: str, value: str) -> Path:
-    """``saved`` with one cell's saved value replaced in the sheet's XML: what a preview shows."""
-    index = openpyxl.load_workbook(saved).sheetnames.index(sheet_name) + 1
-    part = f"xl/worksheets/sheet{index}.xml"
-    with zipfile.ZipFile(saved) as src, zipfile.ZipFile(out, "w") as dst:
+def _with_parts(source, target, parts: dict[str, bytes], edit=None):
+    """``source`` with ``parts`` added (or replaced) and ``edit(name, data)`` applied to each."""
+    with zipfile.ZipFile(source) as src, zipfile.ZipFile(target, "w") as dst:
         for item in src.infolist():
             data = src.read(item.filename)
-            if item.filename == part:
-                text = data.decode()
-                start = text.index(f'<c r="{cell}"')
-                v = text.index("<v>", start)
-                data = (text[: v + 3] + value + text[text.index("</v>", v) :]).encode()
-            dst.writestr(item, data)
-    return out
+            if item.filename in parts:
+                continue
+            dst.writestr(item, edit(item.filename, data) if edit else data)
+        for name, data in parts.items():
+            dst.writestr(name, data)
+    return target
+
+
+def forge(
+    saved: Path, out: Path, sheet_name: str, cell: str, value: str, typed: str | None = None
+) -> Path:
+    """``saved`` with one cell's saved value replaced in the sheet's XML: what a preview shows;
+    ``typed``, the value's type too (``str``: a text where a number belongs)."""
+    index = openpyxl.load_workbook(saved).sheetnames.index(sheet_name) + 1
+    part = f"xl/worksheets/sheet{index}.xml"
+
+    def edit(name: str, data: bytes) -> bytes:
+        if name != part:
+            return data
+        text = data.decode()
+        start = text.index(f'<c r="{cell}"')
+        if typed is not None:
+            close = text.index(">", start)
+            head = re.sub(r' t="[^"]*"', "", text[start:close]) + f' t="{typed}"'
+            text = text[:start] + head + text[close:]
+        v = text.index("<v>", start)
+        return (text[: v + 3] + value + text[text.index("</v>", v) :]).encode()
+
+    return _with_parts(saved, out, {}, edit)
 
 
 @pytest.fixture
@@ -255,24 +262,7 @@ def test_a_forged_saved_text_is_stale(tmp_path, saved_small, verifier, sheet, ce
 @pytest.mark.libreoffice
 def test_a_saved_text_where_a_number_belongs_is_stale(tmp_path, saved_small, verifier):
     sheet, cell = L.COSTS, "F10"  # a task's cost, saved as the text "0"
-    index = openpyxl.load_workbook(saved_small).sheetnames.index(sheet) + 1
-    part = f"xl/worksheets/sheet{index}.xml"
-    forged = tmp_path / "typed.xlsx"
-    with zipfile.ZipFile(saved_small) as src, zipfile.ZipFile(forged, "w") as dst:
-        for item in src.infolist():
-            data = src.read(item.filename)
-            if item.filename == part:
-                text = data.decode()
-                start = text.index(f'<c r="{cell}"')
-                end = text.index("</c>", start)
-                body = text[start:end]
-                head = body[: body.index(">")]
-                head = re.sub(r' t="[^"]*"', "", head) + ' t="str"'
-                body = head + body[body.index(">") :]
-                v = body.index("<v>")
-                body = body[: v + 3] + "0" + body[body.index("</v>") :]
-                data = (text[:start] + body + text[end:]).encode()
-            dst.writestr(item, data)
+    forged = forge(saved_small, tmp_path / "typed.xlsx", sheet, cell, "0", typed="str")
     report = verifier.verify(forged)
     assert ("stale-values", sheet, cell) in {(f.kind, f.sheet, f.cell) for f in report.findings}
 

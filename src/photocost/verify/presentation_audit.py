@@ -108,15 +108,30 @@ def _canonical_area(area: Any) -> str:
     return str(area or "").replace("$", "").replace("'", "").upper()
 
 
+#: an empty section's code at a text's end (openpyxl reads ``&CPage &P of &N&R`` so when the
+#: right-hand section is empty)
+_EMPTY_SECTION = re.compile(r"&[LCR]$")
+#: a header's or footer's field codes (page, pages, sheet, file, date, time), not its text
+_CODES = re.compile(r"&[PNAFDTZG]")
+
+
 def _page(ws: Any) -> tuple[Any, ...]:
-    """What prints: the print area and the header's and footer's texts (the rows repeated on
-    every page are not compared: Gnumeric drops them on an honest save, and they hide nothing)."""
-    parts = (ws.oddHeader, ws.oddFooter)
-    texts = tuple(
-        getattr(getattr(p, side), "text", None) or ""
-        for p in parts
-        for side in ("left", "center", "right")
+    """What prints: the print area, the header, and the footer's page numbers and codes (its
+    left and right sections name the project and the firm as they were when the file was
+    built: an honest edit of either leaves them, so only their codes, ``&A`` the sheet's name,
+    are compared; the rows repeated on every page are not: Gnumeric drops them on an honest
+    save, and they hide nothing)."""
+
+    def text(part: Any, side: str) -> str:
+        return _EMPTY_SECTION.sub("", getattr(getattr(part, side), "text", None) or "")
+
+    header = tuple(text(ws.oddHeader, side) for side in ("left", "center", "right"))
+    footer = (
+        _CODES.findall(text(ws.oddFooter, "left")),
+        text(ws.oddFooter, "center"),
+        _CODES.findall(text(ws.oddFooter, "right")),
     )
+    texts = (header, footer)
     return (_canonical_area(ws.print_area), texts)
 
 
