@@ -276,7 +276,8 @@ def test_a_calibrated_workbook_verifies_clean_and_a_forged_factor_does_not(book,
     assert "(FIRM_MEASURE-1)" in formula
     wb[L.CALIBRATION][cell] = formula.replace("(FIRM_MEASURE-1)", "0")  # the factor dropped
     wb.save(forged)
-    report = verify_workbook(forged)
+    require_libreoffice()
+    report = verify_workbook(forged, engine="libreoffice")  # recomputed in 3 s, not 15
     assert report.status == 1
     assert any(f.cell == cell for f in report.findings), report.findings
 
@@ -404,6 +405,7 @@ def test_a_loosened_factor_validation_is_a_finding(book, tmp_path):
         if cell in {str(r) for r in dv.sqref.ranges}:
             dv.formula2 = "1000"  # a factor of 1,000 now accepted
     wb.save(forged)
-    report = verify_workbook(forged)
+    require_libreoffice()
+    report = verify_workbook(forged, engine="libreoffice")
     assert report.status == 1
     assert any(f.cell == cell for f in report.findings), report.findings

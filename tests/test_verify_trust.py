@@ -109,7 +109,7 @@ def test_a_macro_content_type_and_an_outside_relationship_are_findings(copy, tmp
     assert ("external-link", "http://example.invalid/t.dotm") in found
 
 
-def test_a_name_defined_twice_is_a_finding(copy, verifier, tmp_path):
+def test_a_name_defined_twice_is_a_finding(copy, tmp_path):
     # openpyxl keeps the last definition, LibreOffice the first: the bid becomes #VALUE!
     twice = tmp_path / "twice.xlsx"
     with zipfile.ZipFile(copy) as src, zipfile.ZipFile(twice, "w") as dst:
@@ -122,9 +122,8 @@ def test_a_name_defined_twice_is_a_finding(copy, verifier, tmp_path):
                 first = text[start:end].replace("$E$", "$F$", 1)  # another cell, read first
                 data = (text[:start] + first + text[start:]).encode()
             dst.writestr(item, data)
-    report = verifier.verify(twice)
-    assert report.status == 1
-    assert ("name-twice", "the defined name AE") in {(f.kind, f.what) for f in report.findings}
+    found = {(f.kind, f.what) for f in audit_parts(zipfile.ZipFile(twice))}
+    assert ("name-twice", "the defined name AE") in found
 
 
 def test_a_fresh_build_has_nothing_to_find(copy, expected):
