@@ -230,6 +230,11 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "test_a_macro_content_type_and_an_outside_relationship_are_findings",
     ),
     (
+        "a text box or a picture over a sheet, or a chart's series pointed at other cells",
+        "presentation",
+        "test_a_text_box_or_a_series_pointed_elsewhere_is_a_finding",
+    ),
+    (
         "a defined name defined twice (openpyxl reads the last, LibreOffice the first)",
         "name-twice",
         "test_a_name_defined_twice_is_a_finding",

@@ -109,6 +109,32 @@ def test_a_macro_content_type_and_an_outside_relationship_are_findings(copy, tmp
     assert ("external-link", "http://example.invalid/t.dotm") in found
 
 
+def test_a_text_box_or_a_series_pointed_elsewhere_is_a_finding(copy, tmp_path, expected):
+    from photocost.verify.package_audit import audit_drawings
+
+    def edit(name: str, data: bytes) -> bytes:
+        if name == "xl/drawings/drawing1.xml":  # a text box, as Excel writes one, over a total
+            box = (
+                b'<xdr:twoCellAnchor xmlns:xdr="http://schemas.openxmlformats.org/drawingml/2006/'
+                b'spreadsheetDrawing"><xdr:sp><xdr:txBody/></xdr:sp></xdr:twoCellAnchor>'
+            )
+            assert b"</wsDr>" in data
+            return data.replace(b"</wsDr>", box + b"</wsDr>")
+        if name == "xl/charts/chart1.xml":
+            return re.sub(rb"(<(?:\w+:)?f>)[^<]*", rb"\1'Risk'!$A$1:$A$2", data, count=1)
+        return data
+
+    package = zipfile.ZipFile(_with_parts(copy, tmp_path / "drawn.xlsx", {}, edit))
+    found = {
+        (f.kind, f.what.split(" in ")[0].split(" of ")[0])
+        for f in audit_drawings(package, expected)
+    }
+    assert ("presentation", "a shape or picture") in found
+    assert ("presentation", "a series") in found
+    clean = zipfile.ZipFile(copy)
+    assert audit_drawings(clean, expected) == []
+
+
 def test_a_name_defined_twice_is_a_finding(copy, tmp_path):
     # openpyxl keeps the last definition, LibreOffice the first: the bid becomes #VALUE!
     twice = tmp_path / "twice.xlsx"

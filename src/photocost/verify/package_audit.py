@@ -15,10 +15,18 @@ from __future__ import annotations
 
 import re
 import zipfile
+from typing import Any
 
 from .findings import Finding
 
-__all__ = ["GENERATED", "HARMLESS", "OUTSIDE_PARTS", "audit_parts"]
+__all__ = [
+    "GENERATED",
+    "HARMLESS",
+    "OUTSIDE_PARTS",
+    "audit_drawings",
+    "audit_parts",
+    "chart_references",
+]
 
 #: the parts the generator writes (N: a number)
 GENERATED = (
@@ -101,3 +109,50 @@ def _names_twice(package: zipfile.ZipFile) -> list[Finding]:
         for (name, _), count in seen.items()
         if count > 1
     ]
+
+
+#: the drawing elements the generator never writes: a shape or text box, a picture, a
+#: connector, a group (a chart is a graphic frame)
+_SHAPES = ("sp", "pic", "cxnSp", "grpSp")
+
+
+def _canonical_ref(text: str) -> str:
+    return text.replace("$", "").replace("'", "").replace('"', "").strip().upper()
+
+
+def chart_references(generator: Any) -> set[str]:
+    """Every reference and series title of the generator's charts, canonical (an honest save
+    writes a title as a text formula: ``"trials"``)."""
+    found = set()
+    for ws in generator.worksheets:
+        for chart in ws._charts:
+            for element in chart._write().iter():
+                tag = element.tag.rpartition("}")[2]
+                if tag in ("f", "v") and element.text:
+                    found.add(_canonical_ref(element.text))
+    return found
+
+
+def audit_drawings(package: zipfile.ZipFile, generator: Any) -> list[Finding]:
+    """The file's drawings hold the generator's charts alone, each series over the generator's
+    cells: a text box over the total, a picture or a series pointed elsewhere is a finding (a
+    chart that is missing is not: Gnumeric drops every chart on an honest save)."""
+    from defusedxml.ElementTree import fromstring
+
+    findings = []
+    known: set[str] | None = None
+    for name in package.namelist():
+        if name.startswith("xl/drawings/drawing") and name.endswith(".xml"):
+            for element in fromstring(package.read(name)).iter():
+                if element.tag.rpartition("}")[2] in _SHAPES:
+                    what = f"a shape or picture in {name}"
+                    findings.append(Finding("presentation", "", "", what, "none", name))
+                    break
+        elif name.startswith("xl/charts/chart") and name.endswith(".xml"):
+            known = chart_references(generator) if known is None else known
+            for element in fromstring(package.read(name)).iter():
+                tag, text = element.tag.rpartition("}")[2], element.text
+                if tag == "f" and text and _canonical_ref(text) not in known:
+                    what = f"a series of {name}"
+                    findings.append(Finding("presentation", "", "", what, "the generator's", text))
+    return findings

@@ -44,7 +44,7 @@ from .compare import (
 from .editable_audit import spread_findings
 from .engines import ENGINES
 from .findings import KINDS, Finding, Report
-from .package_audit import audit_parts
+from .package_audit import audit_drawings, audit_parts
 from .recompute import recompute
 from .saved_values import check_cached, check_everywhere, check_risk_saved, record
 
@@ -279,8 +279,10 @@ class Verifier:
             kept = seed == DEFAULT_SEED
             estimate = run_estimate(scenario, delta, trials or None, seed, keep_trials=kept)
         generator = self._generator(scenario, trials, sheet or SheetInputs(delta), estimate)
-        report.findings += audit_parts(zipfile.ZipFile(io.BytesIO(data)))
+        package = zipfile.ZipFile(io.BytesIO(data))
+        report.findings += audit_parts(package)
         report.findings += audit(found, generator)
+        report.findings += audit_drawings(package, generator)
         clean = all(f.kind.cosmetic for f in report.findings)  # the formulas are intact
         found_kinds = {f.kind for f in report.findings}
         stop = next((k.stops for k in KINDS.values() if k.stops and k in found_kinds), None)
