@@ -235,6 +235,11 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "test_a_text_box_or_a_series_pointed_elsewhere_is_a_finding",
     ),
     (
+        "a conditional format in a sheet's extension list (which openpyxl does not read)",
+        "presentation",
+        "test_a_conditional_format_in_an_extension_list_is_a_finding",
+    ),
+    (
         "a defined name defined twice (openpyxl reads the last, LibreOffice the first)",
         "name-twice",
         "test_a_name_defined_twice_is_a_finding",

@@ -135,6 +135,23 @@ def test_a_text_box_or_a_series_pointed_elsewhere_is_a_finding(copy, tmp_path, e
     assert audit_drawings(clean, expected) == []
 
 
+def test_a_conditional_format_in_an_extension_list_is_a_finding(copy, tmp_path):
+    # openpyxl does not read <extLst>: an Excel 2010 conditional format hidden there
+    ext = (
+        b'<extLst><ext uri="{78C0D931-6437-407d-A8EE-F0AAD7539E65}" xmlns:x14="http://schemas.'
+        b'microsoft.com/office/spreadsheetml/2009/9/main"><x14:conditionalFormattings>'
+        b'<x14:conditionalFormatting><x14:cfRule type="expression"/></x14:conditionalFormatting>'
+        b"</x14:conditionalFormattings></ext></extLst></worksheet>"
+    )
+
+    def edit(name: str, data: bytes) -> bytes:
+        return data.replace(b"</worksheet>", ext) if name == "xl/worksheets/sheet2.xml" else data
+
+    package = zipfile.ZipFile(_with_parts(copy, tmp_path / "ext.xlsx", {}, edit))
+    found = {(f.kind, f.found) for f in audit_parts(package)}
+    assert ("presentation", "xl/worksheets/sheet2.xml") in found
+
+
 def test_a_name_defined_twice_is_a_finding(copy, tmp_path):
     # openpyxl keeps the last definition, LibreOffice the first: the bid becomes #VALUE!
     twice = tmp_path / "twice.xlsx"

@@ -89,7 +89,35 @@ def audit_parts(package: zipfile.ZipFile) -> list[Finding]:
             findings.append(
                 Finding("macro-content", "", "", "a content type of the file", "none", found)
             )
-    return findings + _names_twice(package)
+    return findings + _names_twice(package) + _extensions(package)
+
+
+#: what a sheet's extension list (``<extLst>``, which openpyxl does not read) may hold that
+#: changes what shows or what a cell accepts: a conditional format (it can hide a value) and a
+#: data validation (it can loosen one), each Excel 2010's (x14)
+_EXTENDED = {
+    rb"<(?:\w+:)?conditionalFormatting\b": ("presentation", "a conditional format"),
+    rb"<(?:\w+:)?dataValidation\b": ("validation-changed", "a data validation"),
+}
+
+
+def _extensions(package: zipfile.ZipFile) -> list[Finding]:
+    """Each sheet's extension list holds no conditional format or validation (the generator
+    writes none, nor does an honest LibreOffice or Gnumeric save)."""
+    findings = []
+    for name in package.namelist():
+        if not (name.startswith("xl/worksheets/sheet") and name.endswith(".xml")):
+            continue
+        data = package.read(name)
+        start = data.find(b"<extLst")
+        if start < 0:
+            continue
+        for pattern, (kind, what) in _EXTENDED.items():
+            if re.search(pattern, data[start:]):
+                findings.append(
+                    Finding(kind, "", "", f"{what} in {name}'s extension list", "none", name)
+                )
+    return findings
 
 
 def _names_twice(package: zipfile.ZipFile) -> list[Finding]:
