@@ -26,7 +26,7 @@ def hides_numbers(number_format: str | None) -> bool:
     """Whether a number format shows no digits for a positive number (``;;;``, ``"OK"``)."""
     if not number_format or number_format.upper() == "GENERAL":
         return False
-    positive = number_format.split(";")[0]
+    positive = _positive(number_format)
     if "GENERAL" in positive.upper():
         return False
     return not re.search(r"[0#?]", _QUOTED.sub("", positive))
@@ -73,9 +73,8 @@ def _invisible(cell: Any) -> bool:
     return font is not None and _close(font, background)
 
 
-def _literal(number_format: str) -> str:
-    """The format's positive section with its quoted and escaped literals' digits kept apart:
-    what is left says how the number itself is shown."""
+def _positive(number_format: str) -> str:
+    """The format's section for a positive number (its first)."""
     return number_format.split(";")[0]
 
 
@@ -85,11 +84,11 @@ def shows_another_number(want: str | None, got: str | None) -> bool:
     with a digit written in as text (``"1"0``, ``\\1#``)."""
     if not got or got == want or got.upper() == "GENERAL":
         return False
-    positive = _literal(got)
+    positive = _positive(got)
     literals = "".join(m.group(0) for m in _QUOTED.finditer(positive))
     bare = _QUOTED.sub("", positive)
     scaled = re.search(r"[0#?],+(?![0#?])", bare) is not None
-    percent = "%" in bare and "%" not in _QUOTED.sub("", _literal(want or ""))
+    percent = "%" in bare and "%" not in _QUOTED.sub("", _positive(want or ""))
     return scaled or percent or re.search(r"\d", literals) is not None
 
 
