@@ -124,6 +124,10 @@ class Calibration:
     source: str = ""  # the profile or ledger they come from, as the scenario names it
     record: tuple[PastJob, ...] = ()
 
+    def factor_on(self) -> dict[str, CostFactor]:
+        """The factor on each task that has one (one on all the work: on every task)."""
+        return {task: f for f in self.factors for task in f.tasks}
+
     def values(self) -> dict[str, float]:
         """Each factor's median by symbol: its value in the error routine."""
         return {f.symbol: f.median for f in self.factors}

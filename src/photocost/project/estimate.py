@@ -91,9 +91,9 @@ class Estimate:
         calibration = self.scenario.calibration
         if calibration is None:
             return costs
-        on = {task: f.median for f in calibration.factors for task in f.tasks}
+        on = calibration.factor_on()
         return {
-            task: {c: v * on[task] if task in on else v for c, v in parts.items()}
+            task: {c: v * on[task].median if task in on else v for c, v in parts.items()}
             for task, parts in costs.items()
         }
 

@@ -40,10 +40,11 @@ def _is_number(value: object) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool)
 
 
-def _check_other_values(report: Report, saved: dict, recomputed: dict, blank_ok: frozenset) -> None:
+def _check_other_values(
+    report: Report, saved: dict, recomputed: dict, blank_ok: frozenset, skip: set
+) -> None:
     """Saved text, booleans and errors must be the recomputation's exactly, and a saved value
     must be of the recomputation's type (a text or a boolean where a number belongs)."""
-    skip = set(RESULT_REFS) | set(RISK_RESULT_REFS) | {(f.sheet, f.cell) for f in report.findings}
     before = len(report.findings)
     for ref, now in recomputed.items():
         got = saved.get(ref)
@@ -114,7 +115,10 @@ def check_everywhere(
     size, anything else (text, a boolean, an error) the same type and value exactly, and a
     saved value of another type than the recomputation's a finding of its own; the cells of
     ``blank_ok`` may be saved blank (the add-in's, computed by a program without it)."""
-    _check_other_values(report, saved, recomputed, blank_ok)
+    # cells the compared results and the findings so far already speak for (the other values'
+    # check and the numbers' take disjoint cells: one skip serves both)
+    skip = set(RESULT_REFS) | set(RISK_RESULT_REFS) | {(f.sheet, f.cell) for f in report.findings}
+    _check_other_values(report, saved, recomputed, blank_ok, skip)
     numbers = {
         ref: v
         for ref, v in recomputed.items()
@@ -128,7 +132,6 @@ def check_everywhere(
     for (sheet, cell), v in numbers.items():
         columns.setdefault((sheet, cell.rstrip("0123456789")), []).append(abs(v))
     typical = {key: max(sizes) for key, sizes in columns.items()}
-    skip = set(RESULT_REFS) | set(RISK_RESULT_REFS) | {(f.sheet, f.cell) for f in report.findings}
     want = {
         ref: Expected(
             f"{ref[0]}!{ref[1]}", v, max(abs(v), typical[(ref[0], ref[1].rstrip("0123456789"))])

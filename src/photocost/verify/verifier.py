@@ -152,20 +152,19 @@ class Verifier:
         lo_values: dict | None,
         generator: Workbook,
         sheet: SheetInputs | None,
+        settings: tuple[int, float],
     ) -> None:
         """Values saved on every sheet must be what the formulas give now (forged or stale).
 
         For a clean file that is what the generator saves for its scenario and its other
         editable cells as the file holds them (delta, the flight plan, the GPS savings): the
         reference's values, which the harness ties to the formulas. Every editable cell a
-        formula reads is one of those (the notes are text no formula reads).
+        formula reads is one of those (the notes are text no formula reads). ``settings``: the
+        file's Risk seed and chosen percentile, as the caller read them.
         """
         # the bid's and the Risk sheet's cells hang on the trials: the generator's are the
         # file's only on the generator's seed and chosen percentile (LibreOffice's are the file's)
-        on_trials = lo_values is not None or risk_settings(found) == (
-            DEFAULT_SEED,
-            float(L.RISK_CHOSEN_DEFAULT),
-        )
+        on_trials = lo_values is not None or settings == (DEFAULT_SEED, L.RISK_CHOSEN_DEFAULT)
         outputs, tornado = _saved_cells(generator, on_trials)
         if L.UNCERTAINTY not in found.sheetnames:
             tornado = []
@@ -326,7 +325,9 @@ class Verifier:
         check_cached(report, cached, want, recomputed)
         if risk:
             check_risk_saved(report, cached, risk)
-        self._check_saved_everywhere(report, found, cached, clean, lo_values, generator, sheet)
+        self._check_saved_everywhere(
+            report, found, cached, clean, lo_values, generator, sheet, (seed, chosen)
+        )
         return report
 
 

@@ -51,8 +51,8 @@ def task_rows(
     total_col = first_col + len(COMPONENTS)
     costs = est.priced_task_costs() if priced else est.task_costs()
     calibration = est.scenario.calibration if priced else None
-    factors = calibration.factors if calibration else ()
-    times = {task: f"*{f.symbol}" for f in factors for task in f.tasks}
+    on = calibration.factor_on() if calibration else {}
+    times = {task: f"*{f.symbol}" for task, f in on.items()}
     for i, (task, parts) in enumerate(TASKS.items()):
         row = first_row + i
         ws[f"A{row}"] = task
