@@ -404,8 +404,8 @@ def test_engine_both_recomputes_the_files_own_formulas_on_request(small_copy, mo
     assert Verifier().verify(copy).status == 0 and asked == []  # auto: clean, no formulas
     report = Verifier("both").verify(copy)
     assert report.status == 0 and report.engines == ("formulas", "libreoffice")
-    # the file itself, by formulas, then by LibreOffice
-    assert asked == [(copy, "formulas"), (copy, "libreoffice")]
+    # the file itself, by formulas and by LibreOffice (which runs while the rest is read)
+    assert sorted(asked) == [(copy, "formulas"), (copy, "libreoffice")]
 
 
 @pytest.mark.libreoffice
@@ -455,3 +455,20 @@ def test_the_editable_cells_outside_the_scenario_read_back_as_built(ada):
     assert sheet_inputs_from_workbook(wb, 2e-5) == mine
     assert wb[L.DELTA_CELL[0]][L.DELTA_CELL[1]].value == 2e-5
     assert sheet_inputs_from_workbook(build_workbook(ada, 0), 1e-6).baseline == "model"
+
+
+@pytest.mark.parametrize(
+    ("ours", "theirs", "same"),
+    [
+        ("=IF(A1,FALSE,1)", "=IF(A1,FALSE(),1)", True),  # LibreOffice saves FALSE as FALSE()
+        ("=IF(A1,TRUE,1)", "=IF(A1,TRUE(),1)", True),
+        ("=NORMSINV(A1)", "=_xlfn.NORM.S.INV(A1)", True),  # Gnumeric's newer name
+        ("=0.15*A1", "=0.150000000000000000005*A1", True),  # and its 21 digits
+        ("=IF(A1,FALSE,1)", "=IF(A1,TRUE(),1)", False),
+        ("=IF(A1,FALSE,1)", "=IF(A1,FALSE(A2),1)", False),
+    ],
+)
+def test_spellings_of_one_formula_are_one_formula(ours, theirs, same):
+    from photocost.verify.formula_tree import same_formula
+
+    assert same_formula(ours, theirs) is same

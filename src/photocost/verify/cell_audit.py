@@ -20,7 +20,7 @@ from openpyxl.utils import range_boundaries
 from openpyxl.worksheet.formula import ArrayFormula
 
 from .findings import Finding
-from .formula_tree import FormulaSyntaxError, functions, parse, same_formula
+from .formula_tree import FormulaSyntaxError, functions, parse, references, same_formula
 
 __all__ = ["FORBIDDEN_FUNCTIONS", "audit_cells", "cell_formula", "editable", "editable_cells"]
 
@@ -72,14 +72,19 @@ def _refs(formula: str) -> list[str] | None:
 
 
 def forbidden(formula: str) -> str | None:
-    """What makes a formula one photocost never writes: a function or an outside reference."""
-    outside = [ref for ref in _refs(formula) or () if _OUTSIDE.search(ref)]
+    """What makes a formula one photocost never writes: a function or an outside reference.
+
+    Read once, as a tree; a formula that is no expression is read token by token for its
+    references (a function call needs an expression)."""
+    try:
+        tree = parse(formula)
+    except FormulaSyntaxError:
+        tree = None
+    named = references(tree) if tree is not None else _refs(formula) or ()
+    outside = [ref for ref in named if _OUTSIDE.search(ref)]
     if outside:
         return f"a reference outside the workbook ({outside[0]})"
-    try:
-        called = functions(parse(formula)) & FORBIDDEN_FUNCTIONS
-    except FormulaSyntaxError:
-        return None
+    called = functions(tree) & FORBIDDEN_FUNCTIONS if tree is not None else set()
     return f"{sorted(called)[0]}()" if called else None
 
 

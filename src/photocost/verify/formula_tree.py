@@ -17,7 +17,7 @@ from typing import Any
 from openpyxl.formula import Tokenizer
 from openpyxl.formula.tokenizer import Token, TokenizerError
 
-__all__ = ["FormulaSyntaxError", "functions", "parse", "same_formula"]
+__all__ = ["FormulaSyntaxError", "functions", "parse", "references", "same_formula"]
 
 #: numbers in two spellings of one formula agree to this (Gnumeric writes 21 digits)
 NUMBER_RTOL = 1e-15
@@ -124,7 +124,7 @@ class _Parser:
         token = self.peek()
         if token is not None and token.type == Token.FUNC and token.subtype == Token.CLOSE:
             self.take()
-            return ("call", name, tuple(args))
+            return _canonical_call(name, ())
         while True:
             token = self.peek()
             empty = token is not None and (
@@ -146,7 +146,10 @@ class _Parser:
 
 
 def _canonical_call(name: str, args: tuple) -> Any:
-    """NORM.S.DIST(x, TRUE) is NORMSDIST(x): the one alias that changes the arguments."""
+    """NORM.S.DIST(x, TRUE) is NORMSDIST(x): the one alias that changes the arguments; and
+    FALSE() and TRUE() are the logical values (LibreOffice saves FALSE as FALSE())."""
+    if name in ("TRUE", "FALSE") and not args:
+        return ("logical", name)
     if (
         name == "NORM.S.DIST"
         and len(args) == 2
@@ -197,15 +200,24 @@ def same_formula(expected: str, found: str) -> bool:
         return False
 
 
-def functions(tree: Any) -> set[str]:
-    """Every function a formula's tree calls (canonical names)."""
-    found: set[str] = set()
-    stack = [tree]
+def _nodes(tree: Any) -> list[Any]:
+    """Every node of a formula's tree."""
+    found, stack = [], [tree]
     while stack:
         node = stack.pop()
+        found.append(node)
         if node[0] == "call":
-            found.add(node[1])
             stack.extend(node[2])
         else:
             stack.extend(x for x in node[1:] if isinstance(x, tuple))
     return found
+
+
+def functions(tree: Any) -> set[str]:
+    """Every function a formula's tree calls (canonical names)."""
+    return {node[1] for node in _nodes(tree) if node[0] == "call"}
+
+
+def references(tree: Any) -> list[str]:
+    """Every reference and name a formula's tree reads (canonical, see :func:`parse`)."""
+    return [node[1] for node in _nodes(tree) if node[0] == "ref"]
