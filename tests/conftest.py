@@ -176,7 +176,8 @@ def engines(built, request):
 @pytest.fixture(scope="session")
 def verifier():
     """One verifier per worker, with the default engine: the generator's workbooks are built
-    once; a clean file is checked against the reference, a tampered one recomputed by formulas."""
+    once; a clean file is checked against the reference, a tampered one recomputed by
+    LibreOffice."""
     from photocost.verify.verifier import Verifier
 
     return Verifier()

@@ -110,8 +110,10 @@ def test_formula_tampering(copy, audited, change, kind, sheet, cell):
     assert (kind, sheet, cell) in audited(tamper(copy, change))
 
 
+@pytest.mark.libreoffice
 def test_changed_formula_also_fails_the_numbers(small_copy, verified):
-    # 25 trials: recomputed from its own formulas in seconds
+    # a file with findings: LibreOffice recomputes its own formulas
+    require_libreoffice()
     report = verified(tamper(small_copy, lambda wb: wb["Model"].__setitem__("F5", "=7500*SD*AE")))
     numbers = {f.cell for f in report.findings if f.kind == "numbers" and f.sheet == "Model"}
     assert "F5" in numbers and "F36" in numbers  # H and TPCOST recomputed wrong
@@ -401,7 +403,9 @@ def test_risk_tampering_is_found_at_its_cell(copy, audited, change, kind, sheet,
     assert (kind, sheet, cell) in audited(tamper(copy, change))
 
 
+@pytest.mark.libreoffice
 def test_a_tampered_trial_formula_also_fails_the_risk_numbers(small_copy, verified):
+    require_libreoffice()
     path = small_copy
     clean = verified(path)
     assert clean.status == 0, [f.message for f in clean.findings]

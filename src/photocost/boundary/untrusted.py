@@ -14,20 +14,25 @@ import re
 import stat
 import zipfile
 import zlib
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 from xml.etree.ElementTree import ParseError
 
 from defusedxml import DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden
-from defusedxml.ElementTree import iterparse
+from defusedxml.ElementTree import XMLParser
 
 from ..core.errors import LocatedError
 
 __all__ = [
+    "MAX_CELLS",
     "MAX_ENTRIES",
     "MAX_FILE_BYTES",
+    "MAX_FORMULAS",
     "MAX_UNPACKED_BYTES",
+    "Census",
     "WorkbookRefused",
+    "inspect_untrusted",
     "read_limited",
     "read_untrusted",
 ]
@@ -55,6 +60,14 @@ MAX_COLUMNS = 256
 MAX_SHEETS = 100
 MAX_STRINGS = 200_000
 MAX_FORMULA = 8_192  # Excel's own limit on a formula's length
+#: the cells a reader materialises, in every sheet together, and the formulas among them: what
+#: bounds verify's time (openpyxl reads each cell twice, the audit reads it and parses each
+#: formula). The generator writes 8,490 cells at 1,000 trials and 107,490 at 100,000 (an array
+#: formula keeps one cell a column, the trials' numbers one each), 5,650 of them formulas;
+#: LibreOffice writes every trial cell, 121,555 at 1,000 trials: its saves verify up to about
+#: 1,050 trials
+MAX_CELLS = 140_000
+MAX_FORMULAS = 12_000
 _BINARY = (".png", ".jpeg", ".jpg", ".gif", ".emf", ".wmf", ".bin", ".tif", ".tiff", ".bmp")
 _CELL = re.compile(r"\$?([A-Za-z]{1,3})\$?([0-9]{1,7})")
 
@@ -77,8 +90,6 @@ def _check_element(tag: str, element: Any, part: str, counts: dict[str, int]) ->
         ref = element.get("r") or element.get("ref") or ""
         if _beyond(ref):
             return f"{part} has a cell at {ref}, beyond {MAX_ROWS:,} rows or {MAX_COLUMNS} columns"
-    elif tag == "f" and len(element.text or "") > MAX_FORMULA:
-        return f"{part} has a formula longer than {MAX_FORMULA:,} characters"
     elif tag in ("si", "sheet"):
         counts[tag] = counts.get(tag, 0) + 1
         limit = MAX_STRINGS if tag == "si" else MAX_SHEETS
@@ -86,6 +97,60 @@ def _check_element(tag: str, element: Any, part: str, counts: dict[str, int]) ->
             what = "shared strings" if tag == "si" else "sheets"
             return f"{part} has more than {limit:,} {what}"
     return None
+
+
+@dataclass
+class Census:
+    """What a checked file holds that decides what reading and recomputing it costs."""
+
+    #: the cells the sheets write, each where a reader puts it (implicit positions included)
+    cells: int = 0
+    #: the formulas they write (one an array formula's range, one each of a shared formula's)
+    formulas: int = 0
+    #: the cells an engine recomputing it fills beyond the written ones: the array formulas'
+    #: ranges (LibreOffice and ``formulas`` fill each cell of them)
+    arrays: int = 0
+
+    @property
+    def computed(self) -> int:
+        """The cells an engine recomputing the file makes."""
+        return self.cells + self.arrays
+
+
+@dataclass(frozen=True)
+class Checked:
+    """A workbook's bytes that passed every check, with its census."""
+
+    data: bytes
+    census: Census
+
+
+class _Arrays:
+    """The array formulas of one sheet part, as its stream goes by: how many cells their ranges
+    fill beyond what the part writes (LibreOffice writes each; the generator only the first)."""
+
+    def __init__(self) -> None:
+        self.spans: dict[int, list[tuple[int, int]]] = {}  # column → (first, last) row
+        self.extra = 0
+
+    def formula(self, element: Any) -> None:
+        """An ``<f>`` element: an array formula's range fills all but its first cell."""
+        if element.get("t") != "array":
+            return
+        found = [_CELL.fullmatch(end) for end in (element.get("ref") or "").split(":")]
+        if len(found) != 2 or not all(found):
+            return
+        (c1, r1), (c2, r2) = ((_column(m.group(1)), int(m.group(2))) for m in found if m)
+        if c1 > c2 or r1 > r2 or c2 > MAX_COLUMNS or r2 > MAX_ROWS:
+            return  # no reader fills it (and one beyond the bounds is refused as a cell)
+        self.extra += (c2 - c1 + 1) * (r2 - r1 + 1) - 1
+        for column in range(c1, c2 + 1):
+            self.spans.setdefault(column, []).append((r1, r2))
+
+    def written(self, row: int, column: int) -> None:
+        """A cell the part writes: one the arrays no longer add, when they cover it."""
+        if any(first <= row <= last for first, last in self.spans.get(column, ())):
+            self.extra -= 1
 
 
 class _Position:
@@ -115,30 +180,75 @@ class _Position:
         return None
 
 
-def _check_xml(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: str) -> None:
-    """Parse one XML part as a stream through defusedxml (DTDs forbidden), within bounds."""
-    counts: dict[str, int] = {}
-    position = _Position()
+class _Checker:
+    """The target of one XML part's parser: each element checked as it starts (no tree is
+    built, so a large sheet costs no memory), its cells counted into the census."""
+
+    def __init__(self, part: str, path: str, census: Census) -> None:
+        self.part, self.path, self.census = part, path, census
+        self.counts: dict[str, int] = {}
+        self.position = _Position()
+        self.arrays = _Arrays()
+        self.formula: int | None = None  # the length so far of an <f> being read
+
+    def refuse(self, reason: str) -> None:
+        raise WorkbookRefused(self.path, reason)
+
+    def start(self, qualified: str, attrib: dict[str, str]) -> None:
+        tag = qualified.rpartition("}")[2]
+        beyond = self.position.start(tag, attrib)
+        if beyond is not None:
+            self.refuse(
+                f"{self.part} has a cell at {beyond} (where its position puts it), beyond "
+                f"{MAX_ROWS:,} rows or {MAX_COLUMNS} columns"
+            )
+        reason = _check_element(tag, attrib, self.part, self.counts)
+        if reason is not None:
+            self.refuse(reason)
+        census = self.census
+        if tag == "c":
+            census.cells += 1
+            self.arrays.written(self.position.row, self.position.column)
+            if census.cells > MAX_CELLS:
+                self.refuse(
+                    f"too large: its sheets hold more than {MAX_CELLS:,} cells, the limit of "
+                    "what is verified (a LibreOffice save writes every trial cell: rebuild it "
+                    "with fewer trials, or verify the generator's own file)"
+                )
+        elif tag == "f":
+            census.formulas += 1
+            self.arrays.formula(attrib)
+            self.formula = 0
+            if census.formulas > MAX_FORMULAS:
+                self.refuse(
+                    f"too large: its sheets hold more than {MAX_FORMULAS:,} formulas, the limit "
+                    "of what is verified (the generator writes about 6,000)"
+                )
+
+    def data(self, text: str) -> None:
+        if self.formula is not None:
+            self.formula += len(text)
+            if self.formula > MAX_FORMULA:
+                self.refuse(f"{self.part} has a formula longer than {MAX_FORMULA:,} characters")
+
+    def end(self, qualified: str) -> None:
+        if qualified.rpartition("}")[2] == "f":
+            self.formula = None
+
+    def close(self) -> None:
+        self.census.arrays += self.arrays.extra
+
+
+def _check_xml(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: str, census: Census) -> None:
+    """Parse one XML part as a stream through defusedxml (DTDs and entities forbidden),
+    within bounds, counting its cells into ``census``."""
+    checker = _Checker(info.filename, path, census)
+    parser = XMLParser(target=checker, forbid_dtd=True, forbid_entities=True)
     try:
         with zf.open(info) as stream:
-            for event, element in iterparse(
-                stream, events=("start", "end"), forbid_dtd=True, forbid_entities=True
-            ):
-                tag = element.tag.rpartition("}")[2]
-                if event == "start":
-                    beyond = position.start(tag, element)
-                    if beyond is not None:
-                        raise WorkbookRefused(
-                            path,
-                            f"{info.filename} has a cell at {beyond} (where its position puts "
-                            f"it), beyond {MAX_ROWS:,} rows or {MAX_COLUMNS} columns",
-                        )
-                    continue
-                reason = _check_element(tag, element, info.filename, counts)
-                if reason is not None:
-                    raise WorkbookRefused(path, reason)
-                if tag in ("row", "si", "c"):
-                    element.clear()  # a large sheet is streamed, not held
+            while chunk := stream.read(1 << 16):
+                parser.feed(chunk)
+        parser.close()
     except (DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden) as exc:
         raise WorkbookRefused(
             path, f"{info.filename} declares XML entities or a DTD (an entity bomb?)"
@@ -199,6 +309,12 @@ def read_untrusted(path: Path, kind: str = "xlsx") -> bytes:
     ``kind`` is ``xlsx`` (Office Open XML) or ``ods`` (OpenDocument, which only LibreOffice
     reads: checked here before LibreOffice opens it).
     """
+    return inspect_untrusted(path, kind).data
+
+
+def inspect_untrusted(path: Path, kind: str = "xlsx") -> Checked:
+    """A workbook file's bytes that passed every check, with its :class:`Census`;
+    :class:`WorkbookRefused` if it did not (see :func:`read_untrusted`)."""
     required, described, main_part = _KINDS[kind]
     path = Path(path)
     shown = str(path)
@@ -210,6 +326,7 @@ def read_untrusted(path: Path, kind: str = "xlsx") -> bytes:
         raise WorkbookRefused(shown, exc.strerror or str(exc)) from exc
     if not zipfile.is_zipfile(io.BytesIO(data)):
         raise WorkbookRefused(shown, f"not {described} (not a zip archive)")
+    census = Census()
     try:
         with zipfile.ZipFile(io.BytesIO(data)) as zf:
             infos = zf.infolist()
@@ -251,7 +368,7 @@ def read_untrusted(path: Path, kind: str = "xlsx") -> bytes:
                 if binary:
                     _check_binary(zf, info, shown)
                 else:
-                    _check_xml(zf, info, shown)
+                    _check_xml(zf, info, shown, census)
     except _DAMAGED as exc:
         raise WorkbookRefused(shown, f"a damaged zip archive ({exc})") from exc
-    return data
+    return Checked(data, census)

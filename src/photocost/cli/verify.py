@@ -22,7 +22,8 @@ __all__ = ["COMMANDS"]
     default="auto",
     show_default=True,
     help="What recomputes the workbook: auto (a file the audit finds clean is checked "
-    "against the reference, any other recomputed by formulas), formulas, libreoffice, both.",
+    "against the reference, any other recomputed by LibreOffice when it is installed), "
+    "formulas (in Python: about half a minute a file), libreoffice, both.",
 )
 @click.option("--json", "as_json", is_flag=True, help="Print a machine-readable report.")
 @click.option(

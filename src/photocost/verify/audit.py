@@ -37,10 +37,11 @@ def trials_of(found: Workbook) -> int:
     """
     if L.TRIALS not in found.sheetnames:
         return 0
-    ws = found[L.TRIALS]
+    cells = found[L.TRIALS]._cells  # read, never made: a missing cell ends the run
     count = 0
-    for (value,) in ws.iter_rows(min_row=L.TRIAL_FIRST_ROW, max_col=1, values_only=True):
-        if value != count + 1 or count == MAX_TRIALS:
+    while count < MAX_TRIALS:
+        cell = cells.get((L.TRIAL_FIRST_ROW + count, 1))
+        if cell is None or cell.value != count + 1:
             break
         count += 1
     return count
@@ -76,13 +77,16 @@ def _audit_risk(found: Workbook, trials: int) -> list[Finding]:
 
 
 def _labels(ws: Any) -> dict[str, tuple[int, str]]:
-    """Text labels of columns A and B: text → (row, column)."""
-    found: dict[str, tuple[int, str]] = {}
-    for row in ws.iter_rows(min_col=1, max_col=2):
-        for cell in row:
-            if isinstance(cell.value, str) and not cell.value.startswith("="):
-                found.setdefault(cell.value, (cell.row, cell.column_letter))
-    return found
+    """Text labels of columns A and B: text → (row, column), the first in sheet order.
+
+    Read from the cells the sheet holds (walking its rows would make an empty cell of each)."""
+    first: dict[str, tuple[int, int]] = {}
+    for (row, col), cell in ws._cells.items():
+        text = cell.value
+        label = col <= 2 and isinstance(text, str) and not text.startswith("=")
+        if label and (text not in first or (row, col) < first[text]):
+            first[text] = (row, col)
+    return {text: (row, "AB"[col - 1]) for text, (row, col) in first.items()}
 
 
 def _moved(sheet: str, expected_ws: Any, found_ws: Any) -> Finding | None:

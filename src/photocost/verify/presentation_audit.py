@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 from typing import Any
 
+from openpyxl.styles.cell_style import StyleArray
 from openpyxl.utils import column_index_from_string
 
 from .editable_audit import validation_map
@@ -210,18 +211,28 @@ def audit_presentation(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
                 _page(got_ws),
             )
         )
+    seen: dict[tuple, tuple[str, Any, Any] | None] = {}  # styles in pairs: a sheet has few
     for key, want in want_ws._cells.items():
         got = got_ws._cells.get(key)
         if want.value is None or got is None or got.value is None:
             continue
-        if shows_another_number(want.number_format, got.number_format) or (
-            hides_numbers(got.number_format) and not hides_numbers(want.number_format)
-        ):
-            findings.append(
-                _finding(
-                    sheet, got.coordinate, "number format", want.number_format, got.number_format
-                )
-            )
-        elif _invisible(got) and not _invisible(want):
-            findings.append(_finding(sheet, got.coordinate, "font colour", "visible", "invisible"))
+        # a cell without a style array has the default one (openpyxl makes it when asked)
+        pair = tuple(tuple(getattr(c, "_style", None) or StyleArray()) for c in (want, got))
+        if pair not in seen:
+            seen[pair] = _style_change(want, got)
+        change = seen[pair]
+        if change is not None:
+            findings.append(_finding(sheet, got.coordinate, *change))
     return findings
+
+
+def _style_change(want: Any, got: Any) -> tuple[str, Any, Any] | None:
+    """How a found cell's style shows less than the generator's (what, expected, found), if
+    it does: a number format that shows another number or hides it, an invisible font."""
+    if shows_another_number(want.number_format, got.number_format) or (
+        hides_numbers(got.number_format) and not hides_numbers(want.number_format)
+    ):
+        return "number format", want.number_format, got.number_format
+    if _invisible(got) and not _invisible(want):
+        return "font colour", "visible", "invisible"
+    return None

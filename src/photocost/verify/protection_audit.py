@@ -12,6 +12,8 @@ from __future__ import annotations
 
 from typing import Any
 
+from openpyxl.styles.cell_style import StyleArray
+
 from .findings import Finding
 
 __all__ = ["audit_protection"]
@@ -67,11 +69,22 @@ def audit_protection(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
                 )
             )
     covered = _merged_away(want_ws)
+    seen: dict[Any, tuple[bool, bool]] = {}  # a style's protection (a sheet has few styles)
+
+    def protection(cell: Any, side: str) -> tuple[bool, bool]:
+        if cell is None:
+            return _cell_protection(cell)
+        # a cell without a style array has the default one (openpyxl makes it when asked)
+        style = (side, tuple(getattr(cell, "_style", None) or StyleArray()))
+        if style not in seen:
+            seen[style] = _cell_protection(cell)
+        return seen[style]
+
     for key, want in want_ws._cells.items():
         if key in covered:
             continue
         got = got_ws._cells.get(key)
-        expected, found = _cell_protection(want), _cell_protection(got)
+        expected, found = protection(want, "want"), protection(got, "got")
         if expected != found:
             findings.append(
                 Finding(

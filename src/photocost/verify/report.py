@@ -9,6 +9,8 @@ from .findings import Report
 __all__ = ["junit_xml", "report_text", "summary_table"]
 
 _STATUS = ("OK", "FINDINGS", "REFUSED")
+#: findings of one kind listed by the text report (``--json`` lists every one)
+LISTED_PER_KIND = 25
 
 
 def report_text(report: Report) -> str:
@@ -16,8 +18,16 @@ def report_text(report: Report) -> str:
     lines = [f"{report.path}: {_STATUS[report.status]}"]
     if report.refused:
         lines.append(f"  {report.refused}")
+    listed: dict[str, int] = {}
     for finding in report.findings:
-        lines.append(f"  - {finding.message}")
+        listed[finding.kind] = listed.get(finding.kind, 0) + 1
+        if listed[finding.kind] <= LISTED_PER_KIND:
+            lines.append(f"  - {finding.message}")
+    for kind, count in listed.items():
+        if count > LISTED_PER_KIND:
+            lines.append(
+                f"  - … and {count - LISTED_PER_KIND:,} more {kind} findings (--json lists all)"
+            )
     if report.engines and not report.refused:
         lines.append(
             f"  recomputed with {' and '.join(report.engines)}: largest relative difference "

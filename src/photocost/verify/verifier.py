@@ -15,14 +15,16 @@ import io
 import tempfile
 import zipfile
 from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 from openpyxl.workbook.workbook import Workbook
 
 from ..boundary.open_workbook import workbook_from_bytes
 from ..boundary.recalc import find_soffice, libreoffice_recalculate, read_values
-from ..boundary.untrusted import read_untrusted
+from ..boundary.untrusted import Census, inspect_untrusted, read_untrusted
 from ..core.errors import InputError, PhotocostError
 from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
 from ..core.uncertainty import DEFAULT_DELTA
@@ -38,11 +40,12 @@ from .compare import (
     RESULT_REFS,
     RISK_RESULT_REFS,
     RTOL,
+    Expected,
     reference_cells,
     risk_cells,
 )
 from .editable_audit import spread_findings
-from .engines import ENGINES
+from .engines import ENGINES, RECOMPUTE_LIMITS
 from .findings import KINDS, Finding, Report
 from .package_audit import audit_drawings, audit_parts
 from .recompute import recompute
@@ -257,9 +260,8 @@ class Verifier:
     def _verify(self, path: Path, shown: str, engine: str) -> Report:
         report = Report(shown, allow_cosmetic=self.allow_cosmetic)
         try:
-            data = read_untrusted(path)
-            found = workbook_from_bytes(data, shown=shown)
-            cached = workbook_from_bytes(data, data_only=True, shown=shown)
+            checked = inspect_untrusted(path)
+            found = workbook_from_bytes(checked.data, shown=shown)
         except PhotocostError as error:
             report.refused = error.message
             return report
@@ -278,7 +280,7 @@ class Verifier:
             kept = seed == DEFAULT_SEED
             estimate = run_estimate(scenario, delta, trials or None, seed, keep_trials=kept)
         generator = self._generator(scenario, trials, sheet or SheetInputs(delta), estimate)
-        package = zipfile.ZipFile(io.BytesIO(data))
+        package = zipfile.ZipFile(io.BytesIO(checked.data))
         report.findings += audit_parts(package)
         report.findings += audit(found, generator)
         report.findings += audit_drawings(package, generator)
@@ -291,37 +293,26 @@ class Verifier:
         if scenario is None or estimate is None:
             report.notes.append("numbers not checked: the inputs are not all valid numbers")
             return report
-        want = reference_cells(estimate)
-        risk = risk_cells(estimate, chosen) if trials else {}
-        engines = ("formulas", "libreoffice") if engine == "both" else (engine,)
+        engines = _engines(engine, clean, checked.census, report)
         report.engines = engines
-        recomputed: dict = {}
-        lo_values: dict | None = None
-        for name in engines:
-            if name == "auto" and clean:
-                recomputed = {ref: e.value for ref, e in want.items()}
-                report.notes.append(
-                    "its formulas and names are the generator's (the audit is clean), which the "
-                    "test harness ties to the reference: its numbers are the reference's at the "
-                    "file's inputs, and its saved values are checked against them "
-                    "(--engine formulas or libreoffice recomputes its formulas)"
-                )
-            elif name in ("auto", "formulas"):  # the file's own formulas, recomputed
-                refs = RESULT_REFS if clean else [*RESULT_REFS, *RISK_RESULT_REFS]
-                recomputed = recompute(path, "formulas", refs)
-            else:  # one LibreOffice run gives every cell: the saved values' check reads it too
+        if not engines:
+            return report  # the findings stand; a note says why nothing recomputed them
+        # LibreOffice recalculates in a process of its own while the saved values are read
+        with ThreadPoolExecutor(max_workers=1) as pool:
+            libreoffice = None
+            if "libreoffice" in engines:
                 everywhere = [ref for refs in _saved_cells(generator) for ref in refs]
-                refs = [*RESULT_REFS, *RISK_RESULT_REFS, *everywhere]
-                recomputed = self._libreoffice(path, refs)
-                lo_values = recomputed
-            checked = {**want, **risk} if not clean or name == "libreoffice" else want
-            if risk and clean and name != "libreoffice":  # 100,000 trial cells: seconds more
-                report.notes.append(
-                    f"the Risk sheet's and the bid's formulas over its {trials:,} trials are the "
-                    "generator's: their saved values are checked against the reference on the "
-                    "file's trials and seed (--engine libreoffice recomputes them)"
-                )
-            record(report, recomputed, checked, name, "numbers", RTOL)
+                lo_refs = [*RESULT_REFS, *RISK_RESULT_REFS, *everywhere]
+                libreoffice = pool.submit(self._libreoffice, path, lo_refs)
+            try:
+                cached = workbook_from_bytes(checked.data, data_only=True, shown=shown)
+            except PhotocostError as error:
+                report.refused = error.message
+                return report
+            want = reference_cells(estimate)
+            risk = risk_cells(estimate, chosen) if trials else {}
+            recomputed = _numbers(report, path, engines, clean, (want, risk), trials, libreoffice)
+            lo_values = libreoffice.result() if libreoffice is not None else None
         check_cached(report, cached, want, recomputed)
         if risk:
             check_risk_saved(report, cached, risk)
@@ -329,6 +320,73 @@ class Verifier:
             report, found, cached, clean, lo_values, generator, sheet, (seed, chosen)
         )
         return report
+
+
+def _numbers(
+    report: Report,
+    path: Path,
+    engines: tuple[str, ...],
+    clean: bool,
+    expected: tuple[dict[Ref, Expected], dict[Ref, Expected]],
+    trials: int,
+    libreoffice: Future | None,
+) -> dict[Ref, Any]:
+    """Each engine's numbers against the reference (``expected``: the model's results and the
+    Risk sheet's); the last engine's, which the saved values are then compared with."""
+    want, risk = expected
+    recomputed: dict[Ref, Any] = {}
+    for name in engines:
+        if name == "auto":  # a clean file: the reference's numbers
+            recomputed = {ref: e.value for ref, e in want.items()}
+            report.notes.append(
+                "its formulas and names are the generator's (the audit is clean), which the "
+                "test harness ties to the reference: its numbers are the reference's at the "
+                "file's inputs, and its saved values are checked against them "
+                "(--engine formulas or libreoffice recomputes its formulas)"
+            )
+        elif name == "formulas":  # the file's own formulas, recomputed
+            refs = RESULT_REFS if clean else [*RESULT_REFS, *RISK_RESULT_REFS]
+            recomputed = recompute(path, "formulas", refs)
+        else:  # one LibreOffice run gives every cell: the saved values' check reads it too
+            assert libreoffice is not None
+            recomputed = libreoffice.result()
+        checked = {**want, **risk} if not clean or name == "libreoffice" else want
+        if risk and clean and name != "libreoffice":  # 100,000 trial cells: seconds more
+            report.notes.append(
+                f"the Risk sheet's and the bid's formulas over its {trials:,} trials are the "
+                "generator's: their saved values are checked against the reference on the "
+                "file's trials and seed (--engine libreoffice recomputes them)"
+            )
+        record(report, recomputed, checked, name, "numbers", RTOL)
+    return recomputed
+
+
+def _engines(engine: str, clean: bool, census: Census, report: Report) -> tuple[str, ...]:
+    """The engines that recompute this file: ``auto`` is the reference for a clean file and
+    LibreOffice for one with findings (its own formulas, in seconds; ``formulas`` would take
+    half a minute); each engine within its limit of cells (a note says which was left out)."""
+    if engine == "auto" and clean:
+        return ("auto",)
+    if engine == "auto":
+        if find_soffice() is None:
+            report.notes.append(
+                "numbers not recomputed: the file has findings and LibreOffice, which recomputes "
+                "its own formulas in seconds, is not installed (--engine formulas recomputes "
+                "them in Python, in about half a minute)"
+            )
+            return ()
+        wanted: tuple[str, ...] = ("libreoffice",)
+    else:
+        wanted = ("formulas", "libreoffice") if engine == "both" else (engine,)
+    kept = tuple(name for name in wanted if census.computed <= RECOMPUTE_LIMITS[name])
+    for name in wanted:
+        if name not in kept:
+            report.notes.append(
+                f"numbers not recomputed by {name}: its formulas fill about "
+                f"{census.computed:,} cells, more than the {RECOMPUTE_LIMITS[name]:,} {name} "
+                "recomputes within verify's time (the audit's findings stand)"
+            )
+    return kept
 
 
 def _saved_cells(generator: Workbook, on_trials: bool = True) -> tuple[list[Ref], list[Ref]]:
