@@ -254,7 +254,66 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "stale-values",
         "test_a_saved_text_where_a_number_belongs_is_stale",
     ),
-    ("a zip bomb, an entity bomb, macros (.xlsm)", "refused", "test_verify.py: hostile files"),
+    (
+        "a zip bomb, an entity bomb, a VBA project in an .xlsx",
+        "refused",
+        "test_files_beyond_the_bounds_are_refused_before_parsing",
+    ),
+    (
+        "more cells than the limit, written without addresses (where readers put them)",
+        "refused",
+        "test_a_file_past_the_limits_is_refused_as_too_large_with_the_limit",
+    ),
+    (
+        "more formulas than the limit",
+        "refused",
+        "test_a_file_past_the_limits_is_refused_as_too_large_with_the_limit",
+    ),
+    (
+        "a VBA project in an .xlsx (not an add-in user's .xlsm)",
+        "refused",
+        "test_a_vba_project_in_an_xlsx_is_still_refused",
+    ),
+    (
+        "an .xlsm: code added to xlwings' wrapper (an Auto_Open)",
+        "macro-content",
+        "test_anything_else_in_the_vba_project_is_a_finding",
+    ),
+    (
+        "an .xlsm: the wrapper calling another Python module",
+        "macro-content",
+        "test_anything_else_in_the_vba_project_is_a_finding",
+    ),
+    (
+        "an .xlsm: another standard module",
+        "macro-content",
+        "test_anything_else_in_the_vba_project_is_a_finding",
+    ),
+    (
+        "an .xlsm: code in a document module (a Workbook_Open)",
+        "macro-content",
+        "test_anything_else_in_the_vba_project_is_a_finding",
+    ),
+    (
+        "an .xlsm: a reference to the Scripting runtime",
+        "macro-content",
+        "test_anything_else_in_the_vba_project_is_a_finding",
+    ),
+    (
+        "an .xlsm: a reference to another add-in",
+        "macro-content",
+        "test_anything_else_in_the_vba_project_is_a_finding",
+    ),
+    (
+        "an .xlsm: a stream no VBA project holds",
+        "macro-content",
+        "test_an_extra_stream_in_the_project_is_a_finding",
+    ),
+    (
+        "an .xlsm saved by Excel with its own code and Forms references (xlwings' quickstart)",
+        "macro-content",
+        "test_xlwings_quickstart_saved_by_excel_is_a_finding_for_its_code_and_references",
+    ),
 ]
 
 

@@ -286,13 +286,22 @@ def test_entity_bomb(tmp_path, built):
     refused_quickly(path, "entities or a DTD")
 
 
-def test_macro_enabled(tmp_path, built):
-    path = tmp_path / "macros.xlsm"
+@pytest.mark.parametrize("suffix", [".xlsx", ".xlsm"])
+def test_macro_enabled(tmp_path, built, suffix):
+    # in an .xlsx a VBA project is refused; an .xlsm's is audited, and this one is not one
+    path = tmp_path / f"macros{suffix}"
     with zipfile.ZipFile(built["ada"]) as src, zipfile.ZipFile(path, "w") as dst:
         for item in src.infolist():
             dst.writestr(item, src.read(item))
         dst.writestr("xl/vbaProject.bin", b"\xd0\xcf\x11\xe0 not really VBA")
-    refused_quickly(path, "macro-enabled")
+    if suffix == ".xlsx":
+        refused_quickly(path, "macro-enabled")
+        return
+    report = verify_workbook(path)
+    assert report.status == 1 and "numbers not checked" in report.notes[-1]
+    assert [f.what for f in report.findings if f.kind == "macro-content"] == [
+        "xl/vbaProject.bin: not an OLE compound file"
+    ]
 
 
 def test_read_untrusted_raises_a_value_error(tmp_path):

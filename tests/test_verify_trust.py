@@ -15,6 +15,7 @@ import pytest
 from photocost.boundary.open_workbook import workbook_from_bytes
 from photocost.boundary.recalc import gnumeric_recalculate, libreoffice_recalculate
 from photocost.verify.audit import audit, trials_of
+from photocost.verify.findings import KINDS
 from photocost.verify.package_audit import audit_parts
 from photocost.verify.verifier import Verifier
 from photocost.workbook import layout as L
@@ -42,8 +43,18 @@ def test_every_tamper_of_the_catalogue_is_found_at_its_cell(copy, expected, case
 
 
 def test_the_catalogue_is_the_issue_s_adversarial_set():
-    assert len(CATALOGUE) + len(FILE_LEVEL) >= 40
+    # the first verify issue's 46 tampers and 3 file-level cases, and 40 kinds since
+    assert len(CATALOGUE) + len(FILE_LEVEL) >= 46 + 3 + 40
     assert len({t.what for t in CATALOGUE}) == len(CATALOGUE)
+    assert len({what for what, _, _ in FILE_LEVEL}) == len(FILE_LEVEL)
+
+
+def test_each_file_level_case_names_the_test_that_makes_it():
+    # a row of the README's table is a claim: the test it names exists and is collected
+    source = "".join(path.read_text() for path in Path(__file__).parent.glob("test_*.py"))
+    for what, kind, test in FILE_LEVEL:
+        assert f"def {test}(" in source, (what, test)
+        assert kind == "refused" or kind in KINDS, (what, kind)
 
 
 def test_an_external_link_part_is_a_finding(copy):

@@ -312,9 +312,14 @@ def read_untrusted(path: Path, kind: str = "xlsx") -> bytes:
     return inspect_untrusted(path, kind).data
 
 
-def inspect_untrusted(path: Path, kind: str = "xlsx") -> Checked:
+def inspect_untrusted(path: Path, kind: str = "xlsx", vba: bool = False) -> Checked:
     """A workbook file's bytes that passed every check, with its :class:`Census`;
-    :class:`WorkbookRefused` if it did not (see :func:`read_untrusted`)."""
+    :class:`WorkbookRefused` if it did not (see :func:`read_untrusted`).
+
+    With ``vba`` an .xlsm's VBA project (``xl/vbaProject.bin``, a macro-enabled workbook's
+    content type) is let through, to be audited as data (verify's package audit) and never
+    run; its signature and anything else macro-enabled is still refused.
+    """
     required, described, main_part = _KINDS[kind]
     path = Path(path)
     shown = str(path)
@@ -344,7 +349,10 @@ def inspect_untrusted(path: Path, kind: str = "xlsx") -> Checked:
                 raise WorkbookRefused(shown, f"not {described} (no {main_part})")
             if kind == "xlsx":
                 types = zf.read("[Content_Types].xml").decode("utf-8", "replace").lower()
-                macros = bool(names & set(_MACRO_PARTS)) or _MACRO_TYPE in types
+                audited = {_MACRO_PARTS[0]} if vba else set()
+                macros = bool(names & set(_MACRO_PARTS) - audited) or (
+                    _MACRO_TYPE in types and not vba
+                )
             else:
                 macros = any(name.startswith(_ODS_MACROS) for name in names)
             if macros:

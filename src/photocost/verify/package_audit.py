@@ -7,8 +7,11 @@ chart styles, printer settings, a thumbnail); anything else is ``unknown-content
 part. A relationship to anything outside the package (a hyperlink, a linked picture, an
 attached template) and the parts that fetch data from elsewhere are ``external-link``; macro,
 ActiveX and OLE content is ``macro-content`` wherever it is stored: found by its content type
-and by its bytes (an OLE compound file), not by its part's name. Each defined name is defined
-once per scope (openpyxl reads the last of two, LibreOffice the first).
+and by its bytes (an OLE compound file), not by its part's name. The one exception is an
+.xlsm's VBA project (``xl/vbaProject.bin``, with the macro-enabled content types), which
+:mod:`.vba_audit` reads as data: xlwings' wrapper for photocost's UDFs alone is no finding.
+Each defined name is defined once per scope (openpyxl reads the last of two, LibreOffice the
+first).
 """
 
 from __future__ import annotations
@@ -59,12 +62,22 @@ _EXTERNAL = re.compile(rb"<Relationship\b[^>]*\bTargetMode=\"External\"[^>]*>")
 _TARGET = re.compile(rb'Target="([^"]*)"')
 
 
-def audit_parts(package: zipfile.ZipFile) -> list[Finding]:
+#: an .xlsm's VBA project, and the content types that go with it
+VBA_PART = "xl/vbaProject.bin"
+_VBA_TYPES = {"vbaproject", "macroenabled"}
+
+
+def audit_parts(package: zipfile.ZipFile, vba: bool = False) -> list[Finding]:
     """Every part of the package, its content types and relationships (see the module's
-    description)."""
+    description); with ``vba`` (an .xlsm) its VBA project is audited, not refused."""
+    from .vba_audit import audit_vba
+
     findings = []
     for name in package.namelist():
         if name.endswith("/"):
+            continue
+        if vba and name == VBA_PART:
+            findings += audit_vba(package.read(name))
             continue
         if name.startswith(OUTSIDE_PARTS):
             findings.append(Finding("external-link", "", "", "part of the file", "none", name))
@@ -86,6 +99,8 @@ def audit_parts(package: zipfile.ZipFile) -> list[Finding]:
     if "[Content_Types].xml" in package.namelist():
         types = package.read("[Content_Types].xml").decode(errors="replace")
         for found in sorted(set(_CODE_TYPES.findall(types))):
+            if vba and VBA_PART in package.namelist() and found.lower() in _VBA_TYPES:
+                continue  # the project itself is audited
             findings.append(
                 Finding("macro-content", "", "", "a content type of the file", "none", found)
             )

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
-import shutil
+import io
+import re
 import tempfile
+import zipfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -11,7 +13,33 @@ from typing import Any
 from ..boundary.recalc import FormulasEngine, libreoffice_recalculate, read_values
 from .compare import RESULT_REFS
 
-__all__ = ["recompute"]
+__all__ = ["recompute", "without_vba"]
+
+_VBA = "xl/vbaProject.bin"
+
+
+def without_vba(data: bytes) -> bytes:
+    """An .xlsm package as the .xlsx it is without its VBA project: the project, its
+    relationship and its content types gone (what recomputes the file never sees the code)."""
+    out = io.BytesIO()
+    with (
+        zipfile.ZipFile(io.BytesIO(data)) as src,
+        zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst,
+    ):
+        for item in src.infolist():
+            if item.filename == _VBA:
+                continue
+            part = src.read(item.filename)
+            if item.filename == "[Content_Types].xml":
+                part = part.replace(
+                    b"application/vnd.ms-excel.sheet.macroEnabled.main+xml",
+                    b"application/vnd.openxmlformats-officedocument.spreadsheetml.sheet.main+xml",
+                )
+                part = re.sub(rb"<(Default|Override)\b[^>]*vbaProject[^>]*/>", b"", part)
+            elif item.filename == "xl/_rels/workbook.xml.rels":
+                part = re.sub(rb"<Relationship\b[^>]*vbaProject[^>]*/>", b"", part)
+            dst.writestr(item, part)
+    return out.getvalue()
 
 
 def recompute(
@@ -23,8 +51,10 @@ def recompute(
     if engine == "formulas":
         return FormulasEngine(path, [], refs).evaluate_as_saved()
     with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
-        copy = Path(tmp) / "in" / path.name  # LibreOffice works on a copy, never the file
+        # LibreOffice works on a copy, never the file; an .xlsm's copy without its VBA project
+        copy = Path(tmp) / "in" / path.with_suffix(".xlsx").name
         copy.parent.mkdir()
-        shutil.copyfile(path, copy)
+        data = path.read_bytes()
+        copy.write_bytes(without_vba(data) if path.suffix.lower() == ".xlsm" else data)
         (out,) = libreoffice_recalculate([copy], Path(tmp) / "out")
         return read_values(out, refs)

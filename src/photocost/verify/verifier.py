@@ -47,7 +47,7 @@ from .compare import (
 from .editable_audit import spread_findings
 from .engines import ENGINES, RECOMPUTE_LIMITS
 from .findings import KINDS, Finding, Report
-from .package_audit import audit_drawings, audit_parts
+from .package_audit import VBA_PART, audit_drawings, audit_parts
 from .recompute import recompute
 from .saved_values import check_cached, check_everywhere, check_risk_saved, record
 
@@ -260,7 +260,7 @@ class Verifier:
     def _verify(self, path: Path, shown: str, engine: str) -> Report:
         report = Report(shown, allow_cosmetic=self.allow_cosmetic)
         try:
-            checked = inspect_untrusted(path)
+            checked = inspect_untrusted(path, vba=_is_xlsm(path))
             found = workbook_from_bytes(checked.data, shown=shown)
         except PhotocostError as error:
             report.refused = error.message
@@ -281,7 +281,13 @@ class Verifier:
             estimate = run_estimate(scenario, delta, trials or None, seed, keep_trials=kept)
         generator = self._generator(scenario, trials, sheet or SheetInputs(delta), estimate)
         package = zipfile.ZipFile(io.BytesIO(checked.data))
-        report.findings += audit_parts(package)
+        report.findings += audit_parts(package, vba=_is_xlsm(path))
+        macros = any(f.kind == "macro-content" for f in report.findings)
+        if _is_xlsm(path) and VBA_PART in package.namelist() and not macros:
+            report.notes.append(
+                "its VBA project holds xlwings' wrapper for photocost's functions and empty "
+                "document modules only (read as data, never run)"
+            )
         report.findings += audit(found, generator)
         report.findings += audit_drawings(package, generator)
         clean = all(f.kind.cosmetic for f in report.findings)  # the formulas are intact
@@ -417,6 +423,11 @@ def _saved_cells(generator: Workbook, on_trials: bool = True) -> tuple[list[Ref]
             in_tornado = ws.title == L.UNCERTAINTY and L.in_tornado(key[1])
             (tornado if in_tornado else everywhere).append((ws.title, cell.coordinate))
     return everywhere, tornado
+
+
+def _is_xlsm(path: Path) -> bool:
+    """Whether the file is an .xlsm (its VBA project is audited, not refused)."""
+    return Path(path).suffix.lower() == ".xlsm"
 
 
 def _has_sheet_inputs(found: Workbook) -> bool:
