@@ -314,6 +314,56 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "macro-content",
         "test_xlwings_quickstart_saved_by_excel_is_a_finding_for_its_code_and_references",
     ),
+    (
+        "a protected range that opens the formulas to editing (an element openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a scenario that swaps the inputs (an element openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "an AutoFilter that hides rows (an element openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a hyperlink (an element openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a custom view (an element openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "an element no program writes, hidden in markup compatibility (an element openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a custom workbook view (sheets hidden in it) (an element openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "an XLM function group (an element openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a defined name made an XLM function (an attribute openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a formula made a what-if data table (an attribute openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
 ]
 
 

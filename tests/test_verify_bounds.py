@@ -10,16 +10,18 @@ from pathlib import Path
 
 import openpyxl
 import pytest
+from click.testing import CliRunner
 
 from photocost.boundary import untrusted
 from photocost.boundary.untrusted import MAX_CELLS, MAX_FORMULAS, inspect_untrusted
+from photocost.cli import cli
 from photocost.verify import verifier as verifier_module
 from photocost.verify.audit import audit
 from photocost.verify.engines import RECOMPUTE_LIMITS
 from photocost.verify.report import LISTED_PER_KIND, report_text
 
 from .harness import require_libreoffice, tamper
-from .test_verify import SHEET, refused_quickly
+from .test_verify import SHEET
 
 
 def _book(rows: str) -> bytes:
@@ -72,8 +74,12 @@ def test_the_census_counts_where_readers_put_cells_and_what_arrays_fill(tmp_path
 def test_a_file_past_the_limits_is_refused_as_too_large_with_the_limit(tmp_path, rows, words):
     path = tmp_path / "large.xlsx"
     path.write_bytes(_book(rows))
-    refused_quickly(path, words)
-    assert "too large" in verifier_module.verify_workbook(path).refused
+    before = path.read_bytes()
+    report = verifier_module.verify_workbook(path)
+    assert report.status == 2 and words in report.refused and "too large" in report.refused
+    assert path.read_bytes() == before
+    result = CliRunner().invoke(cli, ["verify", str(path)])
+    assert result.exit_code == 2 and words in result.output and "Traceback" not in result.output
 
 
 def test_a_file_at_the_limits_is_read(tmp_path):

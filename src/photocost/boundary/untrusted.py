@@ -14,7 +14,7 @@ import re
 import stat
 import zipfile
 import zlib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 from xml.etree.ElementTree import ParseError
@@ -111,6 +111,12 @@ class Census:
     #: ranges (LibreOffice and ``formulas`` fill each cell of them)
     arrays: int = 0
 
+    #: each XML part's elements, by qualified tag (``{namespace}local``)
+    elements: dict[str, set[str]] = field(default_factory=dict)
+    #: the values of the watched attributes (see :func:`inspect_untrusted`): (part, element's
+    #: local tag, attribute, value)
+    values: set[tuple[str, str, str, str]] = field(default_factory=set)
+
     @property
     def computed(self) -> int:
         """The cells an engine recomputing the file makes."""
@@ -184,8 +190,11 @@ class _Checker:
     """The target of one XML part's parser: each element checked as it starts (no tree is
     built, so a large sheet costs no memory), its cells counted into the census."""
 
-    def __init__(self, part: str, path: str, census: Census) -> None:
-        self.part, self.path, self.census = part, path, census
+    def __init__(
+        self, part: str, path: str, census: Census, watch: frozenset[tuple[str, str]]
+    ) -> None:
+        self.part, self.path, self.census, self.watch = part, path, census, watch
+        self.elements = census.elements.setdefault(part, set())
         self.counts: dict[str, int] = {}
         self.position = _Position()
         self.arrays = _Arrays()
@@ -196,6 +205,10 @@ class _Checker:
 
     def start(self, qualified: str, attrib: dict[str, str]) -> None:
         tag = qualified.rpartition("}")[2]
+        self.elements.add(qualified)
+        for name, value in attrib.items():
+            if (tag, name) in self.watch:
+                self.census.values.add((self.part, tag, name, value))
         beyond = self.position.start(tag, attrib)
         if beyond is not None:
             self.refuse(
@@ -239,10 +252,16 @@ class _Checker:
         self.census.arrays += self.arrays.extra
 
 
-def _check_xml(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: str, census: Census) -> None:
+def _check_xml(
+    zf: zipfile.ZipFile,
+    info: zipfile.ZipInfo,
+    path: str,
+    census: Census,
+    watch: frozenset[tuple[str, str]] = frozenset(),
+) -> None:
     """Parse one XML part as a stream through defusedxml (DTDs and entities forbidden),
     within bounds, counting its cells into ``census``."""
-    checker = _Checker(info.filename, path, census)
+    checker = _Checker(info.filename, path, census, watch)
     parser = XMLParser(target=checker, forbid_dtd=True, forbid_entities=True)
     try:
         with zf.open(info) as stream:
@@ -312,13 +331,20 @@ def read_untrusted(path: Path, kind: str = "xlsx") -> bytes:
     return inspect_untrusted(path, kind).data
 
 
-def inspect_untrusted(path: Path, kind: str = "xlsx", vba: bool = False) -> Checked:
+def inspect_untrusted(
+    path: Path,
+    kind: str = "xlsx",
+    vba: bool = False,
+    watch: frozenset[tuple[str, str]] = frozenset(),
+) -> Checked:
     """A workbook file's bytes that passed every check, with its :class:`Census`;
     :class:`WorkbookRefused` if it did not (see :func:`read_untrusted`).
 
     With ``vba`` an .xlsm's VBA project (``xl/vbaProject.bin``, a macro-enabled workbook's
     content type) is let through, to be audited as data (verify's package audit) and never
-    run; its signature and anything else macro-enabled is still refused.
+    run; its signature and anything else macro-enabled is still refused. The census records
+    each part's elements, and the values of the ``watch`` attributes ((element's local tag,
+    attribute) pairs, unqualified attributes only): what verify's element audit allows by list.
     """
     required, described, main_part = _KINDS[kind]
     path = Path(path)
@@ -376,7 +402,7 @@ def inspect_untrusted(path: Path, kind: str = "xlsx", vba: bool = False) -> Chec
                 if binary:
                     _check_binary(zf, info, shown)
                 else:
-                    _check_xml(zf, info, shown, census)
+                    _check_xml(zf, info, shown, census, watch)
     except _DAMAGED as exc:
         raise WorkbookRefused(shown, f"a damaged zip archive ({exc})") from exc
     return Checked(data, census)

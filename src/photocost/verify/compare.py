@@ -94,8 +94,9 @@ def reference_cells(estimate: Estimate) -> dict[Ref, Expected]:
 
 
 def relative(got: Any, want: float | None, scale: float) -> float:
-    """The relative difference of a cell from the reference (inf when one is not a number)."""
-    if want is None or got is None or isinstance(got, str):
+    """The relative difference of a cell from the reference (inf when one is not a number;
+    the reference may be a recomputation's text, an engine's error)."""
+    if want is None or got is None or isinstance(got, str) or not isinstance(want, (int, float)):
         return 0.0 if got == want or (want is None and got in (None, "")) else math.inf
     if isinstance(got, bool) or not isinstance(got, (int, float)):
         return math.inf

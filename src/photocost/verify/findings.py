@@ -72,8 +72,9 @@ _ALL = (
     ),
     FindingKind(
         "unknown-content",
-        "the file holds a part no workbook of ours holds",
-        "a part of the file neither the generator nor an honest save writes (named)",
+        "the file holds a part or an element no workbook of ours holds",
+        "a part of the file, or an element of a sheet or of the workbook part, neither the "
+        "generator nor an honest save writes (named)",
     ),
     FindingKind(
         "macro-content",

@@ -45,6 +45,7 @@ from .compare import (
     risk_cells,
 )
 from .editable_audit import spread_findings
+from .element_audit import WATCHED, audit_elements
 from .engines import ENGINES, RECOMPUTE_LIMITS
 from .findings import KINDS, Finding, Report
 from .package_audit import VBA_PART, audit_drawings, audit_parts
@@ -260,7 +261,7 @@ class Verifier:
     def _verify(self, path: Path, shown: str, engine: str) -> Report:
         report = Report(shown, allow_cosmetic=self.allow_cosmetic)
         try:
-            checked = inspect_untrusted(path, vba=_is_xlsm(path))
+            checked = inspect_untrusted(path, vba=_is_xlsm(path), watch=WATCHED)
             found = workbook_from_bytes(checked.data, shown=shown)
         except PhotocostError as error:
             report.refused = error.message
@@ -282,6 +283,7 @@ class Verifier:
         generator = self._generator(scenario, trials, sheet or SheetInputs(delta), estimate)
         package = zipfile.ZipFile(io.BytesIO(checked.data))
         report.findings += audit_parts(package, vba=_is_xlsm(path))
+        report.findings += audit_elements(checked.census.elements, checked.census.values)
         macros = any(f.kind == "macro-content" for f in report.findings)
         if _is_xlsm(path) and VBA_PART in package.namelist() and not macros:
             report.notes.append(

@@ -1,0 +1,165 @@
+"""The element allow-list: what openpyxl drops without a word is a finding naming its part and
+element; what the generator and the programs' honest saves write is not."""
+
+from __future__ import annotations
+
+import re
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from photocost.boundary.untrusted import inspect_untrusted
+from photocost.verify.element_audit import WATCHED, WORKBOOK, WORKSHEET, audit_elements
+
+INPUTS = "xl/worksheets/sheet1.xml"  # the Inputs sheet: the generator writes it first
+
+
+def _rewrite(path: Path, part: str, change) -> Path:
+    """The workbook with one part's text changed by ``change`` (the tamperer's zip tool)."""
+    with zipfile.ZipFile(path) as src:
+        parts = {item: src.read(item) for item in src.namelist()}
+    before = parts[part].decode()
+    parts[part] = change(before).encode()
+    assert parts[part].decode() != before, "the tamper changed nothing"
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as dst:
+        for name, data in parts.items():
+            dst.writestr(name, data)
+    return path
+
+
+def _before(tag: str, insert: str):
+    """Insert ``insert`` before the part's first ``<tag``."""
+    return lambda text: re.sub(f"(<{tag}\\b)", lambda m: insert + m.group(1), text, count=1)
+
+
+CASES = {
+    "a protected range that opens the formulas to editing": (
+        INPUTS,
+        _before("pageMargins", '<protectedRanges><protectedRange sqref="A1:Z99" name="open"/>'
+                "</protectedRanges>"),
+        "an element of xl/worksheets/sheet1.xml",
+        "protectedRanges",
+    ),
+    "a scenario that swaps the inputs": (
+        INPUTS,
+        _before("pageMargins", '<scenarios><scenario name="s" count="1"><inputCells r="E5" '
+                'val="1"/></scenario></scenarios>'),
+        "an element of xl/worksheets/sheet1.xml",
+        "scenarios",
+    ),
+    "an AutoFilter that hides rows": (
+        INPUTS,
+        _before("pageMargins", '<autoFilter ref="A4:F41"/>'),
+        "an element of xl/worksheets/sheet1.xml",
+        "autoFilter",
+    ),
+    "a hyperlink": (
+        INPUTS,
+        _before("pageMargins", '<hyperlinks><hyperlink ref="A1" location="Bid!A1"/></hyperlinks>'),
+        "an element of xl/worksheets/sheet1.xml",
+        "hyperlinks",
+    ),
+    "a custom view": (
+        INPUTS,
+        _before("pageMargins", '<customSheetViews><customSheetView guid="{00000000-0000-0000-'
+                '0000-000000000001}"/></customSheetViews>'),
+        "an element of xl/worksheets/sheet1.xml",
+        "customSheetViews",
+    ),
+    "an element no program writes, hidden in markup compatibility": (
+        INPUTS,
+        _before("pageMargins", '<mc:AlternateContent xmlns:mc="http://schemas.openxmlformats.'
+                'org/markup-compatibility/2006"><mc:Choice Requires="x14"><oleObjects/>'
+                "</mc:Choice></mc:AlternateContent>"),
+        "an element of xl/worksheets/sheet1.xml",
+        "oleObjects",
+    ),
+    "a custom workbook view (sheets hidden in it)": (
+        "xl/workbook.xml",
+        _before("definedNames", "<customWorkbookViews/>"),
+        "an element of xl/workbook.xml",
+        "customWorkbookViews",
+    ),
+    "an XLM function group": (
+        "xl/workbook.xml",
+        _before("definedNames", '<functionGroups builtInGroupCount="18"/>'),
+        "an element of xl/workbook.xml",
+        "functionGroups",
+    ),
+    "a defined name made an XLM function": (
+        "xl/workbook.xml",
+        lambda text: text.replace('<definedName name="AE"', '<definedName function="1" name="AE"'),
+        "definedName's function in xl/workbook.xml",
+        "1",
+    ),
+    "a formula made a what-if data table": (
+        INPUTS,
+        lambda text: re.sub(r"<f>", '<f t="dataTable" ref="A1" dt2D="0" dtr="0" r1="E5">', text,
+                            count=1),
+        "f's t in xl/worksheets/sheet1.xml",
+        "dataTable",
+    ),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("case", CASES.values(), ids=CASES)
+def test_what_openpyxl_drops_is_a_finding_naming_part_and_element(copy, verifier, case):
+    part, change, what, found = case
+    report = verifier.verify(_rewrite(copy, part, change))
+    assert ("unknown-content", what, found) in {(f.kind, f.what, f.found) for f in report.findings}
+    assert report.status == 1
+
+
+def test_excel_s_extension_attributes_are_not_findings(copy, verifier):
+    # Excel writes x14ac:dyDescent on rows and xr:uid on the sheet: other namespaces, harmless
+    ns = 'xmlns:x14ac="http://schemas.microsoft.com/office/spreadsheetml/2009/9/ac"'
+    change = lambda text: text.replace("<worksheet ", f"<worksheet {ns} ", 1).replace(  # noqa: E731
+        "<row ", '<row x14ac:dyDescent="0.25" ', 1
+    )
+    report = verifier.verify(_rewrite(copy, INPUTS, change))
+    assert report.status == 0, [f.message for f in report.findings]
+
+
+@pytest.mark.parametrize(
+    "name", ["libreoffice-saved.xlsx", "gnumeric-saved.xlsx", "xlwings-quickstart.xlsm"]
+)
+def test_the_lists_hold_what_the_programs_save(name):
+    # the committed saves by LibreOffice and Gnumeric, and Excel's (xlwings' quickstart)
+    path = Path(__file__).parent / "fixtures" / name
+    census = inspect_untrusted(path, vba=name.endswith(".xlsm"), watch=WATCHED).census
+    assert audit_elements(census.elements, census.values) == []
+
+
+def test_the_lists_hold_what_the_generator_writes(built, tmp_path):
+    from photocost.project.scenario import load_scenario, template_path
+    from photocost.workbook.build import write_workbook
+
+    paths = [*built.values()]
+    for name in ("ada_county_calibrated.toml", "ada_county_risk.toml", "brown_2024.toml"):
+        scenario = load_scenario(template_path(name))
+        paths.append(write_workbook(scenario, tmp_path / name.replace(".toml", ".xlsx")))
+    for path in paths:
+        census = inspect_untrusted(path, watch=WATCHED).census
+        assert audit_elements(census.elements, census.values) == [], path
+        used = {t.rpartition("}")[2] for p, tags in census.elements.items() for t in tags}
+        assert "sheetData" in used and "definedName" in used  # the census saw the parts
+
+
+def test_the_lists_are_not_everything():
+    # what the audit exists for is on neither list
+    for element in (
+        "protectedRanges",
+        "scenarios",
+        "autoFilter",
+        "hyperlinks",
+        "oleObjects",
+        "controls",
+        "customSheetViews",
+        "tableParts",
+        "picture",
+        "webPublishItems",
+    ):
+        assert element not in WORKSHEET
+    for element in ("customWorkbookViews", "functionGroups", "externalReferences", "pivotCaches"):
+        assert element not in WORKBOOK
