@@ -119,3 +119,13 @@ def test_the_module_check_sees_a_heavy_import():
     assert "photocost.verify.verifier" not in loaded  # --help alone loads no command's work
     loaded = _modules_of("camera-workbook", "-o", "/dev/null/x.xlsx")
     assert {"openpyxl", "photocost.workbook.build"} <= loaded
+
+
+def test_build_and_verify_load_neither_xlwings_nor_oletools(tmp_path):
+    # both are installed with the tests; importing either costs a command half a second
+    out = tmp_path / "w.xlsx"
+    loaded = _modules_of("build", "-o", str(out), "--trials", "25")
+    assert "photocost.workbook.build" in loaded and "xlwings" not in loaded
+    loaded = _modules_of("verify", str(out))
+    assert "photocost.verify.verifier" in loaded
+    assert not {"xlwings", "oletools"} & loaded  # an .xlsx has no VBA project to read

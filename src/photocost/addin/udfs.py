@@ -7,13 +7,15 @@ empty cells as ``None``. A bad argument gives a short error text in the cell ("#
 
 The same source serves both xlwings routes: classic UDFs for Windows Excel (``@xw.func``) and
 xlwings Lite (``from xlwings import func``), which runs a self-contained copy of this module
-made by ``photocost addin-lite``. Without xlwings the functions are plain Python.
+made by ``photocost addin-lite``. Outside xlwings (xlwings not yet imported, not in Pyodide)
+the functions are plain Python.
 """
 
 from __future__ import annotations
 
 import functools
 import math
+import sys
 from collections.abc import Callable
 from typing import Any
 
@@ -28,9 +30,10 @@ from ..core.montecarlo import DEFAULT_SEED, monte_carlo
 from ..core.uncertainty import DEFAULT_DELTA, model_error_budget
 from ..core.validation import checked_inputs
 
-try:
+if "xlwings" in sys.modules or "pyodide" in sys.modules:
+    # run by xlwings: its UDF server (Windows) has imported it, and Lite runs in Pyodide
     from xlwings import func
-except ImportError:  # pragma: no cover - the functions work as plain Python without xlwings
+else:  # plain Python: importing xlwings here would cost every command half a second
 
     def func(f: Any = None, **_: Any) -> Any:  # type: ignore[no-redef]
         return f if f is not None else (lambda g: g)
