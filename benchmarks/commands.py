@@ -26,6 +26,32 @@ from photocost.boundary.recalc import RECALC_ALWAYS, find_soffice
 
 #: the folder verified in one process, and in how many rounds (it takes half a minute a round)
 FOLDER, FOLDER_REPEAT = 20, 3
+#: rounds of the files at verify's limits (each takes seconds)
+BOUNDS_REPEAT = 3
+
+
+def at_the_limits(job: Path, out: Path) -> Path:
+    """The worst file verify still reads: ``job`` tampered up to the limits of cells and
+    formulas (its trial arrays cleared, so LibreOffice may recompute it), the added cells each
+    a finding. A tampered file past the recompute limit skips LibreOffice and is faster."""
+    import openpyxl
+
+    from photocost.boundary.untrusted import MAX_CELLS, MAX_FORMULAS, inspect_untrusted
+
+    wb = openpyxl.load_workbook(job)
+    trials = wb["Trials"]
+    for ref in list(trials.array_formulae):
+        trials[ref.split(":")[0]].value = None
+    wb.save(out)
+    census = inspect_untrusted(out).census
+    cells, formulas = MAX_CELLS - census.cells - 50, MAX_FORMULAS - census.formulas - 50
+    model = wb["Model"]
+    for n in range(cells):
+        row, col = divmod(n, 100)
+        value = f"=F{row % 40 + 1}*{n}+Inputs!E5" if n < formulas else n * 1.5
+        model.cell(200 + row, 30 + col).value = value
+    wb.save(out)
+    return out
 
 
 def medians(
@@ -79,6 +105,23 @@ def main(repeat: int = 9) -> None:
             {"verify": ([photocost, "verify", str(jobs)], None), "lo": (many, None)}, FOLDER_REPEAT
         )
         folder = (folder_times["verify"], folder_times["lo"])
+        big = work / "trials.xlsx"
+        subprocess.run(
+            [photocost, "build", "-o", str(big), "--trials", "100000"],
+            check=True,
+            capture_output=True,
+        )
+        worst = at_the_limits(job, work / "worst.xlsx")
+        bounds = medians(
+            {
+                "the clean 100,000-trial workbook": ([photocost, "verify", str(big)], None),
+                "a tampered workbook at the limits (LibreOffice recomputes it)": (
+                    [photocost, "verify", str(worst)],
+                    None,
+                ),
+            },
+            BOUNDS_REPEAT,
+        )
         rows = medians(
             {
                 "photocost estimate": ([photocost, "estimate"], None),
@@ -104,6 +147,8 @@ def main(repeat: int = 9) -> None:
     ):
         print(f"| {label} | {value:.1f} s ({value / FOLDER:.2f} s a file) |")
     print(f"| verify ÷ LibreOffice, a folder | {folder[0] / folder[1]:.2f} |")
+    for label, value in bounds.items():
+        print(f"| `photocost verify`, {label} | {value:.1f} s |")
 
 
 if __name__ == "__main__":

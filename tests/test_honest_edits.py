@@ -3,8 +3,10 @@ recalculated and saved by LibreOffice (30 cases, one run) and by Gnumeric (30 ca
 verify clean, sigmas and zero inputs included (two inputs with a 0 % share tie in the
 Uncertainty sheet's ranks: the formula breaks the tie in input order, whatever the last bit).
 
-The values are typed with openpyxl and the program recalculates and saves the file, as a
-user's edit and save in it would: the file then holds the program's own spelling of every
+In LibreOffice the values are typed through its UNO API, as text a user types
+(:func:`.lo_edit.libreoffice_type`), and LibreOffice recalculates and saves the file. Gnumeric
+has no such interface from outside: its values are written with openpyxl, and Gnumeric
+recalculates and saves. Either way the file then holds the program's own spelling of every
 part, formula and saved value.
 """
 
@@ -14,36 +16,51 @@ import shutil
 
 import numpy as np
 import pytest
+from openpyxl import load_workbook
 
-from photocost.boundary.recalc import gnumeric_recalculate, libreoffice_recalculate
+from photocost.boundary.recalc import gnumeric_recalculate
 from photocost.core.catalogue import INPUT_SYMBOLS
 from photocost.verify.verifier import Verifier
 from photocost.workbook.build import write_workbook
 
 from .conftest import random_inputs
-from .harness import require_gnumeric, require_libreoffice, write_inputs
+from .harness import INPUT_REFS, input_vector, require_gnumeric, require_libreoffice, write_inputs
+from .lo_edit import libreoffice_type
 
 CASES = 30
 #: the trials of the edited workbooks (every formula of the full one, in fewer rows)
 TRIALS = 30
 
 
-@pytest.fixture(scope="module")
-def edited(tmp_path_factory, ada):
-    """CASES copies of a small workbook, each with its own random valid inputs and sigmas."""
-    folder = tmp_path_factory.mktemp("honest")
-    built = write_workbook(ada, folder / "built.xlsx", trials=TRIALS)
-    rng = np.random.default_rng(2026)
-    paths = []
-    for k in range(CASES):
+def _cases(ada, seed: int) -> list[tuple[dict[str, float], dict[str, float]]]:
+    """CASES random valid inputs and sigmas (the scenario's sigmas scaled, a fifth set to 0:
+    ties at a 0 % share)."""
+    rng = np.random.default_rng(seed)
+    cases = []
+    for _ in range(CASES):
         values = random_inputs(rng, ada.values())
-        # sigmas: the scenario's scaled, some set to 0 (ties at a 0 % share)
         sigmas = {
             s: 0.0 if rng.random() < 0.2 else ada.sigmas()[s] * rng.uniform(0.5, 1.5)
             for s in INPUT_SYMBOLS
         }
-        path = folder / f"edit{k:02d}.xlsx"
-        shutil.copyfile(built, path)
+        cases.append((values, sigmas))
+    return cases
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory, ada):
+    folder = tmp_path_factory.mktemp("honest")
+    return write_workbook(ada, folder / "built.xlsx", trials=TRIALS)
+
+
+@pytest.fixture(scope="module")
+def edited(small, ada):
+    """CASES copies of a small workbook, each with its own random valid inputs and sigmas,
+    written with openpyxl."""
+    paths = []
+    for k, (values, sigmas) in enumerate(_cases(ada, 2026)):
+        path = small.parent / f"edit{k:02d}.xlsx"
+        shutil.copyfile(small, path)
         write_inputs(path, values, sigmas)
         paths.append(path)
     return paths
@@ -59,10 +76,22 @@ def _unclean(paths) -> dict[str, list[str]]:
     return found
 
 
-def test_libreoffice_edits_verify_clean(edited, tmp_path):
+@pytest.mark.libreoffice
+def test_inputs_typed_in_libreoffice_verify_clean(small, ada, tmp_path):
     require_libreoffice()
-    saved = libreoffice_recalculate(edited, tmp_path)
+    jobs = []
+    for k, (values, sigmas) in enumerate(_cases(ada, 2027)):
+        typed = [
+            (sheet, cell, repr(float(v)))
+            for (sheet, cell), v in zip(INPUT_REFS, input_vector(values, sigmas), strict=True)
+        ]
+        jobs.append((small, tmp_path / f"typed{k:02d}.xlsx", typed))
+    saved = libreoffice_type(jobs)
     assert _unclean(saved) == {}
+    # the typing took: a file holds its own inputs, as numbers LibreOffice parsed
+    for (sheet, cell, typed), path in ((jobs[k][2][k], saved[k]) for k in (0, CASES - 1)):
+        value = load_workbook(path)[sheet][cell].value
+        assert isinstance(value, (int, float)) and value == pytest.approx(float(typed))
 
 
 def test_gnumeric_edits_verify_clean(edited, tmp_path):
