@@ -364,6 +364,26 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "unknown-content",
         "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
     ),
+    (
+        "a sheet showing its formulas, not their values (an attribute openpyxl drops)",
+        "presentation",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a sheet hiding its zeros (an attribute openpyxl drops)",
+        "presentation",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "rows hidden unless written (an attribute openpyxl drops)",
+        "presentation",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "the workbook's window hidden (an attribute openpyxl drops)",
+        "presentation",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
 ]
 
 

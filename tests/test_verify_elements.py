@@ -100,14 +100,41 @@ CASES = {
         "f's t in xl/worksheets/sheet1.xml",
         "dataTable",
     ),
+    "a sheet showing its formulas, not their values": (
+        INPUTS,
+        lambda text: text.replace("<sheetView ", '<sheetView showFormulas="1" ', 1),
+        "sheetView's showFormulas in xl/worksheets/sheet1.xml",
+        "1",
+    ),
+    "a sheet hiding its zeros": (
+        INPUTS,
+        lambda text: text.replace("<sheetView ", '<sheetView showZeros="0" ', 1),
+        "sheetView's showZeros in xl/worksheets/sheet1.xml",
+        "0",
+    ),
+    "rows hidden unless written": (
+        INPUTS,
+        lambda text: re.sub(r"<sheetFormatPr ", '<sheetFormatPr zeroHeight="1" ', text, count=1),
+        "sheetFormatPr's zeroHeight in xl/worksheets/sheet1.xml",
+        "1",
+    ),
+    "the workbook's window hidden": (
+        "xl/workbook.xml",
+        lambda text: text.replace('visibility="visible"', 'visibility="hidden"', 1),
+        "workbookView's visibility in xl/workbook.xml",
+        "hidden",
+    ),
 }  # fmt: skip
+#: the cases whose finding is a presentation warning (what shows), not unknown content
+PRESENTATION = {"showFormulas", "showZeros", "zeroHeight", "visibility"}
 
 
 @pytest.mark.parametrize("case", CASES.values(), ids=CASES)
 def test_what_openpyxl_drops_is_a_finding_naming_part_and_element(copy, verifier, case):
     part, change, what, found = case
     report = verifier.verify(_rewrite(copy, part, change))
-    assert ("unknown-content", what, found) in {(f.kind, f.what, f.found) for f in report.findings}
+    kind = "presentation" if any(a in what for a in PRESENTATION) else "unknown-content"
+    assert (kind, what, found) in {(f.kind, f.what, f.found) for f in report.findings}
     assert report.status == 1
 
 

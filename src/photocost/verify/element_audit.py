@@ -8,8 +8,9 @@ a worksheet or the workbook part must therefore be one the generator writes or o
 save by Excel, LibreOffice or Gnumeric writes for such a workbook (:data:`WORKSHEET`,
 :data:`WORKBOOK`, each list tested against the generator's files and the programs' saves);
 anything else is ``unknown-content``, naming the part and the element. A few attributes change
-what a formula or a name is: their values are allowed by list (:data:`VALUES`; a data table's
-formula, an XLM macro name).
+what a formula or a name is, or what a view shows: their values are allowed by list
+(:data:`VALUES`; a data table's formula, an XLM macro name, a sheet showing its formulas or
+hiding its zeros or rows, a hidden workbook window).
 
 Elements of other namespaces are the programs' extensions (Excel's ``x14ac``, ``xr``, ``mc``):
 what of them can change what shows or what a cell accepts, a conditional format or a data
@@ -47,14 +48,20 @@ WORKBOOK = frozenset({
     "workbookView", "sheets", "sheet", "definedNames", "definedName", "calcPr",
     "fileRecoveryPr", "webPublishing", "extLst", "ext",
 })  # fmt: skip
-#: (element, attribute) → the values allowed: a formula is normal, an array or shared (not a
-#: what-if data table's TABLE()); a defined name is no XLM or VBA function name
-_FALSE = frozenset({"0", "false"})
-VALUES: dict[tuple[str, str], frozenset[str]] = {
-    ("f", "t"): frozenset({"normal", "array", "shared"}),
-    ("definedName", "function"): _FALSE,
-    ("definedName", "vbProcedure"): _FALSE,
-    ("definedName", "xlm"): _FALSE,
+#: (element, attribute) → the values allowed, and the kind of a finding: a formula is normal,
+#: an array or shared (not a what-if data table's TABLE()); a defined name is no XLM or VBA
+#: function name; a view shows values, zeros and rows, and the workbook's window
+_FALSE, _TRUE = frozenset({"0", "false"}), frozenset({"1", "true"})
+VALUES: dict[tuple[str, str], tuple[frozenset[str], str]] = {
+    ("f", "t"): (frozenset({"normal", "array", "shared"}), "unknown-content"),
+    ("definedName", "function"): (_FALSE, "unknown-content"),
+    ("definedName", "vbProcedure"): (_FALSE, "unknown-content"),
+    ("definedName", "xlm"): (_FALSE, "unknown-content"),
+    ("sheetView", "showFormulas"): (_FALSE, "presentation"),
+    ("sheetView", "showZeros"): (_TRUE, "presentation"),
+    ("sheetFormatPr", "zeroHeight"): (_FALSE, "presentation"),
+    ("workbookView", "visibility"): (frozenset({"visible"}), "presentation"),
+    ("workbookView", "minimized"): (_FALSE, "presentation"),
 }
 #: the attributes whose values the untrusted read records for this audit
 WATCHED = frozenset(VALUES)
@@ -87,7 +94,8 @@ def audit_elements(
                     Finding("unknown-content", "", "", f"an element of {part}", "none", local)
                 )
     for part, element, attribute, value in sorted(values):
-        if value.strip().lower() not in VALUES[(element, attribute)]:
+        allowed, kind = VALUES[(element, attribute)]
+        if value.strip().lower() not in allowed:
             what = f"{element}'s {attribute} in {part}"
-            findings.append(Finding("unknown-content", "", "", what, "none", value))
+            findings.append(Finding(kind, "", "", what, "as built", value))
     return findings
