@@ -230,8 +230,13 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "test_a_macro_content_type_and_an_outside_relationship_are_findings",
     ),
     (
-        "a text box or a picture over a sheet, or a chart's series pointed at other cells",
+        "a chart's series pointed at other cells",
         "presentation",
+        "test_a_text_box_or_a_series_pointed_elsewhere_is_a_finding",
+    ),
+    (
+        "a text box over a sheet (an element a drawing of ours never holds)",
+        "unknown-content",
         "test_a_text_box_or_a_series_pointed_elsewhere_is_a_finding",
     ),
     (
@@ -382,6 +387,26 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
     (
         "the workbook's window hidden (an attribute openpyxl drops)",
         "presentation",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a picture in a drawing (an element a drawing of ours never holds)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a macro run by a click on a chart (the frame's macro attribute)",
+        "macro-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a hyperlink on a chart's frame (an element a drawing of ours never holds)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a chart's frame holding something else than a chart (a diagram)",
+        "unknown-content",
         "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
     ),
 ]

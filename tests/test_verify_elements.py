@@ -124,6 +124,36 @@ CASES = {
         "workbookView's visibility in xl/workbook.xml",
         "hidden",
     ),
+    "a picture in a drawing": (
+        "xl/drawings/drawing1.xml",
+        lambda text: text.replace("</wsDr>", "<oneCellAnchor><pic/><clientData/></oneCellAnchor>"
+                                  "</wsDr>"),
+        "an element of xl/drawings/drawing1.xml",
+        "pic",
+    ),
+    "a macro run by a click on a chart": (
+        "xl/drawings/drawing1.xml",
+        lambda text: text.replace("<graphicFrame>", '<graphicFrame macro="[0]!Payload">', 1),
+        "graphicFrame's macro in xl/drawings/drawing1.xml",
+        "[0]!Payload",
+    ),
+    "a hyperlink on a chart's frame": (
+        "xl/drawings/drawing1.xml",
+        lambda text: text.replace('name="Chart 1"/>', 'name="Chart 1"><a:hlinkClick xmlns:a='
+                                  '"http://schemas.openxmlformats.org/drawingml/2006/main" '
+                                  'xmlns:r="http://schemas.openxmlformats.org/officeDocument/'
+                                  '2006/relationships" r:id="rId9"/></cNvPr>', 1),
+        "an element of xl/drawings/drawing1.xml",
+        "hlinkClick",
+    ),
+    "a chart's frame holding something else than a chart": (
+        "xl/drawings/drawing1.xml",
+        lambda text: text.replace('uri="http://schemas.openxmlformats.org/drawingml/2006/chart"',
+                                  'uri="http://schemas.openxmlformats.org/drawingml/2006/diagram"',
+                                  1),
+        "graphicData's uri in xl/drawings/drawing1.xml",
+        "http://schemas.openxmlformats.org/drawingml/2006/diagram",
+    ),
 }  # fmt: skip
 #: the cases whose finding is a presentation warning (what shows), not unknown content
 PRESENTATION = {"showFormulas", "showZeros", "zeroHeight", "visibility"}
@@ -134,6 +164,7 @@ def test_what_openpyxl_drops_is_a_finding_naming_part_and_element(copy, verifier
     part, change, what, found = case
     report = verifier.verify(_rewrite(copy, part, change))
     kind = "presentation" if any(a in what for a in PRESENTATION) else "unknown-content"
+    kind = "macro-content" if "'s macro" in what else kind
     assert (kind, what, found) in {(f.kind, f.what, f.found) for f in report.findings}
     assert report.status == 1
 

@@ -14,7 +14,9 @@ import pytest
 
 from photocost.boundary.open_workbook import workbook_from_bytes
 from photocost.boundary.recalc import gnumeric_recalculate, libreoffice_recalculate
+from photocost.boundary.untrusted import inspect_untrusted
 from photocost.verify.audit import audit, trials_of
+from photocost.verify.element_audit import WATCHED, audit_elements
 from photocost.verify.findings import KINDS
 from photocost.verify.package_audit import audit_parts
 from photocost.verify.verifier import Verifier
@@ -135,13 +137,16 @@ def test_a_text_box_or_a_series_pointed_elsewhere_is_a_finding(copy, tmp_path, e
             return re.sub(rb"(<(?:\w+:)?f>)[^<]*", rb"\1'Risk'!$A$1:$A$2", data, count=1)
         return data
 
-    package = zipfile.ZipFile(_with_parts(copy, tmp_path / "drawn.xlsx", {}, edit))
+    drawn = _with_parts(copy, tmp_path / "drawn.xlsx", {}, edit)
+    package = zipfile.ZipFile(drawn)
     found = {
         (f.kind, f.what.split(" in ")[0].split(" of ")[0])
         for f in audit_drawings(package, expected)
     }
-    assert ("presentation", "a shape or picture") in found
     assert ("presentation", "a series") in found
+    census = inspect_untrusted(drawn, watch=WATCHED).census  # the text box: not a chart's
+    elements = {(f.kind, f.what, f.found) for f in audit_elements(census.elements, census.values)}
+    assert ("unknown-content", "an element of xl/drawings/drawing1.xml", "sp") in elements
     clean = zipfile.ZipFile(copy)
     assert audit_drawings(clean, expected) == []
 

@@ -12,9 +12,11 @@ what a formula or a name is, or what a view shows: their values are allowed by l
 (:data:`VALUES`; a data table's formula, an XLM macro name, a sheet showing its formulas or
 hiding its zeros or rows, a hidden workbook window).
 
-Elements of other namespaces are the programs' extensions (Excel's ``x14ac``, ``xr``, ``mc``):
-what of them can change what shows or what a cell accepts, a conditional format or a data
-validation in an extension list, is audited apart (:mod:`.package_audit`).
+A drawing (:data:`DRAWING`) holds a chart in its frame and nothing else: no shape, text box,
+picture or hyperlink, no macro on the frame. Elements of other namespaces are the programs'
+extensions (Excel's ``x14ac``, ``xr``, ``mc``, ``a16``): what of them can change what shows or
+what a cell accepts, a conditional format or a data validation in an extension list, is
+audited apart (:mod:`.package_audit`).
 """
 
 from __future__ import annotations
@@ -23,9 +25,12 @@ import re
 
 from .findings import Finding
 
-__all__ = ["VALUES", "WATCHED", "WORKBOOK", "WORKSHEET", "audit_elements"]
+__all__ = ["DRAWING", "VALUES", "WATCHED", "WORKBOOK", "WORKSHEET", "audit_elements"]
 
 MAIN = "http://schemas.openxmlformats.org/spreadsheetml/2006/main"
+XDR = "http://schemas.openxmlformats.org/drawingml/2006/spreadsheetDrawing"
+DRAWINGML = "http://schemas.openxmlformats.org/drawingml/2006/main"
+CHART = "http://schemas.openxmlformats.org/drawingml/2006/chart"
 
 _CELLS = {"c", "f", "v", "is", "r", "rPr", "t", "rFont", "b", "i", "u", "strike", "sz",
           "color", "family", "charset", "scheme", "vertAlign", "outline", "shadow",
@@ -48,6 +53,18 @@ WORKBOOK = frozenset({
     "workbookView", "sheets", "sheet", "definedNames", "definedName", "calcPr",
     "fileRecoveryPr", "webPublishing", "extLst", "ext",
 })  # fmt: skip
+#: a drawing's elements: a chart in its frame, anchored to cells, and nothing else (no shape,
+#: text box, picture, connector, group, ink; no hyperlink on the frame)
+DRAWING = {
+    XDR: frozenset({
+        "wsDr", "twoCellAnchor", "oneCellAnchor", "absoluteAnchor", "from", "to", "pos", "ext",
+        "col", "colOff", "row", "rowOff", "graphicFrame", "nvGraphicFramePr", "cNvPr",
+        "cNvGraphicFramePr", "xfrm", "clientData",
+    }),
+    DRAWINGML: frozenset({"graphic", "graphicData", "off", "ext", "graphicFrameLocks", "extLst"}),
+    CHART: frozenset({"chart"}),
+}  # fmt: skip
+
 #: (element, attribute) → the values allowed, and the kind of a finding: a formula is normal,
 #: an array or shared (not a what-if data table's TABLE()); a defined name is no XLM or VBA
 #: function name; a view shows values, zeros and rows, and the workbook's window
@@ -62,19 +79,24 @@ VALUES: dict[tuple[str, str], tuple[frozenset[str], str]] = {
     ("sheetFormatPr", "zeroHeight"): (_FALSE, "presentation"),
     ("workbookView", "visibility"): (frozenset({"visible"}), "presentation"),
     ("workbookView", "minimized"): (_FALSE, "presentation"),
+    # a chart's frame runs no macro when clicked, holds a chart and is not hidden
+    ("graphicFrame", "macro"): (frozenset({""}), "macro-content"),
+    ("graphicData", "uri"): (frozenset({CHART}), "unknown-content"),
+    ("cNvPr", "hidden"): (_FALSE, "presentation"),
 }
 #: the attributes whose values the untrusted read records for this audit
 WATCHED = frozenset(VALUES)
 
-_WORKSHEET_PART = re.compile(r"xl/worksheets/sheet\d+\.xml")
+#: the parts audited by element: pattern → namespace → the elements allowed
+_PARTS = (
+    (re.compile(r"xl/worksheets/sheet\d+\.xml"), {MAIN: WORKSHEET}),
+    (re.compile(r"xl/workbook\.xml"), {MAIN: WORKBOOK}),
+    (re.compile(r"xl/drawings/drawing\d+\.xml"), DRAWING),
+)
 
 
-def _allowed(part: str) -> frozenset[str] | None:
-    if _WORKSHEET_PART.fullmatch(part):
-        return WORKSHEET
-    if part == "xl/workbook.xml":
-        return WORKBOOK
-    return None
+def _allowed(part: str) -> dict[str, frozenset[str]] | None:
+    return next((lists for pattern, lists in _PARTS if pattern.fullmatch(part)), None)
 
 
 def audit_elements(
@@ -89,7 +111,8 @@ def audit_elements(
             continue
         for tag in sorted(tags):
             namespace, _, local = tag.rpartition("}")
-            if namespace.lstrip("{") == MAIN and local not in allowed:
+            names = allowed.get(namespace.lstrip("{"))
+            if names is not None and local not in names:
                 findings.append(
                     Finding("unknown-content", "", "", f"an element of {part}", "none", local)
                 )

@@ -154,11 +154,6 @@ def _names_twice(package: zipfile.ZipFile) -> list[Finding]:
     ]
 
 
-#: the drawing elements the generator never writes: a shape or text box, a picture, a
-#: connector, a group (a chart is a graphic frame)
-_SHAPES = ("sp", "pic", "cxnSp", "grpSp")
-
-
 def _canonical_ref(text: str) -> str:
     return text.replace("$", "").replace("'", "").replace('"', "").strip().upper()
 
@@ -177,21 +172,15 @@ def chart_references(generator: Any) -> set[str]:
 
 
 def audit_drawings(package: zipfile.ZipFile, generator: Any) -> list[Finding]:
-    """The file's drawings hold the generator's charts alone, each series over the generator's
-    cells: a text box over the total, a picture or a series pointed elsewhere is a finding (a
-    chart that is missing is not: Gnumeric drops every chart on an honest save)."""
+    """Each chart's series over the generator's cells: a series pointed elsewhere is a finding
+    (a chart that is missing is not: Gnumeric drops every chart on an honest save). What a
+    drawing holds besides its charts, a text box or a picture, is the element audit's."""
     from defusedxml.ElementTree import fromstring
 
     findings = []
     known: set[str] | None = None
     for name in package.namelist():
-        if name.startswith("xl/drawings/drawing") and name.endswith(".xml"):
-            for element in fromstring(package.read(name)).iter():
-                if element.tag.rpartition("}")[2] in _SHAPES:
-                    what = f"a shape or picture in {name}"
-                    findings.append(Finding("presentation", "", "", what, "none", name))
-                    break
-        elif name.startswith("xl/charts/chart") and name.endswith(".xml"):
+        if name.startswith("xl/charts/chart") and name.endswith(".xml"):
             known = chart_references(generator) if known is None else known
             for element in fromstring(package.read(name)).iter():
                 tag, text = element.tag.rpartition("}")[2], element.text
