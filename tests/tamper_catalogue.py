@@ -409,6 +409,11 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "unknown-content",
         "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
     ),
+    (
+        "a text box drawn over a chart (its user shapes, in a drawing part of their own)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
 ]
 
 

@@ -154,6 +154,14 @@ CASES = {
         "graphicData's uri in xl/drawings/drawing1.xml",
         "http://schemas.openxmlformats.org/drawingml/2006/diagram",
     ),
+    "a text box drawn over a chart (the chart's user shapes)": (
+        "xl/drawings/drawing1.xml",
+        lambda text: '<c:userShapes xmlns:c="http://schemas.openxmlformats.org/drawingml/2006/'
+        'chart" xmlns:cdr="http://schemas.openxmlformats.org/drawingml/2006/chartDrawing">'
+        "<cdr:relSizeAnchor><cdr:sp/></cdr:relSizeAnchor></c:userShapes>",
+        "an element of xl/drawings/drawing1.xml",
+        "userShapes",
+    ),
 }  # fmt: skip
 #: the cases whose finding is a presentation warning (what shows), not unknown content
 PRESENTATION = {"showFormulas", "showZeros", "zeroHeight", "visibility"}

@@ -31,6 +31,8 @@ MAIN = "http://schemas.openxmlformats.org/spreadsheetml/2006/main"
 XDR = "http://schemas.openxmlformats.org/drawingml/2006/spreadsheetDrawing"
 DRAWINGML = "http://schemas.openxmlformats.org/drawingml/2006/main"
 CHART = "http://schemas.openxmlformats.org/drawingml/2006/chart"
+#: a chart's own drawing (its "user shapes": text boxes and pictures drawn over the chart)
+CHART_DRAWING = "http://schemas.openxmlformats.org/drawingml/2006/chartDrawing"
 
 _CELLS = {"c", "f", "v", "is", "r", "rPr", "t", "rFont", "b", "i", "u", "strike", "sz",
           "color", "family", "charset", "scheme", "vertAlign", "outline", "shadow",
@@ -63,6 +65,7 @@ DRAWING = {
     }),
     DRAWINGML: frozenset({"graphic", "graphicData", "off", "ext", "graphicFrameLocks", "extLst"}),
     CHART: frozenset({"chart"}),
+    CHART_DRAWING: frozenset(),  # a drawing over a chart: none of ours has one
 }  # fmt: skip
 
 #: (element, attribute) → the values allowed, and the kind of a finding: a formula is normal,
