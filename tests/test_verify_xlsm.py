@@ -166,3 +166,21 @@ def test_libreoffice_recomputes_an_xlsm_without_its_vba_project(built, tmp_path)
     assert report.status == 0 and report.engines == ("libreoffice",), [
         f.message for f in report.findings
     ]
+
+
+def test_a_damaged_vba_project_is_a_finding_not_a_traceback(built, tmp_path, verifier):
+    from .vba_project import compound_file, compress, project_stream
+
+    listed = [("ThisWorkbook", True)]
+    streams = {
+        "PROJECT": project_stream(listed),
+        "VBA/_VBA_PROJECT": b"\xcc\x61\xff\xff\x00\x00\x00",
+        "VBA/dir": compress(b"\x0d\x00\xff\xff\xff\x7f\x01"),  # a reference cut short
+        "VBA/ThisWorkbook": compress(b'Attribute VB_Name = "ThisWorkbook"\r\n'),
+    }
+    path = as_xlsm(built["ada"], compound_file(streams), tmp_path / "damaged.xlsm")
+    report = verifier.verify(path)
+    assert report.status == 1
+    assert [w for w, _ in _macro_findings(report)] == [
+        "xl/vbaProject.bin: cannot be read as a VBA project"
+    ]

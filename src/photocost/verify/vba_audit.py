@@ -158,11 +158,13 @@ def audit_vba(data: bytes) -> list[Finding]:
         with olefile.OleFileIO(io.BytesIO(data)) as ole:
             streams = ["/".join(entry) for entry in ole.listdir(streams=True, storages=False)]
             dir_data = bytes(decompress_stream(bytearray(ole.openstream("VBA/dir").read())))
+        libids = _references(dir_data)
         parser = VBA_Parser("vbaProject.bin", data=data)
         modules = [(path, name, code) for _, path, name, code in parser.extract_macros()]
         stomped = parser.detect_vba_stomping()
         parser.close()
-    except Exception as error:
+    except Exception as error:  # untrusted bytes through olefile and olevba: a damaged project
+        # raises whatever their parsers meet (struct, index, value, key errors); it is a finding
         return [_finding("cannot be read as a VBA project", f"{type(error).__name__}: {error}")]
     module_streams = {path for path, _, _ in modules}
     for stream in streams:
@@ -170,7 +172,7 @@ def audit_vba(data: bytes) -> list[Finding]:
             findings.append(_finding("a stream no VBA project of ours holds", stream))
     for _, name, code in modules:
         findings += _module_findings(name.rsplit(".", 1)[0], code)
-    findings += _reference_findings(_references(dir_data))
+    findings += _reference_findings(libids)
     if stomped:
         findings.append(_finding("compiled code that is not its source (VBA stomping)", "p-code"))
     return findings
