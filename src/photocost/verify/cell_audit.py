@@ -16,13 +16,21 @@ from typing import Any
 
 from openpyxl.formula import Tokenizer
 from openpyxl.formula.tokenizer import Token, TokenizerError
+from openpyxl.styles.cell_style import StyleArray
 from openpyxl.utils import range_boundaries
 from openpyxl.worksheet.formula import ArrayFormula
 
 from .findings import Finding
 from .formula_tree import FormulaSyntaxError, functions, parse, references, same_formula
 
-__all__ = ["FORBIDDEN_FUNCTIONS", "audit_cells", "cell_formula", "editable", "editable_cells"]
+__all__ = [
+    "FORBIDDEN_FUNCTIONS",
+    "audit_cells",
+    "cell_formula",
+    "editable",
+    "editable_cells",
+    "style_key",
+]
 
 #: functions a cost model never needs and a tamperer might: they reach outside the workbook,
 #: run code or build references at run time
@@ -60,6 +68,13 @@ def cell_formula(cell: Any) -> str | None:
     if getattr(cell, "data_type", None) == "f" and isinstance(value, str):
         return value
     return None
+
+
+def style_key(cell: Any) -> tuple[int, ...]:
+    """The indices of a cell's style in its workbook (font, fill, format, protection, ...): two
+    cells of one workbook with one key look and lock alike, so an audit of styles reads each
+    key once. A cell without a style array has the default one (openpyxl makes it when asked)."""
+    return tuple(getattr(cell, "_style", None) or StyleArray())
 
 
 def _refs(formula: str) -> list[str] | None:

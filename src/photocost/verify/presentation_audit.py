@@ -12,9 +12,9 @@ from __future__ import annotations
 import re
 from typing import Any
 
-from openpyxl.styles.cell_style import StyleArray
 from openpyxl.utils import column_index_from_string
 
+from .cell_audit import style_key
 from .editable_audit import validation_map
 from .findings import Finding
 
@@ -216,8 +216,7 @@ def audit_presentation(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
         got = got_ws._cells.get(key)
         if want.value is None or got is None or got.value is None:
             continue
-        # a cell without a style array has the default one (openpyxl makes it when asked)
-        pair = tuple(tuple(getattr(c, "_style", None) or StyleArray()) for c in (want, got))
+        pair = (style_key(want), style_key(got))
         if pair not in seen:
             seen[pair] = _style_change(want, got)
         change = seen[pair]

@@ -12,8 +12,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from openpyxl.styles.cell_style import StyleArray
-
+from .cell_audit import style_key
 from .findings import Finding
 
 __all__ = ["audit_protection"]
@@ -74,8 +73,7 @@ def audit_protection(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
     def protection(cell: Any, side: str) -> tuple[bool, bool]:
         if cell is None:
             return _cell_protection(cell)
-        # a cell without a style array has the default one (openpyxl makes it when asked)
-        style = (side, tuple(getattr(cell, "_style", None) or StyleArray()))
+        style = (side, style_key(cell))
         if style not in seen:
             seen[style] = _cell_protection(cell)
         return seen[style]
