@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import re
 import zipfile
+from pathlib import Path
 from typing import Any
 
 from .findings import Finding
@@ -26,9 +27,11 @@ __all__ = [
     "GENERATED",
     "HARMLESS",
     "OUTSIDE_PARTS",
+    "VBA_PART",
     "audit_drawings",
     "audit_parts",
     "chart_references",
+    "is_xlsm",
 ]
 
 #: the parts the generator writes (N: a number)
@@ -65,6 +68,11 @@ _TARGET = re.compile(rb'Target="([^"]*)"')
 #: an .xlsm's VBA project, and the content types that go with it
 VBA_PART = "xl/vbaProject.bin"
 _VBA_TYPES = {"vbaproject", "macroenabled"}
+
+
+def is_xlsm(path: Path) -> bool:
+    """Whether the file is an .xlsm, whose VBA project is audited as data, not refused."""
+    return Path(path).suffix.lower() == ".xlsm"
 
 
 def audit_parts(package: zipfile.ZipFile, vba: bool = False) -> list[Finding]:

@@ -12,10 +12,9 @@ from typing import Any
 
 from ..boundary.recalc import FormulasEngine, libreoffice_recalculate, read_values
 from .compare import RESULT_REFS
+from .package_audit import VBA_PART, is_xlsm
 
 __all__ = ["recompute", "without_vba"]
-
-_VBA = "xl/vbaProject.bin"
 
 
 def without_vba(data: bytes) -> bytes:
@@ -27,7 +26,7 @@ def without_vba(data: bytes) -> bytes:
         zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst,
     ):
         for item in src.infolist():
-            if item.filename == _VBA:
+            if item.filename == VBA_PART:
                 continue
             part = src.read(item.filename)
             if item.filename == "[Content_Types].xml":
@@ -55,6 +54,6 @@ def recompute(
         copy = Path(tmp) / "in" / path.with_suffix(".xlsx").name
         copy.parent.mkdir()
         data = path.read_bytes()
-        copy.write_bytes(without_vba(data) if path.suffix.lower() == ".xlsm" else data)
+        copy.write_bytes(without_vba(data) if is_xlsm(path) else data)
         (out,) = libreoffice_recalculate([copy], Path(tmp) / "out")
         return read_values(out, refs)

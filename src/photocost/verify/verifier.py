@@ -48,7 +48,7 @@ from .editable_audit import spread_findings
 from .element_audit import WATCHED, audit_elements
 from .engines import ENGINES, RECOMPUTE_LIMITS
 from .findings import KINDS, Finding, Report
-from .package_audit import VBA_PART, audit_drawings, audit_parts
+from .package_audit import VBA_PART, audit_drawings, audit_parts, is_xlsm
 from .recompute import recompute
 from .saved_values import check_cached, check_everywhere, check_risk_saved, record
 
@@ -261,7 +261,7 @@ class Verifier:
     def _verify(self, path: Path, shown: str, engine: str) -> Report:
         report = Report(shown, allow_cosmetic=self.allow_cosmetic)
         try:
-            checked = inspect_untrusted(path, vba=_is_xlsm(path), watch=WATCHED)
+            checked = inspect_untrusted(path, vba=is_xlsm(path), watch=WATCHED)
             found = workbook_from_bytes(checked.data, shown=shown)
         except PhotocostError as error:
             report.refused = error.message
@@ -282,10 +282,10 @@ class Verifier:
             estimate = run_estimate(scenario, delta, trials or None, seed, keep_trials=kept)
         generator = self._generator(scenario, trials, sheet or SheetInputs(delta), estimate)
         package = zipfile.ZipFile(io.BytesIO(checked.data))
-        report.findings += audit_parts(package, vba=_is_xlsm(path))
+        report.findings += audit_parts(package, vba=is_xlsm(path))
         report.findings += audit_elements(checked.census.elements, checked.census.values)
         macros = any(f.kind == "macro-content" for f in report.findings)
-        if _is_xlsm(path) and VBA_PART in package.namelist() and not macros:
+        if is_xlsm(path) and VBA_PART in package.namelist() and not macros:
             report.notes.append(
                 "its VBA project holds xlwings' wrapper for photocost's functions and empty "
                 "document modules only (read as data, never run)"
@@ -425,11 +425,6 @@ def _saved_cells(generator: Workbook, on_trials: bool = True) -> tuple[list[Ref]
             in_tornado = ws.title == L.UNCERTAINTY and L.in_tornado(key[1])
             (tornado if in_tornado else everywhere).append((ws.title, cell.coordinate))
     return everywhere, tornado
-
-
-def _is_xlsm(path: Path) -> bool:
-    """Whether the file is an .xlsm (its VBA project is audited, not refused)."""
-    return Path(path).suffix.lower() == ".xlsm"
 
 
 def _has_sheet_inputs(found: Workbook) -> bool:
