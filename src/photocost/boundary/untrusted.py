@@ -65,7 +65,7 @@ MAX_FORMULA = 8_192  # Excel's own limit on a formula's length
 #: formula). The generator writes 8,490 cells at 1,000 trials and 107,490 at 100,000 (an array
 #: formula keeps one cell a column, the trials' numbers one each), 5,650 of them formulas;
 #: LibreOffice writes every trial cell, 121,555 at 1,000 trials: its saves verify up to about
-#: 1,050 trials
+#: 1,100 trials
 MAX_CELLS = 140_000
 MAX_FORMULAS = 12_000
 _BINARY = (".png", ".jpeg", ".jpg", ".gif", ".emf", ".wmf", ".bin", ".tif", ".tiff", ".bmp")
@@ -194,6 +194,7 @@ class _Checker:
         self, part: str, path: str, census: Census, watch: frozenset[tuple[str, str]]
     ) -> None:
         self.part, self.path, self.census, self.watch = part, path, census, watch
+        self.watched = {tag for tag, _ in watch}  # a cell's attributes are not read one by one
         self.elements = census.elements.setdefault(part, set())
         self.counts: dict[str, int] = {}
         self.position = _Position()
@@ -206,9 +207,10 @@ class _Checker:
     def start(self, qualified: str, attrib: dict[str, str]) -> None:
         tag = qualified.rpartition("}")[2]
         self.elements.add(qualified)
-        for name, value in attrib.items():
-            if (tag, name) in self.watch:
-                self.census.values.add((self.part, tag, name, value))
+        if tag in self.watched:
+            for name, value in attrib.items():
+                if (tag, name) in self.watch:
+                    self.census.values.add((self.part, tag, name, value))
         beyond = self.position.start(tag, attrib)
         if beyond is not None:
             self.refuse(
