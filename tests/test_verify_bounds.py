@@ -3,9 +3,7 @@ the limit named, and recomputes a file with findings only within its engine's li
 
 from __future__ import annotations
 
-import io
 import json
-import zipfile
 from pathlib import Path
 
 import openpyxl
@@ -21,17 +19,12 @@ from photocost.verify.engines import RECOMPUTE_LIMITS
 from photocost.verify.report import LISTED_PER_KIND, report_text
 
 from .harness import require_libreoffice, tamper
-from .test_verify import SHEET
+from .test_verify import _sheet, minimal_parts
 
 
 def _book(rows: str) -> bytes:
     """A one-sheet package of ``rows``: enough for the checks before any parsing."""
-    buffer = io.BytesIO()
-    with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED) as zf:
-        zf.writestr("[Content_Types].xml", '<?xml version="1.0"?><Types/>')
-        zf.writestr("xl/workbook.xml", '<?xml version="1.0"?><workbook/>')
-        zf.writestr("xl/worksheets/sheet1.xml", SHEET.format(rows=rows))
-    return buffer.getvalue()
+    return minimal_parts(_sheet(rows))
 
 
 def _rows(cells: int, per_row: int = 100, cell: str = "<c><v>{}</v></c>") -> str:

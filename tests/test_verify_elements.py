@@ -4,7 +4,6 @@ element; what the generator and the programs' honest saves write is not."""
 from __future__ import annotations
 
 import re
-import zipfile
 from pathlib import Path
 
 import pytest
@@ -12,20 +11,22 @@ import pytest
 from photocost.boundary.untrusted import inspect_untrusted
 from photocost.verify.element_audit import WATCHED, WORKBOOK, WORKSHEET, audit_elements
 
+from .test_verify_trust import _with_parts
+
 INPUTS = "xl/worksheets/sheet1.xml"  # the Inputs sheet: the generator writes it first
 
 
 def _rewrite(path: Path, part: str, change) -> Path:
     """The workbook with one part's text changed by ``change`` (the tamperer's zip tool)."""
-    with zipfile.ZipFile(path) as src:
-        parts = {item: src.read(item) for item in src.namelist()}
-    before = parts[part].decode()
-    parts[part] = change(before).encode()
-    assert parts[part].decode() != before, "the tamper changed nothing"
-    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as dst:
-        for name, data in parts.items():
-            dst.writestr(name, data)
-    return path
+
+    def edit(name: str, data: bytes) -> bytes:
+        if name != part:
+            return data
+        changed = change(data.decode()).encode()
+        assert changed != data, "the tamper changed nothing"
+        return changed
+
+    return _with_parts(path, path.with_name(f"tampered-{path.name}"), {}, edit)
 
 
 def _before(tag: str, insert: str):
