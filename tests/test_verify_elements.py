@@ -16,6 +16,15 @@ from .test_verify_trust import _with_parts
 INPUTS = "xl/worksheets/sheet1.xml"  # the Inputs sheet: the generator writes it first
 
 
+@pytest.fixture
+def auditor(verifier, monkeypatch):
+    """The default verifier, its audit only: these tests ask what the audit finds, not what
+    LibreOffice recomputes of a file with findings (a run of seconds each; the recomputation
+    of such a file is test_verify_bounds' and test_verify_trust's)."""
+    monkeypatch.setattr("photocost.verify.verifier.find_soffice", lambda: None)
+    return verifier
+
+
 def _rewrite(path: Path, part: str, change) -> Path:
     """The workbook with one part's text changed by ``change`` (the tamperer's zip tool)."""
 
@@ -169,9 +178,9 @@ PRESENTATION = {"showFormulas", "showZeros", "zeroHeight", "visibility"}
 
 
 @pytest.mark.parametrize("case", CASES.values(), ids=CASES)
-def test_what_openpyxl_drops_is_a_finding_naming_part_and_element(copy, verifier, case):
+def test_what_openpyxl_drops_is_a_finding_naming_part_and_element(copy, auditor, case):
     part, change, what, found = case
-    report = verifier.verify(_rewrite(copy, part, change))
+    report = auditor.verify(_rewrite(copy, part, change))
     kind = "presentation" if any(a in what for a in PRESENTATION) else "unknown-content"
     kind = "macro-content" if "'s macro" in what else kind
     assert (kind, what, found) in {(f.kind, f.what, f.found) for f in report.findings}
