@@ -414,6 +414,56 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "unknown-content",
         "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
     ),
+    (
+        "a cell made a dynamic array by metadata (an attribute of no honest save of ours)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a cell's value made a picture by metadata (an attribute of no honest save of ours)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "Lotus 1-2-3's rules of evaluation for a sheet (an attribute openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a formula that assigns a value to a name, as a macro sheet's does (an attribute openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "an attribute no program writes, in a namespace of its own",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "printed errors shown blank (an attribute openpyxl drops)",
+        "presentation",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a name given a macro's shortcut key (an attribute openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a date base other than 1900's (an attribute openpyxl drops)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "the workbook's charts hidden (an attribute openpyxl drops)",
+        "presentation",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a chart left out of print (an attribute of the drawing)",
+        "presentation",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
 ]
 
 

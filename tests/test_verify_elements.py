@@ -9,7 +9,14 @@ from pathlib import Path
 import pytest
 
 from photocost.boundary.untrusted import inspect_untrusted
-from photocost.verify.element_audit import WATCHED, WORKBOOK, WORKSHEET, audit_elements
+from photocost.verify.element_audit import (
+    ATTRIBUTES,
+    MAIN,
+    WATCHED,
+    WORKBOOK,
+    WORKSHEET,
+    audit_elements,
+)
 
 from .test_verify_trust import _with_parts
 
@@ -134,6 +141,68 @@ CASES = {
         "workbookView's visibility in xl/workbook.xml",
         "hidden",
     ),
+    "a cell made a dynamic array by metadata": (
+        INPUTS,
+        lambda text: text.replace('<c r="A1" ', '<c cm="1" r="A1" ', 1),
+        "an attribute of c in xl/worksheets/sheet1.xml",
+        "cm",
+    ),
+    "a cell's value made a picture by metadata": (
+        INPUTS,
+        lambda text: text.replace('<c r="A1" ', '<c vm="1" r="A1" ', 1),
+        "an attribute of c in xl/worksheets/sheet1.xml",
+        "vm",
+    ),
+    "Lotus 1-2-3's rules of evaluation": (
+        INPUTS,
+        lambda text: text.replace("<sheetPr>", '<sheetPr transitionEvaluation="1">', 1),
+        "an attribute of sheetPr in xl/worksheets/sheet1.xml",
+        "transitionEvaluation",
+    ),
+    "a formula that assigns a value to a name (a macro sheet's)": (
+        INPUTS,
+        lambda text: re.sub(r"<f>", '<f bx="1">', text, count=1),
+        "an attribute of f in xl/worksheets/sheet1.xml",
+        "bx",
+    ),
+    "an attribute no program writes, in a namespace of its own": (
+        INPUTS,
+        lambda text: text.replace("<worksheet ", '<worksheet xmlns:z="urn:z" ', 1).replace(
+            "<row ", '<row z:hide="1" ', 1),
+        "an attribute of row in xl/worksheets/sheet1.xml",
+        "urn:z:hide",
+    ),
+    "printed errors shown blank": (
+        INPUTS,
+        lambda text: text.replace("<pageSetup ", '<pageSetup errors="blank" ', 1),
+        "pageSetup's errors in xl/worksheets/sheet1.xml",
+        "blank",
+    ),
+    "a name given a macro's shortcut key": (
+        "xl/workbook.xml",
+        lambda text: text.replace('<definedName name="AE"', '<definedName shortcutKey="q" '
+                                  'name="AE"'),
+        "an attribute of definedName in xl/workbook.xml",
+        "shortcutKey",
+    ),
+    "a date base other than 1900's (the leap-year rule)": (
+        "xl/workbook.xml",
+        lambda text: text.replace("<workbookPr/>", '<workbookPr dateCompatibility="0"/>', 1),
+        "an attribute of workbookPr in xl/workbook.xml",
+        "dateCompatibility",
+    ),
+    "the workbook's charts hidden": (
+        "xl/workbook.xml",
+        lambda text: text.replace("<workbookPr/>", '<workbookPr showObjects="none"/>', 1),
+        "workbookPr's showObjects in xl/workbook.xml",
+        "none",
+    ),
+    "a chart left out of print": (
+        "xl/drawings/drawing1.xml",
+        lambda text: text.replace("<clientData/>", '<clientData fPrintsWithSheet="0"/>', 1),
+        "clientData's fPrintsWithSheet in xl/drawings/drawing1.xml",
+        "0",
+    ),
     "a picture in a drawing": (
         "xl/drawings/drawing1.xml",
         lambda text: text.replace("</wsDr>", "<oneCellAnchor><pic/><clientData/></oneCellAnchor>"
@@ -174,7 +243,15 @@ CASES = {
     ),
 }  # fmt: skip
 #: the cases whose finding is a presentation warning (what shows), not unknown content
-PRESENTATION = {"showFormulas", "showZeros", "zeroHeight", "visibility"}
+PRESENTATION = {
+    "showFormulas",
+    "showZeros",
+    "zeroHeight",
+    "visibility",
+    "showObjects",
+    "errors",
+    "fPrintsWithSheet",
+}
 
 
 @pytest.mark.parametrize("case", CASES.values(), ids=CASES)
@@ -204,7 +281,7 @@ def test_the_lists_hold_what_the_programs_save(name):
     # the committed saves by LibreOffice and Gnumeric, and Excel's (xlwings' quickstart)
     path = Path(__file__).parent / "fixtures" / name
     census = inspect_untrusted(path, vba=name.endswith(".xlsm"), watch=WATCHED).census
-    assert audit_elements(census.elements, census.values) == []
+    assert audit_elements(census) == []
 
 
 def test_the_lists_hold_what_the_generator_writes(built, tmp_path):
@@ -217,7 +294,7 @@ def test_the_lists_hold_what_the_generator_writes(built, tmp_path):
         paths.append(write_workbook(scenario, tmp_path / name.replace(".toml", ".xlsx")))
     for path in paths:
         census = inspect_untrusted(path, watch=WATCHED).census
-        assert audit_elements(census.elements, census.values) == [], path
+        assert audit_elements(census) == [], path
         used = {t.rpartition("}")[2] for p, tags in census.elements.items() for t in tags}
         assert "sheetData" in used and "definedName" in used  # the census saw the parts
 
@@ -239,3 +316,18 @@ def test_the_lists_are_not_everything():
         assert element not in WORKSHEET
     for element in ("customWorkbookViews", "functionGroups", "externalReferences", "pivotCaches"):
         assert element not in WORKBOOK
+    # nor the attributes that make a cell, a formula, a sheet or a name compute or run else
+    main = ATTRIBUTES[MAIN]
+    for element, attribute in (
+        ("c", "cm"),
+        ("c", "vm"),
+        ("f", "bx"),
+        ("f", "dt2D"),
+        ("sheetPr", "transitionEvaluation"),
+        ("sheetPr", "transitionEntry"),
+        ("sheetPr", "enableFormatConditionsCalculation"),
+        ("definedName", "shortcutKey"),
+        ("definedName", "functionGroupId"),
+        ("workbookPr", "dateCompatibility"),
+    ):
+        assert attribute not in main[element], (element, attribute)

@@ -145,7 +145,7 @@ def test_a_text_box_or_a_series_pointed_elsewhere_is_a_finding(copy, tmp_path, e
     }
     assert ("presentation", "a series") in found
     census = inspect_untrusted(drawn, watch=WATCHED).census  # the text box: not a chart's
-    elements = {(f.kind, f.what, f.found) for f in audit_elements(census.elements, census.values)}
+    elements = {(f.kind, f.what, f.found) for f in audit_elements(census)}
     assert ("unknown-content", "an element of xl/drawings/drawing1.xml", "sp") in elements
     clean = zipfile.ZipFile(copy)
     assert audit_drawings(clean, expected) == []

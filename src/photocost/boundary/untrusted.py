@@ -113,6 +113,8 @@ class Census:
 
     #: each XML part's elements, by qualified tag (``{namespace}local``)
     elements: dict[str, set[str]] = field(default_factory=dict)
+    #: each XML part's attributes, by element: (qualified tag, qualified attribute)
+    attributes: dict[str, set[tuple[str, str]]] = field(default_factory=dict)
     #: the values of the watched attributes (see :func:`inspect_untrusted`): (part, element's
     #: local tag, attribute, value)
     values: set[tuple[str, str, str, str]] = field(default_factory=set)
@@ -186,6 +188,10 @@ class _Position:
         return None
 
 
+#: the elements the checker places, bounds or counts (the rest are only recorded)
+_COUNTED = frozenset({"c", "row", "f", "dimension", "si", "sheet"})
+
+
 class _Checker:
     """The target of one XML part's parser: each element checked as it starts (no tree is
     built, so a large sheet costs no memory), its cells counted into the census."""
@@ -195,7 +201,7 @@ class _Checker:
     ) -> None:
         self.part, self.path, self.census, self.watch = part, path, census, watch
         self.watched = {tag for tag, _ in watch}  # a cell's attributes are not read one by one
-        self.elements = census.elements.setdefault(part, set())
+        self.shapes: set[tuple[str, ...]] = set()  # (tag, its attributes' names), as met
         self.counts: dict[str, int] = {}
         self.position = _Position()
         self.arrays = _Arrays()
@@ -206,11 +212,13 @@ class _Checker:
 
     def start(self, qualified: str, attrib: dict[str, str]) -> None:
         tag = qualified.rpartition("}")[2]
-        self.elements.add(qualified)
+        self.shapes.add((qualified, *attrib))  # few distinct ones: a cell has r, s and t
         if tag in self.watched:
             for name, value in attrib.items():
                 if (tag, name) in self.watch:
                     self.census.values.add((self.part, tag, name, value))
+        if tag not in _COUNTED:  # most elements: nothing to place or count
+            return
         beyond = self.position.start(tag, attrib)
         if beyond is not None:
             self.refuse(
@@ -252,6 +260,11 @@ class _Checker:
 
     def close(self) -> None:
         self.census.arrays += self.arrays.extra
+        elements = self.census.elements.setdefault(self.part, set())
+        attributes = self.census.attributes.setdefault(self.part, set())
+        for tag, *names in self.shapes:
+            elements.add(tag)
+            attributes.update((tag, name) for name in names)
 
 
 def _check_xml(

@@ -23,9 +23,10 @@ from __future__ import annotations
 
 import re
 
+from ..boundary.untrusted import Census
 from .findings import Finding
 
-__all__ = ["DRAWING", "VALUES", "WATCHED", "WORKBOOK", "WORKSHEET", "audit_elements"]
+__all__ = ["ATTRIBUTES", "DRAWING", "VALUES", "WATCHED", "WORKBOOK", "WORKSHEET", "audit_elements"]
 
 MAIN = "http://schemas.openxmlformats.org/spreadsheetml/2006/main"
 XDR = "http://schemas.openxmlformats.org/drawingml/2006/spreadsheetDrawing"
@@ -68,6 +69,169 @@ DRAWING = {
     CHART_DRAWING: frozenset(),  # a drawing over a chart: none of ours has one
 }  # fmt: skip
 
+R = "http://schemas.openxmlformats.org/officeDocument/2006/relationships"
+MC = "http://schemas.openxmlformats.org/markup-compatibility/2006"
+X14AC = "http://schemas.microsoft.com/office/spreadsheetml/2009/9/ac"
+XML = "http://www.w3.org/XML/1998/namespace"
+#: the prefixes a finding shows an attribute's namespace by
+PREFIXES = {R: "r", MC: "mc", X14AC: "x14ac", XML: "xml"}
+#: the attributes any element may carry: Excel's revision ids and markup compatibility's
+#: ignorable namespaces (what they name is audited as elements of those namespaces)
+_ANY = frozenset({
+    "{http://schemas.microsoft.com/office/spreadsheetml/2014/revision}uid",
+    "{http://schemas.microsoft.com/office/spreadsheetml/2015/revision2}uid",
+    "{http://schemas.microsoft.com/office/spreadsheetml/2016/revision3}uid",
+    f"{{{MC}}}Ignorable",
+})  # fmt: skip
+_COLOUR = frozenset({"auto", "indexed", "rgb", "theme", "tint"})
+_VAL = frozenset({"val"})
+_RID = frozenset({f"{{{R}}}id"})
+_DESCENT = f"{{{X14AC}}}dyDescent"
+#: each element's attributes, of the elements on the lists above: the schema's for it, less
+#: those that change what the workbook computes or runs and that no honest save writes for a
+#: workbook like this one (a cell's metadata, which makes a formula a dynamic array or a value
+#: a picture; Lotus 1-2-3's rules of evaluation and entry; a name's macro shortcut key); what
+#: is left changes only what shows, and what of that can hide a number is allowed by value
+#: (:data:`VALUES`) or audited by its effect on the cells (:mod:`.presentation_audit`)
+ATTRIBUTES: dict[str, dict[str, frozenset[str]]] = {
+    MAIN: {
+        # a worksheet
+        "c": frozenset({"r", "s", "t", "ph"}),
+        "f": frozenset({"t", "ref", "si", "ca", "aca"}),
+        "t": frozenset({f"{{{XML}}}space"}),
+        "rPh": frozenset({"sb", "eb"}),
+        "phoneticPr": frozenset({"fontId", "type", "alignment"}),
+        **{tag: _VAL for tag in ("rFont", "b", "i", "u", "strike", "sz", "family", "charset",
+                                  "scheme", "vertAlign", "outline", "shadow", "condense",
+                                  "extend")},
+        "color": _COLOUR,
+        "tabColor": _COLOUR,
+        "sheetPr": frozenset({"codeName", "filterMode", "published", "syncHorizontal",
+                              "syncVertical", "syncRef"}),
+        "outlinePr": frozenset({"applyStyles", "summaryBelow", "summaryRight",
+                                "showOutlineSymbols"}),
+        "pageSetUpPr": frozenset({"autoPageBreaks", "fitToPage"}),
+        "dimension": frozenset({"ref"}),
+        "sheetView": frozenset({
+            "windowProtection", "showFormulas", "showGridLines", "showRowColHeaders",
+            "showZeros", "rightToLeft", "tabSelected", "showRuler", "showOutlineSymbols",
+            "defaultGridColor", "showWhiteSpace", "view", "topLeftCell", "colorId", "zoomScale",
+            "zoomScaleNormal", "zoomScaleSheetLayoutView", "zoomScalePageLayoutView",
+            "workbookViewId",
+        }),
+        "pane": frozenset({"xSplit", "ySplit", "topLeftCell", "activePane", "state"}),
+        "selection": frozenset({"pane", "activeCell", "activeCellId", "sqref"}),
+        "sheetFormatPr": frozenset({
+            "baseColWidth", "defaultColWidth", "defaultRowHeight", "customHeight", "zeroHeight",
+            "thickTop", "thickBottom", "outlineLevelRow", "outlineLevelCol", _DESCENT,
+        }),
+        "col": frozenset({"min", "max", "width", "style", "hidden", "bestFit", "customWidth",
+                          "phonetic", "outlineLevel", "collapsed"}),
+        "row": frozenset({"r", "spans", "s", "customFormat", "ht", "hidden", "customHeight",
+                          "outlineLevel", "collapsed", "thickTop", "thickBot", "ph", _DESCENT}),
+        "sheetCalcPr": frozenset({"fullCalcOnLoad"}),
+        "sheetProtection": frozenset({
+            "password", "algorithmName", "hashValue", "saltValue", "spinCount", "sheet",
+            "objects", "scenarios", "formatCells", "formatColumns", "formatRows",
+            "insertColumns", "insertRows", "insertHyperlinks", "deleteColumns", "deleteRows",
+            "selectLockedCells", "sort", "autoFilter", "pivotTables", "selectUnlockedCells",
+        }),
+        "mergeCells": frozenset({"count"}),
+        "mergeCell": frozenset({"ref"}),
+        "conditionalFormatting": frozenset({"sqref", "pivot"}),
+        "cfRule": frozenset({"type", "dxfId", "priority", "stopIfTrue", "aboveAverage",
+                             "percent", "bottom", "operator", "text", "timePeriod", "rank",
+                             "stdDev", "equalAverage"}),
+        "cfvo": frozenset({"type", "val", "gte"}),
+        "dataBar": frozenset({"minLength", "maxLength", "showValue"}),
+        "iconSet": frozenset({"iconSet", "showValue", "percent", "reverse"}),
+        "dataValidations": frozenset({"count", "disablePrompts", "xWindow", "yWindow"}),
+        "dataValidation": frozenset({
+            "type", "errorStyle", "imeMode", "operator", "allowBlank", "showDropDown",
+            "showInputMessage", "showErrorMessage", "errorTitle", "error", "promptTitle",
+            "prompt", "sqref",
+        }),
+        "printOptions": frozenset({"horizontalCentered", "verticalCentered", "headings",
+                                   "gridLines", "gridLinesSet"}),
+        "pageMargins": frozenset({"left", "right", "top", "bottom", "header", "footer"}),
+        "pageSetup": frozenset({
+            "paperSize", "paperHeight", "paperWidth", "scale", "firstPageNumber", "fitToWidth",
+            "fitToHeight", "pageOrder", "orientation", "usePrinterDefaults", "blackAndWhite",
+            "draft", "cellComments", "useFirstPageNumber", "errors", "horizontalDpi",
+            "verticalDpi", "copies", f"{{{R}}}id",
+        }),
+        "headerFooter": frozenset({"differentOddEven", "differentFirst", "scaleWithDoc",
+                                   "alignWithMargins"}),
+        "rowBreaks": frozenset({"count", "manualBreakCount"}),
+        "colBreaks": frozenset({"count", "manualBreakCount"}),
+        "brk": frozenset({"id", "min", "max", "man", "pt"}),
+        "ignoredError": frozenset({
+            "sqref", "evalError", "twoDigitTextYear", "numberStoredAsText", "formula",
+            "formulaRange", "unlockedFormula", "emptyCellReference", "listDataValidation",
+            "calculatedColumn",
+        }),
+        "drawing": _RID,
+        "legacyDrawing": _RID,
+        "ext": frozenset({"uri"}),
+        # the workbook part
+        "fileVersion": frozenset({"appName", "lastEdited", "lowestEdited", "rupBuild",
+                                  "codeName"}),
+        "fileSharing": frozenset({"readOnlyRecommended", "userName", "reservationPassword",
+                                  "algorithmName", "hashValue", "saltValue", "spinCount"}),
+        "workbookPr": frozenset({
+            "date1904", "showObjects", "showBorderUnselectedTables", "filterPrivacy",
+            "promptedSolutions", "showInkAnnotation", "backupFile", "saveExternalLinkValues",
+            "updateLinks", "codeName", "hidePivotFieldList", "showPivotChartFilter",
+            "allowRefreshQuery", "publishItems", "checkCompatibility", "autoCompressPictures",
+            "refreshAllConnections", "defaultThemeVersion",
+        }),
+        "workbookProtection": frozenset({
+            "workbookPassword", "workbookPasswordCharacterSet", "revisionsPassword",
+            "revisionsPasswordCharacterSet", "lockStructure", "lockWindows", "lockRevision",
+            "revisionsAlgorithmName", "revisionsHashValue", "revisionsSaltValue",
+            "revisionsSpinCount", "workbookAlgorithmName", "workbookHashValue",
+            "workbookSaltValue", "workbookSpinCount",
+        }),
+        "workbookView": frozenset({
+            "visibility", "minimized", "showHorizontalScroll", "showVerticalScroll",
+            "showSheetTabs", "xWindow", "yWindow", "windowWidth", "windowHeight", "tabRatio",
+            "firstSheet", "activeTab", "autoFilterDateGrouping",
+        }),
+        "sheet": frozenset({"name", "sheetId", "state", f"{{{R}}}id"}),
+        "definedName": frozenset({
+            "name", "comment", "customMenu", "description", "help", "statusBar",
+            "localSheetId", "hidden", "function", "vbProcedure", "xlm", "publishToServer",
+            "workbookParameter",
+        }),
+        "calcPr": frozenset({
+            "calcId", "calcMode", "fullCalcOnLoad", "refMode", "iterate", "iterateCount",
+            "iterateDelta", "fullPrecision", "calcCompleted", "calcOnSave", "concurrentCalc",
+            "concurrentManualCount", "forceFullCalc",
+        }),
+        "fileRecoveryPr": frozenset({"autoRecover", "crashSave", "dataExtractLoad",
+                                     "repairLoad"}),
+        "webPublishing": frozenset({"css", "thicket", "longFileNames", "vml", "allowPng",
+                                    "targetScreenSize", "dpi", "codePage", "characterSet"}),
+    },
+    XDR: {
+        "twoCellAnchor": frozenset({"editAs"}),
+        "pos": frozenset({"x", "y"}),
+        "ext": frozenset({"cx", "cy"}),
+        "graphicFrame": frozenset({"macro", "fPublished"}),
+        "cNvPr": frozenset({"id", "name", "descr", "hidden", "title"}),
+        "xfrm": frozenset({"rot", "flipH", "flipV"}),
+        "clientData": frozenset({"fLocksWithSheet", "fPrintsWithSheet"}),
+    },
+    DRAWINGML: {
+        "graphicData": frozenset({"uri"}),
+        "off": frozenset({"x", "y"}),
+        "ext": frozenset({"cx", "cy"}),
+        "graphicFrameLocks": frozenset({"noGrp", "noDrilldown", "noSelect", "noChangeAspect",
+                                        "noMove", "noResize"}),
+    },
+    CHART: {"chart": _RID},
+}  # fmt: skip
+
 #: (element, attribute) → the values allowed, and the kind of a finding: a formula is normal,
 #: an array or shared (not a what-if data table's TABLE()); a defined name is no XLM or VBA
 #: function name; a view shows values, zeros and rows, and the workbook's window
@@ -86,6 +250,12 @@ VALUES: dict[tuple[str, str], tuple[frozenset[str], str]] = {
     ("graphicFrame", "macro"): (frozenset({""}), "macro-content"),
     ("graphicData", "uri"): (frozenset({CHART}), "unknown-content"),
     ("cNvPr", "hidden"): (_FALSE, "presentation"),
+    # a chart is printed with its sheet; the workbook shows its charts; printed errors show
+    ("clientData", "fPrintsWithSheet"): (_TRUE, "presentation"),
+    ("workbookPr", "showObjects"): (frozenset({"all"}), "presentation"),
+    ("pageSetup", "errors"): (frozenset({"displayed"}), "presentation"),
+    # no filter hides rows (an AutoFilter is no element of the list either)
+    ("sheetPr", "filterMode"): (_FALSE, "presentation"),
 }
 #: the attributes whose values the untrusted read records for this audit
 WATCHED = frozenset(VALUES)
@@ -102,11 +272,17 @@ def _allowed(part: str) -> dict[str, frozenset[str]] | None:
     return next((lists for pattern, lists in _PARTS if pattern.fullmatch(part)), None)
 
 
-def audit_elements(
-    elements: dict[str, set[str]], values: set[tuple[str, str, str, str]]
-) -> list[Finding]:
-    """Findings of the elements (part → qualified tags) and watched attribute values (part,
-    element, attribute, value) the untrusted read recorded."""
+def _shown(name: str) -> str:
+    """An attribute's name as a finding shows it: ``r:id``, ``x14ac:dyDescent``."""
+    namespace, _, local = name.rpartition("}")
+    prefix = PREFIXES.get(namespace.lstrip("{"), namespace.lstrip("{"))
+    return f"{prefix}:{local}" if namespace else local
+
+
+def audit_elements(census: Census) -> list[Finding]:
+    """Findings of the elements, their attributes and the watched attributes' values that the
+    untrusted read recorded (:class:`~photocost.boundary.untrusted.Census`)."""
+    elements, attributes, values = census.elements, census.attributes, census.values
     findings = []
     for part, tags in sorted(elements.items()):
         allowed = _allowed(part)
@@ -119,6 +295,19 @@ def audit_elements(
                 findings.append(
                     Finding("unknown-content", "", "", f"an element of {part}", "none", local)
                 )
+    for part, pairs in sorted(attributes.items()):
+        allowed = _allowed(part)
+        if allowed is None:
+            continue
+        for tag, name in sorted(pairs):
+            namespace, _, local = tag.rpartition("}")
+            namespace = namespace.lstrip("{")
+            if local not in allowed.get(namespace, ()):  # an element of its own finding
+                continue
+            if name in _ANY or name in ATTRIBUTES.get(namespace, {}).get(local, ()):
+                continue
+            what = f"an attribute of {local} in {part}"
+            findings.append(Finding("unknown-content", "", "", what, "none", _shown(name)))
     for part, element, attribute, value in sorted(values):
         allowed, kind = VALUES[(element, attribute)]
         if value.strip().lower() not in allowed:

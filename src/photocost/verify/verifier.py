@@ -283,7 +283,7 @@ class Verifier:
         generator = self._generator(scenario, trials, sheet or SheetInputs(delta), estimate)
         package = zipfile.ZipFile(io.BytesIO(checked.data))
         report.findings += audit_parts(package, vba=is_xlsm(path))
-        report.findings += audit_elements(checked.census.elements, checked.census.values)
+        report.findings += audit_elements(checked.census)
         macros = any(f.kind == "macro-content" for f in report.findings)
         if is_xlsm(path) and VBA_PART in package.namelist() and not macros:
             report.notes.append(
