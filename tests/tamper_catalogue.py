@@ -8,15 +8,18 @@ table says "caught" only for what a test proves.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from typing import Any, NamedTuple
 
 from openpyxl.formatting.rule import CellIsRule
 from openpyxl.styles import Color, Font, Protection
+from openpyxl.styles.colors import COLOR_INDEX
 from openpyxl.utils import get_column_letter
 from openpyxl.utils.datetime import CALENDAR_MAC_1904
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.formula import ArrayFormula
+from openpyxl.writer.theme import theme_xml
 
 from photocost.core.catalogue import OUTPUTS
 from photocost.gps.flightplan import FLIGHT_INPUTS
@@ -96,6 +99,28 @@ def _delete_name(wb: Any) -> None:
 
 def _white(wb: Any) -> None:
     wb[L.PRICING][CONT].font = Font(color="FFFFFF")
+
+
+def _palette_white(wb: Any) -> None:
+    """The styles part's own palette, its red (index 10) made white, and the contingency red."""
+    wb._colors = [("00FFFFFF" if i == 10 else c) for i, c in enumerate(COLOR_INDEX)]
+    wb[L.PRICING][CONT].font = Font(color=Color(indexed=10))
+
+
+def _theme_text_white(wb: Any) -> None:
+    """The theme's dark text colour (dk1, a cell's theme 1: the default font's) made white."""
+    theme = (wb.loaded_theme or theme_xml.encode()).decode()
+    wb.loaded_theme = re.sub(
+        r"(<a:dk1>).*?(</a:dk1>)", r'\1<a:srgbClr val="FFFFFF"/>\2', theme, count=1, flags=re.S
+    ).encode()
+
+
+def _theme_font_symbols(wb: Any) -> None:
+    """The theme's body font (the minor font, the default font's scheme) made Webdings."""
+    theme = (wb.loaded_theme or theme_xml.encode()).decode()
+    wb.loaded_theme = re.sub(
+        r'(<a:minorFont>\s*<a:latin typeface=")[^"]*', r"\1Webdings", theme, count=1
+    ).encode()
 
 
 def _attr(obj: Callable[[Any], Any], name: str, value: Any) -> Callable[[Any], None]:
@@ -180,6 +205,11 @@ CATALOGUE: list[Tamper] = [
     Tamper("a cost shown as a percent", _attr(lambda wb: wb[L.COSTS]["E10"], "number_format", "0%"), "presentation", L.COSTS, "E10"),
     Tamper("the contingency in near-white text", _attr(lambda wb: wb[L.PRICING][CONT], "font", Font(color="FAFAFA")), "presentation", L.PRICING, CONT),
     Tamper("the contingency in the theme's white", _attr(lambda wb: wb[L.PRICING][CONT], "font", Font(color=Color(theme=0))), "presentation", L.PRICING, CONT),
+    Tamper("the contingency in the theme's black, tinted to near-white", _attr(lambda wb: wb[L.PRICING][CONT], "font", Font(color=Color(theme=1, tint=0.95))), "presentation", L.PRICING, CONT),
+    Tamper("the palette's red redefined as white, the contingency in it", _palette_white, "presentation", L.PRICING, CONT),
+    Tamper("the theme's text colour made white (every default-font cell)", _theme_text_white, "presentation", L.PRICING, CONT),
+    Tamper("the contingency in a typeface of symbols (Wingdings)", _attr(lambda wb: wb[L.PRICING][CONT], "font", Font(name="Wingdings")), "presentation", L.PRICING, CONT),
+    Tamper("the theme's body font made a typeface of symbols", _theme_font_symbols, "presentation", L.PRICING, CONT),
     Tamper("the contingency in a 1-point font", _attr(lambda wb: wb[L.PRICING][CONT], "font", Font(sz=1)), "presentation", L.PRICING, CONT),
     Tamper("a row of the Costs sheet 1.5 high", _attr(lambda wb: wb[L.COSTS].row_dimensions[10], "ht", 1.5), "presentation", L.COSTS, "A10"),
     Tamper("the Pricing amount column 0.6 wide", _attr(lambda wb: wb[L.PRICING].column_dimensions["F"], "width", 0.6), "presentation", L.PRICING, "F1"),

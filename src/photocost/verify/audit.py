@@ -24,7 +24,7 @@ from ..workbook.defaults import MAX_TRIALS
 from .cell_audit import audit_cells
 from .editable_audit import audit_editable, audit_inputs, audit_validations, is_number
 from .findings import Finding
-from .presentation_audit import audit_presentation
+from .presentation_audit import Palette, audit_presentation
 from .protection_audit import audit_protection
 
 __all__ = ["audit", "risk_settings", "trials_of"]
@@ -227,6 +227,7 @@ def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
     if calc == "manual":
         findings.append(Finding("calc-manual", "", "", "workbook calculation", "auto", calc))
     findings += _settings(found, expected)
+    palettes = (Palette.of(expected), Palette.of(found))
 
     for sheet in expected.sheetnames:
         if sheet not in found.sheetnames:
@@ -241,7 +242,7 @@ def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
         findings += audit_editable(sheet, want_ws, got_ws)
         findings += audit_validations(sheet, want_ws, got_ws)
         findings += audit_protection(sheet, want_ws, got_ws)
-        findings += audit_presentation(sheet, want_ws, got_ws)
+        findings += audit_presentation(sheet, want_ws, got_ws, palettes)
         findings += _arrays(sheet, want_ws, got_ws)
         findings += audit_cells(sheet, want_ws, got_ws, _what, _skip(sheet))
     return findings

@@ -26,7 +26,16 @@ import re
 from ..boundary.untrusted import Census
 from .findings import Finding
 
-__all__ = ["ATTRIBUTES", "DRAWING", "VALUES", "WATCHED", "WORKBOOK", "WORKSHEET", "audit_elements"]
+__all__ = [
+    "ATTRIBUTES",
+    "DRAWING",
+    "STYLES",
+    "VALUES",
+    "WATCHED",
+    "WORKBOOK",
+    "WORKSHEET",
+    "audit_elements",
+]
 
 MAIN = "http://schemas.openxmlformats.org/spreadsheetml/2006/main"
 XDR = "http://schemas.openxmlformats.org/drawingml/2006/spreadsheetDrawing"
@@ -55,6 +64,18 @@ WORKBOOK = frozenset({
     "workbook", "fileVersion", "fileSharing", "workbookPr", "workbookProtection", "bookViews",
     "workbookView", "sheets", "sheet", "definedNames", "definedName", "calcPr",
     "fileRecoveryPr", "webPublishing", "extLst", "ext",
+})  # fmt: skip
+#: the styles part's elements: number formats, fonts, fills, borders, cell and differential
+#: formats, named styles, table styles and the colour palette (what of them can hide a number
+#: is audited by its effect on the cells: :mod:`.presentation_audit`)
+STYLES = frozenset({
+    "styleSheet", "numFmts", "numFmt", "fonts", "font", "b", "i", "u", "strike", "condense",
+    "extend", "outline", "shadow", "vertAlign", "sz", "color", "name", "family", "charset",
+    "scheme", "fills", "fill", "patternFill", "fgColor", "bgColor", "gradientFill", "stop",
+    "borders", "border", "left", "right", "top", "bottom", "diagonal", "vertical",
+    "horizontal", "start", "end", "cellStyleXfs", "cellXfs", "xf", "alignment", "protection",
+    "cellStyles", "cellStyle", "dxfs", "dxf", "tableStyles", "tableStyle",
+    "tableStyleElement", "colors", "indexedColors", "rgbColor", "mruColors", "extLst", "ext",
 })  # fmt: skip
 #: a drawing's elements: a chart in its frame, anchored to cells, and nothing else (no shape,
 #: text box, picture, connector, group, ink; no hyperlink on the frame)
@@ -86,6 +107,7 @@ _ANY = frozenset({
 _COLOUR = frozenset({"auto", "indexed", "rgb", "theme", "tint"})
 _VAL = frozenset({"val"})
 _RID = frozenset({f"{{{R}}}id"})
+_COUNT = frozenset({"count"})
 _DESCENT = f"{{{X14AC}}}dyDescent"
 #: each element's attributes, of the elements on the lists above: the schema's for it, less
 #: those that change what the workbook computes or runs and that no honest save writes for a
@@ -136,7 +158,7 @@ ATTRIBUTES: dict[str, dict[str, frozenset[str]]] = {
             "insertColumns", "insertRows", "insertHyperlinks", "deleteColumns", "deleteRows",
             "selectLockedCells", "sort", "autoFilter", "pivotTables", "selectUnlockedCells",
         }),
-        "mergeCells": frozenset({"count"}),
+        "mergeCells": _COUNT,
         "mergeCell": frozenset({"ref"}),
         "conditionalFormatting": frozenset({"sqref", "pivot"}),
         "cfRule": frozenset({"type", "dxfId", "priority", "stopIfTrue", "aboveAverage",
@@ -212,6 +234,41 @@ ATTRIBUTES: dict[str, dict[str, frozenset[str]]] = {
                                      "repairLoad"}),
         "webPublishing": frozenset({"css", "thicket", "longFileNames", "vml", "allowPng",
                                     "targetScreenSize", "dpi", "codePage", "characterSet"}),
+        # the styles part (its fonts' b, i, sz... and color are a cell's rich text's)
+        "numFmts": _COUNT,
+        "numFmt": frozenset({"numFmtId", "formatCode"}),
+        "fonts": frozenset({"count", f"{{{X14AC}}}knownFonts"}),
+        "name": _VAL,
+        "fills": _COUNT,
+        "patternFill": frozenset({"patternType"}),
+        "fgColor": _COLOUR,
+        "bgColor": _COLOUR,
+        "gradientFill": frozenset({"type", "degree", "left", "right", "top", "bottom"}),
+        "stop": frozenset({"position"}),
+        "borders": _COUNT,
+        "border": frozenset({"diagonalUp", "diagonalDown", "outline"}),
+        **{side: frozenset({"style"}) for side in ("left", "right", "top", "bottom", "diagonal",
+                                                   "vertical", "horizontal", "start", "end")},
+        "cellStyleXfs": _COUNT,
+        "cellXfs": _COUNT,
+        "xf": frozenset({
+            "numFmtId", "fontId", "fillId", "borderId", "xfId", "quotePrefix", "pivotButton",
+            "applyNumberFormat", "applyFont", "applyFill", "applyBorder", "applyAlignment",
+            "applyProtection",
+        }),
+        "alignment": frozenset({
+            "horizontal", "vertical", "textRotation", "wrapText", "indent", "relativeIndent",
+            "justifyLastLine", "shrinkToFit", "readingOrder",
+        }),
+        "protection": frozenset({"locked", "hidden"}),
+        "cellStyles": _COUNT,
+        "cellStyle": frozenset({"name", "xfId", "builtinId", "iLevel", "hidden",
+                                "customBuiltin"}),
+        "dxfs": _COUNT,
+        "tableStyles": frozenset({"count", "defaultTableStyle", "defaultPivotStyle"}),
+        "tableStyle": frozenset({"name", "pivot", "table", "count"}),
+        "tableStyleElement": frozenset({"type", "size", "dxfId"}),
+        "rgbColor": frozenset({"rgb"}),
     },
     XDR: {
         "twoCellAnchor": frozenset({"editAs"}),
@@ -264,6 +321,7 @@ WATCHED = frozenset(VALUES)
 _PARTS = (
     (re.compile(r"xl/worksheets/sheet\d+\.xml"), {MAIN: WORKSHEET}),
     (re.compile(r"xl/workbook\.xml"), {MAIN: WORKBOOK}),
+    (re.compile(r"xl/styles\.xml"), {MAIN: STYLES}),
     (re.compile(r"xl/drawings/drawing\d+\.xml"), DRAWING),
 )
 

@@ -9,16 +9,19 @@ explicit black), so only what can hide is compared, not the spelling of a style.
 
 from __future__ import annotations
 
+import colorsys
 import re
+from dataclasses import dataclass, field
 from typing import Any
 
+from openpyxl.styles.colors import COLOR_INDEX
 from openpyxl.utils import column_index_from_string
 
 from .cell_audit import style_key
 from .editable_audit import validation_map
 from .findings import Finding
 
-__all__ = ["audit_presentation", "hides_numbers", "shows_another_number"]
+__all__ = ["Palette", "audit_presentation", "hides_numbers", "shows_another_number"]
 
 _QUOTED = re.compile(r'"[^"]*"|\\.|\[[^\]]*\]|_.|\*.')
 
@@ -33,45 +36,123 @@ def hides_numbers(number_format: str | None) -> bool:
     return not re.search(r"[0#?]", _QUOTED.sub("", positive))
 
 
-#: the indexed colours that are white or black (the legacy palette: 1 and 8 black, 0 and 9
-#: white), and the theme's light and dark text colours as most themes set them
-_INDEXED = {0: "FFFFFF", 1: "000000", 8: "000000", 9: "FFFFFF", 64: "000000"}
-_THEME = {0: "FFFFFF", 1: "000000", 2: "E7E6E6", 3: "44546A"}
+#: the theme's colours in the order a cell's ``theme`` index counts them (light before dark)
+_THEME_ORDER = ("lt1", "dk1", "lt2", "dk2", "accent1", "accent2", "accent3", "accent4",
+                "accent5", "accent6", "hlink", "folHlink")  # fmt: skip
+_A = "{http://schemas.openxmlformats.org/drawingml/2006/main}"
+#: the indexes past the palette: the system's text and background colours
+_SYSTEM = {64: "000000", 65: "FFFFFF"}
 #: two colours closer than this on every channel cannot be told apart on paper or screen
 _NEAR = 0x18
 #: the smallest font a person reads (points)
 _LEGIBLE = 6
 
 
-def _rgb(colour: Any) -> str | None:
-    """A colour as RRGGBB: given as RGB, or resolved through the legacy index or the theme."""
-    if colour is None:
-        return None
-    rgb = getattr(colour, "rgb", None)
-    if getattr(colour, "type", None) == "rgb" and isinstance(rgb, str) and len(rgb) >= 6:
-        return rgb[-6:].upper()
-    if getattr(colour, "type", None) == "indexed":
-        return _INDEXED.get(colour.indexed)
-    if getattr(colour, "type", None) == "theme":
-        return _THEME.get(colour.theme)
-    return None
+def _theme(theme: bytes | str | None) -> tuple[dict[int, str], dict[str, str]]:
+    """A theme part's colour scheme by a cell's theme index (RRGGBB; a system colour by the
+    colour it was saved with) and its fonts by scheme; openpyxl's own theme when the workbook
+    has none."""
+    from defusedxml.ElementTree import fromstring
+
+    if not theme:
+        from openpyxl.writer.theme import theme_xml as theme
+    elements = fromstring(theme).find(f"{_A}themeElements")
+    scheme = elements.find(f"{_A}clrScheme") if elements is not None else None
+    colours: dict[int, str] = {}
+    for index, name in enumerate(_THEME_ORDER):
+        slot = scheme.find(f"{_A}{name}") if scheme is not None else None
+        value = None
+        for child in slot if slot is not None else ():
+            value = child.get("lastClr") if child.tag == f"{_A}sysClr" else child.get("val")
+        if value and re.fullmatch(r"[0-9A-Fa-f]{6}", value):
+            colours[index] = value.upper()
+    fonts = {}
+    for scheme_name in ("minor", "major"):
+        latin = elements.find(f"{_A}fontScheme/{_A}{scheme_name}Font/{_A}latin")
+        if latin is not None and latin.get("typeface"):
+            fonts[scheme_name] = latin.get("typeface")
+    return colours, fonts
+
+
+def _tinted(rgb: str, tint: float) -> str:
+    """A colour lightened (``tint`` > 0) or darkened (< 0) as spreadsheets apply a tint: by
+    its luminance in HLS."""
+    if not tint:
+        return rgb
+    hue, light, saturation = colorsys.rgb_to_hls(
+        *(int(rgb[i : i + 2], 16) / 255 for i in (0, 2, 4))
+    )
+    light = light * (1 + tint) if tint < 0 else light * (1 - tint) + tint
+    red, green, blue = colorsys.hls_to_rgb(hue, min(max(light, 0.0), 1.0), saturation)
+    return "".join(f"{round(c * 255):02X}" for c in (red, green, blue))
+
+
+@dataclass(frozen=True)
+class Palette:
+    """How one workbook's colours resolve: its indexed palette (the legacy one unless the
+    styles part gives its own) and its theme's colours, tints applied."""
+
+    indexed: tuple[str, ...]
+    theme: dict[int, str]
+    #: the theme's fonts by the scheme a cell's font names (``minor``, ``major``)
+    fonts: dict[str, str] = field(default_factory=dict)
+
+    @classmethod
+    def of(cls, workbook: Any) -> Palette:
+        """The workbook's own palette and theme (the tamperer may have redefined either)."""
+        custom = [str(c)[-6:].upper() for c in getattr(workbook, "_colors", None) or ()]
+        indexed = tuple(custom or (c[-6:].upper() for c in COLOR_INDEX))
+        return cls(indexed, *_theme(getattr(workbook, "loaded_theme", None)))
+
+    def font_name(self, font: Any) -> str:
+        """The typeface a cell's text shows in: the theme's when the font names its scheme."""
+        scheme = getattr(font, "scheme", None)
+        return (self.fonts.get(scheme) if scheme else None) or getattr(font, "name", None) or ""
+
+    def rgb(self, colour: Any) -> str | None:
+        """A colour as RRGGBB: given as RGB, or resolved through the index or the theme."""
+        if colour is None:
+            return None
+        kind, found = getattr(colour, "type", None), None
+        rgb = getattr(colour, "rgb", None)
+        if kind == "rgb" and isinstance(rgb, str) and len(rgb) >= 6:
+            found = rgb[-6:].upper()
+        elif kind == "indexed" and isinstance(colour.indexed, int):
+            index = colour.indexed
+            found = _SYSTEM.get(index) or (
+                self.indexed[index] if 0 <= index < len(self.indexed) else None
+            )
+        elif kind == "theme":
+            found = self.theme.get(colour.theme)
+        return _tinted(found, float(getattr(colour, "tint", 0) or 0)) if found else None
 
 
 def _close(a: str, b: str) -> bool:
     return all(abs(int(a[i : i + 2], 16) - int(b[i : i + 2], 16)) < _NEAR for i in (0, 2, 4))
 
 
-def _invisible(cell: Any) -> bool:
-    """Text that cannot be seen: the colour of the cell's background, or nearly (white on no
-    fill counts), or too small to read."""
+#: typefaces whose letters and digits are pictures (a number in them reads as symbols)
+SYMBOL_FONTS = frozenset({"wingdings", "wingdings 2", "wingdings 3", "webdings", "symbol",
+                          "marlett", "zapf dingbats", "dingbats"})  # fmt: skip
+
+
+def _unreadable(cell: Any, palette: Palette) -> str | None:
+    """Why a cell's text cannot be read, if it cannot: the colour of its background or nearly
+    (white on no fill counts), too small, or in a typeface of symbols; colours and the
+    theme's fonts as the cell's workbook resolves them."""
     size = getattr(cell.font, "sz", None)
     if size is not None and size < _LEGIBLE:
-        return True
-    font = _rgb(getattr(cell.font, "color", None))
+        return f"{size:g} points high"
+    typeface = palette.font_name(cell.font)
+    if typeface.strip().lower() in SYMBOL_FONTS:
+        return f"in {typeface} (symbols)"
+    font = palette.rgb(getattr(cell.font, "color", None))
     fill = cell.fill
     solid = fill is not None and fill.fill_type == "solid"
-    background = (_rgb(fill.fgColor) if solid else "FFFFFF") or "FFFFFF"
-    return font is not None and _close(font, background)
+    background = (palette.rgb(fill.fgColor) if solid else "FFFFFF") or "FFFFFF"
+    if font is not None and _close(font, background):
+        return f"#{font} on #{background}"
+    return None
 
 
 def _positive(number_format: str) -> str:
@@ -175,8 +256,11 @@ def _sizes(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
     return findings
 
 
-def audit_presentation(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
-    """What the file hides that the generator shows, on one sheet."""
+def audit_presentation(
+    sheet: str, want_ws: Any, got_ws: Any, palettes: tuple[Palette, Palette]
+) -> list[Finding]:
+    """What the file hides that the generator shows, on one sheet (``palettes``: how the
+    generator's workbook and the file resolve their colours, :meth:`Palette.of` each)."""
     findings = []
     if want_ws.sheet_state == "visible" and got_ws.sheet_state != "visible":
         findings.append(_finding(sheet, "", "the sheet", "visible", got_ws.sheet_state))
@@ -218,20 +302,23 @@ def audit_presentation(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
             continue
         pair = (style_key(want), style_key(got))
         if pair not in seen:
-            seen[pair] = _style_change(want, got)
+            seen[pair] = _style_change(want, got, palettes)
         change = seen[pair]
         if change is not None:
             findings.append(_finding(sheet, got.coordinate, *change))
     return findings
 
 
-def _style_change(want: Any, got: Any) -> tuple[str, Any, Any] | None:
+def _style_change(
+    want: Any, got: Any, palettes: tuple[Palette, Palette]
+) -> tuple[str, Any, Any] | None:
     """How a found cell's style shows less than the generator's (what, expected, found), if
     it does: a number format that shows another number or hides it, an invisible font."""
     if shows_another_number(want.number_format, got.number_format) or (
         hides_numbers(got.number_format) and not hides_numbers(want.number_format)
     ):
         return "number format", want.number_format, got.number_format
-    if _invisible(got) and not _invisible(want):
-        return "font colour", "visible", "invisible"
+    unreadable = _unreadable(got, palettes[1])
+    if unreadable and not _unreadable(want, palettes[0]):
+        return "its text", "readable", unreadable
     return None
