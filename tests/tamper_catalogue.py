@@ -494,6 +494,26 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "presentation",
         "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
     ),
+    (
+        "a chart's numbers taken from another workbook (an element of no chart of ours)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a hyperlink in a chart's title (an element of no chart of ours)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a chart's title rewritten",
+        "presentation",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "an attribute a chart's element does not hold",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
 ]
 
 

@@ -21,6 +21,7 @@ from photocost.verify.element_audit import (
 from .test_verify_trust import _with_parts
 
 INPUTS = "xl/worksheets/sheet1.xml"  # the Inputs sheet: the generator writes it first
+CHART1 = "xl/charts/chart1.xml"  # the Risk sheet's S-curve
 
 
 @pytest.fixture
@@ -203,6 +204,33 @@ CASES = {
         "clientData's fPrintsWithSheet in xl/drawings/drawing1.xml",
         "0",
     ),
+    "a chart's numbers taken from another workbook (its external data)": (
+        CHART1,
+        lambda text: text.replace("</chartSpace>", '<externalData xmlns:r="http://schemas.'
+                                  'openxmlformats.org/officeDocument/2006/relationships" '
+                                  'r:id="rId9"/></chartSpace>'),
+        "an element of xl/charts/chart1.xml",
+        "externalData",
+    ),
+    "a hyperlink in a chart's title": (
+        CHART1,
+        lambda text: text.replace("<a:r><a:t>", "<a:r><a:rPr><a:hlinkClick/></a:rPr><a:t>", 1),
+        "an element of xl/charts/chart1.xml",
+        "hlinkClick",
+    ),
+    "a chart's title rewritten": (
+        CHART1,
+        lambda text: text.replace("S-curve of TPCOST", "S-curve of TPCOST: approved", 1),
+        "a text of xl/charts/chart1.xml",
+        "S-curve of TPCOST: approved",
+    ),
+    "an attribute a chart's element does not hold": (
+        CHART1,
+        lambda text: text.replace('<scatterStyle val="line"/>',
+                                  '<scatterStyle val="line" hidden="1"/>', 1),
+        "an attribute of scatterStyle in xl/charts/chart1.xml",
+        "hidden",
+    ),
     "a picture in a drawing": (
         "xl/drawings/drawing1.xml",
         lambda text: text.replace("</wsDr>", "<oneCellAnchor><pic/><clientData/></oneCellAnchor>"
@@ -244,6 +272,7 @@ CASES = {
 }  # fmt: skip
 #: the cases whose finding is a presentation warning (what shows), not unknown content
 PRESENTATION = {
+    "a text of",
     "showFormulas",
     "showZeros",
     "zeroHeight",

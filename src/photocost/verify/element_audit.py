@@ -28,6 +28,7 @@ from .findings import Finding
 
 __all__ = [
     "ATTRIBUTES",
+    "CHART_PART",
     "DRAWING",
     "STYLES",
     "VALUES",
@@ -109,6 +110,11 @@ _VAL = frozenset({"val"})
 _RID = frozenset({f"{{{R}}}id"})
 _COUNT = frozenset({"count"})
 _DESCENT = f"{{{X14AC}}}dyDescent"
+#: a text run's properties in a chart (no hyperlink: that is an element, off the list)
+_TEXT_RUN = frozenset({
+    "lang", "altLang", "sz", "b", "i", "u", "strike", "kern", "cap", "spc", "baseline",
+    "dirty", "noProof", "normalizeH", "smtClean", "err",
+})  # fmt: skip
 #: each element's attributes, of the elements on the lists above: the schema's for it, less
 #: those that change what the workbook computes or runs and that no honest save writes for a
 #: workbook like this one (a cell's metadata, which makes a formula a dynamic array or a value
@@ -280,14 +286,60 @@ ATTRIBUTES: dict[str, dict[str, frozenset[str]]] = {
         "clientData": frozenset({"fLocksWithSheet", "fPrintsWithSheet"}),
     },
     DRAWINGML: {
+        # a chart's texts and shapes
+        "rPr": _TEXT_RUN,
+        "defRPr": _TEXT_RUN,
+        "endParaRPr": _TEXT_RUN,
+        "pPr": frozenset({"algn", "lvl", "marL", "marR", "indent", "rtl", "defTabSz",
+                          "eaLnBrk", "latinLnBrk", "hangingPunct", "fontAlgn"}),
+        "bodyPr": frozenset({
+            "rot", "spcFirstLastPara", "vertOverflow", "horzOverflow", "vert", "wrap", "lIns",
+            "tIns", "rIns", "bIns", "numCol", "spcCol", "rtlCol", "fromWordArt", "anchor",
+            "anchorCtr", "forceAA", "upright", "compatLnSpc",
+        }),
+        **{colour: _VAL for colour in ("srgbClr", "schemeClr", "prstClr", "lumMod", "lumOff",
+                                       "alpha", "tint", "shade", "satMod", "prstDash")},
+        "sysClr": frozenset({"val", "lastClr"}),
+        "ln": frozenset({"w", "cap", "cmpd", "algn"}),
+        "gradFill": frozenset({"flip", "rotWithShape"}),
+        "gs": frozenset({"pos"}),
+        "lin": frozenset({"ang", "scaled"}),
+        "path": frozenset({"path"}),
+        "pattFill": frozenset({"prst"}),
+        "ds": frozenset({"d", "sp"}),
+        "miter": frozenset({"lim"}),
+        "headEnd": frozenset({"type", "w", "len"}),
+        "tailEnd": frozenset({"type", "w", "len"}),
+        **{face: frozenset({"typeface", "panose", "pitchFamily", "charset"})
+           for face in ("latin", "ea", "cs")},
+        "outerShdw": frozenset({"blurRad", "dist", "dir", "sx", "sy", "kx", "ky", "algn",
+                                "rotWithShape"}),
+        "camera": frozenset({"prst", "fov", "zoom"}),
+        "lightRig": frozenset({"rig", "dir"}),
+        "sp3d": frozenset({"z", "extrusionH", "contourW", "prstMaterial"}),
+        "normAutofit": frozenset({"fontScale", "lnSpcReduction"}),
         "graphicData": frozenset({"uri"}),
         "off": frozenset({"x", "y"}),
         "ext": frozenset({"cx", "cy"}),
         "graphicFrameLocks": frozenset({"noGrp", "noDrilldown", "noSelect", "noChangeAspect",
                                         "noMove", "noResize"}),
     },
-    CHART: {"chart": _RID},
+    CHART: {
+        "chart": _RID,  # in a drawing (in a chart part it has none)
+        "chartSpace": frozenset(), "numFmt": frozenset({"formatCode", "sourceLinked"}),
+        "pt": frozenset({"idx", "formatCode"}), "pageMargins": frozenset({
+            "l", "r", "t", "b", "header", "footer"}),
+        "pageSetup": frozenset({"paperSize", "firstPageNumber", "orientation", "blackAndWhite",
+                                "draft", "useFirstPageNumber", "horizontalDpi",
+                                "verticalDpi", "copies"}),
+        "headerFooter": frozenset({"alignWithMargins", "differentOddEven", "differentFirst"}),
+        "ext": frozenset({"uri"}),
+        # the others each hold one value (``val``) or none
+    },
 }  # fmt: skip
+#: the attributes of a namespace's elements not in :data:`ATTRIBUTES`: a chart's elements
+#: hold one value each
+_ATTRIBUTES_ELSE = {CHART: _VAL}
 
 #: (element, attribute) → the values allowed, and the kind of a finding: a formula is normal,
 #: an array or shared (not a what-if data table's TABLE()); a defined name is no XLM or VBA
@@ -317,12 +369,50 @@ VALUES: dict[tuple[str, str], tuple[frozenset[str], str]] = {
 #: the attributes whose values the untrusted read records for this audit
 WATCHED = frozenset(VALUES)
 
+#: a chart part's elements: the chart kinds, axes, series over cells and their caches,
+#: titles, legends and the text and shape properties that format them, as the generator,
+#: LibreOffice and Excel write them; no external data, pivot source or user shapes (each a
+#: part or a link of its own), no hyperlink in a text
+CHART_PART = {
+    CHART: frozenset({
+        "chartSpace", "date1904", "lang", "roundedCorners", "style", "clrMapOvr", "chart",
+        "title", "tx", "rich", "strRef", "strCache", "numRef", "numCache", "f", "v", "pt",
+        "ptCount", "formatCode", "layout", "manualLayout", "layoutTarget", "xMode", "yMode",
+        "x", "y", "w", "h", "overlay", "autoTitleDeleted", "view3D", "rotX", "rotY",
+        "rAngAx", "perspective", "floor", "sideWall", "backWall", "thickness", "plotArea",
+        "barChart", "lineChart", "scatterChart", "areaChart", "barDir", "grouping",
+        "varyColors", "scatterStyle", "ser", "idx", "order", "spPr", "txPr",
+        "invertIfNegative", "marker", "symbol", "size", "dPt", "bubble3D", "explosion",
+        "dLbls", "dLbl", "numFmt", "showLegendKey", "showVal", "showCatName", "showSerName",
+        "showPercent", "showBubbleSize", "separator", "showLeaderLines", "leaderLines",
+        "dLblPos", "delete", "trendline", "errBars", "errDir", "errBarType", "errValType",
+        "noEndCap", "plus", "minus", "val", "cat", "xVal", "yVal", "smooth", "shape",
+        "gapWidth", "overlap", "serLines", "hiLowLines", "upDownBars", "dropLines", "axId",
+        "catAx", "valAx", "dateAx", "serAx", "scaling", "logBase", "orientation", "max", "min",
+        "axPos", "majorGridlines", "minorGridlines", "majorTickMark",
+        "minorTickMark", "tickLblPos", "crossAx", "crosses", "crossesAt", "crossBetween",
+        "majorUnit", "minorUnit", "auto", "lblAlgn", "lblOffset", "tickLblSkip",
+        "tickMarkSkip", "noMultiLvlLbl", "dispUnits", "builtInUnit", "legend", "legendPos",
+        "legendEntry", "plotVisOnly", "dispBlanksAs", "showDLblsOverMax", "printSettings",
+        "headerFooter", "oddHeader", "oddFooter", "pageMargins", "pageSetup", "extLst", "ext",
+    }),
+    DRAWINGML: frozenset({
+        "p", "pPr", "r", "rPr", "t", "endParaRPr", "defRPr", "bodyPr", "lstStyle", "solidFill",
+        "srgbClr", "schemeClr", "sysClr", "prstClr", "noFill", "gradFill", "gsLst", "gs",
+        "lin", "path", "pattFill", "fgClr", "bgClr", "ln", "prstDash", "custDash", "ds",
+        "round", "miter", "bevel", "headEnd", "tailEnd", "latin", "ea", "cs", "lumMod",
+        "lumOff", "alpha", "tint", "shade", "satMod", "effectLst", "outerShdw", "scene3d",
+        "camera", "lightRig", "sp3d", "extLst", "ext", "spAutoFit", "normAutofit",
+    }),
+}  # fmt: skip
+
 #: the parts audited by element: pattern → namespace → the elements allowed
 _PARTS = (
     (re.compile(r"xl/worksheets/sheet\d+\.xml"), {MAIN: WORKSHEET}),
     (re.compile(r"xl/workbook\.xml"), {MAIN: WORKBOOK}),
     (re.compile(r"xl/styles\.xml"), {MAIN: STYLES}),
     (re.compile(r"xl/drawings/drawing\d+\.xml"), DRAWING),
+    (re.compile(r"xl/charts/chart\d+\.xml"), CHART_PART),
 )
 
 
@@ -362,7 +452,8 @@ def audit_elements(census: Census) -> list[Finding]:
             namespace = namespace.lstrip("{")
             if local not in allowed.get(namespace, ()):  # an element of its own finding
                 continue
-            if name in _ANY or name in ATTRIBUTES.get(namespace, {}).get(local, ()):
+            listed = ATTRIBUTES.get(namespace, {})
+            if name in _ANY or name in listed.get(local, _ATTRIBUTES_ELSE.get(namespace, ())):
                 continue
             what = f"an attribute of {local} in {part}"
             findings.append(Finding("unknown-content", "", "", what, "none", _shown(name)))
