@@ -72,9 +72,9 @@ _ALL = (
     ),
     FindingKind(
         "unknown-content",
-        "the file holds a part or an element no workbook of ours holds",
-        "a part of the file, or an element of a sheet or of the workbook part, neither the "
-        "generator nor an honest save writes (named)",
+        "the file holds a part, an element or an attribute no workbook of ours holds",
+        "a part of the file, or an element or attribute of a sheet, the workbook part, the "
+        "styles, a drawing or a chart, neither the generator nor an honest save writes (named)",
     ),
     FindingKind(
         "macro-content",
@@ -132,9 +132,11 @@ _ALL = (
         "a presentation change that can hide a result",
         "a presentation change that can hide a result (hidden, narrower or lower rows and "
         "columns; a number format that hides a value or shows another, scaled, as a percent "
-        "or with a digit written in; text the background's colour, near it, through the theme "
-        "or the legacy palette, or too small to read; the print area, header or footer "
-        "changed): a warning, which fails verification unless `--allow-cosmetic` is given",
+        "or with a digit written in; text the background's colour or near it, its colours "
+        "resolved through the file's own palette and theme with their tints, too small to "
+        "read or in a typeface of symbols; the print area, header or footer changed; a "
+        "chart's series or title changed): a warning, which fails verification unless "
+        "`--allow-cosmetic` is given",
         cosmetic=True,
     ),
     FindingKind(
