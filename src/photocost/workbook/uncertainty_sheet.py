@@ -318,7 +318,7 @@ def _horizontal_bars(chart: BarChart, height: float, width: float) -> None:
     chart.x_axis.tickLblPos = "low"  # at the left edge, clear of bars either side of zero
     size = CharacterProperties(sz=800)
     chart.x_axis.txPr = RichText(
-        p=[Paragraph(pPr=ParagraphProperties(defRPr=size), endParaRPr=size)]
+        p=[Paragraph(pPr=ParagraphProperties(defRPr=size), endParaRPr=size, r=[])]
     )
     chart.height, chart.width = height, width
 
