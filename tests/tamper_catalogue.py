@@ -514,6 +514,26 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "unknown-content",
         "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
     ),
+    (
+        "a text made rich, a run of it white (a run's own format)",
+        "presentation",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a document property no program of ours writes (an element of docProps)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a theme holding a picture fill (an element of no theme of ours)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a content type or a relationship with an attribute of no package's (named; the file refused)",
+        "unknown-content",
+        "test_an_unknown_attribute_in_the_packages_plumbing_is_named_and_refused",
+    ),
 ]
 
 

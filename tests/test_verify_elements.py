@@ -3,6 +3,7 @@ element; what the generator and the programs' honest saves write is not."""
 
 from __future__ import annotations
 
+import contextlib
 import re
 from pathlib import Path
 
@@ -231,6 +232,31 @@ CASES = {
         "an attribute of scatterStyle in xl/charts/chart1.xml",
         "hidden",
     ),
+    "a text made rich, a run of it white": (
+        INPUTS,
+        lambda text: text.replace('<c r="A2" t="inlineStr"><is><t>Edit',
+                                  '<c r="A2" t="inlineStr"><is><r><rPr><color rgb="FFFFFFFF"/>'
+                                  "</rPr><t>Edit</t></r><r><t>", 1).replace(
+            "Units as given; fractions as decimals.</t></is>",
+            "Units as given; fractions as decimals.</t></r></is>", 1),
+        "rich text in xl/worksheets/sheet1.xml",
+        "runs of their own format",
+    ),
+    "a document property no program of ours writes": (
+        "docProps/app.xml",
+        lambda text: text.replace("</Properties>",
+                                  "<HyperlinkBase>http://example.com/</HyperlinkBase>"
+                                  "</Properties>"),
+        "an element of docProps/app.xml",
+        "HyperlinkBase",
+    ),
+    "a theme holding a picture fill": (
+        "xl/theme/theme1.xml",
+        lambda text: text.replace('<a:fmtScheme name="Office">',
+                                  '<a:fmtScheme name="Office"><a:blipFill/>', 1),
+        "an element of xl/theme/theme1.xml",
+        "blipFill",
+    ),
     "a picture in a drawing": (
         "xl/drawings/drawing1.xml",
         lambda text: text.replace("</wsDr>", "<oneCellAnchor><pic/><clientData/></oneCellAnchor>"
@@ -273,6 +299,7 @@ CASES = {
 #: the cases whose finding is a presentation warning (what shows), not unknown content
 PRESENTATION = {
     "a text of",
+    "rich text",
     "showFormulas",
     "showZeros",
     "zeroHeight",
@@ -360,3 +387,22 @@ def test_the_lists_are_not_everything():
         ("workbookPr", "dateCompatibility"),
     ):
         assert attribute not in main[element], (element, attribute)
+
+
+@pytest.mark.parametrize(
+    ("part", "element"),
+    [("[Content_Types].xml", "Override"), ("xl/_rels/workbook.xml.rels", "Relationship")],
+)
+def test_an_unknown_attribute_in_the_packages_plumbing_is_named_and_refused(
+    copy, auditor, part, element
+):
+    # the element audit names it; openpyxl, stricter here, cannot read the file at all
+    path = _rewrite(
+        copy, part, lambda text: text.replace(f"<{element} ", f'<{element} Hidden="1" ', 1)
+    )
+    census = inspect_untrusted(path, watch=WATCHED).census
+    found = {(f.kind, f.what, f.found) for f in audit_elements(census)}
+    assert ("unknown-content", f"an attribute of {element} in {part}", "Hidden") in found
+    with pytest.warns(UserWarning) if "rels" in part else contextlib.nullcontext():
+        report = auditor.verify(path)
+    assert report.status == 2 and "cannot be read as a workbook" in report.refused

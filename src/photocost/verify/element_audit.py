@@ -44,6 +44,13 @@ DRAWINGML = "http://schemas.openxmlformats.org/drawingml/2006/main"
 CHART = "http://schemas.openxmlformats.org/drawingml/2006/chart"
 #: a chart's own drawing (its "user shapes": text boxes and pictures drawn over the chart)
 CHART_DRAWING = "http://schemas.openxmlformats.org/drawingml/2006/chartDrawing"
+_PROPERTIES = "http://schemas.openxmlformats.org/officeDocument/2006/"
+EXTENDED, VT = f"{_PROPERTIES}extended-properties", f"{_PROPERTIES}docPropsVTypes"
+CUSTOM = f"{_PROPERTIES}custom-properties"
+CORE = "http://schemas.openxmlformats.org/package/2006/metadata/core-properties"
+DC, DCTERMS = "http://purl.org/dc/elements/1.1/", "http://purl.org/dc/terms/"
+CONTENT_TYPES = "http://schemas.openxmlformats.org/package/2006/content-types"
+RELATIONSHIPS = "http://schemas.openxmlformats.org/package/2006/relationships"
 
 _CELLS = {"c", "f", "v", "is", "r", "rPr", "t", "rFont", "b", "i", "u", "strike", "sz",
           "color", "family", "charset", "scheme", "vertAlign", "outline", "shadow",
@@ -109,6 +116,7 @@ _COLOUR = frozenset({"auto", "indexed", "rgb", "theme", "tint"})
 _VAL = frozenset({"val"})
 _RID = frozenset({f"{{{R}}}id"})
 _COUNT = frozenset({"count"})
+_XSI_TYPE = frozenset({"{http://www.w3.org/2001/XMLSchema-instance}type"})
 _DESCENT = f"{{{X14AC}}}dyDescent"
 #: a text run's properties in a chart (no hyperlink: that is an element, off the list)
 _TEXT_RUN = frozenset({
@@ -275,6 +283,7 @@ ATTRIBUTES: dict[str, dict[str, frozenset[str]]] = {
         "tableStyle": frozenset({"name", "pivot", "table", "count"}),
         "tableStyleElement": frozenset({"type", "size", "dxfId"}),
         "rgbColor": frozenset({"rgb"}),
+        "sst": frozenset({"count", "uniqueCount"}),
     },
     XDR: {
         "twoCellAnchor": frozenset({"editAs"}),
@@ -305,7 +314,6 @@ ATTRIBUTES: dict[str, dict[str, frozenset[str]]] = {
         "gs": frozenset({"pos"}),
         "lin": frozenset({"ang", "scaled"}),
         "path": frozenset({"path"}),
-        "pattFill": frozenset({"prst"}),
         "ds": frozenset({"d", "sp"}),
         "miter": frozenset({"lim"}),
         "headEnd": frozenset({"type", "w", "len"}),
@@ -318,12 +326,31 @@ ATTRIBUTES: dict[str, dict[str, frozenset[str]]] = {
         "lightRig": frozenset({"rig", "dir"}),
         "sp3d": frozenset({"z", "extrusionH", "contourW", "prstMaterial"}),
         "normAutofit": frozenset({"fontScale", "lnSpcReduction"}),
+        # a theme's
+        **{named: frozenset({"name"}) for named in ("theme", "clrScheme", "fontScheme",
+                                                    "fmtScheme", "custClr")},
+        "font": frozenset({"script", "typeface"}),
+        "rot": frozenset({"lat", "lon", "rev"}),
+        "bevelT": frozenset({"w", "h", "prst"}),
+        "bevel": frozenset(),
+        "fillToRect": frozenset({"l", "t", "r", "b"}),
+        **{ref: frozenset({"idx"}) for ref in ("lnRef", "fillRef", "effectRef", "fontRef")},
+        "clrMap": frozenset({"bg1", "tx1", "bg2", "tx2", "accent1", "accent2", "accent3",
+                             "accent4", "accent5", "accent6", "hlink", "folHlink"}),
+        "pattFill": frozenset({"prst"}),
         "graphicData": frozenset({"uri"}),
         "off": frozenset({"x", "y"}),
-        "ext": frozenset({"cx", "cy"}),
+        "ext": frozenset({"cx", "cy", "uri"}),  # a drawing's size, or an extension's
         "graphicFrameLocks": frozenset({"noGrp", "noDrilldown", "noSelect", "noChangeAspect",
                                         "noMove", "noResize"}),
     },
+    VT: {"vector": frozenset({"baseType", "size"}), "array": frozenset({"lBounds", "uBounds",
+                                                                         "baseType"})},
+    DCTERMS: {"created": _XSI_TYPE, "modified": _XSI_TYPE},
+    CUSTOM: {"property": frozenset({"fmtid", "pid", "name", "linkTarget"})},
+    CONTENT_TYPES: {"Default": frozenset({"Extension", "ContentType"}),
+                    "Override": frozenset({"PartName", "ContentType"})},
+    RELATIONSHIPS: {"Relationship": frozenset({"Id", "Type", "Target", "TargetMode"})},
     CHART: {
         "chart": _RID,  # in a drawing (in a chart part it has none)
         "chartSpace": frozenset(), "numFmt": frozenset({"formatCode", "sourceLinked"}),
@@ -406,6 +433,48 @@ CHART_PART = {
     }),
 }  # fmt: skip
 
+#: the shared strings' elements: texts, and runs of rich text (whose own format is a finding
+#: of its own: :func:`audit_elements`)
+SHARED_STRINGS = frozenset({"sst", "si", *_CELLS, "extLst", "ext"})
+#: a theme's elements: its colours and fonts (which resolve what a cell shows:
+#: :class:`~photocost.verify.presentation_audit.Palette`) and its shapes' fills, lines and
+#: effects, as openpyxl and Excel write them
+THEME = frozenset({
+    "theme", "themeElements", "clrScheme", "dk1", "lt1", "dk2", "lt2", "accent1", "accent2",
+    "accent3", "accent4", "accent5", "accent6", "hlink", "folHlink", "sysClr", "srgbClr",
+    "schemeClr", "fontScheme", "majorFont", "minorFont", "latin", "ea", "cs", "font",
+    "fmtScheme", "fillStyleLst", "bgFillStyleLst", "lnStyleLst", "effectStyleLst",
+    "effectStyle", "solidFill", "noFill", "gradFill", "gsLst", "gs", "lin", "path",
+    "fillToRect", "pattFill", "fgClr", "bgClr", "ln", "prstDash", "round", "miter", "bevel",
+    "headEnd", "tailEnd", "effectLst", "outerShdw", "scene3d", "camera", "rot", "lightRig",
+    "sp3d", "bevelT", "tint", "shade", "satMod", "lumMod", "lumOff", "alpha",
+    "objectDefaults", "spDef", "lnDef", "txDef", "spPr", "bodyPr", "lstStyle", "style",
+    "lnRef", "fillRef", "effectRef", "fontRef", "extraClrSchemeLst", "extraClrScheme",
+    "clrMap", "custClrLst", "custClr", "extLst", "ext",
+})  # fmt: skip
+#: a document property's typed values
+_VALUES_TYPED = frozenset({
+    "variant", "vector", "array", "lpstr", "lpwstr", "bstr", "i1", "i2", "i4", "i8", "int",
+    "ui1", "ui2", "ui4", "ui8", "uint", "r4", "r8", "decimal", "bool", "date", "filetime",
+    "error", "cy",
+})  # fmt: skip
+#: the document's properties: the program and its statistics, the title, author and dates,
+#: and custom properties (metadata: nothing of them is computed or shown in a sheet)
+DOCUMENT_PROPERTIES = {
+    EXTENDED: frozenset({
+        "Properties", "Template", "Manager", "Company", "Pages", "Words", "Characters",
+        "Lines", "Paragraphs", "TotalTime", "ScaleCrop", "HeadingPairs", "TitlesOfParts",
+        "LinksUpToDate", "CharactersWithSpaces", "SharedDoc", "HyperlinksChanged",
+        "Application", "AppVersion", "DocSecurity",
+    }),
+    VT: _VALUES_TYPED,
+    CORE: frozenset({"coreProperties", "category", "contentStatus", "keywords",
+                     "lastModifiedBy", "lastPrinted", "revision", "version"}),
+    DC: frozenset({"creator", "description", "identifier", "language", "subject", "title"}),
+    DCTERMS: frozenset({"created", "modified"}),
+    CUSTOM: frozenset({"Properties", "property"}),
+}  # fmt: skip
+
 #: the parts audited by element: pattern → namespace → the elements allowed
 _PARTS = (
     (re.compile(r"xl/worksheets/sheet\d+\.xml"), {MAIN: WORKSHEET}),
@@ -413,7 +482,24 @@ _PARTS = (
     (re.compile(r"xl/styles\.xml"), {MAIN: STYLES}),
     (re.compile(r"xl/drawings/drawing\d+\.xml"), DRAWING),
     (re.compile(r"xl/charts/chart\d+\.xml"), CHART_PART),
+    (re.compile(r"xl/sharedStrings\.xml"), {MAIN: SHARED_STRINGS}),
+    (re.compile(r"xl/theme/theme\d+\.xml"), {DRAWINGML: THEME}),
+    (re.compile(r"docProps/(app|core|custom)\.xml"), DOCUMENT_PROPERTIES),
+    (
+        re.compile(r"\[Content_Types\]\.xml"),
+        {CONTENT_TYPES: frozenset({"Types", "Default", "Override"})},
+    ),
+    (
+        re.compile(r"(.*/)?_rels/.*\.rels"),
+        {RELATIONSHIPS: frozenset({"Relationships", "Relationship"})},
+    ),
 )
+
+
+#: the parts whose texts may hold runs of rich text, each of its own format: a run the colour
+#: of the background or in a typeface of symbols hides part of a text (a digit of a number
+#: written as text) where the cell's own format shows it
+_RICH = re.compile(r"xl/sharedStrings\.xml|xl/worksheets/sheet\d+\.xml")
 
 
 def _allowed(part: str) -> dict[str, frozenset[str]] | None:
@@ -443,6 +529,12 @@ def audit_elements(census: Census) -> list[Finding]:
                 findings.append(
                     Finding("unknown-content", "", "", f"an element of {part}", "none", local)
                 )
+    for part, tags in sorted(elements.items()):
+        if f"{{{MAIN}}}rPr" in tags and _RICH.fullmatch(part):  # no part of ours holds one
+            what = f"rich text in {part}"
+            findings.append(
+                Finding("presentation", "", "", what, "none", "runs of their own format")
+            )
     for part, pairs in sorted(attributes.items()):
         allowed = _allowed(part)
         if allowed is None:

@@ -73,8 +73,10 @@ _ALL = (
     FindingKind(
         "unknown-content",
         "the file holds a part, an element or an attribute no workbook of ours holds",
-        "a part of the file, or an element or attribute of a sheet, the workbook part, the "
-        "styles, a drawing or a chart, neither the generator nor an honest save writes (named)",
+        "a part of the file, or an element or attribute of any of its XML parts (sheets, "
+        "workbook, styles, shared strings, theme, drawings, charts, document properties, "
+        "content types, relationships), neither the generator nor an honest save writes "
+        "(named)",
     ),
     FindingKind(
         "macro-content",
@@ -134,7 +136,8 @@ _ALL = (
         "columns; a number format that hides a value or shows another, scaled, as a percent "
         "or with a digit written in; text the background's colour or near it, its colours "
         "resolved through the file's own palette and theme with their tints, too small to "
-        "read or in a typeface of symbols; the print area, header or footer changed; a "
+        "read or in a typeface of symbols; a text made rich, its runs of their own format; the "
+        "print area, header or footer changed; a "
         "chart's series or title changed): a warning, which fails verification unless "
         "`--allow-cosmetic` is given",
         cosmetic=True,
