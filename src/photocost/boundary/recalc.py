@@ -276,37 +276,10 @@ def gnumeric_recalculate(path: Path, outdir: Path, timeout: float = TIMEOUT_PER_
 
 
 def read_values(path: Path, refs: Iterable[Ref]) -> dict[Ref, Any]:
-    """The cached values of ``refs`` in a saved workbook (as LibreOffice or Excel computed them).
+    """The cached values of ``refs`` in a saved workbook (as LibreOffice or Excel computed them),
+    plain (:func:`_plain`: numbers as float, empty text as None, anything else as text); a
+    cell of a sheet the file lacks, or beyond its last row, is None."""
+    from .open_workbook import saved_values
 
-    Each sheet is read once, row by row (a read-only workbook reads its whole sheet again for
-    every cell asked for by address: thousands of cells would take minutes)."""
-    import warnings
-
-    import openpyxl
-    from openpyxl.utils.cell import column_index_from_string, coordinate_from_string
-
-    wanted: dict[str, dict[tuple[int, int], str]] = {}
-    for sheet, cell in refs:
-        letters, row = coordinate_from_string(cell)
-        wanted.setdefault(sheet, {})[(row, column_index_from_string(letters))] = cell
-    with warnings.catch_warnings():  # Gnumeric's files have no default style: harmless
-        warnings.filterwarnings("ignore", "Workbook contains no default style")
-        wb = openpyxl.load_workbook(path, data_only=True, read_only=True)
-    try:
-        found: dict[Ref, Any] = {}
-        for sheet, cells in wanted.items():
-            last_row = max(row for row, _ in cells)
-            last_col = max(col for _, col in cells)
-            ws = wb[sheet]
-            for r, row in enumerate(
-                ws.iter_rows(min_row=1, max_row=last_row, max_col=last_col, values_only=True),
-                start=1,
-            ):
-                for c, value in enumerate(row, start=1):
-                    if (r, c) in cells:
-                        found[(sheet, cells[(r, c)])] = _plain(value)
-            for cell in cells.values():  # beyond the sheet's last row: empty
-                found.setdefault((sheet, cell), None)
-        return found
-    finally:
-        wb.close()
+    found = saved_values(Path(path).read_bytes(), refs, str(path))
+    return {ref: _plain(found.get(ref)) for ref in refs}

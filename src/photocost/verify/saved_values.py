@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import math
 
-from openpyxl.workbook.workbook import Workbook
-
 from .compare import RESULT_REFS, RISK_RESULT_REFS, Expected, differences
 from .findings import Finding, Report
 
@@ -71,14 +69,12 @@ def _check_other_values(
 
 
 def check_cached(
-    report: Report, cached: Workbook, want: dict[tuple, Expected], recomputed: dict
+    report: Report, cached: dict, want: dict[tuple, Expected], recomputed: dict
 ) -> None:
-    """Values saved by Excel or LibreOffice must be what the workbook computes now."""
+    """Values saved by Excel or LibreOffice (``cached``: (sheet, cell) → the saved value, the
+    file's sheets only) must be what the workbook computes now."""
     now = {ref: e._replace(value=recomputed.get(ref)) for ref, e in want.items()}
-    saved = {}
-    for sheet, cell in want:
-        if sheet in cached.sheetnames:
-            saved[(sheet, cell)] = cached[sheet][cell].value
+    saved = {ref: cached[ref] for ref in want if ref in cached}
     if all(v is None for v in saved.values()):
         report.notes.append(
             "no values are saved in the file (not yet opened in Excel or "
@@ -94,9 +90,9 @@ def check_cached(
         )
 
 
-def check_risk_saved(report: Report, cached: Workbook, risk: dict[tuple, Expected]) -> None:
+def check_risk_saved(report: Report, cached: dict, risk: dict[tuple, Expected]) -> None:
     """The Risk sheet's and the bid's saved values must be the reference's on the same trials."""
-    saved = {ref: cached[ref[0]][ref[1]].value for ref in risk if ref[0] in cached.sheetnames}
+    saved = {ref: cached[ref] for ref in risk if ref in cached}
     if all(v is None for v in saved.values()):
         return
     before = len(report.findings)

@@ -22,7 +22,7 @@ from typing import Any
 
 from openpyxl.workbook.workbook import Workbook
 
-from ..boundary.open_workbook import workbook_from_bytes
+from ..boundary.open_workbook import saved_values, workbook_from_bytes
 from ..boundary.recalc import find_soffice, libreoffice_recalculate, read_values
 from ..boundary.untrusted import Census, inspect_untrusted, read_untrusted
 from ..core.errors import InputError, PhotocostError
@@ -151,7 +151,7 @@ class Verifier:
         self,
         report: Report,
         found: Workbook,
-        cached: Workbook,
+        cached: dict[Ref, Any],
         clean: bool,
         lo_values: dict | None,
         generator: Workbook,
@@ -172,7 +172,7 @@ class Verifier:
         outputs, tornado = _saved_cells(generator, on_trials)
         if L.UNCERTAINTY not in found.sheetnames:
             tornado = []
-        saved = {ref: cached[ref[0]][ref[1]].value for ref in [*outputs, *tornado]}
+        saved = {ref: cached.get(ref) for ref in [*outputs, *tornado]}
         # the Add-in sheet's results (the add-in's functions, and what they compare) are blank
         # where the program has no add-in
         addin = frozenset(ref for ref in outputs if ref[0] == L.ADDIN)
@@ -312,13 +312,14 @@ class Verifier:
                 everywhere = [ref for refs in _saved_cells(generator) for ref in refs]
                 lo_refs = [*RESULT_REFS, *RISK_RESULT_REFS, *everywhere]
                 libreoffice = pool.submit(self._libreoffice, path, lo_refs)
-            try:
-                cached = workbook_from_bytes(checked.data, data_only=True, shown=shown)
+            want = reference_cells(estimate)
+            risk = risk_cells(estimate, chosen) if trials else {}
+            asked = {*want, *risk, *(ref for refs in _saved_cells(generator) for ref in refs)}
+            try:  # the saved values of every cell checked: one read-only pass, Trials unread
+                cached = saved_values(checked.data, asked, shown)
             except PhotocostError as error:
                 report.refused = error.message
                 return report
-            want = reference_cells(estimate)
-            risk = risk_cells(estimate, chosen) if trials else {}
             recomputed = _numbers(report, path, engines, clean, (want, risk), trials, libreoffice)
             lo_values = libreoffice.result() if libreoffice is not None else None
         check_cached(report, cached, want, recomputed)
