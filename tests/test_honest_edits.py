@@ -5,14 +5,16 @@ Uncertainty sheet's ranks: the formula breaks the tie in input order, whatever t
 
 In LibreOffice the values are typed through its UNO API, as text a user types
 (:func:`.lo_edit.libreoffice_type`), and LibreOffice recalculates and saves the file. Gnumeric
-has no such interface from outside: its values are written with openpyxl, and Gnumeric
+has no such interface from outside: its values are written into the sheet's XML, and Gnumeric
 recalculates and saves. Either way the file then holds the program's own spelling of every
 part, formula and saved value.
 """
 
 from __future__ import annotations
 
-import shutil
+import re
+import zipfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -24,7 +26,7 @@ from photocost.verify.verifier import Verifier
 from photocost.workbook.build import write_workbook
 
 from .conftest import random_inputs
-from .harness import INPUT_REFS, input_vector, require_gnumeric, require_libreoffice, write_inputs
+from .harness import INPUT_REFS, input_vector, require_gnumeric, require_libreoffice
 from .lo_edit import libreoffice_type
 
 CASES = 30
@@ -53,17 +55,37 @@ def small(tmp_path_factory, ada):
     return write_workbook(ada, folder / "built.xlsx", trials=TRIALS)
 
 
+def _with_inputs(small: Path, path: Path, values: dict, sigmas: dict) -> Path:
+    """A copy of the small workbook with these inputs and sigmas written into its Inputs
+    sheet's cells (the generator writes it first, each input a number: ``<v>``), the rest of
+    the package byte for byte (an openpyxl load and save of each copy took half a second;
+    Gnumeric recalculates every formula on opening it, its saved values the old inputs')."""
+    new = dict(zip((cell for _, cell in INPUT_REFS), input_vector(values, sigmas), strict=True))
+
+    def typed(match: re.Match) -> str:
+        return f"{match.group(1)}{new[match.group(2)]!r}{match.group(3)}"
+
+    with zipfile.ZipFile(small) as source, zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as out:
+        for info in source.infolist():
+            data = source.read(info)
+            if info.filename == "xl/worksheets/sheet1.xml":
+                pattern = r'(<c r="([A-Z]+[0-9]+)"[^>]*t="n"[^>]*><v>)[^<]*(</v>)'
+                text, count = re.subn(
+                    pattern,
+                    lambda m: typed(m) if m.group(2) in new else m.group(0),
+                    data.decode(),
+                )
+                assert count >= len(new)
+                data = text.encode()
+            out.writestr(info, data)
+    return path
+
+
 @pytest.fixture(scope="module")
 def edited(small, ada):
-    """CASES copies of a small workbook, each with its own random valid inputs and sigmas,
-    written with openpyxl."""
-    paths = []
-    for k, (values, sigmas) in enumerate(_cases(ada, 2026)):
-        path = small.parent / f"edit{k:02d}.xlsx"
-        shutil.copyfile(small, path)
-        write_inputs(path, values, sigmas)
-        paths.append(path)
-    return paths
+    """CASES copies of a small workbook, each with its own random valid inputs and sigmas."""
+    cases = enumerate(_cases(ada, 2026))
+    return [_with_inputs(small, small.parent / f"edit{k:02d}.xlsx", v, s) for k, (v, s) in cases]
 
 
 def _unclean(paths) -> dict[str, list[str]]:
@@ -94,7 +116,12 @@ def test_inputs_typed_in_libreoffice_verify_clean(small, ada, tmp_path):
         assert isinstance(value, (int, float)) and value == pytest.approx(float(typed))
 
 
-def test_gnumeric_edits_verify_clean(edited, tmp_path):
+def test_gnumeric_edits_verify_clean(edited, ada, tmp_path):
     require_gnumeric()
     saved = [gnumeric_recalculate(path, tmp_path / path.stem) for path in edited]
     assert _unclean(saved) == {}
+    # the edits took: each file Gnumeric saved holds its own inputs
+    cases = _cases(ada, 2026)
+    for k in (0, CASES - 1):
+        (sheet, cell), want = INPUT_REFS[k], input_vector(*cases[k])[k]
+        assert load_workbook(saved[k])[sheet][cell].value == pytest.approx(want)
