@@ -116,6 +116,7 @@ def test_inputs_typed_in_libreoffice_verify_clean(small, ada, tmp_path):
         assert isinstance(value, (int, float)) and value == pytest.approx(float(typed))
 
 
+@pytest.mark.filterwarnings("ignore:Workbook contains no default style")
 def test_gnumeric_edits_verify_clean(edited, ada, tmp_path):
     require_gnumeric()
     saved = [gnumeric_recalculate(path, tmp_path / path.stem) for path in edited]

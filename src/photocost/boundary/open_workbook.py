@@ -33,6 +33,9 @@ def workbook_from_bytes(data: bytes, data_only: bool = False, shown: str = "work
     :class:`WorkbookRefused` when they do not make a workbook."""
     with warnings.catch_warnings():  # a file saved by Gnumeric has no default style: harmless
         warnings.filterwarnings("ignore", "Workbook contains no default style")
+        # a chart openpyxl cannot read is left out of its workbook; verify audits the chart's
+        # own part (its elements, series and texts), so the warning would only be noise
+        warnings.filterwarnings("ignore", "Unable to read chart")
         try:
             return openpyxl.load_workbook(io.BytesIO(data), data_only=data_only)
         except _PARSE_ERRORS as error:
