@@ -245,6 +245,11 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "test_a_part_no_workbook_of_ours_holds_is_a_finding",
     ),
     (
+        "a legacy VML drawing (a form button running a macro, a comment's box over the sheet)",
+        "unknown-content",
+        "test_a_part_no_workbook_of_ours_holds_is_a_finding",
+    ),
+    (
         "OLE bytes under a picture's or a printer's name (a VBA project renamed)",
         "macro-content",
         "test_a_part_no_workbook_of_ours_holds_is_a_finding",

@@ -77,6 +77,17 @@ OLE = bytes.fromhex("D0CF11E0A1B11AE1") + bytes(504)
     [
         ({"customXml/item1.xml": b"<a/>"}, "unknown-content", "customXml/item1.xml"),
         ({"xl/notes.xml": b"<a/>"}, "unknown-content", "xl/notes.xml"),
+        # a legacy drawing (VML): a comment's box shown over the sheet, a form control's
+        # button running a macro or its box writing into a cell; no workbook of ours has one
+        (
+            {
+                "xl/drawings/vmlDrawing1.vml": b'<xml xmlns:x="urn:schemas-microsoft-com:office:'
+                b'excel"><x:ClientData ObjectType="Button"><x:FmlaMacro>[0]!Run</x:FmlaMacro>'
+                b"</x:ClientData></xml>"
+            },
+            "unknown-content",
+            "xl/drawings/vmlDrawing1.vml",
+        ),
         ({"xl/media/image1.png": OLE}, "macro-content", "xl/media/image1.png"),  # VBA renamed
         ({"xl/printerSettings/printerSettings1.bin": OLE}, "macro-content", None),
     ],

@@ -56,7 +56,8 @@ _CELLS = {"c", "f", "v", "is", "r", "rPr", "t", "rFont", "b", "i", "u", "strike"
           "color", "family", "charset", "scheme", "vertAlign", "outline", "shadow",
           "condense", "extend", "rPh", "phoneticPr"}  # fmt: skip
 #: a worksheet's elements: the generator's, and what Excel, LibreOffice and Gnumeric write for
-#: a workbook like it (views, print settings, comments' drawing, dismissed error markers)
+#: a workbook like it (views, print settings, a legacy drawing's reference, whose part is a
+#: finding of its own, dismissed error markers)
 WORKSHEET = frozenset({
     "worksheet", "sheetPr", "tabColor", "outlinePr", "pageSetUpPr", "dimension", "sheetViews",
     "sheetView", "pane", "selection", "sheetFormatPr", "cols", "col", "sheetData", "row",

@@ -51,7 +51,6 @@ HARMLESS = (
     r"xl/charts/_rels/chart\d+\.xml\.rels",
     r"xl/printerSettings/printerSettings\d+\.bin",  # a printer's settings (checked for OLE)
     r"docProps/thumbnail\.(jpeg|jpg|png|emf|wmf)",  # the picture a file browser shows
-    r"xl/drawings/vmlDrawing\d+\.vml",  # Gnumeric's legacy drawing of comments
     r"xl/media/image\d+\.(png|jpeg|jpg|gif|emf)",  # a chart's picture fill
 )
 _KNOWN = re.compile("|".join(f"(?:{p})" for p in (*GENERATED, *HARMLESS)))
