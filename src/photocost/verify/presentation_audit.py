@@ -142,7 +142,7 @@ def _unreadable(cell: Any, palette: Palette) -> str | None:
     theme's fonts as the cell's workbook resolves them."""
     size = getattr(cell.font, "sz", None)
     if size is not None and size < _LEGIBLE:
-        return f"{size:g} points high"
+        return f"{size:g} pt, too small to read"
     typeface = palette.font_name(cell.font)
     if typeface.strip().lower() in SYMBOL_FONTS:
         return f"in {typeface} (symbols)"
