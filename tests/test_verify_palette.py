@@ -49,3 +49,12 @@ def test_theme_colours_come_from_the_files_theme():
     palette = Palette.of(wb)
     assert palette.rgb(Color(theme=1)) == "FEFEFE" and palette.rgb(Color(theme=0)) == "FFFFFF"
     assert palette.rgb(Color(theme=5)) is None  # a slot the theme does not fill
+
+
+def test_a_theme_without_its_elements_resolves_no_colour():
+    # a theme part emptied: no colour or font is assumed for it, and nothing fails
+    wb = Workbook()
+    wb.loaded_theme = b'<a:theme xmlns:a="http://schemas.openxmlformats.org/drawingml/2006/main"/>'
+    palette = Palette.of(wb)
+    assert palette.theme == {} and palette.fonts == {}
+    assert palette.rgb(Color(theme=1)) is None and palette.rgb(Color(indexed=2)) == "FF0000"

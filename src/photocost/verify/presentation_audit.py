@@ -56,19 +56,17 @@ def _theme(theme: bytes | str | None) -> tuple[dict[int, str], dict[str, str]]:
 
     if not theme:
         from openpyxl.writer.theme import theme_xml as theme
-    elements = fromstring(theme).find(f"{_A}themeElements")
-    scheme = elements.find(f"{_A}clrScheme") if elements is not None else None
+    root = fromstring(theme)
     colours: dict[int, str] = {}
     for index, name in enumerate(_THEME_ORDER):
-        slot = scheme.find(f"{_A}{name}") if scheme is not None else None
         value = None
-        for child in slot if slot is not None else ():
+        for child in root.iterfind(f"{_A}themeElements/{_A}clrScheme/{_A}{name}/*"):
             value = child.get("lastClr") if child.tag == f"{_A}sysClr" else child.get("val")
         if value and re.fullmatch(r"[0-9A-Fa-f]{6}", value):
             colours[index] = value.upper()
     fonts = {}
     for scheme_name in ("minor", "major"):
-        latin = elements.find(f"{_A}fontScheme/{_A}{scheme_name}Font/{_A}latin")
+        latin = root.find(f"{_A}themeElements/{_A}fontScheme/{_A}{scheme_name}Font/{_A}latin")
         if latin is not None and latin.get("typeface"):
             fonts[scheme_name] = latin.get("typeface")
     return colours, fonts
