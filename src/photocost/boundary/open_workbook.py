@@ -6,9 +6,10 @@ did not write; the file itself is never opened for writing.
 
 from __future__ import annotations
 
+import contextlib
 import io
 import warnings
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -28,21 +29,29 @@ _PARSE_ERRORS = (
 )  # fmt: skip
 
 
-def workbook_from_bytes(data: bytes, data_only: bool = False, shown: str = "workbook") -> Workbook:
-    """Parse workbook bytes that :func:`~.untrusted.read_untrusted` has checked;
-    :class:`WorkbookRefused` when they do not make a workbook."""
+@contextlib.contextmanager
+def _parsing(shown: str) -> Iterator[None]:
+    """openpyxl parsing checked bytes: its harmless warnings quiet, what it raises on a part
+    that does not make a workbook a :class:`WorkbookRefused`."""
     with warnings.catch_warnings():  # a file saved by Gnumeric has no default style: harmless
         warnings.filterwarnings("ignore", "Workbook contains no default style")
         # a chart openpyxl cannot read is left out of its workbook; verify audits the chart's
         # own part (its elements, series and texts), so the warning would only be noise
         warnings.filterwarnings("ignore", "Unable to read chart")
         try:
-            return openpyxl.load_workbook(io.BytesIO(data), data_only=data_only)
+            yield
         except _PARSE_ERRORS as error:
             kind = type(error).__name__
             raise WorkbookRefused(
                 shown, f"cannot be read as a workbook ({kind}: {error})"
             ) from error
+
+
+def workbook_from_bytes(data: bytes, data_only: bool = False, shown: str = "workbook") -> Workbook:
+    """Parse workbook bytes that :func:`~.untrusted.read_untrusted` has checked;
+    :class:`WorkbookRefused` when they do not make a workbook."""
+    with _parsing(shown):
+        return openpyxl.load_workbook(io.BytesIO(data), data_only=data_only)
 
 
 def load_untrusted(path: Path, data_only: bool = False) -> Workbook:
@@ -67,16 +76,9 @@ def saved_values(
     for sheet, cell in refs:
         letters, row = coordinate_from_string(cell)
         wanted.setdefault(sheet, {})[(row, column_index_from_string(letters))] = cell
-    with warnings.catch_warnings():  # a file saved by Gnumeric has no default style: harmless
-        warnings.filterwarnings("ignore", "Workbook contains no default style")
-        try:
-            wb = openpyxl.load_workbook(io.BytesIO(data), data_only=True, read_only=True)
-            return _read(wb, wanted)
-        except _PARSE_ERRORS as error:
-            kind = type(error).__name__
-            raise WorkbookRefused(
-                shown, f"cannot be read as a workbook ({kind}: {error})"
-            ) from error
+    with _parsing(shown):  # read-only: the rows are parsed as they are read, within it too
+        wb = openpyxl.load_workbook(io.BytesIO(data), data_only=True, read_only=True)
+        return _read(wb, wanted)
 
 
 def _read(wb: Workbook, wanted: dict[str, dict[tuple[int, int], str]]) -> dict:
