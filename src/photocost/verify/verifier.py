@@ -306,15 +306,15 @@ class Verifier:
         if not engines:
             return report  # the findings stand; a note says why nothing recomputed them
         # LibreOffice recalculates in a process of its own while the saved values are read
+        everywhere = [ref for refs in _saved_cells(generator) for ref in refs]
         with ThreadPoolExecutor(max_workers=1) as pool:
             libreoffice = None
             if "libreoffice" in engines:
-                everywhere = [ref for refs in _saved_cells(generator) for ref in refs]
                 lo_refs = [*RESULT_REFS, *RISK_RESULT_REFS, *everywhere]
                 libreoffice = pool.submit(self._libreoffice, path, lo_refs)
             want = reference_cells(estimate)
             risk = risk_cells(estimate, chosen) if trials else {}
-            asked = {*want, *risk, *(ref for refs in _saved_cells(generator) for ref in refs)}
+            asked = {*want, *risk, *everywhere}
             try:  # the saved values of every cell checked: one read-only pass, Trials unread
                 cached = saved_values(checked.data, asked, shown)
             except PhotocostError as error:
