@@ -517,9 +517,8 @@ def _shown(name: str) -> str:
 def audit_elements(census: Census) -> list[Finding]:
     """Findings of the elements, their attributes and the watched attributes' values that the
     untrusted read recorded (:class:`~photocost.boundary.untrusted.Census`)."""
-    elements, attributes, values = census.elements, census.attributes, census.values
     findings = []
-    for part, tags in sorted(elements.items()):
+    for part, tags in sorted(census.elements.items()):
         allowed = _allowed(part)
         if allowed is None:
             continue
@@ -530,17 +529,12 @@ def audit_elements(census: Census) -> list[Finding]:
                 findings.append(
                     Finding("unknown-content", "", "", f"an element of {part}", "none", local)
                 )
-    for part, tags in sorted(elements.items()):
         if f"{{{MAIN}}}rPr" in tags and _RICH.fullmatch(part):  # no part of ours holds one
             what = f"rich text in {part}"
             findings.append(
                 Finding("presentation", "", "", what, "none", "runs of their own format")
             )
-    for part, pairs in sorted(attributes.items()):
-        allowed = _allowed(part)
-        if allowed is None:
-            continue
-        for tag, name in sorted(pairs):
+        for tag, name in sorted(census.attributes.get(part, ())):
             namespace, _, local = tag.rpartition("}")
             namespace = namespace.lstrip("{")
             if local not in allowed.get(namespace, ()):  # an element of its own finding
@@ -550,9 +544,9 @@ def audit_elements(census: Census) -> list[Finding]:
                 continue
             what = f"an attribute of {local} in {part}"
             findings.append(Finding("unknown-content", "", "", what, "none", _shown(name)))
-    for part, element, attribute, value in sorted(values):
-        allowed, kind = VALUES[(element, attribute)]
-        if value.strip().lower() not in allowed:
+    for part, element, attribute, value in sorted(census.values):
+        allowed_values, kind = VALUES[(element, attribute)]
+        if value.strip().lower() not in allowed_values:
             what = f"{element}'s {attribute} in {part}"
             findings.append(Finding(kind, "", "", what, "as built", value))
     return findings
