@@ -13,7 +13,6 @@ part, formula and saved value.
 from __future__ import annotations
 
 import re
-import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -28,6 +27,7 @@ from photocost.workbook.build import write_workbook
 from .conftest import random_inputs
 from .harness import INPUT_REFS, input_vector, require_gnumeric, require_libreoffice
 from .lo_edit import libreoffice_type
+from .test_verify_trust import _with_parts
 
 CASES = 30
 #: the trials of the edited workbooks (every formula of the full one, in fewer rows)
@@ -61,23 +61,22 @@ def _with_inputs(small: Path, path: Path, values: dict, sigmas: dict) -> Path:
     the package byte for byte (an openpyxl load and save of each copy took half a second;
     Gnumeric recalculates every formula on opening it, its saved values the old inputs')."""
     new = dict(zip((cell for _, cell in INPUT_REFS), input_vector(values, sigmas), strict=True))
+    written = set()
 
     def typed(match: re.Match) -> str:
+        if match.group(2) not in new:
+            return match.group(0)
+        written.add(match.group(2))
         return f"{match.group(1)}{new[match.group(2)]!r}{match.group(3)}"
 
-    with zipfile.ZipFile(small) as source, zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as out:
-        for info in source.infolist():
-            data = source.read(info)
-            if info.filename == "xl/worksheets/sheet1.xml":
-                pattern = r'(<c r="([A-Z]+[0-9]+)"[^>]*t="n"[^>]*><v>)[^<]*(</v>)'
-                text, count = re.subn(
-                    pattern,
-                    lambda m: typed(m) if m.group(2) in new else m.group(0),
-                    data.decode(),
-                )
-                assert count >= len(new)
-                data = text.encode()
-            out.writestr(info, data)
+    def edit(name: str, data: bytes) -> bytes:
+        if name != "xl/worksheets/sheet1.xml":
+            return data
+        return re.sub(r'(<c r="([A-Z]+[0-9]+)"[^>]*t="n"[^>]*><v>)[^<]*(</v>)', typed,
+                      data.decode()).encode()  # fmt: skip
+
+    _with_parts(small, path, {}, edit)
+    assert written == set(new), set(new) - written  # every input written
     return path
 
 
