@@ -107,20 +107,23 @@ def _palette_white(wb: Any) -> None:
     wb[L.PRICING][CONT].font = Font(color=Color(indexed=10))
 
 
-def _theme_text_white(wb: Any) -> None:
-    """The theme's dark text colour (dk1, a cell's theme 1: the default font's) made white."""
-    theme = (wb.loaded_theme or theme_xml.encode()).decode()
-    wb.loaded_theme = re.sub(
-        r"(<a:dk1>).*?(</a:dk1>)", r'\1<a:srgbClr val="FFFFFF"/>\2', theme, count=1, flags=re.S
-    ).encode()
+def _theme_edited(pattern: str, replacement: str) -> Callable[[Any], None]:
+    """A change of the workbook's theme part (openpyxl's own when it has none): the first
+    match of ``pattern`` replaced, the change asserted."""
+
+    def change(wb: Any) -> None:
+        theme = (wb.loaded_theme or theme_xml.encode()).decode()
+        edited, count = re.subn(pattern, replacement, theme, count=1, flags=re.S)
+        assert count == 1, pattern
+        wb.loaded_theme = edited.encode()
+
+    return change
 
 
-def _theme_font_symbols(wb: Any) -> None:
-    """The theme's body font (the minor font, the default font's scheme) made Webdings."""
-    theme = (wb.loaded_theme or theme_xml.encode()).decode()
-    wb.loaded_theme = re.sub(
-        r'(<a:minorFont>\s*<a:latin typeface=")[^"]*', r"\1Webdings", theme, count=1
-    ).encode()
+#: the theme's dark text colour (dk1, a cell's theme 1: the default font's) made white
+_theme_text_white = _theme_edited(r"(<a:dk1>).*?(</a:dk1>)", r'\1<a:srgbClr val="FFFFFF"/>\2')
+#: the theme's body font (the minor font, the default font's scheme) made Webdings
+_theme_font_symbols = _theme_edited(r'(<a:minorFont>\s*<a:latin typeface=")[^"]*', r"\1Webdings")
 
 
 def _attr(obj: Callable[[Any], Any], name: str, value: Any) -> Callable[[Any], None]:
