@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import contextlib
 import re
+import warnings
 from pathlib import Path
 
 import pytest
@@ -50,6 +51,25 @@ def _rewrite(path: Path, part: str, change) -> Path:
 def _before(tag: str, insert: str):
     """Insert ``insert`` before the part's first ``<tag``."""
     return lambda text: re.sub(f"(<{tag}\\b)", lambda m: insert + m.group(1), text, count=1)
+
+
+X14 = "http://schemas.microsoft.com/office/spreadsheetml/2009/9/main"
+C15 = "http://schemas.microsoft.com/office/drawing/2012/chart"
+SPARKLINES = "{05C60535-1F16-4fd2-B633-F4F36F0B64E0}"
+FORM_CONTROL = "{63B3BB69-23CF-44E3-9099-C40C66FF867C}"
+LEADER_LINES = "{CE6537A1-D6FC-4f65-9D91-7224C49458BB}"
+
+
+def _extension(uri: str, body: str, namespaces: str = "", prefix: str = "") -> str:
+    """An extension list holding one extension, the list declaring ``namespaces`` (``prefix``:
+    the list's own namespace prefix)."""
+    return (f"<{prefix}extLst {namespaces}><{prefix}ext uri=\"{uri}\">{body}</{prefix}ext>"
+            f"</{prefix}extLst>")  # fmt: skip
+
+
+def _at_end(root: str, insert: str):
+    """Insert ``insert`` as the last child of the part's root element ``root``."""
+    return lambda text: text.replace(f"</{root}>", f"{insert}</{root}>", 1)
 
 
 CASES = {
@@ -295,6 +315,41 @@ CASES = {
         "an element of xl/drawings/drawing1.xml",
         "userShapes",
     ),
+    "sparklines drawn in a sheet's cells (an extension of Excel 2010)": (
+        INPUTS,
+        _at_end("worksheet", _extension(
+            SPARKLINES, '<x14:sparklineGroups xmlns:xm="http://schemas.microsoft.com/office/'
+            'excel/2006/main"><x14:sparklineGroup><x14:sparklines><x14:sparkline>'
+            "<xm:f>Inputs!E5:E9</xm:f><xm:sqref>A1</xm:sqref></x14:sparkline></x14:sparklines>"
+            "</x14:sparklineGroup></x14:sparklineGroups>", f'xmlns:x14="{X14}"')),
+        "an extension in xl/worksheets/sheet1.xml",
+        f"{SPARKLINES} (sparklines drawn in cells)",
+    ),
+    "an extension nobody listed, in the workbook part": (
+        "xl/workbook.xml",
+        _at_end("workbook", _extension("{0BADC0DE-0000-4000-8000-000000000000}",
+                                       '<x:anything xmlns:x="urn:x"/>')),
+        "an extension in xl/workbook.xml",
+        "{0BADC0DE-0000-4000-8000-000000000000}",
+    ),
+    "a form control behind a chart's frame": (
+        "xl/drawings/drawing1.xml",
+        lambda text: text.replace('name="Chart 1"/>', 'name="Chart 1">' + _extension(
+            FORM_CONTROL, '<a14:compatExt xmlns:a14="http://schemas.microsoft.com/office/'
+            'drawing/2010/main" spid="_x0000_s1025"/>',
+            'xmlns:a="http://schemas.openxmlformats.org/drawingml/2006/main"', "a:")
+            + "</cNvPr>", 1),
+        "an extension in xl/drawings/drawing1.xml",
+        f"{FORM_CONTROL} (a form control (a14:compatExt))",
+    ),
+    "a chart's data labels taken from cells, in an extension that is allowed": (
+        CHART1,
+        lambda text: text.replace("<smooth val=\"0\"/></ser>", "<smooth val=\"0\"/>" + _extension(
+            LEADER_LINES, "<c15:datalabelsRange><c15:f>Inputs!$A$5:$A$27</c15:f>"
+            "</c15:datalabelsRange>", f'xmlns:c15="{C15}"') + "</ser>", 1),
+        "an element of xl/charts/chart1.xml",
+        "datalabelsRange",
+    ),
 }  # fmt: skip
 #: the cases whose finding is a presentation warning (what shows), not unknown content
 PRESENTATION = {
@@ -313,7 +368,9 @@ PRESENTATION = {
 @pytest.mark.parametrize("case", CASES.values(), ids=CASES)
 def test_what_openpyxl_drops_is_a_finding_naming_part_and_element(copy, auditor, case):
     part, change, what, found = case
-    report = auditor.verify(_rewrite(copy, part, change))
+    with warnings.catch_warnings():  # openpyxl warns of an extension it drops: not the user's
+        warnings.simplefilter("error")
+        report = auditor.verify(_rewrite(copy, part, change))
     kind = "presentation" if any(a in what for a in PRESENTATION) else "unknown-content"
     kind = "macro-content" if "'s macro" in what else kind
     assert (kind, what, found) in {(f.kind, f.what, f.found) for f in report.findings}
@@ -328,6 +385,80 @@ def test_excel_s_extension_attributes_are_not_findings(copy, verifier):
     )
     report = verifier.verify(_rewrite(copy, INPUTS, change))
     assert report.status == 0, [f.message for f in report.findings]
+
+
+#: what Excel 2016 and later add to a workbook like ours on a save, as other programs document
+#: it (no Excel here to save one: this is a synthetic stand-in, part by part)
+EXCEL_EXTENSIONS = {
+    "xl/workbook.xml": _at_end("workbook", (
+        '<extLst><ext uri="{140A7094-0E35-4892-8432-C4D2E57EDEB5}" xmlns:x15="http://schemas.'
+        'microsoft.com/office/spreadsheetml/2010/11/main"><x15:workbookPr chartTrackingRefBase='
+        '"1"/></ext><ext uri="{B58B0392-4F1F-4190-BB64-5DF3571DCE5F}" xmlns:xcalcf="http://'
+        'schemas.microsoft.com/office/spreadsheetml/2018/calcfeatures"><xcalcf:calcFeatures>'
+        '<xcalcf:feature name="microsoft.com:RD"/></xcalcf:calcFeatures></ext></extLst>')),
+    "xl/styles.xml": _at_end("styleSheet", _extension(
+        "{46F421CA-312F-682f-3DD2-61675219B42D}", '<x14:dxfs count="0"/>', f'xmlns:x14="{X14}"')),
+    "xl/drawings/drawing1.xml": lambda text: text.replace('name="Chart 1"/>', 'name="Chart 1">'
+        + _extension("{FF2B5EF4-FFF2-40B4-BE49-F238E27FC236}", '<a16:creationId xmlns:a16="'
+                     'http://schemas.microsoft.com/office/drawing/2014/main" id="{00000000-0008-'
+                     '0000-0100-000002000000}"/>', 'xmlns:a="http://schemas.openxmlformats.org/'
+                     'drawingml/2006/main"', "a:") + "</cNvPr>", 1),
+    CHART1: lambda text: text.replace("<smooth val=\"0\"/></ser>", "<smooth val=\"0\"/>"
+        + _extension("{C3380CC4-5D6E-409C-BE32-E72D297353CC}", '<c16:uniqueId val="{00000000-'
+                     '0001-0000-0000-000000000000}"/>', 'xmlns:c16="http://schemas.microsoft.com/'
+                     'office/drawing/2014/chart"') + "</ser>", 1),
+    "xl/theme/theme1.xml": lambda text: text.replace("</a:theme>", _extension(
+        "{05A4C25C-085E-4340-85A3-A5531E510DB2}", '<thm15:themeFamily xmlns:thm15="http://'
+        'schemas.microsoft.com/office/thememl/2012/main" name="Office Theme" id="{62F939B6-93AF-'
+        '4DB8-9C6B-D6C7DFDC589F}" vid="{4A3C46E8-61CC-4603-A589-7422A47A8E4A}"/>', "", "a:")
+        + "</a:theme>", 1),
+}  # fmt: skip
+
+
+def test_the_extensions_excel_writes_are_not_findings(copy, auditor, tmp_path):
+    def edit(name: str, data: bytes) -> bytes:
+        change = EXCEL_EXTENSIONS.get(name)
+        if change is None:
+            return data
+        changed = change(data.decode()).encode()
+        assert changed != data, name
+        return changed
+
+    saved = _with_parts(copy, tmp_path / "excel-like.xlsx", {}, edit)
+    census = inspect_untrusted(saved, watch=WATCHED).census
+    assert audit_elements(census) == []
+    assert {v for _, e, _, v in census.values if e == "ext"} >= {  # the census saw them
+        "{140A7094-0E35-4892-8432-C4D2E57EDEB5}", "{05A4C25C-085E-4340-85A3-A5531E510DB2}",
+        "{C3380CC4-5D6E-409C-BE32-E72D297353CC}", "{FF2B5EF4-FFF2-40B4-BE49-F238E27FC236}",
+    }  # fmt: skip
+    report = auditor.verify(saved)
+    assert report.status == 0, [f.message for f in report.findings]
+
+
+CALC_CHAIN = "xl/calcChain.xml"
+
+
+@pytest.mark.parametrize(
+    ("cell", "found"),
+    [
+        ('<c r="B5" i="2" l="1"/><c r="C7" s="1" a="1" t="1"/>', set()),
+        (
+            '<c r="B5" i="2" x="1"/>',
+            {("unknown-content", f"an attribute of c in {CALC_CHAIN}", "x")},
+        ),
+        (
+            '<c r="B5"/><formula>1</formula>',
+            {("unknown-content", f"an element of {CALC_CHAIN}", "formula")},
+        ),
+    ],
+    ids=["as Excel writes it", "an attribute no chain has", "an element no chain has"],
+)
+def test_excel_s_calculation_chain_is_audited_by_element_and_attribute(copy, tmp_path, cell, found):
+    chain = f'<calcChain xmlns="{MAIN}">{cell}</calcChain>'.encode()
+    saved = _with_parts(copy, tmp_path / "chained.xlsx", {CALC_CHAIN: chain})
+    census = inspect_untrusted(saved, watch=WATCHED).census
+    assert CALC_CHAIN in census.elements  # the chain was read
+    assert {(f.kind, f.what, f.found) for f in audit_elements(census)} == found
 
 
 @pytest.mark.parametrize(

@@ -38,6 +38,8 @@ def _parsing(shown: str) -> Iterator[None]:
         # a chart openpyxl cannot read is left out of its workbook; verify audits the chart's
         # own part (its elements, series and texts), so the warning would only be noise
         warnings.filterwarnings("ignore", "Unable to read chart")
+        # nor a sheet's extension it does not read: verify audits each by its URI
+        warnings.filterwarnings("ignore", ".* extension is not supported and will be removed")
         try:
             yield
         except _PARSE_ERRORS as error:

@@ -16,7 +16,8 @@ A drawing (:data:`DRAWING`) holds a chart in its frame and nothing else: no shap
 picture or hyperlink, no macro on the frame. Elements of other namespaces are the programs'
 extensions (Excel's ``x14ac``, ``xr``, ``mc``, ``a16``): what of them can change what shows or
 what a cell accepts, a conditional format or a data validation in an extension list, is
-audited apart (:mod:`.package_audit`).
+audited apart (:mod:`.package_audit`); an extension list's extensions are allowed by their URI
+(:mod:`.extensions`).
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from __future__ import annotations
 import re
 
 from ..boundary.untrusted import Census
+from . import extensions
 from .findings import Finding
 
 __all__ = [
@@ -42,6 +44,8 @@ MAIN = "http://schemas.openxmlformats.org/spreadsheetml/2006/main"
 XDR = "http://schemas.openxmlformats.org/drawingml/2006/spreadsheetDrawing"
 DRAWINGML = "http://schemas.openxmlformats.org/drawingml/2006/main"
 CHART = "http://schemas.openxmlformats.org/drawingml/2006/chart"
+#: Excel 2013's chart extensions (in a chart's extension list)
+C15 = "http://schemas.microsoft.com/office/drawing/2012/chart"
 #: a chart's own drawing (its "user shapes": text boxes and pictures drawn over the chart)
 CHART_DRAWING = "http://schemas.openxmlformats.org/drawingml/2006/chartDrawing"
 _PROPERTIES = "http://schemas.openxmlformats.org/officeDocument/2006/"
@@ -367,7 +371,7 @@ ATTRIBUTES: dict[str, dict[str, frozenset[str]]] = {
 }  # fmt: skip
 #: the attributes of a namespace's elements not in :data:`ATTRIBUTES`: a chart's elements
 #: hold one value each
-_ATTRIBUTES_ELSE = {CHART: _VAL}
+_ATTRIBUTES_ELSE = {CHART: _VAL, C15: _VAL}
 
 #: (element, attribute) → the values allowed, and the kind of a finding: a formula is normal,
 #: an array or shared (not a what-if data table's TABLE()); a defined name is no XLM or VBA
@@ -394,8 +398,10 @@ VALUES: dict[tuple[str, str], tuple[frozenset[str], str]] = {
     # no filter hides rows (an AutoFilter is no element of the list either)
     ("sheetPr", "filterMode"): (_FALSE, "presentation"),
 }
+#: an extension's URI (``<ext uri>`` in any part), allowed by :func:`.extensions.allowed`
+_EXTENSION = ("ext", "uri")
 #: the attributes whose values the untrusted read records for this audit
-WATCHED = frozenset(VALUES)
+WATCHED = frozenset({*VALUES, _EXTENSION})
 
 #: a chart part's elements: the chart kinds, axes, series over cells and their caches,
 #: titles, legends and the text and shape properties that format them, as the generator,
@@ -432,6 +438,10 @@ CHART_PART = {
         "lumOff", "alpha", "tint", "shade", "satMod", "effectLst", "outerShdw", "scene3d",
         "camera", "lightRig", "sp3d", "extLst", "ext", "spAutoFit", "normAutofit",
     }),
+    # data labels' leader lines and layout; no labels from cells (``datalabelsRange``), no
+    # series hidden by a filter (those are in an extension refused by its URI)
+    C15: frozenset({"showLeaderLines", "leaderLines", "layout", "dlblFieldTable",
+                    "showDataLabelsRange"}),
 }  # fmt: skip
 
 #: the shared strings' elements: texts, and runs of rich text (whose own format is a finding
@@ -476,6 +486,13 @@ DOCUMENT_PROPERTIES = {
     CUSTOM: frozenset({"Properties", "property"}),
 }  # fmt: skip
 
+#: Excel's order of calculation: a cell (by its address and sheet), and whether it starts a
+#: new level or an array, or is always recalculated; nothing of it changes a result (Excel
+#: rebuilds a chain that disagrees with the formulas)
+CALC_CHAIN = frozenset({"calcChain", "c", "extLst", "ext"})
+_CALC_CHAIN_ATTRIBUTES = {MAIN: {"c": frozenset({"r", "i", "s", "l", "t", "a"}),
+                                 "ext": frozenset({"uri"})}}  # fmt: skip
+
 #: the parts audited by element: pattern → namespace → the elements allowed
 _PARTS = (
     (re.compile(r"xl/worksheets/sheet\d+\.xml"), {MAIN: WORKSHEET}),
@@ -484,6 +501,7 @@ _PARTS = (
     (re.compile(r"xl/drawings/drawing\d+\.xml"), DRAWING),
     (re.compile(r"xl/charts/chart\d+\.xml"), CHART_PART),
     (re.compile(r"xl/sharedStrings\.xml"), {MAIN: SHARED_STRINGS}),
+    (re.compile(r"xl/calcChain\.xml"), {MAIN: CALC_CHAIN}),
     (re.compile(r"xl/theme/theme\d+\.xml"), {DRAWINGML: THEME}),
     (re.compile(r"docProps/(app|core|custom)\.xml"), DOCUMENT_PROPERTIES),
     (
@@ -501,6 +519,11 @@ _PARTS = (
 #: of the background or in a typeface of symbols hides part of a text (a digit of a number
 #: written as text) where the cell's own format shows it
 _RICH = re.compile(r"xl/sharedStrings\.xml|xl/worksheets/sheet\d+\.xml")
+
+
+#: the parts whose elements' attributes are their own, not :data:`ATTRIBUTES` (a calculation
+#: chain's ``c`` is no worksheet's cell)
+_OWN_ATTRIBUTES = {"xl/calcChain.xml": _CALC_CHAIN_ATTRIBUTES}
 
 
 def _allowed(part: str) -> dict[str, frozenset[str]] | None:
@@ -522,6 +545,7 @@ def audit_elements(census: Census) -> list[Finding]:
         allowed = _allowed(part)
         if allowed is None:
             continue
+        attributes = _OWN_ATTRIBUTES.get(part, ATTRIBUTES)
         for tag in sorted(tags):
             namespace, _, local = tag.rpartition("}")
             names = allowed.get(namespace.lstrip("{"))
@@ -539,12 +563,18 @@ def audit_elements(census: Census) -> list[Finding]:
             namespace = namespace.lstrip("{")
             if local not in allowed.get(namespace, ()):  # an element of its own finding
                 continue
-            listed = ATTRIBUTES.get(namespace, {})
+            listed = attributes.get(namespace, {})
             if name in _ANY or name in listed.get(local, _ATTRIBUTES_ELSE.get(namespace, ())):
                 continue
             what = f"an attribute of {local} in {part}"
             findings.append(Finding("unknown-content", "", "", what, "none", _shown(name)))
     for part, element, attribute, value in sorted(census.values):
+        if (element, attribute) == _EXTENSION:
+            if not extensions.allowed(value):
+                what = f"an extension in {part}"
+                got = extensions.named(value)
+                findings.append(Finding("unknown-content", "", "", what, "none of its kind", got))
+            continue
         allowed_values, kind = VALUES[(element, attribute)]
         if value.strip().lower() not in allowed_values:
             what = f"{element}'s {attribute} in {part}"
