@@ -542,6 +542,46 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "unknown-content",
         "test_an_unknown_attribute_in_the_packages_plumbing_is_named_and_refused",
     ),
+    (
+        "sparklines drawn in a sheet's cells (an extension of Excel's, named by its URI)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "an element of Excel 2010's namespace outside any extension (sparklines, loose in a sheet)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "an extension nobody listed, in the workbook part (its URI named)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a form control behind a chart's frame (a drawing's extension)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "a chart's data labels taken from cells, inside an extension that is allowed",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
+        "an element or an attribute of no calculation chain in Excel's calcChain part",
+        "unknown-content",
+        "test_excel_s_calculation_chain_is_audited_by_element_and_attribute",
+    ),
+    (
+        "a chart's cached point forged (what a reader that does not calculate draws)",
+        "stale-values",
+        "test_a_point_forged_is_a_finding_at_its_cell",
+    ),
+    (
+        "a chart's cache holding a point beyond its cells",
+        "stale-values",
+        "test_a_point_beyond_its_range_or_over_an_empty_cell_is_a_finding",
+    ),
 ]
 
 

@@ -134,7 +134,7 @@ def test_a_macro_content_type_and_an_outside_relationship_are_findings(copy, tmp
 
 
 def test_a_text_box_or_a_series_pointed_elsewhere_is_a_finding(copy, tmp_path, expected):
-    from photocost.verify.package_audit import audit_drawings
+    from photocost.verify.chart_audit import audit_charts, read_charts
 
     def edit(name: str, data: bytes) -> bytes:
         if name == "xl/drawings/drawing1.xml":  # a text box, as Excel writes one, over a total
@@ -152,14 +152,14 @@ def test_a_text_box_or_a_series_pointed_elsewhere_is_a_finding(copy, tmp_path, e
     package = zipfile.ZipFile(drawn)
     found = {
         (f.kind, f.what.split(" in ")[0].split(" of ")[0])
-        for f in audit_drawings(package, expected)
+        for f in audit_charts(read_charts(package), expected)
     }
     assert ("presentation", "a series") in found
     census = inspect_untrusted(drawn, watch=WATCHED).census  # the text box: not a chart's
     elements = {(f.kind, f.what, f.found) for f in audit_elements(census)}
     assert ("unknown-content", "an element of xl/drawings/drawing1.xml", "sp") in elements
     clean = zipfile.ZipFile(copy)
-    assert audit_drawings(clean, expected) == []
+    assert audit_charts(read_charts(clean), expected) == []
 
 
 def test_a_conditional_format_in_an_extension_list_is_a_finding(copy, tmp_path):

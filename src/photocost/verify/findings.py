@@ -147,9 +147,9 @@ _ALL = (
         "values saved in the file disagree with a recomputation",
         "values saved by Excel or LibreOffice (what a preview shows) disagree with a "
         "recomputation, on any sheet: numbers, texts (the bid in words, a check's verdict) and "
-        "their type; stale, or forged (the trials' table is checked through the Risk sheet's "
-        "statistics, and the bid's texts and the Risk sheet on another seed by `--engine "
-        "libreoffice`)",
+        "their type, and the points a chart cached; stale, or forged (the trials' table is "
+        "checked through the Risk sheet's statistics, and the bid's texts and the Risk sheet "
+        "on another seed by `--engine libreoffice`)",
     ),
     FindingKind(
         "numbers",

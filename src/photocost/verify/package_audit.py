@@ -19,7 +19,6 @@ from __future__ import annotations
 import re
 import zipfile
 from pathlib import Path
-from typing import Any
 
 from .findings import Finding
 
@@ -28,9 +27,7 @@ __all__ = [
     "HARMLESS",
     "OUTSIDE_PARTS",
     "VBA_PART",
-    "audit_drawings",
     "audit_parts",
-    "chart_references",
     "is_xlsm",
 ]
 
@@ -159,45 +156,3 @@ def _names_twice(package: zipfile.ZipFile) -> list[Finding]:
         for (name, _), count in seen.items()
         if count > 1
     ]
-
-
-def _canonical_ref(text: str) -> str:
-    return text.replace("$", "").replace("'", "").replace('"', "").strip().upper()
-
-
-def chart_references(generator: Any) -> set[str]:
-    """Every reference, series title and text of the generator's charts, canonical (an honest
-    save writes a title as a text formula: ``"trials"``)."""
-    found = set()
-    for ws in generator.worksheets:
-        for chart in ws._charts:
-            for element in chart._write().iter():
-                tag = element.tag.rpartition("}")[2]
-                if tag in ("f", "v", "t") and element.text:
-                    found.add(_canonical_ref(element.text))
-    return found
-
-
-def audit_drawings(package: zipfile.ZipFile, generator: Any) -> list[Finding]:
-    """Each chart's series over the generator's cells and its texts (titles, axis titles) the
-    generator's: a series pointed elsewhere or a title rewritten is a finding (a chart that is
-    missing is not: Gnumeric drops every chart on an honest save). What a drawing holds
-    besides its charts, a text box or a picture, is the element audit's."""
-    from defusedxml.ElementTree import fromstring
-
-    findings = []
-    known: set[str] | None = None
-    for name in package.namelist():
-        if name.startswith("xl/charts/chart") and name.endswith(".xml"):
-            known = chart_references(generator) if known is None else known
-            for element in fromstring(package.read(name)).iter():
-                tag, text = element.tag.rpartition("}")[2], element.text
-                if (
-                    tag in ("f", "t")
-                    and text
-                    and text.strip()
-                    and _canonical_ref(text) not in known
-                ):
-                    what = f"a {'series' if tag == 'f' else 'text'} of {name}"
-                    findings.append(Finding("presentation", "", "", what, "the generator's", text))
-    return findings

@@ -36,6 +36,7 @@ from ..workbook.read import scenario_from_workbook, sheet_inputs_from_workbook
 from ..workbook.sheet_inputs import SheetInputs
 from .audit import audit, risk_settings, trials_of
 from .cell_audit import cell_formula, editable_cells
+from .chart_audit import audit_charts, cached_refs, check_chart_caches, read_charts
 from .compare import (
     RESULT_REFS,
     RISK_RESULT_REFS,
@@ -48,7 +49,7 @@ from .editable_audit import spread_findings
 from .element_audit import WATCHED, audit_elements
 from .engines import ENGINES, RECOMPUTE_LIMITS
 from .findings import KINDS, Finding, Report
-from .package_audit import VBA_PART, audit_drawings, audit_parts, is_xlsm
+from .package_audit import VBA_PART, audit_parts, is_xlsm
 from .recompute import recompute
 from .saved_values import check_cached, check_everywhere, check_risk_saved, record
 
@@ -291,7 +292,8 @@ class Verifier:
                 "document modules only (read as data, never run)"
             )
         report.findings += audit(found, generator)
-        report.findings += audit_drawings(package, generator)
+        charts = read_charts(package)
+        report.findings += audit_charts(charts, generator)
         clean = all(f.kind.cosmetic for f in report.findings)  # the formulas are intact
         found_kinds = {f.kind for f in report.findings}
         stop = next((k.stops for k in KINDS.values() if k.stops and k in found_kinds), None)
@@ -314,7 +316,7 @@ class Verifier:
                 libreoffice = pool.submit(self._libreoffice, path, lo_refs)
             want = reference_cells(estimate)
             risk = risk_cells(estimate, chosen) if trials else {}
-            asked = {*want, *risk, *everywhere}
+            asked = {*want, *risk, *everywhere, *cached_refs(charts)}
             try:  # the saved values of every cell checked: one read-only pass, Trials unread
                 cached = saved_values(checked.data, asked, shown)
             except PhotocostError as error:
@@ -323,6 +325,7 @@ class Verifier:
             recomputed = _numbers(report, path, engines, clean, (want, risk), trials, libreoffice)
             lo_values = libreoffice.result() if libreoffice is not None else None
         check_cached(report, cached, want, recomputed)
+        check_chart_caches(report, charts, cached)
         if risk:
             check_risk_saved(report, cached, risk)
         self._check_saved_everywhere(
