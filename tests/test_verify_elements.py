@@ -325,6 +325,13 @@ CASES = {
         "an extension in xl/worksheets/sheet1.xml",
         f"{SPARKLINES} (sparklines drawn in cells)",
     ),
+    "an element of Excel 2010's namespace outside any extension (sparklines, loose)": (
+        INPUTS,
+        _at_end("worksheet", f'<x14:sparklineGroups xmlns:x14="{X14}"><x14:sparklineGroup/>'
+                "</x14:sparklineGroups>"),
+        "an element of xl/worksheets/sheet1.xml, outside any extension",
+        f"{{{X14}}}sparklineGroups",
+    ),
     "an extension nobody listed, in the workbook part": (
         "xl/workbook.xml",
         _at_end("workbook", _extension("{0BADC0DE-0000-4000-8000-000000000000}",
@@ -403,7 +410,12 @@ EXCEL_EXTENSIONS = {
                      'http://schemas.microsoft.com/office/drawing/2014/main" id="{00000000-0008-'
                      '0000-0100-000002000000}"/>', 'xmlns:a="http://schemas.openxmlformats.org/'
                      'drawingml/2006/main"', "a:") + "</cNvPr>", 1),
-    CHART1: lambda text: text.replace("<smooth val=\"0\"/></ser>", "<smooth val=\"0\"/>"
+    CHART1: lambda text: text.replace("<chart>", '<mc:AlternateContent xmlns:mc="http://'
+        'schemas.openxmlformats.org/markup-compatibility/2006"><mc:Choice Requires="c14" '
+        'xmlns:c14="http://schemas.microsoft.com/office/drawing/2007/8/2/chart"><c14:style '
+        'val="102"/></mc:Choice><mc:Fallback><style val="2"/></mc:Fallback>'
+        "</mc:AlternateContent><chart>", 1).replace(
+            "<smooth val=\"0\"/></ser>", "<smooth val=\"0\"/>"
         + _extension("{C3380CC4-5D6E-409C-BE32-E72D297353CC}", '<c16:uniqueId val="{00000000-'
                      '0001-0000-0000-000000000000}"/>', 'xmlns:c16="http://schemas.microsoft.com/'
                      'office/drawing/2014/chart"') + "</ser>", 1),

@@ -113,6 +113,9 @@ class Census:
 
     #: each XML part's elements, by qualified tag (``{namespace}local``)
     elements: dict[str, set[str]] = field(default_factory=dict)
+    #: each XML part's elements outside any extension (``<ext uri>``: what is inside one is a
+    #: program's own, allowed or refused by the extension's URI)
+    outside: dict[str, set[str]] = field(default_factory=dict)
     #: each XML part's attributes, by element: (qualified tag, qualified attribute)
     attributes: dict[str, set[tuple[str, str]]] = field(default_factory=dict)
     #: the values of the watched attributes (see :func:`inspect_untrusted`): (part, element's
@@ -206,6 +209,9 @@ class _Checker:
         self.position = _Position()
         self.arrays = _Arrays()
         self.formula: int | None = None  # the length so far of an <f> being read
+        self.depth = 0  # of the element being read
+        self.extension: int | None = None  # the depth of the extension being read, if any
+        self.outside: set[str] = set()  # the elements met outside any extension
 
     def refuse(self, reason: str) -> None:
         raise WorkbookRefused(self.path, reason)
@@ -213,6 +219,11 @@ class _Checker:
     def start(self, qualified: str, attrib: dict[str, str]) -> None:
         tag = qualified.rpartition("}")[2]
         self.shapes.add((qualified, *attrib))  # few distinct ones: a cell has r, s and t
+        self.depth += 1
+        if self.extension is None:
+            self.outside.add(qualified)
+            if tag == "ext" and "uri" in attrib:
+                self.extension = self.depth
         if tag in self.watched:
             for name, value in attrib.items():
                 if (tag, name) in self.watch:
@@ -257,11 +268,15 @@ class _Checker:
     def end(self, qualified: str) -> None:
         if qualified.rpartition("}")[2] == "f":
             self.formula = None
+        if self.depth == self.extension:
+            self.extension = None
+        self.depth -= 1
 
     def close(self) -> None:
         self.census.arrays += self.arrays.extra
         elements = self.census.elements.setdefault(self.part, set())
         attributes = self.census.attributes.setdefault(self.part, set())
+        self.census.outside.setdefault(self.part, set()).update(self.outside)
         for tag, *names in self.shapes:
             elements.add(tag)
             attributes.update((tag, name) for name in names)

@@ -107,8 +107,22 @@ R = "http://schemas.openxmlformats.org/officeDocument/2006/relationships"
 MC = "http://schemas.openxmlformats.org/markup-compatibility/2006"
 X14AC = "http://schemas.microsoft.com/office/spreadsheetml/2009/9/ac"
 XML = "http://www.w3.org/XML/1998/namespace"
+XR = "http://schemas.microsoft.com/office/spreadsheetml/2014/revision"
+X15AC = "http://schemas.microsoft.com/office/spreadsheetml/2010/11/ac"
+C14 = "http://schemas.microsoft.com/office/drawing/2007/8/2/chart"
 #: the prefixes a finding shows an attribute's namespace by
-PREFIXES = {R: "r", MC: "mc", X14AC: "x14ac", XML: "xml"}
+PREFIXES = {R: "r", MC: "mc", X14AC: "x14ac", XML: "xml", XR: "xr", X15AC: "x15ac", C14: "c14"}
+#: the elements of the programs' own namespaces an audited part may hold outside an
+#: extension list: markup compatibility's choice (whose content is audited as any element),
+#: Excel's pointer to its revisions, the folder it last saved in, and a chart's Excel 2010
+#: style (in a choice beside the 2006 style); anything else of a namespace not on the part's
+#: lists is ``unknown-content``, where a program would read it and openpyxl drops it
+LOOSE = {
+    MC: frozenset({"AlternateContent", "Choice", "Fallback"}),
+    XR: frozenset({"revisionPtr"}),
+    X15AC: frozenset({"absPath"}),
+    C14: frozenset({"style"}),
+}
 #: the attributes any element may carry: Excel's revision ids and markup compatibility's
 #: ignorable namespaces (what they name is audited as elements of those namespaces)
 _ANY = frozenset({
@@ -553,6 +567,14 @@ def audit_elements(census: Census) -> list[Finding]:
                 findings.append(
                     Finding("unknown-content", "", "", f"an element of {part}", "none", local)
                 )
+        for tag in sorted(census.outside.get(part, ())):
+            namespace, _, local = tag.rpartition("}")
+            namespace = namespace.lstrip("{")
+            if namespace in allowed or local in LOOSE.get(namespace, ()):
+                continue
+            what = f"an element of {part}, outside any extension"
+            shown = f"{PREFIXES[namespace]}:{local}" if namespace in PREFIXES else tag
+            findings.append(Finding("unknown-content", "", "", what, "none", shown))
         if f"{{{MAIN}}}rPr" in tags and _RICH.fullmatch(part):  # no part of ours holds one
             what = f"rich text in {part}"
             findings.append(
