@@ -573,6 +573,11 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "test_excel_s_calculation_chain_is_audited_by_element_and_attribute",
     ),
     (
+        "a hyperlink or an attribute of no style in Excel's chart style part",
+        "unknown-content",
+        "test_excel_s_chart_styles_and_colours_are_audited_by_element",
+    ),
+    (
         "a chart's cached point forged (what a reader that does not calculate draws)",
         "stale-values",
         "test_a_point_forged_is_a_finding_at_its_cell",

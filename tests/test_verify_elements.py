@@ -549,3 +549,73 @@ def test_an_unknown_attribute_in_the_packages_plumbing_is_named_and_refused(
     with pytest.warns(UserWarning) if "rels" in part else contextlib.nullcontext():
         report = auditor.verify(path)
     assert report.status == 2 and "cannot be read as a workbook" in report.refused
+
+
+#: a chart's style and colour parts as Excel 2013 and later write them beside each chart
+#: (synthetic: every element and attribute Office's default style uses, as other writers
+#: document it; no Excel here to save one)
+_CS = 'xmlns:cs="http://schemas.microsoft.com/office/drawing/2012/chartStyle"'
+_A = 'xmlns:a="http://schemas.openxmlformats.org/drawingml/2006/main"'
+_GREY = '<a:schemeClr val="tx1"><a:lumMod val="65000"/><a:lumOff val="35000"/></a:schemeClr>'
+_REFS = (
+    '<cs:lnRef idx="0"/><cs:fillRef idx="0"/><cs:effectRef idx="0"/>'
+    f'<cs:fontRef idx="minor">{_GREY}</cs:fontRef>'
+)
+CHART_STYLE = (
+    f'<cs:chartStyle {_CS} {_A} id="201"><cs:axisTitle>{_REFS}<cs:defRPr sz="1330" '
+    'kern="1200"/></cs:axisTitle><cs:categoryAxis>' + _REFS + '<cs:spPr><a:ln w="9525" '
+    'cap="flat" cmpd="sng" algn="ctr"><a:solidFill>' + _GREY + "</a:solidFill><a:round/>"
+    '</a:ln></cs:spPr><cs:defRPr sz="1197" kern="1200"/></cs:categoryAxis><cs:chartArea '
+    'mods="allowNoFillOverride allowNoLineOverride">' + _REFS + "<cs:spPr><a:solidFill>"
+    '<a:schemeClr val="bg1"/></a:solidFill></cs:spPr></cs:chartArea><cs:dataLabelCallout>'
+    + _REFS
+    + '<cs:bodyPr rot="0" spcFirstLastPara="1" vertOverflow="clip" horzOverflow="clip" '
+    'vert="horz" wrap="square" lIns="36576" tIns="18288" rIns="36576" bIns="18288" '
+    'anchor="ctr" anchorCtr="1"><a:spAutoFit/></cs:bodyPr></cs:dataLabelCallout><cs:dataPoint>'
+    '<cs:lnRef idx="0"/><cs:fillRef idx="1"><cs:styleClr val="auto"/></cs:fillRef>'
+    '<cs:effectRef idx="0"/><cs:fontRef idx="minor"><a:schemeClr val="tx1"/></cs:fontRef>'
+    '</cs:dataPoint><cs:dataPointMarkerLayout symbol="circle" size="5"/><cs:floor>'
+    + _REFS
+    + "<cs:spPr><a:noFill/><a:ln><a:noFill/></a:ln></cs:spPr></cs:floor><cs:title>"
+    + _REFS
+    + '<cs:defRPr sz="1862" b="0" kern="1200" spc="0" baseline="0"/></cs:title><cs:trendline>'
+    + _REFS
+    + '<cs:spPr><a:ln w="19050" cap="rnd"><a:prstDash val="sysDot"/></a:ln></cs:spPr>'
+    "</cs:trendline></cs:chartStyle>"
+)
+CHART_COLOURS = (
+    f'<cs:colorStyle {_CS} {_A} meth="cycle" id="10"><a:schemeClr val="accent1"/>'
+    '<a:schemeClr val="accent2"/><cs:variation/><cs:variation><a:lumMod val="60000"/>'
+    "</cs:variation></cs:colorStyle>"
+)
+
+
+@pytest.mark.parametrize(
+    ("change", "found"),
+    [
+        (lambda text: text, set()),
+        (
+            lambda text: text.replace(
+                "<cs:floor>",
+                '<cs:floor><a:hlinkClick r:id="rId1" '
+                'xmlns:r="http://schemas.openxmlformats.org/'
+                'officeDocument/2006/relationships"/>',
+            ),
+            {("an element of xl/charts/style1.xml", "hlinkClick")},
+        ),
+        (
+            lambda text: text.replace("<cs:chartArea mods", '<cs:chartArea hidden="1" mods'),
+            {("an attribute of chartArea in xl/charts/style1.xml", "hidden")},
+        ),
+    ],
+    ids=["as Excel writes them", "a hyperlink in a style", "an attribute no style has"],
+)
+def test_excel_s_chart_styles_and_colours_are_audited_by_element(copy, tmp_path, change, found):
+    parts = {
+        "xl/charts/style1.xml": change(CHART_STYLE).encode(),
+        "xl/charts/colors1.xml": CHART_COLOURS.encode(),
+    }
+    saved = _with_parts(copy, tmp_path / "styled.xlsx", parts)
+    census = inspect_untrusted(saved, watch=WATCHED).census
+    assert {"xl/charts/style1.xml", "xl/charts/colors1.xml"} <= set(census.elements)
+    assert {(f.what, f.found) for f in audit_elements(census)} == found

@@ -46,6 +46,8 @@ DRAWINGML = "http://schemas.openxmlformats.org/drawingml/2006/main"
 CHART = "http://schemas.openxmlformats.org/drawingml/2006/chart"
 #: Excel 2013's chart extensions (in a chart's extension list)
 C15 = "http://schemas.microsoft.com/office/drawing/2012/chart"
+#: Excel 2013's chart styles and colours (parts of their own beside a chart)
+CS = "http://schemas.microsoft.com/office/drawing/2012/chartStyle"
 #: a chart's own drawing (its "user shapes": text boxes and pictures drawn over the chart)
 CHART_DRAWING = "http://schemas.openxmlformats.org/drawingml/2006/chartDrawing"
 _PROPERTIES = "http://schemas.openxmlformats.org/officeDocument/2006/"
@@ -141,6 +143,12 @@ _DESCENT = f"{{{X14AC}}}dyDescent"
 _TEXT_RUN = frozenset({
     "lang", "altLang", "sz", "b", "i", "u", "strike", "kern", "cap", "spc", "baseline",
     "dirty", "noProof", "normalizeH", "smtClean", "err",
+})  # fmt: skip
+#: a text body's properties in a chart (its rotation, margins, wrapping and anchor)
+_TEXT_BODY = frozenset({
+    "rot", "spcFirstLastPara", "vertOverflow", "horzOverflow", "vert", "wrap", "lIns", "tIns",
+    "rIns", "bIns", "numCol", "spcCol", "rtlCol", "fromWordArt", "anchor", "anchorCtr",
+    "forceAA", "upright", "compatLnSpc",
 })  # fmt: skip
 #: each element's attributes, of the elements on the lists above: the schema's for it, less
 #: those that change what the workbook computes or runs and that no honest save writes for a
@@ -320,11 +328,7 @@ ATTRIBUTES: dict[str, dict[str, frozenset[str]]] = {
         "endParaRPr": _TEXT_RUN,
         "pPr": frozenset({"algn", "lvl", "marL", "marR", "indent", "rtl", "defTabSz",
                           "eaLnBrk", "latinLnBrk", "hangingPunct", "fontAlgn"}),
-        "bodyPr": frozenset({
-            "rot", "spcFirstLastPara", "vertOverflow", "horzOverflow", "vert", "wrap", "lIns",
-            "tIns", "rIns", "bIns", "numCol", "spcCol", "rtlCol", "fromWordArt", "anchor",
-            "anchorCtr", "forceAA", "upright", "compatLnSpc",
-        }),
+        "bodyPr": _TEXT_BODY,
         **{colour: _VAL for colour in ("srgbClr", "schemeClr", "prstClr", "lumMod", "lumOff",
                                        "alpha", "tint", "shade", "satMod", "prstDash")},
         "sysClr": frozenset({"val", "lastClr"}),
@@ -362,6 +366,26 @@ ATTRIBUTES: dict[str, dict[str, frozenset[str]]] = {
         "ext": frozenset({"cx", "cy", "uri"}),  # a drawing's size, or an extension's
         "graphicFrameLocks": frozenset({"noGrp", "noDrilldown", "noSelect", "noChangeAspect",
                                         "noMove", "noResize"}),
+        "scrgbClr": frozenset({"r", "g", "b"}),
+        "hslClr": frozenset({"hue", "sat", "lum"}),
+    },
+    CS: {
+        "chartStyle": frozenset({"id"}),
+        "colorStyle": frozenset({"id", "meth"}),
+        "styleClr": _VAL,
+        "dataPointMarkerLayout": frozenset({"symbol", "size"}),
+        **{ref: frozenset({"idx", "mods"}) for ref in ("lnRef", "fillRef", "effectRef",
+                                                       "fontRef")},
+        **{entry: frozenset({"mods"}) for entry in (
+            "axisTitle", "categoryAxis", "chartArea", "dataLabel", "dataLabelCallout",
+            "dataPoint", "dataPoint3D", "dataPointLine", "dataPointMarker",
+            "dataPointWireframe", "dataTable", "downBar", "dropLine", "errorBar", "floor",
+            "gridlineMajor", "gridlineMinor", "hiLoLine", "leaderLine", "legend", "plotArea",
+            "plotArea3D", "seriesAxis", "seriesLine", "title", "trendline", "trendlineLabel",
+            "upBar", "valueAxis", "wall")},
+        "spPr": frozenset({"bwMode"}),
+        "bodyPr": _TEXT_BODY,
+        "defRPr": _TEXT_RUN | {"kumimoji", "bmk", "smtId"},
     },
     VT: {"vector": frozenset({"baseType", "size"}), "array": frozenset({"lBounds", "uBounds",
                                                                          "baseType"})},
@@ -507,6 +531,24 @@ CALC_CHAIN = frozenset({"calcChain", "c", "extLst", "ext"})
 _CALC_CHAIN_ATTRIBUTES = {MAIN: {"c": frozenset({"r", "i", "s", "l", "t", "a"}),
                                  "ext": frozenset({"uri"})}}  # fmt: skip
 
+#: Excel's chart styles and colours (``xl/charts/styleN.xml``, ``colorsN.xml``): the formats and
+#: colours Excel gives a chart element a user adds (how a chart is drawn is its own part's);
+#: the schema's elements, and the DrawingML of a chart's shapes and texts with two more ways to
+#: write a colour; no picture fill, no hyperlink
+CHART_STYLE = {
+    CS: frozenset({
+        "chartStyle", "colorStyle", "variation", "styleClr", "axisTitle", "categoryAxis",
+        "chartArea", "dataLabel", "dataLabelCallout", "dataPoint", "dataPoint3D",
+        "dataPointLine", "dataPointMarker", "dataPointMarkerLayout", "dataPointWireframe",
+        "dataTable", "downBar", "dropLine", "errorBar", "floor", "gridlineMajor",
+        "gridlineMinor", "hiLoLine", "leaderLine", "legend", "plotArea", "plotArea3D",
+        "seriesAxis", "seriesLine", "title", "trendline", "trendlineLabel", "upBar",
+        "valueAxis", "wall", "lnRef", "lineWidthScale", "fillRef", "effectRef", "fontRef",
+        "spPr", "defRPr", "bodyPr", "extLst",
+    }),
+    DRAWINGML: CHART_PART[DRAWINGML] | {"scrgbClr", "hslClr", "noAutofit"},
+}  # fmt: skip
+
 #: the parts audited by element: pattern → namespace → the elements allowed
 _PARTS = (
     (re.compile(r"xl/worksheets/sheet\d+\.xml"), {MAIN: WORKSHEET}),
@@ -516,6 +558,7 @@ _PARTS = (
     (re.compile(r"xl/charts/chart\d+\.xml"), CHART_PART),
     (re.compile(r"xl/sharedStrings\.xml"), {MAIN: SHARED_STRINGS}),
     (re.compile(r"xl/calcChain\.xml"), {MAIN: CALC_CHAIN}),
+    (re.compile(r"xl/charts/(style|colors)\d+\.xml"), CHART_STYLE),
     (re.compile(r"xl/theme/theme\d+\.xml"), {DRAWINGML: THEME}),
     (re.compile(r"docProps/(app|core|custom)\.xml"), DOCUMENT_PROPERTIES),
     (

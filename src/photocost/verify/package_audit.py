@@ -43,8 +43,8 @@ GENERATED = (
 HARMLESS = (
     r"xl/sharedStrings\.xml",  # every program but openpyxl keeps text there
     r"docProps/custom\.xml",  # LibreOffice's and Gnumeric's document properties
-    r"xl/calcChain\.xml",  # Excel's order of calculation
-    r"xl/charts/(style|colors)\d+\.xml",  # Excel's chart styles
+    r"xl/calcChain\.xml",  # Excel's order of calculation (audited by element)
+    r"xl/charts/(style|colors)\d+\.xml",  # Excel's chart styles (audited by element)
     r"xl/charts/_rels/chart\d+\.xml\.rels",
     r"xl/printerSettings/printerSettings\d+\.bin",  # a printer's settings (checked for OLE)
     r"docProps/thumbnail\.(jpeg|jpg|png|emf|wmf)",  # the picture a file browser shows
