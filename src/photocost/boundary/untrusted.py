@@ -171,6 +171,7 @@ class _Position:
 
     def __init__(self) -> None:
         self.row = self.column = 0
+        self.addressed = False  # the last cell's ``r`` a well-formed address, checked here
 
     def start(self, tag: str, element: Any) -> str | None:
         """The position the element takes, as a reference, when it is beyond the limits."""
@@ -182,6 +183,7 @@ class _Position:
         if tag == "c":
             ref = element.get("r") or ""
             found = _CELL.fullmatch(ref)
+            self.addressed = found is not None
             if found:
                 self.column, self.row = _column(found.group(1)), int(found.group(2))
             else:
@@ -236,9 +238,12 @@ class _Checker:
                 f"{self.part} has a cell at {beyond} (where its position puts it), beyond "
                 f"{MAX_ROWS:,} rows or {MAX_COLUMNS} columns"
             )
-        reason = _check_element(tag, attrib, self.part, self.counts)
-        if reason is not None:
-            self.refuse(reason)
+        # a cell at a well-formed address is placed and bounded above; any other ``r`` is read
+        # for what a reader might make of it
+        if tag != "c" or not self.position.addressed:
+            reason = _check_element(tag, attrib, self.part, self.counts)
+            if reason is not None:
+                self.refuse(reason)
         census = self.census
         if tag == "c":
             census.cells += 1

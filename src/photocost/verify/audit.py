@@ -107,10 +107,15 @@ def _moved(sheet: str, expected_ws: Any, found_ws: Any) -> Finding | None:
     return Finding("cells-moved", sheet, f"{col}{row}", f"label {text!r}", f"row {row}", found)
 
 
+_ADDRESS = re.compile(r"([A-Z]+)(\d+)")
+
+
 def _what(sheet: str, cell: str) -> str:
     """Which equation or quantity a cell holds, in words."""
-    row = int(re.sub(r"[A-Z]+", "", cell))
-    column = re.sub(r"\d+", "", cell)
+    address = _ADDRESS.fullmatch(cell) if sheet in (L.MODEL, L.UNCERTAINTY) else None
+    if address is None:
+        return f"{sheet} {cell}"
+    column, row = address.group(1), int(address.group(2))
     if sheet == L.MODEL and L.MODEL_FIRST_ROW <= row < L.MODEL_FIRST_ROW + len(OUTPUTS):
         spec = OUTPUTS[row - L.MODEL_FIRST_ROW]
         eq = f"equation [{spec.equation}] " if spec.equation else ""
