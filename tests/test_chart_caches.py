@@ -83,3 +83,28 @@ def test_verify_reports_a_forged_chart(tmp_path, verifier):
     report = verifier.verify(_forged(tmp_path, lambda t: _first_point_as(t, lambda v: "0")))
     assert ("stale-values", "Risk", "J5") in {(f.kind, f.sheet, f.cell) for f in report.findings}
     assert report.status == 1
+
+
+def test_a_date_is_drawn_as_its_serial_number():
+    # openpyxl reads a date-formatted number as a date; a chart caches the number: 2026-12-21
+    # is day 46,377 of Excel's 1900 system (45,658 is 2025-01-01; + 365 days of 2025, + 354 of
+    # 2026 before 21 December)
+    import datetime
+
+    from photocost.verify.chart_audit import ChartPart, Series
+
+    chart = ChartPart(
+        "xl/charts/chart1.xml",
+        (),
+        (
+            Series(
+                "Bid!$B$3:$B$4",
+                True,
+                ((0, "46377"), (1, "46378")),
+            ),
+        ),
+    )
+    report = Report("dated")
+    saved = {("Bid", "B3"): datetime.datetime(2026, 12, 21), ("Bid", "B4"): 46379.0}
+    check_chart_caches(report, [chart], saved)
+    assert [(f.cell, f.expected, f.found) for f in report.findings] == [("B4", 46379.0, "46378")]
