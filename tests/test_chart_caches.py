@@ -108,3 +108,22 @@ def test_a_date_is_drawn_as_its_serial_number():
     saved = {("Bid", "B3"): datetime.datetime(2026, 12, 21), ("Bid", "B4"): 46379.0}
     check_chart_caches(report, [chart], saved)
     assert [(f.cell, f.expected, f.found) for f in report.findings] == [("B4", 46379.0, "46378")]
+
+
+def test_the_caches_compared_are_bounded_for_all_charts_together():
+    # a file of many charts over large ranges would make verify read sheets it skips
+    from photocost.verify.chart_audit import MAX_POINTS, ChartPart, Series
+
+    charts = [
+        ChartPart(
+            f"xl/charts/chart{n}.xml",
+            (),
+            (Series(f"Trials!${col}$1:${col}$5000", True, ((0, "1"),)),),
+        )
+        for n, col in enumerate("ABCD", start=1)
+    ]
+    refs = cached_refs(charts)
+    assert MAX_POINTS == 10_000 and len(refs) == 10_000  # the first two charts' columns
+    assert {cell[0] for _, cell in refs} == {"A", "B"}
+    wide = Series("Trials!$A$1:$B$5001", True, ((0, "1"),))
+    assert cached_refs([ChartPart("xl/charts/chart1.xml", (), (wide,))]) == set()

@@ -35,8 +35,9 @@ __all__ = [
 ]
 
 _CHART = "{http://schemas.openxmlformats.org/drawingml/2006/chart}"
-#: the largest range whose cache is compared, in cells (the generator's series span at most
-#: a few dozen; a series over more is the series audit's finding)
+#: the cells whose cached points are compared, all charts together (the generator's series
+#: span a few hundred; a series over others is the series audit's finding, and a file of many
+#: charts over large ranges must not make verify read sheets it otherwise skips)
 MAX_POINTS = 10_000
 
 Ref = tuple[str, str]
@@ -143,7 +144,7 @@ def _cells(formula: str) -> tuple[str, list[str]] | None:
     if None in (first_col, first_row, last_col, last_row):
         return None  # a whole row or column
     if (last_col - first_col + 1) * (last_row - first_row + 1) > MAX_POINTS:
-        return None
+        return None  # before a range's cells are listed
     sheet = sheet.strip()
     if sheet.startswith("'") and sheet.endswith("'"):
         sheet = sheet[1:-1].replace("''", "'")
@@ -156,12 +157,18 @@ def _cells(formula: str) -> tuple[str, list[str]] | None:
 
 
 def _cached(charts: list[ChartPart]):
-    """(chart, series, sheet, cells) for each series with a cache over a range of cells."""
+    """(chart, series, sheet, cells) for each series with a cache over a range of cells, up to
+    :data:`MAX_POINTS` cells in all."""
+    budget = MAX_POINTS
     for chart in charts:
         for series in chart.series:
             where = _cells(series.formula) if series.points else None
-            if where is not None:
-                yield chart, series, *where
+            if where is None:
+                continue
+            budget -= len(where[1])
+            if budget < 0:
+                return
+            yield chart, series, *where
 
 
 def cached_refs(charts: list[ChartPart]) -> set[Ref]:
