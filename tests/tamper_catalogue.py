@@ -558,6 +558,11 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
     ),
     (
+        "an element or an attribute an allowed extension does not hold (a slicer cache among the slicer styles)",
+        "unknown-content",
+        "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",
+    ),
+    (
         "a form control behind a chart's frame (a drawing's extension)",
         "unknown-content",
         "test_what_openpyxl_drops_is_a_finding_naming_part_and_element",

@@ -339,6 +339,30 @@ CASES = {
         "an extension in xl/workbook.xml",
         "{0BADC0DE-0000-4000-8000-000000000000}",
     ),
+    "a slicer cache inside the slicer styles' extension (its URI allowed)": (
+        "xl/styles.xml",
+        _at_end("styleSheet", _extension(
+            "{EB79DEF2-80B8-43e5-95BD-54CBDDF9020C}", '<x14:slicerStyles defaultSlicerStyle='
+            '"SlicerStyleLight1"/><x14:slicerCaches/>', f'xmlns:x14="{X14}"')),
+        "an element of xl/styles.xml",
+        "slicerCaches",
+    ),
+    "an element of a namespace no extension holds, inside an allowed one": (
+        "xl/workbook.xml",
+        _at_end("workbook", _extension("{140A7094-0E35-4892-8432-C4D2E57EDEB5}",
+                                       '<x:payload xmlns:x="urn:x"/>')),
+        "an element of xl/workbook.xml, in an extension",
+        "{urn:x}payload",
+    ),
+    "an attribute of no such element, inside an allowed extension": (
+        "xl/workbook.xml",
+        _at_end("workbook", _extension(
+            "{140A7094-0E35-4892-8432-C4D2E57EDEB5}", '<x15:workbookPr chartTrackingRefBase="1" '
+            'hidden="1"/>', 'xmlns:x15="http://schemas.microsoft.com/office/spreadsheetml/2010/'
+            '11/main"')),
+        "an attribute of workbookPr in xl/workbook.xml",
+        "hidden",
+    ),
     "a form control behind a chart's frame": (
         "xl/drawings/drawing1.xml",
         lambda text: text.replace('name="Chart 1"/>', 'name="Chart 1">' + _extension(

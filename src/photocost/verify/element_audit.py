@@ -594,45 +594,70 @@ def _shown(name: str) -> str:
     return f"{prefix}:{local}" if namespace else local
 
 
-def audit_elements(census: Census) -> list[Finding]:
-    """Findings of the elements, their attributes and the watched attributes' values that the
-    untrusted read recorded (:class:`~photocost.boundary.untrusted.Census`)."""
+def _elements(part: str, census: Census, allowed: dict[str, frozenset[str]]) -> list[Finding]:
+    """Each element of the part on its namespace's list: the part's own lists, or what the
+    allowed extensions hold (:data:`.extensions.CONTENT`); outside any extension, a
+    namespace not on the part's lists only as :data:`LOOSE` allows."""
     findings = []
-    for part, tags in sorted(census.elements.items()):
-        allowed = _allowed(part)
-        if allowed is None:
+    outside = census.outside.get(part, set())
+    for tag in sorted(census.elements[part]):
+        namespace, _, local = tag.rpartition("}")
+        namespace = namespace.lstrip("{")
+        names = allowed.get(namespace)
+        if names is None:
+            names = extensions.CONTENT.get(namespace)
+        if names is not None and local in names:
             continue
-        attributes = _OWN_ATTRIBUTES.get(part, ATTRIBUTES)
-        for tag in sorted(tags):
-            namespace, _, local = tag.rpartition("}")
-            names = allowed.get(namespace.lstrip("{"))
-            if names is not None and local not in names:
-                findings.append(
-                    Finding("unknown-content", "", "", f"an element of {part}", "none", local)
-                )
-        for tag in sorted(census.outside.get(part, ())):
-            namespace, _, local = tag.rpartition("}")
-            namespace = namespace.lstrip("{")
-            if namespace in allowed or local in LOOSE.get(namespace, ()):
-                continue
-            what = f"an element of {part}, outside any extension"
-            shown = f"{PREFIXES[namespace]}:{local}" if namespace in PREFIXES else tag
-            findings.append(Finding("unknown-content", "", "", what, "none", shown))
-        if f"{{{MAIN}}}rPr" in tags and _RICH.fullmatch(part):  # no part of ours holds one
-            what = f"rich text in {part}"
+        if names is not None:
             findings.append(
-                Finding("presentation", "", "", what, "none", "runs of their own format")
+                Finding("unknown-content", "", "", f"an element of {part}", "none", local)
             )
-        for tag, name in sorted(census.attributes.get(part, ())):
-            namespace, _, local = tag.rpartition("}")
-            namespace = namespace.lstrip("{")
-            if local not in allowed.get(namespace, ()):  # an element of its own finding
-                continue
-            listed = attributes.get(namespace, {})
-            if name in _ANY or name in listed.get(local, _ATTRIBUTES_ELSE.get(namespace, ())):
-                continue
+        elif tag not in outside:  # only in extensions, in a namespace none of them holds
+            findings.append(Finding(
+                "unknown-content", "", "", f"an element of {part}, in an extension", "none", tag
+            ))  # fmt: skip
+    for tag in sorted(outside):
+        namespace, _, local = tag.rpartition("}")
+        namespace = namespace.lstrip("{")
+        if namespace in allowed or local in LOOSE.get(namespace, ()):
+            continue
+        what = f"an element of {part}, outside any extension"
+        shown = f"{PREFIXES[namespace]}:{local}" if namespace in PREFIXES else tag
+        findings.append(Finding("unknown-content", "", "", what, "none", shown))
+    if f"{{{MAIN}}}rPr" in census.elements[part] and _RICH.fullmatch(part):  # none of ours
+        what = f"rich text in {part}"
+        findings.append(Finding("presentation", "", "", what, "none", "runs of their own format"))
+    return findings
+
+
+def _attributes(part: str, census: Census, allowed: dict[str, frozenset[str]]) -> list[Finding]:
+    """Each attribute of an allowed element on the element's list."""
+    findings = []
+    attributes = _OWN_ATTRIBUTES.get(part, ATTRIBUTES)
+    for tag, name in sorted(census.attributes.get(part, ())):
+        namespace, _, local = tag.rpartition("}")
+        namespace = namespace.lstrip("{")
+        if name in _ANY:
+            continue
+        if namespace in allowed:
+            if local not in allowed[namespace]:
+                continue  # an element of its own finding
+            listed = attributes.get(namespace, {}).get(local, _ATTRIBUTES_ELSE.get(namespace, ()))
+        elif namespace in extensions.CONTENT:
+            listed = extensions.CONTENT[namespace].get(local, frozenset())
+            if local not in extensions.CONTENT[namespace] or listed is None:
+                continue  # an element of its own finding, or one audited apart
+        else:
+            continue
+        if name not in listed:
             what = f"an attribute of {local} in {part}"
             findings.append(Finding("unknown-content", "", "", what, "none", _shown(name)))
+    return findings
+
+
+def _values(census: Census) -> list[Finding]:
+    """Each watched attribute's value on its list, and each extension's URI allowed."""
+    findings = []
     for part, element, attribute, value in sorted(census.values):
         if (element, attribute) == _EXTENSION:
             if not extensions.allowed(value):
@@ -645,3 +670,14 @@ def audit_elements(census: Census) -> list[Finding]:
             what = f"{element}'s {attribute} in {part}"
             findings.append(Finding(kind, "", "", what, "as built", value))
     return findings
+
+
+def audit_elements(census: Census) -> list[Finding]:
+    """Findings of the elements, their attributes and the watched attributes' values that the
+    untrusted read recorded (:class:`~photocost.boundary.untrusted.Census`)."""
+    findings = []
+    for part in sorted(census.elements):
+        allowed = _allowed(part)
+        if allowed is not None:
+            findings += _elements(part, census, allowed) + _attributes(part, census, allowed)
+    return findings + _values(census)

@@ -10,12 +10,14 @@ and a data validation (:data:`AUDITED_APART`, :mod:`.package_audit`). Any other 
 ``unknown-content`` naming its URI, and, when it is one of the known others
 (:data:`REFUSED`), what it is: a sparkline drawn in cells, a slicer or a timeline that filters
 what shows, a protected range that opens cells to editing, a data model or a link's properties
-that fetch data, an add-in's web extension, a form control.
+that fetch data, an add-in's web extension, a form control. What an allowed extension holds
+is on a list of its own, by element and attribute (:data:`CONTENT`), which the element audit
+reads beside each part's lists.
 """
 
 from __future__ import annotations
 
-__all__ = ["AUDITED_APART", "HARMLESS", "REFUSED", "allowed", "named"]
+__all__ = ["AUDITED_APART", "CONTENT", "HARMLESS", "REFUSED", "allowed", "named"]
 
 #: the extensions an honest save writes, by URI, and where each was seen; none of them
 #: changes what is computed or shown
@@ -75,6 +77,71 @@ REFUSED = {
     "{02D57815-91ED-43cb-92C2-25804820EDAC}": "a series' labels from cells, or a series "
     "hidden by a filter (c15)",
 }
+
+
+X14 = "http://schemas.microsoft.com/office/spreadsheetml/2009/9/main"
+X15 = "http://schemas.microsoft.com/office/spreadsheetml/2010/11/main"
+XM = "http://schemas.microsoft.com/office/excel/2006/main"
+_ANY = None  # the attributes of what is audited apart for what it does
+_STYLE_ELEMENT = frozenset({"type", "dxfId"})
+#: what the allowed extensions hold, by namespace: element → its attributes (``None``: those
+#: of a conditional format or a validation, audited apart for what they do); an element of
+#: another namespace inside an extension, or of these not listed, is ``unknown-content``
+CONTENT: dict[str, dict[str, frozenset[str] | None]] = {
+    X14: {
+        "workbookPr": frozenset({"defaultImageDpi", "discardImageEditData", "accuracyVersion"}),
+        "slicerStyles": frozenset({"defaultSlicerStyle"}),
+        "slicerStyle": frozenset({"name"}),
+        "slicerStyleElements": frozenset(),
+        "slicerStyleElement": _STYLE_ELEMENT,
+        "dxfs": frozenset({"count"}),
+        "ignoredErrors": frozenset(),
+        "ignoredError": frozenset({
+            "evalError", "twoDigitTextYear", "numberStoredAsText", "formula", "formulaRange",
+            "unlockedFormula", "emptyCellReference", "listDataValidation", "calculatedColumn",
+        }),
+        **dict.fromkeys((
+            "conditionalFormattings", "conditionalFormatting", "cfRule", "dataBar", "iconSet",
+            "cfIcon", "cfvo", "colorScale", "color", "fillColor", "borderColor",
+            "negativeFillColor", "negativeBorderColor", "axisColor", "dxf", "dataValidations",
+            "dataValidation", "formula1", "formula2",
+        ), _ANY),
+    },
+    X15: {
+        "workbookPr": frozenset({"chartTrackingRefBase"}),
+        "timelineStyles": frozenset({"defaultTimelineStyle"}),
+        "timelineStyle": frozenset({"name"}),
+        "timelineStyleElements": frozenset(),
+        "timelineStyleElement": _STYLE_ELEMENT,
+    },
+    XM: {"sqref": frozenset(), "f": frozenset()},
+    "http://schemas.microsoft.com/office/spreadsheetml/2018/calcfeatures": {
+        "calcFeatures": frozenset(),
+        "feature": frozenset({"name"}),
+    },
+    "http://schemas.microsoft.com/office/mac/excel/2008/main": {
+        "ArchID": frozenset({"Flags"}),
+        "PLV": frozenset({"Mode", "OnePage", "WScale"}),
+    },
+    "http://schemas.libreoffice.org/": {"extCalcPr": frozenset({"stringRefSyntax"})},
+    "http://schemas.microsoft.com/office/drawing/2007/8/2/chart": {
+        "style": frozenset({"val"}),
+        "invertSolidFillFmt": frozenset(),
+        "spPr": frozenset({"bwMode"}),
+    },
+    "http://schemas.microsoft.com/office/drawing/2014/chart": {"uniqueId": frozenset({"val"})},
+    "http://schemas.microsoft.com/office/drawing/2017/03/chart": {
+        "dataDisplayOptions16": frozenset(),
+        "dispNaAsBlank": frozenset({"val"}),
+    },
+    "http://schemas.microsoft.com/office/drawing/2014/main": {"creationId": frozenset({"id"})},
+    "http://schemas.microsoft.com/office/drawing/2017/decorative": {
+        "decorative": frozenset({"val"}),
+    },
+    "http://schemas.microsoft.com/office/thememl/2012/main": {
+        "themeFamily": frozenset({"name", "id", "vid"}),
+    },
+}  # fmt: skip
 
 
 def _folded(table: dict[str, str]) -> dict[str, str]:
