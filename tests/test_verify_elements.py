@@ -539,6 +539,12 @@ def test_the_lists_are_not_everything():
         assert element not in WORKSHEET
     for element in ("customWorkbookViews", "functionGroups", "externalReferences", "pivotCaches"):
         assert element not in WORKBOOK
+    # nor, in what the allowed extensions hold, what the refused ones are for
+    from photocost.verify.extensions import CONTENT, X14, X15
+
+    for element in ("sparklineGroups", "slicerList", "protectedRanges", "slicerCaches",
+                    "pivotCaches", "timelineRefs", "webExtensions"):  # fmt: skip
+        assert element not in CONTENT[X14] and element not in CONTENT[X15], element
     # nor the attributes that make a cell, a formula, a sheet or a name compute or run else
     main = ATTRIBUTES[MAIN]
     for element, attribute in (
