@@ -9,6 +9,7 @@ from __future__ import annotations
 import contextlib
 import io
 import warnings
+import zipfile
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 from typing import Any
@@ -16,9 +17,9 @@ from typing import Any
 import openpyxl
 from openpyxl.workbook.workbook import Workbook
 
-from .untrusted import WorkbookRefused, read_untrusted
+from .untrusted import Census, WorkbookRefused, read_untrusted
 
-__all__ = ["load_untrusted", "saved_values", "workbook_from_bytes"]
+__all__ = ["formula_saved_values", "load_untrusted", "saved_values", "workbook_from_bytes"]
 
 
 #: what openpyxl raises on a part that passed the checks but does not make a workbook (a bad
@@ -101,3 +102,93 @@ def _read(wb: Workbook, wanted: dict[str, dict[tuple[int, int], str]]) -> dict:
         return found
     finally:
         wb.close()
+
+
+_RELS = "{http://schemas.openxmlformats.org/package/2006/relationships}Relationship"
+_R_ID = "{http://schemas.openxmlformats.org/officeDocument/2006/relationships}id"
+_SHEET = "{http://schemas.openxmlformats.org/spreadsheetml/2006/main}sheet"
+
+
+def _sheet_parts(package: zipfile.ZipFile) -> dict[str, str]:
+    """Each sheet's name → its part, from the workbook part and its relationships (checked
+    bytes, read with defusedxml); empty when the workbook is not where openpyxl's files
+    keep it."""
+    from defusedxml.ElementTree import fromstring
+
+    names = set(package.namelist())
+    if not {"xl/workbook.xml", "xl/_rels/workbook.xml.rels"} <= names:
+        return {}
+    targets = {
+        rel.get("Id"): rel.get("Target") or ""
+        for rel in fromstring(package.read("xl/_rels/workbook.xml.rels")).iter(_RELS)
+    }
+    parts = {}
+    for sheet in fromstring(package.read("xl/workbook.xml")).iter(_SHEET):
+        target = targets.get(sheet.get(_R_ID), "")
+        parts[sheet.get("name") or ""] = target[1:] if target.startswith("/") else f"xl/{target}"
+    return parts
+
+
+class _Unread(Exception):
+    """A saved value the census's text does not settle (a shared string, a type openpyxl
+    reads its own way): the read-only pass reads them all."""
+
+
+def _as_openpyxl_reads(kind: str | None, text: str | None, number_format: str, epoch) -> Any:
+    """A formula cell's saved text as openpyxl's ``data_only`` read gives it: a number (a date
+    where its format is one), a text, a boolean, an error's text."""
+    from openpyxl.styles.numbers import is_date_format, is_timedelta_format
+    from openpyxl.utils.datetime import from_excel, from_ISO8601
+
+    if not text:
+        return None
+    try:
+        if kind in (None, "n"):
+            value: Any = float(text) if any(c in text for c in ".eE") else int(text)
+            if is_date_format(number_format):
+                try:
+                    return from_excel(value, epoch, timedelta=is_timedelta_format(number_format))
+                except (OverflowError, ValueError):
+                    return "#VALUE!"
+            return value
+        if kind == "b":
+            return bool(int(text))
+        if kind in ("str", "e"):
+            return text
+        if kind == "d":
+            return from_ISO8601(text)
+    except ValueError as error:
+        raise _Unread from error
+    raise _Unread
+
+
+def formula_saved_values(
+    census: Census, found: Workbook, package: zipfile.ZipFile, refs: Iterable[tuple[str, str]]
+) -> dict[tuple[str, str], Any] | None:
+    """What :func:`saved_values` gives for ``refs``, from what the untrusted read already
+    holds: a formula cell's saved text as the census recorded it, any other cell's value as
+    the whole load of the file read it (a constant's value is what it saves). None when that
+    does not settle every cell (a shared string's result, a sheet part not found): then the
+    read-only pass reads them, as before."""
+    from openpyxl.utils.cell import coordinate_to_tuple
+
+    parts = _sheet_parts(package)
+    found_values: dict[tuple[str, str], Any] = {}
+    for sheet, cell in refs:
+        if sheet not in found.sheetnames:
+            continue
+        part = parts.get(sheet)
+        if part is None:
+            return None
+        key = coordinate_to_tuple(cell)
+        got = found[sheet]._cells.get(key)
+        saved = census.formula_values.get(part, {}).get(key)
+        if saved is None:  # no formula in the file's cell: its value is what it saves
+            found_values[(sheet, cell)] = None if got is None else got.value
+            continue
+        number_format = got.number_format if got is not None else "General"
+        try:
+            found_values[(sheet, cell)] = _as_openpyxl_reads(*saved, number_format, found.epoch)
+        except _Unread:
+            return None
+    return found_values

@@ -118,6 +118,11 @@ class Census:
     outside: dict[str, set[str]] = field(default_factory=dict)
     #: each XML part's attributes, by element: (qualified tag, qualified attribute)
     attributes: dict[str, set[tuple[str, str]]] = field(default_factory=dict)
+    #: each sheet part's formula cells and what they save: (row, column) → (their type, the
+    #: saved text, None for none), as read; what a preview shows of a formula
+    formula_values: dict[str, dict[tuple[int, int], tuple[str | None, str | None]]] = field(
+        default_factory=dict
+    )
     #: the values of the watched attributes (see :func:`inspect_untrusted`): (part, element's
     #: local tag, attribute, value)
     values: set[tuple[str, str, str, str]] = field(default_factory=set)
@@ -214,6 +219,13 @@ class _Checker:
         self.depth = 0  # of the element being read
         self.extension: int | None = None  # the depth of the extension being read, if any
         self.outside: set[str] = set()  # the elements met outside any extension
+        # the cell being read in a sheet part: (row, column, type), whether it has a formula,
+        # and its saved value's text so far (None outside a <v>)
+        self.sheet = part.startswith("xl/worksheets/")
+        self.cell: tuple[int, int, str | None] | None = None
+        self.has_formula = False
+        self.value: list[str] | None = None
+        self.saved: str | None = None
 
     def refuse(self, reason: str) -> None:
         raise WorkbookRefused(self.path, reason)
@@ -231,6 +243,8 @@ class _Checker:
                 if (tag, name) in self.watch:
                     self.census.values.add((self.part, tag, name, value))
         if tag not in _COUNTED:  # most elements: nothing to place or count
+            if tag == "v" and self.cell is not None:
+                self.value = []
             return
         beyond = self.position.start(tag, attrib)
         if beyond is not None:
@@ -248,6 +262,9 @@ class _Checker:
         if tag == "c":
             census.cells += 1
             self.arrays.written(self.position.row, self.position.column)
+            if self.sheet:
+                self.cell = (self.position.row, self.position.column, attrib.get("t"))
+                self.has_formula, self.saved = False, None
             if census.cells > MAX_CELLS:
                 self.refuse(
                     f"too large: its sheets hold more than {MAX_CELLS:,} cells, the limit of "
@@ -256,6 +273,7 @@ class _Checker:
                 )
         elif tag == "f":
             census.formulas += 1
+            self.has_formula = True
             self.arrays.formula(attrib)
             self.formula = 0
             if census.formulas > MAX_FORMULAS:
@@ -265,14 +283,25 @@ class _Checker:
                 )
 
     def data(self, text: str) -> None:
+        if self.value is not None:
+            self.value.append(text)
         if self.formula is not None:
             self.formula += len(text)
             if self.formula > MAX_FORMULA:
                 self.refuse(f"{self.part} has a formula longer than {MAX_FORMULA:,} characters")
 
     def end(self, qualified: str) -> None:
-        if qualified.rpartition("}")[2] == "f":
+        tag = qualified.rpartition("}")[2]
+        if tag == "f":
             self.formula = None
+        elif tag == "v" and self.value is not None:
+            self.saved, self.value = "".join(self.value), None
+        elif tag == "c" and self.cell is not None:
+            if self.has_formula:
+                row, column, kind = self.cell
+                values = self.census.formula_values.setdefault(self.part, {})
+                values[(row, column)] = (kind, self.saved)
+            self.cell = None
         if self.depth == self.extension:
             self.extension = None
         self.depth -= 1

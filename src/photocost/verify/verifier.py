@@ -22,7 +22,7 @@ from typing import Any
 
 from openpyxl.workbook.workbook import Workbook
 
-from ..boundary.open_workbook import saved_values, workbook_from_bytes
+from ..boundary.open_workbook import formula_saved_values, saved_values, workbook_from_bytes
 from ..boundary.recalc import find_soffice, libreoffice_recalculate, read_values
 from ..boundary.untrusted import Census, inspect_untrusted, read_untrusted
 from ..core.errors import InputError, PhotocostError
@@ -317,8 +317,11 @@ class Verifier:
             want = reference_cells(estimate)
             risk = risk_cells(estimate, chosen) if trials else {}
             asked = {*want, *risk, *everywhere, *cached_refs(charts)}
-            try:  # the saved values of every cell checked: one read-only pass, Trials unread
-                cached = saved_values(checked.data, asked, shown)
+            try:  # the saved values of every cell checked: from what the reads so far hold,
+                # else one read-only pass (the Trials sheet unread either way)
+                cached = formula_saved_values(checked.census, found, package, asked)
+                if cached is None:
+                    cached = saved_values(checked.data, asked, shown)
             except PhotocostError as error:
                 report.refused = error.message
                 return report
