@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import re
+import warnings
 import zipfile
 from pathlib import Path
 
@@ -24,7 +25,9 @@ FIXTURES = Path(__file__).parent / "fixtures"
 
 def _every_cell(path: Path) -> list[tuple[str, str]]:
     """Every written cell of every sheet but the trials' table, and one beyond each sheet."""
-    wb = openpyxl.load_workbook(path, read_only=True)
+    with warnings.catch_warnings():  # Gnumeric's save has no default style: harmless
+        warnings.filterwarnings("ignore", "Workbook contains no default style")
+        wb = openpyxl.load_workbook(path, read_only=True)
     refs = []
     for ws in wb.worksheets:
         if ws.title == "Trials":
