@@ -23,7 +23,7 @@ from openpyxl.utils.cell import get_column_letter, range_boundaries
 from openpyxl.utils.datetime import to_excel
 
 from .findings import Finding, Report
-from .saved_values import STALE_RTOL
+from .saved_values import STALE_RTOL, _is_number
 
 __all__ = [
     "ChartPart",
@@ -182,10 +182,6 @@ def _number(text: str) -> float | None:
     except ValueError:
         return None
     return value if math.isfinite(value) else None
-
-
-def _is_number(value: object) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool)
 
 
 def _as_drawn(value: Any) -> Any:

@@ -150,6 +150,14 @@ _TEXT_BODY = frozenset({
     "rIns", "bIns", "numCol", "spcCol", "rtlCol", "fromWordArt", "anchor", "anchorCtr",
     "forceAA", "upright", "compatLnSpc",
 })  # fmt: skip
+#: a chart style's entries: the format Excel gives each kind of chart element
+_STYLE_ENTRIES = (
+    "axisTitle", "categoryAxis", "chartArea", "dataLabel", "dataLabelCallout", "dataPoint",
+    "dataPoint3D", "dataPointLine", "dataPointMarker", "dataPointWireframe", "dataTable",
+    "downBar", "dropLine", "errorBar", "floor", "gridlineMajor", "gridlineMinor", "hiLoLine",
+    "leaderLine", "legend", "plotArea", "plotArea3D", "seriesAxis", "seriesLine", "title",
+    "trendline", "trendlineLabel", "upBar", "valueAxis", "wall",
+)  # fmt: skip
 #: each element's attributes, of the elements on the lists above: the schema's for it, less
 #: those that change what the workbook computes or runs and that no honest save writes for a
 #: workbook like this one (a cell's metadata, which makes a formula a dynamic array or a value
@@ -376,13 +384,7 @@ ATTRIBUTES: dict[str, dict[str, frozenset[str]]] = {
         "dataPointMarkerLayout": frozenset({"symbol", "size"}),
         **{ref: frozenset({"idx", "mods"}) for ref in ("lnRef", "fillRef", "effectRef",
                                                        "fontRef")},
-        **{entry: frozenset({"mods"}) for entry in (
-            "axisTitle", "categoryAxis", "chartArea", "dataLabel", "dataLabelCallout",
-            "dataPoint", "dataPoint3D", "dataPointLine", "dataPointMarker",
-            "dataPointWireframe", "dataTable", "downBar", "dropLine", "errorBar", "floor",
-            "gridlineMajor", "gridlineMinor", "hiLoLine", "leaderLine", "legend", "plotArea",
-            "plotArea3D", "seriesAxis", "seriesLine", "title", "trendline", "trendlineLabel",
-            "upBar", "valueAxis", "wall")},
+        **{entry: frozenset({"mods"}) for entry in _STYLE_ENTRIES},
         "spPr": frozenset({"bwMode"}),
         "bodyPr": _TEXT_BODY,
         "defRPr": _TEXT_RUN | {"kumimoji", "bmk", "smtId"},
@@ -537,13 +539,8 @@ _CALC_CHAIN_ATTRIBUTES = {MAIN: {"c": frozenset({"r", "i", "s", "l", "t", "a"}),
 #: write a colour; no picture fill, no hyperlink
 CHART_STYLE = {
     CS: frozenset({
-        "chartStyle", "colorStyle", "variation", "styleClr", "axisTitle", "categoryAxis",
-        "chartArea", "dataLabel", "dataLabelCallout", "dataPoint", "dataPoint3D",
-        "dataPointLine", "dataPointMarker", "dataPointMarkerLayout", "dataPointWireframe",
-        "dataTable", "downBar", "dropLine", "errorBar", "floor", "gridlineMajor",
-        "gridlineMinor", "hiLoLine", "leaderLine", "legend", "plotArea", "plotArea3D",
-        "seriesAxis", "seriesLine", "title", "trendline", "trendlineLabel", "upBar",
-        "valueAxis", "wall", "lnRef", "lineWidthScale", "fillRef", "effectRef", "fontRef",
+        "chartStyle", "colorStyle", "variation", "styleClr", *_STYLE_ENTRIES,
+        "dataPointMarkerLayout", "lnRef", "lineWidthScale", "fillRef", "effectRef", "fontRef",
         "spPr", "defRPr", "bodyPr", "extLst",
     }),
     DRAWINGML: CHART_PART[DRAWINGML] | {"scrgbClr", "hslClr", "noAutofit"},
