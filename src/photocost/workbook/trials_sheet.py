@@ -21,7 +21,7 @@ from __future__ import annotations
 from typing import Any
 
 from openpyxl.styles import Font
-from openpyxl.utils import get_column_letter
+from openpyxl.utils import column_index_from_string, get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
@@ -110,8 +110,9 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     for label, row in L.TRIAL_PARAM_ROWS.items():
         ws.cell(row=row, column=L.SAMPLE_FIRST_COL - 1, value=label).font = HEADER_FONT
     trial_col = "A"
-    for k in range(trials):
-        ws[f"{trial_col}{L.TRIAL_FIRST_ROW + k}"] = k + 1
+    column = column_index_from_string(trial_col)
+    for k in range(trials):  # by row and column: 100,000 addresses not parsed back
+        ws.cell(row=L.TRIAL_FIRST_ROW + k, column=column, value=k + 1)
     percentiles: dict[str, str] = {}
     ranges = _input_columns(ws, est, table, L.trial_range(trial_col, trials), percentiles)
     ranges = _output_columns(ws, table, ranges)
