@@ -16,7 +16,7 @@ import zipfile
 import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 from xml.etree.ElementTree import ParseError
 
 from defusedxml import DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden
@@ -31,6 +31,7 @@ __all__ = [
     "MAX_FORMULAS",
     "MAX_UNPACKED_BYTES",
     "Census",
+    "FormulaText",
     "WorkbookRefused",
     "inspect_untrusted",
     "read_limited",
@@ -99,6 +100,22 @@ def _check_element(tag: str, element: Any, part: str, counts: dict[str, int]) ->
     return None
 
 
+#: the elements whose text is a formula, in any namespace: a cell's (and a chart's series',
+#: an x14 rule's ``xm:f``), a defined name's, a conditional format's and a validation's
+FORMULA_TEXTS = frozenset({"f", "definedName", "formula", "formula1", "formula2"})
+
+
+class FormulaText(NamedTuple):
+    """A formula's text as the file holds it, and where: its part, its element's local tag,
+    the cell of a sheet's cell formula, or the name a defined name defines."""
+
+    part: str
+    tag: str
+    cell: tuple[int, int] | None
+    name: str | None
+    text: str
+
+
 @dataclass
 class Census:
     """What a checked file holds that decides what reading and recomputing it costs."""
@@ -110,6 +127,8 @@ class Census:
     #: the cells an engine recomputing it fills beyond the written ones: the array formulas'
     #: ranges (LibreOffice and ``formulas`` fill each cell of them)
     arrays: int = 0
+    #: the cells each part writes (of ``cells``), by part name
+    part_cells: dict[str, int] = field(default_factory=dict)
 
     #: each XML part's elements, by qualified tag (``{namespace}local``)
     elements: dict[str, set[str]] = field(default_factory=dict)
@@ -126,6 +145,9 @@ class Census:
     #: the values of the watched attributes (see :func:`inspect_untrusted`): (part, element's
     #: local tag, attribute, value)
     values: set[tuple[str, str, str, str]] = field(default_factory=set)
+    #: every formula text, anywhere in the package, that the ``suspect`` pattern finds
+    #: something in (see :func:`inspect_untrusted`)
+    suspects: list[FormulaText] = field(default_factory=list)
 
     @property
     def computed(self) -> int:
@@ -207,14 +229,23 @@ class _Checker:
     built, so a large sheet costs no memory), its cells counted into the census."""
 
     def __init__(
-        self, part: str, path: str, census: Census, watch: frozenset[tuple[str, str]]
+        self,
+        part: str,
+        path: str,
+        census: Census,
+        watch: frozenset[tuple[str, str]],
+        suspect: re.Pattern[str] | None,
     ) -> None:
         self.part, self.path, self.census, self.watch = part, path, census, watch
+        self.suspect = suspect
+        self.text: list[str] | None = None  # a formula's text so far (FORMULA_TEXTS)
+        self.named: str | None = None  # the name a defined name being read defines
         self.watched = {tag for tag, _ in watch}  # a cell's attributes are not read one by one
         self.shapes: set[tuple[str, ...]] = set()  # (tag, its attributes' names), as met
         self.counts: dict[str, int] = {}
         self.position = _Position()
         self.arrays = _Arrays()
+        self.cells_before = census.cells
         self.formula: int | None = None  # the length so far of an <f> being read
         self.depth = 0  # of the element being read
         self.extension: int | None = None  # the depth of the extension being read, if any
@@ -242,6 +273,8 @@ class _Checker:
             for name, value in attrib.items():
                 if (tag, name) in self.watch:
                     self.census.values.add((self.part, tag, name, value))
+        if self.suspect is not None and tag in FORMULA_TEXTS:
+            self.text, self.named = [], attrib.get("name")
         if tag not in _COUNTED:  # most elements: nothing to place or count
             if tag == "v" and self.cell is not None:
                 self.value = []
@@ -283,6 +316,8 @@ class _Checker:
                 )
 
     def data(self, text: str) -> None:
+        if self.text is not None:
+            self.text.append(text)
         if self.value is not None:
             self.value.append(text)
         if self.formula is not None:
@@ -292,6 +327,9 @@ class _Checker:
 
     def end(self, qualified: str) -> None:
         tag = qualified.rpartition("}")[2]
+        if self.text is not None and tag in FORMULA_TEXTS:
+            self._suspect(tag, "".join(self.text))
+            self.text = None
         if tag == "f":
             self.formula = None
         elif tag == "v" and self.value is not None:
@@ -306,7 +344,15 @@ class _Checker:
             self.extension = None
         self.depth -= 1
 
+    def _suspect(self, tag: str, text: str) -> None:
+        """Record a formula's text when the suspect pattern finds something in it."""
+        assert self.suspect is not None
+        if self.suspect.search(text):
+            cell = self.cell[:2] if tag == "f" and self.cell is not None else None
+            self.census.suspects.append(FormulaText(self.part, tag, cell, self.named, text))
+
     def close(self) -> None:
+        self.census.part_cells[self.part] = self.census.cells - self.cells_before
         self.census.arrays += self.arrays.extra
         elements = self.census.elements.setdefault(self.part, set())
         attributes = self.census.attributes.setdefault(self.part, set())
@@ -322,10 +368,11 @@ def _check_xml(
     path: str,
     census: Census,
     watch: frozenset[tuple[str, str]] = frozenset(),
+    suspect: re.Pattern[str] | None = None,
 ) -> None:
     """Parse one XML part as a stream through defusedxml (DTDs and entities forbidden),
     within bounds, counting its cells into ``census``."""
-    checker = _Checker(info.filename, path, census, watch)
+    checker = _Checker(info.filename, path, census, watch, suspect)
     parser = XMLParser(target=checker, forbid_dtd=True, forbid_entities=True)
     try:
         with zf.open(info) as stream:
@@ -400,6 +447,7 @@ def inspect_untrusted(
     kind: str = "xlsx",
     vba: bool = False,
     watch: frozenset[tuple[str, str]] = frozenset(),
+    suspect: re.Pattern[str] | None = None,
 ) -> Checked:
     """A workbook file's bytes that passed every check, with its :class:`Census`;
     :class:`WorkbookRefused` if it did not (see :func:`read_untrusted`).
@@ -409,6 +457,9 @@ def inspect_untrusted(
     run; its signature and anything else macro-enabled is still refused. The census records
     each part's elements, and the values of the ``watch`` attributes ((element's local tag,
     attribute) pairs, unqualified attributes only): what verify's element audit allows by list.
+    With ``suspect`` it records every formula text (:data:`FORMULA_TEXTS`) the pattern finds
+    something in: what verify reads for a reach outside the workbook before anything
+    recomputes the file.
     """
     required, described, main_part = _KINDS[kind]
     path = Path(path)
@@ -466,7 +517,7 @@ def inspect_untrusted(
                 if binary:
                     _check_binary(zf, info, shown)
                 else:
-                    _check_xml(zf, info, shown, census, watch)
+                    _check_xml(zf, info, shown, census, watch, suspect)
     except _DAMAGED as exc:
         raise WorkbookRefused(shown, f"a damaged zip archive ({exc})") from exc
     return Checked(data, census)

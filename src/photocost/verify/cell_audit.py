@@ -25,6 +25,7 @@ from .formula_tree import FormulaSyntaxError, functions, parse, references, same
 
 __all__ = [
     "FORBIDDEN_FUNCTIONS",
+    "SUSPECT",
     "audit_cells",
     "cell_formula",
     "editable",
@@ -38,6 +39,15 @@ FORBIDDEN_FUNCTIONS = frozenset(
     {"WEBSERVICE", "FILTERXML", "INDIRECT", "HYPERLINK", "CALL", "REGISTER.ID", "RTD", "INFO"}
 )
 _OUTSIDE = re.compile(r"\[[^\]]*\]|\|")  # [1]Sheet!A1 or [book.xlsx]..., and DDE's app|topic
+#: what any formula :func:`forbidden` finds something in holds somewhere (it may be in a text,
+#: or a name's part): a quick first look, read as the file streams by (its census) and before
+#: a formula is parsed; one it finds nothing in needs no parse
+SUSPECT = re.compile(
+    r"[\[|]|(?<![A-Za-z0-9_])(?:"
+    + "|".join(re.escape(name) for name in sorted(FORBIDDEN_FUNCTIONS))
+    + r")(?![A-Za-z0-9_])",
+    re.IGNORECASE,
+)
 
 
 def editable(cell: Any) -> bool:
@@ -194,7 +204,7 @@ def audit_cells(
         theirs = formula is not None and not (
             key in want_cells and cell_formula(want_cells[key]) == formula
         )
-        if theirs and (reason := forbidden(formula)) is not None:
+        if theirs and SUSPECT.search(formula) and (reason := forbidden(formula)) is not None:
             findings.append(
                 Finding("formula-forbidden", sheet, coord, what(sheet, coord), "none", reason)
             )

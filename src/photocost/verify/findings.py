@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
-__all__ = ["COSMETIC", "KINDS", "Finding", "FindingKind", "Report", "kinds_table"]
+__all__ = ["COSMETIC", "KINDS", "Finding", "FindingKind", "Report", "kinds_table", "stopping"]
 
 
 class FindingKind(str):
@@ -77,6 +78,8 @@ _ALL = (
         "workbook, styles, shared strings, theme, drawings, charts, document properties, "
         "content types, relationships), neither the generator nor an honest save writes "
         "(named)",
+        stops="the file holds content verify does not know, and what recomputing it would do "
+        "is not known either",
     ),
     FindingKind(
         "macro-content",
@@ -163,6 +166,13 @@ KINDS: dict[str, FindingKind] = {kind: kind for kind in _ALL}
 
 #: the kinds that are warnings: the numbers hold, but something can hide them
 COSMETIC = frozenset(kind for kind in _ALL if kind.cosmetic)
+
+
+def stopping(findings: Iterable[Finding]) -> str | None:
+    """Why the numbers are not checked, when a finding's kind stops them: the first such kind
+    of the table's order that the findings hold."""
+    found = {f.kind for f in findings}
+    return next((kind.stops for kind in _ALL if kind.stops and kind in found), None)
 
 
 def kinds_table() -> str:
