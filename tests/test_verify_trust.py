@@ -421,18 +421,25 @@ def test_engine_both_recomputes_the_files_own_formulas_on_request(small_copy, mo
     import photocost.verify.verifier as verifier_module
 
     asked = []
-    real = verifier_module.recompute
+    real_formulas, real_libreoffice = verifier_module.recompute, verifier_module.Recalculation
 
-    def spy(path, engine, refs=()):
-        asked.append((Path(path), engine))
-        return real(path, engine, refs)
+    def formulas(data, name, refs=()):
+        asked.append(("formulas", name, data))
+        return real_formulas(data, name, refs)
 
-    monkeypatch.setattr(verifier_module, "recompute", spy)
+    def libreoffice(data, name):
+        asked.append(("libreoffice", name, data))
+        return real_libreoffice(data, name)
+
+    monkeypatch.setattr(verifier_module, "recompute", formulas)
+    monkeypatch.setattr(verifier_module, "Recalculation", libreoffice)
     assert Verifier().verify(copy).status == 0 and asked == []  # auto: clean, no formulas
     report = Verifier("both").verify(copy)
     assert report.status == 0 and report.engines == ("formulas", "libreoffice")
-    # the file itself, by formulas and by LibreOffice (which runs while the rest is read)
-    assert sorted(asked) == [(copy, "formulas"), (copy, "libreoffice")]
+    # the file's own bytes, as checked, by formulas and by LibreOffice (which runs while the
+    # rest is read)
+    data = copy.read_bytes()
+    assert sorted(asked) == [("formulas", str(copy), data), ("libreoffice", copy.name, data)]
 
 
 @pytest.mark.libreoffice

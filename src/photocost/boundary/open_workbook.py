@@ -19,7 +19,13 @@ from openpyxl.workbook.workbook import Workbook
 
 from .untrusted import Census, WorkbookRefused, read_untrusted
 
-__all__ = ["formula_saved_values", "load_untrusted", "saved_values", "workbook_from_bytes"]
+__all__ = [
+    "formula_saved_values",
+    "load_untrusted",
+    "saved_values",
+    "sheet_parts",
+    "workbook_from_bytes",
+]
 
 
 #: what openpyxl raises on a part that passed the checks but does not make a workbook (a bad
@@ -109,7 +115,7 @@ _R_ID = "{http://schemas.openxmlformats.org/officeDocument/2006/relationships}id
 _SHEET = "{http://schemas.openxmlformats.org/spreadsheetml/2006/main}sheet"
 
 
-def _sheet_parts(package: zipfile.ZipFile) -> dict[str, str]:
+def sheet_parts(package: zipfile.ZipFile) -> dict[str, str]:
     """Each sheet's name → its part, from the workbook part and its relationships (checked
     bytes, read with defusedxml); empty when the workbook is not where openpyxl's files
     keep it."""
@@ -172,7 +178,7 @@ def formula_saved_values(
     read-only pass reads them, as before."""
     from openpyxl.utils.cell import coordinate_to_tuple
 
-    parts = _sheet_parts(package)
+    parts = sheet_parts(package)
     found_values: dict[tuple[str, str], Any] = {}
     for sheet, cell in refs:
         if sheet not in found.sheetnames:

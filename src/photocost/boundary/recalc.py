@@ -31,6 +31,7 @@ __all__ = [
     "gnumeric_recalculate",
     "libreoffice_recalculate",
     "read_values",
+    "stop_session",
 ]
 
 
@@ -182,13 +183,15 @@ def libreoffice_recalculate(
     timeout: float = TIMEOUT_PER_FILE,
     to: str = "xlsx",
     memory: int = MEMORY_LIMIT,
+    started: Callable[[subprocess.Popen], None] | None = None,
 ) -> list[Path]:
     """Open each workbook in headless LibreOffice, recalculate everything, save it as ``to``.
 
     ``to`` is ``xlsx`` (the recalculated workbook), ``ods`` (as LibreOffice's own format) or
     ``pdf`` (its visible sheets, printed). LibreOffice gets ``timeout`` seconds a file; past
     that it is killed with every process it started (soffice.bin outlived its parent).
-    It may take ``memory`` bytes of address space at most.
+    It may take ``memory`` bytes of address space at most. ``started`` is given the process
+    as soon as it runs (so another thread may stop it: :func:`stop_session`).
     The originals are not touched: the results go to ``outdir`` under the same names. A
     private LibreOffice profile forces recalculation on load (LibreOffice otherwise trusts the
     values cached in the file).
@@ -216,7 +219,9 @@ def libreoffice_recalculate(
             *map(str, paths),
         ]
         env = dict(os.environ, HOME=profile)
-        done = _run_killable(command, env, timeout * max(1, len(paths)), LibreOfficeError, memory)
+        done = _run_killable(
+            command, env, timeout * max(1, len(paths)), LibreOfficeError, memory, started
+        )
     results = [outdir / f"{p.stem}.{to}" for p in paths]
     missing = [p.name for p in results if not p.exists()]
     if done.returncode != 0 or missing:
@@ -231,9 +236,10 @@ def _run_killable(
     timeout: float,
     error: type[LibreOfficeError],
     memory: int = MEMORY_LIMIT,
+    started: Callable[[subprocess.Popen], None] | None = None,
 ) -> subprocess.CompletedProcess:
     """Run ``command`` in a session of its own, within ``memory`` bytes of address space;
-    past ``timeout`` kill the whole session."""
+    past ``timeout`` kill the whole session. ``started`` is given the process once it runs."""
 
     def limit() -> None:  # in the child, before it runs the program
         resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
@@ -247,14 +253,22 @@ def _run_killable(
         start_new_session=True,
         preexec_fn=limit if memory and resource is not None else None,
     ) as process:
+        if started is not None:
+            started(process)
         try:
             stdout, stderr = process.communicate(timeout=timeout)
         except subprocess.TimeoutExpired:
-            with contextlib.suppress(ProcessLookupError):
-                os.killpg(process.pid, signal.SIGKILL)
+            stop_session(process)
             process.communicate()
             raise error(f"no answer within {timeout:.0f} s; stopped") from None
     return subprocess.CompletedProcess(command, process.returncode, stdout, stderr)
+
+
+def stop_session(process: subprocess.Popen) -> None:
+    """Kill a process run by :func:`_run_killable` and every process it started (its session);
+    one already gone is no error."""
+    with contextlib.suppress(ProcessLookupError):
+        os.killpg(process.pid, signal.SIGKILL)
 
 
 def gnumeric_recalculate(path: Path, outdir: Path, timeout: float = TIMEOUT_PER_FILE) -> Path:

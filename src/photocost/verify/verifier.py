@@ -11,20 +11,27 @@ against them; a file with findings is recomputed from its own formulas.
 
 from __future__ import annotations
 
+import hashlib
 import io
 import tempfile
 import zipfile
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
+from contextlib import ExitStack
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from openpyxl.workbook.workbook import Workbook
 
-from ..boundary.open_workbook import formula_saved_values, saved_values, workbook_from_bytes
+from ..boundary.open_workbook import (
+    formula_saved_values,
+    saved_values,
+    sheet_parts,
+    workbook_from_bytes,
+)
 from ..boundary.recalc import find_soffice, libreoffice_recalculate, read_values
-from ..boundary.untrusted import Census, inspect_untrusted, read_untrusted
+from ..boundary.untrusted import Census, Checked, inspect_untrusted, read_untrusted
 from ..core.errors import InputError, PhotocostError
 from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
 from ..core.uncertainty import DEFAULT_DELTA
@@ -35,7 +42,7 @@ from ..workbook.build import build_workbook
 from ..workbook.read import scenario_from_workbook, sheet_inputs_from_workbook
 from ..workbook.sheet_inputs import SheetInputs
 from .audit import audit, risk_settings, trials_of
-from .cell_audit import cell_formula, editable_cells
+from .cell_audit import SUSPECT, cell_formula, editable_cells
 from .chart_audit import audit_charts, cached_refs, check_chart_caches, read_charts
 from .compare import (
     RESULT_REFS,
@@ -47,10 +54,11 @@ from .compare import (
 )
 from .editable_audit import spread_findings
 from .element_audit import WATCHED, audit_elements
-from .engines import ENGINES, RECOMPUTE_LIMITS
-from .findings import KINDS, Finding, Report
+from .engines import EARLY_CELLS, ENGINES, RECOMPUTE_LIMITS
+from .findings import Finding, Report
 from .package_audit import VBA_PART, audit_parts, is_xlsm
-from .recompute import recompute
+from .reach_audit import reach_findings, recompute_hazard
+from .recompute import Recalculation, recompute
 from .saved_values import check_cached, check_everywhere, check_risk_saved, record
 
 __all__ = [
@@ -87,8 +95,9 @@ class Verifier:
         self._expected: dict[int, Workbook] = {}
         #: the default scenario, as a file's own compares with it (wherever it came from)
         self._default = replace(default_scenario(), origin="")
-        #: each file of a folder → LibreOffice's recalculated copy (one soffice run for all)
-        self._recalculated: dict[Path, Path] = {}
+        #: each file of a folder → the digest of the bytes LibreOffice recalculated (None: the
+        #: file is its output) and its recalculated copy (one soffice run for all)
+        self._recalculated: dict[Path, tuple[bytes | None, Path]] = {}
 
     def verify_all(
         self, paths: list[Path], progress: Callable[[int], None] | None = None
@@ -109,33 +118,49 @@ class Verifier:
                 self._recalculated = {}
 
     def _recalculate_all(self, paths: list[Path], tmp: Path) -> None:
-        copies = {}
+        """One LibreOffice run for the folder's files, each checked first as verify checks
+        it: a file refused, or one that anything found so far says LibreOffice may not open
+        (:func:`.reach_audit.recompute_hazard`), is left out. Each result is kept with the
+        digest of the bytes it recalculated: verify uses it only for the same bytes."""
+        copies, digests = {}, {}
         for i, path in enumerate(paths):
             if Path(path).suffix.lower() != ".xlsx":
                 continue  # an .ods goes its own way (converted first)
             try:
-                data = read_untrusted(Path(path))
+                checked = inspect_untrusted(Path(path), watch=WATCHED, suspect=SUSPECT)
             except PhotocostError:
                 continue  # refused: verify says why, and LibreOffice never opens it
+            if recompute_hazard(checked.census, _first_findings(checked)) is not None:
+                continue  # verify says why its numbers are not checked
             copy = tmp / "in" / f"{i:05d}-{Path(path).name}"  # two folders may share a name
             copy.parent.mkdir(exist_ok=True)
-            copy.write_bytes(data)
-            copies[Path(path)] = copy
+            copy.write_bytes(checked.data)
+            copies[Path(path)], digests[Path(path)] = copy, _digest(checked.data)
         if not copies:
             return
         try:
             outs = libreoffice_recalculate(list(copies.values()), tmp / "out")
         except PhotocostError:
             return  # each file is then recalculated on its own, and a failure is its own
-        self._recalculated = dict(zip(copies, outs, strict=True))
+        self._recalculated = {
+            path: (digests[path], out) for path, out in zip(copies, outs, strict=True)
+        }
 
-    def _libreoffice(self, path: Path, refs: list[Ref]) -> dict:
+    def _libreoffice(
+        self, path: Path, checked: Checked, early: Recalculation | None, refs: list[Ref]
+    ) -> dict:
         """The cells ``refs`` as LibreOffice recalculates the file: from the folder's one run
-        when there was one, else in a run of its own."""
-        done = self._recalculated.get(Path(path))
-        if done is not None and done.is_file():
+        when there was one, else from the run started early, else in a run of its own."""
+        digest, done = self._recalculated.get(Path(path), (None, None))
+        if done is not None and done.is_file() and digest in (None, _digest(checked.data)):
             return read_values(done, refs)
-        return recompute(path, "libreoffice", refs)
+        if early is not None:
+            return early.values(refs)
+        run = Recalculation(checked.data, Path(path).name)
+        try:
+            return run.values(refs)
+        finally:
+            run.close()
 
     @property
     def expected(self) -> Workbook:
@@ -241,14 +266,14 @@ class Verifier:
             )
             return report
         try:
-            read_untrusted(path, "ods")
+            data = read_untrusted(path, "ods")
             with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
                 copy = Path(tmp) / "in" / path.name
                 copy.parent.mkdir()
-                copy.write_bytes(path.read_bytes())
+                copy.write_bytes(data)  # the bytes checked, not the file read again
                 (converted,) = libreoffice_recalculate([copy], Path(tmp) / "out")
                 # the conversion is LibreOffice's recalculation: its values, not a second run
-                self._recalculated[converted] = converted
+                self._recalculated[converted] = (None, converted)
                 try:
                     report = self._verify(converted, str(path), "libreoffice")
                 finally:
@@ -262,15 +287,65 @@ class Verifier:
     def _verify(self, path: Path, shown: str, engine: str) -> Report:
         report = Report(shown, allow_cosmetic=self.allow_cosmetic)
         try:
-            checked = inspect_untrusted(path, vba=is_xlsm(path), watch=WATCHED)
-            found = workbook_from_bytes(checked.data, shown=shown)
+            checked = inspect_untrusted(path, vba=is_xlsm(path), watch=WATCHED, suspect=SUSPECT)
         except PhotocostError as error:
             report.refused = error.message
             return report
+        package = zipfile.ZipFile(io.BytesIO(checked.data))
+        # what decides whether LibreOffice may open the file at all, read first
+        report.findings += _first_findings(checked, package, vba=is_xlsm(path))
+        with ExitStack() as stack:
+            early = self._early(path, engine, checked, package, report.findings)
+            if early is not None:
+                stack.callback(early.close)
+            self._audit_and_check(report, path, engine, checked, package, early)
+        return report
+
+    def _early(
+        self,
+        path: Path,
+        engine: str,
+        checked: Checked,
+        package: zipfile.ZipFile,
+        findings: list[Finding],
+    ) -> Recalculation | None:
+        """LibreOffice started now, to recalculate while the file is read and audited: when
+        it is asked for (``--engine libreoffice`` or ``both``) or likely (more cells outside
+        the Trials sheet than :data:`EARLY_CELLS`, which the generator's own file never
+        holds: cells it leaves empty hold something), and nothing found so far says it may
+        not open the file. It is stopped, unread, if the audit then says it is not wanted."""
+        census = checked.census
+        trials = census.part_cells.get(sheet_parts(package).get(L.TRIALS, ""), 0)
+        if Path(path) in self._recalculated or find_soffice() is None:
+            return None
+        if census.computed > RECOMPUTE_LIMITS["libreoffice"]:
+            return None
+        if recompute_hazard(census, findings) is not None:
+            return None
+        likely = engine == "auto" and census.cells - trials > EARLY_CELLS
+        if engine in ("libreoffice", "both") or likely:
+            return Recalculation(checked.data, Path(path).name)
+        return None
+
+    def _audit_and_check(
+        self,
+        report: Report,
+        path: Path,
+        engine: str,
+        checked: Checked,
+        package: zipfile.ZipFile,
+        early: Recalculation | None,
+    ) -> None:
+        """The file's audit against the generator's, then its numbers and saved values."""
+        shown = report.path
+        try:
+            found = workbook_from_bytes(checked.data, shown=shown)
+        except PhotocostError as error:
+            report.refused = error.message
+            return
         except (OSError, ValueError, KeyError) as error:  # openpyxl on a damaged part
             report.refused = f"{shown}: cannot be read as a workbook ({error})"
-            return report
-
+            return
         trials = trials_of(found)
         scenario = self._scenario_of(found, shown, report)
         seed, chosen = risk_settings(found)
@@ -282,9 +357,6 @@ class Verifier:
             kept = seed == DEFAULT_SEED
             estimate = run_estimate(scenario, delta, trials or None, seed, keep_trials=kept)
         generator = self._generator(scenario, trials, sheet or SheetInputs(delta), estimate)
-        package = zipfile.ZipFile(io.BytesIO(checked.data))
-        report.findings += audit_parts(package, vba=is_xlsm(path))
-        report.findings += audit_elements(checked.census)
         macros = any(f.kind == "macro-content" for f in report.findings)
         if is_xlsm(path) and VBA_PART in package.namelist() and not macros:
             report.notes.append(
@@ -295,25 +367,24 @@ class Verifier:
         charts = read_charts(package)
         report.findings += audit_charts(charts, generator)
         clean = all(f.kind.cosmetic for f in report.findings)  # the formulas are intact
-        found_kinds = {f.kind for f in report.findings}
-        stop = next((k.stops for k in KINDS.values() if k.stops and k in found_kinds), None)
+        stop = recompute_hazard(checked.census, report.findings)
         if stop is not None:  # e.g. recomputing would follow a link or a WEBSERVICE call
             report.notes.append(f"numbers not checked: {stop}")
-            return report
+            return
         if scenario is None or estimate is None:
             report.notes.append("numbers not checked: the inputs are not all valid numbers")
-            return report
+            return
         engines = _engines(engine, clean, checked.census, report)
         report.engines = engines
         if not engines:
-            return report  # the findings stand; a note says why nothing recomputed them
+            return  # the findings stand; a note says why nothing recomputed them
         # LibreOffice recalculates in a process of its own while the saved values are read
         everywhere = [ref for refs in _saved_cells(generator) for ref in refs]
         with ThreadPoolExecutor(max_workers=1) as pool:
             libreoffice = None
             if "libreoffice" in engines:
                 lo_refs = [*RESULT_REFS, *RISK_RESULT_REFS, *everywhere]
-                libreoffice = pool.submit(self._libreoffice, path, lo_refs)
+                libreoffice = pool.submit(self._libreoffice, path, checked, early, lo_refs)
             want = reference_cells(estimate)
             risk = risk_cells(estimate, chosen) if trials else {}
             asked = {*want, *risk, *everywhere, *cached_refs(charts)}
@@ -324,8 +395,10 @@ class Verifier:
                     cached = saved_values(checked.data, asked, shown)
             except PhotocostError as error:
                 report.refused = error.message
-                return report
-            recomputed = _numbers(report, path, engines, clean, (want, risk), trials, libreoffice)
+                return
+            recomputed = _numbers(
+                report, checked, shown, engines, clean, (want, risk), trials, libreoffice
+            )
             lo_values = libreoffice.result() if libreoffice is not None else None
         check_cached(report, cached, want, recomputed)
         check_chart_caches(report, charts, cached)
@@ -334,12 +407,29 @@ class Verifier:
         self._check_saved_everywhere(
             report, found, cached, clean, lo_values, generator, sheet, (seed, chosen)
         )
-        return report
+
+
+def _first_findings(
+    checked: Checked, package: zipfile.ZipFile | None = None, vba: bool = False
+) -> list[Finding]:
+    """What the package, its elements and its formula texts show before the workbook is
+    loaded: all that decides whether LibreOffice may open it."""
+    package = package or zipfile.ZipFile(io.BytesIO(checked.data))
+    return (
+        audit_parts(package, vba=vba)
+        + audit_elements(checked.census)
+        + reach_findings(checked.census)
+    )
+
+
+def _digest(data: bytes) -> bytes:
+    return hashlib.sha256(data).digest()
 
 
 def _numbers(
     report: Report,
-    path: Path,
+    checked: Checked,
+    shown: str,
     engines: tuple[str, ...],
     clean: bool,
     expected: tuple[dict[Ref, Expected], dict[Ref, Expected]],
@@ -361,7 +451,7 @@ def _numbers(
             )
         elif name == "formulas":  # the file's own formulas, recomputed
             refs = RESULT_REFS if clean else [*RESULT_REFS, *RISK_RESULT_REFS]
-            recomputed = recompute(path, "formulas", refs)
+            recomputed = recompute(checked.data, shown, refs)
         else:  # one LibreOffice run gives every cell: the saved values' check reads it too
             assert libreoffice is not None
             recomputed = libreoffice.result()
