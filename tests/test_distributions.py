@@ -170,10 +170,17 @@ def test_costs_that_move_together_widen_the_tail():
 
 
 #: SHA-256 of the default 1,000 trials (every input's draws, sorted by symbol, then TPCOST, as
-#: little-endian doubles) computed by commit 775b4ba, the last version before distributions
+#: little-endian doubles) computed by commit 775b4ba, the last version before distributions,
+#: on each kind of machine the project has run on: numpy's float64 log and exp take AVX-512
+#: code where the processor has it, which differs from libm's in the last bit of some draws, so
+#: Brown's trials have one digest where the CPU has AVX-512 and another on an AMD EPYC with
+#: AVX2 only (775b4ba's own code run there on 2026-12-23); Ada County's are the same on both
 BEFORE = {
-    "ada_county_1978.toml": "e9ea8001574ebb27bebb41861f419fd566f7a5e909c11f7ec23e33415ad01869",
-    "brown_1976.toml": "078495ed3fba475213a95ab7e72793cb9dfc6c6a1536cad2f25926b2331e7625",
+    "ada_county_1978.toml": {"e9ea8001574ebb27bebb41861f419fd566f7a5e909c11f7ec23e33415ad01869"},
+    "brown_1976.toml": {
+        "078495ed3fba475213a95ab7e72793cb9dfc6c6a1536cad2f25926b2331e7625",  # AVX-512
+        "6e321998141835967222eeb3f25b36154fd041f437548905c71005e0af3f56ec",  # AVX2
+    },
 }
 
 
@@ -188,12 +195,13 @@ def _digest(table) -> str:
 @pytest.mark.parametrize("name", sorted(BEFORE))
 def test_the_default_trials_are_those_of_the_version_before_bit_for_bit(name):
     est = run_estimate(load_scenario(template_path(name)), mc_samples=1000, keep_trials=True)
-    assert _digest(est.trials()) == BEFORE[name]
+    here = _digest(est.trials())
+    assert here in BEFORE[name]
     # naming the paper's normal and an empty correlation table changes nothing either
     text = template_path(name).read_text(encoding="utf-8")
     named = text.replace("sigma = ", 'distribution = "normal", sigma = ') + "\n[correlation]\n"
     again = run_estimate(parse_scenario(named), mc_samples=1000, keep_trials=True)
-    assert _digest(again.trials()) == BEFORE[name]
+    assert _digest(again.trials()) == here  # on this machine, bit for bit
 
 
 @pytest.mark.parametrize(
