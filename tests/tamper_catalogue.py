@@ -592,6 +592,26 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "stale-values",
         "test_a_point_beyond_its_range_or_over_an_empty_cell_is_a_finding",
     ),
+    (
+        "a defined name calling WEBSERVICE, a formula naming it (LibreOffice never opens it)",
+        "formula-forbidden",
+        "test_a_formula_outside_the_cells_reaching_outside_is_never_recomputed",
+    ),
+    (
+        "a conditional format's or a validation's formula calling WEBSERVICE or INDIRECT",
+        "formula-forbidden",
+        "test_a_formula_outside_the_cells_reaching_outside_is_never_recomputed",
+    ),
+    (
+        "a file in a folder reaching outside (left out of the folder's one LibreOffice run)",
+        "formula-forbidden",
+        "test_a_folder_run_leaves_out_a_file_reaching_outside",
+    ),
+    (
+        "a file changed after the folder's LibreOffice run (recalculated again as read)",
+        "formula-changed",
+        "test_a_file_changed_after_the_folder_run_is_recalculated_as_it_is_now",
+    ),
 ]
 
 
