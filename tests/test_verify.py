@@ -286,6 +286,27 @@ def test_entity_bomb(tmp_path, built):
     refused_quickly(path, "entities or a DTD")
 
 
+@pytest.mark.parametrize(
+    "head, body, said",
+    [
+        ('<!DOCTYPE workbook SYSTEM "http://example.invalid/x.dtd">', "", "entities or a DTD"),
+        ("<!DOCTYPE workbook>", "", "entities or a DTD"),
+        ("", "&undeclared;", "not well-formed XML"),
+        ("", "<x:sheets/>", "not well-formed XML"),  # a prefix no namespace is bound to
+    ],
+    ids=["external DTD", "empty DTD", "undeclared entity", "unbound prefix"],
+)
+def test_what_the_xml_parser_forbids(tmp_path, built, head, body, said):
+    # the checks parse with expat itself, with what defusedxml forbids forbidden
+    text = f'<?xml version="1.0"?>{head}<workbook>{body}</workbook>'
+    path = tmp_path / "dtd.xlsx"
+    with zipfile.ZipFile(built["ada"]) as src, zipfile.ZipFile(path, "w") as dst:
+        for item in src.infolist():
+            data = text.encode() if item.filename == "xl/workbook.xml" else src.read(item)
+            dst.writestr(item, data)
+    refused_quickly(path, said)
+
+
 @pytest.mark.parametrize("suffix", [".xlsx", ".xlsm"])
 def test_macro_enabled(tmp_path, built, suffix):
     # in an .xlsx a VBA project is refused; an .xlsm's is audited, and this one is not one

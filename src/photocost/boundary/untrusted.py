@@ -4,7 +4,9 @@ A workbook is a zip of XML parts. Before openpyxl or ``formulas`` parse one, it 
 into memory (the file itself is never opened for writing) and checked: its size, that it is a
 zip at all, how many entries it has and how large they claim and turn out to be, that no entry
 expands suspiciously (a zip bomb), that no XML part declares a DTD (entity bombs need one, and
-OOXML never has one), and that it carries no macros. Parsing then goes through defusedxml.
+OOXML never has one), and that it carries no macros. The check's own pass over each part goes
+straight to expat with what defusedxml forbids forbidden (a DTD, an entity's declaration, an
+external entity); openpyxl's parse then goes through defusedxml.
 """
 
 from __future__ import annotations
@@ -17,10 +19,9 @@ import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, NamedTuple
-from xml.etree.ElementTree import ParseError
+from xml.parsers import expat
 
 from defusedxml import DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden
-from defusedxml.ElementTree import XMLParser
 
 from ..core.errors import LocatedError
 
@@ -262,6 +263,8 @@ class _Checker:
         raise WorkbookRefused(self.path, reason)
 
     def start(self, qualified: str, attrib: dict[str, str]) -> None:
+        """An element starts: its name as expat gives it (``namespace}local``: made
+        ``{namespace}local`` for the census once per distinct name, at :meth:`close`)."""
         tag = qualified.rpartition("}")[2]
         self.shapes.add((qualified, *attrib))  # few distinct ones: a cell has r, s and t
         self.depth += 1
@@ -356,10 +359,45 @@ class _Checker:
         self.census.arrays += self.arrays.extra
         elements = self.census.elements.setdefault(self.part, set())
         attributes = self.census.attributes.setdefault(self.part, set())
-        self.census.outside.setdefault(self.part, set()).update(self.outside)
+        self.census.outside.setdefault(self.part, set()).update(map(_braced, self.outside))
         for tag, *names in self.shapes:
-            elements.add(tag)
-            attributes.update((tag, name) for name in names)
+            elements.add(_braced(tag))
+            attributes.update((_braced(tag), _braced(name)) for name in names)
+
+
+def _braced(name: str) -> str:
+    """A name as expat gives it with namespaces (``namespace}local``) as ElementTree and the
+    census spell it (``{namespace}local``); a name without a namespace as it is."""
+    return "{" + name if "}" in name else name
+
+
+def _no_dtd(name: str, sysid: str | None, pubid: str | None, internal: bool) -> None:
+    raise DTDForbidden(name, sysid, pubid)
+
+
+def _no_entity(name: str, *rest: Any) -> None:
+    raise EntitiesForbidden(name, None, None, None, None, None)
+
+
+def _no_external(context: str, base: str | None, sysid: str | None, pubid: str | None) -> None:
+    raise ExternalReferenceForbidden(context, base, sysid, pubid)
+
+
+def _parser(checker: _Checker) -> Any:
+    """An expat parser feeding ``checker``, with what defusedxml forbids forbidden: a DTD,
+    an entity's declaration, an external entity (expat itself refuses an entity used but
+    not declared). Straight to expat, not through ElementTree's parser: it would make each
+    element's name and attributes anew in Python, the most of the read's time."""
+    parser = expat.ParserCreate(namespace_separator="}")
+    parser.buffer_text = True
+    parser.StartDoctypeDeclHandler = _no_dtd
+    parser.EntityDeclHandler = _no_entity
+    parser.UnparsedEntityDeclHandler = _no_entity
+    parser.ExternalEntityRefHandler = _no_external
+    parser.StartElementHandler = checker.start
+    parser.EndElementHandler = checker.end
+    parser.CharacterDataHandler = checker.data
+    return parser
 
 
 def _check_xml(
@@ -370,23 +408,24 @@ def _check_xml(
     watch: frozenset[tuple[str, str]] = frozenset(),
     suspect: re.Pattern[str] | None = None,
 ) -> None:
-    """Parse one XML part as a stream through defusedxml (DTDs and entities forbidden),
-    within bounds, counting its cells into ``census``."""
+    """Parse one XML part as a stream (DTDs and entities forbidden, as defusedxml forbids
+    them), within bounds, counting its cells into ``census``."""
     checker = _Checker(info.filename, path, census, watch, suspect)
-    parser = XMLParser(target=checker, forbid_dtd=True, forbid_entities=True)
+    parser = _parser(checker)
     try:
         with zf.open(info) as stream:
             while chunk := stream.read(1 << 16):
-                parser.feed(chunk)
-        parser.close()
+                parser.Parse(chunk, False)
+        parser.Parse(b"", True)
     except (DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden) as exc:
         raise WorkbookRefused(
             path, f"{info.filename} declares XML entities or a DTD (an entity bomb?)"
         ) from exc
-    except ParseError as exc:
+    except expat.ExpatError as exc:
         raise WorkbookRefused(path, f"{info.filename} is not well-formed XML ({exc})") from exc
     except _DAMAGED as exc:
         raise WorkbookRefused(path, f"{info.filename} is damaged ({exc})") from exc
+    checker.close()
 
 
 #: what reading a damaged archive raises: bad compressed data, a truncated member, and (from
