@@ -612,6 +612,11 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "formula-changed",
         "test_a_file_changed_after_the_folder_run_is_recalculated_as_it_is_now",
     ),
+    (
+        "an .ods calling WEBSERVICE or DDE (refused before LibreOffice converts it)",
+        "refused",
+        "test_an_ods_reaching_outside_is_refused_before_libreoffice_converts_it",
+    ),
 ]
 
 

@@ -302,3 +302,51 @@ def test_unknown_content_is_never_recomputed(small_copy, monkeypatch):
     assert "unknown-content" in {f.kind for f in report.findings}
     assert re.search("content verify does not know", report.notes[-1])
     assert spy.runs == [] and spy.recalculations == []
+
+
+@pytest.mark.libreoffice
+@pytest.mark.parametrize(
+    "formula, shown",
+    [(f"={WEB}*75000*AE", "WEBSERVICE"), ('=DDE("soffice";"x.ods";"A1")', "DDE")],
+    ids=["webservice", "dde"],
+)
+def test_an_ods_reaching_outside_is_refused_before_libreoffice_converts_it(
+    tmp_path, small_copy, monkeypatch, formula, shown
+):
+    # converting an .ods recalculates it, before any audit: what could reach outside is read
+    # in its attributes first, and the file refused (an honest .ods: test_verify_trust)
+    require_libreoffice()
+    from photocost.boundary.recalc import libreoffice_recalculate
+
+    tamper(small_copy, lambda wb: wb[L.MODEL].__setitem__("F5", formula))
+    (ods,) = libreoffice_recalculate([small_copy], tmp_path / "ods", to="ods")
+    assert shown.encode() in zipfile.ZipFile(ods).read("content.xml")
+    spy = Spy(monkeypatch)
+    report = Verifier().verify(ods)
+    assert report.status == 2 and shown in report.refused and "reach outside" in report.refused
+    assert spy.runs == [] and spy.recalculations == []
+
+
+def test_the_ods_look_finds_links_and_outside_references():
+    from photocost.verify.reach_audit import ODF_REACH
+
+    found = [
+        "<table-source",
+        "<dde-source",
+        "href=file:///home/x/other.ods",
+        "href=https://example.invalid/x",
+        "formula=of:=['file:///x.ods'#$Sheet1.A1]",
+        'formula=of:=WEBSERVICE("http://x")',
+        "condition=of:INDIRECT([.A1])",
+    ]
+    honest = [
+        "<table",
+        "href=./Object 1",
+        "href=#Model.A1",
+        "formula=of:=75000*[$Inputs.E5]*[.F3]",
+        "class=chart:bar",
+        "style-name=Information",
+        "name=Hyperlink",
+    ]
+    assert [t for t in found if not ODF_REACH.search(t)] == []
+    assert [t for t in honest if ODF_REACH.search(t)] == []

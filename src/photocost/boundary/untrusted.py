@@ -236,9 +236,11 @@ class _Checker:
         census: Census,
         watch: frozenset[tuple[str, str]],
         suspect: re.Pattern[str] | None,
+        in_attributes: bool = False,
     ) -> None:
         self.part, self.path, self.census, self.watch = part, path, census, watch
         self.suspect = suspect
+        self.in_attributes = in_attributes and suspect is not None
         self.text: list[str] | None = None  # a formula's text so far (FORMULA_TEXTS)
         self.named: str | None = None  # the name a defined name being read defines
         self.watched = {tag for tag, _ in watch}  # a cell's attributes are not read one by one
@@ -278,6 +280,8 @@ class _Checker:
                     self.census.values.add((self.part, tag, name, value))
         if self.suspect is not None and tag in FORMULA_TEXTS:
             self.text, self.named = [], attrib.get("name")
+        if self.in_attributes:
+            self._suspect_attributes(tag, attrib)
         if tag not in _COUNTED:  # most elements: nothing to place or count
             if tag == "v" and self.cell is not None:
                 self.value = []
@@ -354,6 +358,15 @@ class _Checker:
             cell = self.cell[:2] if tag == "f" and self.cell is not None else None
             self.census.suspects.append(FormulaText(self.part, tag, cell, self.named, text))
 
+    def _suspect_attributes(self, tag: str, attrib: dict[str, str]) -> None:
+        """Record the element (as ``<tag``) and each attribute (as ``local=value``) the suspect
+        pattern finds something in: where OpenDocument keeps its formulas and links."""
+        assert self.suspect is not None
+        shown = [f"<{tag}"] + [f"{k.rpartition('}')[2]}={v}" for k, v in attrib.items()]
+        for text in shown:
+            if self.suspect.search(text):
+                self.census.suspects.append(FormulaText(self.part, tag, None, None, text))
+
     def close(self) -> None:
         self.census.part_cells[self.part] = self.census.cells - self.cells_before
         self.census.arrays += self.arrays.extra
@@ -407,10 +420,11 @@ def _check_xml(
     census: Census,
     watch: frozenset[tuple[str, str]] = frozenset(),
     suspect: re.Pattern[str] | None = None,
+    in_attributes: bool = False,
 ) -> None:
     """Parse one XML part as a stream (DTDs and entities forbidden, as defusedxml forbids
     them), within bounds, counting its cells into ``census``."""
-    checker = _Checker(info.filename, path, census, watch, suspect)
+    checker = _Checker(info.filename, path, census, watch, suspect, in_attributes)
     parser = _parser(checker)
     try:
         with zf.open(info) as stream:
@@ -498,7 +512,8 @@ def inspect_untrusted(
     attribute) pairs, unqualified attributes only): what verify's element audit allows by list.
     With ``suspect`` it records every formula text (:data:`FORMULA_TEXTS`) the pattern finds
     something in: what verify reads for a reach outside the workbook before anything
-    recomputes the file.
+    recomputes the file. In an .ods file, whose formulas and links are attributes, it is
+    looked for in every element (``<tag``) and attribute (``local=value``).
     """
     required, described, main_part = _KINDS[kind]
     path = Path(path)
@@ -556,7 +571,7 @@ def inspect_untrusted(
                 if binary:
                     _check_binary(zf, info, shown)
                 else:
-                    _check_xml(zf, info, shown, census, watch, suspect)
+                    _check_xml(zf, info, shown, census, watch, suspect, kind == "ods")
     except _DAMAGED as exc:
         raise WorkbookRefused(shown, f"a damaged zip archive ({exc})") from exc
     return Checked(data, census)

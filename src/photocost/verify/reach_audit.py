@@ -11,11 +11,29 @@ found here.
 
 from __future__ import annotations
 
+import re
+
 from ..boundary.untrusted import Census, FormulaText
-from .cell_audit import forbidden
+from .cell_audit import FORBIDDEN_FUNCTIONS, forbidden
 from .findings import KINDS, Finding, stopping
 
-__all__ = ["reach_findings", "recompute_hazard"]
+__all__ = ["ODF_REACH", "odf_reach", "reach_findings", "recompute_hazard"]
+
+#: what in an OpenDocument file could make LibreOffice reach outside as it converts it (which
+#: recalculates it, before any audit): an element that links a table or a DDE source, a link
+#: with a scheme (another file, the web), a reference into another file ('file:///x.ods'#$A.B1),
+#: a forbidden function or DDE called in any attribute (a formula, a validation's condition;
+#: a style named Hyperlink is no call). Read without a parse, so it may refuse a file that only
+#: writes such a call in a text
+ODF_REACH = re.compile(
+    r"^<(?:table-source|cell-range-source|dde-source|dde-links?)$"
+    r"|^href=[A-Za-z][A-Za-z0-9+.-]*:"
+    r"|'#"
+    r"|(?<![A-Za-z0-9_])(?:"
+    + "|".join(re.escape(name) for name in sorted({*FORBIDDEN_FUNCTIONS, "DDE"}))
+    + r")\s*\(",
+    re.IGNORECASE,
+)
 
 #: what a formula text outside the cells belongs to, by its element's local tag
 _HOLDER = {
@@ -56,3 +74,13 @@ def recompute_hazard(census: Census, findings: list[Finding]) -> str | None:
     if (stop := stopping(findings)) is not None:
         return stop
     return KINDS["formula-forbidden"].stops if _reasons(census) else None
+
+
+def odf_reach(census: Census) -> str | None:
+    """What an OpenDocument file's census (read with :data:`ODF_REACH`) holds that could make
+    LibreOffice reach outside as it converts it, in words, or None."""
+    if not census.suspects:
+        return None
+    first = census.suspects[0]
+    shown = first.text if len(first.text) <= 80 else first.text[:77] + "..."
+    return f"{first.part} holds {shown!r}, which could make LibreOffice reach outside the workbook"

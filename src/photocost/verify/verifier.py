@@ -31,7 +31,7 @@ from ..boundary.open_workbook import (
     workbook_from_bytes,
 )
 from ..boundary.recalc import find_soffice, libreoffice_recalculate, read_values
-from ..boundary.untrusted import Census, Checked, inspect_untrusted, read_untrusted
+from ..boundary.untrusted import Census, Checked, inspect_untrusted
 from ..core.errors import InputError, PhotocostError
 from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
 from ..core.uncertainty import DEFAULT_DELTA
@@ -57,7 +57,7 @@ from .element_audit import WATCHED, audit_elements
 from .engines import EARLY_CELLS, ENGINES, RECOMPUTE_LIMITS
 from .findings import Finding, Report
 from .package_audit import VBA_PART, audit_parts, is_xlsm
-from .reach_audit import reach_findings, recompute_hazard
+from .reach_audit import ODF_REACH, odf_reach, reach_findings, recompute_hazard
 from .recompute import Recalculation, recompute
 from .saved_values import check_cached, check_everywhere, check_risk_saved, record
 
@@ -266,7 +266,13 @@ class Verifier:
             )
             return report
         try:
-            data = read_untrusted(path, "ods")
+            checked = inspect_untrusted(path, "ods", suspect=ODF_REACH)
+            if (reach := odf_reach(checked.census)) is not None:  # converting recalculates it
+                report.refused = (
+                    f"{path}: refused: {reach} when it converts it (nothing was converted)"
+                )
+                return report
+            data = checked.data
             with tempfile.TemporaryDirectory(prefix="photocost-verify-") as tmp:
                 copy = Path(tmp) / "in" / path.name
                 copy.parent.mkdir()
