@@ -143,7 +143,11 @@ def live_array(ws: Worksheet, ref: str, formula: str, values: Any) -> Cell:
 
 
 def _rows(values: Any) -> list[Sequence[Any]]:
-    """An array's values as rows: a column (a sequence of values) becomes one-value rows."""
+    """An array's values as rows: a column (a sequence of values, or a numpy array: made a
+    list only when the file is written, which a workbook built to compare with never is)
+    becomes one-value rows."""
+    if hasattr(values, "tolist"):
+        values = values.tolist()
     return [row if isinstance(row, (list, tuple)) else [row] for row in values]
 
 

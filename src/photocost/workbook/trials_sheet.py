@@ -72,7 +72,7 @@ def _column(first: int, index: int) -> str:
 
 def _array(ws: Worksheet, column: str, trials: int, formula: str, values: Any) -> None:
     first, last = L.TRIAL_FIRST_ROW, L.TRIAL_FIRST_ROW + trials - 1
-    live_array(ws, f"{column}{first}:{column}{last}", formula, values.tolist())
+    live_array(ws, f"{column}{first}:{column}{last}", formula, values)  # kept as an array
 
 
 def _bound_probability(
