@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from functools import lru_cache
 
 __all__ = ["CONFIDENCE", "binomial_quantile", "interval", "interval_ranks", "trials_for"]
 
@@ -18,8 +19,11 @@ __all__ = ["CONFIDENCE", "binomial_quantile", "interval", "interval_ranks", "tri
 CONFIDENCE = 0.95
 
 
+@lru_cache(maxsize=256)
 def binomial_quantile(n: int, p: float, q: float) -> int:
-    """The smallest k with P(B ≤ k) ≥ q for B ~ binomial(n, p): Excel's CRITBINOM(n, p, q)."""
+    """The smallest k with P(B ≤ k) ≥ q for B ~ binomial(n, p): Excel's CRITBINOM(n, p, q).
+    Kept for each (n, p, q) asked: the Risk sheet and the bid ask the same, and at 100,000
+    trials each is a sum of up to 100,000 terms."""
     if p <= 0:
         return 0
     if p >= 1:
