@@ -321,17 +321,17 @@ class Verifier:
         holds: cells it leaves empty hold something), and nothing found so far says it may
         not open the file. It is stopped, unread, if the audit then says it is not wanted."""
         census = checked.census
-        trials = census.part_cells.get(sheet_parts(package).get(L.TRIALS, ""), 0)
-        if Path(path) in self._recalculated or find_soffice() is None:
+        if engine == "formulas" or Path(path) in self._recalculated or find_soffice() is None:
             return None
         if census.computed > RECOMPUTE_LIMITS["libreoffice"]:
             return None
         if recompute_hazard(census, findings) is not None:
             return None
-        likely = engine == "auto" and census.cells - trials > EARLY_CELLS
-        if engine in ("libreoffice", "both") or likely:
-            return Recalculation(checked.data, Path(path).name)
-        return None
+        if engine == "auto":  # likely: the Trials sheet's part read only when it matters
+            in_trials = census.part_cells.get(sheet_parts(package).get(L.TRIALS, ""), 0)
+            if census.cells - in_trials <= EARLY_CELLS:
+                return None
+        return Recalculation(checked.data, Path(path).name)
 
     def _audit_and_check(
         self,
