@@ -2,8 +2,8 @@
 
 openpyxl writes with lxml when it is importable, and lxml declared each namespace on the
 element using it; Gnumeric dropped every chart so drawn, in a dialog on opening ("Dropping
-missing object", issue 40). The generator moves the declarations of the charts and drawings
-to their roots (``photocost.workbook.namespaces``); these tests hold that with lxml
+missing object", issue 40). The generator writes every part in one form, its declarations
+on the root (``photocost.workbook.canonical_xml``); these tests hold that with lxml
 installed, as it is here (openpyxl then uses it), and with a part written either way.
 """
 
@@ -18,7 +18,7 @@ from xml.etree import ElementTree
 import pytest
 
 from photocost.workbook.build import build_workbook
-from photocost.workbook.namespaces import hoisted
+from photocost.workbook.canonical_xml import canonical
 
 from .harness import require_gnumeric
 from .test_window_recalc import _scenario
@@ -45,21 +45,29 @@ def test_lxml_is_what_openpyxl_writes_with_here():
     assert LXML
 
 
-def test_a_part_declared_element_by_element_means_the_same_hoisted():
+def test_a_part_written_either_way_has_one_form_and_means_the_same():
     lxml_form = (
         '<wsDr xmlns="urn:d"><graphicFrame><a:graphic xmlns:a="urn:a"><a:graphicData uri="u">'
-        '<c:chart xmlns:c="urn:c" xmlns:r="urn:r" r:id="rId1"/></a:graphicData></a:graphic>'
-        '</graphicFrame><t> xmlns:a="urn:x" is a text and stays one</t></wsDr>'
+        '<c:chart xmlns:c="urn:c" xmlns:r="urn:r" r:id="rId1"></c:chart></a:graphicData>'
+        '</a:graphic></graphicFrame><t> xmlns:a="urn:x" is a text &#8594; &amp; stays one</t>'
+        '<n v="a&quot;b&#10;c"/></wsDr>'
     )
-    moved = hoisted(lxml_form)
-    assert moved.startswith(
+    stdlib_form = (
+        '<wsDr xmlns:a="urn:a" xmlns:c="urn:c" xmlns="urn:d" xmlns:r="urn:r"><graphicFrame>'
+        '<a:graphic><a:graphicData uri="u"><c:chart r:id="rId1" /></a:graphicData></a:graphic>'
+        '</graphicFrame><t> xmlns:a="urn:x" is a text \u2192 &amp; stays one</t>'
+        '<n v="a&quot;b&#10;c" /></wsDr>'
+    )
+    one = canonical(lxml_form.encode())
+    assert one == canonical(stdlib_form.encode())
+    assert one.decode().startswith(
         '<wsDr xmlns="urn:d" xmlns:a="urn:a" xmlns:c="urn:c" xmlns:r="urn:r"><graphicFrame>'
     )
-    assert moved.count("xmlns:") == 4 and "<c:chart r:id=" in moved  # 3, and the text's
-    assert _tree(ElementTree.fromstring(moved)) == _tree(ElementTree.fromstring(lxml_form))
-    # a prefix bound to two namespaces cannot move: the part is left as it is
+    assert '<c:chart r:id="rId1"/>' in one.decode() and "\u2192 &amp;" in one.decode()
+    assert _tree(ElementTree.fromstring(one)) == _tree(ElementTree.fromstring(lxml_form))
+    # a prefix bound to two namespaces cannot move: each declaration stays where it is
     two = '<r xmlns="urn:d"><a:x xmlns:a="urn:1"/><a:y xmlns:a="urn:2"/></r>'
-    assert hoisted(two) == two
+    assert canonical(two.encode()).decode() == two
 
 
 def test_every_chart_and_drawing_is_declared_at_its_root(tmp_path):

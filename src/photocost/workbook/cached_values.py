@@ -33,7 +33,7 @@ from openpyxl.worksheet.formula import ArrayFormula
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..project.numbers import fixed
-from .namespaces import hoisted
+from .canonical_xml import entry, part
 
 __all__ = [
     "MAX_ARRAY_CELLS",
@@ -282,13 +282,9 @@ def _ordered_fonts(xml: str) -> str:
     return _FONT.sub(order, xml)
 
 
-#: the parts that draw the charts: their namespace declarations go to the root
-_DRAWN = re.compile(r"xl/(charts/chart|drawings/drawing)[0-9]+\.xml\Z")
-
-
 def _with_values(data: bytes, wb: CachedWorkbook) -> bytes:
-    """The saved package ``data`` with the recorded values written into its worksheets (and
-    the charts' and drawings' namespaces declared on their roots)."""
+    """The saved package ``data`` with the recorded values written into its worksheets, every
+    part in one form whichever serialiser openpyxl used (:mod:`.canonical_xml`)."""
     parts = {part: title for title, part in _sheet_parts(data, wb).items()}
     out = io.BytesIO()
     with (
@@ -300,8 +296,6 @@ def _with_values(data: bytes, wb: CachedWorkbook) -> bytes:
             title = parts.get(info.filename)
             if info.filename == "xl/styles.xml":
                 content = _ordered_fonts(content.decode("utf-8")).encode("utf-8")
-            if _DRAWN.match(info.filename):  # Gnumeric keeps the charts (.namespaces)
-                content = hoisted(content.decode("utf-8")).encode("utf-8")
             if title is not None and (title in wb.cached or title in wb.cached_arrays):
                 arrays, cells = wb.cached_arrays.get(title, {}), wb.cached.get(title, {})
                 if not _saved_whole(arrays):
@@ -309,5 +303,5 @@ def _with_values(data: bytes, wb: CachedWorkbook) -> bytes:
                 xml = _fill_formulas(content.decode("utf-8"), cells)
                 xml = _fill_arrays(xml, arrays)
                 content = xml.encode("utf-8")
-            dst.writestr(info, content)
+            dst.writestr(entry(info.filename), part(info.filename, content))
     return out.getvalue()
