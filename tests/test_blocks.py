@@ -141,7 +141,8 @@ def test_the_strip_rule_is_read_and_refused(ada):
     typed = text.replace("length = 20000.0", 'length = "20 km"').replace(
         "width = 600.0", 'width = "600 m"'
     )
-    assert parse_scenario(typed).block == Block(20_000, 600, "paper")
+    # each side keeps the unit it was typed in (m is the model's own, so none)
+    assert parse_scenario(typed).block == Block(20_000, 600, "paper", "km", None)
 
 
 def test_one_count_in_every_place_of_python(tmp_path, ada):
@@ -277,7 +278,7 @@ def test_the_readmes_block_and_its_scope(tmp_path, ada):
     snippet = re.search(r"```toml\n(.*?)```", section, re.S).group(1)
     text = scenario_toml(ada) + "\n" + snippet
     scenario = parse_scenario(text)
-    assert scenario.block == Block(151_000, 6_000, "whole")
+    assert scenario.block == Block(151_000, 6_000, "whole", "km", "km")
     # the scope the README quotes, for Ada County's area laid out as that corridor
     corridor = replace(ada, block=Block(ada.values()["A"] / 6_000, 6_000))
     path = tmp_path / "corridor.xlsx"

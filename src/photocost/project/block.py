@@ -21,7 +21,7 @@ from ..core.errors import Problem
 from ..core.model import Shape
 from ..core.validation import brief
 from .fields import unknown_keys
-from .units import UnitError, convert
+from .units import UnitError, conversion, convert
 
 __all__ = ["AREA_TOLERANCE", "STRIP_RULES", "Block", "read_block"]
 
@@ -34,11 +34,21 @@ STRIP_RULES = ("whole", "paper")
 @dataclass(frozen=True)
 class Block:
     """The block's length (along the flight lines) and width, in m (None: the paper's
-    square), and how its strips are counted (:data:`STRIP_RULES`)."""
+    square), and how its strips are counted (:data:`STRIP_RULES`); each side's unit when it
+    was typed in another than m (``"20 mi"``), in which it is shown and written back."""
 
     length: float | None = None
     width: float | None = None
     strips: str = "whole"
+    length_unit: str | None = None
+    width_unit: str | None = None
+
+    def typed(self, key: str) -> tuple[float, str]:
+        """Side ``key`` ("length", "width") in the unit it was typed in (m when none)."""
+        metres, unit = float(getattr(self, key)), getattr(self, f"{key}_unit")
+        if unit is None:
+            return metres, "m"
+        return float(f"{metres / conversion(unit, 'm', 'a length').factor:.12g}"), unit
 
     @property
     def given(self) -> bool:
@@ -70,7 +80,8 @@ class Block:
 _TYPED = re.compile(r"^\s*(\d[\d,]*(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*(\S.*?)?\s*$")
 
 
-def _dimension(key: str, raw: Any, problems: list[Problem]) -> float | None:
+def _dimension(key: str, raw: Any, problems: list[Problem]) -> tuple[float, str | None] | None:
+    """Side ``key`` in m, and the unit it was typed in (None: m); None when it does not read."""
     unit = None
     if isinstance(raw, Mapping):
         raw, unit = raw.get("value"), raw.get("unit")
@@ -86,13 +97,13 @@ def _dimension(key: str, raw: Any, problems: list[Problem]) -> float | None:
             )
         )
         return None
-    if unit is None:
-        return float(raw)
+    if unit is None or unit == "m":
+        return float(raw), None
     if not isinstance(unit, str):
         problems.append(Problem(f"block.{key}.unit", brief(unit), 'must be text such as "km"'))
         return None
     try:
-        return convert(float(raw), 0.0, unit, "m", "a length")[0]
+        return convert(float(raw), 0.0, unit, "m", "a length")[0], unit
     except UnitError as exc:
         problems.append(Problem(f"block.{key}.unit", unit, str(exc)))
         return None
@@ -128,10 +139,10 @@ def read_block(raw: Any, area: float | None, problems: list[Problem]) -> Block:
                 Problem("block.strips", brief(raw["strips"]), "needs a length and a width")
             )
         return Block()
-    length = _dimension("length", raw["length"], problems)
-    width = _dimension("width", raw["width"], problems)
-    if length is None or width is None:
+    sides = [_dimension(key, raw[key], problems) for key in ("length", "width")]
+    if sides[0] is None or sides[1] is None:
         return Block()
+    (length, length_unit), (width, width_unit) = sides
     if area is not None and abs(length * width - area) > AREA_TOLERANCE * area:
         problems.append(
             Problem(
@@ -141,4 +152,4 @@ def read_block(raw: Any, area: float | None, problems: list[Problem]) -> Block:
                 "width, or correct the block",
             )
         )
-    return Block(length, width, strips)
+    return Block(length, width, strips, length_unit, width_unit)

@@ -12,6 +12,7 @@ import re
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import input_spec
+from ..project.block import Block
 from ..project.numbers import fixed
 from ..project.scenario import InputValue
 from ..project.units import conversion, from_model_unit
@@ -19,11 +20,13 @@ from . import layout as L
 from .cached_values import live
 from .cells import quoted
 
-__all__ = ["entered_cell", "entered_unit"]
+__all__ = ["entered_cell", "entered_side", "entered_side_unit", "entered_unit"]
 
 MAX_DECIMALS = 6  # an entered number shows at most six decimals
 #: the unit at the end of an "as entered" formula: its last string literal
 _UNIT = re.compile(r'&"((?:[^"]|"")*)"$')
+#: a block side's unit: the last literal before the empty text shown for an empty side
+_SIDE_UNIT = re.compile(r'&"((?:[^"]|"")*)",""\)$')
 
 
 def _decimals(x: float) -> int:
@@ -73,4 +76,26 @@ def entered_unit(formula: object) -> str | None:
     if not isinstance(formula, str):
         return None
     found = _UNIT.search(formula)
+    return found.group(1).replace('""', '"').removeprefix(" ") if found else None
+
+
+def entered_side(ws: Worksheet, row: int, key: str, block: Block) -> None:
+    """The "as entered" cell of a block side typed in another unit than m (``20 mi``), live,
+    empty while the side is (nothing for a side typed in m)."""
+    unit = getattr(block, f"{key}_unit")
+    if unit is None or getattr(block, key) is None:
+        return
+    value, _ = block.typed(key)
+    k = f"{conversion(unit, 'm', 'a length').factor:.15g}"
+    shown, v = f"{L.VALUE_COL}{row}/{k}", f"{L.VALUE_COL}{row}"
+    words = f"FIXED({shown},{_decimals_formula(shown)})&{quoted(' ' + unit)}"
+    formula = f'=IF(ISNUMBER({v}),{words},"")'
+    live(ws, f"{L.ENTERED_COL}{row}", formula, f"{fixed(value, _decimals(value))} {unit}")
+
+
+def entered_side_unit(formula: object) -> str | None:
+    """The unit a block side's "as entered" formula shows it in (None: no such formula)."""
+    if not isinstance(formula, str):
+        return None
+    found = _SIDE_UNIT.search(formula)
     return found.group(1).replace('""', '"').removeprefix(" ") if found else None

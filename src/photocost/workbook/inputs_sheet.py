@@ -18,7 +18,7 @@ from ..project.scenario import InputValue, missing_rule
 from . import layout as L
 from .cached_values import live, record
 from .cells import define, implausible, quoted
-from .entered import entered_cell
+from .entered import entered_cell, entered_side
 from .spread_cells import correlation_table, spread_columns
 from .spread_formulas import InputCells, check_condition
 from .style import (
@@ -203,6 +203,7 @@ def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         else:
             ws[f"D{row}"] = "m"
             cell.value = getattr(block, key)
+            entered_side(ws, row, key, block)
             cell.number_format = COUNT
             dv = DataValidation(type="decimal", operator="between", formula1=_MIN, formula2=_MAX)
             dv.error = f"The block's {key} is a length in m, > 0 (or empty: the paper's square)."

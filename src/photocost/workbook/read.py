@@ -21,9 +21,9 @@ from ..project.bid_terms import BASIS_LABELS, DATE_FORMATS, contingency_spelled
 from ..project.calibration_table import MAX_RECORD
 from ..project.correlation_table import MAX_GROUPS
 from ..project.scenario import Scenario, scenario_from_mapping
-from ..project.units import UnitError, from_model_unit
+from ..project.units import UnitError, conversion, from_model_unit
 from . import layout as L
-from .entered import entered_unit
+from .entered import entered_side_unit, entered_unit
 from .sheet_inputs import SheetInputs
 
 __all__ = ["scenario_from_workbook", "sheet_inputs_from_workbook", "typed_at"]
@@ -118,10 +118,23 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
     block = {k: _cell(ws, f"{L.VALUE_COL}{row}") for k, row in L.BLOCK_ROWS.items()}
     strips = block.pop("strips")  # the rule counts a block's strips; the square has none
     if any(v not in (None, "") for v in block.values()):
-        tables["block"] = {k: v for k, v in block.items() if v not in (None, "")}
+        tables["block"] = {k: _side(ws, k, v) for k, v in block.items() if v not in (None, "")}
         if strips not in (None, ""):
             tables["block"]["strips"] = strips
     return scenario_from_mapping(tables, origin)
+
+
+def _side(ws: Any, key: str, metres: Any) -> Any:
+    """A block side as the scenario gives it: in the unit its "as entered" cell shows it in
+    (``{ value = 20, unit = "mi" }``), else the cell's number of m as it is."""
+    unit = entered_side_unit(ws[f"{L.ENTERED_COL}{L.BLOCK_ROWS[key]}"].value)
+    if unit is None or not _is_number(metres):
+        return metres
+    try:
+        factor = conversion(unit, "m", "a length").factor
+        return {"value": float(f"{float(metres) / factor:.12g}"), "unit": unit}
+    except UnitError:
+        return metres  # a unit that does not read: the side in m, as its cell holds it
 
 
 def _spread(ws: Any, row: int, entry: dict[str, Any]) -> tuple[str, ...]:
