@@ -95,3 +95,54 @@ def test_the_shipped_escalated_templates_are_what_escalate_gives():
     assert blank.count("at 2024 prices (CPI-U)") == sum(s.kind == "cost" for s in INPUTS)
     # Ada County's aircraft hour, $1,000 in 1978, at the BLS's 2024 and 1978 averages
     assert f"Ada County {1000 * 313.689 / 65.2:,.1f}; Brown" in blank
+
+
+#: a user's own file: comments, a block typed in miles and feet, money typed per mile and hour
+USERS = (
+    """# my corridor job
+[project]
+name = "Corridor"
+cost_year = 2020  # the year of my rates
+
+# along the highway
+[block]
+length = "20 mi"  # as the plans measure it
+width = "3900 ft"
+
+[inputs]
+"""
+    + "\n".join(
+        line
+        for line in ada_text().split("[inputs]\n", 1)[1].splitlines()
+        if not line.startswith(("A =", "CPKM =", "CAH ="))
+    )
+    + """
+A = { value = 9490, sigma = 949, unit = "acres" }  # from the plans
+CPKM = { value = 1.25, sigma = 0.25, unit = "$/mi" }
+CAH = { value = 5600, sigma = 700, unit = "$/hr" }
+"""
+)
+
+
+def test_escalate_keeps_the_users_file_and_its_units(tmp_path):
+    mine, out = tmp_path / "mine.toml", tmp_path / "mine2024.toml"
+    mine.write_text(USERS, encoding="utf-8")
+    result = CliRunner().invoke(cli, ["escalate", str(mine), "--to", "2024", "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    text = out.read_text(encoding="utf-8")
+    factor = 313.689 / 258.811  # the BLS annual averages of 2024 and 2020
+    assert text.startswith("# escalated from 2020 to 2024 prices by photocost escalate")
+    for kept in (
+        "# my corridor job\n", "cost_year = 2024  # the year of my rates", "# along the highway\n",
+        'length = "20 mi"  # as the plans measure it\n', 'width = "3900 ft"\n',
+        'A = { value = 9490, sigma = 949, unit = "acres" }  # from the plans\n',
+    ):  # fmt: skip
+        assert kept in text, kept
+    assert text.index("[block]") < text.index("[inputs]")
+    # money escalated in the unit it was typed in, its five digits there (1.25 × 1.2120 by hand)
+    assert "CPKM = {value = 1.515, " in text and f"{1.25 * factor:.5g}" == "1.515"
+    back = load_scenario(out)
+    assert back.inputs["CPKM"].unit == "$/mi"
+    assert back.inputs["CPKM"].value == pytest.approx(1.515 / 1.609344, rel=1e-12)
+    assert back.inputs["CAH"].value == pytest.approx(5600 * factor, rel=1e-4)
+    assert (back.block.length_unit, back.block.width_unit) == ("mi", "ft")

@@ -50,7 +50,9 @@ def test_the_report_shows_the_typed_units(tmp_path):
     path = tmp_path / "typed.toml"
     path.write_text(TYPED, encoding="utf-8")
     output = CliRunner().invoke(cli, ["estimate", str(path)]).output
-    assert "typed in other units: A = 906.5 ± 100 km2, TMPG = 29.4 ± 3.7 L/100 km" in output
+    rows = {s: next(x for x in output.splitlines() if f"({s})" in x) for s in ("A", "TMPG")}
+    assert "906.5 ± 100  km2" in rows["A"] and "29.4 ± 3.7  L/100 km" in rows["TMPG"]
+    assert "A, TMPG in the units typed (the partial per that unit);" in output
 
 
 @pytest.mark.libreoffice
@@ -67,3 +69,43 @@ def test_an_edited_value_shows_in_its_typed_unit_after_libreoffice(tmp_path):
     assert read_values(out, [ref])[ref] == "1,200 ± 100 km2"
     back = scenario_from_workbook(openpyxl.load_workbook(out), str(out))
     assert (back.inputs["A"].value, back.inputs["A"].unit) == (1.2e9, "km2")
+
+
+#: Ada County laid out as a corridor typed the American way (its area, 906.5 km², is
+#: 45.04 mi × 7.8 mi within the block's 5 %)
+CORRIDOR = TYPED.replace("[inputs]", '[block]\nlength = "45 mi"\nwidth = "7.8 mi"\n\n[inputs]')
+BLOCK_ROW = L.BLOCK_ROWS["length"]
+
+
+def test_a_block_typed_in_miles_stays_in_miles(tmp_path):
+    scenario = parse_scenario(CORRIDOR)
+    assert scenario.block.length == pytest.approx(45 * 1609.344, rel=1e-15)  # by hand
+    path = tmp_path / "corridor.xlsx"
+    build_workbook(scenario, 0).save(path)
+    ref = (L.INPUTS_SHEET, f"{L.ENTERED_COL}{BLOCK_ROW}")
+    assert read_values(path, [ref])[ref] == "45 mi"
+    out = tmp_path / "back.toml"
+    result = CliRunner().invoke(cli, ["extract", str(path), "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    text = out.read_text(encoding="utf-8")
+    assert '[block]\nlength = "45 mi"\nwidth = "7.8 mi"\n' in text
+    assert text.index("[block]") < text.index("[inputs]")  # the tables in the templates' order
+    assert parse_scenario(text).block == scenario.block
+
+
+@pytest.mark.libreoffice
+def test_an_edited_block_side_stays_in_its_unit_after_libreoffice(tmp_path):
+    require_libreoffice()
+    path = tmp_path / "corridor.xlsx"
+    build_workbook(parse_scenario(CORRIDOR), 0).save(path)
+    wb = openpyxl.load_workbook(path)
+    wb[L.INPUTS_SHEET][f"{L.VALUE_COL}{BLOCK_ROW}"] = 72_420.48  # 45 mi as 45.0 mi: by hand
+    wb.save(path)
+    (out,) = libreoffice_recalculate([path], tmp_path / "out")
+    ref = (L.INPUTS_SHEET, f"{L.ENTERED_COL}{BLOCK_ROW}")
+    assert read_values(out, [ref])[ref] == "45 mi"
+    wb = openpyxl.load_workbook(out)
+    wb[L.INPUTS_SHEET][f"{L.VALUE_COL}{BLOCK_ROW}"] = 72_420.48 + 804.672  # half a mile more
+    wb.save(out)
+    back = scenario_from_workbook(openpyxl.load_workbook(out), str(out))
+    assert (back.block.length_unit, back.block.typed("length")) == ("mi", (45.5, "mi"))

@@ -86,12 +86,18 @@ def escalate(scenario: Path, to_year: int, output: Path, force: bool) -> None:
     from ..project.escalation import INDEX_NAME, WIDENING
     from ..project.escalation import escalate as escalated
     from ..project.scenario import load_scenario
-    from ..project.scenario_toml import scenario_toml
+    from ..project.scenario_toml import scenario_document
 
     check_target(output, True, [scenario])
     result, done = escalated(load_scenario(scenario), to_year)
     existed = output.exists()
-    write_text(output, scenario_toml(result), force, inputs=[scenario])
+    # the user's own file, its comments, notes, order and typed units kept, the money moved
+    head = (
+        f"# escalated from {done.from_year} to {done.to_year} prices by photocost escalate "
+        f"({INDEX_NAME}, × {done.factor:.4f})\n"
+    )
+    text = head + scenario_document(result, scenario.read_text(encoding="utf-8"))
+    write_text(output, text, force, inputs=[scenario])
     click.echo(
         f"{INDEX_NAME}: {done.from_year} {done.from_index:g}, {done.to_year} {done.to_index:g};"
         f" money inputs × {done.factor:.4f}, each marked E, a normal's or lognormal's sigma "

@@ -22,6 +22,7 @@ from ..core.catalogue import INPUTS
 from ..core.distributions import STATED, Spread, standard_deviation
 from ..core.errors import LocatedError
 from .scenario import InputValue, Scenario
+from .units import from_model_unit, to_model_unit
 
 __all__ = ["INDEX_NAME", "WIDENING", "Escalation", "escalate", "index_value", "latest_year"]
 
@@ -102,12 +103,15 @@ def escalate(scenario: Scenario, to_year: int) -> tuple[Scenario, Escalation]:
             continue
         entry = inputs[spec.symbol]
         value = _round(entry.value * factor)
+        if entry.unit is not None:  # its digits kept in the unit it was typed in ($/mi)
+            typed = from_model_unit(spec.symbol, entry.value, 0.0, entry.unit)[0]
+            value = to_model_unit(spec.symbol, _round(typed * factor), 0.0, entry.unit)[0]
         spread = _scaled(entry.spread, factor)
         if spread.kind in STATED:
             sigma = standard_deviation(spec, value, 0.0, spread)
         else:
             sigma = _round(math.hypot(entry.sigma * factor, WIDENING * value))
         note = f"escalated from {from_year} to {to_year} by CPI-U × {factor:.4f}"
-        inputs[spec.symbol] = InputValue(value, sigma, "E", note, None, spread)
+        inputs[spec.symbol] = InputValue(value, sigma, "E", note, entry.unit, spread)
     project = replace(scenario.project, cost_year=to_year)
     return replace(scenario, inputs=inputs, project=project), done

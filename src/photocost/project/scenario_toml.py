@@ -3,12 +3,14 @@ the reader (:mod:`.scenario`), so that what one writes the other reads."""
 
 from __future__ import annotations
 
+import datetime
 import json
 from typing import Any
 
 from ..core.calibration import PastJob
 from ..core.catalogue import INPUTS
 from ..core.distributions import STATED
+from .block import Block
 from .scenario import InputValue, Scenario
 from .units import from_model_unit
 
@@ -31,6 +33,12 @@ def _typed(symbol: str, entry: InputValue, key: str) -> float:
     """A distribution's number in the unit the input was typed in."""
     number = getattr(entry.spread, key)
     return number if entry.unit is None else from_model_unit(symbol, number, 0, entry.unit)[0]
+
+
+def _block_value(block: Block, key: str) -> str:
+    """A block side as typed: ``"20 mi"`` in its unit, a number of m without one."""
+    value, unit = block.typed(key)
+    return _toml_value(value) if getattr(block, f"{key}_unit") is None else f'"{value:.12g} {unit}"'
 
 
 def scenario_toml(scenario: Scenario) -> str:
@@ -56,7 +64,9 @@ def scenario_toml(scenario: Scenario) -> str:
     lines += [f"{k} = {_toml_value(v)}" for k, v in bid.items()]
     if scenario.block.given:
         lines += ["", "[block]"]
-        lines += [f"{k} = {_toml_value(v)}" for k, v in vars(scenario.block).items()]
+        lines += [f"{k} = {_block_value(scenario.block, k)}" for k in ("length", "width")]
+        if scenario.block.strips != "whole":  # the rule's default is not written out
+            lines.append(f"strips = {_toml_value(scenario.block.strips)}")
     lines += ["", "[inputs]"]
     for spec in INPUTS:
         entry = scenario.inputs[spec.symbol]
@@ -113,19 +123,64 @@ def _calibration_lines(scenario: Scenario) -> list[str]:
 
 
 def scenario_document(scenario: Scenario, template: str) -> str:
-    """The scenario written into ``template`` (a scenario file's text, such as
-    ``templates/blank.toml``): each value of :func:`scenario_toml` in its place, the template's
-    comments and layout kept, a table the template lacks (``[block]``) added at its end."""
+    """The scenario written into ``template`` (a scenario file's text: the user's own, or
+    ``templates/blank.toml``): the template's comments, layout and typed forms kept wherever
+    its value still means the scenario's (``length = "20 mi"``, ``A = { value = 9490, unit =
+    "acres" }``), each other value of :func:`scenario_toml` in its place, and a table the
+    template lacks written before the table that follows it there (``[block]`` before
+    ``[inputs]``), so the tables keep their order."""
     import tomlkit
 
     doc = tomlkit.parse(template)
-    for name, table in tomlkit.parse(scenario_toml(scenario)).unwrap().items():
+    wanted = tomlkit.parse(scenario_toml(scenario)).unwrap()
+    missing = {}
+    for name, table in wanted.items():
         if name not in doc:
-            doc[name] = tomlkit.table()
+            missing[name] = table
+            continue
         for key, value in table.items():
-            if isinstance(value, dict):
-                entry = tomlkit.inline_table()
-                entry.update(value)
-                value = entry
-            doc[name][key] = value  # type: ignore[index]
-    return tomlkit.dumps(doc)
+            if key in doc[name] and _means(doc[name][key], value):  # type: ignore[operator,index]
+                continue
+            doc[name][key] = _inline(value)  # type: ignore[index]
+    text = tomlkit.dumps(doc)
+    order = list(wanted)
+    for name, table in missing.items():
+        later = [t for t in order[order.index(name) + 1 :] if t in doc]
+        rendered = tomlkit.dumps({name: {k: _inline(v) for k, v in table.items()}})
+        text = _before_table(text, later[0] if later else None, rendered)
+    return text
+
+
+def _inline(value: Any) -> Any:
+    """A table value written inline, on its key's line, as the templates write them."""
+    import tomlkit
+
+    if not isinstance(value, dict):
+        return value
+    entry = tomlkit.inline_table()
+    entry.update(value)
+    return entry
+
+
+def _means(item: Any, value: Any) -> bool:
+    """Whether a template's item holds ``value`` (a number typed 9490 means 9490.0; a truth
+    value is not a number)."""
+    held = item.unwrap() if hasattr(item, "unwrap") else item
+    if isinstance(held, dict) and isinstance(value, dict):
+        return held.keys() == value.keys() and all(_means(held[k], value[k]) for k in held)
+    if isinstance(held, bool) or isinstance(value, bool):
+        return held is value
+    if isinstance(held, datetime.date):  # a TOML date, which the scenario holds as its text
+        return held.isoformat() == value
+    return bool(held == value)
+
+
+def _before_table(text: str, header: str | None, table: str) -> str:
+    """``table`` (a rendered TOML table) inserted in ``text`` before the line ``[header]``
+    (at the end when there is none)."""
+    import re
+
+    found = header and re.search(rf"^\[{re.escape(header)}\][^\n]*$", text, re.M)
+    if not found:
+        return text.rstrip("\n") + "\n\n" + table
+    return text[: found.start()] + table + "\n" + text[found.start() :]
