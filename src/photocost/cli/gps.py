@@ -117,7 +117,8 @@ def flightplan(
             data["crossfield"] = comparison
         click.echo(json.dumps(data, indent=2))
         return
-    click.echo(flightplan_text(plan, control, values, title))
+    us = est is not None and est.scenario.bid.units == "US"  # a US job reads in US units
+    click.echo(flightplan_text(plan, control, values, title, us))
     if comparison is not None:
         c = comparison
         click.echo(

@@ -6,6 +6,7 @@ import csv
 import io
 
 from ..project.numbers import money, number, percent
+from ..project.units import us_length
 from .camera import CameraPosition
 from .flightplan import FLIGHT_INPUTS, ControlRow, FlightPlan
 from .savings import BASELINE_PARTS
@@ -18,22 +19,31 @@ def flightplan_text(
     control: dict[str, list[ControlRow]],
     values: dict,
     title: str = "Flight plan (Iowa DOT HR-342 §4.5)",
+    us: bool = False,
 ) -> str:
-    """The plan, its inputs and its control plan, under ``title``."""
+    """The plan, its inputs and its control plan, under ``title``; a US job's lengths (its
+    [bid] units) in miles, feet and inches beside their metres."""
+
+    def length(metres: float, digits: int = 6, along: bool = False) -> str:
+        shown = f"{number(metres, digits)} m"
+        if not us:
+            return shown
+        unit = "mi" if along else ("in" if metres < 1 else "ft")  # along the lines: miles
+        return f"{us_length(metres, lambda x: number(x, digits), unit)} ({shown})"
+
     lines = [title]
-    lines += [
-        f"  {k:>3} = {number(values[k])} {FLIGHT_INPUTS[k][1]}: {FLIGHT_INPUTS[k][0]}"
-        for k in FLIGHT_INPUTS
-    ]
+    for k, (meaning, unit, *_) in FLIGHT_INPUTS.items():
+        shown = length(values[k], along=k == "L") if unit == "m" else f"{number(values[k])} {unit}"
+        lines.append(f"  {k:>3} = {shown}: {meaning}")
     lines += [
         "",
-        f"  photo ground side F = H/f·D   {number(plan.F, 5)} m",
+        f"  photo ground side F = H/f·D   {length(plan.F, 5)}",
         f"  photo scale f/H               1 : {plan.scale**-1:,.0f}",
         f"  strips                        {number(plan.strips_exact, 4)} → {plan.strips}",
         f"  photos per strip              {number(plan.photos_per_strip_exact, 4)} → "
         f"{plan.photos_per_strip}",
         f"  photos in all                 {plan.photos:,}",
-        f"  flight-line length            {plan.line_length:,.0f} m",
+        f"  flight-line length            {length(plan.line_length, along=True)}",
         "  (counts are whole numbers in practice: rounded up)",
     ]
     for name, rows in control.items():

@@ -13,7 +13,7 @@ from .estimate import Estimate
 from .numbers import money as in_currency
 from .numbers import number, percent
 from .scenario import InputValue, shown_origin
-from .units import from_model_unit
+from .units import conversion, from_model_unit
 
 __all__ = ["block_words", "estimate_text"]
 
@@ -31,16 +31,27 @@ def block_words(est: Estimate) -> str:
     """The block the model prices and how it is flown: one count of strips and photos, the
     model's own (NST, NPS, NPPC), as the workbook and the bid's scope state it."""
     y, block = est.outputs, est.scenario.block
+    flown = f"{number(y['LF'])} m × {number(y['WF'])} m"
     if block.given:
         rule = "whole strips" if block.strips == "whole" else "the paper's continuous count"
-        given = f"{number(block.length)} m × {number(block.width)} m ({rule})"
+        (length, along), (width, across) = block.typed("length"), block.typed("width")
+        given = f"{number(length)} {along} × {number(width)} {across} ({rule})"
+        flown = (  # each side in the unit it was typed in
+            f"{number(_in_unit(y['LF'], along))} {along} × {number(_in_unit(y['WF'], across))} "
+            f"{across}"
+        )
     else:
         given = f"the paper's square of side {number(y['LF'])} m"
     return (
-        f"  block {given}: flown {number(y['LF'])} m × {number(y['WF'])} m, "
+        f"  block {given}: flown {flown}, "
         f"{number(y['NST'], 4)} strips of {number(y['NPS'], 4)} photos = "
         f"{number(y['NPPC'], 4)} photos of primary coverage (NPPC)"
     )
+
+
+def _in_unit(metres: float, unit: str) -> float:
+    """A length in m in ``unit`` (a block side's)."""
+    return metres / conversion(unit, "m", "a length").factor
 
 
 def price_lines(est: Estimate, money: Callable[[float], str]) -> list[str]:
@@ -91,22 +102,56 @@ def _moving_lines(est: Estimate) -> list[str]:
     return lines
 
 
-def _spread_numbers(entry: InputValue) -> str:
-    """A named distribution's own numbers, as the scenario states them."""
-    spread, value = entry.spread, number(entry.value)
+def _as_typed(
+    symbol: str, entry: InputValue, sigma: float, partial: float
+) -> tuple[float, float, str, float]:
+    """An input's value, sigma, unit and ∂TPCOST/∂x in the unit it was typed in (the model's
+    own without one): ∂/∂typed = ∂/∂model · d(model)/d(typed)."""
+    spec = input_spec(symbol)
+    if entry.unit is None:
+        return entry.value, sigma, spec.unit, partial
+    value, typed_sigma = from_model_unit(symbol, entry.value, sigma, entry.unit)
+    there = conversion(entry.unit, spec.unit, spec.meaning)
+    slope = -entry.value / value if there.inverse else there.factor  # k/x: d/dx = −(k/x)/x
+    return value, typed_sigma, entry.unit, partial * slope
+
+
+def _typed_number(symbol: str, entry: InputValue, x: float | None) -> str:
+    """One of an input's numbers (a bound, a quantile) in the unit it was typed in."""
+    if x is None or entry.unit is None:
+        return number(x)
+    return number(from_model_unit(symbol, x, 0.0, entry.unit)[0])
+
+
+def _spread_numbers(symbol: str, entry: InputValue) -> str:
+    """A named distribution's own numbers, as the scenario states them (in the unit typed)."""
+    spread = entry.spread
+
+    def typed(x: float | None) -> str:
+        return _typed_number(symbol, entry, x)
+
+    value = typed(entry.value)
     if spread.kind == "lognormal":
-        return f"mean {value}, sd {number(entry.sigma)}"
+        return f"mean {value}, sd {_sd(symbol, entry)}"
     if spread.kind in ("triangular", "pert"):
-        return f"min {number(spread.min)}, most likely {value}, max {number(spread.max)}"
-    return f"P10 {number(spread.p10)}, P50 {value}, P90 {number(spread.p90)}"
+        return f"min {typed(spread.min)}, most likely {value}, max {typed(spread.max)}"
+    return f"P10 {typed(spread.p10)}, P50 {value}, P90 {typed(spread.p90)}"
+
+
+def _sd(symbol: str, entry: InputValue) -> str:
+    """An input's standard deviation in the unit it was typed in."""
+    if entry.unit is None:
+        return number(entry.sigma)
+    return number(from_model_unit(symbol, entry.value, entry.sigma, entry.unit)[1])
 
 
 def spread_lines(est: Estimate) -> list[str]:
     """The inputs whose distribution is not the paper's normal, and the groups that move
     together (none for the paper's scenario)."""
     lines = [
-        f"    {symbol}: {entry.spread.kind}, {_spread_numbers(entry)}"
-        + ("" if entry.spread.kind == "lognormal" else f" (sd {number(entry.sigma)})")
+        f"    {symbol}: {entry.spread.kind}, {_spread_numbers(symbol, entry)}"
+        + ("" if entry.spread.kind == "lognormal" else f" (sd {_sd(symbol, entry)})")
+        + ("" if entry.unit is None else f" {entry.unit}")
         for symbol, entry in est.scenario.inputs.items()
         if not entry.spread.is_normal
     ]
@@ -181,31 +226,27 @@ def estimate_text(est: Estimate) -> str:
     at_zero = False
     for c in est.budget.ranked():
         spec = input_spec(c.symbol)
-        value = est.scenario.inputs[c.symbol].value
-        shown = f"{number(value)} ± {number(c.sigma)}"
+        entry = est.scenario.inputs[c.symbol]
+        value, sigma, unit, partial = _as_typed(c.symbol, entry, c.sigma, c.partial)
+        shown = f"{number(value)} ± {number(sigma)}"
         # at a zero input the routine steps by delta itself: a jump, not a derivative
-        partial = "—" if value == 0 else number(c.partial, 4)
-        at_zero = at_zero or value == 0
-        unit = spec.unit.replace("$", currency)
+        partial_shown = "—" if entry.value == 0 else number(partial, 4)
+        at_zero = at_zero or entry.value == 0
+        unit = unit.replace("$", currency) if entry.unit is None else unit
         lines.append(
-            f"  {spec.label:<48}{shown:>30}  {unit:<15}{partial:>14}{percent(c.share, 2):>10}"
+            f"  {spec.label:<48}{shown:>30}  {unit:<15}{partial_shown:>14}{percent(c.share, 2):>10}"
         )
     if at_zero:
         lines += [
             "  — an input at 0 has no relative step: its partial would be the jump over a step",
             "    of delta in its own unit (TSM = 0 switches monumentation off), so none is shown",
         ]
-
-    typed = [
-        f"{s} = {number(v)} ± {number(sg)} {e.unit}"
-        for s, e in est.scenario.inputs.items()
-        if e.unit is not None
-        for v, sg in [from_model_unit(s, e.value, e.sigma, e.unit)]
-    ]
+    typed = [s for s, e in est.scenario.inputs.items() if e.unit is not None]
     if typed:
-        lines.append(
-            "  typed in other units: " + ", ".join(typed) + " (above in the model's units)"
-        )
+        lines += [
+            f"  {', '.join(typed)} in the units typed (the partial per that unit);",
+            "  the model's own units are in --json and on the Inputs sheet",
+        ]
     lines += spread_lines(est)
     lines += calibration_lines(est, money)
 

@@ -18,7 +18,22 @@ from typing import Any
 
 from ..core.catalogue import input_spec
 
-__all__ = ["Conversion", "UnitError", "conversion", "convert", "from_model_unit", "to_model_unit"]
+__all__ = [
+    "ACRE",
+    "FOOT",
+    "INCH",
+    "MILE",
+    "Conversion",
+    "UnitError",
+    "conversion",
+    "convert",
+    "from_model_unit",
+    "to_model_unit",
+    "us_length",
+]
+
+#: exact definitions (NIST): the international foot, inch, mile and acre in metres
+FOOT, INCH, MILE, ACRE = 0.3048, 0.0254, 1609.344, 4046.8564224
 
 #: each catalogue unit as pint reads it (money is a pure number: the scenario has one currency)
 _PINT = {
@@ -126,3 +141,15 @@ def to_model_unit(symbol: str, value: float, sigma: float, unit: str) -> tuple[f
 def _tidy(number: float) -> float:
     """A converted number without the float noise of its factor (1523.9999999999998 → 1524)."""
     return float(f"{number:.15g}")
+
+
+#: a US length's units, in m
+US_LENGTHS = {"mi": MILE, "ft": FOOT, "in": INCH}
+
+
+def us_length(metres: float, number: Any, unit: str | None = None) -> str:
+    """A length in US ``unit`` (``mi``, ``ft``, ``in``), ``number`` formatting the figure;
+    without a unit, miles from a mile up, feet from a foot, inches below."""
+    if unit is None:
+        unit = next((u for u, m in US_LENGTHS.items() if abs(metres) >= m), "in")
+    return f"{number(metres / US_LENGTHS[unit])} {unit}"

@@ -33,6 +33,7 @@ from ..project.client_prices import (
 )
 from ..project.contingency import coverage, terms_of
 from ..project.estimate import Estimate
+from ..project.units import ACRE, FOOT, INCH, MILE
 from . import layout as L
 from .cached_values import live
 from .cells import Words, define, priced_names
@@ -204,8 +205,6 @@ _LEN, _WID = L.BLOCK_NAMES["length"], L.BLOCK_NAMES["width"]
 #: the client's text in US units ([bid] units, the Pricing sheet's choice), or metric
 _US = f'{L.detail_ref(L.UNITS_DETAIL)}="US"'
 _METRIC = f'{L.detail_ref(L.UNITS_DETAIL)}<>"US"'
-#: exact definitions (NIST): the international foot, inch, mile and acre in metres
-FOOT, INCH, MILE, ACRE = 0.3048, 0.0254, 1609.344, 4046.8564224
 
 
 def _block_words(

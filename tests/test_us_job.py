@@ -1,0 +1,81 @@
+"""A US job reads in US units (issue 40, item 7): the US corridor of tests/scenarios, typed in
+acres, ft, mi, mph, $/hr and $/mi, priced in 2026 dollars. Its report shows each input in the
+unit it was typed in, with the partial per that unit, and the block in the units of its sides;
+``flightplan --scenario`` of a job whose client text is in US units gives miles and feet
+beside the metres."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from photocost.cli import cli
+from photocost.project.estimate import run_estimate
+from photocost.project.scenario import parse_scenario
+
+US_JOB = Path(__file__).parent / "scenarios" / "us_corridor.toml"
+MILE, FOOT = 1609.344, 0.3048  # the international mile and foot, by definition
+
+
+def _run(*args: str) -> str:
+    result = CliRunner().invoke(cli, list(args))
+    assert result.exit_code == 0, result.output
+    return result.output
+
+
+def _row(report: str, symbol: str) -> list[str]:
+    line = next(x for x in report.splitlines() if f"({symbol})" in x)
+    return re.split(r"\s{2,}", line.split(f"({symbol})", 1)[1].strip())
+
+
+def test_the_report_shows_each_input_in_the_unit_it_was_typed_in():
+    report = _run("estimate", str(US_JOB))
+    assert _row(report, "R")[:2] == ["35 ± 5", "mph"]
+    assert _row(report, "A")[:2] == ["9,490 ± 949", "acres"]
+    assert _row(report, "CPKM")[:2] == ["1.25 ± 0.25", "$/mi"]
+    assert _row(report, "SD")[:2] == ["5,280 ± 65", "ft"]
+    assert _row(report, "RA")[:2] == ["150 ± 25", "km/h"]  # typed in the model's unit
+    assert "km/h" not in " ".join(_row(report, "R")) and "m²" not in " ".join(_row(report, "A"))
+    # the partial per mph, against a central difference of the total over R typed in mph
+    text = US_JOB.read_text(encoding="utf-8")
+
+    def total(mph: float) -> float:
+        typed = text.replace('R = { value = 35, sigma = 5, unit = "mph" }',
+                             f'R = {{ value = {mph!r}, sigma = 5, unit = "mph" }}')  # fmt: skip
+        assert typed != text
+        return run_estimate(parse_scenario(typed)).tpcost
+
+    per_mph = (total(35.01) - total(34.99)) / 0.02
+    assert float(_row(report, "R")[2].replace(",", "")) == pytest.approx(per_mph, rel=2e-3)
+    # the distributions' numbers in the unit typed too (PPLD in %)
+    assert "PPLD: quantiles, P10 3, P50 5, P90 9" in report
+
+
+def test_the_block_reads_in_the_units_of_its_sides():
+    report = _run("estimate", str(US_JOB))
+    line = next(x for x in report.splitlines() if x.startswith("  block "))
+    assert line.startswith("  block 20 mi × 3,900 ft (whole strips): flown ")
+    flown = re.search(r"flown ([\d.,]+) mi × ([\d.,]+) ft", line)
+    assert flown, line
+    est = run_estimate(parse_scenario(US_JOB.read_text(encoding="utf-8")))
+    lf, wf = est.outputs["LF"] / MILE, est.outputs["WF"] / FOOT
+    assert float(flown.group(1).replace(",", "")) == pytest.approx(lf, rel=1e-4)
+    assert float(flown.group(2).replace(",", "")) == pytest.approx(wf, rel=1e-4)
+
+
+def test_flightplan_of_a_us_job_gives_miles_and_feet_beside_metres():
+    plan = _run("flightplan", "--scenario", str(US_JOB))
+    length = re.search(r"L = ([\d.,]+) mi \(([\d.,]+) m\)", plan)
+    height = re.search(r"H = ([\d.,]+) ft \(([\d.,]+) m\)", plan)
+    assert length and height, plan
+    assert float(length.group(1)) == pytest.approx(float(length.group(2).replace(",", "")) / MILE,
+                                                   rel=1e-4)  # fmt: skip
+    assert float(height.group(1).replace(",", "")) == pytest.approx(
+        float(height.group(2).replace(",", "")) / FOOT, rel=1e-4
+    )
+    assert re.search(r"flight-line length\s+[\d.,]+ mi \([\d.,]+ m\)", plan)
+    # a metric job: metres only
+    assert " mi " not in _run("flightplan", "--scenario", "templates/ada_county_1978.toml")
