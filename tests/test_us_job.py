@@ -79,3 +79,11 @@ def test_flightplan_of_a_us_job_gives_miles_and_feet_beside_metres():
     assert re.search(r"flight-line length\s+[\d.,]+ mi \([\d.,]+ m\)", plan)
     # a metric job: metres only
     assert " mi " not in _run("flightplan", "--scenario", "templates/ada_county_1978.toml")
+
+
+def test_an_acre_is_the_international_acre():
+    # NIST (2023): 43,560 international square feet, 4,046.8564224 m², as the bid's client text
+    # divides by; pint's "acre" is the retired US survey acre (4,046.8726 m²)
+    scenario = parse_scenario(US_JOB.read_text(encoding="utf-8"))
+    assert scenario.inputs["A"].value == pytest.approx(9490 * 43_560 * 0.3048**2, rel=1e-15)
+    assert scenario.inputs["A"].sigma == pytest.approx(949 * 4046.8564224, rel=1e-15)

@@ -62,6 +62,9 @@ _SPELLINGS = (
     (re.compile(r"\b(US|U\.S\.)\s*gal(lons?)?\b", re.I), "gallon"),
     (re.compile(r"\b(L|l)\s*/\s*100\s*km\b"), "L/(100*km)"),
     (re.compile(r"\b([a-zA-Z]+)([23])\b"), r"\1**\2"),  # km2, mi2, m3
+    # the acre of the international foot (NIST, since 2023: 4,046.8564224 m², the bid's); pint
+    # reads "acre" as the retired US survey acre, 4,046.8726 m²
+    (re.compile(r"\bacres?\b"), "(43560*international_foot**2)"),
     (re.compile(r"(\$|€|£|¥|\bUSD\b|\bEUR\b|\bGBP\b|\bCAD\b|\bAUD\b)"), "1"),
 )
 
