@@ -236,6 +236,9 @@ CATALOGUE: list[Tamper] = [
     Tamper("an input's cell locked and hidden", _attr(lambda wb: wb[L.INPUTS_SHEET]["E5"], "protection", Protection(locked=True, hidden=True)), "protection-changed", L.INPUTS_SHEET, "E5"),
     Tamper("the Costs sheet's rows made deletable", _attr(lambda wb: wb[L.COSTS].protection, "deleteRows", False), "protection-changed", L.COSTS, ""),
     Tamper("the Model sheet's protection removed", _attr(lambda wb: wb[L.MODEL].protection, "sheet", False), "presentation", L.MODEL, ""),
+    Tamper("a formula among the scenario file's lines (the hidden Scenario sheet)", setter(L.SCENARIO_TEXT, f"A{L.SCENARIO_TEXT_FIRST_ROW + 2}", "=1+1"), "cell-added", L.SCENARIO_TEXT, f"A{L.SCENARIO_TEXT_FIRST_ROW + 2}"),
+    Tamper("a number among the scenario file's lines", setter(L.SCENARIO_TEXT, f"A{L.SCENARIO_TEXT_FIRST_ROW + 2}", 5), "cell-added", L.SCENARIO_TEXT, f"A{L.SCENARIO_TEXT_FIRST_ROW + 2}"),
+    Tamper("text beside the scenario file's lines", setter(L.SCENARIO_TEXT, f"C{L.SCENARIO_TEXT_FIRST_ROW}", "x"), "cell-added", L.SCENARIO_TEXT, f"C{L.SCENARIO_TEXT_FIRST_ROW}"),
 ]  # fmt: skip
 
 #: tampering with the file itself rather than a cell, each proved by its own test

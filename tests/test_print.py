@@ -54,7 +54,8 @@ def sources(tmp_path_factory, built, skewed, calibrated):
 def sheets_of(name: str) -> set[str]:
     """The sheets the printed workbook ``name`` has: a Calibration sheet only when priced with
     a firm's factors."""
-    return set(L.SHEETS) - (set() if name == "calibrated" else {L.CALIBRATION})
+    hidden = set(L.HIDDEN_SHEETS)  # a hidden sheet does not print
+    return set(L.SHEETS) - hidden - (set() if name == "calibrated" else {L.CALIBRATION})
 
 
 @pytest.fixture(scope="module")

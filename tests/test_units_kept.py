@@ -3,6 +3,8 @@ the Inputs sheet (live), in the report, and in what extract writes back."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import openpyxl
 import pytest
 from click.testing import CliRunner
@@ -39,9 +41,17 @@ def test_the_inputs_sheet_and_extract_keep_the_typed_units(tmp_path):
     result = CliRunner().invoke(cli, ["extract", str(path), "-o", str(out)])
     assert result.exit_code == 0, result.output
     text = out.read_text(encoding="utf-8")
+    # into the file it was built from (the workbook keeps its text): its own lines as typed
+    assert '\nA = { value = 906.5, sigma = 100, unit = "km2" }\n' in text
+    assert 'TMPG = { value = 29.4, sigma = 3.7, unit = "L/100 km" }' in text
+    assert parse_scenario(text).inputs == scenario.inputs
+    # a workbook that keeps no text: into the blank template, its explanations kept
+    build_workbook(replace(scenario, text=""), 0).save(path)
+    result = CliRunner().invoke(cli, ["extract", str(path), "-o", str(out), "--force"])
+    assert result.exit_code == 0, result.output
+    text = out.read_text(encoding="utf-8")
     assert 'A = {value = 906.5, sigma = 100.0, unit = "km2"}' in text
     assert 'TMPG = {value = 29.4, sigma = 3.7, unit = "L/100 km"}' in text
-    # in the blank template: its explanation of each input kept above it
     assert "# A: project area (nearly rectangular), in m² (> 0)\n" in text
     assert parse_scenario(text).inputs == scenario.inputs
 
@@ -55,14 +65,19 @@ def test_the_report_shows_the_typed_units(tmp_path):
     assert "A, TMPG in the units typed (the partial per that unit);" in output
 
 
+def _typed_over(path, text: str, row: int, value: float):
+    """``text`` built at ``path``, the Inputs sheet's value in ``row`` typed over."""
+    build_workbook(parse_scenario(text), 0).save(path)
+    wb = openpyxl.load_workbook(path)
+    wb[L.INPUTS_SHEET][f"{L.VALUE_COL}{row}"] = value
+    wb.save(path)
+    return path
+
+
 @pytest.mark.libreoffice
 def test_an_edited_value_shows_in_its_typed_unit_after_libreoffice(tmp_path):
     require_libreoffice()
-    path = tmp_path / "typed.xlsx"
-    build_workbook(parse_scenario(TYPED), 0).save(path)
-    wb = openpyxl.load_workbook(path)
-    wb[L.INPUTS_SHEET][f"{L.VALUE_COL}{A_ROW}"] = 1.2e9  # the model's m², typed over
-    wb.save(path)
+    path = _typed_over(tmp_path / "typed.xlsx", TYPED, A_ROW, 1.2e9)  # the model's m²
     (out,) = libreoffice_recalculate([path], tmp_path / "out")
     ref = (L.INPUTS_SHEET, f"{L.ENTERED_COL}{A_ROW}")
     # shown with the decimals the value needs now (906.5 as built had one; 1,200 has none)
@@ -96,11 +111,7 @@ def test_a_block_typed_in_miles_stays_in_miles(tmp_path):
 @pytest.mark.libreoffice
 def test_an_edited_block_side_stays_in_its_unit_after_libreoffice(tmp_path):
     require_libreoffice()
-    path = tmp_path / "corridor.xlsx"
-    build_workbook(parse_scenario(CORRIDOR), 0).save(path)
-    wb = openpyxl.load_workbook(path)
-    wb[L.INPUTS_SHEET][f"{L.VALUE_COL}{BLOCK_ROW}"] = 72_420.48  # 45 mi as 45.0 mi: by hand
-    wb.save(path)
+    path = _typed_over(tmp_path / "corridor.xlsx", CORRIDOR, BLOCK_ROW, 72_420.48)  # 45.0 mi
     (out,) = libreoffice_recalculate([path], tmp_path / "out")
     ref = (L.INPUTS_SHEET, f"{L.ENTERED_COL}{BLOCK_ROW}")
     assert read_values(out, [ref])[ref] == "45 mi"

@@ -132,7 +132,6 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
     """
     from ..boundary.atomic_write import write_text
     from ..boundary.open_workbook import load_untrusted
-    from ..project.scenario import template_path
     from ..project.scenario_toml import scenario_document
     from ..verify.audit import audit, trials_of
     from ..workbook.build import build_workbook
@@ -152,13 +151,27 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
             err=True,
         )
         sys.exit(EXIT_REFUSED)
-    # in the blank template: each input's explanation kept above its value
-    template = template_path("blank.toml").read_text(encoding="utf-8")
-    text = f"# extracted from {workbook.name} by photocost extract\n" + scenario_document(
-        scenario, template
-    )
+    text = scenario_document(scenario, _template(scenario.text, workbook.name), str(output))
     write_text(output, text, force, inputs=[workbook])
     click.echo(f"wrote {output} ({scenario.project.name})")
+
+
+def _template(kept: str, name: str) -> str:
+    """What extract writes the values into: the scenario file's text the workbook keeps (its
+    Scenario sheet), else the blank template, each input's explanation kept above its value."""
+    import tomlkit
+    from tomlkit.exceptions import TOMLKitError
+
+    from ..project.scenario import template_path
+
+    try:
+        tomlkit.parse(kept)
+        if kept:
+            return kept
+    except TOMLKitError:
+        click.echo(f"photocost: {name}'s Scenario sheet is not TOML: the blank template is used")
+    blank = template_path("blank.toml").read_text(encoding="utf-8")
+    return f"# extracted from {name} by photocost extract\n" + blank
 
 
 COMMANDS = (verify, extract)

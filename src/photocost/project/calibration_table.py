@@ -98,7 +98,11 @@ def _profile(path: Any, origin: str, problems: list[Problem]) -> Calibration | N
     if not isinstance(path, str) or not path.strip() or control_character(path, True):
         problems.append(Problem(where, brief(path), 'the profile\'s path: "firm.toml"'))
         return None
-    here = Path(origin).parent if Path(origin).is_file() else Path.cwd()
+    # beside the scenario file; ``origin`` a folder: in it (a file about to be written there)
+    if origin and Path(origin).is_dir():
+        here = Path(origin)
+    else:
+        here = Path(origin).parent if Path(origin).is_file() else Path.cwd()
     file = here / path
     try:
         data = tomllib.loads(read_limited(file, MAX_PROFILE_BYTES).decode("utf-8"))

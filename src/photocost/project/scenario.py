@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 import sys
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -124,6 +124,9 @@ class Scenario:
     correlation: tuple[Group, ...] = ()
     #: the firm's cost factors (``[calibration]``): none, as in the paper
     calibration: Calibration | None = None
+    #: the scenario file's text as read ("" when made otherwise): where extract writes the
+    #: values back, its comments and layout kept; not part of what the scenario means
+    text: str = field(default="", compare=False, repr=False)
 
     def values(self) -> dict[str, float]:
         """The input values by symbol, in catalogue order."""
@@ -208,7 +211,7 @@ def parse_scenario(text: str, origin: str = "<scenario>") -> Scenario:
         raise ScenarioFileError(
             origin, "not a scenario: a number too long to read (more than 4,300 digits)"
         ) from exc
-    return scenario_from_mapping(data, origin)
+    return replace(scenario_from_mapping(data, origin), text=text)
 
 
 def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -> Scenario:

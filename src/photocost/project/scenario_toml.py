@@ -5,13 +5,15 @@ from __future__ import annotations
 
 import datetime
 import json
+from dataclasses import replace
 from typing import Any
 
 from ..core.calibration import PastJob
 from ..core.catalogue import INPUTS
 from ..core.distributions import STATED
+from .bid_terms import BidTerms, Firm
 from .block import Block
-from .scenario import InputValue, Scenario
+from .scenario import InputValue, Project, Scenario
 from .units import from_model_unit
 
 __all__ = ["scenario_document", "scenario_toml"]
@@ -65,8 +67,7 @@ def scenario_toml(scenario: Scenario) -> str:
     if scenario.block.given:
         lines += ["", "[block]"]
         lines += [f"{k} = {_block_value(scenario.block, k)}" for k in ("length", "width")]
-        if scenario.block.strips != "whole":  # the rule's default is not written out
-            lines.append(f"strips = {_toml_value(scenario.block.strips)}")
+        lines.append(f"strips = {_toml_value(scenario.block.strips)}")
     lines += ["", "[inputs]"]
     for spec in INPUTS:
         entry = scenario.inputs[spec.symbol]
@@ -122,26 +123,39 @@ def _calibration_lines(scenario: Scenario) -> list[str]:
     return lines
 
 
-def scenario_document(scenario: Scenario, template: str) -> str:
+def scenario_document(scenario: Scenario, template: str, origin: str = "") -> str:
     """The scenario written into ``template`` (a scenario file's text: the user's own, or
     ``templates/blank.toml``): the template's comments, layout and typed forms kept wherever
     its value still means the scenario's (``length = "20 mi"``, ``A = { value = 9490, unit =
     "acres" }``), each other value of :func:`scenario_toml` in its place, and a table the
     template lacks written before the table that follows it there (``[block]`` before
-    ``[inputs]``), so the tables keep their order."""
+    ``[inputs]``), so the tables keep their order. A template's ``[calibration] profile``
+    stays when the profile beside ``origin`` (where the file is written) gives the scenario's
+    factors."""
     import tomlkit
 
     doc = tomlkit.parse(template)
     wanted = tomlkit.parse(scenario_toml(scenario)).unwrap()
+    defaults = _defaults(scenario)
     missing = {}
+    for name in [n for n in doc if n not in wanted]:
+        del doc[name]  # a table the scenario does not have (the text is not the workbook's)
     for name, table in wanted.items():
         if name not in doc:
-            missing[name] = table
+            said = {k: v for k, v in table.items() if defaults.get(name, {}).get(k, _NONE) != v}
+            if said:  # a table of defaults only is left unsaid, as the template left it
+                missing[name] = said
             continue
+        if name == "calibration" and _same_profile(doc[name], scenario, origin):
+            continue
+        for key in [k for k in doc[name] if k not in table]:  # type: ignore[union-attr]
+            del doc[name][key]  # type: ignore[union-attr]
         for key, value in table.items():
-            if key in doc[name] and _means(doc[name][key], value):  # type: ignore[operator,index]
-                continue
-            doc[name][key] = _inline(value)  # type: ignore[index]
+            if key in doc[name]:  # type: ignore[operator]
+                if not _means(doc[name][key], value):  # type: ignore[index]
+                    doc[name][key] = _inline(value)  # type: ignore[index]
+            elif defaults.get(name, {}).get(key, _NONE) != value:  # a default is left unsaid
+                doc[name][key] = _inline(value)  # type: ignore[index]
     text = tomlkit.dumps(doc)
     order = list(wanted)
     for name, table in missing.items():
@@ -149,6 +163,46 @@ def scenario_document(scenario: Scenario, template: str) -> str:
         rendered = tomlkit.dumps({name: {k: _inline(v) for k, v in table.items()}})
         text = _before_table(text, later[0] if later else None, rendered)
     return text
+
+
+_NONE = object()
+
+
+def _same_profile(table: Any, scenario: Scenario, origin: str) -> bool:
+    """Whether a template's ``[calibration]`` names a profile, beside ``origin`` (a plain
+    file name or a path below its folder), that gives the scenario's calibration."""
+    from pathlib import PurePath
+
+    from ..core.errors import Problem
+    from .calibration_table import read_calibration
+
+    raw = table.unwrap() if hasattr(table, "unwrap") else table
+    profile = raw.get("profile") if isinstance(raw, dict) else None
+    if not origin or not isinstance(profile, str):
+        return False
+    path = PurePath(profile)
+    if path.is_absolute() or ".." in path.parts:  # the workbook's text names no other place
+        return False
+    problems: list[Problem] = []
+    folder = str(PurePath(origin).parent)  # the file is not written yet: its folder
+    return read_calibration(raw, folder, problems) == scenario.calibration and not problems
+
+
+def _defaults(scenario: Scenario) -> dict[str, Any]:
+    """What the reader takes for each key of [project], [firm], [bid] and [block] left out."""
+    import tomlkit
+
+    base = replace(
+        scenario,
+        project=Project(),
+        firm=Firm(),
+        bid=BidTerms(),
+        block=replace(scenario.block, strips="whole"),
+    )
+    found = tomlkit.parse(scenario_toml(base)).unwrap()
+    return {k: found.get(k, {}) for k in ("project", "firm", "bid")} | {
+        "block": {"strips": "whole"}
+    }
 
 
 def _inline(value: Any) -> Any:

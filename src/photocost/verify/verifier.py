@@ -389,6 +389,8 @@ class Verifier:
             return
         if scenario is not None and scenario.calibration is not None:
             report.notes.append(NOT_FROM_THE_FILE)
+        if L.SCENARIO_TEXT in found.sheetnames:
+            report.notes.append(TEXT_NOT_FROM_THE_FILE)
         if scenario is None or estimate is None:
             report.notes.append(
                 "numbers not checked: the file's inputs are not all valid (each refused value is a "
@@ -441,6 +443,13 @@ NOT_FROM_THE_FILE = (
     "completed jobs (their actuals, where each fell, their sources and ids) are the firm's "
     "ledger's, not anything the file computes; verify checks the numbers they give, not "
     "the numbers themselves: compare them with the ledger (photocost calibrate)"
+)
+
+TEXT_NOT_FROM_THE_FILE = (
+    "not verifiable from the file alone: the hidden Scenario sheet's text (the scenario file "
+    "it was built from, comments and all) is what photocost extract writes the values into; "
+    "verify checks that it is text only, in its place, and that nothing reads it, not what it "
+    "says: extract writes every value from the workbook's own cells"
 )
 
 

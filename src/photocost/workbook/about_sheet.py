@@ -75,6 +75,12 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
             "of the error routine is the yellow cell on Uncertainty; the Risk sheet's seed "
             "chooses another set of Monte Carlo trials (the Trials sheet).",
         ),
+        (
+            "scenario text",
+            "The scenario file this workbook was built from, comments and all, is kept on the "
+            "hidden Scenario sheet (Format ▸ Sheet ▸ Show): photocost extract writes the "
+            "workbook's current values back into it. Nothing in the workbook reads it.",
+        ),
         ("reading", SPEC_READING),
         ("TLM", NO_EFFECT_NOTE),
         ("add-in", ADDIN_NOTE),

@@ -31,6 +31,7 @@ from .model_sheet import model_sheet
 from .pricing_sheet import pricing_sheet
 from .risk_sheet import risk_sheet
 from .savings_sheet import savings_sheet
+from .scenario_text_sheet import scenario_text_sheet
 from .sheet_inputs import SheetInputs
 from .trials_sheet import trials_sheet
 from .uncertainty_sheet import uncertainty_sheet
@@ -72,6 +73,7 @@ WRITERS: tuple[tuple[str, Callable[[Worksheet, _Job], None]], ...] = (
     (L.SAVINGS, lambda ws, job: savings_sheet(ws, job.est, job.sheet)),
     (L.ADDIN, lambda ws, job: addin_sheet(ws, job.est)),
     (L.ABOUT, lambda ws, job: about_sheet(ws, job.est.scenario)),
+    (L.SCENARIO_TEXT, lambda ws, job: scenario_text_sheet(ws, job.est.scenario.text)),
 )
 
 

@@ -41,6 +41,7 @@ BID, PRICING = "Bid", "Pricing"  # what the client reads; what the firm keeps
 FLIGHT, CAMERA, SAVINGS = "Flight plan", "Camera", "GPS savings"
 RISK, TRIALS = "Risk", "Trials"
 CALIBRATION = "Calibration"  # the firm's factors: only in a calibrated scenario's workbook
+SCENARIO_TEXT = "Scenario"  # the scenario file's text, for extract: hidden, never printed
 SHEETS = (
     INPUTS_SHEET,
     COSTS,
@@ -56,7 +57,10 @@ SHEETS = (
     SAVINGS,
     ADDIN,
     ABOUT,
+    SCENARIO_TEXT,
 )
+#: the sheets a person does not see until they show them (and so never printed)
+HIDDEN_SHEETS = (SCENARIO_TEXT,)
 #: every sheet's title and its subtitle (``style.title`` writes them); a print area starts at
 #: the title
 TITLE_CELL, SUBTITLE_CELL = "A1", "A2"
@@ -97,6 +101,7 @@ PRINTED_PAGES = {
     SAVINGS: 1,
     ADDIN: 1,
     ABOUT: 1,
+    SCENARIO_TEXT: 0,  # hidden
 }
 #: the camera-position sheet is a workbook of its own (``photocost camera-workbook``): its
 #: formulas over long pasted ranges would slow every recalculation of the cost model
@@ -226,6 +231,8 @@ WARNINGS_NAME = "WARNINGS_COUNT"
 
 DELTA_CELL = (UNCERTAINTY, "B2")
 DELTA_NOTE_CELL = "C2"  # what delta means, beside it
+#: the Scenario sheet: the file's first line in column A of this row, one line a row
+SCENARIO_TEXT_FIRST_ROW = 4
 ABOUT_FIRST_ROW = 3  # project, client, cost year, notes, scenario file, generator, model
 ABOUT_ORIGIN_CELL = f"B{ABOUT_FIRST_ROW + 4}"  # where the inputs came from: not audited
 

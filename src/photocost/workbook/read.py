@@ -11,6 +11,7 @@ its own inputs. The workbook comes from elsewhere: open it with
 from __future__ import annotations
 
 import datetime
+from dataclasses import replace
 from typing import Any
 
 from openpyxl.workbook.workbook import Workbook
@@ -24,6 +25,7 @@ from ..project.scenario import Scenario, scenario_from_mapping
 from ..project.units import UnitError, conversion, from_model_unit
 from . import layout as L
 from .entered import entered_side_unit, entered_unit
+from .scenario_text_sheet import scenario_text
 from .sheet_inputs import SheetInputs
 
 __all__ = ["scenario_from_workbook", "sheet_inputs_from_workbook", "typed_at"]
@@ -121,7 +123,10 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
         tables["block"] = {k: _side(ws, k, v) for k, v in block.items() if v not in (None, "")}
         if strips not in (None, ""):
             tables["block"]["strips"] = strips
-    return scenario_from_mapping(tables, origin)
+    scenario = scenario_from_mapping(tables, origin)
+    if L.SCENARIO_TEXT not in wb.sheetnames:  # a workbook from before the sheet
+        return scenario
+    return replace(scenario, text=scenario_text(wb[L.SCENARIO_TEXT]))
 
 
 def _side(ws: Any, key: str, metres: Any) -> Any:

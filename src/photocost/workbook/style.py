@@ -179,6 +179,11 @@ def printed(
     ws.print_options.gridLines = False
     ws.page_margins.left = ws.page_margins.right = 0.5
     ws.page_margins.top, ws.page_margins.bottom = 0.6, 0.8  # the footer sits in the bottom margin
+    footer(ws)
+
+
+def footer(ws: Worksheet) -> None:
+    """The printed pages' footer: the project and the sheet, the page, the firm."""
     # Office's header and footer hold 255 characters: the names are cut well short of that
     project, firm = (getattr(ws.parent, k, "")[:90].replace("&", "&&") for k in ("project", "firm"))
     ws.oddFooter.left.text = f"{project} · &A" if project else "&A"  # whose, and which sheet
