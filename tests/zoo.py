@@ -1,0 +1,165 @@
+"""A zoo of scenarios over what a user can write (issue 40): every shipped template; units
+metric, US and mixed; no block, a rectangle and a corridor; each distribution; a correlated
+group; a calibration profile; a dated and an undated bid, US units, unit prices, markups
+shown, each risk statement; long firm texts and a three-line address.
+
+Each member is drawn from :data:`SEED` by :func:`members` (the same seed, the same zoo), written
+as a user writes a file: the template's own text with its tables edited in place, comments
+kept, a comment on each line the zoo adds. ``PHOTOCOST_ZOO`` sets how many members the tests
+take (all of :data:`SIZE` by default, as CI runs them; a quick run takes a few).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import random
+from dataclasses import dataclass
+
+import tomlkit
+
+from photocost.core.catalogue import input_spec
+from photocost.project.scenario import template_path
+from photocost.project.units import from_model_unit, to_model_unit
+
+#: the zoo's seed: printed by every test that fails on a member
+SEED = 40
+#: how many members the whole zoo has
+SIZE = 8
+
+TEMPLATES = (
+    "ada_county_1978.toml",
+    "ada_county_2024.toml",
+    "brown_1976.toml",
+    "brown_2024.toml",
+    "ada_county_risk.toml",
+    "ada_county_calibrated.toml",
+)
+#: an input typed in another unit, by unit system (symbol → unit)
+TYPED = {
+    "metric": {},
+    "US": {"A": "acres", "SD": "ft", "R": "mph", "CPKM": "$/mi", "DGT": "mi", "DAC": "ft"},
+    "mixed": {"A": "km2", "R": "mph", "TMPG": "L/100 km"},
+}
+#: each distribution on an input it suits (the value its most likely, mean or P50)
+SPREADS = {  # symbol, the distribution's bounds as shares of the value (none: the sigma)
+    "lognormal": ("CAH", {}),
+    "triangular": ("DCTC", {"min": 0.9, "max": 1.4}),
+    "pert": ("PFAF", {"min": 0.85, "max": 1.5}),
+    "quantiles": ("ROP", {"p10": 0.75, "p90": 1.12}),
+}
+RISK_STATEMENTS = (
+    "plain",
+    "none",
+    "We price this job at a level it falls below four times in five.",
+)
+LONG_FIRM = {
+    "name": "Snake River Geomatics and Photogrammetric Control Surveys, LLC",
+    "address": "1200 W Front Street, Suite 400\nBoise, ID 83702\nUnited States of America",
+    "registration": "Idaho PLS 12345 · Professional Land Surveyors licensed in ID, OR, WA and UT",
+    "contact": "(208) 555-0142 · estimating@snakerivergeo.example · www.snakerivergeo.example",
+}
+
+
+@dataclass(frozen=True)
+class Member:
+    """One scenario of the zoo: its name (what it holds) and its file's text."""
+
+    name: str
+    template: str
+    text: str
+
+
+def _typed(symbol: str, entry: dict, unit: str) -> None:
+    """``entry`` (an input's inline table, in the model's unit) typed in ``unit`` instead."""
+    value, sigma = from_model_unit(symbol, float(entry["value"]), float(entry["sigma"]), unit)
+    entry["value"], entry["sigma"] = float(f"{value:.6g}"), float(f"{sigma:.4g}")
+    entry["unit"] = unit
+
+
+def _member(rng: random.Random, index: int) -> Member:
+    template = TEMPLATES[index % len(TEMPLATES)]
+    doc = tomlkit.parse(template_path(template).read_text(encoding="utf-8"))
+    # each choice in turn (every one in the zoo, in different pairs), the rest drawn
+    units = tuple(TYPED)[index % 3]
+    block = ("none", "rectangle", "corridor")[(index // 3) % 3]
+    spread = ("none", *SPREADS)[index % 5]
+    risk = RISK_STATEMENTS[(index + 1) % 3]
+    dated = index % 2 == 1
+    grouped = "correlation" not in doc and rng.random() < 0.5
+    us_bid = units == "US" or rng.random() < 0.3
+    long_firm = rng.random() < 0.5
+    inputs = doc["inputs"]
+    for symbol, unit in TYPED[units].items():
+        entry = inputs[symbol]
+        if "distribution" in entry or "unit" in entry:
+            continue
+        new = {k: v for k, v in entry.unwrap().items()}
+        _typed(symbol, new, unit)
+        table = tomlkit.inline_table()
+        table.update(new)
+        table.comment(f"typed in {unit}")
+        inputs[symbol] = table
+    if spread != "none":
+        symbol, shares = SPREADS[spread]
+        entry = inputs[symbol].unwrap()
+        if "distribution" not in entry and "unit" not in entry:
+            value = float(entry["value"])
+            table = tomlkit.inline_table()
+            table.update({"value": value, "distribution": spread})
+            if shares:
+                table.update({k: float(f"{share * value:.6g}") for k, share in shares.items()})
+            else:
+                table["sigma"] = entry["sigma"]
+            inputs[symbol] = table
+    area = to_model_unit("A", float(inputs["A"]["value"]), 0.0, inputs["A"].get("unit", "m²"))[0]
+    if block != "none":
+        width = 1200.0 if block == "corridor" else math.sqrt(area / 2)
+        length = area / width
+        sides = tomlkit.table()
+        if units == "US":
+            sides.add("length", f"{length / 1609.344:.5g} mi")
+            sides.add("width", f"{width / 0.3048:.5g} ft")
+        else:
+            sides.add("length", f"{length / 1000:.5g} km")
+            sides.add("width", float(f"{width:.5g}"))
+        sides["length"].comment("along the flight lines")
+        doc["block"] = sides  # at the end: the reader takes the tables in any order
+    if grouped:
+        group = tomlkit.inline_table()
+        group.update({"inputs": ["CAH", "DCTC", "CPOP"], "rank": 0.5})
+        doc["correlation"] = {"day rates": group}
+    bid = doc.setdefault("bid", tomlkit.table())
+    if dated:
+        bid["date"] = tomlkit.date("2026-03-02")
+        bid["date_format"] = rng.choice(("ISO", "DMY", "MDY", "long"))
+    bid["units"] = "US" if us_bid else "metric"
+    bid["unit_prices"] = rng.random() < 0.5
+    bid["show_markups"] = rng.random() < 0.5
+    bid["risk_statement"] = risk
+    if long_firm:
+        firm = doc.setdefault("firm", tomlkit.table())
+        for key, value in LONG_FIRM.items():
+            firm[key] = tomlkit.string(value, multiline="\n" in value) if "\n" in value else value
+        doc["project"]["client_address"] = (
+            "District 3 Design\n8150 Chinden Boulevard\nBoise, ID 83714"
+        )
+    parts = [
+        template.removesuffix(".toml"), units, block, spread, "group" if grouped else "",
+        "dated" if dated else "undated", "US-bid" if us_bid else "",
+        f"risk-{RISK_STATEMENTS.index(risk)}", "long-firm" if long_firm else "",
+    ]  # fmt: skip
+    head = f"# zoo member {index} of seed {SEED}\n"
+    return Member("+".join(p for p in parts if p), template, head + tomlkit.dumps(doc))
+
+
+def members(size: int | None = None) -> list[Member]:
+    """The zoo's first ``size`` members (``PHOTOCOST_ZOO``, else all :data:`SIZE`)."""
+    size = size if size is not None else int(os.environ.get("PHOTOCOST_ZOO", SIZE))
+    rng = random.Random(SEED)
+    return [_member(rng, k) for k in range(SIZE)][:size]
+
+
+def spec_unit(symbol: str) -> str:
+    """The model's unit of an input (for messages)."""
+    return input_spec(symbol).unit
