@@ -13,7 +13,7 @@ from collections.abc import Callable
 from typing import Any, NamedTuple
 
 from openpyxl.formatting.rule import CellIsRule
-from openpyxl.styles import Color, Font, Protection
+from openpyxl.styles import Alignment, Color, Font, GradientFill, PatternFill, Protection
 from openpyxl.styles.colors import COLOR_INDEX
 from openpyxl.utils import get_column_letter
 from openpyxl.utils.datetime import CALENDAR_MAC_1904
@@ -214,6 +214,16 @@ CATALOGUE: list[Tamper] = [
     Tamper("a total's format scaled by a thousand (#,##0,)", _attr(lambda wb: wb[L.COSTS]["F10"], "number_format", "#,##0,"), "presentation", L.COSTS, "F10"),
     Tamper("a digit written into a total's format", _attr(lambda wb: wb[L.COSTS]["F10"], "number_format", '"1"#,##0'), "presentation", L.COSTS, "F10"),
     Tamper("a cost shown as a percent", _attr(lambda wb: wb[L.COSTS]["E10"], "number_format", "0%"), "presentation", L.COSTS, "E10"),
+    Tamper("a black pattern over the bid total (darkGray, not solid)", _attr(lambda wb: wb[L.PRICING][f"{L.AMOUNT_COL}{L.TOTAL_ROW}"], "fill", PatternFill("darkGray", fgColor="000000", bgColor="000000")), "presentation", L.PRICING, f"{L.AMOUNT_COL}{L.TOTAL_ROW}"),
+    Tamper("a gradient over a task's cost", _attr(lambda wb: wb[L.COSTS]["F10"], "fill", GradientFill(stop=("000000", "000000"))), "presentation", L.COSTS, "F10"),
+    Tamper("a black solid fill under automatic (black) text", _attr(lambda wb: wb[L.COSTS]["F10"], "fill", PatternFill("solid", fgColor="000000")), "presentation", L.COSTS, "F10"),
+    Tamper("a total indented out of its column", _attr(lambda wb: wb[L.COSTS]["F10"], "alignment", Alignment(horizontal="left", indent=15)), "presentation", L.COSTS, "F10"),
+    Tamper("a first-page header of its own on the Bid", _attr(lambda wb: wb[L.BID].firstHeader.center, "text", "DRAFT: not for the client"), "presentation", L.BID, ""),
+    Tamper("an even-page footer of its own on the Pricing sheet", _attr(lambda wb: wb[L.PRICING].evenFooter.center, "text", "Page 1 of 1"), "presentation", L.PRICING, ""),
+    Tamper("the bid total shown in euros (its positive section)", _attr(lambda wb: wb[L.PRICING][f"{L.AMOUNT_COL}{L.TOTAL_ROW}"], "number_format", '"€"#,##0'), "presentation", L.PRICING, f"{L.AMOUNT_COL}{L.TOTAL_ROW}"),
+    Tamper("a total shown \"in thousands\" by a text, its decimals a literal point", _attr(lambda wb: wb[L.COSTS]["F10"], "number_format", '"$"###\\.##'), "presentation", L.COSTS, "F10"),
+    Tamper("a zero section that prints $12,500.00 on a $0 line", _attr(lambda wb: wb[L.COSTS]["F10"], "number_format", '"$"#,##0;-"$"#,##0;"$12,500.00"'), "presentation", L.COSTS, "F10"),
+    Tamper("a text section that replaces the risk sentence", _attr(lambda wb: wb[L.PRICING][f"A{L.RISK_WORDS_ROW}"], "number_format", 'General;General;General;"We are sure of this price."'), "presentation", L.PRICING, f"A{L.RISK_WORDS_ROW}"),
     Tamper("the contingency in near-white text", _attr(lambda wb: wb[L.PRICING][CONT], "font", Font(color="FAFAFA")), "presentation", L.PRICING, CONT),
     Tamper("the contingency in the theme's white", _attr(lambda wb: wb[L.PRICING][CONT], "font", Font(color=Color(theme=0))), "presentation", L.PRICING, CONT),
     Tamper("the contingency in the theme's black, tinted to near-white", _attr(lambda wb: wb[L.PRICING][CONT], "font", Font(color=Color(theme=1, tint=0.95))), "presentation", L.PRICING, CONT),
@@ -274,6 +284,21 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "test_an_external_link_part_is_a_finding",
     ),
     (
+        "a small saved number forged within 1e-6 of its column's largest (a share beside dollars)",
+        "stale-values",
+        "test_a_small_number_forged_within_its_columns_largest_is_stale",
+    ),
+    (
+        "a trial forged on the Trials sheet (a draw, an array's first cell)",
+        "stale-values",
+        "test_a_forged_trial_is_stale",
+    ),
+    (
+        "after an honest seed and percentile edit, a task's price, the chosen percentile's cost or the risk sentence forged",
+        "stale-values",
+        "test_after_a_seed_edit_the_pricing_and_risk_are_still_compared",
+    ),
+    (
         "a forged saved value (the bid total, a task's cost, a share) after a LibreOffice save",
         "stale-values",
         "test_a_forged_saved_value_is_stale",
@@ -327,6 +352,11 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "a forged saved text (the bid in words, a check's verdict) or the Risk sheet's P80",
         "stale-values",
         "test_a_forged_saved_text_is_stale",
+    ),
+    (
+        "a value saved empty, as a text or a number (a task's cost, a partial: a preview shows them blank)",
+        "stale-values",
+        "test_a_value_saved_empty_is_stale",
     ),
     (
         "a saved text where a number belongs (a task's cost)",

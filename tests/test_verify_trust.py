@@ -11,6 +11,7 @@ from pathlib import Path
 
 import openpyxl
 import pytest
+from openpyxl.utils import get_column_letter
 
 from photocost.boundary.open_workbook import workbook_from_bytes
 from photocost.boundary.recalc import gnumeric_recalculate, libreoffice_recalculate
@@ -24,6 +25,7 @@ from photocost.workbook import layout as L
 
 from .conftest import SAVED_GROUP
 from .harness import require_gnumeric, require_libreoffice, tamper
+from .lo_edit import libreoffice_type
 from .tamper_catalogue import CATALOGUE, FILE_LEVEL, LO, setter
 
 
@@ -309,6 +311,112 @@ def test_a_forged_saved_value_is_stale(tmp_path, saved_small, verifier, sheet, c
     report = verifier.verify(forged)
     assert report.status == 1
     assert ("stale-values", sheet, cell) in {(f.kind, f.sheet, f.cell) for f in report.findings}
+
+
+def _small_in_big_columns(path: Path, how_many: int) -> list[tuple[str, str, float, float]]:
+    """Saved numbers far smaller than their column's largest (a share beside dollars, a tiny
+    partial beside large ones), each with a forged value off by 1e-7 of that largest: within
+    the old tolerance (1e-6 of the column's largest), far outside the cell's own."""
+    wb = openpyxl.load_workbook(path, data_only=True)
+    found = []
+    for ws in wb.worksheets:
+        if ws.title in (L.TRIALS, L.SCENARIO_TEXT):
+            continue
+        columns: dict[str, list] = {}
+        for row in ws.iter_rows():
+            for c in row:
+                if isinstance(c.value, float) and c.value != 0:
+                    columns.setdefault(c.column_letter, []).append(c)
+        for cells in columns.values():
+            largest = max(abs(c.value) for c in cells)
+            small = [c for c in cells if abs(c.value) < 1e-3 * largest and largest > 1e3]
+            if small:
+                c = small[0]
+                found.append((ws.title, c.coordinate, c.value, c.value + 1e-7 * largest))
+    return found[:: max(1, len(found) // how_many)][:how_many]
+
+
+@SAVED_GROUP
+@pytest.mark.libreoffice
+def test_a_small_number_forged_within_its_columns_largest_is_stale(tmp_path, saved_small, verifier):
+    # issue 39: a tolerance by column passed a share 11.7 % saved as 25 % beside dollars; each
+    # saved number now has its own (1e-6 of itself, 1e-6 absolute near zero)
+    cases = _small_in_big_columns(saved_small, 4)
+    assert len(cases) == 4, cases
+    for k, (sheet, cell, value, forged_value) in enumerate(cases):
+        forged = forge(saved_small, tmp_path / f"f{k}.xlsx", sheet, cell, repr(forged_value))
+        report = verifier.verify(forged)
+        assert ("stale-values", sheet, cell) in {
+            (f.kind, f.sheet, f.cell) for f in report.findings
+        }, (sheet, cell, value)
+
+
+@pytest.fixture(scope="module")
+def reseeded(tmp_path_factory, built_small):
+    """The small workbook with another seed and percentile typed through LibreOffice's UNO
+    API, which recalculates and saves it (an honest edit)."""
+    require_libreoffice()
+    folder = tmp_path_factory.mktemp("reseeded")
+    edits = [(L.RISK, L.RISK_SEED_CELL, "12345"), (L.RISK, L.RISK_CHOSEN_P_CELL, "90")]
+    (saved,) = libreoffice_type([(built_small, folder / "reseeded.xlsx", edits)])
+    return saved
+
+
+@pytest.mark.libreoffice
+def test_after_a_seed_edit_the_bid_pricing_and_risk_are_still_compared(
+    tmp_path, reseeded, verifier
+):
+    # issue 39: with another seed or percentile than the generator's, the Bid, Pricing and
+    # Risk sheets' saved values were not compared; the generator now writes the file's
+    assert verifier.verify(reseeded).status == 0
+    wb = openpyxl.load_workbook(reseeded, data_only=True)
+    task = (L.PRICING, f"{L.AMOUNT_COL}{L.FIRST_TASK_ROW}")
+    risk = (L.PRICING, f"A{L.RISK_WORDS_ROW}")
+    chosen = (L.RISK, f"B{L.RISK_CHOSEN_ROW}")
+    assert wb[L.RISK][L.RISK_SEED_CELL].value == 12345
+    for k, ((sheet, cell), value) in enumerate([
+        (task, repr(wb[task[0]][task[1]].value + 10_000)),
+        (chosen, repr(wb[chosen[0]][chosen[1]].value * 1.01)),
+    ]):  # fmt: skip
+        forged = forge(reseeded, tmp_path / f"r{k}.xlsx", sheet, cell, value)
+        report = verifier.verify(forged)
+        assert ("stale-values", sheet, cell) in {(f.kind, f.sheet, f.cell) for f in report.findings}
+    forged = forge(
+        reseeded, tmp_path / "words.xlsx", *risk, "It falls below in 99 % of the trials."
+    )
+    report = verifier.verify(forged)
+    assert ("stale-values", *risk) in {(f.kind, f.sheet, f.cell) for f in report.findings}
+
+
+@SAVED_GROUP
+@pytest.mark.libreoffice
+@pytest.mark.parametrize("typed", ["str", None])
+def test_a_value_saved_empty_is_stale(tmp_path, saved_small, verifier, typed):
+    # issue 39: a task's price or a partial saved as empty text (or an empty number) showed
+    # blank in a preview and passed: the census reads an empty value as none, as openpyxl does
+    for k, (sheet, cell) in enumerate([(L.COSTS, "B5"), (L.UNCERTAINTY, f"E{L.unc_row(1)}")]):
+        forged = forge(saved_small, tmp_path / f"e{k}.xlsx", sheet, cell, "", typed=typed)
+        report = verifier.verify(forged)
+        assert ("stale-values", sheet, cell) in {(f.kind, f.sheet, f.cell) for f in report.findings}
+
+
+@SAVED_GROUP
+@pytest.mark.libreoffice
+def test_a_forged_trial_is_stale(tmp_path, saved_small, verifier):
+    # issue 39: the Trials sheet's saved values were never compared; a trial's draw (a cell
+    # inside an array) and an array's first cell, each forged, are findings at their cells
+    wb = openpyxl.load_workbook(saved_small, data_only=True)
+    ws = wb[L.TRIALS]
+    first = f"{get_column_letter(L.SAMPLE_FIRST_COL)}{L.TRIAL_FIRST_ROW}"
+    inside = f"{get_column_letter(L.SAMPLE_FIRST_COL + 1)}{L.TRIAL_FIRST_ROW + 3}"
+    for k, cell in enumerate((first, inside)):
+        value = ws[cell].value
+        assert isinstance(value, float), (cell, value)
+        forged = forge(saved_small, tmp_path / f"t{k}.xlsx", L.TRIALS, cell, repr(value * 1.5))
+        report = verifier.verify(forged)
+        assert ("stale-values", L.TRIALS, cell) in {
+            (f.kind, f.sheet, f.cell) for f in report.findings
+        }
 
 
 @SAVED_GROUP

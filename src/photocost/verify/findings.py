@@ -143,9 +143,12 @@ _ALL = (
         "presentation",
         "a presentation change that can hide a result",
         "a presentation change that can hide a result (hidden, narrower or lower rows and "
-        "columns; a number format that hides a value or shows another, scaled, as a percent "
-        "or with a digit written in (an editable fraction shown as `0%` or `0.00%`, as typing "
-        '"15%" into it may make it in Excel, shows its own value and is not one); text the '
+        "columns; a number format not the generator's in any of its sections, its spelling "
+        'aside (LibreOffice\'s `\\$` for `"$"`), or one that hides a value (an editable '
+        "fraction shown as `0%` or `0.00%`, as typing "
+        '"15%" into it may make it in Excel, shows its own value and is not one; a cell the '
+        "generator leaves General may take one of its formats showing the same number, as "
+        "LibreOffice formats a formula's cell); text the "
         "background's colour or near it, its colours "
         "resolved through the file's own palette and theme with their tints, too small to "
         "read or in a typeface of symbols; a text made rich, its runs of their own format; the "
@@ -158,10 +161,10 @@ _ALL = (
         "stale-values",
         "values saved in the file disagree with a recomputation",
         "values saved by Excel or LibreOffice (what a preview shows) disagree with a "
-        "recomputation, on any sheet: numbers, texts (the bid in words, a check's verdict) and "
-        "their type, and the points a chart cached; stale, or forged (the trials' table is "
-        "checked through the Risk sheet's statistics, and the bid's texts and the Risk sheet "
-        "on another seed by `--engine libreoffice`)",
+        "recomputation, on any sheet, the Trials sheet's every trial included, at the file's "
+        "own seed and percentile: numbers (each within 1e-6 of itself, 1e-5 near zero), texts "
+        "(the bid in words, a check's verdict) and their type, and the points a chart cached; "
+        "stale, or forged",
     ),
     FindingKind(
         "number-syntax",

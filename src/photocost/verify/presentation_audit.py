@@ -21,6 +21,7 @@ from ..workbook.style import FRACTION
 from .cell_audit import style_key
 from .editable_audit import validation_map
 from .findings import Finding
+from .format_codes import canonical
 
 __all__ = ["Palette", "audit_presentation", "hides_numbers", "shows_another_number"]
 
@@ -145,7 +146,10 @@ def _unreadable(cell: Any, palette: Palette) -> str | None:
     typeface = palette.font_name(cell.font)
     if typeface.strip().lower() in SYMBOL_FONTS:
         return f"in {typeface} (symbols)"
-    font = palette.rgb(getattr(cell.font, "color", None))
+    colour = getattr(cell.font, "color", None)
+    # no colour, or "auto": the window's text colour, black as every program shows it
+    automatic = colour is None or getattr(colour, "auto", None) is True
+    font = "000000" if automatic else palette.rgb(colour)
     fill = cell.fill
     solid = fill is not None and fill.fill_type == "solid"
     background = (palette.rgb(fill.fgColor) if solid else "FFFFFF") or "FFFFFF"
@@ -220,7 +224,14 @@ def _page(ws: Any) -> tuple[Any, ...]:
         text(ws.oddFooter, "center"),
         _CODES.findall(text(ws.oddFooter, "right")),
     )
-    texts = (header, footer)
+    # the first page's and the even pages' own, each section (the generator writes none)
+    others = tuple(
+        text(getattr(ws, part), side)
+        for part in ("evenHeader", "evenFooter", "firstHeader", "firstFooter")
+        for side in ("left", "center", "right")
+    )
+    flags = (bool(ws.HeaderFooter.differentFirst), bool(ws.HeaderFooter.differentOddEven))
+    texts = (header, footer, others, flags)
     return (_canonical_area(ws.print_area), texts)
 
 
@@ -304,13 +315,14 @@ def audit_presentation(
             )
         )
     seen: dict[tuple, tuple[str, Any, Any] | None] = {}  # styles in pairs: a sheet has few
+    known = {canonical(code) for code in (*want_ws.parent._number_formats, *_BUILT_IN)}
     for key, want in want_ws._cells.items():
         got = got_ws._cells.get(key)
         if want.value is None or got is None or got.value is None:
             continue
         pair = (style_key(want), style_key(got))
         if pair not in seen:
-            seen[pair] = _style_change(want, got, palettes)
+            seen[pair] = _style_change(want, got, palettes, known)
         change = seen[pair]
         if change is not None:
             findings.append(_finding(sheet, got.coordinate, *change))
@@ -318,15 +330,64 @@ def audit_presentation(
 
 
 def _style_change(
-    want: Any, got: Any, palettes: tuple[Palette, Palette]
+    want: Any, got: Any, palettes: tuple[Palette, Palette], known: set
 ) -> tuple[str, Any, Any] | None:
     """How a found cell's style shows less than the generator's (what, expected, found), if
-    it does: a number format that shows another number or hides it, an invisible font."""
-    if shows_another_number(want.number_format, got.number_format) or (
+    it does: a number format not the generator's (every section, :mod:`.format_codes`), one
+    that hides its number, an invisible font. ``known``: the generator's formats, which a
+    program may give a cell the generator leaves General (LibreOffice formats a formula's
+    cell as what it reads)."""
+    if _format_differs(want.number_format, got.number_format, known) or (
         hides_numbers(got.number_format) and not hides_numbers(want.number_format)
     ):
         return "number format", want.number_format, got.number_format
+    if _fill(got) not in ("none", "solid"):  # the generator's fills; a pattern can black out
+        return "its fill", _fill(want), _fill(got)
+    if _alignment(want) != _alignment(got):
+        return "its alignment", _alignment(want), _alignment(got)
     unreadable = _unreadable(got, palettes[1])
     if unreadable and not _unreadable(want, palettes[0]):
         return "its text", "readable", unreadable
     return None
+
+
+def _fill(cell: Any) -> str:
+    """A cell's fill as its kind: none, solid, a pattern's name, or a gradient."""
+    fill = cell.fill
+    if fill is None:
+        return "none"
+    if getattr(fill, "tagname", "") == "gradientFill":
+        return "gradient"
+    return getattr(fill, "fill_type", None) or "none"
+
+
+def _alignment(cell: Any) -> tuple[Any, ...]:
+    """A cell's alignment as it shows: horizontal (general when unset), vertical (bottom),
+    wrapping, indent, rotation and shrinking (LibreOffice and Gnumeric write the defaults out,
+    the generator leaves them unset)."""
+    a = cell.alignment
+    return (
+        a.horizontal or "general",
+        a.vertical or "bottom",
+        bool(a.wrap_text),
+        float(a.indent or 0),
+        int(a.textRotation or 0),
+        bool(a.shrink_to_fit),
+    )
+
+
+#: the built-in formats a program writes by their number (openpyxl names them by their code)
+_BUILT_IN = ("General", "0", "0.00", "#,##0", "#,##0.00", "0%", "0.00%", "0.00E+00")
+
+
+def _format_differs(want: str | None, got: str | None, known: set) -> bool:
+    """Whether the file's number format is another than the generator's, every section read
+    (:func:`.format_codes.canonical`); an editable fraction typed as a percent keeps its
+    value (Excel and LibreOffice give it ``0%``), and a cell the generator leaves General may
+    take one of the generator's own formats that shows the same number."""
+    if canonical(want) == canonical(got):
+        return False
+    if want == FRACTION and _TYPED_PERCENT.fullmatch(got or ""):
+        return False
+    general = canonical(want) == canonical("General")
+    return not (general and canonical(got) in known and not shows_another_number(want, got))

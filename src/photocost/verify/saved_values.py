@@ -29,12 +29,17 @@ __all__ = [
     "check_everywhere",
     "check_risk_saved",
     "check_undated",
+    "empty_saved",
     "number_syntax",
     "record",
 ]
 
 #: saved values count as stale beyond this: engines agree far better, and an edit moves far more
 STALE_RTOL = 1e-6
+#: near zero a saved number's tolerance is this, absolute: the float noise of a partial
+#: that cancels (Gnumeric gives 1.2e-6 for the exact 0 of ∂TPCOST/∂TLM, a difference of two
+#: totals of $150,000 over a step of 0.0005) is the same value
+ABSOLUTE_TOLERANCE = 1e-5
 
 
 def record(
@@ -135,10 +140,11 @@ def check_risk_saved(report: Report, cached: dict, risk: dict[tuple, Expected]) 
 def check_everywhere(
     report: Report, saved: dict, recomputed: dict, blank_ok: frozenset = frozenset()
 ) -> None:
-    """Every saved value against its recomputation: a number within its column's typical
-    size, anything else (text, a boolean, an error) the same type and value exactly, and a
-    saved value of another type than the recomputation's a finding of its own; the cells of
-    ``blank_ok`` may be saved blank (the add-in's, computed by a program without it)."""
+    """Every saved value against its recomputation: a number within :data:`STALE_RTOL` of its
+    own size (:data:`ABSOLUTE_TOLERANCE` near zero), anything else (text, a boolean, an error)
+    the same type and value exactly, and a saved value of another type than the
+    recomputation's a finding of its own; the cells of ``blank_ok`` may be saved blank (the
+    add-in's, computed by a program without it)."""
     # cells the compared results and the findings so far already speak for (the other values'
     # check and the numbers' take disjoint cells: one skip serves both)
     skip = set(RESULT_REFS) | set(RISK_RESULT_REFS) | {(f.sheet, f.cell) for f in report.findings}
@@ -151,18 +157,13 @@ def check_everywhere(
         for ref, v in recomputed.items()
         if isinstance(v, float) and math.isfinite(v) and _is_number(saved.get(ref))
     }
-    # a column's largest size scales its tolerance: a partial that cancels to 0 in one engine
-    # and to 1e-6 in another, or a histogram's normal count of 1e-11 in a tail bin beside
-    # counts of 5, is rounding; a forged value is not (1e-6 of a column's largest: 15 cents
-    # of a $150,000 cost, 0.00003 points of a 30 % share)
-    columns: dict[tuple[str, str], list[float]] = {}
-    for (sheet, cell), v in numbers.items():
-        columns.setdefault((sheet, cell.rstrip("0123456789")), []).append(abs(v))
-    typical = {key: max(sizes) for key, sizes in columns.items()}
+    # each cell's tolerance is its own: STALE_RTOL of its value, ABSOLUTE_TOLERANCE near
+    # zero (a partial that cancels to 0 in one engine and to 1e-6 in another, a histogram's
+    # normal count of 1e-11 in a tail bin, is rounding; a share 11.7 % saved as 25 %, a
+    # partial 2.6e-05 as 500 or strips 8 as 8.5 is not)
+    floor = ABSOLUTE_TOLERANCE / STALE_RTOL
     want = {
-        ref: Expected(
-            f"{ref[0]}!{ref[1]}", v, max(abs(v), typical[(ref[0], ref[1].rstrip("0123456789"))])
-        )
+        ref: Expected(f"{ref[0]}!{ref[1]}", v, max(abs(v), floor))
         for ref, v in numbers.items()
         if ref not in skip
     }
@@ -206,6 +207,33 @@ def cells_twice(census: Census, package: zipfile.ZipFile) -> list[Finding]:
         )
         for part, row, column in census.cells_twice
     ]
+
+
+def empty_saved(census: Census, package: zipfile.ZipFile, generator: Any) -> list[Finding]:
+    """A formula cell saved with an empty value (``<v></v>``, of any type) where the formula
+    gives a number or a text, in a file a program calculated (its other formulas saved): a
+    preview shows the cell blank (a task's price blanked). The census reads an empty value
+    as none, as openpyxl does, so the numbers' check never sees it. Not one: a file with no
+    value saved at all (openpyxl's), the arrays the generator itself saves without values
+    (the Trials sheet's) and the Add-in sheet's results (blank without the add-in)."""
+    from ..workbook.cached_values import saved_whole
+
+    if not any(text for cells in census.formula_values.values() for _, text in cells.values()):
+        return []  # nothing saved anywhere: never calculated
+    arrays = getattr(generator, "cached_arrays", {})
+    unsaved = {(t, a) for t, found in arrays.items() if not saved_whole(found) for a in found}
+    at = _cell_namer(package)
+    findings = []
+    for part, cells in census.formula_values.items():
+        for (row, column), (_, text) in cells.items():
+            if text is None or text.strip():
+                continue
+            sheet, cell, what = at(part, row, column, "saved in the file")
+            want = getattr(generator, "cached", {}).get(sheet, {}).get(cell)
+            if sheet == L.ADDIN or (sheet, cell) in unsaved or want is None or want == "":
+                continue
+            findings.append(Finding("stale-values", sheet, cell, what, want, "an empty value"))
+    return findings
 
 
 def _cell_namer(package: zipfile.ZipFile):  # type: ignore[no-untyped-def]

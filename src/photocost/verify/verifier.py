@@ -23,6 +23,8 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+from openpyxl.utils import get_column_letter
+from openpyxl.utils.cell import range_boundaries
 from openpyxl.workbook.workbook import Workbook
 
 from ..boundary.open_workbook import (
@@ -34,7 +36,7 @@ from ..boundary.open_workbook import (
 from ..boundary.recalc import find_soffice, libreoffice_recalculate, read_values
 from ..boundary.untrusted import Census, Checked, inspect_untrusted
 from ..core.errors import InputError, PhotocostError
-from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
+from ..core.montecarlo import DEFAULT_TRIALS
 from ..core.uncertainty import DEFAULT_DELTA
 from ..project.estimate import Estimate, run_estimate
 from ..project.scenario import Scenario, default_scenario
@@ -67,6 +69,7 @@ from .saved_values import (
     check_everywhere,
     check_risk_saved,
     check_undated,
+    empty_saved,
     number_syntax,
     record,
 )
@@ -192,20 +195,18 @@ class Verifier:
         lo_values: dict | None,
         generator: Workbook,
         sheet: SheetInputs | None,
-        settings: tuple[int, float],
     ) -> None:
         """Values saved on every sheet must be what the formulas give now (forged or stale).
 
         For a clean file that is what the generator saves for its scenario and its other
-        editable cells as the file holds them (delta, the flight plan, the GPS savings): the
-        reference's values, which the harness ties to the formulas. Every editable cell a
-        formula reads is one of those (the notes are text no formula reads). ``settings``: the
-        file's Risk seed and chosen percentile, as the caller read them.
+        editable cells as the file holds them (delta, the flight plan, the GPS savings, the
+        Risk sheet's seed and percentile): the reference's values, which the harness ties to
+        the formulas. Every editable cell a formula reads is one of those (the notes are text
+        no formula reads); the trials too are the generator's, at the file's seed.
         """
-        # the bid's and the Risk sheet's cells hang on the trials: the generator's are the
-        # file's only on the generator's seed and chosen percentile (LibreOffice's are the file's)
-        on_trials = lo_values is not None or settings == (DEFAULT_SEED, L.RISK_CHOSEN_DEFAULT)
-        outputs, tornado = _saved_cells(generator, on_trials)
+        outputs, tornado = _saved_cells(generator)
+        if L.TRIALS in found.sheetnames:
+            _check_trials(report, found, generator, cached)
         if L.UNCERTAINTY not in found.sheetnames:
             tornado = []
         saved = {ref: cached.get(ref) for ref in [*outputs, *tornado]}
@@ -369,10 +370,11 @@ class Verifier:
         sheet = sheet_inputs_from_workbook(found, delta) if _has_sheet_inputs(found) else None
         estimate = None
         if scenario is not None:
-            # the keeping of the trials lets the generator's workbook reuse this estimate
-            kept = seed == DEFAULT_SEED
-            estimate = run_estimate(scenario, delta, trials or None, seed, keep_trials=kept)
-        generator = self._generator(scenario, trials, sheet or SheetInputs(delta), estimate)
+            # the trials kept: the generator's workbook reuses this estimate, at the file's seed
+            estimate = run_estimate(scenario, delta, trials or None, seed, keep_trials=True)
+        # what the generator writes at the file's own settings: its seed and percentile too
+        settings = replace(sheet or SheetInputs(delta), seed=seed, chosen=chosen)
+        generator = self._generator(scenario, trials, settings, estimate)
         macros = any(f.kind == "macro-content" for f in report.findings)
         if is_xlsm(path) and VBA_PART in package.namelist() and not macros:
             report.notes.append(
@@ -380,6 +382,7 @@ class Verifier:
                 "document modules only (read as data, never run)"
             )
         report.findings += audit(found, generator)
+        report.findings += empty_saved(checked.census, package, generator)
         charts = read_charts(package)
         report.findings += audit_charts(charts, generator)
         clean = all(f.kind.cosmetic for f in report.findings)  # the formulas are intact
@@ -411,7 +414,10 @@ class Verifier:
             want = reference_cells(estimate)
             risk = risk_cells(estimate, chosen) if trials else {}
             undated = {(L.BID, L.CLIENT_HEAD_CELLS[k]) for k in ("date", "valid until")}
-            asked = {*want, *risk, *everywhere, *cached_refs(charts), *undated}
+            anchors = {
+                (L.TRIALS, a) for a in getattr(generator, "cached_arrays", {}).get(L.TRIALS, {})
+            }
+            asked = {*want, *risk, *everywhere, *cached_refs(charts), *undated, *anchors}
             try:  # the saved values of every cell checked: from what the reads so far hold,
                 # else one read-only pass (the Trials sheet unread either way)
                 cached = formula_saved_values(checked.census, found, package, asked)
@@ -432,9 +438,7 @@ class Verifier:
         if not scenario.bid.date:  # dated the day it is opened: TODAY() in the file
             today = datetime.date.today()
             check_undated(report, cached, scenario.bid.valid_days, found.properties.created, today)
-        self._check_saved_everywhere(
-            report, found, cached, clean, lo_values, generator, sheet, (seed, chosen)
-        )
+        self._check_saved_everywhere(report, found, cached, clean, lo_values, generator, sheet)
 
 
 #: what a calibrated file holds that nothing in the file can confirm (issue 39, item 3)
@@ -540,12 +544,37 @@ def _engines(engine: str, clean: bool, census: Census, report: Report) -> tuple[
     return kept
 
 
-def _saved_cells(generator: Workbook, on_trials: bool = True) -> tuple[list[Ref], list[Ref]]:
+def _check_trials(
+    report: Report, found: Workbook, generator: Workbook, cached: dict[Ref, Any]
+) -> None:
+    """The Trials sheet's saved values, trial by trial, against the generator's on the same
+    seed: every number within its own tolerance (:func:`.saved_values.check_everywhere`).
+    The generator saves none (a preview need not show 108,000 draws); a program that
+    recalculated the file saves them all, and each is compared (an array's first cell by its
+    saved value, in ``cached``)."""
+    arrays = getattr(generator, "cached_arrays", {}).get(L.TRIALS, {})
+    cells = found[L.TRIALS]._cells
+    saved, want = {}, {}
+    for ref, values in arrays.values():
+        first_col, first_row, _, _ = range_boundaries(ref)
+        rows = values.tolist() if hasattr(values, "tolist") else values
+        for i, row in enumerate(rows):
+            for j, value in enumerate(row if isinstance(row, (list, tuple)) else [row]):
+                key = (L.TRIALS, f"{get_column_letter(first_col + j)}{first_row + i}")
+                got = cells.get((first_row + i, first_col + j))
+                held = cached.get(key) if i == j == 0 else (None if got is None else got.value)
+                if held is None:
+                    continue  # nothing saved: nothing can be forged
+                saved[key], want[key] = held, value
+    if saved:
+        check_everywhere(report, saved, want)
+
+
+def _saved_cells(generator: Workbook) -> tuple[list[Ref], list[Ref]]:
     """The generator's formula cells whose saved values are checked, on every sheet but the
-    Trials sheet's table (the Risk sheet's statistics over it are), the bid's dates when it is
-    dated the day it is opened (TODAY()), and without ``on_trials`` the sheets that hang on
-    the trials (Bid, Pricing and Risk); and apart, the tornado's (the Uncertainty
-    sheet's columns it fills)."""
+    Trials sheet's table (:func:`_check_trials` compares it) and the bid's dates when it is
+    dated the day it is opened (TODAY(): :func:`.saved_values.check_undated`); and apart, the
+    tornado's (the Uncertainty sheet's columns it fills)."""
     everywhere, tornado = [], []
     volatile = set()
     if L.PRICING in generator.sheetnames and generator[L.PRICING][
@@ -555,9 +584,8 @@ def _saved_cells(generator: Workbook, on_trials: bool = True) -> tuple[list[Ref]
         "",
     ):
         volatile = {(L.BID, L.CLIENT_HEAD_CELLS[k]) for k in ("date", "valid until")}
-    skipped = {L.TRIALS} | (set() if on_trials else {L.BID, L.PRICING, L.RISK})
     for ws in generator.worksheets:
-        if ws.title in skipped:
+        if ws.title == L.TRIALS:
             continue
         unlocked = editable_cells(ws)
         for key, cell in ws._cells.items():

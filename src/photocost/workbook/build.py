@@ -12,7 +12,7 @@ from openpyxl.workbook.properties import CalcProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..boundary.atomic_write import write_bytes
-from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
+from ..core.montecarlo import DEFAULT_TRIALS
 from ..project.estimate import Estimate, run_estimate
 from ..project.scenario import Scenario
 from . import layout as L
@@ -66,7 +66,7 @@ WRITERS: tuple[tuple[str, Callable[[Worksheet, _Job], None]], ...] = (
     (L.COSTS, lambda ws, job: costs_sheet(ws, job.est)),
     (L.PRICING, lambda ws, job: pricing_sheet(job.wb, ws, job.est, job.trials)),
     (L.BID, lambda ws, job: bid_sheet(job.wb, ws, job.est, job.trials)),
-    (L.RISK, lambda ws, job: risk_sheet(job.wb, ws, job.est)),
+    (L.RISK, lambda ws, job: risk_sheet(job.wb, ws, job.est, job.sheet.chosen)),
     (L.TRIALS, lambda ws, job: trials_sheet(job.wb, ws, job.est)),
     (L.CALIBRATION, lambda ws, job: calibration_sheet(job.wb, ws, job.est)),
     (L.FLIGHT, lambda ws, job: flight_sheet(job.wb, ws, job.est, job.sheet)),
@@ -96,9 +96,9 @@ def build_workbook(
     """
     sheet = sheet or SheetInputs()
     est = estimate or run_estimate(
-        scenario, sheet.delta, mc_samples=trials or None, keep_trials=True
+        scenario, sheet.delta, mc_samples=trials or None, seed=sheet.seed, keep_trials=True
     )
-    _check_estimate(est, scenario, sheet.delta, trials)
+    _check_estimate(est, scenario, sheet, trials)
     # every sheet's money in its currency (style.currency_of); its pages name the project and
     # the firm (style.printed)
     wb = CachedWorkbook(scenario.bid.currency, scenario.project.name, scenario.firm.name)
@@ -119,17 +119,17 @@ def build_workbook(
     return wb
 
 
-def _check_estimate(est: Estimate, scenario: Scenario, delta: float, trials: int) -> None:
+def _check_estimate(est: Estimate, scenario: Scenario, sheet: SheetInputs, trials: int) -> None:
     """A given estimate must be the one the workbook would run: else its saved values lie."""
     mc = est.monte_carlo
     same = (
         est.scenario is scenario
-        and est.budget.delta == delta
+        and est.budget.delta == sheet.delta
         and (mc.n if mc is not None else 0) == trials
-        and (mc is None or mc.seed == DEFAULT_SEED)
+        and (mc is None or mc.seed == sheet.seed)
     )
     if not same:
-        raise ValueError("the estimate given is not this workbook's (scenario, delta, trials)")
+        raise ValueError("the estimate given is not the workbook's (scenario, delta, trials, seed)")
 
 
 def build_camera_workbook(

@@ -44,6 +44,7 @@ __all__ = [
     "live",
     "live_array",
     "record",
+    "saved_whole",
 ]
 
 #: a sheet's array formulas save values in all their cells up to this many cells in all (the
@@ -198,7 +199,7 @@ def _fill_formulas(xml: str, cells: dict[str, Any]) -> str:
     return _FORMULA_CELL.sub(fill, xml)
 
 
-def _saved_whole(arrays: dict[str, tuple[str, Sequence[Sequence[Any]]]]) -> bool:
+def saved_whole(arrays: dict[str, tuple[str, Sequence[Sequence[Any]]]]) -> bool:
     """Whether a sheet's arrays are small enough to save a value in every cell
     (:data:`MAX_ARRAY_CELLS`); else none of them saves one."""
     bounds = [range_boundaries(ref) for ref, _ in arrays.values()]
@@ -298,7 +299,7 @@ def _with_values(data: bytes, wb: CachedWorkbook) -> bytes:
                 content = _ordered_fonts(content.decode("utf-8")).encode("utf-8")
             if title is not None and (title in wb.cached or title in wb.cached_arrays):
                 arrays, cells = wb.cached_arrays.get(title, {}), wb.cached.get(title, {})
-                if not _saved_whole(arrays):
+                if not saved_whole(arrays):
                     arrays, cells = {}, {k: v for k, v in cells.items() if k not in arrays}
                 xml = _fill_formulas(content.decode("utf-8"), cells)
                 xml = _fill_arrays(xml, arrays)

@@ -23,7 +23,7 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.hdr import MAX_SEED
 from ..core.limits import MONUMENT_DAY_RULE
-from ..core.montecarlo import DEFAULT_SEED, MonteCarloResult
+from ..core.montecarlo import MonteCarloResult
 from ..project.contingency import RiskAnswers
 from ..project.estimate import Estimate
 from . import layout as L
@@ -58,7 +58,7 @@ def _normal_at(est: Estimate, p: float) -> float:
     return est.total + (_NORMAL.inv_cdf(p) if p != 0.5 else 0.0) * est.sigma
 
 
-def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> None:
+def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult, percentile: float) -> None:
     money = money_format(currency_of(ws))
     kept = L.TRIAL_COST_NAME
     tpcost, sigma = priced_names(est)
@@ -84,14 +84,14 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> None:
         ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = money
     chosen, row = L.RISK_CHOSEN_P_CELL, L.RISK_CHOSEN_ROW
     ws[f"A{int(chosen[1:])}"] = "a percentile of your choice (1 to 99)"
-    ws[chosen] = L.RISK_CHOSEN_DEFAULT
+    ws[chosen] = percentile
     editable(ws[chosen])
     dv = DataValidation(type="decimal", operator="between", formula1="1", formula2="99")
     dv.error, dv.errorTitle, dv.showErrorMessage = "A percentile is 1 to 99.", "percentile", True
     dv.add(chosen)
     ws.add_data_validation(dv)
     ws[f"A{row}"] = f"{tpcost} at that percentile"
-    p = L.RISK_CHOSEN_DEFAULT / 100
+    p = percentile / 100
     live(ws, f"B{row}", f"=PERCENTILE({kept},{chosen}/100)", mc.percentile(100 * p))
     live(ws, f"C{row}", f"={tpcost}+NORMSINV({chosen}/100)*{sigma}", _normal_at(est, p))
     ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = money
@@ -274,8 +274,11 @@ def _histogram(ws: Worksheet, first: int, last: int, tpcost: str) -> None:
     ws.add_chart(bars, L.RISK_HISTOGRAM_CELL)
 
 
-def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
-    """The Risk sheet over the Trials sheet's trials (the estimate's Monte Carlo)."""
+def risk_sheet(
+    wb: Workbook, ws: Worksheet, est: Estimate, percentile: float = L.RISK_CHOSEN_DEFAULT
+) -> None:
+    """The Risk sheet over the Trials sheet's trials (the estimate's Monte Carlo, its seed in
+    the seed's cell), ``percentile`` the one of the user's choice."""
     mc = est.monte_carlo
     if mc is None:
         raise ValueError("the Risk sheet needs an estimate with Monte Carlo trials")
@@ -289,7 +292,7 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "below. Edit the seed for another set of trials.",
     )
     ws[L.beside(L.RISK_SEED_CELL)] = "seed (0 to 99,999,999)"
-    ws[L.RISK_SEED_CELL] = DEFAULT_SEED
+    ws[L.RISK_SEED_CELL] = mc.seed
     editable(ws[L.RISK_SEED_CELL])
     dv = DataValidation(type="whole", operator="between", formula1="0", formula2=str(MAX_SEED))
     dv.error, dv.errorTitle, dv.showErrorMessage = (
@@ -305,7 +308,7 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         ws,
         L.RISK_SEED_USED_CELL,
         f"=IF(AND(ISNUMBER({seed}),{seed}>=0,{seed}<={MAX_SEED},{seed}=INT({seed})),{seed},NA())",
-        DEFAULT_SEED,
+        mc.seed,
     ).number_format = '"seed used: "0'
     ws[L.RISK_SEED_USED_CELL].alignment = Alignment(horizontal="left")
     define(wb, L.SEED_USED_NAME, L.RISK, L.RISK_SEED_USED_CELL)
@@ -323,7 +326,7 @@ def risk_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     for cell in (L.RISK_TRIALS_CELL, L.RISK_EXCLUDED_CELL, L.RISK_KEPT_CELL):
         ws[cell].number_format = "#,##0"
         ws[cell].font = HEADER_FONT
-    _statistics(ws, est, mc)
+    _statistics(ws, est, mc, percentile)
     answers = price_answers(ws, est)
     curve = _curve_data(ws, est, mc)
     _marks(ws, answers, tpcost)

@@ -1,7 +1,8 @@
 """The editable cells a workbook holds beyond its scenario, and what the generator starts them at.
 
 A user may type a new relative step on the Uncertainty sheet, a new flight plan, antenna
-figures, a GPS-savings baseline or rates: the workbook's formulas use them, and the reference
+figures, a GPS-savings baseline or rates, the Risk sheet's seed or its percentile of choice:
+the workbook's formulas use them, and the reference
 computes the same cells from them (``build_workbook(..., sheet=...)``), which is how ``verify``
 checks the values saved beside them without recomputing the file.
 """
@@ -12,9 +13,11 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
+from ..core.montecarlo import DEFAULT_SEED
 from ..core.uncertainty import DEFAULT_DELTA
 from ..gps.flightplan import FLIGHT_INPUTS, inputs_for
 from ..gps.savings import BASELINE_PARTS, SavingsRates
+from . import layout as L
 
 if TYPE_CHECKING:
     from ..project.estimate import Estimate
@@ -39,6 +42,9 @@ class SheetInputs:
     baseline: str = "model"
     entered: Mapping[str, float] = field(default_factory=lambda: dict(ENTERED_BASELINE))
     rates: SavingsRates = field(default_factory=SavingsRates)
+    #: the Risk sheet's seed of the trials and its percentile of choice (1 to 99)
+    seed: int = DEFAULT_SEED
+    chosen: float = float(L.RISK_CHOSEN_DEFAULT)
 
     @classmethod
     def from_cells(
