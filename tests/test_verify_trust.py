@@ -363,9 +363,7 @@ def reseeded(tmp_path_factory, built_small):
 
 
 @pytest.mark.libreoffice
-def test_after_a_seed_edit_the_bid_pricing_and_risk_are_still_compared(
-    tmp_path, reseeded, verifier
-):
+def test_after_a_seed_edit_the_pricing_and_risk_are_still_compared(tmp_path, reseeded, verifier):
     # issue 39: with another seed or percentile than the generator's, the Bid, Pricing and
     # Risk sheets' saved values were not compared; the generator now writes the file's
     assert verifier.verify(reseeded).status == 0

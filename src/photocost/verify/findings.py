@@ -162,7 +162,8 @@ _ALL = (
         "values saved in the file disagree with a recomputation",
         "values saved by Excel or LibreOffice (what a preview shows) disagree with a "
         "recomputation, on any sheet, the Trials sheet's every trial included, at the file's "
-        "own seed and percentile: numbers (each within 1e-6 of itself, 1e-5 near zero), texts "
+        "own seed and percentile: numbers (each within 1e-6 of itself, 1e-5 near zero; a "
+        "partial and what is made of it within 1e-4), texts "
         "(the bid in words, a check's verdict) and their type, and the points a chart cached; "
         "stale, or forged",
     ),

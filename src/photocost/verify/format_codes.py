@@ -13,8 +13,9 @@ in brackets, a padding or repetition). Every section counts: a zero section prin
 from __future__ import annotations
 
 import functools
+import re
 
-__all__ = ["canonical"]
+__all__ = ["canonical", "plain_number"]
 
 #: characters Excel shows as themselves without quotes (ECMA-376 §18.8.31)
 _LITERAL = set("$-+/():!^&'~{}<>= ")
@@ -32,6 +33,8 @@ def canonical(code: str | None) -> tuple[tuple[tuple[str, str], ...], ...]:
     i = 0
 
     def add(kind: str, piece: str) -> None:
+        if not piece:
+            return  # an empty quoted text shows nothing, as none
         tokens = sections[-1]
         if tokens and tokens[-1][0] == kind:
             tokens[-1] = (kind, tokens[-1][1] + piece)
@@ -77,3 +80,22 @@ def canonical(code: str | None) -> tuple[tuple[tuple[str, str], ...], ...]:
     if len(result) == _SECTIONS and not result[-1]:
         result.pop()  # an empty text section: the text shown as it is, as without one
     return tuple(result)
+
+
+#: what a plain number format holds: digits, a point, a thousands separator, an exponent
+_PLAIN = set("0#?.,E+-e")
+
+
+def plain_number(code: str | None) -> bool:
+    """Whether a format shows a number as it is, to some decimals: General, or one section of
+    digit placeholders with no text, percent, colour or scaling (``#,##0.0``, ``0.0000``,
+    ``0.000E+00``). The generator picks among these by a value's size when it builds, so a
+    file built at other inputs holds another of them for the same cell."""
+    sections = canonical(code)
+    if sections == canonical("General"):
+        return True
+    if len(sections) != 1 or any(k == "text" and t not in ("+", "-") for k, t in sections[0]):
+        return False  # another section, or text shown beside the number
+    digits = "".join(t for _, t in sections[0])
+    scaled = re.search(r"[0#?],+(?![0#?])", digits) is not None  # a comma after the digits
+    return bool(digits) and set(digits) <= _PLAIN and not scaled

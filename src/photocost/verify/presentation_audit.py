@@ -21,7 +21,7 @@ from ..workbook.style import FRACTION
 from .cell_audit import style_key
 from .editable_audit import validation_map
 from .findings import Finding
-from .format_codes import canonical
+from .format_codes import canonical, plain_number
 
 __all__ = ["Palette", "audit_presentation", "hides_numbers", "shows_another_number"]
 
@@ -362,14 +362,13 @@ def _fill(cell: Any) -> str:
 
 
 def _alignment(cell: Any) -> tuple[Any, ...]:
-    """A cell's alignment as it shows: horizontal (general when unset), vertical (bottom),
-    wrapping, indent, rotation and shrinking (LibreOffice and Gnumeric write the defaults out,
-    the generator leaves them unset)."""
+    """A cell's alignment as it shows: horizontal (general when unset), indent, rotation and
+    shrinking (LibreOffice and Gnumeric write the defaults out, the generator leaves them
+    unset). Its vertical alignment and wrapping are fitted to the row's texts at the inputs
+    it was built with (style.fit_rows), so an honest edit moves them: not compared."""
     a = cell.alignment
     return (
         a.horizontal or "general",
-        a.vertical or "bottom",
-        bool(a.wrap_text),
         float(a.indent or 0),
         int(a.textRotation or 0),
         bool(a.shrink_to_fit),
@@ -389,5 +388,7 @@ def _format_differs(want: str | None, got: str | None, known: set) -> bool:
         return False
     if want == FRACTION and _TYPED_PERCENT.fullmatch(got or ""):
         return False
+    if plain_number(want) and plain_number(got):
+        return False  # the same number to other decimals: the generator's pick by size
     general = canonical(want) == canonical("General")
     return not (general and canonical(got) in known and not shows_another_number(want, got))

@@ -40,6 +40,10 @@ STALE_RTOL = 1e-6
 #: that cancels (Gnumeric gives 1.2e-6 for the exact 0 of ∂TPCOST/∂TLM, a difference of two
 #: totals of $150,000 over a step of 0.0005) is the same value
 ABSOLUTE_TOLERANCE = 1e-5
+#: the error routines' partials and what is made of them (layout.DIFFERENCE_COLUMNS): a
+#: difference of two totals of $150,000 over a step of 0.1 % loses digits to cancellation, so
+#: two engines agree on it to this share of itself, and near zero to DIFFERENCE_ABSOLUTE
+DIFFERENCE_RTOL, DIFFERENCE_ABSOLUTE = 1e-4, 1e-3
 
 
 def record(
@@ -157,13 +161,19 @@ def check_everywhere(
         for ref, v in recomputed.items()
         if isinstance(v, float) and math.isfinite(v) and _is_number(saved.get(ref))
     }
+
     # each cell's tolerance is its own: STALE_RTOL of its value, ABSOLUTE_TOLERANCE near
     # zero (a partial that cancels to 0 in one engine and to 1e-6 in another, a histogram's
     # normal count of 1e-11 in a tail bin, is rounding; a share 11.7 % saved as 25 %, a
     # partial 2.6e-05 as 500 or strips 8 as 8.5 is not)
-    floor = ABSOLUTE_TOLERANCE / STALE_RTOL
+    def scale(ref: tuple[str, str], v: float) -> float:
+        """The size STALE_RTOL is taken of: the value, or more for a difference's cells."""
+        if (ref[0], ref[1].rstrip("0123456789")) in L.DIFFERENCE_COLUMNS:
+            return max(abs(v), DIFFERENCE_ABSOLUTE / DIFFERENCE_RTOL) * DIFFERENCE_RTOL / STALE_RTOL
+        return max(abs(v), ABSOLUTE_TOLERANCE / STALE_RTOL)
+
     want = {
-        ref: Expected(f"{ref[0]}!{ref[1]}", v, max(abs(v), floor))
+        ref: Expected(f"{ref[0]}!{ref[1]}", v, scale(ref, v))
         for ref, v in numbers.items()
         if ref not in skip
     }

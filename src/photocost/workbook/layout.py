@@ -607,6 +607,13 @@ CAL_ROUTINE_COLUMNS = {
     "(partial × sigma)²": "G",
     "share %": "H",
 }
+#: the error routines' columns computed from a difference of two re-evaluations of the whole
+#: model (the partials, and the terms and shares made of them): engines agree on them to a
+#: cancellation's precision, not to the last digits (verify's tolerance for them)
+DIFFERENCE_COLUMNS = frozenset(
+    {(UNCERTAINTY, c) for c in "FGHI"}
+    | {(CALIBRATION, CAL_ROUTINE_COLUMNS[k]) for k in ("partial", "(partial × sigma)²", "share %")}
+)
 #: the trial columns start here: per factor its uniform and its draw, then CTPCOST and the
 #: CTPCOST kept (TRIAL_COST names it)
 CAL_TRIAL_FIRST_COL = 15  # column O: right of the record's table and its chart columns
