@@ -23,7 +23,7 @@ from ..core.validation import brief
 from .fields import unknown_keys
 from .units import UnitError, conversion, convert
 
-__all__ = ["AREA_TOLERANCE", "STRIP_RULES", "Block", "read_block"]
+__all__ = ["AREA_TOLERANCE", "STRIP_RULES", "Block", "in_unit", "read_block"]
 
 #: length × width may differ from A by this share (rounding of the dimensions)
 AREA_TOLERANCE = 0.05
@@ -46,9 +46,7 @@ class Block:
     def typed(self, key: str) -> tuple[float, str]:
         """Side ``key`` ("length", "width") in the unit it was typed in (m when none)."""
         metres, unit = float(getattr(self, key)), getattr(self, f"{key}_unit")
-        if unit is None:
-            return metres, "m"
-        return float(f"{metres / conversion(unit, 'm', 'a length').factor:.12g}"), unit
+        return (metres, "m") if unit is None else (in_unit(metres, unit), unit)
 
     @property
     def given(self) -> bool:
@@ -74,6 +72,12 @@ class Block:
             return float(self.length), float(self.width)  # type: ignore[arg-type]
         side = math.sqrt(area)
         return side, side
+
+
+def in_unit(metres: float, unit: str) -> float:
+    """A length in m as a number of ``unit`` (``mi``, ``ft``), to the 12 digits a typed number
+    keeps (UnitError for a unit that is not a length)."""
+    return float(f"{metres / conversion(unit, 'm', 'a length').factor:.12g}")
 
 
 #: a length typed as text: a number, then its unit ("20 km", "600 m", "1,200 ft")

@@ -8,6 +8,7 @@ from ..core.catalogue import COMPONENTS, input_spec
 from ..core.limits import NO_EFFECT_NOTE
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..core.sensitivity import by_size
+from .block import in_unit
 from .contingency import risk_answers
 from .estimate import Estimate
 from .numbers import money as in_currency
@@ -37,7 +38,7 @@ def block_words(est: Estimate) -> str:
         (length, along), (width, across) = block.typed("length"), block.typed("width")
         given = f"{number(length)} {along} × {number(width)} {across} ({rule})"
         flown = (  # each side in the unit it was typed in
-            f"{number(_in_unit(y['LF'], along))} {along} × {number(_in_unit(y['WF'], across))} "
+            f"{number(in_unit(y['LF'], along))} {along} × {number(in_unit(y['WF'], across))} "
             f"{across}"
         )
     else:
@@ -47,11 +48,6 @@ def block_words(est: Estimate) -> str:
         f"{number(y['NST'], 4)} strips of {number(y['NPS'], 4)} photos = "
         f"{number(y['NPPC'], 4)} photos of primary coverage (NPPC)"
     )
-
-
-def _in_unit(metres: float, unit: str) -> float:
-    """A length in m in ``unit`` (a block side's)."""
-    return metres / conversion(unit, "m", "a length").factor
 
 
 def price_lines(est: Estimate, money: Callable[[float], str]) -> list[str]:

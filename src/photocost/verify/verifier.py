@@ -42,6 +42,7 @@ from ..project.estimate import Estimate, run_estimate
 from ..project.scenario import Scenario, default_scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook
+from ..workbook.cached_values import array_rows
 from ..workbook.read import scenario_from_workbook, sheet_inputs_from_workbook
 from ..workbook.sheet_inputs import SheetInputs
 from .audit import audit, risk_settings, trials_of
@@ -557,9 +558,8 @@ def _check_trials(
     saved, want = {}, {}
     for ref, values in arrays.values():
         first_col, first_row, _, _ = range_boundaries(ref)
-        rows = values.tolist() if hasattr(values, "tolist") else values
-        for i, row in enumerate(rows):
-            for j, value in enumerate(row if isinstance(row, (list, tuple)) else [row]):
+        for i, row in enumerate(array_rows(values)):
+            for j, value in enumerate(row):
                 key = (L.TRIALS, f"{get_column_letter(first_col + j)}{first_row + i}")
                 got = cells.get((first_row + i, first_col + j))
                 held = cached.get(key) if i == j == 0 else (None if got is None else got.value)

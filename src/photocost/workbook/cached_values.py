@@ -38,6 +38,7 @@ from .canonical_xml import entry, part
 __all__ = [
     "MAX_ARRAY_CELLS",
     "CachedWorkbook",
+    "array_rows",
     "cell_value",
     "fixed",
     "general",
@@ -148,7 +149,7 @@ def live_array(ws: Worksheet, ref: str, formula: str, values: Any) -> Cell:
     return ws[anchor]
 
 
-def _rows(values: Any) -> list[Sequence[Any]]:
+def array_rows(values: Any) -> list[Sequence[Any]]:
     """An array's values as rows: a column (a sequence of values, or a numpy array: made a
     list only when the file is written, which a workbook built to compare with never is)
     becomes one-value rows."""
@@ -211,7 +212,7 @@ def _fill_arrays(xml: str, arrays: dict[str, tuple[str, Sequence[Sequence[Any]]]
     new: dict[int, list[tuple[int, str]]] = {}
     bounds = [(range_boundaries(ref), rows) for ref, rows in arrays.values()]
     for (min_col, min_row, max_col, max_row), values in bounds:
-        for i, row_values in enumerate(_rows(values)[: max_row - min_row + 1]):
+        for i, row_values in enumerate(array_rows(values)[: max_row - min_row + 1]):
             for j, value in enumerate(row_values[: max_col - min_col + 1]):
                 if i == 0 and j == 0:
                     continue  # the anchor holds the formula

@@ -73,10 +73,7 @@ def entered_cell(ws: Worksheet, row: int, symbol: str, entry: InputValue) -> Non
 
 def entered_unit(formula: object) -> str | None:
     """The unit an "as entered" cell's formula shows its numbers in (None: no such formula)."""
-    if not isinstance(formula, str):
-        return None
-    found = _UNIT.search(formula)
-    return found.group(1).replace('""', '"').removeprefix(" ") if found else None
+    return _unit_at_end(formula, _UNIT)
 
 
 def entered_side(ws: Worksheet, row: int, key: str, block: Block) -> None:
@@ -95,7 +92,12 @@ def entered_side(ws: Worksheet, row: int, key: str, block: Block) -> None:
 
 def entered_side_unit(formula: object) -> str | None:
     """The unit a block side's "as entered" formula shows it in (None: no such formula)."""
+    return _unit_at_end(formula, _SIDE_UNIT)
+
+
+def _unit_at_end(formula: object, pattern: re.Pattern[str]) -> str | None:
+    """The unit literal ``pattern`` finds at a formula's end, unquoted (None: none)."""
     if not isinstance(formula, str):
         return None
-    found = _SIDE_UNIT.search(formula)
+    found = pattern.search(formula)
     return found.group(1).replace('""', '"').removeprefix(" ") if found else None

@@ -19,10 +19,11 @@ from openpyxl.workbook.workbook import Workbook
 from ..core.catalogue import INPUTS
 from ..core.distributions import STATED
 from ..project.bid_terms import BASIS_LABELS, DATE_FORMATS, contingency_spelled
+from ..project.block import in_unit
 from ..project.calibration_table import MAX_RECORD
 from ..project.correlation_table import MAX_GROUPS
 from ..project.scenario import Scenario, scenario_from_mapping
-from ..project.units import UnitError, conversion, from_model_unit
+from ..project.units import UnitError, from_model_unit
 from . import layout as L
 from .entered import entered_side_unit, entered_unit
 from .scenario_text_sheet import scenario_text
@@ -136,8 +137,7 @@ def _side(ws: Any, key: str, metres: Any) -> Any:
     if unit is None or not _is_number(metres):
         return metres
     try:
-        factor = conversion(unit, "m", "a length").factor
-        return {"value": float(f"{float(metres) / factor:.12g}"), "unit": unit}
+        return {"value": in_unit(float(metres), unit), "unit": unit}
     except UnitError:
         return metres  # a unit that does not read: the side in m, as its cell holds it
 
