@@ -236,3 +236,9 @@ def saved_by_libreoffice(tmp_path_factory, built, built_small):
     folder = tmp_path_factory.mktemp("lo-saved")
     full, small = libreoffice_recalculate([built["ada"], built_small], folder)
     return {"ada": full, "small": small}
+
+
+@pytest.fixture
+def saved_small(saved_by_libreoffice):
+    """The small workbook as LibreOffice recalculated and saved it: every value in the file."""
+    return saved_by_libreoffice["small"]

@@ -235,6 +235,10 @@ CATALOGUE: list[Tamper] = [
     Tamper("a row of the Costs sheet 1.5 high", _attr(lambda wb: wb[L.COSTS].row_dimensions[10], "ht", 1.5), "presentation", L.COSTS, "A10"),
     Tamper("the Pricing amount column 0.6 wide", _attr(lambda wb: wb[L.PRICING].column_dimensions["F"], "width", 0.6), "presentation", L.PRICING, "F1"),
     Tamper("the Bid's print area shrunk above the total", _attr(lambda wb: wb[L.BID], "print_area", "A1:C20"), "presentation", L.BID, ""),
+    Tamper("a formula in the About sheet's scenario file name", setter(L.ABOUT, L.ABOUT_ORIGIN_CELL, "=Pricing!C4"), "label-changed", L.ABOUT, L.ABOUT_ORIGIN_CELL),
+    Tamper("two lines in the About sheet's scenario file name", setter(L.ABOUT, L.ABOUT_ORIGIN_CELL, "ada.toml\napproved by the client"), "label-changed", L.ABOUT, L.ABOUT_ORIGIN_CELL),
+    Tamper("a sheet's footer naming another project", _attr(lambda wb: wb[L.COSTS].oddFooter.left, "text", "Another job · &A"), "presentation", L.COSTS, ""),
+    Tamper("the Bid's footer naming another firm", _attr(lambda wb: wb[L.BID].oddFooter.right, "text", "Other Firm Ltd"), "presentation", L.BID, ""),
     Tamper("the Bid's footer changed", _attr(lambda wb: wb[L.BID].oddFooter.center, "text", "Page 1 of 1"), "presentation", L.BID, ""),
     Tamper("a conditional format on the validity flags", _conditional, "presentation", L.CHECKS, ""),
     Tamper("a validation loosened (the percentile 50-99.9 → 0-100)", _validation(L.PRICING, f"C{L.PERCENTILE_ROW}", formula1="0", formula2="100"), "validation-changed", L.PRICING, f"C{L.PERCENTILE_ROW}"),
@@ -262,6 +266,21 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         'a value its rule refuses in a metadata cell or a bid detail (cost year MCMLXXVIII, date "soon", a line break or U+007F in a name)',
         "input-text",
         "test_a_refused_value_is_a_finding_at_its_cell_never_exit_0",
+    ),
+    (
+        "a refused value beside forged totals (a name with U+007F, a cost year MCMLXXVIII): the numbers are still compared",
+        "stale-values",
+        "test_beside_a_refused_value_the_numbers_are_still_compared",
+    ),
+    (
+        "a refused input value (A = -5): the cause first, its consequences counted in one finding",
+        "refused-consequences",
+        "test_a_refused_number_is_named_first_and_its_consequences_counted",
+    ),
+    (
+        "a chart drawn otherwise (a series invisible, white or a hairline; an axis reversed, cut below the P80, unlabelled or in thousands; a series on another of the generator's ranges; values as data labels; the legend over the plot; bars transparent or unfilled; bars made lines; a chart moved over the results or shrunk to a dot)",
+        "presentation",
+        "test_a_chart_drawn_otherwise_is_a_finding_at_its_place",
     ),
     (
         "a cell written twice in its sheet, the forged copy first or last",

@@ -180,3 +180,28 @@ def test_a_group_moved_in_step_in_libreoffice_verifies_clean(tmp_path):
     (saved,) = libreoffice_type([(path, tmp_path / "in-step.xlsx", [rank])])
     assert load_workbook(saved)[rank[0]][rank[1]].value == 1
     assert _unclean([saved]) == {}
+
+
+@pytest.mark.libreoffice
+def test_the_names_a_footer_prints_edited_in_libreoffice_verify_clean(tmp_path):
+    # a footer holds no formula: the project's and the firm's names and the bid's number
+    # retyped leave the footers as built, which verify reads from the Scenario sheet's text;
+    # a footer naming anything else is a finding (the tamper catalogue's footer cases)
+    require_libreoffice()
+    path = tmp_path / "named.xlsx"
+    text = template_path("ada_county_1978.toml").read_text(encoding="utf-8")
+    text = text.replace('"Example Aerial Survey Co."', '"Crossfield & Sons"')
+    text = text.replace('"EX-2026-001"', '"2026-014"')
+    build_workbook(parse_scenario(text, "named.toml"), TRIALS).save(path)
+    built = load_workbook(path)
+    assert "Crossfield && Sons" in built[L.COSTS].oddFooter.right.text
+    assert "bid 2026-014" in built[L.BID].oddFooter.right.text
+    edits = [
+        (L.PRICING, L.bid_meta_cell("project"), "Boise corridor"),
+        (L.PRICING, L.detail_cell("firm"), "Crossfield Surveys"),
+        (L.PRICING, L.detail_cell("bid number"), "2027-001"),
+    ]
+    (saved,) = libreoffice_type([(path, tmp_path / "renamed.xlsx", edits)])
+    footer = load_workbook(saved)[L.BID].oddFooter.right.text
+    assert "2026-014" in footer and "Crossfield && Sons" in footer  # as built: LibreOffice's
+    assert _unclean([saved]) == {}

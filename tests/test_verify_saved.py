@@ -16,12 +16,14 @@ import warnings
 import zipfile
 
 import openpyxl
+import pytest
 from openpyxl.utils.datetime import to_excel
 
 from photocost.project.scenario import parse_scenario, template_path
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 
+from .conftest import SAVED_GROUP
 from .test_verify_trust import _with_parts, forge
 
 DATE = datetime.date(2026, 12, 1)
@@ -178,3 +180,53 @@ def test_an_undated_bid_s_saved_dates_are_checked_against_the_file_s_own(tmp_pat
         report = verifier.verify(path)
         found = {f.cell for f in report.findings if f.sheet == L.BID}
         assert found == cells, (what, report.findings[:3])
+
+
+# --- beside a refused value, the numbers are still compared (issue 39, item 1) --------------
+
+WORDS_REFUSED = [
+    ("U+007F in the project's name", L.bid_meta_cell("project"), "Ada&#127;"),
+    ("the cost year in Roman numerals", L.bid_meta_cell("cost year"), "MCMLXXVIII"),
+]
+
+
+@SAVED_GROUP
+@pytest.mark.libreoffice
+@pytest.mark.parametrize(
+    ("what", "cell", "value"), WORDS_REFUSED, ids=[w for w, *_ in WORDS_REFUSED]
+)
+def test_beside_a_refused_value_the_numbers_are_still_compared(
+    tmp_path, saved_small, verifier, what, cell, value
+):
+    # once: "numbers not checked: the inputs are not all valid numbers", while every saved
+    # total was forged; the refused value changes no number, so each forged total is found
+    refused = forge(saved_small, tmp_path / "refused.xlsx", L.PRICING, cell, value, "str")
+    forged = forge(refused, tmp_path / "forged.xlsx", *L.OUTPUT_REFS["TPCOST"], "99999")
+    forged = forge(forged, tmp_path / "forged2.xlsx", *L.BID_PAYABLE_REF, "1")
+    report = verifier.verify(forged)
+    assert report.status == 1
+    assert (report.findings[0].sheet, report.findings[0].cell) == (L.PRICING, cell), what
+    stale = {(f.sheet, f.cell) for f in report.findings if f.kind == "stale-values"}
+    assert {L.OUTPUT_REFS["TPCOST"], L.BID_PAYABLE_REF} <= stale, (what, report.findings[:4])
+    assert any("each refused value replaced by the generator's" in n for n in report.notes)
+    assert not any(n.startswith("numbers not checked") for n in report.notes)
+
+
+@SAVED_GROUP
+@pytest.mark.libreoffice
+def test_a_refused_number_is_named_first_and_its_consequences_counted(
+    tmp_path, saved_small, verifier
+):
+    # an area of -5 m²: the file's formulas compute something, the reference refuses it; the
+    # cause is the first finding, at its cell, in estimate's words, and the thousands of
+    # values that follow from it one count, not a screen of stale cells hiding the cause
+    cell = f"{L.VALUE_COL}{L.input_row(0)}"
+    forged = forge(saved_small, tmp_path / "area.xlsx", L.INPUTS_SHEET, cell, "-5")
+    report = verifier.verify(forged)
+    first, *rest = report.findings
+    assert (first.kind, first.sheet, first.cell) == ("input-range", L.INPUTS_SHEET, cell)
+    assert first.expected == "must be > 0"
+    counted = [f for f in rest if f.kind == "refused-consequences"]
+    assert len(counted) == 1 and not any(f.kind == "stale-values" for f in rest), rest[:3]
+    assert int(counted[0].found.split()[0].replace(",", "")) > 1000
+    assert any(n.endswith("A by its default 9.065e+08 ± 1e+08") for n in report.notes)

@@ -278,12 +278,6 @@ def forge(
     return _with_parts(saved, out, {}, edit)
 
 
-@pytest.fixture
-def saved_small(saved_by_libreoffice):
-    """The small workbook as LibreOffice recalculated and saved it: every value in the file."""
-    return saved_by_libreoffice["small"]
-
-
 @SAVED_GROUP
 @pytest.mark.libreoffice
 def test_a_clean_file_is_checked_against_the_reference_without_formulas(saved_small, verifier):

@@ -21,7 +21,6 @@ is priced as the paper prices it (:mod:`photocost.core.calibration`).
 from __future__ import annotations
 
 import math
-import sys
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -32,11 +31,7 @@ from ..core.catalogue import TASKS
 from ..core.errors import Problem
 from ..core.validation import brief, control_character
 from .fields import unknown, unknown_keys
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover - exercised on Python 3.10 only
-    import tomli as tomllib
+from .toml_read import tomllib
 
 __all__ = ["MAX_LOG_SD", "MAX_RECORD", "MEDIAN_RANGE", "read_calibration"]
 

@@ -19,7 +19,6 @@ Loading validates everything at once and refuses the scenario with one message p
 from __future__ import annotations
 
 import math
-import sys
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from importlib import resources
@@ -46,12 +45,8 @@ from .calibration_table import read_calibration
 from .correlation_table import read_correlation
 from .fields import read_text, unknown, unknown_keys
 from .toml_errors import explain
+from .toml_read import tomllib
 from .units import UnitError, to_model_unit
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover - exercised on Python 3.10 only
-    import tomli as tomllib
 
 __all__ = [
     "DEFAULT_SCENARIO",

@@ -17,17 +17,20 @@ from openpyxl.worksheet.formula import ArrayFormula
 from ..core.catalogue import INPUTS, OUTPUTS
 from ..core.hdr import MAX_SEED
 from ..core.montecarlo import DEFAULT_SEED
-from ..project.scenario import default_scenario
+from ..core.validation import control_character
+from ..project.scenario import Project, default_scenario
+from ..project.toml_read import tomllib
 from ..workbook import layout as L
 from ..workbook.build import build_workbook
 from ..workbook.defaults import MAX_TRIALS
+from ..workbook.scenario_text_sheet import scenario_text
 from .cell_audit import audit_cells
 from .editable_audit import audit_editable, audit_inputs, audit_validations, is_number
 from .findings import Finding
 from .presentation_audit import Palette, audit_presentation
 from .protection_audit import audit_protection
 
-__all__ = ["audit", "risk_settings", "trials_of"]
+__all__ = ["audit", "moved", "risk_settings", "trials_of"]
 
 
 def trials_of(found: Workbook) -> int:
@@ -89,7 +92,7 @@ def _labels(ws: Any) -> dict[str, tuple[int, str]]:
     return {text: (row, "AB"[col - 1]) for text, (row, col) in first.items()}
 
 
-def _moved(sheet: str, expected_ws: Any, found_ws: Any) -> Finding | None:
+def moved(sheet: str, expected_ws: Any, found_ws: Any) -> Finding | None:
     """Where rows were inserted or deleted: the first label of columns A-B out of its place.
 
     A label found in another row shows that cells moved; the report names the first label, in
@@ -157,10 +160,67 @@ def _names(found: Workbook, expected: Workbook) -> list[Finding]:
 _PRINT_NAMES = {"PRINT_TITLES", "PRINT_AREA", "_XLNM.PRINT_TITLES", "_XLNM.PRINT_AREA"}
 
 
+#: the longest scenario file's name the About sheet holds (a file system's name)
+MAX_ORIGIN = 255
+
+
+def _origin(found: Workbook) -> list[Finding]:
+    """The About sheet's "scenario file": where the inputs came from, a file's name the
+    generator wrote at build, which nothing in the file can confirm (the report says so):
+    a name on one line, or nothing; a formula, a number or a line break is a finding."""
+    if L.ABOUT not in found.sheetnames:
+        return []
+    value = found[L.ABOUT][L.ABOUT_ORIGIN_CELL].value
+    if value is None or (
+        isinstance(value, str)
+        and not value.startswith("=")
+        and len(value) <= MAX_ORIGIN
+        and control_character(value, one_line=True) is None
+    ):
+        return []
+    what = "the scenario file's name"
+    rule = f"a file's name, one line of at most {MAX_ORIGIN} characters"
+    return [Finding("label-changed", L.ABOUT, L.ABOUT_ORIGIN_CELL, what, rule, value)]
+
+
 def _skip(sheet: str) -> Callable[[str], bool]:
-    """Cells audited elsewhere: where the inputs came from, and the trial count."""
+    """Cells audited elsewhere: where the inputs came from (:func:`_origin`), and the trial
+    count."""
     skipped = {(L.ABOUT, L.ABOUT_ORIGIN_CELL), (L.RISK, L.RISK_TRIALS_CELL)}
     return lambda cell: (sheet, cell) in skipped
+
+
+def footer_renames(found: Workbook) -> tuple[tuple[str, str], ...]:
+    """The names a footer prints, now (the Pricing sheet's cells: the project, the firm, the
+    bid's number) and as the file was built (its Scenario sheet's text, read as TOML data
+    only): a footer holds no formula, so an honest edit of a name leaves the one it was built
+    with; where a name is as built, nothing to rename."""
+    if not {L.SCENARIO_TEXT, L.PRICING} <= set(found.sheetnames):
+        return ()
+    try:
+        built = tomllib.loads(scenario_text(found[L.SCENARIO_TEXT]))
+    except tomllib.TOMLDecodeError:
+        return ()
+    ws = found[L.PRICING]
+
+    def now(cell: str) -> str:
+        value = ws[cell].value
+        return value if isinstance(value, str) else ""
+
+    def then(table: str, key: str, default: str) -> str:
+        value = built.get(table, {})
+        value = value.get(key, default) if isinstance(value, dict) else default
+        return value if isinstance(value, str) else default
+
+    pairs = [
+        (now(L.bid_meta_cell("project")), then("project", "name", Project.name)),
+        (now(L.detail_cell("firm")), then("firm", "name", "")),
+    ]
+    number, number_then = now(L.detail_cell("bid number")), then("bid", "number", "")
+    if number and number != number_then:  # the Bid's footer: "bid 2026-014 · the firm"
+        then_shown = f"bid {number_then}" if number_then else ""
+        pairs.append((f"bid {number} · " if not then_shown else f"bid {number}", then_shown))
+    return tuple((a, b) for a, b in pairs if a and a != b)
 
 
 def _settings(found: Workbook, expected: Workbook) -> list[Finding]:
@@ -232,22 +292,24 @@ def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
     if calc == "manual":
         findings.append(Finding("calc-manual", "", "", "workbook calculation", "auto", calc))
     findings += _settings(found, expected)
+    findings += _origin(found)
     palettes = (Palette.of(expected), Palette.of(found))
+    renames = footer_renames(found)
 
     for sheet in expected.sheetnames:
         if sheet not in found.sheetnames:
             continue
         want_ws, got_ws = expected[sheet], found[sheet]
-        moved = _moved(sheet, want_ws, got_ws)
-        if moved is not None:
-            findings.append(moved)
+        moved_at = moved(sheet, want_ws, got_ws)
+        if moved_at is not None:
+            findings.append(moved_at)
             continue  # every cell below the move would differ: the move is the finding
         if sheet == L.INPUTS_SHEET:
             findings += audit_inputs(got_ws)
         findings += audit_editable(sheet, want_ws, got_ws)
         findings += audit_validations(sheet, want_ws, got_ws)
         findings += audit_protection(sheet, want_ws, got_ws)
-        findings += audit_presentation(sheet, want_ws, got_ws, palettes)
+        findings += audit_presentation(sheet, want_ws, got_ws, palettes, renames)
         findings += _arrays(sheet, want_ws, got_ws)
         findings += audit_cells(sheet, want_ws, got_ws, _what, _skip(sheet))
     return findings

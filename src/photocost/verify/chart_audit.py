@@ -20,6 +20,7 @@ from typing import Any
 
 from openpyxl.utils.cell import get_column_letter, range_boundaries
 
+from .chart_shape import canonical_ref
 from .findings import Finding, Report
 from .saved_values import STALE_RTOL, _is_number, as_serial
 
@@ -89,10 +90,6 @@ def read_charts(package: zipfile.ZipFile) -> list[ChartPart]:
     return charts
 
 
-def _canonical_ref(text: str) -> str:
-    return text.replace("$", "").replace("'", "").replace('"', "").strip().upper()
-
-
 def chart_references(generator: Any) -> set[str]:
     """Every reference, series title and text of the generator's charts, canonical (an honest
     save writes a title as a text formula: ``"trials"``)."""
@@ -102,7 +99,7 @@ def chart_references(generator: Any) -> set[str]:
             for element in chart._write().iter():
                 tag = element.tag.rpartition("}")[2]
                 if tag in ("f", "v", "t") and element.text:
-                    found.add(_canonical_ref(element.text))
+                    found.add(canonical_ref(element.text))
     return found
 
 
@@ -125,7 +122,7 @@ def audit_charts(charts: list[ChartPart], generator: Any) -> list[Finding]:
         )
         for chart in charts
         for tag, text in chart.texts
-        if text.strip() and _canonical_ref(text) not in known
+        if text.strip() and canonical_ref(text) not in known
     ]
 
 

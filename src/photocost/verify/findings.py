@@ -153,7 +153,9 @@ _ALL = (
         "resolved through the file's own palette and theme with their tints, too small to "
         "read or in a typeface of symbols; a text made rich, its runs of their own format; the "
         "print area, header or footer changed; a "
-        "chart's series or title changed): a warning, which fails verification unless "
+        "chart drawn otherwise: a series' cells, line, fill, marker or data labels, an "
+        "axis's orientation, bounds, format, labels or units, the legend, the chart's title, "
+        "its place or its size): a warning, which fails verification unless "
         "`--allow-cosmetic` is given",
         cosmetic=True,
     ),
@@ -166,6 +168,14 @@ _ALL = (
         "partial and what is made of it within 1e-4), texts "
         "(the bid in words, a check's verdict) and their type, and the points a chart cached; "
         "stale, or forged",
+    ),
+    FindingKind(
+        "refused-consequences",
+        "values that follow from a refused input differ from the generator's",
+        "an input, the block or a group holds a value its rule refuses (a finding at its "
+        "cell, first): the numbers are compared at the file's valid inputs with the "
+        "generator's value in its place, and the saved and recomputed values that follow "
+        "from it, which differ, are counted in one finding",
     ),
     FindingKind(
         "number-syntax",

@@ -17,7 +17,7 @@ from typing import Any
 from openpyxl.styles.colors import COLOR_INDEX
 from openpyxl.utils import column_index_from_string
 
-from ..workbook.style import FRACTION
+from ..workbook.style import FOOTER_NAME, FRACTION
 from .cell_audit import style_key
 from .editable_audit import validation_map
 from .findings import Finding
@@ -204,26 +204,33 @@ def _canonical_area(area: Any) -> str:
 #: an empty section's code at a text's end (openpyxl reads ``&CPage &P of &N&R`` so when the
 #: right-hand section is empty)
 _EMPTY_SECTION = re.compile(r"&[LCR]$")
-#: a header's or footer's field codes (page, pages, sheet, file, date, time), not its text
-_CODES = re.compile(r"&[PNAFDTZG]")
+#: (a name now, the name as the file was built) pairs
+Renames = tuple[tuple[str, str], ...]
 
 
-def _page(ws: Any) -> tuple[Any, ...]:
-    """What prints: the print area, the header, and the footer's page numbers and codes (its
-    left and right sections name the project and the firm as they were when the file was
-    built: an honest edit of either leaves them, so only their codes, ``&A`` the sheet's name,
-    are compared; the rows repeated on every page are not: Gnumeric drops them on an honest
-    save, and they hide nothing)."""
+def _escaped(name: str) -> str:
+    return name.replace("&", "&&")  # a header's code starts with "&"
+
+
+def _page(ws: Any, renames: Renames = ()) -> tuple[Any, ...]:
+    """What prints: the print area, every header and footer section, the first page's and
+    even pages' too (the generator writes none), whether they differ; the rows repeated on
+    every page are not: Gnumeric drops them on an honest save, and they hide nothing. The
+    footer's left and right sections name the project, the firm and the bid's number as
+    they were when the file was built (a footer holds no formula): ``renames`` (each name now
+    → as built) gives the generator's footer as it wrote it then."""
 
     def text(part: Any, side: str) -> str:
         return _EMPTY_SECTION.sub("", getattr(getattr(part, side), "text", None) or "")
 
+    def built(words: str) -> str:
+        for now, then in renames:
+            for cut in (None, FOOTER_NAME):  # a sheet's footer cuts a name, the Bid's not
+                words = words.replace(_escaped(now[:cut]), _escaped(then[:cut]))
+        return words
+
     header = tuple(text(ws.oddHeader, side) for side in ("left", "center", "right"))
-    footer = (
-        _CODES.findall(text(ws.oddFooter, "left")),
-        text(ws.oddFooter, "center"),
-        _CODES.findall(text(ws.oddFooter, "right")),
-    )
+    footer = tuple(built(text(ws.oddFooter, side)) for side in ("left", "center", "right"))
     # the first page's and the even pages' own, each section (the generator writes none)
     others = tuple(
         text(getattr(ws, part), side)
@@ -276,10 +283,15 @@ def _sizes(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
 
 
 def audit_presentation(
-    sheet: str, want_ws: Any, got_ws: Any, palettes: tuple[Palette, Palette]
+    sheet: str,
+    want_ws: Any,
+    got_ws: Any,
+    palettes: tuple[Palette, Palette],
+    renames: Renames = (),
 ) -> list[Finding]:
     """What the file hides that the generator shows, on one sheet (``palettes``: how the
-    generator's workbook and the file resolve their colours, :meth:`Palette.of` each)."""
+    generator's workbook and the file resolve their colours, :meth:`Palette.of` each;
+    ``renames``: the names its footers were built with, :func:`_page`)."""
     findings = []
     if want_ws.sheet_state == "visible" and got_ws.sheet_state != "visible":
         findings.append(_finding(sheet, "", "the sheet", "visible", got_ws.sheet_state))
@@ -304,7 +316,7 @@ def audit_presentation(
             reported.add(id(dv))  # one finding per validation removed, at its first cell
             findings.append(_finding(sheet, cell, "data validation", dv.type, "removed"))
     findings += _sizes(sheet, want_ws, got_ws)
-    if _page(want_ws) != _page(got_ws):
+    if _page(got_ws) not in (_page(want_ws), _page(want_ws, renames)):
         findings.append(
             _finding(
                 sheet,

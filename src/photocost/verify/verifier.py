@@ -43,11 +43,12 @@ from ..project.scenario import Scenario, default_scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook
 from ..workbook.cached_values import array_rows
-from ..workbook.read import scenario_from_workbook, sheet_inputs_from_workbook
+from ..workbook.read import scenario_from_tables, scenario_tables, sheet_inputs_from_workbook
 from ..workbook.sheet_inputs import SheetInputs
-from .audit import audit, risk_settings, trials_of
+from .audit import audit, moved, risk_settings, trials_of
 from .cell_audit import SUSPECT, cell_formula, editable_cells
 from .chart_audit import audit_charts, cached_refs, check_chart_caches, read_charts
+from .chart_place import audit_chart_places
 from .compare import (
     RESULT_REFS,
     RISK_RESULT_REFS,
@@ -63,6 +64,7 @@ from .findings import Finding, Report
 from .package_audit import VBA_PART, audit_parts, is_xlsm
 from .reach_audit import ODF_REACH, odf_reach, reach_findings, recompute_hazard
 from .recompute import Recalculation, recompute
+from .refused import Replaced, collapse_consequences, replace_refused
 from .saved_values import (
     as_serial,
     cells_twice,
@@ -85,6 +87,9 @@ __all__ = [
 ]
 
 Ref = tuple[str, str]
+
+#: the sheets the scenario is read from (:func:`~photocost.workbook.read.scenario_tables`)
+READ_SHEETS = (L.INPUTS_SHEET, L.PRICING, L.CALIBRATION)
 
 
 class Verifier:
@@ -227,17 +232,35 @@ class Verifier:
         recomputed = {ref: generator.cached.get(ref[0], {}).get(ref[1]) for ref in saved}
         check_everywhere(report, saved, recomputed, addin)
 
-    def _scenario_of(self, found: Workbook, shown: str, report: Report) -> Scenario | None:
+    def _scenario_of(
+        self, found: Workbook, shown: str, report: Report
+    ) -> tuple[Scenario | None, Replaced | None]:
         """The scenario the file's editable cells hold, or None when they hold no valid one;
         a distribution's number or a group's correlation that breaks its rule is a finding
-        at its cell (the value and sigma cells have their own audit)."""
+        at its cell (the value and sigma cells have their own audit). Then the numbers are
+        still compared, at the file's valid values and the generator's for each refused one
+        (:mod:`.refused`): the scenario that makes, and what it replaced."""
         if L.INPUTS_SHEET not in found.sheetnames:
-            return None  # a sheet missing: the audit says so
+            return None, None  # a sheet missing: the audit says so
+        tables = scenario_tables(found)
         try:
-            return scenario_from_workbook(found, shown)
+            return scenario_from_tables(found, tables, shown), None
         except InputError as error:
             report.findings += spread_findings(found, error.problems)
-            return None
+            default = self.expected_for(trials_of(found))
+            read = [s for s in READ_SHEETS if s in default and s in found]
+            if any(moved(s, default[s], found[s]) for s in read):
+                return None, None  # rows moved: no value is where it is read (the audit's)
+            replaced = replace_refused(
+                tables,
+                error.problems,
+                self._default,
+                lambda t: scenario_from_tables(found, t, shown),
+            )
+            if replaced is None:
+                return None, None
+            report.notes.append(replaced.note)
+            return replaced.scenario, replaced
 
     def _generator(
         self,
@@ -365,7 +388,8 @@ class Verifier:
             report.refused = f"{shown}: cannot be read as a workbook ({error})"
             return
         trials = trials_of(found)
-        scenario = self._scenario_of(found, shown, report)
+        scenario, replaced = self._scenario_of(found, shown, report)
+        causes = len(report.findings)
         seed, chosen = risk_settings(found)
         delta = _delta(found)
         sheet = sheet_inputs_from_workbook(found, delta) if _has_sheet_inputs(found) else None
@@ -373,6 +397,11 @@ class Verifier:
         if scenario is not None:
             # the trials kept: the generator's workbook reuses this estimate, at the file's seed
             estimate = run_estimate(scenario, delta, trials or None, seed, keep_trials=True)
+            mc = estimate.monte_carlo
+            if replaced is not None and mc is not None and not len(mc.outcomes):
+                # the replaced values make a job no trial prices: nothing to compare with
+                report.notes.remove(replaced.note)
+                scenario, estimate, replaced = None, None, None
         # what the generator writes at the file's own settings: its seed and percentile too
         settings = replace(sheet or SheetInputs(delta), seed=seed, chosen=chosen)
         generator = self._generator(scenario, trials, settings, estimate)
@@ -386,6 +415,7 @@ class Verifier:
         report.findings += empty_saved(checked.census, package, generator)
         charts = read_charts(package)
         report.findings += audit_charts(charts, generator)
+        report.findings += audit_chart_places(package, found, generator)
         clean = all(f.kind.cosmetic for f in report.findings)  # the formulas are intact
         stop = recompute_hazard(checked.census, report.findings)
         if stop is not None:  # e.g. recomputing would follow a link or a WEBSERVICE call
@@ -440,6 +470,8 @@ class Verifier:
             today = datetime.date.today()
             check_undated(report, cached, scenario.bid.valid_days, found.properties.created, today)
         self._check_saved_everywhere(report, found, cached, clean, lo_values, generator, sheet)
+        if replaced is not None:
+            collapse_consequences(report, causes, replaced.numeric)
 
 
 #: what a calibrated file holds that nothing in the file can confirm (issue 39, item 3)
@@ -452,9 +484,10 @@ NOT_FROM_THE_FILE = (
 
 TEXT_NOT_FROM_THE_FILE = (
     "not verifiable from the file alone: the hidden Scenario sheet's text (the scenario file "
-    "it was built from, comments and all) is what photocost extract writes the values into; "
-    "verify checks that it is text only, in its place, and that nothing reads it, not what it "
-    "says: extract writes every value from the workbook's own cells"
+    "it was built from, comments and all) is what photocost extract writes the values into, "
+    "and the About sheet's scenario file is the name it was read from; verify checks that "
+    "they are text only, in their place, and that nothing reads them, not what they say: "
+    "extract writes every value from the workbook's own cells"
 )
 
 

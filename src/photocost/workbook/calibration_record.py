@@ -22,12 +22,12 @@ from openpyxl.worksheet.worksheet import Worksheet
 from ..core.calibration import PastJob
 from . import layout as L
 from .cached_values import live
-from .style import HEADER_FONT, currency_of, header, money_format
+from .style import CHART_BLUE, CHART_ORANGE, HEADER_FONT, currency_of, header, money_format
 
 __all__ = ["record_section"]
 
 _C = L.CAL_RECORD_COLUMNS
-ACTUAL_COLOUR, BAR_COLOUR, LINE_COLOUR = "1F4E79", "9DB3CC", "ED7D31"
+ACTUAL_COLOUR, BAR_COLOUR, LINE_COLOUR = CHART_BLUE, "9DB3CC", CHART_ORANGE
 
 
 def _column(label: str, first: int, last: int) -> str:

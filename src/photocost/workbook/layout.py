@@ -234,7 +234,7 @@ DELTA_NOTE_CELL = "C2"  # what delta means, beside it
 #: the Scenario sheet: the file's first line in column A of this row, one line a row
 SCENARIO_TEXT_FIRST_ROW = 4
 ABOUT_FIRST_ROW = 3  # project, client, cost year, notes, scenario file, generator, model
-ABOUT_ORIGIN_CELL = f"B{ABOUT_FIRST_ROW + 4}"  # where the inputs came from: not audited
+ABOUT_ORIGIN_CELL = f"B{ABOUT_FIRST_ROW + 4}"  # where the inputs came from: a name only
 
 # Pricing: the project's metadata (editable, the one place it is kept), then the line items
 BID_META_FIRST_ROW = 4

@@ -29,7 +29,13 @@ from .entered import entered_side_unit, entered_unit
 from .scenario_text_sheet import scenario_text
 from .sheet_inputs import SheetInputs
 
-__all__ = ["scenario_from_workbook", "sheet_inputs_from_workbook", "typed_at"]
+__all__ = [
+    "scenario_from_tables",
+    "scenario_from_workbook",
+    "scenario_tables",
+    "sheet_inputs_from_workbook",
+    "typed_at",
+]
 
 
 #: Bid-sheet labels of the project's metadata, and their [project] keys
@@ -54,6 +60,21 @@ def _is_number(value: Any) -> bool:
 
 def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
     """The scenario a built workbook holds now (validated like any scenario file)."""
+    return scenario_from_tables(wb, scenario_tables(wb), origin)
+
+
+def scenario_from_tables(wb: Workbook, tables: dict[str, Any], origin: str) -> Scenario:
+    """The scenario of the tables :func:`scenario_tables` read from ``wb`` (perhaps with some
+    of their values replaced), validated, with the text of its Scenario sheet."""
+    scenario = scenario_from_mapping(tables, origin)
+    if L.SCENARIO_TEXT not in wb.sheetnames:  # a workbook from before the sheet
+        return scenario
+    return replace(scenario, text=scenario_text(wb[L.SCENARIO_TEXT]))
+
+
+def scenario_tables(wb: Workbook) -> dict[str, Any]:
+    """The workbook's editable cells as a scenario file's tables, unvalidated: what
+    :func:`~photocost.project.scenario.scenario_from_mapping` reads."""
     ws = wb[L.INPUTS_SHEET]
     inputs: dict[str, Any] = {}
     for i, spec in enumerate(INPUTS):
@@ -124,10 +145,7 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
         tables["block"] = {k: _side(ws, k, v) for k, v in block.items() if v not in (None, "")}
         if strips not in (None, ""):
             tables["block"]["strips"] = strips
-    scenario = scenario_from_mapping(tables, origin)
-    if L.SCENARIO_TEXT not in wb.sheetnames:  # a workbook from before the sheet
-        return scenario
-    return replace(scenario, text=scenario_text(wb[L.SCENARIO_TEXT]))
+    return tables
 
 
 def _side(ws: Any, key: str, metres: Any) -> Any:

@@ -19,11 +19,11 @@ from ..core.sensitivity import by_size, rank_correlations
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live
-from .style import HEADER_FONT, SHARE, header, text_categories, wrapped
+from .style import CHART_BLUE, HEADER_FONT, SHARE, header, text_categories, wrapped
 
 __all__ = ["sensitivity_section"]
 
-BAR_COLOUR = "1F4E79"
+BAR_COLOUR = CHART_BLUE
 
 
 def _row_range(row: int) -> str:

@@ -33,6 +33,8 @@ from .cells import define, priced_names
 from .risk_price import price_answers
 from .risk_sensitivity import sensitivity_section
 from .style import (
+    CHART_BLUE,
+    CHART_ORANGE,
     HEADER_FONT,
     WRAP,
     currency_of,
@@ -48,7 +50,7 @@ from .style import (
 
 __all__ = ["risk_sheet"]
 
-MC_COLOUR, NORMAL_COLOUR = "1F4E79", "ED7D31"
+MC_COLOUR, NORMAL_COLOUR = CHART_BLUE, CHART_ORANGE
 _Z = {"P10": "NORMSINV(0.1)", "P50": "0", "P80": "NORMSINV(0.8)", "P90": "NORMSINV(0.9)"}
 _NORMAL = NormalDist()
 

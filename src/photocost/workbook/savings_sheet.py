@@ -16,6 +16,9 @@ from . import layout as L
 from .cached_values import live
 from .sheet_inputs import SheetInputs
 from .style import (
+    CHART_BLUE,
+    CHART_GREY,
+    CHART_ORANGE,
     FRACTION,
     WRAP,
     currency_of,
@@ -169,6 +172,8 @@ def _chart(ws: Worksheet) -> None:
     last = SCENARIO_ROW + len(SCENARIOS) - 1
     data = Reference(ws, min_col=2, max_col=4, min_row=SCENARIO_ROW - 1, max_row=last)
     chart.add_data(data, titles_from_data=True)
+    for series, colour in zip(chart.series, (CHART_BLUE, CHART_ORANGE, CHART_GREY), strict=True):
+        series.graphicalProperties.solidFill = colour
     text_categories(chart, ws, "A", SCENARIO_ROW, last)
     chart.height, chart.width = 9, 16
     ws.add_chart(chart, L.SAVINGS_CHART_CELL)

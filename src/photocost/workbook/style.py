@@ -25,10 +25,14 @@ FRACTION = "0.0##############"
 #: a 0/1 flag shown in words (the value stays a number for formulas and verification)
 YES_NO = '"yes";"yes";"no"'
 
+#: the charts' colours, each series' own (a colour left to the program would be whatever
+#: its palette gives, and verify could not tell an honest one from the background's)
+CHART_BLUE, CHART_ORANGE, CHART_GREY = "1F4E79", "ED7D31", "A5A5A5"
+
 TITLE_FONT = Font(bold=True, size=14)
 HEADER_FONT = Font(bold=True)
 HEADER_FILL = PatternFill("solid", fgColor="D9E1F2")
-INPUT_FONT = Font(color="1F4E79", bold=True)
+INPUT_FONT = Font(color=CHART_BLUE, bold=True)
 INPUT_FILL = PatternFill("solid", fgColor="FFF2CC")
 UNLOCKED = Protection(locked=False)
 WRAP = Alignment(wrap_text=True, vertical="top")
@@ -182,10 +186,15 @@ def printed(
     footer(ws)
 
 
+#: Office's header and footer hold 255 characters: a name in a footer is cut well short of that
+FOOTER_NAME = 90
+
+
 def footer(ws: Worksheet) -> None:
     """The printed pages' footer: the project and the sheet, the page, the firm."""
-    # Office's header and footer hold 255 characters: the names are cut well short of that
-    project, firm = (getattr(ws.parent, k, "")[:90].replace("&", "&&") for k in ("project", "firm"))
+    project, firm = (
+        getattr(ws.parent, k, "")[:FOOTER_NAME].replace("&", "&&") for k in ("project", "firm")
+    )
     ws.oddFooter.left.text = f"{project} · &A" if project else "&A"  # whose, and which sheet
     ws.oddFooter.center.text = "Page &P of &N"
     ws.oddFooter.right.text = firm  # the firm's, not the tool's

@@ -41,6 +41,8 @@ from .cells import define
 from .formula_table import FORMULAS
 from .spread_formulas import InputCells, quantile_formula, range_probability
 from .style import (
+    CHART_BLUE,
+    CHART_ORANGE,
     FRACTION,
     HEADER_FONT,
     SCIENTIFIC,
@@ -62,7 +64,7 @@ from .style import (
 
 __all__ = ["retarget", "uncertainty_sheet"]
 
-MC_COLOUR, HIGH_COLOUR = "1F4E79", "ED7D31"
+MC_COLOUR, HIGH_COLOUR = CHART_BLUE, CHART_ORANGE
 
 
 def retarget(formula: str, cells: dict[str, str]) -> str:
