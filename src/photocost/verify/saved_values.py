@@ -141,6 +141,16 @@ def check_risk_saved(report: Report, cached: dict, risk: dict[tuple, Expected]) 
         )
 
 
+def plainly_agrees(saved: Any, value: Any) -> bool:
+    """A saved number within :func:`check_everywhere`'s tolerance of an ordinary cell's value
+    (not a difference's: :data:`~photocost.workbook.layout.DIFFERENCE_COLUMNS`): what a check
+    of many cells may leave out before the full check of the rest."""
+    if type(saved) not in (int, float) or not isinstance(value, float | int):
+        return False
+    tolerance = STALE_RTOL * max(abs(value), ABSOLUTE_TOLERANCE / STALE_RTOL)
+    return abs(saved - value) <= tolerance
+
+
 def check_everywhere(
     report: Report, saved: dict, recomputed: dict, blank_ok: frozenset = frozenset()
 ) -> None:

@@ -74,6 +74,7 @@ from .saved_values import (
     check_undated,
     empty_saved,
     number_syntax,
+    plainly_agrees,
     record,
 )
 
@@ -587,20 +588,50 @@ def _check_trials(
     recalculated the file saves them all, and each is compared (an array's first cell by its
     saved value, in ``cached``)."""
     arrays = getattr(generator, "cached_arrays", {}).get(L.TRIALS, {})
-    cells = found[L.TRIALS]._cells
     saved, want = {}, {}
+    # each array's rows by its first cell; the file's cells read where it holds any (a file
+    # the generator saved holds the arrays' first cells only: 100,000 trials are not walked)
+    spans = {}
     for ref, values in arrays.values():
-        first_col, first_row, _, _ = range_boundaries(ref)
-        for i, row in enumerate(array_rows(values)):
-            for j, value in enumerate(row):
-                key = (L.TRIALS, f"{get_column_letter(first_col + j)}{first_row + i}")
-                got = cells.get((first_row + i, first_col + j))
-                held = cached.get(key) if i == j == 0 else (None if got is None else got.value)
-                if held is None:
-                    continue  # nothing saved: nothing can be forged
-                saved[key], want[key] = held, value
+        first_col, first_row, last_col, last_row = range_boundaries(ref)
+        for col in range(first_col, last_col + 1):
+            spans[col] = (first_row, first_col, last_row, values)
+        first = (L.TRIALS, f"{get_column_letter(first_col)}{first_row}")
+        held = cached.get(first)
+        if held is not None and len(values) and not plainly_agrees(held, _first(values)):
+            saved[first], want[first] = held, _first(values)
+    letters: dict[int, str] = {}
+    listed: dict[int, list] = {}
+    for (row, col), cell in found[L.TRIALS]._cells.items():
+        span = spans.get(col)
+        if span is None or cell.value is None:
+            continue  # outside the arrays, or empty
+        first_row, first_col, last_row, values = span
+        if not first_row <= row <= last_row or (row, col) == (first_row, first_col):
+            continue  # outside its array, or its first cell (its saved value: above)
+        i, j = row - first_row, col - first_col
+        if id(values) not in listed:  # the array's values as rows, once, where the file has any
+            listed[id(values)] = array_rows(values)
+        rows = listed[id(values)]
+        value = rows[i][j] if i < len(rows) and j < len(rows[i]) else None
+        if value is None or plainly_agrees(cell.value, value):
+            continue  # beyond the generator's values (the audit's), or it agrees
+        letter = letters.get(col) or letters.setdefault(col, get_column_letter(col))
+        saved[(L.TRIALS, f"{letter}{row}")], want[(L.TRIALS, f"{letter}{row}")] = (
+            cell.value,
+            value,
+        )
     if saved:
         check_everywhere(report, saved, want)
+
+
+def _first(values: Any) -> Any:
+    """An array's first value (a column of values, a numpy array or rows), as a Python value:
+    read in place, 100,000 trials are not copied for it."""
+    value = values[0]
+    if isinstance(value, (list, tuple)) or getattr(value, "ndim", 0):
+        value = value[0]
+    return value.item() if hasattr(value, "item") else value
 
 
 def _saved_cells(generator: Workbook) -> tuple[list[Ref], list[Ref]]:
