@@ -1,13 +1,5 @@
-"""Shared fixtures: the calibration scenarios and random valid input vectors; and the quick
-tier's rule, which marks each slow test ``slow`` as it is collected.
-
-``python -m pytest -m "not slow"`` runs the quick tier for development (well over half of the
-tests, in under 3 minutes on 2 cores); the README's full command, which CI runs, runs
-everything. A test is slow when it starts another program (LibreOffice, Gnumeric, a window:
-their markers, or a fixture that runs one) or loads a whole workbook into ``formulas``
-(:data:`SLOW_FIXTURES`), or when its module's every test does (:data:`SLOW_MODULES`), or it
-was measured slow on its own (:data:`SLOW_TESTS`).
-"""
+"""Shared fixtures: the calibration scenarios and random valid input vectors; the quick
+tier's marks (tests/quick_tier.py)."""
 
 from __future__ import annotations
 
@@ -18,29 +10,11 @@ from photocost.core.catalogue import INPUTS
 from photocost.project.scenario import Scenario, load_scenario, template_path
 
 
-#: the markers of a test that runs another program
-SLOW_MARKERS = frozenset({"libreoffice", "gnumeric"})
-#: the fixtures that run another program or load a whole workbook into ``formulas``
-SLOW_FIXTURES = frozenset({"saved_by_libreoffice", "saved_small", "engines"})
-#: the modules whose tests each run another program, a window or a whole-workbook
-#: recomputation (helpers inside the test, not a marker or a fixture)
-SLOW_MODULES = frozenset()
-#: tests measured slow on their own (over about 2 s), by name without parameters
-SLOW_TESTS = frozenset()
-
-
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
-    """Mark each slow test ``slow`` (the module's docstring says what is)."""
-    for item in items:
-        module = item.module.__name__.rpartition(".")[2] if item.module else ""
-        name = getattr(item, "originalname", item.name)
-        if (
-            SLOW_MARKERS & {mark.name for mark in item.iter_markers()}
-            or SLOW_FIXTURES & set(getattr(item, "fixturenames", ()))
-            or module in SLOW_MODULES
-            or name in SLOW_TESTS
-        ):
-            item.add_marker(pytest.mark.slow)
+    """The quick tier: each slow test marked ``slow`` (tests/quick_tier.py says which)."""
+    from .quick_tier import mark_slow
+
+    mark_slow(items)
 
 
 def ada_text(**changes: str) -> str:

@@ -160,6 +160,14 @@ def _names(found: Workbook, expected: Workbook) -> list[Finding]:
 _PRINT_NAMES = {"PRINT_TITLES", "PRINT_AREA", "_XLNM.PRINT_TITLES", "_XLNM.PRINT_AREA"}
 
 
+def _held(ws: Any, ref: str) -> Any:
+    """A cell's value as the file holds it, None for a cell it does not (read, never made)."""
+    from openpyxl.utils.cell import coordinate_to_tuple
+
+    cell = ws._cells.get(coordinate_to_tuple(ref))
+    return None if cell is None else cell.value
+
+
 #: the longest scenario file's name the About sheet holds (a file system's name)
 MAX_ORIGIN = 255
 
@@ -170,7 +178,7 @@ def _origin(found: Workbook) -> list[Finding]:
     a name on one line, or nothing; a formula, a number or a line break is a finding."""
     if L.ABOUT not in found.sheetnames:
         return []
-    value = found[L.ABOUT][L.ABOUT_ORIGIN_CELL].value
+    value = _held(found[L.ABOUT], L.ABOUT_ORIGIN_CELL)
     if value is None or (
         isinstance(value, str)
         and not value.startswith("=")
@@ -204,7 +212,7 @@ def footer_renames(found: Workbook) -> tuple[tuple[str, str], ...]:
     ws = found[L.PRICING]
 
     def now(cell: str) -> str:
-        value = ws[cell].value
+        value = _held(ws, cell)
         return value if isinstance(value, str) else ""
 
     def then(table: str, key: str, default: str) -> str:

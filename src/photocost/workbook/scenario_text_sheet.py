@@ -68,9 +68,10 @@ def scenario_text(ws: Worksheet) -> str:
     empty line, and so is a cell that is not text (a number, a formula: the generator writes
     none, and verify finds it in a cell it leaves empty)."""
     lines = []
+    cells = ws._cells  # read, never made: an empty line is a cell the file does not hold
     for row in range(L.SCENARIO_TEXT_FIRST_ROW, ws.max_row + 1):
-        cell = ws[f"A{row}"]
-        is_text = isinstance(cell.value, str) and cell.data_type == "s"
+        cell = cells.get((row, 1))
+        is_text = cell is not None and isinstance(cell.value, str) and cell.data_type == "s"
         lines.append(cell.value if is_text else "")
     if lines and lines[0] == NOT_KEPT:
         return ""
