@@ -191,3 +191,33 @@ def test_estimate_names_its_trials_and_prices_as_the_bid_at_the_bid_s_count(tmp_
     other = run("estimate", "--mc", "2000").output
     assert price.findall(other)[0][0] == "2,000"
     assert "(photocost bid prices on 1,000 trials: --mc 1000 gives its price)" in other
+
+
+def test_estimate_json_carries_every_answer_the_text_prints_at_the_bid_s_price():
+    # issue 42, item 3: the chance the direct cost exceeds the priced one, the chance of loss,
+    # the expected margin, and the percentile's interval; each checked by hand on the same
+    # trials (scipy's binomial for the order statistics' ranks, numpy for the shares)
+    import numpy as np
+    from scipy.stats import binom, norm
+
+    from photocost.project.estimate import run_estimate
+    from photocost.project.scenario import default_scenario
+
+    data = json.loads(run("estimate", "--mc", "1000", "--json").output)
+    at, interval = data["at_bid_price"], data["percentile_interval"]
+    outcomes = np.sort(run_estimate(default_scenario(), mc_samples=1000).monte_carlo.outcomes)
+    priced = at["priced_direct_cost"]
+    assert priced == pytest.approx(data["monte_carlo"]["p80"], rel=1e-12)  # "Monte Carlo P80"
+    assert at["price_before_tax"] == pytest.approx(priced * 1.15 * 1.10, rel=1e-12)
+    assert at["exceeds"] == np.mean(outcomes > priced)
+    assert at["break_even"] == pytest.approx(at["price_before_tax"] / 1.15, rel=1e-12)
+    assert at["loses"] == np.mean(outcomes > at["break_even"])
+    margin = at["price_before_tax"] - 1.15 * outcomes.mean()
+    assert at["expected_margin"] == pytest.approx(margin, rel=1e-9)
+    low, high = int(binom.ppf(0.025, 1000, 0.8)), int(binom.ppf(0.975, 1000, 0.8)) + 1
+    assert (interval["low"], interval["high"]) == (outcomes[low - 1], outcomes[high - 1])
+    assert interval["trials_for_one_point"] == int(np.ceil(norm.ppf(0.975) ** 2 * 0.16 / 1e-4))
+    # the text says the same
+    text = run("estimate", "--mc", "1000").output
+    assert f"in {100 * at['loses']:.1f} %" in text
+    assert f"${interval['low']:,.0f} to ${interval['high']:,.0f} (95 %" in text
