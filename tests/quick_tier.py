@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import pytest
 
-__all__ = ["SLOW_FIXTURES", "SLOW_MARKERS", "SLOW_TESTS", "mark_slow"]
+__all__ = ["SLOW_FIXTURES", "SLOW_MARKERS", "SLOW_TESTS", "is_slow", "mark_slow"]
 
 #: the markers of a test that runs another program
 SLOW_MARKERS = frozenset({"libreoffice", "gnumeric"})
@@ -23,6 +23,10 @@ SLOW_FIXTURES = frozenset({"saved_by_libreoffice", "saved_small", "engines"})
 #: "module::test" measured over a second (its slowest parameter)
 SLOW_TESTS = frozenset(
     {
+        "test_unpriced::test_the_bid_covers_80_percent_of_all_trials_within_the_binomial_precision",
+        "test_unpriced::test_the_workbook_counts_the_unpriced_and_the_bid_names_the_trials_run",
+        "test_unpriced::test_a_bid_among_the_unpriced_trials_is_refused_with_the_reason",
+        "test_cli::test_estimate_json_carries_every_answer_the_text_prints_at_the_bid_s_price",
         "test_bid::test_failed_export_leaves_no_file",
         "test_bid::test_print_setup",
         "test_blocks::test_one_count_in_every_place_of_python",

@@ -24,6 +24,7 @@ from openpyxl.writer.theme import theme_xml
 from photocost.core.catalogue import OUTPUTS, TASKS
 from photocost.gps.flightplan import FLIGHT_INPUTS
 from photocost.workbook import layout as L
+from photocost.workbook.counted import counted_percentile
 
 BASIS = f"C{L.BASIS_ROW}"
 CONT = f"F{L.CONTINGENCY_ROW}"
@@ -196,7 +197,7 @@ CATALOGUE: list[Tamper] = [
     Tamper("the seed as text", setter(L.RISK, L.RISK_SEED_CELL, "seven"), "input-text", L.RISK, L.RISK_SEED_CELL),
     Tamper("a seed that is not a whole number", setter(L.RISK, L.RISK_SEED_CELL, 2.5), "input-range", L.RISK, L.RISK_SEED_CELL),
     Tamper("a trial count that is not the trials'", setter(L.RISK, L.RISK_TRIALS_CELL, 5000), "trials-changed", L.RISK, L.RISK_TRIALS_CELL),
-    Tamper("the trials' P80 computed as P70", setter(L.RISK, "B14", f"=PERCENTILE({L.TRIAL_COST_NAME},0.7)"), "formula-changed", L.RISK, "B14"),
+    Tamper("the trials' P80 computed as P70", setter(L.RISK, "B14", f"={counted_percentile('0.7')}"), "formula-changed", L.RISK, "B14"),
     # sheets and settings
     Tamper("a sheet renamed", _attr(lambda wb: wb[L.CHECKS], "title", "Checks2"), "sheet-missing", L.CHECKS, ""),
     Tamper("a sheet added", apply(lambda wb: wb.create_sheet("Notes")), "sheet-added", "Notes", ""),

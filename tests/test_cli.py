@@ -145,7 +145,9 @@ def test_estimate_counts_and_explains_excluded_samples(tmp_path):
     assert 200 < samples["excluded"] < 500  # about 1.65 % of 20,000 (test_montecarlo)
     assert "fewer than one monument" in samples["exclusion_rule"]
     report = run("estimate", str(scenario), "--mc", "20000", "--seed", "1").output
-    assert "excluded from these figures" in report
+    # counted, not left out (issue 42): the report says how many and how they count
+    assert f"{samples['excluded']:,} of the 20,000 trials" in report
+    assert "each counts as costing more than every priced one" in report
 
 
 def test_a_report_names_a_shipped_scenario_not_the_installation(tmp_path):

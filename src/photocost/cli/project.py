@@ -127,6 +127,7 @@ def estimate(
 
     SCENARIO is a TOML scenario file; without it the embedded default (Ada County, 1978).
     """
+    from ..project.contingency import answers_json
     from ..project.estimate import run_estimate
     from ..project.estimate_text import estimate_text
 
@@ -134,7 +135,10 @@ def estimate(
     with progress(mc_samples or 0, "Monte Carlo") as step:
         result = run_estimate(chosen, delta, mc_samples, seed, step, percentiles)
     if as_json:
-        click.echo(json.dumps(result.to_json(), indent=2, allow_nan=False))
+        data = result.to_json()
+        if result.monte_carlo is not None:
+            data.update(answers_json(result))
+        click.echo(json.dumps(data, indent=2, allow_nan=False))
     else:
         click.echo(estimate_text(result))
 

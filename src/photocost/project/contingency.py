@@ -9,21 +9,26 @@ cost plus contingency, profit a rate on all of that:
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
-import numpy as np
-
-from ..core.precision import interval, trials_for
+from ..core.errors import PhotocostError
+from ..core.limits import MONUMENT_DAY_RULE
+from ..core.montecarlo import MonteCarloResult
+from ..core.precision import CONFIDENCE, interval_ranks, trials_for
 from .bid_terms import BidTerms
 from .estimate import Estimate
 
 __all__ = [
     "Markups",
     "RiskAnswers",
+    "UnpricedError",
+    "answers_json",
     "contingency",
     "coverage",
     "markups",
+    "percentile_precision",
     "risk_answers",
     "terms_of",
 ]
@@ -43,9 +48,32 @@ def contingency(est: Estimate, terms: BidTerms) -> float:
     """
     if terms.contingency_mode != "montecarlo":
         return terms.z * est.sigma
-    if est.monte_carlo is None:
+    mc = est.monte_carlo
+    if mc is None:
         raise ValueError("a Monte Carlo contingency needs an estimate with Monte Carlo trials")
-    return est.monte_carlo.percentile(terms.contingency_percentile) - est.total
+    at = mc.percentile(terms.contingency_percentile)
+    if math.isinf(at):
+        raise UnpricedError(terms.contingency_percentile, mc.excluded, mc.counted)
+    return at - est.total
+
+
+class UnpricedError(PhotocostError):
+    """The bid's percentile falls among the trials the model cannot price: no contingency
+    covers it (issue 42: such a trial costs more than every priced one)."""
+
+    def __init__(self, percentile: float, unpriced: int, counted: int) -> None:
+        self.percentile, self.unpriced, self.counted = percentile, unpriced, counted
+        super().__init__(self.message)
+
+    @property
+    def message(self) -> str:
+        return (
+            f"the bid's P{self.percentile:g} cannot be priced: {self.unpriced:,} of the "
+            f"{self.counted:,} trials ({100 * self.unpriced / self.counted:.1f} %) are jobs the "
+            f"model cannot price ({MONUMENT_DAY_RULE}), each costing more than any priced one, "
+            "and the percentile falls among them: price a lower percentile, or a job whose "
+            "crew reaches the site and sets a monument within the day"
+        )
 
 
 def coverage(est: Estimate, terms: BidTerms) -> float | None:
@@ -98,21 +126,66 @@ def risk_answers(est: Estimate, terms: BidTerms) -> RiskAnswers:
     price = priced + marks.overhead + marks.profit
     break_even = price / (1 + terms.overhead)
     p = terms.contingency_percentile / 100
-    low, high = interval(mc.outcomes, p)
+    low, high, needed = percentile_precision(mc, p)
     return RiskAnswers(
         priced,
-        _share_above(mc.outcomes, priced),
+        mc.share_above(priced),
         price,
         break_even,
-        _share_above(mc.outcomes, break_even),
+        mc.share_above(break_even),
         price - (1 + terms.overhead) * float(mc.outcomes.mean()),
         low,
         high,
-        trials_for(p),
+        needed,
     )
 
 
-def _share_above(outcomes: np.ndarray, amount: float) -> float:
-    """The share of the sorted outcomes above ``amount`` (COUNTIF(…, ">"&amount) / n)."""
-    above = outcomes.size - int(np.searchsorted(outcomes, amount, side="right"))
-    return above / outcomes.size
+def percentile_precision(mc: MonteCarloResult, p: float) -> tuple[float, float, int]:
+    """Percentile ``p`` (0-1)'s 95 % interval from the counted trials' order statistics (an
+    end among the unpriced infinite) and the trials for ± 1 point: known whatever the price."""
+    low, high = (_counted(mc, rank) for rank in interval_ranks(mc.counted, p))
+    return low, high, trials_for(p)
+
+
+def _counted(mc: MonteCarloResult, rank: int) -> float:
+    """The outcome at ``rank`` (1 to the counted trials) of the counted outcomes: a priced
+    one, or infinite among the trials the model cannot price (they cost more than any)."""
+    return float(mc.outcomes[rank - 1]) if rank <= mc.kept else math.inf
+
+
+def answers_json(est: Estimate) -> dict[str, Any]:
+    """What the text says at the bid's price and of the percentile's precision, for
+    ``estimate --json`` beside :meth:`Estimate.to_json` (issue 42, item 3): the same answers,
+    from :func:`risk_answers`; none, and why, when the bid's percentile cannot be priced."""
+    terms = est.scenario.bid
+    try:
+        a = risk_answers(est, terms)
+    except UnpricedError as error:
+        return {"at_bid_price": None, "percentile_interval": None, "unpriced": error.message}
+    return {
+        "at_bid_price": {
+            "price_before_tax": _finite(a.price),
+            "basis": terms.contingency_words,
+            "overhead": terms.overhead,
+            "profit": terms.profit,
+            "priced_direct_cost": _finite(a.priced),
+            "exceeds": a.exceeds,
+            "break_even": _finite(a.break_even),
+            "loses": a.loses,
+            "expected_margin": _finite(a.margin),
+            "trials": est.monte_carlo.n,  # type: ignore[union-attr]
+        },
+        "percentile_interval": {
+            "percentile": terms.contingency_percentile,
+            "low": _finite(a.low),
+            "high": _finite(a.high),
+            "confidence": CONFIDENCE,
+            "from": "the trials' order statistics (distribution-free)",
+            "trials_for_one_point": a.trials_needed,
+        },
+    }
+
+
+def _finite(value: float) -> float | None:
+    """A JSON number: none (``null``) for an interval's end among the unpriced trials."""
+    return value if math.isfinite(value) else None

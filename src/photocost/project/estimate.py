@@ -25,7 +25,6 @@ from ..core.montecarlo import (
     trial_table,
 )
 from ..core.plausibility import plausibility_warnings
-from ..core.precision import CONFIDENCE
 from ..core.sensitivity import rank_correlations
 from ..core.tornado import Swing, tornado
 from ..core.uncertainty import DEFAULT_DELTA, ErrorBudget, model_error_budget, stepped_inputs
@@ -171,38 +170,7 @@ class Estimate:
             found, over = self.rank_correlations()
             data["rank_correlations"] = {s: _json_number(r) for s, r in found.items()}
             data["rank_correlation_trials"] = over
-            data.update(self._answers_json())
         return data
-
-    def _answers_json(self) -> dict[str, Any]:
-        """What the text says at the bid's price and of the percentile's precision (issue 42,
-        item 3): the same answers, from :func:`~.contingency.risk_answers`."""
-        from .contingency import risk_answers  # it reads an Estimate: imported when asked
-
-        terms = self.scenario.bid
-        a = risk_answers(self, terms)
-        return {
-            "at_bid_price": {
-                "price_before_tax": _json_number(a.price),
-                "basis": terms.contingency_words,
-                "overhead": terms.overhead,
-                "profit": terms.profit,
-                "priced_direct_cost": _json_number(a.priced),
-                "exceeds": a.exceeds,
-                "break_even": _json_number(a.break_even),
-                "loses": a.loses,
-                "expected_margin": _json_number(a.margin),
-                "trials": self.monte_carlo.n,  # type: ignore[union-attr]
-            },
-            "percentile_interval": {
-                "percentile": terms.contingency_percentile,
-                "low": _json_number(a.low),
-                "high": _json_number(a.high),
-                "confidence": CONFIDENCE,
-                "from": "the trials' order statistics (distribution-free)",
-                "trials_for_one_point": a.trials_needed,
-            },
-        }
 
 
 #: the most trials the rank correlations are over (38 columns of doubles: 30 MB at 100,000)

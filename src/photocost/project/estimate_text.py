@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 from ..core.catalogue import COMPONENTS, input_spec
@@ -9,7 +10,7 @@ from ..core.limits import NO_EFFECT_NOTE
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..core.sensitivity import by_size
 from .block import in_unit
-from .contingency import risk_answers
+from .contingency import UnpricedError, risk_answers
 from .estimate import Estimate
 from .numbers import money as in_currency
 from .numbers import number, percent
@@ -50,10 +51,18 @@ def block_words(est: Estimate) -> str:
     )
 
 
+def _counted_money(money: Callable[[float], str], value: float) -> str:
+    """A percentile in money, or where it falls among the trials the model cannot price."""
+    return "beyond every priced trial" if math.isinf(value) else money(value)
+
+
 def price_lines(est: Estimate, money: Callable[[float], str]) -> list[str]:
     """The estimator's answers at the bid's price, from the trials (the Risk sheet's)."""
     terms = est.scenario.bid
-    a = risk_answers(est, terms)
+    try:
+        a = risk_answers(est, terms)
+    except UnpricedError as error:
+        return [f"  {error.message}"]
     p = f"P{terms.contingency_percentile:g}"
     n = est.monte_carlo.n if est.monte_carlo else 0
     lines = [
@@ -254,7 +263,7 @@ def estimate_text(est: Estimate) -> str:
             "",
             f"Monte Carlo{of}, {mc.n:,} samples, seed {mc.seed}",
             f"  mean {money(summary['mean'])}, sd {money(summary['sd'])}; "
-            + ", ".join(f"P{p:g} {money(v)}" for p, v in mc.percentiles.items()),
+            + ", ".join(f"P{p:g} {_counted_money(money, v)}" for p, v in mc.percentiles.items()),
         ]
         visible = {k: v for k, v in sorted(mc.truncated.items()) if v >= TRUNCATION_SHOWN}
         drawn = "normals" if est.scenario.draws.is_paper else "their distributions"
@@ -268,8 +277,10 @@ def estimate_text(est: Estimate) -> str:
         if mc.excluded:
             share = percent(100 * mc.excluded / mc.n, 2)
             lines.append(
-                f"  {mc.excluded:,} samples ({share}) excluded from these figures: "
-                f"{mc.exclusion_rule}"
+                f"  {mc.excluded:,} of the {mc.n:,} trials ({share}) the model cannot price "
+                f"({mc.exclusion_rule}): each counts as costing more than every priced one in "
+                f"the percentiles, the contingency and the chances; the mean and sd are the "
+                f"{mc.kept:,} priced trials'"
             )
         lines += _moving_lines(est)
         lines += price_lines(est, money)

@@ -13,7 +13,14 @@ from statistics import NormalDist
 from typing import Any, NamedTuple
 
 from ..project.client_prices import client_bid
-from ..project.contingency import coverage, markups, risk_answers
+from ..project.contingency import (
+    RiskAnswers,
+    UnpricedError,
+    coverage,
+    markups,
+    percentile_precision,
+    risk_answers,
+)
 from ..project.estimate import Estimate
 from ..workbook import layout as L
 
@@ -96,6 +103,8 @@ def reference_cells(estimate: Estimate) -> dict[Ref, Expected]:
 def relative(got: Any, want: float | None, scale: float) -> float:
     """The relative difference of a cell from the reference (inf when one is not a number;
     the reference may be a recomputation's text, an engine's error)."""
+    if isinstance(want, float) and math.isinf(want) and str(got).strip().upper() == "#N/A":
+        return 0.0  # among the trials the model cannot price: NA() in the workbook (counted)
     if want is None or got is None or isinstance(got, str) or not isinstance(want, (int, float)):
         return 0.0 if got == want or (want is None and got in (None, "")) else math.inf
     if isinstance(got, bool) or not isinstance(got, (int, float)):
@@ -132,15 +141,35 @@ def risk_cells(estimate: Estimate, chosen_percentile: float) -> dict[Ref, Expect
         "share covered by the normal P80": (mc.share_at_most(normal_p80), 1.0),
     }
     terms = estimate.scenario.bid
+    try:
+        values.update(_priced(estimate, terms))
+    except UnpricedError:  # the bid's percentile among the unpriced trials: no price, #N/A
+        precision = ("low", "high", "trials_needed")
+        priced = ("bid contingency", "share of the trials the bid's contingency covers",
+                  "bid total", "the client's total with tax",
+                  *(f"at the bid's price: {key}" for key in RiskAnswers._fields
+                    if key not in precision))  # fmt: skip
+        values.update({label: (math.inf, 1.0) for label in priced})
+        known = percentile_precision(mc, terms.contingency_percentile / 100)
+        for key, value in zip(precision, known, strict=True):
+            values[f"at the bid's price: {key}"] = (float(value), abs(mc.mean))
+    refs = {**L.RISK_REFS, **BID_REFS}
+    return {refs[label]: Expected(label, v, scale) for label, (v, scale) in values.items()}
+
+
+def _priced(estimate: Estimate, terms: Any) -> dict[str, tuple[float, float]]:
+    """The bid's cells the trials price: its contingency, coverage, totals and the answers at
+    its price (UnpricedError when its percentile falls among the unpriced trials)."""
     reserve, overhead, profit = markups(estimate, terms)
     total = estimate.total + reserve + overhead + profit
-    values["bid contingency"] = (reserve, abs(estimate.total))
-    values["share of the trials the bid's contingency covers"] = (coverage(estimate, terms), 1.0)
-    values["bid total"] = (total, abs(total))
     payable = client_bid(estimate, terms).total
-    values["the client's total with tax"] = (payable, abs(payable))
+    values = {
+        "bid contingency": (reserve, abs(estimate.total)),
+        "share of the trials the bid's contingency covers": (coverage(estimate, terms), 1.0),
+        "bid total": (total, abs(total)),
+        "the client's total with tax": (payable, abs(payable)),
+    }
     for key, value in risk_answers(estimate, terms)._asdict().items():
         share = key in ("exceeds", "loses")
         values[f"at the bid's price: {key}"] = (float(value), 1.0 if share else abs(total))
-    refs = {**L.RISK_REFS, **BID_REFS}
-    return {refs[label]: Expected(label, v, scale) for label, (v, scale) in values.items()}
+    return values

@@ -68,6 +68,8 @@ def as_serial(value: Any) -> Any:
     dated bid's date and valid-until compared as numbers, not as "another type"."""
     if isinstance(value, (datetime.datetime, datetime.date, datetime.time)):
         return to_excel(value)
+    if isinstance(value, str) and type(value) is not str:
+        return str(value)  # an error the generator recorded (#N/A) is the text a file holds
     return value
 
 

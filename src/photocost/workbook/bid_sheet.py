@@ -37,6 +37,7 @@ from ..project.units import ACRE, FOOT, INCH, MILE
 from . import layout as L
 from .cached_values import live
 from .cells import Words, define, priced_names
+from .counted import COUNTED
 from .style import HEADER_FONT, TITLE_FONT, WRAP, header, printed, protect, widths
 
 __all__ = ["bid_sheet"]
@@ -387,11 +388,8 @@ def _risk(est: Estimate, trials: int) -> Words:
     )
     if trials:
         covered = coverage(est, terms)
-        kept = L.TRIAL_COST_NAME
         words.number(f"100*{cover}", 100 * covered).say(" % of the ")
-        words.number(f"COUNT({kept})", est.monte_carlo.kept).say(
-            " projects our cost model simulated."
-        )
+        words.number(COUNTED, est.monte_carlo.counted).say(" projects our cost model simulated.")
     else:
         covered = NormalDist().cdf(terms.z)
         words.say("about ").number(f"100*{cover}", 100 * covered).say(

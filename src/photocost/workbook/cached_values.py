@@ -95,6 +95,11 @@ class _Error(str):
     """A spreadsheet error value (``#DIV/0!``)."""
 
 
+#: the value of a formula that gives NA(): a percentile among the trials the model cannot
+#: price (:mod:`.counted`)
+NOT_AVAILABLE = _Error("#N/A")
+
+
 class CachedWorkbook(Workbook):
     """A workbook that keeps the reference's value of each formula cell and saves it too, and
     knows the currency its money is in, and whose it is (the project and the firm its printed

@@ -28,6 +28,7 @@ from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import fixed, general, live, record
 from .cells import define, priced_names, task_rows
+from .counted import COUNTED, UNPRICED, counted_percentile, share_at_most
 from .layout import (
     BASIS_ROW,
     BID_TOTAL_NAME,
@@ -228,26 +229,26 @@ def _markups(
     )
     covered_cell = f"{SETTING}{CONTINGENCY_ROW}"
     z = f'IF({basis}="{labels["sigmas"]}",{sigmas},NORMSINV({percentile}/100))'
-    kept = L.TRIAL_COST_NAME
     tpcost, sigma_name = priced_names(est)
     reserve, overhead, profit_amount = markups(est, terms)
     if "montecarlo" in labels:
         ws[f"A{CONTINGENCY_ROW}"] = "contingency (setting: the share of trials it covers)"
         ws[cont] = (
-            f'=IF({basis}="{labels["montecarlo"]}",PERCENTILE({kept},{percentile}/100)-{tpcost},'
+            f'=IF({basis}="{labels["montecarlo"]}",{counted_percentile(f"{percentile}/100")}'
+            f"-{tpcost},"
             f"{z}*{sigma_name})"
         )
         covered = coverage(est, terms)
-        live(ws, covered_cell, f'=COUNTIF({kept},"<="&({tpcost}+{cont}))/COUNT({kept})', covered)
+        live(ws, covered_cell, f"={share_at_most(f'({tpcost}+{cont})')}", covered)
         covers = (
-            f'" covers the direct cost in "&FIXED(100*{covered_cell},1)&" % of "&FIXED(COUNT('
-            f'{kept}),0)&" simulated outcomes"&IF({basis}="{labels["normal"]}"," (the normal '
+            f'" covers the direct cost in "&FIXED(100*{covered_cell},1)&" % of "&FIXED('
+            f'{COUNTED},0)&" simulated outcomes"&IF({basis}="{labels["normal"]}"," (the normal '
             f'approximation claims "&{percentile}&" %)","")&"."'
         )
         claims = f" (the normal approximation claims {general(terms.contingency_percentile)} %)"
         covers_words = (
             f" covers the direct cost in {fixed(100 * covered, 1)} % of "
-            f"{fixed(est.monte_carlo.kept)} simulated outcomes"
+            f"{fixed(est.monte_carlo.counted)} simulated outcomes"
             f"{claims if terms.contingency_mode == 'normal' else ''}."
         )
     else:
@@ -341,8 +342,10 @@ def _risk_words(ws: Worksheet, est: Estimate) -> None:
         for a, c in (("low", "B"), ("low", "C"), ("loses", "B"))
     )
     formula = (
-        f'="Risk: over "&FIXED(COUNT({L.TRIAL_COST_NAME}),0)&" simulated outcomes the direct '
-        f'cost averages "&{cur}&FIXED({_risk_ref("mean")},0)'
+        f'="Risk: over "&FIXED({COUNTED},0)&" simulated outcomes"&IF({UNPRICED}>0," ("'
+        f'&FIXED({UNPRICED},0)&" the model cannot price, counted as costing more than any '
+        f'priced one), the priced ones average "," the direct cost averages ")&{cur}&FIXED('
+        f"{_risk_ref('mean')},0)"
         + "".join(f'&", {s} "&{cur}&FIXED({_risk_ref(s)},0)' for s in stats)
         + f'&". The bid\'s P"&{L.SETTING_COL}{L.PERCENTILE_ROW}&" is "&{cur}&FIXED({low},0)&'
         f'" to "&{cur}&FIXED({high},0)&" (95 %, from these trials); the job loses money at '
@@ -350,8 +353,14 @@ def _risk_words(ws: Worksheet, est: Estimate) -> None:
     )
     answers = risk_answers(est, terms_of(est))
     value = (
-        f"Risk: over {fixed(mc.kept)} simulated outcomes the direct cost averages {m}"
-        f"{fixed(mc.mean)}"
+        f"Risk: over {fixed(mc.counted)} simulated outcomes"
+        + (
+            f" ({fixed(mc.excluded)} the model cannot price, counted as costing more than any "
+            "priced one), the priced ones average "
+            if mc.excluded
+            else " the direct cost averages "
+        )
+        + f"{m}{fixed(mc.mean)}"
         + "".join(f", {s} {m}{fixed(mc.percentile(float(s[1:])))}" for s in stats)
         + f". The bid's P{est.scenario.bid.contingency_percentile:g} is {m}"
         f"{fixed(answers.low)} to {m}{fixed(answers.high)} (95 %, from these trials); the job "

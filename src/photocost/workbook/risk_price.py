@@ -18,6 +18,7 @@ from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live
 from .cells import priced_names
+from .counted import COUNTED, ranked, share_above, shown
 from .style import currency_of, header, money_format
 
 __all__ = ["price_answers"]
@@ -32,7 +33,7 @@ def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
     for the S-curve's marks."""
     answers = risk_answers(est, terms_of(est))
     cell = {a: L.risk_answer_cell(a) for a in L.RISK_ANSWERS}
-    kept, n = L.TRIAL_COST_NAME, L.RISK_KEPT_CELL
+    kept, n = L.TRIAL_COST_NAME, COUNTED
     tpcost = priced_names(est)[0]
     rate = _pricing(L.SETTING_COL, L.OVERHEAD_ROW)
     p = f"{_pricing(L.SETTING_COL, L.PERCENTILE_ROW)}/100"
@@ -44,7 +45,7 @@ def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
         ),
         "exceeds": (
             "chance the direct cost exceeds it",
-            f'=COUNTIF({kept},">"&{cell["priced"]})/{n}',
+            f"={share_above(cell['priced'])}",
         ),
         "price": ("the bid's price before tax", f"={L.BID_TOTAL_NAME}"),
         "break_even": (
@@ -53,7 +54,7 @@ def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
         ),
         "loses": (
             "chance of a loss (cost + overhead > price)",
-            f'=COUNTIF({kept},">"&{cell["break_even"]})/{n}',
+            f"={share_above(cell['break_even'])}",
         ),
         "margin": (
             "expected margin at the bid's price",
@@ -61,7 +62,7 @@ def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
         ),
         "low": (
             "95 % interval of the bid's percentile from these trials",
-            f"=SMALL({kept},MAX(1,CRITBINOM({n},{p},{tail:g})))",
+            f"={ranked(f'MAX(1,CRITBINOM({n},{p},{tail:g}))')}",
         ),
         "trials_needed": (
             "trials for ± 1 point of probability",
@@ -69,10 +70,11 @@ def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
         ),
     }
     money = money_format(currency_of(ws))
-    header(ws, L.RISK_ANSWER_FIRST_ROW - 1, ("at the bid's price", "", ""))
+    # the interval's top beside its bottom: the trials', not the normal approximation's column
+    header(ws, L.RISK_ANSWER_FIRST_ROW - 1, ("at the bid's price", "the trials", "interval's top"))
     for answer, (label, formula) in rows.items():
         ws[f"A{cell[answer][1:]}"] = label
-        live(ws, cell[answer], formula, getattr(answers, answer)).number_format = (
+        live(ws, cell[answer], formula, shown(getattr(answers, answer))).number_format = (
             "0.0%"
             if answer in ("exceeds", "loses")
             else "#,##0"
@@ -89,6 +91,7 @@ def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
         "trials)",
     )
     top = L.risk_answer_cell("low", "C")
-    live(ws, top, f"=SMALL({kept},MIN({n},CRITBINOM({n},{p},{1 - tail:g})+1))", answers.high)
+    high = ranked(f"MIN({n},CRITBINOM({n},{p},{1 - tail:g})+1)")
+    live(ws, top, f"={high}", shown(answers.high))
     ws[top].number_format = money
     return answers

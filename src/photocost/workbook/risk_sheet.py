@@ -30,6 +30,7 @@ from . import layout as L
 from .array_reads import volatile
 from .cached_values import fixed, live
 from .cells import define, priced_names
+from .counted import COUNTED, counted_percentile, share_at_most, shown
 from .risk_price import price_answers
 from .risk_sensitivity import sensitivity_section
 from .style import (
@@ -81,7 +82,7 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult, percentile: 
             live(ws, f"C{row}", f"={sigma}", est.sigma)
         else:
             p = int(stat[1:]) / 100
-            live(ws, f"B{row}", f"=PERCENTILE({kept},{p:g})", mc.percentile(100 * p))
+            live(ws, f"B{row}", f"={counted_percentile(f'{p:g}')}", shown(mc.percentile(100 * p)))
             live(ws, f"C{row}", f"={tpcost}+{_Z[stat]}*{sigma}", _normal_at(est, p))
         ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = money
     chosen, row = L.RISK_CHOSEN_P_CELL, L.RISK_CHOSEN_ROW
@@ -94,7 +95,7 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult, percentile: 
     ws.add_data_validation(dv)
     ws[f"A{row}"] = f"{tpcost} at that percentile"
     p = percentile / 100
-    live(ws, f"B{row}", f"=PERCENTILE({kept},{chosen}/100)", mc.percentile(100 * p))
+    live(ws, f"B{row}", f"={counted_percentile(f'{chosen}/100')}", shown(mc.percentile(100 * p)))
     live(ws, f"C{row}", f"={tpcost}+NORMSINV({chosen}/100)*{sigma}", _normal_at(est, p))
     ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = money
     cover = L.RISK_COVERAGE_CELL
@@ -103,16 +104,16 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult, percentile: 
     normal_p80 = _normal_at(est, 0.8)
     covered = mc.share_at_most(normal_p80)
     ws[f"A{cover[1:]}"] = "share of the trials the normal P80 covers"
-    live(ws, cover, f'=COUNTIF({kept},"<="&{p80})/{L.RISK_KEPT_CELL}', covered)
+    live(ws, cover, f"={share_at_most(p80)}", covered)
     ws[cover].number_format = "0.0%"
     live(
         ws,
         f"A{int(cover[1:]) + 1}",
         f'="The normal approximation\'s P80 of "&{cur}&FIXED({p80},0)&" covers "'
-        f'&FIXED(100*{cover},1)&" % of the "&FIXED({L.RISK_KEPT_CELL},0)&" trials; the trials\' '
+        f'&FIXED(100*{cover},1)&" % of the "&FIXED({COUNTED},0)&" trials; the trials\' '
         f'P80 is "&{cur}&FIXED({L.risk_stat_cell("P80")},0)&"."',
         f"The normal approximation's P80 of {m}{fixed(normal_p80)} covers "
-        f"{fixed(100 * covered, 1)} % of the {fixed(mc.kept)} trials; the trials' P80 is "
+        f"{fixed(100 * covered, 1)} % of the {fixed(mc.counted)} trials; the trials' P80 is "
         f"{m}{fixed(mc.percentile(80))}.",
     )
     ws[f"A{int(cover[1:]) + 1}"].alignment = WRAP
@@ -128,13 +129,15 @@ def _curve_data(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> tuple[int
     for k, p in enumerate(L.RISK_CURVE_PERCENTILES):
         row = first + k
         ws[f"I{row}"] = p / 100
-        live(ws, f"J{row}", f"=PERCENTILE({L.TRIAL_COST_NAME},I{row})", mc.percentile(p))
+        live(ws, f"J{row}", f"={counted_percentile(f'I{row}')}", shown(mc.percentile(p)))
         live(ws, f"K{row}", f"=NORMINV(I{row},{tpcost},{sigma})", _normal_at(est, p / 100))
         ws[f"I{row}"].number_format = "0%"
         ws[f"J{row}"].number_format = ws[f"K{row}"].number_format = money_format(currency_of(ws))
     return first, first + len(L.RISK_CURVE_PERCENTILES) - 1
 
 
+#: the histogram's ends: the priced trials' P1 and P99 (the S-curve's first and last)
+_HISTOGRAM_ENDS = (L.RISK_CURVE_PERCENTILES[0], L.RISK_CURVE_PERCENTILES[-1])
 #: a round bin width is one of these times a power of ten (10 rounds up to the next power)
 _ROUND_STEPS = (1, 2, 2.5, 5)
 
@@ -145,20 +148,18 @@ def round_step(raw: float) -> float:
     return power * next((m for m in _ROUND_STEPS if raw / power <= m), 10)
 
 
-def _histogram_data(
-    ws: Worksheet, est: Estimate, mc: MonteCarloResult, curve_first: int, curve_last: int
-) -> tuple[int, int]:
+def _histogram_data(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> tuple[int, int]:
     """Bins between the trials' first and last curve percentile (P1, P99): the trials in each,
     and what the normal approximation expects there."""
     first = L.RISK_BIN_FIRST_ROW
     last = first + L.RISK_BINS - 1
     header(ws, first - 1, ("from", "to", "trials", "normal"), first_col=13, numbers_from=0)
-    raw = f"(J${curve_last}-J${curve_first})/{L.RISK_BINS}"
+    # over the priced trials (an unpriced one has no cost to bin): their own P1 and P99
+    ends = [f"PERCENTILE({L.TRIAL_COST_NAME},{p / 100:g})" for p in _HISTOGRAM_ENDS]
+    raw = f"({ends[1]}-{ends[0]})/{L.RISK_BINS}"
     power = f"10^INT(LOG10({raw}))"
     width = L.absolute(L.RISK_BIN_WIDTH_CELL)
-    p1, p99 = (
-        mc.percentile(p) for p in (L.RISK_CURVE_PERCENTILES[0], L.RISK_CURVE_PERCENTILES[-1])
-    )
+    p1, p99 = (float(v) for v in np.percentile(mc.outcomes, _HISTOGRAM_ENDS))
     step = round_step((p99 - p1) / L.RISK_BINS)
     ws[L.RISK_BIN_WIDTH_LABEL_CELL] = "bin width"
     nice = "".join(f"IF({raw}/{power}<={m:g},{m:g}," for m in _ROUND_STEPS) + "10" + ")" * 4
@@ -178,7 +179,7 @@ def _histogram_data(
             _NORMAL.cdf((end - est.total) / est.sigma)
             - _NORMAL.cdf((start - est.total) / est.sigma)
         )
-        live(ws, f"M{row}", f"=FLOOR(J${curve_first},{width})+{i}*{width}", start)
+        live(ws, f"M{row}", f"=FLOOR({ends[0]},{width})+{i}*{width}", start)
         live(ws, f"N{row}", f"=M{row}+{width}", end)
         live(ws, f"O{row}", f'=COUNTIF({kept},">="&M{row})-COUNTIF({kept},">="&N{row})', count)
         live(
@@ -317,13 +318,14 @@ def risk_sheet(
     ws[L.beside(L.RISK_TRIALS_CELL)] = "trials (photocost build --trials N)"
     ws[L.RISK_TRIALS_CELL] = trials
     excluded = L.trial_range(L.EXCLUDED_COL, trials)
-    ws[L.beside(L.RISK_EXCLUDED_CELL)] = "trials excluded"
+    ws[L.beside(L.RISK_EXCLUDED_CELL)] = "trials the model cannot price"
     live(ws, L.RISK_EXCLUDED_CELL, f"=SUM({volatile(L.TRIALS + '!' + excluded)})", mc.excluded)
-    ws[L.RISK_EXCLUDED_NOTE_CELL] = f"excluded where {MONUMENT_DAY_RULE}"
+    # the mean and sd are the priced trials'; a percentile among the unpriced is #N/A
+    ws[L.RISK_EXCLUDED_NOTE_CELL] = f"where {MONUMENT_DAY_RULE}: each counts above every priced one"
     for cell in (L.SUBTITLE_CELL, L.RISK_EXCLUDED_NOTE_CELL):
         wrapped(ws, cell, L.RISK_LAST_COL, 30)
     ws[L.RISK_EXCLUDED_NOTE_CELL].alignment = Alignment(wrap_text=True, indent=1)
-    ws[L.beside(L.RISK_KEPT_CELL)] = "trials kept"
+    ws[L.beside(L.RISK_KEPT_CELL)] = "trials priced"
     live(ws, L.RISK_KEPT_CELL, f"=COUNT({L.TRIAL_COST_NAME})", mc.kept)
     for cell in (L.RISK_TRIALS_CELL, L.RISK_EXCLUDED_CELL, L.RISK_KEPT_CELL):
         ws[cell].number_format = "#,##0"
@@ -333,7 +335,7 @@ def risk_sheet(
     curve = _curve_data(ws, est, mc)
     _marks(ws, answers, tpcost)
     _s_curve(ws, *curve, tpcost)
-    _histogram(ws, *_histogram_data(ws, est, mc, *curve), tpcost)
+    _histogram(ws, *_histogram_data(ws, est, mc), tpcost)
     sensitivity_section(ws, est)
     widths(ws, A=42, B=15, C=22, I=12, J=14, K=14, M=12, N=12, O=8, P=8)
     printed(ws, L.PRINTED_THROUGH[L.RISK])
