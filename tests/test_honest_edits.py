@@ -95,6 +95,8 @@ def _unclean(paths) -> dict[str, list[str]]:
     found = {}
     for path in paths:
         report = verifier.verify(path)
+        if {f.kind for f in report.findings} == {"unpriced"}:
+            continue  # random inputs whose bid no trial prices: said so, honestly (test_unpriced)
         if report.status != 0:
             found[path.name] = [f.message for f in report.findings][:3] or [report.refused]
     return found

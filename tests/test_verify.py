@@ -22,6 +22,7 @@ from photocost.core.catalogue import INPUT_SYMBOLS, OUTPUTS
 from photocost.verify.audit import audit, trials_of
 from photocost.verify.verifier import verify_workbook
 from photocost.workbook import layout as L
+from photocost.workbook.counted import counted_percentile
 
 from .conftest import SAVED_GROUP
 from .harness import require_libreoffice, tamper
@@ -416,7 +417,7 @@ NPPC_COL = openpyxl.utils.get_column_letter(
         (lambda wb: wb[L.RISK].__setitem__("B5", 5000), "trials-changed", L.RISK, "B5"),
         # the P80 of the trials, and the bid's Monte Carlo contingency
         (
-            lambda wb: wb[L.RISK].__setitem__("B14", f"=PERCENTILE({L.TRIAL_COST_NAME},0.7)"),
+            lambda wb: wb[L.RISK].__setitem__("B14", f"={counted_percentile('0.7')}"),
             "formula-changed",
             L.RISK,
             "B14",

@@ -2001,6 +2001,7 @@ from their own variables of the same stream, and the output :data:`~.calibration
 """
 
 
+import math
 import os
 import sys
 from collections.abc import Callable, Mapping
@@ -2024,6 +2025,30 @@ CHUNK = 65_536
 MIN_MASS = 1e-6
 #: the relative difference of Monte Carlo and linear sigma above which the result warns
 SIGMA_TOLERANCE = 0.10
+
+
+NAN = float("nan")
+
+
+def counted_percentile(kept: np.ndarray, unpriced: int, p: float) -> float:
+    """Percentile ``p`` (0-100) of the sorted priced outcomes ``kept`` and ``unpriced`` more
+    that cost more than every one of them, interpolated as PERCENTILE does (rank (n − 1)·p
+    from 0): numpy's own when every trial is priced; infinite where the percentile reaches
+    an unpriced trial (the bid cannot be priced there)."""
+    if not unpriced:
+        return float(np.percentile(kept, p))
+    n = kept.size + unpriced
+    rank = (n - 1) * p / 100
+    below = math.floor(rank)
+    if below >= kept.size:
+        return math.inf
+    share = rank - below
+    if share == 0:
+        return float(kept[below])
+    if below + 1 >= kept.size:
+        return math.inf
+    low, high = float(kept[below]), float(kept[below + 1])
+    return low + (high - low) * share
 
 
 @dataclass(frozen=True)
@@ -2050,20 +2075,37 @@ class MonteCarloResult:
 
     @property
     def kept(self) -> int:
-        """The trials the statistics are over: neither undefined nor excluded."""
+        """The trials the model priced: neither undefined nor excluded (the mean and the sd
+        are over these)."""
         return int(self.outcomes.size)
 
+    @property
+    def counted(self) -> int:
+        """The trials the percentiles and shares are over: the priced ones and those the model
+        cannot price (:data:`MONUMENT_DAY_RULE`), which count as costing more than every
+        priced one (issue 42: no outcome is dropped)."""
+        return self.kept + self.excluded
+
     def percentile(self, p: float) -> float:
-        """Percentile ``p`` (0-100) of the kept outcomes, interpolated as PERCENTILE does."""
+        """Percentile ``p`` (0-100) of the counted outcomes, interpolated as PERCENTILE does;
+        infinite where it falls among the trials the model cannot price."""
         if not 0 <= p <= 100:
             raise ValueError(f"percentile {p:g}: a percentile must be between 0 and 100")
-        return float(np.percentile(self.outcomes, p)) if self.kept else float("nan")
+        return counted_percentile(self.outcomes, self.excluded, p) if self.counted else NAN
 
     def share_at_most(self, amount: float) -> float:
-        """The share of the kept outcomes at or below ``amount`` (a bid's real coverage)."""
-        if not self.kept:
-            return float("nan")
-        return int(np.searchsorted(self.outcomes, amount, side="right")) / self.kept
+        """The share of the counted outcomes at or below ``amount`` (a bid's real coverage:
+        an unpriced trial is above every amount)."""
+        if not self.counted:
+            return NAN
+        return int(np.searchsorted(self.outcomes, amount, side="right")) / self.counted
+
+    def share_above(self, amount: float) -> float:
+        """The share of the counted outcomes above ``amount``, the unpriced ones included."""
+        if not self.counted:
+            return NAN
+        at_most = int(np.searchsorted(self.outcomes, amount, side="right"))
+        return (self.counted - at_most) / self.counted
 
     def sigma_warning(self, linear_sigma: float) -> str | None:
         """A sentence when Monte Carlo and linear sigma differ by more than 10 %."""
@@ -2314,14 +2356,18 @@ def _summary(
     """The statistics of one output over trials 1 to n (those undefined or broken left out)."""
     undefined = np.isnan(results)
     kept = np.sort(results[~undefined & ~broken])
+    excluded = int((broken & ~undefined).sum())
     if kept.size >= 2:
         mean, sd = float(kept.mean()), float(kept.std(ddof=1))
-        pct = {
-            p: float(v) for p, v in zip(percentiles, np.percentile(kept, percentiles), strict=True)
-        }
     else:
-        mean = sd = float("nan")
-        pct = dict.fromkeys(percentiles, float("nan"))
+        mean = sd = NAN
+    if kept.size >= 2 and not excluded:  # the paper's case: numpy's own, bit for bit
+        values = np.percentile(kept, percentiles)
+        pct = {p: float(v) for p, v in zip(percentiles, values, strict=True)}
+    elif kept.size + excluded >= 2:
+        pct = {p: counted_percentile(kept, excluded, p) for p in percentiles}
+    else:
+        pct = dict.fromkeys(percentiles, NAN)
     return MonteCarloResult(
         output=output,
         n=int(results.size),
@@ -2331,7 +2377,7 @@ def _summary(
         percentiles=pct,
         truncated=cut,
         undefined=int(undefined.sum()),
-        excluded=int((broken & ~undefined).sum()),
+        excluded=excluded,
         outcomes=kept,
     )
 

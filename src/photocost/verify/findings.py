@@ -170,6 +170,13 @@ _ALL = (
         "stale, or forged",
     ),
     FindingKind(
+        "unpriced",
+        "the bid cannot be priced at its percentile",
+        "the file's inputs are valid but the bid's percentile falls among the trials the model "
+        "cannot price (fewer than one monument fits the day): the workbook shows #N/A for the "
+        "bid, and its numbers are not compared",
+    ),
+    FindingKind(
         "refused-consequences",
         "values that follow from a refused input differ from the generator's",
         "an input, the block or a group holds a value its rule refuses (a finding at its "

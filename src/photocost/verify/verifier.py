@@ -38,6 +38,7 @@ from ..boundary.untrusted import Census, Checked, inspect_untrusted
 from ..core.errors import InputError, PhotocostError
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..core.uncertainty import DEFAULT_DELTA
+from ..project.contingency import UnpricedError
 from ..project.estimate import Estimate, run_estimate
 from ..project.scenario import Scenario, default_scenario
 from ..workbook import layout as L
@@ -405,7 +406,22 @@ class Verifier:
                 scenario, estimate, replaced = None, None, None
         # what the generator writes at the file's own settings: its seed and percentile too
         settings = replace(sheet or SheetInputs(delta), seed=seed, chosen=chosen)
-        generator = self._generator(scenario, trials, settings, estimate)
+        try:
+            generator = self._generator(scenario, trials, settings, estimate)
+        except UnpricedError as error:  # valid inputs, a bid the trials cannot price
+            cell = f"{L.SETTING_COL}{L.PERCENTILE_ROW}"
+            report.findings.append(
+                Finding(
+                    "unpriced",
+                    L.PRICING,
+                    cell,
+                    "the bid's percentile",
+                    error.message,
+                    error.percentile,
+                )
+            )
+            report.notes.append("numbers not checked: the bid cannot be priced at its percentile")
+            return
         macros = any(f.kind == "macro-content" for f in report.findings)
         if is_xlsm(path) and VBA_PART in package.namelist() and not macros:
             report.notes.append(

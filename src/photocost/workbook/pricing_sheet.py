@@ -26,7 +26,7 @@ from ..project.bid_terms import BASIS_LABELS, LIST_SLOTS, UNIT_SYSTEMS, BidTerms
 from ..project.contingency import coverage, markups, risk_answers, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
-from .cached_values import fixed, general, live, record
+from .cached_values import NOT_AVAILABLE, fixed, general, live, record
 from .cells import define, priced_names, task_rows
 from .counted import COUNTED, UNPRICED, counted_percentile, share_at_most
 from .layout import (
@@ -352,6 +352,10 @@ def _risk_words(ws: Worksheet, est: Estimate) -> None:
         f'the price in "&FIXED(100*{loses},1)&" % of them."'
     )
     answers = risk_answers(est, terms_of(est))
+    shown = [mc.mean, *(mc.percentile(float(s[1:])) for s in stats), answers.low, answers.high]
+    if any(math.isinf(v) for v in shown):  # FIXED of a percentile among the unpriced: #N/A
+        live(ws, f"A{L.RISK_WORDS_ROW}", formula, NOT_AVAILABLE)
+        return
     value = (
         f"Risk: over {fixed(mc.counted)} simulated outcomes"
         + (

@@ -112,7 +112,9 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult, percentile: 
         f'="The normal approximation\'s P80 of "&{cur}&FIXED({p80},0)&" covers "'
         f'&FIXED(100*{cover},1)&" % of the "&FIXED({COUNTED},0)&" trials; the trials\' '
         f'P80 is "&{cur}&FIXED({L.risk_stat_cell("P80")},0)&"."',
-        f"The normal approximation's P80 of {m}{fixed(normal_p80)} covers "
+        shown(math.inf)  # FIXED of a P80 among the unpriced trials: #N/A
+        if math.isinf(mc.percentile(80))
+        else f"The normal approximation's P80 of {m}{fixed(normal_p80)} covers "
         f"{fixed(100 * covered, 1)} % of the {fixed(mc.counted)} trials; the trials' P80 is "
         f"{m}{fixed(mc.percentile(80))}.",
     )
