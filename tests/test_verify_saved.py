@@ -43,6 +43,22 @@ def test_a_dated_build_verifies_clean(tmp_path, verifier):
     assert report.status == 0, [f.message for f in report.findings][:3]
 
 
+@pytest.mark.libreoffice
+def test_a_dated_build_saved_and_recomputed_by_libreoffice_verifies_clean(tmp_path):
+    # LibreOffice's recomputation read back gave the bid's date as a datetime, which the
+    # reader turned into its text ('2026-03-02 00:00:00'), against the serial the file saves:
+    # a finding on every dated bid verified with --engine libreoffice
+    from photocost.boundary.recalc import libreoffice_recalculate
+    from photocost.verify.verifier import verify_workbook
+
+    from .harness import require_libreoffice
+
+    require_libreoffice()
+    (saved,) = libreoffice_recalculate([_dated(tmp_path)], tmp_path / "saved")
+    report = verify_workbook(saved, "libreoffice")
+    assert report.status == 0 and report.engines == ("libreoffice",), report.findings[:3]
+
+
 def test_a_dated_bid_s_saved_dates_are_compared(tmp_path, verifier):
     path = _dated(tmp_path)
     date_cell, until_cell = (L.CLIENT_HEAD_CELLS[label] for label in ("date", "valid until"))

@@ -7,6 +7,7 @@ encoding of the model; the harness compares it with the Python reference.
 from __future__ import annotations
 
 import contextlib
+import datetime
 import os
 import shutil
 import signal
@@ -60,7 +61,8 @@ Ref = tuple[str, str]  # (sheet, cell), e.g. ("Model", "F36")
 
 
 def _plain(value: Any) -> Any:
-    """A cell value as Python: numbers as float, empty text as None, errors as their text."""
+    """A cell value as Python: numbers as float (a date as its serial), empty text as None,
+    errors as their text."""
     if hasattr(value, "value"):  # a formulas Ranges object
         value = value.value
     if hasattr(value, "ravel"):
@@ -69,6 +71,10 @@ def _plain(value: Any) -> Any:
         return value
     if isinstance(value, (int, float)):
         return float(value)
+    if isinstance(value, (datetime.datetime, datetime.date, datetime.time)):
+        from openpyxl.utils.datetime import to_excel  # only where a date was read
+
+        return float(to_excel(value))  # a date-formatted number, read as a date: its serial
     if value is None or value == "":
         return None
     return value if isinstance(value, str) else str(value)
