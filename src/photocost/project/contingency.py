@@ -29,6 +29,7 @@ __all__ = [
     "coverage",
     "markups",
     "percentile_precision",
+    "require_priced",
     "risk_answers",
     "terms_of",
 ]
@@ -58,22 +59,36 @@ def contingency(est: Estimate, terms: BidTerms) -> float:
 
 
 class UnpricedError(PhotocostError):
-    """The bid's percentile falls among the trials the model cannot price: no contingency
-    covers it (issue 42: such a trial costs more than every priced one)."""
+    """The bid's percentile falls among the trials the model cannot price, so no contingency
+    covers it (issue 42: such a trial costs more than every priced one); or, ``percentile``
+    None, fewer than two trials are priced, too few for the trials' mean, sd and histogram."""
 
-    def __init__(self, percentile: float, unpriced: int, counted: int) -> None:
+    def __init__(self, percentile: float | None, unpriced: int, counted: int) -> None:
         self.percentile, self.unpriced, self.counted = percentile, unpriced, counted
         super().__init__(self.message)
 
     @property
     def message(self) -> str:
+        share = f"{self.unpriced:,} of the {self.counted:,} trials "
+        share += f"({100 * self.unpriced / self.counted:.1f} %) are jobs the model cannot price "
+        share += f"({MONUMENT_DAY_RULE})"
+        remedy = "a job whose crew reaches the site and sets a monument within the day"
+        if self.percentile is None:
+            return (
+                f"the trials cannot be summarised: {share}, and their mean, sd and histogram "
+                f"need two priced trials: price {remedy}"
+            )
         return (
-            f"the bid's P{self.percentile:g} cannot be priced: {self.unpriced:,} of the "
-            f"{self.counted:,} trials ({100 * self.unpriced / self.counted:.1f} %) are jobs the "
-            f"model cannot price ({MONUMENT_DAY_RULE}), each costing more than any priced one, "
-            "and the percentile falls among them: price a lower percentile, or a job whose "
-            "crew reaches the site and sets a monument within the day"
+            f"the bid's P{self.percentile:g} cannot be priced: {share}, each costing more than "
+            f"any priced one, and the percentile falls among them: price a lower percentile, "
+            f"or {remedy}"
         )
+
+
+def require_priced(mc: MonteCarloResult) -> None:
+    """Two priced trials at least, as the trials' mean, sd and histogram need."""
+    if mc.kept < 2:
+        raise UnpricedError(None, mc.excluded, mc.counted)
 
 
 def coverage(est: Estimate, terms: BidTerms) -> float | None:

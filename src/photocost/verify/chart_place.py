@@ -9,6 +9,7 @@ spans. A chart moved over the results or shrunk to a dot is a difference of the 
 
 from __future__ import annotations
 
+import posixpath
 import zipfile
 from dataclasses import dataclass
 from typing import Any
@@ -104,17 +105,8 @@ def _rels(package: zipfile.ZipFile, part: str) -> dict[str, str]:
     found = {}
     for rel in fromstring(package.read(rels)):
         target = rel.get("Target") or ""
-        if target.startswith("/"):
-            target = target[1:]
-        else:
-            parts = folder.split("/")
-            for step in target.split("/"):
-                if step == "..":
-                    parts = parts[:-1]
-                elif step not in ("", "."):
-                    parts.append(step)
-            target = "/".join(parts)
-        found[rel.get("Id") or ""] = target
+        within = target[1:] if target.startswith("/") else posixpath.join(folder, target)
+        found[rel.get("Id") or ""] = posixpath.normpath(within)
     return found
 
 

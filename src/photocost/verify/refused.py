@@ -85,8 +85,7 @@ def replace_refused(
 
 def _replace(tables: dict[str, Any], path: str, default: Scenario) -> str:
     """Put the generator's own value at ``path`` in ``tables``; what now stands there."""
-    head, _, rest = path.partition(".")
-    symbol = head
+    symbol, _, rest = path.partition(".")
     if symbol in INPUT_SYMBOLS:
         given = default.inputs[symbol]
         key = rest or "value"
@@ -101,7 +100,7 @@ def _replace(tables: dict[str, Any], path: str, default: Scenario) -> str:
             return "the paper's normal distribution"
         tables["inputs"][symbol] = {"value": given.value, "sigma": given.sigma}
         return f"its default {given.value:g} ± {given.sigma:g}"
-    table = head.strip("[]")
+    table = symbol.strip("[]")  # not an input's: a table's (``[block]``, ``bid.date``)
     if table in WORDS and rest and isinstance(tables.get(table), dict):
         tables[table].pop(rest.partition(".")[0], None)
         return "the default"

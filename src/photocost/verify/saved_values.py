@@ -149,8 +149,13 @@ def plainly_agrees(saved: Any, value: Any) -> bool:
     of many cells may leave out before the full check of the rest."""
     if type(saved) not in (int, float) or not isinstance(value, float | int):
         return False
-    tolerance = STALE_RTOL * max(abs(value), ABSOLUTE_TOLERANCE / STALE_RTOL)
-    return abs(saved - value) <= tolerance
+    return abs(saved - value) <= STALE_RTOL * _own_scale(value)
+
+
+def _own_scale(value: float) -> float:
+    """The size a saved number's tolerance is :data:`STALE_RTOL` of: its own, or the
+    absolute floor near zero."""
+    return max(abs(value), ABSOLUTE_TOLERANCE / STALE_RTOL)
 
 
 def check_everywhere(
@@ -182,7 +187,7 @@ def check_everywhere(
         """The size STALE_RTOL is taken of: the value, or more for a difference's cells."""
         if (ref[0], ref[1].rstrip("0123456789")) in L.DIFFERENCE_COLUMNS:
             return max(abs(v), DIFFERENCE_ABSOLUTE / DIFFERENCE_RTOL) * DIFFERENCE_RTOL / STALE_RTOL
-        return max(abs(v), ABSOLUTE_TOLERANCE / STALE_RTOL)
+        return _own_scale(v)
 
     want = {
         ref: Expected(f"{ref[0]}!{ref[1]}", v, scale(ref, v))

@@ -235,7 +235,7 @@ class Verifier:
         check_everywhere(report, saved, recomputed, addin)
 
     def _scenario_of(
-        self, found: Workbook, shown: str, report: Report
+        self, found: Workbook, shown: str, report: Report, trials: int
     ) -> tuple[Scenario | None, Replaced | None]:
         """The scenario the file's editable cells hold, or None when they hold no valid one;
         a distribution's number or a group's correlation that breaks its rule is a finding
@@ -249,7 +249,7 @@ class Verifier:
             return scenario_from_tables(found, tables, shown), None
         except InputError as error:
             report.findings += spread_findings(found, error.problems)
-            default = self.expected_for(trials_of(found))
+            default = self.expected_for(trials)
             read = [s for s in READ_SHEETS if s in default and s in found]
             if any(moved(s, default[s], found[s]) for s in read):
                 return None, None  # rows moved: no value is where it is read (the audit's)
@@ -390,7 +390,7 @@ class Verifier:
             report.refused = f"{shown}: cannot be read as a workbook ({error})"
             return
         trials = trials_of(found)
-        scenario, replaced = self._scenario_of(found, shown, report)
+        scenario, replaced = self._scenario_of(found, shown, report, trials)
         causes = len(report.findings)
         seed, chosen = risk_settings(found)
         delta = _delta(found)
@@ -399,16 +399,14 @@ class Verifier:
         if scenario is not None:
             # the trials kept: the generator's workbook reuses this estimate, at the file's seed
             estimate = run_estimate(scenario, delta, trials or None, seed, keep_trials=True)
-            mc = estimate.monte_carlo
-            if replaced is not None and mc is not None and not len(mc.outcomes):
-                # the replaced values make a job no trial prices: nothing to compare with
-                report.notes.remove(replaced.note)
-                scenario, estimate, replaced = None, None, None
         # what the generator writes at the file's own settings: its seed and percentile too
         settings = replace(sheet or SheetInputs(delta), seed=seed, chosen=chosen)
         try:
             generator = self._generator(scenario, trials, settings, estimate)
-        except UnpricedError as error:  # valid inputs, a bid the trials cannot price
+        except UnpricedError as error:  # a bid the trials cannot price
+            report.notes.append("numbers not checked: the bid cannot be priced at its percentile")
+            if replaced is not None:
+                return  # at the refused values' replacements: the refusals are the findings
             cell = f"{L.SETTING_COL}{L.PERCENTILE_ROW}"
             report.findings.append(
                 Finding(
@@ -420,7 +418,6 @@ class Verifier:
                     error.percentile,
                 )
             )
-            report.notes.append("numbers not checked: the bid cannot be priced at its percentile")
             return
         macros = any(f.kind == "macro-content" for f in report.findings)
         if is_xlsm(path) and VBA_PART in package.namelist() and not macros:

@@ -24,11 +24,11 @@ from openpyxl.worksheet.worksheet import Worksheet
 from ..core.hdr import MAX_SEED
 from ..core.limits import MONUMENT_DAY_RULE
 from ..core.montecarlo import MonteCarloResult
-from ..project.contingency import RiskAnswers
+from ..project.contingency import RiskAnswers, require_priced
 from ..project.estimate import Estimate
 from . import layout as L
 from .array_reads import volatile
-from .cached_values import fixed, live
+from .cached_values import NOT_AVAILABLE, fixed, live
 from .cells import define, priced_names
 from .counted import COUNTED, counted_percentile, share_at_most, shown
 from .risk_price import price_answers
@@ -112,7 +112,7 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult, percentile: 
         f'="The normal approximation\'s P80 of "&{cur}&FIXED({p80},0)&" covers "'
         f'&FIXED(100*{cover},1)&" % of the "&FIXED({COUNTED},0)&" trials; the trials\' '
         f'P80 is "&{cur}&FIXED({L.risk_stat_cell("P80")},0)&"."',
-        shown(math.inf)  # FIXED of a P80 among the unpriced trials: #N/A
+        NOT_AVAILABLE  # FIXED of a P80 among the unpriced trials: #N/A
         if math.isinf(mc.percentile(80))
         else f"The normal approximation's P80 of {m}{fixed(normal_p80)} covers "
         f"{fixed(100 * covered, 1)} % of the {fixed(mc.counted)} trials; the trials' P80 is "
@@ -287,6 +287,7 @@ def risk_sheet(
     mc = est.monte_carlo
     if mc is None:
         raise ValueError("the Risk sheet needs an estimate with Monte Carlo trials")
+    require_priced(mc)
     trials = mc.n
     tpcost = priced_names(est)[0]
     title(
