@@ -23,6 +23,8 @@ SLOW_FIXTURES = frozenset({"saved_by_libreoffice", "saved_small", "engines"})
 #: "module::test" measured over a second (its slowest parameter)
 SLOW_TESTS = frozenset(
     {
+        "test_one_geometry::test_the_workbooks_area_is_the_blocks_formula_and_not_editable",
+        "test_one_geometry::test_a_longer_corridor_never_flies_fewer_photos_or_strips",
         "test_unpriced::test_the_bid_covers_80_percent_of_all_trials_within_the_binomial_precision",
         "test_unpriced::test_the_workbook_counts_the_unpriced_and_the_bid_names_the_trials_run",
         "test_unpriced::test_a_bid_among_the_unpriced_trials_is_refused_with_the_reason",

@@ -34,7 +34,9 @@ def _row(report: str, symbol: str) -> list[str]:
 def test_the_report_shows_each_input_in_the_unit_it_was_typed_in():
     report = _run("estimate", str(US_JOB))
     assert _row(report, "R")[:2] == ["35 ± 5", "mph"]
-    assert _row(report, "A")[:2] == ["9,490 ± 949", "acres"]
+    # with a block A is length × width: 20 mi × 3,900 ft = 20·5,280·3,900 ft² / 43,560 acres
+    assert f"{20 * 5280 * 3900 / 43_560:,.2f}" == "9,454.55"
+    assert _row(report, "A")[:2] == ["9,454.55 ± 949", "acres"]
     assert _row(report, "CPKM")[:2] == ["1.25 ± 0.25", "$/mi"]
     assert _row(report, "SD")[:2] == ["5,280 ± 65", "ft"]
     assert _row(report, "RA")[:2] == ["150 ± 25", "km/h"]  # typed in the model's unit
@@ -84,6 +86,9 @@ def test_flightplan_of_a_us_job_gives_miles_and_feet_beside_metres():
 def test_an_acre_is_the_international_acre():
     # NIST (2023): 43,560 international square feet, 4,046.8564224 m², as the bid's client text
     # divides by; pint's "acre" is the retired US survey acre (4,046.8726 m²)
-    scenario = parse_scenario(US_JOB.read_text(encoding="utf-8"))
-    assert scenario.inputs["A"].value == pytest.approx(9490 * 43_560 * 0.3048**2, rel=1e-15)
+    text = US_JOB.read_text(encoding="utf-8")
+    square = parse_scenario(re.sub(r"\[block\][^\[]*", "", text))  # A as typed, no block
+    assert square.inputs["A"].value == pytest.approx(9490 * 43_560 * 0.3048**2, rel=1e-15)
+    scenario = parse_scenario(text)  # with the block, its length × width in m²
+    assert scenario.inputs["A"].value == pytest.approx(20 * 5280 * 3900 * 0.3048**2, rel=1e-15)
     assert scenario.inputs["A"].sigma == pytest.approx(949 * 4046.8564224, rel=1e-15)

@@ -126,8 +126,8 @@ def test_every_defined_name_is_valid_in_excel(wb):
     names = list(wb.defined_names)
     # the inputs' values and sigmas, the block's length, width and strip rule, the outputs,
     # delta, sigma, warnings, the bid total and the client's, the flight plan's seven inputs,
-    # the Risk sheet's seed, the seed the trials use, and the kept costs
-    assert len(names) == 2 * len(INPUTS) + 3 + len(OUTPUTS) + 5 + 7 + 3
+    # the Risk sheet's seed, the seed the trials use, and the kept costs; the two counts' shifts
+    assert len(names) == 2 * len(INPUTS) + 3 + len(OUTPUTS) + 5 + 7 + 3 + 2
     assert [n for n in names if not is_valid_name(n)] == []
     assert len({n.upper() for n in names}) == len(names)  # Excel names ignore case
 

@@ -119,7 +119,12 @@ def _edits(member: Member, book: Path) -> list[tuple[str, str, str]]:
     """One edit of each kind of editable cell the member has, as a user types it."""
     scenario = load_scenario(book.with_suffix(".toml"))
     edits = []
-    typed = [s for s, e in scenario.inputs.items() if e.unit is not None]
+    # with a block A is its length × width, a formula no one types over (issue 41)
+    typed = [
+        s
+        for s, e in scenario.inputs.items()
+        if e.unit is not None and not (s == "A" and scenario.block.given)
+    ]
     row = L.input_row(list(scenario.inputs).index(typed[0] if typed else "SD"))
     value = scenario.inputs[typed[0] if typed else "SD"].value
     edits.append((L.INPUTS_SHEET, f"{L.VALUE_COL}{row}", repr(value * 1.01)))

@@ -571,11 +571,34 @@ class Shape:
     ``aspect`` is the block's length along the flight lines over its width; the model lays the
     area A out with that aspect (length √(A·aspect), width √(A/aspect)). ``whole``: strips and
     photos per strip are whole numbers (the spacings rounded up), as a flight has them; else
-    the paper's continuous counts on the rectangle.
+    the paper's continuous counts on the rectangle, shifted by ``offsets`` (photo bases along,
+    strip spacings across: :func:`continuous`).
     """
 
     aspect: float = 1.0
     whole: bool = True
+    offsets: tuple[float, float] = (0.0, 0.0)
+
+
+def continuous(shape: Shape | None, x: Mapping[str, Any]) -> Shape | None:
+    """The block's counts as smooth functions of the inputs that pass through its whole counts
+    at the inputs ``x``: each count's continuous form (the paper's) shifted by what rounding up
+    adds there. The error routine takes its partials on it: a whole count does not move over a
+    step of delta, while the cost at the point stays the whole counts' (docs/model.md,
+    "Blocks"). The paper's square, and a block counted the paper's way, are returned as they
+    are."""
+    if shape is None or not shape.whole:
+        return shape
+    G = 1.5 * 75000 * x["SD"] * x["AE"]  # [3] and the photo's ground side, at the point
+    along, across = _over_spacing(x["A"], G, shape.aspect)
+    offsets = (_spacings(along, True) - along, _spacings(across, True) - across)
+    return Shape(shape.aspect, whole=False, offsets=offsets)
+
+
+def _over_spacing(A: Any, G: Any, aspect: float) -> tuple[Any, Any]:
+    """The block's length over the photo base and its width over the strip spacing (G/3
+    each): the continuous counts of bases and spacings."""
+    return 3 * (A * aspect) ** 0.5 / G, 3 * (A / aspect) ** 0.5 / G
 
 
 def whole_count(count: float) -> int:
@@ -632,8 +655,9 @@ def _block(A: Any, G: Any, shape: Shape | None) -> tuple[Any, ...]:
         count = 3 * side / G + 1
         over = 8.03 * A / G + 18.8 * A**0.5
         return count, count, side, side, (3 * A**0.5 / G + 1) ** 2, over, A
-    NPS = _spacings(3 * (A * shape.aspect) ** 0.5 / G, shape.whole) + 1  # photos per strip
-    NST = _spacings(3 * (A / shape.aspect) ** 0.5 / G, shape.whole) + 1  # strips
+    along, across = _over_spacing(A, G, shape.aspect)
+    NPS = _spacings(along, shape.whole) + shape.offsets[0] + 1  # photos per strip
+    NST = _spacings(across, shape.whole) + shape.offsets[1] + 1  # strips
     LF = (NPS - 1) * G / 3  # length flown: the photo bases' extent
     WF = (NST - 1) * G / 3  # width flown: the strip spacings' extent
     NPPC = NPS * NST  # [4] on the rectangle
@@ -724,6 +748,15 @@ With a zero sigma, as in both calibration projects, such an input contributes no
 its partial. Where the model is discontinuous at zero (TSM = 0 switches monumentation off) that
 partial measures the jump, and a sigma on a zero TSM is better studied with Monte Carlo.
 When every term is zero, every share is zero (not 0/0).
+
+A block counted in whole strips and photos (docs/model.md, "Blocks") is priced on its whole
+counts, but its partials are taken with each count smooth (``slope``,
+:func:`~photocost.core.model.continuous`): the paper's continuous count, shifted to pass
+through the whole count at the inputs. A whole count does not move over a step of delta, so the
+area, the spacing and the flying height would carry no uncertainty at all; the paper's
+unshifted count would take the partials at another job's counts and extents (a corridor's 1.3
+strips for its 2), which overstates them many times against the trials. Without a block the
+forms are one, and the routine is the paper's to the last bit.
 """
 
 
@@ -814,16 +847,20 @@ def error_budget(
     values: Mapping[str, float],
     sigmas: Mapping[str, float],
     delta: float = DEFAULT_DELTA,
+    slope: Callable[[Mapping[str, float]], float] | None = None,
 ) -> ErrorBudget:
-    """Propagate ``sigmas`` through ``func`` at ``values`` by the paper's routine."""
+    """Propagate ``sigmas`` through ``func`` at ``values`` by the paper's routine; the partials
+    are ``slope``'s when given (a smooth form of ``func``: the block's continuous counts)."""
     if not delta > 0:
         raise ValueError(f"delta = {delta!r}: the relative step must be > 0")
     base = dict(values)
     f0 = float(func(base))
+    g = func if slope is None else slope
+    g0 = f0 if slope is None else float(slope(base))
     partials: list[tuple[str, float]] = []
     for symbol, stepped in stepped_inputs(base, delta).items():
         h = step_for(base[symbol], delta)
-        partials.append((symbol, (float(func(stepped)) - f0) / h))
+        partials.append((symbol, (float(g(stepped)) - g0) / h))
     terms = [(partial * sigmas[symbol]) ** 2 for symbol, partial in partials]
     total = math.fsum(terms)
     contributions = tuple(
@@ -841,8 +878,11 @@ def model_error_budget(
     shape: Shape | None = None,
 ) -> ErrorBudget:
     """The error budget of one model output (TPCOST by default, or any intermediate), on the
-    block ``shape`` (the paper's square when ``None``)."""
-    return error_budget(lambda x: evaluate(x, shape)[output], values, sigmas, delta)
+    block ``shape`` (the paper's square when ``None``), its partials on the block's
+    continuous counts."""
+    smooth = continuous(shape, values)
+    slope = None if smooth == shape else (lambda x: evaluate(x, smooth)[output])
+    return error_budget(lambda x: evaluate(x, shape)[output], values, sigmas, delta, slope)
 
 
 # ---- photocost/core/control.py ----
@@ -1962,12 +2002,14 @@ def priced_error_budget(
     """The paper's error routine on CTPCOST: over the 37 inputs and then the factors (each
     stepped like an input, at its median with its lognormal's sd)."""
 
-    def priced(x: Mapping[str, float]) -> float:
-        outputs = evaluate({s: x[s] for s in values}, shape)
+    def priced(x: Mapping[str, float], on: Shape | None = shape) -> float:
+        outputs = evaluate({s: x[s] for s in values}, on)
         return float(calibration.total(outputs, x))
 
+    smooth = continuous(shape, values)
+    slope = None if smooth == shape else (lambda x: priced(x, smooth))
     every = {**values, **calibration.values()}
-    return error_budget(priced, every, {**sigmas, **calibration.sigmas()}, delta)
+    return error_budget(priced, every, {**sigmas, **calibration.sigmas()}, delta, slope)
 
 
 # ---- photocost/core/montecarlo.py ----

@@ -74,6 +74,7 @@ def flightplan(
     """Plan the flight and the control for a rectangular project (Iowa DOT HR-342 §4.5)."""
     from ..gps.flightplan import (
         FLIGHT_INPUTS,
+        FLOWN,
         control_plan,
         crossfield_geometry,
         flight_plan,
@@ -82,19 +83,22 @@ def flightplan(
     )
     from ..gps.report import flightplan_text
     from ..project.estimate import run_estimate
+    from ..project.estimate_text import block_words
     from ..project.numbers import number
 
     est = run_estimate(scenario_at(scenario)) if scenario is not None or crossfield else None
     context = click.get_current_context()
     typed = [k for k in given if context.get_parameter_source(k) is ParameterSource.COMMANDLINE]
     title = "Flight plan (Iowa DOT HR-342 §4.5)"
+    meanings = None
     if scenario is not None and not typed:  # the flight the estimate prices: one count
         plan, values = model_flight(est)
         title = (
             "The cost model's flight of the scenario's block, the one its estimate prices\n"
             "(Crossfield: 67 % endlap and sidelap, G = 1.5·H; with --length, --forward... the "
-            "report's way)"
+            f"report's way)\n{block_words(est)}"
         )
+        meanings = FLOWN
     else:
         if scenario is not None:
             values = inputs_for(est)
@@ -118,7 +122,7 @@ def flightplan(
         click.echo(json.dumps(data, indent=2))
         return
     us = est is not None and est.scenario.bid.units == "US"  # a US job reads in US units
-    click.echo(flightplan_text(plan, control, values, title, us))
+    click.echo(flightplan_text(plan, control, values, title, us, meanings))
     if comparison is not None:
         c = comparison
         click.echo(

@@ -27,7 +27,7 @@ import numpy as np
 
 from .catalogue import TASKS
 from .hdr import TrialBlock
-from .model import Shape, evaluate
+from .model import Shape, continuous, evaluate
 from .normal import inv_cdf
 from .uncertainty import DEFAULT_DELTA, ErrorBudget, error_budget
 
@@ -164,9 +164,11 @@ def priced_error_budget(
     """The paper's error routine on CTPCOST: over the 37 inputs and then the factors (each
     stepped like an input, at its median with its lognormal's sd)."""
 
-    def priced(x: Mapping[str, float]) -> float:
-        outputs = evaluate({s: x[s] for s in values}, shape)
+    def priced(x: Mapping[str, float], on: Shape | None = shape) -> float:
+        outputs = evaluate({s: x[s] for s in values}, on)
         return float(calibration.total(outputs, x))
 
+    smooth = continuous(shape, values)
+    slope = None if smooth == shape else (lambda x: priced(x, smooth))
     every = {**values, **calibration.values()}
-    return error_budget(priced, every, {**sigmas, **calibration.sigmas()}, delta)
+    return error_budget(priced, every, {**sigmas, **calibration.sigmas()}, delta, slope)

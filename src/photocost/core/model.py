@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["COUNT_DECIMALS", "Shape", "evaluate", "whole_count"]
+__all__ = ["COUNT_DECIMALS", "Shape", "continuous", "evaluate", "whole_count"]
 
 #: a count of photo bases or strip spacings is rounded to this many decimals, then up: 3.0000000001
 #: spacings (floating-point noise in 3·L/G) are 3, not 4 (the flight plan's rule, HR-342)
@@ -33,11 +33,34 @@ class Shape:
     ``aspect`` is the block's length along the flight lines over its width; the model lays the
     area A out with that aspect (length √(A·aspect), width √(A/aspect)). ``whole``: strips and
     photos per strip are whole numbers (the spacings rounded up), as a flight has them; else
-    the paper's continuous counts on the rectangle.
+    the paper's continuous counts on the rectangle, shifted by ``offsets`` (photo bases along,
+    strip spacings across: :func:`continuous`).
     """
 
     aspect: float = 1.0
     whole: bool = True
+    offsets: tuple[float, float] = (0.0, 0.0)
+
+
+def continuous(shape: Shape | None, x: Mapping[str, Any]) -> Shape | None:
+    """The block's counts as smooth functions of the inputs that pass through its whole counts
+    at the inputs ``x``: each count's continuous form (the paper's) shifted by what rounding up
+    adds there. The error routine takes its partials on it: a whole count does not move over a
+    step of delta, while the cost at the point stays the whole counts' (docs/model.md,
+    "Blocks"). The paper's square, and a block counted the paper's way, are returned as they
+    are."""
+    if shape is None or not shape.whole:
+        return shape
+    G = 1.5 * 75000 * x["SD"] * x["AE"]  # [3] and the photo's ground side, at the point
+    along, across = _over_spacing(x["A"], G, shape.aspect)
+    offsets = (_spacings(along, True) - along, _spacings(across, True) - across)
+    return Shape(shape.aspect, whole=False, offsets=offsets)
+
+
+def _over_spacing(A: Any, G: Any, aspect: float) -> tuple[Any, Any]:
+    """The block's length over the photo base and its width over the strip spacing (G/3
+    each): the continuous counts of bases and spacings."""
+    return 3 * (A * aspect) ** 0.5 / G, 3 * (A / aspect) ** 0.5 / G
 
 
 def whole_count(count: float) -> int:
@@ -94,8 +117,9 @@ def _block(A: Any, G: Any, shape: Shape | None) -> tuple[Any, ...]:
         count = 3 * side / G + 1
         over = 8.03 * A / G + 18.8 * A**0.5
         return count, count, side, side, (3 * A**0.5 / G + 1) ** 2, over, A
-    NPS = _spacings(3 * (A * shape.aspect) ** 0.5 / G, shape.whole) + 1  # photos per strip
-    NST = _spacings(3 * (A / shape.aspect) ** 0.5 / G, shape.whole) + 1  # strips
+    along, across = _over_spacing(A, G, shape.aspect)
+    NPS = _spacings(along, shape.whole) + shape.offsets[0] + 1  # photos per strip
+    NST = _spacings(across, shape.whole) + shape.offsets[1] + 1  # strips
     LF = (NPS - 1) * G / 3  # length flown: the photo bases' extent
     WF = (NST - 1) * G / 3  # width flown: the strip spacings' extent
     NPPC = NPS * NST  # [4] on the rectangle

@@ -13,6 +13,15 @@ With a zero sigma, as in both calibration projects, such an input contributes no
 its partial. Where the model is discontinuous at zero (TSM = 0 switches monumentation off) that
 partial measures the jump, and a sigma on a zero TSM is better studied with Monte Carlo.
 When every term is zero, every share is zero (not 0/0).
+
+A block counted in whole strips and photos (docs/model.md, "Blocks") is priced on its whole
+counts, but its partials are taken with each count smooth (``slope``,
+:func:`~photocost.core.model.continuous`): the paper's continuous count, shifted to pass
+through the whole count at the inputs. A whole count does not move over a step of delta, so the
+area, the spacing and the flying height would carry no uncertainty at all; the paper's
+unshifted count would take the partials at another job's counts and extents (a corridor's 1.3
+strips for its 2), which overstates them many times against the trials. Without a block the
+forms are one, and the routine is the paper's to the last bit.
 """
 
 from __future__ import annotations
@@ -22,7 +31,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import TypeVar
 
-from .model import Shape, evaluate
+from .model import Shape, continuous, evaluate
 
 __all__ = [
     "DEFAULT_DELTA",
@@ -116,16 +125,20 @@ def error_budget(
     values: Mapping[str, float],
     sigmas: Mapping[str, float],
     delta: float = DEFAULT_DELTA,
+    slope: Callable[[Mapping[str, float]], float] | None = None,
 ) -> ErrorBudget:
-    """Propagate ``sigmas`` through ``func`` at ``values`` by the paper's routine."""
+    """Propagate ``sigmas`` through ``func`` at ``values`` by the paper's routine; the partials
+    are ``slope``'s when given (a smooth form of ``func``: the block's continuous counts)."""
     if not delta > 0:
         raise ValueError(f"delta = {delta!r}: the relative step must be > 0")
     base = dict(values)
     f0 = float(func(base))
+    g = func if slope is None else slope
+    g0 = f0 if slope is None else float(slope(base))
     partials: list[tuple[str, float]] = []
     for symbol, stepped in stepped_inputs(base, delta).items():
         h = step_for(base[symbol], delta)
-        partials.append((symbol, (float(func(stepped)) - f0) / h))
+        partials.append((symbol, (float(g(stepped)) - g0) / h))
     terms = [(partial * sigmas[symbol]) ** 2 for symbol, partial in partials]
     total = math.fsum(terms)
     contributions = tuple(
@@ -143,5 +156,8 @@ def model_error_budget(
     shape: Shape | None = None,
 ) -> ErrorBudget:
     """The error budget of one model output (TPCOST by default, or any intermediate), on the
-    block ``shape`` (the paper's square when ``None``)."""
-    return error_budget(lambda x: evaluate(x, shape)[output], values, sigmas, delta)
+    block ``shape`` (the paper's square when ``None``), its partials on the block's
+    continuous counts."""
+    smooth = continuous(shape, values)
+    slope = None if smooth == shape else (lambda x: evaluate(x, smooth)[output])
+    return error_budget(lambda x: evaluate(x, shape)[output], values, sigmas, delta, slope)

@@ -18,6 +18,7 @@ from ..project.estimate import Estimate
 
 __all__ = [
     "FLIGHT_INPUTS",
+    "FLOWN",
     "ControlRow",
     "FlightPlan",
     "antenna_separation",
@@ -35,20 +36,27 @@ FLIGHT_INPUTS: dict[str, tuple[str, str, float, str]] = {
     "W": ("project width", "m", 3000.0, "> 0"),
     "H": ("flying height above ground", "m", 914.4, "> 0"),
     "f": ("camera focal length", "m", 0.152, "> 0"),
-    "D": ("photo format side (9 in = 0.2286 m)", "m", 0.2286, "> 0"),
+    "D": ("photo format side (a 9 in film: 0.2286 m)", "m", 0.2286, "> 0"),
     "FO": ("forward overlap", "fraction", 0.6, "0 to < 1"),
     "LO": ("lateral overlap", "fraction", 0.3, "0 to < 1"),
 }
 
 
+#: the cost model's camera and overlaps (spec §1 of the paper, docs/model.md "Blocks"): a
+#: 0.150 m lens, a photo side G = 1.5·H (a 0.225 m format), photos and strips a third apart
+MODEL_CAMERA = {"f": 0.150, "D": 0.225, "FO": 2 / 3, "LO": 2 / 3}
+
+
 def inputs_for(est: Estimate) -> dict[str, float]:
     """The flight plan's inputs for an estimate's project: the block's own length and width
     (the model's square of side √A when the scenario gives none), the model's flying height H
-    (from the accuracy AE), and the report's camera and overlaps; to the decimetre, as a
-    flight plan states them."""
+    (from the accuracy AE) and camera (:data:`MODEL_CAMERA`: one job, one camera and one photo
+    scale, the bid's), and the report's overlaps; lengths to the decimetre, as a flight plan
+    states them."""
     values = {key: default for key, (_, _, default, _) in FLIGHT_INPUTS.items()}
     length, width = est.scenario.block.dimensions(est.scenario.values()["A"])
     values.update(L=round(length, 1), W=round(width, 1), H=round(est.outputs["H"], 1))
+    values.update(f=MODEL_CAMERA["f"], D=MODEL_CAMERA["D"])
     return values
 
 
@@ -107,9 +115,11 @@ def crossfield_geometry(outputs: Mapping[str, float]) -> dict[str, float]:
     }
 
 
-#: the cost model's camera and overlaps (spec §1 of the paper, docs/model.md "Blocks"): a
-#: 0.150 m lens, a photo side G = 1.5·H (a 0.225 m format), photos and strips a third apart
-MODEL_CAMERA = {"f": 0.150, "D": 0.225, "FO": 2 / 3, "LO": 2 / 3}
+#: the model's flight's extent, as its inputs L and W state it: the block flown, not the block
+FLOWN = {
+    "L": "length flown along the flight lines (LF)",
+    "W": "width flown across them (WF)",
+}
 
 
 def model_flight(est: Estimate) -> tuple[FlightPlan, dict[str, float]]:

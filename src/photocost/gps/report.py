@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import io
+from collections.abc import Mapping
 
 from ..project.numbers import money, number, percent
 from ..project.units import us_length
@@ -20,9 +21,11 @@ def flightplan_text(
     values: dict,
     title: str = "Flight plan (Iowa DOT HR-342 §4.5)",
     us: bool = False,
+    meanings: Mapping[str, str] | None = None,
 ) -> str:
     """The plan, its inputs and its control plan, under ``title``; a US job's lengths (its
-    [bid] units) in miles, feet and inches beside their metres."""
+    [bid] units) in miles, feet and inches beside their metres; ``meanings``: an input's
+    words where they are not the plan's own (the model's flight: the extent flown)."""
 
     def length(metres: float, digits: int = 6, along: bool = False) -> str:
         shown = f"{number(metres, digits)} m"
@@ -33,6 +36,7 @@ def flightplan_text(
 
     lines = [title]
     for k, (meaning, unit, *_) in FLIGHT_INPUTS.items():
+        meaning = (meanings or {}).get(k, meaning)
         shown = length(values[k], along=k == "L") if unit == "m" else f"{number(values[k])} {unit}"
         lines.append(f"  {k:>3} = {shown}: {meaning}")
     lines += [

@@ -7,6 +7,12 @@ rectangle (:class:`~photocost.core.model.Shape`, docs/model.md "Blocks"): its ph
 strips, flight lines and control around the perimeter, in whole strips unless
 ``strips = "paper"`` asks for the paper's continuous counts. Without them it is the paper's
 square, exactly as printed.
+
+One source of the block's size (issue 41): with a block the area A *is* length × width. A's
+value may be left out (its sigma, unit and distribution stay A's: the block's size is uncertain
+through its area, laid out in the block's shape); a value given must agree within
+:data:`AREA_TOLERANCE` and is replaced by the product, so the model, the workbook (where A's
+cell is the formula ``=BLOCK_L*BLOCK_W``) and the bid price one block.
 """
 
 from __future__ import annotations
@@ -21,9 +27,17 @@ from ..core.errors import Problem
 from ..core.model import Shape
 from ..core.validation import brief
 from .fields import unknown_keys
-from .units import UnitError, conversion, convert
+from .units import UnitError, conversion, convert, from_model_unit, to_model_unit
 
-__all__ = ["AREA_TOLERANCE", "STRIP_RULES", "Block", "in_unit", "read_block"]
+__all__ = [
+    "AREA_TOLERANCE",
+    "STRIP_RULES",
+    "Block",
+    "block_area",
+    "in_unit",
+    "mismatch",
+    "read_block",
+]
 
 #: length × width may differ from A by this share (rounding of the dimensions)
 AREA_TOLERANCE = 0.05
@@ -51,6 +65,13 @@ class Block:
     @property
     def given(self) -> bool:
         return self.length is not None and self.width is not None
+
+    @property
+    def area(self) -> float | None:
+        """length × width in m² (None: the paper's square, whose area is A as typed)."""
+        if not self.given:
+            return None
+        return float(self.length) * float(self.width)  # type: ignore[arg-type]
 
     @property
     def ratio(self) -> float:
@@ -113,8 +134,9 @@ def _dimension(key: str, raw: Any, problems: list[Problem]) -> tuple[float, str 
         return None
 
 
-def read_block(raw: Any, area: float | None, problems: list[Problem]) -> Block:
-    """The ``[block]`` table: both length and width, or neither; their product near A."""
+def read_block(raw: Any, problems: list[Problem]) -> Block:
+    """The ``[block]`` table: both length and width, or neither (its area is A's value:
+    :func:`block_area`)."""
     if raw is None:
         return Block()
     if not isinstance(raw, Mapping):
@@ -147,13 +169,38 @@ def read_block(raw: Any, area: float | None, problems: list[Problem]) -> Block:
     if sides[0] is None or sides[1] is None:
         return Block()
     (length, length_unit), (width, width_unit) = sides
-    if area is not None and abs(length * width - area) > AREA_TOLERANCE * area:
-        problems.append(
-            Problem(
-                "[block]",
-                f"{length:,.0f} m × {width:,.0f} m",
-                f"makes {length * width:,.0f} m², but A = {area:,.0f} m²: give A = length × "
-                "width, or correct the block",
-            )
-        )
     return Block(length, width, strips, length_unit, width_unit)
+
+
+def mismatch(length: float, width: float, area: float) -> Problem | None:
+    """The rule a block breaks when its length × width is not the area A (beyond
+    :data:`AREA_TOLERANCE`), in the words every command and the workbook's checks use."""
+    if abs(length * width - area) <= AREA_TOLERANCE * area:
+        return None
+    return Problem(
+        "[block]",
+        f"{length:,.0f} m × {width:,.0f} m",
+        f"makes {length * width:,.0f} m², but A = {area:,.0f} m²: with a block the area is "
+        "length × width; give A that (or leave its value out), or correct the block",
+    )
+
+
+def block_area(entry: Any, block: Block, problems: list[Problem]) -> Any:
+    """A's entry with its value the block's length × width (in the entry's unit, when it has
+    one), for the input reader; a value typed there that disagrees is a problem."""
+    if not block.given or not isinstance(entry, Mapping):
+        return entry
+    area = block.area
+    assert area is not None
+    unit, key = entry.get("unit"), "p50" if "p50" in entry and "value" not in entry else "value"
+    typed = entry.get(key)
+    try:
+        if isinstance(typed, (int, float)) and not isinstance(typed, bool) and math.isfinite(typed):
+            metres = typed if unit is None else to_model_unit("A", typed, 0.0, unit)[0]
+            if metres > 0 and (problem := mismatch(block.length, block.width, metres)):  # type: ignore[arg-type]
+                problems.append(problem)
+                return entry
+        product = area if unit is None else from_model_unit("A", area, 0.0, unit)[0]
+    except (UnitError, TypeError):
+        return entry  # a unit that does not read: the input reader names it
+    return {**entry, key: product}

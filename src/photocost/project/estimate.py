@@ -14,7 +14,7 @@ from typing import Any
 from ..core.calibration import PRICED, priced_error_budget
 from ..core.catalogue import COMPONENTS, INPUT_SYMBOLS, OUTPUT_SYMBOLS, TASKS
 from ..core.limits import ValidityWarning, limit_warnings
-from ..core.model import evaluate
+from ..core.model import continuous, evaluate
 from ..core.montecarlo import (
     DEFAULT_SEED,
     PERCENTILES,
@@ -98,10 +98,18 @@ class Estimate:
         }
 
     def stepped_outputs(self) -> dict[str, dict[str, float]]:
-        """For each input, every output with that input stepped (the error routine's points)."""
+        """For each input, every output with that input stepped (the error routine's points),
+        on the block's continuous counts (core.uncertainty)."""
         points = stepped_inputs(self.scenario.values(), self.budget.delta)
-        shape = self.scenario.block.shape
+        shape = continuous(self.scenario.block.shape, self.scenario.values())
         return {s: {k: float(v) for k, v in evaluate(x, shape).items()} for s, x in points.items()}
+
+    def smooth_outputs(self) -> dict[str, float]:
+        """Every output at the inputs on the block's continuous counts: the point the error
+        routine's partials start from (the outputs themselves without a block)."""
+        x = self.scenario.values()
+        smooth = continuous(self.scenario.block.shape, x)
+        return {k: float(v) for k, v in evaluate(x, smooth).items()}
 
     def outputs_with(self, symbol: str, value: float) -> dict[str, float]:
         """Every output with one input moved to ``value`` (the others at theirs)."""

@@ -40,7 +40,7 @@ from ..core.validation import (
     validate_inputs,
 )
 from .bid_terms import BidTerms, Firm, bid_terms, firm
-from .block import Block, read_block
+from .block import Block, block_area, read_block
 from .calibration_table import read_calibration
 from .correlation_table import read_correlation
 from .fields import read_text, unknown, unknown_keys
@@ -223,20 +223,23 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
         problems.append(Problem("[inputs]", raw_inputs, "the scenario needs an [inputs] table"))
         raise InputError(problems, origin)
 
+    shape = read_block(data.get("block"), problems)
     inputs: dict[str, InputValue] = {}
     for symbol, entry in raw_inputs.items():
         if symbol not in INPUT_SYMBOLS:
             problems.append(Problem(symbol, brief(entry), unknown_rule(symbol)))
             continue
+        if symbol == "A":  # with a block, its length × width (docs/model.md, "Blocks")
+            entry = block_area(entry, shape, problems)
         parsed = _read_input(symbol, entry, problems)
         if parsed is not None:
             inputs[symbol] = parsed
+    if "A" in inputs and shape.area is not None:  # the product itself, not its round trip
+        inputs["A"] = replace(inputs["A"], value=shape.area)
     for symbol in INPUT_SYMBOLS:
         if symbol not in raw_inputs:
             spec = input_spec(symbol)
             problems.append(Problem(symbol, None, missing_rule(spec)))
-    area = inputs["A"].value if "A" in inputs else None
-    shape = read_block(data.get("block"), area, problems)
     groups = read_correlation(data.get("correlation"), problems)
     calibration = read_calibration(data.get("calibration"), origin, problems)
     if problems:

@@ -152,7 +152,10 @@ def scenario_document(scenario: Scenario, template: str, origin: str = "") -> st
             del doc[name][key]  # type: ignore[union-attr]
         for key, value in table.items():
             if key in doc[name]:  # type: ignore[operator]
-                if not _means(doc[name][key], value):  # type: ignore[index]
+                item = doc[name][key]  # type: ignore[index]
+                if (name, key) == ("inputs", "A") and _block_area_kept(item, value, scenario):
+                    continue
+                if not _means(item, value):
                     doc[name][key] = _inline(value)  # type: ignore[index]
             elif defaults.get(name, {}).get(key, _NONE) != value:  # a default is left unsaid
                 doc[name][key] = _inline(value)  # type: ignore[index]
@@ -203,6 +206,20 @@ def _defaults(scenario: Scenario) -> dict[str, Any]:
     return {k: found.get(k, {}) for k in ("project", "firm", "bid")} | {
         "block": {"strips": "whole"}
     }
+
+
+def _block_area_kept(item: Any, value: Any, scenario: Scenario) -> bool:
+    """Whether a template's A, with a block, still means the scenario's: the same but for a
+    typed value the reader replaces by length × width (one within the block's tolerance)."""
+    from ..core.errors import Problem
+    from .block import block_area
+
+    held = item.unwrap() if hasattr(item, "unwrap") else item
+    if not scenario.block.given or not isinstance(held, dict) or not isinstance(value, dict):
+        return False
+    problems: list[Problem] = []
+    replaced = block_area(held, scenario.block, problems)
+    return not problems and _means(replaced, {**value, "value": replaced.get("value")})
 
 
 def _inline(value: Any) -> Any:

@@ -227,6 +227,8 @@ def spread_findings(found: Any, problems: Any) -> list[Finding]:
         if cell is None and (typed := typed_at(where)) is not None:
             sheet, cell = typed
         kind = "input-range" if is_number(problem.value) else "input-text"
+        if where == "[block]":
+            kind = "input-rule"
         if cell is None and symbol in INPUT_SYMBOLS:
             continue  # a value's or a sigma's: their own audit finds it at its cell
         findings.append(Finding(kind, sheet if cell else "", cell or "", where, problem.rule,

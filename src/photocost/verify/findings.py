@@ -112,6 +112,13 @@ _ALL = (
     FindingKind("input-formula", "an input cell holds a formula"),
     FindingKind("input-range", "an input is outside its valid range"),
     FindingKind(
+        "input-rule",
+        "the inputs break a rule between them",
+        "the inputs break a rule that holds between them (the block's length × width is not "
+        "the area A): the rule the command line refuses the same inputs by, at the block's "
+        "first cell",
+    ),
+    FindingKind(
         "workbook-settings",
         "a workbook setting changes what its formulas compute or its dates show",
         "the 1904 date system (a dated bid shows four years on) or precision as displayed",

@@ -66,6 +66,21 @@ def _task_sum(task: str, ref: Ref) -> str:
     return "+".join(ref(output_spec(s).excel_name) for s in TASKS[task].values())
 
 
+def _smooth(name: str) -> str:
+    """An output on the Uncertainty sheet's copy of the model at the inputs on the block's
+    continuous counts (the paper's square: the output itself)."""
+    return f"{L.UNCERTAINTY}!${L.REEVAL_COLUMNS[name]}${L.SMOOTH_ROW}"
+
+
+def _smooth_start(est: Estimate, calibration: Calibration) -> float:
+    """CTPCOST on the block's continuous counts, the reference's value of :data:`_START`."""
+    return float(calibration.total(est.smooth_outputs(), calibration.values()))  # type: ignore[arg-type]
+
+
+#: the cell the routine's partials are differences from
+_START = f"$C${L.CAL_TOTAL_ROWS['smooth']}"
+
+
 def _priced(calibration: Calibration, ref: Ref, factor: Callable[[CostFactor], str]) -> str:
     """CTPCOST as a formula: TPCOST (at ``ref``) plus each factor's task's parts times the
     factor (``factor``) less one."""
@@ -163,6 +178,12 @@ def _totals(wb: Workbook, ws: Worksheet, est: Estimate, calibration: Calibration
             est.sigma,
             L.PRICED_SIGMA_NAME,
         ),
+        (
+            "CTPCOST on a block's continuous counts, where the partials start",
+            "=" + _priced(calibration, _smooth, lambda f: f.symbol),
+            _smooth_start(est, calibration),
+            None,
+        ),
     )
     for (label, formula, value, name), row in zip(cells, rows.values(), strict=True):
         ws[f"A{row}"] = label
@@ -183,6 +204,7 @@ def _routine(ws: Worksheet, est: Estimate, calibration: Calibration) -> None:
     last = L.cal_routine_row(len(INPUTS) + len(calibration.factors) - 1)
     terms = f"${_R['(partial × sigma)²']}${first}:${_R['(partial × sigma)²']}${last}"
     medians = calibration.values()
+    smooth, start = est.smooth_outputs(), _smooth_start(est, calibration)
     for i, spec in enumerate(INPUTS):
         row, unc = L.cal_routine_row(i), L.unc_row(i)
         c = budget.contributions[i]
@@ -206,14 +228,14 @@ def _routine(ws: Worksheet, est: Estimate, calibration: Calibration) -> None:
         row = L.cal_routine_row(len(INPUTS) + k)
         c = budget.contributions[len(INPUTS) + k]
         step = step_for(factor.median, budget.delta)
-        task = "+".join(_task_sum(t, lambda name: name) for t in factor.tasks)
+        smooth_task = "+".join(_task_sum(t, _smooth) for t in factor.tasks)
         cells = {
             "value": (f"={factor.symbol}", factor.median),
             "sigma": (f"={_C['sd']}{L.cal_factor_row(k)}", factor.sd),
             "step": (f"={L.DELTA_NAME}*{factor.symbol}", step),
             "CTPCOST stepped": (
-                f"={L.PRICED_NAME}+{_R['step']}{row}*({task})",
-                est.total + step * sum(sum(est.task_costs()[t].values()) for t in factor.tasks),
+                f"={_START}+{_R['step']}{row}*({smooth_task})",
+                start + step * sum(smooth[s] for t in factor.tasks for s in TASKS[t].values()),
             ),
         }
         ws[f"{_R['input']}{row}"] = factor.symbol
@@ -235,7 +257,7 @@ def _routine_cells(
         live(ws, f"{_R[label]}{row}", formula, value).number_format = shown
     stepped, step, sigma = (f"{_R[k]}{row}" for k in ("CTPCOST stepped", "step", "sigma"))
     partial_cell = f"{_R['partial']}{row}"
-    live(ws, partial_cell, f"=({stepped}-{L.PRICED_NAME})/{step}", partial)
+    live(ws, partial_cell, f"=({stepped}-{_START})/{step}", partial)
     ws[partial_cell].number_format = SCIENTIFIC
     live(ws, f"{_R['(partial × sigma)²']}{row}", f"=({partial_cell}*{sigma})^2", term)
     ws[f"{_R['(partial × sigma)²']}{row}"].number_format = SCIENTIFIC

@@ -13,7 +13,7 @@ per day; ``N`` is a worksheet function). Only classic worksheet functions appear
 
 from __future__ import annotations
 
-__all__ = ["FORMULAS"]
+__all__ = ["CONTINUOUS", "FORMULAS", "SHIFTS"]
 
 #: the block's cells on the Inputs sheet: a length means a rectangle (docs/model.md, "Blocks")
 _RECT = "ISNUMBER(BLOCK_L)"
@@ -21,6 +21,8 @@ _RECT = "ISNUMBER(BLOCK_L)"
 #: the area the photos cover in [28]: A on the paper's square, the area flown on a rectangle
 _AREA = f"IF({_RECT},LF*WF,A)"
 _SPACINGS = 'IF(STRIPS="paper",{x},ROUNDUP(ROUND({x},9),0))'
+#: photo bases along the block and strip spacings across it, continuous
+_ALONG, _ACROSS = "3*SQRT(A*(BLOCK_L/BLOCK_W))/G", "3*SQRT(A/(BLOCK_L/BLOCK_W))/G"
 
 #: output symbol (the paper's) → formula over defined names, without the leading ``=``
 FORMULAS: dict[str, str] = {
@@ -29,8 +31,8 @@ FORMULAS: dict[str, str] = {
     "S": "0.15/H",
     "EE": "AE*SD",
     # the paper's square of side SQRT(A), or the block's rectangle of the same area
-    "NPS": f"IF({_RECT},{_SPACINGS.format(x='3*SQRT(A*(BLOCK_L/BLOCK_W))/G')}+1,3*SQRT(A)/G+1)",
-    "NST": f"IF({_RECT},{_SPACINGS.format(x='3*SQRT(A/(BLOCK_L/BLOCK_W))/G')}+1,3*SQRT(A)/G+1)",
+    "NPS": f"IF({_RECT},{_SPACINGS.format(x=_ALONG)}+1,3*SQRT(A)/G+1)",
+    "NST": f"IF({_RECT},{_SPACINGS.format(x=_ACROSS)}+1,3*SQRT(A)/G+1)",
     "LF": f"IF({_RECT},(NPS-1)*G/3,SQRT(A))",
     "WF": f"IF({_RECT},(NST-1)*G/3,SQRT(A))",
     "NPPC": f"IF({_RECT},NPS*NST,(3*SQRT(A)/G+1)^2)",
@@ -69,4 +71,20 @@ FORMULAS: dict[str, str] = {
     "TPLC": "PMRAC+PPLC+PMLC+TPTLC",
     "TPEC": "TPHC+PMEC+TPTEC",
     "TPCOST": "TPTC+TPLC+TPEC",
+}
+
+#: what rounding up adds to the block's counts at the inputs (0 on the square and for the
+#: paper's strip rule), by the name of the cell that holds it: core.model.continuous
+SHIFTS: dict[str, str] = {
+    "NPS_SHIFT": f'IF(AND({_RECT},STRIPS<>"paper"),NPS-1-{_ALONG},0)',
+    "NST_SHIFT": f'IF(AND({_RECT},STRIPS<>"paper"),NST-1-{_ACROSS},0)',
+}
+
+#: the model with the block's counts smooth, through its whole counts at the inputs: where
+#: the error routine takes its partials (core.uncertainty; a whole count does not move over a
+#: step). On the paper's square, and with the paper's strip rule, it is the model itself.
+CONTINUOUS: dict[str, str] = {
+    **FORMULAS,
+    "NPS": f"IF({_RECT},{_ALONG}+NPS_SHIFT+1,3*SQRT(A)/G+1)",
+    "NST": f"IF({_RECT},{_ACROSS}+NST_SHIFT+1,3*SQRT(A)/G+1)",
 }

@@ -98,38 +98,7 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     sigma_dv.showErrorMessage = True
     ws.add_data_validation(sigma_dv)
     for i, spec in enumerate(INPUTS):
-        row = L.input_row(i)
-        entry = scenario.inputs[spec.symbol]
-        value_ref = f"{L.VALUE_COL}{row}"
-        sigma_ref = f"{L.SIGMA_COL}{row}"
-        ws[f"A{row}"] = spec.symbol
-        ws[f"B{row}"] = spec.excel_name
-        ws[f"C{row}"] = spec.meaning
-        ws[f"D{row}"] = shown_unit(spec.unit, currency_of(ws))
-        ws[value_ref] = entry.value
-        ws[sigma_ref] = entry.sigma
-        for ref, number in ((value_ref, entry.value), (sigma_ref, entry.sigma)):
-            # typed in another unit: the model's number rounded for people (as typed in K)
-            ws[ref].number_format = (
-                input_format(spec.unit, number, currency_of(ws))
-                if entry.unit is None
-                else magnitude_format(number)
-            )
-        text(ws[f"{L.SOURCE_COL}{row}"], entry.source or spec.paper_label)
-        ws[f"{L.SOURCE_COL}{row}"].alignment = Alignment(horizontal="center")
-        ws[f"H{row}"] = spec.rule
-        _check_cell(ws, row, spec, entry)
-        text(ws[f"{L.NOTE_COL}{row}"], entry.note)
-        entered_cell(ws, row, spec.symbol, entry)
-        stated = entry.spread.kind in STATED  # its sigma is computed (spread_cells)
-        for ref in (value_ref, f"{L.SOURCE_COL}{row}", f"{L.NOTE_COL}{row}"):
-            editable(ws[ref])
-        ws.add_data_validation(_validation(spec, value_ref))
-        if not stated:
-            editable(ws[sigma_ref])
-            sigma_dv.add(sigma_ref)
-        define(wb, spec.excel_name, L.INPUTS_SHEET, value_ref)
-        define(wb, L.sigma_name(spec.excel_name), L.INPUTS_SHEET, sigma_ref)
+        _input_row(wb, ws, L.input_row(i), spec, est, sigma_dv)
     last = L.INPUT_FIRST_ROW + len(INPUTS) - 1
     _block_rows(wb, ws, est)
     spread_columns(wb, ws, est)
@@ -150,6 +119,50 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         title_rows=f"{L.INPUT_FIRST_ROW - 1}:{L.INPUT_FIRST_ROW - 1}",
     )
     protect(ws)
+
+
+def _input_row(
+    wb: Workbook, ws: Worksheet, row: int, spec: InputSpec, est: Estimate, sigma_dv: DataValidation
+) -> None:
+    """Input ``spec``'s row: its value and sigma (editable, validated and named; with a block,
+    A's value is the formula length × width), its unit, source, rule, check and note."""
+    scenario = est.scenario
+    entry = scenario.inputs[spec.symbol]
+    value_ref = f"{L.VALUE_COL}{row}"
+    sigma_ref = f"{L.SIGMA_COL}{row}"
+    ws[f"A{row}"] = spec.symbol
+    ws[f"B{row}"] = spec.excel_name
+    ws[f"C{row}"] = spec.meaning
+    ws[f"D{row}"] = shown_unit(spec.unit, currency_of(ws))
+    ws[value_ref] = entry.value
+    area = spec.symbol == "A" and scenario.block.given  # the block's length × width
+    if area:
+        live(ws, value_ref, f"={L.BLOCK_NAMES['length']}*{L.BLOCK_NAMES['width']}", entry.value)
+    ws[sigma_ref] = entry.sigma
+    for ref, number in ((value_ref, entry.value), (sigma_ref, entry.sigma)):
+        # typed in another unit: the model's number rounded for people (as typed in K)
+        ws[ref].number_format = (
+            input_format(spec.unit, number, currency_of(ws))
+            if entry.unit is None
+            else magnitude_format(number)
+        )
+    text(ws[f"{L.SOURCE_COL}{row}"], entry.source or spec.paper_label)
+    ws[f"{L.SOURCE_COL}{row}"].alignment = Alignment(horizontal="center")
+    ws[f"H{row}"] = spec.rule
+    _check_cell(ws, row, spec, entry)
+    text(ws[f"{L.NOTE_COL}{row}"], entry.note)
+    entered_cell(ws, row, spec.symbol, entry)
+    stated = entry.spread.kind in STATED  # its sigma is computed (spread_cells)
+    for ref in (f"{L.SOURCE_COL}{row}", f"{L.NOTE_COL}{row}"):
+        editable(ws[ref])
+    if not area:  # a block's area follows its length and width
+        editable(ws[value_ref])
+        ws.add_data_validation(_validation(spec, value_ref))
+    if not stated:
+        editable(ws[sigma_ref])
+        sigma_dv.add(sigma_ref)
+    define(wb, spec.excel_name, L.INPUTS_SHEET, value_ref)
+    define(wb, L.sigma_name(spec.excel_name), L.INPUTS_SHEET, sigma_ref)
 
 
 def _check_cell(ws: Worksheet, row: int, spec: InputSpec, entry: InputValue) -> None:
@@ -185,7 +198,9 @@ def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     meanings = {
         "length": "the block's length along the flight lines (optional: empty is the paper's "
         "square of side √A)",
-        "width": "the block's width (optional; length × width must be A within 5 %)",
+        "width": "the block's width (optional; A is then length × width)"
+        if block.given
+        else "the block's width (optional; length × width must be A within 5 %)",
         "strips": 'how strips and photos per strip are counted: "whole" (as flown) or "paper" '
         "(the paper's continuous count)",
     }

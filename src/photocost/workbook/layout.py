@@ -277,6 +277,17 @@ def unc_row(index: int) -> int:
 
 
 UNC_LAST_ROW = UNC_FIRST_ROW + len(INPUTS) - 1
+#: below the stepped copies: the model at the inputs on the block's continuous counts, where
+#: each partial starts (core.uncertainty), labelled below it
+SMOOTH_ROW = UNC_LAST_ROW + 1
+SMOOTH_LABEL = (
+    "↑ the model at the inputs with the block's counts smooth: each partial is the stepped "
+    "TPCOST less this one (a whole count does not move over a step; on the paper's square it "
+    "is the model itself)"
+)
+#: below it, what rounding up adds to the block's counts at the inputs, under NPS and NST
+SHIFT_ROW = SMOOTH_ROW + 2
+SHIFT_LABEL = "the whole counts less the continuous ones at the inputs, under NPS and NST →"
 UNC_CHART_ROW = UNC_LAST_ROW + 3
 UNC_CHART_LAST_ROW = UNC_CHART_ROW + 21  # the charts' height, 10.5 cm, in rows
 
@@ -288,6 +299,8 @@ def block_columns(first_col: int) -> dict[str, str]:
 
 #: the error routine's re-evaluation block: output's defined name → its column letter
 REEVAL_COLUMNS: dict[str, str] = block_columns(REEVAL_FIRST_COL)
+#: TPCOST there: what each partial of the Uncertainty sheet is a difference from
+SMOOTH_TPCOST = f"${REEVAL_COLUMNS['TPCOST']}${SMOOTH_ROW}"
 
 
 #: where the workbook keeps each input's value and sigma, each output, sigma and each share:
@@ -594,7 +607,7 @@ CAL_COLUMNS = {
     "HDR variable": "I",
     "share %": "J",
 }
-CAL_TOTAL_ROWS = {"TPCOST": 13, "CTPCOST": 14, "sigma": 15}
+CAL_TOTAL_ROWS = {"TPCOST": 13, "CTPCOST": 14, "sigma": 15, "smooth": 16}
 CAL_ROUTINE_HEADER_ROW = 18
 CAL_ROUTINE_FIRST_ROW = 19
 CAL_ROUTINE_COLUMNS = {

@@ -16,7 +16,7 @@ from typing import Any
 
 from openpyxl.workbook.workbook import Workbook
 
-from ..core.catalogue import INPUTS
+from ..core.catalogue import INPUT_SYMBOLS, INPUTS
 from ..core.distributions import STATED
 from ..project.bid_terms import BASIS_LABELS, DATE_FORMATS, contingency_spelled
 from ..project.block import in_unit
@@ -83,6 +83,8 @@ def scenario_tables(wb: Workbook) -> dict[str, Any]:
             "value": _cell(ws, f"{L.VALUE_COL}{row}"),
             "sigma": _cell(ws, f"{L.SIGMA_COL}{row}"),
         }
+        if spec.symbol == "A" and _is_formula(entry["value"]):
+            entry["value"] = _block_area(ws)  # the block's length × width, as the cell says
         numbers = _spread(ws, row, entry)
         source = _cell(ws, f"{L.SOURCE_COL}{row}")
         note = _cell(ws, f"{L.NOTE_COL}{row}")
@@ -146,6 +148,20 @@ def scenario_tables(wb: Workbook) -> dict[str, Any]:
         if strips not in (None, ""):
             tables["block"]["strips"] = strips
     return tables
+
+
+def _is_formula(value: Any) -> bool:
+    return isinstance(value, str) and value.startswith("=")
+
+
+def _block_area(ws: Any) -> Any:
+    """A's value in a workbook built with a block, whose A cell is the formula length ×
+    width: the product of the two cells as they hold now (the formula text itself when they
+    are not numbers, which the scenario refuses; a changed formula is verify's)."""
+    length, width = (_cell(ws, f"{L.VALUE_COL}{L.BLOCK_ROWS[k]}") for k in ("length", "width"))
+    if _is_number(length) and _is_number(width):
+        return float(length) * float(width)
+    return _cell(ws, f"{L.VALUE_COL}{L.input_row(INPUT_SYMBOLS.index('A'))}")
 
 
 def _side(ws: Any, key: str, metres: Any) -> Any:
@@ -275,6 +291,8 @@ def typed_at(key: str) -> tuple[str, str] | None:
         return L.PRICING, L.detail_cell(details[key])
     if table == "block" and name in L.BLOCK_ROWS:
         return L.INPUTS_SHEET, f"{L.VALUE_COL}{L.BLOCK_ROWS[name]}"
+    if key == "[block]":  # a rule between the block and A: at the block's first cell
+        return L.INPUTS_SHEET, f"{L.VALUE_COL}{L.BLOCK_ROWS['length']}"
     return None
 
 

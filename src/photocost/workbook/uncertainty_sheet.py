@@ -32,13 +32,14 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, OUTPUTS, InputSpec, input_spec
 from ..core.distributions import STATED, Spread
+from ..core.model import continuous
 from ..core.tornado import SWING_TOLERANCE, Swing, ranked
 from ..core.uncertainty import RANK_TOLERANCE, step_for
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live
 from .cells import define
-from .formula_table import FORMULAS
+from .formula_table import CONTINUOUS, FORMULAS, SHIFTS
 from .spread_formulas import InputCells, quantile_formula, range_probability
 from .style import (
     CHART_BLUE,
@@ -108,6 +109,7 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
         _input_row(ws, row, i, est, stepped[spec.symbol], ranks[spec.symbol])
         if tornado:
             _tornado_row(ws, row, spec, swings[i], swing_ranks[spec.symbol], est)
+    _smooth_row(wb, ws, est)
     _sorted_shares(ws, est)
     shown = max(1, min(L.CHART_INPUTS, sum(c.share > 0 for c in budget.contributions)))
     _share_chart(ws, shown)
@@ -170,7 +172,7 @@ def _input_row(
     step = step_for(value, budget.delta)
     live(ws, f"D{row}", f"=IF(B{row}=0,{L.DELTA_NAME},{L.DELTA_NAME}*B{row})", step)
     live(ws, f"E{row}", f"={L.REEVAL_COLUMNS['TPCOST']}{row}", stepped["TPCOST"])
-    live(ws, f"F{row}", f"=(E{row}-TPCOST)/D{row}", c.partial)
+    live(ws, f"F{row}", f"=(E{row}-{L.SMOOTH_TPCOST})/D{row}", c.partial)
     live(ws, f"G{row}", f"=F{row}*C{row}", c.partial * c.sigma)
     live(ws, f"H{row}", f"=G{row}^2", c.term)
     live(ws, f"I{row}", f"=IF(SUM({terms})=0,0,100*H{row}/SUM({terms}))", c.share)
@@ -195,7 +197,24 @@ def _input_row(
             ws[f"{col}{row}"].number_format = fmt
     cells = {out: f"{col}{row}" for out, col in L.REEVAL_COLUMNS.items()}
     cells[name] = f"({name}+$D{row})"
-    _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, stepped)
+    _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, stepped, CONTINUOUS)
+
+
+def _smooth_row(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
+    """The model at the inputs with the block's counts smooth, below the stepped copies: where
+    each partial starts (TPCOST itself on the paper's square); below it, what rounding up adds
+    to each count there (core.model.continuous), under the count."""
+    row = L.SMOOTH_ROW
+    cells = {out: f"{col}{row}" for out, col in L.REEVAL_COLUMNS.items()}
+    _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, est.smooth_outputs(), CONTINUOUS)
+    ws.cell(row=row + 1, column=L.REEVAL_FIRST_COL, value=L.SMOOTH_LABEL).font = HEADER_FONT
+    shape = continuous(est.scenario.block.shape, est.scenario.values())
+    offsets = (0.0, 0.0) if shape is None else shape.offsets
+    ws.cell(row=L.SHIFT_ROW, column=L.REEVAL_FIRST_COL, value=L.SHIFT_LABEL).font = HEADER_FONT
+    for (name, formula), offset in zip(SHIFTS.items(), offsets, strict=True):
+        cell = f"{L.REEVAL_COLUMNS[name.removesuffix('_SHIFT')]}{L.SHIFT_ROW}"
+        live(ws, cell, "=" + formula, offset).number_format = "0.000"
+        define(wb, name, L.UNCERTAINTY, cell)
 
 
 def rank_formula(values: str, first: str, mine: str, tolerance: float) -> str:
@@ -212,15 +231,21 @@ def rank_formula(values: str, first: str, mine: str, tolerance: float) -> str:
 
 
 def _reevaluation(
-    ws: Worksheet, row: int, first_col: int, cells: dict[str, str], outputs: dict[str, float]
+    ws: Worksheet,
+    row: int,
+    first_col: int,
+    cells: dict[str, str],
+    outputs: dict[str, float],
+    formulas: dict[str, str] = FORMULAS,
 ) -> None:
-    """Row ``row``'s copy of the model from column ``first_col``: the formula table with names
-    replaced by ``cells`` (the row's own outputs, and its input moved); ``outputs``: the
-    reference's values there. The other inputs are read through their names."""
+    """Row ``row``'s copy of the model from column ``first_col``: the formula table
+    (``formulas``: the model, or its continuous form) with names replaced by ``cells`` (the
+    row's own outputs, and its input moved); ``outputs``: the reference's values there. The
+    other inputs are read through their names."""
     columns = L.block_columns(first_col)
     for spec in OUTPUTS:
         coord = f"{columns[spec.excel_name]}{row}"
-        cell = live(ws, coord, retarget(FORMULAS[spec.symbol], cells), outputs[spec.symbol])
+        cell = live(ws, coord, retarget(formulas[spec.symbol], cells), outputs[spec.symbol])
         cell.number_format = number_format(spec.unit, outputs[spec.symbol], currency_of(ws))
         if re.fullmatch(r"0\.0+", cell.number_format) and len(cell.number_format) > 8:
             # a small ratio to many decimals (S: 0.00004007) fits its column, not ###
