@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import re
 import zipfile
+from pathlib import Path
 
 import openpyxl
 import pytest
@@ -51,25 +52,48 @@ def test_small_arrays_are_saved_in_full(saved):
     assert abs(sum(row[2] for row in values[1:]) - 100) < 1e-9
 
 
-def test_every_formula_cell_has_a_value(built):
-    # no formula is saved with an empty value, except N where it is undefined (blank text),
-    # and the Trials sheet's arrays at 1,000 trials, saved with none (MAX_ARRAY_CELLS)
-    trials_part = "xl/worksheets/sheet9.xml"
-    assert openpyxl.load_workbook(built["ada"]).sheetnames[8] == L.TRIALS
-    empty = []
-    with zipfile.ZipFile(built["ada"]) as zf:
+def _unsaved(path):
+    """Each formula cell saved with an empty value (blank text, t="str", is a value), and the
+    empty cells typed a number (``t="n"/>``, which IronCalc reads as 0), by part."""
+    empty_value = r'<c r="([A-Z]+[0-9]+)"((?! t="str")[^>])*><f[^>]*>[^<]*</f>'
+    found = {}
+    with zipfile.ZipFile(path) as zf:
         for part in zf.namelist():
             if part.startswith("xl/worksheets/sheet"):
                 xml = zf.read(part).decode()
-                # an empty value: <v/>, <v /> or <v></v> (blank text is t="str" and allowed)
-                empty_value = r'<c r="([A-Z]+[0-9]+)"((?! t="str")[^>])*><f[^>]*>[^<]*</f>'
+                assert "<f" in xml or part.endswith("sheet14.xml")  # the Scenario sheet: text
                 cells = re.findall(empty_value + r"(?:<v ?/>|<v></v>|</c>)", xml)
-                if part == trials_part:  # the arrays' first cells: every other formula saved
-                    arrays = re.findall(r'<c r="([A-Z]+[0-9]+)"[^>]*><f t="array"', xml)
-                    assert len(arrays) > 100 and {c for c, _ in cells} == set(arrays)
-                    continue
-                empty += [(part, c) for c in cells]
-                assert "<f" in xml
+                arrays = re.findall(r'<c r="([A-Z]+[0-9]+)"[^>]*><f t="array"', xml)
+                found[part] = ({c for c, _ in cells}, set(arrays), len(re.findall('t="n"/>', xml)))
+    return found
+
+
+@pytest.fixture(scope="module")
+def grouped(tmp_path_factory):
+    """The US corridor job (a block, skewed inputs, a correlated group) as built."""
+    from photocost.project.scenario import load_scenario
+
+    path = tmp_path_factory.mktemp("grouped") / "corridor.xlsx"
+    scenario = load_scenario(Path(__file__).parent / "scenarios" / "us_corridor.toml")
+    build_workbook(scenario, 1000).save(path)
+    return path
+
+
+@pytest.mark.parametrize("name", ["ada", "corridor"])
+def test_every_formula_cell_has_a_value(built, grouped, name):
+    # no formula is saved with an empty value, except N where it is undefined (blank text),
+    # and the Trials sheet's arrays at 1,000 trials, saved with none (MAX_ARRAY_CELLS), and
+    # no empty cell is typed a number (issue 45: the group's ρ cells saved empty; t="n")
+    path = grouped if name == "corridor" else built["ada"]
+    trials_part = "xl/worksheets/sheet9.xml"
+    assert openpyxl.load_workbook(path).sheetnames[8] == L.TRIALS
+    empty = []
+    for part, (cells, arrays, typed_empty) in _unsaved(path).items():
+        assert typed_empty == 0, part
+        if part == trials_part:  # the arrays' first cells: every other formula saved
+            assert len(arrays) > 100 and cells == arrays
+            continue
+        empty += [(part, c) for c in sorted(cells)]
     assert empty == []
 
 

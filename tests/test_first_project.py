@@ -187,9 +187,10 @@ def test_flightplan_plans_the_scenarios_own_block(tmp_path):
     # counts of test_a_corridor_is_priced_as_a_corridor, worked by hand there
     assert plan["F"] == pytest.approx(1.5 * H, rel=1e-12)
     assert (plan["strips"], plan["photos_per_strip"], plan["photos"]) == (2, 34, 68)
-    # an explicit option plans the report's way (its camera, 60 %/30 %) from the scenario
+    # an explicit option plans the report's way (60 %/30 %) from the scenario, with the job's
+    # one camera (the model's 150 mm lens and 225 mm format: the bid's photo scale)
     wide = json.loads(run("flightplan", "--scenario", path, "--width", "9000", "--json").output)
-    F = round(H, 1) / 0.152 * 0.2286  # the report's camera: 152 mm lens, 9-inch format
+    F = round(H, 1) / 0.150 * 0.225
     assert wide["flight_plan"]["F"] == pytest.approx(F, rel=1e-12)
     assert wide["flight_plan"]["photos_per_strip"] == math.ceil(60_000 / (0.4 * F) + 1)
     assert wide["flight_plan"]["strips"] == math.ceil((9000 - F) / (0.7 * F) + 1)

@@ -30,14 +30,17 @@ __all__ = ["COMMANDS"]
     type=SIZE,
     help="Flying height above ground, m [the scenario's model H, or 914.4].",
 )
-@click.option("--focal", "f", type=SIZE, default=0.152, show_default=True, help="Focal length, m.")
+@click.option(
+    "--focal",
+    "f",
+    type=SIZE,
+    help="Focal length, m [the scenario's camera, the model's 0.150; or the report's 0.152].",
+)
 @click.option(
     "--format",
     "D",
     type=SIZE,
-    default=0.2286,
-    show_default=True,
-    help="Photo format side, m (9 in = 0.2286 m).",
+    help="Photo format side, m [the scenario's 0.225; or a 9 in film's 0.2286].",
 )
 @click.option(
     "--forward",

@@ -64,6 +64,9 @@ _MAIN = "http://schemas.openxmlformats.org/spreadsheetml/2006/main"
 #: a formula cell as openpyxl writes it, with either of its XML writers (lxml's or the
 #: standard library's): an empty value after the formula
 _FORMULA_CELL = re.compile(r'<c r="([A-Z]+[0-9]+)"([^>]*)><f([^>]*)>([^<]*)</f><v(?: ?/>|></v>)')
+#: an empty styled cell as openpyxl writes it, typed a number (``<c r="E43" s="6" t="n"/>``),
+#: which IronCalc reads as 0; Excel writes it untyped, as empty (issue 45)
+_EMPTY_TYPED = re.compile(rb'(<c r="[A-Z]+[0-9]+"(?: s="[0-9]+")?) t="n"/>')
 _FONT = re.compile(r"<font>(.*?)</font>", re.S)
 _FONT_CHILD = re.compile(r"(<(\w+)\b[^<>]*?/>)")
 _FONT_ORDER = (
@@ -125,8 +128,9 @@ class CachedWorkbook(Workbook):
 
 
 def record(ws: Worksheet, coord: str, value: Any) -> None:
-    """Record ``value``, the reference's result, for the formula in ``coord``."""
-    ws.parent.cached.setdefault(ws.title, {})[coord] = cell_value(value)
+    """Record ``value``, the reference's result, for the formula in ``coord`` (``AU9`` or
+    ``AU$9``: the cell, however its address is spelled)."""
+    ws.parent.cached.setdefault(ws.title, {})[coord.replace("$", "")] = cell_value(value)
 
 
 def live(ws: Worksheet, coord: str, formula: str, value: Any) -> Cell:
@@ -195,10 +199,14 @@ def _sheet_parts(data: bytes, wb: Workbook) -> dict[str, str]:
 
 
 def _fill_formulas(xml: str, cells: dict[str, Any]) -> str:
+    """Each formula's recorded value after it; a formula without one (the Trials sheet's
+    arrays) saved with no ``<v>`` at all, as Excel saves a formula it has not computed,
+    rather than an empty one that a reader may take for a value."""
+
     def fill(m: re.Match[str]) -> str:
         coord, attrs, f_attrs, formula = m.groups()
         if coord not in cells or cells[coord] is None:
-            return m.group(0)
+            return f'<c r="{coord}"{attrs}><f{f_attrs}>{formula}</f>'
         kind, text = _xml_value(cells[coord])
         return f'<c r="{coord}"{attrs}{kind}><f{f_attrs}>{formula}</f><v>{text}</v>'
 
@@ -303,12 +311,15 @@ def _with_values(data: bytes, wb: CachedWorkbook) -> bytes:
             title = parts.get(info.filename)
             if info.filename == "xl/styles.xml":
                 content = _ordered_fonts(content.decode("utf-8")).encode("utf-8")
-            if title is not None and (title in wb.cached or title in wb.cached_arrays):
+            if title is not None:
                 arrays, cells = wb.cached_arrays.get(title, {}), wb.cached.get(title, {})
                 if not saved_whole(arrays):
                     arrays, cells = {}, {k: v for k, v in cells.items() if k not in arrays}
                 xml = _fill_formulas(content.decode("utf-8"), cells)
                 xml = _fill_arrays(xml, arrays)
                 content = xml.encode("utf-8")
-            dst.writestr(entry(info.filename), part(info.filename, content))
+            content = part(info.filename, content)
+            if title is not None:  # in the one form, where an empty cell is "<c …/>"
+                content = _EMPTY_TYPED.sub(rb"\1/>", content)
+            dst.writestr(entry(info.filename), content)
     return out.getvalue()

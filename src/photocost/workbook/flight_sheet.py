@@ -144,7 +144,8 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate, sheet: SheetInputs)
         "Flight plan, control plan and antenna separation (Iowa DOT HR-342, 1993)",
         "A free-standing plan: its yellow cells were filled when the workbook was built, from "
         "the project's block (or the paper's square of side √A) and the model's flying height H, "
-        "with the report's camera and 60 %/30 % overlaps, and they do not follow the Inputs "
+        "with the job's one camera (the model's 150 mm lens: the bid's photo scale) and the "
+        "report's 60 %/30 % overlaps, and they do not follow the Inputs "
         "sheet: edit them here. The cost model's own flight, the one the estimate prices, which "
         "follows the Inputs sheet, is below.",
     )

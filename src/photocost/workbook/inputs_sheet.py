@@ -138,6 +138,7 @@ def _input_row(
     area = spec.symbol == "A" and scenario.block.given  # the block's length × width
     if area:
         live(ws, value_ref, f"={L.BLOCK_NAMES['length']}*{L.BLOCK_NAMES['width']}", entry.value)
+        ws[f"C{row}"] = "project area: the block's length × width (below); its sigma is editable"
     ws[sigma_ref] = entry.sigma
     for ref, number in ((value_ref, entry.value), (sigma_ref, entry.sigma)):
         # typed in another unit: the model's number rounded for people (as typed in K)

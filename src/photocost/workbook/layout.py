@@ -231,6 +231,7 @@ WARNINGS_NAME = "WARNINGS_COUNT"
 
 DELTA_CELL = (UNCERTAINTY, "B2")
 DELTA_NOTE_CELL = "C2"  # what delta means, beside it
+SMOOTH_NOTE_CELL = "C3"  # beside sigma: how the partials see a block's whole counts
 #: the Scenario sheet: the file's first line in column A of this row, one line a row
 SCENARIO_TEXT_FIRST_ROW = 4
 ABOUT_FIRST_ROW = 3  # project, client, cost year, notes, scenario file, generator, model

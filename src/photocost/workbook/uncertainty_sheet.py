@@ -143,6 +143,10 @@ def _settings(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     editable(ws[delta])
     validate(ws, delta, 0, 0.5, "delta")
     define(wb, L.DELTA_NAME, L.UNCERTAINTY, delta)
+    ws[L.SMOOTH_NOTE_CELL] = (
+        "a block counted in whole strips is priced on them; each partial takes its counts "
+        "smooth through them (the row under the model's copies, right; docs/model.md)"
+    )
     ws[L.DELTA_NOTE_CELL] = (
         "the relative step: each input is stepped by delta·value (by delta where it is 0)"
     )
