@@ -196,6 +196,19 @@ def profile_table() -> str:
     return markdown_table("Ada County, 10,000 trials", list(cases), labels, columns)
 
 
+def text_limits_table() -> str:
+    """The longest text each field of a scenario takes (project/text_limits.py)."""
+    from photocost.project.text_limits import ITEM_CHARACTERS, TEXT_LIMITS
+
+    rows = ["| field | at most |", "|---|---|"]
+    for field, (characters, lines) in TEXT_LIMITS.items():
+        on = f" on {lines} lines" if lines > 1 else ""
+        rows.append(f"| `{field}` | {characters:,} characters{on} |")
+    each = "each of `bid.assumptions`, `bid.exclusions` (6 of each)"
+    rows.append(f"| {each} | {ITEM_CHARACTERS} characters |")
+    return "\n".join(rows)
+
+
 def blocks() -> dict[str, str]:
     """Generated block name → its Markdown."""
     sys.path.insert(0, str(ROOT))  # the tamper catalogue lives with the tests that prove it
@@ -209,6 +222,7 @@ def blocks() -> dict[str, str]:
         "price": price_table(),
         "risk": risk_table(),
         "profile": profile_table(),
+        "text-limits": text_limits_table(),
     }
 
 

@@ -13,6 +13,7 @@ from typing import Any
 
 from ..core.errors import Problem
 from ..core.validation import brief, control_character
+from .text_limits import ITEM_CHARACTERS, too_long
 
 __all__ = [
     "read_date",
@@ -58,6 +59,9 @@ def read_text(
     if (bad := control_character(value, one_line)) is not None:
         problems.append(Problem(f"{table}.{key}", value, bad))
         return default
+    if (long := too_long(f"{table}.{key}", value)) is not None:
+        problems.append(Problem(f"{table}.{key}", brief(value), long))
+        return default
     return value
 
 
@@ -82,6 +86,10 @@ def read_texts(
     for item in value:
         if (bad := control_character(item, one_line=True)) is not None:
             problems.append(Problem(f"{table}.{key}", item, bad))
+            return default
+        if len(item) > ITEM_CHARACTERS:
+            rule = f"{len(item):,} characters: at most {ITEM_CHARACTERS} an item"
+            problems.append(Problem(f"{table}.{key}", brief(item), rule))
             return default
     return tuple(v.strip() for v in value if v.strip())
 

@@ -11,13 +11,13 @@ empty issue date is the day the bid is opened or printed (TODAY()).
 from __future__ import annotations
 
 import datetime
-import math
 from collections.abc import Sequence
 from statistics import NormalDist
 
 from openpyxl.styles import Alignment, Border, Font, Side
 from openpyxl.utils.datetime import to_excel
 from openpyxl.workbook.workbook import Workbook
+from openpyxl.worksheet.pagebreak import Break
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import TASKS
@@ -38,7 +38,18 @@ from . import layout as L
 from .cached_values import live
 from .cells import Words, define, priced_names
 from .counted import COUNTED
-from .style import HEADER_FONT, TITLE_FONT, WRAP, header, printed, protect, widths
+from .style import (
+    FOOTER_FIRM,
+    FOOTER_NAME,
+    HEADER_FONT,
+    TITLE_FONT,
+    WRAP,
+    header,
+    printed,
+    protect,
+    widths,
+)
+from .text_fit import LINE_POINTS, column_points, fit_row, row_points
 
 __all__ = ["bid_sheet"]
 
@@ -77,28 +88,25 @@ def _slot(label: str, value: str) -> Item:
     return Item(Words().text(ref, value), f'{ref}<>""', bool(value))
 
 
-def _lines_of(text: str, width: float = sum(_WIDTHS.values())) -> int:
-    """The lines ``text`` takes in a cell ``width`` characters wide (an estimate that errs long)."""
-    return sum(max(1, math.ceil(len(part) / (width * 1.15))) for part in text.split("\n"))
-
-
 def _write(
     ws: Worksheet, coord: str, words: Words, font: Font | None = None, span: bool = True
 ) -> None:
-    """A text formula with its value; ``span``: across the page (A to C), else its cell only."""
+    """A text formula with its value; ``span``: across the page (A to C), else its cell only.
+    Its row is made tall enough for the text (:mod:`.text_fit`), at the widths already set."""
     cell = live(ws, coord, f"={words.expression}", words.shown)
     cell.alignment = WRAP
     if font is not None:
         cell.font = font
     row = int(coord[1:])
-    width = sum(_WIDTHS.values()) if span else _WIDTHS[coord[0]]
+    columns = "ABC" if span else coord[0]
+    width = sum(ws.column_dimensions[c].width for c in columns)
     if span:
         ws.merge_cells(f"A{row}:C{row}")
-    lines = _lines_of(words.shown, width)
+    size, bold = (font.sz or 11, bool(font.b)) if font is not None else (11, False)
+    height = row_points(words.shown, width, size, bold)
     # a title's 14 pt line is 21 pt tall: the default row cut the firm's name at its foot
-    line = 21.0 if font is TITLE_FONT else 14.5
-    if lines > 1 or font is TITLE_FONT:
-        ws.row_dimensions[row].height = max(ws.row_dimensions[row].height or 0, line * lines)
+    if height > LINE_POINTS or font is TITLE_FONT:
+        ws.row_dimensions[row].height = max(ws.row_dimensions[row].height or 0, height)
 
 
 def _ref(text: str, value: str) -> Words:
@@ -113,6 +121,7 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     x, y = scenario.values(), est.outputs
     money = '"{0}"#,##0.00;-"{0}"#,##0.00;"—"'.format(terms.currency.replace('"', ""))
 
+    widths(ws, **(_SCHEDULE_WIDTHS if terms.unit_prices else _WIDTHS))  # what _write fits to
     _letterhead(ws, est)
     _addressee(ws, est)
 
@@ -137,17 +146,54 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     _write(ws, f"A{rows['terms'] + 1}", _listed([Item(payment), Item(validity)], ""))
     _acceptance(ws, est, rows["acceptance"])
 
-    widths(ws, **(_SCHEDULE_WIDTHS if terms.unit_prices else _WIDTHS))
-    long = sum(_lines_of(str(v)) for v in ws.parent.cached.get(ws.title, {}).values()) > 60
-    letterhead = f"1:{max(L.row_of(cell) for cell in L.CLIENT_LETTERHEAD.values())}"
-    printed(ws, f"C{rows['end']}", title_rows=letterhead, pages_tall=2 if long else 1)
+    _pages(ws, rows)
+    # the bid's number and the firm, the project, not the sheet's name: each name cut so the
+    # three sections stay clear of each other (issue 43; the number is short by its limit)
     number_words = f"bid {terms.number}" if terms.number else ""
-    ws.oddFooter.right.text = " · ".join(t for t in (number_words, bidder.name) if t).replace(
-        "&", "&&"
-    )
+    whose = (number_words, bidder.name[:FOOTER_FIRM])
+    ws.oddFooter.right.text = " · ".join(t for t in whose if t).replace("&", "&&")
     ws.print_options.horizontalCentered = True  # the margins balanced on the page
-    ws.oddFooter.left.text = project.name.replace("&", "&&")  # the project, not the sheet's name
+    ws.oddFooter.left.text = project.name[:FOOTER_NAME].replace("&", "&&")
     protect(ws)
+
+
+#: the printed page inside the margins :func:`~.style.printed` sets (US letter), in points
+PAGE_POINTS = (8.5 * 72 - 2 * 0.5 * 72, 11 * 72 - (0.6 + 0.8) * 72)
+#: the height of an empty row between two parts of the bid: half a line
+GAP_POINTS = 7.5
+#: the smallest print scale at which the bid's 11 pt text is still 7 pt on paper
+MIN_SCALE = 7 / 11
+#: the sections a page may begin with, each a header row: the scope, the prices, then the rest
+_SECTIONS = ("assumptions", "exclusions", "schedule", "terms", "acceptance")
+
+
+def _height(ws: Worksheet, first: int, last: int) -> float:
+    """Rows ``first`` to ``last`` as tall as they print (a row of no height of its own: Excel's
+    default 15 pt, the taller; a hidden row none)."""
+    rows = (ws.row_dimensions[r] for r in range(first, last + 1))
+    return sum(0.0 if d.hidden else (d.height or 15.0) for d in rows)
+
+
+def _pages(ws: Worksheet, rows: dict[str, int]) -> None:
+    """One page when the bid fits one at a readable scale (:data:`MIN_SCALE`); else two,
+    broken before the last section that still fits the first page, so that a heading is never
+    parted from its text and the second page holds more than the signatures; the letterhead is
+    printed once, the footer naming the bid on every page."""
+    for r in range(1, rows["end"] + 1):  # a row between parts: a gap, not a blank band
+        if not ws.row_dimensions[r].hidden and all(c.value is None for c in ws[r][:3]):
+            ws.row_dimensions[r].height = GAP_POINTS
+    wide = sum(column_points(ws.column_dimensions[c].width) for c in "ABC")
+    scale = min(1.0, PAGE_POINTS[0] / wide)  # the scale the page's width allows
+    if min(scale, PAGE_POINTS[1] / _height(ws, 1, rows["end"])) >= MIN_SCALE:
+        printed(ws, f"C{rows['end']}", pages_tall=1)
+        return
+    room = PAGE_POINTS[1] / scale
+    starts = [rows[part] for part in _SECTIONS[:-1]]  # acceptance alone is not a page
+    fits = [row for row in starts if _height(ws, 1, row - 1) <= room]
+    breaks = fits[-1:] or starts[:1]
+    printed(ws, f"C{rows['end']}", pages_tall=0)
+    for row in breaks:
+        ws.row_breaks.append(Break(id=row - 1))
 
 
 def _letterhead(ws: Worksheet, est: Estimate) -> None:
@@ -499,4 +545,5 @@ def _acceptance(ws: Worksheet, est: Estimate, row: int) -> None:
         _write(ws, f"B{r}", ours, span=False)
         ws.merge_cells(f"B{r}:C{r}")
         ws.row_dimensions[r].height = 24
-        ws[f"A{r}"].alignment = ws[f"B{r}"].alignment = Alignment(vertical="bottom")
+        fit_row(ws, f"B{r}", "C")  # a long name and title wraps inside its two columns
+        ws[f"A{r}"].alignment = ws[f"B{r}"].alignment = Alignment(vertical="bottom", wrap_text=True)

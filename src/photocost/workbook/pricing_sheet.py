@@ -56,6 +56,7 @@ from .style import (
     widths,
     wrapped,
 )
+from .text_fit import fit_row
 
 __all__ = ["pricing_sheet"]
 
@@ -95,6 +96,10 @@ def pricing_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> No
     ws.row_dimensions[L.RISK_WORDS_ROW].height = 45
     last = _details(ws, est)
     widths(ws, A=44, B=2, C=15, D=13, E=13, F=15)
+    for cell in [*map(L.bid_meta_cell, L.BID_META), *map(L.detail_cell, L.BID_DETAILS)]:
+        fit_row(ws, cell, AMOUNT)  # a three-line address clear of the attention line
+    for row in (L.WORDS_ROW, L.WORDS_ROW + 1, L.RISK_WORDS_ROW):
+        fit_row(ws, f"A{row}", AMOUNT)
     printed(ws, f"{AMOUNT}{last}", title_rows="1:2", pages_tall=2)
     protect(ws)
 
@@ -418,9 +423,6 @@ def _details(ws: Worksheet, est: Estimate) -> int:
         ws[cell].alignment = WRAP
         if label not in L.LAYOUT_DETAILS:
             editable(ws[cell])
-        lines = sum(max(1, math.ceil(len(part) / 60)) for part in str(value).split("\n"))
-        if lines > 1:
-            ws.row_dimensions[int(row)].height = 15 * lines
     for label, key in zip(L.LAYOUT_DETAILS, ("show_markups", "unit_prices"), strict=True):
         ws[f"A{int(L.detail_cell(label)[1:])}"] = f"{label} ([bid] {key})"
     days, rate = L.detail_cell("valid for (days)"), L.detail_cell("tax rate")

@@ -186,14 +186,17 @@ def printed(
     footer(ws)
 
 
-#: Office's header and footer hold 255 characters: a name in a footer is cut well short of that
-FOOTER_NAME = 90
+#: a name in a footer is cut to this many characters (the project's, left), and the firm's
+#: (right, after the bid's number on the Bid): three sections share the line, and a longer
+#: name printed over the page number (issue 43)
+FOOTER_NAME, FOOTER_FIRM = 34, 28
 
 
 def footer(ws: Worksheet) -> None:
     """The printed pages' footer: the project and the sheet, the page, the firm."""
     project, firm = (
-        getattr(ws.parent, k, "")[:FOOTER_NAME].replace("&", "&&") for k in ("project", "firm")
+        getattr(ws.parent, k, "")[:cut].replace("&", "&&")
+        for k, cut in (("project", FOOTER_NAME), ("firm", FOOTER_FIRM))
     )
     ws.oddFooter.left.text = f"{project} · &A" if project else "&A"  # whose, and which sheet
     ws.oddFooter.center.text = "Page &P of &N"

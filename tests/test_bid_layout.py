@@ -1,0 +1,225 @@
+"""Printouts that hold any firm's texts (issue 43, items 1 and 2): the bid's rows are as tall as
+their texts measure, a bid of ordinary texts is one readable page, and one of every text at its
+limit (project/text_limits.py) two pages, broken between sections, without the letterhead again.
+
+What the bid looks like is read from LibreOffice's own PDF with ``pdftotext -bbox``: every
+word's box on its page, so a word printed over another is seen as the reader sees it.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from photocost.cli import cli
+from photocost.core.errors import InputError
+from photocost.project.bid_terms import LIST_SLOTS
+from photocost.project.scenario import parse_scenario
+from photocost.project.text_limits import ITEM_CHARACTERS, TEXT_LIMITS
+from photocost.workbook.font_widths import UNITS_PER_EM, WIDTHS
+from photocost.workbook.text_fit import lines_in
+
+from .harness import require_libreoffice
+
+ROOT = Path(__file__).resolve().parent.parent
+US_JOB = ROOT / "tests" / "scenarios" / "us_corridor.toml"
+#: the issue's firm: a 68-character registration, a three-line address, three assumptions
+ISSUE_TEXTS = {
+    "registration": "Idaho PLS Corp. Reg. C-1182 · ASPRS Certified Photogrammetrist #1456",
+    "assumptions": [
+        "Right of entry is granted by the client.",
+        "The client provides the design control already set on the corridor, with its "
+        "coordinates and descriptions.",
+        "Flights are made in leaf-off conditions between March and May.",
+    ],
+}
+#: the parts of the bid a page may begin with, as their headings print
+HEADINGS = ("Assumptions", "Exclusions", "Schedule", "Terms", "Acceptance")
+
+
+def test_the_width_table_is_the_fonts():
+    from matplotlib import get_data_path
+    from matplotlib.ft2font import FT2Font, LoadFlags
+
+    fonts = [
+        FT2Font(str(Path(get_data_path()) / "fonts" / "ttf" / name))
+        for name in ("DejaVuSans.ttf", "DejaVuSans-Bold.ttf")
+    ]
+    assert fonts[0].units_per_EM == UNITS_PER_EM
+    for ch, widths in WIDTHS.items():
+        measured = tuple(f.load_char(ord(ch), flags=LoadFlags.NO_SCALE).horiAdvance for f in fonts)
+        assert widths == measured, ch
+
+
+def test_lines_are_counted_by_hand():
+    digit = WIDTHS["0"][0] * 1.04  # a digit's advance, and the measure's margin
+    room = (20 - 0.5) * WIDTHS["0"][0]  # a cell 20 digits wide, less its padding
+    per_line = math.floor(room / digit)  # 18 digits
+    assert per_line == 18
+    assert lines_in("0" * per_line, 20) == 1
+    assert lines_in("0" * (per_line + 1), 20) == 2  # one word broken where it must be
+    assert lines_in("00000 00000 00000", 20) == 1  # 17 digits and spaces: one line
+    assert lines_in("00000 00000 00000 00000", 20) == 2
+    assert lines_in("a\nb\nc", 20) == 3  # each line break a line
+
+
+def _text(characters: int, lines: int = 1) -> str:
+    """Ordinary words filling ``characters`` on ``lines`` lines."""
+    words = ["control", "survey", "photogrammetry", "corridor", "monument", "targets", "adjustment"]
+    per_line = characters // lines
+    out = []
+    for k in range(lines):
+        line, i = "", k
+        while len(line) + len(words[i % len(words)]) + 1 <= per_line - (1 if k < lines - 1 else 0):
+            line = f"{line} {words[i % len(words)]}".strip()
+            i += 1
+        out.append(line.ljust(per_line - (1 if k < lines - 1 else 0), "x"))
+    return "\n".join(out)
+
+
+def _toml(value: object) -> str:
+    if isinstance(value, list):
+        return "[" + ", ".join(_toml(v) for v in value) + "]"
+    return '"' + str(value).replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+
+
+def _scenario(path: Path, fields: dict[str, object]) -> Path:
+    """The US corridor job with ``fields`` ("firm.registration", ...) replaced or added."""
+    text = US_JOB.read_text(encoding="utf-8")
+    for field, value in fields.items():
+        table, key = field.split(".")
+        line = f"{key} = {_toml(value)}"
+        pattern = re.compile(rf"^{key} = .*$", re.M)
+        start = text.index(f"[{table}]")
+        end = text.find("\n[", start + 1)
+        body = text[start:end]
+        if pattern.search(body):
+            body = pattern.sub(lambda _, line=line: line, body, count=1)
+        else:
+            body += f"{line}\n"
+        text = text[:start] + body + text[end:]
+    parse_scenario(text)  # within every limit
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def _longest() -> dict[str, object]:
+    """Every field the bid prints at its limit: its characters on its lines."""
+    fields: dict[str, object] = {
+        field: _text(*limit)
+        for field, limit in TEXT_LIMITS.items()
+        if field.split(".")[0] in ("project", "firm")
+        or field in ("bid.scope", "bid.schedule", "bid.payment_terms", "bid.estimator")
+    }
+    fields["bid.number"] = "SRG-2026-014-R03"  # a real number at its limit
+    assert len(fields["bid.number"]) == TEXT_LIMITS["bid.number"][0]
+    fields["bid.assumptions"] = [_text(ITEM_CHARACTERS) for _ in range(LIST_SLOTS)]
+    fields["bid.exclusions"] = [_text(ITEM_CHARACTERS) for _ in range(LIST_SLOTS)]
+    return fields
+
+
+def _ordinary() -> dict[str, object]:
+    """What the README says one page holds: a four-line address, a 120-character registration,
+    four lines of scope, four assumptions and four exclusions of a line each."""
+    return {
+        "project.client_address": _text(160, 4),
+        "firm.registration": _text(120),
+        "bid.scope": _text(360, 4),
+        "bid.assumptions": [_text(90) for _ in range(4)],
+        "bid.exclusions": [_text(90) for _ in range(4)],
+    }
+
+
+def test_a_text_over_its_limit_is_refused_in_one_line(tmp_path):
+    text = US_JOB.read_text(encoding="utf-8")
+    over = text.replace('name = "Snake River Geomatics, LLC"', f'name = "{"x" * 71}"')
+    with pytest.raises(InputError) as refused:
+        parse_scenario(over)
+    assert "firm.name" in str(
+        refused.value
+    ) and "71 characters on 1 line: at most 70 characters" in str(refused.value)
+    items = text.replace('assumptions = ["Right', f'assumptions = ["{"y" * 161}", "Right')
+    with pytest.raises(InputError) as refused:
+        parse_scenario(items)
+    assert "161 characters: at most 160 an item" in str(refused.value)
+
+
+def _pages(pdf: Path) -> list[list[tuple[float, float, float, float, str]]]:
+    """Each page's words: (x0, y0, x1, y1, text), as pdftotext -bbox reads them."""
+    out = subprocess.run(["pdftotext", "-bbox", str(pdf), "-"], capture_output=True, text=True)
+    pages = []
+    for page in out.stdout.split("<page ")[1:]:
+        words = re.findall(
+            r'<word xMin="([\d.]+)" yMin="([\d.]+)" xMax="([\d.]+)" yMax="([\d.]+)">([^<]*)</word>',
+            page,
+        )
+        pages.append([(float(a), float(b), float(c), float(d), w) for a, b, c, d, w in words])
+    return pages
+
+
+def _collisions(words: list[tuple[float, float, float, float, str]]) -> list[str]:
+    """Pairs of words printed over each other: boxes that overlap across and by more than
+    40 % of a line's height down (a line's box reaches a little into the next one's)."""
+    found = []
+    for i, (x0, y0, x1, y1, a) in enumerate(words):
+        for u0, v0, u1, v1, b in words[i + 1 :]:
+            across = min(x1, u1) - max(x0, u0)
+            down = min(y1, v1) - max(y0, v0)
+            if across > 0.5 and down > 0.4 * min(y1 - y0, v1 - v0):
+                found.append(f"{a!r} over {b!r} at y {y0:.1f}")
+    return found
+
+
+@pytest.mark.libreoffice
+def test_bids_lay_out_cleanly_on_one_page_or_two(tmp_path):
+    require_libreoffice()
+    assert shutil.which("pdftotext"), "poppler's pdftotext reads the bid"
+    jobs = {
+        "default": ROOT / "templates" / "ada_county_2024.toml",
+        "corridor": US_JOB,
+        "issue": _scenario(
+            tmp_path / "issue.toml",
+            {
+                "firm.registration": ISSUE_TEXTS["registration"],
+                "bid.assumptions": ISSUE_TEXTS["assumptions"],
+            },
+        ),
+        "ordinary": _scenario(tmp_path / "ordinary.toml", _ordinary()),
+        "longest": _scenario(tmp_path / "longest.toml", _longest()),
+    }
+    problems = []
+    for name, scenario in jobs.items():
+        pdf = tmp_path / f"{name}.pdf"
+        result = CliRunner().invoke(cli, ["bid", str(scenario), "-o", str(pdf)])
+        assert result.exit_code == 0, result.output
+        pages = _pages(pdf)
+        for k, words in enumerate(pages):
+            problems += [f"{name} p{k + 1}: {c}" for c in _collisions(words)]
+            heights = sorted(y1 - y0 for _, y0, _, y1, _ in words)
+            # 7 pt type on paper: a word's box is about 1.2 times the type's size
+            assert heights[len(heights) // 2] >= 7 * 1.2, (name, k)
+        texts = [[w[4] for w in page] for page in pages]
+        if name == "longest":
+            assert len(pages) == 2, name
+            printed = {w for page in texts for w in page}
+            joined = "".join(w for page in texts for w in page)  # a word broken over lines
+            for field, value in _longest().items():  # no text cut at its cell's edge
+                for item in value if isinstance(value, list) else [value]:
+                    if field != "project.notes":  # the Pricing sheet's, not the bid's
+                        last = item.split()[-1]
+                        assert last in printed or (" " not in item and last in joined), field
+            second = " ".join(texts[1])
+            assert sum(h in texts[1] for h in HEADINGS) >= 2, second[:300]
+            assert "BID" not in texts[1]  # the letterhead once; the footer names the bid
+        else:
+            assert len(pages) == 1, name
+        for words in texts:  # a heading is never the last thing on its page
+            last_lines = " ".join(words[-12:])
+            assert not any(last_lines.rstrip().endswith(h) for h in HEADINGS), name
+    assert problems == []
