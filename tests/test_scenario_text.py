@@ -67,8 +67,8 @@ def test_an_edit_made_in_libreoffice_comes_back_into_the_users_file(tmp_path):
     require_libreoffice()
     built, typed = tmp_path / "job.xlsx", tmp_path / "typed.xlsx"
     _run("build", str(US_JOB), "-o", str(built))
-    edits = [
-        (L.INPUTS_SHEET, f"{L.VALUE_COL}{L.input_row(0)}", "40000000"),  # A, in m²
+    edits = [  # with a block A is its length × width: the length alone is typed (issue 41)
+        (L.INPUTS_SHEET, f"{L.SIGMA_COL}{L.input_row(0)}", "4000000"),  # A's sigma, in m²
         (L.INPUTS_SHEET, f"{L.VALUE_COL}{L.BLOCK_ROWS['length']}", "33796.224"),  # 21 mi
     ]
     libreoffice_type([(built, typed, edits)])
@@ -77,12 +77,15 @@ def test_an_edit_made_in_libreoffice_comes_back_into_the_users_file(tmp_path):
     mine, back = US_JOB.read_text(encoding="utf-8"), out.read_text(encoding="utf-8")
     assert _comments(back) == _comments(mine) and _tables(back) == _tables(mine)
     changed = [(a, b) for a, b in zip(mine.splitlines(), back.splitlines(), strict=True) if a != b]
+    area = 21 * 5280 * 3900 / 43_560  # 21 mi × 3,900 ft in acres (NIST's), the block's
     assert changed == [
         ('length = "20 mi"  # along the highway', 'length = "21 mi"  # along the highway'),
         ('A = { value = 9490, sigma = 949, unit = "acres" }',
-         f'A = {{value = {4e7 / 4046.8564224:.12g}, sigma = 949.0, unit = "acres"}}'),  # NIST
+         f'A = {{value = {area:.12g}, sigma = {4e6 / 4046.8564224:.12g}, unit = "acres"}}'),
     ]  # fmt: skip
-    assert load_scenario(out).inputs["A"].value == pytest.approx(4e7, rel=1e-11)
+    back_a = load_scenario(out).inputs["A"]
+    assert back_a.value == pytest.approx(33796.224 * 3900 * 0.3048, rel=1e-12)
+    assert back_a.sigma == pytest.approx(4e6, rel=1e-11)
 
 
 @pytest.mark.parametrize("program", ["libreoffice", "gnumeric"])

@@ -153,7 +153,9 @@ def scenario_document(scenario: Scenario, template: str, origin: str = "") -> st
         for key, value in table.items():
             if key in doc[name]:  # type: ignore[operator]
                 item = doc[name][key]  # type: ignore[index]
-                if (name, key) == ("inputs", "A") and _block_area_kept(item, value, scenario):
+                if (name, key) == ("inputs", "A") and _block_area_kept(
+                    item, value, scenario, doc.get("block")
+                ):
                     continue
                 if not _means(item, value):
                     doc[name][key] = _inline(value)  # type: ignore[index]
@@ -208,14 +210,19 @@ def _defaults(scenario: Scenario) -> dict[str, Any]:
     }
 
 
-def _block_area_kept(item: Any, value: Any, scenario: Scenario) -> bool:
+def _block_area_kept(item: Any, value: Any, scenario: Scenario, block: Any) -> bool:
     """Whether a template's A, with a block, still means the scenario's: the same but for a
-    typed value the reader replaces by length × width (one within the block's tolerance)."""
+    typed value the reader replaces by length × width (one within the block's tolerance),
+    and the template's block (``block``) still the scenario's: a block edited in the
+    workbook takes its area with it, so the file then says the area priced."""
     from ..core.errors import Problem
-    from .block import block_area
+    from .block import block_area, read_block
 
     held = item.unwrap() if hasattr(item, "unwrap") else item
     if not scenario.block.given or not isinstance(held, dict) or not isinstance(value, dict):
+        return False
+    sides = read_block(block.unwrap() if hasattr(block, "unwrap") else block, [])
+    if (sides.length, sides.width) != (scenario.block.length, scenario.block.width):
         return False
     problems: list[Problem] = []
     replaced = block_area(held, scenario.block, problems)

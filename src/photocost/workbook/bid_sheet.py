@@ -534,6 +534,9 @@ def _acceptance(ws: Worksheet, est: Estimate, row: int) -> None:
     ours = Words("For ").text(f'IF({firm}="","the firm",{firm})', bidder.name or "the firm")
     _write(ws, f"B{row + 1}", ours.say(":"), span=False)
     ws.merge_cells(f"B{row + 1}:C{row + 1}")
+    ws.row_dimensions[row + 1].height = None  # measured again, the firm's line at B to C
+    fit_row(ws, f"A{row + 1}", "A")
+    fit_row(ws, f"B{row + 1}", "C")
     estimator = L.bid_meta_ref("estimator")
     named = Words("Name and title: ").text(
         f'IF({estimator}="","{_LINE}",{estimator})', terms.estimator or _LINE
