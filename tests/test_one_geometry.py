@@ -194,6 +194,20 @@ def test_flightplan_names_the_block_apart_from_the_extent_flown():
     assert f"photo scale f/H               1 : {1 / est.outputs['S']:,.0f}" in result.output
 
 
+def test_one_job_has_one_photo_scale(tmp_path):
+    # the Flight plan sheet's plan (the job's camera) and the bid's scope state one scale
+    from photocost.workbook.flight_sheet import FLIGHT_ROWS
+
+    for source in (US_JOB, ROOT / "templates" / "ada_county_1978.toml"):
+        path = tmp_path / f"{source.stem}.xlsx"
+        build_workbook(load_scenario(source), 0).save(path)
+        wb = openpyxl.load_workbook(path, data_only=True)
+        row = FLIGHT_ROWS["scale_words"][0]
+        sheet = wb[L.FLIGHT][f"{L.FLIGHT_VALUE_COL}{row}"].value
+        scope = wb[L.BID][L.CLIENT_SCOPE_CELL].value
+        assert sheet.startswith("1:") and f"at a scale of {sheet} from" in scope, (sheet, scope)
+
+
 @pytest.mark.libreoffice
 def test_a_length_typed_in_libreoffice_prices_the_job_the_command_line_prices(tmp_path):
     require_libreoffice()

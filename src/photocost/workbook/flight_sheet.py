@@ -66,7 +66,7 @@ FLIGHT_NAMES = {
 _PLAN = {
     "F": ("ground side of one photo F = H/f·D, m", "=FP_H/FP_FOCAL*FP_D"),
     "scale": ("photo scale f/H", "=FP_FOCAL/FP_H"),
-    "scale_words": ("photo scale", '="1 : "&ROUND(FP_H/FP_FOCAL,0)'),
+    "scale_words": ("photo scale", '="1:"&FIXED(FP_H/FP_FOCAL,0)'),
     "strips_exact": (
         "strips (W − F)/((1 − LO)·F) + 1, at least 1",
         "=MAX(1,(FP_W-{F})/((1-FP_LO)*{F})+1)",
@@ -175,7 +175,7 @@ def _plan(ws: Worksheet, values: dict[str, float]) -> FlightPlan:
     """The flight plan of the inputs: photo side and scale, strips, photos, line length."""
     plan = flight_plan(values)
     plan_values = {key: getattr(plan, key, None) for key in FLIGHT_ROWS}
-    plan_values["scale_words"] = f"1 : {fixed(values['H'] / values['f']).replace(',', '')}"
+    plan_values["scale_words"] = f"1:{fixed(values['H'] / values['f'])}"  # as the bid writes it
     header(ws, min(L.FLIGHT_PLAN_ROWS.values()) - 1, ("the report's flight plan", "value"))
     _results(ws, FLIGHT_ROWS, plan_values)
     return plan
