@@ -209,6 +209,37 @@ def text_limits_table() -> str:
     return "\n".join(rows)
 
 
+def compare_table() -> str:
+    """The US corridor job against itself with a 10 % dearer office day, on 10,000 trials."""
+    from dataclasses import replace
+
+    import numpy as np
+
+    from photocost.project.compare import compare
+    from photocost.project.estimate import run_estimate
+    from photocost.project.numbers import money, percent
+    from photocost.project.scenario import load_scenario
+
+    job = load_scenario(ROOT / "tests" / "scenarios" / "us_corridor.toml")
+    inputs = dict(job.inputs)
+    inputs["CPOP"] = replace(inputs["CPOP"], value=inputs["CPOP"].value * 1.1)
+    dearer = replace(job, inputs=inputs)
+    result = compare([job, dearer], ["the job", "a 10 % dearer office day"], 10_000)
+    d = result.differences[0]
+    spreads = [run_estimate(s, mc_samples=10_000).monte_carlo.sd for s in (job, dearer)]
+    rows = ["| plan | TPCOST ± sigma | P50 | P80 |", "|---|---|---|---|"]
+    for p in result.plans:
+        cells = (f"{money(p.tpcost)} ± {money(p.sigma)}", money(p.p50), money(p.p80))
+        rows.append(f"| {p.name} | " + " | ".join(cells) + " |")
+    rows += [
+        "",
+        f"The dearer day less the job, trial by trial: P10 {money(d.p10)}, P50 {money(d.p50)}, "
+        f"P90 {money(d.p90)}, sd {money(d.sd)}; cheaper in {percent(100 * d.chance_cheaper)} of "
+        f"the trials. The two plans' trial spreads added would be {money(np.hypot(*spreads))}.",
+    ]
+    return "\n".join(rows)
+
+
 def blocks() -> dict[str, str]:
     """Generated block name → its Markdown."""
     sys.path.insert(0, str(ROOT))  # the tamper catalogue lives with the tests that prove it
@@ -223,6 +254,7 @@ def blocks() -> dict[str, str]:
         "risk": risk_table(),
         "profile": profile_table(),
         "text-limits": text_limits_table(),
+        "compare": compare_table(),
     }
 
 

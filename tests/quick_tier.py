@@ -23,6 +23,9 @@ SLOW_FIXTURES = frozenset({"saved_by_libreoffice", "saved_small", "engines"})
 #: "module::test" measured over a second (its slowest parameter)
 SLOW_TESTS = frozenset(
     {
+        "test_compare::test_the_paired_spread_is_the_differences_own_not_the_two_added",
+        "test_compare::test_a_plan_against_itself_differs_by_nothing_in_every_trial",
+        "test_compare::test_compare_prints_each_plan_and_each_difference_and_json",
         "test_one_geometry::test_the_workbooks_area_is_the_blocks_formula_and_not_editable",
         "test_one_geometry::test_a_longer_corridor_never_flies_fewer_photos_or_strips",
         "test_unpriced::test_the_bid_covers_80_percent_of_all_trials_within_the_binomial_precision",
