@@ -253,7 +253,7 @@ def blocks() -> dict[str, str]:
         "price": price_table(),
         "risk": risk_table(),
         "profile": profile_table(),
-        "text-limits": text_limits_table(),
+        "limits": text_limits_table(),
         "compare": compare_table(),
     }
 

@@ -33,7 +33,9 @@ def _difference_lines(d: Difference, currency: str) -> list[str]:
     tasks = [f"{task} {_signed(v, currency)}" for task, v in d.by_task.items() if v]
     lines.append("    by task (the mean difference): " + ("; ".join(tasks) or "none"))
     if d.drivers:
-        drivers = ", ".join(f"{input_spec(s).label} {r:+.2f}" for s, r in d.drivers.items())
+        drivers = ", ".join(
+            f"{input_spec(s).label} {r:+.2f}".replace("-", "−") for s, r in d.drivers.items()
+        )
         lines.append(f"    what drives it (rank correlation with the difference): {drivers}")
     return lines
 
