@@ -34,7 +34,8 @@ def _difference_lines(d: Difference, currency: str) -> list[str]:
     lines.append("    by task (the mean difference): " + ("; ".join(tasks) or "none"))
     if d.drivers:
         drivers = ", ".join(
-            f"{input_spec(s).label} {r:+.2f}".replace("-", "−") for s, r in d.drivers.items()
+            f"{input_spec(s).label} {'−' if r < 0 else '+'}{abs(r):.2f}"
+            for s, r in d.drivers.items()
         )
         lines.append(f"    what drives it (rank correlation with the difference): {drivers}")
     return lines
