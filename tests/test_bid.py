@@ -229,7 +229,9 @@ def test_print_setup(built):
         assert ws.page_setup.fitToWidth == 1 and ws.sheet_properties.pageSetUpPr.fitToPage
         assert "&D" not in (ws.oddHeader.right.text or "")  # the print date: not the bid's
     assert client.print_area == f"'Bid'!$A$1:$C${L.CLIENT_ROWS['end']}"
-    assert client.print_title_rows == "$1:$4"  # the firm on every page
+    # the letterhead printed once (issue 43): a second page's footer names the bid and firm
+    assert client.print_title_rows is None
+    assert "bid EX-2026-001" in client.oddFooter.right.text
     assert client.page_setup.fitToHeight == 1
     assert "&P" in client.oddFooter.center.text and "EX-2026-001" in client.oddFooter.right.text
 

@@ -333,15 +333,21 @@ def test_markups_reach_the_client_only_when_asked(tmp_path, full):
 def test_a_long_firm_text_takes_a_second_page_with_the_firm_on_it(tmp_path, full):
     require_libreoffice()
     path = tmp_path / "long.toml"
-    long = " ".join(["Our field crews carry survey-grade GNSS receivers on every site."] * 30)
-    path.write_text(full.read_text().replace('scope = "', f'scope = "{long} ', 1))
+    long = " ".join(["Our field crews carry survey-grade GNSS receivers on every site."] * 8)
+    items = ", ".join(f'"{long[:150]} ({k})"' for k in range(6))  # six long ones of each
+    text = full.read_text().replace('scope = "', f'scope = "{long} ', 1)
+    text = re.sub(r"^assumptions = .*$", f"assumptions = [{items}]", text, count=1, flags=re.M)
+    path.write_text(
+        re.sub(r"^exclusions = .*$", f"exclusions = [{items}]", text, count=1, flags=re.M)
+    )
     out = tmp_path / "long.pdf"
     assert run("bid", path, "-o", out).exit_code == 0
     assert pages(out) == 2
     second = subprocess.run(
         ["pdftotext", "-f", "2", "-l", "2", out, "-"], capture_output=True, text=True, check=True
     ).stdout
-    assert "Snake River Photogrammetry LLC" in second  # the letterhead repeats
+    # the letterhead printed once (issue 43); the second page's footer names the bid and firm
+    assert "Snake River Photogrammetry…" in second and "bid " in second
 
 
 @pytest.mark.libreoffice

@@ -192,15 +192,18 @@ def test_the_names_a_footer_prints_edited_in_libreoffice_verify_clean(tmp_path):
     require_libreoffice()
     path = tmp_path / "named.xlsx"
     text = template_path("ada_county_1978.toml").read_text(encoding="utf-8")
-    text = text.replace('"Example Aerial Survey Co."', '"Crossfield & Sons"')
+    # long names, which a footer cuts at a word (issue 43): the cut names verify alike too
+    text = text.replace(
+        '"Example Aerial Survey Co."', '"Crossfield & Sons Photogrammetric Surveys"'
+    )
     text = text.replace('"EX-2026-001"', '"2026-014"')
     build_workbook(parse_scenario(text, "named.toml"), TRIALS).save(path)
     built = load_workbook(path)
     assert "Crossfield && Sons" in built[L.COSTS].oddFooter.right.text
     assert "bid 2026-014" in built[L.BID].oddFooter.right.text
     edits = [
-        (L.PRICING, L.bid_meta_cell("project"), "Boise corridor"),
-        (L.PRICING, L.detail_cell("firm"), "Crossfield Surveys"),
+        (L.PRICING, L.bid_meta_cell("project"), "Boise corridor design control, phase two"),
+        (L.PRICING, L.detail_cell("firm"), "Crossfield Surveys and Photogrammetry Partners"),
         (L.PRICING, L.detail_cell("bid number"), "2027-001"),
     ]
     (saved,) = libreoffice_type([(path, tmp_path / "renamed.xlsx", edits)])

@@ -17,7 +17,7 @@ from typing import Any
 from openpyxl.styles.colors import COLOR_INDEX
 from openpyxl.utils import column_index_from_string
 
-from ..workbook.style import FOOTER_FIRM, FOOTER_NAME, FRACTION
+from ..workbook.style import FOOTER_FIRM, FOOTER_NAME, FRACTION, cut_name
 from .cell_audit import style_key
 from .editable_audit import validation_map
 from .findings import Finding
@@ -226,7 +226,7 @@ def _page(ws: Any, renames: Renames = ()) -> tuple[Any, ...]:
     def built(words: str) -> str:
         for now, then in renames:
             for cut in (None, FOOTER_NAME, FOOTER_FIRM):  # a footer cuts a name to fit
-                words = words.replace(_escaped(now[:cut]), _escaped(then[:cut]))
+                words = words.replace(_escaped(cut_name(now, cut)), _escaped(cut_name(then, cut)))
         return words
 
     header = tuple(text(ws.oddHeader, side) for side in ("left", "center", "right"))

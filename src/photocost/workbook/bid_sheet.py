@@ -44,6 +44,7 @@ from .style import (
     HEADER_FONT,
     TITLE_FONT,
     WRAP,
+    cut_name,
     header,
     printed,
     protect,
@@ -150,10 +151,10 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     # the bid's number and the firm, the project, not the sheet's name: each name cut so the
     # three sections stay clear of each other (issue 43; the number is short by its limit)
     number_words = f"bid {terms.number}" if terms.number else ""
-    whose = (number_words, bidder.name[:FOOTER_FIRM])
+    whose = (number_words, cut_name(bidder.name, FOOTER_FIRM))
     ws.oddFooter.right.text = " · ".join(t for t in whose if t).replace("&", "&&")
     ws.print_options.horizontalCentered = True  # the margins balanced on the page
-    ws.oddFooter.left.text = project.name[:FOOTER_NAME].replace("&", "&&")
+    ws.oddFooter.left.text = cut_name(project.name, FOOTER_NAME).replace("&", "&&")
     protect(ws)
 
 

@@ -192,10 +192,19 @@ def printed(
 FOOTER_NAME, FOOTER_FIRM = 34, 28
 
 
+def cut_name(name: str, most: int | None) -> str:
+    """``name`` as a footer prints it: whole when it fits ``most`` characters (None: any),
+    else cut at a word before it, an ellipsis after."""
+    if most is None or len(name) <= most:
+        return name
+    head = name[: most - 1]
+    return (head.rsplit(" ", 1)[0] if " " in head else head).rstrip(" ,·-") + "…"
+
+
 def footer(ws: Worksheet) -> None:
     """The printed pages' footer: the project and the sheet, the page, the firm."""
     project, firm = (
-        getattr(ws.parent, k, "")[:cut].replace("&", "&&")
+        cut_name(getattr(ws.parent, k, ""), cut).replace("&", "&&")
         for k, cut in (("project", FOOTER_NAME), ("firm", FOOTER_FIRM))
     )
     ws.oddFooter.left.text = f"{project} · &A" if project else "&A"  # whose, and which sheet
