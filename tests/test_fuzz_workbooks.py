@@ -132,3 +132,24 @@ def test_a_formula_cell_gone_from_the_file_is_a_finding_not_a_traceback(small):
     findings = audit(found, expected)
     gone = [f for f in findings if (f.sheet, f.cell) == (L.MODEL, coord)]
     assert gone and gone[0].kind == "formula-constant" and gone[0].found is None
+
+
+def test_a_validation_formula_that_does_not_read_is_a_finding(tmp_path, small):
+    # hypothesis's find (a quote written into an input's validation rule): verify audited
+    # it with openpyxl's tokenizer, which raised; an unreadable rule is now a changed one
+    from photocost.verify.findings import Finding
+
+    data, expected = small
+    with zipfile.ZipFile(io.BytesIO(data)) as src:
+        sheet = src.read("xl/worksheets/sheet1.xml").decode()
+    assert "<formula1>AND(ISNUMBER(" in sheet  # an input's rule
+    broken = sheet.replace("<formula1>AND(ISNUMBER(", '<formula1>AND(ISNUMBER("', 1).encode()
+    out = io.BytesIO()
+    with zipfile.ZipFile(io.BytesIO(data)) as src, zipfile.ZipFile(out, "w") as dst:
+        for item in src.namelist():
+            dst.writestr(item, broken if item == "xl/worksheets/sheet1.xml" else src.read(item))
+    path = tmp_path / "quoted.xlsx"
+    path.write_bytes(out.getvalue())
+    found = workbook_from_bytes(read_untrusted(path), shown=str(path))
+    findings = audit(found, expected)
+    assert any(isinstance(f, Finding) and f.kind == "validation-changed" for f in findings)

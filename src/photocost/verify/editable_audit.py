@@ -13,7 +13,7 @@ import re
 from typing import Any
 
 from openpyxl.formula import Tokenizer
-from openpyxl.formula.tokenizer import Token
+from openpyxl.formula.tokenizer import Token, TokenizerError
 
 from ..core.catalogue import INPUT_SYMBOLS, INPUTS
 from ..core.validation import check_sigma, check_value
@@ -125,12 +125,17 @@ def audit_editable(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
 def _bound(formula: Any) -> tuple[Any, ...]:
     """A validation's formula as compared: its tokens, each number as a number (``1e-12`` and
     ``0.000000000001`` alike, as Gnumeric and the generator spell it), names and functions in
-    capitals, without the leading ``=`` or spaces."""
+    capitals, without the leading ``=`` or spaces; a formula that does not read (a stray
+    quote) as its text, unlike any the generator writes."""
     text = "" if formula is None else str(formula).strip().removeprefix("=")
     if not text:
         return ()
+    try:
+        items = Tokenizer("=" + text).items
+    except (TokenizerError, IndexError):  # openpyxl's tokenizer on unbalanced input
+        return ("not a formula", text)
     tokens = []
-    for token in Tokenizer("=" + text).items:
+    for token in items:
         if token.type == Token.WSPACE:
             continue
         if token.type == Token.OPERAND and token.subtype == Token.NUMBER:
