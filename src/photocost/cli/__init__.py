@@ -13,7 +13,7 @@ import click
 
 from .._version import __version__
 from ..core.errors import PhotocostError
-from . import addin, gps, history, project, verify, workbook
+from . import addin, compare, gps, history, project, verify, workbook
 from .common import EXIT_REFUSED
 
 __all__ = ["cli", "main"]
@@ -51,7 +51,7 @@ def cli() -> None:
 
 
 #: the command modules in the order a project uses their commands
-for _module in (project, workbook, verify, gps, addin, history):
+for _module in (project, workbook, verify, compare, gps, addin, history):
     for _command in _module.COMMANDS:
         cli.add_command(_command)
 
