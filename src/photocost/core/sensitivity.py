@@ -20,7 +20,7 @@ import numpy as np
 from .catalogue import INPUT_SYMBOLS
 from .montecarlo import TrialTable
 
-__all__ = ["RANK_TOLERANCE", "by_size", "rank_correlations", "ranks"]
+__all__ = ["RANK_TOLERANCE", "by_size", "rank_correlation", "rank_correlations", "ranks"]
 
 #: rank correlations closer than this are a tie in the ordering, kept in input order
 RANK_TOLERANCE = 1e-12
@@ -37,16 +37,22 @@ def rank_correlations(
     """Each input's rank correlation with ``output`` over the table's trials, catalogue order
     (NaN for an input whose sigma is 0)."""
     target = ranks(table.outputs[output])
-    found = {}
-    for symbol in INPUT_SYMBOLS:
-        mine = table.percentiles[symbol]
-        spread = mine.std() * target.std() if sigmas[symbol] else 0.0
-        found[symbol] = (
-            float(np.mean((mine - mine.mean()) * (target - target.mean())) / spread)
-            if spread
-            else float("nan")
-        )
-    return found
+    return {
+        symbol: rank_correlation(table.percentiles[symbol], target)
+        if sigmas[symbol]
+        else float("nan")
+        for symbol in INPUT_SYMBOLS
+    }
+
+
+def rank_correlation(percentiles: np.ndarray, target: np.ndarray) -> float:
+    """An input's rank correlation with an outcome: the correlation of its percentiles in
+    its own distribution (its draws' ranks, as uniforms) with the outcome's ``ranks``; NaN
+    when either does not vary."""
+    spread = percentiles.std() * target.std()
+    if not spread:
+        return float("nan")
+    return float(np.mean((percentiles - percentiles.mean()) * (target - target.mean())) / spread)
 
 
 def by_size(correlations: dict[str, float]) -> list[str]:

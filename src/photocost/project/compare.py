@@ -21,7 +21,7 @@ import numpy as np
 
 from ..core.catalogue import INPUT_SYMBOLS, TASKS
 from ..core.montecarlo import TrialTable
-from ..core.sensitivity import by_size, ranks
+from ..core.sensitivity import by_size, rank_correlation, ranks
 from .estimate import Estimate, run_estimate
 from .scenario import Scenario
 
@@ -103,14 +103,12 @@ def _difference(name: str, against: str, base: Estimate, alternative: Estimate) 
     a_costs = _task_costs(base, base.trials())
     b_costs = _task_costs(alternative, alternative.trials())
     by_task = {t: float(np.mean((b_costs[t] - a_costs[t])[both])) for t in TASKS}
-    target = ranks(d)
-    found = {}
-    for symbol in INPUT_SYMBOLS:  # the shared uniform: one percentile for both plans
-        mine = base.trials().percentiles[symbol][both]
-        spread = mine.std() * target.std()
-        if spread > 0:
-            found[symbol] = float(np.mean((mine - mine.mean()) * (target - target.mean())) / spread)
-    drivers = {s: found[s] for s in by_size(found)[:DRIVERS]}
+    target, drawn = ranks(d), base.trials().percentiles
+    found = {  # the shared uniform: one percentile for both plans
+        s: rank_correlation(drawn[s][both], target) for s in INPUT_SYMBOLS
+    }
+    varied = {s: r for s, r in found.items() if r == r}  # an input that does not vary: none
+    drivers = {s: varied[s] for s in by_size(varied)[:DRIVERS]}
     p10, p50, p90 = (float(v) for v in np.percentile(d, (10, 50, 90))) if d.size else (np.nan,) * 3
     return Difference(
         name, against, p10, p50, p90, float(d.mean()), float(d.std(ddof=1)) if d.size > 1 else 0.0,
