@@ -19,16 +19,15 @@ from click.testing import CliRunner
 
 from photocost.cli import cli
 from photocost.core.errors import InputError
-from photocost.project.bid_terms import LIST_SLOTS
 from photocost.project.scenario import parse_scenario
-from photocost.project.text_limits import ITEM_CHARACTERS, TEXT_LIMITS
 from photocost.workbook.font_widths import UNITS_PER_EM, WIDTHS
 from photocost.workbook.text_fit import lines_in
 
 from .harness import require_libreoffice
+from .long_texts import US_JOB, longest, ordinary, scenario_with
+from .print_geometry import BOX_PER_POINT, SMALLEST_TYPE
 
 ROOT = Path(__file__).resolve().parent.parent
-US_JOB = ROOT / "tests" / "scenarios" / "us_corridor.toml"
 #: the issue's firm: a 68-character registration, a three-line address, three assumptions
 ISSUE_TEXTS = {
     "registration": "Idaho PLS Corp. Reg. C-1182 · ASPRS Certified Photogrammetrist #1456",
@@ -67,73 +66,6 @@ def test_lines_are_counted_by_hand():
     assert lines_in("00000 00000 00000", 20) == 1  # 17 digits and spaces: one line
     assert lines_in("00000 00000 00000 00000", 20) == 2
     assert lines_in("a\nb\nc", 20) == 3  # each line break a line
-
-
-def _text(characters: int, lines: int = 1) -> str:
-    """Ordinary words filling ``characters`` on ``lines`` lines."""
-    words = ["control", "survey", "photogrammetry", "corridor", "monument", "targets", "adjustment"]
-    per_line = characters // lines
-    out = []
-    for k in range(lines):
-        line, i = "", k
-        while len(line) + len(words[i % len(words)]) + 1 <= per_line - (1 if k < lines - 1 else 0):
-            line = f"{line} {words[i % len(words)]}".strip()
-            i += 1
-        out.append(line.ljust(per_line - (1 if k < lines - 1 else 0), "x"))
-    return "\n".join(out)
-
-
-def _toml(value: object) -> str:
-    if isinstance(value, list):
-        return "[" + ", ".join(_toml(v) for v in value) + "]"
-    return '"' + str(value).replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
-
-
-def _scenario(path: Path, fields: dict[str, object]) -> Path:
-    """The US corridor job with ``fields`` ("firm.registration", ...) replaced or added."""
-    text = US_JOB.read_text(encoding="utf-8")
-    for field, value in fields.items():
-        table, key = field.split(".")
-        line = f"{key} = {_toml(value)}"
-        pattern = re.compile(rf"^{key} = .*$", re.M)
-        start = text.index(f"[{table}]")
-        end = text.find("\n[", start + 1)
-        body = text[start:end]
-        if pattern.search(body):
-            body = pattern.sub(lambda _, line=line: line, body, count=1)
-        else:
-            body += f"{line}\n"
-        text = text[:start] + body + text[end:]
-    parse_scenario(text)  # within every limit
-    path.write_text(text, encoding="utf-8")
-    return path
-
-
-def _longest() -> dict[str, object]:
-    """Every field the bid prints at its limit: its characters on its lines."""
-    fields: dict[str, object] = {
-        field: _text(*limit)
-        for field, limit in TEXT_LIMITS.items()
-        if field.split(".")[0] in ("project", "firm")
-        or field in ("bid.scope", "bid.schedule", "bid.payment_terms", "bid.estimator")
-    }
-    fields["bid.number"] = "SRG-2026-014-R03"  # a real number at its limit
-    assert len(fields["bid.number"]) == TEXT_LIMITS["bid.number"][0]
-    fields["bid.assumptions"] = [_text(ITEM_CHARACTERS) for _ in range(LIST_SLOTS)]
-    fields["bid.exclusions"] = [_text(ITEM_CHARACTERS) for _ in range(LIST_SLOTS)]
-    return fields
-
-
-def _ordinary() -> dict[str, object]:
-    """What the README says one page holds: a four-line address, a 120-character registration,
-    four lines of scope, four assumptions and four exclusions of a line each."""
-    return {
-        "project.client_address": _text(160, 4),
-        "firm.registration": _text(120),
-        "bid.scope": _text(360, 4),
-        "bid.assumptions": [_text(90) for _ in range(4)],
-        "bid.exclusions": [_text(90) for _ in range(4)],
-    }
 
 
 def test_a_text_over_its_limit_is_refused_in_one_line(tmp_path):
@@ -183,15 +115,15 @@ def test_bids_lay_out_cleanly_on_one_page_or_two(tmp_path):
     jobs = {
         "default": ROOT / "templates" / "ada_county_2024.toml",
         "corridor": US_JOB,
-        "issue": _scenario(
+        "issue": scenario_with(
             tmp_path / "issue.toml",
             {
                 "firm.registration": ISSUE_TEXTS["registration"],
                 "bid.assumptions": ISSUE_TEXTS["assumptions"],
             },
         ),
-        "ordinary": _scenario(tmp_path / "ordinary.toml", _ordinary()),
-        "longest": _scenario(tmp_path / "longest.toml", _longest()),
+        "ordinary": scenario_with(tmp_path / "ordinary.toml", ordinary()),
+        "longest": scenario_with(tmp_path / "longest.toml", longest()),
     }
     problems = []
     for name, scenario in jobs.items():
@@ -202,14 +134,14 @@ def test_bids_lay_out_cleanly_on_one_page_or_two(tmp_path):
         for k, words in enumerate(pages):
             problems += [f"{name} p{k + 1}: {c}" for c in _collisions(words)]
             heights = sorted(y1 - y0 for _, y0, _, y1, _ in words)
-            # 7 pt type on paper: a word's box is about 1.2 times the type's size
-            assert heights[len(heights) // 2] >= 7 * 1.2, (name, k)
+            # 7 pt type on paper, measured as a word's box (print_geometry.BOX_PER_POINT)
+            assert heights[len(heights) // 2] >= SMALLEST_TYPE * BOX_PER_POINT, (name, k)
         texts = [[w[4] for w in page] for page in pages]
         if name == "longest":
             assert len(pages) == 2, name
             printed = {w for page in texts for w in page}
             joined = "".join(w for page in texts for w in page)  # a word broken over lines
-            for field, value in _longest().items():  # no text cut at its cell's edge
+            for field, value in longest().items():  # no text cut at its cell's edge
                 for item in value if isinstance(value, list) else [value]:
                     if field != "project.notes":  # the Pricing sheet's, not the bid's
                         last = item.split()[-1]

@@ -18,8 +18,11 @@ from photocost.project.numbers import money
 from photocost.project.scenario import load_scenario, template_path
 from photocost.workbook import layout as L
 from photocost.workbook.cached_values import fixed
+from photocost.workbook.style import FOOTER_NAME, cut_name
 
 from .harness import require_libreoffice
+from .long_texts import US_JOB, longest, scenario_with
+from .print_geometry import BOX_PER_POINT, SMALLEST_TYPE
 
 #: one worker prints both workbooks, once
 pytestmark = [pytest.mark.libreoffice, pytest.mark.xdist_group("print")]
@@ -30,24 +33,37 @@ FOOTER = re.compile(r"^\s*(\S.*?)\s+Page \d+ of \d+", re.M)
 
 
 #: the workbooks printed: the two calibration projects, one with every distribution and
-#: groups (its Inputs sheet prints the distribution columns, its Risk sheet what moves the cost)
-#: and one priced with a firm's factors (its Calibration sheet)
-PRINTED = ["ada", "brown", "skewed", "calibrated"]
+#: groups (its Inputs sheet prints the distribution columns, its Risk sheet what moves the cost),
+#: one priced with a firm's factors (its Calibration sheet), a US corridor job, and that job with
+#: every text at its limit (issue 43)
+PRINTED = ["ada", "brown", "skewed", "calibrated", "corridor", "long"]
 
 
 @pytest.fixture(scope="module")
-def sources(tmp_path_factory, built, skewed, calibrated):
+def jobs(tmp_path_factory, ada, brown, skewed) -> dict:
+    """Each printed workbook's scenario: name → it."""
+    folder = tmp_path_factory.mktemp("long-texts")
+    return {
+        "ada": ada,
+        "brown": brown,
+        "skewed": skewed,
+        # the shipped example: its Calibration sheet prints the factors, then their record
+        "calibrated": load_scenario(template_path("ada_county_calibrated.toml")),
+        "corridor": load_scenario(US_JOB),
+        "long": load_scenario(scenario_with(folder / "long.toml", longest())),
+    }
+
+
+@pytest.fixture(scope="module")
+def sources(tmp_path_factory, built, jobs):
     """Each printed workbook: name → its file."""
     from photocost.workbook.build import write_workbook
 
     folder = tmp_path_factory.mktemp("more-print")
+    more = {name: jobs[name] for name in PRINTED if name not in built}
     return {
         **built,
-        "skewed": write_workbook(skewed, folder / "skewed.xlsx"),
-        # the shipped example: its Calibration sheet prints the factors, then their record
-        "calibrated": write_workbook(
-            load_scenario(template_path("ada_county_calibrated.toml")), folder / "calibrated.xlsx"
-        ),
+        **{name: write_workbook(job, folder / f"{name}.xlsx") for name, job in more.items()},
     }
 
 
@@ -65,8 +81,20 @@ def pdfs(tmp_path_factory, sources):
     if shutil.which("pdftotext") is None:
         pytest.fail("pdftotext is missing: install poppler-utils")
     out = tmp_path_factory.mktemp("print")
-    printed = libreoffice_recalculate([sources[name] for name in PRINTED], out, to="pdf")
-    return dict(zip(PRINTED, printed, strict=True))
+    names = [*PRINTED, "type"]
+    files = [sources[name] for name in PRINTED] + [_type_sample(out / "type.xlsx")]
+    printed = libreoffice_recalculate(files, out / "pdf", to="pdf")
+    return dict(zip(names, printed, strict=True))
+
+
+def _type_sample(path):
+    """A workbook of one line of 11 pt text printed at 100 %: the measure of a word's box."""
+    import openpyxl
+
+    wb = openpyxl.Workbook()
+    wb.active["A1"] = "Measured type"
+    wb.save(path)
+    return path
 
 
 @pytest.fixture(scope="module")
@@ -118,13 +146,15 @@ SCIENTIFIC = re.compile(r"^-?\d\.\d+E[-+]\d+$")
 def sheet_of(page: str, project: str = "") -> str:
     match = FOOTER.search(page)
     assert match, f"a page without the footer: {page[:200]!r}"
-    found = match.group(1)  # "project · sheet"; the client's Bid: the project alone
-    return L.BID if project and found == project else found.rsplit(" · ", 1)[-1]
+    found = match.group(1)  # "project · sheet"; the client's Bid: the project alone (a long
+    # name cut as the footer cuts it)
+    bid = project and found in (project, cut_name(project, FOOTER_NAME))
+    return L.BID if bid else found.rsplit(" · ", 1)[-1]
 
 
 @pytest.mark.parametrize("name", PRINTED)
-def test_each_sheet_prints_on_its_documented_pages(printed, name, request):
-    project = request.getfixturevalue(name).project.name
+def test_each_sheet_prints_on_its_documented_pages(printed, name, jobs):
+    project = jobs[name].project.name
     counts = Counter(sheet_of(page, project) for page in printed[name])
     assert set(counts) == sheets_of(name)
     assert {s: n for s, n in counts.items() if n > L.PRINTED_PAGES[s]} == {}
@@ -143,7 +173,9 @@ def test_no_header_is_cut(printed):
     inputs = _text(printed, "ada", L.INPUTS_SHEET)
     for label in L.INPUT_COLUMNS:
         assert all(word in inputs for word in label.split()), label
-    for sheet, labels in ((L.UNCERTAINTY, L.UNC_COLUMNS), (L.MODEL, L.MODEL_COLUMNS)):
+    # the Uncertainty table prints through its ranks: each input's label is the charts'
+    printed_unc = L.UNC_COLUMNS[: L.UNC_COLUMNS.index("rank") + 1]
+    for sheet, labels in ((L.UNCERTAINTY, printed_unc), (L.MODEL, L.MODEL_COLUMNS)):
         text = _text(printed, "ada", sheet)
         assert all(word in text for label in labels for word in label.split()), sheet
 
@@ -195,8 +227,8 @@ def test_the_overprint_check_sees_text_over_text():
 
 
 @pytest.mark.parametrize("name", PRINTED)
-def test_no_text_prints_over_other_text(boxes, printed, name, request):
-    project = request.getfixturevalue(name).project.name
+def test_no_text_prints_over_other_text(boxes, printed, name, jobs):
+    project = jobs[name].project.name
     problems = {}
     for page, (words, text) in enumerate(zip(boxes[name], printed[name], strict=True), 1):
         sheet = sheet_of(text, project)
@@ -206,6 +238,25 @@ def test_no_text_prints_over_other_text(boxes, printed, name, request):
         if overprinted(words) or glued or scientific:
             problems[f"{sheet} (page {page})"] = (overprinted(words)[:5], glued[:5], scientific[:5])
     assert problems == {}
+
+
+def test_a_words_box_is_measured_on_known_type(boxes):
+    heights = [y1 - y0 for _, y0, _, y1, _ in boxes["type"][0]]
+    assert heights and all(abs(h / 11 - BOX_PER_POINT) < 0.02 for h in heights), heights
+
+
+@pytest.mark.parametrize("name", PRINTED)
+def test_every_page_prints_readable_type(boxes, printed, name, jobs):
+    # issue 43: the median word of every page at least 7 pt on paper (the Inputs sheet of a job
+    # with distributions printed at 4.5 pt when fitted to one page wide)
+    project = jobs[name].project.name
+    small = {}
+    for page, (words, text) in enumerate(zip(boxes[name], printed[name], strict=True), 1):
+        heights = sorted(y1 - y0 for _, y0, _, y1, _ in words)
+        median = heights[len(heights) // 2] / BOX_PER_POINT  # the type's size on paper
+        if median < SMALLEST_TYPE:
+            small[f"{sheet_of(text, project)} (page {page})"] = round(median, 1)
+    assert small == {}
 
 
 def cut_off(path, pages: list[str], project: str, sheets: set[str]) -> dict:
@@ -218,16 +269,20 @@ def cut_off(path, pages: list[str], project: str, sheets: set[str]) -> dict:
     printed_text: dict[str, str] = {}
     for page in pages:
         printed_text.setdefault(sheet_of(page, project), "".join(page.split()))
-    return {
+    return {  # each line whole (a text's lines may print beside another cell's)
         ref: text
         for ref, text in texts.items()
-        if isinstance(text, str) and text and "".join(text.split()) not in printed_text[ref[0]]
+        if isinstance(text, str)
+        and any(
+            line.split() and "".join(line.split()) not in printed_text[ref[0]]
+            for line in text.splitlines()
+        )
     }
 
 
 @pytest.mark.parametrize("name", PRINTED)
-def test_no_subtitle_or_title_is_cut_off(sources, printed, name, request):
-    project = request.getfixturevalue(name).project.name
+def test_no_subtitle_or_title_is_cut_off(sources, printed, name, jobs):
+    project = jobs[name].project.name
     assert cut_off(sources[name], printed[name], project, sheets_of(name)) == {}
 
 
@@ -238,7 +293,7 @@ def test_the_cut_off_check_sees_a_clipped_subtitle(tmp_path, built, ada):
     path = tmp_path / "clipped.xlsx"
     wb = openpyxl.load_workbook(built["ada"])
     ws = wb[L.TRIALS]
-    ws.unmerge_cells(f"{L.SUBTITLE_CELL}:R{L.SUBTITLE_CELL[1:]}")
+    ws.unmerge_cells(f"{L.SUBTITLE_CELL}:{L.TRIALS_PRINTED_COL}{L.SUBTITLE_CELL[1:]}")
     ws[L.SUBTITLE_CELL].alignment = openpyxl.styles.Alignment(wrap_text=False)
     wb.save(path)
     (pdf,) = libreoffice_recalculate([path], tmp_path / "out", to="pdf")

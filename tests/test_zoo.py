@@ -177,3 +177,20 @@ def test_a_gnumeric_round_trip_verifies_clean(built, member, tmp_path):
     require_gnumeric()
     saved = gnumeric_recalculate(built[member.name], tmp_path)
     _run("verify", saved)
+
+
+@pytest.mark.parametrize("member", ZOO, ids=lambda m: m.name)
+def test_every_sheet_prints_readable_type(built, member):
+    # issue 43: every printed sheet at a scale that prints its 11 pt text at 7 pt or more, by
+    # the widths and heights the file states (test_print reads the type off LibreOffice's PDF)
+    import openpyxl
+
+    from .print_geometry import SMALLEST_TYPE, print_scale
+
+    wb = openpyxl.load_workbook(built[member.name])
+    sizes = {
+        ws.title: round(11 * print_scale(ws), 2)
+        for ws in wb.worksheets
+        if ws.sheet_state == "visible" and ws.print_area
+    }
+    assert {sheet: size for sheet, size in sizes.items() if size < SMALLEST_TYPE} == {}, SEED

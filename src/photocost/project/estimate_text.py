@@ -273,7 +273,7 @@ def estimate_text(est: Estimate) -> str:
                 f"  drawn from {drawn} truncated to their valid range; the share cut off: {which}"
             )
         else:
-            lines.append(f"  every input's {drawn[:-1]} lies inside its valid range (to 0.01 %)")
+            lines.append("  every draw lies inside its input's valid range (to 0.01 %)")
         if mc.excluded:
             share = percent(100 * mc.excluded / mc.n, 2)
             lines.append(

@@ -32,6 +32,7 @@ from .style import (
     widths,
     wrapped,
 )
+from .text_fit import fit_row
 
 __all__ = ["ADDIN_SHEET_NOTE", "addin_sheet"]
 
@@ -101,8 +102,9 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
     header(ws, L.ADDIN_CALLS_FIRST_ROW - 1, labels, numbers_from=1)
     row = _calls(ws, est)
     last = _contributions(ws, est)
-    widths(ws, A=58, B=26, C=18, D=14, E=10, F=10)
-    fit_rows(ws, {"B": 26, "C": 18}, row, row)
+    widths(ws, A=44, B=20, C=18, D=14, E=10, F=10)  # a portrait page at 7 pt and more
+    fit_rows(ws, {"A": 44, "B": 20, "C": 18}, row, row)
+    fit_row(ws, L.SUBTITLE_CELL, "F")
     printed(ws, f"F{last}")
     protect(ws)
 

@@ -42,15 +42,18 @@ from .style import (
     FOOTER_FIRM,
     FOOTER_NAME,
     HEADER_FONT,
+    MIN_SCALE,
+    PAGE_POINTS,
     TITLE_FONT,
     WRAP,
+    columns_points,
     cut_name,
     header,
     printed,
     protect,
     widths,
 )
-from .text_fit import LINE_POINTS, column_points, fit_row, row_points
+from .text_fit import LINE_POINTS, fit_row, row_points
 
 __all__ = ["bid_sheet"]
 
@@ -142,8 +145,8 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     header(ws, rows["terms"], ["Terms", "", ""])
     days = L.detail_ref("valid for (days)")
     payment = Words().text(L.detail_ref("payment terms"), terms.payment_terms)
-    validity = Words("This bid is valid for ").number(days, terms.valid_days)
-    validity.say(" days from its date.")
+    validity = Words("This bid is valid for ").count(days, terms.valid_days, " day", " days")
+    validity.say(" from its date.")
     _write(ws, f"A{rows['terms'] + 1}", _listed([Item(payment), Item(validity)], ""))
     _acceptance(ws, est, rows["acceptance"])
 
@@ -158,12 +161,8 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     protect(ws)
 
 
-#: the printed page inside the margins :func:`~.style.printed` sets (US letter), in points
-PAGE_POINTS = (8.5 * 72 - 2 * 0.5 * 72, 11 * 72 - (0.6 + 0.8) * 72)
 #: the height of an empty row between two parts of the bid: half a line
 GAP_POINTS = 7.5
-#: the smallest print scale at which the bid's 11 pt text is still 7 pt on paper
-MIN_SCALE = 7 / 11
 #: the sections a page may begin with, each a header row: the scope, the prices, then the rest
 _SECTIONS = ("assumptions", "exclusions", "schedule", "terms", "acceptance")
 
@@ -183,12 +182,12 @@ def _pages(ws: Worksheet, rows: dict[str, int]) -> None:
     for r in range(1, rows["end"] + 1):  # a row between parts: a gap, not a blank band
         if not ws.row_dimensions[r].hidden and all(c.value is None for c in ws[r][:3]):
             ws.row_dimensions[r].height = GAP_POINTS
-    wide = sum(column_points(ws.column_dimensions[c].width) for c in "ABC")
-    scale = min(1.0, PAGE_POINTS[0] / wide)  # the scale the page's width allows
-    if min(scale, PAGE_POINTS[1] / _height(ws, 1, rows["end"])) >= MIN_SCALE:
+    wide = columns_points(ws, "A", "C")
+    scale = min(1.0, PAGE_POINTS[False][0] / wide)  # the scale the page's width allows
+    if min(scale, PAGE_POINTS[False][1] / _height(ws, 1, rows["end"])) >= MIN_SCALE:
         printed(ws, f"C{rows['end']}", pages_tall=1)
         return
-    room = PAGE_POINTS[1] / scale
+    room = PAGE_POINTS[False][1] / scale
     starts = [rows[part] for part in _SECTIONS[:-1]]  # acceptance alone is not a page
     fits = [row for row in starts if _height(ws, 1, row - 1) <= room]
     breaks = fits[-1:] or starts[:1]
@@ -473,8 +472,8 @@ def _assumptions(est: Estimate) -> Words:
     )
     weather = (
         Words("The weather allows the flight within ")
-        .number("DUF", x["DUF"])
-        .say(" days of the targets being set; further standby days are charged at cost.")
+        .count("DUF", x["DUF"], " day", " days")
+        .say(" of the targets being set; further standby days are charged at cost.")
     )
     cost_year = L.bid_meta_ref("cost year")
     rates = Words("The rates are those of ").text(cost_year, str(year or "")).say(".")
@@ -500,24 +499,26 @@ def _nth(items: Sequence[str], i: int) -> str:
 def _schedule(est: Estimate, x: dict, y: dict) -> Words:
     """The work's duration in the model's days, then the firm's own schedule."""
     pick_up = (
-        Words(" and ").number("TPUD", y["TPUD"]).say(" days of picking up the targets after it")
+        Words(" and ")
+        .count("TPUD", y["TPUD"], " day", " days")
+        .say(" of picking up the targets after it")
     )
     field = (
         Words("Field work: about ")
-        .number("TD", y["TD"])
-        .say(" days of targeting before the flight")
+        .count("TD", y["TD"], " day", " days")
+        .say(" of targeting before the flight")
         .when("TPUD>=0.5", y["TPUD"] >= 0.5, pick_up)  # never "0 days of picking up"
         .when(
             "MD>0",
             y["MD"] > 0,
-            Words("; about ").number("MD", y["MD"]).say(" days of monumentation"),
+            Words("; about ").count("MD", y["MD"], " day", " days").say(" of monumentation"),
         )
         .say(".")
     )
     office = (
         Words("Office work: about ")
-        .number("PMRAC/CPOP", y["PMRAC"] / x["CPOP"])
-        .say(" person-days of photo measurement, reduction and adjustment after the flight.")
+        .count("PMRAC/CPOP", y["PMRAC"] / x["CPOP"], " person-day", " person-days")
+        .say(" of photo measurement, reduction and adjustment after the flight.")
     )
     own = _slot("schedule (your own text)", est.scenario.bid.schedule)
     return _listed([Item(field), Item(office), own])

@@ -119,7 +119,7 @@ def calibration_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     if calibration.record:  # on a page of its own
         ws.row_breaks.append(Break(id=L.CAL_RECORD_ROW - 1))
         last = record_section(ws, calibration.record)
-    printed(ws, f"J{last}")
+    printed(ws, f"J{last}", landscape=True)  # portrait printed it at 5.7 pt
     protect(ws)
 
 

@@ -120,6 +120,13 @@ class Words:
         self.value.append(fixed(value, decimals))
         return self
 
+    def count(self, expression: str, value: float, one: str, many: str) -> Words:
+        """A whole number and its noun, singular when it shows as 1 ("1 day", "2 days")."""
+        self.number(expression, value)
+        self.formula.append(f"IF(ROUND({expression},0)=1,{quoted(one)},{quoted(many)})")
+        self.value.append(one if fixed(value, 0) == "1" else many)
+        return self
+
     def text(self, expression: str, value: str) -> Words:
         self.formula.append(expression)
         self.value.append(value)

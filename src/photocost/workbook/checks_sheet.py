@@ -5,6 +5,7 @@ The formulas (:data:`CHECK_ROWS`) are written here by hand; the reference's side
 
 from __future__ import annotations
 
+from openpyxl.styles import Alignment
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
@@ -227,6 +228,8 @@ def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     ws[f"D{summary + 2}"] = "The project area should be nearly rectangular (not checked)."
     widths(ws, B=14, E=9)
     fit_rows(ws, {"A": 46, "C": 20, "D": 64}, first, summary + 2)
+    for row in range(first, last + 1):  # the limit clear of the value beside it ("2≥ 3")
+        ws[f"C{row}"].alignment = Alignment("left", "top", wrap_text=True, indent=1)
     ws.row_dimensions[L.CHECKS_FIRST_ROW - 1].height = 18
     printed(ws, f"E{summary + 2}", landscape=True)
     protect(ws)

@@ -156,8 +156,9 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate, sheet: SheetInputs)
     _crossfield(ws, est)
     _control(ws, plan, values)
     last = _antenna(ws, sheet)
-    widths(ws, A=58, B=14, C=13)
-    fit_rows(ws, {"D": 50}, FLIGHT_INPUT_FIRST_ROW, last)
+    # narrow enough to print at 7 pt and more on a portrait page, the labels wrapped
+    widths(ws, A=46, B=14, C=13)
+    fit_rows(ws, {"A": 46, "D": 43}, FLIGHT_INPUT_FIRST_ROW, last)
     printed(ws, f"D{last}")
     protect(ws)
 

@@ -4,6 +4,7 @@ and named; the block's length and width below them."""
 from __future__ import annotations
 
 from openpyxl.styles import Alignment
+from openpyxl.utils import column_index_from_string, get_column_letter
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
@@ -36,7 +37,9 @@ from .style import (
     text,
     title,
     widths,
+    wrapped,
 )
+from .text_fit import LINE_POINTS, fit_row
 
 __all__ = ["inputs_sheet"]
 
@@ -105,18 +108,26 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     correlation_table(ws, est)
     # the check is not wrapped: a verdict that changes with what is typed reads on into the
     # empty note and as-entered cells beside it, where a wrapped one was cut at its row's foot
-    widths(ws, A=7, B=10, D=14, E=13, F=14, G=10, H=21, I=14, K=20)
+    widths(ws, A=7, B=10, D=14, E=13, F=14, G=10, H=21, I=14, K=26)
     fit_rows(ws, {"C": 46, "J": 30}, L.INPUT_FIRST_ROW, last)
+    # the subtitle wrapped inside the first printed page, not run on across the next ones
+    first_page = get_column_letter(column_index_from_string(L.CHECK_COL) - 1)
+    wrapped(ws, L.SUBTITLE_CELL, first_page, LINE_POINTS)
+    fit_row(ws, L.SUBTITLE_CELL, first_page)
     ws.row_dimensions[L.INPUT_FIRST_ROW - 1].height = 30
     ws.freeze_panes = f"B{L.INPUT_FIRST_ROW}"  # each row's symbol in view beside its numbers
     # the distribution columns print when the scenario uses them (else they read "normal")
     groups = len(est.scenario.correlation)
     last_col = L.ENTERED_COL if est.scenario.draws.is_paper else L.SPREAD_COLUMNS["moves with"]
+    # too wide for one readable page: across pages, each with the symbol, name and meaning
+    breaks = (L.CHECK_COL,) + (() if est.scenario.draws.is_paper else (L.SPREAD_FIRST_COL,))
     printed(
         ws,
         f"{last_col}{L.correlation_row(groups)}",
         landscape=True,
         title_rows=f"{L.INPUT_FIRST_ROW - 1}:{L.INPUT_FIRST_ROW - 1}",
+        title_cols=L.INPUT_TITLE_COLS,
+        breaks=breaks,
     )
     protect(ws)
 

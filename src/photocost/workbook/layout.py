@@ -87,14 +87,14 @@ def absolute(cell: str) -> str:
 #: the most pages each sheet prints on (US letter, one page wide): documented in the README
 #: and tested by printing with LibreOffice
 PRINTED_PAGES = {
-    INPUTS_SHEET: 2,
+    INPUTS_SHEET: 6,  # two down, across two pages (three with distributions): issue 43
     COSTS: 1,
     BID: 2,  # one page, two when the firm's own texts are long
-    PRICING: 2,
+    PRICING: 3,  # two; three with every text at its limit
     RISK: 2,  # the price's risk, then what moves the cost in the trials
-    CALIBRATION: 2,  # a calibrated scenario's only: the factors, then the record they rest on
+    CALIBRATION: 3,  # a calibrated scenario's only: the factors, then the record they rest on
     MODEL: 1,
-    UNCERTAINTY: 2,  # the charts and the table, then the rest of the table
+    UNCERTAINTY: 3,  # the table on two, then the charts
     CHECKS: 1,
     TRIALS: 1,  # a note: the trials themselves are read on screen
     FLIGHT: 1,
@@ -122,6 +122,8 @@ INPUT_COLUMNS = (
     "as entered",
 )
 VALUE_COL, SIGMA_COL, SOURCE_COL, CHECK_COL, NOTE_COL = "E", "F", "G", "I", "J"
+#: printed across pages (issue 43: one page wide was 5 pt type), each begins with these
+INPUT_TITLE_COLS = "A:C"
 #: an input typed in another unit: its value and sigma in that unit, live (the unit last)
 ENTERED_COL = "K"
 #: every input's value cell: a cleared one makes TPCOST #N/A, not a cost computed with 0
@@ -144,6 +146,7 @@ SPREAD_COLUMNS = {
     "P90": "P",
     "moves with": "Q",
 }
+SPREAD_FIRST_COL = SPREAD_COLUMNS["distribution"]
 #: a distribution's numbers (core.distributions.Spread's fields) → their column's label above
 SPREAD_LABELS = {"min": "min", "max": "max", "p10": "P10", "p90": "P90"}
 #: the distribution's parameters computed from those numbers (beyond the printed columns), for
@@ -489,6 +492,7 @@ TRIAL_PARAM_ROWS = {
 }
 TRIAL_HEADER_ROW = 14
 TRIALS_NOTE_CELL = "A3"  # the printout's note: the trials are read on screen
+TRIALS_PRINTED_COL = "L"  # the note and the subtitle print through it, at 7 pt and more
 TRIAL_FIRST_ROW = 15
 UNIFORM_FIRST_COL = 2
 SAMPLE_FIRST_COL = UNIFORM_FIRST_COL + len(INPUTS)
@@ -582,7 +586,7 @@ RISK_REFS = {
 PRINTED_THROUGH = {
     RISK: f"{RISK_LAST_COL}{RISK_SENSITIVITY_ROW + RISK_SENSITIVITY_INPUTS + 22}",
     SAVINGS: "F41",
-    TRIALS: f"R{row_of(TRIALS_NOTE_CELL)}",
+    TRIALS: f"{TRIALS_PRINTED_COL}{row_of(TRIALS_NOTE_CELL)}",
 }
 
 

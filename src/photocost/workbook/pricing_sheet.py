@@ -56,7 +56,7 @@ from .style import (
     widths,
     wrapped,
 )
-from .text_fit import fit_row
+from .text_fit import LINE_POINTS, fit_row
 
 __all__ = ["pricing_sheet"]
 
@@ -96,11 +96,14 @@ def pricing_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> No
     ws.row_dimensions[L.RISK_WORDS_ROW].height = 45
     last = _details(ws, est)
     widths(ws, A=44, B=2, C=15, D=13, E=13, F=15)
+    # the title wraps on the page: a project's name at its limit ran off its edge (issue 43)
+    wrapped(ws, L.TITLE_CELL, AMOUNT, LINE_POINTS)
+    fit_row(ws, L.TITLE_CELL, AMOUNT)
     for cell in [*map(L.bid_meta_cell, L.BID_META), *map(L.detail_cell, L.BID_DETAILS)]:
         fit_row(ws, cell, AMOUNT)  # a three-line address clear of the attention line
     for row in (L.WORDS_ROW, L.WORDS_ROW + 1, L.RISK_WORDS_ROW):
         fit_row(ws, f"A{row}", AMOUNT)
-    printed(ws, f"{AMOUNT}{last}", title_rows="1:2", pages_tall=2)
+    printed(ws, f"{AMOUNT}{last}", title_rows="1:2")  # one page wide, as many down as it takes
     protect(ws)
 
 

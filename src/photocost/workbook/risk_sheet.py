@@ -316,7 +316,7 @@ def risk_sheet(
         f"=IF(AND(ISNUMBER({seed}),{seed}>=0,{seed}<={MAX_SEED},{seed}=INT({seed})),{seed},NA())",
         mc.seed,
     ).number_format = '"seed used: "0'
-    ws[L.RISK_SEED_USED_CELL].alignment = Alignment(horizontal="left")
+    ws[L.RISK_SEED_USED_CELL].alignment = Alignment(horizontal="left", indent=1)  # off the seed
     define(wb, L.SEED_USED_NAME, L.RISK, L.RISK_SEED_USED_CELL)
     ws[L.beside(L.RISK_TRIALS_CELL)] = "trials (photocost build --trials N)"
     ws[L.RISK_TRIALS_CELL] = trials

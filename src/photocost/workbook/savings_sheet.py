@@ -55,8 +55,8 @@ def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
     _rates(ws, sheet)
     _scenarios(ws, baseline, sheet, money)
     _chart(ws)
-    widths(ws, A=52, B=16, C=16, D=18, E=14, F=10)
-    fit_rows(ws, {"A": 52}, RATE_ROW - 1, SCENARIO_ROW + len(SCENARIOS) - 1)
+    widths(ws, A=41, B=16, C=16, D=18, E=14, F=10)  # a portrait page at 7 pt and more
+    fit_rows(ws, {"A": 41}, RATE_ROW - 1, SCENARIO_ROW + len(SCENARIOS) - 1)
     ws[f"A{NOTE_ROW}"].alignment = WRAP
     ws.row_dimensions[NOTE_ROW].height = 30
     printed(ws, L.PRINTED_THROUGH[L.SAVINGS])

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import itertools
 import math
+from decimal import Decimal
 
 from openpyxl.chart.data_source import AxDataSource, StrRef
 from openpyxl.styles import Alignment, Font, PatternFill, Protection
@@ -93,6 +95,22 @@ def input_format(unit: str, value: float, currency: str = "$") -> str:
     return GENERAL
 
 
+def table_format(unit: str, value: float, currency: str = "$") -> str:
+    """An input's value in a table people read, not the cell it is typed in: as
+    :func:`input_format` shows it when that is short and exact (0.25, 1,610, $72.17, 5.2923);
+    a value converted from another unit or escalated with separators and five significant
+    digits (38,261,188, 1,609.3, 56.327; under 1, :func:`magnitude_format`'s four)."""
+    shown = input_format(unit, value, currency)
+    if shown != GENERAL or not math.isfinite(value) or value == 0:
+        return shown
+    if abs(value) < 1000 and len(Decimal(repr(value)).normalize().as_tuple().digits) <= 5:
+        return GENERAL  # as typed: 0.00002, 192.45
+    if abs(value) < 1:
+        return magnitude_format(value)
+    decimals = max(0, 5 - (math.floor(math.log10(abs(value))) + 1))
+    return COUNT + ("." + "0" * decimals if decimals else "")
+
+
 def title(ws: Worksheet, text: str, subtitle: str = "") -> None:
     """The sheet's title, and a subtitle below it."""
     ws[TITLE_CELL] = text
@@ -163,27 +181,118 @@ def widths(ws: Worksheet, **columns: float) -> None:
         ws.column_dimensions[letter].width = width
 
 
+#: the printed page inside the margins :func:`printed` sets (US letter), in points: across
+#: and down, portrait and landscape
+PAGE_POINTS = {
+    False: (8.5 * 72 - 2 * 0.5 * 72, 11 * 72 - (0.6 + 0.8) * 72),
+    True: (11 * 72 - 2 * 0.5 * 72, 8.5 * 72 - (0.6 + 0.8) * 72),
+}
+#: the smallest print scale at which 11 pt text is still 7 pt on paper (issue 43)
+MIN_SCALE = 7 / 11
+
+
+def columns_points(ws: Worksheet, first: str, last: str) -> float:
+    """The width of the columns ``first`` to ``last`` in points, as LibreOffice prints them
+    (:func:`~.text_fit.column_points`: the widest of the programs'), hidden ones left out."""
+    from openpyxl.utils import column_index_from_string, get_column_letter
+
+    from .text_fit import column_points
+
+    letters = (
+        get_column_letter(c)
+        for c in range(column_index_from_string(first), column_index_from_string(last) + 1)
+    )
+    dims = ws.column_dimensions
+    # a column the sheet does not size is the default 8.43 wide (openpyxl's record says 13)
+    stated = {c: d for c, d in dims.items() if d.customWidth or d.hidden}
+    return sum(
+        column_points(stated[c].width if c in stated else 8.43)
+        for c in letters
+        if not (c in stated and stated[c].hidden)
+    )
+
+
 def printed(
     ws: Worksheet,
     through: str,
     landscape: bool = False,
     title_rows: str | None = None,
     pages_tall: int = 0,
+    title_cols: str | None = None,
+    breaks: tuple[str, ...] = (),
 ) -> None:
     """How the sheet prints: from its title through the cell ``through``, one page wide
     (``pages_tall`` pages, 0: as many as it takes), the rows ``title_rows`` repeated on every
-    page, the project, the sheet, the page and the firm in the footer."""
+    page, the project, the sheet, the page and the firm in the footer.
+
+    A sheet too wide for one readable page (:data:`MIN_SCALE`) prints across pages instead:
+    a page begins at each column of ``breaks``, the columns ``title_cols`` ("A:C") repeated on
+    each, all at the scale the widest of them allows, as many pages down as it takes."""
     ws.print_area = f"{TITLE_CELL}:{through}"
     if title_rows:
         ws.print_title_rows = title_rows
     ws.page_setup.orientation = "landscape" if landscape else "portrait"
     ws.page_setup.paperSize = ws.PAPERSIZE_LETTER
-    ws.page_setup.fitToWidth, ws.page_setup.fitToHeight = 1, pages_tall
-    ws.sheet_properties.pageSetUpPr = PageSetupProperties(fitToPage=True)
+    if breaks:
+        _across(ws, through, landscape, title_cols, breaks)
+    else:
+        ws.page_setup.fitToWidth, ws.page_setup.fitToHeight = 1, pages_tall
+        ws.sheet_properties.pageSetUpPr = PageSetupProperties(fitToPage=True)
     ws.print_options.gridLines = False
+    _clear_of_numbers(ws, f"{TITLE_CELL}:{through}")
     ws.page_margins.left = ws.page_margins.right = 0.5
     ws.page_margins.top, ws.page_margins.bottom = 0.6, 0.8  # the footer sits in the bottom margin
     footer(ws)
+
+
+def _shown(ws: Worksheet, cell) -> object:
+    """What ``cell`` shows: its value, or for a formula the value saved with it."""
+    value = cell.value
+    if isinstance(value, str) and value.startswith("="):
+        return getattr(ws.parent, "cached", {}).get(ws.title, {}).get(cell.coordinate)
+    return value
+
+
+def _clear_of_numbers(ws: Worksheet, area: str) -> None:
+    """Indent each text that begins where a number ends: a left-aligned text in the cell right
+    of a right-aligned number printed straight after it ("2≥ 3", "1seed used: 1", "2m")."""
+    for row in ws[area]:
+        for left, cell in itertools.pairwise(row):
+            number = _shown(ws, left)
+            if isinstance(number, bool) or not isinstance(number, int | float):
+                continue
+            if (left.alignment.horizontal or "general") not in ("general", "right"):
+                continue
+            text = _shown(ws, cell)
+            align = cell.alignment
+            left_text = align.horizontal in (None, "general", "left") and not align.indent
+            if isinstance(text, str) and text and left_text:
+                cell.alignment = align.copy(horizontal="left", indent=1)  # Excel and LibreOffice
+                # indent only a text aligned left
+
+
+def _across(
+    ws: Worksheet, through: str, landscape: bool, title_cols: str | None, breaks: tuple[str, ...]
+) -> None:
+    """Pages across from each column of ``breaks``, at one scale (a whole percentage) that
+    prints the widest page, its repeated ``title_cols`` included, inside the margins."""
+    from openpyxl.utils import column_index_from_string, get_column_letter
+    from openpyxl.worksheet.pagebreak import Break
+
+    last = "".join(ch for ch in through if ch.isalpha())
+    titles = title_cols.split(":") if title_cols else None
+    repeated = columns_points(ws, *titles) if titles else 0.0
+    starts = [get_column_letter(column_index_from_string(titles[1]) + 1) if titles else "A"]
+    starts += list(breaks)
+    ends = [get_column_letter(column_index_from_string(b) - 1) for b in breaks] + [last]
+    widest = max(repeated + columns_points(ws, a, b) for a, b in zip(starts, ends, strict=True))
+    scale = math.floor(100 * min(1.0, PAGE_POINTS[landscape][0] / widest))
+    if title_cols:
+        ws.print_title_cols = title_cols
+    for b in breaks:
+        ws.col_breaks.append(Break(id=column_index_from_string(b) - 1))
+    ws.page_setup.scale = scale
+    ws.sheet_properties.pageSetUpPr = PageSetupProperties(fitToPage=False)
 
 
 #: a name in a footer is cut to this many characters (the project's, left), and the firm's

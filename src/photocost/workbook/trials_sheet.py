@@ -40,6 +40,7 @@ from .cells import given_inputs_only
 from .formula_table import FORMULAS
 from .spread_formulas import InputCells, copula_formula, quantile_formula, range_probability
 from .style import HEADER_FONT, WRAP, header, printed, protect, title, wrapped
+from .text_fit import fit_row
 from .uncertainty_sheet import rank_formula as _order
 from .uncertainty_sheet import retarget
 
@@ -109,7 +110,7 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "uniforms come from the HDR generator (SIPmath 3.0) of the trial, the input's number "
         "and the seed on the Risk sheet, a group's members' moved with its common factor.",
     )
-    wrapped(ws, L.SUBTITLE_CELL, "R", 30)
+    wrapped(ws, L.SUBTITLE_CELL, L.TRIALS_PRINTED_COL, 30)
     for label, row in L.TRIAL_PARAM_ROWS.items():
         ws.cell(row=row, column=L.SAMPLE_FIRST_COL - 1, value=label).font = HEADER_FONT
     trial_col = "A"
@@ -135,6 +136,7 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     # printed, the parameters and the first trials fit one landscape page (not 300 pages)
     # 108 columns do not print legibly: the printout says so and where the summary is
     ws[L.TRIALS_NOTE_CELL] = NOT_PRINTED.format(trials=trials)
+    fit_row(ws, L.SUBTITLE_CELL, L.TRIALS_PRINTED_COL)
     printed(ws, L.PRINTED_THROUGH[L.TRIALS], landscape=True, pages_tall=1)
     protect(ws)
 

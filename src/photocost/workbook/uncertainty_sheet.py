@@ -57,6 +57,7 @@ from .style import (
     number_format,
     printed,
     protect,
+    table_format,
     text_categories,
     title,
     validate,
@@ -128,7 +129,14 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     widths(ws, L=6, M=8, N=9, O=44, Q=13, R=13, S=13, T=13, U=12, V=6, X=6, Y=44, Z=16, AA=16)
     ws.row_dimensions[first - 1].height = 30
     ws.freeze_panes = f"B{first}"
-    printed(ws, f"K{L.UNC_CHART_LAST_ROW}", landscape=True, title_rows=f"{first - 1}:{first - 1}")
+    # the table through its ranks (each input's label, the charts' categories, is read on
+    # screen and on the charts): with the labels the page printed at 6.7 pt (issue 43)
+    printed(
+        ws,
+        f"{L.RANK_COL}{L.UNC_CHART_LAST_ROW}",
+        landscape=True,
+        title_rows=f"{first - 1}:{first - 1}",
+    )
     ws.row_breaks.append(Break(id=L.UNC_CHART_ROW - 2))  # the table; a blank row, the charts
     protect(ws)
 
@@ -189,7 +197,7 @@ def _input_row(
     )
     ws[f"{L.LABEL_COL}{row}"] = spec.label
     ws[f"{L.LABEL_COL}{row}"].alignment = Alignment(indent=1)  # clear of the rank beside it
-    shown = input_format(spec.unit, value, currency_of(ws))
+    shown = table_format(spec.unit, value, currency_of(ws))  # a converted input read, not typed
     cents = money_format(currency_of(ws), cents=True)
     partial, term = magnitude_format(c.partial), magnitude_format(c.term)
     # a stated distribution's sd is computed: shown to its first digits, not the value's
@@ -355,7 +363,7 @@ def _horizontal_bars(chart: BarChart, height: float, width: float) -> None:
     chart.x_axis.delete = chart.y_axis.delete = False
     chart.x_axis.tickLblSkip = 1
     chart.x_axis.tickLblPos = "low"  # at the left edge, clear of bars either side of zero
-    size = CharacterProperties(sz=800)
+    size = CharacterProperties(sz=900)  # 7 pt and more on paper
     chart.x_axis.txPr = RichText(
         p=[Paragraph(pPr=ParagraphProperties(defRPr=size), endParaRPr=size, r=[])]
     )
@@ -398,5 +406,5 @@ def _tornado_chart(ws: Worksheet, shown: int) -> None:
     chart.overlap = 100
     chart.gapWidth = 40
     chart.legend.position = "b"
-    _horizontal_bars(chart, 10.5, 16)
-    ws.add_chart(chart, f"G{L.UNC_CHART_ROW}")
+    _horizontal_bars(chart, 10.5, 14)
+    ws.add_chart(chart, f"F{L.UNC_CHART_ROW}")  # beside the share chart, inside the page
