@@ -14,6 +14,7 @@ from pathlib import Path
 
 from photocost.project.calibration import calibration_table
 from photocost.verify.findings import kinds_table
+from photocost.workbook.sheets import pages_table
 
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
@@ -255,6 +256,7 @@ def blocks() -> dict[str, str]:
         "profile": profile_table(),
         "limits": text_limits_table(),
         "compare": compare_table(),
+        "pages": pages_table(),
     }
 
 

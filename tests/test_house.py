@@ -16,8 +16,7 @@ import pytest
 
 from photocost.addin.lite import LITE_MODULES
 from photocost.verify.findings import KINDS, Finding
-from photocost.workbook import layout as L
-from photocost.workbook.build import WRITERS
+from photocost.workbook.sheets import SHEETS
 
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "photocost"
 WORKBOOK = PACKAGE / "workbook"
@@ -85,9 +84,13 @@ def test_the_length_check_sees_a_long_function():
     assert _long_functions(PACKAGE / "cli" / "gps.py", most=20) != []
 
 
-def test_every_sheet_has_one_writer_and_the_build_loops_over_them():
-    names = [name for name, _ in WRITERS]
-    assert sorted(names) == sorted(L.SHEETS) and len(set(names)) == len(names)
+def test_every_sheet_is_one_record_and_the_build_loops_over_them():
+    names = [s.name for s in SHEETS]
+    assert len(set(names)) == len(names)
+    assert sorted(s.turn for s in SHEETS) == list(range(len(SHEETS)))  # each writer runs once
+    written = {n for s in SHEETS for n in s.write.__code__.co_names if n.endswith("_sheet")}
+    # the camera sheet is a workbook of its own (build_camera_workbook)
+    assert written == {p.stem for p in WORKBOOK.glob("*_sheet.py")} - {"camera_sheet"}
     tree = ast.parse((WORKBOOK / "build.py").read_text(encoding="utf-8"))
     build = next(n for n in tree.body if getattr(n, "name", "") == "build_workbook")
     calls = {
@@ -95,7 +98,28 @@ def test_every_sheet_has_one_writer_and_the_build_loops_over_them():
         for node in ast.walk(build)
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
     }
-    assert not {c for c in calls if c.endswith("_sheet")}, "the writers are called by WRITERS"
+    assert not {c for c in calls if c.endswith("_sheet")}, "the writers are called by SHEETS"
+
+
+def _sheet_imports(source: str) -> set[str]:
+    """The sheet modules (``*_sheet``) a module's source imports from its own package."""
+    return {
+        node.module
+        for node in ast.walk(ast.parse(source))
+        if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module
+        if node.module.endswith("_sheet")
+    }
+
+
+def test_no_sheet_module_imports_another():
+    # issue 44: a formula helper two sheets share lives in a formula module (sheet_formulas)
+    assert _sheet_imports("from .trials_sheet import hdr_formula\nfrom . import layout") == {
+        "trials_sheet"
+    }
+    found = {
+        p.stem: _sheet_imports(p.read_text(encoding="utf-8")) for p in WORKBOOK.glob("*_sheet.py")
+    }
+    assert {module: used for module, used in found.items() if used} == {}
 
 
 def _relative_imports(module: str) -> set[str]:

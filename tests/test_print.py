@@ -18,6 +18,8 @@ from photocost.project.numbers import money
 from photocost.project.scenario import load_scenario, template_path
 from photocost.workbook import layout as L
 from photocost.workbook.cached_values import fixed
+from photocost.workbook.sheets import SHEETS
+from photocost.workbook.sheets import sheet as sheet_record
 from photocost.workbook.style import FOOTER_NAME, cut_name
 
 from .harness import require_libreoffice
@@ -70,8 +72,8 @@ def sources(tmp_path_factory, built, jobs):
 def sheets_of(name: str) -> set[str]:
     """The sheets the printed workbook ``name`` has: a Calibration sheet only when priced with
     a firm's factors."""
-    hidden = set(L.HIDDEN_SHEETS)  # a hidden sheet does not print
-    return set(L.SHEETS) - hidden - (set() if name == "calibrated" else {L.CALIBRATION})
+    shown = {s.name for s in SHEETS if not s.hidden}  # a hidden sheet does not print
+    return shown - (set() if name == "calibrated" else {L.CALIBRATION})
 
 
 @pytest.fixture(scope="module")
@@ -157,8 +159,8 @@ def test_each_sheet_prints_on_its_documented_pages(printed, name, jobs):
     project = jobs[name].project.name
     counts = Counter(sheet_of(page, project) for page in printed[name])
     assert set(counts) == sheets_of(name)
-    assert {s: n for s, n in counts.items() if n > L.PRINTED_PAGES[s]} == {}
-    assert sum(counts.values()) <= sum(L.PRINTED_PAGES.values())
+    assert {s: n for s, n in counts.items() if n > sheet_record(s).pages} == {}
+    assert sum(counts.values()) <= sum(s.pages for s in SHEETS)
 
 
 def _text(printed, name: str, sheet: str) -> str:

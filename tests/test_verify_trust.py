@@ -196,6 +196,20 @@ def test_a_name_defined_twice_is_a_finding(copy, tmp_path):
             dst.writestr(item, data)
     found = {(f.kind, f.what) for f in audit_parts(zipfile.ZipFile(twice))}
     assert ("name-twice", "the defined name AE") in found
+    # LibreOffice's own save: a sheet's print titles twice, the same ranges in either order
+    same = tmp_path / "same.xlsx"
+    with zipfile.ZipFile(copy) as src, zipfile.ZipFile(same, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            if item.filename == "xl/workbook.xml":
+                text = data.decode()
+                start = text.index('<definedName name="_xlnm.Print_Titles" localSheetId="0">')
+                end = text.index("</definedName>", start) + len("</definedName>")
+                rows, cols = text[start:end].split(">", 1)[1].split("<")[0].split(",")
+                swapped = text[start:end].replace(f"{rows},{cols}", f"{cols},{rows}")
+                data = (text[:start] + swapped + text[start:]).encode()
+            dst.writestr(item, data)
+    assert "name-twice" not in {f.kind for f in audit_parts(zipfile.ZipFile(same))}
 
 
 def test_a_fresh_build_has_nothing_to_find(copy, expected):

@@ -146,13 +146,16 @@ def _names_twice(package: zipfile.ZipFile) -> list[Finding]:
     if "xl/workbook.xml" not in package.namelist():
         return []  # the reader refuses a file without it
     root = fromstring(package.read("xl/workbook.xml"))
-    seen: dict[tuple[str, str | None], int] = {}
+    seen: dict[tuple[str, str | None], list[frozenset[str]]] = {}
     for element in root.iter():
         if element.tag.rpartition("}")[2] == "definedName":
             key = (str(element.get("name", "")).upper(), element.get("localSheetId"))
-            seen[key] = seen.get(key, 0) + 1
+            ranges = frozenset(part.strip() for part in (element.text or "").split(","))
+            seen.setdefault(key, []).append(ranges)
+    # LibreOffice saves a sheet's print titles twice, its rows and columns in either order:
+    # copies that hold the same ranges are one name whichever a program reads
     return [
-        Finding("name-twice", "", "", f"the defined name {name}", "once", f"{count} times")
-        for (name, _), count in seen.items()
-        if count > 1
+        Finding("name-twice", "", "", f"the defined name {name}", "once", f"{len(texts)} times")
+        for (name, _), texts in seen.items()
+        if len(set(texts)) > 1
     ]

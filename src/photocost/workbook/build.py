@@ -3,38 +3,23 @@
 from __future__ import annotations
 
 import io
-from collections.abc import Callable, Iterable
-from dataclasses import dataclass
+from collections.abc import Iterable
 from pathlib import Path
 
 from openpyxl import Workbook
 from openpyxl.workbook.properties import CalcProperties
-from openpyxl.worksheet.worksheet import Worksheet
 
 from ..boundary.atomic_write import write_bytes
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..project.estimate import Estimate, run_estimate
 from ..project.scenario import Scenario
 from . import layout as L
-from .about_sheet import about_sheet
-from .addin_sheet import addin_sheet
-from .bid_sheet import bid_sheet
 from .cached_values import CachedWorkbook
-from .calibration_sheet import calibration_sheet
 from .camera_sheet import CAMERA_EXPOSURES, CAMERA_TRAJECTORY_ROWS, camera_sheet
-from .checks_sheet import checks_sheet
-from .costs_sheet import costs_sheet
 from .defaults import DEFAULT_WORKBOOK
-from .flight_sheet import flight_sheet
-from .inputs_sheet import inputs_sheet
-from .model_sheet import model_sheet
-from .pricing_sheet import pricing_sheet
-from .risk_sheet import risk_sheet
-from .savings_sheet import savings_sheet
-from .scenario_text_sheet import scenario_text_sheet
+from .job import Job
 from .sheet_inputs import SheetInputs
-from .trials_sheet import trials_sheet
-from .uncertainty_sheet import uncertainty_sheet
+from .sheets import SHEETS
 
 __all__ = [
     "DEFAULT_WORKBOOK",
@@ -43,38 +28,6 @@ __all__ = [
     "save_workbook",
     "write_workbook",
 ]
-
-
-@dataclass(frozen=True)
-class _Job:
-    """What every sheet writer may read: the workbook, the estimate and the build's options."""
-
-    wb: CachedWorkbook
-    est: Estimate
-    trials: int
-    tornado: bool
-    sheet: SheetInputs
-
-
-#: each sheet's writer, in the order they run (L.SHEETS is the order of the tabs): the saved
-#: file lists the defined names in the order the writers make them
-WRITERS: tuple[tuple[str, Callable[[Worksheet, _Job], None]], ...] = (
-    (L.INPUTS_SHEET, lambda ws, job: inputs_sheet(job.wb, ws, job.est)),
-    (L.MODEL, lambda ws, job: model_sheet(job.wb, ws, job.est)),
-    (L.UNCERTAINTY, lambda ws, job: uncertainty_sheet(job.wb, ws, job.est, job.tornado)),
-    (L.CHECKS, lambda ws, job: checks_sheet(job.wb, ws, job.est)),
-    (L.COSTS, lambda ws, job: costs_sheet(ws, job.est)),
-    (L.PRICING, lambda ws, job: pricing_sheet(job.wb, ws, job.est, job.trials)),
-    (L.BID, lambda ws, job: bid_sheet(job.wb, ws, job.est, job.trials)),
-    (L.RISK, lambda ws, job: risk_sheet(job.wb, ws, job.est, job.sheet.chosen)),
-    (L.TRIALS, lambda ws, job: trials_sheet(job.wb, ws, job.est)),
-    (L.CALIBRATION, lambda ws, job: calibration_sheet(job.wb, ws, job.est)),
-    (L.FLIGHT, lambda ws, job: flight_sheet(job.wb, ws, job.est, job.sheet)),
-    (L.SAVINGS, lambda ws, job: savings_sheet(ws, job.est, job.sheet)),
-    (L.ADDIN, lambda ws, job: addin_sheet(ws, job.est)),
-    (L.ABOUT, lambda ws, job: about_sheet(ws, job.est.scenario)),
-    (L.SCENARIO_TEXT, lambda ws, job: scenario_text_sheet(ws, job.est.scenario.text)),
-)
 
 
 def build_workbook(
@@ -102,16 +55,13 @@ def build_workbook(
     # every sheet's money in its currency (style.currency_of); its pages name the project and
     # the firm (style.printed)
     wb = CachedWorkbook(scenario.bid.currency, scenario.project.name, scenario.firm.name)
-    names = [s for s in L.SHEETS if trials or s not in (L.RISK, L.TRIALS)]
-    if scenario.calibration is None:
-        names.remove(L.CALIBRATION)
-    sheets = {name: (wb.active if i == 0 else wb.create_sheet()) for i, name in enumerate(names)}
-    for name, ws in sheets.items():
-        ws.title = name
-    job = _Job(wb, est, trials, tornado, sheet)
-    for name, write in WRITERS:
-        if name in sheets:
-            write(sheets[name], job)
+    wanted = [s for s in SHEETS if s.wanted(trials, scenario.calibration is not None)]
+    tabs = [wb.active if i == 0 else wb.create_sheet() for i in range(len(wanted))]
+    for record, ws in zip(wanted, tabs, strict=True):
+        ws.title = record.name
+    job = Job(wb, est, trials, tornado, sheet)
+    for record, ws in sorted(zip(wanted, tabs, strict=True), key=lambda pair: pair[0].turn):
+        record.write(ws, job)
     # automatic calculation, and a full recalculation on open (Excel recomputes the saved values)
     wb.calculation = CalcProperties(calcMode="auto", fullCalcOnLoad=True)
     wb.properties.title = f"photocost: {scenario.project.name}"

@@ -34,6 +34,7 @@ from .array_reads import volatile
 from .cached_values import live, live_array
 from .calibration_record import record_section
 from .cells import define
+from .sheet_formulas import hdr_formula
 from .style import (
     HEADER_FONT,
     SCIENTIFIC,
@@ -50,7 +51,6 @@ from .style import (
     widths,
     wrapped,
 )
-from .trials_sheet import hdr_formula
 
 __all__ = ["calibration_sheet"]
 

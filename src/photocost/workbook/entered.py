@@ -7,6 +7,7 @@ two cells, the unit its last literal, which is what the reader takes the unit fr
 
 from __future__ import annotations
 
+import math
 import re
 
 from openpyxl.worksheet.worksheet import Worksheet
@@ -23,6 +24,9 @@ from .cells import quoted
 __all__ = ["entered_cell", "entered_side", "entered_side_unit", "entered_unit"]
 
 MAX_DECIMALS = 6  # an entered number shows at most six decimals
+#: and at most five significant digits: a product or a stated distribution's sd is not typed
+#: (9,454.5 acres, not 9,454.545455; issue 43)
+SIGNIFICANT = 5
 #: the unit at the end of an "as entered" formula: its last string literal
 _UNIT = re.compile(r'&"((?:[^"]|"")*)"$')
 #: a block side's unit: the last literal before the empty text shown for an empty side
@@ -33,7 +37,8 @@ def _decimals(x: float) -> int:
     """The fewest decimals (at most 6) that show ``x`` as its six-decimal rounding does: what
     :func:`_decimals_formula` gives in the spreadsheet."""
     six = fixed(x, MAX_DECIMALS)
-    return next(k for k in range(MAX_DECIMALS + 1) if _same(fixed(x, k), six))
+    exact = next(k for k in range(MAX_DECIMALS + 1) if _same(fixed(x, k), six))
+    return min(exact, max(0, SIGNIFICANT - 1 - math.floor(math.log10(abs(x) + (x == 0)))))
 
 
 def _same(shorter: str, six: str) -> bool:
@@ -49,7 +54,7 @@ def _decimals_formula(x: str) -> str:
     formula = str(MAX_DECIMALS)
     for k in range(MAX_DECIMALS - 1, -1, -1):
         formula = f"IF(ROUND({x},{k})={six},{k},{formula})"
-    return formula
+    return f"MIN({formula},MAX(0,{SIGNIFICANT - 1}-INT(LOG10(ABS({x})+({x}=0)))))"
 
 
 def entered_cell(ws: Worksheet, row: int, symbol: str, entry: InputValue) -> None:

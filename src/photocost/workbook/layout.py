@@ -42,25 +42,6 @@ FLIGHT, CAMERA, SAVINGS = "Flight plan", "Camera", "GPS savings"
 RISK, TRIALS = "Risk", "Trials"
 CALIBRATION = "Calibration"  # the firm's factors: only in a calibrated scenario's workbook
 SCENARIO_TEXT = "Scenario"  # the scenario file's text, for extract: hidden, never printed
-SHEETS = (
-    INPUTS_SHEET,
-    COSTS,
-    BID,
-    PRICING,
-    RISK,
-    CALIBRATION,
-    MODEL,
-    UNCERTAINTY,
-    CHECKS,
-    TRIALS,
-    FLIGHT,
-    SAVINGS,
-    ADDIN,
-    ABOUT,
-    SCENARIO_TEXT,
-)
-#: the sheets a person does not see until they show them (and so never printed)
-HIDDEN_SHEETS = (SCENARIO_TEXT,)
 #: every sheet's title and its subtitle (``style.title`` writes them); a print area starts at
 #: the title
 TITLE_CELL, SUBTITLE_CELL = "A1", "A2"
@@ -84,25 +65,6 @@ def absolute(cell: str) -> str:
     return f"${column}${cell[len(column) :]}"
 
 
-#: the most pages each sheet prints on (US letter, one page wide): documented in the README
-#: and tested by printing with LibreOffice
-PRINTED_PAGES = {
-    INPUTS_SHEET: 6,  # two down, across two pages (three with distributions): issue 43
-    COSTS: 1,
-    BID: 2,  # one page, two when the firm's own texts are long
-    PRICING: 3,  # two; three with every text at its limit
-    RISK: 2,  # the price's risk, then what moves the cost in the trials
-    CALIBRATION: 3,  # a calibrated scenario's only: the factors, then the record they rest on
-    MODEL: 1,
-    UNCERTAINTY: 3,  # the table on two, then the charts
-    CHECKS: 1,
-    TRIALS: 1,  # a note: the trials themselves are read on screen
-    FLIGHT: 1,
-    SAVINGS: 1,
-    ADDIN: 1,
-    ABOUT: 1,
-    SCENARIO_TEXT: 0,  # hidden
-}
 #: the camera-position sheet is a workbook of its own (``photocost camera-workbook``): its
 #: formulas over long pasted ranges would slow every recalculation of the cost model
 

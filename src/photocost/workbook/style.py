@@ -267,8 +267,10 @@ def _clear_of_numbers(ws: Worksheet, area: str) -> None:
             align = cell.alignment
             left_text = align.horizontal in (None, "general", "left") and not align.indent
             if isinstance(text, str) and text and left_text:
-                cell.alignment = align.copy(horizontal="left", indent=1)  # Excel and LibreOffice
-                # indent only a text aligned left
+                # Excel and LibreOffice indent only a text aligned left
+                cell.alignment = Alignment(
+                    "left", align.vertical, wrap_text=align.wrap_text, indent=1
+                )
 
 
 def _across(

@@ -38,25 +38,13 @@ from .array_reads import volatile
 from .cached_values import live, live_array
 from .cells import given_inputs_only
 from .formula_table import FORMULAS
+from .sheet_formulas import hdr_formula, retarget
+from .sheet_formulas import rank_formula as _order
 from .spread_formulas import InputCells, copula_formula, quantile_formula, range_probability
 from .style import HEADER_FONT, WRAP, header, printed, protect, title, wrapped
 from .text_fit import fit_row
-from .uncertainty_sheet import rank_formula as _order
-from .uncertainty_sheet import retarget
 
-__all__ = ["hdr_formula", "trials_sheet"]
-
-#: each column's meaning, above its acronym
-MEANING_FONT = Font(italic=True, size=8)
-MEANING_WIDTH = 12  # the columns under a meaning: wide enough for it in six lines
-
-#: the HDR generator (SIPmath 3.0) as a formula: {t} trial, {v} variable, {e} entity (the seed)
-HDR = (
-    "(MOD((MOD(MOD(999999999999989,MOD({t}*2499997+{v}*1800451+{e}*2000371,7450589)*4658"
-    "+7450581)*383,99991)*7440893+MOD(MOD(999999999999989,MOD({t}*2246527+{v}*2399993"
-    "+{e}*2100869,7450987)*7580+7560584)*17669,7440893))*1343,4294967296)+0.5)/4294967296"
-)
-
+__all__ = ["trials_sheet"]
 
 #: the Trials sheet's printout (the table itself is for reading on screen)
 NOT_PRINTED = (
@@ -64,10 +52,9 @@ NOT_PRINTED = (
     "summarises them. Open this sheet to read any trial."
 )
 
-
-def hdr_formula(trial: str, variable: int, seed: str) -> str:
-    """The HDR uniform of ``trial`` (a cell or range), input ``variable``, entity ``seed``."""
-    return HDR.format(t=trial, v=variable, e=seed)
+#: each column's meaning, above its acronym
+MEANING_FONT = Font(italic=True, size=8)
+MEANING_WIDTH = 12  # the columns under a meaning: wide enough for it in six lines
 
 
 def _column(first: int, index: int) -> str:

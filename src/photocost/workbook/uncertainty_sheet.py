@@ -16,14 +16,11 @@ per row evaluate the model at the input's band ends for the tornado (see
 
 from __future__ import annotations
 
-import functools
 import re
 
 from openpyxl.chart import BarChart, Reference
 from openpyxl.chart.text import RichText
 from openpyxl.drawing.text import CharacterProperties, Paragraph, ParagraphProperties
-from openpyxl.formula import Tokenizer
-from openpyxl.formula.tokenizer import Token
 from openpyxl.styles import Alignment
 from openpyxl.utils import column_index_from_string
 from openpyxl.workbook.workbook import Workbook
@@ -40,6 +37,7 @@ from . import layout as L
 from .cached_values import live
 from .cells import define
 from .formula_table import CONTINUOUS, FORMULAS, SHIFTS
+from .sheet_formulas import rank_formula, retarget
 from .spread_formulas import InputCells, quantile_formula, range_probability
 from .style import (
     CHART_BLUE,
@@ -64,24 +62,9 @@ from .style import (
     widths,
 )
 
-__all__ = ["retarget", "uncertainty_sheet"]
+__all__ = ["uncertainty_sheet"]
 
 MC_COLOUR, HIGH_COLOUR = CHART_BLUE, CHART_ORANGE
-
-
-def retarget(formula: str, cells: dict[str, str]) -> str:
-    """``formula`` with every defined name in ``cells`` replaced by its cell reference."""
-    return "=" + "".join(cells.get(text, text) if name else text for text, name in _tokens(formula))
-
-
-@functools.cache
-def _tokens(formula: str) -> tuple[tuple[str, bool], ...]:
-    """The formula's tokens, each with whether it is a reference (a name or a cell): a table
-    formula is read once, not once for each of its 111 copies."""
-    return tuple(
-        (token.value, token.type == Token.OPERAND and token.subtype == Token.RANGE)
-        for token in Tokenizer("=" + formula).items
-    )
 
 
 def _band_end(spec: InputSpec, row: int, probability: str, spread: Spread) -> str:
@@ -227,19 +210,6 @@ def _smooth_row(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         cell = f"{L.REEVAL_COLUMNS[name.removesuffix('_SHIFT')]}{L.SHIFT_ROW}"
         live(ws, cell, "=" + formula, offset).number_format = "0.000"
         define(wb, name, L.UNCERTAINTY, cell)
-
-
-def rank_formula(values: str, first: str, mine: str, tolerance: float) -> str:
-    """The rank formula of the cell ``mine`` among ``values`` (from ``first``), largest first:
-    the values more than ``tolerance`` larger, plus those within it from ``first`` down to
-    ``mine`` (a tie goes in input order, whatever the last bit of each engine's arithmetic).
-    Differences, not ROUND or ABS of a range: every engine evaluates them element by element
-    inside SUMPRODUCT (Gnumeric does not for a function of a range)."""
-    near, tol = f"{first}:{mine}", f"{tolerance:.15f}".rstrip("0")  # written out, as Excel does
-    return (
-        f"=SUMPRODUCT(({values}-{mine}>{tol})*1)"
-        f"+SUMPRODUCT(({near}-{mine}<={tol})*({mine}-{near}<={tol}))"
-    )
 
 
 def _reevaluation(
