@@ -103,7 +103,7 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
     row = _calls(ws, est)
     last = _contributions(ws, est)
     widths(ws, A=44, B=20, C=18, D=14, E=10, F=10)  # a portrait page at 7 pt and more
-    fit_rows(ws, {"A": 44, "B": 20, "C": 18}, row, row)
+    fit_rows(ws, {"A": 44, "B": 20, "C": 18}, L.ADDIN_CALLS_FIRST_ROW, row)
     fit_row(ws, L.SUBTITLE_CELL, "F")
     printed(ws, f"F{last}")
     protect(ws)

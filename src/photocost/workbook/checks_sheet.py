@@ -227,7 +227,7 @@ def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     ws[f"A{summary + 2}"] = "note"
     ws[f"D{summary + 2}"] = "The project area should be nearly rectangular (not checked)."
     widths(ws, B=14, E=9)
-    fit_rows(ws, {"A": 46, "C": 20, "D": 64}, first, summary + 2)
+    fit_rows(ws, {"A": 46, "C": 24, "D": 60}, first, summary + 2)  # C: its indent too
     for row in range(first, last + 1):  # the limit clear of the value beside it ("2≥ 3")
         ws[f"C{row}"].alignment = Alignment("left", "top", wrap_text=True, indent=1)
     ws.row_dimensions[L.CHECKS_FIRST_ROW - 1].height = 18

@@ -13,6 +13,7 @@ import re
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import input_spec
+from ..core.distributions import STATED
 from ..project.block import Block
 from ..project.numbers import fixed
 from ..project.scenario import InputValue
@@ -24,8 +25,9 @@ from .cells import quoted
 __all__ = ["entered_cell", "entered_side", "entered_side_unit", "entered_unit"]
 
 MAX_DECIMALS = 6  # an entered number shows at most six decimals
-#: and at most five significant digits: a product or a stated distribution's sd is not typed
-#: (9,454.5 acres, not 9,454.545455; issue 43)
+#: a number the person did not type (a block's length × width, a stated distribution's sd)
+#: shows at most five significant digits (9,454.5 acres, not 9,454.545455; issue 43); a typed
+#: one every digit typed
 SIGNIFICANT = 5
 #: the unit at the end of an "as entered" formula: its last string literal
 _UNIT = re.compile(r'&"((?:[^"]|"")*)"$')
@@ -33,11 +35,13 @@ _UNIT = re.compile(r'&"((?:[^"]|"")*)"$')
 _SIDE_UNIT = re.compile(r'&"((?:[^"]|"")*)",""\)$')
 
 
-def _decimals(x: float) -> int:
+def _decimals(x: float, computed: bool = False) -> int:
     """The fewest decimals (at most 6) that show ``x`` as its six-decimal rounding does: what
     :func:`_decimals_formula` gives in the spreadsheet."""
     six = fixed(x, MAX_DECIMALS)
     exact = next(k for k in range(MAX_DECIMALS + 1) if _same(fixed(x, k), six))
+    if not computed:
+        return exact
     return min(exact, max(0, SIGNIFICANT - 1 - math.floor(math.log10(abs(x) + (x == 0)))))
 
 
@@ -46,7 +50,7 @@ def _same(shorter: str, six: str) -> bool:
     return float(shorter.replace(",", "")) == float(six.replace(",", ""))
 
 
-def _decimals_formula(x: str) -> str:
+def _decimals_formula(x: str, computed: bool = False) -> str:
     """The decimals of :func:`_decimals` as a formula over the expression ``x``: worked out
     from the value the cell shows now, never fixed when the workbook is built, so an edit of
     the value leaves the formula as the generator writes it (issue 39)."""
@@ -54,11 +58,16 @@ def _decimals_formula(x: str) -> str:
     formula = str(MAX_DECIMALS)
     for k in range(MAX_DECIMALS - 1, -1, -1):
         formula = f"IF(ROUND({x},{k})={six},{k},{formula})"
+    if not computed:
+        return formula
     return f"MIN({formula},MAX(0,{SIGNIFICANT - 1}-INT(LOG10(ABS({x})+({x}=0)))))"
 
 
-def entered_cell(ws: Worksheet, row: int, symbol: str, entry: InputValue) -> None:
-    """The "as entered" cell of an input typed in ``entry.unit`` (nothing without one)."""
+def entered_cell(
+    ws: Worksheet, row: int, symbol: str, entry: InputValue, product: bool = False
+) -> None:
+    """The "as entered" cell of an input typed in ``entry.unit`` (nothing without one);
+    ``product``: its value is the block's length × width, not typed."""
     if entry.unit is None:
         return
     spec = input_spec(symbol)
@@ -70,9 +79,11 @@ def entered_cell(ws: Worksheet, row: int, symbol: str, entry: InputValue) -> Non
         shown, spread = f"{k}/{v}", f"{k}*{s}/{v}^2"
     else:
         shown, spread = f"{v}/{k}", f"{s}/{k}"
-    dv, ds = _decimals_formula(shown), _decimals_formula(spread)
+    stated = entry.spread.kind in STATED  # its sd computed from the numbers typed
+    dv, ds = _decimals_formula(shown, product), _decimals_formula(spread, stated)
     formula = f'=FIXED({shown},{dv})&" ± "&FIXED({spread},{ds})&{quoted(" " + entry.unit)}'
-    words = f"{fixed(value, _decimals(value))} ± {fixed(sigma, _decimals(sigma))} {entry.unit}"
+    shown_value = fixed(value, _decimals(value, product))
+    words = f"{shown_value} ± {fixed(sigma, _decimals(sigma, stated))} {entry.unit}"
     live(ws, f"{L.ENTERED_COL}{row}", formula, words)
 
 

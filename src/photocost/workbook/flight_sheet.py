@@ -43,6 +43,7 @@ from .style import (
     widths,
     wrapped,
 )
+from .text_fit import fit_row
 
 __all__ = ["CROSSFIELD_ROWS", "FLIGHT_NAMES", "FLIGHT_ROWS", "flight_sheet"]
 
@@ -159,6 +160,7 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate, sheet: SheetInputs)
     # narrow enough to print at 7 pt and more on a portrait page, the labels wrapped
     widths(ws, A=46, B=14, C=13)
     fit_rows(ws, {"A": 46, "D": 43}, FLIGHT_INPUT_FIRST_ROW, last)
+    fit_row(ws, L.SUBTITLE_CELL, "D")  # at the narrower widths
     printed(ws, f"D{last}")
     protect(ws)
 

@@ -4,7 +4,6 @@ and named; the block's length and width below them."""
 from __future__ import annotations
 
 from openpyxl.styles import Alignment
-from openpyxl.utils import column_index_from_string, get_column_letter
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
@@ -110,10 +109,11 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     # empty note and as-entered cells beside it, where a wrapped one was cut at its row's foot
     widths(ws, A=7, B=10, D=14, E=13, F=14, G=10, H=21, I=14, K=26)
     fit_rows(ws, {"C": 46, "J": 30}, L.INPUT_FIRST_ROW, last)
-    # the subtitle wrapped inside the first printed page, not run on across the next ones
-    first_page = get_column_letter(column_index_from_string(L.CHECK_COL) - 1)
-    wrapped(ws, L.SUBTITLE_CELL, first_page, LINE_POINTS)
-    fit_row(ws, L.SUBTITLE_CELL, first_page)
+    # the subtitle wrapped inside the columns every printed page repeats (wider, the pages
+    # after the first printed a part of it)
+    repeated = L.INPUT_TITLE_COLS.split(":")[1]
+    wrapped(ws, L.SUBTITLE_CELL, repeated, LINE_POINTS)
+    fit_row(ws, L.SUBTITLE_CELL, repeated)
     ws.row_dimensions[L.INPUT_FIRST_ROW - 1].height = 30
     ws.freeze_panes = f"B{L.INPUT_FIRST_ROW}"  # each row's symbol in view beside its numbers
     # the distribution columns print when the scenario uses them (else they read "normal")
@@ -163,7 +163,7 @@ def _input_row(
     ws[f"H{row}"] = spec.rule
     _check_cell(ws, row, spec, entry)
     text(ws[f"{L.NOTE_COL}{row}"], entry.note)
-    entered_cell(ws, row, spec.symbol, entry)
+    entered_cell(ws, row, spec.symbol, entry, product=area)
     stated = entry.spread.kind in STATED  # its sigma is computed (spread_cells)
     for ref in (f"{L.SOURCE_COL}{row}", f"{L.NOTE_COL}{row}"):
         editable(ws[ref])

@@ -255,7 +255,8 @@ SMOOTH_LABEL = (
 SHIFT_ROW = SMOOTH_ROW + 2
 SHIFT_LABEL = "the whole counts less the continuous ones at the inputs, under NPS and NST →"
 UNC_CHART_ROW = UNC_LAST_ROW + 3
-UNC_CHART_LAST_ROW = UNC_CHART_ROW + 21  # the charts' height, 10.5 cm, in rows
+UNC_CHART_CM = 12.5  # tall enough for every label at 9 pt (at 10.5 cm LibreOffice left out half)
+UNC_CHART_LAST_ROW = UNC_CHART_ROW + 24  # the charts' height in rows
 
 
 def block_columns(first_col: int) -> dict[str, str]:

@@ -32,7 +32,9 @@ from .style import (
     title,
     validate,
     widths,
+    wrapped,
 )
+from .text_fit import LINE_POINTS, fit_row
 
 __all__ = ["savings_sheet"]
 
@@ -58,6 +60,10 @@ def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
     widths(ws, A=41, B=16, C=16, D=18, E=14, F=10)  # a portrait page at 7 pt and more
     fit_rows(ws, {"A": 41}, RATE_ROW - 1, SCENARIO_ROW + len(SCENARIOS) - 1)
     ws[f"A{NOTE_ROW}"].alignment = WRAP
+    # the title wraps on the page, and the baseline's label in its cell (both ran over)
+    wrapped(ws, L.TITLE_CELL, "F", LINE_POINTS)
+    fit_row(ws, L.TITLE_CELL, "F")
+    fit_rows(ws, {"A": 41}, L.row_of(L.SAVINGS_BASELINE_CELL), L.row_of(L.SAVINGS_BASELINE_CELL))
     ws.row_dimensions[NOTE_ROW].height = 30
     printed(ws, L.PRINTED_THROUGH[L.SAVINGS])
     protect(ws)

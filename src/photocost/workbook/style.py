@@ -245,28 +245,23 @@ def printed(
     footer(ws)
 
 
-def _shown(ws: Worksheet, cell) -> object:
-    """What ``cell`` shows: its value, or for a formula the value saved with it."""
-    value = cell.value
-    if isinstance(value, str) and value.startswith("="):
-        return getattr(ws.parent, "cached", {}).get(ws.title, {}).get(cell.coordinate)
-    return value
-
-
 def _clear_of_numbers(ws: Worksheet, area: str) -> None:
-    """Indent each text that begins where a number ends: a left-aligned text in the cell right
-    of a right-aligned number printed straight after it ("2≥ 3", "1seed used: 1", "2m")."""
+    """Indent each text that begins where a number may end: a text written in the cell right
+    of a number or a formula, printed straight after it ("2≥ 3", "2m"). By what the cells are,
+    never what they hold now: an edit that turns a formula's value into a number must not ask
+    for another presentation (verify compares it with the generator's)."""
     for row in ws[area]:
         for left, cell in itertools.pairwise(row):
-            number = _shown(ws, left)
-            if isinstance(number, bool) or not isinstance(number, int | float):
+            value, text, align = left.value, cell.value, cell.alignment
+            number = isinstance(value, int | float) and not isinstance(value, bool)
+            formula = isinstance(value, str) and value.startswith("=")
+            if not (number or formula) or (left.alignment.horizontal or "general") not in (
+                "general",
+                "right",
+            ):
                 continue
-            if (left.alignment.horizontal or "general") not in ("general", "right"):
-                continue
-            text = _shown(ws, cell)
-            align = cell.alignment
-            left_text = align.horizontal in (None, "general", "left") and not align.indent
-            if isinstance(text, str) and text and left_text:
+            literal = isinstance(text, str) and text and not text.startswith("=")
+            if literal and align.horizontal in (None, "general", "left") and not align.indent:
                 # Excel and LibreOffice indent only a text aligned left
                 cell.alignment = Alignment(
                     "left", align.vertical, wrap_text=align.wrap_text, indent=1

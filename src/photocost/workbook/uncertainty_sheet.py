@@ -60,7 +60,9 @@ from .style import (
     title,
     validate,
     widths,
+    wrapped,
 )
+from .text_fit import LINE_POINTS, fit_row
 
 __all__ = ["uncertainty_sheet"]
 
@@ -111,6 +113,8 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     widths(ws, A=15, B=13, C=11, D=11, E=13, F=15, G=13, H=12, I=9, J=6, K=44)
     widths(ws, L=6, M=8, N=9, O=44, Q=13, R=13, S=13, T=13, U=12, V=6, X=6, Y=44, Z=16, AA=16)
     ws.row_dimensions[first - 1].height = 30
+    wrapped(ws, L.SMOOTH_NOTE_CELL, L.RANK_COL, LINE_POINTS)  # inside the printed table
+    fit_row(ws, L.SMOOTH_NOTE_CELL, L.RANK_COL)
     ws.freeze_panes = f"B{first}"
     # the table through its ranks (each input's label, the charts' categories, is read on
     # screen and on the charts): with the labels the page printed at 6.7 pt (issue 43)
@@ -351,7 +355,7 @@ def _share_chart(ws: Worksheet, shown: int) -> None:
     text_categories(chart, ws, L.SORTED_LABEL_COL, first, first + shown - 1)
     chart.series[0].graphicalProperties.solidFill = MC_COLOUR
     chart.gapWidth = 40
-    _horizontal_bars(chart, 10.5, 13.5)
+    _horizontal_bars(chart, L.UNC_CHART_CM, 13.5)
     ws.add_chart(chart, f"A{L.UNC_CHART_ROW}")
 
 
@@ -376,5 +380,5 @@ def _tornado_chart(ws: Worksheet, shown: int) -> None:
     chart.overlap = 100
     chart.gapWidth = 40
     chart.legend.position = "b"
-    _horizontal_bars(chart, 10.5, 14)
+    _horizontal_bars(chart, L.UNC_CHART_CM, 13)
     ws.add_chart(chart, f"F{L.UNC_CHART_ROW}")  # beside the share chart, inside the page
