@@ -18,6 +18,8 @@ from click.testing import CliRunner
 
 import photocost.bid.export
 import photocost.core.montecarlo
+import photocost.project.client_prices
+import photocost.project.contingency
 import photocost.project.estimate
 import photocost.verify.verifier
 import photocost.workbook.build
@@ -129,3 +131,42 @@ def test_build_and_verify_load_neither_xlwings_nor_oletools(tmp_path):
     loaded = _modules_of("verify", str(out))
     assert "photocost.verify.verifier" in loaded
     assert not {"xlwings", "oletools"} & loaded  # an .xlsx has no VBA project to read
+
+
+#: what a build works out from its estimate, which its writers read (issue 44 item 3): each
+#: underlying computation, where the package makes it
+PARTS = {
+    "terms": (photocost.project.contingency, "_terms_of"),
+    "contingency": (photocost.project.contingency, "_contingency"),
+    "coverage": (photocost.project.contingency, "_coverage"),
+    "markups": (photocost.project.contingency, "_markups"),
+    "risk answers": (photocost.project.contingency, "_risk_answers"),
+    "client prices": (photocost.project.client_prices, "_client_bid"),
+    "tornado": (photocost.project.estimate, "tornado"),
+    "stepped outputs": (photocost.project.estimate.Estimate, "_stepped_outputs"),
+}
+
+
+@pytest.fixture
+def parts(monkeypatch):
+    """How often each of :data:`PARTS` is worked out."""
+    counted: Counter[str] = Counter()
+    for label, (owner, name) in PARTS.items():
+        original = getattr(owner, name)
+
+        def wrapper(*args, _original=original, _label=label, **kwargs):
+            counted[_label] += 1
+            return _original(*args, **kwargs)
+
+        monkeypatch.setattr(owner, name, wrapper)
+    return counted
+
+
+def test_a_build_works_out_each_part_once(parts):
+    from photocost.project.scenario import default_scenario
+
+    photocost.workbook.build.build_workbook(default_scenario(), 25)
+    assert parts == {label: 1 for label in PARTS}
+    # the count can fail: another estimate works everything out again
+    photocost.workbook.build.build_workbook(default_scenario(), 25)
+    assert parts == {label: 2 for label in PARTS}

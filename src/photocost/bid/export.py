@@ -11,11 +11,10 @@ from pathlib import Path
 from ..boundary.atomic_write import atomic_write, write_text
 from ..boundary.recalc import libreoffice_recalculate
 from ..core.errors import LocatedError
-from ..core.montecarlo import DEFAULT_TRIALS
-from ..project.estimate import Estimate, run_estimate
+from ..project.estimate import Estimate
 from ..project.scenario import Scenario
 from ..workbook import layout as L
-from ..workbook.build import build_workbook, save_workbook
+from ..workbook.build import build_workbook, save_workbook, workbook_estimate
 from ..workbook.style import text
 from .lines import bid_csv
 from .pdf import same_pdf
@@ -37,7 +36,7 @@ BID_FORMATS = (".xlsx", ".pdf", ".csv")
 def bid_estimate(scenario: Scenario) -> Estimate:
     """The estimate a bid prices: the scenario's, over the workbook's default trials (kept, so
     the bid's workbook reuses them)."""
-    return run_estimate(scenario, mc_samples=DEFAULT_TRIALS, keep_trials=True)
+    return workbook_estimate(scenario)
 
 
 def _bid_workbook(  # type: ignore[no-untyped-def]

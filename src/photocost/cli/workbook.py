@@ -59,8 +59,7 @@ def build(
         )
     if scenario is not None and from_workbook is not None:
         raise click.UsageError("give a SCENARIO or --from OLD.xlsx, not both")
-    from ..project.estimate import run_estimate
-    from ..workbook.build import write_workbook
+    from ..workbook.build import workbook_estimate, write_workbook
 
     if from_workbook is not None:
         from ..boundary.open_workbook import load_untrusted
@@ -72,7 +71,7 @@ def build(
     sources = [p for p in (scenario, from_workbook) if p is not None]
     existed = output.exists()
     # the workbook's own estimate, its trials kept for the Trials sheet: run once
-    est = run_estimate(chosen, mc_samples=trials or None, keep_trials=True)
+    est = workbook_estimate(chosen, trials)
     written_to = write_workbook(chosen, output, force, trials, inputs=sources, estimate=est)
     click.echo(written(written_to, existed, force, chosen.project.name))
     for warning in est.warnings:  # the limits of validity (the trials' own note is on Risk)

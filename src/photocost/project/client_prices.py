@@ -90,6 +90,10 @@ def quantity(est: Estimate, task: str) -> float:
 
 def client_bid(est: Estimate, terms: BidTerms) -> ClientBid:
     """The client's prices on ``est`` under ``terms``."""
+    return est.once(("client bid", terms), lambda: _client_bid(est, terms))
+
+
+def _client_bid(est: Estimate, terms: BidTerms) -> ClientBid:
     costs = {task: sum(parts.values()) for task, parts in est.priced_task_costs().items()}
     marks = dict(zip(CLIENT_MARKUPS, markups(est, terms), strict=True))
     bid = est.total + sum(marks.values())

@@ -47,6 +47,10 @@ def contingency(est: Estimate, terms: BidTerms) -> float:
     The Monte Carlo basis needs the estimate's Monte Carlo (the bid's, like the Risk sheet's,
     runs :data:`~photocost.core.montecarlo.DEFAULT_TRIALS` trials).
     """
+    return est.once(("contingency", terms), lambda: _contingency(est, terms))
+
+
+def _contingency(est: Estimate, terms: BidTerms) -> float:
     if terms.contingency_mode != "montecarlo":
         return terms.z * est.sigma
     mc = est.monte_carlo
@@ -93,6 +97,10 @@ def require_priced(mc: MonteCarloResult) -> None:
 
 def coverage(est: Estimate, terms: BidTerms) -> float | None:
     """The share of the simulated outcomes the direct cost plus contingency covers."""
+    return est.once(("coverage", terms), lambda: _coverage(est, terms))
+
+
+def _coverage(est: Estimate, terms: BidTerms) -> float | None:
     if est.monte_carlo is None:
         return None
     return est.monte_carlo.share_at_most(est.total + contingency(est, terms))
@@ -100,6 +108,10 @@ def coverage(est: Estimate, terms: BidTerms) -> float | None:
 
 def markups(est: Estimate, terms: BidTerms) -> Markups:
     """The contingency, overhead and profit of a bid on ``est``."""
+    return est.once(("markups", terms), lambda: _markups(est, terms))
+
+
+def _markups(est: Estimate, terms: BidTerms) -> Markups:
     reserve = contingency(est, terms)
     overhead = terms.overhead * (est.total + reserve)
     profit = terms.profit * (est.total + reserve + overhead)
@@ -109,6 +121,10 @@ def markups(est: Estimate, terms: BidTerms) -> Markups:
 def terms_of(est: Estimate) -> BidTerms:
     """The estimate's bid terms as its bid can apply them: without trials, a Monte Carlo
     contingency is the normal approximation's at the same percentile."""
+    return est.once("terms", lambda: _terms_of(est))
+
+
+def _terms_of(est: Estimate) -> BidTerms:
     terms = est.scenario.bid
     if est.monte_carlo is None and terms.contingency_mode == "montecarlo":
         return replace(terms, contingency_mode="normal")
@@ -133,6 +149,10 @@ class RiskAnswers(NamedTuple):
 
 def risk_answers(est: Estimate, terms: BidTerms) -> RiskAnswers:
     """The answers on ``est``'s Monte Carlo (which it needs) under ``terms``."""
+    return est.once(("risk_answers", terms), lambda: _risk_answers(est, terms))
+
+
+def _risk_answers(est: Estimate, terms: BidTerms) -> RiskAnswers:
     mc = est.monte_carlo
     if mc is None:
         raise ValueError("the chance of loss needs an estimate with Monte Carlo trials")

@@ -7,9 +7,9 @@ everything downstream reads an :class:`Estimate` rather than calling the model i
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, TypeVar
 
 from ..core.calibration import PRICED, priced_error_budget
 from ..core.catalogue import COMPONENTS, INPUT_SYMBOLS, OUTPUT_SYMBOLS, TASKS
@@ -32,6 +32,8 @@ from .scenario import Scenario
 
 __all__ = ["Estimate", "run_estimate"]
 
+T = TypeVar("T")
+
 
 @dataclass(frozen=True)
 class Estimate:
@@ -47,6 +49,15 @@ class Estimate:
     #: the error routine on CTPCOST, over the inputs and the firm's factors (a calibrated
     #: scenario's; None without a calibration)
     priced_budget: ErrorBudget | None = None
+    #: what has been worked out from the estimate, once (an estimate never changes): a build's
+    #: seven writers read the bid's terms, the tornado and the stepped outputs from here
+    _made: dict[Hashable, Any] = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    def once(self, key: Hashable, make: Callable[[], T]) -> T:
+        """``make()``, worked out the first time ``key`` is asked for and kept."""
+        if key not in self._made:
+            self._made[key] = make()
+        return self._made[key]
 
     @property
     def total(self) -> float:
@@ -99,7 +110,10 @@ class Estimate:
 
     def stepped_outputs(self) -> dict[str, dict[str, float]]:
         """For each input, every output with that input stepped (the error routine's points),
-        on the block's continuous counts (core.uncertainty)."""
+        on the block's continuous counts (core.uncertainty); worked out once."""
+        return self.once("stepped outputs", self._stepped_outputs)
+
+    def _stepped_outputs(self) -> dict[str, dict[str, float]]:
         points = stepped_inputs(self.scenario.values(), self.budget.delta)
         shape = continuous(self.scenario.block.shape, self.scenario.values())
         return {s: {k: float(v) for k, v in evaluate(x, shape).items()} for s, x in points.items()}
@@ -117,10 +131,17 @@ class Estimate:
         return {k: float(v) for k, v in evaluate(x, self.scenario.block.shape).items()}
 
     def tornado(self) -> tuple[Swing, ...]:
-        """TPCOST with each input alone at either end of its 1-sigma band (input order)."""
+        """TPCOST with each input alone at either end of its 1-sigma band (input order);
+        worked out once."""
         scenario = self.scenario
-        return tornado(
-            scenario.values(), scenario.sigmas(), shape=scenario.block.shape, draws=scenario.draws
+        return self.once(
+            "tornado",
+            lambda: tornado(
+                scenario.values(),
+                scenario.sigmas(),
+                shape=scenario.block.shape,
+                draws=scenario.draws,
+            ),
         )
 
     def trials(self, most: int | None = None) -> TrialTable:

@@ -39,10 +39,10 @@ from ..core.errors import InputError, PhotocostError
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..core.uncertainty import DEFAULT_DELTA
 from ..project.contingency import UnpricedError
-from ..project.estimate import Estimate, run_estimate
+from ..project.estimate import Estimate
 from ..project.scenario import Scenario, default_scenario
 from ..workbook import layout as L
-from ..workbook.build import build_workbook
+from ..workbook.build import build_workbook, workbook_estimate
 from ..workbook.cached_values import array_rows
 from ..workbook.read import scenario_from_tables, scenario_tables, sheet_inputs_from_workbook
 from ..workbook.sheet_inputs import SheetInputs
@@ -395,12 +395,12 @@ class Verifier:
         seed, chosen = risk_settings(found)
         delta = _delta(found)
         sheet = sheet_inputs_from_workbook(found, delta) if _has_sheet_inputs(found) else None
+        # what the generator writes at the file's own settings: its seed and percentile too
+        settings = replace(sheet or SheetInputs(delta), seed=seed, chosen=chosen)
         estimate = None
         if scenario is not None:
             # the trials kept: the generator's workbook reuses this estimate, at the file's seed
-            estimate = run_estimate(scenario, delta, trials or None, seed, keep_trials=True)
-        # what the generator writes at the file's own settings: its seed and percentile too
-        settings = replace(sheet or SheetInputs(delta), seed=seed, chosen=chosen)
+            estimate = workbook_estimate(scenario, trials, settings)
         try:
             generator = self._generator(scenario, trials, settings, estimate)
         except UnpricedError as error:  # a bid the trials cannot price

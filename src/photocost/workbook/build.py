@@ -26,6 +26,7 @@ __all__ = [
     "build_camera_workbook",
     "build_workbook",
     "save_workbook",
+    "workbook_estimate",
     "write_workbook",
 ]
 
@@ -48,9 +49,7 @@ def build_workbook(
     Monte Carlo trials, when the caller has already run it (it is not run twice).
     """
     sheet = sheet or SheetInputs()
-    est = estimate or run_estimate(
-        scenario, sheet.delta, mc_samples=trials or None, seed=sheet.seed, keep_trials=True
-    )
+    est = estimate or workbook_estimate(scenario, trials, sheet)
     _check_estimate(est, scenario, sheet, trials)
     # every sheet's money in its currency (style.currency_of); its pages name the project and
     # the firm (style.printed)
@@ -67,6 +66,18 @@ def build_workbook(
     wb.properties.title = f"photocost: {scenario.project.name}"
     wb.properties.creator = "photocost"
     return wb
+
+
+def workbook_estimate(
+    scenario: Scenario, trials: int = DEFAULT_TRIALS, sheet: SheetInputs | None = None
+) -> Estimate:
+    """The estimate a workbook of ``trials`` trials holds (0: none), at the delta and seed of
+    ``sheet`` (the generator's by default), its trials kept for the Trials sheet: the one
+    recipe ``build``, ``bid`` and verify's comparison workbook use."""
+    sheet = sheet or SheetInputs()
+    return run_estimate(
+        scenario, sheet.delta, mc_samples=trials or None, seed=sheet.seed, keep_trials=True
+    )
 
 
 def _check_estimate(est: Estimate, scenario: Scenario, sheet: SheetInputs, trials: int) -> None:
