@@ -241,6 +241,28 @@ def compare_table() -> str:
     return "\n".join(rows)
 
 
+def _probe_results() -> dict:
+    """What each engine gave the probe workbook (tests/engine_probes.json)."""
+    import json
+
+    path = ROOT / "tests" / "engine_probes.json"
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def engines_summary() -> str:
+    sys.path.insert(0, str(ROOT))
+    from tests.engine_probes import summary
+
+    return summary(_probe_results())
+
+
+def engines_table() -> str:
+    sys.path.insert(0, str(ROOT))
+    from tests.engine_probes import table
+
+    return table(_probe_results()["verdicts"])
+
+
 def blocks() -> dict[str, str]:
     """Generated block name → its Markdown."""
     sys.path.insert(0, str(ROOT))  # the tamper catalogue lives with the tests that prove it
@@ -257,11 +279,18 @@ def blocks() -> dict[str, str]:
         "limits": text_limits_table(),
         "compare": compare_table(),
         "pages": pages_table(),
+        "engines": engines_summary(),
+        "probes": engines_table(),
     }
 
 
 #: the pages with generated blocks: the README and the docs it points to
-PAGES = (README, ROOT / "docs" / "model.md", ROOT / "docs" / "verify.md")
+PAGES = (
+    README,
+    ROOT / "docs" / "model.md",
+    ROOT / "docs" / "verify.md",
+    ROOT / "docs" / "engines.md",
+)
 
 
 def render_page(text: str) -> str:

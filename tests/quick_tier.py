@@ -23,6 +23,7 @@ SLOW_FIXTURES = frozenset({"saved_by_libreoffice", "saved_small", "engines"})
 #: "module::test" measured over a second (its slowest parameter)
 SLOW_TESTS = frozenset(
     {
+        "test_engine_probes::test_every_function_the_generator_writes_is_probed",
         "test_compare::test_the_paired_spread_is_the_differences_own_not_the_two_added",
         "test_compare::test_a_plan_against_itself_differs_by_nothing_in_every_trial",
         "test_compare::test_compare_prints_each_plan_and_each_difference_and_json",

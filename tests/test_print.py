@@ -141,7 +141,7 @@ def overprinted(words: list[tuple[float, float, float, float, str]]) -> list[tup
 
 #: a number printed straight into a word ("30108.1m", "6project"): a value run into its unit or
 #: its label; the error routine's step column (scientific) is the one place E-notation prints
-GLUED = re.compile(r"^[-−$]?\d[\d,.]*(?!(st|nd|rd|th)\b)[A-DF-Za-z]")
+GLUED = re.compile(r"^[-−$]?\d[\d,.]*(?!(st|nd|rd|th)\b)[A-DF-Za-z≥≤]")
 SCIENTIFIC = re.compile(r"^-?\d\.\d+E[-+]\d+$")
 
 
@@ -259,6 +259,22 @@ def test_every_page_prints_readable_type(boxes, printed, name, jobs):
         if median < SMALLEST_TYPE:
             small[f"{sheet_of(text, project)} (page {page})"] = round(median, 1)
     assert small == {}
+
+
+def test_every_text_at_its_limit_prints_whole_on_the_pricing_sheet(printed):
+    # issue 43: the firm's, client's and bid's texts at their longest, each wrapped in its
+    # cell on the Pricing sheet (the firm's own page of them), none cut at its cell's edge
+    pages = [p for p in printed["long"] if sheet_of(p) == L.PRICING]
+    assert len(pages) >= 2
+    words = {w for page in pages for w in page.split()}
+    joined = "".join(w for page in pages for w in page.split())  # a word broken over lines
+    cut = []
+    for field, value in longest().items():
+        for item in value if isinstance(value, list) else [value]:
+            last = str(item).split()[-1]
+            if last not in words and last not in joined:
+                cut.append(field)
+    assert cut == []
 
 
 def cut_off(path, pages: list[str], project: str, sheets: set[str]) -> dict:

@@ -132,6 +132,7 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
     """
     from ..boundary.atomic_write import write_text
     from ..boundary.open_workbook import load_untrusted
+    from ..project.numbers import count as counted
     from ..project.scenario_toml import scenario_document
     from ..verify.audit import audit, trials_of
     from ..workbook.build import build_workbook
@@ -146,8 +147,8 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
         for finding in findings:
             click.echo(f"  - {finding.message}", err=True)
         click.echo(
-            f"photocost: {workbook} is no longer the model ({len(findings)} "
-            "findings); use --force to extract its inputs anyway",
+            f"photocost: {workbook} is no longer the model ({counted(len(findings), 'finding')}); "
+            "use --force to extract its inputs anyway",
             err=True,
         )
         sys.exit(EXIT_REFUSED)

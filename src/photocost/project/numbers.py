@@ -36,6 +36,11 @@ def number(value: float, digits: int = 6) -> str:
     return text
 
 
+def count(n: int, noun: str, nouns: str | None = None) -> str:
+    """``n`` things, the noun singular for one: "1 finding", "2 findings", "1,200 trials"."""
+    return f"{n:,} {noun if n == 1 else nouns or noun + 's'}"
+
+
 def percent(value: float, decimals: int = 1) -> str:
     """``12.3 %``; ``–`` for undefined."""
     if not math.isfinite(value):

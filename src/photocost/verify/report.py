@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from xml.etree.ElementTree import Element, SubElement, tostring
 
+from ..project.numbers import count as counted
 from .findings import Report
 
 __all__ = ["junit_xml", "report_text", "summary_table"]
@@ -66,5 +67,5 @@ def junit_xml(reports: list[Report]) -> bytes:
             SubElement(case, "error", message=r.refused).text = r.refused
         elif r.findings:
             text = "\n".join(f.message for f in r.findings)
-            SubElement(case, "failure", message=f"{len(r.findings)} findings").text = text
+            SubElement(case, "failure", message=counted(len(r.findings), "finding")).text = text
     return tostring(suite, encoding="utf-8", xml_declaration=True)
