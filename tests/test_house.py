@@ -75,8 +75,10 @@ def _long_functions(path: Path, most: int = 80) -> list[str]:
     ]
 
 
-@pytest.mark.parametrize("path", sorted(WORKBOOK.glob("*.py")), ids=lambda p: p.name)
-def test_no_workbook_function_over_80_lines(path):
+@pytest.mark.parametrize(
+    "path", sorted(PACKAGE.rglob("*.py")), ids=lambda p: str(p.relative_to(PACKAGE))
+)
+def test_no_function_over_80_lines(path):  # the whole package (issue 44), not the workbook's
     assert _long_functions(path) == [], f"{path.name}: split it into functions of one job"
 
 
@@ -156,7 +158,18 @@ def test_a_finding_kind_is_a_registered_object():
         Finding("numbrs", "Model", "F5", "TPCOST", 1.0, 2.0)
 
 
+def _never_emitted(kinds: set[str], source: str) -> set[str]:
+    """The finding kinds no string in ``source`` names."""
+    return kinds - set(re.findall(r'"([a-z]+(?:-[a-z]+)*)"', source))
+
+
 def test_every_finding_kind_is_emitted_somewhere():
-    source = "\n".join(p.read_text(encoding="utf-8") for p in (PACKAGE / "verify").glob("*.py"))
-    emitted = set(re.findall(r'"([a-z]+(?:-[a-z]+)*)"', source))
-    assert set(KINDS) <= emitted
+    # findings.py names every kind (their table): the emitters are the other modules (issue
+    # 44: read with it, the test could not fail)
+    source = "\n".join(
+        p.read_text(encoding="utf-8")
+        for p in (PACKAGE / "verify").glob("*.py")
+        if p.name != "findings.py"
+    )
+    assert _never_emitted(set(KINDS), source) == set()
+    assert _never_emitted({"cell-twice", "kind-no-one-emits"}, source) == {"kind-no-one-emits"}

@@ -527,6 +527,64 @@ def read_untrusted(path: Path, kind: str = "xlsx") -> bytes:
     return inspect_untrusted(path, kind).data
 
 
+def _check_package(zf: zipfile.ZipFile, shown: str, kind: str, vba: bool) -> None:
+    """The archive as a whole: its entries' count and unpacked size, no name twice, the
+    kind's parts present, and no macros (an .xlsm's VBA project only with ``vba``)."""
+    required, described, main_part = _KINDS[kind]
+    infos = zf.infolist()
+    if len(infos) > MAX_ENTRIES:
+        raise WorkbookRefused(shown, f"{len(infos):,} entries is more than {MAX_ENTRIES:,}")
+    total = sum(info.file_size for info in infos)
+    if total > MAX_UNPACKED_BYTES:
+        raise WorkbookRefused(
+            shown,
+            f"it unpacks to {total:,} bytes, more than {MAX_UNPACKED_BYTES:,} (a zip bomb?)",
+        )
+    names = {info.filename.lower() for info in infos}
+    twice = _repeated(info.filename for info in infos)
+    if twice is not None:
+        raise WorkbookRefused(
+            shown, f"it holds two entries named {twice} (programs read different copies)"
+        )
+    if not all(part in names for part in required):
+        raise WorkbookRefused(shown, f"not {described} (no {main_part})")
+    if kind == "xlsx":
+        types = zf.read("[Content_Types].xml").decode("utf-8", "replace").lower()
+        audited = {_MACRO_PARTS[0]} if vba else set()
+        macros = bool(names & set(_MACRO_PARTS) - audited) or (_MACRO_TYPE in types and not vba)
+    else:
+        macros = any(name.startswith(_ODS_MACROS) for name in names)
+    if macros:
+        raise WorkbookRefused(
+            shown, "macro-enabled workbooks are not read (save it as .xlsx, without macros)"
+        )
+
+
+def _check_entry(
+    zf: zipfile.ZipFile,
+    info: zipfile.ZipInfo,
+    shown: str,
+    kind: str,
+    census: Census,
+    watch: frozenset[tuple[str, str]],
+    suspect: re.Pattern[str] | None,
+) -> None:
+    """One entry: its compression ratio, then its content (media as binary, the rest XML)."""
+    ratio = info.file_size / max(info.compress_size, 1)
+    if info.file_size > RATIO_FLOOR and ratio > MAX_RATIO:
+        raise WorkbookRefused(shown, f"{info.filename} expands {ratio:,.0f} times (a zip bomb?)")
+    if info.filename.endswith("/"):
+        return  # a folder entry
+    name = info.filename.lower()
+    # in .xlsx every part but media is XML, whatever its name; an .ods file's XML parts are
+    # named so, its chart replacements and thumbnails are not
+    binary = name.endswith(_BINARY) or (kind == "ods" and not name.endswith((".xml", ".rdf")))
+    if binary:
+        _check_binary(zf, info, shown)
+    else:
+        _check_xml(zf, info, shown, census, watch, suspect, kind == "ods")
+
+
 def inspect_untrusted(
     path: Path,
     kind: str = "xlsx",
@@ -547,7 +605,7 @@ def inspect_untrusted(
     recomputes the file. In an .ods file, whose formulas and links are attributes, it is
     looked for in every element (``<tag``) and attribute (``local=value``).
     """
-    required, described, main_part = _KINDS[kind]
+    described = _KINDS[kind][1]
     path = Path(path)
     shown = str(path)
     try:
@@ -561,54 +619,9 @@ def inspect_untrusted(
     census = Census()
     try:
         with zipfile.ZipFile(io.BytesIO(data)) as zf:
-            infos = zf.infolist()
-            if len(infos) > MAX_ENTRIES:
-                raise WorkbookRefused(shown, f"{len(infos):,} entries is more than {MAX_ENTRIES:,}")
-            total = sum(info.file_size for info in infos)
-            if total > MAX_UNPACKED_BYTES:
-                raise WorkbookRefused(
-                    shown,
-                    f"it unpacks to {total:,} bytes, more than {MAX_UNPACKED_BYTES:,} "
-                    "(a zip bomb?)",
-                )
-            names = {info.filename.lower() for info in infos}
-            twice = _repeated(info.filename for info in infos)
-            if twice is not None:
-                raise WorkbookRefused(
-                    shown, f"it holds two entries named {twice} (programs read different copies)"
-                )
-            if not all(part in names for part in required):
-                raise WorkbookRefused(shown, f"not {described} (no {main_part})")
-            if kind == "xlsx":
-                types = zf.read("[Content_Types].xml").decode("utf-8", "replace").lower()
-                audited = {_MACRO_PARTS[0]} if vba else set()
-                macros = bool(names & set(_MACRO_PARTS) - audited) or (
-                    _MACRO_TYPE in types and not vba
-                )
-            else:
-                macros = any(name.startswith(_ODS_MACROS) for name in names)
-            if macros:
-                raise WorkbookRefused(
-                    shown, "macro-enabled workbooks are not read (save it as .xlsx, without macros)"
-                )
-            for info in infos:
-                ratio = info.file_size / max(info.compress_size, 1)
-                if info.file_size > RATIO_FLOOR and ratio > MAX_RATIO:
-                    raise WorkbookRefused(
-                        shown, f"{info.filename} expands {ratio:,.0f} times (a zip bomb?)"
-                    )
-                if info.filename.endswith("/"):
-                    continue  # a folder entry
-                name = info.filename.lower()
-                # in .xlsx every part but media is XML, whatever its name; an .ods file's XML
-                # parts are named so, its chart replacements and thumbnails are not
-                binary = name.endswith(_BINARY) or (
-                    kind == "ods" and not name.endswith((".xml", ".rdf"))
-                )
-                if binary:
-                    _check_binary(zf, info, shown)
-                else:
-                    _check_xml(zf, info, shown, census, watch, suspect, kind == "ods")
+            _check_package(zf, shown, kind, vba)
+            for info in zf.infolist():
+                _check_entry(zf, info, shown, kind, census, watch, suspect)
     except _DAMAGED as exc:
         raise WorkbookRefused(shown, f"a damaged zip archive ({exc})") from exc
     return Checked(data, census)

@@ -7,7 +7,7 @@ from collections.abc import Callable
 
 from ..core.catalogue import COMPONENTS, input_spec
 from ..core.limits import NO_EFFECT_NOTE
-from ..core.montecarlo import DEFAULT_TRIALS
+from ..core.montecarlo import DEFAULT_TRIALS, MonteCarloResult
 from ..core.sensitivity import by_size
 from .block import in_unit
 from .contingency import UnpricedError, risk_answers
@@ -192,17 +192,33 @@ def calibration_lines(est: Estimate, money: Callable[[float], str]) -> list[str]
 
 def estimate_text(est: Estimate) -> str:
     """The full human-readable report of ``photocost estimate``."""
-    project = est.scenario.project
-    total, sigma = est.tpcost, est.budget.sigma
     currency = est.scenario.bid.currency
 
     def money(value: float) -> str:
         return in_currency(value, currency)
 
+    lines = _head_lines(est, money) + _task_lines(est, money) + _contribution_lines(est)
+    lines += spread_lines(est)
+    lines += calibration_lines(est, money)
+    if est.monte_carlo is not None:
+        lines += _monte_carlo_lines(est, est.monte_carlo, money)
+        lines += _moving_lines(est)
+        lines += price_lines(est, money)
+    warnings = est.warning_texts()
+    lines += ["", "Warnings" if warnings else "Warnings: none"]
+    lines += [f"  ! {w}" for w in warnings]
+    lines += ["", f"Note: {NO_EFFECT_NOTE}"]
+    return "\n".join(lines)
+
+
+def _head_lines(est: Estimate, money: Callable[[float], str]) -> list[str]:
+    """The project, then TPCOST with its 1-sigma and likely range, and the block."""
+    project = est.scenario.project
+    total, sigma = est.tpcost, est.budget.sigma
     lines: list[str] = [f"photocost estimate: {project.name}"]
     meta = [f"client {project.client}" if project.client else ""]
     if project.cost_year:
-        meta.append(f"costs at {project.cost_year} rates, in {currency}")
+        meta.append(f"costs at {project.cost_year} rates, in {est.scenario.bid.currency}")
     if est.scenario.origin:
         meta.append(f"scenario {shown_origin(est.scenario.origin)}")
     if any(meta):
@@ -213,10 +229,14 @@ def estimate_text(est: Estimate) -> str:
         f"  likely range {money(total - sigma)} to {money(total + sigma)}"
         f" ({percent(100 * sigma / total) if total else '–'} relative)",
         block_words(est),
-        "",
-        "Cost by task",
-        _row("", [c for c in COMPONENTS] + ["total", "share"]),
     ]
+    return lines
+
+
+def _task_lines(est: Estimate, money: Callable[[float], str]) -> list[str]:
+    """The cost by task and component, with each one's share."""
+    total = est.tpcost
+    lines = ["", "Cost by task", _row("", [c for c in COMPONENTS] + ["total", "share"])]
     for task, parts in est.task_costs().items():
         task_total = sum(parts.values())
         cells = [money(v) if v else "–" for v in parts.values()]
@@ -224,8 +244,13 @@ def estimate_text(est: Estimate) -> str:
     components = [est.outputs[o] for o in COMPONENTS.values()]
     lines.append(_row("total", [*map(money, components), money(total), percent(100.0)]))
     lines.append(_row("share", [*(percent(100 * v / total) for v in components), "", ""]))
+    return lines
 
-    lines += ["", "Contributions to the uncertainty of TPCOST, largest first"]
+
+def _contribution_lines(est: Estimate) -> list[str]:
+    """Each input's share of the variance of TPCOST, largest first, in the units typed."""
+    currency = est.scenario.bid.currency
+    lines = ["", "Contributions to the uncertainty of TPCOST, largest first"]
     header = f"  {'input':<48}{'value ± sigma':>30}  {'unit':<15}{'∂TPCOST/∂x':>14}{'share':>10}"
     lines.append(header)
     at_zero = False
@@ -252,41 +277,36 @@ def estimate_text(est: Estimate) -> str:
             f"  {', '.join(typed)} in the units typed (the partial per that unit);",
             "  the model's own units are in --json and on the Inputs sheet",
         ]
-    lines += spread_lines(est)
-    lines += calibration_lines(est, money)
+    return lines
 
-    mc = est.monte_carlo
-    if mc is not None:
-        summary = mc.summary()
-        of = "" if est.priced == "TPCOST" else " of CTPCOST (with the firm's factors)"
-        lines += [
-            "",
-            f"Monte Carlo{of}, {mc.n:,} samples, seed {mc.seed}",
-            f"  mean {money(summary['mean'])}, sd {money(summary['sd'])}; "
-            + ", ".join(f"P{p:g} {_counted_money(money, v)}" for p, v in mc.percentiles.items()),
-        ]
-        visible = {k: v for k, v in sorted(mc.truncated.items()) if v >= TRUNCATION_SHOWN}
-        drawn = "normals" if est.scenario.draws.is_paper else "their distributions"
-        if visible:
-            which = ", ".join(f"{k} {percent(100 * v, 2)}" for k, v in visible.items())
-            lines.append(
-                f"  drawn from {drawn} truncated to their valid range; the share cut off: {which}"
-            )
-        else:
-            lines.append("  every draw lies inside its input's valid range (to 0.01 %)")
-        if mc.excluded:
-            share = percent(100 * mc.excluded / mc.n, 2)
-            lines.append(
-                f"  {mc.excluded:,} of the {mc.n:,} trials ({share}) the model cannot price "
-                f"({mc.exclusion_rule}): each counts as costing more than every priced one in "
-                f"the percentiles, the contingency and the chances; the mean and sd are the "
-                f"{mc.kept:,} priced trials'"
-            )
-        lines += _moving_lines(est)
-        lines += price_lines(est, money)
 
-    warnings = est.warning_texts()
-    lines += ["", "Warnings" if warnings else "Warnings: none"]
-    lines += [f"  ! {w}" for w in warnings]
-    lines += ["", f"Note: {NO_EFFECT_NOTE}"]
-    return "\n".join(lines)
+def _monte_carlo_lines(
+    est: Estimate, mc: MonteCarloResult, money: Callable[[float], str]
+) -> list[str]:
+    """The trials: their mean, sd and percentiles, what truncation cut off, the unpriced."""
+    summary = mc.summary()
+    of = "" if est.priced == "TPCOST" else " of CTPCOST (with the firm's factors)"
+    lines = [
+        "",
+        f"Monte Carlo{of}, {mc.n:,} samples, seed {mc.seed}",
+        f"  mean {money(summary['mean'])}, sd {money(summary['sd'])}; "
+        + ", ".join(f"P{p:g} {_counted_money(money, v)}" for p, v in mc.percentiles.items()),
+    ]
+    visible = {k: v for k, v in sorted(mc.truncated.items()) if v >= TRUNCATION_SHOWN}
+    drawn = "normals" if est.scenario.draws.is_paper else "their distributions"
+    if visible:
+        which = ", ".join(f"{k} {percent(100 * v, 2)}" for k, v in visible.items())
+        lines.append(
+            f"  drawn from {drawn} truncated to their valid range; the share cut off: {which}"
+        )
+    else:
+        lines.append("  every draw lies inside its input's valid range (to 0.01 %)")
+    if mc.excluded:
+        share = percent(100 * mc.excluded / mc.n, 2)
+        lines.append(
+            f"  {mc.excluded:,} of the {mc.n:,} trials ({share}) the model cannot price "
+            f"({mc.exclusion_rule}): each counts as costing more than every priced one in "
+            f"the percentiles, the contingency and the chances; the mean and sd are the "
+            f"{mc.kept:,} priced trials'"
+        )
+    return lines

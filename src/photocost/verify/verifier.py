@@ -19,7 +19,7 @@ import zipfile
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
 from contextlib import ExitStack
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -379,16 +379,29 @@ class Verifier:
         package: zipfile.ZipFile,
         early: Recalculation | None,
     ) -> None:
-        """The file's audit against the generator's, then its numbers and saved values."""
-        shown = report.path
+        """The file's audit against the generator's, then its numbers and saved values, in
+        stages over one case: read, audited, numbers recomputed, saved values checked."""
+        case = self._case(_Read(report, path, engine, checked, package, early))
+        if case is None:
+            return
+        charts = _audited(case)
+        if not _numbers_checkable(case):
+            return
+        self._check_numbers(case, charts)
+
+    def _case(self, read: _Read) -> _Case | None:
+        """The file read as a workbook, its scenario and settings, its estimate and the
+        generator's workbook at them; None when the file ends here (refused, or a bid its
+        trials cannot price: the finding says so)."""
+        report, shown = read.report, read.report.path
         try:
-            found = workbook_from_bytes(checked.data, shown=shown)
+            found = workbook_from_bytes(read.checked.data, shown=shown)
         except PhotocostError as error:
             report.refused = error.message
-            return
+            return None
         except (OSError, ValueError, KeyError) as error:  # openpyxl on a damaged part
             report.refused = f"{shown}: cannot be read as a workbook ({error})"
-            return
+            return None
         trials = trials_of(found)
         scenario, replaced = self._scenario_of(found, shown, report, trials)
         causes = len(report.findings)
@@ -405,75 +418,55 @@ class Verifier:
             generator = self._generator(scenario, trials, settings, estimate)
         except UnpricedError as error:  # a bid the trials cannot price
             report.notes.append("numbers not checked: the bid cannot be priced at its percentile")
-            if replaced is not None:
-                return  # at the refused values' replacements: the refusals are the findings
-            cell = f"{L.SETTING_COL}{L.PERCENTILE_ROW}"
-            report.findings.append(
-                Finding(
-                    "unpriced",
-                    L.PRICING,
-                    cell,
-                    "the bid's percentile",
-                    error.message,
-                    error.percentile,
+            if replaced is None:  # else at the refused values' replacements: those are the
+                cell = f"{L.SETTING_COL}{L.PERCENTILE_ROW}"  # findings
+                report.findings.append(
+                    Finding(
+                        "unpriced",
+                        L.PRICING,
+                        cell,
+                        "the bid's percentile",
+                        error.message,
+                        error.percentile,
+                    )
                 )
-            )
+            return None
+        return _Case(
+            read, found, trials, scenario, replaced, causes, chosen, sheet, estimate, generator
+        )
+
+    def _check_numbers(self, case: _Case, charts: Any) -> None:
+        """Recompute the file's numbers (LibreOffice in a process of its own while the saved
+        values are read) and check every saved value against them and the reference."""
+        read, report, estimate, scenario = case.read, case.read.report, case.estimate, case.scenario
+        if estimate is None or scenario is None:  # _numbers_checkable says so
             return
-        macros = any(f.kind == "macro-content" for f in report.findings)
-        if is_xlsm(path) and VBA_PART in package.namelist() and not macros:
-            report.notes.append(
-                "its VBA project holds xlwings' wrapper for photocost's functions and empty "
-                "document modules only (read as data, never run)"
-            )
-        report.findings += audit(found, generator)
-        report.findings += empty_saved(checked.census, package, generator)
-        charts = read_charts(package)
-        report.findings += audit_charts(charts, generator)
-        report.findings += audit_chart_places(package, found, generator)
         clean = all(f.kind.cosmetic for f in report.findings)  # the formulas are intact
-        stop = recompute_hazard(checked.census, report.findings)
-        if stop is not None:  # e.g. recomputing would follow a link or a WEBSERVICE call
-            report.notes.append(f"numbers not checked: {stop}")
-            return
-        if scenario is not None and scenario.calibration is not None:
-            report.notes.append(NOT_FROM_THE_FILE)
-        if L.SCENARIO_TEXT in found.sheetnames:
-            report.notes.append(TEXT_NOT_FROM_THE_FILE)
-        if scenario is None or estimate is None:
-            report.notes.append(
-                "numbers not checked: the file's inputs are not all valid (each refused value is a "
-                "finding at its cell)"
-            )
-            return
-        engines = _engines(engine, clean, checked.census, report)
+        engines = _engines(read.engine, clean, read.checked.census, report)
         report.engines = engines
         if not engines:
             return  # the findings stand; a note says why nothing recomputed them
-        # LibreOffice recalculates in a process of its own while the saved values are read
+        generator, trials = case.generator, case.trials
         everywhere = [ref for refs in _saved_cells(generator) for ref in refs]
         with ThreadPoolExecutor(max_workers=1) as pool:
             libreoffice = None
             if "libreoffice" in engines:
                 lo_refs = [*RESULT_REFS, *RISK_RESULT_REFS, *everywhere]
-                libreoffice = pool.submit(self._libreoffice, path, checked, early, lo_refs)
+                libreoffice = pool.submit(
+                    self._libreoffice, read.path, read.checked, read.early, lo_refs
+                )
             want = reference_cells(estimate)
-            risk = risk_cells(estimate, chosen) if trials else {}
+            risk = risk_cells(estimate, case.chosen) if trials else {}
             undated = {(L.BID, L.CLIENT_HEAD_CELLS[k]) for k in ("date", "valid until")}
             anchors = {
                 (L.TRIALS, a) for a in getattr(generator, "cached_arrays", {}).get(L.TRIALS, {})
             }
             asked = {*want, *risk, *everywhere, *cached_refs(charts), *undated, *anchors}
-            try:  # the saved values of every cell checked: from what the reads so far hold,
-                # else one read-only pass (the Trials sheet unread either way)
-                cached = formula_saved_values(checked.census, found, package, asked)
-                if cached is None:
-                    cached = saved_values(checked.data, asked, shown)
-                cached = {ref: as_serial(value) for ref, value in cached.items()}
-            except PhotocostError as error:
-                report.refused = error.message
+            cached = _saved(case, asked)
+            if cached is None:
                 return
             recomputed = _numbers(
-                report, checked, shown, engines, clean, (want, risk), trials, libreoffice
+                report, read.checked, report.path, engines, clean, (want, risk), trials, libreoffice
             )
             lo_values = libreoffice.result() if libreoffice is not None else None
         check_cached(report, cached, want, recomputed)
@@ -482,10 +475,95 @@ class Verifier:
             check_risk_saved(report, cached, risk)
         if not scenario.bid.date:  # dated the day it is opened: TODAY() in the file
             today = datetime.date.today()
-            check_undated(report, cached, scenario.bid.valid_days, found.properties.created, today)
-        self._check_saved_everywhere(report, found, cached, clean, lo_values, generator, sheet)
-        if replaced is not None:
-            collapse_consequences(report, causes, replaced.numeric)
+            valid = scenario.bid.valid_days
+            check_undated(report, cached, valid, case.found.properties.created, today)
+        self._check_saved_everywhere(
+            report, case.found, cached, clean, lo_values, generator, case.sheet
+        )
+        if case.replaced is not None:
+            collapse_consequences(report, case.causes, case.replaced.numeric)
+
+
+@dataclass(frozen=True)
+class _Read:
+    """What verify holds of a file once its bytes passed the untrusted checks."""
+
+    report: Report
+    path: Path
+    engine: str
+    checked: Checked
+    package: zipfile.ZipFile
+    early: Recalculation | None
+
+
+@dataclass(frozen=True)
+class _Case:
+    """One file as verify checks it, made once: what was read, the workbook, its scenario
+    (None: an input it refuses stands in its way), settings and estimate, and the generator's
+    workbook at them."""
+
+    read: _Read
+    found: Workbook
+    trials: int
+    scenario: Scenario | None
+    replaced: Replaced | None
+    causes: int  # the findings before the audit: the refused values'
+    chosen: float
+    sheet: SheetInputs | None
+    estimate: Estimate | None
+    generator: Workbook
+
+
+def _audited(case: _Case) -> Any:
+    """The audit of the file against the generator's workbook, its charts' too (returned)."""
+    read, report = case.read, case.read.report
+    macros = any(f.kind == "macro-content" for f in report.findings)
+    if is_xlsm(read.path) and VBA_PART in read.package.namelist() and not macros:
+        report.notes.append(
+            "its VBA project holds xlwings' wrapper for photocost's functions and empty "
+            "document modules only (read as data, never run)"
+        )
+    report.findings += audit(case.found, case.generator)
+    report.findings += empty_saved(read.checked.census, read.package, case.generator)
+    charts = read_charts(read.package)
+    report.findings += audit_charts(charts, case.generator)
+    report.findings += audit_chart_places(read.package, case.found, case.generator)
+    return charts
+
+
+def _numbers_checkable(case: _Case) -> bool:
+    """Whether the numbers can be recomputed; the notes say what the file cannot confirm, and
+    why the numbers are not checked when they are not."""
+    report = case.read.report
+    stop = recompute_hazard(case.read.checked.census, report.findings)
+    if stop is not None:  # e.g. recomputing would follow a link or a WEBSERVICE call
+        report.notes.append(f"numbers not checked: {stop}")
+        return False
+    if case.scenario is not None and case.scenario.calibration is not None:
+        report.notes.append(NOT_FROM_THE_FILE)
+    if L.SCENARIO_TEXT in case.found.sheetnames:
+        report.notes.append(TEXT_NOT_FROM_THE_FILE)
+    if case.scenario is None or case.estimate is None:
+        report.notes.append(
+            "numbers not checked: the file's inputs are not all valid (each refused value is a "
+            "finding at its cell)"
+        )
+        return False
+    return True
+
+
+def _saved(case: _Case, asked: set) -> dict | None:
+    """The saved values of every cell checked: from what the reads so far hold, else one
+    read-only pass (the Trials sheet unread either way); None when the file refuses it."""
+    read = case.read
+    try:
+        cached = formula_saved_values(read.checked.census, case.found, read.package, asked)
+        if cached is None:
+            cached = saved_values(read.checked.data, asked, read.report.path)
+    except PhotocostError as error:
+        read.report.refused = error.message
+        return None
+    return {ref: as_serial(value) for ref, value in cached.items()}
 
 
 #: what a calibrated file holds that nothing in the file can confirm (issue 39, item 3)
