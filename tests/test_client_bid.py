@@ -502,7 +502,12 @@ def test_no_zero_tax_line_and_no_zero_days(ada):
     tpud = run_estimate(close).outputs["TPUD"]
     assert tpud < 0.5  # it would read "0 days of picking up the targets"
     schedule = _schedule_and_tax(close)[0]
-    assert "picking up" not in schedule and "days of targeting before the flight." in schedule
+    assert "picking up" not in schedule
+    # the days in the grammar of their number (issue 43: "1 days")
+    n, noun = re.search(
+        r"about ([\d,]+) (days?) of targeting before the flight\.", schedule
+    ).groups()
+    assert noun == ("day" if n == "1" else "days"), schedule
 
 
 @pytest.mark.parametrize(

@@ -254,9 +254,9 @@ CASES = {
     ),
     "a text made rich, a run of it white": (
         INPUTS,
-        lambda text: text.replace('<c r="A2" t="inlineStr"><is><t>Edit',
-                                  '<c r="A2" t="inlineStr"><is><r><rPr><color rgb="FFFFFFFF"/>'
-                                  "</rPr><t>Edit</t></r><r><t>", 1).replace(
+        lambda text: re.sub(r'(<c r="A2"(?: s="\d+")? t="inlineStr"><is>)<t>Edit',  # wrapped
+                            r'\1<r><rPr><color rgb="FFFFFFFF"/></rPr><t>Edit</t></r><r><t>',
+                            text, count=1).replace(
             "Units as given; fractions as decimals.</t></is>",
             "Units as given; fractions as decimals.</t></r></is>", 1),
         "rich text in xl/worksheets/sheet1.xml",

@@ -245,16 +245,35 @@ def printed(
     footer(ws)
 
 
+def _numeric_entries(ws: Worksheet) -> set[str]:
+    """The cells a data validation holds to a number (decimal or whole)."""
+    from openpyxl.utils import get_column_letter
+
+    cells: set[str] = set()
+    for dv in ws.data_validations.dataValidation:
+        if dv.type in ("decimal", "whole"):
+            for ref in dv.sqref.ranges:
+                cells |= {f"{get_column_letter(c)}{r}" for r, c in ref.cells}
+    return cells
+
+
 def _clear_of_numbers(ws: Worksheet, area: str) -> None:
     """Indent each text that begins where a number may end: a text written in the cell right
     of a number or a formula, printed straight after it ("2≥ 3", "2m"). By what the cells are,
-    never what they hold now: an edit that turns a formula's value into a number must not ask
-    for another presentation (verify compares it with the generator's)."""
+    never what they hold now, and never beside or in an editable cell: an edit (a value
+    typed, a note written) must not ask for another presentation (verify compares it with the
+    generator's at the file's own inputs)."""
+    numeric = _numeric_entries(ws)
     for row in ws[area]:
         for left, cell in itertools.pairwise(row):
+            if cell.protection.locked is False:
+                continue  # what the person types decides it
             value, text, align = left.value, cell.value, cell.alignment
-            number = isinstance(value, int | float) and not isinstance(value, bool)
-            formula = isinstance(value, str) and value.startswith("=")
+            if left.protection.locked is False:  # an entry: a number by its validation
+                number, formula = left.coordinate in numeric, False
+            else:
+                number = isinstance(value, int | float) and not isinstance(value, bool)
+                formula = isinstance(value, str) and value.startswith("=")
             if not (number or formula) or (left.alignment.horizontal or "general") not in (
                 "general",
                 "right",
