@@ -181,34 +181,38 @@ def test_a_conditional_format_in_an_extension_list_is_a_finding(copy, tmp_path):
     assert ("presentation", "xl/worksheets/sheet2.xml") in found
 
 
+def _definition_again(text: str, opening: str, change) -> str:
+    """``text`` (the workbook part) with the definition that begins ``opening`` written a
+    second time before itself, ``change`` applied to the copy."""
+    start = text.index(opening)
+    end = text.index("</definedName>", start) + len("</definedName>")
+    return text[:start] + change(text[start:end]) + text[start:]
+
+
+def _workbook_edited(change):
+    """An edit for :func:`_with_parts` applying ``change`` to the workbook part's text."""
+    return lambda name, data: change(data.decode()).encode() if name == "xl/workbook.xml" else data
+
+
 def test_a_name_defined_twice_is_a_finding(copy, tmp_path):
     # openpyxl keeps the last definition, LibreOffice the first: the bid becomes #VALUE!
-    twice = tmp_path / "twice.xlsx"
-    with zipfile.ZipFile(copy) as src, zipfile.ZipFile(twice, "w") as dst:
-        for item in src.infolist():
-            data = src.read(item.filename)
-            if item.filename == "xl/workbook.xml":
-                text = data.decode()
-                start = text.index('<definedName name="AE"')
-                end = text.index("</definedName>", start) + len("</definedName>")
-                first = text[start:end].replace("$E$", "$F$", 1)  # another cell, read first
-                data = (text[:start] + first + text[start:]).encode()
-            dst.writestr(item, data)
+    another = _workbook_edited(  # another cell, read first
+        lambda text: _definition_again(
+            text, '<definedName name="AE"', lambda d: d.replace("$E$", "$F$", 1)
+        )
+    )
+    twice = _with_parts(copy, tmp_path / "twice.xlsx", {}, another)
     found = {(f.kind, f.what) for f in audit_parts(zipfile.ZipFile(twice))}
     assert ("name-twice", "the defined name AE") in found
+
     # LibreOffice's own save: a sheet's print titles twice, the same ranges in either order
-    same = tmp_path / "same.xlsx"
-    with zipfile.ZipFile(copy) as src, zipfile.ZipFile(same, "w") as dst:
-        for item in src.infolist():
-            data = src.read(item.filename)
-            if item.filename == "xl/workbook.xml":
-                text = data.decode()
-                start = text.index('<definedName name="_xlnm.Print_Titles" localSheetId="0">')
-                end = text.index("</definedName>", start) + len("</definedName>")
-                rows, cols = text[start:end].split(">", 1)[1].split("<")[0].split(",")
-                swapped = text[start:end].replace(f"{rows},{cols}", f"{cols},{rows}")
-                data = (text[:start] + swapped + text[start:]).encode()
-            dst.writestr(item, data)
+    def swapped(definition: str) -> str:
+        rows, cols = definition.split(">", 1)[1].split("<")[0].split(",")
+        return definition.replace(f"{rows},{cols}", f"{cols},{rows}")
+
+    titles = '<definedName name="_xlnm.Print_Titles" localSheetId="0">'
+    edit = _workbook_edited(lambda text: _definition_again(text, titles, swapped))
+    same = _with_parts(copy, tmp_path / "same.xlsx", {}, edit)
     assert "name-twice" not in {f.kind for f in audit_parts(zipfile.ZipFile(same))}
 
 
