@@ -11,6 +11,7 @@ import os
 import time
 
 from photocost import default_scenario
+from photocost.core.job import Job
 from photocost.core.montecarlo import monte_carlo
 
 
@@ -20,7 +21,7 @@ def main() -> None:
     times = []
     for _ in range(5):
         start = time.perf_counter()
-        result = monte_carlo(values, sigmas, 1_000_000, seed=1)
+        result = monte_carlo(Job(values, sigmas), 1_000_000, seed=1)
         times.append(time.perf_counter() - start)
     print(
         f"Monte Carlo, 1,000,000 samples of the full model, {os.cpu_count()} cores: "

@@ -13,6 +13,7 @@ import pytest
 from photocost.addin import udfs as sf
 from photocost.addin.lite import lite_module
 from photocost.core.catalogue import INPUTS, OUTPUTS
+from photocost.core.job import Job
 from photocost.core.model import evaluate
 from photocost.core.montecarlo import monte_carlo
 from photocost.core.uncertainty import model_error_budget
@@ -83,7 +84,7 @@ def test_monte_carlo_is_reproducible_and_is_the_package_routine(ada):
     p80 = sf.photocost_montecarlo(symbols, values, sigmas, "P80", 20_000, 7)
     assert p80 == sf.photocost_montecarlo(symbols, values, sigmas, "P80", 20_000, 7)
     assert p80 != sf.photocost_montecarlo(symbols, values, sigmas, "P80", 20_000, 8)
-    direct = monte_carlo(x, s, 20_000, 7, percentiles=(80.0,))
+    direct = monte_carlo(Job(x, s), 20_000, 7, percentiles=(80.0,))
     assert p80 == direct.percentiles[80.0]
     assert sf.photocost_montecarlo(symbols, values, sigmas, "mean", 20_000, 7) == direct.mean
     assert sf.photocost_montecarlo(symbols, values, sigmas, "sd", 20_000, 7) == direct.sd
@@ -207,6 +208,6 @@ def test_every_percentile_from_1_to_99_is_a_number(ada, statistic):
     x, s = ada.values(), ada.sigmas()
     got = sf.photocost_montecarlo(*ranges(x, s), statistic, 5_000, 3)
     p = float(statistic[1:])
-    assert got == monte_carlo(x, s, 5_000, 3, percentiles=(p,)).percentiles[p]
+    assert got == monte_carlo(Job(x, s), 5_000, 3, percentiles=(p,)).percentiles[p]
     median = sf.photocost_montecarlo(*ranges(x, s), "P50", 5_000, 3)
     assert (got < median) == (p < 50)

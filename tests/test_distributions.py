@@ -14,17 +14,11 @@ import numpy as np
 import pytest
 from scipy import integrate, stats
 
+from photocost.core.beta import beta_quantile
 from photocost.core.catalogue import input_spec
-from photocost.core.distributions import (
-    METALOG_FEASIBLE,
-    Spread,
-    beta_quantile,
-    metalog_coefficients,
-    quantile,
-    spread_mass,
-    standard_deviation,
-)
+from photocost.core.distributions import Spread, quantile, spread_mass, standard_deviation
 from photocost.core.errors import InputError
+from photocost.core.metalog import METALOG_FEASIBLE, metalog_coefficients
 from photocost.core.montecarlo import trial_table
 from photocost.core.sensitivity import rank_correlations
 from photocost.project.estimate import run_estimate
@@ -148,7 +142,7 @@ def test_a_stated_distributions_sigma_is_its_own_standard_deviation():
 
 def test_rank_correlations_at_ten_thousand_trials_are_the_targets():
     scenario = parse_scenario(ada_text(**SKEWED) + GROUPS)
-    table = trial_table(scenario.values(), scenario.sigmas(), 10_000, 1, None, scenario.draws)
+    table = trial_table(scenario.job, 10_000, 1)
     day = ["CAH", "DCTC", "CPOP", "PR"]
     matrix = stats.spearmanr(np.column_stack([table.inputs[s] for s in day])).statistic
     pairs = matrix[np.triu_indices(len(day), 1)]
@@ -245,7 +239,7 @@ def test_a_bad_group_is_refused(table, words):
 
 def test_the_rank_correlation_is_spearmans_with_each_inputs_exact_percentile():
     scenario = parse_scenario(ada_text(**SKEWED) + GROUPS)
-    table = trial_table(scenario.values(), scenario.sigmas(), 10_000, 1, None, scenario.draws)
+    table = trial_table(scenario.job, 10_000, 1)
     found = rank_correlations(table, scenario.sigmas())
     cost = stats.rankdata(table.outputs["TPCOST"], method="min")
     for symbol, r in found.items():

@@ -81,7 +81,7 @@ def test_where_each_actual_fell_is_the_share_of_the_trials_below_it(folder):
     path = _ledger(folder, f"{HEADER}\nlow,1978,ada.toml,125000\nhigh,1978,ada.toml,160000\n")
     result = backtest(read_ledger(path))
     ada = read_ledger(path).jobs[0].scenario
-    outcomes = monte_carlo(ada.values(), ada.sigmas(), 1000, 1).outcomes
+    outcomes = monte_carlo(ada.job, 1000, 1).outcomes
     for score, actual in zip(result.scores, (125_000, 160_000), strict=True):
         assert score.where == np.count_nonzero(outcomes <= actual) / outcomes.size
         assert score.p80 == pytest.approx(np.percentile(outcomes, 80), rel=1e-12)

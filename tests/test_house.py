@@ -173,3 +173,40 @@ def test_every_finding_kind_is_emitted_somewhere():
     )
     assert _never_emitted(set(KINDS), source) == set()
     assert _never_emitted({"cell-twice", "kind-no-one-emits"}, source) == {"kind-no-one-emits"}
+
+
+#: where the distributions' kinds are named: their registry and its formula twin (issue 44)
+_DISTRIBUTION_FILES = {"core/distributions.py", "workbook/spread_formulas.py"}
+
+
+def _kind_literals(source: str, kinds: tuple[str, ...]) -> list[tuple[int, str]]:
+    """Strings that are a distribution's kind name (a branch on the kind, or a table of it)."""
+    return [
+        (node.lineno, node.value)
+        for node in ast.walk(ast.parse(source))
+        if isinstance(node, ast.Constant) and node.value in kinds
+    ]
+
+
+def test_a_distribution_is_one_class_in_each_of_two_files():
+    from photocost.core.distributions import DISTRIBUTIONS, Distribution
+    from photocost.workbook.spread_formulas import TWINS, FormulaTwin
+
+    assert list(TWINS) == list(DISTRIBUTIONS)  # each kind has its formula twin, in one order
+    for kind in DISTRIBUTIONS:  # each draws its own way, in both encodings
+        assert type(DISTRIBUTIONS[kind]).quantile is not Distribution.quantile, kind
+        assert type(TWINS[kind]).quantile_formula is not FormulaTwin.quantile_formula, kind
+    # no module outside the two names a kind ("normal" is also the contingency's basis)
+    kinds = tuple(k for k in DISTRIBUTIONS if k != "normal")
+    named = {
+        str(path.relative_to(PACKAGE)): found
+        for path in sorted(PACKAGE.rglob("*.py"))
+        if str(path.relative_to(PACKAGE)) not in _DISTRIBUTION_FILES
+        and (found := _kind_literals(path.read_text(encoding="utf-8"), kinds))
+    }
+    assert named == {}, "branch through core.distributions.DISTRIBUTIONS or spread_formulas.TWINS"
+
+
+def test_the_kind_check_sees_a_branch_on_a_kind():
+    source = 'if spread.kind == "pert":\n    x = 1\nlabel = "a pert input"\n'
+    assert _kind_literals(source, ("pert", "triangular")) == [(1, "pert")]

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from photocost.core.errors import SamplingError
+from photocost.core.job import Job
 from photocost.core.model import evaluate
 from photocost.core.montecarlo import monte_carlo, sample_inputs
 from photocost.core.uncertainty import model_error_budget
@@ -17,9 +18,9 @@ Z = {10: -1.281552, 50: 0.0, 80: 0.841621, 90: 1.281552}
 
 
 def test_same_seed_same_result(ada):
-    a = monte_carlo(ada.values(), ada.sigmas(), 20_000, seed=5)
-    b = monte_carlo(ada.values(), ada.sigmas(), 20_000, seed=5)
-    c = monte_carlo(ada.values(), ada.sigmas(), 20_000, seed=6)
+    a = monte_carlo(ada.job, 20_000, seed=5)
+    b = monte_carlo(ada.job, 20_000, seed=5)
+    c = monte_carlo(ada.job, 20_000, seed=6)
     assert a.summary() == b.summary()
     assert a.summary() != c.summary()
 
@@ -32,7 +33,7 @@ def test_a_linear_case_has_the_normal_answer(ada):
     sigmas["CPOP"] = 20.0
     out = evaluate(x)
     sd = out["PMRAC"] / 180 * 20
-    result = monte_carlo(x, sigmas, 200_000, seed=1)
+    result = monte_carlo(Job(x, sigmas), 200_000, seed=1)
     tolerance = 4 * sd / np.sqrt(200_000)  # four standard errors
     assert result.mean == pytest.approx(out["TPCOST"], abs=tolerance)
     assert result.sd == pytest.approx(sd, rel=0.01)
@@ -45,7 +46,7 @@ def test_ada_county_monte_carlo_near_linear_and_skewed(ada):
     # PMRAC ∝ 1/ROP and NPPC ∝ 1/AE² are convex, so (Jensen) the mean lies above the cost at the
     # mean inputs and the spread a little above the linear sigma
     linear = model_error_budget(ada.values(), ada.sigmas())
-    result = monte_carlo(ada.values(), ada.sigmas(), 100_000, seed=3)
+    result = monte_carlo(ada.job, 100_000, seed=3)
     assert result.mean > linear.value
     # about 10 % above the linear sigma (1e6 samples: +10.15 %), on the warning's edge; 1e5
     # samples estimate the ratio to about ±0.3 %
@@ -62,14 +63,14 @@ def test_truncation_keeps_inputs_in_range_with_the_truncated_normal(ada):
     x, s = ada.values(), ada.sigmas()
     x["PPT"], s["PPT"] = 0.95, 0.1  # 30.85 % of N(0.95, 0.1) lies above 1 (tables: z = 0.5)
     x["CPT"], s["CPT"] = 1.0, 1.0  # 15.87 % lies below 0 (z = -1)
-    samples = sample_inputs(x, s, np.arange(1, 50_001))
+    samples = sample_inputs(Job(x, s), np.arange(1, 50_001))
     assert samples["PPT"].max() <= 1 and samples["PPT"].min() >= 0
     assert samples["CPT"].min() >= 0
     # the normal truncated at 1 keeps its shape below: P(PPT ≤ 0.85) = Φ(−1)/Φ(0.5)
     assert np.mean(samples["PPT"] <= 0.85) == pytest.approx(0.158655 / 0.691462, abs=0.01)
     # truncated below at 0: the mean of N(1, 1) | > 0 is 1 + φ(1)/Φ(1) = 1.28760
     assert samples["CPT"].mean() == pytest.approx(1 + 0.241971 / 0.841345, abs=0.01)
-    result = monte_carlo(x, s, 50_000, seed=0)
+    result = monte_carlo(Job(x, s), 50_000, seed=0)
     assert result.truncated["PPT"] == pytest.approx(0.308538, abs=1e-6)
     assert result.truncated["CPT"] == pytest.approx(0.158655, abs=1e-6)
 
@@ -77,7 +78,7 @@ def test_truncation_keeps_inputs_in_range_with_the_truncated_normal(ada):
 def test_strictly_positive_inputs_never_reach_zero(ada):
     x, s = ada.values(), ada.sigmas()
     s["RA"] = 150.0  # N(150, 150): half a sigma from zero
-    samples = sample_inputs(x, s, np.arange(1, 20_001), seed=1)
+    samples = sample_inputs(Job(x, s), np.arange(1, 20_001), seed=1)
     assert samples["RA"].min() > 0
     assert sum(samples["RA"] < 1) > 0  # it does come close
 
@@ -86,7 +87,7 @@ def test_a_strongly_nonlinear_case_warns(ada):
     x, s = ada.values(), ada.sigmas()
     s["AE"] = 0.000015  # H ∝ AE and NPPC ∝ 1/AE²: far from linear at ±50 %
     linear = model_error_budget(x, s).sigma
-    result = monte_carlo(x, s, 50_000, seed=2)
+    result = monte_carlo(Job(x, s), 50_000, seed=2)
     assert result.sigma_warning(linear) is not None
     assert "differs from the linear sigma" in result.sigma_warning(linear)
 
@@ -95,17 +96,17 @@ def test_impossible_sampling_is_refused(ada):
     x, s = ada.values(), ada.sigmas()
     x["PPLD"], s["PPLD"] = 0.0, 1e6  # almost nothing of N(0, 10⁶) lies in 0–1
     with pytest.raises(SamplingError, match="PPLD"):
-        monte_carlo(x, s, 1_000, seed=0)
+        monte_carlo(Job(x, s), 1_000, seed=0)
 
 
 def test_progress_is_reported_in_chunks(ada):
     seen = []
-    monte_carlo(ada.values(), ada.sigmas(), 600_000, seed=0, progress=seen.append)
+    monte_carlo(ada.job, 600_000, seed=0, progress=seen.append)
     assert sum(seen) == 600_000 and len(seen) > 1
 
 
 def test_undefined_output_counts(ada):
-    result = monte_carlo(ada.values(), ada.sigmas(), 1_000, seed=0, output="N")
+    result = monte_carlo(ada.job, 1_000, seed=0, output="N")
     assert result.undefined == 1_000  # N is undefined without monumentation
 
 
@@ -123,7 +124,7 @@ def test_every_percentile_asked_for_is_reported(ada, p):
     # the percentiles argument was ignored (P95 raised KeyError in the add-in); now each one
     # asked for is reported and, in the normal case, lies at mean + z·sd
     x, sigmas, mean, sd = linear_case(ada)
-    result = monte_carlo(x, sigmas, 200_000, seed=1, percentiles=(p,))
+    result = monte_carlo(Job(x, sigmas), 200_000, seed=1, percentiles=(p,))
     assert list(result.percentiles) == [p]
     z = NormalDist().inv_cdf(p / 100)
     assert result.percentiles[p] == pytest.approx(mean + z * sd, abs=0.02 * sd)
@@ -132,7 +133,7 @@ def test_every_percentile_asked_for_is_reported(ada, p):
 
 def test_a_percentile_outside_0_100_is_refused(ada):
     with pytest.raises(ValueError, match="between 0 and 100"):
-        monte_carlo(ada.values(), ada.sigmas(), 100, seed=1, percentiles=(100,))
+        monte_carlo(ada.job, 100, seed=1, percentiles=(100,))
 
 
 def brown_far_from_the_office(brown):
@@ -161,7 +162,7 @@ def excluded_share_by_hand(brown) -> float:
 
 def test_infeasible_samples_are_counted_and_excluded(brown):
     x, s = brown_far_from_the_office(brown)
-    results = [monte_carlo(x, s, 100_000, seed=seed) for seed in (1, 2, 3)]
+    results = [monte_carlo(Job(x, s), 100_000, seed=seed) for seed in (1, 2, 3)]
     want = excluded_share_by_hand(brown)
     for result in results:
         assert result.excluded / result.n == pytest.approx(want, abs=0.002)
@@ -172,4 +173,4 @@ def test_infeasible_samples_are_counted_and_excluded(brown):
 
 
 def test_no_sample_is_excluded_without_monumentation(ada):
-    assert monte_carlo(ada.values(), ada.sigmas(), 20_000, seed=1).excluded == 0
+    assert monte_carlo(ada.job, 20_000, seed=1).excluded == 0

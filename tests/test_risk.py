@@ -135,7 +135,7 @@ def test_edited_input_vectors_and_seeds(small_engine, ada, brown):
 @FORMULAS_GROUP
 def test_a_thousand_trials_give_the_p80_of_a_million(engines, ada):
     workbook_p80 = engines("ada").evaluate_as_saved([L.RISK_REFS["Monte Carlo P80"]])
-    million = monte_carlo(ada.values(), ada.sigmas(), 1_000_000, seed=1).percentiles[80]
+    million = monte_carlo(ada.job, 1_000_000, seed=1).percentiles[80]
     assert next(iter(workbook_p80.values())) == pytest.approx(million, rel=0.015)
 
 
@@ -149,8 +149,8 @@ def test_one_stream_cli_addin_and_expected_risk(ada):
     sigmas = [[ada.sigmas()[s]] for s in INPUT_SYMBOLS]
     assert udfs.photocost_montecarlo(symbols, values, sigmas, "P80", 1000, 1) == want
     # the first N trials of a longer run are the same trials
-    longer = monte_carlo(ada.values(), ada.sigmas(), 3_000, seed=1)
-    first = monte_carlo(ada.values(), ada.sigmas(), 1_000, seed=1)
+    longer = monte_carlo(ada.job, 3_000, seed=1)
+    first = monte_carlo(ada.job, 1_000, seed=1)
     assert set(first.outcomes) <= set(longer.outcomes)
 
 

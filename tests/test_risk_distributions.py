@@ -67,9 +67,7 @@ def _sigma_refs() -> list[tuple[str, str]]:
 
 
 def _reference(scenario, trials: int) -> dict[str, np.ndarray]:
-    table = trial_table(
-        scenario.values(), scenario.sigmas(), trials, 1, scenario.block.shape, scenario.draws
-    )
+    table = trial_table(scenario.job, trials, 1)
     return {**{s: table.inputs[s] for s in MOVED}, "TPCOST": table.outputs["TPCOST"]}
 
 
@@ -80,9 +78,7 @@ def _assert_same(values: dict, scenario, trials: int) -> None:
         np.testing.assert_allclose(got, want[symbol], rtol=1e-9, err_msg=symbol)
     sigmas = [values[r] for r in _sigma_refs()]
     np.testing.assert_allclose(sigmas, list(scenario.sigmas().values()), rtol=1e-9)
-    table = trial_table(
-        scenario.values(), scenario.sigmas(), trials, 1, scenario.block.shape, scenario.draws
-    )
+    table = trial_table(scenario.job, trials, 1)
     found = rank_correlations(table, scenario.sigmas())
     for ref, symbol in zip(_correlation_refs(), INPUT_SYMBOLS, strict=True):
         if found[symbol] != found[symbol]:  # no uncertainty: no correlation, an empty cell

@@ -7,6 +7,7 @@ from statistics import NormalDist
 
 import pytest
 
+from photocost.core.job import Job
 from photocost.core.model import evaluate
 from photocost.core.tornado import band, ranked, tornado
 
@@ -32,7 +33,7 @@ def test_near_a_bound_the_band_stays_inside_the_range():
 
 def test_each_swing_is_the_model_at_the_band_ends(ada):
     values, sigmas = ada.values(), ada.sigmas()
-    swings = {s.symbol: s for s in tornado(values, sigmas)}
+    swings = {s.symbol: s for s in tornado(Job(values, sigmas))}
     rop = swings["ROP"]
     assert rop.low == pytest.approx(evaluate({**values, "ROP": 1300.0})["TPCOST"], rel=1e-12)
     assert rop.high == pytest.approx(evaluate({**values, "ROP": 1700.0})["TPCOST"], rel=1e-12)
@@ -46,7 +47,7 @@ def test_each_swing_is_the_model_at_the_band_ends(ada):
 
 
 def test_largest_swing_first(ada):
-    order = ranked(tornado(ada.values(), ada.sigmas()))
+    order = ranked(tornado(ada.job))
     assert [s.swing for s in order] == sorted((s.swing for s in order), reverse=True)
     assert order[0].symbol == "ROP"
     assert all(math.isfinite(s.low) and math.isfinite(s.high) for s in order)

@@ -1347,131 +1347,20 @@ def inv_cdf(p: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
     return z
 
 
-# ---- photocost/core/distributions.py ----
+# ---- photocost/core/beta.py ----
 
-"""How an input's uncertainty is distributed: the paper's normal, or one an estimator states.
+"""The beta distribution's CDF and its inverse (BETAINV), without scipy.
 
-Every distribution is drawn by its inverse CDF (quantile function) from the trial's uniform, in
-closed form where one exists, so the workbook's Trials sheet writes the same draws as formulas:
-
-- ``normal`` (the paper's, the default): value + sigma·Φ⁻¹(p), truncated to the input's range;
-- ``lognormal``: mean ``value`` and standard deviation ``sigma`` (as @RISK's RiskLognorm), that
-  is exp(μ + s·Φ⁻¹(p)) with s² = ln(1 + sigma²/value²) and μ = ln(value) − s²/2, truncated to
-  the input's range (only a fraction's top cuts it: a lognormal is above 0);
-- ``triangular``: ``min``, most likely ``value``, ``max``;
-- ``pert``: ``min``, most likely ``value``, ``max``: a beta on (min, max) with
-  α = 1 + 4·(value − min)/(max − min), β = 1 + 4·(max − value)/(max − min) (BETAINV);
-- ``quantiles``: the estimator's ``p10``, P50 = ``value`` and ``p90``, drawn from the three-term
-  metalog that passes through them (Keelin 2016, "The Metalog Distributions", Decision Analysis
-  13(4); its symmetric-percentile-triplet form). The metalog is chosen because its quantile
-  function is closed-form (a spreadsheet formula) and fits the three percentiles exactly, where a
-  beta or a lognormal needs a solver. It is bounded below by ``min`` (default: the input's lower
-  bound) and above by ``max`` (default: the input's upper bound, if any): the log or logit
-  metalog, so every draw is a valid input.
-
-The paper's error routine uses each distribution's own standard deviation as the input's sigma
-(:func:`standard_deviation`); for ``normal`` and ``lognormal`` that is the sigma typed.
-
-The core runs where scipy does not (xlwings Lite), so the beta's inverse is computed here
-(:func:`beta_quantile`); the tests compare every quantile function with scipy's.
+The core runs where scipy does not (xlwings Lite), so the regularized incomplete beta and its
+inverse are computed here: the PERT distribution draws through :func:`beta_quantile`, and the
+history's intervals use it too. The tests compare both with scipy's to the last digits.
 """
 
 
-import itertools
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
-
-
-#: the distributions an input may have, in the order the workbook's list shows them
-KINDS = ("normal", "lognormal", "triangular", "pert", "quantiles")
-#: the kinds whose spread is stated by numbers other than sigma (their sigma is computed)
-STATED = ("triangular", "pert", "quantiles")
-#: the numbers (a :class:`Spread`'s fields) each kind takes, and those it cannot do without
-PARAMETERS = {
-    "normal": (),
-    "lognormal": (),
-    "triangular": ("min", "max"),
-    "pert": ("min", "max"),
-    "quantiles": ("p10", "p90", "min", "max"),
-}
-REQUIRED = {kind: numbers[:2] for kind, numbers in PARAMETERS.items()}
-#: a three-term metalog is a distribution (its quantile function increasing) exactly when
-#: a2 > 0 and |a3| / a2 < 1 / max |y(1 − y)·ln(y / (1 − y)) + y − 1/2| = 1.66711... (Keelin 2016)
-METALOG_FEASIBLE = 1.6671131192
-#: a metalog bounded below only has a finite standard deviation when its upper tail's weight
-#: falls off as e^(−k·s) with k > 0; below this k it is refused (its sigma would be dominated
-#: by trials beyond any job's reach)
-MIN_TAIL_DECAY = 0.05
-#: ln 9: the logit of P90 (of P10, negated)
-_LN9 = math.log(9.0)
-
-
-@dataclass(frozen=True)
-class Spread:
-    """How one input's uncertainty is distributed beyond value ± sigma (``normal``: not)."""
-
-    kind: str = "normal"
-    min: float | None = None
-    max: float | None = None
-    p10: float | None = None
-    p90: float | None = None
-
-    @property
-    def is_normal(self) -> bool:
-        return self.kind == "normal"
-
-
-NORMAL = Spread()
-
-
-def lognormal_parameters(value: float, sigma: float) -> tuple[float, float]:
-    """``μ, s``: the mean and standard deviation of ln x for a lognormal of this mean and sd."""
-    s = math.sqrt(math.log(1.0 + (sigma / value) ** 2))
-    return math.log(value) - s * s / 2.0, s
-
-
-def pert_shape(low: float, mode: float, high: float) -> tuple[float, float]:
-    """``α, β`` of the PERT beta on (low, high) with this mode (α + β = 6)."""
-    return 1.0 + 4.0 * (mode - low) / (high - low), 1.0 + 4.0 * (high - mode) / (high - low)
-
-
-def metalog_bounds(spec: InputSpec, spread: Spread) -> tuple[float, float | None]:
-    """The quantile-given input's bounds: its own ``min``/``max``, else the input's range."""
-    low = spec.lower if spread.min is None else spread.min
-    return low, spec.upper if spread.max is None else spread.max
-
-
-def _metalog_z(x: float, low: float, high: float | None) -> float:
-    """The metalog's variable for ``x``: ln(x − low), or ln((x − low)/(high − x)) if bounded."""
-    return math.log(x - low) if high is None else math.log((x - low) / (high - x))
-
-
-def metalog_coefficients(
-    p10: float, p50: float, p90: float, low: float, high: float | None
-) -> tuple[float, float, float]:
-    """``a1, a2, a3`` of the three-term metalog through P10, P50 and P90 (in its z)."""
-    z10, z50, z90 = (_metalog_z(x, low, high) for x in (p10, p50, p90))
-    return z50, (z90 - z10) / (2.0 * _LN9), (z90 + z10 - 2.0 * z50) / (0.8 * _LN9)
-
-
-def metalog_quantile(
-    p: np.ndarray,
-    coefficients: tuple[float, float, float],
-    low: float,
-    high: float | None,
-    logit: np.ndarray | None = None,
-) -> np.ndarray:
-    """The metalog's quantile at ``p``: M = a1 + a2·L + a3·(p − ½)·L with L = ln(p/(1 − p))
-    (``logit``, when the caller has it exactly), then x = low + e^M, or, bounded above,
-    (low + high·e^M)/(1 + e^M) written as high − (high − low)/(1 + e^M) (no ∞/∞ far out)."""
-    a1, a2, a3 = coefficients
-    if logit is None:
-        logit = np.log(p / (1.0 - p))
-    e = np.exp(a1 + a2 * logit + a3 * (p - 0.5) * logit)
-    return low + e if high is None else high - (high - low) / (1.0 + e)
 
 
 def _betacf(a: float, b: float, x: np.ndarray) -> np.ndarray:
@@ -1552,46 +1441,61 @@ def _beta_solve(p: np.ndarray, a: float, b: float) -> np.ndarray:
     return x
 
 
-def quantile(
-    spec: InputSpec, value: float, sigma: float, spread: Spread, p: np.ndarray
+# ---- photocost/core/metalog.py ----
+
+"""The three-term metalog (Keelin 2016): the distribution of a quantile-given input.
+
+It passes through the estimator's P10, P50 and P90 exactly and its quantile function is closed
+form (a spreadsheet formula); bounded below (the log metalog) or on both sides (the logit
+metalog), so every draw is a valid input. Its mean and standard deviation come from a
+double-exponential quadrature the workbook computes from the same steps.
+"""
+
+
+import math
+
+import numpy as np
+
+
+#: a three-term metalog is a distribution (its quantile function increasing) exactly when
+#: a2 > 0 and |a3| / a2 < 1 / max |y(1 − y)·ln(y / (1 − y)) + y − 1/2| = 1.66711... (Keelin 2016)
+METALOG_FEASIBLE = 1.6671131192
+#: a metalog bounded below only has a finite standard deviation when its upper tail's weight
+#: falls off as e^(−k·s) with k > 0; below this k it is refused (its sigma would be dominated
+#: by trials beyond any job's reach)
+MIN_TAIL_DECAY = 0.05
+#: ln 9: the logit of P90 (of P10, negated)
+_LN9 = math.log(9.0)
+
+
+def _metalog_z(x: float, low: float, high: float | None) -> float:
+    """The metalog's variable for ``x``: ln(x − low), or ln((x − low)/(high − x)) if bounded."""
+    return math.log(x - low) if high is None else math.log((x - low) / (high - x))
+
+
+def metalog_coefficients(
+    p10: float, p50: float, p90: float, low: float, high: float | None
+) -> tuple[float, float, float]:
+    """``a1, a2, a3`` of the three-term metalog through P10, P50 and P90 (in its z)."""
+    z10, z50, z90 = (_metalog_z(x, low, high) for x in (p10, p50, p90))
+    return z50, (z90 - z10) / (2.0 * _LN9), (z90 + z10 - 2.0 * z50) / (0.8 * _LN9)
+
+
+def metalog_quantile(
+    p: np.ndarray,
+    coefficients: tuple[float, float, float],
+    low: float,
+    high: float | None,
+    logit: np.ndarray | None = None,
 ) -> np.ndarray:
-    """The input's draw at uniform ``p`` (already mapped into :func:`spread_mass`'s band)."""
-    kind = spread.kind
-    if kind == "normal":
-        z = inv_cdf(p)
-        return value + sigma * z
-    if kind == "lognormal":
-        mu, s = lognormal_parameters(value, sigma)
-        return np.exp(mu + s * inv_cdf(p))
-    if kind == "triangular":
-        a, c, b = spread.min, value, spread.max
-        assert a is not None and b is not None
-        rising = np.sqrt(p * (b - a) * (c - a))
-        falling = np.sqrt((1.0 - p) * (b - a) * (b - c))
-        return np.where(p < (c - a) / (b - a), a + rising, b - falling)
-    if kind == "pert":
-        a, b = spread.min, spread.max
-        assert a is not None and b is not None
-        alpha, beta = pert_shape(a, value, b)
-        return a + (b - a) * beta_quantile(p, alpha, beta)
-    low, high = metalog_bounds(spec, spread)
-    assert spread.p10 is not None and spread.p90 is not None
-    coefficients = metalog_coefficients(spread.p10, value, spread.p90, low, high)
-    return metalog_quantile(p, coefficients, low, high)
-
-
-def spread_mass(spec: InputSpec, value: float, sigma: float, spread: Spread) -> tuple[float, float]:
-    """``lo, hi``: the distribution's CDF at the input's lower and upper bound, so that a draw
-    at ``lo + u·(hi − lo)`` is the distribution truncated to the input's valid range. Only the
-    normal and the lognormal reach past it; the others are validated to lie inside."""
-    if spread.kind == "normal":
-        lo = cdf((spec.lower - value) / sigma)
-        return lo, 1.0 if spec.upper is None else cdf((spec.upper - value) / sigma)
-    if spread.kind == "lognormal":
-        mu, s = lognormal_parameters(value, sigma)
-        lo = 0.0 if spec.lower <= 0 else cdf((math.log(spec.lower) - mu) / s)
-        return lo, 1.0 if spec.upper is None else cdf((math.log(spec.upper) - mu) / s)
-    return 0.0, 1.0
+    """The metalog's quantile at ``p``: M = a1 + a2·L + a3·(p − ½)·L with L = ln(p/(1 − p))
+    (``logit``, when the caller has it exactly), then x = low + e^M, or, bounded above,
+    (low + high·e^M)/(1 + e^M) written as high − (high − low)/(1 + e^M) (no ∞/∞ far out)."""
+    a1, a2, a3 = coefficients
+    if logit is None:
+        logit = np.log(p / (1.0 - p))
+    e = np.exp(a1 + a2 * logit + a3 * (p - 0.5) * logit)
+    return low + e if high is None else high - (high - low) / (1.0 + e)
 
 
 #: the double-exponential rule's steps t (written to the workbook as they are: −5, −4.95, ...)
@@ -1632,29 +1536,300 @@ def metalog_moments(
     return (mean, math.sqrt(variance)) if math.isfinite(variance) else None
 
 
-def _metalog_moments(spec: InputSpec, value: float, spread: Spread) -> tuple[float, float] | None:
+# ---- photocost/core/distributions.py ----
+
+"""How an input's uncertainty is distributed: the paper's normal, or one an estimator states.
+
+Every distribution is drawn by its inverse CDF (quantile function) from the trial's uniform, in
+closed form where one exists, so the workbook's Trials sheet writes the same draws as formulas:
+
+- ``normal`` (the paper's, the default): value + sigma·Φ⁻¹(p), truncated to the input's range;
+- ``lognormal``: mean ``value`` and standard deviation ``sigma`` (as @RISK's RiskLognorm), that
+  is exp(μ + s·Φ⁻¹(p)) with s² = ln(1 + sigma²/value²) and μ = ln(value) − s²/2, truncated to
+  the input's range (only a fraction's top cuts it: a lognormal is above 0);
+- ``triangular``: ``min``, most likely ``value``, ``max``;
+- ``pert``: ``min``, most likely ``value``, ``max``: a beta on (min, max) with
+  α = 1 + 4·(value − min)/(max − min), β = 1 + 4·(max − value)/(max − min) (BETAINV);
+- ``quantiles``: the estimator's ``p10``, P50 = ``value`` and ``p90``, drawn from the three-term
+  metalog that passes through them (Keelin 2016, "The Metalog Distributions", Decision Analysis
+  13(4); its symmetric-percentile-triplet form). The metalog is chosen because its quantile
+  function is closed-form (a spreadsheet formula) and fits the three percentiles exactly, where a
+  beta or a lognormal needs a solver. It is bounded below by ``min`` (default: the input's lower
+  bound) and above by ``max`` (default: the input's upper bound, if any): the log or logit
+  metalog, so every draw is a valid input.
+
+The paper's error routine uses each distribution's own standard deviation as the input's sigma
+(:func:`standard_deviation`); for ``normal`` and ``lognormal`` that is the sigma typed.
+
+Each distribution is one class here (its numbers, quantile, truncation mass, standard deviation,
+checks and the words the estimate states it in), registered in :data:`DISTRIBUTIONS`, with its
+formula twin in :mod:`photocost.workbook.spread_formulas`: a new distribution is one class in
+each of the two files. The beta and the metalog's mathematics are :mod:`.beta` and
+:mod:`.metalog`; the tests compare every quantile function with scipy's.
+"""
+
+
+import itertools
+import math
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+
+
+
+@dataclass(frozen=True)
+class Spread:
+    """How one input's uncertainty is distributed beyond value ± sigma (``normal``: not)."""
+
+    kind: str = "normal"
+    min: float | None = None
+    max: float | None = None
+    p10: float | None = None
+    p90: float | None = None
+
+    @property
+    def is_normal(self) -> bool:
+        return self.kind == "normal"
+
+
+NORMAL = Spread()
+
+
+def lognormal_parameters(value: float, sigma: float) -> tuple[float, float]:
+    """``μ, s``: the mean and standard deviation of ln x for a lognormal of this mean and sd."""
+    s = math.sqrt(math.log(1.0 + (sigma / value) ** 2))
+    return math.log(value) - s * s / 2.0, s
+
+
+def pert_shape(low: float, mode: float, high: float) -> tuple[float, float]:
+    """``α, β`` of the PERT beta on (low, high) with this mode (α + β = 6)."""
+    return 1.0 + 4.0 * (mode - low) / (high - low), 1.0 + 4.0 * (high - mode) / (high - low)
+
+
+def metalog_bounds(spec: InputSpec, spread: Spread) -> tuple[float, float | None]:
+    """The quantile-given input's bounds: its own ``min``/``max``, else the input's range."""
+    low = spec.lower if spread.min is None else spread.min
+    return low, spec.upper if spread.max is None else spread.max
+
+
+def _metalog_fit(
+    spec: InputSpec, value: float, spread: Spread
+) -> tuple[tuple[float, float, float], float, float | None]:
+    """A quantile-given input's metalog: its coefficients and bounds."""
     low, high = metalog_bounds(spec, spread)
     assert spread.p10 is not None and spread.p90 is not None
-    coefficients = metalog_coefficients(spread.p10, value, spread.p90, low, high)
-    return metalog_moments(coefficients, low, high)
+    return metalog_coefficients(spread.p10, value, spread.p90, low, high), low, high
+
+
+def _ends(spread: Spread) -> tuple[float, float]:
+    """A bounded distribution's ``min`` and ``max`` (validated present)."""
+    assert spread.min is not None and spread.max is not None
+    return spread.min, spread.max
+
+
+class Distribution:
+    """One kind of distribution an input may have. ``parameters``: the :class:`Spread` fields
+    it takes, the first two of them required; ``stated``: its spread is stated by those numbers
+    and its sigma computed from them; ``words``: how the estimate states its numbers
+    (:meth:`describe`)."""
+
+    kind: ClassVar[str]
+    parameters: ClassVar[tuple[str, ...]] = ()
+    stated: ClassVar[bool] = True
+    words: ClassVar[str] = ""
+    #: its value is its P50, so a scenario may give ``p50`` for it
+    p50_is_value: ClassVar[bool] = False
+
+    def describe(self, numbers: dict[str, str]) -> str:
+        """Its numbers in the estimate's words (``numbers``: value, sd, min, max, p10, p90 as
+        the scenario typed them); a stated distribution's computed sd beside them."""
+        text = self.words.format(**numbers)
+        return text if "{sd}" in self.words else f"{text} (sd {numbers['sd']})"
+
+    def quantile(
+        self, spec: InputSpec, value: float, sigma: float, spread: Spread, p: np.ndarray
+    ) -> np.ndarray:
+        """The draw at uniform ``p`` (already in :meth:`mass`'s band)."""
+        raise NotImplementedError
+
+    def mass(
+        self, spec: InputSpec, value: float, sigma: float, spread: Spread
+    ) -> tuple[float, float]:
+        """The CDF at the input's bounds (the truncation's band); inside them: all of it."""
+        return 0.0, 1.0
+
+    def sd(self, spec: InputSpec, value: float, sigma: float, spread: Spread) -> float:
+        """Its own standard deviation: the sigma the error routine propagates."""
+        return sigma
+
+    def check(
+        self, spec: InputSpec, value: float, sigma: float | None, spread: Spread,
+        problems: list[Problem],
+    ) -> None:  # fmt: skip
+        """The problems of its numbers together, once each is valid alone."""
+
+
+class Normal(Distribution):
+    """The paper's: value + sigma·Φ⁻¹(p), truncated to the input's range."""
+
+    kind = "normal"
+    stated = False
+
+    def quantile(
+        self, spec: InputSpec, value: float, sigma: float, spread: Spread, p: np.ndarray
+    ) -> np.ndarray:
+        return value + sigma * inv_cdf(p)
+
+    def mass(
+        self, spec: InputSpec, value: float, sigma: float, spread: Spread
+    ) -> tuple[float, float]:
+        lo = cdf((spec.lower - value) / sigma)
+        return lo, 1.0 if spec.upper is None else cdf((spec.upper - value) / sigma)
+
+
+class Lognormal(Distribution):
+    """Mean ``value`` and sd ``sigma`` (@RISK's RiskLognorm), truncated to the input's range."""
+
+    kind = "lognormal"
+    stated = False
+    words = "mean {value}, sd {sd}"
+
+    def quantile(
+        self, spec: InputSpec, value: float, sigma: float, spread: Spread, p: np.ndarray
+    ) -> np.ndarray:
+        mu, s = lognormal_parameters(value, sigma)
+        return np.exp(mu + s * inv_cdf(p))
+
+    def mass(
+        self, spec: InputSpec, value: float, sigma: float, spread: Spread
+    ) -> tuple[float, float]:
+        mu, s = lognormal_parameters(value, sigma)
+        lo = 0.0 if spec.lower <= 0 else cdf((math.log(spec.lower) - mu) / s)
+        return lo, 1.0 if spec.upper is None else cdf((math.log(spec.upper) - mu) / s)
+
+    def check(
+        self, spec: InputSpec, value: float, sigma: float | None, spread: Spread,
+        problems: list[Problem],
+    ) -> None:  # fmt: skip
+        if sigma and value <= 0:
+            problems.append(
+                Problem(spec.symbol, value, "a lognormal input's value (its mean) must be above 0")
+            )
+
+
+class _Bounded(Distribution):
+    """A distribution on [min, max] with its most likely value between."""
+
+    parameters = ("min", "max")
+    words = "min {min}, most likely {value}, max {max}"
+
+    def check(
+        self, spec: InputSpec, value: float, sigma: float | None, spread: Spread,
+        problems: list[Problem],
+    ) -> None:  # fmt: skip
+        low, high = _ends(spread)
+        if not low <= value <= high or low == high:
+            problems.append(
+                Problem(
+                    f"{spec.symbol}.min",
+                    low,
+                    f"min ≤ value ≤ max with min < max (value {value:g}, max {high:g})",
+                )
+            )
+
+
+class Triangular(_Bounded):
+    """``min``, most likely ``value``, ``max``."""
+
+    kind = "triangular"
+
+    def quantile(
+        self, spec: InputSpec, value: float, sigma: float, spread: Spread, p: np.ndarray
+    ) -> np.ndarray:
+        (a, b), c = _ends(spread), value
+        rising = np.sqrt(p * (b - a) * (c - a))
+        falling = np.sqrt((1.0 - p) * (b - a) * (b - c))
+        return np.where(p < (c - a) / (b - a), a + rising, b - falling)
+
+    def sd(self, spec: InputSpec, value: float, sigma: float, spread: Spread) -> float:
+        (a, b), c = _ends(spread), value
+        return math.sqrt((a * a + b * b + c * c - a * b - a * c - b * c) / 18.0)
+
+
+class Pert(_Bounded):
+    """A beta on (min, max) with α = 1 + 4·(value − min)/(max − min), β = 6 − α."""
+
+    kind = "pert"
+
+    def quantile(
+        self, spec: InputSpec, value: float, sigma: float, spread: Spread, p: np.ndarray
+    ) -> np.ndarray:
+        a, b = _ends(spread)
+        alpha, beta = pert_shape(a, value, b)
+        return a + (b - a) * beta_quantile(p, alpha, beta)
+
+    def sd(self, spec: InputSpec, value: float, sigma: float, spread: Spread) -> float:
+        a, b = _ends(spread)
+        alpha, beta = pert_shape(a, value, b)
+        return (b - a) * math.sqrt(alpha * beta / ((alpha + beta) ** 2 * (alpha + beta + 1.0)))
+
+
+class Quantiles(Distribution):
+    """P10, P50 = ``value`` and P90: the three-term metalog through them (:mod:`.metalog`)."""
+
+    kind = "quantiles"
+    parameters = ("p10", "p90", "min", "max")
+    p50_is_value = True
+    words = "P10 {p10}, P50 {value}, P90 {p90}"
+
+    def quantile(
+        self, spec: InputSpec, value: float, sigma: float, spread: Spread, p: np.ndarray
+    ) -> np.ndarray:
+        return metalog_quantile(p, *_metalog_fit(spec, value, spread))
+
+    def sd(self, spec: InputSpec, value: float, sigma: float, spread: Spread) -> float:
+        moments = metalog_moments(*_metalog_fit(spec, value, spread))
+        return math.nan if moments is None else moments[1]
+
+    def check(
+        self, spec: InputSpec, value: float, sigma: float | None, spread: Spread,
+        problems: list[Problem],
+    ) -> None:  # fmt: skip
+        _check_quantiles(spec, value, spread, problems)
+
+
+#: the distributions an input may have, in the order the workbook's list shows them
+DISTRIBUTIONS: dict[str, Distribution] = {
+    d.kind: d for d in (Normal(), Lognormal(), Triangular(), Pert(), Quantiles())
+}
+KINDS = tuple(DISTRIBUTIONS)
+#: the kinds whose spread is stated by numbers other than sigma (their sigma is computed)
+STATED = tuple(kind for kind, d in DISTRIBUTIONS.items() if d.stated)
+#: the numbers (a :class:`Spread`'s fields) each kind takes, and those it cannot do without
+PARAMETERS = {kind: d.parameters for kind, d in DISTRIBUTIONS.items()}
+REQUIRED = {kind: numbers[:2] for kind, numbers in PARAMETERS.items()}
+
+
+def quantile(
+    spec: InputSpec, value: float, sigma: float, spread: Spread, p: np.ndarray
+) -> np.ndarray:
+    """The input's draw at uniform ``p`` (already mapped into :func:`spread_mass`'s band)."""
+    return DISTRIBUTIONS[spread.kind].quantile(spec, value, sigma, spread, p)
+
+
+def spread_mass(spec: InputSpec, value: float, sigma: float, spread: Spread) -> tuple[float, float]:
+    """``lo, hi``: the distribution's CDF at the input's lower and upper bound, so that a draw
+    at ``lo + u·(hi − lo)`` is the distribution truncated to the input's valid range. Only the
+    normal and the lognormal reach past it; the others are validated to lie inside."""
+    return DISTRIBUTIONS[spread.kind].mass(spec, value, sigma, spread)
 
 
 def standard_deviation(spec: InputSpec, value: float, sigma: float, spread: Spread) -> float:
     """The distribution's own standard deviation (before truncation to the input's range, as
     the paper's sigma is): the sigma the error routine propagates."""
-    if spread.kind in ("normal", "lognormal"):
-        return sigma
-    a, b = spread.min, spread.max
-    if spread.kind == "triangular":
-        assert a is not None and b is not None
-        c = value
-        return math.sqrt((a * a + b * b + c * c - a * b - a * c - b * c) / 18.0)
-    if spread.kind == "pert":
-        assert a is not None and b is not None
-        alpha, beta = pert_shape(a, value, b)
-        return (b - a) * math.sqrt(alpha * beta / ((alpha + beta) ** 2 * (alpha + beta + 1.0)))
-    moments = _metalog_moments(spec, value, spread)
-    return math.nan if moments is None else moments[1]
+    return DISTRIBUTIONS[spread.kind].sd(spec, value, sigma, spread)
 
 
 def check_spread(
@@ -1692,22 +1867,7 @@ def check_spread(
         )
     if len(problems) > start:
         return
-    if kind == "lognormal" and sigma and value <= 0:
-        problems.append(
-            Problem(symbol, value, "a lognormal input's value (its mean) must be above 0")
-        )
-    elif kind in ("triangular", "pert"):
-        assert spread.min is not None and spread.max is not None
-        if not spread.min <= value <= spread.max or spread.min == spread.max:
-            problems.append(
-                Problem(
-                    f"{symbol}.min",
-                    spread.min,
-                    f"min ≤ value ≤ max with min < max (value {value:g}, max {spread.max:g})",
-                )
-            )
-    elif kind == "quantiles":
-        _check_quantiles(spec, value, spread, problems)
+    DISTRIBUTIONS[kind].check(spec, value, sigma, spread, problems)
 
 
 def _check_quantiles(
@@ -1739,7 +1899,7 @@ def _check_quantiles(
                 "middle, or widen the narrower side",
             )
         )
-    elif _metalog_moments(spec, value, spread) is None:
+    elif metalog_moments(*_metalog_fit(spec, value, spread)) is None:
         problems.append(
             Problem(
                 f"{symbol}.p90",
@@ -2012,6 +2172,36 @@ def priced_error_budget(
     return error_budget(priced, every, {**sigmas, **calibration.sigmas()}, delta, slope)
 
 
+# ---- photocost/core/job.py ----
+
+"""What the model, the error routine and the Monte Carlo read of one job, as one object.
+
+A job is its inputs' values and sigmas (keyed by the paper's symbols), the block it is laid out
+on, how its inputs are drawn (distributions and groups) and the firm's calibration. Every
+argument but the first two defaults to the paper: ``Job(values, sigmas)`` is the paper's
+square, independent normals, uncalibrated.
+"""
+
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+
+
+
+@dataclass(frozen=True)
+class Job:
+    """One job's inputs: ``values`` and ``sigmas`` by symbol, the block ``shape`` (``None``:
+    the paper's square), the ``draws`` (independent normals by default) and the firm's
+    ``calibration`` (``None``: the model's costs as they are)."""
+
+    values: Mapping[str, float]
+    sigmas: Mapping[str, float]
+    shape: Shape | None = None
+    draws: Draws = field(default_factory=Draws)
+    calibration: Calibration | None = None
+
+
 # ---- photocost/core/montecarlo.py ----
 
 """Monte Carlo: the distribution of a model output over the inputs' distributions.
@@ -2035,7 +2225,8 @@ counted and excluded from the statistics, with the rule that excluded them.
 
 An input may instead have a distribution an estimator states, and inputs may move together in
 groups (:mod:`photocost.core.draws`): drawn from the same uniforms by their own inverse CDFs.
-Without them (``draws=None``) every draw is the paper's independent normal, bit for bit.
+Without them (a :class:`~.job.Job`'s default draws) every draw is the paper's independent
+normal, bit for bit.
 
 A firm's calibration (:mod:`photocost.core.calibration`) adds its factors to each trial, drawn
 from their own variables of the same stream, and the output :data:`~.calibration.PRICED`
@@ -2176,16 +2367,13 @@ def range_mass(
     return lo, hi
 
 
-def truncation(
-    values: Mapping[str, float], sigmas: Mapping[str, float], draws: Draws | None = None
-) -> dict[str, float]:
+def truncation(job: Job) -> dict[str, float]:
     """The share of each uncertain input's distribution outside its valid range (those above
     0)."""
-    draws = draws or Draws()
     cut = {}
-    for symbol, value in values.items():
-        if sigmas[symbol]:
-            lo, hi = range_mass(symbol, value, sigmas[symbol], draws.spread(symbol))
+    for symbol, value in job.values.items():
+        if job.sigmas[symbol]:
+            lo, hi = range_mass(symbol, value, job.sigmas[symbol], job.draws.spread(symbol))
             if hi - lo < 1.0:
                 cut[symbol] = 1.0 - (hi - lo)
     return cut
@@ -2199,18 +2387,15 @@ def _check_stream(first: int, n: int, seed: int) -> None:
 
 
 def sample_inputs(
-    values: Mapping[str, float],
-    sigmas: Mapping[str, float],
+    job: Job,
     trials: np.ndarray,
     seed: int = DEFAULT_SEED,
-    draws: Draws | None = None,
     percentiles: dict[str, np.ndarray] | None = None,
 ) -> dict[str, float | np.ndarray]:
-    """The inputs of these trial numbers: uncertain ones as arrays, the others as scalars;
-    each drawn from its distribution in ``draws`` (independent normals if ``None``). Given
-    ``percentiles``, each uncertain input's uniform that drew it (moved, in a group) is kept
-    there."""
-    draws = draws or Draws()
+    """The job's inputs in these trial numbers: uncertain ones as arrays, the others as
+    scalars; each drawn from its distribution in the job's draws. Given ``percentiles``, each
+    uncertain input's uniform that drew it (moved, in a group) is kept there."""
+    draws, sigmas = job.draws, job.sigmas
     trials = np.asarray(trials)
     if trials.size:
         _check_stream(int(trials.min()), int(trials.max() - trials.min() + 1), seed)
@@ -2220,7 +2405,7 @@ def sample_inputs(
         for g in range(1, len(draws.groups) + 1)
     ]
     samples: dict[str, float | np.ndarray] = {}
-    for symbol, value in values.items():
+    for symbol, value in job.values.items():
         sigma, spread = sigmas[symbol], draws.spread(symbol)
         if sigma == 0:
             samples[symbol] = value
@@ -2263,18 +2448,10 @@ class TrialTable:
     firm: dict[str, np.ndarray] = field(default_factory=dict)
 
 
-def trial_table(
-    values: Mapping[str, float],
-    sigmas: Mapping[str, float],
-    n: int,
-    seed: int = DEFAULT_SEED,
-    shape: Shape | None = None,
-    draws: Draws | None = None,
-    calibration: Calibration | None = None,
-) -> TrialTable:
-    """Every quantity of trials 1 to ``n`` (the same trials :func:`monte_carlo` summarises),
-    with the firm's factors and CTPCOST when there is a ``calibration``."""
-    draws = draws or Draws()
+def trial_table(job: Job, n: int, seed: int = DEFAULT_SEED) -> TrialTable:
+    """Every quantity of the job's trials 1 to ``n`` (the same trials :func:`monte_carlo`
+    summarises), with the firm's factors and CTPCOST when the job is calibrated."""
+    draws, calibration = job.draws, job.calibration
     _check_stream(1, n, seed)
     trials = np.arange(1, n + 1)
     block = TrialBlock(trials)
@@ -2286,7 +2463,7 @@ def trial_table(
         for g, group in enumerate(draws.groups, start=1)
     }
     moved: dict[str, np.ndarray] = {}
-    samples = sample_inputs(values, sigmas, trials, seed, draws, moved)
+    samples = sample_inputs(job, trials, seed, moved)
     percentiles = {**uniforms, **moved}
     for group in draws.groups:  # a member without uncertainty is not drawn, but still moved
         for symbol in set(group.inputs) - set(moved):
@@ -2295,7 +2472,7 @@ def trial_table(
     def full(x: Any) -> np.ndarray:
         return np.broadcast_to(np.asarray(x, dtype=float), (n,))
 
-    outputs = {symbol: full(x) for symbol, x in evaluate(samples, shape).items()}
+    outputs = {symbol: full(x) for symbol, x in evaluate(samples, job.shape).items()}
     firm = calibration.trial_draws(block, seed) if calibration else {}
     if calibration:
         outputs[PRICED] = full(calibration.total(outputs, firm))
@@ -2311,29 +2488,23 @@ def trial_table(
 
 
 def monte_carlo(
-    values: Mapping[str, float],
-    sigmas: Mapping[str, float],
+    job: Job,
     n: int = 100_000,
     seed: int | None = None,
     output: str = "TPCOST",
     progress: Callable[[int], None] | None = None,
     percentiles: tuple[float, ...] = PERCENTILES,
-    shape: Shape | None = None,
-    draws: Draws | None = None,
-    calibration: Calibration | None = None,
 ) -> MonteCarloResult:
-    """Trials 1 to ``n`` with ``seed`` (:data:`DEFAULT_SEED` if ``None``), summarised for
-    ``output``, on the block ``shape`` (the paper's square when ``None``); ``progress(k)``
-    after each block of trials.
-
-    ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default;
-    ``draws`` the inputs' distributions and groups (independent normals if ``None``);
-    ``calibration`` the firm's factors (``output`` may then be CTPCOST).
+    """The job's trials 1 to ``n`` with ``seed`` (:data:`DEFAULT_SEED` if ``None``),
+    summarised for ``output`` (CTPCOST too when the job is calibrated); ``progress(k)`` after
+    each block of trials; ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90
+    by default.
     """
     _check_percentiles(n, percentiles)
     seed = DEFAULT_SEED if seed is None else seed
     _check_stream(1, n, seed)
-    cut = truncation(values, sigmas, draws)  # refuses an input it cannot sample, before any work
+    cut = truncation(job)  # refuses an input it cannot sample, before any work
+    calibration = job.calibration
     results = np.empty(n)
     broken = np.zeros(n, dtype=bool)
     starts = range(0, n, CHUNK)
@@ -2341,8 +2512,8 @@ def monte_carlo(
     def run_chunk(start: int) -> int:
         size = min(CHUNK, n - start)
         trials = np.arange(start + 1, start + size + 1)
-        samples = sample_inputs(values, sigmas, trials, seed, draws)
-        outputs = evaluate(samples, shape)
+        samples = sample_inputs(job, trials, seed)
+        outputs = evaluate(samples, job.shape)
         if calibration is not None and output == PRICED:
             firm = calibration.trial_draws(TrialBlock(trials), seed)
             outputs = {PRICED: calibration.total(outputs, firm)}
@@ -2363,19 +2534,17 @@ def monte_carlo(
 
 def monte_carlo_of(
     table: TrialTable,
-    values: Mapping[str, float],
-    sigmas: Mapping[str, float],
+    job: Job,
     seed: int | None = None,
     output: str = "TPCOST",
     percentiles: tuple[float, ...] = PERCENTILES,
-    draws: Draws | None = None,
 ) -> MonteCarloResult:
     """What :func:`monte_carlo` says of the same trials, read from their table (made by
-    :func:`trial_table` with the same ``values``, ``sigmas`` and ``seed``) rather than run
-    again: the workbook needs both."""
+    :func:`trial_table` with the same job and seed) rather than run again: the workbook needs
+    both."""
     _check_percentiles(table.excluded.size, percentiles)
     seed = DEFAULT_SEED if seed is None else seed
-    cut = truncation(values, sigmas, draws)
+    cut = truncation(job)
     return _summary(table.outputs[output], table.excluded, seed, output, percentiles, cut)
 
 
@@ -2563,13 +2732,12 @@ def _rows(arg: Any) -> list[list[Any]]:
     return [list(arg)]
 
 
-def _draws(
-    symbols: Any, values: dict, sigmas: dict, distributions: Any, groups: Any
-) -> Draws | None:
+def _draws(symbols: Any, values: dict, sigmas: dict, distributions: Any, groups: Any) -> Draws:
     """The inputs' distributions and groups from the Inputs sheet's cells (``sigmas`` takes a
-    stated distribution's own sd), validated as a scenario's are; None without them."""
+    stated distribution's own sd), validated as a scenario's are; the paper's independent
+    normals without them."""
     if distributions is None:
-        return None
+        return Draws()
     names, rows = _column(symbols, "symbols"), _rows(distributions)
     if len(rows) != len(names) or any(len(row) != 6 for row in rows):
         raise ArgumentError(
@@ -2711,16 +2879,8 @@ def photocost_montecarlo(
             raise ArgumentError(
                 "statistic", f"{statistic!r}: use mean, sd, or P1 to P99 (e.g. P80)"
             )
-    result = monte_carlo(
-        x,
-        s,
-        n,
-        chosen_seed,
-        _output(output),
-        percentiles=(percentile or 50.0,),
-        shape=shape,
-        draws=draws,
-    )
+    job = Job(x, s, shape, draws)
+    result = monte_carlo(job, n, chosen_seed, _output(output), percentiles=(percentile or 50.0,))
     if wanted == "mean":
         return _cell_number(result.mean)
     if wanted == "sd":

@@ -28,9 +28,12 @@ LITE_MODULES = (
     "core/limits",
     "core/hdr",
     "core/normal",
+    "core/beta",
+    "core/metalog",
     "core/distributions",
     "core/draws",
     "core/calibration",
+    "core/job",
     "core/montecarlo",
     "addin/udfs",
 )

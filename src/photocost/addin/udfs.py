@@ -24,6 +24,7 @@ from ..core.distributions import KINDS, STATED, Spread, check_spread, standard_d
 from ..core.draws import Draws, Group
 from ..core.errors import InputError, LocatedError, PhotocostError, Problem
 from ..core.hdr import MAX_SEED, MAX_TRIAL
+from ..core.job import Job
 from ..core.limits import limit_warnings
 from ..core.model import Shape, evaluate
 from ..core.montecarlo import DEFAULT_SEED, monte_carlo
@@ -155,13 +156,12 @@ def _rows(arg: Any) -> list[list[Any]]:
     return [list(arg)]
 
 
-def _draws(
-    symbols: Any, values: dict, sigmas: dict, distributions: Any, groups: Any
-) -> Draws | None:
+def _draws(symbols: Any, values: dict, sigmas: dict, distributions: Any, groups: Any) -> Draws:
     """The inputs' distributions and groups from the Inputs sheet's cells (``sigmas`` takes a
-    stated distribution's own sd), validated as a scenario's are; None without them."""
+    stated distribution's own sd), validated as a scenario's are; the paper's independent
+    normals without them."""
     if distributions is None:
-        return None
+        return Draws()
     names, rows = _column(symbols, "symbols"), _rows(distributions)
     if len(rows) != len(names) or any(len(row) != 6 for row in rows):
         raise ArgumentError(
@@ -303,16 +303,8 @@ def photocost_montecarlo(
             raise ArgumentError(
                 "statistic", f"{statistic!r}: use mean, sd, or P1 to P99 (e.g. P80)"
             )
-    result = monte_carlo(
-        x,
-        s,
-        n,
-        chosen_seed,
-        _output(output),
-        percentiles=(percentile or 50.0,),
-        shape=shape,
-        draws=draws,
-    )
+    job = Job(x, s, shape, draws)
+    result = monte_carlo(job, n, chosen_seed, _output(output), percentiles=(percentile or 50.0,))
     if wanted == "mean":
         return _cell_number(result.mean)
     if wanted == "sd":

@@ -19,7 +19,8 @@ counted and excluded from the statistics, with the rule that excluded them.
 
 An input may instead have a distribution an estimator states, and inputs may move together in
 groups (:mod:`photocost.core.draws`): drawn from the same uniforms by their own inverse CDFs.
-Without them (``draws=None``) every draw is the paper's independent normal, bit for bit.
+Without them (a :class:`~.job.Job`'s default draws) every draw is the paper's independent
+normal, bit for bit.
 
 A firm's calibration (:mod:`photocost.core.calibration`) adds its factors to each trial, drawn
 from their own variables of the same stream, and the output :data:`~.calibration.PRICED`
@@ -39,14 +40,15 @@ from typing import Any
 
 import numpy as np
 
-from .calibration import PRICED, Calibration
+from .calibration import PRICED
 from .catalogue import INPUT_SYMBOLS, input_spec
 from .distributions import NORMAL, Spread, quantile, spread_mass
-from .draws import FACTOR_VARIABLE, Draws, copula
+from .draws import FACTOR_VARIABLE, copula
 from .errors import SamplingError
 from .hdr import MAX_SEED, MAX_TRIAL, TrialBlock
+from .job import Job
 from .limits import MONUMENT_DAY_RULE, monument_day_broken
-from .model import Shape, evaluate
+from .model import evaluate
 from .normal import inv_cdf
 
 __all__ = [
@@ -183,16 +185,13 @@ def range_mass(
     return lo, hi
 
 
-def truncation(
-    values: Mapping[str, float], sigmas: Mapping[str, float], draws: Draws | None = None
-) -> dict[str, float]:
+def truncation(job: Job) -> dict[str, float]:
     """The share of each uncertain input's distribution outside its valid range (those above
     0)."""
-    draws = draws or Draws()
     cut = {}
-    for symbol, value in values.items():
-        if sigmas[symbol]:
-            lo, hi = range_mass(symbol, value, sigmas[symbol], draws.spread(symbol))
+    for symbol, value in job.values.items():
+        if job.sigmas[symbol]:
+            lo, hi = range_mass(symbol, value, job.sigmas[symbol], job.draws.spread(symbol))
             if hi - lo < 1.0:
                 cut[symbol] = 1.0 - (hi - lo)
     return cut
@@ -206,18 +205,15 @@ def _check_stream(first: int, n: int, seed: int) -> None:
 
 
 def sample_inputs(
-    values: Mapping[str, float],
-    sigmas: Mapping[str, float],
+    job: Job,
     trials: np.ndarray,
     seed: int = DEFAULT_SEED,
-    draws: Draws | None = None,
     percentiles: dict[str, np.ndarray] | None = None,
 ) -> dict[str, float | np.ndarray]:
-    """The inputs of these trial numbers: uncertain ones as arrays, the others as scalars;
-    each drawn from its distribution in ``draws`` (independent normals if ``None``). Given
-    ``percentiles``, each uncertain input's uniform that drew it (moved, in a group) is kept
-    there."""
-    draws = draws or Draws()
+    """The job's inputs in these trial numbers: uncertain ones as arrays, the others as
+    scalars; each drawn from its distribution in the job's draws. Given ``percentiles``, each
+    uncertain input's uniform that drew it (moved, in a group) is kept there."""
+    draws, sigmas = job.draws, job.sigmas
     trials = np.asarray(trials)
     if trials.size:
         _check_stream(int(trials.min()), int(trials.max() - trials.min() + 1), seed)
@@ -227,7 +223,7 @@ def sample_inputs(
         for g in range(1, len(draws.groups) + 1)
     ]
     samples: dict[str, float | np.ndarray] = {}
-    for symbol, value in values.items():
+    for symbol, value in job.values.items():
         sigma, spread = sigmas[symbol], draws.spread(symbol)
         if sigma == 0:
             samples[symbol] = value
@@ -270,18 +266,10 @@ class TrialTable:
     firm: dict[str, np.ndarray] = field(default_factory=dict)
 
 
-def trial_table(
-    values: Mapping[str, float],
-    sigmas: Mapping[str, float],
-    n: int,
-    seed: int = DEFAULT_SEED,
-    shape: Shape | None = None,
-    draws: Draws | None = None,
-    calibration: Calibration | None = None,
-) -> TrialTable:
-    """Every quantity of trials 1 to ``n`` (the same trials :func:`monte_carlo` summarises),
-    with the firm's factors and CTPCOST when there is a ``calibration``."""
-    draws = draws or Draws()
+def trial_table(job: Job, n: int, seed: int = DEFAULT_SEED) -> TrialTable:
+    """Every quantity of the job's trials 1 to ``n`` (the same trials :func:`monte_carlo`
+    summarises), with the firm's factors and CTPCOST when the job is calibrated."""
+    draws, calibration = job.draws, job.calibration
     _check_stream(1, n, seed)
     trials = np.arange(1, n + 1)
     block = TrialBlock(trials)
@@ -293,7 +281,7 @@ def trial_table(
         for g, group in enumerate(draws.groups, start=1)
     }
     moved: dict[str, np.ndarray] = {}
-    samples = sample_inputs(values, sigmas, trials, seed, draws, moved)
+    samples = sample_inputs(job, trials, seed, moved)
     percentiles = {**uniforms, **moved}
     for group in draws.groups:  # a member without uncertainty is not drawn, but still moved
         for symbol in set(group.inputs) - set(moved):
@@ -302,7 +290,7 @@ def trial_table(
     def full(x: Any) -> np.ndarray:
         return np.broadcast_to(np.asarray(x, dtype=float), (n,))
 
-    outputs = {symbol: full(x) for symbol, x in evaluate(samples, shape).items()}
+    outputs = {symbol: full(x) for symbol, x in evaluate(samples, job.shape).items()}
     firm = calibration.trial_draws(block, seed) if calibration else {}
     if calibration:
         outputs[PRICED] = full(calibration.total(outputs, firm))
@@ -318,29 +306,23 @@ def trial_table(
 
 
 def monte_carlo(
-    values: Mapping[str, float],
-    sigmas: Mapping[str, float],
+    job: Job,
     n: int = 100_000,
     seed: int | None = None,
     output: str = "TPCOST",
     progress: Callable[[int], None] | None = None,
     percentiles: tuple[float, ...] = PERCENTILES,
-    shape: Shape | None = None,
-    draws: Draws | None = None,
-    calibration: Calibration | None = None,
 ) -> MonteCarloResult:
-    """Trials 1 to ``n`` with ``seed`` (:data:`DEFAULT_SEED` if ``None``), summarised for
-    ``output``, on the block ``shape`` (the paper's square when ``None``); ``progress(k)``
-    after each block of trials.
-
-    ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90 by default;
-    ``draws`` the inputs' distributions and groups (independent normals if ``None``);
-    ``calibration`` the firm's factors (``output`` may then be CTPCOST).
+    """The job's trials 1 to ``n`` with ``seed`` (:data:`DEFAULT_SEED` if ``None``),
+    summarised for ``output`` (CTPCOST too when the job is calibrated); ``progress(k)`` after
+    each block of trials; ``percentiles`` (0-100) are the ones reported, P10, P50, P80 and P90
+    by default.
     """
     _check_percentiles(n, percentiles)
     seed = DEFAULT_SEED if seed is None else seed
     _check_stream(1, n, seed)
-    cut = truncation(values, sigmas, draws)  # refuses an input it cannot sample, before any work
+    cut = truncation(job)  # refuses an input it cannot sample, before any work
+    calibration = job.calibration
     results = np.empty(n)
     broken = np.zeros(n, dtype=bool)
     starts = range(0, n, CHUNK)
@@ -348,8 +330,8 @@ def monte_carlo(
     def run_chunk(start: int) -> int:
         size = min(CHUNK, n - start)
         trials = np.arange(start + 1, start + size + 1)
-        samples = sample_inputs(values, sigmas, trials, seed, draws)
-        outputs = evaluate(samples, shape)
+        samples = sample_inputs(job, trials, seed)
+        outputs = evaluate(samples, job.shape)
         if calibration is not None and output == PRICED:
             firm = calibration.trial_draws(TrialBlock(trials), seed)
             outputs = {PRICED: calibration.total(outputs, firm)}
@@ -370,19 +352,17 @@ def monte_carlo(
 
 def monte_carlo_of(
     table: TrialTable,
-    values: Mapping[str, float],
-    sigmas: Mapping[str, float],
+    job: Job,
     seed: int | None = None,
     output: str = "TPCOST",
     percentiles: tuple[float, ...] = PERCENTILES,
-    draws: Draws | None = None,
 ) -> MonteCarloResult:
     """What :func:`monte_carlo` says of the same trials, read from their table (made by
-    :func:`trial_table` with the same ``values``, ``sigmas`` and ``seed``) rather than run
-    again: the workbook needs both."""
+    :func:`trial_table` with the same job and seed) rather than run again: the workbook needs
+    both."""
     _check_percentiles(table.excluded.size, percentiles)
     seed = DEFAULT_SEED if seed is None else seed
-    cut = truncation(values, sigmas, draws)
+    cut = truncation(job)
     return _summary(table.outputs[output], table.excluded, seed, output, percentiles, cut)
 
 

@@ -11,7 +11,6 @@ be equal: the model is convex, so the high side usually swings further.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
 from statistics import NormalDist
 
@@ -19,8 +18,8 @@ import numpy as np
 
 from .catalogue import input_spec
 from .distributions import NORMAL, Spread, quantile
-from .draws import Draws
-from .model import Shape, evaluate
+from .job import Job
+from .model import evaluate
 from .montecarlo import range_mass
 from .normal import inv_cdf
 from .uncertainty import ranked_by
@@ -59,20 +58,12 @@ def band(symbol: str, value: float, sigma: float, spread: Spread = NORMAL) -> tu
     return float(value + sigma * z[0]), float(value + sigma * z[1])
 
 
-def tornado(
-    values: Mapping[str, float],
-    sigmas: Mapping[str, float],
-    output: str = "TPCOST",
-    shape: Shape | None = None,
-    draws: Draws | None = None,
-) -> tuple[Swing, ...]:
-    """Every input's swing of ``output``, in input order (see :func:`ranked` for the chart),
-    on the block ``shape`` (the paper's square when ``None``), each input's band from its
-    distribution in ``draws`` (the normal if ``None``)."""
-    draws = draws or Draws()
-    swings = []
+def tornado(job: Job, output: str = "TPCOST") -> tuple[Swing, ...]:
+    """Every input's swing of ``output`` on the job's block, in input order (see
+    :func:`ranked` for the chart), each input's band from its distribution."""
+    values, shape, swings = job.values, job.shape, []
     for symbol, value in values.items():
-        low_x, high_x = band(symbol, value, sigmas[symbol], draws.spread(symbol))
+        low_x, high_x = band(symbol, value, job.sigmas[symbol], job.draws.spread(symbol))
         low = float(evaluate({**values, symbol: low_x}, shape)[output])
         high = float(evaluate({**values, symbol: high_x}, shape)[output])
         swings.append(Swing(symbol, low_x, high_x, low, high))

@@ -21,9 +21,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.beta import beta_quantile
 from ..core.calibration import PastJob
 from ..core.catalogue import TASKS
-from ..core.distributions import beta_quantile
 from ..core.montecarlo import DEFAULT_SEED, DEFAULT_TRIALS
 from ..project.estimate import Estimate, run_estimate
 from .ledger import Job, Ledger

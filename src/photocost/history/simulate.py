@@ -15,6 +15,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from ..core.catalogue import TASKS
+from ..core.job import Job
 from ..core.montecarlo import trial_table
 from ..project.scenario import Scenario
 from .ledger import TASK_COLUMNS
@@ -35,7 +36,7 @@ def simulated_ledger(
 ) -> str:
     """The ledger's CSV text: ``jobs`` rows naming the scenario at ``path`` (as the ledger
     will name it), each with its actual and its tasks' (see the module's description)."""
-    table = trial_table(scenario.values(), scenario.sigmas(), jobs, seed, scenario.block.shape)
+    table = trial_table(Job(scenario.values(), scenario.sigmas(), scenario.block.shape), jobs, seed)
     rng = np.random.default_rng(seed)
     when = year if year is not None else (scenario.project.cost_year or 2000)
     lines = [HEADER + "," + ",".join(TASK_COLUMNS)]

@@ -133,16 +133,7 @@ class Estimate:
     def tornado(self) -> tuple[Swing, ...]:
         """TPCOST with each input alone at either end of its 1-sigma band (input order);
         worked out once."""
-        scenario = self.scenario
-        return self.once(
-            "tornado",
-            lambda: tornado(
-                scenario.values(),
-                scenario.sigmas(),
-                shape=scenario.block.shape,
-                draws=scenario.draws,
-            ),
-        )
+        return self.once("tornado", lambda: tornado(self.scenario.job))
 
     def trials(self, most: int | None = None) -> TrialTable:
         """The Monte Carlo's trials in full (each input drawn, every output), the first
@@ -152,16 +143,7 @@ class Estimate:
         n = self.monte_carlo.n if most is None else min(most, self.monte_carlo.n)
         if self.trial_table is not None and self.trial_table.excluded.size == n:
             return self.trial_table
-        scenario = self.scenario
-        return trial_table(
-            scenario.values(),
-            scenario.sigmas(),
-            n,
-            self.monte_carlo.seed,
-            scenario.block.shape,
-            scenario.draws,
-            scenario.calibration,
-        )
+        return trial_table(self.scenario.job, n, self.monte_carlo.seed)
 
     def rank_correlations(self) -> tuple[dict[str, float], int]:
         """Each input's rank correlation with TPCOST over the trials (core.sensitivity), and
@@ -226,8 +208,8 @@ def run_estimate(
     ``keep_trials``: the Monte Carlo's trials are kept in full (:meth:`Estimate.trials`), and
     the summary read from them: what a workbook's Trials and Risk sheets need, run once.
     """
-    values, sigmas = scenario.values(), scenario.sigmas()
-    shape, draws, firm = scenario.block.shape, scenario.draws, scenario.calibration
+    job = scenario.job
+    values, sigmas, shape, firm = job.values, job.sigmas, job.shape, job.calibration
     outputs = {k: float(v) for k, v in evaluate(values, shape).items()}
     budget = model_error_budget(values, sigmas, "TPCOST", delta, shape)
     priced = None if firm is None else priced_error_budget(values, sigmas, firm, delta, shape)
@@ -236,10 +218,8 @@ def run_estimate(
     mc = table = None
     if mc_samples and keep_trials:
         chosen = DEFAULT_SEED if seed is None else seed
-        table = trial_table(values, sigmas, mc_samples, chosen, shape, draws, firm)
-        mc = monte_carlo_of(table, values, sigmas, chosen, output, percentiles, draws)
+        table = trial_table(job, mc_samples, chosen)
+        mc = monte_carlo_of(table, job, chosen, output, percentiles)
     elif mc_samples:
-        mc = monte_carlo(
-            values, sigmas, mc_samples, seed, output, progress, percentiles, shape, draws, firm
-        )
+        mc = monte_carlo(job, mc_samples, seed, output, progress, percentiles)
     return Estimate(scenario, outputs, budget, warnings, mc, table, priced)

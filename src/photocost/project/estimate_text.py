@@ -6,6 +6,7 @@ import math
 from collections.abc import Callable
 
 from ..core.catalogue import COMPONENTS, input_spec
+from ..core.distributions import DISTRIBUTIONS
 from ..core.limits import NO_EFFECT_NOTE
 from ..core.montecarlo import DEFAULT_TRIALS, MonteCarloResult
 from ..core.sensitivity import by_size
@@ -129,18 +130,17 @@ def _typed_number(symbol: str, entry: InputValue, x: float | None) -> str:
 
 
 def _spread_numbers(symbol: str, entry: InputValue) -> str:
-    """A named distribution's own numbers, as the scenario states them (in the unit typed)."""
+    """A named distribution's own numbers, as the scenario states them (in the unit typed),
+    with a stated distribution's computed sd."""
     spread = entry.spread
 
     def typed(x: float | None) -> str:
         return _typed_number(symbol, entry, x)
 
-    value = typed(entry.value)
-    if spread.kind == "lognormal":
-        return f"mean {value}, sd {_sd(symbol, entry)}"
-    if spread.kind in ("triangular", "pert"):
-        return f"min {typed(spread.min)}, most likely {value}, max {typed(spread.max)}"
-    return f"P10 {typed(spread.p10)}, P50 {value}, P90 {typed(spread.p90)}"
+    given = {key: getattr(spread, key) for key in ("min", "max", "p10", "p90")}
+    numbers = {key: typed(x) for key, x in given.items() if x is not None}
+    numbers.update(value=typed(entry.value), sd=_sd(symbol, entry))
+    return DISTRIBUTIONS[spread.kind].describe(numbers)
 
 
 def _sd(symbol: str, entry: InputValue) -> str:
@@ -155,7 +155,6 @@ def spread_lines(est: Estimate) -> list[str]:
     together (none for the paper's scenario)."""
     lines = [
         f"    {symbol}: {entry.spread.kind}, {_spread_numbers(symbol, entry)}"
-        + ("" if entry.spread.kind == "lognormal" else f" (sd {_sd(symbol, entry)})")
         + ("" if entry.unit is None else f" {entry.unit}")
         for symbol, entry in est.scenario.inputs.items()
         if not entry.spread.is_normal

@@ -28,9 +28,18 @@ from typing import Any
 from ..boundary.untrusted import read_limited
 from ..core.calibration import Calibration
 from ..core.catalogue import INPUT_SYMBOLS, InputSpec, input_spec
-from ..core.distributions import KINDS, NORMAL, STATED, Spread, check_spread, standard_deviation
+from ..core.distributions import (
+    DISTRIBUTIONS,
+    KINDS,
+    NORMAL,
+    STATED,
+    Spread,
+    check_spread,
+    standard_deviation,
+)
 from ..core.draws import Draws, Group
 from ..core.errors import InputError, Problem, ScenarioFileError
+from ..core.job import Job
 from ..core.validation import (
     brief,
     check_sigma,
@@ -136,6 +145,12 @@ class Scenario:
         """How the Monte Carlo draws the inputs: their distributions and groups."""
         spreads = {s: v.spread for s, v in self.inputs.items() if not v.spread.is_normal}
         return Draws(spreads, self.correlation)
+
+    @property
+    def job(self) -> Job:
+        """What the model, the error routine and the Monte Carlo read of it: values, sigmas,
+        the block's shape, the draws and the firm's calibration."""
+        return Job(self.values(), self.sigmas(), self.block.shape, self.draws, self.calibration)
 
 
 def shown_origin(origin: str) -> str:
@@ -347,7 +362,7 @@ def _median(symbol: str, kind: str, value: Any, p50: Any, problems: list[Problem
     """A quantile-given input's value is its P50: ``p50`` may stand for it, not contradict it."""
     if p50 is None:
         return value
-    if kind != "quantiles":
+    if not DISTRIBUTIONS[kind].p50_is_value:
         problems.append(Problem(f"{symbol}.p50", brief(p50), f"not a parameter of a {kind} input"))
     elif value is not None and value != p50:
         problems.append(

@@ -121,7 +121,7 @@ PARAMETER_COLUMNS = {
     "upper bound": "W",  # the metalog's ("" when bounded below only)
     "mean": "X",  # the metalog's mean, by the nodes below
 }
-#: the metalog's quadrature (core.distributions.metalog_nodes): step, logit, p and weight per
+#: the metalog's quadrature (core.metalog.metalog_nodes): step, logit, p and weight per
 #: row from INPUT_FIRST_ROW, written when an input is quantile-given
 NODE_COLUMNS = ("Z", "AA", "AB", "AC")
 #: the groups of inputs that move together: a heading row, then one row per group; the name in

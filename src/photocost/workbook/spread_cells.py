@@ -17,19 +17,13 @@ from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, InputSpec
-from ..core.distributions import (
-    METALOG_NODES,
-    METALOG_P,
-    METALOG_STEPS,
-    METALOG_WEIGHTS,
-    PARAMETERS,
-    REQUIRED,
-)
+from ..core.distributions import PARAMETERS, REQUIRED
+from ..core.metalog import METALOG_NODES, METALOG_P, METALOG_STEPS, METALOG_WEIGHTS
 from ..project.estimate import Estimate
 from ..project.scenario import InputValue
 from . import layout as L
 from .cached_values import live, live_array
-from .spread_formulas import InputCells, parameter_cells, sigma_formula
+from .spread_formulas import TWINS, InputCells, parameter_cells, sigma_formula
 from .style import HEADER_FONT, editable, header, input_format, magnitude_format, text, widths
 
 __all__ = ["correlation_table", "spread_columns"]
@@ -57,7 +51,7 @@ def spread_columns(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     scenario = est.scenario
     header(ws, L.INPUT_FIRST_ROW - 1, list(L.SPREAD_COLUMNS), first_col=12)
     groups = {s: g.name for g in scenario.correlation for s in g.inputs}
-    quantile_given = False
+    nodes = False
     for i, spec in enumerate(INPUTS):
         row, entry = L.input_row(i), scenario.inputs[spec.symbol]
         spread, cells = entry.spread, InputCells(row)
@@ -79,8 +73,8 @@ def spread_columns(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
             cell = _formula(ws, f"{L.PARAMETER_COLUMNS[label]}{row}", formula, value)
             cell.font = COMPUTED_FONT
         _stated_sigma(ws, cells, entry)
-        quantile_given |= spread.kind == "quantiles"
-    if quantile_given:
+        nodes |= TWINS[spread.kind].uses_nodes
+    if nodes:
         _nodes(ws)
     header(
         ws,
@@ -116,7 +110,7 @@ def _formula(ws: Worksheet, coord: str, formula: str, value: float | str) -> Cel
 
 def _nodes(ws: Worksheet) -> None:
     """The metalog's quadrature: each step t (a constant), its node s and p, and its weight
-    (formulas, as :func:`~photocost.core.distributions.metalog_nodes` computes them)."""
+    (formulas, as :func:`~photocost.core.metalog.metalog_nodes` computes them)."""
     step_col, logit_col, p_col, weight_col = L.NODE_COLUMNS
     first = ws[f"{step_col}1"].column
     header(ws, L.INPUT_FIRST_ROW - 1, ["step t", "node s", "node p", "weight"], first_col=first)

@@ -14,24 +14,23 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 
 from ..core.catalogue import InputSpec
-from ..core.distributions import (
+from ..core.distributions import Spread, lognormal_parameters, metalog_bounds, pert_shape
+from ..core.metalog import (
     METALOG_FEASIBLE,
     METALOG_STEPS,
     MIN_TAIL_DECAY,
-    STATED,
-    Spread,
-    lognormal_parameters,
-    metalog_bounds,
     metalog_coefficients,
     metalog_moments,
-    pert_shape,
 )
 from . import layout as L
 from .array_reads import volatile
 
 __all__ = [
+    "TWINS",
+    "FormulaTwin",
     "InputCells",
     "check_condition",
     "copula_formula",
@@ -90,20 +89,110 @@ def _metalog_m(cells: InputCells, p: str, logit: str) -> str:
     return f"{a1}+{a2}*{logit}+{a3}*({p}-0.5)*{logit}"
 
 
-def parameter_cells(
-    spec: InputSpec, cells: InputCells, value: float, sigma: float, spread: Spread
-) -> dict[str, tuple[str, float | str]]:
-    """The parameter columns' formulas and values for this input (none for a normal)."""
-    kind, v, s = spread.kind, cells.value, cells.sigma
-    lo_n, hi_n = cells.number("min"), cells.number("max")
-    if kind == "lognormal":
+class FormulaTwin:
+    """A distribution's formulas (one :class:`~photocost.core.distributions.Distribution`'s
+    twin, written independently of it): the parameter columns, a stated sigma, the condition
+    its numbers must meet, its CDF at the input's bounds and its draw."""
+
+    kind: ClassVar[str]
+    #: its formulas sum over the metalog's quadrature nodes (the Inputs sheet writes them)
+    uses_nodes: ClassVar[bool] = False
+
+    def parameter_cells(
+        self, spec: InputSpec, cells: InputCells, value: float, sigma: float, spread: Spread
+    ) -> dict[str, tuple[str, float | str]]:
+        """The parameter columns' formulas and values for this input (none for a normal)."""
+        return {}
+
+    def sigma_formula(self, cells: InputCells) -> str | None:
+        """The sigma of a stated distribution (its own standard deviation)."""
+        return None
+
+    def check_condition(self, spec: InputSpec, cells: InputCells) -> tuple[str, str] | None:
+        """A condition that holds when its numbers are consistent, and the rule in words."""
+        return None
+
+    def range_probability(
+        self, spec: InputSpec, value: str, sigma: str, cells: InputCells, upper: bool
+    ) -> str | None:
+        """Its CDF at the input's lower (or upper) bound; ``None``: the constant 0 (1)."""
+        return None
+
+    def quantile_formula(
+        self, cells: InputCells, u: str, value: str, sigma: str, lo: str, hi: str
+    ) -> str:
+        """The draw at uniform ``u`` (a cell, a range or an expression)."""
+        raise NotImplementedError
+
+
+class NormalFormulas(FormulaTwin):
+    kind = "normal"
+
+    def range_probability(
+        self, spec: InputSpec, value: str, sigma: str, cells: InputCells, upper: bool
+    ) -> str | None:
+        bound, default = _bound(spec, upper)
+        if bound is None:
+            return None
+        return f"IF({sigma}=0,{default},NORMSDIST(({bound:g}-{value})/{sigma}))"
+
+    def quantile_formula(
+        self, cells: InputCells, u: str, value: str, sigma: str, lo: str, hi: str
+    ) -> str:
+        return f"{value}+{sigma}*NORMSINV({lo}+{u}*({hi}-{lo}))"
+
+
+class LognormalFormulas(FormulaTwin):
+    kind = "lognormal"
+
+    def parameter_cells(
+        self, spec: InputSpec, cells: InputCells, value: float, sigma: float, spread: Spread
+    ) -> dict[str, tuple[str, float | str]]:
+        v, s = cells.value, cells.sigma
         mu, log_sd = lognormal_parameters(value, sigma)
         shape = cells.parameter("parameter 2")
         return {
             "parameter 1": (f"=LN({v})-{shape}^2/2", mu),
             "parameter 2": (f"=SQRT(LN(1+({s}/{v})^2))", log_sd),
         }
-    if kind == "triangular":
+
+    def check_condition(self, spec: InputSpec, cells: InputCells) -> tuple[str, str] | None:
+        return f"{cells.value}>0", "a lognormal input's value (its mean) must be above 0"
+
+    def range_probability(
+        self, spec: InputSpec, value: str, sigma: str, cells: InputCells, upper: bool
+    ) -> str | None:
+        bound, default = _bound(spec, upper)
+        if bound is None or bound <= 0:
+            return None
+        mu, log_sd = cells.parameter("parameter 1"), cells.parameter("parameter 2")
+        return f"IF({log_sd}=0,{default},NORMSDIST((LN({bound:g})-{mu})/{log_sd}))"
+
+    def quantile_formula(
+        self, cells: InputCells, u: str, value: str, sigma: str, lo: str, hi: str
+    ) -> str:
+        mu, log_sd = cells.parameter("parameter 1"), cells.parameter("parameter 2")
+        return f"EXP({mu}+{log_sd}*NORMSINV({lo}+{u}*({hi}-{lo})))"
+
+
+class _BoundedFormulas(FormulaTwin):
+    """On [min, max] with the most likely value between."""
+
+    def check_condition(self, spec: InputSpec, cells: InputCells) -> tuple[str, str] | None:
+        v, lo_n, hi_n = cells.value, cells.number("min"), cells.number("max")
+        return (
+            f"AND(ISNUMBER({lo_n}),ISNUMBER({hi_n}),{lo_n}<={v},{v}<={hi_n},{lo_n}<{hi_n})",
+            f"a {self.kind} input needs min ≤ value ≤ max with min < max",
+        )
+
+
+class TriangularFormulas(_BoundedFormulas):
+    kind = "triangular"
+
+    def parameter_cells(
+        self, spec: InputSpec, cells: InputCells, value: float, sigma: float, spread: Spread
+    ) -> dict[str, tuple[str, float | str]]:
+        v, lo_n, hi_n = cells.value, cells.number("min"), cells.number("max")
         assert spread.min is not None and spread.max is not None
         return {
             "parameter 3": (
@@ -111,40 +200,130 @@ def parameter_cells(
                 (value - spread.min) / (spread.max - spread.min),
             )
         }
-    if kind == "pert":
+
+    def sigma_formula(self, cells: InputCells) -> str | None:
+        a, b, c = cells.number("min"), cells.number("max"), cells.value
+        return f"=SQRT(({a}^2+{b}^2+{c}^2-{a}*{b}-{a}*{c}-{b}*{c})/18)"
+
+    def quantile_formula(
+        self, cells: InputCells, u: str, value: str, sigma: str, lo: str, hi: str
+    ) -> str:
+        a, b = cells.number("min"), cells.number("max")
+        c, corner = value, cells.parameter("parameter 3")
+        return (
+            f"IF({u}<{corner},{a}+SQRT({u}*({b}-{a})*({c}-{a})),"
+            f"{b}-SQRT((1-{u})*({b}-{a})*({b}-{c})))"
+        )
+
+
+class PertFormulas(_BoundedFormulas):
+    kind = "pert"
+
+    def parameter_cells(
+        self, spec: InputSpec, cells: InputCells, value: float, sigma: float, spread: Spread
+    ) -> dict[str, tuple[str, float | str]]:
+        v, lo_n, hi_n = cells.value, cells.number("min"), cells.number("max")
         assert spread.min is not None and spread.max is not None
         alpha, beta = pert_shape(spread.min, value, spread.max)
         return {
             "parameter 1": (f"=1+4*({v}-{lo_n})/({hi_n}-{lo_n})", alpha),
             "parameter 2": (f"=1+4*({hi_n}-{v})/({hi_n}-{lo_n})", beta),
         }
-    if kind != "quantiles":
-        return {}
-    assert spread.p10 is not None and spread.p90 is not None
-    low, high = metalog_bounds(spec, spread)
-    a = metalog_coefficients(spread.p10, value, spread.p90, low, high)
-    moments = metalog_moments(a, low, high)
-    lower, upper = cells.parameter("lower bound"), cells.parameter("upper bound")
-    default_top = '""' if spec.upper is None else f"{spec.upper:g}"
 
-    def z(x: str) -> str:
-        return f"IF(ISNUMBER({upper}),LN(({x}-{lower})/({upper}-{x})),LN({x}-{lower}))"
+    def sigma_formula(self, cells: InputCells) -> str | None:
+        a, b = cells.number("min"), cells.number("max")
+        al, be = cells.parameter("parameter 1"), cells.parameter("parameter 2")
+        return f"=({b}-{a})*SQRT({al}*{be}/(({al}+{be})^2*({al}+{be}+1)))"
 
-    z10, z50, z90 = z(cells.number("P10")), z(v), z(cells.number("P90"))
-    return {
-        "lower bound": (f"=IF(ISNUMBER({lo_n}),{lo_n},{spec.lower:g})", low),
-        "upper bound": (
-            f"=IF(ISNUMBER({hi_n}),{hi_n},{default_top})",
-            "" if high is None else high,
-        ),
-        "parameter 1": (f"={z50}", a[0]),
-        "parameter 2": (f"=({z90}-{z10})/(2*{_LN9})", a[1]),
-        "parameter 3": (f"=({z90}+{z10}-2*{z50})/(0.8*{_LN9})", a[2]),
-        "mean": (
-            "=" + _node_sum(cells, "{x}"),
-            math.nan if moments is None else moments[0],
-        ),
-    }
+    def quantile_formula(
+        self, cells: InputCells, u: str, value: str, sigma: str, lo: str, hi: str
+    ) -> str:
+        a, b = cells.number("min"), cells.number("max")
+        alpha, beta = cells.parameter("parameter 1"), cells.parameter("parameter 2")
+        return f"{a}+({b}-{a})*BETAINV({u},{alpha},{beta})"
+
+
+class QuantilesFormulas(FormulaTwin):
+    kind = "quantiles"
+    uses_nodes = True
+
+    def parameter_cells(
+        self, spec: InputSpec, cells: InputCells, value: float, sigma: float, spread: Spread
+    ) -> dict[str, tuple[str, float | str]]:
+        assert spread.p10 is not None and spread.p90 is not None
+        low, high = metalog_bounds(spec, spread)
+        a = metalog_coefficients(spread.p10, value, spread.p90, low, high)
+        moments = metalog_moments(a, low, high)
+        lower, upper = cells.parameter("lower bound"), cells.parameter("upper bound")
+        lo_n, hi_n = cells.number("min"), cells.number("max")
+        default_top = '""' if spec.upper is None else f"{spec.upper:g}"
+
+        def z(x: str) -> str:
+            return f"IF(ISNUMBER({upper}),LN(({x}-{lower})/({upper}-{x})),LN({x}-{lower}))"
+
+        z10, z50, z90 = z(cells.number("P10")), z(cells.value), z(cells.number("P90"))
+        return {
+            "lower bound": (f"=IF(ISNUMBER({lo_n}),{lo_n},{spec.lower:g})", low),
+            "upper bound": (
+                f"=IF(ISNUMBER({hi_n}),{hi_n},{default_top})",
+                "" if high is None else high,
+            ),
+            "parameter 1": (f"={z50}", a[0]),
+            "parameter 2": (f"=({z90}-{z10})/(2*{_LN9})", a[1]),
+            "parameter 3": (f"=({z90}+{z10}-2*{z50})/(0.8*{_LN9})", a[2]),
+            "mean": (
+                "=" + _node_sum(cells, "{x}"),
+                math.nan if moments is None else moments[0],
+            ),
+        }
+
+    def sigma_formula(self, cells: InputCells) -> str | None:
+        mean = cells.parameter("mean")
+        return "=SQRT(" + _node_sum(cells, f"({{x}}-{mean})^2") + ")"
+
+    def check_condition(self, spec: InputSpec, cells: InputCells) -> tuple[str, str] | None:
+        v, s = cells.value, cells.sigma
+        p10, p90 = cells.number("P10"), cells.number("P90")
+        lower, upper = cells.parameter("lower bound"), cells.parameter("upper bound")
+        a2, a3 = cells.parameter("parameter 2"), cells.parameter("parameter 3")
+        order = (
+            f"AND(ISNUMBER({p10}),ISNUMBER({p90}),{lower}<{p10},{p10}<{v},{v}<{p90},"
+            f"OR(NOT(ISNUMBER({upper})),{p90}<{upper}))"
+        )
+        # the metalog's own rules only where its parameters exist (AND evaluates every argument)
+        shape = (
+            f"IF({order},AND(ABS({a3})/{a2}<{METALOG_FEASIBLE},"
+            f"OR(ISNUMBER({upper}),1-2*({a2}+{a3}/2)>={MIN_TAIL_DECAY}),ISNUMBER({s})),FALSE)"
+        )
+        return (
+            shape,
+            "needs min < P10 < value (the P50) < P90 < max, not too lopsided for the metalog, "
+            "and a finite sd",
+        )
+
+    def quantile_formula(
+        self, cells: InputCells, u: str, value: str, sigma: str, lo: str, hi: str
+    ) -> str:
+        logit = f"LN({u}/(1-{u}))"
+        return _metalog_x(cells, _metalog_m(cells, u, logit))
+
+
+#: each distribution's formula twin, by kind (as core.distributions.DISTRIBUTIONS)
+TWINS: dict[str, FormulaTwin] = {
+    t.kind: t
+    for t in (
+        NormalFormulas(),
+        LognormalFormulas(),
+        TriangularFormulas(),
+        PertFormulas(),
+        QuantilesFormulas(),
+    )
+}
+
+
+def _bound(spec: InputSpec, upper: bool) -> tuple[float | None, int]:
+    """The input's lower (upper) bound and the CDF there when sigma is 0."""
+    return (spec.upper, 1) if upper else (spec.lower, 0)
 
 
 def _node_sum(cells: InputCells, term: str) -> str:
@@ -154,51 +333,22 @@ def _node_sum(cells: InputCells, term: str) -> str:
     return f"SUMPRODUCT({volatile(weight)},{term.format(x=x)})"
 
 
+def parameter_cells(
+    spec: InputSpec, cells: InputCells, value: float, sigma: float, spread: Spread
+) -> dict[str, tuple[str, float | str]]:
+    """The parameter columns' formulas and values for this input (none for a normal)."""
+    return TWINS[spread.kind].parameter_cells(spec, cells, value, sigma, spread)
+
+
 def sigma_formula(cells: InputCells, spread: Spread) -> str | None:
     """The sigma of a stated distribution (its own standard deviation), else ``None``."""
-    if spread.kind not in STATED:
-        return None
-    a, b, c = cells.number("min"), cells.number("max"), cells.value
-    if spread.kind == "triangular":
-        return f"=SQRT(({a}^2+{b}^2+{c}^2-{a}*{b}-{a}*{c}-{b}*{c})/18)"
-    if spread.kind == "pert":
-        al, be = cells.parameter("parameter 1"), cells.parameter("parameter 2")
-        return f"=({b}-{a})*SQRT({al}*{be}/(({al}+{be})^2*({al}+{be}+1)))"
-    mean = cells.parameter("mean")
-    return "=SQRT(" + _node_sum(cells, f"({{x}}-{mean})^2") + ")"
+    return TWINS[spread.kind].sigma_formula(cells)
 
 
 def check_condition(spec: InputSpec, cells: InputCells, spread: Spread) -> tuple[str, str] | None:
     """A formula condition that holds when the distribution's numbers are consistent, and the
     rule in words (as the scenario states it); ``None`` for a normal."""
-    v, s = cells.value, cells.sigma
-    lo_n, hi_n = cells.number("min"), cells.number("max")
-    if spread.kind == "lognormal":
-        return f"{v}>0", "a lognormal input's value (its mean) must be above 0"
-    if spread.kind in ("triangular", "pert"):
-        return (
-            f"AND(ISNUMBER({lo_n}),ISNUMBER({hi_n}),{lo_n}<={v},{v}<={hi_n},{lo_n}<{hi_n})",
-            f"a {spread.kind} input needs min ≤ value ≤ max with min < max",
-        )
-    if spread.kind != "quantiles":
-        return None
-    p10, p90 = cells.number("P10"), cells.number("P90")
-    lower, upper = cells.parameter("lower bound"), cells.parameter("upper bound")
-    a2, a3 = cells.parameter("parameter 2"), cells.parameter("parameter 3")
-    order = (
-        f"AND(ISNUMBER({p10}),ISNUMBER({p90}),{lower}<{p10},{p10}<{v},{v}<{p90},"
-        f"OR(NOT(ISNUMBER({upper})),{p90}<{upper}))"
-    )
-    # the metalog's own rules only where its parameters exist (AND evaluates every argument)
-    shape = (
-        f"IF({order},AND(ABS({a3})/{a2}<{METALOG_FEASIBLE},"
-        f"OR(ISNUMBER({upper}),1-2*({a2}+{a3}/2)>={MIN_TAIL_DECAY}),ISNUMBER({s})),FALSE)"
-    )
-    return (
-        shape,
-        "needs min < P10 < value (the P50) < P90 < max, not too lopsided for the metalog, "
-        "and a finite sd",
-    )
+    return TWINS[spread.kind].check_condition(spec, cells)
 
 
 def range_probability(
@@ -207,16 +357,7 @@ def range_probability(
     """The formula of the distribution's CDF at the input's lower (or upper) bound, as the
     truncation's ``lo`` (``hi``), over ``value`` and ``sigma``; ``None`` where it is the
     constant 0 (1): no bound there, or a distribution that lies inside the range."""
-    bound = spec.upper if upper else spec.lower
-    default = 1 if upper else 0
-    if spread.kind == "normal":
-        if bound is None:
-            return None
-        return f"IF({sigma}=0,{default},NORMSDIST(({bound:g}-{value})/{sigma}))"
-    if spread.kind == "lognormal" and bound is not None and bound > 0:
-        mu, log_sd = cells.parameter("parameter 1"), cells.parameter("parameter 2")
-        return f"IF({log_sd}=0,{default},NORMSDIST((LN({bound:g})-{mu})/{log_sd}))"
-    return None
+    return TWINS[spread.kind].range_probability(spec, value, sigma, cells, upper)
 
 
 def quantile_formula(
@@ -224,24 +365,7 @@ def quantile_formula(
 ) -> str:
     """The input's draw at uniform ``u`` (a cell, a range or an expression): its inverse CDF,
     the normal and the lognormal through the truncation band ``lo``-``hi``."""
-    kind = spread.kind
-    if kind == "normal":
-        return f"{value}+{sigma}*NORMSINV({lo}+{u}*({hi}-{lo}))"
-    if kind == "lognormal":
-        mu, log_sd = cells.parameter("parameter 1"), cells.parameter("parameter 2")
-        return f"EXP({mu}+{log_sd}*NORMSINV({lo}+{u}*({hi}-{lo})))"
-    a, b = cells.number("min"), cells.number("max")
-    if kind == "triangular":
-        c, corner = value, cells.parameter("parameter 3")
-        return (
-            f"IF({u}<{corner},{a}+SQRT({u}*({b}-{a})*({c}-{a})),"
-            f"{b}-SQRT((1-{u})*({b}-{a})*({b}-{c})))"
-        )
-    if kind == "pert":
-        alpha, beta = cells.parameter("parameter 1"), cells.parameter("parameter 2")
-        return f"{a}+({b}-{a})*BETAINV({u},{alpha},{beta})"
-    logit = f"LN({u}/(1-{u}))"
-    return _metalog_x(cells, _metalog_m(cells, u, logit))
+    return TWINS[spread.kind].quantile_formula(cells, u, value, sigma, lo, hi)
 
 
 def copula_formula(u: str, factor: str, rho: str) -> str:
