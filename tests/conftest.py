@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from click.testing import CliRunner, Result
 
 from photocost.core.catalogue import INPUTS
 from photocost.project.scenario import Scenario, load_scenario, template_path
@@ -15,6 +16,21 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
     from .quick_tier import mark_slow
 
     mark_slow(items)
+
+
+def run(*args: object, input: str | None = None) -> Result:
+    """A ``photocost`` command run in this process (click's runner), each argument as text;
+    an exception it raises is the test's failure, not a result."""
+    from photocost.cli import cli
+
+    return CliRunner().invoke(cli, [str(a) for a in args], input=input, catch_exceptions=False)
+
+
+def run_ok(*args: object) -> str:
+    """A ``photocost`` command that must succeed: its output."""
+    result = run(*args)
+    assert result.exit_code == 0, result.output
+    return result.output
 
 
 def ada_text(**changes: str) -> str:

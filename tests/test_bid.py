@@ -10,25 +10,19 @@ from statistics import NormalDist
 
 import openpyxl
 import pytest
-from click.testing import CliRunner
 
 from photocost.bid.lines import bid_lines, coverage
 from photocost.boundary.recalc import libreoffice_recalculate, read_values
-from photocost.cli import cli
 from photocost.core.catalogue import TASKS
 from photocost.core.errors import InputError
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import parse_scenario, template_path
 from photocost.workbook import layout as L
 
-from .conftest import CALIBRATION
+from .conftest import CALIBRATION, run
 from .harness import require_libreoffice
 
 TOTAL_REF = L.BID_TOTAL_REF
-
-
-def run(*args):
-    return CliRunner().invoke(cli, [str(a) for a in args], catch_exceptions=False)
 
 
 def with_bid(table: str, base: str = "ada_county_1978.toml") -> str:

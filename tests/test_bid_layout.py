@@ -15,14 +15,13 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from click.testing import CliRunner
 
-from photocost.cli import cli
 from photocost.core.errors import InputError
 from photocost.project.scenario import parse_scenario
 from photocost.workbook.font_widths import UNITS_PER_EM, WIDTHS
 from photocost.workbook.text_fit import lines_in
 
+from .conftest import run
 from .harness import require_libreoffice
 from .long_texts import US_JOB, longest, ordinary, scenario_with
 from .print_geometry import BOX_PER_POINT, SMALLEST_TYPE
@@ -128,7 +127,7 @@ def test_bids_lay_out_cleanly_on_one_page_or_two(tmp_path):
     problems = []
     for name, scenario in jobs.items():
         pdf = tmp_path / f"{name}.pdf"
-        result = CliRunner().invoke(cli, ["bid", str(scenario), "-o", str(pdf)])
+        result = run("bid", str(scenario), "-o", str(pdf))
         assert result.exit_code == 0, result.output
         pages = _pages(pdf)
         for k, words in enumerate(pages):

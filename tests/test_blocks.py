@@ -14,10 +14,8 @@ from dataclasses import replace
 import numpy as np
 import openpyxl
 import pytest
-from click.testing import CliRunner
 
 from photocost.boundary.recalc import read_values
-from photocost.cli import cli
 from photocost.core.errors import InputError
 from photocost.core.model import Shape, evaluate
 from photocost.project.block import Block
@@ -31,7 +29,7 @@ from photocost.workbook.build import build_workbook
 from photocost.workbook.flight_sheet import CROSSFIELD_ROWS
 from photocost.workbook.read import scenario_from_workbook
 
-from .conftest import random_inputs
+from .conftest import random_inputs, run
 from .harness import mismatches, require_gnumeric, require_libreoffice
 
 #: the outputs that are the block's (the paper's equations see only A)
@@ -154,11 +152,9 @@ def test_one_count_in_every_place_of_python(tmp_path, ada):
     assert "2 strips of 12 photos = 24 photos" in words
     path = tmp_path / "corridor.toml"
     path.write_text(scenario_toml(scenario), encoding="utf-8")
-    data = json.loads(CliRunner().invoke(cli, ["estimate", str(path), "--json"]).output)
+    data = json.loads(run("estimate", str(path), "--json").output)
     assert (data["outputs"]["NST"], data["outputs"]["NPPC"]) == (2, 24)
-    plan = json.loads(
-        CliRunner().invoke(cli, ["flightplan", "--scenario", str(path), "--json"]).output
-    )["flight_plan"]
+    plan = json.loads(run("flightplan", "--scenario", str(path), "--json").output)["flight_plan"]
     assert (plan["strips"], plan["photos_per_strip"], plan["photos"]) == (2, 12, 24)
     assert plan["line_length"] == pytest.approx(2 * y["LF"], rel=1e-15)
     book = tmp_path / "corridor.xlsx"
@@ -255,15 +251,14 @@ def test_the_block_is_carried_by_the_workbook(tmp_path, ada):
     build_workbook(scenario, 0).save(path)
     back = scenario_from_workbook(openpyxl.load_workbook(path), str(path))
     assert back.block == Block(60_000, 500, "paper")
-    runner = CliRunner()
-    result = runner.invoke(cli, ["verify", str(path)])
+    result = run("verify", str(path))
     assert result.exit_code == 0, result.output
     extracted = tmp_path / "back.toml"
-    result = runner.invoke(cli, ["extract", str(path), "-o", str(extracted)])
+    result = run("extract", str(path), "-o", str(extracted))
     assert result.exit_code == 0, result.output
     assert parse_scenario(extracted.read_text(encoding="utf-8")).block == back.block
     rebuilt = tmp_path / "rebuilt.xlsx"
-    result = runner.invoke(cli, ["build", "--from", str(path), "-o", str(rebuilt)])
+    result = run("build", "--from", str(path), "-o", str(rebuilt))
     assert result.exit_code == 0, result.output
     again = scenario_from_workbook(openpyxl.load_workbook(rebuilt), str(rebuilt))
     assert again.block == back.block
@@ -294,7 +289,7 @@ def test_the_bid_warns_of_what_the_estimate_warns_of(tmp_path, ada):
     path.write_text(scenario_toml(corridor), encoding="utf-8")
     warned = [w.message for w in run_estimate(corridor).warnings]
     assert any(w.startswith("too little existing control") for w in warned)  # the perimeter's
-    result = CliRunner().invoke(cli, ["bid", str(path), "-o", str(tmp_path / "bid.csv")])
+    result = run("bid", str(path), "-o", str(tmp_path / "bid.csv"))
     assert result.exit_code == 0, result.output
     assert [line[4:] for line in result.output.splitlines() if line.startswith("  ! ")] == warned
 

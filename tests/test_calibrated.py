@@ -31,7 +31,7 @@ from photocost.workbook import layout as L
 from photocost.workbook.build import write_workbook
 from photocost.workbook.read import scenario_from_workbook
 
-from .conftest import FIRM, ada_text
+from .conftest import FIRM, ada_text, run
 from .harness import require_gnumeric, require_libreoffice
 
 MEASURE, TARGET = "measurement, reduction and adjustment", "targeting"
@@ -313,9 +313,7 @@ def test_a_profile_learnt_from_the_ledger_prices_p80_bids_that_cover_80_percent(
     # the whole path a firm takes: a ledger (40 jobs simulated with measurement 15 % over the
     # model), calibrate -o firm.toml, the next scenario names it; that scenario's P80 covers
     # 80 % ± 3 % of 1,000 fresh jobs from the same truth, the paper's does not
-    from click.testing import CliRunner
 
-    from photocost.cli import cli
     from photocost.history.simulate import simulated_ledger
     from photocost.project.scenario import load_scenario, template_path
 
@@ -324,7 +322,7 @@ def test_a_profile_learnt_from_the_ledger_prices_p80_bids_that_cover_80_percent(
     truth = {MEASURE: 1.15}
     ledger = tmp_path / "jobs.csv"
     ledger.write_text(simulated_ledger(load_scenario(ada), "ada.toml", 40, truth), "utf-8")
-    result = CliRunner().invoke(cli, ["calibrate", str(ledger), "-o", str(tmp_path / "firm.toml")])
+    result = run("calibrate", str(ledger), "-o", str(tmp_path / "firm.toml"))
     assert result.exit_code == 0, result.output
     nxt = tmp_path / "next.toml"
     nxt.write_text(ada.read_text() + '\n[calibration]\nprofile = "firm.toml"\n', "utf-8")

@@ -7,15 +7,11 @@ import subprocess
 import sys
 
 import pytest
-from click.testing import CliRunner
 
-from photocost.cli import cli
 from photocost.core.catalogue import INPUT_SYMBOLS, OUTPUT_SYMBOLS
 from photocost.project.scenario import template_path
 
-
-def run(*args: str):
-    return CliRunner().invoke(cli, list(args), catch_exceptions=False)
+from .conftest import run
 
 
 def test_estimate_default_report():

@@ -13,12 +13,10 @@ from pathlib import Path
 
 import openpyxl
 import pytest
-from click.testing import CliRunner
 from openpyxl.utils.datetime import to_excel
 
 from photocost.bid.pdf import same_pdf
 from photocost.boundary.recalc import libreoffice_recalculate, read_values
-from photocost.cli import cli
 from photocost.core.catalogue import TASKS
 from photocost.core.errors import InputError
 from photocost.project.bid_terms import BidTerms, Firm, bid_terms, firm
@@ -28,6 +26,7 @@ from photocost.project.scenario import load_scenario, parse_scenario, template_p
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 
+from .conftest import run
 from .harness import require_libreoffice
 
 #: a bid with every field of [firm] and [bid] the client reads filled in
@@ -55,10 +54,6 @@ exclusions = ["Night work.", "Hazardous-area access."]
 
 #: words that give away the firm's internal pricing: none may reach the client by default
 INTERNAL = ("overhead", "profit", "contingency", "sigma", "P80", "Monte Carlo", "15.0%", "15.0 %")
-
-
-def run(*args):
-    return CliRunner().invoke(cli, [str(a) for a in args], catch_exceptions=False)
 
 
 def ada_with(extra: str) -> str:
@@ -247,7 +242,7 @@ def test_the_firms_workbook_is_asked_for_by_name(tmp_path, full):
 def test_internal_is_refused_for_a_client_format_not_ignored(tmp_path, full, suffix):
     # issue 40: bid --internal -o firm.pdf silently wrote the client's bid
     out = tmp_path / f"firm{suffix}"
-    result = CliRunner().invoke(cli, ["bid", str(full), "-o", str(out), "--internal"])
+    result = run("bid", str(full), "-o", str(out), "--internal")
     assert result.exit_code == 2 and not out.exists()
     assert f"--internal writes the firm's workbook, an .xlsx; a {suffix} bid" in result.output
     assert "Traceback" not in result.output

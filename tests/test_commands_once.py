@@ -14,7 +14,6 @@ import sys
 from collections import Counter
 
 import pytest
-from click.testing import CliRunner
 
 import photocost.bid.export
 import photocost.core.montecarlo
@@ -23,8 +22,9 @@ import photocost.project.contingency
 import photocost.project.estimate
 import photocost.verify.verifier
 import photocost.workbook.build
-from photocost.cli import cli
 from photocost.project.scenario import template_path
+
+from .conftest import run, run_ok
 
 
 @pytest.fixture
@@ -58,11 +58,6 @@ def calls(monkeypatch):
     return counted
 
 
-def run(*args: str) -> None:
-    result = CliRunner().invoke(cli, list(args), catch_exceptions=False)
-    assert result.exit_code == 0, result.output
-
-
 def test_the_counter_sees_a_second_run(calls):
     # the check must be able to fail: two estimates are two
     photocost.workbook.build.build_workbook(photocost.project.scenario.default_scenario(), 25)
@@ -71,23 +66,23 @@ def test_the_counter_sees_a_second_run(calls):
 
 
 def test_build_computes_once(calls, tmp_path):
-    run("build", str(template_path("brown_1976.toml")), "-o", str(tmp_path / "b.xlsx"))
+    run_ok("build", str(template_path("brown_1976.toml")), "-o", str(tmp_path / "b.xlsx"))
     assert calls == {"estimate": 1, "monte carlo": 1, "workbook": 1}
     calls.clear()  # an unchanged rebuild: the same once, and nothing parsed twice
-    run("build", str(template_path("brown_1976.toml")), "-o", str(tmp_path / "b.xlsx"))
+    run_ok("build", str(template_path("brown_1976.toml")), "-o", str(tmp_path / "b.xlsx"))
     assert calls == {"estimate": 1, "monte carlo": 1, "workbook": 1}
 
 
 def test_bid_computes_once(calls, tmp_path):
-    run("bid", "-o", str(tmp_path / "bid.xlsx"))
+    run_ok("bid", "-o", str(tmp_path / "bid.xlsx"))
     assert calls == {"estimate": 1, "monte carlo": 1, "workbook": 1}
 
 
 def test_verify_of_a_file_computes_once(calls, tmp_path):
     scenario = template_path("brown_1976.toml")
-    run("build", str(scenario), "-o", str(tmp_path / "b.xlsx"), "--trials", "25")
+    run_ok("build", str(scenario), "-o", str(tmp_path / "b.xlsx"), "--trials", "25")
     calls.clear()
-    result = CliRunner().invoke(cli, ["verify", str(tmp_path / "b.xlsx")])
+    result = run("verify", str(tmp_path / "b.xlsx"))
     assert result.exit_code == 0, result.output
     assert calls == {"estimate": 1, "monte carlo": 1, "workbook": 1}
 

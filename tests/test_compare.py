@@ -15,13 +15,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from click.testing import CliRunner
 
-from photocost.cli import cli
 from photocost.core.catalogue import TASKS
 from photocost.project.compare import compare, paired
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import load_scenario
+
+from .conftest import run
 
 ROOT = Path(__file__).resolve().parent.parent
 US_JOB = ROOT / "tests" / "scenarios" / "us_corridor.toml"
@@ -88,15 +88,12 @@ def test_compare_prints_each_plan_and_each_difference_and_json(tmp_path, job):
     dearer = tmp_path / "dearer.toml"
     text = US_JOB.read_text(encoding="utf-8")
     dearer.write_text(re.sub(r"CPOP = \{ value = 866.01", "CPOP = { value = 952.61", text))
-    runner = CliRunner()
-    out = runner.invoke(cli, ["compare", str(US_JOB), str(dearer), "--mc", "2000"])
+    out = run("compare", str(US_JOB), str(dearer), "--mc", "2000")
     assert out.exit_code == 0, out.output
     assert "on the same 2,000 trials" in out.output
     assert "dearer.toml − us_corridor.toml: P10 +$" in out.output
     assert "cheaper in 0.0 % of the trials" in out.output
-    data = json.loads(
-        runner.invoke(cli, ["compare", str(US_JOB), str(dearer), "--mc", "2000", "--json"]).output
-    )
+    data = json.loads(run("compare", str(US_JOB), str(dearer), "--mc", "2000", "--json").output)
     assert [p["name"] for p in data["plans"]] == ["us_corridor.toml", "dearer.toml"]
     assert set(data["plans"][0]) >= {"name", "tpcost", "sigma", "p50", "p80"}
     d = data["differences"][0]

@@ -7,9 +7,10 @@ import shlex
 from pathlib import Path
 
 import pytest
-from click.testing import CliRunner
 
 from photocost.cli import cli
+
+from .conftest import run
 
 ROOT = Path(__file__).resolve().parents[1]
 CITE = re.compile(r"(docs/spec/[\w.-]+\.md) §(\d+)")
@@ -79,7 +80,7 @@ def test_the_readme_shows_the_first_project_and_every_command():
 )
 def test_every_documented_command_and_option_exists(doc, args):
     if not args:  # `photocost` alone: it lists the commands
-        shown = CliRunner().invoke(cli, []).output
+        shown = run().output
         assert "Commands:" in shown and all(name in shown for name in cli.commands), shown
         return
     command = cli.commands.get(args[0])

@@ -6,15 +6,13 @@ from __future__ import annotations
 import math
 
 import pytest
-from click.testing import CliRunner
 
-from photocost.cli import cli
 from photocost.core.catalogue import INPUTS
 from photocost.core.errors import LocatedError
 from photocost.project.escalation import WIDENING, escalate, index_value
 from photocost.project.scenario import load_scenario, parse_scenario, template_path
 
-from .conftest import ada_text
+from .conftest import ada_text, run
 
 
 def test_the_index_is_the_bls_published_annual_averages():
@@ -62,7 +60,7 @@ def test_a_year_the_index_lacks_and_a_scenario_without_a_cost_year_are_refused(a
 def test_the_command_writes_the_scenario_and_keeps_an_edited_file(tmp_path):
     out = tmp_path / "ada2020.toml"
     ada = str(template_path("ada_county_1978.toml"))
-    result = CliRunner().invoke(cli, ["escalate", ada, "--to", "2020", "-o", str(out)])
+    result = run("escalate", ada, "--to", "2020", "-o", str(out))
     assert result.exit_code == 0, result.output
     assert "1978 65.2, 2020 258.811" in result.output
     escalated = load_scenario(out)
@@ -70,9 +68,9 @@ def test_the_command_writes_the_scenario_and_keeps_an_edited_file(tmp_path):
         1000 * 258.811 / 65.2, rel=1e-4
     )
     out.write_text("# mine\n")
-    again = CliRunner().invoke(cli, ["escalate", ada, "--to", "2020", "-o", str(out)])
+    again = run("escalate", ada, "--to", "2020", "-o", str(out))
     assert again.exit_code == 2 and out.read_text() == "# mine\n"
-    beyond = CliRunner().invoke(cli, ["escalate", ada, "--to", "2099", "-o", str(tmp_path / "x")])
+    beyond = run("escalate", ada, "--to", "2099", "-o", str(tmp_path / "x"))
     assert beyond.exit_code == 2 and "the index holds 1913 to" in beyond.output
 
 
@@ -127,7 +125,7 @@ CAH = { value = 5600, sigma = 700, unit = "$/hr" }
 def test_escalate_keeps_the_users_file_and_its_units(tmp_path):
     mine, out = tmp_path / "mine.toml", tmp_path / "mine2024.toml"
     mine.write_text(USERS, encoding="utf-8")
-    result = CliRunner().invoke(cli, ["escalate", str(mine), "--to", "2024", "-o", str(out)])
+    result = run("escalate", str(mine), "--to", "2024", "-o", str(out))
     assert result.exit_code == 0, result.output
     text = out.read_text(encoding="utf-8")
     factor = 313.689 / 258.811  # the BLS annual averages of 2024 and 2020

@@ -7,10 +7,8 @@ import shutil
 
 import openpyxl
 import pytest
-from click.testing import CliRunner
 
 from photocost.boundary.recalc import libreoffice_recalculate, read_values
-from photocost.cli import cli
 from photocost.core.errors import InputError
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import parse_scenario, template_path
@@ -19,15 +17,12 @@ from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 from photocost.workbook.read import scenario_from_workbook
 
+from .conftest import run
 from .harness import require_libreoffice
 
 ADA = template_path("ada_county_1978.toml").read_text()
 #: exact definitions (NIST): the international mile and foot, the US gallon
 MILE, FOOT, GALLON_L = 1609.344, 0.3048, 3.785411784
-
-
-def run(*args):
-    return CliRunner().invoke(cli, [str(a) for a in args], catch_exceptions=False)
 
 
 def with_input(symbol: str, entry: str) -> str:

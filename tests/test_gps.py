@@ -8,10 +8,8 @@ import math
 import numpy as np
 import openpyxl
 import pytest
-from click.testing import CliRunner
 
 from photocost.boundary.recalc import FormulasEngine, libreoffice_recalculate, read_values
-from photocost.cli import cli
 from photocost.core.errors import InputError
 from photocost.core.model import evaluate
 from photocost.gps.camera import TrajectoryError, camera_positions, interpolate
@@ -29,7 +27,7 @@ from photocost.workbook.build import build_camera_workbook
 from photocost.workbook.flight_sheet import CROSSFIELD_ROWS, FLIGHT_ROWS
 from photocost.workbook.layout import CAMERA_FIRST_ROW, CONTROL_FIRST_ROW
 
-from .conftest import FORMULAS_GROUP
+from .conftest import FORMULAS_GROUP, run
 from .harness import require_libreoffice
 
 # spec §3: m, b, c at t-0.5, t, t+0.5; t; T; V1; V2; a; u as the report prints them
@@ -79,10 +77,6 @@ REPORT_ROWS = [
         473820.46416,
     ),
 ]
-
-
-def run(*args):
-    return CliRunner().invoke(cli, [str(a) for a in args], catch_exceptions=False)
 
 
 @pytest.mark.parametrize("row", REPORT_ROWS)

@@ -11,14 +11,14 @@ import shutil
 
 import numpy as np
 import pytest
-from click.testing import CliRunner
 from scipy import stats
 
-from photocost.cli import cli
 from photocost.core.montecarlo import monte_carlo
 from photocost.history.backtest import TOTAL, backtest, share_interval
 from photocost.history.ledger import TASK_COLUMNS, LedgerError, read_ledger
 from photocost.project.scenario import load_scenario, template_path
+
+from .conftest import run
 
 HEADER = "id,year,scenario,actual"
 
@@ -63,7 +63,7 @@ def test_a_bad_row_is_refused_with_its_line_and_rule(folder, rows, words):
 
 def test_every_problem_is_named_at_once_and_the_command_says_so_in_lines(folder):
     path = _ledger(folder, f"{HEADER}\nj1,1978,ada.toml,-1\nj2,19x,ada.toml,5\n")
-    result = CliRunner().invoke(cli, ["history", "check", str(path)])
+    result = run("history", "check", str(path))
     assert result.exit_code == 2
     assert "2 problems in the ledger" in result.output
     assert "line 2, actual" in result.output and "line 3, year" in result.output
@@ -71,7 +71,7 @@ def test_every_problem_is_named_at_once_and_the_command_says_so_in_lines(folder)
 
 
 def test_the_shipped_ledger_is_the_papers_record(folder):
-    result = CliRunner().invoke(cli, ["history", "check", str(template_path("ledger.csv"))])
+    result = run("history", "check", str(template_path("ledger.csv")))
     assert result.exit_code == 0 and "OK, 2 job(s) from 1978" in result.output
     jobs = read_ledger(template_path("ledger.csv")).jobs
     assert [j.actual for j in jobs] == [125_000, 132_000]  # Crossfield (1985), Table 4's text
@@ -145,7 +145,7 @@ def test_the_bias_interval_is_students(folder):
 
 
 def test_calibrate_prints_the_backtest(folder):
-    result = CliRunner().invoke(cli, ["calibrate", str(template_path("ledger.csv"))])
+    result = run("calibrate", str(template_path("ledger.csv")))
     assert result.exit_code == 0, result.output
     assert "under their P80: 2 of 2 jobs" in result.output
     assert "$125,000" in result.output and "$132,000" in result.output
@@ -180,7 +180,7 @@ def test_calibrate_writes_the_profile_and_keeps_an_edited_one(folder, tmp_path):
 
     profile = tmp_path / "firm.toml"
     ledger = str(template_path("ledger.csv"))
-    assert CliRunner().invoke(cli, ["calibrate", ledger, "-o", str(profile)]).exit_code == 0
+    assert run("calibrate", ledger, "-o", str(profile)).exit_code == 0
     factors = tomllib.loads(profile.read_text())["factors"]
     # a ledger of totals gives one factor on all the work, which a scenario then names
     assert set(factors) == {"all the work"} and factors["all the work"]["jobs"] == 2
@@ -192,20 +192,20 @@ def test_calibrate_writes_the_profile_and_keeps_an_edited_one(folder, tmp_path):
     (factor,) = load_scenario(scenario).calibration.factors
     assert factor.median == factors["all the work"]["median"] and factor.years == (1978, 1978)
     profile.write_text("# mine\n")
-    again = CliRunner().invoke(cli, ["calibrate", ledger, "-o", str(profile)])
+    again = run("calibrate", ledger, "-o", str(profile))
     assert again.exit_code == 2 and profile.read_text() == "# mine\n"
 
 
 def test_calibrate_draws_its_picture(tmp_path):
     plot = tmp_path / "backtest.png"
     ledger = str(template_path("ledger.csv"))
-    result = CliRunner().invoke(cli, ["calibrate", ledger, "--plot", str(plot)])
+    result = run("calibrate", ledger, "--plot", str(plot))
     assert result.exit_code == 0, result.output
     data = plot.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n"
     width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
     assert (width, height) == (1210, 495)  # 11 × 4.5 inches at 110 dpi
-    again = CliRunner().invoke(cli, ["calibrate", ledger, "--plot", str(plot)])
+    again = run("calibrate", ledger, "--plot", str(plot))
     assert again.exit_code == 2 and plot.read_bytes() == data  # never over a file unasked
 
 

@@ -7,13 +7,13 @@ from datetime import date
 
 import pytest
 import tomllib
-from click.testing import CliRunner
 
-from photocost.cli import cli
 from photocost.core.catalogue import INPUTS
 from photocost.core.errors import InputError
 from photocost.project.new_scenario import blank_template, still_to_fill, typed
 from photocost.project.scenario import load_scenario, parse_scenario, template_path
+
+from .conftest import run
 
 ADA = tomllib.loads(template_path("ada_county_1978.toml").read_text())["inputs"]
 BROWN = tomllib.loads(template_path("brown_1976.toml").read_text())["inputs"]
@@ -35,10 +35,6 @@ ANSWERS = [
     "450",  # crew per day
     "180",  # office person-day
 ]
-
-
-def run(*args, input=None):
-    return CliRunner().invoke(cli, [str(a) for a in args], input=input, catch_exceptions=False)
 
 
 def comment_above(text: str, symbol: str) -> str:

@@ -16,10 +16,8 @@ from pathlib import Path
 import numpy as np
 import openpyxl
 import pytest
-from click.testing import CliRunner
 from uncertainties import ufloat
 
-from photocost.cli import cli
 from photocost.core.errors import InputError
 from photocost.core.model import Shape, continuous, evaluate
 from photocost.core.uncertainty import error_budget, model_error_budget
@@ -31,6 +29,7 @@ from photocost.verify.cell_audit import editable_cells
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 
+from .conftest import run
 from .harness import require_libreoffice
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -181,7 +180,7 @@ def test_the_trials_keep_the_whole_counts():
 
 
 def test_flightplan_names_the_block_apart_from_the_extent_flown():
-    result = CliRunner().invoke(cli, ["flightplan", "--scenario", str(US_JOB)])
+    result = run("flightplan", "--scenario", str(US_JOB))
     assert result.exit_code == 0, result.output
     lines = result.output.splitlines()
     assert lines[2].startswith("  block 20 mi × 3,900 ft (whole strips): flown ")
@@ -225,7 +224,7 @@ def test_a_length_typed_in_libreoffice_prices_the_job_the_command_line_prices(tm
     before = run_estimate(load_scenario(US_JOB))
     for path in saved:
         out = tmp_path / f"{path.stem}.toml"
-        result = CliRunner().invoke(cli, ["extract", str(path), "-o", str(out)])
+        result = run("extract", str(path), "-o", str(out))
         assert result.exit_code == 0, result.output
         est = run_estimate(load_scenario(out))
         wb = openpyxl.load_workbook(path, data_only=True)
@@ -240,7 +239,7 @@ def test_a_length_typed_in_libreoffice_prices_the_job_the_command_line_prices(tm
         assert saved_value(L.SIGMA_CELL) == pytest.approx(est.budget.sigma, rel=1e-9)
         for symbol in ("NPS", "NST", "NPPC"):  # a longer corridor never flies fewer
             assert est.outputs[symbol] >= before.outputs[symbol]
-        verified = CliRunner().invoke(cli, ["verify", str(path)])
+        verified = run("verify", str(path))
         assert verified.exit_code == 0, verified.output  # an honest edit
     longer = run_estimate(load_scenario(tmp_path / "longer.toml"))
     assert longer.scenario.block.length == pytest.approx(22 * MILE)
@@ -261,7 +260,7 @@ def test_verify_names_the_broken_block_rule_first(tmp_path):
     (saved,) = libreoffice_type(
         [(ROOT / "workbook" / "photocost.xlsx", tmp_path / "b.xlsx", edits)]
     )
-    result = CliRunner().invoke(cli, ["verify", str(saved)])
+    result = run("verify", str(saved))
     assert result.exit_code == 1
     findings = [line for line in result.output.splitlines() if line.startswith("  - ")]
     assert findings[0].startswith(
@@ -269,6 +268,6 @@ def test_verify_names_the_broken_block_rule_first(tmp_path):
     )
     assert "makes 1,200,000,000 m², but A = 906,500,000 m²" in findings[0]
     assert len(findings) == 2 and " differ, in " in findings[1]  # the consequences in one line
-    extracted = CliRunner().invoke(cli, ["extract", str(saved), "-o", str(tmp_path / "b.toml")])
+    extracted = run("extract", str(saved), "-o", str(tmp_path / "b.toml"))
     assert extracted.exit_code == 2  # refused by the same rule, in the same words
     assert "makes 1,200,000,000 m², but A = 906,500,000 m²" in extracted.output

@@ -14,6 +14,8 @@ from photocost.core.precision import binomial_quantile, interval_ranks, trials_f
 from photocost.project.contingency import markups, risk_answers
 from photocost.project.estimate import run_estimate
 
+from .conftest import run
+
 
 @pytest.mark.parametrize("n", [2, 10, 25, 200, 1_000, 10_000])
 @pytest.mark.parametrize("p", [0.05, 0.5, 0.8, 0.95])
@@ -60,11 +62,8 @@ def test_the_answers_count_the_trials(ada):
 
 
 def test_estimate_mc_prints_the_answers():
-    from click.testing import CliRunner
 
-    from photocost.cli import cli
-
-    output = CliRunner().invoke(cli, ["estimate", "--mc", "1000"]).output
+    output = run("estimate", "--mc", "1000").output
     # Ada County's default bid on the Risk sheet's 1,000 trials: 200 of them above the P80
     # (by construction of a percentile), 67 above the break-even (counted in the test above)
     assert "the direct cost exceeds the priced $145,308 in 20.0 % of the trials" in output

@@ -13,11 +13,9 @@ from statistics import NormalDist
 import numpy as np
 import openpyxl
 import pytest
-from click.testing import CliRunner
 
 from photocost.addin import udfs
 from photocost.boundary.recalc import FormulasEngine, gnumeric_recalculate, read_values
-from photocost.cli import cli
 from photocost.core.catalogue import INPUT_SYMBOLS
 from photocost.core.hdr import MAX_SEED
 from photocost.core.montecarlo import monte_carlo
@@ -25,7 +23,7 @@ from photocost.verify.compare import RESULT_REFS, RISK_RESULT_REFS
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 
-from .conftest import CALIBRATION, FORMULAS_GROUP, SMALL_TRIALS, random_inputs
+from .conftest import CALIBRATION, FORMULAS_GROUP, SMALL_TRIALS, random_inputs, run
 from .harness import (
     INPUT_REFS,
     expected,
@@ -142,7 +140,7 @@ def test_a_thousand_trials_give_the_p80_of_a_million(engines, ada):
 def test_one_stream_cli_addin_and_expected_risk(ada):
     # the Risk sheet's default (1,000 trials, seed 1) through each route gives the same P80
     want = expected_risk(ada.values(), ada.sigmas())[L.RISK_REFS["Monte Carlo P80"]].value
-    out = CliRunner().invoke(cli, ["estimate", "--json", "--mc", "1000", "--percentiles", "80"])
+    out = run("estimate", "--json", "--mc", "1000", "--percentiles", "80")
     assert json.loads(out.output)["monte_carlo"]["p80"] == want
     symbols = [[s] for s in INPUT_SYMBOLS]
     values = [[ada.values()[s]] for s in INPUT_SYMBOLS]
@@ -163,13 +161,13 @@ def test_a_workbook_without_trials_has_no_risk_sheet_and_a_normal_bid(ada):
 
 def test_build_trials_option(tmp_path):
     out = tmp_path / "t.xlsx"
-    result = CliRunner().invoke(cli, ["build", "-o", str(out), "--trials", "50"])
+    result = run("build", "-o", str(out), "--trials", "50")
     assert result.exit_code == 0, result.output
     wb = openpyxl.load_workbook(out)
     assert wb[L.RISK][L.RISK_TRIALS_CELL].value == 50
     assert wb[L.TRIALS][f"A{L.TRIAL_FIRST_ROW + 49}"].value == 50
     assert wb[L.TRIALS][f"A{L.TRIAL_FIRST_ROW + 50}"].value is None
-    bad = CliRunner().invoke(cli, ["build", "-o", str(tmp_path / "u.xlsx"), "--trials", "5"])
+    bad = run("build", "-o", str(tmp_path / "u.xlsx"), "--trials", "5")
     assert bad.exit_code != 0 and "give 0 (no Risk sheet) or 10 to 100,000" in bad.output
 
 

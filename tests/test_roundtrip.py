@@ -6,17 +6,13 @@ import shutil
 
 import openpyxl
 import pytest
-from click.testing import CliRunner
 
-from photocost.cli import cli
 from photocost.core.catalogue import INPUT_SYMBOLS
 from photocost.project.scenario import load_scenario
 from photocost.workbook import layout as L
 from photocost.workbook.fingerprint import fingerprint
 
-
-def run(*args):
-    return CliRunner().invoke(cli, [str(a) for a in args], catch_exceptions=False)
+from .conftest import run
 
 
 def value_cell(symbol: str, col: str = L.VALUE_COL) -> str:

@@ -11,15 +11,14 @@ from pathlib import Path
 
 import openpyxl
 import pytest
-from click.testing import CliRunner
 
-from photocost.cli import cli
 from photocost.project.scenario import load_scenario, parse_scenario, template_path
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 from photocost.workbook.read import scenario_from_workbook
 from photocost.workbook.scenario_text_sheet import MAX_LINES
 
+from .conftest import run, run_ok
 from .harness import require_gnumeric, require_libreoffice
 from .lo_edit import libreoffice_type
 
@@ -28,12 +27,6 @@ US_JOB = Path(__file__).parent / "scenarios" / "us_corridor.toml"
 SHIPPED = ("ada_county_1978.toml", "ada_county_risk.toml", "ada_county_calibrated.toml",
            "brown_2024.toml")  # fmt: skip
 FILES = [template_path(n) for n in SHIPPED] + [US_JOB]
-
-
-def _run(*args: str) -> str:
-    result = CliRunner().invoke(cli, list(args))
-    assert result.exit_code == 0, result.output
-    return result.output
 
 
 def _comments(text: str) -> list[str]:
@@ -55,25 +48,25 @@ def test_extract_then_build_gives_the_same_file_and_the_same_workbook(
             (tmp_path / "back" / name).write_text(template_path(name).read_text("utf-8"), "utf-8")
     first, back = tmp_path / "first.xlsx", tmp_path / "back" / source.name
     back.parent.mkdir(exist_ok=True)
-    _run("build", str(source), "-o", str(first))
-    _run("extract", str(first), "-o", str(back))
+    run_ok("build", str(source), "-o", str(first))
+    run_ok("extract", str(first), "-o", str(back))
     assert back.read_text(encoding="utf-8") == source.read_text(encoding="utf-8")
     again = tmp_path / "again.xlsx"
-    _run("build", str(back), "-o", str(again))
+    run_ok("build", str(back), "-o", str(again))
     assert again.read_bytes() == first.read_bytes()
 
 
 def test_an_edit_made_in_libreoffice_comes_back_into_the_users_file(tmp_path):
     require_libreoffice()
     built, typed = tmp_path / "job.xlsx", tmp_path / "typed.xlsx"
-    _run("build", str(US_JOB), "-o", str(built))
+    run_ok("build", str(US_JOB), "-o", str(built))
     edits = [  # with a block A is its length × width: the length alone is typed (issue 41)
         (L.INPUTS_SHEET, f"{L.SIGMA_COL}{L.input_row(0)}", "4000000"),  # A's sigma, in m²
         (L.INPUTS_SHEET, f"{L.VALUE_COL}{L.BLOCK_ROWS['length']}", "33796.224"),  # 21 mi
     ]
     libreoffice_type([(built, typed, edits)])
     out = tmp_path / "back.toml"
-    _run("extract", str(typed), "-o", str(out))
+    run_ok("extract", str(typed), "-o", str(out))
     mine, back = US_JOB.read_text(encoding="utf-8"), out.read_text(encoding="utf-8")
     assert _comments(back) == _comments(mine) and _tables(back) == _tables(mine)
     changed = [(a, b) for a, b in zip(mine.splitlines(), back.splitlines(), strict=True) if a != b]
@@ -104,7 +97,7 @@ def test_a_save_by_another_program_keeps_the_text(tmp_path, program):
     # LibreOffice keeps the sheet hidden; Gnumeric shows it (its xlsx reader drops the state)
     assert wb[L.SCENARIO_TEXT].sheet_state == ("hidden" if program == "libreoffice" else "visible")
     assert scenario_from_workbook(wb, str(saved)).text == US_JOB.read_text(encoding="utf-8")
-    result = CliRunner().invoke(cli, ["verify", str(saved)])
+    result = run("verify", str(saved))
     assert result.exit_code == 0, result.output
     assert "not verifiable from the file alone: the hidden Scenario sheet's text" in result.output
 
@@ -121,7 +114,7 @@ def test_a_forged_line_in_the_text_never_reaches_the_extracted_values(tmp_path):
     ws[f"A{ws.max_row + 2}"] = '[calibration]\nprofile = "elsewhere.toml"'
     wb.save(path)
     out = tmp_path / "back.toml"
-    _run("extract", str(path), "-o", str(out), "--force")
+    run_ok("extract", str(path), "-o", str(out), "--force")
     text = out.read_text(encoding="utf-8")
     for forged in ("FORGED", "P99", "made_up", "[calibration]", "elsewhere"):
         assert forged not in text, forged
@@ -138,7 +131,7 @@ def test_a_text_too_long_to_keep_is_said_and_extract_uses_the_blank_template(tmp
     note = wb[L.SCENARIO_TEXT][f"A{L.SCENARIO_TEXT_FIRST_ROW}"].value
     assert note.startswith("The scenario file's text is not kept here: ") and "10,000 lines" in note
     out = tmp_path / "back.toml"
-    _run("extract", str(path), "-o", str(out))
+    run_ok("extract", str(path), "-o", str(out))
     text = out.read_text(encoding="utf-8")
     assert text.startswith("# extracted from long.xlsx by photocost extract\n")
     assert replace(parse_scenario(text), origin="") == replace(scenario, origin="")

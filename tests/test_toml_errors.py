@@ -9,6 +9,8 @@ import pytest
 from photocost.core.errors import ScenarioFileError
 from photocost.project.scenario import parse_scenario, template_path
 
+from .conftest import run
+
 ADA = template_path("ada_county_1978.toml").read_text(encoding="utf-8")
 
 
@@ -89,14 +91,11 @@ def test_other_mistakes_keep_the_reader_s_own_words():
     ],
 )
 def test_a_huge_integer_is_a_one_line_refusal(tmp_path, digits, words):
-    from click.testing import CliRunner
-
-    from photocost.cli import cli
 
     from .test_first_project import with_input
 
     path = tmp_path / "huge.toml"
     path.write_text(with_input("NSJ", "{ value = " + "9" * digits + ", sigma = 5 }"))
-    result = CliRunner().invoke(cli, ["estimate", str(path)])
+    result = run("estimate", str(path))
     assert result.exit_code != 0 and "Traceback" not in result.output
     assert words in result.output and len(result.output) < 400

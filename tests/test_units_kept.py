@@ -7,15 +7,14 @@ from dataclasses import replace
 
 import openpyxl
 import pytest
-from click.testing import CliRunner
 
 from photocost.boundary.recalc import libreoffice_recalculate, read_values
-from photocost.cli import cli
 from photocost.project.scenario import parse_scenario
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 from photocost.workbook.read import scenario_from_workbook
 
+from .conftest import run
 from .harness import require_libreoffice
 from .test_first_project import with_input
 
@@ -38,7 +37,7 @@ def test_the_inputs_sheet_and_extract_keep_the_typed_units(tmp_path):
     assert back.inputs["TMPG"].unit == "L/100 km"
     assert back.inputs["TMPG"].value == pytest.approx(scenario.inputs["TMPG"].value, rel=1e-11)
     out = tmp_path / "back.toml"
-    result = CliRunner().invoke(cli, ["extract", str(path), "-o", str(out)])
+    result = run("extract", str(path), "-o", str(out))
     assert result.exit_code == 0, result.output
     text = out.read_text(encoding="utf-8")
     # into the file it was built from (the workbook keeps its text): its own lines as typed
@@ -47,7 +46,7 @@ def test_the_inputs_sheet_and_extract_keep_the_typed_units(tmp_path):
     assert parse_scenario(text).inputs == scenario.inputs
     # a workbook that keeps no text: into the blank template, its explanations kept
     build_workbook(replace(scenario, text=""), 0).save(path)
-    result = CliRunner().invoke(cli, ["extract", str(path), "-o", str(out), "--force"])
+    result = run("extract", str(path), "-o", str(out), "--force")
     assert result.exit_code == 0, result.output
     text = out.read_text(encoding="utf-8")
     assert 'A = {value = 906.5, sigma = 100.0, unit = "km2"}' in text
@@ -59,7 +58,7 @@ def test_the_inputs_sheet_and_extract_keep_the_typed_units(tmp_path):
 def test_the_report_shows_the_typed_units(tmp_path):
     path = tmp_path / "typed.toml"
     path.write_text(TYPED, encoding="utf-8")
-    output = CliRunner().invoke(cli, ["estimate", str(path)]).output
+    output = run("estimate", str(path)).output
     rows = {s: next(x for x in output.splitlines() if f"({s})" in x) for s in ("A", "TMPG")}
     assert "906.5 ± 100  km2" in rows["A"] and "29.4 ± 3.7  L/100 km" in rows["TMPG"]
     assert "A, TMPG in the units typed (the partial per that unit);" in output
@@ -100,7 +99,7 @@ def test_a_block_typed_in_miles_stays_in_miles(tmp_path):
     ref = (L.INPUTS_SHEET, f"{L.ENTERED_COL}{BLOCK_ROW}")
     assert read_values(path, [ref])[ref] == "45 mi"
     out = tmp_path / "back.toml"
-    result = CliRunner().invoke(cli, ["extract", str(path), "-o", str(out)])
+    result = run("extract", str(path), "-o", str(out))
     assert result.exit_code == 0, result.output
     text = out.read_text(encoding="utf-8")
     assert '[block]\nlength = "45 mi"\nwidth = "7.8 mi"\n' in text

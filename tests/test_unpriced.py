@@ -19,7 +19,7 @@ from photocost.project.scenario import parse_scenario
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 
-from .conftest import ada_text
+from .conftest import ada_text, run
 
 #: a corridor job with a long drive (110 ± 12 km each way at 50 km/h) and 2 h monuments: about
 #: 3 % of the trials leave less than one monument's time in the day
@@ -130,15 +130,12 @@ def test_a_workbook_no_trial_prices_is_refused_whatever_the_basis(tmp_path):
     # every trial unpriced (DGT 230 km at 50 km/h: 9.2 h of driving) and a normal basis, so no
     # Monte Carlo percentile is asked for: the Risk sheet's histogram once took np.percentile
     # of no trial (IndexError, a traceback); now the build says why it cannot
-    from click.testing import CliRunner
-
-    from photocost.cli import cli
 
     text = ada_text(**{**LONG_DRIVE, "DGT": "value = 230, sigma = 1"})
     text = text.replace("[bid]\n", '[bid]\ncontingency = "P80 normal"\n', 1)
     scenario = tmp_path / "unpriced.toml"
     scenario.write_text(text, encoding="utf-8")
-    result = CliRunner().invoke(cli, ["build", str(scenario), "-o", str(tmp_path / "u.xlsx")])
+    result = run("build", str(scenario), "-o", str(tmp_path / "u.xlsx"))
     assert result.exit_code == 2, result.output  # the error said, not a traceback
     assert "the trials cannot be summarised: 1,000 of the 1,000 trials" in result.output
     assert not (tmp_path / "u.xlsx").exists()

@@ -10,20 +10,14 @@ import re
 from pathlib import Path
 
 import pytest
-from click.testing import CliRunner
 
-from photocost.cli import cli
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import parse_scenario
 
+from .conftest import run_ok
+
 US_JOB = Path(__file__).parent / "scenarios" / "us_corridor.toml"
 MILE, FOOT = 1609.344, 0.3048  # the international mile and foot, by definition
-
-
-def _run(*args: str) -> str:
-    result = CliRunner().invoke(cli, list(args))
-    assert result.exit_code == 0, result.output
-    return result.output
 
 
 def _row(report: str, symbol: str) -> list[str]:
@@ -32,7 +26,7 @@ def _row(report: str, symbol: str) -> list[str]:
 
 
 def test_the_report_shows_each_input_in_the_unit_it_was_typed_in():
-    report = _run("estimate", str(US_JOB))
+    report = run_ok("estimate", str(US_JOB))
     assert _row(report, "R")[:2] == ["35 ± 5", "mph"]
     # with a block A is length × width: 20 mi × 3,900 ft = 20·5,280·3,900 ft² / 43,560 acres
     assert f"{20 * 5280 * 3900 / 43_560:,.2f}" == "9,454.55"
@@ -57,7 +51,7 @@ def test_the_report_shows_each_input_in_the_unit_it_was_typed_in():
 
 
 def test_the_block_reads_in_the_units_of_its_sides():
-    report = _run("estimate", str(US_JOB))
+    report = run_ok("estimate", str(US_JOB))
     line = next(x for x in report.splitlines() if x.startswith("  block "))
     assert line.startswith("  block 20 mi × 3,900 ft (whole strips): flown ")
     flown = re.search(r"flown ([\d.,]+) mi × ([\d.,]+) ft", line)
@@ -69,7 +63,7 @@ def test_the_block_reads_in_the_units_of_its_sides():
 
 
 def test_flightplan_of_a_us_job_gives_miles_and_feet_beside_metres():
-    plan = _run("flightplan", "--scenario", str(US_JOB))
+    plan = run_ok("flightplan", "--scenario", str(US_JOB))
     length = re.search(r"L = ([\d.,]+) mi \(([\d.,]+) m\)", plan)
     height = re.search(r"H = ([\d.,]+) ft \(([\d.,]+) m\)", plan)
     assert length and height, plan
@@ -80,7 +74,7 @@ def test_flightplan_of_a_us_job_gives_miles_and_feet_beside_metres():
     )
     assert re.search(r"flight-line length\s+[\d.,]+ mi \([\d.,]+ m\)", plan)
     # a metric job: metres only
-    assert " mi " not in _run("flightplan", "--scenario", "templates/ada_county_1978.toml")
+    assert " mi " not in run_ok("flightplan", "--scenario", "templates/ada_county_1978.toml")
 
 
 def test_an_acre_is_the_international_acre():

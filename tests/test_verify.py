@@ -13,25 +13,19 @@ from pathlib import Path
 
 import openpyxl
 import pytest
-from click.testing import CliRunner
 
 from photocost.boundary.open_workbook import load_untrusted, workbook_from_bytes
 from photocost.boundary.untrusted import WorkbookRefused, read_untrusted
-from photocost.cli import cli
 from photocost.core.catalogue import INPUT_SYMBOLS, OUTPUTS
 from photocost.verify.audit import audit, trials_of
 from photocost.verify.verifier import verify_workbook
 from photocost.workbook import layout as L
 from photocost.workbook.counted import counted_percentile
 
-from .conftest import SAVED_GROUP
+from .conftest import SAVED_GROUP, run
 from .harness import require_libreoffice, tamper
 from .lo_edit import libreoffice_edit
 from .tamper_catalogue import TPHC_ROW
-
-
-def run(*args):
-    return CliRunner().invoke(cli, [str(a) for a in args], catch_exceptions=False)
 
 
 @pytest.fixture

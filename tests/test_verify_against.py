@@ -9,9 +9,7 @@ import shutil
 
 import openpyxl
 import pytest
-from click.testing import CliRunner
 
-from photocost.cli import cli
 from photocost.core.model import evaluate
 from photocost.project.client_prices import client_bid
 from photocost.project.contingency import terms_of
@@ -20,12 +18,10 @@ from photocost.project.scenario import load_scenario, template_path
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 
+from .conftest import run
+
 SENT = template_path("ada_county_1978.toml")
 OVERHEAD = f"{L.SETTING_COL}{L.OVERHEAD_ROW}"
-
-
-def _run(*args):
-    return CliRunner().invoke(cli, ["verify", *map(str, args)], catch_exceptions=False)
 
 
 @pytest.fixture(scope="module")
@@ -44,7 +40,7 @@ def returned(tmp_path_factory):
 
 def test_each_change_is_named_with_its_effect_alone_and_together(returned):
     sent_book, path = returned
-    result = _run(path, "--against", SENT, "--json")
+    result = run("verify", path, "--against", SENT, "--json")
     assert result.exit_code == 1, result.output  # something changed
     data = json.loads(result.output)
     changes = {c["name"]: c for c in data["changes"]}
@@ -70,13 +66,13 @@ def test_each_change_is_named_with_its_effect_alone_and_together(returned):
     alone = sum(c["effect"]["bid_total"] for c in changes.values())
     assert together > alone
     # the same against the workbook that was sent
-    again = json.loads(_run(path, "--against", sent_book, "--json").output)
+    again = json.loads(run("verify", path, "--against", sent_book, "--json").output)
     assert {c["name"] for c in again["changes"]} == set(changes)
 
 
 def test_the_text_report_lists_the_changes_in_money(returned):
     _, path = returned
-    result = _run(path, "--against", SENT)
+    result = run("verify", path, "--against", SENT)
     assert result.exit_code == 1
     assert "against ada_county_1978.toml: 2 changed" in result.output
     assert "bid.overhead: 0.15 → 0.2; alone: TPCOST ±$0, P80 ±$0, bid_total +$" in result.output
@@ -85,7 +81,7 @@ def test_the_text_report_lists_the_changes_in_money(returned):
 
 def test_nothing_changed_is_exit_0(returned):
     sent_book, _ = returned
-    result = _run(sent_book, "--against", SENT)
+    result = run("verify", sent_book, "--against", SENT)
     assert result.exit_code == 0, result.output
     assert "against ada_county_1978.toml: no change" in result.output
 
@@ -97,7 +93,7 @@ def test_a_folder_is_matched_by_name(returned, tmp_path):
     shutil.copy(path, back / "job.xlsx")
     shutil.copy(path, back / "stranger.xlsx")
     shutil.copy(SENT, sent / "job.toml")
-    result = _run(back, "--against", sent)
+    result = run("verify", back, "--against", sent)
     assert "against job.toml: 2 changed" in result.output
     assert "not compared: no sent file named stranger" in result.output
     assert result.exit_code == 2  # a returned file with nothing to compare it with

@@ -9,17 +9,16 @@ from pathlib import Path
 
 import openpyxl
 import pytest
-from click.testing import CliRunner
 
 from photocost.boundary import untrusted
 from photocost.boundary.untrusted import MAX_CELLS, MAX_FORMULAS, inspect_untrusted
-from photocost.cli import cli
 from photocost.verify import verifier as verifier_module
 from photocost.verify.audit import audit
 from photocost.verify.engines import RECOMPUTE_LIMITS
 from photocost.verify.report import LISTED_PER_KIND, report_text
 from photocost.workbook import layout as L
 
+from .conftest import run
 from .harness import require_libreoffice, tamper
 from .tamper_catalogue import setter
 from .test_verify import _sheet, minimal_parts
@@ -74,7 +73,7 @@ def test_a_file_past_the_limits_is_refused_as_too_large_with_the_limit(tmp_path,
     report = verifier_module.verify_workbook(path)
     assert report.status == 2 and words in report.refused and "too large" in report.refused
     assert path.read_bytes() == before
-    result = CliRunner().invoke(cli, ["verify", str(path)])
+    result = run("verify", str(path))
     assert result.exit_code == 2 and words in result.output and "Traceback" not in result.output
 
 
@@ -193,7 +192,7 @@ def test_a_folder_with_formulas_nested_beyond_any_limit_is_reported_whole(tmp_pa
     for name, formula in deep.items():
         shutil.copy(tamper(copy, setter(L.MODEL, "F5", formula)), folder / name)
     junit = tmp_path / "report.xml"
-    result = CliRunner().invoke(cli, ["verify", str(folder), "--junit", str(junit)])
+    result = run("verify", str(folder), "--junit", str(junit))
     assert result.exception is None or isinstance(result.exception, SystemExit), result.output
     assert result.exit_code == 1, result.output
     assert "Traceback" not in result.output

@@ -4,18 +4,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from click.testing import CliRunner
-
-from photocost.cli import cli
 from photocost.project.scenario import template_path
 from photocost.workbook.fingerprint import fingerprint
 
+from .conftest import run
+
 ROOT = Path(__file__).resolve().parents[1]
 COMMITTED = ROOT / "workbook" / "photocost.xlsx"
-
-
-def run(*args, cwd=None):
-    return CliRunner().invoke(cli, list(args), catch_exceptions=False)
 
 
 def test_committed_workbook_is_what_the_generator_builds(tmp_path):

@@ -13,16 +13,12 @@ import textwrap
 import time
 
 import pytest
-from click.testing import CliRunner
 
 from photocost.boundary.atomic_write import OutputExistsError, atomic_write, write_text
-from photocost.cli import cli
 from photocost.core.errors import LocatedError
 from photocost.project.scenario import template_path
 
-
-def run(*args):
-    return CliRunner().invoke(cli, [str(a) for a in args])
+from .conftest import run
 
 
 def test_a_new_file_is_created_exclusively(tmp_path, monkeypatch):

@@ -15,14 +15,13 @@ from pathlib import Path
 
 import openpyxl
 import pytest
-from click.testing import CliRunner
 
 from photocost.boundary.recalc import gnumeric_recalculate
-from photocost.cli import cli
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import load_scenario, template_path
 from photocost.workbook import layout as L
 
+from .conftest import run
 from .harness import require_gnumeric, require_libreoffice
 from .lo_edit import libreoffice_type
 from .zoo import SEED, Member, members
@@ -33,7 +32,7 @@ TRIALS = "1000"
 
 
 def _run(*args: object, code: int = 0) -> str:
-    result = CliRunner().invoke(cli, [str(a) for a in args], catch_exceptions=False)
+    result = run(*args)
     assert result.exit_code == code, f"seed {SEED}: {' '.join(map(str, args))}\n{result.output}"
     assert "Traceback" not in result.output
     return result.output
@@ -154,7 +153,7 @@ def test_libreoffice_edits_of_each_kind_verify_clean(built, tmp_path):
     saved = libreoffice_type(jobs)
     problems = []
     for member, path in zip(ZOO, saved, strict=True):
-        result = CliRunner().invoke(cli, ["verify", str(path)], catch_exceptions=False)
+        result = run("verify", path)
         if result.exit_code != 0:
             problems.append(f"{member.name}: {result.output[:600]}")
             continue
