@@ -9,9 +9,7 @@ word's box on its page, so a word printed over another is seen as the reader see
 from __future__ import annotations
 
 import math
-import re
 import shutil
-import subprocess
 from pathlib import Path
 
 import pytest
@@ -24,6 +22,7 @@ from photocost.workbook.text_fit import lines_in
 from .conftest import run
 from .harness import require_libreoffice
 from .long_texts import US_JOB, longest, ordinary, scenario_with
+from .pdf_words import overprinted, pdf_words
 from .print_geometry import BOX_PER_POINT, SMALLEST_TYPE
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -81,32 +80,6 @@ def test_a_text_over_its_limit_is_refused_in_one_line(tmp_path):
     assert "161 characters: at most 160 an item" in str(refused.value)
 
 
-def _pages(pdf: Path) -> list[list[tuple[float, float, float, float, str]]]:
-    """Each page's words: (x0, y0, x1, y1, text), as pdftotext -bbox reads them."""
-    out = subprocess.run(["pdftotext", "-bbox", str(pdf), "-"], capture_output=True, text=True)
-    pages = []
-    for page in out.stdout.split("<page ")[1:]:
-        words = re.findall(
-            r'<word xMin="([\d.]+)" yMin="([\d.]+)" xMax="([\d.]+)" yMax="([\d.]+)">([^<]*)</word>',
-            page,
-        )
-        pages.append([(float(a), float(b), float(c), float(d), w) for a, b, c, d, w in words])
-    return pages
-
-
-def _collisions(words: list[tuple[float, float, float, float, str]]) -> list[str]:
-    """Pairs of words printed over each other: boxes that overlap across and by more than
-    40 % of a line's height down (a line's box reaches a little into the next one's)."""
-    found = []
-    for i, (x0, y0, x1, y1, a) in enumerate(words):
-        for u0, v0, u1, v1, b in words[i + 1 :]:
-            across = min(x1, u1) - max(x0, u0)
-            down = min(y1, v1) - max(y0, v0)
-            if across > 0.5 and down > 0.4 * min(y1 - y0, v1 - v0):
-                found.append(f"{a!r} over {b!r} at y {y0:.1f}")
-    return found
-
-
 @pytest.mark.libreoffice
 def test_bids_lay_out_cleanly_on_one_page_or_two(tmp_path):
     require_libreoffice()
@@ -129,9 +102,11 @@ def test_bids_lay_out_cleanly_on_one_page_or_two(tmp_path):
         pdf = tmp_path / f"{name}.pdf"
         result = run("bid", str(scenario), "-o", str(pdf))
         assert result.exit_code == 0, result.output
-        pages = _pages(pdf)
+        pages = pdf_words(pdf)
         for k, words in enumerate(pages):
-            problems += [f"{name} p{k + 1}: {c}" for c in _collisions(words)]
+            problems += [
+                f"{name} p{k + 1}: {a!r} over {b!r}" for a, b in overprinted(words, share=0.4)
+            ]
             heights = sorted(y1 - y0 for _, y0, _, y1, _ in words)
             # 7 pt type on paper, measured as a word's box (print_geometry.BOX_PER_POINT)
             assert heights[len(heights) // 2] >= SMALLEST_TYPE * BOX_PER_POINT, (name, k)

@@ -24,6 +24,7 @@ from photocost.workbook.style import FOOTER_NAME, cut_name
 
 from .harness import require_libreoffice
 from .long_texts import US_JOB, longest, scenario_with
+from .pdf_words import overprinted, pdf_words
 from .print_geometry import BOX_PER_POINT, SMALLEST_TYPE
 
 #: one worker prints both workbooks, once
@@ -111,34 +112,6 @@ def printed(pdfs):
     return pages
 
 
-#: a word of ``pdftotext -bbox``: its box and text
-WORD = re.compile(
-    r'<word xMin="([\d.]+)" yMin="([\d.]+)" xMax="([\d.]+)" yMax="([\d.]+)">(.*?)</word>'
-)
-
-
-def words_of(bbox_html: str) -> list[list[tuple[float, float, float, float, str]]]:
-    """Each page's words with their boxes (points), from ``pdftotext -bbox``'s output."""
-    import html
-
-    pages = re.findall(r"<page[^>]*>(.*?)</page>", bbox_html, re.S)
-    return [
-        [(*map(float, w[:4]), html.unescape(w[4])) for w in WORD.findall(page)] for page in pages
-    ]
-
-
-def overprinted(words: list[tuple[float, float, float, float, str]]) -> list[tuple[str, str]]:
-    """Pairs of words that print over each other: boxes that overlap across more than half a
-    line's height (the lines of a wrapped text touch; text run into the next cell's overlaps)."""
-    found = []
-    for i, (x0, y0, x1, y1, word) in enumerate(words):
-        for a0, b0, a1, b1, other in words[i + 1 :]:
-            height = min(y1 - y0, b1 - b0)
-            if min(x1, a1) - max(x0, a0) > 0.5 and min(y1, b1) - max(y0, b0) > height / 2:
-                found.append((word, other))
-    return found
-
-
 #: a number printed straight into a word ("30108.1m", "6project"): a value run into its unit or
 #: its label; the error routine's step column (scientific) is the one place E-notation prints
 GLUED = re.compile(r"^[-−$]?\d[\d,.]*(?!(st|nd|rd|th)\b)[A-DF-Za-z≥≤]")
@@ -209,14 +182,7 @@ def test_trials_printout_says_where_the_summary_is(printed):
 @pytest.fixture(scope="module")
 def boxes(pdfs):
     """Each workbook's pages as words with their boxes."""
-    return {
-        name: words_of(
-            subprocess.run(
-                ["pdftotext", "-bbox", pdf, "-"], capture_output=True, text=True, check=True
-            ).stdout
-        )
-        for name, pdf in pdfs.items()
-    }
+    return {name: pdf_words(pdf) for name, pdf in pdfs.items()}
 
 
 def test_the_overprint_check_sees_text_over_text():
