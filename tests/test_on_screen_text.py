@@ -250,3 +250,21 @@ def test_no_number_shows_as_hashes(tmp_path, name):
                 if font.getlength(text) > _width(ws, cell.column_letter) * digit - 3:
                     hashed.append((ws.title, cell.coordinate, text))
     assert hashed == [], hashed[:10]
+
+
+def test_a_column_is_measured_as_it_shows_and_measuring_sizes_nothing():
+    from photocost.workbook.style import columns_points
+    from photocost.workbook.text_fit import DEFAULT_WIDTH, column_points, column_width, fit_row
+
+    ws = openpyxl.Workbook().active
+    ws.column_dimensions["B"].width = 20
+    ws.column_dimensions["C"].hidden = True
+    # an unsized column is the programs' default (openpyxl's record of one would say 13)
+    assert [column_width(ws, c) for c in "ABCD"] == [DEFAULT_WIDTH, 20, 0.0, DEFAULT_WIDTH]
+    assert columns_points(ws, "A", "D") == pytest.approx(
+        2 * column_points(DEFAULT_WIDTH) + column_points(20)
+    )
+    ws["A1"] = "a text long enough to wrap over the two unsized columns it is measured across"
+    fit_row(ws, "A1", "D")
+    assert ws.row_dimensions[1].height > 15  # wrapped: the row grew
+    assert sorted(ws.column_dimensions) == ["B", "C"]  # and no column was sized by measuring

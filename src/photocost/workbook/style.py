@@ -196,20 +196,13 @@ def columns_points(ws: Worksheet, first: str, last: str) -> float:
     (:func:`~.text_fit.column_points`: the widest of the programs'), hidden ones left out."""
     from openpyxl.utils import column_index_from_string, get_column_letter
 
-    from .text_fit import column_points
+    from .text_fit import column_points, column_width
 
     letters = (
         get_column_letter(c)
         for c in range(column_index_from_string(first), column_index_from_string(last) + 1)
     )
-    dims = ws.column_dimensions
-    # a column the sheet does not size is the default 8.43 wide (openpyxl's record says 13)
-    stated = {c: d for c, d in dims.items() if d.customWidth or d.hidden}
-    return sum(
-        column_points(stated[c].width if c in stated else 8.43)
-        for c in letters
-        if not (c in stated and stated[c].hidden)
-    )
+    return sum(column_points(width) for c in letters if (width := column_width(ws, c)))
 
 
 def printed(

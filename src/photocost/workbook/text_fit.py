@@ -71,6 +71,19 @@ def row_points(text: str, width: float, size: float = 11, bold: bool = False) ->
     return lines_in(text, width, size, bold) * LINE_POINTS * size / 11
 
 
+#: the width of a column the sheet does not size (Excel's and LibreOffice's default)
+DEFAULT_WIDTH = 8.43
+
+
+def column_width(ws: Worksheet, letter: str) -> float:
+    """The width column ``letter`` shows, in characters: its own where the sheet sizes it, the
+    default where not (openpyxl's record of an unsized column says 13), 0 hidden."""
+    dims = ws.column_dimensions.get(letter)
+    if dims is not None and dims.hidden:
+        return 0.0
+    return dims.width if dims is not None and dims.customWidth else DEFAULT_WIDTH
+
+
 def fit_row(ws: Worksheet, coord: str, through: str) -> None:
     """Make the row of ``coord`` tall enough for its text, wrapped from its column through
     ``through`` at the widths set now (a formula's text: the value saved with it)."""
@@ -81,7 +94,7 @@ def fit_row(ws: Worksheet, coord: str, through: str) -> None:
         return
     first, last = column_index_from_string(cell.column_letter), column_index_from_string(through)
     columns = (get_column_letter(c) for c in range(first, last + 1))
-    width = sum(ws.column_dimensions[c].width or 8.43 for c in columns)
+    width = sum(column_width(ws, c) for c in columns)
     font = cell.font
     height = row_points(value, width, font.sz or 11, bool(font.b))
     if height > LINE_POINTS:

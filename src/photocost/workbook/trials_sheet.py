@@ -101,6 +101,7 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     for label, row in L.TRIAL_PARAM_ROWS.items():
         ws.cell(row=row, column=L.SAMPLE_FIRST_COL - 1, value=label).font = HEADER_FONT
     trial_col = "A"
+    ws.column_dimensions[trial_col].width = 13  # the trial's number; the subtitle starts here
     column = column_index_from_string(trial_col)
     for k in range(trials):  # by row and column: 100,000 addresses not parsed back
         ws.cell(row=L.TRIAL_FIRST_ROW + k, column=column, value=k + 1)
