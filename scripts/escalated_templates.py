@@ -4,7 +4,7 @@ and their money inputs at those prices under each in templates/blank.toml.
     python scripts/escalated_templates.py
 
 Each is `photocost escalate TEMPLATE --to 2024`: the latest full year of the CPI-U the `cpi`
-package bundles when this was written. tests/test_escalation.py fails when a committed file
+package bundles when this was written. tests/project/test_escalation.py fails when a committed file
 differs from what escalate gives now.
 """
 

@@ -9,7 +9,7 @@
 
     python scripts/example_profile.py
 
-tests/test_calibrated.py fails when a committed file differs from what this writes now.
+tests/project/test_calibrated.py fails when a committed file differs from what this writes now.
 """
 
 from __future__ import annotations

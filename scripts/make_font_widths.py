@@ -3,7 +3,7 @@ Sans Bold (the fonts LibreOffice prints the workbook's Calibri text in where Cal
 Carlito are missing, and the widest of the common ones), read from the copies matplotlib ships.
 
 The generator measures a text's lines with this table rather than loading a font at build
-time (matplotlib's font module takes 0.7 s to import); tests/test_text_fit.py checks the table
+time (matplotlib's font module takes 0.7 s to import); tests/bid/test_bid_layout.py checks the table
 against the fonts. Run it when matplotlib's DejaVu changes: python scripts/make_font_widths.py
 """
 

@@ -4,7 +4,7 @@
 
 Writes tests/engine_probes.json (each engine's version and its verdict on each probe), from
 which scripts/update_readme.py makes the README's compatibility table and docs/engines.md;
-tests/test_engine_probes.py fails when an engine's answers differ from the file's. Every
+tests/workbook/test_engine_probes.py fails when an engine's answers differ from the file's. Every
 engine must be installed: LibreOffice, Gnumeric and the test extras (IronCalc, formualizer).
 """
 

@@ -3,7 +3,7 @@
     python scripts/update_readme.py          # rewrite the pages in place
     python scripts/update_readme.py --check  # exit 1 when a page is stale
 
-tests/test_readme.py fails when a committed page differs from what this produces.
+tests/house/test_readme.py fails when a committed page differs from what this produces.
 """
 
 from __future__ import annotations

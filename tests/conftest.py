@@ -3,12 +3,20 @@ tier's marks (tests/quick_tier.py)."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from click.testing import CliRunner, Result
 
 from photocost.core.catalogue import INPUTS
 from photocost.project.scenario import Scenario, load_scenario, template_path
+
+#: the tests' folder, the project's root, and the files the tests read
+TESTS = Path(__file__).resolve().parent
+ROOT = TESTS.parent
+FIXTURES = TESTS / "fixtures"
+SCENARIOS = TESTS / "scenarios"
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:

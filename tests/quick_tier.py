@@ -7,7 +7,7 @@ everything. A test is slow when it starts another program (LibreOffice, Gnumeric
 their markers, or a fixture that runs one), loads a whole workbook into ``formulas``
 (:data:`SLOW_FIXTURES`), or was measured over a second on its own (:data:`SLOW_TESTS`, each
 of its parameters; measured with ``--durations=0`` on 2026-12-24, remeasure when the quick
-tier grows past 3 minutes: tests/test_quick_tier.py says so).
+tier grows past 3 minutes: tests/house/test_quick_tier.py says so).
 """
 
 from __future__ import annotations

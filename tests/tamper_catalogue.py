@@ -1,7 +1,7 @@
 # ruff: noqa: E501  (a table: one tamper a line)
 """The adversarial set: each way to tamper with a workbook, and the finding that catches it.
 
-``tests/test_verify_trust.py`` applies every entry to a fresh build and asserts its finding's
+``tests/verify/test_verify_trust.py`` applies every entry to a fresh build and asserts its finding's
 kind and cell; ``scripts/update_readme.py`` renders the README's table from this list, so the
 table says "caught" only for what a test proves.
 """

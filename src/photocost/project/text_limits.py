@@ -3,7 +3,7 @@
 One table, read by the scenario's reader (a longer text is refused in one line naming the
 field, its length and the limit), by the README's list and by the tests, which build a bid
 with every field at its limit and check that no two words print over each other and that a
-bid of such texts runs to two pages at most (tests/test_bid_layout.py). Texts the bid does
+bid of such texts runs to two pages at most (tests/bid/test_bid_layout.py). Texts the bid does
 not print (the project's notes) are held to what a cell shows whole.
 """
 

@@ -1,0 +1,214 @@
+"""The house inside the rooms: each fact written once, each module one job.
+
+Read from the source with ``ast`` where the rule is about the code: cell addresses come from
+the layout, no workbook function does several jobs, every sheet has its one writer, the Lite
+module's list is the add-in's own imports, every finding kind is a registered object. Each
+rule has a twin test showing that it sees a breach.
+"""
+
+from __future__ import annotations
+
+import ast
+import re
+from pathlib import Path
+
+import pytest
+
+from photocost.addin.lite import LITE_MODULES
+from photocost.verify.findings import KINDS, Finding
+from photocost.workbook.sheets import SHEETS
+
+from ..conftest import ROOT
+
+PACKAGE = ROOT / "src" / "photocost"
+WORKBOOK = PACKAGE / "workbook"
+
+#: a cell or range address written out (``B2``, ``$B$12``, ``A1:``), not inside a word or a hex
+#: colour; the percentiles (P10 ... P99) and the report's velocities V1, V2 are words
+_ADDRESS = re.compile(r"(?<![A-Za-z0-9_])\$?[A-Z]{1,3}\$?[1-9][0-9]*(?![0-9A-Za-z_(])")
+_WORDS = re.compile(r"P[1-9][0-9]?|V[12]")
+#: where addresses belong (the layout), or are the subject (the name rules' examples)
+_NOT_WRITERS = {"layout.py", "names.py", "formula_table.py"}
+
+
+def cell_literals(source: str) -> list[tuple[int, str]]:
+    """The addresses written out in a module's strings and f-strings (docstrings aside)."""
+    tree = ast.parse(source)
+    docstrings = {
+        id(node.body[0].value)
+        for node in ast.walk(tree)
+        if isinstance(node, (ast.Module, ast.FunctionDef, ast.ClassDef))
+        and node.body
+        and isinstance(node.body[0], ast.Expr)
+        and isinstance(node.body[0].value, ast.Constant)
+    }
+    return [
+        (node.lineno, found)
+        for node in ast.walk(tree)
+        if isinstance(node, ast.Constant) and isinstance(node.value, str)
+        and id(node) not in docstrings
+        for found in _ADDRESS.findall(node.value)
+        if not _WORDS.fullmatch(found)
+    ]  # fmt: skip
+
+
+WRITER_MODULES = sorted(p for p in WORKBOOK.glob("*.py") if p.name not in _NOT_WRITERS)
+
+
+@pytest.mark.parametrize("path", WRITER_MODULES, ids=lambda p: p.name)
+def test_the_workbook_takes_every_address_from_the_layout(path):
+    assert cell_literals(path.read_text(encoding="utf-8")) == [], (
+        f"{path.name}: put the address in workbook/layout.py"
+    )
+
+
+def test_the_address_check_sees_a_literal():
+    source = 'ws["B2"] = 1\nlive(ws, f"A1:F{last}", "=SUM($B$12:B14)", 0)\n"P80 of #1F4E79"\n'
+    assert sorted(found for _, found in cell_literals(source)) == ["$B$12", "A1", "B14", "B2"]
+
+
+def _long_functions(path: Path, most: int = 80) -> list[str]:
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    return [
+        f"{node.name} ({node.end_lineno - node.lineno + 1} lines)"
+        for node in ast.walk(tree)
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef))
+        and node.end_lineno - node.lineno + 1 > most
+    ]
+
+
+@pytest.mark.parametrize(
+    "path", sorted(PACKAGE.rglob("*.py")), ids=lambda p: str(p.relative_to(PACKAGE))
+)
+def test_no_function_over_80_lines(path):  # the whole package (issue 44), not the workbook's
+    assert _long_functions(path) == [], f"{path.name}: split it into functions of one job"
+
+
+def test_the_length_check_sees_a_long_function():
+    assert _long_functions(PACKAGE / "cli" / "gps.py", most=20) != []
+
+
+def test_every_sheet_is_one_record_and_the_build_loops_over_them():
+    names = [s.name for s in SHEETS]
+    assert len(set(names)) == len(names)
+    assert sorted(s.turn for s in SHEETS) == list(range(len(SHEETS)))  # each writer runs once
+    written = {n for s in SHEETS for n in s.write.__code__.co_names if n.endswith("_sheet")}
+    # the camera sheet is a workbook of its own (build_camera_workbook)
+    assert written == {p.stem for p in WORKBOOK.glob("*_sheet.py")} - {"camera_sheet"}
+    tree = ast.parse((WORKBOOK / "build.py").read_text(encoding="utf-8"))
+    build = next(n for n in tree.body if getattr(n, "name", "") == "build_workbook")
+    calls = {
+        node.func.id
+        for node in ast.walk(build)
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+    }
+    assert not {c for c in calls if c.endswith("_sheet")}, "the writers are called by SHEETS"
+
+
+def _sheet_imports(source: str) -> set[str]:
+    """The sheet modules (``*_sheet``) a module's source imports from its own package."""
+    return {
+        node.module
+        for node in ast.walk(ast.parse(source))
+        if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module
+        if node.module.endswith("_sheet")
+    }
+
+
+def test_no_sheet_module_imports_another():
+    # issue 44: a formula helper two sheets share lives in a formula module (sheet_formulas)
+    assert _sheet_imports("from .trials_sheet import hdr_formula\nfrom . import layout") == {
+        "trials_sheet"
+    }
+    found = {
+        p.stem: _sheet_imports(p.read_text(encoding="utf-8")) for p in WORKBOOK.glob("*_sheet.py")
+    }
+    assert {module: used for module, used in found.items() if used} == {}
+
+
+def _relative_imports(module: str) -> set[str]:
+    """The package modules ``module`` (``core/model``) imports, as ``facet/name``."""
+    path = PACKAGE / f"{module}.py"
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.ImportFrom) and node.level:
+            base = Path(module).parent.parts[: len(Path(module).parent.parts) - node.level + 1]
+            parts = [*base, *(node.module.split(".") if node.module else [])]
+            found.add("/".join(parts))
+    return found
+
+
+def test_the_lite_modules_are_the_add_ins_own_imports_in_dependency_order():
+    # the closure of what the worksheet functions import (the version is the header's)
+    needed, todo = set(), ["addin/udfs"]
+    while todo:
+        module = todo.pop()
+        if module in needed or module == "_version":
+            continue
+        needed.add(module)
+        todo += _relative_imports(module)
+    assert set(LITE_MODULES) == needed
+    for i, module in enumerate(LITE_MODULES):
+        assert _relative_imports(module) - {"_version"} <= set(LITE_MODULES[:i]), module
+
+
+def test_a_finding_kind_is_a_registered_object():
+    finding = Finding("numbers", "Model", "F5", "TPCOST", 1.0, 2.0)
+    assert finding.kind is KINDS["numbers"] and finding.kind.words in finding.message
+    assert finding.to_json()["kind"] == "numbers"
+    with pytest.raises(ValueError, match="not a finding kind"):
+        Finding("numbrs", "Model", "F5", "TPCOST", 1.0, 2.0)
+
+
+def _never_emitted(kinds: set[str], source: str) -> set[str]:
+    """The finding kinds no string in ``source`` names."""
+    return kinds - set(re.findall(r'"([a-z]+(?:-[a-z]+)*)"', source))
+
+
+def test_every_finding_kind_is_emitted_somewhere():
+    # findings.py names every kind (their table): the emitters are the other modules (issue
+    # 44: read with it, the test could not fail)
+    source = "\n".join(
+        p.read_text(encoding="utf-8")
+        for p in (PACKAGE / "verify").glob("*.py")
+        if p.name != "findings.py"
+    )
+    assert _never_emitted(set(KINDS), source) == set()
+    assert _never_emitted({"cell-twice", "kind-no-one-emits"}, source) == {"kind-no-one-emits"}
+
+
+#: where the distributions' kinds are named: their registry and its formula twin (issue 44)
+_DISTRIBUTION_FILES = {"core/distributions.py", "workbook/spread_formulas.py"}
+
+
+def _kind_literals(source: str, kinds: tuple[str, ...]) -> list[tuple[int, str]]:
+    """Strings that are a distribution's kind name (a branch on the kind, or a table of it)."""
+    return [
+        (node.lineno, node.value)
+        for node in ast.walk(ast.parse(source))
+        if isinstance(node, ast.Constant) and node.value in kinds
+    ]
+
+
+def test_a_distribution_is_one_class_in_each_of_two_files():
+    from photocost.core.distributions import DISTRIBUTIONS, Distribution
+    from photocost.workbook.spread_formulas import TWINS, FormulaTwin
+
+    assert list(TWINS) == list(DISTRIBUTIONS)  # each kind has its formula twin, in one order
+    for kind in DISTRIBUTIONS:  # each draws its own way, in both encodings
+        assert type(DISTRIBUTIONS[kind]).quantile is not Distribution.quantile, kind
+        assert type(TWINS[kind]).quantile_formula is not FormulaTwin.quantile_formula, kind
+    # no module outside the two names a kind ("normal" is also the contingency's basis)
+    kinds = tuple(k for k in DISTRIBUTIONS if k != "normal")
+    named = {
+        str(path.relative_to(PACKAGE)): found
+        for path in sorted(PACKAGE.rglob("*.py"))
+        if str(path.relative_to(PACKAGE)) not in _DISTRIBUTION_FILES
+        and (found := _kind_literals(path.read_text(encoding="utf-8"), kinds))
+    }
+    assert named == {}, "branch through core.distributions.DISTRIBUTIONS or spread_formulas.TWINS"
+
+
+def test_the_kind_check_sees_a_branch_on_a_kind():
+    source = 'if spread.kind == "pert":\n    x = 1\nlabel = "a pert input"\n'
+    assert _kind_literals(source, ("pert", "triangular")) == [(1, "pert")]
