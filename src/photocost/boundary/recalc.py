@@ -29,6 +29,7 @@ __all__ = [
     "FormulasEngine",
     "GnumericError",
     "LibreOfficeError",
+    "Ref",
     "find_soffice",
     "gnumeric_recalculate",
     "libreoffice_recalculate",
@@ -57,7 +58,8 @@ class GnumericError(LibreOfficeError):
     engine = "Gnumeric"
 
 
-Ref = tuple[str, str]  # (sheet, cell), e.g. ("Model", "F36")
+#: a cell by its sheet and address, e.g. ("Model", "F36"): what the engines read, verify compares
+Ref = tuple[str, str]
 
 
 def _plain(value: Any) -> Any:

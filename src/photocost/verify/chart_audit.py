@@ -20,6 +20,7 @@ from typing import Any
 
 from openpyxl.utils.cell import get_column_letter, range_boundaries
 
+from ..boundary.recalc import Ref
 from .chart_shape import canonical_ref
 from .findings import Finding, Report
 from .saved_values import STALE_RTOL, _is_number, as_serial
@@ -38,8 +39,6 @@ _CHART = "{http://schemas.openxmlformats.org/drawingml/2006/chart}"
 #: span a few hundred; a series over others is the series audit's finding, and a file of many
 #: charts over large ranges must not make verify read sheets it otherwise skips)
 MAX_POINTS = 10_000
-
-Ref = tuple[str, str]
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,7 @@ from collections.abc import Mapping
 from statistics import NormalDist
 from typing import Any, NamedTuple
 
+from ..boundary.recalc import Ref
 from ..project.client_prices import client_bid
 from ..project.contingency import (
     RiskAnswers,
@@ -40,7 +41,6 @@ RTOL = 1e-9
 #: a share's tolerance is relative to the whole (100 %), so noise on a share of 1e-20 % passes
 SHARE_SCALE = 100.0
 
-Ref = tuple[str, str]
 #: every result cell compared: the outputs, sigma, each input's share, each validity flag
 RESULT_REFS: list[Ref] = [
     *L.OUTPUT_REFS.values(),

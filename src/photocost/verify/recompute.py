@@ -17,13 +17,17 @@ from pathlib import Path
 from subprocess import Popen
 from typing import Any
 
-from ..boundary.recalc import FormulasEngine, libreoffice_recalculate, read_values, stop_session
+from ..boundary.recalc import (
+    FormulasEngine,
+    Ref,
+    libreoffice_recalculate,
+    read_values,
+    stop_session,
+)
 from .compare import RESULT_REFS
 from .package_audit import VBA_PART, is_xlsm
 
 __all__ = ["Recalculation", "recompute", "without_vba"]
-
-Ref = tuple[str, str]
 
 
 def without_vba(data: bytes) -> bytes:

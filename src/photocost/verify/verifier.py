@@ -33,7 +33,7 @@ from ..boundary.open_workbook import (
     sheet_parts,
     workbook_from_bytes,
 )
-from ..boundary.recalc import find_soffice, libreoffice_recalculate, read_values
+from ..boundary.recalc import Ref, find_soffice, libreoffice_recalculate, read_values
 from ..boundary.untrusted import Census, Checked, inspect_untrusted
 from ..core.errors import InputError, PhotocostError
 from ..core.montecarlo import DEFAULT_TRIALS
@@ -88,7 +88,6 @@ __all__ = [
     "verify_workbook",
 ]
 
-Ref = tuple[str, str]
 
 #: the sheets the scenario is read from (:func:`~photocost.workbook.read.scenario_tables`)
 READ_SHEETS = (L.INPUTS_SHEET, L.PRICING, L.CALIBRATION)

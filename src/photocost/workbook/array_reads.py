@@ -11,8 +11,8 @@ Gnumeric alike, and what depends on it follows; ``OFFSET(ref,0,0)`` is the same 
 volatile. So every reading of an array from outside the arrays goes through :func:`volatile`
 (the Trials' and Calibration's kept costs by their name, the Risk sheet's excluded trials, the
 rank correlations), and so does the one-cell array of a metalog's moments, read by plain cells
-across the workbook (``tests/workbook/test_window_recalc.py`` holds the rule over the scenario zoo and
-types into LibreOffice to show it).
+across the workbook (``tests/workbook/test_window_recalc.py`` holds the rule over the scenario
+zoo and types into LibreOffice to show it).
 
 Excel needs none of this (it recalculates the whole file on opening, ``fullCalcOnLoad``); the
 cost is that these few formulas, over at most a column of trials each, recompute after every

@@ -366,13 +366,15 @@ def _prices(wb: Workbook, ws: Worksheet, est: Estimate, rows: dict, money: str) 
     header(ws, head, ["Prices", "", f"amount ({terms.currency})"])
     ws[f"C{head}"].alignment = Alignment(horizontal="right", wrap_text=True)
     factor = (
-        "" if terms.show_markups else f"*{L.BID_TOTAL_NAME}/{_pricing(L.AMOUNT_COL, L.DIRECT_ROW)}"
+        ""
+        if terms.show_markups
+        else f"*{L.BID_TOTAL_NAME}/{L.pricing_ref(L.AMOUNT_COL, L.DIRECT_ROW)}"
     )
-    sources = [_pricing(L.AMOUNT_COL, L.FIRST_TASK_ROW + i) for i in range(len(TASKS))]
+    sources = [L.pricing_ref(L.AMOUNT_COL, L.FIRST_TASK_ROW + i) for i in range(len(TASKS))]
     descriptions = list(CLIENT_TASKS.values())
     if terms.show_markups:
         markup_rows = (L.CONTINGENCY_ROW, L.OVERHEAD_ROW, L.PROFIT_ROW)
-        sources += [_pricing(L.AMOUNT_COL, row) for row in markup_rows]
+        sources += [L.pricing_ref(L.AMOUNT_COL, row) for row in markup_rows]
         descriptions += list(CLIENT_MARKUPS.values())
     first = L.CLIENT_FIRST_PRICE_ROW
     for row in range(first + len(descriptions), rows["subtotal"]):
@@ -420,14 +422,10 @@ def _prices(wb: Workbook, ws: Worksheet, est: Estimate, rows: dict, money: str) 
     define(wb, L.BID_PAYABLE_NAME, L.BID, f"C{total}")
 
 
-def _pricing(col: str, row: int) -> str:
-    return f"{L.PRICING}!${col}${row}"
-
-
 def _risk(est: Estimate, trials: int) -> Words:
     """The bid's risk in plain words: what the allowance covers, never how it is computed."""
     terms = terms_of(est)
-    cover = _pricing(L.SETTING_COL, L.CONTINGENCY_ROW)
+    cover = L.pricing_ref(L.SETTING_COL, L.CONTINGENCY_ROW)
     words = Words(
         "The price includes an allowance for the usual uncertainties of field work (weather, "
         "access, lost targets), large enough to cover the cost of the work in "

@@ -54,6 +54,16 @@ def beside(cell: str) -> str:
     return f"{SETTING_LABEL_COL}{row_of(cell)}"
 
 
+def sheet_ref(sheet: str, col: str, row: int) -> str:
+    """A cell of ``sheet`` as another sheet's formula reads it, absolute: ``Pricing!$C$12``."""
+    return f"{sheet}!${col}${row}"
+
+
+def pricing_ref(col: str, row: int) -> str:
+    """A cell of the Pricing sheet, which the Bid and Risk sheets read: ``Pricing!$C$12``."""
+    return sheet_ref(PRICING, col, row)
+
+
 def row_of(cell: str) -> int:
     """The row of a cell address (``"B12"`` → 12, ``"$B$12"`` → 12)."""
     return int(cell.lstrip("$").lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ").lstrip("$"))

@@ -24,10 +24,6 @@ from .style import currency_of, header, money_format
 __all__ = ["price_answers"]
 
 
-def _pricing(col: str, row: int) -> str:
-    return f"{L.PRICING}!${col}${row}"
-
-
 def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
     """The answers, one a row from :data:`~L.RISK_ANSWER_FIRST_ROW`: label, value(s); returned
     for the S-curve's marks."""
@@ -35,13 +31,13 @@ def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
     cell = {a: L.risk_answer_cell(a) for a in L.RISK_ANSWERS}
     kept, n = L.TRIAL_COST_NAME, COUNTED
     tpcost = priced_names(est)[0]
-    rate = _pricing(L.SETTING_COL, L.OVERHEAD_ROW)
-    p = f"{_pricing(L.SETTING_COL, L.PERCENTILE_ROW)}/100"
+    rate = L.pricing_ref(L.SETTING_COL, L.OVERHEAD_ROW)
+    p = f"{L.pricing_ref(L.SETTING_COL, L.PERCENTILE_ROW)}/100"
     tail = (1 - CONFIDENCE) / 2
     rows = {
         "priced": (
             f"priced direct cost ({tpcost} + contingency)",
-            f"={tpcost}+{_pricing(L.AMOUNT_COL, L.CONTINGENCY_ROW)}",
+            f"={tpcost}+{L.pricing_ref(L.AMOUNT_COL, L.CONTINGENCY_ROW)}",
         ),
         "exceeds": (
             "chance the direct cost exceeds it",
@@ -85,7 +81,7 @@ def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
     live(
         ws,
         label,
-        f'="95 % interval of the bid\'s P"&{_pricing(L.SETTING_COL, L.PERCENTILE_ROW)}'
+        f'="95 % interval of the bid\'s P"&{L.pricing_ref(L.SETTING_COL, L.PERCENTILE_ROW)}'
         '&" (from the trials)"',
         f"95 % interval of the bid's P{est.scenario.bid.contingency_percentile:g} (from the "
         "trials)",
