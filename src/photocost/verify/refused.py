@@ -127,7 +127,8 @@ def collapse_consequences(report: Report, causes: int, numeric: bool) -> None:
     later = report.findings[causes:]
     rules = [f for f in later if f.kind.startswith("input-")]
     consequences = [f for f in later if numeric and f.kind in CONSEQUENCES]
-    kept = [f for f in later if f not in rules and f not in consequences]
+    placed = {id(f) for f in (*rules, *consequences)}  # by identity: 14,000 findings, once
+    kept = [f for f in later if id(f) not in placed]
     summary = []
     if consequences:
         cells = sorted({f"{f.sheet}!{f.cell}" if f.cell else f.sheet for f in consequences})
