@@ -34,6 +34,7 @@ SLOW_TESTS = frozenset(
         "test_unpriced::test_a_bid_among_the_unpriced_trials_is_refused_with_the_reason",
         "test_cli::test_estimate_json_carries_every_answer_the_text_prints_at_the_bid_s_price",
         "test_bid::test_failed_export_leaves_no_file",
+        "test_verify::test_one_jobs_returned_copies_are_compared_with_one_build",
         "test_bid::test_print_setup",
         "test_blocks::test_one_count_in_every_place_of_python",
         "test_blocks::test_the_block_is_carried_by_the_workbook",

@@ -543,3 +543,32 @@ def test_only_regular_files_are_read(tmp_path, kind):
         path = Path("/dev/zero")
     report = verify_workbook(path)
     assert report.status == 2 and "not a regular file" in report.refused
+
+
+def test_one_jobs_returned_copies_are_compared_with_one_build(tmp_path, monkeypatch):
+    # a folder of one job's copies: the generator's workbook of its scenario is built once,
+    # and another job's file is not compared with it
+    import photocost.verify.verifier as verifier_module
+    from photocost.project.scenario import load_scenario, template_path
+    from photocost.workbook.build import build_workbook
+
+    from ..conftest import SCENARIOS
+
+    corridor, brown = (
+        load_scenario(SCENARIOS / "us_corridor.toml"),
+        load_scenario(template_path("brown_1976.toml")),
+    )
+    paths = []
+    for name, scenario in (("a", corridor), ("b", corridor), ("c", brown), ("d", corridor)):
+        build_workbook(scenario, 50).save(tmp_path / f"{name}.xlsx")
+        paths.append(tmp_path / f"{name}.xlsx")
+    built = []
+    real = verifier_module.build_workbook
+    monkeypatch.setattr(
+        verifier_module,
+        "build_workbook",
+        lambda s, *a, **k: built.append(s.origin) or real(s, *a, **k),
+    )
+    reports = verifier_module.Verifier().verify_all(paths)
+    assert [r.status for r in reports] == [0, 0, 0, 0], [r.findings[:2] for r in reports]
+    assert len(built) == 2  # the corridor once, Brown once

@@ -93,6 +93,10 @@ __all__ = [
 READ_SHEETS = (L.INPUTS_SHEET, L.PRICING, L.CALIBRATION)
 
 
+#: the generator's workbooks of files' own scenarios a verifier keeps (each about 2 MB)
+BUILT_KEPT = 4
+
+
 class Verifier:
     """Verifies workbooks one after another, reusing what stays the same between them.
 
@@ -113,6 +117,10 @@ class Verifier:
         self.engine = engine
         self.allow_cosmetic = allow_cosmetic
         self._expected: dict[int, Workbook] = {}
+        #: the generator's workbooks of the last files' own scenarios: a folder of one job's
+        #: returned copies is built for once (origin aside, as for the default: the About
+        #: sheet's file name is not compared)
+        self._built: list[tuple[tuple[Scenario, int, SheetInputs], Workbook]] = []
         #: the default scenario, as a file's own compares with it (wherever it came from)
         self._default = replace(default_scenario(), origin="")
         #: each file of a folder → the digest of the bytes LibreOffice recalculated (None: the
@@ -279,10 +287,16 @@ class Verifier:
         plain = sheet.plain(estimate) if estimate is not None else sheet
         if plain == SheetInputs() and replace(scenario, origin="") == self._default:
             return self.expected_for(trials)
+        key = (replace(scenario, origin=""), trials, sheet)
+        for known, workbook in self._built:
+            if known == key:
+                return workbook
         same_run = (estimate is not None and estimate.trial_table is not None) or not trials
-        return build_workbook(
+        workbook = build_workbook(
             scenario, trials, sheet=sheet, estimate=estimate if same_run else None
         )
+        self._built = [*self._built[-(BUILT_KEPT - 1) :], (key, workbook)]
+        return workbook
 
     def verify(self, path: Path) -> Report:
         """Verify one workbook; the file is only ever read.
