@@ -1595,6 +1595,8 @@ class Spread:
 
 
 NORMAL = Spread()
+#: the numbers a distribution may be stated by: a :class:`Spread`'s fields beside its kind
+NUMBERS = ("min", "max", "p10", "p90")
 
 
 def lognormal_parameters(value: float, sigma: float) -> tuple[float, float]:
@@ -1840,7 +1842,7 @@ def check_spread(
     symbol, kind = spec.symbol, spread.kind
     needs, allowed = REQUIRED[kind], PARAMETERS[kind]
     start = len(problems)
-    for key in ("min", "max", "p10", "p90"):
+    for key in NUMBERS:
         number = getattr(spread, key)
         if number is None and key in needs:
             problems.append(

@@ -52,6 +52,7 @@ __all__ = [
     "DISTRIBUTIONS",
     "KINDS",
     "NORMAL",
+    "NUMBERS",
     "PARAMETERS",
     "REQUIRED",
     "STATED",
@@ -83,6 +84,8 @@ class Spread:
 
 
 NORMAL = Spread()
+#: the numbers a distribution may be stated by: a :class:`Spread`'s fields beside its kind
+NUMBERS = ("min", "max", "p10", "p90")
 
 
 def lognormal_parameters(value: float, sigma: float) -> tuple[float, float]:
@@ -328,7 +331,7 @@ def check_spread(
     symbol, kind = spec.symbol, spread.kind
     needs, allowed = REQUIRED[kind], PARAMETERS[kind]
     start = len(problems)
-    for key in ("min", "max", "p10", "p90"):
+    for key in NUMBERS:
         number = getattr(spread, key)
         if number is None and key in needs:
             problems.append(

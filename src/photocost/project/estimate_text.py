@@ -6,7 +6,7 @@ import math
 from collections.abc import Callable
 
 from ..core.catalogue import COMPONENTS, input_spec
-from ..core.distributions import DISTRIBUTIONS
+from ..core.distributions import DISTRIBUTIONS, NUMBERS
 from ..core.limits import NO_EFFECT_NOTE
 from ..core.montecarlo import DEFAULT_TRIALS, MonteCarloResult
 from ..core.sensitivity import by_size
@@ -137,7 +137,7 @@ def _spread_numbers(symbol: str, entry: InputValue) -> str:
     def typed(x: float | None) -> str:
         return _typed_number(symbol, entry, x)
 
-    given = {key: getattr(spread, key) for key in ("min", "max", "p10", "p90")}
+    given = {key: getattr(spread, key) for key in NUMBERS}
     numbers = {key: typed(x) for key, x in given.items() if x is not None}
     numbers.update(value=typed(entry.value), sd=_sd(symbol, entry))
     return DISTRIBUTIONS[spread.kind].describe(numbers)

@@ -32,6 +32,7 @@ from ..core.distributions import (
     DISTRIBUTIONS,
     KINDS,
     NORMAL,
+    NUMBERS,
     STATED,
     Spread,
     check_spread,
@@ -80,9 +81,7 @@ DEFAULT_SCENARIO = "ada_county_1978.toml"
 MAX_SCENARIO_BYTES = 1_000_000
 
 _SOURCES = ("R", "E")
-#: an input's distribution's own numbers (see :mod:`photocost.core.distributions`)
-_SPREAD_KEYS = ("min", "max", "p10", "p90")
-_INPUT_KEYS = ("value", "sigma", "unit", "source", "note", "distribution", "p50", *_SPREAD_KEYS)
+_INPUT_KEYS = ("value", "sigma", "unit", "source", "note", "distribution", "p50", *NUMBERS)
 
 
 @dataclass(frozen=True)
@@ -316,7 +315,7 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
     stated = kind in STATED
     if stated and raw_sigma is None:
         raw_sigma = 0  # computed from the distribution's own numbers below
-    raw_spread = {key: entry.get(key) for key in _SPREAD_KEYS}
+    raw_spread = {key: entry.get(key) for key in NUMBERS}
     if unit is not None:
         if not isinstance(unit, str):
             problems.append(Problem(f"{symbol}.unit", brief(unit), 'must be text such as "km2"'))

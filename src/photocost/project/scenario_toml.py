@@ -10,7 +10,7 @@ from typing import Any
 
 from ..core.calibration import PastJob
 from ..core.catalogue import INPUTS
-from ..core.distributions import STATED
+from ..core.distributions import NUMBERS, STATED
 from .bid_terms import BidTerms, Firm
 from .block import Block
 from .scenario import InputValue, Project, Scenario
@@ -79,7 +79,7 @@ def scenario_toml(scenario: Scenario) -> str:
             parts.append(f"sigma = {_toml_value(sigma)}")
         if not spread.is_normal:
             parts.append(f"distribution = {_toml_value(spread.kind)}")
-            for key in ("min", "max", "p10", "p90"):
+            for key in NUMBERS:
                 if getattr(spread, key) is not None:
                     parts.append(f"{key} = {_toml_value(_typed(spec.symbol, entry, key))}")
         if entry.unit is not None:

@@ -93,7 +93,7 @@ __all__ = [
 READ_SHEETS = (L.INPUTS_SHEET, L.PRICING, L.CALIBRATION)
 
 
-#: the generator's workbooks of files' own scenarios a verifier keeps (each about 2 MB)
+#: the generator's workbooks of files' own scenarios a verifier keeps (each about 6 MB held)
 BUILT_KEPT = 4
 
 

@@ -76,8 +76,9 @@ DEFAULT_WIDTH = 8.43
 
 
 def column_width(ws: Worksheet, letter: str) -> float:
-    """The width column ``letter`` shows, in characters: its own where the sheet sizes it, the
-    default where not (openpyxl's record of an unsized column says 13), 0 hidden."""
+    """The width column ``letter`` shows, in characters: the width of the sheet's record of it
+    (openpyxl writes a record made only by reading it as 13 wide, so reading never makes
+    one), the default where there is none, 0 hidden."""
     dims = ws.column_dimensions.get(letter)
     if dims is not None and dims.hidden:
         return 0.0
