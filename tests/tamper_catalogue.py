@@ -289,6 +289,16 @@ FILE_LEVEL: list[tuple[str, str, str]] = [
         "test_a_cell_written_twice_is_a_finding_whichever_copy_comes_first",
     ),
     (
+        "a merged range or a hyperlink over the whole sheet (a reader would make 17 billion cells)",
+        "refused",
+        "test_a_range_over_the_whole_sheet_is_refused_before_a_reader_makes_its_cells",
+    ),
+    (
+        "an element a part holds once written twice (a second list of merged ranges, of defined names, of cell formats: openpyxl reads one, LibreOffice both)",
+        "refused",
+        "test_an_element_written_twice_that_programs_read_differently_is_refused",
+    ),
+    (
         "a zip entry twice (a forged sheet beside the honest one)",
         "refused",
         "test_a_zip_entry_twice_is_refused_whichever_copy_comes_first",

@@ -129,6 +129,50 @@ def test_a_cell_written_twice_is_a_finding_whichever_copy_comes_first(tmp_path, 
         assert report.status != 0
 
 
+@pytest.mark.parametrize(
+    ("part", "element", "forged"),
+    [
+        # a second list of merged ranges: openpyxl reads one, LibreOffice merges both (a merge
+        # over trials hides their numbers)
+        (
+            "xl/worksheets/sheet9.xml",
+            "mergeCells",
+            '<mergeCells count="1"><mergeCell ref="B15:C16"/></mergeCells>',
+        ),
+        # a second list of defined names: one program's TPCOST is not another's
+        (
+            "xl/workbook.xml",
+            "definedNames",
+            '<definedNames><definedName name="TPCOST">1</definedName></definedNames>',
+        ),
+        # a second list of cell formats
+        ("xl/styles.xml", "cellXfs", '<cellXfs count="1"><xf numFmtId="0"/></cellXfs>'),
+    ],
+    ids=["merged-ranges", "defined-names", "cell-formats"],
+)
+def test_an_element_written_twice_that_programs_read_differently_is_refused(
+    tmp_path, verifier, part, element, forged
+):
+    built = _built(tmp_path)
+    anchor = {
+        "mergeCells": "</sheetData>",
+        "definedNames": "</sheets>",
+        "cellXfs": "</cellStyleXfs>",
+    }
+
+    def edit(name: str, data: bytes) -> bytes:
+        if name != part:
+            return data
+        text = data.decode()
+        assert f"<{element}" in text and anchor[element] in text  # the honest one, then ours
+        return text.replace(anchor[element], anchor[element] + forged, 1).encode()
+
+    path = _with_parts(built, tmp_path / f"{element}-twice.xlsx", {}, edit)
+    report = verifier.verify(path)
+    assert report.status == 2, report.findings[:3]
+    assert f"{part} has two <{element}> elements" in report.refused
+
+
 def test_a_zip_entry_twice_is_refused_whichever_copy_comes_first(tmp_path, verifier):
     built = _built(tmp_path)
     part = "xl/worksheets/sheet1.xml"

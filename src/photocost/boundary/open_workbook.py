@@ -15,9 +15,11 @@ from pathlib import Path
 from typing import Any
 
 import openpyxl
+from openpyxl.reader.excel import ExcelReader
 from openpyxl.workbook.workbook import Workbook
 
-from .untrusted import Census, WorkbookRefused, read_untrusted
+from .plain_cells import Trimmed
+from .untrusted import Census, Checked, WorkbookRefused, inspect_untrusted
 
 __all__ = [
     "formula_saved_values",
@@ -25,6 +27,7 @@ __all__ = [
     "saved_values",
     "sheet_parts",
     "workbook_from_bytes",
+    "workbook_from_checked",
 ]
 
 
@@ -63,9 +66,91 @@ def workbook_from_bytes(data: bytes, data_only: bool = False, shown: str = "work
         return openpyxl.load_workbook(io.BytesIO(data), data_only=data_only)
 
 
+def workbook_from_checked(
+    checked: Checked, data_only: bool = False, shown: str = "workbook"
+) -> Workbook:
+    """:func:`workbook_from_bytes` for a file the check has read: its large sheets' plain
+    number cells (:mod:`.plain_cells`) are not parsed a second time but put into openpyxl's
+    worksheets as its reader makes them. The same workbook, cell for cell, in less time."""
+    trimmed = checked.census.trimmed
+    if not trimmed:
+        return workbook_from_bytes(checked.data, data_only, shown)
+    with _parsing(shown):
+        archive = _TrimmedArchive(checked.data, trimmed)
+        reader = ExcelReader(io.BytesIO(checked.data), data_only=data_only)
+        reader.archive, archive.reader = archive, reader
+        reader.read()
+        wb = reader.wb
+        for _, index in archive.opened:
+            if any(wb._sheets[index]._rels.find(_COMMENTS)):  # cells made for comments
+                return workbook_from_bytes(checked.data, data_only, shown)
+        for part, index in archive.opened:
+            _bind(wb._sheets[index], trimmed[part])
+    return wb
+
+
+#: a sheet's comments relationship: openpyxl makes a cell for each comment after the cells
+_COMMENTS = "http://schemas.openxmlformats.org/officeDocument/2006/relationships/comments"
+
+
+class _TrimmedArchive(zipfile.ZipFile):
+    """The checked file's zip, its large sheet parts read without their plain cells; records
+    each such part as openpyxl opens it, with the index of the sheet it is about to make."""
+
+    def __init__(self, data: bytes, trimmed: dict[str, Trimmed]) -> None:
+        super().__init__(io.BytesIO(data))
+        self.trimmed = trimmed
+        self.reader: Any = None
+        self.opened: list[tuple[str, int]] = []
+
+    def open(self, name: Any, mode: str = "r", *args: Any, **kwargs: Any) -> Any:
+        key = name.filename if isinstance(name, zipfile.ZipInfo) else name
+        if mode == "r" and key in self.trimmed:
+            self.opened.append((key, len(self.reader.wb._sheets)))
+            return io.BytesIO(self.trimmed[key].xml)
+        return super().open(name, mode, *args, **kwargs)
+
+
+def _bind(ws: Any, trimmed: Trimmed) -> None:
+    """Put a part's plain cells into its worksheet as openpyxl's reader makes them (its
+    ``parse_cell`` and ``bind_cells``: a number, a date where the style is a date format),
+    in its order: the file's cells in the file's (row by row, as the check found them), then
+    the cells it made afterwards (a merged range's, a hyperlink's), in the order it made them."""
+    from openpyxl.cell.cell import Cell
+    from openpyxl.utils import get_column_letter
+    from openpyxl.utils.datetime import from_excel
+    from openpyxl.worksheet._reader import _cast_number
+
+    wb = ws.parent
+    styles, dates, spans = wb._cell_styles, wb._date_formats, wb._timedelta_formats
+    read = list(ws._cells.items())
+    kept = trimmed.written - len(trimmed.cells)  # the file's cells openpyxl read, first
+    cells = dict(read[:kept])
+    for row, column, style, saved in trimmed.cells:
+        value, kind = _cast_number(saved), "n"
+        if style in dates:
+            kind = "d"
+            try:
+                value = from_excel(value, wb.epoch, timedelta=style in spans)
+            except (OverflowError, ValueError):
+                where = f"{get_column_letter(column)}{row}"
+                warnings.warn(
+                    f"Cell {where} is marked as a date but the serial value {value} is outside "
+                    "the limits for dates. The cell will be treated as an error.",
+                    stacklevel=2,
+                )
+                kind, value = "e", "#VALUE!"
+        cell = Cell(ws, row=row, column=column, style_array=styles[style])
+        cell._value, cell.data_type = value, kind
+        cells[(row, column)] = cell
+    ws._cells = dict(sorted(cells.items()))
+    ws._cells.update(read[kept:])
+    ws._current_row = ws.max_row
+
+
 def load_untrusted(path: Path, data_only: bool = False) -> Workbook:
     """Open a workbook from elsewhere: checked first, parsed from memory, never written."""
-    return workbook_from_bytes(read_untrusted(Path(path)), data_only, str(path))
+    return workbook_from_checked(inspect_untrusted(Path(path)), data_only, str(path))
 
 
 def saved_values(

@@ -25,6 +25,7 @@ from xml.parsers import expat
 from defusedxml import DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden
 
 from ..core.errors import LocatedError
+from .plain_cells import MAIN_VALUE, PlainCells, Trimmed
 
 __all__ = [
     "EXCEL_NUMBER",
@@ -135,6 +136,8 @@ class Census:
     #: the cells an engine recomputing it fills beyond the written ones: the array formulas'
     #: ranges (LibreOffice and ``formulas`` fill each cell of them)
     arrays: int = 0
+    #: the cells the merged ranges and hyperlinks cover, which a reader makes cells for
+    ranged: int = 0
     #: the cells each part writes (of ``cells``), by part name
     part_cells: dict[str, int] = field(default_factory=dict)
 
@@ -163,6 +166,9 @@ class Census:
     #: every formula text, anywhere in the package, that the ``suspect`` pattern finds
     #: something in (see :func:`inspect_untrusted`)
     suspects: list[FormulaText] = field(default_factory=list)
+    #: each large sheet part without its plain number cells, and those cells (read here, not
+    #: parsed again: :mod:`.plain_cells`), by part name
+    trimmed: dict[str, Trimmed] = field(default_factory=dict)
 
     @property
     def computed(self) -> int:
@@ -202,8 +208,10 @@ class _Arrays:
 
     def written(self, row: int, column: int) -> None:
         """A cell the part writes: one the arrays no longer add, when they cover it."""
-        if any(first <= row <= last for first, last in self.spans.get(column, ())):
-            self.extra -= 1
+        for first, last in self.spans.get(column, ()):
+            if first <= row <= last:
+                self.extra -= 1
+                return
 
 
 class _Position:
@@ -214,6 +222,7 @@ class _Position:
     def __init__(self) -> None:
         self.row = self.column = 0
         self.addressed = False  # the last cell's ``r`` a well-formed address, checked here
+        self.columns: dict[str, int] = {}  # letters → column number, as met
 
     def start(self, tag: str, element: Any) -> str | None:
         """The position the element takes, as a reference, when it is beyond the limits."""
@@ -227,7 +236,11 @@ class _Position:
             found = _CELL.fullmatch(ref)
             self.addressed = found is not None
             if found:
-                self.column, self.row = _column(found.group(1)), int(found.group(2))
+                letters, digits = found.groups()
+                column = self.columns.get(letters)
+                if column is None:
+                    column = self.columns[letters] = _column(letters)
+                self.column, self.row = column, int(digits)
             else:
                 self.column += 1
             if self.row > MAX_ROWS or self.column > MAX_COLUMNS:
@@ -247,6 +260,16 @@ def _repeated(names: Iterable[str]) -> str | None:
 
 #: the elements the checker places, bounds or counts (the rest are only recorded)
 _COUNTED = frozenset({"c", "row", "f", "dimension", "si", "sheet"})
+#: the elements over whose range a reader makes cells after it has read the cells
+_RANGED = frozenset({"mergeCell", "hyperlink"})
+#: the parts whose root's children each occur once (ECMA-376 CT_Worksheet, CT_Workbook,
+#: CT_Stylesheet), but for the few the schema repeats: a second <mergeCells> or <definedNames>
+#: is read by one program and ignored by another (openpyxl keeps one, LibreOffice both)
+_ONCE = (
+    ("xl/worksheets/sheet", frozenset({"cols", "conditionalFormatting"})),
+    ("xl/workbook.xml", frozenset({"fileRecoveryPr"})),
+    ("xl/styles.xml", frozenset()),
+)
 
 
 class _Checker:
@@ -285,6 +308,15 @@ class _Checker:
         self.has_formula = False
         self.value: list[str] | None = None
         self.saved: str | None = None
+        self.inside, self.odd = 0, False  # the cell's child elements; any but a main <v>
+        self.plain = PlainCells() if self.sheet else None
+        self.quiet: dict[str, str] = {}  # qualified name → local name, of quiet elements
+        self.children: set[str] = set()  # the root's children met, in a part of _ONCE
+        self.repeatable = next(
+            (tags for prefix, tags in _ONCE if part.startswith(prefix) and part.endswith(".xml")),
+            None,
+        )
+        self.where: Any = None  # the parser, whose byte index the plain cells are cut at
 
     def refuse(self, reason: str) -> None:
         raise WorkbookRefused(self.path, reason)
@@ -292,13 +324,24 @@ class _Checker:
     def start(self, qualified: str, attrib: dict[str, str]) -> None:
         """An element starts: its name as expat gives it (``namespace}local``: made
         ``{namespace}local`` for the census once per distinct name, at :meth:`close`)."""
-        tag = qualified.rpartition("}")[2]
-        self.shapes.add((qualified, *attrib))  # few distinct ones: a cell has r, s and t
         self.depth += 1
+        if self.depth == 2 and self.repeatable is not None:
+            self._child_of_root(qualified)
+        self.shapes.add((qualified, *attrib))  # few distinct ones: a cell has r, s and t
         if self.extension is None:
             self.outside.add(qualified)
-            if tag == "ext" and "uri" in attrib:
-                self.extension = self.depth
+        if self.cell is not None:  # in a sheet's cell: is it one main <v> and nothing else?
+            self.inside += 1
+            if qualified != MAIN_VALUE:
+                self.odd = True
+        tag = self.quiet.get(qualified)
+        if tag is not None:  # most elements (a cell's <v>): nothing to check but the above
+            if tag == "v" and self.cell is not None:
+                self.value = []
+            return
+        tag = qualified.rpartition("}")[2]
+        if self.extension is None and tag == "ext" and "uri" in attrib:
+            self.extension = self.depth
         if tag in self.watched:
             for name, value in attrib.items():
                 if (tag, name) in self.watch:
@@ -307,10 +350,19 @@ class _Checker:
             self.text, self.named = [], attrib.get("name")
         if self.in_attributes:
             self._suspect_attributes(tag, attrib)
-        if tag not in _COUNTED:  # most elements: nothing to place or count
+        if tag not in _COUNTED:
+            if tag in _RANGED:
+                self._ranged(qualified, attrib.get("ref", ""))
+            elif self._is_quiet(tag):
+                self.quiet[qualified] = tag
             if tag == "v" and self.cell is not None:
                 self.value = []
             return
+        self._counted(tag, qualified, attrib)
+
+    def _counted(self, tag: str, qualified: str, attrib: dict[str, str]) -> None:
+        """An element the checker places, bounds or counts (:data:`_COUNTED`) starts."""
+        plain = self.plain
         beyond = self.position.start(tag, attrib)
         if beyond is not None:
             self.refuse(
@@ -334,6 +386,10 @@ class _Checker:
             if self.sheet:
                 self.cell = (self.position.row, self.position.column, attrib.get("t"))
                 self.has_formula, self.saved = False, None
+                self.inside, self.odd = 0, False
+            if plain is not None:
+                placed = at if self.position.addressed else None
+                plain.starts(qualified, attrib, placed, self.depth, self.where.CurrentByteIndex)
             if census.cells > MAX_CELLS:
                 self.refuse(
                     f"too large: its sheets hold more than {MAX_CELLS:,} cells, the limit of "
@@ -350,6 +406,45 @@ class _Checker:
                     f"too large: its sheets hold more than {MAX_FORMULAS:,} formulas, the limit "
                     "of what is verified (the generator writes about 6,000)"
                 )
+        elif tag == "row" and plain is not None:
+            plain.row(qualified, self.depth)
+
+    def _child_of_root(self, qualified: str) -> None:
+        """A child of the part's root: each once, but for those the schema repeats."""
+        tag = qualified.rpartition("}")[2]
+        if qualified in self.children and tag not in self.repeatable:
+            self.refuse(
+                f"{self.part} has two <{tag}> elements (programs read different ones: "
+                "openpyxl one, LibreOffice both)"
+            )
+        self.children.add(qualified)
+
+    def _ranged(self, qualified: str, ref: str) -> None:
+        """A merged range or a hyperlink: a reader makes a cell for each cell of its range,
+        so their ranges together are bounded as the cells are (a merge over a whole sheet
+        would make 17 billion)."""
+        ends = _CELL.findall(ref)
+        if len(ends) == 2:
+            (c1, r1), (c2, r2) = ends
+            area = (abs(int(r2) - int(r1)) + 1) * (abs(_column(c2) - _column(c1)) + 1)
+            self.census.ranged += area
+            if self.census.ranged > MAX_CELLS:
+                self.refuse(
+                    f"{self.part} has merged ranges or hyperlinks over more than {MAX_CELLS:,} "
+                    f"cells ({ref} among them), the limit of what is verified"
+                )
+        if self.plain is not None:
+            self.plain.range(qualified, ref)
+
+    def _is_quiet(self, tag: str) -> bool:
+        """Whether an element of this local name has nothing but its name and attributes'
+        names recorded when it starts (and its text when it is a cell's value)."""
+        return not (
+            tag in self.watched
+            or tag == "ext"
+            or self.in_attributes
+            or (self.suspect is not None and tag in FORMULA_TEXTS)
+        )
 
     def data(self, text: str) -> None:
         if self.text is not None:
@@ -376,9 +471,18 @@ class _Checker:
                 values = self.census.formula_values.setdefault(self.part, {})
                 values[(row, column)] = (kind, self.saved)
             saved = (self.saved or "").strip()  # empty: no value saved, not a number misspelt
-            if kind in (None, "n") and saved and not EXCEL_NUMBER.match(saved):
+            number = kind in (None, "n") and bool(saved)
+            if number and not EXCEL_NUMBER.match(saved):
                 self.census.malformed_numbers.append((self.part, row, column, saved))
+                number = False
             self.cell = None
+            if self.plain is not None:
+                # a number as Excel writes it, nothing around it: what openpyxl reads alike
+                plain_number = saved if number and saved == self.saved else None
+                only_value = self.inside == 1 and not self.odd
+                self.plain.ends(plain_number, only_value, self.where.CurrentByteIndex)
+        elif tag == "row" and self.plain is not None:
+            self.plain.row_ends()
         if self.depth == self.extension:
             self.extension = None
         self.depth -= 1
@@ -442,6 +546,7 @@ def _parser(checker: _Checker) -> Any:
     parser.StartElementHandler = checker.start
     parser.EndElementHandler = checker.end
     parser.CharacterDataHandler = checker.data
+    checker.where = parser
     return parser
 
 
@@ -458,10 +563,13 @@ def _check_xml(
     them), within bounds, counting its cells into ``census``."""
     checker = _Checker(info.filename, path, census, watch, suspect, in_attributes)
     parser = _parser(checker)
+    chunks = []  # a sheet part's bytes, kept to cut its plain cells out of
     try:
         with zf.open(info) as stream:
             while chunk := stream.read(1 << 16):
                 parser.Parse(chunk, False)
+                if checker.plain is not None:
+                    chunks.append(chunk)
         parser.Parse(b"", True)
     except (DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden) as exc:
         raise WorkbookRefused(
@@ -472,6 +580,9 @@ def _check_xml(
     except _DAMAGED as exc:
         raise WorkbookRefused(path, f"{info.filename} is damaged ({exc})") from exc
     checker.close()
+    trimmed = checker.plain and checker.plain.trimmed(b"".join(chunks))
+    if trimmed:
+        census.trimmed[info.filename] = trimmed
 
 
 #: what reading a damaged archive raises: bad compressed data, a truncated member, and (from

@@ -31,7 +31,7 @@ from ..boundary.open_workbook import (
     formula_saved_values,
     saved_values,
     sheet_parts,
-    workbook_from_bytes,
+    workbook_from_checked,
 )
 from ..boundary.recalc import Ref, find_soffice, libreoffice_recalculate, read_values
 from ..boundary.untrusted import Census, Checked, inspect_untrusted
@@ -408,7 +408,7 @@ class Verifier:
         trials cannot price: the finding says so)."""
         report, shown = read.report, read.report.path
         try:
-            found = workbook_from_bytes(read.checked.data, shown=shown)
+            found = workbook_from_checked(read.checked, shown=shown)
         except PhotocostError as error:
             report.refused = error.message
             return None
