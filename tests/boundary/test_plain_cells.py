@@ -6,9 +6,7 @@ spaced, typed otherwise)."""
 
 from __future__ import annotations
 
-import io
 import re
-import zipfile
 from pathlib import Path
 
 import openpyxl
@@ -22,6 +20,7 @@ from photocost.boundary.untrusted import MAX_CELLS, WorkbookRefused, inspect_unt
 from photocost.workbook import layout as L
 
 from ..conftest import SAVED_GROUP
+from ..verify.test_verify_trust import _with_parts
 
 SHEET = "xl/worksheets/sheet1.xml"
 
@@ -73,15 +72,11 @@ def _numbers(path: Path, rows: int = BULK_CELLS // 4 + 50, edit=None) -> Path:
 
 def _rewrite(path: Path, change) -> Path:
     """The file with its first sheet's XML changed by ``change`` (text → text)."""
-    with zipfile.ZipFile(path) as zf:
-        parts = {name: zf.read(name) for name in zf.namelist()}
-    parts[SHEET] = change(parts[SHEET].decode()).encode()
-    out = io.BytesIO()
-    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as zf:
-        for name, data in parts.items():
-            zf.writestr(name, data)
-    path.write_bytes(out.getvalue())
-    return path
+
+    def edit(name: str, data: bytes) -> bytes:
+        return change(data.decode()).encode() if name == SHEET else data
+
+    return _with_parts(path, path.with_name(f"rewritten-{path.name}"), {}, edit)
 
 
 def test_a_large_sheet_of_numbers_is_read_once_and_the_same(tmp_path):

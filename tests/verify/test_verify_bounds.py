@@ -22,6 +22,7 @@ from ..conftest import run
 from ..harness import require_libreoffice, tamper
 from ..tamper_catalogue import setter
 from ..verify.test_verify import _sheet, minimal_parts
+from ..verify.test_verify_trust import _with_parts
 
 
 def _book(rows: str) -> bytes:
@@ -212,25 +213,20 @@ def test_a_range_over_the_whole_sheet_is_refused_before_a_reader_makes_its_cells
     # a reader makes a cell for each cell of a merged range or a hyperlink: one over the
     # whole Trials sheet (17 billion cells) hung verify in openpyxl; now the check refuses it
     # with the limit named, in seconds, and the file is not changed
-    import io
     import time
-    import zipfile
 
-    with zipfile.ZipFile(copy) as zf:
-        parts = {name: zf.read(name) for name in zf.namelist()}
     trials = "xl/worksheets/sheet9.xml"
     assert openpyxl.load_workbook(copy, read_only=True).sheetnames[8] == L.TRIALS
     huge = f'<{holder}><{element} ref="A1:XFD1048576"/></{holder}>'.encode()
-    parts[trials] = parts[trials].replace(b"</sheetData>", b"</sheetData>" + huge, 1)
-    out = io.BytesIO()
-    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as zf:
-        for name, data in parts.items():
-            zf.writestr(name, data)
-    path = tmp_path / "huge.xlsx"
-    path.write_bytes(out.getvalue())
+
+    def edit(name: str, data: bytes) -> bytes:
+        return data.replace(b"</sheetData>", b"</sheetData>" + huge, 1) if name == trials else data
+
+    path = _with_parts(copy, tmp_path / "huge.xlsx", {}, edit)
+    before = path.read_bytes()
     start = time.perf_counter()
     result = run("verify", str(path))
     assert time.perf_counter() - start < 30
     assert result.exit_code == 2 and "Traceback" not in result.output, result.output
     assert f"over more than {MAX_CELLS:,} cells (A1:XFD1048576" in result.output
-    assert path.read_bytes() == out.getvalue()
+    assert path.read_bytes() == before
