@@ -139,3 +139,24 @@ def test_a_workbook_no_trial_prices_is_refused_whatever_the_basis(tmp_path):
     assert result.exit_code == 2, result.output  # the error said, not a traceback
     assert "the trials cannot be summarised: 1,000 of the 1,000 trials" in result.output
     assert not (tmp_path / "u.xlsx").exists()
+
+
+def test_an_estimate_whose_trials_are_all_unpriced_prints_no_nan_and_warns_of_nothing_numpy(
+    tmp_path,
+):
+    # no trial priced: the summary says "–" and why; the sigma comparison once printed "Monte
+    # Carlo sigma of TPCOST (nan) … by nan%", and the expected margin took a mean of no trial
+    # (numpy's RuntimeWarning on the terminal)
+    import warnings
+
+    text = ada_text(**{**LONG_DRIVE, "DGT": "value = 230, sigma = 1"})
+    text = text.replace("[bid]\n", '[bid]\ncontingency = "P80 normal"\n', 1)
+    scenario = tmp_path / "unpriced.toml"
+    scenario.write_text(text, encoding="utf-8")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        result = run("estimate", str(scenario), "--mc", "1000")
+    assert result.exit_code == 0, result.output
+    assert "1,000 of the 1,000 trials (100.00 %) the model cannot price" in result.output
+    assert "mean –, sd –" in result.output and "expected margin –" in result.output
+    assert "nan" not in result.output.lower()

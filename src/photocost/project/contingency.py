@@ -168,7 +168,7 @@ def _risk_answers(est: Estimate, terms: BidTerms) -> RiskAnswers:
         price,
         break_even,
         mc.share_above(break_even),
-        price - (1 + terms.overhead) * float(mc.outcomes.mean()),
+        price - (1 + terms.overhead) * float(mc.outcomes.mean()) if mc.kept else math.nan,
         low,
         high,
         needed,
