@@ -176,13 +176,13 @@ def test_a_large_file_with_findings_is_recalculated_while_it_is_audited(small_co
 
     _large(small_copy)
     spy, order = Spy(monkeypatch), []
-    real_load = verifier_module.workbook_from_bytes
+    real_load = verifier_module.workbook_from_checked
 
     def load(*args, **kwargs):
         order.append(len(spy.recalculations))  # how many runs had started by then
         return real_load(*args, **kwargs)
 
-    monkeypatch.setattr(verifier_module, "workbook_from_bytes", load)
+    monkeypatch.setattr(verifier_module, "workbook_from_checked", load)
     report = Verifier().verify(small_copy)
     assert order == [1] and len(spy.recalculations) == 1  # started before the load, once
     assert report.engines == ("libreoffice",) and "cell-added" in {f.kind for f in report.findings}
