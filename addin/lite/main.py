@@ -2343,8 +2343,9 @@ class MonteCarloResult:
         return (self.counted - at_most) / self.counted
 
     def sigma_warning(self, linear_sigma: float) -> str | None:
-        """A sentence when Monte Carlo and linear sigma differ by more than 10 %."""
-        if linear_sigma == 0 and self.sd == 0:
+        """A sentence when Monte Carlo and linear sigma differ by more than 10 %; none when
+        the trials have no sd (fewer than two priced: the summary says so)."""
+        if (linear_sigma == 0 and self.sd == 0) or math.isnan(self.sd):
             return None
         reference = linear_sigma if linear_sigma else self.sd
         difference = abs(self.sd - linear_sigma) / reference
