@@ -17,7 +17,6 @@ make or replace cells after the cells are read). Anything else, and any part wit
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 
 __all__ = ["BULK_CELLS", "MAIN_VALUE", "PlainCell", "PlainCells", "Trimmed"]
@@ -31,7 +30,6 @@ _ROW, _CELL, MAIN_VALUE = f"{MAIN}}}row", f"{MAIN}}}c", f"{MAIN}}}v"
 #: the elements whose ``ref`` openpyxl makes or replaces cells over after it has read a
 #: sheet's cells (a merged range's, a hyperlink's): the plain cells there are left to it
 _AFTERWARDS = frozenset({f"{MAIN}}}mergeCell", f"{MAIN}}}hyperlink"})
-_RANGE = re.compile(r"\$?([A-Za-z]{1,3})\$?([0-9]{1,7})(?::\$?([A-Za-z]{1,3})\$?([0-9]{1,7}))?")
 _ATTRIBUTES = frozenset({"r", "s", "t"})
 _OPENED = (b"<c ", b"<c>")  # a cell's start tag as cut: unprefixed
 
@@ -110,18 +108,17 @@ class PlainCells:
             self.found.append((*cell[:3], number, cell[3], at))
         self.cell = None
 
-    def range(self, qualified: str, ref: str) -> None:
-        """A merged range or a hyperlink (openpyxl makes cells over its ``ref`` afterwards):
-        the plain cells in it are left to openpyxl."""
+    def range(
+        self, qualified: str, rows: tuple[int, int] | None, columns: tuple[int, int] | None
+    ) -> None:
+        """A merged range or a hyperlink (openpyxl makes cells over its range afterwards),
+        its first and last row and column as the check read its ``ref`` (None for a ``ref``
+        that is not one or two cells): the plain cells in it are left to openpyxl."""
         if qualified not in _AFTERWARDS:
             return
-        found = _RANGE.fullmatch(ref)
-        if found is None:
+        if rows is None or columns is None:
             self.usable = False
             return
-        c1, r1, c2, r2 = found.groups()
-        rows = sorted((int(r1), int(r2 or r1)))
-        columns = sorted((_column(c1), _column(c2 or c1)))
         area = (rows[1] - rows[0] + 1) * (columns[1] - columns[0] + 1)
         if len(self.ranged) + area > MAX_RANGED:
             self.usable = False
@@ -146,10 +143,3 @@ class PlainCells:
             cut.append((row, column, style, saved))
         pieces.append(raw[kept_from:])
         return Trimmed(b"".join(pieces), cut, self.written)
-
-
-def _column(letters: str) -> int:
-    number = 0
-    for ch in letters.upper():
-        number = number * 26 + ord(ch) - 64
-    return number

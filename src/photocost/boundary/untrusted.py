@@ -75,6 +75,8 @@ MAX_CELLS = 140_000
 MAX_FORMULAS = 12_000
 _BINARY = (".png", ".jpeg", ".jpg", ".gif", ".emf", ".wmf", ".bin", ".tif", ".tiff", ".bmp")
 _CELL = re.compile(r"\$?([A-Za-z]{1,3})\$?([0-9]{1,7})")
+#: a range of one cell or two, nothing else
+_RANGE = re.compile(f"{_CELL.pattern}(?::{_CELL.pattern})?")
 
 
 def _column(letters: str) -> int:
@@ -434,7 +436,13 @@ class _Checker:
                     f"cells ({ref} among them), the limit of what is verified"
                 )
         if self.plain is not None:
-            self.plain.range(qualified, ref)
+            # the range's ends, for the plain cells, when the ref is one or two cells only
+            rows = columns = None
+            if _RANGE.fullmatch(ref):
+                (c1, r1), (c2, r2) = ends if len(ends) == 2 else ends * 2
+                rows = tuple(sorted((int(r1), int(r2))))
+                columns = tuple(sorted((_column(c1), _column(c2))))
+            self.plain.range(qualified, rows, columns)
 
     def _is_quiet(self, tag: str) -> bool:
         """Whether an element of this local name has nothing but its name and attributes'
