@@ -1,4 +1,4 @@
-"""Write src/photocost/verify/xlwings_wrapper.py: the VBA module xlwings' "Import Functions"
+"""Write src/photocost/verify/package/xlwings_wrapper.py: the VBA module xlwings' "Import Functions"
 puts in a workbook for photocost's UDFs, as the pinned xlwings writes it.
 
 xlwings writes it with ``xlwings.udfs.import_udfs`` (a header) and ``generate_vba_wrapper`` (a
@@ -19,7 +19,7 @@ import types
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-TARGET = ROOT / "src" / "photocost" / "verify" / "xlwings_wrapper.py"
+TARGET = ROOT / "src" / "photocost" / "verify" / "package" / "xlwings_wrapper.py"
 #: the UDF module the add-in's settings name (addin/photocost_udfs.py)
 UDF_MODULE = "photocost_udfs"
 

@@ -161,7 +161,7 @@ def harness_cells(path, scenario: Scenario) -> list[tuple[str, str]]:
     import openpyxl
 
     from photocost.core.montecarlo import DEFAULT_TRIALS
-    from photocost.verify.cell_audit import cell_formula
+    from photocost.verify.structure.cell_audit import cell_formula
     from photocost.workbook import layout as L
     from photocost.workbook.build import build_workbook
 
@@ -188,7 +188,7 @@ def engines(built, request):
     over the compared results, the Risk sheet's and the bid total, all that is asked of it.
     """
     from photocost.boundary.recalc import FormulasEngine
-    from photocost.verify.compare import RESULT_REFS, RISK_RESULT_REFS
+    from photocost.verify.numbers.compare import RESULT_REFS, RISK_RESULT_REFS
     from photocost.workbook import layout as L
 
     loaded: dict = {}

@@ -16,7 +16,7 @@ import pytest
 from photocost.core.catalogue import INPUT_SYMBOLS, INPUTS
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import InputValue, Project, Scenario
-from photocost.verify.compare import (
+from photocost.verify.numbers.compare import (
     RESULT_REFS,
     RISK_RESULT_REFS,
     RTOL,

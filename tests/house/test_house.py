@@ -170,7 +170,7 @@ def test_every_finding_kind_is_emitted_somewhere():
     # 44: read with it, the test could not fail)
     source = "\n".join(
         p.read_text(encoding="utf-8")
-        for p in (PACKAGE / "verify").glob("*.py")
+        for p in (PACKAGE / "verify").rglob("*.py")
         if p.name != "findings.py"
     )
     assert _never_emitted(set(KINDS), source) == set()

@@ -23,7 +23,7 @@ from photocost.project.estimate import run_estimate
 from photocost.project.estimate_text import block_words
 from photocost.project.scenario import parse_scenario
 from photocost.project.scenario_toml import scenario_toml
-from photocost.verify.compare import reference_cells, risk_cells
+from photocost.verify.numbers.compare import reference_cells, risk_cells
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 from photocost.workbook.flight_sheet import CROSSFIELD_ROWS

@@ -24,7 +24,7 @@ from photocost.project.block import Block
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import load_scenario, parse_scenario
 from photocost.project.units import FOOT, MILE
-from photocost.verify.cell_audit import editable_cells
+from photocost.verify.structure.cell_audit import editable_cells
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 

@@ -11,8 +11,9 @@ import openpyxl
 import pytest
 
 from photocost.boundary.open_workbook import saved_values
-from photocost.verify.chart_audit import cached_refs, check_chart_caches, read_charts
 from photocost.verify.findings import Report
+from photocost.verify.numbers.chart_caches import cached_refs, check_chart_caches
+from photocost.verify.structure.chart_audit import read_charts
 
 from ..conftest import FIXTURES
 from ..verify.test_verify_trust import _with_parts
@@ -92,7 +93,7 @@ def test_a_date_is_drawn_as_its_serial_number():
     # 2026 before 21 December)
     import datetime
 
-    from photocost.verify.chart_audit import ChartPart, Series
+    from photocost.verify.structure.chart_audit import ChartPart, Series
 
     chart = ChartPart(
         "xl/charts/chart1.xml",
@@ -113,7 +114,8 @@ def test_a_date_is_drawn_as_its_serial_number():
 
 def test_the_caches_compared_are_bounded_for_all_charts_together():
     # a file of many charts over large ranges would make verify read sheets it skips
-    from photocost.verify.chart_audit import MAX_POINTS, ChartPart, Series
+    from photocost.verify.numbers.chart_caches import MAX_POINTS
+    from photocost.verify.structure.chart_audit import ChartPart, Series
 
     charts = [
         ChartPart(

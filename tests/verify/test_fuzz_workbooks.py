@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from photocost.boundary.open_workbook import workbook_from_bytes
 from photocost.boundary.untrusted import WorkbookRefused, read_untrusted
 from photocost.project.scenario import default_scenario
-from photocost.verify.audit import audit
+from photocost.verify.structure.audit import audit
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 

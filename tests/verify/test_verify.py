@@ -17,7 +17,7 @@ import pytest
 from photocost.boundary.open_workbook import load_untrusted, workbook_from_bytes
 from photocost.boundary.untrusted import WorkbookRefused, read_untrusted
 from photocost.core.catalogue import INPUT_SYMBOLS, OUTPUTS
-from photocost.verify.audit import audit, trials_of
+from photocost.verify.structure.audit import audit, trials_of
 from photocost.verify.verifier import verify_workbook
 from photocost.workbook import layout as L
 from photocost.workbook.counted import counted_percentile

@@ -13,9 +13,9 @@ import pytest
 from photocost.boundary import untrusted
 from photocost.boundary.untrusted import MAX_CELLS, MAX_FORMULAS, inspect_untrusted
 from photocost.verify import verifier as verifier_module
-from photocost.verify.audit import audit
 from photocost.verify.engines import RECOMPUTE_LIMITS
 from photocost.verify.report import LISTED_PER_KIND, report_text
+from photocost.verify.structure.audit import audit
 from photocost.workbook import layout as L
 
 from ..conftest import run

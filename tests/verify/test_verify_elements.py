@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from photocost.boundary.untrusted import inspect_untrusted
-from photocost.verify.element_audit import (
+from photocost.verify.package.element_audit import (
     ATTRIBUTES,
     MAIN,
     WATCHED,
@@ -541,7 +541,7 @@ def test_the_lists_are_not_everything():
     for element in ("customWorkbookViews", "functionGroups", "externalReferences", "pivotCaches"):
         assert element not in WORKBOOK
     # nor, in what the allowed extensions hold, what the refused ones are for
-    from photocost.verify.extensions import CONTENT, X14, X15
+    from photocost.verify.package.extensions import CONTENT, X14, X15
 
     for element in ("sparklineGroups", "slicerList", "protectedRanges", "slicerCaches",
                     "pivotCaches", "timelineRefs", "webExtensions"):  # fmt: skip

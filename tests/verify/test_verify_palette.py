@@ -8,7 +8,7 @@ import pytest
 from openpyxl import Workbook
 from openpyxl.styles import Color
 
-from photocost.verify.presentation_audit import Palette
+from photocost.verify.structure.presentation_audit import Palette
 
 #: Excel's picker: (theme index, tint saved, the RGB it shows)
 PICKER = [

@@ -20,8 +20,8 @@ from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.datavalidation import DataValidation
 
 from photocost.boundary.untrusted import inspect_untrusted
-from photocost.verify.cell_audit import FORBIDDEN_FUNCTIONS, SUSPECT, forbidden
 from photocost.verify.engines import EARLY_CELLS
+from photocost.verify.package.forbidden import FORBIDDEN_FUNCTIONS, SUSPECT, forbidden
 from photocost.verify.verifier import Verifier
 from photocost.workbook import layout as L
 
@@ -59,7 +59,7 @@ class Spy:
     :class:`Recalculation`) and a folder's one run, each with the files it was given."""
 
     def __init__(self, monkeypatch) -> None:
-        import photocost.verify.recompute as recompute_module
+        import photocost.verify.numbers.recompute as recompute_module
         import photocost.verify.verifier as verifier_module
 
         self.runs: list[list[str]] = []
@@ -236,7 +236,7 @@ def test_libreoffice_started_early_is_stopped_when_the_audit_says_no(small_copy,
 @pytest.mark.libreoffice
 def test_a_recalculation_closed_while_libreoffice_runs_stops_it(small_copy):
     require_libreoffice()
-    from photocost.verify.recompute import Recalculation
+    from photocost.verify.numbers.recompute import Recalculation
 
     run = Recalculation(small_copy.read_bytes(), small_copy.name)
     deadline = time.monotonic() + 30
@@ -328,7 +328,7 @@ def test_an_ods_reaching_outside_is_refused_before_libreoffice_converts_it(
 
 
 def test_the_ods_look_finds_links_and_outside_references():
-    from photocost.verify.reach_audit import ODF_REACH
+    from photocost.verify.package.reach_audit import ODF_REACH
 
     found = [
         "<table-source",
@@ -355,7 +355,7 @@ def test_the_ods_look_finds_links_and_outside_references():
 def test_a_forbidden_call_inside_a_formula_our_parser_refuses_is_still_found():
     # an unprefixed newer name or a prefix on a classic function is no formula of ours, but
     # LibreOffice may still run what it calls: the call is found token by token
-    from photocost.verify.cell_audit import forbidden
+    from photocost.verify.package.forbidden import forbidden
 
     assert forbidden('=NORM.S.INV(WEBSERVICE("http://127.0.0.1/"))') == "WEBSERVICE()"
     assert forbidden('=_xlfn.ROUND(WEBSERVICE("http://127.0.0.1/"),0)') == "WEBSERVICE()"

@@ -16,10 +16,10 @@ from openpyxl.utils import get_column_letter
 from photocost.boundary.open_workbook import workbook_from_bytes
 from photocost.boundary.recalc import gnumeric_recalculate, libreoffice_recalculate
 from photocost.boundary.untrusted import inspect_untrusted
-from photocost.verify.audit import audit, trials_of
-from photocost.verify.element_audit import WATCHED, audit_elements
 from photocost.verify.findings import KINDS
-from photocost.verify.package_audit import audit_parts
+from photocost.verify.package.element_audit import WATCHED, audit_elements
+from photocost.verify.package.package_audit import audit_parts
+from photocost.verify.structure.audit import audit, trials_of
 from photocost.verify.verifier import Verifier
 from photocost.workbook import layout as L
 
@@ -136,7 +136,7 @@ def test_a_macro_content_type_and_an_outside_relationship_are_findings(copy, tmp
 
 
 def test_a_text_box_or_a_series_pointed_elsewhere_is_a_finding(copy, tmp_path, expected):
-    from photocost.verify.chart_audit import audit_charts, read_charts
+    from photocost.verify.structure.chart_audit import audit_charts, read_charts
 
     def edit(name: str, data: bytes) -> bytes:
         if name == "xl/drawings/drawing1.xml":  # a text box, as Excel writes one, over a total
@@ -507,7 +507,7 @@ def test_an_unbalanced_formula_is_a_finding_not_a_traceback(copy, expected):
 @pytest.mark.libreoffice
 def test_a_folder_is_recalculated_by_one_libreoffice_run(tmp_path, small_copy, monkeypatch):
     require_libreoffice()
-    import photocost.verify.recompute as recompute_module
+    import photocost.verify.numbers.recompute as recompute_module
     import photocost.verify.verifier as verifier_module
 
     runs = []

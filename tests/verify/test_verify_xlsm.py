@@ -14,8 +14,8 @@ from pathlib import Path
 
 import pytest
 
+from photocost.verify.package.xlwings_wrapper import WRAPPER
 from photocost.verify.verifier import Verifier
-from photocost.verify.xlwings_wrapper import WRAPPER
 
 from ..conftest import ROOT
 from ..harness import require_libreoffice

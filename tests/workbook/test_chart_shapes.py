@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 from openpyxl import Workbook
 
-from photocost.verify.chart_place import EMU_PER_PX, Anchor, cells_extent
+from photocost.verify.structure.chart_place import EMU_PER_PX, Anchor, cells_extent
 from photocost.verify.verifier import Verifier
 from photocost.workbook import layout as L
 

@@ -10,7 +10,7 @@ import openpyxl
 import pytest
 
 from photocost.project.scenario import default_scenario
-from photocost.verify.format_codes import canonical
+from photocost.verify.structure.format_codes import canonical
 from photocost.workbook.build import build_workbook
 
 from ..conftest import FIXTURES

@@ -19,7 +19,7 @@ from photocost.boundary.recalc import FormulasEngine, gnumeric_recalculate, read
 from photocost.core.catalogue import INPUT_SYMBOLS
 from photocost.core.hdr import MAX_SEED
 from photocost.core.montecarlo import monte_carlo
-from photocost.verify.compare import RESULT_REFS, RISK_RESULT_REFS
+from photocost.verify.numbers.compare import RESULT_REFS, RISK_RESULT_REFS
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 

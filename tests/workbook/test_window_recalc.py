@@ -27,7 +27,7 @@ from photocost.core.catalogue import INPUTS
 from photocost.core.sensitivity import rank_correlations
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import parse_scenario, template_path
-from photocost.verify.compare import RTOL, reference_cells, risk_cells
+from photocost.verify.numbers.compare import RTOL, reference_cells, risk_cells
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 

@@ -46,11 +46,9 @@ from ..workbook.build import build_workbook, workbook_estimate
 from ..workbook.cached_values import array_rows
 from ..workbook.read import scenario_from_tables, scenario_tables, sheet_inputs_from_workbook
 from ..workbook.sheet_inputs import SheetInputs
-from .audit import audit, moved, risk_settings, trials_of
-from .cell_audit import SUSPECT, cell_formula, editable_cells
-from .chart_audit import audit_charts, cached_refs, check_chart_caches, read_charts
-from .chart_place import audit_chart_places
-from .compare import (
+from .engines import EARLY_CELLS, ENGINES, RECOMPUTE_LIMITS
+from .findings import Finding, Report
+from .numbers.compare import (
     RESULT_REFS,
     RISK_RESULT_REFS,
     RTOL,
@@ -58,15 +56,8 @@ from .compare import (
     reference_cells,
     risk_cells,
 )
-from .editable_audit import spread_findings
-from .element_audit import WATCHED, audit_elements
-from .engines import EARLY_CELLS, ENGINES, RECOMPUTE_LIMITS
-from .findings import Finding, Report
-from .package_audit import VBA_PART, audit_parts, is_xlsm
-from .reach_audit import ODF_REACH, odf_reach, reach_findings, recompute_hazard
-from .recompute import Recalculation, recompute
-from .refused import Replaced, collapse_consequences, replace_refused
-from .saved_values import (
+from .numbers.recompute import Recalculation, recompute
+from .numbers.saved_values import (
     as_serial,
     cells_twice,
     check_cached,
@@ -78,6 +69,17 @@ from .saved_values import (
     plainly_agrees,
     record,
 )
+from .package.element_audit import WATCHED, audit_elements
+from .package.package_audit import VBA_PART, audit_parts, is_xlsm
+from .package.reach_audit import ODF_REACH, odf_reach, reach_findings, recompute_hazard
+from .structure.audit import audit, moved, risk_settings, trials_of
+from .structure.cell_audit import cell_formula, editable_cells
+from .package.forbidden import SUSPECT
+from .structure.chart_audit import audit_charts, read_charts
+from .numbers.chart_caches import cached_refs, check_chart_caches
+from .structure.chart_place import audit_chart_places
+from .structure.editable_audit import spread_findings
+from .structure.refused import Replaced, collapse_consequences, replace_refused
 
 __all__ = [
     "ENGINES",

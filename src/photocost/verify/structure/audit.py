@@ -14,19 +14,19 @@ from typing import Any
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.formula import ArrayFormula
 
-from ..core.catalogue import INPUTS, OUTPUTS
-from ..core.hdr import MAX_SEED
-from ..core.montecarlo import DEFAULT_SEED
-from ..core.validation import control_character
-from ..project.scenario import Project, default_scenario
-from ..project.toml_read import tomllib
-from ..workbook import layout as L
-from ..workbook.build import build_workbook
-from ..workbook.defaults import MAX_TRIALS
-from ..workbook.scenario_text_sheet import scenario_text
+from ...core.catalogue import INPUTS, OUTPUTS
+from ...core.hdr import MAX_SEED
+from ...core.montecarlo import DEFAULT_SEED
+from ...core.validation import control_character
+from ...project.scenario import Project, default_scenario
+from ...project.toml_read import tomllib
+from ...workbook import layout as L
+from ...workbook.build import build_workbook
+from ...workbook.defaults import MAX_TRIALS
+from ...workbook.scenario_text_sheet import scenario_text
+from ..findings import Finding
 from .cell_audit import audit_cells
 from .editable_audit import audit_editable, audit_inputs, audit_validations, is_number
-from .findings import Finding
 from .presentation_audit import Palette, audit_presentation
 from .protection_audit import audit_protection
 

@@ -24,9 +24,9 @@ from __future__ import annotations
 
 import re
 
-from ..boundary.untrusted import Census
+from ...boundary.untrusted import Census
+from ..findings import Finding
 from . import extensions
-from .findings import Finding
 
 __all__ = [
     "ATTRIBUTES",

@@ -27,7 +27,7 @@ import struct
 import warnings
 from typing import Any
 
-from .findings import Finding
+from ..findings import Finding
 from .xlwings_wrapper import MODULE_NAME, WRAPPER
 
 __all__ = ["LIBRARIES", "audit_vba"]

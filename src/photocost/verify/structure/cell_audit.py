@@ -10,44 +10,24 @@ finding of its own. Editable cells are :mod:`.editable_audit`'s.
 
 from __future__ import annotations
 
-import re
 from collections.abc import Callable
 from typing import Any
 
-from openpyxl.formula import Tokenizer
-from openpyxl.formula.tokenizer import Token, TokenizerError
 from openpyxl.styles.cell_style import StyleArray
 from openpyxl.utils import range_boundaries
 from openpyxl.worksheet.formula import ArrayFormula
 
-from .findings import Finding
-from .formula_tree import FormulaSyntaxError, functions, parse, references, same_formula
+from ..findings import Finding
+from ..formula_tree import same_formula
+from ..package.forbidden import SUSPECT, forbidden, formula_refs
 
 __all__ = [
-    "FORBIDDEN_FUNCTIONS",
-    "SUSPECT",
     "audit_cells",
     "cell_formula",
     "editable",
     "editable_cells",
     "style_key",
 ]
-
-#: functions a cost model never needs and a tamperer might: they reach outside the workbook,
-#: run code or build references at run time
-FORBIDDEN_FUNCTIONS = frozenset(
-    {"WEBSERVICE", "FILTERXML", "INDIRECT", "HYPERLINK", "CALL", "REGISTER.ID", "RTD", "INFO"}
-)
-_OUTSIDE = re.compile(r"\[[^\]]*\]|\|")  # [1]Sheet!A1 or [book.xlsx]..., and DDE's app|topic
-#: what any formula :func:`forbidden` finds something in holds somewhere (it may be in a text,
-#: or a name's part): a quick first look, read as the file streams by (its census) and before
-#: a formula is parsed; one it finds nothing in needs no parse
-SUSPECT = re.compile(
-    r"[\[|]|(?<![A-Za-z0-9_])(?:"
-    + "|".join(re.escape(name) for name in sorted(FORBIDDEN_FUNCTIONS))
-    + r")(?![A-Za-z0-9_])",
-    re.IGNORECASE,
-)
 
 
 def _cells(ref: str) -> tuple:
@@ -96,44 +76,6 @@ def style_key(cell: Any) -> tuple[int, ...]:
     return tuple(getattr(cell, "_style", None) or StyleArray())
 
 
-def _refs(formula: str) -> list[str] | None:
-    """The references a formula names, or None when it cannot be read at all."""
-    try:
-        items = Tokenizer(formula).items
-    except (TokenizerError, IndexError):  # openpyxl's tokenizer on unbalanced input
-        return None
-    return [t.value.upper() for t in items if t.type == Token.OPERAND and t.subtype == Token.RANGE]
-
-
-def forbidden(formula: str) -> str | None:
-    """What makes a formula one photocost never writes: a function or an outside reference.
-
-    Read once, as a tree; a formula that is no expression is read token by token for its
-    references (a function call needs an expression)."""
-    try:
-        tree = parse(formula)
-    except FormulaSyntaxError:
-        tree = None
-    named = references(tree) if tree is not None else _refs(formula) or ()
-    outside = [ref for ref in named if _OUTSIDE.search(ref)]
-    if outside:
-        return f"a reference outside the workbook ({outside[0]})"
-    called = functions(tree) if tree is not None else _called(formula)
-    called &= FORBIDDEN_FUNCTIONS
-    return f"{sorted(called)[0]}()" if called else None
-
-
-def _called(formula: str) -> set[str]:
-    """The functions a formula that is no expression names, token by token (without any
-    prefix): a program may still run what our parser refuses (an unprefixed NORM.S.INV)."""
-    try:
-        items = Tokenizer(formula if formula.startswith("=") else "=" + formula).items
-    except (TokenizerError, IndexError):
-        return set()
-    names = (t.value.rstrip("(").upper() for t in items if t.type == Token.FUNC)
-    return {n.removeprefix("_XLFN.").removeprefix("_XLWS.") for n in names if n}
-
-
 def _array_ranges(ws: Any) -> dict[int, list[tuple[int, int]]]:
     """Column → the row spans array formulas cover (besides their anchors), without touching
     the cells (a Trials sheet's arrays span 100,000 of them)."""
@@ -172,7 +114,7 @@ def _formula_finding(want: Any, got: Any) -> str | None:
         return "formula-changed"  # no longer the same array over the same trials
     if found == expected or same_formula(expected, found):
         return None
-    want_refs, found_refs = _refs(expected), _refs(found)
+    want_refs, found_refs = formula_refs(expected), formula_refs(found)
     if found_refs is None or want_refs is None:
         return "formula-changed"  # not even a formula any more
     if [r.replace("$", "") for r in want_refs] != [r.replace("$", "") for r in found_refs]:

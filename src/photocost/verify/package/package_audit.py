@@ -20,7 +20,7 @@ import re
 import zipfile
 from pathlib import Path
 
-from .findings import Finding
+from ..findings import Finding
 
 __all__ = [
     "GENERATED",

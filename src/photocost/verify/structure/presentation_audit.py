@@ -17,10 +17,10 @@ from typing import Any
 from openpyxl.styles.colors import COLOR_INDEX
 from openpyxl.utils import column_index_from_string
 
-from ..workbook.style import FOOTER_FIRM, FOOTER_NAME, FRACTION, cut_name
+from ...workbook.style import FOOTER_FIRM, FOOTER_NAME, FRACTION, cut_name
+from ..findings import Finding
 from .cell_audit import style_key
 from .editable_audit import validation_map
-from .findings import Finding
 from .format_codes import canonical, plain_number
 
 __all__ = ["Palette", "audit_presentation", "hides_numbers", "shows_another_number"]

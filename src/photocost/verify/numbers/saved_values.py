@@ -15,11 +15,11 @@ from typing import Any
 from openpyxl.utils import get_column_letter
 from openpyxl.utils.datetime import to_excel
 
-from ..boundary.open_workbook import sheet_parts
-from ..boundary.untrusted import Census
-from ..workbook import layout as L
+from ...boundary.open_workbook import sheet_parts
+from ...boundary.untrusted import Census
+from ...workbook import layout as L
+from ..findings import Finding, Report
 from .compare import RESULT_REFS, RISK_RESULT_REFS, Expected, differences
-from .findings import Finding, Report
 
 __all__ = [
     "STALE_RTOL",
@@ -243,7 +243,7 @@ def empty_saved(census: Census, package: zipfile.ZipFile, generator: Any) -> lis
     as none, as openpyxl does, so the numbers' check never sees it. Not one: a file with no
     value saved at all (openpyxl's), the arrays the generator itself saves without values
     (the Trials sheet's) and the Add-in sheet's results (blank without the add-in)."""
-    from ..workbook.cached_values import saved_whole
+    from ...workbook.cached_values import saved_whole
 
     if not any(text for cells in census.formula_values.values() for _, text in cells.values()):
         return []  # nothing saved anywhere: never calculated

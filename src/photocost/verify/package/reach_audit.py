@@ -4,7 +4,7 @@ LibreOffice recomputes a file with findings, and it may start while the file is 
 audited: so what decides whether it may open the file at all is read first, from the census
 (every formula text of the package as the file streamed by, cells, defined names, conditional
 formats, validations and chart series alike) and from the package's and the elements' audits.
-A formula that reaches outside the workbook or builds references (:func:`.cell_audit.forbidden`)
+A formula that reaches outside the workbook or builds references (:func:`.forbidden.forbidden`)
 is a finding wherever it is; a cell's is the cell audit's, with its cell, and any other's is
 found here.
 """
@@ -13,9 +13,9 @@ from __future__ import annotations
 
 import re
 
-from ..boundary.untrusted import Census, FormulaText
-from .cell_audit import FORBIDDEN_FUNCTIONS, forbidden
-from .findings import KINDS, Finding, stopping
+from ...boundary.untrusted import Census, FormulaText
+from ..findings import KINDS, Finding, stopping
+from .forbidden import FORBIDDEN_FUNCTIONS, forbidden
 
 __all__ = ["ODF_REACH", "odf_reach", "reach_findings", "recompute_hazard"]
 

@@ -14,10 +14,10 @@ import zipfile
 from dataclasses import dataclass
 from typing import Any
 
-from ..boundary.open_workbook import sheet_parts
+from ...boundary.open_workbook import sheet_parts
+from ..findings import Finding
 from .chart_shape import EMU_PER_CM, A, C, ChartShape, chart_shape, read_chart_part
 from .chart_shape import differences as chart_differences
-from .findings import Finding
 
 __all__ = [
     "Anchor",

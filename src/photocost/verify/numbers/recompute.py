@@ -17,15 +17,15 @@ from pathlib import Path
 from subprocess import Popen
 from typing import Any
 
-from ..boundary.recalc import (
+from ...boundary.recalc import (
     FormulasEngine,
     Ref,
     libreoffice_recalculate,
     read_values,
     stop_session,
 )
+from ..package.package_audit import VBA_PART, is_xlsm
 from .compare import RESULT_REFS
-from .package_audit import VBA_PART, is_xlsm
 
 __all__ = ["Recalculation", "recompute", "without_vba"]
 

@@ -15,13 +15,13 @@ from typing import Any
 from openpyxl.formula import Tokenizer
 from openpyxl.formula.tokenizer import Token, TokenizerError
 
-from ..core.catalogue import INPUT_SYMBOLS, INPUTS
-from ..core.validation import check_sigma, check_value
-from ..project.correlation_table import MAX_GROUPS
-from ..workbook import layout as L
-from ..workbook.read import typed_at
+from ...core.catalogue import INPUT_SYMBOLS, INPUTS
+from ...core.validation import check_sigma, check_value
+from ...project.correlation_table import MAX_GROUPS
+from ...workbook import layout as L
+from ...workbook.read import typed_at
+from ..findings import Finding
 from .cell_audit import cell_formula, editable_cells
-from .findings import Finding
 
 __all__ = [
     "audit_editable",

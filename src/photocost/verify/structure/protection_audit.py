@@ -12,8 +12,8 @@ from __future__ import annotations
 
 from typing import Any
 
+from ..findings import Finding
 from .cell_audit import style_key
-from .findings import Finding
 
 __all__ = ["audit_protection"]
 

@@ -15,10 +15,10 @@ import copy
 from dataclasses import dataclass
 from typing import Any
 
-from ..core.catalogue import INPUT_SYMBOLS
-from ..core.errors import InputError, Problem
-from ..project.scenario import Scenario
-from .findings import Finding, Report
+from ...core.catalogue import INPUT_SYMBOLS
+from ...core.errors import InputError, Problem
+from ...project.scenario import Scenario
+from ..findings import Finding, Report
 
 __all__ = ["Replaced", "collapse_consequences", "replace_refused"]
 

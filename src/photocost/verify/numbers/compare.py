@@ -12,9 +12,9 @@ from collections.abc import Mapping
 from statistics import NormalDist
 from typing import Any, NamedTuple
 
-from ..boundary.recalc import Ref
-from ..project.client_prices import client_bid
-from ..project.contingency import (
+from ...boundary.recalc import Ref
+from ...project.client_prices import client_bid
+from ...project.contingency import (
     RiskAnswers,
     UnpricedError,
     coverage,
@@ -22,8 +22,8 @@ from ..project.contingency import (
     percentile_precision,
     risk_answers,
 )
-from ..project.estimate import Estimate
-from ..workbook import layout as L
+from ...project.estimate import Estimate
+from ...workbook import layout as L
 
 __all__ = [
     "RESULT_REFS",
