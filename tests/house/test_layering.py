@@ -136,3 +136,40 @@ def test_the_checker_sees_an_upward_import():
     source = MODULES[name].read_text(encoding="utf-8") + "\nfrom ..workbook import layout\n"
     assert _upward(name, _imports(source, name, False)) == {"photocost.workbook.layout"}
     assert _upward("photocost.workbook.build", {"photocost.verify.verifier"}) != set()
+
+
+#: verify's stages in the order the file is read (issue 44): a stage reads the earlier ones,
+#: never a later one; the case, the findings and the verifier that runs them are beside them
+VERIFY_STAGES = ("package", "structure", "numbers")
+
+
+def _stage(module: str) -> int | None:
+    parts = module.split(".")
+    if len(parts) >= 3 and parts[1] == "verify" and parts[2] in VERIFY_STAGES:
+        return VERIFY_STAGES.index(parts[2])
+    return None
+
+
+def _later_stages(module: str, imports: set[str]) -> set[str]:
+    here = _stage(module)
+    return {t for t in imports if here is not None and (_stage(t) or 0) > here}
+
+
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if _stage(m) is not None))
+def test_a_verify_stage_imports_no_later_stage(module):
+    assert _later_stages(module, GRAPH[module]) == set(), f"{module} reads a later stage"
+
+
+def test_every_verify_module_but_the_shared_ones_is_in_a_stage():
+    shared = {"against", "case", "discovery", "engines", "findings", "formula_tree", "report"}
+    loose = {
+        m.split(".")[2] for m in MODULES if m.startswith("photocost.verify.") and _stage(m) is None
+    }
+    assert loose <= shared | {"verifier"}, "a check belongs in the stage that reads it"
+
+
+def test_the_stage_check_sees_a_later_stage():
+    name = "photocost.verify.structure.chart_audit"
+    source = MODULES[name].read_text(encoding="utf-8") + "\nfrom ..numbers import saved_values\n"
+    got = _later_stages(name, _imports(source, name, False))
+    assert got == {"photocost.verify.numbers.saved_values"}

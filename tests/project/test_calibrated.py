@@ -412,7 +412,7 @@ def test_verify_says_plainly_what_a_calibrated_file_cannot_confirm(tmp_path, ver
     # the Calibration sheet's record and factors are read from the file and have no source
     # inside it: the report lists them as not verifiable from the file alone (issue 39)
     from photocost.project.scenario import parse_scenario, template_path
-    from photocost.verify.verifier import NOT_FROM_THE_FILE
+    from photocost.verify.numbers.stage import NOT_FROM_THE_FILE
     from photocost.workbook.build import build_workbook
 
     for name, noted in (("ada_county_calibrated.toml", True), ("ada_county_1978.toml", False)):

@@ -11,14 +11,8 @@ from pathlib import Path
 import pytest
 
 from photocost.boundary.untrusted import inspect_untrusted
-from photocost.verify.package.element_audit import (
-    ATTRIBUTES,
-    MAIN,
-    WATCHED,
-    WORKBOOK,
-    WORKSHEET,
-    audit_elements,
-)
+from photocost.verify.package.element_audit import audit_elements
+from photocost.verify.package.element_tables import ATTRIBUTES, MAIN, WATCHED, WORKBOOK, WORKSHEET
 
 from ..conftest import FIXTURES
 from ..verify.test_verify_trust import _with_parts

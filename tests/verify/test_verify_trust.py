@@ -533,10 +533,11 @@ def test_engine_both_recomputes_the_files_own_formulas_on_request(small_copy, mo
     # --engine both: formulas and LibreOffice each recompute the file itself
     require_libreoffice()
     copy = small_copy
+    import photocost.verify.numbers.stage as numbers_stage
     import photocost.verify.verifier as verifier_module
 
     asked = []
-    real_formulas, real_libreoffice = verifier_module.recompute, verifier_module.Recalculation
+    real_formulas, real_libreoffice = numbers_stage.recompute, verifier_module.Recalculation
 
     def formulas(data, name, refs=()):
         asked.append(("formulas", name, data))
@@ -546,7 +547,7 @@ def test_engine_both_recomputes_the_files_own_formulas_on_request(small_copy, mo
         asked.append(("libreoffice", name, data))
         return real_libreoffice(data, name)
 
-    monkeypatch.setattr(verifier_module, "recompute", formulas)
+    monkeypatch.setattr(numbers_stage, "recompute", formulas)
     monkeypatch.setattr(verifier_module, "Recalculation", libreoffice)
     assert Verifier().verify(copy).status == 0 and asked == []  # auto: clean, no formulas
     report = Verifier("both").verify(copy)

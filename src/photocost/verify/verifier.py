@@ -17,24 +17,20 @@ import io
 import tempfile
 import zipfile
 from collections.abc import Callable
-from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor
 from contextlib import ExitStack
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from openpyxl.utils import get_column_letter
-from openpyxl.utils.cell import range_boundaries
 from openpyxl.workbook.workbook import Workbook
 
 from ..boundary.open_workbook import (
-    formula_saved_values,
-    saved_values,
     sheet_parts,
     workbook_from_checked,
 )
 from ..boundary.recalc import Ref, find_soffice, libreoffice_recalculate, read_values
-from ..boundary.untrusted import Census, Checked, inspect_untrusted
+from ..boundary.untrusted import Checked, inspect_untrusted
 from ..core.errors import InputError, PhotocostError
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..core.uncertainty import DEFAULT_DELTA
@@ -43,43 +39,42 @@ from ..project.estimate import Estimate
 from ..project.scenario import Scenario, default_scenario
 from ..workbook import layout as L
 from ..workbook.build import build_workbook, workbook_estimate
-from ..workbook.cached_values import array_rows
 from ..workbook.read import scenario_from_tables, scenario_tables, sheet_inputs_from_workbook
 from ..workbook.sheet_inputs import SheetInputs
+from .case import Case, Read
 from .engines import EARLY_CELLS, ENGINES, RECOMPUTE_LIMITS
 from .findings import Finding, Report
+from .numbers.chart_caches import cached_refs, check_chart_caches
 from .numbers.compare import (
     RESULT_REFS,
     RISK_RESULT_REFS,
     RTOL,
-    Expected,
     reference_cells,
     risk_cells,
 )
-from .numbers.recompute import Recalculation, recompute
+from .numbers.recompute import Recalculation
 from .numbers.saved_values import (
-    as_serial,
-    cells_twice,
     check_cached,
-    check_everywhere,
     check_risk_saved,
     check_undated,
-    empty_saved,
-    number_syntax,
-    plainly_agrees,
-    record,
 )
-from .package.element_audit import WATCHED, audit_elements
-from .package.package_audit import VBA_PART, audit_parts, is_xlsm
-from .package.reach_audit import ODF_REACH, odf_reach, reach_findings, recompute_hazard
-from .structure.audit import audit, moved, risk_settings, trials_of
-from .structure.cell_audit import cell_formula, editable_cells
+from .numbers.stage import (
+    check_saved_everywhere,
+    engine_numbers,
+    engines_for,
+    numbers_checkable,
+    read_saved,
+    saved_cells,
+)
+from .package.element_audit import WATCHED
 from .package.forbidden import SUSPECT
-from .structure.chart_audit import audit_charts, read_charts
-from .numbers.chart_caches import cached_refs, check_chart_caches
-from .structure.chart_place import audit_chart_places
+from .package.package_audit import is_xlsm
+from .package.reach_audit import ODF_REACH, odf_reach, recompute_hazard
+from .package.stage import first_findings
+from .structure.audit import moved, risk_settings, trials_of
 from .structure.editable_audit import spread_findings
 from .structure.refused import Replaced, collapse_consequences, replace_refused
+from .structure.stage import audited
 
 __all__ = [
     "ENGINES",
@@ -160,7 +155,7 @@ class Verifier:
                 checked = inspect_untrusted(Path(path), watch=WATCHED, suspect=SUSPECT)
             except PhotocostError:
                 continue  # refused: verify says why, and LibreOffice never opens it
-            if recompute_hazard(checked.census, _first_findings(checked)) is not None:
+            if recompute_hazard(checked.census, first_findings(checked)) is not None:
                 continue  # verify says why its numbers are not checked
             copy = tmp / "in" / f"{i:05d}-{Path(path).name}"  # two folders may share a name
             copy.parent.mkdir(exist_ok=True)
@@ -202,46 +197,6 @@ class Verifier:
         if trials not in self._expected:
             self._expected[trials] = build_workbook(default_scenario(), trials)
         return self._expected[trials]
-
-    def _check_saved_everywhere(
-        self,
-        report: Report,
-        found: Workbook,
-        cached: dict[Ref, Any],
-        clean: bool,
-        lo_values: dict | None,
-        generator: Workbook,
-        sheet: SheetInputs | None,
-    ) -> None:
-        """Values saved on every sheet must be what the formulas give now (forged or stale).
-
-        For a clean file that is what the generator saves for its scenario and its other
-        editable cells as the file holds them (delta, the flight plan, the GPS savings, the
-        Risk sheet's seed and percentile): the reference's values, which the harness ties to
-        the formulas. Every editable cell a formula reads is one of those (the notes are text
-        no formula reads); the trials too are the generator's, at the file's seed.
-        """
-        outputs, tornado = _saved_cells(generator)
-        if L.TRIALS in found.sheetnames:
-            _check_trials(report, found, generator, cached)
-        if L.UNCERTAINTY not in found.sheetnames:
-            tornado = []
-        saved = {ref: cached.get(ref) for ref in [*outputs, *tornado]}
-        # the Add-in sheet's results (the add-in's functions, and what they compare) are blank
-        # where the program has no add-in
-        addin = frozenset(ref for ref in outputs if ref[0] == L.ADDIN)
-        if all(v is None for v in saved.values()):
-            return  # nothing saved (a file from openpyxl): nothing can be stale
-        if lo_values is not None:
-            check_everywhere(report, saved, lo_values, addin)
-            return
-        if not clean:
-            return  # a file with findings: its own recomputation is what the findings are about
-        if sheet is None:  # the audit admits only numbers there: not reached for a clean file
-            report.notes.append("saved values beside the flight plan and GPS savings not checked")
-            return
-        recomputed = {ref: generator.cached.get(ref[0], {}).get(ref[1]) for ref in saved}
-        check_everywhere(report, saved, recomputed, addin)
 
     def _scenario_of(
         self, found: Workbook, shown: str, report: Report, trials: int
@@ -351,7 +306,7 @@ class Verifier:
             return report
         package = zipfile.ZipFile(io.BytesIO(checked.data))
         # what decides whether LibreOffice may open the file at all, read first
-        report.findings += _first_findings(checked, package, vba=is_xlsm(path))
+        report.findings += first_findings(checked, package, vba=is_xlsm(path))
         with ExitStack() as stack:
             early = self._early(path, engine, checked, package, report.findings)
             if early is not None:
@@ -396,15 +351,15 @@ class Verifier:
     ) -> None:
         """The file's audit against the generator's, then its numbers and saved values, in
         stages over one case: read, audited, numbers recomputed, saved values checked."""
-        case = self._case(_Read(report, path, engine, checked, package, early))
+        case = self._case(Read(report, path, engine, checked, package, early))
         if case is None:
             return
-        charts = _audited(case)
-        if not _numbers_checkable(case):
+        charts = audited(case)
+        if not numbers_checkable(case):
             return
         self._check_numbers(case, charts)
 
-    def _case(self, read: _Read) -> _Case | None:
+    def _case(self, read: Read) -> Case | None:
         """The file read as a workbook, its scenario and settings, its estimate and the
         generator's workbook at them; None when the file ends here (refused, or a bid its
         trials cannot price: the finding says so)."""
@@ -446,23 +401,23 @@ class Verifier:
                     )
                 )
             return None
-        return _Case(
+        return Case(
             read, found, trials, scenario, replaced, causes, chosen, sheet, estimate, generator
         )
 
-    def _check_numbers(self, case: _Case, charts: Any) -> None:
+    def _check_numbers(self, case: Case, charts: Any) -> None:
         """Recompute the file's numbers (LibreOffice in a process of its own while the saved
         values are read) and check every saved value against them and the reference."""
         read, report, estimate, scenario = case.read, case.read.report, case.estimate, case.scenario
-        if estimate is None or scenario is None:  # _numbers_checkable says so
+        if estimate is None or scenario is None:  # numbers_checkable says so
             return
         clean = all(f.kind.cosmetic for f in report.findings)  # the formulas are intact
-        engines = _engines(read.engine, clean, read.checked.census, report)
+        engines = engines_for(read.engine, clean, read.checked.census, report)
         report.engines = engines
         if not engines:
             return  # the findings stand; a note says why nothing recomputed them
         generator, trials = case.generator, case.trials
-        everywhere = [ref for refs in _saved_cells(generator) for ref in refs]
+        everywhere = [ref for refs in saved_cells(generator) for ref in refs]
         with ThreadPoolExecutor(max_workers=1) as pool:
             libreoffice = None
             if "libreoffice" in engines:
@@ -477,10 +432,10 @@ class Verifier:
                 (L.TRIALS, a) for a in getattr(generator, "cached_arrays", {}).get(L.TRIALS, {})
             }
             asked = {*want, *risk, *everywhere, *cached_refs(charts), *undated, *anchors}
-            cached = _saved(case, asked)
+            cached = read_saved(case, asked)
             if cached is None:
                 return
-            recomputed = _numbers(
+            recomputed = engine_numbers(
                 report, read.checked, report.path, engines, clean, (want, risk), trials, libreoffice
             )
             lo_values = libreoffice.result() if libreoffice is not None else None
@@ -492,280 +447,13 @@ class Verifier:
             today = datetime.date.today()
             valid = scenario.bid.valid_days
             check_undated(report, cached, valid, case.found.properties.created, today)
-        self._check_saved_everywhere(
-            report, case.found, cached, clean, lo_values, generator, case.sheet
-        )
+        check_saved_everywhere(report, case.found, cached, clean, lo_values, generator, case.sheet)
         if case.replaced is not None:
             collapse_consequences(report, case.causes, case.replaced.numeric)
 
 
-@dataclass(frozen=True)
-class _Read:
-    """What verify holds of a file once its bytes passed the untrusted checks."""
-
-    report: Report
-    path: Path
-    engine: str
-    checked: Checked
-    package: zipfile.ZipFile
-    early: Recalculation | None
-
-
-@dataclass(frozen=True)
-class _Case:
-    """One file as verify checks it, made once: what was read, the workbook, its scenario
-    (None: an input it refuses stands in its way), settings and estimate, and the generator's
-    workbook at them."""
-
-    read: _Read
-    found: Workbook
-    trials: int
-    scenario: Scenario | None
-    replaced: Replaced | None
-    causes: int  # the findings before the audit: the refused values'
-    chosen: float
-    sheet: SheetInputs | None
-    estimate: Estimate | None
-    generator: Workbook
-
-
-def _audited(case: _Case) -> Any:
-    """The audit of the file against the generator's workbook, its charts' too (returned)."""
-    read, report = case.read, case.read.report
-    macros = any(f.kind == "macro-content" for f in report.findings)
-    if is_xlsm(read.path) and VBA_PART in read.package.namelist() and not macros:
-        report.notes.append(
-            "its VBA project holds xlwings' wrapper for photocost's functions and empty "
-            "document modules only (read as data, never run)"
-        )
-    report.findings += audit(case.found, case.generator)
-    report.findings += empty_saved(read.checked.census, read.package, case.generator)
-    charts = read_charts(read.package)
-    report.findings += audit_charts(charts, case.generator)
-    report.findings += audit_chart_places(read.package, case.found, case.generator)
-    return charts
-
-
-def _numbers_checkable(case: _Case) -> bool:
-    """Whether the numbers can be recomputed; the notes say what the file cannot confirm, and
-    why the numbers are not checked when they are not."""
-    report = case.read.report
-    stop = recompute_hazard(case.read.checked.census, report.findings)
-    if stop is not None:  # e.g. recomputing would follow a link or a WEBSERVICE call
-        report.notes.append(f"numbers not checked: {stop}")
-        return False
-    if case.scenario is not None and case.scenario.calibration is not None:
-        report.notes.append(NOT_FROM_THE_FILE)
-    if L.SCENARIO_TEXT in case.found.sheetnames:
-        report.notes.append(TEXT_NOT_FROM_THE_FILE)
-    if case.scenario is None or case.estimate is None:
-        report.notes.append(
-            "numbers not checked: the file's inputs are not all valid (each refused value is a "
-            "finding at its cell)"
-        )
-        return False
-    return True
-
-
-def _saved(case: _Case, asked: set) -> dict | None:
-    """The saved values of every cell checked: from what the reads so far hold, else one
-    read-only pass (the Trials sheet unread either way); None when the file refuses it."""
-    read = case.read
-    try:
-        cached = formula_saved_values(read.checked.census, case.found, read.package, asked)
-        if cached is None:
-            cached = saved_values(read.checked.data, asked, read.report.path)
-    except PhotocostError as error:
-        read.report.refused = error.message
-        return None
-    return {ref: as_serial(value) for ref, value in cached.items()}
-
-
-#: what a calibrated file holds that nothing in the file can confirm (issue 39, item 3)
-NOT_FROM_THE_FILE = (
-    "not verifiable from the file alone: the Calibration sheet's factors and its record of "
-    "completed jobs (their actuals, where each fell, their sources and ids) are the firm's "
-    "ledger's, not anything the file computes; verify checks the numbers they give, not "
-    "the numbers themselves: compare them with the ledger (photocost calibrate)"
-)
-
-TEXT_NOT_FROM_THE_FILE = (
-    "not verifiable from the file alone: the hidden Scenario sheet's text (the scenario file "
-    "it was built from, comments and all) is what photocost extract writes the values into, "
-    "and the About sheet's scenario file is the name it was read from; verify checks that "
-    "they are text only, in their place, and that nothing reads them, not what they say: "
-    "extract writes every value from the workbook's own cells"
-)
-
-
-def _first_findings(
-    checked: Checked, package: zipfile.ZipFile | None = None, vba: bool = False
-) -> list[Finding]:
-    """What the package, its elements and its formula texts show before the workbook is
-    loaded: all that decides whether LibreOffice may open it."""
-    package = package or zipfile.ZipFile(io.BytesIO(checked.data))
-    return (
-        audit_parts(package, vba=vba)
-        + audit_elements(checked.census)
-        + reach_findings(checked.census)
-        + number_syntax(checked.census, package)
-        + cells_twice(checked.census, package)
-    )
-
-
 def _digest(data: bytes) -> bytes:
     return hashlib.sha256(data).digest()
-
-
-def _numbers(
-    report: Report,
-    checked: Checked,
-    shown: str,
-    engines: tuple[str, ...],
-    clean: bool,
-    expected: tuple[dict[Ref, Expected], dict[Ref, Expected]],
-    trials: int,
-    libreoffice: Future | None,
-) -> dict[Ref, Any]:
-    """Each engine's numbers against the reference (``expected``: the model's results and the
-    Risk sheet's); the last engine's, which the saved values are then compared with."""
-    want, risk = expected
-    recomputed: dict[Ref, Any] = {}
-    for name in engines:
-        if name == "auto":  # a clean file: the reference's numbers
-            recomputed = {ref: e.value for ref, e in want.items()}
-            report.notes.append(
-                "its formulas and names are the generator's (the audit is clean), which the "
-                "test harness ties to the reference: its numbers are the reference's at the "
-                "file's inputs, and its saved values are checked against them "
-                "(--engine formulas or libreoffice recomputes its formulas)"
-            )
-        elif name == "formulas":  # the file's own formulas, recomputed
-            refs = RESULT_REFS if clean else [*RESULT_REFS, *RISK_RESULT_REFS]
-            recomputed = recompute(checked.data, shown, refs)
-        else:  # one LibreOffice run gives every cell: the saved values' check reads it too
-            assert libreoffice is not None
-            recomputed = libreoffice.result()
-        checked = {**want, **risk} if not clean or name == "libreoffice" else want
-        if risk and clean and name != "libreoffice":  # 100,000 trial cells: seconds more
-            report.notes.append(
-                f"the Risk sheet's and the bid's formulas over its {trials:,} trials are the "
-                "generator's: their saved values are checked against the reference on the "
-                "file's trials and seed (--engine libreoffice recomputes them)"
-            )
-        record(report, recomputed, checked, name, "numbers", RTOL)
-    return recomputed
-
-
-def _engines(engine: str, clean: bool, census: Census, report: Report) -> tuple[str, ...]:
-    """The engines that recompute this file: ``auto`` is the reference for a clean file and
-    LibreOffice for one with findings (its own formulas, in seconds; ``formulas`` would take
-    half a minute); each engine within its limit of cells (a note says which was left out)."""
-    if engine == "auto" and clean:
-        return ("auto",)
-    if engine == "auto":
-        if find_soffice() is None:
-            report.notes.append(
-                "numbers not recomputed: the file has findings and LibreOffice, which recomputes "
-                "its own formulas in seconds, is not installed (--engine formulas recomputes "
-                "them in Python, in about half a minute)"
-            )
-            return ()
-        wanted: tuple[str, ...] = ("libreoffice",)
-    else:
-        wanted = ("formulas", "libreoffice") if engine == "both" else (engine,)
-    kept = tuple(name for name in wanted if census.computed <= RECOMPUTE_LIMITS[name])
-    for name in wanted:
-        if name not in kept:
-            report.notes.append(
-                f"numbers not recomputed by {name}: its formulas fill about "
-                f"{census.computed:,} cells, more than the {RECOMPUTE_LIMITS[name]:,} {name} "
-                "recomputes within verify's time (the audit's findings stand)"
-            )
-    return kept
-
-
-def _check_trials(
-    report: Report, found: Workbook, generator: Workbook, cached: dict[Ref, Any]
-) -> None:
-    """The Trials sheet's saved values, trial by trial, against the generator's on the same
-    seed: every number within its own tolerance (:func:`.saved_values.check_everywhere`).
-    The generator saves none (a preview need not show 108,000 draws); a program that
-    recalculated the file saves them all, and each is compared (an array's first cell by its
-    saved value, in ``cached``)."""
-    arrays = getattr(generator, "cached_arrays", {}).get(L.TRIALS, {})
-    saved, want = {}, {}
-    # each array's rows by its first cell; the file's cells read where it holds any (a file
-    # the generator saved holds the arrays' first cells only: 100,000 trials are not walked)
-    spans = {}
-    for ref, values in arrays.values():
-        first_col, first_row, last_col, last_row = range_boundaries(ref)
-        for col in range(first_col, last_col + 1):
-            spans[col] = (first_row, first_col, last_row, values)
-        first = (L.TRIALS, f"{get_column_letter(first_col)}{first_row}")
-        held = cached.get(first)
-        if held is not None and len(values) and not plainly_agrees(held, _first(values)):
-            saved[first], want[first] = held, _first(values)
-    letters: dict[int, str] = {}
-    listed: dict[int, list] = {}
-    for (row, col), cell in found[L.TRIALS]._cells.items():
-        span = spans.get(col)
-        if span is None or cell.value is None:
-            continue  # outside the arrays, or empty
-        first_row, first_col, last_row, values = span
-        if not first_row <= row <= last_row or (row, col) == (first_row, first_col):
-            continue  # outside its array, or its first cell (its saved value: above)
-        i, j = row - first_row, col - first_col
-        if id(values) not in listed:  # the array's values as rows, once, where the file has any
-            listed[id(values)] = array_rows(values)
-        rows = listed[id(values)]
-        value = rows[i][j] if i < len(rows) and j < len(rows[i]) else None
-        if value is None or plainly_agrees(cell.value, value):
-            continue  # beyond the generator's values (the audit's), or it agrees
-        letter = letters.get(col) or letters.setdefault(col, get_column_letter(col))
-        saved[(L.TRIALS, f"{letter}{row}")], want[(L.TRIALS, f"{letter}{row}")] = (
-            cell.value,
-            value,
-        )
-    if saved:
-        check_everywhere(report, saved, want)
-
-
-def _first(values: Any) -> Any:
-    """An array's first value (a column of values, a numpy array or rows), as a Python value:
-    read in place, 100,000 trials are not copied for it."""
-    value = values[0]
-    if isinstance(value, (list, tuple)) or getattr(value, "ndim", 0):
-        value = value[0]
-    return value.item() if hasattr(value, "item") else value
-
-
-def _saved_cells(generator: Workbook) -> tuple[list[Ref], list[Ref]]:
-    """The generator's formula cells whose saved values are checked, on every sheet but the
-    Trials sheet's table (:func:`_check_trials` compares it) and the bid's dates when it is
-    dated the day it is opened (TODAY(): :func:`.saved_values.check_undated`); and apart, the
-    tornado's (the Uncertainty sheet's columns it fills)."""
-    everywhere, tornado = [], []
-    volatile = set()
-    if L.PRICING in generator.sheetnames and generator[L.PRICING][
-        L.bid_meta_cell("date")
-    ].value in (
-        None,
-        "",
-    ):
-        volatile = {(L.BID, L.CLIENT_HEAD_CELLS[k]) for k in ("date", "valid until")}
-    for ws in generator.worksheets:
-        if ws.title == L.TRIALS:
-            continue
-        unlocked = editable_cells(ws)
-        for key, cell in ws._cells.items():
-            if key in unlocked or not isinstance(cell.value, str) or cell_formula(cell) is None:
-                continue
-            if (ws.title, cell.coordinate) in volatile:
-                continue
-            in_tornado = ws.title == L.UNCERTAINTY and L.in_tornado(key[1])
-            (tornado if in_tornado else everywhere).append((ws.title, cell.coordinate))
-    return everywhere, tornado
 
 
 def _has_sheet_inputs(found: Workbook) -> bool:

@@ -9,14 +9,10 @@ from __future__ import annotations
 
 import datetime
 import math
-import zipfile
 from typing import Any
 
-from openpyxl.utils import get_column_letter
 from openpyxl.utils.datetime import to_excel
 
-from ...boundary.open_workbook import sheet_parts
-from ...boundary.untrusted import Census
 from ...workbook import layout as L
 from ..findings import Finding, Report
 from .compare import RESULT_REFS, RISK_RESULT_REFS, Expected, differences
@@ -24,13 +20,10 @@ from .compare import RESULT_REFS, RISK_RESULT_REFS, Expected, differences
 __all__ = [
     "STALE_RTOL",
     "as_serial",
-    "cells_twice",
     "check_cached",
     "check_everywhere",
     "check_risk_saved",
     "check_undated",
-    "empty_saved",
-    "number_syntax",
     "record",
 ]
 
@@ -208,70 +201,6 @@ def check_everywhere(
             f"{len(report.findings) - before} saved values elsewhere in the workbook disagree "
             "with its formulas (stale, or forged)"
         )
-
-
-def number_syntax(census: Census, package: zipfile.ZipFile) -> list[Finding]:
-    """A finding at each cell whose saved number is not in Excel's syntax (the census's
-    ``malformed_numbers``): whatever verify compares, another program reads another number."""
-    at = _cell_namer(package)
-    return [
-        Finding(
-            "number-syntax",
-            *at(part, row, column, "saved in the file"),
-            "a number as Excel writes one",
-            text,
-        )
-        for part, row, column, text in census.malformed_numbers
-    ]
-
-
-def cells_twice(census: Census, package: zipfile.ZipFile) -> list[Finding]:
-    """A finding at each cell a sheet writes twice (the census's ``cells_twice``)."""
-    at = _cell_namer(package)
-    return [
-        Finding(
-            "cell-twice", *at(part, row, column, "in the sheet's XML"), "one cell", "two copies"
-        )
-        for part, row, column in census.cells_twice
-    ]
-
-
-def empty_saved(census: Census, package: zipfile.ZipFile, generator: Any) -> list[Finding]:
-    """A formula cell saved with an empty value (``<v></v>``, of any type) where the formula
-    gives a number or a text, in a file a program calculated (its other formulas saved): a
-    preview shows the cell blank (a task's price blanked). The census reads an empty value
-    as none, as openpyxl does, so the numbers' check never sees it. Not one: a file with no
-    value saved at all (openpyxl's), the arrays the generator itself saves without values
-    (the Trials sheet's) and the Add-in sheet's results (blank without the add-in)."""
-    from ...workbook.cached_values import saved_whole
-
-    if not any(text for cells in census.formula_values.values() for _, text in cells.values()):
-        return []  # nothing saved anywhere: never calculated
-    arrays = getattr(generator, "cached_arrays", {})
-    unsaved = {(t, a) for t, found in arrays.items() if not saved_whole(found) for a in found}
-    at = _cell_namer(package)
-    findings = []
-    for part, cells in census.formula_values.items():
-        for (row, column), (_, text) in cells.items():
-            if text is None or text.strip():
-                continue
-            sheet, cell, what = at(part, row, column, "saved in the file")
-            want = getattr(generator, "cached", {}).get(sheet, {}).get(cell)
-            if sheet == L.ADDIN or (sheet, cell) in unsaved or want is None or want == "":
-                continue
-            findings.append(Finding("stale-values", sheet, cell, what, want, "an empty value"))
-    return findings
-
-
-def _cell_namer(package: zipfile.ZipFile):  # type: ignore[no-untyped-def]
-    """(part, row, column, where) → a finding's sheet, cell and what it is about."""
-    sheets = {part: sheet for sheet, part in sheet_parts(package).items()}
-
-    def at(part: str, row: int, column: int, where: str) -> tuple[str, str, str]:
-        sheet, cell = sheets.get(part, part), f"{get_column_letter(column)}{row}"
-        return sheet, cell, f"{sheet}!{cell}, {where}"
-
-    return at
 
 
 def check_undated(
