@@ -150,7 +150,7 @@ def test_no_header_is_cut(printed):
         assert all(word in inputs for word in label.split()), label
     # the Uncertainty table prints through its ranks: each input's label is the charts'
     printed_unc = L.UNC_COLUMNS[: L.UNC_COLUMNS.index("rank") + 1]
-    for sheet, labels in ((L.UNCERTAINTY, printed_unc), (L.MODEL, L.MODEL_COLUMNS)):
+    for sheet, labels in ((L.UNCERTAINTY, printed_unc), (L.MODEL, L.MODEL_COLUMNS.labels)):
         text = _text(printed, "ada", sheet)
         assert all(word in text for label in labels for word in label.split()), sheet
 

@@ -73,7 +73,7 @@ def entered_cell(
     spec = input_spec(symbol)
     there = conversion(entry.unit, spec.unit, spec.meaning)
     value, sigma = from_model_unit(symbol, entry.value, entry.sigma, entry.unit)
-    v, s = f"{L.VALUE_COL}{row}", f"{L.SIGMA_COL}{row}"
+    v, s = L.VALUE_COL(row), L.SIGMA_COL(row)
     k = f"{there.factor:.15g}"  # the digits a spreadsheet keeps of a literal
     if there.inverse:  # k/x and its first-order sigma k·dx/x²
         shown, spread = f"{k}/{v}", f"{k}*{s}/{v}^2"
@@ -84,7 +84,7 @@ def entered_cell(
     formula = f'=FIXED({shown},{dv})&" ± "&FIXED({spread},{ds})&{quoted(" " + entry.unit)}'
     shown_value = fixed(value, _decimals(value, product))
     words = f"{shown_value} ± {fixed(sigma, _decimals(sigma, stated))} {entry.unit}"
-    live(ws, f"{L.ENTERED_COL}{row}", formula, words)
+    live(ws, L.ENTERED_COL(row), formula, words)
 
 
 def entered_unit(formula: object) -> str | None:
@@ -100,10 +100,10 @@ def entered_side(ws: Worksheet, row: int, key: str, block: Block) -> None:
         return
     value, _ = block.typed(key)
     k = f"{conversion(unit, 'm', 'a length').factor:.15g}"
-    shown, v = f"{L.VALUE_COL}{row}/{k}", f"{L.VALUE_COL}{row}"
+    shown, v = f"{L.VALUE_COL(row)}/{k}", L.VALUE_COL(row)
     words = f"FIXED({shown},{_decimals_formula(shown)})&{quoted(' ' + unit)}"
     formula = f'=IF(ISNUMBER({v}),{words},"")'
-    live(ws, f"{L.ENTERED_COL}{row}", formula, f"{fixed(value, _decimals(value))} {unit}")
+    live(ws, L.ENTERED_COL(row), formula, f"{fixed(value, _decimals(value))} {unit}")
 
 
 def entered_side_unit(formula: object) -> str | None:

@@ -83,12 +83,10 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "free-standing plan). Units as given; fractions as decimals.",
     )
     record(ws, L.TITLE_CELL, f"Inputs: {scenario.project.name}")
-    header(ws, L.INPUT_FIRST_ROW - 1, L.INPUT_COLUMNS)
+    header(ws, L.INPUT_FIRST_ROW - 1, L.INPUT_COLUMNS.labels)
     for col in (L.VALUE_COL, L.SIGMA_COL):  # over the numbers, as they align
-        ws[f"{col}{L.INPUT_FIRST_ROW - 1}"].alignment = Alignment(
-            horizontal="right", wrap_text=True
-        )
-    ws[f"{L.SOURCE_COL}{L.INPUT_FIRST_ROW - 1}"].alignment = Alignment(
+        ws[col(L.INPUT_FIRST_ROW - 1)].alignment = Alignment(horizontal="right", wrap_text=True)
+    ws[L.SOURCE_COL(L.INPUT_FIRST_ROW - 1)].alignment = Alignment(
         horizontal="center", wrap_text=True
     )
     sigma_dv = DataValidation(type="decimal", operator="between", formula1="0", formula2=_MAX)
@@ -107,15 +105,18 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     correlation_table(ws, est)
     # the check is not wrapped: a verdict that changes with what is typed reads on into the
     # empty note and as-entered cells beside it, where a wrapped one was cut at its row's foot
-    widths(ws, A=7, B=10, D=14, E=13, F=14, G=10, H=21, I=14, K=26)
-    fit_rows(ws, {"C": 46, "J": 30}, L.INPUT_FIRST_ROW, last)
+    widths(ws, L.INPUT_COLUMNS)
+    wrapped_columns = (L.INPUT_COLUMNS.meaning, L.INPUT_COLUMNS.note)
+    fit_rows(ws, {c: c.width for c in wrapped_columns}, L.INPUT_FIRST_ROW, last)
     # the subtitle wrapped inside the columns every printed page repeats (wider, the pages
     # after the first printed a part of it)
     repeated = L.INPUT_TITLE_COLS.split(":")[1]
     wrapped(ws, L.SUBTITLE_CELL, repeated, LINE_POINTS)
     fit_row(ws, L.SUBTITLE_CELL, repeated)
     ws.row_dimensions[L.INPUT_FIRST_ROW - 1].height = 30
-    ws.freeze_panes = f"B{L.INPUT_FIRST_ROW}"  # each row's symbol in view beside its numbers
+    ws.freeze_panes = L.INPUT_COLUMNS.name(
+        L.INPUT_FIRST_ROW
+    )  # each row's symbol in view beside its numbers
     # the distribution columns print when the scenario uses them (else they read "normal")
     groups = len(est.scenario.correlation)
     last_col = L.ENTERED_COL if est.scenario.draws.is_paper else L.SPREAD_COLUMNS["moves with"]
@@ -123,7 +124,7 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     breaks = (L.CHECK_COL,) + (() if est.scenario.draws.is_paper else (L.SPREAD_FIRST_COL,))
     printed(
         ws,
-        f"{last_col}{L.correlation_row(groups)}",
+        last_col(L.correlation_row(groups)),
         landscape=True,
         title_rows=f"{L.INPUT_FIRST_ROW - 1}:{L.INPUT_FIRST_ROW - 1}",
         title_cols=L.INPUT_TITLE_COLS,
@@ -139,17 +140,19 @@ def _input_row(
     A's value is the formula length × width), its unit, source, rule, check and note."""
     scenario = est.scenario
     entry = scenario.inputs[spec.symbol]
-    value_ref = f"{L.VALUE_COL}{row}"
-    sigma_ref = f"{L.SIGMA_COL}{row}"
-    ws[f"A{row}"] = spec.symbol
-    ws[f"B{row}"] = spec.excel_name
-    ws[f"C{row}"] = spec.meaning
-    ws[f"D{row}"] = shown_unit(spec.unit, currency_of(ws))
+    value_ref = L.VALUE_COL(row)
+    sigma_ref = L.SIGMA_COL(row)
+    ws[L.INPUT_COLUMNS.symbol(row)] = spec.symbol
+    ws[L.INPUT_COLUMNS.name(row)] = spec.excel_name
+    ws[L.INPUT_COLUMNS.meaning(row)] = spec.meaning
+    ws[L.INPUT_COLUMNS.unit(row)] = shown_unit(spec.unit, currency_of(ws))
     ws[value_ref] = entry.value
     area = spec.symbol == "A" and scenario.block.given  # the block's length × width
     if area:
         live(ws, value_ref, f"={L.BLOCK_NAMES['length']}*{L.BLOCK_NAMES['width']}", entry.value)
-        ws[f"C{row}"] = "project area: the block's length × width (below); its sigma is editable"
+        ws[L.INPUT_COLUMNS.meaning(row)] = (
+            "project area: the block's length × width (below); its sigma is editable"
+        )
     ws[sigma_ref] = entry.sigma
     for ref, number in ((value_ref, entry.value), (sigma_ref, entry.sigma)):
         # typed in another unit: the model's number rounded for people (as typed in K)
@@ -158,14 +161,14 @@ def _input_row(
             if entry.unit is None
             else magnitude_format(number)
         )
-    text(ws[f"{L.SOURCE_COL}{row}"], entry.source or spec.paper_label)
-    ws[f"{L.SOURCE_COL}{row}"].alignment = Alignment(horizontal="center")
-    ws[f"H{row}"] = spec.rule
+    text(ws[L.SOURCE_COL(row)], entry.source or spec.paper_label)
+    ws[L.SOURCE_COL(row)].alignment = Alignment(horizontal="center")
+    ws[L.INPUT_COLUMNS.range(row)] = spec.rule
     _check_cell(ws, row, spec, entry)
-    text(ws[f"{L.NOTE_COL}{row}"], entry.note)
+    text(ws[L.NOTE_COL(row)], entry.note)
     entered_cell(ws, row, spec.symbol, entry, product=area)
     stated = entry.spread.kind in STATED  # its sigma is computed (spread_cells)
-    for ref in (f"{L.SOURCE_COL}{row}", f"{L.NOTE_COL}{row}"):
+    for ref in (L.SOURCE_COL(row), L.NOTE_COL(row)):
         editable(ws[ref])
     if not area:  # a block's area follows its length and width
         editable(ws[value_ref])
@@ -180,7 +183,7 @@ def _input_row(
 def _check_cell(ws: Worksheet, row: int, spec: InputSpec, entry: InputValue) -> None:
     """The row's verdict: missing, the rule the value, the sigma or the distribution breaks,
     a likely unit mistake (in ``estimate``'s words), or OK."""
-    value_ref, sigma_ref = f"{L.VALUE_COL}{row}", f"{L.SIGMA_COL}{row}"
+    value_ref, sigma_ref = L.VALUE_COL(row), L.SIGMA_COL(row)
     outside = f"outside its valid range: {spec.rule}, {LIMITS_RULE}; sigma ≥ 0"
     verdict = '"OK"'
     for _, test, words in reversed(implausible(spec.symbol)):
@@ -200,7 +203,7 @@ def _check_cell(ws: Worksheet, row: int, spec: InputSpec, entry: InputValue) -> 
         shown = PREFIX + mistake
     else:
         shown = "OK"
-    live(ws, f"{L.CHECK_COL}{row}", "=" + verdict, shown)
+    live(ws, L.CHECK_COL(row), "=" + verdict, shown)
 
 
 def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
@@ -217,10 +220,10 @@ def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "(the paper's continuous count)",
     }
     for key, row in L.BLOCK_ROWS.items():
-        cell = ws[f"{L.VALUE_COL}{row}"]
-        ws[f"A{row}"] = key
-        ws[f"B{row}"] = L.BLOCK_NAMES[key]
-        ws[f"C{row}"] = meanings[key]
+        cell = ws[L.VALUE_COL(row)]
+        ws[L.INPUT_COLUMNS.symbol(row)] = key
+        ws[L.INPUT_COLUMNS.name(row)] = L.BLOCK_NAMES[key]
+        ws[L.INPUT_COLUMNS.meaning(row)] = meanings[key]
         editable(cell)
         if key == "strips":
             cell.value = block.strips
@@ -228,7 +231,7 @@ def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
             dv.error = 'The strip rule is "whole" (strips as flown) or "paper".'
             dv.errorTitle = "strip rule"
         else:
-            ws[f"D{row}"] = "m"
+            ws[L.INPUT_COLUMNS.unit(row)] = "m"
             cell.value = getattr(block, key)
             entered_side(ws, row, key, block)
             cell.number_format = COUNT
@@ -239,5 +242,5 @@ def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         dv.add(cell.coordinate)
         ws.add_data_validation(dv)
         define(wb, L.BLOCK_NAMES[key], L.INPUTS_SHEET, cell.coordinate)
-        ws[f"C{row}"].alignment = WRAP
+        ws[L.INPUT_COLUMNS.meaning(row)].alignment = WRAP
         ws.row_dimensions[row].height = 30

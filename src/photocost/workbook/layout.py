@@ -12,6 +12,7 @@ from ..core.calibration import PRICED
 from ..core.catalogue import INPUTS, OUTPUTS, TASKS
 from ..core.limits import LIMITS
 from ..project.bid_terms import LIST_SLOTS
+from .address import Column, Columns, qualified
 
 __all__ = [
     "CHECKS",
@@ -46,7 +47,7 @@ SCENARIO_TEXT = "Scenario"  # the scenario file's text, for extract: hidden, nev
 #: the title
 TITLE_CELL, SUBTITLE_CELL = "A1", "A2"
 #: the column of the labels beside a sheet's settings (seed, delta, baseline, ...)
-SETTING_LABEL_COL = "A"
+SETTING_LABEL_COL = Column("A")
 
 
 def beside(cell: str) -> str:
@@ -80,27 +81,28 @@ def absolute(cell: str) -> str:
 
 # Inputs: one row per input from INPUT_FIRST_ROW, in catalogue order
 INPUT_FIRST_ROW = 5
-INPUT_COLUMNS = (
-    "symbol",
-    "name in formulas",
-    "meaning",
-    "unit",
-    "value",
-    "sigma (1σ)",
-    "source (R/E)",
-    "valid range",
-    "check",
-    "note",
-    "as entered",
+INPUT_COLUMNS = Columns(
+    symbol=Column("A", "symbol", 7),
+    name=Column("B", "name in formulas", 10),
+    meaning=Column("C", "meaning", 46),  # wrapped at its width, its rows fitted to it
+    unit=Column("D", "unit", 14),
+    value=Column("E", "value", 13),
+    sigma=Column("F", "sigma (1σ)", 14),
+    source=Column("G", "source (R/E)", 10),
+    range=Column("H", "valid range", 21),
+    check=Column("I", "check", 14),
+    note=Column("J", "note", 30),  # wrapped, as the meaning
+    entered=Column("K", "as entered", 26),
 )
-VALUE_COL, SIGMA_COL, SOURCE_COL, CHECK_COL, NOTE_COL = "E", "F", "G", "I", "J"
+VALUE_COL, SIGMA_COL, SOURCE_COL = INPUT_COLUMNS.value, INPUT_COLUMNS.sigma, INPUT_COLUMNS.source
+CHECK_COL, NOTE_COL = INPUT_COLUMNS.check, INPUT_COLUMNS.note
 #: printed across pages (issue 43: one page wide was 5 pt type), each begins with these
 INPUT_TITLE_COLS = "A:C"
 #: an input typed in another unit: its value and sigma in that unit, live (the unit last)
-ENTERED_COL = "K"
+ENTERED_COL = INPUT_COLUMNS.entered
 #: every input's value cell: a cleared one makes TPCOST #N/A, not a cost computed with 0
 _LAST_INPUT_ROW = INPUT_FIRST_ROW + len(INPUTS) - 1
-INPUT_VALUES = f"{INPUTS_SHEET}!${VALUE_COL}${INPUT_FIRST_ROW}:${VALUE_COL}${_LAST_INPUT_ROW}"
+INPUT_VALUES = qualified(INPUTS_SHEET, VALUE_COL.absolute_span(INPUT_FIRST_ROW, _LAST_INPUT_ROW))
 #: the block's length and width (optional: empty is the model's square), below the inputs
 BLOCK_ROWS = {
     "length": INPUT_FIRST_ROW + len(INPUTS) + 1,
@@ -110,34 +112,47 @@ BLOCK_ROWS = {
 BLOCK_NAMES = {"length": "BLOCK_L", "width": "BLOCK_W", "strips": "STRIPS"}  # fit the column
 #: each input's distribution (core.distributions), right of "as entered": its name (from the
 #: scenario), its own numbers (editable where the distribution uses them) and its group
-SPREAD_COLUMNS = {
-    "distribution": "L",
-    "min": "M",
-    "max": "N",
-    "P10": "O",
-    "P90": "P",
-    "moves with": "Q",
-}
-SPREAD_FIRST_COL = SPREAD_COLUMNS["distribution"]
+SPREAD_COLUMNS = Columns(
+    distribution=Column("L", "distribution", 12),
+    min=Column("M", "min", 9),
+    max=Column("N", "max", 9),
+    p10=Column("O", "P10", 9),
+    p90=Column("P", "P90", 9),
+    moves_with=Column("Q", "moves with", 14),
+)
+SPREAD_FIRST_COL = SPREAD_COLUMNS.distribution
 #: a distribution's numbers (core.distributions.Spread's fields) → their column's label above
 SPREAD_LABELS = {"min": "min", "max": "max", "p10": "P10", "p90": "P90"}
 #: the distribution's parameters computed from those numbers (beyond the printed columns), for
-#: the draws of the Trials sheet, the tornado and the sigma of a stated distribution
-PARAMETER_COLUMNS = {
-    "parameter 1": "S",  # lognormal μ; PERT α; metalog a1
-    "parameter 2": "T",  # lognormal s; PERT β; metalog a2
-    "parameter 3": "U",  # triangular (value − min)/(max − min); metalog a3
-    "lower bound": "V",  # the metalog's
-    "upper bound": "W",  # the metalog's ("" when bounded below only)
-    "mean": "X",  # the metalog's mean, by the nodes below
-}
+#: the draws of the Trials sheet, the tornado and the sigma of a stated distribution; 12 wide:
+#: "parameter" whole in its bold header, not broken "paramet / er"
+PARAMETER_COLUMNS = Columns(
+    parameter_1=Column("S", "parameter 1", 12),  # lognormal μ; PERT α; metalog a1
+    parameter_2=Column("T", "parameter 2", 12),  # lognormal s; PERT β; metalog a2
+    parameter_3=Column("U", "parameter 3", 12),  # triangular (value − min)/(max − min); a3
+    lower_bound=Column("V", "lower bound", 12),  # the metalog's
+    upper_bound=Column("W", "upper bound", 12),  # the metalog's ("" when bounded below only)
+    mean=Column("X", "mean", 12),  # the metalog's mean, by the nodes below
+)
 #: the metalog's quadrature (core.metalog.metalog_nodes): step, logit, p and weight per
 #: row from INPUT_FIRST_ROW, written when an input is quantile-given
-NODE_COLUMNS = ("Z", "AA", "AB", "AC")
+NODE_COLUMNS = Columns(
+    step=Column("Z", "step t"),
+    node=Column("AA", "node s"),
+    p=Column("AB", "node p"),
+    weight=Column("AC", "weight"),
+)
 #: the groups of inputs that move together: a heading row, then one row per group; the name in
 #: column A, its inputs in C, the rank correlation (editable) in E, the normal scores' in F
 CORRELATION_HEADING_ROW = BLOCK_ROWS["strips"] + 2
-CORRELATION_RANK_COL, CORRELATION_NORMAL_COL = "E", "F"
+CORRELATION_COLUMNS = Columns(
+    group=Column("A", "group"),
+    inputs=Column("C", "inputs that move together"),
+    rank=Column("E", "rank correlation"),
+    normal=Column("F", "normal scores' (the draws')"),
+)
+CORRELATION_RANK_COL = CORRELATION_COLUMNS.rank
+CORRELATION_NORMAL_COL = CORRELATION_COLUMNS.normal
 
 
 def correlation_row(group: int) -> int:
@@ -147,8 +162,15 @@ def correlation_row(group: int) -> int:
 
 # Model: one row per equation from MODEL_FIRST_ROW, in catalogue order
 MODEL_FIRST_ROW = 5
-MODEL_COLUMNS = ("equation", "symbol", "name in formulas", "meaning", "unit", "value")
-MODEL_VALUE_COL = "F"
+MODEL_COLUMNS = Columns(
+    equation=Column("A", "equation", 9),
+    symbol=Column("B", "symbol", 9),
+    name=Column("C", "name in formulas", 10),
+    meaning=Column("D", "meaning", 48),
+    unit=Column("E", "unit", 13),
+    value=Column("F", "value", 18),
+)
+MODEL_VALUE_COL = MODEL_COLUMNS.value
 
 # Uncertainty: one row per input from UNC_FIRST_ROW, its header frozen above it, then two
 # charts from UNC_CHART_ROW (below the table: above it they left one row of the table in view

@@ -36,22 +36,23 @@ def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "and width (the paper's square without).",
     )
     wrapped(ws, L.SUBTITLE_CELL, "F", 30)
-    header(ws, L.MODEL_FIRST_ROW - 1, L.MODEL_COLUMNS, numbers_from=len(L.MODEL_COLUMNS) - 1)
+    columns = L.MODEL_COLUMNS
+    header(ws, L.MODEL_FIRST_ROW - 1, columns.labels, numbers_from=len(columns) - 1)
     for i, spec in enumerate(OUTPUTS):
         row = L.output_row(i)
-        ws[f"A{row}"] = f"[{spec.equation}]" if spec.equation else None
-        ws[f"B{row}"] = spec.symbol
-        ws[f"C{row}"] = spec.excel_name
-        ws[f"D{row}"] = spec.meaning
-        ws[f"E{row}"] = shown_unit(spec.unit, currency_of(ws))
+        ws[columns.equation(row)] = f"[{spec.equation}]" if spec.equation else None
+        ws[columns.symbol(row)] = spec.symbol
+        ws[columns.name(row)] = spec.excel_name
+        ws[columns.meaning(row)] = spec.meaning
+        ws[columns.unit(row)] = shown_unit(spec.unit, currency_of(ws))
         formula = FORMULAS[spec.symbol]
         if spec.symbol == "TPCOST":  # the total, and all that reads it, only with every input
             formula = given_inputs_only(formula)
-        cell = live(ws, f"{L.MODEL_VALUE_COL}{row}", "=" + formula, est.outputs[spec.symbol])
+        cell = live(ws, columns.value(row), "=" + formula, est.outputs[spec.symbol])
         cell.number_format = number_format(spec.unit, est.outputs[spec.symbol], currency_of(ws))
-        define(wb, spec.excel_name, L.MODEL, f"{L.MODEL_VALUE_COL}{row}")
-    widths(ws, A=9, B=9, C=10, D=48, E=13, F=18)
-    ws.freeze_panes = f"A{L.MODEL_FIRST_ROW}"
+        define(wb, spec.excel_name, L.MODEL, columns.value(row))
+    widths(ws, columns)
+    ws.freeze_panes = columns.equation(L.MODEL_FIRST_ROW)
     header_row = f"{L.MODEL_FIRST_ROW - 1}:{L.MODEL_FIRST_ROW - 1}"
-    printed(ws, f"F{L.MODEL_FIRST_ROW + len(OUTPUTS) - 1}", title_rows=header_row)
+    printed(ws, columns.value(L.MODEL_FIRST_ROW + len(OUTPUTS) - 1), title_rows=header_row)
     protect(ws)

@@ -49,17 +49,17 @@ def _number_validation(spec: InputSpec, label: str, optional: bool) -> DataValid
 def spread_columns(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     """Every input's distribution cells, parameters, and a stated distribution's sigma."""
     scenario = est.scenario
-    header(ws, L.INPUT_FIRST_ROW - 1, list(L.SPREAD_COLUMNS), first_col=12)
+    header(ws, L.INPUT_FIRST_ROW - 1, L.SPREAD_COLUMNS.labels, first_col=L.SPREAD_FIRST_COL.index)
     groups = {s: g.name for g in scenario.correlation for s in g.inputs}
     nodes = False
     for i, spec in enumerate(INPUTS):
         row, entry = L.input_row(i), scenario.inputs[spec.symbol]
         spread, cells = entry.spread, InputCells(row)
-        ws[f"{L.SPREAD_COLUMNS['distribution']}{row}"] = spread.kind
-        text(ws[f"{L.SPREAD_COLUMNS['moves with']}{row}"], groups.get(spec.symbol))
+        ws[L.SPREAD_COLUMNS["distribution"](row)] = spread.kind
+        text(ws[L.SPREAD_COLUMNS["moves with"](row)], groups.get(spec.symbol))
         for key in PARAMETERS[spread.kind]:  # its editable cells
             label = L.SPREAD_LABELS[key]
-            cell = ws[f"{L.SPREAD_COLUMNS[label]}{row}"]
+            cell = ws[L.SPREAD_COLUMNS[label](row)]
             cell.value = getattr(spread, key)
             cell.number_format = input_format(spec.unit, entry.value, "$")
             editable(cell)
@@ -70,7 +70,7 @@ def spread_columns(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         for label, (formula, value) in parameter_cells(
             spec, cells, entry.value, entry.sigma, spread
         ).items():
-            cell = _formula(ws, f"{L.PARAMETER_COLUMNS[label]}{row}", formula, value)
+            cell = _formula(ws, L.PARAMETER_COLUMNS[label](row), formula, value)
             cell.font = COMPUTED_FONT
         _stated_sigma(ws, cells, entry)
         nodes |= TWINS[spread.kind].uses_nodes
@@ -82,12 +82,10 @@ def spread_columns(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         list(L.PARAMETER_COLUMNS),
         first_col=ws[f"{L.PARAMETER_COLUMNS['parameter 1']}1"].column,
     )
-    ws[f"{L.PARAMETER_COLUMNS['parameter 1']}{L.INPUT_FIRST_ROW - 2}"] = (
+    ws[L.PARAMETER_COLUMNS["parameter 1"](L.INPUT_FIRST_ROW - 2)] = (
         "computed from each distribution's numbers, for the draws (not printed) →"
     )
-    widths(ws, L=12, M=9, N=9, O=9, P=9, Q=14)
-    # "parameter" whole in its bold header, not broken "paramet / er"
-    widths(ws, **{column: 12 for column in L.PARAMETER_COLUMNS.values()})
+    widths(ws, L.SPREAD_COLUMNS, L.PARAMETER_COLUMNS)
 
 
 def _stated_sigma(ws: Worksheet, cells: InputCells, entry: InputValue) -> None:
@@ -95,7 +93,7 @@ def _stated_sigma(ws: Worksheet, cells: InputCells, entry: InputValue) -> None:
     formula = sigma_formula(cells, entry.spread)
     if formula is None:
         return
-    sigma = ws[f"{L.SIGMA_COL}{cells.row}"]
+    sigma = ws[L.SIGMA_COL(cells.row)]
     sigma = _formula(ws, sigma.coordinate, formula, entry.sigma)
     sigma.number_format, sigma.font = magnitude_format(entry.sigma), COMPUTED_FONT
 
@@ -111,20 +109,19 @@ def _formula(ws: Worksheet, coord: str, formula: str, value: float | str) -> Cel
 def _nodes(ws: Worksheet) -> None:
     """The metalog's quadrature: each step t (a constant), its node s and p, and its weight
     (formulas, as :func:`~photocost.core.metalog.metalog_nodes` computes them)."""
-    step_col, logit_col, p_col, weight_col = L.NODE_COLUMNS
-    first = ws[f"{step_col}1"].column
-    header(ws, L.INPUT_FIRST_ROW - 1, ["step t", "node s", "node p", "weight"], first_col=first)
-    ws[f"{step_col}{L.INPUT_FIRST_ROW - 2}"] = "the metalog's quadrature (its sd) →"
+    step_col, logit_col, p_col, weight_col = L.NODE_COLUMNS.letters
+    header(ws, L.INPUT_FIRST_ROW - 1, L.NODE_COLUMNS.labels, first_col=step_col.index)
+    ws[step_col(L.INPUT_FIRST_ROW - 2)] = "the metalog's quadrature (its sd) →"
     rows = zip(METALOG_STEPS, METALOG_NODES, METALOG_P, METALOG_WEIGHTS, strict=True)
     for k, (t, s, p, weight) in enumerate(rows):
         row = L.INPUT_FIRST_ROW + k
-        ws[f"{step_col}{row}"] = float(t)
-        t_ref, s_ref = f"{step_col}{row}", f"{logit_col}{row}"
+        ws[step_col(row)] = float(t)
+        t_ref, s_ref = step_col(row), logit_col(row)
         live(ws, s_ref, f"=8*SINH({t_ref})", float(s))
-        live(ws, f"{p_col}{row}", f"=1/(1+EXP(-{s_ref}))", float(p))
+        live(ws, p_col(row), f"=1/(1+EXP(-{s_ref}))", float(p))
         live(
             ws,
-            f"{weight_col}{row}",
+            weight_col(row),
             f"=EXP(-ABS({s_ref}))/(1+EXP(-ABS({s_ref})))^2*8*COSH({t_ref})*0.05",
             float(weight),
         )
@@ -135,26 +132,27 @@ def correlation_table(ws: Worksheet, est: Estimate) -> None:
     (editable, 0 to 1) and the normal scores' correlation 2·sin(π·r/6) the draws use."""
     groups = est.scenario.correlation
     heading = L.CORRELATION_HEADING_ROW
+    columns = L.CORRELATION_COLUMNS
     labels = {
-        "A": "group",
-        "C": "inputs that move together (the rank correlation of any two of a group's, from 0 "
-        "to 1, is editable)"
+        columns.group: columns.group.label,
+        columns.inputs: f"{columns.inputs.label} (the rank correlation of any two of a group's, "
+        "from 0 to 1, is editable)"
         if groups
-        else "inputs that move together: none, every input is drawn independently, as in the paper",
-        L.CORRELATION_RANK_COL: "rank correlation" if groups else None,
-        L.CORRELATION_NORMAL_COL: "normal scores' (the draws')" if groups else None,
+        else f"{columns.inputs.label}: none, every input is drawn independently, as in the paper",
+        columns.rank: columns.rank.label if groups else None,
+        columns.normal: columns.normal.label if groups else None,
     }
     for column, label in labels.items():
         if label is not None:
-            cell = ws[f"{column}{heading}"]
+            cell = ws[column(heading)]
             cell.value, cell.font = label, HEADER_FONT
             cell.alignment = Alignment(wrap_text=True, vertical="bottom")
     ws.row_dimensions[heading].height = 30
     for number, group in enumerate(groups, start=1):
         row = L.correlation_row(number)
-        text(ws[f"A{row}"], group.name)
-        text(ws[f"C{row}"], ", ".join(group.inputs))
-        rank = ws[f"{L.CORRELATION_RANK_COL}{row}"]
+        text(ws[L.CORRELATION_COLUMNS.group(row)], group.name)
+        text(ws[L.CORRELATION_COLUMNS.inputs(row)], ", ".join(group.inputs))
+        rank = ws[L.CORRELATION_RANK_COL(row)]
         rank.value = group.rank
         rank.number_format = "0.00"
         editable(rank)
@@ -166,7 +164,7 @@ def correlation_table(ws: Worksheet, est: Estimate) -> None:
         ws.add_data_validation(dv)
         normal = live(
             ws,
-            f"{L.CORRELATION_NORMAL_COL}{row}",
+            L.CORRELATION_NORMAL_COL(row),
             f"=IF({rank.coordinate}=1,1,2*SIN(PI()*{rank.coordinate}/6))",  # as core.draws
             group.normal,
         )

@@ -26,6 +26,7 @@ from ..core.metalog import (
     metalog_moments,
 )
 from . import layout as L
+from .address import Column, qualified
 from .array_reads import volatile
 
 __all__ = [
@@ -51,8 +52,8 @@ class InputCells:
 
     row: int
 
-    def _ref(self, column: str) -> str:
-        return f"{L.INPUTS_SHEET}!${column}${self.row}"
+    def _ref(self, column: Column) -> str:
+        return column(self.row).on(L.INPUTS_SHEET)
 
     @property
     def value(self) -> str:
@@ -74,7 +75,7 @@ def _nodes(first: int) -> tuple[str, str, str]:
     """The ranges of the metalog's nodes s, p and weights."""
     last = first + len(METALOG_STEPS) - 1
     return tuple(  # type: ignore[return-value]
-        f"{L.INPUTS_SHEET}!${c}${first}:${c}${last}" for c in L.NODE_COLUMNS[1:]
+        qualified(L.INPUTS_SHEET, c.absolute_span(first, last)) for c in L.NODE_COLUMNS.letters[1:]
     )
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Mapping
 from decimal import Decimal
 
 from openpyxl.chart.data_source import AxDataSource, StrRef
@@ -12,6 +13,7 @@ from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import FRACTION_UNIT
+from .address import Column
 from .layout import SUBTITLE_CELL, TITLE_CELL
 
 SHARE = "0.00"
@@ -176,7 +178,13 @@ def validate(ws: Worksheet, cell: str, low: float, high: float | None, what: str
     ws.add_data_validation(dv)
 
 
-def widths(ws: Worksheet, **columns: float) -> None:
+def widths(ws: Worksheet, *tables: Mapping[str, Column], **columns: float) -> None:
+    """Each column's width: those of the layout's column tables that have one, and any
+    given by letter."""
+    for table in tables:
+        for column in table.values():
+            if column.width is not None:
+                ws.column_dimensions[str(column)].width = column.width
     for letter, width in columns.items():
         ws.column_dimensions[letter].width = width
 
