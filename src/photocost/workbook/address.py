@@ -78,6 +78,10 @@ class Column(str):
         """``$E$12``."""
         return self(row).absolute
 
+    def fixed(self, row: int) -> str:
+        """The column absolute, the row relative: ``$E12`` (a row's copy of its own cells)."""
+        return f"${self}{row}"
+
     def span(self, first: int, last: int) -> str:
         """Rows ``first`` to ``last`` of the column: ``E5:E41``."""
         return self(first).to(self(last))

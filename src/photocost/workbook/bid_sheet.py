@@ -35,6 +35,7 @@ from ..project.contingency import coverage, terms_of
 from ..project.estimate import Estimate
 from ..project.units import ACRE, FOOT, INCH, MILE
 from . import layout as L
+from .address import Cell
 from .cached_values import live
 from .cells import Words, define, priced_names
 from .counted import COUNTED
@@ -56,6 +57,8 @@ from .style import (
 from .text_fit import LINE_POINTS, fit_row, row_points
 
 __all__ = ["bid_sheet"]
+
+_COL = L.CLIENT_COLUMNS
 
 _WIDTHS = {"A": 64.0, "B": 14.0, "C": 18.0}
 #: with unit prices, column B holds "292 photos at $130.34": wider, the page as wide
@@ -101,11 +104,11 @@ def _write(
     cell.alignment = WRAP
     if font is not None:
         cell.font = font
-    row = int(coord[1:])
-    columns = "ABC" if span else coord[0]
+    row = Cell(coord).row
+    columns = _COL.letters if span else (Cell(coord).column,)
     width = sum(ws.column_dimensions[c].width for c in columns)
     if span:
-        ws.merge_cells(f"A{row}:C{row}")
+        ws.merge_cells(_COL.item(row).to(_COL.amount(row)))
     size, bold = (font.sz or 11, bool(font.b)) if font is not None else (11, False)
     height = row_points(words.shown, width, size, bold)
     # a title's 14 pt line is 21 pt tall: the default row cut the firm's name at its foot
@@ -134,20 +137,20 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
 
     rows = L.CLIENT_ROWS
     _prices(wb, ws, est, rows, money)
-    _write(ws, f"A{rows['risk']}", _risk_as_chosen(est, trials))
+    _write(ws, _COL.item(rows["risk"]), _risk_as_chosen(est, trials))
 
     header(ws, rows["assumptions"], ["Assumptions", "", ""])
-    _write(ws, f"A{rows['assumptions'] + 1}", _assumptions(est))
+    _write(ws, _COL.item(rows["assumptions"] + 1), _assumptions(est))
     header(ws, rows["exclusions"], ["Exclusions", "", ""])
-    _write(ws, f"A{rows['exclusions'] + 1}", _exclusions(est))
+    _write(ws, _COL.item(rows["exclusions"] + 1), _exclusions(est))
     header(ws, rows["schedule"], ["Schedule", "", ""])
-    _write(ws, f"A{rows['schedule'] + 1}", _schedule(est, x, y))
+    _write(ws, _COL.item(rows["schedule"] + 1), _schedule(est, x, y))
     header(ws, rows["terms"], ["Terms", "", ""])
     days = L.detail_ref("valid for (days)")
     payment = Words().text(L.detail_ref("payment terms"), terms.payment_terms)
     validity = Words("This bid is valid for ").count(days, terms.valid_days, " day", " days")
     validity.say(" from its date.")
-    _write(ws, f"A{rows['terms'] + 1}", _listed([Item(payment), Item(validity)], ""))
+    _write(ws, _COL.item(rows["terms"] + 1), _listed([Item(payment), Item(validity)], ""))
     _acceptance(ws, est, rows["acceptance"])
 
     _pages(ws, rows)
@@ -182,16 +185,16 @@ def _pages(ws: Worksheet, rows: dict[str, int]) -> None:
     for r in range(1, rows["end"] + 1):  # a row between parts: a gap, not a blank band
         if not ws.row_dimensions[r].hidden and all(c.value is None for c in ws[r][:3]):
             ws.row_dimensions[r].height = GAP_POINTS
-    wide = columns_points(ws, "A", "C")
+    wide = columns_points(ws, _COL.item, _COL.amount)
     scale = min(1.0, PAGE_POINTS[False][0] / wide)  # the scale the page's width allows
     if min(scale, PAGE_POINTS[False][1] / _height(ws, 1, rows["end"])) >= MIN_SCALE:
-        printed(ws, f"C{rows['end']}", pages_tall=1)
+        printed(ws, _COL.amount(rows["end"]), pages_tall=1)
         return
     room = PAGE_POINTS[False][1] / scale
     starts = [rows[part] for part in _SECTIONS[:-1]]  # acceptance alone is not a page
     fits = [row for row in starts if _height(ws, 1, row - 1) <= room]
     breaks = fits[-1:] or starts[:1]
-    printed(ws, f"C{rows['end']}", pages_tall=0)
+    printed(ws, _COL.amount(rows["end"]), pages_tall=0)
     for row in breaks:
         ws.row_breaks.append(Break(id=row - 1))
 
@@ -211,9 +214,9 @@ def _letterhead(ws: Worksheet, est: Estimate) -> None:
     ws[L.CLIENT_BID_WORD_CELL].font = TITLE_FONT
     number, dated, until = (L.CLIENT_HEAD_CELLS[k] for k in ("number", "date", "valid until"))
     for coord, label in ((number, "bid no."), (dated, "date"), (until, "valid until")):
-        ws[f"B{coord[1:]}"] = label
-        ws[f"B{coord[1:]}"].font = HEADER_FONT
-        ws[f"B{coord[1:]}"].alignment = Alignment(vertical="top")
+        ws[_COL.detail(Cell(coord).row)] = label
+        ws[_COL.detail(Cell(coord).row)].font = HEADER_FONT
+        ws[_COL.detail(Cell(coord).row)].alignment = Alignment(vertical="top")
     _write(ws, number, _ref(L.detail_ref("bid number"), terms.number), span=False)
     date_ref = L.bid_meta_ref("date")
     day = datetime.date.fromisoformat(terms.date) if terms.date else datetime.date.today()
@@ -352,7 +355,7 @@ def _scheduled(
         .number(each, schedule[2] if schedule else 0.0, 2)
     )
     words = Words().when(f"({count})>0", schedule is not None, shown)
-    live(ws, f"B{row}", "=" + words.expression, words.shown).alignment = Alignment(
+    live(ws, _COL.detail(row), "=" + words.expression, words.shown).alignment = Alignment(
         horizontal="right"
     )
     return f"=IF(({count})>0,ROUND(({count})*{each},2),ROUND({price},0))"
@@ -364,7 +367,7 @@ def _prices(wb: Workbook, ws: Worksheet, est: Estimate, rows: dict, money: str) 
     priced = client_bid(est, terms)
     head = L.CLIENT_FIRST_PRICE_ROW - 1
     header(ws, head, ["Prices", "", f"amount ({terms.currency})"])
-    ws[f"C{head}"].alignment = Alignment(horizontal="right", wrap_text=True)
+    ws[_COL.amount(head)].alignment = Alignment(horizontal="right", wrap_text=True)
     factor = (
         ""
         if terms.show_markups
@@ -383,43 +386,43 @@ def _prices(wb: Workbook, ws: Worksheet, est: Estimate, rows: dict, money: str) 
     # the rounding's residue: the lines add up to the bid in whole units
     residue = list(TASKS).index(LUMP_SUM_TASK) if terms.unit_prices else 0
     if terms.unit_prices:
-        ws[f"B{head}"] = "quantity × unit price"
-        ws[f"B{head}"].alignment = Alignment(horizontal="right")
+        ws[_COL.detail(head)] = "quantity × unit price"
+        ws[_COL.detail(head)].alignment = Alignment(horizontal="right")
     for i, (source, words, line) in enumerate(
         zip(sources, descriptions, priced.lines, strict=True)
     ):
         row = first + i
-        ws[f"A{row}"] = words
+        ws[_COL.item(row)] = words
         formula = f"=ROUND({source}{factor if i < len(TASKS) else ''},0)"
         if i == residue:
             if terms.unit_prices:
-                ws[f"B{row}"] = "lump sum"
-                ws[f"B{row}"].alignment = Alignment(horizontal="right")
-            others = [f"C{r}" for r in range(first, last + 1) if r != row]
+                ws[_COL.detail(row)] = "lump sum"
+                ws[_COL.detail(row)].alignment = Alignment(horizontal="right")
+            others = [_COL.amount(r) for r in range(first, last + 1) if r != row]
             formula = f"=ROUND({L.BID_TOTAL_NAME},0)-SUM({','.join(others)})"
         elif terms.unit_prices and i < len(TASKS) and list(TASKS)[i] in QUANTITIES:
             formula = _scheduled(ws, row, list(TASKS)[i], f"{source}{factor}", est, priced, i)
-        live(ws, f"C{row}", formula, line[2]).number_format = money
+        live(ws, _COL.amount(row), formula, line[2]).number_format = money
     sub, tax, total = rows["subtotal"], rows["tax"], rows["total"]
-    ws[f"A{sub}"] = "Subtotal"
-    live(ws, f"C{sub}", f"=SUM(C{first}:C{sub - 1})", priced.subtotal)
+    ws[_COL.item(sub)] = "Subtotal"
+    live(ws, _COL.amount(sub), f"=SUM({_COL.amount.span(first, sub - 1)})", priced.subtotal)
     name, rate = L.detail_ref("tax name"), L.detail_ref("tax rate")
     tax_words = (
         Words().text(name, terms.tax_name).say(" (").number(f"100*{rate}", 100 * terms.tax_rate, 1)
     )
     # no tax line at a rate of 0: its words empty, its amount shown as nothing
     no_tax = Words().when(f"{rate}<>0", terms.tax_rate != 0, tax_words.say(" %)"))
-    _write(ws, f"A{tax}", no_tax, span=False)
-    live(ws, f"C{tax}", f"=ROUND(C{sub}*{rate},2)", priced.tax)
-    ws[f"A{total}"] = "Total"
-    live(ws, f"C{total}", f"=C{sub}+C{tax}", priced.total)
+    _write(ws, _COL.item(tax), no_tax, span=False)
+    live(ws, _COL.amount(tax), f"=ROUND({_COL.amount(sub)}*{rate},2)", priced.tax)
+    ws[_COL.item(total)] = "Total"
+    live(ws, _COL.amount(total), f"={_COL.amount(sub)}+{_COL.amount(tax)}", priced.total)
     for row in (sub, tax, total):
-        ws[f"C{row}"].number_format = money
-    ws[f"C{tax}"].number_format = money.rsplit(";", 1)[0] + ";"  # zero: nothing
-    for col in "ABC":
-        ws[f"{col}{sub}"].border = _RULE
-    ws[f"A{total}"].font = ws[f"C{total}"].font = TITLE_FONT
-    define(wb, L.BID_PAYABLE_NAME, L.BID, f"C{total}")
+        ws[_COL.amount(row)].number_format = money
+    ws[_COL.amount(tax)].number_format = money.rsplit(";", 1)[0] + ";"  # zero: nothing
+    for column in _COL.letters:
+        ws[column(sub)].border = _RULE
+    ws[_COL.item(total)].font = ws[_COL.amount(total)].font = TITLE_FONT
+    define(wb, L.BID_PAYABLE_NAME, L.BID, _COL.amount(total))
 
 
 def _risk(est: Estimate, trials: int) -> Words:
@@ -530,23 +533,27 @@ def _acceptance(ws: Worksheet, est: Estimate, row: int) -> None:
     who = Words("Accepted for ").text(
         f'IF({client}="","the client",{client})', project.client or "the client"
     )
-    _write(ws, f"A{row + 1}", who.say(":"), span=False)
+    _write(ws, _COL.item(row + 1), who.say(":"), span=False)
     ours = Words("For ").text(f'IF({firm}="","the firm",{firm})', bidder.name or "the firm")
-    _write(ws, f"B{row + 1}", ours.say(":"), span=False)
-    ws.merge_cells(f"B{row + 1}:C{row + 1}")
+    _write(ws, _COL.detail(row + 1), ours.say(":"), span=False)
+    ws.merge_cells(_COL.detail(row + 1).to(_COL.amount(row + 1)))
     ws.row_dimensions[row + 1].height = None  # measured again, the firm's line at B to C
-    fit_row(ws, f"A{row + 1}", "A")
-    fit_row(ws, f"B{row + 1}", "C")
+    fit_row(ws, _COL.item(row + 1), _COL.item)
+    fit_row(ws, _COL.detail(row + 1), _COL.amount)
     estimator = L.bid_meta_ref("estimator")
     named = Words("Name and title: ").text(
         f'IF({estimator}="","{_LINE}",{estimator})', terms.estimator or _LINE
     )
     for i, label in enumerate(("Signature", "Name and title", "Date")):  # the same both sides
         r = row + 2 + i
-        ws[f"A{r}"] = f"{label}: {_LINE}"
+        ws[_COL.item(r)] = f"{label}: {_LINE}"
         ours = named if i == 1 else Words(f"{label}: {_LINE}")
-        _write(ws, f"B{r}", ours, span=False)
-        ws.merge_cells(f"B{r}:C{r}")
+        _write(ws, _COL.detail(r), ours, span=False)
+        ws.merge_cells(_COL.detail(r).to(_COL.amount(r)))
         ws.row_dimensions[r].height = 24
-        fit_row(ws, f"B{r}", "C")  # a long name and title wraps inside its two columns
-        ws[f"A{r}"].alignment = ws[f"B{r}"].alignment = Alignment(vertical="bottom", wrap_text=True)
+        fit_row(
+            ws, _COL.detail(r), _COL.amount
+        )  # a long name and title wraps inside its two columns
+        ws[_COL.item(r)].alignment = ws[_COL.detail(r)].alignment = Alignment(
+            vertical="bottom", wrap_text=True
+        )

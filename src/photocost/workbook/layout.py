@@ -12,7 +12,7 @@ from ..core.calibration import PRICED
 from ..core.catalogue import INPUTS, OUTPUTS, TASKS
 from ..core.limits import LIMITS
 from ..project.bid_terms import LIST_SLOTS
-from .address import Column, Columns, qualified
+from .address import Cell, Column, Columns, qualified
 
 __all__ = [
     "CHECKS",
@@ -176,33 +176,48 @@ MODEL_VALUE_COL = MODEL_COLUMNS.value
 # charts from UNC_CHART_ROW (below the table: above it they left one row of the table in view
 # on a 1366 × 768 screen, issue 38)
 UNC_FIRST_ROW = 6
-UNC_COLUMNS = (
-    "input",
-    "value",
-    "sigma",
-    "step",
-    "TPCOST stepped",
-    "partial ∂TPCOST/∂x",
-    "partial × sigma",
-    "(partial × sigma)²",
-    "share %",
-    "rank",
-    "label",
+UNC_TABLE = Columns(
+    input=Column("A", "input", 15),
+    value=Column("B", "value", 13),
+    sigma=Column("C", "sigma", 11),
+    step=Column("D", "step", 11),
+    stepped=Column("E", "TPCOST stepped", 13),
+    partial=Column("F", "partial ∂TPCOST/∂x", 15),
+    term=Column("G", "partial × sigma", 13),
+    squared=Column("H", "(partial × sigma)²", 12),
+    share=Column("I", "share %", 9),
+    rank=Column("J", "rank", 6),
+    label=Column("K", "label", 44),
 )
-SHARE_COL, RANK_COL, LABEL_COL = "I", "J", "K"
-SORTED_COLS = ("L", "M", "N")  # rank, input, share: the chart's data, largest first
-SORTED_LABEL_COL = "O"  # the input's label, beside the sorted share
+UNC_COLUMNS = UNC_TABLE.labels
+SHARE_COL, RANK_COL, LABEL_COL = UNC_TABLE.share, UNC_TABLE.rank, UNC_TABLE.label
+#: the contribution table sorted by share, largest first (the share chart's data), and the
+#: input's label beside the sorted share
+SORTED_SHARES = Columns(
+    rank=Column("L", "rank", 6),
+    symbol=Column("M", "input", 8),
+    share=Column("N", "share %", 9),
+    label=Column("O", "label", 44),
+)
+SORTED_COLS = (SORTED_SHARES.rank, SORTED_SHARES.symbol, SORTED_SHARES.share)
+SORTED_LABEL_COL = SORTED_SHARES.label
 #: the tornado, one row per input: the band's low and high input, TPCOST there, the swing
 #: and its rank; then sorted, largest swing first: rank, label, the two changes of TPCOST
-TORNADO_COLUMNS = {
-    "low input": "Q",
-    "high input": "R",
-    "TPCOST low": "S",
-    "TPCOST high": "T",
-    "swing": "U",
-    "rank": "V",
-}
-TORNADO_SORTED_COLS = ("X", "Y", "Z", "AA")
+TORNADO_COLUMNS = Columns(
+    low_input=Column("Q", "low input", 13),
+    high_input=Column("R", "high input", 13),
+    tpcost_low=Column("S", "TPCOST low", 13),
+    tpcost_high=Column("T", "TPCOST high", 13),
+    swing=Column("U", "swing", 12),
+    rank=Column("V", "rank", 6),
+)
+TORNADO_SORTED = Columns(
+    rank=Column("X", "rank", 6),
+    label=Column("Y", "input", 44),
+    low=Column("Z", "TPCOST change at −1σ", 16),
+    high=Column("AA", "TPCOST change at +1σ", 16),
+)
+TORNADO_SORTED_COLS = TORNADO_SORTED.letters
 #: the inputs each chart shows, largest first (at most; those with a share or a swing)
 CHART_INPUTS = 12
 REEVAL_FIRST_COL = 30  # column AD: the re-evaluations' outputs, one row per stepped input
@@ -291,15 +306,15 @@ UNC_CHART_CM = 12.5  # tall enough for every label at 9 pt (at 10.5 cm LibreOffi
 UNC_CHART_LAST_ROW = UNC_CHART_ROW + 24  # the charts' height in rows
 
 
-def block_columns(first_col: int) -> dict[str, str]:
-    """A re-evaluation block from ``first_col``: output's defined name → its column letter."""
-    return {spec.excel_name: get_column_letter(first_col + i) for i, spec in enumerate(OUTPUTS)}
+def block_columns(first_col: int) -> dict[str, Column]:
+    """A re-evaluation block from ``first_col``: output's defined name → its column."""
+    return {spec.excel_name: Column(first_col + i) for i, spec in enumerate(OUTPUTS)}
 
 
-#: the error routine's re-evaluation block: output's defined name → its column letter
-REEVAL_COLUMNS: dict[str, str] = block_columns(REEVAL_FIRST_COL)
+#: the error routine's re-evaluation block: output's defined name → its column
+REEVAL_COLUMNS: dict[str, Column] = block_columns(REEVAL_FIRST_COL)
 #: TPCOST there: what each partial of the Uncertainty sheet is a difference from
-SMOOTH_TPCOST = f"${REEVAL_COLUMNS['TPCOST']}${SMOOTH_ROW}"
+SMOOTH_TPCOST = REEVAL_COLUMNS["TPCOST"].absolute(SMOOTH_ROW)
 
 
 #: where the workbook keeps each input's value and sigma, each output, sigma and each share:
@@ -383,7 +398,11 @@ def detail_ref(label: str) -> str:
 # prices (one row per task, then the markups when they are shown), subtotal, tax and total,
 # then the risk in words, assumptions, exclusions, schedule, terms and acceptance
 BID_PAYABLE_NAME = "BID_PAYABLE"
-CLIENT_AMOUNT_COL = "C"
+#: the client's Bid: what each line is, its details (a quantity × unit price, a label), amount
+CLIENT_COLUMNS = Columns(
+    item=Column("A", "item"), detail=Column("B", "detail"), amount=Column("C", "amount")
+)
+CLIENT_AMOUNT_COL = CLIENT_COLUMNS.amount
 CLIENT_HEAD_CELLS = {"number": "C2", "date": "C3", "valid until": "C4"}
 #: the letterhead: the firm and its details (the rows printed on every page), "BID" beside it
 CLIENT_LETTERHEAD = {"firm": "A1", "address": "A2", "registration": "A3", "contact": "A4"}
@@ -523,7 +542,25 @@ RISK_SEED_USED_CELL, SEED_USED_NAME = (
     "C4",
     "RISK_SEED_USED",
 )  # the rule of the exclusion, beside the count
-RISK_LAST_COL = "G"  # the settings' notes and the printed page end here
+RISK_LAST_COL = Column("G")  # the settings' notes and the printed page end here
+#: the settings, the statistics and the answers: what each row is, Monte Carlo, the normal
+RISK_TABLE = Columns(
+    what=Column("A", "what", 42),
+    trials=Column("B", "Monte Carlo", 15),
+    normal=Column("C", "normal approximation", 22),
+)
+#: the S-curve's data (and its marks' points below it), and the histogram's bins
+RISK_CURVE_COLUMNS = Columns(
+    p=Column("I", "probability", 12),
+    trials=Column("J", "Monte Carlo", 14),
+    normal=Column("K", "normal", 14),
+)
+RISK_BIN_COLUMNS = Columns(
+    low=Column("M", "from", 12),
+    high=Column("N", "to", 12),
+    trials=Column("O", "trials", 8),
+    normal=Column("P", "normal", 8),
+)
 RISK_CURVE_CHART_CELL, RISK_HISTOGRAM_CELL = "A33", "A52"  # the charts' top-left corners
 #: what moves the cost in the trials: a heading, then the inputs of the largest rank
 #: correlations with TPCOST (label, rank correlation, the linear share), and their chart
@@ -544,9 +581,9 @@ RISK_ANSWERS = (
 )  # fmt: skip
 
 
-def risk_answer_cell(answer: str, column: str = "B") -> str:
+def risk_answer_cell(answer: str, column: str = RISK_TABLE.trials) -> Cell:
     """The Risk sheet's cell of one of :data:`RISK_ANSWERS`."""
-    return f"{column}{RISK_ANSWER_FIRST_ROW + RISK_ANSWERS.index(answer)}"
+    return Column(column)(RISK_ANSWER_FIRST_ROW + RISK_ANSWERS.index(answer))
 
 
 RISK_CURVE_FIRST_ROW = 5  # chart data from here: columns I (p), J (Monte Carlo), K (normal)
@@ -558,23 +595,23 @@ RISK_MARKS = ("priced", "break_even")
 RISK_BINS = 20
 RISK_BIN_FIRST_ROW = 5  # histogram bins, in columns M (from), N (to), O (trials), P (normal)
 #: the bins' width: a round amount (1, 2, 2.5 or 5 times a power of ten), below the bins
-RISK_BIN_WIDTH_CELL = f"N{RISK_BIN_FIRST_ROW + RISK_BINS + 1}"
-RISK_BIN_WIDTH_LABEL_CELL = f"M{RISK_BIN_FIRST_ROW + RISK_BINS + 1}"
+RISK_BIN_WIDTH_CELL = RISK_BIN_COLUMNS.high(RISK_BIN_FIRST_ROW + RISK_BINS + 1)
+RISK_BIN_WIDTH_LABEL_CELL = RISK_BIN_COLUMNS.low(RISK_BIN_FIRST_ROW + RISK_BINS + 1)
 
 
-def risk_stat_cell(stat: str, column: str = "B") -> str:
+def risk_stat_cell(stat: str, column: str = RISK_TABLE.trials) -> Cell:
     """The Risk sheet's cell of one statistic: Monte Carlo in B, normal approximation in C."""
-    return f"{column}{RISK_STATS_FIRST_ROW + RISK_STATS.index(stat)}"
+    return Column(column)(RISK_STATS_FIRST_ROW + RISK_STATS.index(stat))
 
 
 RISK_REFS = {
     "excluded trials": (RISK, RISK_EXCLUDED_CELL),
     "trials kept": (RISK, RISK_KEPT_CELL),
     **{f"Monte Carlo {stat}": (RISK, risk_stat_cell(stat)) for stat in RISK_STATS},
-    "Monte Carlo at the chosen percentile": (RISK, f"B{RISK_CHOSEN_ROW}"),
+    "Monte Carlo at the chosen percentile": (RISK, RISK_TABLE.trials(RISK_CHOSEN_ROW)),
     "share covered by the normal P80": (RISK, RISK_COVERAGE_CELL),
     **{f"at the bid's price: {a}": (RISK, risk_answer_cell(a)) for a in RISK_ANSWERS},
-    "at the bid's price: high": (RISK, risk_answer_cell("low", "C")),
+    "at the bid's price: high": (RISK, risk_answer_cell("low", RISK_TABLE.normal)),
 }
 
 #: where the sheets of a fixed size stop printing (the others end at their last row)

@@ -51,6 +51,8 @@ from .style import (
 
 __all__ = ["risk_sheet"]
 
+_T, _CURVE, _BINS = L.RISK_TABLE, L.RISK_CURVE_COLUMNS, L.RISK_BIN_COLUMNS
+
 MC_COLOUR, NORMAL_COLOUR = CHART_BLUE, CHART_ORANGE
 _Z = {"P10": "NORMSINV(0.1)", "P50": "0", "P80": "NORMSINV(0.8)", "P90": "NORMSINV(0.9)"}
 _NORMAL = NormalDist()
@@ -72,43 +74,51 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult, percentile: 
         numbers_from=1,
     )
     for stat in L.RISK_STATS:
-        row = int(L.risk_stat_cell(stat)[1:])
-        ws[f"A{row}"] = stat
+        row = L.row_of(L.risk_stat_cell(stat))
+        ws[_T.what(row)] = stat
         if stat == "mean":
-            live(ws, f"B{row}", f"=AVERAGE({kept})", mc.mean)
-            live(ws, f"C{row}", f"={tpcost}", est.total)
+            live(ws, _T.trials(row), f"=AVERAGE({kept})", mc.mean)
+            live(ws, _T.normal(row), f"={tpcost}", est.total)
         elif stat == "sd":
-            live(ws, f"B{row}", f"=STDEV({kept})", mc.sd)
-            live(ws, f"C{row}", f"={sigma}", est.sigma)
+            live(ws, _T.trials(row), f"=STDEV({kept})", mc.sd)
+            live(ws, _T.normal(row), f"={sigma}", est.sigma)
         else:
             p = int(stat[1:]) / 100
-            live(ws, f"B{row}", f"={counted_percentile(f'{p:g}')}", shown(mc.percentile(100 * p)))
-            live(ws, f"C{row}", f"={tpcost}+{_Z[stat]}*{sigma}", _normal_at(est, p))
-        ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = money
+            live(
+                ws,
+                _T.trials(row),
+                f"={counted_percentile(f'{p:g}')}",
+                shown(mc.percentile(100 * p)),
+            )
+            live(ws, _T.normal(row), f"={tpcost}+{_Z[stat]}*{sigma}", _normal_at(est, p))
+        ws[_T.trials(row)].number_format = ws[_T.normal(row)].number_format = money
     chosen, row = L.RISK_CHOSEN_P_CELL, L.RISK_CHOSEN_ROW
-    ws[f"A{int(chosen[1:])}"] = "a percentile of your choice (1 to 99)"
+    ws[_T.what(L.row_of(chosen))] = "a percentile of your choice (1 to 99)"
     ws[chosen] = percentile
     editable(ws[chosen])
     dv = DataValidation(type="decimal", operator="between", formula1="1", formula2="99")
     dv.error, dv.errorTitle, dv.showErrorMessage = "A percentile is 1 to 99.", "percentile", True
     dv.add(chosen)
     ws.add_data_validation(dv)
-    ws[f"A{row}"] = f"{tpcost} at that percentile"
+    ws[_T.what(row)] = f"{tpcost} at that percentile"
     p = percentile / 100
-    live(ws, f"B{row}", f"={counted_percentile(f'{chosen}/100')}", shown(mc.percentile(100 * p)))
-    live(ws, f"C{row}", f"={tpcost}+NORMSINV({chosen}/100)*{sigma}", _normal_at(est, p))
-    ws[f"B{row}"].number_format = ws[f"C{row}"].number_format = money
+    live(
+        ws, _T.trials(row), f"={counted_percentile(f'{chosen}/100')}", shown(mc.percentile(100 * p))
+    )
+    live(ws, _T.normal(row), f"={tpcost}+NORMSINV({chosen}/100)*{sigma}", _normal_at(est, p))
+    ws[_T.trials(row)].number_format = ws[_T.normal(row)].number_format = money
     cover = L.RISK_COVERAGE_CELL
+    sentence = L.row_of(cover) + 1  # the coverage in words, across the page below it
     cur, m = L.bid_meta_ref("currency"), currency_of(ws)
     p80 = L.risk_stat_cell("P80", "C")
     normal_p80 = _normal_at(est, 0.8)
     covered = mc.share_at_most(normal_p80)
-    ws[f"A{cover[1:]}"] = "share of the trials the normal P80 covers"
+    ws[_T.what(L.row_of(cover))] = "share of the trials the normal P80 covers"
     live(ws, cover, f"={share_at_most(p80)}", covered)
     ws[cover].number_format = "0.0%"
     live(
         ws,
-        f"A{int(cover[1:]) + 1}",
+        _T.what(sentence),
         f'="The normal approximation\'s P80 of "&{cur}&FIXED({p80},0)&" covers "'
         f'&FIXED(100*{cover},1)&" % of the "&FIXED({COUNTED},0)&" trials; the trials\' '
         f'P80 is "&{cur}&FIXED({L.risk_stat_cell("P80")},0)&"."',
@@ -118,23 +128,35 @@ def _statistics(ws: Worksheet, est: Estimate, mc: MonteCarloResult, percentile: 
         f"{fixed(100 * covered, 1)} % of the {fixed(mc.counted)} trials; the trials' P80 is "
         f"{m}{fixed(mc.percentile(80))}.",
     )
-    ws[f"A{int(cover[1:]) + 1}"].alignment = WRAP
-    ws.merge_cells(f"A{int(cover[1:]) + 1}:G{int(cover[1:]) + 1}")
-    ws.row_dimensions[int(cover[1:]) + 1].height = 30
+    ws[_T.what(sentence)].alignment = WRAP
+    ws.merge_cells(_T.what(sentence).to(L.RISK_LAST_COL(sentence)))
+    ws.row_dimensions[sentence].height = 30
 
 
 def _curve_data(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> tuple[int, int]:
     """Percentiles of the trials and of the normal approximation (the S-curve's data)."""
     first = L.RISK_CURVE_FIRST_ROW
     tpcost, sigma = priced_names(est)
-    header(ws, first - 1, ("probability", "Monte Carlo", "normal"), first_col=9, numbers_from=0)
+    header(ws, first - 1, _CURVE.labels, first_col=_CURVE.p.index, numbers_from=0)
     for k, p in enumerate(L.RISK_CURVE_PERCENTILES):
         row = first + k
-        ws[f"I{row}"] = p / 100
-        live(ws, f"J{row}", f"={counted_percentile(f'I{row}')}", shown(mc.percentile(p)))
-        live(ws, f"K{row}", f"=NORMINV(I{row},{tpcost},{sigma})", _normal_at(est, p / 100))
-        ws[f"I{row}"].number_format = "0%"
-        ws[f"J{row}"].number_format = ws[f"K{row}"].number_format = money_format(currency_of(ws))
+        ws[_CURVE.p(row)] = p / 100
+        live(
+            ws,
+            _CURVE.trials(row),
+            f"={counted_percentile(_CURVE.p(row))}",
+            shown(mc.percentile(p)),
+        )
+        live(
+            ws,
+            _CURVE.normal(row),
+            f"=NORMINV({_CURVE.p(row)},{tpcost},{sigma})",
+            _normal_at(est, p / 100),
+        )
+        ws[_CURVE.p(row)].number_format = "0%"
+        ws[_CURVE.trials(row)].number_format = ws[_CURVE.normal(row)].number_format = money_format(
+            currency_of(ws)
+        )
     return first, first + len(L.RISK_CURVE_PERCENTILES) - 1
 
 
@@ -155,7 +177,7 @@ def _histogram_data(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> tuple
     and what the normal approximation expects there."""
     first = L.RISK_BIN_FIRST_ROW
     last = first + L.RISK_BINS - 1
-    header(ws, first - 1, ("from", "to", "trials", "normal"), first_col=13, numbers_from=0)
+    header(ws, first - 1, _BINS.labels, first_col=_BINS.low.index, numbers_from=0)
     # over the priced trials (an unpriced one has no cost to bin): their own P1 and P99
     ends = [f"PERCENTILE({L.TRIAL_COST_NAME},{p / 100:g})" for p in _HISTOGRAM_ENDS]
     raw = f"({ends[1]}-{ends[0]})/{L.RISK_BINS}"
@@ -168,7 +190,7 @@ def _histogram_data(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> tuple
     live(ws, L.RISK_BIN_WIDTH_CELL, f"={power}*{nice}", step).number_format = money_format(
         currency_of(ws)
     )
-    kept, n = L.TRIAL_COST_NAME, f"${L.RISK_KEPT_CELL[0]}${L.RISK_KEPT_CELL[1:]}"
+    kept, n = L.TRIAL_COST_NAME, L.absolute(L.RISK_KEPT_CELL)
     tpcost, sigma = priced_names(est)
     low = math.floor(p1 / step) * step  # the first bin starts on a round amount
     outcomes = mc.outcomes
@@ -181,17 +203,23 @@ def _histogram_data(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> tuple
             _NORMAL.cdf((end - est.total) / est.sigma)
             - _NORMAL.cdf((start - est.total) / est.sigma)
         )
-        live(ws, f"M{row}", f"=FLOOR({ends[0]},{width})+{i}*{width}", start)
-        live(ws, f"N{row}", f"=M{row}+{width}", end)
-        live(ws, f"O{row}", f'=COUNTIF({kept},">="&M{row})-COUNTIF({kept},">="&N{row})', count)
+        since, until = _BINS.low(row), _BINS.high(row)
+        live(ws, since, f"=FLOOR({ends[0]},{width})+{i}*{width}", start)
+        live(ws, until, f"={since}+{width}", end)
         live(
             ws,
-            f"P{row}",
-            f"={n}*(NORMSDIST((N{row}-{tpcost})/{sigma})-NORMSDIST((M{row}-{tpcost})/{sigma}))",
+            _BINS.trials(row),
+            f'=COUNTIF({kept},">="&{since})-COUNTIF({kept},">="&{until})',
+            count,
+        )
+        live(
+            ws,
+            _BINS.normal(row),
+            f"={n}*(NORMSDIST(({until}-{tpcost})/{sigma})-NORMSDIST(({since}-{tpcost})/{sigma}))",
             expected,
         )
-        ws[f"M{row}"].number_format = ws[f"N{row}"].number_format = money_format(currency_of(ws))
-        ws[f"P{row}"].number_format = "0.0"
+        ws[since].number_format = ws[until].number_format = money_format(currency_of(ws))
+        ws[_BINS.normal(row)].number_format = "0.0"
     return first, last
 
 
@@ -209,11 +237,14 @@ def _marks(ws: Worksheet, answers: RiskAnswers, tpcost: str) -> None:
     money = money_format(currency_of(ws))
     for k, answer in enumerate(L.RISK_MARKS):
         row = L.RISK_MARK_FIRST_ROW + 2 * k
-        ws[f"K{row}"] = _mark_names(tpcost)[k]
+        ws[_CURVE.normal(row)] = _mark_names(tpcost)[k]
         for dy in (0, 1):
-            ws[f"I{row + dy}"] = dy
+            ws[_CURVE.p(row + dy)] = dy
             amount = live(
-                ws, f"J{row + dy}", f"={L.risk_answer_cell(answer)}", getattr(answers, answer)
+                ws,
+                _CURVE.trials(row + dy),
+                f"={L.risk_answer_cell(answer)}",
+                getattr(answers, answer),
             )
             amount.number_format = money
 
@@ -340,7 +371,7 @@ def risk_sheet(
     _s_curve(ws, *curve, tpcost)
     _histogram(ws, *_histogram_data(ws, est, mc), tpcost)
     sensitivity_section(ws, est)
-    widths(ws, A=42, B=15, C=22, I=12, J=14, K=14, M=12, N=12, O=8, P=8)
+    widths(ws, _T, _CURVE, _BINS)
     printed(ws, L.PRINTED_THROUGH[L.RISK])
     # page 1 the price's risk and its S-curve; page 2 the histogram and what moves the cost
     ws.row_breaks.append(Break(id=L.row_of(L.RISK_HISTOGRAM_CELL) - 1))

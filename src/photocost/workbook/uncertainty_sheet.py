@@ -22,7 +22,6 @@ from openpyxl.chart import BarChart, Reference
 from openpyxl.chart.text import RichText
 from openpyxl.drawing.text import CharacterProperties, Paragraph, ParagraphProperties
 from openpyxl.styles import Alignment
-from openpyxl.utils import column_index_from_string
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.pagebreak import Break
 from openpyxl.worksheet.worksheet import Worksheet
@@ -72,7 +71,7 @@ MC_COLOUR, HIGH_COLOUR = CHART_BLUE, CHART_ORANGE
 def _band_end(spec: InputSpec, row: int, probability: str, spread: Spread) -> str:
     """The input's quantile at ``probability`` of its distribution truncated to its range
     (over the row's copies of its value and sigma)."""
-    value, sigma = f"$B{row}", f"$C{row}"
+    value, sigma = L.UNC_TABLE.value.fixed(row), L.UNC_TABLE.sigma.fixed(row)
     cells = InputCells(L.input_row(INPUTS.index(spec)))
     lo = range_probability(spec, spread, value, sigma, cells, upper=False) or "0"
     hi = range_probability(spec, spread, value, sigma, cells, upper=True) or "1"
@@ -85,8 +84,8 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     budget, swings = est.budget, est.tornado()
     title(ws, "Uncertainty: the paper's error routine, and a tornado, in formulas")
     _settings(wb, ws, est)
-    header(ws, first - 1, L.UNC_COLUMNS, numbers_from=1)  # from value to rank
-    ws[f"{L.LABEL_COL}{first - 1}"].alignment = Alignment(indent=1, wrap_text=True)
+    header(ws, first - 1, L.UNC_TABLE.labels, numbers_from=1)  # from value to rank
+    ws[L.LABEL_COL(first - 1)].alignment = Alignment(indent=1, wrap_text=True)
     stepped = est.stepped_outputs()
     ranks = {c.symbol: k + 1 for k, c in enumerate(budget.ranked())}
     swing_ranks = {s.symbol: k + 1 for k, s in enumerate(ranked(swings))}
@@ -110,17 +109,16 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     for first_col, words in blocks:
         header(ws, first - 1, list(L.REEVAL_COLUMNS), first_col=first_col)
         ws.cell(row=first - 2, column=first_col, value=words).font = HEADER_FONT
-    widths(ws, A=15, B=13, C=11, D=11, E=13, F=15, G=13, H=12, I=9, J=6, K=44)
-    widths(ws, L=6, M=8, N=9, O=44, Q=13, R=13, S=13, T=13, U=12, V=6, X=6, Y=44, Z=16, AA=16)
+    widths(ws, L.UNC_TABLE, L.SORTED_SHARES, L.TORNADO_COLUMNS, L.TORNADO_SORTED)
     ws.row_dimensions[first - 1].height = 30
     wrapped(ws, L.SMOOTH_NOTE_CELL, L.RANK_COL, LINE_POINTS)  # inside the printed table
     fit_row(ws, L.SMOOTH_NOTE_CELL, L.RANK_COL)
-    ws.freeze_panes = f"B{first}"
+    ws.freeze_panes = L.UNC_TABLE.value(first)
     # the table through its ranks (each input's label, the charts' categories, is read on
     # screen and on the charts): with the labels the page printed at 6.7 pt (issue 43)
     printed(
         ws,
-        f"{L.RANK_COL}{L.UNC_CHART_LAST_ROW}",
+        L.RANK_COL(L.UNC_CHART_LAST_ROW),
         landscape=True,
         title_rows=f"{first - 1}:{first - 1}",
     )
@@ -146,7 +144,7 @@ def _settings(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "the relative step: each input is stepped by delta·value (by delta where it is 0)"
     )
     ws[L.beside(sigma)] = "sigma of TPCOST"
-    live(ws, sigma, f"=SQRT(SUM(H{first}:H{last}))", est.budget.sigma)
+    live(ws, sigma, f"=SQRT(SUM({L.UNC_TABLE.squared.span(first, last)}))", est.budget.sigma)
     ws[sigma].number_format = money_format(currency_of(ws))
     ws[sigma].font = HEADER_FONT
     define(wb, L.SIGMA_NAME, L.UNCERTAINTY, sigma)
@@ -158,32 +156,34 @@ def _input_row(
     """Input ``i``'s row of the error routine: its value and sigma, the step, TPCOST stepped
     (the row's copy of the model, to the right), the partial, its term and share, and rank."""
     first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
+    u = L.UNC_TABLE
     budget, spec = est.budget, INPUTS[i]
     c = budget.contributions[i]
-    terms = f"$H${first}:$H${last}"
-    shares = f"${L.SHARE_COL}${first}:${L.SHARE_COL}${last}"
+    terms = u.squared.absolute_span(first, last)
+    shares = u.share.absolute_span(first, last)
     money = money_format(currency_of(ws))
     name = spec.excel_name
-    ws[f"A{row}"] = spec.symbol
+    ws[u.input(row)] = spec.symbol
     value = est.scenario.inputs[spec.symbol].value
-    live(ws, f"B{row}", f"={name}", value)
-    live(ws, f"C{row}", f"={L.sigma_name(name)}", c.sigma)
+    live(ws, u.value(row), f"={name}", value)
+    live(ws, u.sigma(row), f"={L.sigma_name(name)}", c.sigma)
     step = step_for(value, budget.delta)
-    live(ws, f"D{row}", f"=IF(B{row}=0,{L.DELTA_NAME},{L.DELTA_NAME}*B{row})", step)
-    live(ws, f"E{row}", f"={L.REEVAL_COLUMNS['TPCOST']}{row}", stepped["TPCOST"])
-    live(ws, f"F{row}", f"=(E{row}-{L.SMOOTH_TPCOST})/D{row}", c.partial)
-    live(ws, f"G{row}", f"=F{row}*C{row}", c.partial * c.sigma)
-    live(ws, f"H{row}", f"=G{row}^2", c.term)
-    live(ws, f"I{row}", f"=IF(SUM({terms})=0,0,100*H{row}/SUM({terms}))", c.share)
+    x, delta = u.value(row), L.DELTA_NAME
+    live(ws, u.step(row), f"=IF({x}=0,{delta},{delta}*{x})", step)
+    live(ws, u.stepped(row), f"={L.REEVAL_COLUMNS['TPCOST'](row)}", stepped["TPCOST"])
+    live(ws, u.partial(row), f"=({u.stepped(row)}-{L.SMOOTH_TPCOST})/{u.step(row)}", c.partial)
+    live(ws, u.term(row), f"={u.partial(row)}*{u.sigma(row)}", c.partial * c.sigma)
+    live(ws, u.squared(row), f"={u.term(row)}^2", c.term)
+    live(ws, u.share(row), f"=IF(SUM({terms})=0,0,100*{u.squared(row)}/SUM({terms}))", c.share)
     # a unique rank: larger shares first, shares within RANK_TOLERANCE a tie in input order
     live(
         ws,
-        f"J{row}",
-        rank_formula(shares, f"${L.SHARE_COL}${first}", f"I{row}", RANK_TOLERANCE),
+        u.rank(row),
+        rank_formula(shares, u.share.absolute(first), u.share(row), RANK_TOLERANCE),
         rank,
     )
-    ws[f"{L.LABEL_COL}{row}"] = spec.label
-    ws[f"{L.LABEL_COL}{row}"].alignment = Alignment(indent=1)  # clear of the rank beside it
+    ws[u.label(row)] = spec.label
+    ws[u.label(row)].alignment = Alignment(indent=1)  # clear of the rank beside it
     shown = table_format(spec.unit, value, currency_of(ws))  # a converted input read, not typed
     cents = money_format(currency_of(ws), cents=True)
     partial, term = magnitude_format(c.partial), magnitude_format(c.term)
@@ -191,11 +191,11 @@ def _input_row(
     spread = shown if est.scenario.inputs[spec.symbol].spread.kind not in STATED else None
     spread = spread or magnitude_format(c.sigma)
     formats = (None, shown, spread, SCIENTIFIC, cents, partial, money, term, SHARE, "0")
-    for col, fmt in zip("ABCDEFGHIJ", formats, strict=True):
+    for column, fmt in zip(u.letters[: len(formats)], formats, strict=True):
         if fmt:
-            ws[f"{col}{row}"].number_format = fmt
-    cells = {out: f"{col}{row}" for out, col in L.REEVAL_COLUMNS.items()}
-    cells[name] = f"({name}+$D{row})"
+            ws[column(row)].number_format = fmt
+    cells = {out: col(row) for out, col in L.REEVAL_COLUMNS.items()}
+    cells[name] = f"({name}+{u.step.fixed(row)})"
     _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, stepped, CONTINUOUS)
 
 
@@ -204,14 +204,14 @@ def _smooth_row(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     each partial starts (TPCOST itself on the paper's square); below it, what rounding up adds
     to each count there (core.model.continuous), under the count."""
     row = L.SMOOTH_ROW
-    cells = {out: f"{col}{row}" for out, col in L.REEVAL_COLUMNS.items()}
+    cells = {out: col(row) for out, col in L.REEVAL_COLUMNS.items()}
     _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, est.smooth_outputs(), CONTINUOUS)
     ws.cell(row=row + 1, column=L.REEVAL_FIRST_COL, value=L.SMOOTH_LABEL).font = HEADER_FONT
     shape = continuous(est.scenario.block.shape, est.scenario.values())
     offsets = (0.0, 0.0) if shape is None else shape.offsets
     ws.cell(row=L.SHIFT_ROW, column=L.REEVAL_FIRST_COL, value=L.SHIFT_LABEL).font = HEADER_FONT
     for (name, formula), offset in zip(SHIFTS.items(), offsets, strict=True):
-        cell = f"{L.REEVAL_COLUMNS[name.removesuffix('_SHIFT')]}{L.SHIFT_ROW}"
+        cell = L.REEVAL_COLUMNS[name.removesuffix("_SHIFT")](L.SHIFT_ROW)
         live(ws, cell, "=" + formula, offset).number_format = "0.000"
         define(wb, name, L.UNCERTAINTY, cell)
 
@@ -230,7 +230,7 @@ def _reevaluation(
     other inputs are read through their names."""
     columns = L.block_columns(first_col)
     for spec in OUTPUTS:
-        coord = f"{columns[spec.excel_name]}{row}"
+        coord = columns[spec.excel_name](row)
         cell = live(ws, coord, retarget(formulas[spec.symbol], cells), outputs[spec.symbol])
         cell.number_format = number_format(spec.unit, outputs[spec.symbol], currency_of(ws))
         if re.fullmatch(r"0\.0+", cell.number_format) and len(cell.number_format) > 8:
@@ -244,90 +244,70 @@ def _tornado_row(
     """The input's band ends, TPCOST at each (two more copies of the model), the swing."""
     col = L.TORNADO_COLUMNS
     name = spec.excel_name
-    low_x, high_x = f"{col['low input']}{row}", f"{col['high input']}{row}"
+    low_x, high_x = col.low_input(row), col.high_input(row)
     spread = est.scenario.inputs[spec.symbol].spread
     live(ws, low_x, _band_end(spec, row, "NORMSDIST(-1)", spread), swing.low_input)
     live(ws, high_x, _band_end(spec, row, "NORMSDIST(1)", spread), swing.high_input)
-    for end, first_col, x_cell in (
-        ("low", L.TORNADO_LOW_FIRST_COL, low_x),
-        ("high", L.TORNADO_HIGH_FIRST_COL, high_x),
+    for end, first_col, x_column in (
+        ("low", L.TORNADO_LOW_FIRST_COL, col.low_input),
+        ("high", L.TORNADO_HIGH_FIRST_COL, col.high_input),
     ):
         columns = L.block_columns(first_col)
-        cells = {k: f"{v}{row}" for k, v in columns.items()}
-        cells[name] = f"${x_cell[0]}{row}"
+        cells = {k: v(row) for k, v in columns.items()}
+        cells[name] = x_column.fixed(row)
         outputs = est.outputs_with(spec.symbol, getattr(swing, f"{end}_input"))
         _reevaluation(ws, row, first_col, cells, outputs)
-        tpcost = f"{columns['TPCOST']}{row}"
-        live(ws, f"{col[f'TPCOST {end}']}{row}", f"={tpcost}", getattr(swing, end))
-    low, high = f"{col['TPCOST low']}{row}", f"{col['TPCOST high']}{row}"
-    live(ws, f"{col['swing']}{row}", f"=ABS({high}-{low})", swing.swing)
-    swings = f"${col['swing']}${L.UNC_FIRST_ROW}:${col['swing']}${L.UNC_LAST_ROW}"
-    first, mine = f"${col['swing']}${L.UNC_FIRST_ROW}", f"{col['swing']}{row}"
-    live(ws, f"{col['rank']}{row}", rank_formula(swings, first, mine, SWING_TOLERANCE), rank)
+        tpcost = columns["TPCOST"](row)
+        live(ws, col[f"TPCOST {end}"](row), f"={tpcost}", getattr(swing, end))
+    low, high = col.tpcost_low(row), col.tpcost_high(row)
+    live(ws, col.swing(row), f"=ABS({high}-{low})", swing.swing)
+    swings = col.swing.absolute_span(L.UNC_FIRST_ROW, L.UNC_LAST_ROW)
+    first, mine = col.swing.absolute(L.UNC_FIRST_ROW), col.swing(row)
+    live(ws, col.rank(row), rank_formula(swings, first, mine, SWING_TOLERANCE), rank)
     fmt = input_format(spec.unit, est.scenario.inputs[spec.symbol].value, currency_of(ws))
     if fmt == FRACTION:  # computed, not typed: its digits, not a float's noise (0.2600000004)
         fmt = magnitude_format(swing.low_input)
     ws[low_x].number_format = ws[high_x].number_format = fmt
     for key in ("TPCOST low", "TPCOST high", "swing"):
-        ws[f"{col[key]}{row}"].number_format = money_format(currency_of(ws))
+        ws[col[key](row)].number_format = money_format(currency_of(ws))
 
 
 def _sorted_shares(ws: Worksheet, est: Estimate) -> None:
     """The contribution table sorted by share, largest first: the share chart's data."""
     first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
-    rank, symbol, share = L.SORTED_COLS
-    header(ws, first - 1, ("rank", "input", "share %"), first_col=column_index_from_string(rank))
-    header(ws, first - 1, ("label",), first_col=column_index_from_string(L.SORTED_LABEL_COL))
-    shares = f"${L.SHARE_COL}${first}:${L.SHARE_COL}${last}"
-    rank_range = f"${L.RANK_COL}${first}:${L.RANK_COL}${last}"
-    labels = f"${L.LABEL_COL}${first}:${L.LABEL_COL}${last}"
+    u, to = L.UNC_TABLE, L.SORTED_SHARES
+    header(ws, first - 1, to.labels[:3], first_col=to.rank.index)
+    header(ws, first - 1, to.labels[3:], first_col=to.label.index)
+    symbols, shares = u.input.absolute_span(first, last), u.share.absolute_span(first, last)
+    ranks, labels = u.rank.absolute_span(first, last), u.label.absolute_span(first, last)
     for k, c in enumerate(est.budget.ranked()):
         row = first + k
-        ws[f"{rank}{row}"] = k + 1
-        pick = f"MATCH({rank}{row},{rank_range},0)"
-        live(ws, f"{symbol}{row}", f"=INDEX($A${first}:$A${last},{pick})", c.symbol)
-        live(ws, f"{share}{row}", f"=INDEX({shares},{pick})", c.share)
-        ws[f"{share}{row}"].number_format = SHARE
+        ws[to.rank(row)] = k + 1
+        pick = f"MATCH({to.rank(row)},{ranks},0)"
+        live(ws, to.symbol(row), f"=INDEX({symbols},{pick})", c.symbol)
+        live(ws, to.share(row), f"=INDEX({shares},{pick})", c.share)
+        ws[to.share(row)].number_format = SHARE
         label = input_spec(c.symbol).label
-        live(ws, f"{L.SORTED_LABEL_COL}{row}", f"=INDEX({labels},{pick})", label)
+        live(ws, to.label(row), f"=INDEX({labels},{pick})", label)
 
 
 def _sorted_swings(ws: Worksheet, est: Estimate, swings: tuple[Swing, ...]) -> None:
     """The tornado sorted by swing, largest first: label, TPCOST's change at either end."""
     first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
-    rank, label, low, high = L.TORNADO_SORTED_COLS
-    col = L.TORNADO_COLUMNS
-    header(
-        ws,
-        first - 1,
-        ("rank", "input", "TPCOST change at −1σ", "TPCOST change at +1σ"),
-        first_col=column_index_from_string(rank),
-    )
-    ranks = f"${col['rank']}${first}:${col['rank']}${last}"
-
-    def column(key: str) -> str:
-        return f"${col[key]}${first}:${col[key]}${last}"
-
+    col, to = L.TORNADO_COLUMNS, L.TORNADO_SORTED
+    header(ws, first - 1, to.labels, first_col=to.rank.index)
+    ranks, labels = col.rank.absolute_span(first, last), L.LABEL_COL.absolute_span(first, last)
+    lows = col.tpcost_low.absolute_span(first, last)
+    highs = col.tpcost_high.absolute_span(first, last)
+    money = money_format(currency_of(ws))
     for k, s in enumerate(ranked(swings)):
         row = first + k
-        ws[f"{rank}{row}"] = k + 1
-        pick = f"MATCH({rank}{row},{ranks},0)"
-        live(
-            ws,
-            f"{label}{row}",
-            f"=INDEX(${L.LABEL_COL}${first}:${L.LABEL_COL}${last},{pick})",
-            input_spec(s.symbol).label,
-        )
-        live(ws, f"{low}{row}", f"=INDEX({column('TPCOST low')},{pick})-TPCOST", s.low - est.tpcost)
-        live(
-            ws,
-            f"{high}{row}",
-            f"=INDEX({column('TPCOST high')},{pick})-TPCOST",
-            s.high - est.tpcost,
-        )
-        ws[f"{low}{row}"].number_format = ws[f"{high}{row}"].number_format = money_format(
-            currency_of(ws)
-        )
+        ws[to.rank(row)] = k + 1
+        pick = f"MATCH({to.rank(row)},{ranks},0)"
+        live(ws, to.label(row), f"=INDEX({labels},{pick})", input_spec(s.symbol).label)
+        live(ws, to.low(row), f"=INDEX({lows},{pick})-TPCOST", s.low - est.tpcost)
+        live(ws, to.high(row), f"=INDEX({highs},{pick})-TPCOST", s.high - est.tpcost)
+        ws[to.low(row)].number_format = ws[to.high(row)].number_format = money
 
 
 def _horizontal_bars(chart: BarChart, height: float, width: float) -> None:
@@ -350,35 +330,32 @@ def _share_chart(ws: Worksheet, shown: int) -> None:
     chart.title = f"Share of the variance (the linear routine): the {shown} largest"
     chart.y_axis.title = "% of the variance"
     chart.legend = None
-    share = column_index_from_string(L.SORTED_COLS[2])
+    share = L.SORTED_SHARES.share.index
     chart.add_data(Reference(ws, min_col=share, min_row=first, max_row=first + shown - 1))
-    text_categories(chart, ws, L.SORTED_LABEL_COL, first, first + shown - 1)
+    text_categories(chart, ws, L.SORTED_SHARES.label, first, first + shown - 1)
     chart.series[0].graphicalProperties.solidFill = MC_COLOUR
     chart.gapWidth = 40
     _horizontal_bars(chart, L.UNC_CHART_CM, 13.5)
-    ws.add_chart(chart, f"A{L.UNC_CHART_ROW}")
+    ws.add_chart(chart, L.UNC_TABLE.input(L.UNC_CHART_ROW))
 
 
 def _tornado_chart(ws: Worksheet, shown: int) -> None:
     first = L.UNC_FIRST_ROW
-    _, label, low, high = L.TORNADO_SORTED_COLS
+    to = L.TORNADO_SORTED
     chart = BarChart()
     chart.title = "Tornado: TPCOST, each input alone at its −1σ and +1σ"
     chart.y_axis.title = "change in TPCOST ($)"
     chart.y_axis.number_format = '"$"#,##0'
-    for column, colour in ((low, MC_COLOUR), (high, HIGH_COLOUR)):
-        data = Reference(
-            ws,
-            min_col=column_index_from_string(column),
-            min_row=first - 1,
-            max_row=first + shown - 1,
-        )
+    for column, colour in ((to.low, MC_COLOUR), (to.high, HIGH_COLOUR)):
+        data = Reference(ws, min_col=column.index, min_row=first - 1, max_row=first + shown - 1)
         chart.add_data(data, titles_from_data=True)
         chart.series[-1].graphicalProperties.solidFill = colour
-    text_categories(chart, ws, label, first, first + shown - 1)
+    text_categories(chart, ws, to.label, first, first + shown - 1)
     chart.grouping = "clustered"
     chart.overlap = 100
     chart.gapWidth = 40
     chart.legend.position = "b"
     _horizontal_bars(chart, L.UNC_CHART_CM, 13)
-    ws.add_chart(chart, f"F{L.UNC_CHART_ROW}")  # beside the share chart, inside the page
+    ws.add_chart(
+        chart, L.UNC_TABLE.partial(L.UNC_CHART_ROW)
+    )  # beside the share chart, inside the page
