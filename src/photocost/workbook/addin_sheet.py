@@ -17,6 +17,7 @@ from ..core.catalogue import INPUTS
 from ..core.uncertainty import DEFAULT_DELTA
 from ..project.estimate import Estimate
 from . import layout as L
+from .address import qualified, span
 from .cached_values import live, live_array
 from .style import (
     HEADER_FONT,
@@ -36,6 +37,8 @@ from .text_fit import fit_row
 
 __all__ = ["ADDIN_SHEET_NOTE", "addin_sheet"]
 
+_COL = L.ADDIN_COLUMNS
+
 #: what the sheet says once, at the top, instead of a warning in every cell
 ADDIN_SHEET_NOTE = (
     "Column B and the table below call the photocost add-in (xlwings: the classic add-in in "
@@ -52,23 +55,25 @@ Z80 = 0.841621233572914  # 15 digits: what a spreadsheet keeps of a literal
 def _ranges() -> tuple[str, str, str]:
     first, last = L.INPUT_FIRST_ROW, max(L.BLOCK_ROWS.values())  # the block's rows too
     sheet = L.INPUTS_SHEET
-    return (
-        f"{sheet}!$A${first}:$A${last}",
-        f"{sheet}!${L.VALUE_COL}${first}:${L.VALUE_COL}${last}",
-        f"{sheet}!${L.SIGMA_COL}${first}:${L.SIGMA_COL}${last}",
-    )
+    columns = (L.INPUT_COLUMNS.symbol, L.VALUE_COL, L.SIGMA_COL)
+    return tuple(qualified(sheet, column.absolute_span(first, last)) for column in columns)
 
 
 def _spread_ranges(est: Estimate) -> tuple[str, str]:
     """The Inputs sheet's distribution columns (on the rows of the symbols) and its groups
     table's rows, as PHOTOCOST_MONTECARLO takes them."""
     first, last = L.INPUT_FIRST_ROW, max(L.BLOCK_ROWS.values())
-    columns = list(L.SPREAD_COLUMNS.values())
+    columns = L.SPREAD_COLUMNS.letters
     groups = max(1, len(est.scenario.correlation))
-    table = (L.correlation_row(1), L.correlation_row(groups))
+    top, bottom = L.correlation_row(1), L.correlation_row(groups)
     return (
-        f"{L.INPUTS_SHEET}!${columns[0]}${first}:${columns[-1]}${last}",
-        f"{L.INPUTS_SHEET}!$A${table[0]}:${L.CORRELATION_RANK_COL}${table[1]}",
+        qualified(L.INPUTS_SHEET, span(columns[0].absolute(first), columns[-1].absolute(last))),
+        qualified(
+            L.INPUTS_SHEET,
+            span(
+                L.CORRELATION_COLUMNS.group.absolute(top), L.CORRELATION_RANK_COL.absolute(bottom)
+            ),
+        ),
     )
 
 
@@ -98,14 +103,14 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
         ws, "Add-in: the same routine from Python (xlwings), beside the formulas", ADDIN_SHEET_NOTE
     )
     wrapped(ws, L.SUBTITLE_CELL, "F", 48)
-    labels = ("quantity", "add-in", "pure formulas", "difference")
-    header(ws, L.ADDIN_CALLS_FIRST_ROW - 1, labels, numbers_from=1)
+    header(ws, L.ADDIN_CALLS_FIRST_ROW - 1, _COL.labels[:4], numbers_from=1)
     row = _calls(ws, est)
     last = _contributions(ws, est)
-    widths(ws, A=44, B=20, C=18, D=14, E=10, F=10)  # a portrait page at 7 pt and more
-    fit_rows(ws, {"A": 44, "B": 20, "C": 18}, L.ADDIN_CALLS_FIRST_ROW, row)
+    widths(ws, _COL)  # a portrait page at 7 pt and more
+    texts = (_COL.quantity, _COL.addin, _COL.formulas)
+    fit_rows(ws, {c: c.width for c in texts}, L.ADDIN_CALLS_FIRST_ROW, row)
     fit_row(ws, L.SUBTITLE_CELL, "F")
-    printed(ws, f"F{last}")
+    printed(ws, _COL.share(last))
     protect(ws)
 
 
@@ -179,29 +184,30 @@ def _calls(ws: Worksheet, est: Estimate) -> int:
     ]
     for k, (label, call, addin_value, formula, value) in enumerate(rows):
         row = L.ADDIN_CALLS_FIRST_ROW + k
-        ws[f"A{row}"] = label
-        live(ws, f"B{row}", _wrapped(call), addin_value)
-        live(ws, f"C{row}", formula, value)
+        ws[_COL.quantity(row)] = label
+        live(ws, _COL.addin(row), _wrapped(call), addin_value)
+        live(ws, _COL.formulas(row), formula, value)
         difference = addin_value - value if isinstance(addin_value, float) else ""
-        live(ws, f"D{row}", f'=IF(ISNUMBER(B{row}),B{row}-C{row},"")', difference)
-        for col in "BCD":
-            ws[f"{col}{row}"].number_format = money_format(currency_of(ws))
+        addin, formulas = _COL.addin(row), _COL.formulas(row)
+        live(ws, _COL.difference(row), f'=IF(ISNUMBER({addin}),{addin}-{formulas},"")', difference)
+        for column in (_COL.addin, _COL.formulas, _COL.difference):
+            ws[column(row)].number_format = money_format(currency_of(ws))
     row = L.ADDIN_CALLS_FIRST_ROW + len(rows)
-    ws[f"A{row}"] = "warnings"
+    ws[_COL.quantity(row)] = "warnings"
     live(
         ws,
-        f"B{row}",
+        _COL.addin(row),
         _wrapped(f"PHOTOCOST_WARNINGS({symbols},{values})"),
         udfs.photocost_warnings(x, v),
     )
     count = len(est.warnings)
     live(
         ws,
-        f"C{row}",
+        _COL.formulas(row),
         f'=IF({L.WARNINGS_NAME}=0,"OK",{L.WARNINGS_NAME}&" warning(s): see Checks")',
         f"{count} warning(s): see Checks" if count else "OK",
     )
-    ws[f"B{row}"].alignment = ws[f"C{row}"].alignment = WRAP
+    ws[_COL.addin(row)].alignment = ws[_COL.formulas(row)].alignment = WRAP
     return row
 
 
@@ -211,24 +217,26 @@ def _contributions(ws: Worksheet, est: Estimate) -> int:
     symbols, values, sigmas = _ranges()
     x, v, sd = _inputs_of(est)
     top = L.ADDIN_CONTRIBUTIONS_FIRST_ROW - 1
-    ws[f"A{top}"] = "contributions, largest first: add-in (input, partial, share %)"
-    ws[f"E{top}"] = "pure formulas"
-    ws[f"A{top}"].font = ws[f"E{top}"].font = HEADER_FONT
+    ws[_COL.quantity(top)] = "contributions, largest first: add-in (input, partial, share %)"
+    ws[_COL.symbol(top)] = "pure formulas"
+    ws[_COL.quantity(top)].font = ws[_COL.symbol(top)].font = HEADER_FONT
     first = top + 1
     last = first + len(INPUTS)  # a header row and one row per input
     live_array(
         ws,
-        f"A{first}:C{last}",
+        _COL.quantity(first).to(_COL.formulas(last)),
         _wrapped(f'PHOTOCOST_CONTRIBUTIONS({symbols},{values},{sigmas},"TPCOST",{L.DELTA_NAME})'),
         udfs.photocost_contributions(x, v, sd, "TPCOST", DEFAULT_DELTA),
     )
-    _, symbol_col, share_col = L.SORTED_COLS
-    ws[f"E{first}"] = "input"
-    ws[f"F{first}"] = "share %"
+    sorted_shares = L.SORTED_SHARES
+    ws[_COL.symbol(first)] = "input"
+    ws[_COL.share(first)] = "share %"
     for k, c in enumerate(est.budget.ranked()):
-        e, f = f"E{first + 1 + k}", f"F{first + 1 + k}"
-        live(ws, e, f"={L.UNCERTAINTY}!{symbol_col}{L.UNC_FIRST_ROW + k}", c.symbol)
-        live(ws, f, f"={L.UNCERTAINTY}!{share_col}{L.UNC_FIRST_ROW + k}", c.share)
-        ws[f"C{first + 1 + k}"].number_format = SHARE
-        ws[f"F{first + 1 + k}"].number_format = SHARE
+        row, read = first + 1 + k, L.UNC_FIRST_ROW + k
+        symbol = "=" + qualified(L.UNCERTAINTY, sorted_shares.symbol(read))
+        live(ws, _COL.symbol(row), symbol, c.symbol)
+        live(
+            ws, _COL.share(row), "=" + qualified(L.UNCERTAINTY, sorted_shares.share(read)), c.share
+        )
+        ws[_COL.formulas(row)].number_format = ws[_COL.share(row)].number_format = SHARE
     return last

@@ -57,7 +57,7 @@ def beside(cell: str) -> str:
 
 def sheet_ref(sheet: str, col: str, row: int) -> str:
     """A cell of ``sheet`` as another sheet's formula reads it, absolute: ``Pricing!$C$12``."""
-    return f"{sheet}!${col}${row}"
+    return Column(col)(row).on(sheet)
 
 
 def pricing_ref(col: str, row: int) -> str:
@@ -67,13 +67,12 @@ def pricing_ref(col: str, row: int) -> str:
 
 def row_of(cell: str) -> int:
     """The row of a cell address (``"B12"`` → 12, ``"$B$12"`` → 12)."""
-    return int(cell.lstrip("$").lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ").lstrip("$"))
+    return Cell(cell).row
 
 
 def absolute(cell: str) -> str:
     """A cell address as an absolute reference (``"B12"`` → ``"$B$12"``)."""
-    column = cell.rstrip("0123456789")
-    return f"${column}${cell[len(column) :]}"
+    return Cell(cell).absolute
 
 
 #: the camera-position sheet is a workbook of its own (``photocost camera-workbook``): its
@@ -255,18 +254,17 @@ BID_META = (
     "project", "client", "client address", "attention", "estimator", "date", "cost year",
     "currency", "notes",
 )  # fmt: skip
-BID_VALUE_COL = "C"
+BID_VALUE_COL = Column("C")  # the metadata's and the bid details' values, on the Pricing sheet
 
 
-def bid_meta_cell(label: str) -> str:
+def bid_meta_cell(label: str) -> Cell:
     """The Pricing sheet's cell that holds one metadata item (``project``, ``currency``, ...)."""
-    return f"{BID_VALUE_COL}{BID_META_FIRST_ROW + BID_META.index(label)}"
+    return BID_VALUE_COL(BID_META_FIRST_ROW + BID_META.index(label))
 
 
 def bid_meta_ref(label: str) -> str:
     """An absolute reference to it from another sheet."""
-    cell = bid_meta_cell(label)
-    return f"{PRICING}!${cell[0]}${cell[1:]}"
+    return bid_meta_cell(label).on(PRICING)
 
 
 SIGMA_CELL = (UNCERTAINTY, "B3")
@@ -354,8 +352,18 @@ BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW = DIRECT_ROW + 3, DIRECT_ROW + 4, DIRECT_R
 CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW = SIGMAS_ROW + 1, SIGMAS_ROW + 2, SIGMAS_ROW + 3
 TOTAL_ROW = SIGMAS_ROW + 5
 WORDS_ROW, LIMITS_ROW, RISK_WORDS_ROW = TOTAL_ROW + 2, TOTAL_ROW + 3, TOTAL_ROW + 4
-SETTING_COL, AMOUNT_COL = "C", "F"
-BID_TOTAL_REF = (PRICING, f"{AMOUNT_COL}{TOTAL_ROW}")
+#: the line items by component (transportation, labour, equipment) and their amount; below
+#: them the markups, each its setting in the first component's column and its amount
+PRICING_COLUMNS = Columns(
+    item=Column("A", "line item", 44),
+    gap=Column("B", "", 2),
+    transportation=Column("C", "transportation", 15),
+    labour=Column("D", "labour", 13),
+    equipment=Column("E", "equipment", 13),
+    amount=Column("F", "amount", 15),
+)
+SETTING_COL, AMOUNT_COL = PRICING_COLUMNS.transportation, PRICING_COLUMNS.amount
+BID_TOTAL_REF = (PRICING, AMOUNT_COL(TOTAL_ROW))
 #: the bid's detail that chooses the units of the client's text
 UNITS_DETAIL = "units of the client's text (metric or US)"
 #: the bid's details, each the [firm] or [bid] key it holds (the numbered slots: the lists)
@@ -383,15 +391,14 @@ LAYOUT_DETAILS = ("markups shown to the client", "unit prices shown to the clien
 DETAILS_FIRST_ROW = RISK_WORDS_ROW + 3
 
 
-def detail_cell(label: str) -> str:
+def detail_cell(label: str) -> Cell:
     """The Pricing sheet's cell that holds one of the bid's details (``firm``, ``tax rate``)."""
-    return f"{BID_VALUE_COL}{DETAILS_FIRST_ROW + list(BID_DETAILS).index(label)}"
+    return BID_VALUE_COL(DETAILS_FIRST_ROW + list(BID_DETAILS).index(label))
 
 
 def detail_ref(label: str) -> str:
     """An absolute reference to it from the Bid sheet."""
-    cell = detail_cell(label)
-    return f"{PRICING}!${cell[0]}${cell[1:]}"
+    return detail_cell(label).on(PRICING)
 
 
 # Bid (the client's): the firm and the bid's number and dates at the top, the scope, the
@@ -432,6 +439,16 @@ BID_PAYABLE_REF = (BID, f"{CLIENT_AMOUNT_COL}{CLIENT_ROWS['total']}")
 # Add-in: the add-in's calls in column B from row 5, then its contribution table (an array of
 # a header row and one row per input, columns A-C) from ADDIN_CONTRIBUTIONS_FIRST_ROW
 ADDIN_CALLS_FIRST_ROW = 5
+#: each call: what it computes, the add-in's value, the pure formulas' and their difference;
+#: below, the add-in's contribution table (A to C) beside the formulas' (E, F)
+ADDIN_COLUMNS = Columns(
+    quantity=Column("A", "quantity", 44),
+    addin=Column("B", "add-in", 20),
+    formulas=Column("C", "pure formulas", 18),
+    difference=Column("D", "difference", 14),
+    symbol=Column("E", "input", 10),
+    share=Column("F", "share %", 10),
+)
 ADDIN_CONTRIBUTIONS_FIRST_ROW = 13
 
 # Flight plan: its inputs from FLIGHT_INPUT_FIRST_ROW (values in column B), the control plan

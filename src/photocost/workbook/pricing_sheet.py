@@ -16,7 +16,7 @@ import math
 from statistics import NormalDist
 
 from openpyxl.styles import Alignment
-from openpyxl.utils import column_index_from_string, get_column_letter
+from openpyxl.utils import column_index_from_string
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
@@ -26,6 +26,7 @@ from ..project.bid_terms import BASIS_LABELS, LIST_SLOTS, UNIT_SYSTEMS, BidTerms
 from ..project.contingency import coverage, markups, risk_answers, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
+from .address import Column, span
 from .cached_values import NOT_AVAILABLE, fixed, general, live, record
 from .cells import define, priced_names, task_rows
 from .counted import COUNTED, UNPRICED, counted_percentile, share_at_most
@@ -61,7 +62,7 @@ from .text_fit import LINE_POINTS, fit_row
 __all__ = ["pricing_sheet"]
 
 #: the columns of the settings and of the amounts
-SETTING, AMOUNT = L.SETTING_COL, L.AMOUNT_COL
+ITEM, SETTING, AMOUNT = L.PRICING_COLUMNS.item, L.SETTING_COL, L.AMOUNT_COL
 
 
 #: a rate is typed as the fraction it is, in every spreadsheet the same (style.FRACTION)
@@ -89,21 +90,21 @@ def pricing_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> No
     if trials:
         _risk_words(ws, est)
     for row in (L.WORDS_ROW, L.WORDS_ROW + 1, L.RISK_WORDS_ROW):
-        ws.merge_cells(f"A{row}:{AMOUNT}{row}")
-        ws[f"A{row}"].alignment = WRAP
+        ws.merge_cells(ITEM(row).to(AMOUNT(row)))
+        ws[ITEM(row)].alignment = WRAP
     ws.row_dimensions[L.WORDS_ROW].height = 64
     ws.row_dimensions[L.WORDS_ROW + 1].height = 30
     ws.row_dimensions[L.RISK_WORDS_ROW].height = 45
     last = _details(ws, est)
-    widths(ws, A=44, B=2, C=15, D=13, E=13, F=15)
+    widths(ws, L.PRICING_COLUMNS)
     # the title wraps on the page: a project's name at its limit ran off its edge (issue 43)
     wrapped(ws, L.TITLE_CELL, AMOUNT, LINE_POINTS)
     fit_row(ws, L.TITLE_CELL, AMOUNT)
     for cell in [*map(L.bid_meta_cell, L.BID_META), *map(L.detail_cell, L.BID_DETAILS)]:
         fit_row(ws, cell, AMOUNT)  # a three-line address clear of the attention line
     for row in (L.WORDS_ROW, L.WORDS_ROW + 1, L.RISK_WORDS_ROW):
-        fit_row(ws, f"A{row}", AMOUNT)
-    printed(ws, f"{AMOUNT}{last}", title_rows="1:2")  # one page wide, as many down as it takes
+        fit_row(ws, ITEM(row), AMOUNT)
+    printed(ws, AMOUNT(last), title_rows="1:2")  # one page wide, as many down as it takes
     protect(ws)
 
 
@@ -135,8 +136,8 @@ def _metadata(ws: Worksheet, est: Estimate, terms: BidTerms) -> None:
     }
     for label in L.BID_META:
         cell = L.bid_meta_cell(label)
-        ws[f"A{cell[1:]}"] = FIXED_CURRENCY if label == "currency" else label
-        ws[f"A{cell[1:]}"].alignment = Alignment(vertical="top")
+        ws[ITEM(L.row_of(cell))] = FIXED_CURRENCY if label == "currency" else label
+        ws[ITEM(L.row_of(cell))].alignment = Alignment(vertical="top")
         if isinstance(meta[label], str):
             text(ws[cell], meta[label])  # a client's name is text, even one that starts with =
         else:
@@ -144,7 +145,7 @@ def _metadata(ws: Worksheet, est: Estimate, terms: BidTerms) -> None:
         if label != "currency":  # every money format and unit label is written in it
             editable(ws[cell])
         ws[cell].alignment = WRAP
-        ws.merge_cells(f"{cell}:{AMOUNT}{cell[1:]}")
+        ws.merge_cells(span(cell, AMOUNT(L.row_of(cell))))
     ws[L.bid_meta_cell("date")].number_format = terms.number_format
     ws[L.bid_meta_cell("date")].alignment = Alignment(horizontal="left", vertical="top")
     _validated(
@@ -155,7 +156,7 @@ def _metadata(ws: Worksheet, est: Estimate, terms: BidTerms) -> None:
     )
     # the notes wrap across the merged cells: about 55 characters a line, at least 3 lines
     lines = max(3, math.ceil(len(project.notes or "") / 55))
-    ws.row_dimensions[int(L.bid_meta_cell("notes")[1:])].height = 15 * lines
+    ws.row_dimensions[L.row_of(L.bid_meta_cell("notes"))].height = 15 * lines
 
 
 def _direct_cost(ws: Worksheet, est: Estimate, money: str) -> None:
@@ -165,7 +166,7 @@ def _direct_cost(ws: Worksheet, est: Estimate, money: str) -> None:
     first_col = column_index_from_string(L.SETTING_COL)
     task_rows(ws, est, FIRST_TASK_ROW, first_col, money, priced=True)
     direct = DIRECT_ROW
-    ws[f"A{direct}"] = (
+    ws[ITEM(direct)] = (
         "direct cost ("
         + ("TPCOST" if est.priced == "TPCOST" else "CTPCOST: with the firm's factors")
         + ")"
@@ -173,11 +174,11 @@ def _direct_cost(ws: Worksheet, est: Estimate, money: str) -> None:
     costs = est.priced_task_costs().values()
     sums = [sum(parts[c] for parts in costs) for c in COMPONENTS]
     for j, value in enumerate([*sums, sum(sum(parts.values()) for parts in costs)]):
-        col = get_column_letter(first_col + j)  # the components, then the amount
-        live(ws, f"{col}{direct}", f"=SUM({col}{FIRST_TASK_ROW}:{col}{last_task})", value)
-        ws[f"{col}{direct}"].number_format = money
-        ws[f"{col}{direct}"].font = HEADER_FONT
-    ws[f"A{direct}"].font = HEADER_FONT
+        col = Column(first_col + j)  # the components, then the amount
+        live(ws, col(direct), f"=SUM({col.span(FIRST_TASK_ROW, last_task)})", value)
+        ws[col(direct)].number_format = money
+        ws[col(direct)].font = HEADER_FONT
+    ws[ITEM(direct)].font = HEADER_FONT
 
 
 def _contingency_settings(ws: Worksheet, terms: BidTerms, trials: int) -> dict[str, str]:
@@ -197,24 +198,24 @@ def _contingency_settings(ws: Worksheet, terms: BidTerms, trials: int) -> dict[s
         SIGMAS_ROW: ("contingency in sigmas (when the basis is sigmas)", terms.contingency_sigmas),
     }
     for row, (label, value) in rows.items():
-        ws[f"A{row}"] = label
-        ws[f"{SETTING}{row}"] = value
-        editable(ws[f"{SETTING}{row}"])
+        ws[ITEM(row)] = label
+        ws[SETTING(row)] = value
+        editable(ws[SETTING(row)])
     _validated(
         ws,
-        f"{SETTING}{BASIS_ROW}",
+        SETTING(BASIS_ROW),
         DataValidation(type="list", formula1='"' + ",".join(labels.values()) + '"'),
         "The basis is " + ", ".join(labels.values()) + ".",
     )
     _validated(
         ws,
-        f"{SETTING}{PERCENTILE_ROW}",
+        SETTING(PERCENTILE_ROW),
         DataValidation(type="decimal", operator="between", formula1="50", formula2="99.9"),
         "The percentile is between 50 and 99.9.",
     )
     _validated(
         ws,
-        f"{SETTING}{SIGMAS_ROW}",
+        SETTING(SIGMAS_ROW),
         DataValidation(type="decimal", operator="between", formula1="0", formula2="10"),
         "The sigmas are between 0 and 10.",
     )
@@ -235,12 +236,12 @@ def _markups(
     direct, cont, over, profit, total = (
         f"{AMOUNT}{r}" for r in (DIRECT_ROW, CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW, TOTAL_ROW)
     )
-    covered_cell = f"{SETTING}{CONTINGENCY_ROW}"
+    covered_cell = SETTING(CONTINGENCY_ROW)
     z = f'IF({basis}="{labels["sigmas"]}",{sigmas},NORMSINV({percentile}/100))'
     tpcost, sigma_name = priced_names(est)
     reserve, overhead, profit_amount = markups(est, terms)
     if "montecarlo" in labels:
-        ws[f"A{CONTINGENCY_ROW}"] = "contingency (setting: the share of trials it covers)"
+        ws[ITEM(CONTINGENCY_ROW)] = "contingency (setting: the share of trials it covers)"
         ws[cont] = (
             f'=IF({basis}="{labels["montecarlo"]}",{counted_percentile(f"{percentile}/100")}'
             f"-{tpcost},"
@@ -260,7 +261,7 @@ def _markups(
             f"{claims if terms.contingency_mode == 'normal' else ''}."
         )
     else:
-        ws[f"A{CONTINGENCY_ROW}"] = (
+        ws[ITEM(CONTINGENCY_ROW)] = (
             "contingency (setting: the share it covers, normal approximation)"
         )
         ws[cont] = f"={z}*{sigma_name}"
@@ -277,27 +278,27 @@ def _markups(
     record(ws, cont, reserve)
     ws[covered_cell].number_format = "0.0%"
     rates = {OVERHEAD_ROW: terms.overhead, PROFIT_ROW: terms.profit}
-    ws[f"A{OVERHEAD_ROW}"] = f"overhead on direct cost and contingency{AS_FRACTION}"
-    ws[f"{SETTING}{OVERHEAD_ROW}"] = rates[OVERHEAD_ROW]
-    live(ws, over, f"={SETTING}{OVERHEAD_ROW}*({direct}+{cont})", overhead)
-    ws[f"A{PROFIT_ROW}"] = f"profit on all of the above{AS_FRACTION}"
-    ws[f"{SETTING}{PROFIT_ROW}"] = rates[PROFIT_ROW]
-    live(ws, profit, f"={SETTING}{PROFIT_ROW}*({direct}+{cont}+{over})", profit_amount)
+    ws[ITEM(OVERHEAD_ROW)] = f"overhead on direct cost and contingency{AS_FRACTION}"
+    ws[SETTING(OVERHEAD_ROW)] = rates[OVERHEAD_ROW]
+    live(ws, over, f"={SETTING(OVERHEAD_ROW)}*({direct}+{cont})", overhead)
+    ws[ITEM(PROFIT_ROW)] = f"profit on all of the above{AS_FRACTION}"
+    ws[SETTING(PROFIT_ROW)] = rates[PROFIT_ROW]
+    live(ws, profit, f"={SETTING(PROFIT_ROW)}*({direct}+{cont}+{over})", profit_amount)
     for row in rates:
-        editable(ws[f"{SETTING}{row}"])
-        ws[f"{SETTING}{row}"].number_format = FRACTION
+        editable(ws[SETTING(row)])
+        ws[SETTING(row)].number_format = FRACTION
         _validated(
             ws,
-            f"{SETTING}{row}",
+            SETTING(row),
             DataValidation(type="decimal", operator="between", formula1="0", formula2="1"),
             RATE_RULE,
         )
     for cell in (cont, over, profit):
         ws[cell].number_format = money
-    ws[f"A{TOTAL_ROW}"] = "BID TOTAL"
+    ws[ITEM(TOTAL_ROW)] = "BID TOTAL"
     bid = est.total + reserve + overhead + profit_amount
     live(ws, total, f"={direct}+{cont}+{over}+{profit}", bid)
-    ws[f"A{TOTAL_ROW}"].font = ws[total].font = TITLE_FONT
+    ws[ITEM(TOTAL_ROW)].font = ws[total].font = TITLE_FONT
     ws[total].number_format = money
     define(wb, BID_TOTAL_NAME, L.PRICING, total)
     return bid, reserve, (covers, covers_words)
@@ -315,11 +316,11 @@ def _bid_in_words(
     validity in another."""
     c = L.bid_meta_cell("currency")
     m, t, sd = terms.currency, est.total, est.sigma
-    total, cont = f"{AMOUNT}{TOTAL_ROW}", f"{AMOUNT}{CONTINGENCY_ROW}"
+    total, cont = AMOUNT(TOTAL_ROW), AMOUNT(CONTINGENCY_ROW)
     tpcost, sigma = priced_names(est)
     live(
         ws,
-        f"A{L.WORDS_ROW}",
+        ITEM(L.WORDS_ROW),
         f'="The bid is "&{c}&FIXED({total},0)&". The direct cost is estimated at "&{c}'
         f'&FIXED({tpcost},0)&" ± "&{c}&FIXED({sigma},0)&" (1 sigma), likely between "'
         f'&{c}&FIXED({tpcost}-{sigma},0)&" and "&{c}&FIXED({tpcost}+{sigma},0)'
@@ -331,7 +332,7 @@ def _bid_in_words(
     count = len(est.warnings)
     live(
         ws,
-        f"A{L.WORDS_ROW + 1}",
+        ITEM(L.WORDS_ROW + 1),
         f'=IF({L.WARNINGS_NAME}=0,"All limits of validity of the model hold.",'
         f'{L.WARNINGS_NAME}&" limit(s) of validity broken: see the Checks sheet.")',
         f"{count} limit(s) of validity broken: see the Checks sheet."
@@ -355,14 +356,14 @@ def _risk_words(ws: Worksheet, est: Estimate) -> None:
         f'priced one), the priced ones average "," the direct cost averages ")&{cur}&FIXED('
         f"{_risk_ref('mean')},0)"
         + "".join(f'&", {s} "&{cur}&FIXED({_risk_ref(s)},0)' for s in stats)
-        + f'&". The bid\'s P"&{L.SETTING_COL}{L.PERCENTILE_ROW}&" is "&{cur}&FIXED({low},0)&'
+        + f'&". The bid\'s P"&{L.SETTING_COL(L.PERCENTILE_ROW)}&" is "&{cur}&FIXED({low},0)&'
         f'" to "&{cur}&FIXED({high},0)&" (95 %, from these trials); the job loses money at '
         f'the price in "&FIXED(100*{loses},1)&" % of them."'
     )
     answers = risk_answers(est, terms_of(est))
     shown = [mc.mean, *(mc.percentile(float(s[1:])) for s in stats), answers.low, answers.high]
     if any(math.isinf(v) for v in shown):  # FIXED of a percentile among the unpriced: #N/A
-        live(ws, f"A{L.RISK_WORDS_ROW}", formula, NOT_AVAILABLE)
+        live(ws, ITEM(L.RISK_WORDS_ROW), formula, NOT_AVAILABLE)
         return
     value = (
         f"Risk: over {fixed(mc.counted)} simulated outcomes"
@@ -378,12 +379,11 @@ def _risk_words(ws: Worksheet, est: Estimate) -> None:
         f"{fixed(answers.low)} to {m}{fixed(answers.high)} (95 %, from these trials); the job "
         f"loses money at the price in {fixed(100 * answers.loses, 1)} % of them."
     )
-    live(ws, f"A{L.RISK_WORDS_ROW}", formula, value)
+    live(ws, ITEM(L.RISK_WORDS_ROW), formula, value)
 
 
 def _risk_ref(stat: str) -> str:
-    cell = L.risk_stat_cell(stat)
-    return f"{L.RISK}!${cell[0]}${cell[1:]}"
+    return L.risk_stat_cell(stat).on(L.RISK)
 
 
 def _details(ws: Worksheet, est: Estimate) -> int:
@@ -415,19 +415,19 @@ def _details(ws: Worksheet, est: Estimate) -> int:
     for label in L.BID_DETAILS:
         cell = L.detail_cell(label)
         row = cell[1:]
-        ws[f"A{row}"] = label + (AS_FRACTION if cell == L.detail_cell("tax rate") else "")
-        ws[f"A{row}"].alignment = Alignment(vertical="top")
+        ws[ITEM(row)] = label + (AS_FRACTION if cell == L.detail_cell("tax rate") else "")
+        ws[ITEM(row)].alignment = Alignment(vertical="top")
         value = values[label]
         if isinstance(value, str):
             text(ws[cell], value or None)
         else:
             ws[cell] = value
-        ws.merge_cells(f"{cell}:{AMOUNT}{row}")
+        ws.merge_cells(span(cell, AMOUNT(row)))
         ws[cell].alignment = WRAP
         if label not in L.LAYOUT_DETAILS:
             editable(ws[cell])
     for label, key in zip(L.LAYOUT_DETAILS, ("show_markups", "unit_prices"), strict=True):
-        ws[f"A{int(L.detail_cell(label)[1:])}"] = f"{label} ([bid] {key})"
+        ws[ITEM(L.row_of(L.detail_cell(label)))] = f"{label} ([bid] {key})"
     days, rate = L.detail_cell("valid for (days)"), L.detail_cell("tax rate")
     _validated(
         ws,

@@ -348,7 +348,7 @@ def fit_rows(ws: Worksheet, columns: dict[str, float], first: int, last: int) ->
     for row in range(first, last + 1):
         lines = 1
         for letter, width in columns.items():
-            cell = ws[f"{letter}{row}"]
+            cell = ws[Column(letter)(row)]
             value = saved.get(cell.coordinate, cell.value)
             if isinstance(value, str) and value:
                 cell.alignment = WRAP
