@@ -23,6 +23,9 @@ CAMERA_TRAJECTORY_ROWS = 2000
 CAMERA_EXPOSURES = 100
 
 
+_COL = L.CAMERA_COLUMNS
+
+
 def camera_sheet(
     ws: Worksheet, epochs: int = CAMERA_TRAJECTORY_ROWS, exposures: int = CAMERA_EXPOSURES
 ) -> None:
@@ -49,57 +52,43 @@ def camera_sheet(
         ws[cell] = 0.0
         editable(ws[cell])
     ws[L.CAMERA_NOTE_CELL] = "the report's variant takes V1 = (b − m)/h; the exact one (V1 + V2)/2"
-    header(
-        ws,
-        first - 1,
-        (
-            "time",
-            "x",
-            "y",
-            "z",
-            "",
-            "exposure",
-            "camera x",
-            "camera y",
-            "camera z",
-            "exact − report, m",
-            "epoch",
-            "dt",
-        ),
-    )
+    trajectory, camera = (_COL.x, _COL.y, _COL.z), (_COL.camera_x, _COL.camera_y, _COL.camera_z)
+    header(ws, first - 1, _COL.labels)
     for row in range(first, last + 1):
-        for col in "ABCD":
-            editable(ws[f"{col}{row}"])
-    t = f"$A${first}:$A${last}"
+        for column in (_COL.time, *trajectory):
+            editable(ws[column(row)])
+    t = _COL.time.absolute_span(first, last)
     for k in range(exposures):
         row = first + k
-        editable(ws[f"F{row}"])
+        at, epoch, dt = _COL.exposure(row), _COL.epoch(row), _COL.dt(row)
+        editable(ws[at])
         # the epoch at or before the exposure (b), counted from the top
         # no exposure time yet: every result of the row is blank
-        live(ws, f"K{row}", f'=IF(F{row}="","",SUMPRODUCT(({t}<=F{row})*({t}<>"")))', "")
-        live(ws, f"L{row}", f'=IF(K{row}="","",F{row}-INDEX({t},K{row}))', "")
-        ok = f"AND(ISNUMBER(K{row}),K{row}>=2,ISNUMBER(INDEX({t},K{row}+1)))"
+        live(ws, epoch, f'=IF({at}="","",SUMPRODUCT(({t}<={at})*({t}<>"")))', "")
+        live(ws, dt, f'=IF({epoch}="","",{at}-INDEX({t},{epoch}))', "")
+        ok = f"AND(ISNUMBER({epoch}),{epoch}>=2,ISNUMBER(INDEX({t},{epoch}+1)))"
         offsets = (L.absolute(cell) for cell in L.CAMERA_OFFSET_CELLS)
-        for coord, src, offset in zip("GHI", "BCD", offsets, strict=True):
-            col = f"${src}${first}:${src}${last}"
-            m, b, c = (f"INDEX({col},K{row}{d})" for d in ("-1", "", "+1"))
-            h = f"(INDEX({t},K{row})-INDEX({t},K{row}-1))"
+        h = f"(INDEX({t},{epoch})-INDEX({t},{epoch}-1))"
+        for coord, src, offset in zip(camera, trajectory, offsets, strict=True):
+            col = src.absolute_span(first, last)
+            m, b, c = (f"INDEX({col},{epoch}{d})" for d in ("-1", "", "+1"))
             v = f'IF({L.absolute(method)}="report",({b}-{m})/{h},({c}-{m})/(2*{h}))'
             a = f"(({c}-{b})/{h}-({b}-{m})/{h})/{h}"
             live(
                 ws,
-                f"{coord}{row}",
-                f'=IF(F{row}="","",IF({ok},{b}+{v}*L{row}+0.5*{a}*L{row}^2+{offset},'
+                coord(row),
+                f'=IF({at}="","",IF({ok},{b}+{v}*{dt}+0.5*{a}*{dt}^2+{offset},'
                 f'"outside the trajectory"))',
                 "",
             )
         # exact − report is a·h·dt/2 per coordinate
         parts = []
-        for src in "BCD":
-            col = f"${src}${first}:${src}${last}"
-            m, b, c = (f"INDEX({col},K{row}{d})" for d in ("-1", "", "+1"))
-            parts.append(f"(({c}-2*{b}+{m})/2*L{row}/(INDEX({t},K{row})-INDEX({t},K{row}-1)))^2")
-        live(ws, f"J{row}", f'=IF(ISNUMBER(G{row}),SQRT({"+".join(parts)}),"")', "")
-    widths(ws, A=14, B=14, C=14, D=12, E=2, F=12, G=14, H=14, I=12, J=16, K=7, L=10)
-    ws.freeze_panes = f"A{first}"
+        for src in trajectory:
+            col = src.absolute_span(first, last)
+            m, b, c = (f"INDEX({col},{epoch}{d})" for d in ("-1", "", "+1"))
+            parts.append(f"(({c}-2*{b}+{m})/2*{dt}/{h})^2")
+        x = _COL.camera_x(row)
+        live(ws, _COL.difference(row), f'=IF(ISNUMBER({x}),SQRT({"+".join(parts)}),"")', "")
+    widths(ws, _COL)
+    ws.freeze_panes = _COL.time(first)
     protect(ws)

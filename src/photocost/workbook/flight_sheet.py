@@ -48,7 +48,7 @@ from .text_fit import fit_row
 __all__ = ["CROSSFIELD_ROWS", "FLIGHT_NAMES", "FLIGHT_ROWS", "flight_sheet"]
 
 #: the column of the flight plan's values (its inputs and its results)
-VALUE = L.FLIGHT_VALUE_COL
+VALUE, _COL = L.FLIGHT_VALUE_COL, L.FLIGHT_COLUMNS
 
 
 #: flight-plan input → defined name
@@ -106,7 +106,7 @@ def _rows(
 ) -> dict[str, tuple[int, str, str]]:
     """Each result's row (the layout's), label and formula, its references to the others
     made cells of the value column."""
-    cells = {key: f"{VALUE}{row}" for key, row in rows.items()}
+    cells = {key: f"{VALUE(row)}" for key, row in rows.items()}
     return {
         key: (rows[key], label, formula.format(**cells)) for key, (label, formula) in table.items()
     }
@@ -119,23 +119,23 @@ CROSSFIELD_ROWS = _rows(L.CROSSFIELD_ROWS, _CROSSFIELD)
 
 
 def _inputs(ws: Worksheet, wb: Workbook, values: dict[str, float]) -> None:
-    header(ws, FLIGHT_INPUT_FIRST_ROW - 1, ("input", "value", "unit", "meaning"))
+    header(ws, FLIGHT_INPUT_FIRST_ROW - 1, _COL.labels)
     for k, (key, (meaning, unit, _, rule)) in enumerate(FLIGHT_INPUTS.items()):
         row = FLIGHT_INPUT_FIRST_ROW + k
-        ws[f"A{row}"] = key
-        ws[f"{VALUE}{row}"] = values[key]
-        ws[f"{VALUE}{row}"].number_format = input_format(unit, values[key])
-        ws[f"C{row}"] = unit
-        ws[f"C{row}"].alignment = Alignment(indent=1)  # clear of the number before it
-        ws[f"D{row}"] = f"{meaning}; {rule}"
-        editable(ws[f"{VALUE}{row}"])
-        define(wb, FLIGHT_NAMES[key], FLIGHT, f"{VALUE}{row}")
+        ws[_COL.what(row)] = key
+        ws[f"{VALUE(row)}"] = values[key]
+        ws[f"{VALUE(row)}"].number_format = input_format(unit, values[key])
+        ws[_COL.unit(row)] = unit
+        ws[_COL.unit(row)].alignment = Alignment(indent=1)  # clear of the number before it
+        ws[_COL.meaning(row)] = f"{meaning}; {rule}"
+        editable(ws[f"{VALUE(row)}"])
+        define(wb, FLIGHT_NAMES[key], FLIGHT, f"{VALUE(row)}")
         if rule == "> 0":
             dv = DataValidation(type="decimal", operator="greaterThan", formula1="0")
         else:
-            dv = DataValidation(type="custom", formula1=f"AND({VALUE}{row}>=0,{VALUE}{row}<1)")
+            dv = DataValidation(type="custom", formula1=f"AND({VALUE(row)}>=0,{VALUE(row)}<1)")
         dv.error, dv.showErrorMessage = f"{key} ({meaning}) must be {rule}.", True
-        dv.add(f"{VALUE}{row}")
+        dv.add(f"{VALUE(row)}")
         ws.add_data_validation(dv)
 
 
@@ -150,7 +150,7 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate, sheet: SheetInputs)
         "sheet: edit them here. The cost model's own flight, the one the estimate prices, which "
         "follows the Inputs sheet, is below.",
     )
-    wrapped(ws, L.SUBTITLE_CELL, "D", 45)
+    wrapped(ws, L.SUBTITLE_CELL, _COL.meaning, 45)
     values = dict(sheet.flight) if sheet.flight is not None else inputs_for(est)
     _inputs(ws, wb, values)
     plan = _plan(ws, values)
@@ -158,18 +158,19 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate, sheet: SheetInputs)
     _control(ws, plan, values)
     last = _antenna(ws, sheet)
     # narrow enough to print at 7 pt and more on a portrait page, the labels wrapped
-    widths(ws, A=46, B=14, C=13)
-    fit_rows(ws, {"A": 46, "D": 43}, FLIGHT_INPUT_FIRST_ROW, last)
-    fit_row(ws, L.SUBTITLE_CELL, "D")  # at the narrower widths
-    printed(ws, f"D{last}")
+    widths(ws, _COL)
+    texts = (_COL.what, _COL.meaning)
+    fit_rows(ws, {c: c.width for c in texts}, FLIGHT_INPUT_FIRST_ROW, last)
+    fit_row(ws, L.SUBTITLE_CELL, _COL.meaning)  # at the narrower widths
+    printed(ws, _COL.meaning(last))
     protect(ws)
 
 
 def _results(ws: Worksheet, rows: dict[str, tuple[int, str, str]], values: dict) -> None:
     """Results one a row: label, formula and the reference's value."""
     for key, (row, label, formula) in rows.items():
-        ws[f"A{row}"] = label
-        cell = live(ws, f"{VALUE}{row}", formula, values[key])
+        ws[_COL.what(row)] = label
+        cell = live(ws, f"{VALUE(row)}", formula, values[key])
         if not isinstance(values[key], str):
             cell.number_format = magnitude_format(values[key])
 
@@ -212,8 +213,8 @@ def _control(ws: Worksheet, plan: FlightPlan, values: dict[str, float]) -> None:
             "rule",
         ),
     )
-    photos = L.absolute(f"{VALUE}{L.FLIGHT_PLAN_ROWS['photos_per_strip']}")
-    strips = L.absolute(f"{VALUE}{L.FLIGHT_PLAN_ROWS['strips']}")
+    photos = L.absolute(f"{VALUE(L.FLIGHT_PLAN_ROWS['photos_per_strip'])}")
+    strips = L.absolute(f"{VALUE(L.FLIGHT_PLAN_ROWS['strips'])}")
     rows = [
         (
             "strip: pass points common to 2 adjacent photos",
@@ -241,7 +242,7 @@ def _control(ws: Worksheet, plan: FlightPlan, values: dict[str, float]) -> None:
         ),
         (
             "block: pass points (the strip rules, every strip)",
-            f"={strips}*(B{r}+B{r + 1})",
+            f"={strips}*({VALUE(r)}+{VALUE(r + 1)})",
             "same",
             "as in each strip",
         ),
@@ -261,11 +262,11 @@ def _control(ws: Worksheet, plan: FlightPlan, values: dict[str, float]) -> None:
     ]
     for k, (label, conventional, gps, rule) in enumerate(rows):
         row = r + k
-        ws[f"A{row}"] = label
-        live(ws, f"B{row}", conventional, control[k].conventional).number_format = COUNT
-        live(ws, f"C{row}", f"=B{row}" if gps == "same" else gps, control[k].gps)
-        ws[f"C{row}"].number_format = COUNT
-        ws[f"D{row}"] = rule
+        ws[_COL.what(row)] = label
+        live(ws, VALUE(row), conventional, control[k].conventional).number_format = COUNT
+        live(ws, _COL.unit(row), f"={VALUE(row)}" if gps == "same" else gps, control[k].gps)
+        ws[_COL.unit(row)].number_format = COUNT
+        ws[_COL.meaning(row)] = rule
 
 
 def _antenna(ws: Worksheet, sheet: SheetInputs) -> int:
@@ -276,24 +277,24 @@ def _antenna(ws: Worksheet, sheet: SheetInputs) -> int:
     cells = [
         ("relative accuracy of antenna positions s_rel", s_rel, "m", None),
         ("angular accuracy wanted s_ang", s_ang, "rad", None),
-        ("antenna separation L = s_rel / s_ang", f"=B{a}/B{a + 1}", "m", s_rel / s_ang),
+        ("antenna separation L = s_rel / s_ang", f"={VALUE(a)}/{VALUE(a + 1)}", "m", s_rel / s_ang),
         ("separation of a given installation L", separation, "m", None),
         ("its angular accuracy", arc_minutes, "arc-minutes", None),
         (
             "relative accuracy it needs s_rel = L · s_ang",
-            f"=B{a + 3}*B{a + 4}/60*PI()/180",
+            f"={VALUE(a + 3)}*{VALUE(a + 4)}/60*PI()/180",
             "m",
             separation * arc_minutes / 60 * math.pi / 180,
         ),
     ]
     for k, (label, value, unit, result) in enumerate(cells):
-        ws[f"A{a + k}"], ws[f"C{a + k}"] = label, unit
+        ws[_COL.what(a + k)], ws[_COL.unit(a + k)] = label, unit
         user = result is None
         if user:
-            ws[f"B{a + k}"] = value
+            ws[VALUE(a + k)] = value
         else:
-            live(ws, f"B{a + k}", value, result).number_format = magnitude_format(result)
+            live(ws, VALUE(a + k), value, result).number_format = magnitude_format(result)
         if user:
-            editable(ws[f"B{a + k}"])
-            validate(ws, f"B{a + k}", 0, None, label.split(" L")[0].split(" s_")[0])
+            editable(ws[VALUE(a + k)])
+            validate(ws, VALUE(a + k), 0, None, label.split(" L")[0].split(" s_")[0])
     return a + len(cells) - 1

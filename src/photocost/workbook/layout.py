@@ -454,7 +454,16 @@ ADDIN_CONTRIBUTIONS_FIRST_ROW = 13
 # Flight plan: its inputs from FLIGHT_INPUT_FIRST_ROW (values in column B), the control plan
 # from CONTROL_FIRST_ROW, the antenna calculator at ANTENNA_ROW
 FLIGHT_INPUT_FIRST_ROW = 5
-FLIGHT_VALUE_COL = "B"  # the flight plan's inputs, its results and the antenna's figures
+#: what each row is, its value (the flight plan's inputs, its results and the antenna's
+#: figures; the control plan's conventional count), its unit (the control plan's count with
+#: GPS) and what it means (the control plan's rule)
+FLIGHT_COLUMNS = Columns(
+    what=Column("A", "input", 46),
+    value=Column("B", "value", 14),
+    unit=Column("C", "unit", 13),
+    meaning=Column("D", "meaning", 43),
+)
+FLIGHT_VALUE_COL = FLIGHT_COLUMNS.value
 #: the flight plan's seven inputs (L, W, H, f, D, FO, LO), one a row
 FLIGHT_INPUT_ROWS = tuple(range(FLIGHT_INPUT_FIRST_ROW, FLIGHT_INPUT_FIRST_ROW + 7))
 #: the flight plan's results, one a row, and the cost model's geometry beside NPPC
@@ -503,6 +512,22 @@ SAVINGS_CHART_CELL = "A23"
 
 # Camera (a workbook of its own): the pasted trajectory and exposures from CAMERA_FIRST_ROW
 CAMERA_FIRST_ROW = 9
+#: the pasted trajectory (A to D), the exposures (F), the camera positions and what the
+#: report's variant differs by, the epoch at or before each exposure and the time since it
+CAMERA_COLUMNS = Columns(
+    time=Column("A", "time", 14),
+    x=Column("B", "x", 14),
+    y=Column("C", "y", 14),
+    z=Column("D", "z", 12),
+    gap=Column("E", "", 2),
+    exposure=Column("F", "exposure", 12),
+    camera_x=Column("G", "camera x", 14),
+    camera_y=Column("H", "camera y", 14),
+    camera_z=Column("I", "camera z", 12),
+    difference=Column("J", "exact − report, m", 16),
+    epoch=Column("K", "epoch", 7),
+    dt=Column("L", "dt", 10),
+)
 CAMERA_METHOD_CELL = "B3"  # exact or report
 CAMERA_OFFSET_CELLS = ("B4", "C4", "D4")  # the antenna-to-camera offset dx, dy, dz
 CAMERA_NOTE_CELL = "A5"
