@@ -30,6 +30,7 @@ from ..core.uncertainty import step_for
 from ..project.calibration_table import MAX_LOG_SD, MEDIAN_RANGE
 from ..project.estimate import Estimate
 from . import layout as L
+from .address import Column
 from .array_reads import volatile
 from .cached_values import live, live_array
 from .calibration_record import record_section
@@ -69,7 +70,7 @@ def _task_sum(task: str, ref: Ref) -> str:
 def _smooth(name: str) -> str:
     """An output on the Uncertainty sheet's copy of the model at the inputs on the block's
     continuous counts (the paper's square: the output itself)."""
-    return f"{L.UNCERTAINTY}!${L.REEVAL_COLUMNS[name]}${L.SMOOTH_ROW}"
+    return L.REEVAL_COLUMNS[name](L.SMOOTH_ROW).on(L.UNCERTAINTY)
 
 
 def _smooth_start(est: Estimate, calibration: Calibration) -> float:
@@ -78,7 +79,7 @@ def _smooth_start(est: Estimate, calibration: Calibration) -> float:
 
 
 #: the cell the routine's partials are differences from
-_START = f"$C${L.CAL_TOTAL_ROWS['smooth']}"
+_START = L.CAL_TOTAL_COL.absolute(L.CAL_TOTAL_ROWS["smooth"])
 
 
 def _priced(calibration: Calibration, ref: Ref, factor: Callable[[CostFactor], str]) -> str:
@@ -103,7 +104,7 @@ def calibration_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "from the HDR generator at its own variable): so the Risk sheet's P80 and the "
         "contingency carry the firm's completed jobs. Edit a median or a log-sd to try another.",
     )
-    wrapped(ws, L.SUBTITLE_CELL, "J", 45)
+    wrapped(ws, L.SUBTITLE_CELL, _C.share, 45)
     ws[L.beside(L.CAL_SOURCE_CELL)] = "the factors' source"
     ws[L.CAL_SOURCE_CELL] = calibration.source or "factors typed in the scenario"
     header(ws, L.CAL_HEADER_ROW, list(_C), numbers_from=2)
@@ -113,21 +114,21 @@ def calibration_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     _routine(ws, est, calibration)
     if est.monte_carlo is not None:
         _trials(wb, ws, est, calibration)
-    widths(ws, A=40, B=16, C=13, D=11, E=12, F=11, G=12, H=10, I=10, J=9, K=12, L=12)
+    widths(ws, _C, L.CAL_RECORD_COLUMNS)
     ws.row_dimensions[L.CAL_HEADER_ROW].height = 30
     last = L.cal_routine_row(len(INPUTS) + len(calibration.factors) - 1)
     if calibration.record:  # on a page of its own
         ws.row_breaks.append(Break(id=L.CAL_RECORD_ROW - 1))
         last = record_section(ws, calibration.record)
-    printed(ws, f"J{last}", landscape=True)  # portrait printed it at 5.7 pt
+    printed(ws, _C.share(last), landscape=True)  # portrait printed it at 5.7 pt
     protect(ws)
 
 
 def _factor_row(wb: Workbook, ws: Worksheet, k: int, factor: CostFactor, est: Estimate) -> None:
     row = L.cal_factor_row(k)
-    ws[f"{_C['factor on']}{row}"] = factor.covers
-    ws[f"{_C['symbol']}{row}"] = factor.symbol
-    median, log_sd = f"{_C['median']}{row}", f"{_C['log-sd']}{row}"
+    ws[_C.factor_on(row)] = factor.covers
+    ws[_C.symbol(row)] = factor.symbol
+    median, log_sd = _C.median(row), _C.log_sd(row)
     for cell, value, name, (low, high), what in (
         (median, factor.median, factor.symbol, MEDIAN_RANGE, "a factor's median"),
         (log_sd, factor.log_sd, L.log_sd_name(factor.symbol), (0, MAX_LOG_SD), "a log-sd"),
@@ -139,19 +140,19 @@ def _factor_row(wb: Workbook, ws: Worksheet, k: int, factor: CostFactor, est: Es
         define(wb, name, L.CALIBRATION, cell)
     live(
         ws,
-        f"{_C['sd']}{row}",
+        _C.sd(row),
         f"={median}*EXP({log_sd}^2/2)*SQRT(EXP({log_sd}^2)-1)",
         factor.sd,
     ).number_format = "0.000"
-    ws[f"{_C['jobs']}{row}"] = factor.jobs
+    ws[_C.jobs(row)] = factor.jobs
     if factor.years is not None:
-        ws[f"{_C['first year']}{row}"], ws[f"{_C['last year']}{row}"] = factor.years
-    ws[f"{_C['HDR variable']}{row}"] = factor.variable
+        ws[_C.first_year(row)], ws[_C.last_year(row)] = factor.years
+    ws[_C.variable(row)] = factor.variable
     routine = L.cal_routine_row(len(INPUTS) + k)
     live(
         ws,
-        f"{_C['share %']}{row}",
-        f"={_R['share %']}{routine}",
+        _C.share(row),
+        f"={_R.share}{routine}",
         est.priced_budget.shares[factor.symbol],  # type: ignore[union-attr]
     ).number_format = SHARE
 
@@ -163,7 +164,7 @@ def _totals(wb: Workbook, ws: Worksheet, est: Estimate, calibration: Calibration
         L.cal_routine_row(0),
         L.cal_routine_row(len(INPUTS) + len(calibration.factors) - 1),
     )
-    terms = f"{_R['(partial × sigma)²']}{first}:{_R['(partial × sigma)²']}{last}"
+    terms = _R.squared.span(first, last)
     cells = (
         ("TPCOST: the paper's direct cost", "=TPCOST", est.tpcost, None),
         (
@@ -186,11 +187,11 @@ def _totals(wb: Workbook, ws: Worksheet, est: Estimate, calibration: Calibration
         ),
     )
     for (label, formula, value, name), row in zip(cells, rows.values(), strict=True):
-        ws[f"A{row}"] = label
-        live(ws, f"C{row}", formula, value).number_format = money
-        ws[f"C{row}"].font = HEADER_FONT
+        ws[_C.factor_on(row)] = label
+        live(ws, L.CAL_TOTAL_COL(row), formula, value).number_format = money
+        ws[L.CAL_TOTAL_COL(row)].font = HEADER_FONT
         if name:
-            define(wb, name, L.CALIBRATION, f"C{row}")
+            define(wb, name, L.CALIBRATION, L.CAL_TOTAL_COL(row))
 
 
 def _routine(ws: Worksheet, est: Estimate, calibration: Calibration) -> None:
@@ -202,27 +203,27 @@ def _routine(ws: Worksheet, est: Estimate, calibration: Calibration) -> None:
     stepped = est.stepped_outputs()
     first = L.cal_routine_row(0)
     last = L.cal_routine_row(len(INPUTS) + len(calibration.factors) - 1)
-    terms = f"${_R['(partial × sigma)²']}${first}:${_R['(partial × sigma)²']}${last}"
-    medians = calibration.values()
+    terms = _R.squared.absolute_span(first, last)
+    medians, u = calibration.values(), L.UNC_TABLE
     smooth, start = est.smooth_outputs(), _smooth_start(est, calibration)
     for i, spec in enumerate(INPUTS):
         row, unc = L.cal_routine_row(i), L.unc_row(i)
         c = budget.contributions[i]
 
         def there(name: str, unc: int = unc) -> str:
-            return f"{L.UNCERTAINTY}!${L.REEVAL_COLUMNS[name]}${unc}"
+            return L.REEVAL_COLUMNS[name](unc).on(L.UNCERTAINTY)
 
         value = est.scenario.inputs[spec.symbol].value
         cells = {
-            "value": (f"={L.UNCERTAINTY}!$B${unc}", value),
-            "sigma": (f"={L.UNCERTAINTY}!$C${unc}", c.sigma),
-            "step": (f"={L.UNCERTAINTY}!$D${unc}", step_for(value, budget.delta)),
+            "value": ("=" + u.value(unc).on(L.UNCERTAINTY), value),
+            "sigma": ("=" + u.sigma(unc).on(L.UNCERTAINTY), c.sigma),
+            "step": ("=" + u.step(unc).on(L.UNCERTAINTY), step_for(value, budget.delta)),
             "CTPCOST stepped": (
                 "=" + _priced(calibration, there, lambda f: f.symbol),
                 float(calibration.total(stepped[spec.symbol], medians)),  # type: ignore[arg-type]
             ),
         }
-        ws[f"{_R['input']}{row}"] = spec.symbol
+        ws[_R.input(row)] = spec.symbol
         _routine_cells(ws, row, cells, c.partial, c.term, c.share, terms)
     for k, factor in enumerate(calibration.factors):
         row = L.cal_routine_row(len(INPUTS) + k)
@@ -231,14 +232,14 @@ def _routine(ws: Worksheet, est: Estimate, calibration: Calibration) -> None:
         smooth_task = "+".join(_task_sum(t, _smooth) for t in factor.tasks)
         cells = {
             "value": (f"={factor.symbol}", factor.median),
-            "sigma": (f"={_C['sd']}{L.cal_factor_row(k)}", factor.sd),
+            "sigma": (f"={_C.sd(L.cal_factor_row(k))}", factor.sd),
             "step": (f"={L.DELTA_NAME}*{factor.symbol}", step),
             "CTPCOST stepped": (
-                f"={_START}+{_R['step']}{row}*({smooth_task})",
+                f"={_START}+{_R.step(row)}*({smooth_task})",
                 start + step * sum(smooth[s] for t in factor.tasks for s in TASKS[t].values()),
             ),
         }
-        ws[f"{_R['input']}{row}"] = factor.symbol
+        ws[_R.input(row)] = factor.symbol
         _routine_cells(ws, row, cells, c.partial, c.term, c.share, terms)
 
 
@@ -254,17 +255,17 @@ def _routine_cells(
     money = money_format(currency_of(ws))
     for label, (formula, value) in cells.items():
         shown = {"CTPCOST stepped": money, "step": SCIENTIFIC}.get(label, magnitude_format(value))
-        live(ws, f"{_R[label]}{row}", formula, value).number_format = shown
-    stepped, step, sigma = (f"{_R[k]}{row}" for k in ("CTPCOST stepped", "step", "sigma"))
-    partial_cell = f"{_R['partial']}{row}"
+        live(ws, _R[label](row), formula, value).number_format = shown
+    stepped, step, sigma = (_R[k](row) for k in ("CTPCOST stepped", "step", "sigma"))
+    partial_cell = _R.partial(row)
     live(ws, partial_cell, f"=({stepped}-{_START})/{step}", partial)
     ws[partial_cell].number_format = SCIENTIFIC
-    live(ws, f"{_R['(partial × sigma)²']}{row}", f"=({partial_cell}*{sigma})^2", term)
-    ws[f"{_R['(partial × sigma)²']}{row}"].number_format = SCIENTIFIC
+    live(ws, _R.squared(row), f"=({partial_cell}*{sigma})^2", term)
+    ws[_R.squared(row)].number_format = SCIENTIFIC
     live(
         ws,
-        f"{_R['share %']}{row}",
-        f"=IF(SUM({terms})=0,0,100*{_R['(partial × sigma)²']}{row}/SUM({terms}))",
+        _R.share(row),
+        f"=IF(SUM({terms})=0,0,100*{_R.squared(row)}/SUM({terms}))",
         share,
     ).number_format = SHARE
 
@@ -283,9 +284,9 @@ def _trials(wb: Workbook, ws: Worksheet, est: Estimate, calibration: Calibration
 
     def array(formula: str, values: np.ndarray) -> str:
         nonlocal column
-        letter = get_column_letter(column)
+        letter = Column(column)
         first, last = L.TRIAL_FIRST_ROW, L.TRIAL_FIRST_ROW + n - 1
-        live_array(ws, f"{letter}{first}:{letter}{last}", formula, values.tolist())
+        live_array(ws, letter.span(first, last), formula, values.tolist())
         column += 1
         return L.trial_range(letter, n)
 
@@ -293,7 +294,7 @@ def _trials(wb: Workbook, ws: Worksheet, est: Estimate, calibration: Calibration
         u = block.uniforms(factor.variable, seed, np.empty(n))
         uniform = array("=" + hdr_formula(on_trials, factor.variable, L.SEED_USED_NAME), u)
         row = L.cal_factor_row(k)
-        median, log_sd = f"${_C['median']}${row}", f"${_C['log-sd']}${row}"
+        median, log_sd = _C.median.absolute(row), _C.log_sd.absolute(row)
         draws[factor.symbol] = array(
             f"={median}*EXP({log_sd}*NORMSINV({uniform}))", table.firm[factor.symbol]
         )

@@ -106,7 +106,7 @@ def _rows(
 ) -> dict[str, tuple[int, str, str]]:
     """Each result's row (the layout's), label and formula, its references to the others
     made cells of the value column."""
-    cells = {key: f"{VALUE(row)}" for key, row in rows.items()}
+    cells = {key: VALUE(row) for key, row in rows.items()}
     return {
         key: (rows[key], label, formula.format(**cells)) for key, (label, formula) in table.items()
     }
@@ -123,19 +123,19 @@ def _inputs(ws: Worksheet, wb: Workbook, values: dict[str, float]) -> None:
     for k, (key, (meaning, unit, _, rule)) in enumerate(FLIGHT_INPUTS.items()):
         row = FLIGHT_INPUT_FIRST_ROW + k
         ws[_COL.what(row)] = key
-        ws[f"{VALUE(row)}"] = values[key]
-        ws[f"{VALUE(row)}"].number_format = input_format(unit, values[key])
+        ws[VALUE(row)] = values[key]
+        ws[VALUE(row)].number_format = input_format(unit, values[key])
         ws[_COL.unit(row)] = unit
         ws[_COL.unit(row)].alignment = Alignment(indent=1)  # clear of the number before it
         ws[_COL.meaning(row)] = f"{meaning}; {rule}"
-        editable(ws[f"{VALUE(row)}"])
-        define(wb, FLIGHT_NAMES[key], FLIGHT, f"{VALUE(row)}")
+        editable(ws[VALUE(row)])
+        define(wb, FLIGHT_NAMES[key], FLIGHT, VALUE(row))
         if rule == "> 0":
             dv = DataValidation(type="decimal", operator="greaterThan", formula1="0")
         else:
             dv = DataValidation(type="custom", formula1=f"AND({VALUE(row)}>=0,{VALUE(row)}<1)")
         dv.error, dv.showErrorMessage = f"{key} ({meaning}) must be {rule}.", True
-        dv.add(f"{VALUE(row)}")
+        dv.add(VALUE(row))
         ws.add_data_validation(dv)
 
 
@@ -170,7 +170,7 @@ def _results(ws: Worksheet, rows: dict[str, tuple[int, str, str]], values: dict)
     """Results one a row: label, formula and the reference's value."""
     for key, (row, label, formula) in rows.items():
         ws[_COL.what(row)] = label
-        cell = live(ws, f"{VALUE(row)}", formula, values[key])
+        cell = live(ws, VALUE(row), formula, values[key])
         if not isinstance(values[key], str):
             cell.number_format = magnitude_format(values[key])
 
@@ -213,8 +213,8 @@ def _control(ws: Worksheet, plan: FlightPlan, values: dict[str, float]) -> None:
             "rule",
         ),
     )
-    photos = L.absolute(f"{VALUE(L.FLIGHT_PLAN_ROWS['photos_per_strip'])}")
-    strips = L.absolute(f"{VALUE(L.FLIGHT_PLAN_ROWS['strips'])}")
+    photos = L.absolute(VALUE(L.FLIGHT_PLAN_ROWS["photos_per_strip"]))
+    strips = L.absolute(VALUE(L.FLIGHT_PLAN_ROWS["strips"]))
     rows = [
         (
             "strip: pass points common to 2 adjacent photos",

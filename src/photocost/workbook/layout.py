@@ -674,36 +674,40 @@ CAL_SOURCE_CELL = "B3"
 CAL_HEADER_ROW = 5
 CAL_FACTOR_FIRST_ROW = 6
 CAL_MAX_FACTORS = 5  # one per task at most
-CAL_COLUMNS = {
-    "factor on": "A",
-    "symbol": "B",
-    "median": "C",
-    "log-sd": "D",
-    "sd": "E",
-    "jobs": "F",
-    "first year": "G",
-    "last year": "H",
-    "HDR variable": "I",
-    "share %": "J",
-}
+CAL_COLUMNS = Columns(
+    factor_on=Column("A", "factor on", 40),
+    symbol=Column("B", "symbol", 16),
+    median=Column("C", "median", 13),
+    log_sd=Column("D", "log-sd", 11),
+    sd=Column("E", "sd", 12),
+    jobs=Column("F", "jobs", 11),
+    first_year=Column("G", "first year", 12),
+    last_year=Column("H", "last year", 10),
+    variable=Column("I", "HDR variable", 10),
+    share=Column("J", "share %", 9),
+)
 CAL_TOTAL_ROWS = {"TPCOST": 13, "CTPCOST": 14, "sigma": 15, "smooth": 16}
+CAL_TOTAL_COL = CAL_COLUMNS.median  # the totals' values, under the medians
 CAL_ROUTINE_HEADER_ROW = 18
 CAL_ROUTINE_FIRST_ROW = 19
-CAL_ROUTINE_COLUMNS = {
-    "input": "A",
-    "value": "B",
-    "sigma": "C",
-    "step": "D",
-    "CTPCOST stepped": "E",
-    "partial": "F",
-    "(partial × sigma)²": "G",
-    "share %": "H",
-}
+CAL_ROUTINE_COLUMNS = Columns(
+    input=Column("A", "input"),
+    value=Column("B", "value"),
+    sigma=Column("C", "sigma"),
+    step=Column("D", "step"),
+    stepped=Column("E", "CTPCOST stepped"),
+    partial=Column("F", "partial"),
+    squared=Column("G", "(partial × sigma)²"),
+    share=Column("H", "share %"),
+)
 #: the error routines' columns computed from a difference of two re-evaluations of the whole
 #: model (the partials, and the terms and shares made of them): engines agree on them to a
 #: cancellation's precision, not to the last digits (verify's tolerance for them)
 DIFFERENCE_COLUMNS = frozenset(
-    {(UNCERTAINTY, c) for c in "FGHI"}
+    {
+        (UNCERTAINTY, c)
+        for c in (UNC_TABLE.partial, UNC_TABLE.term, UNC_TABLE.squared, UNC_TABLE.share)
+    }
     | {(CALIBRATION, CAL_ROUTINE_COLUMNS[k]) for k in ("partial", "(partial × sigma)²", "share %")}
 )
 #: the trial columns start here: per factor its uniform and its draw, then CTPCOST and the
@@ -735,20 +739,21 @@ CAL_BINS = 10  # where the actuals fell, in tenths
 CAL_BIN_COLUMNS = ("F", "G", "H")
 CAL_RECORD_CHART_ROW = CAL_RECORD_ROW + CAL_BINS + 2
 CAL_RECORD_TABLE_ROW = CAL_RECORD_CHART_ROW + 19  # the table's header
-CAL_RECORD_COLUMNS = {
-    "job": "A",
-    "year": "B",
-    "P10": "C",
-    "P50": "D",
-    "P80": "E",
-    "P90": "F",
-    "actual": "G",
-    "fell at": "H",
-    "actual ÷ P50": "I",
-    "ln(actual ÷ P50)": "J",
-    "bar below": "K",  # the chart's P10-P90 bars: P50 − P10 and P90 − P50 (not printed)
-    "bar above": "L",
-}
+CAL_RECORD_COLUMNS = Columns(
+    job=Column("A", "job"),
+    year=Column("B", "year"),
+    p10=Column("C", "P10"),
+    p50=Column("D", "P50"),
+    p80=Column("E", "P80"),
+    p90=Column("F", "P90"),
+    actual=Column("G", "actual"),
+    fell_at=Column("H", "fell at"),
+    ratio=Column("I", "actual ÷ P50"),
+    log_ratio=Column("J", "ln(actual ÷ P50)"),
+    # the chart's P10-P90 bars: P50 − P10 and P90 − P50 (not printed)
+    bar_below=Column("K", "bar below", 12),
+    bar_above=Column("L", "bar above", 12),
+)
 
 
 def cal_summary_cell(what: str) -> str:
