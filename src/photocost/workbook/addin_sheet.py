@@ -184,30 +184,23 @@ def _calls(ws: Worksheet, est: Estimate) -> int:
     ]
     for k, (label, call, addin_value, formula, value) in enumerate(rows):
         row = L.ADDIN_CALLS_FIRST_ROW + k
-        ws[_COL.quantity(row)] = label
-        live(ws, _COL.addin(row), _wrapped(call), addin_value)
-        live(ws, _COL.formulas(row), formula, value)
-        difference = addin_value - value if isinstance(addin_value, float) else ""
         addin, formulas = _COL.addin(row), _COL.formulas(row)
+        ws[_COL.quantity(row)] = label
+        live(ws, addin, _wrapped(call), addin_value)
+        live(ws, formulas, formula, value)
+        difference = addin_value - value if isinstance(addin_value, float) else ""
         live(ws, _COL.difference(row), f'=IF(ISNUMBER({addin}),{addin}-{formulas},"")', difference)
         for column in (_COL.addin, _COL.formulas, _COL.difference):
             ws[column(row)].number_format = money_format(currency_of(ws))
     row = L.ADDIN_CALLS_FIRST_ROW + len(rows)
+    addin, formulas = _COL.addin(row), _COL.formulas(row)
     ws[_COL.quantity(row)] = "warnings"
-    live(
-        ws,
-        _COL.addin(row),
-        _wrapped(f"PHOTOCOST_WARNINGS({symbols},{values})"),
-        udfs.photocost_warnings(x, v),
-    )
-    count = len(est.warnings)
-    live(
-        ws,
-        _COL.formulas(row),
-        f'=IF({L.WARNINGS_NAME}=0,"OK",{L.WARNINGS_NAME}&" warning(s): see Checks")',
-        f"{count} warning(s): see Checks" if count else "OK",
-    )
-    ws[_COL.addin(row)].alignment = ws[_COL.formulas(row)].alignment = WRAP
+    warnings = _wrapped(f"PHOTOCOST_WARNINGS({symbols},{values})")
+    live(ws, addin, warnings, udfs.photocost_warnings(x, v))
+    count, named = len(est.warnings), L.WARNINGS_NAME
+    said = f"{count} warning(s): see Checks" if count else "OK"
+    live(ws, formulas, f'=IF({named}=0,"OK",{named}&" warning(s): see Checks")', said)
+    ws[addin].alignment = ws[formulas].alignment = WRAP
     return row
 
 
