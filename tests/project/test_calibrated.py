@@ -345,7 +345,7 @@ def test_the_record_is_the_backtests(profiled):
 def _record_refs(n: int) -> dict[str, tuple[str, str]]:
     refs = {w: (L.CALIBRATION, L.cal_summary_cell(w)) for w in L.CAL_RECORD_SUMMARY}
     for k in range(L.CAL_BINS):
-        refs[f"bin {k}"] = (L.CALIBRATION, f"{L.CAL_BIN_COLUMNS[2]}{L.CAL_RECORD_ROW + 2 + k}")
+        refs[f"bin {k}"] = (L.CALIBRATION, L.CAL_BIN_COLUMNS.count(L.CAL_RECORD_ROW + 2 + k))
     return refs
 
 

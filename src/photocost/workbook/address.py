@@ -78,9 +78,13 @@ class Column(str):
         """``$E$12``."""
         return self(row).absolute
 
-    def fixed(self, row: int) -> str:
+    def fixed_column(self, row: int) -> str:
         """The column absolute, the row relative: ``$E12`` (a row's copy of its own cells)."""
         return f"${self}{row}"
+
+    def fixed_row(self, row: int) -> str:
+        """The column relative, the row absolute: ``E$12`` (a parameter over its column)."""
+        return f"{self}${row}"
 
     def span(self, first: int, last: int) -> str:
         """Rows ``first`` to ``last`` of the column: ``E5:E41``."""

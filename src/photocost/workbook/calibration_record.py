@@ -31,18 +31,18 @@ ACTUAL_COLOUR, BAR_COLOUR, LINE_COLOUR = CHART_BLUE, "9DB3CC", CHART_ORANGE
 
 
 def _column(label: str, first: int, last: int) -> str:
-    return f"${_C[label]}${first}:${_C[label]}${last}"
+    return _C[label].absolute_span(first, last)
 
 
 def record_section(ws: Worksheet, record: tuple[PastJob, ...]) -> int:
     """The record's section (see the module's description); returns its last row."""
     first = L.CAL_RECORD_TABLE_ROW + 1
     last = first + len(record) - 1
-    ws[f"A{L.CAL_RECORD_ROW}"] = (
+    ws[_C.job(L.CAL_RECORD_ROW)] = (
         f"The record these factors rest on: {len(record)} completed jobs, each estimate at its "
         "own inputs (photocost calibrate)"
     )
-    ws[f"A{L.CAL_RECORD_ROW}"].font = HEADER_FONT
+    ws[_C.job(L.CAL_RECORD_ROW)].font = HEADER_FONT
     _table(ws, record, first)
     _summary(ws, record, first, last)
     _bins(ws, record, first, last)
@@ -66,8 +66,8 @@ def _table(ws: Worksheet, record: tuple[PastJob, ...], first: int) -> None:
             "fell at": job.where,
         }
         for label, value in constants.items():
-            ws[f"{_C[label]}{row}"] = value
-        c = {label: f"{letter}{row}" for label, letter in _C.items()}
+            ws[_C[label](row)] = value
+        c = {label: column(row) for label, column in _C.items()}
         ratio = job.actual / job.p50
         live(ws, c["actual ÷ P50"], f"={c['actual']}/{c['P50']}", ratio).number_format = "0.000"
         live(ws, c["ln(actual ÷ P50)"], f"=LN({c['actual ÷ P50']})", math.log(ratio))
@@ -107,37 +107,33 @@ def _summary(ws: Worksheet, record: tuple[PastJob, ...], first: int, last: int) 
     }
     for what, (label, formula, value, shown) in rows.items():
         cell = L.cal_summary_cell(what)
-        ws[f"A{cell[1:]}"] = label
+        ws[_C.job(L.row_of(cell))] = label
         live(ws, cell, formula, value).number_format = shown
 
 
 def _bins(ws: Worksheet, record: tuple[PastJob, ...], first: int, last: int) -> None:
     """Where the actuals fell, in tenths: from, to, the jobs (the last bin holds its top)."""
     fell = _column("fell at", first, last)
-    start, end, count = L.CAL_BIN_COLUMNS
+    bins = L.CAL_BIN_COLUMNS
     top = L.CAL_RECORD_ROW + 1
-    header(ws, top, ["fell from", "to", "jobs"], first_col=6, numbers_from=0)
+    header(ws, top, bins.labels, first_col=bins.start.index, numbers_from=0)
     for k in range(L.CAL_BINS):
         row = top + 1 + k
         low, high = k / L.CAL_BINS, (k + 1) / L.CAL_BINS
-        ws[f"{start}{row}"], ws[f"{end}{row}"] = low, high
+        start, end = bins.start(row), bins.end(row)
+        ws[start], ws[end] = low, high
         below = "<=" if k == L.CAL_BINS - 1 else "<"
         n = sum(
             low <= j.where and (j.where <= high if below == "<=" else j.where < high)
             for j in record
         )
-        live(
-            ws,
-            f"{count}{row}",
-            f'=COUNTIFS({fell},">="&{start}{row},{fell},"{below}"&{end}{row})',
-            n,
-        )
-        ws[f"{start}{row}"].number_format = ws[f"{end}{row}"].number_format = "0%"
+        live(ws, bins.count(row), f'=COUNTIFS({fell},">="&{start},{fell},"{below}"&{end})', n)
+        ws[start].number_format = ws[end].number_format = "0%"
 
 
 def _charts(ws: Worksheet, first: int, last: int) -> None:
-    p50 = Reference(ws, min_col=4, min_row=first, max_row=last)
-    actual = Reference(ws, min_col=7, min_row=first, max_row=last)
+    p50 = Reference(ws, min_col=_C.p50.index, min_row=first, max_row=last)
+    actual = Reference(ws, min_col=_C.actual.index, min_row=first, max_row=last)
     jobs = ScatterChart()
     jobs.title = "Jobs against their estimates"
     jobs.style = 13
@@ -163,14 +159,16 @@ def _charts(ws: Worksheet, first: int, last: int) -> None:
     jobs.x_axis.delete = jobs.y_axis.delete = False
     jobs.legend.position = "b"
     jobs.height, jobs.width = 9, 13
-    ws.add_chart(jobs, f"A{L.CAL_RECORD_CHART_ROW}")
-    top = L.CAL_RECORD_ROW + 1
+    ws.add_chart(jobs, _C.job(L.CAL_RECORD_CHART_ROW))
+    top, bins = L.CAL_RECORD_ROW + 1, L.CAL_BIN_COLUMNS
     fell = BarChart()
     fell.title = "Where the actuals fell"
     fell.add_data(
-        Reference(ws, min_col=8, min_row=top, max_row=top + L.CAL_BINS), titles_from_data=True
+        Reference(ws, min_col=bins.count.index, min_row=top, max_row=top + L.CAL_BINS),
+        titles_from_data=True,
     )
-    fell.set_categories(Reference(ws, min_col=6, min_row=top + 1, max_row=top + L.CAL_BINS))
+    starts = Reference(ws, min_col=bins.start.index, min_row=top + 1, max_row=top + L.CAL_BINS)
+    fell.set_categories(starts)
     fell.series[0].graphicalProperties.solidFill = ACTUAL_COLOUR
     fell.gapWidth = 20
     fell.x_axis.title = "among the estimate's trials (flat if calibrated)"
@@ -179,4 +177,4 @@ def _charts(ws: Worksheet, first: int, last: int) -> None:
     fell.x_axis.delete = fell.y_axis.delete = False
     fell.legend = None
     fell.height, fell.width = 9, 10.5
-    ws.add_chart(fell, f"E{L.CAL_RECORD_CHART_ROW}")
+    ws.add_chart(fell, _C.p80(L.CAL_RECORD_CHART_ROW))

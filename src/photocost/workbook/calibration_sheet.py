@@ -276,7 +276,7 @@ def _trials(wb: Workbook, ws: Worksheet, est: Estimate, calibration: Calibration
     n = int(table.excluded.size)
     seed = est.monte_carlo.seed  # type: ignore[union-attr]
     block = TrialBlock(np.arange(1, n + 1))
-    trial = L.trial_range("A", n)
+    trial = L.trial_range(L.TRIAL_NUMBER_COL, n)
     on_trials = f"{L.TRIALS}!{trial}"
     column = L.CAL_TRIAL_FIRST_COL
     draws: dict[str, str] = {}

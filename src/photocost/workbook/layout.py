@@ -6,8 +6,6 @@ them, so both agree by construction on *where*; *what* the cells compute is the 
 
 from __future__ import annotations
 
-from openpyxl.utils import get_column_letter
-
 from ..core.calibration import PRICED
 from ..core.catalogue import INPUTS, OUTPUTS, TASKS
 from ..core.limits import LIMITS
@@ -505,7 +503,7 @@ ANTENNA_INPUT_ROWS = (ANTENNA_ROW, ANTENNA_ROW + 1, ANTENNA_ROW + 3, ANTENNA_ROW
 SAVINGS_BASELINE_CELL = "B4"
 SAVINGS_ENTERED_FIRST_ROW = 6
 SAVINGS_RATE_FIRST_ROW = 12
-SAVINGS_ENTERED_COL, SAVINGS_RATE_COL = "C", "B"
+SAVINGS_ENTERED_COL, SAVINGS_RATE_COL = Column("C"), Column("B")
 SAVINGS_NOTE_ROW = 9  # where the entered baseline comes from
 SAVINGS_SCENARIO_FIRST_ROW = 18  # the report's scenarios, one a row; the chart below them
 SAVINGS_CHART_CELL = "A23"
@@ -548,15 +546,16 @@ TRIAL_PARAM_ROWS = {
 }
 TRIAL_HEADER_ROW = 14
 TRIALS_NOTE_CELL = "A3"  # the printout's note: the trials are read on screen
-TRIALS_PRINTED_COL = "L"  # the note and the subtitle print through it, at 7 pt and more
+TRIALS_PRINTED_COL = Column("L")  # the note and the subtitle print through it, at 7 pt and more
 TRIAL_FIRST_ROW = 15
+TRIAL_NUMBER_COL = Column("A")  # the trial's number, 1 to the trials
 UNIFORM_FIRST_COL = 2
 SAMPLE_FIRST_COL = UNIFORM_FIRST_COL + len(INPUTS)
 TRIAL_OUTPUT_FIRST_COL = SAMPLE_FIRST_COL + len(INPUTS)
-EXCLUDED_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS))
-KEPT_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 1)
+EXCLUDED_COL = Column(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS))
+KEPT_COL = Column(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 1)
 #: RANK of TPCOST over the trials (core.sensitivity), right of the cost kept
-TPCOST_RANK_COL = get_column_letter(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 2)
+TPCOST_RANK_COL = Column(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 2)
 #: each group's common factor's uniform (core.draws), right of the ranks; then each group
 #: member's uniform moved with its factor, in catalogue order
 FACTOR_FIRST_COL = TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 3
@@ -564,14 +563,14 @@ TRIAL_COST_NAME = "TRIAL_COST"  # the kept trials' TPCOST ("" for an excluded tr
 SEED_NAME = "RISK_SEED"
 
 
-def trial_output_col(index: int) -> str:
+def trial_output_col(index: int) -> Column:
     """The Trials sheet's column of output ``index`` (catalogue order)."""
-    return get_column_letter(TRIAL_OUTPUT_FIRST_COL + index)
+    return Column(TRIAL_OUTPUT_FIRST_COL + index)
 
 
 def trial_range(column: str, trials: int) -> str:
     """The absolute reference of one column of the trial table."""
-    return f"${column}${TRIAL_FIRST_ROW}:${column}${TRIAL_FIRST_ROW + trials - 1}"
+    return Column(column).absolute_span(TRIAL_FIRST_ROW, TRIAL_FIRST_ROW + trials - 1)
 
 
 # Risk: the settings, then TPCOST's statistics (Monte Carlo in column B, the normal
@@ -736,7 +735,9 @@ def log_sd_name(symbol: str) -> str:
 CAL_RECORD_ROW = CAL_ROUTINE_FIRST_ROW + len(INPUTS) + CAL_MAX_FACTORS + 2
 CAL_RECORD_SUMMARY = ("jobs", "under P50", "under P80", "bias")
 CAL_BINS = 10  # where the actuals fell, in tenths
-CAL_BIN_COLUMNS = ("F", "G", "H")
+CAL_BIN_COLUMNS = Columns(
+    start=Column("F", "fell from"), end=Column("G", "to"), count=Column("H", "jobs")
+)
 CAL_RECORD_CHART_ROW = CAL_RECORD_ROW + CAL_BINS + 2
 CAL_RECORD_TABLE_ROW = CAL_RECORD_CHART_ROW + 19  # the table's header
 CAL_RECORD_COLUMNS = Columns(

@@ -80,19 +80,19 @@ def scenario_tables(wb: Workbook) -> dict[str, Any]:
     for i, spec in enumerate(INPUTS):
         row = L.input_row(i)
         entry: dict[str, Any] = {
-            "value": _cell(ws, f"{L.VALUE_COL}{row}"),
-            "sigma": _cell(ws, f"{L.SIGMA_COL}{row}"),
+            "value": _cell(ws, L.VALUE_COL(row)),
+            "sigma": _cell(ws, L.SIGMA_COL(row)),
         }
         if spec.symbol == "A" and _is_formula(entry["value"]):
             entry["value"] = _block_area(ws)  # the block's length × width, as the cell says
         numbers = _spread(ws, row, entry)
-        source = _cell(ws, f"{L.SOURCE_COL}{row}")
-        note = _cell(ws, f"{L.NOTE_COL}{row}")
+        source = _cell(ws, L.SOURCE_COL(row))
+        note = _cell(ws, L.NOTE_COL(row))
         if source not in (None, ""):
             entry["source"] = source
         if note not in (None, ""):
             entry["note"] = note
-        unit = entered_unit(ws[f"{L.ENTERED_COL}{row}"].value)
+        unit = entered_unit(ws[L.ENTERED_COL(row)].value)
         sigma = entry.get("sigma", 0)
         if unit is not None and all(_is_number(x) for x in (entry["value"], sigma)):
             try:  # back in the unit it was typed in, which the scenario converts again
@@ -122,7 +122,7 @@ def scenario_tables(wb: Workbook) -> dict[str, Any]:
         bid["date"] = _date(meta["date"])
         bid["date_format"] = _date_format(sheet[L.bid_meta_cell("date")].number_format)
         setting = {
-            row: _cell(sheet, f"{L.SETTING_COL}{row}")
+            row: _cell(sheet, L.SETTING_COL(row))
             for row in (L.BASIS_ROW, L.PERCENTILE_ROW, L.SIGMAS_ROW, L.OVERHEAD_ROW, L.PROFIT_ROW)
         }
         bid["overhead"], bid["profit"] = setting[L.OVERHEAD_ROW], setting[L.PROFIT_ROW]
@@ -141,7 +141,7 @@ def scenario_tables(wb: Workbook) -> dict[str, Any]:
         tables["correlation"] = correlation
     if L.CALIBRATION in wb.sheetnames:
         tables["calibration"] = _calibration(wb[L.CALIBRATION])
-    block = {k: _cell(ws, f"{L.VALUE_COL}{row}") for k, row in L.BLOCK_ROWS.items()}
+    block = {k: _cell(ws, L.VALUE_COL(row)) for k, row in L.BLOCK_ROWS.items()}
     strips = block.pop("strips")  # the rule counts a block's strips; the square has none
     if any(v not in (None, "") for v in block.values()):
         tables["block"] = {k: _side(ws, k, v) for k, v in block.items() if v not in (None, "")}
@@ -158,16 +158,16 @@ def _block_area(ws: Any) -> Any:
     """A's value in a workbook built with a block, whose A cell is the formula length ×
     width: the product of the two cells as they hold now (the formula text itself when they
     are not numbers, which the scenario refuses; a changed formula is verify's)."""
-    length, width = (_cell(ws, f"{L.VALUE_COL}{L.BLOCK_ROWS[k]}") for k in ("length", "width"))
+    length, width = (_cell(ws, L.VALUE_COL(L.BLOCK_ROWS[k])) for k in ("length", "width"))
     if _is_number(length) and _is_number(width):
         return float(length) * float(width)
-    return _cell(ws, f"{L.VALUE_COL}{L.input_row(INPUT_SYMBOLS.index('A'))}")
+    return _cell(ws, L.VALUE_COL(L.input_row(INPUT_SYMBOLS.index("A"))))
 
 
 def _side(ws: Any, key: str, metres: Any) -> Any:
     """A block side as the scenario gives it: in the unit its "as entered" cell shows it in
     (``{ value = 20, unit = "mi" }``), else the cell's number of m as it is."""
-    unit = entered_side_unit(ws[f"{L.ENTERED_COL}{L.BLOCK_ROWS[key]}"].value)
+    unit = entered_side_unit(ws[L.ENTERED_COL(L.BLOCK_ROWS[key])].value)
     if unit is None or not _is_number(metres):
         return metres
     try:
@@ -179,7 +179,7 @@ def _side(ws: Any, key: str, metres: Any) -> Any:
 def _spread(ws: Any, row: int, entry: dict[str, Any]) -> tuple[str, ...]:
     """The input's distribution into ``entry`` (nothing for the paper's normal); a stated
     distribution's sigma is its own, computed, so it is left out. Returns the numbers' keys."""
-    kind = _cell(ws, f"{L.SPREAD_COLUMNS['distribution']}{row}")
+    kind = _cell(ws, L.SPREAD_COLUMNS["distribution"](row))
     if kind in (None, "", "normal"):
         return ()
     entry["distribution"] = kind
@@ -187,7 +187,7 @@ def _spread(ws: Any, row: int, entry: dict[str, Any]) -> tuple[str, ...]:
         del entry["sigma"]
     keys = []
     for key, label in L.SPREAD_LABELS.items():
-        number = _cell(ws, f"{L.SPREAD_COLUMNS[label]}{row}")
+        number = _cell(ws, L.SPREAD_COLUMNS[label](row))
         if number not in (None, ""):
             entry[key] = number
             keys.append(key)
@@ -200,14 +200,14 @@ def _correlation(ws: Any) -> dict[str, Any]:
     groups: dict[str, Any] = {}
     for number in range(1, MAX_GROUPS + 1):
         row = L.correlation_row(number)
-        name = _cell(ws, f"A{row}")
+        name = _cell(ws, L.CORRELATION_COLUMNS.group(row))
         if name in (None, ""):
             break
-        members = _cell(ws, f"C{row}")
+        members = _cell(ws, L.CORRELATION_COLUMNS.inputs(row))
         inputs = [m.strip() for m in members.split(",")] if isinstance(members, str) else members
         groups[str(name)] = {
             "inputs": inputs,
-            "rank": _cell(ws, f"{L.CORRELATION_RANK_COL}{row}"),
+            "rank": _cell(ws, L.CORRELATION_RANK_COL(row)),
         }
     return groups
 
@@ -219,15 +219,15 @@ def _calibration(ws: Any) -> dict[str, Any]:
     factors: dict[str, Any] = {}
     for k in range(L.CAL_MAX_FACTORS):
         row = L.cal_factor_row(k)
-        covers = _cell(ws, f"{c['factor on']}{row}")
+        covers = _cell(ws, c["factor on"](row))
         if covers in (None, ""):
             break
         entry = {
-            "median": _cell(ws, f"{c['median']}{row}"),
-            "log_sd": _cell(ws, f"{c['log-sd']}{row}"),
-            "jobs": _whole(_cell(ws, f"{c['jobs']}{row}")),
+            "median": _cell(ws, c["median"](row)),
+            "log_sd": _cell(ws, c["log-sd"](row)),
+            "jobs": _whole(_cell(ws, c["jobs"](row))),
         }
-        years = [_whole(_cell(ws, f"{c[key]}{row}")) for key in ("first year", "last year")]
+        years = [_whole(_cell(ws, c[key](row))) for key in ("first year", "last year")]
         if years != [None, None]:
             entry["years"] = years
         factors[str(covers)] = entry
@@ -247,9 +247,9 @@ def _record(ws: Any) -> list[dict[str, Any]]:
     jobs = []
     for k in range(MAX_RECORD + 1):  # one more than a record holds: refused if filled
         row = L.CAL_RECORD_TABLE_ROW + 1 + k
-        if _cell(ws, f"{c['job']}{row}") in (None, ""):
+        if _cell(ws, c["job"](row)) in (None, ""):
             break
-        job = {key: _cell(ws, f"{c[label]}{row}") for label, key in keys.items()}
+        job = {key: _cell(ws, c[label](row)) for label, key in keys.items()}
         job["year"] = _whole(job["year"])
         jobs.append(job)
     return jobs
@@ -290,9 +290,9 @@ def typed_at(key: str) -> tuple[str, str] | None:
     if key in details:
         return L.PRICING, L.detail_cell(details[key])
     if table == "block" and name in L.BLOCK_ROWS:
-        return L.INPUTS_SHEET, f"{L.VALUE_COL}{L.BLOCK_ROWS[name]}"
+        return L.INPUTS_SHEET, L.VALUE_COL(L.BLOCK_ROWS[name])
     if key == "[block]":  # a rule between the block and A: at the block's first cell
-        return L.INPUTS_SHEET, f"{L.VALUE_COL}{L.BLOCK_ROWS['length']}"
+        return L.INPUTS_SHEET, L.VALUE_COL(L.BLOCK_ROWS["length"])
     return None
 
 
@@ -326,11 +326,11 @@ def sheet_inputs_from_workbook(wb: Workbook, delta: float) -> SheetInputs | None
         return [float(v) for v in values] if ok else None
 
     value, entered_col, rate = L.FLIGHT_VALUE_COL, L.SAVINGS_ENTERED_COL, L.SAVINGS_RATE_COL
-    plan = numbers(flight, [f"{value}{row}" for row in L.FLIGHT_INPUT_ROWS])
-    antenna = numbers(flight, [f"{value}{row}" for row in L.ANTENNA_INPUT_ROWS])
+    plan = numbers(flight, [value(row) for row in L.FLIGHT_INPUT_ROWS])
+    antenna = numbers(flight, [value(row) for row in L.ANTENNA_INPUT_ROWS])
     entered_rows = range(L.SAVINGS_ENTERED_FIRST_ROW, L.SAVINGS_ENTERED_FIRST_ROW + 3)
-    entered = numbers(savings, [f"{entered_col}{row}" for row in entered_rows])
-    rates = numbers(savings, [f"{rate}{L.SAVINGS_RATE_FIRST_ROW + k}" for k in range(4)])
+    entered = numbers(savings, [entered_col(row) for row in entered_rows])
+    rates = numbers(savings, [rate(L.SAVINGS_RATE_FIRST_ROW + k) for k in range(4)])
     baseline = savings[L.SAVINGS_BASELINE_CELL].value
     if plan is None or antenna is None or entered is None or rates is None:
         return None

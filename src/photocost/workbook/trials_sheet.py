@@ -21,7 +21,6 @@ from __future__ import annotations
 from typing import Any
 
 from openpyxl.styles import Font
-from openpyxl.utils import column_index_from_string, get_column_letter
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
@@ -34,6 +33,7 @@ from ..core.sensitivity import RANK_TOLERANCE, by_size, rank_correlations, ranks
 from ..project.estimate import Estimate
 from ..project.scenario import InputValue
 from . import layout as L
+from .address import Column, span
 from .array_reads import volatile
 from .cached_values import live, live_array
 from .cells import given_inputs_only
@@ -57,13 +57,13 @@ MEANING_FONT = Font(italic=True, size=8)
 MEANING_WIDTH = 12  # the columns under a meaning: wide enough for it in six lines
 
 
-def _column(first: int, index: int) -> str:
-    return get_column_letter(first + index)
+def _column(first: int, index: int) -> Column:
+    return Column(first + index)
 
 
 def _array(ws: Worksheet, column: str, trials: int, formula: str, values: Any) -> None:
     first, last = L.TRIAL_FIRST_ROW, L.TRIAL_FIRST_ROW + trials - 1
-    live_array(ws, f"{column}{first}:{column}{last}", formula, values)  # kept as an array
+    live_array(ws, column.span(first, last), formula, values)  # kept as an array
 
 
 def _bound_probability(
@@ -100,9 +100,9 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     wrapped(ws, L.SUBTITLE_CELL, L.TRIALS_PRINTED_COL, 30)
     for label, row in L.TRIAL_PARAM_ROWS.items():
         ws.cell(row=row, column=L.SAMPLE_FIRST_COL - 1, value=label).font = HEADER_FONT
-    trial_col = "A"
+    trial_col = L.TRIAL_NUMBER_COL
     ws.column_dimensions[trial_col].width = 13  # the trial's number; the subtitle starts here
-    column = column_index_from_string(trial_col)
+    column = trial_col.index
     for k in range(trials):  # by row and column: 100,000 addresses not parsed back
         ws.cell(row=L.TRIAL_FIRST_ROW + k, column=column, value=k + 1)
     percentiles: dict[str, str] = {}
@@ -115,11 +115,11 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
             L.TRIAL_COST_NAME,
             attr_text=volatile(f"{L.TRIALS}!{L.trial_range(L.KEPT_COL, trials)}"),
         )
-    ws.freeze_panes = f"B{L.TRIAL_FIRST_ROW}"
+    ws.freeze_panes = Column(L.UNIFORM_FIRST_COL)(L.TRIAL_FIRST_ROW)
     # opened at the sampled inputs, their draw's parameters above them and labelled at the
     # left: the uniforms' columns first in view left those frozen rows blank (issue 38)
-    labels = get_column_letter(L.SAMPLE_FIRST_COL - 1)  # the parameters' labels' column
-    ws.sheet_view.pane.topLeftCell = f"{labels}{L.TRIAL_FIRST_ROW}"
+    labels = Column(L.SAMPLE_FIRST_COL - 1)  # the parameters' labels' column
+    ws.sheet_view.pane.topLeftCell = labels(L.TRIAL_FIRST_ROW)
     ws.column_dimensions[labels].width = 29  # "rank correlation with TPCOST" whole, in bold
     # printed, the parameters and the first trials fit one landscape page (not 300 pages)
     # 108 columns do not print legibly: the printout says so and where the summary is
@@ -152,23 +152,26 @@ def _input_columns(
             "=" + hdr_formula(trial_range, i + 1, L.SEED_USED_NAME),
             table.uniforms[spec.symbol],
         )
-        value, sigma = f"{x_col}${rows['value']}", f"{x_col}${rows['sigma']}"
-        lo, hi = f"{x_col}${rows['P(below range)']}", f"{x_col}${rows['P(up to range top)']}"
+        value, sigma = x_col.fixed_row(rows["value"]), x_col.fixed_row(rows["sigma"])
+        lo, hi = (
+            x_col.fixed_row(rows["P(below range)"]),
+            x_col.fixed_row(rows["P(up to range top)"]),
+        )
         entry = est.scenario.inputs[spec.symbol]
-        ws[f"{x_col}{rows['input number']}"] = i + 1
-        live(ws, f"{x_col}{rows['value']}", f"={spec.excel_name}", entry.value)
-        live(ws, f"{x_col}{rows['sigma']}", f"={L.sigma_name(spec.excel_name)}", entry.sigma)
+        ws[x_col(rows["input number"])] = i + 1
+        live(ws, x_col(rows["value"]), f"={spec.excel_name}", entry.value)
+        live(ws, x_col(rows["sigma"]), f"={L.sigma_name(spec.excel_name)}", entry.sigma)
         for row_label, upper in (("P(below range)", False), ("P(up to range top)", True)):
-            coord = f"{x_col}{rows[row_label]}"
+            coord = x_col(rows[row_label])
             _bound_probability(ws, coord, spec, entry, (value, sigma), upper)
         uniforms = L.trial_range(u_col, trials)
         grouped = est.scenario.draws.group_of(spec.symbol)
         if grouped is not None:  # the uniform moved with its group's common factor
             number, group = grouped
-            rho = f"{x_col}${rows['ρ with its group']}"
-            normal = f"{L.INPUTS_SHEET}!${L.CORRELATION_NORMAL_COL}${L.correlation_row(number)}"
+            rho = x_col.fixed_row(rows["ρ with its group"])
+            normal = L.CORRELATION_NORMAL_COL(L.correlation_row(number)).on(L.INPUTS_SHEET)
             live(ws, rho, f"={normal}", group.normal)
-            column = get_column_letter(moved_col)
+            column = Column(moved_col)
             moved = copula_formula(uniforms, factors[number - 1], rho)
             _array(ws, column, trials, "=" + moved, table.percentiles[spec.symbol])
             _moved_header(ws, column, spec.symbol, group.name)
@@ -187,10 +190,10 @@ def _input_columns(
 
 
 def _moved_header(ws: Worksheet, column: str, symbol: str, group: str) -> None:
-    ws[f"{column}{L.TRIAL_HEADER_ROW}"] = f"moved u {symbol}"
-    ws[f"{column}{L.TRIAL_HEADER_ROW}"].font = HEADER_FONT
+    ws[column(L.TRIAL_HEADER_ROW)] = f"moved u {symbol}"
+    ws[column(L.TRIAL_HEADER_ROW)].font = HEADER_FONT
     ws.column_dimensions[column].width = 15  # "moved u DCTC" whole beside the next one
-    cell = ws[f"{column}{L.TRIAL_HEADER_ROW - 1}"]
+    cell = ws[column(L.TRIAL_HEADER_ROW - 1)]
     cell.value = f'uniform for {symbol} moved with "{group}"'
     cell.font, cell.alignment = MEANING_FONT, WRAP
 
@@ -209,9 +212,9 @@ def _factor_columns(ws: Worksheet, est: Estimate, table: TrialTable, trial_range
             "=" + hdr_formula(trial_range, variable, L.SEED_USED_NAME),
             table.factors[group.name],
         )
-        ws[f"{column}{L.TRIAL_HEADER_ROW}"] = f"factor {number}"
-        ws[f"{column}{L.TRIAL_HEADER_ROW}"].font = HEADER_FONT
-        cell = ws[f"{column}{L.TRIAL_HEADER_ROW - 1}"]
+        ws[column(L.TRIAL_HEADER_ROW)] = f"factor {number}"
+        ws[column(L.TRIAL_HEADER_ROW)].font = HEADER_FONT
+        cell = ws[column(L.TRIAL_HEADER_ROW - 1)]
         cell.value = f'uniform of what "{group.name}" share (variable {variable})'
         cell.font, cell.alignment = MEANING_FONT, WRAP
         ws.column_dimensions[column].width = MEANING_WIDTH
@@ -259,20 +262,21 @@ def _rank_correlations(
     correlations = rank_correlations(table, est.scenario.sigmas())
     order = {s: k + 1 for k, s in enumerate(by_size(correlations))}
     first_x, last_x = _column(L.SAMPLE_FIRST_COL, 0), _column(L.SAMPLE_FIRST_COL, len(INPUTS) - 1)
-    sizes = f"${first_x}${rows['its size (−1: none)']}:${last_x}${rows['its size (−1: none)']}"
+    size_row = rows["its size (−1: none)"]
+    sizes = span(first_x.absolute(size_row), last_x.absolute(size_row))
     for i, spec in enumerate(INPUTS):
         x_col = _column(L.SAMPLE_FIRST_COL, i)
-        mine, sigma = percentiles[spec.symbol], f"{x_col}${rows['sigma']}"
+        mine, sigma = percentiles[spec.symbol], x_col.fixed_row(rows["sigma"])
         r = correlations[spec.symbol]
-        here = f"{x_col}{rows['rank correlation with TPCOST']}"
+        here = x_col(rows["rank correlation with TPCOST"])
         correl = f"CORREL({volatile(mine)},{volatile(target)})"
         live(ws, here, f'=IF({sigma}=0,"",{correl})', _blank(r))
-        size = f"{x_col}{rows['its size (−1: none)']}"
+        size = x_col(rows["its size (−1: none)"])
         live(ws, size, f"=IF(ISNUMBER({here}),ABS({here}),-1)", abs(r) if r == r else -1)
-        first = f"${first_x}${rows['its size (−1: none)']}"
+        first = first_x.absolute(size_row)
         live(
             ws,
-            f"{x_col}{rows['order by size']}",
+            x_col(rows["order by size"]),
             _order(sizes, first, size, RANK_TOLERANCE),
             order[spec.symbol],
         )
@@ -298,7 +302,7 @@ def _headers(ws: Worksheet) -> None:
         cell.font, cell.alignment = MEANING_FONT, WRAP
         ws.column_dimensions[cell.column_letter].width = MEANING_WIDTH
     tpcost = next(spec for spec in OUTPUTS if spec.symbol == "TPCOST")
-    cell = ws[f"{L.TPCOST_RANK_COL}{L.TRIAL_HEADER_ROW - 1}"]
+    cell = ws[L.TPCOST_RANK_COL(L.TRIAL_HEADER_ROW - 1)]
     cell.value = f"rank among the trials of {tpcost.meaning}"
     cell.font, cell.alignment = MEANING_FONT, WRAP
     # the longest meaning in six lines: the frozen rows leave ten trials in view at 1366 × 768

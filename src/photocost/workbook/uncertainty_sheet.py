@@ -71,7 +71,7 @@ MC_COLOUR, HIGH_COLOUR = CHART_BLUE, CHART_ORANGE
 def _band_end(spec: InputSpec, row: int, probability: str, spread: Spread) -> str:
     """The input's quantile at ``probability`` of its distribution truncated to its range
     (over the row's copies of its value and sigma)."""
-    value, sigma = L.UNC_TABLE.value.fixed(row), L.UNC_TABLE.sigma.fixed(row)
+    value, sigma = L.UNC_TABLE.value.fixed_column(row), L.UNC_TABLE.sigma.fixed_column(row)
     cells = InputCells(L.input_row(INPUTS.index(spec)))
     lo = range_probability(spec, spread, value, sigma, cells, upper=False) or "0"
     hi = range_probability(spec, spread, value, sigma, cells, upper=True) or "1"
@@ -195,7 +195,7 @@ def _input_row(
         if fmt:
             ws[column(row)].number_format = fmt
     cells = {out: col(row) for out, col in L.REEVAL_COLUMNS.items()}
-    cells[name] = f"({name}+{u.step.fixed(row)})"
+    cells[name] = f"({name}+{u.step.fixed_column(row)})"
     _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, stepped, CONTINUOUS)
 
 
@@ -254,7 +254,7 @@ def _tornado_row(
     ):
         columns = L.block_columns(first_col)
         cells = {k: v(row) for k, v in columns.items()}
-        cells[name] = x_column.fixed(row)
+        cells[name] = x_column.fixed_column(row)
         outputs = est.outputs_with(spec.symbol, getattr(swing, f"{end}_input"))
         _reevaluation(ws, row, first_col, cells, outputs)
         tpcost = columns["TPCOST"](row)
