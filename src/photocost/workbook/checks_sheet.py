@@ -15,6 +15,7 @@ from ..core.plausibility import HINT, PLAUSIBLE, PREFIX, broken_text
 from ..project.block import AREA_TOLERANCE
 from ..project.estimate import Estimate
 from . import layout as L
+from .address import qualified
 from .cached_values import fixed, live
 from .cells import define, implausible, quoted
 from .style import YES_NO, fit_rows, header, magnitude_format, printed, protect, title, widths
@@ -22,6 +23,7 @@ from .style import YES_NO, fit_rows, header, magnitude_format, printed, protect,
 __all__ = ["CHECK_ROWS", "checks_sheet"]
 
 
+_C = L.CHECK_COLUMNS
 CHECK_FLAG_COL = L.CHECK_FLAG_COL
 
 
@@ -83,9 +85,8 @@ def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
 _LEN, _WID = L.BLOCK_NAMES["length"], L.BLOCK_NAMES["width"]
 #: the Inputs sheet's check beside each input: OK, a likely unit mistake (a warning), or what
 #: makes the input invalid (missing, outside its range, a distribution's rule)
-_VERDICTS = (
-    f"{L.INPUTS_SHEET}!{L.CHECK_COL}{L.INPUT_FIRST_ROW}:{L.CHECK_COL}"
-    f"{L.INPUT_FIRST_ROW + len(INPUTS) - 1}"
+_VERDICTS = qualified(
+    L.INPUTS_SHEET, L.CHECK_COL.span(L.INPUT_FIRST_ROW, L.INPUT_FIRST_ROW + len(INPUTS) - 1)
 )
 
 
@@ -101,16 +102,17 @@ _STRIPS, _PHOTOS = "ROUNDUP(ROUND(NST,9),0)", "ROUNDUP(ROUND(NPS,9),0)"
 GROUND_CONTROL = f"IF({_STRIPS}>=2,4,4+2*INT({_PHOTOS}/5)+ROUNDUP({_PHOTOS}/2,0))"
 
 #: The limits of validity (spec §6), written as formulas: label, quantity, limit in words,
-#: warning test (1 = warning), the warning sentence (a formula expression). The reference's
+#: warning test (1 = warning), the warning sentence (a formula expression); ``{value}`` in the
+#: last two is the row's value cell. The reference's
 #: side of each is :func:`_check_values`, in the same order.
 CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
     (
         "existing control: points needed (one per 5 primary airbases around the perimeter)",
         "2*(LF+WF)/((1-0.67)*G)/5",
         "NSI ≥ this",
-        "IF(NSI<B{row},1,0)",
+        "IF(NSI<{value},1,0)",
         '"too little existing control: NSI = "&FIXED(NSI,0)&", but the model needs "'
-        '&FIXED(B{row},1)&" (one per 5 primary airbases around the perimeter)"',
+        '&FIXED({value},1)&" (one per 5 primary airbases around the perimeter)"',
     ),
     (
         "flying height H, m",
@@ -124,15 +126,15 @@ CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
         "primary flight lines (strips NST)",
         "NST",
         "≥ 3",
-        "IF(B{row}<3,1,0)",
-        '"only "&FIXED(B{row},IF(B{row}=INT(B{row}),0,2))&" primary flight lines: PMRAC is '
+        "IF({value}<3,1,0)",
+        '"only "&FIXED({value},IF({value}=INT({value}),0,2))&" primary flight lines: PMRAC is '
         'reliable only with at least 3"',
     ),
     (
         "hours of the 8-hour day left after driving there and back (8 − 2·DGT/R)",
         "8-2*DGT/RV",
         "≥ TSM (one monument) when TSM > 0",
-        "IF(AND(TSM>0,B{row}<TSM),1,0)",
+        "IF(AND(TSM>0,{value}<TSM),1,0)",
         '"monumentation does not fit the 8-hour day (less than one monument a day): '
         'equation [23] has no meaning"',
     ),
@@ -140,32 +142,32 @@ CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
         "ground control the report's control plan needs for the flight (HR-342 §4.6)",
         GROUND_CONTROL,
         "NSI ≥ this",
-        "IF(NSI<B{row},1,0)",
-        '"too little ground control: the report\'s control plan needs "&FIXED(B{row},0)&'
+        "IF(NSI<{value},1,0)",
+        '"too little ground control: the report\'s control plan needs "&FIXED({value},0)&'
         '" points for the flight, but NSI = "&FIXED(NSI,0)',
     ),
     (
         "inputs outside their valid range (see the Inputs sheet)",
         f'SUMPRODUCT(({_VERDICTS}<>"OK")*(LEFT({_VERDICTS},{len(PREFIX)})<>{quoted(PREFIX)}))',
         "0",
-        "IF(B{row}>0,1,0)",
-        'B{row}&" input(s) outside their valid range: the results are not meaningful"',
+        "IF({value}>0,1,0)",
+        '{value}&" input(s) outside their valid range: the results are not meaningful"',
     ),
     (
         "inputs that look like a unit mistake (A under 1 km², DAC under 100 m, ...)",
         "+".join(f"({test})*1" for test, _ in _implausible()),
         "0",
-        "IF(B{row}>0,1,0)",
+        "IF({value}>0,1,0)",
         f"{quoted(PREFIX)}&MID("
         + "&".join(f'IF({test},{words},"")' for test, words in _implausible())
-        + f",3,2000)&{quoted(HINT).replace('{', '{{').replace('}', '}}')}",  # .format(row=)
+        + f",3,2000)&{quoted(HINT).replace('{', '{{').replace('}', '}}')}",  # .format(value=)
     ),
     (
         "block length × width ÷ A (1 without a block: the paper's square)",
         f"IF(ISNUMBER({_LEN}),{_LEN}*{_WID}/A,1)",
         f"within {AREA_TOLERANCE * 100:g} % of 1",
-        f"IF(ABS(B{{row}}-1)>{AREA_TOLERANCE:g},1,0)",
-        f'"the block ("&FIXED({_LEN},0)&" m × "&FIXED({_WID},0)&" m) makes "&FIXED(B{{row}},2)&'
+        f"IF(ABS({{value}}-1)>{AREA_TOLERANCE:g},1,0)",
+        f'"the block ("&FIXED({_LEN},0)&" m × "&FIXED({_WID},0)&" m) makes "&FIXED({{value}},2)&'
         "\" times A: the model lays A out with the block's shape; give A = length × width, or "
         'correct the block"',
     ),
@@ -195,41 +197,43 @@ def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "Outside these limits the model still computes, but the paper does not vouch for "
         "the result.",
     )
-    header(ws, L.CHECKS_FIRST_ROW - 1, ("check", "value", "limit", "status", "broken"))
+    header(ws, L.CHECKS_FIRST_ROW - 1, _C.labels)
     first = L.CHECKS_FIRST_ROW
     values = _check_values(est)
     for i, (label, quantity, limit, test, sentence) in enumerate(CHECK_ROWS):
         row = first + i
         value, broken, words = values[i]
-        ws[f"A{row}"] = label
-        live(ws, f"B{row}", f"={quantity}", value).number_format = magnitude_format(value)
-        ws[f"C{row}"] = limit
-        flag = live(ws, f"{CHECK_FLAG_COL}{row}", "=" + test.format(row=row), int(broken))
+        ws[_C.check(row)] = label
+        live(ws, _C.value(row), f"={quantity}", value).number_format = magnitude_format(value)
+        ws[_C.limit(row)] = limit
+        cell, flag_cell = _C.value(row), _C.broken(row)
+        flag = live(ws, flag_cell, "=" + test.format(value=cell), int(broken))
         flag.number_format = YES_NO
         live(
             ws,
-            f"D{row}",
-            f'=IF({CHECK_FLAG_COL}{row}=1,"Warning: "&{sentence.format(row=row)},"OK")',
+            _C.status(row),
+            f'=IF({flag_cell}=1,"Warning: "&{sentence.format(value=cell)},"OK")',
             f"Warning: {words}" if broken else "OK",
         )
     last = first + len(CHECK_ROWS) - 1
     summary = last + 2
-    ws[f"A{summary}"] = "warnings"
+    ws[_C.check(summary)] = "warnings"
     live(
         ws,
-        f"{CHECK_FLAG_COL}{summary}",
-        f"=SUM({CHECK_FLAG_COL}{first}:{CHECK_FLAG_COL}{last})",
+        CHECK_FLAG_COL(summary),
+        f"=SUM({CHECK_FLAG_COL.span(first, last)})",
         sum(broken for _, broken, _ in values),
     )
-    define(wb, L.WARNINGS_NAME, L.CHECKS, f"{CHECK_FLAG_COL}{summary}")
-    ws[f"A{summary + 1}"] = "note"
-    ws[f"D{summary + 1}"] = NO_EFFECT_NOTE
-    ws[f"A{summary + 2}"] = "note"
-    ws[f"D{summary + 2}"] = "The project area should be nearly rectangular (not checked)."
-    widths(ws, B=14, E=9)
-    fit_rows(ws, {"A": 46, "C": 24, "D": 60}, first, summary + 2)  # C: its indent too
+    define(wb, L.WARNINGS_NAME, L.CHECKS, CHECK_FLAG_COL(summary))
+    ws[_C.check(summary + 1)] = "note"
+    ws[_C.status(summary + 1)] = NO_EFFECT_NOTE
+    ws[_C.check(summary + 2)] = "note"
+    ws[_C.status(summary + 2)] = "The project area should be nearly rectangular (not checked)."
+    widths(ws, _C)
+    texts = (_C.check, _C.limit, _C.status)
+    fit_rows(ws, {c: c.width for c in texts}, first, summary + 2)
     for row in range(first, last + 1):  # the limit clear of the value beside it ("2≥ 3")
-        ws[f"C{row}"].alignment = Alignment("left", "top", wrap_text=True, indent=1)
+        ws[_C.limit(row)].alignment = Alignment("left", "top", wrap_text=True, indent=1)
     ws.row_dimensions[L.CHECKS_FIRST_ROW - 1].height = 18
-    printed(ws, f"E{summary + 2}", landscape=True)
+    printed(ws, _C.broken(summary + 2), landscape=True)
     protect(ws)

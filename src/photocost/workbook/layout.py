@@ -7,7 +7,7 @@ them, so both agree by construction on *where*; *what* the cells compute is the 
 from __future__ import annotations
 
 from ..core.calibration import PRICED
-from ..core.catalogue import INPUTS, OUTPUTS, TASKS
+from ..core.catalogue import COMPONENTS, INPUTS, OUTPUTS, TASKS
 from ..core.limits import LIMITS
 from ..project.bid_terms import LIST_SLOTS
 from .address import Cell, Column, Columns, qualified
@@ -328,16 +328,32 @@ SHARE_REFS = {
 # Checks: one row per limit of validity from CHECKS_FIRST_ROW, in this order; the flag column
 # holds 1 where the limit is broken
 CHECKS_FIRST_ROW = 5
-CHECK_FLAG_COL = "E"
+#: Costs: each task by component, its total and share; below them the total's figures (label
+#: in A, amount in B)
+COSTS_COLUMNS = Columns(
+    task=Column("A", "task", 40),
+    **{part: Column(2 + j, part, 16) for j, part in enumerate(COMPONENTS)},  # B to D
+    total=Column("E", "total", 16),
+    share=Column("F", "share", 10),
+)
+COSTS_FIRST_ROW = 5
+#: each check: what it measures, its value, its limit in words, OK or the warning, the flag
+CHECK_COLUMNS = Columns(
+    check=Column("A", "check", 46),
+    value=Column("B", "value", 14),
+    limit=Column("C", "limit", 24),  # its indent too
+    status=Column("D", "status", 60),
+    broken=Column("E", "broken", 9),
+)
+CHECK_FLAG_COL = CHECK_COLUMNS.broken
 #: the limits of validity (their one table), then the inputs' ranges, unit mistakes, the block
 CHECK_CODES = (*(limit.code for limit in LIMITS), "inputs", "units", "block")
 FLAG_REFS = {
-    code: (CHECKS, f"{CHECK_FLAG_COL}{CHECKS_FIRST_ROW + i}") for i, code in enumerate(CHECK_CODES)
+    code: (CHECKS, CHECK_FLAG_COL(CHECKS_FIRST_ROW + i)) for i, code in enumerate(CHECK_CODES)
 }
-CHECK_QUANTITY_COL = "B"  # what each check measures, beside its limit
+CHECK_QUANTITY_COL = CHECK_COLUMNS.value  # what each check measures, beside its limit
 QUANTITY_REFS = {
-    code: (CHECKS, f"{CHECK_QUANTITY_COL}{CHECKS_FIRST_ROW + i}")
-    for i, code in enumerate(CHECK_CODES)
+    code: (CHECKS, CHECK_QUANTITY_COL(CHECKS_FIRST_ROW + i)) for i, code in enumerate(CHECK_CODES)
 }
 
 # Pricing: line items from FIRST_TASK_ROW, one per task, then the direct cost and the markups;
@@ -355,9 +371,8 @@ WORDS_ROW, LIMITS_ROW, RISK_WORDS_ROW = TOTAL_ROW + 2, TOTAL_ROW + 3, TOTAL_ROW 
 PRICING_COLUMNS = Columns(
     item=Column("A", "line item", 44),
     gap=Column("B", "", 2),
-    transportation=Column("C", "transportation", 15),
-    labour=Column("D", "labour", 13),
-    equipment=Column("E", "equipment", 13),
+    # the components C to E, the first of them wider: the markups' settings below
+    **{part: Column(3 + j, part, 15 if j == 0 else 13) for j, part in enumerate(COMPONENTS)},
     amount=Column("F", "amount", 15),
 )
 SETTING_COL, AMOUNT_COL = PRICING_COLUMNS.transportation, PRICING_COLUMNS.amount
@@ -503,7 +518,23 @@ ANTENNA_INPUT_ROWS = (ANTENNA_ROW, ANTENNA_ROW + 1, ANTENNA_ROW + 3, ANTENNA_ROW
 SAVINGS_BASELINE_CELL = "B4"
 SAVINGS_ENTERED_FIRST_ROW = 6
 SAVINGS_RATE_FIRST_ROW = 12
-SAVINGS_ENTERED_COL, SAVINGS_RATE_COL = Column("C"), Column("B")
+#: the baseline by part: from the model, entered (editable) and the one used; below it the
+#: rates (each in column B); then the scenarios: each part's cost, the total and the saving
+SAVINGS_BASELINE_COLUMNS = Columns(
+    part=Column("A", "baseline"),
+    model=Column("B", "from the model"),
+    entered=Column("C", "entered"),
+    used=Column("D", "used"),
+)
+SAVINGS_COLUMNS = Columns(
+    scenario=Column("A", "scenario", 41),
+    photography=Column("B", "photography", 16),
+    ground_control=Column("C", "ground control", 16),
+    triangulation=Column("D", "aerial triangulation", 18),
+    total=Column("E", "total", 14),
+    saving=Column("F", "saving", 10),
+)
+SAVINGS_ENTERED_COL, SAVINGS_RATE_COL = SAVINGS_BASELINE_COLUMNS.entered, Column("B")
 SAVINGS_NOTE_ROW = 9  # where the entered baseline comes from
 SAVINGS_SCENARIO_FIRST_ROW = 18  # the report's scenarios, one a row; the chart below them
 SAVINGS_CHART_CELL = "A23"

@@ -43,6 +43,7 @@ ENTERED_ROW, RATE_ROW = L.SAVINGS_ENTERED_FIRST_ROW, L.SAVINGS_RATE_FIRST_ROW
 SCENARIO_ROW, NOTE_ROW = L.SAVINGS_SCENARIO_FIRST_ROW, L.SAVINGS_NOTE_ROW
 #: the columns of the entered baseline and of the rates
 ENTERED, RATE = L.SAVINGS_ENTERED_COL, L.SAVINGS_RATE_COL
+_B, _S = L.SAVINGS_BASELINE_COLUMNS, L.SAVINGS_COLUMNS
 
 
 def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
@@ -57,13 +58,14 @@ def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
     _rates(ws, sheet)
     _scenarios(ws, baseline, sheet, money)
     _chart(ws)
-    widths(ws, A=41, B=16, C=16, D=18, E=14, F=10)  # a portrait page at 7 pt and more
-    fit_rows(ws, {"A": 41}, RATE_ROW - 1, SCENARIO_ROW + len(SCENARIOS) - 1)
-    ws[f"A{NOTE_ROW}"].alignment = WRAP
+    widths(ws, _S)  # a portrait page at 7 pt and more
+    labels = {_S.scenario: _S.scenario.width}
+    fit_rows(ws, labels, RATE_ROW - 1, SCENARIO_ROW + len(SCENARIOS) - 1)
+    ws[_S.scenario(NOTE_ROW)].alignment = WRAP
     # the title wraps on the page, and the baseline's label in its cell (both ran over)
-    wrapped(ws, L.TITLE_CELL, "F", LINE_POINTS)
-    fit_row(ws, L.TITLE_CELL, "F")
-    fit_rows(ws, {"A": 41}, L.row_of(L.SAVINGS_BASELINE_CELL), L.row_of(L.SAVINGS_BASELINE_CELL))
+    wrapped(ws, L.TITLE_CELL, _S.saving, LINE_POINTS)
+    fit_row(ws, L.TITLE_CELL, _S.saving)
+    fit_rows(ws, labels, L.row_of(L.SAVINGS_BASELINE_CELL), L.row_of(L.SAVINGS_BASELINE_CELL))
     ws.row_dimensions[NOTE_ROW].height = 30
     printed(ws, L.PRINTED_THROUGH[L.SAVINGS])
     protect(ws)
@@ -80,7 +82,7 @@ def _baseline(ws: Worksheet, est: Estimate, sheet: SheetInputs, money: str) -> d
     dv.error, dv.errorTitle = "The baseline is model or entered.", "baseline"
     dv.add(base)
     ws.add_data_validation(dv)
-    header(ws, ENTERED_ROW - 1, ("baseline", "from the model", "entered", "used"), numbers_from=1)
+    header(ws, ENTERED_ROW - 1, _B.labels, numbers_from=1)
     model = {
         "photography": "=CFT+TPHC",
         "ground control": "=TPTTC+TPTLC+TPTEC+PPLC+PMLC+PMEC+PMTC",
@@ -90,18 +92,23 @@ def _baseline(ws: Worksheet, est: Estimate, sheet: SheetInputs, money: str) -> d
     baseline = dict(sheet.entered) if sheet.baseline == "entered" else from_model
     for k, comp in enumerate(BASELINE_PARTS):
         row = ENTERED_ROW + k
-        ws[f"A{row}"], ws[f"{ENTERED}{row}"] = comp, sheet.entered[comp]
-        live(ws, f"B{row}", model[comp], from_model[comp])
-        live(ws, f"D{row}", f'=IF({L.absolute(base)}="entered",C{row},B{row})', baseline[comp])
-        editable(ws[f"{ENTERED}{row}"])
-        validate(ws, f"{ENTERED}{row}", 0, 1e12, f"the {comp} baseline")
-        for col in "BCD":
-            ws[f"{col}{row}"].number_format = money
-    ws[f"A{NOTE_ROW}"] = (
+        ws[_B.part(row)], ws[ENTERED(row)] = comp, sheet.entered[comp]
+        live(ws, _B.model(row), model[comp], from_model[comp])
+        live(
+            ws,
+            _B.used(row),
+            f'=IF({L.absolute(base)}="entered",{_B.entered(row)},{_B.model(row)})',
+            baseline[comp],
+        )
+        editable(ws[ENTERED(row)])
+        validate(ws, ENTERED(row), 0, 1e12, f"the {comp} baseline")
+        for column in (_B.model, _B.entered, _B.used):
+            ws[column(row)].number_format = money
+    ws[_B.part(NOTE_ROW)] = (
         "(entered: Iowa DOT's yearly spend in the report: photography $100,000, ground "
         "control $70,000, aerial triangulation $20,000)"
     )
-    ws.merge_cells(f"A{NOTE_ROW}:F{NOTE_ROW}")
+    ws.merge_cells(_B.part(NOTE_ROW).to(_S.saving(NOTE_ROW)))
     return baseline
 
 
@@ -120,18 +127,18 @@ def _rates(ws: Worksheet, sheet: SheetInputs) -> None:
     ]
     for k, (label, value) in enumerate(labels):
         row = RATE_ROW + k
-        ws[f"A{row}"], ws[f"{RATE}{row}"] = label, value
-        ws[f"{RATE}{row}"].number_format = FRACTION
-        editable(ws[f"{RATE}{row}"])
-        validate(ws, f"{RATE}{row}", 0, 1, "a rate")
+        ws[_S.scenario(row)], ws[RATE(row)] = label, value
+        ws[RATE(row)].number_format = FRACTION
+        editable(ws[RATE(row)])
+        validate(ws, RATE(row), 0, 1, "a rate")
 
 
 def _scenarios(ws: Worksheet, baseline: dict[str, float], sheet: SheetInputs, money: str) -> None:
     """Each of the report's scenarios: the baseline less its cuts, by part, its total and
     saving."""
     header(ws, SCENARIO_ROW - 1, ("scenario", *BASELINE_PARTS, "total", "saving"), numbers_from=1)
-    d6, d7, d8 = (L.absolute(f"D{ENTERED_ROW + k}") for k in range(3))
-    gps, airborne, triangle_cut, multi = (L.absolute(f"{RATE}{RATE_ROW + k}") for k in range(4))
+    d6, d7, d8 = (_B.used.absolute(ENTERED_ROW + k) for k in range(3))
+    gps, airborne, triangle_cut, multi = (RATE.absolute(RATE_ROW + k) for k in range(4))
     control = {
         SCENARIOS[0]: f"={d7}",
         SCENARIOS[1]: f"={d7}*(1-{gps})",
@@ -146,24 +153,29 @@ def _scenarios(ws: Worksheet, baseline: dict[str, float], sheet: SheetInputs, mo
     }
     costs = gps_savings(baseline, sheet.rates)
     conventional = sum(costs[SCENARIOS[0]].values())
-    first_total = L.absolute(f"E{SCENARIO_ROW}")
+    first_total = _S.total.absolute(SCENARIO_ROW)
     for k, name in enumerate(SCENARIOS):
         row = SCENARIO_ROW + k
-        ws[f"A{row}"] = name
+        ws[_S.scenario(row)] = name
         photo, ground, triangle = (costs[name][part] for part in BASELINE_PARTS)
-        live(ws, f"B{row}", f"={d6}", photo)
-        live(ws, f"C{row}", control[name], ground)
-        live(ws, f"D{row}", triangulation[name], triangle)
-        live(ws, f"E{row}", f"=SUM(B{row}:D{row})", photo + ground + triangle)
+        live(ws, _S.photography(row), f"={d6}", photo)
+        live(ws, _S.ground_control(row), control[name], ground)
+        live(ws, _S.triangulation(row), triangulation[name], triangle)
         live(
             ws,
-            f"F{row}",
-            f"=1-E{row}/{first_total}",
+            _S.total(row),
+            f"=SUM({_S.photography(row)}:{_S.triangulation(row)})",
+            photo + ground + triangle,
+        )
+        live(
+            ws,
+            _S.saving(row),
+            f"=1-{_S.total(row)}/{first_total}",
             1 - (photo + ground + triangle) / conventional,
         )
-        for col in "BCDE":
-            ws[f"{col}{row}"].number_format = money
-        ws[f"F{row}"].number_format = "0.0%"
+        for column in _S.letters[1:5]:  # the parts and the total
+            ws[column(row)].number_format = money
+        ws[_S.saving(row)].number_format = "0.0%"
 
 
 def _chart(ws: Worksheet) -> None:
