@@ -11,9 +11,11 @@ from ..core.limits import NO_EFFECT_NOTE
 from ..project.scenario import Scenario
 from . import layout as L
 from .cached_values import record
-from .style import fit_rows, printed, protect, text, title
+from .style import fit_rows, printed, protect, text, title, widths
 
 __all__ = ["ADDIN_NOTE", "SPEC_READING", "about_sheet"]
+
+_C = L.ABOUT_COLUMNS
 
 
 SPEC_READING = (
@@ -57,13 +59,13 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
     ]
     for k, (label, value) in enumerate(meta):
         row = L.ABOUT_FIRST_ROW + k
-        ws[f"A{row}"] = label
-        ws[f"B{row}"] = value
-        ws[f"B{row}"].alignment = Alignment(horizontal="left")  # a year reads as a text does
+        ws[_C.item(row)] = label
+        ws[_C.says(row)] = value
+        ws[_C.says(row)].alignment = Alignment(horizontal="left")  # a year reads as a text does
         if label in shown:
-            record(ws, f"B{row}", shown[label])
+            record(ws, _C.says(row), shown[label])
         if label == "scenario file":
-            text(ws[f"B{row}"], value)  # a file name, never a formula
+            text(ws[_C.says(row)], value)  # a file name, never a formula
     row = L.ABOUT_FIRST_ROW + len(meta) + 1
     texts = [
         (
@@ -92,9 +94,9 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
         ),
     ]
     for k, (label, words) in enumerate(texts):
-        ws[f"A{row + k}"] = label
-        ws[f"B{row + k}"] = words
-    ws.column_dimensions["A"].width = 16
-    fit_rows(ws, {"B": 100}, L.ABOUT_FIRST_ROW, row + len(texts) - 1)
-    printed(ws, f"B{row + len(texts) - 1}")
+        ws[_C.item(row + k)] = label
+        ws[_C.says(row + k)] = words
+    widths(ws, _C)
+    fit_rows(ws, {_C.says: _C.says.width}, L.ABOUT_FIRST_ROW, row + len(texts) - 1)
+    printed(ws, _C.says(row + len(texts) - 1))
     protect(ws)

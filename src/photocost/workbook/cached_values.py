@@ -27,12 +27,13 @@ from xml.sax.saxutils import escape
 
 from openpyxl import Workbook
 from openpyxl.cell.cell import Cell
-from openpyxl.utils import column_index_from_string, get_column_letter
+from openpyxl.utils import column_index_from_string
 from openpyxl.utils.cell import range_boundaries
 from openpyxl.worksheet.formula import ArrayFormula
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..project.numbers import fixed
+from .address import cell
 from .canonical_xml import entry, part
 
 __all__ = [
@@ -245,7 +246,7 @@ def _fill_arrays(xml: str, arrays: dict[str, tuple[str, Sequence[Sequence[Any]]]
         body = m.group(3) or ""
         cells = {column_index_from_string(c.group(1)): c for c in _CELL.finditer(body)}
         for col, value in new.pop(number):
-            cells[col] = _with_value(cells.get(col), f"{get_column_letter(col)}{number}", value)
+            cells[col] = _with_value(cells.get(col), cell(col, number), value)
         ordered = (c if isinstance(c, str) else c.group(0) for _, c in sorted(cells.items()))
         return f'<row r="{number}"{m.group(2)}>{"".join(ordered)}</row>'
 
@@ -255,10 +256,7 @@ def _fill_arrays(xml: str, arrays: dict[str, tuple[str, Sequence[Sequence[Any]]]
             (
                 n,
                 f'<row r="{n}">'
-                + "".join(
-                    _with_value(None, f"{get_column_letter(col)}{n}", value)
-                    for col, value in sorted(cells)
-                )
+                + "".join(_with_value(None, cell(col, n), value) for col, value in sorted(cells))
                 + "</row>",
             )
             for n, cells in new.items()

@@ -3,7 +3,6 @@ and text written as a formula and as its value together (:class:`Words`)."""
 
 from __future__ import annotations
 
-from openpyxl.utils import get_column_letter, quote_sheetname
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
@@ -12,6 +11,7 @@ from ..core.catalogue import COMPONENTS, TASKS, input_spec, output_spec
 from ..core.plausibility import PLAUSIBLE
 from ..project.estimate import Estimate
 from . import layout as L
+from .address import Cell, cell
 from .cached_values import fixed, live
 
 __all__ = [
@@ -35,10 +35,7 @@ def priced_names(est: Estimate) -> tuple[str, str]:
 
 def define(wb: Workbook, name: str, sheet: str, cell: str) -> None:
     """A workbook-scope defined name for one cell (absolute reference)."""
-    column = "".join(ch for ch in cell if ch.isalpha())
-    row = "".join(ch for ch in cell if ch.isdigit())
-    where = sheet if sheet.replace("_", "").isalnum() else quote_sheetname(sheet)
-    wb.defined_names[name] = DefinedName(name, attr_text=f"{where}!${column}${row}")
+    wb.defined_names[name] = DefinedName(name, attr_text=Cell(cell).on(sheet))
 
 
 def given_inputs_only(expression: str) -> str:
@@ -86,18 +83,18 @@ def task_rows(
     times = {task: f"*{f.symbol}" for task, f in on.items()}
     for i, (task, parts) in enumerate(TASKS.items()):
         row = first_row + i
-        ws[f"A{row}"] = task
+        ws.cell(row=row, column=1, value=task)  # its name in column A, on both sheets
         for j, component in enumerate(COMPONENTS):
-            coord = f"{get_column_letter(first_col + j)}{row}"
+            coord = cell(first_col + j, row)
             if component in parts:
                 name = output_spec(parts[component]).excel_name
                 live(ws, coord, f"={name}{times.get(task, '')}", costs[task][component])
             else:
                 ws[coord] = 0
             ws[coord].number_format = number_format
-        span = f"{get_column_letter(first_col)}{row}:{get_column_letter(total_col - 1)}{row}"
-        coord = f"{get_column_letter(total_col)}{row}"
-        live(ws, coord, f"=SUM({span})", sum(costs[task].values())).number_format = number_format
+        parts = cell(first_col, row).to(cell(total_col - 1, row))
+        coord = cell(total_col, row)
+        live(ws, coord, f"=SUM({parts})", sum(costs[task].values())).number_format = number_format
     return total_col
 
 

@@ -243,8 +243,11 @@ DELTA_NOTE_CELL = "C2"  # what delta means, beside it
 SMOOTH_NOTE_CELL = "C3"  # beside sigma: how the partials see a block's whole counts
 #: the Scenario sheet: the file's first line in column A of this row, one line a row
 SCENARIO_TEXT_FIRST_ROW = 4
+SCENARIO_TEXT_COL = Column("A", "line", 120)
 ABOUT_FIRST_ROW = 3  # project, client, cost year, notes, scenario file, generator, model
-ABOUT_ORIGIN_CELL = f"B{ABOUT_FIRST_ROW + 4}"  # where the inputs came from: a name only
+#: each item (project, client, ..., how to use, ...) and what it says
+ABOUT_COLUMNS = Columns(item=Column("A", "item", 16), says=Column("B", "says", 100))
+ABOUT_ORIGIN_CELL = ABOUT_COLUMNS.says(ABOUT_FIRST_ROW + 4)  # where the inputs came from
 
 # Pricing: the project's metadata (editable, the one place it is kept), then the line items
 BID_META_FIRST_ROW = 4
@@ -638,7 +641,12 @@ RISK_CURVE_CHART_CELL, RISK_HISTOGRAM_CELL = "A33", "A52"  # the charts' top-lef
 #: correlations with TPCOST (label, rank correlation, the linear share), and their chart
 RISK_SENSITIVITY_ROW = 72
 RISK_SENSITIVITY_INPUTS = 10
-RISK_SENSITIVITY_CHART_CELL = f"A{RISK_SENSITIVITY_ROW + RISK_SENSITIVITY_INPUTS + 3}"
+RISK_SENSITIVITY_COLUMNS = Columns(
+    input=Column("A", "input"),
+    correlation=Column("B", "rank correlation"),
+    share=Column("C", "linear share %"),
+)
+RISK_SENSITIVITY_CHART_CELL = Column("A")(RISK_SENSITIVITY_ROW + RISK_SENSITIVITY_INPUTS + 3)
 RISK_STATS_FIRST_ROW = 10
 RISK_STATS = ("mean", "sd", "P10", "P50", "P80", "P90")
 RISK_CHOSEN_P_CELL = "B17"  # a percentile of the user's choice (editable), its values in row 18

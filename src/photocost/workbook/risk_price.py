@@ -69,7 +69,7 @@ def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
     # the interval's top beside its bottom: the trials', not the normal approximation's column
     header(ws, L.RISK_ANSWER_FIRST_ROW - 1, ("at the bid's price", "the trials", "interval's top"))
     for answer, (label, formula) in rows.items():
-        ws[f"A{cell[answer][1:]}"] = label
+        ws[L.RISK_TABLE.what(cell[answer].row)] = label
         live(ws, cell[answer], formula, shown(getattr(answers, answer))).number_format = (
             "0.0%"
             if answer in ("exceeds", "loses")
@@ -77,7 +77,7 @@ def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
             if answer == "trials_needed"
             else money
         )
-    label = f"A{cell['low'][1:]}"
+    label = L.RISK_TABLE.what(cell["low"].row)
     live(
         ws,
         label,
@@ -86,7 +86,7 @@ def price_answers(ws: Worksheet, est: Estimate) -> RiskAnswers:
         f"95 % interval of the bid's P{est.scenario.bid.contingency_percentile:g} (from the "
         "trials)",
     )
-    top = L.risk_answer_cell("low", "C")
+    top = L.risk_answer_cell("low", L.RISK_TABLE.normal)
     high = ranked(f"MIN({n},CRITBINOM({n},{p},{1 - tail:g})+1)")
     live(ws, top, f"={high}", shown(answers.high))
     ws[top].number_format = money

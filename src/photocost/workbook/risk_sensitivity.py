@@ -11,58 +11,62 @@ from __future__ import annotations
 
 from openpyxl.chart import BarChart, Reference
 from openpyxl.styles import Alignment
-from openpyxl.utils import get_column_letter
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, input_spec
 from ..core.sensitivity import by_size, rank_correlations
 from ..project.estimate import Estimate
 from . import layout as L
+from .address import Column, qualified, span
 from .cached_values import live
 from .style import CHART_BLUE, HEADER_FONT, SHARE, header, text_categories, wrapped
 
 __all__ = ["sensitivity_section"]
 
 BAR_COLOUR = CHART_BLUE
+_C = L.RISK_SENSITIVITY_COLUMNS
 
 
 def _row_range(row: int) -> str:
-    first = get_column_letter(L.SAMPLE_FIRST_COL)
-    last = get_column_letter(L.SAMPLE_FIRST_COL + len(INPUTS) - 1)
-    return f"{L.TRIALS}!${first}${row}:${last}${row}"
+    first, last = Column(L.SAMPLE_FIRST_COL), Column(L.SAMPLE_FIRST_COL + len(INPUTS) - 1)
+    return qualified(L.TRIALS, span(first.absolute(row), last.absolute(row)))
 
 
 def sensitivity_section(ws: Worksheet, est: Estimate) -> None:
     """The table and its chart, from :data:`~.layout.RISK_SENSITIVITY_ROW`."""
     heading = L.RISK_SENSITIVITY_ROW
     trials = est.monte_carlo.n if est.monte_carlo else 0
-    ws[f"A{heading}"] = "What moves the cost in the trials"
-    ws[f"A{heading}"].font = HEADER_FONT
-    ws[f"A{heading + 1}"] = (
+    ws[_C.input(heading)] = "What moves the cost in the trials"
+    ws[_C.input(heading)].font = HEADER_FONT
+    ws[_C.input(heading + 1)] = (
         f"Each input's rank correlation with TPCOST over the {trials:,} trials (−1 to 1): "
         "what the trials show, skewed distributions and inputs that move together included. "
         "Beside it, the input's share of the variance in the paper's linear routine (the "
         "Uncertainty sheet), each input alone at the point."
     )
-    wrapped(ws, f"A{heading + 1}", L.RISK_LAST_COL, 45)
+    wrapped(ws, _C.input(heading + 1), L.RISK_LAST_COL, 45)
     first = heading + 3
-    header(ws, first - 1, ["input", "rank correlation", "linear share %"], numbers_from=1)
+    header(ws, first - 1, _C.labels, numbers_from=1)
     rows = L.TRIAL_PARAM_ROWS
     order = _row_range(rows["order by size"])
     correlation = _row_range(rows["rank correlation with TPCOST"])
-    shares = f"{L.UNCERTAINTY}!${L.SHARE_COL}${L.UNC_FIRST_ROW}:${L.SHARE_COL}${L.UNC_LAST_ROW}"
-    labels = f"{L.UNCERTAINTY}!${L.LABEL_COL}${L.UNC_FIRST_ROW}:${L.LABEL_COL}${L.UNC_LAST_ROW}"
+    shares, labels = (
+        qualified(L.UNCERTAINTY, column.absolute_span(L.UNC_FIRST_ROW, L.UNC_LAST_ROW))
+        for column in (L.SHARE_COL, L.LABEL_COL)
+    )
     found = rank_correlations(est.trials(), est.scenario.sigmas())
     share = {c.symbol: c.share for c in est.budget.contributions}
     for k, symbol in enumerate(by_size(found)[: L.RISK_SENSITIVITY_INPUTS]):
         row = first + k
         pick = f"MATCH({k + 1},{order},0)"
-        live(ws, f"A{row}", f"=INDEX({labels},{pick})", input_spec(symbol).label)
-        ws[f"A{row}"].alignment = Alignment(indent=1)
+        live(ws, _C.input(row), f"=INDEX({labels},{pick})", input_spec(symbol).label)
+        ws[_C.input(row)].alignment = Alignment(indent=1)
         r = found[symbol]
         value = "" if r != r else r
-        live(ws, f"B{row}", f"=INDEX({correlation},1,{pick})", value).number_format = "0.00"
-        live(ws, f"C{row}", f"=INDEX({shares},{pick})", share[symbol]).number_format = SHARE
+        live(
+            ws, _C.correlation(row), f"=INDEX({correlation},1,{pick})", value
+        ).number_format = "0.00"
+        live(ws, _C.share(row), f"=INDEX({shares},{pick})", share[symbol]).number_format = SHARE
     _chart(ws, first, first + L.RISK_SENSITIVITY_INPUTS - 1, trials)
 
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 from openpyxl.worksheet.worksheet import Worksheet
 
 from . import layout as L
-from .style import footer, protect, text, title
+from .style import footer, protect, text, title, widths
 
 __all__ = ["MAX_CELL_TEXT", "MAX_LINES", "scenario_text", "scenario_text_sheet"]
 
@@ -51,11 +51,11 @@ def scenario_text_sheet(ws: Worksheet, source: str) -> None:
     title(ws, TITLE, SUBTITLE)
     lines = _kept(source)
     if lines is None:
-        text(ws[f"A{L.SCENARIO_TEXT_FIRST_ROW}"], NOT_KEPT)
+        text(ws[L.SCENARIO_TEXT_COL(L.SCENARIO_TEXT_FIRST_ROW)], NOT_KEPT)
     for k, line in enumerate(lines or []):
         if line:
-            text(ws[f"A{L.SCENARIO_TEXT_FIRST_ROW + k}"], line)
-    ws.column_dimensions["A"].width = 120
+            text(ws[L.SCENARIO_TEXT_COL(L.SCENARIO_TEXT_FIRST_ROW + k)], line)
+    widths(ws, [L.SCENARIO_TEXT_COL])
     ws.sheet_state = "hidden"
     # no print area: LibreOffice prints a hidden sheet that has one (Excel never does); shown
     # and printed, its pages carry the footer every sheet's do

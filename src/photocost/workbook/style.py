@@ -4,16 +4,18 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from decimal import Decimal
 
 from openpyxl.chart.data_source import AxDataSource, StrRef
 from openpyxl.styles import Alignment, Font, PatternFill, Protection
+from openpyxl.utils import quote_sheetname
 from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import FRACTION_UNIT
-from .address import Column
+from .address import Cell, Column
+from .address import cell as cell_at
 from .layout import SUBTITLE_CELL, TITLE_CELL
 
 SHARE = "0.00"
@@ -125,9 +127,9 @@ def wrapped(ws: Worksheet, cell: str, through_col: str, height: float) -> None:
     """Text in ``cell`` wrapped across its row up to column ``through_col``, the row
     ``height`` points tall (a subtitle, a note)."""
     ws[cell].alignment = WRAP
-    row = cell.lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ")
-    ws.merge_cells(f"{cell}:{through_col}{row}")
-    ws.row_dimensions[int(row)].height = height
+    row = Cell(cell).row
+    ws.merge_cells(Cell(cell).to(Column(through_col)(row)))
+    ws.row_dimensions[row].height = height
 
 
 def header(
@@ -178,11 +180,13 @@ def validate(ws: Worksheet, cell: str, low: float, high: float | None, what: str
     ws.add_data_validation(dv)
 
 
-def widths(ws: Worksheet, *tables: Mapping[str, Column], **columns: float) -> None:
-    """Each column's width: those of the layout's column tables that have one, and any
-    given by letter."""
+def widths(
+    ws: Worksheet, *tables: Mapping[str, Column] | Iterable[Column], **columns: float
+) -> None:
+    """Each column's width: those of the layout's column tables (or columns) that have one,
+    and any given by letter."""
     for table in tables:
-        for column in table.values():
+        for column in table.values() if isinstance(table, Mapping) else table:
             if column.width is not None:
                 ws.column_dimensions[str(column)].width = column.width
     for letter, width in columns.items():
@@ -248,13 +252,11 @@ def printed(
 
 def _numeric_entries(ws: Worksheet) -> set[str]:
     """The cells a data validation holds to a number (decimal or whole)."""
-    from openpyxl.utils import get_column_letter
-
     cells: set[str] = set()
     for dv in ws.data_validations.dataValidation:
         if dv.type in ("decimal", "whole"):
             for ref in dv.sqref.ranges:
-                cells |= {f"{get_column_letter(c)}{r}" for r, c in ref.cells}
+                cells |= {cell_at(c, r) for r, c in ref.cells}
     return cells
 
 
@@ -370,6 +372,6 @@ def protect(ws: Worksheet) -> None:
 
 def text_categories(chart, ws: Worksheet, column: str, first: int, last: int) -> None:  # type: ignore[no-untyped-def]
     """Give every series of ``chart`` text categories (a string reference, or they do not show)."""
-    ref = f"'{ws.title}'!${column}${first}:${column}${last}"
+    ref = f"{quote_sheetname(ws.title)}!{Column(column).absolute_span(first, last)}"
     for series in chart.series:
         series.cat = AxDataSource(strRef=StrRef(f=ref))
