@@ -67,6 +67,66 @@ def test_the_address_check_sees_a_literal():
     assert sorted(found for _, found in cell_literals(source)) == ["$B$12", "A1", "B14", "B2"]
 
 
+#: an f-string's column letters before a row (``f"B{row}"``, ``f"$C${r}"``, ``f"=E{i}-C{i}"``),
+#: not inside a word (``CPI-U{...}``); ``P{...}`` is a percentile's word (P80), as above
+_LETTERS_BEFORE = re.compile(r"(?<![A-Za-z0-9_.$])(?<![A-Za-z]-)\$?([A-Z]{1,3})\$?$")
+#: two values side by side that spell a cell: a column's (``{col}``, ``{letter}``) or a row's
+_COLUMNISH = re.compile(r"col|letter", re.IGNORECASE)
+_ROWISH = re.compile(r"\b(row|rows|first|last)\b|_ROW|_row\b|\brow_")
+#: where an address may be spelled: the address type itself and the layout's tables
+_SPELLERS = {("workbook", "address.py"), ("workbook", "layout.py")}
+
+
+def fstring_addresses(source: str) -> list[tuple[int, str]]:
+    """The cell addresses a module spells in f-strings: letters before a row (``f"B{row}"``)
+    or a column beside a row (``f"{col}{row}"``, ``f"{col}${row}"``); every one of them is
+    a :class:`~photocost.workbook.address.Column` called with its row instead."""
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        if not isinstance(node, ast.JoinedStr):
+            continue
+        parts = node.values
+        for k, part in enumerate(parts):
+            if not isinstance(part, ast.FormattedValue) or k == 0:
+                continue
+            before = parts[k - 1]
+            if isinstance(before, ast.Constant):
+                letters = _LETTERS_BEFORE.search(before.value)
+                if letters and letters.group(1) != "P":
+                    found.append((node.lineno, f"{letters.group(0)}{{{ast.unparse(part.value)}}}"))
+                if before.value == "$" and k >= 2:
+                    before = parts[k - 2]
+            if isinstance(before, ast.FormattedValue):
+                column, row = ast.unparse(before.value), ast.unparse(part.value)
+                if _COLUMNISH.search(column) or _ROWISH.search(row):
+                    found.append((node.lineno, f"{{{column}}}{{{row}}}"))
+    return found
+
+
+PACKAGE_MODULES = sorted(
+    p for p in PACKAGE.rglob("*.py") if (p.parent.name, p.name) not in _SPELLERS
+)
+
+
+@pytest.mark.parametrize("path", PACKAGE_MODULES, ids=lambda p: str(p.relative_to(PACKAGE)))
+def test_no_address_is_spelled_as_an_fstring(path):  # issue 44: one address vocabulary
+    assert fstring_addresses(path.read_text(encoding="utf-8")) == [], (
+        f"{path.name}: name the cell through workbook/address.py (a layout column called "
+        "with its row), not an f-string"
+    )
+
+
+def test_the_fstring_check_sees_an_address():
+    source = (
+        'ws[f"B{row}"] = 1\nref = f"$C${r}"\nf"=SUM(F{first}:F{last})-C{i}"\n'
+        'ws[f"{col}{row}"]\nf"{L.VALUE_COL}${first}"\n'
+        'f"P{p:g} by the CPI-U{beyond}: {sign}{currency}{value}, {name}{test}"\n'
+    )
+    assert sorted(found for _, found in fstring_addresses(source)) == sorted([
+        "B{row}", "$C${r}", "F{first}", "F{last}", "C{i}", "{col}{row}", "{L.VALUE_COL}{first}",
+    ])  # fmt: skip
+
+
 def _long_functions(path: Path, most: int = 80) -> list[str]:
     tree = ast.parse(path.read_text(encoding="utf-8"))
     return [

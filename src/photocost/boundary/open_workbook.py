@@ -117,7 +117,6 @@ def _bind(ws: Any, trimmed: Trimmed) -> None:
     in its order: the file's cells in the file's (row by row, as the check found them), then
     the cells it made afterwards (a merged range's, a hyperlink's), in the order it made them."""
     from openpyxl.cell.cell import Cell
-    from openpyxl.utils import get_column_letter
     from openpyxl.utils.datetime import from_excel
     from openpyxl.worksheet._reader import _cast_number
 
@@ -133,7 +132,7 @@ def _bind(ws: Any, trimmed: Trimmed) -> None:
             try:
                 value = from_excel(value, wb.epoch, timedelta=style in spans)
             except (OverflowError, ValueError):
-                where = f"{get_column_letter(column)}{row}"
+                where = Cell(ws, row=row, column=column).coordinate
                 warnings.warn(
                     f"Cell {where} is marked as a date but the serial value {value} is outside "
                     "the limits for dates. The cell will be treated as an error.",

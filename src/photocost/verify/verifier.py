@@ -389,7 +389,7 @@ class Verifier:
         except UnpricedError as error:  # a bid the trials cannot price
             report.notes.append("numbers not checked: the bid cannot be priced at its percentile")
             if replaced is None:  # else at the refused values' replacements: those are the
-                cell = f"{L.SETTING_COL}{L.PERCENTILE_ROW}"  # findings
+                cell = L.SETTING_COL(L.PERCENTILE_ROW)  # findings
                 report.findings.append(
                     Finding(
                         "unpriced",

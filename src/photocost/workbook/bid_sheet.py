@@ -60,9 +60,6 @@ __all__ = ["bid_sheet"]
 
 _COL = L.CLIENT_COLUMNS
 
-_WIDTHS = {"A": 64.0, "B": 14.0, "C": 18.0}
-#: with unit prices, column B holds "292 photos at $130.34": wider, the page as wide
-_SCHEDULE_WIDTHS = {"A": 48.0, "B": 30.0, "C": 18.0}
 _RULE = Border(top=Side(style="thin"))
 _LINE = "_" * 16  # a signature's line, the same length on both sides
 
@@ -128,7 +125,8 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
     x, y = scenario.values(), est.outputs
     money = '"{0}"#,##0.00;-"{0}"#,##0.00;"—"'.format(terms.currency.replace('"', ""))
 
-    widths(ws, **(_SCHEDULE_WIDTHS if terms.unit_prices else _WIDTHS))  # what _write fits to
+    # with unit prices, column B holds "292 photos at $130.34": wider, the page as wide
+    widths(ws, L.CLIENT_SCHEDULE_COLUMNS if terms.unit_prices else _COL)  # what _write fits to
     _letterhead(ws, est)
     _addressee(ws, est)
 

@@ -423,7 +423,11 @@ def detail_ref(label: str) -> str:
 BID_PAYABLE_NAME = "BID_PAYABLE"
 #: the client's Bid: what each line is, its details (a quantity × unit price, a label), amount
 CLIENT_COLUMNS = Columns(
-    item=Column("A", "item"), detail=Column("B", "detail"), amount=Column("C", "amount")
+    item=Column("A", "item", 64), detail=Column("B", "detail", 14), amount=Column("C", "amount", 18)
+)
+#: the same with unit prices shown: "292 photos at $130.34" wider, the words narrower
+CLIENT_SCHEDULE_COLUMNS = Columns(
+    item=Column("A", "item", 48), detail=Column("B", "detail", 30), amount=Column("C", "amount", 18)
 )
 CLIENT_AMOUNT_COL = CLIENT_COLUMNS.amount
 CLIENT_HEAD_CELLS = {"number": "C2", "date": "C3", "valid until": "C4"}

@@ -232,9 +232,9 @@ def _markups(
 ) -> tuple[float, float, tuple[str, str]]:
     """The contingency (with the share it covers), overhead, profit and the BID TOTAL; the
     bid, the contingency, and the coverage's words (formula, value)."""
-    basis, percentile, sigmas = (f"{SETTING}{r}" for r in (BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW))
-    direct, cont, over, profit, total = (
-        f"{AMOUNT}{r}" for r in (DIRECT_ROW, CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW, TOTAL_ROW)
+    basis, percentile, sigmas = map(SETTING, (BASIS_ROW, PERCENTILE_ROW, SIGMAS_ROW))
+    direct, cont, over, profit, total = map(
+        AMOUNT, (DIRECT_ROW, CONTINGENCY_ROW, OVERHEAD_ROW, PROFIT_ROW, TOTAL_ROW)
     )
     covered_cell = SETTING(CONTINGENCY_ROW)
     z = f'IF({basis}="{labels["sigmas"]}",{sigmas},NORMSINV({percentile}/100))'

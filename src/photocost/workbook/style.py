@@ -180,17 +180,13 @@ def validate(ws: Worksheet, cell: str, low: float, high: float | None, what: str
     ws.add_data_validation(dv)
 
 
-def widths(
-    ws: Worksheet, *tables: Mapping[str, Column] | Iterable[Column], **columns: float
-) -> None:
-    """Each column's width: those of the layout's column tables (or columns) that have one,
-    and any given by letter."""
+def widths(ws: Worksheet, *tables: Mapping[str, Column] | Iterable[Column]) -> None:
+    """Each column's width, as the layout's column tables (or columns) give it: a sheet's
+    widths are its tables', never letters of its own (issue 44)."""
     for table in tables:
         for column in table.values() if isinstance(table, Mapping) else table:
             if column.width is not None:
                 ws.column_dimensions[str(column)].width = column.width
-    for letter, width in columns.items():
-        ws.column_dimensions[letter].width = width
 
 
 #: the printed page inside the margins :func:`printed` sets (US letter), in points: across

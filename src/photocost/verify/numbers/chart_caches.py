@@ -15,9 +15,10 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from openpyxl.utils.cell import get_column_letter, range_boundaries
+from openpyxl.utils.cell import range_boundaries
 
 from ...boundary.recalc import Ref
+from ...workbook.address import cell as cell_at
 from ..findings import Finding, Report
 from ..structure.chart_audit import ChartPart
 from .saved_values import STALE_RTOL, _is_number, as_serial
@@ -48,7 +49,7 @@ def _cells(formula: str) -> tuple[str, list[str]] | None:
     if sheet.startswith("'") and sheet.endswith("'"):
         sheet = sheet[1:-1].replace("''", "'")
     cells = [
-        f"{get_column_letter(col)}{row}"
+        cell_at(col, row)
         for row in range(first_row, last_row + 1)
         for col in range(first_col, last_col + 1)
     ]

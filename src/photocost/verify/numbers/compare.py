@@ -52,10 +52,10 @@ RESULT_REFS: list[Ref] = [
 
 #: the cells that depend on the Monte Carlo trials: the Risk sheet's statistics and the bid
 BID_REFS = {
-    "bid contingency": (L.PRICING, f"{L.AMOUNT_COL}{L.CONTINGENCY_ROW}"),
+    "bid contingency": (L.PRICING, L.AMOUNT_COL(L.CONTINGENCY_ROW)),
     "share of the trials the bid's contingency covers": (
         L.PRICING,
-        f"{L.SETTING_COL}{L.CONTINGENCY_ROW}",
+        L.SETTING_COL(L.CONTINGENCY_ROW),
     ),
     "bid total": L.BID_TOTAL_REF,
     "the client's total with tax": L.BID_PAYABLE_REF,
@@ -87,11 +87,11 @@ def reference_cells(estimate: Estimate) -> dict[Ref, Expected]:
     if estimate.priced_budget is not None:  # the Calibration sheet's
         for key, value in (("CTPCOST", estimate.total), ("sigma", estimate.sigma)):
             label = "CTPCOST" if key == "CTPCOST" else "sigma of CTPCOST"
-            ref = (L.CALIBRATION, f"C{L.CAL_TOTAL_ROWS[key]}")
+            ref = (L.CALIBRATION, L.CAL_TOTAL_COL(L.CAL_TOTAL_ROWS[key]))
             want[ref] = Expected(label, value, abs(value))
         shares = estimate.priced_budget.shares
         for k, factor in enumerate(estimate.scenario.calibration.factors):  # type: ignore[union-attr]
-            ref = (L.CALIBRATION, f"{L.CAL_COLUMNS['share %']}{L.cal_factor_row(k)}")
+            ref = (L.CALIBRATION, L.CAL_COLUMNS.share(L.cal_factor_row(k)))
             share = shares[factor.symbol]
             want[ref] = Expected(f"share of {factor.symbol}", share, max(share, SHARE_SCALE))
     codes = {w.code for w in estimate.warnings}

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 from typing import Any
 
-from openpyxl.utils import get_column_letter
 from openpyxl.utils.cell import range_boundaries
 from openpyxl.workbook.workbook import Workbook
 
 from ...boundary.recalc import Ref
 from ...workbook import layout as L
+from ...workbook.address import Column, cell
 from ...workbook.cached_values import array_rows
 from ..findings import Report
 from .saved_values import check_everywhere, plainly_agrees
@@ -34,15 +34,15 @@ def check_trials(
         first_col, first_row, last_col, last_row = range_boundaries(ref)
         for col in range(first_col, last_col + 1):
             spans[col] = (first_row, first_col, last_row, values)
-        first = (L.TRIALS, f"{get_column_letter(first_col)}{first_row}")
+        first = (L.TRIALS, cell(first_col, first_row))
         held = cached.get(first)
         if held is not None and len(values) and not plainly_agrees(held, _first(values)):
             saved[first], want[first] = held, _first(values)
-    letters: dict[int, str] = {}
+    columns: dict[int, Column] = {}
     listed: dict[int, list] = {}
-    for (row, col), cell in found[L.TRIALS]._cells.items():
+    for (row, col), found_cell in found[L.TRIALS]._cells.items():
         span = spans.get(col)
-        if span is None or cell.value is None:
+        if span is None or found_cell.value is None:
             continue  # outside the arrays, or empty
         first_row, first_col, last_row, values = span
         if not first_row <= row <= last_row or (row, col) == (first_row, first_col):
@@ -52,13 +52,10 @@ def check_trials(
             listed[id(values)] = array_rows(values)
         rows = listed[id(values)]
         value = rows[i][j] if i < len(rows) and j < len(rows[i]) else None
-        if value is None or plainly_agrees(cell.value, value):
+        if value is None or plainly_agrees(found_cell.value, value):
             continue  # beyond the generator's values (the audit's), or it agrees
-        letter = letters.get(col) or letters.setdefault(col, get_column_letter(col))
-        saved[(L.TRIALS, f"{letter}{row}")], want[(L.TRIALS, f"{letter}{row}")] = (
-            cell.value,
-            value,
-        )
+        column = columns.get(col) or columns.setdefault(col, Column(col))
+        saved[(L.TRIALS, column(row))], want[(L.TRIALS, column(row))] = found_cell.value, value
     if saved:
         check_everywhere(report, saved, want)
 

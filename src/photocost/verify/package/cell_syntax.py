@@ -8,10 +8,9 @@ from __future__ import annotations
 
 import zipfile
 
-from openpyxl.utils import get_column_letter
-
 from ...boundary.open_workbook import sheet_parts
 from ...boundary.untrusted import Census
+from ...workbook.address import cell as cell_at
 from ..findings import Finding
 
 __all__ = ["cell_namer", "cells_twice", "number_syntax"]
@@ -48,7 +47,7 @@ def cell_namer(package: zipfile.ZipFile):  # type: ignore[no-untyped-def]
     sheets = {part: sheet for sheet, part in sheet_parts(package).items()}
 
     def at(part: str, row: int, column: int, where: str) -> tuple[str, str, str]:
-        sheet, cell = sheets.get(part, part), f"{get_column_letter(column)}{row}"
+        sheet, cell = sheets.get(part, part), cell_at(column, row)
         return sheet, cell, f"{sheet}!{cell}, {where}"
 
     return at

@@ -21,6 +21,7 @@ from ...core.validation import control_character
 from ...project.scenario import Project, default_scenario
 from ...project.toml_read import tomllib
 from ...workbook import layout as L
+from ...workbook.address import cell as cell_at
 from ...workbook.build import build_workbook
 from ...workbook.defaults import MAX_TRIALS
 from ...workbook.scenario_text_sheet import scenario_text
@@ -107,7 +108,7 @@ def moved(sheet: str, expected_ws: Any, found_ws: Any) -> Finding | None:
         return None  # nothing moved: at most labels changed, which the cell audit reports
     row, col, text, place = out_of_place[0]
     found = f"row {place[0]}" if place is not None else "nowhere (its row was deleted?)"
-    return Finding("cells-moved", sheet, f"{col}{row}", f"label {text!r}", f"row {row}", found)
+    return Finding("cells-moved", sheet, cell_at(col, row), f"label {text!r}", f"row {row}", found)
 
 
 _ADDRESS = re.compile(r"([A-Z]+)(\d+)")

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ...boundary.open_workbook import sheet_parts
+from ...workbook.address import cell as cell_at
 from ..findings import Finding
 from .chart_shape import EMU_PER_CM, A, C, ChartShape, chart_shape, read_chart_part
 from .chart_shape import differences as chart_differences
@@ -232,7 +233,6 @@ def audit_chart_places(package: zipfile.ZipFile, found: Any, generator: Any) -> 
     """Each chart of the generator's in its place on its sheet, of its size, drawn as the
     generator draws it (:func:`.chart_shape.differences`), and no chart besides; a file with
     no chart at all is not a finding (Gnumeric drops every chart on an honest save)."""
-    from openpyxl.utils import get_column_letter
 
     frames = file_charts(package, sheet_parts(package))
     if not any(frames.values()):
@@ -244,7 +244,7 @@ def audit_chart_places(package: zipfile.ZipFile, found: Any, generator: Any) -> 
         ws = found[sheet] if sheet in found.sheetnames else None
         for k in range(max(len(want), len(got))):
             anchor = want[k][0] if k < len(want) else got[k][0]
-            cell = f"{get_column_letter(max(anchor.col, 0) + 1)}{max(anchor.row, 0) + 1}"
+            cell = cell_at(max(anchor.col, 0) + 1, max(anchor.row, 0) + 1)
             what = f"chart {k + 1} of the sheet"
             if k >= len(got):
                 findings.append(Finding("presentation", sheet, cell, what, "a chart", None))

@@ -191,7 +191,7 @@ def audit_inputs(ws: Any) -> list[Finding]:
     for i, spec in enumerate(INPUTS):
         row = L.input_row(i)
         for col, label in ((L.VALUE_COL, "value"), (L.SIGMA_COL, "sigma")):
-            cell = f"{col}{row}"
+            cell = col(row)
             value = ws[cell].value
             if cell_formula(ws[cell]) is not None:
                 continue  # audit_editable reports it
@@ -214,20 +214,22 @@ def spread_findings(found: Any, problems: Any) -> list[Finding]:
     left to its own audit. A refused value never only switches the numbers off (issue 39)."""
     findings = []
     groups = {
-        found[L.INPUTS_SHEET][f"A{L.correlation_row(k)}"].value: L.correlation_row(k)
+        found[L.INPUTS_SHEET][L.CORRELATION_COLUMNS.group(L.correlation_row(k))].value: (
+            L.correlation_row(k)
+        )
         for k in range(1, MAX_GROUPS + 1)
     }
     for problem in problems:
         where, symbol = problem.input, ""
         if where.startswith("correlation.") and where.endswith(".rank"):
             row = groups.get(where[len("correlation.") : -len(".rank")])
-            cell = None if row is None else f"{L.CORRELATION_RANK_COL}{row}"
+            cell = None if row is None else L.CORRELATION_RANK_COL(row)
         else:
             symbol, _, key = where.partition(".")
             column = L.SPREAD_COLUMNS.get(L.SPREAD_LABELS.get(key, ""))
             cell = None
             if symbol in INPUT_SYMBOLS and column is not None:
-                cell = f"{column}{L.input_row(INPUT_SYMBOLS.index(symbol))}"
+                cell = column(L.input_row(INPUT_SYMBOLS.index(symbol)))
         sheet = L.INPUTS_SHEET
         if cell is None and (typed := typed_at(where)) is not None:
             sheet, cell = typed

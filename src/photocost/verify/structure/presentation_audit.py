@@ -17,6 +17,7 @@ from typing import Any
 from openpyxl.styles.colors import COLOR_INDEX
 from openpyxl.utils import column_index_from_string
 
+from ...workbook.address import cell as cell_at
 from ...workbook.style import FOOTER_FIRM, FOOTER_NAME, FRACTION, cut_name
 from ..findings import Finding
 from .cell_audit import style_key
@@ -277,7 +278,7 @@ def _sizes(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
         # edit of the inputs leaves it so, so only a row too low to show a line is a change
         if got is not None and got < _LOWEST_ROW and not (want is not None and want < _LOWEST_ROW):
             findings.append(
-                _finding(sheet, f"A{row}", f"row {row}'s height", want or "the default", got)
+                _finding(sheet, cell_at(1, row), f"row {row}'s height", want or "the default", got)
             )
     return findings
 
@@ -301,7 +302,7 @@ def audit_presentation(
         if (dim.hidden or (dim.ht is not None and dim.ht < 1)) and not want_ws.row_dimensions[
             row
         ].hidden:
-            findings.append(_finding(sheet, f"A{row}", f"row {row}", "shown", "hidden"))
+            findings.append(_finding(sheet, cell_at(1, row), f"row {row}", "shown", "hidden"))
     for letter, dim in got_ws.column_dimensions.items():
         if (dim.hidden or (dim.width is not None and 0 < dim.width < 0.5)) and not (
             want_ws.column_dimensions[letter].hidden
