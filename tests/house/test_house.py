@@ -9,6 +9,7 @@ rule has a twin test showing that it sees a breach.
 from __future__ import annotations
 
 import ast
+import importlib
 import re
 from pathlib import Path
 
@@ -125,6 +126,51 @@ def test_the_fstring_check_sees_an_address():
     assert sorted(found for _, found in fstring_addresses(source)) == sorted([
         "B{row}", "$C${r}", "F{first}", "F{last}", "C{i}", "{col}{row}", "{L.VALUE_COL}{first}",
     ])  # fmt: skip
+
+
+def unresolved_imports(source: str, package: tuple[str, ...]) -> list[str]:
+    """The package's own imports in a module of ``package`` (those inside functions too,
+    which run only when the function does) that name no module, or no name of one."""
+    missing = []
+    for node in ast.walk(ast.parse(source)):
+        if not isinstance(node, ast.ImportFrom):
+            continue
+        base = list(package[: len(package) - node.level + 1]) if node.level else []
+        module = ".".join(base + ([node.module] if node.module else []))
+        if not module.startswith("photocost"):
+            continue
+        if not _is_module(module):
+            missing.append(f"{node.lineno}: {module}")
+            continue
+        found = importlib.import_module(module)
+        for alias in node.names:
+            if not hasattr(found, alias.name) and not _is_module(f"{module}.{alias.name}"):
+                missing.append(f"{node.lineno}: {module}.{alias.name}")
+    return missing
+
+
+def _is_module(name: str) -> bool:
+    try:
+        importlib.import_module(name)
+    except ModuleNotFoundError:
+        return False
+    return True
+
+
+@pytest.mark.parametrize("path", sorted(PACKAGE.rglob("*.py")), ids=lambda p: p.name)
+def test_every_import_names_a_module_that_is_there(path):  # a lazy import after a move
+    package = path.relative_to(PACKAGE.parent).with_suffix("").parts[:-1]
+    assert unresolved_imports(path.read_text(encoding="utf-8"), package) == []
+
+
+def test_the_import_check_sees_a_moved_module():
+    source = (
+        "from ..workbook import layout\n"
+        "def f():\n    from ..verify.audit import audit\n    from ..verify import nothing\n"
+    )
+    assert unresolved_imports(source, ("photocost", "cli")) == [
+        "3: photocost.verify.audit", "4: photocost.verify.nothing",
+    ]  # fmt: skip
 
 
 def _long_functions(path: Path, most: int = 80) -> list[str]:

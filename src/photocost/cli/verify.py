@@ -134,7 +134,7 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
     from ..boundary.open_workbook import load_untrusted
     from ..project.numbers import count as counted
     from ..project.scenario_toml import scenario_document
-    from ..verify.audit import audit, trials_of
+    from ..verify.structure.audit import audit, trials_of
     from ..workbook.build import build_workbook
     from ..workbook.read import scenario_from_workbook
 
