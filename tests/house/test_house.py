@@ -109,11 +109,15 @@ PACKAGE_MODULES = sorted(
 )
 
 
-@pytest.mark.parametrize("path", PACKAGE_MODULES, ids=lambda p: str(p.relative_to(PACKAGE)))
-def test_no_address_is_spelled_as_an_fstring(path):  # issue 44: one address vocabulary
-    assert fstring_addresses(path.read_text(encoding="utf-8")) == [], (
-        f"{path.name}: name the cell through workbook/address.py (a layout column called "
-        "with its row), not an f-string"
+def test_no_address_is_spelled_as_an_fstring():  # issue 44: one address vocabulary
+    spelled = {
+        str(path.relative_to(PACKAGE)): found
+        for path in PACKAGE_MODULES
+        if (found := fstring_addresses(path.read_text(encoding="utf-8")))
+    }
+    assert spelled == {}, (
+        "name each cell through workbook/address.py (a layout column called with its row), "
+        "not an f-string"
     )
 
 
@@ -157,10 +161,13 @@ def _is_module(name: str) -> bool:
     return True
 
 
-@pytest.mark.parametrize("path", sorted(PACKAGE.rglob("*.py")), ids=lambda p: p.name)
-def test_every_import_names_a_module_that_is_there(path):  # a lazy import after a move
-    package = path.relative_to(PACKAGE.parent).with_suffix("").parts[:-1]
-    assert unresolved_imports(path.read_text(encoding="utf-8"), package) == []
+def test_every_import_names_a_module_that_is_there():  # a lazy import left behind by a move
+    missing = {}
+    for path in sorted(PACKAGE.rglob("*.py")):
+        package = path.relative_to(PACKAGE.parent).with_suffix("").parts[:-1]
+        if found := unresolved_imports(path.read_text(encoding="utf-8"), package):
+            missing[str(path.relative_to(PACKAGE))] = found
+    assert missing == {}
 
 
 def test_the_import_check_sees_a_moved_module():
