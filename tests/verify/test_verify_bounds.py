@@ -14,6 +14,7 @@ from photocost.boundary import untrusted
 from photocost.boundary.untrusted import MAX_CELLS, MAX_FORMULAS, inspect_untrusted
 from photocost.verify import verifier as verifier_module
 from photocost.verify.engines import RECOMPUTE_LIMITS
+from photocost.verify.numbers import stage as numbers_stage
 from photocost.verify.report import LISTED_PER_KIND, report_text
 from photocost.verify.structure.audit import audit
 from photocost.workbook import layout as L
@@ -120,12 +121,18 @@ def _cells_added(path: Path, count: int) -> Path:
     return tamper(path, change)
 
 
+def _soffice(monkeypatch, found: str | None) -> None:
+    """LibreOffice installed at ``found``, or not (None), wherever verify asks."""
+    for module in (verifier_module, numbers_stage):
+        monkeypatch.setattr(module, "find_soffice", lambda: found)
+
+
 def test_a_file_with_findings_past_the_recompute_limit_keeps_its_findings(
     copy, monkeypatch, verifier
 ):
     _cells_added(copy, 3)
     monkeypatch.setitem(RECOMPUTE_LIMITS, "libreoffice", 1_000)
-    monkeypatch.setattr(verifier_module, "find_soffice", lambda: "/usr/bin/soffice")
+    _soffice(monkeypatch, "/usr/bin/soffice")
     report = verifier.verify(copy)
     assert report.status == 1 and report.engines == ()
     assert any("more than the 1,000 libreoffice recomputes" in note for note in report.notes)
@@ -136,7 +143,7 @@ def test_without_libreoffice_a_file_with_findings_is_not_recomputed_and_says_so(
     copy, monkeypatch, verifier
 ):
     _cells_added(copy, 1)
-    monkeypatch.setattr(verifier_module, "find_soffice", lambda: None)
+    _soffice(monkeypatch, None)
     report = verifier.verify(copy)
     assert report.status == 1 and report.engines == ()
     assert "LibreOffice" in report.notes[-1] and "--engine formulas" in report.notes[-1]
@@ -154,7 +161,7 @@ def test_a_file_with_findings_is_recomputed_by_libreoffice(small_copy, verifier)
 def test_the_text_report_lists_a_kind_s_findings_up_to_a_cap_and_json_all(
     copy, verifier, monkeypatch
 ):
-    monkeypatch.setattr(verifier_module, "find_soffice", lambda: None)  # the audit is the point
+    _soffice(monkeypatch, None)  # the audit is the point
     _cells_added(copy, LISTED_PER_KIND + 7)
     report = verifier.verify(copy)
     text = report_text(report)
