@@ -7,8 +7,11 @@ timed from start to exit, in REPEAT (9) rounds in which the commands take turns;
 is reported; a folder of 20 copies is verified in one process, beside LibreOffice's one run over
 the same files. In the same run, on the same file, LibreOffice recalculates the workbook as its
 own whole process (headless, with a profile that forces recalculation on load, warmed once
-as an installed LibreOffice is), so ``verify``'s ratio compares like with like. The README
-and docs/verify.md record the figures.
+as an installed LibreOffice is), so ``verify``'s ratio compares like with like. photocost's
+modules are byte-compiled first, as ``pip install`` compiles them (a machine that sets
+PYTHONDONTWRITEBYTECODE would otherwise compile every module in every process); one row times
+``verify`` without that, every module compiled as it starts. The README and docs/verify.md
+record the figures.
 """
 
 from __future__ import annotations
@@ -71,11 +74,30 @@ def medians(
     return {label: statistics.median(t) for label, t in times.items()}
 
 
+def _package() -> Path:
+    import photocost
+
+    return Path(photocost.__file__).parent
+
+
+def compiled() -> None:
+    """photocost's modules compiled, as ``pip install`` leaves them (an editable install writes
+    them on its first run, unless PYTHONDONTWRITEBYTECODE says not to)."""
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(_package())], check=True)
+
+
+def uncompiled() -> None:
+    """None of photocost's modules compiled (what PYTHONDONTWRITEBYTECODE leaves)."""
+    for cache in _package().rglob("__pycache__"):
+        shutil.rmtree(cache)
+
+
 def main(repeat: int = 9) -> None:
     soffice = find_soffice()
     photocost = shutil.which("photocost")
     if soffice is None or photocost is None:
         raise SystemExit("needs photocost installed (pip install .) and LibreOffice to compare")
+    compiled()
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
         job = work / "job.xlsx"
@@ -128,21 +150,26 @@ def main(repeat: int = 9) -> None:
         )
         rows = medians(
             {
-                "photocost estimate": ([photocost, "estimate"], None),
+                "photocost estimate": ([photocost, "estimate"], compiled),
                 "photocost build (a new file)": (
                     [photocost, "build", "-o", str(new)],
-                    lambda: new.unlink(missing_ok=True),
+                    lambda: (new.unlink(missing_ok=True), compiled()),
                 ),
-                "photocost build (unchanged)": ([photocost, "build", "-o", str(job)], None),
-                "photocost verify job.xlsx": ([photocost, "verify", str(job)], None),
+                "photocost build (unchanged)": ([photocost, "build", "-o", str(job)], compiled),
+                "photocost verify job.xlsx": ([photocost, "verify", str(job)], compiled),
+                "photocost verify job.xlsx, photocost's modules not compiled": (
+                    ["env", "PYTHONDONTWRITEBYTECODE=1", photocost, "verify", str(job)],
+                    uncompiled,
+                ),
                 "photocost verify, job.xlsx saved by LibreOffice": (
                     [photocost, "verify", str(saved)],
-                    None,
+                    compiled,
                 ),
                 "LibreOffice recalculates job.xlsx": (lo, None),
             },
             repeat,
         )
+        compiled()
         sizes = (job.stat().st_size, saved.stat().st_size)
     one = rows["photocost verify job.xlsx"] / rows["LibreOffice recalculates job.xlsx"]
     print(f"whole processes, median of {repeat} (the default scenario, 1,000 trials)")
