@@ -120,3 +120,36 @@ def test_an_input_typed_as_a_percentage_is_told_how_to_write_it():
     with pytest.raises(InputError) as refused:
         parse_scenario(text)
     assert '25 % → 0.25, or { value = 25, unit = "%" }' in refused.value.message
+
+
+def _typed(symbol: str, entry: str) -> str:
+    """Ada County with one input's whole inline table replaced (as TOML source text)."""
+    pattern = re.compile(rf"^{symbol} = \{{[^}}]*\}}", re.M)
+    assert pattern.search(ADA), symbol
+    return pattern.sub(f"{symbol} = {{ {entry} }}", ADA, count=1)
+
+
+@pytest.mark.parametrize(
+    ("symbol", "unit", "measures"),
+    [
+        ("CPKM", "km", "vehicle cost per kilometre (in $/km)"),  # "cost per km": not 1/km
+        ("CPKM", "mi", "vehicle cost per kilometre (in $/km)"),
+        ("TMPG", "acres", "vehicle miles per gallon (in mi/gal)"),  # an area is no consumption
+    ],
+)
+def test_a_unit_whose_inverse_fits_is_refused_not_inverted(symbol, unit, measures):
+    text = _typed(symbol, f'value = 0.67, sigma = 0.05, unit = "{unit}"')
+    words = problems_of(text)
+    assert symbol in words and f"'{unit}' does not measure {measures}" in words
+
+
+@pytest.mark.parametrize(
+    ("unit", "value", "mpg"),
+    [  # a fuel consumption, the one inverse a person types: by hand, 1 US gal = 3.785411784 L
+        ("L/100 km", 29.4, 100 / 29.4 * 3.785411784 / 1.609344),
+        ("gal/mi", 0.125, 8.0),
+    ],
+)
+def test_a_fuel_consumption_is_inverted_into_the_models_fuel_economy(unit, value, mpg):
+    scenario = parse_scenario(_typed("TMPG", f'value = {value}, sigma = 0, unit = "{unit}"'))
+    assert math.isclose(scenario.inputs["TMPG"].value, mpg, rel_tol=1e-9)

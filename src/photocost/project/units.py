@@ -117,9 +117,22 @@ def conversion(unit: str, target: str, what: str) -> Conversion:
     wanted, given = _quantity(_PINT[target]), _quantity(unit)
     if given.dimensionality == wanted.dimensionality:
         return Conversion(float((given / wanted).to("dimensionless").magnitude))
-    if (1 / given).dimensionality == wanted.dimensionality:
+    if _fuel_consumption(given) and (1 / given).dimensionality == wanted.dimensionality:
         return Conversion(float((1 / given / wanted).to("dimensionless").magnitude), True)
     raise UnitError(f"{unit!r} does not measure {what} (in {target})")
+
+
+def _fuel_consumption(quantity: Any) -> bool:
+    """Whether ``quantity``'s unit is a volume over a length (``L/100 km``, ``gal/mi``): the one
+    inverse a person types, a fuel consumption for the model's fuel economy. An area has the
+    same dimension and a length its inverse's, but neither is one (an acre for mi/gal, a km for
+    $/km: refused, never inverted)."""
+    registry = _registry()
+    volume, length = registry.liter.dimensionality, registry.meter.dimensionality
+    powers = sorted(
+        (exponent, registry.Unit(name).dimensionality) for name, exponent in quantity.unit_items()
+    )
+    return [p for p, _ in powers] == [-1, 1] and powers[0][1] == length and powers[1][1] == volume
 
 
 def convert(value: float, sigma: float, unit: str, target: str, what: str) -> tuple[float, float]:
