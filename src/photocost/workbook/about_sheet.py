@@ -97,6 +97,6 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
         ws[_C.item(row + k)] = label
         ws[_C.says(row + k)] = words
     widths(ws, _C)
-    fit_rows(ws, {_C.says: _C.says.width}, L.ABOUT_FIRST_ROW, row + len(texts) - 1)
+    fit_rows(ws, (_C.says,), L.ABOUT_FIRST_ROW, row + len(texts) - 1)
     printed(ws, _C.says(row + len(texts) - 1))
     protect(ws)

@@ -108,7 +108,7 @@ def addin_sheet(ws: Worksheet, est: Estimate) -> None:
     last = _contributions(ws, est)
     widths(ws, _COL)  # a portrait page at 7 pt and more
     texts = (_COL.quantity, _COL.addin, _COL.formulas)
-    fit_rows(ws, {c: c.width for c in texts}, L.ADDIN_CALLS_FIRST_ROW, row)
+    fit_rows(ws, texts, L.ADDIN_CALLS_FIRST_ROW, row)
     fit_row(ws, L.SUBTITLE_CELL, "F")
     printed(ws, _COL.share(last))
     protect(ws)

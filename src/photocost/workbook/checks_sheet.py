@@ -231,7 +231,7 @@ def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     ws[_C.status(summary + 2)] = "The project area should be nearly rectangular (not checked)."
     widths(ws, _C)
     texts = (_C.check, _C.limit, _C.status)
-    fit_rows(ws, {c: c.width for c in texts}, first, summary + 2)
+    fit_rows(ws, texts, first, summary + 2)
     for row in range(first, last + 1):  # the limit clear of the value beside it ("2≥ 3")
         ws[_C.limit(row)].alignment = Alignment("left", "top", wrap_text=True, indent=1)
     ws.row_dimensions[L.CHECKS_FIRST_ROW - 1].height = 18

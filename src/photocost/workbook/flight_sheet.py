@@ -160,7 +160,7 @@ def flight_sheet(wb: Workbook, ws: Worksheet, est: Estimate, sheet: SheetInputs)
     # narrow enough to print at 7 pt and more on a portrait page, the labels wrapped
     widths(ws, _COL)
     texts = (_COL.what, _COL.meaning)
-    fit_rows(ws, {c: c.width for c in texts}, FLIGHT_INPUT_FIRST_ROW, last)
+    fit_rows(ws, texts, FLIGHT_INPUT_FIRST_ROW, last)
     fit_row(ws, L.SUBTITLE_CELL, _COL.meaning)  # at the narrower widths
     printed(ws, _COL.meaning(last))
     protect(ws)

@@ -107,7 +107,7 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     # empty note and as-entered cells beside it, where a wrapped one was cut at its row's foot
     widths(ws, L.INPUT_COLUMNS)
     wrapped_columns = (L.INPUT_COLUMNS.meaning, L.INPUT_COLUMNS.note)
-    fit_rows(ws, {c: c.width for c in wrapped_columns}, L.INPUT_FIRST_ROW, last)
+    fit_rows(ws, wrapped_columns, L.INPUT_FIRST_ROW, last)
     # the subtitle wrapped inside the columns every printed page repeats (wider, the pages
     # after the first printed a part of it)
     repeated = L.INPUT_TITLE_COLS.split(":")[1]

@@ -59,7 +59,7 @@ def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
     _scenarios(ws, baseline, sheet, money)
     _chart(ws)
     widths(ws, _S)  # a portrait page at 7 pt and more
-    labels = {_S.scenario: _S.scenario.width}
+    labels = (_S.scenario,)
     fit_rows(ws, labels, RATE_ROW - 1, SCENARIO_ROW + len(SCENARIOS) - 1)
     ws[_S.scenario(NOTE_ROW)].alignment = WRAP
     # the title wraps on the page, and the baseline's label in its cell (both ran over)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from decimal import Decimal
 
 from openpyxl.chart.data_source import AxDataSource, StrRef
@@ -336,17 +336,17 @@ def footer(ws: Worksheet) -> None:
     ws.oddFooter.right.text = firm  # the firm's, not the tool's
 
 
-def fit_rows(ws: Worksheet, columns: dict[str, float], first: int, last: int) -> None:
-    """Wrap ``columns`` (letter → width) in rows ``first`` to ``last`` and make each row tall
-    enough for its longest text, so wrapped text never prints over the next row. A formula's
-    text is measured by the value saved with it."""
+def fit_rows(ws: Worksheet, columns: Sequence[Column], first: int, last: int) -> None:
+    """Wrap ``columns`` (the layout's, at their widths) in rows ``first`` to ``last`` and make
+    each row tall enough for its longest text, so wrapped text never prints over the next row.
+    A formula's text is measured by the value saved with it."""
     saved = getattr(ws.parent, "cached", {}).get(ws.title, {})
-    for letter, width in columns.items():
-        ws.column_dimensions[letter].width = width
+    widths(ws, columns)
     for row in range(first, last + 1):
         lines = 1
-        for letter, width in columns.items():
-            cell = ws[Column(letter)(row)]
+        for column in columns:
+            width = column.width
+            cell = ws[column(row)]
             value = saved.get(cell.coordinate, cell.value)
             if isinstance(value, str) and value:
                 cell.alignment = WRAP
