@@ -36,11 +36,15 @@ def line_of(text: str, needle: str) -> int:
 @pytest.mark.parametrize(
     ("symbol", "typed", "words"),
     [
-        ("R", "250 km/h", "250 km/h is a number with a unit: write the number alone, in the "
-         "model's unit (km/h for R)"),
-        ("A", "30km2", "30 km2 is a number with a unit: write the number alone, in the "
-         "model's unit (m² for A)"),
+        ("R", "250 km/h", '250 km/h is a number with a unit: write the number and its unit '
+         'apart: value = 250, unit = "km/h"'),
+        ("A", "30km2", '30 km2 is a number with a unit: write the number and its unit apart: '
+         'value = 30, unit = "km2"'),
         ("PPT", "25 %", "25 % is a number with a unit"),
+        # a unit that does not measure the input: the model's own is the one to write
+        ("R", "30 mi", "30 mi is a number with a unit: write the number alone, in the "
+         "model's unit (km/h for R)"),
+        ("R", "30 furlongs", "write the number alone, in the model's unit (km/h for R)"),
     ],
 )  # fmt: skip
 def test_a_value_with_a_unit(symbol, typed, words):
@@ -48,6 +52,32 @@ def test_a_value_with_a_unit(symbol, typed, words):
     message = refusal(text)
     assert words in message
     assert f"line {line_of(text, f'{symbol} = {{ value = {typed}')}:" in message
+
+
+def test_the_suggested_unit_reads():
+    """What the message says to write is a scenario that reads, at the value typed."""
+    entry = 'A = { value = 30, sigma = 2, unit = "km2" }'
+    text = re.sub(r"^A = \{[^}]*\}", entry, ADA, count=1, flags=re.M)
+    assert parse_scenario(text).inputs["A"].value == pytest.approx(30e6)
+
+
+@pytest.mark.parametrize(
+    ("typed", "words"),
+    [
+        ("{ value = 1000 sigma = 30 }",
+         "a comma is missing between value = 1000 and sigma =: separate them, value = 1000, "
+         "sigma = …"),
+        ('{ value = 1000, sigma = 30 source = "E" }',
+         "a comma is missing between sigma = 30 and source ="),
+        ('{ value = 1000, unit = "$/h" sigma = 30 }',
+         'a comma is missing between unit = "$/h" and sigma ='),
+    ],
+)  # fmt: skip
+def test_a_missing_comma_in_an_input(typed, words):
+    text = re.sub(r"^CAH = \{[^}]*\}", f"CAH = {typed}", ADA, count=1, flags=re.M)
+    assert f"CAH = {typed}" in text
+    message = refusal(text)
+    assert words in message and f"line {line_of(text, 'CAH = {')}:" in message
 
 
 def test_a_value_with_a_unit_outside_the_inputs():

@@ -19,6 +19,8 @@ _NUMBER = r"-?\d[\d_]*(?:\.\d+)?(?:[eE][+-]?\d+)?"
 _WITH_UNIT = re.compile(rf"(?<![\w.])({_NUMBER})\s*([A-Za-z%°µ$€£][^,}}\]#\"]*?)\s*(?=[,}}\]#]|$)")
 #: ``0,5``: a decimal comma
 _COMMA = re.compile(r"(?<![\w.])(-?\d+),(\d+)(?![\d.])")
+#: ``value = 1800 sigma = 180``: the next key of an inline table without the comma before it
+_NO_COMMA = re.compile(rf"(\w+)\s*=\s*({_NUMBER}|\"[^\"]*\")\s+([A-Za-z_]\w*)\s*=")
 #: ``name = Ada County``: text without quotes
 _BARE = re.compile(r"^\s*([A-Za-z_][\w.-]*)\s*=\s*([A-Za-z][^\"'#]*?)\s*(?:#.*)?$")
 
@@ -26,6 +28,17 @@ _BARE = re.compile(r"^\s*([A-Za-z_][\w.-]*)\s*=\s*([A-Za-z][^\"'#]*?)\s*(?:#.*)?
 def _symbol(line: str) -> str | None:
     key = line.split("=", 1)[0].strip()
     return key if key in INPUT_SYMBOLS else None
+
+
+def _measures(symbol: str, unit: str) -> bool:
+    """Whether ``unit`` is one the scenario's ``unit`` key converts for ``symbol``."""
+    from .units import UnitError, to_model_unit
+
+    try:
+        to_model_unit(symbol, 1.0, 0.0, unit)
+    except UnitError:
+        return False
+    return True
 
 
 def explain(text: str, message: str) -> str:
@@ -40,11 +53,20 @@ def explain(text: str, message: str) -> str:
     where = f"line {number}: "
     value_part = line.split("=", 1)[1] if "=" in line else line
     symbol = _symbol(line)
+    if m := _NO_COMMA.search(value_part):
+        key, value, following = m.groups()
+        return (
+            f"{where}a comma is missing between {key} = {value} and {following} =: "
+            f"separate them, {key} = {value}, {following} = …"
+        )
     if (m := _WITH_UNIT.search(value_part)) and m.group(2).lower() not in ("true", "false"):
-        typed = f"{where}{m.group(1)} {m.group(2).strip()} is a number with a unit: write the "
+        number, unit = m.group(1), m.group(2).strip()
+        typed = f"{where}{number} {unit} is a number with a unit: write the "
         if symbol:
-            unit = input_spec(symbol).unit
-            return f"{typed}number alone, in the model's unit ({unit} for {symbol})"
+            spec = input_spec(symbol)
+            if _measures(symbol, unit):
+                return f'{typed}number and its unit apart: value = {number}, unit = "{unit}"'
+            return f"{typed}number alone, in the model's unit ({spec.unit} for {symbol})"
         key = line.split("=", 1)[0].strip() or "value"
         return f"{typed}number alone, e.g. {key} = {m.group(1)}"
     if m := _COMMA.search(value_part):
