@@ -1037,13 +1037,22 @@ def _control_needed(x: Mapping[str, float], out: Mapping[str, float]) -> float:
     return 2 * (out["LF"] + out["WF"]) / airbase / AIRBASES_PER_CONTROL_POINT
 
 
-def _control_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
+#: how a warning writes a length in m: the model's own unit (a US job passes its own)
+Length = Callable[[float], str]
+
+
+def metres(length: float) -> str:
+    """A length in m, to the metre: the warnings' unit unless the job's text is in US units."""
+    return f"{length:,.0f} m"
+
+
+def _control_words(x: Mapping[str, float], out: Mapping[str, float], length: Length) -> str:
     airbase = (1 - PRIMARY_OVERLAP) * out["G"]
     needed = _control_needed(x, out)
     return (
         f"too little existing control: NSI = {x['NSI']:g} points, but the model needs "
         f"one per {AIRBASES_PER_CONTROL_POINT} primary airbases around the perimeter "
-        f"({needed * AIRBASES_PER_CONTROL_POINT:,.1f} airbases of {airbase:,.0f} m → "
+        f"({needed * AIRBASES_PER_CONTROL_POINT:,.1f} airbases of {length(airbase)} → "
         f"{needed:,.1f} points)"
     )
 
@@ -1063,7 +1072,7 @@ def _day_left(x: Mapping[str, float], out: Mapping[str, float]) -> float:
     return 8 - 2 * x["DGT"] / x["R"]
 
 
-def _monument_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
+def _monument_words(x: Mapping[str, float], out: Mapping[str, float], _: Length) -> str:
     return (
         f"monumentation does not fit the 8-hour day: 2·DGT/R = "
         f"{2 * x['DGT'] / x['R']:.1f} h of driving leaves {_day_left(x, out):.2f} h, less than one "
@@ -1082,7 +1091,7 @@ def _ground_control(x: Mapping[str, float], out: Mapping[str, float]) -> float:
     return ground_control_needed(*_flown(out))
 
 
-def _ground_control_words(x: Mapping[str, float], out: Mapping[str, float]) -> str:
+def _ground_control_words(x: Mapping[str, float], out: Mapping[str, float], _: Length) -> str:
     strips, photos = _flown(out)
     return (
         f"too little ground control for the flight: the report's control plan (HR-342 §4.6) "
@@ -1094,12 +1103,13 @@ def _ground_control_words(x: Mapping[str, float], out: Mapping[str, float]) -> s
 @dataclass(frozen=True)
 class Limit:
     """One limit of validity: its code, the quantity it checks (what the Checks sheet shows
-    beside it), whether the inputs break it, and the warning's words."""
+    beside it), whether the inputs break it, and the warning's words (its lengths written by
+    the :data:`Length` it is given)."""
 
     code: str
     quantity: Callable[[Mapping[str, float], Mapping[str, float]], float]
     broken: Callable[[Mapping[str, float], Mapping[str, float]], bool]
-    words: Callable[[Mapping[str, float], Mapping[str, float]], str]
+    words: Callable[[Mapping[str, float], Mapping[str, float], Length], str]
 
 
 #: The model's limits of validity (spec §6), in the Checks sheet's order: the one table the
@@ -1115,8 +1125,8 @@ LIMITS = (
         "height",
         lambda x, out: out["H"],
         lambda x, out: out["H"] > MAX_FLYING_HEIGHT,
-        lambda x, out: (
-            f"flying height H = {out['H']:,.0f} m is over about {MAX_FLYING_HEIGHT:,.0f} m: "
+        lambda x, out, length: (
+            f"flying height H = {length(out['H'])} is over about {length(MAX_FLYING_HEIGHT)}: "
             "the aircraft costs need re-evaluation"
         ),
     ),
@@ -1124,7 +1134,7 @@ LIMITS = (
         "flight_lines",
         _flight_lines,
         lambda x, out: _flight_lines(x, out) < MIN_FLIGHT_LINES,
-        lambda x, out: (
+        lambda x, out, _: (
             f"only {_count(_flight_lines(x, out))} primary flight lines (strips NST): the "
             "measurement, reduction and adjustment cost PMRAC is reliable only with at least "
             f"{MIN_FLIGHT_LINES:g}"
@@ -1145,10 +1155,15 @@ LIMITS = (
 )
 
 
-def limit_warnings(x: Mapping[str, float], out: Mapping[str, float]) -> list[ValidityWarning]:
-    """The limits of validity that inputs ``x`` with model outputs ``out`` break."""
+def limit_warnings(
+    x: Mapping[str, float], out: Mapping[str, float], length: Length = metres
+) -> list[ValidityWarning]:
+    """The limits of validity that inputs ``x`` with model outputs ``out`` break, their lengths
+    written by ``length`` (in m unless the job's text is in US units)."""
     return [
-        ValidityWarning(limit.code, limit.words(x, out)) for limit in LIMITS if limit.broken(x, out)
+        ValidityWarning(limit.code, limit.words(x, out, length))
+        for limit in LIMITS
+        if limit.broken(x, out)
     ]
 
 

@@ -72,6 +72,9 @@ def test_flightplan_of_a_us_job_gives_miles_and_feet_beside_metres():
         float(height.group(2).replace(",", "")) / FOOT, rel=1e-4
     )
     assert re.search(r"flight-line length\s+[\d.,]+ mi \([\d.,]+ m\)", plan)
+    # the camera as cameras are named, in mm, its inches to 3 digits: 150/25.4, 225/25.4
+    assert f"{150 / 25.4:.3g}" == "5.91" and f"{225 / 25.4:.3g}" == "8.86"
+    assert "f = 5.91 in (150 mm)" in plan and "D = 8.86 in (225 mm)" in plan
     # a metric job: metres only
     assert " mi " not in run_ok("flightplan", "--scenario", "templates/ada_county_1978.toml")
 
@@ -85,3 +88,20 @@ def test_an_acre_is_the_international_acre():
     scenario = parse_scenario(text)  # with the block, its length × width in m²
     assert scenario.inputs["A"].value == pytest.approx(20 * 5280 * 3900 * 0.3048**2, rel=1e-15)
     assert scenario.inputs["A"].sigma == pytest.approx(949 * 4046.8564224, rel=1e-15)
+
+
+def test_a_us_job_s_warnings_give_lengths_in_feet(tmp_path):
+    """The control warning's airbase in feet for a US job (in m for a metric one): (1 − 0.67)·G
+    with G = 1.5·75,000·SD·AE, SD = 5,280 ft and AE = 0.000031, by hand."""
+    airbase_ft = (1 - 0.67) * 1.5 * 75_000 * 5280 * FOOT * 0.000031 / FOOT
+    assert f"{airbase_ft:,.0f}" == "6,077"
+    text = re.sub(r"^NSI = \{[^}]*\}", "NSI = { value = 3, sigma = 1 }",
+                  US_JOB.read_text(encoding="utf-8"), count=1, flags=re.M)  # fmt: skip
+    us = tmp_path / "us.toml"
+    us.write_text(text, encoding="utf-8")
+    report = run_ok("estimate", str(us))
+    assert "airbases of 6,077 ft → " in report and " m → " not in report
+    metric = tmp_path / "metric.toml"
+    metric.write_text(text.replace('units = "US"', 'units = "metric"'), encoding="utf-8")
+    assert 'units = "US"' in text
+    assert f"airbases of {airbase_ft * FOOT:,.0f} m → " in run_ok("estimate", str(metric))

@@ -13,7 +13,7 @@ from typing import Any, TypeVar
 
 from ..core.calibration import PRICED, priced_error_budget
 from ..core.catalogue import COMPONENTS, INPUT_SYMBOLS, OUTPUT_SYMBOLS, TASKS
-from ..core.limits import ValidityWarning, limit_warnings
+from ..core.limits import ValidityWarning, limit_warnings, metres
 from ..core.model import continuous, evaluate
 from ..core.montecarlo import (
     DEFAULT_SEED,
@@ -29,6 +29,7 @@ from ..core.sensitivity import rank_correlations
 from ..core.tornado import Swing, tornado
 from ..core.uncertainty import DEFAULT_DELTA, ErrorBudget, model_error_budget, stepped_inputs
 from .scenario import Scenario
+from .units import us_length
 
 __all__ = ["Estimate", "run_estimate"]
 
@@ -194,6 +195,11 @@ def _json_number(value: float) -> float | None:
     return value if math.isfinite(value) else None
 
 
+def _us_feet(length: float) -> str:
+    """A warning's length in a US job: in feet, to the foot."""
+    return us_length(length, lambda feet: f"{feet:,.0f}", "ft")
+
+
 def run_estimate(
     scenario: Scenario,
     delta: float = DEFAULT_DELTA,
@@ -214,7 +220,8 @@ def run_estimate(
     budget = model_error_budget(values, sigmas, "TPCOST", delta, shape)
     priced = None if firm is None else priced_error_budget(values, sigmas, firm, delta, shape)
     output = "TPCOST" if firm is None else PRICED
-    warnings = (*limit_warnings(values, outputs), *plausibility_warnings(values))
+    length = _us_feet if scenario.bid.units == "US" else metres  # the client's units
+    warnings = (*limit_warnings(values, outputs, length), *plausibility_warnings(values))
     mc = table = None
     if mc_samples and keep_trials:
         chosen = DEFAULT_SEED if seed is None else seed
