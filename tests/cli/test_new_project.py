@@ -161,7 +161,10 @@ def test_the_interview_keeps_the_scenarios_rules(tmp_path):
     assert result.exit_code == 0, result.output
     assert "must be a whole year such as 1978" in result.output
     assert "must be ≥ 0 (existing usable geodetic control points, points)" in result.output
-    assert "SD = 0.5 m is under 10 m: did you mean km?" in result.output
+    assert (
+        "SD = 0.5 m is under 10 m: did you mean km? Type it again with its unit (e.g. 700 m, "
+        "0.7 km)." in result.output
+    )
     data = tomllib.loads((tmp_path / "x.toml").read_text())
     assert data["inputs"]["NSI"]["value"] == 10 and data["project"]["cost_year"] == 2026
 

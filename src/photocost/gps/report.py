@@ -31,7 +31,9 @@ def flightplan_text(
         shown = f"{number(metres, digits)} m"
         if not us:
             return shown
-        unit = "mi" if along else ("in" if metres < 1 else "ft")  # along the lines: miles
+        if metres < 1:  # the camera's focal length and format: mm, as a camera is named
+            return f"{us_length(metres, lambda x: number(x, 3), 'in')} ({number(metres * 1000)} mm)"
+        unit = "mi" if along else "ft"  # along the lines: miles
         return f"{us_length(metres, lambda x: number(x, digits), unit)} ({shown})"
 
     lines = [title]

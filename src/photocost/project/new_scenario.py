@@ -107,6 +107,12 @@ class Question:
     default: str
 
     @property
+    def example(self) -> str:
+        """How the answer is typed, as the question shows it ("e.g. 20 km")."""
+        shown = re.search(r"\((e\.g\. [^)]*)\)", self.text)
+        return shown.group(1) if shown else f"e.g. {self.default}"
+
+    @property
     def prompt(self) -> str:
         """The question with the unit its bare number is read in (the model's, from the
         catalogue; the accuracy as 1:N)."""
@@ -174,7 +180,7 @@ def answer(question: Question, text: str) -> Answer:
     if problems:
         raise ValueError(f"{problems[0].rule}: {text!r} is not one")
     if symbol in PLAUSIBLE and (mistake := broken_text(symbol, model_value)):
-        raise ValueError(f"{mistake}: type it again, with its unit")
+        raise ValueError(f"{mistake} Type it again with its unit ({question.example}).")
     return Answer(value, sigma, unit)
 
 
