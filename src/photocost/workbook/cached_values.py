@@ -136,9 +136,10 @@ def record(ws: Worksheet, coord: str, value: Any) -> None:
 
 def live(ws: Worksheet, coord: str, formula: str, value: Any) -> Cell:
     """Write ``formula`` into ``coord`` and record ``value``, the reference's result for it."""
-    ws[coord] = formula
+    cell = ws[coord]  # the address read once (openpyxl's ws[coord] = … reads it again)
+    cell.value = formula
     record(ws, coord, value)
-    return ws[coord]
+    return cell
 
 
 def general(value: float) -> str:
