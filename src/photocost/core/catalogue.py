@@ -14,7 +14,9 @@ import re
 from dataclasses import dataclass
 
 __all__ = [
+    "BLOCK_SIDES",
     "COMPONENTS",
+    "EXTENSIONS",
     "INPUTS",
     "INPUT_SYMBOLS",
     "OUTPUTS",
@@ -24,6 +26,7 @@ __all__ = [
     "OutputSpec",
     "input_spec",
     "output_spec",
+    "variable",
 ]
 
 
@@ -163,12 +166,30 @@ INPUTS: tuple[InputSpec, ...] = (
 )
 
 INPUT_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in INPUTS)
-_BY_SYMBOL = {spec.symbol: spec for spec in INPUTS}
+
+#: Inputs beyond the paper's 37, each a job's only when it states it. The block's sides, when
+#: they carry an uncertainty of their own (docs/model.md, "Blocks"): the area A is then their
+#: product and the block's aspect their ratio, in the model, the routine and every trial.
+BLOCK_SIDES: tuple[InputSpec, ...] = (
+    _positive("BLOCK_L", "block length along the flight lines", "m", "distance"),
+    _positive("BLOCK_W", "block width across the flight lines", "m", "distance"),
+)
+EXTENSIONS: tuple[InputSpec, ...] = BLOCK_SIDES
+_BY_SYMBOL = {spec.symbol: spec for spec in (*INPUTS, *EXTENSIONS)}
+#: each input's number in the catalogue: the paper's 1-37, then the extensions from 38
+_VARIABLE = {spec.symbol: k for k, spec in enumerate((*INPUTS, *EXTENSIONS), start=1)}
 
 
 def input_spec(symbol: str) -> InputSpec:
-    """The catalogue entry for ``symbol``; ``KeyError`` for a symbol the model does not have."""
+    """The catalogue entry for ``symbol`` (one of the 37 or an extension); ``KeyError`` for a
+    symbol the model does not have."""
     return _BY_SYMBOL[symbol]
+
+
+def variable(symbol: str) -> int:
+    """The input's number in the catalogue, the HDR variable its trials draw from: the
+    paper's 37 are 1-37 in the paper's order, the extensions follow (38, 39, ...)."""
+    return _VARIABLE[symbol]
 
 
 @dataclass(frozen=True)

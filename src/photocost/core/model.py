@@ -19,11 +19,14 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["COUNT_DECIMALS", "Shape", "continuous", "evaluate", "whole_count"]
+__all__ = ["COUNT_DECIMALS", "SIDES", "Shape", "continuous", "evaluate", "whole_count"]
 
 #: a count of photo bases or strip spacings is rounded to this many decimals, then up: 3.0000000001
 #: spacings (floating-point noise in 3·L/G) are 3, not 4 (the flight plan's rule, HR-342)
 COUNT_DECIMALS = 9
+#: the block's sides as inputs of their own (the catalogue's BLOCK_SIDES): where a job states
+#: them, A is their product and the block's aspect their ratio
+SIDES = ("BLOCK_L", "BLOCK_W")
 
 
 @dataclass(frozen=True)
@@ -52,12 +55,24 @@ def continuous(shape: Shape | None, x: Mapping[str, Any]) -> Shape | None:
     if shape is None or not shape.whole:
         return shape
     G = 1.5 * 75000 * x["SD"] * x["AE"]  # [3] and the photo's ground side, at the point
-    along, across = _over_spacing(x["A"], G, shape.aspect)
+    along, across = _over_spacing(*_size(x, shape), G)
     offsets = (_spacings(along, True) - along, _spacings(across, True) - across)
     return Shape(shape.aspect, whole=False, offsets=offsets)
 
 
-def _over_spacing(A: Any, G: Any, aspect: float) -> tuple[Any, Any]:
+def _size(x: Mapping[str, Any], shape: Shape | None) -> tuple[Any, Any]:
+    """The area the model prices and the aspect it lays the block out with: A and the
+    block's shape; where the job states the block's sides (:data:`SIDES`), their product and
+    their ratio (so a side moved in a step or a trial moves both)."""
+    if SIDES[0] not in x:
+        return x["A"], None if shape is None else shape.aspect
+    if shape is None:
+        raise ValueError("the block's sides (BLOCK_L, BLOCK_W) need a block to lay out")
+    length, width = x[SIDES[0]], x[SIDES[1]]
+    return length * width, length / width
+
+
+def _over_spacing(A: Any, aspect: Any, G: Any) -> tuple[Any, Any]:
     """The block's length over the photo base and its width over the strip spacing (G/3
     each): the continuous counts of bases and spacings."""
     return 3 * (A * aspect) ** 0.5 / G, 3 * (A / aspect) ** 0.5 / G
@@ -103,7 +118,7 @@ def _stations_per_day(NSJ: Any, MD: Any) -> Any:
     return float("nan") if MD == 0 else NSJ / MD
 
 
-def _block(A: Any, G: Any, shape: Shape | None) -> tuple[Any, ...]:
+def _block(A: Any, aspect: Any, G: Any, shape: Shape | None) -> tuple[Any, ...]:
     """The block as flown: photos per strip, strips, length and width flown, NPPC [4], the
     distance flown over the block in [6] (flight lines, runs and ferries across it) and the
     area the photos cover in [28].
@@ -117,7 +132,7 @@ def _block(A: Any, G: Any, shape: Shape | None) -> tuple[Any, ...]:
         count = 3 * side / G + 1
         over = 8.03 * A / G + 18.8 * A**0.5
         return count, count, side, side, (3 * A**0.5 / G + 1) ** 2, over, A
-    along, across = _over_spacing(A, G, shape.aspect)
+    along, across = _over_spacing(A, aspect, G)
     NPS = _spacings(along, shape.whole) + shape.offsets[0] + 1  # photos per strip
     NST = _spacings(across, shape.whole) + shape.offsets[1] + 1  # strips
     LF = (NPS - 1) * G / 3  # length flown: the photo bases' extent
@@ -131,10 +146,11 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
     """Evaluate every equation for the 37 inputs in ``x`` (keyed by the paper's symbols).
 
     ``shape``: the block laid out as a rectangle (:class:`Shape`); ``None``, the paper's
-    square, gives the paper's equations as printed. Returns every intermediate and the total,
-    keyed by acronym, in the paper's order.
+    square, gives the paper's equations as printed. With the block's sides in ``x``
+    (:data:`SIDES`) the area is their product and the aspect their ratio. Returns every
+    intermediate and the total, keyed by acronym, in the paper's order.
     """
-    A, AE, SD, NSI, NSJ = x["A"], x["AE"], x["SD"], x["NSI"], x["NSJ"]
+    (A, aspect), AE, SD, NSI, NSJ = _size(x, shape), x["AE"], x["SD"], x["NSI"], x["NSJ"]
     CCP, CBWN, NPM, CAH, RA, DAC = x["CCP"], x["CBWN"], x["NPM"], x["CAH"], x["RA"], x["DAC"]
     FCPG, TMPG, CPKM, TRPD, R, DGT = x["FCPG"], x["TMPG"], x["CPKM"], x["TRPD"], x["R"], x["DGT"]
     PPT, PDT, TLM, TSPT, TSLT = x["PPT"], x["PDT"], x["TLM"], x["TSPT"], x["TSLT"]
@@ -148,7 +164,7 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
         G = 1.5 * H
         S = 0.150 / H  # [1]
         EE = AE * SD  # [2]
-        NPS, NST, LF, WF, NPPC, OVER, AF = _block(A, G, shape)  # [4]; [6]'s and [28]'s block
+        NPS, NST, LF, WF, NPPC, OVER, AF = _block(A, aspect, G, shape)  # [4]; [6]'s, [28]'s block
         TPHC = 1.24 * NPPC * NPM * CCP + 1.5 * NPPC * CBWN  # [5]
         CFT = CAH / (RA * 1000) * (OVER + 478300 * AE * SD + 2 * DAC)  # [6]
         TCHP = 0.621 * FCPG / TMPG + CPKM  # [7]

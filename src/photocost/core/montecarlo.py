@@ -4,7 +4,8 @@ The linear sigma of :mod:`photocost.core.uncertainty` is exact only for a model 
 the inputs' spread; Monte Carlo shows what the non-linear model does with the same inputs, and
 the two are compared (a difference over 10 % is worth a warning).
 
-Trial ``t`` draws input number ``k`` (its place in the catalogue, 1-37) from the uniform
+Trial ``t`` draws input number ``k`` (its place in the catalogue, 1-37, then 38... for the
+inputs beyond the paper's a job states: :func:`~.catalogue.variable`) from the uniform
 ``hdr_uniform(t, k, seed)`` of :mod:`photocost.core.hdr`, through the inverse CDF of the input's
 normal truncated to its physical range (costs and counts ≥ 0, speeds > 0, fractions 0-1):
 
@@ -41,14 +42,14 @@ from typing import Any
 import numpy as np
 
 from .calibration import PRICED
-from .catalogue import INPUT_SYMBOLS, input_spec
+from .catalogue import input_spec, variable
 from .distributions import NORMAL, Spread, quantile, spread_mass
 from .draws import FACTOR_VARIABLE, copula
 from .errors import SamplingError
 from .hdr import MAX_SEED, MAX_TRIAL, TrialBlock
 from .job import Job
 from .limits import MONUMENT_DAY_RULE, monument_day_broken
-from .model import evaluate
+from .model import SIDES, evaluate
 from .normal import inv_cdf
 
 __all__ = [
@@ -230,7 +231,7 @@ def sample_inputs(
             samples[symbol] = value
             continue
         lo, hi = range_mass(symbol, value, sigma, spread)
-        draw = block.uniforms(INPUT_SYMBOLS.index(symbol) + 1, seed, np.empty(block.size))
+        draw = block.uniforms(variable(symbol), seed, np.empty(block.size))
         grouped = draws.group_of(symbol)
         if grouped is not None:
             draw = copula(draw, factors[grouped[0] - 1], grouped[1].normal)
@@ -245,6 +246,8 @@ def sample_inputs(
         else:
             draw = quantile(input_spec(symbol), value, sigma, spread, draw)
         samples[symbol] = draw
+    if SIDES[0] in samples:  # the block's sides stated: each trial's area is their product
+        samples["A"] = samples[SIDES[0]] * samples[SIDES[1]]
     return samples
 
 
@@ -275,7 +278,7 @@ def trial_table(job: Job, n: int, seed: int = DEFAULT_SEED) -> TrialTable:
     trials = np.arange(1, n + 1)
     block = TrialBlock(trials)
     uniforms = {
-        symbol: block.uniforms(k + 1, seed, np.empty(n)) for k, symbol in enumerate(INPUT_SYMBOLS)
+        symbol: block.uniforms(variable(symbol), seed, np.empty(n)) for symbol in job.values
     }
     factors = {
         group.name: block.uniforms(FACTOR_VARIABLE + g, seed, np.empty(n))

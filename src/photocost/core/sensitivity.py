@@ -17,7 +17,6 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from .catalogue import INPUT_SYMBOLS
 from .montecarlo import TrialTable
 
 __all__ = ["RANK_TOLERANCE", "by_size", "rank_correlation", "rank_correlations", "ranks"]
@@ -34,14 +33,14 @@ def ranks(x: np.ndarray) -> np.ndarray:
 def rank_correlations(
     table: TrialTable, sigmas: Mapping[str, float], output: str = "TPCOST"
 ) -> dict[str, float]:
-    """Each input's rank correlation with ``output`` over the table's trials, catalogue order
-    (NaN for an input whose sigma is 0)."""
+    """Each input's rank correlation with ``output`` over the table's trials, in the order of
+    ``sigmas`` (the job's: the catalogue's; NaN for an input whose sigma is 0)."""
     target = ranks(table.outputs[output])
     return {
         symbol: rank_correlation(table.percentiles[symbol], target)
         if sigmas[symbol]
         else float("nan")
-        for symbol in INPUT_SYMBOLS
+        for symbol in sigmas
     }
 
 
