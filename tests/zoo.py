@@ -77,6 +77,28 @@ def _typed(symbol: str, entry: dict, unit: str) -> None:
     entry["unit"] = unit
 
 
+def _uncertain_side(sides: dict, index: int, units: str, length: float, width: float) -> None:
+    """A corridor's width with a sigma (8 %), or its length with a triangular distribution
+    (−5 % to +10 %), in the units the side is typed in."""
+    table = tomlkit.inline_table()
+    if index % 2 == 0:
+        feet = units == "US"
+        value = width / 0.3048 if feet else width
+        table.update({"value": float(f"{value:.5g}"), "sigma": float(f"{0.08 * value:.3g}")})
+        if feet:
+            table["unit"] = "ft"
+        table.comment("the corridor's width as designed, ± 8 %")
+        sides["width"] = table
+        return
+    unit, per = ("mi", 1609.344) if units == "US" else ("km", 1000.0)
+    value = float(f"{length / per:.5g}")
+    table.update({"value": value, "distribution": "triangular"})
+    table.update({"min": float(f"{0.95 * value:.5g}"), "max": float(f"{1.1 * value:.5g}")})
+    table["unit"] = unit
+    table.comment("along the flight lines: the route may grow")
+    sides["length"] = table
+
+
 def _member(rng: random.Random, index: int) -> Member:
     template = TEMPLATES[index % len(TEMPLATES)]
     doc = tomlkit.parse(template_path(template).read_text(encoding="utf-8"))
@@ -124,6 +146,9 @@ def _member(rng: random.Random, index: int) -> Member:
             sides.add("length", f"{length / 1000:.5g} km")
             sides.add("width", float(f"{width:.5g}"))
         sides["length"].comment("along the flight lines")
+        if block == "corridor":  # its sides uncertain, inputs of their own (issue 41)
+            _uncertain_side(sides, index, units, length, width)
+            inputs["A"]["sigma"] = 0  # the size's uncertainty is the sides'
         doc["block"] = sides  # at the end: the reader takes the tables in any order
     if grouped:
         group = tomlkit.inline_table()
@@ -145,7 +170,8 @@ def _member(rng: random.Random, index: int) -> Member:
             "District 3 Design\n8150 Chinden Boulevard\nBoise, ID 83714"
         )
     parts = [
-        template.removesuffix(".toml"), units, block, spread, "group" if grouped else "",
+        template.removesuffix(".toml"), units, block,
+        "uncertain sides" if block == "corridor" else "", spread, "group" if grouped else "",
         "dated" if dated else "undated", "US-bid" if us_bid else "",
         f"risk-{RISK_STATEMENTS.index(risk)}", "long-firm" if long_firm else "",
     ]  # fmt: skip

@@ -269,3 +269,133 @@ def test_verify_names_the_broken_block_rule_first(tmp_path):
     extracted = run("extract", str(saved), "-o", str(tmp_path / "b.toml"))
     assert extracted.exit_code == 2  # refused by the same rule, in the same words
     assert "makes 1,200,000,000 m², but A = 906,500,000 m²" in extracted.output
+
+
+# --- the block's sides uncertain, inputs of their own (issue 41, item 2) ---------------------
+
+#: the corridor's width typed with a sigma, and A without one (the size's uncertainty is the
+#: sides')
+SIDE_LINE = 'width = { value = 3900, sigma = 300, unit = "ft" }'
+
+
+def _uncertain_width(sigma_a: str = "0") -> str:
+    text = US_JOB.read_text(encoding="utf-8")
+    assert 'width = "3900 ft"' in text and A_LINE in text
+    return text.replace('width = "3900 ft"', SIDE_LINE).replace(
+        A_LINE, f'A = {{ sigma = {sigma_a}, unit = "acres" }}'
+    )
+
+
+def test_an_uncertain_side_is_an_input_of_its_own():
+    scenario = parse_scenario(_uncertain_width())
+    width = scenario.extensions["BLOCK_W"]
+    assert (width.value, width.sigma) == pytest.approx((3900 * FOOT, 300 * FOOT))  # by hand
+    assert scenario.extensions["BLOCK_L"].sigma == 0  # the other side exact, beside it
+    job = scenario.job
+    assert list(job.values)[-2:] == ["BLOCK_L", "BLOCK_W"]
+    assert job.sigmas["BLOCK_W"] == pytest.approx(91.44)
+    # a block without a sigma on either side is the block as before: no input added
+    assert parse_scenario(US_JOB.read_text(encoding="utf-8")).extensions == {}
+
+
+def test_the_size_is_uncertain_once():
+    with pytest.raises(InputError) as caught:
+        parse_scenario(_uncertain_width(sigma_a="949"))
+    assert "A.sigma = 949: with the block's sides uncertain" in str(caught.value)
+    assert "give A sigma = 0 (it would count twice)" in str(caught.value)
+
+
+@pytest.mark.parametrize(
+    ("side", "words"),
+    [
+        ('{ value = 3900, sigmma = 300, unit = "ft" }', "block.width.sigmma = 300: unknown key"),
+        ('{ value = 3900, sigma = -30, unit = "ft" }', "block.width.sigma = "),
+        ('{ value = 3900, sigma = 300, unit = "ft", distribution = "uniform" }',
+         "block.width.distribution"),
+    ],
+)  # fmt: skip
+def test_a_mistyped_side_is_refused_by_its_key(side, words):
+    with pytest.raises(InputError) as caught:
+        parse_scenario(_uncertain_width().replace(SIDE_LINE, f"width = {side}"))
+    assert words in str(caught.value)
+
+
+def test_the_estimate_carries_the_side_s_uncertainty(tmp_path):
+    path = tmp_path / "sides.toml"
+    path.write_text(_uncertain_width(), encoding="utf-8")
+    report = run("estimate", str(path))
+    assert report.exit_code == 0, report.output
+    row = next(line for line in report.output.splitlines() if "(BLOCK_W)" in line)
+    assert "3,900 ± 300" in row and " ft " in row  # in the unit typed, its partial per ft
+    est = run_estimate(load_scenario(path), mc_samples=4000)
+    share = est.budget.shares["BLOCK_W"]
+    assert share > 0 and est.budget.shares["A"] == 0
+    # the partial per ft against a central difference over half a foot either side, on the
+    # counts the routine takes its partials on (smooth through the whole ones)
+    x = est.scenario.job.values
+    smooth = continuous(est.scenario.block.shape, x)
+
+    def total(feet: float) -> float:
+        return float(evaluate({**x, "BLOCK_W": feet * FOOT}, smooth)["TPCOST"])
+
+    per_ft = float(re.split(r"\s{2,}", row.split("ft", 1)[1].strip())[0].replace(",", ""))
+    assert per_ft == pytest.approx(total(3900.5) - total(3899.5), rel=5e-3)
+    data = est.to_json()
+    assert data["contributions"]["BLOCK_W"] == pytest.approx(share)
+    assert est.budget.sigma == pytest.approx(est.monte_carlo.sd, rel=0.25)
+
+
+def test_an_uncertain_side_survives_extract_and_the_scenario_text(tmp_path):
+    source = tmp_path / "sides.toml"
+    source.write_text(_uncertain_width(), encoding="utf-8")
+    built = tmp_path / "sides.xlsx"
+    assert run("build", str(source), "-o", str(built)).exit_code == 0
+    back = tmp_path / "back.toml"
+    result = run("extract", str(built), "-o", str(back))
+    assert result.exit_code == 0, result.output
+    assert SIDE_LINE in back.read_text(encoding="utf-8")
+    assert load_scenario(back).extensions == load_scenario(source).extensions
+
+
+@pytest.mark.libreoffice
+def test_a_side_s_sigma_typed_in_libreoffice_prices_the_job_the_command_line_prices(tmp_path):
+    require_libreoffice()
+    from tests.lo_edit import libreoffice_type
+
+    source = tmp_path / "sides.toml"
+    source.write_text(_uncertain_width(), encoding="utf-8")
+    built = tmp_path / "sides.xlsx"
+    build_workbook(load_scenario(source), 1000).save(built)
+    sigma = L.SIGMA_COL(L.BLOCK_ROWS["width"])
+    edit = [(L.INPUTS_SHEET, sigma, "400")]
+    (saved,) = libreoffice_type([(built, tmp_path / "wider.xlsx", edit)])
+    out = tmp_path / "wider.toml"
+    assert run("extract", str(saved), "-o", str(out)).exit_code == 0
+    est = run_estimate(load_scenario(out), mc_samples=1000)
+    assert est.scenario.extensions["BLOCK_W"].sigma == pytest.approx(400)  # in m, as typed
+    wb = openpyxl.load_workbook(saved, data_only=True)
+    sheet, cell = L.SIGMA_CELL
+    assert float(wb[sheet][cell].value) == pytest.approx(est.budget.sigma, rel=1e-9)
+    assert est.budget.sigma > run_estimate(load_scenario(source)).budget.sigma
+    verified = run("verify", str(saved))
+    assert verified.exit_code == 0, verified.output  # an honest edit
+
+
+@pytest.mark.libreoffice
+def test_verify_puts_a_broken_side_rule_at_its_cell(tmp_path):
+    require_libreoffice()
+    from tests.lo_edit import libreoffice_type
+
+    source = tmp_path / "sides.toml"
+    source.write_text(_uncertain_width(), encoding="utf-8")
+    built = tmp_path / "sides.xlsx"
+    build_workbook(load_scenario(source), 200).save(built)
+    a_sigma = L.SIGMA_COL(L.input_row(0))
+    (saved,) = libreoffice_type(
+        [(built, tmp_path / "twice.xlsx", [(L.INPUTS_SHEET, a_sigma, "4000000")])]
+    )
+    result = run("verify", str(saved))
+    assert result.exit_code == 1
+    first = next(line for line in result.output.splitlines() if line.startswith("  - "))
+    assert first.startswith(f"  - Inputs!{a_sigma}: the inputs break a rule"), first
+    assert "it would count twice" in first

@@ -64,10 +64,11 @@ def _size(x: Mapping[str, Any], shape: Shape | None) -> tuple[Any, Any]:
     """The area the model prices and the aspect it lays the block out with: A and the
     block's shape; where the job states the block's sides (:data:`SIDES`), their product and
     their ratio (so a side moved in a step or a trial moves both)."""
-    if SIDES[0] not in x:
+    stated = [side in x for side in SIDES]
+    if not any(stated):
         return x["A"], None if shape is None else shape.aspect
-    if shape is None:
-        raise ValueError("the block's sides (BLOCK_L, BLOCK_W) need a block to lay out")
+    if shape is None or not all(stated):
+        raise ValueError("the block's sides (BLOCK_L and BLOCK_W, both) need a block to lay out")
     length, width = x[SIDES[0]], x[SIDES[1]]
     return length * width, length / width
 

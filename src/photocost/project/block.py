@@ -23,6 +23,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from ..core.distributions import NUMBERS
 from ..core.errors import Problem
 from ..core.model import Shape
 from ..core.validation import brief
@@ -32,6 +33,7 @@ from .units import UnitError, conversion, convert, from_model_unit, to_model_uni
 __all__ = [
     "AREA_TOLERANCE",
     "STRIP_RULES",
+    "UNCERTAINTY_KEYS",
     "Block",
     "block_area",
     "in_unit",
@@ -43,6 +45,9 @@ __all__ = [
 AREA_TOLERANCE = 0.05
 #: how strips and photos per strip are counted: whole (as flown, the default) or the paper's
 STRIP_RULES = ("whole", "paper")
+#: a side's keys beyond its value and unit that make it an uncertain input of its own
+#: (BLOCK_L, BLOCK_W: read as any input is, its sigma and distribution in the side's unit)
+UNCERTAINTY_KEYS = ("sigma", "distribution", "p50", *NUMBERS)
 
 
 @dataclass(frozen=True)
@@ -109,7 +114,9 @@ def _dimension(key: str, raw: Any, problems: list[Problem]) -> tuple[float, str 
     """Side ``key`` in m, and the unit it was typed in (None: m); None when it does not read."""
     unit = None
     if isinstance(raw, Mapping):
-        raw, unit = raw.get("value"), raw.get("unit")
+        if not any(k in raw for k in UNCERTAINTY_KEYS):  # else read as an input, keys and all
+            unknown_keys(f"block.{key}", raw, ("value", "unit"), problems)
+        raw, unit = raw.get("value", raw.get("p50")), raw.get("unit")
     elif isinstance(raw, str) and (typed := _TYPED.match(raw)):
         raw, unit = float(typed.group(1).replace(",", "")), typed.group(2)
     ok = isinstance(raw, (int, float)) and not isinstance(raw, bool) and math.isfinite(raw)

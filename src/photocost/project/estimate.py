@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
 from ..core.calibration import PRICED, priced_error_budget
-from ..core.catalogue import COMPONENTS, INPUT_SYMBOLS, OUTPUT_SYMBOLS, TASKS
+from ..core.catalogue import COMPONENTS, OUTPUT_SYMBOLS, TASKS
 from ..core.limits import ValidityWarning, limit_warnings, metres
 from ..core.model import continuous, evaluate
 from ..core.montecarlo import (
@@ -115,20 +115,21 @@ class Estimate:
         return self.once("stepped outputs", self._stepped_outputs)
 
     def _stepped_outputs(self) -> dict[str, dict[str, float]]:
-        points = stepped_inputs(self.scenario.values(), self.budget.delta)
-        shape = continuous(self.scenario.block.shape, self.scenario.values())
+        x = self.scenario.job.values  # the 37, and the extensions the job states
+        points = stepped_inputs(x, self.budget.delta)
+        shape = continuous(self.scenario.block.shape, x)
         return {s: {k: float(v) for k, v in evaluate(x, shape).items()} for s, x in points.items()}
 
     def smooth_outputs(self) -> dict[str, float]:
         """Every output at the inputs on the block's continuous counts: the point the error
         routine's partials start from (the outputs themselves without a block)."""
-        x = self.scenario.values()
+        x = self.scenario.job.values
         smooth = continuous(self.scenario.block.shape, x)
         return {k: float(v) for k, v in evaluate(x, smooth).items()}
 
     def outputs_with(self, symbol: str, value: float) -> dict[str, float]:
         """Every output with one input moved to ``value`` (the others at theirs)."""
-        x = {**self.scenario.values(), symbol: value}
+        x = {**self.scenario.job.values, symbol: value}
         return {k: float(v) for k, v in evaluate(x, self.scenario.block.shape).items()}
 
     def tornado(self) -> tuple[Swing, ...]:
@@ -151,14 +152,14 @@ class Estimate:
         the trials it is over: all of them, or the first :data:`RANK_TRIALS` (ranks need every
         trial's draws in memory at once)."""
         table = self.trials(RANK_TRIALS)
-        return rank_correlations(table, self.scenario.sigmas()), int(table.excluded.size)
+        return rank_correlations(table, self.scenario.job.sigmas), int(table.excluded.size)
 
     def to_json(self) -> dict[str, Any]:
         """The ``--json`` object: outputs, sigma, contributions, warnings (and monte_carlo)."""
         data: dict[str, Any] = {
             "outputs": {k: _json_number(self.outputs[k]) for k in OUTPUT_SYMBOLS},
             "sigma": _json_number(self.sigma),
-            "contributions": {s: _json_number(self.budget.shares[s]) for s in INPUT_SYMBOLS},
+            "contributions": {c.symbol: _json_number(c.share) for c in self.budget.contributions},
             "warnings": self.warning_texts(),
         }
         if self.priced_budget is not None:

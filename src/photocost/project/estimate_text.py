@@ -255,7 +255,7 @@ def _contribution_lines(est: Estimate) -> list[str]:
     at_zero = False
     for c in est.budget.ranked():
         spec = input_spec(c.symbol)
-        entry = est.scenario.inputs[c.symbol]
+        entry = est.scenario.entries()[c.symbol]
         value, sigma, unit, partial = _as_typed(c.symbol, entry, c.sigma, c.partial)
         shown = f"{number(value)} ± {number(sigma)}"
         # at a zero input the routine steps by delta itself: a jump, not a derivative
@@ -270,7 +270,7 @@ def _contribution_lines(est: Estimate) -> list[str]:
             "  — an input at 0 has no relative step: its partial would be the jump over a step",
             "    of delta in its own unit (TSM = 0 switches monumentation off), so none is shown",
         ]
-    typed = [s for s, e in est.scenario.inputs.items() if e.unit is not None]
+    typed = [s for s, e in est.scenario.entries().items() if e.unit is not None]
     if typed:
         lines += [
             f"  {', '.join(typed)} in the units typed (the partial per that unit);",

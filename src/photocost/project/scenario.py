@@ -50,7 +50,7 @@ from ..core.validation import (
     validate_inputs,
 )
 from .bid_terms import BidTerms, Firm, bid_terms, firm
-from .block import Block, block_area, read_block
+from .block import UNCERTAINTY_KEYS, Block, block_area, read_block
 from .calibration_table import read_calibration
 from .correlation_table import read_correlation
 from .fields import read_text, unknown, unknown_keys
@@ -60,6 +60,7 @@ from .units import UnitError, to_model_unit
 
 __all__ = [
     "DEFAULT_SCENARIO",
+    "SIZE_ONCE",
     "InputValue",
     "Project",
     "Scenario",
@@ -130,6 +131,14 @@ class Scenario:
     #: the scenario file's text as read ("" when made otherwise): where extract writes the
     #: values back, its comments and layout kept; not part of what the scenario means
     text: str = field(default="", compare=False, repr=False)
+    #: the inputs beyond the paper's 37 the scenario states (the catalogue's EXTENSIONS): the
+    #: block's sides given with an uncertainty of their own (BLOCK_L, BLOCK_W, in m); none, as
+    #: in the paper
+    extensions: Mapping[str, InputValue] = field(default_factory=dict)
+
+    def entries(self) -> dict[str, InputValue]:
+        """Every input the job prices, by symbol: the paper's 37, then its extensions."""
+        return {**{s: self.inputs[s] for s in INPUT_SYMBOLS}, **self.extensions}
 
     def values(self) -> dict[str, float]:
         """The input values by symbol, in catalogue order."""
@@ -142,14 +151,18 @@ class Scenario:
     @property
     def draws(self) -> Draws:
         """How the Monte Carlo draws the inputs: their distributions and groups."""
-        spreads = {s: v.spread for s, v in self.inputs.items() if not v.spread.is_normal}
+        spreads = {s: v.spread for s, v in self.entries().items() if not v.spread.is_normal}
         return Draws(spreads, self.correlation)
 
     @property
     def job(self) -> Job:
-        """What the model, the error routine and the Monte Carlo read of it: values, sigmas,
-        the block's shape, the draws and the firm's calibration."""
-        return Job(self.values(), self.sigmas(), self.block.shape, self.draws, self.calibration)
+        """What the model, the error routine and the Monte Carlo read of it: values, sigmas
+        (the paper's 37, then the extensions stated), the block's shape, the draws and the
+        firm's calibration."""
+        entries = self.entries()
+        values = {s: e.value for s, e in entries.items()}
+        sigmas = {s: e.sigma for s, e in entries.items()}
+        return Job(values, sigmas, self.block.shape, self.draws, self.calibration)
 
 
 def shown_origin(origin: str) -> str:
@@ -254,11 +267,51 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
         if symbol not in raw_inputs:
             spec = input_spec(symbol)
             problems.append(Problem(symbol, None, missing_rule(spec)))
+    sides = _uncertain_sides(data.get("block"), shape, problems)
+    if sides and "A" in inputs and inputs["A"].sigma:
+        typed = raw_inputs["A"].get("sigma") if isinstance(raw_inputs["A"], Mapping) else None
+        problems.append(Problem("A.sigma", typed, SIZE_ONCE))
     groups = read_correlation(data.get("correlation"), problems)
     calibration = read_calibration(data.get("calibration"), origin, problems)
     if problems:
         raise InputError(problems, origin)
-    return Scenario(project, inputs, origin, bid, bidder, shape, groups, calibration)
+    return Scenario(
+        project, inputs, origin, bid, bidder, shape, groups, calibration, extensions=sides
+    )
+
+
+#: the block's sides as the catalogue's inputs
+_SIDES = {"length": "BLOCK_L", "width": "BLOCK_W"}
+#: why A takes no sigma when a side has one (a rule between inputs: verify puts it at A's sigma)
+SIZE_ONCE = (
+    "with the block's sides uncertain (a sigma or a distribution on its length or width), the "
+    "block's size is uncertain through them: give A sigma = 0 (it would count twice)"
+)
+
+
+def _uncertain_sides(raw: Any, block: Block, problems: list[Problem]) -> dict[str, InputValue]:
+    """The block's sides when either is given with a sigma or a distribution: both inputs of
+    their own (BLOCK_L, BLOCK_W, in m; an uncertain one read as any input is, its problems
+    named by the side's key; the other exact); none when neither is uncertain, which is the
+    block as before."""
+    if not block.given or not isinstance(raw, Mapping):
+        return {}
+    sides: dict[str, InputValue] = {}
+    for key, symbol in _SIDES.items():
+        metres, unit = float(getattr(block, key)), getattr(block, f"{key}_unit")
+        sides[symbol] = InputValue(metres, 0.0, unit=unit)
+        entry = raw.get(key)
+        if not isinstance(entry, Mapping) or not any(k in entry for k in UNCERTAINTY_KEYS):
+            continue
+        start = len(problems)
+        parsed = _read_input(symbol, entry, problems)
+        problems[start:] = [
+            replace(p, input=p.input.replace(symbol, f"block.{key}", 1)) for p in problems[start:]
+        ]
+        if parsed is not None:  # the side's metres as the block holds them, to the last bit
+            sides[symbol] = replace(parsed, value=metres)
+    uncertain = any(e.sigma or not e.spread.is_normal for e in sides.values())
+    return sides if uncertain else {}
 
 
 #: the tables a scenario may hold

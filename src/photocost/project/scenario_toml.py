@@ -43,6 +43,28 @@ def _block_value(block: Block, key: str) -> str:
     return _toml_value(value) if getattr(block, f"{key}_unit") is None else f'"{value:.12g} {unit}"'
 
 
+def _entry(symbol: str, entry: InputValue) -> str:
+    """An input's inline table as a scenario gives it, in the unit it was typed in."""
+    value, sigma, spread = entry.value, entry.sigma, entry.spread
+    if entry.unit is not None:
+        value, sigma = from_model_unit(symbol, value, sigma, entry.unit)
+    parts = [f"value = {_toml_value(value)}"]
+    if spread.kind not in STATED:  # a stated distribution's sigma is computed
+        parts.append(f"sigma = {_toml_value(sigma)}")
+    if not spread.is_normal:
+        parts.append(f"distribution = {_toml_value(spread.kind)}")
+        for key in NUMBERS:
+            if getattr(spread, key) is not None:
+                parts.append(f"{key} = {_toml_value(_typed(symbol, entry, key))}")
+    if entry.unit is not None:
+        parts.append(f"unit = {_toml_value(entry.unit)}")
+    if entry.source:
+        parts.append(f"source = {_toml_value(entry.source)}")
+    if entry.note:
+        parts.append(f"note = {_toml_value(entry.note)}")
+    return f"{{ {', '.join(parts)} }}"
+
+
 def scenario_toml(scenario: Scenario) -> str:
     """A scenario as a file in the shape of ``templates/*.toml``."""
     p = scenario.project
@@ -66,29 +88,16 @@ def scenario_toml(scenario: Scenario) -> str:
     lines += [f"{k} = {_toml_value(v)}" for k, v in bid.items()]
     if scenario.block.given:
         lines += ["", "[block]"]
-        lines += [f"{k} = {_block_value(scenario.block, k)}" for k in ("length", "width")]
+        for key, symbol in (("length", "BLOCK_L"), ("width", "BLOCK_W")):
+            side = scenario.extensions.get(symbol)  # an uncertain side: written as an input
+            exact = side is None or (not side.sigma and side.spread.is_normal)
+            value = _block_value(scenario.block, key) if exact else _entry(symbol, side)
+            lines.append(f"{key} = {value}")
         lines.append(f"strips = {_toml_value(scenario.block.strips)}")
     lines += ["", "[inputs]"]
-    for spec in INPUTS:
-        entry = scenario.inputs[spec.symbol]
-        value, sigma, spread = entry.value, entry.sigma, entry.spread
-        if entry.unit is not None:
-            value, sigma = from_model_unit(spec.symbol, value, sigma, entry.unit)
-        parts = [f"value = {_toml_value(value)}"]
-        if spread.kind not in STATED:  # a stated distribution's sigma is computed
-            parts.append(f"sigma = {_toml_value(sigma)}")
-        if not spread.is_normal:
-            parts.append(f"distribution = {_toml_value(spread.kind)}")
-            for key in NUMBERS:
-                if getattr(spread, key) is not None:
-                    parts.append(f"{key} = {_toml_value(_typed(spec.symbol, entry, key))}")
-        if entry.unit is not None:
-            parts.append(f"unit = {_toml_value(entry.unit)}")
-        if entry.source:
-            parts.append(f"source = {_toml_value(entry.source)}")
-        if entry.note:
-            parts.append(f"note = {_toml_value(entry.note)}")
-        lines.append(f"{spec.symbol} = {{ {', '.join(parts)} }}")
+    lines += [
+        f"{spec.symbol} = {_entry(spec.symbol, scenario.inputs[spec.symbol])}" for spec in INPUTS
+    ]
     if scenario.correlation:
         lines += ["", "[correlation]"]
         for group in scenario.correlation:

@@ -24,7 +24,7 @@ from openpyxl.worksheet.pagebreak import Break
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.calibration import Calibration, CostFactor
-from ..core.catalogue import INPUTS, OUTPUTS, TASKS, output_spec
+from ..core.catalogue import OUTPUTS, TASKS, output_spec
 from ..core.hdr import TrialBlock
 from ..core.uncertainty import step_for
 from ..project.calibration_table import MAX_LOG_SD, MEDIAN_RANGE
@@ -35,6 +35,7 @@ from .array_reads import volatile
 from .cached_values import live, live_array
 from .calibration_record import record_section
 from .cells import define
+from .priced import priced_entries, priced_inputs
 from .sheet_formulas import hdr_formula
 from .style import (
     HEADER_FONT,
@@ -116,7 +117,7 @@ def calibration_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         _trials(wb, ws, est, calibration)
     widths(ws, _C, L.CAL_RECORD_COLUMNS)
     ws.row_dimensions[L.CAL_HEADER_ROW].height = 30
-    last = L.cal_routine_row(len(INPUTS) + len(calibration.factors) - 1)
+    last = L.cal_routine_row(len(priced_inputs(est)) + len(calibration.factors) - 1)
     if calibration.record:  # on a page of its own
         ws.row_breaks.append(Break(id=L.CAL_RECORD_ROW - 1))
         last = record_section(ws, calibration.record)
@@ -148,7 +149,7 @@ def _factor_row(wb: Workbook, ws: Worksheet, k: int, factor: CostFactor, est: Es
     if factor.years is not None:
         ws[_C.first_year(row)], ws[_C.last_year(row)] = factor.years
     ws[_C.variable(row)] = factor.variable
-    routine = L.cal_routine_row(len(INPUTS) + k)
+    routine = L.cal_routine_row(len(priced_inputs(est)) + k)
     live(
         ws,
         _C.share(row),
@@ -162,7 +163,7 @@ def _totals(wb: Workbook, ws: Worksheet, est: Estimate, calibration: Calibration
     rows, money = L.CAL_TOTAL_ROWS, money_format(currency_of(ws))
     first, last = (
         L.cal_routine_row(0),
-        L.cal_routine_row(len(INPUTS) + len(calibration.factors) - 1),
+        L.cal_routine_row(len(priced_inputs(est)) + len(calibration.factors) - 1),
     )
     terms = _R.squared.span(first, last)
     cells = (
@@ -202,18 +203,18 @@ def _routine(ws: Worksheet, est: Estimate, calibration: Calibration) -> None:
     header(ws, L.CAL_ROUTINE_HEADER_ROW, list(_R), numbers_from=1)
     stepped = est.stepped_outputs()
     first = L.cal_routine_row(0)
-    last = L.cal_routine_row(len(INPUTS) + len(calibration.factors) - 1)
+    last = L.cal_routine_row(len(priced_inputs(est)) + len(calibration.factors) - 1)
     terms = _R.squared.absolute_span(first, last)
     medians, u = calibration.values(), L.UNC_TABLE
     smooth, start = est.smooth_outputs(), _smooth_start(est, calibration)
-    for i, spec in enumerate(INPUTS):
+    for i, (spec, entry) in enumerate(priced_entries(est)):
         row, unc = L.cal_routine_row(i), L.unc_row(i)
         c = budget.contributions[i]
 
         def there(name: str, unc: int = unc) -> str:
             return L.REEVAL_COLUMNS[name](unc).on(L.UNCERTAINTY)
 
-        value = est.scenario.inputs[spec.symbol].value
+        value = entry.value
         cells = {
             "value": ("=" + u.value(unc).on(L.UNCERTAINTY), value),
             "sigma": ("=" + u.sigma(unc).on(L.UNCERTAINTY), c.sigma),
@@ -226,8 +227,8 @@ def _routine(ws: Worksheet, est: Estimate, calibration: Calibration) -> None:
         ws[_R.input(row)] = spec.symbol
         _routine_cells(ws, row, cells, c.partial, c.term, c.share, terms)
     for k, factor in enumerate(calibration.factors):
-        row = L.cal_routine_row(len(INPUTS) + k)
-        c = budget.contributions[len(INPUTS) + k]
+        row = L.cal_routine_row(len(priced_inputs(est)) + k)
+        c = budget.contributions[len(priced_inputs(est)) + k]
         step = step_for(factor.median, budget.delta)
         smooth_task = "+".join(_task_sum(t, _smooth) for t in factor.tasks)
         cells = {

@@ -100,7 +100,7 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     for i, spec in enumerate(INPUTS):
         _input_row(wb, ws, L.input_row(i), spec, est, sigma_dv)
     last = L.INPUT_FIRST_ROW + len(INPUTS) - 1
-    _block_rows(wb, ws, est)
+    _block_rows(wb, ws, est, sigma_dv)
     spread_columns(wb, ws, est)
     correlation_table(ws, est)
     # the check is not wrapped: a verdict that changes with what is typed reads on into the
@@ -151,7 +151,9 @@ def _input_row(
     if area:
         live(ws, value_ref, f"={L.BLOCK_NAMES['length']}*{L.BLOCK_NAMES['width']}", entry.value)
         ws[L.INPUT_COLUMNS.meaning(row)] = (
-            "project area: the block's length × width (below); its sigma is editable"
+            "project area: the block's length × width (below), uncertain through its sides"
+            if scenario.extensions
+            else "project area: the block's length × width (below); its sigma is editable"
         )
     ws[sigma_ref] = entry.sigma
     for ref, number in ((value_ref, entry.value), (sigma_ref, entry.sigma)):
@@ -206,10 +208,12 @@ def _check_cell(ws: Worksheet, row: int, spec: InputSpec, entry: InputValue) -> 
     live(ws, L.CHECK_COL(row), "=" + verdict, shown)
 
 
-def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
+def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate, sigma_dv: DataValidation) -> None:
     """The block's length, width and strip rule below the inputs: empty, the paper's square of
-    side √A; given, the rectangle the model lays A out as (docs/model.md, "Blocks")."""
-    block = est.scenario.block
+    side √A; given, the rectangle the model lays A out as (docs/model.md, "Blocks"); its
+    sides uncertain (stated with a sigma or a distribution), each side's sigma beside it, an
+    input of its own."""
+    block, sides = est.scenario.block, est.scenario.extensions
     meanings = {
         "length": "the block's length along the flight lines (optional: empty is the paper's "
         "square of side √A)",
@@ -219,6 +223,11 @@ def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         "strips": 'how strips and photos per strip are counted: "whole" (as flown) or "paper" '
         "(the paper's continuous count)",
     }
+    for key in ("length", "width"):
+        if L.BLOCK_NAMES[key] in sides:
+            meanings[key] = (
+                f"the block's {key}, uncertain: its sigma beside it (A is length × width)"
+            )
     for key, row in L.BLOCK_ROWS.items():
         cell = ws[L.VALUE_COL(row)]
         ws[L.INPUT_COLUMNS.symbol(row)] = key
@@ -233,7 +242,10 @@ def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         else:
             ws[L.INPUT_COLUMNS.unit(row)] = "m"
             cell.value = getattr(block, key)
-            entered_side(ws, row, key, block)
+            if L.BLOCK_NAMES[key] in sides:  # as an input's: value ± sigma in the unit typed
+                entered_cell(ws, row, L.BLOCK_NAMES[key], sides[L.BLOCK_NAMES[key]])
+            else:
+                entered_side(ws, row, key, block)
             cell.number_format = COUNT
             dv = DataValidation(type="decimal", operator="between", formula1=_MIN, formula2=_MAX)
             dv.error = f"The block's {key} is a length in m, > 0 (or empty: the paper's square)."
@@ -244,3 +256,19 @@ def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         define(wb, L.BLOCK_NAMES[key], L.INPUTS_SHEET, cell.coordinate)
         ws[L.INPUT_COLUMNS.meaning(row)].alignment = WRAP
         ws.row_dimensions[row].height = 30
+        if L.BLOCK_NAMES[key] in sides:
+            _side_sigma(wb, ws, row, L.BLOCK_NAMES[key], sides[L.BLOCK_NAMES[key]], sigma_dv)
+
+
+def _side_sigma(
+    wb: Workbook, ws: Worksheet, row: int, name: str, entry: InputValue, sigma_dv: DataValidation
+) -> None:
+    """An uncertain side's sigma, in m as its value is: editable and named as an input's
+    (computed, locked, for a distribution that states its own numbers: spread_cells)."""
+    cell = ws[L.SIGMA_COL(row)]
+    cell.value = entry.sigma
+    cell.number_format = COUNT if entry.unit is None else magnitude_format(entry.sigma)
+    if entry.spread.kind not in STATED:
+        editable(cell)
+        sigma_dv.add(cell.coordinate)
+    define(wb, L.sigma_name(name), L.INPUTS_SHEET, cell.coordinate)

@@ -7,7 +7,7 @@ them, so both agree by construction on *where*; *what* the cells compute is the 
 from __future__ import annotations
 
 from ..core.calibration import PRICED
-from ..core.catalogue import COMPONENTS, INPUTS, OUTPUTS, TASKS
+from ..core.catalogue import COMPONENTS, EXTENSIONS, INPUT_SYMBOLS, INPUTS, OUTPUTS, TASKS
 from ..core.limits import LIMITS
 from ..project.bid_terms import LIST_SLOTS
 from .address import Cell, Column, Columns, qualified
@@ -107,6 +107,20 @@ BLOCK_ROWS = {
     "strips": INPUT_FIRST_ROW + len(INPUTS) + 3,
 }
 BLOCK_NAMES = {"length": "BLOCK_L", "width": "BLOCK_W", "strips": "STRIPS"}  # fit the column
+#: the inputs beyond the paper's 37 (the catalogue's EXTENSIONS) have their rows here: the
+#: block's sides, uncertain, are its length and width rows (their sigma beside the value)
+_EXTENSION_ROWS = {BLOCK_NAMES[key]: BLOCK_ROWS[key] for key in ("length", "width")}
+
+
+def input_row_of(symbol: str) -> int:
+    """The Inputs sheet's row of input ``symbol``: one of the 37 in catalogue order, or an
+    extension's (a block side's row)."""
+    return _EXTENSION_ROWS.get(symbol) or input_row(INPUT_SYMBOLS.index(symbol))
+
+
+#: every table with a row or column per input keeps room for the 37 and the extensions,
+#: used or not, so nothing moves with a job that states them; its spans end at the job's own
+PRICED_ROOM = len(INPUTS) + len(EXTENSIONS)
 #: each input's distribution (core.distributions), right of "as entered": its name (from the
 #: scenario), its own numbers (editable where the distribution uses them) and its group
 SPREAD_COLUMNS = Columns(
@@ -288,7 +302,13 @@ def unc_row(index: int) -> int:
     return UNC_FIRST_ROW + index
 
 
-UNC_LAST_ROW = UNC_FIRST_ROW + len(INPUTS) - 1
+def unc_last_row(inputs: int) -> int:
+    """The error routine's last row for a job of ``inputs`` inputs (37, or with extensions)."""
+    return UNC_FIRST_ROW + inputs - 1
+
+
+#: the routine's room (the rows of a job that states every extension)
+UNC_LAST_ROW = unc_last_row(PRICED_ROOM)
 #: below the stepped copies: the model at the inputs on the block's continuous counts, where
 #: each partial starts (core.uncertainty), labelled below it
 SMOOTH_ROW = UNC_LAST_ROW + 1
@@ -588,8 +608,8 @@ TRIALS_PRINTED_COL = Column("L")  # the note and the subtitle print through it, 
 TRIAL_FIRST_ROW = 15
 TRIAL_NUMBER_COL = Column("A")  # the trial's number, 1 to the trials
 UNIFORM_FIRST_COL = 2
-SAMPLE_FIRST_COL = UNIFORM_FIRST_COL + len(INPUTS)
-TRIAL_OUTPUT_FIRST_COL = SAMPLE_FIRST_COL + len(INPUTS)
+SAMPLE_FIRST_COL = UNIFORM_FIRST_COL + PRICED_ROOM
+TRIAL_OUTPUT_FIRST_COL = SAMPLE_FIRST_COL + PRICED_ROOM
 EXCLUDED_COL = Column(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS))
 KEPT_COL = Column(TRIAL_OUTPUT_FIRST_COL + len(OUTPUTS) + 1)
 #: RANK of TPCOST over the trials (core.sensitivity), right of the cost kept
@@ -763,7 +783,7 @@ def cal_factor_row(index: int) -> int:
 
 
 def cal_routine_row(index: int) -> int:
-    """The error routine's row of input ``index`` (then the factors, after the 37 inputs)."""
+    """The error routine's row of input ``index`` (then the factors, after the job's inputs)."""
     return CAL_ROUTINE_FIRST_ROW + index
 
 
@@ -775,7 +795,7 @@ def log_sd_name(symbol: str) -> str:
 #: the record the factors rest on (a profile's backtest), on the Calibration sheet's second
 #: page: a heading, the summary (label A, value C) beside the histogram's bins (from, to,
 #: jobs in F-H), the two charts, then one row per job
-CAL_RECORD_ROW = CAL_ROUTINE_FIRST_ROW + len(INPUTS) + CAL_MAX_FACTORS + 2
+CAL_RECORD_ROW = CAL_ROUTINE_FIRST_ROW + PRICED_ROOM + CAL_MAX_FACTORS + 2
 CAL_RECORD_SUMMARY = ("jobs", "under P50", "under P80", "bias")
 CAL_BINS = 10  # where the actuals fell, in tenths
 CAL_BIN_COLUMNS = Columns(

@@ -92,20 +92,7 @@ def scenario_tables(wb: Workbook) -> dict[str, Any]:
             entry["source"] = source
         if note not in (None, ""):
             entry["note"] = note
-        unit = entered_unit(ws[L.ENTERED_COL(row)].value)
-        sigma = entry.get("sigma", 0)
-        if unit is not None and all(_is_number(x) for x in (entry["value"], sigma)):
-            try:  # back in the unit it was typed in, which the scenario converts again
-                entry["value"], sigma = from_model_unit(spec.symbol, entry["value"], sigma, unit)
-                if "sigma" in entry:
-                    entry["sigma"] = sigma
-                for key in numbers:
-                    if _is_number(entry[key]):
-                        entry[key] = from_model_unit(spec.symbol, entry[key], 0, unit)[0]
-                entry["unit"] = unit
-            except UnitError:  # a zero has no inverse: the model's own number; else refused
-                if entry["value"] != 0:
-                    entry["unit"] = unit
+        _in_unit(spec.symbol, entry, numbers, entered_unit(ws[L.ENTERED_COL(row)].value))
         inputs[spec.symbol] = entry
     project: dict[str, Any] = {}
     bid: dict[str, Any] = {}
@@ -166,14 +153,41 @@ def _block_area(ws: Any) -> Any:
 
 def _side(ws: Any, key: str, metres: Any) -> Any:
     """A block side as the scenario gives it: in the unit its "as entered" cell shows it in
-    (``{ value = 20, unit = "mi" }``), else the cell's number of m as it is."""
-    unit = entered_side_unit(ws[L.ENTERED_COL(L.BLOCK_ROWS[key])].value)
+    (``{ value = 20, unit = "mi" }``), else the cell's number of m as it is; with its sigma
+    (and distribution) where the side is uncertain, an input of its own."""
+    row = L.BLOCK_ROWS[key]
+    entered = ws[L.ENTERED_COL(row)].value
+    sigma = _cell(ws, L.SIGMA_COL(row))
+    if sigma not in (None, ""):  # an uncertain side: read as an input is
+        entry: dict[str, Any] = {"value": metres, "sigma": sigma}
+        _in_unit(L.BLOCK_NAMES[key], entry, _spread(ws, row, entry), entered_unit(entered))
+        return entry
+    unit = entered_side_unit(entered)
     if unit is None or not _is_number(metres):
         return metres
     try:
         return {"value": in_unit(float(metres), unit), "unit": unit}
     except UnitError:
         return metres  # a unit that does not read: the side in m, as its cell holds it
+
+
+def _in_unit(symbol: str, entry: dict[str, Any], numbers: tuple[str, ...], unit: Any) -> None:
+    """``entry`` (the model's numbers) back in the ``unit`` it was typed in, which the
+    scenario converts again; as it is without one."""
+    sigma = entry.get("sigma", 0)
+    if unit is None or not all(_is_number(x) for x in (entry["value"], sigma)):
+        return
+    try:
+        entry["value"], sigma = from_model_unit(symbol, entry["value"], sigma, unit)
+        if "sigma" in entry:
+            entry["sigma"] = sigma
+        for key in numbers:
+            if _is_number(entry[key]):
+                entry[key] = from_model_unit(symbol, entry[key], 0, unit)[0]
+        entry["unit"] = unit
+    except UnitError:  # a zero has no inverse: the model's own number; else refused
+        if entry["value"] != 0:
+            entry["unit"] = unit
 
 
 def _spread(ws: Any, row: int, entry: dict[str, Any]) -> tuple[str, ...]:
@@ -289,8 +303,14 @@ def typed_at(key: str) -> tuple[str, str] | None:
     details = {k: label for label, k in L.BID_DETAILS.items()}
     if key in details:
         return L.PRICING, L.detail_cell(details[key])
-    if table == "block" and name in L.BLOCK_ROWS:
-        return L.INPUTS_SHEET, L.VALUE_COL(L.BLOCK_ROWS[name])
+    side, _, part = name.partition(".")  # an uncertain side's sigma or distribution number
+    if table == "block" and side in L.BLOCK_ROWS:
+        row = L.BLOCK_ROWS[side]
+        if part == "sigma":
+            return L.INPUTS_SHEET, L.SIGMA_COL(row)
+        if part in L.SPREAD_LABELS:
+            return L.INPUTS_SHEET, L.SPREAD_COLUMNS[L.SPREAD_LABELS[part]](row)
+        return L.INPUTS_SHEET, L.VALUE_COL(row)
     if key == "[block]":  # a rule between the block and A: at the block's first cell
         return L.INPUTS_SHEET, L.VALUE_COL(L.BLOCK_ROWS["length"])
     return None

@@ -13,12 +13,13 @@ from openpyxl.chart import BarChart, Reference
 from openpyxl.styles import Alignment
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import INPUTS, input_spec
+from ..core.catalogue import input_spec
 from ..core.sensitivity import by_size, rank_correlations
 from ..project.estimate import Estimate
 from . import layout as L
 from .address import Column, qualified, span
 from .cached_values import live
+from .priced import priced_inputs
 from .style import CHART_BLUE, HEADER_FONT, SHARE, header, text_categories, wrapped
 
 __all__ = ["sensitivity_section"]
@@ -27,8 +28,9 @@ BAR_COLOUR = CHART_BLUE
 _C = L.RISK_SENSITIVITY_COLUMNS
 
 
-def _row_range(row: int) -> str:
-    first, last = Column(L.SAMPLE_FIRST_COL), Column(L.SAMPLE_FIRST_COL + len(INPUTS) - 1)
+def _row_range(row: int, inputs: int) -> str:
+    """The Trials sheet's row ``row`` over the draws of the job's ``inputs`` inputs."""
+    first, last = Column(L.SAMPLE_FIRST_COL), Column(L.SAMPLE_FIRST_COL + inputs - 1)
     return qualified(L.TRIALS, span(first.absolute(row), last.absolute(row)))
 
 
@@ -47,14 +49,14 @@ def sensitivity_section(ws: Worksheet, est: Estimate) -> None:
     wrapped(ws, _C.input(heading + 1), L.RISK_LAST_COL, 45)
     first = heading + 3
     header(ws, first - 1, _C.labels, numbers_from=1)
-    rows = L.TRIAL_PARAM_ROWS
-    order = _row_range(rows["order by size"])
-    correlation = _row_range(rows["rank correlation with TPCOST"])
+    rows, inputs = L.TRIAL_PARAM_ROWS, len(priced_inputs(est))
+    order = _row_range(rows["order by size"], inputs)
+    correlation = _row_range(rows["rank correlation with TPCOST"], inputs)
     shares, labels = (
-        qualified(L.UNCERTAINTY, column.absolute_span(L.UNC_FIRST_ROW, L.UNC_LAST_ROW))
+        qualified(L.UNCERTAINTY, column.absolute_span(L.UNC_FIRST_ROW, L.unc_last_row(inputs)))
         for column in (L.SHARE_COL, L.LABEL_COL)
     )
-    found = rank_correlations(est.trials(), est.scenario.sigmas())
+    found = rank_correlations(est.trials(), est.scenario.job.sigmas)
     share = {c.symbol: c.share for c in est.budget.contributions}
     for k, symbol in enumerate(by_size(found)[: L.RISK_SENSITIVITY_INPUTS]):
         row = first + k

@@ -16,13 +16,14 @@ from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import INPUTS, InputSpec
+from ..core.catalogue import InputSpec
 from ..core.distributions import PARAMETERS, REQUIRED
 from ..core.metalog import METALOG_NODES, METALOG_P, METALOG_STEPS, METALOG_WEIGHTS
 from ..project.estimate import Estimate
 from ..project.scenario import InputValue
 from . import layout as L
 from .cached_values import live, live_array
+from .priced import priced_entries
 from .spread_formulas import TWINS, InputCells, parameter_cells, sigma_formula
 from .style import HEADER_FONT, editable, header, input_format, magnitude_format, text, widths
 
@@ -52,8 +53,8 @@ def spread_columns(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     header(ws, L.INPUT_FIRST_ROW - 1, L.SPREAD_COLUMNS.labels, first_col=L.SPREAD_FIRST_COL.index)
     groups = {s: g.name for g in scenario.correlation for s in g.inputs}
     nodes = False
-    for i, spec in enumerate(INPUTS):
-        row, entry = L.input_row(i), scenario.inputs[spec.symbol]
+    for spec, entry in priced_entries(est):
+        row = L.input_row_of(spec.symbol)
         spread, cells = entry.spread, InputCells(row)
         ws[L.SPREAD_COLUMNS["distribution"](row)] = spread.kind
         text(ws[L.SPREAD_COLUMNS["moves with"](row)], groups.get(spec.symbol))

@@ -25,7 +25,7 @@ from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import INPUTS, OUTPUTS, InputSpec
+from ..core.catalogue import INPUT_SYMBOLS, OUTPUTS, InputSpec, input_spec, variable
 from ..core.distributions import spread_mass
 from ..core.draws import FACTOR_VARIABLE
 from ..core.montecarlo import TrialTable
@@ -38,6 +38,7 @@ from .array_reads import volatile
 from .cached_values import live, live_array
 from .cells import given_inputs_only
 from .formula_table import FORMULAS
+from .priced import priced_entries, priced_inputs
 from .sheet_formulas import hdr_formula, retarget
 from .sheet_formulas import rank_formula as _order
 from .spread_formulas import InputCells, copula_formula, quantile_formula, range_probability
@@ -48,7 +49,7 @@ __all__ = ["trials_sheet"]
 
 #: the Trials sheet's printout (the table itself is for reading on screen)
 NOT_PRINTED = (
-    "The {trials:,} trials (one row each, 108 columns) are not printed: the Risk sheet "
+    "The {trials:,} trials (one row each, {columns} columns) are not printed: the Risk sheet "
     "summarises them. Open this sheet to read any trial."
 )
 
@@ -76,7 +77,7 @@ def _bound_probability(
 ) -> None:
     """The distribution's CDF at a bound of the input's range (0 or 1 where it has none)."""
     value, sigma = cells
-    own = InputCells(L.input_row(INPUTS.index(spec)))
+    own = InputCells(L.input_row_of(spec.symbol))
     formula = range_probability(spec, entry.spread, value, sigma, own, upper)
     if formula is None:
         ws[coord] = 1 if upper else 0
@@ -109,7 +110,7 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     ranges = _input_columns(ws, est, table, L.trial_range(trial_col, trials), percentiles)
     ranges = _output_columns(ws, table, ranges)
     _rank_correlations(ws, est, table, ranges, percentiles)
-    _headers(ws)
+    _headers(ws, priced_inputs(est))
     if est.scenario.calibration is None:  # else the Calibration sheet's CTPCOST kept
         wb.defined_names[L.TRIAL_COST_NAME] = DefinedName(
             L.TRIAL_COST_NAME,
@@ -123,7 +124,8 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     ws.column_dimensions[labels].width = 29  # "rank correlation with TPCOST" whole, in bold
     # printed, the parameters and the first trials fit one landscape page (not 300 pages)
     # 108 columns do not print legibly: the printout says so and where the summary is
-    ws[L.TRIALS_NOTE_CELL] = NOT_PRINTED.format(trials=trials)
+    unused = 2 * (L.PRICED_ROOM - len(priced_inputs(est)))  # the room of extensions not stated
+    ws[L.TRIALS_NOTE_CELL] = NOT_PRINTED.format(trials=trials, columns=ws.max_column - unused)
     fit_row(ws, L.SUBTITLE_CELL, L.TRIALS_PRINTED_COL)
     printed(ws, L.PRINTED_THROUGH[L.TRIALS], landscape=True, pages_tall=1)
     protect(ws)
@@ -143,13 +145,15 @@ def _input_columns(
     factors = _factor_columns(ws, est, table, trial_range)
     moved_col = L.FACTOR_FIRST_COL + len(factors)  # the next group member's moved uniform
     ranges: dict[str, str] = {}
-    for i, spec in enumerate(INPUTS):
+    sides = est.scenario.extensions  # stated: each trial's area is their product (core.model)
+    for i, (spec, entry) in enumerate(priced_entries(est)):
         u_col, x_col = _column(L.UNIFORM_FIRST_COL, i), _column(L.SAMPLE_FIRST_COL, i)
+        number = variable(spec.symbol)
         _array(
             ws,
             u_col,
             trials,
-            "=" + hdr_formula(trial_range, i + 1, L.SEED_USED_NAME),
+            "=" + hdr_formula(trial_range, number, L.SEED_USED_NAME),
             table.uniforms[spec.symbol],
         )
         value, sigma = x_col.fixed_row(rows["value"]), x_col.fixed_row(rows["sigma"])
@@ -157,8 +161,7 @@ def _input_columns(
             x_col.fixed_row(rows["P(below range)"]),
             x_col.fixed_row(rows["P(up to range top)"]),
         )
-        entry = est.scenario.inputs[spec.symbol]
-        ws[x_col(rows["input number"])] = i + 1
+        ws[x_col(rows["input number"])] = number
         live(ws, x_col(rows["value"]), f"={spec.excel_name}", entry.value)
         live(ws, x_col(rows["sigma"]), f"={L.sigma_name(spec.excel_name)}", entry.sigma)
         for row_label, upper in (("P(below range)", False), ("P(up to range top)", True)):
@@ -176,7 +179,11 @@ def _input_columns(
             _array(ws, column, trials, "=" + moved, table.percentiles[spec.symbol])
             _moved_header(ws, column, spec.symbol, group.name)
             uniforms, moved_col = L.trial_range(column, trials), moved_col + 1
-        cells = InputCells(L.input_row(i))
+        ranges[spec.excel_name] = L.trial_range(x_col, trials)
+        percentiles[spec.symbol] = uniforms
+        if spec.symbol == "A" and sides:
+            continue  # the sides' product, once their draws are there (below)
+        cells = InputCells(L.input_row_of(spec.symbol))
         _array(
             ws,
             x_col,
@@ -184,8 +191,10 @@ def _input_columns(
             "=" + quantile_formula(entry.spread, cells, uniforms, value, sigma, lo, hi),
             table.inputs[spec.symbol],  # a normal with sigma 0: lo = 0, hi = 1, the value
         )
-        ranges[spec.excel_name] = L.trial_range(x_col, trials)
-        percentiles[spec.symbol] = uniforms
+    if sides:
+        area = _column(L.SAMPLE_FIRST_COL, INPUT_SYMBOLS.index("A"))
+        product = "*".join(ranges[input_spec(s).excel_name] for s in sides)
+        _array(ws, area, trials, "=" + product, table.inputs["A"])
     return ranges
 
 
@@ -259,12 +268,13 @@ def _rank_correlations(
         f"=RANK({ranges['TPCOST']},{ranges['TPCOST']},1)",
         ranks(table.outputs["TPCOST"]),
     )
-    correlations = rank_correlations(table, est.scenario.sigmas())
+    correlations = rank_correlations(table, est.scenario.job.sigmas)
     order = {s: k + 1 for k, s in enumerate(by_size(correlations))}
-    first_x, last_x = _column(L.SAMPLE_FIRST_COL, 0), _column(L.SAMPLE_FIRST_COL, len(INPUTS) - 1)
+    specs = priced_inputs(est)
+    first_x, last_x = _column(L.SAMPLE_FIRST_COL, 0), _column(L.SAMPLE_FIRST_COL, len(specs) - 1)
     size_row = rows["its size (−1: none)"]
     sizes = span(first_x.absolute(size_row), last_x.absolute(size_row))
-    for i, spec in enumerate(INPUTS):
+    for i, spec in enumerate(specs):
         x_col = _column(L.SAMPLE_FIRST_COL, i)
         mine, sigma = percentiles[spec.symbol], x_col.fixed_row(rows["sigma"])
         r = correlations[spec.symbol]
@@ -286,19 +296,30 @@ def _blank(number: float) -> float | str:
     return "" if number != number else number
 
 
-def _headers(ws: Worksheet) -> None:
-    """The table's header row, and each acronym's meaning above it."""
-    labels = ["trial"]
-    labels += [f"u {spec.symbol}" for spec in INPUTS]
-    labels += [spec.symbol for spec in INPUTS]
-    labels += [spec.symbol for spec in OUTPUTS]
-    labels += ["excluded", "TPCOST kept"]
-    labels += ["rank TPCOST"]
-    header(ws, L.TRIAL_HEADER_ROW, labels)
-    meanings = [f"uniform for {spec.meaning}" for spec in INPUTS]
-    meanings += [spec.meaning for spec in (*INPUTS, *OUTPUTS)]
-    for offset, meaning in enumerate(meanings, start=2):  # each acronym's meaning above it
-        cell = ws.cell(row=L.TRIAL_HEADER_ROW - 1, column=offset, value=meaning)
+def _headers(ws: Worksheet, specs: tuple[InputSpec, ...]) -> None:
+    """The table's header row, and each acronym's meaning above it (the room of the
+    extensions a job does not state left empty)."""
+    first, row = L.TRIAL_NUMBER_COL.index, L.TRIAL_HEADER_ROW
+    columns = (
+        (first, "trial", None),
+        *(
+            (L.UNIFORM_FIRST_COL + i, f"u {spec.symbol}", f"uniform for {spec.meaning}")
+            for i, spec in enumerate(specs)
+        ),
+        *((L.SAMPLE_FIRST_COL + i, spec.symbol, spec.meaning) for i, spec in enumerate(specs)),
+        *(
+            (L.TRIAL_OUTPUT_FIRST_COL + i, spec.symbol, spec.meaning)
+            for i, spec in enumerate(OUTPUTS)
+        ),
+        (L.EXCLUDED_COL.index, "excluded", None),
+        (L.KEPT_COL.index, "TPCOST kept", None),
+        (L.TPCOST_RANK_COL.index, "rank TPCOST", None),
+    )
+    for column, label, meaning in columns:
+        header(ws, row, [label], first_col=column)
+        if meaning is None:
+            continue
+        cell = ws.cell(row=row - 1, column=column, value=meaning)  # the acronym's meaning
         cell.font, cell.alignment = MEANING_FONT, WRAP
         ws.column_dimensions[cell.column_letter].width = MEANING_WIDTH
     tpcost = next(spec for spec in OUTPUTS if spec.symbol == "TPCOST")

@@ -26,7 +26,7 @@ from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.pagebreak import Break
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import INPUTS, OUTPUTS, InputSpec, input_spec
+from ..core.catalogue import OUTPUTS, InputSpec, input_spec
 from ..core.distributions import STATED, Spread
 from ..core.model import continuous
 from ..core.tornado import SWING_TOLERANCE, Swing, ranked
@@ -36,6 +36,7 @@ from . import layout as L
 from .cached_values import live
 from .cells import define
 from .formula_table import CONTINUOUS, FORMULAS, SHIFTS
+from .priced import priced_entries, priced_inputs
 from .sheet_formulas import rank_formula, retarget
 from .spread_formulas import InputCells, quantile_formula, range_probability
 from .style import (
@@ -72,7 +73,7 @@ def _band_end(spec: InputSpec, row: int, probability: str, spread: Spread) -> st
     """The input's quantile at ``probability`` of its distribution truncated to its range
     (over the row's copies of its value and sigma)."""
     value, sigma = L.UNC_TABLE.value.fixed_column(row), L.UNC_TABLE.sigma.fixed_column(row)
-    cells = InputCells(L.input_row(INPUTS.index(spec)))
+    cells = InputCells(L.input_row_of(spec.symbol))
     lo = range_probability(spec, spread, value, sigma, cells, upper=False) or "0"
     hi = range_probability(spec, spread, value, sigma, cells, upper=True) or "1"
     return "=" + quantile_formula(spread, cells, probability, value, sigma, lo, hi)
@@ -89,7 +90,7 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     stepped = est.stepped_outputs()
     ranks = {c.symbol: k + 1 for k, c in enumerate(budget.ranked())}
     swing_ranks = {s.symbol: k + 1 for k, s in enumerate(ranked(swings))}
-    for i, spec in enumerate(INPUTS):
+    for i, spec in enumerate(priced_inputs(est)):
         row = L.unc_row(i)
         _input_row(ws, row, i, est, stepped[spec.symbol], ranks[spec.symbol])
         if tornado:
@@ -126,9 +127,29 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     protect(ws)
 
 
+def _rows(est: Estimate) -> tuple[int, int]:
+    """The routine's first and last row: one per input the job prices."""
+    return L.UNC_FIRST_ROW, L.unc_last_row(len(priced_inputs(est)))
+
+
+def moved(est: Estimate, name: str, to: str) -> dict[str, str]:
+    """What a copy of the model reads for input ``name`` moved ``to`` (a formula): the input
+    itself; a block side stated also moves the area, their product (core.model); the area
+    itself, with the sides stated, moves nothing (the model prices their product)."""
+    sides = est.scenario.extensions
+    if not sides:
+        return {name: to}
+    if name == "A":
+        return {}
+    if name in sides:
+        other = next(s for s in sides if s != name)
+        return {name: to, "A": f"({to}*{other})"}
+    return {name: to}
+
+
 def _settings(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     """The relative step delta (editable) and the sigma of TPCOST, each named."""
-    first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
+    first, last = _rows(est)
     delta, sigma = L.DELTA_CELL[1], L.SIGMA_CELL[1]
     ws[L.beside(delta)] = "delta"
     ws[delta] = est.budget.delta
@@ -155,16 +176,16 @@ def _input_row(
 ) -> None:
     """Input ``i``'s row of the error routine: its value and sigma, the step, TPCOST stepped
     (the row's copy of the model, to the right), the partial, its term and share, and rank."""
-    first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
+    first, last = _rows(est)
     u = L.UNC_TABLE
-    budget, spec = est.budget, INPUTS[i]
+    budget, (spec, entry) = est.budget, priced_entries(est)[i]
     c = budget.contributions[i]
     terms = u.squared.absolute_span(first, last)
     shares = u.share.absolute_span(first, last)
     money = money_format(currency_of(ws))
     name = spec.excel_name
     ws[u.input(row)] = spec.symbol
-    value = est.scenario.inputs[spec.symbol].value
+    value = entry.value
     live(ws, u.value(row), f"={name}", value)
     live(ws, u.sigma(row), f"={L.sigma_name(name)}", c.sigma)
     step = step_for(value, budget.delta)
@@ -188,14 +209,14 @@ def _input_row(
     cents = money_format(currency_of(ws), cents=True)
     partial, term = magnitude_format(c.partial), magnitude_format(c.term)
     # a stated distribution's sd is computed: shown to its first digits, not the value's
-    spread = shown if est.scenario.inputs[spec.symbol].spread.kind not in STATED else None
+    spread = shown if entry.spread.kind not in STATED else None
     spread = spread or magnitude_format(c.sigma)
     formats = (None, shown, spread, SCIENTIFIC, cents, partial, money, term, SHARE, "0")
     for column, fmt in zip(u.letters[: len(formats)], formats, strict=True):
         if fmt:
             ws[column(row)].number_format = fmt
     cells = {out: col(row) for out, col in L.REEVAL_COLUMNS.items()}
-    cells[name] = f"({name}+{u.step.fixed_column(row)})"
+    cells.update(moved(est, name, f"({name}+{u.step.fixed_column(row)})"))
     _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, stepped, CONTINUOUS)
 
 
@@ -207,7 +228,7 @@ def _smooth_row(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     cells = {out: col(row) for out, col in L.REEVAL_COLUMNS.items()}
     _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, est.smooth_outputs(), CONTINUOUS)
     ws.cell(row=row + 1, column=L.REEVAL_FIRST_COL, value=L.SMOOTH_LABEL).font = HEADER_FONT
-    shape = continuous(est.scenario.block.shape, est.scenario.values())
+    shape = continuous(est.scenario.block.shape, est.scenario.job.values)
     offsets = (0.0, 0.0) if shape is None else shape.offsets
     ws.cell(row=L.SHIFT_ROW, column=L.REEVAL_FIRST_COL, value=L.SHIFT_LABEL).font = HEADER_FONT
     for (name, formula), offset in zip(SHIFTS.items(), offsets, strict=True):
@@ -245,7 +266,8 @@ def _tornado_row(
     col = L.TORNADO_COLUMNS
     name = spec.excel_name
     low_x, high_x = col.low_input(row), col.high_input(row)
-    spread = est.scenario.inputs[spec.symbol].spread
+    entry = est.scenario.entries()[spec.symbol]
+    spread = entry.spread
     live(ws, low_x, _band_end(spec, row, "NORMSDIST(-1)", spread), swing.low_input)
     live(ws, high_x, _band_end(spec, row, "NORMSDIST(1)", spread), swing.high_input)
     for end, first_col, x_column in (
@@ -254,17 +276,17 @@ def _tornado_row(
     ):
         columns = L.block_columns(first_col)
         cells = {k: v(row) for k, v in columns.items()}
-        cells[name] = x_column.fixed_column(row)
+        cells.update(moved(est, name, x_column.fixed_column(row)))
         outputs = est.outputs_with(spec.symbol, getattr(swing, f"{end}_input"))
         _reevaluation(ws, row, first_col, cells, outputs)
         tpcost = columns["TPCOST"](row)
         live(ws, col[f"TPCOST {end}"](row), f"={tpcost}", getattr(swing, end))
     low, high = col.tpcost_low(row), col.tpcost_high(row)
     live(ws, col.swing(row), f"=ABS({high}-{low})", swing.swing)
-    swings = col.swing.absolute_span(L.UNC_FIRST_ROW, L.UNC_LAST_ROW)
+    swings = col.swing.absolute_span(*_rows(est))
     first, mine = col.swing.absolute(L.UNC_FIRST_ROW), col.swing(row)
     live(ws, col.rank(row), rank_formula(swings, first, mine, SWING_TOLERANCE), rank)
-    fmt = input_format(spec.unit, est.scenario.inputs[spec.symbol].value, currency_of(ws))
+    fmt = input_format(spec.unit, entry.value, currency_of(ws))
     if fmt == FRACTION:  # computed, not typed: its digits, not a float's noise (0.2600000004)
         fmt = magnitude_format(swing.low_input)
     ws[low_x].number_format = ws[high_x].number_format = fmt
@@ -274,7 +296,7 @@ def _tornado_row(
 
 def _sorted_shares(ws: Worksheet, est: Estimate) -> None:
     """The contribution table sorted by share, largest first: the share chart's data."""
-    first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
+    first, last = _rows(est)
     u, to = L.UNC_TABLE, L.SORTED_SHARES
     header(ws, first - 1, to.labels[:3], first_col=to.rank.index)
     header(ws, first - 1, to.labels[3:], first_col=to.label.index)
@@ -293,7 +315,7 @@ def _sorted_shares(ws: Worksheet, est: Estimate) -> None:
 
 def _sorted_swings(ws: Worksheet, est: Estimate, swings: tuple[Swing, ...]) -> None:
     """The tornado sorted by swing, largest first: label, TPCOST's change at either end."""
-    first, last = L.UNC_FIRST_ROW, L.UNC_LAST_ROW
+    first, last = _rows(est)
     col, to = L.TORNADO_COLUMNS, L.TORNADO_SORTED
     header(ws, first - 1, to.labels, first_col=to.rank.index)
     ranks, labels = col.rank.absolute_span(first, last), L.LABEL_COL.absolute_span(first, last)

@@ -18,6 +18,7 @@ from openpyxl.formula.tokenizer import Token, TokenizerError
 from ...core.catalogue import INPUT_SYMBOLS, INPUTS
 from ...core.validation import check_sigma, check_value
 from ...project.correlation_table import MAX_GROUPS
+from ...project.scenario import SIZE_ONCE
 from ...workbook import layout as L
 from ...workbook.read import typed_at
 from ..findings import Finding
@@ -236,6 +237,8 @@ def spread_findings(found: Any, problems: Any) -> list[Finding]:
         kind = "input-range" if is_number(problem.value) else "input-text"
         if where == "[block]":
             kind = "input-rule"
+        if problem.rule == SIZE_ONCE:  # A's sigma beside uncertain sides: a rule, at A's sigma
+            kind, cell = "input-rule", L.SIGMA_COL(L.input_row(INPUT_SYMBOLS.index("A")))
         if cell is None and symbol in INPUT_SYMBOLS:
             continue  # a value's or a sigma's: their own audit finds it at its cell
         findings.append(Finding(kind, sheet if cell else "", cell or "", where, problem.rule,
