@@ -210,3 +210,32 @@ def test_every_percentile_from_1_to_99_is_a_number(ada, statistic):
     assert got == monte_carlo(Job(x, s), 5_000, 3, percentiles=(p,)).percentiles[p]
     median = sf.photocost_montecarlo(*ranges(x, s), "P50", 5_000, 3)
     assert (got < median) == (p < 50)
+
+
+def test_the_addin_prices_a_block_s_uncertain_sides_from_the_sheet_s_cells(tmp_path):
+    # the add-in fed the Inputs sheet's own range (the block's rows and their sigmas too), as
+    # the Add-in sheet feeds it: the workbook's sigma and P80 as LibreOffice recomputes them
+    # (verify --engine libreoffice ties those to the reference: tests/project)
+    from photocost.project.scenario import parse_scenario
+    from photocost.workbook.build import build_workbook
+
+    text = (ROOT / "tests" / "scenarios" / "us_corridor.toml").read_text(encoding="utf-8")
+    text = text.replace('width = "3900 ft"', 'width = { value = 3900, sigma = 300, unit = "ft" }')
+    text = text.replace('A = { value = 9490, sigma = 949, unit = "acres" }', "A = { sigma = 0 }")
+    path = tmp_path / "sides.xlsx"
+    build_workbook(parse_scenario(text), 200).save(path)
+    saved = openpyxl.load_workbook(path, data_only=True)  # the cells' values, as Excel passes
+    ws, last = saved[L.INPUTS_SHEET], max(L.BLOCK_ROWS.values())
+    symbols, values, sigmas = (
+        [[ws[c(r)].value] for r in range(L.INPUT_FIRST_ROW, last + 1)]
+        for c in (L.INPUT_COLUMNS.symbol, L.VALUE_COL, L.SIGMA_COL)
+    )
+    sheet, cell = L.SIGMA_CELL
+    with_sides = sf.photocost_sigma(symbols, values, sigmas)
+    assert close(with_sides, saved[sheet][cell].value, 1e-9)
+    width = next(k for k, row in enumerate(symbols) if row == ["width"])
+    without = [row if k != width else [None] for k, row in enumerate(sigmas)]
+    assert sf.photocost_sigma(symbols, values, without) < with_sides  # the width's share
+    a_row = next(k for k, row in enumerate(symbols) if row == ["A"])
+    twice = [row if k != a_row else [1e6] for k, row in enumerate(sigmas)]
+    assert "it would count twice" in sf.photocost_sigma(symbols, values, twice)

@@ -330,6 +330,11 @@ def test_the_estimate_carries_the_side_s_uncertainty(tmp_path):
     est = run_estimate(load_scenario(path), mc_samples=4000)
     share = est.budget.shares["BLOCK_W"]
     assert share > 0 and est.budget.shares["A"] == 0
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert f"a width ± 300 ft carries\n{share:.2f} % of the variance" in readme  # its claim
+    model = " ".join((ROOT / "docs" / "model.md").read_text(encoding="utf-8").split())
+    area = run_estimate(load_scenario(US_JOB)).budget.shares["A"]
+    assert f"the width carries {share:.2f} % of the variance, against A's {area:.2f} %" in model
     # the partial per ft against a central difference over half a foot either side, on the
     # counts the routine takes its partials on (smooth through the whole ones)
     x = est.scenario.job.values

@@ -26,10 +26,10 @@ from ..core.errors import InputError, LocatedError, PhotocostError, Problem
 from ..core.hdr import MAX_SEED, MAX_TRIAL
 from ..core.job import Job
 from ..core.limits import limit_warnings
-from ..core.model import Shape, evaluate
+from ..core.model import SIDES, Shape, evaluate
 from ..core.montecarlo import DEFAULT_SEED, monte_carlo
 from ..core.uncertainty import DEFAULT_DELTA, model_error_budget
-from ..core.validation import checked_inputs
+from ..core.validation import SIZE_ONCE, checked_inputs
 
 if "xlwings" in sys.modules or "pyodide" in sys.modules:
     # run by xlwings: its UDF server (Windows) has imported it, and Lite runs in Pyodide
@@ -130,13 +130,14 @@ def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict, 
                 f"{len(column)} cells, but symbols has {len(names)}: give ranges of one length",
             )
     found: dict[str, dict[str, Any]] = {label: {} for label in columns}
-    block: dict[str, Any] = {}
+    block: dict[str, dict[str, Any]] = {label: {} for label in columns}
     for i, name in enumerate(names):
         if name is None or (isinstance(name, str) and not name.strip()):
             continue  # a blank row
         key = str(name).strip()
         if key.lower() in BLOCK_KEYS:
-            block[key.lower()] = columns["values"][i]
+            for label, column in columns.items():
+                block[label][key.lower()] = column[i]
             continue
         symbol = _symbol(key)
         if symbol in found["values"]:
@@ -144,7 +145,30 @@ def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict, 
         for label, column in columns.items():
             found[label][symbol] = column[i]
     x, s = checked_inputs(found["values"], found.get("sigmas"))
-    return x, s, _shape(block)
+    shape = _shape(block["values"])
+    _sides(block, shape, x, s)
+    return x, s, shape
+
+
+#: a block row's side as the model's input of its own (the catalogue's BLOCK_SIDES)
+SIDE_ROWS = dict(zip(("length", "width"), SIDES, strict=True))
+
+
+def _sides(block: dict[str, dict[str, Any]], shape: Shape | None, x: dict, s: dict) -> None:
+    """The block's sides into ``x`` and ``s`` as inputs of their own where a side's row has a
+    sigma (the Inputs sheet gives one to each side of a job that states them), as the
+    scenario reads them: both, the other's sigma 0 when blank; A's sigma must then be 0."""
+    sigmas = block.get("sigmas", {})
+    if shape is None or all(sigmas.get(k) in (None, "") for k in SIDE_ROWS):
+        return
+    for key, symbol in SIDE_ROWS.items():
+        sigma = sigmas.get(key)
+        sigma = 0.0 if sigma in (None, "") else sigma
+        if isinstance(sigma, bool) or not isinstance(sigma, (int, float)) or not sigma >= 0:
+            raise ArgumentError("sigmas", f"{sigma!r}: the block's {key} sigma must be ≥ 0 in m")
+        x[symbol], s[symbol] = float(block["values"][key]), float(sigma)
+    if s["A"]:
+        raise ArgumentError("sigmas", f"A's sigma {s['A']:g}: {SIZE_ONCE}")
 
 
 def _rows(arg: Any) -> list[list[Any]]:
@@ -170,7 +194,8 @@ def _draws(symbols: Any, values: dict, sigmas: dict, distributions: Any, groups:
     problems: list[Problem] = []
     spreads, members = {}, {}
     for name, (kind, *numbers, group) in zip(names, rows, strict=True):
-        symbol = _symbol(str(name).strip()) if name else ""
+        key = str(name).strip() if name else ""
+        symbol = SIDE_ROWS.get(key.lower()) or _symbol(key)  # a side of its own: its distribution
         if symbol not in values:
             continue  # a blank row, or the block's
         if group not in (None, ""):

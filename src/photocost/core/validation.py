@@ -16,6 +16,7 @@ from .catalogue import INPUT_SYMBOLS, input_spec
 from .errors import InputError, Problem
 
 __all__ = [
+    "SIZE_ONCE",
     "brief",
     "check_sigma",
     "check_value",
@@ -42,6 +43,14 @@ def validate_inputs(
         if sigmas is not None:
             check_sigma(symbol, sigmas.get(symbol), problems)
     return problems
+
+
+#: why A takes no sigma when a block's side has one (a rule between inputs: the scenario
+#: refuses it, the add-in too, and verify puts it at A's sigma cell)
+SIZE_ONCE = (
+    "with the block's sides uncertain (a sigma or a distribution on its length or width), the "
+    "block's size is uncertain through them: give A sigma = 0 (it would count twice)"
+)
 
 
 def checked_inputs(

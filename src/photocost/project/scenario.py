@@ -42,6 +42,7 @@ from ..core.draws import Draws, Group
 from ..core.errors import InputError, Problem, ScenarioFileError
 from ..core.job import Job
 from ..core.validation import (
+    SIZE_ONCE,
     brief,
     check_sigma,
     check_value,
@@ -60,7 +61,6 @@ from .units import UnitError, to_model_unit
 
 __all__ = [
     "DEFAULT_SCENARIO",
-    "SIZE_ONCE",
     "InputValue",
     "Project",
     "Scenario",
@@ -282,11 +282,6 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
 
 #: the block's sides as the catalogue's inputs
 _SIDES = {"length": "BLOCK_L", "width": "BLOCK_W"}
-#: why A takes no sigma when a side has one (a rule between inputs: verify puts it at A's sigma)
-SIZE_ONCE = (
-    "with the block's sides uncertain (a sigma or a distribution on its length or width), the "
-    "block's size is uncertain through them: give A sigma = 0 (it would count twice)"
-)
 
 
 def _uncertain_sides(raw: Any, block: Block, problems: list[Problem]) -> dict[str, InputValue]:

@@ -120,11 +120,12 @@ def _inputs_of(est: Estimate) -> tuple[list[str], list[Any], list[Any]]:
     x = [spec.symbol for spec in INPUTS]
     values: list[Any] = [est.scenario.inputs[s].value for s in x]
     sigmas: list[Any] = [est.scenario.inputs[s].sigma for s in x]
-    block = est.scenario.block
+    block, sides = est.scenario.block, est.scenario.extensions
+    side_sigmas = [sides[s].sigma if s in sides else None for s in ("BLOCK_L", "BLOCK_W")]
     return (
         [*x, *L.BLOCK_ROWS],
         [*values, block.length, block.width, block.strips],
-        [*sigmas, None, None, None],
+        [*sigmas, *side_sigmas, None],
     )
 
 

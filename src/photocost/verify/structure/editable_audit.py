@@ -16,9 +16,8 @@ from openpyxl.formula import Tokenizer
 from openpyxl.formula.tokenizer import Token, TokenizerError
 
 from ...core.catalogue import INPUT_SYMBOLS, INPUTS
-from ...core.validation import check_sigma, check_value
+from ...core.validation import SIZE_ONCE, check_sigma, check_value
 from ...project.correlation_table import MAX_GROUPS
-from ...project.scenario import SIZE_ONCE
 from ...workbook import layout as L
 from ...workbook.read import typed_at
 from ..findings import Finding
