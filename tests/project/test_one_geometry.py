@@ -404,3 +404,14 @@ def test_verify_puts_a_broken_side_rule_at_its_cell(tmp_path):
     first = next(line for line in result.output.splitlines() if line.startswith("  - "))
     assert first.startswith(f"  - Inputs!{a_sigma}: the inputs break a rule"), first
     assert "it would count twice" in first
+
+
+def test_a_side_s_numbers_are_found_at_their_cells():
+    # where verify puts a problem of an uncertain side's sigma or distribution number
+    from photocost.workbook.read import typed_at
+
+    width = L.BLOCK_ROWS["width"]
+    assert typed_at("block.width.sigma") == (L.INPUTS_SHEET, L.SIGMA_COL(width))
+    assert typed_at("block.width.min") == (L.INPUTS_SHEET, L.SPREAD_COLUMNS["min"](width))
+    assert typed_at("block.width") == (L.INPUTS_SHEET, L.VALUE_COL(width))
+    assert typed_at("block.length.value") == (L.INPUTS_SHEET, L.VALUE_COL(L.BLOCK_ROWS["length"]))

@@ -36,7 +36,8 @@ def simulated_ledger(
 ) -> str:
     """The ledger's CSV text: ``jobs`` rows naming the scenario at ``path`` (as the ledger
     will name it), each with its actual and its tasks' (see the module's description)."""
-    table = trial_table(Job(scenario.values(), scenario.sigmas(), scenario.block.shape), jobs, seed)
+    job = scenario.job  # its inputs (a block's uncertain sides too) as independent normals
+    table = trial_table(Job(job.values, job.sigmas, job.shape), jobs, seed)
     rng = np.random.default_rng(seed)
     when = year if year is not None else (scenario.project.cost_year or 2000)
     lines = [HEADER + "," + ",".join(TASK_COLUMNS)]

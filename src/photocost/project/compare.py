@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.catalogue import INPUT_SYMBOLS, TASKS
+from ..core.catalogue import TASKS
 from ..core.montecarlo import TrialTable
 from ..core.sensitivity import by_size, rank_correlation, ranks
 from .estimate import Estimate, run_estimate
@@ -103,10 +103,10 @@ def _difference(name: str, against: str, base: Estimate, alternative: Estimate) 
     a_costs = _task_costs(base, base.trials())
     b_costs = _task_costs(alternative, alternative.trials())
     by_task = {t: float(np.mean((b_costs[t] - a_costs[t])[both])) for t in TASKS}
-    target, drawn = ranks(d), base.trials().percentiles
-    found = {  # the shared uniform: one percentile for both plans
-        s: rank_correlation(drawn[s][both], target) for s in INPUT_SYMBOLS
-    }
+    # the shared uniform: one percentile for both plans (an input beyond the 37 that only the
+    # alternative states, a block's side, drawn from the same variable in it)
+    target, drawn = ranks(d), {**alternative.trials().percentiles, **base.trials().percentiles}
+    found = {s: rank_correlation(drawn[s][both], target) for s in drawn}
     varied = {s: r for s, r in found.items() if r == r}  # an input that does not vary: none
     drivers = {s: varied[s] for s in by_size(varied)[:DRIVERS]}
     p10, p50, p90 = (float(v) for v in np.percentile(d, (10, 50, 90))) if d.size else (np.nan,) * 3
