@@ -362,18 +362,25 @@ def test_an_uncertain_side_survives_extract_and_the_scenario_text(tmp_path):
     assert load_scenario(back).extensions == load_scenario(source).extensions
 
 
-@pytest.mark.libreoffice
-def test_a_side_s_sigma_typed_in_libreoffice_prices_the_job_the_command_line_prices(tmp_path):
+def _typed_in_libreoffice(tmp_path, trials: int, cell: str, typed: str):
+    """The uncertain-width corridor built with ``trials`` trials, ``typed`` into the Inputs
+    sheet's ``cell`` by LibreOffice and saved: the scenario file and the saved workbook."""
     require_libreoffice()
     from tests.lo_edit import libreoffice_type
 
     source = tmp_path / "sides.toml"
     source.write_text(_uncertain_width(), encoding="utf-8")
     built = tmp_path / "sides.xlsx"
-    build_workbook(load_scenario(source), 1000).save(built)
+    build_workbook(load_scenario(source), trials).save(built)
+    edit = [(L.INPUTS_SHEET, cell, typed)]
+    (saved,) = libreoffice_type([(built, tmp_path / "typed.xlsx", edit)])
+    return source, saved
+
+
+@pytest.mark.libreoffice
+def test_a_side_s_sigma_typed_in_libreoffice_prices_the_job_the_command_line_prices(tmp_path):
     sigma = L.SIGMA_COL(L.BLOCK_ROWS["width"])
-    edit = [(L.INPUTS_SHEET, sigma, "400")]
-    (saved,) = libreoffice_type([(built, tmp_path / "wider.xlsx", edit)])
+    source, saved = _typed_in_libreoffice(tmp_path, 1000, sigma, "400")
     out = tmp_path / "wider.toml"
     assert run("extract", str(saved), "-o", str(out)).exit_code == 0
     est = run_estimate(load_scenario(out), mc_samples=1000)
@@ -388,17 +395,8 @@ def test_a_side_s_sigma_typed_in_libreoffice_prices_the_job_the_command_line_pri
 
 @pytest.mark.libreoffice
 def test_verify_puts_a_broken_side_rule_at_its_cell(tmp_path):
-    require_libreoffice()
-    from tests.lo_edit import libreoffice_type
-
-    source = tmp_path / "sides.toml"
-    source.write_text(_uncertain_width(), encoding="utf-8")
-    built = tmp_path / "sides.xlsx"
-    build_workbook(load_scenario(source), 200).save(built)
     a_sigma = L.SIGMA_COL(L.input_row(0))
-    (saved,) = libreoffice_type(
-        [(built, tmp_path / "twice.xlsx", [(L.INPUTS_SHEET, a_sigma, "4000000")])]
-    )
+    _, saved = _typed_in_libreoffice(tmp_path, 200, a_sigma, "4000000")
     result = run("verify", str(saved))
     assert result.exit_code == 1
     first = next(line for line in result.output.splitlines() if line.startswith("  - "))

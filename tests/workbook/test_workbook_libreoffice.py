@@ -13,7 +13,7 @@ import openpyxl.worksheet.cell_range
 import pytest
 
 from photocost.boundary.recalc import libreoffice_recalculate, read_values
-from photocost.core.catalogue import OUTPUTS
+from photocost.core.catalogue import INPUTS, OUTPUTS
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_workbook
 from photocost.workbook.fingerprint import fingerprint
@@ -173,8 +173,11 @@ def test_libreoffice_computes_every_trial_cell(recalculated):
         isinstance(v, (int, float)) for row in rows for v in row[:columns] if v is not None
     )
     n_column = L.TRIAL_OUTPUT_FIRST_COL + [s.symbol for s in OUTPUTS].index("N") - 1
-    # N is blank without monumentation (Ada County has none): every other cell is a number
-    assert numbers == 1000 * (columns - 1)
+    # N is blank without monumentation (Ada County has none), and the room of the inputs
+    # beyond the 37 (its uniform and draw columns) is empty for a job that states none:
+    # every other cell is a number
+    unused = 2 * (L.PRICED_ROOM - len(INPUTS))
+    assert unused == 4 and numbers == 1000 * (columns - 1 - unused)
     assert all(row[n_column] is None for row in rows)
 
 
