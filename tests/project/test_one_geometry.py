@@ -296,12 +296,17 @@ def test_an_uncertain_side_is_an_input_of_its_own():
     assert job.sigmas["BLOCK_W"] == pytest.approx(91.44)
     # a block without a sigma on either side is the block as before: no input added
     assert parse_scenario(US_JOB.read_text(encoding="utf-8")).extensions == {}
+    # a side's sigma of 0 keeps it an input (a sigma to edit): the job prices as without
+    exact = parse_scenario(_uncertain_width().replace("sigma = 300", "sigma = 0"))
+    assert exact.extensions["BLOCK_W"].sigma == 0
+    plain = parse_scenario(US_JOB.read_text(encoding="utf-8").replace("sigma = 949", "sigma = 0"))
+    assert run_estimate(exact).budget.sigma == pytest.approx(run_estimate(plain).budget.sigma)
 
 
 def test_the_size_is_uncertain_once():
     with pytest.raises(InputError) as caught:
         parse_scenario(_uncertain_width(sigma_a="949"))
-    assert "A.sigma = 949: with the block's sides uncertain" in str(caught.value)
+    assert "A.sigma = 949: with the block's sides inputs of their own" in str(caught.value)
     assert "give A sigma = 0 (it would count twice)" in str(caught.value)
 
 
@@ -309,6 +314,7 @@ def test_the_size_is_uncertain_once():
     ("side", "words"),
     [
         ('{ value = 3900, sigmma = 300, unit = "ft" }', "block.width.sigmma = 300: unknown key"),
+        ('{ value = 3900, sigam = 300, unit = "ft" }', "(did you mean sigma?)"),
         ('{ value = 3900, sigma = -30, unit = "ft" }', "block.width.sigma = "),
         ('{ value = 3900, sigma = 300, unit = "ft", distribution = "uniform" }',
          "block.width.distribution"),
@@ -391,6 +397,35 @@ def test_a_side_s_sigma_typed_in_libreoffice_prices_the_job_the_command_line_pri
     assert est.budget.sigma > run_estimate(load_scenario(source)).budget.sigma
     verified = run("verify", str(saved))
     assert verified.exit_code == 0, verified.output  # an honest edit
+
+
+@pytest.mark.libreoffice
+def test_a_side_s_sigma_typed_to_zero_keeps_the_workbook_the_model(tmp_path):
+    # a user takes the width's uncertainty out: the same workbook, its sigma that of the job
+    # with exact sides, verified clean and extracted
+    width = L.SIGMA_COL(L.BLOCK_ROWS["width"])
+    _, saved = _typed_in_libreoffice(tmp_path, 200, width, "0")
+    verified = run("verify", str(saved))
+    assert verified.exit_code == 0, verified.output
+    out = tmp_path / "exact.toml"
+    assert run("extract", str(saved), "-o", str(out)).exit_code == 0
+    est = run_estimate(load_scenario(out))
+    assert est.scenario.extensions["BLOCK_W"].sigma == 0 and est.budget.shares["BLOCK_W"] == 0
+    wb = openpyxl.load_workbook(saved, data_only=True)
+    sheet, cell = L.SIGMA_CELL
+    assert float(wb[sheet][cell].value) == pytest.approx(est.budget.sigma, rel=1e-9)
+
+
+def test_a_s_sigma_is_locked_beside_the_sides(tmp_path):
+    # A's uncertainty is its sides': its sigma cell is no yellow cell to type into
+    scenario = parse_scenario(_uncertain_width())
+    ws = build_workbook(scenario, 0)[L.INPUTS_SHEET]
+    a_sigma = ws[L.SIGMA_COL(L.input_row(0))]
+    assert a_sigma.value == 0 and a_sigma.protection.locked
+    width_sigma = ws[L.SIGMA_COL(L.BLOCK_ROWS["width"])]
+    assert width_sigma.value == pytest.approx(300 * FOOT) and not width_sigma.protection.locked
+    plain = build_workbook(load_scenario(US_JOB), 0)[L.INPUTS_SHEET]
+    assert not plain[L.SIGMA_COL(L.input_row(0))].protection.locked  # A's, without them
 
 
 @pytest.mark.libreoffice

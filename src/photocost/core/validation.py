@@ -48,8 +48,9 @@ def validate_inputs(
 #: why A takes no sigma when a block's side has one (a rule between inputs: the scenario
 #: refuses it, the add-in too, and verify puts it at A's sigma cell)
 SIZE_ONCE = (
-    "with the block's sides uncertain (a sigma or a distribution on its length or width), the "
-    "block's size is uncertain through them: give A sigma = 0 (it would count twice)"
+    "with the block's sides inputs of their own (a sigma, 0 too, or a distribution on its "
+    "length or width), the block's size is uncertain through them: give A sigma = 0 (it "
+    "would count twice)"
 )
 
 

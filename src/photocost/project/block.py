@@ -115,7 +115,7 @@ def _dimension(key: str, raw: Any, problems: list[Problem]) -> tuple[float, str 
     unit = None
     if isinstance(raw, Mapping):
         if not any(k in raw for k in UNCERTAINTY_KEYS):  # else read as an input, keys and all
-            unknown_keys(f"block.{key}", raw, ("value", "unit"), problems)
+            unknown_keys(f"block.{key}", raw, ("value", "unit", *UNCERTAINTY_KEYS), problems)
         raw, unit = raw.get("value", raw.get("p50")), raw.get("unit")
     elif isinstance(raw, str) and (typed := _TYPED.match(raw)):
         raw, unit = float(typed.group(1).replace(",", "")), typed.group(2)

@@ -106,7 +106,10 @@ def _difference(name: str, against: str, base: Estimate, alternative: Estimate) 
     # the shared uniform: one percentile for both plans (an input beyond the 37 that only the
     # alternative states, a block's side, drawn from the same variable in it)
     target, drawn = ranks(d), {**alternative.trials().percentiles, **base.trials().percentiles}
-    found = {s: rank_correlation(drawn[s][both], target) for s in drawn}
+    moving = {s for est in (base, alternative) for s, sd in est.scenario.job.sigmas.items() if sd}
+    found = {  # an input that moves in neither plan drives nothing (its uniform is noise)
+        s: rank_correlation(drawn[s][both], target) for s in drawn if s in moving
+    }
     varied = {s: r for s, r in found.items() if r == r}  # an input that does not vary: none
     drivers = {s: varied[s] for s in by_size(varied)[:DRIVERS]}
     p10, p50, p90 = (float(v) for v in np.percentile(d, (10, 50, 90))) if d.size else (np.nan,) * 3

@@ -20,6 +20,7 @@ from typing import Any
 from ..core.catalogue import INPUT_SYMBOLS
 from ..core.draws import Group
 from ..core.errors import Problem
+from ..core.model import SIDES
 from ..core.validation import brief, control_character, unknown_rule
 from .fields import unknown_keys
 
@@ -29,6 +30,13 @@ __all__ = ["MAX_GROUPS", "MAX_NAME", "read_correlation"]
 MAX_GROUPS = 8
 #: the longest group name (a label on the Inputs sheet)
 MAX_NAME = 40
+
+
+#: why a block's side is in no group
+_SIDE_ALONE = (
+    "a block's side is drawn alone: a group moves inputs of the paper's 37 together "
+    "(a side's uncertainty is its own sigma or distribution, in [block])"
+)
 
 
 def read_correlation(raw: Any, problems: list[Problem]) -> tuple[Group, ...]:
@@ -85,7 +93,9 @@ def _read_group(name: str, entry: Any, problems: list[Problem]) -> Group | None:
         members = []
     else:
         for symbol in members:
-            if symbol not in INPUT_SYMBOLS:
+            if symbol in SIDES:  # an input beyond the 37: drawn alone, from its own variable
+                problems.append(Problem(f"{where}.inputs", symbol, _SIDE_ALONE))
+            elif symbol not in INPUT_SYMBOLS:
                 problems.append(Problem(f"{where}.inputs", symbol, unknown_rule(symbol)))
         if len(set(members)) != len(members):
             problems.append(Problem(f"{where}.inputs", members, "names an input twice"))

@@ -285,10 +285,10 @@ _SIDES = {"length": "BLOCK_L", "width": "BLOCK_W"}
 
 
 def _uncertain_sides(raw: Any, block: Block, problems: list[Problem]) -> dict[str, InputValue]:
-    """The block's sides when either is given with a sigma or a distribution: both inputs of
-    their own (BLOCK_L, BLOCK_W, in m; an uncertain one read as any input is, its problems
-    named by the side's key; the other exact); none when neither is uncertain, which is the
-    block as before."""
+    """The block's sides when either is given as an input is, with a sigma (0 too: a sigma
+    to edit in the workbook) or a distribution: both inputs of their own (BLOCK_L, BLOCK_W,
+    in m; such a side read as any input is, its problems named by the side's key; the other
+    exact); none when neither is, which is the block as before."""
     if not block.given or not isinstance(raw, Mapping):
         return {}
     sides: dict[str, InputValue] = {}
@@ -305,8 +305,11 @@ def _uncertain_sides(raw: Any, block: Block, problems: list[Problem]) -> dict[st
         ]
         if parsed is not None:  # the side's metres as the block holds them, to the last bit
             sides[symbol] = replace(parsed, value=metres)
-    uncertain = any(e.sigma or not e.spread.is_normal for e in sides.values())
-    return sides if uncertain else {}
+    stated = any(
+        isinstance(raw.get(k), Mapping) and any(u in raw[k] for u in UNCERTAINTY_KEYS)
+        for k in _SIDES
+    )
+    return sides if stated else {}
 
 
 #: the tables a scenario may hold

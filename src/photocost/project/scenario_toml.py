@@ -88,10 +88,14 @@ def scenario_toml(scenario: Scenario) -> str:
     lines += [f"{k} = {_toml_value(v)}" for k, v in bid.items()]
     if scenario.block.given:
         lines += ["", "[block]"]
+        sides = scenario.extensions
+        uncertain = {s for s, e in sides.items() if e.sigma or not e.spread.is_normal}
         for key, symbol in (("length", "BLOCK_L"), ("width", "BLOCK_W")):
-            side = scenario.extensions.get(symbol)  # an uncertain side: written as an input
-            exact = side is None or (not side.sigma and side.spread.is_normal)
-            value = _block_value(scenario.block, key) if exact else _entry(symbol, side)
+            # a side of its own written as an input (an exact one too when neither is
+            # uncertain, so that the sides stay inputs: their sigmas 0, to edit)
+            side = sides.get(symbol)
+            plain = side is None or (uncertain and symbol not in uncertain)
+            value = _block_value(scenario.block, key) if plain else _entry(symbol, side)
             lines.append(f"{key} = {value}")
         lines.append(f"strips = {_toml_value(scenario.block.strips)}")
     lines += ["", "[inputs]"]

@@ -151,7 +151,8 @@ def _input_row(
     if area:
         live(ws, value_ref, f"={L.BLOCK_NAMES['length']}*{L.BLOCK_NAMES['width']}", entry.value)
         ws[L.INPUT_COLUMNS.meaning(row)] = (
-            "project area: the block's length × width (below), uncertain through its sides"
+            "project area: the block's length × width (below), uncertain through its sides "
+            "(its sigma 0)"
             if scenario.extensions
             else "project area: the block's length × width (below); its sigma is editable"
         )
@@ -175,7 +176,8 @@ def _input_row(
     if not area:  # a block's area follows its length and width
         editable(ws[value_ref])
         ws.add_data_validation(_validation(spec, value_ref))
-    if not stated:
+    sized = area and bool(scenario.extensions)  # uncertain through its sides: 0, locked
+    if not stated and not sized:
         editable(ws[sigma_ref])
         sigma_dv.add(sigma_ref)
     define(wb, spec.excel_name, L.INPUTS_SHEET, value_ref)
@@ -225,9 +227,7 @@ def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate, sigma_dv: DataValida
     }
     for key in ("length", "width"):
         if L.BLOCK_NAMES[key] in sides:
-            meanings[key] = (
-                f"the block's {key}, uncertain: its sigma beside it (A is length × width)"
-            )
+            meanings[key] = f"the block's {key}, an input of its own: its sigma beside it"
     for key, row in L.BLOCK_ROWS.items():
         cell = ws[L.VALUE_COL(row)]
         ws[L.INPUT_COLUMNS.symbol(row)] = key
