@@ -6,7 +6,7 @@ import re
 
 import pytest
 
-from photocost.core.errors import ScenarioFileError
+from photocost.core.errors import InputError, ScenarioFileError
 from photocost.project.scenario import parse_scenario, template_path
 
 from ..conftest import run
@@ -129,3 +129,22 @@ def test_a_huge_integer_is_a_one_line_refusal(tmp_path, digits, words):
     result = run("estimate", str(path))
     assert result.exit_code != 0 and "Traceback" not in result.output
     assert words in result.output and len(result.output) < 400
+
+
+@pytest.mark.parametrize(
+    ("entry", "words"),
+    [  # the model's number the rule is about, and the number as the person typed it
+        ('R = { value = 35, sigma = -5, unit = "mph" }',
+         "R.sigma = -8.04672: must be a finite number ≥ 0 and at most 1e+12 (typed as -5 mph)"),
+        ('PPT = { value = 150, sigma = 4, unit = "%" }', "PPT = 1.5: must be between 0 and 1"),
+    ],
+)  # fmt: skip
+def test_a_refused_number_typed_in_a_unit_is_shown_as_typed(entry, words):
+    symbol = entry.split(" ", 1)[0]
+    text = re.sub(rf"^{symbol} = \{{[^}}]*\}}", entry, ADA, count=1, flags=re.M)
+    assert entry in text
+    with pytest.raises(InputError) as caught:
+        parse_scenario(text)
+    message = str(caught.value)
+    assert words in message and "(typed as " in message
+    assert f"{-5 * 1.609344:g}" == "-8.04672"  # the international mile, by hand

@@ -381,8 +381,15 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
             except UnitError as exc:
                 problems.append(Problem(f"{symbol}.unit", unit, str(exc)))
                 return None
+    checked = len(problems)
     value = check_value(symbol, raw_value, problems)
     sigma = check_sigma(symbol, raw_sigma, problems)
+    if unit is not None:  # each refused number in the model's unit, and as typed
+        typed = {
+            symbol: entry.get("value", entry.get("p50")),
+            f"{symbol}.sigma": entry.get("sigma"),
+        }
+        problems[checked:] = [_as_typed(p, typed, unit, symbol) for p in problems[checked:]]
     spread = _read_spread(symbol, kind, raw_spread, problems)
     source = entry.get("source")
     if source is not None and source not in _SOURCES:
@@ -406,6 +413,15 @@ def _read_input(symbol: str, entry: Any, problems: list[Problem]) -> InputValue 
     if stated:
         sigma = standard_deviation(spec, value, sigma, spread)
     return InputValue(value, sigma, source, note, unit, spread)
+
+
+def _as_typed(problem: Problem, typed: Mapping[str, Any], unit: str, symbol: str) -> Problem:
+    """``problem`` about a number typed in ``unit`` (the model's number, which its rule is
+    about), saying how it was typed: "R.sigma = -8.04672: … (typed as -5 mph)"."""
+    number = typed.get(problem.input)
+    if not _is_number(number) or not _is_number(problem.value):
+        return problem
+    return replace(problem, rule=f"{problem.rule} (typed as {number:g} {unit})")
 
 
 def _median(symbol: str, kind: str, value: Any, p50: Any, problems: list[Problem]) -> Any:
