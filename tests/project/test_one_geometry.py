@@ -424,6 +424,7 @@ def test_a_s_sigma_is_locked_beside_the_sides(tmp_path):
     assert a_sigma.value == 0 and a_sigma.protection.locked
     width_sigma = ws[L.SIGMA_COL(L.BLOCK_ROWS["width"])]
     assert width_sigma.value == pytest.approx(300 * FOOT) and not width_sigma.protection.locked
+    assert ws[L.INPUT_COLUMNS.range(L.BLOCK_ROWS["width"])].value == "must be > 0"
     plain = build_workbook(load_scenario(US_JOB), 0)[L.INPUTS_SHEET]
     assert not plain[L.SIGMA_COL(L.input_row(0))].protection.locked  # A's, without them
 

@@ -8,7 +8,7 @@ from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import INPUTS, InputSpec
+from ..core.catalogue import INPUTS, InputSpec, input_spec
 from ..core.distributions import STATED
 from ..core.plausibility import PLAUSIBLE, PREFIX, broken_text
 from ..core.validation import LIMITS_RULE, MAX_MAGNITUDE, MIN_POSITIVE
@@ -263,8 +263,10 @@ def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate, sigma_dv: DataValida
 def _side_sigma(
     wb: Workbook, ws: Worksheet, row: int, name: str, entry: InputValue, sigma_dv: DataValidation
 ) -> None:
-    """An uncertain side's sigma, in m as its value is: editable and named as an input's
-    (computed, locked, for a distribution that states its own numbers: spread_cells)."""
+    """A side's sigma as an input of its own, in m as its value is: editable and named as an
+    input's (computed, locked, for a distribution that states its own numbers: spread_cells),
+    its valid range beside it."""
+    ws[L.INPUT_COLUMNS.range(row)] = input_spec(name).rule
     cell = ws[L.SIGMA_COL(row)]
     cell.value = entry.sigma
     cell.number_format = COUNT if entry.unit is None else magnitude_format(entry.sigma)
