@@ -43,7 +43,7 @@ def test_estimate_json_shape():
     result = run("estimate", "--json")
     assert result.exit_code == 0
     data = json.loads(result.output)
-    assert set(data) == {"outputs", "sigma", "contributions", "warnings"}
+    assert set(data) == {"outputs", "sigma", "contributions", "partials", "units", "warnings"}
     assert list(data["outputs"]) == list(OUTPUT_SYMBOLS)
     assert data["outputs"]["N"] is None  # undefined without monumentation
     assert round(data["outputs"]["TPCOST"]) == 127_754
@@ -51,6 +51,12 @@ def test_estimate_json_shape():
     assert list(data["contributions"]) == list(INPUT_SYMBOLS)
     assert sum(data["contributions"].values()) == pytest.approx(100)
     assert data["warnings"] == []
+    # the model's units and the partials per them, as the report says --json gives them:
+    # ∂TPCOST/∂CCP is [5]'s 1.24·NPPC·NPM by hand (CCP enters TPCOST only there)
+    assert data["units"]["inputs"]["A"] == "m²" and data["units"]["outputs"]["TPCOST"] == "$"
+    assert list(data["partials"]) == list(INPUT_SYMBOLS)
+    by_hand = 1.24 * data["outputs"]["NPPC"] * 1.0  # Ada County's NPM = 1 copy
+    assert data["partials"]["CCP"] == pytest.approx(by_hand, rel=1e-6)
 
 
 def test_estimate_monte_carlo_is_reproducible():

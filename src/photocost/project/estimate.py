@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
 from ..core.calibration import PRICED, priced_error_budget
-from ..core.catalogue import COMPONENTS, OUTPUT_SYMBOLS, TASKS
+from ..core.catalogue import COMPONENTS, OUTPUT_SYMBOLS, TASKS, input_spec, output_spec
 from ..core.limits import ValidityWarning, limit_warnings, metres
 from ..core.model import continuous, evaluate
 from ..core.montecarlo import (
@@ -160,6 +160,13 @@ class Estimate:
             "outputs": {k: _json_number(self.outputs[k]) for k in OUTPUT_SYMBOLS},
             "sigma": _json_number(self.sigma),
             "contributions": {c.symbol: _json_number(c.share) for c in self.budget.contributions},
+            # ∂TPCOST/∂x in the model's units, which the report's text names (it gives them
+            # per the unit typed)
+            "partials": {c.symbol: _json_number(c.partial) for c in self.budget.contributions},
+            "units": {
+                "inputs": {c.symbol: input_spec(c.symbol).unit for c in self.budget.contributions},
+                "outputs": {k: output_spec(k).unit for k in OUTPUT_SYMBOLS},
+            },
             "warnings": self.warning_texts(),
         }
         if self.priced_budget is not None:
