@@ -285,14 +285,18 @@ INPUT_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in INPUTS)
 #: Inputs beyond the paper's 37, each a job's only when it states it. The block's sides, when
 #: they carry an uncertainty of their own (docs/model.md, "Blocks"): the area A is then their
 #: product and the block's aspect their ratio, in the model, the routine and every trial.
-BLOCK_SIDES: tuple[InputSpec, ...] = (
-    _positive("BLOCK_L", "block length along the flight lines", "m", "distance"),
-    _positive("BLOCK_W", "block width across the flight lines", "m", "distance"),
+#: the block's sides by their ``[block]`` key, as the model's inputs
+SIDES = {"length": "BLOCK_L", "width": "BLOCK_W"}
+BLOCK_SIDES: tuple[InputSpec, ...] = tuple(
+    _positive(symbol, f"block {key} {where} the flight lines", "m", "distance")
+    for (key, symbol), where in zip(SIDES.items(), ("along", "across"), strict=True)
 )
 EXTENSIONS: tuple[InputSpec, ...] = BLOCK_SIDES
-_BY_SYMBOL = {spec.symbol: spec for spec in (*INPUTS, *EXTENSIONS)}
+#: every input a job may price, in catalogue order: the paper's 37, then the extensions
+EVERY_INPUT: tuple[InputSpec, ...] = (*INPUTS, *EXTENSIONS)
+_BY_SYMBOL = {spec.symbol: spec for spec in EVERY_INPUT}
 #: each input's number in the catalogue: the paper's 1-37, then the extensions from 38
-_VARIABLE = {spec.symbol: k for k, spec in enumerate((*INPUTS, *EXTENSIONS), start=1)}
+_VARIABLE = {spec.symbol: k for k, spec in enumerate(EVERY_INPUT, start=1)}
 
 
 def input_spec(symbol: str) -> InputSpec:
@@ -586,12 +590,10 @@ from typing import Any
 import numpy as np
 
 
+
 #: a count of photo bases or strip spacings is rounded to this many decimals, then up: 3.0000000001
 #: spacings (floating-point noise in 3·L/G) are 3, not 4 (the flight plan's rule, HR-342)
 COUNT_DECIMALS = 9
-#: the block's sides as inputs of their own (the catalogue's BLOCK_SIDES): where a job states
-#: them, A is their product and the block's aspect their ratio
-SIDES = ("BLOCK_L", "BLOCK_W")
 
 
 @dataclass(frozen=True)
@@ -627,14 +629,14 @@ def continuous(shape: Shape | None, x: Mapping[str, Any]) -> Shape | None:
 
 def _size(x: Mapping[str, Any], shape: Shape | None) -> tuple[Any, Any]:
     """The area the model prices and the aspect it lays the block out with: A and the
-    block's shape; where the job states the block's sides (:data:`SIDES`), their product and
-    their ratio (so a side moved in a step or a trial moves both)."""
-    stated = [side in x for side in SIDES]
+    block's shape; where the job states the block's sides (the catalogue's ``SIDES``), their
+    product and their ratio (so a side moved in a step or a trial moves both)."""
+    stated = [side in x for side in SIDES.values()]
     if not any(stated):
         return x["A"], None if shape is None else shape.aspect
     if shape is None or not all(stated):
         raise ValueError("the block's sides (BLOCK_L and BLOCK_W, both) need a block to lay out")
-    length, width = x[SIDES[0]], x[SIDES[1]]
+    length, width = x[SIDES["length"]], x[SIDES["width"]]
     return length * width, length / width
 
 
@@ -713,7 +715,7 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
 
     ``shape``: the block laid out as a rectangle (:class:`Shape`); ``None``, the paper's
     square, gives the paper's equations as printed. With the block's sides in ``x``
-    (:data:`SIDES`) the area is their product and the aspect their ratio. Returns every
+    (the catalogue's ``SIDES``) the area is their product and the aspect their ratio. Returns every
     intermediate and the total, keyed by acronym, in the paper's order.
     """
     (A, aspect), AE, SD, NSI, NSJ = _size(x, shape), x["AE"], x["SD"], x["NSI"], x["NSJ"]
@@ -2489,8 +2491,8 @@ def sample_inputs(
         else:
             draw = quantile(input_spec(symbol), value, sigma, spread, draw)
         samples[symbol] = draw
-    if SIDES[0] in samples:  # the block's sides stated: each trial's area is their product
-        samples["A"] = samples[SIDES[0]] * samples[SIDES[1]]
+    if SIDES["length"] in samples:  # the block's sides stated: each trial's area their product
+        samples["A"] = samples[SIDES["length"]] * samples[SIDES["width"]]
     return samples
 
 
@@ -2791,18 +2793,14 @@ def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict, 
     return x, s, shape
 
 
-#: a block row's side as the model's input of its own (the catalogue's BLOCK_SIDES)
-SIDE_ROWS = dict(zip(("length", "width"), SIDES, strict=True))
-
-
 def _sides(block: dict[str, dict[str, Any]], shape: Shape | None, x: dict, s: dict) -> None:
     """The block's sides into ``x`` and ``s`` as inputs of their own where a side's row has a
     sigma (the Inputs sheet gives one to each side of a job that states them), as the
     scenario reads them: both, the other's sigma 0 when blank; A's sigma must then be 0."""
     sigmas = block.get("sigmas", {})
-    if shape is None or all(sigmas.get(k) in (None, "") for k in SIDE_ROWS):
+    if shape is None or all(sigmas.get(k) in (None, "") for k in SIDES):
         return
-    for key, symbol in SIDE_ROWS.items():
+    for key, symbol in SIDES.items():
         sigma = sigmas.get(key)
         sigma = 0.0 if sigma in (None, "") else sigma
         if isinstance(sigma, bool) or not isinstance(sigma, (int, float)) or not sigma >= 0:
@@ -2836,7 +2834,7 @@ def _draws(symbols: Any, values: dict, sigmas: dict, distributions: Any, groups:
     spreads, members = {}, {}
     for name, (kind, *numbers, group) in zip(names, rows, strict=True):
         key = str(name).strip() if name else ""
-        symbol = SIDE_ROWS.get(key.lower()) or _symbol(key)  # a side of its own: its distribution
+        symbol = SIDES.get(key.lower()) or _symbol(key)  # a side of its own: its distribution
         if symbol not in values:
             continue  # a blank row, or the block's
         if group not in (None, ""):

@@ -19,14 +19,14 @@ import sys
 from collections.abc import Callable
 from typing import Any
 
-from ..core.catalogue import INPUTS, OUTPUTS, input_spec
+from ..core.catalogue import INPUTS, OUTPUTS, SIDES, input_spec
 from ..core.distributions import KINDS, STATED, Spread, check_spread, standard_deviation
 from ..core.draws import Draws, Group
 from ..core.errors import InputError, LocatedError, PhotocostError, Problem
 from ..core.hdr import MAX_SEED, MAX_TRIAL
 from ..core.job import Job
 from ..core.limits import limit_warnings
-from ..core.model import SIDES, Shape, evaluate
+from ..core.model import Shape, evaluate
 from ..core.montecarlo import DEFAULT_SEED, monte_carlo
 from ..core.uncertainty import DEFAULT_DELTA, model_error_budget
 from ..core.validation import SIZE_ONCE, checked_inputs
@@ -150,18 +150,14 @@ def _inputs(symbols: Any, values: Any, sigmas: Any = None) -> tuple[dict, dict, 
     return x, s, shape
 
 
-#: a block row's side as the model's input of its own (the catalogue's BLOCK_SIDES)
-SIDE_ROWS = dict(zip(("length", "width"), SIDES, strict=True))
-
-
 def _sides(block: dict[str, dict[str, Any]], shape: Shape | None, x: dict, s: dict) -> None:
     """The block's sides into ``x`` and ``s`` as inputs of their own where a side's row has a
     sigma (the Inputs sheet gives one to each side of a job that states them), as the
     scenario reads them: both, the other's sigma 0 when blank; A's sigma must then be 0."""
     sigmas = block.get("sigmas", {})
-    if shape is None or all(sigmas.get(k) in (None, "") for k in SIDE_ROWS):
+    if shape is None or all(sigmas.get(k) in (None, "") for k in SIDES):
         return
-    for key, symbol in SIDE_ROWS.items():
+    for key, symbol in SIDES.items():
         sigma = sigmas.get(key)
         sigma = 0.0 if sigma in (None, "") else sigma
         if isinstance(sigma, bool) or not isinstance(sigma, (int, float)) or not sigma >= 0:
@@ -195,7 +191,7 @@ def _draws(symbols: Any, values: dict, sigmas: dict, distributions: Any, groups:
     spreads, members = {}, {}
     for name, (kind, *numbers, group) in zip(names, rows, strict=True):
         key = str(name).strip() if name else ""
-        symbol = SIDE_ROWS.get(key.lower()) or _symbol(key)  # a side of its own: its distribution
+        symbol = SIDES.get(key.lower()) or _symbol(key)  # a side of its own: its distribution
         if symbol not in values:
             continue  # a blank row, or the block's
         if group not in (None, ""):

@@ -16,11 +16,13 @@ from dataclasses import dataclass
 __all__ = [
     "BLOCK_SIDES",
     "COMPONENTS",
+    "EVERY_INPUT",
     "EXTENSIONS",
     "INPUTS",
     "INPUT_SYMBOLS",
     "OUTPUTS",
     "OUTPUT_SYMBOLS",
+    "SIDES",
     "TASKS",
     "InputSpec",
     "OutputSpec",
@@ -170,14 +172,18 @@ INPUT_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in INPUTS)
 #: Inputs beyond the paper's 37, each a job's only when it states it. The block's sides, when
 #: they carry an uncertainty of their own (docs/model.md, "Blocks"): the area A is then their
 #: product and the block's aspect their ratio, in the model, the routine and every trial.
-BLOCK_SIDES: tuple[InputSpec, ...] = (
-    _positive("BLOCK_L", "block length along the flight lines", "m", "distance"),
-    _positive("BLOCK_W", "block width across the flight lines", "m", "distance"),
+#: the block's sides by their ``[block]`` key, as the model's inputs
+SIDES = {"length": "BLOCK_L", "width": "BLOCK_W"}
+BLOCK_SIDES: tuple[InputSpec, ...] = tuple(
+    _positive(symbol, f"block {key} {where} the flight lines", "m", "distance")
+    for (key, symbol), where in zip(SIDES.items(), ("along", "across"), strict=True)
 )
 EXTENSIONS: tuple[InputSpec, ...] = BLOCK_SIDES
-_BY_SYMBOL = {spec.symbol: spec for spec in (*INPUTS, *EXTENSIONS)}
+#: every input a job may price, in catalogue order: the paper's 37, then the extensions
+EVERY_INPUT: tuple[InputSpec, ...] = (*INPUTS, *EXTENSIONS)
+_BY_SYMBOL = {spec.symbol: spec for spec in EVERY_INPUT}
 #: each input's number in the catalogue: the paper's 1-37, then the extensions from 38
-_VARIABLE = {spec.symbol: k for k, spec in enumerate((*INPUTS, *EXTENSIONS), start=1)}
+_VARIABLE = {spec.symbol: k for k, spec in enumerate(EVERY_INPUT, start=1)}
 
 
 def input_spec(symbol: str) -> InputSpec:

@@ -19,14 +19,13 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["COUNT_DECIMALS", "SIDES", "Shape", "continuous", "evaluate", "whole_count"]
+from .catalogue import SIDES
+
+__all__ = ["COUNT_DECIMALS", "Shape", "continuous", "evaluate", "whole_count"]
 
 #: a count of photo bases or strip spacings is rounded to this many decimals, then up: 3.0000000001
 #: spacings (floating-point noise in 3·L/G) are 3, not 4 (the flight plan's rule, HR-342)
 COUNT_DECIMALS = 9
-#: the block's sides as inputs of their own (the catalogue's BLOCK_SIDES): where a job states
-#: them, A is their product and the block's aspect their ratio
-SIDES = ("BLOCK_L", "BLOCK_W")
 
 
 @dataclass(frozen=True)
@@ -62,14 +61,14 @@ def continuous(shape: Shape | None, x: Mapping[str, Any]) -> Shape | None:
 
 def _size(x: Mapping[str, Any], shape: Shape | None) -> tuple[Any, Any]:
     """The area the model prices and the aspect it lays the block out with: A and the
-    block's shape; where the job states the block's sides (:data:`SIDES`), their product and
-    their ratio (so a side moved in a step or a trial moves both)."""
-    stated = [side in x for side in SIDES]
+    block's shape; where the job states the block's sides (the catalogue's ``SIDES``), their
+    product and their ratio (so a side moved in a step or a trial moves both)."""
+    stated = [side in x for side in SIDES.values()]
     if not any(stated):
         return x["A"], None if shape is None else shape.aspect
     if shape is None or not all(stated):
         raise ValueError("the block's sides (BLOCK_L and BLOCK_W, both) need a block to lay out")
-    length, width = x[SIDES[0]], x[SIDES[1]]
+    length, width = x[SIDES["length"]], x[SIDES["width"]]
     return length * width, length / width
 
 
@@ -148,7 +147,7 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
 
     ``shape``: the block laid out as a rectangle (:class:`Shape`); ``None``, the paper's
     square, gives the paper's equations as printed. With the block's sides in ``x``
-    (:data:`SIDES`) the area is their product and the aspect their ratio. Returns every
+    (the catalogue's ``SIDES``) the area is their product and the aspect their ratio. Returns every
     intermediate and the total, keyed by acronym, in the paper's order.
     """
     (A, aspect), AE, SD, NSI, NSJ = _size(x, shape), x["AE"], x["SD"], x["NSI"], x["NSJ"]

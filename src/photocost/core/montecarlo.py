@@ -42,14 +42,14 @@ from typing import Any
 import numpy as np
 
 from .calibration import PRICED
-from .catalogue import input_spec, variable
+from .catalogue import SIDES, input_spec, variable
 from .distributions import NORMAL, Spread, quantile, spread_mass
 from .draws import FACTOR_VARIABLE, copula
 from .errors import SamplingError
 from .hdr import MAX_SEED, MAX_TRIAL, TrialBlock
 from .job import Job
 from .limits import MONUMENT_DAY_RULE, monument_day_broken
-from .model import SIDES, evaluate
+from .model import evaluate
 from .normal import inv_cdf
 
 __all__ = [
@@ -246,8 +246,8 @@ def sample_inputs(
         else:
             draw = quantile(input_spec(symbol), value, sigma, spread, draw)
         samples[symbol] = draw
-    if SIDES[0] in samples:  # the block's sides stated: each trial's area is their product
-        samples["A"] = samples[SIDES[0]] * samples[SIDES[1]]
+    if SIDES["length"] in samples:  # the block's sides stated: each trial's area their product
+        samples["A"] = samples[SIDES["length"]] * samples[SIDES["width"]]
     return samples
 
 

@@ -35,6 +35,7 @@ __all__ = [
     "STRIP_RULES",
     "UNCERTAINTY_KEYS",
     "Block",
+    "as_input",
     "block_area",
     "in_unit",
     "mismatch",
@@ -48,6 +49,12 @@ STRIP_RULES = ("whole", "paper")
 #: a side's keys beyond its value and unit that make it an uncertain input of its own
 #: (BLOCK_L, BLOCK_W: read as any input is, its sigma and distribution in the side's unit)
 UNCERTAINTY_KEYS = ("sigma", "distribution", "p50", *NUMBERS)
+
+
+def as_input(raw: Any) -> bool:
+    """Whether a side is given as an input is: a table with a sigma or a distribution's key
+    (then read by the input reader, keys and all)."""
+    return isinstance(raw, Mapping) and any(k in raw for k in UNCERTAINTY_KEYS)
 
 
 @dataclass(frozen=True)
@@ -114,7 +121,7 @@ def _dimension(key: str, raw: Any, problems: list[Problem]) -> tuple[float, str 
     """Side ``key`` in m, and the unit it was typed in (None: m); None when it does not read."""
     unit = None
     if isinstance(raw, Mapping):
-        if not any(k in raw for k in UNCERTAINTY_KEYS):  # else read as an input, keys and all
+        if not as_input(raw):  # else read as an input, keys and all
             unknown_keys(f"block.{key}", raw, ("value", "unit", *UNCERTAINTY_KEYS), problems)
         raw, unit = raw.get("value", raw.get("p50")), raw.get("unit")
     elif isinstance(raw, str) and (typed := _TYPED.match(raw)):

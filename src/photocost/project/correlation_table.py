@@ -17,10 +17,9 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from ..core.catalogue import INPUT_SYMBOLS
+from ..core.catalogue import INPUT_SYMBOLS, SIDES
 from ..core.draws import Group
 from ..core.errors import Problem
-from ..core.model import SIDES
 from ..core.validation import brief, control_character, unknown_rule
 from .fields import unknown_keys
 
@@ -93,7 +92,7 @@ def _read_group(name: str, entry: Any, problems: list[Problem]) -> Group | None:
         members = []
     else:
         for symbol in members:
-            if symbol in SIDES:  # an input beyond the 37: drawn alone, from its own variable
+            if symbol in SIDES.values():  # beyond the 37: drawn alone, from its own variable
                 problems.append(Problem(f"{where}.inputs", symbol, _SIDE_ALONE))
             elif symbol not in INPUT_SYMBOLS:
                 problems.append(Problem(f"{where}.inputs", symbol, unknown_rule(symbol)))

@@ -114,8 +114,12 @@ class Estimate:
         on the block's continuous counts (core.uncertainty); worked out once."""
         return self.once("stepped outputs", self._stepped_outputs)
 
+    def input_values(self) -> dict[str, float]:
+        """The job's input values (the 37, then the extensions it states), worked out once."""
+        return self.once("values", lambda: dict(self.scenario.job.values))
+
     def _stepped_outputs(self) -> dict[str, dict[str, float]]:
-        x = self.scenario.job.values  # the 37, and the extensions the job states
+        x = self.input_values()
         points = stepped_inputs(x, self.budget.delta)
         shape = continuous(self.scenario.block.shape, x)
         return {s: {k: float(v) for k, v in evaluate(x, shape).items()} for s, x in points.items()}
@@ -123,13 +127,13 @@ class Estimate:
     def smooth_outputs(self) -> dict[str, float]:
         """Every output at the inputs on the block's continuous counts: the point the error
         routine's partials start from (the outputs themselves without a block)."""
-        x = self.scenario.job.values
+        x = self.input_values()
         smooth = continuous(self.scenario.block.shape, x)
         return {k: float(v) for k, v in evaluate(x, smooth).items()}
 
     def outputs_with(self, symbol: str, value: float) -> dict[str, float]:
         """Every output with one input moved to ``value`` (the others at theirs)."""
-        x = {**self.scenario.job.values, symbol: value}
+        x = {**self.input_values(), symbol: value}
         return {k: float(v) for k, v in evaluate(x, self.scenario.block.shape).items()}
 
     def tornado(self) -> tuple[Swing, ...]:

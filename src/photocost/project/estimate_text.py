@@ -252,10 +252,10 @@ def _contribution_lines(est: Estimate) -> list[str]:
     lines = ["", "Contributions to the uncertainty of TPCOST, largest first"]
     header = f"  {'input':<48}{'value ± sigma':>30}  {'unit':<15}{'∂TPCOST/∂x':>14}{'share':>10}"
     lines.append(header)
-    at_zero = False
+    at_zero, entries = False, est.scenario.entries()
     for c in est.budget.ranked():
         spec = input_spec(c.symbol)
-        entry = est.scenario.entries()[c.symbol]
+        entry = entries[c.symbol]
         value, sigma, unit, partial = _as_typed(c.symbol, entry, c.sigma, c.partial)
         shown = f"{number(value)} ± {number(sigma)}"
         # at a zero input the routine steps by delta itself: a jump, not a derivative
@@ -270,7 +270,7 @@ def _contribution_lines(est: Estimate) -> list[str]:
             "  — an input at 0 has no relative step: its partial would be the jump over a step",
             "    of delta in its own unit (TSM = 0 switches monumentation off), so none is shown",
         ]
-    typed = [s for s, e in est.scenario.entries().items() if e.unit is not None]
+    typed = [s for s, e in entries.items() if e.unit is not None]
     if typed:
         lines += [
             f"  {', '.join(typed)} in the units typed (the partial per that unit);",

@@ -27,7 +27,7 @@ from typing import Any
 
 from ..boundary.untrusted import read_limited
 from ..core.calibration import Calibration
-from ..core.catalogue import INPUT_SYMBOLS, InputSpec, input_spec
+from ..core.catalogue import INPUT_SYMBOLS, SIDES, InputSpec, input_spec
 from ..core.distributions import (
     DISTRIBUTIONS,
     KINDS,
@@ -51,7 +51,7 @@ from ..core.validation import (
     validate_inputs,
 )
 from .bid_terms import BidTerms, Firm, bid_terms, firm
-from .block import UNCERTAINTY_KEYS, Block, block_area, read_block
+from .block import Block, as_input, block_area, read_block
 from .calibration_table import read_calibration
 from .correlation_table import read_correlation
 from .fields import read_text, unknown, unknown_keys
@@ -280,10 +280,6 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
     )
 
 
-#: the block's sides as the catalogue's inputs
-_SIDES = {"length": "BLOCK_L", "width": "BLOCK_W"}
-
-
 def _uncertain_sides(raw: Any, block: Block, problems: list[Problem]) -> dict[str, InputValue]:
     """The block's sides when either is given as an input is, with a sigma (0 too: a sigma
     to edit in the workbook) or a distribution: both inputs of their own (BLOCK_L, BLOCK_W,
@@ -292,12 +288,14 @@ def _uncertain_sides(raw: Any, block: Block, problems: list[Problem]) -> dict[st
     if not block.given or not isinstance(raw, Mapping):
         return {}
     sides: dict[str, InputValue] = {}
-    for key, symbol in _SIDES.items():
+    stated = False
+    for key, symbol in SIDES.items():
         metres, unit = float(getattr(block, key)), getattr(block, f"{key}_unit")
         sides[symbol] = InputValue(metres, 0.0, unit=unit)
         entry = raw.get(key)
-        if not isinstance(entry, Mapping) or not any(k in entry for k in UNCERTAINTY_KEYS):
+        if not as_input(entry):
             continue
+        stated = True
         start = len(problems)
         parsed = _read_input(symbol, entry, problems)
         problems[start:] = [
@@ -305,10 +303,6 @@ def _uncertain_sides(raw: Any, block: Block, problems: list[Problem]) -> dict[st
         ]
         if parsed is not None:  # the side's metres as the block holds them, to the last bit
             sides[symbol] = replace(parsed, value=metres)
-    stated = any(
-        isinstance(raw.get(k), Mapping) and any(u in raw[k] for u in UNCERTAINTY_KEYS)
-        for k in _SIDES
-    )
     return sides if stated else {}
 
 

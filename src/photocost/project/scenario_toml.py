@@ -9,7 +9,7 @@ from dataclasses import replace
 from typing import Any
 
 from ..core.calibration import PastJob
-from ..core.catalogue import INPUTS
+from ..core.catalogue import INPUTS, SIDES
 from ..core.distributions import NUMBERS, STATED
 from .bid_terms import BidTerms, Firm
 from .block import Block
@@ -90,7 +90,7 @@ def scenario_toml(scenario: Scenario) -> str:
         lines += ["", "[block]"]
         sides = scenario.extensions
         uncertain = {s for s, e in sides.items() if e.sigma or not e.spread.is_normal}
-        for key, symbol in (("length", "BLOCK_L"), ("width", "BLOCK_W")):
+        for key, symbol in SIDES.items():
             # a side of its own written as an input (an exact one too when neither is
             # uncertain, so that the sides stay inputs: their sigmas 0, to edit)
             side = sides.get(symbol)

@@ -13,7 +13,7 @@ from typing import Any
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..addin import udfs
-from ..core.catalogue import INPUTS
+from ..core.catalogue import INPUTS, SIDES
 from ..core.uncertainty import DEFAULT_DELTA
 from ..project.estimate import Estimate
 from . import layout as L
@@ -121,7 +121,7 @@ def _inputs_of(est: Estimate) -> tuple[list[str], list[Any], list[Any]]:
     values: list[Any] = [est.scenario.inputs[s].value for s in x]
     sigmas: list[Any] = [est.scenario.inputs[s].sigma for s in x]
     block, sides = est.scenario.block, est.scenario.extensions
-    side_sigmas = [sides[s].sigma if s in sides else None for s in ("BLOCK_L", "BLOCK_W")]
+    side_sigmas = [sides[s].sigma if s in sides else None for s in SIDES.values()]
     return (
         [*x, *L.BLOCK_ROWS],
         [*values, block.length, block.width, block.strips],

@@ -7,7 +7,7 @@ them, so both agree by construction on *where*; *what* the cells compute is the 
 from __future__ import annotations
 
 from ..core.calibration import PRICED
-from ..core.catalogue import COMPONENTS, EXTENSIONS, INPUT_SYMBOLS, INPUTS, OUTPUTS, TASKS
+from ..core.catalogue import COMPONENTS, EVERY_INPUT, INPUT_SYMBOLS, INPUTS, OUTPUTS, SIDES, TASKS
 from ..core.limits import LIMITS
 from ..project.bid_terms import LIST_SLOTS
 from .address import Cell, Column, Columns, qualified
@@ -106,10 +106,10 @@ BLOCK_ROWS = {
     "width": INPUT_FIRST_ROW + len(INPUTS) + 2,
     "strips": INPUT_FIRST_ROW + len(INPUTS) + 3,
 }
-BLOCK_NAMES = {"length": "BLOCK_L", "width": "BLOCK_W", "strips": "STRIPS"}  # fit the column
+BLOCK_NAMES = {**SIDES, "strips": "STRIPS"}  # a side named as its input
 #: the inputs beyond the paper's 37 (the catalogue's EXTENSIONS) have their rows here: the
 #: block's sides, uncertain, are its length and width rows (their sigma beside the value)
-_EXTENSION_ROWS = {BLOCK_NAMES[key]: BLOCK_ROWS[key] for key in ("length", "width")}
+_EXTENSION_ROWS = {symbol: BLOCK_ROWS[key] for key, symbol in SIDES.items()}
 
 
 def input_row_of(symbol: str) -> int:
@@ -120,7 +120,7 @@ def input_row_of(symbol: str) -> int:
 
 #: every table with a row or column per input keeps room for the 37 and the extensions,
 #: used or not, so nothing moves with a job that states them; its spans end at the job's own
-PRICED_ROOM = len(INPUTS) + len(EXTENSIONS)
+PRICED_ROOM = len(EVERY_INPUT)
 #: each input's distribution (core.distributions), right of "as entered": its name (from the
 #: scenario), its own numbers (editable where the distribution uses them) and its group
 SPREAD_COLUMNS = Columns(

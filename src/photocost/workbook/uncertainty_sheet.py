@@ -32,6 +32,7 @@ from ..core.model import continuous
 from ..core.tornado import SWING_TOLERANCE, Swing, ranked
 from ..core.uncertainty import RANK_TOLERANCE, step_for
 from ..project.estimate import Estimate
+from ..project.scenario import InputValue
 from . import layout as L
 from .cached_values import live
 from .cells import define
@@ -90,11 +91,11 @@ def uncertainty_sheet(wb: Workbook, ws: Worksheet, est: Estimate, tornado: bool 
     stepped = est.stepped_outputs()
     ranks = {c.symbol: k + 1 for k, c in enumerate(budget.ranked())}
     swing_ranks = {s.symbol: k + 1 for k, s in enumerate(ranked(swings))}
-    for i, spec in enumerate(priced_inputs(est)):
+    for i, (spec, entry) in enumerate(priced_entries(est)):
         row = L.unc_row(i)
-        _input_row(ws, row, i, est, stepped[spec.symbol], ranks[spec.symbol])
+        _input_row(ws, row, i, entry, est, stepped[spec.symbol], ranks[spec.symbol])
         if tornado:
-            _tornado_row(ws, row, spec, swings[i], swing_ranks[spec.symbol], est)
+            _tornado_row(ws, row, spec, entry, swings[i], swing_ranks[spec.symbol], est)
     _smooth_row(wb, ws, est)
     _sorted_shares(ws, est)
     shown = max(1, min(L.CHART_INPUTS, sum(c.share > 0 for c in budget.contributions)))
@@ -172,14 +173,22 @@ def _settings(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
 
 
 def _input_row(
-    ws: Worksheet, row: int, i: int, est: Estimate, stepped: dict[str, float], rank: int
+    ws: Worksheet,
+    row: int,
+    i: int,
+    entry: InputValue,
+    est: Estimate,
+    stepped: dict[str, float],
+    rank: int,
 ) -> None:
-    """Input ``i``'s row of the error routine: its value and sigma, the step, TPCOST stepped
-    (the row's copy of the model, to the right), the partial, its term and share, and rank."""
+    """Input ``i``'s row of the error routine (``entry`` the scenario's): its value and sigma,
+    the step, TPCOST stepped (the row's copy of the model, to the right), the partial, its
+    term and share, and rank."""
     first, last = _rows(est)
     u = L.UNC_TABLE
-    budget, (spec, entry) = est.budget, priced_entries(est)[i]
+    budget = est.budget
     c = budget.contributions[i]
+    spec = input_spec(c.symbol)
     terms = u.squared.absolute_span(first, last)
     shares = u.share.absolute_span(first, last)
     money = money_format(currency_of(ws))
@@ -260,13 +269,18 @@ def _reevaluation(
 
 
 def _tornado_row(
-    ws: Worksheet, row: int, spec: InputSpec, swing: Swing, rank: int, est: Estimate
+    ws: Worksheet,
+    row: int,
+    spec: InputSpec,
+    entry: InputValue,
+    swing: Swing,
+    rank: int,
+    est: Estimate,
 ) -> None:
     """The input's band ends, TPCOST at each (two more copies of the model), the swing."""
     col = L.TORNADO_COLUMNS
     name = spec.excel_name
     low_x, high_x = col.low_input(row), col.high_input(row)
-    entry = est.scenario.entries()[spec.symbol]
     spread = entry.spread
     live(ws, low_x, _band_end(spec, row, "NORMSDIST(-1)", spread), swing.low_input)
     live(ws, high_x, _band_end(spec, row, "NORMSDIST(1)", spread), swing.high_input)
