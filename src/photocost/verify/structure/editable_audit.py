@@ -16,7 +16,7 @@ from openpyxl.formula import Tokenizer
 from openpyxl.formula.tokenizer import Token, TokenizerError
 
 from ...core.catalogue import INPUT_SYMBOLS, INPUTS
-from ...core.validation import SIZE_ONCE, check_sigma, check_value
+from ...core.validation import check_sigma, check_value
 from ...project.correlation_table import MAX_GROUPS
 from ...workbook import layout as L
 from ...workbook.read import typed_at
@@ -185,24 +185,34 @@ def audit_validations(sheet: str, want_ws: Any, got_ws: Any) -> list[Finding]:
     return findings
 
 
+#: an input's editable numbers: the column each is in, and the check of its own range
+_OWN = {"value": (L.VALUE_COL, check_value), "sigma": (L.SIGMA_COL, check_sigma)}
+
+
+def _own_check(ws: Any, symbol: str, label: str) -> tuple[str, bool | None]:
+    """Input ``symbol``'s ``label`` cell ("value", "sigma") and whether its own range check
+    refuses what it holds (None for a formula there: audit_editable's)."""
+    column, checker = _OWN[label]
+    cell = column(L.input_row(INPUT_SYMBOLS.index(symbol)))
+    if cell_formula(ws[cell]) is not None:
+        return cell, None
+    problems: list = []
+    checker(symbol, ws[cell].value, problems)
+    return cell, bool(problems)
+
+
 def audit_inputs(ws: Any) -> list[Finding]:
     """Each input's value and sigma: a number in the input's valid range."""
     findings = []
-    for i, spec in enumerate(INPUTS):
-        row = L.input_row(i)
-        for col, label in ((L.VALUE_COL, "value"), (L.SIGMA_COL, "sigma")):
-            cell = col(row)
-            value = ws[cell].value
-            if cell_formula(ws[cell]) is not None:
-                continue  # audit_editable reports it
-            what = f"{spec.symbol} {label}"
-            rule = spec.rule if label == "value" else "must be ≥ 0"
-            problems: list = []
-            checker = check_value if label == "value" else check_sigma
-            checker(spec.symbol, value, problems)
-            if problems:
+    for spec in INPUTS:
+        for label in _OWN:
+            cell, refused = _own_check(ws, spec.symbol, label)
+            if refused:
+                value = ws[cell].value
                 kind = "input-range" if is_number(value) else "input-text"
-                findings.append(Finding(kind, L.INPUTS_SHEET, cell, what, rule, value))
+                rule = spec.rule if label == "value" else "must be ≥ 0"
+                findings.append(Finding(kind, L.INPUTS_SHEET, cell, f"{spec.symbol} {label}",
+                                        rule, value))  # fmt: skip
     return findings
 
 
@@ -236,10 +246,14 @@ def spread_findings(found: Any, problems: Any) -> list[Finding]:
         kind = "input-range" if is_number(problem.value) else "input-text"
         if where == "[block]":
             kind = "input-rule"
-        if problem.rule == SIZE_ONCE:  # A's sigma beside uncertain sides: a rule, at A's sigma
-            kind, cell = "input-rule", L.SIGMA_COL(L.input_row(INPUT_SYMBOLS.index("A")))
         if cell is None and symbol in INPUT_SYMBOLS:
-            continue  # a value's or a sigma's: their own audit finds it at its cell
+            label = key or "value"
+            if label not in _OWN:
+                continue  # as before: no cell of its own
+            own, refused = _own_check(found[L.INPUTS_SHEET], symbol, label)
+            if refused is not False:
+                continue  # its own audit finds it at its cell (a formula: audit_editable)
+            kind, cell = "input-rule", own  # a rule between inputs (A's sigma beside sides)
         findings.append(Finding(kind, sheet if cell else "", cell or "", where, problem.rule,
                                 problem.value))  # fmt: skip
     return findings
