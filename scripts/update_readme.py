@@ -241,6 +241,48 @@ def compare_table() -> str:
     return "\n".join(rows)
 
 
+def methods_table() -> str:
+    """The three control methods on Ada County (2024) and the US corridor, each priced with
+    templates/gps_control_2024.toml's inputs on the same 10,000 trials, beside HR-342's
+    percentages on the job's own costs."""
+    from dataclasses import replace
+
+    from photocost.project.compare import by_method, compare
+    from photocost.project.numbers import money, percent
+    from photocost.project.scenario import load_control, load_scenario
+
+    control = load_control(ROOT / "templates" / "gps_control_2024.toml")
+    jobs = {
+        "Ada County (2024)": ROOT / "templates" / "ada_county_2024.toml",
+        "US-20 corridor": ROOT / "tests" / "scenarios" / "us_corridor.toml",
+    }
+
+    def signed(value: float) -> str:
+        return ("−" if value < 0 else "+") + money(abs(value))
+
+    rows = [
+        "| job | method | TPCOST ± sigma | less conventional: P50 (P10 to P90) | cheaper in "
+        "| HR-342's estimate |",
+        "|---|---|---|---|---|---|",
+    ]
+    for job, path in jobs.items():
+        plans = by_method(replace(load_scenario(path), control=control))
+        result = compare([s for _, s in plans], [n for n, _ in plans], 10_000)
+        base = result.plans[0].tpcost
+        rows.append(
+            f"| {job} | {result.plans[0].name} | {money(base)} ± {money(result.plans[0].sigma)}"
+            " | – | – | – |"
+        )
+        for plan, d in zip(result.plans[1:], result.differences, strict=True):
+            saving = f"{signed(d.p50)} ({signed(d.p10)} to {signed(d.p90)})"
+            report = f"{signed(d.hr342)} (−{percent(100 * abs(d.hr342) / base)})"
+            rows.append(
+                f"| {job} | {plan.name} | {money(plan.tpcost)} ± {money(plan.sigma)} | {saving} "
+                f"| {percent(100 * d.chance_cheaper)} | {report} |"
+            )
+    return "\n".join(rows)
+
+
 def _probe_results() -> dict:
     """What each engine gave the probe workbook (tests/engine_probes.json)."""
     import json
@@ -278,6 +320,7 @@ def blocks() -> dict[str, str]:
         "profile": profile_table(),
         "limits": text_limits_table(),
         "compare": compare_table(),
+        "methods": methods_table(),
         "pages": pages_table(),
         "engines": engines_summary(),
         "probes": engines_table(),

@@ -141,7 +141,9 @@ table).
 
 import math
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 
 
@@ -291,7 +293,23 @@ BLOCK_SIDES: tuple[InputSpec, ...] = tuple(
     _positive(symbol, f"block {key} {where} the flight lines", "m", "distance")
     for (key, symbol), where in zip(SIDES.items(), ("along", "across"), strict=True)
 )
-EXTENSIONS: tuple[InputSpec, ...] = BLOCK_SIDES
+#: the inputs a control method by GPS prices (``[control]``, HR-342; docs/model.md, "Control by
+#: GPS"): the ground control it sets and surveys, and what it adds to the flight and the office
+GPS_INPUTS: tuple[InputSpec, ...] = (
+    _nonnegative("NGPS", "GPS ground control points the block needs", "points", "count"),
+    _positive("GSPD", "GPS control points observed per survey day", "points/day", "rate"),
+    _cost("CGSD", "daily GPS ground-survey crew cost", "$/day"),
+    _cost("CGR", "one GPS receiver per day (receiver, antenna, tripod)", "$/day"),
+    _nonnegative(
+        "GPRO", "office-person days to process one day of GPS observations", "days/day", "ratio"
+    ),
+    _positive("FHPD", "hours flown per flight day", "h/day", "duration"),
+    _fraction(
+        "ATC",
+        "share of aerial triangulation (measurement, reduction, adjustment) airborne GPS removes",
+    ),
+)
+EXTENSIONS: tuple[InputSpec, ...] = (*BLOCK_SIDES, *GPS_INPUTS)
 #: every input a job may price, in catalogue order: the paper's 37, then the extensions
 EVERY_INPUT: tuple[InputSpec, ...] = (*INPUTS, *EXTENSIONS)
 _BY_SYMBOL = {spec.symbol: spec for spec in EVERY_INPUT}
@@ -366,7 +384,17 @@ OUTPUTS: tuple[OutputSpec, ...] = (
 )
 
 OUTPUT_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in OUTPUTS)
-_OUTPUT_BY_SYMBOL = {spec.symbol: spec for spec in OUTPUTS}
+#: what a control method by GPS adds to the outputs (docs/model.md, "Control by GPS"): a job's
+#: only when it states a method by GPS
+GPS_OUTPUTS: tuple[OutputSpec, ...] = (
+    OutputSpec("NC", "", "control points the block is tied to (NSI, or NGPS by GPS)", "points"),
+    OutputSpec("GSD", "G1", "GPS ground-survey days", "days"),
+    OutputSpec("FD", "G2", "flight days with airborne GPS receivers", "days"),
+    OutputSpec("GPTC", "G3", "GPS survey transportation cost", "$"),
+    OutputSpec("GPLC", "G4", "GPS survey and processing labour cost", "$"),
+    OutputSpec("GPEC", "G5", "GPS receivers cost", "$"),
+)
+_OUTPUT_BY_SYMBOL = {spec.symbol: spec for spec in (*OUTPUTS, *GPS_OUTPUTS)}
 
 
 def output_spec(symbol: str) -> OutputSpec:
@@ -389,6 +417,16 @@ TASKS: dict[str, dict[str, str]] = {
     "monumentation": {"transportation": "PMTC", "labour": "PMLC", "equipment": "PMEC"},
     "measurement, reduction and adjustment": {"labour": "PMRAC"},
 }
+#: the task a control method by GPS adds: its survey, its receivers and their processing
+GPS_TASK: dict[str, dict[str, str]] = {
+    "GPS control": {"transportation": "GPTC", "labour": "GPLC", "equipment": "GPEC"},
+}
+
+
+def tasks_of(outputs: Mapping[str, Any]) -> dict[str, dict[str, str]]:
+    """The tasks a job's model ``outputs`` price: the paper's five, then GPS control when the
+    job states a method by GPS (its outputs are there)."""
+    return {**TASKS, **GPS_TASK} if "GPTC" in outputs else TASKS
 
 
 # ---- photocost/core/validation.py ----
@@ -537,7 +575,16 @@ def _number(raw: Any) -> float | None:
         return math.inf
 
 
+#: the table each input beyond the paper's 37 is given in
+_TABLE_OF = {
+    **{symbol: "block" for symbol in SIDES.values()},
+    **{spec.symbol: "control" for spec in GPS_INPUTS},
+}
+
+
 def unknown_rule(symbol: str) -> str:
+    if symbol in _TABLE_OF:
+        return f"not one of the paper's 37: give it in [{_TABLE_OF[symbol]}]"
     close = difflib.get_close_matches(symbol.upper(), INPUT_SYMBOLS, n=1)
     hint = f" (did you mean {close[0]}?)" if close else ""
     return f"not an input of the model{hint}"
@@ -565,6 +612,126 @@ def control_character(text: str, one_line: bool = False) -> str | None:
         if (ord(ch) < 32 and ch not in allowed) or ord(ch) == 127 or ch in "\ufffe\uffff":
             return f"holds the control character U+{ord(ch):04X}: write plain text"
     return None
+
+
+# ---- photocost/core/control.py ----
+
+"""The report's control rules (Iowa DOT HR-342 §4.6, ``docs/spec/gps-photogrammetry.md`` §2).
+
+The pass, tie and ground control points a strip and a block of photos need, conventionally and
+with GPS, as counted rows; and the ground control alone, which the limits of validity compare
+with the control the job is tied to (the flight plan's sheet and command show the rows). And
+the control methods a scenario's ``[control]`` prices (docs/model.md, "Control by GPS"): which
+inputs each states, and the ground control each needs by default.
+"""
+
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+
+#: the control methods, as HR-342 names them: the paper's (the block tied to existing
+#: control), GPS for the ground control, and airborne GPS (camera positions at exposure)
+CONVENTIONAL, GPS_CONTROL, AIRBORNE = "conventional", "GPS ground control", "airborne GPS"
+#: each method's inputs beyond the paper's (the catalogue's GPS_INPUTS), in catalogue order
+METHODS: dict[str, tuple[str, ...]] = {
+    CONVENTIONAL: (),
+    GPS_CONTROL: ("NGPS", "GSPD", "CGSD", "CGR", "GPRO"),
+    AIRBORNE: ("NGPS", "GSPD", "CGSD", "CGR", "GPRO", "FHPD", "ATC"),
+}
+#: the model's coverage: primary photos and strips a third of a photo apart (67 %, [4])
+MODEL_OVERLAP = 2 / 3
+#: HR-342 §7: six GPS ground control points for block triangulation
+SIX_GPS_POINTS = 6
+
+
+def method_of(x: Mapping[str, Any]) -> str:
+    """The control method a job's inputs price: by the inputs it states (the last method
+    whose inputs are all there), so the model, the routine and every trial read one fact."""
+    return next(m for m in reversed(METHODS) if all(s in x for s in METHODS[m]))
+
+
+@dataclass(frozen=True)
+class ControlRow:
+    """One count of the control plan: what, how many conventionally and with GPS, and why."""
+
+    item: str
+    conventional: int
+    gps: int
+    rule: str
+
+
+def control_plan(strips: int, photos: int, forward: float, lateral: float) -> dict[str, list]:
+    """The report's control rules (spec §2) for one strip and for the block, as counted rows."""
+    pairs, triples = max(photos - 1, 0), max(photos - 2, 0)
+    strip = [
+        ControlRow(
+            "pass points common to 2 adjacent photos",
+            6 * pairs,
+            6 * pairs,
+            "6 per pair of adjacent photos",
+        ),
+        ControlRow(
+            "pass points common to 3 adjacent photos",
+            3 * triples,
+            3 * triples,
+            "3 per 3 adjacent photos",
+        ),
+        ControlRow(
+            "horizontal ground control",
+            4 + 2 * (photos // 5),
+            0,
+            "2 at the start, 2 at the end, 2 in every 5th photo; with GPS camera positions none",
+        ),
+        ControlRow(
+            "vertical (height) ground control",
+            math.ceil(photos / 2),
+            1,
+            "along the centre line in every other photo; with GPS camera positions at "
+            "least 1 (the report adds centre-line elevation control)",
+        ),
+    ]
+    no_ground = forward >= 0.6 and lateral >= 0.6
+    block = [
+        ControlRow(
+            "pass points (the strip rules, every strip)",
+            strips * (strip[0].conventional + strip[1].conventional),
+            strips * (strip[0].gps + strip[1].gps),
+            "as in each strip",
+        ),
+        ControlRow(
+            "tie points between adjacent strips",
+            3 * pairs * max(strips - 1, 0),
+            3 * pairs * max(strips - 1, 0),
+            "3 per 2 adjacent models in 2 adjacent strips",
+        ),
+        ControlRow(
+            "ground control (horizontal and vertical)",
+            4,
+            0 if no_ground else SIX_GPS_POINTS,
+            "4 at the corners; with GPS 6 GPS ground control points, none with GPS "
+            "camera positions at 60 % forward and lateral overlap",
+        ),
+    ]
+    return {"strip": strip, "block": block}
+
+
+def ground_control_needed(strips: int, photos: int, method: str = CONVENTIONAL) -> int:
+    """The ground control points the report's rules need for the model's flight: a block's
+    (two strips or more) 4 at the corners, a single strip's horizontal and vertical control;
+    with GPS ground control the report's six GPS points a block (§7), with airborne GPS none
+    at the model's 67 % forward and lateral coverage (§7: possible from 60 %), a strip's one
+    height control."""
+    if method == GPS_CONTROL:
+        return SIX_GPS_POINTS
+    plan = control_plan(strips, photos, MODEL_OVERLAP, MODEL_OVERLAP)
+    column = "gps" if method == AIRBORNE else "conventional"
+    if strips >= 2:
+        row = next(r for r in plan["block"] if r.item.startswith("ground control"))
+        return getattr(row, column)
+    return sum(getattr(r, column) for r in plan["strip"] if "ground control" in r.item)
 
 
 # ---- photocost/core/model.py ----
@@ -719,6 +886,7 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
     intermediate and the total, keyed by acronym, in the paper's order.
     """
     (A, aspect), AE, SD, NSI, NSJ = _size(x, shape), x["AE"], x["SD"], x["NSI"], x["NSJ"]
+    method = method_of(x)
     CCP, CBWN, NPM, CAH, RA, DAC = x["CCP"], x["CBWN"], x["NPM"], x["CAH"], x["RA"], x["DAC"]
     FCPG, TMPG, CPKM, TRPD, R, DGT = x["FCPG"], x["TMPG"], x["CPKM"], x["TRPD"], x["R"], x["DGT"]
     PPT, PDT, TLM, TSPT, TSLT = x["PPT"], x["PDT"], x["TLM"], x["TSPT"], x["TSLT"]
@@ -734,9 +902,11 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
         EE = AE * SD  # [2]
         NPS, NST, LF, WF, NPPC, OVER, AF = _block(A, aspect, G, shape)  # [4]; [6]'s, [28]'s block
         TPHC = 1.24 * NPPC * NPM * CCP + 1.5 * NPPC * CBWN  # [5]
-        CFT = CAH / (RA * 1000) * (OVER + 478300 * AE * SD + 2 * DAC)  # [6]
+        FLOWN = OVER + 478300 * AE * SD + 2 * DAC  # [6]'s distance flown, m
+        CFT = CAH / (RA * 1000) * FLOWN  # [6]
         TCHP = 0.621 * FCPG / TMPG + CPKM  # [7]
-        NS = NSI + NSJ
+        NC = NSI if method == CONVENTIONAL else x["NGPS"]  # the control the block is tied to
+        NS = NC + NSJ
         PPS = PPT * (PDT + 1)  # [8]
         PDS = PDT * (1 - PPT) - PPT + 1  # [9]
         TCD = DGT / (4 * R) + (NS / 8) * (TLM * S / (1000 * SD) + TSPT * PPS + TSLT * PDS)  # [10]
@@ -760,9 +930,12 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
             + (1.5 * NPPC + NS * (1 + PDT)) / (8 * RPP)
             + 52.5 * NPPC * G**2 * NS * (1 + PDT) / (AF * ROP)
         )  # [28]
-        TPTC = CFT + PMTC + TPTTC  # transportation
-        TPLC = PMRAC + PPLC + PMLC + TPTLC  # labour
-        TPEC = TPHC + PMEC + TPTEC  # equipment
+        # control by GPS (docs/model.md, "Control by GPS"): nothing, conventionally
+        GPS = _by_gps(x, method, FLOWN, TCHP) if method != CONVENTIONAL else _NO_GPS
+        PMRAC = PMRAC * (1 - x["ATC"]) if method == AIRBORNE else PMRAC  # [G6]
+        TPTC = CFT + PMTC + TPTTC + GPS["GPTC"]  # transportation
+        TPLC = PMRAC + PPLC + PMLC + TPTLC + GPS["GPLC"]  # labour
+        TPEC = TPHC + PMEC + TPTEC + GPS["GPEC"]  # equipment
         TPCOST = TPTC + TPLC + TPEC
     # fmt: on
 
@@ -774,7 +947,26 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
         "TPTLC": TPTLC, "PPLC": PPLC, "MD": MD, "N": N, "TMDT": TMDT, "PMLC": PMLC,
         "PMEC": PMEC, "PMTC": PMTC, "PMRAC": PMRAC, "TPTC": TPTC, "TPLC": TPLC,
         "TPEC": TPEC, "TPCOST": TPCOST,
+        **({"NC": NC, **GPS} if GPS is not _NO_GPS else {}),
     }  # fmt: skip
+
+
+#: what the paper's conventional control adds to each component: nothing (x + 0.0 is x)
+_NO_GPS = {"GPTC": 0.0, "GPLC": 0.0, "GPEC": 0.0}
+
+
+def _by_gps(x: Mapping[str, Any], method: str, FLOWN: Any, TCHP: Any) -> dict[str, Any]:
+    """What a control method by GPS adds (docs/model.md, "Control by GPS"): the days that
+    survey its ground control and, with airborne GPS, the days flown, each with two receivers
+    (a rover, or the aircraft's, and a base on a known point) and their processing."""
+    NGPS, GSPD, CGSD, CGR, GPRO = x["NGPS"], x["GSPD"], x["CGSD"], x["CGR"], x["GPRO"]
+    CPOP, TRPD, DGT, RA = x["CPOP"], x["TRPD"], x["DGT"], x["RA"]
+    GSD = NGPS / GSPD  # [G1] GPS survey days
+    FD = FLOWN / (RA * 1000) / x["FHPD"] if method == AIRBORNE else 0.0  # [G2] flight days
+    GPTC = GSD * (TRPD + 2 * DGT * TCHP)  # [G3] a vehicle and a round trip each survey day
+    GPLC = GSD * CGSD + (GSD + FD) * GPRO * CPOP  # [G4] the crew, and the processing
+    GPEC = 2 * CGR * (GSD + FD)  # [G5] two receivers a day
+    return {"GSD": GSD, "FD": FD, "GPTC": GPTC, "GPLC": GPLC, "GPEC": GPEC}
 
 
 # ---- photocost/core/uncertainty.py ----
@@ -931,95 +1123,6 @@ def model_error_budget(
     return error_budget(lambda x: evaluate(x, shape)[output], values, sigmas, delta, slope)
 
 
-# ---- photocost/core/control.py ----
-
-"""The report's control rules (Iowa DOT HR-342 §4.6, ``docs/spec/gps-photogrammetry.md`` §2).
-
-The pass, tie and ground control points a strip and a block of photos need, conventionally and
-with GPS, as counted rows; and the ground control alone, which the limits of validity compare
-with the scenario's existing control (the flight plan's sheet and command show the rows).
-"""
-
-
-import math
-from dataclasses import dataclass
-
-
-
-@dataclass(frozen=True)
-class ControlRow:
-    """One count of the control plan: what, how many conventionally and with GPS, and why."""
-
-    item: str
-    conventional: int
-    gps: int
-    rule: str
-
-
-def control_plan(strips: int, photos: int, forward: float, lateral: float) -> dict[str, list]:
-    """The report's control rules (spec §2) for one strip and for the block, as counted rows."""
-    pairs, triples = max(photos - 1, 0), max(photos - 2, 0)
-    strip = [
-        ControlRow(
-            "pass points common to 2 adjacent photos",
-            6 * pairs,
-            6 * pairs,
-            "6 per pair of adjacent photos",
-        ),
-        ControlRow(
-            "pass points common to 3 adjacent photos",
-            3 * triples,
-            3 * triples,
-            "3 per 3 adjacent photos",
-        ),
-        ControlRow(
-            "horizontal ground control",
-            4 + 2 * (photos // 5),
-            0,
-            "2 at the start, 2 at the end, 2 in every 5th photo; with GPS camera positions none",
-        ),
-        ControlRow(
-            "vertical (height) ground control",
-            math.ceil(photos / 2),
-            1,
-            "along the centre line in every other photo; with GPS camera positions at "
-            "least 1 (the report adds centre-line elevation control)",
-        ),
-    ]
-    no_ground = forward >= 0.6 and lateral >= 0.6
-    block = [
-        ControlRow(
-            "pass points (the strip rules, every strip)",
-            strips * (strip[0].conventional + strip[1].conventional),
-            strips * (strip[0].gps + strip[1].gps),
-            "as in each strip",
-        ),
-        ControlRow(
-            "tie points between adjacent strips",
-            3 * pairs * max(strips - 1, 0),
-            3 * pairs * max(strips - 1, 0),
-            "3 per 2 adjacent models in 2 adjacent strips",
-        ),
-        ControlRow(
-            "ground control (horizontal and vertical)",
-            4,
-            0 if no_ground else 6,
-            "4 at the corners; with GPS 6 GPS ground control points, none with GPS "
-            "camera positions at 60 % forward and lateral overlap",
-        ),
-    ]
-    return {"strip": strip, "block": block}
-
-
-def ground_control_needed(strips: int, photos: int) -> int:
-    """The ground control points the report's rules need, conventionally: a block's (two
-    strips or more) 4 at the corners; a single strip's horizontal and vertical control."""
-    plan = control_plan(strips, photos, 2 / 3, 2 / 3)
-    if strips >= 2:
-        return next(r.conventional for r in plan["block"] if r.item.startswith("ground control"))
-    return sum(r.conventional for r in plan["strip"] if "ground control" in r.item)
-
-
 # ---- photocost/core/limits.py ----
 
 """The model's limits of validity (docs/spec/crossfield-1985.md §6) as warnings.
@@ -1133,16 +1236,28 @@ def _flown(out: Mapping[str, float]) -> tuple[int, int]:
 
 
 def _ground_control(x: Mapping[str, float], out: Mapping[str, float]) -> float:
-    """The ground control the report's control plan (HR-342 §4.6) needs for the flight priced."""
-    return ground_control_needed(*_flown(out))
+    """The ground control the report's control plan (HR-342 §4.6, §7) needs for the flight
+    priced, by the job's control method."""
+    return ground_control_needed(*_flown(out), method_of(x))
+
+
+def _tied_to(x: Mapping[str, float]) -> tuple[str, float]:
+    """The control the block is tied to, and its count: the NSI existing points (the paper),
+    or a method's NGPS GPS ground control points."""
+    if method_of(x) == CONVENTIONAL:
+        return "NSI", x["NSI"]
+    return "NGPS", x["NGPS"]
 
 
 def _ground_control_words(x: Mapping[str, float], out: Mapping[str, float], _: Length) -> str:
     strips, photos = _flown(out)
+    (symbol, count), method = _tied_to(x), method_of(x)
+    what = "existing control points" if symbol == "NSI" else f"GPS ground control points ({method})"
+    where = "§4.6" if symbol == "NSI" else "§4.6, §7"
     return (
-        f"too little ground control for the flight: the report's control plan (HR-342 §4.6) "
+        f"too little ground control for the flight: the report's control plan (HR-342 {where}) "
         f"needs {_ground_control(x, out):.0f} points for {strips} strip(s) of {photos} photos, "
-        f"but NSI = {x['NSI']:g} existing control points"
+        f"but {symbol} = {count:g} {what}"
     )
 
 
@@ -1164,7 +1279,8 @@ LIMITS = (
     Limit(
         "control",
         _control_needed,
-        lambda x, out: x["NSI"] < _control_needed(x, out),
+        # the paper's rule for existing control; a method by GPS has the report's (below)
+        lambda x, out: method_of(x) == CONVENTIONAL and x["NSI"] < _control_needed(x, out),
         _control_words,
     ),
     Limit(
@@ -1195,7 +1311,7 @@ LIMITS = (
     Limit(
         "ground_control",
         _ground_control,
-        lambda x, out: x["NSI"] < _ground_control(x, out),
+        lambda x, out: _tied_to(x)[1] < _ground_control(x, out),
         _ground_control_words,
     ),
 )
@@ -2095,7 +2211,7 @@ cost, as in the paper.
 
 
 import math
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -2145,6 +2261,11 @@ class CostFactor:
     def tasks(self) -> tuple[str, ...]:
         return tuple(TASKS) if self.covers == ALL_WORK else (self.covers,)
 
+    def tasks_in(self, tasks: tuple[str, ...]) -> tuple[str, ...]:
+        """The tasks it covers of a job's ``tasks``: all of them for a factor on all the work
+        (a control method's by GPS too), else its own."""
+        return tasks if self.covers == ALL_WORK else (self.covers,)
+
     @property
     def variable(self) -> int:
         """Its HDR variable: FIRM_VARIABLE + the number of its (first) task."""
@@ -2185,9 +2306,11 @@ class Calibration:
     source: str = ""  # the profile or ledger they come from, as the scenario names it
     record: tuple[PastJob, ...] = ()
 
-    def factor_on(self) -> dict[str, CostFactor]:
-        """The factor on each task that has one (one on all the work: on every task)."""
-        return {task: f for f in self.factors for task in f.tasks}
+    def factor_on(self, tasks: Iterable[str] = TASKS) -> dict[str, CostFactor]:
+        """The factor on each of a job's ``tasks`` that has one (one on all the work: on
+        every task, a control method's by GPS too)."""
+        tasks = tuple(tasks)
+        return {task: f for f in self.factors for task in f.tasks_in(tasks)}
 
     def values(self) -> dict[str, float]:
         """Each factor's median by symbol: its value in the error routine."""
@@ -2200,10 +2323,10 @@ class Calibration:
         """CTPCOST: TPCOST (from the model's ``outputs``) plus, for each factor's task, the
         task's cost times the factor's value in ``factors`` (by symbol) less one; scalars or
         arrays alike. A factor of exactly 1 leaves TPCOST as it is, to the last bit."""
-        total = outputs["TPCOST"]
+        total, tasks = outputs["TPCOST"], tasks_of(outputs)
         for f in self.factors:
-            for task in f.tasks:
-                cost = sum(outputs[symbol] for symbol in TASKS[task].values())
+            for task in f.tasks_in(tuple(tasks)):
+                cost = sum(outputs[symbol] for symbol in tasks[task].values())
                 total = total + (factors[f.symbol] - 1) * cost
         return total
 

@@ -12,6 +12,7 @@ import pytest
 from photocost.boundary.recalc import FormulasEngine, libreoffice_recalculate, read_values
 from photocost.core.errors import InputError
 from photocost.core.model import evaluate
+from photocost.core.savings import SavingsRates, baseline_from_model, gps_savings
 from photocost.gps.camera import TrajectoryError, camera_positions, interpolate
 from photocost.gps.flightplan import (
     FLIGHT_INPUTS,
@@ -21,7 +22,6 @@ from photocost.gps.flightplan import (
     flight_plan,
     relative_accuracy,
 )
-from photocost.gps.savings import SavingsRates, baseline_from_model, gps_savings
 from photocost.workbook import layout as L
 from photocost.workbook.build import build_camera_workbook
 from photocost.workbook.flight_sheet import CROSSFIELD_ROWS, FLIGHT_ROWS

@@ -32,7 +32,7 @@ def with_input(symbol: str, value: str) -> str:
 @pytest.mark.parametrize(
     ("text", "words"),
     [
-        (ADA + "\n[bids]\noverhead = 0.3\n", "unknown table: use project, firm, bid, block, inputs, correlation, calibration (did you mean bid?)"),  # noqa: E501
+        (ADA + "\n[bids]\noverhead = 0.3\n", "unknown table: use project, firm, bid, block, inputs, correlation, calibration, control (did you mean bid?)"),  # noqa: E501
         (ADA.replace("client =", "clinet =", 1), "project.clinet"),
         (ADA.replace("\n[bid]\n", "\n[bid]\ncontingency = \"P99.99\"\n"), "bid.contingency = 'P99.99'"),  # noqa: E501
         (with_input("A", "1" + "0" * 400), "A = 'an integer of 401 digits': outside"),

@@ -588,7 +588,7 @@ def test_a_file_with_its_own_flight_plan_savings_and_delta_is_checked_without_fo
 
 def test_the_editable_cells_outside_the_scenario_read_back_as_built(ada):
     # what the generator writes for a sheet's own inputs is what verify reads back
-    from photocost.gps.savings import SavingsRates
+    from photocost.core.savings import SavingsRates
     from photocost.workbook.build import build_workbook
     from photocost.workbook.read import sheet_inputs_from_workbook
     from photocost.workbook.sheet_inputs import SheetInputs

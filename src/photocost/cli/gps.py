@@ -229,9 +229,9 @@ def antenna(relative: float, angular: float) -> None:
 @click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
 def gps_savings(scenario: Path | None) -> None:
     """The report's GPS savings applied to a scenario's photography, control and triangulation."""
+    from ..core.savings import SavingsRates, baseline_from_model
+    from ..core.savings import gps_savings as savings_table
     from ..gps.report import savings_text
-    from ..gps.savings import SavingsRates, baseline_from_model
-    from ..gps.savings import gps_savings as savings_table
     from ..project.estimate import run_estimate
 
     est = run_estimate(scenario_at(scenario))

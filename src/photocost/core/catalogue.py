@@ -11,13 +11,18 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 __all__ = [
     "BLOCK_SIDES",
     "COMPONENTS",
     "EVERY_INPUT",
     "EXTENSIONS",
+    "GPS_INPUTS",
+    "GPS_OUTPUTS",
+    "GPS_TASK",
     "INPUTS",
     "INPUT_SYMBOLS",
     "OUTPUTS",
@@ -28,6 +33,7 @@ __all__ = [
     "OutputSpec",
     "input_spec",
     "output_spec",
+    "tasks_of",
     "variable",
 ]
 
@@ -178,7 +184,23 @@ BLOCK_SIDES: tuple[InputSpec, ...] = tuple(
     _positive(symbol, f"block {key} {where} the flight lines", "m", "distance")
     for (key, symbol), where in zip(SIDES.items(), ("along", "across"), strict=True)
 )
-EXTENSIONS: tuple[InputSpec, ...] = BLOCK_SIDES
+#: the inputs a control method by GPS prices (``[control]``, HR-342; docs/model.md, "Control by
+#: GPS"): the ground control it sets and surveys, and what it adds to the flight and the office
+GPS_INPUTS: tuple[InputSpec, ...] = (
+    _nonnegative("NGPS", "GPS ground control points the block needs", "points", "count"),
+    _positive("GSPD", "GPS control points observed per survey day", "points/day", "rate"),
+    _cost("CGSD", "daily GPS ground-survey crew cost", "$/day"),
+    _cost("CGR", "one GPS receiver per day (receiver, antenna, tripod)", "$/day"),
+    _nonnegative(
+        "GPRO", "office-person days to process one day of GPS observations", "days/day", "ratio"
+    ),
+    _positive("FHPD", "hours flown per flight day", "h/day", "duration"),
+    _fraction(
+        "ATC",
+        "share of aerial triangulation (measurement, reduction, adjustment) airborne GPS removes",
+    ),
+)
+EXTENSIONS: tuple[InputSpec, ...] = (*BLOCK_SIDES, *GPS_INPUTS)
 #: every input a job may price, in catalogue order: the paper's 37, then the extensions
 EVERY_INPUT: tuple[InputSpec, ...] = (*INPUTS, *EXTENSIONS)
 _BY_SYMBOL = {spec.symbol: spec for spec in EVERY_INPUT}
@@ -253,7 +275,17 @@ OUTPUTS: tuple[OutputSpec, ...] = (
 )
 
 OUTPUT_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in OUTPUTS)
-_OUTPUT_BY_SYMBOL = {spec.symbol: spec for spec in OUTPUTS}
+#: what a control method by GPS adds to the outputs (docs/model.md, "Control by GPS"): a job's
+#: only when it states a method by GPS
+GPS_OUTPUTS: tuple[OutputSpec, ...] = (
+    OutputSpec("NC", "", "control points the block is tied to (NSI, or NGPS by GPS)", "points"),
+    OutputSpec("GSD", "G1", "GPS ground-survey days", "days"),
+    OutputSpec("FD", "G2", "flight days with airborne GPS receivers", "days"),
+    OutputSpec("GPTC", "G3", "GPS survey transportation cost", "$"),
+    OutputSpec("GPLC", "G4", "GPS survey and processing labour cost", "$"),
+    OutputSpec("GPEC", "G5", "GPS receivers cost", "$"),
+)
+_OUTPUT_BY_SYMBOL = {spec.symbol: spec for spec in (*OUTPUTS, *GPS_OUTPUTS)}
 
 
 def output_spec(symbol: str) -> OutputSpec:
@@ -276,3 +308,13 @@ TASKS: dict[str, dict[str, str]] = {
     "monumentation": {"transportation": "PMTC", "labour": "PMLC", "equipment": "PMEC"},
     "measurement, reduction and adjustment": {"labour": "PMRAC"},
 }
+#: the task a control method by GPS adds: its survey, its receivers and their processing
+GPS_TASK: dict[str, dict[str, str]] = {
+    "GPS control": {"transportation": "GPTC", "labour": "GPLC", "equipment": "GPEC"},
+}
+
+
+def tasks_of(outputs: Mapping[str, Any]) -> dict[str, dict[str, str]]:
+    """The tasks a job's model ``outputs`` price: the paper's five, then GPS control when the
+    job states a method by GPS (its outputs are there)."""
+    return {**TASKS, **GPS_TASK} if "GPTC" in outputs else TASKS

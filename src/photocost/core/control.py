@@ -2,15 +2,48 @@
 
 The pass, tie and ground control points a strip and a block of photos need, conventionally and
 with GPS, as counted rows; and the ground control alone, which the limits of validity compare
-with the scenario's existing control (the flight plan's sheet and command show the rows).
+with the control the job is tied to (the flight plan's sheet and command show the rows). And
+the control methods a scenario's ``[control]`` prices (docs/model.md, "Control by GPS"): which
+inputs each states, and the ground control each needs by default.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
-__all__ = ["ControlRow", "control_plan", "ground_control_needed"]
+__all__ = [
+    "AIRBORNE",
+    "CONVENTIONAL",
+    "GPS_CONTROL",
+    "METHODS",
+    "ControlRow",
+    "control_plan",
+    "ground_control_needed",
+    "method_of",
+]
+
+#: the control methods, as HR-342 names them: the paper's (the block tied to existing
+#: control), GPS for the ground control, and airborne GPS (camera positions at exposure)
+CONVENTIONAL, GPS_CONTROL, AIRBORNE = "conventional", "GPS ground control", "airborne GPS"
+#: each method's inputs beyond the paper's (the catalogue's GPS_INPUTS), in catalogue order
+METHODS: dict[str, tuple[str, ...]] = {
+    CONVENTIONAL: (),
+    GPS_CONTROL: ("NGPS", "GSPD", "CGSD", "CGR", "GPRO"),
+    AIRBORNE: ("NGPS", "GSPD", "CGSD", "CGR", "GPRO", "FHPD", "ATC"),
+}
+#: the model's coverage: primary photos and strips a third of a photo apart (67 %, [4])
+MODEL_OVERLAP = 2 / 3
+#: HR-342 §7: six GPS ground control points for block triangulation
+SIX_GPS_POINTS = 6
+
+
+def method_of(x: Mapping[str, Any]) -> str:
+    """The control method a job's inputs price: by the inputs it states (the last method
+    whose inputs are all there), so the model, the routine and every trial read one fact."""
+    return next(m for m in reversed(METHODS) if all(s in x for s in METHODS[m]))
 
 
 @dataclass(frozen=True)
@@ -70,7 +103,7 @@ def control_plan(strips: int, photos: int, forward: float, lateral: float) -> di
         ControlRow(
             "ground control (horizontal and vertical)",
             4,
-            0 if no_ground else 6,
+            0 if no_ground else SIX_GPS_POINTS,
             "4 at the corners; with GPS 6 GPS ground control points, none with GPS "
             "camera positions at 60 % forward and lateral overlap",
         ),
@@ -78,10 +111,17 @@ def control_plan(strips: int, photos: int, forward: float, lateral: float) -> di
     return {"strip": strip, "block": block}
 
 
-def ground_control_needed(strips: int, photos: int) -> int:
-    """The ground control points the report's rules need, conventionally: a block's (two
-    strips or more) 4 at the corners; a single strip's horizontal and vertical control."""
-    plan = control_plan(strips, photos, 2 / 3, 2 / 3)
+def ground_control_needed(strips: int, photos: int, method: str = CONVENTIONAL) -> int:
+    """The ground control points the report's rules need for the model's flight: a block's
+    (two strips or more) 4 at the corners, a single strip's horizontal and vertical control;
+    with GPS ground control the report's six GPS points a block (§7), with airborne GPS none
+    at the model's 67 % forward and lateral coverage (§7: possible from 60 %), a strip's one
+    height control."""
+    if method == GPS_CONTROL:
+        return SIX_GPS_POINTS
+    plan = control_plan(strips, photos, MODEL_OVERLAP, MODEL_OVERLAP)
+    column = "gps" if method == AIRBORNE else "conventional"
     if strips >= 2:
-        return next(r.conventional for r in plan["block"] if r.item.startswith("ground control"))
-    return sum(r.conventional for r in plan["strip"] if "ground control" in r.item)
+        row = next(r for r in plan["block"] if r.item.startswith("ground control"))
+        return getattr(row, column)
+    return sum(getattr(r, column) for r in plan["strip"] if "ground control" in r.item)

@@ -10,7 +10,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from .control import ground_control_needed
+from .control import CONVENTIONAL, ground_control_needed, method_of
 from .model import whole_count
 
 __all__ = [
@@ -125,16 +125,28 @@ def _flown(out: Mapping[str, float]) -> tuple[int, int]:
 
 
 def _ground_control(x: Mapping[str, float], out: Mapping[str, float]) -> float:
-    """The ground control the report's control plan (HR-342 §4.6) needs for the flight priced."""
-    return ground_control_needed(*_flown(out))
+    """The ground control the report's control plan (HR-342 §4.6, §7) needs for the flight
+    priced, by the job's control method."""
+    return ground_control_needed(*_flown(out), method_of(x))
+
+
+def _tied_to(x: Mapping[str, float]) -> tuple[str, float]:
+    """The control the block is tied to, and its count: the NSI existing points (the paper),
+    or a method's NGPS GPS ground control points."""
+    if method_of(x) == CONVENTIONAL:
+        return "NSI", x["NSI"]
+    return "NGPS", x["NGPS"]
 
 
 def _ground_control_words(x: Mapping[str, float], out: Mapping[str, float], _: Length) -> str:
     strips, photos = _flown(out)
+    (symbol, count), method = _tied_to(x), method_of(x)
+    what = "existing control points" if symbol == "NSI" else f"GPS ground control points ({method})"
+    where = "§4.6" if symbol == "NSI" else "§4.6, §7"
     return (
-        f"too little ground control for the flight: the report's control plan (HR-342 §4.6) "
+        f"too little ground control for the flight: the report's control plan (HR-342 {where}) "
         f"needs {_ground_control(x, out):.0f} points for {strips} strip(s) of {photos} photos, "
-        f"but NSI = {x['NSI']:g} existing control points"
+        f"but {symbol} = {count:g} {what}"
     )
 
 
@@ -156,7 +168,8 @@ LIMITS = (
     Limit(
         "control",
         _control_needed,
-        lambda x, out: x["NSI"] < _control_needed(x, out),
+        # the paper's rule for existing control; a method by GPS has the report's (below)
+        lambda x, out: method_of(x) == CONVENTIONAL and x["NSI"] < _control_needed(x, out),
         _control_words,
     ),
     Limit(
@@ -187,7 +200,7 @@ LIMITS = (
     Limit(
         "ground_control",
         _ground_control,
-        lambda x, out: x["NSI"] < _ground_control(x, out),
+        lambda x, out: _tied_to(x)[1] < _ground_control(x, out),
         _ground_control_words,
     ),
 )

@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from .catalogue import SIDES
+from .control import AIRBORNE, CONVENTIONAL, method_of
 
 __all__ = ["COUNT_DECIMALS", "Shape", "continuous", "evaluate", "whole_count"]
 
@@ -151,6 +152,7 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
     intermediate and the total, keyed by acronym, in the paper's order.
     """
     (A, aspect), AE, SD, NSI, NSJ = _size(x, shape), x["AE"], x["SD"], x["NSI"], x["NSJ"]
+    method = method_of(x)
     CCP, CBWN, NPM, CAH, RA, DAC = x["CCP"], x["CBWN"], x["NPM"], x["CAH"], x["RA"], x["DAC"]
     FCPG, TMPG, CPKM, TRPD, R, DGT = x["FCPG"], x["TMPG"], x["CPKM"], x["TRPD"], x["R"], x["DGT"]
     PPT, PDT, TLM, TSPT, TSLT = x["PPT"], x["PDT"], x["TLM"], x["TSPT"], x["TSLT"]
@@ -166,9 +168,11 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
         EE = AE * SD  # [2]
         NPS, NST, LF, WF, NPPC, OVER, AF = _block(A, aspect, G, shape)  # [4]; [6]'s, [28]'s block
         TPHC = 1.24 * NPPC * NPM * CCP + 1.5 * NPPC * CBWN  # [5]
-        CFT = CAH / (RA * 1000) * (OVER + 478300 * AE * SD + 2 * DAC)  # [6]
+        FLOWN = OVER + 478300 * AE * SD + 2 * DAC  # [6]'s distance flown, m
+        CFT = CAH / (RA * 1000) * FLOWN  # [6]
         TCHP = 0.621 * FCPG / TMPG + CPKM  # [7]
-        NS = NSI + NSJ
+        NC = NSI if method == CONVENTIONAL else x["NGPS"]  # the control the block is tied to
+        NS = NC + NSJ
         PPS = PPT * (PDT + 1)  # [8]
         PDS = PDT * (1 - PPT) - PPT + 1  # [9]
         TCD = DGT / (4 * R) + (NS / 8) * (TLM * S / (1000 * SD) + TSPT * PPS + TSLT * PDS)  # [10]
@@ -192,9 +196,12 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
             + (1.5 * NPPC + NS * (1 + PDT)) / (8 * RPP)
             + 52.5 * NPPC * G**2 * NS * (1 + PDT) / (AF * ROP)
         )  # [28]
-        TPTC = CFT + PMTC + TPTTC  # transportation
-        TPLC = PMRAC + PPLC + PMLC + TPTLC  # labour
-        TPEC = TPHC + PMEC + TPTEC  # equipment
+        # control by GPS (docs/model.md, "Control by GPS"): nothing, conventionally
+        GPS = _by_gps(x, method, FLOWN, TCHP) if method != CONVENTIONAL else _NO_GPS
+        PMRAC = PMRAC * (1 - x["ATC"]) if method == AIRBORNE else PMRAC  # [G6]
+        TPTC = CFT + PMTC + TPTTC + GPS["GPTC"]  # transportation
+        TPLC = PMRAC + PPLC + PMLC + TPTLC + GPS["GPLC"]  # labour
+        TPEC = TPHC + PMEC + TPTEC + GPS["GPEC"]  # equipment
         TPCOST = TPTC + TPLC + TPEC
     # fmt: on
 
@@ -206,4 +213,23 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
         "TPTLC": TPTLC, "PPLC": PPLC, "MD": MD, "N": N, "TMDT": TMDT, "PMLC": PMLC,
         "PMEC": PMEC, "PMTC": PMTC, "PMRAC": PMRAC, "TPTC": TPTC, "TPLC": TPLC,
         "TPEC": TPEC, "TPCOST": TPCOST,
+        **({"NC": NC, **GPS} if GPS is not _NO_GPS else {}),
     }  # fmt: skip
+
+
+#: what the paper's conventional control adds to each component: nothing (x + 0.0 is x)
+_NO_GPS = {"GPTC": 0.0, "GPLC": 0.0, "GPEC": 0.0}
+
+
+def _by_gps(x: Mapping[str, Any], method: str, FLOWN: Any, TCHP: Any) -> dict[str, Any]:
+    """What a control method by GPS adds (docs/model.md, "Control by GPS"): the days that
+    survey its ground control and, with airborne GPS, the days flown, each with two receivers
+    (a rover, or the aircraft's, and a base on a known point) and their processing."""
+    NGPS, GSPD, CGSD, CGR, GPRO = x["NGPS"], x["GSPD"], x["CGSD"], x["CGR"], x["GPRO"]
+    CPOP, TRPD, DGT, RA = x["CPOP"], x["TRPD"], x["DGT"], x["RA"]
+    GSD = NGPS / GSPD  # [G1] GPS survey days
+    FD = FLOWN / (RA * 1000) / x["FHPD"] if method == AIRBORNE else 0.0  # [G2] flight days
+    GPTC = GSD * (TRPD + 2 * DGT * TCHP)  # [G3] a vehicle and a round trip each survey day
+    GPLC = GSD * CGSD + (GSD + FD) * GPRO * CPOP  # [G4] the crew, and the processing
+    GPEC = 2 * CGR * (GSD + FD)  # [G5] two receivers a day
+    return {"GSD": GSD, "FD": FD, "GPTC": GPTC, "GPLC": GPLC, "GPEC": GPEC}

@@ -12,7 +12,7 @@ import re
 from collections.abc import Mapping
 from typing import Any
 
-from .catalogue import INPUT_SYMBOLS, input_spec
+from .catalogue import GPS_INPUTS, INPUT_SYMBOLS, SIDES, input_spec
 from .errors import InputError, Problem
 
 __all__ = [
@@ -155,7 +155,16 @@ def _number(raw: Any) -> float | None:
         return math.inf
 
 
+#: the table each input beyond the paper's 37 is given in
+_TABLE_OF = {
+    **{symbol: "block" for symbol in SIDES.values()},
+    **{spec.symbol: "control" for spec in GPS_INPUTS},
+}
+
+
 def unknown_rule(symbol: str) -> str:
+    if symbol in _TABLE_OF:
+        return f"not one of the paper's 37: give it in [{_TABLE_OF[symbol]}]"
     close = difflib.get_close_matches(symbol.upper(), INPUT_SYMBOLS, n=1)
     hint = f" (did you mean {close[0]}?)" if close else ""
     return f"not an input of the model{hint}"

@@ -6,11 +6,11 @@ import csv
 import io
 from collections.abc import Mapping
 
+from ..core.savings import BASELINE_PARTS
 from ..project.numbers import money, number, percent
 from ..project.units import us_length
 from .camera import CameraPosition
 from .flightplan import FLIGHT_INPUTS, ControlRow, FlightPlan
-from .savings import BASELINE_PARTS
 
 __all__ = ["flightplan_text", "positions_csv", "savings_text"]
 

@@ -15,17 +15,30 @@ trials both price (their count is stated).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..core.catalogue import TASKS
+from ..core.catalogue import tasks_of
+from ..core.control import CONVENTIONAL, METHODS
+from ..core.errors import InputError
 from ..core.montecarlo import TrialTable
+from ..core.savings import SavingsRates, baseline_from_model, gps_savings
 from ..core.sensitivity import by_size, rank_correlation, ranks
+from .control_table import missing_problems
 from .estimate import Estimate, run_estimate
 from .scenario import Scenario
 
-__all__ = ["DRIVERS", "Comparison", "Difference", "Plan", "compare", "paired"]
+__all__ = [
+    "DRIVERS",
+    "Comparison",
+    "Difference",
+    "Plan",
+    "by_method",
+    "compare",
+    "hr342_difference",
+    "paired",
+]
 
 #: the inputs a difference names as what drives it, largest rank correlation first
 DRIVERS = 5
@@ -58,6 +71,9 @@ class Difference:
     drivers: dict[str, float]  # each input's rank correlation with the difference
     paired: int  # the trials both plans price
     trials: int
+    #: HR-342's planning estimate of the same difference, its percentages on the base's own
+    #: costs, where the alternative changes a conventional base's control to a method by GPS
+    hr342: float | None = None
 
 
 @dataclass(frozen=True)
@@ -79,10 +95,11 @@ class Comparison:
 
 def _task_costs(est: Estimate, table: TrialTable) -> dict[str, np.ndarray]:
     """Each task's cost in each trial, with the firm's factor on the task it covers."""
-    costs = {task: sum(table.outputs[s] for s in parts.values()) for task, parts in TASKS.items()}
+    tasks = tasks_of(est.outputs)
+    costs = {task: sum(table.outputs[s] for s in parts.values()) for task, parts in tasks.items()}
     firm = est.scenario.calibration
     for factor in firm.factors if firm is not None else ():
-        for task in factor.tasks:
+        for task in factor.tasks_in(tuple(tasks)):
             costs[task] = costs[task] * table.firm[factor.symbol]
     return costs  # type: ignore[return-value]
 
@@ -96,13 +113,29 @@ def paired(base: Estimate, alternative: Estimate) -> tuple[np.ndarray, np.ndarra
     return np.where(priced_a, x, np.inf), np.where(priced_b, y, np.inf), priced_a & priced_b
 
 
+def hr342_difference(base: Estimate, alternative: Estimate) -> float | None:
+    """The report's estimate of what the alternative's control method saves (a negative
+    difference): its percentages (HR-342's summary) on the base's costs as the GPS savings
+    sheet parts them; None unless the base's control is conventional and the alternative's
+    by GPS, the comparison the report's percentages are about."""
+    before, after = base.scenario.control.method, alternative.scenario.control.method
+    if before != CONVENTIONAL or after == CONVENTIONAL:
+        return None
+    costs = gps_savings(baseline_from_model(base.outputs), SavingsRates())
+    return sum(costs[after].values()) - sum(costs[CONVENTIONAL].values())
+
+
 def _difference(name: str, against: str, base: Estimate, alternative: Estimate) -> Difference:
     x, y, both = paired(base, alternative)
     d = (y - x)[both]
     cheaper = float(np.mean(y < x))  # an unpriced base loses to a priced alternative
     a_costs = _task_costs(base, base.trials())
     b_costs = _task_costs(alternative, alternative.trials())
-    by_task = {t: float(np.mean((b_costs[t] - a_costs[t])[both])) for t in TASKS}
+    zero = np.zeros(len(x))  # a task the plan does not have (GPS control) costs nothing
+    by_task = {
+        t: float(np.mean((b_costs.get(t, zero) - a_costs.get(t, zero))[both]))
+        for t in {**a_costs, **b_costs}
+    }
     # the shared uniform: one percentile for both plans (an input beyond the 37 that only the
     # alternative states, a block's side, drawn from the same variable in it)
     target, drawn = ranks(d), {**alternative.trials().percentiles, **base.trials().percentiles}
@@ -116,7 +149,20 @@ def _difference(name: str, against: str, base: Estimate, alternative: Estimate) 
     return Difference(
         name, against, p10, p50, p90, float(d.mean()), float(d.std(ddof=1)) if d.size > 1 else 0.0,
         cheaper, by_task, drivers, int(both.sum()), int(x.size),
+        hr342_difference(base, alternative),
     )  # fmt: skip
+
+
+def by_method(scenario: Scenario) -> list[tuple[str, Scenario]]:
+    """The plan under each control method (``compare --methods``), in the order conventional
+    (the base, what HR-342's percentages are about), GPS ground control, airborne GPS, each
+    named by its method and priced with the inputs the plan's ``[control]`` gives (and the
+    method's defaults); refused, naming each input a method needs and the table lacks."""
+    controls = [scenario.control.as_method(method) for method in METHODS]
+    problems = missing_problems(controls)
+    if problems:
+        raise InputError(problems, scenario.origin)
+    return [(c.method, replace(scenario, control=c)) for c in controls]
 
 
 def _finite(value: float) -> float | None:

@@ -19,7 +19,12 @@ def _shown(value: float | None, currency: str) -> str:
     return "beyond every priced trial" if value is None else money(value, currency)
 
 
-def _difference_lines(d: Difference, currency: str) -> list[str]:
+def _share(value: float, base: float) -> str:
+    """A difference as a signed share of the base plan's TPCOST."""
+    return ("+" if value > 0 else "−" if value < 0 else "") + percent(100 * abs(value) / base)
+
+
+def _difference_lines(d: Difference, currency: str, base: float) -> list[str]:
     lines = [
         f"  {d.name} − {d.against}: P10 {_signed(d.p10, currency)}, P50 "
         f"{_signed(d.p50, currency)}, P90 {_signed(d.p90, currency)} (sd {money(d.sd, currency)});"
@@ -29,6 +34,12 @@ def _difference_lines(d: Difference, currency: str) -> list[str]:
         lines.append(
             f"    over the {d.paired:,} trials both price ({d.trials - d.paired:,} one or both "
             "cannot: an unpriced trial costs more than every priced one)"
+        )
+    if d.hr342 is not None:
+        lines.append(
+            f"    HR-342's estimate (its percentages on the base's own costs, not a cost model): "
+            f"{_signed(d.hr342, currency)} ({_share(d.hr342, base)} of the base); the model's "
+            f"P50 {_signed(d.p50, currency)} ({_share(d.p50, base)})"
         )
     tasks = [f"{task} {_signed(v, currency)}" for task, v in d.by_task.items() if v]
     lines.append("    by task (the mean difference): " + ("; ".join(tasks) or "none"))
@@ -58,5 +69,5 @@ def comparison_text(result: Comparison, currency: str = "$") -> str:
         )
     lines += ["", "Each alternative less the base, trial by trial"]
     for d in result.differences:
-        lines += _difference_lines(d, currency)
+        lines += _difference_lines(d, currency, result.plans[0].tpcost)
     return "\n".join(lines)

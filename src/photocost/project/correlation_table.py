@@ -17,7 +17,7 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from ..core.catalogue import INPUT_SYMBOLS, SIDES
+from ..core.catalogue import EXTENSIONS, INPUT_SYMBOLS
 from ..core.draws import Group
 from ..core.errors import Problem
 from ..core.validation import brief, control_character, unknown_rule
@@ -31,10 +31,12 @@ MAX_GROUPS = 8
 MAX_NAME = 40
 
 
-#: why a block's side is in no group
+EXTENSION_SYMBOLS = tuple(spec.symbol for spec in EXTENSIONS)
+#: why an input beyond the paper's 37 (a block's side, a control method's) is in no group
 _SIDE_ALONE = (
-    "a block's side is drawn alone: a group moves inputs of the paper's 37 together "
-    "(a side's uncertainty is its own sigma or distribution, in [block])"
+    "an input beyond the paper's 37 (a block's side, a control method's) is drawn alone: a "
+    "group moves inputs of the paper's 37 together (its uncertainty is its own sigma or "
+    "distribution, in [block] or [control])"
 )
 
 
@@ -92,7 +94,7 @@ def _read_group(name: str, entry: Any, problems: list[Problem]) -> Group | None:
         members = []
     else:
         for symbol in members:
-            if symbol in SIDES.values():  # beyond the 37: drawn alone, from its own variable
+            if symbol in EXTENSION_SYMBOLS:  # beyond the 37: drawn alone, from its own variable
                 problems.append(Problem(f"{where}.inputs", symbol, _SIDE_ALONE))
             elif symbol not in INPUT_SYMBOLS:
                 problems.append(Problem(f"{where}.inputs", symbol, unknown_rule(symbol)))

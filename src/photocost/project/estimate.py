@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
 from ..core.calibration import PRICED, priced_error_budget
-from ..core.catalogue import COMPONENTS, OUTPUT_SYMBOLS, TASKS, input_spec, output_spec
+from ..core.catalogue import COMPONENTS, OUTPUT_SYMBOLS, input_spec, output_spec, tasks_of
 from ..core.limits import ValidityWarning, limit_warnings, metres
 from ..core.model import continuous, evaluate
 from ..core.montecarlo import (
@@ -93,7 +93,7 @@ class Estimate:
         """Each task's cost by component (transportation, labour, equipment), zero-filled."""
         return {
             task: {c: self.outputs[parts[c]] if c in parts else 0.0 for c in COMPONENTS}
-            for task, parts in TASKS.items()
+            for task, parts in tasks_of(self.outputs).items()
         }
 
     def priced_task_costs(self) -> dict[str, dict[str, float]]:
@@ -103,7 +103,7 @@ class Estimate:
         calibration = self.scenario.calibration
         if calibration is None:
             return costs
-        on = calibration.factor_on()
+        on = calibration.factor_on(costs)
         return {
             task: {c: v * on[task].median if task in on else v for c, v in parts.items()}
             for task, parts in costs.items()

@@ -228,8 +228,25 @@ def _head_lines(est: Estimate, money: Callable[[float], str]) -> list[str]:
         f"  likely range {money(total - sigma)} to {money(total + sigma)}"
         f" ({percent(100 * sigma / total) if total else '–'} relative)",
         block_words(est),
+        *control_words(est),
     ]
     return lines
+
+
+def control_words(est: Estimate) -> list[str]:
+    """How the block's control is got, when by GPS (docs/model.md, "Control by GPS"): the
+    points it is tied to, the GPS survey and flight days; nothing for the paper's control."""
+    y, method, x = est.outputs, est.scenario.control.method, est.input_values()
+    if "NC" not in y:
+        return []
+    days = f"{number(y['GSD'], 2)} GPS survey days"
+    if y["FD"]:
+        days += f", {number(y['FD'], 2)} flight days with GPS receivers"
+    cut = f", aerial triangulation less {percent(100 * x['ATC'])}"
+    return [
+        f"  control {method}: {number(y['NC'])} GPS ground control points (NGPS, not the "
+        f"{number(x['NSI'])} existing NSI), {days}" + (cut if "ATC" in x else "")
+    ]
 
 
 def _task_lines(est: Estimate, money: Callable[[float], str]) -> list[str]:

@@ -31,7 +31,6 @@ from ..core.catalogue import INPUT_SYMBOLS, SIDES, InputSpec, input_spec
 from ..core.distributions import (
     DISTRIBUTIONS,
     KINDS,
-    NORMAL,
     NUMBERS,
     STATED,
     Spread,
@@ -53,8 +52,10 @@ from ..core.validation import (
 from .bid_terms import BidTerms, Firm, bid_terms, firm
 from .block import Block, as_input, block_area, read_block
 from .calibration_table import read_calibration
+from .control_table import Control, read_control
 from .correlation_table import read_correlation
 from .fields import read_text, unknown, unknown_keys
+from .input_value import InputValue
 from .toml_errors import explain
 from .toml_read import tomllib
 from .units import UnitError, to_model_unit
@@ -65,6 +66,7 @@ __all__ = [
     "Project",
     "Scenario",
     "default_scenario",
+    "load_control",
     "load_scenario",
     "missing_rule",
     "parse_scenario",
@@ -83,22 +85,6 @@ MAX_SCENARIO_BYTES = 1_000_000
 
 _SOURCES = ("R", "E")
 _INPUT_KEYS = ("value", "sigma", "unit", "source", "note", "distribution", "p50", *NUMBERS)
-
-
-@dataclass(frozen=True)
-class InputValue:
-    """One input: its value, its 1-sigma uncertainty, and where the number comes from."""
-
-    value: float
-    sigma: float
-    source: str | None = None
-    note: str | None = None
-    #: the unit the value was typed in (``km2``), the model's numbers above converted from it;
-    #: None: the model's own unit
-    unit: str | None = None
-    #: how the uncertainty is distributed: the paper's normal unless the scenario names one
-    #: (then ``sigma`` is that distribution's own standard deviation)
-    spread: Spread = NORMAL
 
 
 @dataclass(frozen=True)
@@ -131,10 +117,17 @@ class Scenario:
     #: the scenario file's text as read ("" when made otherwise): where extract writes the
     #: values back, its comments and layout kept; not part of what the scenario means
     text: str = field(default="", compare=False, repr=False)
-    #: the inputs beyond the paper's 37 the scenario states (the catalogue's EXTENSIONS): the
-    #: block's sides given with an uncertainty of their own (BLOCK_L, BLOCK_W, in m); none, as
-    #: in the paper
-    extensions: Mapping[str, InputValue] = field(default_factory=dict)
+    #: the block's sides given with an uncertainty of their own (BLOCK_L, BLOCK_W, in m);
+    #: none, as in the paper
+    sides: Mapping[str, InputValue] = field(default_factory=dict)
+    #: how the block's control is got (``[control]``): the paper's conventional control
+    control: Control = field(default_factory=Control)
+
+    @property
+    def extensions(self) -> dict[str, InputValue]:
+        """The inputs beyond the paper's 37 the scenario states (the catalogue's EXTENSIONS),
+        in catalogue order: the block's sides given as inputs, then its control method's."""
+        return {**self.sides, **self.control.priced()}
 
     def entries(self) -> dict[str, InputValue]:
         """Every input the job prices, by symbol: the paper's 37, then its extensions."""
@@ -220,6 +213,31 @@ def load_scenario(path: str | Path) -> Scenario:
     return parse_scenario(text, origin=str(path))
 
 
+def load_control(path: str | Path) -> Control:
+    """A ``[control]`` table in a file of its own (``templates/gps_control_2024.toml``): the
+    control methods' inputs that ``compare --control`` gives a plan, read and refused as a
+    scenario's are; a file with any other table is refused."""
+    path = Path(path)
+    try:
+        text = read_limited(path, MAX_SCENARIO_BYTES).decode("utf-8").removeprefix("\ufeff")
+        data = tomllib.loads(text)
+    except (OSError, ValueError) as exc:  # unreadable, not UTF-8, not TOML
+        if isinstance(exc, tomllib.TOMLDecodeError):
+            raise ScenarioFileError(str(path), explain(text, str(exc))) from exc
+        raise ScenarioFileError(str(path), getattr(exc, "strerror", None) or str(exc)) from exc
+    problems = [
+        Problem(f"[{key}]", brief(data[key]), "a control file holds a [control] table only")
+        for key in data
+        if key != "control"
+    ]
+    if "control" not in data:
+        problems.append(Problem("[control]", None, "missing: the file's [control] table"))
+    control = read_control(data.get("control"), _read_input, problems)
+    if problems:
+        raise InputError(problems, str(path))
+    return control
+
+
 def parse_scenario(text: str, origin: str = "<scenario>") -> Scenario:
     """Parse and validate scenario TOML given as text."""
     text = text.removeprefix("\ufeff")  # a byte-order mark, as some Windows editors write
@@ -273,10 +291,20 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
         problems.append(Problem("A.sigma", typed, SIZE_ONCE))
     groups = read_correlation(data.get("correlation"), problems)
     calibration = read_calibration(data.get("calibration"), origin, problems)
+    control = read_control(data.get("control"), _read_input, problems)
     if problems:
         raise InputError(problems, origin)
     return Scenario(
-        project, inputs, origin, bid, bidder, shape, groups, calibration, extensions=sides
+        project,
+        inputs,
+        origin,
+        bid,
+        bidder,
+        shape,
+        groups,
+        calibration,
+        sides=sides,
+        control=control,
     )
 
 
@@ -307,7 +335,7 @@ def _uncertain_sides(raw: Any, block: Block, problems: list[Problem]) -> dict[st
 
 
 #: the tables a scenario may hold
-TABLES = ("project", "firm", "bid", "block", "inputs", "correlation", "calibration")
+TABLES = ("project", "firm", "bid", "block", "inputs", "correlation", "calibration", "control")
 
 
 def read_project(raw: Any, problems: list[Problem]) -> Project:

@@ -10,6 +10,8 @@ from openpyxl import Workbook
 from openpyxl.workbook.properties import CalcProperties
 
 from ..boundary.atomic_write import write_bytes
+from ..core.control import CONVENTIONAL
+from ..core.errors import InputError, Problem
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..project.estimate import Estimate, run_estimate
 from ..project.scenario import Scenario
@@ -49,6 +51,7 @@ def build_workbook(
     Monte Carlo trials, when the caller has already run it (it is not run twice).
     """
     sheet = sheet or SheetInputs()
+    refuse_gps_control(scenario)
     est = estimate or workbook_estimate(scenario, trials, sheet)
     _check_estimate(est, scenario, sheet, trials)
     # every sheet's money in its currency (style.currency_of); its pages name the project and
@@ -78,6 +81,29 @@ def workbook_estimate(
     return run_estimate(
         scenario, sheet.delta, mc_samples=trials or None, seed=sheet.seed, keep_trials=True
     )
+
+
+#: why a control method by GPS has no workbook (nor bid) yet: its formulas are not written, and
+#: a workbook of the conventional job would price another job (or, extracted, lose the inputs)
+GPS_NOT_IN_WORKBOOK = (
+    "the workbook (and so the bid) prices the paper's conventional control only, so far, and "
+    "does not keep a [control] table's inputs: `photocost estimate` and `photocost compare` "
+    "price a method by GPS (compare --methods sets it beside the conventional plan)"
+)
+
+
+def refuse_gps_control(scenario: Scenario) -> None:
+    """Refuse a scenario whose ``[control]`` method is by GPS, or that gives GPS inputs (an
+    extract of its workbook would lose them), naming what and why."""
+    control = scenario.control
+    if control.method != CONVENTIONAL or control.given:
+        what = control.method if control.method != CONVENTIONAL else ", ".join(control.given)
+        problem = Problem(
+            "control.method" if control.method != CONVENTIONAL else "[control]",
+            what,
+            GPS_NOT_IN_WORKBOOK,
+        )
+        raise InputError([problem], scenario.origin)
 
 
 def _check_estimate(est: Estimate, scenario: Scenario, sheet: SheetInputs, trials: int) -> None:

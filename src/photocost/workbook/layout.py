@@ -7,7 +7,15 @@ them, so both agree by construction on *where*; *what* the cells compute is the 
 from __future__ import annotations
 
 from ..core.calibration import PRICED
-from ..core.catalogue import COMPONENTS, EVERY_INPUT, INPUT_SYMBOLS, INPUTS, OUTPUTS, SIDES, TASKS
+from ..core.catalogue import (
+    BLOCK_SIDES,
+    COMPONENTS,
+    INPUT_SYMBOLS,
+    INPUTS,
+    OUTPUTS,
+    SIDES,
+    TASKS,
+)
 from ..core.limits import LIMITS
 from ..project.bid_terms import LIST_SLOTS
 from .address import Cell, Column, Columns, qualified
@@ -118,9 +126,12 @@ def input_row_of(symbol: str) -> int:
     return _EXTENSION_ROWS.get(symbol) or input_row(INPUT_SYMBOLS.index(symbol))
 
 
-#: every table with a row or column per input keeps room for the 37 and the extensions,
-#: used or not, so nothing moves with a job that states them; its spans end at the job's own
-PRICED_ROOM = len(EVERY_INPUT)
+#: the inputs a workbook can price: the paper's 37 and the block's sides (the control methods
+#: by GPS are priced by the command line; workbook.build refuses them, naming the method)
+WORKBOOK_INPUTS = (*INPUTS, *BLOCK_SIDES)
+#: every table with a row or column per input keeps room for all of them, used or not, so
+#: nothing moves with a job that states them; its spans end at the job's own
+PRICED_ROOM = len(WORKBOOK_INPUTS)
 #: each input's distribution (core.distributions), right of "as entered": its name (from the
 #: scenario), its own numbers (editable where the distribution uses them) and its group
 SPREAD_COLUMNS = Columns(

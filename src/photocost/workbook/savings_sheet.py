@@ -1,7 +1,7 @@
 """The GPS savings sheet (HR-342): the report's percentages applied to a baseline, with a native
 chart.
 
-The formulas are written here by hand; :mod:`photocost.gps.savings` is the Python encoding
+The formulas are written here by hand; :mod:`photocost.core.savings` is the Python encoding
 they are tested against."""
 
 from __future__ import annotations
@@ -10,7 +10,7 @@ from openpyxl.chart import BarChart, Reference
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..gps.savings import BASELINE_PARTS, SCENARIOS, baseline_from_model, gps_savings
+from ..core.savings import BASELINE_PARTS, SCENARIOS, baseline_from_model, gps_savings
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live

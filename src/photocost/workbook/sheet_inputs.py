@@ -14,9 +14,9 @@ from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 from ..core.montecarlo import DEFAULT_SEED
+from ..core.savings import BASELINE_PARTS, SavingsRates
 from ..core.uncertainty import DEFAULT_DELTA
 from ..gps.flightplan import FLIGHT_INPUTS, inputs_for
-from ..gps.savings import BASELINE_PARTS, SavingsRates
 from . import layout as L
 
 if TYPE_CHECKING:

@@ -14,7 +14,7 @@ from typing import Any
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.formula import ArrayFormula
 
-from ...core.catalogue import EVERY_INPUT, OUTPUTS
+from ...core.catalogue import OUTPUTS
 from ...core.hdr import MAX_SEED
 from ...core.montecarlo import DEFAULT_SEED
 from ...core.validation import control_character
@@ -125,7 +125,7 @@ def _what(sheet: str, cell: str) -> str:
         eq = f"equation [{spec.equation}] " if spec.equation else ""
         return f"{eq}{spec.symbol}"
     if sheet == L.UNCERTAINTY and L.UNC_FIRST_ROW <= row <= L.UNC_LAST_ROW:
-        stepped = EVERY_INPUT[row - L.UNC_FIRST_ROW].symbol
+        stepped = L.WORKBOOK_INPUTS[row - L.UNC_FIRST_ROW].symbol
         outputs = {col: name for name, col in L.REEVAL_COLUMNS.items()}
         if column in outputs:
             return f"{outputs[column]} re-evaluated with {stepped} stepped"

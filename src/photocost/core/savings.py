@@ -11,11 +11,13 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 
+from .control import METHODS
+
 __all__ = ["BASELINE_PARTS", "SCENARIOS", "SavingsRates", "baseline_from_model", "gps_savings"]
 
 #: the three parts of the baseline that GPS changes (not the cost model's components)
 BASELINE_PARTS = ("photography", "ground control", "aerial triangulation")
-SCENARIOS = ("conventional", "GPS ground control", "airborne GPS", "multi-antenna airborne GPS")
+SCENARIOS = (*METHODS, "multi-antenna airborne GPS")
 
 
 @dataclass(frozen=True)
