@@ -43,7 +43,15 @@ def test_estimate_json_shape():
     result = run("estimate", "--json")
     assert result.exit_code == 0
     data = json.loads(result.output)
-    assert set(data) == {"outputs", "sigma", "contributions", "partials", "units", "warnings"}
+    assert set(data) == {
+        "outputs",
+        "sigma",
+        "contributions",
+        "partials",
+        "units",
+        "control",
+        "warnings",
+    }
     assert list(data["outputs"]) == list(OUTPUT_SYMBOLS)
     assert data["outputs"]["N"] is None  # undefined without monumentation
     assert round(data["outputs"]["TPCOST"]) == 127_754

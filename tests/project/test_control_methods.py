@@ -163,3 +163,33 @@ def test_the_workbook_and_the_bid_refuse_a_method_by_gps_naming_it(tmp_path, com
     kept.write_text(_plan(CONVENTIONAL), encoding="utf-8")  # its GPS inputs an extract would lose
     result = run(command, kept, "-o", out)
     assert result.exit_code == 2 and "[control] = 'GSPD, CGSD, CGR, GPRO, FHPD'" in result.output
+
+
+def test_estimate_prints_and_gives_the_method_s_control_and_its_task(tmp_path):
+    plan = tmp_path / "air.toml"
+    plan.write_text(_plan(), encoding="utf-8")
+    text = run("estimate", plan).output
+    assert (
+        "control airborne GPS: 0 GPS ground control points (NGPS, not the 17 existing NSI)" in text
+    )
+    assert "  GPS control " in text  # its row of the cost by task
+    data = json.loads(run("estimate", plan, "--json").output)
+    assert data["control"] == AIRBORNE
+    y = evaluate(parse_scenario(_plan()).job.values)
+    for symbol in ("NC", "GSD", "FD", "GPTC", "GPLC", "GPEC"):
+        assert data["outputs"][symbol] == y[symbol], symbol
+    assert data["units"]["outputs"]["FD"] == "days" and data["units"]["inputs"]["CGR"] == "$/day"
+    paper = json.loads(
+        run("estimate", ROOT / "templates" / "ada_county_2024.toml", "--json").output
+    )
+    assert paper["control"] == CONVENTIONAL and "GSD" not in paper["outputs"]
+
+
+def test_gps_savings_of_a_plan_by_gps_takes_its_conventional_baseline(tmp_path):
+    # the report's cuts are of a conventional job: applied to the airborne plan's own costs
+    # they would count its saving twice
+    plan = tmp_path / "air.toml"
+    plan.write_text(_plan(), encoding="utf-8")
+    paper = run("gps-savings", ROOT / "templates" / "ada_county_2024.toml").output
+    text = run("gps-savings", plan).output
+    assert text.startswith(paper) and "the baseline is the plan with conventional control" in text

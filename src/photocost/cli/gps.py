@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import click
@@ -229,14 +230,23 @@ def antenna(relative: float, angular: float) -> None:
 @click.argument("scenario", required=False, type=click.Path(path_type=Path, dir_okay=False))
 def gps_savings(scenario: Path | None) -> None:
     """The report's GPS savings applied to a scenario's photography, control and triangulation."""
+    from ..core.control import CONVENTIONAL
     from ..core.savings import SavingsRates, baseline_from_model
     from ..core.savings import gps_savings as savings_table
     from ..gps.report import savings_text
     from ..project.estimate import run_estimate
 
-    est = run_estimate(scenario_at(scenario))
+    plan = scenario_at(scenario)
+    method = plan.control.method
+    # the report's cuts are of a conventional job: a plan by GPS is its baseline without them
+    est = run_estimate(replace(plan, control=plan.control.as_method(CONVENTIONAL)))
     table = savings_table(baseline_from_model(est.outputs), SavingsRates())
     click.echo(savings_text(table, est.scenario.bid.currency))
+    if method != CONVENTIONAL:
+        click.echo(
+            f"  (the baseline is the plan with conventional control, not its own {method}: "
+            "`photocost compare --methods` prices that through the model)"
+        )
 
 
 COMMANDS = (flightplan, antenna, camera, camera_workbook, gps_savings)

@@ -22,6 +22,7 @@ __all__ = [
     "EXTENSIONS",
     "GPS_INPUTS",
     "GPS_OUTPUTS",
+    "GPS_OUTPUT_SYMBOLS",
     "GPS_TASK",
     "INPUTS",
     "INPUT_SYMBOLS",
@@ -285,6 +286,7 @@ GPS_OUTPUTS: tuple[OutputSpec, ...] = (
     OutputSpec("GPLC", "G4", "GPS survey and processing labour cost", "$"),
     OutputSpec("GPEC", "G5", "GPS receivers cost", "$"),
 )
+GPS_OUTPUT_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in GPS_OUTPUTS)
 _OUTPUT_BY_SYMBOL = {spec.symbol: spec for spec in (*OUTPUTS, *GPS_OUTPUTS)}
 
 

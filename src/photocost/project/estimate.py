@@ -12,7 +12,14 @@ from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
 from ..core.calibration import PRICED, priced_error_budget
-from ..core.catalogue import COMPONENTS, OUTPUT_SYMBOLS, input_spec, output_spec, tasks_of
+from ..core.catalogue import (
+    COMPONENTS,
+    GPS_OUTPUT_SYMBOLS,
+    OUTPUT_SYMBOLS,
+    input_spec,
+    output_spec,
+    tasks_of,
+)
 from ..core.limits import ValidityWarning, limit_warnings, metres
 from ..core.model import continuous, evaluate
 from ..core.montecarlo import (
@@ -160,8 +167,9 @@ class Estimate:
 
     def to_json(self) -> dict[str, Any]:
         """The ``--json`` object: outputs, sigma, contributions, warnings (and monte_carlo)."""
+        shown = [k for k in (*OUTPUT_SYMBOLS, *GPS_OUTPUT_SYMBOLS) if k in self.outputs]
         data: dict[str, Any] = {
-            "outputs": {k: _json_number(self.outputs[k]) for k in OUTPUT_SYMBOLS},
+            "outputs": {k: _json_number(self.outputs[k]) for k in shown},
             "sigma": _json_number(self.sigma),
             "contributions": {c.symbol: _json_number(c.share) for c in self.budget.contributions},
             # ∂TPCOST/∂x in the model's units, which the report's text names (it gives them
@@ -169,8 +177,9 @@ class Estimate:
             "partials": {c.symbol: _json_number(c.partial) for c in self.budget.contributions},
             "units": {
                 "inputs": {c.symbol: input_spec(c.symbol).unit for c in self.budget.contributions},
-                "outputs": {k: output_spec(k).unit for k in OUTPUT_SYMBOLS},
+                "outputs": {k: output_spec(k).unit for k in shown},
             },
+            "control": self.scenario.control.method,
             "warnings": self.warning_texts(),
         }
         if self.priced_budget is not None:
