@@ -237,6 +237,7 @@ CATALOGUE: list[Tamper] = [
     Tamper("the Pricing amount column 0.6 wide", _attr(lambda wb: wb[L.PRICING].column_dimensions["F"], "width", 0.6), "presentation", L.PRICING, "F1"),
     Tamper("the Bid's print area shrunk above the total", _attr(lambda wb: wb[L.BID], "print_area", "A1:C20"), "presentation", L.BID, ""),
     Tamper("a formula in the About sheet's scenario file name", setter(L.ABOUT, L.ABOUT_ORIGIN_CELL, "=Pricing!C4"), "label-changed", L.ABOUT, L.ABOUT_ORIGIN_CELL),
+    Tamper("the generator cell naming an older photocost (no layout stamp)", setter(L.ABOUT, L.ABOUT_GENERATOR_CELL, "photocost 0.1.0"), "other-generator", L.ABOUT, L.ABOUT_GENERATOR_CELL),
     Tamper("two lines in the About sheet's scenario file name", setter(L.ABOUT, L.ABOUT_ORIGIN_CELL, "ada.toml\napproved by the client"), "label-changed", L.ABOUT, L.ABOUT_ORIGIN_CELL),
     Tamper("a sheet's footer naming another project", _attr(lambda wb: wb[L.COSTS].oddFooter.left, "text", "Another job · &A"), "presentation", L.COSTS, ""),
     Tamper("the Bid's footer naming another firm", _attr(lambda wb: wb[L.BID].oddFooter.right, "text", "Other Firm Ltd"), "presentation", L.BID, ""),

@@ -46,6 +46,15 @@ _ALL = (
         stops=_LAYOUT,
     ),
     FindingKind("cells-moved", "rows were inserted or deleted, so cells moved", stops=_LAYOUT),
+    FindingKind(
+        "other-generator",
+        "the file was built by another version of photocost, whose layout or formulas differ: "
+        "the findings after this one may be that difference, not edits (photocost build --from "
+        "FILE rebuilds it under this version from its inputs)",
+        "the About sheet's generator cell names another layout and formula table than this "
+        "photocost's (a file built by another version, or the cell edited): named first, as "
+        "what the findings after it may be; every cell is still audited",
+    ),
     FindingKind("sheet-added", "a sheet was added"),
     FindingKind("formula-constant", "a formula was replaced by a constant"),
     FindingKind(

@@ -6,11 +6,11 @@ from __future__ import annotations
 from openpyxl.styles import Alignment
 from openpyxl.worksheet.worksheet import Worksheet
 
-from .._version import __version__
 from ..core.limits import NO_EFFECT_NOTE
 from ..project.scenario import Scenario
 from . import layout as L
 from .cached_values import record
+from .stamp import GENERATOR
 from .style import fit_rows, printed, protect, text, title, widths
 
 __all__ = ["ADDIN_NOTE", "SPEC_READING", "about_sheet"]
@@ -50,7 +50,7 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
         (label, f'=IF({L.bid_meta_ref(label)}="","",{L.bid_meta_ref(label)})') for label in shown
     ] + [
         ("scenario file", scenario.origin.rsplit("/", 1)[-1] if scenario.origin else None),
-        ("generator", f"photocost {__version__}"),
+        ("generator", GENERATOR),
         (
             "model",
             "J. K. Crossfield, A High Precision Photogrammetry Geodetic Positioning Cost "
@@ -66,6 +66,9 @@ def about_sheet(ws: Worksheet, scenario: Scenario) -> None:
             record(ws, _C.says(row), shown[label])
         if label == "scenario file":
             text(ws[_C.says(row)], value)  # a file name, never a formula
+            assert _C.says(row) == L.ABOUT_ORIGIN_CELL
+        if label == "generator":
+            assert _C.says(row) == L.ABOUT_GENERATOR_CELL
     row = L.ABOUT_FIRST_ROW + len(meta) + 1
     texts = [
         (

@@ -273,6 +273,7 @@ ABOUT_FIRST_ROW = 3  # project, client, cost year, notes, scenario file, generat
 #: each item (project, client, ..., how to use, ...) and what it says
 ABOUT_COLUMNS = Columns(item=Column("A", "item", 16), says=Column("B", "says", 100))
 ABOUT_ORIGIN_CELL = ABOUT_COLUMNS.says(ABOUT_FIRST_ROW + 4)  # where the inputs came from
+ABOUT_GENERATOR_CELL = ABOUT_COLUMNS.says(ABOUT_FIRST_ROW + 5)  # the version and layout stamp
 
 # Pricing: the project's metadata (editable, the one place it is kept), then the line items
 BID_META_FIRST_ROW = 4

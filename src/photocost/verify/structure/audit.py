@@ -25,6 +25,7 @@ from ...workbook.address import cell as cell_at
 from ...workbook.build import build_workbook
 from ...workbook.defaults import MAX_TRIALS
 from ...workbook.scenario_text_sheet import scenario_text
+from ...workbook.stamp import GENERATOR, stamp_of
 from ..findings import Finding
 from .cell_audit import audit_cells
 from .editable_audit import audit_editable, audit_inputs, audit_validations, is_number
@@ -192,10 +193,28 @@ def _origin(found: Workbook) -> list[Finding]:
     return [Finding("label-changed", L.ABOUT, L.ABOUT_ORIGIN_CELL, what, rule, value)]
 
 
+def _generator(found: Workbook) -> list[Finding]:
+    """The About sheet's generator cell: the version and layout stamp the file was built with
+    (workbook.stamp). Another stamp, or none, is named first: the findings after it may be
+    another version's layout rather than edits. It only explains; every cell is audited."""
+    if L.ABOUT not in found.sheetnames:
+        return []
+    value = _held(found[L.ABOUT], L.ABOUT_GENERATOR_CELL)
+    if value == GENERATOR:
+        return []
+    stamp = stamp_of(value)
+    what = f"the generator (layout {stamp})" if stamp else "the generator (no layout stamp)"
+    return [Finding("other-generator", L.ABOUT, L.ABOUT_GENERATOR_CELL, what, GENERATOR, value)]
+
+
 def _skip(sheet: str) -> Callable[[str], bool]:
-    """Cells audited elsewhere: where the inputs came from (:func:`_origin`), and the trial
-    count."""
-    skipped = {(L.ABOUT, L.ABOUT_ORIGIN_CELL), (L.RISK, L.RISK_TRIALS_CELL)}
+    """Cells audited elsewhere: where the inputs came from (:func:`_origin`), the generator
+    (:func:`_generator`) and the trial count."""
+    skipped = {
+        (L.ABOUT, L.ABOUT_ORIGIN_CELL),
+        (L.ABOUT, L.ABOUT_GENERATOR_CELL),
+        (L.RISK, L.RISK_TRIALS_CELL),
+    }
     return lambda cell: (sheet, cell) in skipped
 
 
@@ -282,7 +301,7 @@ def _span(ref: str | None) -> str | None:
 
 def audit(found: Workbook, expected: Workbook | None = None) -> list[Finding]:
     """The structure audit of a workbook against what the generator builds now (``expected``)."""
-    findings: list[Finding] = []
+    findings: list[Finding] = _generator(found)  # first: what may explain the rest
     trials = trials_of(found)
     if expected is None:
         expected = build_workbook(default_scenario(), trials)
