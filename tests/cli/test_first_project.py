@@ -49,7 +49,8 @@ def with_input(symbol: str, entry: str) -> str:
         ("TMPG", '{ value = 20, sigma = 1, unit = "mi/US gal" }', 20, 1),
         ("PPT", '{ value = 25, sigma = 4, unit = "%" }', 0.25, 0.04),
         ("DUF", '{ value = 48, sigma = 12, unit = "h" }', 2, 0.5),
-        ("CAH", '{ value = 8000, sigma = 240, unit = "$/day" }', 8000 / 24, 10),
+        # a day's aircraft cost is not 24 flying hours: refused (test_control_methods.py)
+        ("CAH", '{ value = 8000, sigma = 240, unit = "USD/h" }', 8000, 240),
         (
             "CPKM",
             '{ value = 0.3, sigma = 0.05, unit = "$/mi" }',

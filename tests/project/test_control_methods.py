@@ -82,7 +82,7 @@ def test_mistakes_in_the_control_table_are_named(text, words):
 def test_a_method_s_missing_inputs_are_each_named_with_their_unit():
     found = _problems(ADA + '\n[control]\nmethod = "airborne GPS"\n')
     for symbol, unit in (("GSPD", "points/day"), ("CGSD", "$/day"), ("CGR", "$/day"),
-                         ("GPRO", "days/day"), ("FHPD", "h/day")):  # fmt: skip
+                         ("GPRO", "office days/day"), ("FHPD", "h/day")):  # fmt: skip
         assert f"control.{symbol} = (missing): missing: airborne GPS needs" in found
         assert f"in {unit}" in found
     assert "NGPS" not in found and "ATC" not in found  # the report's defaults
@@ -125,7 +125,7 @@ def test_compare_methods_from_a_control_file_prints_and_json(tmp_path):
     args = ("compare", base, "--methods", "--control", GPS_FILE, "--mc", 1000)
     text = run(*args).output
     assert "ada_county_2024.toml, airborne GPS" in text
-    assert text.count("HR-342's estimate (its percentages on the base's own costs") == 2
+    assert text.count("HR-342's estimate: −$") == 2
     data = json.loads(run(*args, "--json").output)
     assert [p["name"].split(", ")[1] for p in data["plans"]] == [
         CONVENTIONAL,
@@ -192,4 +192,63 @@ def test_gps_savings_of_a_plan_by_gps_takes_its_conventional_baseline(tmp_path):
     plan.write_text(_plan(), encoding="utf-8")
     paper = run("gps-savings", ROOT / "templates" / "ada_county_2024.toml").output
     text = run("gps-savings", plan).output
-    assert text.startswith(paper) and "the baseline is the plan with conventional control" in text
+    assert text.startswith(paper) and "the baseline: this plan with conventional control" in text
+
+
+def test_gps_ground_control_prints_its_survey_days_and_no_airborne_cut(tmp_path):
+    plan = tmp_path / "ground.toml"
+    plan.write_text(_plan(GPS_CONTROL), encoding="utf-8")
+    result = run("estimate", plan)
+    assert result.exit_code == 0, result.output
+    assert "control GPS ground control: 6 GPS ground control points" in result.output
+    assert "1.5 GPS survey days" in result.output  # 6 points at the template's 4 a day
+    assert "flight days" not in result.output and "aerial triangulation less" not in result.output
+
+
+@pytest.mark.parametrize(
+    ("symbol", "entry", "words"),
+    [
+        ("FHPD", '{ value = 4, sigma = 1, unit = "h/day" }', None),
+        ("GSPD", '{ value = 4, sigma = 1, unit = "points/day" }', None),
+        ("NGPS", '{ value = 6, sigma = 0, unit = "points" }', None),  # a count, not 1/72 inch
+        (
+            "CGSD",
+            '{ value = 190, sigma = 30, unit = "$/h" }',
+            "control.CGSD.unit = '$/h': '$/h' is by the hour and daily GPS ground-survey crew "
+            "cost by the day",
+        ),
+        ("CGR", "{ value = -175, sigma = 0 }", "control.CGR = -175: must be ≥ 0"),
+    ],
+    ids=["h/day", "points/day", "points", "per hour", "negative"],
+)
+def test_a_control_input_s_unit_reads_or_is_refused_by_its_rule(symbol, entry, words):
+    lines = [ln for ln in _plan().splitlines() if not ln.startswith(f"{symbol} =")]
+    text = "\n".join(lines) + f"\n{symbol} = {entry}\n"
+    if words is None:
+        assert parse_scenario(text).job.values[symbol] == float(entry.split("=")[1].split(",")[0])
+    else:
+        assert words in _problems(text)
+
+
+def test_a_day_rate_typed_by_the_hour_is_refused_not_multiplied_by_24():
+    # before, "$/h" on a day rate was read as 24 hours a day: $100/h became $2,400/day
+    text = ADA.replace("DCTC = { value = 2165.0,", 'DCTC = { unit = "$/h", value = 100.0,')
+    assert "DCTC.unit = '$/h': '$/h' is by the hour" in _problems(text)
+    assert "by the hour" in _problems(
+        ADA.replace("CAH = { value = 4811.2,", 'CAH = { unit = "$/day", value = 4811.2,')
+    )
+
+
+def test_compare_says_a_control_file_replaced_the_base_s_and_names_methods(tmp_path):
+    base = ROOT / "templates" / "ada_county_2024.toml"
+    text = run("compare", base, base, "--control", GPS_FILE, "--mc", 500).output
+    assert (
+        "ada_county_2024.toml priced with the [control] of gps_control_2024.toml, not its own"
+        in text
+    )
+    assert "ada_county_2024.toml, airborne GPS" in text  # the base's method named
+    missing = run("compare", base, "--methods").output
+    assert (
+        "templates/gps_control_2024.toml states each; compare --control takes such a file"
+        in missing
+    )

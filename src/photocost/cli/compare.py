@@ -5,12 +5,16 @@ from __future__ import annotations
 import json
 from dataclasses import replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import click
 
 from ..core.hdr import MAX_SEED, MAX_TRIAL
 from ..core.montecarlo import DEFAULT_SEED
 from .common import scenario_at
+
+if TYPE_CHECKING:
+    from ..project.scenario import Scenario
 
 __all__ = ["COMMANDS"]
 
@@ -72,17 +76,27 @@ def compare(
     paths = (base, *alternatives)
     names = [p.name if [q.name for q in paths].count(p.name) == 1 else str(p) for p in paths]
     plans = [(n, scenario_at(p)) for n, p in zip(names, paths, strict=True)]
+    notes = []
     if control_file is not None:
         from ..project.scenario import load_control
 
         plans[0] = (names[0], replace(plans[0][1], control=load_control(control_file)))
+        notes.append(f"{names[0]} priced with the [control] of {control_file.name}, not its own")
     if methods:
         plans[:1] = [(f"{names[0]}, {m}", s) for m, s in by_method(plans[0][1])]
+    else:  # a plan by GPS says so in its name
+        plans = [(_with_method(n, s), s) for n, s in plans]
     result = run_compare([s for _, s in plans], [n for n, _ in plans], trials, seed)
     if as_json:
         click.echo(json.dumps(result.to_json(), indent=2, allow_nan=False))
     else:
-        click.echo(comparison_text(result, scenario_at(base).bid.currency))
+        click.echo(comparison_text(result, scenario_at(base).bid.currency, notes))
+
+
+def _with_method(name: str, scenario: Scenario) -> str:
+    """A plan's name, with its control method when that is not the paper's."""
+    method = scenario.control.method
+    return name if method == "conventional" else f"{name}, {method}"
 
 
 COMMANDS = (compare,)

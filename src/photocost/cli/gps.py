@@ -244,8 +244,8 @@ def gps_savings(scenario: Path | None) -> None:
     click.echo(savings_text(table, est.scenario.bid.currency))
     if method != CONVENTIONAL:
         click.echo(
-            f"  (the baseline is the plan with conventional control, not its own {method}: "
-            "`photocost compare --methods` prices that through the model)"
+            f"  (the baseline: this plan with conventional control; its own {method}, priced "
+            "through the model, is `photocost compare --methods`)"
         )
 
 

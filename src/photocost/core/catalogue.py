@@ -189,16 +189,19 @@ BLOCK_SIDES: tuple[InputSpec, ...] = tuple(
 #: GPS"): the ground control it sets and surveys, and what it adds to the flight and the office
 GPS_INPUTS: tuple[InputSpec, ...] = (
     _nonnegative("NGPS", "GPS ground control points the block needs", "points", "count"),
-    _positive("GSPD", "GPS control points observed per survey day", "points/day", "rate"),
+    _positive("GSPD", "GPS points observed per survey day", "points/day", "rate"),
     _cost("CGSD", "daily GPS ground-survey crew cost", "$/day"),
     _cost("CGR", "one GPS receiver per day (receiver, antenna, tripod)", "$/day"),
     _nonnegative(
-        "GPRO", "office-person days to process one day of GPS observations", "days/day", "ratio"
+        "GPRO",
+        "office-person days to process one day of GPS observations",
+        "office days/day",
+        "ratio",
     ),
     _positive("FHPD", "hours flown per flight day", "h/day", "duration"),
     _fraction(
         "ATC",
-        "share of aerial triangulation (measurement, reduction, adjustment) airborne GPS removes",
+        "aerial triangulation cut by airborne GPS (a share of measurement, reduction, adjustment)",
     ),
 )
 EXTENSIONS: tuple[InputSpec, ...] = (*BLOCK_SIDES, *GPS_INPUTS)

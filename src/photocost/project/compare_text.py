@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from ..core.catalogue import input_spec
 from .compare import Comparison, Difference
 from .numbers import money, percent
@@ -36,28 +38,31 @@ def _difference_lines(d: Difference, currency: str, base: float) -> list[str]:
             "cannot: an unpriced trial costs more than every priced one)"
         )
     if d.hr342 is not None:
-        lines.append(
-            f"    HR-342's estimate (its percentages on the base's own costs, not a cost model): "
-            f"{_signed(d.hr342, currency)} ({_share(d.hr342, base)} of the base); the model's "
-            f"P50 {_signed(d.p50, currency)} ({_share(d.p50, base)})"
-        )
+        lines += [
+            f"    HR-342's estimate: {_signed(d.hr342, currency)} ({_share(d.hr342, base)} of the "
+            f"base), against the model's P50 {_signed(d.p50, currency)} ({_share(d.p50, base)}):",
+            "      its percentages (not a cost model) on the base's ground control (targeting,",
+            "      planning, monumentation) and aerial triangulation (measurement, reduction, ...)",
+        ]
     tasks = [f"{task} {_signed(v, currency)}" for task, v in d.by_task.items() if v]
     lines.append("    by task (the mean difference): " + ("; ".join(tasks) or "none"))
     if d.drivers:
-        drivers = ", ".join(
-            f"{input_spec(s).label} {'−' if r < 0 else '+'}{abs(r):.2f}"
+        lines.append("    what drives it (rank correlation with the difference):")
+        lines += [
+            f"      {'−' if r < 0 else '+'}{abs(r):.2f}  {input_spec(s).label}"
             for s, r in d.drivers.items()
-        )
-        lines.append(f"    what drives it (rank correlation with the difference): {drivers}")
+        ]
     return lines
 
 
-def comparison_text(result: Comparison, currency: str = "$") -> str:
-    """The report ``photocost compare`` prints."""
+def comparison_text(result: Comparison, currency: str = "$", notes: Sequence[str] = ()) -> str:
+    """The report ``photocost compare`` prints, ``notes`` (how a plan was made) under its
+    first line."""
     width = max(len(p.name) for p in result.plans)
     lines = [
         f"photocost compare: {len(result.plans)} plans on the same {result.trials:,} trials "
         f"(seed {result.seed}; every shared input drawn alike in each)",
+        *(f"  ({note})" for note in notes),
         "",
         f"  {'plan':<{width}}  {'TPCOST ± sigma':>24}  {'P50':>14}  {'P80':>14}",
     ]

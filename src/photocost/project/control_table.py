@@ -18,7 +18,7 @@ kept for the alternatives (``compare --methods``), and the method's own are pric
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from ..core.catalogue import GPS_INPUTS, input_spec
@@ -77,7 +77,10 @@ def missing_problems(controls: Sequence[Control]) -> list[Problem]:
     problems = []
     for symbol, methods in needs.items():
         spec, verb = input_spec(symbol), "needs" if len(methods) == 1 else "need"
-        rule = f"missing: {' and '.join(methods)} {verb} {spec.meaning} in {spec.unit}"
+        rule = (
+            f"missing: {' and '.join(methods)} {verb} {spec.meaning} in {spec.unit} "
+            "(templates/gps_control_2024.toml states each; compare --control takes such a file)"
+        )
         problems.append(Problem(f"control.{symbol}", None, rule))
     return problems
 
@@ -126,7 +129,9 @@ def read_control(
         if key not in _KEYS:
             problems.append(Problem(f"control.{key}", brief(entry), unknown(key, _KEYS, "key")))
             continue
+        start = len(problems)
         parsed = read_input(key, entry, problems)
+        problems[start:] = [replace(p, input=f"control.{p.input}") for p in problems[start:]]
         if parsed is not None:
             inputs[key] = parsed
     control = Control(method, inputs)

@@ -6,6 +6,7 @@ import math
 from collections.abc import Callable
 
 from ..core.catalogue import COMPONENTS, input_spec
+from ..core.control import CONVENTIONAL
 from ..core.distributions import DISTRIBUTIONS, NUMBERS
 from ..core.limits import NO_EFFECT_NOTE
 from ..core.montecarlo import DEFAULT_TRIALS, MonteCarloResult
@@ -77,7 +78,9 @@ def price_lines(est: Estimate, money: Callable[[float], str]) -> list[str]:
         f"  the trials' {p} is {money(a.low)} to {money(a.high)} (95 %, from their order "
         f"statistics); about {a.trials_needed:,} trials would pin it to ± 1 point",
     ]
-    if n != DEFAULT_TRIALS:  # the bid and the workbook price on their own trials
+    if est.scenario.control.method != CONVENTIONAL:  # build and bid refuse it, so far
+        lines.append("  (photocost bid does not price a control method by GPS yet)")
+    elif n != DEFAULT_TRIALS:  # the bid and the workbook price on their own trials
         lines.append(
             f"  (photocost bid prices on {DEFAULT_TRIALS:,} trials: --mc {DEFAULT_TRIALS} "
             "gives its price)"
@@ -240,12 +243,15 @@ def control_words(est: Estimate) -> list[str]:
     if "NC" not in y:
         return []
     days = f"{number(y['GSD'], 2)} GPS survey days"
-    if y["FD"]:
-        days += f", {number(y['FD'], 2)} flight days with GPS receivers"
-    cut = f", aerial triangulation less {percent(100 * x['ATC'])}"
+    if "ATC" in x:  # airborne GPS
+        days += (
+            f", {number(y['FD'], 2)} flight days with GPS receivers, aerial triangulation "
+            f"less {percent(100 * x['ATC'])}"
+        )
     return [
         f"  control {method}: {number(y['NC'])} GPS ground control points (NGPS, not the "
-        f"{number(x['NSI'])} existing NSI), {days}" + (cut if "ATC" in x else "")
+        f"{number(x['NSI'])} existing NSI);",
+        f"    {days} (fractional days, as the paper's)",
     ]
 
 

@@ -55,6 +55,9 @@ _PINT = {
     "fraction (0–1)": "1",
     "pointings/day": "1/day",
     "points/h": "1/hour",
+    "points/day": "1/day",
+    "h/day": "hour/day",
+    "office days/day": "day/day",
 }
 #: spellings a person types that pint does not read, and what they mean
 _SPELLINGS = (
@@ -113,13 +116,36 @@ class Conversion:
 
 def conversion(unit: str, target: str, what: str) -> Conversion:
     """How a value in ``unit`` becomes one in ``target``, a catalogue unit (``m``,
-    ``mi/gal``...); ``what`` names the quantity when the units do not fit."""
+    ``mi/gal``...); ``what`` names the quantity when the units do not fit. The catalogue's own
+    unit is itself ("points" is a count, not pint's typographic point)."""
+    if unit.strip() == target:
+        return Conversion(1.0)
     wanted, given = _quantity(_PINT[target]), _quantity(unit)
     if given.dimensionality == wanted.dimensionality:
+        if None not in (base := (_time_base(unit), _time_base(target))) and len(set(base)) > 1:
+            raise UnitError(
+                f"{unit!r} is by the {base[0]} and {what} by the {base[1]} (in {target}): the "
+                f"model's day is a working day, not 24 hours; give it in {target} (8 hours "
+                "at $100/h are $800 a day)"
+            )
         return Conversion(float((given / wanted).to("dimensionless").magnitude))
     if _fuel_consumption(given) and (1 / given).dimensionality == wanted.dimensionality:
         return Conversion(float((1 / given / wanted).to("dimensionless").magnitude), True)
     raise UnitError(f"{unit!r} does not measure {what} (in {target})")
+
+
+#: a rate's time, as a person types it: by the hour (speeds too) or by the day (a week)
+_BY_HOUR = re.compile(
+    r"/\s*(h|hr|hrs|hours?|min|minutes?|s|sec|seconds?)\b|\b(mph|kph|knots?|kn|kt)\b"
+)
+_BY_DAY = re.compile(r"/\s*(d|days?|wk|weeks?|months?|yr|years?)\b")
+
+
+def _time_base(unit: str) -> str | None:
+    """Whether a unit counts its time in hours or in days (None: neither, or both): the two
+    do not convert, the model's day being a working day, not 24 hours."""
+    hours, days = bool(_BY_HOUR.search(unit)), bool(_BY_DAY.search(unit))
+    return None if hours == days else "hour" if hours else "day"
 
 
 def _fuel_consumption(quantity: Any) -> bool:
