@@ -141,9 +141,7 @@ table).
 
 import math
 import re
-from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
 
 
 
@@ -393,9 +391,6 @@ GPS_OUTPUTS: tuple[OutputSpec, ...] = (
     OutputSpec("NC", "", "control points the block is tied to (NSI, or NGPS by GPS)", "points"),
     OutputSpec("GSD", "G1", "GPS ground-survey days", "days"),
     OutputSpec("FD", "G2", "flight days with airborne GPS receivers", "days"),
-    OutputSpec("GPTC", "G3", "GPS survey transportation cost", "$"),
-    OutputSpec("GPLC", "G4", "GPS survey and processing labour cost", "$"),
-    OutputSpec("GPEC", "G5", "GPS receivers cost", "$"),
 )
 GPS_OUTPUT_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in GPS_OUTPUTS)
 _OUTPUT_BY_SYMBOL = {spec.symbol: spec for spec in (*OUTPUTS, *GPS_OUTPUTS)}
@@ -421,16 +416,6 @@ TASKS: dict[str, dict[str, str]] = {
     "monumentation": {"transportation": "PMTC", "labour": "PMLC", "equipment": "PMEC"},
     "measurement, reduction and adjustment": {"labour": "PMRAC"},
 }
-#: the task a control method by GPS adds: its survey, its receivers and their processing
-GPS_TASK: dict[str, dict[str, str]] = {
-    "GPS control": {"transportation": "GPTC", "labour": "GPLC", "equipment": "GPEC"},
-}
-
-
-def tasks_of(outputs: Mapping[str, Any]) -> dict[str, dict[str, str]]:
-    """The tasks a job's model ``outputs`` price: the paper's five, then GPS control when the
-    job states a method by GPS (its outputs are there)."""
-    return {**TASKS, **GPS_TASK} if "GPTC" in outputs else TASKS
 
 
 # ---- photocost/core/validation.py ----
@@ -934,12 +919,16 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
             + (1.5 * NPPC + NS * (1 + PDT)) / (8 * RPP)
             + 52.5 * NPPC * G**2 * NS * (1 + PDT) / (AF * ROP)
         )  # [28]
-        # control by GPS (docs/model.md, "Control by GPS"): nothing, conventionally
-        GPS = _by_gps(x, method, FLOWN, TCHP) if method != CONVENTIONAL else _NO_GPS
-        PMRAC = PMRAC * (1 - x["ATC"]) if method == AIRBORNE else PMRAC  # [G6]
-        TPTC = CFT + PMTC + TPTTC + GPS["GPTC"]  # transportation
-        TPLC = PMRAC + PPLC + PMLC + TPTLC + GPS["GPLC"]  # labour
-        TPEC = TPHC + PMEC + TPTEC + GPS["GPEC"]  # equipment
+        if method != CONVENTIONAL:  # docs/model.md, "Control by GPS": into the paper's tasks
+            GSD, FD = x["NGPS"] / x["GSPD"], _flight_days(x, method, FLOWN)  # [G1], [G2]
+            TPTTC = TPTTC + GSD * (TRPD + 2 * DGT * TCHP)  # [G3] [16] and the survey's vehicle
+            TPTEC = TPTEC + 2 * x["CGR"] * GSD  # [G4] [17] and two receivers a survey day
+            TPTLC = TPTLC + GSD * x["CGSD"]  # [G5] [18] and the GPS crew
+            TPHC = TPHC + 2 * x["CGR"] * FD  # [G6] [5] and the aircraft's and base's receivers
+            PMRAC = PMRAC * (1 - x.get("ATC", 0.0)) + (GSD + FD) * x["GPRO"] * CPOP  # [G7]
+        TPTC = CFT + PMTC + TPTTC  # transportation
+        TPLC = PMRAC + PPLC + PMLC + TPTLC  # labour
+        TPEC = TPHC + PMEC + TPTEC  # equipment
         TPCOST = TPTC + TPLC + TPEC
     # fmt: on
 
@@ -951,26 +940,14 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
         "TPTLC": TPTLC, "PPLC": PPLC, "MD": MD, "N": N, "TMDT": TMDT, "PMLC": PMLC,
         "PMEC": PMEC, "PMTC": PMTC, "PMRAC": PMRAC, "TPTC": TPTC, "TPLC": TPLC,
         "TPEC": TPEC, "TPCOST": TPCOST,
-        **({"NC": NC, **GPS} if GPS is not _NO_GPS else {}),
+        **({"NC": NC, "GSD": GSD, "FD": FD} if method != CONVENTIONAL else {}),
     }  # fmt: skip
 
 
-#: what the paper's conventional control adds to each component: nothing (x + 0.0 is x)
-_NO_GPS = {"GPTC": 0.0, "GPLC": 0.0, "GPEC": 0.0}
-
-
-def _by_gps(x: Mapping[str, Any], method: str, FLOWN: Any, TCHP: Any) -> dict[str, Any]:
-    """What a control method by GPS adds (docs/model.md, "Control by GPS"): the days that
-    survey its ground control and, with airborne GPS, the days flown, each with two receivers
-    (a rover, or the aircraft's, and a base on a known point) and their processing."""
-    NGPS, GSPD, CGSD, CGR, GPRO = x["NGPS"], x["GSPD"], x["CGSD"], x["CGR"], x["GPRO"]
-    CPOP, TRPD, DGT, RA = x["CPOP"], x["TRPD"], x["DGT"], x["RA"]
-    GSD = NGPS / GSPD  # [G1] GPS survey days
-    FD = FLOWN / (RA * 1000) / x["FHPD"] if method == AIRBORNE else 0.0  # [G2] flight days
-    GPTC = GSD * (TRPD + 2 * DGT * TCHP)  # [G3] a vehicle and a round trip each survey day
-    GPLC = GSD * CGSD + (GSD + FD) * GPRO * CPOP  # [G4] the crew, and the processing
-    GPEC = 2 * CGR * (GSD + FD)  # [G5] two receivers a day
-    return {"GSD": GSD, "FD": FD, "GPTC": GPTC, "GPLC": GPLC, "GPEC": GPEC}
+def _flight_days(x: Mapping[str, Any], method: str, FLOWN: Any) -> Any:
+    """[G2]: with airborne GPS, the days flown with receivers: the hours [6] flies (its
+    distance over the aircraft's speed), FHPD of them a day; none otherwise."""
+    return FLOWN / (x["RA"] * 1000) / x["FHPD"] if method == AIRBORNE else 0.0
 
 
 # ---- photocost/core/uncertainty.py ----
@@ -2215,7 +2192,7 @@ cost, as in the paper.
 
 
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -2265,11 +2242,6 @@ class CostFactor:
     def tasks(self) -> tuple[str, ...]:
         return tuple(TASKS) if self.covers == ALL_WORK else (self.covers,)
 
-    def tasks_in(self, tasks: tuple[str, ...]) -> tuple[str, ...]:
-        """The tasks it covers of a job's ``tasks``: all of them for a factor on all the work
-        (a control method's by GPS too), else its own."""
-        return tasks if self.covers == ALL_WORK else (self.covers,)
-
     @property
     def variable(self) -> int:
         """Its HDR variable: FIRM_VARIABLE + the number of its (first) task."""
@@ -2310,11 +2282,9 @@ class Calibration:
     source: str = ""  # the profile or ledger they come from, as the scenario names it
     record: tuple[PastJob, ...] = ()
 
-    def factor_on(self, tasks: Iterable[str] = TASKS) -> dict[str, CostFactor]:
-        """The factor on each of a job's ``tasks`` that has one (one on all the work: on
-        every task, a control method's by GPS too)."""
-        tasks = tuple(tasks)
-        return {task: f for f in self.factors for task in f.tasks_in(tasks)}
+    def factor_on(self) -> dict[str, CostFactor]:
+        """The factor on each task that has one (one on all the work: on every task)."""
+        return {task: f for f in self.factors for task in f.tasks}
 
     def values(self) -> dict[str, float]:
         """Each factor's median by symbol: its value in the error routine."""
@@ -2327,10 +2297,10 @@ class Calibration:
         """CTPCOST: TPCOST (from the model's ``outputs``) plus, for each factor's task, the
         task's cost times the factor's value in ``factors`` (by symbol) less one; scalars or
         arrays alike. A factor of exactly 1 leaves TPCOST as it is, to the last bit."""
-        total, tasks = outputs["TPCOST"], tasks_of(outputs)
+        total = outputs["TPCOST"]
         for f in self.factors:
-            for task in f.tasks_in(tuple(tasks)):
-                cost = sum(outputs[symbol] for symbol in tasks[task].values())
+            for task in f.tasks:
+                cost = sum(outputs[symbol] for symbol in TASKS[task].values())
                 total = total + (factors[f.symbol] - 1) * cost
         return total
 

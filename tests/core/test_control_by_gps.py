@@ -66,19 +66,21 @@ def test_gps_ground_control_is_the_paper_on_six_points_plus_its_survey_by_hand()
     gps = evaluate(x)
     # the paper's model on the same job with its stations tied to six points, not NSI's 17
     six = evaluate({**{s: x[s] for s in INPUT_SYMBOLS}, "NSI": 6.0})
-    for symbol in ("NS", "TPTTC", "TPTLC", "TPTEC", "PPLC", "PMRAC", "CFT", "TPHC"):
+    for symbol in ("NS", "PPLC", "CFT", "TPHC", "TD", "NCREW"):
         assert gps[symbol] == six[symbol], symbol
-    # [G1]-[G5] by hand: 6 points at 4 a day; TCHP by [7] from the fuel and the km rate
+    # [G1]-[G7] by hand, into the paper's tasks: 6 points at 4 a day; TCHP by [7]
     days = 6 / 4
     tchp = 0.621 * x["FCPG"] / x["TMPG"] + x["CPKM"]
-    transport = days * (x["TRPD"] + 2 * x["DGT"] * tchp)
-    labour = days * 1500 + days * 0.25 * x["CPOP"]
-    equipment = 2 * 200 * days
     assert (gps["GSD"], gps["FD"], gps["NC"]) == (1.5, 0.0, 6.0)
-    assert gps["GPTC"] == pytest.approx(transport, rel=1e-14)
-    assert gps["GPLC"] == pytest.approx(labour, rel=1e-14)
-    assert gps["GPEC"] == pytest.approx(equipment, rel=1e-14)
-    added = transport + labour + equipment
+    vehicle = days * (x["TRPD"] + 2 * x["DGT"] * tchp)  # targeting's transportation
+    receivers = 2 * 200 * days  # targeting's equipment
+    crew = days * 1500  # targeting's labour
+    processing = days * 0.25 * x["CPOP"]  # measurement, reduction and adjustment
+    assert gps["TPTTC"] == pytest.approx(six["TPTTC"] + vehicle, rel=1e-14)
+    assert gps["TPTEC"] == pytest.approx(six["TPTEC"] + receivers, rel=1e-14)
+    assert gps["TPTLC"] == pytest.approx(six["TPTLC"] + crew, rel=1e-14)
+    assert gps["PMRAC"] == pytest.approx(six["PMRAC"] + processing, rel=1e-14)
+    added = vehicle + receivers + crew + processing
     assert gps["TPCOST"] == pytest.approx(six["TPCOST"] + added, rel=1e-14)
 
 
@@ -87,14 +89,15 @@ def test_airborne_gps_ties_the_block_to_no_ground_control_and_cuts_triangulation
     air = evaluate(x)
     none = evaluate({**{s: x[s] for s in INPUT_SYMBOLS}, "NSI": 0.0})  # the paper on NS = NSJ
     assert air["NS"] == x["NSJ"] and air["GSD"] == 0.0
-    assert air["PMRAC"] == pytest.approx(0.75 * none["PMRAC"], rel=1e-14)  # [G6], ATC = 0.25
     # the flight days: the hours [6] flies (its cost over the aircraft's hourly rate), 4 a day
-    hours = none["CFT"] / x["CAH"]
-    assert air["FD"] == pytest.approx(hours / 4, rel=1e-12)
-    assert air["GPEC"] == pytest.approx(2 * 200 * hours / 4, rel=1e-12)
-    assert air["GPLC"] == pytest.approx(hours / 4 * 0.25 * x["CPOP"], rel=1e-12)
+    days = none["CFT"] / x["CAH"] / 4
+    assert air["FD"] == pytest.approx(days, rel=1e-12)
+    assert air["TPHC"] == pytest.approx(none["TPHC"] + 2 * 200 * days, rel=1e-12)  # receivers
+    processing = days * 0.25 * x["CPOP"]
+    assert air["PMRAC"] == pytest.approx(0.75 * none["PMRAC"] + processing, rel=1e-12)  # ATC
+    assert air["TPTTC"] == none["TPTTC"] and air["TPTLC"] == none["TPTLC"]  # no GPS survey
     rest = none["TPCOST"] - 0.25 * none["PMRAC"]
-    assert air["TPCOST"] == pytest.approx(rest + air["GPEC"] + air["GPLC"], rel=1e-12)
+    assert air["TPCOST"] == pytest.approx(rest + 2 * 200 * days + processing, rel=1e-12)
 
 
 def test_the_conventional_method_is_the_paper_to_the_last_bit():

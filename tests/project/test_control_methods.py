@@ -98,8 +98,7 @@ def test_a_gps_input_in_inputs_or_a_group_is_sent_to_control():
 def test_the_plan_prices_what_the_core_prices_on_its_inputs():
     est = run_estimate(parse_scenario(_plan()))
     assert est.total == float(evaluate(est.scenario.job.values)["TPCOST"])
-    tasks = est.task_costs()
-    assert "GPS control" in tasks
+    tasks = est.task_costs()  # the GPS work in the paper's tasks (docs/model.md)
     assert sum(sum(parts.values()) for parts in tasks.values()) == pytest.approx(est.total)
 
 
@@ -117,7 +116,7 @@ def test_compare_methods_prices_the_three_on_the_same_trials_beside_hr342(tmp_pa
     assert ground.hr342 == pytest.approx(-0.25 * control, rel=1e-12)
     assert air.hr342 == pytest.approx(-(1 - 0.75**2) * control - 0.25 * y["PMRAC"], rel=1e-12)
     assert air.chance_cheaper > 0.99 and air.p90 < 0  # the model's saving, with its spread
-    assert set(air.by_task) >= {"GPS control", "targeting"} and air.by_task["GPS control"] > 0
+    assert air.by_task["targeting"] < 0 and air.by_task["photography and flight"] > 0  # receivers
 
 
 def test_compare_methods_from_a_control_file_prints_and_json(tmp_path):
@@ -172,11 +171,10 @@ def test_estimate_prints_and_gives_the_method_s_control_and_its_task(tmp_path):
     assert (
         "control airborne GPS: 0 GPS ground control points (NGPS, not the 17 existing NSI)" in text
     )
-    assert "  GPS control " in text  # its row of the cost by task
     data = json.loads(run("estimate", plan, "--json").output)
     assert data["control"] == AIRBORNE
     y = evaluate(parse_scenario(_plan()).job.values)
-    for symbol in ("NC", "GSD", "FD", "GPTC", "GPLC", "GPEC"):
+    for symbol in ("NC", "GSD", "FD"):
         assert data["outputs"][symbol] == y[symbol], symbol
     assert data["units"]["outputs"]["FD"] == "days" and data["units"]["inputs"]["CGR"] == "$/day"
     paper = json.loads(

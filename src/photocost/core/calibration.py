@@ -19,13 +19,13 @@ cost, as in the paper.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from .catalogue import TASKS, tasks_of
+from .catalogue import TASKS
 from .hdr import TrialBlock
 from .model import Shape, continuous, evaluate
 from .normal import inv_cdf
@@ -84,11 +84,6 @@ class CostFactor:
     def tasks(self) -> tuple[str, ...]:
         return tuple(TASKS) if self.covers == ALL_WORK else (self.covers,)
 
-    def tasks_in(self, tasks: tuple[str, ...]) -> tuple[str, ...]:
-        """The tasks it covers of a job's ``tasks``: all of them for a factor on all the work
-        (a control method's by GPS too), else its own."""
-        return tasks if self.covers == ALL_WORK else (self.covers,)
-
     @property
     def variable(self) -> int:
         """Its HDR variable: FIRM_VARIABLE + the number of its (first) task."""
@@ -129,11 +124,9 @@ class Calibration:
     source: str = ""  # the profile or ledger they come from, as the scenario names it
     record: tuple[PastJob, ...] = ()
 
-    def factor_on(self, tasks: Iterable[str] = TASKS) -> dict[str, CostFactor]:
-        """The factor on each of a job's ``tasks`` that has one (one on all the work: on
-        every task, a control method's by GPS too)."""
-        tasks = tuple(tasks)
-        return {task: f for f in self.factors for task in f.tasks_in(tasks)}
+    def factor_on(self) -> dict[str, CostFactor]:
+        """The factor on each task that has one (one on all the work: on every task)."""
+        return {task: f for f in self.factors for task in f.tasks}
 
     def values(self) -> dict[str, float]:
         """Each factor's median by symbol: its value in the error routine."""
@@ -146,10 +139,10 @@ class Calibration:
         """CTPCOST: TPCOST (from the model's ``outputs``) plus, for each factor's task, the
         task's cost times the factor's value in ``factors`` (by symbol) less one; scalars or
         arrays alike. A factor of exactly 1 leaves TPCOST as it is, to the last bit."""
-        total, tasks = outputs["TPCOST"], tasks_of(outputs)
+        total = outputs["TPCOST"]
         for f in self.factors:
-            for task in f.tasks_in(tuple(tasks)):
-                cost = sum(outputs[symbol] for symbol in tasks[task].values())
+            for task in f.tasks:
+                cost = sum(outputs[symbol] for symbol in TASKS[task].values())
                 total = total + (factors[f.symbol] - 1) * cost
         return total
 

@@ -11,9 +11,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
 
 __all__ = [
     "BLOCK_SIDES",
@@ -23,7 +21,6 @@ __all__ = [
     "GPS_INPUTS",
     "GPS_OUTPUTS",
     "GPS_OUTPUT_SYMBOLS",
-    "GPS_TASK",
     "INPUTS",
     "INPUT_SYMBOLS",
     "OUTPUTS",
@@ -34,7 +31,6 @@ __all__ = [
     "OutputSpec",
     "input_spec",
     "output_spec",
-    "tasks_of",
     "variable",
 ]
 
@@ -285,9 +281,6 @@ GPS_OUTPUTS: tuple[OutputSpec, ...] = (
     OutputSpec("NC", "", "control points the block is tied to (NSI, or NGPS by GPS)", "points"),
     OutputSpec("GSD", "G1", "GPS ground-survey days", "days"),
     OutputSpec("FD", "G2", "flight days with airborne GPS receivers", "days"),
-    OutputSpec("GPTC", "G3", "GPS survey transportation cost", "$"),
-    OutputSpec("GPLC", "G4", "GPS survey and processing labour cost", "$"),
-    OutputSpec("GPEC", "G5", "GPS receivers cost", "$"),
 )
 GPS_OUTPUT_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in GPS_OUTPUTS)
 _OUTPUT_BY_SYMBOL = {spec.symbol: spec for spec in (*OUTPUTS, *GPS_OUTPUTS)}
@@ -313,13 +306,3 @@ TASKS: dict[str, dict[str, str]] = {
     "monumentation": {"transportation": "PMTC", "labour": "PMLC", "equipment": "PMEC"},
     "measurement, reduction and adjustment": {"labour": "PMRAC"},
 }
-#: the task a control method by GPS adds: its survey, its receivers and their processing
-GPS_TASK: dict[str, dict[str, str]] = {
-    "GPS control": {"transportation": "GPTC", "labour": "GPLC", "equipment": "GPEC"},
-}
-
-
-def tasks_of(outputs: Mapping[str, Any]) -> dict[str, dict[str, str]]:
-    """The tasks a job's model ``outputs`` price: the paper's five, then GPS control when the
-    job states a method by GPS (its outputs are there)."""
-    return {**TASKS, **GPS_TASK} if "GPTC" in outputs else TASKS

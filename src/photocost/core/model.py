@@ -196,12 +196,16 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
             + (1.5 * NPPC + NS * (1 + PDT)) / (8 * RPP)
             + 52.5 * NPPC * G**2 * NS * (1 + PDT) / (AF * ROP)
         )  # [28]
-        # control by GPS (docs/model.md, "Control by GPS"): nothing, conventionally
-        GPS = _by_gps(x, method, FLOWN, TCHP) if method != CONVENTIONAL else _NO_GPS
-        PMRAC = PMRAC * (1 - x["ATC"]) if method == AIRBORNE else PMRAC  # [G6]
-        TPTC = CFT + PMTC + TPTTC + GPS["GPTC"]  # transportation
-        TPLC = PMRAC + PPLC + PMLC + TPTLC + GPS["GPLC"]  # labour
-        TPEC = TPHC + PMEC + TPTEC + GPS["GPEC"]  # equipment
+        if method != CONVENTIONAL:  # docs/model.md, "Control by GPS": into the paper's tasks
+            GSD, FD = x["NGPS"] / x["GSPD"], _flight_days(x, method, FLOWN)  # [G1], [G2]
+            TPTTC = TPTTC + GSD * (TRPD + 2 * DGT * TCHP)  # [G3] [16] and the survey's vehicle
+            TPTEC = TPTEC + 2 * x["CGR"] * GSD  # [G4] [17] and two receivers a survey day
+            TPTLC = TPTLC + GSD * x["CGSD"]  # [G5] [18] and the GPS crew
+            TPHC = TPHC + 2 * x["CGR"] * FD  # [G6] [5] and the aircraft's and base's receivers
+            PMRAC = PMRAC * (1 - x.get("ATC", 0.0)) + (GSD + FD) * x["GPRO"] * CPOP  # [G7]
+        TPTC = CFT + PMTC + TPTTC  # transportation
+        TPLC = PMRAC + PPLC + PMLC + TPTLC  # labour
+        TPEC = TPHC + PMEC + TPTEC  # equipment
         TPCOST = TPTC + TPLC + TPEC
     # fmt: on
 
@@ -213,23 +217,11 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
         "TPTLC": TPTLC, "PPLC": PPLC, "MD": MD, "N": N, "TMDT": TMDT, "PMLC": PMLC,
         "PMEC": PMEC, "PMTC": PMTC, "PMRAC": PMRAC, "TPTC": TPTC, "TPLC": TPLC,
         "TPEC": TPEC, "TPCOST": TPCOST,
-        **({"NC": NC, **GPS} if GPS is not _NO_GPS else {}),
+        **({"NC": NC, "GSD": GSD, "FD": FD} if method != CONVENTIONAL else {}),
     }  # fmt: skip
 
 
-#: what the paper's conventional control adds to each component: nothing (x + 0.0 is x)
-_NO_GPS = {"GPTC": 0.0, "GPLC": 0.0, "GPEC": 0.0}
-
-
-def _by_gps(x: Mapping[str, Any], method: str, FLOWN: Any, TCHP: Any) -> dict[str, Any]:
-    """What a control method by GPS adds (docs/model.md, "Control by GPS"): the days that
-    survey its ground control and, with airborne GPS, the days flown, each with two receivers
-    (a rover, or the aircraft's, and a base on a known point) and their processing."""
-    NGPS, GSPD, CGSD, CGR, GPRO = x["NGPS"], x["GSPD"], x["CGSD"], x["CGR"], x["GPRO"]
-    CPOP, TRPD, DGT, RA = x["CPOP"], x["TRPD"], x["DGT"], x["RA"]
-    GSD = NGPS / GSPD  # [G1] GPS survey days
-    FD = FLOWN / (RA * 1000) / x["FHPD"] if method == AIRBORNE else 0.0  # [G2] flight days
-    GPTC = GSD * (TRPD + 2 * DGT * TCHP)  # [G3] a vehicle and a round trip each survey day
-    GPLC = GSD * CGSD + (GSD + FD) * GPRO * CPOP  # [G4] the crew, and the processing
-    GPEC = 2 * CGR * (GSD + FD)  # [G5] two receivers a day
-    return {"GSD": GSD, "FD": FD, "GPTC": GPTC, "GPLC": GPLC, "GPEC": GPEC}
+def _flight_days(x: Mapping[str, Any], method: str, FLOWN: Any) -> Any:
+    """[G2]: with airborne GPS, the days flown with receivers: the hours [6] flies (its
+    distance over the aircraft's speed), FHPD of them a day; none otherwise."""
+    return FLOWN / (x["RA"] * 1000) / x["FHPD"] if method == AIRBORNE else 0.0

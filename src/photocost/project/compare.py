@@ -19,7 +19,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..core.catalogue import tasks_of
+from ..core.catalogue import TASKS
 from ..core.control import CONVENTIONAL, METHODS
 from ..core.errors import InputError
 from ..core.montecarlo import TrialTable
@@ -95,11 +95,10 @@ class Comparison:
 
 def _task_costs(est: Estimate, table: TrialTable) -> dict[str, np.ndarray]:
     """Each task's cost in each trial, with the firm's factor on the task it covers."""
-    tasks = tasks_of(est.outputs)
-    costs = {task: sum(table.outputs[s] for s in parts.values()) for task, parts in tasks.items()}
+    costs = {task: sum(table.outputs[s] for s in parts.values()) for task, parts in TASKS.items()}
     firm = est.scenario.calibration
     for factor in firm.factors if firm is not None else ():
-        for task in factor.tasks_in(tuple(tasks)):
+        for task in factor.tasks:
             costs[task] = costs[task] * table.firm[factor.symbol]
     return costs  # type: ignore[return-value]
 
@@ -131,11 +130,7 @@ def _difference(name: str, against: str, base: Estimate, alternative: Estimate) 
     cheaper = float(np.mean(y < x))  # an unpriced base loses to a priced alternative
     a_costs = _task_costs(base, base.trials())
     b_costs = _task_costs(alternative, alternative.trials())
-    zero = np.zeros(len(x))  # a task the plan does not have (GPS control) costs nothing
-    by_task = {
-        t: float(np.mean((b_costs.get(t, zero) - a_costs.get(t, zero))[both]))
-        for t in {**a_costs, **b_costs}
-    }
+    by_task = {t: float(np.mean((b_costs[t] - a_costs[t])[both])) for t in TASKS}
     # the shared uniform: one percentile for both plans (an input beyond the 37 that only the
     # alternative states, a block's side, drawn from the same variable in it)
     target, drawn = ranks(d), {**alternative.trials().percentiles, **base.trials().percentiles}

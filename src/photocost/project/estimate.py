@@ -16,9 +16,9 @@ from ..core.catalogue import (
     COMPONENTS,
     GPS_OUTPUT_SYMBOLS,
     OUTPUT_SYMBOLS,
+    TASKS,
     input_spec,
     output_spec,
-    tasks_of,
 )
 from ..core.limits import ValidityWarning, limit_warnings, metres
 from ..core.model import continuous, evaluate
@@ -100,7 +100,7 @@ class Estimate:
         """Each task's cost by component (transportation, labour, equipment), zero-filled."""
         return {
             task: {c: self.outputs[parts[c]] if c in parts else 0.0 for c in COMPONENTS}
-            for task, parts in tasks_of(self.outputs).items()
+            for task, parts in TASKS.items()
         }
 
     def priced_task_costs(self) -> dict[str, dict[str, float]]:
@@ -110,7 +110,7 @@ class Estimate:
         calibration = self.scenario.calibration
         if calibration is None:
             return costs
-        on = calibration.factor_on(costs)
+        on = calibration.factor_on()
         return {
             task: {c: v * on[task].median if task in on else v for c, v in parts.items()}
             for task, parts in costs.items()
