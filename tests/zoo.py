@@ -48,6 +48,10 @@ SPREADS = {  # symbol, the distribution's bounds as shares of the value (none: t
     "pert": ("PFAF", {"min": 0.85, "max": 1.5}),
     "quantiles": ("ROP", {"p10": 0.75, "p90": 1.12}),
 }
+#: each member's control: the paper's, or a method by GPS with the template's inputs (a
+#: calibrated member and a corridor with uncertain sides among them)
+CONTROLS = ("conventional", "airborne GPS", "conventional", "GPS ground control")
+GPS_TEMPLATE = template_path("gps_control_2024.toml")
 RISK_STATEMENTS = (
     "plain",
     "none",
@@ -150,6 +154,13 @@ def _member(rng: random.Random, index: int) -> Member:
             _uncertain_side(sides, index, units, length, width)
             inputs["A"]["sigma"] = 0  # the size's uncertainty is the sides'
         doc["block"] = sides  # at the end: the reader takes the tables in any order
+    control = CONTROLS[index % len(CONTROLS)]
+    if control != "conventional":  # the template's inputs, the method's own (issue 46)
+        table = tomlkit.parse(GPS_TEMPLATE.read_text(encoding="utf-8"))["control"]
+        table["method"] = control
+        if control == "GPS ground control":
+            del table["FHPD"]  # airborne GPS's: a workbook holds the method's inputs only
+        doc["control"] = table
     if grouped:
         group = tomlkit.inline_table()
         group.update({"inputs": ["CAH", "DCTC", "CPOP"], "rank": 0.5})
@@ -174,6 +185,7 @@ def _member(rng: random.Random, index: int) -> Member:
         "uncertain sides" if block == "corridor" else "", spread, "group" if grouped else "",
         "dated" if dated else "undated", "US-bid" if us_bid else "",
         f"risk-{RISK_STATEMENTS.index(risk)}", "long-firm" if long_firm else "",
+        "" if control == "conventional" else control.replace(" ", "-"),
     ]  # fmt: skip
     head = f"# zoo member {index} of seed {SEED}\n"
     return Member("+".join(p for p in parts if p), template, head + tomlkit.dumps(doc))

@@ -150,18 +150,17 @@ def test_a_control_file_holds_a_control_table_only(tmp_path):
                broken).exit_code == 2  # fmt: skip
 
 
-@pytest.mark.parametrize("command", ["build", "bid"])
-def test_the_workbook_and_the_bid_refuse_a_method_by_gps_naming_it(tmp_path, command):
-    plan = tmp_path / "air.toml"
-    plan.write_text(_plan(), encoding="utf-8")
-    out = tmp_path / ("air.xlsx" if command == "build" else "air.pdf")
-    result = run(command, plan, "-o", out)
+def test_a_workbook_refuses_a_control_input_its_method_does_not_price(tmp_path):
+    # it has no cell for it: an extract of the workbook would lose it
+    plan = tmp_path / "ground.toml"
+    plan.write_text(_plan(GPS_CONTROL), encoding="utf-8")  # FHPD is airborne GPS's
+    out = tmp_path / "ground.xlsx"
+    result = run("build", plan, "-o", out)
     assert result.exit_code == 2 and not out.exists()
-    assert "control.method = 'airborne GPS': the workbook (and so the bid)" in result.output
-    kept = tmp_path / "kept.toml"
-    kept.write_text(_plan(CONVENTIONAL), encoding="utf-8")  # its GPS inputs an extract would lose
-    result = run(command, kept, "-o", out)
-    assert result.exit_code == 2 and "[control] = 'GSPD, CGSD, CGR, GPRO, FHPD'" in result.output
+    assert (
+        "[control] = 'FHPD': the workbook holds the inputs its control method (GPS ground "
+        in result.output
+    )
 
 
 def test_estimate_prints_and_gives_the_method_s_control_and_its_task(tmp_path):

@@ -49,8 +49,9 @@ class Control:
 
     @property
     def inputs(self) -> dict[str, InputValue]:
-        """The inputs given, and the method's defaults for those left out."""
-        return {**control_defaults(self.method), **self.given}
+        """The inputs given, and the method's defaults for those left out, in catalogue order."""
+        merged = {**control_defaults(self.method), **self.given}
+        return {symbol: merged[symbol] for symbol in GPS_SYMBOLS if symbol in merged}
 
     def priced(self) -> dict[str, InputValue]:
         """The inputs the method prices, in catalogue order: none conventionally."""

@@ -6,7 +6,6 @@ import math
 from collections.abc import Callable
 
 from ..core.catalogue import COMPONENTS, input_spec
-from ..core.control import CONVENTIONAL
 from ..core.distributions import DISTRIBUTIONS, NUMBERS
 from ..core.limits import NO_EFFECT_NOTE
 from ..core.montecarlo import DEFAULT_TRIALS, MonteCarloResult
@@ -78,9 +77,7 @@ def price_lines(est: Estimate, money: Callable[[float], str]) -> list[str]:
         f"  the trials' {p} is {money(a.low)} to {money(a.high)} (95 %, from their order "
         f"statistics); about {a.trials_needed:,} trials would pin it to ± 1 point",
     ]
-    if est.scenario.control.method != CONVENTIONAL:  # build and bid refuse it, so far
-        lines.append("  (photocost bid does not price a control method by GPS yet)")
-    elif n != DEFAULT_TRIALS:  # the bid and the workbook price on their own trials
+    if n != DEFAULT_TRIALS:  # the bid and the workbook price on their own trials
         lines.append(
             f"  (photocost bid prices on {DEFAULT_TRIALS:,} trials: --mc {DEFAULT_TRIALS} "
             "gives its price)"

@@ -10,9 +10,11 @@ from typing import Any
 
 from ..core.calibration import PastJob
 from ..core.catalogue import INPUTS, SIDES
+from ..core.control import CONVENTIONAL
 from ..core.distributions import NUMBERS, STATED
 from .bid_terms import BidTerms, Firm
 from .block import Block
+from .control_table import Control
 from .scenario import InputValue, Project, Scenario
 from .units import from_model_unit
 
@@ -88,7 +90,7 @@ def scenario_toml(scenario: Scenario) -> str:
     lines += [f"{k} = {_toml_value(v)}" for k, v in bid.items()]
     if scenario.block.given:
         lines += ["", "[block]"]
-        sides = scenario.extensions
+        sides = scenario.sides
         uncertain = {s for s, e in sides.items() if e.sigma or not e.spread.is_normal}
         for key, symbol in SIDES.items():
             # a side of its own written as an input (an exact one too when neither is
@@ -109,7 +111,17 @@ def scenario_toml(scenario: Scenario) -> str:
             rank = _toml_value(group.rank)
             lines.append(f"{_toml_value(group.name)} = {{ inputs = {members}, rank = {rank} }}")
     lines += _calibration_lines(scenario)
+    lines += _control_lines(scenario)
     return "\n".join(lines) + "\n"
+
+
+def _control_lines(scenario: Scenario) -> list[str]:
+    """``[control]``: the method and the inputs it prices (none: the paper's control)."""
+    control = scenario.control
+    if control.method == CONVENTIONAL and not control.given:
+        return []
+    lines = ["", "[control]", f"method = {_toml_value(control.method)}"]
+    return lines + [f"{s} = {_entry(s, e)}" for s, e in control.inputs.items()]
 
 
 def _calibration_lines(scenario: Scenario) -> list[str]:
@@ -218,8 +230,12 @@ def _defaults(scenario: Scenario) -> dict[str, Any]:
         block=replace(scenario.block, strips="whole"),
     )
     found = tomlkit.parse(scenario_toml(base)).unwrap()
+    control = tomlkit.parse(
+        scenario_toml(replace(scenario, control=Control(scenario.control.method)))
+    ).unwrap()  # the method's defaults (HR-342's counts and cut), left unsaid where unsaid
     return {k: found.get(k, {}) for k in ("project", "firm", "bid")} | {
-        "block": {"strips": "whole"}
+        "block": {"strips": "whole"},
+        "control": control.get("control", {}),
     }
 
 

@@ -12,7 +12,7 @@ ENGINES = ("auto", "formulas", "libreoffice", "both")
 #: recomputes; a larger file keeps its audit's findings without that recomputation. The
 #: default workbook fills 121,377 (its 1,000 trials); LibreOffice takes about 3 s over it,
 #: ``formulas`` about 25 s (the slow engine, on request)
-RECOMPUTE_LIMITS = {"libreoffice": 140_000, "formulas": 140_000}
+RECOMPUTE_LIMITS = {"libreoffice": 160_000, "formulas": 160_000}
 
 #: a file of more cells than this outside its Trials sheet has LibreOffice start recalculating
 #: it while it is still audited, when nothing found so far forbids it: the generator writes

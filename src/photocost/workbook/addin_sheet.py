@@ -120,7 +120,7 @@ def _inputs_of(est: Estimate) -> tuple[list[str], list[Any], list[Any]]:
     x = [spec.symbol for spec in INPUTS]
     values: list[Any] = [est.scenario.inputs[s].value for s in x]
     sigmas: list[Any] = [est.scenario.inputs[s].sigma for s in x]
-    block, sides = est.scenario.block, est.scenario.extensions
+    block, sides = est.scenario.block, est.scenario.sides
     side_sigmas = [sides[s].sigma if s in sides else None for s in SIDES.values()]
     return (
         [*x, *L.BLOCK_ROWS],

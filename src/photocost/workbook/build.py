@@ -10,7 +10,7 @@ from openpyxl import Workbook
 from openpyxl.workbook.properties import CalcProperties
 
 from ..boundary.atomic_write import write_bytes
-from ..core.control import CONVENTIONAL
+from ..core.control import CONVENTIONAL, METHODS
 from ..core.errors import InputError, Problem
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..project.estimate import Estimate, run_estimate
@@ -57,7 +57,8 @@ def build_workbook(
     # every sheet's money in its currency (style.currency_of); its pages name the project and
     # the firm (style.printed)
     wb = CachedWorkbook(scenario.bid.currency, scenario.project.name, scenario.firm.name)
-    wanted = [s for s in SHEETS if s.wanted(trials, scenario.calibration is not None)]
+    by_gps = scenario.control.method != CONVENTIONAL
+    wanted = [s for s in SHEETS if s.wanted(trials, scenario.calibration is not None, by_gps)]
     tabs = [wb.active if i == 0 else wb.create_sheet() for i in range(len(wanted))]
     for record, ws in zip(wanted, tabs, strict=True):
         ws.title = record.name
@@ -83,26 +84,23 @@ def workbook_estimate(
     )
 
 
-#: why a control method by GPS has no workbook (nor bid) yet: its formulas are not written, and
-#: a workbook of the conventional job would price another job (or, extracted, lose the inputs)
-GPS_NOT_IN_WORKBOOK = (
-    "the workbook (and so the bid) prices the paper's conventional control only, so far, and "
-    "does not keep a [control] table's inputs: `photocost estimate` and `photocost compare` "
-    "price a method by GPS (compare --methods sets it beside the conventional plan)"
+#: why a workbook refuses a [control] input its method does not price: it has no cell for it,
+#: so an extract of the workbook would lose it
+UNPRICED_CONTROL = (
+    "the workbook holds the inputs its control method ({method}) prices, and no other: an "
+    "extract of it would lose these; remove them, or keep them in a file of their own for "
+    "compare --control"
 )
 
 
 def refuse_gps_control(scenario: Scenario) -> None:
-    """Refuse a scenario whose ``[control]`` method is by GPS, or that gives GPS inputs (an
-    extract of its workbook would lose them), naming what and why."""
+    """Refuse a scenario whose ``[control]`` gives inputs its method does not price (the
+    paper's conventional control prices none), naming them and why."""
     control = scenario.control
-    if control.method != CONVENTIONAL or control.given:
-        what = control.method if control.method != CONVENTIONAL else ", ".join(control.given)
-        problem = Problem(
-            "control.method" if control.method != CONVENTIONAL else "[control]",
-            what,
-            GPS_NOT_IN_WORKBOOK,
-        )
+    unpriced = [s for s in control.given if s not in METHODS[control.method]]
+    if unpriced:
+        rule = UNPRICED_CONTROL.format(method=control.method)
+        problem = Problem("[control]", ", ".join(unpriced), rule)
         raise InputError([problem], scenario.origin)
 
 

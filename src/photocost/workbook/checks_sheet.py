@@ -9,7 +9,8 @@ from openpyxl.styles import Alignment
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import INPUTS
+from ..core.catalogue import INPUTS, input_spec
+from ..core.control import CONVENTIONAL, GPS_CONTROL, METHODS, SIX_GPS_POINTS
 from ..core.limits import LIMITS, NO_EFFECT_NOTE
 from ..core.plausibility import HINT, PLAUSIBLE, PREFIX, broken_text
 from ..project.block import AREA_TOLERANCE
@@ -31,13 +32,16 @@ def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
     """The reference's quantity, flag and warning sentence for each of :data:`CHECK_ROWS`:
     the quantities and flags of the limits of validity from their one table
     (:data:`~photocost.core.limits.LIMITS`), the sentences as the sheet's formulas word them."""
-    x, out = est.scenario.values(), est.outputs
+    x, out = est.input_values(), est.outputs
     quantity = {limit.code: limit.quantity(x, out) for limit in LIMITS}
     broken = {limit.code: bool(limit.broken(x, out)) for limit in LIMITS}
+    checked = (*INPUTS, *(input_spec(s) for s in METHODS[est.scenario.control.method]))
+    entries = est.scenario.entries()
     outside = sum(
         not (spec.admits(e.value) and e.sigma >= 0)
-        for spec, e in ((spec, est.scenario.inputs[spec.symbol]) for spec in INPUTS)
+        for spec, e in ((spec, entries[spec.symbol]) for spec in checked)
     )
+    tied, count = ("NSI", x["NSI"]) if "NGPS" not in x else ("NGPS", x["NGPS"])
     lines = float(quantity["flight_lines"])
     implausible = [t for symbol in PLAUSIBLE if (t := broken_text(symbol, x[symbol]))]
     return [
@@ -69,8 +73,8 @@ def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
             quantity["ground_control"],
             broken["ground_control"],
             f"too little ground control: the report's control plan needs "
-            f"{fixed(quantity['ground_control'])} points for the flight, but NSI = "
-            f"{fixed(x['NSI'])}",
+            f"{fixed(quantity['ground_control'])} points for the flight, but {tied} = "
+            f"{fixed(count)}",
         ),
         (
             outside,
@@ -94,6 +98,14 @@ def _implausible() -> list[tuple[str, str]]:
     """Each plausibility rule's bound as a formula test, and the words it adds when broken
     (after "; ", as :func:`~photocost.core.plausibility.broken_text` writes them)."""
     return [(test, quoted("; ") + "&" + words) for _, test, words in implausible()]
+
+
+def _outside(verdicts: str) -> str:
+    """How many of the Inputs sheet's checks in ``verdicts`` find an input invalid (a likely
+    unit mistake is a warning of its own)."""
+    # counted, not compared cell by cell: Gnumeric reads LEFT(range) in a plain formula at
+    # the formula's own row (implicit intersection), #VALUE! when the range is not beside it
+    return f'ROWS({verdicts})-COUNTIF({verdicts},"OK")-COUNTIF({verdicts},{quoted(PREFIX + "*")})'
 
 
 #: the flight's whole strips and photos per strip, and the ground control the report's rules
@@ -148,7 +160,7 @@ CHECK_ROWS: tuple[tuple[str, str, str, str, str], ...] = (
     ),
     (
         "inputs outside their valid range (see the Inputs sheet)",
-        f'SUMPRODUCT(({_VERDICTS}<>"OK")*(LEFT({_VERDICTS},{len(PREFIX)})<>{quoted(PREFIX)}))',
+        _outside(_VERDICTS),
         "0",
         "IF({value}>0,1,0)",
         '{value}&" input(s) outside their valid range: the results are not meaningful"',
@@ -189,6 +201,43 @@ def _block_value(est: Estimate) -> tuple[float, bool, str]:
     return ratio, abs(ratio - 1) > AREA_TOLERANCE, words
 
 
+def check_rows(method: str) -> tuple[tuple[str, str, str, str, str], ...]:
+    """:data:`CHECK_ROWS` for a workbook whose control is ``method``: with a method by GPS the
+    block is tied to NGPS points, so the paper's rule of existing control gives way to the
+    report's count for the method (HR-342 §7: six GPS points; none with GPS camera positions
+    over a block, a strip's one height control), and the range check counts the method's
+    inputs too."""
+    if method == CONVENTIONAL:
+        return CHECK_ROWS
+    rows = list(CHECK_ROWS)
+    control, ground, inputs = (
+        CHECK_ROWS.index(next(r for r in CHECK_ROWS if r[0].startswith(start)))
+        for start in ("existing control", "ground control", "inputs outside")
+    )
+    rows[control] = (
+        CHECK_ROWS[control][0],
+        CHECK_ROWS[control][1],
+        f"not a limit with {method}: the block is tied to NGPS GPS points (below)",
+        "0",
+        '""',
+    )
+    needed = str(SIX_GPS_POINTS) if method == GPS_CONTROL else f"IF({_STRIPS}>=2,0,1)"
+    rows[ground] = (
+        f"ground control the report's control plan needs for the flight with {method} "
+        "(HR-342 §4.6, §7)",
+        needed,
+        "NGPS ≥ this",
+        "IF(NGPS<{value},1,0)",
+        '"too little ground control: the report\'s control plan needs "&FIXED({value},0)&'
+        '" points for the flight, but NGPS = "&FIXED(NGPS,0)',
+    )
+    first, last = (L.CONTROL_ROWS[s] for s in (METHODS[method][0], METHODS[method][-1]))
+    theirs = qualified(L.INPUTS_SHEET, L.CHECK_COL.span(first, last))
+    label, count, *rest = CHECK_ROWS[inputs]
+    rows[inputs] = (label, f"{count}+{_outside(theirs)}", *rest)
+    return tuple(rows)
+
+
 def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     """The model's limits of validity as live formulas: OK, or a warning in words."""
     title(
@@ -200,7 +249,9 @@ def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     header(ws, L.CHECKS_FIRST_ROW - 1, _C.labels)
     first = L.CHECKS_FIRST_ROW
     values = _check_values(est)
-    for i, (label, quantity, limit, test, sentence) in enumerate(CHECK_ROWS):
+    for i, (label, quantity, limit, test, sentence) in enumerate(
+        check_rows(est.scenario.control.method)
+    ):
         row = first + i
         value, broken, words = values[i]
         ws[_C.check(row)] = label
@@ -215,7 +266,7 @@ def checks_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
             f'=IF({flag_cell}=1,"Warning: "&{sentence.format(value=cell)},"OK")',
             f"Warning: {words}" if broken else "OK",
         )
-    last = first + len(CHECK_ROWS) - 1
+    last = first + len(CHECK_ROWS) - 1  # as many rows with any method
     summary = last + 2
     ws[_C.check(summary)] = "warnings"
     live(

@@ -191,7 +191,7 @@ def _crossfield(ws: Worksheet, est: Estimate) -> None:
     header(
         ws, first - 1, ("the cost model's flight (Crossfield: 67 % endlap and sidelap)", "value")
     )
-    x = est.scenario.values()
+    x = est.input_values()  # a control method's too: its ground control is its own
     needed = next(limit for limit in LIMITS if limit.code == "ground_control")
     geometry = crossfield_geometry(est.outputs)
     geometry.update(control_needed=needed.quantity(x, est.outputs), NSI=x["NSI"], NSJ=x["NSJ"])

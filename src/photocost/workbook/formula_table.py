@@ -13,7 +13,7 @@ per day; ``N`` is a worksheet function). Only classic worksheet functions appear
 
 from __future__ import annotations
 
-__all__ = ["CONTINUOUS", "FORMULAS", "SHIFTS"]
+__all__ = ["CONTINUOUS", "FORMULAS", "SHIFTS", "gps_rows", "model_formulas"]
 
 #: the block's cells on the Inputs sheet: a length means a rectangle (docs/model.md, "Blocks")
 _RECT = "ISNUMBER(BLOCK_L)"
@@ -23,6 +23,10 @@ _AREA = f"IF({_RECT},LF*WF,A)"
 _SPACINGS = 'IF(STRIPS="paper",{x},ROUNDUP(ROUND({x},9),0))'
 #: photo bases along the block and strip spacings across it, continuous
 _ALONG, _ACROSS = "3*SQRT(A*(BLOCK_L/BLOCK_W))/G", "3*SQRT(A/(BLOCK_L/BLOCK_W))/G"
+
+#: the distance [6] flies, in m: the flight lines of every coverage, the runs and ferries across
+#: the block (on the paper's square or the rectangle), the climbs and the ferry from the airfield
+_FLOWN = f"IF({_RECT},8.03*LF*WF/G+9.4*(LF+WF),8.03*A/G+18.8*SQRT(A))+478300*AE*SD+2*DAC"
 
 #: output symbol (the paper's) → formula over defined names, without the leading ``=``
 FORMULAS: dict[str, str] = {
@@ -37,10 +41,7 @@ FORMULAS: dict[str, str] = {
     "WF": f"IF({_RECT},(NST-1)*G/3,SQRT(A))",
     "NPPC": f"IF({_RECT},NPS*NST,(3*SQRT(A)/G+1)^2)",
     "TPHC": "1.24*NPPC*NPM*CCP+1.5*NPPC*CBWN",
-    "CFT": (
-        f"CAH/(RA*1000)*(IF({_RECT},8.03*LF*WF/G+9.4*(LF+WF),8.03*A/G+18.8*SQRT(A))"
-        "+478300*AE*SD+2*DAC)"
-    ),
+    "CFT": f"CAH/(RA*1000)*({_FLOWN})",
     "TCHP": "0.621*FCPG/TMPG+CPKM",
     "NS": "NSI+NSJ",
     "PPS": "PPT*(PDT+1)",
@@ -88,3 +89,45 @@ CONTINUOUS: dict[str, str] = {
     "NPS": f"IF({_RECT},{_ALONG}+NPS_SHIFT+1,3*SQRT(A)/G+1)",
     "NST": f"IF({_RECT},{_ACROSS}+NST_SHIFT+1,3*SQRT(A)/G+1)",
 }
+
+
+#: [G1] the GPS survey days and [G2] the flight days with receivers (docs/model.md, "Control by
+#: GPS"), as formulas
+_GSD = "NGPS/GSPD"
+_FD = f"({_FLOWN})/(RA*1000)/FHPD"
+
+
+def gps_rows(airborne: bool) -> dict[str, str]:
+    """What a control method by GPS adds to the Model sheet: the control points the block is
+    tied to (NC), the survey days (GSD) and, airborne, the flight days with receivers (FD)."""
+    return {"NC": "NGPS", "GSD": _GSD, "FD": _FD if airborne else "0"}
+
+
+def _by_gps(airborne: bool) -> dict[str, str]:
+    """The model's formulas with a control method by GPS: the block tied to NGPS points, and
+    what GPS adds in the paper's own tasks ([G3]-[G7]); ``airborne``, its receivers on the
+    flight days and the cut of aerial triangulation by ATC."""
+    days = f"({_GSD}+{_FD})" if airborne else _GSD
+    cut = "*(1-ATC)" if airborne else ""
+    formulas = {
+        **FORMULAS,
+        "NS": "NGPS+NSJ",
+        "TPTTC": f"{FORMULAS['TPTTC']}+{_GSD}*(TRPD+2*DGT*TCHP)",  # [G3]
+        "TPTEC": f"{FORMULAS['TPTEC']}+2*CGR*{_GSD}",  # [G4]
+        "TPTLC": f"{FORMULAS['TPTLC']}+{_GSD}*CGSD",  # [G5]
+        "PMRAC": f"({FORMULAS['PMRAC']}){cut}+{days}*GPRO*CPOP",  # [G7]
+    }
+    if airborne:
+        formulas["TPHC"] = f"{FORMULAS['TPHC']}+2*CGR*{_FD}"  # [G6]
+    return formulas
+
+
+def model_formulas(method: str, smooth: bool = False) -> dict[str, str]:
+    """The model's formula table for a workbook whose control is ``method`` (the paper's for
+    "conventional"); ``smooth``, its continuous form (:data:`CONTINUOUS`)."""
+    if method == "conventional":
+        return CONTINUOUS if smooth else FORMULAS
+    formulas = _by_gps(method == "airborne GPS")
+    if not smooth:
+        return formulas
+    return {**formulas, "NPS": CONTINUOUS["NPS"], "NST": CONTINUOUS["NST"]}

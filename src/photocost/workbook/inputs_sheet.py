@@ -9,6 +9,7 @@ from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, InputSpec, input_spec
+from ..core.control import CONVENTIONAL, METHODS
 from ..core.distributions import STATED
 from ..core.plausibility import PLAUSIBLE, PREFIX, broken_text
 from ..core.validation import LIMITS_RULE, MAX_MAGNITUDE, MIN_POSITIVE
@@ -101,6 +102,7 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         _input_row(wb, ws, L.input_row(i), spec, est, sigma_dv)
     last = L.INPUT_FIRST_ROW + len(INPUTS) - 1
     _block_rows(wb, ws, est, sigma_dv)
+    _control_rows(wb, ws, est, sigma_dv)
     spread_columns(wb, ws, est)
     correlation_table(ws, est)
     # the check is not wrapped: a verdict that changes with what is typed reads on into the
@@ -122,9 +124,13 @@ def inputs_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     last_col = L.ENTERED_COL if est.scenario.draws.is_paper else L.SPREAD_COLUMNS["moves with"]
     # too wide for one readable page: across pages, each with the symbol, name and meaning
     breaks = (L.CHECK_COL,) + (() if est.scenario.draws.is_paper else (L.SPREAD_FIRST_COL,))
+    method = est.scenario.control.method
+    last_row = L.correlation_row(groups)
+    if method != CONVENTIONAL:  # the control's rows, below the groups' room
+        last_row = max(L.CONTROL_ROWS[s] for s in METHODS[method])
     printed(
         ws,
-        last_col(L.correlation_row(groups)),
+        last_col(last_row),
         landscape=True,
         title_rows=f"{L.INPUT_FIRST_ROW - 1}:{L.INPUT_FIRST_ROW - 1}",
         title_cols=L.INPUT_TITLE_COLS,
@@ -139,7 +145,7 @@ def _input_row(
     """Input ``spec``'s row: its value and sigma (editable, validated and named; with a block,
     A's value is the formula length × width), its unit, source, rule, check and note."""
     scenario = est.scenario
-    entry = scenario.inputs[spec.symbol]
+    entry = scenario.entries()[spec.symbol]
     value_ref = L.VALUE_COL(row)
     sigma_ref = L.SIGMA_COL(row)
     ws[L.INPUT_COLUMNS.symbol(row)] = spec.symbol
@@ -153,7 +159,7 @@ def _input_row(
         ws[L.INPUT_COLUMNS.meaning(row)] = (
             "project area: the block's length × width (below), uncertain through its sides "
             "(its sigma 0)"
-            if scenario.extensions
+            if scenario.sides
             else "project area: the block's length × width (below); its sigma is editable"
         )
     ws[sigma_ref] = entry.sigma
@@ -176,7 +182,7 @@ def _input_row(
     if not area:  # a block's area follows its length and width
         editable(ws[value_ref])
         ws.add_data_validation(_validation(spec, value_ref))
-    sized = area and bool(scenario.extensions)  # uncertain through its sides: 0, locked
+    sized = area and bool(scenario.sides)  # uncertain through its sides: 0, locked
     if not stated and not sized:
         editable(ws[sigma_ref])
         sigma_dv.add(sigma_ref)
@@ -215,7 +221,7 @@ def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate, sigma_dv: DataValida
     side √A; given, the rectangle the model lays A out as (docs/model.md, "Blocks"); its
     sides uncertain (stated with a sigma or a distribution), each side's sigma beside it, an
     input of its own."""
-    block, sides = est.scenario.block, est.scenario.extensions
+    block, sides = est.scenario.block, est.scenario.sides
     meanings = {
         "length": "the block's length along the flight lines (optional: empty is the paper's "
         "square of side √A)",
@@ -258,6 +264,29 @@ def _block_rows(wb: Workbook, ws: Worksheet, est: Estimate, sigma_dv: DataValida
         ws.row_dimensions[row].height = 30
         if L.BLOCK_NAMES[key] in sides:
             _side_sigma(wb, ws, row, L.BLOCK_NAMES[key], sides[L.BLOCK_NAMES[key]], sigma_dv)
+
+
+def _control_rows(wb: Workbook, ws: Worksheet, est: Estimate, sigma_dv: DataValidation) -> None:
+    """With a control method by GPS (``[control]``, docs/model.md): the method, named METHOD
+    and fixed (the inputs it prices follow from it: another method is another scenario, or
+    ``compare --methods``), then a row for each of its inputs, as any input's."""
+    method = est.scenario.control.method
+    if method == CONVENTIONAL:
+        return
+    row = L.CONTROL_METHOD_ROW
+    ws[L.INPUT_COLUMNS.symbol(row)] = "method"
+    ws[L.INPUT_COLUMNS.name(row)] = L.METHOD_NAME
+    ws[L.INPUT_COLUMNS.meaning(row)] = (
+        'how the block\'s control is got (Iowa DOT HR-342; docs/model.md, "Control by GPS"): '
+        "the scenario's [control] method, with its inputs below"
+    )
+    ws[L.INPUT_COLUMNS.meaning(row)].alignment = WRAP
+    ws.row_dimensions[row].height = 30
+    text(ws[L.VALUE_COL(row)], method)
+    define(wb, L.METHOD_NAME, L.INPUTS_SHEET, L.VALUE_COL(row))
+    for symbol in METHODS[method]:
+        _input_row(wb, ws, L.CONTROL_ROWS[symbol], input_spec(symbol), est, sigma_dv)
+    fit_rows(ws, (L.INPUT_COLUMNS.meaning, L.NOTE_COL), row + 1, max(L.CONTROL_ROWS.values()))
 
 
 def _side_sigma(

@@ -8,8 +8,9 @@ from __future__ import annotations
 
 from ..core.calibration import PRICED
 from ..core.catalogue import (
-    BLOCK_SIDES,
     COMPONENTS,
+    EVERY_INPUT,
+    GPS_INPUTS,
     INPUT_SYMBOLS,
     INPUTS,
     OUTPUTS,
@@ -18,6 +19,7 @@ from ..core.catalogue import (
 )
 from ..core.limits import LIMITS
 from ..project.bid_terms import LIST_SLOTS
+from ..project.correlation_table import MAX_GROUPS
 from .address import Cell, Column, Columns, qualified
 
 __all__ = [
@@ -115,20 +117,30 @@ BLOCK_ROWS = {
     "strips": INPUT_FIRST_ROW + len(INPUTS) + 3,
 }
 BLOCK_NAMES = {**SIDES, "strips": "STRIPS"}  # a side named as its input
+#: the block's control (``[control]``, HR-342), below the groups of inputs that move together:
+#: its method (named METHOD), then a row per input of a method by GPS, in catalogue order,
+#: written when the job's method states it
+CONTROL_METHOD_ROW = BLOCK_ROWS["strips"] + 2 + MAX_GROUPS + 2
+CONTROL_ROWS = {spec.symbol: CONTROL_METHOD_ROW + 1 + k for k, spec in enumerate(GPS_INPUTS)}
+METHOD_NAME = "METHOD"
 #: the inputs beyond the paper's 37 (the catalogue's EXTENSIONS) have their rows here: the
-#: block's sides, uncertain, are its length and width rows (their sigma beside the value)
-_EXTENSION_ROWS = {symbol: BLOCK_ROWS[key] for key, symbol in SIDES.items()}
+#: block's sides, uncertain, are its length and width rows (their sigma beside the value); a
+#: control method's, the control rows
+_EXTENSION_ROWS = {
+    **{symbol: BLOCK_ROWS[key] for key, symbol in SIDES.items()},
+    **CONTROL_ROWS,
+}
 
 
 def input_row_of(symbol: str) -> int:
     """The Inputs sheet's row of input ``symbol``: one of the 37 in catalogue order, or an
-    extension's (a block side's row)."""
+    extension's (a block side's row, a control method's)."""
     return _EXTENSION_ROWS.get(symbol) or input_row(INPUT_SYMBOLS.index(symbol))
 
 
-#: the inputs a workbook can price: the paper's 37 and the block's sides (the control methods
-#: by GPS are priced by the command line; workbook.build refuses them, naming the method)
-WORKBOOK_INPUTS = (*INPUTS, *BLOCK_SIDES)
+#: the inputs a workbook prices: the paper's 37, then the extensions (the block's sides, a
+#: control method's) its job states
+WORKBOOK_INPUTS = EVERY_INPUT
 #: every table with a row or column per input keeps room for all of them, used or not, so
 #: nothing moves with a job that states them; its spans end at the job's own
 PRICED_ROOM = len(WORKBOOK_INPUTS)
@@ -167,6 +179,7 @@ NODE_COLUMNS = Columns(
 #: the groups of inputs that move together: a heading row, then one row per group; the name in
 #: column A, its inputs in C, the rank correlation (editable) in E, the normal scores' in F
 CORRELATION_HEADING_ROW = BLOCK_ROWS["strips"] + 2
+assert CONTROL_METHOD_ROW == CORRELATION_HEADING_ROW + MAX_GROUPS + 2  # a row clear of them
 CORRELATION_COLUMNS = Columns(
     group=Column("A", "group"),
     inputs=Column("C", "inputs that move together"),

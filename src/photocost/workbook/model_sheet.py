@@ -5,12 +5,13 @@ from __future__ import annotations
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import OUTPUTS
+from ..core.catalogue import GPS_OUTPUTS, OUTPUTS
+from ..core.control import AIRBORNE, CONVENTIONAL
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live
 from .cells import define, given_inputs_only
-from .formula_table import FORMULAS
+from .formula_table import gps_rows, model_formulas
 from .style import (
     currency_of,
     header,
@@ -38,14 +39,19 @@ def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     wrapped(ws, L.SUBTITLE_CELL, "F", 30)
     columns = L.MODEL_COLUMNS
     header(ws, L.MODEL_FIRST_ROW - 1, columns.labels, numbers_from=len(columns) - 1)
-    for i, spec in enumerate(OUTPUTS):
+    method = est.scenario.control.method
+    formulas = model_formulas(method)
+    rows = [(spec, formulas[spec.symbol]) for spec in OUTPUTS]
+    if method != CONVENTIONAL:  # what a method by GPS adds, below the paper's total
+        added = gps_rows(method == AIRBORNE)
+        rows += [(spec, added[spec.symbol]) for spec in GPS_OUTPUTS]
+    for i, (spec, formula) in enumerate(rows):
         row = L.output_row(i)
         ws[columns.equation(row)] = f"[{spec.equation}]" if spec.equation else None
         ws[columns.symbol(row)] = spec.symbol
         ws[columns.name(row)] = spec.excel_name
         ws[columns.meaning(row)] = spec.meaning
         ws[columns.unit(row)] = shown_unit(spec.unit, currency_of(ws))
-        formula = FORMULAS[spec.symbol]
         if spec.symbol == "TPCOST":  # the total, and all that reads it, only with every input
             formula = given_inputs_only(formula)
         cell = live(ws, columns.value(row), "=" + formula, est.outputs[spec.symbol])
@@ -54,5 +60,5 @@ def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     widths(ws, columns)
     ws.freeze_panes = columns.equation(L.MODEL_FIRST_ROW)
     header_row = f"{L.MODEL_FIRST_ROW - 1}:{L.MODEL_FIRST_ROW - 1}"
-    printed(ws, columns.value(L.MODEL_FIRST_ROW + len(OUTPUTS) - 1), title_rows=header_row)
+    printed(ws, columns.value(L.MODEL_FIRST_ROW + len(rows) - 1), title_rows=header_row)
     protect(ws)

@@ -76,24 +76,7 @@ def scenario_tables(wb: Workbook) -> dict[str, Any]:
     """The workbook's editable cells as a scenario file's tables, unvalidated: what
     :func:`~photocost.project.scenario.scenario_from_mapping` reads."""
     ws = wb[L.INPUTS_SHEET]
-    inputs: dict[str, Any] = {}
-    for i, spec in enumerate(INPUTS):
-        row = L.input_row(i)
-        entry: dict[str, Any] = {
-            "value": _cell(ws, L.VALUE_COL(row)),
-            "sigma": _cell(ws, L.SIGMA_COL(row)),
-        }
-        if spec.symbol == "A" and _is_formula(entry["value"]):
-            entry["value"] = _block_area(ws)  # the block's length × width, as the cell says
-        numbers = _spread(ws, row, entry)
-        source = _cell(ws, L.SOURCE_COL(row))
-        note = _cell(ws, L.NOTE_COL(row))
-        if source not in (None, ""):
-            entry["source"] = source
-        if note not in (None, ""):
-            entry["note"] = note
-        _in_unit(spec.symbol, entry, numbers, entered_unit(ws[L.ENTERED_COL(row)].value))
-        inputs[spec.symbol] = entry
+    inputs = {spec.symbol: _entry(ws, L.input_row(i), spec.symbol) for i, spec in enumerate(INPUTS)}
     project: dict[str, Any] = {}
     bid: dict[str, Any] = {}
     bidder: dict[str, Any] = {}
@@ -128,6 +111,9 @@ def scenario_tables(wb: Workbook) -> dict[str, Any]:
         tables["correlation"] = correlation
     if L.CALIBRATION in wb.sheetnames:
         tables["calibration"] = _calibration(wb[L.CALIBRATION])
+    control = _control(ws)
+    if control:
+        tables["control"] = control
     block = {k: _cell(ws, L.VALUE_COL(row)) for k, row in L.BLOCK_ROWS.items()}
     strips = block.pop("strips")  # the rule counts a block's strips; the square has none
     if any(v not in (None, "") for v in block.values()):
@@ -135,6 +121,38 @@ def scenario_tables(wb: Workbook) -> dict[str, Any]:
         if strips not in (None, ""):
             tables["block"]["strips"] = strips
     return tables
+
+
+def _entry(ws: Any, row: int, symbol: str) -> dict[str, Any]:
+    """The input on ``row`` as a scenario's entry: value, sigma, distribution, source and
+    note, in the unit its "as entered" cell shows it in."""
+    entry: dict[str, Any] = {
+        "value": _cell(ws, L.VALUE_COL(row)),
+        "sigma": _cell(ws, L.SIGMA_COL(row)),
+    }
+    if symbol == "A" and _is_formula(entry["value"]):
+        entry["value"] = _block_area(ws)  # the block's length × width, as the cell says
+    numbers = _spread(ws, row, entry)
+    source = _cell(ws, L.SOURCE_COL(row))
+    note = _cell(ws, L.NOTE_COL(row))
+    if source not in (None, ""):
+        entry["source"] = source
+    if note not in (None, ""):
+        entry["note"] = note
+    _in_unit(symbol, entry, numbers, entered_unit(ws[L.ENTERED_COL(row)].value))
+    return entry
+
+
+def _control(ws: Any) -> dict[str, Any]:
+    """The ``[control]`` table of a workbook whose control is by GPS: its method and each of
+    its inputs' rows (those the method has; none with the paper's control)."""
+    if _cell(ws, L.INPUT_COLUMNS.name(L.CONTROL_METHOD_ROW)) != L.METHOD_NAME:
+        return {}
+    control: dict[str, Any] = {"method": _cell(ws, L.VALUE_COL(L.CONTROL_METHOD_ROW))}
+    for symbol, row in L.CONTROL_ROWS.items():
+        if _cell(ws, L.INPUT_COLUMNS.symbol(row)) == symbol:
+            control[symbol] = _entry(ws, row, symbol)
+    return control
 
 
 def _is_formula(value: Any) -> bool:
@@ -304,8 +322,11 @@ def typed_at(key: str) -> tuple[str, str] | None:
     if key in details:
         return L.PRICING, L.detail_cell(details[key])
     side, _, part = name.partition(".")  # an uncertain side's sigma or distribution number
-    if table == "block" and side in L.BLOCK_ROWS:
-        row = L.BLOCK_ROWS[side]
+    if key == "control.method":
+        return L.INPUTS_SHEET, L.VALUE_COL(L.CONTROL_METHOD_ROW)
+    rows = {**L.BLOCK_ROWS, **L.CONTROL_ROWS} if table in ("block", "control") else {}
+    if side in rows and (table == "control") == (side in L.CONTROL_ROWS):
+        row = rows[side]
         if part == "sigma":
             return L.INPUTS_SHEET, L.SIGMA_COL(row)
         if part in L.SPREAD_LABELS:

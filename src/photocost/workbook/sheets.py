@@ -36,6 +36,9 @@ __all__ = ["ALWAYS", "CALIBRATED", "SHEETS", "WITH_TRIALS", "Sheet", "pages_tabl
 #: when a sheet is in the workbook: always; only with Monte Carlo trials (``--trials 0`` leaves
 #: the Risk and Trials sheets out); only in a scenario priced with a firm's factors
 ALWAYS, WITH_TRIALS, CALIBRATED = "always", "with trials", "calibrated"
+#: only with the paper's conventional control: the add-in's functions price the paper's 37 and
+#: the block, not a control method by GPS (its sheet would set other numbers beside these)
+PAPER_CONTROL = "with the paper's control"
 
 
 @dataclass(frozen=True)
@@ -55,9 +58,11 @@ class Sheet:
     #: a person does not see it until they show it (and it never prints)
     hidden: bool = False
 
-    def wanted(self, trials: int, calibrated: bool) -> bool:
-        """Whether a workbook of ``trials`` trials (calibrated or not) has this sheet."""
-        return {ALWAYS: True, WITH_TRIALS: trials > 0, CALIBRATED: calibrated}[self.when]
+    def wanted(self, trials: int, calibrated: bool, by_gps: bool = False) -> bool:
+        """Whether a workbook of ``trials`` trials (calibrated or not, its control by GPS or
+        the paper's) has this sheet."""
+        when = {ALWAYS: True, WITH_TRIALS: trials > 0, CALIBRATED: calibrated}
+        return when.get(self.when, not by_gps)
 
 
 # fmt: off
@@ -86,7 +91,7 @@ SHEETS: tuple[Sheet, ...] = (
           "1: a note; the trials are read on screen", WITH_TRIALS),
     Sheet(L.FLIGHT, lambda ws, job: flight_sheet(job.wb, ws, job.est, job.sheet), 10, 1, "1"),
     Sheet(L.SAVINGS, lambda ws, job: savings_sheet(ws, job.est, job.sheet), 11, 1, "1"),
-    Sheet(L.ADDIN, lambda ws, job: addin_sheet(ws, job.est), 12, 1, "1"),
+    Sheet(L.ADDIN, lambda ws, job: addin_sheet(ws, job.est), 12, 1, "1", PAPER_CONTROL),
     Sheet(L.ABOUT, lambda ws, job: about_sheet(ws, job.est.scenario), 13, 1, "1"),
     Sheet(L.SCENARIO_TEXT, lambda ws, job: scenario_text_sheet(ws, job.est.scenario.text), 14,
           0, hidden=True),
@@ -102,7 +107,11 @@ def sheet(name: str) -> Sheet:
 def pages_table() -> str:
     """The README's table of the printed pages (Markdown), in tab order."""
     rows = ["| sheet | pages (US letter) |", "|---|---|"]
-    notes = {WITH_TRIALS: " (with trials)", CALIBRATED: " (with a firm's factors only)"}
+    notes = {
+        WITH_TRIALS: " (with trials)",
+        CALIBRATED: " (with a firm's factors only)",
+        PAPER_CONTROL: " (with the paper's control only)",
+    }
     for s in SHEETS:
         if not s.hidden:
             rows.append(f"| {s.name}{notes.get(s.when, '')} | {s.printout} |")

@@ -37,7 +37,7 @@ from .address import Column, span
 from .array_reads import volatile
 from .cached_values import live, live_array
 from .cells import given_inputs_only
-from .formula_table import FORMULAS
+from .formula_table import model_formulas
 from .priced import priced_entries, priced_inputs
 from .sheet_formulas import hdr_formula, retarget
 from .sheet_formulas import rank_formula as _order
@@ -108,7 +108,7 @@ def trials_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         ws.cell(row=L.TRIAL_FIRST_ROW + k, column=column, value=k + 1)
     percentiles: dict[str, str] = {}
     ranges = _input_columns(ws, est, table, L.trial_range(trial_col, trials), percentiles)
-    ranges = _output_columns(ws, table, ranges)
+    ranges = _output_columns(ws, table, ranges, model_formulas(est.scenario.control.method))
     _rank_correlations(ws, est, table, ranges, percentiles)
     _headers(ws, priced_inputs(est))
     if est.scenario.calibration is None:  # else the Calibration sheet's CTPCOST kept
@@ -145,7 +145,7 @@ def _input_columns(
     factors = _factor_columns(ws, est, table, trial_range)
     moved_col = L.FACTOR_FIRST_COL + len(factors)  # the next group member's moved uniform
     ranges: dict[str, str] = {}
-    sides = est.scenario.extensions  # stated: each trial's area is their product (core.model)
+    sides = est.scenario.sides  # stated: each trial's area is their product (core.model)
     for i, (spec, entry) in enumerate(priced_entries(est)):
         u_col, x_col = _column(L.UNIFORM_FIRST_COL, i), _column(L.SAMPLE_FIRST_COL, i)
         number = variable(spec.symbol)
@@ -231,16 +231,19 @@ def _factor_columns(ws: Worksheet, est: Estimate, table: TrialTable, trial_range
     return ranges
 
 
-def _output_columns(ws: Worksheet, table: TrialTable, draws: dict[str, str]) -> dict[str, str]:
-    """Every output over the trials (the formula table on the draws' ranges, and on the
-    outputs' own), the exclusion flag and the kept TPCOST; returns every quantity's range."""
+def _output_columns(
+    ws: Worksheet, table: TrialTable, draws: dict[str, str], formulas: dict[str, str]
+) -> dict[str, str]:
+    """Every output over the trials (the formula table, the job's control method's, on the
+    draws' ranges and on the outputs' own), the exclusion flag and the kept TPCOST; returns
+    every quantity's range."""
     trials = len(table.excluded)
     ranges = dict(draws)
     for i, spec in enumerate(OUTPUTS):
         ranges[spec.excel_name] = L.trial_range(_column(L.TRIAL_OUTPUT_FIRST_COL, i), trials)
     for i, spec in enumerate(OUTPUTS):
         column = _column(L.TRIAL_OUTPUT_FIRST_COL, i)
-        formula = FORMULAS[spec.symbol]
+        formula = formulas[spec.symbol]
         if spec.symbol == "TPCOST":  # as the Model sheet's: #N/A while an input is empty
             formula = given_inputs_only(formula)
         _array(ws, column, trials, retarget(formula, ranges), table.outputs[spec.symbol])

@@ -36,7 +36,7 @@ from ..project.scenario import InputValue
 from . import layout as L
 from .cached_values import live
 from .cells import define
-from .formula_table import CONTINUOUS, FORMULAS, SHIFTS
+from .formula_table import SHIFTS, model_formulas
 from .priced import priced_entries, priced_inputs
 from .sheet_formulas import rank_formula, retarget
 from .spread_formulas import InputCells, quantile_formula, range_probability
@@ -137,7 +137,7 @@ def moved(est: Estimate, name: str, to: str) -> dict[str, str]:
     """What a copy of the model reads for input ``name`` moved ``to`` (a formula): the input
     itself; a block side stated also moves the area, their product (core.model); the area
     itself, with the sides stated, moves nothing (the model prices their product)."""
-    sides = est.scenario.extensions
+    sides = est.scenario.sides
     if not sides:
         return {name: to}
     if name == "A":
@@ -146,6 +146,15 @@ def moved(est: Estimate, name: str, to: str) -> dict[str, str]:
         other = next(s for s in sides if s != name)
         return {name: to, "A": f"({to}*{other})"}
     return {name: to}
+
+
+def _method(est: Estimate) -> str:
+    return est.scenario.control.method
+
+
+def _smooth(est: Estimate) -> dict[str, str]:
+    """The model's continuous form for the job's control method: where partials are taken."""
+    return model_formulas(_method(est), smooth=True)
 
 
 def _settings(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
@@ -226,7 +235,7 @@ def _input_row(
             ws[column(row)].number_format = fmt
     cells = {out: col(row) for out, col in L.REEVAL_COLUMNS.items()}
     cells.update(moved(est, name, f"({name}+{u.step.fixed_column(row)})"))
-    _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, stepped, CONTINUOUS)
+    _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, stepped, _smooth(est))
 
 
 def _smooth_row(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
@@ -235,7 +244,7 @@ def _smooth_row(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     to each count there (core.model.continuous), under the count."""
     row = L.SMOOTH_ROW
     cells = {out: col(row) for out, col in L.REEVAL_COLUMNS.items()}
-    _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, est.smooth_outputs(), CONTINUOUS)
+    _reevaluation(ws, row, L.REEVAL_FIRST_COL, cells, est.smooth_outputs(), _smooth(est))
     ws.cell(row=row + 1, column=L.REEVAL_FIRST_COL, value=L.SMOOTH_LABEL).font = HEADER_FONT
     shape = continuous(est.scenario.block.shape, est.scenario.job.values)
     offsets = (0.0, 0.0) if shape is None else shape.offsets
@@ -252,7 +261,7 @@ def _reevaluation(
     first_col: int,
     cells: dict[str, str],
     outputs: dict[str, float],
-    formulas: dict[str, str] = FORMULAS,
+    formulas: dict[str, str],
 ) -> None:
     """Row ``row``'s copy of the model from column ``first_col``: the formula table
     (``formulas``: the model, or its continuous form) with names replaced by ``cells`` (the
@@ -292,7 +301,7 @@ def _tornado_row(
         cells = {k: v(row) for k, v in columns.items()}
         cells.update(moved(est, name, x_column.fixed_column(row)))
         outputs = est.outputs_with(spec.symbol, getattr(swing, f"{end}_input"))
-        _reevaluation(ws, row, first_col, cells, outputs)
+        _reevaluation(ws, row, first_col, cells, outputs, model_formulas(_method(est)))
         tpcost = columns["TPCOST"](row)
         live(ws, col[f"TPCOST {end}"](row), f"={tpcost}", getattr(swing, end))
     low, high = col.tpcost_low(row), col.tpcost_high(row)
