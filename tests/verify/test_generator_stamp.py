@@ -26,7 +26,7 @@ def test_the_stamp_is_the_layout_s_and_the_same_in_every_process(monkeypatch):
         [sys.executable, "-c", "from photocost.workbook import stamp; print(stamp.LAYOUT_STAMP)"],
         capture_output=True, text=True, check=True,
     ).stdout.strip()  # fmt: skip
-    assert again == LAYOUT_STAMP and len(LAYOUT_STAMP) == 8
+    assert again == LAYOUT_STAMP and len(LAYOUT_STAMP) == 8 and LAYOUT_STAMP.isalpha()
     text = stamp._layout_text()
     assert "layout.UNC_FIRST_ROW=6" in text and "formula_table.FORMULAS=" in text
     assert "0x" not in text  # no object's address: the same in every process

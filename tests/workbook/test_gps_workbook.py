@@ -10,11 +10,14 @@ calibrated job by airborne GPS and a corridor by GPS ground control through ever
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import openpyxl
 import pytest
 
-from photocost.core.catalogue import GPS_OUTPUTS
+from photocost.core.catalogue import GPS_OUTPUTS, OUTPUTS
 from photocost.core.control import AIRBORNE, GPS_CONTROL, METHODS
+from photocost.project.control_table import Control
 from photocost.project.estimate import run_estimate
 from photocost.project.scenario import load_scenario, parse_scenario, template_path
 from photocost.verify.verifier import verify_workbook
@@ -115,3 +118,51 @@ def test_a_gps_input_typed_in_libreoffice_prices_the_job_the_command_line_prices
     assert est.tpcost > before.tpcost  # dearer receivers, less of the triangulation cut
     verified = run("verify", saved)
     assert verified.exit_code == 0, verified.output  # an honest edit
+
+
+def test_the_savings_sheet_sets_the_model_s_saving_beside_the_report_s(tmp_path):
+    # the report's percentages are of a conventional job: with a method by GPS the baseline
+    # is the same job with the paper's control (a copy of the model), and the workbook's own
+    # plan is priced beside the report's rows, its saving against that copy
+    scenario = parse_scenario(_plan(AIRBORNE))
+    path = tmp_path / "air.xlsx"
+    build_workbook(scenario).save(path)
+    ws = openpyxl.load_workbook(path, data_only=True)[L.SAVINGS]
+    paper = run_estimate(replace(scenario, control=Control()))  # the paper's control
+    plan = run_estimate(scenario)
+    first = L.SAVINGS_PAPER_FIRST_ROW
+    tpcost = ws[L.SAVINGS_PAPER_COLUMNS.value(first + len(OUTPUTS) - 1)].value
+    assert tpcost == pytest.approx(paper.tpcost, rel=1e-12)
+    columns, row = L.SAVINGS_COLUMNS, L.SAVINGS_MODEL_ROW
+    assert ws[columns.scenario(row)].value == "airborne GPS: this workbook's model"
+    assert ws[columns.total(row)].value == pytest.approx(plan.tpcost, rel=1e-12)
+    assert ws[columns.saving(row)].value == pytest.approx(1 - plan.tpcost / paper.tpcost)
+    # the report's rows take the paper's job as their baseline: its conventional row is it
+    conventional = ws[columns.total(L.SAVINGS_SCENARIO_FIRST_ROW)].value
+    assert conventional == pytest.approx(paper.tpcost, rel=1e-12)
+    paper_book = tmp_path / "paper.xlsx"
+    build_workbook(parse_scenario(ADA)).save(paper_book)
+    plain = openpyxl.load_workbook(paper_book, data_only=True)[L.SAVINGS]
+    assert plain[columns.scenario(row)].value is None  # the paper's workbook: no such row
+
+
+@pytest.mark.libreoffice  # the PDF is LibreOffice's print of the Bid sheet
+@pytest.mark.parametrize(
+    ("method", "scope", "assumed"),
+    [
+        (AIRBORNE, "positioned from GPS camera positions at exposure (airborne GPS), about",
+         "The aircraft's GPS receiver and a base station on a known point record every flight."),
+        (GPS_CONTROL, "positioned from 6 GPS ground control points, about",
+         "Each of the 6 GPS ground control points has an open sky for its GPS observation."),
+    ],
+)  # fmt: skip
+def test_the_bid_says_how_the_new_points_are_controlled(tmp_path, method, scope, assumed):
+    plan = tmp_path / "job.toml"
+    plan.write_text(_plan(method), encoding="utf-8")
+    out = tmp_path / "bid.pdf"
+    assert run("bid", plan, "-o", out).exit_code == 0
+    from ..pdf_words import pdf_words
+
+    text = " ".join(word[4] for page in pdf_words(out) for word in page)
+    assert scope in text and assumed in text
+    assert "existing control points" not in text

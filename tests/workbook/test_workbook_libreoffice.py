@@ -177,7 +177,8 @@ def test_libreoffice_computes_every_trial_cell(recalculated):
     # beyond the 37 (its uniform and draw columns) is empty for a job that states none:
     # every other cell is a number
     unused = 2 * (L.PRICED_ROOM - len(INPUTS))
-    assert unused == 4 and numbers == 1000 * (columns - 1 - unused)
+    # the room of 9: the block's two sides and a control method's seven inputs
+    assert unused == 2 * 9 and numbers == 1000 * (columns - 1 - unused)
     assert all(row[n_column] is None for row in rows)
 
 

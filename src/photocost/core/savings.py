@@ -13,7 +13,14 @@ from dataclasses import dataclass
 
 from .control import METHODS
 
-__all__ = ["BASELINE_PARTS", "SCENARIOS", "SavingsRates", "baseline_from_model", "gps_savings"]
+__all__ = [
+    "BASELINE_OUTPUTS",
+    "BASELINE_PARTS",
+    "SCENARIOS",
+    "SavingsRates",
+    "baseline_from_model",
+    "gps_savings",
+]
 
 #: the three parts of the baseline that GPS changes (not the cost model's components)
 BASELINE_PARTS = ("photography", "ground control", "aerial triangulation")
@@ -30,19 +37,18 @@ class SavingsRates:
     multi_antenna: float = 0.25  # multi-antenna: a further 25-50 % off both (low end)
 
 
+#: each part of the baseline as the model's outputs it sums
+BASELINE_OUTPUTS: dict[str, tuple[str, ...]] = {
+    "photography": ("CFT", "TPHC"),
+    "ground control": ("TPTTC", "TPTLC", "TPTEC", "PPLC", "PMLC", "PMEC", "PMTC"),
+    "aerial triangulation": ("PMRAC",),
+}
+assert tuple(BASELINE_OUTPUTS) == BASELINE_PARTS
+
+
 def baseline_from_model(outputs: Mapping[str, float]) -> dict[str, float]:
     """The three components of a cost-model estimate."""
-    return {
-        "photography": outputs["CFT"] + outputs["TPHC"],
-        "ground control": outputs["TPTTC"]
-        + outputs["TPTLC"]
-        + outputs["TPTEC"]
-        + outputs["PPLC"]
-        + outputs["PMLC"]
-        + outputs["PMEC"]
-        + outputs["PMTC"],
-        "aerial triangulation": outputs["PMRAC"],
-    }
+    return {part: sum(outputs[s] for s in symbols) for part, symbols in BASELINE_OUTPUTS.items()}
 
 
 def gps_savings(baseline: Mapping[str, float], rates: SavingsRates) -> dict[str, dict[str, float]]:

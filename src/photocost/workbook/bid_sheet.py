@@ -21,6 +21,7 @@ from openpyxl.worksheet.pagebreak import Break
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import TASKS
+from ..core.control import AIRBORNE, CONVENTIONAL
 from ..project.block import Block
 from ..project.client_prices import (
     CLIENT_MARKUPS,
@@ -306,8 +307,8 @@ def _scope(est: Estimate, x: dict, y: dict) -> Words:
         .say(" new points")
         .when("TSM>0", monumented, Words(", monumented,"))
         .say(" positioned from ")
-        .number("NSI", x["NSI"])
-        .say(" existing control points, about ")
+        .then(_tied_to(est))
+        .say(", about ")
         .when(_US, us, Words().number(f"SD/{FOOT}", x["SD"] / FOOT).say(" ft"))
         .when(_METRIC, not us, Words().number("SD", x["SD"]).say(" m"))
         .say(" apart.")
@@ -462,13 +463,42 @@ def _risk_as_chosen(est: Estimate, trials: int) -> Words:
     )
 
 
+def _tied_to(est: Estimate) -> Words:
+    """The control the new points are positioned from: the existing points (the paper's), or
+    a control method's GPS points (and, airborne, the camera positions)."""
+    method, x = est.scenario.control.method, est.input_values()
+    if method == CONVENTIONAL:
+        return Words().number("NSI", x["NSI"]).say(" existing control points")
+    points = Words().number("NGPS", x["NGPS"]).say(" GPS ground control points")
+    if method == AIRBORNE:  # the ground control it may still have
+        camera = Words("GPS camera positions at exposure (airborne GPS)")
+        return camera.when("NGPS>0", x["NGPS"] > 0, Words(" and ").then(points))
+    return points
+
+
+def _control_assumption(est: Estimate) -> Words:
+    """What the bid assumes of its control: the existing points' state, or GPS's sky."""
+    method, x = est.scenario.control.method, est.input_values()
+    if method == CONVENTIONAL:
+        return (
+            Words("The ")
+            .number("NSI", x["NSI"])
+            .say(" existing control points are recoverable and of the accuracy required.")
+        )
+    if method == AIRBORNE:
+        return Words(
+            "The aircraft's GPS receiver and a base station on a known point record every flight."
+        )
+    return (
+        Words("Each of the ")
+        .number("NGPS", x["NGPS"])
+        .say(" GPS ground control points has an open sky for its GPS observation.")
+    )
+
+
 def _assumptions(est: Estimate) -> Words:
     x, year = est.scenario.values(), est.scenario.project.cost_year
-    control = (
-        Words("The ")
-        .number("NSI", x["NSI"])
-        .say(" existing control points are recoverable and of the accuracy required.")
-    )
+    control = _control_assumption(est)
     weather = (
         Words("The weather allows the flight within ")
         .count("DUF", x["DUF"], " day", " days")

@@ -129,6 +129,12 @@ class Words:
         self.value.append(value)
         return self
 
+    def then(self, words: Words) -> Words:
+        """``words`` after these."""
+        self.formula += words.formula
+        self.value += words.value
+        return self
+
     def when(self, condition: str, holds: bool, words: Words) -> Words:
         self.formula.append(f'IF({condition},{words.expression},"")')
         self.value.append(words.shown if holds else "")

@@ -105,7 +105,7 @@ def _outside(verdicts: str) -> str:
     unit mistake is a warning of its own)."""
     # counted, not compared cell by cell: Gnumeric reads LEFT(range) in a plain formula at
     # the formula's own row (implicit intersection), #VALUE! when the range is not beside it
-    return f'ROWS({verdicts})-COUNTIF({verdicts},"OK")-COUNTIF({verdicts},{quoted(PREFIX + "*")})'
+    return f'COUNTIF({verdicts},"<>OK")-COUNTIF({verdicts},{quoted(PREFIX + "*")})'
 
 
 #: the flight's whole strips and photos per strip, and the ground control the report's rules

@@ -286,7 +286,7 @@ def _control_rows(wb: Workbook, ws: Worksheet, est: Estimate, sigma_dv: DataVali
     define(wb, L.METHOD_NAME, L.INPUTS_SHEET, L.VALUE_COL(row))
     for symbol in METHODS[method]:
         _input_row(wb, ws, L.CONTROL_ROWS[symbol], input_spec(symbol), est, sigma_dv)
-    fit_rows(ws, (L.INPUT_COLUMNS.meaning, L.NOTE_COL), row + 1, max(L.CONTROL_ROWS.values()))
+    fit_rows(ws, (L.INPUT_COLUMNS.meaning, L.NOTE_COL), row, max(L.CONTROL_ROWS.values()))
 
 
 def _side_sigma(

@@ -590,6 +590,15 @@ SAVINGS_ENTERED_COL, SAVINGS_RATE_COL = SAVINGS_BASELINE_COLUMNS.entered, Column
 SAVINGS_NOTE_ROW = 9  # where the entered baseline comes from
 SAVINGS_SCENARIO_FIRST_ROW = 18  # the report's scenarios, one a row; the chart below them
 SAVINGS_CHART_CELL = "A23"
+#: with a control method by GPS: the workbook's own plan priced through the model, below the
+#: report's scenarios; and, right of the page, the same job with the paper's control (the
+#: report's baseline: its percentages are of a conventional job), a copy of the model
+SAVINGS_MODEL_ROW = SAVINGS_SCENARIO_FIRST_ROW + 4
+SAVINGS_PAPER_COLUMNS = Columns(
+    symbol=Column("H", "with the paper's control", 12),
+    value=Column("I", "value", 16),
+)
+SAVINGS_PAPER_FIRST_ROW = 5
 
 # Camera (a workbook of its own): the pasted trajectory and exposures from CAMERA_FIRST_ROW
 CAMERA_FIRST_ROW = 9

@@ -6,26 +6,42 @@ they are tested against."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from openpyxl.chart import BarChart, Reference
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.savings import BASELINE_PARTS, SCENARIOS, baseline_from_model, gps_savings
+from ..core.catalogue import OUTPUTS
+from ..core.control import CONVENTIONAL
+from ..core.model import evaluate
+from ..core.savings import (
+    BASELINE_OUTPUTS,
+    BASELINE_PARTS,
+    SCENARIOS,
+    baseline_from_model,
+    gps_savings,
+)
+from ..project.control_table import GPS_SYMBOLS
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live
+from .formula_table import FORMULAS
+from .sheet_formulas import retarget
 from .sheet_inputs import SheetInputs
 from .style import (
     CHART_BLUE,
     CHART_GREY,
     CHART_ORANGE,
     FRACTION,
+    HEADER_FONT,
     WRAP,
     currency_of,
     editable,
     fit_rows,
     header,
     money_format,
+    number_format,
     printed,
     protect,
     text_categories,
@@ -54,9 +70,12 @@ def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
         "(Iowa DOT HR-342, its summary, §1 and §6.3)",
         "Planning percentages from Iowa DOT HR-342, not a cost model: each rate is editable.",
     )
-    baseline = _baseline(ws, est, sheet, money)
+    paper = _paper_copy(ws, est)
+    baseline = _baseline(ws, est, sheet, money, paper)
     _rates(ws, sheet)
     _scenarios(ws, baseline, sheet, money)
+    if paper is not None:
+        _priced(ws, est, paper, money)
     _chart(ws)
     widths(ws, _S)  # a portrait page at 7 pt and more
     labels = (_S.scenario,)
@@ -71,11 +90,74 @@ def savings_sheet(ws: Worksheet, est: Estimate, sheet: SheetInputs) -> None:
     protect(ws)
 
 
-def _baseline(ws: Worksheet, est: Estimate, sheet: SheetInputs, money: str) -> dict[str, float]:
+@dataclass(frozen=True)
+class _PaperCopy:
+    """The same job with the paper's control, on the sheet: each output's cell, and its
+    value by the reference."""
+
+    cells: dict[str, str]
+    outputs: dict[str, float]
+
+
+def _paper_copy(ws: Worksheet, est: Estimate) -> _PaperCopy | None:
+    """With a control method by GPS: the same job with the paper's control, a copy of the
+    model (the formula table's, each output in its own cell, over the workbook's inputs),
+    right of the page; each output's cell by name. None with the paper's control: the
+    workbook's own model is the baseline."""
+    if est.scenario.control.method == CONVENTIONAL:
+        return None
+    columns, first = L.SAVINGS_PAPER_COLUMNS, L.SAVINGS_PAPER_FIRST_ROW
+    header(ws, first - 1, columns.labels)
+    cells = {spec.excel_name: columns.value(first + i) for i, spec in enumerate(OUTPUTS)}
+    values = {s: v for s, v in est.input_values().items() if s not in GPS_SYMBOLS}
+    outputs = evaluate(values, est.scenario.block.shape)
+    for i, spec in enumerate(OUTPUTS):
+        row = first + i
+        ws[columns.symbol(row)] = spec.symbol
+        value = float(outputs[spec.symbol])
+        cell = live(ws, columns.value(row), retarget(FORMULAS[spec.symbol], cells), value)
+        cell.number_format = number_format(spec.unit, value, currency_of(ws))
+    widths(ws, columns)
+    by_symbol = {spec.symbol: cells[spec.excel_name] for spec in OUTPUTS}
+    return _PaperCopy(by_symbol, {s: float(v) for s, v in outputs.items()})
+
+
+def _priced(ws: Worksheet, est: Estimate, paper: _PaperCopy, money: str) -> None:
+    """The workbook's own plan (its method by GPS) priced through the model, by part, beside
+    the report's scenarios: its saving against the same job with the paper's control."""
+    row, method = L.SAVINGS_MODEL_ROW, est.scenario.control.method
+    ws[_S.scenario(row)] = f"{method}: this workbook's model"
+    y = est.outputs
+    for column, part in zip(_S.letters[1:4], BASELINE_PARTS, strict=True):
+        symbols = BASELINE_OUTPUTS[part]
+        live(ws, column(row), "=" + "+".join(symbols), sum(y[s] for s in symbols))
+        ws[column(row)].number_format = money
+    live(ws, _S.total(row), "=TPCOST", y["TPCOST"]).number_format = money
+    conventional = paper.outputs["TPCOST"]
+    saving = live(
+        ws, _S.saving(row), f"=1-TPCOST/{paper.cells['TPCOST']}", 1 - y["TPCOST"] / conventional
+    )
+    saving.number_format = "0.0%"
+    ws[_S.scenario(row)].font = HEADER_FONT
+
+
+def _baseline(
+    ws: Worksheet,
+    est: Estimate,
+    sheet: SheetInputs,
+    money: str,
+    paper: _PaperCopy | None = None,
+) -> dict[str, float]:
     """The baseline's kind (editable: model or entered), the model's and the entered figures
-    (editable) and the one used, by part; returns the one used."""
+    (editable) and the one used, by part; returns the one used. ``paper``: with a control
+    method by GPS, the model's figures are the same job's with the paper's control (the
+    report's percentages are of a conventional job)."""
     base = L.SAVINGS_BASELINE_CELL
-    ws[L.beside(base)] = "baseline: model (this workbook's estimate) or entered"
+    ws[L.beside(base)] = (
+        "baseline: model (this workbook's estimate) or entered"
+        if paper is None
+        else "baseline: model (this job with the paper's control, right) or entered"
+    )
     ws[base] = sheet.baseline
     editable(ws[base])
     dv = DataValidation(type="list", formula1='"model,entered"', showErrorMessage=True)
@@ -83,12 +165,12 @@ def _baseline(ws: Worksheet, est: Estimate, sheet: SheetInputs, money: str) -> d
     dv.add(base)
     ws.add_data_validation(dv)
     header(ws, ENTERED_ROW - 1, _B.labels, numbers_from=1)
+    cells = {} if paper is None else paper.cells  # else the workbook's own outputs, by name
     model = {
-        "photography": "=CFT+TPHC",
-        "ground control": "=TPTTC+TPTLC+TPTEC+PPLC+PMLC+PMEC+PMTC",
-        "aerial triangulation": "=PMRAC",
+        part: "=" + "+".join(cells.get(s, s) for s in symbols)
+        for part, symbols in BASELINE_OUTPUTS.items()
     }
-    from_model = baseline_from_model(est.outputs)
+    from_model = baseline_from_model(est.outputs if paper is None else paper.outputs)
     baseline = dict(sheet.entered) if sheet.baseline == "entered" else from_model
     for k, comp in enumerate(BASELINE_PARTS):
         row = ENTERED_ROW + k

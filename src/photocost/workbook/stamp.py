@@ -64,8 +64,12 @@ def _layout_text() -> str:
     return "\n".join(facts)
 
 
-#: eight hex digits of the layout's and the formula table's SHA-256
-LAYOUT_STAMP = hashlib.sha256(_layout_text().encode("utf-8")).hexdigest()[:8]
+#: the layout's and the formula table's SHA-256, its first eight hex digits written as letters
+#: (a to p): a word no reader takes for a number glued to text ("3760bee")
+LAYOUT_STAMP = "".join(
+    "abcdefghijklmnop"[int(digit, 16)]
+    for digit in hashlib.sha256(_layout_text().encode("utf-8")).hexdigest()[:8]
+)
 #: what the About sheet's generator cell says
 GENERATOR = f"photocost {__version__}, layout {LAYOUT_STAMP}"
 
