@@ -67,9 +67,9 @@ MAX_STRINGS = 200_000
 MAX_FORMULA = 8_192  # Excel's own limit on a formula's length
 #: the cells a reader materialises, in every sheet together, and the formulas among them: what
 #: bounds verify's time (openpyxl reads each cell twice, the audit reads it and parses each
-#: formula). The generator writes 8,490 cells at 1,000 trials and 107,490 at 100,000 (an array
-#: formula keeps one cell a column, the trials' numbers one each), 5,650 of them formulas;
-#: LibreOffice writes every trial cell, 121,555 at 1,000 trials for the default job and
+#: formula). The generator writes 8,603 cells at 1,000 trials and about 107,600 at 100,000 (an array
+#: formula keeps one cell a column, the trials' numbers one each), 5,720 of them formulas;
+#: LibreOffice writes every trial cell, 121,684 at 1,000 trials for the default job and
 #: 147,298 for a calibrated one by airborne GPS (two columns for each of its 7 inputs and the
 #: firm's factors): its saves verify up to about 1,300 trials, or 1,050 for the largest jobs
 MAX_CELLS = 160_000

@@ -10,7 +10,8 @@ ENGINES = ("auto", "formulas", "libreoffice", "both")
 
 #: the most cells (the census's ``computed``: every array formula's range filled) each engine
 #: recomputes; a larger file keeps its audit's findings without that recomputation. The
-#: default workbook fills 121,377 (its 1,000 trials); LibreOffice takes about 3 s over it,
+#: default workbook fills 121,490 (its 1,000 trials), a calibrated job by airborne GPS about
+#: 147,000; LibreOffice takes about 3 s over the default,
 #: ``formulas`` about 25 s (the slow engine, on request)
 RECOMPUTE_LIMITS = {"libreoffice": 160_000, "formulas": 160_000}
 
