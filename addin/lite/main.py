@@ -392,6 +392,18 @@ GPS_OUTPUTS: tuple[OutputSpec, ...] = (
     OutputSpec("GSD", "G1", "GPS ground-survey days", "days"),
     OutputSpec("FD", "G2", "flight days with airborne GPS receivers", "days"),
 )
+#: with a control method by GPS, each output whose formula it changes: its equations and what
+#: it then holds (docs/model.md, "Control by GPS")
+#: the equations of docs/model.md's reading of HR-342 into the model
+GPS_EQUATIONS = "G1-G7"
+GPS_CHANGED: dict[str, tuple[str, str]] = {
+    "TPHC": ("5, G6", "photographic materials cost, and airborne GPS receivers"),
+    "NS": ("", "stations to target (the control points NC + the new points)"),
+    "TPTTC": ("16, G3", "targeting transportation, and the GPS survey's vehicle"),
+    "TPTEC": ("17, G4", "targeting equipment (targets), and GPS survey receivers"),
+    "TPTLC": ("18, G5", "targeting labour cost, and the GPS crew"),
+    "PMRAC": ("28, G7", "measurement and adjustment less ATC's cut, GPS processing"),
+}
 GPS_OUTPUT_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in GPS_OUTPUTS)
 _OUTPUT_BY_SYMBOL = {spec.symbol: spec for spec in (*OUTPUTS, *GPS_OUTPUTS)}
 

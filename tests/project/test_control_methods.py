@@ -249,3 +249,12 @@ def test_compare_says_a_control_file_replaced_the_base_s_and_names_methods(tmp_p
         "templates/gps_control_2024.toml states each; compare --control takes such a file"
         in missing
     )
+
+
+def test_estimate_says_a_control_input_its_method_does_not_price_is_kept(tmp_path):
+    plan = tmp_path / "ground.toml"
+    plan.write_text(_plan(GPS_CONTROL), encoding="utf-8")  # the template's FHPD, airborne GPS's
+    text = run("estimate", plan).output
+    assert (
+        "([control] gives FHPD, which GPS ground control does not price: kept for compare" in text
+    )

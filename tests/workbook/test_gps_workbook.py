@@ -26,7 +26,7 @@ from photocost.workbook.build import build_workbook
 from photocost.workbook.formula_table import FORMULAS, model_formulas
 
 from ..conftest import ROOT, run
-from ..harness import require_libreoffice
+from ..harness import require_libreoffice, tamper
 
 ADA = template_path("ada_county_2024.toml").read_text(encoding="utf-8")
 TABLE = (ROOT / "templates" / "gps_control_2024.toml").read_text(encoding="utf-8")
@@ -166,3 +166,43 @@ def test_the_bid_says_how_the_new_points_are_controlled(tmp_path, method, scope,
     text = " ".join(word[4] for page in pdf_words(out) for word in page)
     assert scope in text and assumed in text
     assert "existing control points" not in text
+
+
+def test_a_refused_control_input_is_a_finding_at_its_cell_and_the_numbers_still_compared(
+    tmp_path, verifier
+):
+    # a new user's trial: CGR = -50 made verify compare against a workbook without the
+    # control (the [control] table left out), 2,300 findings of another layout; it is replaced
+    # by its default, as any refused input is
+    path = tmp_path / "air.xlsx"
+    build_workbook(parse_scenario(_plan(AIRBORNE))).save(path)
+    cell = f"{L.VALUE_COL}{L.CONTROL_ROWS['CGR']}"
+    tamper(path, lambda wb: wb[L.INPUTS_SHEET].__setitem__(cell, -50))
+    report = verifier.verify(path)
+    first = report.findings[0]
+    assert (first.kind, first.sheet, first.cell) == ("input-range", L.INPUTS_SHEET, cell)
+    kinds = {f.kind for f in report.findings}
+    assert kinds <= {"input-range", "refused-consequences"}, kinds
+    assert any("control.CGR by its default 200 ± 50" in note for note in report.notes)
+
+
+def test_the_model_sheet_says_what_the_method_adds_to_each_output(tmp_path):
+    path = tmp_path / "ground.xlsx"
+    build_workbook(parse_scenario(_plan(GPS_CONTROL))).save(path)
+    ws = openpyxl.load_workbook(path)[L.MODEL]
+    rows = {ws[L.MODEL_COLUMNS.symbol(L.output_row(i))].value: L.output_row(i) for i in range(39)}
+    meaning = {s: ws[L.MODEL_COLUMNS.meaning(r)].value for s, r in rows.items()}
+    assert meaning["TPTLC"] == "targeting labour cost, and the GPS crew"
+    assert ws[L.MODEL_COLUMNS.equation(rows["TPTLC"])].value == "[18, G5]"
+    assert meaning["TPHC"] == "photographic materials cost"  # GPS ground control: no flights
+    assert "control by GPS ground control" in ws[L.TITLE_CELL].value
+
+
+def test_a_workbook_given_as_a_scenario_is_refused_with_the_way_to_read_it(tmp_path):
+    path = tmp_path / "air.xlsx"
+    build_workbook(parse_scenario(_plan(AIRBORNE))).save(path)
+    result = run("bid", path, "-o", tmp_path / "bid.pdf")
+    assert (
+        result.exit_code == 2
+        and "a workbook, not a scenario file: photocost extract" in result.output
+    )

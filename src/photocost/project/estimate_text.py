@@ -237,8 +237,17 @@ def control_words(est: Estimate) -> list[str]:
     """How the block's control is got, when by GPS (docs/model.md, "Control by GPS"): the
     points it is tied to, the GPS survey and flight days; nothing for the paper's control."""
     y, method, x = est.outputs, est.scenario.control.method, est.input_values()
+    unpriced = [s for s in est.scenario.control.given if s not in x]
+    kept = (
+        [
+            f"  ([control] gives {', '.join(unpriced)}, which {method} does not price: kept "
+            "for compare --methods; build refuses it, a workbook having no cell for it)"
+        ]
+        if unpriced
+        else []
+    )
     if "NC" not in y:
-        return []
+        return kept
     days = f"{number(y['GSD'], 2)} GPS survey days"
     if "ATC" in x:  # airborne GPS
         days += (
@@ -249,6 +258,7 @@ def control_words(est: Estimate) -> list[str]:
         f"  control {method}: {number(y['NC'])} GPS ground control points (NGPS, not the "
         f"{number(x['NSI'])} existing NSI);",
         f"    {days} (fractional days, as the paper's)",
+        *kept,
     ]
 
 

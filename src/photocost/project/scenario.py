@@ -198,6 +198,12 @@ def default_scenario() -> Scenario:
 def load_scenario(path: str | Path) -> Scenario:
     """Read, parse and validate a scenario file."""
     path = Path(path)
+    if path.suffix.lower() in (".xlsx", ".xlsm"):
+        raise ScenarioFileError(
+            str(path),
+            "a workbook, not a scenario file: photocost extract FILE -o job.toml writes the "
+            "scenario it holds (and build --from FILE rebuilds it)",
+        )
     try:
         text = read_limited(path, MAX_SCENARIO_BYTES).decode("utf-8")
     except ValueError as exc:

@@ -5,13 +5,13 @@ from __future__ import annotations
 from openpyxl.workbook.workbook import Workbook
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import GPS_OUTPUTS, OUTPUTS
+from ..core.catalogue import GPS_CHANGED, GPS_EQUATIONS, GPS_OUTPUTS, OUTPUTS
 from ..core.control import AIRBORNE, CONVENTIONAL
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live
 from .cells import define, given_inputs_only
-from .formula_table import gps_rows, model_formulas
+from .formula_table import FORMULAS, gps_rows, model_formulas
 from .style import (
     currency_of,
     header,
@@ -29,9 +29,11 @@ __all__ = ["model_sheet"]
 
 def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     """One row per equation, each a live formula over the defined names."""
+    method = est.scenario.control.method
     title(
         ws,
-        "Model: Crossfield (1985), equations 1-28",
+        "Model: Crossfield (1985), equations 1-28"
+        + ("" if method == CONVENTIONAL else f", and the control by {method} ({GPS_EQUATIONS})"),
         "Each value is a live formula over the inputs' names, as the paper writes it; the [4] "
         "rows lay the area out as the block's rectangle when the Inputs sheet gives its length "
         "and width (the paper's square without).",
@@ -39,7 +41,6 @@ def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
     wrapped(ws, L.SUBTITLE_CELL, "F", 30)
     columns = L.MODEL_COLUMNS
     header(ws, L.MODEL_FIRST_ROW - 1, columns.labels, numbers_from=len(columns) - 1)
-    method = est.scenario.control.method
     formulas = model_formulas(method)
     rows = [(spec, formulas[spec.symbol]) for spec in OUTPUTS]
     if method != CONVENTIONAL:  # what a method by GPS adds, below the paper's total
@@ -47,10 +48,13 @@ def model_sheet(wb: Workbook, ws: Worksheet, est: Estimate) -> None:
         rows += [(spec, added[spec.symbol]) for spec in GPS_OUTPUTS]
     for i, (spec, formula) in enumerate(rows):
         row = L.output_row(i)
-        ws[columns.equation(row)] = f"[{spec.equation}]" if spec.equation else None
+        equation, meaning = spec.equation, spec.meaning
+        if spec.symbol in GPS_CHANGED and formula != FORMULAS[spec.symbol]:
+            equation, meaning = GPS_CHANGED[spec.symbol]
+        ws[columns.equation(row)] = f"[{equation}]" if equation else None
         ws[columns.symbol(row)] = spec.symbol
         ws[columns.name(row)] = spec.excel_name
-        ws[columns.meaning(row)] = spec.meaning
+        ws[columns.meaning(row)] = meaning
         ws[columns.unit(row)] = shown_unit(spec.unit, currency_of(ws))
         if spec.symbol == "TPCOST":  # the total, and all that reads it, only with every input
             formula = given_inputs_only(formula)

@@ -107,6 +107,11 @@ def _paper_copy(ws: Worksheet, est: Estimate) -> _PaperCopy | None:
     if est.scenario.control.method == CONVENTIONAL:
         return None
     columns, first = L.SAVINGS_PAPER_COLUMNS, L.SAVINGS_PAPER_FIRST_ROW
+    ws[columns.symbol(first - 2)] = (
+        "the same job with the paper's control: the report's baseline, and what this "
+        "workbook's model saves against (a copy of the model over the same inputs)"
+    )
+    ws[columns.symbol(first - 2)].font = HEADER_FONT
     header(ws, first - 1, columns.labels)
     cells = {spec.excel_name: columns.value(first + i) for i, spec in enumerate(OUTPUTS)}
     values = {s: v for s, v in est.input_values().items() if s not in GPS_SYMBOLS}

@@ -16,8 +16,11 @@ from dataclasses import dataclass
 from typing import Any
 
 from ...core.catalogue import INPUT_SYMBOLS
+from ...core.control import AIRBORNE, METHODS
 from ...core.errors import InputError, Problem
-from ...project.scenario import Scenario
+from ...project.control_table import GPS_SYMBOLS, control_defaults
+from ...project.input_value import InputValue
+from ...project.scenario import Scenario, load_control, template_path
 from ..findings import Finding, Report
 
 __all__ = ["Replaced", "collapse_consequences", "replace_refused"]
@@ -100,6 +103,12 @@ def _replace(tables: dict[str, Any], path: str, default: Scenario) -> str:
             return "the paper's normal distribution"
         tables["inputs"][symbol] = {"value": given.value, "sigma": given.sigma}
         return f"its default {given.value:g} ± {given.sigma:g}"
+    name = rest.partition(".")[0]
+    if symbol == "control" and name in GPS_SYMBOLS and isinstance(tables.get("control"), dict):
+        method = tables["control"].get("method")  # a method by GPS: its own input replaced
+        given = _control_default(name, method if method in METHODS else AIRBORNE)
+        tables["control"][name] = {"value": given.value, "sigma": given.sigma}
+        return f"its default {given.value:g} ± {given.sigma:g} ({GPS_TEMPLATE})"
     table = symbol.strip("[]")  # not an input's: a table's (``[block]``, ``bid.date``)
     if table in WORDS and rest and isinstance(tables.get(table), dict):
         tables[table].pop(rest.partition(".")[0], None)
@@ -111,6 +120,18 @@ def _replace(tables: dict[str, Any], path: str, default: Scenario) -> str:
             return "none (the group left out)"
     tables.pop(table, None)
     return f"none (the [{table}] table left out)"
+
+
+#: where a control method's inputs have the defaults a refused one is replaced by
+GPS_TEMPLATE = "templates/gps_control_2024.toml"
+
+
+def _control_default(symbol: str, method: str) -> InputValue:
+    """A control method's input as the generator gives it: the report's (NGPS, ATC) for the
+    method, or the shipped template's (the firm's costs and rates have no default of their
+    own)."""
+    shipped = load_control(template_path(GPS_TEMPLATE.rsplit("/", 1)[1]))
+    return {**shipped.given, **control_defaults(method)}[symbol]
 
 
 #: the findings a refused number makes everywhere its value reaches: the numbers recomputed
