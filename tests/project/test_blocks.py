@@ -164,7 +164,7 @@ def test_one_count_in_every_place_of_python(tmp_path, ada):
     assert (saved[rows["strips"]], saved[rows["photos_per_strip"]]) == (2, 12)
     scope = saved[(L.BID, L.CLIENT_SCOPE_CELL)]
     assert "about 24 photographs in about 2 strips" in scope
-    assert "(20.0 km × 0.6 km)" in scope
+    assert "(20.0 km × 600 m)" in scope  # a side under a km in m
 
 
 def _edited(tmp_path, ada):

@@ -105,3 +105,17 @@ def test_a_us_job_s_warnings_give_lengths_in_feet(tmp_path):
     metric.write_text(text.replace('units = "US"', 'units = "metric"'), encoding="utf-8")
     assert 'units = "US"' in text
     assert f"airbases of {airbase_ft * FOOT:,.0f} m → " in run_ok("estimate", str(metric))
+
+
+def test_the_bid_gives_each_side_of_the_corridor_in_its_own_unit(tmp_path):
+    # a new user's trial: the 3,900 ft width read "0.7 mi" beside the 20 mi length
+    import openpyxl
+
+    from photocost.project.scenario import load_scenario
+    from photocost.workbook import layout as L
+    from photocost.workbook.build import build_workbook
+
+    path = tmp_path / "us.xlsx"
+    build_workbook(load_scenario(US_JOB)).save(path)
+    scope = openpyxl.load_workbook(path, data_only=True)[L.BID][L.CLIENT_SCOPE_CELL].value
+    assert "(20.0 mi × 3,900 ft)" in scope  # a side under a mile in feet

@@ -256,22 +256,36 @@ _US = f'{L.detail_ref(L.UNITS_DETAIL)}="US"'
 _METRIC = f'{L.detail_ref(L.UNITS_DETAIL)}<>"US"'
 
 
+def _side(name: str, metres: float, long: tuple[float, str], short: tuple[float, str]) -> Words:
+    """A block's side in the long unit (``long``: its metres and name, mi or km) from one of
+    them up, else in the short one (ft or m), whole: a 3,900 ft corridor is 3,900 ft, not
+    0.7 mi."""
+    (big, big_unit), (small, small_unit) = long, short
+    over = Words().number(f"{name}/{big!r}", metres / big, 1).say(big_unit)  # exact: 1609.344
+    under = Words().number(f"{name}/{small!r}", metres / small).say(small_unit)
+    return (
+        Words()
+        .when(f"{name}>={big!r}", metres >= big, over)
+        .when(f"{name}<{big!r}", metres < big, under)
+    )
+
+
 def _block_words(
     expression: str,
     value: float,
     decimals: int,
     unit: str,
     block: Block,
-    length: float,
-    long_unit: str,
+    long: tuple[float, str],
+    short: tuple[float, str],
 ) -> Words:
-    """The area in ``unit`` and, for a block, its sides in ``long_unit`` (``length`` m each)."""
+    """The area in ``unit`` and, for a block, each side in the long unit or the short one."""
     sides = (
         Words(" (")
-        .number(f"{_LEN}/{length:g}", (block.length or 0) / length, 1)
-        .say(long_unit + " × ")
-        .number(f"{_WID}/{length:g}", (block.width or 0) / length, 1)
-        .say(long_unit + ")")
+        .then(_side(_LEN, block.length or 0.0, long, short))
+        .say(" × ")
+        .then(_side(_WID, block.width or 0.0, long, short))
+        .say(")")
     )
     area = Words().number(expression, value, decimals).say(unit)
     return area.when(f"ISNUMBER({_LEN})", block.given, sides)
@@ -283,9 +297,17 @@ def _scope(est: Estimate, x: dict, y: dict) -> Words:
     block, us = est.scenario.block, est.scenario.bid.units == "US"
     area = (
         Words("Survey area of ")
-        .when(_US, us, _block_words(f"A/{ACRE}", x["A"] / ACRE, 0, " acres", block, MILE, " mi"))
         .when(
-            _METRIC, not us, _block_words("A/1000000", x["A"] / 1e6, 1, " km²", block, 1000, " km")
+            _US,
+            us,
+            _block_words(
+                f"A/{ACRE}", x["A"] / ACRE, 0, " acres", block, (MILE, " mi"), (FOOT, " ft")
+            ),
+        )
+        .when(
+            _METRIC,
+            not us,
+            _block_words("A/1000000", x["A"] / 1e6, 1, " km²", block, (1000, " km"), (1, " m")),
         )
         .say(".")
     )
