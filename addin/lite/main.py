@@ -310,6 +310,7 @@ GPS_INPUTS: tuple[InputSpec, ...] = (
         "aerial triangulation cut by airborne GPS (a share of measurement, reduction, adjustment)",
     ),
 )
+GPS_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in GPS_INPUTS)
 EXTENSIONS: tuple[InputSpec, ...] = (*BLOCK_SIDES, *GPS_INPUTS)
 #: every input a job may price, in catalogue order: the paper's 37, then the extensions
 EVERY_INPUT: tuple[InputSpec, ...] = (*INPUTS, *EXTENSIONS)
@@ -392,10 +393,10 @@ GPS_OUTPUTS: tuple[OutputSpec, ...] = (
     OutputSpec("GSD", "G1", "GPS ground-survey days", "days"),
     OutputSpec("FD", "G2", "flight days with airborne GPS receivers", "days"),
 )
-#: with a control method by GPS, each output whose formula it changes: its equations and what
-#: it then holds (docs/model.md, "Control by GPS")
 #: the equations of docs/model.md's reading of HR-342 into the model
 GPS_EQUATIONS = "G1-G7"
+#: with a control method by GPS, each output whose formula it changes: its equations and what
+#: it then holds (docs/model.md, "Control by GPS")
 GPS_CHANGED: dict[str, tuple[str, str]] = {
     "TPHC": ("5, G6", "photographic materials cost, and airborne GPS receivers"),
     "NS": ("", "stations to target (the control points NC + the new points)"),
@@ -637,10 +638,11 @@ from typing import Any
 #: control), GPS for the ground control, and airborne GPS (camera positions at exposure)
 CONVENTIONAL, GPS_CONTROL, AIRBORNE = "conventional", "GPS ground control", "airborne GPS"
 #: each method's inputs beyond the paper's (the catalogue's GPS_INPUTS), in catalogue order
+_GROUND = ("NGPS", "GSPD", "CGSD", "CGR", "GPRO")
 METHODS: dict[str, tuple[str, ...]] = {
     CONVENTIONAL: (),
-    GPS_CONTROL: ("NGPS", "GSPD", "CGSD", "CGR", "GPRO"),
-    AIRBORNE: ("NGPS", "GSPD", "CGSD", "CGR", "GPRO", "FHPD", "ATC"),
+    GPS_CONTROL: _GROUND,
+    AIRBORNE: (*_GROUND, "FHPD", "ATC"),  # and the flight's receivers and cut
 }
 #: the model's coverage: primary photos and strips a third of a photo apart (67 %, [4])
 MODEL_OVERLAP = 2 / 3
@@ -937,7 +939,8 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
             TPTEC = TPTEC + 2 * x["CGR"] * GSD  # [G4] [17] and two receivers a survey day
             TPTLC = TPTLC + GSD * x["CGSD"]  # [G5] [18] and the GPS crew
             TPHC = TPHC + 2 * x["CGR"] * FD  # [G6] [5] and the aircraft's and base's receivers
-            PMRAC = PMRAC * (1 - x.get("ATC", 0.0)) + (GSD + FD) * x["GPRO"] * CPOP  # [G7]
+            cut = x["ATC"] if method == AIRBORNE else 0.0
+            PMRAC = PMRAC * (1 - cut) + (GSD + FD) * x["GPRO"] * CPOP  # [G7]
         TPTC = CFT + PMTC + TPTTC  # transportation
         TPLC = PMRAC + PPLC + PMLC + TPTLC  # labour
         TPEC = TPHC + PMEC + TPTEC  # equipment
@@ -1234,7 +1237,7 @@ def _ground_control(x: Mapping[str, float], out: Mapping[str, float]) -> float:
     return ground_control_needed(*_flown(out), method_of(x))
 
 
-def _tied_to(x: Mapping[str, float]) -> tuple[str, float]:
+def tied_to(x: Mapping[str, float]) -> tuple[str, float]:
     """The control the block is tied to, and its count: the NSI existing points (the paper),
     or a method's NGPS GPS ground control points."""
     if method_of(x) == CONVENTIONAL:
@@ -1244,7 +1247,7 @@ def _tied_to(x: Mapping[str, float]) -> tuple[str, float]:
 
 def _ground_control_words(x: Mapping[str, float], out: Mapping[str, float], _: Length) -> str:
     strips, photos = _flown(out)
-    (symbol, count), method = _tied_to(x), method_of(x)
+    (symbol, count), method = tied_to(x), method_of(x)
     what = "existing control points" if symbol == "NSI" else f"GPS ground control points ({method})"
     where = "§4.6" if symbol == "NSI" else "§4.6, §7"
     return (
@@ -1304,7 +1307,7 @@ LIMITS = (
     Limit(
         "ground_control",
         _ground_control,
-        lambda x, out: _tied_to(x)[1] < _ground_control(x, out),
+        lambda x, out: tied_to(x)[1] < _ground_control(x, out),
         _ground_control_words,
     ),
 )

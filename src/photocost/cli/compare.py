@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING
 
 import click
 
+from ..core.control import CONVENTIONAL
 from ..core.hdr import MAX_SEED, MAX_TRIAL
 from ..core.montecarlo import DEFAULT_SEED
 from .common import scenario_at
@@ -96,7 +97,7 @@ def compare(
 def _with_method(name: str, scenario: Scenario) -> str:
     """A plan's name, with its control method when that is not the paper's."""
     method = scenario.control.method
-    return name if method == "conventional" else f"{name}, {method}"
+    return name if method == CONVENTIONAL else f"{name}, {method}"
 
 
 COMMANDS = (compare,)

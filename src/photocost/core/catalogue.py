@@ -23,6 +23,7 @@ __all__ = [
     "GPS_INPUTS",
     "GPS_OUTPUTS",
     "GPS_OUTPUT_SYMBOLS",
+    "GPS_SYMBOLS",
     "INPUTS",
     "INPUT_SYMBOLS",
     "OUTPUTS",
@@ -202,6 +203,7 @@ GPS_INPUTS: tuple[InputSpec, ...] = (
         "aerial triangulation cut by airborne GPS (a share of measurement, reduction, adjustment)",
     ),
 )
+GPS_SYMBOLS: tuple[str, ...] = tuple(spec.symbol for spec in GPS_INPUTS)
 EXTENSIONS: tuple[InputSpec, ...] = (*BLOCK_SIDES, *GPS_INPUTS)
 #: every input a job may price, in catalogue order: the paper's 37, then the extensions
 EVERY_INPUT: tuple[InputSpec, ...] = (*INPUTS, *EXTENSIONS)
@@ -284,10 +286,10 @@ GPS_OUTPUTS: tuple[OutputSpec, ...] = (
     OutputSpec("GSD", "G1", "GPS ground-survey days", "days"),
     OutputSpec("FD", "G2", "flight days with airborne GPS receivers", "days"),
 )
-#: with a control method by GPS, each output whose formula it changes: its equations and what
-#: it then holds (docs/model.md, "Control by GPS")
 #: the equations of docs/model.md's reading of HR-342 into the model
 GPS_EQUATIONS = "G1-G7"
+#: with a control method by GPS, each output whose formula it changes: its equations and what
+#: it then holds (docs/model.md, "Control by GPS")
 GPS_CHANGED: dict[str, tuple[str, str]] = {
     "TPHC": ("5, G6", "photographic materials cost, and airborne GPS receivers"),
     "NS": ("", "stations to target (the control points NC + the new points)"),

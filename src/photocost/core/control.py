@@ -29,10 +29,11 @@ __all__ = [
 #: control), GPS for the ground control, and airborne GPS (camera positions at exposure)
 CONVENTIONAL, GPS_CONTROL, AIRBORNE = "conventional", "GPS ground control", "airborne GPS"
 #: each method's inputs beyond the paper's (the catalogue's GPS_INPUTS), in catalogue order
+_GROUND = ("NGPS", "GSPD", "CGSD", "CGR", "GPRO")
 METHODS: dict[str, tuple[str, ...]] = {
     CONVENTIONAL: (),
-    GPS_CONTROL: ("NGPS", "GSPD", "CGSD", "CGR", "GPRO"),
-    AIRBORNE: ("NGPS", "GSPD", "CGSD", "CGR", "GPRO", "FHPD", "ATC"),
+    GPS_CONTROL: _GROUND,
+    AIRBORNE: (*_GROUND, "FHPD", "ATC"),  # and the flight's receivers and cut
 }
 #: the model's coverage: primary photos and strips a third of a photo apart (67 %, [4])
 MODEL_OVERLAP = 2 / 3

@@ -25,6 +25,7 @@ __all__ = [
     "limit_warnings",
     "metres",
     "monument_day_broken",
+    "tied_to",
 ]
 
 #: One good existing horizontal control point is needed per this many primary airbases.
@@ -130,7 +131,7 @@ def _ground_control(x: Mapping[str, float], out: Mapping[str, float]) -> float:
     return ground_control_needed(*_flown(out), method_of(x))
 
 
-def _tied_to(x: Mapping[str, float]) -> tuple[str, float]:
+def tied_to(x: Mapping[str, float]) -> tuple[str, float]:
     """The control the block is tied to, and its count: the NSI existing points (the paper),
     or a method's NGPS GPS ground control points."""
     if method_of(x) == CONVENTIONAL:
@@ -140,7 +141,7 @@ def _tied_to(x: Mapping[str, float]) -> tuple[str, float]:
 
 def _ground_control_words(x: Mapping[str, float], out: Mapping[str, float], _: Length) -> str:
     strips, photos = _flown(out)
-    (symbol, count), method = _tied_to(x), method_of(x)
+    (symbol, count), method = tied_to(x), method_of(x)
     what = "existing control points" if symbol == "NSI" else f"GPS ground control points ({method})"
     where = "§4.6" if symbol == "NSI" else "§4.6, §7"
     return (
@@ -200,7 +201,7 @@ LIMITS = (
     Limit(
         "ground_control",
         _ground_control,
-        lambda x, out: _tied_to(x)[1] < _ground_control(x, out),
+        lambda x, out: tied_to(x)[1] < _ground_control(x, out),
         _ground_control_words,
     ),
 )

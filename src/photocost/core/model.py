@@ -202,7 +202,8 @@ def evaluate(x: Mapping[str, Any], shape: Shape | None = None) -> dict[str, Any]
             TPTEC = TPTEC + 2 * x["CGR"] * GSD  # [G4] [17] and two receivers a survey day
             TPTLC = TPTLC + GSD * x["CGSD"]  # [G5] [18] and the GPS crew
             TPHC = TPHC + 2 * x["CGR"] * FD  # [G6] [5] and the aircraft's and base's receivers
-            PMRAC = PMRAC * (1 - x.get("ATC", 0.0)) + (GSD + FD) * x["GPRO"] * CPOP  # [G7]
+            cut = x["ATC"] if method == AIRBORNE else 0.0
+            PMRAC = PMRAC * (1 - cut) + (GSD + FD) * x["GPRO"] * CPOP  # [G7]
         TPTC = CFT + PMTC + TPTTC  # transportation
         TPLC = PMRAC + PPLC + PMLC + TPTLC  # labour
         TPEC = TPHC + PMEC + TPTEC  # equipment

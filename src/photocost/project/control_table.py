@@ -21,16 +21,15 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-from ..core.catalogue import GPS_INPUTS, input_spec
+from ..core.catalogue import GPS_SYMBOLS, input_spec
 from ..core.control import AIRBORNE, CONVENTIONAL, GPS_CONTROL, METHODS, ground_control_needed
 from ..core.errors import Problem
 from ..core.validation import brief
 from .fields import unknown
 from .input_value import InputValue
 
-__all__ = ["GPS_SYMBOLS", "Control", "control_defaults", "missing_problems", "read_control"]
+__all__ = ["Control", "control_defaults", "missing_problems", "read_control"]
 
-GPS_SYMBOLS = tuple(spec.symbol for spec in GPS_INPUTS)
 #: the table's keys: the method, then the inputs a method by GPS may state
 _KEYS = ("method", *GPS_SYMBOLS)
 #: the report's cut of aerial triangulation by airborne GPS (its summary, §1): 25 %; its

@@ -6,6 +6,7 @@ import math
 from collections.abc import Callable
 
 from ..core.catalogue import COMPONENTS, input_spec
+from ..core.control import AIRBORNE
 from ..core.distributions import DISTRIBUTIONS, NUMBERS
 from ..core.limits import NO_EFFECT_NOTE
 from ..core.montecarlo import DEFAULT_TRIALS, MonteCarloResult
@@ -249,7 +250,7 @@ def control_words(est: Estimate) -> list[str]:
     if "NC" not in y:
         return kept
     days = f"{number(y['GSD'], 2)} GPS survey days"
-    if "ATC" in x:  # airborne GPS
+    if method == AIRBORNE:
         days += (
             f", {number(y['FD'], 2)} flight days with GPS receivers, aerial triangulation "
             f"less {percent(100 * x['ATC'])}"

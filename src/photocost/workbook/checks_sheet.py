@@ -11,7 +11,7 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import INPUTS, input_spec
 from ..core.control import CONVENTIONAL, GPS_CONTROL, METHODS, SIX_GPS_POINTS
-from ..core.limits import LIMITS, NO_EFFECT_NOTE
+from ..core.limits import LIMITS, NO_EFFECT_NOTE, tied_to
 from ..core.plausibility import HINT, PLAUSIBLE, PREFIX, broken_text
 from ..project.block import AREA_TOLERANCE
 from ..project.estimate import Estimate
@@ -41,7 +41,7 @@ def _check_values(est: Estimate) -> list[tuple[float, bool, str]]:
         not (spec.admits(e.value) and e.sigma >= 0)
         for spec, e in ((spec, entries[spec.symbol]) for spec in checked)
     )
-    tied, count = ("NSI", x["NSI"]) if "NGPS" not in x else ("NGPS", x["NGPS"])
+    tied, count = tied_to(x)
     lines = float(quantity["flight_lines"])
     implausible = [t for symbol in PLAUSIBLE if (t := broken_text(symbol, x[symbol]))]
     return [

@@ -13,6 +13,8 @@ per day; ``N`` is a worksheet function). Only classic worksheet functions appear
 
 from __future__ import annotations
 
+from ..core.control import AIRBORNE, CONVENTIONAL
+
 __all__ = ["CONTINUOUS", "FORMULAS", "SHIFTS", "gps_rows", "model_formulas"]
 
 #: the block's cells on the Inputs sheet: a length means a rectangle (docs/model.md, "Blocks")
@@ -125,9 +127,9 @@ def _by_gps(airborne: bool) -> dict[str, str]:
 def model_formulas(method: str, smooth: bool = False) -> dict[str, str]:
     """The model's formula table for a workbook whose control is ``method`` (the paper's for
     "conventional"); ``smooth``, its continuous form (:data:`CONTINUOUS`)."""
-    if method == "conventional":
+    if method == CONVENTIONAL:
         return CONTINUOUS if smooth else FORMULAS
-    formulas = _by_gps(method == "airborne GPS")
+    formulas = _by_gps(method == AIRBORNE)
     if not smooth:
         return formulas
     return {**formulas, "NPS": CONTINUOUS["NPS"], "NST": CONTINUOUS["NST"]}

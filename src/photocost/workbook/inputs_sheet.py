@@ -281,7 +281,6 @@ def _control_rows(wb: Workbook, ws: Worksheet, est: Estimate, sigma_dv: DataVali
         "the scenario's [control] method, with its inputs below"
     )
     ws[L.INPUT_COLUMNS.meaning(row)].alignment = WRAP
-    ws.row_dimensions[row].height = 30
     text(ws[L.VALUE_COL(row)], method)
     define(wb, L.METHOD_NAME, L.INPUTS_SHEET, L.VALUE_COL(row))
     for symbol in METHODS[method]:

@@ -120,7 +120,8 @@ BLOCK_NAMES = {**SIDES, "strips": "STRIPS"}  # a side named as its input
 #: the block's control (``[control]``, HR-342), below the groups of inputs that move together:
 #: its method (named METHOD), then a row per input of a method by GPS, in catalogue order,
 #: written when the job's method states it
-CONTROL_METHOD_ROW = BLOCK_ROWS["strips"] + 2 + MAX_GROUPS + 2
+CORRELATION_HEADING_ROW = BLOCK_ROWS["strips"] + 2  # the groups' heading, their rows below it
+CONTROL_METHOD_ROW = CORRELATION_HEADING_ROW + MAX_GROUPS + 2  # a row clear of the groups' room
 CONTROL_ROWS = {spec.symbol: CONTROL_METHOD_ROW + 1 + k for k, spec in enumerate(GPS_INPUTS)}
 METHOD_NAME = "METHOD"
 #: the inputs beyond the paper's 37 (the catalogue's EXTENSIONS) have their rows here: the
@@ -176,10 +177,8 @@ NODE_COLUMNS = Columns(
     p=Column("AB", "node p"),
     weight=Column("AC", "weight"),
 )
-#: the groups of inputs that move together: a heading row, then one row per group; the name in
-#: column A, its inputs in C, the rank correlation (editable) in E, the normal scores' in F
-CORRELATION_HEADING_ROW = BLOCK_ROWS["strips"] + 2
-assert CONTROL_METHOD_ROW == CORRELATION_HEADING_ROW + MAX_GROUPS + 2  # a row clear of them
+#: the groups of inputs that move together (their heading row above): one row per group; the
+#: name in column A, its inputs in C, the rank correlation (editable) in E, the normal scores' in F
 CORRELATION_COLUMNS = Columns(
     group=Column("A", "group"),
     inputs=Column("C", "inputs that move together"),

@@ -12,7 +12,7 @@ from openpyxl.chart import BarChart, Reference
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
-from ..core.catalogue import OUTPUTS
+from ..core.catalogue import GPS_SYMBOLS, OUTPUTS
 from ..core.control import CONVENTIONAL
 from ..core.model import evaluate
 from ..core.savings import (
@@ -22,7 +22,6 @@ from ..core.savings import (
     baseline_from_model,
     gps_savings,
 )
-from ..project.control_table import GPS_SYMBOLS
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import live

@@ -15,10 +15,10 @@ import copy
 from dataclasses import dataclass
 from typing import Any
 
-from ...core.catalogue import INPUT_SYMBOLS
+from ...core.catalogue import GPS_SYMBOLS, INPUT_SYMBOLS
 from ...core.control import AIRBORNE, METHODS
 from ...core.errors import InputError, Problem
-from ...project.control_table import GPS_SYMBOLS, control_defaults
+from ...project.control_table import control_defaults
 from ...project.input_value import InputValue
 from ...project.scenario import Scenario, load_control, template_path
 from ..findings import Finding, Report
