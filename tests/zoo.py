@@ -72,6 +72,8 @@ class Member:
     name: str
     template: str
     text: str
+    #: the alternates its bid offers: each file's name and text, written beside it
+    alternates: tuple[tuple[str, str], ...] = ()
 
 
 def _typed(symbol: str, entry: dict, unit: str) -> None:
@@ -180,15 +182,25 @@ def _member(rng: random.Random, index: int) -> Member:
         doc["project"]["client_address"] = (
             "District 3 Design\n8150 Chinden Boulevard\nBoise, ID 83714"
         )
+    alternates: tuple[tuple[str, str], ...] = ()
+    if index % len(CONTROLS) == 2:  # a conventional job offering airborne GPS (issue 46)
+        alternate = tomlkit.parse(tomlkit.dumps(doc))
+        alternate["project"]["name"] = f"{doc['project']['name']}, airborne GPS"
+        table = tomlkit.parse(GPS_TEMPLATE.read_text(encoding="utf-8"))["control"]
+        alternate["control"] = table
+        alternates = (("airborne-gps.toml", tomlkit.dumps(alternate)),)
+        bid["alternates"] = [name for name, _ in alternates]
+        bid["alternates"].comment("the zoo's: the job by airborne GPS, beside it")
     parts = [
         template.removesuffix(".toml"), units, block,
         "uncertain sides" if block == "corridor" else "", spread, "group" if grouped else "",
         "dated" if dated else "undated", "US-bid" if us_bid else "",
         f"risk-{RISK_STATEMENTS.index(risk)}", "long-firm" if long_firm else "",
         "" if control == "conventional" else control.replace(" ", "-"),
+        "alternate" if alternates else "",
     ]  # fmt: skip
     head = f"# zoo member {index} of seed {SEED}\n"
-    return Member("+".join(p for p in parts if p), template, head + tomlkit.dumps(doc))
+    return Member("+".join(p for p in parts if p), template, head + tomlkit.dumps(doc), alternates)
 
 
 def members(size: int | None = None) -> list[Member]:

@@ -44,6 +44,8 @@ def _file(member: Member, folder: Path) -> Path:
     if "calibrated" in member.template:
         profile = template_path("example_profile.toml")
         (folder / profile.name).write_text(profile.read_text("utf-8"), "utf-8")
+    for name, text in member.alternates:
+        (folder / name).write_text(text, encoding="utf-8")
     path = folder / "job.toml"
     path.write_text(member.text, encoding="utf-8")
     return path
@@ -96,6 +98,8 @@ def test_the_bid_total_is_the_same_everywhere(built, member, tmp_path):
     for out in (csv, xlsx, pdf):
         _run("bid", source, "-o", out)
     rows = csv.read_text(encoding="utf-8").splitlines()[1:]
+    # the lines through the tax sum to the total; each alternate's row is against it
+    rows = [r for r in rows if ",alternate:" not in r]
     total = round(sum(float(r.rsplit(",", 2)[-2]) for r in rows), 2)
     saved = openpyxl.load_workbook(built[member.name], data_only=True)
     sheet, cell = L.BID_PAYABLE_REF

@@ -16,6 +16,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from ..core.catalogue import COMPONENTS
+from ..project.alternates import alternate_prices, alternate_words
 from ..project.bid_terms import BidTerms
 from ..project.client_prices import client_bid, task_code
 from ..project.contingency import contingency, coverage, markups
@@ -77,15 +78,19 @@ def _safe(text: str) -> str:
 
 def bid_csv(est: Estimate, terms: BidTerms) -> str:
     """The client's line items and the tax as CSV, in the columns of :data:`CSV_COLUMNS`:
-    the amounts add up to the total the bid quotes."""
+    the amounts add up to the total the bid quotes; then each alternate, its amount against
+    that total before tax (negative: a deduction)."""
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow(CSV_COLUMNS)
     priced = client_bid(est, terms)
     tax = ("tax", f"{terms.tax_name} ({fixed(100 * terms.tax_rate, 1)} %)", priced.tax)
     schedule = priced.schedule or (None,) * len(priced.lines)
+    alternates = [
+        (f"alternate:{a.number}", alternate_words(a), a.amount) for a in alternate_prices(est)
+    ]
     for (code, description, amount), each in zip(
-        (*priced.lines, tax), (*schedule, None), strict=True
+        (*priced.lines, tax, *alternates), (*schedule, None, *[None] * len(alternates)), strict=True
     ):
         quantities = ["", "", ""] if each is None else [f"{each[0]:g}", each[1], f"{each[2]:.2f}"]
         writer.writerow(

@@ -5,11 +5,15 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import click
 
 from ..verify.engines import ENGINES
 from .common import EXIT_REFUSED, output_option, progress
+
+if TYPE_CHECKING:
+    from ..project.scenario import Scenario
 
 __all__ = ["COMMANDS"]
 
@@ -155,6 +159,23 @@ def extract(workbook: Path, output: Path, force: bool) -> None:
     text = scenario_document(scenario, _template(scenario.text, workbook.name), str(output))
     write_text(output, text, force, inputs=[workbook])
     click.echo(f"wrote {output} ({scenario.project.name})")
+    _alternates_beside(scenario, output, workbook)
+
+
+def _alternates_beside(scenario: Scenario, output: Path, workbook: Path) -> None:
+    """Each alternate's plan the workbook priced, written beside ``output`` where no file of
+    its name is (so the scenario builds again); a file there already is the user's, kept."""
+    from ..boundary.atomic_write import write_text
+    from ..workbook.alternates_sheet import plan_text
+
+    for alternate in scenario.alternates:
+        target = output.parent / alternate.file
+        if target.exists():
+            click.echo(f"  kept {target}: the alternate's file there is the one a build prices")
+            continue
+        head = f"# the alternate's plan as {workbook.name} priced it (photocost extract)\n"
+        write_text(target, head + plan_text(alternate.plan), inputs=[workbook])
+        click.echo(f"  wrote {target} (alternate: {alternate.plan.project.name})")
 
 
 def _template(kept: str, name: str) -> str:

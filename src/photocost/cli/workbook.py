@@ -3,12 +3,16 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import click
 
 from ..core.montecarlo import DEFAULT_TRIALS
 from ..workbook.defaults import DEFAULT_WORKBOOK, MAX_TRIALS, MIN_TRIALS
 from .common import output_option, scenario_at, written
+
+if TYPE_CHECKING:
+    from ..project.estimate import Estimate
 
 __all__ = ["COMMANDS"]
 
@@ -76,6 +80,7 @@ def build(
     click.echo(written(written_to, existed, force, chosen.project.name))
     for warning in est.warnings:  # the limits of validity (the trials' own note is on Risk)
         click.echo(f"  ! {warning.message}")
+    echo_alternates(est)
 
 
 @click.command()
@@ -117,12 +122,23 @@ def bid(scenario: Path | None, output: Path, internal: bool, force: bool) -> Non
     click.echo(written(written_to, existed, force, chosen.project.name))
     for warning in est.warnings:  # what estimate and build warn of, the bid warns of too
         click.echo(f"  ! {warning.message}")
+    echo_alternates(est)
     if internal and output.suffix.lower() == ".xlsx":
         click.echo("  the firm's workbook (Pricing, markups, trials): not for the client")
     if not chosen.bid.date:
         as_values = output.suffix.lower() == ".xlsx" and not internal
         when = "today, the day it was written" if as_values else "the day it is printed"
         click.echo(f"  the bid is dated {when}: give [bid] date to fix its date")
+
+
+def echo_alternates(est: Estimate) -> None:
+    """Each alternate the bid offers, and the limits of validity its plan breaks."""
+    from ..project.alternates import alternate_line, alternate_prices
+
+    for alternate in alternate_prices(est):
+        click.echo(f"  {alternate_line(alternate, est.scenario.bid.currency)}")
+        for warning in alternate.warnings:
+            click.echo(f"  ! alternate {alternate.number}: {warning}")
 
 
 COMMANDS = (build, bid)

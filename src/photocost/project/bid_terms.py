@@ -26,6 +26,7 @@ __all__ = [
     "BASIS_LABELS",
     "DATE_FORMATS",
     "LIST_SLOTS",
+    "MAX_ALTERNATES",
     "BidTerms",
     "Firm",
     "bid_terms",
@@ -47,6 +48,8 @@ DATE_FORMATS = {
 
 #: the workbook keeps this many assumptions and this many exclusions (editable slots)
 LIST_SLOTS = 6
+#: a bid offers at most this many alternates (``[bid] alternates``: the workbook's rows)
+MAX_ALTERNATES = 3
 
 DEFAULT_ASSUMPTIONS = (
     "The client grants right of entry to every station.",
@@ -133,6 +136,9 @@ class BidTerms:
     payment_terms: str = DEFAULT_PAYMENT
     assumptions: tuple[str, ...] = DEFAULT_ASSUMPTIONS
     exclusions: tuple[str, ...] = DEFAULT_EXCLUSIONS
+    #: the alternative plans the client may choose instead (their scenario files, beside this
+    #: one), each priced as an additive or deductive alternate on the same trials
+    alternates: tuple[str, ...] = ()
 
     @property
     def z(self) -> float:
@@ -167,6 +173,7 @@ _BID_KEYS = (
     "estimator", "date", "date_format", "number", "valid_days", "currency", "overhead",
     "profit", "contingency", "show_markups", "tax_name", "tax_rate", "scope", "schedule",
     "payment_terms", "assumptions", "exclusions", "risk_statement", "units", "unit_prices",
+    "alternates",
 )  # fmt: skip
 #: the units the client's text may be in (``[bid] units``)
 UNIT_SYSTEMS = ("metric", "US")
@@ -262,7 +269,20 @@ def bid_terms(raw: Any, problems: list[Problem]) -> BidTerms:
         exclusions=read_texts("bid", raw, "exclusions", d.exclusions, LIST_SLOTS, problems),
         risk_statement=lines("risk_statement") or d.risk_statement,
         units=_units(line("units") or d.units, problems),
+        alternates=_alternates(raw, problems),
     )
+
+
+def _alternates(raw: Mapping[str, Any], problems: list[Problem]) -> tuple[str, ...]:
+    """The alternates' scenario files, each once (:data:`MAX_ALTERNATES` at most)."""
+    names = read_texts("bid", raw, "alternates", (), MAX_ALTERNATES, problems)
+    for name in {n for n in names if names.count(n) > 1}:
+        problems.append(Problem("bid.alternates", name, "each alternate once"))
+    bad = [n for n in names if not n.lower().endswith(".toml")]
+    for name in bad:
+        rule = 'a scenario file of the alternative plan, beside this one: "airborne-gps.toml"'
+        problems.append(Problem("bid.alternates", name, rule))
+    return () if bad or len(set(names)) < len(names) else names
 
 
 def _units(text: str, problems: list[Problem]) -> str:

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from pathlib import Path
 from typing import Any
 
 from ..boundary.untrusted import read_limited
@@ -30,7 +29,7 @@ from ..core.calibration import ALL_WORK, Calibration, CostFactor, PastJob
 from ..core.catalogue import TASKS
 from ..core.errors import Problem
 from ..core.validation import brief, control_character
-from .fields import unknown, unknown_keys
+from .fields import beside, unknown, unknown_keys
 from .toml_read import tomllib
 
 __all__ = ["MAX_LOG_SD", "MAX_RECORD", "MEDIAN_RANGE", "read_calibration"]
@@ -93,12 +92,7 @@ def _profile(path: Any, origin: str, problems: list[Problem]) -> Calibration | N
     if not isinstance(path, str) or not path.strip() or control_character(path, True):
         problems.append(Problem(where, brief(path), 'the profile\'s path: "firm.toml"'))
         return None
-    # beside the scenario file; ``origin`` a folder: in it (a file about to be written there)
-    if origin and Path(origin).is_dir():
-        here = Path(origin)
-    else:
-        here = Path(origin).parent if Path(origin).is_file() else Path.cwd()
-    file = here / path
+    file = beside(origin) / path
     try:
         data = tomllib.loads(read_limited(file, MAX_PROFILE_BYTES).decode("utf-8"))
     except (OSError, ValueError, RecursionError) as exc:  # unreadable, too large, not TOML

@@ -9,6 +9,7 @@ from __future__ import annotations
 import datetime
 import difflib
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 from ..core.errors import Problem
@@ -16,6 +17,7 @@ from ..core.validation import brief, control_character
 from .text_limits import ITEM_CHARACTERS, too_long
 
 __all__ = [
+    "beside",
     "read_date",
     "read_flag",
     "read_fraction",
@@ -157,3 +159,11 @@ def read_date(table: str, raw: Mapping[str, Any], key: str, problems: list[Probl
         Problem(f"{table}.{key}", brief(value), 'must be a date such as 2026-12-15 (or "")')
     )
     return ""
+
+
+def beside(origin: str) -> Path:
+    """The folder a file a scenario names is read in: beside the scenario file ``origin``; in
+    ``origin`` when it is a folder (a file about to be written there); else the working one."""
+    if origin and Path(origin).is_dir():
+        return Path(origin)
+    return Path(origin).parent if Path(origin).is_file() else Path.cwd()

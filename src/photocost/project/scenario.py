@@ -19,7 +19,7 @@ Loading validates everything at once and refuses the scenario with one message p
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 from importlib import resources
 from pathlib import Path
@@ -49,12 +49,13 @@ from ..core.validation import (
     unknown_rule,
     validate_inputs,
 )
+from .alternate_files import NESTED, Alternate, read_alternates
 from .bid_terms import BidTerms, Firm, bid_terms, firm
 from .block import Block, as_input, block_area, read_block
 from .calibration_table import read_calibration
 from .control_table import Control, read_control
 from .correlation_table import read_correlation
-from .fields import read_text, unknown, unknown_keys
+from .fields import beside, read_text, unknown, unknown_keys
 from .input_value import InputValue
 from .toml_errors import explain
 from .toml_read import tomllib
@@ -122,6 +123,8 @@ class Scenario:
     sides: Mapping[str, InputValue] = field(default_factory=dict)
     #: how the block's control is got (``[control]``): the paper's conventional control
     control: Control = field(default_factory=Control)
+    #: the alternative plans the bid offers (``[bid] alternates``): none
+    alternates: tuple[Alternate, ...] = ()
 
     @property
     def extensions(self) -> dict[str, InputValue]:
@@ -195,8 +198,8 @@ def default_scenario() -> Scenario:
     return load_scenario(template_path(DEFAULT_SCENARIO))
 
 
-def load_scenario(path: str | Path) -> Scenario:
-    """Read, parse and validate a scenario file."""
+def load_scenario(path: str | Path, plans: Callable[[str], Scenario] | None = None) -> Scenario:
+    """Read, parse and validate a scenario file (``plans``: as :func:`scenario_from_mapping`)."""
     path = Path(path)
     if path.suffix.lower() in (".xlsx", ".xlsm"):
         raise ScenarioFileError(
@@ -216,7 +219,7 @@ def load_scenario(path: str | Path) -> Scenario:
         if isinstance(exc, ScenarioFileError):
             raise
         raise ScenarioFileError(str(path), exc.strerror or str(exc)) from exc
-    return parse_scenario(text, origin=str(path))
+    return parse_scenario(text, origin=str(path), plans=plans)
 
 
 def load_control(path: str | Path) -> Control:
@@ -244,8 +247,11 @@ def load_control(path: str | Path) -> Control:
     return control
 
 
-def parse_scenario(text: str, origin: str = "<scenario>") -> Scenario:
-    """Parse and validate scenario TOML given as text."""
+def parse_scenario(
+    text: str, origin: str = "<scenario>", plans: Callable[[str], Scenario] | None = None
+) -> Scenario:
+    """Parse and validate scenario TOML given as text (``plans``: as
+    :func:`scenario_from_mapping`)."""
     text = text.removeprefix("\ufeff")  # a byte-order mark, as some Windows editors write
     try:
         data = tomllib.loads(text)
@@ -257,11 +263,17 @@ def parse_scenario(text: str, origin: str = "<scenario>") -> Scenario:
         raise ScenarioFileError(
             origin, "not a scenario: a number too long to read (more than 4,300 digits)"
         ) from exc
-    return replace(scenario_from_mapping(data, origin), text=text)
+    return replace(scenario_from_mapping(data, origin, plans), text=text)
 
 
-def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -> Scenario:
-    """Build a scenario from parsed TOML (or any mapping of the same shape), validating all."""
+def scenario_from_mapping(
+    data: Mapping[str, Any],
+    origin: str = "<scenario>",
+    plans: Callable[[str], Scenario] | None = None,
+) -> Scenario:
+    """Build a scenario from parsed TOML (or any mapping of the same shape), validating all;
+    ``plans`` gives the plan of each alternate ``[bid] alternates`` names (by default its file,
+    read beside ``origin``)."""
     problems: list[Problem] = []
     for key in data:
         if key not in TABLES:
@@ -298,6 +310,7 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
     groups = read_correlation(data.get("correlation"), problems)
     calibration = read_calibration(data.get("calibration"), origin, problems)
     control = read_control(data.get("control"), _read_input, problems)
+    alternates = read_alternates(bid.alternates, plans or _beside(origin), problems)
     if problems:
         raise InputError(problems, origin)
     return Scenario(
@@ -311,7 +324,18 @@ def scenario_from_mapping(data: Mapping[str, Any], origin: str = "<scenario>") -
         calibration,
         sides=sides,
         control=control,
+        alternates=alternates,
     )
+
+
+def _beside(origin: str) -> Callable[[str], Scenario]:
+    """An alternate's plan from its file, beside the scenario file ``origin`` (the plan's
+    own alternates refused, never read: no chain, no cycle)."""
+    return lambda name: load_scenario(beside(origin) / name, plans=_nested)
+
+
+def _nested(name: str) -> Scenario:
+    raise InputError([Problem("bid.alternates", name, NESTED)])
 
 
 def _uncertain_sides(raw: Any, block: Block, problems: list[Problem]) -> dict[str, InputValue]:

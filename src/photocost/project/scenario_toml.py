@@ -86,6 +86,8 @@ def scenario_toml(scenario: Scenario) -> str:
     b = scenario.bid
     bid = {k: v for k, v in vars(b).items() if not k.startswith("contingency_")}
     bid["contingency"] = b.contingency_text
+    if not b.alternates:  # none: the key left out, as a scenario written before it
+        del bid["alternates"]
     lines += ["", "[bid]"]
     lines += [f"{k} = {_toml_value(v)}" for k, v in bid.items()]
     if scenario.block.given:

@@ -38,6 +38,7 @@ from ..project.contingency import UnpricedError
 from ..project.estimate import Estimate
 from ..project.scenario import Scenario, default_scenario
 from ..workbook import layout as L
+from ..workbook.alternates_sheet import alternates_priced_at
 from ..workbook.build import build_workbook, workbook_estimate
 from ..workbook.read import scenario_from_tables, scenario_tables, sheet_inputs_from_workbook
 from ..workbook.sheet_inputs import SheetInputs
@@ -379,7 +380,12 @@ class Verifier:
         delta = _delta(found)
         sheet = sheet_inputs_from_workbook(found, delta) if _has_sheet_inputs(found) else None
         # what the generator writes at the file's own settings: its seed and percentile too
-        settings = replace(sheet or SheetInputs(delta), seed=seed, chosen=chosen)
+        settings = replace(
+            sheet or SheetInputs(delta),
+            seed=seed,
+            chosen=chosen,
+            alternates_at=alternates_priced_at(found),
+        )
         estimate = None
         if scenario is not None:
             # the trials kept: the generator's workbook reuses this estimate, at the file's seed

@@ -22,6 +22,7 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import TASKS
 from ..core.control import AIRBORNE, CONVENTIONAL
+from ..project.alternates import PricedAt, alternate_prices, alternate_words
 from ..project.block import Block
 from ..project.client_prices import (
     CLIENT_MARKUPS,
@@ -37,7 +38,7 @@ from ..project.estimate import Estimate
 from ..project.units import ACRE, FOOT, INCH, MILE
 from . import layout as L
 from .address import Cell
-from .cached_values import live
+from .cached_values import NOT_AVAILABLE, live
 from .cells import Words, define, priced_names
 from .counted import COUNTED
 from .style import (
@@ -119,8 +120,11 @@ def _ref(text: str, value: str) -> Words:
     return Words().text(f'""&{text}', value)
 
 
-def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
-    """The client's Bid sheet (over the Pricing sheet, which ``trials`` also shapes)."""
+def bid_sheet(
+    wb: Workbook, ws: Worksheet, est: Estimate, trials: int, at: PricedAt | None = None
+) -> None:
+    """The client's Bid sheet (over the Pricing sheet, which ``trials`` also shapes); its
+    alternates as the Pricing sheet prices them ``at``."""
     scenario = est.scenario
     bidder, terms, project = scenario.firm, terms_of(est), scenario.project
     x, y = scenario.values(), est.outputs
@@ -136,6 +140,7 @@ def bid_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
 
     rows = L.CLIENT_ROWS
     _prices(wb, ws, est, rows, money)
+    _alternates(ws, est, rows, money, at or PricedAt.of(est))
     _write(ws, _COL.item(rows["risk"]), _risk_as_chosen(est, trials))
 
     header(ws, rows["assumptions"], ["Assumptions", "", ""])
@@ -444,6 +449,50 @@ def _prices(wb: Workbook, ws: Worksheet, est: Estimate, rows: dict, money: str) 
         ws[column(sub)].border = _RULE
     ws[_COL.item(total)].font = ws[_COL.amount(total)].font = TITLE_FONT
     define(wb, L.BID_PAYABLE_NAME, L.BID, _COL.amount(total))
+
+
+#: the alternates' header on the client's bid
+ALTERNATES_HEADER = "Alternates: each instead of the plan priced above, against its subtotal"
+
+
+def _alternates(ws: Worksheet, est: Estimate, rows: dict, money: str, at: PricedAt) -> None:
+    """The alternates the bid offers, one row each (their amounts the Pricing sheet's), their
+    header and the gap below them; the rows hidden when it offers none."""
+    priced = alternate_prices(est, at)
+    used = {f"alternate {a.number}" for a in priced}
+    for part in ("alternates", *L.CLIENT_ALTERNATES, "alternates gap"):
+        if part not in used and (not priced or part in L.CLIENT_ALTERNATES):
+            ws.row_dimensions[rows[part]].hidden = True
+    if not priced:
+        return
+    header(ws, rows["alternates"], [ALTERNATES_HEADER, "", f"amount ({est.scenario.bid.currency})"])
+    ws[_COL.amount(rows["alternates"])].alignment = Alignment(horizontal="right", wrap_text=True)
+    for alternate in priced:
+        number = alternate.number
+        row, amount = rows[f"alternate {number}"], L.alternate_amount_ref(number)
+        kind = f'IF({amount}<0,"deductive",IF({amount}>0,"additive","no change"))'
+        kind = f'IF(ISNUMBER({amount}),{kind},"not priced at these settings")'
+        stale = alternate.amount != alternate.amount
+        words = alternate_words(alternate)
+        if stale:
+            words = f"Alternate {alternate.number} (not priced at these settings): {alternate.name}"
+        label = live(
+            ws,
+            _COL.item(row),
+            f'="Alternate {number} ("&{kind}&"): "&{L.alternate_name_ref(number)}',
+            words,
+        )
+        label.alignment = WRAP
+        fit_row(ws, _COL.item(row), _COL.item)
+        verb = "deduct" if alternate.amount < 0 else "add" if alternate.amount > 0 else ""
+        live(
+            ws,
+            _COL.detail(row),
+            f'=IF(ISNUMBER({amount}),IF({amount}<0,"deduct",IF({amount}>0,"add","")),"")',
+            "" if stale else verb,
+        ).alignment = Alignment(horizontal="right", vertical="top")
+        shown = NOT_AVAILABLE if stale else abs(alternate.amount)
+        live(ws, _COL.amount(row), f"=ABS({amount})", shown).number_format = money
 
 
 def _risk(est: Estimate, trials: int) -> Words:

@@ -58,7 +58,8 @@ def build_workbook(
     # the firm (style.printed)
     wb = CachedWorkbook(scenario.bid.currency, scenario.project.name, scenario.firm.name)
     by_gps = scenario.control.method != CONVENTIONAL
-    wanted = [s for s in SHEETS if s.wanted(trials, scenario.calibration is not None, by_gps)]
+    calibrated, alternates = scenario.calibration is not None, bool(scenario.alternates)
+    wanted = [s for s in SHEETS if s.wanted(trials, calibrated, by_gps, alternates)]
     tabs = [wb.active if i == 0 else wb.create_sheet() for i in range(len(wanted))]
     for record, ws in zip(wanted, tabs, strict=True):
         ws.title = record.name

@@ -18,7 +18,7 @@ from ..core.catalogue import (
     TASKS,
 )
 from ..core.limits import LIMITS
-from ..project.bid_terms import LIST_SLOTS
+from ..project.bid_terms import LIST_SLOTS, MAX_ALTERNATES
 from ..project.correlation_table import MAX_GROUPS
 from .address import Cell, Column, Columns, qualified
 
@@ -51,6 +51,7 @@ FLIGHT, CAMERA, SAVINGS = "Flight plan", "Camera", "GPS savings"
 RISK, TRIALS = "Risk", "Trials"
 CALIBRATION = "Calibration"  # the firm's factors: only in a calibrated scenario's workbook
 SCENARIO_TEXT = "Scenario"  # the scenario file's text, for extract: hidden, never printed
+ALTERNATES = "Alternates"  # the bid's alternates' plans as priced: only with alternates, hidden
 #: every sheet's title and its subtitle (``style.title`` writes them); a print area starts at
 #: the title
 TITLE_CELL, SUBTITLE_CELL = "A1", "A2"
@@ -281,6 +282,27 @@ SMOOTH_NOTE_CELL = "C3"  # beside sigma: how the partials see a block's whole co
 #: the Scenario sheet: the file's first line in column A of this row, one line a row
 SCENARIO_TEXT_FIRST_ROW = 4
 SCENARIO_TEXT_COL = Column("A", "line", 120)
+#: the Alternates sheet: what the alternates were priced at (a label in A, its value in B, one
+#: a row from ALTERNATES_AT_FIRST_ROW); each alternate's file (ALTERNATE_FILE_ROW) and plan
+#: (one line a row from ALTERNATE_PLAN_FIRST_ROW) in a column of its own from A
+ALTERNATES_AT = ("seed", "delta", "contingency basis", "percentile", "sigmas", "trials")
+ALTERNATES_AT_FIRST_ROW = 4
+ALTERNATES_AT_COL = Column("B")
+ALTERNATE_FILE_ROW = ALTERNATES_AT_FIRST_ROW + len(ALTERNATES_AT) + 1
+ALTERNATE_PLAN_FIRST_ROW = ALTERNATE_FILE_ROW + 1
+ALTERNATE_PLAN_WIDTH = 60
+
+
+def alternates_at_cell(label: str) -> Cell:
+    """The Alternates sheet's cell of one setting the alternates were priced at."""
+    return ALTERNATES_AT_COL(ALTERNATES_AT_FIRST_ROW + ALTERNATES_AT.index(label))
+
+
+def alternate_column(number: int) -> Column:
+    """The Alternates sheet's column of alternate ``number`` (1 to MAX_ALTERNATES)."""
+    return Column(number)
+
+
 ABOUT_FIRST_ROW = 3  # project, client, cost year, notes, scenario file, generator, model
 #: each item (project, client, ..., how to use, ...) and what it says
 ABOUT_COLUMNS = Columns(item=Column("A", "item", 16), says=Column("B", "says", 100))
@@ -449,6 +471,27 @@ BID_DETAILS = {
 #: the details that say how the Bid sheet is laid out: yes or no, set in the scenario
 LAYOUT_DETAILS = ("markups shown to the client", "unit prices shown to the client")
 DETAILS_FIRST_ROW = RISK_WORDS_ROW + 3
+#: the alternates (with ``[bid] alternates``): a header row, two rows each (its figures, then
+#: its plan in words), then a note on when they were priced
+ALTERNATES_HEADER_ROW = DETAILS_FIRST_ROW + len(BID_DETAILS) + 1
+
+
+def alternate_row(number: int) -> int:
+    """The Pricing sheet's row of alternate ``number``'s figures (its words below it)."""
+    return ALTERNATES_HEADER_ROW + 2 * number - 1
+
+
+ALTERNATES_NOTE_ROW = alternate_row(MAX_ALTERNATES) + 2
+
+
+def alternate_name_ref(number: int) -> str:
+    """The Pricing sheet's cell of alternate ``number``'s name, as the Bid sheet reads it."""
+    return f"{PRICING}!{absolute(PRICING_COLUMNS.item(alternate_row(number)))}"
+
+
+def alternate_amount_ref(number: int) -> str:
+    """The Pricing sheet's cell of alternate ``number``'s amount, as the Bid sheet reads it."""
+    return f"{PRICING}!{absolute(AMOUNT_COL(alternate_row(number)))}"
 
 
 def detail_cell(label: str) -> Cell:
@@ -481,15 +524,20 @@ CLIENT_BID_WORD_CELL = "B1"
 #: to whom, for what, and the scope (its header in the row above)
 CLIENT_TO_CELL, CLIENT_PROJECT_CELL, CLIENT_SCOPE_CELL = "A6", "A7", "A10"
 CLIENT_FIRST_PRICE_ROW = 13
+#: the client's rows of the alternates, one each
+CLIENT_ALTERNATES = tuple(f"alternate {k}" for k in range(1, MAX_ALTERNATES + 1))
 
 
 def _client_rows() -> dict[str, int]:
     last = CLIENT_FIRST_PRICE_ROW + len(TASKS) + 3 - 1  # the markups' rows: hidden, or shown
-    parts = ("subtotal", "tax", "total", "", "risk", "")
+    # the alternates' header, rows and the gap below them: hidden when the bid offers none
+    alternates = ("alternates", *CLIENT_ALTERNATES, "alternates gap")
+    parts = ("subtotal", "tax", "total", "", *alternates, "risk", "")
     rows = {part: last + 1 + i for i, part in enumerate(parts) if part}
+    after = last + len(parts) + 2
     for i, part in enumerate(("assumptions", "exclusions", "schedule", "terms", "", "acceptance")):
         if part:
-            rows[part] = last + 8 + 2 * i  # a header row, then the text
+            rows[part] = after + 2 * i  # a header row, then the text
     rows["end"] = rows["acceptance"] + 4
     return rows
 

@@ -22,11 +22,13 @@ from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import COMPONENTS
+from ..project.alternates import PricedAt
 from ..project.bid_terms import BASIS_LABELS, LIST_SLOTS, UNIT_SYSTEMS, BidTerms
 from ..project.contingency import coverage, markups, risk_answers, terms_of
 from ..project.estimate import Estimate
 from . import layout as L
 from .address import Column, span
+from .alternate_rows import alternates_rows
 from .cached_values import NOT_AVAILABLE, fixed, general, live, record
 from .cells import define, priced_names, task_rows
 from .counted import COUNTED, UNPRICED, counted_percentile, share_at_most
@@ -78,8 +80,11 @@ def _validated(ws: Worksheet, cell: str, dv: DataValidation, message: str) -> No
     ws.add_data_validation(dv)
 
 
-def pricing_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> None:
-    """The Pricing sheet; with ``trials`` 0 (no Risk sheet) the contingency is the normal's."""
+def pricing_sheet(
+    wb: Workbook, ws: Worksheet, est: Estimate, trials: int, at: PricedAt | None = None
+) -> None:
+    """The Pricing sheet; with ``trials`` 0 (no Risk sheet) the contingency is the normal's;
+    the bid's alternates priced ``at`` (by default at the workbook's own settings)."""
     terms = terms_of(est)
     money = money_format(terms.currency)
     _metadata(ws, est, terms)
@@ -97,6 +102,7 @@ def pricing_sheet(wb: Workbook, ws: Worksheet, est: Estimate, trials: int) -> No
     ws.row_dimensions[L.RISK_WORDS_ROW].height = 45
     last = _details(ws, est)
     widths(ws, L.PRICING_COLUMNS)
+    last = alternates_rows(ws, est, at or PricedAt.of(est), trials) or last
     # the title wraps on the page: a project's name at its limit ran off its edge (issue 43)
     wrapped(ws, L.TITLE_CELL, AMOUNT, LINE_POINTS)
     fit_row(ws, L.TITLE_CELL, AMOUNT)

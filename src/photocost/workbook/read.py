@@ -11,6 +11,7 @@ its own inputs. The workbook comes from elsewhere: open it with
 from __future__ import annotations
 
 import datetime
+from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
@@ -18,6 +19,7 @@ from openpyxl.workbook.workbook import Workbook
 
 from ..core.catalogue import INPUT_SYMBOLS, INPUTS
 from ..core.distributions import STATED
+from ..core.errors import InputError, Problem
 from ..project.bid_terms import BASIS_LABELS, DATE_FORMATS, contingency_spelled
 from ..project.block import in_unit
 from ..project.calibration_table import MAX_RECORD
@@ -25,6 +27,7 @@ from ..project.correlation_table import MAX_GROUPS
 from ..project.scenario import Scenario, scenario_from_mapping
 from ..project.units import UnitError, from_model_unit
 from . import layout as L
+from .alternates_sheet import alternate_files, alternate_plans
 from .entered import entered_side_unit, entered_unit
 from .scenario_text_sheet import scenario_text
 from .sheet_inputs import SheetInputs
@@ -66,10 +69,23 @@ def scenario_from_workbook(wb: Workbook, origin: str) -> Scenario:
 def scenario_from_tables(wb: Workbook, tables: dict[str, Any], origin: str) -> Scenario:
     """The scenario of the tables :func:`scenario_tables` read from ``wb`` (perhaps with some
     of their values replaced), validated, with the text of its Scenario sheet."""
-    scenario = scenario_from_mapping(tables, origin)
+    scenario = scenario_from_mapping(tables, origin, _plans(wb))
     if L.SCENARIO_TEXT not in wb.sheetnames:  # a workbook from before the sheet
         return scenario
     return replace(scenario, text=scenario_text(wb[L.SCENARIO_TEXT]))
+
+
+def _plans(wb: Workbook) -> Callable[[str], Scenario]:
+    """The alternates' plans as the Alternates sheet keeps them (never a file beside it)."""
+    kept = alternate_plans(wb)
+
+    def plan(name: str) -> Scenario:
+        found = kept[name]
+        if isinstance(found, Problem):
+            raise InputError([found], L.ALTERNATES)
+        return found
+
+    return plan
 
 
 def scenario_tables(wb: Workbook) -> dict[str, Any]:
@@ -103,6 +119,8 @@ def scenario_tables(wb: Workbook) -> dict[str, Any]:
             mode, setting[L.SIGMAS_ROW], setting[L.PERCENTILE_ROW]
         )
         _details(sheet, bid, bidder)
+        if L.ALTERNATES in wb.sheetnames:
+            bid["alternates"] = alternate_files(wb)
     if isinstance(project.get("cost_year"), float) and project["cost_year"].is_integer():
         project["cost_year"] = int(project["cost_year"])
     tables = {"project": project, "firm": bidder, "bid": bid, "inputs": inputs}

@@ -17,6 +17,7 @@ from ..core.montecarlo import DEFAULT_SEED
 from ..core.savings import BASELINE_PARTS, SavingsRates
 from ..core.uncertainty import DEFAULT_DELTA
 from ..gps.flightplan import FLIGHT_INPUTS, inputs_for
+from ..project.alternates import PricedAt
 from . import layout as L
 
 if TYPE_CHECKING:
@@ -45,6 +46,13 @@ class SheetInputs:
     #: the Risk sheet's seed of the trials and its percentile of choice (1 to 99)
     seed: int = DEFAULT_SEED
     chosen: float = float(L.RISK_CHOSEN_DEFAULT)
+    #: what the bid's alternates were priced at (the Alternates sheet's record); None: at
+    #: these settings, as a build prices them
+    alternates_at: PricedAt | None = None
+
+    def priced_at(self, est: Estimate) -> PricedAt:
+        """What ``est``'s alternates are priced at in this workbook."""
+        return self.alternates_at or PricedAt.of(est)
 
     @classmethod
     def from_cells(
@@ -71,6 +79,9 @@ class SheetInputs:
     def plain(self, est: Estimate) -> SheetInputs:
         """The same cells, the flight plan as None when it is the one the generator starts
         from for ``est`` (so a file left as built compares equal to ``SheetInputs()``)."""
+        plain = self
         if self.flight is not None and dict(self.flight) == inputs_for(est):
-            return replace(self, flight=None)
-        return self
+            plain = replace(plain, flight=None)
+        if plain.alternates_at is not None and plain.alternates_at == PricedAt.of(est):
+            plain = replace(plain, alternates_at=None)
+        return plain

@@ -16,6 +16,7 @@ from openpyxl.worksheet.worksheet import Worksheet
 from . import layout as L
 from .about_sheet import about_sheet
 from .addin_sheet import addin_sheet
+from .alternates_sheet import alternates_sheet
 from .bid_sheet import bid_sheet
 from .calibration_sheet import calibration_sheet
 from .checks_sheet import checks_sheet
@@ -31,7 +32,16 @@ from .scenario_text_sheet import scenario_text_sheet
 from .trials_sheet import trials_sheet
 from .uncertainty_sheet import uncertainty_sheet
 
-__all__ = ["ALWAYS", "CALIBRATED", "SHEETS", "WITH_TRIALS", "Sheet", "pages_table", "sheet"]
+__all__ = [
+    "ALWAYS",
+    "CALIBRATED",
+    "SHEETS",
+    "WITH_ALTERNATES",
+    "WITH_TRIALS",
+    "Sheet",
+    "pages_table",
+    "sheet",
+]
 
 #: when a sheet is in the workbook: always; only with Monte Carlo trials (``--trials 0`` leaves
 #: the Risk and Trials sheets out); only in a scenario priced with a firm's factors
@@ -39,6 +49,8 @@ ALWAYS, WITH_TRIALS, CALIBRATED = "always", "with trials", "calibrated"
 #: only with the paper's conventional control: the add-in's functions price the paper's 37 and
 #: the block, not a control method by GPS (its sheet would set other numbers beside these)
 PAPER_CONTROL = "with the paper's control"
+#: only in a bid that offers alternates (``[bid] alternates``)
+WITH_ALTERNATES = "with alternates"
 
 
 @dataclass(frozen=True)
@@ -58,11 +70,19 @@ class Sheet:
     #: a person does not see it until they show it (and it never prints)
     hidden: bool = False
 
-    def wanted(self, trials: int, calibrated: bool, by_gps: bool = False) -> bool:
+    def wanted(
+        self, trials: int, calibrated: bool, by_gps: bool = False, alternates: bool = False
+    ) -> bool:
         """Whether a workbook of ``trials`` trials (calibrated or not, its control by GPS or
-        the paper's) has this sheet."""
-        when = {ALWAYS: True, WITH_TRIALS: trials > 0, CALIBRATED: calibrated}
-        return when.get(self.when, not by_gps)
+        the paper's, offering alternates or not) has this sheet."""
+        when = {
+            ALWAYS: True,
+            WITH_TRIALS: trials > 0,
+            CALIBRATED: calibrated,
+            PAPER_CONTROL: not by_gps,
+            WITH_ALTERNATES: alternates,
+        }
+        return when[self.when]
 
 
 # fmt: off
@@ -71,9 +91,13 @@ SHEETS: tuple[Sheet, ...] = (
           "4, landscape: two across (three with distributions), each with the symbol, name and "
           "meaning, two down"),
     Sheet(L.COSTS, lambda ws, job: costs_sheet(ws, job.est), 4, 1, "1"),
-    Sheet(L.BID, lambda ws, job: bid_sheet(job.wb, ws, job.est, job.trials), 6, 2,
+    Sheet(L.BID,
+          lambda ws, job: bid_sheet(job.wb, ws, job.est, job.trials,
+                                    job.sheet.priced_at(job.est)), 6, 2,
           "1 (2 when the firm's texts are long)"),
-    Sheet(L.PRICING, lambda ws, job: pricing_sheet(job.wb, ws, job.est, job.trials), 5, 3,
+    Sheet(L.PRICING,
+          lambda ws, job: pricing_sheet(job.wb, ws, job.est, job.trials,
+                                        job.sheet.priced_at(job.est)), 5, 3,
           "2 (3 with every text at its limit)"),
     Sheet(L.RISK, lambda ws, job: risk_sheet(job.wb, ws, job.est, job.sheet.chosen), 7, 2,
           "2: the price's risk and its S-curve; the histogram and what moves the cost",
@@ -95,6 +119,9 @@ SHEETS: tuple[Sheet, ...] = (
     Sheet(L.ABOUT, lambda ws, job: about_sheet(ws, job.est.scenario), 13, 1, "1"),
     Sheet(L.SCENARIO_TEXT, lambda ws, job: scenario_text_sheet(ws, job.est.scenario.text), 14,
           0, hidden=True),
+    Sheet(L.ALTERNATES,
+          lambda ws, job: alternates_sheet(ws, job.est, job.sheet.priced_at(job.est)), 15, 0,
+          when=WITH_ALTERNATES, hidden=True),
 )
 # fmt: on
 
@@ -111,6 +138,7 @@ def pages_table() -> str:
         WITH_TRIALS: " (with trials)",
         CALIBRATED: " (with a firm's factors only)",
         PAPER_CONTROL: " (with the paper's control only)",
+        WITH_ALTERNATES: " (with alternates only)",
     }
     for s in SHEETS:
         if not s.hidden:
