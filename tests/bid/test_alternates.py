@@ -220,8 +220,13 @@ def test_the_pdf_and_a_libreoffice_edit(job, priced, tmp_path):
     assert run("bid", job, "-o", book, "--internal").exit_code == 0
     over = (L.PRICING, f"{L.SETTING_COL}{L.OVERHEAD_ROW}", "0.2")
     seed = (L.RISK, L.RISK_SEED_CELL, "7")
+    percentile = (L.PRICING, f"{L.SETTING_COL}{L.PERCENTILE_ROW}", "90")
     typed = libreoffice_type(
-        [(book, tmp_path / "over.xlsx", [over]), (book, tmp_path / "seed.xlsx", [seed])]
+        [
+            (book, tmp_path / "over.xlsx", [over]),
+            (book, tmp_path / "seed.xlsx", [seed]),
+            (book, tmp_path / "p90.xlsx", [percentile]),
+        ]
     )
     for path in typed:
         result = run("verify", path)
@@ -234,6 +239,14 @@ def test_the_pdf_and_a_libreoffice_edit(job, priced, tmp_path):
         pricing[f"{L.AMOUNT_COL}{L.TOTAL_ROW}"].value
     )
     assert pricing[f"{L.AMOUNT_COL}{row}"].value == expected
-    reseeded = openpyxl.load_workbook(typed[1], data_only=True)
-    assert reseeded[L.PRICING][f"{L.AMOUNT_COL}{row}"].value == "#N/A"
-    assert "Build the bid again" in reseeded[L.PRICING][f"A{L.ALTERNATES_NOTE_ROW}"].value
+    for path in typed[1:]:  # another seed, another percentile: not the alternates' own
+        changed = openpyxl.load_workbook(path, data_only=True)
+        assert changed[L.PRICING][f"{L.AMOUNT_COL}{row}"].value == "#N/A"
+        assert "Build the bid again" in changed[L.PRICING][f"A{L.ALTERNATES_NOTE_ROW}"].value
+        assert changed[L.BID][f"C{L.CLIENT_ROWS['alternate 1']}"].value == "#N/A"
+
+
+def test_estimate_names_the_alternates_the_bid_prices(job):
+    result = run("estimate", job)
+    assert result.exit_code == 0
+    assert f"the bid offers alternates ({', '.join(ALTERNATES)}): photocost bid" in result.output

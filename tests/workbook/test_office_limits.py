@@ -16,14 +16,16 @@ import pytest
 from openpyxl.worksheet.datavalidation import DataValidation
 
 from photocost.bid.export import write_bid
+from photocost.project.scenario import load_scenario
 from photocost.workbook.build import build_camera_workbook
 
+from ..bid.test_alternates import _job
 from ..conftest import ROOT
 
 NS = {"m": "http://schemas.openxmlformats.org/spreadsheetml/2006/main"}
 #: attribute → its limit in characters (ECMA-376 / MS-OI29500 §2.1.613 for data validation)
 VALIDATION_LIMITS = {"errorTitle": 32, "promptTitle": 32, "error": 225, "prompt": 255}
-MAX_FORMULA, MAX_NESTING, MAX_CELL_TEXT, MAX_HEADER = 8192, 64, 32767, 255
+MAX_FORMULA, MAX_NESTING, MAX_CELL_TEXT, MAX_HEADER, MAX_LITERAL = 8192, 64, 32767, 255, 255
 SHEET_NAME = re.compile(r"^[^\[\]:*?/\\']{1,31}$")
 
 
@@ -33,7 +35,11 @@ def workbooks(tmp_path_factory, built, ada):
     camera = folder / "camera.xlsx"
     build_camera_workbook().save(camera)
     bid = write_bid(ada, folder / "bid.xlsx")
-    return {"photocost": built["ada"], "brown": built["brown"], "camera": camera, "bid": bid}
+    firm = write_bid(load_scenario(_job(folder)), folder / "firm.xlsx", internal=True)
+    return {
+        "photocost": built["ada"], "brown": built["brown"], "camera": camera, "bid": bid,
+        "alternates": firm,
+    }  # fmt: skip
 
 
 def parts(path):
@@ -71,6 +77,10 @@ def office_problems(path) -> list[str]:
                 problems.append(
                     f"{part} formula of {len(formula)} chars, nesting {nesting(formula)}"
                 )
+            # Excel: "Text values in formulas are limited to 255 characters" (its quotes doubled)
+            for literal in re.findall(r'"((?:[^"]|"")*)"', formula):
+                if len(literal.replace('""', '"')) > MAX_LITERAL:
+                    problems.append(f"{part} a text of {len(literal)} characters in a formula")
         for t in root.iter(f"{{{NS['m']}}}t"):
             if len(t.text or "") > MAX_CELL_TEXT:
                 problems.append(f"{part} cell text of {len(t.text)} characters")
@@ -115,7 +125,7 @@ def untyped_parts(path) -> list[str]:
     ]
 
 
-@pytest.mark.parametrize("name", ["photocost", "brown", "camera", "bid"])
+@pytest.mark.parametrize("name", ["photocost", "brown", "camera", "bid", "alternates"])
 def test_office_limits_hold(workbooks, name):
     assert office_problems(workbooks[name]) == []
 
@@ -130,6 +140,10 @@ def test_the_check_sees_a_long_title(workbooks, tmp_path):
     wb.save(tmp_path / "long.xlsx")
     assert any("errorTitle 35 > 32" in p for p in office_problems(tmp_path / "long.xlsx"))
     assert nesting('IF(A1="((",(1),2)') == 2
+    wb = openpyxl.load_workbook(workbooks["photocost"])
+    wb["Costs"]["H1"] = '="' + "x" * 256 + '"'
+    wb.save(tmp_path / "literal.xlsx")
+    assert any("a text of 256" in p for p in office_problems(tmp_path / "literal.xlsx"))
     assert not valid_name("R") and not valid_name("AB12") and not valid_name("N D")
     assert valid_name("RV") and valid_name("sigma_A") and valid_name("N_MD")
 
@@ -146,7 +160,7 @@ def schema_errors(path) -> list[str]:
     ]
 
 
-@pytest.mark.parametrize("name", ["photocost", "brown", "camera", "bid"])
+@pytest.mark.parametrize("name", ["photocost", "brown", "camera", "bid", "alternates"])
 def test_schema_valid_for_excel_2010(workbooks, name):
     assert schema_errors(workbooks[name]) == []
 
@@ -280,7 +294,7 @@ def more_workbooks(tmp_path_factory, built_small, brown):
     }
 
 
-@pytest.mark.parametrize("name", ["photocost", "brown", "camera", "bid"])
+@pytest.mark.parametrize("name", ["photocost", "brown", "camera", "bid", "alternates"])
 def test_excels_structural_rules_hold(workbooks, name):
     assert structure_problems(workbooks[name]) == []
 

@@ -13,8 +13,8 @@ is below the base's (:mod:`.compare`).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
-from math import nan as NAN
 
 import numpy as np
 
@@ -34,6 +34,7 @@ __all__ = [
     "alternate_name",
     "alternate_prices",
     "alternate_words",
+    "control_words",
 ]
 
 
@@ -84,8 +85,13 @@ def alternate_name(base: Estimate, plan_name: str, method: str, file: str) -> st
     if plan_name != base.scenario.project.name:
         return plan_name
     if method != base.scenario.control.method:
-        return f"control by {method}" if method != CONVENTIONAL else "conventional control"
+        return control_words(method)
     return file.rsplit(".", 1)[0]
+
+
+def control_words(method: str) -> str:
+    """A control method as an alternate's words say it: ``control by airborne GPS``."""
+    return "conventional control" if method == CONVENTIONAL else f"control by {method}"
 
 
 @dataclass(frozen=True)
@@ -142,7 +148,9 @@ def _prices(est: Estimate, at: PricedAt) -> tuple[AlternatePrice, ...]:
             seed=at.seed,
             keep_trials=bool(at.trials),
         )
-        found.append(_price(k, alternate.file, est, other, at.terms(terms), base if fresh else NAN))
+        found.append(
+            _price(k, alternate.file, est, other, at.terms(terms), base if fresh else math.nan)
+        )
     return tuple(found)
 
 
@@ -155,7 +163,7 @@ def _price(
         raise AlternateUnpricedError(file, exc) from exc
     price = other.total + sum(marks)
     chance, trials = 0.0, 0
-    if est.monte_carlo is not None and base == base:
+    if est.monte_carlo is not None and not math.isnan(base):
         x, y, _ = paired(est, other)
         chance, trials = float(np.mean(y < x)), int(x.size)
     method = other.scenario.control.method

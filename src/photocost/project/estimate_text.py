@@ -231,6 +231,9 @@ def _head_lines(est: Estimate, money: Callable[[float], str]) -> list[str]:
         block_words(est),
         *control_words(est),
     ]
+    files = [a.file for a in est.scenario.alternates]
+    if files:  # priced by the bid, on its trials (README, "Alternates on the bid")
+        lines.append(f"  the bid offers alternates ({', '.join(files)}): photocost bid prices them")
     return lines
 
 

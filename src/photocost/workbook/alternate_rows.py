@@ -13,13 +13,16 @@ the alternate, which is its file's plan.
 
 from __future__ import annotations
 
+import math
+
 from openpyxl.worksheet.worksheet import Worksheet
 
 from ..core.catalogue import COMPONENTS
-from ..project.alternates import AlternatePrice, PricedAt, alternate_prices
+from ..project.alternates import AlternatePrice, PricedAt, alternate_prices, control_words
 from ..project.estimate import Estimate
 from . import layout as L
 from .cached_values import NOT_AVAILABLE, general, live
+from .cells import quoted
 from .style import HEADER_FONT, WRAP, header, money_format, text, wrapped
 from .text_fit import LINE_POINTS, fit_row
 
@@ -59,11 +62,9 @@ def _stale(at: PricedAt, trials: int) -> str:
 
 
 def _words(alternate: AlternatePrice) -> str:
-    method = f"control by {alternate.method}" if alternate.method != "conventional" else (
-        "conventional control")  # fmt: skip
     # not how often it is the cheaper: that pairs it with the base's trials, which an edit of
     # an input here moves (photocost bid and compare say it)
-    said = [f"its file: {alternate.file}", method]
+    said = [f"its file: {alternate.file}", control_words(alternate.method)]
     broken = alternate.warnings
     said.append(
         f"{len(broken)} limit(s) of validity broken: " + "; ".join(broken)
@@ -94,7 +95,7 @@ def alternates_rows(ws: Worksheet, est: Estimate, at: PricedAt, trials: int) -> 
         cost = f"({DIRECT(row)}+{CONTINGENCY(row)})"
         live(ws, PRICE(row), f"={cost}*(1+{over})*(1+{profit})", alternate.price)
         amount = f"=IF({stale},NA(),ROUND({PRICE(row)},0)-ROUND({L.BID_TOTAL_NAME},0))"
-        shown = NOT_AVAILABLE if alternate.amount != alternate.amount else alternate.amount
+        shown = NOT_AVAILABLE if math.isnan(alternate.amount) else alternate.amount
         live(ws, AMOUNT(row), amount, shown)
         for column in (DIRECT, CONTINGENCY, PRICE, AMOUNT):
             ws[column(row)].number_format = money
@@ -104,8 +105,8 @@ def alternates_rows(ws: Worksheet, est: Estimate, at: PricedAt, trials: int) -> 
         wrapped(ws, ITEM(row + 1), AMOUNT, LINE_POINTS)
         fit_row(ws, ITEM(row + 1), AMOUNT)
     note = L.ALTERNATES_NOTE_ROW
-    fresh = alternate.amount == alternate.amount
-    live(ws, ITEM(note), f'=IF({stale},"{STALE}","{FRESH}")', FRESH if fresh else STALE)
+    fresh = at == PricedAt.of(est)
+    live(ws, ITEM(note), f"=IF({stale},{quoted(STALE)},{quoted(FRESH)})", FRESH if fresh else STALE)
     ws.merge_cells(f"{ITEM(note)}:{AMOUNT(note)}")
     wrapped(ws, ITEM(note), AMOUNT, LINE_POINTS)
     fit_row(ws, ITEM(note), AMOUNT)

@@ -11,6 +11,7 @@ empty issue date is the day the bid is opened or printed (TODAY()).
 from __future__ import annotations
 
 import datetime
+import math
 from collections.abc import Sequence
 from statistics import NormalDist
 
@@ -472,7 +473,7 @@ def _alternates(ws: Worksheet, est: Estimate, rows: dict, money: str, at: Priced
         row, amount = rows[f"alternate {number}"], L.alternate_amount_ref(number)
         kind = f'IF({amount}<0,"deductive",IF({amount}>0,"additive","no change"))'
         kind = f'IF(ISNUMBER({amount}),{kind},"not priced at these settings")'
-        stale = alternate.amount != alternate.amount
+        stale = math.isnan(alternate.amount)
         words = alternate_words(alternate)
         if stale:
             words = f"Alternate {alternate.number} (not priced at these settings): {alternate.name}"

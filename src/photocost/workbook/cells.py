@@ -45,9 +45,16 @@ def given_inputs_only(expression: str) -> str:
     return f"IF(COUNTBLANK({L.INPUT_VALUES})>0,NA(),{expression})"
 
 
+#: the longest string literal a formula may hold in Excel ("Text values in formulas are
+#: limited to 255 characters"); LibreOffice and Gnumeric take longer ones
+MAX_LITERAL = 255
+
+
 def quoted(literal: str) -> str:
-    """Text as a formula's string literal (its quotes doubled)."""
-    return '"' + literal.replace('"', '""') + '"'
+    """Text as a formula's string literal (its quotes doubled); a text longer than Excel's
+    :data:`MAX_LITERAL` as literals of that length at most, joined with ``&``."""
+    pieces = [literal[i : i + MAX_LITERAL] for i in range(0, len(literal), MAX_LITERAL)] or [""]
+    return "&".join('"' + piece.replace('"', '""') + '"' for piece in pieces)
 
 
 def implausible(symbol: str | None = None) -> list[tuple[str, str, str]]:
