@@ -12,6 +12,7 @@ from __future__ import annotations
 import click
 
 from .._version import __version__
+from ..boundary.collector import left_for_the_exit
 from ..core.errors import PhotocostError
 from . import addin, compare, gps, history, project, verify, workbook
 from .common import EXIT_REFUSED
@@ -58,4 +59,7 @@ for _module in (project, workbook, verify, compare, gps, addin, history):
 
 def main() -> None:
     """Console-script entry point."""
-    cli()
+    try:
+        cli()
+    finally:
+        left_for_the_exit()

@@ -25,6 +25,7 @@ from typing import Any
 
 from openpyxl.workbook.workbook import Workbook
 
+from ..boundary.collector import let_go
 from ..boundary.open_workbook import (
     sheet_parts,
     workbook_from_checked,
@@ -135,7 +136,9 @@ class Verifier:
                 self._recalculate_all(paths, Path(tmp))
             try:
                 reports = []
-                for path in paths:
+                for n, path in enumerate(paths):
+                    if n:
+                        let_go()  # the workbooks of the file before (the collector paused)
                     reports.append(self.verify(path))
                     if progress is not None:
                         progress(1)
@@ -423,7 +426,8 @@ class Verifier:
         if not engines:
             return  # the findings stand; a note says why nothing recomputed them
         generator, trials = case.generator, case.trials
-        everywhere = [ref for refs in saved_cells(generator) for ref in refs]
+        formula_cells = saved_cells(generator)
+        everywhere = [ref for refs in formula_cells for ref in refs]
         with ThreadPoolExecutor(max_workers=1) as pool:
             libreoffice = None
             if "libreoffice" in engines:
@@ -453,7 +457,9 @@ class Verifier:
             today = datetime.date.today()
             valid = scenario.bid.valid_days
             check_undated(report, cached, valid, case.found.properties.created, today)
-        check_saved_everywhere(report, case.found, cached, clean, lo_values, generator, case.sheet)
+        check_saved_everywhere(
+            report, case.found, cached, clean, lo_values, generator, case.sheet, formula_cells
+        )
         if case.replaced is not None:
             collapse_consequences(report, case.causes, case.replaced.numeric)
 

@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import itertools
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from decimal import Decimal
 
 from openpyxl.chart.data_source import AxDataSource, StrRef
 from openpyxl.styles import Alignment, Font, PatternFill, Protection
-from openpyxl.utils import quote_sheetname
+from openpyxl.utils import quote_sheetname, range_boundaries
 from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
@@ -263,27 +262,29 @@ def _clear_of_numbers(ws: Worksheet, area: str) -> None:
     typed, a note written) must not ask for another presentation (verify compares it with the
     generator's at the file's own inputs)."""
     numeric = _numeric_entries(ws)
-    for row in ws[area]:
-        for left, cell in itertools.pairwise(row):
-            if cell.protection.locked is False:
-                continue  # what the person types decides it
-            value, text, align = left.value, cell.value, cell.alignment
-            if left.protection.locked is False:  # an entry: a number by its validation
-                number, formula = left.coordinate in numeric, False
-            else:
-                number = isinstance(value, int | float) and not isinstance(value, bool)
-                formula = isinstance(value, str) and value.startswith("=")
-            if not (number or formula) or (left.alignment.horizontal or "general") not in (
-                "general",
-                "right",
-            ):
-                continue
-            literal = isinstance(text, str) and text and not text.startswith("=")
-            if literal and align.horizontal in (None, "general", "left") and not align.indent:
-                # Excel and LibreOffice indent only a text aligned left
-                cell.alignment = Alignment(
-                    "left", align.vertical, wrap_text=align.wrap_text, indent=1
-                )
+    first, top, last, bottom = range_boundaries(area)
+    cells = ws._cells  # those written: an empty cell, or one right of it, asks for nothing
+    for (row, column), cell in sorted(cells.items()):
+        left = cells.get((row, column - 1))
+        if left is None or not (top <= row <= bottom and first < column <= last):
+            continue
+        if cell.protection.locked is False:
+            continue  # what the person types decides it
+        value, text, align = left.value, cell.value, cell.alignment
+        if left.protection.locked is False:  # an entry: a number by its validation
+            number, formula = left.coordinate in numeric, False
+        else:
+            number = isinstance(value, int | float) and not isinstance(value, bool)
+            formula = isinstance(value, str) and value.startswith("=")
+        if not (number or formula) or (left.alignment.horizontal or "general") not in (
+            "general",
+            "right",
+        ):
+            continue
+        literal = isinstance(text, str) and text and not text.startswith("=")
+        if literal and align.horizontal in (None, "general", "left") and not align.indent:
+            # Excel and LibreOffice indent only a text aligned left
+            cell.alignment = Alignment("left", align.vertical, wrap_text=align.wrap_text, indent=1)
 
 
 def _across(

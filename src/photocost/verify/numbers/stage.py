@@ -192,8 +192,10 @@ def check_saved_everywhere(
     lo_values: dict | None,
     generator: Workbook,
     sheet: SheetInputs | None,
+    checked: tuple[list[Ref], list[Ref]],
 ) -> None:
-    """Values saved on every sheet must be what the formulas give now (forged or stale).
+    """Values saved on every sheet must be what the formulas give now (forged or stale):
+    ``checked`` the generator's cells whose values are (:func:`saved_cells`, found once).
 
     For a clean file that is what the generator saves for its scenario and its other
     editable cells as the file holds them (delta, the flight plan, the GPS savings, the
@@ -201,7 +203,7 @@ def check_saved_everywhere(
     the formulas. Every editable cell a formula reads is one of those (the notes are text
     no formula reads); the trials too are the generator's, at the file's seed.
     """
-    outputs, tornado = saved_cells(generator)
+    outputs, tornado = checked
     if L.TRIALS in found.sheetnames:
         check_trials(report, found, generator, cached)
     if L.UNCERTAINTY not in found.sheetnames:
