@@ -209,14 +209,13 @@ def test_a_range_over_the_whole_sheet_is_refused_before_anything_makes_its_cells
 
 @SAVED_GROUP
 @pytest.mark.libreoffice
-def test_a_libreoffice_save_reads_the_same_in_less_time(saved_by_libreoffice):
+def test_a_libreoffice_save_reads_the_same_without_parsing_its_trials_twice(
+    saved_by_libreoffice,
+):
     # the Trials sheet LibreOffice saves holds every trial's numbers: read once, the same.
-    # What openpyxl parses of that part is counted (its trimmed XML: under a twentieth of the
-    # part; 223 KB of 5.96 MB), and the time taken in processor seconds (the best of three
-    # each, in turn) is the lower: 1.3 s against 2.3 s alone on the 2-core machine, 1.3 s
-    # against 1.6 s beside the rest of the suite, so a ratio would only measure the machine
-    import time
-
+    # What openpyxl is given of that part is counted: its trimmed XML, under a twentieth of
+    # the part (223 KB of 5.96 MB). The time it saves is not asserted: measured alone, 1.3 s
+    # of processor time against 2.3 s; beside the rest of the suite the two swung either way
     path = saved_by_libreoffice["ada"]
     checked = inspect_untrusted(path)
     trials = [part for part, t in checked.census.trimmed.items() if len(t.cells) > 100_000]
@@ -224,13 +223,6 @@ def test_a_libreoffice_save_reads_the_same_in_less_time(saved_by_libreoffice):
     with zipfile.ZipFile(path) as zf:
         whole_part = zf.getinfo(trials[0]).file_size
     assert len(checked.census.trimmed[trials[0]].xml) < whole_part / 20
-    times: dict[str, list[float]] = {"once": [], "whole": []}
-    for _ in range(3):
-        for way, read in (("once", workbook_from_checked), ("whole", workbook_from_bytes)):
-            start = time.process_time()
-            read(checked) if way == "once" else read(checked.data)
-            times[way].append(time.process_time() - start)
     once, whole = workbook_from_checked(checked), workbook_from_bytes(checked.data)
     assert once.sheetnames == whole.sheetnames and L.TRIALS in once.sheetnames
     assert _dump(once) == _dump(whole)
-    assert min(times["once"]) < min(times["whole"]), times
