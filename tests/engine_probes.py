@@ -4,8 +4,10 @@ and each engine's answer to it.
 
 The engines are the programs a workbook of ours is opened or embedded in: ``formulas`` (the
 tests' Python engine), LibreOffice and Gnumeric (whole programs), IronCalc and formualizer
-(spreadsheet engines that other programs embed, from PyPI). ``python scripts/probe_engines.py``
-writes what each engine gives into ``tests/engine_probes.json``; the README's compatibility
+(spreadsheet engines that other programs embed, from PyPI), and HyperFormula (the engine
+behind Handsontable, from npm, run by node with SheetJS reading the file: its settings in
+``tests/hyperformula/compute.js``). ``python scripts/probe_engines.py`` writes what each
+engine gives into ``tests/engine_probes.json``; the README's compatibility
 table is generated from that file, and ``test_engine_probes`` fails when an engine's answers
 are no longer the file's (so the table stays true).
 """
@@ -303,6 +305,26 @@ def run_formualizer(path: Path, out: Path, probes: tuple[Probe, ...]) -> dict[st
     return _by_probe(read, probes)
 
 
+#: HyperFormula's runner (node, with the packages tests/hyperformula/package.json names,
+#: which .ci/run installs with ``npm ci``)
+HYPERFORMULA = Path(__file__).with_name("hyperformula")
+
+
+def run_hyperformula(path: Path, out: Path, probes: tuple[Probe, ...]) -> dict[str, list[Any]]:
+    import json
+    import subprocess
+
+    done = subprocess.run(
+        ["node", str(HYPERFORMULA / "compute.js"), str(path), SHEET],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=True,
+    )
+    values = json.loads(done.stdout)
+    return _by_probe(lambda cell: values.get(cell), probes)
+
+
 #: each engine: its runner, and the module or program it needs
 ENGINES: dict[str, tuple[Engine, str]] = {
     "formulas": (run_formulas, "formulas"),
@@ -310,6 +332,7 @@ ENGINES: dict[str, tuple[Engine, str]] = {
     "Gnumeric": (run_gnumeric, "ssconvert"),
     "IronCalc": (run_ironcalc, "ironcalc"),
     "formualizer": (run_formualizer, "formualizer"),
+    "HyperFormula": (run_hyperformula, "node"),
 }
 RESULTS = Path(__file__).with_name("engine_probes.json")
 
@@ -320,6 +343,8 @@ def available(engine: str) -> bool:
     import shutil
 
     need = ENGINES[engine][1]
+    if engine == "HyperFormula":  # node, and the packages installed beside its runner
+        return shutil.which(need) is not None and (HYPERFORMULA / "node_modules").is_dir()
     return shutil.which(need) is not None or importlib.util.find_spec(need) is not None
 
 
@@ -367,8 +392,12 @@ def table(results: dict[str, dict[str, str]]) -> str:
 def version(engine: str) -> str:
     """The engine's version, as the results file records it."""
     import importlib.metadata
+    import json
     import subprocess
 
+    if engine == "HyperFormula":
+        lock = json.loads((HYPERFORMULA / "package-lock.json").read_text(encoding="utf-8"))
+        return lock["packages"]["node_modules/hyperformula"]["version"]
     program = {"LibreOffice": ["soffice", "--version"], "Gnumeric": ["ssconvert", "--version"]}
     if engine in program:
         out = subprocess.run(program[engine], capture_output=True, text=True, timeout=120)
