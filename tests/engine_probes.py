@@ -83,10 +83,14 @@ PROBES: tuple[Probe, ...] = (
     Probe("MOD", "=MOD(-7,3)", 2),  # the divisor's sign, as Excel's
     Probe("NA", "=IFERROR(NA(),5)", 5),
     Probe("NORMINV", "=NORMINV(0.8,10,2)", float(stats.norm.ppf(0.8, 10, 2))),
+    # Φ as NORMDIST with its flag: HyperFormula's NORMSDIST wants a flag Excel 2010's has not
+    Probe("NORMDIST", "=NORMDIST(1.5,0,1,TRUE())", float(stats.norm.cdf(1.5))),
     Probe("NORMSDIST", "=NORMSDIST(1.5)", float(stats.norm.cdf(1.5))),
     Probe("NORMSINV", "=NORMSINV(0.975)", float(stats.norm.ppf(0.975))),
     Probe("NOT", "=NOT(1>2)", True),
     Probe("OFFSET", "=SUM(OFFSET(Data!C1:C4,0,0))", sum(C)),  # the generator's volatile range
+    # the same range from its first cell and size: what HyperFormula takes, formulas not
+    Probe("OFFSET of a cell, sized", "=SUM(OFFSET(Data!C1,0,0,4,1))", sum(C)),
     Probe("OR", "=OR(1>2,2>1)", True),
     Probe("PERCENTILE", "=PERCENTILE(Data!C1:C4,0.8)", float(stats.scoreatpercentile(C, 80))),
     Probe("PI", "=PI()", math.pi),
@@ -321,7 +325,7 @@ def run_hyperformula(path: Path, out: Path, probes: tuple[Probe, ...]) -> dict[s
         timeout=120,
         check=True,
     )
-    values = json.loads(done.stdout)
+    values = json.loads(done.stdout)[SHEET]
     return _by_probe(lambda cell: values.get(cell), probes)
 
 

@@ -1,18 +1,24 @@
 // Compute a workbook with HyperFormula, as a program embedding it would: SheetJS reads the
 // .xlsx (each cell's formula, or its constant), HyperFormula builds the sheets from them and
-// computes; every cell's value of the sheet asked for is printed as JSON, address -> value
+// computes; every cell's value (of the sheet asked for, or of each) is printed as JSON,
+// sheet -> address -> value
 // (an error as "#ERROR: <its type>"). The host settings HyperFormula needs, stated here:
 // licenseKey "gpl-v3" (its free licence), useArrayArithmetic true (no array formula
 // computes without it), smartRounding false (else it shows 10 significant digits); a
 // classic (Ctrl+Shift+Enter) array formula goes in its range's first cell, whose result
 // spills over the range.
 //
-//     node compute.js WORKBOOK.xlsx SHEET
+//     node compute.js WORKBOOK.xlsx [SHEET] [Sheet!A1=VALUE ...]
+//
+// Each Sheet!A1=VALUE is typed in after the build (setCellContents, as a host's user types
+// into its grid), a number where the value reads as one.
 "use strict";
 const XLSX = require("xlsx");
 const { HyperFormula } = require("hyperformula");
 
-const [path, wanted] = process.argv.slice(2);
+const [path, ...rest] = process.argv.slice(2);
+const edits = rest.filter((a) => a.includes("="));
+const wanted = rest.find((a) => !a.includes("="));
 // sheetStubs: a formula saved without a value is a cell too
 const book = XLSX.readFile(path, { cellFormula: true, sheetStubs: true });
 const sheets = {};
@@ -53,14 +59,25 @@ const hf = HyperFormula.buildFromSheets(
   { licenseKey: "gpl-v3", useArrayArithmetic: true, smartRounding: false },
   names
 );
-const id = hf.getSheetId(wanted);
-const values = hf.getSheetValues(id);
+for (const edit of edits) {
+  const [ref, ...value] = edit.split("=");
+  const [sheet, cell] = ref.split("!");
+  const { r, c } = XLSX.utils.decode_cell(cell);
+  const text = value.join("=");
+  const number = Number(text);
+  hf.setCellContents({ sheet: hf.getSheetId(sheet), row: r, col: c }, text !== "" && !Number.isNaN(number) ? number : text);
+}
+// every sheet's values, or the one asked for
 const out = {};
-values.forEach((row, r) =>
-  row.forEach((value, c) => {
-    if (value === null || value === undefined) return;
-    const at = XLSX.utils.encode_cell({ r, c });
-    out[at] = typeof value === "object" ? `#ERROR: ${value.type}` : value;
-  })
-);
+for (const name of wanted ? [wanted] : book.SheetNames) {
+  const values = hf.getSheetValues(hf.getSheetId(name));
+  const cells = (out[name] = {});
+  values.forEach((row, r) =>
+    row.forEach((value, c) => {
+      if (value === null || value === undefined) return;
+      const at = XLSX.utils.encode_cell({ r, c });
+      cells[at] = typeof value === "object" ? `#ERROR: ${value.type}` : value;
+    })
+  );
+}
 process.stdout.write(JSON.stringify(out));
