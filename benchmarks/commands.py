@@ -25,7 +25,11 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from photocost.boundary.recalc import RECALC_ALWAYS, find_soffice
+from photocost.boundary.recalc import (
+    find_soffice,
+    recalculating_profile,
+    recalculation_command,
+)
 
 #: the folder verified in one process, and in how many rounds (it takes half a minute a round)
 FOLDER, FOLDER_REPEAT = 20, 3
@@ -102,20 +106,8 @@ def main(repeat: int = 9) -> None:
         work = Path(tmp)
         job = work / "job.xlsx"
         subprocess.run([photocost, "build", "-o", str(job)], check=True, capture_output=True)
-        profile = work / "profile"
-        (profile / "user").mkdir(parents=True)
-        (profile / "user" / "registrymodifications.xcu").write_text(RECALC_ALWAYS)
-        lo = [
-            soffice,
-            f"-env:UserInstallation={profile.as_uri()}",
-            "--headless",
-            "--norestore",
-            "--convert-to",
-            "xlsx",
-            "--outdir",
-            str(work / "lo"),
-            str(job),
-        ]
+        profile = recalculating_profile(work / "profile")
+        lo = recalculation_command(soffice, profile, work / "lo", [job])
         subprocess.run(lo, check=True, capture_output=True)  # the profile made once
         # LibreOffice's save of it, as a surveyor's round trip returns it: every trial's value
         # written out, so the file is some ten times larger and verify reads all of it
@@ -126,7 +118,7 @@ def main(repeat: int = 9) -> None:
         jobs.mkdir()
         for k in range(FOLDER):
             shutil.copyfile(job, jobs / f"job{k:02d}.xlsx")
-        many = [*lo[:-3], "--outdir", str(work / "lo-many"), *map(str, sorted(jobs.iterdir()))]
+        many = recalculation_command(soffice, profile, work / "lo-many", sorted(jobs.iterdir()))
         folder_times = medians(
             {"verify": ([photocost, "verify", str(jobs)], None), "lo": (many, None)}, FOLDER_REPEAT
         )

@@ -13,7 +13,7 @@ import time
 
 import pytest
 
-from photocost.boundary.recalc import RECALC_ALWAYS
+from photocost.boundary.recalc import recalculating_profile, recalculation_command
 
 from ..harness import require_libreoffice
 
@@ -26,20 +26,8 @@ def test_a_clean_file_verifies_in_at_most_half_of_libreoffice_s_recalculation(bu
     soffice = require_libreoffice()
     job = tmp_path / "job.xlsx"
     shutil.copyfile(built["ada"], job)
-    profile = tmp_path / "profile"
-    (profile / "user").mkdir(parents=True)
-    (profile / "user" / "registrymodifications.xcu").write_text(RECALC_ALWAYS)
-    libreoffice = [
-        soffice,
-        f"-env:UserInstallation={profile.as_uri()}",
-        "--headless",
-        "--norestore",
-        "--convert-to",
-        "xlsx",
-        "--outdir",
-        str(tmp_path / "out"),
-        str(job),
-    ]
+    profile = recalculating_profile(tmp_path / "profile")
+    libreoffice = recalculation_command(soffice, profile, tmp_path / "out", [job])
     subprocess.run(libreoffice, check=True, capture_output=True)  # the profile made once
     assert (tmp_path / "out" / "job.xlsx").is_file()
     verify = [sys.executable, "-m", "photocost", "verify", str(job)]

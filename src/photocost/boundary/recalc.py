@@ -34,6 +34,8 @@ __all__ = [
     "gnumeric_recalculate",
     "libreoffice_recalculate",
     "read_values",
+    "recalculating_profile",
+    "recalculation_command",
     "stop_session",
 ]
 
@@ -184,6 +186,33 @@ _FILTERS = {
 }
 
 
+def recalculating_profile(folder: Path) -> Path:
+    """``folder`` made a LibreOffice profile that recalculates every file on load."""
+    user = Path(folder) / "user"
+    user.mkdir(parents=True, exist_ok=True)
+    (user / "registrymodifications.xcu").write_text(RECALC_ALWAYS, encoding="utf-8")
+    return Path(folder)
+
+
+def recalculation_command(
+    soffice: str, profile: Path, outdir: Path, paths: Iterable[Path], to: str = "xlsx"
+) -> list[str]:
+    """The headless LibreOffice run, on ``profile`` (:func:`recalculating_profile`), that
+    opens each of ``paths``, recalculates it and saves it as ``to`` in ``outdir``."""
+    return [
+        soffice,
+        f"-env:UserInstallation={Path(profile).as_uri()}",
+        "--headless",
+        "--norestore",
+        "--nologo",
+        "--convert-to",
+        _FILTERS[to],
+        "--outdir",
+        str(Path(outdir).resolve()),
+        *map(str, paths),
+    ]
+
+
 def libreoffice_recalculate(
     paths: Iterable[Path],
     outdir: Path,
@@ -210,21 +239,9 @@ def libreoffice_recalculate(
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="photocost-lo-") as profile:
-        user = Path(profile) / "user"
-        user.mkdir()
-        (user / "registrymodifications.xcu").write_text(RECALC_ALWAYS, encoding="utf-8")
-        command = [
-            soffice,
-            f"-env:UserInstallation={Path(profile).as_uri()}",
-            "--headless",
-            "--norestore",
-            "--nologo",
-            "--convert-to",
-            _FILTERS[to],
-            "--outdir",
-            str(outdir.resolve()),
-            *map(str, paths),
-        ]
+        command = recalculation_command(
+            soffice, recalculating_profile(Path(profile)), outdir, paths, to
+        )
         env = dict(os.environ, HOME=profile)
         done = _run_killable(
             command, env, timeout * max(1, len(paths)), LibreOfficeError, memory, started
