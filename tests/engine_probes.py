@@ -108,6 +108,11 @@ PROBES: tuple[Probe, ...] = (
     # constructs
     Probe("a defined name", "=PROBE_X*2", 2 * DATA["A"][0]),
     Probe("a defined name of a range", "=SUM(PROBE_RANGE)", sum(C)),
+    # candidates for a volatile read of a range that every engine takes (issue 45): a
+    # volatile test around the range, in the formula or in a name
+    Probe("NOW", "=NOW()>45000", True),
+    Probe("IF(NOW()) of a range", "=SUM(IF(NOW()>0,Data!C1:C4))", sum(C)),
+    Probe("a defined name of IF(NOW()) of a range", "=SUM(PROBE_VOLATILE)", sum(C)),
     Probe("TRUE", "=AND(TRUE,1>0)", True),
     Probe("TRUE()", "=AND(TRUE(),1>0)", True),
     Probe("a comparison in arithmetic", "=(1>0)+(2>1)", 2),
@@ -173,8 +178,8 @@ def probe_cells(probes: tuple[Probe, ...] = PROBES) -> dict[str, list[str]]:
 
 def write_probe_workbook(path: Path, probes: tuple[Probe, ...] = PROBES) -> Path:
     """The probe workbook: a probe a row (its name, its formula, what it must give), the
-    Data sheet it reads, and the names PROBE_X and PROBE_RANGE. Saved without values, so an
-    engine that shows a number computed it."""
+    Data sheet it reads, and the names PROBE_X, PROBE_RANGE and PROBE_VOLATILE. Saved without
+    values, so an engine that shows a number computed it."""
     import openpyxl
     from openpyxl.workbook.defined_name import DefinedName
     from openpyxl.worksheet.formula import ArrayFormula
@@ -190,6 +195,8 @@ def write_probe_workbook(path: Path, probes: tuple[Probe, ...] = PROBES) -> Path
                 data[f"{column}{k}"] = v
     wb.defined_names["PROBE_X"] = DefinedName("PROBE_X", attr_text="Data!$A$1")
     wb.defined_names["PROBE_RANGE"] = DefinedName("PROBE_RANGE", attr_text="Data!$C$1:$C$4")
+    volatile = "IF(NOW()>0,Data!$C$1:$C$4)"
+    wb.defined_names["PROBE_VOLATILE"] = DefinedName("PROBE_VOLATILE", attr_text=volatile)
     for p, cells in zip(probes, probe_cells(probes).values(), strict=True):
         first = cells[0]
         ws[f"A{first[1:]}"] = p.name
