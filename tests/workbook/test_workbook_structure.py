@@ -66,7 +66,8 @@ CLASSIC = {
     "COSH",
     "NOT",  # a metalog bounded below only
     "SIN",  # a group's normal scores' correlation from its rank correlation
-    "OFFSET",  # OFFSET(ref,0,0): a plain cell's reading of an array, volatile (array_reads)
+    "NOW",  # IF(NOW()>0,ref): a plain cell's reading of an array, volatile (array_reads)
+    "NORMDIST",  # Φ, with its flag (HyperFormula's NORMSDIST wants one)
     "ISBLANK",  # a cleared input is missing, not 0 (the Inputs sheet's check)
     "LEFT",  # the Checks sheet's count of invalid inputs leaves the unit warnings out
 }

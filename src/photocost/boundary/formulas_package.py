@@ -1,9 +1,10 @@
 """The ``formulas`` package, with the one worksheet function it lacks that the workbook uses.
 
-``formulas`` knows no OFFSET. The generator writes it only as ``OFFSET(ref,0,0)``, the same
-cells read as a volatile reference (:mod:`photocost.workbook.array_reads`), so that is what is
-added: the reference itself, for a zero offset and no new size; anything else is ``#VALUE!``
-here (verify refuses any other OFFSET as a changed formula before it computes a file).
+``formulas`` knows no OFFSET. The generator wrote it only as ``OFFSET(ref,0,0)``, the same
+cells read as a volatile reference (:mod:`photocost.workbook.array_reads`, which now reads them
+through ``IF(NOW()>0,ref)``), so that is what is added, for the files built so: the reference
+itself, for a zero offset and no new size; anything else is ``#VALUE!`` here (verify refuses
+any OFFSET as a changed formula before it computes a file).
 """
 
 from __future__ import annotations

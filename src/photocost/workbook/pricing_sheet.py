@@ -45,6 +45,7 @@ from .layout import (
     TOTAL_ROW,
     UNITS_DETAIL,
 )
+from .sheet_formulas import normal_cdf
 from .style import (
     FRACTION,
     HEADER_FONT,
@@ -272,7 +273,7 @@ def _markups(
         )
         ws[cont] = f"={z}*{sigma_name}"
         covered = NormalDist().cdf(terms.z)
-        live(ws, covered_cell, f"=NORMSDIST({z})", covered)
+        live(ws, covered_cell, f"={normal_cdf(z)}", covered)
         covers = (
             f'" covers the direct cost in about "&FIXED(100*{covered_cell},0)&" % of outcomes '
             '(normal approximation)."'

@@ -33,6 +33,7 @@ from .cells import define, priced_names
 from .counted import COUNTED, counted_percentile, share_at_most, shown
 from .risk_price import price_answers
 from .risk_sensitivity import sensitivity_section
+from .sheet_formulas import normal_cdf
 from .style import (
     CHART_BLUE,
     CHART_ORANGE,
@@ -215,7 +216,8 @@ def _histogram_data(ws: Worksheet, est: Estimate, mc: MonteCarloResult) -> tuple
         live(
             ws,
             _BINS.normal(row),
-            f"={n}*(NORMSDIST(({until}-{tpcost})/{sigma})-NORMSDIST(({since}-{tpcost})/{sigma}))",
+            f"={n}*({normal_cdf(f'({until}-{tpcost})/{sigma}')}"
+            f"-{normal_cdf(f'({since}-{tpcost})/{sigma}')})",
             expected,
         )
         ws[since].number_format = ws[until].number_format = money_format(currency_of(ws))

@@ -1,6 +1,7 @@
 """Formula helpers more than one sheet writes with: a table formula retargeted from names to
-cells, a rank that breaks ties the same way in every engine, and the HDR uniform (issue 44:
-formula helpers live in the formula modules, so that no sheet module imports another)."""
+cells, a rank that breaks ties the same way in every engine, the HDR uniform and the standard
+normal distribution (issue 44: formula helpers live in the formula modules, so that no sheet
+module imports another)."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ import functools
 
 from openpyxl.formula.tokenizer import Token, Tokenizer
 
-__all__ = ["HDR", "hdr_formula", "rank_formula", "retarget"]
+__all__ = ["HDR", "NORMAL_CDF", "hdr_formula", "normal_cdf", "rank_formula", "retarget"]
 
 #: the HDR generator (SIPmath 3.0) as a formula: {t} trial, {v} variable, {e} entity (the seed)
 HDR = (
@@ -16,6 +17,17 @@ HDR = (
     "+7450581)*383,99991)*7440893+MOD(MOD(999999999999989,MOD({t}*2246527+{v}*2399993"
     "+{e}*2100869,7450987)*7580+7560584)*17669,7440893))*1343,4294967296)+0.5)/4294967296"
 )
+
+
+#: the standard normal distribution function: NORMDIST with its mean, sd and cumulative flag,
+#: not NORMSDIST(x), which HyperFormula takes only with a flag Excel 2010's does not have
+#: (issue 45); every engine computes the two alike (tests/engine_probes.py)
+NORMAL_CDF = "NORMDIST({x},0,1,TRUE())"
+
+
+def normal_cdf(x: str) -> str:
+    """Φ(``x``), the standard normal distribution function of the expression ``x``."""
+    return NORMAL_CDF.format(x=x)
 
 
 def hdr_formula(trial: str, variable: int, seed: str) -> str:

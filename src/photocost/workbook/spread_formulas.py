@@ -28,6 +28,7 @@ from ..core.metalog import (
 from . import layout as L
 from .address import Column, qualified
 from .array_reads import volatile
+from .sheet_formulas import normal_cdf
 
 __all__ = [
     "TWINS",
@@ -135,7 +136,7 @@ class NormalFormulas(FormulaTwin):
         bound, default = _bound(spec, upper)
         if bound is None:
             return None
-        return f"IF({sigma}=0,{default},NORMSDIST(({bound:g}-{value})/{sigma}))"
+        return f"IF({sigma}=0,{default},{normal_cdf(f'({bound:g}-{value})/{sigma}')})"
 
     def quantile_formula(
         self, cells: InputCells, u: str, value: str, sigma: str, lo: str, hi: str
@@ -167,7 +168,7 @@ class LognormalFormulas(FormulaTwin):
         if bound is None or bound <= 0:
             return None
         mu, log_sd = cells.parameter("parameter 1"), cells.parameter("parameter 2")
-        return f"IF({log_sd}=0,{default},NORMSDIST((LN({bound:g})-{mu})/{log_sd}))"
+        return f"IF({log_sd}=0,{default},{normal_cdf(f'(LN({bound:g})-{mu})/{log_sd}')})"
 
     def quantile_formula(
         self, cells: InputCells, u: str, value: str, sigma: str, lo: str, hi: str
@@ -371,4 +372,4 @@ def quantile_formula(
 
 def copula_formula(u: str, factor: str, rho: str) -> str:
     """The member's uniform moved with its group (core.draws.copula)."""
-    return f"NORMSDIST(SQRT({rho})*NORMSINV({factor})+SQRT(1-{rho})*NORMSINV({u}))"
+    return normal_cdf(f"SQRT({rho})*NORMSINV({factor})+SQRT(1-{rho})*NORMSINV({u})")

@@ -16,7 +16,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from .._version import __version__
-from . import formula_table
+from . import array_reads, formula_table, sheet_formulas
 from . import layout as L
 from .address import Cell, Column, Columns
 
@@ -51,9 +51,10 @@ def _canonical(value: Any) -> str | None:
 
 
 def _layout_text() -> str:
-    """Every public layout constant and the formula table, canonically."""
+    """Every public layout constant, the formula table and the constructs the sheets' formulas
+    share (the HDR uniform, the normal distribution, the volatile read), canonically."""
     facts = []
-    for module in (L, formula_table):
+    for module in (L, formula_table, array_reads, sheet_formulas):
         for name, value in sorted(vars(module).items()):
             layout_fact = isinstance(value, (Column, Columns)) or not callable(value)
             if name.startswith("_") or not layout_fact:

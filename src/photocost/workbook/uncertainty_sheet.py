@@ -38,7 +38,7 @@ from .cached_values import live
 from .cells import define
 from .formula_table import SHIFTS, model_formulas
 from .priced import priced_entries, priced_inputs
-from .sheet_formulas import rank_formula, retarget
+from .sheet_formulas import normal_cdf, rank_formula, retarget
 from .spread_formulas import InputCells, quantile_formula, range_probability
 from .style import (
     CHART_BLUE,
@@ -291,8 +291,8 @@ def _tornado_row(
     name = spec.excel_name
     low_x, high_x = col.low_input(row), col.high_input(row)
     spread = entry.spread
-    live(ws, low_x, _band_end(spec, row, "NORMSDIST(-1)", spread), swing.low_input)
-    live(ws, high_x, _band_end(spec, row, "NORMSDIST(1)", spread), swing.high_input)
+    live(ws, low_x, _band_end(spec, row, normal_cdf("-1"), spread), swing.low_input)
+    live(ws, high_x, _band_end(spec, row, normal_cdf("1"), spread), swing.high_input)
     for end, first_col, x_column in (
         ("low", L.TORNADO_LOW_FIRST_COL, col.low_input),
         ("high", L.TORNADO_HIGH_FIRST_COL, col.high_input),
