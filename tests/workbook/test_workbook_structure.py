@@ -68,6 +68,7 @@ CLASSIC = {
     "SIN",  # a group's normal scores' correlation from its rank correlation
     "NOW",  # IF(NOW()>0,ref): a plain cell's reading of an array, volatile (array_reads)
     "NORMDIST",  # Φ, with its flag (HyperFormula's NORMSDIST wants one)
+    "TRUE",  # that flag, TRUE(): HyperFormula reads the bare TRUE as a name
     "ISBLANK",  # a cleared input is missing, not 0 (the Inputs sheet's check)
     "LEFT",  # the Checks sheet's count of invalid inputs leaves the unit warnings out
 }

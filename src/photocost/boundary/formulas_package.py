@@ -1,4 +1,5 @@
-"""The ``formulas`` package, with the one worksheet function it lacks that the workbook uses.
+"""The ``formulas`` package, with the one worksheet function it lacks that the workbook used,
+and its arrays readable as its compiled models read a fixed node.
 
 ``formulas`` knows no OFFSET. The generator wrote it only as ``OFFSET(ref,0,0)``, the same
 cells read as a volatile reference (:mod:`photocost.workbook.array_reads`, which now reads them
@@ -36,4 +37,16 @@ def formulas_package() -> ModuleType:
     from formulas.functions import FUNCTIONS, wrap_func
 
     FUNCTIONS.setdefault("OFFSET", wrap_func(_offset, ranges=True))
+    _arrays_hold_their_value()
     return formulas
+
+
+def _arrays_hold_their_value() -> None:
+    """formulas' ``compile`` fixes each node that no input moves at its value, read as
+    ``.value``: its ranges have one, its arrays not. A name whose expression gives an array
+    (the workbook's volatile reads, ``IF(NOW()>0,range)``: :mod:`photocost.workbook.
+    array_reads`) is such a node; an array is its own value."""
+    from formulas.functions import Array
+
+    if not hasattr(Array, "value"):
+        Array.value = property(lambda self: self)  # type: ignore[attr-defined]
