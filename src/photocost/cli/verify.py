@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING
 
 import click
 
+from ..boundary.collector import let_go, paused
 from ..verify.engines import ENGINES
 from .common import EXIT_REFUSED, output_option, progress
 
@@ -50,6 +51,7 @@ __all__ = ["COMMANDS"]
     is_flag=True,
     help="Report presentation changes (hidden rows, formats, ...) without failing on them.",
 )
+@paused()  # its workbooks' objects live until the reports are out (boundary.collector)
 def verify(
     paths: tuple[Path, ...],
     engine: str,
@@ -65,7 +67,6 @@ def verify(
     changes included, unless --allow-cosmetic), 2 a file was refused or could not be read.
     """
     from ..boundary.atomic_write import atomic_write, check_target
-    from ..boundary.collector import let_go, paused
     from ..verify.discovery import workbook_files
     from ..verify.report import junit_xml, report_text, summary_table
     from ..verify.verifier import Verifier
@@ -77,40 +78,32 @@ def verify(
     if junit is not None:
         check_target(junit, force, files)
     verifier = Verifier(engine, allow_cosmetic)
-    with paused():  # its objects live until the reports are out (boundary.collector)
-        with progress(len(files), "Verifying") as step:
-            reports = verifier.verify_all(files, step)
-        compared = []
-        for path in files if sent is not None else ():
-            let_go()  # the workbooks read before (the collector paused)
-            compared.append(_compared(path, sent))
-        if as_json:
-            data = [r.to_json() for r in reports]
-            for entry, (comparison, _, why) in zip(data, compared, strict=False):
-                entry.update(comparison.to_json() if comparison else {"changes": None, "why": why})
-            click.echo(
-                json.dumps(data[0] if len(paths) == 1 and len(files) == 1 else data, indent=2)
-            )
-        else:
-            for k, report in enumerate(reports):
-                click.echo(report_text(report))
-                if compared:
-                    from ..verify.against import comparison_text  # only when asked
-
-                    comparison, currency, why = compared[k]
-                    click.echo(comparison_text(comparison, currency) if comparison else f"  {why}")
-            if len(reports) > 1:
-                click.echo("")
-                click.echo(summary_table(reports))
-        if junit is not None:
-            xml = junit_xml(reports)
-            atomic_write(junit, lambda tmp: tmp.write_bytes(xml), force=force)
-        status = max(r.status for r in reports)
-        for comparison, _, _why in compared:
-            status = max(
-                status, EXIT_REFUSED if comparison is None else int(bool(comparison.changes))
-            )
-        sys.exit(status)
+    with progress(len(files), "Verifying") as step:
+        reports = verifier.verify_all(files, step)
+    compared = [_compared(path, sent) for path in files] if sent is not None else []
+    if as_json:
+        data = [r.to_json() for r in reports]
+        for entry, (comparison, _, why) in zip(data, compared, strict=False):
+            entry.update(comparison.to_json() if comparison else {"changes": None, "why": why})
+        click.echo(json.dumps(data[0] if len(paths) == 1 and len(files) == 1 else data, indent=2))
+    else:
+        if compared:
+            from ..verify.against import comparison_text  # only when asked
+        for k, report in enumerate(reports):
+            click.echo(report_text(report))
+            if compared:
+                comparison, currency, why = compared[k]
+                click.echo(comparison_text(comparison, currency) if comparison else f"  {why}")
+        if len(reports) > 1:
+            click.echo("")
+            click.echo(summary_table(reports))
+    if junit is not None:
+        xml = junit_xml(reports)
+        atomic_write(junit, lambda tmp: tmp.write_bytes(xml), force=force)
+    status = max(r.status for r in reports)
+    for comparison, _, _why in compared:
+        status = max(status, EXIT_REFUSED if comparison is None else int(bool(comparison.changes)))
+    sys.exit(status)
 
 
 def _compared(returned: Path, sent: Path):  # type: ignore[no-untyped-def]
@@ -121,6 +114,7 @@ def _compared(returned: Path, sent: Path):  # type: ignore[no-untyped-def]
     from ..verify.against import compare_scenarios, sent_for, sent_scenario
     from ..workbook.read import scenario_from_workbook
 
+    let_go()  # the workbooks read before this one (the collector is paused)
     match = sent_for(returned, sent)
     if match is None:
         return None, "", f"not compared: no sent file named {returned.stem} in {sent}"

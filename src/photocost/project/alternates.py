@@ -68,9 +68,9 @@ def alternate_words(alternate: AlternatePrice) -> str:
 def alternate_line(alternate: AlternatePrice, currency: str) -> str:
     """The alternate as the command line prints it: its words, the amount and its odds."""
     verb = "deduct" if alternate.amount < 0 else "add"
-    line = f"{alternate_words(alternate)}: {verb} {currency}{fixed(abs(alternate.amount))}"
-    if alternate.amount == 0:
-        line = f"{alternate_words(alternate)}: the same price"
+    amount = f"{verb} {currency}{fixed(abs(alternate.amount))}"
+    said = amount if alternate.amount else "the same price"
+    line = f"{alternate_words(alternate)}: {said}"
     if alternate.trials:
         line += (
             f" (its direct cost the lower in {fixed(100 * alternate.chance_cheaper, 1)} % of "
